@@ -1,0 +1,21 @@
+//! Spectral core: the value types every ray carries (`Wavelengths`, `SampledSpectrum`),
+//! colour-matching functions and colour spaces, and the spectra a scene can describe.
+//!
+//! The integrators only ever see `SampledSpectrum`s at the four wavelengths of their
+//! camera ray; the film turns those into XYZ (it owns colour).
+
+mod sampled;
+pub use sampled::{N_WAVELENGTHS, SampledSpectrum, Wavelengths};
+
+pub mod blackbody;
+pub mod cie;
+pub mod color;
+pub mod curve;
+pub mod jakob_hanika;
+pub mod metals;
+
+pub use curve::Spectrum;
+
+/// The visible range Mitsuba samples and tabulates, in nm.
+pub const LAMBDA_MIN: f32 = 360.0;
+pub const LAMBDA_MAX: f32 = 830.0;

@@ -1,0 +1,246 @@
+//! `Wavelengths` and `SampledSpectrum`: four wavelengths per camera ray, as in Mitsuba 3,
+//! and spectral values at those wavelengths.
+
+use std::ops::{Add, AddAssign, Div, Index, IndexMut, Mul, MulAssign, Sub};
+
+pub const N_WAVELENGTHS: usize = 4;
+
+/// A spectral quantity at the four wavelengths of a `Wavelengths`.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct SampledSpectrum(pub [f32; N_WAVELENGTHS]);
+
+impl SampledSpectrum {
+    pub const ZERO: SampledSpectrum = SampledSpectrum([0.0; N_WAVELENGTHS]);
+    pub const ONE: SampledSpectrum = SampledSpectrum([1.0; N_WAVELENGTHS]);
+
+    #[inline]
+    pub fn splat(v: f32) -> Self {
+        SampledSpectrum([v; N_WAVELENGTHS])
+    }
+
+    #[inline]
+    pub fn map(self, f: impl Fn(f32) -> f32) -> Self {
+        SampledSpectrum(self.0.map(f))
+    }
+
+    #[inline]
+    pub fn max_value(self) -> f32 {
+        self.0.iter().copied().fold(f32::MIN, f32::max)
+    }
+
+    #[inline]
+    pub fn average(self) -> f32 {
+        self.0.iter().sum::<f32>() / N_WAVELENGTHS as f32
+    }
+
+    #[inline]
+    pub fn is_black(self) -> bool {
+        self.0.iter().all(|&v| v == 0.0)
+    }
+
+    #[inline]
+    pub fn is_finite(self) -> bool {
+        self.0.iter().all(|v| v.is_finite())
+    }
+
+    /// Division that yields 0 where the divisor is 0 (for pdf-weighted estimates).
+    #[inline]
+    pub fn safe_div(self, d: SampledSpectrum) -> Self {
+        let mut out = self;
+        for i in 0..N_WAVELENGTHS {
+            out.0[i] = if d.0[i] != 0.0 {
+                self.0[i] / d.0[i]
+            } else {
+                0.0
+            };
+        }
+        out
+    }
+}
+
+impl Index<usize> for SampledSpectrum {
+    type Output = f32;
+    #[inline]
+    fn index(&self, i: usize) -> &f32 {
+        &self.0[i]
+    }
+}
+
+impl IndexMut<usize> for SampledSpectrum {
+    #[inline]
+    fn index_mut(&mut self, i: usize) -> &mut f32 {
+        &mut self.0[i]
+    }
+}
+
+macro_rules! elementwise {
+    ($trait:ident, $fn:ident, $op:tt) => {
+        impl $trait for SampledSpectrum {
+            type Output = SampledSpectrum;
+            #[inline]
+            fn $fn(self, rhs: SampledSpectrum) -> SampledSpectrum {
+                let mut out = self;
+                for i in 0..N_WAVELENGTHS {
+                    out.0[i] = self.0[i] $op rhs.0[i];
+                }
+                out
+            }
+        }
+        impl $trait<f32> for SampledSpectrum {
+            type Output = SampledSpectrum;
+            #[inline]
+            fn $fn(self, rhs: f32) -> SampledSpectrum {
+                self.map(|v| v $op rhs)
+            }
+        }
+    };
+}
+elementwise!(Add, add, +);
+elementwise!(Sub, sub, -);
+elementwise!(Mul, mul, *);
+elementwise!(Div, div, /);
+
+impl Mul<SampledSpectrum> for f32 {
+    type Output = SampledSpectrum;
+    #[inline]
+    fn mul(self, rhs: SampledSpectrum) -> SampledSpectrum {
+        rhs * self
+    }
+}
+
+impl AddAssign for SampledSpectrum {
+    #[inline]
+    fn add_assign(&mut self, rhs: SampledSpectrum) {
+        *self = *self + rhs;
+    }
+}
+
+impl MulAssign for SampledSpectrum {
+    #[inline]
+    fn mul_assign(&mut self, rhs: SampledSpectrum) {
+        *self = *self * rhs;
+    }
+}
+
+impl MulAssign<f32> for SampledSpectrum {
+    #[inline]
+    fn mul_assign(&mut self, rhs: f32) {
+        *self = *self * rhs;
+    }
+}
+
+/// The four wavelengths (nm) a camera ray carries and their sampling densities (1/nm).
+/// A terminated secondary wavelength has pdf 0 and contributes nothing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Wavelengths {
+    pub lambda: [f32; N_WAVELENGTHS],
+    pub pdf: [f32; N_WAVELENGTHS],
+}
+
+impl Wavelengths {
+    /// Mitsuba 3's visible-range importance sampling: one number `u` gives four stratified
+    /// wavelengths u_k = u + k/4 (wrapped), each warped by
+    /// λ = 538 − 138.888889·atanh(0.8569106254698279 − 1.8275019724092267·u_k),
+    /// which covers exactly 360–830 nm with pdf 1 / (253.82·cosh²(0.0072·(λ − 538))).
+    pub fn sample_visible(u: f32) -> Self {
+        let mut lambda = [0.0; N_WAVELENGTHS];
+        let mut pdf = [0.0; N_WAVELENGTHS];
+        for k in 0..N_WAVELENGTHS {
+            let mut uk = u + k as f32 / N_WAVELENGTHS as f32;
+            if uk >= 1.0 {
+                uk -= 1.0;
+            }
+            let l = 538.0 - 138.888_89 * (0.856_910_6_f32 - 1.827_502_f32 * uk).atanh();
+            lambda[k] = l;
+            pdf[k] = visible_pdf(l);
+        }
+        Wavelengths { lambda, pdf }
+    }
+
+    /// One wavelength sample's weight 1/pdf (0 for terminated ones).
+    #[inline]
+    pub fn weights(&self) -> SampledSpectrum {
+        let mut w = SampledSpectrum::ZERO;
+        for i in 0..N_WAVELENGTHS {
+            w.0[i] = if self.pdf[i] > 0.0 {
+                1.0 / self.pdf[i]
+            } else {
+                0.0
+            };
+        }
+        w
+    }
+
+    /// Keep only the hero wavelength (index 0), for interactions whose outcome depends on
+    /// λ (dispersion). The hero's pdf is divided by 4 so the estimate stays unbiased.
+    pub fn terminate_secondary(&mut self) {
+        if self.secondary_terminated() {
+            return;
+        }
+        for i in 1..N_WAVELENGTHS {
+            self.pdf[i] = 0.0;
+        }
+        self.pdf[0] /= N_WAVELENGTHS as f32;
+    }
+
+    pub fn secondary_terminated(&self) -> bool {
+        self.pdf[1..].iter().all(|&p| p == 0.0)
+    }
+}
+
+/// The density of `Wavelengths::sample_visible` at λ, zero outside 360–830 nm.
+pub fn visible_pdf(lambda: f32) -> f32 {
+    if !(super::LAMBDA_MIN..=super::LAMBDA_MAX).contains(&lambda) {
+        return 0.0;
+    }
+    let c = (0.0072 * (lambda - 538.0)).cosh();
+    1.0 / (253.82 * c * c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn visible_sampling_covers_360_to_830() {
+        let lo = Wavelengths::sample_visible(0.0).lambda[0];
+        let hi = Wavelengths::sample_visible(0.999_999).lambda[0];
+        assert!((lo - 360.0).abs() < 0.05, "{lo}");
+        assert!((hi - 830.0).abs() < 0.2, "{hi}");
+    }
+
+    #[test]
+    fn visible_pdf_integrates_to_one() {
+        let n = 47_000;
+        let dl = 470.0 / n as f64;
+        let s: f64 = (0..n)
+            .map(|i| visible_pdf(360.0 + (i as f32 + 0.5) * dl as f32) as f64 * dl)
+            .sum();
+        assert!((s - 1.0).abs() < 2e-4, "{s}");
+    }
+
+    #[test]
+    fn pdf_matches_derivative_of_warp() {
+        // Numerical dλ/du must equal 1/pdf.
+        for &u in &[0.1f32, 0.37, 0.5, 0.81] {
+            let h = 1e-3;
+            let l0 = Wavelengths::sample_visible(u - h).lambda[0];
+            let l1 = Wavelengths::sample_visible(u + h).lambda[0];
+            let dldu = (l1 - l0) / (2.0 * h);
+            let l = Wavelengths::sample_visible(u).lambda[0];
+            let rel = (dldu * visible_pdf(l) - 1.0).abs();
+            assert!(rel < 2e-3, "u={u}: {rel}");
+        }
+    }
+
+    #[test]
+    fn termination_keeps_total_weight() {
+        let mut wl = Wavelengths::sample_visible(0.3);
+        let before: f32 = wl.pdf.iter().map(|p| 1.0 / p).sum::<f32>() / 4.0;
+        let hero = 1.0 / wl.pdf[0];
+        wl.terminate_secondary();
+        assert_eq!(wl.weights().0[1], 0.0);
+        assert!((wl.weights().0[0] / 4.0 - hero).abs() < 1e-3 * hero);
+        assert!(before > 0.0);
+    }
+}
