@@ -1,0 +1,2029 @@
+//! Stage 2 of the Mitsuba front end: the located node tree → `ir::Scene`.
+//!
+//! Each plugin is lowered bottom-up, as Mitsuba instantiates them: the children of an element
+//! become its properties (named values and nested objects), the plugin reads the ones it
+//! knows (with Mitsuba's defaults), and the first property it did not read is an error.
+
+use super::xml::{Attr, Document, Node, check_attrs, resolve_file};
+use crate::diag::{Diagnostic, Result, Span};
+use crate::ir::{
+    Bsdf, ComponentFormat, Emitter, Film, Filter, Integrator, PixelFormat, Sampler, SamplerKind,
+    Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc,
+};
+use glam::{DMat3, DMat4, DVec3, DVec4};
+use std::cell::Cell;
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+// ---------------------------------------------------------------------------------------------
+// Mitsuba's defaults and tables (Mitsuba 3.9, checked against the `scalar_spectral` variant).
+
+/// Film size when none is given.
+pub const DEFAULT_FILM_SIZE: (u32, u32) = (768, 576);
+/// `independent` sampler.
+pub const DEFAULT_SAMPLE_COUNT: u32 = 4;
+/// `perspective` without `fov`: this focal length on a 36 × 24 mm frame, along the diagonal.
+pub const DEFAULT_FOCAL_LENGTH_MM: f64 = 50.0;
+pub const DEFAULT_NEAR_CLIP: f64 = 0.01;
+pub const DEFAULT_FAR_CLIP: f64 = 1e4;
+pub const DEFAULT_GAUSSIAN_STDDEV: f64 = 0.5;
+pub const DEFAULT_TENT_RADIUS: f64 = 1.0;
+pub const BOX_RADIUS: f64 = 0.5;
+pub const DEFAULT_DIFFUSE_REFLECTANCE: f64 = 0.5;
+
+/// Mitsuba's table of named indices of refraction (its `dielectric` documentation).
+pub const NAMED_IORS: &[(&str, f64)] = &[
+    ("vacuum", 1.0),
+    ("helium", 1.000036),
+    ("hydrogen", 1.000132),
+    ("air", 1.000277),
+    ("carbon dioxide", 1.00045),
+    ("water", 1.3330),
+    ("acetone", 1.36),
+    ("ethanol", 1.361),
+    ("carbon tetrachloride", 1.461),
+    ("glycerol", 1.4729),
+    ("benzene", 1.501),
+    ("silicone oil", 1.52045),
+    ("bromine", 1.661),
+    ("water ice", 1.31),
+    ("fused quartz", 1.458),
+    ("pyrex", 1.470),
+    ("acrylic glass", 1.49),
+    ("polypropylene", 1.49),
+    ("bk7", 1.5046),
+    ("sodium chloride", 1.544),
+    ("amber", 1.55),
+    ("pet", 1.5750),
+    ("diamond", 2.419),
+];
+
+pub fn named_ior(name: &str) -> Option<f64> {
+    NAMED_IORS.iter().find(|(n, _)| *n == name).map(|&(_, v)| v)
+}
+
+/// The conductor presets Mitsuba ships (`data/ior/<name>.eta.spd`).
+// TODO: use `crate::spectral::metals::mitsuba_preset_names()` once it exists.
+pub const CONDUCTOR_PRESETS: &[&str] = &[
+    "Ag",
+    "Al",
+    "AlAs",
+    "AlAs_palik",
+    "AlSb",
+    "AlSb_palik",
+    "Au",
+    "Be",
+    "Be_palik",
+    "Cr",
+    "CsI",
+    "CsI_palik",
+    "Cu",
+    "Cu2O",
+    "Cu2O_palik",
+    "CuO",
+    "CuO_palik",
+    "Cu_palik",
+    "Hg",
+    "HgTe",
+    "HgTe_palik",
+    "Hg_palik",
+    "Ir",
+    "Ir_palik",
+    "K",
+    "K_palik",
+    "Li",
+    "Li_palik",
+    "MgO",
+    "MgO_palik",
+    "Mo",
+    "Mo_palik",
+    "Na_palik",
+    "Nb",
+    "Nb_palik",
+    "Ni_palik",
+    "Rh",
+    "Rh_palik",
+    "Se-e",
+    "Se-e_palik",
+    "Se",
+    "Se_palik",
+    "SiC",
+    "SiC_palik",
+    "SnTe",
+    "SnTe_palik",
+    "Ta",
+    "Ta_palik",
+    "Te-e",
+    "Te-e_palik",
+    "Te",
+    "Te_palik",
+    "ThF4",
+    "ThF4_palik",
+    "TiC",
+    "TiC_palik",
+    "TiN",
+    "TiN_palik",
+    "TiO2-e",
+    "TiO2-e_palik",
+    "TiO2",
+    "TiO2_palik",
+    "VC",
+    "VC_palik",
+    "VN",
+    "VN_palik",
+    "V_palik",
+    "W",
+    "a-C",
+    "d-C",
+    "d-C_palik",
+];
+
+/// Sensor frame of Mitsuba's `perspective` camera for `focal_length`.
+const FRAME_MM: (f64, f64) = (36.0, 24.0);
+
+// ---------------------------------------------------------------------------------------------
+// Field of view conversions.
+
+/// The diagonal field of view (degrees) of a lens of `focal_mm` on a 36 × 24 mm frame.
+pub fn focal_length_to_diagonal_fov(focal_mm: f64) -> f64 {
+    let diag = (FRAME_MM.0 * FRAME_MM.0 + FRAME_MM.1 * FRAME_MM.1).sqrt();
+    2.0 * (diag / (2.0 * focal_mm)).atan().to_degrees()
+}
+
+/// Mitsuba's `fov_axis` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FovAxis {
+    X,
+    Y,
+    Diagonal,
+    Smaller,
+    Larger,
+}
+
+/// Converts a field of view along `axis` into the horizontal one, for a film of
+/// `width` × `height` pixels (degrees in, degrees out).
+pub fn fov_to_x(fov: f64, axis: FovAxis, width: u32, height: u32) -> f64 {
+    let (w, h) = (width as f64, height as f64);
+    let axis = match axis {
+        FovAxis::Smaller => {
+            if w <= h {
+                FovAxis::X
+            } else {
+                FovAxis::Y
+            }
+        }
+        FovAxis::Larger => {
+            if w >= h {
+                FovAxis::X
+            } else {
+                FovAxis::Y
+            }
+        }
+        a => a,
+    };
+    let t = (fov.to_radians() * 0.5).tan();
+    let tx = match axis {
+        FovAxis::X => return fov,
+        FovAxis::Y => t * w / h,
+        FovAxis::Diagonal => t * w / (w * w + h * h).sqrt(),
+        _ => unreachable!(),
+    };
+    2.0 * tx.atan().to_degrees()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Transforms.
+
+/// `translate`.
+pub fn translate(v: DVec3) -> DMat4 {
+    DMat4::from_translation(v)
+}
+
+/// `scale`.
+pub fn scale(v: DVec3) -> DMat4 {
+    DMat4::from_scale(v)
+}
+
+/// `rotate` about `axis` by `angle_deg`, as Mitsuba builds it: Rodrigues' formula
+/// c·I + s·[a]ₓ + (1 − c)·a·aᵀ with the axis as given (Mitsuba does not normalise it).
+pub fn rotate(axis: DVec3, angle_deg: f64) -> DMat4 {
+    let (s, c) = angle_deg.to_radians().sin_cos();
+    let a = axis;
+    let m = 1.0 - c;
+    let rows = [
+        [
+            a.x * a.x * m + c,
+            a.x * a.y * m - a.z * s,
+            a.x * a.z * m + a.y * s,
+        ],
+        [
+            a.y * a.x * m + a.z * s,
+            a.y * a.y * m + c,
+            a.y * a.z * m - a.x * s,
+        ],
+        [
+            a.z * a.x * m - a.y * s,
+            a.z * a.y * m + a.x * s,
+            a.z * a.z * m + c,
+        ],
+    ];
+    let r = DMat3::from_cols(
+        DVec3::new(rows[0][0], rows[1][0], rows[2][0]),
+        DVec3::new(rows[0][1], rows[1][1], rows[2][1]),
+        DVec3::new(rows[0][2], rows[1][2], rows[2][2]),
+    );
+    DMat4::from_mat3(r)
+}
+
+/// A 4×4 matrix from 16 numbers in row-major order.
+pub fn matrix_row_major(v: &[f64; 16]) -> DMat4 {
+    DMat4::from_cols_array(v).transpose()
+}
+
+/// Mitsuba's `coordinate_system` (Duff et al. 2017): the first tangent of a frame around `n`.
+fn coordinate_system_first(n: DVec3) -> DVec3 {
+    let sign = 1f64.copysign(n.z);
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x)
+}
+
+/// `lookat`: columns left = normalize(up × dir), up' = dir × left, dir, origin. `None` if
+/// the frame is degenerate (target = origin, or up parallel to the view direction).
+pub fn look_at(origin: DVec3, target: DVec3, up: Option<DVec3>) -> Option<DMat4> {
+    let dir = (target - origin).try_normalize()?;
+    let up = match up {
+        Some(u) => u,
+        None => coordinate_system_first(dir),
+    };
+    let left = up.cross(dir).try_normalize()?;
+    let new_up = dir.cross(left);
+    Some(DMat4::from_cols(
+        left.extend(0.0),
+        new_up.extend(0.0),
+        dir.extend(0.0),
+        DVec4::new(origin.x, origin.y, origin.z, 1.0),
+    ))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Values.
+
+/// What a property element holds.
+#[derive(Clone, Debug)]
+enum Value {
+    Float(f64),
+    Integer(i64),
+    Boolean(bool),
+    Str(String),
+    Rgb([f64; 3]),
+    /// `<spectrum value="v">`: constant over wavelength, taken as it is (no D65 for emitters).
+    UniformSpectrum(f64),
+    Spectrum(SpectrumDesc),
+    Vector(DVec3),
+    Transform(DMat4),
+    Object(Object),
+}
+
+impl Value {
+    fn kind(&self) -> String {
+        match self {
+            Value::Float(_) => "<float>".into(),
+            Value::Integer(_) => "<integer>".into(),
+            Value::Boolean(_) => "<boolean>".into(),
+            Value::Str(_) => "<string>".into(),
+            Value::Rgb(_) => "<rgb>".into(),
+            Value::UniformSpectrum(_) | Value::Spectrum(_) => "<spectrum>".into(),
+            Value::Vector(_) => "<point>/<vector>".into(),
+            Value::Transform(_) => "<transform>".into(),
+            Value::Object(o) => format!("a {} object", o.category()),
+        }
+    }
+}
+
+/// A lowered plugin instance.
+#[derive(Clone, Debug)]
+enum Object {
+    Bsdf(Bsdf),
+    Emitter(Emitter),
+    Shape(Box<Shape>),
+    Film(Film),
+    Sampler(Sampler),
+    Filter(Filter),
+    Sensor(Box<Sensor>),
+    Integrator(Integrator),
+}
+
+impl Object {
+    fn category(&self) -> &'static str {
+        match self {
+            Object::Bsdf(_) => "bsdf",
+            Object::Emitter(_) => "emitter",
+            Object::Shape(_) => "shape",
+            Object::Film(_) => "film",
+            Object::Sampler(_) => "sampler",
+            Object::Filter(_) => "rfilter",
+            Object::Sensor(_) => "sensor",
+            Object::Integrator(_) => "integrator",
+        }
+    }
+}
+
+/// Plugin element names and the types spektral supports for each.
+const PLUGIN_TAGS: &[(&str, &[&str])] = &[
+    ("integrator", &["path", "moment"]),
+    ("sensor", &["perspective"]),
+    ("film", &["hdrfilm"]),
+    ("sampler", &["independent"]),
+    ("rfilter", &["box", "tent", "gaussian"]),
+    ("shape", &["sphere", "rectangle", "cube", "disk", "obj"]),
+    ("bsdf", &["diffuse", "dielectric", "conductor", "twosided"]),
+    ("emitter", &["area", "point", "constant"]),
+    ("texture", &[]),
+];
+
+const PROPERTY_TAGS: &[&str] = &[
+    "float",
+    "integer",
+    "boolean",
+    "string",
+    "rgb",
+    "spectrum",
+    "point",
+    "vector",
+    "transform",
+];
+
+/// How a spectrum property is used, which decides the checks applied to it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum SpecUse {
+    /// A reflectance or transmittance: RGB must lie in [0, 1].
+    Reflectance,
+    /// An unbounded quantity (η, k).
+    Unbounded,
+    /// Emitted radiance or intensity: a float is grey D65, a `<spectrum>` is taken as it is.
+    Emission,
+}
+
+struct Prop {
+    name: String,
+    /// Nested objects without a `name` get one (`_arg_N`), as in Mitsuba.
+    anonymous: bool,
+    value: Value,
+    /// The property element.
+    span: Span,
+    /// The `value` attribute (or the element if there is none), where value errors point.
+    value_span: Span,
+    base_dir: PathBuf,
+    used: Cell<bool>,
+}
+
+/// The properties of one plugin instance, with a record of which ones it read.
+struct Props {
+    /// e.g. `bsdf "diffuse"`.
+    what: String,
+    span: Span,
+    list: Vec<Prop>,
+}
+
+fn fmt_names(names: &[&str]) -> String {
+    if names.is_empty() {
+        "none".to_string()
+    } else {
+        names.join(", ")
+    }
+}
+
+impl Props {
+    fn find(&self, name: &str) -> Option<&Prop> {
+        self.list.iter().find(|p| !p.anonymous && p.name == name)
+    }
+
+    fn has(&self, name: &str) -> bool {
+        self.find(name).is_some()
+    }
+
+    fn take(&self, name: &str) -> Option<&Prop> {
+        let p = self.find(name)?;
+        p.used.set(true);
+        Some(p)
+    }
+
+    fn wrong_type(&self, p: &Prop, expected: &str) -> Diagnostic {
+        Diagnostic::at(
+            &p.span,
+            format!(
+                "property \"{}\" of {} has the wrong type: expected {expected}, found {}",
+                p.name,
+                self.what,
+                p.value.kind()
+            ),
+        )
+    }
+
+    fn float(&self, name: &str) -> Result<Option<(f64, &Prop)>> {
+        let Some(p) = self.take(name) else {
+            return Ok(None);
+        };
+        match p.value {
+            Value::Float(v) => Ok(Some((v, p))),
+            Value::Integer(v) => Ok(Some((v as f64, p))),
+            _ => Err(self.wrong_type(p, "<float>")),
+        }
+    }
+
+    /// A float that must be > 0 (or ≥ 0 if `allow_zero`).
+    fn positive_float(&self, name: &str, default: f64, allow_zero: bool) -> Result<f64> {
+        match self.float(name)? {
+            None => Ok(default),
+            Some((v, p)) => {
+                if v > 0.0 || (allow_zero && v == 0.0) {
+                    Ok(v)
+                } else {
+                    let bound = if allow_zero { "≥ 0" } else { "> 0" };
+                    Err(Diagnostic::at(
+                        &p.value_span,
+                        format!(
+                            "property \"{name}\" of {} must be {bound}, found {v}",
+                            self.what
+                        ),
+                    ))
+                }
+            }
+        }
+    }
+
+    fn int(&self, name: &str) -> Result<Option<(i64, &Prop)>> {
+        let Some(p) = self.take(name) else {
+            return Ok(None);
+        };
+        match p.value {
+            Value::Integer(v) => Ok(Some((v, p))),
+            _ => Err(self.wrong_type(p, "<integer>")),
+        }
+    }
+
+    /// An integer in `[min, max]`.
+    fn int_in(&self, name: &str, default: i64, min: i64, max: i64) -> Result<i64> {
+        match self.int(name)? {
+            None => Ok(default),
+            Some((v, p)) => {
+                if v < min || v > max {
+                    Err(Diagnostic::at(
+                        &p.value_span,
+                        format!(
+                            "property \"{name}\" of {} must lie in [{min}, {max}], found {v}",
+                            self.what
+                        ),
+                    ))
+                } else {
+                    Ok(v)
+                }
+            }
+        }
+    }
+
+    fn boolean(&self, name: &str, default: bool) -> Result<bool> {
+        let Some(p) = self.take(name) else {
+            return Ok(default);
+        };
+        match p.value {
+            Value::Boolean(v) => Ok(v),
+            _ => Err(self.wrong_type(p, "<boolean>")),
+        }
+    }
+
+    fn string(&self, name: &str) -> Result<Option<(&str, &Prop)>> {
+        let Some(p) = self.take(name) else {
+            return Ok(None);
+        };
+        match &p.value {
+            Value::Str(v) => Ok(Some((v.as_str(), p))),
+            _ => Err(self.wrong_type(p, "<string>")),
+        }
+    }
+
+    fn vector(&self, name: &str) -> Result<Option<DVec3>> {
+        let Some(p) = self.take(name) else {
+            return Ok(None);
+        };
+        match p.value {
+            Value::Vector(v) => Ok(Some(v)),
+            _ => Err(self.wrong_type(p, "<point> or <vector>")),
+        }
+    }
+
+    fn transform(&self, name: &str) -> Result<Option<(DMat4, &Prop)>> {
+        let Some(p) = self.take(name) else {
+            return Ok(None);
+        };
+        match p.value {
+            Value::Transform(m) => Ok(Some((m, p))),
+            _ => Err(self.wrong_type(p, "<transform>")),
+        }
+    }
+
+    fn spectrum(&self, name: &str, default: f64, usage: SpecUse) -> Result<SpectrumDesc> {
+        let Some(p) = self.take(name) else {
+            return Ok(SpectrumDesc::Uniform(default));
+        };
+        match &p.value {
+            Value::Float(v) => Ok(SpectrumDesc::Uniform(*v)),
+            Value::Integer(v) => Ok(SpectrumDesc::Uniform(*v as f64)),
+            Value::Rgb(c) => {
+                if usage == SpecUse::Reflectance && c.iter().any(|&x| !(0.0..=1.0).contains(&x)) {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!(
+                            "invalid RGB reflectance [{}, {}, {}] for \"{}\" of {}: each component must lie in [0, 1]",
+                            c[0], c[1], c[2], p.name, self.what
+                        ),
+                    )
+                    .with_hint("a reflectance cannot exceed 1 (Mitsuba rejects it too)"));
+                }
+                Ok(SpectrumDesc::Rgb(*c))
+            }
+            Value::UniformSpectrum(v) => Ok(match usage {
+                // The IR's Uniform means grey D65 for an emitter; a `<spectrum>` is flat over
+                // the visible range instead, which a two-point 360–830 nm curve says exactly
+                // (Mitsuba samples only 360–830 nm).
+                SpecUse::Emission => SpectrumDesc::Pointwise {
+                    wavelengths: vec![360.0, 830.0],
+                    values: vec![*v, *v],
+                },
+                _ => SpectrumDesc::Uniform(*v),
+            }),
+            Value::Spectrum(s) => Ok(s.clone()),
+            _ => Err(self.wrong_type(p, "a spectrum (<rgb>, <spectrum> or <float>)")),
+        }
+    }
+
+    /// All nested objects of one category, in file order.
+    fn objects(&self, category: &str) -> Vec<(&Object, &Prop)> {
+        let mut out = Vec::new();
+        for p in &self.list {
+            if let Value::Object(o) = &p.value {
+                if o.category() == category {
+                    p.used.set(true);
+                    out.push((o, p));
+                }
+            }
+        }
+        out
+    }
+
+    /// At most one nested object of a category.
+    fn single_object(&self, category: &str) -> Result<Option<(&Object, &Prop)>> {
+        let objs = self.objects(category);
+        if objs.len() > 1 {
+            return Err(Diagnostic::at(
+                &objs[1].1.span,
+                format!(
+                    "{} takes at most one {category}, found a second one",
+                    self.what
+                ),
+            ));
+        }
+        Ok(objs.into_iter().next())
+    }
+
+    /// The first property the plugin did not read is an error (Mitsuba's "unused property").
+    fn finish(&self, reads: &[&str]) -> Result<()> {
+        for p in &self.list {
+            if p.used.get() {
+                continue;
+            }
+            let msg = if p.anonymous {
+                let cat = match &p.value {
+                    Value::Object(o) => o.category(),
+                    _ => "object",
+                };
+                format!("unused nested {cat} in {}", self.what)
+            } else {
+                format!("unused property \"{}\" in {}", p.name, self.what)
+            };
+            let hint = format!("{} reads: {}", self.what, fmt_names(reads));
+            return Err(Diagnostic::at(&p.span, msg).with_hint(hint));
+        }
+        Ok(())
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parsing attribute text.
+
+fn parse_number(text: &str, attr: &Attr) -> Result<f64> {
+    let t = text.trim();
+    match t.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(Diagnostic::at(
+            &attr.span,
+            format!(
+                "attribute \"{}\": \"{t}\" is not a finite number",
+                attr.name
+            ),
+        )
+        .with_hint("NaN and infinite values are rejected")),
+        Err(_) => Err(Diagnostic::at(
+            &attr.span,
+            format!(
+                "attribute \"{}\": expected a number, found \"{t}\"",
+                attr.name
+            ),
+        )),
+    }
+}
+
+fn split_list(text: &str) -> Vec<&str> {
+    text.split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|t| !t.is_empty())
+        .collect()
+}
+
+fn parse_numbers(attr: &Attr) -> Result<Vec<f64>> {
+    split_list(&attr.value)
+        .into_iter()
+        .map(|t| parse_number(t, attr))
+        .collect()
+}
+
+fn attr_number(node: &Node, name: &str) -> Result<Option<f64>> {
+    node.attr(name)
+        .map(|a| parse_number(&a.value, a))
+        .transpose()
+}
+
+fn required<'a>(node: &'a Node, name: &str) -> Result<&'a Attr> {
+    node.attr(name).ok_or_else(|| {
+        Diagnostic::at(
+            &node.span,
+            format!("<{}> needs a \"{name}\" attribute", node.tag),
+        )
+    })
+}
+
+/// Three numbers from `value="x, y, z"` (`value` may also be one number if `allow_single`)
+/// or from `x`, `y`, `z` attributes with `default` for the missing ones (`None`: required).
+fn parse_xyz(node: &Node, default: Option<f64>, allow_single: bool) -> Result<DVec3> {
+    if let Some(a) = node.attr("value") {
+        if let Some(other) = ["x", "y", "z"].iter().find_map(|k| node.attr(k)) {
+            return Err(Diagnostic::at(
+                &other.span,
+                format!("<{}>: give either \"value\" or x/y/z, not both", node.tag),
+            ));
+        }
+        let v = parse_numbers(a)?;
+        return match v.len() {
+            3 => Ok(DVec3::new(v[0], v[1], v[2])),
+            1 if allow_single => Ok(DVec3::splat(v[0])),
+            n => Err(Diagnostic::at(
+                &a.span,
+                format!(
+                    "<{}>: \"value\" must hold {}3 numbers, found {n}",
+                    node.tag,
+                    if allow_single { "1 or " } else { "" }
+                ),
+            )),
+        };
+    }
+    let mut out = [0.0; 3];
+    for (i, k) in ["x", "y", "z"].iter().enumerate() {
+        out[i] = match (attr_number(node, k)?, default) {
+            (Some(v), _) => v,
+            (None, Some(d)) => d,
+            (None, None) => {
+                return Err(Diagnostic::at(
+                    &node.span,
+                    format!(
+                        "<{}> needs x, y and z attributes (or value=\"x, y, z\")",
+                        node.tag
+                    ),
+                ));
+            }
+        };
+    }
+    Ok(DVec3::from_array(out))
+}
+
+fn parse_vec_attr(attr: &Attr) -> Result<DVec3> {
+    let v = parse_numbers(attr)?;
+    if v.len() != 3 {
+        return Err(Diagnostic::at(
+            &attr.span,
+            format!(
+                "attribute \"{}\" must hold 3 numbers \"x, y, z\", found {}",
+                attr.name,
+                v.len()
+            ),
+        ));
+    }
+    Ok(DVec3::new(v[0], v[1], v[2]))
+}
+
+/// `value="400:0.1, 500:0.5"` (λ strictly ascending).
+fn parse_pointwise(attr: &Attr) -> Result<SpectrumDesc> {
+    let mut wavelengths = Vec::new();
+    let mut values = Vec::new();
+    for item in attr
+        .value
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+    {
+        let Some((l, v)) = item.split_once(':') else {
+            return Err(Diagnostic::at(
+                &attr.span,
+                format!("spectrum entry \"{item}\" is not of the form wavelength:value"),
+            )
+            .with_hint("write value=\"400:0.1, 500:0.5, 600:0.8\""));
+        };
+        let l = parse_number(l, attr)?;
+        let v = parse_number(v, attr)?;
+        if let Some(&prev) = wavelengths.last() {
+            if l <= prev {
+                return Err(Diagnostic::at(
+                    &attr.span,
+                    format!("spectrum wavelengths must increase: {l} follows {prev}"),
+                ));
+            }
+        }
+        wavelengths.push(l);
+        values.push(v);
+    }
+    if wavelengths.len() < 2 {
+        return Err(Diagnostic::at(
+            &attr.span,
+            "a spectrum needs at least two wavelength:value pairs",
+        ));
+    }
+    Ok(SpectrumDesc::Pointwise {
+        wavelengths,
+        values,
+    })
+}
+
+/// A `.spd` file: lines of `wavelength value`, `#` comments.
+fn read_spd(path: &std::path::Path, attr: &Attr) -> Result<SpectrumDesc> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        Diagnostic::at(
+            &attr.span,
+            format!("cannot read spectrum file \"{}\": {e}", attr.value),
+        )
+    })?;
+    let mut wavelengths = Vec::new();
+    let mut values = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let nums: Vec<Option<f64>> = split_list(line)
+            .iter()
+            .map(|t| t.parse::<f64>().ok().filter(|v| v.is_finite()))
+            .collect();
+        match nums.as_slice() {
+            [Some(l), Some(v)] if wavelengths.last().is_none_or(|&p| *l > p) => {
+                wavelengths.push(*l);
+                values.push(*v);
+            }
+            _ => {
+                return Err(Diagnostic::at(
+                    &attr.span,
+                    format!(
+                        "spectrum file \"{}\", line {}: expected \"wavelength value\" with increasing wavelengths",
+                        attr.value,
+                        i + 1
+                    ),
+                ));
+            }
+        }
+    }
+    if wavelengths.len() < 2 {
+        return Err(Diagnostic::at(
+            &attr.span,
+            format!(
+                "spectrum file \"{}\" holds fewer than two points",
+                attr.value
+            ),
+        ));
+    }
+    Ok(SpectrumDesc::Pointwise {
+        wavelengths,
+        values,
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// The lowering pass.
+
+pub struct Lowerer<'d> {
+    doc: &'d Document,
+    /// Objects with an `id`, in definition order.
+    ids: HashMap<String, (Object, Span)>,
+}
+
+pub fn lower(doc: &Document) -> Result<Scene> {
+    let mut l = Lowerer {
+        doc,
+        ids: HashMap::new(),
+    };
+    l.scene(&doc.root)
+}
+
+impl<'d> Lowerer<'d> {
+    fn scene(&mut self, root: &Node) -> Result<Scene> {
+        check_attrs(root, &["version"])?;
+        let mut integrator: Option<(Integrator, Span)> = None;
+        let mut sensor: Option<Sensor> = None;
+        let mut shapes = Vec::new();
+        let mut emitters = Vec::new();
+        for child in &root.children {
+            let (obj, span) = match child.tag.as_str() {
+                "ref" => {
+                    check_attrs(child, &["id"])?;
+                    let (o, _) = self.lookup_ref(child)?;
+                    (o, child.span.clone())
+                }
+                tag if PLUGIN_TAGS.iter().any(|(t, _)| *t == tag) => {
+                    let has_id = child.attr("id").is_some();
+                    let o = self.object(child)?;
+                    if has_id
+                        && !matches!(
+                            o,
+                            Object::Shape(_) | Object::Sensor(_) | Object::Integrator(_)
+                        )
+                    {
+                        // A named bsdf, emitter, ... at the top level is only a definition
+                        // (except non-area emitters, which are part of the scene).
+                        if !matches!(&o, Object::Emitter(e) if !matches!(e, Emitter::Area { .. })) {
+                            continue;
+                        }
+                    }
+                    (o, child.span.clone())
+                }
+                tag if PROPERTY_TAGS.contains(&tag) => {
+                    return Err(Diagnostic::at(
+                        &child.span,
+                        format!("<{tag}> cannot stand at the top level of a scene"),
+                    )
+                    .with_hint("properties go inside a plugin element such as <bsdf> or <shape>"));
+                }
+                other => return Err(unknown_tag(child, other, true)),
+            };
+            match obj {
+                Object::Integrator(i) => {
+                    if let Some((_, first)) = &integrator {
+                        return Err(Diagnostic::at(
+                            &span,
+                            "a scene takes one <integrator>, found a second one",
+                        )
+                        .with_hint(format!("the first is at {first}")));
+                    }
+                    integrator = Some((i, span));
+                }
+                Object::Sensor(s) => {
+                    // Mitsuba renders the first sensor unless told otherwise.
+                    if sensor.is_none() {
+                        sensor = Some(*s);
+                    }
+                }
+                Object::Shape(s) => shapes.push(*s),
+                Object::Emitter(e) => {
+                    if let Emitter::Area { span, .. } = &e {
+                        return Err(Diagnostic::at(
+                            span,
+                            "an area emitter must be a child of a <shape>",
+                        )
+                        .with_hint("put <emitter type=\"area\"> inside the shape that emits"));
+                    }
+                    if let Emitter::Constant { span, .. } = &e {
+                        if let Some(Emitter::Constant { span: first, .. }) = emitters
+                            .iter()
+                            .find(|x| matches!(x, Emitter::Constant { .. }))
+                        {
+                            return Err(Diagnostic::at(
+                                span,
+                                "a scene takes one environment emitter, found a second constant emitter",
+                            )
+                            .with_hint(format!("the first is at {first} (Mitsuba rejects this too)")));
+                        }
+                    }
+                    emitters.push(e)
+                }
+                // Unnamed films, samplers, bsdfs ... at the top level are ignored, as in Mitsuba.
+                _ => {}
+            }
+        }
+        let integrator = integrator.map_or(
+            Integrator::Path {
+                max_depth: -1,
+                rr_depth: 5,
+                hide_emitters: false,
+            },
+            |(i, _)| i,
+        );
+        let sensor = match sensor {
+            Some(s) => s,
+            None => default_sensor(root.span.clone()),
+        };
+        Ok(Scene {
+            integrator,
+            sensor,
+            shapes,
+            emitters,
+        })
+    }
+
+    fn lookup_ref(&self, node: &Node) -> Result<(Object, Span)> {
+        let id = required(node, "id")?;
+        match self.ids.get(&id.value) {
+            Some((o, s)) => Ok((o.clone(), s.clone())),
+            None => {
+                let mut known: Vec<&str> = self.ids.keys().map(String::as_str).collect();
+                known.sort();
+                let hint = if known.is_empty() {
+                    "no object with an id is defined before this point".to_string()
+                } else {
+                    format!("ids defined before this point: {}", known.join(", "))
+                };
+                Err(Diagnostic::at(
+                    &id.span,
+                    format!("<ref>: no object with id \"{}\"", id.value),
+                )
+                .with_hint(hint))
+            }
+        }
+    }
+
+    /// Lowers a plugin element (`<bsdf type=...>` etc.) and records its id.
+    fn object(&mut self, node: &Node) -> Result<Object> {
+        let tag = node.tag.as_str();
+        let supported = PLUGIN_TAGS
+            .iter()
+            .find(|(t, _)| *t == tag)
+            .map(|(_, s)| *s)
+            .unwrap_or(&[]);
+        check_attrs(node, &["type", "id", "name"])?;
+        let ty = required(node, "type")?;
+        if !supported.contains(&ty.value.as_str()) {
+            let hint = if supported.is_empty() {
+                format!("spektral supports no {tag} plugins yet")
+            } else {
+                format!("supported {tag} types: {}", supported.join(", "))
+            };
+            return Err(
+                Diagnostic::at(&ty.span, format!("unknown {tag} type \"{}\"", ty.value))
+                    .with_hint(hint),
+            );
+        }
+        let props = self.props(node, format!("{tag} \"{}\"", ty.value))?;
+        let obj = match tag {
+            "integrator" if ty.value == "moment" => Object::Integrator(moment(&props)?),
+            "integrator" => Object::Integrator(integrator(&props)?),
+            "sensor" => Object::Sensor(Box::new(sensor(&props)?)),
+            "film" => Object::Film(film(&props)?),
+            "sampler" => Object::Sampler(sampler(&props)?),
+            "rfilter" => Object::Filter(rfilter(&props, &ty.value)?),
+            "shape" => Object::Shape(Box::new(self.shape(&props, node, &ty.value)?)),
+            "bsdf" => Object::Bsdf(bsdf(&props, &ty.value)?),
+            "emitter" => Object::Emitter(emitter(&props, &ty.value)?),
+            _ => unreachable!("every plugin tag is handled"),
+        };
+        if let Some(id) = node.attr("id") {
+            if let Some((_, first)) = self.ids.get(&id.value) {
+                return Err(
+                    Diagnostic::at(&id.span, format!("duplicate id \"{}\"", id.value))
+                        .with_hint(format!("it was first defined at {first}")),
+                );
+            }
+            self.ids
+                .insert(id.value.clone(), (obj.clone(), node.span.clone()));
+        }
+        Ok(obj)
+    }
+
+    /// Collects a plugin element's children as properties.
+    fn props(&mut self, node: &Node, what: String) -> Result<Props> {
+        let mut list: Vec<Prop> = Vec::new();
+        for child in &node.children {
+            let tag = child.tag.as_str();
+            let (name, anonymous, value, value_span) = if tag == "ref" {
+                check_attrs(child, &["id", "name"])?;
+                let (o, _) = self.lookup_ref(child)?;
+                let name = child.attr_value("name").map(str::to_string);
+                (
+                    name.clone().unwrap_or_default(),
+                    name.is_none(),
+                    Value::Object(o),
+                    child.span.clone(),
+                )
+            } else if PLUGIN_TAGS.iter().any(|(t, _)| *t == tag) {
+                let name = child.attr_value("name").map(str::to_string);
+                let o = self.object(child)?;
+                (
+                    name.clone().unwrap_or_default(),
+                    name.is_none(),
+                    Value::Object(o),
+                    child.span.clone(),
+                )
+            } else if tag == "spectrum" && child.attr("type").is_some() {
+                let name = required(child, "name")?.value.clone();
+                let v = self.spectrum_plugin(child)?;
+                (name, false, v, child.span.clone())
+            } else if PROPERTY_TAGS.contains(&tag) {
+                let name = required(child, "name")?.value.clone();
+                let (v, vs) = self.property_value(child)?;
+                (name, false, v, vs)
+            } else {
+                return Err(unknown_tag(child, tag, false));
+            };
+            let name = if anonymous {
+                format!("_arg_{}", list.len())
+            } else {
+                name
+            };
+            if !anonymous {
+                if let Some(prev) = list.iter().find(|p| !p.anonymous && p.name == name) {
+                    return Err(Diagnostic::at(
+                        &child.span,
+                        format!("property \"{name}\" of {what} is given twice"),
+                    )
+                    .with_hint(format!("the first is at {}", prev.span)));
+                }
+            }
+            list.push(Prop {
+                name,
+                anonymous,
+                value,
+                span: child.span.clone(),
+                value_span,
+                base_dir: child.base_dir.clone(),
+                used: Cell::new(false),
+            });
+        }
+        Ok(Props {
+            what,
+            span: node.span.clone(),
+            list,
+        })
+    }
+
+    /// `<spectrum type="blackbody" name="..."><float name="temperature" .../></spectrum>`.
+    fn spectrum_plugin(&mut self, node: &Node) -> Result<Value> {
+        check_attrs(node, &["type", "name"])?;
+        let ty = required(node, "type")?;
+        if ty.value != "blackbody" {
+            return Err(Diagnostic::at(
+                &ty.span,
+                format!("unknown spectrum type \"{}\"", ty.value),
+            )
+            .with_hint(
+                "supported spectrum types: blackbody; or give value=\"...\" without a type",
+            ));
+        }
+        let props = self.props(node, "spectrum \"blackbody\"".to_string())?;
+        let Some((t, p)) = props.float("temperature")? else {
+            return Err(
+                Diagnostic::at(&node.span, "spectrum \"blackbody\" needs a temperature")
+                    .with_hint("add <float name=\"temperature\" value=\"3000\"/> (kelvin)"),
+            );
+        };
+        if t <= 0.0 {
+            return Err(Diagnostic::at(
+                &p.value_span,
+                format!("blackbody temperature must be > 0 K, found {t}"),
+            ));
+        }
+        props.finish(&["temperature"])?;
+        Ok(Value::Spectrum(SpectrumDesc::Blackbody { temperature: t }))
+    }
+
+    /// A property element's value, and the span value errors point at.
+    fn property_value(&mut self, node: &Node) -> Result<(Value, Span)> {
+        let tag = node.tag.as_str();
+        let value_attr = || required(node, "value");
+        let vspan = |a: &Attr| a.span.clone();
+        Ok(match tag {
+            "float" => {
+                check_attrs(node, &["name", "value"])?;
+                let a = value_attr()?;
+                (Value::Float(parse_number(&a.value, a)?), vspan(a))
+            }
+            "integer" => {
+                check_attrs(node, &["name", "value"])?;
+                let a = value_attr()?;
+                let t = a.value.trim();
+                let v = t.parse::<i64>().map_err(|_| {
+                    Diagnostic::at(
+                        &a.span,
+                        format!("attribute \"value\": expected an integer, found \"{t}\""),
+                    )
+                })?;
+                (Value::Integer(v), vspan(a))
+            }
+            "boolean" => {
+                check_attrs(node, &["name", "value"])?;
+                let a = value_attr()?;
+                let v = match a.value.trim().to_ascii_lowercase().as_str() {
+                    "true" => true,
+                    "false" => false,
+                    _ => {
+                        return Err(Diagnostic::at(
+                            &a.span,
+                            format!(
+                                "attribute \"value\": expected true or false, found \"{}\"",
+                                a.value
+                            ),
+                        ));
+                    }
+                };
+                (Value::Boolean(v), vspan(a))
+            }
+            "string" => {
+                check_attrs(node, &["name", "value"])?;
+                let a = value_attr()?;
+                (Value::Str(a.value.clone()), vspan(a))
+            }
+            "rgb" => {
+                check_attrs(node, &["name", "value"])?;
+                let a = value_attr()?;
+                let v = parse_numbers(a)?;
+                let c = match v.len() {
+                    1 => [v[0]; 3],
+                    3 => [v[0], v[1], v[2]],
+                    n => {
+                        return Err(Diagnostic::at(
+                            &a.span,
+                            format!(
+                                "<rgb>: \"value\" must hold 3 numbers \"r, g, b\" (or 1), found {n}"
+                            ),
+                        ));
+                    }
+                };
+                (Value::Rgb(c), vspan(a))
+            }
+            "spectrum" => {
+                check_attrs(node, &["name", "value", "filename"])?;
+                match (node.attr("value"), node.attr("filename")) {
+                    (Some(a), None) => {
+                        if a.value.contains(':') {
+                            (Value::Spectrum(parse_pointwise(a)?), vspan(a))
+                        } else {
+                            let v = parse_numbers(a)?;
+                            if v.len() != 1 {
+                                return Err(Diagnostic::at(
+                                    &a.span,
+                                    "<spectrum>: \"value\" must be one number or wavelength:value pairs",
+                                ));
+                            }
+                            (Value::UniformSpectrum(v[0]), vspan(a))
+                        }
+                    }
+                    (None, Some(f)) => {
+                        let path = resolve_file(&f.value, &node.base_dir, &self.doc.search_paths)
+                            .ok_or_else(|| missing_file(f, "spectrum file", node))?;
+                        (Value::Spectrum(read_spd(&path, f)?), vspan(f))
+                    }
+                    (Some(_), Some(f)) => {
+                        return Err(Diagnostic::at(
+                            &f.span,
+                            "<spectrum>: give either \"value\" or \"filename\", not both",
+                        ));
+                    }
+                    (None, None) => {
+                        return Err(Diagnostic::at(
+                            &node.span,
+                            "<spectrum> needs a \"value\" attribute",
+                        )
+                        .with_hint("e.g. value=\"0.5\" or value=\"400:0.1, 700:0.9\""));
+                    }
+                }
+            }
+            "point" | "vector" => {
+                check_attrs(node, &["name", "value", "x", "y", "z"])?;
+                (
+                    Value::Vector(parse_xyz(node, None, false)?),
+                    node.span.clone(),
+                )
+            }
+            "transform" => {
+                check_attrs(node, &["name"])?;
+                (Value::Transform(transform(node)?), node.span.clone())
+            }
+            _ => unreachable!(),
+        })
+    }
+
+    fn shape(&mut self, props: &Props, node: &Node, ty: &str) -> Result<Shape> {
+        let mut to_world = DMat4::IDENTITY;
+        let mut to_world_span = props.span.clone();
+        if let Some((m, p)) = props.transform("to_world")? {
+            to_world = m;
+            to_world_span = p.span.clone();
+        }
+        let flip_normals = props.boolean("flip_normals", false)?;
+        let bsdf = match props.single_object("bsdf")? {
+            Some((Object::Bsdf(b), _)) => Some(b.clone()),
+            _ => None,
+        };
+        let emitter = match props.single_object("emitter")? {
+            Some((Object::Emitter(e), p)) => {
+                if !matches!(e, Emitter::Area { .. }) {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        format!("{} can only carry an area emitter", props.what),
+                    )
+                    .with_hint("move point and constant emitters to the top level of the scene"));
+                }
+                Some(e.clone())
+            }
+            _ => None,
+        };
+        let mut reads = vec!["to_world", "flip_normals", "a bsdf", "an area emitter"];
+        let kind = match ty {
+            "sphere" => {
+                reads.extend(["center", "radius"]);
+                let center = props.vector("center")?.unwrap_or(DVec3::ZERO);
+                let radius = match props.float("radius")? {
+                    None => 1.0,
+                    Some((r, p)) => {
+                        if r <= 0.0 {
+                            let msg = if r < 0.0 {
+                                format!("negative sphere radius {r}")
+                            } else {
+                                "sphere radius 0".to_string()
+                            };
+                            return Err(Diagnostic::at(&p.value_span, msg).with_hint(
+                                "the radius must be > 0 (use flip_normals to turn a sphere inside out)",
+                            ));
+                        }
+                        r
+                    }
+                };
+                to_world = to_world * translate(center) * scale(DVec3::splat(radius));
+                ShapeKind::Sphere
+            }
+            "rectangle" => ShapeKind::Rectangle,
+            "cube" => ShapeKind::Cube,
+            "disk" => ShapeKind::Disk,
+            "obj" => {
+                reads.extend(["filename", "face_normals", "flip_tex_coords"]);
+                let face_normals = props.boolean("face_normals", false)?;
+                // Texture coordinates are not used yet; Mitsuba's default is true.
+                props.boolean("flip_tex_coords", true)?;
+                let Some((name, p)) = props.string("filename")? else {
+                    return Err(Diagnostic::at(&node.span, "shape \"obj\" needs a filename")
+                        .with_hint("add <string name=\"filename\" value=\"mesh.obj\"/>"));
+                };
+                let path =
+                    resolve_file(name, &p.base_dir, &self.doc.search_paths).ok_or_else(|| {
+                        Diagnostic::at(&p.value_span, format!("mesh file \"{name}\" not found"))
+                            .with_hint(format!(
+                                "looked in {}, the scene's folder and the <path> folders",
+                                display_dir(&p.base_dir)
+                            ))
+                    })?;
+                ShapeKind::Obj { path, face_normals }
+            }
+            _ => unreachable!(),
+        };
+        props.finish(&reads)?;
+        let det = DMat3::from_mat4(to_world).determinant();
+        if det == 0.0 {
+            return Err(Diagnostic::at(
+                &to_world_span,
+                format!(
+                    "the to_world of {} is singular (it flattens the shape)",
+                    props.what
+                ),
+            ));
+        }
+        if det < 0.0 && !flip_normals {
+            return Err(Diagnostic::at(
+                &to_world_span,
+                format!("the to_world of {} mirrors it (negative determinant), which turns it inside out", props.what),
+            )
+            .with_hint("add <boolean name=\"flip_normals\" value=\"true\"/> if that is intended"));
+        }
+        Ok(Shape {
+            kind,
+            to_world,
+            flip_normals,
+            bsdf,
+            emitter,
+            id: node.attr_value("id").map(str::to_string),
+            span: node.span.clone(),
+        })
+    }
+}
+
+fn display_dir(d: &std::path::Path) -> String {
+    if d.as_os_str().is_empty() {
+        "the current folder".into()
+    } else {
+        d.display().to_string()
+    }
+}
+
+fn missing_file(f: &Attr, what: &str, node: &Node) -> Diagnostic {
+    Diagnostic::at(&f.span, format!("{what} \"{}\" not found", f.value)).with_hint(format!(
+        "looked in {}, the scene's folder and the <path> folders",
+        display_dir(&node.base_dir)
+    ))
+}
+
+fn unknown_tag(node: &Node, tag: &str, top_level: bool) -> Diagnostic {
+    let plugins: Vec<&str> = PLUGIN_TAGS.iter().map(|(t, _)| *t).collect();
+    let hint = if top_level {
+        format!(
+            "a scene holds {}, ref, include, default and path elements",
+            plugins.join(", ")
+        )
+    } else {
+        format!(
+            "inside a plugin: properties ({}), nested plugins ({}) or <ref>",
+            PROPERTY_TAGS.join(", "),
+            plugins.join(", ")
+        )
+    };
+    let msg = match tag {
+        "blackbody" => "unknown element <blackbody>".to_string(),
+        _ => format!("unknown element <{tag}>"),
+    };
+    let d = Diagnostic::at(&node.span, msg);
+    if tag == "blackbody" {
+        d.with_hint("write <spectrum type=\"blackbody\" name=\"...\"><float name=\"temperature\" value=\"...\"/></spectrum>")
+    } else {
+        d.with_hint(hint)
+    }
+}
+
+/// `<transform>`: operations composed in file order, each applied after the previous ones.
+fn transform(node: &Node) -> Result<DMat4> {
+    let mut m = DMat4::IDENTITY;
+    for op in &node.children {
+        let t = match op.tag.as_str() {
+            "translate" => {
+                check_attrs(op, &["value", "x", "y", "z"])?;
+                translate(parse_xyz(op, Some(0.0), false)?)
+            }
+            "scale" => {
+                check_attrs(op, &["value", "x", "y", "z"])?;
+                scale(parse_xyz(op, Some(1.0), true)?)
+            }
+            "rotate" => {
+                check_attrs(op, &["value", "x", "y", "z", "angle"])?;
+                let axis = parse_xyz(op, Some(0.0), false)?;
+                let angle = attr_number(op, "angle")?.ok_or_else(|| {
+                    Diagnostic::at(&op.span, "<rotate> needs an \"angle\" attribute (degrees)")
+                })?;
+                if axis == DVec3::ZERO {
+                    return Err(Diagnostic::at(&op.span, "<rotate> needs a non-zero axis")
+                        .with_hint("e.g. <rotate y=\"1\" angle=\"45\"/>"));
+                }
+                rotate(axis, angle)
+            }
+            "matrix" => {
+                check_attrs(op, &["value"])?;
+                let a = required(op, "value")?;
+                let v = parse_numbers(a)?;
+                match v.len() {
+                    16 => matrix_row_major(&v.try_into().unwrap()),
+                    9 => {
+                        let r = DMat3::from_cols_array(&v.try_into().unwrap()).transpose();
+                        DMat4::from_mat3(r)
+                    }
+                    n => {
+                        return Err(Diagnostic::at(
+                            &a.span,
+                            format!(
+                                "<matrix>: \"value\" must hold 16 numbers (row-major 4×4) or 9 (3×3), found {n}"
+                            ),
+                        ));
+                    }
+                }
+            }
+            "lookat" => {
+                check_attrs(op, &["origin", "target", "up"])?;
+                let origin = parse_vec_attr(required(op, "origin")?)?;
+                let target = parse_vec_attr(required(op, "target")?)?;
+                let up = op.attr("up").map(parse_vec_attr).transpose()?;
+                look_at(origin, target, up).ok_or_else(|| {
+                    Diagnostic::at(&op.span, "<lookat>: degenerate frame")
+                        .with_hint("target must differ from origin, and up must not be parallel to target − origin")
+                })?
+            }
+            other => {
+                return Err(Diagnostic::at(
+                    &op.span,
+                    format!("unknown transform operation <{other}>"),
+                )
+                .with_hint("a <transform> holds translate, rotate, scale, matrix and lookat"));
+            }
+        };
+        m = t * m;
+    }
+    if !m.is_finite() {
+        return Err(Diagnostic::at(&node.span, "the transform is not finite"));
+    }
+    Ok(m)
+}
+
+fn integrator(props: &Props) -> Result<Integrator> {
+    let max_depth = props.int_in("max_depth", -1, -1, i32::MAX as i64)? as i32;
+    let rr_depth = props.int_in("rr_depth", 5, 1, u32::MAX as i64)? as u32;
+    let hide_emitters = props.boolean("hide_emitters", false)?;
+    props.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
+    Ok(Integrator::Path {
+        max_depth,
+        rr_depth,
+        hide_emitters,
+    })
+}
+
+/// `moment` wraps one integrator and also outputs its second moment (Mitsuba's test suite
+/// uses it to get variance images). The IR has no such wrapper: this lowers to the nested
+/// integrator, and the renderer's variance output stands in for the moments.
+fn moment(props: &Props) -> Result<Integrator> {
+    let inner: Vec<(&Object, &Prop)> = props.objects("integrator");
+    props.finish(&["one nested integrator"])?;
+    match inner.as_slice() {
+        [(Object::Integrator(i), _)] => Ok(i.clone()),
+        [] => Err(Diagnostic::at(
+            &props.span,
+            "integrator \"moment\" needs a nested integrator",
+        )
+        .with_hint("e.g. <integrator type=\"moment\"><integrator type=\"path\"/></integrator>")),
+        [_, (_, p), ..] => Err(Diagnostic::at(
+            &p.span,
+            "integrator \"moment\" takes one nested integrator, found a second one",
+        )),
+        _ => unreachable!(),
+    }
+}
+
+fn default_film() -> Film {
+    Film {
+        width: DEFAULT_FILM_SIZE.0,
+        height: DEFAULT_FILM_SIZE.1,
+        pixel_format: PixelFormat::Rgb,
+        component_format: ComponentFormat::Float16,
+        filter: Filter::Gaussian {
+            stddev: DEFAULT_GAUSSIAN_STDDEV,
+            radius: 4.0 * DEFAULT_GAUSSIAN_STDDEV,
+        },
+    }
+}
+
+fn default_sampler() -> Sampler {
+    Sampler {
+        kind: SamplerKind::Independent,
+        sample_count: DEFAULT_SAMPLE_COUNT,
+        seed: 0,
+    }
+}
+
+/// The sensor of a scene that has none: Mitsuba's `perspective` defaults.
+fn default_sensor(span: Span) -> Sensor {
+    let film = default_film();
+    let fov_x = fov_to_x(
+        focal_length_to_diagonal_fov(DEFAULT_FOCAL_LENGTH_MM),
+        FovAxis::Diagonal,
+        film.width,
+        film.height,
+    );
+    Sensor {
+        kind: SensorKind::Perspective { fov_x },
+        to_world: DMat4::IDENTITY,
+        near_clip: DEFAULT_NEAR_CLIP,
+        far_clip: DEFAULT_FAR_CLIP,
+        film,
+        sampler: default_sampler(),
+        span,
+    }
+}
+
+fn sensor(props: &Props) -> Result<Sensor> {
+    let film = match props.single_object("film")? {
+        Some((Object::Film(f), _)) => f.clone(),
+        _ => default_film(),
+    };
+    let sampler = match props.single_object("sampler")? {
+        Some((Object::Sampler(s), _)) => s.clone(),
+        _ => default_sampler(),
+    };
+    let to_world = props
+        .transform("to_world")?
+        .map_or(DMat4::IDENTITY, |(m, _)| m);
+    let near_clip = props.positive_float("near_clip", DEFAULT_NEAR_CLIP, false)?;
+    let far_clip = props.positive_float("far_clip", DEFAULT_FAR_CLIP, false)?;
+    if far_clip <= near_clip {
+        return Err(Diagnostic::at(
+            &props.span,
+            format!(
+                "{}: far_clip ({far_clip}) must exceed near_clip ({near_clip})",
+                props.what
+            ),
+        ));
+    }
+    let axis = match props.string("fov_axis")? {
+        None => FovAxis::X,
+        Some((s, p)) => match s.to_ascii_lowercase().as_str() {
+            "x" => FovAxis::X,
+            "y" => FovAxis::Y,
+            "diagonal" => FovAxis::Diagonal,
+            "smaller" => FovAxis::Smaller,
+            "larger" => FovAxis::Larger,
+            _ => {
+                return Err(
+                    Diagnostic::at(&p.value_span, format!("unknown fov_axis \"{s}\""))
+                        .with_hint("fov_axis is one of x, y, diagonal, smaller, larger"),
+                );
+            }
+        },
+    };
+    let fov_x = if props.has("fov") && props.has("focal_length") {
+        let p = props.find("focal_length").unwrap();
+        return Err(Diagnostic::at(
+            &p.span,
+            format!("{}: give either fov or focal_length, not both", props.what),
+        ));
+    } else if let Some((fov, p)) = props.float("fov")? {
+        if !(fov > 0.0 && fov < 180.0) {
+            return Err(Diagnostic::at(
+                &p.value_span,
+                format!("fov must lie in (0, 180) degrees, found {fov}"),
+            ));
+        }
+        fov_to_x(fov, axis, film.width, film.height)
+    } else {
+        let f = match props.string("focal_length")? {
+            None => DEFAULT_FOCAL_LENGTH_MM,
+            Some((s, p)) => {
+                let t = s.trim();
+                let t = t.strip_suffix("mm").unwrap_or(t).trim();
+                match t.parse::<f64>() {
+                    Ok(v) if v.is_finite() && v > 0.0 => v,
+                    _ => {
+                        return Err(Diagnostic::at(
+                            &p.value_span,
+                            format!("focal_length \"{s}\" is not a positive length in millimetres"),
+                        )
+                        .with_hint("e.g. value=\"50mm\""));
+                    }
+                }
+            }
+        };
+        fov_to_x(
+            focal_length_to_diagonal_fov(f),
+            FovAxis::Diagonal,
+            film.width,
+            film.height,
+        )
+    };
+    props.finish(&[
+        "to_world",
+        "fov",
+        "fov_axis",
+        "focal_length",
+        "near_clip",
+        "far_clip",
+        "a film",
+        "a sampler",
+    ])?;
+    Ok(Sensor {
+        kind: SensorKind::Perspective { fov_x },
+        to_world,
+        near_clip,
+        far_clip,
+        film,
+        sampler,
+        span: props.span.clone(),
+    })
+}
+
+fn film(props: &Props) -> Result<Film> {
+    let width = props.int_in("width", DEFAULT_FILM_SIZE.0 as i64, 1, 1 << 16)? as u32;
+    let height = props.int_in("height", DEFAULT_FILM_SIZE.1 as i64, 1, 1 << 16)? as u32;
+    let pixel_format = match props.string("pixel_format")? {
+        None => PixelFormat::Rgb,
+        Some((s, p)) => match s.to_ascii_lowercase().as_str() {
+            "rgb" => PixelFormat::Rgb,
+            "rgba" => PixelFormat::Rgba,
+            "xyz" => PixelFormat::Xyz,
+            "xyza" => PixelFormat::Xyza,
+            "luminance" => PixelFormat::Luminance,
+            "luminance_alpha" => PixelFormat::LuminanceAlpha,
+            _ => {
+                return Err(Diagnostic::at(&p.value_span, format!("unknown pixel_format \"{s}\""))
+                    .with_hint("pixel_format is one of rgb, rgba, xyz, xyza, luminance, luminance_alpha"));
+            }
+        },
+    };
+    let component_format = match props.string("component_format")? {
+        None => ComponentFormat::Float16,
+        Some((s, p)) => match s.to_ascii_lowercase().as_str() {
+            "float16" => ComponentFormat::Float16,
+            "float32" => ComponentFormat::Float32,
+            _ => {
+                return Err(Diagnostic::at(
+                    &p.value_span,
+                    format!("unsupported component_format \"{s}\""),
+                )
+                .with_hint("component_format is float16 or float32"));
+            }
+        },
+    };
+    if let Some((s, p)) = props.string("file_format")? {
+        if !matches!(s.to_ascii_lowercase().as_str(), "openexr" | "exr") {
+            return Err(
+                Diagnostic::at(&p.value_span, format!("unsupported file_format \"{s}\""))
+                    .with_hint("spektral writes OpenEXR: file_format \"openexr\""),
+            );
+        }
+    }
+    let filter = match props.single_object("rfilter")? {
+        Some((Object::Filter(f), _)) => *f,
+        _ => default_film().filter,
+    };
+    props.finish(&[
+        "width",
+        "height",
+        "pixel_format",
+        "component_format",
+        "file_format",
+        "an rfilter",
+    ])?;
+    Ok(Film {
+        width,
+        height,
+        pixel_format,
+        component_format,
+        filter,
+    })
+}
+
+fn sampler(props: &Props) -> Result<Sampler> {
+    let sample_count = props.int_in(
+        "sample_count",
+        DEFAULT_SAMPLE_COUNT as i64,
+        1,
+        u32::MAX as i64,
+    )? as u32;
+    let seed = props.int_in("seed", 0, 0, i64::MAX)? as u64;
+    props.finish(&["sample_count", "seed"])?;
+    Ok(Sampler {
+        kind: SamplerKind::Independent,
+        sample_count,
+        seed,
+    })
+}
+
+fn rfilter(props: &Props, ty: &str) -> Result<Filter> {
+    let f = match ty {
+        "box" => {
+            props.finish(&[])?;
+            Filter::Box { radius: BOX_RADIUS }
+        }
+        "tent" => {
+            let radius = props.positive_float("radius", DEFAULT_TENT_RADIUS, false)?;
+            props.finish(&["radius"])?;
+            Filter::Tent { radius }
+        }
+        "gaussian" => {
+            let stddev = props.positive_float("stddev", DEFAULT_GAUSSIAN_STDDEV, false)?;
+            props.finish(&["stddev"])?;
+            Filter::Gaussian {
+                stddev,
+                radius: 4.0 * stddev,
+            }
+        }
+        _ => unreachable!(),
+    };
+    Ok(f)
+}
+
+/// An index of refraction given as a number or one of Mitsuba's names.
+fn ior(props: &Props, name: &str, default: &str) -> Result<f64> {
+    let Some(p) = props.take(name) else {
+        return Ok(named_ior(default).unwrap());
+    };
+    let v = match &p.value {
+        Value::Float(v) => *v,
+        Value::Integer(v) => *v as f64,
+        Value::Str(s) => named_ior(s).ok_or_else(|| {
+            Diagnostic::at(
+                &p.value_span,
+                format!("unknown IOR name \"{s}\" for {} of {}", name, props.what),
+            )
+            .with_hint(format!(
+                "known names: {}; or give a number with <float>",
+                NAMED_IORS
+                    .iter()
+                    .map(|(n, _)| *n)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ))
+        })?,
+        _ => return Err(props.wrong_type(p, "<float> or <string> (a named IOR)")),
+    };
+    if v <= 0.0 {
+        return Err(Diagnostic::at(
+            &p.value_span,
+            format!("{name} of {} must be > 0, found {v}", props.what),
+        ));
+    }
+    Ok(v)
+}
+
+fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
+    let b = match ty {
+        "diffuse" => {
+            let reflectance = props.spectrum(
+                "reflectance",
+                DEFAULT_DIFFUSE_REFLECTANCE,
+                SpecUse::Reflectance,
+            )?;
+            props.finish(&["reflectance"])?;
+            Bsdf::Diffuse { reflectance }
+        }
+        "dielectric" => {
+            let int_ior = ior(props, "int_ior", "bk7")?;
+            let ext_ior = ior(props, "ext_ior", "air")?;
+            let specular_reflectance =
+                props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
+            let specular_transmittance =
+                props.spectrum("specular_transmittance", 1.0, SpecUse::Reflectance)?;
+            props.finish(&[
+                "int_ior",
+                "ext_ior",
+                "specular_reflectance",
+                "specular_transmittance",
+            ])?;
+            Bsdf::Dielectric {
+                int_ior,
+                ext_ior,
+                specular_reflectance,
+                specular_transmittance,
+            }
+        }
+        "conductor" => {
+            let material = match props.string("material")? {
+                None => None,
+                Some((s, p)) => Some((s.to_string(), p)),
+            };
+            let is_none = material.as_ref().is_none_or(|(m, _)| m == "none");
+            let (eta, k) = if props.has("eta") || is_none {
+                if let (Some((m, p)), false) = (&material, is_none) {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        format!(
+                            "{}: give either material \"{m}\" or eta/k, not both",
+                            props.what
+                        ),
+                    ));
+                }
+                (
+                    props.spectrum("eta", 0.0, SpecUse::Unbounded)?,
+                    props.spectrum("k", 1.0, SpecUse::Unbounded)?,
+                )
+            } else {
+                let (m, p) = material.as_ref().unwrap();
+                if !CONDUCTOR_PRESETS.contains(&m.as_str()) {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("unknown conductor material \"{m}\""),
+                    )
+                    .with_hint(format!(
+                        "Mitsuba's presets: none, {}",
+                        CONDUCTOR_PRESETS.join(", ")
+                    )));
+                }
+                (
+                    SpectrumDesc::Named(format!("mitsuba-ior:{m}.eta")),
+                    SpectrumDesc::Named(format!("mitsuba-ior:{m}.k")),
+                )
+            };
+            let specular_reflectance =
+                props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
+            let reads: &[&str] = if is_none {
+                &["material", "eta", "k", "specular_reflectance"]
+            } else {
+                &["material", "specular_reflectance"]
+            };
+            props.finish(reads)?;
+            Bsdf::Conductor {
+                eta,
+                k,
+                specular_reflectance,
+            }
+        }
+        "twosided" => {
+            let inner: Vec<Bsdf> = props
+                .objects("bsdf")
+                .into_iter()
+                .filter_map(|(o, _)| {
+                    if let Object::Bsdf(b) = o {
+                        Some(b.clone())
+                    } else {
+                        None
+                    }
+                })
+                .collect();
+            props.finish(&["one or two bsdfs"])?;
+            match inner.len() {
+                1 => Bsdf::TwoSided {
+                    front: Box::new(inner[0].clone()),
+                    back: Box::new(inner[0].clone()),
+                },
+                2 => Bsdf::TwoSided {
+                    front: Box::new(inner[0].clone()),
+                    back: Box::new(inner[1].clone()),
+                },
+                n => {
+                    return Err(Diagnostic::at(
+                        &props.span,
+                        format!("bsdf \"twosided\" needs one or two nested bsdfs, found {n}"),
+                    ));
+                }
+            }
+        }
+        _ => unreachable!(),
+    };
+    Ok(b)
+}
+
+fn emitter(props: &Props, ty: &str) -> Result<Emitter> {
+    let span = props.span.clone();
+    let e = match ty {
+        "area" => {
+            let radiance = props.spectrum("radiance", 1.0, SpecUse::Emission)?;
+            props.finish(&["radiance"])?;
+            Emitter::Area { radiance, span }
+        }
+        "point" => {
+            let position = if props.has("position") {
+                if let Some(p) = props.find("to_world") {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        "emitter \"point\": give either position or to_world, not both",
+                    ));
+                }
+                props.vector("position")?.unwrap()
+            } else {
+                let m = props
+                    .transform("to_world")?
+                    .map_or(DMat4::IDENTITY, |(m, _)| m);
+                m.transform_point3(DVec3::ZERO)
+            };
+            let intensity = props.spectrum("intensity", 1.0, SpecUse::Emission)?;
+            props.finish(&["position", "to_world", "intensity"])?;
+            Emitter::Point {
+                position,
+                intensity,
+                span,
+            }
+        }
+        "constant" => {
+            let radiance = props.spectrum("radiance", 1.0, SpecUse::Emission)?;
+            props.finish(&["radiance"])?;
+            Emitter::Constant { radiance, span }
+        }
+        _ => unreachable!(),
+    };
+    Ok(e)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, tol: f64) -> bool {
+        (a - b).abs() <= tol
+    }
+
+    #[test]
+    fn translate_then_rotate_z90() {
+        // <translate x="1"/><rotate z="1" angle="90"/>: M = R · T.
+        let m = rotate(DVec3::Z, 90.0) * translate(DVec3::X);
+        let p = m.transform_point3(DVec3::ZERO);
+        assert!(p.distance(DVec3::new(0.0, 1.0, 0.0)) < 1e-12, "{p}");
+        let q = m.transform_point3(DVec3::X);
+        assert!(q.distance(DVec3::new(0.0, 2.0, 0.0)) < 1e-12, "{q}");
+    }
+
+    #[test]
+    fn rotate_axis_is_not_normalised() {
+        // Mitsuba: rotate([0,0,2], 90) = [[0,-2,0],[2,0,0],[0,0,4]].
+        let m = rotate(DVec3::new(0.0, 0.0, 2.0), 90.0);
+        let c = m.to_cols_array_2d();
+        assert!(
+            close(c[1][0], -2.0, 1e-12) && close(c[0][1], 2.0, 1e-12) && close(c[2][2], 4.0, 1e-12)
+        );
+    }
+
+    #[test]
+    fn lookat_matches_mitsuba() {
+        // Mitsuba 3.9, lookat origin (1,2,3) target 0 up y.
+        let m = look_at(DVec3::new(1.0, 2.0, 3.0), DVec3::ZERO, Some(DVec3::Y)).unwrap();
+        let want = [
+            [-0.948683, -0.169031, -0.267261, 1.0],
+            [0.0, 0.845154, -0.534522, 2.0],
+            [0.316228, -0.507093, -0.801784, 3.0],
+        ];
+        for (r, row) in want.iter().enumerate() {
+            for (c, &v) in row.iter().enumerate() {
+                assert!(
+                    close(m.row(r)[c], v, 1e-6),
+                    "({r},{c}) {} vs {v}",
+                    m.row(r)[c]
+                );
+            }
+        }
+        // Without up: origin (0,0,5) → 0 gives columns (0,1,0), (1,0,0), (0,0,-1).
+        let m = look_at(DVec3::new(0.0, 0.0, 5.0), DVec3::ZERO, None).unwrap();
+        assert!(m.x_axis.truncate().distance(DVec3::Y) < 1e-12);
+        assert!(m.y_axis.truncate().distance(DVec3::X) < 1e-12);
+    }
+
+    #[test]
+    fn fov_conversions_match_mitsuba() {
+        // x_fov measured from Mitsuba 3.9 (mi.traverse(sensor)['x_fov']).
+        let d50 = focal_length_to_diagonal_fov(50.0);
+        assert!(close(
+            fov_to_x(d50, FovAxis::Diagonal, 768, 576),
+            38.18484115600586,
+            1e-4
+        ));
+        assert!(close(
+            fov_to_x(d50, FovAxis::Diagonal, 128, 128),
+            34.022056579589844,
+            1e-4
+        ));
+        assert!(close(
+            fov_to_x(d50, FovAxis::Diagonal, 100, 200),
+            21.902137756347656,
+            1e-4
+        ));
+        let d35 = focal_length_to_diagonal_fov(35.0);
+        assert!(close(
+            fov_to_x(d35, FovAxis::Diagonal, 768, 576),
+            52.62254333496094,
+            1e-4
+        ));
+        let cases = [
+            (FovAxis::X, 200, 100, 40.0),
+            (FovAxis::X, 100, 200, 40.0),
+            (FovAxis::Y, 200, 100, 72.10477447509766),
+            (FovAxis::Y, 100, 200, 20.628210067749023),
+            (FovAxis::Diagonal, 200, 100, 36.064788818359375),
+            (FovAxis::Diagonal, 100, 200, 18.49018669128418),
+            (FovAxis::Smaller, 200, 100, 72.10477447509766),
+            (FovAxis::Smaller, 100, 200, 40.0),
+            (FovAxis::Larger, 200, 100, 40.0),
+            (FovAxis::Larger, 100, 200, 20.628210067749023),
+        ];
+        for (axis, w, h, want) in cases {
+            let got = fov_to_x(40.0, axis, w, h);
+            assert!(close(got, want, 1e-4), "{axis:?} {w}x{h}: {got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn named_iors() {
+        assert_eq!(named_ior("bk7"), Some(1.5046));
+        assert_eq!(named_ior("air"), Some(1.000277));
+        assert_eq!(named_ior("diamond"), Some(2.419));
+        assert_eq!(NAMED_IORS.len(), 23);
+        // Mitsuba 3.9 (scalar_spectral): traverse(dielectric{int_ior: name, ext_ior: vacuum})['eta'].
+        let measured = [
+            1.0,
+            1.0000360012054443,
+            1.0001319646835327,
+            1.000277042388916,
+            1.0004500150680542,
+            1.3329999446868896,
+            1.3600000143051147,
+            1.3609999418258667,
+            1.4609999656677246,
+            1.4729000329971313,
+            1.5010000467300415,
+            1.5204499959945679,
+            1.6610000133514404,
+            1.309999942779541,
+            1.4579999446868896,
+            1.4700000286102295,
+            1.4900000095367432,
+            1.4900000095367432,
+            1.5046000480651855,
+            1.5440000295639038,
+            1.5499999523162842,
+            1.5750000476837158,
+            2.4189999103546143,
+        ];
+        for ((name, v), m) in NAMED_IORS.iter().zip(measured) {
+            assert!(close(*v, m, 1e-6), "{name}: {v} vs {m}");
+        }
+        assert_eq!(CONDUCTOR_PRESETS.len(), 71);
+    }
+}

@@ -1,0 +1,560 @@
+//! Stage 1 of the Mitsuba front end: XML text → a located node tree.
+//!
+//! This stage knows XML and the scene-file directives that are pure text processing:
+//! `<scene version>`, `<default>`, `$name` substitution, `<include>`, `<path>`. It knows
+//! nothing about plugins; `lower.rs` does.
+
+use crate::diag::{Diagnostic, Result, Span};
+use quick_xml::events::Event;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// Deepest chain of nested `<include>`s accepted.
+pub const MAX_INCLUDE_DEPTH: usize = 32;
+
+/// One attribute, with the span of its name (where errors about it point).
+#[derive(Clone, Debug)]
+pub struct Attr {
+    pub name: String,
+    pub value: String,
+    pub span: Span,
+}
+
+/// One element. `span` points at its `<`.
+#[derive(Clone, Debug)]
+pub struct Node {
+    pub tag: String,
+    pub attrs: Vec<Attr>,
+    pub children: Vec<Node>,
+    pub span: Span,
+    /// Folder of the file this element was read from (relative file names start here).
+    pub base_dir: PathBuf,
+}
+
+impl Node {
+    pub fn attr(&self, name: &str) -> Option<&Attr> {
+        self.attrs.iter().find(|a| a.name == name)
+    }
+
+    pub fn attr_value(&self, name: &str) -> Option<&str> {
+        self.attr(name).map(|a| a.value.as_str())
+    }
+}
+
+/// A whole scene after includes and substitution: the `<scene>` element and the folders
+/// searched for files after the referring file's own folder: the main scene's folder, then
+/// the `<path>` folders, latest first.
+#[derive(Clone, Debug)]
+pub struct Document {
+    pub root: Node,
+    pub version: (u32, u32, u32),
+    pub search_paths: Vec<PathBuf>,
+}
+
+/// Reads `path` and everything it includes.
+pub fn parse_file(path: &Path, defines: &[(String, String)]) -> Result<Document> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Diagnostic::new(format!("cannot read scene file {}: {e}", path.display())))?;
+    parse_str(&text, path, defines)
+}
+
+/// Parses `text` as if it had been read from `path` (which locates errors and includes).
+pub fn parse_str(text: &str, path: &Path, defines: &[(String, String)]) -> Result<Document> {
+    let file = Arc::new(path.to_path_buf());
+    let raw = parse_raw(text, &file)?;
+    if raw.tag != "scene" {
+        return Err(Diagnostic::at(
+            &raw.span,
+            format!("the root element must be <scene>, found <{}>", raw.tag),
+        ));
+    }
+    // The main scene's folder is searched for every file, also from included files.
+    let root_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let mut ctx = Ctx {
+        params: Vec::new(),
+        defined: HashMap::new(),
+        search_paths: vec![root_dir],
+    };
+    for (name, value) in defines {
+        ctx.set_param(name, value);
+    }
+    let mut stack = vec![canonical(path)];
+    let root = ctx.process(raw, &mut stack)?;
+    let version_attr = root.attr("version").ok_or_else(|| {
+        Diagnostic::at(&root.span, "<scene> needs a version attribute")
+            .with_hint("write <scene version=\"3.0.0\">")
+    })?;
+    let version = parse_version(&version_attr.value).ok_or_else(|| {
+        Diagnostic::at(
+            &version_attr.span,
+            format!("invalid scene version \"{}\"", version_attr.value),
+        )
+        .with_hint("expected major.minor.patch, e.g. \"3.0.0\"")
+    })?;
+    if version.0 < 2 {
+        return Err(Diagnostic::at(
+            &version_attr.span,
+            format!(
+                "scene version {} is older than 2.0.0, which is not supported",
+                version_attr.value
+            ),
+        )
+        .with_hint("rename camelCase property names to snake_case and set version=\"3.0.0\""));
+    }
+    Ok(Document {
+        root,
+        version,
+        search_paths: ctx.search_paths,
+    })
+}
+
+fn parse_version(s: &str) -> Option<(u32, u32, u32)> {
+    let parts: Vec<&str> = s.trim().split('.').collect();
+    if parts.is_empty() || parts.len() > 3 {
+        return None;
+    }
+    let mut v = [0u32; 3];
+    for (i, p) in parts.iter().enumerate() {
+        v[i] = p.parse().ok()?;
+    }
+    Some((v[0], v[1], v[2]))
+}
+
+fn canonical(p: &Path) -> PathBuf {
+    std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf())
+}
+
+/// An element as written, before any directive was applied.
+struct RawNode {
+    tag: String,
+    attrs: Vec<Attr>,
+    children: Vec<RawNode>,
+    span: Span,
+}
+
+/// Reads the XML of one file into raw elements. Any syntax error becomes a located
+/// diagnostic.
+fn parse_raw(text: &str, file: &Arc<PathBuf>) -> Result<RawNode> {
+    let mut reader = quick_xml::Reader::from_str(text);
+    {
+        let cfg = reader.config_mut();
+        cfg.check_end_names = true;
+        cfg.expand_empty_elements = false;
+        cfg.trim_text(false);
+    }
+    let span_at = |off: usize| Span::from_offset(file, text, off);
+    let mut stack: Vec<RawNode> = Vec::new();
+    let mut root: Option<RawNode> = None;
+    loop {
+        let start = reader.buffer_position() as usize;
+        let event = match reader.read_event() {
+            Ok(e) => e,
+            Err(e) => {
+                let pos = reader.error_position() as usize;
+                return Err(Diagnostic::at(&span_at(pos), format!("malformed XML: {e}")));
+            }
+        };
+        match event {
+            Event::Start(e) => {
+                let node = raw_element(&e, text, start, file)?;
+                if root.is_some() && stack.is_empty() {
+                    return Err(Diagnostic::at(
+                        &node.span,
+                        "malformed XML: a second root element; a scene file has one <scene>",
+                    ));
+                }
+                stack.push(node);
+            }
+            Event::Empty(e) => {
+                let node = raw_element(&e, text, start, file)?;
+                match stack.last_mut() {
+                    Some(parent) => parent.children.push(node),
+                    None if root.is_none() => root = Some(node),
+                    None => {
+                        return Err(Diagnostic::at(
+                            &node.span,
+                            "malformed XML: a second root element; a scene file has one <scene>",
+                        ));
+                    }
+                }
+            }
+            Event::End(_) => {
+                let node = stack.pop().expect("quick-xml checks end tags");
+                match stack.last_mut() {
+                    Some(parent) => parent.children.push(node),
+                    None => root = Some(node),
+                }
+            }
+            Event::Text(t) => {
+                let raw: &str = t.as_ref();
+                let raw = raw.as_bytes();
+                if let Some(i) = raw.iter().position(|b| !b.is_ascii_whitespace()) {
+                    return Err(Diagnostic::at(
+                        &span_at(start + i),
+                        "unexpected text; Mitsuba scene files hold only elements and attributes",
+                    )
+                    .with_hint(
+                        "values go in attributes, e.g. <float name=\"radius\" value=\"1\"/>",
+                    ));
+                }
+            }
+            Event::CData(_) | Event::GeneralRef(_) => {
+                return Err(Diagnostic::at(
+                    &span_at(start),
+                    "unexpected text; Mitsuba scene files hold only elements and attributes",
+                ));
+            }
+            Event::Comment(_) | Event::Decl(_) | Event::PI(_) | Event::DocType(_) => {}
+            Event::Eof => break,
+        }
+    }
+    if let Some(open) = stack.last() {
+        return Err(Diagnostic::at(
+            &open.span,
+            format!("malformed XML: <{}> is never closed", open.tag),
+        ));
+    }
+    root.ok_or_else(|| {
+        Diagnostic::at(
+            &span_at(text.len()),
+            "malformed XML: the file holds no element",
+        )
+        .with_hint("a scene file looks like <scene version=\"3.0.0\"> ... </scene>")
+    })
+}
+
+/// Splits a start tag's content (`name a="1" b='2'`, which begins one byte after `<` at
+/// `start`) into its name and located attributes.
+fn raw_element(
+    e: &quick_xml::events::BytesStart<'_>,
+    text: &str,
+    start: usize,
+    file: &Arc<PathBuf>,
+) -> Result<RawNode> {
+    let content: &str = e;
+    let base = start + 1;
+    let span_at = |off: usize| Span::from_offset(file, text, base + off);
+    let bytes = content.as_bytes();
+    let is_ws = |b: u8| b == b' ' || b == b'\t' || b == b'\n' || b == b'\r';
+    let mut i = 0;
+    while i < bytes.len() && !is_ws(bytes[i]) {
+        i += 1;
+    }
+    let tag = content[..i].to_string();
+    let mut attrs: Vec<Attr> = Vec::new();
+    loop {
+        while i < bytes.len() && is_ws(bytes[i]) {
+            i += 1;
+        }
+        if i >= bytes.len() {
+            break;
+        }
+        let name_start = i;
+        while i < bytes.len() && !is_ws(bytes[i]) && bytes[i] != b'=' {
+            i += 1;
+        }
+        let name = &content[name_start..i];
+        while i < bytes.len() && is_ws(bytes[i]) {
+            i += 1;
+        }
+        if i >= bytes.len() || bytes[i] != b'=' {
+            return Err(Diagnostic::at(
+                &span_at(name_start),
+                format!("malformed XML: attribute \"{name}\" has no value"),
+            )
+            .with_hint(format!("write {name}=\"...\"")));
+        }
+        i += 1;
+        while i < bytes.len() && is_ws(bytes[i]) {
+            i += 1;
+        }
+        let quote = bytes.get(i).copied();
+        if quote != Some(b'"') && quote != Some(b'\'') {
+            return Err(Diagnostic::at(
+                &span_at(i.min(bytes.len())),
+                format!("malformed XML: the value of attribute \"{name}\" must be quoted"),
+            ));
+        }
+        let quote = quote.unwrap();
+        i += 1;
+        let value_start = i;
+        while i < bytes.len() && bytes[i] != quote {
+            i += 1;
+        }
+        if i >= bytes.len() {
+            return Err(Diagnostic::at(
+                &span_at(value_start - 1),
+                format!("malformed XML: the value of attribute \"{name}\" is not closed"),
+            ));
+        }
+        let raw_value = &content[value_start..i];
+        i += 1;
+        let value = quick_xml::escape::unescape(raw_value).map_err(|err| {
+            Diagnostic::at(&span_at(value_start), format!("malformed XML: {err}"))
+        })?;
+        let span = span_at(name_start);
+        if attrs.iter().any(|a| a.name == name) {
+            return Err(Diagnostic::at(
+                &span,
+                format!("malformed XML: attribute \"{name}\" is given twice"),
+            ));
+        }
+        attrs.push(Attr {
+            name: name.to_string(),
+            value: value.into_owned(),
+            span,
+        });
+    }
+    Ok(RawNode {
+        tag,
+        attrs,
+        children: Vec::new(),
+        span: Span::from_offset(file, text, start),
+    })
+}
+
+/// The state of directive processing, threaded through includes in document order.
+struct Ctx {
+    /// Parameters in definition order (command line first).
+    params: Vec<(String, String)>,
+    defined: HashMap<String, usize>,
+    search_paths: Vec<PathBuf>,
+}
+
+impl Ctx {
+    fn set_param(&mut self, name: &str, value: &str) {
+        match self.defined.get(name) {
+            Some(&i) => self.params[i].1 = value.to_string(),
+            None => {
+                self.defined.insert(name.to_string(), self.params.len());
+                self.params.push((name.to_string(), value.to_string()));
+            }
+        }
+    }
+
+    /// Replaces every `$name` in an attribute value. A name is the longest run of
+    /// letters, digits and `_` after `$`; an undefined one is an error at the attribute.
+    fn substitute(&self, attr: &mut Attr) -> Result<()> {
+        if !attr.value.contains('$') {
+            return Ok(());
+        }
+        let mut out = String::new();
+        let mut rest = attr.value.as_str();
+        while let Some(pos) = rest.find('$') {
+            out.push_str(&rest[..pos]);
+            let after = &rest[pos + 1..];
+            let len = after
+                .char_indices()
+                .find(|(_, c)| !(c.is_ascii_alphanumeric() || *c == '_'))
+                .map_or(after.len(), |(i, _)| i);
+            let name = &after[..len];
+            if name.is_empty() {
+                return Err(Diagnostic::at(
+                    &attr.span,
+                    format!(
+                        "attribute \"{}\": `$` must be followed by a parameter name",
+                        attr.name
+                    ),
+                ));
+            }
+            match self.defined.get(name) {
+                Some(&i) => out.push_str(&self.params[i].1),
+                None => {
+                    return Err(Diagnostic::at(
+                        &attr.span,
+                        format!("undefined parameter ${name} in attribute \"{}\"", attr.name),
+                    )
+                    .with_hint(format!(
+                        "define it with <default name=\"{name}\" value=\"...\"/> or on the command line with -D {name}=..."
+                    )));
+                }
+            }
+            rest = &after[len..];
+        }
+        out.push_str(rest);
+        attr.value = out;
+        Ok(())
+    }
+
+    /// Applies directives to `raw` and its subtree, in document order.
+    fn process(&mut self, raw: RawNode, stack: &mut Vec<PathBuf>) -> Result<Node> {
+        let file = raw.span.path().to_path_buf();
+        let base_dir = file.parent().map(Path::to_path_buf).unwrap_or_default();
+        let mut attrs = raw.attrs;
+        for a in &mut attrs {
+            if !(raw.tag == "default" && a.name == "name") {
+                self.substitute(a)?;
+            }
+        }
+        let mut node = Node {
+            tag: raw.tag,
+            attrs,
+            children: Vec::new(),
+            span: raw.span,
+            base_dir,
+        };
+        for child in raw.children {
+            match child.tag.as_str() {
+                "default" => {
+                    let d = self.process(child, stack)?;
+                    check_attrs(&d, &["name", "value"])?;
+                    let name = require_attr(&d, "name")?;
+                    let value = require_attr(&d, "value")?;
+                    if name.value.is_empty() {
+                        return Err(Diagnostic::at(&name.span, "<default>: the name is empty"));
+                    }
+                    if !self.defined.contains_key(&name.value) {
+                        self.set_param(&name.value.clone(), &value.value.clone());
+                    }
+                }
+                "path" => {
+                    let p = self.process(child, stack)?;
+                    check_attrs(&p, &["value"])?;
+                    let value = require_attr(&p, "value")?;
+                    let mut dir = PathBuf::from(&value.value);
+                    if dir.is_relative() {
+                        dir = p.base_dir.join(dir);
+                    }
+                    if !dir.is_dir() {
+                        return Err(Diagnostic::at(
+                            &value.span,
+                            format!("<path>: folder \"{}\" does not exist", value.value),
+                        ));
+                    }
+                    // Searched after the main scene's folder, latest first.
+                    self.search_paths.insert(1, dir);
+                }
+                "include" => {
+                    let inc = self.process(child, stack)?;
+                    check_attrs(&inc, &["filename"])?;
+                    let fname = require_attr(&inc, "filename")?;
+                    let path = resolve_file(&fname.value, &inc.base_dir, &self.search_paths)
+                        .ok_or_else(|| {
+                            Diagnostic::at(
+                                &fname.span,
+                                format!("<include>: file \"{}\" not found", fname.value),
+                            )
+                            .with_hint(format!(
+                                "looked in {}, the scene's folder and the <path> folders",
+                                display_dir(&inc.base_dir)
+                            ))
+                        })?;
+                    let canon = canonical(&path);
+                    if stack.contains(&canon) {
+                        return Err(Diagnostic::at(
+                            &fname.span,
+                            format!("include cycle: \"{}\" is already being read", fname.value),
+                        )
+                        .with_hint(format!(
+                            "the chain is {}",
+                            stack
+                                .iter()
+                                .chain(std::iter::once(&canon))
+                                .map(|p| p.file_name().map_or_else(
+                                    || p.display().to_string(),
+                                    |f| f.to_string_lossy().into_owned()
+                                ))
+                                .collect::<Vec<_>>()
+                                .join(" → ")
+                        )));
+                    }
+                    if stack.len() > MAX_INCLUDE_DEPTH {
+                        return Err(Diagnostic::at(
+                            &fname.span,
+                            format!("includes nested deeper than {MAX_INCLUDE_DEPTH} levels"),
+                        ));
+                    }
+                    let text = std::fs::read_to_string(&path).map_err(|e| {
+                        Diagnostic::at(
+                            &fname.span,
+                            format!("<include>: cannot read \"{}\": {e}", fname.value),
+                        )
+                    })?;
+                    // Keep the path as the user would see it (the including folder joined
+                    // with the relative name), so diagnostics stay relative.
+                    let inc_file = Arc::new(path.clone());
+                    let raw_inc = parse_raw(&text, &inc_file)?;
+                    if raw_inc.tag != "scene" {
+                        return Err(Diagnostic::at(
+                            &raw_inc.span,
+                            format!(
+                                "an included file's root element must be <scene>, found <{}>",
+                                raw_inc.tag
+                            ),
+                        ));
+                    }
+                    stack.push(canon);
+                    let inc_root = self.process(raw_inc, stack)?;
+                    stack.pop();
+                    check_attrs(&inc_root, &["version"])?;
+                    node.children.extend(inc_root.children);
+                }
+                _ => {
+                    let c = self.process(child, stack)?;
+                    node.children.push(c);
+                }
+            }
+        }
+        Ok(node)
+    }
+}
+
+fn display_dir(d: &Path) -> String {
+    if d.as_os_str().is_empty() {
+        "the current folder".into()
+    } else {
+        d.display().to_string()
+    }
+}
+
+/// Finds `name` relative to `base_dir` (the referring file's folder), then in `search_paths`
+/// in order.
+pub fn resolve_file(name: &str, base_dir: &Path, search_paths: &[PathBuf]) -> Option<PathBuf> {
+    let p = Path::new(name);
+    if p.is_absolute() {
+        return p.is_file().then(|| p.to_path_buf());
+    }
+    let first = base_dir.join(p);
+    if first.is_file() {
+        return Some(first);
+    }
+    search_paths.iter().map(|d| d.join(p)).find(|c| c.is_file())
+}
+
+/// Errors on any attribute of `node` not in `allowed`.
+pub fn check_attrs(node: &Node, allowed: &[&str]) -> Result<()> {
+    for a in &node.attrs {
+        if !allowed.contains(&a.name.as_str()) {
+            let expected = if allowed.is_empty() {
+                "it takes no attributes".to_string()
+            } else {
+                format!(
+                    "it takes {}",
+                    allowed
+                        .iter()
+                        .map(|s| format!("\"{s}\""))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            };
+            return Err(Diagnostic::at(
+                &a.span,
+                format!(
+                    "unexpected attribute \"{}\" on <{}>; {expected}",
+                    a.name, node.tag
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+pub fn require_attr<'a>(node: &'a Node, name: &str) -> Result<&'a Attr> {
+    node.attr(name).ok_or_else(|| {
+        Diagnostic::at(
+            &node.span,
+            format!("<{}> needs a \"{name}\" attribute", node.tag),
+        )
+    })
+}
