@@ -1,0 +1,270 @@
+//! The film: owns colour. Samples arrive as XYZ at a continuous film position and are
+//! splatted through the reconstruction filter (Mitsuba's normalisation: Σ w·v / Σ w per
+//! pixel). A render is K independent batches; the film keeps their mean and the per-pixel
+//! variance of that mean, which the statistical image tests need.
+
+mod filter;
+pub mod io;
+pub mod stats;
+
+pub use filter::ReconstructionFilter;
+
+use crate::ir::{Film as FilmDesc, PixelFormat};
+use crate::spectral::color;
+
+/// Channels accumulated per pixel: X, Y, Z, alpha, filter weight.
+const ACC: usize = 5;
+
+/// A block of the film (a tile plus the filter's border) owned by one worker.
+pub struct Block {
+    pub x0: i32,
+    pub y0: i32,
+    pub w: i32,
+    pub h: i32,
+    data: Vec<[f32; ACC]>,
+}
+
+impl Block {
+    /// A block for pixels [x0, x0+w) × [y0, y0+h), grown by the filter's border.
+    pub fn for_tile(x0: u32, y0: u32, w: u32, h: u32, filter: &ReconstructionFilter) -> Self {
+        let b = filter.border() as i32;
+        let (bw, bh) = (w as i32 + 2 * b, h as i32 + 2 * b);
+        Block {
+            x0: x0 as i32 - b,
+            y0: y0 as i32 - b,
+            w: bw,
+            h: bh,
+            data: vec![[0.0; ACC]; (bw * bh) as usize],
+        }
+    }
+
+    /// Adds one sample at film position (px, py) (pixels, continuous).
+    #[inline]
+    pub fn splat(
+        &mut self,
+        filter: &ReconstructionFilter,
+        px: f32,
+        py: f32,
+        xyz: [f32; 3],
+        alpha: f32,
+    ) {
+        let r = filter.radius();
+        // Pixels whose centres (i + 0.5) lie within the radius of the sample.
+        let xa = ((px - 0.5 - r).ceil() as i32).max(self.x0);
+        let xb = ((px - 0.5 + r).floor() as i32).min(self.x0 + self.w - 1);
+        let ya = ((py - 0.5 - r).ceil() as i32).max(self.y0);
+        let yb = ((py - 0.5 + r).floor() as i32).min(self.y0 + self.h - 1);
+        if filter.is_box() {
+            // The box filter of radius ½ puts the whole sample in its pixel.
+            let (ix, iy) = (px.floor() as i32, py.floor() as i32);
+            if ix >= self.x0 && iy >= self.y0 && ix < self.x0 + self.w && iy < self.y0 + self.h {
+                let acc = &mut self.data[((iy - self.y0) * self.w + (ix - self.x0)) as usize];
+                add(acc, xyz, alpha, 1.0);
+            }
+            return;
+        }
+        let mut wx = [0.0f32; 16];
+        for (k, x) in (xa..=xb).enumerate().take(16) {
+            wx[k] = filter.eval(x as f32 + 0.5 - px);
+        }
+        for y in ya..=yb {
+            let wy = filter.eval(y as f32 + 0.5 - py);
+            if wy == 0.0 {
+                continue;
+            }
+            let row = ((y - self.y0) * self.w) as usize;
+            for (k, x) in (xa..=xb).enumerate().take(16) {
+                let w = wx[k] * wy;
+                if w != 0.0 {
+                    add(&mut self.data[row + (x - self.x0) as usize], xyz, alpha, w);
+                }
+            }
+        }
+    }
+}
+
+#[inline]
+fn add(acc: &mut [f32; ACC], xyz: [f32; 3], alpha: f32, w: f32) {
+    acc[0] += xyz[0] * w;
+    acc[1] += xyz[1] * w;
+    acc[2] += xyz[2] * w;
+    acc[3] += alpha * w;
+    acc[4] += w;
+}
+
+/// One batch's whole film: blocks are added into it in a fixed order (deterministic).
+pub struct BatchImage {
+    pub width: u32,
+    pub height: u32,
+    data: Vec<[f32; ACC]>,
+}
+
+impl BatchImage {
+    pub fn new(width: u32, height: u32) -> Self {
+        BatchImage {
+            width,
+            height,
+            data: vec![[0.0; ACC]; (width * height) as usize],
+        }
+    }
+
+    pub fn add_block(&mut self, b: &Block) {
+        for by in 0..b.h {
+            let y = b.y0 + by;
+            if y < 0 || y >= self.height as i32 {
+                continue;
+            }
+            for bx in 0..b.w {
+                let x = b.x0 + bx;
+                if x < 0 || x >= self.width as i32 {
+                    continue;
+                }
+                let src = &b.data[(by * b.w + bx) as usize];
+                let dst = &mut self.data[(y as u32 * self.width + x as u32) as usize];
+                for c in 0..ACC {
+                    dst[c] += src[c];
+                }
+            }
+        }
+    }
+
+    /// Normalised XYZA of a pixel (0 where no sample landed).
+    pub fn pixel(&self, i: usize) -> [f32; 4] {
+        let a = &self.data[i];
+        if a[4] > 0.0 {
+            [a[0] / a[4], a[1] / a[4], a[2] / a[4], a[3] / a[4]]
+        } else {
+            [0.0; 4]
+        }
+    }
+}
+
+/// Statistics kept per pixel across batches: X, Y, Z, alpha and linear sRGB. RGB is kept
+/// separately because its variance is not a function of the per-channel XYZ variances
+/// (X, Y and Z are strongly correlated).
+const STATS: usize = 7;
+
+/// The developed result of a render: per pixel the mean over batches and the variance of
+/// that mean.
+#[derive(Clone, Debug)]
+pub struct FilmImage {
+    pub width: u32,
+    pub height: u32,
+    pub batches: u32,
+    /// X, Y, Z, A, R, G, B.
+    mean: Vec<[f64; STATS]>,
+    /// Sum of squared deviations across batches (Welford's M2).
+    m2: Vec<[f64; STATS]>,
+    /// Each batch's image mean of every statistic, for the image-mean test.
+    pub batch_means: Vec<[f64; STATS]>,
+}
+
+impl FilmImage {
+    pub fn new(width: u32, height: u32) -> Self {
+        let n = (width * height) as usize;
+        FilmImage {
+            width,
+            height,
+            batches: 0,
+            mean: vec![[0.0; STATS]; n],
+            m2: vec![[0.0; STATS]; n],
+            batch_means: Vec::new(),
+        }
+    }
+
+    pub fn add_batch(&mut self, b: &BatchImage) {
+        self.batches += 1;
+        let k = self.batches as f64;
+        let mut sum = [0.0f64; STATS];
+        for i in 0..self.mean.len() {
+            let v = b.pixel(i);
+            let rgb = color::xyz_to_linear_srgb([v[0], v[1], v[2]]);
+            let x = [v[0], v[1], v[2], v[3], rgb[0], rgb[1], rgb[2]];
+            for c in 0..STATS {
+                let x = x[c] as f64;
+                sum[c] += x;
+                let d = x - self.mean[i][c];
+                self.mean[i][c] += d / k;
+                self.m2[i][c] += d * (x - self.mean[i][c]);
+            }
+        }
+        self.batch_means
+            .push(sum.map(|s| s / self.mean.len() as f64));
+    }
+
+    /// Per batch, the image mean of each channel of `format`.
+    pub fn batch_image_means(&self, format: PixelFormat) -> Vec<Vec<f32>> {
+        self.batch_means.iter().map(|m| select(m, format)).collect()
+    }
+
+    /// Per-pixel mean XYZA.
+    pub fn xyza(&self, i: usize) -> [f64; 4] {
+        let m = &self.mean[i];
+        [m[0], m[1], m[2], m[3]]
+    }
+
+    /// Channel names and per-pixel values in the film's pixel format, linear.
+    pub fn develop(&self, format: PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>) {
+        (
+            channel_names(format),
+            self.mean.iter().map(|m| select(m, format)).collect(),
+        )
+    }
+
+    /// The variance of the per-pixel mean (sample variance over batches divided by their
+    /// count) in the same channels; NaN with fewer than two batches.
+    pub fn develop_variance(&self, format: PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>) {
+        let k = self.batches as f64;
+        let rows = self
+            .m2
+            .iter()
+            .map(|m| {
+                let var = if k < 2.0 {
+                    [f64::NAN; STATS]
+                } else {
+                    m.map(|v| v / (k - 1.0) / k)
+                };
+                select(&var, format)
+            })
+            .collect();
+        (channel_names(format), rows)
+    }
+}
+
+/// The channels of `format` out of a [X, Y, Z, A, R, G, B] record.
+fn select(v: &[f64; STATS], format: PixelFormat) -> Vec<f32> {
+    let idx: &[usize] = match format {
+        PixelFormat::Rgb => &[4, 5, 6],
+        PixelFormat::Rgba => &[4, 5, 6, 3],
+        PixelFormat::Xyz => &[0, 1, 2],
+        PixelFormat::Xyza => &[0, 1, 2, 3],
+        PixelFormat::Luminance => &[1],
+        PixelFormat::LuminanceAlpha => &[1, 3],
+    };
+    idx.iter().map(|&i| v[i] as f32).collect()
+}
+
+pub fn channel_names(format: PixelFormat) -> Vec<&'static str> {
+    match format {
+        PixelFormat::Rgb => vec!["R", "G", "B"],
+        PixelFormat::Rgba => vec!["R", "G", "B", "A"],
+        PixelFormat::Xyz => vec!["X", "Y", "Z"],
+        PixelFormat::Xyza => vec!["X", "Y", "Z", "A"],
+        PixelFormat::Luminance => vec!["Y"],
+        PixelFormat::LuminanceAlpha => vec!["Y", "A"],
+    }
+}
+
+/// Linear sRGB of every pixel, for PNG output and comparisons.
+pub fn to_linear_srgb(img: &FilmImage) -> Vec<[f32; 3]> {
+    img.mean
+        .iter()
+        .map(|m| [m[4] as f32, m[5] as f32, m[6] as f32])
+        .collect()
+}
+
+impl FilmDesc {
+    pub fn reconstruction_filter(&self) -> ReconstructionFilter {
+        ReconstructionFilter::new(self.filter)
+    }
+}

@@ -1,0 +1,406 @@
+//! The primitives shapes are made of: triangles, and "patches" — a unit square, unit disk
+//! or unit sphere under an affine map. Patches are intersected in their local space, so any
+//! affine `to_world` (including non-uniform scale) is exact.
+
+use super::{AreaSample, Frame, Ray, SurfaceHit};
+use crate::sample::{
+    square_to_uniform_disk_concentric, square_to_uniform_sphere, square_to_uniform_triangle,
+};
+use glam::{Affine3A, Mat3, Vec2, Vec3, Vec3A};
+use std::f32::consts::PI;
+
+#[derive(Clone, Debug)]
+pub enum Primitive {
+    Triangle(Triangle),
+    Patch(AffinePatch),
+}
+
+#[derive(Clone, Debug)]
+pub struct Triangle {
+    pub p: [Vec3; 3],
+    /// Per-vertex shading normals (world space, unit), if the mesh has them.
+    pub n: Option<[Vec3; 3]>,
+    pub uv: [Vec2; 3],
+    pub shape: u32,
+    /// -1 when the shape's normals are flipped.
+    pub orientation: f32,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PatchKind {
+    /// [-1,1]² at z = 0
+    Rectangle,
+    /// unit disk at z = 0
+    Disk,
+    /// unit sphere
+    Sphere,
+}
+
+#[derive(Clone, Debug)]
+pub struct AffinePatch {
+    pub kind: PatchKind,
+    pub to_world: Affine3A,
+    pub to_local: Affine3A,
+    /// Inverse transpose of the linear part: maps local normals to world normals.
+    pub normal_matrix: Mat3,
+    pub shape: u32,
+    pub orientation: f32,
+    /// Surface area in world space.
+    pub area: f32,
+}
+
+impl AffinePatch {
+    pub fn new(kind: PatchKind, to_world: Affine3A, shape: u32, flip: bool) -> Self {
+        let to_local = to_world.inverse();
+        let lin = Mat3::from(to_world.matrix3);
+        let normal_matrix = lin.inverse().transpose();
+        let area = match kind {
+            PatchKind::Rectangle => 4.0 * lin.x_axis.cross(lin.y_axis).length(),
+            PatchKind::Disk => PI * lin.x_axis.cross(lin.y_axis).length(),
+            // Exact for uniform scale (the supported case); Mitsuba only warns otherwise.
+            PatchKind::Sphere => {
+                let r = (lin.determinant().abs()).cbrt();
+                4.0 * PI * r * r
+            }
+        };
+        AffinePatch {
+            kind,
+            to_world,
+            to_local,
+            normal_matrix,
+            shape,
+            orientation: if flip { -1.0 } else { 1.0 },
+            area,
+        }
+    }
+
+    fn local_ray(&self, ray: &Ray) -> (Vec3, Vec3) {
+        let o = Vec3::from(self.to_local.transform_point3a(Vec3A::from(ray.o)));
+        let d = Vec3::from(self.to_local.transform_vector3a(Vec3A::from(ray.d)));
+        (o, d)
+    }
+
+    /// Distance along the ray to the first hit in (0, tmax), or infinity.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray) -> f32 {
+        let (o, d) = self.local_ray(ray);
+        match self.kind {
+            PatchKind::Rectangle | PatchKind::Disk => {
+                if d.z == 0.0 {
+                    return f32::INFINITY;
+                }
+                let t = -o.z / d.z;
+                if !(t > 0.0 && t < ray.tmax) {
+                    return f32::INFINITY;
+                }
+                let x = o.x + t * d.x;
+                let y = o.y + t * d.y;
+                let inside = match self.kind {
+                    PatchKind::Rectangle => x.abs() <= 1.0 && y.abs() <= 1.0,
+                    _ => x * x + y * y <= 1.0,
+                };
+                if inside { t } else { f32::INFINITY }
+            }
+            PatchKind::Sphere => {
+                // Solve in f64: the quadratic loses half its digits near grazing hits.
+                let (o, d) = (o.as_dvec3(), d.as_dvec3());
+                let a = d.length_squared();
+                let b = 2.0 * o.dot(d);
+                let c = o.length_squared() - 1.0;
+                let disc = b * b - 4.0 * a * c;
+                if disc < 0.0 {
+                    return f32::INFINITY;
+                }
+                let sq = disc.sqrt();
+                let q = if b < 0.0 {
+                    -0.5 * (b - sq)
+                } else {
+                    -0.5 * (b + sq)
+                };
+                let (mut t0, mut t1) = (q / a, c / q);
+                if t0 > t1 {
+                    std::mem::swap(&mut t0, &mut t1);
+                }
+                let tmax = ray.tmax as f64;
+                let t = if t0 > 0.0 && t0 < tmax {
+                    t0
+                } else if t1 > 0.0 && t1 < tmax {
+                    t1
+                } else {
+                    return f32::INFINITY;
+                };
+                t as f32
+            }
+        }
+    }
+
+    pub fn surface_hit(&self, ray: &Ray, t: f32) -> SurfaceHit {
+        let (o, d) = self.local_ray(ray);
+        let mut pl = o + t * d;
+        let (nl, uv) = match self.kind {
+            PatchKind::Rectangle => (Vec3::Z, Vec2::new(0.5 * (pl.x + 1.0), 0.5 * (pl.y + 1.0))),
+            PatchKind::Disk => {
+                let r = pl.truncate().length();
+                let phi = pl.y.atan2(pl.x);
+                (
+                    Vec3::Z,
+                    Vec2::new(
+                        r,
+                        (if phi < 0.0 { phi + 2.0 * PI } else { phi }) / (2.0 * PI),
+                    ),
+                )
+            }
+            PatchKind::Sphere => {
+                pl = pl.normalize(); // reproject onto the surface: removes the hit's error
+                let phi = pl.y.atan2(pl.x);
+                let uv = Vec2::new(
+                    (if phi < 0.0 { phi + 2.0 * PI } else { phi }) / (2.0 * PI),
+                    pl.z.clamp(-1.0, 1.0).acos() / PI,
+                );
+                (pl, uv)
+            }
+        };
+        let p = Vec3::from(self.to_world.transform_point3a(Vec3A::from(pl)));
+        let ng = (self.normal_matrix * nl).normalize() * self.orientation;
+        SurfaceHit {
+            t,
+            p,
+            ng,
+            frame: Frame::from_normal(ng),
+            uv,
+            shape: self.shape,
+        }
+    }
+
+    /// A point drawn uniformly by area (exact for any affine map of square and disk, and
+    /// for spheres under uniform scale).
+    pub fn sample_area(&self, u: Vec2) -> AreaSample {
+        let (pl, nl) = match self.kind {
+            PatchKind::Rectangle => (Vec3::new(2.0 * u.x - 1.0, 2.0 * u.y - 1.0, 0.0), Vec3::Z),
+            PatchKind::Disk => {
+                let d = square_to_uniform_disk_concentric(u);
+                (d.extend(0.0), Vec3::Z)
+            }
+            PatchKind::Sphere => {
+                let s = square_to_uniform_sphere(u);
+                (s, s)
+            }
+        };
+        let p = Vec3::from(self.to_world.transform_point3a(Vec3A::from(pl)));
+        let n = (self.normal_matrix * nl).normalize() * self.orientation;
+        AreaSample {
+            p,
+            n,
+            pdf_area: 1.0 / self.area,
+        }
+    }
+
+    pub fn world_bounds(&self) -> (Vec3, Vec3) {
+        let corners: Vec<Vec3> = match self.kind {
+            PatchKind::Rectangle | PatchKind::Disk => {
+                vec![
+                    Vec3::new(-1.0, -1.0, 0.0),
+                    Vec3::new(1.0, -1.0, 0.0),
+                    Vec3::new(-1.0, 1.0, 0.0),
+                    Vec3::new(1.0, 1.0, 0.0),
+                ]
+            }
+            PatchKind::Sphere => (0..8)
+                .map(|i| {
+                    Vec3::new(
+                        if i & 1 == 0 { -1.0 } else { 1.0 },
+                        if i & 2 == 0 { -1.0 } else { 1.0 },
+                        if i & 4 == 0 { -1.0 } else { 1.0 },
+                    )
+                })
+                .collect(),
+        };
+        bounds_of(
+            corners
+                .iter()
+                .map(|&c| Vec3::from(self.to_world.transform_point3a(Vec3A::from(c)))),
+        )
+    }
+}
+
+impl Triangle {
+    pub fn area(&self) -> f32 {
+        0.5 * (self.p[1] - self.p[0])
+            .cross(self.p[2] - self.p[0])
+            .length()
+    }
+
+    /// Möller–Trumbore; returns (t, b1, b2) for a hit in (0, tmax).
+    #[inline]
+    pub fn intersect_bary(&self, ray: &Ray) -> Option<(f32, f32, f32)> {
+        let e1 = self.p[1] - self.p[0];
+        let e2 = self.p[2] - self.p[0];
+        let pv = ray.d.cross(e2);
+        let det = e1.dot(pv);
+        if det == 0.0 || !det.is_finite() {
+            return None;
+        }
+        let inv = 1.0 / det;
+        let tv = ray.o - self.p[0];
+        let b1 = tv.dot(pv) * inv;
+        if !(0.0..=1.0).contains(&b1) {
+            return None;
+        }
+        let qv = tv.cross(e1);
+        let b2 = ray.d.dot(qv) * inv;
+        if b2 < 0.0 || b1 + b2 > 1.0 {
+            return None;
+        }
+        let t = e2.dot(qv) * inv;
+        if t > 0.0 && t < ray.tmax {
+            Some((t, b1, b2))
+        } else {
+            None
+        }
+    }
+
+    pub fn surface_hit(&self, ray: &Ray, t: f32, b1: f32, b2: f32) -> SurfaceHit {
+        let b0 = 1.0 - b1 - b2;
+        let p = self.p[0] * b0 + self.p[1] * b1 + self.p[2] * b2;
+        let ng = (self.p[1] - self.p[0])
+            .cross(self.p[2] - self.p[0])
+            .normalize()
+            * self.orientation;
+        let mut ns = match self.n {
+            Some(n) => (n[0] * b0 + n[1] * b1 + n[2] * b2).normalize() * self.orientation,
+            None => ng,
+        };
+        if !ns.is_finite() {
+            ns = ng;
+        }
+        let uv = self.uv[0] * b0 + self.uv[1] * b1 + self.uv[2] * b2;
+        let _ = ray;
+        SurfaceHit {
+            t,
+            p,
+            ng,
+            frame: Frame::from_normal(ns),
+            uv,
+            shape: self.shape,
+        }
+    }
+
+    pub fn sample_area(&self, u: Vec2) -> AreaSample {
+        let b = square_to_uniform_triangle(u);
+        let p = self.p[0] * (1.0 - b.x - b.y) + self.p[1] * b.x + self.p[2] * b.y;
+        let n = (self.p[1] - self.p[0])
+            .cross(self.p[2] - self.p[0])
+            .normalize()
+            * self.orientation;
+        AreaSample {
+            p,
+            n,
+            pdf_area: 1.0 / self.area(),
+        }
+    }
+}
+
+impl Primitive {
+    pub fn shape(&self) -> u32 {
+        match self {
+            Primitive::Triangle(t) => t.shape,
+            Primitive::Patch(p) => p.shape,
+        }
+    }
+
+    pub fn area(&self) -> f32 {
+        match self {
+            Primitive::Triangle(t) => t.area(),
+            Primitive::Patch(p) => p.area,
+        }
+    }
+
+    pub fn sample_area(&self, u: Vec2) -> AreaSample {
+        match self {
+            Primitive::Triangle(t) => t.sample_area(u),
+            Primitive::Patch(p) => p.sample_area(u),
+        }
+    }
+
+    pub fn bounds(&self) -> (Vec3, Vec3) {
+        match self {
+            Primitive::Triangle(t) => bounds_of(t.p.iter().copied()),
+            Primitive::Patch(p) => p.world_bounds(),
+        }
+    }
+}
+
+pub(crate) fn bounds_of(points: impl Iterator<Item = Vec3>) -> (Vec3, Vec3) {
+    points.fold(
+        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+        |(lo, hi), p| (lo.min(p), hi.max(p)),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Quat;
+
+    fn ray(o: Vec3, d: Vec3) -> Ray {
+        Ray::new(o, d.normalize(), f32::INFINITY)
+    }
+
+    #[test]
+    fn sphere_under_translate_and_scale() {
+        let m = Affine3A::from_scale_rotation_translation(
+            Vec3::splat(2.0),
+            Quat::IDENTITY,
+            Vec3::new(0.0, 0.0, 5.0),
+        );
+        let s = AffinePatch::new(PatchKind::Sphere, m, 0, false);
+        let r = ray(Vec3::ZERO, Vec3::Z);
+        let t = s.intersect(&r);
+        assert!((t - 3.0).abs() < 1e-5, "{t}");
+        let h = s.surface_hit(&r, t);
+        assert!((h.ng - Vec3::NEG_Z).length() < 1e-5);
+        assert!((s.area - 16.0 * PI).abs() < 1e-3);
+        // From inside, the far side.
+        let inside = ray(Vec3::new(0.0, 0.0, 5.0), Vec3::X);
+        assert!((s.intersect(&inside) - 2.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn rectangle_bounds_and_normal() {
+        let m = Affine3A::from_rotation_x(std::f32::consts::FRAC_PI_2); // normal +z → -y
+        let r = AffinePatch::new(PatchKind::Rectangle, m, 0, false);
+        let t = r.intersect(&ray(Vec3::new(0.5, -3.0, 0.5), Vec3::Y));
+        assert!((t - 3.0).abs() < 1e-6);
+        let h = r.surface_hit(&ray(Vec3::new(0.5, -3.0, 0.5), Vec3::Y), t);
+        assert!((h.ng - Vec3::NEG_Y).length() < 1e-6, "{:?}", h.ng);
+        assert_eq!(
+            r.intersect(&ray(Vec3::new(1.5, -3.0, 0.0), Vec3::Y)),
+            f32::INFINITY
+        );
+        assert!((r.area - 4.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn triangle_hit_and_miss() {
+        let tri = Triangle {
+            p: [Vec3::ZERO, Vec3::X, Vec3::Y],
+            n: None,
+            uv: [Vec2::ZERO; 3],
+            shape: 0,
+            orientation: 1.0,
+        };
+        let r = ray(Vec3::new(0.2, 0.2, 1.0), Vec3::NEG_Z);
+        let (t, b1, b2) = tri.intersect_bary(&r).unwrap();
+        assert!((t - 1.0).abs() < 1e-6 && (b1 - 0.2).abs() < 1e-6 && (b2 - 0.2).abs() < 1e-6);
+        assert!(
+            tri.intersect_bary(&ray(Vec3::new(0.8, 0.8, 1.0), Vec3::NEG_Z))
+                .is_none()
+        );
+        // Degenerate triangles never hit and never produce NaN.
+        let degenerate = Triangle {
+            p: [Vec3::ZERO, Vec3::X, Vec3::X * 2.0],
+            ..tri.clone()
+        };
+        assert!(degenerate.intersect_bary(&r).is_none());
+    }
+}

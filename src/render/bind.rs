@@ -1,0 +1,415 @@
+//! `bind`: the one place where scene descriptions become runtime objects. RGB and named
+//! spectra become `Spectrum`s (by the role they play), shapes become primitives in one BVH,
+//! emitters get their sampling tables.
+
+use super::bsdf::Bsdf;
+use super::camera::PerspectiveCamera;
+use super::emitter::Emitter;
+use crate::diag::{Diagnostic, Result, Span};
+use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh};
+use crate::ir;
+use crate::spectral::{Spectrum, metals};
+use glam::{Affine3A, DMat4, Mat3, Mat4, Vec2, Vec3};
+
+/// Everything the integrator needs, with no trace of the file it came from.
+pub struct World {
+    pub accel: Accel,
+    pub camera: PerspectiveCamera,
+    /// Per shape: its BSDF and the index of its emitter, if any.
+    pub shape_bsdf: Vec<Bsdf>,
+    pub shape_emitter: Vec<Option<u32>>,
+    pub emitters: Vec<Emitter>,
+    pub integrator: ir::Integrator,
+    pub film: ir::Film,
+    pub spp: u32,
+    pub seed: u64,
+    /// Messages for the render log (e.g. catalogue data extended past its range).
+    pub notes: Vec<String>,
+    pub triangle_count: usize,
+}
+
+/// What a spectrum means where it is used.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Role {
+    /// Bounded reflectance in [0, 1]: Jakob–Hanika sigmoid.
+    Reflectance,
+    /// Emission: RGB and floats are relative to D65, like Mitsuba's `d65`.
+    Emission,
+    /// Unbounded (η, k): scaled sigmoid.
+    Unbounded,
+}
+
+pub fn bind(scene: &ir::Scene) -> Result<World> {
+    let mut notes = Vec::new();
+    let mut prims = Vec::new();
+    let mut shape_bsdf = Vec::new();
+    let mut shape_emitter = Vec::new();
+    let mut emitters = Vec::new();
+    let mut area_emitter_shapes = Vec::new();
+    let mut triangle_count = 0;
+
+    for (index, shape) in scene.shapes.iter().enumerate() {
+        let id = index as u32;
+        let to_world = affine_of(&shape.to_world, &shape.span)?;
+        match &shape.kind {
+            ir::ShapeKind::Sphere => prims.push(Primitive::Patch(AffinePatch::new(
+                PatchKind::Sphere,
+                to_world,
+                id,
+                shape.flip_normals,
+            ))),
+            ir::ShapeKind::Rectangle => prims.push(Primitive::Patch(AffinePatch::new(
+                PatchKind::Rectangle,
+                to_world,
+                id,
+                shape.flip_normals,
+            ))),
+            ir::ShapeKind::Disk => prims.push(Primitive::Patch(AffinePatch::new(
+                PatchKind::Disk,
+                to_world,
+                id,
+                shape.flip_normals,
+            ))),
+            ir::ShapeKind::Cube => {
+                triangle_count += push_mesh(
+                    &mut prims,
+                    &mesh::cube(),
+                    to_world,
+                    id,
+                    shape.flip_normals,
+                    false,
+                )
+            }
+            ir::ShapeKind::Obj { path, face_normals } => {
+                let m = mesh::load_obj(path).map_err(|e| Diagnostic::at(&shape.span, e))?;
+                triangle_count += push_mesh(
+                    &mut prims,
+                    &m,
+                    to_world,
+                    id,
+                    shape.flip_normals,
+                    *face_normals,
+                );
+            }
+        }
+        let bsdf = match (&shape.bsdf, &shape.emitter) {
+            (Some(b), _) => bind_bsdf(b, &shape.span, &mut notes)?,
+            // Mitsuba: a shape without a BSDF is diffuse 0.5, or black if it emits.
+            (None, Some(_)) => Bsdf::Diffuse {
+                reflectance: Spectrum::constant(0.0),
+            },
+            (None, None) => Bsdf::Diffuse {
+                reflectance: Spectrum::constant(0.5),
+            },
+        };
+        shape_bsdf.push(bsdf);
+        match &shape.emitter {
+            Some(ir::Emitter::Area { radiance, span }) => {
+                let radiance = bind_spectrum(radiance, Role::Emission, span, &mut notes)?;
+                shape_emitter.push(Some(emitters.len() as u32));
+                area_emitter_shapes.push((emitters.len(), id));
+                emitters.push(Emitter::Area {
+                    radiance,
+                    prims: Vec::new(),
+                    cdf: Vec::new(),
+                    area: 0.0,
+                });
+            }
+            Some(other) => {
+                return Err(Diagnostic::at(
+                    emitter_span(other),
+                    "only an `area` emitter can be attached to a shape",
+                ));
+            }
+            None => shape_emitter.push(None),
+        }
+    }
+
+    let accel = Accel::build(prims);
+    let (lo, hi) = accel.primitives().iter().fold(
+        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+        |(lo, hi), p| {
+            let (a, b) = p.bounds();
+            (lo.min(a), hi.max(b))
+        },
+    );
+    let scene_radius = if lo.x.is_finite() {
+        0.5 * (hi - lo).length() + (0.5 * (hi + lo)).length() + 1.0
+    } else {
+        1.0
+    };
+
+    // Area emitters sample their shape's primitives by area.
+    for (emitter_index, shape) in area_emitter_shapes {
+        let mut ids = Vec::new();
+        let mut cdf = Vec::new();
+        let mut total = 0.0;
+        for (i, p) in accel.primitives().iter().enumerate() {
+            if p.shape() == shape && p.area() > 0.0 {
+                total += p.area();
+                ids.push(i as u32);
+                cdf.push(total);
+            }
+        }
+        if let Emitter::Area {
+            prims,
+            cdf: c,
+            area,
+            ..
+        } = &mut emitters[emitter_index]
+        {
+            *prims = ids;
+            *c = cdf;
+            *area = total;
+        }
+    }
+    // An emitting shape with no area (all degenerate) cannot be sampled: drop it from sampling.
+    let mut remap = vec![None; emitters.len()];
+    let mut kept = Vec::new();
+    for (i, e) in emitters.into_iter().enumerate() {
+        if let Emitter::Area { area, .. } = &e {
+            if *area <= 0.0 {
+                continue;
+            }
+        }
+        remap[i] = Some(kept.len() as u32);
+        kept.push(e);
+    }
+    let mut emitters = kept;
+    for e in shape_emitter.iter_mut() {
+        *e = e.and_then(|i| remap[i as usize]);
+    }
+
+    for e in &scene.emitters {
+        match e {
+            ir::Emitter::Point {
+                position,
+                intensity,
+                span,
+            } => {
+                let intensity = bind_spectrum(intensity, Role::Emission, span, &mut notes)?;
+                emitters.push(Emitter::Point {
+                    position: position.as_vec3(),
+                    intensity,
+                });
+            }
+            ir::Emitter::Constant { radiance, span } => {
+                let radiance = bind_spectrum(radiance, Role::Emission, span, &mut notes)?;
+                emitters.push(Emitter::Constant {
+                    radiance,
+                    radius: scene_radius,
+                });
+            }
+            ir::Emitter::Area { span, .. } => {
+                return Err(Diagnostic::at(
+                    span,
+                    "an `area` emitter must be a child of a shape",
+                ));
+            }
+        }
+    }
+
+    let sensor = &scene.sensor;
+    let cam_to_world = affine_of(&sensor.to_world, &sensor.span)?;
+    let ir::SensorKind::Perspective { fov_x } = sensor.kind;
+    let camera = PerspectiveCamera::new(
+        cam_to_world,
+        fov_x as f32,
+        sensor.film.width,
+        sensor.film.height,
+        sensor.near_clip as f32,
+        sensor.far_clip as f32,
+    );
+
+    Ok(World {
+        accel,
+        camera,
+        shape_bsdf,
+        shape_emitter,
+        emitters,
+        integrator: scene.integrator.clone(),
+        film: sensor.film.clone(),
+        spp: sensor.sampler.sample_count,
+        seed: sensor.sampler.seed,
+        notes,
+        triangle_count,
+    })
+}
+
+fn emitter_span(e: &ir::Emitter) -> &Span {
+    match e {
+        ir::Emitter::Area { span, .. }
+        | ir::Emitter::Point { span, .. }
+        | ir::Emitter::Constant { span, .. } => span,
+    }
+}
+
+fn affine_of(m: &DMat4, span: &Span) -> Result<Affine3A> {
+    let f = m.as_mat4();
+    if !f.is_finite() {
+        return Err(Diagnostic::at(
+            span,
+            "transform has a NaN or infinite entry",
+        ));
+    }
+    let row3 = f.row(3);
+    if (row3 - glam::Vec4::new(0.0, 0.0, 0.0, 1.0))
+        .abs()
+        .max_element()
+        > 1e-6
+    {
+        return Err(Diagnostic::at(
+            span,
+            "projective transforms are not supported for shapes and cameras",
+        ));
+    }
+    let a = Affine3A::from_mat4(f);
+    if Mat3::from(a.matrix3).determinant() == 0.0 {
+        return Err(
+            Diagnostic::at(span, "transform is singular (it flattens the object)")
+                .with_hint("check for a zero scale"),
+        );
+    }
+    let _ = Mat4::IDENTITY;
+    Ok(a)
+}
+
+fn push_mesh(
+    prims: &mut Vec<Primitive>,
+    m: &TriMesh,
+    to_world: Affine3A,
+    shape: u32,
+    flip: bool,
+    face_normals: bool,
+) -> usize {
+    let normal_matrix = Mat3::from(to_world.matrix3).inverse().transpose();
+    let pos: Vec<Vec3> = m
+        .positions
+        .iter()
+        .map(|&p| to_world.transform_point3(p))
+        .collect();
+    let nrm: Vec<Vec3> = m
+        .normals
+        .iter()
+        .map(|&n| (normal_matrix * n).normalize_or_zero())
+        .collect();
+    let use_normals = !face_normals && nrm.len() == pos.len();
+    let has_uv = m.uvs.len() == pos.len();
+    let mut count = 0;
+    for t in m.indices.chunks_exact(3) {
+        let [a, b, c] = [t[0] as usize, t[1] as usize, t[2] as usize];
+        let p = [pos[a], pos[b], pos[c]];
+        if (p[1] - p[0]).cross(p[2] - p[0]).length_squared() == 0.0 {
+            continue; // zero-area triangles can neither be hit nor sampled
+        }
+        let n = if use_normals {
+            Some([nrm[a], nrm[b], nrm[c]])
+        } else {
+            None
+        };
+        let uv = if has_uv {
+            [m.uvs[a], m.uvs[b], m.uvs[c]]
+        } else {
+            [Vec2::ZERO, Vec2::X, Vec2::Y]
+        };
+        prims.push(Primitive::Triangle(Triangle {
+            p,
+            n,
+            uv,
+            shape,
+            orientation: if flip { -1.0 } else { 1.0 },
+        }));
+        count += 1;
+    }
+    count
+}
+
+fn bind_bsdf(b: &ir::Bsdf, span: &Span, notes: &mut Vec<String>) -> Result<Bsdf> {
+    Ok(match b {
+        ir::Bsdf::Diffuse { reflectance } => Bsdf::Diffuse {
+            reflectance: bind_spectrum(reflectance, Role::Reflectance, span, notes)?,
+        },
+        ir::Bsdf::Dielectric {
+            int_ior,
+            ext_ior,
+            specular_reflectance,
+            specular_transmittance,
+        } => Bsdf::Dielectric {
+            eta: (*int_ior / *ext_ior) as f32,
+            reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, notes)?,
+            transmittance: bind_spectrum(specular_transmittance, Role::Reflectance, span, notes)?,
+        },
+        ir::Bsdf::Conductor {
+            eta,
+            k,
+            specular_reflectance,
+        } => Bsdf::Conductor {
+            eta: bind_spectrum(eta, Role::Unbounded, span, notes)?,
+            k: bind_spectrum(k, Role::Unbounded, span, notes)?,
+            reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, notes)?,
+        },
+        ir::Bsdf::TwoSided { front, back } => Bsdf::TwoSided {
+            front: Box::new(bind_bsdf(front, span, notes)?),
+            back: Box::new(bind_bsdf(back, span, notes)?),
+        },
+    })
+}
+
+fn bind_spectrum(
+    d: &ir::SpectrumDesc,
+    role: Role,
+    span: &Span,
+    notes: &mut Vec<String>,
+) -> Result<Spectrum> {
+    use ir::SpectrumDesc as S;
+    Ok(match d {
+        S::Uniform(v) => match role {
+            Role::Emission => Spectrum::d65(*v as f32),
+            _ => Spectrum::constant(*v as f32),
+        },
+        S::Rgb(rgb) => match role {
+            Role::Reflectance => {
+                if rgb.iter().any(|&c| !(0.0..=1.0).contains(&c)) {
+                    return Err(Diagnostic::at(
+                        span,
+                        format!("reflectance RGB {rgb:?} is outside [0, 1]"),
+                    ));
+                }
+                Spectrum::srgb_reflectance(*rgb)
+            }
+            Role::Emission => Spectrum::srgb_emitter(*rgb),
+            Role::Unbounded => Spectrum::srgb_unbounded(*rgb),
+        },
+        S::Pointwise {
+            wavelengths,
+            values,
+        } => Spectrum::pointwise(
+            wavelengths.iter().map(|&x| x as f32).collect(),
+            values.iter().map(|&x| x as f32).collect(),
+        )
+        .map_err(|e| Diagnostic::at(span, e))?,
+        S::Blackbody { temperature } => Spectrum::blackbody(*temperature as f32),
+        S::Named(name) => {
+            if let Some(rest) = name.strip_prefix("mitsuba-ior:") {
+                let (material, which) = rest.rsplit_once('.').unwrap_or((rest, "eta"));
+                let (eta, k) = metals::mitsuba_preset(material).ok_or_else(|| {
+                    Diagnostic::at(span, format!("unknown conductor preset '{material}'"))
+                })?;
+                if metals::preset_is_extended(material) {
+                    let note = format!(
+                        "conductor preset '{material}' ends inside 360–830 nm: extended by its nearest value"
+                    );
+                    if !notes.contains(&note) {
+                        notes.push(note);
+                    }
+                }
+                if which == "k" { k } else { eta }
+            } else {
+                return Err(Diagnostic::at(
+                    span,
+                    format!("unknown named spectrum '{name}'"),
+                ));
+            }
+        }
+    })
+}

@@ -1,0 +1,236 @@
+//! Runtime BSDFs, evaluated in the local shading frame (+z is the normal). Directions point
+//! away from the surface: `wi` toward where the path came from, `wo` toward where it goes.
+//! Like Mitsuba, `eval` returns f·|cos θo| and `sample` returns that divided by the pdf.
+
+use super::fresnel::{fresnel_conductor, fresnel_dielectric};
+use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
+use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
+use glam::{Vec2, Vec3};
+
+#[derive(Clone, Debug)]
+pub enum Bsdf {
+    /// Lambertian, one-sided.
+    Diffuse { reflectance: Spectrum },
+    /// Smooth dielectric interface; `eta` = interior / exterior index.
+    Dielectric {
+        eta: f32,
+        reflectance: Spectrum,
+        transmittance: Spectrum,
+    },
+    /// Smooth conductor with complex index η + ik (relative to the exterior), one-sided.
+    Conductor {
+        eta: Spectrum,
+        k: Spectrum,
+        reflectance: Spectrum,
+    },
+    /// Different BSDFs on the two sides; the back one sees mirrored directions.
+    TwoSided { front: Box<Bsdf>, back: Box<Bsdf> },
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct BsdfSample {
+    pub wo: Vec3,
+    /// Solid-angle density, or the discrete probability for delta lobes.
+    pub pdf: f32,
+    /// f·|cos θo| / pdf.
+    pub weight: SampledSpectrum,
+    pub delta: bool,
+    /// Relative index of refraction crossed (1 for reflection).
+    pub eta: f32,
+}
+
+impl Bsdf {
+    /// True when every lobe is a delta: emitter sampling cannot help and is skipped.
+    pub fn is_delta(&self) -> bool {
+        match self {
+            Bsdf::Diffuse { .. } => false,
+            Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => true,
+            Bsdf::TwoSided { front, back } => front.is_delta() && back.is_delta(),
+        }
+    }
+
+    pub fn eval(&self, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        match self {
+            Bsdf::Diffuse { reflectance } => {
+                if wi.z <= 0.0 || wo.z <= 0.0 {
+                    return SampledSpectrum::ZERO;
+                }
+                reflectance.eval(wl) * (wo.z * std::f32::consts::FRAC_1_PI)
+            }
+            Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => SampledSpectrum::ZERO,
+            Bsdf::TwoSided { front, back } => match side(wi) {
+                Side::Front => front.eval(wi, wo, wl),
+                Side::Back => back.eval(mirror(wi), mirror(wo), wl),
+            },
+        }
+    }
+
+    pub fn pdf(&self, wi: Vec3, wo: Vec3) -> f32 {
+        match self {
+            Bsdf::Diffuse { .. } => {
+                if wi.z <= 0.0 || wo.z <= 0.0 {
+                    0.0
+                } else {
+                    cosine_hemisphere_pdf(wo)
+                }
+            }
+            Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => 0.0,
+            Bsdf::TwoSided { front, back } => match side(wi) {
+                Side::Front => front.pdf(wi, wo),
+                Side::Back => back.pdf(mirror(wi), mirror(wo)),
+            },
+        }
+    }
+
+    pub fn sample(&self, wi: Vec3, u1: f32, u2: Vec2, wl: &Wavelengths) -> Option<BsdfSample> {
+        match self {
+            Bsdf::Diffuse { reflectance } => {
+                if wi.z <= 0.0 {
+                    return None;
+                }
+                let wo = square_to_cosine_hemisphere(u2);
+                let pdf = cosine_hemisphere_pdf(wo);
+                if pdf <= 0.0 {
+                    return None;
+                }
+                Some(BsdfSample {
+                    wo,
+                    pdf,
+                    weight: reflectance.eval(wl),
+                    delta: false,
+                    eta: 1.0,
+                })
+            }
+            Bsdf::Dielectric {
+                eta,
+                reflectance,
+                transmittance,
+            } => {
+                let f = fresnel_dielectric(wi.z, *eta);
+                if u1 <= f.reflectance {
+                    let wo = Vec3::new(-wi.x, -wi.y, wi.z);
+                    Some(BsdfSample {
+                        wo,
+                        pdf: f.reflectance,
+                        weight: reflectance.eval(wl),
+                        delta: true,
+                        eta: 1.0,
+                    })
+                } else {
+                    let wo =
+                        Vec3::new(-f.eta_ti * wi.x, -f.eta_ti * wi.y, f.cos_theta_t).normalize();
+                    // Radiance is compressed entering a denser medium: scale by (η_t/η_i)⁻².
+                    let factor = f.eta_ti * f.eta_ti;
+                    Some(BsdfSample {
+                        wo,
+                        pdf: 1.0 - f.reflectance,
+                        weight: transmittance.eval(wl) * factor,
+                        delta: true,
+                        eta: f.eta_it,
+                    })
+                }
+            }
+            Bsdf::Conductor {
+                eta,
+                k,
+                reflectance,
+            } => {
+                if wi.z <= 0.0 {
+                    return None;
+                }
+                let (e, kk) = (eta.eval(wl), k.eval(wl));
+                let mut f = SampledSpectrum::ZERO;
+                for i in 0..f.0.len() {
+                    f.0[i] = fresnel_conductor(wi.z, e.0[i], kk.0[i]);
+                }
+                let wo = Vec3::new(-wi.x, -wi.y, wi.z);
+                Some(BsdfSample {
+                    wo,
+                    pdf: 1.0,
+                    weight: f * reflectance.eval(wl),
+                    delta: true,
+                    eta: 1.0,
+                })
+            }
+            Bsdf::TwoSided { front, back } => match side(wi) {
+                Side::Front => front.sample(wi, u1, u2, wl),
+                Side::Back => back.sample(mirror(wi), u1, u2, wl).map(|mut s| {
+                    s.wo = mirror(s.wo);
+                    s
+                }),
+            },
+        }
+    }
+}
+
+enum Side {
+    Front,
+    Back,
+}
+
+fn side(wi: Vec3) -> Side {
+    if wi.z >= 0.0 { Side::Front } else { Side::Back }
+}
+
+fn mirror(v: Vec3) -> Vec3 {
+    Vec3::new(v.x, v.y, -v.z)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wl() -> Wavelengths {
+        Wavelengths::sample_visible(0.25)
+    }
+
+    #[test]
+    fn diffuse_eval_matches_sample_weight() {
+        let b = Bsdf::Diffuse {
+            reflectance: Spectrum::constant(0.7),
+        };
+        let wi = Vec3::new(0.3, 0.1, 0.9).normalize();
+        let s = b.sample(wi, 0.5, Vec2::new(0.3, 0.8), &wl()).unwrap();
+        let f = b.eval(wi, s.wo, &wl());
+        let pdf = b.pdf(wi, s.wo);
+        assert!((f.0[0] / pdf - s.weight.0[0]).abs() < 1e-5);
+        assert!((s.weight.0[0] - 0.7).abs() < 1e-6);
+        // One-sided: nothing from below.
+        assert!(b.sample(-wi, 0.5, Vec2::new(0.3, 0.8), &wl()).is_none());
+    }
+
+    #[test]
+    fn twosided_diffuse_reflects_below() {
+        let d = Bsdf::Diffuse {
+            reflectance: Spectrum::constant(0.5),
+        };
+        let b = Bsdf::TwoSided {
+            front: Box::new(d.clone()),
+            back: Box::new(d),
+        };
+        let wi = Vec3::new(0.0, 0.0, -1.0);
+        let s = b.sample(wi, 0.5, Vec2::new(0.3, 0.8), &wl()).unwrap();
+        assert!(s.wo.z < 0.0);
+        assert!(b.eval(wi, s.wo, &wl()).0[0] > 0.0);
+    }
+
+    #[test]
+    fn dielectric_refraction_obeys_snell() {
+        let b = Bsdf::Dielectric {
+            eta: 1.5,
+            reflectance: Spectrum::constant(1.0),
+            transmittance: Spectrum::constant(1.0),
+        };
+        let wi = Vec3::new(0.6, 0.0, 0.8);
+        let s = b.sample(wi, 0.999, Vec2::ZERO, &wl()).unwrap();
+        assert!(s.wo.z < 0.0);
+        let sin_i = 0.6f32;
+        let sin_t = (s.wo.x * s.wo.x + s.wo.y * s.wo.y).sqrt();
+        assert!((sin_i - 1.5 * sin_t).abs() < 1e-5, "{sin_t}");
+        assert!((s.eta - 1.5).abs() < 1e-6);
+        // From inside at a steep angle: total internal reflection, always.
+        let inside = Vec3::new(0.9, 0.0, -(1.0f32 - 0.81).sqrt());
+        let s = b.sample(inside, 0.999, Vec2::ZERO, &wl()).unwrap();
+        assert!(s.wo.z < 0.0 && (s.pdf - 1.0).abs() < 1e-6);
+    }
+}

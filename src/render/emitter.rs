@@ -1,0 +1,166 @@
+//! Runtime emitters and their sampling. Emitters are chosen uniformly (as Mitsuba does);
+//! an area emitter draws a point uniformly over its shape's whole area.
+
+use crate::geometry::{Primitive, SurfaceHit};
+use crate::sample::square_to_uniform_sphere;
+use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
+use glam::{Vec2, Vec3};
+
+#[derive(Clone, Debug)]
+pub enum Emitter {
+    /// Emits `radiance` from the side its shape's normal faces.
+    Area {
+        radiance: Spectrum,
+        prims: Vec<u32>,
+        cdf: Vec<f32>,
+        area: f32,
+    },
+    Point {
+        position: Vec3,
+        intensity: Spectrum,
+    },
+    /// Uniform radiance from infinity; `radius` bounds the scene for distances.
+    Constant {
+        radiance: Spectrum,
+        radius: f32,
+    },
+}
+
+/// A direction toward an emitter, with what arrives along it.
+#[derive(Clone, Copy, Debug)]
+pub struct EmitterSample {
+    pub target: Vec3,
+    /// Unit direction from the shading point toward the emitter.
+    pub dir: Vec3,
+    /// Solid-angle density including the emitter choice (1 for the delta of a point light).
+    pub pdf: f32,
+    pub delta: bool,
+    /// Incident radiance divided by pdf (before visibility).
+    pub weight: SampledSpectrum,
+    pub infinite: bool,
+}
+
+impl Emitter {
+    pub fn is_infinite(&self) -> bool {
+        matches!(self, Emitter::Constant { .. })
+    }
+
+    /// Samples a direction from `p`; `select_pdf` is the probability this emitter was chosen.
+    pub fn sample(
+        &self,
+        prims: &[Primitive],
+        p: Vec3,
+        u: Vec2,
+        wl: &Wavelengths,
+        select_pdf: f32,
+    ) -> Option<EmitterSample> {
+        match self {
+            Emitter::Area {
+                radiance,
+                prims: ids,
+                cdf,
+                area,
+            } => {
+                // Pick a primitive by area, reusing u.x.
+                let x = u.x * cdf[cdf.len() - 1];
+                let i = cdf.partition_point(|&c| c <= x).min(ids.len() - 1);
+                let lo = if i == 0 { 0.0 } else { cdf[i - 1] };
+                let span = cdf[i] - lo;
+                let ux = if span > 0.0 {
+                    ((x - lo) / span).clamp(0.0, 0.999_999_94)
+                } else {
+                    0.5
+                };
+                let s = prims[ids[i] as usize].sample_area(Vec2::new(ux, u.y));
+                let to = s.p - p;
+                let dist2 = to.length_squared();
+                if dist2 == 0.0 {
+                    return None;
+                }
+                let dir = to / dist2.sqrt();
+                let cos_l = -dir.dot(s.n);
+                if cos_l <= 0.0 {
+                    return None; // behind the emitting side
+                }
+                let pdf = select_pdf * dist2 / (cos_l * *area);
+                if !(pdf > 0.0 && pdf.is_finite()) {
+                    return None;
+                }
+                Some(EmitterSample {
+                    target: s.p,
+                    dir,
+                    pdf,
+                    delta: false,
+                    weight: radiance.eval(wl) / pdf,
+                    infinite: false,
+                })
+            }
+            Emitter::Point {
+                position,
+                intensity,
+            } => {
+                let to = *position - p;
+                let dist2 = to.length_squared();
+                if dist2 == 0.0 {
+                    return None;
+                }
+                let dir = to / dist2.sqrt();
+                Some(EmitterSample {
+                    target: *position,
+                    dir,
+                    pdf: select_pdf,
+                    delta: true,
+                    weight: intensity.eval(wl) / (dist2 * select_pdf),
+                    infinite: false,
+                })
+            }
+            Emitter::Constant { radiance, radius } => {
+                let dir = square_to_uniform_sphere(u);
+                let pdf = select_pdf / (4.0 * std::f32::consts::PI);
+                Some(EmitterSample {
+                    target: p + dir * (2.0 * radius),
+                    dir,
+                    pdf,
+                    delta: false,
+                    weight: radiance.eval(wl) / pdf,
+                    infinite: true,
+                })
+            }
+        }
+    }
+
+    /// Radiance leaving an area emitter toward `-ray_dir` at `hit`.
+    pub fn eval_hit(&self, hit: &SurfaceHit, ray_dir: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        match self {
+            Emitter::Area { radiance, .. } if ray_dir.dot(hit.ng) < 0.0 => radiance.eval(wl),
+            _ => SampledSpectrum::ZERO,
+        }
+    }
+
+    /// Solid-angle density with which `sample` would have produced the hit, from `from`.
+    pub fn pdf_hit(&self, hit: &SurfaceHit, from: Vec3, select_pdf: f32) -> f32 {
+        match self {
+            Emitter::Area { area, .. } => {
+                let to = hit.p - from;
+                let dist2 = to.length_squared();
+                let cos_l = (to.dot(hit.ng) / dist2.sqrt()).abs();
+                if cos_l == 0.0 {
+                    0.0
+                } else {
+                    select_pdf * dist2 / (cos_l * *area)
+                }
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// Radiance arriving along an escaped ray, and the density of sampling that direction.
+    pub fn eval_infinite(&self, wl: &Wavelengths, select_pdf: f32) -> (SampledSpectrum, f32) {
+        match self {
+            Emitter::Constant { radiance, .. } => {
+                (radiance.eval(wl), select_pdf / (4.0 * std::f32::consts::PI))
+            }
+            _ => (SampledSpectrum::ZERO, 0.0),
+        }
+    }
+}

@@ -1,0 +1,168 @@
+//! The path integrator: unidirectional path tracing with next-event estimation, MIS with
+//! the power heuristic, and Mitsuba's Russian roulette. It sees spectra only.
+
+use super::bind::World;
+use crate::geometry::Ray;
+use crate::sample::SampleStream;
+use crate::spectral::{SampledSpectrum, Wavelengths};
+
+/// Settings of the `path` integrator.
+#[derive(Clone, Copy, Debug)]
+pub struct PathSettings {
+    /// Longest path in segments; `u32::MAX` for unbounded.
+    pub max_depth: u32,
+    pub rr_depth: u32,
+    pub hide_emitters: bool,
+}
+
+#[inline]
+fn power_heuristic(a: f32, b: f32) -> f32 {
+    let (a2, b2) = (a * a, b * b);
+    if a2 + b2 == 0.0 || !a2.is_finite() {
+        return if a2.is_infinite() { 1.0 } else { 0.0 };
+    }
+    a2 / (a2 + b2)
+}
+
+/// Radiance arriving along `ray` at the four wavelengths, and alpha (did the camera ray
+/// hit anything).
+pub fn li(
+    world: &World,
+    settings: &PathSettings,
+    mut ray: Ray,
+    wl: &Wavelengths,
+    rng: &mut SampleStream,
+) -> (SampledSpectrum, f32) {
+    let n_emitters = world.emitters.len();
+    let select_pdf = if n_emitters > 0 {
+        1.0 / n_emitters as f32
+    } else {
+        0.0
+    };
+    let mut result = SampledSpectrum::ZERO;
+    let mut throughput = SampledSpectrum::ONE;
+    let mut eta = 1.0f32;
+    let mut depth = 0u32;
+    let mut prev_p = ray.o;
+    let mut prev_pdf = 1.0f32;
+    let mut prev_delta = true;
+    let mut alpha = 0.0;
+
+    loop {
+        let hit = world.accel.intersect(&ray);
+        let visible_emitters = !(settings.hide_emitters && depth == 0);
+        let Some(hit) = hit else {
+            // Escaped: infinite emitters.
+            if visible_emitters {
+                for e in world.emitters.iter().filter(|e| e.is_infinite()) {
+                    let (le, pdf) = e.eval_infinite(wl, select_pdf);
+                    let w = if prev_delta {
+                        1.0
+                    } else {
+                        power_heuristic(prev_pdf, pdf)
+                    };
+                    result += throughput * le * w;
+                }
+            }
+            if depth == 0
+                && !settings.hide_emitters
+                && world.emitters.iter().any(|e| e.is_infinite())
+            {
+                alpha = 1.0;
+            }
+            break;
+        };
+        if depth == 0 {
+            alpha = 1.0;
+        }
+        let shape = hit.shape as usize;
+
+        // Emission hit by this segment.
+        if let Some(ei) = world.shape_emitter[shape] {
+            if visible_emitters {
+                let e = &world.emitters[ei as usize];
+                let le = e.eval_hit(&hit, ray.d, wl);
+                if !le.is_black() {
+                    let w = if prev_delta {
+                        1.0
+                    } else {
+                        power_heuristic(prev_pdf, e.pdf_hit(&hit, prev_p, select_pdf))
+                    };
+                    result += throughput * le * w;
+                }
+            } else if settings.hide_emitters && depth == 0 {
+                // Camera rays pass through hidden emitters and see what lies behind them.
+                alpha = 0.0;
+                ray = Ray::new(hit.offset_origin(ray.d), ray.d, ray.tmax - hit.t);
+                continue;
+            }
+        }
+
+        if depth + 1 >= settings.max_depth {
+            break;
+        }
+        let bsdf = &world.shape_bsdf[shape];
+        let wi = hit.frame.to_local(-ray.d);
+
+        // Next-event estimation.
+        if n_emitters > 0 && !bsdf.is_delta() {
+            let u_sel = rng.next_1d();
+            let u_pos = rng.next_2d();
+            let idx = ((u_sel * n_emitters as f32) as usize).min(n_emitters - 1);
+            let emitter = &world.emitters[idx];
+            if let Some(es) = emitter.sample(world.accel.primitives(), hit.p, u_pos, wl, select_pdf)
+            {
+                let wo = hit.frame.to_local(es.dir);
+                let f = bsdf.eval(wi, wo, wl);
+                if !f.is_black() {
+                    let shadow = if es.infinite {
+                        hit.spawn_ray(es.dir)
+                    } else {
+                        hit.spawn_ray_to(es.target)
+                    };
+                    if world.accel.unoccluded(&shadow) {
+                        let w = if es.delta {
+                            1.0
+                        } else {
+                            power_heuristic(es.pdf, bsdf.pdf(wi, wo))
+                        };
+                        result += throughput * f * es.weight * w;
+                    }
+                }
+            }
+        }
+
+        // BSDF sampling.
+        let u1 = rng.next_1d();
+        let u2 = rng.next_2d();
+        let Some(bs) = bsdf.sample(wi, u1, u2, wl) else {
+            break;
+        };
+        let wo_world = hit.frame.to_world(bs.wo);
+        // Shading normals can send a sample through the geometric surface: drop it.
+        if wo_world.dot(hit.ng) * bs.wo.z <= 0.0 && !bs.delta {
+            break;
+        }
+        throughput *= bs.weight;
+        eta *= bs.eta;
+        prev_p = hit.p;
+        prev_pdf = bs.pdf;
+        prev_delta = bs.delta;
+        ray = hit.spawn_ray(wo_world);
+        depth += 1;
+
+        // Russian roulette (Mitsuba: on the throughput times η², capped at 0.95).
+        let tmax = throughput.max_value();
+        if tmax <= 0.0 || !tmax.is_finite() {
+            break;
+        }
+        if depth >= settings.rr_depth {
+            let q = (tmax * eta * eta).min(0.95);
+            if rng.next_1d() >= q {
+                break;
+            }
+            throughput *= 1.0 / q;
+        }
+    }
+    (result, alpha)
+}
