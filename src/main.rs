@@ -1,0 +1,275 @@
+//! The `spektral` command line: argument handling only; the work lives in the library.
+
+use clap::{Args, Parser, Subcommand};
+use spektral::diag::Diagnostic;
+use spektral::film::{self, io};
+use spektral::ir::ComponentFormat;
+use spektral::render::{self, RenderOptions};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "spektral",
+    version,
+    about = "A spectral path tracer for Mitsuba 3 scenes",
+    long_about = "spektral renders Mitsuba 3 XML scenes with a spectral path tracer \
+(four hero wavelengths per camera ray, 360–830 nm, exactly like Mitsuba's spectral variants) and writes linear EXR for data and sRGB PNG for eyes."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a scene (or, with no scene, the built-in showcase) to EXR and PNG.
+    Render(RenderArgs),
+    /// Print what a scene contains and which paths the renderer takes for it.
+    Info {
+        /// The scene file (Mitsuba 3 XML).
+        scene: PathBuf,
+        #[arg(short = 'D', value_name = "KEY=VALUE", value_parser = parse_define)]
+        define: Vec<(String, String)>,
+    },
+    /// Measure rendering throughput on a scene (default: the built-in Cornell box), in samples per second.
+    Bench {
+        /// Scene to render (default: scenes/cornell-box.xml built into the binary).
+        scene: Option<PathBuf>,
+        #[arg(long, default_value_t = 256)]
+        spp: u32,
+        /// How many timed repetitions (the best and the median are reported).
+        #[arg(long, default_value_t = 3)]
+        repeat: u32,
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+}
+
+#[derive(Args)]
+struct RenderArgs {
+    /// The scene file (Mitsuba 3 XML). Without it, the built-in showcase scene is rendered
+    /// to showcase.exr and showcase.png in the current folder.
+    scene: Option<PathBuf>,
+    /// Output image: OUT.exr (also writes OUT.png beside it) or OUT.png (PNG only).
+    /// Default: the scene's name with .exr, in the current folder.
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+    /// Samples per pixel (overrides the scene's sampler).
+    #[arg(long)]
+    spp: Option<u32>,
+    /// Random seed (overrides the scene's sampler); the same seed gives the same image.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Worker threads (default: all cores). The image does not depend on it.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Film width in pixels (overrides the scene).
+    #[arg(long)]
+    width: Option<u32>,
+    /// Film height in pixels (overrides the scene).
+    #[arg(long)]
+    height: Option<u32>,
+    /// Independent batches the samples are split into; their spread gives the variance.
+    #[arg(long, default_value_t = 16)]
+    batches: u32,
+    /// Also write the per-pixel variance of the result to this EXR.
+    #[arg(long, value_name = "VAR.exr")]
+    variance: Option<PathBuf>,
+    /// Set a scene parameter, like Mitsuba's -D (overrides <default>).
+    #[arg(short = 'D', value_name = "KEY=VALUE", value_parser = parse_define)]
+    define: Vec<(String, String)>,
+}
+
+fn parse_define(s: &str) -> Result<(String, String), String> {
+    s.split_once('=')
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .ok_or_else(|| format!("expected KEY=VALUE, got '{s}'"))
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Some(Command::Render(args)) => cmd_render(args),
+        // A bare `spektral` behaves like `spektral render`.
+        None => match Cli::parse_from(["spektral", "render"]).command {
+            Some(Command::Render(args)) => cmd_render(args),
+            _ => unreachable!("`render` parses as the render command"),
+        },
+        Some(Command::Info { scene, define }) => cmd_info(&scene, &define),
+        Some(Command::Bench {
+            scene,
+            spp,
+            repeat,
+            threads,
+        }) => cmd_bench(scene, spp, repeat, threads),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(d) => {
+            eprintln!("{d}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn set_threads(threads: Option<usize>) {
+    if let Some(n) = threads {
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build_global();
+    }
+}
+
+fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
+    set_threads(args.threads);
+    let (mut scene, stem) = match &args.scene {
+        Some(path) => (
+            spektral::load_scene(path, &args.define)?,
+            path.file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or("out".into()),
+        ),
+        None => (
+            spektral::showcase_scene(&args.define)?,
+            "showcase".to_string(),
+        ),
+    };
+    if let Some(w) = args.width {
+        scene.sensor.film.width = w;
+    }
+    if let Some(h) = args.height {
+        scene.sensor.film.height = h;
+    }
+    let spp = args.spp.unwrap_or(scene.sensor.sampler.sample_count);
+    let seed = args.seed.unwrap_or(scene.sensor.sampler.seed);
+    spektral::check_budget(&scene, spp)?;
+    let output = args
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("{stem}.exr")));
+    let png_only = output
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if !png_only
+        && !output
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("exr"))
+    {
+        return Err(Diagnostic::new(format!(
+            "output '{}' must end in .exr or .png",
+            output.display()
+        )));
+    }
+
+    let world = render::bind(&scene)?;
+    for note in &world.notes {
+        eprintln!("note: {note}");
+    }
+    let result = render::render(
+        &world,
+        &RenderOptions {
+            spp,
+            seed,
+            batches: args.batches,
+            progress: true,
+        },
+    );
+    let film = &scene.sensor.film;
+    let (w, h) = (film.width, film.height);
+    let png_path = output.with_extension("png");
+    if !png_only {
+        let (names, rows) = result.image.develop(film.pixel_format);
+        let half = film.component_format == ComponentFormat::Float16;
+        io::write_exr(&output, w, h, &names, &rows, half).map_err(Diagnostic::new)?;
+    }
+    io::write_png(&png_path, w, h, &film::to_linear_srgb(&result.image))
+        .map_err(Diagnostic::new)?;
+    if let Some(var_path) = &args.variance {
+        let (names, rows) = result.image.develop_variance(film.pixel_format);
+        io::write_exr(var_path, w, h, &names, &rows, false).map_err(Diagnostic::new)?;
+    }
+    let secs = result.stats.elapsed.as_secs_f64();
+    let written = if png_only {
+        png_path.display().to_string()
+    } else {
+        format!("{}, {}", output.display(), png_path.display())
+    };
+    eprintln!(
+        "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {} NaN/Inf samples dropped → {written}",
+        result.stats.samples as f64 / secs / 1e6,
+        result.stats.nonfinite
+    );
+    Ok(())
+}
+
+fn cmd_info(path: &Path, defines: &[(String, String)]) -> Result<(), Diagnostic> {
+    let scene = spektral::load_scene(path, defines)?;
+    let world = render::bind(&scene)?;
+    let film = &scene.sensor.film;
+    println!("scene       {}", path.display());
+    println!(
+        "film        {}×{} {:?} {:?}, {:?}",
+        film.width, film.height, film.pixel_format, film.component_format, film.filter
+    );
+    println!(
+        "sampler     {} spp, seed {}",
+        scene.sensor.sampler.sample_count, scene.sensor.sampler.seed
+    );
+    println!("integrator  {:?}", scene.integrator);
+    println!(
+        "shapes      {} ({} primitives, {} triangles)",
+        scene.shapes.len(),
+        world.accel.primitives().len(),
+        world.triangle_count
+    );
+    println!("emitters    {}", world.emitters.len());
+    println!("wavelengths 4 per camera ray, 360–830 nm, all carried (no dispersive materials)");
+    println!("transport   scalar (no polarizing elements)");
+    Ok(())
+}
+
+fn cmd_bench(
+    scene: Option<PathBuf>,
+    spp: u32,
+    repeat: u32,
+    threads: Option<usize>,
+) -> Result<(), Diagnostic> {
+    set_threads(threads);
+    let scene = match &scene {
+        Some(p) => spektral::load_scene(p, &[])?,
+        None => spektral::parse::mitsuba::load_str(
+            include_str!("../scenes/cornell-box.xml"),
+            Path::new("cornell-box.xml (built in)"),
+            &[],
+        )?,
+    };
+    spektral::check_budget(&scene, spp)?;
+    let world = render::bind(&scene)?;
+    let mut times = Vec::new();
+    let mut samples = 0;
+    for i in 0..repeat.max(1) {
+        let r = render::render(
+            &world,
+            &RenderOptions {
+                spp,
+                seed: i as u64,
+                batches: 1,
+                progress: false,
+            },
+        );
+        samples = r.stats.samples;
+        times.push(r.stats.elapsed.as_secs_f64());
+    }
+    times.sort_by(f64::total_cmp);
+    let best = times[0];
+    let median = times[times.len() / 2];
+    println!(
+        "{{\"spp\": {spp}, \"width\": {}, \"height\": {}, \"threads\": {}, \"best_s\": {best:.4}, \"median_s\": {median:.4}, \"samples_per_s\": {:.0}}}",
+        scene.sensor.film.width,
+        scene.sensor.film.height,
+        rayon::current_num_threads(),
+        samples as f64 / best
+    );
+    Ok(())
+}

@@ -1,0 +1,168 @@
+//! The command line as a user meets it: bad input gives one located diagnostic and exit
+//! code 2, and never creates or overwrites an output file.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn spektral() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_spektral"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("cli")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Each bad scene must fail with exit code 2, a file:line:col diagnostic, and leave an
+/// existing output untouched (and create none where there was none).
+#[test]
+fn bad_scenes_give_located_errors_and_touch_no_output() {
+    let cases = [
+        ("malformed_mismatched", "malformed"),
+        ("unknown_plugin", "unknown"),
+        ("unused_property", "unused"),
+        ("missing_mesh", "not found"),
+        ("nan_transform", "finite"),
+        ("negative_radius", "negative"),
+    ];
+    for (case, needle) in cases {
+        let dir = scratch(case);
+        let scene = Path::new("tests/corpus/mitsuba/err").join(format!("{case}.xml"));
+        let good = dir.join("good.exr");
+        std::fs::write(&good, b"a good image").unwrap();
+        let out = spektral()
+            .args(["render"])
+            .arg(&scene)
+            .arg("-o")
+            .arg(&good)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{case}: {stderr}");
+        let location = format!("{}:", scene.display());
+        assert!(
+            stderr.starts_with(&location),
+            "{case}: no file:line:col in {stderr}"
+        );
+        let rest = &stderr[location.len()..];
+        let mut parts = rest.splitn(3, ':');
+        assert!(
+            parts.next().unwrap().parse::<u32>().is_ok()
+                && parts.next().unwrap().parse::<u32>().is_ok(),
+            "{case}: {stderr}"
+        );
+        assert!(
+            stderr.to_lowercase().contains(needle),
+            "{case}: expected '{needle}' in {stderr}"
+        );
+        assert_eq!(
+            stderr.matches("error:").count(),
+            1,
+            "{case}: one diagnostic expected: {stderr}"
+        );
+        assert_eq!(
+            std::fs::read(&good).unwrap(),
+            b"a good image",
+            "{case}: output overwritten"
+        );
+        assert!(!dir.join("good.png").exists(), "{case}: PNG created");
+        let entries = std::fs::read_dir(&dir).unwrap().count();
+        assert_eq!(entries, 1, "{case}: stray files left in the output folder");
+    }
+}
+
+#[test]
+fn absurd_budgets_are_refused_before_rendering() {
+    let dir = scratch("budget");
+    for args in [
+        &["--width", "1000000", "--height", "1000000"][..],
+        &["--spp", "4000000000"][..],
+    ] {
+        let out = spektral()
+            .args(["render", "scenes/cornell-box.xml", "-o"])
+            .arg(dir.join("x.exr"))
+            .args(args)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert!(stderr.contains("outside what spektral renders"), "{stderr}");
+        assert!(!dir.join("x.exr").exists());
+    }
+}
+
+#[test]
+fn render_writes_exr_and_png_with_the_films_channels() {
+    let dir = scratch("render");
+    let out_path = dir.join("cb.exr");
+    let out = spektral()
+        .args([
+            "render",
+            "scenes/cornell-box.xml",
+            "--spp",
+            "2",
+            "--width",
+            "32",
+            "--height",
+            "24",
+            "-o",
+        ])
+        .arg(&out_path)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains("0 NaN/Inf"), "{stderr}");
+    let img = spektral::film::io::read_exr(&out_path).unwrap();
+    assert_eq!((img.width, img.height), (32, 24));
+    let names: Vec<&str> = img.channels.iter().map(|c| c.0.as_str()).collect();
+    assert_eq!(names, ["B", "G", "R"]);
+    let png = image::open(dir.join("cb.png")).unwrap();
+    assert_eq!((png.width(), png.height()), (32, 24));
+}
+
+#[test]
+fn xyz_film_writes_xyz_channels() {
+    let dir = scratch("xyz");
+    let scene = dir.join("xyz.xml");
+    let text = std::fs::read_to_string("scenes/cornell-box.xml").unwrap().replace(
+        r#"<string name="component_format" value="float32"/>"#,
+        r#"<string name="component_format" value="float16"/><string name="pixel_format" value="xyza"/>"#,
+    );
+    std::fs::write(&scene, text).unwrap();
+    let out = spektral()
+        .arg("render")
+        .arg(&scene)
+        .args(["--spp", "1", "--width", "8", "--height", "8"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let img = spektral::film::io::read_exr(&dir.join("xyz.exr")).unwrap();
+    let names: Vec<&str> = img.channels.iter().map(|c| c.0.as_str()).collect();
+    assert_eq!(names, ["A", "X", "Y", "Z"]);
+}
+
+#[test]
+fn bare_render_makes_the_showcase() {
+    let dir = scratch("showcase");
+    let out = spektral()
+        .args(["render", "--spp", "1", "--width", "16", "--height", "16"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(dir.join("showcase.exr").exists() && dir.join("showcase.png").exists());
+}

@@ -1,0 +1,108 @@
+//! Shared helpers for render tests: render a scene in K independent batches and judge it
+//! with the statistics of design.md §5 (crate `spektral::film::stats`).
+#![allow(dead_code)]
+
+use spektral::film::FilmImage;
+use spektral::film::stats::{self, MeanTestReport, ValueTestReport};
+use spektral::ir::PixelFormat;
+use spektral::render::{self, RenderOptions, RenderResult, World};
+use std::path::Path;
+
+/// Independent sub-images per test render (design.md §5 asks for K ≥ 32).
+pub const K: u32 = 32;
+
+pub fn load_xml(xml: &str) -> spektral::ir::Scene {
+    spektral::parse::mitsuba::load_str(xml, Path::new("inline-test.xml"), &[])
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+pub fn render_scene(scene: &spektral::ir::Scene, spp: u32, seed: u64) -> (World, RenderResult) {
+    let world = render::bind(scene).unwrap_or_else(|e| panic!("{e}"));
+    let result = render::render(
+        &world,
+        &RenderOptions {
+            spp,
+            seed,
+            batches: K,
+            progress: false,
+        },
+    );
+    (world, result)
+}
+
+/// Linear sRGB mean and variance of the mean, flattened as [pixel][channel].
+pub fn rgb_planes(img: &FilmImage) -> (Vec<f64>, Vec<f64>) {
+    let (_, mean) = img.develop(PixelFormat::Rgb);
+    let (_, var) = img.develop_variance(PixelFormat::Rgb);
+    (
+        mean.iter().flatten().map(|&v| v as f64).collect(),
+        var.iter().flatten().map(|&v| v as f64).collect(),
+    )
+}
+
+/// Per channel: the render's image mean and its standard error from the batch means.
+pub fn image_mean_rgb(img: &FilmImage) -> [(f64, f64); 3] {
+    let per_batch = img.batch_image_means(PixelFormat::Rgb);
+    std::array::from_fn(|c| {
+        stats::mean_and_standard_error(&per_batch.iter().map(|m| m[c] as f64).collect::<Vec<_>>())
+    })
+}
+
+/// Every value of the image against a constant expected colour (a closed form, no variance).
+pub fn value_test_against_constant(img: &FilmImage, expected: [f64; 3]) -> ValueTestReport {
+    let (mean, var) = rgb_planes(img);
+    let b: Vec<f64> = (0..mean.len()).map(|i| expected[i % 3]).collect();
+    let zero = vec![0.0; mean.len()];
+    stats::value_test(&mean, &var, Some(img.batches), &b, &zero, None)
+}
+
+/// Image-mean test of each channel against a constant (4 standard errors).
+pub fn mean_test_against_constant(img: &FilmImage, expected: [f64; 3]) -> [MeanTestReport; 3] {
+    let m = image_mean_rgb(img);
+    std::array::from_fn(|c| stats::mean_test(m[c].0, m[c].1, expected[c], 0.0, 4.0))
+}
+
+/// Asserts both tests pass, printing the numbers either way (shown with --nocapture).
+pub fn assert_matches_constant(name: &str, img: &FilmImage, expected: [f64; 3]) {
+    let v = value_test_against_constant(img, expected);
+    let m = mean_test_against_constant(img, expected);
+    eprintln!(
+        "{name}: value test rejected {} of {} (allowed {}); means {:?} vs {expected:?}, sigmas {:?}",
+        v.rejected,
+        v.n,
+        v.allowed,
+        m.each_ref().map(|r| r.mean_a),
+        m.each_ref().map(|r| r.sigmas)
+    );
+    assert!(
+        v.passed,
+        "{name}: per-value test rejected {} of {} values (allowed {})",
+        v.rejected, v.n, v.allowed
+    );
+    for (c, r) in m.iter().enumerate() {
+        assert!(
+            r.passed,
+            "{name}: channel {c} image mean {} vs expected {} is {:.2} standard errors off",
+            r.mean_a, r.mean_b, r.sigmas
+        );
+    }
+}
+
+/// The exact expectation of the film's sRGB for a spectrum, by quadrature of the
+/// piecewise-linear CIE table (what the four-wavelength estimator converges to).
+pub fn expected_srgb(spectrum: impl Fn(f32) -> f32) -> [f64; 3] {
+    use spektral::spectral::{cie, color};
+    let n = 47_000;
+    let dl = 470.0 / n as f64;
+    let mut xyz = [0.0f64; 3];
+    for i in 0..n {
+        let l = 360.0 + (i as f64 + 0.5) * dl;
+        let c = cie::cmf(l as f32);
+        let s = spectrum(l as f32) as f64;
+        for k in 0..3 {
+            xyz[k] += c[k] as f64 * s * dl;
+        }
+    }
+    let xyz = xyz.map(|v| (v / cie::CIE_Y_INTEGRAL as f64) as f32);
+    color::xyz_to_linear_srgb(xyz).map(|v| v as f64)
+}
