@@ -32,6 +32,20 @@ enum Command {
         #[arg(short = 'D', value_name = "KEY=VALUE", value_parser = parse_define)]
         define: Vec<(String, String)>,
     },
+    /// Compare two EXR images: relMSE, MAE and bias per channel; with both variances, the
+    /// per-value test with Šidák correction (design notes §5).
+    Compare {
+        a: PathBuf,
+        b: PathBuf,
+        /// Variance of the mean of A (an EXR like `spektral render --variance` writes).
+        #[arg(long)]
+        var_a: Option<PathBuf>,
+        #[arg(long)]
+        var_b: Option<PathBuf>,
+        /// Write a false-colour map of the relative error (PNG).
+        #[arg(long, value_name = "ERR.png")]
+        map: Option<PathBuf>,
+    },
     /// Measure rendering throughput on a scene (default: the built-in Cornell box), in samples per second.
     Bench {
         /// Scene to render (default: scenes/cornell-box.xml built into the binary).
@@ -97,6 +111,13 @@ fn main() -> ExitCode {
             _ => unreachable!("`render` parses as the render command"),
         },
         Some(Command::Info { scene, define }) => cmd_info(&scene, &define),
+        Some(Command::Compare {
+            a,
+            b,
+            var_a,
+            var_b,
+            map,
+        }) => cmd_compare(&a, &b, var_a.as_deref(), var_b.as_deref(), map.as_deref()),
         Some(Command::Bench {
             scene,
             spp,
@@ -226,6 +247,23 @@ fn cmd_info(path: &Path, defines: &[(String, String)]) -> Result<(), Diagnostic>
     println!("emitters    {}", world.emitters.len());
     println!("wavelengths 4 per camera ray, 360–830 nm, all carried (no dispersive materials)");
     println!("transport   scalar (no polarizing elements)");
+    Ok(())
+}
+
+fn cmd_compare(
+    a: &Path,
+    b: &Path,
+    var_a: Option<&Path>,
+    var_b: Option<&Path>,
+    map: Option<&Path>,
+) -> Result<(), Diagnostic> {
+    let report =
+        spektral::film::compare::compare_files(a, b, var_a, var_b).map_err(Diagnostic::new)?;
+    print!("{}", report.to_text());
+    if let Some(map) = map {
+        spektral::film::compare::error_map(a, b, map).map_err(Diagnostic::new)?;
+        println!("error map → {}", map.display());
+    }
     Ok(())
 }
 

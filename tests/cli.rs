@@ -166,3 +166,100 @@ fn bare_render_makes_the_showcase() {
     );
     assert!(dir.join("showcase.exr").exists() && dir.join("showcase.png").exists());
 }
+
+#[test]
+fn compare_reports_and_rejects_bad_input() {
+    let dir = scratch("compare");
+    let a = dir.join("a.exr");
+    let small = dir.join("small.exr");
+    let render = |out: &Path, w: &str| {
+        let o = spektral()
+            .args([
+                "render",
+                "scenes/cornell-box.xml",
+                "--spp",
+                "2",
+                "--width",
+                w,
+                "--height",
+                w,
+                "--variance",
+            ])
+            .arg(out.with_extension("var.exr"))
+            .arg("-o")
+            .arg(out)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    render(&a, "16");
+    render(&small, "8");
+    let ok = spektral()
+        .arg("compare")
+        .arg(&a)
+        .arg(&a)
+        .arg("--var-a")
+        .arg(a.with_extension("var.exr"))
+        .arg("--var-b")
+        .arg(a.with_extension("var.exr"))
+        .arg("--map")
+        .arg(dir.join("err.png"))
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&ok.stdout);
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    assert!(
+        text.contains("relMSE 0.0000e0") && text.contains("PASS"),
+        "{text}"
+    );
+    assert!(dir.join("err.png").exists());
+    let fails = [
+        (vec![a.clone(), dir.join("missing.exr")], "does not exist"),
+        (vec![a.clone(), small.clone()], "16×16 but image B is 8×8"),
+        (
+            vec![a.clone(), dir.join("small.png")],
+            "not an OpenEXR file",
+        ),
+    ];
+    for (args, needle) in fails {
+        let o = spektral().arg("compare").args(&args).output().unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{stderr}");
+        assert!(stderr.contains(needle), "expected '{needle}' in {stderr}");
+    }
+    // Different channels: an XYZ image against an RGB one.
+    let xyz_scene = dir.join("xyz.xml");
+    std::fs::write(
+        &xyz_scene,
+        std::fs::read_to_string("scenes/cornell-box.xml")
+            .unwrap()
+            .replace(
+                r#"<string name="component_format" value="float32"/>"#,
+                r#"<string name="pixel_format" value="xyz"/>"#,
+            ),
+    )
+    .unwrap();
+    let xyz = dir.join("xyz.exr");
+    assert!(
+        spektral()
+            .arg("render")
+            .arg(&xyz_scene)
+            .args(["--spp", "1", "--width", "16", "--height", "16", "-o"])
+            .arg(&xyz)
+            .status()
+            .unwrap()
+            .success()
+    );
+    let o = spektral()
+        .arg("compare")
+        .arg(&a)
+        .arg(&xyz)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("channels"));
+}

@@ -3,6 +3,7 @@
 //! pixel). A render is K independent batches; the film keeps their mean and the per-pixel
 //! variance of that mean, which the statistical image tests need.
 
+pub mod compare;
 mod filter;
 pub mod io;
 pub mod stats;
