@@ -46,6 +46,17 @@ enum Command {
         #[arg(long, value_name = "ERR.png")]
         map: Option<PathBuf>,
     },
+    /// Look up a catalogue glass: nd, Vd, n at the F, d and C lines, valid range.
+    Glass {
+        /// Glass name, e.g. N-BK7 (the built-in Schott catalogue); `--list` lists them all.
+        name: Option<String>,
+        /// Draw n(λ) over 360–830 nm as an SVG plot.
+        #[arg(long, value_name = "n.svg")]
+        plot: Option<PathBuf>,
+        /// List every glass in the catalogue.
+        #[arg(long)]
+        list: bool,
+    },
     /// Measure rendering throughput on a scene (default: the built-in Cornell box), in samples per second.
     Bench {
         /// Scene to render (default: scenes/cornell-box.xml built into the binary).
@@ -118,6 +129,9 @@ fn main() -> ExitCode {
             var_b,
             map,
         }) => cmd_compare(&a, &b, var_a.as_deref(), var_b.as_deref(), map.as_deref()),
+        Some(Command::Glass { name, plot, list }) => {
+            cmd_glass(name.as_deref(), plot.as_deref(), list)
+        }
         Some(Command::Bench {
             scene,
             spp,
@@ -245,8 +259,44 @@ fn cmd_info(path: &Path, defines: &[(String, String)]) -> Result<(), Diagnostic>
         world.triangle_count
     );
     println!("emitters    {}", world.emitters.len());
-    println!("wavelengths 4 per camera ray, 360–830 nm, all carried (no dispersive materials)");
+    let dispersive = world
+        .shape_bsdf
+        .iter()
+        .filter(|b| b.is_dispersive())
+        .count();
+    if dispersive > 0 {
+        println!(
+            "wavelengths 4 per camera ray, 360–830 nm; {dispersive} dispersive material(s): secondary wavelengths are terminated at the first dispersive interface"
+        );
+    } else {
+        println!("wavelengths 4 per camera ray, 360–830 nm, all carried (no dispersive materials)");
+    }
     println!("transport   scalar (no polarizing elements)");
+    Ok(())
+}
+
+fn cmd_glass(name: Option<&str>, plot: Option<&Path>, list: bool) -> Result<(), Diagnostic> {
+    use spektral::spectral::glass;
+    if list || name.is_none() {
+        for n in glass::schott_names() {
+            println!("{n}");
+        }
+        return Ok(());
+    }
+    let name = name.unwrap_or_default();
+    let g = glass::schott(name).ok_or_else(|| {
+        Diagnostic::new(format!("no glass named '{name}' in the Schott catalogue"))
+            .with_hint("`spektral glass --list` lists the catalogue")
+    })?;
+    println!("{}", glass::describe(&g).trim_end());
+    if let Some(path) = plot {
+        let svg = glass::plot_svg(&g, 360.0, 830.0);
+        let tmp = path.with_extension("svg.tmp");
+        std::fs::write(&tmp, svg)
+            .and_then(|_| std::fs::rename(&tmp, path))
+            .map_err(|e| Diagnostic::new(format!("cannot write '{}': {e}", path.display())))?;
+        println!("plot → {}", path.display());
+    }
     Ok(())
 }
 

@@ -130,8 +130,8 @@ pub enum Bsdf {
         reflectance: SpectrumDesc,
     },
     Dielectric {
-        int_ior: f64,
-        ext_ior: f64,
+        int_ior: Ior,
+        ext_ior: Ior,
         specular_reflectance: SpectrumDesc,
         specular_transmittance: SpectrumDesc,
     },
@@ -145,6 +145,15 @@ pub enum Bsdf {
         front: Box<Bsdf>,
         back: Box<Bsdf>,
     },
+}
+
+/// An index of refraction: a number (Mitsuba's named IORs are resolved to theirs), or a
+/// catalogue glass whose n(λ) makes the material dispersive.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Ior {
+    Value(f64),
+    /// A Schott catalogue glass by its catalogue name, e.g. "N-BK7".
+    Glass(String),
 }
 
 #[derive(Clone, Debug, PartialEq)]

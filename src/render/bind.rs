@@ -8,7 +8,7 @@ use super::emitter::Emitter;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh};
 use crate::ir;
-use crate::spectral::{Spectrum, metals};
+use crate::spectral::{LAMBDA_MAX, LAMBDA_MIN, Spectrum, glass, metals};
 use glam::{Affine3A, DMat4, Mat3, Mat4, Vec2, Vec3};
 
 /// Everything the integrator needs, with no trace of the file it came from.
@@ -334,11 +334,20 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, notes: &mut Vec<String>) -> Result<Bsdf>
             ext_ior,
             specular_reflectance,
             specular_transmittance,
-        } => Bsdf::Dielectric {
-            eta: (*int_ior / *ext_ior) as f32,
-            reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, notes)?,
-            transmittance: bind_spectrum(specular_transmittance, Role::Reflectance, span, notes)?,
-        },
+        } => {
+            let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, notes)?;
+            Bsdf::Dielectric {
+                eta,
+                dispersion,
+                reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, notes)?,
+                transmittance: bind_spectrum(
+                    specular_transmittance,
+                    Role::Reflectance,
+                    span,
+                    notes,
+                )?,
+            }
+        }
         ir::Bsdf::Conductor {
             eta,
             k,
@@ -353,6 +362,47 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, notes: &mut Vec<String>) -> Result<Bsdf>
             back: Box::new(bind_bsdf(back, span, notes)?),
         },
     })
+}
+
+/// The relative index int/ext: a constant, or (when either side is a catalogue glass) a
+/// 1 nm table of n_int(λ)/n_ext(λ) over 360–830 nm, which makes the interface dispersive.
+fn bind_eta(
+    int: &ir::Ior,
+    ext: &ir::Ior,
+    span: &Span,
+    notes: &mut Vec<String>,
+) -> Result<(f32, Option<Spectrum>)> {
+    let curve = |ior: &ir::Ior, notes: &mut Vec<String>| -> Result<Box<dyn Fn(f64) -> f64>> {
+        match ior {
+            ir::Ior::Value(v) => {
+                let v = *v;
+                Ok(Box::new(move |_| v))
+            }
+            ir::Ior::Glass(name) => {
+                let g = glass::schott(name)
+                    .ok_or_else(|| Diagnostic::at(span, format!("unknown glass '{name}'")))?;
+                if g.extends_range(LAMBDA_MIN as f64, LAMBDA_MAX as f64) {
+                    let note = format!(
+                        "glass {} is specified over {:.0}–{:.0} nm: extended by its nearest value to 360–830 nm",
+                        g.name, g.range_nm.0, g.range_nm.1
+                    );
+                    if !notes.contains(&note) {
+                        notes.push(note);
+                    }
+                }
+                Ok(Box::new(move |l| g.n(l)))
+            }
+        }
+    };
+    let (n_int, n_ext) = (curve(int, notes)?, curve(ext, notes)?);
+    let ratio = |l: f64| (n_int(l) / n_ext(l)) as f32;
+    if matches!((int, ext), (ir::Ior::Value(_), ir::Ior::Value(_))) {
+        return Ok((ratio(550.0), None));
+    }
+    let lambdas: Vec<f32> = (360..=830).map(|l| l as f32).collect();
+    let values: Vec<f32> = lambdas.iter().map(|&l| ratio(l as f64)).collect();
+    let table = Spectrum::pointwise(lambdas, values).map_err(|e| Diagnostic::at(span, e))?;
+    Ok((ratio(587.5618), Some(table)))
 }
 
 fn bind_spectrum(

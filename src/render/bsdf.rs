@@ -11,9 +11,11 @@ use glam::{Vec2, Vec3};
 pub enum Bsdf {
     /// Lambertian, one-sided.
     Diffuse { reflectance: Spectrum },
-    /// Smooth dielectric interface; `eta` = interior / exterior index.
+    /// Smooth dielectric interface; `eta` = interior / exterior index. With `dispersion`
+    /// (η as a function of λ), the first interaction keeps only the hero wavelength.
     Dielectric {
         eta: f32,
+        dispersion: Option<Spectrum>,
         reflectance: Spectrum,
         transmittance: Spectrum,
     },
@@ -82,7 +84,18 @@ impl Bsdf {
         }
     }
 
-    pub fn sample(&self, wi: Vec3, u1: f32, u2: Vec2, wl: &Wavelengths) -> Option<BsdfSample> {
+    /// True when the outcome depends on the wavelength (a dispersive interface).
+    pub fn is_dispersive(&self) -> bool {
+        match self {
+            Bsdf::Dielectric { dispersion, .. } => dispersion.is_some(),
+            Bsdf::TwoSided { front, back } => front.is_dispersive() || back.is_dispersive(),
+            _ => false,
+        }
+    }
+
+    /// Samples an outgoing direction. A dispersive interface terminates the secondary
+    /// wavelengths of `wl` (pbrt-v4's scheme): one refracted direction serves one λ.
+    pub fn sample(&self, wi: Vec3, u1: f32, u2: Vec2, wl: &mut Wavelengths) -> Option<BsdfSample> {
         match self {
             Bsdf::Diffuse { reflectance } => {
                 if wi.z <= 0.0 {
@@ -103,10 +116,18 @@ impl Bsdf {
             }
             Bsdf::Dielectric {
                 eta,
+                dispersion,
                 reflectance,
                 transmittance,
             } => {
-                let f = fresnel_dielectric(wi.z, *eta);
+                let eta = match dispersion {
+                    Some(curve) => {
+                        wl.terminate_secondary();
+                        curve.eval_at(wl.lambda[0])
+                    }
+                    None => *eta,
+                };
+                let f = fresnel_dielectric(wi.z, eta);
                 if u1 <= f.reflectance {
                     let wo = Vec3::new(-wi.x, -wi.y, wi.z);
                     Some(BsdfSample {
@@ -190,13 +211,13 @@ mod tests {
             reflectance: Spectrum::constant(0.7),
         };
         let wi = Vec3::new(0.3, 0.1, 0.9).normalize();
-        let s = b.sample(wi, 0.5, Vec2::new(0.3, 0.8), &wl()).unwrap();
+        let s = b.sample(wi, 0.5, Vec2::new(0.3, 0.8), &mut wl()).unwrap();
         let f = b.eval(wi, s.wo, &wl());
         let pdf = b.pdf(wi, s.wo);
         assert!((f.0[0] / pdf - s.weight.0[0]).abs() < 1e-5);
         assert!((s.weight.0[0] - 0.7).abs() < 1e-6);
         // One-sided: nothing from below.
-        assert!(b.sample(-wi, 0.5, Vec2::new(0.3, 0.8), &wl()).is_none());
+        assert!(b.sample(-wi, 0.5, Vec2::new(0.3, 0.8), &mut wl()).is_none());
     }
 
     #[test]
@@ -209,7 +230,7 @@ mod tests {
             back: Box::new(d),
         };
         let wi = Vec3::new(0.0, 0.0, -1.0);
-        let s = b.sample(wi, 0.5, Vec2::new(0.3, 0.8), &wl()).unwrap();
+        let s = b.sample(wi, 0.5, Vec2::new(0.3, 0.8), &mut wl()).unwrap();
         assert!(s.wo.z < 0.0);
         assert!(b.eval(wi, s.wo, &wl()).0[0] > 0.0);
     }
@@ -218,11 +239,17 @@ mod tests {
     fn dielectric_refraction_obeys_snell() {
         let b = Bsdf::Dielectric {
             eta: 1.5,
+            dispersion: None,
             reflectance: Spectrum::constant(1.0),
             transmittance: Spectrum::constant(1.0),
         };
         let wi = Vec3::new(0.6, 0.0, 0.8);
-        let s = b.sample(wi, 0.999, Vec2::ZERO, &wl()).unwrap();
+        let mut w = wl();
+        let s = b.sample(wi, 0.999, Vec2::ZERO, &mut w).unwrap();
+        assert!(
+            !w.secondary_terminated(),
+            "a constant IOR keeps all four wavelengths"
+        );
         assert!(s.wo.z < 0.0);
         let sin_i = 0.6f32;
         let sin_t = (s.wo.x * s.wo.x + s.wo.y * s.wo.y).sqrt();
@@ -230,7 +257,24 @@ mod tests {
         assert!((s.eta - 1.5).abs() < 1e-6);
         // From inside at a steep angle: total internal reflection, always.
         let inside = Vec3::new(0.9, 0.0, -(1.0f32 - 0.81).sqrt());
-        let s = b.sample(inside, 0.999, Vec2::ZERO, &wl()).unwrap();
+        let s = b.sample(inside, 0.999, Vec2::ZERO, &mut wl()).unwrap();
         assert!(s.wo.z < 0.0 && (s.pdf - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn dispersive_dielectric_keeps_only_the_hero() {
+        let curve = Spectrum::pointwise(vec![360.0, 830.0], vec![1.6, 1.4]).unwrap();
+        let b = Bsdf::Dielectric {
+            eta: 1.5,
+            dispersion: Some(curve.clone()),
+            reflectance: Spectrum::constant(1.0),
+            transmittance: Spectrum::constant(1.0),
+        };
+        let mut w = wl();
+        let wi = Vec3::new(0.6, 0.0, 0.8);
+        let s = b.sample(wi, 0.999, Vec2::ZERO, &mut w).unwrap();
+        assert!(w.secondary_terminated());
+        let sin_t = (s.wo.x * s.wo.x + s.wo.y * s.wo.y).sqrt();
+        assert!((0.6 - curve.eval_at(w.lambda[0]) * sin_t).abs() < 1e-5);
     }
 }

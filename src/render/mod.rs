@@ -96,9 +96,9 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
                         for s in s0..s1 {
                             let mut rng = SampleStream::new(opts.seed, pixel_index, s as u64);
                             let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
-                            let wl = Wavelengths::sample_visible(rng.next_1d());
+                            let mut wl = Wavelengths::sample_visible(rng.next_1d());
                             let ray = world.camera.generate_ray(pos);
-                            let (l, alpha) = path::li(world, &settings, ray, &wl, &mut rng);
+                            let (l, alpha) = path::li(world, &settings, ray, &mut wl, &mut rng);
                             let xyz = cie::spectrum_to_xyz(l, &wl);
                             if xyz.iter().all(|v| v.is_finite()) {
                                 block.splat(&filter, pos.x, pos.y, xyz, alpha);

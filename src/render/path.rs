@@ -26,11 +26,14 @@ fn power_heuristic(a: f32, b: f32) -> f32 {
 
 /// Radiance arriving along `ray` at the four wavelengths, and alpha (did the camera ray
 /// hit anything).
+///
+/// A dispersive interface may terminate the secondary wavelengths of `wl`; the caller must
+/// weight the result with `wl` as it is afterwards.
 pub fn li(
     world: &World,
     settings: &PathSettings,
     mut ray: Ray,
-    wl: &Wavelengths,
+    wl: &mut Wavelengths,
     rng: &mut SampleStream,
 ) -> (SampledSpectrum, f32) {
     let n_emitters = world.emitters.len();
@@ -55,7 +58,7 @@ pub fn li(
             // Escaped: infinite emitters.
             if visible_emitters {
                 for e in world.emitters.iter().filter(|e| e.is_infinite()) {
-                    let (le, pdf) = e.eval_infinite(wl, select_pdf);
+                    let (le, pdf) = e.eval_infinite(&*wl, select_pdf);
                     let w = if prev_delta {
                         1.0
                     } else {
@@ -81,7 +84,7 @@ pub fn li(
         if let Some(ei) = world.shape_emitter[shape] {
             if visible_emitters {
                 let e = &world.emitters[ei as usize];
-                let le = e.eval_hit(&hit, ray.d, wl);
+                let le = e.eval_hit(&hit, ray.d, &*wl);
                 if !le.is_black() {
                     let w = if prev_delta {
                         1.0
@@ -110,10 +113,11 @@ pub fn li(
             let u_pos = rng.next_2d();
             let idx = ((u_sel * n_emitters as f32) as usize).min(n_emitters - 1);
             let emitter = &world.emitters[idx];
-            if let Some(es) = emitter.sample(world.accel.primitives(), hit.p, u_pos, wl, select_pdf)
+            if let Some(es) =
+                emitter.sample(world.accel.primitives(), hit.p, u_pos, &*wl, select_pdf)
             {
                 let wo = hit.frame.to_local(es.dir);
-                let f = bsdf.eval(wi, wo, wl);
+                let f = bsdf.eval(wi, wo, &*wl);
                 if !f.is_black() {
                     let shadow = if es.infinite {
                         hit.spawn_ray(es.dir)

@@ -11,6 +11,7 @@ pub mod blackbody;
 pub mod cie;
 pub mod color;
 pub mod curve;
+pub mod glass;
 pub mod jakob_hanika;
 pub mod metals;
 

@@ -7,8 +7,8 @@
 use super::xml::{Attr, Document, Node, check_attrs, resolve_file};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{
-    Bsdf, ComponentFormat, Emitter, Film, Filter, Integrator, PixelFormat, Sampler, SamplerKind,
-    Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc,
+    Bsdf, ComponentFormat, Emitter, Film, Filter, Integrator, Ior, PixelFormat, Sampler,
+    SamplerKind, Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc,
 };
 use glam::{DMat3, DMat4, DVec3, DVec4};
 use std::cell::Cell;
@@ -1703,11 +1703,19 @@ fn rfilter(props: &Props, ty: &str) -> Result<Filter> {
     Ok(f)
 }
 
-/// An index of refraction given as a number or one of Mitsuba's names.
-fn ior(props: &Props, name: &str, default: &str) -> Result<f64> {
+/// An index of refraction given as a number, one of Mitsuba's names (a constant, as in
+/// Mitsuba), or a Schott catalogue glass (`N-BK7`, `schott:N-BK7`: dispersive).
+fn ior(props: &Props, name: &str, default: &str) -> Result<Ior> {
     let Some(p) = props.take(name) else {
-        return Ok(named_ior(default).unwrap());
+        return Ok(Ior::Value(named_ior(default).unwrap()));
     };
+    if let Value::Str(s) = &p.value {
+        if named_ior(s).is_none() {
+            if let Some(g) = crate::spectral::glass::schott(s) {
+                return Ok(Ior::Glass(g.name.clone()));
+            }
+        }
+    }
     let v = match &p.value {
         Value::Float(v) => *v,
         Value::Integer(v) => *v as f64,
@@ -1717,7 +1725,7 @@ fn ior(props: &Props, name: &str, default: &str) -> Result<f64> {
                 format!("unknown IOR name \"{s}\" for {} of {}", name, props.what),
             )
             .with_hint(format!(
-                "known names: {}; or give a number with <float>",
+                "known names: {}, or a Schott glass such as N-BK7 (`spektral glass` lists them); or give a number with <float>",
                 NAMED_IORS
                     .iter()
                     .map(|(n, _)| *n)
@@ -1733,7 +1741,7 @@ fn ior(props: &Props, name: &str, default: &str) -> Result<f64> {
             format!("{name} of {} must be > 0, found {v}", props.what),
         ));
     }
-    Ok(v)
+    Ok(Ior::Value(v))
 }
 
 fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
