@@ -193,9 +193,9 @@ pub fn cmf(lambda: f32) -> [f32; 3] {
     }
     let (i, w0, w1) = lerp5(&CMF_Y, CMF_MIN, lambda);
     [
-        w0.mul_add(CMF_X[i], w1 * CMF_X[i + 1]),
-        w0.mul_add(CMF_Y[i], w1 * CMF_Y[i + 1]),
-        w0.mul_add(CMF_Z[i], w1 * CMF_Z[i + 1]),
+        super::fmadd(w0, CMF_X[i], w1 * CMF_X[i + 1]),
+        super::fmadd(w0, CMF_Y[i], w1 * CMF_Y[i + 1]),
+        super::fmadd(w0, CMF_Z[i], w1 * CMF_Z[i + 1]),
     ]
 }
 
@@ -214,7 +214,7 @@ pub fn d65(lambda: f32) -> f32 {
         return 0.0;
     }
     let (i, w0, w1) = lerp5(&D65_TABLE, D65_MIN, lambda);
-    w0.mul_add(D65_TABLE[i], w1 * D65_TABLE[i + 1])
+    super::fmadd(w0, D65_TABLE[i], w1 * D65_TABLE[i + 1])
 }
 
 /// D65 divided by [`D65_NORMALIZATION`] on the 95 nodes of 360..=830 nm, each node divided
@@ -240,7 +240,11 @@ pub fn d65_normalized(lambda: f32) -> f32 {
         return 0.0;
     }
     let (i, w0, w1) = lerp5(&D65_NORMALIZED_TABLE, CMF_MIN, lambda);
-    w0.mul_add(D65_NORMALIZED_TABLE[i], w1 * D65_NORMALIZED_TABLE[i + 1])
+    super::fmadd(
+        w0,
+        D65_NORMALIZED_TABLE[i],
+        w1 * D65_NORMALIZED_TABLE[i + 1],
+    )
 }
 
 /// The film's estimate of XYZ from one spectral sample: the mean over the four
@@ -277,13 +281,27 @@ mod tests {
         }
     }
 
+    /// Bit for bit where the target fuses multiply-adds like Mitsuba; otherwise within one
+    /// ulp (see `fmadd`).
     #[test]
     fn matches_mitsuba_between_nodes_bit_for_bit() {
+        let ulps = |a: f32, b: f32| (a.to_bits() as i64 - b.to_bits() as i64).abs();
+        let allowed = if cfg!(target_feature = "fma") { 0 } else { 1 };
         // mitsuba 3.9.1 scalar_spectral, mi.cie1931_xyz(λ) as float32.
-        assert_eq!(cmf(362.5), [0.00018100001, 5.441e-06, 0.00084605]);
-        assert_eq!(cmf(557.3), [0.54997694, 0.9977, 0.004899001]);
-        assert_eq!(cmf(701.17), [0.010599067, 0.0038275167, 0.0]);
-        assert_eq!(cmf(829.9), [1.2616466e-06, 4.5560375e-07, 0.0]);
+        for (l, want) in [
+            (362.5, [0.00018100001, 5.441e-06, 0.00084605]),
+            (557.3, [0.54997694, 0.9977, 0.004899001]),
+            (701.17, [0.010599067, 0.0038275167, 0.0]),
+            (829.9, [1.2616466e-06, 4.5560375e-07, 0.0]),
+        ] {
+            let got = cmf(l);
+            for c in 0..3 {
+                assert!(
+                    ulps(got[c], want[c]) <= allowed,
+                    "{l} nm: {got:?} vs Mitsuba {want:?}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -236,7 +236,7 @@ impl Spectrum {
                     let t = (lambda - lambda_min) * inv_step;
                     let i = (t.floor().max(0.0) as usize).min(n - 2);
                     let w1 = t - i as f32;
-                    (1.0 - w1).mul_add(values[i], w1 * values[i + 1])
+                    super::fmadd(1.0 - w1, values[i], w1 * values[i + 1])
                 };
                 v * scale
             }
@@ -260,7 +260,7 @@ impl Spectrum {
                     let i = lambdas.partition_point(|&x| x <= lambda).clamp(1, n - 1) - 1;
                     let (x0, x1) = (lambdas[i], lambdas[i + 1]);
                     let w1 = (lambda - x0) / (x1 - x0);
-                    (1.0 - w1).mul_add(values[i], w1 * values[i + 1])
+                    super::fmadd(1.0 - w1, values[i], w1 * values[i + 1])
                 };
                 v * scale
             }

@@ -32,7 +32,7 @@ const COEFF_LIMIT: f64 = 1e5;
 /// Evaluate the sigmoid polynomial at `lambda` nm (no range check).
 #[inline]
 pub fn sigmoid_eval(c: [f32; 3], lambda: f32) -> f32 {
-    let x = c[0].mul_add(lambda, c[1]).mul_add(lambda, c[2]);
+    let x = super::fmadd(super::fmadd(c[0], lambda, c[1]), lambda, c[2]);
     sigmoid(x)
 }
 
@@ -42,8 +42,8 @@ pub fn sigmoid(x: f32) -> f32 {
     if x.is_infinite() {
         return if x > 0.0 { 1.0 } else { 0.0 };
     }
-    let y = 1.0 / x.mul_add(x, 1.0).sqrt();
-    (0.5 * x).mul_add(y, 0.5).max(0.0)
+    let y = 1.0 / super::fmadd(x, x, 1.0).sqrt();
+    super::fmadd(0.5 * x, y, 0.5).max(0.0)
 }
 
 #[inline]
