@@ -76,16 +76,39 @@ fn every_glass_reproduces_its_catalogue_nd() {
 
 #[test]
 fn every_glass_reproduces_its_catalogue_abbe_number() {
-    // Tolerance: V_d is published rounded to 2 decimals (±0.005), n_d to 5 (±5e-6, i.e.
-    // ±5e-6/(n_F − n_C) ≈ ±0.0003 … 0.0008 in V_d), and the Sellmeier law is a least-squares
-    // fit over 0.3–2.5 µm, not an interpolation of the F, d, C indices. Measured worst: see
-    // the eprintln (0.0115 for the 2017 catalogue, N-LASF46B); 0.02 leaves room for a
-    // catalogue update and still catches a swapped F/C line (which flips the sign) or a
-    // wrong line wavelength (586.x nm ≈ 0.05–0.3).
-    let (d, name, count) = worst(|g| g.vd.map(|vd| (g.abbe(), vd)));
-    eprintln!("V_d: worst deviation {d:.4} ({name}) over {count} glasses");
+    // Tolerance, measured: Schott publishes V_d rounded to 2 decimals, and 159 of the 160
+    // glasses with a catalogue V_d reproduce it to within that rounding (|ΔV_d| ≤ 0.005;
+    // the Sellmeier law is what the catalogue V_d was computed from). The one exception is
+    // SF6G05 (radiation-resistant SF6), off by 0.0087: its V_d does not come from its
+    // law. So: half a unit of the last published digit (+1e-4 for float noise) for every
+    // glass, 0.01 for SF6G05. A wrong line wavelength (e.g. sodium D 589.3 nm instead of
+    // helium d) or a swapped F/C line would exceed this by far.
+    const EXCEPTIONS: &[(&str, f64)] = &[("SF6G05", 0.01)];
+    let mut worst = (0.0, String::new());
+    let mut count = 0;
+    for g in schott_catalogue() {
+        let Some(vd) = g.vd else { continue };
+        count += 1;
+        let d = (g.abbe() - vd).abs();
+        let tol = EXCEPTIONS
+            .iter()
+            .find(|e| e.0 == g.name)
+            .map_or(0.005 + 1e-4, |e| e.1);
+        assert!(
+            d <= tol,
+            "{}: V_d {} vs catalogue {vd} (|Δ| {d:.4} > {tol})",
+            g.name,
+            g.abbe()
+        );
+        if d > worst.0 {
+            worst = (d, g.name.clone());
+        }
+    }
+    eprintln!(
+        "V_d: worst deviation {:.4} ({}) over {count} glasses",
+        worst.0, worst.1
+    );
     assert!(count >= 155);
-    assert!(d < 0.02, "worst V_d deviation {d} ({name})");
 }
 
 #[test]
@@ -201,7 +224,7 @@ fn agf_fixture_parses_and_matches_the_csv() {
         }
     }
     eprintln!(
-        "AGF: worst own n_d deviation {:.2e} ({}); {shared} glasses also in the CSV, worst n_d difference {:.2e} ({})",
+        "AGF: worst own n_d deviation {:.2e} ({}); {shared} glasses also in the CSV, worst n_d difference {:.2e} {:?}",
         worst_nd.0, worst_nd.1, worst_cross.0, worst_cross.1
     );
     assert!(worst_nd.0 < 2e-5);
@@ -429,7 +452,11 @@ fn apply(text: &str, m: &Mutation) -> String {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #![proptest_config(ProptestConfig {
+        cases: 2000,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn agf_parser_never_panics(muts in proptest::collection::vec(mutation(), 1..8)) {
