@@ -218,3 +218,148 @@ fn cornell_box_noise_is_within_one_and_a_half_of_mitsubas() {
         "spektral's relMSE is {mean_ratio:.3}× Mitsuba's"
     );
 }
+
+/// Channel planes of an EXR, interleaved in the given channel order.
+fn channels_of(path: &str, names: &[String]) -> Vec<f64> {
+    let img = read_exr(Path::new(path)).unwrap_or_else(|e| panic!("{e}"));
+    let planes: Vec<&[f32]> = names
+        .iter()
+        .map(|n| {
+            img.channel(n)
+                .unwrap_or_else(|| panic!("{path} has no channel {n}"))
+        })
+        .collect();
+    let n = (img.width * img.height) as usize;
+    (0..n)
+        .flat_map(|i| planes.iter().map(move |p| p[i] as f64))
+        .collect()
+}
+
+/// Scenes whose Mitsuba reference is known to be wrong, and what tests them instead.
+const NOT_COMPARED: &[(&str, &str)] = &[(
+    "furnace-sphere",
+    "Mitsuba 3.9.1's sphere MIS pdf is inconsistent with its sampling (renders 2.0177 where the closed form is 2.0): covered by render_closed_form.rs",
+)];
+
+/// Every golden scene: spektral's render, in the film's own channels, passes the
+/// per-value test and the image-mean test against Mitsuba's reference.
+#[test]
+fn every_golden_scene_matches_mitsuba() {
+    let m = manifest();
+    let mut failures = Vec::new();
+    let scenes = m["scenes"].as_object().unwrap();
+    assert!(
+        scenes.len() >= 12,
+        "the golden set has {} scenes",
+        scenes.len()
+    );
+    for (name, entry) in scenes {
+        if let Some((_, why)) = NOT_COMPARED.iter().find(|(n, _)| n == name) {
+            eprintln!("{name}: not compared with Mitsuba ({why})");
+            continue;
+        }
+        check_fresh(&m, name);
+        let names: Vec<String> = entry["channels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_str().unwrap().to_string())
+            .collect();
+        let reference = channels_of(&format!("reference/{name}/mean.exr"), &names);
+        let ref_var = channels_of(&format!("reference/{name}/var.exr"), &names);
+        let k_ref = entry["mean"]["k"].as_u64().unwrap() as u32;
+        let scene = spektral::load_scene(Path::new(entry["scene_file"].as_str().unwrap()), &[])
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let format = scene.sensor.film.pixel_format;
+        let spp = (entry["mean"]["spp_per_subrender"].as_u64().unwrap() as u32 * 2).clamp(64, 256);
+        let (_, r) = render_scene(&scene, spp, 17);
+        let (our_names, ours) = r.image.develop(format);
+        assert_eq!(our_names, names, "{name}: channel order");
+        let (_, var) = r.image.develop_variance(format);
+        let ours: Vec<f64> = ours.iter().flatten().map(|&v| v as f64).collect();
+        let var: Vec<f64> = var.iter().flatten().map(|&v| v as f64).collect();
+        let value = stats::value_test(
+            &ours,
+            &var,
+            Some(r.image.batches),
+            &reference,
+            &ref_var,
+            Some(k_ref),
+        );
+        let batch_means = r.image.batch_image_means(format);
+        let ref_means = entry["mean"]["image_mean"].as_array().unwrap();
+        let ref_se = entry["mean"]["image_mean_stderr"].as_array().unwrap();
+        let mut mean_line = Vec::new();
+        let mut ok = value.passed && r.stats.nonfinite == 0;
+        for c in 0..names.len() {
+            let (mean, se) = stats::mean_and_standard_error(
+                &batch_means.iter().map(|b| b[c] as f64).collect::<Vec<_>>(),
+            );
+            let t = stats::mean_test(
+                mean,
+                se,
+                ref_means[c].as_f64().unwrap(),
+                ref_se[c].as_f64().unwrap(),
+                4.0,
+            );
+            mean_line.push(format!(
+                "{} {:.5} vs {:.5} ({:.1} SE)",
+                names[c], t.mean_a, t.mean_b, t.sigmas
+            ));
+            ok &= t.passed;
+        }
+        eprintln!(
+            "{name}: {spp} spp, rejected {} of {} (allowed {}); {}",
+            value.rejected,
+            value.n,
+            value.allowed,
+            mean_line.join(", ")
+        );
+        if !ok {
+            // The most significant differences, to see what went wrong.
+            let mut worst: Vec<(f64, usize)> = (0..ours.len())
+                .map(|i| {
+                    (
+                        (ours[i] - reference[i]).abs() / (var[i] + ref_var[i]).sqrt(),
+                        i,
+                    )
+                })
+                .collect();
+            worst.sort_by(|a, b| b.0.total_cmp(&a.0));
+            for &(z, i) in worst.iter().take(8) {
+                let (px, c) = (i / names.len(), i % names.len());
+                eprintln!(
+                    "  {} at ({}, {}): ours {:.5} ± {:.2e}, Mitsuba {:.5} ± {:.2e}, z = {z:.1}",
+                    names[c],
+                    px as u32 % r.image.width,
+                    px as u32 / r.image.width,
+                    ours[i],
+                    var[i].sqrt(),
+                    reference[i],
+                    ref_var[i].sqrt()
+                );
+            }
+            if names.len() >= 3 && names[..3] == ["R", "G", "B"] {
+                let rgb = |v: &[f64]| {
+                    v.chunks(names.len())
+                        .flat_map(|c| c[..3].to_vec())
+                        .collect::<Vec<_>>()
+                };
+                let sum_var: Vec<f64> = var.iter().zip(&ref_var).map(|(a, b)| a + b).collect();
+                dump_on_failure(
+                    name,
+                    r.image.width,
+                    r.image.height,
+                    &rgb(&ours),
+                    &rgb(&reference),
+                    &rgb(&sum_var),
+                );
+            }
+            failures.push(name.clone());
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "scenes that do not match Mitsuba: {failures:?}"
+    );
+}

@@ -16,6 +16,11 @@ pub struct ValueTestReport {
 /// Compares estimates `a` and `b` with variances of their means `va`, `vb`, each estimated
 /// from `ka`, `kb` independent sub-images (`None` = known exactly, e.g. a closed form with
 /// zero variance). Uses Welch's t with Satterthwaite's degrees of freedom per value.
+///
+/// Differences below what float32 accumulation resolves are no evidence of bias: each
+/// value's variance gets a floor of (4e-7·max(|a|, |b|))² + (1e-6·mean|b|)², a few ulps of
+/// the value and a millionth of the image's scale. (Without it, pixels that read exactly
+/// 0 or 1 in every batch, with variances near 1e-18, fail on rounding alone.)
 pub fn value_test(
     a: &[f64],
     va: &[f64],
@@ -26,9 +31,16 @@ pub fn value_test(
 ) -> ValueTestReport {
     let n = a.len();
     let alpha = 1.0 - 0.99f64.powf(1.0 / n as f64);
+    let scale = b
+        .iter()
+        .filter(|v| v.is_finite())
+        .map(|v| v.abs())
+        .sum::<f64>()
+        / n.max(1) as f64;
     let mut rejected = 0;
     for i in 0..n {
-        let var = va[i] + vb[i];
+        let resolution = 4e-7 * a[i].abs().max(b[i].abs());
+        let var = va[i] + vb[i] + resolution * resolution + (1e-6 * scale).powi(2);
         let diff = a[i] - b[i];
         let p = if !(diff.is_finite() && var.is_finite()) {
             0.0

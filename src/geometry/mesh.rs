@@ -17,6 +17,27 @@ impl TriMesh {
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }
+
+    /// Smooth normals for a mesh that has none, as Mitsuba computes them on load: each
+    /// face's normal weighted by its angle at the vertex (Thürmer and Wüthrich).
+    pub fn compute_vertex_normals(&mut self) {
+        let mut normals = vec![Vec3::ZERO; self.positions.len()];
+        for t in self.indices.chunks_exact(3) {
+            let p = [0, 1, 2].map(|k| self.positions[t[k] as usize]);
+            let n = (p[1] - p[0]).cross(p[2] - p[0]);
+            if n.length_squared() == 0.0 || !n.is_finite() {
+                continue;
+            }
+            let n = n.normalize();
+            for k in 0..3 {
+                let e1 = (p[(k + 1) % 3] - p[k]).normalize_or_zero();
+                let e2 = (p[(k + 2) % 3] - p[k]).normalize_or_zero();
+                let angle = e1.dot(e2).clamp(-1.0, 1.0).acos();
+                normals[t[k] as usize] += n * angle;
+            }
+        }
+        self.normals = normals.into_iter().map(|n| n.normalize_or_zero()).collect();
+    }
 }
 
 /// Reads an OBJ file; polygons are triangulated, all groups become one mesh.
@@ -111,6 +132,25 @@ pub fn cube() -> TriMesh {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn vertex_normals_of_a_tetrahedron_corner_point_outward() {
+        let mut m = TriMesh {
+            positions: vec![Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z],
+            indices: vec![0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3],
+            ..Default::default()
+        };
+        m.compute_vertex_normals();
+        // The corner at the origin sees three right angles: the normal is the diagonal.
+        assert!(
+            (m.normals[0] - Vec3::splat(-1.0).normalize()).length() < 1e-6,
+            "{:?}",
+            m.normals[0]
+        );
+        for (p, n) in m.positions.iter().zip(&m.normals).skip(1) {
+            assert!(n.dot(*p - Vec3::splat(0.25)) > 0.0);
+        }
+    }
 
     #[test]
     fn cube_faces_wind_outward() {

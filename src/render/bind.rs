@@ -35,8 +35,8 @@ enum Role {
     Reflectance,
     /// Emission: RGB and floats are relative to D65, like Mitsuba's `d65`.
     Emission,
-    /// Unbounded (η, k): scaled sigmoid.
-    Unbounded,
+    /// η and k given as RGB (Mitsuba clamps these to reflectances).
+    ComplexIor,
 }
 
 pub fn bind(scene: &ir::Scene) -> Result<World> {
@@ -81,7 +81,10 @@ pub fn bind(scene: &ir::Scene) -> Result<World> {
                 )
             }
             ir::ShapeKind::Obj { path, face_normals } => {
-                let m = mesh::load_obj(path).map_err(|e| Diagnostic::at(&shape.span, e))?;
+                let mut m = mesh::load_obj(path).map_err(|e| Diagnostic::at(&shape.span, e))?;
+                if m.normals.is_empty() && !*face_normals {
+                    m.compute_vertex_normals();
+                }
                 triangle_count += push_mesh(
                     &mut prims,
                     &m,
@@ -353,8 +356,8 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, notes: &mut Vec<String>) -> Result<Bsdf>
             k,
             specular_reflectance,
         } => Bsdf::Conductor {
-            eta: bind_spectrum(eta, Role::Unbounded, span, notes)?,
-            k: bind_spectrum(k, Role::Unbounded, span, notes)?,
+            eta: bind_spectrum(eta, Role::ComplexIor, span, notes)?,
+            k: bind_spectrum(k, Role::ComplexIor, span, notes)?,
             reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, notes)?,
         },
         ir::Bsdf::TwoSided { front, back } => Bsdf::TwoSided {
@@ -428,7 +431,19 @@ fn bind_spectrum(
                 Spectrum::srgb_reflectance(*rgb)
             }
             Role::Emission => Spectrum::srgb_emitter(*rgb),
-            Role::Unbounded => Spectrum::srgb_unbounded(*rgb),
+            // Mitsuba 3.9 upsamples an RGB η or k like a reflectance, clamped to [0, 1]
+            // (k = 3.9 becomes 1): do the same, so files render alike, and say so.
+            Role::ComplexIor => {
+                if rgb.iter().any(|&c| !(0.0..=1.0).contains(&c)) {
+                    let note = format!(
+                        "{span}: RGB {rgb:?} for a conductor's η or k is clamped to [0, 1], as Mitsuba does; give a <spectrum> for physical values"
+                    );
+                    if !notes.contains(&note) {
+                        notes.push(note);
+                    }
+                }
+                Spectrum::srgb_reflectance(rgb.map(|c| c.clamp(0.0, 1.0)))
+            }
         },
         S::Pointwise {
             wavelengths,
