@@ -1526,7 +1526,9 @@ fn sensor(props: &Props) -> Result<Sensor> {
             ),
         ));
     }
-    let axis = match props.string("fov_axis")? {
+    // Mitsuba reads fov_axis only together with fov: beside focal_length it is unused.
+    let fov_axis = if props.has("fov") { props.string("fov_axis")? } else { None };
+    let axis = match fov_axis {
         None => FovAxis::X,
         Some((s, p)) => match s.to_ascii_lowercase().as_str() {
             "x" => FovAxis::X,
