@@ -201,3 +201,29 @@ fn deterministic_across_thread_counts() {
         spektral::render::render(&world, &spektral::render::RenderOptions { seed: 6, ..opts });
     assert_ne!(a, rgb_planes(&other.image).0);
 }
+
+/// An inline triangle mesh (what POV meshes and tessellated primitives lower to) is a
+/// closed lossless object in the furnace too.
+#[test]
+fn inline_mesh_in_the_white_furnace() {
+    let xml = r#"<scene version="3.0.0">
+        <integrator type="path"/>
+        <sensor type="perspective">
+            <float name="fov" value="40"/>
+            <transform name="to_world"><lookat origin="1, 2, -4" target="0, 0, 0" up="0, 1, 0"/></transform>
+            <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="24"/></film>
+        </sensor>
+        <emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
+        <shape type="cube"><bsdf type="diffuse"><float name="reflectance" value="1"/></bsdf></shape>
+    </scene>"#;
+    let mut scene = load_xml(xml);
+    let cube = spektral::geometry::mesh::cube();
+    scene.shapes[0].kind = spektral::ir::ShapeKind::Mesh(spektral::ir::InlineMesh {
+        positions: cube.positions.iter().map(|p| p.as_dvec3()).collect(),
+        normals: Vec::new(),
+        indices: cube.indices.clone(),
+    });
+    let (world, r) = render_scene(&scene, 64, 9);
+    assert_eq!(world.triangle_count, 12);
+    assert_matches_constant("inline mesh cube", &r.image, expected_srgb(|_| 1.0));
+}

@@ -122,6 +122,17 @@ pub enum ShapeKind {
     Disk,
     /// A Wavefront OBJ mesh, read at bind time.
     Obj { path: PathBuf, face_normals: bool },
+    /// A triangle mesh given inline (POV-Ray's triangle, mesh, mesh2; tessellated
+    /// primitives), in local space. `normals` is empty or one per position.
+    Mesh(InlineMesh),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct InlineMesh {
+    pub positions: Vec<DVec3>,
+    pub normals: Vec<DVec3>,
+    /// Three indices into `positions` per triangle.
+    pub indices: Vec<u32>,
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -80,6 +80,35 @@ pub fn bind(scene: &ir::Scene) -> Result<World> {
                     false,
                 )
             }
+            ir::ShapeKind::Mesh(m) => {
+                if let Some(&bad) = m.indices.iter().find(|&&i| i as usize >= m.positions.len()) {
+                    return Err(Diagnostic::at(
+                        &shape.span,
+                        format!(
+                            "mesh index {bad} is past its {} vertices",
+                            m.positions.len()
+                        ),
+                    ));
+                }
+                if m.positions.iter().chain(&m.normals).any(|p| !p.is_finite()) {
+                    return Err(Diagnostic::at(
+                        &shape.span,
+                        "mesh has a NaN or infinite vertex",
+                    ));
+                }
+                let tri = TriMesh {
+                    positions: m.positions.iter().map(|p| p.as_vec3()).collect(),
+                    normals: if m.normals.len() == m.positions.len() {
+                        m.normals.iter().map(|n| n.as_vec3()).collect()
+                    } else {
+                        Vec::new()
+                    },
+                    uvs: Vec::new(),
+                    indices: m.indices.clone(),
+                };
+                triangle_count +=
+                    push_mesh(&mut prims, &tri, to_world, id, shape.flip_normals, false);
+            }
             ir::ShapeKind::Obj { path, face_normals } => {
                 let mut m = mesh::load_obj(path).map_err(|e| Diagnostic::at(&shape.span, e))?;
                 if m.normals.is_empty() && !*face_normals {

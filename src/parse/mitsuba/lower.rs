@@ -1527,7 +1527,11 @@ fn sensor(props: &Props) -> Result<Sensor> {
         ));
     }
     // Mitsuba reads fov_axis only together with fov: beside focal_length it is unused.
-    let fov_axis = if props.has("fov") { props.string("fov_axis")? } else { None };
+    let fov_axis = if props.has("fov") {
+        props.string("fov_axis")?
+    } else {
+        None
+    };
     let axis = match fov_axis {
         None => FovAxis::X,
         Some((s, p)) => match s.to_ascii_lowercase().as_str() {
