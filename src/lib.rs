@@ -9,6 +9,7 @@ pub mod film;
 pub mod geometry;
 pub mod ir;
 pub mod parse;
+pub mod reference;
 pub mod render;
 pub mod sample;
 pub mod spectral;

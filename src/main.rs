@@ -33,10 +33,15 @@ enum Command {
         define: Vec<(String, String)>,
     },
     /// Compare two EXR images: relMSE, MAE and bias per channel; with both variances, the
-    /// per-value test with Šidák correction (design notes §5).
+    /// per-value test with Šidák correction (design notes §5). With --references DIR, render
+    /// every golden scene of DIR/manifest.json and judge it against Mitsuba's image.
     Compare {
-        a: PathBuf,
-        b: PathBuf,
+        /// Image A (EXR).
+        #[arg(required_unless_present = "references")]
+        a: Option<PathBuf>,
+        /// Image B (EXR), the reference.
+        #[arg(required_unless_present = "references")]
+        b: Option<PathBuf>,
         /// Variance of the mean of A (an EXR like `spektral render --variance` writes).
         #[arg(long)]
         var_a: Option<PathBuf>,
@@ -45,6 +50,15 @@ enum Command {
         /// Write a false-colour map of the relative error (PNG).
         #[arg(long, value_name = "ERR.png")]
         map: Option<PathBuf>,
+        /// Judge spektral against every scene of a reference folder (e.g. reference/).
+        #[arg(long, value_name = "DIR", conflicts_with_all = ["a", "b", "var_a", "var_b", "map"])]
+        references: Option<PathBuf>,
+        /// With --references: write an HTML report (images side by side, error maps, table).
+        #[arg(long, value_name = "DIR")]
+        report: Option<PathBuf>,
+        /// With --references: samples per pixel (default: twice the reference's per-render spp, 64 to 256).
+        #[arg(long)]
+        spp: Option<u32>,
     },
     /// Look up a catalogue glass: nd, Vd, n at the F, d and C lines, valid range.
     Glass {
@@ -123,12 +137,22 @@ fn main() -> ExitCode {
         },
         Some(Command::Info { scene, define }) => cmd_info(&scene, &define),
         Some(Command::Compare {
-            a,
-            b,
+            references: Some(dir),
+            report,
+            spp,
+            ..
+        }) => cmd_compare_references(&dir, report.as_deref(), spp),
+        Some(Command::Compare {
+            a: Some(a),
+            b: Some(b),
             var_a,
             var_b,
             map,
+            ..
         }) => cmd_compare(&a, &b, var_a.as_deref(), var_b.as_deref(), map.as_deref()),
+        Some(Command::Compare { .. }) => Err(Diagnostic::new(
+            "compare needs two images A and B, or --references DIR",
+        )),
         Some(Command::Glass { name, plot, list }) => {
             cmd_glass(name.as_deref(), plot.as_deref(), list)
         }
@@ -313,6 +337,47 @@ fn cmd_compare(
     if let Some(map) = map {
         spektral::film::compare::error_map(a, b, map).map_err(Diagnostic::new)?;
         println!("error map → {}", map.display());
+    }
+    Ok(())
+}
+
+fn cmd_compare_references(
+    dir: &Path,
+    report: Option<&Path>,
+    spp: Option<u32>,
+) -> Result<(), Diagnostic> {
+    use spektral::reference;
+    let manifest = reference::load_manifest(dir).map_err(Diagnostic::new)?;
+    let mut verdicts = Vec::new();
+    let mut skipped = Vec::new();
+    for s in &manifest.scenes {
+        if let Some((_, why)) = reference::NOT_COMPARED.iter().find(|(n, _)| *n == s.name) {
+            println!("{}: not compared ({why})", s.name);
+            skipped.push((s.name.clone(), why.to_string()));
+            continue;
+        }
+        let v = reference::judge(
+            &manifest,
+            s,
+            spp.unwrap_or_else(|| reference::default_spp(s)),
+            17,
+            1.0,
+        )
+        .map_err(Diagnostic::new)?;
+        println!("{}", v.summary());
+        verdicts.push(v);
+    }
+    let passed = verdicts.iter().filter(|v| v.passed()).count();
+    println!("{passed} passed, {} failed", verdicts.len() - passed);
+    if let Some(out) = report {
+        let page = reference::write_report(out, &verdicts, &skipped).map_err(Diagnostic::new)?;
+        println!("report → {}", page.display());
+    }
+    if passed < verdicts.len() {
+        return Err(Diagnostic::new(format!(
+            "{} scene(s) do not match their Mitsuba reference",
+            verdicts.len() - passed
+        )));
     }
     Ok(())
 }

@@ -263,3 +263,16 @@ fn compare_reports_and_rejects_bad_input() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("channels"));
 }
+
+#[test]
+fn compare_references_needs_a_manifest() {
+    let dir = scratch("no-manifest");
+    let o = spektral()
+        .args(["compare", "--references"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("manifest.json"), "{stderr}");
+}
