@@ -5,6 +5,7 @@
 //! tracer) → `film` (XYZ per pixel, variance) → EXR / PNG.
 
 pub mod diag;
+pub mod emit;
 pub mod film;
 pub mod geometry;
 pub mod ir;

@@ -25,6 +25,18 @@ struct Cli {
 enum Command {
     /// Render a scene (or, with no scene, the built-in showcase) to EXR and PNG.
     Render(RenderArgs),
+    /// Translate a scene into another format: Mitsuba 3 XML (.xml), so Mitsuba renders the
+    /// very same scene. Meshes given inline (POV meshes, tessellated primitives) are written
+    /// as OBJ files beside the output.
+    Convert {
+        /// The scene to read (.xml, or .pov where POV support is built in).
+        input: PathBuf,
+        /// The file to write; its extension picks the format.
+        #[arg(short, long)]
+        output: PathBuf,
+        #[arg(short = 'D', value_name = "KEY=VALUE", value_parser = parse_define)]
+        define: Vec<(String, String)>,
+    },
     /// Print what a scene contains and which paths the renderer takes for it.
     Info {
         /// The scene file (Mitsuba 3 XML).
@@ -136,6 +148,11 @@ fn main() -> ExitCode {
             _ => unreachable!("`render` parses as the render command"),
         },
         Some(Command::Info { scene, define }) => cmd_info(&scene, &define),
+        Some(Command::Convert {
+            input,
+            output,
+            define,
+        }) => cmd_convert(&input, &output, &define),
         Some(Command::Compare {
             references: Some(dir),
             report,
@@ -258,6 +275,38 @@ fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {} NaN/Inf samples dropped → {written}",
         result.stats.samples as f64 / secs / 1e6,
         result.stats.nonfinite
+    );
+    Ok(())
+}
+
+fn cmd_convert(
+    input: &Path,
+    output: &Path,
+    defines: &[(String, String)],
+) -> Result<(), Diagnostic> {
+    let ext = output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    if ext.as_deref() != Some("xml") {
+        return Err(Diagnostic::new(format!(
+            "cannot write '{}': spektral convert writes Mitsuba 3 XML (.xml)",
+            output.display()
+        ))
+        .with_hint("writing POV-Ray SDL is not supported yet"));
+    }
+    let scene = spektral::load_scene(input, defines)?;
+    let emitted = spektral::emit::mitsuba::to_mitsuba_xml(&scene, output)?;
+    for note in &emitted.notes {
+        eprintln!("note: {note}");
+    }
+    emitted
+        .write(output)
+        .map_err(|e| Diagnostic::new(format!("cannot write '{}': {e}", output.display())))?;
+    eprintln!(
+        "wrote {} ({} mesh file(s) beside it)",
+        output.display(),
+        emitted.files.len()
     );
     Ok(())
 }

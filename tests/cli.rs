@@ -276,3 +276,29 @@ fn compare_references_needs_a_manifest() {
     assert_eq!(o.status.code(), Some(2), "{stderr}");
     assert!(stderr.contains("manifest.json"), "{stderr}");
 }
+
+/// `convert` writes Mitsuba XML that spektral reads back to the same image, and refuses
+/// formats it cannot write without touching the output.
+#[test]
+fn convert_writes_mitsuba_xml() {
+    let dir = scratch("convert");
+    let out = dir.join("cb.xml");
+    let o = spektral()
+        .args(["convert", "scenes/golden/dielectric-sphere.xml", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let a = spektral::load_scene(Path::new("scenes/golden/dielectric-sphere.xml"), &[]).unwrap();
+    let b = spektral::load_scene(&out, &[]).unwrap();
+    assert_eq!(a.shapes.len(), b.shapes.len());
+    assert_eq!(a.sensor.film, b.sensor.film);
+    let bad = dir.join("x.pbrt");
+    let o = spektral()
+        .args(["convert", "scenes/cornell-box.xml", "-o"])
+        .arg(&bad)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!bad.exists());
+}

@@ -1,6 +1,12 @@
 //! The acceleration structure: obvhs' compressed wide BVH (CWBVH) over every primitive of
 //! the scene, with primitives reordered into the BVH's leaf order so traversal reads them
 //! sequentially.
+//!
+//! obvhs' CWBVH node test clamps the ray's t to ≥ 1e-4, an absolute distance: a Cornell box
+//! scaled by 1e-5 rendered black. So the BVH lives in coordinates divided by `scale`, the
+//! size of the smallest primitive: the clamp then culls only boxes closer than 1e-4 of the
+//! smallest primitive, whatever the scene's units. Primitives are intersected in world
+//! units; only the box tests see the scaled ray.
 
 use super::{Primitive, Ray, SurfaceHit};
 use glam::Vec3A;
@@ -11,20 +17,46 @@ pub struct Accel {
     bvh: Option<CwBvh>,
     /// Primitives in BVH order (`bvh.primitive_indices` already applied).
     prims: Vec<Primitive>,
+    /// World units per BVH unit, and its inverse.
+    scale: f32,
+    inv_scale: f32,
 }
 
 impl Accel {
     pub fn build(prims: Vec<Primitive>) -> Self {
         if prims.is_empty() {
-            return Accel { bvh: None, prims };
+            return Accel {
+                bvh: None,
+                prims,
+                scale: 1.0,
+                inv_scale: 1.0,
+            };
         }
-        let aabbs: Vec<Aabb> = prims
+        let bounds: Vec<_> = prims.iter().map(|p| p.bounds()).collect();
+        let extents: Vec<f32> = bounds
             .iter()
-            .map(|p| {
-                let (lo, hi) = p.bounds();
+            .map(|(lo, hi)| (*hi - *lo).max_element())
+            .collect();
+        let largest = extents
+            .iter()
+            .copied()
+            .fold(0.0f32, f32::max)
+            .max(f32::MIN_POSITIVE);
+        let smallest = extents
+            .iter()
+            .copied()
+            .filter(|&e| e > 0.0)
+            .fold(largest, f32::min);
+        // Keep BVH coordinates within ~1e12 of each other so nothing overflows.
+        let scale = smallest.max(largest * 1e-12);
+        let inv_scale = 1.0 / scale;
+        let aabbs: Vec<Aabb> = bounds
+            .iter()
+            .map(|&(lo, hi)| {
+                let (lo, hi) = (Vec3A::from(lo) * inv_scale, Vec3A::from(hi) * inv_scale);
                 // Pad flat boxes (axis-aligned rectangles) so the slab test sees a volume.
                 let pad = (hi - lo).max_element().max(1e-20) * 1e-6;
-                Aabb::new(Vec3A::from(lo) - pad, Vec3A::from(hi) + pad)
+                Aabb::new(lo - pad, hi + pad)
             })
             .collect();
         let mut build_time = Duration::ZERO;
@@ -41,6 +73,8 @@ impl Accel {
         Accel {
             bvh: Some(bvh),
             prims: ordered,
+            scale,
+            inv_scale,
         }
     }
 
@@ -48,38 +82,46 @@ impl Accel {
         &self.prims
     }
 
+    /// The ray in BVH coordinates.
+    #[inline]
+    fn bvh_ray(&self, ray: &Ray) -> obvhs::ray::Ray {
+        obvhs::ray::Ray::new(
+            Vec3A::from(ray.o) * self.inv_scale,
+            Vec3A::from(ray.d),
+            0.0,
+            ray.tmax * self.inv_scale,
+        )
+    }
+
     /// Closest hit along the ray.
     pub fn intersect(&self, ray: &Ray) -> Option<SurfaceHit> {
         let bvh = self.bvh.as_ref()?;
-        let oray = obvhs::ray::Ray::new(Vec3A::from(ray.o), Vec3A::from(ray.d), 0.0, ray.tmax);
         let mut hit = RayHit::none();
         let mut bary = (0.0f32, 0.0f32);
         let mut best_t = ray.tmax;
         let mut best_prim = u32::MAX;
-        bvh.ray_traverse(oray, &mut hit, |r, id| {
+        bvh.ray_traverse(self.bvh_ray(ray), &mut hit, |_, id| {
             let local = Ray {
                 o: ray.o,
                 d: ray.d,
-                tmax: r.tmax.min(best_t),
+                tmax: best_t,
             };
-            match &self.prims[id] {
+            let t = match &self.prims[id] {
                 Primitive::Triangle(tri) => match tri.intersect_bary(&local) {
                     Some((t, b1, b2)) => {
-                        best_t = t;
-                        best_prim = id as u32;
                         bary = (b1, b2);
                         t
                     }
-                    None => f32::INFINITY,
+                    None => return f32::INFINITY,
                 },
-                Primitive::Patch(p) => {
-                    let t = p.intersect(&local);
-                    if t < local.tmax {
-                        best_t = t;
-                        best_prim = id as u32;
-                    }
-                    t
-                }
+                Primitive::Patch(p) => p.intersect(&local),
+            };
+            if t < best_t {
+                best_t = t;
+                best_prim = id as u32;
+                t * self.inv_scale
+            } else {
+                f32::INFINITY
             }
         });
         if best_prim == u32::MAX {
@@ -100,10 +142,17 @@ impl Accel {
         let Some(bvh) = self.bvh.as_ref() else {
             return true;
         };
-        let oray = obvhs::ray::Ray::new(Vec3A::from(ray.o), Vec3A::from(ray.d), 0.0, ray.tmax);
-        bvh.ray_traverse_miss(oray, |_, id| match &self.prims[id] {
-            Primitive::Triangle(tri) => tri.intersect_bary(ray).map_or(f32::INFINITY, |h| h.0),
-            Primitive::Patch(p) => p.intersect(ray),
+        bvh.ray_traverse_miss(self.bvh_ray(ray), |_, id| {
+            let t = match &self.prims[id] {
+                Primitive::Triangle(tri) => tri.intersect_bary(ray).map_or(f32::INFINITY, |h| h.0),
+                Primitive::Patch(p) => p.intersect(ray),
+            };
+            t * self.inv_scale
         })
+    }
+
+    /// World units per BVH unit (the smallest primitive's size).
+    pub fn scale(&self) -> f32 {
+        self.scale
     }
 }

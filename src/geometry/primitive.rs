@@ -47,6 +47,8 @@ pub struct AffinePatch {
     pub orientation: f32,
     /// Surface area in world space.
     pub area: f32,
+    /// Largest extent of the world-space bounds.
+    pub extent: f32,
 }
 
 impl AffinePatch {
@@ -63,7 +65,7 @@ impl AffinePatch {
                 4.0 * PI * r * r
             }
         };
-        AffinePatch {
+        let mut patch = AffinePatch {
             kind,
             to_world,
             to_local,
@@ -71,7 +73,11 @@ impl AffinePatch {
             shape,
             orientation: if flip { -1.0 } else { 1.0 },
             area,
-        }
+            extent: 0.0,
+        };
+        let (lo, hi) = patch.world_bounds();
+        patch.extent = (hi - lo).max_element();
+        patch
     }
 
     fn local_ray(&self, ray: &Ray) -> (Vec3, Vec3) {
@@ -169,6 +175,7 @@ impl AffinePatch {
             frame: Frame::from_normal(ng),
             uv,
             shape: self.shape,
+            extent: self.extent,
         }
     }
 
@@ -275,6 +282,10 @@ impl Triangle {
         }
         let uv = self.uv[0] * b0 + self.uv[1] * b1 + self.uv[2] * b2;
         let _ = ray;
+        let extent = (self.p[1] - self.p[0])
+            .abs()
+            .max((self.p[2] - self.p[0]).abs())
+            .max_element();
         SurfaceHit {
             t,
             p,
@@ -282,6 +293,7 @@ impl Triangle {
             frame: Frame::from_normal(ns),
             uv,
             shape: self.shape,
+            extent,
         }
     }
 

@@ -40,6 +40,11 @@ enum Role {
 }
 
 pub fn bind(scene: &ir::Scene) -> Result<World> {
+    // The world is bound relative to the camera, in f64 before rounding to f32: a scene
+    // 1e6 units from the origin keeps the precision it has near the camera.
+    affine_of(&scene.sensor.to_world, &scene.sensor.span)?;
+    let camera_origin = scene.sensor.to_world.w_axis.truncate();
+    let recentre = DMat4::from_translation(-camera_origin);
     let mut notes = Vec::new();
     let mut prims = Vec::new();
     let mut shape_bsdf = Vec::new();
@@ -50,7 +55,7 @@ pub fn bind(scene: &ir::Scene) -> Result<World> {
 
     for (index, shape) in scene.shapes.iter().enumerate() {
         let id = index as u32;
-        let to_world = affine_of(&shape.to_world, &shape.span)?;
+        let to_world = affine_of(&(recentre * shape.to_world), &shape.span)?;
         match &shape.kind {
             ir::ShapeKind::Sphere => prims.push(Primitive::Patch(AffinePatch::new(
                 PatchKind::Sphere,
@@ -221,7 +226,7 @@ pub fn bind(scene: &ir::Scene) -> Result<World> {
             } => {
                 let intensity = bind_spectrum(intensity, Role::Emission, span, &mut notes)?;
                 emitters.push(Emitter::Point {
-                    position: position.as_vec3(),
+                    position: (*position - camera_origin).as_vec3(),
                     intensity,
                 });
             }
@@ -242,7 +247,7 @@ pub fn bind(scene: &ir::Scene) -> Result<World> {
     }
 
     let sensor = &scene.sensor;
-    let cam_to_world = affine_of(&sensor.to_world, &sensor.span)?;
+    let cam_to_world = affine_of(&(recentre * sensor.to_world), &sensor.span)?;
     let ir::SensorKind::Perspective { fov_x } = sensor.kind;
     let camera = PerspectiveCamera::new(
         cam_to_world,

@@ -1,0 +1,159 @@
+//! Numerical stress: the same scene scaled by 1e-4 and 1e4, or moved 1e5 and 1e6 units away
+//! from the origin, renders the same image (judged like a reference: per-value and image-mean
+//! tests, design notes §5), and no NaN or Inf reaches the film.
+
+mod common;
+use common::*;
+use glam::{DMat4, DVec3};
+use spektral::film::stats;
+use spektral::ir::{self, Scene};
+
+fn cornell(size: u32) -> Scene {
+    let mut s = load_xml(&std::fs::read_to_string("scenes/cornell-box.xml").unwrap());
+    s.sensor.film.width = size;
+    s.sensor.film.height = size;
+    s
+}
+
+/// Applies `m` to everything placed in the world (shapes, camera, point lights). Emitted
+/// radiance is unchanged, so the image is too (area lights scale with their distances).
+fn transformed(scene: &Scene, m: DMat4) -> Scene {
+    let mut s = scene.clone();
+    for shape in &mut s.shapes {
+        shape.to_world = m * shape.to_world;
+    }
+    s.sensor.to_world = m * s.sensor.to_world;
+    for e in &mut s.emitters {
+        if let ir::Emitter::Point { position, .. } = e {
+            *position = m.transform_point3(*position);
+        }
+    }
+    let scale = m.x_axis.truncate().length();
+    s.sensor.near_clip *= scale;
+    s.sensor.far_clip *= scale;
+    s
+}
+
+fn assert_same_image(name: &str, a: &Scene, b: &Scene, spp: u32) {
+    let (_, ra) = render_scene(a, spp, 21);
+    let (_, rb) = render_scene(b, spp, 22);
+    assert_eq!(ra.stats.nonfinite, 0, "{name}: NaN/Inf in the original");
+    assert_eq!(rb.stats.nonfinite, 0, "{name}: NaN/Inf reached the film");
+    let (ma, va) = rgb_planes(&ra.image);
+    let (mb, vb) = rgb_planes(&rb.image);
+    let v = stats::value_test(&ma, &va, Some(K), &mb, &vb, Some(K));
+    let (ia, ib) = (image_mean_rgb(&ra.image), image_mean_rgb(&rb.image));
+    let means: Vec<stats::MeanTestReport> = (0..3)
+        .map(|c| stats::mean_test(ia[c].0, ia[c].1, ib[c].0, ib[c].1, 4.0))
+        .collect();
+    eprintln!(
+        "{name}: rejected {} of {} (allowed {}); means {:?} vs {:?}",
+        v.rejected,
+        v.n,
+        v.allowed,
+        means.iter().map(|m| m.mean_a).collect::<Vec<_>>(),
+        means.iter().map(|m| m.mean_b).collect::<Vec<_>>()
+    );
+    assert!(
+        v.passed,
+        "{name}: per-value test rejected {} of {}",
+        v.rejected, v.n
+    );
+    for (c, m) in means.iter().enumerate() {
+        assert!(
+            m.passed,
+            "{name}: channel {c} image mean {} vs {} ({:.1} SE)",
+            m.mean_a, m.mean_b, m.sigmas
+        );
+    }
+}
+
+#[test]
+fn scale_invariance() {
+    let base = cornell(48);
+    for s in [1e-4, 1e4] {
+        assert_same_image(
+            &format!("scaled by {s:e}"),
+            &base,
+            &transformed(&base, DMat4::from_scale(DVec3::splat(s))),
+            64,
+        );
+    }
+}
+
+#[test]
+fn translation_invariance() {
+    let base = cornell(48);
+    for d in [1e5, 1e6] {
+        let m = DMat4::from_translation(DVec3::new(d, -0.5 * d, 0.7 * d));
+        assert_same_image(
+            &format!("moved by {d:e}"),
+            &base,
+            &transformed(&base, m),
+            64,
+        );
+    }
+}
+
+/// The test of the test: a 3% darker albedo is caught by the same comparison.
+#[test]
+fn invariance_test_catches_a_three_percent_albedo_change() {
+    let base = cornell(48);
+    let mut darker = base.clone();
+    for shape in &mut darker.shapes {
+        if let Some(ir::Bsdf::Diffuse {
+            reflectance: ir::SpectrumDesc::Rgb(c),
+        }) = &mut shape.bsdf
+        {
+            *c = c.map(|v| v * 0.97);
+        }
+    }
+    // More samples than the invariance tests use: a 3% albedo change moves the image by
+    // about 1%, which 64 spp at 48×48 cannot resolve.
+    let result = std::panic::catch_unwind(|| assert_same_image("3% darker", &base, &darker, 512));
+    assert!(
+        result.is_err(),
+        "a 3% albedo change passed the invariance test"
+    );
+}
+
+/// A camera grazing a huge plane, and a dense glass (total internal reflection), stay free
+/// of NaN and Inf and conserve energy in a white furnace.
+#[test]
+fn grazing_plane_and_dense_glass_have_no_nan() {
+    let xml = r#"<scene version="3.0.0">
+        <integrator type="path"/>
+        <sensor type="perspective">
+            <float name="fov" value="60"/>
+            <transform name="to_world"><lookat origin="0, 1e-3, 0" target="1000, 0, 0" up="0, 1, 0"/></transform>
+            <film type="hdrfilm"><integer name="width" value="32"/><integer name="height" value="32"/></film>
+        </sensor>
+        <emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
+        <shape type="rectangle">
+            <transform name="to_world"><scale value="1e5"/><rotate x="1" angle="-90"/></transform>
+            <bsdf type="twosided"><bsdf type="diffuse"><float name="reflectance" value="1"/></bsdf></bsdf>
+        </shape>
+        <shape type="sphere">
+            <point name="center" x="20" y="1" z="0"/><float name="radius" value="1"/>
+            <bsdf type="dielectric"><float name="int_ior" value="1.9"/></bsdf>
+        </shape>
+    </scene>"#;
+    let (_, r) = render_scene(&load_xml(xml), 64, 3);
+    assert_eq!(r.stats.nonfinite, 0);
+    // A two-sided white plane under a white sky is invisible: every pixel reads the sky.
+    assert_matches_constant("grazing white plane", &r.image, expected_srgb(|_| 1.0));
+}
+
+#[test]
+#[ignore = "diagnostic sweep; run with --ignored --nocapture"]
+fn scale_sweep() {
+    let base = cornell(32);
+    for s in [1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5] {
+        let (_, r) = render_scene(
+            &transformed(&base, DMat4::from_scale(DVec3::splat(s))),
+            32,
+            1,
+        );
+        eprintln!("scale {s:e}: {:?}", image_mean_rgb(&r.image).map(|m| m.0));
+    }
+}
