@@ -24,7 +24,11 @@ fn exact(kind: Filter, x: f64) -> f64 {
         Filter::Tent { radius } => (1.0 - x / radius).max(0.0),
         Filter::Gaussian { stddev, radius } => {
             let alpha = -1.0 / (2.0 * stddev * stddev);
-            if x > radius { 0.0 } else { ((alpha * x * x).exp() - (alpha * radius * radius).exp()).max(0.0) }
+            if x > radius {
+                0.0
+            } else {
+                ((alpha * x * x).exp() - (alpha * radius * radius).exp()).max(0.0)
+            }
         }
     }
 }
@@ -32,10 +36,19 @@ fn exact(kind: Filter, x: f64) -> f64 {
 impl ReconstructionFilter {
     pub fn new(kind: Filter) -> Self {
         let radius = match kind {
-            Filter::Box { radius } | Filter::Tent { radius } | Filter::Gaussian { radius, .. } => radius,
+            Filter::Box { radius } | Filter::Tent { radius } | Filter::Gaussian { radius, .. } => {
+                radius
+            }
         };
-        let table = (0..=TABLE).map(|i| exact(kind, radius * i as f64 / TABLE as f64) as f32).collect();
-        ReconstructionFilter { kind, radius: radius as f32, table, scale: TABLE as f32 / radius as f32 }
+        let table = (0..=TABLE)
+            .map(|i| exact(kind, radius * i as f64 / TABLE as f64) as f32)
+            .collect();
+        ReconstructionFilter {
+            kind,
+            radius: radius as f32,
+            table,
+            scale: TABLE as f32 / radius as f32,
+        }
     }
 
     pub fn radius(&self) -> f32 {
@@ -74,13 +87,26 @@ mod tests {
 
     #[test]
     fn table_matches_the_exact_filters() {
-        for kind in [Filter::Gaussian { stddev: 0.5, radius: 2.0 }, Filter::Tent { radius: 1.0 }, Filter::Gaussian { stddev: 1.0, radius: 4.0 }] {
+        for kind in [
+            Filter::Gaussian {
+                stddev: 0.5,
+                radius: 2.0,
+            },
+            Filter::Tent { radius: 1.0 },
+            Filter::Gaussian {
+                stddev: 1.0,
+                radius: 4.0,
+            },
+        ] {
             let f = ReconstructionFilter::new(kind);
             let r = f.radius() as f64;
             for i in 0..=10_000 {
                 let x = -1.1 * r + 2.2 * r * i as f64 / 10_000.0;
                 let got = f.eval(x as f32) as f64;
-                assert!((got - exact(kind, x.abs())).abs() < 2e-6, "{kind:?} at {x}: {got}");
+                assert!(
+                    (got - exact(kind, x.abs())).abs() < 2e-6,
+                    "{kind:?} at {x}: {got}"
+                );
             }
         }
         let b = ReconstructionFilter::new(Filter::Box { radius: 0.5 });
