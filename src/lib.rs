@@ -8,6 +8,7 @@ pub mod diag;
 pub mod emit;
 pub mod film;
 pub mod geometry;
+pub mod info;
 pub mod ir;
 pub mod parse;
 pub mod reference;
@@ -22,8 +23,9 @@ use std::path::Path;
 pub const SHOWCASE_XML: &str = include_str!("../scenes/showcase.xml");
 
 /// Largest film and sample budget accepted before any allocation (spektral refuses what
-/// cannot fit in memory rather than dying half-way).
-pub const MAX_PIXELS: u64 = 1 << 27;
+/// cannot fit in memory rather than dying half-way): 2^26 pixels (8192×8192) need 8 GiB
+/// of film statistics (`info::FILM_BYTES_PER_PIXEL`).
+pub const MAX_PIXELS: u64 = 1 << 26;
 pub const MAX_SAMPLES: u64 = 1 << 40;
 
 /// Reads a scene file of any supported format, chosen by its extension.

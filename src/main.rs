@@ -314,37 +314,8 @@ fn cmd_convert(
 fn cmd_info(path: &Path, defines: &[(String, String)]) -> Result<(), Diagnostic> {
     let scene = spektral::load_scene(path, defines)?;
     let world = render::bind(&scene)?;
-    let film = &scene.sensor.film;
     println!("scene       {}", path.display());
-    println!(
-        "film        {}×{} {:?} {:?}, {:?}",
-        film.width, film.height, film.pixel_format, film.component_format, film.filter
-    );
-    println!(
-        "sampler     {} spp, seed {}",
-        scene.sensor.sampler.sample_count, scene.sensor.sampler.seed
-    );
-    println!("integrator  {:?}", scene.integrator);
-    println!(
-        "shapes      {} ({} primitives, {} triangles)",
-        scene.shapes.len(),
-        world.accel.primitives().len(),
-        world.triangle_count
-    );
-    println!("emitters    {}", world.emitters.len());
-    let dispersive = world
-        .shape_bsdf
-        .iter()
-        .filter(|b| b.is_dispersive())
-        .count();
-    if dispersive > 0 {
-        println!(
-            "wavelengths 4 per camera ray, 360–830 nm; {dispersive} dispersive material(s): secondary wavelengths are terminated at the first dispersive interface"
-        );
-    } else {
-        println!("wavelengths 4 per camera ray, 360–830 nm, all carried (no dispersive materials)");
-    }
-    println!("transport   scalar (no polarizing elements)");
+    print!("{}", spektral::info::describe(&scene, &world));
     Ok(())
 }
 

@@ -302,3 +302,43 @@ fn convert_writes_mitsuba_xml() {
     assert_eq!(o.status.code(), Some(2));
     assert!(!bad.exists());
 }
+
+#[test]
+fn info_names_features_and_paths() {
+    let o = spektral()
+        .args(["info", "scenes/showcase.xml"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for needle in [
+        "2 sphere",
+        "conductor",
+        "dielectric",
+        "area",
+        "all carried",
+        "scalar spectra",
+        "next-event estimation",
+        "memory",
+    ] {
+        assert!(text.contains(needle), "'{needle}' missing from:\n{text}");
+    }
+    let dir = scratch("info");
+    let glass = dir.join("glass.xml");
+    std::fs::write(
+        &glass,
+        std::fs::read_to_string("scenes/showcase.xml")
+            .unwrap()
+            .replace(
+                r#"<string name="int_ior" value="bk7"/>"#,
+                r#"<string name="int_ior" value="N-BK7"/>"#,
+            ),
+    )
+    .unwrap();
+    let o = spektral().arg("info").arg(&glass).output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("dispersion: yes") && text.contains("only the hero wavelength"),
+        "{text}"
+    );
+}

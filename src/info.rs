@@ -1,0 +1,162 @@
+//! `spektral info`: what a scene uses, and which paths the renderer takes because of it.
+
+use crate::ir::{self, Scene};
+use crate::render::World;
+use crate::render::bsdf::Bsdf;
+use crate::render::emitter::Emitter;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+/// Bytes the film needs per pixel: one batch accumulator (X, Y, Z, A, weight as f32) and
+/// the running mean and M2 of 7 statistics as f64.
+pub const FILM_BYTES_PER_PIXEL: u64 = 5 * 4 + 2 * 7 * 8;
+
+fn count<'a>(items: impl Iterator<Item = &'a str>) -> String {
+    let mut m: BTreeMap<&str, usize> = BTreeMap::new();
+    for i in items {
+        *m.entry(i).or_default() += 1;
+    }
+    if m.is_empty() {
+        return "none".into();
+    }
+    m.iter()
+        .map(|(k, n)| format!("{n} {k}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn bsdf_kind(b: &Bsdf) -> String {
+    match b {
+        Bsdf::Diffuse { .. } => "diffuse".into(),
+        Bsdf::Dielectric {
+            dispersion: Some(_),
+            ..
+        } => "dielectric (dispersive)".into(),
+        Bsdf::Dielectric { .. } => "dielectric".into(),
+        Bsdf::Conductor { .. } => "conductor".into(),
+        Bsdf::TwoSided { front, back } => {
+            let (f, k) = (bsdf_kind(front), bsdf_kind(back));
+            if f == k {
+                format!("twosided {f}")
+            } else {
+                format!("twosided {f}/{k}")
+            }
+        }
+    }
+}
+
+fn human_bytes(b: u64) -> String {
+    let b = b as f64;
+    if b >= 1024.0 * 1024.0 * 1024.0 {
+        format!("{:.1} GiB", b / (1024.0 * 1024.0 * 1024.0))
+    } else if b >= 1024.0 * 1024.0 {
+        format!("{:.1} MiB", b / (1024.0 * 1024.0))
+    } else {
+        format!("{:.1} KiB", b / 1024.0)
+    }
+}
+
+/// The report, one `key  value` line each.
+pub fn describe(scene: &Scene, world: &World) -> String {
+    let mut s = String::new();
+    let film = &scene.sensor.film;
+    let _ = writeln!(
+        s,
+        "film        {}×{}, {:?}, {:?}, {:?}",
+        film.width, film.height, film.pixel_format, film.component_format, film.filter
+    );
+    let _ = writeln!(
+        s,
+        "sampler     independent, {} spp, seed {}",
+        scene.sensor.sampler.sample_count, scene.sensor.sampler.seed
+    );
+    let ir::Integrator::Path {
+        max_depth,
+        rr_depth,
+        hide_emitters,
+    } = scene.integrator;
+    let depth = if max_depth < 0 {
+        "unbounded".to_string()
+    } else {
+        max_depth.to_string()
+    };
+    let _ = writeln!(
+        s,
+        "integrator  path: max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}"
+    );
+    let shape_kinds = scene.shapes.iter().map(|sh| match sh.kind {
+        ir::ShapeKind::Sphere => "sphere",
+        ir::ShapeKind::Rectangle => "rectangle",
+        ir::ShapeKind::Cube => "cube",
+        ir::ShapeKind::Disk => "disk",
+        ir::ShapeKind::Obj { .. } => "obj",
+        ir::ShapeKind::Mesh(_) => "inline mesh",
+    });
+    let _ = writeln!(s, "shapes      {}", count(shape_kinds));
+    let _ = writeln!(
+        s,
+        "geometry    {} primitives ({} triangles) in a BVH",
+        world.accel.primitives().len(),
+        world.triangle_count
+    );
+    let kinds: Vec<String> = world.shape_bsdf.iter().map(bsdf_kind).collect();
+    let _ = writeln!(s, "bsdfs       {}", count(kinds.iter().map(String::as_str)));
+    let emitter_kinds = world.emitters.iter().map(|e| match e {
+        Emitter::Area { .. } => "area",
+        Emitter::Point { .. } => "point",
+        Emitter::Constant { .. } => "constant",
+    });
+    let _ = writeln!(s, "emitters    {}", count(emitter_kinds));
+    let _ = writeln!(s, "textures    none");
+    let dispersive = world
+        .shape_bsdf
+        .iter()
+        .filter(|b| b.is_dispersive())
+        .count();
+    let _ = writeln!(
+        s,
+        "features    dispersion: {}; polarization: no; fluorescence: no",
+        if dispersive > 0 { "yes" } else { "no" }
+    );
+    let _ = writeln!(s, "paths taken:");
+    if dispersive > 0 {
+        let _ = writeln!(
+            s,
+            "  wavelengths  4 per camera ray; at the first dispersive interface only the hero wavelength goes on"
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "  wavelengths  4 per camera ray, all carried to the film (no dispersive material)"
+        );
+    }
+    let _ = writeln!(
+        s,
+        "  transport    scalar spectra (no polarizing element: no Stokes vectors, no Mueller matrices)"
+    );
+    let all_delta = !world.shape_bsdf.is_empty() && world.shape_bsdf.iter().all(|b| b.is_delta());
+    let _ = writeln!(
+        s,
+        "  emitters     {}",
+        if world.emitters.is_empty() {
+            "none: the image is black"
+        } else if all_delta {
+            "no emitter sampling (every surface is a delta BSDF): BSDF sampling only"
+        } else {
+            "next-event estimation + BSDF sampling, power-heuristic MIS (emitters chosen uniformly)"
+        }
+    );
+    let pixels = film.width as u64 * film.height as u64;
+    let prim_bytes = world.accel.primitives().len() as u64
+        * std::mem::size_of::<crate::geometry::Primitive>() as u64;
+    let _ = writeln!(
+        s,
+        "memory      film {} + geometry {} (primitives; the BVH adds about as much)",
+        human_bytes(pixels * FILM_BYTES_PER_PIXEL),
+        human_bytes(prim_bytes)
+    );
+    for note in &world.notes {
+        let _ = writeln!(s, "note        {note}");
+    }
+    s
+}
