@@ -342,3 +342,78 @@ fn info_names_features_and_paths() {
         "{text}"
     );
 }
+
+/// Hostile resource requests and malformed loader input: one diagnostic, exit code 2.
+#[test]
+fn hostile_inputs_are_refused_cleanly() {
+    let dir = scratch("hostile");
+    let bad_obj = dir.join("past_end.obj");
+    std::fs::write(&bad_obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n").unwrap();
+    let nan_obj = dir.join("nan.obj");
+    std::fs::write(&nan_obj, "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let garbage_obj = dir.join("garbage.obj");
+    std::fs::write(&garbage_obj, [0xffu8, 0x00, 0x13, 0x37, b'f', b' ', b'x']).unwrap();
+    let scene_with = |obj: &Path| {
+        let p = dir.join(format!(
+            "{}.xml",
+            obj.file_stem().unwrap().to_string_lossy()
+        ));
+        std::fs::write(
+            &p,
+            format!(r#"<scene version="3.0.0"><shape type="obj"><string name="filename" value="{}"/></shape></scene>"#, obj.display()),
+        )
+        .unwrap();
+        p
+    };
+    let cases: Vec<(Vec<std::ffi::OsString>, &str)> = vec![
+        (
+            vec![
+                "render".into(),
+                "tests/corpus/mitsuba/err/include_cycle.xml".into(),
+            ],
+            "include cycle",
+        ),
+        (
+            vec![
+                "render".into(),
+                "scenes/cornell-box.xml".into(),
+                "-D".into(),
+                "spp=1000000000000".into(),
+            ],
+            "must lie in",
+        ),
+        (
+            vec![
+                "render".into(),
+                "scenes/cornell-box.xml".into(),
+                "--width".into(),
+                "100000".into(),
+                "--height".into(),
+                "100000".into(),
+            ],
+            "outside what spektral renders",
+        ),
+        (vec!["render".into(), scene_with(&bad_obj).into()], "past"),
+        (vec!["render".into(), scene_with(&nan_obj).into()], "NaN"),
+        (
+            vec!["render".into(), scene_with(&garbage_obj).into()],
+            "OBJ",
+        ),
+    ];
+    for (args, needle) in cases {
+        let o = spektral()
+            .args(&args)
+            .arg("-o")
+            .arg(dir.join("out.exr"))
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains(needle),
+            "{args:?}: expected '{needle}' in {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        assert!(!dir.join("out.exr").exists());
+    }
+}
