@@ -157,3 +157,30 @@ fn scale_sweep() {
         eprintln!("scale {s:e}: {:?}", image_mean_rgb(&r.image).map(|m| m.0));
     }
 }
+
+/// A floor 1e4 units wide renders like one 10 units wide where the camera sees it: contact
+/// shadows survive (ray offsets do not grow with the primitive's size). Direct light only
+/// and a view that sees only the middle of the floor, so the extra floor changes nothing.
+#[test]
+fn huge_floor_keeps_contact_shadows() {
+    let scene = |half_size: f64| {
+        load_xml(&format!(
+            r#"<scene version="3.0.0">
+            <integrator type="path"><integer name="max_depth" value="2"/></integrator>
+            <sensor type="perspective"><float name="fov" value="30"/>
+                <transform name="to_world"><lookat origin="0, 4, 2" target="0, 0, 0" up="0, 1, 0"/></transform>
+                <film type="hdrfilm"><integer name="width" value="40"/><integer name="height" value="30"/></film></sensor>
+            <shape type="rectangle">
+                <transform name="to_world"><scale value="{half_size}"/><rotate x="1" angle="-90"/></transform>
+                <bsdf type="diffuse"><float name="reflectance" value="0.7"/></bsdf>
+            </shape>
+            <shape type="sphere"><point name="center" x="0" y="0.5" z="0"/><float name="radius" value="0.5"/></shape>
+            <shape type="rectangle">
+                <transform name="to_world"><scale value="0.5"/><rotate x="1" angle="90"/><translate y="4"/></transform>
+                <emitter type="area"><rgb name="radiance" value="20, 20, 20"/></emitter>
+            </shape>
+        </scene>"#
+        ))
+    };
+    assert_same_image("floor 1e4 vs 10 wide", &scene(5.0), &scene(1e4), 64);
+}

@@ -70,19 +70,17 @@ pub struct SurfaceHit {
     pub frame: Frame,
     pub uv: Vec2,
     pub shape: u32,
-    /// The size of the primitive hit (its largest extent), which bounds, with |p|, the
-    /// rounding error of the hit point.
-    pub extent: f32,
 }
 
 impl SurfaceHit {
     /// An origin for a ray leaving this point in direction `d`, offset along the normal to
-    /// the side `d` leaves on. The offset scales with the numbers the hit was computed
-    /// from (|p| and the primitive's size), not with 1 + |p| as in Mitsuba, so a scene
-    /// scaled by 1e-4 renders like the original.
+    /// the side `d` leaves on. The hit point was computed as o + t·d from numbers no larger
+    /// than |p| + t, so its rounding error, and the offset, scale with that (Mitsuba uses
+    /// 1 + |p|, which is too large for scenes much smaller than a unit): a scene scaled by
+    /// 1e-4 or 1e4 renders like the original, and huge primitives keep contact shadows.
     #[inline]
     pub fn offset_origin(&self, d: Vec3) -> Vec3 {
-        let mag = (self.extent + self.p.abs().max_element()) * RAY_EPSILON;
+        let mag = (self.t + self.p.abs().max_element()) * RAY_EPSILON;
         let side = if d.dot(self.ng) >= 0.0 { 1.0 } else { -1.0 };
         self.p + self.ng * (mag * side)
     }

@@ -47,8 +47,6 @@ pub struct AffinePatch {
     pub orientation: f32,
     /// Surface area in world space.
     pub area: f32,
-    /// Largest extent of the world-space bounds.
-    pub extent: f32,
 }
 
 impl AffinePatch {
@@ -65,7 +63,7 @@ impl AffinePatch {
                 4.0 * PI * r * r
             }
         };
-        let mut patch = AffinePatch {
+        AffinePatch {
             kind,
             to_world,
             to_local,
@@ -73,11 +71,7 @@ impl AffinePatch {
             shape,
             orientation: if flip { -1.0 } else { 1.0 },
             area,
-            extent: 0.0,
-        };
-        let (lo, hi) = patch.world_bounds();
-        patch.extent = (hi - lo).max_element();
-        patch
+        }
     }
 
     fn local_ray(&self, ray: &Ray) -> (Vec3, Vec3) {
@@ -175,7 +169,6 @@ impl AffinePatch {
             frame: Frame::from_normal(ng),
             uv,
             shape: self.shape,
-            extent: self.extent,
         }
     }
 
@@ -268,7 +261,9 @@ impl Triangle {
 
     pub fn surface_hit(&self, ray: &Ray, t: f32, b1: f32, b2: f32) -> SurfaceHit {
         let b0 = 1.0 - b1 - b2;
-        let p = self.p[0] * b0 + self.p[1] * b1 + self.p[2] * b2;
+        // From the ray, not the barycentrics: its error is that of |o| + t, whatever the
+        // triangle's size (a 1e4-unit triangle interpolated near its middle is off by 1e-3).
+        let p = ray.o + ray.d * t;
         let ng = (self.p[1] - self.p[0])
             .cross(self.p[2] - self.p[0])
             .normalize()
@@ -281,11 +276,6 @@ impl Triangle {
             ns = ng;
         }
         let uv = self.uv[0] * b0 + self.uv[1] * b1 + self.uv[2] * b2;
-        let _ = ray;
-        let extent = (self.p[1] - self.p[0])
-            .abs()
-            .max((self.p[2] - self.p[0]).abs())
-            .max_element();
         SurfaceHit {
             t,
             p,
@@ -293,7 +283,6 @@ impl Triangle {
             frame: Frame::from_normal(ns),
             uv,
             shape: self.shape,
-            extent,
         }
     }
 
