@@ -37,6 +37,7 @@ pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<ir::Scene
         .as_deref()
     {
         Some("xml") => parse::mitsuba::load_file(path, defines),
+        Some("pov") => parse::pov::load_file(path, defines),
         _ => Err(
             Diagnostic::new(format!("cannot tell the format of '{}'", path.display()))
                 .with_hint("spektral reads Mitsuba 3 scenes (.xml)"),

@@ -1,3 +1,4 @@
 //! Front ends: scene files → `ir::Scene`. Parsers know syntax and plugin defaults, never colour.
 
 pub mod mitsuba;
+pub mod pov;

@@ -1,0 +1,168 @@
+//! The syntax tree of one POV-Ray file, as `grammar` reads it. It holds syntax only:
+//! identifiers are not resolved and numbers are not evaluated (that is `lower`'s job).
+//!
+//! Positions are [`Pos`]: the number of bytes from the node's first character to the end of
+//! its file's text, so that a parser working on `&str` slices can record them without
+//! knowing the whole text. `lower` turns them into `Span`s.
+
+/// Where a node starts: bytes from there to the end of the file's text.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Pos(pub usize);
+
+impl Pos {
+    pub fn of(rest: &str) -> Pos {
+        Pos(rest.len())
+    }
+    /// The byte offset of this position in `text` (the text it was parsed from).
+    pub fn offset(self, text: &str) -> usize {
+        text.len().saturating_sub(self.0)
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct File {
+    pub items: Vec<Item>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Item {
+    Declare {
+        name: String,
+        local: bool,
+        value: DeclValue,
+        pos: Pos,
+    },
+    Include {
+        file: String,
+        pos: Pos,
+    },
+    /// `#version 3.7;` (accepted, has no effect).
+    Version(Pos),
+    Camera(Block),
+    Background(Block),
+    GlobalSettings(Block),
+    Object(Object),
+    /// A construct outside the subset, skipped over by the parser so that `lower` can
+    /// report it (or, with `skip_unsupported`, warn and go on).
+    Unsupported {
+        what: String,
+        pos: Pos,
+    },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum DeclValue {
+    Object(Object),
+    Texture(Block),
+    Pigment(Block),
+    Finish(Block),
+    Interior(Block),
+    Material(Block),
+    Transform(Block),
+    Camera(Block),
+    Expr(Expr),
+    Unsupported { what: String, pos: Pos },
+}
+
+/// A keyword block such as `finish { ambient 1 diffuse 0 }`: an optional leading value
+/// (an identifier to start from, a colour, a light's position), then properties in order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Block {
+    pub keyword: &'static str,
+    pub pos: Pos,
+    pub base: Option<Expr>,
+    pub props: Vec<Prop>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Prop {
+    pub name: String,
+    pub pos: Pos,
+    pub value: PropValue,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum PropValue {
+    /// A bare keyword (`no_shadow`, `open`, `spotlight`, `metallic` without a number).
+    Flag,
+    Expr(Expr),
+    /// Several expressions (`checker c1, c2`; `reflection { c1, c2 }`).
+    List(Vec<Expr>),
+    Block(Block),
+    /// `transform Name` without braces.
+    Ident(String),
+    Unsupported,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Object {
+    pub kind: ObjectKind,
+    pub pos: Pos,
+    /// Modifiers in the order written: transforms, texture, pigment, finish, ...
+    pub mods: Vec<Prop>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ObjectKind {
+    /// sphere, box, plane, cylinder, cone, torus, disc, triangle, smooth_triangle with their
+    /// comma-separated arguments (their count is checked by `lower`).
+    Primitive { name: &'static str, args: Vec<Expr> },
+    /// `object { Name ... }`
+    Ident(String),
+    /// union and merge (lowered alike).
+    Union { merge: bool, children: Vec<Object> },
+    /// `mesh { triangle {..} smooth_triangle {..} ... }`
+    Mesh(Vec<Object>),
+    Mesh2 {
+        vertices: Vec<Expr>,
+        normals: Vec<Expr>,
+        faces: Vec<Expr>,
+        normal_indices: Vec<Expr>,
+    },
+    /// `light_source { position, colour, modifiers }`; the colour is the first modifier.
+    Light { position: Expr },
+    /// A construct outside the subset (difference, isosurface, ...), skipped.
+    Unsupported(String),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColorKw {
+    /// `color <..>` or `color Name`: up to 5 components r, g, b, filter, transmit.
+    Plain,
+    Rgb,
+    Rgbf,
+    Rgbt,
+    Rgbft,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Expr {
+    pub kind: ExprKind,
+    pub pos: Pos,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExprKind {
+    Num(f64),
+    Vector(Vec<Expr>),
+    Ident(String),
+    Neg(Box<Expr>),
+    Bin(BinOp, Box<Expr>, Box<Expr>),
+    Call(String, Vec<Expr>),
+    /// `.x`, `.y`, `.z`, `.red`, ... of a vector or colour.
+    Dot(Box<Expr>, String),
+    /// `rgb <..>`, `color Red filter 0.5`, ...: components override after the value.
+    Color {
+        kw: ColorKw,
+        value: Option<Box<Expr>>,
+        overrides: Vec<(String, Expr)>,
+    },
+}

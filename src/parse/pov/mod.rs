@@ -1,0 +1,125 @@
+//! POV-Ray scenes (a documented subset of POV-Ray 3.7 SDL, `grammar/pov.ebnf`) → `ir::Scene`.
+//!
+//! Two stages: `grammar` (nom, one function per grammar rule) reads each file into an
+//! `ast::File`; `lower` runs the directives in order (`#declare`, `#local`, `#include`),
+//! evaluates expressions and lowers objects into the IR. Every error is a `Diagnostic` with
+//! file:line:col.
+//!
+//! # Conventions (how POV-Ray's meaning is kept)
+//!
+//! - **Handedness.** POV-Ray is left-handed (+x right, +y up, +z into the screen); the IR is
+//!   right-handed. Everything is first computed in POV coordinates with POV's own formulas,
+//!   then mapped by F = diag(1, 1, −1): points and vectors get their z negated, and an
+//!   object transform M becomes F·M·F (a rotation `rotate <a,b,c>` thus turns into one with
+//!   the x and y angles negated and z kept). Shapes are placed in right-handed space from
+//!   their flipped parameters, so determinants stay positive and normals keep their sense.
+//!   The rendered image is the same as POV-Ray's, not its mirror.
+//! - **Transforms** apply in the order written; `rotate <a,b,c>` is about x, then y, then z
+//!   (degrees); `matrix <a..l>` is row form, x' = a·x + d·y + g·z + j.
+//! - **Camera**: POV's defaults (location 0, direction z, right 1.33·x, up y, sky y); `angle`
+//!   sets |direction| = ½|right| / tan(angle/2); `look_at` rebuilds direction, right =
+//!   normalize(sky × direction)·|right| and up = normalize(direction × right)·|up|; camera
+//!   transforms apply afterwards. The IR sensor gets columns (left, up, dir, origin) with
+//!   left = −right (Mitsuba's +x is the image's left) and `fov_x` = 2·atan(½|right| /
+//!   |direction|). The film is 320 × 240 unless `-D width=W -D height=H` are given; when
+//!   |up|/|right| differs from H/W POV-Ray would stretch the image, spektral keeps square
+//!   pixels and says so in a warning.
+//! - **Lights.** A point `light_source` has no distance falloff in POV-Ray; a physical point
+//!   light falls off as 1/r². spektral picks intensity I = π·c·d² for colour c, where d is
+//!   the distance from the light to the camera's `look_at` point (the camera location when
+//!   there is no look_at). A diffuse surface at distance d then has POV-Ray's brightness
+//!   (POV: pigment·diffuse·c·cosθ; physical: (ρ/π)·I·cosθ/d² with ρ = pigment·diffuse);
+//!   nearer surfaces come out brighter, farther ones dimmer. With `fade_distance` fd and
+//!   `fade_power` p, POV's factor 2/(1 + (d/fd)^p) at the same d multiplies I. `spotlight`
+//!   and `parallel` are parsed and rejected when lowered ("not yet supported").
+//! - **Materials.** Every BSDF is wrapped in `TwoSided` (POV surfaces are two-sided).
+//!   pigment colour c (filter f, transmit t), finish diffuse k (default 0.6):
+//!   1. f + t > 0.5 → `Dielectric` with int_ior = interior ior (default 1.0, POV's),
+//!      ext_ior 1, specular_transmittance c·f/(f+t) + t/(f+t) (filter tints, transmit
+//!      doesn't), specular_reflectance 1;
+//!   2. else a `reflection` r whose largest channel is at least that of c·k → a mirror
+//!      `Conductor` (η 0, k 1) with specular_reflectance r (times c with `metallic`);
+//!   3. else `Diffuse` with reflectance c·k, clamped to ≤ 1 (a warning says so).
+//!
+//!   The parts that the IR cannot hold (a weaker reflection beside a diffuse layer, phong
+//!   and specular highlights, roughness, brilliance, POV's ambient term 0.1, dispersion)
+//!   are dropped with a warning.
+//! - **Emission.** `finish { emission e }` or an explicitly written `ambient a` (times
+//!   global `ambient_light`) > 0 makes the object an area emitter with radiance c·e (c·a).
+//!   POV's default ambient 0.1 is *not* turned into light. Area emitters in the IR are
+//!   one-sided; for open surfaces (disc, plane, triangles, meshes, open cylinders) the faces
+//!   are turned toward the camera location so that they are seen lit as in POV-Ray.
+//! - **Objects without a texture** are black (POV-Ray's default pigment), with a warning.
+//! - **Shapes**: sphere → `Sphere`; box → `Cube` scaled and moved; disc → `Disk` (a disc
+//!   with a hole → an annulus mesh); plane → a `Mesh` disc of radius 1e4 in rings of
+//!   triangles that grow by 1.25 per ring from 1% of the camera–target distance, centred
+//!   where the look_at point projects onto the plane (an approximation of an infinite plane;
+//!   one 1e4 rectangle would lose contact shadows, since the renderer's ray offsets scale
+//!   with a primitive's size); cylinder,
+//!   cone (64 segments, with caps unless `open`), torus (64 × 32) and triangle,
+//!   smooth_triangle, mesh, mesh2 → `Mesh`. union and merge → their members.
+//! - **Checker** pigments are lowered as their first colour (a warning says so).
+//! - **background** is what camera rays see when they miss; the IR has no such thing (a
+//!   constant emitter would also light the scene, which POV's background doesn't), so it is
+//!   left out with a warning unless it is black.
+//! - `global_settings`: assumed_gamma, ambient_light (see Emission), max_trace_level: parsed;
+//!   the path tracer is unbounded (max_depth −1) and includes indirect diffuse light, which
+//!   POV-Ray without radiosity doesn't.
+
+pub mod ast;
+pub mod colors;
+pub mod grammar;
+pub mod lower;
+
+use crate::diag::{Diagnostic, Result};
+use crate::ir::Scene;
+use std::path::Path;
+
+/// Options of the POV front end.
+#[derive(Clone, Debug, Default)]
+pub struct PovOptions {
+    /// Constructs outside the subset (CSG, macros, isosurfaces, fog, ...) become warnings
+    /// and are left out, instead of errors.
+    pub skip_unsupported: bool,
+}
+
+/// A loaded scene and what was approximated or left out on the way.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    pub scene: Scene,
+    /// Located warnings: skipped constructs (with `skip_unsupported`) and approximations.
+    pub warnings: Vec<Diagnostic>,
+}
+
+/// Loads a POV-Ray file. `defines` are `-D name=value`: `width` and `height` set the film
+/// size, every other numeric value is declared as a float (like `#declare name = value;`).
+pub fn load_file(path: &Path, defines: &[(String, String)]) -> Result<Scene> {
+    load_file_with(path, defines, &PovOptions::default()).map(|l| l.scene)
+}
+
+/// Loads a POV-Ray scene from text, as if read from `path` (which locates errors and
+/// `#include`s).
+pub fn load_str(text: &str, path: &Path, defines: &[(String, String)]) -> Result<Scene> {
+    load_str_with(text, path, defines, &PovOptions::default()).map(|l| l.scene)
+}
+
+/// `load_file` with options; also returns the warnings.
+pub fn load_file_with(
+    path: &Path,
+    defines: &[(String, String)],
+    opts: &PovOptions,
+) -> Result<Loaded> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Diagnostic::new(format!("cannot read '{}': {e}", path.display())))?;
+    load_str_with(&text, path, defines, opts)
+}
+
+/// `load_str` with options; also returns the warnings.
+pub fn load_str_with(
+    text: &str,
+    path: &Path,
+    defines: &[(String, String)],
+    opts: &PovOptions,
+) -> Result<Loaded> {
+    lower::lower(text, path, defines, opts)
+}

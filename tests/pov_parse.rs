@@ -1,0 +1,431 @@
+//! Tests of the POV-Ray front end.
+//!
+//! - every `tests/corpus/pov/ok/*.pov` must load; `format!("{:#?}", scene)` must equal the
+//!   snapshot `*.ir.txt` next to it. Meshes with more than 12 vertices (tessellated
+//!   cylinders, planes, ...) are cut to their first 12 vertices and 12 indices in the
+//!   snapshot, and a summary line (vertex and triangle counts, bounds) is added for each;
+//! - every `tests/corpus/pov/err/*.pov` must fail with exactly the text in `*.err.txt`;
+//! - the parser never panics on mutated corpus files (proptest);
+//! - unit tests of expressions, transforms and the camera.
+//!
+//! `UPDATE_SNAPSHOTS=1 cargo test --test pov_parse` (re)writes the expected files. Paths are
+//! relative to the crate root (cargo runs tests there), so snapshots are stable.
+
+use glam::{DMat4, DVec3};
+use proptest::prelude::*;
+use spektral::ir;
+use spektral::parse::pov::lower::{Num, eval_str, pov_matrix, pov_rotate, to_right_handed};
+use spektral::parse::pov::{PovOptions, load_file, load_file_with, load_str};
+use std::fs;
+use std::path::{Path, PathBuf};
+
+const OK_DIR: &str = "tests/corpus/pov/ok";
+const ERR_DIR: &str = "tests/corpus/pov/err";
+const MESH_SHOWN: usize = 12;
+
+fn update() -> bool {
+    std::env::var_os("UPDATE_SNAPSHOTS").is_some_and(|v| v != "0")
+}
+
+fn inputs(dir: &str) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{dir}: {e}"))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "pov"))
+        .collect();
+    v.sort();
+    v
+}
+
+fn check(expected: &Path, got: &str, failures: &mut Vec<String>) {
+    if update() {
+        fs::write(expected, got).unwrap();
+        return;
+    }
+    match fs::read_to_string(expected) {
+        Ok(want) if want == got => {}
+        Ok(want) => failures.push(format!(
+            "{}: output differs\n--- expected\n{want}\n--- got\n{got}\n",
+            expected.display()
+        )),
+        Err(_) => failures.push(format!(
+            "{}: missing (run with UPDATE_SNAPSHOTS=1)\n--- got\n{got}\n",
+            expected.display()
+        )),
+    }
+}
+
+/// The snapshot text: the scene's Debug form with large meshes cut, then their summaries.
+fn snapshot(scene: &ir::Scene) -> String {
+    let mut s = scene.clone();
+    let mut summary = String::new();
+    for (k, shape) in s.shapes.iter_mut().enumerate() {
+        if let ir::ShapeKind::Mesh(m) = &mut shape.kind {
+            if m.positions.len() > MESH_SHOWN {
+                let (lo, hi) = m.positions.iter().fold(
+                    (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+                    |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+                );
+                summary += &format!(
+                    "shape {k}: mesh of {} vertices, {} normals, {} triangles, bounds [{:.6}, {:.6}, {:.6}] .. [{:.6}, {:.6}, {:.6}] (cut to {MESH_SHOWN} in the snapshot)\n",
+                    m.positions.len(),
+                    m.normals.len(),
+                    m.indices.len() / 3,
+                    lo.x,
+                    lo.y,
+                    lo.z,
+                    hi.x,
+                    hi.y,
+                    hi.z
+                );
+                m.positions.truncate(MESH_SHOWN);
+                m.normals.truncate(MESH_SHOWN);
+                m.indices.truncate(MESH_SHOWN);
+            }
+        }
+    }
+    format!("{s:#?}\n{summary}")
+}
+
+#[test]
+fn ok_corpus() {
+    let mut failures = Vec::new();
+    let files = inputs(OK_DIR);
+    assert!(!files.is_empty());
+    for f in files {
+        match load_file(&f, &[]) {
+            Ok(scene) => check(
+                &f.with_extension("ir.txt"),
+                &snapshot(&scene),
+                &mut failures,
+            ),
+            Err(d) => failures.push(format!("{}: should load, failed with\n{d}\n", f.display())),
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn err_corpus() {
+    let mut failures = Vec::new();
+    let files = inputs(ERR_DIR);
+    assert!(!files.is_empty());
+    for f in files {
+        match load_file(&f, &[]) {
+            Ok(_) => failures.push(format!("{}: should fail, loaded", f.display())),
+            Err(d) => check(
+                &f.with_extension("err.txt"),
+                &format!("{d}\n"),
+                &mut failures,
+            ),
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn skip_unsupported_turns_errors_into_warnings() {
+    let opts = PovOptions {
+        skip_unsupported: true,
+    };
+    for name in ["csg-difference", "macro", "spotlight"] {
+        let path = PathBuf::from(format!("{ERR_DIR}/{name}.pov"));
+        let loaded = load_file_with(&path, &[], &opts)
+            .unwrap_or_else(|d| panic!("{name}: should load with skip_unsupported:\n{d}"));
+        assert!(
+            loaded.warnings.iter().any(|w| w.message.contains("not")),
+            "{name}: no warning in {:?}",
+            loaded.warnings
+        );
+    }
+    let loaded = load_file_with(
+        Path::new(&format!("{ERR_DIR}/csg-difference.pov")),
+        &[],
+        &opts,
+    )
+    .unwrap();
+    assert_eq!(
+        loaded.scene.shapes.len(),
+        1,
+        "the difference is left out, the sphere kept"
+    );
+}
+
+// ---- mutation: the parser never panics ------------------------------------------------
+
+fn corpus_texts() -> Vec<(PathBuf, String)> {
+    inputs(OK_DIR)
+        .into_iter()
+        .chain(inputs(ERR_DIR))
+        .map(|p| {
+            let t = fs::read_to_string(&p).unwrap();
+            (p, t)
+        })
+        .collect()
+}
+
+#[derive(Clone, Debug)]
+enum Edit {
+    Flip(usize, u8),
+    Insert(usize, u8),
+    Delete(usize, usize),
+}
+
+fn edit() -> impl Strategy<Value = Edit> {
+    let interesting = prop::sample::select(b"{}<>(),;#\"/*-+.0123456789xyz \n".to_vec());
+    prop_oneof![
+        (any::<usize>(), any::<u8>()).prop_map(|(i, b)| Edit::Flip(i, b)),
+        (any::<usize>(), interesting).prop_map(|(i, b)| Edit::Insert(i, b)),
+        (any::<usize>(), 1usize..8).prop_map(|(i, n)| Edit::Delete(i, n)),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+    #[test]
+    fn parser_never_panics(which in any::<usize>(), edits in prop::collection::vec(edit(), 1..6)) {
+        let texts = corpus_texts();
+        let (path, text) = &texts[which % texts.len()];
+        let mut bytes = text.clone().into_bytes();
+        for e in edits {
+            let n = bytes.len().max(1);
+            match e {
+                Edit::Flip(i, b) => { if !bytes.is_empty() { bytes[i % n] ^= b | 1; } }
+                Edit::Insert(i, b) => bytes.insert(i % (bytes.len() + 1), b),
+                Edit::Delete(i, k) => {
+                    if !bytes.is_empty() {
+                        let s = i % n;
+                        let e = (s + k).min(bytes.len());
+                        bytes.drain(s..e);
+                    }
+                }
+            }
+        }
+        let mutated = String::from_utf8_lossy(&bytes).into_owned();
+        let _ = load_str(&mutated, path, &[]);
+    }
+}
+
+// ---- expressions ----------------------------------------------------------------------
+
+fn f(text: &str) -> f64 {
+    match eval_str(text).unwrap_or_else(|d| panic!("{text}: {d}")) {
+        Num::F(v) => v,
+        v => panic!("{text}: expected a float, got {v:?}"),
+    }
+}
+
+fn v(text: &str) -> Vec<f64> {
+    match eval_str(text).unwrap_or_else(|d| panic!("{text}: {d}")) {
+        Num::V(v) => v,
+        x => panic!("{text}: expected a vector, got {x:?}"),
+    }
+}
+
+#[test]
+fn expressions() {
+    assert_eq!(f("1 + 2 * 3"), 7.0);
+    assert_eq!(f("(1 + 2) * 3"), 9.0);
+    assert_eq!(f("-2 * -3"), 6.0);
+    assert_eq!(f("10 / 4 - 1"), 1.5);
+    assert_eq!(f("sqrt(16) + abs(-1) + pow(2, 3)"), 13.0);
+    assert!((f("sin(pi / 2)") - 1.0).abs() < 1e-12);
+    assert!((f("cos(radians(180))") + 1.0).abs() < 1e-12);
+    assert!((f("degrees(pi)") - 180.0).abs() < 1e-12);
+    assert!((f("tan(pi / 4)") - 1.0).abs() < 1e-12);
+    assert_eq!(f("min(3, 1, 2) + max(3, 1, 2)"), 4.0);
+    assert_eq!(f("1e2 + .5"), 100.5);
+    assert_eq!(v("<1, 2, 3> * 2"), vec![2.0, 4.0, 6.0]);
+    assert_eq!(v("x + y * 2 - z"), vec![1.0, 2.0, -1.0]);
+    // float-to-vector promotion
+    assert_eq!(v("<1, 2, 3> + 1"), vec![2.0, 3.0, 4.0]);
+    assert_eq!(v("2 - <1, 1, 1>"), vec![1.0, 1.0, 1.0]);
+    assert_eq!(f("<4, 5, 6>.y"), 5.0);
+    // colours: rgb pads filter/transmit with 0; a bare float fills all five components
+    assert_eq!(v("rgb <1, 0.5, 0>"), vec![1.0, 0.5, 0.0, 0.0, 0.0]);
+    assert_eq!(v("rgbt <1, 1, 1, 0.5>"), vec![1.0, 1.0, 1.0, 0.0, 0.5]);
+    assert_eq!(v("color 1"), vec![1.0; 5]);
+    assert_eq!(v("color Gray50"), vec![0.5, 0.5, 0.5, 0.0, 0.0]);
+    assert_eq!(v("color red 1 green 0.5"), vec![1.0, 0.5, 0.0, 0.0, 0.0]);
+    assert_eq!(v("White * 0.5"), vec![0.5, 0.5, 0.5, 0.0, 0.0]);
+    // errors
+    assert!(eval_str("1 / 0").is_err());
+    assert!(eval_str("sqrt(-1)").is_err());
+    let d = eval_str("pow(1)").unwrap_err();
+    assert!(
+        d.message.contains("`pow` takes 2 arguments, found 1"),
+        "{}",
+        d.message
+    );
+    let d = eval_str("Nope + 1").unwrap_err();
+    assert!(
+        d.message.contains("undefined identifier `Nope`"),
+        "{}",
+        d.message
+    );
+}
+
+// ---- transforms -----------------------------------------------------------------------
+
+fn close(a: DVec3, b: DVec3) -> bool {
+    (a - b).length() < 1e-12
+}
+
+fn fv(v: DVec3) -> DVec3 {
+    DVec3::new(v.x, v.y, -v.z)
+}
+
+#[test]
+fn rotate_order_and_sense() {
+    // In POV terms: rotate z*90 sends +x to +y; rotate y*90 sends +x to -z.
+    assert!(close(
+        pov_rotate(DVec3::new(0.0, 0.0, 90.0)).transform_vector3(DVec3::X),
+        DVec3::Y
+    ));
+    assert!(close(
+        pov_rotate(DVec3::new(0.0, 90.0, 0.0)).transform_vector3(DVec3::X),
+        DVec3::NEG_Z
+    ));
+    assert!(close(
+        pov_rotate(DVec3::new(90.0, 0.0, 0.0)).transform_vector3(DVec3::Y),
+        DVec3::Z
+    ));
+    // x first, then y, then z: <90, 90, 0> sends +y to +z (by x), then to -x... (by y).
+    let r = pov_rotate(DVec3::new(90.0, 90.0, 0.0));
+    let by_steps = pov_rotate(DVec3::new(0.0, 90.0, 0.0)) * pov_rotate(DVec3::new(90.0, 0.0, 0.0));
+    assert!(r.abs_diff_eq(by_steps, 1e-12));
+    assert!(close(r.transform_vector3(DVec3::Y), DVec3::X));
+    // The right-handed version maps flipped vectors to flipped images, with x and y angles
+    // negated and z kept.
+    for deg in [DVec3::new(30.0, -50.0, 70.0), DVec3::new(0.0, 90.0, 0.0)] {
+        let m = to_right_handed(pov_rotate(deg));
+        for p in [DVec3::X, DVec3::Y, DVec3::Z, DVec3::new(1.0, -2.0, 3.0)] {
+            assert!(close(
+                m.transform_vector3(fv(p)),
+                fv(pov_rotate(deg).transform_vector3(p))
+            ));
+        }
+        let negated = DMat4::from_rotation_z(deg.z.to_radians())
+            * DMat4::from_rotation_y(-deg.y.to_radians())
+            * DMat4::from_rotation_x(-deg.x.to_radians());
+        assert!(m.abs_diff_eq(negated, 1e-12));
+        assert!(m.determinant() > 0.0);
+    }
+}
+
+#[test]
+fn matrix_is_row_form() {
+    // x' = a·x + d·y + g·z + j, y' = b·x + e·y + h·z + k, z' = c·x + f·y + i·z + l
+    let m = pov_matrix(&[
+        1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0,
+    ]);
+    let p = m.transform_point3(DVec3::new(1.0, 0.0, 0.0));
+    assert!(close(p, DVec3::new(1.0 + 10.0, 2.0 + 11.0, 3.0 + 12.0)));
+    let p = m.transform_point3(DVec3::new(0.0, 1.0, 0.0));
+    assert!(close(p, DVec3::new(4.0 + 10.0, 5.0 + 11.0, 6.0 + 12.0)));
+    // The same through the parser: a shear matrix on a sphere.
+    let scene = load_str(
+        "camera { location -5*z look_at 0 } sphere { 0, 1 matrix <1,0,0, 2,1,0, 0,0,1, 0,0,3> pigment { rgb 1 } }",
+        Path::new("matrix.pov"),
+        &[],
+    )
+    .unwrap();
+    let tw = scene.shapes[0].to_world;
+    // POV: (0,1,0) → (2,1,3); right-handed: (0,1,-0) → (2,1,-3).
+    assert!(close(
+        tw.transform_point3(DVec3::Y),
+        DVec3::new(2.0, 1.0, -3.0)
+    ));
+}
+
+// ---- camera ---------------------------------------------------------------------------
+
+/// The camera-space position of a POV point (Mitsuba's frame: +x is the image's left).
+fn to_camera(scene: &ir::Scene, pov: DVec3) -> DVec3 {
+    scene.sensor.to_world.inverse().transform_point3(fv(pov))
+}
+
+#[test]
+fn camera_centre_ray_goes_to_look_at() {
+    let scene = load_str(
+        "camera { location <3, 2, -5> look_at <1, 0.5, 2> angle 50 }",
+        Path::new("cam.pov"),
+        &[],
+    )
+    .unwrap();
+    let c = to_camera(&scene, DVec3::new(1.0, 0.5, 2.0));
+    assert!(c.z > 0.0 && c.x.abs() < 1e-9 && c.y.abs() < 1e-9, "{c:?}");
+    let ir::SensorKind::Perspective { fov_x } = scene.sensor.kind;
+    assert!((fov_x - 50.0).abs() < 1e-9, "{fov_x}");
+    assert_eq!(
+        (scene.sensor.film.width, scene.sensor.film.height),
+        (320, 240)
+    );
+    assert!((scene.sensor.to_world.determinant() - 1.0).abs() < 1e-9);
+}
+
+#[test]
+fn camera_pov_right_is_image_right() {
+    let scene = load_str(
+        "camera { location <0, 0, -5> look_at 0 }",
+        Path::new("cam.pov"),
+        &[],
+    )
+    .unwrap();
+    // A point at POV +x appears on the image's right, i.e. at camera-space -x (Mitsuba).
+    let c = to_camera(&scene, DVec3::new(1.0, 0.0, 0.0));
+    assert!(c.x < 0.0 && c.y.abs() < 1e-9, "{c:?}");
+    // Up stays up.
+    let c = to_camera(&scene, DVec3::new(0.0, 1.0, 0.0));
+    assert!(c.y > 0.0, "{c:?}");
+    // The default fov: 2·atan(1.33/2 / 1).
+    let ir::SensorKind::Perspective { fov_x } = scene.sensor.kind;
+    assert!((fov_x - 2.0 * (0.665f64).atan().to_degrees()).abs() < 1e-9);
+}
+
+#[test]
+fn camera_default_and_defines() {
+    let defines = [
+        ("width".to_string(), "64".to_string()),
+        ("height".to_string(), "48".to_string()),
+    ];
+    let scene = load_str(
+        "sphere { z*5, 1 pigment { rgb 1 } }",
+        Path::new("d.pov"),
+        &defines,
+    )
+    .unwrap();
+    assert_eq!(
+        (scene.sensor.film.width, scene.sensor.film.height),
+        (64, 48)
+    );
+    // The default camera looks along POV +z: the sphere at z = 5 is straight ahead.
+    let c = to_camera(&scene, DVec3::new(0.0, 0.0, 5.0));
+    assert!(c.z > 0.0 && c.x.abs() < 1e-12, "{c:?}");
+}
+
+#[test]
+fn point_light_matches_pov_brightness_at_look_at() {
+    let scene = load_str(
+        "camera { location <0,0,-5> look_at 0 } light_source { <0, 3, -4> color rgb <1, 0.5, 0.25> }",
+        Path::new("l.pov"),
+        &[],
+    )
+    .unwrap();
+    let ir::Emitter::Point {
+        position,
+        intensity,
+        ..
+    } = &scene.emitters[0]
+    else {
+        panic!()
+    };
+    assert!(close(*position, DVec3::new(0.0, 3.0, 4.0)));
+    let ir::SpectrumDesc::Rgb(i) = intensity else {
+        panic!()
+    };
+    let k = std::f64::consts::PI * 25.0;
+    assert!(
+        (i[0] - k).abs() < 1e-9 && (i[1] - 0.5 * k).abs() < 1e-9 && (i[2] - 0.25 * k).abs() < 1e-9
+    );
+}
