@@ -28,20 +28,32 @@ pub const SHOWCASE_XML: &str = include_str!("../scenes/showcase.xml");
 pub const MAX_PIXELS: u64 = 1 << 26;
 pub const MAX_SAMPLES: u64 = 1 << 40;
 
+/// Options for reading scenes.
+#[derive(Clone, Debug, Default)]
+pub struct LoadOptions {
+    /// POV constructs outside spektral's subset become warnings and are left out.
+    pub skip_unsupported: bool,
+}
+
 /// Reads a scene file of any supported format, chosen by its extension.
 pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<ir::Scene> {
-    match path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(|e| e.to_ascii_lowercase())
-        .as_deref()
-    {
-        Some("xml") => parse::mitsuba::load_file(path, defines),
-        Some("pov") => parse::pov::load_file(path, defines),
-        _ => Err(
-            Diagnostic::new(format!("cannot tell the format of '{}'", path.display()))
-                .with_hint("spektral reads Mitsuba 3 scenes (.xml)"),
-        ),
+    load_scene_with(path, defines, &LoadOptions::default()).map(|(scene, _)| scene)
+}
+
+/// [`load_scene`], also returning the located warnings (approximations, skipped constructs).
+pub fn load_scene_with(
+    path: &Path,
+    defines: &[(String, String)],
+    opts: &LoadOptions,
+) -> Result<(ir::Scene, Vec<Diagnostic>)> {
+    match path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref() {
+        Some("xml") => Ok((parse::mitsuba::load_file(path, defines)?, Vec::new())),
+        Some("pov") => {
+            let loaded = parse::pov::load_file_with(path, defines, &parse::pov::PovOptions { skip_unsupported: opts.skip_unsupported })?;
+            Ok((loaded.scene, loaded.warnings))
+        }
+        _ => Err(Diagnostic::new(format!("cannot tell the format of '{}'", path.display()))
+            .with_hint("spektral reads Mitsuba 3 scenes (.xml) and its POV-Ray subset (.pov, see grammar/pov.ebnf)")),
     }
 }
 

@@ -36,6 +36,9 @@ enum Command {
         output: PathBuf,
         #[arg(short = 'D', value_name = "KEY=VALUE", value_parser = parse_define)]
         define: Vec<(String, String)>,
+        /// POV scenes: leave out constructs outside spektral's subset (with a warning).
+        #[arg(long)]
+        skip_unsupported: bool,
     },
     /// Print what a scene contains and which paths the renderer takes for it.
     Info {
@@ -130,6 +133,10 @@ struct RenderArgs {
     /// Set a scene parameter, like Mitsuba's -D (overrides <default>).
     #[arg(short = 'D', value_name = "KEY=VALUE", value_parser = parse_define)]
     define: Vec<(String, String)>,
+    /// POV scenes: leave out constructs outside spektral's subset (with a warning) instead
+    /// of stopping with an error.
+    #[arg(long)]
+    skip_unsupported: bool,
 }
 
 fn parse_define(s: &str) -> Result<(String, String), String> {
@@ -152,7 +159,8 @@ fn main() -> ExitCode {
             input,
             output,
             define,
-        }) => cmd_convert(&input, &output, &define),
+            skip_unsupported,
+        }) => cmd_convert(&input, &output, &define, skip_unsupported),
         Some(Command::Compare {
             references: Some(dir),
             report,
@@ -201,7 +209,7 @@ fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     set_threads(args.threads);
     let (mut scene, stem) = match &args.scene {
         Some(path) => (
-            spektral::load_scene(path, &args.define)?,
+            load_with_warnings(path, &args.define, args.skip_unsupported)?,
             path.file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or("out".into()),
@@ -279,10 +287,25 @@ fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     Ok(())
 }
 
+/// Loads a scene and prints its located warnings (approximations, skipped constructs).
+fn load_with_warnings(
+    path: &Path,
+    defines: &[(String, String)],
+    skip_unsupported: bool,
+) -> Result<spektral::ir::Scene, Diagnostic> {
+    let (scene, warnings) =
+        spektral::load_scene_with(path, defines, &spektral::LoadOptions { skip_unsupported })?;
+    for w in &warnings {
+        eprintln!("{}", w.to_string().replacen("error:", "warning:", 1));
+    }
+    Ok(scene)
+}
+
 fn cmd_convert(
     input: &Path,
     output: &Path,
     defines: &[(String, String)],
+    skip_unsupported: bool,
 ) -> Result<(), Diagnostic> {
     let ext = output
         .extension()
@@ -295,7 +318,7 @@ fn cmd_convert(
         ))
         .with_hint("writing POV-Ray SDL is not supported yet"));
     }
-    let scene = spektral::load_scene(input, defines)?;
+    let scene = load_with_warnings(input, defines, skip_unsupported)?;
     let emitted = spektral::emit::mitsuba::to_mitsuba_xml(&scene, output)?;
     for note in &emitted.notes {
         eprintln!("note: {note}");
