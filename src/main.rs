@@ -1,6 +1,6 @@
 //! The `spektral` command line: argument handling only; the work lives in the library.
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use spektral::diag::Diagnostic;
 use spektral::film::{self, io};
 use spektral::ir::ComponentFormat;
@@ -39,6 +39,10 @@ enum Command {
         /// POV scenes: leave out constructs outside spektral's subset (with a warning).
         #[arg(long)]
         skip_unsupported: bool,
+        /// Rewrite every RGB reflectance and emission as a <spectrum>, upsampled this way,
+        /// and report each colour's round-trip error.
+        #[arg(long, value_enum)]
+        upsample: Option<Upsample>,
     },
     /// Print what a scene contains and which paths the renderer takes for it.
     Info {
@@ -86,6 +90,11 @@ enum Command {
         #[arg(long)]
         list: bool,
     },
+    /// Colour difference (CIEDE2000) of two materials under D65, A and FL11: a metameric
+    /// pair matches under one and not under another. A material is a named spectrum
+    /// (colorchecker:<patch>, cie:<illuminant>), rgb:R,G,B (Jakob–Hanika upsampled),
+    /// smits:R,G,B (Smits upsampled), or a .spd/.csv file.
+    Metamer { a: String, b: String },
     /// Measure rendering throughput on a scene (default: the built-in Cornell box), in samples per second.
     Bench {
         /// Scene to render (default: scenes/cornell-box.xml built into the binary).
@@ -137,6 +146,24 @@ struct RenderArgs {
     /// of stopping with an error.
     #[arg(long)]
     skip_unsupported: bool,
+    /// How RGB reflectances become spectra: Jakob–Hanika (what Mitsuba does) or Smits 1999.
+    #[arg(long, value_enum, default_value_t = Upsample::JakobHanika)]
+    upsample: Upsample,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum Upsample {
+    JakobHanika,
+    Smits,
+}
+
+impl From<Upsample> for spektral::spectral::colorimetry::Upsampling {
+    fn from(u: Upsample) -> Self {
+        match u {
+            Upsample::JakobHanika => Self::JakobHanika,
+            Upsample::Smits => Self::Smits,
+        }
+    }
 }
 
 fn parse_define(s: &str) -> Result<(String, String), String> {
@@ -160,7 +187,8 @@ fn main() -> ExitCode {
             output,
             define,
             skip_unsupported,
-        }) => cmd_convert(&input, &output, &define, skip_unsupported),
+            upsample,
+        }) => cmd_convert(&input, &output, &define, skip_unsupported, upsample),
         Some(Command::Compare {
             references: Some(dir),
             report,
@@ -181,6 +209,7 @@ fn main() -> ExitCode {
         Some(Command::Glass { name, plot, list }) => {
             cmd_glass(name.as_deref(), plot.as_deref(), list)
         }
+        Some(Command::Metamer { a, b }) => cmd_metamer(&a, &b),
         Some(Command::Bench {
             scene,
             spp,
@@ -246,7 +275,12 @@ fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         )));
     }
 
-    let world = render::bind(&scene)?;
+    let world = render::bind_with(
+        &scene,
+        &render::BindOptions {
+            upsample: args.upsample.into(),
+        },
+    )?;
     for note in &world.notes {
         eprintln!("note: {note}");
     }
@@ -306,6 +340,7 @@ fn cmd_convert(
     output: &Path,
     defines: &[(String, String)],
     skip_unsupported: bool,
+    upsample: Option<Upsample>,
 ) -> Result<(), Diagnostic> {
     let ext = output
         .extension()
@@ -318,7 +353,32 @@ fn cmd_convert(
         ))
         .with_hint("writing POV-Ray SDL is not supported yet"));
     }
-    let scene = load_with_warnings(input, defines, skip_unsupported)?;
+    let mut scene = load_with_warnings(input, defines, skip_unsupported)?;
+    if let Some(method) = upsample {
+        let log = spektral::emit::upsample::rgb_to_spectra(&mut scene, method.into());
+        let mut unique: Vec<&spektral::emit::upsample::Rewritten> = Vec::new();
+        for r in &log {
+            if !unique
+                .iter()
+                .any(|u| u.rgb == r.rgb && u.emission == r.emission)
+            {
+                unique.push(r);
+            }
+        }
+        eprintln!(
+            "{} RGB colour(s) rewritten as spectra ({method:?}):",
+            unique.len()
+        );
+        for r in unique {
+            match r.round_trip_de2000 {
+                Some(de) => eprintln!(
+                    "  reflectance {:?}: round trip under D65 ΔE2000 {de:.4}",
+                    r.rgb
+                ),
+                None => eprintln!("  emission {:?}", r.rgb),
+            }
+        }
+    }
     let emitted = spektral::emit::mitsuba::to_mitsuba_xml(&scene, output)?;
     for note in &emitted.notes {
         eprintln!("note: {note}");
@@ -363,6 +423,50 @@ fn cmd_glass(name: Option<&str>, plot: Option<&Path>, list: bool) -> Result<(), 
             .and_then(|_| std::fs::rename(&tmp, path))
             .map_err(|e| Diagnostic::new(format!("cannot write '{}': {e}", path.display())))?;
         println!("plot → {}", path.display());
+    }
+    Ok(())
+}
+
+fn material_spectrum(text: &str) -> Result<spektral::spectral::Spectrum, Diagnostic> {
+    use spektral::spectral::{Spectrum, colorimetry, named};
+    let rgb = |s: &str| -> Result<[f64; 3], Diagnostic> {
+        let v: Vec<f64> = s
+            .split(',')
+            .map(|x| x.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| Diagnostic::new(format!("'{text}': expected three numbers R,G,B")))?;
+        match v.as_slice() {
+            [r, g, b] if v.iter().all(|c| (0.0..=1.0).contains(c)) => Ok([*r, *g, *b]),
+            _ => Err(Diagnostic::new(format!(
+                "'{text}': expected three numbers R,G,B in [0, 1]"
+            ))),
+        }
+    };
+    if let Some(v) = text.strip_prefix("rgb:") {
+        return Ok(Spectrum::srgb_reflectance(rgb(v)?));
+    }
+    if let Some(v) = text.strip_prefix("smits:") {
+        return Ok(colorimetry::upsample(
+            rgb(v)?,
+            colorimetry::Upsampling::Smits,
+        ));
+    }
+    if let Some(s) = named::lookup(text) {
+        return Ok(s);
+    }
+    let path = Path::new(text);
+    if path.exists() {
+        return named::load_spectrum_file(path).map_err(Diagnostic::new);
+    }
+    Err(Diagnostic::new(format!("'{text}' is neither a named spectrum, rgb:/smits: colour nor a file"))
+        .with_hint("e.g. colorchecker:\"dark skin\", cie:FL11, rgb:0.2,0.1,0.05, smits:0.2,0.1,0.05, measured.spd"))
+}
+
+fn cmd_metamer(a: &str, b: &str) -> Result<(), Diagnostic> {
+    let (sa, sb) = (material_spectrum(a)?, material_spectrum(b)?);
+    println!("CIEDE2000 between {a} and {b}:");
+    for (illuminant, de) in spektral::spectral::colorimetry::metamerism(&sa, &sb) {
+        println!("  under {illuminant:<5} ΔE2000 = {de:.3}");
     }
     Ok(())
 }

@@ -421,19 +421,55 @@ fn hostile_inputs_are_refused_cleanly() {
 #[test]
 fn pov_scenes_render_convert_and_skip_unsupported() {
     let dir = scratch("pov");
-    let o = spektral().args(["render", "scenes/pov-spheres.pov", "--spp", "1", "-D", "width=32", "-D", "height=24", "-o"]).arg(dir.join("s.png")).output().unwrap();
+    let o = spektral()
+        .args([
+            "render",
+            "scenes/pov-spheres.pov",
+            "--spp",
+            "1",
+            "-D",
+            "width=32",
+            "-D",
+            "height=24",
+            "-o",
+        ])
+        .arg(dir.join("s.png"))
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let o = spektral().args(["convert", "scenes/pov-spheres.pov", "-o"]).arg(dir.join("s.xml")).output().unwrap();
+    let o = spektral()
+        .args(["convert", "scenes/pov-spheres.pov", "-o"])
+        .arg(dir.join("s.xml"))
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(spektral::load_scene(&dir.join("s.xml"), &[]).is_ok());
     let csg = dir.join("csg.pov");
     std::fs::write(&csg, "camera { location <0,1,-3> look_at <0,0,0> }\nlight_source { <2,4,-3> color rgb 1 }\ndifference { sphere { 0, 1 } box { 0, 2 } }\nsphere { <1,0,0>, 0.5 pigment { color rgb <1,0,0> } }\n").unwrap();
-    let o = spektral().arg("render").arg(&csg).args(["--spp", "1", "-o"]).arg(dir.join("c.png")).output().unwrap();
+    let o = spektral()
+        .arg("render")
+        .arg(&csg)
+        .args(["--spp", "1", "-o"])
+        .arg(dir.join("c.png"))
+        .output()
+        .unwrap();
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{stderr}");
-    assert!(stderr.contains("csg.pov:3:1") && stderr.contains("difference"), "{stderr}");
-    let o = spektral().arg("render").arg(&csg).args(["--skip-unsupported", "--spp", "1", "-o"]).arg(dir.join("c.png")).output().unwrap();
+    assert!(
+        stderr.contains("csg.pov:3:1") && stderr.contains("difference"),
+        "{stderr}"
+    );
+    let o = spektral()
+        .arg("render")
+        .arg(&csg)
+        .args(["--skip-unsupported", "--spp", "1", "-o"])
+        .arg(dir.join("c.png"))
+        .output()
+        .unwrap();
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{stderr}");
-    assert!(stderr.contains("warning:") && stderr.contains("difference"), "{stderr}");
+    assert!(
+        stderr.contains("warning:") && stderr.contains("difference"),
+        "{stderr}"
+    );
 }

@@ -527,11 +527,33 @@ impl Writer<'_> {
                 self.close("spectrum");
                 Ok(())
             }
-            SpectrumDesc::Named(n) => Err(Diagnostic::at(
-                span,
-                format!("the catalogue spectrum \"{n}\" used as {what} has no Mitsuba form"),
-            )
-            .with_hint("Mitsuba names spectra only as conductor presets (material=\"Au\", ...)")),
+            SpectrumDesc::Named(n) => match crate::spectral::named::lookup(n) {
+                // Mitsuba knows no catalogue names: write the values at 5 nm, and say so.
+                Some(curve) => {
+                    let wavelengths: Vec<f64> = (0..=94).map(|i| 360.0 + 5.0 * i as f64).collect();
+                    let values: Vec<f64> = wavelengths
+                        .iter()
+                        .map(|&l| curve.eval_at(l as f32) as f64)
+                        .collect();
+                    self.notes.push(format!("{span}: the catalogue spectrum \"{n}\" is written as its values at 5 nm over 360-830 nm"));
+                    self.spectrum(
+                        name,
+                        &SpectrumDesc::Pointwise {
+                            wavelengths,
+                            values,
+                        },
+                        usage,
+                        span,
+                    )
+                }
+                None => Err(Diagnostic::at(
+                    span,
+                    format!("the catalogue spectrum \"{n}\" used as {what} has no Mitsuba form"),
+                )
+                .with_hint(
+                    "Mitsuba names spectra only as conductor presets (material=\"Au\", ...)",
+                )),
+            },
         }
     }
 

@@ -8,7 +8,8 @@ use super::emitter::Emitter;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh};
 use crate::ir;
-use crate::spectral::{LAMBDA_MAX, LAMBDA_MIN, Spectrum, glass, metals};
+use crate::spectral::colorimetry::Upsampling;
+use crate::spectral::{LAMBDA_MAX, LAMBDA_MIN, Spectrum, glass, metals, named, smits};
 use glam::{Affine3A, DMat4, Mat3, Mat4, Vec2, Vec3};
 
 /// Everything the integrator needs, with no trace of the file it came from.
@@ -28,6 +29,28 @@ pub struct World {
     pub triangle_count: usize,
 }
 
+/// Choices that shape how descriptions become spectra.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BindOptions {
+    /// How RGB reflectances become spectra (emitters always use Jakob–Hanika: Smits' basis
+    /// is for reflectances).
+    pub upsample: Upsampling,
+}
+
+/// What binding carries along: the options and the notes for the render log.
+struct Cx {
+    opts: BindOptions,
+    notes: Vec<String>,
+}
+
+impl Cx {
+    fn note(&mut self, note: String) {
+        if !self.notes.contains(&note) {
+            self.notes.push(note);
+        }
+    }
+}
+
 /// What a spectrum means where it is used.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 enum Role {
@@ -40,12 +63,19 @@ enum Role {
 }
 
 pub fn bind(scene: &ir::Scene) -> Result<World> {
+    bind_with(scene, &BindOptions::default())
+}
+
+pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     // The world is bound relative to the camera, in f64 before rounding to f32: a scene
     // 1e6 units from the origin keeps the precision it has near the camera.
     affine_of(&scene.sensor.to_world, &scene.sensor.span)?;
     let camera_origin = scene.sensor.to_world.w_axis.truncate();
     let recentre = DMat4::from_translation(-camera_origin);
-    let mut notes = Vec::new();
+    let mut cx = Cx {
+        opts: *opts,
+        notes: Vec::new(),
+    };
     let mut prims = Vec::new();
     let mut shape_bsdf = Vec::new();
     let mut shape_emitter = Vec::new();
@@ -130,7 +160,7 @@ pub fn bind(scene: &ir::Scene) -> Result<World> {
             }
         }
         let bsdf = match (&shape.bsdf, &shape.emitter) {
-            (Some(b), _) => bind_bsdf(b, &shape.span, &mut notes)?,
+            (Some(b), _) => bind_bsdf(b, &shape.span, &mut cx)?,
             // Mitsuba: a shape without a BSDF is diffuse 0.5, or black if it emits.
             (None, Some(_)) => Bsdf::Diffuse {
                 reflectance: Spectrum::constant(0.0),
@@ -142,7 +172,7 @@ pub fn bind(scene: &ir::Scene) -> Result<World> {
         shape_bsdf.push(bsdf);
         match &shape.emitter {
             Some(ir::Emitter::Area { radiance, span }) => {
-                let radiance = bind_spectrum(radiance, Role::Emission, span, &mut notes)?;
+                let radiance = bind_spectrum(radiance, Role::Emission, span, &mut cx)?;
                 shape_emitter.push(Some(emitters.len() as u32));
                 area_emitter_shapes.push((emitters.len(), id));
                 emitters.push(Emitter::Area {
@@ -224,14 +254,14 @@ pub fn bind(scene: &ir::Scene) -> Result<World> {
                 intensity,
                 span,
             } => {
-                let intensity = bind_spectrum(intensity, Role::Emission, span, &mut notes)?;
+                let intensity = bind_spectrum(intensity, Role::Emission, span, &mut cx)?;
                 emitters.push(Emitter::Point {
                     position: (*position - camera_origin).as_vec3(),
                     intensity,
                 });
             }
             ir::Emitter::Constant { radiance, span } => {
-                let radiance = bind_spectrum(radiance, Role::Emission, span, &mut notes)?;
+                let radiance = bind_spectrum(radiance, Role::Emission, span, &mut cx)?;
                 emitters.push(Emitter::Constant {
                     radiance,
                     radius: scene_radius,
@@ -268,7 +298,7 @@ pub fn bind(scene: &ir::Scene) -> Result<World> {
         film: sensor.film.clone(),
         spp: sensor.sampler.sample_count,
         seed: sensor.sampler.seed,
-        notes,
+        notes: cx.notes,
         triangle_count,
     })
 }
@@ -361,10 +391,10 @@ fn push_mesh(
     count
 }
 
-fn bind_bsdf(b: &ir::Bsdf, span: &Span, notes: &mut Vec<String>) -> Result<Bsdf> {
+fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
     Ok(match b {
         ir::Bsdf::Diffuse { reflectance } => Bsdf::Diffuse {
-            reflectance: bind_spectrum(reflectance, Role::Reflectance, span, notes)?,
+            reflectance: bind_spectrum(reflectance, Role::Reflectance, span, cx)?,
         },
         ir::Bsdf::Dielectric {
             int_ior,
@@ -372,17 +402,12 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, notes: &mut Vec<String>) -> Result<Bsdf>
             specular_reflectance,
             specular_transmittance,
         } => {
-            let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, notes)?;
+            let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, cx)?;
             Bsdf::Dielectric {
                 eta,
                 dispersion,
-                reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, notes)?,
-                transmittance: bind_spectrum(
-                    specular_transmittance,
-                    Role::Reflectance,
-                    span,
-                    notes,
-                )?,
+                reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, cx)?,
+                transmittance: bind_spectrum(specular_transmittance, Role::Reflectance, span, cx)?,
             }
         }
         ir::Bsdf::Conductor {
@@ -390,13 +415,13 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, notes: &mut Vec<String>) -> Result<Bsdf>
             k,
             specular_reflectance,
         } => Bsdf::Conductor {
-            eta: bind_spectrum(eta, Role::ComplexIor, span, notes)?,
-            k: bind_spectrum(k, Role::ComplexIor, span, notes)?,
-            reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, notes)?,
+            eta: bind_spectrum(eta, Role::ComplexIor, span, cx)?,
+            k: bind_spectrum(k, Role::ComplexIor, span, cx)?,
+            reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, cx)?,
         },
         ir::Bsdf::TwoSided { front, back } => Bsdf::TwoSided {
-            front: Box::new(bind_bsdf(front, span, notes)?),
-            back: Box::new(bind_bsdf(back, span, notes)?),
+            front: Box::new(bind_bsdf(front, span, cx)?),
+            back: Box::new(bind_bsdf(back, span, cx)?),
         },
     })
 }
@@ -407,9 +432,9 @@ fn bind_eta(
     int: &ir::Ior,
     ext: &ir::Ior,
     span: &Span,
-    notes: &mut Vec<String>,
+    cx: &mut Cx,
 ) -> Result<(f32, Option<Spectrum>)> {
-    let curve = |ior: &ir::Ior, notes: &mut Vec<String>| -> Result<Box<dyn Fn(f64) -> f64>> {
+    let curve = |ior: &ir::Ior, cx: &mut Cx| -> Result<Box<dyn Fn(f64) -> f64>> {
         match ior {
             ir::Ior::Value(v) => {
                 let v = *v;
@@ -423,15 +448,13 @@ fn bind_eta(
                         "glass {} is specified over {:.0}–{:.0} nm: extended by its nearest value to 360–830 nm",
                         g.name, g.range_nm.0, g.range_nm.1
                     );
-                    if !notes.contains(&note) {
-                        notes.push(note);
-                    }
+                    cx.note(note);
                 }
                 Ok(Box::new(move |l| g.n(l)))
             }
         }
     };
-    let (n_int, n_ext) = (curve(int, notes)?, curve(ext, notes)?);
+    let (n_int, n_ext) = (curve(int, cx)?, curve(ext, cx)?);
     let ratio = |l: f64| (n_int(l) / n_ext(l)) as f32;
     if matches!((int, ext), (ir::Ior::Value(_), ir::Ior::Value(_))) {
         return Ok((ratio(550.0), None));
@@ -442,12 +465,7 @@ fn bind_eta(
     Ok((ratio(587.5618), Some(table)))
 }
 
-fn bind_spectrum(
-    d: &ir::SpectrumDesc,
-    role: Role,
-    span: &Span,
-    notes: &mut Vec<String>,
-) -> Result<Spectrum> {
+fn bind_spectrum(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut Cx) -> Result<Spectrum> {
     use ir::SpectrumDesc as S;
     Ok(match d {
         S::Uniform(v) => match role {
@@ -462,7 +480,10 @@ fn bind_spectrum(
                         format!("reflectance RGB {rgb:?} is outside [0, 1]"),
                     ));
                 }
-                Spectrum::srgb_reflectance(*rgb)
+                match cx.opts.upsample {
+                    Upsampling::JakobHanika => Spectrum::srgb_reflectance(*rgb),
+                    Upsampling::Smits => smits::smits_reflectance(*rgb),
+                }
             }
             Role::Emission => Spectrum::srgb_emitter(*rgb),
             // Mitsuba 3.9 upsamples an RGB η or k like a reflectance, clamped to [0, 1]
@@ -472,9 +493,7 @@ fn bind_spectrum(
                     let note = format!(
                         "{span}: RGB {rgb:?} for a conductor's η or k is clamped to [0, 1], as Mitsuba does; give a <spectrum> for physical values"
                     );
-                    if !notes.contains(&note) {
-                        notes.push(note);
-                    }
+                    cx.note(note);
                 }
                 Spectrum::srgb_reflectance(rgb.map(|c| c.clamp(0.0, 1.0)))
             }
@@ -498,16 +517,13 @@ fn bind_spectrum(
                     let note = format!(
                         "conductor preset '{material}' ends inside 360–830 nm: extended by its nearest value"
                     );
-                    if !notes.contains(&note) {
-                        notes.push(note);
-                    }
+                    cx.note(note);
                 }
                 if which == "k" { k } else { eta }
             } else {
-                return Err(Diagnostic::at(
-                    span,
-                    format!("unknown named spectrum '{name}'"),
-                ));
+                named::lookup(name).ok_or_else(|| {
+                    Diagnostic::at(span, format!("unknown named spectrum '{name}'"))
+                })?
             }
         }
     })

@@ -8,7 +8,7 @@ pub mod emitter;
 pub mod fresnel;
 pub mod path;
 
-pub use bind::{World, bind};
+pub use bind::{BindOptions, World, bind, bind_with};
 
 use crate::film::{BatchImage, Block, FilmImage};
 use crate::ir;

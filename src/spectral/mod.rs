@@ -10,10 +10,13 @@ pub use sampled::{N_WAVELENGTHS, SampledSpectrum, Wavelengths};
 pub mod blackbody;
 pub mod cie;
 pub mod color;
+pub mod colorimetry;
 pub mod curve;
 pub mod glass;
 pub mod jakob_hanika;
 pub mod metals;
+pub mod named;
+pub mod smits;
 
 pub use curve::Spectrum;
 

@@ -1166,7 +1166,18 @@ impl<'d> Lowerer<'d> {
                 check_attrs(node, &["name", "value", "filename"])?;
                 match (node.attr("value"), node.attr("filename")) {
                     (Some(a), None) => {
-                        if a.value.contains(':') {
+                        let text = a.value.trim();
+                        if text.starts_with(|c: char| c.is_ascii_alphabetic()) {
+                            // A catalogue spectrum by name (spektral's extension).
+                            if crate::spectral::named::lookup(text).is_none() {
+                                return Err(Diagnostic::at(&a.span, format!("unknown named spectrum \"{text}\""))
+                                    .with_hint("named spectra are colorchecker:<patch 1-24 or name, e.g. dark skin>, cie:<illuminant, e.g. D65, A, FL11, LED-B1>"));
+                            }
+                            (
+                                Value::Spectrum(SpectrumDesc::Named(text.to_string())),
+                                vspan(a),
+                            )
+                        } else if a.value.contains(':') {
                             (Value::Spectrum(parse_pointwise(a)?), vspan(a))
                         } else {
                             let v = parse_numbers(a)?;
