@@ -19,7 +19,18 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// Add the glasses of a Zemax AGF catalogue (usable as int_ior="NAME"; they take
+    /// precedence over the built-in Schott catalogue).
+    #[arg(long, global = true, value_name = "FILE.agf")]
+    glass_catalog: Option<PathBuf>,
+    /// Attach spectral materials to the scene's shapes by id from a TOML file, without
+    /// editing the scene ([shape.ID] glass / reflectance / conductor / emission).
+    #[arg(long, global = true, value_name = "bind.toml")]
+    materials: Option<PathBuf>,
 }
+
+/// The `--materials` file, applied to every scene this run loads.
+static MATERIALS: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
 
 #[derive(Subcommand)]
 enum Command {
@@ -174,6 +185,18 @@ fn parse_define(s: &str) -> Result<(String, String), String> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Some(path) = &cli.glass_catalog {
+        match spektral::spectral::glass::load_user_catalogue(path) {
+            Ok(n) => eprintln!("note: {n} glasses from {}", path.display()),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::from(2);
+            }
+        }
+    }
+    if let Some(path) = cli.materials {
+        let _ = MATERIALS.set(path);
+    }
     let result = match cli.command {
         Some(Command::Render(args)) => cmd_render(args),
         // A bare `spektral` behaves like `spektral render`.
@@ -321,16 +344,24 @@ fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     Ok(())
 }
 
-/// Loads a scene and prints its located warnings (approximations, skipped constructs).
+/// Loads a scene, applies `--materials`, and prints its located warnings (approximations,
+/// skipped constructs) and the bindings applied.
 fn load_with_warnings(
     path: &Path,
     defines: &[(String, String)],
     skip_unsupported: bool,
 ) -> Result<spektral::ir::Scene, Diagnostic> {
-    let (scene, warnings) =
+    let (mut scene, warnings) =
         spektral::load_scene_with(path, defines, &spektral::LoadOptions { skip_unsupported })?;
     for w in &warnings {
         eprintln!("{}", w.to_string().replacen("error:", "warning:", 1));
+    }
+    if let Some(bind) = MATERIALS.get() {
+        let text = std::fs::read_to_string(bind)
+            .map_err(|e| Diagnostic::new(format!("cannot read '{}': {e}", bind.display())))?;
+        for line in spektral::bindings::apply(&mut scene, &text, bind)? {
+            eprintln!("note: {line}");
+        }
     }
     Ok(scene)
 }
@@ -395,7 +426,7 @@ fn cmd_convert(
 }
 
 fn cmd_info(path: &Path, defines: &[(String, String)]) -> Result<(), Diagnostic> {
-    let scene = spektral::load_scene(path, defines)?;
+    let scene = load_with_warnings(path, defines, false)?;
     let world = render::bind(&scene)?;
     println!("scene       {}", path.display());
     print!("{}", spektral::info::describe(&scene, &world));
@@ -411,7 +442,7 @@ fn cmd_glass(name: Option<&str>, plot: Option<&Path>, list: bool) -> Result<(), 
         return Ok(());
     }
     let name = name.unwrap_or_default();
-    let g = glass::schott(name).ok_or_else(|| {
+    let g = glass::lookup(name).ok_or_else(|| {
         Diagnostic::new(format!("no glass named '{name}' in the Schott catalogue"))
             .with_hint("`spektral glass --list` lists the catalogue")
     })?;

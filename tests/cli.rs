@@ -473,3 +473,128 @@ fn pov_scenes_render_convert_and_skip_unsupported() {
         "{stderr}"
     );
 }
+
+/// `--glass-catalog` adds an AGF catalogue's glasses (test input: the Zemax catalogue in
+/// ../shared, never shipped); a malformed catalogue is one located error.
+#[test]
+fn glass_catalog_from_agf() {
+    let agf = Path::new("../shared/data/glass/schott_2013-04-24_zemaxglass.agf");
+    assert!(
+        agf.exists(),
+        "test fixture {} is missing (it comes with ../shared)",
+        agf.display()
+    );
+    let dir = scratch("agf");
+    let scene = dir.join("glass.xml");
+    std::fs::write(
+        &scene,
+        std::fs::read_to_string("scenes/showcase.xml")
+            .unwrap()
+            .replace(
+                r#"<string name="int_ior" value="bk7"/>"#,
+                r#"<string name="int_ior" value="SF57HT"/>"#,
+            ),
+    )
+    .unwrap();
+    let without = spektral().arg("info").arg(&scene).output().unwrap();
+    assert_eq!(
+        without.status.code(),
+        Some(2),
+        "SF57HT is not in the built-in catalogue"
+    );
+    let with = spektral()
+        .arg("--glass-catalog")
+        .arg(agf)
+        .arg("info")
+        .arg(&scene)
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&with.stdout);
+    assert!(
+        with.status.success(),
+        "{}",
+        String::from_utf8_lossy(&with.stderr)
+    );
+    assert!(text.contains("dispersion: yes"), "{text}");
+    let bad = dir.join("bad.agf");
+    std::fs::write(&bad, "NM BAD 2 0 1.5 60 0 0 0\nCD 1 2 x\n").unwrap();
+    let o = spektral()
+        .arg("--glass-catalog")
+        .arg(&bad)
+        .args(["glass", "N-BK7"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr.contains("bad.agf:2:"), "{stderr}");
+}
+
+/// `--materials bind.toml` attaches measured materials by shape id; mistakes are located.
+#[test]
+fn materials_sidecar_binds_by_id() {
+    let dir = scratch("bind");
+    let scene = dir.join("s.xml");
+    std::fs::write(
+        &scene,
+        r#"<scene version="3.0.0">
+            <sensor type="perspective"><film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/></film></sensor>
+            <shape type="sphere" id="ball"/>
+            <shape type="rectangle" id="lamp"><transform name="to_world"><translate z="3"/></transform></shape>
+        </scene>"#,
+    )
+    .unwrap();
+    let bind = dir.join("bind.toml");
+    std::fs::write(
+        &bind,
+        "[shape.ball]\nglass = \"N-SF11\"\n\n[shape.lamp]\nemission = \"cie:FL11\"\n",
+    )
+    .unwrap();
+    let o = spektral()
+        .arg("--materials")
+        .arg(&bind)
+        .arg("info")
+        .arg(&scene)
+        .output()
+        .unwrap();
+    let (out, err) = (
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr),
+    );
+    assert!(o.status.success(), "{err}");
+    assert!(
+        out.contains("dispersion: yes") && out.contains("1 area"),
+        "{out}"
+    );
+    assert!(err.contains("shape \"ball\": glass = \"N-SF11\""), "{err}");
+    std::fs::write(
+        &bind,
+        "[shape.ball]\nglass = \"N-SF11\"\n\n[shape.lamp]\nemission = \"cie:XYZ99\"\n",
+    )
+    .unwrap();
+    let o = spektral()
+        .arg("--materials")
+        .arg(&bind)
+        .arg("info")
+        .arg(&scene)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("bind.toml:5:1") && err.contains("unknown named spectrum"),
+        "{err}"
+    );
+    std::fs::write(&bind, "[shape.nobody]\nconductor = \"Au\"\n").unwrap();
+    let o = spektral()
+        .arg("--materials")
+        .arg(&bind)
+        .arg("info")
+        .arg(&scene)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("no shape with id \"nobody\"") && err.contains("ball, lamp"),
+        "{err}"
+    );
+}

@@ -578,7 +578,7 @@ impl Writer<'_> {
                 self.float(name, *v, span, name)
             }
             Ior::Glass(g) => {
-                let glass = crate::spectral::glass::schott(g).ok_or_else(|| {
+                let glass = crate::spectral::glass::lookup(g).ok_or_else(|| {
                     Diagnostic::at(span, format!("{name}: unknown catalogue glass \"{g}\""))
                         .with_hint("`spektral glass` lists the Schott glasses")
                 })?;

@@ -441,7 +441,7 @@ fn bind_eta(
                 Ok(Box::new(move |_| v))
             }
             ir::Ior::Glass(name) => {
-                let g = glass::schott(name)
+                let g = glass::lookup(name)
                     .ok_or_else(|| Diagnostic::at(span, format!("unknown glass '{name}'")))?;
                 if g.extends_range(LAMBDA_MIN as f64, LAMBDA_MAX as f64) {
                     let note = format!(

@@ -213,6 +213,40 @@ pub fn schott(name: &str) -> Option<Glass> {
         .cloned()
 }
 
+/// Glasses the user added from an AGF catalogue (`--glass-catalog`); they take
+/// precedence over the embedded Schott catalogue.
+static USER_CATALOGUE: std::sync::RwLock<Vec<Glass>> = std::sync::RwLock::new(Vec::new());
+
+/// Reads a Zemax AGF catalogue and makes its glasses available to [`lookup`]; returns how
+/// many it added.
+pub fn load_user_catalogue(path: &std::path::Path) -> Result<usize, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read glass catalogue '{}': {e}", path.display()))?;
+    let glasses =
+        parse_agf(&text).map_err(|e| format!("{}:{}: {}", path.display(), e.line, e.message))?;
+    let n = glasses.len();
+    USER_CATALOGUE
+        .write()
+        .unwrap_or_else(|e| e.into_inner())
+        .extend(glasses);
+    Ok(n)
+}
+
+/// A glass by name: first the user's catalogues, then the embedded Schott catalogue (see
+/// [`schott`] for the accepted spellings).
+pub fn lookup(name: &str) -> Option<Glass> {
+    let bare = name.trim();
+    let bare = match bare.get(..7) {
+        Some(p) if p.eq_ignore_ascii_case("schott:") => bare[7..].trim(),
+        _ => bare,
+    };
+    let user = USER_CATALOGUE.read().unwrap_or_else(|e| e.into_inner());
+    user.iter()
+        .find(|g| g.name.eq_ignore_ascii_case(bare))
+        .cloned()
+        .or_else(|| schott(name))
+}
+
 /// The names of the embedded Schott glasses, sorted.
 pub fn schott_names() -> Vec<&'static str> {
     catalogue().names.clone()

@@ -1728,7 +1728,7 @@ fn ior(props: &Props, name: &str, default: &str) -> Result<Ior> {
     };
     if let Value::Str(s) = &p.value {
         if named_ior(s).is_none() {
-            if let Some(g) = crate::spectral::glass::schott(s) {
+            if let Some(g) = crate::spectral::glass::lookup(s) {
                 return Ok(Ior::Glass(g.name.clone()));
             }
         }

@@ -1,0 +1,157 @@
+//! `--materials bind.toml`: attach spectral materials to an existing scene by shape id,
+//! without editing the scene file.
+//!
+//! ```toml
+//! [shape.ball]
+//! glass = "N-BK7"                       # a dispersive dielectric (catalogue glass)
+//! [shape.wall]
+//! reflectance = "colorchecker:dark skin" # a diffuse surface with a measured reflectance
+//! [shape.ring]
+//! conductor = "Au"                       # one of Mitsuba's measured conductor presets
+//! [shape.lamp]
+//! emission = "cie:FL11"                  # an area light with a CIE illuminant, at D65's luminance
+//! ```
+//!
+//! Each value is checked where it is used; a mistake is an error naming the file, the line
+//! and what is known.
+
+use crate::diag::{Diagnostic, Result, Span};
+use crate::ir::{Bsdf, Emitter, Ior, Scene, SpectrumDesc};
+use std::path::Path;
+use std::sync::Arc;
+
+const KEYS: &[&str] = &["glass", "reflectance", "conductor", "emission"];
+
+/// The span of the first line of `text` containing `needle` (for located errors).
+fn find(file: &Arc<std::path::PathBuf>, text: &str, needle: &str) -> Span {
+    match text.find(needle) {
+        Some(off) => Span::from_offset(file, text, off),
+        None => Span::new(file.clone(), 1, 1),
+    }
+}
+
+/// Applies the bindings in `text` (read from `path`) to `scene`; returns one line per change.
+pub fn apply(scene: &mut Scene, text: &str, path: &Path) -> Result<Vec<String>> {
+    let file = Arc::new(path.to_path_buf());
+    let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+        let span = e.span().map_or(Span::new(file.clone(), 1, 1), |r| {
+            Span::from_offset(&file, text, r.start)
+        });
+        Diagnostic::at(&span, format!("not a valid binding file: {}", e.message()))
+    })?;
+    let mut log = Vec::new();
+    for (section, value) in &table {
+        if section != "shape" {
+            return Err(Diagnostic::at(
+                &find(&file, text, section),
+                format!("unknown section [{section}]"),
+            )
+            .with_hint("bindings go in [shape.ID] sections"));
+        }
+        let Some(shapes) = value.as_table() else {
+            return Err(Diagnostic::at(
+                &find(&file, text, section),
+                "expected [shape.ID] sections",
+            ));
+        };
+        for (id, entry) in shapes {
+            let here = find(&file, text, &format!("shape.{id}"));
+            let Some(index) = scene
+                .shapes
+                .iter()
+                .position(|s| s.id.as_deref() == Some(id))
+            else {
+                let known: Vec<&str> = scene
+                    .shapes
+                    .iter()
+                    .filter_map(|s| s.id.as_deref())
+                    .collect();
+                return Err(Diagnostic::at(
+                    &here,
+                    format!("no shape with id \"{id}\" in the scene"),
+                )
+                .with_hint(if known.is_empty() {
+                    "the scene names no shapes (give them an id attribute)".to_string()
+                } else {
+                    format!("shapes with ids: {}", known.join(", "))
+                }));
+            };
+            let Some(entry) = entry.as_table() else {
+                return Err(Diagnostic::at(
+                    &here,
+                    format!("[shape.{id}] must be a table of {}", KEYS.join(", ")),
+                ));
+            };
+            for (key, v) in entry {
+                let at = find(
+                    &file,
+                    &text[text.find(&format!("shape.{id}")).unwrap_or(0)..],
+                    key,
+                );
+                let at = Span::new(file.clone(), here.line + at.line - 1, at.col);
+                let Some(name) = v.as_str() else {
+                    return Err(Diagnostic::at(&at, format!("{key} must be a string")));
+                };
+                let shape = &mut scene.shapes[index];
+                match key.as_str() {
+                    "glass" => {
+                        let g = crate::spectral::glass::lookup(name).ok_or_else(|| {
+                            Diagnostic::at(&at, format!("unknown glass \"{name}\""))
+                                .with_hint("`spektral glass --list` lists the catalogue")
+                        })?;
+                        shape.bsdf = Some(Bsdf::Dielectric {
+                            int_ior: Ior::Glass(g.name.clone()),
+                            ext_ior: Ior::Value(1.000277),
+                            specular_reflectance: SpectrumDesc::Uniform(1.0),
+                            specular_transmittance: SpectrumDesc::Uniform(1.0),
+                        });
+                    }
+                    "reflectance" => {
+                        named_spectrum(name, &at)?;
+                        shape.bsdf = Some(Bsdf::Diffuse {
+                            reflectance: SpectrumDesc::Named(name.to_string()),
+                        });
+                    }
+                    "conductor" => {
+                        if crate::spectral::metals::mitsuba_preset(name).is_none() {
+                            return Err(Diagnostic::at(
+                                &at,
+                                format!("unknown conductor \"{name}\""),
+                            )
+                            .with_hint(format!(
+                                "Mitsuba's presets: {}",
+                                crate::spectral::metals::mitsuba_preset_names().join(", ")
+                            )));
+                        }
+                        shape.bsdf = Some(Bsdf::Conductor {
+                            eta: SpectrumDesc::Named(format!("mitsuba-ior:{name}.eta")),
+                            k: SpectrumDesc::Named(format!("mitsuba-ior:{name}.k")),
+                            specular_reflectance: SpectrumDesc::Uniform(1.0),
+                        });
+                    }
+                    "emission" => {
+                        named_spectrum(name, &at)?;
+                        shape.emitter = Some(Emitter::Area {
+                            radiance: SpectrumDesc::Named(name.to_string()),
+                            span: at.clone(),
+                        });
+                    }
+                    other => {
+                        return Err(Diagnostic::at(&at, format!("unknown binding \"{other}\""))
+                            .with_hint(format!("a shape takes {}", KEYS.join(", "))));
+                    }
+                }
+                log.push(format!("shape \"{id}\": {key} = \"{name}\""));
+            }
+        }
+    }
+    Ok(log)
+}
+
+fn named_spectrum(name: &str, at: &Span) -> Result<()> {
+    if crate::spectral::named::lookup(name).is_none() {
+        return Err(Diagnostic::at(at, format!("unknown named spectrum \"{name}\""))
+            .with_hint("named spectra are colorchecker:<patch>, cie:<illuminant> (D65, A, FL11, LED-B1, ...)"));
+    }
+    Ok(())
+}
