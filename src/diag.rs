@@ -20,7 +20,12 @@ impl Span {
 
     /// The span of byte `offset` in `text`, which was read from `file`.
     pub fn from_offset(file: &Arc<PathBuf>, text: &str, offset: usize) -> Self {
-        let offset = offset.min(text.len());
+        let mut offset = offset.min(text.len());
+        // A byte offset inside a multi-byte character (found by fuzzing: a BOM) points at
+        // that character.
+        while !text.is_char_boundary(offset) {
+            offset -= 1;
+        }
         let before = &text[..offset];
         let line = before.bytes().filter(|&b| b == b'\n').count() as u32 + 1;
         let line_start = before.rfind('\n').map_or(0, |i| i + 1);
@@ -58,6 +63,26 @@ impl fmt::Display for Span {
 
 /// One user-facing error: where, what, and a hint. Rendered as
 /// `file:line:col: error: message`, the source line with a caret, then `hint: ...`.
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn offsets_inside_a_character_point_at_it() {
+        let file = Arc::new(PathBuf::from("t.xml"));
+        let text = "\u{feff}<scene>\né";
+        assert_eq!(
+            Span::from_offset(&file, text, 1),
+            Span::new(file.clone(), 1, 1)
+        );
+        assert_eq!(
+            Span::from_offset(&file, text, text.len() - 1),
+            Span::new(file.clone(), 2, 1)
+        );
+        assert_eq!(Span::from_offset(&file, text, 10_000).line, 2);
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Diagnostic {
     pub span: Option<Span>,

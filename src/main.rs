@@ -486,7 +486,7 @@ fn material_spectrum(text: &str) -> Result<spektral::spectral::Spectrum, Diagnos
         return Ok(s);
     }
     let path = Path::new(text);
-    if path.exists() {
+    if path.is_file() {
         return named::load_spectrum_file(path).map_err(Diagnostic::new);
     }
     Err(Diagnostic::new(format!("'{text}' is neither a named spectrum, rgb:/smits: colour nor a file"))

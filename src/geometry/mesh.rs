@@ -40,6 +40,9 @@ impl TriMesh {
     }
 }
 
+/// The largest mesh file spektral reads (4 GiB).
+pub const MAX_MESH_FILE_BYTES: u64 = 4 << 30;
+
 /// Reads an OBJ file; polygons are triangulated, all groups become one mesh.
 pub fn load_obj(path: &Path) -> Result<TriMesh, String> {
     let opts = tobj::LoadOptions {
@@ -48,7 +51,30 @@ pub fn load_obj(path: &Path) -> Result<TriMesh, String> {
         ignore_points: true,
         ignore_lines: true,
     };
-    let (models, _materials) = tobj::load_obj(path, &opts)
+    // Only regular files of a sane size: `filename="/dev/zero"` must not read forever.
+    let meta = std::fs::metadata(path)
+        .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
+    if !meta.is_file() {
+        return Err(format!(
+            "OBJ file '{}' is not a regular file",
+            path.display()
+        ));
+    }
+    if meta.len() > MAX_MESH_FILE_BYTES {
+        return Err(format!(
+            "OBJ file '{}' is {} bytes, more than the {MAX_MESH_FILE_BYTES} spektral reads",
+            path.display(),
+            meta.len()
+        ));
+    }
+    let file = std::fs::File::open(path)
+        .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
+    // Materials (mtllib) are not used; not reading them also keeps `mtllib /dev/zero` out
+    // (found by fuzzing).
+    let (models, _materials) =
+        tobj::load_obj_buf(&mut std::io::BufReader::new(file), &opts, |_| {
+            Err(tobj::LoadError::OpenFileFailed)
+        })
         .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
     let mut mesh = TriMesh::default();
     for model in models {
