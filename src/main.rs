@@ -37,8 +37,8 @@ enum Command {
     /// Render a scene (or, with no scene, the built-in showcase) to EXR and PNG.
     Render(RenderArgs),
     /// Translate a scene into another format: Mitsuba 3 XML (.xml), so Mitsuba renders the
-    /// very same scene. Meshes given inline (POV meshes, tessellated primitives) are written
-    /// as OBJ files beside the output.
+    /// very same scene (meshes given inline are written as OBJ files beside it), or POV-Ray
+    /// 3.7 SDL (.pov) for what POV can express (approximations are listed as notes).
     Convert {
         /// The scene to read (.xml, or .pov where POV support is built in).
         input: PathBuf,
@@ -377,12 +377,11 @@ fn cmd_convert(
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
-    if ext.as_deref() != Some("xml") {
+    if !matches!(ext.as_deref(), Some("xml") | Some("pov")) {
         return Err(Diagnostic::new(format!(
-            "cannot write '{}': spektral convert writes Mitsuba 3 XML (.xml)",
+            "cannot write '{}': spektral convert writes Mitsuba 3 XML (.xml) or POV-Ray SDL (.pov)",
             output.display()
-        ))
-        .with_hint("writing POV-Ray SDL is not supported yet"));
+        )));
     }
     let mut scene = load_with_warnings(input, defines, skip_unsupported)?;
     if let Some(method) = upsample {
@@ -410,13 +409,22 @@ fn cmd_convert(
             }
         }
     }
+    let write_err =
+        |e: std::io::Error| Diagnostic::new(format!("cannot write '{}': {e}", output.display()));
+    if ext.as_deref() == Some("pov") {
+        let emitted = spektral::emit::pov::to_pov(&scene, output)?;
+        for note in &emitted.notes {
+            eprintln!("note: {note}");
+        }
+        emitted.write(output).map_err(write_err)?;
+        eprintln!("wrote {}", output.display());
+        return Ok(());
+    }
     let emitted = spektral::emit::mitsuba::to_mitsuba_xml(&scene, output)?;
     for note in &emitted.notes {
         eprintln!("note: {note}");
     }
-    emitted
-        .write(output)
-        .map_err(|e| Diagnostic::new(format!("cannot write '{}': {e}", output.display())))?;
+    emitted.write(output).map_err(write_err)?;
     eprintln!(
         "wrote {} ({} mesh file(s) beside it)",
         output.display(),

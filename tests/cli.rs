@@ -293,6 +293,17 @@ fn convert_writes_mitsuba_xml() {
     let b = spektral::load_scene(&out, &[]).unwrap();
     assert_eq!(a.shapes.len(), b.shapes.len());
     assert_eq!(a.sensor.film, b.sensor.film);
+    let pov = dir.join("cb.pov");
+    let o = spektral()
+        .args(["convert", "scenes/cornell-box.xml", "-o"])
+        .arg(&pov)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success() && spektral::load_scene(&pov, &[]).is_ok(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let bad = dir.join("x.pbrt");
     let o = spektral()
         .args(["convert", "scenes/cornell-box.xml", "-o"])

@@ -79,26 +79,10 @@ impl Emitted {
             std::fs::create_dir_all(dir)?;
         }
         for (rel, bytes) in &self.files {
-            let p = dir.join(rel);
-            if let Some(d) = p.parent()
-                && !d.as_os_str().is_empty()
-            {
-                std::fs::create_dir_all(d)?;
-            }
-            std::fs::write(p, bytes)?;
+            super::write_atomically(&dir.join(rel), bytes)?;
         }
-        // The scene file last, through a temporary name: a failed write never leaves a
-        // half-written scene over a good one.
-        let name = out_path
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let tmp = out_path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-        std::fs::write(&tmp, &self.xml)
-            .and_then(|_| std::fs::rename(&tmp, out_path))
-            .inspect_err(|_| {
-                let _ = std::fs::remove_file(&tmp);
-            })
+        // The scene file last, through a temporary name.
+        super::write_atomically(out_path, self.xml.as_bytes())
     }
 }
 

@@ -6,6 +6,25 @@
 //! (and in a comment beside the value in the text).
 
 pub mod mitsuba;
+pub mod pov;
 pub mod upsample;
+
+/// Writes `bytes` to `path` through a temporary name beside it, so a failed write never
+/// leaves a half-written scene over a good one.
+pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
+    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d)?;
+    }
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    std::fs::write(&tmp, bytes)
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .inspect_err(|_| {
+            let _ = std::fs::remove_file(&tmp);
+        })
+}
 
 pub use mitsuba::{EmitOptions, Emitted, to_mitsuba_xml, to_mitsuba_xml_with};

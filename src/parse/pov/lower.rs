@@ -2137,7 +2137,7 @@ impl<'o> Lowerer<'o> {
         Ok(())
     }
 
-    /// The BSDF (wrapped in TwoSided) and area emitter of a texture and interior.
+    /// The BSDF (wrapped in TwoSided, dielectrics aside) and area emitter of a texture and interior.
     fn bsdf_of(
         &mut self,
         tex: Option<&Tex>,
@@ -2214,9 +2214,15 @@ impl<'o> Lowerer<'o> {
             radiance: S::Rgb([0, 1, 2].map(|j| (rgb[j] * g[j]).max(0.0))),
             span: span.clone(),
         });
-        let bsdf = ir::Bsdf::TwoSided {
-            front: Box::new(bsdf.clone()),
-            back: Box::new(bsdf),
+        // POV surfaces are two-sided. A dielectric already is (it refracts from both
+        // sides); wrapping it would treat every exit as an entry, and Mitsuba refuses a
+        // transmissive BSDF inside twosided.
+        let bsdf = match bsdf {
+            ir::Bsdf::Dielectric { .. } => bsdf,
+            _ => ir::Bsdf::TwoSided {
+                front: Box::new(bsdf.clone()),
+                back: Box::new(bsdf),
+            },
         };
         (bsdf, emitter)
     }

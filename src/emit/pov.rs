@@ -1,0 +1,728 @@
+//! `ir::Scene` → POV-Ray 3.7 SDL, for the part of the IR that POV-Ray can express.
+//!
+//! The output reads in POV-Ray 3.7 (`povray +Iout.pov +W.. +H..`) and in spektral's own POV
+//! front end (`parse::pov`), which reads it back into an IR with the same shapes. The
+//! mapping is the inverse of `parse::pov::lower` wherever that one is invertible:
+//!
+//! - **Coordinates.** POV-Ray is left-handed; every point and vector gets its z negated
+//!   (F = diag(1, 1, −1)) and an object transform M becomes F·M·F, written as one row-form
+//!   `matrix <…>`. Inline and OBJ meshes are written as `mesh2` with their vertices already
+//!   in POV world space (no matrix).
+//! - **Camera.** The IR sensor's frame (left, up, dir, origin) becomes `location`, `right`
+//!   (= −left, times `image_width/image_height`, so the film size comes from `+W`/`+H`),
+//!   `up`, `sky` (= up) and `angle` (= fov_x, POV's `angle` is horizontal like `fov_x`).
+//!   A `look_at` on the view axis is added: the point nearest the centre of the shapes'
+//!   bounding box (it leaves the frame as it is, and it is the distance d below).
+//!   Clip planes, the reconstruction filter and the sample count have no POV counterpart
+//!   (a note says so when they are not Mitsuba's defaults); render with `+W` `+H` as in the
+//!   header comment.
+//! - **Lights.** A physical point light of intensity I falls off as 1/r²; POV's
+//!   `light_source` doesn't. The colour is c = I / (π·d²), d the distance from the light
+//!   to the `look_at` point: a diffuse surface at that distance looks as bright in both
+//!   renderers (`parse::pov::lower` maps c back to I = π·c·d²). A shape's area emitter
+//!   becomes `finish { emission L }` on a white pigment (seen, but POV does not light the
+//!   scene with it) plus an approximating `light_source` at the shape's centre (nudged off
+//!   a planar emitter along its normal) with intensity I = L·A/4 for closed shapes and
+//!   meshes (a sphere's exact intensity) or L·A/2 for a one-sided rectangle or disk (its
+//!   power spread over a hemisphere), then the same c = I/(π·d²); the emitting shape gets
+//!   `no_shadow` so it does not block that light. A constant emitter becomes `background`
+//!   (seen by missing rays, lights nothing).
+//! - **Materials** (the front side of a `TwoSided`; POV surfaces are two-sided):
+//!   diffuse ρ → `pigment { rgb ρ } finish { ambient 0 diffuse 1 }`; a conductor → a mirror
+//!   `reflection { rgb F0 }` with F0 the normal-incidence Fresnel reflectance from η and k
+//!   (times specular_reflectance), reduced to linear sRGB under D65 (an approximation: POV
+//!   has no angle-dependent conductor Fresnel); a dielectric → `pigment { rgbf <T, 1> }`
+//!   (the transmittance as a filter), Fresnel-weighted reflection, `conserve_energy` and
+//!   `interior { ior int/ext }` (a catalogue glass by its n_d).
+//! - **Spectra.** RGB and uniform values are written as they are; point-wise and blackbody
+//!   spectra are reduced to linear sRGB (reflectances under D65), with a note.
+//! - POV-Ray without radiosity has no diffuse interreflection: a note says so once.
+//!
+//! Anything else (an unknown named spectrum, a non-finite number, an unreadable OBJ) is an
+//! error located at the IR node.
+
+use crate::diag::{Diagnostic, Result, Span};
+use crate::ir::{
+    Bsdf, Emitter, Integrator, Ior, Scene, SensorKind, Shape, ShapeKind, SpectrumDesc,
+};
+use crate::spectral::{Spectrum, cie, color, glass, metals};
+use glam::{DMat3, DMat4, DVec3};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The translation of one scene into POV-Ray SDL.
+#[derive(Clone, Debug, Default)]
+pub struct EmittedPov {
+    pub sdl: String,
+    /// Approximations made, one per entry (each is also a `//` comment in `sdl`).
+    pub notes: Vec<String>,
+}
+
+impl EmittedPov {
+    /// Writes the SDL to `out_path` (creating its folder).
+    pub fn write(&self, out_path: &Path) -> std::io::Result<()> {
+        super::write_atomically(out_path, self.sdl.as_bytes())
+    }
+}
+
+/// Translates `scene` into POV-Ray 3.7 SDL meant to be written at `out_path` (only its
+/// name is used, in the header comment).
+pub fn to_pov(scene: &Scene, out_path: &Path) -> Result<EmittedPov> {
+    let mut w = W {
+        out: String::new(),
+        notes: Vec::new(),
+        target: DVec3::ZERO,
+    };
+    w.scene(scene, out_path)?;
+    Ok(EmittedPov {
+        sdl: w.out,
+        notes: w.notes,
+    })
+}
+
+struct W {
+    out: String,
+    notes: Vec<String>,
+    /// The look_at point, in POV coordinates.
+    target: DVec3,
+}
+
+fn fv(v: DVec3) -> DVec3 {
+    DVec3::new(v.x, v.y, -v.z)
+}
+
+fn flip() -> DMat4 {
+    DMat4::from_diagonal(glam::DVec4::new(1.0, 1.0, -1.0, 1.0))
+}
+
+/// A number as POV reads it: shortest round-trip decimal, no "-0".
+fn num(x: f64) -> String {
+    if x == 0.0 { "0".into() } else { format!("{x}") }
+}
+
+fn vec3s(v: DVec3) -> String {
+    format!("<{}, {}, {}>", num(v.x), num(v.y), num(v.z))
+}
+
+fn rgbs(c: [f64; 3]) -> String {
+    format!("<{}, {}, {}>", num(c[0]), num(c[1]), num(c[2]))
+}
+
+fn finite(span: &Span, what: &str, xs: &[f64]) -> Result<()> {
+    if xs.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(Diagnostic::at(
+            span,
+            format!("{what} is not finite: POV-Ray cannot hold it"),
+        ))
+    }
+}
+
+/// Linear sRGB of a spectrum: reflectances under D65 (white → 1), emission as radiance
+/// relative to D65 of luminance 1 (what an RGB emitter value means).
+fn spectrum_srgb(s: &Spectrum, reflectance: bool) -> [f64; 3] {
+    let mut xyz = [0.0f64; 3];
+    let mut norm = 0.0;
+    let mut l = 360.0f32;
+    while l <= 830.0 {
+        let c = cie::cmf(l);
+        let v = s.eval_at(l) as f64;
+        let e = if reflectance { cie::d65(l) as f64 } else { 1.0 };
+        for k in 0..3 {
+            xyz[k] += c[k] as f64 * v * e;
+        }
+        norm += c[1] as f64 * e;
+        l += 1.0;
+    }
+    if !reflectance {
+        // 1 nm steps: ∫ S·ȳ dλ / ∫ ȳ dλ.
+        norm = (360..=830).map(|l| cie::cmf(l as f32)[1] as f64).sum();
+    }
+    let xyz = xyz.map(|v| (v / norm) as f32);
+    color::xyz_to_linear_srgb(xyz).map(|v| v as f64)
+}
+
+impl W {
+    fn note(&mut self, msg: impl Into<String>) {
+        let msg = msg.into();
+        if !self.notes.contains(&msg) {
+            let _ = writeln!(self.out, "// note: {msg}");
+            self.notes.push(msg);
+        }
+    }
+
+    /// A spectrum for a non-emitter role (η, k, specular_reflectance), as a curve.
+    fn curve(&mut self, d: &SpectrumDesc, span: &Span) -> Result<Spectrum> {
+        Ok(match d {
+            SpectrumDesc::Uniform(v) => Spectrum::Constant(*v as f32),
+            SpectrumDesc::Rgb(c) => Spectrum::srgb_reflectance(c.map(|v| v.clamp(0.0, 1.0))),
+            SpectrumDesc::Pointwise {
+                wavelengths,
+                values,
+            } => Spectrum::pointwise(
+                wavelengths.iter().map(|&x| x as f32).collect(),
+                values.iter().map(|&x| x as f32).collect(),
+            )
+            .map_err(|e| Diagnostic::at(span, e))?,
+            SpectrumDesc::Blackbody { temperature } => Spectrum::blackbody(*temperature as f32),
+            SpectrumDesc::Named(name) => {
+                let rest = name.strip_prefix("mitsuba-ior:").ok_or_else(|| {
+                    Diagnostic::at(span, format!("named spectrum '{name}' has no POV-Ray form"))
+                })?;
+                let (material, which) = rest.rsplit_once('.').unwrap_or((rest, "eta"));
+                let (eta, k) = metals::mitsuba_preset(material).ok_or_else(|| {
+                    Diagnostic::at(span, format!("unknown conductor preset '{material}'"))
+                })?;
+                if which == "k" { k } else { eta }
+            }
+        })
+    }
+
+    /// An RGB colour for a spectrum; `reflectance` picks D65 weighting for non-RGB spectra.
+    fn rgb(
+        &mut self,
+        d: &SpectrumDesc,
+        span: &Span,
+        reflectance: bool,
+        what: &str,
+    ) -> Result<[f64; 3]> {
+        let c = match d {
+            SpectrumDesc::Uniform(v) => [*v; 3],
+            SpectrumDesc::Rgb(c) => *c,
+            SpectrumDesc::Named(name) => {
+                return Err(Diagnostic::at(
+                    span,
+                    format!("{what}: named spectrum '{name}' has no POV-Ray form"),
+                ));
+            }
+            other => {
+                let s = self.curve(other, span)?;
+                self.note(format!(
+                    "{span}: the {what} spectrum is reduced to linear sRGB (POV-Ray colours are RGB)"
+                ));
+                spectrum_srgb(&s, reflectance)
+            }
+        };
+        finite(span, what, &c)?;
+        Ok(c)
+    }
+
+    fn scene(&mut self, scene: &Scene, out_path: &Path) -> Result<()> {
+        let film = &scene.sensor.film;
+        let name = out_path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "scene.pov".into());
+        let _ = writeln!(
+            self.out,
+            "// Written by spektral (emit::pov). Render with\n//   povray +I{name} +W{} +H{} +FN\n#version 3.7;\n",
+            film.width, film.height
+        );
+        let Integrator::Path {
+            max_depth,
+            hide_emitters,
+            ..
+        } = scene.integrator;
+        // POV's trace level counts the camera ray's hits: a Mitsuba depth of d allows d−1
+        // specular bounces after the first hit.
+        let level = if max_depth < 0 {
+            16
+        } else {
+            (max_depth - 1).max(1)
+        };
+        let _ = writeln!(
+            self.out,
+            "global_settings {{ assumed_gamma 1.0 max_trace_level {level} }}\n"
+        );
+        self.note("POV-Ray without radiosity has no diffuse interreflection: only direct light, mirrors and refraction");
+        if hide_emitters {
+            self.note("hide_emitters has no POV-Ray counterpart: emitters stay visible");
+        }
+        self.camera(scene)?;
+        for e in &scene.emitters {
+            self.emitter(e)?;
+        }
+        let mut one_sided = false;
+        for s in &scene.shapes {
+            if matches!(
+                s.bsdf,
+                Some(Bsdf::Diffuse { .. }) | Some(Bsdf::Conductor { .. })
+            ) {
+                one_sided = true;
+            }
+            self.shape(s)?;
+        }
+        if one_sided {
+            self.note("one-sided BSDFs (black from the back in Mitsuba) are two-sided in POV-Ray");
+        }
+        Ok(())
+    }
+
+    /// World-space bounding box of the shapes, in IR coordinates.
+    fn bounds(scene: &Scene) -> Option<(DVec3, DVec3)> {
+        let mut lo = DVec3::splat(f64::INFINITY);
+        let mut hi = DVec3::splat(f64::NEG_INFINITY);
+        let mut add = |p: DVec3| {
+            if p.is_finite() {
+                lo = lo.min(p);
+                hi = hi.max(p);
+            }
+        };
+        for s in &scene.shapes {
+            match &s.kind {
+                ShapeKind::Mesh(m) => m
+                    .positions
+                    .iter()
+                    .for_each(|&p| add(s.to_world.transform_point3(p))),
+                _ => {
+                    for i in 0..8 {
+                        let c = DVec3::new(
+                            if i & 1 == 0 { -1.0 } else { 1.0 },
+                            if i & 2 == 0 { -1.0 } else { 1.0 },
+                            if i & 4 == 0 { -1.0 } else { 1.0 },
+                        );
+                        add(s.to_world.transform_point3(c));
+                    }
+                }
+            }
+        }
+        (lo.x <= hi.x).then_some((lo, hi))
+    }
+
+    fn camera(&mut self, scene: &Scene) -> Result<()> {
+        let s = &scene.sensor;
+        let SensorKind::Perspective { fov_x } = s.kind;
+        let m = s.to_world;
+        finite(&s.span, "the camera transform", &m.to_cols_array())?;
+        let (left0, up0, dir0, o) = (
+            m.x_axis.truncate(),
+            m.y_axis.truncate(),
+            m.z_axis.truncate(),
+            m.w_axis.truncate(),
+        );
+        let dir = dir0.normalize_or_zero();
+        let left = up0.cross(dir).normalize_or_zero();
+        if dir == DVec3::ZERO || left == DVec3::ZERO {
+            return Err(Diagnostic::at(&s.span, "the camera's frame is degenerate"));
+        }
+        if left0.dot(left) < 0.0 {
+            self.note(format!(
+                "{}: the camera is mirrored: POV-Ray's camera is written unmirrored",
+                s.span
+            ));
+        }
+        let up = dir.cross(left);
+        if s.near_clip > 0.0101 || s.far_clip < 9999.0 {
+            self.note(format!(
+                "{}: clip planes (near {}, far {}) have no POV-Ray counterpart",
+                s.span, s.near_clip, s.far_clip
+            ));
+        }
+        // look_at on the view axis, nearest the centre of the shapes.
+        let t = match Self::bounds(scene) {
+            Some((lo, hi)) => {
+                let c = 0.5 * (lo + hi);
+                let t = (c - o).dot(dir);
+                if t > 1e-6 * (c - o).length() {
+                    t
+                } else {
+                    (c - o).length().max(1.0)
+                }
+            }
+            None => 1.0,
+        };
+        let target = o + dir * t;
+        self.target = fv(target);
+        let _ = writeln!(
+            self.out,
+            "camera {{\n  perspective\n  location {}\n  right {}*image_width/image_height\n  up {}\n  direction {}\n  sky {}\n  angle {}\n  look_at {}\n}}\n",
+            vec3s(fv(o)),
+            vec3s(fv(-left)),
+            vec3s(fv(up)),
+            vec3s(fv(dir)),
+            vec3s(fv(up)),
+            num(fov_x),
+            vec3s(self.target),
+        );
+        Ok(())
+    }
+
+    /// The POV colour of a light of intensity `i` (W/sr per unit) at POV position `p`.
+    fn light_colour(&self, i: [f64; 3], p: DVec3) -> [f64; 3] {
+        let d2 = (p - self.target).length_squared().max(1e-12);
+        i.map(|v| v / (std::f64::consts::PI * d2))
+    }
+
+    fn emitter(&mut self, e: &Emitter) -> Result<()> {
+        match e {
+            Emitter::Point {
+                position,
+                intensity,
+                span,
+            } => {
+                finite(span, "the light's position", &position.to_array())?;
+                let i = self.rgb(intensity, span, false, "point light intensity")?;
+                let p = fv(*position);
+                let c = self.light_colour(i, p);
+                let _ = writeln!(
+                    self.out,
+                    "// point light, intensity {} = colour · π · d², d = {} (distance to look_at)\nlight_source {{ {} color rgb {} }}\n",
+                    rgbs(i),
+                    num((p - self.target).length()),
+                    vec3s(p),
+                    rgbs(c)
+                );
+            }
+            Emitter::Constant { radiance, span } => {
+                let c = self.rgb(radiance, span, false, "constant emitter radiance")?;
+                self.note(format!(
+                    "{span}: the constant emitter becomes background {}: seen by rays that miss, but it lights nothing in POV-Ray",
+                    rgbs(c)
+                ));
+                let _ = writeln!(self.out, "background {{ color rgb {} }}\n", rgbs(c));
+            }
+            Emitter::Area { span, .. } => {
+                return Err(Diagnostic::at(
+                    span,
+                    "an area emitter outside a shape has no POV-Ray form",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Pigment, finish and interior text for a shape's BSDF (None = Mitsuba's default).
+    fn material(&mut self, bsdf: Option<&Bsdf>, span: &Span) -> Result<String> {
+        let Some(mut b) = bsdf else {
+            return Ok("  pigment { color rgb 0.5 }\n  finish { ambient 0 diffuse 1 }\n".into());
+        };
+        while let Bsdf::TwoSided { front, back } = b {
+            if front != back {
+                self.note(format!(
+                    "{span}: a two-sided BSDF with a different back side: POV-Ray uses the front on both"
+                ));
+            }
+            b = front;
+        }
+        Ok(match b {
+            Bsdf::Diffuse { reflectance } => {
+                let c = self.rgb(reflectance, span, true, "diffuse reflectance")?;
+                format!(
+                    "  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 }}\n",
+                    rgbs(c)
+                )
+            }
+            Bsdf::Conductor {
+                eta,
+                k,
+                specular_reflectance,
+            } => {
+                let (eta, k, sr) = (
+                    self.curve(eta, span)?,
+                    self.curve(k, span)?,
+                    self.curve(specular_reflectance, span)?,
+                );
+                let mut ls = Vec::new();
+                let mut vs = Vec::new();
+                for l in (360..=830).step_by(5) {
+                    let l = l as f32;
+                    let (n, kk) = (eta.eval_at(l) as f64, k.eval_at(l) as f64);
+                    let f0 = ((n - 1.0).powi(2) + kk * kk) / ((n + 1.0).powi(2) + kk * kk);
+                    ls.push(l);
+                    vs.push((f0 * sr.eval_at(l) as f64) as f32);
+                }
+                let f0 = Spectrum::pointwise(ls, vs).map_err(|e| Diagnostic::at(span, e))?;
+                let c = spectrum_srgb(&f0, true).map(|v| v.clamp(0.0, 1.0));
+                finite(span, "conductor reflectance", &c)?;
+                self.note(format!(
+                    "{span}: the conductor becomes a mirror with its normal-incidence reflectance {} (POV-Ray has no conductor Fresnel)",
+                    rgbs(c)
+                ));
+                format!(
+                    "  pigment {{ color rgb 0 }}\n  finish {{ ambient 0 diffuse 0 reflection {{ rgb {} }} }}\n",
+                    rgbs(c)
+                )
+            }
+            Bsdf::Dielectric {
+                int_ior,
+                ext_ior,
+                specular_reflectance,
+                specular_transmittance,
+            } => {
+                let mut ior = |i: &Ior| -> Result<f64> {
+                    Ok(match i {
+                        Ior::Value(v) => *v,
+                        Ior::Glass(name) => {
+                            let g = glass::schott(name).ok_or_else(|| {
+                                Diagnostic::at(span, format!("unknown catalogue glass '{name}'"))
+                            })?;
+                            self.note(format!(
+                                "{span}: glass {name} becomes its n_d = {} (no dispersion)",
+                                g.n_d()
+                            ));
+                            g.n_d()
+                        }
+                    })
+                };
+                let n = ior(int_ior)? / ior(ext_ior)?;
+                finite(span, "the index of refraction", &[n])?;
+                if *ext_ior != Ior::Value(1.0) {
+                    self.note(format!(
+                        "{span}: the exterior IOR is folded into a relative IOR {n}"
+                    ));
+                }
+                if *specular_reflectance != SpectrumDesc::Uniform(1.0) {
+                    self.note(format!(
+                        "{span}: a dielectric's specular_reflectance is dropped (POV's reflection is Fresnel-weighted)"
+                    ));
+                }
+                let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
+                format!(
+                    "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ 0, 1 fresnel 1 }} conserve_energy }}\n  interior {{ ior {} }}\n",
+                    num(t[0]),
+                    num(t[1]),
+                    num(t[2]),
+                    num(n)
+                )
+            }
+            Bsdf::TwoSided { .. } => unreachable!(),
+        })
+    }
+
+    fn shape(&mut self, s: &Shape) -> Result<()> {
+        let span = &s.span;
+        finite(span, "the shape's transform", &s.to_world.to_cols_array())?;
+        let mut body = String::new();
+        // Geometry; `area` (IR world units), centre and planar normal for an emitter.
+        let m = s.to_world;
+        let lin = DMat3::from_mat4(m);
+        let mut centre = m.transform_point3(DVec3::ZERO);
+        let (area, planar_normal): (f64, Option<DVec3>) = match &s.kind {
+            ShapeKind::Sphere => {
+                let _ = writeln!(body, "sphere {{ <0, 0, 0>, 1\n  matrix {}", pov_matrix(m));
+                // Surface of an ellipsoid ≈ that of the sphere of mean radius.
+                let r = (lin.x_axis.length() + lin.y_axis.length() + lin.z_axis.length()) / 3.0;
+                (4.0 * std::f64::consts::PI * r * r, None)
+            }
+            ShapeKind::Cube => {
+                let _ = writeln!(
+                    body,
+                    "box {{ <-1, -1, -1>, <1, 1, 1>\n  matrix {}",
+                    pov_matrix(m)
+                );
+                let (a, b, c) = (lin.x_axis, lin.y_axis, lin.z_axis);
+                (
+                    8.0 * (a.cross(b).length() + b.cross(c).length() + c.cross(a).length()),
+                    None,
+                )
+            }
+            ShapeKind::Rectangle => {
+                let p = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+                    .map(|(x, y)| fv(m.transform_point3(DVec3::new(x, y, 0.0))));
+                let _ = writeln!(
+                    body,
+                    "mesh {{\n  triangle {{ {}, {}, {} }}\n  triangle {{ {}, {}, {} }}",
+                    vec3s(p[0]),
+                    vec3s(p[1]),
+                    vec3s(p[2]),
+                    vec3s(p[0]),
+                    vec3s(p[2]),
+                    vec3s(p[3])
+                );
+                let n = lin.x_axis.cross(lin.y_axis);
+                (4.0 * n.length(), Some(n))
+            }
+            ShapeKind::Disk => {
+                // A singular z column (a flat scale) would make POV reject the matrix; the
+                // disc lies at z = 0, so any z column draws the same disc.
+                let mut mm = m;
+                let n = lin.x_axis.cross(lin.y_axis);
+                if lin.determinant().abs()
+                    < 1e-12 * n.length().max(1e-300) * lin.z_axis.length().max(1.0)
+                {
+                    mm.z_axis = n.normalize_or_zero().extend(0.0);
+                }
+                let _ = writeln!(
+                    body,
+                    "disc {{ <0, 0, 0>, <0, 0, 1>, 1\n  matrix {}",
+                    pov_matrix(mm)
+                );
+                (std::f64::consts::PI * n.length(), Some(n))
+            }
+            ShapeKind::Mesh(mesh) => {
+                let a = self.mesh2(
+                    &mut body,
+                    &mesh.positions,
+                    &mesh.normals,
+                    &mesh.indices,
+                    m,
+                    span,
+                )?;
+                centre = mesh_centre(&mesh.positions, m).unwrap_or(centre);
+                (a, None)
+            }
+            ShapeKind::Obj { path, .. } => {
+                let tm =
+                    crate::geometry::mesh::load_obj(path).map_err(|e| Diagnostic::at(span, e))?;
+                let pos: Vec<DVec3> = tm.positions.iter().map(|p| p.as_dvec3()).collect();
+                let nor: Vec<DVec3> = tm.normals.iter().map(|p| p.as_dvec3()).collect();
+                let a = self.mesh2(&mut body, &pos, &nor, &tm.indices, m, span)?;
+                centre = mesh_centre(&pos, m).unwrap_or(centre);
+                (a, None)
+            }
+        };
+        if let Some(Emitter::Area { radiance, span: es }) = &s.emitter {
+            let l = self.rgb(radiance, es, false, "area emitter radiance")?;
+            if let Some(b) = &s.bsdf
+                && !is_black(b)
+            {
+                self.note(format!(
+                    "{span}: the emitting shape's BSDF is dropped (its pigment carries the emission)"
+                ));
+            }
+            body.push_str(&format!(
+                "  pigment {{ color rgb 1 }}\n  finish {{ ambient 0 diffuse 0 emission rgb {} }}\n  no_shadow\n}}\n",
+                rgbs(l)
+            ));
+            // The approximating point light.
+            let (factor, pos) = match planar_normal {
+                Some(n) => {
+                    let n = n.normalize_or_zero() * if s.flip_normals { -1.0 } else { 1.0 };
+                    (0.5, centre + n * 1e-3 * area.sqrt())
+                }
+                None => (0.25, centre),
+            };
+            let i = l.map(|v| v * area * factor);
+            let p = fv(pos);
+            let c = self.light_colour(i, p);
+            self.note(format!(
+                "{span}: the area emitter is seen (finish emission) but lights the scene through a point light_source at its centre with intensity L·A·{factor}"
+            ));
+            let _ = writeln!(
+                self.out,
+                "{body}// stands in for the area emitter above: intensity L·A·{factor} = {}, area {}\nlight_source {{ {} color rgb {} }}\n",
+                rgbs(i),
+                num(area),
+                vec3s(p),
+                rgbs(c)
+            );
+        } else {
+            let mat = self.material(s.bsdf.as_ref(), span)?;
+            let _ = writeln!(self.out, "{body}{mat}}}\n");
+        }
+        Ok(())
+    }
+
+    /// Writes `mesh2 {` with vertices and normals in POV world space; returns the area.
+    fn mesh2(
+        &mut self,
+        body: &mut String,
+        positions: &[DVec3],
+        normals: &[DVec3],
+        indices: &[u32],
+        m: DMat4,
+        span: &Span,
+    ) -> Result<f64> {
+        if indices.len() % 3 != 0 || indices.is_empty() {
+            return Err(Diagnostic::at(span, "a mesh without whole triangles"));
+        }
+        if let Some(&i) = indices.iter().find(|&&i| i as usize >= positions.len()) {
+            return Err(Diagnostic::at(
+                span,
+                format!(
+                    "mesh index {i} is out of range ({} vertices)",
+                    positions.len()
+                ),
+            ));
+        }
+        let world: Vec<DVec3> = positions.iter().map(|&p| m.transform_point3(p)).collect();
+        for p in &world {
+            finite(span, "a mesh vertex", &p.to_array())?;
+        }
+        let nm = DMat3::from_mat4(m).inverse().transpose();
+        body.push_str("mesh2 {\n  vertex_vectors { ");
+        let _ = write!(body, "{}", world.len());
+        for (i, p) in world.iter().enumerate() {
+            body.push_str(if i % 4 == 0 { ",\n    " } else { ", " });
+            body.push_str(&vec3s(fv(*p)));
+        }
+        body.push_str("\n  }\n");
+        if normals.len() == positions.len() && nm.is_finite() {
+            let _ = write!(body, "  normal_vectors {{ {}", normals.len());
+            for (i, n) in normals.iter().enumerate() {
+                let n = (nm * *n).normalize_or_zero();
+                body.push_str(if i % 4 == 0 { ",\n    " } else { ", " });
+                body.push_str(&vec3s(fv(n)));
+            }
+            body.push_str("\n  }\n");
+        }
+        let _ = write!(body, "  face_indices {{ {}", indices.len() / 3);
+        let mut area = 0.0;
+        for (t, f) in indices.chunks_exact(3).enumerate() {
+            body.push_str(if t % 6 == 0 { ",\n    " } else { ", " });
+            let _ = write!(body, "<{}, {}, {}>", f[0], f[1], f[2]);
+            let (a, b, c) = (
+                world[f[0] as usize],
+                world[f[1] as usize],
+                world[f[2] as usize],
+            );
+            area += 0.5 * (b - a).cross(c - a).length();
+        }
+        body.push_str("\n  }\n");
+        Ok(area)
+    }
+}
+
+fn mesh_centre(positions: &[DVec3], m: DMat4) -> Option<DVec3> {
+    let mut lo = DVec3::splat(f64::INFINITY);
+    let mut hi = DVec3::splat(f64::NEG_INFINITY);
+    for &p in positions {
+        let p = m.transform_point3(p);
+        lo = lo.min(p);
+        hi = hi.max(p);
+    }
+    (lo.x <= hi.x).then(|| 0.5 * (lo + hi))
+}
+
+fn is_black(b: &Bsdf) -> bool {
+    match b {
+        Bsdf::Diffuse { reflectance } => {
+            matches!(
+                reflectance,
+                SpectrumDesc::Uniform(v) if *v == 0.0
+            ) || matches!(reflectance, SpectrumDesc::Rgb(c) if c.iter().all(|v| *v == 0.0))
+        }
+        Bsdf::TwoSided { front, back } => is_black(front) && is_black(back),
+        _ => false,
+    }
+}
+
+/// An IR (right-handed) transform as POV's row-form `matrix <a..l>` of F·M·F.
+fn pov_matrix(m: DMat4) -> String {
+    let p = flip() * m * flip();
+    let c = [p.x_axis, p.y_axis, p.z_axis, p.w_axis];
+    let v: Vec<String> = c.iter().flat_map(|c| [c.x, c.y, c.z]).map(num).collect();
+    format!("<{}>", v.join(", "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::parse::pov::lower::{pov_matrix as parse_matrix, to_right_handed};
+
+    #[test]
+    fn matrix_inverts_the_front_end() {
+        let m = DMat4::from_cols_array(&[
+            1.0, 0.5, -0.25, 0.0, 0.0, 2.0, 0.3, 0.0, 0.1, 0.0, 3.0, 0.0, 4.0, -5.0, 6.0, 1.0,
+        ]);
+        let text = pov_matrix(m);
+        let vals: Vec<f64> = text
+            .trim_matches(|c| c == '<' || c == '>')
+            .split(", ")
+            .map(|s| s.parse().unwrap())
+            .collect();
+        let back = to_right_handed(parse_matrix(&vals.try_into().unwrap()));
+        assert!(back.abs_diff_eq(m, 1e-15), "{back:?} vs {m:?}");
+    }
+}

@@ -1,0 +1,401 @@
+//! Cross-checks of the POV-Ray side against POV-Ray 3.7 and Mitsuba 3:
+//!
+//! - `silhouettes_match_povray` (ignored: needs `povray`): flat-lit scenes on black rendered
+//!   by POV-Ray and by spektral, thresholded to lit-pixel masks; IoU ≥ 0.98 per scene;
+//! - `pov_to_mitsuba_translation_matches` (ignored: needs Mitsuba): `convert` of a .pov to
+//!   Mitsuba XML, rendered by Mitsuba (`tests/pov_mitsuba_render.py`, K = 16 seeds) against
+//!   spektral's native render of the .pov (K = 32 batches), with the per-value and
+//!   image-mean tests of design.md §5;
+//! - `ir_to_pov_round_trips` (always runs): `emit::pov::to_pov` of every golden scene and the
+//!   Cornell box, read back by spektral's POV front end with the same number of shapes;
+//! - `povray_parses_emitted_pov` (ignored: needs `povray`): POV-Ray reads every one of them.
+//!
+//! The ignored tests fail (never skip) when their tool is missing:
+//!   cargo test --test pov_crosscheck -- --ignored
+
+use spektral::film::stats;
+use spektral::ir::PixelFormat;
+use spektral::render::{self, RenderOptions};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const POVRAY_MISSING: &str = "POV-Ray is not on PATH: install it with `apt-get install -y povray` (this test needs it; it is never skipped)";
+
+fn tmp_dir(what: &str) -> PathBuf {
+    // Debian's povray.conf lets POV-Ray read and write under /tmp and the working directory.
+    let d =
+        PathBuf::from("/tmp").join(format!("spektral-pov-xcheck-{}-{what}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn require_povray() {
+    let ok = Command::new("povray")
+        .arg("--version")
+        .output()
+        .map(|o| o.status.success() || !o.stdout.is_empty() || !o.stderr.is_empty())
+        .unwrap_or(false);
+    assert!(ok, "{POVRAY_MISSING}");
+}
+
+/// Runs POV-Ray on `pov` (copied into `dir`), returns the PNG path.
+fn povray(dir: &Path, pov: &Path, w: u32, h: u32, extra: &[&str]) -> Result<PathBuf, String> {
+    let name = pov.file_name().unwrap().to_string_lossy().into_owned();
+    let local = dir.join(&name);
+    if pov != local {
+        std::fs::copy(pov, &local).map_err(|e| e.to_string())?;
+    }
+    let png = local.with_extension("png");
+    let out = Command::new("povray")
+        .current_dir(dir)
+        .arg(format!("+I{name}"))
+        .arg(format!("+O{}", png.file_name().unwrap().to_string_lossy()))
+        .arg(format!("+W{w}"))
+        .arg(format!("+H{h}"))
+        // Linear PNG values (POV-Ray 3.7 writes sRGB-encoded files by default).
+        .args(["-D", "+FN", "-P", "-GA", "File_Gamma=1.0"])
+        .args(extra)
+        .output()
+        .map_err(|e| format!("{POVRAY_MISSING} ({e})"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "povray failed on {name} ({}):\n{}",
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(png)
+}
+
+fn defines(w: u32, h: u32) -> Vec<(String, String)> {
+    vec![
+        ("width".into(), w.to_string()),
+        ("height".into(), h.to_string()),
+    ]
+}
+
+/// spektral's render: per-pixel linear sRGB means and variances, and per-batch image means.
+struct Native {
+    mean: Vec<f64>,
+    var: Vec<f64>,
+    batch_means: Vec<[f64; 3]>,
+}
+
+fn render_native(scene: &spektral::ir::Scene, spp: u32, batches: u32, seed: u64) -> Native {
+    let world = render::bind(scene).unwrap_or_else(|e| panic!("{e}"));
+    let r = render::render(
+        &world,
+        &RenderOptions {
+            spp,
+            seed,
+            batches,
+            progress: false,
+        },
+    );
+    let (_, mean) = r.image.develop(PixelFormat::Rgb);
+    let (_, var) = r.image.develop_variance(PixelFormat::Rgb);
+    Native {
+        mean: mean.iter().flatten().map(|&v| v as f64).collect(),
+        var: var.iter().flatten().map(|&v| v as f64).collect(),
+        batch_means: r
+            .image
+            .batch_image_means(PixelFormat::Rgb)
+            .iter()
+            .map(|m| [m[0] as f64, m[1] as f64, m[2] as f64])
+            .collect(),
+    }
+}
+
+fn luminance(rgb: &[f64]) -> Vec<f64> {
+    rgb.chunks_exact(3)
+        .map(|c| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2])
+        .collect()
+}
+
+fn mask(lum: &[f64]) -> Vec<bool> {
+    let max = lum.iter().cloned().fold(0.0, f64::max);
+    lum.iter().map(|&v| v > 0.5 * max).collect()
+}
+
+fn iou(a: &[bool], b: &[bool]) -> (f64, usize, usize) {
+    let inter = a.iter().zip(b).filter(|(x, y)| **x && **y).count();
+    let union = a.iter().zip(b).filter(|(x, y)| **x || **y).count();
+    (inter as f64 / union.max(1) as f64, inter, union)
+}
+
+fn write_mask_png(path: &Path, w: u32, h: u32, a: &[bool], b: &[bool]) {
+    // Red: POV-Ray only, green: spektral only, white: both.
+    let mut img = image::RgbImage::new(w, h);
+    for (i, p) in img.pixels_mut().enumerate() {
+        *p = match (a[i], b[i]) {
+            (true, true) => image::Rgb([255, 255, 255]),
+            (true, false) => image::Rgb([255, 0, 0]),
+            (false, true) => image::Rgb([0, 255, 0]),
+            _ => image::Rgb([0, 0, 0]),
+        };
+    }
+    let _ = img.save(path);
+}
+
+/// Flat-lit scenes on black: POV-Ray's and spektral's lit-pixel masks overlap with IoU ≥ 0.98.
+#[test]
+#[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck -- --ignored"]
+fn silhouettes_match_povray() {
+    require_povray();
+    let (w, h) = (128u32, 96u32);
+    let dir = tmp_dir("silhouettes");
+    let mut failures = Vec::new();
+    for name in ["pov-silhouettes", "pov-transforms", "pov-meshes"] {
+        let pov = PathBuf::from(format!("scenes/{name}.pov"));
+        // Every pixel that differs from a neighbour is supersampled on a fixed 5×5 grid
+        // (threshold 0, no jitter): like spektral's box-filtered render, a pixel's value is
+        // then its lit coverage, and both masks cut it at one half.
+        let png = povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"])
+            .unwrap_or_else(|e| panic!("{e}"));
+        let img = image::open(&png)
+            .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
+            .to_rgb32f();
+        assert_eq!((img.width(), img.height()), (w, h));
+        let pov_rgb: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+        let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
+        let ours = render_native(&scene, 64, 2, 7);
+        let (ma, mb) = (mask(&luminance(&pov_rgb)), mask(&luminance(&ours.mean)));
+        let (v, inter, union) = iou(&ma, &mb);
+        eprintln!(
+            "{name}: IoU {v:.4} ({inter} / {union} lit pixels; POV-Ray {}, spektral {})",
+            ma.iter().filter(|x| **x).count(),
+            mb.iter().filter(|x| **x).count()
+        );
+        if v < 0.98 {
+            let p = dir.join(format!("{name}-masks.png"));
+            write_mask_png(&p, w, h, &ma, &mb);
+            failures.push(format!(
+                "{name}: IoU {v:.4} < 0.98 (masks in {})",
+                p.display()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+fn mitsuba_python() -> PathBuf {
+    if let Some(p) = std::env::var_os("SPEKTRAL_MITSUBA_PYTHON") {
+        return PathBuf::from(p);
+    }
+    for p in [".venv/bin/python", "/work/venv/bin/python"] {
+        if Path::new(p).exists() {
+            return PathBuf::from(p);
+        }
+    }
+    panic!(
+        "no Python with Mitsuba 3: set SPEKTRAL_MITSUBA_PYTHON, or make .venv with `python3 reference/render.py --manifest-only` (it pip-installs mitsuba==3.9.1 and numpy); this test is never skipped"
+    );
+}
+
+/// `convert` (POV → Mitsuba XML) keeps the picture: Mitsuba's render of the translation
+/// matches spektral's render of the .pov under the per-value and image-mean tests.
+#[test]
+#[ignore = "needs Mitsuba in .venv or /work/venv (or SPEKTRAL_MITSUBA_PYTHON); run with cargo test --test pov_crosscheck -- --ignored"]
+fn pov_to_mitsuba_translation_matches() {
+    let python = mitsuba_python();
+    let (w, h) = (80u32, 60u32);
+    let (k_mi, spp_mi) = (16u32, 16u32);
+    let (k_ours, spp_ours) = (32u32, 16u32 * 32);
+    let mut failures = Vec::new();
+    for name in ["pov-spheres", "pov-glass"] {
+        let pov = PathBuf::from(format!("scenes/{name}.pov"));
+        let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
+        let dir = tmp_dir(&format!("mitsuba-{name}"));
+        let xml = dir.join(format!("{name}.xml"));
+        let emitted =
+            spektral::emit::mitsuba::to_mitsuba_xml(&scene, &xml).unwrap_or_else(|e| panic!("{e}"));
+        emitted.write(&xml).unwrap();
+        let out = Command::new(&python)
+            .arg("tests/pov_mitsuba_render.py")
+            .arg(&xml)
+            .arg(&dir)
+            .arg(k_mi.to_string())
+            .arg(spp_mi.to_string())
+            .arg("0")
+            .output()
+            .unwrap_or_else(|e| {
+                panic!(
+                    "cannot run {}: {e} (set SPEKTRAL_MITSUBA_PYTHON)",
+                    python.display()
+                )
+            });
+        assert!(
+            out.status.success(),
+            "Mitsuba render of {} failed ({}):\n{}",
+            xml.display(),
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let read = |f: &str| {
+            let img = spektral::film::io::read_exr(&dir.join(f)).unwrap_or_else(|e| panic!("{e}"));
+            let [r, g, b] = img.rgb().unwrap_or_else(|e| panic!("{e}"));
+            (0..r.len())
+                .flat_map(|i| [r[i] as f64, g[i] as f64, b[i] as f64])
+                .collect::<Vec<f64>>()
+        };
+        let (mi_mean, mi_var) = (read("mean.exr"), read("var.exr"));
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("means.json")).unwrap())
+                .unwrap();
+        let mi_batches: Vec<Vec<f64>> = json["image_means"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| {
+                m.as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_f64().unwrap())
+                    .collect()
+            })
+            .collect();
+        let ours = render_native(&scene, spp_ours, k_ours, 1234);
+        assert_eq!(ours.mean.len(), mi_mean.len(), "image sizes differ");
+        let v = stats::value_test(
+            &ours.mean,
+            &ours.var,
+            Some(k_ours),
+            &mi_mean,
+            &mi_var,
+            Some(k_mi),
+        );
+        let mut line = format!(
+            "{name} ({w}×{h}; spektral {k_ours}×{} spp, Mitsuba {k_mi}×{spp_mi} spp in {:.1}s): value test {} of {} rejected (allowed {}, α {:.2e})",
+            spp_ours / k_ours,
+            json["seconds"].as_f64().unwrap_or(f64::NAN),
+            v.rejected,
+            v.n,
+            v.allowed,
+            v.alpha
+        );
+        let mut ok = v.passed;
+        for (c, ch) in ["R", "G", "B"].iter().enumerate() {
+            let (ma, sa) = stats::mean_and_standard_error(
+                &ours.batch_means.iter().map(|m| m[c]).collect::<Vec<_>>(),
+            );
+            let (mb, sb) = stats::mean_and_standard_error(
+                &mi_batches.iter().map(|m| m[c]).collect::<Vec<_>>(),
+            );
+            let m = stats::mean_test(ma, sa, mb, sb, 4.0);
+            line += &format!(
+                "; {ch} mean {:.5} vs {:.5} ({:.2} SE)",
+                m.mean_a, m.mean_b, m.sigmas
+            );
+            ok &= m.passed;
+        }
+        eprintln!("{line}");
+        if !ok {
+            failures.push(line);
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Every golden scene and the Cornell box, as (name, path).
+fn ir_sources() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir("scenes/golden")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "xml"))
+        .collect();
+    v.sort();
+    v.push(PathBuf::from("scenes/cornell-box.xml"));
+    v
+}
+
+fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {
+    ir_sources()
+        .into_iter()
+        .map(|src| {
+            let scene = spektral::load_scene(&src, &[])
+                .unwrap_or_else(|e| panic!("{}: {e}", src.display()));
+            let out = dir.join(src.with_extension("pov").file_name().unwrap());
+            let e = spektral::emit::pov::to_pov(&scene, &out)
+                .unwrap_or_else(|e| panic!("{}: to_pov: {e}", src.display()));
+            e.write(&out).unwrap();
+            (src, scene, out)
+        })
+        .collect()
+}
+
+/// IR → POV SDL → spektral's POV front end: the text parses, with the same shapes; the
+/// lights are the scene's point lights plus one stand-in per area-emitting shape.
+#[test]
+fn ir_to_pov_round_trips() {
+    let dir = tmp_dir("round-trip");
+    for (src, scene, out) in emit_all(&dir) {
+        let back = spektral::load_scene(&out, &[]).unwrap_or_else(|e| {
+            panic!("{}: the POV translation does not parse: {e}", src.display())
+        });
+        assert_eq!(
+            back.shapes.len(),
+            scene.shapes.len(),
+            "{}: shape count",
+            src.display()
+        );
+        let points = scene
+            .emitters
+            .iter()
+            .filter(|e| matches!(e, spektral::ir::Emitter::Point { .. }))
+            .count();
+        let areas = scene.shapes.iter().filter(|s| s.emitter.is_some()).count();
+        assert_eq!(
+            back.emitters.len(),
+            points + areas,
+            "{}: light count",
+            src.display()
+        );
+        assert_eq!(
+            back.shapes.iter().filter(|s| s.emitter.is_some()).count(),
+            areas,
+            "{}: emitting shapes",
+            src.display()
+        );
+        let (a, b) = (&scene.sensor, &back.sensor);
+        let spektral::ir::SensorKind::Perspective { fov_x: fa } = a.kind;
+        let spektral::ir::SensorKind::Perspective { fov_x: fb } = b.kind;
+        assert!(
+            (fa - fb).abs() < 1e-6 * fa,
+            "{}: fov {fa} vs {fb}",
+            src.display()
+        );
+        for c in 1..3 {
+            let (ca, cb) = (
+                a.to_world.col(c).truncate().normalize(),
+                b.to_world.col(c).truncate().normalize(),
+            );
+            assert!(
+                (ca - cb).length() < 1e-6,
+                "{}: camera axis {c}: {ca:?} vs {cb:?}",
+                src.display()
+            );
+        }
+        let (oa, ob) = (a.to_world.col(3).truncate(), b.to_world.col(3).truncate());
+        assert!(
+            (oa - ob).length() < 1e-9 * oa.length().max(1.0),
+            "{}: camera origin {oa:?} vs {ob:?}",
+            src.display()
+        );
+    }
+}
+
+/// POV-Ray itself reads every emitted file (parse and a tiny render, exit status 0).
+#[test]
+#[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck -- --ignored"]
+fn povray_parses_emitted_pov() {
+    require_povray();
+    let dir = tmp_dir("povray-parses");
+    let mut failures = Vec::new();
+    for (src, _, out) in emit_all(&dir) {
+        if let Err(e) = povray(&dir, &out, 16, 12, &["-A"]) {
+            failures.push(format!("{}: {e}", src.display()));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
