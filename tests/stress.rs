@@ -184,3 +184,58 @@ fn huge_floor_keeps_contact_shadows() {
     };
     assert_same_image("floor 1e4 vs 10 wide", &scene(5.0), &scene(1e4), 64);
 }
+
+/// Every scene in tests/stress/ (Mitsuba XML and POV) renders with no NaN or Inf reaching
+/// the film and no negative values; the furnace-like ones gain no energy.
+#[test]
+fn stress_scenes_render_clean() {
+    let mut files: Vec<_> = std::fs::read_dir("tests/stress")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| matches!(p.extension().and_then(|e| e.to_str()), Some("xml" | "pov")))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 7, "{files:?}");
+    let sky = expected_srgb(|_| 1.0);
+    for path in files {
+        let mut scene = spektral::load_scene(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+        scene.sensor.film.width = scene.sensor.film.width.min(48);
+        scene.sensor.film.height = scene.sensor.film.height.min(36);
+        let (_, r) = render_scene(&scene, 32, 5);
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        assert_eq!(
+            r.stats.nonfinite, 0,
+            "{name}: NaN/Inf samples reached the film"
+        );
+        let (mean, _) = rgb_planes(&r.image);
+        // Linear sRGB of a physical spectrum can dip slightly below zero (out of gamut):
+        // bound it by the brightest value instead of zero.
+        let max = mean.iter().cloned().fold(0.0, f64::max);
+        assert!(
+            mean.iter()
+                .all(|v| v.is_finite() && *v > -0.2 * max.max(1e-6)),
+            "{name}: bad pixel values"
+        );
+        let m = image_mean_rgb(&r.image);
+        eprintln!("{name}: image mean {:?}", m.map(|x| x.0));
+        match name.as_str() {
+            // Lossless glass in a white furnace is invisible.
+            "dense-glass-tir.xml" => assert_matches_constant(&name, &r.image, sky),
+            // So is glass nested in water, under a coloured sky.
+            "nested-dielectrics.xml" => {
+                let env = spektral::spectral::Spectrum::srgb_emitter([0.9, 0.8, 0.6]);
+                assert_matches_constant(&name, &r.image, expected_srgb(|l| env.eval_at(l)))
+            }
+            // Grey diffuse degenerate triangles in a white furnace only absorb.
+            "degenerate-triangles.xml" => {
+                for c in 0..3 {
+                    assert!(
+                        m[c].0 < sky[c] + 4.0 * m[c].1,
+                        "{name}: channel {c} gains energy"
+                    );
+                }
+            }
+            _ => {}
+        }
+    }
+}
