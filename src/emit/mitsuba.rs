@@ -29,7 +29,7 @@ use crate::ir::{
     Bsdf, ComponentFormat, Emitter, Filter, Integrator, Ior, PixelFormat, SamplerKind, Scene,
     Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc,
 };
-use crate::parse::mitsuba::lower::{BOX_RADIUS, CONDUCTOR_PRESETS};
+use crate::parse::mitsuba::lower::BOX_RADIUS;
 use glam::{DMat3, DMat4};
 use std::collections::HashSet;
 use std::fmt::Write as _;
@@ -617,7 +617,11 @@ impl Writer<'_> {
                             .strip_prefix("mitsuba-ior:")
                             .and_then(|s| s.strip_suffix(".k"));
                         match (pa, pb) {
-                            (Some(x), Some(y)) if x == y && CONDUCTOR_PRESETS.contains(&x) => {
+                            (Some(x), Some(y))
+                                if x == y
+                                    && crate::spectral::metals::mitsuba_preset_names()
+                                        .contains(&x) =>
+                            {
                                 self.line(&format!(
                                     "<string name=\"material\" value=\"{}\"/>",
                                     esc(x)

@@ -45,7 +45,7 @@ use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{
     Bsdf, Emitter, Integrator, Ior, Scene, SensorKind, Shape, ShapeKind, SpectrumDesc,
 };
-use crate::spectral::{Spectrum, cie, color, glass, metals};
+use crate::spectral::{Spectrum, cie, color, glass};
 use glam::{DMat3, DMat4, DVec3};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -152,31 +152,10 @@ impl W {
         }
     }
 
-    /// A spectrum for a non-emitter role (η, k, specular_reflectance), as a curve.
+    /// A spectrum for a non-emitter role (η, k, specular_reflectance), as a curve: the
+    /// renderer's own reading of it (RGB η and k clamped as Mitsuba does).
     fn curve(&mut self, d: &SpectrumDesc, span: &Span) -> Result<Spectrum> {
-        Ok(match d {
-            SpectrumDesc::Uniform(v) => Spectrum::Constant(*v as f32),
-            SpectrumDesc::Rgb(c) => Spectrum::srgb_reflectance(c.map(|v| v.clamp(0.0, 1.0))),
-            SpectrumDesc::Pointwise {
-                wavelengths,
-                values,
-            } => Spectrum::pointwise(
-                wavelengths.iter().map(|&x| x as f32).collect(),
-                values.iter().map(|&x| x as f32).collect(),
-            )
-            .map_err(|e| Diagnostic::at(span, e))?,
-            SpectrumDesc::Blackbody { temperature } => Spectrum::blackbody(*temperature as f32),
-            SpectrumDesc::Named(name) => {
-                let rest = name.strip_prefix("mitsuba-ior:").ok_or_else(|| {
-                    Diagnostic::at(span, format!("named spectrum '{name}' has no POV-Ray form"))
-                })?;
-                let (material, which) = rest.rsplit_once('.').unwrap_or((rest, "eta"));
-                let (eta, k) = metals::mitsuba_preset(material).ok_or_else(|| {
-                    Diagnostic::at(span, format!("unknown conductor preset '{material}'"))
-                })?;
-                if which == "k" { k } else { eta }
-            }
-        })
+        crate::render::bind::runtime_spectrum(d, crate::render::bind::Role::ComplexIor, span)
     }
 
     /// An RGB colour for a spectrum; `reflectance` picks D65 weighting for non-RGB spectra.

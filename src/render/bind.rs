@@ -53,7 +53,7 @@ impl Cx {
 
 /// What a spectrum means where it is used.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
-enum Role {
+pub enum Role {
     /// Bounded reflectance in [0, 1]: Jakob–Hanika sigmoid.
     Reflectance,
     /// Emission: RGB and floats are relative to D65, like Mitsuba's `d65`.
@@ -463,6 +463,20 @@ fn bind_eta(
     let values: Vec<f32> = lambdas.iter().map(|&l| ratio(l as f64)).collect();
     let table = Spectrum::pointwise(lambdas, values).map_err(|e| Diagnostic::at(span, e))?;
     Ok((ratio(587.5618), Some(table)))
+}
+
+/// The runtime spectrum a description stands for in `role` (with Jakob–Hanika
+/// upsampling), for translators that need the curve itself.
+pub fn runtime_spectrum(d: &ir::SpectrumDesc, role: Role, span: &Span) -> Result<Spectrum> {
+    bind_spectrum(
+        d,
+        role,
+        span,
+        &mut Cx {
+            opts: BindOptions::default(),
+            notes: Vec::new(),
+        },
+    )
 }
 
 fn bind_spectrum(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut Cx) -> Result<Spectrum> {

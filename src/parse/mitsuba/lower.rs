@@ -62,82 +62,6 @@ pub fn named_ior(name: &str) -> Option<f64> {
     NAMED_IORS.iter().find(|(n, _)| *n == name).map(|&(_, v)| v)
 }
 
-/// The conductor presets Mitsuba ships (`data/ior/<name>.eta.spd`).
-// TODO: use `crate::spectral::metals::mitsuba_preset_names()` once it exists.
-pub const CONDUCTOR_PRESETS: &[&str] = &[
-    "Ag",
-    "Al",
-    "AlAs",
-    "AlAs_palik",
-    "AlSb",
-    "AlSb_palik",
-    "Au",
-    "Be",
-    "Be_palik",
-    "Cr",
-    "CsI",
-    "CsI_palik",
-    "Cu",
-    "Cu2O",
-    "Cu2O_palik",
-    "CuO",
-    "CuO_palik",
-    "Cu_palik",
-    "Hg",
-    "HgTe",
-    "HgTe_palik",
-    "Hg_palik",
-    "Ir",
-    "Ir_palik",
-    "K",
-    "K_palik",
-    "Li",
-    "Li_palik",
-    "MgO",
-    "MgO_palik",
-    "Mo",
-    "Mo_palik",
-    "Na_palik",
-    "Nb",
-    "Nb_palik",
-    "Ni_palik",
-    "Rh",
-    "Rh_palik",
-    "Se-e",
-    "Se-e_palik",
-    "Se",
-    "Se_palik",
-    "SiC",
-    "SiC_palik",
-    "SnTe",
-    "SnTe_palik",
-    "Ta",
-    "Ta_palik",
-    "Te-e",
-    "Te-e_palik",
-    "Te",
-    "Te_palik",
-    "ThF4",
-    "ThF4_palik",
-    "TiC",
-    "TiC_palik",
-    "TiN",
-    "TiN_palik",
-    "TiO2-e",
-    "TiO2-e_palik",
-    "TiO2",
-    "TiO2_palik",
-    "VC",
-    "VC_palik",
-    "VN",
-    "VN_palik",
-    "V_palik",
-    "W",
-    "a-C",
-    "d-C",
-    "d-C_palik",
-];
-
 /// Sensor frame of Mitsuba's `perspective` camera for `focal_length`.
 const FRAME_MM: (f64, f64) = (36.0, 24.0);
 
@@ -1814,14 +1738,14 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
                 )
             } else {
                 let (m, p) = material.as_ref().unwrap();
-                if !CONDUCTOR_PRESETS.contains(&m.as_str()) {
+                if !crate::spectral::metals::mitsuba_preset_names().contains(&m.as_str()) {
                     return Err(Diagnostic::at(
                         &p.value_span,
                         format!("unknown conductor material \"{m}\""),
                     )
                     .with_hint(format!(
                         "Mitsuba's presets: none, {}",
-                        CONDUCTOR_PRESETS.join(", ")
+                        crate::spectral::metals::mitsuba_preset_names().join(", ")
                     )));
                 }
                 (
@@ -2049,6 +1973,6 @@ mod tests {
         for ((name, v), m) in NAMED_IORS.iter().zip(measured) {
             assert!(close(*v, m, 1e-6), "{name}: {v} vs {m}");
         }
-        assert_eq!(CONDUCTOR_PRESETS.len(), 71);
+        assert_eq!(crate::spectral::metals::mitsuba_preset_names().len(), 71);
     }
 }
