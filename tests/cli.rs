@@ -609,3 +609,38 @@ fn materials_sidecar_binds_by_id() {
         "{err}"
     );
 }
+
+/// Exponential blow-ups found by fuzzing end in one located error, quickly.
+#[test]
+fn exponential_expansion_is_refused() {
+    let dir = scratch("blowup");
+    let xml = dir.join("defaults.xml");
+    let mut text = String::from(
+        "<scene version=\"3.0.0\">\n<default name=\"a0\" value=\"xxxxxxxxxxxxxxxx\"/>\n",
+    );
+    for i in 1..12 {
+        let p = format!("$a{}", i - 1).repeat(8);
+        text += &format!("<default name=\"a{i}\" value=\"{p}\"/>\n");
+    }
+    text += "<shape type=\"sphere\"><float name=\"radius\" value=\"$a11\"/></shape>\n</scene>\n";
+    std::fs::write(&xml, text).unwrap();
+    let pov = dir.join("unions.pov");
+    let mut text = String::from("#declare A0 = sphere { <0,0,0>, 1 pigment { rgb 1 } }\n");
+    for i in 1..40 {
+        text += &format!(
+            "#declare A{i} = union {{ object {{ A{} }} object {{ A{} translate x }} }}\n",
+            i - 1,
+            i - 1
+        );
+    }
+    text += "object { A39 }\n";
+    std::fs::write(&pov, text).unwrap();
+    for (scene, needle) in [(&xml, "grows past"), (&pov, "expands to")] {
+        let start = std::time::Instant::now();
+        let o = spektral().arg("info").arg(scene).output().unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{stderr}");
+        assert!(stderr.contains(needle), "{stderr}");
+        assert!(start.elapsed().as_secs() < 20, "took {:?}", start.elapsed());
+    }
+}

@@ -336,6 +336,7 @@ impl Ctx {
     /// Replaces every `$name` in an attribute value. A name is the longest run of
     /// letters, digits and `_` after `$`; an undefined one is an error at the attribute.
     fn substitute(&self, attr: &mut Attr) -> Result<()> {
+        const MAX_SUBSTITUTED_LEN: usize = 1 << 20;
         if !attr.value.contains('$') {
             return Ok(());
         }
@@ -359,7 +360,18 @@ impl Ctx {
                 ));
             }
             match self.defined.get(name) {
-                Some(&i) => out.push_str(&self.params[i].1),
+                Some(&i) => {
+                    out.push_str(&self.params[i].1);
+                    // Defaults that expand each other can grow exponentially (found by
+                    // fuzzing): refuse before the memory is gone.
+                    if out.len() > MAX_SUBSTITUTED_LEN {
+                        return Err(Diagnostic::at(
+                            &attr.span,
+                            format!("attribute \"{}\" grows past {MAX_SUBSTITUTED_LEN} bytes through $-substitution", attr.name),
+                        )
+                        .with_hint("a <default> that repeats other parameters many times over"));
+                    }
+                }
                 None => {
                     return Err(Diagnostic::at(
                         &attr.span,

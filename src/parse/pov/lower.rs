@@ -176,6 +176,24 @@ enum ObjKind {
     Light(LightVal),
 }
 
+/// The most objects (a mesh counts once) and triangles a union may expand to.
+const MAX_OBJECTS: usize = 500_000;
+const MAX_TRIANGLES: usize = 50_000_000;
+
+impl Obj {
+    /// (objects, mesh triangles) below and including this one.
+    fn size(&self) -> (usize, usize) {
+        match &self.kind {
+            ObjKind::Union(children) => children
+                .iter()
+                .map(Obj::size)
+                .fold((1, 0), |(a, b), (c, d)| (a + c, b + d)),
+            ObjKind::Mesh { indices, .. } => (1, indices.len() / 3),
+            _ => (1, 0),
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 struct Obj {
     kind: ObjKind,
@@ -1363,6 +1381,19 @@ impl<'o> Lowerer<'o> {
                     if let Some(k) = self.object(ctx, c)? {
                         kids.push(k);
                     }
+                }
+                // Declared unions of unions can double at every step (found by fuzzing):
+                // stop before memory does.
+                let (objects, triangles) = kids
+                    .iter()
+                    .map(Obj::size)
+                    .fold((0, 0), |(a, b), (c, d)| (a + c, b + d));
+                if objects > MAX_OBJECTS || triangles > MAX_TRIANGLES {
+                    return Err(self.err(
+                        ctx,
+                        o.pos,
+                        format!("this union expands to {objects} objects and {triangles} triangles, more than spektral accepts ({MAX_OBJECTS} objects, {MAX_TRIANGLES} triangles)"),
+                    ));
                 }
                 self.bare(ObjKind::Union(kids), span)
             }
