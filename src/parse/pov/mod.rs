@@ -32,7 +32,8 @@
 //!   nearer surfaces come out brighter, farther ones dimmer. With `fade_distance` fd and
 //!   `fade_power` p, POV's factor 2/(1 + (d/fd)^p) at the same d multiplies I. `spotlight`
 //!   and `parallel` are parsed and rejected when lowered ("not yet supported").
-//! - **Materials.** Every BSDF is wrapped in `TwoSided` (POV surfaces are two-sided).
+//! - **Materials.** Every BSDF but a dielectric (which already refracts from both sides) is
+//!   wrapped in `TwoSided` (POV surfaces are two-sided).
 //!   pigment colour c (filter f, transmit t), finish diffuse k (default 0.6):
 //!   1. f + t > 0.5 → `Dielectric` with int_ior = interior ior (default 1.0, POV's),
 //!      ext_ior 1, specular_transmittance c·f/(f+t) + t/(f+t) (filter tints, transmit
@@ -54,8 +55,7 @@
 //!   with a hole → an annulus mesh); plane → a `Mesh` disc of radius 1e4 in rings of
 //!   triangles that grow by 1.25 per ring from 1% of the camera–target distance, centred
 //!   where the look_at point projects onto the plane (an approximation of an infinite plane;
-//!   one 1e4 rectangle would lose contact shadows, since the renderer's ray offsets scale
-//!   with a primitive's size); cylinder,
+//!   keeps triangles near the camera small, so hit points stay precise); cylinder,
 //!   cone (64 segments, with caps unless `open`), torus (64 × 32) and triangle,
 //!   smooth_triangle, mesh, mesh2 → `Mesh`. union and merge → their members.
 //! - **Checker** pigments are lowered as their first colour (a warning says so).
