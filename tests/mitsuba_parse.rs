@@ -195,7 +195,7 @@ fn include_depth_limit() {
 
 /// `MITSUBA_FILES="a.xml b.xml" cargo test --test mitsuba_parse try_files -- --ignored --nocapture`
 #[test]
-#[ignore]
+#[ignore = "a tool, not a check: MITSUBA_FILES=\"a.xml b.xml\" cargo test --test mitsuba_parse try_files -- --ignored --nocapture"]
 fn try_files() {
     for f in std::env::var("MITSUBA_FILES")
         .unwrap_or_default()
