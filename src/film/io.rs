@@ -102,7 +102,41 @@ impl ExrImage {
     }
 }
 
+/// The largest EXR `read_exr` accepts (pixels × channels), checked from the header before
+/// the pixels are read.
+pub const MAX_EXR_VALUES: usize = 1 << 26;
+
+/// Reads the first valid layer of an EXR. Malformed files are an error, never a panic or
+/// an unbounded allocation: the header's size is checked first, and a panic inside the
+/// decoder (found by fuzzing) is caught and reported.
 pub fn read_exr(path: &Path) -> std::result::Result<ExrImage, String> {
+    let bad = |e: String| format!("cannot read EXR '{}': {e}", path.display());
+    let path_owned = path.to_path_buf();
+    match std::panic::catch_unwind(move || read_exr_unguarded(&path_owned)) {
+        Ok(result) => result,
+        Err(_) => Err(bad("the file is malformed (the decoder gave up)".into())),
+    }
+}
+
+fn read_exr_unguarded(path: &Path) -> std::result::Result<ExrImage, String> {
+    let meta = exr::meta::MetaData::read_from_file(path, false)
+        .map_err(|e| format!("cannot read EXR '{}': {e}", path.display()))?;
+    for h in meta.headers.iter() {
+        let values = h
+            .layer_size
+            .0
+            .saturating_mul(h.layer_size.1)
+            .saturating_mul(h.channels.list.len().max(1));
+        if values > MAX_EXR_VALUES {
+            return Err(format!(
+                "EXR '{}' declares {}×{} pixels with {} channels, more than spektral reads ({MAX_EXR_VALUES} values)",
+                path.display(),
+                h.layer_size.0,
+                h.layer_size.1,
+                h.channels.list.len()
+            ));
+        }
+    }
     let image = read()
         .no_deep_data()
         .largest_resolution_level()

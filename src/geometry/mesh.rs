@@ -71,8 +71,11 @@ pub fn load_obj(path: &Path) -> Result<TriMesh, String> {
         .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
     // Materials (mtllib) are not used; not reading them also keeps `mtllib /dev/zero` out
     // (found by fuzzing).
+    let text = std::io::read_to_string(file)
+        .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
+    check_face_indices(&text).map_err(|(line, e)| format!("{}:{line}: {e}", path.display()))?;
     let (models, _materials) =
-        tobj::load_obj_buf(&mut std::io::BufReader::new(file), &opts, |_| {
+        tobj::load_obj_buf(&mut std::io::Cursor::new(text.as_bytes()), &opts, |_| {
             Err(tobj::LoadError::OpenFileFailed)
         })
         .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
@@ -128,6 +131,49 @@ pub fn load_obj(path: &Path) -> Result<TriMesh, String> {
         ));
     }
     Ok(mesh)
+}
+
+/// Every index of every face (`v`, `v/vt`, `v//vn`, `v/vt/vn`, 1-based or negative
+/// relative) must name an element defined before it. tobj panics on some that don't (found
+/// by fuzzing: `f 1//-9` with one normal), so they are checked first.
+fn check_face_indices(text: &str) -> Result<(), (usize, String)> {
+    let (mut nv, mut nt, mut nn) = (0i64, 0i64, 0i64);
+    for (line_no, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some("v") => nv += 1,
+            Some("vt") => nt += 1,
+            Some("vn") => nn += 1,
+            Some("f") | Some("l") | Some("p") => {
+                for corner in words {
+                    for (k, part) in corner.split('/').enumerate() {
+                        if part.is_empty() {
+                            continue;
+                        }
+                        let (what, count) = match k {
+                            0 => ("vertex", nv),
+                            1 => ("texture coordinate", nt),
+                            _ => ("normal", nn),
+                        };
+                        let i: i64 = part.parse().map_err(|_| {
+                            (line_no + 1, format!("face index `{part}` is not a number"))
+                        })?;
+                        let resolved = if i < 0 { count + i + 1 } else { i };
+                        if resolved < 1 || resolved > count {
+                            return Err((
+                                line_no + 1,
+                                format!(
+                                    "face refers to {what} {i}, but {count} are defined before it"
+                                ),
+                            ));
+                        }
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    Ok(())
 }
 
 /// Mitsuba's `cube`: [-1,1]³, 12 triangles, 4 vertices a face with face normals.
