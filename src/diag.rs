@@ -26,13 +26,32 @@ impl Span {
         while !text.is_char_boundary(offset) {
             offset -= 1;
         }
-        let before = &text[..offset];
-        let line = before.bytes().filter(|&b| b == b'\n').count() as u32 + 1;
-        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        // Line starts of the last text seen, so that a parser locating every element of a
+        // large file does not rescan it from the start each time (that was quadratic: found
+        // by fuzzing).
+        thread_local! {
+            static LINES: std::cell::RefCell<(usize, usize, Vec<usize>)> = const { std::cell::RefCell::new((0, 0, Vec::new())) };
+        }
+        let (line_index, line_start) = LINES.with(|cache| {
+            let mut cache = cache.borrow_mut();
+            let key = (text.as_ptr() as usize, text.len());
+            if (cache.0, cache.1) != key || cache.2.is_empty() {
+                let mut starts = vec![0];
+                starts.extend(
+                    text.bytes()
+                        .enumerate()
+                        .filter(|&(_, b)| b == b'\n')
+                        .map(|(i, _)| i + 1),
+                );
+                *cache = (key.0, key.1, starts);
+            }
+            let i = cache.2.partition_point(|&s| s <= offset) - 1;
+            (i, cache.2[i])
+        });
         let col = text[line_start..offset].chars().count() as u32 + 1;
         Span {
             file: file.clone(),
-            line,
+            line: line_index as u32 + 1,
             col,
         }
     }

@@ -133,9 +133,15 @@ struct RawNode {
     span: Span,
 }
 
+/// How deep elements may nest in one file.
+const MAX_NESTING: usize = 64;
+
 /// Reads the XML of one file into raw elements. Any syntax error becomes a located
 /// diagnostic.
 fn parse_raw(text: &str, file: &Arc<PathBuf>) -> Result<RawNode> {
+    // quick-xml skips a byte-order mark without counting it, which put every span of such
+    // a file 3 bytes early (found by fuzzing): strip it here so offsets agree.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut reader = quick_xml::Reader::from_str(text);
     {
         let cfg = reader.config_mut();
@@ -158,6 +164,14 @@ fn parse_raw(text: &str, file: &Arc<PathBuf>) -> Result<RawNode> {
         match event {
             Event::Start(e) => {
                 let node = raw_element(&e, text, start, file)?;
+                // Deeper nesting than any scene needs would overflow the stack of the
+                // recursive passes that follow (found by fuzzing).
+                if stack.len() >= MAX_NESTING {
+                    return Err(Diagnostic::at(
+                        &node.span,
+                        format!("elements nest more than {MAX_NESTING} deep"),
+                    ));
+                }
                 if root.is_some() && stack.is_empty() {
                     return Err(Diagnostic::at(
                         &node.span,

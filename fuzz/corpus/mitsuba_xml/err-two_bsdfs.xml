@@ -1,0 +1,6 @@
+<scene version="3.0.0">
+    <shape type="sphere">
+        <bsdf type="diffuse"/>
+        <bsdf type="conductor"/>
+    </shape>
+</scene>

@@ -1,0 +1,5 @@
+<scene version="3.0.0">
+    <bsdf type="diffuse">
+        <bsdf type="diffuse"/>
+    </bsdf>
+</scene>

@@ -1,0 +1,5 @@
+<scene version="3.0.0">
+    <integrator type="path">
+        <float name="max_depth" value="8"/>
+    </integrator>
+</scene>

@@ -1,0 +1,31 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!--
+  Golden: fov 45 along the larger axis (y here; fov_axis "larger") on a 48 x 80 film.
+  Scene content from include/fov-stage.xml (squares 1 unit apart on a wall 5.5 units away); camera placed with rotate y 180 + translate.
+-->
+<scene version="3.0.0">
+    <default name="spp" value="64"/>
+
+    <integrator type="path">
+        <integer name="max_depth" value="3"/>
+    </integrator>
+
+    <sensor type="perspective">
+        <float name="fov" value="45"/>
+        <string name="fov_axis" value="larger"/>
+        <transform name="to_world">
+            <rotate y="1" angle="180"/>
+            <translate z="3.5"/>
+        </transform>
+        <sampler type="independent">
+            <integer name="sample_count" value="$spp"/>
+        </sampler>
+        <film type="hdrfilm">
+            <integer name="width" value="48"/>
+            <integer name="height" value="80"/>
+            <string name="component_format" value="float32"/>
+        </film>
+    </sensor>
+
+    <include filename="include/fov-stage.xml"/>
+</scene>

@@ -1,0 +1,123 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!--
+  spektral's showcase: a Cornell box with a measured gold sphere and a BK7 glass sphere,
+  rendered spectrally. `spektral render` with no scene renders this file (built into the binary).
+-->
+<scene version="3.0.0">
+    <default name="spp" value="64"/>
+
+    <integrator type="path">
+        <integer name="max_depth" value="8"/>
+    </integrator>
+
+    <sensor type="perspective">
+        <float name="fov" value="39"/>
+        <transform name="to_world">
+            <lookat origin="0, 0, 3.9" target="0, 0, 0" up="0, 1, 0"/>
+        </transform>
+        <sampler type="independent">
+            <integer name="sample_count" value="$spp"/>
+        </sampler>
+        <film type="hdrfilm">
+            <integer name="width" value="320"/>
+            <integer name="height" value="320"/>
+            <string name="component_format" value="float32"/>
+            <rfilter type="gaussian"/>
+        </film>
+    </sensor>
+
+    <bsdf type="diffuse" id="white">
+        <rgb name="reflectance" value="0.725, 0.71, 0.68"/>
+    </bsdf>
+    <bsdf type="diffuse" id="red">
+        <rgb name="reflectance" value="0.63, 0.065, 0.05"/>
+    </bsdf>
+    <bsdf type="diffuse" id="green">
+        <rgb name="reflectance" value="0.14, 0.45, 0.091"/>
+    </bsdf>
+
+    <!-- floor, y = -1, normal +y -->
+    <shape type="rectangle">
+        <transform name="to_world">
+            <rotate x="1" angle="-90"/>
+            <translate y="-1"/>
+        </transform>
+        <ref id="white"/>
+    </shape>
+
+    <!-- ceiling, y = +1, normal -y -->
+    <shape type="rectangle">
+        <transform name="to_world">
+            <rotate x="1" angle="90"/>
+            <translate y="1"/>
+        </transform>
+        <ref id="white"/>
+    </shape>
+
+    <!-- back wall, z = -1, normal +z -->
+    <shape type="rectangle">
+        <transform name="to_world">
+            <translate z="-1"/>
+        </transform>
+        <ref id="white"/>
+    </shape>
+
+    <!-- left wall (red), x = -1, normal +x -->
+    <shape type="rectangle">
+        <transform name="to_world">
+            <rotate y="1" angle="90"/>
+            <translate x="-1"/>
+        </transform>
+        <ref id="red"/>
+    </shape>
+
+    <!-- right wall (green), x = +1, normal -x -->
+    <shape type="rectangle">
+        <transform name="to_world">
+            <rotate y="1" angle="-90"/>
+            <translate x="1"/>
+        </transform>
+        <ref id="green"/>
+    </shape>
+
+    <!-- ceiling light, just below the ceiling, emitting downwards (-y) -->
+    <shape type="rectangle">
+        <transform name="to_world">
+            <scale x="0.24" y="0.19"/>
+            <rotate x="1" angle="90"/>
+            <translate y="0.99"/>
+        </transform>
+        <ref id="white"/>
+        <emitter type="area">
+            <rgb name="radiance" value="17, 12, 4"/>
+        </emitter>
+    </shape>
+
+    <!-- a gold sphere (Mitsuba's measured Au preset, complex index of refraction) -->
+    <shape type="sphere">
+        <point name="center" x="0.42" y="-0.62" z="0.25"/>
+        <float name="radius" value="0.38"/>
+        <bsdf type="conductor">
+            <string name="material" value="Au"/>
+        </bsdf>
+    </shape>
+
+    <!-- a glass sphere (BK7) on a short block -->
+    <shape type="cube">
+        <transform name="to_world">
+            <scale x="0.28" y="0.2" z="0.28"/>
+            <rotate y="1" angle="20"/>
+            <translate x="-0.4" y="-0.8" z="-0.3"/>
+        </transform>
+        <bsdf type="twosided">
+            <ref id="white"/>
+        </bsdf>
+    </shape>
+    <shape type="sphere">
+        <point name="center" x="-0.4" y="-0.27" z="-0.3"/>
+        <float name="radius" value="0.33"/>
+        <bsdf type="dielectric">
+            <string name="int_ior" value="bk7"/>
+        </bsdf>
+    </shape>
+</scene>

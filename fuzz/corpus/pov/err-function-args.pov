@@ -1,0 +1,1 @@
+#declare A = pow(2);

@@ -1,0 +1,2 @@
+#declare B = 1;
+#include "include-cycle.pov"

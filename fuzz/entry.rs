@@ -1,0 +1,108 @@
+//! The entry points every fuzz target drives, shared with `tests/fuzz_regressions.rs`
+//! (which includes this file with `#[path]`), so that a crash input replays through
+//! exactly the same calls in the plain test suite.
+//!
+//! Each function takes the raw fuzzer bytes and must return normally for every input:
+//! a panic, a hang or a runaway allocation inside is a finding.
+
+#![allow(dead_code)]
+
+use std::borrow::Cow;
+use std::path::{Path, PathBuf};
+
+/// All targets, with the function that drives each (by the name of its fuzz target and
+/// its folders under `fuzz/corpus/` and `fuzz/regressions/`).
+pub const TARGETS: &[(&str, fn(&[u8]))] = &[
+    ("mitsuba_xml", mitsuba_xml),
+    ("pov", pov),
+    ("obj", obj),
+    ("agf", agf),
+    ("exr", exr),
+    ("spectrum_file", spectrum_file),
+];
+
+/// Text parsers take `&str`: invalid UTF-8 is replaced rather than thrown away, so that
+/// mutations which break one byte still reach the parser.
+fn text(data: &[u8]) -> Cow<'_, str> {
+    String::from_utf8_lossy(data)
+}
+
+/// `parse::mitsuba::load_str`, then `render::bind` on what loads (never rendered).
+pub fn mitsuba_xml(data: &[u8]) {
+    let text = text(data);
+    if let Ok(scene) = spektral::parse::mitsuba::load_str(&text, Path::new("fuzz.xml"), &[]) {
+        let _ = spektral::render::bind(&scene);
+    }
+}
+
+/// `parse::pov::load_str`, then `render::bind` on what loads (never rendered).
+pub fn pov(data: &[u8]) {
+    let text = text(data);
+    if let Ok(scene) = spektral::parse::pov::load_str(&text, Path::new("fuzz.pov"), &[]) {
+        let _ = spektral::render::bind(&scene);
+    }
+}
+
+/// `geometry::mesh::load_obj` on the bytes written to a temporary `.obj` file.
+pub fn obj(data: &[u8]) {
+    let path = temp_file("obj", data);
+    let _ = spektral::geometry::mesh::load_obj(&path);
+}
+
+/// `spectral::glass::parse_agf`, and the glasses it returns described and evaluated.
+pub fn agf(data: &[u8]) {
+    let text = text(data);
+    if let Ok(glasses) = spektral::spectral::glass::parse_agf(&text) {
+        for g in glasses.iter().take(16) {
+            let _ = spektral::spectral::glass::describe(g);
+            for lambda in [380.0, 550.0, 830.0] {
+                let _ = g.n(lambda);
+            }
+        }
+    }
+}
+
+/// `film::io::read_exr` on the bytes written to a temporary `.exr` file; what reads is
+/// also run through `film::compare::compare_files` (the `compare` command) against itself.
+pub fn exr(data: &[u8]) {
+    let path = temp_file("exr", data);
+    if let Ok(img) = spektral::film::io::read_exr(&path) {
+        let _ = img.rgb();
+        let _ = spektral::film::compare::compare_files(&path, &path, None, None);
+    }
+}
+
+/// `spectral::named::load_spectrum_file` on the bytes written to a temporary `.spd` file
+/// and to a temporary `.csv` file (the extension picks the syntax).
+pub fn spectrum_file(data: &[u8]) {
+    for ext in ["spd", "csv"] {
+        let path = temp_file(ext, data);
+        let _ = spektral::spectral::named::load_spectrum_file(&path);
+    }
+}
+
+/// Writes `data` to this thread's temporary file with extension `ext` and returns its path.
+/// One path per (process, thread, extension), made once and overwritten on every call.
+fn temp_file(ext: &str, data: &[u8]) -> PathBuf {
+    use std::cell::RefCell;
+    use std::collections::HashMap;
+    thread_local! {
+        static PATHS: RefCell<HashMap<String, PathBuf>> = RefCell::new(HashMap::new());
+    }
+    let path = PATHS.with(|p| {
+        p.borrow_mut()
+            .entry(ext.to_string())
+            .or_insert_with(|| {
+                let dir = std::env::temp_dir().join(format!(
+                    "spektral-fuzz-{}-{:?}",
+                    std::process::id(),
+                    std::thread::current().id()
+                ));
+                std::fs::create_dir_all(&dir).expect("cannot create the fuzz temp folder");
+                dir.join(format!("input.{ext}"))
+            })
+            .clone()
+    });
+    std::fs::write(&path, data).expect("cannot write the fuzz temp file");
+    path
+}
