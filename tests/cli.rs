@@ -644,3 +644,40 @@ fn exponential_expansion_is_refused() {
         assert!(start.elapsed().as_secs() < 20, "took {:?}", start.elapsed());
     }
 }
+
+/// Nesting deep enough to overflow a recursive parser's stack is a located error.
+#[test]
+fn deep_nesting_is_refused() {
+    let dir = scratch("deep");
+    let pov = dir.join("deep.pov");
+    std::fs::write(
+        &pov,
+        format!(
+            "camera {{ location <0,0,-3> look_at 0 }}\nsphere {{ 0, {}1{} }}\n",
+            "(".repeat(3000),
+            ")".repeat(3000)
+        ),
+    )
+    .unwrap();
+    let xml = dir.join("deep.xml");
+    std::fs::write(
+        &xml,
+        format!(
+            "<scene version=\"3.0.0\">{}{}</scene>",
+            "<a>".repeat(3000),
+            "</a>".repeat(3000)
+        ),
+    )
+    .unwrap();
+    for (scene, needle) in [(&pov, "nest more than"), (&xml, "nest more than")] {
+        let o = spektral().arg("info").arg(scene).output().unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(
+            o.status.code(),
+            Some(2),
+            "{}",
+            &stderr[..stderr.len().min(300)]
+        );
+        assert!(stderr.contains(needle));
+    }
+}

@@ -52,6 +52,42 @@ fn fail<'a, T>(at: &'a str, msg: impl Into<String>) -> R<'a, T> {
     }))
 }
 
+/// How deep expressions and objects may nest: deeper input would overflow the stack of
+/// this recursive-descent parser (5000 nested parentheses did, found by fuzzing).
+pub const MAX_NESTING: u32 = 128;
+
+thread_local! {
+    static NESTING: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+}
+
+/// Held while a recursive rule runs; counts the nesting depth down again when dropped.
+struct Nesting;
+
+impl Drop for Nesting {
+    fn drop(&mut self) {
+        NESTING.with(|d| d.set(d.get().saturating_sub(1)));
+    }
+}
+
+/// Enters one level of nesting, or fails (committed) past `MAX_NESTING`.
+fn nest(at: &str) -> Result<Nesting, nom::Err<PErr<'_>>> {
+    let depth = NESTING.with(|d| {
+        d.set(d.get() + 1);
+        d.get()
+    });
+    let guard = Nesting;
+    if depth > MAX_NESTING {
+        drop(guard);
+        return Err(nom::Err::Failure(PErr {
+            at,
+            msg: Some(format!(
+                "expressions or objects nest more than {MAX_NESTING} deep"
+            )),
+        }));
+    }
+    Ok(guard)
+}
+
 /// A backtracking error.
 fn backtrack<'a, T>(at: &'a str) -> R<'a, T> {
     Err(nom::Err::Error(PErr { at, msg: None }))
@@ -510,6 +546,7 @@ pub fn term(i: &str) -> R<'_, Expr> {
 
 /// unary = ( "-" | "+" ) unary | postfix ;
 pub fn unary(i: &str) -> R<'_, Expr> {
+    let _depth = nest(i)?;
     let (i, ()) = ws(i)?;
     let pos = Pos::of(i);
     if let Ok((r, c)) = one_of::<_, _, PErr>("-+").parse(i) {
@@ -1523,6 +1560,7 @@ fn modifiers<'a>(r: &'a str, keyword: &str) -> R<'a, Vec<Prop>> {
 /// unsupported_object = ( "difference" | "intersection" | "isosurface" | "text" | "blob"
 ///                    | "lathe" | "sor" | "prism" | "height_field" | ... ) "{" ... "}" ;
 pub fn object(i: &str) -> R<'_, Object> {
+    let _depth = nest(i)?;
     let (i, ()) = ws(i)?;
     let pos = Pos::of(i);
     let Some(w) = peek_word(i) else {
