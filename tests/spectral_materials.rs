@@ -104,7 +104,6 @@ fn unknown_named_spectrum_is_a_located_error() {
 #[test]
 fn rgb_rewritten_as_spectra_renders_the_same() {
     use spektral::emit::upsample::rgb_to_spectra;
-    use spektral::film::stats;
     use spektral::spectral::colorimetry::Upsampling;
     let mut base = load_xml(&std::fs::read_to_string("scenes/cornell-box.xml").unwrap());
     base.sensor.film.width = 48;
@@ -121,19 +120,5 @@ fn rgb_rewritten_as_spectra_renders_the_same() {
             .iter()
             .all(|s| !format!("{:?}", s.bsdf).contains("Rgb("))
     );
-    let (_, a) = render_scene(&base, 128, 41);
-    let (_, b) = render_scene(&jh, 128, 42);
-    let (ma, va) = rgb_planes(&a.image);
-    let (mb, vb) = rgb_planes(&b.image);
-    let v = stats::value_test(&ma, &va, Some(K), &mb, &vb, Some(K));
-    assert!(v.passed, "rejected {} of {}", v.rejected, v.n);
-    let (ia, ib) = (image_mean_rgb(&a.image), image_mean_rgb(&b.image));
-    for c in 0..3 {
-        assert!(
-            stats::mean_test(ia[c].0, ia[c].1, ib[c].0, ib[c].1, 4.0).passed,
-            "channel {c}: {:?} vs {:?}",
-            ia[c],
-            ib[c]
-        );
-    }
+    assert_same_image("Jakob–Hanika spectra vs RGB", &base, &jh, 128);
 }

@@ -562,11 +562,7 @@ impl Writer<'_> {
                 self.float(name, *v, span, name)
             }
             Ior::Glass(g) => {
-                let glass = crate::spectral::glass::lookup(g).ok_or_else(|| {
-                    Diagnostic::at(span, format!("{name}: unknown catalogue glass \"{g}\""))
-                        .with_hint("`spektral glass` lists the Schott glasses")
-                })?;
-                let nd = glass.n_d();
+                let (glass, nd) = super::glass_at_d_line(g, span)?;
                 let v = self.num(nd, span, name)?;
                 self.note(
                     span,

@@ -27,4 +27,18 @@ pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result
         })
 }
 
+/// A catalogue glass for a target without dispersion: the glass and its n at the d line
+/// (587.56 nm), or a located error. Both emitters write glasses this way.
+pub(crate) fn glass_at_d_line(
+    name: &str,
+    span: &crate::diag::Span,
+) -> crate::diag::Result<(crate::spectral::glass::Glass, f64)> {
+    let glass = crate::spectral::glass::lookup(name).ok_or_else(|| {
+        crate::diag::Diagnostic::at(span, format!("unknown catalogue glass \"{name}\""))
+            .with_hint("`spektral glass --list` lists the catalogue")
+    })?;
+    let nd = glass.n_d();
+    Ok((glass, nd))
+}
+
 pub use mitsuba::{EmitOptions, Emitted, to_mitsuba_xml, to_mitsuba_xml_with};

@@ -45,7 +45,7 @@ use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{
     Bsdf, Emitter, Integrator, Ior, Scene, SensorKind, Shape, ShapeKind, SpectrumDesc,
 };
-use crate::spectral::{Spectrum, cie, color, glass};
+use crate::spectral::{Spectrum, cie, color};
 use glam::{DMat3, DMat4, DVec3};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -433,14 +433,11 @@ impl W {
                     Ok(match i {
                         Ior::Value(v) => *v,
                         Ior::Glass(name) => {
-                            let g = glass::schott(name).ok_or_else(|| {
-                                Diagnostic::at(span, format!("unknown catalogue glass '{name}'"))
-                            })?;
+                            let (_, nd) = super::glass_at_d_line(name, span)?;
                             self.note(format!(
-                                "{span}: glass {name} becomes its n_d = {} (no dispersion)",
-                                g.n_d()
+                                "{span}: glass {name} becomes its n_d = {nd} (no dispersion)"
                             ));
-                            g.n_d()
+                            nd
                         }
                     })
                 };

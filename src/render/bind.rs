@@ -10,7 +10,7 @@ use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangl
 use crate::ir;
 use crate::spectral::colorimetry::Upsampling;
 use crate::spectral::{LAMBDA_MAX, LAMBDA_MIN, Spectrum, glass, metals, named, smits};
-use glam::{Affine3A, DMat4, Mat3, Mat4, Vec2, Vec3};
+use glam::{Affine3A, DMat4, Mat3, Vec2, Vec3};
 
 /// Everything the integrator needs, with no trace of the file it came from.
 pub struct World {
@@ -337,7 +337,6 @@ fn affine_of(m: &DMat4, span: &Span) -> Result<Affine3A> {
                 .with_hint("check for a zero scale"),
         );
     }
-    let _ = Mat4::IDENTITY;
     Ok(a)
 }
 

@@ -106,3 +106,39 @@ pub fn expected_srgb(spectrum: impl Fn(f32) -> f32) -> [f64; 3] {
     let xyz = xyz.map(|v| (v / cie::CIE_Y_INTEGRAL as f64) as f32);
     color::xyz_to_linear_srgb(xyz).map(|v| v as f64)
 }
+
+/// Renders two scenes with different seeds and asserts they show the same image: the
+/// per-value test and the 4-SE image-mean test per channel, no NaN/Inf on either film.
+pub fn assert_same_image(name: &str, a: &spektral::ir::Scene, b: &spektral::ir::Scene, spp: u32) {
+    let (_, ra) = render_scene(a, spp, 21);
+    let (_, rb) = render_scene(b, spp, 22);
+    assert_eq!(ra.stats.nonfinite, 0, "{name}: NaN/Inf in the original");
+    assert_eq!(rb.stats.nonfinite, 0, "{name}: NaN/Inf reached the film");
+    let (ma, va) = rgb_planes(&ra.image);
+    let (mb, vb) = rgb_planes(&rb.image);
+    let v = stats::value_test(&ma, &va, Some(K), &mb, &vb, Some(K));
+    let (ia, ib) = (image_mean_rgb(&ra.image), image_mean_rgb(&rb.image));
+    let means: Vec<stats::MeanTestReport> = (0..3)
+        .map(|c| stats::mean_test(ia[c].0, ia[c].1, ib[c].0, ib[c].1, 4.0))
+        .collect();
+    eprintln!(
+        "{name}: rejected {} of {} (allowed {}); means {:?} vs {:?}",
+        v.rejected,
+        v.n,
+        v.allowed,
+        means.iter().map(|m| m.mean_a).collect::<Vec<_>>(),
+        means.iter().map(|m| m.mean_b).collect::<Vec<_>>()
+    );
+    assert!(
+        v.passed,
+        "{name}: per-value test rejected {} of {}",
+        v.rejected, v.n
+    );
+    for (c, m) in means.iter().enumerate() {
+        assert!(
+            m.passed,
+            "{name}: channel {c} image mean {} vs {} ({:.1} SE)",
+            m.mean_a, m.mean_b, m.sigmas
+        );
+    }
+}
