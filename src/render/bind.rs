@@ -5,6 +5,7 @@
 use super::bsdf::Bsdf;
 use super::camera::PerspectiveCamera;
 use super::emitter::Emitter;
+use super::texture::Tex;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh};
 use crate::ir;
@@ -163,10 +164,10 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
             (Some(b), _) => bind_bsdf(b, &shape.span, &mut cx)?,
             // Mitsuba: a shape without a BSDF is diffuse 0.5, or black if it emits.
             (None, Some(_)) => Bsdf::Diffuse {
-                reflectance: Spectrum::constant(0.0),
+                reflectance: Tex::constant(0.0),
             },
             (None, None) => Bsdf::Diffuse {
-                reflectance: Spectrum::constant(0.5),
+                reflectance: Tex::constant(0.5),
             },
         };
         shape_bsdf.push(bsdf);
@@ -393,7 +394,7 @@ fn push_mesh(
 fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
     Ok(match b {
         ir::Bsdf::Diffuse { reflectance } => Bsdf::Diffuse {
-            reflectance: bind_spectrum(reflectance, Role::Reflectance, span, cx)?,
+            reflectance: bind_tex(reflectance, Role::Reflectance, span, cx)?,
         },
         ir::Bsdf::Dielectric {
             int_ior,
@@ -405,8 +406,10 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             Bsdf::Dielectric {
                 eta,
                 dispersion,
-                reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, cx)?,
-                transmittance: bind_spectrum(specular_transmittance, Role::Reflectance, span, cx)?,
+                reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, cx)?
+                    .into(),
+                transmittance: bind_spectrum(specular_transmittance, Role::Reflectance, span, cx)?
+                    .into(),
             }
         }
         ir::Bsdf::Conductor {
@@ -416,7 +419,7 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         } => Bsdf::Conductor {
             eta: bind_spectrum(eta, Role::ComplexIor, span, cx)?,
             k: bind_spectrum(k, Role::ComplexIor, span, cx)?,
-            reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, cx)?,
+            reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
         },
         ir::Bsdf::TwoSided { front, back } => Bsdf::TwoSided {
             front: Box::new(bind_bsdf(front, span, cx)?),
@@ -462,6 +465,11 @@ fn bind_eta(
     let values: Vec<f32> = lambdas.iter().map(|&l| ratio(l as f64)).collect();
     let table = Spectrum::pointwise(lambdas, values).map_err(|e| Diagnostic::at(span, e))?;
     Ok((ratio(587.5618), Some(table)))
+}
+
+/// A parameter that may vary over the surface (Mitsuba lets a `<texture>` stand for it).
+fn bind_tex(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut Cx) -> Result<Tex> {
+    Ok(Tex::Uniform(bind_spectrum(d, role, span, cx)?))
 }
 
 /// The runtime spectrum a description stands for in `role` (with Jakob–Hanika

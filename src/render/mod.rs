@@ -7,6 +7,7 @@ pub mod camera;
 pub mod emitter;
 pub mod fresnel;
 pub mod path;
+pub mod texture;
 
 pub use bind::{BindOptions, World, bind, bind_with};
 

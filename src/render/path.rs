@@ -2,6 +2,7 @@
 //! the power heuristic, and Mitsuba's Russian roulette. It sees spectra only.
 
 use super::bind::World;
+use super::bsdf::ShadingPoint;
 use crate::geometry::Ray;
 use crate::sample::SampleStream;
 use crate::spectral::{SampledSpectrum, Wavelengths};
@@ -106,6 +107,7 @@ pub fn li(
         }
         let bsdf = &world.shape_bsdf[shape];
         let wi = hit.frame.to_local(-ray.d);
+        let sp = ShadingPoint { uv: hit.uv };
 
         // Next-event estimation.
         if n_emitters > 0 && !bsdf.is_delta() {
@@ -117,7 +119,7 @@ pub fn li(
                 emitter.sample(world.accel.primitives(), hit.p, u_pos, &*wl, select_pdf)
             {
                 let wo = hit.frame.to_local(es.dir);
-                let f = bsdf.eval(wi, wo, &*wl);
+                let f = bsdf.eval(&sp, wi, wo, &*wl);
                 if !f.is_black() {
                     let shadow = if es.infinite {
                         hit.spawn_ray(es.dir)
@@ -128,7 +130,7 @@ pub fn li(
                         let w = if es.delta {
                             1.0
                         } else {
-                            power_heuristic(es.pdf, bsdf.pdf(wi, wo))
+                            power_heuristic(es.pdf, bsdf.pdf(&sp, wi, wo))
                         };
                         result += throughput * f * es.weight * w;
                     }
@@ -139,7 +141,7 @@ pub fn li(
         // BSDF sampling.
         let u1 = rng.next_1d();
         let u2 = rng.next_2d();
-        let Some(bs) = bsdf.sample(wi, u1, u2, wl) else {
+        let Some(bs) = bsdf.sample(&sp, wi, u1, u2, wl) else {
             break;
         };
         let wo_world = hit.frame.to_world(bs.wo);

@@ -3,27 +3,35 @@
 //! Like Mitsuba, `eval` returns f·|cos θo| and `sample` returns that divided by the pdf.
 
 use super::fresnel::{fresnel_conductor, fresnel_dielectric};
+use super::texture::Tex;
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
+/// What a BSDF may read about the surface point besides the directions: texture
+/// coordinates (and, as BSDFs need them, more of the local geometry).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ShadingPoint {
+    pub uv: Vec2,
+}
+
 #[derive(Clone, Debug)]
 pub enum Bsdf {
     /// Lambertian, one-sided.
-    Diffuse { reflectance: Spectrum },
+    Diffuse { reflectance: Tex },
     /// Smooth dielectric interface; `eta` = interior / exterior index. With `dispersion`
     /// (η as a function of λ), the first interaction keeps only the hero wavelength.
     Dielectric {
         eta: f32,
         dispersion: Option<Spectrum>,
-        reflectance: Spectrum,
-        transmittance: Spectrum,
+        reflectance: Tex,
+        transmittance: Tex,
     },
     /// Smooth conductor with complex index η + ik (relative to the exterior), one-sided.
     Conductor {
         eta: Spectrum,
         k: Spectrum,
-        reflectance: Spectrum,
+        reflectance: Tex,
     },
     /// Different BSDFs on the two sides; the back one sees mirrored directions.
     TwoSided { front: Box<Bsdf>, back: Box<Bsdf> },
@@ -51,23 +59,23 @@ impl Bsdf {
         }
     }
 
-    pub fn eval(&self, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         match self {
             Bsdf::Diffuse { reflectance } => {
                 if wi.z <= 0.0 || wo.z <= 0.0 {
                     return SampledSpectrum::ZERO;
                 }
-                reflectance.eval(wl) * (wo.z * std::f32::consts::FRAC_1_PI)
+                reflectance.eval(sp.uv, wl) * (wo.z * std::f32::consts::FRAC_1_PI)
             }
             Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => SampledSpectrum::ZERO,
             Bsdf::TwoSided { front, back } => match side(wi) {
-                Side::Front => front.eval(wi, wo, wl),
-                Side::Back => back.eval(mirror(wi), mirror(wo), wl),
+                Side::Front => front.eval(sp, wi, wo, wl),
+                Side::Back => back.eval(sp, mirror(wi), mirror(wo), wl),
             },
         }
     }
 
-    pub fn pdf(&self, wi: Vec3, wo: Vec3) -> f32 {
+    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
         match self {
             Bsdf::Diffuse { .. } => {
                 if wi.z <= 0.0 || wo.z <= 0.0 {
@@ -78,8 +86,8 @@ impl Bsdf {
             }
             Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => 0.0,
             Bsdf::TwoSided { front, back } => match side(wi) {
-                Side::Front => front.pdf(wi, wo),
-                Side::Back => back.pdf(mirror(wi), mirror(wo)),
+                Side::Front => front.pdf(sp, wi, wo),
+                Side::Back => back.pdf(sp, mirror(wi), mirror(wo)),
             },
         }
     }
@@ -95,7 +103,14 @@ impl Bsdf {
 
     /// Samples an outgoing direction. A dispersive interface terminates the secondary
     /// wavelengths of `wl` (pbrt-v4's scheme): one refracted direction serves one λ.
-    pub fn sample(&self, wi: Vec3, u1: f32, u2: Vec2, wl: &mut Wavelengths) -> Option<BsdfSample> {
+    pub fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        u1: f32,
+        u2: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<BsdfSample> {
         match self {
             Bsdf::Diffuse { reflectance } => {
                 if wi.z <= 0.0 {
@@ -109,7 +124,7 @@ impl Bsdf {
                 Some(BsdfSample {
                     wo,
                     pdf,
-                    weight: reflectance.eval(wl),
+                    weight: reflectance.eval(sp.uv, wl),
                     delta: false,
                     eta: 1.0,
                 })
@@ -133,7 +148,7 @@ impl Bsdf {
                     Some(BsdfSample {
                         wo,
                         pdf: f.reflectance,
-                        weight: reflectance.eval(wl),
+                        weight: reflectance.eval(sp.uv, wl),
                         delta: true,
                         eta: 1.0,
                     })
@@ -145,7 +160,7 @@ impl Bsdf {
                     Some(BsdfSample {
                         wo,
                         pdf: 1.0 - f.reflectance,
-                        weight: transmittance.eval(wl) * factor,
+                        weight: transmittance.eval(sp.uv, wl) * factor,
                         delta: true,
                         eta: f.eta_it,
                     })
@@ -168,14 +183,14 @@ impl Bsdf {
                 Some(BsdfSample {
                     wo,
                     pdf: 1.0,
-                    weight: f * reflectance.eval(wl),
+                    weight: f * reflectance.eval(sp.uv, wl),
                     delta: true,
                     eta: 1.0,
                 })
             }
             Bsdf::TwoSided { front, back } => match side(wi) {
-                Side::Front => front.sample(wi, u1, u2, wl),
-                Side::Back => back.sample(mirror(wi), u1, u2, wl).map(|mut s| {
+                Side::Front => front.sample(sp, wi, u1, u2, wl),
+                Side::Back => back.sample(sp, mirror(wi), u1, u2, wl).map(|mut s| {
                     s.wo = mirror(s.wo);
                     s
                 }),
@@ -201,6 +216,8 @@ fn mirror(v: Vec3) -> Vec3 {
 mod tests {
     use super::*;
 
+    const SP: ShadingPoint = ShadingPoint { uv: Vec2::ZERO };
+
     fn wl() -> Wavelengths {
         Wavelengths::sample_visible(0.25)
     }
@@ -208,31 +225,38 @@ mod tests {
     #[test]
     fn diffuse_eval_matches_sample_weight() {
         let b = Bsdf::Diffuse {
-            reflectance: Spectrum::constant(0.7),
+            reflectance: Tex::constant(0.7),
         };
         let wi = Vec3::new(0.3, 0.1, 0.9).normalize();
-        let s = b.sample(wi, 0.5, Vec2::new(0.3, 0.8), &mut wl()).unwrap();
-        let f = b.eval(wi, s.wo, &wl());
-        let pdf = b.pdf(wi, s.wo);
+        let s = b
+            .sample(&SP, wi, 0.5, Vec2::new(0.3, 0.8), &mut wl())
+            .unwrap();
+        let f = b.eval(&SP, wi, s.wo, &wl());
+        let pdf = b.pdf(&SP, wi, s.wo);
         assert!((f.0[0] / pdf - s.weight.0[0]).abs() < 1e-5);
         assert!((s.weight.0[0] - 0.7).abs() < 1e-6);
         // One-sided: nothing from below.
-        assert!(b.sample(-wi, 0.5, Vec2::new(0.3, 0.8), &mut wl()).is_none());
+        assert!(
+            b.sample(&SP, -wi, 0.5, Vec2::new(0.3, 0.8), &mut wl())
+                .is_none()
+        );
     }
 
     #[test]
     fn twosided_diffuse_reflects_below() {
         let d = Bsdf::Diffuse {
-            reflectance: Spectrum::constant(0.5),
+            reflectance: Tex::constant(0.5),
         };
         let b = Bsdf::TwoSided {
             front: Box::new(d.clone()),
             back: Box::new(d),
         };
         let wi = Vec3::new(0.0, 0.0, -1.0);
-        let s = b.sample(wi, 0.5, Vec2::new(0.3, 0.8), &mut wl()).unwrap();
+        let s = b
+            .sample(&SP, wi, 0.5, Vec2::new(0.3, 0.8), &mut wl())
+            .unwrap();
         assert!(s.wo.z < 0.0);
-        assert!(b.eval(wi, s.wo, &wl()).0[0] > 0.0);
+        assert!(b.eval(&SP, wi, s.wo, &wl()).0[0] > 0.0);
     }
 
     #[test]
@@ -240,12 +264,12 @@ mod tests {
         let b = Bsdf::Dielectric {
             eta: 1.5,
             dispersion: None,
-            reflectance: Spectrum::constant(1.0),
-            transmittance: Spectrum::constant(1.0),
+            reflectance: Tex::constant(1.0),
+            transmittance: Tex::constant(1.0),
         };
         let wi = Vec3::new(0.6, 0.0, 0.8);
         let mut w = wl();
-        let s = b.sample(wi, 0.999, Vec2::ZERO, &mut w).unwrap();
+        let s = b.sample(&SP, wi, 0.999, Vec2::ZERO, &mut w).unwrap();
         assert!(
             !w.secondary_terminated(),
             "a constant IOR keeps all four wavelengths"
@@ -257,7 +281,7 @@ mod tests {
         assert!((s.eta - 1.5).abs() < 1e-6);
         // From inside at a steep angle: total internal reflection, always.
         let inside = Vec3::new(0.9, 0.0, -(1.0f32 - 0.81).sqrt());
-        let s = b.sample(inside, 0.999, Vec2::ZERO, &mut wl()).unwrap();
+        let s = b.sample(&SP, inside, 0.999, Vec2::ZERO, &mut wl()).unwrap();
         assert!(s.wo.z < 0.0 && (s.pdf - 1.0).abs() < 1e-6);
     }
 
@@ -267,12 +291,12 @@ mod tests {
         let b = Bsdf::Dielectric {
             eta: 1.5,
             dispersion: Some(curve.clone()),
-            reflectance: Spectrum::constant(1.0),
-            transmittance: Spectrum::constant(1.0),
+            reflectance: Tex::constant(1.0),
+            transmittance: Tex::constant(1.0),
         };
         let mut w = wl();
         let wi = Vec3::new(0.6, 0.0, 0.8);
-        let s = b.sample(wi, 0.999, Vec2::ZERO, &mut w).unwrap();
+        let s = b.sample(&SP, wi, 0.999, Vec2::ZERO, &mut w).unwrap();
         assert!(w.secondary_terminated());
         let sin_t = (s.wo.x * s.wo.x + s.wo.y * s.wo.y).sqrt();
         assert!((0.6 - curve.eval_at(w.lambda[0]) * sin_t).abs() < 1e-5);
