@@ -70,20 +70,30 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         "sampler     independent, {} spp, seed {}",
         scene.sensor.sampler.sample_count, scene.sensor.sampler.seed
     );
-    let ir::Integrator::Path {
-        max_depth,
-        rr_depth,
-        hide_emitters,
-    } = scene.integrator;
+    let (max_depth, rr_depth, hide_emitters) = scene.integrator.as_path();
     let depth = if max_depth < 0 {
         "unbounded".to_string()
     } else {
         max_depth.to_string()
     };
-    let _ = writeln!(
-        s,
-        "integrator  path: max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}"
-    );
+    let _ = match scene.integrator {
+        ir::Integrator::Path { .. } => writeln!(
+            s,
+            "integrator  path: max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}"
+        ),
+        ir::Integrator::ParticleTracer { .. } => writeln!(
+            s,
+            "integrator  ptracer, rendered by path tracing (the same expected image): max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}"
+        ),
+        ir::Integrator::Direct {
+            emitter_samples,
+            bsdf_samples,
+            ..
+        } => writeln!(
+            s,
+            "integrator  direct: {emitter_samples} emitter and {bsdf_samples} BSDF samples per hit (MIS), hide_emitters {hide_emitters}"
+        ),
+    };
     let shape_kinds = scene.shapes.iter().map(|sh| match sh.kind {
         ir::ShapeKind::Sphere => "sphere",
         ir::ShapeKind::Rectangle => "rectangle",

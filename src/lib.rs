@@ -16,6 +16,7 @@ pub mod reference;
 pub mod render;
 pub mod sample;
 pub mod spectral;
+pub mod suite;
 
 use diag::{Diagnostic, Result};
 use std::path::Path;

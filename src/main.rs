@@ -55,6 +55,24 @@ enum Command {
         #[arg(long, value_enum)]
         upsample: Option<Upsample>,
     },
+    /// Run Mitsuba 3's own render test suite (the `tests/scenes` folder of mitsuba-data,
+    /// with its spectral references) and judge every scene the way Mitsuba does (per-value
+    /// Z-test, Šidák α, at most 0.25% rejected). Prints one row per scene.
+    Suite {
+        /// The suite's folder (holding tests/scenes) or its scenes folder.
+        dir: PathBuf,
+        /// Only scenes whose name contains this.
+        #[arg(long)]
+        only: Option<String>,
+        /// Render with this many times Mitsuba's spp (2,000,000 / pixels).
+        #[arg(long, default_value_t = 1)]
+        spp_factor: u32,
+        /// Groups to leave out.
+        #[arg(long, default_value = "participating_media", value_delimiter = ',')]
+        exclude: Vec<String>,
+        #[arg(long)]
+        threads: Option<usize>,
+    },
     /// Print what a scene contains and which paths the renderer takes for it.
     Info {
         /// The scene file (Mitsuba 3 XML).
@@ -177,6 +195,28 @@ impl From<Upsample> for spektral::spectral::colorimetry::Upsampling {
     }
 }
 
+/// Prints to stdout. A closed pipe (`spektral info scene.xml | head`) ends the program
+/// quietly, as Unix tools do, instead of panicking as `println!` would.
+macro_rules! outln {
+    () => { write_stdout(format_args!("\n")) };
+    ($($t:tt)*) => { write_stdout(format_args!("{}\n", format_args!($($t)*))) };
+}
+macro_rules! out {
+    ($($t:tt)*) => { write_stdout(format_args!($($t)*)) };
+}
+
+fn write_stdout(args: std::fmt::Arguments) {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    if let Err(e) = stdout.write_fmt(args).and_then(|_| stdout.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write to standard output: {e}");
+        std::process::exit(2);
+    }
+}
+
 fn parse_define(s: &str) -> Result<(String, String), String> {
     s.split_once('=')
         .map(|(k, v)| (k.to_string(), v.to_string()))
@@ -205,6 +245,13 @@ fn main() -> ExitCode {
             _ => unreachable!("`render` parses as the render command"),
         },
         Some(Command::Info { scene, define }) => cmd_info(&scene, &define),
+        Some(Command::Suite {
+            dir,
+            only,
+            spp_factor,
+            exclude,
+            threads,
+        }) => cmd_suite(&dir, only.as_deref(), spp_factor, &exclude, threads),
         Some(Command::Convert {
             input,
             output,
@@ -436,8 +483,8 @@ fn cmd_convert(
 fn cmd_info(path: &Path, defines: &[(String, String)]) -> Result<(), Diagnostic> {
     let scene = load_with_warnings(path, defines, false)?;
     let world = render::bind(&scene)?;
-    println!("scene       {}", path.display());
-    print!("{}", spektral::info::describe(&scene, &world));
+    outln!("scene       {}", path.display());
+    out!("{}", spektral::info::describe(&scene, &world));
     Ok(())
 }
 
@@ -445,7 +492,7 @@ fn cmd_glass(name: Option<&str>, plot: Option<&Path>, list: bool) -> Result<(), 
     use spektral::spectral::glass;
     if list || name.is_none() {
         for n in glass::schott_names() {
-            println!("{n}");
+            outln!("{n}");
         }
         return Ok(());
     }
@@ -454,14 +501,14 @@ fn cmd_glass(name: Option<&str>, plot: Option<&Path>, list: bool) -> Result<(), 
         Diagnostic::new(format!("no glass named '{name}' in the Schott catalogue"))
             .with_hint("`spektral glass --list` lists the catalogue")
     })?;
-    println!("{}", glass::describe(&g).trim_end());
+    outln!("{}", glass::describe(&g).trim_end());
     if let Some(path) = plot {
         let svg = glass::plot_svg(&g, 360.0, 830.0);
         let tmp = path.with_extension("svg.tmp");
         std::fs::write(&tmp, svg)
             .and_then(|_| std::fs::rename(&tmp, path))
             .map_err(|e| Diagnostic::new(format!("cannot write '{}': {e}", path.display())))?;
-        println!("plot → {}", path.display());
+        outln!("plot → {}", path.display());
     }
     Ok(())
 }
@@ -503,9 +550,9 @@ fn material_spectrum(text: &str) -> Result<spektral::spectral::Spectrum, Diagnos
 
 fn cmd_metamer(a: &str, b: &str) -> Result<(), Diagnostic> {
     let (sa, sb) = (material_spectrum(a)?, material_spectrum(b)?);
-    println!("CIEDE2000 between {a} and {b}:");
+    outln!("CIEDE2000 between {a} and {b}:");
     for (illuminant, de) in spektral::spectral::colorimetry::metamerism(&sa, &sb) {
-        println!("  under {illuminant:<5} ΔE2000 = {de:.3}");
+        outln!("  under {illuminant:<5} ΔE2000 = {de:.3}");
     }
     Ok(())
 }
@@ -519,10 +566,10 @@ fn cmd_compare(
 ) -> Result<(), Diagnostic> {
     let report =
         spektral::film::compare::compare_files(a, b, var_a, var_b).map_err(Diagnostic::new)?;
-    print!("{}", report.to_text());
+    out!("{}", report.to_text());
     if let Some(map) = map {
         spektral::film::compare::error_map(a, b, map).map_err(Diagnostic::new)?;
-        println!("error map → {}", map.display());
+        outln!("error map → {}", map.display());
     }
     Ok(())
 }
@@ -538,7 +585,7 @@ fn cmd_compare_references(
     let mut skipped = Vec::new();
     for s in &manifest.scenes {
         if let Some((_, why)) = reference::NOT_COMPARED.iter().find(|(n, _)| *n == s.name) {
-            println!("{}: not compared ({why})", s.name);
+            outln!("{}: not compared ({why})", s.name);
             skipped.push((s.name.clone(), why.to_string()));
             continue;
         }
@@ -550,14 +597,14 @@ fn cmd_compare_references(
             1.0,
         )
         .map_err(Diagnostic::new)?;
-        println!("{}", v.summary());
+        outln!("{}", v.summary());
         verdicts.push(v);
     }
     let passed = verdicts.iter().filter(|v| v.passed()).count();
-    println!("{passed} passed, {} failed", verdicts.len() - passed);
+    outln!("{passed} passed, {} failed", verdicts.len() - passed);
     if let Some(out) = report {
         let page = reference::write_report(out, &verdicts, &skipped).map_err(Diagnostic::new)?;
-        println!("report → {}", page.display());
+        outln!("report → {}", page.display());
     }
     if passed < verdicts.len() {
         return Err(Diagnostic::new(format!(
@@ -566,6 +613,63 @@ fn cmd_compare_references(
         )));
     }
     Ok(())
+}
+
+fn cmd_suite(
+    dir: &Path,
+    only: Option<&str>,
+    spp_factor: u32,
+    exclude: &[String],
+    threads: Option<usize>,
+) -> Result<(), Diagnostic> {
+    set_threads(threads);
+    let exclude: Vec<&str> = exclude.iter().map(|s| s.as_str()).collect();
+    let scenes = spektral::suite::discover(dir, &exclude).map_err(|e| {
+        Diagnostic::new(format!("cannot read the suite at '{}': {e}", dir.display()))
+    })?;
+    let (mut passed, mut total) = (0, 0);
+    outln!("| scene | integrator | spp | rejected | allowed | result | seconds |");
+    outln!("|---|---|---|---|---|---|---|");
+    for sc in scenes
+        .iter()
+        .filter(|s| only.is_none_or(|o| s.name.contains(o)))
+    {
+        total += 1;
+        match spektral::suite::run(sc, spp_factor) {
+            Ok(r) => {
+                passed += r.passed as usize;
+                outln!(
+                    "| {}/{} | {} | {} | {} | {} | {} | {:.2} |",
+                    sc.group,
+                    sc.name,
+                    sc.integrator,
+                    r.spp,
+                    r.rejected,
+                    r.allowed,
+                    if r.passed { "pass" } else { "FAIL" },
+                    r.seconds
+                );
+            }
+            Err(e) => {
+                let first = e.to_string().lines().next().unwrap_or("").to_string();
+                outln!(
+                    "| {}/{} | {} | | | | cannot render: {first} | |",
+                    sc.group,
+                    sc.name,
+                    sc.integrator
+                );
+            }
+        }
+    }
+    outln!("{passed} of {total} scenes pass");
+    if passed == total {
+        Ok(())
+    } else {
+        Err(Diagnostic::new(format!(
+            "{} of {total} suite scenes do not pass",
+            total - passed
+        )))
+    }
 }
 
 fn cmd_bench(
@@ -603,7 +707,7 @@ fn cmd_bench(
     times.sort_by(f64::total_cmp);
     let best = times[0];
     let median = times[times.len() / 2];
-    println!(
+    outln!(
         "{{\"spp\": {spp}, \"width\": {}, \"height\": {}, \"threads\": {}, \"best_s\": {best:.4}, \"median_s\": {median:.4}, \"samples_per_s\": {:.0}}}",
         scene.sensor.film.width,
         scene.sensor.film.height,

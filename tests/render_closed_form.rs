@@ -227,3 +227,50 @@ fn inline_mesh_in_the_white_furnace() {
     assert_eq!(world.triangle_count, 12);
     assert_matches_constant("inline mesh cube", &r.image, expected_srgb(|_| 1.0));
 }
+
+/// `direct` is the two-segment path: with several emitter samples (one of them a delta
+/// point light) and several BSDF samples it has the expectation of `path` with max_depth 2,
+/// value by value. (Mitsuba 3.9.1 counts a point light's samples without averaging them;
+/// see reference/FACTS.md.)
+#[test]
+fn direct_integrator_equals_two_segment_paths() {
+    let scene = |integrator: &str| {
+        format!(
+            r#"<scene version="3.0.0">{integrator}{}
+            <shape type="rectangle"><transform name="to_world"><scale value="2"/></transform>
+                <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.5, 0.3"/></bsdf></shape>
+            <shape type="sphere"><point name="center" x="0.4" y="0" z="0.5"/><float name="radius" value="0.3"/>
+                <bsdf type="conductor"><string name="material" value="none"/></bsdf></shape>
+            <shape type="rectangle"><transform name="to_world"><scale value="0.3"/><rotate x="1" angle="180"/><translate x="-0.5" z="1.5"/></transform>
+                <emitter type="area"><rgb name="radiance" value="4"/></emitter></shape>
+            <emitter type="point"><point name="position" x="0.5" y="0.5" z="1"/><rgb name="intensity" value="1"/></emitter>
+            <emitter type="constant"><rgb name="radiance" value="0.2"/></emitter>
+            </scene>"#,
+            r#"<sensor type="perspective"><float name="fov" value="60"/>
+                <transform name="to_world"><lookat origin="0, -2, 2" target="0, 0, 0" up="0, 0, 1"/></transform>
+                <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="24"/>
+                <rfilter type="box"/></film></sensor>"#
+        )
+    };
+    let direct = load_xml(&scene(
+        r#"<integrator type="direct"><integer name="emitter_samples" value="3"/><integer name="bsdf_samples" value="2"/></integrator>"#,
+    ));
+    let path = load_xml(&scene(
+        r#"<integrator type="path"><integer name="max_depth" value="2"/></integrator>"#,
+    ));
+    let (_, a) = render_scene(&direct, 256, 1);
+    let (_, b) = render_scene(&path, 512, 2);
+    let (ma, va) = rgb_planes(&a.image);
+    let (mb, vb) = rgb_planes(&b.image);
+    let v = spektral::film::stats::value_test(&ma, &va, Some(K), &mb, &vb, Some(K));
+    let m = (image_mean_rgb(&a.image), image_mean_rgb(&b.image));
+    eprintln!(
+        "direct vs path depth 2: rejected {} of {} (allowed {}); means {:?} vs {:?}",
+        v.rejected, v.n, v.allowed, m.0, m.1
+    );
+    assert!(v.passed, "rejected {} of {}", v.rejected, v.n);
+    for c in 0..3 {
+        let t = spektral::film::stats::mean_test(m.0[c].0, m.0[c].1, m.1[c].0, m.1[c].1, 4.0);
+        assert!(t.passed, "channel {c}: {} sigmas", t.sigmas);
+    }
+}

@@ -293,13 +293,18 @@ impl Writer<'_> {
     }
 
     fn integrator(&mut self, i: &Integrator) -> Result<()> {
+        self.open(&format!("<integrator type=\"{}\">", i.plugin_name()));
         match i {
             Integrator::Path {
                 max_depth,
                 rr_depth,
                 hide_emitters,
+            }
+            | Integrator::ParticleTracer {
+                max_depth,
+                rr_depth,
+                hide_emitters,
             } => {
-                self.open("<integrator type=\"path\">");
                 self.line(&format!(
                     "<integer name=\"max_depth\" value=\"{max_depth}\"/>"
                 ));
@@ -314,9 +319,24 @@ impl Writer<'_> {
                 self.line(&format!(
                     "<boolean name=\"hide_emitters\" value=\"{hide_emitters}\"/>"
                 ));
-                self.close("integrator");
+            }
+            Integrator::Direct {
+                emitter_samples,
+                bsdf_samples,
+                hide_emitters,
+            } => {
+                self.line(&format!(
+                    "<integer name=\"emitter_samples\" value=\"{emitter_samples}\"/>"
+                ));
+                self.line(&format!(
+                    "<integer name=\"bsdf_samples\" value=\"{bsdf_samples}\"/>"
+                ));
+                self.line(&format!(
+                    "<boolean name=\"hide_emitters\" value=\"{hide_emitters}\"/>"
+                ));
             }
         }
+        self.close("integrator");
         Ok(())
     }
 

@@ -29,6 +29,50 @@ pub enum Integrator {
         /// Camera rays pass through emitters (they still light the scene).
         hide_emitters: bool,
     },
+    /// Mitsuba's `ptracer` (light tracing). Its image has the same expectation as path
+    /// tracing's, so spektral renders it with the path tracer and says so; the settings keep
+    /// the file's meaning for translation.
+    ParticleTracer {
+        max_depth: i32,
+        rr_depth: u32,
+        hide_emitters: bool,
+    },
+    /// Direct illumination only: emission seen by the camera plus one bounce, estimated with
+    /// `emitter_samples` emitter samples and `bsdf_samples` BSDF samples combined by MIS.
+    Direct {
+        emitter_samples: u32,
+        bsdf_samples: u32,
+        hide_emitters: bool,
+    },
+}
+
+impl Integrator {
+    /// The path-tracing settings this integrator amounts to: (max_depth, rr_depth,
+    /// hide_emitters). Direct illumination is a path of two segments without roulette.
+    pub fn as_path(&self) -> (i32, u32, bool) {
+        match *self {
+            Integrator::Path {
+                max_depth,
+                rr_depth,
+                hide_emitters,
+            }
+            | Integrator::ParticleTracer {
+                max_depth,
+                rr_depth,
+                hide_emitters,
+            } => (max_depth, rr_depth, hide_emitters),
+            Integrator::Direct { hide_emitters, .. } => (2, u32::MAX, hide_emitters),
+        }
+    }
+
+    /// Mitsuba's plugin name.
+    pub fn plugin_name(&self) -> &'static str {
+        match self {
+            Integrator::Path { .. } => "path",
+            Integrator::ParticleTracer { .. } => "ptracer",
+            Integrator::Direct { .. } => "direct",
+        }
+    }
 }
 
 #[derive(Clone, Debug)]

@@ -4,6 +4,7 @@
 pub mod bind;
 pub mod bsdf;
 pub mod camera;
+pub mod direct;
 pub mod emitter;
 pub mod fresnel;
 pub mod path;
@@ -47,20 +48,43 @@ pub struct RenderResult {
 
 impl World {
     fn path_settings(&self) -> path::PathSettings {
-        match self.integrator {
-            ir::Integrator::Path {
-                max_depth,
-                rr_depth,
-                hide_emitters,
-            } => path::PathSettings {
-                max_depth: if max_depth < 0 {
-                    u32::MAX
-                } else {
-                    max_depth as u32
-                },
-                rr_depth,
-                hide_emitters,
+        let (max_depth, rr_depth, hide_emitters) = self.integrator.as_path();
+        path::PathSettings {
+            max_depth: if max_depth < 0 {
+                u32::MAX
+            } else {
+                max_depth as u32
             },
+            rr_depth,
+            hide_emitters,
+        }
+    }
+
+    /// Radiance and alpha along a camera ray, by the scene's integrator.
+    fn li(
+        &self,
+        path_settings: &path::PathSettings,
+        ray: crate::geometry::Ray,
+        wl: &mut Wavelengths,
+        rng: &mut SampleStream,
+    ) -> (crate::spectral::SampledSpectrum, f32) {
+        match self.integrator {
+            ir::Integrator::Direct {
+                emitter_samples,
+                bsdf_samples,
+                hide_emitters,
+            } => direct::li(
+                self,
+                &direct::DirectSettings {
+                    emitter_samples,
+                    bsdf_samples,
+                    hide_emitters,
+                },
+                ray,
+                wl,
+                rng,
+            ),
+            _ => path::li(self, path_settings, ray, wl, rng),
         }
     }
 }
@@ -99,7 +123,7 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
                             let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
                             let mut wl = Wavelengths::sample_visible(rng.next_1d());
                             let ray = world.camera.generate_ray(pos);
-                            let (l, alpha) = path::li(world, &settings, ray, &mut wl, &mut rng);
+                            let (l, alpha) = world.li(&settings, ray, &mut wl, &mut rng);
                             let xyz = cie::spectrum_to_xyz(l, &wl);
                             if xyz.iter().all(|v| v.is_finite()) {
                                 block.splat(&filter, pos.x, pos.y, xyz, alpha);

@@ -17,7 +17,7 @@ pub struct PathSettings {
 }
 
 #[inline]
-fn power_heuristic(a: f32, b: f32) -> f32 {
+pub(crate) fn power_heuristic(a: f32, b: f32) -> f32 {
     let (a2, b2) = (a * a, b * b);
     if a2 + b2 == 0.0 || !a2.is_finite() {
         return if a2.is_infinite() { 1.0 } else { 0.0 };

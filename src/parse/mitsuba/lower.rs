@@ -255,7 +255,7 @@ impl Object {
 
 /// Plugin element names and the types spektral supports for each.
 const PLUGIN_TAGS: &[(&str, &[&str])] = &[
-    ("integrator", &["path", "moment"]),
+    ("integrator", &["path", "direct", "ptracer", "moment"]),
     ("sensor", &["perspective"]),
     ("film", &["hdrfilm"]),
     ("sampler", &["independent"]),
@@ -903,7 +903,7 @@ impl<'d> Lowerer<'d> {
         let props = self.props(node, format!("{tag} \"{}\"", ty.value))?;
         let obj = match tag {
             "integrator" if ty.value == "moment" => Object::Integrator(moment(&props)?),
-            "integrator" => Object::Integrator(integrator(&props)?),
+            "integrator" => Object::Integrator(integrator(&props, &ty.value)?),
             "sensor" => Object::Sensor(Box::new(sensor(&props)?)),
             "film" => Object::Film(film(&props)?),
             "sampler" => Object::Sampler(sampler(&props)?),
@@ -1364,10 +1364,44 @@ fn transform(node: &Node) -> Result<DMat4> {
     Ok(m)
 }
 
-fn integrator(props: &Props) -> Result<Integrator> {
+fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
+    let hide_emitters = props.boolean("hide_emitters", false)?;
+    if ty == "direct" {
+        // Mitsuba: `shading_samples` sets both counts and excludes the other two.
+        let shading = props.int_in("shading_samples", 1, 0, 1 << 20)? as u32;
+        if props.has("shading_samples")
+            && (props.has("emitter_samples") || props.has("bsdf_samples"))
+        {
+            return Err(Diagnostic::at(
+                &props.span,
+                "integrator \"direct\": give either shading_samples or emitter_samples/bsdf_samples, not both",
+            ));
+        }
+        let emitter_samples = props.int_in("emitter_samples", shading as i64, 0, 1 << 20)? as u32;
+        let bsdf_samples = props.int_in("bsdf_samples", shading as i64, 0, 1 << 20)? as u32;
+        props.finish(&[
+            "shading_samples",
+            "emitter_samples",
+            "bsdf_samples",
+            "hide_emitters",
+        ])?;
+        return Ok(Integrator::Direct {
+            emitter_samples,
+            bsdf_samples,
+            hide_emitters,
+        });
+    }
     let max_depth = props.int_in("max_depth", -1, -1, i32::MAX as i64)? as i32;
     let rr_depth = props.int_in("rr_depth", 5, 1, u32::MAX as i64)? as u32;
-    let hide_emitters = props.boolean("hide_emitters", false)?;
+    if ty == "ptracer" {
+        // Mitsuba's ptracer also has samples_per_pass and a timeout; neither changes the image.
+        props.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
+        return Ok(Integrator::ParticleTracer {
+            max_depth,
+            rr_depth,
+            hide_emitters,
+        });
+    }
     props.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
     Ok(Integrator::Path {
         max_depth,

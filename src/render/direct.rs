@@ -1,0 +1,133 @@
+//! The `direct` integrator: emission seen from the camera plus light that arrives at the
+//! first hit straight from an emitter, estimated with `emitter_samples` emitter samples and
+//! `bsdf_samples` BSDF samples per hit, combined by the power heuristic over the two
+//! sampling fractions (Mitsuba's `direct`). No interreflection, no Russian roulette.
+
+use super::bind::World;
+use super::bsdf::ShadingPoint;
+use super::path::power_heuristic;
+use crate::geometry::Ray;
+use crate::sample::SampleStream;
+use crate::spectral::{SampledSpectrum, Wavelengths};
+
+#[derive(Clone, Copy, Debug)]
+pub struct DirectSettings {
+    pub emitter_samples: u32,
+    pub bsdf_samples: u32,
+    pub hide_emitters: bool,
+}
+
+/// Radiance along `ray` and alpha; like `path::li`, a dispersive BSDF sample may terminate
+/// the secondary wavelengths of `wl`.
+pub fn li(
+    world: &World,
+    settings: &DirectSettings,
+    ray: Ray,
+    wl: &mut Wavelengths,
+    rng: &mut SampleStream,
+) -> (SampledSpectrum, f32) {
+    let n_emitters = world.emitters.len();
+    let select_pdf = if n_emitters > 0 {
+        1.0 / n_emitters as f32
+    } else {
+        0.0
+    };
+    let mut result = SampledSpectrum::ZERO;
+    let Some(hit) = world.accel.intersect(&ray) else {
+        let mut alpha = 0.0;
+        if !settings.hide_emitters {
+            for e in world.emitters.iter().filter(|e| e.is_infinite()) {
+                result += e.eval_infinite(&*wl, select_pdf).0;
+                alpha = 1.0;
+            }
+        }
+        return (result, alpha);
+    };
+    let shape = hit.shape as usize;
+    let emitter_of = |shape: usize| world.shape_emitter[shape].map(|i| &world.emitters[i as usize]);
+    if !settings.hide_emitters {
+        if let Some(e) = emitter_of(shape) {
+            result += e.eval_hit(&hit, ray.d, &*wl);
+        }
+    }
+    let bsdf = &world.shape_bsdf[shape];
+    let wi = hit.frame.to_local(-ray.d);
+    let sp = ShadingPoint { uv: hit.uv };
+    let (ne, nb) = (settings.emitter_samples, settings.bsdf_samples);
+    let total = (ne + nb).max(1) as f32;
+    let (frac_emitter, frac_bsdf) = (ne as f32 / total, nb as f32 / total);
+
+    if n_emitters > 0 && !bsdf.is_delta() {
+        for _ in 0..ne {
+            let u_sel = rng.next_1d();
+            let u_pos = rng.next_2d();
+            let idx = ((u_sel * n_emitters as f32) as usize).min(n_emitters - 1);
+            let Some(es) = world.emitters[idx].sample(
+                world.accel.primitives(),
+                hit.p,
+                u_pos,
+                &*wl,
+                select_pdf,
+            ) else {
+                continue;
+            };
+            let wo = hit.frame.to_local(es.dir);
+            let f = bsdf.eval(&sp, wi, wo, &*wl);
+            if f.is_black() {
+                continue;
+            }
+            let shadow = if es.infinite {
+                hit.spawn_ray(es.dir)
+            } else {
+                hit.spawn_ray_to(es.target)
+            };
+            if world.accel.unoccluded(&shadow) {
+                let w = if es.delta {
+                    1.0
+                } else {
+                    power_heuristic(es.pdf * frac_emitter, bsdf.pdf(&sp, wi, wo) * frac_bsdf)
+                };
+                result += f * es.weight * (w / ne as f32);
+            }
+        }
+    }
+
+    for _ in 0..nb {
+        let u1 = rng.next_1d();
+        let u2 = rng.next_2d();
+        let Some(bs) = bsdf.sample(&sp, wi, u1, u2, wl) else {
+            continue;
+        };
+        let wo_world = hit.frame.to_world(bs.wo);
+        if wo_world.dot(hit.ng) * bs.wo.z <= 0.0 && !bs.delta {
+            continue;
+        }
+        let next = hit.spawn_ray(wo_world);
+        let scale = 1.0 / nb as f32;
+        match world.accel.intersect(&next) {
+            Some(h2) => {
+                if let Some(e) = emitter_of(h2.shape as usize) {
+                    let le = e.eval_hit(&h2, next.d, &*wl);
+                    if !le.is_black() {
+                        let pdf_e = if bs.delta {
+                            0.0
+                        } else {
+                            e.pdf_hit(&h2, hit.p, select_pdf)
+                        };
+                        let w = power_heuristic(bs.pdf * frac_bsdf, pdf_e * frac_emitter);
+                        result += bs.weight * le * (w * scale);
+                    }
+                }
+            }
+            None => {
+                for e in world.emitters.iter().filter(|e| e.is_infinite()) {
+                    let (le, pdf) = e.eval_infinite(&*wl, select_pdf);
+                    let pdf_e = if bs.delta { 0.0 } else { pdf };
+                    let w = power_heuristic(bs.pdf * frac_bsdf, pdf_e * frac_emitter);
+                    result += bs.weight * le * (w * scale);
+                }
+            }
+        }
+    }
+    (result, 1.0)
+}
