@@ -681,3 +681,21 @@ fn deep_nesting_is_refused() {
         assert!(stderr.contains(needle));
     }
 }
+
+/// `spektral glass --list | head -1`: the reader goes away first; spektral must end quietly
+/// (as Unix tools do), not panic on the broken pipe.
+#[test]
+fn closed_stdout_pipe_ends_quietly() {
+    use std::process::Stdio;
+    let mut child = spektral()
+        .args(["glass", "--list"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn spektral");
+    drop(child.stdout.take()); // close the read end before spektral writes
+    let out = child.wait_with_output().expect("wait");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+}

@@ -176,9 +176,11 @@ enum ObjKind {
     Light(LightVal),
 }
 
-/// The most objects (a mesh counts once) and triangles a union may expand to.
+/// The most objects (a mesh counts once) and triangles a whole scene may build, counting
+/// every copy of a declared object: beyond them memory, not the file, is the limit (a few
+/// kilobytes per object and about a hundred bytes per triangle until the BVH is built).
 const MAX_OBJECTS: usize = 500_000;
-const MAX_TRIANGLES: usize = 50_000_000;
+const MAX_TRIANGLES: usize = 20_000_000;
 
 impl Obj {
     /// (objects, mesh triangles) below and including this one.
@@ -189,6 +191,10 @@ impl Obj {
                 .map(Obj::size)
                 .fold((1, 0), |(a, b), (c, d)| (a + c, b + d)),
             ObjKind::Mesh { indices, .. } => (1, indices.len() / 3),
+            // Tessellated at the end of lowering: count what they will become (side and
+            // both caps; a torus has SEGMENTS × TORUS_TUBE_SEGMENTS quads).
+            ObjKind::Cylinder { .. } | ObjKind::Cone { .. } => (1, 4 * SEGMENTS),
+            ObjKind::Torus { .. } => (1, 2 * SEGMENTS * TORUS_TUBE_SEGMENTS),
             _ => (1, 0),
         }
     }
@@ -255,6 +261,8 @@ struct Lowerer<'o> {
     colors_inc: bool,
     camera: Option<CamVal>,
     objects: Vec<Obj>,
+    /// (objects, triangles) built so far, declarations and their copies included.
+    built: (usize, usize),
     ambient_light: [f64; 3],
     width: u32,
     height: u32,
@@ -282,6 +290,7 @@ pub fn lower(
         colors_inc: false,
         camera: None,
         objects: Vec::new(),
+        built: (0, 0),
         ambient_light: [1.0; 3],
         width: DEFAULT_FILM_SIZE.0,
         height: DEFAULT_FILM_SIZE.1,
@@ -1349,7 +1358,37 @@ impl<'o> Lowerer<'o> {
 
     fn object(&mut self, ctx: &Ctx, o: &Object) -> Result<Option<Obj>> {
         let span = self.span(ctx, o.pos);
-        let mut obj = match &o.kind {
+        let Some(mut obj) = self.object_kind(ctx, o, span)? else {
+            return Ok(None);
+        };
+        // Declared unions of unions double at every step and many declared meshes add up
+        // (both found by fuzzing): stop before memory does, counting what is built now (a
+        // copy of a declared object costs its whole size; a union only itself, its children
+        // were counted as they were built).
+        let cost = match (&o.kind, &obj.kind) {
+            (ObjectKind::Ident(_), _) => obj.size(),
+            (_, ObjKind::Union(_)) => (1, 0),
+            _ => obj.size(),
+        };
+        self.built = (self.built.0 + cost.0, self.built.1 + cost.1);
+        if self.built.0 > MAX_OBJECTS || self.built.1 > MAX_TRIANGLES {
+            return Err(self
+                .err(
+                    ctx,
+                    o.pos,
+                    format!(
+                        "the scene has grown to {} objects and {} triangles here, more than spektral accepts ({MAX_OBJECTS} objects, {MAX_TRIANGLES} triangles, counting every copy of a declared object)",
+                        self.built.0, self.built.1
+                    ),
+                )
+                .with_hint("a mesh counts as one object: merge many small objects into a mesh2"));
+        }
+        self.modifiers(ctx, &mut obj, &o.mods)?;
+        Ok(Some(obj))
+    }
+
+    fn object_kind(&mut self, ctx: &Ctx, o: &Object, span: Span) -> Result<Option<Obj>> {
+        Ok(Some(match &o.kind {
             ObjectKind::Primitive { name, args } => Obj {
                 kind: self.primitive(ctx, o.pos, name, args)?,
                 transform: DMat4::IDENTITY,
@@ -1381,19 +1420,6 @@ impl<'o> Lowerer<'o> {
                     if let Some(k) = self.object(ctx, c)? {
                         kids.push(k);
                     }
-                }
-                // Declared unions of unions can double at every step (found by fuzzing):
-                // stop before memory does.
-                let (objects, triangles) = kids
-                    .iter()
-                    .map(Obj::size)
-                    .fold((0, 0), |(a, b), (c, d)| (a + c, b + d));
-                if objects > MAX_OBJECTS || triangles > MAX_TRIANGLES {
-                    return Err(self.err(
-                        ctx,
-                        o.pos,
-                        format!("this union expands to {objects} objects and {triangles} triangles, more than spektral accepts ({MAX_OBJECTS} objects, {MAX_TRIANGLES} triangles)"),
-                    ));
                 }
                 self.bare(ObjKind::Union(kids), span)
             }
@@ -1461,9 +1487,7 @@ impl<'o> Lowerer<'o> {
                 self.unsupported(ctx, what, o.pos, "")?;
                 return Ok(None);
             }
-        };
-        self.modifiers(ctx, &mut obj, &o.mods)?;
-        Ok(Some(obj))
+        }))
     }
 
     fn bare(&self, kind: ObjKind, span: Span) -> Obj {
@@ -2488,6 +2512,7 @@ pub fn eval_str(text: &str) -> Result<Num> {
         colors_inc: true,
         camera: None,
         objects: Vec::new(),
+        built: (0, 0),
         ambient_light: [1.0; 3],
         width: DEFAULT_FILM_SIZE.0,
         height: DEFAULT_FILM_SIZE.1,
