@@ -149,3 +149,43 @@ fn dispersion_terminates_secondary_wavelengths_only_when_needed() {
         );
     }
 }
+
+/// POV scenes name catalogue glasses (`interior { ior "N-BK7" }`) and use POV-Ray's own
+/// `ior I dispersion D`: both bind to dispersive interfaces, the first with the Sellmeier
+/// n(λ), the second with n(G)/n(B) = D around the geometric middle I.
+#[test]
+fn pov_catalogue_glass_and_pov_dispersion_bind_dispersive() {
+    use spektral::render::bsdf::Bsdf;
+    let scene = spektral::load_scene(
+        std::path::Path::new("tests/corpus/pov/ok/catalogue-names.pov"),
+        &[],
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let world = spektral::render::bind(&scene).unwrap_or_else(|e| panic!("{e}"));
+    let curve = |i: usize| match &world.shape_bsdf[i] {
+        Bsdf::Dielectric {
+            dispersion: Some(c),
+            ..
+        } => c.clone(),
+        other => panic!("shape {i}: expected a dispersive dielectric, found {other:?}"),
+    };
+    let bk7 = curve(0);
+    assert!(
+        (bk7.eval_at(587.5618) - 1.5168).abs() < 2e-4,
+        "{}",
+        bk7.eval_at(587.5618)
+    );
+    let pov = curve(1);
+    let ratio = pov.eval_at(430.78) / pov.eval_at(686.72);
+    // The binding tabulates n(λ) at 1 nm: allow the table's interpolation error.
+    assert!((ratio - 1.05).abs() < 1e-4, "n(G)/n(B) = {ratio}");
+    assert!(
+        (pov.eval_at(558.75) - 1.5).abs() < 1e-4,
+        "{}",
+        pov.eval_at(558.75)
+    );
+    assert!(
+        pov.eval_at(450.0) > pov.eval_at(650.0),
+        "normal dispersion: violet bends more"
+    );
+}

@@ -595,6 +595,19 @@ impl Writer<'_> {
                 self.line(&format!("<float name=\"{name}\" value=\"{v}\"/>"));
                 Ok(())
             }
+            Ior::PovDispersion { ior, dispersion } => {
+                let lambda_d = crate::spectral::glass::LAMBDA_D;
+                let nd = crate::spectral::glass::pov_dispersion_n(*ior, *dispersion, lambda_d);
+                let v = self.num(nd, span, name)?;
+                self.note(
+                    span,
+                    format!(
+                        "{name}: POV-Ray ior {ior} dispersion {dispersion} written as its n(λd = {lambda_d} nm) = {v}; Mitsuba has no dispersion"
+                    ),
+                );
+                self.line(&format!("<float name=\"{name}\" value=\"{v}\"/>"));
+                Ok(())
+            }
         }
     }
 

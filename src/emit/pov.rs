@@ -433,7 +433,16 @@ impl W {
                             ));
                             nd
                         }
+                        // POV's own law: written back as it came (below).
+                        Ior::PovDispersion { ior, .. } => *ior,
                     })
+                };
+                // POV-Ray's `dispersion` is a property of the interior's own index.
+                let dispersion = match (int_ior, ext_ior) {
+                    (Ior::PovDispersion { dispersion, .. }, Ior::Value(e)) if *e == 1.0 => {
+                        format!(" dispersion {}", num(*dispersion))
+                    }
+                    _ => String::new(),
                 };
                 let n = ior(int_ior)? / ior(ext_ior)?;
                 finite(span, "the index of refraction", &[n])?;
@@ -449,7 +458,7 @@ impl W {
                 }
                 let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
                 format!(
-                    "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ 0, 1 fresnel 1 }} conserve_energy }}\n  interior {{ ior {} }}\n",
+                    "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ 0, 1 fresnel 1 }} conserve_energy }}\n  interior {{ ior {}{dispersion} }}\n",
                     num(t[0]),
                     num(t[1]),
                     num(t[2]),

@@ -209,6 +209,13 @@ pub enum Ior {
     Value(f64),
     /// A Schott catalogue glass by its catalogue name, e.g. "N-BK7".
     Glass(String),
+    /// POV-Ray's `interior { ior I dispersion D }`: n(λ) = I·D^(t(λ) − ½) with t linear in λ
+    /// from 0 at red (Fraunhofer B) to 1 at violet (G), so n_violet / n_red = D
+    /// (`spectral::glass::pov_dispersion_n`).
+    PovDispersion {
+        ior: f64,
+        dispersion: f64,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]

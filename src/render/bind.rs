@@ -454,6 +454,10 @@ fn bind_eta(
                 }
                 Ok(Box::new(move |l| g.n(l)))
             }
+            ir::Ior::PovDispersion { ior, dispersion } => {
+                let (i, d) = (*ior, *dispersion);
+                Ok(Box::new(move |l| glass::pov_dispersion_n(i, d, l)))
+            }
         }
     };
     let (n_int, n_ext) = (curve(int, cx)?, curve(ext, cx)?);

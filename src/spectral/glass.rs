@@ -21,6 +21,19 @@ use std::fmt;
 use std::sync::OnceLock;
 
 /// Fraunhofer d line (helium), nm.
+/// POV-Ray's dispersion law as spektral reads it: POV-Ray says only that `dispersion` is
+/// "the ratio of the ior for violet light to the ior for red light" and spreads its
+/// dispersion samples evenly between the two; POV-Ray's own ior.inc takes violet and red
+/// as the Fraunhofer G (430.78 nm) and B (686.72 nm) lines. So n(λ) = ior·D^(t − ½) with
+/// t = (686.72 − λ)/(686.72 − 430.78): n(G)/n(B) = D, and `ior` is the geometric middle
+/// (at 558.75 nm). Beyond G and B the same law continues.
+pub fn pov_dispersion_n(ior: f64, dispersion: f64, lambda_nm: f64) -> f64 {
+    const RED: f64 = 686.72;
+    const VIOLET: f64 = 430.78;
+    let t = (RED - lambda_nm) / (RED - VIOLET);
+    ior * dispersion.powf(t - 0.5)
+}
+
 pub const LAMBDA_D: f64 = 587.5618;
 /// Fraunhofer F line (hydrogen), nm.
 pub const LAMBDA_F: f64 = 486.1327;

@@ -152,6 +152,9 @@ pub struct Expr {
 #[derive(Clone, Debug, PartialEq)]
 pub enum ExprKind {
     Num(f64),
+    /// `"N-BK7"`: a string, for spektral's catalogue names (interior ior, pigment spectrum,
+    /// finish conductor).
+    Str(String),
     Vector(Vec<Expr>),
     Ident(String),
     Neg(Box<Expr>),

@@ -429,6 +429,8 @@ const KEYWORDS: &[&str] = &[
     "emission",
     "brilliance",
     "ior",
+    "spectrum",
+    "conductor",
     "dispersion",
     "dispersion_samples",
     "location",
@@ -476,7 +478,7 @@ fn is_keyword(w: &str) -> bool {
 fn starts_expr(i: &str) -> bool {
     let i = skip_ws_lenient(i);
     match i.chars().next() {
-        Some(c) if c.is_ascii_digit() || "<(-+".contains(c) => true,
+        Some(c) if c.is_ascii_digit() || "<(-+\"".contains(c) => true,
         Some('.') => i[1..].starts_with(|c: char| c.is_ascii_digit()),
         _ => peek_word(i).is_some_and(|w| !is_keyword(w)),
     }
@@ -587,11 +589,15 @@ pub fn postfix(i: &str) -> R<'_, Expr> {
 }
 
 /// primary = number | vector | "(" expr ")" | call | colour | "x" | "y" | "z" | "pi"
-///         | "true" | "false" | "yes" | "no" | "on" | "off" | ident ;
+///         | "true" | "false" | "yes" | "no" | "on" | "off" | string | ident ;
 pub fn primary(i: &str) -> R<'_, Expr> {
     let (i, ()) = ws(i)?;
     let pos = Pos::of(i);
     let mk = |kind| Expr { kind, pos };
+    if i.starts_with('"') {
+        let (r, s) = string(i)?;
+        return Ok((r, mk(ExprKind::Str(s))));
+    }
     if i.starts_with(|c: char| c.is_ascii_digit() || c == '.') {
         let (r, v) = number(i)?;
         return Ok((r, mk(ExprKind::Num(v))));
@@ -1341,6 +1347,7 @@ pub fn pigment(i: &str) -> R<'_, Block> {
         &[
             ("checker", Arg::List),
             ("quick_color", Arg::Expr),
+            ("spectrum", Arg::Expr),
             ("quick_colour", Arg::Expr),
             ("color_map", Arg::Unsupported),
             ("colour_map", Arg::Unsupported),
@@ -1393,6 +1400,7 @@ pub fn finish(i: &str) -> R<'_, Block> {
             ("metallic", Arg::OptExpr),
             ("reflection", Arg::Reflection),
             ("conserve_energy", Arg::Flag),
+            ("conductor", Arg::Expr),
             ("irid", Arg::Unsupported),
             ("crand", Arg::Unsupported),
             ("subsurface", Arg::Unsupported),

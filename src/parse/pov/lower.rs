@@ -72,6 +72,8 @@ pub enum Num {
 #[derive(Clone, Debug, Default)]
 struct Pig {
     colour: [f64; 5],
+    /// `spectrum "colorchecker:dark skin"`: a measured reflectance (spektral extension).
+    spectrum: Option<String>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -82,6 +84,8 @@ struct Fin {
     highlights: Option<Span>,
     reflection: Option<[f64; 3]>,
     metallic: Option<f64>,
+    /// `conductor "Au"`: one of Mitsuba's conductor presets (spektral extension).
+    conductor: Option<String>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -93,6 +97,8 @@ struct Tex {
 #[derive(Clone, Debug, Default)]
 struct Int {
     ior: Option<f64>,
+    /// `ior "N-BK7"`: a catalogue glass (spektral extension); it replaces a numeric ior.
+    glass: Option<String>,
     dispersion: Option<(f64, Span)>,
 }
 
@@ -612,6 +618,11 @@ impl<'o> Lowerer<'o> {
     fn eval_inner(&mut self, ctx: &Ctx, e: &Expr) -> Result<Num> {
         Ok(match &e.kind {
             ExprKind::Num(v) => Num::F(*v),
+            ExprKind::Str(s) => {
+                return Err(self
+                    .err(ctx, e.pos, format!("expected a number, found the string \"{s}\""))
+                    .with_hint("strings name catalogue materials: interior { ior \"N-BK7\" }, pigment { spectrum \"colorchecker:dark skin\" }, finish { conductor \"Au\" }"));
+            }
             ExprKind::Vector(comps) => {
                 if comps.len() > 5 {
                     return Err(self.err(
@@ -1070,6 +1081,18 @@ impl<'o> Lowerer<'o> {
                 ("quick_color" | "quick_colour", PropValue::Expr(e)) => {
                     self.colour(ctx, e)?;
                 }
+                ("spectrum", PropValue::Expr(e)) => {
+                    let name = self.catalogue_name(ctx, e, "spectrum")?;
+                    if crate::spectral::named::lookup(&name).is_none() {
+                        return Err(self
+                            .err(ctx, e.pos, format!("unknown spectrum \"{name}\""))
+                            .with_hint("colorchecker:<patch> (1–24 or a name such as \"dark skin\"), or a CIE illuminant; see grammar/pov.ebnf"));
+                    }
+                    // Opaque white stands in for the colour wherever a colour decides (the
+                    // reflectance itself is the spectrum).
+                    p.colour = [1.0, 1.0, 1.0, 0.0, 0.0];
+                    p.spectrum = Some(name);
+                }
                 _ => {
                     // Pattern transforms: a flat colour does not change.
                     self.transform_prop(ctx, prop)?;
@@ -1127,6 +1150,18 @@ impl<'o> Lowerer<'o> {
                         }
                     }
                 }
+                ("conductor", PropValue::Expr(e)) => {
+                    let name = self.catalogue_name(ctx, e, "conductor")?;
+                    if crate::spectral::metals::mitsuba_preset(&name).is_none() {
+                        return Err(self
+                            .err(ctx, e.pos, format!("unknown conductor \"{name}\""))
+                            .with_hint(format!(
+                                "known: {}",
+                                crate::spectral::metals::mitsuba_preset_names().join(", ")
+                            )));
+                    }
+                    f.conductor = Some(name);
+                }
                 ("conserve_energy", _) => {}
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
                 _ => {}
@@ -1181,7 +1216,18 @@ impl<'o> Lowerer<'o> {
         for p in &b.props {
             let span = self.span(ctx, p.pos);
             match (p.name.as_str(), &p.value) {
+                ("ior", PropValue::Expr(e)) if matches!(e.kind, ExprKind::Str(_)) => {
+                    let name = self.catalogue_name(ctx, e, "ior")?;
+                    let Some(g) = crate::spectral::glass::lookup(&name) else {
+                        return Err(self
+                            .err(ctx, e.pos, format!("unknown glass \"{name}\""))
+                            .with_hint("a Schott catalogue name such as \"N-BK7\" (`spektral glass --list`), or a glass of --glass-catalog"));
+                    };
+                    it.glass = Some(g.name);
+                    it.ior = None;
+                }
                 ("ior", PropValue::Expr(e)) => {
+                    it.glass = None;
                     let v = self.float(ctx, e)?;
                     if v <= 0.0 {
                         return Err(self.err(
@@ -1194,6 +1240,15 @@ impl<'o> Lowerer<'o> {
                 }
                 ("dispersion", PropValue::Expr(e)) => {
                     let v = self.float(ctx, e)?;
+                    if v <= 0.0 {
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!(
+                                "dispersion is a ratio of indices and must be positive, found {v}"
+                            ),
+                        ));
+                    }
                     it.dispersion = Some((v, span));
                 }
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
@@ -1488,6 +1543,20 @@ impl<'o> Lowerer<'o> {
                 return Ok(None);
             }
         }))
+    }
+
+    /// The string of `keyword "NAME"`.
+    fn catalogue_name(&self, ctx: &Ctx, e: &Expr, keyword: &str) -> Result<String> {
+        match &e.kind {
+            ExprKind::Str(s) => Ok(s.clone()),
+            _ => Err(self
+                .err(
+                    ctx,
+                    e.pos,
+                    format!("`{keyword}` takes a quoted catalogue name"),
+                )
+                .with_hint(format!("e.g. {keyword} \"...\"; see grammar/pov.ebnf"))),
+        }
     }
 
     fn bare(&self, kind: ObjKind, span: Span) -> Obj {
@@ -2222,15 +2291,32 @@ impl<'o> Lowerer<'o> {
                 "phong and specular highlights are dropped (the IR has no glossy BSDF)",
             );
         }
-        let bsdf = if f + t > 0.5 {
-            let ior = int.and_then(|i| i.ior).unwrap_or(1.0);
-            if let Some((_, s)) = int.and_then(|i| i.dispersion.clone()) {
-                self.warn(&s, "interior dispersion is dropped: the IR's Ior takes a number or a catalogue glass");
+        let bsdf = if let Some(name) = &fin.conductor {
+            ir::Bsdf::Conductor {
+                eta: S::Named(format!("mitsuba-ior:{name}.eta")),
+                k: S::Named(format!("mitsuba-ior:{name}.k")),
+                specular_reflectance: S::Uniform(1.0),
             }
+        } else if f + t > 0.5 {
+            let ior = int.and_then(|i| i.ior).unwrap_or(1.0);
+            let dispersion = int.and_then(|i| i.dispersion.clone());
+            let int_ior = match (int.and_then(|i| i.glass.clone()), dispersion) {
+                (Some(glass), d) => {
+                    if let Some((_, s)) = d {
+                        self.warn(
+                            &s,
+                            "interior dispersion is ignored: the catalogue glass has its own n(λ)",
+                        );
+                    }
+                    ir::Ior::Glass(glass)
+                }
+                (None, Some((d, _))) if d != 1.0 => ir::Ior::PovDispersion { ior, dispersion: d },
+                _ => ir::Ior::Value(ior),
+            };
             let w = f / (f + t);
             let trans = rgb.map(|x| (x * w + (1.0 - w)).clamp(0.0, 1.0));
             ir::Bsdf::Dielectric {
-                int_ior: ir::Ior::Value(ior),
+                int_ior,
                 ext_ior: ir::Ior::Value(1.0),
                 specular_reflectance: S::Uniform(1.0),
                 specular_transmittance: S::Rgb(trans),
@@ -2253,11 +2339,24 @@ impl<'o> Lowerer<'o> {
             if fin.reflection.is_some_and(|r| max3(r) > 0.0) {
                 self.warn(span, "a reflection weaker than the diffuse colour is dropped (the IR holds one BSDF per shape)");
             }
-            if max3(diffuse) > 1.0 {
-                self.warn(span, "pigment × diffuse is above 1: clamped to 1");
-            }
-            ir::Bsdf::Diffuse {
-                reflectance: S::Rgb(diffuse.map(|x| x.min(1.0))),
+            match tex.pigment.as_ref().and_then(|p| p.spectrum.clone()) {
+                // A measured reflectance is the reflectance: finish diffuse does not scale it.
+                Some(name) => {
+                    if fin.diffuse.is_some_and(|k| k != 1.0) {
+                        self.warn(span, "finish diffuse does not scale a measured `spectrum` pigment (it is the reflectance)");
+                    }
+                    ir::Bsdf::Diffuse {
+                        reflectance: S::Named(name),
+                    }
+                }
+                None => {
+                    if max3(diffuse) > 1.0 {
+                        self.warn(span, "pigment × diffuse is above 1: clamped to 1");
+                    }
+                    ir::Bsdf::Diffuse {
+                        reflectance: S::Rgb(diffuse.map(|x| x.min(1.0))),
+                    }
+                }
             }
         };
         let glow = fin.emission.filter(|e| max3(*e) > 0.0).or_else(|| {
