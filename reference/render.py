@@ -99,6 +99,7 @@ GOLDEN = {
     "fov-larger": dict(spp=64, k=32, deps=_FOV_STAGE),
     "focal-length": dict(spp=64, k=32, deps=_FOV_STAGE),
     "direct": dict(spp=64, k=32),
+    "ptracer": dict(spp=64, k=32),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

@@ -253,6 +253,11 @@ impl Object {
     }
 }
 
+/// The plugin table below, for documentation checks (README).
+pub fn supported_plugins() -> &'static [(&'static str, &'static [&'static str])] {
+    PLUGIN_TAGS
+}
+
 /// Plugin element names and the types spektral supports for each.
 const PLUGIN_TAGS: &[(&str, &[&str])] = &[
     ("integrator", &["path", "direct", "ptracer", "moment"]),
