@@ -1,0 +1,151 @@
+//! Mitsuba 3's own render test suite (../shared/mitsuba-suite, beside the checkout; never
+//! copied into the project), judged exactly as Mitsuba judges itself (`spektral::suite`):
+//! per-value Z-test against its spectral references, Šidák α, at most 0.25% of values
+//! rejected. Every scene outside `participating_media/` runs.
+//!
+//! `NOT_YET` lists the scenes spektral cannot pass yet, each with the reason; the test
+//! asserts that the list is the truth both ways: a listed scene must still fail (when it
+//! starts to pass, take it off the list), an unlisted one must pass. Run one scene by hand
+//! with `spektral suite ../shared/mitsuba-suite --only NAME`.
+
+use spektral::suite;
+use std::path::Path;
+
+const ROOT: &str = "../shared/mitsuba-suite";
+
+/// Scenes that do not pass yet, and why.
+const NOT_YET: &[(&str, &str)] = &[
+    (
+        "test_arealight_path",
+        "sphere_grid: bitmap textures, mask, plastic, rough BSDFs",
+    ),
+    ("test_bumpmap_path", "bumpmap, bitmap, envmap"),
+    (
+        "test_constant_path",
+        "sphere_grid: bitmap textures, mask, plastic, rough BSDFs",
+    ),
+    ("test_envmap_path", "envmap"),
+    (
+        "test_normalmap_identity_roughconductor_path",
+        "normalmap, rawconstant, roughconductor, envmap",
+    ),
+    ("test_normalmap_path", "normalmap, bitmap, envmap"),
+    (
+        "test_normalmap_roughconductor_path",
+        "normalmap, bitmap, roughconductor, envmap",
+    ),
+    (
+        "test_pointlight_path",
+        "sphere_grid: bitmap textures, mask, plastic, rough BSDFs",
+    ),
+    ("test_roughdielectric_path", "roughdielectric, envmap"),
+    ("test_roughplastic_linear_path", "roughplastic, envmap"),
+    ("test_roughplastic_nonlinear_path", "roughplastic, envmap"),
+    ("test_textured_diffuse_path", "bitmap, envmap"),
+    (
+        "test_textured_roughconductor_path",
+        "checkerboard, roughconductor, envmap",
+    ),
+    (
+        "test_texturedprincipled1_path",
+        "principled, checkerboard, envmap",
+    ),
+    (
+        "test_texturedprincipled2_path",
+        "principled, checkerboard, envmap",
+    ),
+    (
+        "test_texturedprincipledthin_path",
+        "principledthin, checkerboard, envmap",
+    ),
+    ("test_directional_direct", "directional"),
+    ("scene_path", "envmap"),
+    ("test_instancing_path", "shapegroup, instance"),
+    (
+        "test_mesh_attributes_1_face_direct",
+        "ply, mesh_attribute, blendbsdf, directional",
+    ),
+    (
+        "test_mesh_attributes_3_face_direct",
+        "ply, mesh_attribute, directional",
+    ),
+    (
+        "test_mesh_attributes_3_vertex_direct",
+        "ply, mesh_attribute, directional",
+    ),
+    ("test_orthographic_path", "orthographic, checkerboard"),
+    ("test_projector_constant_direct", "projector"),
+    ("test_projector_textured_direct", "projector, bitmap"),
+    ("test_spot_direct", "spot, bitmap"),
+    ("test_texture_interp_direct", "bitmap"),
+    (
+        "test_various_emitters_ptracer",
+        "bitmap, envmap, projector, spot",
+    ),
+    (
+        "test_various_shapes_path",
+        "checkerboard, cylinder, ply, serialized, sdfgrid, shapegroup, instance",
+    ),
+];
+
+#[test]
+fn mitsuba_render_suite_outside_participating_media() {
+    let root = Path::new(ROOT);
+    assert!(
+        root.join("tests/scenes").is_dir(),
+        "Mitsuba's render suite is missing at {ROOT} (it comes with the checkout's ../shared)"
+    );
+    let scenes = suite::discover(root, &["participating_media"]).expect("read the suite");
+    assert!(scenes.len() >= 29, "found only {} scenes", scenes.len());
+    for (name, _) in NOT_YET {
+        assert!(
+            scenes.iter().any(|s| s.name == *name),
+            "NOT_YET names {name}, which is not in the suite"
+        );
+    }
+    let mut wrong = Vec::new();
+    let (mut passed, mut seconds) = (0, 0.0);
+    for sc in &scenes {
+        let outcome = suite::run(sc, 1);
+        let line = match &outcome {
+            Ok(r) => {
+                seconds += r.seconds;
+                format!(
+                    "{}/{}: {} spp, rejected {} of {} (allowed {}), {:.2} s, {} NaN/Inf{}",
+                    sc.group,
+                    sc.name,
+                    r.spp,
+                    r.rejected,
+                    r.values,
+                    r.allowed,
+                    r.seconds,
+                    r.nonfinite,
+                    if r.passed { "" } else { "  FAIL" }
+                )
+            }
+            Err(e) => format!(
+                "{}/{}: cannot render: {}",
+                sc.group,
+                sc.name,
+                e.to_string().lines().next().unwrap_or("")
+            ),
+        };
+        eprintln!("{line}");
+        let ok = matches!(&outcome, Ok(r) if r.passed && r.nonfinite == 0);
+        passed += ok as usize;
+        match (NOT_YET.iter().find(|(n, _)| *n == sc.name), ok) {
+            (None, false) => wrong.push(format!("{line}: expected to pass")),
+            (Some((_, why)), true) => wrong.push(format!(
+                "{}: passes now; take it off NOT_YET (was: {why})",
+                sc.name
+            )),
+            _ => {}
+        }
+    }
+    eprintln!(
+        "{passed} of {} scenes pass ({} not yet supported), {seconds:.1} s of rendering",
+        scenes.len(),
+        NOT_YET.len()
+    );
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
