@@ -628,8 +628,10 @@ fn cmd_suite(
         Diagnostic::new(format!("cannot read the suite at '{}': {e}", dir.display()))
     })?;
     let (mut passed, mut total) = (0, 0);
-    outln!("| scene | integrator | spp | rejected | allowed | result | seconds |");
-    outln!("|---|---|---|---|---|---|---|");
+    outln!(
+        "| scene | integrator | spp | rejected | allowed | result | seconds | Y mean: spektral / Mitsuba (SE) |"
+    );
+    outln!("|---|---|---|---|---|---|---|---|");
     for sc in scenes
         .iter()
         .filter(|s| only.is_none_or(|o| s.name.contains(o)))
@@ -639,7 +641,7 @@ fn cmd_suite(
             Ok(r) => {
                 passed += r.passed as usize;
                 outln!(
-                    "| {}/{} | {} | {} | {} | {} | {} | {:.2} |",
+                    "| {}/{} | {} | {} | {} | {} | {} | {:.2} | {:.5} / {:.5} ({:+.1}) |",
                     sc.group,
                     sc.name,
                     sc.integrator,
@@ -647,13 +649,16 @@ fn cmd_suite(
                     r.rejected,
                     r.allowed,
                     if r.passed { "pass" } else { "FAIL" },
-                    r.seconds
+                    r.seconds,
+                    r.mean_xyz[1],
+                    r.reference_mean_xyz[1],
+                    r.mean_sigmas[1]
                 );
             }
             Err(e) => {
                 let first = e.to_string().lines().next().unwrap_or("").to_string();
                 outln!(
-                    "| {}/{} | {} | | | | cannot render: {first} | |",
+                    "| {}/{} | {} | | | | cannot render: {first} | | |",
                     sc.group,
                     sc.name,
                     sc.integrator

@@ -102,6 +102,12 @@ pub struct SuiteResult {
     pub seconds: f64,
     /// NaN/Inf samples the film dropped.
     pub nonfinite: u64,
+    /// Image means in XYZ (spektral, Mitsuba's reference) and their difference in standard
+    /// errors of spektral's mean (from the reference's per-sample variance, pixels taken as
+    /// independent). Not part of Mitsuba's criterion, which can miss a few-percent bias.
+    pub mean_xyz: [f64; 3],
+    pub reference_mean_xyz: [f64; 3],
+    pub mean_sigmas: [f64; 3],
 }
 
 /// linear sRGB → XYZ, the plain matrix of Mitsuba's test.
@@ -152,11 +158,15 @@ pub fn run(scene: &SuiteScene, spp_factor: u32) -> Result<SuiteResult> {
     let var_rgb = variance.rgb().map_err(crate::diag::Diagnostic::new)?;
     let alpha = 1.0 - 0.99f64.powf(1.0 / pixels as f64);
     let mut rejected = 0;
+    let (mut sum_ours, mut sum_theirs, mut sum_var) = ([0.0f64; 3], [0.0f64; 3], [0.0f64; 3]);
     for (i, px) in img.iter().enumerate() {
         let ours = to_xyz([px[0] as f64, px[1] as f64, px[2] as f64]);
         let theirs = to_xyz(std::array::from_fn(|c| ref_rgb[c][i] as f64));
         let var = to_xyz(std::array::from_fn(|c| var_rgb[c][i] as f64));
         for c in 0..3 {
+            sum_ours[c] += ours[c];
+            sum_theirs[c] += theirs[c];
+            sum_var[c] += var[c].max(0.0);
             let z = (ours[c] - theirs[c]).abs() * (spp as f64 / var[c].max(1e-4)).sqrt();
             let p = normal_two_sided_p(z);
             if !(p > alpha) {
@@ -164,6 +174,17 @@ pub fn run(scene: &SuiteScene, spp_factor: u32) -> Result<SuiteResult> {
             }
         }
     }
+    let n = pixels as f64;
+    let mean_xyz = sum_ours.map(|s| s / n);
+    let reference_mean_xyz = sum_theirs.map(|s| s / n);
+    let mean_sigmas = std::array::from_fn(|c| {
+        let se = (sum_var[c] / spp as f64).sqrt() / n;
+        if se > 0.0 {
+            (mean_xyz[c] - reference_mean_xyz[c]) / se
+        } else {
+            0.0
+        }
+    });
     let values = 3 * pixels as usize;
     let allowed = (0.0025 * values as f64) as usize;
     Ok(SuiteResult {
@@ -177,5 +198,8 @@ pub fn run(scene: &SuiteScene, spp_factor: u32) -> Result<SuiteResult> {
         passed: rejected <= allowed,
         seconds,
         nonfinite: result.stats.nonfinite,
+        mean_xyz,
+        reference_mean_xyz,
+        mean_sigmas,
     })
 }

@@ -111,7 +111,7 @@ fn mitsuba_render_suite_outside_participating_media() {
             Ok(r) => {
                 seconds += r.seconds;
                 format!(
-                    "{}/{}: {} spp, rejected {} of {} (allowed {}), {:.2} s, {} NaN/Inf{}",
+                    "{}/{}: {} spp, rejected {} of {} (allowed {}), {:.2} s, {} NaN/Inf, Y mean {:.5} vs {:.5} ({:+.1} SE){}",
                     sc.group,
                     sc.name,
                     r.spp,
@@ -120,6 +120,9 @@ fn mitsuba_render_suite_outside_participating_media() {
                     r.allowed,
                     r.seconds,
                     r.nonfinite,
+                    r.mean_xyz[1],
+                    r.reference_mean_xyz[1],
+                    r.mean_sigmas[1],
                     if r.passed { "" } else { "  FAIL" }
                 )
             }
