@@ -19,6 +19,8 @@ pub const TARGETS: &[(&str, fn(&[u8]))] = &[
     ("agf", agf),
     ("exr", exr),
     ("spectrum_file", spectrum_file),
+    ("ply", ply),
+    ("serialized", serialized),
 ];
 
 /// Text parsers take `&str`: invalid UTF-8 is replaced rather than thrown away, so that
@@ -78,6 +80,18 @@ pub fn spectrum_file(data: &[u8]) {
     for ext in ["spd", "csv"] {
         let path = temp_file(ext, data);
         let _ = spektral::spectral::named::load_spectrum_file(&path);
+    }
+}
+
+/// `geometry::ply::parse_ply` on the bytes (what `load_ply` does after reading the file).
+pub fn ply(data: &[u8]) {
+    let _ = spektral::geometry::ply::parse_ply(data);
+}
+
+/// `geometry::serialized::parse_serialized` on the bytes, for meshes 0, 1 and 2.
+pub fn serialized(data: &[u8]) {
+    for index in 0..3 {
+        let _ = spektral::geometry::serialized::parse_serialized(data, index);
     }
 }
 

@@ -65,9 +65,26 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         "film        {}×{}, {:?}, {:?}, {:?}",
         film.width, film.height, film.pixel_format, film.component_format, film.filter
     );
+    let sampler = match scene.sensor.sampler.kind {
+        ir::SamplerKind::Independent => "independent",
+        ir::SamplerKind::Stratified { .. } => "stratified (rendered as independent)",
+        ir::SamplerKind::MultiJitter { .. } => "multijitter (rendered as independent)",
+    };
+    let sensor = match scene.sensor.kind {
+        ir::SensorKind::Perspective { fov_x } => format!("perspective, fov_x {fov_x:.3}°"),
+        ir::SensorKind::Orthographic => "orthographic".to_string(),
+        ir::SensorKind::ThinLens {
+            fov_x,
+            aperture_radius,
+            focus_distance,
+        } => format!(
+            "thinlens, fov_x {fov_x:.3}°, aperture_radius {aperture_radius}, focus_distance {focus_distance}"
+        ),
+    };
+    let _ = writeln!(s, "sensor      {sensor}");
     let _ = writeln!(
         s,
-        "sampler     independent, {} spp, seed {}",
+        "sampler     {sampler}, {} spp, seed {}",
         scene.sensor.sampler.sample_count, scene.sensor.sampler.seed
     );
     let ir::Integrator::Path {
@@ -90,6 +107,9 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         ir::ShapeKind::Cube => "cube",
         ir::ShapeKind::Disk => "disk",
         ir::ShapeKind::Obj { .. } => "obj",
+        ir::ShapeKind::Ply { .. } => "ply",
+        ir::ShapeKind::Serialized { .. } => "serialized",
+        ir::ShapeKind::Cylinder => "cylinder",
         ir::ShapeKind::Mesh(_) => "inline mesh",
     });
     let _ = writeln!(s, "shapes      {}", count(shape_kinds));

@@ -285,7 +285,10 @@ fn inline_mesh_becomes_an_obj_file() {
     for (k, (orig, want_face_normals)) in [(&smooth, false), (&flat, true)].into_iter().enumerate()
     {
         let sh = &back.shapes[k];
-        let ShapeKind::Obj { path, face_normals } = &sh.kind else {
+        let ShapeKind::Obj {
+            path, face_normals, ..
+        } = &sh.kind
+        else {
             panic!("shape {k} is {:?}", sh.kind)
         };
         assert_eq!(*face_normals, want_face_normals, "shape {k}");

@@ -70,7 +70,9 @@ fn refraction_angle_per_band_follows_sellmeier() {
             let w = r.image.width as usize;
             let (mut sum, mut wsum) = (0.0f64, 0.0f64);
             for x in 0..w {
-                let ray = world.camera.generate_ray(Vec2::new(x as f32 + 0.5, 1.0));
+                let ray = world
+                    .camera
+                    .generate_ray(Vec2::new(x as f32 + 0.5, 1.0), Vec2::ZERO);
                 let angle = (ray.d.x as f64).atan2(ray.d.z as f64).to_degrees();
                 let v: f64 = (0..r.image.height as usize)
                     .map(|row| y[row * w + x][0] as f64)

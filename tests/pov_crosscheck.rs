@@ -358,8 +358,12 @@ fn ir_to_pov_round_trips() {
             src.display()
         );
         let (a, b) = (&scene.sensor, &back.sensor);
-        let spektral::ir::SensorKind::Perspective { fov_x: fa } = a.kind;
-        let spektral::ir::SensorKind::Perspective { fov_x: fb } = b.kind;
+        let spektral::ir::SensorKind::Perspective { fov_x: fa } = a.kind else {
+            panic!("not a perspective sensor")
+        };
+        let spektral::ir::SensorKind::Perspective { fov_x: fb } = b.kind else {
+            panic!("not a perspective sensor")
+        };
         assert!(
             (fa - fb).abs() < 1e-6 * fa,
             "{}: fov {fa} vs {fb}",

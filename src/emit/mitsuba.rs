@@ -336,6 +336,18 @@ impl Writer<'_> {
                 self.float("fov", *fov_x, span, "the field of view")?;
                 self.line("<string name=\"fov_axis\" value=\"x\"/>");
             }
+            SensorKind::Orthographic => self.open("<sensor type=\"orthographic\">"),
+            SensorKind::ThinLens {
+                fov_x,
+                aperture_radius,
+                focus_distance,
+            } => {
+                self.open("<sensor type=\"thinlens\">");
+                self.float("fov", *fov_x, span, "the field of view")?;
+                self.line("<string name=\"fov_axis\" value=\"x\"/>");
+                self.float("aperture_radius", *aperture_radius, span, "aperture_radius")?;
+                self.float("focus_distance", *focus_distance, span, "focus_distance")?;
+            }
         }
         self.float("near_clip", s.near_clip, span, "near_clip")?;
         self.float("far_clip", s.far_clip, span, "far_clip")?;
@@ -344,6 +356,13 @@ impl Writer<'_> {
         let sm = &s.sampler;
         match sm.kind {
             SamplerKind::Independent => self.open("<sampler type=\"independent\">"),
+            SamplerKind::Stratified { .. } => self.open("<sampler type=\"stratified\">"),
+            SamplerKind::MultiJitter { .. } => self.open("<sampler type=\"multijitter\">"),
+        }
+        if let SamplerKind::Stratified { jitter: false }
+        | SamplerKind::MultiJitter { jitter: false } = sm.kind
+        {
+            self.line("<boolean name=\"jitter\" value=\"false\"/>");
         }
         self.line(&format!(
             "<integer name=\"sample_count\" value=\"{}\"/>",
@@ -702,6 +721,9 @@ impl Writer<'_> {
             ShapeKind::Cube => "cube",
             ShapeKind::Disk => "disk",
             ShapeKind::Obj { .. } | ShapeKind::Mesh(_) => "obj",
+            ShapeKind::Ply { .. } => "ply",
+            ShapeKind::Serialized { .. } => "serialized",
+            ShapeKind::Cylinder => "cylinder",
         };
         let mut head = format!("<shape type=\"{ty}\"");
         let mut dropped_id = None;
@@ -723,7 +745,13 @@ impl Writer<'_> {
             );
         }
         match &s.kind {
-            ShapeKind::Obj { path, face_normals } => {
+            ShapeKind::Obj {
+                path, face_normals, ..
+            }
+            | ShapeKind::Ply { path, face_normals }
+            | ShapeKind::Serialized {
+                path, face_normals, ..
+            } => {
                 let name = self.file_name(path, span)?;
                 self.line(&format!(
                     "<string name=\"filename\" value=\"{}\"/>",
@@ -731,6 +759,16 @@ impl Writer<'_> {
                 ));
                 if *face_normals {
                     self.line("<boolean name=\"face_normals\" value=\"true\"/>");
+                }
+                match &s.kind {
+                    ShapeKind::Obj {
+                        flip_tex_coords: false,
+                        ..
+                    } => self.line("<boolean name=\"flip_tex_coords\" value=\"false\"/>"),
+                    ShapeKind::Serialized { shape_index, .. } if *shape_index != 0 => self.line(
+                        &format!("<integer name=\"shape_index\" value=\"{shape_index}\"/>"),
+                    ),
+                    _ => {}
                 }
             }
             ShapeKind::Mesh(m) => {

@@ -271,7 +271,22 @@ impl W {
 
     fn camera(&mut self, scene: &Scene) -> Result<()> {
         let s = &scene.sensor;
-        let SensorKind::Perspective { fov_x } = s.kind;
+        let fov_x = match s.kind {
+            SensorKind::Perspective { fov_x } => fov_x,
+            SensorKind::ThinLens { fov_x, .. } => {
+                self.note(format!(
+                    "{}: the thin lens is written as a pinhole camera (no depth of field)",
+                    s.span
+                ));
+                fov_x
+            }
+            SensorKind::Orthographic => {
+                return Err(Diagnostic::at(
+                    &s.span,
+                    "an orthographic sensor has no POV-Ray translation yet",
+                ));
+            }
+        };
         let m = s.to_world;
         finite(&s.span, "the camera transform", &m.to_cols_array())?;
         let (left0, up0, dir0, o) = (
@@ -538,9 +553,20 @@ impl W {
                 centre = mesh_centre(&mesh.positions, m).unwrap_or(centre);
                 (a, None)
             }
-            ShapeKind::Obj { path, .. } => {
-                let tm =
-                    crate::geometry::mesh::load_obj(path).map_err(|e| Diagnostic::at(span, e))?;
+            ShapeKind::Cylinder => {
+                let _ = writeln!(
+                    body,
+                    "cylinder {{ <0, 0, 0>, <0, 0, 1>, 1 open\n  matrix {}",
+                    pov_matrix(m)
+                );
+                let base = lin.x_axis.cross(lin.y_axis);
+                let h = lin.z_axis.dot(base.normalize_or_zero()).abs();
+                (2.0 * std::f64::consts::PI * base.length().sqrt() * h, None)
+            }
+            ShapeKind::Obj { .. } | ShapeKind::Ply { .. } | ShapeKind::Serialized { .. } => {
+                let (tm, _) = crate::render::bind::load_shape_mesh(&s.kind)
+                    .expect("a mesh-file shape")
+                    .map_err(|e| Diagnostic::at(span, e))?;
                 let pos: Vec<DVec3> = tm.positions.iter().map(|p| p.as_dvec3()).collect();
                 let nor: Vec<DVec3> = tm.normals.iter().map(|p| p.as_dvec3()).collect();
                 let a = self.mesh2(&mut body, &pos, &nor, &tm.indices, m, span)?;

@@ -11,6 +11,19 @@ pub struct TriMesh {
     pub uvs: Vec<Vec2>,
     /// Three vertex indices per triangle (positions, normals and uvs share indices).
     pub indices: Vec<u32>,
+    /// Mitsuba's mesh attributes (`vertex_color`, `face_weight`, ...), from PLY files.
+    pub attributes: Vec<MeshAttribute>,
+}
+
+/// A named per-vertex or per-triangle value with `dim` components.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MeshAttribute {
+    pub name: String,
+    pub dim: usize,
+    /// Per triangle (`face_*`) rather than per vertex (`vertex_*`).
+    pub per_face: bool,
+    /// `dim` values per vertex or per triangle.
+    pub data: Vec<f32>,
 }
 
 impl TriMesh {
@@ -42,6 +55,27 @@ impl TriMesh {
 
 /// The largest mesh file spektral reads (4 GiB).
 pub const MAX_MESH_FILE_BYTES: u64 = 4 << 30;
+
+/// The bytes of a mesh file: only regular files of a sane size (`filename="/dev/zero"` must
+/// not read forever).
+pub fn read_mesh_file(path: &Path, what: &str) -> Result<Vec<u8>, String> {
+    let meta = std::fs::metadata(path)
+        .map_err(|e| format!("cannot read {what} file '{}': {e}", path.display()))?;
+    if !meta.is_file() {
+        return Err(format!(
+            "{what} file '{}' is not a regular file",
+            path.display()
+        ));
+    }
+    if meta.len() > MAX_MESH_FILE_BYTES {
+        return Err(format!(
+            "{what} file '{}' is {} bytes, more than the {MAX_MESH_FILE_BYTES} spektral reads",
+            path.display(),
+            meta.len()
+        ));
+    }
+    std::fs::read(path).map_err(|e| format!("cannot read {what} file '{}': {e}", path.display()))
+}
 
 /// Reads an OBJ file; polygons are triangulated, all groups become one mesh.
 pub fn load_obj(path: &Path) -> Result<TriMesh, String> {

@@ -3,7 +3,9 @@
 
 mod bvh;
 pub mod mesh;
+pub mod ply;
 mod primitive;
+pub mod serialized;
 
 pub use bvh::Accel;
 pub use mesh::TriMesh;

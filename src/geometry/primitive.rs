@@ -34,6 +34,8 @@ pub enum PatchKind {
     Disk,
     /// unit sphere
     Sphere,
+    /// Mitsuba's cylinder: the open tube x² + y² = 1, 0 ≤ z ≤ 1 (no caps)
+    Cylinder,
 }
 
 #[derive(Clone, Debug)]
@@ -61,6 +63,14 @@ impl AffinePatch {
             PatchKind::Sphere => {
                 let r = (lin.determinant().abs()).cbrt();
                 4.0 * PI * r * r
+            }
+            // 2π·r·h: exact for a round cross-section (Mitsuba's case), the mean radius
+            // otherwise.
+            PatchKind::Cylinder => {
+                let base = lin.x_axis.cross(lin.y_axis);
+                let r = base.length().sqrt();
+                let h = lin.z_axis.dot(base.normalize()).abs();
+                2.0 * PI * r * h
             }
         };
         AffinePatch {
@@ -131,6 +141,37 @@ impl AffinePatch {
                 };
                 t as f32
             }
+            PatchKind::Cylinder => {
+                let (o, d) = (o.as_dvec3(), d.as_dvec3());
+                let a = d.x * d.x + d.y * d.y;
+                if a == 0.0 {
+                    return f32::INFINITY;
+                }
+                let b = 2.0 * (o.x * d.x + o.y * d.y);
+                let c = o.x * o.x + o.y * o.y - 1.0;
+                let disc = b * b - 4.0 * a * c;
+                if disc < 0.0 {
+                    return f32::INFINITY;
+                }
+                let sq = disc.sqrt();
+                let q = if b < 0.0 {
+                    -0.5 * (b - sq)
+                } else {
+                    -0.5 * (b + sq)
+                };
+                let (mut t0, mut t1) = (q / a, c / q);
+                if t0 > t1 {
+                    std::mem::swap(&mut t0, &mut t1);
+                }
+                let tmax = ray.tmax as f64;
+                for t in [t0, t1] {
+                    let z = o.z + t * d.z;
+                    if t > 0.0 && t < tmax && (0.0..=1.0).contains(&z) {
+                        return t as f32;
+                    }
+                }
+                f32::INFINITY
+            }
         }
     }
 
@@ -159,6 +200,20 @@ impl AffinePatch {
                 );
                 (pl, uv)
             }
+            PatchKind::Cylinder => {
+                // Reproject onto the tube, as for the sphere.
+                let r = pl.truncate().length();
+                if r > 0.0 {
+                    pl.x /= r;
+                    pl.y /= r;
+                }
+                let phi = pl.y.atan2(pl.x);
+                let uv = Vec2::new(
+                    (if phi < 0.0 { phi + 2.0 * PI } else { phi }) / (2.0 * PI),
+                    pl.z,
+                );
+                (Vec3::new(pl.x, pl.y, 0.0), uv)
+            }
         };
         let p = Vec3::from(self.to_world.transform_point3a(Vec3A::from(pl)));
         let ng = (self.normal_matrix * nl).normalize() * self.orientation;
@@ -185,6 +240,10 @@ impl AffinePatch {
                 let s = square_to_uniform_sphere(u);
                 (s, s)
             }
+            PatchKind::Cylinder => {
+                let (sin, cos) = (2.0 * PI * u.y).sin_cos();
+                (Vec3::new(cos, sin, u.x), Vec3::new(cos, sin, 0.0))
+            }
         };
         let p = Vec3::from(self.to_world.transform_point3a(Vec3A::from(pl)));
         let n = (self.normal_matrix * nl).normalize() * self.orientation;
@@ -205,12 +264,17 @@ impl AffinePatch {
                     Vec3::new(1.0, 1.0, 0.0),
                 ]
             }
-            PatchKind::Sphere => (0..8)
+            PatchKind::Sphere | PatchKind::Cylinder => (0..8)
                 .map(|i| {
+                    let z_lo = if self.kind == PatchKind::Cylinder {
+                        0.0
+                    } else {
+                        -1.0
+                    };
                     Vec3::new(
                         if i & 1 == 0 { -1.0 } else { 1.0 },
                         if i & 2 == 0 { -1.0 } else { 1.0 },
-                        if i & 4 == 0 { -1.0 } else { 1.0 },
+                        if i & 4 == 0 { z_lo } else { 1.0 },
                     )
                 })
                 .collect(),
@@ -364,6 +428,37 @@ mod tests {
         // From inside, the far side.
         let inside = ray(Vec3::new(0.0, 0.0, 5.0), Vec3::X);
         assert!((s.intersect(&inside) - 2.0).abs() < 1e-5);
+    }
+
+    /// Mitsuba 3.9.1's cylinder p0 = (0,0,1), p1 = (1,2,3), radius 0.5, hit from (5,1,2)
+    /// along −x: t = 3.96967, uv = (0.977416, 0.558926), n = (0.942809, −0.235702, −0.235702),
+    /// area 3π. (The frame is the one spektral's lowering builds, as Mitsuba's.)
+    #[test]
+    fn cylinder_matches_mitsuba() {
+        let cols = [
+            Vec3::new(0.466667, -0.0666667, -0.166667),
+            Vec3::new(-0.0666667, 0.366667, -0.333333),
+            Vec3::new(1.0, 2.0, 2.0),
+        ];
+        let m = Affine3A::from_mat3_translation(
+            Mat3::from_cols(cols[0], cols[1], cols[2]),
+            Vec3::new(0.0, 0.0, 1.0),
+        );
+        let c = AffinePatch::new(PatchKind::Cylinder, m, 0, false);
+        assert!((c.area - 3.0 * PI).abs() < 1e-3, "{}", c.area);
+        let r = ray(Vec3::new(5.0, 1.0, 2.0), Vec3::NEG_X);
+        let t = c.intersect(&r);
+        assert!((t - 3.969670).abs() < 1e-4, "{t}");
+        let h = c.surface_hit(&r, t);
+        assert!(
+            (h.uv - Vec2::new(0.977416, 0.558926)).length() < 1e-4,
+            "{:?}",
+            h.uv
+        );
+        assert!((h.ng - Vec3::new(0.942809, -0.235702, -0.235702)).length() < 1e-4);
+        // Open ends: a ray along the axis misses.
+        let axial = ray(Vec3::new(-2.0, -4.0, -3.0), Vec3::new(1.0, 2.0, 2.0));
+        assert_eq!(c.intersect(&axial), f32::INFINITY);
     }
 
     #[test]

@@ -48,6 +48,18 @@ pub enum SensorKind {
     /// Pinhole camera; `fov_x` is the full horizontal field of view in degrees, already
     /// resolved from Mitsuba's fov/fov_axis/focal_length and the film's aspect ratio.
     Perspective { fov_x: f64 },
+    /// Parallel projection along +z: the film covers camera-space x ∈ [-1, 1] and
+    /// y ∈ [-h/w, h/w] on the near plane (Mitsuba's `orthographic`; `to_world` may scale
+    /// the view volume). Rays start on the near plane and run `far_clip − near_clip`.
+    Orthographic,
+    /// A perspective camera with a thin lens (Mitsuba's `thinlens`): `fov_x` as for
+    /// `Perspective`, a disk aperture of `aperture_radius` and the plane in focus at
+    /// `focus_distance` along +z (camera units).
+    ThinLens {
+        fov_x: f64,
+        aperture_radius: f64,
+        focus_distance: f64,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -96,6 +108,17 @@ pub struct Sampler {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SamplerKind {
     Independent,
+    /// Mitsuba's `stratified` (sample_count already rounded up to a square, as Mitsuba
+    /// does). spektral renders it with independent samples: the same mean, a little more
+    /// noise.
+    Stratified {
+        jitter: bool,
+    },
+    /// Mitsuba's `multijitter` (sample_count rounded as Mitsuba rounds it), rendered with
+    /// independent samples like `Stratified`.
+    MultiJitter {
+        jitter: bool,
+    },
 }
 
 #[derive(Clone, Debug)]
@@ -120,8 +143,25 @@ pub enum ShapeKind {
     Cube,
     /// The unit disk at z = 0, normal +z.
     Disk,
-    /// A Wavefront OBJ mesh, read at bind time.
-    Obj { path: PathBuf, face_normals: bool },
+    /// A Wavefront OBJ mesh, read at bind time. `flip_tex_coords` (Mitsuba's default)
+    /// turns v into 1 − v.
+    Obj {
+        path: PathBuf,
+        face_normals: bool,
+        flip_tex_coords: bool,
+    },
+    /// A Stanford PLY mesh, read at bind time (texture coordinates as stored, extra
+    /// vertex/face properties as mesh attributes).
+    Ply { path: PathBuf, face_normals: bool },
+    /// Mesh number `shape_index` of a Mitsuba `.serialized` file, read at bind time.
+    Serialized {
+        path: PathBuf,
+        shape_index: u32,
+        face_normals: bool,
+    },
+    /// Mitsuba's `cylinder`: the open tube x² + y² = 1, 0 ≤ z ≤ 1, no caps, normals
+    /// outward (p0, p1 and radius are folded into `to_world`).
+    Cylinder,
     /// A triangle mesh given inline (POV-Ray's triangle, mesh, mesh2; tessellated
     /// primitives), in local space. `normals` is empty or one per position.
     Mesh(InlineMesh),

@@ -3,7 +3,7 @@
 //! emitters get their sampling tables.
 
 use super::bsdf::Bsdf;
-use super::camera::PerspectiveCamera;
+use super::camera::{Camera, OrthographicCamera, PerspectiveCamera, ThinLensCamera};
 use super::emitter::Emitter;
 use super::texture::Tex;
 use crate::diag::{Diagnostic, Result, Span};
@@ -16,7 +16,7 @@ use glam::{Affine3A, DMat4, Mat3, Vec2, Vec3};
 /// Everything the integrator needs, with no trace of the file it came from.
 pub struct World {
     pub accel: Accel,
-    pub camera: PerspectiveCamera,
+    pub camera: Camera,
     /// Per shape: its BSDF and the index of its emitter, if any.
     pub shape_bsdf: Vec<Bsdf>,
     pub shape_emitter: Vec<Option<u32>>,
@@ -83,6 +83,8 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     let mut emitters = Vec::new();
     let mut area_emitter_shapes = Vec::new();
     let mut triangle_count = 0;
+    let mut mesh_cache: std::collections::HashMap<String, (std::sync::Arc<TriMesh>, bool)> =
+        std::collections::HashMap::new();
 
     for (index, shape) in scene.shapes.iter().enumerate() {
         let id = index as u32;
@@ -141,22 +143,43 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                     },
                     uvs: Vec::new(),
                     indices: m.indices.clone(),
+                    attributes: Vec::new(),
                 };
                 triangle_count +=
                     push_mesh(&mut prims, &tri, to_world, id, shape.flip_normals, false);
             }
-            ir::ShapeKind::Obj { path, face_normals } => {
-                let mut m = mesh::load_obj(path).map_err(|e| Diagnostic::at(&shape.span, e))?;
-                if m.normals.is_empty() && !*face_normals {
-                    m.compute_vertex_normals();
-                }
+            ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(AffinePatch::new(
+                PatchKind::Cylinder,
+                to_world,
+                id,
+                shape.flip_normals,
+            ))),
+            ir::ShapeKind::Obj { face_normals, .. }
+            | ir::ShapeKind::Ply { face_normals, .. }
+            | ir::ShapeKind::Serialized { face_normals, .. } => {
+                // Instances of one group share the file: read it once.
+                let key = format!("{:?}", shape.kind);
+                let (m, file_face_normals) = match mesh_cache.get(&key) {
+                    Some(v) => v.clone(),
+                    None => {
+                        let (mut m, f) = load_shape_mesh(&shape.kind)
+                            .expect("a mesh-file shape")
+                            .map_err(|e| Diagnostic::at(&shape.span, e))?;
+                        if m.normals.is_empty() && !(*face_normals || f) {
+                            m.compute_vertex_normals();
+                        }
+                        let v = (std::sync::Arc::new(m), f);
+                        mesh_cache.insert(key, v.clone());
+                        v
+                    }
+                };
                 triangle_count += push_mesh(
                     &mut prims,
                     &m,
                     to_world,
                     id,
                     shape.flip_normals,
-                    *face_normals,
+                    *face_normals || file_face_normals,
                 );
             }
         }
@@ -279,15 +302,45 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
 
     let sensor = &scene.sensor;
     let cam_to_world = affine_of(&(recentre * sensor.to_world), &sensor.span)?;
-    let ir::SensorKind::Perspective { fov_x } = sensor.kind;
-    let camera = PerspectiveCamera::new(
-        cam_to_world,
-        fov_x as f32,
-        sensor.film.width,
-        sensor.film.height,
-        sensor.near_clip as f32,
-        sensor.far_clip as f32,
-    );
+    let (w, h) = (sensor.film.width, sensor.film.height);
+    let (near, far) = (sensor.near_clip as f32, sensor.far_clip as f32);
+    let camera = match sensor.kind {
+        ir::SensorKind::Perspective { fov_x } => Camera::Perspective(PerspectiveCamera::new(
+            cam_to_world,
+            fov_x as f32,
+            w,
+            h,
+            near,
+            far,
+        )),
+        ir::SensorKind::Orthographic => {
+            Camera::Orthographic(OrthographicCamera::new(cam_to_world, w, h, near, far))
+        }
+        ir::SensorKind::ThinLens {
+            fov_x,
+            aperture_radius,
+            focus_distance,
+        } => Camera::ThinLens(ThinLensCamera::new(
+            cam_to_world,
+            fov_x as f32,
+            w,
+            h,
+            near,
+            far,
+            aperture_radius as f32,
+            focus_distance as f32,
+        )),
+    };
+    if !matches!(sensor.sampler.kind, ir::SamplerKind::Independent) {
+        cx.note(format!(
+            "{}: the {} sampler is rendered with independent samples (the same mean, somewhat more noise)",
+            sensor.span,
+            match sensor.sampler.kind {
+                ir::SamplerKind::Stratified { .. } => "stratified",
+                _ => "multijitter",
+            }
+        ));
+    }
 
     Ok(World {
         accel,
@@ -301,6 +354,31 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         seed: sensor.sampler.seed,
         notes: cx.notes,
         triangle_count,
+    })
+}
+
+/// The triangle mesh of a mesh-file shape (OBJ, PLY, serialized) and whether the file asks
+/// for face normals; `None` for other shapes. Errors name the file and what is wrong in it.
+pub fn load_shape_mesh(
+    kind: &ir::ShapeKind,
+) -> Option<std::result::Result<(TriMesh, bool), String>> {
+    Some(match kind {
+        ir::ShapeKind::Obj {
+            path,
+            flip_tex_coords,
+            ..
+        } => mesh::load_obj(path).map(|mut m| {
+            if *flip_tex_coords {
+                m.uvs.iter_mut().for_each(|uv| uv.y = 1.0 - uv.y);
+            }
+            (m, false)
+        }),
+        ir::ShapeKind::Ply { path, .. } => crate::geometry::ply::load_ply(path).map(|m| (m, false)),
+        ir::ShapeKind::Serialized {
+            path, shape_index, ..
+        } => crate::geometry::serialized::load_serialized(path, *shape_index)
+            .map(|s| (s.mesh, s.face_normals)),
+        _ => return None,
     })
 }
 

@@ -1,8 +1,139 @@
-//! The perspective (pinhole) camera. Camera space follows Mitsuba: +z forward, +y up, +x
-//! toward the image's left; film position (0,0) is the top-left corner.
+//! Cameras: perspective (pinhole), orthographic and thin lens, as Mitsuba's sensors of those
+//! names. Camera space follows Mitsuba: +z forward, +y up, +x toward the image's left; film
+//! position (0,0) is the top-left corner.
 
 use crate::geometry::Ray;
+use crate::sample::square_to_uniform_disk_concentric;
 use glam::{Affine3A, Vec2, Vec3, Vec3A};
+
+/// The scene's camera.
+#[derive(Clone, Debug)]
+pub enum Camera {
+    Perspective(PerspectiveCamera),
+    Orthographic(OrthographicCamera),
+    ThinLens(ThinLensCamera),
+}
+
+impl Camera {
+    /// Whether `generate_ray` reads its aperture sample (only the thin lens does; the
+    /// others draw no extra random numbers, so their sample streams stay as they were).
+    pub fn needs_aperture_sample(&self) -> bool {
+        matches!(self, Camera::ThinLens(_))
+    }
+
+    /// The ray through continuous film position `film` (pixels); `aperture` ∈ [0,1)² picks
+    /// the point on a thin lens.
+    #[inline]
+    pub fn generate_ray(&self, film: Vec2, aperture: Vec2) -> Ray {
+        match self {
+            Camera::Perspective(c) => c.generate_ray(film),
+            Camera::Orthographic(c) => c.generate_ray(film),
+            Camera::ThinLens(c) => c.generate_ray(film, aperture),
+        }
+    }
+}
+
+/// Mitsuba's `orthographic`: the film spans camera-space x ∈ [-1, 1], y ∈ [-h/w, h/w]
+/// (+x to the left, +y up), rays start on the near plane z = near_clip and go along +z for
+/// `far_clip − near_clip` world units; `to_world` (which may scale) places it all.
+#[derive(Clone, Debug)]
+pub struct OrthographicCamera {
+    to_world: Affine3A,
+    dir: Vec3,
+    half_y: f32,
+    width: f32,
+    height: f32,
+    near_clip: f32,
+    length: f32,
+}
+
+impl OrthographicCamera {
+    pub fn new(to_world: Affine3A, width: u32, height: u32, near_clip: f32, far_clip: f32) -> Self {
+        let dir = Vec3::from(to_world.transform_vector3a(Vec3A::Z)).normalize();
+        OrthographicCamera {
+            to_world,
+            dir,
+            half_y: height as f32 / width as f32,
+            width: width as f32,
+            height: height as f32,
+            near_clip,
+            length: far_clip - near_clip,
+        }
+    }
+
+    pub fn generate_ray(&self, film: Vec2) -> Ray {
+        let sx = film.x / self.width;
+        let sy = film.y / self.height;
+        let local = Vec3::new(
+            1.0 - 2.0 * sx,
+            (1.0 - 2.0 * sy) * self.half_y,
+            self.near_clip,
+        );
+        let o = Vec3::from(self.to_world.transform_point3a(Vec3A::from(local)));
+        Ray::new(o, self.dir, self.length)
+    }
+}
+
+/// Mitsuba's `thinlens`: a perspective camera whose rays leave a disk of radius
+/// `aperture_radius` at the origin and meet again on the plane z = focus_distance.
+#[derive(Clone, Debug)]
+pub struct ThinLensCamera {
+    to_world: Affine3A,
+    tan_half_x: f32,
+    tan_half_y: f32,
+    width: f32,
+    height: f32,
+    near_clip: f32,
+    far_clip: f32,
+    aperture_radius: f32,
+    focus_distance: f32,
+}
+
+impl ThinLensCamera {
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        to_world: Affine3A,
+        fov_x_deg: f32,
+        width: u32,
+        height: u32,
+        near_clip: f32,
+        far_clip: f32,
+        aperture_radius: f32,
+        focus_distance: f32,
+    ) -> Self {
+        let tan_half_x = (0.5 * fov_x_deg.to_radians()).tan();
+        ThinLensCamera {
+            to_world,
+            tan_half_x,
+            tan_half_y: tan_half_x * height as f32 / width as f32,
+            width: width as f32,
+            height: height as f32,
+            near_clip,
+            far_clip,
+            aperture_radius,
+            focus_distance,
+        }
+    }
+
+    pub fn generate_ray(&self, film: Vec2, aperture: Vec2) -> Ray {
+        let sx = film.x / self.width;
+        let sy = film.y / self.height;
+        // The point on the plane in focus this film position sees through the lens centre.
+        let focus = Vec3::new(
+            (1.0 - 2.0 * sx) * self.tan_half_x,
+            (1.0 - 2.0 * sy) * self.tan_half_y,
+            1.0,
+        ) * self.focus_distance;
+        let a = square_to_uniform_disk_concentric(aperture) * self.aperture_radius;
+        let lens = Vec3::new(a.x, a.y, 0.0);
+        let local = (focus - lens).normalize();
+        let o = Vec3::from(self.to_world.transform_point3a(Vec3A::from(lens)));
+        let d = Vec3::from(self.to_world.transform_vector3a(Vec3A::from(local))).normalize();
+        let near_t = self.near_clip / local.z;
+        let far_t = self.far_clip / local.z;
+        Ray::new(o + d * near_t, d, far_t - near_t)
+    }
+}
 
 #[derive(Clone, Debug)]
 pub struct PerspectiveCamera {
@@ -58,6 +189,47 @@ impl PerspectiveCamera {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Rays as Mitsuba 3.9.1's `orthographic` gives them for a 40×20 film and
+    /// to_world = scale(2, 3, 1) (sample_ray at film positions (0,0) and (0.25, 0.75)).
+    #[test]
+    fn orthographic_matches_mitsuba() {
+        let tw = Affine3A::from_scale(Vec3::new(2.0, 3.0, 1.0));
+        let cam = OrthographicCamera::new(tw, 40, 20, 0.01, 1e4);
+        let r = cam.generate_ray(Vec2::ZERO);
+        assert!(
+            (r.o - Vec3::new(2.0, 1.5, 0.01)).length() < 1e-5,
+            "{:?}",
+            r.o
+        );
+        assert!((r.d - Vec3::Z).length() < 1e-6 && (r.tmax - 9999.99).abs() < 1e-2);
+        let r = cam.generate_ray(Vec2::new(10.0, 15.0));
+        assert!(
+            (r.o - Vec3::new(1.0, -0.75, 0.01)).length() < 1e-5,
+            "{:?}",
+            r.o
+        );
+    }
+
+    /// Mitsuba 3.9.1's `thinlens` (fov 60, aperture 0.1, focus at far_clip): the lens
+    /// edge sample (1, 0.5) starts at x = 0.1 on the near plane; the corner ray's direction.
+    #[test]
+    fn thin_lens_matches_mitsuba() {
+        let cam = ThinLensCamera::new(Affine3A::IDENTITY, 60.0, 40, 20, 0.01, 1e4, 0.1, 1e4);
+        let r = cam.generate_ray(Vec2::new(20.0, 10.0), Vec2::new(1.0, 0.5));
+        assert!(
+            (r.o - Vec3::new(0.1, 0.0, 0.01)).length() < 1e-5,
+            "{:?}",
+            r.o
+        );
+        let r = cam.generate_ray(Vec2::ZERO, Vec2::splat(0.5));
+        assert!(
+            (r.d - Vec3::new(0.485071, 0.242536, 0.840168)).length() < 1e-5,
+            "{:?}",
+            r.d
+        );
+        assert!((r.tmax - 11902.368).abs() < 0.1, "{}", r.tmax);
+    }
 
     #[test]
     fn centre_ray_looks_forward_and_left_is_plus_x() {

@@ -98,7 +98,12 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
                             let mut rng = SampleStream::new(opts.seed, pixel_index, s as u64);
                             let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
                             let mut wl = Wavelengths::sample_visible(rng.next_1d());
-                            let ray = world.camera.generate_ray(pos);
+                            let aperture = if world.camera.needs_aperture_sample() {
+                                rng.next_2d()
+                            } else {
+                                Vec2::ZERO
+                            };
+                            let ray = world.camera.generate_ray(pos, aperture);
                             let (l, alpha) = path::li(world, &settings, ray, &mut wl, &mut rng);
                             let xyz = cie::spectrum_to_xyz(l, &wl);
                             if xyz.iter().all(|v| v.is_finite()) {

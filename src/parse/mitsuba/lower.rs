@@ -231,6 +231,10 @@ enum Object {
     Bsdf(Bsdf),
     Emitter(Emitter),
     Shape(Box<Shape>),
+    /// A `shapegroup`: shapes that only appear through instances.
+    ShapeGroup(Vec<Shape>),
+    /// An `instance` of a shape group: the group's shapes, placed (flattened).
+    Instances(Vec<Shape>),
     Film(Film),
     Sampler(Sampler),
     Filter(Filter),
@@ -243,7 +247,8 @@ impl Object {
         match self {
             Object::Bsdf(_) => "bsdf",
             Object::Emitter(_) => "emitter",
-            Object::Shape(_) => "shape",
+            Object::Shape(_) | Object::Instances(_) => "shape",
+            Object::ShapeGroup(_) => "shapegroup",
             Object::Film(_) => "film",
             Object::Sampler(_) => "sampler",
             Object::Filter(_) => "rfilter",
@@ -256,11 +261,25 @@ impl Object {
 /// Plugin element names and the types spektral supports for each.
 const PLUGIN_TAGS: &[(&str, &[&str])] = &[
     ("integrator", &["path", "moment"]),
-    ("sensor", &["perspective"]),
+    ("sensor", &["perspective", "orthographic", "thinlens"]),
     ("film", &["hdrfilm"]),
-    ("sampler", &["independent"]),
+    ("sampler", &["independent", "stratified", "multijitter"]),
     ("rfilter", &["box", "tent", "gaussian"]),
-    ("shape", &["sphere", "rectangle", "cube", "disk", "obj"]),
+    (
+        "shape",
+        &[
+            "sphere",
+            "rectangle",
+            "cube",
+            "disk",
+            "obj",
+            "ply",
+            "serialized",
+            "cylinder",
+            "shapegroup",
+            "instance",
+        ],
+    ),
     ("bsdf", &["diffuse", "dielectric", "conductor", "twosided"]),
     ("emitter", &["area", "point", "constant"]),
     ("texture", &[]),
@@ -774,7 +793,10 @@ impl<'d> Lowerer<'d> {
                     if has_id
                         && !matches!(
                             o,
-                            Object::Shape(_) | Object::Sensor(_) | Object::Integrator(_)
+                            Object::Shape(_)
+                                | Object::Instances(_)
+                                | Object::Sensor(_)
+                                | Object::Integrator(_)
                         )
                     {
                         // A named bsdf, emitter, ... at the top level is only a definition
@@ -812,6 +834,7 @@ impl<'d> Lowerer<'d> {
                     }
                 }
                 Object::Shape(s) => shapes.push(*s),
+                Object::Instances(v) => shapes.extend(v),
                 Object::Emitter(e) => {
                     if let Emitter::Area { span, .. } = &e {
                         return Err(Diagnostic::at(
@@ -904,9 +927,11 @@ impl<'d> Lowerer<'d> {
         let obj = match tag {
             "integrator" if ty.value == "moment" => Object::Integrator(moment(&props)?),
             "integrator" => Object::Integrator(integrator(&props)?),
-            "sensor" => Object::Sensor(Box::new(sensor(&props)?)),
+            "sensor" => Object::Sensor(Box::new(sensor(&props, &ty.value)?)),
             "film" => Object::Film(film(&props)?),
-            "sampler" => Object::Sampler(sampler(&props)?),
+            "sampler" => Object::Sampler(sampler(&props, &ty.value)?),
+            "shape" if ty.value == "shapegroup" => Object::ShapeGroup(shapegroup(&props)?),
+            "shape" if ty.value == "instance" => Object::Instances(instance(&props, node)?),
             "rfilter" => Object::Filter(rfilter(&props, &ty.value)?),
             "shape" => Object::Shape(Box::new(self.shape(&props, node, &ty.value)?)),
             "bsdf" => Object::Bsdf(bsdf(&props, &ty.value)?),
@@ -1201,14 +1226,18 @@ impl<'d> Lowerer<'d> {
             "rectangle" => ShapeKind::Rectangle,
             "cube" => ShapeKind::Cube,
             "disk" => ShapeKind::Disk,
-            "obj" => {
-                reads.extend(["filename", "face_normals", "flip_tex_coords"]);
+            "obj" | "ply" | "serialized" => {
+                reads.extend(["filename", "face_normals"]);
                 let face_normals = props.boolean("face_normals", false)?;
-                // Texture coordinates are not used yet; Mitsuba's default is true.
-                props.boolean("flip_tex_coords", true)?;
                 let Some((name, p)) = props.string("filename")? else {
-                    return Err(Diagnostic::at(&node.span, "shape \"obj\" needs a filename")
-                        .with_hint("add <string name=\"filename\" value=\"mesh.obj\"/>"));
+                    let ext = if ty == "serialized" { "serialized" } else { ty };
+                    return Err(Diagnostic::at(
+                        &node.span,
+                        format!("shape \"{ty}\" needs a filename"),
+                    )
+                    .with_hint(format!(
+                        "add <string name=\"filename\" value=\"mesh.{ext}\"/>"
+                    )));
                 };
                 let path =
                     resolve_file(name, &p.base_dir, &self.doc.search_paths).ok_or_else(|| {
@@ -1218,7 +1247,64 @@ impl<'d> Lowerer<'d> {
                                 display_dir(&p.base_dir)
                             ))
                     })?;
-                ShapeKind::Obj { path, face_normals }
+                match ty {
+                    "obj" => {
+                        reads.push("flip_tex_coords");
+                        let flip_tex_coords = props.boolean("flip_tex_coords", true)?;
+                        ShapeKind::Obj {
+                            path,
+                            face_normals,
+                            flip_tex_coords,
+                        }
+                    }
+                    "ply" => ShapeKind::Ply { path, face_normals },
+                    _ => {
+                        reads.push("shape_index");
+                        let shape_index =
+                            props.int_in("shape_index", 0, 0, u32::MAX as i64)? as u32;
+                        ShapeKind::Serialized {
+                            path,
+                            shape_index,
+                            face_normals,
+                        }
+                    }
+                }
+            }
+            "cylinder" => {
+                reads.extend(["p0", "p1", "radius"]);
+                let p0 = props.vector("p0")?.unwrap_or(DVec3::ZERO);
+                let p1 = props.vector("p1")?.unwrap_or(DVec3::Z);
+                let radius = match props.float("radius")? {
+                    None => 1.0,
+                    Some((r, p)) if r > 0.0 => {
+                        let _ = p;
+                        r
+                    }
+                    Some((r, p)) => {
+                        return Err(Diagnostic::at(
+                            &p.value_span,
+                            format!("cylinder radius must be > 0, found {r}"),
+                        ));
+                    }
+                };
+                let axis = p1 - p0;
+                let length = axis.length();
+                if !(length > 0.0) {
+                    return Err(Diagnostic::at(
+                        &props.span,
+                        "cylinder: p0 and p1 coincide (the cylinder has no length)",
+                    ));
+                }
+                // As Mitsuba: to_world · translate(p0) · frame(axis) · scale(r, r, length),
+                // the frame's tangents from Duff et al.'s construction.
+                let n = axis / length;
+                let sx = coordinate_system_first(n);
+                let sy = n.cross(sx);
+                let frame =
+                    DMat4::from_cols(sx.extend(0.0), sy.extend(0.0), n.extend(0.0), DVec4::W);
+                to_world =
+                    to_world * translate(p0) * frame * scale(DVec3::new(radius, radius, length));
+                ShapeKind::Cylinder
             }
             _ => unreachable!(),
         };
@@ -1250,6 +1336,97 @@ impl<'d> Lowerer<'d> {
             span: node.span.clone(),
         })
     }
+}
+
+/// `shapegroup`: its nested shapes, which only appear through instances. Mitsuba forbids
+/// nesting groups and instances, and emitters inside a group.
+fn shapegroup(props: &Props) -> Result<Vec<Shape>> {
+    let mut out = Vec::new();
+    for (o, p) in props.objects("shape") {
+        match o {
+            Object::Shape(s) => {
+                if s.emitter.is_some() {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        "a shapegroup cannot hold an emitting shape (Mitsuba does not instance emitters)",
+                    ));
+                }
+                out.push((**s).clone())
+            }
+            _ => {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    "a shapegroup cannot hold instances or other shapegroups (Mitsuba forbids nested instancing)",
+                ));
+            }
+        }
+    }
+    if let Some((_, p)) = props.objects("shapegroup").first() {
+        return Err(Diagnostic::at(
+            &p.span,
+            "a shapegroup cannot hold other shapegroups (Mitsuba forbids nested instancing)",
+        ));
+    }
+    props.finish(&["shapes"])?;
+    Ok(out)
+}
+
+/// `instance`: a `<ref>` to a shapegroup and a `to_world`. Flattened here: each shape of
+/// the group becomes its own shape with `to_world · shape.to_world` (a mesh is read once
+/// per instance at bind time, and its triangles are stored once per instance).
+fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
+    let (to_world, tw_span) = props
+        .transform("to_world")?
+        .map_or((DMat4::IDENTITY, props.span.clone()), |(m, p)| {
+            (m, p.span.clone())
+        });
+    let groups = props.objects("shapegroup");
+    let shapes = props.objects("shape");
+    if let Some((_, p)) = shapes.first() {
+        return Err(Diagnostic::at(
+            &p.span,
+            "an instance takes a shapegroup (by <ref>), not a shape",
+        ));
+    }
+    props.finish(&["to_world", "one shapegroup"])?;
+    let group = match groups.as_slice() {
+        [(Object::ShapeGroup(g), _)] => g,
+        [] => {
+            return Err(Diagnostic::at(&node.span, "an instance needs a shapegroup")
+                .with_hint("add <ref id=\"...\"/> naming a <shape type=\"shapegroup\">"));
+        }
+        [_, (_, p), ..] => {
+            return Err(Diagnostic::at(
+                &p.span,
+                "an instance takes one shapegroup, found a second one",
+            ));
+        }
+        _ => unreachable!(),
+    };
+    let det = DMat3::from_mat4(to_world).determinant();
+    if det == 0.0 {
+        return Err(Diagnostic::at(
+            &tw_span,
+            "the to_world of the instance is singular",
+        ));
+    }
+    if det < 0.0 {
+        return Err(Diagnostic::at(
+            &tw_span,
+            "the to_world of the instance mirrors it (negative determinant), which turns its shapes inside out",
+        )
+        .with_hint("mirror the shapes inside the shapegroup instead (with flip_normals)"));
+    }
+    // Errors about a shape (e.g. its mesh file) keep pointing at the shape in the group.
+    Ok(group
+        .iter()
+        .map(|s| {
+            let mut s = s.clone();
+            s.to_world = to_world * s.to_world;
+            s.id = None;
+            s
+        })
+        .collect())
 }
 
 fn display_dir(d: &std::path::Path) -> String {
@@ -1438,7 +1615,7 @@ fn default_sensor(span: Span) -> Sensor {
     }
 }
 
-fn sensor(props: &Props) -> Result<Sensor> {
+fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
     let film = match props.single_object("film")? {
         Some((Object::Film(f), _)) => f.clone(),
         _ => default_film(),
@@ -1447,9 +1624,11 @@ fn sensor(props: &Props) -> Result<Sensor> {
         Some((Object::Sampler(s), _)) => s.clone(),
         _ => default_sampler(),
     };
-    let to_world = props
+    let (to_world, to_world_span) = props
         .transform("to_world")?
-        .map_or(DMat4::IDENTITY, |(m, _)| m);
+        .map_or((DMat4::IDENTITY, props.span.clone()), |(m, p)| {
+            (m, p.span.clone())
+        });
     let near_clip = props.positive_float("near_clip", DEFAULT_NEAR_CLIP, false)?;
     let far_clip = props.positive_float("far_clip", DEFAULT_FAR_CLIP, false)?;
     if far_clip <= near_clip {
@@ -1461,6 +1640,84 @@ fn sensor(props: &Props) -> Result<Sensor> {
             ),
         ));
     }
+    if ty == "orthographic" {
+        props.finish(&["to_world", "near_clip", "far_clip", "a film", "a sampler"])?;
+        return Ok(Sensor {
+            kind: SensorKind::Orthographic,
+            to_world,
+            near_clip,
+            far_clip,
+            film,
+            sampler,
+            span: props.span.clone(),
+        });
+    }
+    let fov_x = sensor_fov_x(props, &film)?;
+    let kind = if ty == "thinlens" {
+        let Some((aperture_radius, p)) = props.float("aperture_radius")? else {
+            return Err(Diagnostic::at(
+                &props.span,
+                "sensor \"thinlens\" needs an aperture_radius",
+            )
+            .with_hint(
+                "add <float name=\"aperture_radius\" value=\"0.1\"/> (Mitsuba requires it too)",
+            ));
+        };
+        if aperture_radius < 0.0 {
+            return Err(Diagnostic::at(
+                &p.value_span,
+                format!("aperture_radius must be ≥ 0, found {aperture_radius}"),
+            ));
+        }
+        let focus_distance = props.positive_float("focus_distance", far_clip, false)?;
+        // Mitsuba: "Scale factors in the camera-to-world transformation are not allowed!"
+        let lin = DMat3::from_mat4(to_world);
+        let scaled = [lin.x_axis, lin.y_axis, lin.z_axis]
+            .iter()
+            .any(|c| (c.length() - 1.0).abs() > 1e-3);
+        if scaled {
+            return Err(Diagnostic::at(
+                &to_world_span,
+                "the to_world of sensor \"thinlens\" scales (Mitsuba does not allow that)",
+            )
+            .with_hint("use only rotations, translations and lookat"));
+        }
+        SensorKind::ThinLens {
+            fov_x,
+            aperture_radius,
+            focus_distance,
+        }
+    } else {
+        SensorKind::Perspective { fov_x }
+    };
+    let mut reads = vec![
+        "to_world",
+        "fov",
+        "fov_axis",
+        "focal_length",
+        "near_clip",
+        "far_clip",
+        "a film",
+        "a sampler",
+    ];
+    if ty == "thinlens" {
+        reads.extend(["aperture_radius", "focus_distance"]);
+    }
+    props.finish(&reads)?;
+    Ok(Sensor {
+        kind,
+        to_world,
+        near_clip,
+        far_clip,
+        film,
+        sampler,
+        span: props.span.clone(),
+    })
+}
+
+/// The horizontal field of view of a perspective or thin-lens camera, from Mitsuba's
+/// `fov`/`fov_axis`/`focal_length`.
+fn sensor_fov_x(props: &Props, film: &Film) -> Result<f64> {
     // Mitsuba reads fov_axis only together with fov: beside focal_length it is unused.
     let fov_axis = if props.has("fov") {
         props.string("fov_axis")?
@@ -1483,7 +1740,7 @@ fn sensor(props: &Props) -> Result<Sensor> {
             }
         },
     };
-    let fov_x = if props.has("fov") && props.has("focal_length") {
+    Ok(if props.has("fov") && props.has("focal_length") {
         let p = props.find("focal_length").unwrap();
         return Err(Diagnostic::at(
             &p.span,
@@ -1521,25 +1778,6 @@ fn sensor(props: &Props) -> Result<Sensor> {
             film.width,
             film.height,
         )
-    };
-    props.finish(&[
-        "to_world",
-        "fov",
-        "fov_axis",
-        "focal_length",
-        "near_clip",
-        "far_clip",
-        "a film",
-        "a sampler",
-    ])?;
-    Ok(Sensor {
-        kind: SensorKind::Perspective { fov_x },
-        to_world,
-        near_clip,
-        far_clip,
-        film,
-        sampler,
-        span: props.span.clone(),
     })
 }
 
@@ -1604,17 +1842,46 @@ fn film(props: &Props) -> Result<Film> {
     })
 }
 
-fn sampler(props: &Props) -> Result<Sampler> {
-    let sample_count = props.int_in(
+fn sampler(props: &Props, ty: &str) -> Result<Sampler> {
+    let requested = props.int_in(
         "sample_count",
         DEFAULT_SAMPLE_COUNT as i64,
         1,
         u32::MAX as i64,
     )? as u32;
     let seed = props.int_in("seed", 0, 0, i64::MAX)? as u64;
-    props.finish(&["sample_count", "seed"])?;
+    let mut reads = vec!["sample_count", "seed"];
+    let (kind, sample_count) = match ty {
+        "stratified" | "multijitter" => {
+            reads.push("jitter");
+            let jitter = props.boolean("jitter", true)?;
+            let n = requested as u64;
+            let rounded = if ty == "stratified" {
+                // Mitsuba rounds up to the next square.
+                let r = (n as f64).sqrt().ceil() as u64;
+                let r = if (r - 1) * (r - 1) >= n { r - 1 } else { r };
+                r * r
+            } else {
+                // Mitsuba: ⌊√n⌋ columns, as many rows as needed.
+                let a = ((n as f64).sqrt().floor() as u64).max(1);
+                let a = if (a + 1) * (a + 1) <= n { a + 1 } else { a };
+                n.div_ceil(a) * a
+            };
+            let rounded = u32::try_from(rounded).map_err(|_| {
+                Diagnostic::at(&props.span, format!("sample_count {n} is too large"))
+            })?;
+            let kind = if ty == "stratified" {
+                SamplerKind::Stratified { jitter }
+            } else {
+                SamplerKind::MultiJitter { jitter }
+            };
+            (kind, rounded)
+        }
+        _ => (SamplerKind::Independent, requested),
+    };
+    props.finish(&reads)?;
     Ok(Sampler {
-        kind: SamplerKind::Independent,
+        kind,
         sample_count,
         seed,
     })

@@ -92,21 +92,50 @@ pub fn parse_str(text: &str, path: &Path, defines: &[(String, String)]) -> Resul
         )
         .with_hint("expected major.minor.patch, e.g. \"3.0.0\"")
     })?;
+    let mut root = root;
     if version.0 < 2 {
-        return Err(Diagnostic::at(
-            &version_attr.span,
-            format!(
-                "scene version {} is older than 2.0.0, which is not supported",
-                version_attr.value
-            ),
-        )
-        .with_hint("rename camelCase property names to snake_case and set version=\"3.0.0\""));
+        upgrade_names(&mut root);
     }
     Ok(Document {
         root,
         version,
         search_paths: ctx.search_paths,
     })
+}
+
+/// Mitsuba's upgrade of scenes older than 2.0: every `name` attribute in camelCase becomes
+/// snake_case. As Mitsuba 3.9 does it (checked with its parser): each lowercase letter
+/// followed by a run of capitals gets `_` and the run in lowercase (`intIOR` → `int_ior`,
+/// `toWorld` → `to_world`, `fooBAR2Baz` → `foo_bar2Baz`; `ABCdef`, `ior2Name` and `x_Yz`
+/// stay as they are).
+pub fn upgrade_names(node: &mut Node) {
+    for a in &mut node.attrs {
+        if a.name == "name" {
+            a.value = camel_to_snake(&a.value);
+        }
+    }
+    for c in &mut node.children {
+        upgrade_names(c);
+    }
+}
+
+pub fn camel_to_snake(name: &str) -> String {
+    let chars: Vec<char> = name.chars().collect();
+    let mut out = String::with_capacity(name.len() + 4);
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        out.push(c);
+        i += 1;
+        if c.is_ascii_lowercase() && i < chars.len() && chars[i].is_ascii_uppercase() {
+            out.push('_');
+            while i < chars.len() && chars[i].is_ascii_uppercase() {
+                out.push(chars[i].to_ascii_lowercase());
+                i += 1;
+            }
+        }
+    }
+    out
 }
 
 fn parse_version(s: &str) -> Option<(u32, u32, u32)> {

@@ -1,0 +1,290 @@
+//! Mesh files (PLY, serialized), cylinder, shapegroup/instance, the orthographic and thin
+//! lens sensors, stratified/multijitter samplers and the upgrade of pre-2.0 scenes.
+
+mod common;
+
+use spektral::geometry::{TriMesh, serialized};
+use spektral::ir::{SamplerKind, SensorKind, ShapeKind};
+use spektral::parse::mitsuba::load_file;
+use std::path::{Path, PathBuf};
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("spektral-shapes-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+const QUAD_OBJ: &str =
+    "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n";
+
+const QUAD_PLY: &str = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n\
+property float z\nproperty float u\nproperty float v\nelement face 1\nproperty list uchar int vertex_indices\n\
+end_header\n-1 -1 0 0 0\n1 -1 0 1 0\n1 1 0 1 1\n-1 1 0 0 1\n4 0 1 2 3\n";
+
+fn quad_mesh() -> TriMesh {
+    spektral::geometry::ply::parse_ply(QUAD_PLY.as_bytes()).unwrap()
+}
+
+fn scene_with(shape: &str) -> String {
+    format!(
+        r#"<scene version="3.0.0">
+  <sensor type="perspective">
+    <float name="fov" value="60"/>
+    <transform name="to_world"><lookat origin="0, 0, 3" target="0, 0, 0" up="0, 1, 0"/></transform>
+    <sampler type="independent"><integer name="sample_count" value="4"/></sampler>
+    <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/></film>
+  </sensor>
+  <emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+  {shape}
+</scene>"#
+    )
+}
+
+fn write_scene(dir: &Path, name: &str, xml: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, xml).unwrap();
+    p
+}
+
+#[test]
+fn ply_and_serialized_load_like_obj() {
+    let dir = temp_dir("mesh");
+    std::fs::write(dir.join("quad.obj"), QUAD_OBJ).unwrap();
+    std::fs::write(dir.join("quad.ply"), QUAD_PLY).unwrap();
+    let m = quad_mesh();
+    std::fs::write(
+        dir.join("quad.serialized"),
+        serialized::write_serialized(&[&m, &m]),
+    )
+    .unwrap();
+    let mut worlds = Vec::new();
+    for shape in [
+        r#"<shape type="obj"><string name="filename" value="quad.obj"/></shape>"#,
+        r#"<shape type="ply"><string name="filename" value="quad.ply"/></shape>"#,
+        r#"<shape type="serialized"><string name="filename" value="quad.serialized"/><integer name="shape_index" value="1"/></shape>"#,
+    ] {
+        let path = write_scene(&dir, "s.xml", &scene_with(shape));
+        let scene = load_file(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+        let world = spektral::render::bind(&scene).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(world.triangle_count, 2, "{shape}");
+        worlds.push(scene);
+    }
+    common::assert_same_image("ply vs obj", &worlds[0], &worlds[1], 64);
+    common::assert_same_image("serialized vs obj", &worlds[0], &worlds[2], 64);
+}
+
+#[test]
+fn malformed_mesh_files_are_located_errors() {
+    let dir = temp_dir("bad");
+    let bad = QUAD_PLY.replace("4 0 1 2 3", "4 0 1 2 7");
+    std::fs::write(dir.join("bad.ply"), bad).unwrap();
+    let huge = "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float x\n\
+                property float y\nproperty float z\nend_header\n";
+    std::fs::write(dir.join("huge.ply"), huge).unwrap();
+    std::fs::write(dir.join("junk.serialized"), b"\x1c\x04\x04\x00not zlib").unwrap();
+    for (file, ty, want) in [
+        (
+            "bad.ply",
+            "ply",
+            "line 16: face 0 refers to vertex 7, but there are 4 vertices",
+        ),
+        ("huge.ply", "ply", "promises at least 12000000000000 bytes"),
+        ("junk.serialized", "serialized", "zlib stream is corrupt"),
+    ] {
+        let shape =
+            format!(r#"<shape type="{ty}"><string name="filename" value="{file}"/></shape>"#);
+        let path = write_scene(&dir, "s.xml", &scene_with(&shape));
+        let scene = load_file(&path, &[]).unwrap();
+        let err = match spektral::render::bind(&scene) {
+            Ok(_) => panic!("{file} should not load"),
+            Err(e) => e.to_string(),
+        };
+        // The XML element's file:line:col, then what is wrong where in the mesh file.
+        assert!(err.contains("s.xml:9:3"), "{err}");
+        assert!(err.contains(want), "{err}");
+    }
+}
+
+#[test]
+fn ply_attributes_are_kept_as_mitsuba_names_them() {
+    let text = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n\
+                property float r\nproperty float g\nproperty float b\nelement face 1\n\
+                property list uchar int vertex_indices\nproperty float weight\nproperty float albedo_r\n\
+                property float albedo_g\nproperty float albedo_b\nend_header\n\
+                0 0 0 1 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2 0.5 0.1 0.2 0.3\n";
+    let m = spektral::geometry::ply::parse_ply(text.as_bytes()).unwrap();
+    let names: Vec<&str> = m.attributes.iter().map(|a| a.name.as_str()).collect();
+    // `weight` has no postfix: Mitsuba ignores it (with a warning); `albedo_{r,g,b}` is a colour.
+    assert_eq!(names, ["vertex_color", "face_albedo_color"]);
+    assert_eq!(m.attributes[1].data, [0.1, 0.2, 0.3]);
+}
+
+#[test]
+fn cylinder_shapegroup_and_instances() {
+    let xml = scene_with(
+        r#"<shape type="shapegroup" id="g">
+    <shape type="cylinder"><point name="p0" value="0, 0, 0"/><point name="p1" value="0, 1, 0"/><float name="radius" value="0.25"/></shape>
+    <shape type="sphere"><float name="radius" value="0.1"/></shape>
+  </shape>
+  <shape type="instance"><ref id="g"/><transform name="to_world"><translate x="-0.5"/></transform></shape>
+  <shape type="instance"><ref id="g"/><transform name="to_world"><translate x="0.5"/></transform></shape>"#,
+    );
+    let scene = common::load_xml(&xml);
+    // The group itself is only a definition; each instance brings both of its shapes.
+    assert_eq!(scene.shapes.len(), 4);
+    assert_eq!(scene.shapes[0].kind, ShapeKind::Cylinder);
+    let c = scene.shapes[2].to_world;
+    assert!((c.w_axis.x - 0.5).abs() < 1e-12);
+    assert!((c.transform_vector3(glam::DVec3::Z) - glam::DVec3::Y).length() < 1e-12);
+    let world = spektral::render::bind(&scene).unwrap();
+    assert_eq!(world.accel.primitives().len(), 4);
+    let nested = scene_with(
+        r#"<shape type="shapegroup" id="g"><shape type="sphere"/></shape>
+  <shape type="shapegroup" id="h"><shape type="instance"><ref id="g"/></shape></shape>"#,
+    );
+    let e = spektral::parse::mitsuba::load_str(&nested, Path::new("n.xml"), &[]).unwrap_err();
+    assert!(e.to_string().contains("nested instancing"), "{e}");
+}
+
+#[test]
+fn samplers_round_their_sample_count_like_mitsuba() {
+    // Mitsuba 3.9.1's sample_count() after loading, for these requests.
+    let cases = [
+        (
+            "stratified",
+            [
+                (1, 1),
+                (2, 4),
+                (5, 9),
+                (10, 16),
+                (17, 25),
+                (26, 36),
+                (127, 144),
+            ],
+        ),
+        (
+            "multijitter",
+            [
+                (1, 1),
+                (3, 3),
+                (5, 6),
+                (7, 8),
+                (10, 12),
+                (26, 30),
+                (127, 132),
+            ],
+        ),
+    ];
+    for (ty, pairs) in cases {
+        for (n, want) in pairs {
+            let xml = format!(
+                r#"<scene version="3.0.0"><sensor type="perspective"><sampler type="{ty}"><integer name="sample_count" value="{n}"/><integer name="seed" value="3"/></sampler></sensor></scene>"#
+            );
+            let s = common::load_xml(&xml);
+            assert_eq!(s.sensor.sampler.sample_count, want, "{ty} {n}");
+            assert_eq!(s.sensor.sampler.seed, 3);
+            assert!(matches!(
+                s.sensor.sampler.kind,
+                SamplerKind::Stratified { jitter: true }
+                    | SamplerKind::MultiJitter { jitter: true }
+            ));
+        }
+    }
+}
+
+#[test]
+fn old_scenes_get_snake_case_names() {
+    let body = |version: &str, names: [&str; 5]| {
+        format!(
+            r#"<scene version="{version}">
+  <integrator type="path"><integer name="{}" value="3"/></integrator>
+  <sensor type="perspective"><float name="fov" value="40"/><string name="{}" value="y"/>
+    <sampler type="independent"><integer name="{}" value="7"/></sampler></sensor>
+  <shape type="sphere"><bsdf type="dielectric"><float name="{}" value="1.7"/><string name="{}" value="air"/></bsdf></shape>
+</scene>"#,
+            names[0], names[1], names[2], names[3], names[4]
+        )
+    };
+    let old = common::load_xml(&body(
+        "0.6.0",
+        ["maxDepth", "fovAxis", "sampleCount", "intIOR", "extIOR"],
+    ));
+    let new = common::load_xml(&body(
+        "3.0.0",
+        [
+            "max_depth",
+            "fov_axis",
+            "sample_count",
+            "int_ior",
+            "ext_ior",
+        ],
+    ));
+    assert_eq!(format!("{:?}", old.shapes), format!("{:?}", new.shapes));
+    assert_eq!(old.integrator, new.integrator);
+    assert_eq!(old.sensor.sampler, new.sensor.sampler);
+    assert_eq!(old.sensor.kind, new.sensor.kind);
+    // From 2.0 on, names are taken as written (Mitsuba: "fooBar" stays unreferenced).
+    let e = spektral::parse::mitsuba::load_str(
+        &body(
+            "2.0.0",
+            ["maxDepth", "fov_axis", "sample_count", "int_ior", "ext_ior"],
+        ),
+        Path::new("v2.xml"),
+        &[],
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("maxDepth"), "{e}");
+    use spektral::parse::mitsuba::xml::camel_to_snake;
+    for (a, b) in [
+        ("intIOR", "int_ior"),
+        ("toWorld", "to_world"),
+        ("fooBAR2Baz", "foo_bar2Baz"),
+        ("fooBARbaz", "foo_barbaz"),
+        ("ABCdef", "ABCdef"),
+        ("ior2Name", "ior2Name"),
+        ("x_Yz", "x_Yz"),
+    ] {
+        assert_eq!(camel_to_snake(a), b);
+    }
+}
+
+#[test]
+fn orthographic_and_thinlens_lower_and_bind() {
+    let xml = r#"<scene version="3.0.0">
+  <sensor type="orthographic">
+    <transform name="to_world"><scale x="2" y="2"/><lookat origin="0, 0, 3" target="0, 0, 0" up="0, 1, 0"/></transform>
+    <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="8"/></film>
+  </sensor>
+  <shape type="rectangle"><transform name="to_world"><translate x="-1"/></transform>
+    <emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>
+</scene>"#;
+    let scene = common::load_xml(xml);
+    assert_eq!(scene.sensor.kind, SensorKind::Orthographic);
+    // The view spans x ∈ [-2, 2]: the emitter covers the half of the image at world x < 0,
+    // the left half (camera +x, the image's left, is world −x when looking down −z).
+    let (_, r) = common::render_scene(&scene, 4, 1);
+    let (_, rgb) = r.image.develop(spektral::ir::PixelFormat::Rgb);
+    let at = |x: usize, y: usize| rgb[y * 16 + x][1];
+    assert!(
+        at(3, 4) > 0.5 && at(12, 4) == 0.0,
+        "{} {}",
+        at(3, 4),
+        at(12, 4)
+    );
+
+    let thin = r#"<scene version="3.0.0"><sensor type="thinlens"><float name="fov" value="45"/>
+      <float name="aperture_radius" value="0.2"/><float name="focus_distance" value="4"/></sensor></scene>"#;
+    let s = common::load_xml(thin);
+    let SensorKind::ThinLens {
+        aperture_radius,
+        focus_distance,
+        ..
+    } = s.sensor.kind
+    else {
+        panic!("{:?}", s.sensor.kind)
+    };
+    assert_eq!((aperture_radius, focus_distance), (0.2, 4.0));
+    let no_aperture = r#"<scene version="3.0.0"><sensor type="thinlens"/></scene>"#;
+    let e = spektral::parse::mitsuba::load_str(no_aperture, Path::new("t.xml"), &[]).unwrap_err();
+    assert!(e.to_string().contains("aperture_radius"), "{e}");
+}
