@@ -72,6 +72,15 @@ GOLDEN_DIR = "scenes/golden"
 _FILM_STAGE = ["scenes/golden/include/film-stage.xml"]
 _FOV_STAGE = ["scenes/golden/include/fov-stage.xml"]
 _MESHES = ["scenes/golden/meshes/icosphere.obj", "scenes/golden/meshes/icosahedron.obj"]
+_PLY_MESHES = [
+    "scenes/golden/meshes/icosphere.ply",
+    "scenes/golden/meshes/icosahedron-be.ply",
+    "scenes/golden/meshes/icosahedron-ascii.ply",
+]
+_SERIALIZED_MESHES = [
+    "scenes/golden/meshes/shapes.serialized",
+    "scenes/golden/meshes/shapes-v3.serialized",
+]
 GOLDEN = {
     "diffuse-rgb-spheres": dict(spp=64, k=32),
     "diffuse-spectrum": dict(spp=64, k=32),
@@ -98,6 +107,12 @@ GOLDEN = {
     "fov-smaller": dict(spp=64, k=32, deps=_FOV_STAGE),
     "fov-larger": dict(spp=64, k=32, deps=_FOV_STAGE),
     "focal-length": dict(spp=64, k=32, deps=_FOV_STAGE),
+    "ply-mesh": dict(spp=64, k=32, deps=_PLY_MESHES),
+    "serialized-mesh": dict(spp=64, k=32, deps=_SERIALIZED_MESHES),
+    "cylinder": dict(spp=64, k=32),
+    "instance": dict(spp=64, k=32, deps=_MESHES),
+    "orthographic": dict(spp=64, k=32),
+    "thinlens": dict(spp=64, k=32),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

@@ -53,6 +53,34 @@ impl TriMesh {
     }
 }
 
+impl TriMesh {
+    /// Mesh attribute `name` at triangle `face` and barycentrics `bary` = (b1, b2): a
+    /// `face_*` attribute's value for the triangle, a `vertex_*` attribute interpolated
+    /// (Mitsuba's `mesh_attribute` texture). Up to 4 components, the rest zero.
+    pub fn attribute_at(&self, name: &str, face: u32, bary: Vec2) -> Option<[f32; 4]> {
+        let a = self.attributes.iter().find(|a| a.name == name)?;
+        let d = a.dim.min(4);
+        let mut out = [0.0; 4];
+        if a.per_face {
+            let v = a
+                .data
+                .get(face as usize * a.dim..face as usize * a.dim + d)?;
+            out[..d].copy_from_slice(v);
+        } else {
+            let t = self.indices.get(3 * face as usize..3 * face as usize + 3)?;
+            let w = [1.0 - bary.x - bary.y, bary.x, bary.y];
+            for k in 0..3 {
+                let base = t[k] as usize * a.dim;
+                let v = a.data.get(base..base + d)?;
+                for c in 0..d {
+                    out[c] += w[k] * v[c];
+                }
+            }
+        }
+        Some(out)
+    }
+}
+
 /// The largest mesh file spektral reads (4 GiB).
 pub const MAX_MESH_FILE_BYTES: u64 = 4 << 30;
 

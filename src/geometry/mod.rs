@@ -72,6 +72,10 @@ pub struct SurfaceHit {
     pub frame: Frame,
     pub uv: Vec2,
     pub shape: u32,
+    /// The triangle's index in its mesh and the hit's barycentrics (b1, b2), for mesh
+    /// attributes (`TriMesh::attribute_at`); 0 and (0, 0) on analytic shapes.
+    pub face: u32,
+    pub bary: Vec2,
 }
 
 impl SurfaceHit {

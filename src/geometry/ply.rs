@@ -700,6 +700,22 @@ mod tests {
     }
 
     #[test]
+    fn attributes_at_a_hit() {
+        let m = parse_ply(ascii(BODY).as_bytes()).unwrap();
+        // Face 1 is (0, 2, 3): its face colour, and vertex_w interpolated (all (1, 2, 3)).
+        let f = m
+            .attribute_at("face_f_color", 1, Vec2::new(0.2, 0.3))
+            .unwrap();
+        assert_eq!(f[..3], [0.4, 0.5, 0.6]);
+        let c = m
+            .attribute_at("vertex_color", 0, Vec2::new(0.5, 0.0))
+            .unwrap();
+        // Halfway between vertex 0 (255, 0, 0) and vertex 1 (128, 0, 0).
+        assert!((c[0] - 191.5).abs() < 1e-4, "{c:?}");
+        assert!(m.attribute_at("vertex_nope", 0, Vec2::ZERO).is_none());
+    }
+
+    #[test]
     fn binary_both_endians_and_quads_fanned() {
         for big in [false, true] {
             let mut b = format!(

@@ -24,6 +24,8 @@ pub struct Triangle {
     pub shape: u32,
     /// -1 when the shape's normals are flipped.
     pub orientation: f32,
+    /// Index of this triangle in its mesh (for mesh attributes).
+    pub face: u32,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -224,6 +226,8 @@ impl AffinePatch {
             frame: Frame::from_normal(ng),
             uv,
             shape: self.shape,
+            face: 0,
+            bary: Vec2::ZERO,
         }
     }
 
@@ -347,6 +351,8 @@ impl Triangle {
             frame: Frame::from_normal(ns),
             uv,
             shape: self.shape,
+            face: self.face,
+            bary: Vec2::new(b1, b2),
         }
     }
 
@@ -484,6 +490,7 @@ mod tests {
             uv: [Vec2::ZERO; 3],
             shape: 0,
             orientation: 1.0,
+            face: 0,
         };
         let r = ray(Vec3::new(0.2, 0.2, 1.0), Vec3::NEG_Z);
         let (t, b1, b2) = tri.intersect_bary(&r).unwrap();

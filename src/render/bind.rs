@@ -28,6 +28,9 @@ pub struct World {
     /// Messages for the render log (e.g. catalogue data extended past its range).
     pub notes: Vec<String>,
     pub triangle_count: usize,
+    /// Per shape: its mesh if the mesh file carried attributes (`vertex_*`/`face_*`), for
+    /// `TriMesh::attribute_at(name, hit.face, hit.bary)` (the `mesh_attribute` texture).
+    pub shape_mesh: Vec<Option<std::sync::Arc<TriMesh>>>,
 }
 
 /// Choices that shape how descriptions become spectra.
@@ -83,6 +86,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     let mut emitters = Vec::new();
     let mut area_emitter_shapes = Vec::new();
     let mut triangle_count = 0;
+    let mut shape_mesh: Vec<Option<std::sync::Arc<TriMesh>>> = Vec::new();
     let mut mesh_cache: std::collections::HashMap<String, (std::sync::Arc<TriMesh>, bool)> =
         std::collections::HashMap::new();
 
@@ -181,6 +185,10 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                     shape.flip_normals,
                     *face_normals || file_face_normals,
                 );
+                if !m.attributes.is_empty() {
+                    shape_mesh.resize(index + 1, None);
+                    shape_mesh[index] = Some(m.clone());
+                }
             }
         }
         let bsdf = match (&shape.bsdf, &shape.emitter) {
@@ -354,6 +362,10 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         seed: sensor.sampler.seed,
         notes: cx.notes,
         triangle_count,
+        shape_mesh: {
+            shape_mesh.resize(scene.shapes.len(), None);
+            shape_mesh
+        },
     })
 }
 
@@ -441,7 +453,7 @@ fn push_mesh(
     let use_normals = !face_normals && nrm.len() == pos.len();
     let has_uv = m.uvs.len() == pos.len();
     let mut count = 0;
-    for t in m.indices.chunks_exact(3) {
+    for (face, t) in m.indices.chunks_exact(3).enumerate() {
         let [a, b, c] = [t[0] as usize, t[1] as usize, t[2] as usize];
         let p = [pos[a], pos[b], pos[c]];
         if (p[1] - p[0]).cross(p[2] - p[0]).length_squared() == 0.0 {
@@ -463,6 +475,7 @@ fn push_mesh(
             uv,
             shape,
             orientation: if flip { -1.0 } else { 1.0 },
+            face: face as u32,
         }));
         count += 1;
     }
