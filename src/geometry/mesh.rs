@@ -11,6 +11,19 @@ pub struct TriMesh {
     pub uvs: Vec<Vec2>,
     /// Three vertex indices per triangle (positions, normals and uvs share indices).
     pub indices: Vec<u32>,
+    /// Mitsuba's mesh attributes (`vertex_color`, `face_weight`, ...), from PLY files.
+    pub attributes: Vec<MeshAttribute>,
+}
+
+/// A named per-vertex or per-triangle value with `dim` components.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MeshAttribute {
+    pub name: String,
+    pub dim: usize,
+    /// Per triangle (`face_*`) rather than per vertex (`vertex_*`).
+    pub per_face: bool,
+    /// `dim` values per vertex or per triangle.
+    pub data: Vec<f32>,
 }
 
 impl TriMesh {
@@ -40,8 +53,57 @@ impl TriMesh {
     }
 }
 
+impl TriMesh {
+    /// Mesh attribute `name` at triangle `face` and barycentrics `bary` = (b1, b2): a
+    /// `face_*` attribute's value for the triangle, a `vertex_*` attribute interpolated
+    /// (Mitsuba's `mesh_attribute` texture). Up to 4 components, the rest zero.
+    pub fn attribute_at(&self, name: &str, face: u32, bary: Vec2) -> Option<[f32; 4]> {
+        let a = self.attributes.iter().find(|a| a.name == name)?;
+        let d = a.dim.min(4);
+        let mut out = [0.0; 4];
+        if a.per_face {
+            let v = a
+                .data
+                .get(face as usize * a.dim..face as usize * a.dim + d)?;
+            out[..d].copy_from_slice(v);
+        } else {
+            let t = self.indices.get(3 * face as usize..3 * face as usize + 3)?;
+            let w = [1.0 - bary.x - bary.y, bary.x, bary.y];
+            for k in 0..3 {
+                let base = t[k] as usize * a.dim;
+                let v = a.data.get(base..base + d)?;
+                for c in 0..d {
+                    out[c] += w[k] * v[c];
+                }
+            }
+        }
+        Some(out)
+    }
+}
+
 /// The largest mesh file spektral reads (4 GiB).
 pub const MAX_MESH_FILE_BYTES: u64 = 4 << 30;
+
+/// The bytes of a mesh file: only regular files of a sane size (`filename="/dev/zero"` must
+/// not read forever).
+pub fn read_mesh_file(path: &Path, what: &str) -> Result<Vec<u8>, String> {
+    let meta = std::fs::metadata(path)
+        .map_err(|e| format!("cannot read {what} file '{}': {e}", path.display()))?;
+    if !meta.is_file() {
+        return Err(format!(
+            "{what} file '{}' is not a regular file",
+            path.display()
+        ));
+    }
+    if meta.len() > MAX_MESH_FILE_BYTES {
+        return Err(format!(
+            "{what} file '{}' is {} bytes, more than the {MAX_MESH_FILE_BYTES} spektral reads",
+            path.display(),
+            meta.len()
+        ));
+    }
+    std::fs::read(path).map_err(|e| format!("cannot read {what} file '{}': {e}", path.display()))
+}
 
 /// Reads an OBJ file; polygons are triangulated, all groups become one mesh.
 pub fn load_obj(path: &Path) -> Result<TriMesh, String> {
