@@ -72,6 +72,7 @@ GOLDEN_DIR = "scenes/golden"
 _FILM_STAGE = ["scenes/golden/include/film-stage.xml"]
 _FOV_STAGE = ["scenes/golden/include/fov-stage.xml"]
 _MESHES = ["scenes/golden/meshes/icosphere.obj", "scenes/golden/meshes/icosahedron.obj"]
+_SKY = ["scenes/golden/textures/sky-test.exr"]
 GOLDEN = {
     "diffuse-rgb-spheres": dict(spp=64, k=32),
     "diffuse-spectrum": dict(spp=64, k=32),
@@ -98,6 +99,10 @@ GOLDEN = {
     "fov-smaller": dict(spp=64, k=32, deps=_FOV_STAGE),
     "fov-larger": dict(spp=64, k=32, deps=_FOV_STAGE),
     "focal-length": dict(spp=64, k=32, deps=_FOV_STAGE),
+    "spot-light": dict(spp=64, k=32),
+    "directional-light": dict(spp=64, k=32),
+    "envmap": dict(spp=64, k=32, deps=_SKY),
+    "envmap-rotated": dict(spp=64, k=32, deps=_SKY),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

@@ -105,6 +105,9 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         Emitter::Area { .. } => "area",
         Emitter::Point { .. } => "point",
         Emitter::Constant { .. } => "constant",
+        Emitter::Spot(_) => "spot",
+        Emitter::Directional(_) => "directional",
+        Emitter::Envmap(_) => "envmap",
     });
     let _ = writeln!(s, "emitters    {}", count(emitter_kinds));
     let _ = writeln!(s, "textures    none");

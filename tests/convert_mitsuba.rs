@@ -75,7 +75,13 @@ fn normalise_emitter(e: &mut Emitter) {
     match e {
         Emitter::Area { span, .. }
         | Emitter::Point { span, .. }
-        | Emitter::Constant { span, .. } => *span = s,
+        | Emitter::Constant { span, .. }
+        | Emitter::Spot { span, .. }
+        | Emitter::Directional { span, .. } => *span = s,
+        Emitter::Envmap { span, filename, .. } => {
+            *span = s;
+            *filename = filename.canonicalize().unwrap_or(filename.clone());
+        }
     }
 }
 

@@ -312,14 +312,26 @@ fn ir_sources() -> Vec<PathBuf> {
 fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {
     ir_sources()
         .into_iter()
-        .map(|src| {
+        .filter_map(|src| {
             let scene = spektral::load_scene(&src, &[])
                 .unwrap_or_else(|e| panic!("{}: {e}", src.display()));
             let out = dir.join(src.with_extension("pov").file_name().unwrap());
-            let e = spektral::emit::pov::to_pov(&scene, &out)
-                .unwrap_or_else(|e| panic!("{}: to_pov: {e}", src.display()));
-            e.write(&out).unwrap();
-            (src, scene, out)
+            let has_envmap = scene
+                .emitters
+                .iter()
+                .any(|e| matches!(e, spektral::ir::Emitter::Envmap { .. }));
+            match spektral::emit::pov::to_pov(&scene, &out) {
+                // An envmap has no POV form: the emitter says so, naming it.
+                Err(e) if has_envmap => {
+                    assert!(e.to_string().contains("envmap"), "{}: {e}", src.display());
+                    None
+                }
+                Err(e) => panic!("{}: to_pov: {e}", src.display()),
+                Ok(e) => {
+                    e.write(&out).unwrap();
+                    Some((src, scene, out))
+                }
+            }
         })
         .collect()
 }
@@ -342,7 +354,10 @@ fn ir_to_pov_round_trips() {
         let points = scene
             .emitters
             .iter()
-            .filter(|e| matches!(e, spektral::ir::Emitter::Point { .. }))
+            .filter(|e| {
+                use spektral::ir::Emitter as E;
+                matches!(e, E::Point { .. } | E::Spot { .. } | E::Directional { .. })
+            })
             .count();
         let areas = scene.shapes.iter().filter(|s| s.emitter.is_some()).count();
         assert_eq!(

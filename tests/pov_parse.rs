@@ -128,7 +128,7 @@ fn skip_unsupported_turns_errors_into_warnings() {
     let opts = PovOptions {
         skip_unsupported: true,
     };
-    for name in ["csg-difference", "macro", "spotlight"] {
+    for name in ["csg-difference", "macro"] {
         let path = PathBuf::from(format!("{ERR_DIR}/{name}.pov"));
         let loaded = load_file_with(&path, &[], &opts)
             .unwrap_or_else(|d| panic!("{name}: should load with skip_unsupported:\n{d}"));

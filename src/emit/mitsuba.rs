@@ -271,17 +271,17 @@ impl Writer<'_> {
                     )
                     .with_hint("attach it to the shape that emits"));
                 }
-                Emitter::Constant { span, .. } => {
+                Emitter::Constant { span, .. } | Emitter::Envmap { span, .. } => {
                     if let Some(first) = constant {
                         return Err(Diagnostic::at(
                             span,
-                            "a second constant emitter: Mitsuba takes one environment emitter",
+                            "a second environment emitter (constant or envmap): Mitsuba takes one",
                         )
                         .with_hint(format!("the first is at {first}")));
                     }
                     constant = Some(span);
                 }
-                Emitter::Point { .. } => {}
+                Emitter::Point { .. } | Emitter::Spot { .. } | Emitter::Directional { .. } => {}
             }
             self.emitter(e)?;
         }
@@ -686,6 +686,60 @@ impl Writer<'_> {
                 self.open("<emitter type=\"constant\">");
                 self.spectrum("radiance", radiance, Use::Emission, span)?;
             }
+            Emitter::Spot {
+                to_world,
+                intensity,
+                cutoff_angle,
+                beam_width,
+                span,
+            } => {
+                self.open("<emitter type=\"spot\">");
+                if *to_world != DMat4::IDENTITY {
+                    self.matrix("to_world", to_world, span, "the spot light's to_world")?;
+                }
+                self.spectrum("intensity", intensity, Use::Emission, span)?;
+                self.float(
+                    "cutoff_angle",
+                    *cutoff_angle,
+                    span,
+                    "the spot's cutoff_angle",
+                )?;
+                self.float("beam_width", *beam_width, span, "the spot's beam_width")?;
+            }
+            Emitter::Directional {
+                direction,
+                irradiance,
+                span,
+            } => {
+                self.open("<emitter type=\"directional\">");
+                let d = self.nums(
+                    &direction.to_array(),
+                    ", ",
+                    span,
+                    "the directional light's direction",
+                )?;
+                self.line(&format!("<vector name=\"direction\" value=\"{d}\"/>"));
+                self.spectrum("irradiance", irradiance, Use::Emission, span)?;
+            }
+            Emitter::Envmap {
+                filename,
+                scale,
+                to_world,
+                span,
+            } => {
+                self.open("<emitter type=\"envmap\">");
+                let name = self.file_name(filename, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&name)
+                ));
+                if *scale != 1.0 {
+                    self.float("scale", *scale, span, "the envmap's scale")?;
+                }
+                if *to_world != DMat4::IDENTITY {
+                    self.matrix("to_world", to_world, span, "the envmap's to_world")?;
+                }
+            }
         }
         self.close("emitter");
         Ok(())
@@ -772,9 +826,9 @@ impl Writer<'_> {
         if let Some(e) = &s.emitter {
             match e {
                 Emitter::Area { .. } => self.emitter(e)?,
-                Emitter::Point { span, .. } | Emitter::Constant { span, .. } => {
+                other => {
                     return Err(Diagnostic::at(
-                        span,
+                        other.span(),
                         "only an area emitter can be attached to a shape in Mitsuba",
                     ));
                 }

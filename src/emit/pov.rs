@@ -361,6 +361,64 @@ impl W {
                 ));
                 let _ = writeln!(self.out, "background {{ color rgb {} }}\n", rgbs(c));
             }
+            Emitter::Spot {
+                to_world,
+                intensity,
+                cutoff_angle,
+                beam_width,
+                span,
+            } => {
+                let pos = to_world.transform_point3(DVec3::ZERO);
+                let axis = to_world.transform_vector3(DVec3::Z);
+                finite(
+                    span,
+                    "the spot light's frame",
+                    &[pos, axis].map(|v| v.to_array()).concat(),
+                )?;
+                let i = self.rgb(intensity, span, false, "spot light intensity")?;
+                let p = fv(pos);
+                let c = self.light_colour(i, p);
+                self.note(format!(
+                    "{span}: spot light: POV-Ray's falloff is smooth in cos θ between radius and falloff, Mitsuba's linear in θ between beam_width and cutoff_angle"
+                ));
+                let _ = writeln!(
+                    self.out,
+                    "// spot light, intensity {} = colour · π · d², d = {} (distance to look_at)\nlight_source {{ {} color rgb {} spotlight radius {} falloff {} tightness 0 point_at {} }}\n",
+                    rgbs(i),
+                    num((p - self.target).length()),
+                    vec3s(p),
+                    rgbs(c),
+                    num(*beam_width),
+                    num(*cutoff_angle),
+                    vec3s(fv(pos + axis.normalize()))
+                );
+            }
+            Emitter::Directional {
+                direction,
+                irradiance,
+                span,
+            } => {
+                finite(span, "the light's direction", &direction.to_array())?;
+                let e = self.rgb(irradiance, span, false, "directional irradiance")?;
+                let c = e.map(|v| v / std::f64::consts::PI);
+                // POV-Ray's parallel rays start on the plane through the light's location:
+                // put it far away so every object casts its shadow.
+                let from = self.target - fv(*direction) * 1e5;
+                let _ = writeln!(
+                    self.out,
+                    "// directional light, irradiance {} = colour · π\nlight_source {{ {} color rgb {} parallel point_at {} }}\n",
+                    rgbs(e),
+                    vec3s(from),
+                    rgbs(c),
+                    vec3s(self.target)
+                );
+            }
+            Emitter::Envmap { span, .. } => {
+                return Err(Diagnostic::at(
+                    span,
+                    "an `envmap` emitter has no POV-Ray form in spektral (POV-Ray's sky_sphere lights nothing)",
+                ));
+            }
             Emitter::Area { span, .. } => {
                 return Err(Diagnostic::at(
                     span,

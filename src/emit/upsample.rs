@@ -100,7 +100,12 @@ fn emitter(e: &mut Emitter, method: Upsampling, log: &mut Vec<Rewritten>) {
         Emitter::Area { radiance, .. } | Emitter::Constant { radiance, .. } => {
             emission(radiance, method, log)
         }
-        Emitter::Point { intensity, .. } => emission(intensity, method, log),
+        Emitter::Point { intensity, .. } | Emitter::Spot { intensity, .. } => {
+            emission(intensity, method, log)
+        }
+        Emitter::Directional { irradiance, .. } => emission(irradiance, method, log),
+        // The map's texels stay RGB: Mitsuba upsamples them itself.
+        Emitter::Envmap { .. } => {}
     }
 }
 

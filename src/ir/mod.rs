@@ -178,6 +178,50 @@ pub enum Emitter {
     },
     /// Uniform radiance from every direction at infinity.
     Constant { radiance: SpectrumDesc, span: Span },
+    /// Mitsuba's `spot`: a point at `to_world`'s origin shining along its +z; full
+    /// `intensity` within `beam_width` of the axis, falling linearly in angle to zero at
+    /// `cutoff_angle` (both in degrees, 0 < beam_width ≤ cutoff_angle).
+    Spot {
+        to_world: DMat4,
+        intensity: SpectrumDesc,
+        cutoff_angle: f64,
+        beam_width: f64,
+        span: Span,
+    },
+    /// Mitsuba's `directional`: light from infinity travelling along `direction` (unit,
+    /// world space), `irradiance` on a surface facing it.
+    Directional {
+        direction: DVec3,
+        irradiance: SpectrumDesc,
+        span: Span,
+    },
+    /// Mitsuba's `envmap`: radiance from infinity read from a latitude–longitude image
+    /// (RGB, linear), times `scale`; `to_world` turns the map (only its 3×3 part counts).
+    Envmap {
+        filename: PathBuf,
+        scale: f64,
+        to_world: DMat4,
+        span: Span,
+    },
+}
+
+impl Emitter {
+    /// Where the emitter was written.
+    pub fn span(&self) -> &Span {
+        match self {
+            Emitter::Area { span, .. }
+            | Emitter::Point { span, .. }
+            | Emitter::Constant { span, .. }
+            | Emitter::Spot { span, .. }
+            | Emitter::Directional { span, .. }
+            | Emitter::Envmap { span, .. } => span,
+        }
+    }
+
+    /// An environment emitter (Mitsuba allows one per scene): constant or envmap.
+    pub fn is_environment(&self) -> bool {
+        matches!(self, Emitter::Constant { .. } | Emitter::Envmap { .. })
+    }
 }
 
 /// How a spectrum was written in the scene. What it becomes depends on where it is used

@@ -4,7 +4,7 @@
 
 use super::bsdf::Bsdf;
 use super::camera::PerspectiveCamera;
-use super::emitter::Emitter;
+use super::emitter::{Emitter, directional, envmap, spot};
 use super::texture::Tex;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh};
@@ -268,6 +268,50 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                     radius: scene_radius,
                 });
             }
+            ir::Emitter::Spot {
+                to_world,
+                intensity,
+                cutoff_angle,
+                beam_width,
+                span,
+            } => {
+                let intensity = bind_spectrum(intensity, Role::Emission, span, &mut cx)?;
+                let m = affine_of(&(recentre * *to_world), span)?;
+                let to_local = Mat3::from(m.matrix3).inverse();
+                emitters.push(Emitter::Spot(spot::Spot::new(
+                    Vec3::from(m.translation),
+                    to_local,
+                    intensity,
+                    *cutoff_angle as f32,
+                    *beam_width as f32,
+                )));
+            }
+            ir::Emitter::Directional {
+                direction,
+                irradiance,
+                span,
+            } => {
+                let irradiance = bind_spectrum(irradiance, Role::Emission, span, &mut cx)?;
+                emitters.push(Emitter::Directional(directional::Directional {
+                    direction: direction.as_vec3().normalize(),
+                    irradiance,
+                    radius: scene_radius,
+                }));
+            }
+            ir::Emitter::Envmap {
+                filename,
+                scale,
+                to_world,
+                span,
+            } => {
+                let (w, h, rgb) =
+                    envmap::load_rgb(filename).map_err(|e| Diagnostic::at(span, e))?;
+                let m = Mat3::from(affine_of(to_world, span)?.matrix3);
+                let mut map = envmap::EnvMap::new(w, h, &rgb, *scale as f32, m)
+                    .map_err(|e| Diagnostic::at(span, format!("{}: {e}", filename.display())))?;
+                map.radius = scene_radius;
+                emitters.push(Emitter::Envmap(Box::new(map)));
+            }
             ir::Emitter::Area { span, .. } => {
                 return Err(Diagnostic::at(
                     span,
@@ -305,11 +349,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
 }
 
 fn emitter_span(e: &ir::Emitter) -> &Span {
-    match e {
-        ir::Emitter::Area { span, .. }
-        | ir::Emitter::Point { span, .. }
-        | ir::Emitter::Constant { span, .. } => span,
-    }
+    e.span()
 }
 
 fn affine_of(m: &DMat4, span: &Span) -> Result<Affine3A> {

@@ -59,7 +59,7 @@ pub fn li(
             // Escaped: infinite emitters.
             if visible_emitters {
                 for e in world.emitters.iter().filter(|e| e.is_infinite()) {
-                    let (le, pdf) = e.eval_infinite(&*wl, select_pdf);
+                    let (le, pdf) = e.eval_infinite(ray.d, &*wl, select_pdf);
                     let w = if prev_delta {
                         1.0
                     } else {

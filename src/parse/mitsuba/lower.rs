@@ -262,7 +262,10 @@ const PLUGIN_TAGS: &[(&str, &[&str])] = &[
     ("rfilter", &["box", "tent", "gaussian"]),
     ("shape", &["sphere", "rectangle", "cube", "disk", "obj"]),
     ("bsdf", &["diffuse", "dielectric", "conductor", "twosided"]),
-    ("emitter", &["area", "point", "constant"]),
+    (
+        "emitter",
+        &["area", "point", "constant", "spot", "directional", "envmap"],
+    ),
     ("texture", &[]),
 ];
 
@@ -820,14 +823,13 @@ impl<'d> Lowerer<'d> {
                         )
                         .with_hint("put <emitter type=\"area\"> inside the shape that emits"));
                     }
-                    if let Emitter::Constant { span, .. } = &e {
-                        if let Some(Emitter::Constant { span: first, .. }) = emitters
-                            .iter()
-                            .find(|x| matches!(x, Emitter::Constant { .. }))
+                    if e.is_environment() {
+                        if let Some(first) = emitters.iter().find(|x: &&Emitter| x.is_environment())
                         {
+                            let first = first.span();
                             return Err(Diagnostic::at(
-                                span,
-                                "a scene takes one environment emitter, found a second constant emitter",
+                                e.span(),
+                                "a scene takes one environment emitter (constant or envmap), found a second one",
                             )
                             .with_hint(format!("the first is at {first} (Mitsuba rejects this too)")));
                         }
@@ -910,7 +912,7 @@ impl<'d> Lowerer<'d> {
             "rfilter" => Object::Filter(rfilter(&props, &ty.value)?),
             "shape" => Object::Shape(Box::new(self.shape(&props, node, &ty.value)?)),
             "bsdf" => Object::Bsdf(bsdf(&props, &ty.value)?),
-            "emitter" => Object::Emitter(emitter(&props, &ty.value)?),
+            "emitter" => Object::Emitter(emitter(&props, &ty.value, &self.doc.search_paths)?),
             _ => unreachable!("every plugin tag is handled"),
         };
         if let Some(id) = node.attr("id") {
@@ -1802,7 +1804,7 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
     Ok(b)
 }
 
-fn emitter(props: &Props, ty: &str) -> Result<Emitter> {
+fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter> {
     let span = props.span.clone();
     let e = match ty {
         "area" => {
@@ -1837,6 +1839,128 @@ fn emitter(props: &Props, ty: &str) -> Result<Emitter> {
             let radiance = props.spectrum("radiance", 1.0, SpecUse::Emission)?;
             props.finish(&["radiance"])?;
             Emitter::Constant { radiance, span }
+        }
+        "spot" => {
+            let intensity = props.spectrum("intensity", 1.0, SpecUse::Emission)?;
+            let to_world = props
+                .transform("to_world")?
+                .map_or(DMat4::IDENTITY, |(m, _)| m);
+            let cutoff_span = props.find("cutoff_angle").map(|p| p.value_span.clone());
+            let cutoff_angle = props.positive_float("cutoff_angle", 20.0, false)?;
+            if cutoff_angle > 180.0 {
+                return Err(Diagnostic::at(
+                    cutoff_span.as_ref().unwrap_or(&span),
+                    format!(
+                        "cutoff_angle of emitter \"spot\" must be at most 180 degrees, found {cutoff_angle}"
+                    ),
+                ));
+            }
+            let beam_span = props.find("beam_width").map(|p| p.value_span.clone());
+            let beam_width = props.positive_float("beam_width", cutoff_angle * 0.75, true)?;
+            if beam_width > cutoff_angle {
+                return Err(Diagnostic::at(
+                    beam_span.as_ref().unwrap_or(&span),
+                    format!(
+                        "beam_width ({beam_width}) of emitter \"spot\" exceeds its cutoff_angle ({cutoff_angle})"
+                    ),
+                )
+                .with_hint("the beam is the fully lit core of the cone: beam_width ≤ cutoff_angle (Mitsuba asserts this)"));
+            }
+            props.finish(&["intensity", "cutoff_angle", "beam_width", "to_world"])?;
+            if DMat3::from_mat4(to_world).determinant() == 0.0 {
+                return Err(Diagnostic::at(
+                    &span,
+                    "the to_world of emitter \"spot\" is singular",
+                ));
+            }
+            Emitter::Spot {
+                to_world,
+                intensity,
+                cutoff_angle,
+                beam_width,
+                span,
+            }
+        }
+        "directional" => {
+            let direction = if props.has("direction") {
+                if let Some(p) = props.find("to_world") {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        "emitter \"directional\": give either direction or to_world, not both",
+                    ));
+                }
+                let vspan = props
+                    .find("direction")
+                    .map(|p| p.value_span.clone())
+                    .unwrap();
+                let d = props.vector("direction")?.unwrap();
+                d.try_normalize().ok_or_else(|| {
+                    Diagnostic::at(&vspan, "the direction of emitter \"directional\" is zero")
+                })?
+            } else {
+                let m = props
+                    .transform("to_world")?
+                    .map_or(DMat4::IDENTITY, |(m, _)| m);
+                m.transform_vector3(DVec3::Z)
+                    .try_normalize()
+                    .ok_or_else(|| {
+                        Diagnostic::at(
+                            &span,
+                            "the to_world of emitter \"directional\" maps +z to zero",
+                        )
+                    })?
+            };
+            let irradiance = props.spectrum("irradiance", 1.0, SpecUse::Emission)?;
+            props.finish(&["irradiance", "direction", "to_world"])?;
+            Emitter::Directional {
+                direction,
+                irradiance,
+                span,
+            }
+        }
+        "envmap" => {
+            let Some((name, p)) = props.string("filename")? else {
+                return Err(Diagnostic::at(&span, "emitter \"envmap\" needs a filename")
+                    .with_hint("add <string name=\"filename\" value=\"sky.exr\"/>"));
+            };
+            let filename = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
+                Diagnostic::at(
+                    &p.value_span,
+                    format!("environment map \"{name}\" not found"),
+                )
+                .with_hint(format!(
+                    "looked in {}, the scene's folder and the <path> folders",
+                    display_dir(&p.base_dir)
+                ))
+            })?;
+            let scale = match props.float("scale")? {
+                None => 1.0,
+                Some((v, _)) if v >= 0.0 => v,
+                Some((v, p)) => {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("scale of emitter \"envmap\" must be ≥ 0, found {v}"),
+                    ));
+                }
+            };
+            let to_world = props
+                .transform("to_world")?
+                .map_or(DMat4::IDENTITY, |(m, _)| m);
+            // Mitsuba's default; spektral's sampling has no compensation term to turn on.
+            props.boolean("mis_compensation", false)?;
+            props.finish(&["filename", "scale", "to_world", "mis_compensation"])?;
+            if DMat3::from_mat4(to_world).determinant() == 0.0 {
+                return Err(Diagnostic::at(
+                    &span,
+                    "the to_world of emitter \"envmap\" is singular",
+                ));
+            }
+            Emitter::Envmap {
+                filename,
+                scale,
+                to_world,
+                span,
+            }
         }
         _ => unreachable!(),
     };

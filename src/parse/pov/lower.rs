@@ -28,6 +28,56 @@ pub const SAMPLE_COUNT: u32 = 4;
 pub const NEAR_CLIP: f64 = 1e-3;
 pub const FAR_CLIP: f64 = 1e5;
 
+/// POV-Ray 3.7's spotlight profile at angle `theta` (degrees) off the axis:
+/// cos^tightness θ, times a cubic smoothstep in cos θ from 0 at `falloff` to 1 at `radius`.
+pub fn pov_spot_profile(radius: f64, falloff: f64, tightness: f64, theta: f64) -> f64 {
+    let falloff = falloff.max(radius);
+    let c = theta.to_radians().cos();
+    let (lo, hi) = (falloff.to_radians().cos(), radius.to_radians().cos());
+    if c < lo || c <= 0.0 {
+        return 0.0;
+    }
+    let mut a = if tightness > 0.0 {
+        c.powf(tightness)
+    } else {
+        1.0
+    };
+    if c < hi {
+        let t = (c - lo) / (hi - lo);
+        a *= t * t * (3.0 - 2.0 * t);
+    }
+    a
+}
+
+/// Mitsuba `spot` cone (beam_width, cutoff_angle) for a POV spotlight: the cutoff is the
+/// falloff (or, for a tight light, where cos^tightness θ drops below 10⁻³ if that comes
+/// first), and the beam is placed so that the linear ramp halves at the angle where POV-Ray's
+/// profile halves: beam = 2·θ½ − cutoff, clamped to [0, cutoff].
+pub fn spot_cone(radius: f64, falloff: f64, tightness: f64) -> (f64, f64) {
+    let falloff = falloff.max(radius);
+    let mut cutoff = falloff;
+    if tightness > 0.0 {
+        cutoff = cutoff.min(1e-3f64.powf(1.0 / tightness).acos().to_degrees());
+    }
+    if cutoff <= 0.0 {
+        return (0.0, 1e-6);
+    }
+    if falloff == radius && tightness == 0.0 {
+        return (cutoff, cutoff);
+    }
+    let (mut lo, mut hi) = (0.0, cutoff);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if pov_spot_profile(radius, falloff, tightness, mid) > 0.5 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let half = 0.5 * (lo + hi);
+    ((2.0 * half - cutoff).clamp(0.0, cutoff), cutoff)
+}
+
 /// F = diag(1, 1, −1): POV's left-handed coordinates ↔ the IR's right-handed ones.
 fn flip() -> DMat4 {
     DMat4::from_diagonal(DVec4::new(1.0, 1.0, -1.0, 1.0))
@@ -118,8 +168,8 @@ struct CamVal {
 #[derive(Clone, Debug)]
 enum LightKind {
     Point,
-    Spot(Span),
-    Parallel(Span),
+    Spot,
+    Parallel,
 }
 
 #[derive(Clone, Debug)]
@@ -129,6 +179,12 @@ struct LightVal {
     kind: LightKind,
     fade_distance: Option<f64>,
     fade_power: Option<f64>,
+    /// Where a spotlight or parallel light points (POV's default: the origin).
+    point_at: DVec3,
+    /// Spotlight cone (degrees) and exponent; POV-Ray 3.7's defaults are 30, 45, 0.
+    radius: Option<f64>,
+    falloff: Option<f64>,
+    tightness: Option<f64>,
 }
 
 #[derive(Clone, Debug)]
@@ -1453,6 +1509,10 @@ impl<'o> Lowerer<'o> {
                         kind: LightKind::Point,
                         fade_distance: None,
                         fade_power: None,
+                        point_at: DVec3::ZERO,
+                        radius: None,
+                        falloff: None,
+                        tightness: None,
                     }),
                     span,
                 )
@@ -1781,8 +1841,8 @@ impl<'o> Lowerer<'o> {
                     let mut l = l.clone();
                     match (p.name.as_str(), v) {
                         ("color", PropValue::Expr(e)) => l.colour = self.colour3(ctx, e)?,
-                        ("spotlight", _) => l.kind = LightKind::Spot(span),
-                        ("parallel", _) => l.kind = LightKind::Parallel(span),
+                        ("spotlight", _) => l.kind = LightKind::Spot,
+                        ("parallel", _) => l.kind = LightKind::Parallel,
                         ("fade_distance", PropValue::Expr(e)) => {
                             let v = self.float(ctx, e)?;
                             if v <= 0.0 {
@@ -1796,6 +1856,34 @@ impl<'o> Lowerer<'o> {
                         }
                         ("fade_power", PropValue::Expr(e)) => {
                             l.fade_power = Some(self.float(ctx, e)?)
+                        }
+                        ("point_at", PropValue::Expr(e)) => l.point_at = self.vec3(ctx, e)?,
+                        ("radius" | "falloff" | "tightness", PropValue::Expr(e)) => {
+                            let v = self.float(ctx, e)?;
+                            let ok = match p.name.as_str() {
+                                "tightness" => v >= 0.0,
+                                _ => (0.0..=90.0).contains(&v),
+                            };
+                            if !ok {
+                                return Err(self.err(
+                                    ctx,
+                                    e.pos,
+                                    format!(
+                                        "{} {v} is out of range ({})",
+                                        p.name,
+                                        if p.name == "tightness" {
+                                            "≥ 0"
+                                        } else {
+                                            "0 to 90 degrees"
+                                        }
+                                    ),
+                                ));
+                            }
+                            match p.name.as_str() {
+                                "radius" => l.radius = Some(v),
+                                "falloff" => l.falloff = Some(v),
+                                _ => l.tightness = Some(v),
+                            }
                         }
                         ("shadowless", _) => {
                             self.warn(
@@ -2011,29 +2099,31 @@ impl<'o> Lowerer<'o> {
             }
             ObjKind::Light(l) => {
                 let span = obj.span.clone();
-                match &l.kind {
-                    LightKind::Point => {}
-                    LightKind::Spot(s) | LightKind::Parallel(s) => {
-                        let what = if matches!(l.kind, LightKind::Spot(_)) {
-                            "spotlight"
-                        } else {
-                            "parallel"
-                        };
-                        let d = Diagnostic::at(
-                            s,
-                            format!("`{what}` light sources are not yet supported"),
-                        )
-                        .with_hint(
-                            "spektral lowers point light_sources only; see grammar/pov.ebnf",
-                        );
-                        if self.opts.skip_unsupported {
-                            self.warnings.push(d);
-                            return Ok(());
-                        }
-                        return Err(d);
-                    }
-                }
                 let p = fv(tf.transform_point3(l.position));
+                let at = fv(tf.transform_point3(l.point_at));
+                if let LightKind::Parallel = l.kind {
+                    let Some(direction) = (at - p).try_normalize() else {
+                        return Err(Diagnostic::at(
+                            &span,
+                            "a parallel light's point_at equals its location: no direction",
+                        ));
+                    };
+                    if l.fade_distance.is_some() || l.fade_power.is_some() {
+                        self.warn(
+                            &span,
+                            "fade_distance/fade_power of a parallel light are ignored (a directional light has no distance)",
+                        );
+                    }
+                    // E = π·colour: what a point light of the same colour gives at the
+                    // look_at distance (see the point light below), so a surface facing the
+                    // light is as bright as in POV-Ray.
+                    out.emitters.push(ir::Emitter::Directional {
+                        direction,
+                        irradiance: ir::SpectrumDesc::Rgb(l.colour.map(|c| c * PI)),
+                        span,
+                    });
+                    return Ok(());
+                }
                 let dist = (p - out.target).length();
                 let dist = if dist > 0.0 { dist } else { 1.0 };
                 let mut scale = PI * dist * dist;
@@ -2046,9 +2136,47 @@ impl<'o> Lowerer<'o> {
                         "fade_power without fade_distance has no effect (as in POV-Ray)",
                     );
                 }
+                let intensity = ir::SpectrumDesc::Rgb(l.colour.map(|c| c * scale));
+                if let LightKind::Spot = l.kind {
+                    let to_world =
+                        crate::parse::mitsuba::lower::look_at(p, at, None).ok_or_else(|| {
+                            Diagnostic::at(
+                                &span,
+                                "a spotlight's point_at equals its location: no direction",
+                            )
+                        })?;
+                    let (radius, falloff, tightness) = (
+                        l.radius.unwrap_or(30.0),
+                        l.falloff.unwrap_or(45.0),
+                        l.tightness.unwrap_or(0.0),
+                    );
+                    if falloff < radius {
+                        self.warn(
+                            &span,
+                            "falloff is smaller than radius: the cone ends at the radius",
+                        );
+                    }
+                    let (beam_width, cutoff_angle) = spot_cone(radius, falloff, tightness);
+                    if tightness > 0.0 {
+                        self.warn(
+                            &span,
+                            format!(
+                                "tightness {tightness} is approximated: cone {beam_width:.2}°–{cutoff_angle:.2}° with the half-intensity angle of POV-Ray's profile"
+                            ),
+                        );
+                    }
+                    out.emitters.push(ir::Emitter::Spot {
+                        to_world,
+                        intensity,
+                        cutoff_angle,
+                        beam_width,
+                        span,
+                    });
+                    return Ok(());
+                }
                 out.emitters.push(ir::Emitter::Point {
                     position: p,
-                    intensity: ir::SpectrumDesc::Rgb(l.colour.map(|c| c * scale)),
+                    intensity,
                     span,
                 });
                 return Ok(());

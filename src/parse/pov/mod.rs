@@ -30,8 +30,11 @@
 //!   there is no look_at). A diffuse surface at distance d then has POV-Ray's brightness
 //!   (POV: pigment·diffuse·c·cosθ; physical: (ρ/π)·I·cosθ/d² with ρ = pigment·diffuse);
 //!   nearer surfaces come out brighter, farther ones dimmer. With `fade_distance` fd and
-//!   `fade_power` p, POV's factor 2/(1 + (d/fd)^p) at the same d multiplies I. `spotlight`
-//!   and `parallel` are parsed and rejected when lowered ("not yet supported").
+//!   `fade_power` p, POV's factor 2/(1 + (d/fd)^p) at the same d multiplies I. A
+//!   `spotlight` becomes a `spot` of the same I aimed at point_at, cutoff_angle = falloff
+//!   and beam_width = 2·θ½ − cutoff with θ½ the angle where POV's profile (cos^tightness θ
+//!   times a smoothstep in cos θ from falloff to radius) halves ([`lower::spot_cone`]); a
+//!   `parallel` light becomes a `directional` along point_at − location with irradiance π·c.
 //! - **Materials.** Every BSDF but a dielectric (which already refracts from both sides) is
 //!   wrapped in `TwoSided` (POV surfaces are two-sided).
 //!   pigment colour c (filter f, transmit t), finish diffuse k (default 0.6):

@@ -1,5 +1,20 @@
-//! Runtime emitters and their sampling. Emitters are chosen uniformly (as Mitsuba does);
-//! an area emitter draws a point uniformly over its shape's whole area.
+//! Runtime emitters and their sampling. Emitters are chosen uniformly (as Mitsuba does).
+//!
+//! - `area`: attached to a shape, emits on the side its normal faces; a point is drawn
+//!   uniformly over the shape's whole area.
+//! - `point`: a delta position; intensity / r².
+//! - `spot` ([`spot`]): a point that shines into a cone, Mitsuba's linear-in-angle falloff
+//!   from `beam_width` to `cutoff_angle`.
+//! - `constant`: uniform radiance from infinity, sampled uniformly over the sphere.
+//! - `directional` ([`directional`]): a delta direction from infinity; irradiance.
+//! - `envmap` ([`envmap`]): a latitude–longitude radiance map at infinity, importance
+//!   sampled, combined with BSDF sampling by MIS.
+//!
+//! Delta emitters (point, spot, directional) are reached only by next-event estimation.
+
+pub mod directional;
+pub mod envmap;
+pub mod spot;
 
 use crate::geometry::{Primitive, SurfaceHit};
 use crate::sample::square_to_uniform_sphere;
@@ -24,6 +39,9 @@ pub enum Emitter {
         radiance: Spectrum,
         radius: f32,
     },
+    Spot(spot::Spot),
+    Directional(directional::Directional),
+    Envmap(Box<envmap::EnvMap>),
 }
 
 /// A direction toward an emitter, with what arrives along it.
@@ -41,8 +59,9 @@ pub struct EmitterSample {
 }
 
 impl Emitter {
+    /// An environment (non-delta emitter at infinity): escaped rays see it.
     pub fn is_infinite(&self) -> bool {
-        matches!(self, Emitter::Constant { .. })
+        matches!(self, Emitter::Constant { .. } | Emitter::Envmap(_))
     }
 
     /// Samples a direction from `p`; `select_pdf` is the probability this emitter was chosen.
@@ -126,6 +145,44 @@ impl Emitter {
                     infinite: true,
                 })
             }
+            Emitter::Spot(s) => {
+                let (dir, _, arriving) = s.arriving(p, wl)?;
+                Some(EmitterSample {
+                    target: s.position,
+                    dir,
+                    pdf: select_pdf,
+                    delta: true,
+                    weight: arriving / select_pdf,
+                    infinite: false,
+                })
+            }
+            Emitter::Directional(d) => {
+                let dir = -d.direction;
+                Some(EmitterSample {
+                    target: p + dir * (2.0 * d.radius.max(p.length())),
+                    dir,
+                    pdf: select_pdf,
+                    delta: true,
+                    weight: d.irradiance(wl) / select_pdf,
+                    infinite: true,
+                })
+            }
+            Emitter::Envmap(m) => {
+                let (dir, pdf) = m.sample(u)?;
+                let pdf = pdf * select_pdf;
+                let le = m.eval(dir, wl);
+                if le.is_black() {
+                    return None;
+                }
+                Some(EmitterSample {
+                    target: p + dir * (2.0 * m.radius.max(p.length())),
+                    dir,
+                    pdf,
+                    delta: false,
+                    weight: le / pdf,
+                    infinite: true,
+                })
+            }
         }
     }
 
@@ -154,12 +211,19 @@ impl Emitter {
         }
     }
 
-    /// Radiance arriving along an escaped ray, and the density of sampling that direction.
-    pub fn eval_infinite(&self, wl: &Wavelengths, select_pdf: f32) -> (SampledSpectrum, f32) {
+    /// Radiance arriving along an escaped ray of direction `dir` (unit), and the density
+    /// with which `sample` would have chosen that direction.
+    pub fn eval_infinite(
+        &self,
+        dir: Vec3,
+        wl: &Wavelengths,
+        select_pdf: f32,
+    ) -> (SampledSpectrum, f32) {
         match self {
             Emitter::Constant { radiance, .. } => {
                 (radiance.eval(wl), select_pdf / (4.0 * std::f32::consts::PI))
             }
+            Emitter::Envmap(m) => (m.eval(dir, wl), m.pdf(dir) * select_pdf),
             _ => (SampledSpectrum::ZERO, 0.0),
         }
     }

@@ -1,0 +1,333 @@
+//! Mitsuba's `envmap`: radiance from infinity, read from a latitude–longitude image.
+//!
+//! Conventions (Mitsuba 3's): in the emitter's frame a direction is
+//! d = (sin φ sin θ, cos θ, −cos φ sin θ) with φ = 2π·u and θ = π·v; +y is up (the image's
+//! top row), the image centre (u = ½) looks along +z, u = ¼ along +x. `to_world` turns that
+//! frame. Texel (i, j) is a vertex of a bilinear grid at u = (i + ½)/W, v = j/(H − 1): the
+//! first and last rows sit on the poles, and column W wraps to column 0.
+//!
+//! Spectra as in Mitsuba's spectral variants: each texel's linear RGB becomes Jakob–Hanika
+//! coefficients of rgb/(2·max rgb) and the factor 2·max rgb; a lookup interpolates the four
+//! sigmoid values and, separately, the four factors bilinearly, and multiplies both with
+//! D65(λ)/98.997 and `scale`.
+//!
+//! Sampling: a piecewise-constant 2D distribution over the W × (H − 1) grid cells, each cell
+//! weighted by the largest luminance of its four corners times its solid angle (this is
+//! the sin θ factor, integrated exactly); inside a cell, φ and cos θ are uniform. The
+//! density is positive wherever the radiance is, so MIS with BSDF sampling stays unbiased
+//! (it need not be Mitsuba's density, only its radiance).
+
+use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths, jakob_hanika};
+use glam::{Mat3, Vec2, Vec3};
+use std::f32::consts::PI;
+use std::path::Path;
+
+#[derive(Clone, Copy, Debug)]
+struct Texel {
+    coeffs: [f32; 3],
+    factor: f32,
+}
+
+#[derive(Clone, Debug)]
+pub struct EnvMap {
+    width: usize,
+    height: usize,
+    texels: Vec<Texel>,
+    scale: f32,
+    to_world: Mat3,
+    to_local: Mat3,
+    /// Cumulative row weights (H − 1 rows of cells), and per row the cumulative cell weights.
+    row_cdf: Vec<f32>,
+    cell_cdf: Vec<f32>,
+    /// Each cell's weight divided by the total (its probability).
+    cell_prob: Vec<f32>,
+    /// cos θ of each grid row.
+    cos_theta: Vec<f32>,
+    /// Bounds the scene, for the point a shadow ray aims at.
+    pub radius: f32,
+}
+
+/// Linear RGB of an image file: OpenEXR (R, G, B channels), Radiance .hdr, or PNG/JPEG
+/// (sRGB-encoded 8-bit values are decoded to linear, as Mitsuba does).
+pub fn load_rgb(path: &Path) -> Result<(usize, usize, Vec<[f32; 3]>), String> {
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    if ext == "exr" {
+        let img = crate::film::io::read_exr(path)?;
+        let [r, g, b] = img
+            .rgb()
+            .map_err(|e| format!("'{}': {e}", path.display()))?;
+        let rgb = (0..r.len()).map(|i| [r[i], g[i], b[i]]).collect();
+        return Ok((img.width as usize, img.height as usize, rgb));
+    }
+    let img = image::open(path).map_err(|e| format!("cannot read '{}': {e}", path.display()))?;
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    let linear = ext == "hdr";
+    let rgb = if linear {
+        img.into_rgb32f()
+            .pixels()
+            .map(|p| [p.0[0], p.0[1], p.0[2]])
+            .collect()
+    } else {
+        img.into_rgb8()
+            .pixels()
+            .map(|p| {
+                p.0.map(|c| crate::spectral::color::srgb_decode(c as f32 / 255.0))
+            })
+            .collect()
+    };
+    Ok((w, h, rgb))
+}
+
+impl EnvMap {
+    /// `rgb` holds `width × height` linear RGB values, row 0 at the top (θ = 0). Negative
+    /// components count as 0. `width` ≥ 2 and `height` ≥ 3 (Mitsuba's minimum).
+    pub fn new(
+        width: usize,
+        height: usize,
+        rgb: &[[f32; 3]],
+        scale: f32,
+        to_world: Mat3,
+    ) -> Result<EnvMap, String> {
+        if width < 2 || height < 3 {
+            return Err(format!(
+                "an environment map must be at least 2×3 pixels, found {width}×{height}"
+            ));
+        }
+        if rgb.len() != width * height {
+            return Err("internal: envmap size".into());
+        }
+        if let Some(i) = rgb.iter().position(|c| c.iter().any(|v| !v.is_finite())) {
+            return Err(format!(
+                "pixel ({}, {}) of the environment map is not finite",
+                i % width,
+                i / width
+            ));
+        }
+        let det = to_world.determinant();
+        if !(det.abs() > 1e-12) || !det.is_finite() {
+            return Err("the envmap's to_world is singular".into());
+        }
+        let texels: Vec<Texel> = rgb
+            .iter()
+            .map(|c| {
+                let c = c.map(|v| v.max(0.0) as f64);
+                let m = c[0].max(c[1]).max(c[2]);
+                if m > 0.0 {
+                    let f = 2.0 * m;
+                    Texel {
+                        coeffs: jakob_hanika::coefficients(c.map(|v| v / f)),
+                        factor: f as f32,
+                    }
+                } else {
+                    Texel {
+                        coeffs: [0.0, 0.0, f32::NEG_INFINITY],
+                        factor: 0.0,
+                    }
+                }
+            })
+            .collect();
+        let lum: Vec<f32> = rgb
+            .iter()
+            .map(|c| 0.2126 * c[0].max(0.0) + 0.7152 * c[1].max(0.0) + 0.0722 * c[2].max(0.0))
+            .collect();
+        let cos_theta: Vec<f32> = (0..height)
+            .map(|j| (PI * j as f32 / (height - 1) as f32).cos())
+            .collect();
+        let rows = height - 1;
+        let dphi = 2.0 * PI / width as f32;
+        let mut weights = vec![0f64; width * rows];
+        for j in 0..rows {
+            let omega = dphi * (cos_theta[j] - cos_theta[j + 1]).max(0.0);
+            for i in 0..width {
+                let i1 = (i + 1) % width;
+                let l = lum[j * width + i]
+                    .max(lum[j * width + i1])
+                    .max(lum[(j + 1) * width + i])
+                    .max(lum[(j + 1) * width + i1]);
+                weights[j * width + i] = (l * omega) as f64;
+            }
+        }
+        let total: f64 = weights.iter().sum();
+        let mut row_cdf = Vec::with_capacity(rows);
+        let mut cell_cdf = Vec::with_capacity(width * rows);
+        let mut acc_rows = 0f64;
+        for j in 0..rows {
+            let mut acc = 0f64;
+            for i in 0..width {
+                acc += weights[j * width + i];
+                cell_cdf.push(acc as f32);
+            }
+            acc_rows += acc;
+            row_cdf.push(acc_rows as f32);
+        }
+        let cell_prob = weights
+            .iter()
+            .map(|&w| if total > 0.0 { (w / total) as f32 } else { 0.0 })
+            .collect();
+        Ok(EnvMap {
+            width,
+            height,
+            texels,
+            scale,
+            to_world,
+            to_local: to_world.inverse(),
+            row_cdf,
+            cell_cdf,
+            cell_prob,
+            cos_theta,
+            radius: 1.0,
+        })
+    }
+
+    /// Grid coordinates (x in [0, W), y in [0, H − 1]) of a world direction.
+    fn grid(&self, dir_world: Vec3) -> (f32, f32) {
+        let d = (self.to_local * dir_world).normalize_or_zero();
+        let u = d.x.atan2(-d.z) / (2.0 * PI) - 0.5 / self.width as f32;
+        let u = u - u.floor();
+        let v = d.y.clamp(-1.0, 1.0).acos() / PI;
+        (u * self.width as f32, v * (self.height - 1) as f32)
+    }
+
+    /// Radiance arriving from (travelling against) the world direction `dir`.
+    pub fn eval(&self, dir: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        let (x, y) = self.grid(dir);
+        let px = (x as usize).min(self.width - 1);
+        let py = (y as usize).min(self.height - 2);
+        let (wx, wy) = (x - px as f32, y - py as f32);
+        let px1 = (px + 1) % self.width;
+        let w = self.width;
+        let corners = [
+            (self.texels[py * w + px], (1.0 - wx) * (1.0 - wy)),
+            (self.texels[py * w + px1], wx * (1.0 - wy)),
+            (self.texels[(py + 1) * w + px], (1.0 - wx) * wy),
+            (self.texels[(py + 1) * w + px1], wx * wy),
+        ];
+        let factor: f32 = corners.iter().map(|(t, k)| t.factor * k).sum();
+        if !(factor > 0.0) {
+            return SampledSpectrum::ZERO;
+        }
+        let d65 = Spectrum::d65(factor * self.scale).eval(wl);
+        let sig = SampledSpectrum(wl.lambda.map(|l| {
+            corners
+                .iter()
+                .map(|(t, k)| k * jakob_hanika::sigmoid_eval(t.coeffs, l))
+                .sum()
+        }));
+        d65 * sig
+    }
+
+    /// Solid-angle density of `sample` producing the world direction `dir`.
+    pub fn pdf(&self, dir: Vec3) -> f32 {
+        let (x, y) = self.grid(dir);
+        let i = (x as usize).min(self.width - 1);
+        let j = (y as usize).min(self.height - 2);
+        let omega =
+            2.0 * PI / self.width as f32 * (self.cos_theta[j] - self.cos_theta[j + 1]).max(0.0);
+        let p = self.cell_prob[j * self.width + i];
+        if p > 0.0 && omega > 0.0 {
+            p / omega
+        } else {
+            0.0
+        }
+    }
+
+    /// A world direction toward the map and its solid-angle density.
+    pub fn sample(&self, u: Vec2) -> Option<(Vec3, f32)> {
+        let total = *self.row_cdf.last()?;
+        if !(total > 0.0) {
+            return None;
+        }
+        let (j, vy) = pick(&self.row_cdf, u.y * total);
+        let row = &self.cell_cdf[j * self.width..(j + 1) * self.width];
+        let (i, vx) = pick(row, u.x * row[self.width - 1]);
+        let (c0, c1) = (self.cos_theta[j], self.cos_theta[j + 1]);
+        let cos_t = (c0 - vy * (c0 - c1)).clamp(-1.0, 1.0);
+        let sin_t = (1.0 - cos_t * cos_t).max(0.0).sqrt();
+        let u_grid = (i as f32 + vx) / self.width as f32;
+        let phi = 2.0 * PI * (u_grid + 0.5 / self.width as f32);
+        let local = Vec3::new(phi.sin() * sin_t, cos_t, -phi.cos() * sin_t);
+        let dir = (self.to_world * local).normalize_or_zero();
+        let omega = 2.0 * PI / self.width as f32 * (c0 - c1);
+        let pdf = self.cell_prob[j * self.width + i] / omega;
+        if !(pdf > 0.0 && pdf.is_finite()) || dir == Vec3::ZERO {
+            return None;
+        }
+        Some((dir, pdf))
+    }
+}
+
+/// Index of the interval of the cumulative `cdf` that holds `x`, and where in it (0..1).
+fn pick(cdf: &[f32], x: f32) -> (usize, f32) {
+    let i = cdf.partition_point(|&c| c <= x).min(cdf.len() - 1);
+    let lo = if i == 0 { 0.0 } else { cdf[i - 1] };
+    let span = cdf[i] - lo;
+    let t = if span > 0.0 {
+        ((x - lo) / span).clamp(0.0, 0.999_999_94)
+    } else {
+        0.5
+    };
+    (i, t)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn gradient_map() -> EnvMap {
+        let (w, h) = (8, 5);
+        let rgb: Vec<[f32; 3]> = (0..w * h)
+            .map(|k| {
+                let (i, j) = (k % w, k / w);
+                [0.1 + i as f32, 0.5 + j as f32 * 0.3, 0.2]
+            })
+            .collect();
+        EnvMap::new(w, h, &rgb, 1.0, Mat3::IDENTITY).unwrap()
+    }
+
+    #[test]
+    fn sample_and_pdf_agree_and_integrate_to_one() {
+        let m = gradient_map();
+        let n = 64;
+        for a in 0..n {
+            for b in 0..n {
+                let u = Vec2::new((a as f32 + 0.5) / n as f32, (b as f32 + 0.5) / n as f32);
+                let (d, pdf) = m.sample(u).unwrap();
+                let p2 = m.pdf(d);
+                assert!((pdf - p2).abs() <= 2e-3 * pdf, "{pdf} vs {p2} at {u:?}");
+            }
+        }
+        // ∫ pdf dω = 1 by a uniform-sphere estimate.
+        let mut s = 0.0f64;
+        let k = 400;
+        for a in 0..k {
+            for b in 0..k {
+                let u = Vec2::new((a as f32 + 0.5) / k as f32, (b as f32 + 0.5) / k as f32);
+                let d = crate::sample::square_to_uniform_sphere(u);
+                s += m.pdf(d) as f64 * 4.0 * std::f64::consts::PI;
+            }
+        }
+        let s = s / (k * k) as f64;
+        assert!((s - 1.0).abs() < 5e-3, "∫pdf = {s}");
+    }
+
+    #[test]
+    fn orientation_matches_mitsuba() {
+        // A texel centre at u = (i + ½)/W, v = j/(H−1) is returned exactly there.
+        let (w, h) = (4, 3);
+        let mut rgb = vec![[0.0f32; 3]; w * h];
+        rgb[w + 1] = [1.0, 1.0, 1.0]; // u = 3/8, v = ½: φ = 135°, on the equator
+        let m = EnvMap::new(w, h, &rgb, 1.0, Mat3::IDENTITY).unwrap();
+        let phi = 2.0 * PI * 0.375;
+        let d = Vec3::new(phi.sin(), 0.0, -phi.cos());
+        let wl = Wavelengths::sample_visible(0.3);
+        let at = m.eval(d, &wl);
+        let expect = Spectrum::srgb_emitter([1.0, 1.0, 1.0]).eval(&wl);
+        for k in 0..4 {
+            assert!((at.0[k] - expect.0[k]).abs() < 1e-4 * expect.0[k]);
+        }
+        assert!(m.eval(-d, &wl).is_black());
+    }
+}

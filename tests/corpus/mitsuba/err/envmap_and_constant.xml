@@ -1,0 +1,6 @@
+<scene version="3.0.0">
+    <emitter type="constant"/>
+    <emitter type="envmap">
+        <string name="filename" value="../../../../scenes/golden/textures/sky-test.exr"/>
+    </emitter>
+</scene>
