@@ -146,7 +146,13 @@ fn silhouettes_match_povray() {
     let (w, h) = (128u32, 96u32);
     let dir = tmp_dir("silhouettes");
     let mut failures = Vec::new();
-    for name in ["pov-silhouettes", "pov-transforms", "pov-meshes"] {
+    for name in [
+        "pov-silhouettes",
+        "pov-transforms",
+        "pov-meshes",
+        "pov-spotlight",
+        "pov-parallel",
+    ] {
         let pov = PathBuf::from(format!("scenes/{name}.pov"));
         // Every pixel that differs from a neighbour is supersampled on a fixed 5×5 grid
         // (threshold 0, no jitter): like spektral's box-filtered render, a pixel's value is
@@ -203,7 +209,7 @@ fn pov_to_mitsuba_translation_matches() {
     let (k_mi, spp_mi) = (16u32, 16u32);
     let (k_ours, spp_ours) = (32u32, 16u32 * 32);
     let mut failures = Vec::new();
-    for name in ["pov-spheres", "pov-glass"] {
+    for name in ["pov-spheres", "pov-glass", "pov-spotlight", "pov-parallel"] {
         let pov = PathBuf::from(format!("scenes/{name}.pov"));
         let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
         let dir = tmp_dir(&format!("mitsuba-{name}"));
