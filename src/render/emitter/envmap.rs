@@ -314,6 +314,33 @@ mod tests {
     }
 
     #[test]
+    fn hdr_and_png_files_load_as_linear_rgb() {
+        let dir = std::env::temp_dir().join(format!("spektral-envmap-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let px = [[0.25f32, 1.5, 6.0], [0.0, 0.5, 1.0], [2.0, 2.0, 2.0]];
+        let hdr = dir.join("t.hdr");
+        let img = image::Rgb32FImage::from_fn(3, 1, |x, _| image::Rgb(px[x as usize]));
+        image::DynamicImage::ImageRgb32F(img).save(&hdr).unwrap();
+        let (w, h, rgb) = load_rgb(&hdr).unwrap();
+        assert_eq!((w, h), (3, 1));
+        for (a, b) in rgb.iter().zip(&px) {
+            for k in 0..3 {
+                assert!(
+                    (a[k] - b[k]).abs() <= 0.01 * b[k].max(0.1),
+                    "{a:?} vs {b:?}"
+                );
+            }
+        }
+        // 8-bit files are sRGB-encoded: 188/255 decodes to about 0.5.
+        let png = dir.join("t.png");
+        image::RgbImage::from_pixel(2, 1, image::Rgb([188, 0, 255]))
+            .save(&png)
+            .unwrap();
+        let (_, _, rgb) = load_rgb(&png).unwrap();
+        assert!((rgb[0][0] - 0.5029).abs() < 1e-3 && rgb[0][1] == 0.0 && rgb[0][2] == 1.0);
+    }
+
+    #[test]
     fn orientation_matches_mitsuba() {
         // A texel centre at u = (i + ½)/W, v = j/(H−1) is returned exactly there.
         let (w, h) = (4, 3);
