@@ -81,6 +81,7 @@ _SERIALIZED_MESHES = [
     "scenes/golden/meshes/shapes.serialized",
     "scenes/golden/meshes/shapes-v3.serialized",
 ]
+_SKY = ["scenes/golden/textures/sky-test.exr"]
 GOLDEN = {
     "diffuse-rgb-spheres": dict(spp=64, k=32),
     "diffuse-spectrum": dict(spp=64, k=32),
@@ -117,6 +118,10 @@ GOLDEN = {
     "thinlens": dict(spp=64, k=32),
     "sampler-stratified": dict(spp=64, k=32),
     "sampler-multijitter": dict(spp=64, k=32),
+    "spot-light": dict(spp=64, k=32),
+    "directional-light": dict(spp=64, k=32),
+    "envmap": dict(spp=64, k=32, deps=_SKY),
+    "envmap-rotated": dict(spp=64, k=32, deps=_SKY),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

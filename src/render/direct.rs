@@ -37,7 +37,7 @@ pub fn li(
         let mut alpha = 0.0;
         if !settings.hide_emitters {
             for e in world.emitters.iter().filter(|e| e.is_infinite()) {
-                result += e.eval_infinite(&*wl, select_pdf).0;
+                result += e.eval_infinite(ray.d, &*wl, select_pdf).0;
                 alpha = 1.0;
             }
         }
@@ -121,7 +121,7 @@ pub fn li(
             }
             None => {
                 for e in world.emitters.iter().filter(|e| e.is_infinite()) {
-                    let (le, pdf) = e.eval_infinite(&*wl, select_pdf);
+                    let (le, pdf) = e.eval_infinite(next.d, &*wl, select_pdf);
                     let pdf_e = if bs.delta { 0.0 } else { pdf };
                     let w = power_heuristic(bs.pdf * frac_bsdf, pdf_e * frac_emitter);
                     result += bs.weight * le * (w * scale);
