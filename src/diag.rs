@@ -5,6 +5,47 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+/// The line starts of one text, so that locating every element of a large file does not
+/// rescan it from the start each time (that was quadratic: found by fuzzing). It belongs to
+/// the text's owner: a cache keyed by the text's address once handed out the lines of a
+/// freed file to the next file allocated at the same place (found when two corpus files of
+/// the same length were read one after the other).
+#[derive(Clone, Debug)]
+pub struct LineIndex {
+    starts: Vec<usize>,
+}
+
+impl LineIndex {
+    pub fn new(text: &str) -> Self {
+        let mut starts = vec![0];
+        starts.extend(
+            text.bytes()
+                .enumerate()
+                .filter(|&(_, b)| b == b'\n')
+                .map(|(i, _)| i + 1),
+        );
+        LineIndex { starts }
+    }
+
+    /// The span of byte `offset` in `text` (the text this index was made from).
+    pub fn span(&self, file: &Arc<PathBuf>, text: &str, offset: usize) -> Span {
+        let mut offset = offset.min(text.len());
+        // A byte offset inside a multi-byte character (found by fuzzing: a BOM) points at
+        // that character.
+        while !text.is_char_boundary(offset) {
+            offset -= 1;
+        }
+        let i = self.starts.partition_point(|&s| s <= offset).max(1) - 1;
+        let line_start = self.starts[i].min(offset);
+        let col = text[line_start..offset].chars().count() as u32 + 1;
+        Span {
+            file: file.clone(),
+            line: i as u32 + 1,
+            col,
+        }
+    }
+}
+
 /// A position in a source file (1-based line and column, columns count characters).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Span {
@@ -18,42 +59,10 @@ impl Span {
         Span { file, line, col }
     }
 
-    /// The span of byte `offset` in `text`, which was read from `file`.
+    /// The span of byte `offset` in `text`, which was read from `file`. Scans `text`: a
+    /// parser that locates many offsets of one text keeps a [`LineIndex`] instead.
     pub fn from_offset(file: &Arc<PathBuf>, text: &str, offset: usize) -> Self {
-        let mut offset = offset.min(text.len());
-        // A byte offset inside a multi-byte character (found by fuzzing: a BOM) points at
-        // that character.
-        while !text.is_char_boundary(offset) {
-            offset -= 1;
-        }
-        // Line starts of the last text seen, so that a parser locating every element of a
-        // large file does not rescan it from the start each time (that was quadratic: found
-        // by fuzzing).
-        thread_local! {
-            static LINES: std::cell::RefCell<(usize, usize, Vec<usize>)> = const { std::cell::RefCell::new((0, 0, Vec::new())) };
-        }
-        let (line_index, line_start) = LINES.with(|cache| {
-            let mut cache = cache.borrow_mut();
-            let key = (text.as_ptr() as usize, text.len());
-            if (cache.0, cache.1) != key || cache.2.is_empty() {
-                let mut starts = vec![0];
-                starts.extend(
-                    text.bytes()
-                        .enumerate()
-                        .filter(|&(_, b)| b == b'\n')
-                        .map(|(i, _)| i + 1),
-                );
-                *cache = (key.0, key.1, starts);
-            }
-            let i = cache.2.partition_point(|&s| s <= offset) - 1;
-            (i, cache.2[i])
-        });
-        let col = text[line_start..offset].chars().count() as u32 + 1;
-        Span {
-            file: file.clone(),
-            line: line_index as u32 + 1,
-            col,
-        }
+        LineIndex::new(text).span(file, text, offset)
     }
 
     /// A span for things that come from the command line or from code, not a file.
@@ -174,4 +183,28 @@ pub type Result<T> = std::result::Result<T, Diagnostic>;
 /// Shorthand for `Err(Diagnostic::at(span, msg))`.
 pub fn error_at<T>(span: &Span, message: impl Into<String>) -> Result<T> {
     Err(Diagnostic::at(span, message))
+}
+
+#[cfg(test)]
+mod line_index_tests {
+    use super::*;
+
+    /// Two texts of the same length read one after the other (a freed buffer is often
+    /// reused at the same address) are located each by its own lines.
+    #[test]
+    fn same_length_texts_are_located_by_their_own_lines() {
+        let file = Arc::new(PathBuf::from("t"));
+        for (text, offset, line, col) in [("ab\ncd\nef", 7, 3, 2), ("abcdef\ngh", 7, 2, 1)] {
+            let owned = text.to_string();
+            let s = Span::from_offset(&file, &owned, offset);
+            assert_eq!((s.line, s.col), (line, col), "{text:?}");
+            drop(owned);
+        }
+        let idx = LineIndex::new("x\ny");
+        assert_eq!(
+            idx.span(&file, "x\ny", 99).line,
+            2,
+            "offsets past the end clamp"
+        );
+    }
 }

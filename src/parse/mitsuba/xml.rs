@@ -4,7 +4,7 @@
 //! `<scene version>`, `<default>`, `$name` substitution, `<include>`, `<path>`. It knows
 //! nothing about plugins; `lower.rs` does.
 
-use crate::diag::{Diagnostic, Result, Span};
+use crate::diag::{Diagnostic, LineIndex, Result, Span};
 use quick_xml::events::Event;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -178,7 +178,8 @@ fn parse_raw(text: &str, file: &Arc<PathBuf>) -> Result<RawNode> {
         cfg.expand_empty_elements = false;
         cfg.trim_text(false);
     }
-    let span_at = |off: usize| Span::from_offset(file, text, off);
+    let lines = LineIndex::new(text);
+    let span_at = |off: usize| lines.span(file, text, off);
     let mut stack: Vec<RawNode> = Vec::new();
     let mut root: Option<RawNode> = None;
     loop {
@@ -192,7 +193,7 @@ fn parse_raw(text: &str, file: &Arc<PathBuf>) -> Result<RawNode> {
         };
         match event {
             Event::Start(e) => {
-                let node = raw_element(&e, text, start, file)?;
+                let node = raw_element(&e, text, start, file, &lines)?;
                 // Deeper nesting than any scene needs would overflow the stack of the
                 // recursive passes that follow (found by fuzzing).
                 if stack.len() >= MAX_NESTING {
@@ -210,7 +211,7 @@ fn parse_raw(text: &str, file: &Arc<PathBuf>) -> Result<RawNode> {
                 stack.push(node);
             }
             Event::Empty(e) => {
-                let node = raw_element(&e, text, start, file)?;
+                let node = raw_element(&e, text, start, file, &lines)?;
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(node),
                     None if root.is_none() => root = Some(node),
@@ -274,10 +275,11 @@ fn raw_element(
     text: &str,
     start: usize,
     file: &Arc<PathBuf>,
+    lines: &LineIndex,
 ) -> Result<RawNode> {
     let content: &str = e;
     let base = start + 1;
-    let span_at = |off: usize| Span::from_offset(file, text, base + off);
+    let span_at = |off: usize| lines.span(file, text, base + off);
     let bytes = content.as_bytes();
     let is_ws = |b: u8| b == b' ' || b == b'\t' || b == b'\n' || b == b'\r';
     let mut i = 0;
@@ -353,7 +355,7 @@ fn raw_element(
         tag,
         attrs,
         children: Vec::new(),
-        span: Span::from_offset(file, text, start),
+        span: lines.span(file, text, start),
     })
 }
 

@@ -4,7 +4,7 @@
 
 use super::ast::*;
 use super::{Loaded, PovOptions, colors, grammar};
-use crate::diag::{Diagnostic, Result, Span};
+use crate::diag::{Diagnostic, LineIndex, Result, Span};
 use crate::ir;
 use glam::{DMat3, DMat4, DVec3, DVec4};
 use std::collections::{HashMap, HashSet};
@@ -309,6 +309,17 @@ impl Value {
 struct Ctx {
     file: Arc<PathBuf>,
     text: Arc<str>,
+    lines: Arc<LineIndex>,
+}
+
+impl Ctx {
+    fn new(file: Arc<PathBuf>, text: &str) -> Ctx {
+        Ctx {
+            file,
+            lines: Arc::new(LineIndex::new(text)),
+            text: Arc::from(text),
+        }
+    }
 }
 
 struct Lowerer<'o> {
@@ -338,10 +349,7 @@ pub fn lower(
     defines: &[(String, String)],
     opts: &PovOptions,
 ) -> Result<Loaded> {
-    let ctx = Ctx {
-        file: Arc::new(path.to_path_buf()),
-        text: Arc::from(text),
-    };
+    let ctx = Ctx::new(Arc::new(path.to_path_buf()), text);
     let mut l = Lowerer {
         opts,
         warnings: Vec::new(),
@@ -397,7 +405,7 @@ impl<'o> Lowerer<'o> {
     // ---- diagnostics ---------------------------------------------------------------
 
     fn span(&self, ctx: &Ctx, pos: Pos) -> Span {
-        Span::from_offset(&ctx.file, &ctx.text, pos.offset(&ctx.text))
+        ctx.lines.span(&ctx.file, &ctx.text, pos.offset(&ctx.text))
     }
 
     fn err(&self, ctx: &Ctx, pos: Pos, msg: impl Into<String>) -> Diagnostic {
@@ -602,10 +610,7 @@ impl<'o> Lowerer<'o> {
                 format!("cannot read include file \"{name}\": {e}"),
             )
         })?;
-        let sub = Ctx {
-            file: Arc::new(path),
-            text: Arc::from(text.as_str()),
-        };
+        let sub = Ctx::new(Arc::new(path), &text);
         let parsed = grammar::parse_file(&text, &sub.file)?;
         self.include_stack.push(canon);
         self.locals.push(HashMap::new());
@@ -2745,9 +2750,6 @@ pub fn eval_str(text: &str) -> Result<Num> {
         height: DEFAULT_FILM_SIZE.1,
         root: Span::synthetic("<expr>"),
     };
-    let ctx = Ctx {
-        file,
-        text: Arc::from(text),
-    };
+    let ctx = Ctx::new(file, text);
     l.eval(&ctx, &e)
 }
