@@ -98,6 +98,22 @@ GOLDEN = {
     "fov-smaller": dict(spp=64, k=32, deps=_FOV_STAGE),
     "fov-larger": dict(spp=64, k=32, deps=_FOV_STAGE),
     "focal-length": dict(spp=64, k=32, deps=_FOV_STAGE),
+    "textures-diffuse": dict(
+        spp=64,
+        k=32,
+        deps=[
+            "scenes/golden/textures/asym.png",
+            "scenes/golden/textures/grey6x4.png",
+            "scenes/golden/textures/linear4x4.exr",
+            "scenes/golden/meshes/icosahedron.obj",
+        ],
+    ),
+    "mask": dict(spp=64, k=32, deps=["scenes/golden/textures/opacity.png"]),
+    "bump-normal": dict(
+        spp=64,
+        k=32,
+        deps=["scenes/golden/textures/height.png", "scenes/golden/textures/normals.png"],
+    ),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

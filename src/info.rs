@@ -42,7 +42,78 @@ fn bsdf_kind(b: &Bsdf) -> String {
                 format!("twosided {f}/{k}")
             }
         }
+        Bsdf::Mask { nested, .. } => format!("mask {}", bsdf_kind(nested)),
+        Bsdf::BumpMap { nested, .. } => format!("bumpmap {}", bsdf_kind(nested)),
+        Bsdf::NormalMap { nested, .. } => format!("normalmap {}", bsdf_kind(nested)),
     }
+}
+
+/// Every texture of the scene's BSDFs, as "bitmap 'file'" / "checkerboard" / "rawconstant".
+fn textures(scene: &Scene) -> Vec<String> {
+    fn spec(d: &ir::SpectrumDesc, out: &mut Vec<String>) {
+        if let ir::SpectrumDesc::Texture(t) = d {
+            tex(t, out);
+        }
+    }
+    fn tex(t: &ir::Texture, out: &mut Vec<String>) {
+        match t {
+            ir::Texture::Bitmap { path, raw, .. } => out.push(format!(
+                "bitmap '{}'{}",
+                path.file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_default(),
+                if *raw { " (raw)" } else { "" }
+            )),
+            ir::Texture::Checkerboard { color0, color1, .. } => {
+                out.push("checkerboard".into());
+                spec(color0, out);
+                spec(color1, out);
+            }
+            ir::Texture::RawConstant { .. } => out.push("rawconstant".into()),
+        }
+    }
+    fn bsdf(b: &ir::Bsdf, out: &mut Vec<String>) {
+        match b {
+            ir::Bsdf::Diffuse { reflectance } => spec(reflectance, out),
+            ir::Bsdf::Dielectric {
+                specular_reflectance,
+                specular_transmittance,
+                ..
+            } => {
+                spec(specular_reflectance, out);
+                spec(specular_transmittance, out);
+            }
+            ir::Bsdf::Conductor {
+                specular_reflectance,
+                ..
+            } => spec(specular_reflectance, out),
+            ir::Bsdf::TwoSided { front, back } => {
+                bsdf(front, out);
+                if front != back {
+                    bsdf(back, out);
+                }
+            }
+            ir::Bsdf::Mask { opacity, nested } => {
+                spec(opacity, out);
+                bsdf(nested, out);
+            }
+            ir::Bsdf::BumpMap { height, nested, .. } => {
+                tex(height, out);
+                bsdf(nested, out);
+            }
+            ir::Bsdf::NormalMap { normalmap, nested } => {
+                tex(normalmap, out);
+                bsdf(nested, out);
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for sh in &scene.shapes {
+        if let Some(b) = &sh.bsdf {
+            bsdf(b, &mut out);
+        }
+    }
+    out
 }
 
 fn human_bytes(b: u64) -> String {
@@ -107,7 +178,8 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         Emitter::Constant { .. } => "constant",
     });
     let _ = writeln!(s, "emitters    {}", count(emitter_kinds));
-    let _ = writeln!(s, "textures    none");
+    let tex = textures(scene);
+    let _ = writeln!(s, "textures    {}", count(tex.iter().map(String::as_str)));
     let dispersive = world
         .shape_bsdf
         .iter()

@@ -68,6 +68,64 @@ fn normalise_bsdf(b: &mut Bsdf) {
         }
         _ => {}
     }
+    // Texture spans and image paths (canonicalised), wherever they sit.
+    match b {
+        Bsdf::Diffuse { reflectance: d }
+        | Bsdf::Conductor {
+            specular_reflectance: d,
+            ..
+        } => normalise_spectrum(d),
+        Bsdf::Dielectric {
+            specular_reflectance,
+            specular_transmittance,
+            ..
+        } => {
+            normalise_spectrum(specular_reflectance);
+            normalise_spectrum(specular_transmittance);
+        }
+        Bsdf::Mask { opacity, nested } => {
+            normalise_spectrum(opacity);
+            normalise_bsdf(nested);
+        }
+        Bsdf::BumpMap { height, nested, .. } => {
+            normalise_texture(height);
+            normalise_bsdf(nested);
+        }
+        Bsdf::NormalMap { normalmap, nested } => {
+            normalise_texture(normalmap);
+            normalise_bsdf(nested);
+        }
+        Bsdf::TwoSided { .. } => {}
+    }
+}
+
+fn normalise_spectrum(d: &mut spektral::ir::SpectrumDesc) {
+    if let spektral::ir::SpectrumDesc::Texture(t) = d {
+        normalise_texture(t);
+    }
+}
+
+fn normalise_texture(t: &mut spektral::ir::Texture) {
+    use spektral::ir::Texture;
+    match t {
+        Texture::Bitmap { path, span, .. } => {
+            *path = path
+                .canonicalize()
+                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            *span = Span::synthetic("-");
+        }
+        Texture::Checkerboard {
+            color0,
+            color1,
+            span,
+            ..
+        } => {
+            normalise_spectrum(color0);
+            normalise_spectrum(color1);
+            *span = Span::synthetic("-");
+        }
+        Texture::RawConstant { span, .. } => *span = Span::synthetic("-"),
+    }
 }
 
 fn normalise_emitter(e: &mut Emitter) {
@@ -285,7 +343,10 @@ fn inline_mesh_becomes_an_obj_file() {
     for (k, (orig, want_face_normals)) in [(&smooth, false), (&flat, true)].into_iter().enumerate()
     {
         let sh = &back.shapes[k];
-        let ShapeKind::Obj { path, face_normals } = &sh.kind else {
+        let ShapeKind::Obj {
+            path, face_normals, ..
+        } = &sh.kind
+        else {
             panic!("shape {k} is {:?}", sh.kind)
         };
         assert_eq!(*face_normals, want_face_normals, "shape {k}");

@@ -26,8 +26,8 @@
 
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{
-    Bsdf, ComponentFormat, Emitter, Filter, Integrator, Ior, PixelFormat, SamplerKind, Scene,
-    Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc,
+    Bsdf, ComponentFormat, Emitter, Filter, Integrator, Ior, PixelFormat, RawValue, SamplerKind,
+    Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc, TexFilter, TexWrap, Texture,
 };
 use crate::parse::mitsuba::lower::BOX_RADIUS;
 use glam::{DMat3, DMat4};
@@ -429,6 +429,7 @@ impl Writer<'_> {
     fn spectrum(&mut self, name: &str, s: &SpectrumDesc, usage: Use, span: &Span) -> Result<()> {
         let what = format!("\"{name}\"");
         match s {
+            SpectrumDesc::Texture(t) => self.texture(name, t),
             SpectrumDesc::Uniform(v) => self.float(name, *v, span, &what),
             SpectrumDesc::Rgb(c) => {
                 if usage == Use::Reflectance && c.iter().any(|x| !(0.0..=1.0).contains(x)) {
@@ -578,8 +579,111 @@ impl Writer<'_> {
         }
     }
 
+    /// `<texture type=... name=...>`; `to_uv` as a 4×4 matrix whose z row and column are
+    /// the identity's (Mitsuba drops them again).
+    fn texture(&mut self, name: &str, t: &Texture) -> Result<()> {
+        let span = t.span();
+        self.open(&format!(
+            "<texture type=\"{}\" name=\"{}\">",
+            t.plugin(),
+            esc(name)
+        ));
+        let to_uv = |s: &mut Self, m: &DMat3| -> Result<()> {
+            if *m == DMat3::IDENTITY {
+                return Ok(());
+            }
+            let (c0, c1, c2) = (m.x_axis, m.y_axis, m.z_axis);
+            let m4 = DMat4::from_cols(
+                glam::DVec4::new(c0.x, c0.y, 0.0, c0.z),
+                glam::DVec4::new(c1.x, c1.y, 0.0, c1.z),
+                glam::DVec4::new(0.0, 0.0, 1.0, 0.0),
+                glam::DVec4::new(c2.x, c2.y, 0.0, c2.z),
+            );
+            s.matrix("to_uv", &m4, span, "the texture's to_uv")
+        };
+        match t {
+            Texture::Bitmap {
+                path,
+                filter,
+                wrap,
+                raw,
+                to_uv: m,
+                span,
+            } => {
+                let file = self.file_name(path, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&file)
+                ));
+                if *filter == TexFilter::Nearest || self.opts.explicit_defaults {
+                    let f = match filter {
+                        TexFilter::Bilinear => "bilinear",
+                        TexFilter::Nearest => "nearest",
+                    };
+                    self.line(&format!("<string name=\"filter_type\" value=\"{f}\"/>"));
+                }
+                if *wrap != TexWrap::Repeat || self.opts.explicit_defaults {
+                    let w = match wrap {
+                        TexWrap::Repeat => "repeat",
+                        TexWrap::Mirror => "mirror",
+                        TexWrap::Clamp => "clamp",
+                    };
+                    self.line(&format!("<string name=\"wrap_mode\" value=\"{w}\"/>"));
+                }
+                if *raw {
+                    self.line("<boolean name=\"raw\" value=\"true\"/>");
+                }
+                to_uv(self, m)?;
+            }
+            Texture::Checkerboard {
+                color0,
+                color1,
+                to_uv: m,
+                span,
+            } => {
+                self.spectrum("color0", color0, Use::Reflectance, span)?;
+                self.spectrum("color1", color1, Use::Reflectance, span)?;
+                to_uv(self, m)?;
+            }
+            Texture::RawConstant { value, span } => match value {
+                RawValue::Float(v) => self.float("value", *v, span, "the rawconstant value")?,
+                RawValue::Rgb(c) => {
+                    let v = self.nums(c, ", ", span, "the rawconstant value")?;
+                    self.line(&format!("<vector name=\"value\" value=\"{v}\"/>"));
+                }
+            },
+        }
+        self.close("texture");
+        Ok(())
+    }
+
     fn bsdf(&mut self, b: &Bsdf, span: &Span) -> Result<()> {
         match b {
+            Bsdf::Mask { opacity, nested } => {
+                self.open("<bsdf type=\"mask\">");
+                self.spectrum("opacity", opacity, Use::Unbounded, span)?;
+                self.bsdf(nested, span)?;
+                self.close("bsdf");
+            }
+            Bsdf::BumpMap {
+                height,
+                scale,
+                nested,
+            } => {
+                self.open("<bsdf type=\"bumpmap\">");
+                self.texture("height", height)?;
+                if *scale != 1.0 || self.opts.explicit_defaults {
+                    self.float("scale", *scale, span, "the bump scale")?;
+                }
+                self.bsdf(nested, span)?;
+                self.close("bsdf");
+            }
+            Bsdf::NormalMap { normalmap, nested } => {
+                self.open("<bsdf type=\"normalmap\">");
+                self.texture("normalmap", normalmap)?;
+                self.bsdf(nested, span)?;
+                self.close("bsdf");
+            }
             Bsdf::Diffuse { reflectance } => {
                 self.open("<bsdf type=\"diffuse\">");
                 self.spectrum("reflectance", reflectance, Use::Reflectance, span)?;
@@ -723,7 +827,11 @@ impl Writer<'_> {
             );
         }
         match &s.kind {
-            ShapeKind::Obj { path, face_normals } => {
+            ShapeKind::Obj {
+                path,
+                face_normals,
+                flip_tex_coords,
+            } => {
                 let name = self.file_name(path, span)?;
                 self.line(&format!(
                     "<string name=\"filename\" value=\"{}\"/>",
@@ -731,6 +839,9 @@ impl Writer<'_> {
                 ));
                 if *face_normals {
                     self.line("<boolean name=\"face_normals\" value=\"true\"/>");
+                }
+                if !*flip_tex_coords {
+                    self.line("<boolean name=\"flip_tex_coords\" value=\"false\"/>");
                 }
             }
             ShapeKind::Mesh(m) => {

@@ -175,6 +175,12 @@ impl W {
                     format!("{what}: named spectrum '{name}' has no POV-Ray form"),
                 ));
             }
+            SpectrumDesc::Texture(t) => {
+                return Err(Diagnostic::at(
+                    t.span(),
+                    format!("{what}: a {} texture has no POV-Ray form here", t.plugin()),
+                ));
+            }
             other => {
                 let s = self.curve(other, span)?;
                 self.note(format!(
@@ -385,6 +391,23 @@ impl W {
             b = front;
         }
         Ok(match b {
+            Bsdf::Diffuse {
+                reflectance: SpectrumDesc::Texture(t),
+            } => {
+                let pigment = self.texture_pigment(t)?;
+                format!("  pigment {{ {pigment} }}\n  finish {{ ambient 0 diffuse 1 }}\n")
+            }
+            Bsdf::Mask { .. } | Bsdf::BumpMap { .. } | Bsdf::NormalMap { .. } => {
+                let name = match b {
+                    Bsdf::Mask { .. } => "mask",
+                    Bsdf::BumpMap { .. } => "bumpmap",
+                    _ => "normalmap",
+                };
+                return Err(Diagnostic::at(
+                    span,
+                    format!("the {name} BSDF has no POV-Ray form in spektral's POV writer"),
+                ));
+            }
             Bsdf::Diffuse { reflectance } => {
                 let c = self.rgb(reflectance, span, true, "diffuse reflectance")?;
                 format!(
@@ -464,6 +487,81 @@ impl W {
             }
             Bsdf::TwoSided { .. } => unreachable!(),
         })
+    }
+
+    /// A diffuse texture as a POV pigment in the object's uv coordinates: a checkerboard
+    /// becomes `checker` (Mitsuba's squares are ½ uv wide), a plain bitmap an `image_map`
+    /// (v flipped: Mitsuba's v = 0 is the image's top row, POV's its bottom).
+    fn texture_pigment(&mut self, t: &crate::ir::Texture) -> Result<String> {
+        use crate::ir::{TexFilter, TexWrap, Texture};
+        let span = t.span().clone();
+        let unsupported = |why: &str| {
+            Err(Diagnostic::at(
+                &span,
+                format!("a {} texture {why} has no POV-Ray form", t.plugin()),
+            ))
+        };
+        let out = match t {
+            Texture::Checkerboard {
+                color0,
+                color1,
+                to_uv,
+                ..
+            } => {
+                if *to_uv != glam::DMat3::IDENTITY {
+                    return unsupported("with a to_uv transform");
+                }
+                let c0 = self.rgb(color0, &span, true, "checkerboard color0")?;
+                let c1 = self.rgb(color1, &span, true, "checkerboard color1")?;
+                format!(
+                    "uv_mapping checker color rgb {}, color rgb {} scale 0.5",
+                    rgbs(c0),
+                    rgbs(c1)
+                )
+            }
+            Texture::Bitmap {
+                path,
+                filter,
+                wrap,
+                raw,
+                to_uv,
+                ..
+            } => {
+                let ext = path
+                    .extension()
+                    .and_then(|e| e.to_str())
+                    .map(|e| e.to_ascii_lowercase());
+                let kind = match ext.as_deref() {
+                    Some("png") => "png",
+                    Some("jpg") | Some("jpeg") => "jpeg",
+                    Some("bmp") => "sys",
+                    Some("exr") => "exr",
+                    _ => return unsupported("of this file type"),
+                };
+                if *raw || *wrap != TexWrap::Repeat || *to_uv != glam::DMat3::IDENTITY {
+                    return unsupported("with raw, a wrap mode other than repeat, or to_uv");
+                }
+                let interpolate = match filter {
+                    TexFilter::Bilinear => " interpolate 2",
+                    TexFilter::Nearest => "",
+                };
+                // Absolute: the .pov may be written elsewhere than the scene.
+                let abs = std::fs::canonicalize(path).unwrap_or_else(|_| path.clone());
+                let file = abs
+                    .to_string_lossy()
+                    .replace('\\', "/")
+                    .replace('"', "\\\"");
+                format!(
+                    "uv_mapping image_map {{ {kind} \"{file}\"{interpolate} }} scale <1, -1, 1>"
+                )
+            }
+            Texture::RawConstant { .. } => return unsupported("as a reflectance"),
+        };
+        self.note(format!(
+            "{span}: the {} texture is mapped with POV-Ray's uv_mapping, whose uv on spheres and boxes differs from Mitsuba's",
+            t.plugin()
+        ));
+        Ok(out)
     }
 
     fn shape(&mut self, s: &Shape) -> Result<()> {

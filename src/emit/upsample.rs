@@ -28,6 +28,13 @@ fn sampled(curve: impl Fn(f32) -> f32) -> SpectrumDesc {
 }
 
 fn reflectance(desc: &mut SpectrumDesc, method: Upsampling, log: &mut Vec<Rewritten>) {
+    if let SpectrumDesc::Texture(t) = desc {
+        if let crate::ir::Texture::Checkerboard { color0, color1, .. } = &mut **t {
+            reflectance(color0, method, log);
+            reflectance(color1, method, log);
+        }
+        return;
+    }
     if let SpectrumDesc::Rgb(rgb) = *desc {
         let curve = colorimetry::upsample(rgb, method);
         *desc = sampled(|l| curve.eval_at(l));
@@ -92,6 +99,10 @@ fn bsdf(b: &mut Bsdf, method: Upsampling, log: &mut Vec<Rewritten>) {
             bsdf(front, method, log);
             bsdf(back, method, log);
         }
+        // Textures stay textures; opacity is a float.
+        Bsdf::Mask { nested, .. }
+        | Bsdf::BumpMap { nested, .. }
+        | Bsdf::NormalMap { nested, .. } => bsdf(nested, method, log),
     }
 }
 

@@ -176,6 +176,25 @@ fn check_face_indices(text: &str) -> Result<(), (usize, String)> {
     Ok(())
 }
 
+/// The uv Mitsuba's `cube` gives point `p` of the face with normal `n` (checked against
+/// Mitsuba 3.9.1 on every face).
+fn cube_uv(p: Vec3, n: Vec3) -> Vec2 {
+    let (a, b) = if n.z > 0.5 {
+        (p.y, p.x)
+    } else if n.z < -0.5 {
+        (-p.y, p.x)
+    } else if n.x > 0.5 {
+        (p.y, -p.z)
+    } else if n.x < -0.5 {
+        (p.y, p.z)
+    } else if n.y > 0.5 {
+        (-p.x, -p.z)
+    } else {
+        (p.z, p.x)
+    };
+    Vec2::new(0.5 * (a + 1.0), 0.5 * (b + 1.0))
+}
+
 /// Mitsuba's `cube`: [-1,1]³, 12 triangles, 4 vertices a face with face normals.
 pub fn cube() -> TriMesh {
     let mut mesh = TriMesh::default();
@@ -193,7 +212,7 @@ pub fn cube() -> TriMesh {
         for (su, sv) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
             mesh.positions.push(n + u * su + v * sv);
             mesh.normals.push(n);
-            mesh.uvs.push(Vec2::new(0.5 * (su + 1.0), 0.5 * (sv + 1.0)));
+            mesh.uvs.push(cube_uv(n + u * su + v * sv, n));
         }
         mesh.indices
             .extend_from_slice(&[base, base + 1, base + 2, base, base + 2, base + 3]);
@@ -221,6 +240,23 @@ mod tests {
         );
         for (p, n) in m.positions.iter().zip(&m.normals).skip(1) {
             assert!(n.dot(*p - Vec3::splat(0.25)) > 0.0);
+        }
+    }
+
+    #[test]
+    fn cube_uvs_match_mitsuba() {
+        // (point, normal, Mitsuba 3.9.1's uv there)
+        let cases = [
+            (Vec3::new(0.2, 0.3, 1.0), Vec3::Z, (0.65, 0.6)),
+            (Vec3::new(0.2, 0.3, -1.0), Vec3::NEG_Z, (0.35, 0.6)),
+            (Vec3::new(1.0, 0.2, 0.3), Vec3::X, (0.6, 0.35)),
+            (Vec3::new(-1.0, 0.2, 0.3), Vec3::NEG_X, (0.6, 0.65)),
+            (Vec3::new(0.2, 1.0, 0.3), Vec3::Y, (0.4, 0.35)),
+            (Vec3::new(0.2, -1.0, 0.3), Vec3::NEG_Y, (0.65, 0.6)),
+        ];
+        for (p, n, (u, v)) in cases {
+            let uv = cube_uv(p, n);
+            assert!((uv - Vec2::new(u, v)).length() < 1e-6, "{n}: {uv}");
         }
     }
 

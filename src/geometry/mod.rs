@@ -48,6 +48,22 @@ impl Frame {
         Frame { s, t, n }
     }
 
+    /// Mitsuba's shading frame: normal `n`, tangent s along `dp_du` made orthogonal to
+    /// it (Gram–Schmidt), t = n × s; the branchless frame when `dp_du` is degenerate.
+    pub fn from_normal_tangent(n: Vec3, dp_du: Vec3) -> Self {
+        let s = dp_du - n * n.dot(dp_du);
+        let len2 = s.length_squared();
+        if !(len2 > 1e-20 * dp_du.length_squared().max(f32::MIN_POSITIVE)) || !len2.is_finite() {
+            return Frame::from_normal(n);
+        }
+        let s = s / len2.sqrt();
+        Frame {
+            s,
+            t: n.cross(s),
+            n,
+        }
+    }
+
     #[inline]
     pub fn to_local(&self, v: Vec3) -> Vec3 {
         Vec3::new(v.dot(self.s), v.dot(self.t), v.dot(self.n))
@@ -69,6 +85,9 @@ pub struct SurfaceHit {
     /// Shading frame (interpolated normals for meshes), on the same side as `ng`.
     pub frame: Frame,
     pub uv: Vec2,
+    /// ∂p/∂u and ∂p/∂v in world space (Mitsuba's parameterisations; unnormalised).
+    pub dp_du: Vec3,
+    pub dp_dv: Vec3,
     pub shape: u32,
 }
 

@@ -137,17 +137,30 @@ impl AffinePatch {
     pub fn surface_hit(&self, ray: &Ray, t: f32) -> SurfaceHit {
         let (o, d) = self.local_ray(ray);
         let mut pl = o + t * d;
-        let (nl, uv) = match self.kind {
-            PatchKind::Rectangle => (Vec3::Z, Vec2::new(0.5 * (pl.x + 1.0), 0.5 * (pl.y + 1.0))),
+        // Local ∂p/∂u, ∂p/∂v as Mitsuba's rectangle, disk and sphere define them.
+        let (nl, uv, du, dv) = match self.kind {
+            PatchKind::Rectangle => (
+                Vec3::Z,
+                Vec2::new(0.5 * (pl.x + 1.0), 0.5 * (pl.y + 1.0)),
+                Vec3::new(2.0, 0.0, 0.0),
+                Vec3::new(0.0, 2.0, 0.0),
+            ),
             PatchKind::Disk => {
                 let r = pl.truncate().length();
                 let phi = pl.y.atan2(pl.x);
+                let (sin_phi, cos_phi) = if r > 0.0 {
+                    (pl.y / r, pl.x / r)
+                } else {
+                    (0.0, 1.0)
+                };
                 (
                     Vec3::Z,
                     Vec2::new(
                         r,
                         (if phi < 0.0 { phi + 2.0 * PI } else { phi }) / (2.0 * PI),
                     ),
+                    Vec3::new(cos_phi, sin_phi, 0.0),
+                    Vec3::new(-pl.y, pl.x, 0.0) * (2.0 * PI),
                 )
             }
             PatchKind::Sphere => {
@@ -157,17 +170,29 @@ impl AffinePatch {
                     (if phi < 0.0 { phi + 2.0 * PI } else { phi }) / (2.0 * PI),
                     pl.z.clamp(-1.0, 1.0).acos() / PI,
                 );
-                (pl, uv)
+                let sin_theta = pl.truncate().length();
+                let (sin_phi, cos_phi) = if sin_theta > 0.0 {
+                    (pl.y / sin_theta, pl.x / sin_theta)
+                } else {
+                    (0.0, 1.0)
+                };
+                let du = Vec3::new(-pl.y, pl.x, 0.0) * (2.0 * PI);
+                let dv = Vec3::new(pl.z * cos_phi, pl.z * sin_phi, -sin_theta) * PI;
+                (pl, uv, du, dv)
             }
         };
         let p = Vec3::from(self.to_world.transform_point3a(Vec3A::from(pl)));
         let ng = (self.normal_matrix * nl).normalize() * self.orientation;
+        let dp_du = Vec3::from(self.to_world.transform_vector3a(Vec3A::from(du)));
+        let dp_dv = Vec3::from(self.to_world.transform_vector3a(Vec3A::from(dv)));
         SurfaceHit {
             t,
             p,
             ng,
-            frame: Frame::from_normal(ng),
+            frame: Frame::from_normal_tangent(ng, dp_du),
             uv,
+            dp_du,
+            dp_dv,
             shape: self.shape,
         }
     }
@@ -276,14 +301,30 @@ impl Triangle {
             ns = ng;
         }
         let uv = self.uv[0] * b0 + self.uv[1] * b1 + self.uv[2] * b2;
+        let (dp_du, dp_dv) = self.dp_duv();
         SurfaceHit {
             t,
             p,
             ng,
-            frame: Frame::from_normal(ns),
+            frame: Frame::from_normal_tangent(ns, dp_du),
             uv,
+            dp_du,
+            dp_dv,
             shape: self.shape,
         }
+    }
+
+    /// ∂p/∂u, ∂p/∂v from the vertex uvs (Mitsuba's mesh); the edges when the uvs are
+    /// degenerate.
+    pub fn dp_duv(&self) -> (Vec3, Vec3) {
+        let (e1, e2) = (self.p[1] - self.p[0], self.p[2] - self.p[0]);
+        let (d1, d2) = (self.uv[1] - self.uv[0], self.uv[2] - self.uv[0]);
+        let det = d1.x * d2.y - d1.y * d2.x;
+        if det == 0.0 || !det.is_finite() {
+            return (e1, e2);
+        }
+        let inv = 1.0 / det;
+        ((e1 * d2.y - e2 * d1.y) * inv, (e2 * d1.x - e1 * d2.x) * inv)
     }
 
     pub fn sample_area(&self, u: Vec2) -> AreaSample {
@@ -379,6 +420,68 @@ mod tests {
             f32::INFINITY
         );
         assert!((r.area - 4.0).abs() < 1e-6);
+    }
+
+    /// uv, ∂p/∂u, ∂p/∂v and the shading tangent as Mitsuba 3.9.1 reports them for the same
+    /// rays (`ray_intersect` on the same shapes).
+    #[test]
+    fn uv_and_derivatives_match_mitsuba() {
+        let close = |a: Vec3, b: Vec3| (a - b).length() < 1e-3 * (1.0 + b.length());
+        let s = AffinePatch::new(PatchKind::Sphere, Affine3A::IDENTITY, 0, false);
+        let r = ray(Vec3::new(0.3, -3.0, 0.4), Vec3::Y);
+        let h = s.surface_hit(&r, s.intersect(&r));
+        assert!(
+            (h.uv - Vec2::new(0.803074, 0.36901)).length() < 1e-4,
+            "{}",
+            h.uv
+        );
+        assert!(
+            close(h.dp_du, Vec3::new(5.4414, 1.88496, 0.0)),
+            "{}",
+            h.dp_du
+        );
+        assert!(
+            close(h.dp_dv, Vec3::new(0.411331, -1.18741, -2.87932)),
+            "{}",
+            h.dp_dv
+        );
+        assert!(close(h.frame.s, Vec3::new(0.944911, 0.327327, 0.0)));
+        let m = Affine3A::from_scale(Vec3::new(2.0, 3.0, 1.0));
+        let rect = AffinePatch::new(PatchKind::Rectangle, m, 0, false);
+        let r = ray(Vec3::new(0.3, 0.4, 3.0), Vec3::NEG_Z);
+        let h = rect.surface_hit(&r, rect.intersect(&r));
+        assert!((h.uv - Vec2::new(0.575, 0.566667)).length() < 1e-4);
+        assert!(
+            close(h.dp_du, Vec3::new(4.0, 0.0, 0.0)) && close(h.dp_dv, Vec3::new(0.0, 6.0, 0.0))
+        );
+        let disk = AffinePatch::new(PatchKind::Disk, Affine3A::IDENTITY, 0, false);
+        let h = disk.surface_hit(&r, disk.intersect(&r));
+        assert!(
+            (h.uv - Vec2::new(0.5, 0.147584)).length() < 1e-4,
+            "{}",
+            h.uv
+        );
+        assert!(close(h.dp_du, Vec3::new(0.6, 0.8, 0.0)));
+        assert!(close(h.dp_dv, Vec3::new(-2.51327, 1.88496, 0.0)));
+        // OBJ triangle with vt (0.1, 0.2), (0.9, 0.2), (0.1, 0.7), v flipped on load.
+        let tri = Triangle {
+            p: [Vec3::ZERO, Vec3::X, Vec3::Y],
+            n: None,
+            uv: [
+                Vec2::new(0.1, 0.8),
+                Vec2::new(0.9, 0.8),
+                Vec2::new(0.1, 0.3),
+            ],
+            shape: 0,
+            orientation: 1.0,
+        };
+        let r = ray(Vec3::new(0.2, 0.3, 3.0), Vec3::NEG_Z);
+        let (t, b1, b2) = tri.intersect_bary(&r).unwrap();
+        let h = tri.surface_hit(&r, t, b1, b2);
+        assert!((h.uv - Vec2::new(0.26, 0.65)).length() < 1e-5, "{}", h.uv);
+        assert!(
+            close(h.dp_du, Vec3::new(1.25, 0.0, 0.0)) && close(h.dp_dv, Vec3::new(0.0, -2.0, 0.0))
+        );
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //! Every node that can be wrong at bind time carries the `Span` it came from.
 
 use crate::diag::Span;
-use glam::{DMat4, DVec3};
+use glam::{DMat3, DMat4, DVec3};
 use std::path::PathBuf;
 
 #[derive(Clone, Debug)]
@@ -120,8 +120,13 @@ pub enum ShapeKind {
     Cube,
     /// The unit disk at z = 0, normal +z.
     Disk,
-    /// A Wavefront OBJ mesh, read at bind time.
-    Obj { path: PathBuf, face_normals: bool },
+    /// A Wavefront OBJ mesh, read at bind time. `flip_tex_coords` (Mitsuba's default)
+    /// turns v into 1 − v.
+    Obj {
+        path: PathBuf,
+        face_normals: bool,
+        flip_tex_coords: bool,
+    },
     /// A triangle mesh given inline (POV-Ray's triangle, mesh, mesh2; tessellated
     /// primitives), in local space. `normals` is empty or one per position.
     Mesh(InlineMesh),
@@ -156,6 +161,89 @@ pub enum Bsdf {
         front: Box<Bsdf>,
         back: Box<Bsdf>,
     },
+    /// Mitsuba's `mask`: `nested` where opaque, a straight pass-through elsewhere.
+    /// `opacity` is a float or a texture (read with `eval_1`).
+    Mask {
+        opacity: SpectrumDesc,
+        nested: Box<Bsdf>,
+    },
+    /// Mitsuba's `bumpmap`: the shading frame is tilted by the gradient of
+    /// `scale · height(uv)`.
+    BumpMap {
+        height: Box<Texture>,
+        scale: f64,
+        nested: Box<Bsdf>,
+    },
+    /// Mitsuba's `normalmap`: the shading normal is read from an RGB texture (tangent space,
+    /// 2·rgb − 1).
+    NormalMap {
+        normalmap: Box<Texture>,
+        nested: Box<Bsdf>,
+    },
+}
+
+/// A texture: a value that varies over the surface, read at the hit's `uv`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Texture {
+    /// An image file (PNG, JPEG, BMP, OpenEXR).
+    Bitmap {
+        path: PathBuf,
+        filter: TexFilter,
+        wrap: TexWrap,
+        /// No sRGB decoding and no spectral upsampling (normal maps, linear data).
+        raw: bool,
+        /// Applied to uv before the lookup (Mitsuba's 3×3 `to_uv`).
+        to_uv: DMat3,
+        span: Span,
+    },
+    /// `color0` where the fractional parts of u and v are both above or both at most ½.
+    Checkerboard {
+        color0: SpectrumDesc,
+        color1: SpectrumDesc,
+        to_uv: DMat3,
+        span: Span,
+    },
+    /// A value used as it is (no upsampling): a float, or an RGB triple for `eval_3`
+    /// (normal maps).
+    RawConstant { value: RawValue, span: Span },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RawValue {
+    Float(f64),
+    Rgb([f64; 3]),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TexFilter {
+    Bilinear,
+    Nearest,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TexWrap {
+    Repeat,
+    Mirror,
+    Clamp,
+}
+
+impl Texture {
+    pub fn span(&self) -> &Span {
+        match self {
+            Texture::Bitmap { span, .. }
+            | Texture::Checkerboard { span, .. }
+            | Texture::RawConstant { span, .. } => span,
+        }
+    }
+
+    /// Mitsuba's plugin name.
+    pub fn plugin(&self) -> &'static str {
+        match self {
+            Texture::Bitmap { .. } => "bitmap",
+            Texture::Checkerboard { .. } => "checkerboard",
+            Texture::RawConstant { .. } => "rawconstant",
+        }
+    }
 }
 
 /// An index of refraction: a number (Mitsuba's named IORs are resolved to theirs), or a
@@ -198,4 +286,6 @@ pub enum SpectrumDesc {
     Blackbody { temperature: f64 },
     /// A catalogue entry, e.g. `mitsuba-ior:Au.eta` for Mitsuba's conductor presets.
     Named(String),
+    /// A texture, where Mitsuba accepts one (reflectances, opacity, checkerboard colours).
+    Texture(Box<Texture>),
 }

@@ -5,7 +5,7 @@
 use super::bsdf::Bsdf;
 use super::camera::PerspectiveCamera;
 use super::emitter::Emitter;
-use super::texture::Tex;
+use super::texture::{self, Tex};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh};
 use crate::ir;
@@ -42,7 +42,18 @@ pub struct BindOptions {
 struct Cx {
     opts: BindOptions,
     notes: Vec<String>,
+    /// Bitmaps already loaded, by (file, raw, filter, wrap, to_uv): BSDFs that use the same
+    /// image the same way share it.
+    bitmaps: Vec<(BitmapKey, std::sync::Arc<texture::Bitmap>)>,
 }
+
+type BitmapKey = (
+    std::path::PathBuf,
+    bool,
+    ir::TexFilter,
+    ir::TexWrap,
+    [f64; 9],
+);
 
 impl Cx {
     fn note(&mut self, note: String) {
@@ -76,6 +87,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     let mut cx = Cx {
         opts: *opts,
         notes: Vec::new(),
+        bitmaps: Vec::new(),
     };
     let mut prims = Vec::new();
     let mut shape_bsdf = Vec::new();
@@ -145,8 +157,17 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 triangle_count +=
                     push_mesh(&mut prims, &tri, to_world, id, shape.flip_normals, false);
             }
-            ir::ShapeKind::Obj { path, face_normals } => {
+            ir::ShapeKind::Obj {
+                path,
+                face_normals,
+                flip_tex_coords,
+            } => {
                 let mut m = mesh::load_obj(path).map_err(|e| Diagnostic::at(&shape.span, e))?;
+                if *flip_tex_coords {
+                    for uv in m.uvs.iter_mut() {
+                        uv.y = 1.0 - uv.y;
+                    }
+                }
                 if m.normals.is_empty() && !*face_normals {
                     m.compute_vertex_normals();
                 }
@@ -406,10 +427,8 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             Bsdf::Dielectric {
                 eta,
                 dispersion,
-                reflectance: bind_spectrum(specular_reflectance, Role::Reflectance, span, cx)?
-                    .into(),
-                transmittance: bind_spectrum(specular_transmittance, Role::Reflectance, span, cx)?
-                    .into(),
+                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+                transmittance: bind_tex(specular_transmittance, Role::Reflectance, span, cx)?,
             }
         }
         ir::Bsdf::Conductor {
@@ -424,6 +443,28 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         ir::Bsdf::TwoSided { front, back } => Bsdf::TwoSided {
             front: Box::new(bind_bsdf(front, span, cx)?),
             back: Box::new(bind_bsdf(back, span, cx)?),
+        },
+        ir::Bsdf::Mask { opacity, nested } => Bsdf::Mask {
+            opacity: bind_float_tex(opacity, "the mask's opacity", span, cx)?,
+            nested: Box::new(bind_bsdf(nested, span, cx)?),
+        },
+        ir::Bsdf::BumpMap {
+            height,
+            scale,
+            nested,
+        } => Bsdf::BumpMap {
+            height: bind_float_tex(
+                &ir::SpectrumDesc::Texture(height.clone()),
+                "the bump map's height",
+                span,
+                cx,
+            )?,
+            scale: *scale as f32,
+            nested: Box::new(bind_bsdf(nested, span, cx)?),
+        },
+        ir::Bsdf::NormalMap { normalmap, nested } => Bsdf::NormalMap {
+            normalmap: bind_rgb_tex(normalmap, cx)?,
+            nested: Box::new(bind_bsdf(nested, span, cx)?),
         },
     })
 }
@@ -469,7 +510,155 @@ fn bind_eta(
 
 /// A parameter that may vary over the surface (Mitsuba lets a `<texture>` stand for it).
 fn bind_tex(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut Cx) -> Result<Tex> {
-    Ok(Tex::Uniform(bind_spectrum(d, role, span, cx)?))
+    let ir::SpectrumDesc::Texture(t) = d else {
+        return Ok(Tex::Uniform(bind_spectrum(d, role, span, cx)?));
+    };
+    if role != Role::Reflectance {
+        return Err(Diagnostic::at(
+            t.span(),
+            format!("a {} texture cannot be used here", t.plugin()),
+        ));
+    }
+    Ok(match &**t {
+        ir::Texture::Bitmap { raw, span, .. } => {
+            let b = load_bitmap(t, cx)?;
+            if *raw && b.kind == texture::TexelKind::RawRgb {
+                return Err(Diagnostic::at(
+                    span,
+                    "a raw RGB bitmap cannot be read as a spectrum (Mitsuba refuses this too)",
+                )
+                .with_hint("drop raw=\"true\" so the colours are upsampled, or use a grey image"));
+            }
+            Tex::Bitmap(b)
+        }
+        ir::Texture::Checkerboard {
+            color0,
+            color1,
+            to_uv,
+            span,
+        } => Tex::Checkerboard(std::sync::Arc::new(texture::Checkerboard {
+            color0: bind_tex(color0, role, span, cx)?,
+            color1: bind_tex(color1, role, span, cx)?,
+            to_uv: texture::UvTransform::from_mat3(to_uv),
+        })),
+        ir::Texture::RawConstant { value, span } => match value {
+            ir::RawValue::Float(v) => Tex::constant(*v as f32),
+            ir::RawValue::Rgb(_) => {
+                return Err(Diagnostic::at(
+                    span,
+                    "a three-valued rawconstant cannot be read as a spectrum (Mitsuba refuses this too)",
+                ));
+            }
+        },
+    })
+}
+
+/// A scalar parameter (Mitsuba's `eval_1`): a float, or a grey or raw texture.
+fn bind_float_tex(d: &ir::SpectrumDesc, what: &str, span: &Span, cx: &mut Cx) -> Result<Tex> {
+    match d {
+        ir::SpectrumDesc::Uniform(v) => Ok(Tex::constant(*v as f32)),
+        ir::SpectrumDesc::Texture(t) => match &**t {
+            ir::Texture::Bitmap { span, .. } => {
+                let b = load_bitmap(t, cx)?;
+                if b.kind == texture::TexelKind::Coefficients {
+                    return Err(Diagnostic::at(
+                        span,
+                        format!("{what} reads one number per texel, but this bitmap is an RGB image upsampled to spectra (Mitsuba refuses this too)"),
+                    )
+                    .with_hint("add <boolean name=\"raw\" value=\"true\"/> (its luminance is used) or use a grey image"));
+                }
+                Ok(Tex::Bitmap(b))
+            }
+            ir::Texture::Checkerboard {
+                color0,
+                color1,
+                to_uv,
+                span,
+            } => Ok(Tex::Checkerboard(std::sync::Arc::new(
+                texture::Checkerboard {
+                    color0: bind_float_tex(color0, what, span, cx)?,
+                    color1: bind_float_tex(color1, what, span, cx)?,
+                    to_uv: texture::UvTransform::from_mat3(to_uv),
+                },
+            ))),
+            ir::Texture::RawConstant { value, span } => match value {
+                ir::RawValue::Float(v) => Ok(Tex::constant(*v as f32)),
+                ir::RawValue::Rgb(_) => Err(Diagnostic::at(
+                    span,
+                    format!("{what} reads one number, but this rawconstant has three"),
+                )),
+            },
+        },
+        _ => Err(Diagnostic::at(
+            span,
+            format!("{what} must be a float or a texture"),
+        )),
+    }
+}
+
+/// An RGB triple per point, used as it is (normal maps): a raw bitmap or a rawconstant.
+fn bind_rgb_tex(t: &ir::Texture, cx: &mut Cx) -> Result<Tex> {
+    match t {
+        ir::Texture::Bitmap { raw, span, .. } => {
+            if !*raw {
+                return Err(Diagnostic::at(
+                    span,
+                    "a normal map must be read raw: its colours are directions, not sRGB (Mitsuba cannot read an upsampled bitmap as RGB either)",
+                )
+                .with_hint("add <boolean name=\"raw\" value=\"true\"/>"));
+            }
+            Ok(Tex::Bitmap(load_bitmap(t, cx)?))
+        }
+        ir::Texture::RawConstant { value, .. } => Ok(match value {
+            ir::RawValue::Rgb(c) => Tex::RawRgb(Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32)),
+            ir::RawValue::Float(v) => Tex::RawRgb(Vec3::splat(*v as f32)),
+        }),
+        ir::Texture::Checkerboard { span, .. } => Err(Diagnostic::at(
+            span,
+            "a checkerboard cannot serve as a normal map (Mitsuba reads it as a spectrum)",
+        )),
+    }
+}
+
+/// Loads (once per file and settings) the image of a bitmap texture.
+fn load_bitmap(t: &ir::Texture, cx: &mut Cx) -> Result<std::sync::Arc<texture::Bitmap>> {
+    let ir::Texture::Bitmap {
+        path,
+        filter,
+        wrap,
+        raw,
+        to_uv,
+        span,
+    } = t
+    else {
+        unreachable!("load_bitmap takes bitmaps");
+    };
+    let key: BitmapKey = (path.clone(), *raw, *filter, *wrap, to_uv.to_cols_array());
+    if let Some((_, b)) = cx.bitmaps.iter().find(|(k, _)| *k == key) {
+        return Ok(b.clone());
+    }
+    let img = texture::decode_image(path).map_err(|e| Diagnostic::at(span, e))?;
+    if img.width == 0 || img.height == 0 {
+        return Err(Diagnostic::at(
+            span,
+            format!("image '{}' has no pixels", path.display()),
+        ));
+    }
+    let upsample = cx.opts.upsample;
+    let b = std::sync::Arc::new(texture::make_bitmap(
+        img,
+        *raw,
+        *filter,
+        *wrap,
+        texture::UvTransform::from_mat3(to_uv),
+        move |rgb| match upsample {
+            Upsampling::JakobHanika => crate::spectral::jakob_hanika::coefficients(rgb),
+            // Smits' basis has no per-texel coefficient form: Jakob–Hanika it is.
+            Upsampling::Smits => crate::spectral::jakob_hanika::coefficients(rgb),
+        },
+    ));
+    cx.bitmaps.push((key, b.clone()));
+    Ok(b)
 }
 
 /// The runtime spectrum a description stands for in `role` (with Jakob–Hanika
@@ -482,6 +671,7 @@ pub fn runtime_spectrum(d: &ir::SpectrumDesc, role: Role, span: &Span) -> Result
         &mut Cx {
             opts: BindOptions::default(),
             notes: Vec::new(),
+            bitmaps: Vec::new(),
         },
     )
 }
@@ -528,6 +718,15 @@ fn bind_spectrum(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut Cx) -> 
         )
         .map_err(|e| Diagnostic::at(span, e))?,
         S::Blackbody { temperature } => Spectrum::blackbody(*temperature as f32),
+        S::Texture(t) => {
+            return Err(Diagnostic::at(
+                t.span(),
+                format!("a {} texture cannot be used here", t.plugin()),
+            )
+            .with_hint(
+                "spektral takes textures for reflectances, opacities and bump/normal maps",
+            ));
+        }
         S::Named(name) => {
             if let Some(rest) = name.strip_prefix("mitsuba-ior:") {
                 let (material, which) = rest.rsplit_once('.').unwrap_or((rest, "eta"));

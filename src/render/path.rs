@@ -107,7 +107,7 @@ pub fn li(
         }
         let bsdf = &world.shape_bsdf[shape];
         let wi = hit.frame.to_local(-ray.d);
-        let sp = ShadingPoint { uv: hit.uv };
+        let sp = ShadingPoint::at(&hit);
 
         // Next-event estimation.
         if n_emitters > 0 && !bsdf.is_delta() {

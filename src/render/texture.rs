@@ -1,14 +1,258 @@
 //! Runtime textures: a spectrum (or a float) that may vary over the surface. Every BSDF
 //! parameter that Mitsuba lets a `<texture>` drive is a `Tex`; a plain spectrum is the
 //! `Uniform` case and costs one match.
+//!
+//! Bitmaps follow Mitsuba 3.9's `bitmap` plugin in its spectral variants: texel (0, 0) is the
+//! image's top-left pixel and uv (0, 0) its top-left corner (v grows downwards, no flip);
+//! bilinear lookups read the four texels around uv·size − ½; an sRGB texel becomes
+//! Jakob–Hanika coefficients when the image is loaded, and a bilinear lookup evaluates the
+//! four texels' spectra and interpolates those (not the RGB); `raw` keeps the stored numbers.
 
+use crate::ir::{TexFilter, TexWrap};
+use crate::spectral::jakob_hanika::sigmoid_eval;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
-use glam::Vec2;
+use glam::{DMat3, Vec2, Vec3};
+use std::sync::Arc;
 
 #[derive(Clone, Debug)]
 pub enum Tex {
     /// The same spectrum everywhere.
     Uniform(Spectrum),
+    /// An image, shared by every BSDF that uses the same file the same way.
+    Bitmap(Arc<Bitmap>),
+    /// Mitsuba's `checkerboard`.
+    Checkerboard(Arc<Checkerboard>),
+    /// Mitsuba's `rawconstant` with three values (only `eval_3` reads them).
+    RawRgb(Vec3),
+}
+
+/// What a bitmap's texels hold.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TexelKind {
+    /// One value per texel (grey images; decoded from sRGB unless `raw`).
+    Grey,
+    /// Three Jakob–Hanika coefficients (nm domain) per texel.
+    Coefficients,
+    /// Three stored numbers per texel, used as they are (`raw`).
+    RawRgb,
+}
+
+#[derive(Debug)]
+pub struct Bitmap {
+    pub width: usize,
+    pub height: usize,
+    pub kind: TexelKind,
+    /// Row-major from the top row, `channels()` floats per texel.
+    pub data: Vec<f32>,
+    pub filter: TexFilter,
+    pub wrap: TexWrap,
+    pub to_uv: UvTransform,
+}
+
+#[derive(Debug)]
+pub struct Checkerboard {
+    pub color0: Tex,
+    pub color1: Tex,
+    pub to_uv: UvTransform,
+}
+
+/// A 2D affine map of texture coordinates (the first two rows of Mitsuba's 3×3 `to_uv`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UvTransform {
+    pub m: [[f32; 3]; 2],
+}
+
+impl UvTransform {
+    pub const IDENTITY: UvTransform = UvTransform {
+        m: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+    };
+
+    /// From a 3×3 matrix acting on (u, v, 1) (its last row is ignored, as Mitsuba's
+    /// `transform_affine` does).
+    pub fn from_mat3(m: &DMat3) -> UvTransform {
+        let r = |i: usize| {
+            let row = m.row(i);
+            [row.x as f32, row.y as f32, row.z as f32]
+        };
+        UvTransform { m: [r(0), r(1)] }
+    }
+
+    #[inline]
+    pub fn apply(&self, uv: Vec2) -> Vec2 {
+        if *self == Self::IDENTITY {
+            return uv;
+        }
+        let [a, b] = self.m;
+        Vec2::new(
+            a[0] * uv.x + a[1] * uv.y + a[2],
+            b[0] * uv.x + b[1] * uv.y + b[2],
+        )
+    }
+
+    /// The linear part (for chain-rule derivatives).
+    pub fn linear(&self) -> [[f32; 2]; 2] {
+        [[self.m[0][0], self.m[0][1]], [self.m[1][0], self.m[1][1]]]
+    }
+}
+
+/// Wraps an integer texel coordinate into [0, n) the way Dr.Jit's textures do.
+#[inline]
+pub fn wrap_index(i: i64, n: usize, mode: TexWrap) -> usize {
+    let n = n as i64;
+    match mode {
+        TexWrap::Clamp => i.clamp(0, n - 1) as usize,
+        TexWrap::Repeat => i.rem_euclid(n) as usize,
+        TexWrap::Mirror => {
+            let p = i.rem_euclid(2 * n);
+            (if p >= n { 2 * n - 1 - p } else { p }) as usize
+        }
+    }
+}
+
+/// Rec. 709 luminance of linear RGB (Mitsuba's `luminance`).
+#[inline]
+fn luminance(c: Vec3) -> f32 {
+    c.x * 0.212671 + c.y * 0.715160 + c.z * 0.072169
+}
+
+/// The texels a lookup reads and their weights.
+struct Footprint {
+    idx: [usize; 4],
+    w: [f32; 4],
+    n: usize,
+}
+
+impl Bitmap {
+    pub fn channels(&self) -> usize {
+        match self.kind {
+            TexelKind::Grey => 1,
+            _ => 3,
+        }
+    }
+
+    fn footprint(&self, uv: Vec2) -> Footprint {
+        let uv = self.to_uv.apply(uv);
+        let (w, h) = (self.width, self.height);
+        let bad = !uv.is_finite();
+        let uv = if bad { Vec2::ZERO } else { uv };
+        match self.filter {
+            TexFilter::Nearest => {
+                let x = wrap_index((uv.x * w as f32).floor() as i64, w, self.wrap);
+                let y = wrap_index((uv.y * h as f32).floor() as i64, h, self.wrap);
+                Footprint {
+                    idx: [y * w + x, 0, 0, 0],
+                    w: [1.0, 0.0, 0.0, 0.0],
+                    n: 1,
+                }
+            }
+            TexFilter::Bilinear => {
+                let px = uv.x * w as f32 - 0.5;
+                let py = uv.y * h as f32 - 0.5;
+                let (fx, fy) = (px.floor(), py.floor());
+                let (ix, iy) = (fx as i64, fy as i64);
+                let (wx, wy) = (px - fx, py - fy);
+                let x0 = wrap_index(ix, w, self.wrap);
+                let x1 = wrap_index(ix + 1, w, self.wrap);
+                let y0 = wrap_index(iy, h, self.wrap);
+                let y1 = wrap_index(iy + 1, h, self.wrap);
+                Footprint {
+                    idx: [y0 * w + x0, y0 * w + x1, y1 * w + x0, y1 * w + x1],
+                    w: [
+                        (1.0 - wx) * (1.0 - wy),
+                        wx * (1.0 - wy),
+                        (1.0 - wx) * wy,
+                        wx * wy,
+                    ],
+                    n: 4,
+                }
+            }
+        }
+    }
+
+    fn texel3(&self, i: usize) -> Vec3 {
+        Vec3::new(self.data[3 * i], self.data[3 * i + 1], self.data[3 * i + 2])
+    }
+
+    /// The spectrum at `uv` (grey or upsampled texels; never a raw RGB bitmap, which bind
+    /// refuses, as Mitsuba does).
+    pub fn eval(&self, uv: Vec2, wl: &Wavelengths) -> SampledSpectrum {
+        let f = self.footprint(uv);
+        match self.kind {
+            TexelKind::Grey => SampledSpectrum::splat(self.grey(&f)),
+            TexelKind::Coefficients => {
+                let mut out = SampledSpectrum::ZERO;
+                for k in 0..f.n {
+                    let c = self.texel3(f.idx[k]);
+                    for (o, &l) in out.0.iter_mut().zip(&wl.lambda) {
+                        *o += f.w[k] * sigmoid_eval([c.x, c.y, c.z], l);
+                    }
+                }
+                out
+            }
+            TexelKind::RawRgb => SampledSpectrum::splat(luminance(self.rgb(&f))),
+        }
+    }
+
+    fn grey(&self, f: &Footprint) -> f32 {
+        (0..f.n).map(|k| f.w[k] * self.data[f.idx[k]]).sum()
+    }
+
+    fn rgb(&self, f: &Footprint) -> Vec3 {
+        (0..f.n).map(|k| f.w[k] * self.texel3(f.idx[k])).sum()
+    }
+
+    /// A scalar reading: the grey value, or the luminance of raw RGB.
+    pub fn eval_1(&self, uv: Vec2) -> f32 {
+        let f = self.footprint(uv);
+        match self.kind {
+            TexelKind::Grey => self.grey(&f),
+            // bind refuses scalar readings of upsampled bitmaps (Mitsuba throws).
+            TexelKind::Coefficients => 0.0,
+            TexelKind::RawRgb => luminance(self.rgb(&f)),
+        }
+    }
+
+    /// The stored RGB (normal maps); a grey texel is repeated.
+    pub fn eval_3(&self, uv: Vec2) -> Vec3 {
+        let f = self.footprint(uv);
+        match self.kind {
+            TexelKind::Grey => Vec3::splat(self.grey(&f)),
+            _ => self.rgb(&f),
+        }
+    }
+
+    /// d/du and d/dv of `eval_1` (Mitsuba's `eval_1_grad`: zero for nearest lookups).
+    pub fn eval_1_grad(&self, uv: Vec2) -> Vec2 {
+        if self.filter == TexFilter::Nearest {
+            return Vec2::ZERO;
+        }
+        let f = self.footprint(uv);
+        let v = |k: usize| match self.kind {
+            TexelKind::Grey => self.data[f.idx[k]],
+            _ => luminance(self.texel3(f.idx[k])),
+        };
+        let (f00, f10, f01, f11) = (v(0), v(1), v(2), v(3));
+        // Weights: w[1] = wx(1−wy), w[2] = (1−wx)wy, so wx = w1 + w3, wy = w2 + w3.
+        let wx = f.w[1] + f.w[3];
+        let wy = f.w[2] + f.w[3];
+        let dx = (1.0 - wy) * (f10 - f00) + wy * (f11 - f01);
+        let dy = (1.0 - wx) * (f01 - f00) + wx * (f11 - f10);
+        let m = self.to_uv.linear();
+        let du = m[0][0] * dx + m[1][0] * dy;
+        let dv = m[0][1] * dx + m[1][1] * dy;
+        Vec2::new(du * self.width as f32, dv * self.height as f32)
+    }
+}
+
+impl Checkerboard {
+    /// True where `color0` shows in `eval` (fractional parts of u and v on the same side
+    /// of ½).
+    fn first(&self, uv: Vec2) -> bool {
+        let uv = self.to_uv.apply(uv);
+        let mx = uv.x - uv.x.floor() > 0.5;
+        let my = uv.y - uv.y.floor() > 0.5;
+        mx == my
+    }
 }
 
 impl Tex {
@@ -20,22 +264,52 @@ impl Tex {
     #[inline]
     pub fn eval(&self, uv: Vec2, wl: &Wavelengths) -> SampledSpectrum {
         match self {
-            Tex::Uniform(s) => {
-                let _ = uv;
-                s.eval(wl)
+            Tex::Uniform(s) => s.eval(wl),
+            Tex::Bitmap(b) => b.eval(uv, wl),
+            Tex::Checkerboard(c) => {
+                if c.first(uv) {
+                    c.color0.eval(uv, wl)
+                } else {
+                    c.color1.eval(uv, wl)
+                }
             }
+            Tex::RawRgb(v) => SampledSpectrum::splat(luminance(*v)),
         }
     }
 
-    /// A scalar reading (roughness, opacity): the mean over wavelength of a spectral
-    /// texture, as Mitsuba's `eval_1` does for a grey value.
+    /// A scalar reading (roughness, opacity, height), as Mitsuba's `eval_1`.
     #[inline]
     pub fn eval_1(&self, uv: Vec2) -> f32 {
         match self {
-            Tex::Uniform(s) => {
-                let _ = uv;
-                s.is_constant().unwrap_or_else(|| s.eval_at(550.0))
+            Tex::Uniform(s) => s.is_constant().unwrap_or_else(|| s.eval_at(550.0)),
+            Tex::Bitmap(b) => b.eval_1(uv),
+            // Mitsuba 3.9.1's checkerboard swaps its colours in `eval_1` (checked: uv
+            // (0.25, 0.25) gives color0 from `eval`, color1 from `eval_1`); so does spektral.
+            Tex::Checkerboard(c) => {
+                if c.first(uv) {
+                    c.color1.eval_1(uv)
+                } else {
+                    c.color0.eval_1(uv)
+                }
             }
+            Tex::RawRgb(v) => luminance(*v),
+        }
+    }
+
+    /// Three stored numbers (normal maps).
+    pub fn eval_3(&self, uv: Vec2) -> Vec3 {
+        match self {
+            Tex::Bitmap(b) => b.eval_3(uv),
+            Tex::RawRgb(v) => *v,
+            other => Vec3::splat(other.eval_1(uv)),
+        }
+    }
+
+    /// d/du, d/dv of `eval_1` (bump maps). Piecewise-constant textures have none.
+    pub fn eval_1_grad(&self, uv: Vec2) -> Vec2 {
+        match self {
+            Tex::Bitmap(b) => b.eval_1_grad(uv),
+            _ => Vec2::ZERO,
         }
     }
 
@@ -43,12 +317,248 @@ impl Tex {
     pub fn is_constant(&self) -> Option<f32> {
         match self {
             Tex::Uniform(s) => s.is_constant(),
+            _ => None,
         }
+    }
+}
+
+/// The largest image a bitmap texture reads (pixels).
+pub const MAX_TEXTURE_PIXELS: usize = 1 << 26;
+
+/// Pixels of an image file as linear-or-encoded floats, before Mitsuba's conversions.
+pub struct DecodedImage {
+    pub width: usize,
+    pub height: usize,
+    /// 1 (grey) or 3 (RGB) values per pixel, rows from the top.
+    pub channels: usize,
+    pub data: Vec<f32>,
+    /// Integer formats (PNG, JPEG, BMP, 8 or 16 bit) store sRGB-encoded values; EXR linear.
+    pub srgb: bool,
+}
+
+/// Reads PNG, JPEG, BMP or OpenEXR. Alpha is dropped (Mitsuba keeps Y or RGB).
+pub fn decode_image(path: &std::path::Path) -> Result<DecodedImage, String> {
+    let is_exr = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("exr"));
+    if is_exr {
+        let img = crate::film::io::read_exr(path)?;
+        let (w, h) = (img.width as usize, img.height as usize);
+        let get = |name: &str| {
+            img.channels
+                .iter()
+                .find(|(n, _)| n.eq_ignore_ascii_case(name))
+                .map(|(_, v)| v)
+        };
+        let data = match (get("R"), get("G"), get("B"), get("Y")) {
+            (Some(r), Some(g), Some(b), _) => {
+                let mut d = Vec::with_capacity(3 * w * h);
+                for i in 0..w * h {
+                    d.extend_from_slice(&[r[i], g[i], b[i]]);
+                }
+                (3, d)
+            }
+            (_, _, _, Some(y)) => (1, y.clone()),
+            _ => {
+                return Err(format!(
+                    "EXR '{}' has neither R, G, B nor Y channels",
+                    path.display()
+                ));
+            }
+        };
+        return Ok(DecodedImage {
+            width: w,
+            height: h,
+            channels: data.0,
+            data: data.1,
+            srgb: false,
+        });
+    }
+    let reader = image::ImageReader::open(path)
+        .map_err(|e| format!("cannot read image '{}': {e}", path.display()))?
+        .with_guessed_format()
+        .map_err(|e| format!("cannot read image '{}': {e}", path.display()))?;
+    let (w, h) = reader
+        .into_dimensions()
+        .map_err(|e| format!("cannot read image '{}': {e}", path.display()))?;
+    if (w as usize).saturating_mul(h as usize) > MAX_TEXTURE_PIXELS {
+        return Err(format!(
+            "image '{}' is {w}×{h}, more than the {MAX_TEXTURE_PIXELS} pixels spektral reads",
+            path.display()
+        ));
+    }
+    let img = image::ImageReader::open(path)
+        .and_then(|r| r.with_guessed_format())
+        .map_err(|e| format!("cannot read image '{}': {e}", path.display()))?
+        .decode()
+        .map_err(|e| format!("cannot read image '{}': {e}", path.display()))?;
+    let grey = !img.color().has_color();
+    let (channels, data): (usize, Vec<f32>) = if grey {
+        (1, img.to_luma32f().into_raw())
+    } else {
+        (3, img.to_rgb32f().into_raw())
+    };
+    Ok(DecodedImage {
+        width: w as usize,
+        height: h as usize,
+        channels,
+        data,
+        srgb: true,
+    })
+}
+
+/// Mitsuba's `bitmap` conversions for a spectral variant: sRGB-encoded texels are decoded
+/// (unless `raw`), RGB texels become Jakob–Hanika coefficients (unless `raw`; clamped to
+/// [0, 1] first, as Mitsuba's table lookup does). `fit` maps linear RGB to coefficients.
+pub fn make_bitmap(
+    img: DecodedImage,
+    raw: bool,
+    filter: TexFilter,
+    wrap: TexWrap,
+    to_uv: UvTransform,
+    fit: impl Fn([f64; 3]) -> [f32; 3] + Sync,
+) -> Bitmap {
+    use rayon::prelude::*;
+    let mut data = img.data;
+    if img.srgb && !raw {
+        for v in data.iter_mut() {
+            *v = crate::spectral::color::srgb_decode(*v);
+        }
+    }
+    let kind = match (img.channels, raw) {
+        (1, _) => TexelKind::Grey,
+        (_, true) => TexelKind::RawRgb,
+        _ => {
+            // Fit each distinct colour once (photos repeat colours; fits are not free).
+            let key = |c: &[f32]| [c[0].to_bits(), c[1].to_bits(), c[2].to_bits()];
+            let mut distinct: Vec<[u32; 3]> = data.chunks_exact(3).map(key).collect();
+            distinct.par_sort_unstable();
+            distinct.dedup();
+            let coeffs: Vec<[f32; 3]> = distinct
+                .par_iter()
+                .map(|c| {
+                    let rgb = c.map(|b| (f32::from_bits(b) as f64).clamp(0.0, 1.0));
+                    fit(rgb)
+                })
+                .collect();
+            for px in data.chunks_exact_mut(3) {
+                let i = distinct.binary_search(&key(px)).unwrap_or(0);
+                px.copy_from_slice(&coeffs[i]);
+            }
+            TexelKind::Coefficients
+        }
+    };
+    Bitmap {
+        width: img.width,
+        height: img.height,
+        kind,
+        data,
+        filter,
+        wrap,
+        to_uv,
     }
 }
 
 impl From<Spectrum> for Tex {
     fn from(s: Spectrum) -> Tex {
         Tex::Uniform(s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 3 × 2 grey texels (rows from the top): 0, .1, .2 / .5, .7, 1.
+    fn bitmap(filter: TexFilter, wrap: TexWrap) -> Bitmap {
+        Bitmap {
+            width: 3,
+            height: 2,
+            kind: TexelKind::Grey,
+            data: vec![0.0, 0.1, 0.2, 0.5, 0.7, 1.0],
+            filter,
+            wrap,
+            to_uv: UvTransform::IDENTITY,
+        }
+    }
+
+    const UVS: [(f32, f32); 7] = [
+        (0.1, 0.1),
+        (0.5, 0.25),
+        (0.9, 0.9),
+        (-0.2, 0.3),
+        (1.3, -0.4),
+        (2.7, 1.6),
+        (-1.1, -0.7),
+    ];
+
+    /// Values Mitsuba 3.9.1 returns (`eval_1`, scalar_rgb, raw EXR of the same texels) at UVS.
+    #[test]
+    fn filtering_and_wrapping_match_mitsuba() {
+        use TexFilter::*;
+        use TexWrap::*;
+        let expected: [(TexWrap, TexFilter, [f32; 7]); 6] = [
+            (
+                Repeat,
+                Bilinear,
+                [0.208, 0.1, 0.678, 0.268, 0.418, 0.664, 0.234],
+            ),
+            (Repeat, Nearest, [0.0, 0.1, 1.0, 0.2, 0.5, 1.0, 0.2]),
+            (Mirror, Bilinear, [0.0, 0.1, 1.0, 0.061, 0.376, 0.376, 0.92]),
+            (Mirror, Nearest, [0.0, 0.1, 1.0, 0.0, 0.2, 0.2, 1.0]),
+            (Clamp, Bilinear, [0.0, 0.1, 1.0, 0.05, 0.2, 1.0, 0.0]),
+            (Clamp, Nearest, [0.0, 0.1, 1.0, 0.0, 0.2, 1.0, 0.0]),
+        ];
+        for (wrap, filter, want) in expected {
+            let b = bitmap(filter, wrap);
+            for (k, &(u, v)) in UVS.iter().enumerate() {
+                let got = b.eval_1(Vec2::new(u, v));
+                assert!(
+                    (got - want[k]).abs() < 2e-3,
+                    "{wrap:?} {filter:?} at ({u}, {v}): {got} vs Mitsuba {}",
+                    want[k]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn gradient_matches_finite_differences() {
+        let b = bitmap(TexFilter::Bilinear, TexWrap::Repeat);
+        let uv = Vec2::new(0.4, 0.6);
+        let g = b.eval_1_grad(uv);
+        let h = 1e-3;
+        let du = (b.eval_1(uv + Vec2::new(h, 0.0)) - b.eval_1(uv - Vec2::new(h, 0.0))) / (2.0 * h);
+        let dv = (b.eval_1(uv + Vec2::new(0.0, h)) - b.eval_1(uv - Vec2::new(0.0, h))) / (2.0 * h);
+        assert!(
+            (g.x - du).abs() < 1e-2 && (g.y - dv).abs() < 1e-2,
+            "{g} vs {du} {dv}"
+        );
+    }
+
+    #[test]
+    fn checkerboard_like_mitsuba() {
+        let c = Tex::Checkerboard(Arc::new(Checkerboard {
+            color0: Tex::constant(0.4),
+            color1: Tex::constant(0.2),
+            to_uv: UvTransform::IDENTITY,
+        }));
+        let wl = Wavelengths::sample_visible(0.5);
+        let at = |u, v| c.eval(Vec2::new(u, v), &wl).0[0];
+        assert_eq!(at(0.25, 0.25), 0.4);
+        assert_eq!(at(0.75, 0.25), 0.2);
+        assert_eq!(at(0.25, 0.75), 0.2);
+        assert_eq!(at(0.75, 0.75), 0.4);
+        // eval_1 swaps the colours, as Mitsuba 3.9.1 does.
+        assert_eq!(c.eval_1(Vec2::new(0.25, 0.25)), 0.2);
+    }
+
+    #[test]
+    fn uv_transform_uses_translation_column() {
+        // Mitsuba turns a 4×4 `to_uv` into 3×3 by dropping z: translate x by .5, scale 2.
+        let m = DMat3::from_cols_array(&[2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.5, 0.0, 1.0]);
+        let t = UvTransform::from_mat3(&m);
+        assert_eq!(t.apply(Vec2::new(0.25, 0.5)), Vec2::new(1.0, 0.5));
     }
 }

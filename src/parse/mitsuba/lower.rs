@@ -7,8 +7,9 @@
 use super::xml::{Attr, Document, Node, check_attrs, resolve_file};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{
-    Bsdf, ComponentFormat, Emitter, Film, Filter, Integrator, Ior, PixelFormat, Sampler,
-    SamplerKind, Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc,
+    Bsdf, ComponentFormat, Emitter, Film, Filter, Integrator, Ior, PixelFormat, RawValue, Sampler,
+    SamplerKind, Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc, TexFilter, TexWrap,
+    Texture,
 };
 use glam::{DMat3, DMat4, DVec3, DVec4};
 use std::cell::Cell;
@@ -236,6 +237,7 @@ enum Object {
     Filter(Filter),
     Sensor(Box<Sensor>),
     Integrator(Integrator),
+    Texture(Texture),
 }
 
 impl Object {
@@ -249,6 +251,7 @@ impl Object {
             Object::Filter(_) => "rfilter",
             Object::Sensor(_) => "sensor",
             Object::Integrator(_) => "integrator",
+            Object::Texture(_) => "texture",
         }
     }
 }
@@ -261,9 +264,20 @@ const PLUGIN_TAGS: &[(&str, &[&str])] = &[
     ("sampler", &["independent"]),
     ("rfilter", &["box", "tent", "gaussian"]),
     ("shape", &["sphere", "rectangle", "cube", "disk", "obj"]),
-    ("bsdf", &["diffuse", "dielectric", "conductor", "twosided"]),
+    (
+        "bsdf",
+        &[
+            "diffuse",
+            "dielectric",
+            "conductor",
+            "twosided",
+            "mask",
+            "bumpmap",
+            "normalmap",
+        ],
+    ),
     ("emitter", &["area", "point", "constant"]),
-    ("texture", &[]),
+    ("texture", &["bitmap", "checkerboard", "rawconstant"]),
 ];
 
 const PROPERTY_TAGS: &[&str] = &[
@@ -478,8 +492,98 @@ impl Props {
                 _ => SpectrumDesc::Uniform(*v),
             }),
             Value::Spectrum(s) => Ok(s.clone()),
+            Value::Object(Object::Texture(t)) => Err(Diagnostic::at(
+                &p.span,
+                format!(
+                    "\"{}\" of {} cannot take a texture in spektral (a {} texture was given)",
+                    p.name,
+                    self.what,
+                    t.plugin()
+                ),
+            )
+            .with_hint("give a constant spectrum (<rgb>, <spectrum> or <float>)")),
             _ => Err(self.wrong_type(p, "a spectrum (<rgb>, <spectrum> or <float>)")),
         }
+    }
+
+    /// A spectrum property that may also be a `<texture>` (or a `<ref>` to one).
+    fn spectrum_or_texture(
+        &self,
+        name: &str,
+        default: f64,
+        usage: SpecUse,
+    ) -> Result<SpectrumDesc> {
+        if let Some(p) = self.find(name) {
+            if let Value::Object(Object::Texture(t)) = &p.value {
+                p.used.set(true);
+                return Ok(SpectrumDesc::Texture(Box::new(t.clone())));
+            }
+        }
+        self.spectrum(name, default, usage)
+    }
+
+    /// A float property that may also be a `<texture>` (Mitsuba's `eval_1` readings).
+    fn float_or_texture(&self, name: &str, default: f64) -> Result<SpectrumDesc> {
+        if let Some(p) = self.find(name) {
+            match &p.value {
+                Value::Object(Object::Texture(t)) => {
+                    p.used.set(true);
+                    return Ok(SpectrumDesc::Texture(Box::new(t.clone())));
+                }
+                Value::Float(_) | Value::Integer(_) => {}
+                _ => return Err(self.wrong_type(p, "a <float> or a <texture>")),
+            }
+        }
+        Ok(SpectrumDesc::Uniform(
+            self.float(name)?.map_or(default, |(v, _)| v),
+        ))
+    }
+
+    /// `to_uv`: Mitsuba makes a 3×3 uv transform of a 4×4 one by dropping the z row and
+    /// column (so `<translate x=.. y=..>` moves uv).
+    fn uv_transform(&self) -> Result<DMat3> {
+        Ok(match self.transform("to_uv")? {
+            None => DMat3::IDENTITY,
+            Some((m, _)) => {
+                let r = |i: usize| {
+                    let row = m.row(i);
+                    DVec3::new(row.x, row.y, row.w)
+                };
+                let (r0, r1, r3) = (r(0), r(1), r(3));
+                DMat3::from_cols(
+                    DVec3::new(r0.x, r1.x, r3.x),
+                    DVec3::new(r0.y, r1.y, r3.y),
+                    DVec3::new(r0.z, r1.z, r3.z),
+                )
+            }
+        })
+    }
+
+    /// The one nested texture of a plugin (bumpmap, normalmap), whatever its name.
+    fn nested_texture(&self, preferred: &str) -> Result<Option<Texture>> {
+        if let Some(p) = self.find(preferred) {
+            return match &p.value {
+                Value::Object(Object::Texture(t)) => {
+                    p.used.set(true);
+                    Ok(Some(t.clone()))
+                }
+                _ => Err(self.wrong_type(p, "a <texture>")),
+            };
+        }
+        let mut found = None;
+        for p in &self.list {
+            if let Value::Object(Object::Texture(t)) = &p.value {
+                if found.is_some() {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        format!("{} takes one texture, found a second one", self.what),
+                    ));
+                }
+                p.used.set(true);
+                found = Some(t.clone());
+            }
+        }
+        Ok(found)
     }
 
     /// All nested objects of one category, in file order.
@@ -911,6 +1015,7 @@ impl<'d> Lowerer<'d> {
             "shape" => Object::Shape(Box::new(self.shape(&props, node, &ty.value)?)),
             "bsdf" => Object::Bsdf(bsdf(&props, &ty.value)?),
             "emitter" => Object::Emitter(emitter(&props, &ty.value)?),
+            "texture" => Object::Texture(self.texture(&props, node, &ty.value)?),
             _ => unreachable!("every plugin tag is handled"),
         };
         if let Some(id) = node.attr("id") {
@@ -1149,6 +1254,111 @@ impl<'d> Lowerer<'d> {
         })
     }
 
+    fn texture(&mut self, props: &Props, node: &Node, ty: &str) -> Result<Texture> {
+        let span = node.span.clone();
+        let t = match ty {
+            "bitmap" => {
+                let Some((name, p)) = props.string("filename")? else {
+                    return Err(
+                        Diagnostic::at(&node.span, "texture \"bitmap\" needs a filename")
+                            .with_hint("add <string name=\"filename\" value=\"image.png\"/>"),
+                    );
+                };
+                let path =
+                    resolve_file(name, &p.base_dir, &self.doc.search_paths).ok_or_else(|| {
+                        Diagnostic::at(&p.value_span, format!("image file \"{name}\" not found"))
+                            .with_hint(format!(
+                                "looked in {}, the scene's folder and the <path> folders",
+                                display_dir(&p.base_dir)
+                            ))
+                    })?;
+                let filter = match props.string("filter_type")? {
+                    None | Some(("bilinear", _)) => TexFilter::Bilinear,
+                    Some(("nearest", _)) => TexFilter::Nearest,
+                    Some((other, p)) => {
+                        return Err(Diagnostic::at(
+                            &p.value_span,
+                            format!("unknown filter_type \"{other}\""),
+                        )
+                        .with_hint("Mitsuba's filter types: bilinear, nearest"));
+                    }
+                };
+                let wrap = match props.string("wrap_mode")? {
+                    None | Some(("repeat", _)) => TexWrap::Repeat,
+                    Some(("mirror", _)) => TexWrap::Mirror,
+                    Some(("clamp", _)) => TexWrap::Clamp,
+                    Some((other, p)) => {
+                        return Err(Diagnostic::at(
+                            &p.value_span,
+                            format!("unknown wrap_mode \"{other}\""),
+                        )
+                        .with_hint("Mitsuba's wrap modes: repeat, mirror, clamp"));
+                    }
+                };
+                // Spectral variants store every format at the variant's precision.
+                match props.string("format")? {
+                    None | Some(("auto", _)) | Some(("variant", _)) => {}
+                    Some((other, p)) => {
+                        return Err(Diagnostic::at(
+                            &p.value_span,
+                            format!("texture format \"{other}\" is not supported"),
+                        )
+                        .with_hint("spektral stores textures as 32-bit floats (auto, variant)"));
+                    }
+                }
+                let raw = props.boolean("raw", false)?;
+                // Hardware interpolation only exists on CUDA; it changes nothing here.
+                props.boolean("accel", true)?;
+                let to_uv = props.uv_transform()?;
+                props.finish(&[
+                    "filename",
+                    "filter_type",
+                    "wrap_mode",
+                    "format",
+                    "raw",
+                    "accel",
+                    "to_uv",
+                ])?;
+                Texture::Bitmap {
+                    path,
+                    filter,
+                    wrap,
+                    raw,
+                    to_uv,
+                    span,
+                }
+            }
+            "checkerboard" => {
+                let color0 = props.spectrum_or_texture("color0", 0.4, SpecUse::Reflectance)?;
+                let color1 = props.spectrum_or_texture("color1", 0.2, SpecUse::Reflectance)?;
+                let to_uv = props.uv_transform()?;
+                props.finish(&["color0", "color1", "to_uv"])?;
+                Texture::Checkerboard {
+                    color0,
+                    color1,
+                    to_uv,
+                    span,
+                }
+            }
+            "rawconstant" => {
+                let value = match props.take("value") {
+                    None => RawValue::Float(1.0),
+                    Some(p) => match &p.value {
+                        Value::Float(v) => RawValue::Float(*v),
+                        Value::Integer(v) => RawValue::Float(*v as f64),
+                        // Mitsuba takes three values as a <vector> (it refuses <rgb>).
+                        Value::Vector(v) => RawValue::Rgb(v.to_array()),
+                        _ => return Err(props.wrong_type(p, "<float> or <vector>")),
+                    },
+                };
+                props.finish(&["value"])?;
+                Texture::RawConstant { value, span }
+            }
+            _ => unreachable!(),
+        };
+        Ok(t)
+    }
+
     fn shape(&mut self, props: &Props, node: &Node, ty: &str) -> Result<Shape> {
         let mut to_world = DMat4::IDENTITY;
         let mut to_world_span = props.span.clone();
@@ -1204,8 +1414,7 @@ impl<'d> Lowerer<'d> {
             "obj" => {
                 reads.extend(["filename", "face_normals", "flip_tex_coords"]);
                 let face_normals = props.boolean("face_normals", false)?;
-                // Texture coordinates are not used yet; Mitsuba's default is true.
-                props.boolean("flip_tex_coords", true)?;
+                let flip_tex_coords = props.boolean("flip_tex_coords", true)?;
                 let Some((name, p)) = props.string("filename")? else {
                     return Err(Diagnostic::at(&node.span, "shape \"obj\" needs a filename")
                         .with_hint("add <string name=\"filename\" value=\"mesh.obj\"/>"));
@@ -1218,7 +1427,11 @@ impl<'d> Lowerer<'d> {
                                 display_dir(&p.base_dir)
                             ))
                     })?;
-                ShapeKind::Obj { path, face_normals }
+                ShapeKind::Obj {
+                    path,
+                    face_normals,
+                    flip_tex_coords,
+                }
             }
             _ => unreachable!(),
         };
@@ -1688,7 +1901,7 @@ fn ior(props: &Props, name: &str, default: &str) -> Result<Ior> {
 fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
     let b = match ty {
         "diffuse" => {
-            let reflectance = props.spectrum(
+            let reflectance = props.spectrum_or_texture(
                 "reflectance",
                 DEFAULT_DIFFUSE_REFLECTANCE,
                 SpecUse::Reflectance,
@@ -1700,9 +1913,9 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
             let int_ior = ior(props, "int_ior", "bk7")?;
             let ext_ior = ior(props, "ext_ior", "air")?;
             let specular_reflectance =
-                props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
+                props.spectrum_or_texture("specular_reflectance", 1.0, SpecUse::Reflectance)?;
             let specular_transmittance =
-                props.spectrum("specular_transmittance", 1.0, SpecUse::Reflectance)?;
+                props.spectrum_or_texture("specular_transmittance", 1.0, SpecUse::Reflectance)?;
             props.finish(&[
                 "int_ior",
                 "ext_ior",
@@ -1754,7 +1967,7 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
                 )
             };
             let specular_reflectance =
-                props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
+                props.spectrum_or_texture("specular_reflectance", 1.0, SpecUse::Reflectance)?;
             let reads: &[&str] = if is_none {
                 &["material", "eta", "k", "specular_reflectance"]
             } else {
@@ -1797,9 +2010,61 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
                 }
             }
         }
+        "mask" => {
+            let opacity = props.float_or_texture("opacity", 0.5)?;
+            let nested = nested_bsdf(props)?;
+            props.finish(&["opacity", "a bsdf"])?;
+            Bsdf::Mask {
+                opacity,
+                nested: Box::new(nested),
+            }
+        }
+        "bumpmap" => {
+            let scale = props.float("scale")?.map_or(1.0, |(v, _)| v);
+            let Some(height) = props.nested_texture("arbitrary")? else {
+                return Err(Diagnostic::at(
+                    &props.span,
+                    "bsdf \"bumpmap\" needs a nested height texture",
+                )
+                .with_hint("add e.g. <texture type=\"bitmap\"> with a grey or raw image"));
+            };
+            let nested = nested_bsdf(props)?;
+            props.finish(&["scale", "a texture", "a bsdf"])?;
+            Bsdf::BumpMap {
+                height: Box::new(height),
+                scale,
+                nested: Box::new(nested),
+            }
+        }
+        "normalmap" => {
+            let Some(normalmap) = props.nested_texture("normalmap")? else {
+                return Err(Diagnostic::at(
+                    &props.span,
+                    "bsdf \"normalmap\" needs a nested normal map texture",
+                )
+                .with_hint("add <texture type=\"bitmap\" name=\"normalmap\"> with <boolean name=\"raw\" value=\"true\"/>"));
+            };
+            let nested = nested_bsdf(props)?;
+            props.finish(&["normalmap", "a bsdf"])?;
+            Bsdf::NormalMap {
+                normalmap: Box::new(normalmap),
+                nested: Box::new(nested),
+            }
+        }
         _ => unreachable!(),
     };
     Ok(b)
+}
+
+/// The one nested BSDF of an adapter (mask, bumpmap, normalmap).
+fn nested_bsdf(props: &Props) -> Result<Bsdf> {
+    match props.single_object("bsdf")? {
+        Some((Object::Bsdf(b), _)) => Ok(b.clone()),
+        _ => Err(Diagnostic::at(
+            &props.span,
+            format!("{} needs a nested bsdf", props.what),
+        )),
+    }
 }
 
 fn emitter(props: &Props, ty: &str) -> Result<Emitter> {

@@ -8,11 +8,30 @@ use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
+pub mod perturb;
+
 /// What a BSDF may read about the surface point besides the directions: texture
-/// coordinates (and, as BSDFs need them, more of the local geometry).
+/// coordinates and the local geometry, in the shading frame's coordinates.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ShadingPoint {
     pub uv: Vec2,
+    /// ∂p/∂u and ∂p/∂v (unnormalised, Mitsuba's conventions), in the shading frame.
+    pub dp_du: Vec3,
+    pub dp_dv: Vec3,
+    /// The geometric normal in the shading frame.
+    pub ng: Vec3,
+}
+
+impl ShadingPoint {
+    /// What a BSDF at `hit` may read, in the hit's shading frame.
+    pub fn at(hit: &crate::geometry::SurfaceHit) -> ShadingPoint {
+        ShadingPoint {
+            uv: hit.uv,
+            dp_du: hit.frame.to_local(hit.dp_du),
+            dp_dv: hit.frame.to_local(hit.dp_dv),
+            ng: hit.frame.to_local(hit.ng),
+        }
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -35,6 +54,17 @@ pub enum Bsdf {
     },
     /// Different BSDFs on the two sides; the back one sees mirrored directions.
     TwoSided { front: Box<Bsdf>, back: Box<Bsdf> },
+    /// `nested` with probability `opacity` (clamped to [0, 1]), else a straight
+    /// pass-through (a delta event with weight 1, Mitsuba's null component).
+    Mask { opacity: Tex, nested: Box<Bsdf> },
+    /// `nested` in the frame tilted by the gradient of `scale · height`.
+    BumpMap {
+        height: Tex,
+        scale: f32,
+        nested: Box<Bsdf>,
+    },
+    /// `nested` in the frame whose normal is 2·rgb − 1 of `normalmap` (shading frame).
+    NormalMap { normalmap: Tex, nested: Box<Bsdf> },
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -56,7 +86,30 @@ impl Bsdf {
             Bsdf::Diffuse { .. } => false,
             Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => true,
             Bsdf::TwoSided { front, back } => front.is_delta() && back.is_delta(),
+            Bsdf::Mask { nested, .. }
+            | Bsdf::BumpMap { nested, .. }
+            | Bsdf::NormalMap { nested, .. } => nested.is_delta(),
         }
+    }
+
+    /// The perturbed frame of a bump or normal map at `sp` for incident `wi` (local).
+    fn perturbation(&self, sp: &ShadingPoint, wi: Vec3) -> Option<crate::geometry::Frame> {
+        match self {
+            Bsdf::BumpMap { height, scale, .. } => {
+                let g = height.eval_1_grad(sp.uv) * *scale;
+                Some(perturb::perturbed_frame(perturb::bump_normal(sp, g), wi))
+            }
+            Bsdf::NormalMap { normalmap, .. } => Some(perturb::perturbed_frame(
+                perturb::map_normal(normalmap.eval_3(sp.uv)),
+                wi,
+            )),
+            _ => None,
+        }
+    }
+
+    fn mask_opacity(opacity: &Tex, sp: &ShadingPoint) -> f32 {
+        let a = opacity.eval_1(sp.uv);
+        if a.is_nan() { 0.0 } else { a.clamp(0.0, 1.0) }
     }
 
     pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
@@ -72,6 +125,18 @@ impl Bsdf {
                 Side::Front => front.eval(sp, wi, wo, wl),
                 Side::Back => back.eval(sp, mirror(wi), mirror(wo), wl),
             },
+            Bsdf::Mask { opacity, nested } => {
+                nested.eval(sp, wi, wo, wl) * Self::mask_opacity(opacity, sp)
+            }
+            Bsdf::BumpMap { nested, .. } | Bsdf::NormalMap { nested, .. } => {
+                let f = self.perturbation(sp, wi).unwrap();
+                let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
+                if wo.z * pwo.z <= 0.0 {
+                    return SampledSpectrum::ZERO;
+                }
+                nested.eval(&perturb::nested_point(sp, &f), pwi, pwo, wl)
+                    * perturb::shadow_terminator(f.n, wo)
+            }
         }
     }
 
@@ -89,6 +154,17 @@ impl Bsdf {
                 Side::Front => front.pdf(sp, wi, wo),
                 Side::Back => back.pdf(sp, mirror(wi), mirror(wo)),
             },
+            Bsdf::Mask { opacity, nested } => {
+                nested.pdf(sp, wi, wo) * Self::mask_opacity(opacity, sp)
+            }
+            Bsdf::BumpMap { nested, .. } | Bsdf::NormalMap { nested, .. } => {
+                let f = self.perturbation(sp, wi).unwrap();
+                let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
+                if wo.z * pwo.z <= 0.0 {
+                    return 0.0;
+                }
+                nested.pdf(&perturb::nested_point(sp, &f), pwi, pwo)
+            }
         }
     }
 
@@ -97,6 +173,9 @@ impl Bsdf {
         match self {
             Bsdf::Dielectric { dispersion, .. } => dispersion.is_some(),
             Bsdf::TwoSided { front, back } => front.is_dispersive() || back.is_dispersive(),
+            Bsdf::Mask { nested, .. }
+            | Bsdf::BumpMap { nested, .. }
+            | Bsdf::NormalMap { nested, .. } => nested.is_dispersive(),
             _ => false,
         }
     }
@@ -195,6 +274,35 @@ impl Bsdf {
                     s
                 }),
             },
+            Bsdf::Mask { opacity, nested } => {
+                let a = Self::mask_opacity(opacity, sp);
+                if u1 >= a {
+                    // The transparent part: straight through, weight (1 − a)/(1 − a).
+                    Some(BsdfSample {
+                        wo: -wi,
+                        pdf: 1.0 - a,
+                        weight: SampledSpectrum::ONE,
+                        delta: true,
+                        eta: 1.0,
+                    })
+                } else {
+                    let mut s = nested.sample(sp, wi, u1 / a, u2, wl)?;
+                    s.pdf *= a;
+                    Some(s)
+                }
+            }
+            Bsdf::BumpMap { nested, .. } | Bsdf::NormalMap { nested, .. } => {
+                let f = self.perturbation(sp, wi).unwrap();
+                let mut s =
+                    nested.sample(&perturb::nested_point(sp, &f), f.to_local(wi), u1, u2, wl)?;
+                let pwo = s.wo;
+                s.wo = f.to_world(pwo);
+                if pwo.z * s.wo.z <= 0.0 {
+                    return None;
+                }
+                s.weight = s.weight * perturb::shadow_terminator(f.n, s.wo);
+                Some(s)
+            }
         }
     }
 }
@@ -216,7 +324,12 @@ fn mirror(v: Vec3) -> Vec3 {
 mod tests {
     use super::*;
 
-    const SP: ShadingPoint = ShadingPoint { uv: Vec2::ZERO };
+    const SP: ShadingPoint = ShadingPoint {
+        uv: Vec2::ZERO,
+        dp_du: Vec3::X,
+        dp_dv: Vec3::Y,
+        ng: Vec3::Z,
+    };
 
     fn wl() -> Wavelengths {
         Wavelengths::sample_visible(0.25)

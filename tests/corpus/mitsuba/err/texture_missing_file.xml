@@ -1,0 +1,9 @@
+<scene version="3.0.0">
+    <shape type="sphere">
+        <bsdf type="diffuse">
+            <texture type="bitmap" name="reflectance">
+                <string name="filename" value="no-such-image.png"/>
+            </texture>
+        </bsdf>
+    </shape>
+</scene>

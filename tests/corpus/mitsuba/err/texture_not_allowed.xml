@@ -1,0 +1,7 @@
+<scene version="3.0.0">
+    <shape type="sphere">
+        <emitter type="area">
+            <texture type="checkerboard" name="radiance"/>
+        </emitter>
+    </shape>
+</scene>
