@@ -101,7 +101,9 @@ fn textures(scene: &Scene) -> Vec<String> {
                 tex(height, out);
                 bsdf(nested, out);
             }
-            ir::Bsdf::NormalMap { normalmap, nested } => {
+            ir::Bsdf::NormalMap {
+                normalmap, nested, ..
+            } => {
                 tex(normalmap, out);
                 bsdf(nested, out);
             }

@@ -91,7 +91,9 @@ fn normalise_bsdf(b: &mut Bsdf) {
             normalise_texture(height);
             normalise_bsdf(nested);
         }
-        Bsdf::NormalMap { normalmap, nested } => {
+        Bsdf::NormalMap {
+            normalmap, nested, ..
+        } => {
             normalise_texture(normalmap);
             normalise_bsdf(nested);
         }

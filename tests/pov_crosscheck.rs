@@ -309,17 +309,32 @@ fn ir_sources() -> Vec<PathBuf> {
     v
 }
 
+/// Golden scenes that use what the POV writer refuses (an error naming it), and that error.
+const POV_INEXPRESSIBLE: &[(&str, &str)] = &[(
+    "textures-diffuse.xml",
+    "bitmap texture with raw, a wrap mode other than repeat, or to_uv has no POV-Ray form",
+)];
+
 fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {
     ir_sources()
         .into_iter()
-        .map(|src| {
+        .filter_map(|src| {
             let scene = spektral::load_scene(&src, &[])
                 .unwrap_or_else(|e| panic!("{}: {e}", src.display()));
+            let name = src.file_name().unwrap().to_string_lossy().into_owned();
+            if let Some((_, msg)) = POV_INEXPRESSIBLE.iter().find(|(n, _)| *n == name) {
+                let out = dir.join(src.with_extension("pov").file_name().unwrap());
+                let err = spektral::emit::pov::to_pov(&scene, &out)
+                    .err()
+                    .unwrap_or_else(|| panic!("{name}: POV emission should fail"));
+                assert!(err.to_string().contains(msg), "{name}: {err}");
+                return None;
+            }
             let out = dir.join(src.with_extension("pov").file_name().unwrap());
             let e = spektral::emit::pov::to_pov(&scene, &out)
                 .unwrap_or_else(|e| panic!("{}: to_pov: {e}", src.display()));
             e.write(&out).unwrap();
-            (src, scene, out)
+            Some((src, scene, out))
         })
         .collect()
 }

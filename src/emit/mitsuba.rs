@@ -657,6 +657,22 @@ impl Writer<'_> {
         Ok(())
     }
 
+    fn perturb(&mut self, p: &crate::ir::Perturb) {
+        let d = crate::ir::Perturb::default();
+        if p.flip_invalid_normals != d.flip_invalid_normals || self.opts.explicit_defaults {
+            self.line(&format!(
+                "<boolean name=\"flip_invalid_normals\" value=\"{}\"/>",
+                p.flip_invalid_normals
+            ));
+        }
+        if p.use_shadowing_function != d.use_shadowing_function || self.opts.explicit_defaults {
+            self.line(&format!(
+                "<boolean name=\"use_shadowing_function\" value=\"{}\"/>",
+                p.use_shadowing_function
+            ));
+        }
+    }
+
     fn bsdf(&mut self, b: &Bsdf, span: &Span) -> Result<()> {
         match b {
             Bsdf::Mask { opacity, nested } => {
@@ -668,6 +684,7 @@ impl Writer<'_> {
             Bsdf::BumpMap {
                 height,
                 scale,
+                perturb,
                 nested,
             } => {
                 self.open("<bsdf type=\"bumpmap\">");
@@ -675,12 +692,18 @@ impl Writer<'_> {
                 if *scale != 1.0 || self.opts.explicit_defaults {
                     self.float("scale", *scale, span, "the bump scale")?;
                 }
+                self.perturb(perturb);
                 self.bsdf(nested, span)?;
                 self.close("bsdf");
             }
-            Bsdf::NormalMap { normalmap, nested } => {
+            Bsdf::NormalMap {
+                normalmap,
+                perturb,
+                nested,
+            } => {
                 self.open("<bsdf type=\"normalmap\">");
                 self.texture("normalmap", normalmap)?;
+                self.perturb(perturb);
                 self.bsdf(nested, span)?;
                 self.close("bsdf");
             }

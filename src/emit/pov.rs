@@ -34,6 +34,12 @@
 //!   has no angle-dependent conductor Fresnel); a dielectric → `pigment { rgbf <T, 1> }`
 //!   (the transmittance as a filter), Fresnel-weighted reflection, `conserve_energy` and
 //!   `interior { ior int/ext }` (a catalogue glass by its n_d).
+//! - **Textures** on a diffuse reflectance, in POV's `uv_mapping` (whose uv on spheres and
+//!   boxes differs from Mitsuba's; a note says so): a checkerboard → `checker` scaled by ½
+//!   (Mitsuba's squares are ½ uv wide); a bitmap without raw, to_uv or a wrap mode other than
+//!   repeat → `image_map` (absolute path, `interpolate 2` when bilinear, v flipped); other
+//!   textures are an error naming them. `mask`, `bumpmap` and `normalmap` become their nested
+//!   BSDF (the cut-out and the perturbed normals are dropped, with a note).
 //! - **Spectra.** RGB and uniform values are written as they are; point-wise and blackbody
 //!   spectra are reduced to linear sRGB (reflectances under D65), with a note.
 //! - POV-Ray without radiosity has no diffuse interreflection: a note says so once.
@@ -397,16 +403,20 @@ impl W {
                 let pigment = self.texture_pigment(t)?;
                 format!("  pigment {{ {pigment} }}\n  finish {{ ambient 0 diffuse 1 }}\n")
             }
-            Bsdf::Mask { .. } | Bsdf::BumpMap { .. } | Bsdf::NormalMap { .. } => {
+            // Documented approximations: POV renders the nested BSDF, without the
+            // cut-outs or the perturbed normals.
+            Bsdf::Mask { nested, .. }
+            | Bsdf::BumpMap { nested, .. }
+            | Bsdf::NormalMap { nested, .. } => {
                 let name = match b {
-                    Bsdf::Mask { .. } => "mask",
-                    Bsdf::BumpMap { .. } => "bumpmap",
-                    _ => "normalmap",
+                    Bsdf::Mask { .. } => "mask (its opacity)",
+                    Bsdf::BumpMap { .. } => "bumpmap (its height texture)",
+                    _ => "normalmap (its normal texture)",
                 };
-                return Err(Diagnostic::at(
-                    span,
-                    format!("the {name} BSDF has no POV-Ray form in spektral's POV writer"),
+                self.note(format!(
+                    "{span}: the {name} is dropped; POV-Ray renders the nested BSDF"
                 ));
+                return self.material(Some(nested), span);
             }
             Bsdf::Diffuse { reflectance } => {
                 let c = self.rgb(reflectance, span, true, "diffuse reflectance")?;

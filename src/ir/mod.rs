@@ -172,14 +172,34 @@ pub enum Bsdf {
     BumpMap {
         height: Box<Texture>,
         scale: f64,
+        perturb: Perturb,
         nested: Box<Bsdf>,
     },
     /// Mitsuba's `normalmap`: the shading normal is read from an RGB texture (tangent space,
     /// 2·rgb − 1).
     NormalMap {
         normalmap: Box<Texture>,
+        perturb: Perturb,
         nested: Box<Bsdf>,
     },
+}
+
+/// Options shared by `bumpmap` and `normalmap` (Mitsuba 3.9: both true by default).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Perturb {
+    /// Keep the perturbed normal on the incident side (Schüssler et al. 2017).
+    pub flip_invalid_normals: bool,
+    /// Attenuate with the shadow-terminator term of Conty Estevez et al. 2019.
+    pub use_shadowing_function: bool,
+}
+
+impl Default for Perturb {
+    fn default() -> Self {
+        Perturb {
+            flip_invalid_normals: true,
+            use_shadowing_function: true,
+        }
+    }
 }
 
 /// A texture: a value that varies over the surface, read at the hit's `uv`.

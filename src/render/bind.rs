@@ -451,8 +451,10 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         ir::Bsdf::BumpMap {
             height,
             scale,
+            perturb,
             nested,
         } => Bsdf::BumpMap {
+            opts: perturb_options(perturb),
             height: bind_float_tex(
                 &ir::SpectrumDesc::Texture(height.clone()),
                 "the bump map's height",
@@ -462,7 +464,12 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             scale: *scale as f32,
             nested: Box::new(bind_bsdf(nested, span, cx)?),
         },
-        ir::Bsdf::NormalMap { normalmap, nested } => Bsdf::NormalMap {
+        ir::Bsdf::NormalMap {
+            normalmap,
+            perturb,
+            nested,
+        } => Bsdf::NormalMap {
+            opts: perturb_options(perturb),
             normalmap: bind_rgb_tex(normalmap, cx)?,
             nested: Box::new(bind_bsdf(nested, span, cx)?),
         },
@@ -551,6 +558,13 @@ fn bind_tex(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut Cx) -> Resul
             }
         },
     })
+}
+
+fn perturb_options(p: &ir::Perturb) -> super::bsdf::perturb::Options {
+    super::bsdf::perturb::Options {
+        flip_invalid_normals: p.flip_invalid_normals,
+        use_shadowing_function: p.use_shadowing_function,
+    }
 }
 
 /// A scalar parameter (Mitsuba's `eval_1`): a float, or a grey or raw texture.

@@ -555,6 +555,42 @@ mod tests {
     }
 
     #[test]
+    fn bmp_and_png_decode_as_srgb_and_upsample_per_texel() {
+        let dir = std::env::temp_dir().join(format!("spektral-tex-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let img = image::RgbImage::from_fn(2, 1, |x, _| {
+            if x == 0 {
+                image::Rgb([255, 0, 0])
+            } else {
+                image::Rgb([128, 128, 128])
+            }
+        });
+        for ext in ["bmp", "png"] {
+            let path = dir.join(format!("t.{ext}"));
+            img.save(&path).unwrap();
+            let d = decode_image(&path).unwrap();
+            assert!(d.srgb && d.channels == 3 && d.width == 2 && d.height == 1);
+            assert!((d.data[3] - 128.0 / 255.0).abs() < 1e-6);
+            let b = make_bitmap(
+                d,
+                false,
+                TexFilter::Nearest,
+                TexWrap::Clamp,
+                UvTransform::IDENTITY,
+                |rgb| crate::spectral::jakob_hanika::coefficients(rgb),
+            );
+            assert_eq!(b.kind, TexelKind::Coefficients);
+            // The grey texel: sRGB 128 decodes to 0.2158, a flat spectrum.
+            let wl = Wavelengths::sample_visible(0.4);
+            let v = b.eval(Vec2::new(0.75, 0.5), &wl);
+            for x in v.0 {
+                assert!((x - 0.21586).abs() < 1e-3, "{x}");
+            }
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
     fn uv_transform_uses_translation_column() {
         // Mitsuba turns a 4×4 `to_uv` into 3×3 by dropping z: translate x by .5, scale 2.
         let m = DMat3::from_cols_array(&[2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.5, 0.0, 1.0]);

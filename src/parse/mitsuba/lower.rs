@@ -2029,10 +2029,18 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
                 .with_hint("add e.g. <texture type=\"bitmap\"> with a grey or raw image"));
             };
             let nested = nested_bsdf(props)?;
-            props.finish(&["scale", "a texture", "a bsdf"])?;
+            let perturb = perturb_options(props)?;
+            props.finish(&[
+                "scale",
+                "flip_invalid_normals",
+                "use_shadowing_function",
+                "a texture",
+                "a bsdf",
+            ])?;
             Bsdf::BumpMap {
                 height: Box::new(height),
                 scale,
+                perturb,
                 nested: Box::new(nested),
             }
         }
@@ -2045,15 +2053,29 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
                 .with_hint("add <texture type=\"bitmap\" name=\"normalmap\"> with <boolean name=\"raw\" value=\"true\"/>"));
             };
             let nested = nested_bsdf(props)?;
-            props.finish(&["normalmap", "a bsdf"])?;
+            let perturb = perturb_options(props)?;
+            props.finish(&[
+                "normalmap",
+                "flip_invalid_normals",
+                "use_shadowing_function",
+                "a bsdf",
+            ])?;
             Bsdf::NormalMap {
                 normalmap: Box::new(normalmap),
+                perturb,
                 nested: Box::new(nested),
             }
         }
         _ => unreachable!(),
     };
     Ok(b)
+}
+
+fn perturb_options(props: &Props) -> Result<crate::ir::Perturb> {
+    Ok(crate::ir::Perturb {
+        flip_invalid_normals: props.boolean("flip_invalid_normals", true)?,
+        use_shadowing_function: props.boolean("use_shadowing_function", true)?,
+    })
 }
 
 /// The one nested BSDF of an adapter (mask, bumpmap, normalmap).

@@ -61,10 +61,15 @@ pub enum Bsdf {
     BumpMap {
         height: Tex,
         scale: f32,
+        opts: perturb::Options,
         nested: Box<Bsdf>,
     },
     /// `nested` in the frame whose normal is 2·rgb − 1 of `normalmap` (shading frame).
-    NormalMap { normalmap: Tex, nested: Box<Bsdf> },
+    NormalMap {
+        normalmap: Tex,
+        opts: perturb::Options,
+        nested: Box<Bsdf>,
+    },
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -95,15 +100,39 @@ impl Bsdf {
     /// The perturbed frame of a bump or normal map at `sp` for incident `wi` (local).
     fn perturbation(&self, sp: &ShadingPoint, wi: Vec3) -> Option<crate::geometry::Frame> {
         match self {
-            Bsdf::BumpMap { height, scale, .. } => {
+            Bsdf::BumpMap {
+                height,
+                scale,
+                opts,
+                ..
+            } => {
                 let g = height.eval_1_grad(sp.uv) * *scale;
-                Some(perturb::perturbed_frame(perturb::bump_normal(sp, g), wi))
+                Some(perturb::perturbed_frame(
+                    perturb::bump_normal(sp, g),
+                    wi,
+                    opts.flip_invalid_normals,
+                ))
             }
-            Bsdf::NormalMap { normalmap, .. } => Some(perturb::perturbed_frame(
+            Bsdf::NormalMap {
+                normalmap, opts, ..
+            } => Some(perturb::perturbed_frame(
                 perturb::map_normal(normalmap.eval_3(sp.uv)),
                 wi,
+                opts.flip_invalid_normals,
             )),
             _ => None,
+        }
+    }
+
+    /// The shadow-terminator weight of a bump or normal map (1 when switched off).
+    fn shadowing(&self, n: Vec3, wo: Vec3) -> f32 {
+        match self {
+            Bsdf::BumpMap { opts, .. } | Bsdf::NormalMap { opts, .. }
+                if opts.use_shadowing_function =>
+            {
+                perturb::shadow_terminator(n, wo)
+            }
+            _ => 1.0,
         }
     }
 
@@ -134,8 +163,7 @@ impl Bsdf {
                 if wo.z * pwo.z <= 0.0 {
                     return SampledSpectrum::ZERO;
                 }
-                nested.eval(&perturb::nested_point(sp, &f), pwi, pwo, wl)
-                    * perturb::shadow_terminator(f.n, wo)
+                nested.eval(&perturb::nested_point(sp, &f), pwi, pwo, wl) * self.shadowing(f.n, wo)
             }
         }
     }
@@ -300,7 +328,7 @@ impl Bsdf {
                 if pwo.z * s.wo.z <= 0.0 {
                     return None;
                 }
-                s.weight = s.weight * perturb::shadow_terminator(f.n, s.wo);
+                s.weight = s.weight * self.shadowing(f.n, s.wo);
                 Some(s)
             }
         }

@@ -10,9 +10,25 @@ use super::ShadingPoint;
 use crate::geometry::Frame;
 use glam::Vec3;
 
+/// `flip_invalid_normals` and `use_shadowing_function` (Mitsuba's defaults: both on).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Options {
+    pub flip_invalid_normals: bool,
+    pub use_shadowing_function: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            flip_invalid_normals: true,
+            use_shadowing_function: true,
+        }
+    }
+}
+
 /// The perturbed frame, in the coordinates of the unperturbed shading frame.
-pub fn perturbed_frame(mut n: Vec3, wi: Vec3) -> Frame {
-    if wi.z * wi.dot(n) <= 0.0 {
+pub fn perturbed_frame(mut n: Vec3, wi: Vec3, flip_invalid: bool) -> Frame {
+    if flip_invalid && wi.z * wi.dot(n) <= 0.0 {
         n = Vec3::new(-n.x, -n.y, n.z);
     }
     let len2 = n.length_squared();
@@ -80,7 +96,7 @@ mod tests {
 
     #[test]
     fn unperturbed_normal_gives_the_shading_frame() {
-        let f = perturbed_frame(Vec3::Z, Vec3::new(0.3, 0.1, 0.9).normalize());
+        let f = perturbed_frame(Vec3::Z, Vec3::new(0.3, 0.1, 0.9).normalize(), true);
         assert!((f.n - Vec3::Z).length() < 1e-6);
         assert!((f.s - Vec3::X).length() < 1e-6);
         assert!((f.t - Vec3::Y).length() < 1e-6);
@@ -124,6 +140,7 @@ mod tests {
         };
         let b = Bsdf::NormalMap {
             normalmap: Tex::RawRgb(Vec3::new(0.5, 0.5, 1.0)),
+            opts: Options::default(),
             nested: Box::new(d.clone()),
         };
         let sp = ShadingPoint::default();
@@ -134,6 +151,7 @@ mod tests {
         // A tilted map: sample weight = eval / pdf (shadow term included in both).
         let b = Bsdf::NormalMap {
             normalmap: Tex::RawRgb(Vec3::new(0.8, 0.5, 0.9)),
+            opts: Options::default(),
             nested: Box::new(d),
         };
         let mut w = wl;
