@@ -659,17 +659,18 @@ fn load_bitmap(t: &ir::Texture, cx: &mut Cx) -> Result<std::sync::Arc<texture::B
         ));
     }
     let upsample = cx.opts.upsample;
+    if upsample == Upsampling::Smits {
+        cx.note(format!(
+            "{span}: bitmap texels are upsampled with Jakob–Hanika (Smits' basis has no per-texel form)"
+        ));
+    }
     let b = std::sync::Arc::new(texture::make_bitmap(
         img,
         *raw,
         *filter,
         *wrap,
         texture::UvTransform::from_mat3(to_uv),
-        move |rgb| match upsample {
-            Upsampling::JakobHanika => crate::spectral::jakob_hanika::coefficients(rgb),
-            // Smits' basis has no per-texel coefficient form: Jakob–Hanika it is.
-            Upsampling::Smits => crate::spectral::jakob_hanika::coefficients(rgb),
-        },
+        crate::spectral::jakob_hanika::coefficients,
     ));
     cx.bitmaps.push((key, b.clone()));
     Ok(b)
