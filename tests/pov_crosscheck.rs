@@ -315,29 +315,36 @@ fn ir_sources() -> Vec<PathBuf> {
     v
 }
 
+/// Golden scenes that use what the POV writer refuses (an error naming it), and that error.
+const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
+    (
+        "textures-diffuse.xml",
+        "bitmap texture with raw, a wrap mode other than repeat, or to_uv has no POV-Ray form",
+    ),
+    ("envmap.xml", "envmap"),
+    ("envmap-rotated.xml", "envmap"),
+];
+
 fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {
     ir_sources()
         .into_iter()
         .filter_map(|src| {
             let scene = spektral::load_scene(&src, &[])
                 .unwrap_or_else(|e| panic!("{}: {e}", src.display()));
-            let out = dir.join(src.with_extension("pov").file_name().unwrap());
-            let has_envmap = scene
-                .emitters
-                .iter()
-                .any(|e| matches!(e, spektral::ir::Emitter::Envmap { .. }));
-            match spektral::emit::pov::to_pov(&scene, &out) {
-                // An envmap has no POV form: the emitter says so, naming it.
-                Err(e) if has_envmap => {
-                    assert!(e.to_string().contains("envmap"), "{}: {e}", src.display());
-                    None
-                }
-                Err(e) => panic!("{}: to_pov: {e}", src.display()),
-                Ok(e) => {
-                    e.write(&out).unwrap();
-                    Some((src, scene, out))
-                }
+            let name = src.file_name().unwrap().to_string_lossy().into_owned();
+            if let Some((_, msg)) = POV_INEXPRESSIBLE.iter().find(|(n, _)| *n == name) {
+                let out = dir.join(src.with_extension("pov").file_name().unwrap());
+                let err = spektral::emit::pov::to_pov(&scene, &out)
+                    .err()
+                    .unwrap_or_else(|| panic!("{name}: POV emission should fail"));
+                assert!(err.to_string().contains(msg), "{name}: {err}");
+                return None;
             }
+            let out = dir.join(src.with_extension("pov").file_name().unwrap());
+            let e = spektral::emit::pov::to_pov(&scene, &out)
+                .unwrap_or_else(|e| panic!("{}: to_pov: {e}", src.display()));
+            e.write(&out).unwrap();
+            Some((src, scene, out))
         })
         .collect()
 }

@@ -34,6 +34,12 @@
 //!   has no angle-dependent conductor Fresnel); a dielectric → `pigment { rgbf <T, 1> }`
 //!   (the transmittance as a filter), Fresnel-weighted reflection, `conserve_energy` and
 //!   `interior { ior int/ext }` (a catalogue glass by its n_d).
+//! - **Textures** on a diffuse reflectance, in POV's `uv_mapping` (whose uv on spheres and
+//!   boxes differs from Mitsuba's; a note says so): a checkerboard → `checker` scaled by ½
+//!   (Mitsuba's squares are ½ uv wide); a bitmap without raw, to_uv or a wrap mode other than
+//!   repeat → `image_map` (absolute path, `interpolate 2` when bilinear, v flipped); other
+//!   textures are an error naming them. `mask`, `bumpmap` and `normalmap` become their nested
+//!   BSDF (the cut-out and the perturbed normals are dropped, with a note).
 //! - **Spectra.** RGB and uniform values are written as they are; point-wise and blackbody
 //!   spectra are reduced to linear sRGB (reflectances under D65), with a note.
 //! - POV-Ray without radiosity has no diffuse interreflection: a note says so once.
@@ -171,6 +177,12 @@ impl W {
                 return Err(Diagnostic::at(
                     span,
                     format!("{what}: named spectrum '{name}' has no POV-Ray form"),
+                ));
+            }
+            SpectrumDesc::Texture(t) => {
+                return Err(Diagnostic::at(
+                    t.span(),
+                    format!("{what}: a {} texture has no POV-Ray form here", t.plugin()),
                 ));
             }
             other => {
@@ -452,6 +464,27 @@ impl W {
             b = front;
         }
         Ok(match b {
+            Bsdf::Diffuse {
+                reflectance: SpectrumDesc::Texture(t),
+            } => {
+                let pigment = self.texture_pigment(t)?;
+                format!("  pigment {{ {pigment} }}\n  finish {{ ambient 0 diffuse 1 }}\n")
+            }
+            // Documented approximations: POV renders the nested BSDF, without the
+            // cut-outs or the perturbed normals.
+            Bsdf::Mask { nested, .. }
+            | Bsdf::BumpMap { nested, .. }
+            | Bsdf::NormalMap { nested, .. } => {
+                let name = match b {
+                    Bsdf::Mask { .. } => "mask (its opacity)",
+                    Bsdf::BumpMap { .. } => "bumpmap (its height texture)",
+                    _ => "normalmap (its normal texture)",
+                };
+                self.note(format!(
+                    "{span}: the {name} is dropped; POV-Ray renders the nested BSDF"
+                ));
+                return self.material(Some(nested), span);
+            }
             Bsdf::Diffuse { reflectance } => {
                 let c = self.rgb(reflectance, span, true, "diffuse reflectance")?;
                 format!(
@@ -540,6 +573,81 @@ impl W {
             }
             Bsdf::TwoSided { .. } => unreachable!(),
         })
+    }
+
+    /// A diffuse texture as a POV pigment in the object's uv coordinates: a checkerboard
+    /// becomes `checker` (Mitsuba's squares are ½ uv wide), a plain bitmap an `image_map`
+    /// (v flipped: Mitsuba's v = 0 is the image's top row, POV's its bottom).
+    fn texture_pigment(&mut self, t: &crate::ir::Texture) -> Result<String> {
+        use crate::ir::{TexFilter, TexWrap, Texture};
+        let span = t.span().clone();
+        let unsupported = |why: &str| {
+            Err(Diagnostic::at(
+                &span,
+                format!("a {} texture {why} has no POV-Ray form", t.plugin()),
+            ))
+        };
+        let out = match t {
+            Texture::Checkerboard {
+                color0,
+                color1,
+                to_uv,
+                ..
+            } => {
+                if *to_uv != glam::DMat3::IDENTITY {
+                    return unsupported("with a to_uv transform");
+                }
+                let c0 = self.rgb(color0, &span, true, "checkerboard color0")?;
+                let c1 = self.rgb(color1, &span, true, "checkerboard color1")?;
+                format!(
+                    "uv_mapping checker color rgb {}, color rgb {} scale 0.5",
+                    rgbs(c0),
+                    rgbs(c1)
+                )
+            }
+            Texture::Bitmap {
+                path,
+                filter,
+                wrap,
+                raw,
+                to_uv,
+                ..
+            } => {
+                let ext = path
+                    .extension()
+                    .and_then(|e| e.to_str())
+                    .map(|e| e.to_ascii_lowercase());
+                let kind = match ext.as_deref() {
+                    Some("png") => "png",
+                    Some("jpg") | Some("jpeg") => "jpeg",
+                    Some("bmp") => "sys",
+                    Some("exr") => "exr",
+                    _ => return unsupported("of this file type"),
+                };
+                if *raw || *wrap != TexWrap::Repeat || *to_uv != glam::DMat3::IDENTITY {
+                    return unsupported("with raw, a wrap mode other than repeat, or to_uv");
+                }
+                let interpolate = match filter {
+                    TexFilter::Bilinear => " interpolate 2",
+                    TexFilter::Nearest => "",
+                };
+                // Absolute: the .pov may be written elsewhere than the scene.
+                let abs = std::fs::canonicalize(path).unwrap_or_else(|_| path.clone());
+                let file = abs
+                    .to_string_lossy()
+                    .replace('\\', "/")
+                    .replace('"', "\\\"");
+                format!(
+                    "uv_mapping image_map {{ {kind} \"{file}\"{interpolate} }} scale <1, -1, 1>"
+                )
+            }
+            Texture::RawConstant { .. } => return unsupported("as a reflectance"),
+        };
+        self.note(format!(
+            "{span}: the {} texture is mapped with POV-Ray's uv_mapping, whose uv on spheres and boxes differs from Mitsuba's",
+            t.plugin()
+        ));
+        Ok(out)
     }
 
     fn shape(&mut self, s: &Shape) -> Result<()> {

@@ -52,7 +52,7 @@ pub fn li(
     }
     let bsdf = &world.shape_bsdf[shape];
     let wi = hit.frame.to_local(-ray.d);
-    let sp = ShadingPoint { uv: hit.uv };
+    let sp = ShadingPoint::at(&hit);
     let (ne, nb) = (settings.emitter_samples, settings.bsdf_samples);
     let total = (ne + nb).max(1) as f32;
     let (frac_emitter, frac_bsdf) = (ne as f32 / total, nb as f32 / total);
