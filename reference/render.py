@@ -103,6 +103,7 @@ GOLDEN = {
     "directional-light": dict(spp=64, k=32),
     "envmap": dict(spp=64, k=32, deps=_SKY),
     "envmap-rotated": dict(spp=64, k=32, deps=_SKY),
+    "projector": dict(spp=64, k=32),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

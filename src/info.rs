@@ -106,6 +106,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         Emitter::Point { .. } => "point",
         Emitter::Constant { .. } => "constant",
         Emitter::Spot(_) => "spot",
+        Emitter::Projector(_) => "projector",
         Emitter::Directional(_) => "directional",
         Emitter::Envmap(_) => "envmap",
     });

@@ -77,7 +77,8 @@ fn normalise_emitter(e: &mut Emitter) {
         | Emitter::Point { span, .. }
         | Emitter::Constant { span, .. }
         | Emitter::Spot { span, .. }
-        | Emitter::Directional { span, .. } => *span = s,
+        | Emitter::Directional { span, .. }
+        | Emitter::Projector { span, .. } => *span = s,
         Emitter::Envmap { span, filename, .. } => {
             *span = s;
             *filename = filename.canonicalize().unwrap_or(filename.clone());

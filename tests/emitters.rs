@@ -115,3 +115,29 @@ fn directional_light_on_a_plane() {
     let expected = expected_srgb(|l| if (360.0..=830.0).contains(&l) { v } else { 0.0 });
     assert_matches_constant("directional on a plane", &r.image, expected);
 }
+
+/// A projector facing a diffuse plane (albedo ρ) at distance z reads ρ·E·D65·scale / z²
+/// across its image, whatever the angle off the axis (Mitsuba's normalisation).
+#[test]
+fn projector_on_a_facing_plane_is_uniform() {
+    let (rho, e, scale) = (0.5f32, 0.8f32, 1.5f32);
+    let xml = format!(
+        r#"<scene version="3.0.0">
+            <integrator type="path"><integer name="max_depth" value="2"/></integrator>
+            {}
+            <shape type="rectangle"><transform name="to_world"><scale value="10"/></transform>
+                <bsdf type="diffuse"><float name="reflectance" value="{rho}"/></bsdf></shape>
+            <emitter type="projector">
+                <transform name="to_world"><lookat origin="0.1, 0, 2" target="0.1, 0, 0"/></transform>
+                <float name="irradiance" value="{e}"/><float name="scale" value="{scale}"/>
+                <float name="fov" value="90"/></emitter>
+        </scene>"#,
+        // The camera sees |x|, |y| ≤ 0.8 of the plane, the projector lights |x − 0.1| ≤ 2.
+        sensor(16, 32, "0, 0, 3", "0, 0, 0").replace("value=\"60\"", "value=\"30\"")
+    );
+    let (_, r) = render_scene(&load_xml(&xml), 32, 9);
+    let d65 = Spectrum::d65(1.0);
+    let z2 = 4.0; // the projector is 2 from the plane
+    let expected = expected_srgb(|l| rho * e * scale * d65.eval_at(l) / z2);
+    assert_matches_constant("projector on a facing plane", &r.image, expected);
+}

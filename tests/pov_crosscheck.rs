@@ -322,14 +322,21 @@ fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {
             let scene = spektral::load_scene(&src, &[])
                 .unwrap_or_else(|e| panic!("{}: {e}", src.display()));
             let out = dir.join(src.with_extension("pov").file_name().unwrap());
-            let has_envmap = scene
-                .emitters
-                .iter()
-                .any(|e| matches!(e, spektral::ir::Emitter::Envmap { .. }));
+            let no_pov_form = scene.emitters.iter().any(|e| {
+                matches!(
+                    e,
+                    spektral::ir::Emitter::Envmap { .. } | spektral::ir::Emitter::Projector { .. }
+                )
+            });
             match spektral::emit::pov::to_pov(&scene, &out) {
-                // An envmap has no POV form: the emitter says so, naming it.
-                Err(e) if has_envmap => {
-                    assert!(e.to_string().contains("envmap"), "{}: {e}", src.display());
+                // An envmap or projector has no POV form: the emitter says so, naming it.
+                Err(e) if no_pov_form => {
+                    let t = e.to_string();
+                    assert!(
+                        t.contains("envmap") || t.contains("projector"),
+                        "{}: {t}",
+                        src.display()
+                    );
                     None
                 }
                 Err(e) => panic!("{}: to_pov: {e}", src.display()),

@@ -281,7 +281,10 @@ impl Writer<'_> {
                     }
                     constant = Some(span);
                 }
-                Emitter::Point { .. } | Emitter::Spot { .. } | Emitter::Directional { .. } => {}
+                Emitter::Point { .. }
+                | Emitter::Spot { .. }
+                | Emitter::Directional { .. }
+                | Emitter::Projector { .. } => {}
             }
             self.emitter(e)?;
         }
@@ -705,6 +708,23 @@ impl Writer<'_> {
                     "the spot's cutoff_angle",
                 )?;
                 self.float("beam_width", *beam_width, span, "the spot's beam_width")?;
+            }
+            Emitter::Projector {
+                to_world,
+                irradiance,
+                scale,
+                fov_x,
+                span,
+            } => {
+                self.open("<emitter type=\"projector\">");
+                if *to_world != DMat4::IDENTITY {
+                    self.matrix("to_world", to_world, span, "the projector's to_world")?;
+                }
+                self.spectrum("irradiance", irradiance, Use::Reflectance, span)?;
+                if *scale != 1.0 {
+                    self.float("scale", *scale, span, "the projector's scale")?;
+                }
+                self.float("fov", *fov_x, span, "the projector's fov")?;
             }
             Emitter::Directional {
                 direction,

@@ -413,6 +413,12 @@ impl W {
                     vec3s(self.target)
                 );
             }
+            Emitter::Projector { span, .. } => {
+                return Err(Diagnostic::at(
+                    span,
+                    "a `projector` emitter has no POV-Ray form in spektral",
+                ));
+            }
             Emitter::Envmap { span, .. } => {
                 return Err(Diagnostic::at(
                     span,

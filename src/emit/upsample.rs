@@ -106,6 +106,8 @@ fn emitter(e: &mut Emitter, method: Upsampling, log: &mut Vec<Rewritten>) {
         Emitter::Directional { irradiance, .. } => emission(irradiance, method, log),
         // The map's texels stay RGB: Mitsuba upsamples them itself.
         Emitter::Envmap { .. } => {}
+        // A reflectance-like colour (times D65·scale in the emitter).
+        Emitter::Projector { irradiance, .. } => reflectance(irradiance, method, log),
     }
 }
 

@@ -195,6 +195,16 @@ pub enum Emitter {
         irradiance: SpectrumDesc,
         span: Span,
     },
+    /// Mitsuba's `projector`: a pinhole at `to_world`'s origin projecting along its +z a
+    /// uniform image (`irradiance`, a reflectance-like spectrum, times D65·`scale`) over a
+    /// square field of view `fov_x` degrees wide (a constant texture is 1×1 pixels).
+    Projector {
+        to_world: DMat4,
+        irradiance: SpectrumDesc,
+        scale: f64,
+        fov_x: f64,
+        span: Span,
+    },
     /// Mitsuba's `envmap`: radiance from infinity read from a latitude–longitude image
     /// (RGB, linear), times `scale`; `to_world` turns the map (only its 3×3 part counts).
     Envmap {
@@ -214,6 +224,7 @@ impl Emitter {
             | Emitter::Constant { span, .. }
             | Emitter::Spot { span, .. }
             | Emitter::Directional { span, .. }
+            | Emitter::Projector { span, .. }
             | Emitter::Envmap { span, .. } => span,
         }
     }

@@ -4,7 +4,7 @@
 
 use super::bsdf::Bsdf;
 use super::camera::PerspectiveCamera;
-use super::emitter::{Emitter, directional, envmap, spot};
+use super::emitter::{Emitter, directional, envmap, projector, spot};
 use super::texture::Tex;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh};
@@ -285,6 +285,24 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                     *cutoff_angle as f32,
                     *beam_width as f32,
                 )));
+            }
+            ir::Emitter::Projector {
+                to_world,
+                irradiance,
+                scale,
+                fov_x,
+                span,
+            } => {
+                let irradiance = bind_spectrum(irradiance, Role::Reflectance, span, &mut cx)?;
+                let m = affine_of(&(recentre * *to_world), span)?;
+                emitters.push(Emitter::Projector(projector::Projector {
+                    position: Vec3::from(m.translation),
+                    to_local: m.inverse(),
+                    axis: Vec3::from(m.matrix3.z_axis),
+                    tan_half: (0.5 * fov_x.to_radians()).tan() as f32,
+                    irradiance,
+                    d65: Spectrum::d65(*scale as f32),
+                }));
             }
             ir::Emitter::Directional {
                 direction,

@@ -264,7 +264,15 @@ const PLUGIN_TAGS: &[(&str, &[&str])] = &[
     ("bsdf", &["diffuse", "dielectric", "conductor", "twosided"]),
     (
         "emitter",
-        &["area", "point", "constant", "spot", "directional", "envmap"],
+        &[
+            "area",
+            "point",
+            "constant",
+            "spot",
+            "directional",
+            "envmap",
+            "projector",
+        ],
     ),
     ("texture", &[]),
 ];
@@ -1804,6 +1812,68 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
     Ok(b)
 }
 
+/// A projector's horizontal field of view, read like a perspective camera's (fov with
+/// fov_axis, or focal_length, default 50 mm) for its texture's resolution: 1×1 for the
+/// constant irradiance spektral supports.
+fn projector_fov_x(props: &Props) -> Result<f64> {
+    let (w, h) = (1, 1);
+    if props.has("fov") {
+        if let Some(p) = props.find("focal_length") {
+            return Err(Diagnostic::at(
+                &p.span,
+                format!("{}: give either fov or focal_length, not both", props.what),
+            ));
+        }
+        let axis = match props.string("fov_axis")? {
+            None => FovAxis::X,
+            Some((s, p)) => match s.to_ascii_lowercase().as_str() {
+                "x" => FovAxis::X,
+                "y" => FovAxis::Y,
+                "diagonal" => FovAxis::Diagonal,
+                "smaller" => FovAxis::Smaller,
+                "larger" => FovAxis::Larger,
+                _ => {
+                    return Err(
+                        Diagnostic::at(&p.value_span, format!("unknown fov_axis \"{s}\""))
+                            .with_hint("fov_axis is one of x, y, diagonal, smaller, larger"),
+                    );
+                }
+            },
+        };
+        let (fov, p) = props.float("fov")?.unwrap();
+        if !(fov > 0.0 && fov < 180.0) {
+            return Err(Diagnostic::at(
+                &p.value_span,
+                format!("fov must lie in (0, 180) degrees, found {fov}"),
+            ));
+        }
+        return Ok(fov_to_x(fov, axis, w, h));
+    }
+    let f = match props.string("focal_length")? {
+        None => DEFAULT_FOCAL_LENGTH_MM,
+        Some((s, p)) => {
+            let t = s.trim();
+            let t = t.strip_suffix("mm").unwrap_or(t).trim();
+            match t.parse::<f64>() {
+                Ok(v) if v.is_finite() && v > 0.0 => v,
+                _ => {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("focal_length \"{s}\" is not a positive length in millimetres"),
+                    )
+                    .with_hint("e.g. value=\"50mm\""));
+                }
+            }
+        }
+    };
+    Ok(fov_to_x(
+        focal_length_to_diagonal_fov(f),
+        FovAxis::Diagonal,
+        w,
+        h,
+    ))
+}
+
 fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter> {
     let span = props.span.clone();
     let e = match ty {
@@ -1915,6 +1985,41 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
             Emitter::Directional {
                 direction,
                 irradiance,
+                span,
+            }
+        }
+        "projector" => {
+            if !props.has("irradiance") {
+                return Err(Diagnostic::at(&span, "emitter \"projector\" needs an irradiance")
+                    .with_hint("add e.g. <rgb name=\"irradiance\" value=\"1\"/> (bitmap textures are not supported yet)"));
+            }
+            // Mitsuba reads the irradiance as a texture: an RGB is a reflectance-like colour
+            // in [0, 1], a float a flat spectrum; D65·scale multiplies it.
+            let irradiance = props.spectrum("irradiance", 1.0, SpecUse::Reflectance)?;
+            let scale = props.positive_float("scale", 1.0, true)?;
+            let to_world = props
+                .transform("to_world")?
+                .map_or(DMat4::IDENTITY, |(m, _)| m);
+            let fov_x = projector_fov_x(props)?;
+            props.finish(&[
+                "irradiance",
+                "scale",
+                "to_world",
+                "fov",
+                "fov_axis",
+                "focal_length",
+            ])?;
+            if DMat3::from_mat4(to_world).determinant() == 0.0 {
+                return Err(Diagnostic::at(
+                    &span,
+                    "the to_world of emitter \"projector\" is singular",
+                ));
+            }
+            Emitter::Projector {
+                to_world,
+                irradiance,
+                scale,
+                fov_x,
                 span,
             }
         }

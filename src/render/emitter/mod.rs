@@ -5,15 +5,19 @@
 //! - `point`: a delta position; intensity / r².
 //! - `spot` ([`spot`]): a point that shines into a cone, Mitsuba's linear-in-angle falloff
 //!   from `beam_width` to `cutoff_angle`.
+//! - `projector` ([`projector`]): a pinhole projecting a constant image into a square
+//!   field of view (Mitsuba's convention: a surface facing it at distance 1 gets the same
+//!   value across the image).
 //! - `constant`: uniform radiance from infinity, sampled uniformly over the sphere.
 //! - `directional` ([`directional`]): a delta direction from infinity; irradiance.
 //! - `envmap` ([`envmap`]): a latitude–longitude radiance map at infinity, importance
 //!   sampled, combined with BSDF sampling by MIS.
 //!
-//! Delta emitters (point, spot, directional) are reached only by next-event estimation.
+//! Delta emitters (point, spot, projector, directional) are reached only by next-event estimation.
 
 pub mod directional;
 pub mod envmap;
+pub mod projector;
 pub mod spot;
 
 use crate::geometry::{Primitive, SurfaceHit};
@@ -40,6 +44,7 @@ pub enum Emitter {
         radius: f32,
     },
     Spot(spot::Spot),
+    Projector(projector::Projector),
     Directional(directional::Directional),
     Envmap(Box<envmap::EnvMap>),
 }
@@ -149,6 +154,17 @@ impl Emitter {
                 let (dir, _, arriving) = s.arriving(p, wl)?;
                 Some(EmitterSample {
                     target: s.position,
+                    dir,
+                    pdf: select_pdf,
+                    delta: true,
+                    weight: arriving / select_pdf,
+                    infinite: false,
+                })
+            }
+            Emitter::Projector(pr) => {
+                let (dir, arriving) = pr.arriving(p, wl)?;
+                Some(EmitterSample {
+                    target: pr.position,
                     dir,
                     pdf: select_pdf,
                     delta: true,
