@@ -108,6 +108,27 @@ fn rgbs(c: [f64; 3]) -> String {
     format!("<{}, {}, {}>", num(c[0]), num(c[1]), num(c[2]))
 }
 
+/// The POV spotlight `radius` (falloff = cutoff, tightness 0) whose profile halves where
+/// Mitsuba's linear ramp from `beam` to `cutoff` does, at (beam + cutoff)/2: the inverse of
+/// the POV front end's `spot_cone`. A ramp wider than POV's widest (radius 0) gets radius 0.
+fn pov_radius_for(beam: f64, cutoff: f64) -> f64 {
+    use crate::parse::pov::lower::pov_spot_profile;
+    if beam >= cutoff {
+        return cutoff;
+    }
+    let half = 0.5 * (beam + cutoff);
+    let (mut lo, mut hi) = (0.0, cutoff);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if pov_spot_profile(mid, cutoff, 0.0, half) > 0.5 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
 fn finite(span: &Span, what: &str, xs: &[f64]) -> Result<()> {
     if xs.iter().all(|x| x.is_finite()) {
         Ok(())
@@ -378,8 +399,10 @@ impl W {
                 let i = self.rgb(intensity, span, false, "spot light intensity")?;
                 let p = fv(pos);
                 let c = self.light_colour(i, p);
+                let radius = pov_radius_for(*beam_width, *cutoff_angle);
                 self.note(format!(
-                    "{span}: spot light: POV-Ray's falloff is smooth in cos θ between radius and falloff, Mitsuba's linear in θ between beam_width and cutoff_angle"
+                    "{span}: spot light: POV-Ray's falloff is smooth in cos θ between radius and falloff, Mitsuba's linear in θ between beam_width and cutoff_angle; radius {} makes both halve at the same angle",
+                    num(radius)
                 ));
                 let _ = writeln!(
                     self.out,
@@ -388,7 +411,7 @@ impl W {
                     num((p - self.target).length()),
                     vec3s(p),
                     rgbs(c),
-                    num(*beam_width),
+                    num(radius),
                     num(*cutoff_angle),
                     vec3s(fv(pos + axis.normalize()))
                 );
@@ -749,6 +772,21 @@ fn pov_matrix(m: DMat4) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn spot_cone_round_trips_through_pov() {
+        use crate::parse::pov::lower::spot_cone;
+        // A ramp wider than POV's widest (radius 0) cannot be matched: radius 0 is nearest.
+        assert!(pov_radius_for(10.0, 35.0) < 1e-6);
+        for (beam, cutoff) in [(15.0, 20.0), (25.0, 35.0), (12.0, 12.0), (8.0, 10.0)] {
+            let r = pov_radius_for(beam, cutoff);
+            let (b2, c2) = spot_cone(r, cutoff, 0.0);
+            assert!(
+                (c2 - cutoff).abs() < 1e-9 && (b2 - beam).abs() < 1e-6,
+                "{beam} {cutoff}: {r} → {b2} {c2}"
+            );
+        }
+    }
     use crate::parse::pov::lower::{pov_matrix as parse_matrix, to_right_handed};
 
     #[test]
