@@ -138,6 +138,7 @@ GOLDEN = {
         k=32,
         deps=["scenes/golden/textures/height.png", "scenes/golden/textures/normals.png"],
     ),
+    "projector": dict(spp=64, k=32),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

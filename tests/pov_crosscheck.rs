@@ -323,6 +323,7 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ),
     ("envmap.xml", "envmap"),
     ("envmap-rotated.xml", "envmap"),
+    ("projector.xml", "projector"),
 ];
 
 fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {
