@@ -98,6 +98,12 @@ GOLDEN = {
     "fov-smaller": dict(spp=64, k=32, deps=_FOV_STAGE),
     "fov-larger": dict(spp=64, k=32, deps=_FOV_STAGE),
     "focal-length": dict(spp=64, k=32, deps=_FOV_STAGE),
+    "rough-conductor": dict(spp=64, k=32),
+    "rough-dielectric": dict(spp=64, k=32),
+    "thin-dielectric": dict(spp=64, k=32),
+    "plastic": dict(spp=64, k=32),
+    "rough-plastic": dict(spp=64, k=32),
+    "blendbsdf": dict(spp=64, k=32),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

@@ -34,6 +34,18 @@ fn bsdf_kind(b: &Bsdf) -> String {
         } => "dielectric (dispersive)".into(),
         Bsdf::Dielectric { .. } => "dielectric".into(),
         Bsdf::Conductor { .. } => "conductor".into(),
+        Bsdf::RoughConductor(_) => "roughconductor".into(),
+        Bsdf::RoughDielectric(b) if b.dispersion.is_some() => "roughdielectric (dispersive)".into(),
+        Bsdf::RoughDielectric(_) => "roughdielectric".into(),
+        Bsdf::ThinDielectric(b) if b.dispersion.is_some() => "thindielectric (dispersive)".into(),
+        Bsdf::ThinDielectric(_) => "thindielectric".into(),
+        Bsdf::Plastic(_) => "plastic".into(),
+        Bsdf::RoughPlastic(_) => "roughplastic".into(),
+        Bsdf::Blend(b) => format!(
+            "blendbsdf({}, {})",
+            bsdf_kind(&b.first),
+            bsdf_kind(&b.second)
+        ),
         Bsdf::TwoSided { front, back } => {
             let (f, k) = (bsdf_kind(front), bsdf_kind(back));
             if f == k {

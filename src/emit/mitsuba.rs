@@ -26,8 +26,8 @@
 
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{
-    Bsdf, ComponentFormat, Emitter, Filter, Integrator, Ior, PixelFormat, SamplerKind, Scene,
-    Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc,
+    Bsdf, ComponentFormat, Emitter, Filter, Integrator, Ior, MicrofacetDesc, MicrofacetKind,
+    PixelFormat, Roughness, SamplerKind, Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc,
 };
 use crate::parse::mitsuba::lower::BOX_RADIUS;
 use glam::{DMat3, DMat4};
@@ -578,6 +578,68 @@ impl Writer<'_> {
         }
     }
 
+    /// A conductor's η and k: one of Mitsuba's presets by name, or two spectra.
+    fn conductor_ior(&mut self, eta: &SpectrumDesc, k: &SpectrumDesc, span: &Span) -> Result<()> {
+        match (eta, k) {
+            (SpectrumDesc::Named(a), SpectrumDesc::Named(b)) => {
+                let pa = a
+                    .strip_prefix("mitsuba-ior:")
+                    .and_then(|s| s.strip_suffix(".eta"));
+                let pb = b
+                    .strip_prefix("mitsuba-ior:")
+                    .and_then(|s| s.strip_suffix(".k"));
+                match (pa, pb) {
+                    (Some(x), Some(y))
+                        if x == y
+                            && crate::spectral::metals::mitsuba_preset_names().contains(&x) =>
+                    {
+                        self.line(&format!("<string name=\"material\" value=\"{}\"/>", esc(x)));
+                    }
+                    _ => {
+                        return Err(Diagnostic::at(
+                            span,
+                            format!(
+                                "conductor with eta \"{a}\" and k \"{b}\": Mitsuba names only its own presets, with eta and k of the same one"
+                            ),
+                        ));
+                    }
+                }
+            }
+            (SpectrumDesc::Named(n), _) | (_, SpectrumDesc::Named(n)) => {
+                return Err(Diagnostic::at(
+                    span,
+                    format!(
+                        "conductor with the catalogue spectrum \"{n}\" beside an explicit one: Mitsuba takes a preset for both eta and k, or neither"
+                    ),
+                ));
+            }
+            _ => {
+                self.spectrum("eta", eta, Use::Unbounded, span)?;
+                self.spectrum("k", k, Use::Unbounded, span)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn microfacet(&mut self, m: &MicrofacetDesc, span: &Span) -> Result<()> {
+        let d = match m.distribution {
+            MicrofacetKind::Beckmann => "beckmann",
+            MicrofacetKind::Ggx => "ggx",
+        };
+        self.line(&format!("<string name=\"distribution\" value=\"{d}\"/>"));
+        match &m.alpha {
+            Roughness::Isotropic(a) => self.spectrum("alpha", a, Use::Unbounded, span)?,
+            Roughness::Anisotropic { u, v } => {
+                self.spectrum("alpha_u", u, Use::Unbounded, span)?;
+                self.spectrum("alpha_v", v, Use::Unbounded, span)?;
+            }
+        }
+        if !m.sample_visible {
+            self.line("<boolean name=\"sample_visible\" value=\"false\"/>");
+        }
+        Ok(())
+    }
+
     fn bsdf(&mut self, b: &Bsdf, span: &Span) -> Result<()> {
         match b {
             Bsdf::Diffuse { reflectance } => {
@@ -604,49 +666,88 @@ impl Writer<'_> {
                 specular_reflectance,
             } => {
                 self.open("<bsdf type=\"conductor\">");
-                match (eta, k) {
-                    (SpectrumDesc::Named(a), SpectrumDesc::Named(b)) => {
-                        let pa = a
-                            .strip_prefix("mitsuba-ior:")
-                            .and_then(|s| s.strip_suffix(".eta"));
-                        let pb = b
-                            .strip_prefix("mitsuba-ior:")
-                            .and_then(|s| s.strip_suffix(".k"));
-                        match (pa, pb) {
-                            (Some(x), Some(y))
-                                if x == y
-                                    && crate::spectral::metals::mitsuba_preset_names()
-                                        .contains(&x) =>
-                            {
-                                self.line(&format!(
-                                    "<string name=\"material\" value=\"{}\"/>",
-                                    esc(x)
-                                ));
-                            }
-                            _ => {
-                                return Err(Diagnostic::at(
-                                    span,
-                                    format!(
-                                        "conductor with eta \"{a}\" and k \"{b}\": Mitsuba names only its own presets, with eta and k of the same one"
-                                    ),
-                                ));
-                            }
-                        }
-                    }
-                    (SpectrumDesc::Named(n), _) | (_, SpectrumDesc::Named(n)) => {
-                        return Err(Diagnostic::at(
-                            span,
-                            format!(
-                                "conductor with the catalogue spectrum \"{n}\" beside an explicit one: Mitsuba takes a preset for both eta and k, or neither"
-                            ),
-                        ));
-                    }
-                    _ => {
-                        self.spectrum("eta", eta, Use::Unbounded, span)?;
-                        self.spectrum("k", k, Use::Unbounded, span)?;
+                self.conductor_ior(eta, k, span)?;
+                self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
+                self.close("bsdf");
+            }
+            Bsdf::RoughConductor {
+                microfacet,
+                eta,
+                k,
+                specular_reflectance,
+            } => {
+                self.open("<bsdf type=\"roughconductor\">");
+                self.microfacet(microfacet, span)?;
+                self.conductor_ior(eta, k, span)?;
+                self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
+                self.close("bsdf");
+            }
+            Bsdf::RoughDielectric {
+                microfacet,
+                int_ior,
+                ext_ior,
+                specular_reflectance,
+                specular_transmittance,
+            } => {
+                self.open("<bsdf type=\"roughdielectric\">");
+                self.microfacet(microfacet, span)?;
+                self.ior("int_ior", int_ior, span)?;
+                self.ior("ext_ior", ext_ior, span)?;
+                self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
+                self.spectrum_unless_one("specular_transmittance", specular_transmittance, span)?;
+                self.close("bsdf");
+            }
+            Bsdf::ThinDielectric {
+                int_ior,
+                ext_ior,
+                specular_reflectance,
+                specular_transmittance,
+            } => {
+                self.open("<bsdf type=\"thindielectric\">");
+                self.ior("int_ior", int_ior, span)?;
+                self.ior("ext_ior", ext_ior, span)?;
+                self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
+                self.spectrum_unless_one("specular_transmittance", specular_transmittance, span)?;
+                self.close("bsdf");
+            }
+            Bsdf::Plastic {
+                microfacet,
+                int_ior,
+                ext_ior,
+                diffuse_reflectance,
+                specular_reflectance,
+                nonlinear,
+            } => {
+                match microfacet {
+                    None => self.open("<bsdf type=\"plastic\">"),
+                    Some(m) => {
+                        self.open("<bsdf type=\"roughplastic\">");
+                        self.microfacet(m, span)?;
                     }
                 }
+                self.ior("int_ior", &Ior::Value(*int_ior), span)?;
+                self.ior("ext_ior", &Ior::Value(*ext_ior), span)?;
+                self.spectrum(
+                    "diffuse_reflectance",
+                    diffuse_reflectance,
+                    Use::Reflectance,
+                    span,
+                )?;
                 self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
+                if *nonlinear {
+                    self.line("<boolean name=\"nonlinear\" value=\"true\"/>");
+                }
+                self.close("bsdf");
+            }
+            Bsdf::Blend {
+                weight,
+                first,
+                second,
+            } => {
+                self.open("<bsdf type=\"blendbsdf\">");
+                self.spectrum("weight", weight, Use::Unbounded, span)?;
+                self.bsdf(first, span)?;
+                self.bsdf(second, span)?;
                 self.close("bsdf");
             }
             Bsdf::TwoSided { front, back } => {

@@ -462,6 +462,76 @@ impl W {
                     num(n)
                 )
             }
+            Bsdf::RoughConductor {
+                eta,
+                k,
+                specular_reflectance,
+                ..
+            } => {
+                self.note(format!(
+                    "{span}: roughconductor's roughness is dropped: POV-Ray has no microfacet reflection"
+                ));
+                let smooth = Bsdf::Conductor {
+                    eta: eta.clone(),
+                    k: k.clone(),
+                    specular_reflectance: specular_reflectance.clone(),
+                };
+                return self.material(Some(&smooth), span);
+            }
+            Bsdf::RoughDielectric {
+                int_ior,
+                ext_ior,
+                specular_reflectance,
+                specular_transmittance,
+                ..
+            } => {
+                self.note(format!(
+                    "{span}: roughdielectric's roughness is dropped: POV-Ray has no microfacet refraction"
+                ));
+                let smooth = Bsdf::Dielectric {
+                    int_ior: int_ior.clone(),
+                    ext_ior: ext_ior.clone(),
+                    specular_reflectance: specular_reflectance.clone(),
+                    specular_transmittance: specular_transmittance.clone(),
+                };
+                return self.material(Some(&smooth), span);
+            }
+            Bsdf::Plastic {
+                microfacet,
+                int_ior,
+                ext_ior,
+                diffuse_reflectance,
+                ..
+            } => {
+                let n = int_ior / ext_ior;
+                finite(span, "the index of refraction", &[n])?;
+                let c = self.rgb(diffuse_reflectance, span, true, "diffuse reflectance")?;
+                let what = if microfacet.is_some() {
+                    "roughplastic (roughness dropped)"
+                } else {
+                    "plastic"
+                };
+                self.note(format!(
+                    "{span}: {what} becomes a diffuse pigment under a Fresnel-weighted mirror of ior {n}; the coating's (1 − F) losses and internal reflections are not modelled"
+                ));
+                format!(
+                    "  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 reflection {{ 0, 1 fresnel on }} }}\n  interior {{ ior {} }}\n",
+                    rgbs(c),
+                    num(n)
+                )
+            }
+            Bsdf::ThinDielectric { .. } => {
+                return Err(Diagnostic::at(
+                    span,
+                    "bsdf \"thindielectric\" has no POV-Ray equivalent (POV cannot reflect without refracting through an interior)",
+                ));
+            }
+            Bsdf::Blend { .. } => {
+                return Err(Diagnostic::at(
+                    span,
+                    "bsdf \"blendbsdf\" has no POV-Ray equivalent (a finish cannot mix two materials)",
+                ));
+            }
             Bsdf::TwoSided { .. } => unreachable!(),
         })
     }

@@ -92,6 +92,35 @@ fn bsdf(b: &mut Bsdf, method: Upsampling, log: &mut Vec<Rewritten>) {
             bsdf(front, method, log);
             bsdf(back, method, log);
         }
+        Bsdf::RoughConductor {
+            specular_reflectance,
+            ..
+        } => reflectance(specular_reflectance, method, log),
+        Bsdf::RoughDielectric {
+            specular_reflectance,
+            specular_transmittance,
+            ..
+        }
+        | Bsdf::ThinDielectric {
+            specular_reflectance,
+            specular_transmittance,
+            ..
+        } => {
+            reflectance(specular_reflectance, method, log);
+            reflectance(specular_transmittance, method, log);
+        }
+        Bsdf::Plastic {
+            diffuse_reflectance,
+            specular_reflectance,
+            ..
+        } => {
+            reflectance(diffuse_reflectance, method, log);
+            reflectance(specular_reflectance, method, log);
+        }
+        Bsdf::Blend { first, second, .. } => {
+            bsdf(first, method, log);
+            bsdf(second, method, log);
+        }
     }
 }
 

@@ -156,6 +156,61 @@ pub enum Bsdf {
         front: Box<Bsdf>,
         back: Box<Bsdf>,
     },
+    RoughConductor {
+        microfacet: MicrofacetDesc,
+        eta: SpectrumDesc,
+        k: SpectrumDesc,
+        specular_reflectance: SpectrumDesc,
+    },
+    RoughDielectric {
+        microfacet: MicrofacetDesc,
+        int_ior: Ior,
+        ext_ior: Ior,
+        specular_reflectance: SpectrumDesc,
+        specular_transmittance: SpectrumDesc,
+    },
+    ThinDielectric {
+        int_ior: Ior,
+        ext_ior: Ior,
+        specular_reflectance: SpectrumDesc,
+        specular_transmittance: SpectrumDesc,
+    },
+    /// Smooth (`microfacet` None) or rough plastic; the IORs are numbers.
+    Plastic {
+        microfacet: Option<MicrofacetDesc>,
+        int_ior: f64,
+        ext_ior: f64,
+        diffuse_reflectance: SpectrumDesc,
+        specular_reflectance: SpectrumDesc,
+        nonlinear: bool,
+    },
+    /// (1 − weight)·first + weight·second.
+    Blend {
+        weight: SpectrumDesc,
+        first: Box<Bsdf>,
+        second: Box<Bsdf>,
+    },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MicrofacetKind {
+    Beckmann,
+    Ggx,
+}
+
+/// A microfacet distribution as Mitsuba's rough plugins take it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MicrofacetDesc {
+    pub distribution: MicrofacetKind,
+    /// `alpha` (isotropic) or (`alpha_u`, `alpha_v`); floats or textures.
+    pub alpha: Roughness,
+    pub sample_visible: bool,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Roughness {
+    Isotropic(SpectrumDesc),
+    Anisotropic { u: SpectrumDesc, v: SpectrumDesc },
 }
 
 /// An index of refraction: a number (Mitsuba's named IORs are resolved to theirs), or a

@@ -2,7 +2,7 @@
 //! spectra become `Spectrum`s (by the role they play), shapes become primitives in one BVH,
 //! emitters get their sampling tables.
 
-use super::bsdf::Bsdf;
+use super::bsdf::{self, Bsdf};
 use super::camera::PerspectiveCamera;
 use super::emitter::Emitter;
 use super::texture::Tex;
@@ -425,6 +425,154 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             front: Box::new(bind_bsdf(front, span, cx)?),
             back: Box::new(bind_bsdf(back, span, cx)?),
         },
+        other => bind_rough_bsdf(other, span, cx)?,
+    })
+}
+
+/// The microfacet distribution's type, roughness textures and sampling switch.
+fn bind_microfacet(
+    m: &ir::MicrofacetDesc,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<(bsdf::microfacet::MicrofacetType, Tex, Tex, bool)> {
+    let kind = match m.distribution {
+        ir::MicrofacetKind::Beckmann => bsdf::microfacet::MicrofacetType::Beckmann,
+        ir::MicrofacetKind::Ggx => bsdf::microfacet::MicrofacetType::Ggx,
+    };
+    let (u, v) = match &m.alpha {
+        ir::Roughness::Isotropic(a) => {
+            let t = bind_tex(a, Role::Reflectance, span, cx)?;
+            (t.clone(), t)
+        }
+        ir::Roughness::Anisotropic { u, v } => (
+            bind_tex(u, Role::Reflectance, span, cx)?,
+            bind_tex(v, Role::Reflectance, span, cx)?,
+        ),
+    };
+    Ok((kind, u, v, m.sample_visible))
+}
+
+/// The mean of a reflectance over 360–830 nm (Mitsuba's `Texture::mean`, which steers
+/// plastic's choice between its lobes).
+fn mean_reflectance(t: &Tex) -> f32 {
+    if let Some(v) = t.is_constant() {
+        return v;
+    }
+    let n = 471;
+    (0..n)
+        .map(|i| {
+            let wl = crate::spectral::Wavelengths {
+                lambda: [360.0 + i as f32; 4],
+                pdf: [1.0; 4],
+            };
+            t.eval(glam::Vec2::ZERO, &wl).0[0]
+        })
+        .sum::<f32>()
+        / n as f32
+}
+
+fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
+    use bsdf::{blend, plastic, roughconductor, roughdielectric, thindielectric};
+    Ok(match b {
+        ir::Bsdf::RoughConductor {
+            microfacet,
+            eta,
+            k,
+            specular_reflectance,
+        } => {
+            let (kind, alpha_u, alpha_v, sample_visible) = bind_microfacet(microfacet, span, cx)?;
+            Bsdf::RoughConductor(Box::new(roughconductor::RoughConductor {
+                kind,
+                alpha_u,
+                alpha_v,
+                sample_visible,
+                eta: bind_spectrum(eta, Role::ComplexIor, span, cx)?,
+                k: bind_spectrum(k, Role::ComplexIor, span, cx)?,
+                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+            }))
+        }
+        ir::Bsdf::RoughDielectric {
+            microfacet,
+            int_ior,
+            ext_ior,
+            specular_reflectance,
+            specular_transmittance,
+        } => {
+            let (kind, alpha_u, alpha_v, sample_visible) = bind_microfacet(microfacet, span, cx)?;
+            let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, cx)?;
+            Bsdf::RoughDielectric(Box::new(roughdielectric::RoughDielectric {
+                kind,
+                alpha_u,
+                alpha_v,
+                sample_visible,
+                eta,
+                dispersion,
+                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+                transmittance: bind_tex(specular_transmittance, Role::Reflectance, span, cx)?,
+            }))
+        }
+        ir::Bsdf::ThinDielectric {
+            int_ior,
+            ext_ior,
+            specular_reflectance,
+            specular_transmittance,
+        } => {
+            let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, cx)?;
+            Bsdf::ThinDielectric(Box::new(thindielectric::ThinDielectric {
+                eta,
+                dispersion,
+                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+                transmittance: bind_tex(specular_transmittance, Role::Reflectance, span, cx)?,
+            }))
+        }
+        ir::Bsdf::Plastic {
+            microfacet,
+            int_ior,
+            ext_ior,
+            diffuse_reflectance,
+            specular_reflectance,
+            nonlinear,
+        } => {
+            let eta = (int_ior / ext_ior) as f32;
+            let diffuse = bind_tex(diffuse_reflectance, Role::Reflectance, span, cx)?;
+            let specular = bind_tex(specular_reflectance, Role::Reflectance, span, cx)?;
+            let (d_mean, s_mean) = (mean_reflectance(&diffuse), mean_reflectance(&specular));
+            match microfacet {
+                None => Bsdf::Plastic(Box::new(plastic::Plastic::new(
+                    eta, diffuse, specular, *nonlinear, d_mean, s_mean,
+                ))),
+                Some(m) => {
+                    let (kind, alpha, _, sample_visible) = bind_microfacet(m, span, cx)?;
+                    let alpha = alpha.is_constant().ok_or_else(|| {
+                        Diagnostic::at(span, "roughplastic's alpha must be a number")
+                    })?;
+                    Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::new(
+                        kind,
+                        alpha,
+                        sample_visible,
+                        eta,
+                        diffuse,
+                        specular,
+                        *nonlinear,
+                        d_mean,
+                        s_mean,
+                    )))
+                }
+            }
+        }
+        ir::Bsdf::Blend {
+            weight,
+            first,
+            second,
+        } => Bsdf::Blend(Box::new(blend::Blend {
+            weight: bind_tex(weight, Role::Reflectance, span, cx)?,
+            first: bind_bsdf(first, span, cx)?,
+            second: bind_bsdf(second, span, cx)?,
+        })),
+        ir::Bsdf::Diffuse { .. }
+        | ir::Bsdf::Dielectric { .. }
+        | ir::Bsdf::Conductor { .. }
+        | ir::Bsdf::TwoSided { .. } => unreachable!("bound by bind_bsdf"),
     })
 }
 

@@ -7,8 +7,9 @@
 use super::xml::{Attr, Document, Node, check_attrs, resolve_file};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{
-    Bsdf, ComponentFormat, Emitter, Film, Filter, Integrator, Ior, PixelFormat, Sampler,
-    SamplerKind, Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc,
+    Bsdf, ComponentFormat, Emitter, Film, Filter, Integrator, Ior, MicrofacetDesc, MicrofacetKind,
+    PixelFormat, Roughness, Sampler, SamplerKind, Scene, Sensor, SensorKind, Shape, ShapeKind,
+    SpectrumDesc,
 };
 use glam::{DMat3, DMat4, DVec3, DVec4};
 use std::cell::Cell;
@@ -261,7 +262,21 @@ const PLUGIN_TAGS: &[(&str, &[&str])] = &[
     ("sampler", &["independent"]),
     ("rfilter", &["box", "tent", "gaussian"]),
     ("shape", &["sphere", "rectangle", "cube", "disk", "obj"]),
-    ("bsdf", &["diffuse", "dielectric", "conductor", "twosided"]),
+    (
+        "bsdf",
+        &[
+            "diffuse",
+            "dielectric",
+            "conductor",
+            "twosided",
+            "roughconductor",
+            "roughdielectric",
+            "thindielectric",
+            "plastic",
+            "roughplastic",
+            "blendbsdf",
+        ],
+    ),
     ("emitter", &["area", "point", "constant"]),
     ("texture", &[]),
 ];
@@ -1716,6 +1731,8 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
                 specular_transmittance,
             }
         }
+        "roughconductor" | "roughdielectric" | "thindielectric" | "plastic" | "roughplastic"
+        | "blendbsdf" => return rough_bsdf(props, ty),
         "conductor" => {
             let material = match props.string("material")? {
                 None => None,
@@ -1795,6 +1812,289 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
                         format!("bsdf \"twosided\" needs one or two nested bsdfs, found {n}"),
                     ));
                 }
+            }
+        }
+        _ => unreachable!(),
+    };
+    Ok(b)
+}
+
+/// A conductor's (η, k): `material` (a Mitsuba preset, default "none") or explicit eta/k.
+/// Returns them and the names read.
+fn conductor_ior(props: &Props) -> Result<(SpectrumDesc, SpectrumDesc, bool)> {
+    let material = match props.string("material")? {
+        None => None,
+        Some((s, p)) => Some((s.to_string(), p)),
+    };
+    let is_none = material.as_ref().is_none_or(|(m, _)| m == "none");
+    if props.has("eta") || is_none {
+        if let (Some((m, p)), false) = (&material, is_none) {
+            return Err(Diagnostic::at(
+                &p.span,
+                format!(
+                    "{}: give either material \"{m}\" or eta/k, not both",
+                    props.what
+                ),
+            ));
+        }
+        return Ok((
+            props.spectrum("eta", 0.0, SpecUse::Unbounded)?,
+            props.spectrum("k", 1.0, SpecUse::Unbounded)?,
+            true,
+        ));
+    }
+    let (m, p) = material.as_ref().unwrap();
+    if !crate::spectral::metals::mitsuba_preset_names().contains(&m.as_str()) {
+        return Err(
+            Diagnostic::at(&p.value_span, format!("unknown conductor material \"{m}\"")).with_hint(
+                format!(
+                    "Mitsuba's presets: none, {}",
+                    crate::spectral::metals::mitsuba_preset_names().join(", ")
+                ),
+            ),
+        );
+    }
+    Ok((
+        SpectrumDesc::Named(format!("mitsuba-ior:{m}.eta")),
+        SpectrumDesc::Named(format!("mitsuba-ior:{m}.k")),
+        false,
+    ))
+}
+
+/// Mitsuba's microfacet properties: distribution (beckmann default, or ggx), alpha (0.1) or
+/// both alpha_u and alpha_v, sample_visible (true). `textured`: alpha may be a texture;
+/// `aniso`: alpha_u/alpha_v are allowed.
+fn microfacet(props: &Props, textured: bool, aniso: bool) -> Result<MicrofacetDesc> {
+    let distribution = match props.string("distribution")? {
+        None => MicrofacetKind::Beckmann,
+        Some((s, p)) => match s.to_lowercase().as_str() {
+            "beckmann" => MicrofacetKind::Beckmann,
+            "ggx" => MicrofacetKind::Ggx,
+            _ => {
+                return Err(Diagnostic::at(
+                    &p.value_span,
+                    format!(
+                        "invalid distribution \"{s}\" for {}: must be \"beckmann\" or \"ggx\"",
+                        props.what
+                    ),
+                ));
+            }
+        },
+    };
+    let alpha_of = |name: &str| -> Result<SpectrumDesc> {
+        if textured {
+            props.spectrum(name, 0.1, SpecUse::Unbounded)
+        } else {
+            Ok(SpectrumDesc::Uniform(
+                props.float(name)?.map(|(v, _)| v).unwrap_or(0.1),
+            ))
+        }
+    };
+    let (hu, hv) = (props.find("alpha_u"), props.find("alpha_v"));
+    let alpha = if hu.is_some() || hv.is_some() {
+        if let Some(p) = props.find("alpha") {
+            return Err(Diagnostic::at(
+                &p.span,
+                format!(
+                    "{}: give either alpha or alpha_u/alpha_v, not both",
+                    props.what
+                ),
+            ));
+        }
+        if hu.is_none() || hv.is_none() {
+            let p = hu.or(hv).unwrap();
+            return Err(Diagnostic::at(
+                &p.span,
+                format!("{}: both alpha_u and alpha_v must be given", props.what),
+            ));
+        }
+        let (u, v) = (alpha_of("alpha_u")?, alpha_of("alpha_v")?);
+        if !aniso && u != v {
+            return Err(Diagnostic::at(
+                &hu.unwrap().span,
+                format!(
+                    "{} does not support anisotropic roughness (alpha_u ≠ alpha_v), as in Mitsuba",
+                    props.what
+                ),
+            ));
+        }
+        if aniso {
+            Roughness::Anisotropic { u, v }
+        } else {
+            Roughness::Isotropic(u)
+        }
+    } else {
+        Roughness::Isotropic(alpha_of("alpha")?)
+    };
+    let sample_visible = props.boolean("sample_visible", true)?;
+    Ok(MicrofacetDesc {
+        distribution,
+        alpha,
+        sample_visible,
+    })
+}
+
+/// An IOR that must be a number (plastic): a catalogue glass is an error.
+fn number_ior(props: &Props, name: &str, default: &str) -> Result<f64> {
+    match ior(props, name, default)? {
+        Ior::Value(v) => Ok(v),
+        Ior::Glass(g) => {
+            let span = props.find(name).map(|p| p.value_span.clone()).unwrap();
+            Err(Diagnostic::at(
+                &span,
+                format!(
+                    "{name} of {}: the catalogue glass {g} is dispersive, which {} does not support",
+                    props.what, props.what
+                ),
+            )
+            .with_hint("give a number or one of Mitsuba's IOR names"))
+        }
+    }
+}
+
+/// Mitsuba rejects int_ior == ext_ior for the rough interfaces.
+fn iors_differ(props: &Props, int: &Ior, ext: &Ior) -> Result<()> {
+    if int == ext {
+        let span = props
+            .find("int_ior")
+            .or(props.find("ext_ior"))
+            .map(|p| p.value_span.clone())
+            .unwrap_or_else(|| props.span.clone());
+        return Err(Diagnostic::at(
+            &span,
+            format!(
+                "{}: the interior and exterior indices of refraction must differ",
+                props.what
+            ),
+        ));
+    }
+    Ok(())
+}
+
+const MICROFACET_READS: [&str; 5] = [
+    "distribution",
+    "alpha",
+    "alpha_u",
+    "alpha_v",
+    "sample_visible",
+];
+
+fn rough_bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
+    let refl = |name: &str| props.spectrum(name, 1.0, SpecUse::Reflectance);
+    let b = match ty {
+        "roughconductor" => {
+            let (eta, k, explicit) = conductor_ior(props)?;
+            let microfacet = microfacet(props, true, true)?;
+            let specular_reflectance = refl("specular_reflectance")?;
+            let mut reads = vec!["material"];
+            if explicit {
+                reads.extend(["eta", "k"]);
+            }
+            reads.extend(MICROFACET_READS);
+            reads.push("specular_reflectance");
+            props.finish(&reads)?;
+            Bsdf::RoughConductor {
+                microfacet,
+                eta,
+                k,
+                specular_reflectance,
+            }
+        }
+        "roughdielectric" | "thindielectric" => {
+            let int_ior = ior(props, "int_ior", "bk7")?;
+            let ext_ior = ior(props, "ext_ior", "air")?;
+            let microfacet = if ty == "roughdielectric" {
+                iors_differ(props, &int_ior, &ext_ior)?;
+                Some(microfacet(props, true, true)?)
+            } else {
+                None
+            };
+            let specular_reflectance = refl("specular_reflectance")?;
+            let specular_transmittance = refl("specular_transmittance")?;
+            let mut reads = vec!["int_ior", "ext_ior"];
+            if microfacet.is_some() {
+                reads.extend(MICROFACET_READS);
+            }
+            reads.extend(["specular_reflectance", "specular_transmittance"]);
+            props.finish(&reads)?;
+            match microfacet {
+                Some(microfacet) => Bsdf::RoughDielectric {
+                    microfacet,
+                    int_ior,
+                    ext_ior,
+                    specular_reflectance,
+                    specular_transmittance,
+                },
+                None => Bsdf::ThinDielectric {
+                    int_ior,
+                    ext_ior,
+                    specular_reflectance,
+                    specular_transmittance,
+                },
+            }
+        }
+        "plastic" | "roughplastic" => {
+            let int_ior = number_ior(props, "int_ior", "polypropylene")?;
+            let ext_ior = number_ior(props, "ext_ior", "air")?;
+            let microfacet = if ty == "roughplastic" {
+                iors_differ(props, &Ior::Value(int_ior), &Ior::Value(ext_ior))?;
+                Some(microfacet(props, false, false)?)
+            } else {
+                None
+            };
+            let diffuse_reflectance = props.spectrum(
+                "diffuse_reflectance",
+                DEFAULT_DIFFUSE_REFLECTANCE,
+                SpecUse::Reflectance,
+            )?;
+            let specular_reflectance = refl("specular_reflectance")?;
+            let nonlinear = props.boolean("nonlinear", false)?;
+            let mut reads = vec!["int_ior", "ext_ior"];
+            if microfacet.is_some() {
+                reads.extend(MICROFACET_READS);
+            }
+            reads.extend(["diffuse_reflectance", "specular_reflectance", "nonlinear"]);
+            props.finish(&reads)?;
+            Bsdf::Plastic {
+                microfacet,
+                int_ior,
+                ext_ior,
+                diffuse_reflectance,
+                specular_reflectance,
+                nonlinear,
+            }
+        }
+        "blendbsdf" => {
+            let inner: Vec<Bsdf> = props
+                .objects("bsdf")
+                .into_iter()
+                .filter_map(|(o, _)| match o {
+                    Object::Bsdf(b) => Some(b.clone()),
+                    _ => None,
+                })
+                .collect();
+            if !props.has("weight") {
+                return Err(Diagnostic::at(
+                    &props.span,
+                    "bsdf \"blendbsdf\" needs a \"weight\" (a float or texture in [0, 1])",
+                ));
+            }
+            let weight = props.spectrum("weight", 0.5, SpecUse::Unbounded)?;
+            props.finish(&["weight", "two bsdfs"])?;
+            if inner.len() != 2 {
+                return Err(Diagnostic::at(
+                    &props.span,
+                    format!(
+                        "bsdf \"blendbsdf\" needs exactly two nested bsdfs, found {}",
+                        inner.len()
+                    ),
+                ));
+            }
+            let mut it = inner.into_iter();
+            Bsdf::Blend {
+                weight,
+                first: Box::new(it.next().unwrap()),
+                second: Box::new(it.next().unwrap()),
             }
         }
         _ => unreachable!(),

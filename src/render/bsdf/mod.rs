@@ -2,6 +2,13 @@
 //! away from the surface: `wi` toward where the path came from, `wo` toward where it goes.
 //! Like Mitsuba, `eval` returns f·|cos θo| and `sample` returns that divided by the pdf.
 
+pub mod blend;
+pub mod microfacet;
+pub mod plastic;
+pub mod roughconductor;
+pub mod roughdielectric;
+pub mod thindielectric;
+
 use super::fresnel::{fresnel_conductor, fresnel_dielectric};
 use super::texture::Tex;
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
@@ -18,7 +25,9 @@ pub struct ShadingPoint {
 #[derive(Clone, Debug)]
 pub enum Bsdf {
     /// Lambertian, one-sided.
-    Diffuse { reflectance: Tex },
+    Diffuse {
+        reflectance: Tex,
+    },
     /// Smooth dielectric interface; `eta` = interior / exterior index. With `dispersion`
     /// (η as a function of λ), the first interaction keeps only the hero wavelength.
     Dielectric {
@@ -34,7 +43,16 @@ pub enum Bsdf {
         reflectance: Tex,
     },
     /// Different BSDFs on the two sides; the back one sees mirrored directions.
-    TwoSided { front: Box<Bsdf>, back: Box<Bsdf> },
+    TwoSided {
+        front: Box<Bsdf>,
+        back: Box<Bsdf>,
+    },
+    RoughConductor(Box<roughconductor::RoughConductor>),
+    RoughDielectric(Box<roughdielectric::RoughDielectric>),
+    ThinDielectric(Box<thindielectric::ThinDielectric>),
+    Plastic(Box<plastic::Plastic>),
+    RoughPlastic(Box<plastic::RoughPlastic>),
+    Blend(Box<blend::Blend>),
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -56,6 +74,11 @@ impl Bsdf {
             Bsdf::Diffuse { .. } => false,
             Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => true,
             Bsdf::TwoSided { front, back } => front.is_delta() && back.is_delta(),
+            Bsdf::ThinDielectric(_) => true,
+            // Dispersive: every sample is treated as a delta lobe (no emitter connection).
+            Bsdf::RoughDielectric(b) => b.dispersion.is_some(),
+            Bsdf::RoughConductor(_) | Bsdf::Plastic(_) | Bsdf::RoughPlastic(_) => false,
+            Bsdf::Blend(b) => b.first.is_delta() && b.second.is_delta(),
         }
     }
 
@@ -72,6 +95,12 @@ impl Bsdf {
                 Side::Front => front.eval(sp, wi, wo, wl),
                 Side::Back => back.eval(sp, mirror(wi), mirror(wo), wl),
             },
+            Bsdf::RoughConductor(b) => b.eval(sp, wi, wo, wl),
+            Bsdf::RoughDielectric(b) => b.eval(sp, wi, wo, wl),
+            Bsdf::ThinDielectric(_) => SampledSpectrum::ZERO,
+            Bsdf::Plastic(b) => b.eval(sp, wi, wo, wl),
+            Bsdf::RoughPlastic(b) => b.eval(sp, wi, wo, wl),
+            Bsdf::Blend(b) => b.eval(sp, wi, wo, wl),
         }
     }
 
@@ -89,6 +118,12 @@ impl Bsdf {
                 Side::Front => front.pdf(sp, wi, wo),
                 Side::Back => back.pdf(sp, mirror(wi), mirror(wo)),
             },
+            Bsdf::RoughConductor(b) => b.pdf(sp, wi, wo),
+            Bsdf::RoughDielectric(b) => b.pdf(sp, wi, wo),
+            Bsdf::ThinDielectric(_) => 0.0,
+            Bsdf::Plastic(b) => b.pdf(wi, wo),
+            Bsdf::RoughPlastic(b) => b.pdf(wi, wo),
+            Bsdf::Blend(b) => b.pdf(sp, wi, wo),
         }
     }
 
@@ -97,6 +132,9 @@ impl Bsdf {
         match self {
             Bsdf::Dielectric { dispersion, .. } => dispersion.is_some(),
             Bsdf::TwoSided { front, back } => front.is_dispersive() || back.is_dispersive(),
+            Bsdf::RoughDielectric(b) => b.dispersion.is_some(),
+            Bsdf::ThinDielectric(b) => b.dispersion.is_some(),
+            Bsdf::Blend(b) => b.first.is_dispersive() || b.second.is_dispersive(),
             _ => false,
         }
     }
@@ -195,6 +233,12 @@ impl Bsdf {
                     s
                 }),
             },
+            Bsdf::RoughConductor(b) => b.sample(sp, wi, u2, wl),
+            Bsdf::RoughDielectric(b) => b.sample(sp, wi, u1, u2, wl),
+            Bsdf::ThinDielectric(b) => b.sample(sp, wi, u1, wl),
+            Bsdf::Plastic(b) => b.sample(sp, wi, u1, u2, wl),
+            Bsdf::RoughPlastic(b) => b.sample(sp, wi, u1, u2, wl),
+            Bsdf::Blend(b) => b.sample(sp, wi, u1, u2, wl),
         }
     }
 }

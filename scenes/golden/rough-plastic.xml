@@ -1,0 +1,112 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!--
+  Golden: roughplastic. Spheres: default (Beckmann alpha 0.1, linear), GGX alpha 0.3
+  nonlinear, Beckmann alpha 0.6 int_ior 1.9 with specular_reflectance, GGX alpha 0.02 with
+  sample_visible=false, nonlinear.
+-->
+<scene version="3.0.0">
+    <default name="spp" value="64"/>
+
+    <integrator type="path">
+        <integer name="max_depth" value="10"/>
+    </integrator>
+
+    <sensor type="perspective">
+        <float name="fov" value="40"/>
+        <transform name="to_world">
+            <lookat origin="0, 1.2, 5" target="0, -0.2, 0" up="0, 1, 0"/>
+        </transform>
+        <sampler type="independent">
+            <integer name="sample_count" value="$spp"/>
+        </sampler>
+        <film type="hdrfilm">
+            <integer name="width" value="64"/>
+            <integer name="height" value="48"/>
+            <string name="component_format" value="float32"/>
+        </film>
+    </sensor>
+
+    <!-- striped floor: three diffuse bands -->
+    <shape type="rectangle">
+        <transform name="to_world">
+            <scale x="1" y="4"/>
+            <rotate x="1" angle="-90"/>
+            <translate x="-2" y="-1"/>
+        </transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0.8, 0.2, 0.1"/></bsdf>
+    </shape>
+    <shape type="rectangle">
+        <transform name="to_world">
+            <scale x="1" y="4"/>
+            <rotate x="1" angle="-90"/>
+            <translate y="-1"/>
+        </transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0.8, 0.8, 0.8"/></bsdf>
+    </shape>
+    <shape type="rectangle">
+        <transform name="to_world">
+            <scale x="1" y="4"/>
+            <rotate x="1" angle="-90"/>
+            <translate x="2" y="-1"/>
+        </transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0.1, 0.3, 0.8"/></bsdf>
+    </shape>
+    <!-- back wall -->
+    <shape type="rectangle">
+        <transform name="to_world">
+            <scale x="3" y="2"/>
+            <translate y="1" z="-2"/>
+        </transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0.2, 0.7, 0.3"/></bsdf>
+    </shape>
+    <shape type="rectangle">
+        <transform name="to_world">
+            <scale x="1.5" y="0.8"/>
+            <rotate x="1" angle="90"/>
+            <translate x="-0.8" y="3" z="1"/>
+        </transform>
+        <emitter type="area">
+            <rgb name="radiance" value="8, 8, 8"/>
+        </emitter>
+    </shape>
+    <emitter type="constant">
+        <rgb name="radiance" value="0.3, 0.3, 0.3"/>
+    </emitter>
+
+    <shape type="sphere">
+        <point name="center" x="-1.65" y="-0.5" z="0"/>
+        <float name="radius" value="0.5"/>
+        <bsdf type="roughplastic"><rgb name="diffuse_reflectance" value="0.8, 0.15, 0.1"/></bsdf>
+    </shape>
+    <shape type="sphere">
+        <point name="center" x="-0.55" y="-0.5" z="0"/>
+        <float name="radius" value="0.5"/>
+        <bsdf type="roughplastic">
+            <string name="distribution" value="ggx"/>
+            <float name="alpha" value="0.3"/>
+            <rgb name="diffuse_reflectance" value="0.8, 0.15, 0.1"/>
+            <boolean name="nonlinear" value="true"/>
+        </bsdf>
+    </shape>
+    <shape type="sphere">
+        <point name="center" x="0.55" y="-0.5" z="0"/>
+        <float name="radius" value="0.5"/>
+        <bsdf type="roughplastic">
+            <float name="alpha" value="0.6"/>
+            <float name="int_ior" value="1.9"/>
+            <rgb name="diffuse_reflectance" value="0.1, 0.4, 0.8"/>
+            <rgb name="specular_reflectance" value="0.9, 0.7, 0.3"/>
+        </bsdf>
+    </shape>
+    <shape type="sphere">
+        <point name="center" x="1.65" y="-0.5" z="0"/>
+        <float name="radius" value="0.5"/>
+        <bsdf type="roughplastic">
+            <string name="distribution" value="ggx"/>
+            <float name="alpha" value="0.02"/>
+            <boolean name="sample_visible" value="false"/>
+            <float name="diffuse_reflectance" value="0.9"/>
+            <boolean name="nonlinear" value="true"/>
+        </bsdf>
+    </shape>
+</scene>

@@ -1,0 +1,285 @@
+//! `plastic` and `roughplastic`: a diffuse base under a dielectric coating (Mitsuba 3's
+//! layered approximation, not a simulation of the layer).
+//!
+//! Smooth `plastic`: a delta specular reflection weighted by Fresnel F(θi), plus a diffuse
+//! part ρ/(1 − F_dr,int)·(1 − F(θi))(1 − F(θo))/(η² π) where F_dr,int is the diffuse Fresnel
+//! reflectance from inside (Mitsuba's fit); `nonlinear` uses ρ/(1 − ρ·F_dr,int) instead,
+//! which darkens and saturates colours as real coated surfaces do.
+//!
+//! `roughplastic`: the coating is a rough interface (Beckmann/GGX, isotropic `alpha`).
+//! The specular part is the microfacet reflection F·D·G/(4 cos θi); the diffuse part uses
+//! Mitsuba's tables instead of F: the rough transmittance T(θ) of the coating (64 cosines,
+//! linear interpolation) and its internal reflectance 2∫R(μ)μ dμ for light from inside,
+//! both computed at bind time by the same Gauss–Legendre quadrature Mitsuba uses.
+//!
+//! Both sample the specular lobe with probability ∝ (1 − T or F)·s/(s + d), s and d the
+//! mean specular and diffuse reflectances, as Mitsuba does.
+
+use super::microfacet::{
+    Microfacet, MicrofacetType, reflect, rough_reflectance, rough_transmittance,
+};
+use super::{BsdfSample, ShadingPoint};
+use crate::render::fresnel::fresnel_dielectric;
+use crate::render::texture::Tex;
+use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
+use crate::spectral::{SampledSpectrum, Wavelengths};
+use glam::{Vec2, Vec3};
+
+/// Mitsuba's diffuse Fresnel reflectance fit (Egan–Hilgeman for η < 1, d'Eon–Irving above).
+pub fn fresnel_diffuse_reflectance(eta: f32) -> f32 {
+    let inv = 1.0 / eta;
+    if eta < 1.0 {
+        0.0636 * inv + eta * (eta * -1.4399 + 0.7099) + 0.6681
+    } else {
+        let c = [0.919317f32, -3.4793, 6.75335, -7.80989, 4.98554, -1.36881];
+        c.iter().rev().fold(0.0, |acc, &k| acc * inv + k)
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct Plastic {
+    pub eta: f32,
+    pub diffuse: Tex,
+    pub specular: Tex,
+    pub nonlinear: bool,
+    /// s / (d + s) from the mean reflectances.
+    pub specular_sampling_weight: f32,
+    pub fdr_int: f32,
+}
+
+impl Plastic {
+    pub fn new(
+        eta: f32,
+        diffuse: Tex,
+        specular: Tex,
+        nonlinear: bool,
+        d_mean: f32,
+        s_mean: f32,
+    ) -> Self {
+        Plastic {
+            eta,
+            diffuse,
+            specular,
+            nonlinear,
+            specular_sampling_weight: s_mean / (d_mean + s_mean),
+            fdr_int: fresnel_diffuse_reflectance(1.0 / eta),
+        }
+    }
+
+    fn diffuse_term(&self, sp: &ShadingPoint, wl: &Wavelengths, internal: f32) -> SampledSpectrum {
+        let rho = self.diffuse.eval(sp.uv, wl);
+        if self.nonlinear {
+            rho.map(|r| r / (1.0 - r * internal))
+        } else {
+            rho * (1.0 / (1.0 - internal))
+        }
+    }
+
+    fn prob_specular(&self, f_i: f32) -> f32 {
+        let ps = f_i * self.specular_sampling_weight;
+        let pd = (1.0 - f_i) * (1.0 - self.specular_sampling_weight);
+        ps / (ps + pd)
+    }
+
+    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        let f_i = fresnel_dielectric(wi.z, self.eta).reflectance;
+        let f_o = fresnel_dielectric(wo.z, self.eta).reflectance;
+        self.diffuse_term(sp, wl, self.fdr_int)
+            * (cosine_hemisphere_pdf(wo) / (self.eta * self.eta) * (1.0 - f_i) * (1.0 - f_o))
+    }
+
+    pub fn pdf(&self, wi: Vec3, wo: Vec3) -> f32 {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return 0.0;
+        }
+        let f_i = fresnel_dielectric(wi.z, self.eta).reflectance;
+        cosine_hemisphere_pdf(wo) * (1.0 - self.prob_specular(f_i))
+    }
+
+    pub fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        u1: f32,
+        u2: Vec2,
+        wl: &Wavelengths,
+    ) -> Option<BsdfSample> {
+        if wi.z <= 0.0 {
+            return None;
+        }
+        let f_i = fresnel_dielectric(wi.z, self.eta).reflectance;
+        let ps = self.prob_specular(f_i);
+        if u1 < ps {
+            return Some(BsdfSample {
+                wo: Vec3::new(-wi.x, -wi.y, wi.z),
+                pdf: ps,
+                weight: self.specular.eval(sp.uv, wl) * (f_i / ps),
+                delta: true,
+                eta: 1.0,
+            });
+        }
+        let pd = 1.0 - ps;
+        let wo = square_to_cosine_hemisphere(u2);
+        let pdf = pd * cosine_hemisphere_pdf(wo);
+        if !(pdf > 0.0) {
+            return None;
+        }
+        let f_o = fresnel_dielectric(wo.z, self.eta).reflectance;
+        let w = self.diffuse_term(sp, wl, self.fdr_int)
+            * ((1.0 - f_i) * (1.0 - f_o) / (self.eta * self.eta * pd));
+        Some(BsdfSample {
+            wo,
+            pdf,
+            weight: w,
+            delta: false,
+            eta: 1.0,
+        })
+    }
+}
+
+/// Number of cosines in the rough transmittance table (Mitsuba's MI_ROUGH_TRANSMITTANCE_RES).
+pub const TRANSMITTANCE_RES: usize = 64;
+
+#[derive(Clone, Debug)]
+pub struct RoughPlastic {
+    pub distr: Microfacet,
+    pub eta: f32,
+    pub diffuse: Tex,
+    pub specular: Tex,
+    pub nonlinear: bool,
+    pub specular_sampling_weight: f32,
+    /// T(μ) at μ = i/63 (μ ≥ 1e-6), for light entering from outside.
+    pub external_transmittance: Vec<f32>,
+    pub internal_reflectance: f32,
+}
+
+impl RoughPlastic {
+    pub fn new(
+        kind: MicrofacetType,
+        alpha: f32,
+        sample_visible: bool,
+        eta: f32,
+        diffuse: Tex,
+        specular: Tex,
+        nonlinear: bool,
+        d_mean: f32,
+        s_mean: f32,
+    ) -> Self {
+        let distr = Microfacet::new(kind, alpha, alpha, sample_visible);
+        let table_distr = Microfacet::new(kind, alpha, alpha, true);
+        let mut ext = Vec::with_capacity(TRANSMITTANCE_RES);
+        let mut internal = 0.0f64;
+        for i in 0..TRANSMITTANCE_RES {
+            let mu = (i as f32 / (TRANSMITTANCE_RES - 1) as f32).max(1e-6);
+            let wi = Vec3::new((1.0 - mu * mu).sqrt(), 0.0, mu);
+            ext.push(rough_transmittance(&table_distr, wi, eta));
+            internal += (rough_reflectance(&table_distr, wi, 1.0 / eta) * mu) as f64;
+        }
+        RoughPlastic {
+            distr,
+            eta,
+            diffuse,
+            specular,
+            nonlinear,
+            specular_sampling_weight: s_mean / (d_mean + s_mean),
+            external_transmittance: ext,
+            internal_reflectance: (internal / TRANSMITTANCE_RES as f64 * 2.0) as f32,
+        }
+    }
+
+    /// Linear interpolation in the transmittance table.
+    pub fn transmittance(&self, mu: f32) -> f32 {
+        let n = TRANSMITTANCE_RES;
+        let x = mu * (n - 1) as f32;
+        let i = (x.max(0.0) as usize).min(n - 2);
+        let t = x - i as f32;
+        let (a, b) = (
+            self.external_transmittance[i],
+            self.external_transmittance[i + 1],
+        );
+        a + (b - a) * t
+    }
+
+    fn prob_specular(&self, t_i: f32) -> f32 {
+        let ps = (1.0 - t_i) * self.specular_sampling_weight;
+        let pd = t_i * (1.0 - self.specular_sampling_weight);
+        ps / (ps + pd)
+    }
+
+    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        let d = &self.distr;
+        let h = (wo + wi).normalize();
+        let f = fresnel_dielectric(wi.dot(h), self.eta).reflectance;
+        let spec = f * d.d(h) * d.g(wi, wo, h) / (4.0 * wi.z);
+        let mut out = SampledSpectrum::ZERO;
+        if spec.is_finite() && spec > 0.0 {
+            out = self.specular.eval(sp.uv, wl) * spec;
+        }
+        let (t_i, t_o) = (self.transmittance(wi.z), self.transmittance(wo.z));
+        let rho = self.diffuse.eval(sp.uv, wl);
+        let ri = self.internal_reflectance;
+        let diff = if self.nonlinear {
+            rho.map(|r| r / (1.0 - r * ri))
+        } else {
+            rho * (1.0 / (1.0 - ri))
+        };
+        out + diff * (std::f32::consts::FRAC_1_PI / (self.eta * self.eta) * wo.z * t_i * t_o)
+    }
+
+    pub fn pdf(&self, wi: Vec3, wo: Vec3) -> f32 {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return 0.0;
+        }
+        let ps = self.prob_specular(self.transmittance(wi.z));
+        let h = (wo + wi).normalize();
+        let d = &self.distr;
+        let spec = if d.sample_visible {
+            d.d(h) * d.g1(wi, h) / (4.0 * wi.z)
+        } else {
+            d.pdf(wi, h) / (4.0 * wo.dot(h))
+        };
+        let spec = if spec.is_finite() { spec } else { 0.0 };
+        ps * spec + (1.0 - ps) * cosine_hemisphere_pdf(wo)
+    }
+
+    pub fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        u1: f32,
+        u2: Vec2,
+        wl: &Wavelengths,
+    ) -> Option<BsdfSample> {
+        if wi.z <= 0.0 {
+            return None;
+        }
+        let ps = self.prob_specular(self.transmittance(wi.z));
+        let wo = if u1 < ps {
+            let (m, _) = self.distr.sample(wi, u2);
+            reflect(wi, m)
+        } else {
+            square_to_cosine_hemisphere(u2)
+        };
+        let pdf = self.pdf(wi, wo);
+        if !(pdf > 0.0 && pdf.is_finite()) {
+            return None;
+        }
+        let weight = self.eval(sp, wi, wo, wl) * (1.0 / pdf);
+        if !weight.is_finite() {
+            return None;
+        }
+        Some(BsdfSample {
+            wo,
+            pdf,
+            weight,
+            delta: false,
+            eta: 1.0,
+        })
+    }
+}

@@ -1,0 +1,109 @@
+//! `roughconductor`: a metal with a rough surface, Mitsuba 3's single-scattering microfacet
+//! model: f = F(wi·m) D(m) G(wi, wo, m) / (4 cos θi cos θo) with m the half vector, F the
+//! conductor Fresnel term of η + ik. Beckmann (default) or GGX, isotropic `alpha` (default
+//! 0.1) or anisotropic `alpha_u`/`alpha_v`, visible-normal sampling unless
+//! `sample_visible` is false. One-sided; energy lost to multiple scattering between the
+//! facets is not restored (as in Mitsuba), so very rough metals look darker.
+
+use super::microfacet::{Microfacet, MicrofacetType, reflect};
+use super::{BsdfSample, ShadingPoint};
+use crate::render::fresnel::fresnel_conductor;
+use crate::render::texture::Tex;
+use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
+use glam::{Vec2, Vec3};
+
+#[derive(Clone, Debug)]
+pub struct RoughConductor {
+    pub kind: MicrofacetType,
+    pub alpha_u: Tex,
+    pub alpha_v: Tex,
+    pub sample_visible: bool,
+    pub eta: Spectrum,
+    pub k: Spectrum,
+    pub reflectance: Tex,
+}
+
+impl RoughConductor {
+    fn distr(&self, sp: &ShadingPoint) -> Microfacet {
+        Microfacet::new(
+            self.kind,
+            self.alpha_u.eval_1(sp.uv),
+            self.alpha_v.eval_1(sp.uv),
+            self.sample_visible,
+        )
+    }
+
+    fn fresnel(&self, cos: f32, wl: &Wavelengths) -> SampledSpectrum {
+        let (e, k) = (self.eta.eval(wl), self.k.eval(wl));
+        let mut f = SampledSpectrum::ZERO;
+        for i in 0..f.0.len() {
+            f.0[i] = fresnel_conductor(cos, e.0[i], k.0[i]);
+        }
+        f
+    }
+
+    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        let h = (wi + wo).normalize();
+        let d = self.distr(sp);
+        let dv = d.d(h);
+        if dv == 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        let v = dv * d.g(wi, wo, h) / (4.0 * wi.z);
+        if !v.is_finite() {
+            return SampledSpectrum::ZERO;
+        }
+        self.fresnel(wi.dot(h), wl) * self.reflectance.eval(sp.uv, wl) * v
+    }
+
+    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
+        let m = (wi + wo).normalize();
+        if wi.z <= 0.0 || wo.z <= 0.0 || wi.dot(m) <= 0.0 || wo.dot(m) <= 0.0 {
+            return 0.0;
+        }
+        let d = self.distr(sp);
+        let p = if d.sample_visible {
+            d.d(m) * d.g1(wi, m) / (4.0 * wi.z)
+        } else {
+            d.pdf(wi, m) / (4.0 * wo.dot(m))
+        };
+        if p.is_finite() { p } else { 0.0 }
+    }
+
+    pub fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        u2: Vec2,
+        wl: &Wavelengths,
+    ) -> Option<BsdfSample> {
+        if wi.z <= 0.0 {
+            return None;
+        }
+        let d = self.distr(sp);
+        let (m, pdf_m) = d.sample(wi, u2);
+        let wo = reflect(wi, m);
+        if pdf_m == 0.0 || wo.z <= 0.0 {
+            return None;
+        }
+        let w = if d.sample_visible {
+            d.g1(wo, m)
+        } else {
+            d.g(wi, wo, m) * wi.dot(m) / (wi.z * m.z)
+        };
+        let pdf = pdf_m / (4.0 * wo.dot(m));
+        if !(pdf > 0.0 && pdf.is_finite() && w.is_finite()) {
+            return None;
+        }
+        Some(BsdfSample {
+            wo,
+            pdf,
+            weight: self.fresnel(wi.dot(m), wl) * self.reflectance.eval(sp.uv, wl) * w,
+            delta: false,
+            eta: 1.0,
+        })
+    }
+}

@@ -1,0 +1,78 @@
+//! `thindielectric`: a thin slab of dielectric (a window pane), as in Mitsuba 3. Light is
+//! reflected mirror-like or passes straight through (no refraction offset is modelled);
+//! the reflectance sums the slab's internal bounces: R' = R + T²R/(1 − R²) = 2R/(1 + R),
+//! T' = 1 − R'. Both lobes are delta.
+//!
+//! With a catalogue glass R depends on λ but the directions do not: all four wavelengths
+//! continue, the lobe is chosen by the hero's R' and the others weighted by their own
+//! R'/R'_hero or T'/T'_hero.
+
+use super::{BsdfSample, ShadingPoint};
+use crate::render::fresnel::fresnel_dielectric;
+use crate::render::texture::Tex;
+use crate::spectral::{N_WAVELENGTHS, SampledSpectrum, Spectrum, Wavelengths};
+use glam::Vec3;
+
+#[derive(Clone, Debug)]
+pub struct ThinDielectric {
+    pub eta: f32,
+    pub dispersion: Option<Spectrum>,
+    pub reflectance: Tex,
+    pub transmittance: Tex,
+}
+
+/// The slab's total reflectance at |cos θ| for relative index `eta`.
+pub fn thin_reflectance(cos_theta: f32, eta: f32) -> f32 {
+    let r = fresnel_dielectric(cos_theta.abs(), eta).reflectance;
+    r * 2.0 / (1.0 + r)
+}
+
+impl ThinDielectric {
+    /// R' at each of the four wavelengths.
+    pub fn reflectance_per_lambda(&self, cos_theta: f32, wl: &Wavelengths) -> SampledSpectrum {
+        let mut r = SampledSpectrum::ZERO;
+        for i in 0..N_WAVELENGTHS {
+            let eta = match &self.dispersion {
+                Some(c) => c.eval_at(wl.lambda[i]),
+                None => self.eta,
+            };
+            r.0[i] = thin_reflectance(cos_theta, eta);
+        }
+        r
+    }
+
+    pub fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        u1: f32,
+        wl: &Wavelengths,
+    ) -> Option<BsdfSample> {
+        let r = self.reflectance_per_lambda(wi.z, wl);
+        let rh = r.0[0];
+        let (wo, pdf, weight) = if u1 <= rh {
+            (
+                Vec3::new(-wi.x, -wi.y, wi.z),
+                rh,
+                r * (1.0 / rh) * self.reflectance.eval(sp.uv, wl),
+            )
+        } else {
+            let t = SampledSpectrum::ONE - r;
+            (
+                -wi,
+                1.0 - rh,
+                t * (1.0 / (1.0 - rh)) * self.transmittance.eval(sp.uv, wl),
+            )
+        };
+        if !(pdf > 0.0) || !weight.is_finite() {
+            return None;
+        }
+        Some(BsdfSample {
+            wo,
+            pdf,
+            weight,
+            delta: true,
+            eta: 1.0,
+        })
+    }
+}
