@@ -1,6 +1,8 @@
 //! `blendbsdf`: (1 − w)·first + w·second, w a float or texture clamped to [0, 1]. Sampling
-//! picks the second BSDF with probability w and returns its sample unchanged, as Mitsuba 3
-//! does (so the sample's pdf is the chosen BSDF's own, not the mixture's).
+//! picks the second BSDF with probability w; as Mitsuba 3.9 does (measured through its Python
+//! API), the sample's pdf and value are then those of the mixture: the chosen BSDF enters
+//! with its own sample (value = weight·pdf, a delta lobe with its discrete probability), the
+//! other with its eval and pdf at the sampled direction.
 
 use super::{Bsdf, BsdfSample, ShadingPoint};
 use crate::render::texture::Tex;
@@ -39,10 +41,26 @@ impl Blend {
         wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         let w = self.weight(sp);
-        if u1 > w {
-            self.first.sample(sp, wi, (u1 - w) / (1.0 - w), u2, wl)
+        let (s, other, w_s, w_o) = if u1 > w {
+            let s = self.first.sample(sp, wi, (u1 - w) / (1.0 - w), u2, wl)?;
+            (s, &self.second, 1.0 - w, w)
         } else {
-            self.second.sample(sp, wi, u1 / w, u2, wl)
+            let s = self.second.sample(sp, wi, u1 / w, u2, wl)?;
+            (s, &self.first, w, 1.0 - w)
+        };
+        let mut value = s.weight * (s.pdf * w_s);
+        let mut pdf = s.pdf * w_s;
+        if w_o > 0.0 {
+            value += other.eval(sp, wi, s.wo, wl) * w_o;
+            pdf += other.pdf(sp, wi, s.wo) * w_o;
         }
+        if !(pdf > 0.0 && pdf.is_finite()) {
+            return None;
+        }
+        Some(BsdfSample {
+            weight: value * (1.0 / pdf),
+            pdf,
+            ..s
+        })
     }
 }
