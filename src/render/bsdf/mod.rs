@@ -5,6 +5,8 @@
 pub mod blend;
 pub mod microfacet;
 pub mod plastic;
+#[cfg(test)]
+mod rough_tests;
 pub mod roughconductor;
 pub mod roughdielectric;
 pub mod thindielectric;

@@ -95,7 +95,7 @@ impl RoughConductor {
             d.g(wi, wo, m) * wi.dot(m) / (wi.z * m.z)
         };
         let pdf = pdf_m / (4.0 * wo.dot(m));
-        if !(pdf > 0.0 && pdf.is_finite() && w.is_finite()) {
+        if !(pdf > 0.0 && pdf.is_finite() && w.is_finite() && w > 0.0) {
             return None;
         }
         Some(BsdfSample {

@@ -3,6 +3,8 @@
 //! generalised half vector, the choice between them by F at the sampled normal.
 //! Beckmann (default) or GGX, `alpha` (0.1) or `alpha_u`/`alpha_v`, `sample_visible`
 //! (default true). Radiance is scaled by (η_t/η_i)⁻² on transmission, like the smooth one.
+//! With `sample_visible` false, normals are drawn from Walter's widened lobe and weighted by
+//! exactly f/pdf (Mitsuba 3.9.1 omits the D ratio there, a small bias).
 //!
 //! With a catalogue glass (`int_ior="N-BK7"`) the refracted direction depends on λ: the
 //! first sampled interaction keeps only the hero wavelength (the others are terminated),
@@ -169,8 +171,14 @@ impl RoughDielectric {
         let g = if d.sample_visible {
             d.g1(wo, m)
         } else {
-            d.g(wi, wo, m) * wi.dot(m) / (wi.z * m.z)
+            // Mitsuba 3.9.1 leaves out D(m)/D_sample(m) here, so its weight is not f/pdf
+            // when it samples the widened lobe (biased by a few % per sample; measured with
+            // its Python API). spektral keeps the estimator unbiased.
+            d.g(wi, wo, m) * wi.dot(m) / (wi.z * m.z) * d.d(m) / sd.d(m)
         };
+        if !(g > 0.0) {
+            return None; // the sampled facet faces away from wi or wo: no contribution
+        }
         weight *= g;
         let pdf = pdf_m * pdf_lobe * dwh_dwo.abs();
         // A sample must leave on the side its lobe says (reflection stays, refraction crosses).
