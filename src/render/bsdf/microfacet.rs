@@ -122,21 +122,25 @@ impl Microfacet {
             let s = c * t;
             (s, c, 1.0 / ((c / au).powi(2) + (s / av).powi(2)))
         };
-        let (cos_theta, pdf) = match self.kind {
+        let (tan2, cos_theta, pdf) = match self.kind {
             MicrofacetType::Beckmann => {
-                let ct = 1.0 / (1.0 - alpha2 * (1.0 - u.x).ln()).sqrt();
+                let tan2 = -alpha2 * (1.0 - u.x).ln();
+                let ct = 1.0 / (1.0 + tan2).sqrt();
                 let ct3 = (ct * ct * ct).max(1e-20);
-                (ct, (1.0 - u.x) / (PI * au * av * ct3))
+                (tan2, ct, (1.0 - u.x) / (PI * au * av * ct3))
             }
             MicrofacetType::Ggx => {
                 let tan2 = alpha2 * u.x / (1.0 - u.x);
                 let ct = 1.0 / (1.0 + tan2).sqrt();
                 let t = 1.0 + tan2 / alpha2;
                 let ct3 = (ct * ct * ct).max(1e-20);
-                (ct, 1.0 / (PI * au * av * ct3 * t * t))
+                (tan2, ct, 1.0 / (PI * au * av * ct3 * t * t))
             }
         };
-        let st = (1.0 - cos_theta * cos_theta).max(0.0).sqrt();
+        // sin θ from tan θ, not √(1 − cos²θ): at α ~ 1e-4, cos θ rounds to 1 in f32 and the
+        // normal would collapse onto the pole (where D/pdf is off by the lobe's peak ratio).
+        let st = tan2.sqrt() * cos_theta;
+        let st = if st.is_finite() { st.min(1.0) } else { 1.0 };
         (
             Vec3::new(cos_phi * st, sin_phi * st, cos_theta),
             if pdf.is_finite() { pdf } else { 0.0 },

@@ -1,5 +1,5 @@
 <scene version="3.0.0">
     <shape type="sphere">
-        <bsdf type="plastic"/>
+        <bsdf type="hair"/>
     </shape>
 </scene>

@@ -1,0 +1,7 @@
+<scene version="3.0.0">
+    <shape type="sphere">
+        <bsdf type="plastic">
+            <string name="int_ior" value="N-BK7"/>
+        </bsdf>
+    </shape>
+</scene>

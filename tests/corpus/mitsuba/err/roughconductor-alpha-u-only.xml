@@ -1,0 +1,7 @@
+<scene version="3.0.0">
+    <shape type="sphere">
+        <bsdf type="roughconductor">
+            <float name="alpha_u" value="0.2"/>
+        </bsdf>
+    </shape>
+</scene>
