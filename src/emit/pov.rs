@@ -520,17 +520,52 @@ impl W {
                     num(n)
                 )
             }
-            Bsdf::ThinDielectric { .. } => {
-                return Err(Diagnostic::at(
-                    span,
-                    "bsdf \"thindielectric\" has no POV-Ray equivalent (POV cannot reflect without refracting through an interior)",
+            Bsdf::ThinDielectric {
+                int_ior,
+                ext_ior,
+                specular_transmittance,
+                ..
+            } => {
+                let ior = |i: &Ior| -> Result<f64> {
+                    Ok(match i {
+                        Ior::Value(v) => *v,
+                        Ior::Glass(name) => super::glass_at_d_line(name, span)?.1,
+                    })
+                };
+                let n = (ior(int_ior)? / ior(ext_ior)?) as f32;
+                finite(span, "the index of refraction", &[n as f64])?;
+                let r = crate::render::bsdf::thindielectric::thin_reflectance(1.0, n) as f64;
+                let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
+                self.note(format!(
+                    "{span}: thindielectric becomes a filtering surface with ior 1 (no refraction) and a constant reflection {} (its normal-incidence 2R/(1+R)); POV has no angle-dependent thin-slab reflectance",
+                    num(r)
                 ));
+                format!(
+                    "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ {} }} }}\n  interior {{ ior 1 }}\n",
+                    num(t[0] * (1.0 - r)),
+                    num(t[1] * (1.0 - r)),
+                    num(t[2] * (1.0 - r)),
+                    num(r)
+                )
             }
-            Bsdf::Blend { .. } => {
-                return Err(Diagnostic::at(
-                    span,
-                    "bsdf \"blendbsdf\" has no POV-Ray equivalent (a finish cannot mix two materials)",
+            Bsdf::Blend {
+                weight,
+                first,
+                second,
+            } => {
+                let w = match weight {
+                    SpectrumDesc::Uniform(v) => v.clamp(0.0, 1.0),
+                    _ => 0.5,
+                };
+                let (pick, which) = if w > 0.5 {
+                    (second, "second")
+                } else {
+                    (first, "first")
+                };
+                self.note(format!(
+                    "{span}: blendbsdf (weight {w}) becomes its {which} BSDF: a POV finish cannot mix two materials"
                 ));
+                return self.material(Some(pick), span);
             }
             Bsdf::TwoSided { .. } => unreachable!(),
         })
