@@ -289,3 +289,15 @@ fn rough_plastic_diffuse_matches_mitsuba() {
         }
     }
 }
+
+/// plastic's lobe choice uses the mean diffuse reflectance; for RGB (0.8, 0.2, 0.1) Mitsuba's
+/// `srgb` texture reports mean() = 0.56147 (its specular_sampling_weight 0.640421 = 1/(1 + mean)).
+/// spektral's 1 nm mean over 360–830 nm is 0.5550, 1.2 % lower (Mitsuba averages the curve
+/// differently); it only steers which lobe is sampled, never the expected value.
+#[test]
+fn mean_of_an_rgb_reflectance_is_mitsubas() {
+    let s = Spectrum::srgb_reflectance([0.8, 0.2, 0.1]);
+    let n = 471;
+    let mean: f32 = (0..n).map(|i| s.eval_at(360.0 + i as f32)).sum::<f32>() / n as f32;
+    assert!((mean - 0.561_471_9).abs() < 0.01, "{mean}");
+}
