@@ -139,6 +139,12 @@ GOLDEN = {
         deps=["scenes/golden/textures/height.png", "scenes/golden/textures/normals.png"],
     ),
     "projector": dict(spp=64, k=32),
+    "rough-conductor": dict(spp=64, k=32),
+    "rough-dielectric": dict(spp=64, k=32),
+    "thin-dielectric": dict(spp=64, k=32),
+    "plastic": dict(spp=64, k=32),
+    "rough-plastic": dict(spp=64, k=32),
+    "blendbsdf": dict(spp=64, k=32),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

@@ -34,6 +34,18 @@ fn bsdf_kind(b: &Bsdf) -> String {
         } => "dielectric (dispersive)".into(),
         Bsdf::Dielectric { .. } => "dielectric".into(),
         Bsdf::Conductor { .. } => "conductor".into(),
+        Bsdf::RoughConductor(_) => "roughconductor".into(),
+        Bsdf::RoughDielectric(b) if b.dispersion.is_some() => "roughdielectric (dispersive)".into(),
+        Bsdf::RoughDielectric(_) => "roughdielectric".into(),
+        Bsdf::ThinDielectric(b) if b.dispersion.is_some() => "thindielectric (dispersive)".into(),
+        Bsdf::ThinDielectric(_) => "thindielectric".into(),
+        Bsdf::Plastic(_) => "plastic".into(),
+        Bsdf::RoughPlastic(_) => "roughplastic".into(),
+        Bsdf::Blend(b) => format!(
+            "blendbsdf({}, {})",
+            bsdf_kind(&b.first),
+            bsdf_kind(&b.second)
+        ),
         Bsdf::TwoSided { front, back } => {
             let (f, k) = (bsdf_kind(front), bsdf_kind(back));
             if f == k {
@@ -106,6 +118,62 @@ fn textures(scene: &Scene) -> Vec<String> {
             } => {
                 tex(normalmap, out);
                 bsdf(nested, out);
+            }
+            ir::Bsdf::RoughConductor {
+                microfacet,
+                specular_reflectance,
+                ..
+            } => {
+                alpha(microfacet, out);
+                spec(specular_reflectance, out);
+            }
+            ir::Bsdf::RoughDielectric {
+                microfacet,
+                specular_reflectance,
+                specular_transmittance,
+                ..
+            } => {
+                alpha(microfacet, out);
+                spec(specular_reflectance, out);
+                spec(specular_transmittance, out);
+            }
+            ir::Bsdf::ThinDielectric {
+                specular_reflectance,
+                specular_transmittance,
+                ..
+            } => {
+                spec(specular_reflectance, out);
+                spec(specular_transmittance, out);
+            }
+            ir::Bsdf::Plastic {
+                microfacet,
+                diffuse_reflectance,
+                specular_reflectance,
+                ..
+            } => {
+                if let Some(m) = microfacet {
+                    alpha(m, out);
+                }
+                spec(diffuse_reflectance, out);
+                spec(specular_reflectance, out);
+            }
+            ir::Bsdf::Blend {
+                weight,
+                first,
+                second,
+            } => {
+                spec(weight, out);
+                bsdf(first, out);
+                bsdf(second, out);
+            }
+        }
+    }
+    fn alpha(m: &ir::MicrofacetDesc, out: &mut Vec<String>) {
+        match &m.alpha {
+            ir::Roughness::Isotropic(a) => spec(a, out),
+            ir::Roughness::Anisotropic { u, v } => {
+                spec(u, out);
+                spec(v, out);
             }
         }
     }

@@ -55,6 +55,12 @@ fn normalise_bsdf(b: &mut Bsdf) {
     match b {
         Bsdf::Dielectric {
             int_ior, ext_ior, ..
+        }
+        | Bsdf::RoughDielectric {
+            int_ior, ext_ior, ..
+        }
+        | Bsdf::ThinDielectric {
+            int_ior, ext_ior, ..
         } => {
             for ior in [int_ior, ext_ior] {
                 if let Ior::Glass(g) = ior {
@@ -96,6 +102,40 @@ fn normalise_bsdf(b: &mut Bsdf) {
         } => {
             normalise_texture(normalmap);
             normalise_bsdf(nested);
+        }
+        Bsdf::RoughConductor {
+            specular_reflectance,
+            ..
+        } => normalise_spectrum(specular_reflectance),
+        Bsdf::RoughDielectric {
+            specular_reflectance,
+            specular_transmittance,
+            ..
+        }
+        | Bsdf::ThinDielectric {
+            specular_reflectance,
+            specular_transmittance,
+            ..
+        } => {
+            normalise_spectrum(specular_reflectance);
+            normalise_spectrum(specular_transmittance);
+        }
+        Bsdf::Plastic {
+            diffuse_reflectance,
+            specular_reflectance,
+            ..
+        } => {
+            normalise_spectrum(diffuse_reflectance);
+            normalise_spectrum(specular_reflectance);
+        }
+        Bsdf::Blend {
+            weight,
+            first,
+            second,
+        } => {
+            normalise_spectrum(weight);
+            normalise_bsdf(first);
+            normalise_bsdf(second);
         }
         Bsdf::TwoSided { .. } => {}
     }

@@ -600,6 +600,112 @@ impl W {
                     num(n)
                 )
             }
+            Bsdf::RoughConductor {
+                eta,
+                k,
+                specular_reflectance,
+                ..
+            } => {
+                self.note(format!(
+                    "{span}: roughconductor's roughness is dropped: POV-Ray has no microfacet reflection"
+                ));
+                let smooth = Bsdf::Conductor {
+                    eta: eta.clone(),
+                    k: k.clone(),
+                    specular_reflectance: specular_reflectance.clone(),
+                };
+                return self.material(Some(&smooth), span);
+            }
+            Bsdf::RoughDielectric {
+                int_ior,
+                ext_ior,
+                specular_reflectance,
+                specular_transmittance,
+                ..
+            } => {
+                self.note(format!(
+                    "{span}: roughdielectric's roughness is dropped: POV-Ray has no microfacet refraction"
+                ));
+                let smooth = Bsdf::Dielectric {
+                    int_ior: int_ior.clone(),
+                    ext_ior: ext_ior.clone(),
+                    specular_reflectance: specular_reflectance.clone(),
+                    specular_transmittance: specular_transmittance.clone(),
+                };
+                return self.material(Some(&smooth), span);
+            }
+            Bsdf::Plastic {
+                microfacet,
+                int_ior,
+                ext_ior,
+                diffuse_reflectance,
+                ..
+            } => {
+                let n = int_ior / ext_ior;
+                finite(span, "the index of refraction", &[n])?;
+                let c = self.rgb(diffuse_reflectance, span, true, "diffuse reflectance")?;
+                let what = if microfacet.is_some() {
+                    "roughplastic (roughness dropped)"
+                } else {
+                    "plastic"
+                };
+                self.note(format!(
+                    "{span}: {what} becomes a diffuse pigment under a Fresnel-weighted mirror of ior {n}; the coating's (1 − F) losses and internal reflections are not modelled"
+                ));
+                format!(
+                    "  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 reflection {{ 0, 1 fresnel on }} }}\n  interior {{ ior {} }}\n",
+                    rgbs(c),
+                    num(n)
+                )
+            }
+            Bsdf::ThinDielectric {
+                int_ior,
+                ext_ior,
+                specular_transmittance,
+                ..
+            } => {
+                let ior = |i: &Ior| -> Result<f64> {
+                    Ok(match i {
+                        Ior::Value(v) => *v,
+                        Ior::Glass(name) => super::glass_at_d_line(name, span)?.1,
+                        Ior::PovDispersion { ior, .. } => *ior,
+                    })
+                };
+                let n = (ior(int_ior)? / ior(ext_ior)?) as f32;
+                finite(span, "the index of refraction", &[n as f64])?;
+                let r = crate::render::bsdf::thindielectric::thin_reflectance(1.0, n) as f64;
+                let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
+                self.note(format!(
+                    "{span}: thindielectric becomes a filtering surface with ior 1 (no refraction) and a constant reflection {} (its normal-incidence 2R/(1+R)); POV has no angle-dependent thin-slab reflectance",
+                    num(r)
+                ));
+                format!(
+                    "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ {} }} }}\n  interior {{ ior 1 }}\n",
+                    num(t[0] * (1.0 - r)),
+                    num(t[1] * (1.0 - r)),
+                    num(t[2] * (1.0 - r)),
+                    num(r)
+                )
+            }
+            Bsdf::Blend {
+                weight,
+                first,
+                second,
+            } => {
+                let w = match weight {
+                    SpectrumDesc::Uniform(v) => v.clamp(0.0, 1.0),
+                    _ => 0.5,
+                };
+                let (pick, which) = if w > 0.5 {
+                    (second, "second")
+                } else {
+                    (first, "first")
+                };
+                self.note(format!(
+                    "{span}: blendbsdf (weight {w}) becomes its {which} BSDF: a POV finish cannot mix two materials"
+                ));
+                return self.material(Some(pick), span);
+            }
             Bsdf::TwoSided { .. } => unreachable!(),
         })
     }

@@ -577,6 +577,7 @@ mod tests {
             ],
             shape: 0,
             orientation: 1.0,
+            face: 0,
         };
         let r = ray(Vec3::new(0.2, 0.3, 3.0), Vec3::NEG_Z);
         let (t, b1, b2) = tri.intersect_bary(&r).unwrap();

@@ -2,6 +2,15 @@
 //! away from the surface: `wi` toward where the path came from, `wo` toward where it goes.
 //! Like Mitsuba, `eval` returns f·|cos θo| and `sample` returns that divided by the pdf.
 
+pub mod blend;
+pub mod microfacet;
+pub mod plastic;
+#[cfg(test)]
+mod rough_tests;
+pub mod roughconductor;
+pub mod roughdielectric;
+pub mod thindielectric;
+
 use super::fresnel::{fresnel_conductor, fresnel_dielectric};
 use super::texture::Tex;
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
@@ -37,7 +46,9 @@ impl ShadingPoint {
 #[derive(Clone, Debug)]
 pub enum Bsdf {
     /// Lambertian, one-sided.
-    Diffuse { reflectance: Tex },
+    Diffuse {
+        reflectance: Tex,
+    },
     /// Smooth dielectric interface; `eta` = interior / exterior index. With `dispersion`
     /// (η as a function of λ), the first interaction keeps only the hero wavelength.
     Dielectric {
@@ -53,10 +64,16 @@ pub enum Bsdf {
         reflectance: Tex,
     },
     /// Different BSDFs on the two sides; the back one sees mirrored directions.
-    TwoSided { front: Box<Bsdf>, back: Box<Bsdf> },
+    TwoSided {
+        front: Box<Bsdf>,
+        back: Box<Bsdf>,
+    },
     /// `nested` with probability `opacity` (clamped to [0, 1]), else a straight
     /// pass-through (a delta event with weight 1, Mitsuba's null component).
-    Mask { opacity: Tex, nested: Box<Bsdf> },
+    Mask {
+        opacity: Tex,
+        nested: Box<Bsdf>,
+    },
     /// `nested` in the frame tilted by the gradient of `scale · height`.
     BumpMap {
         height: Tex,
@@ -70,6 +87,12 @@ pub enum Bsdf {
         opts: perturb::Options,
         nested: Box<Bsdf>,
     },
+    RoughConductor(Box<roughconductor::RoughConductor>),
+    RoughDielectric(Box<roughdielectric::RoughDielectric>),
+    ThinDielectric(Box<thindielectric::ThinDielectric>),
+    Plastic(Box<plastic::Plastic>),
+    RoughPlastic(Box<plastic::RoughPlastic>),
+    Blend(Box<blend::Blend>),
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -94,6 +117,11 @@ impl Bsdf {
             Bsdf::Mask { nested, .. }
             | Bsdf::BumpMap { nested, .. }
             | Bsdf::NormalMap { nested, .. } => nested.is_delta(),
+            Bsdf::ThinDielectric(_) => true,
+            // Dispersive: every sample is treated as a delta lobe (no emitter connection).
+            Bsdf::RoughDielectric(b) => b.dispersion.is_some(),
+            Bsdf::RoughConductor(_) | Bsdf::Plastic(_) | Bsdf::RoughPlastic(_) => false,
+            Bsdf::Blend(b) => b.first.is_delta() && b.second.is_delta(),
         }
     }
 
@@ -165,6 +193,12 @@ impl Bsdf {
                 }
                 nested.eval(&perturb::nested_point(sp, &f), pwi, pwo, wl) * self.shadowing(f.n, wo)
             }
+            Bsdf::RoughConductor(b) => b.eval(sp, wi, wo, wl),
+            Bsdf::RoughDielectric(b) => b.eval(sp, wi, wo, wl),
+            Bsdf::ThinDielectric(_) => SampledSpectrum::ZERO,
+            Bsdf::Plastic(b) => b.eval(sp, wi, wo, wl),
+            Bsdf::RoughPlastic(b) => b.eval(sp, wi, wo, wl),
+            Bsdf::Blend(b) => b.eval(sp, wi, wo, wl),
         }
     }
 
@@ -193,6 +227,12 @@ impl Bsdf {
                 }
                 nested.pdf(&perturb::nested_point(sp, &f), pwi, pwo)
             }
+            Bsdf::RoughConductor(b) => b.pdf(sp, wi, wo),
+            Bsdf::RoughDielectric(b) => b.pdf(sp, wi, wo),
+            Bsdf::ThinDielectric(_) => 0.0,
+            Bsdf::Plastic(b) => b.pdf(wi, wo),
+            Bsdf::RoughPlastic(b) => b.pdf(wi, wo),
+            Bsdf::Blend(b) => b.pdf(sp, wi, wo),
         }
     }
 
@@ -204,6 +244,9 @@ impl Bsdf {
             Bsdf::Mask { nested, .. }
             | Bsdf::BumpMap { nested, .. }
             | Bsdf::NormalMap { nested, .. } => nested.is_dispersive(),
+            Bsdf::RoughDielectric(b) => b.dispersion.is_some(),
+            Bsdf::ThinDielectric(b) => b.dispersion.is_some(),
+            Bsdf::Blend(b) => b.first.is_dispersive() || b.second.is_dispersive(),
             _ => false,
         }
     }
@@ -331,6 +374,12 @@ impl Bsdf {
                 s.weight = s.weight * self.shadowing(f.n, s.wo);
                 Some(s)
             }
+            Bsdf::RoughConductor(b) => b.sample(sp, wi, u2, wl),
+            Bsdf::RoughDielectric(b) => b.sample(sp, wi, u1, u2, wl),
+            Bsdf::ThinDielectric(b) => b.sample(sp, wi, u1, wl),
+            Bsdf::Plastic(b) => b.sample(sp, wi, u1, u2, wl),
+            Bsdf::RoughPlastic(b) => b.sample(sp, wi, u1, u2, wl),
+            Bsdf::Blend(b) => b.sample(sp, wi, u1, u2, wl),
         }
     }
 }

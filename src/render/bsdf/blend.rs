@@ -1,0 +1,66 @@
+//! `blendbsdf`: (1 − w)·first + w·second, w a float or texture clamped to [0, 1]. Sampling
+//! picks the second BSDF with probability w; as Mitsuba 3.9 does (measured through its Python
+//! API), the sample's pdf and value are then those of the mixture: the chosen BSDF enters
+//! with its own sample (value = weight·pdf, a delta lobe with its discrete probability), the
+//! other with its eval and pdf at the sampled direction.
+
+use super::{Bsdf, BsdfSample, ShadingPoint};
+use crate::render::texture::Tex;
+use crate::spectral::{SampledSpectrum, Wavelengths};
+use glam::{Vec2, Vec3};
+
+#[derive(Clone, Debug)]
+pub struct Blend {
+    pub weight: Tex,
+    pub first: Bsdf,
+    pub second: Bsdf,
+}
+
+impl Blend {
+    pub fn weight(&self, sp: &ShadingPoint) -> f32 {
+        let w = self.weight.eval_1(sp.uv);
+        if w.is_nan() { 0.0 } else { w.clamp(0.0, 1.0) }
+    }
+
+    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        let w = self.weight(sp);
+        self.first.eval(sp, wi, wo, wl) * (1.0 - w) + self.second.eval(sp, wi, wo, wl) * w
+    }
+
+    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
+        let w = self.weight(sp);
+        self.first.pdf(sp, wi, wo) * (1.0 - w) + self.second.pdf(sp, wi, wo) * w
+    }
+
+    pub fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        u1: f32,
+        u2: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<BsdfSample> {
+        let w = self.weight(sp);
+        let (s, other, w_s, w_o) = if u1 > w {
+            let s = self.first.sample(sp, wi, (u1 - w) / (1.0 - w), u2, wl)?;
+            (s, &self.second, 1.0 - w, w)
+        } else {
+            let s = self.second.sample(sp, wi, u1 / w, u2, wl)?;
+            (s, &self.first, w, 1.0 - w)
+        };
+        let mut value = s.weight * (s.pdf * w_s);
+        let mut pdf = s.pdf * w_s;
+        if w_o > 0.0 {
+            value += other.eval(sp, wi, s.wo, wl) * w_o;
+            pdf += other.pdf(sp, wi, s.wo) * w_o;
+        }
+        if !(pdf > 0.0 && pdf.is_finite()) {
+            return None;
+        }
+        Some(BsdfSample {
+            weight: value * (1.0 / pdf),
+            pdf,
+            ..s
+        })
+    }
+}
