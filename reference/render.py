@@ -98,6 +98,10 @@ GOLDEN = {
     "fov-smaller": dict(spp=64, k=32, deps=_FOV_STAGE),
     "fov-larger": dict(spp=64, k=32, deps=_FOV_STAGE),
     "focal-length": dict(spp=64, k=32, deps=_FOV_STAGE),
+    # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
+    "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
+    "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
+    "polarized-metal": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")
@@ -111,6 +115,8 @@ PIXEL_FORMATS = {
     "XYZA": ("xyza", ["X", "Y", "Z", "A"]),
     "Y": ("luminance", ["Y"]),
     "YA": ("luminance_alpha", ["Y", "A"]),
+    # the `stokes` integrator on an rgb film: the film's R,G,B and 12 Stokes AOVs
+    "MultiChannel": ("rgb", ["R", "G", "B"] + [f"S{i}.{c}" for i in range(4) for c in "RGB"]),
 }
 # Mitsuba's linear XYZ -> sRGB matrix (used only to derive `image_mean_rgb` of xyz films)
 XYZ_TO_SRGB = [
@@ -177,7 +183,10 @@ def pixel_format_key(bitmap):
 def write_exr(mi, np, path, arr, pf_key="RGB"):
     """Write a float32 EXR whose channels are those of Mitsuba pixel format `pf_key`."""
     arr = np.ascontiguousarray(arr, dtype=np.float32)
-    bmp = mi.Bitmap(arr, getattr(mi.Bitmap.PixelFormat, pf_key))
+    if pf_key == "MultiChannel":
+        bmp = mi.Bitmap(arr, mi.Bitmap.PixelFormat.MultiChannel, PIXEL_FORMATS[pf_key][1])
+    else:
+        bmp = mi.Bitmap(arr, getattr(mi.Bitmap.PixelFormat, pf_key))
     bmp.write(str(path))
 
 
@@ -246,7 +255,7 @@ def rgb_image_means(np, means_k, pf_key):
     """Per-sub-render RGB image means [K,3] for films with colour channels, else None.
     rgb/rgba: the R,G,B channels; xyz/xyza: linear sRGB (XYZ_TO_SRGB) of the X,Y,Z means
     (exact, the map is linear); luminance(_alpha): None (no colour)."""
-    if pf_key in ("RGB", "RGBA"):
+    if pf_key in ("RGB", "RGBA", "MultiChannel"):
         return means_k[:, :3]
     if pf_key in ("XYZ", "XYZA"):
         return means_k[:, :3] @ np.array(XYZ_TO_SRGB).T
@@ -335,6 +344,7 @@ def render_reference(mi, np, names):
         out = HERE / name
         out.mkdir(parents=True, exist_ok=True)
         print(f"[render.py] {name}", file=sys.stderr)
+        mi.set_variant(cfg.get("variant", VARIANT))
 
         seeds = list(range(MEAN_SEED0, MEAN_SEED0 + cfg["k"]))
         stack, t_mean, pf_key = render_stack(mi, np, scene_path, cfg["spp"], seeds, "mean")
@@ -363,6 +373,7 @@ def render_reference(mi, np, names):
 
         h, w, _ = mean.shape
         entry = {
+            "variant": cfg.get("variant", VARIANT),
             "scene_file": rel,
             "scene_sha256": sha256(scene_path),
             "dependencies": dependency_hashes(name),

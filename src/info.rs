@@ -34,6 +34,8 @@ fn bsdf_kind(b: &Bsdf) -> String {
         } => "dielectric (dispersive)".into(),
         Bsdf::Dielectric { .. } => "dielectric".into(),
         Bsdf::Conductor { .. } => "conductor".into(),
+        Bsdf::Polarizer(_) => "polarizer".into(),
+        Bsdf::Retarder(_) => "retarder".into(),
         Bsdf::TwoSided { front, back } => {
             let (f, k) = (bsdf_kind(front), bsdf_kind(back));
             if f == k {
@@ -70,11 +72,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         "sampler     independent, {} spp, seed {}",
         scene.sensor.sampler.sample_count, scene.sensor.sampler.seed
     );
-    let ir::Integrator::Path {
-        max_depth,
-        rr_depth,
-        hide_emitters,
-    } = scene.integrator;
+    let (max_depth, rr_depth, hide_emitters) = scene.integrator.path();
     let depth = if max_depth < 0 {
         "unbounded".to_string()
     } else {

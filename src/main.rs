@@ -320,14 +320,14 @@ fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     let (w, h) = (film.width, film.height);
     let png_path = output.with_extension("png");
     if !png_only {
-        let (names, rows) = result.image.develop(film.pixel_format);
+        let (names, rows) = result.develop(film.pixel_format);
         let half = film.component_format == ComponentFormat::Float16;
         io::write_exr(&output, w, h, &names, &rows, half).map_err(Diagnostic::new)?;
     }
     io::write_png(&png_path, w, h, &film::to_linear_srgb(&result.image))
         .map_err(Diagnostic::new)?;
     if let Some(var_path) = &args.variance {
-        let (names, rows) = result.image.develop_variance(film.pixel_format);
+        let (names, rows) = result.develop_variance(film.pixel_format);
         io::write_exr(var_path, w, h, &names, &rows, false).map_err(Diagnostic::new)?;
     }
     let secs = result.stats.elapsed.as_secs_f64();

@@ -316,6 +316,11 @@ impl Writer<'_> {
                 ));
                 self.close("integrator");
             }
+            Integrator::Stokes { inner } => {
+                self.open("<integrator type=\"stokes\">");
+                self.integrator(inner)?;
+                self.close("integrator");
+            }
         }
         Ok(())
     }
@@ -655,6 +660,33 @@ impl Writer<'_> {
                 if front != back {
                     self.bsdf(back, span)?;
                 }
+                self.close("bsdf");
+            }
+            Bsdf::Polarizer {
+                theta,
+                transmittance,
+                polarizing,
+            } => {
+                self.open("<bsdf type=\"polarizer\">");
+                let t = self.nums(&[*theta], "", span, "the polarizer's theta")?;
+                self.line(&format!("<float name=\"theta\" value=\"{t}\"/>"));
+                self.spectrum_unless_one("transmittance", transmittance, span)?;
+                if !polarizing {
+                    self.line("<boolean name=\"polarizing\" value=\"false\"/>");
+                }
+                self.close("bsdf");
+            }
+            Bsdf::Retarder {
+                theta,
+                delta,
+                transmittance,
+            } => {
+                self.open("<bsdf type=\"retarder\">");
+                let t = self.nums(&[*theta], "", span, "the retarder's theta")?;
+                self.line(&format!("<float name=\"theta\" value=\"{t}\"/>"));
+                let d = self.nums(&[*delta], "", span, "the retarder's delta")?;
+                self.line(&format!("<float name=\"delta\" value=\"{d}\"/>"));
+                self.spectrum_unless_one("transmittance", transmittance, span)?;
                 self.close("bsdf");
             }
         }

@@ -42,9 +42,7 @@
 //! error located at the IR node.
 
 use crate::diag::{Diagnostic, Result, Span};
-use crate::ir::{
-    Bsdf, Emitter, Integrator, Ior, Scene, SensorKind, Shape, ShapeKind, SpectrumDesc,
-};
+use crate::ir::{Bsdf, Emitter, Ior, Scene, SensorKind, Shape, ShapeKind, SpectrumDesc};
 use crate::spectral::{Spectrum, cie, color};
 use glam::{DMat3, DMat4, DVec3};
 use std::fmt::Write as _;
@@ -198,11 +196,7 @@ impl W {
             "// Written by spektral (emit::pov). Render with\n//   povray +I{name} +W{} +H{} +FN\n#version 3.7;\n",
             film.width, film.height
         );
-        let Integrator::Path {
-            max_depth,
-            hide_emitters,
-            ..
-        } = scene.integrator;
+        let (max_depth, _, hide_emitters) = scene.integrator.path();
         // POV's trace level counts the camera ray's hits: a Mitsuba depth of d allows d−1
         // specular bounces after the first hit.
         let level = if max_depth < 0 {
@@ -461,6 +455,19 @@ impl W {
                     num(t[2]),
                     num(n)
                 )
+            }
+            Bsdf::Polarizer { .. } | Bsdf::Retarder { .. } => {
+                let kind = if matches!(b, Bsdf::Polarizer { .. }) {
+                    "polarizer"
+                } else {
+                    "retarder"
+                };
+                return Err(Diagnostic::at(
+                    span,
+                    format!(
+                        "bsdf \"{kind}\" cannot be written for POV-Ray: it has no polarization"
+                    ),
+                ));
             }
             Bsdf::TwoSided { .. } => unreachable!(),
         })

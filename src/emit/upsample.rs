@@ -92,6 +92,9 @@ fn bsdf(b: &mut Bsdf, method: Upsampling, log: &mut Vec<Rewritten>) {
             bsdf(front, method, log);
             bsdf(back, method, log);
         }
+        Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
+            reflectance(transmittance, method, log)
+        }
     }
 }
 

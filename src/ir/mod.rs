@@ -29,6 +29,28 @@ pub enum Integrator {
         /// Camera rays pass through emitters (they still light the scene).
         hide_emitters: bool,
     },
+    /// Mitsuba's `stokes`: the nested integrator in the polarized mode, writing the Stokes
+    /// vector S0..S3 as extra channels.
+    Stokes { inner: Box<Integrator> },
+}
+
+impl Integrator {
+    /// The path tracer's (max_depth, rr_depth, hide_emitters), through any `stokes` wrapper.
+    pub fn path(&self) -> (i32, u32, bool) {
+        match self {
+            Integrator::Path {
+                max_depth,
+                rr_depth,
+                hide_emitters,
+            } => (*max_depth, *rr_depth, *hide_emitters),
+            Integrator::Stokes { inner } => inner.path(),
+        }
+    }
+
+    /// True when the scene asks for Stokes output.
+    pub fn is_stokes(&self) -> bool {
+        matches!(self, Integrator::Stokes { .. })
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -156,6 +178,34 @@ pub enum Bsdf {
         front: Box<Bsdf>,
         back: Box<Bsdf>,
     },
+    /// Mitsuba's ideal linear polarizer (transmission axis along U at θ = 0).
+    Polarizer {
+        /// Degrees about the optical axis.
+        theta: f64,
+        transmittance: SpectrumDesc,
+        /// false: a neutral density filter passing half the light.
+        polarizing: bool,
+    },
+    /// Mitsuba's ideal linear retarder (fast axis along U at θ = 0).
+    Retarder {
+        /// Degrees about the optical axis.
+        theta: f64,
+        /// Retardance in degrees (360 = one wavelength); 90 is a quarter-wave plate.
+        delta: f64,
+        transmittance: SpectrumDesc,
+    },
+}
+
+impl Bsdf {
+    /// True for the elements that make the renderer trace polarization.
+    pub fn is_polarizing(&self) -> bool {
+        match self {
+            Bsdf::Polarizer { polarizing, .. } => *polarizing,
+            Bsdf::Retarder { .. } => true,
+            Bsdf::TwoSided { front, back } => front.is_polarizing() || back.is_polarizing(),
+            _ => false,
+        }
+    }
 }
 
 /// An index of refraction: a number (Mitsuba's named IORs are resolved to theirs), or a

@@ -28,6 +28,10 @@ pub struct World {
     /// Messages for the render log (e.g. catalogue data extended past its range).
     pub notes: Vec<String>,
     pub triangle_count: usize,
+    /// Trace polarization (a polarizing element, or Stokes output asked for).
+    pub polarized: bool,
+    /// Write the Stokes vector S0..S3 (the `stokes` integrator).
+    pub stokes: bool,
 }
 
 /// Choices that shape how descriptions become spectra.
@@ -42,6 +46,9 @@ pub struct BindOptions {
 struct Cx {
     opts: BindOptions,
     notes: Vec<String>,
+    /// The U direction (world) of the shape being bound, where it has a constant one
+    /// (rectangles): the axis of polarizers and retarders.
+    shape_u: Option<Vec3>,
 }
 
 impl Cx {
@@ -76,6 +83,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     let mut cx = Cx {
         opts: *opts,
         notes: Vec::new(),
+        shape_u: None,
     };
     let mut prims = Vec::new();
     let mut shape_bsdf = Vec::new();
@@ -160,6 +168,10 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 );
             }
         }
+        cx.shape_u = match shape.kind {
+            ir::ShapeKind::Rectangle => Some(Vec3::from(to_world.matrix3.x_axis).normalize()),
+            _ => None,
+        };
         let bsdf = match (&shape.bsdf, &shape.emitter) {
             (Some(b), _) => bind_bsdf(b, &shape.span, &mut cx)?,
             // Mitsuba: a shape without a BSDF is diffuse 0.5, or black if it emits.
@@ -289,7 +301,27 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         sensor.far_clip as f32,
     );
 
+    let stokes = scene.integrator.is_stokes();
+    let polarized = stokes
+        || scene
+            .shapes
+            .iter()
+            .any(|s| s.bsdf.as_ref().is_some_and(ir::Bsdf::is_polarizing));
+    if polarized {
+        for b in &shape_bsdf {
+            if !super::polarization::bsdf::has_polarized_model(b) {
+                let kind = format!("{b:?}");
+                let kind = kind.split([' ', '{', '(']).next().unwrap_or("a BSDF");
+                cx.note(format!(
+                    "polarized mode: bsdf {kind} has no polarized model yet: it depolarizes light"
+                ));
+            }
+        }
+    }
+
     Ok(World {
+        polarized,
+        stokes,
         accel,
         camera,
         shape_bsdf,
@@ -425,6 +457,37 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             front: Box::new(bind_bsdf(front, span, cx)?),
             back: Box::new(bind_bsdf(back, span, cx)?),
         },
+        ir::Bsdf::Polarizer {
+            theta,
+            transmittance,
+            polarizing,
+        } => Bsdf::Polarizer(super::bsdf::polarizer::Polarizer {
+            theta: theta.to_radians() as f32,
+            transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
+            polarizing: *polarizing,
+            u_axis: polarizer_axis(span, cx, "polarizer")?,
+        }),
+        ir::Bsdf::Retarder {
+            theta,
+            delta,
+            transmittance,
+        } => Bsdf::Retarder(super::bsdf::polarizer::Retarder {
+            theta: theta.to_radians() as f32,
+            delta: delta.to_radians() as f32,
+            transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
+            u_axis: polarizer_axis(span, cx, "retarder")?,
+        }),
+    })
+}
+
+/// The U axis a polarizer or retarder turns about: its rectangle's.
+fn polarizer_axis(span: &Span, cx: &Cx, kind: &str) -> Result<Vec3> {
+    cx.shape_u.ok_or_else(|| {
+        Diagnostic::at(
+            span,
+            format!("bsdf \"{kind}\" is supported on rectangles only (its axis follows the rectangle's U direction)"),
+        )
+        .with_hint("put the polarizing sheet on a <shape type=\"rectangle\">")
     })
 }
 
@@ -482,6 +545,7 @@ pub fn runtime_spectrum(d: &ir::SpectrumDesc, role: Role, span: &Span) -> Result
         &mut Cx {
             opts: BindOptions::default(),
             notes: Vec::new(),
+            shape_u: None,
         },
     )
 }

@@ -37,6 +37,11 @@ impl PerspectiveCamera {
         }
     }
 
+    /// The camera's up direction (+y of camera space) in world space, not normalised.
+    pub fn up(&self) -> Vec3 {
+        Vec3::from(self.to_world.transform_vector3a(Vec3A::Y))
+    }
+
     /// The ray through continuous film position `film` (in pixels).
     pub fn generate_ray(&self, film: Vec2) -> Ray {
         let sx = film.x / self.width;

@@ -7,12 +7,12 @@ pub mod camera;
 pub mod emitter;
 pub mod fresnel;
 pub mod path;
+pub mod polarization;
 pub mod texture;
 
 pub use bind::{BindOptions, World, bind, bind_with};
 
 use crate::film::{BatchImage, Block, FilmImage};
-use crate::ir;
 use crate::sample::SampleStream;
 use crate::spectral::{Wavelengths, cie};
 use glam::Vec2;
@@ -41,36 +41,145 @@ pub struct RenderStats {
 }
 
 pub struct RenderResult {
+    /// The image (S0 in the polarized mode).
     pub image: FilmImage,
+    /// S1, S2, S3 when the integrator is `stokes` (empty otherwise).
+    pub stokes: Vec<FilmImage>,
     pub stats: RenderStats,
 }
 
 impl World {
     fn path_settings(&self) -> path::PathSettings {
-        match self.integrator {
-            ir::Integrator::Path {
-                max_depth,
-                rr_depth,
-                hide_emitters,
-            } => path::PathSettings {
-                max_depth: if max_depth < 0 {
-                    u32::MAX
-                } else {
-                    max_depth as u32
-                },
-                rr_depth,
-                hide_emitters,
+        let (max_depth, rr_depth, hide_emitters) = self.integrator.path();
+        path::PathSettings {
+            max_depth: if max_depth < 0 {
+                u32::MAX
+            } else {
+                max_depth as u32
             },
+            rr_depth,
+            hide_emitters,
         }
     }
 }
 
+/// Channel names of the Stokes images, after the film's own (Mitsuba's `stokes` order).
+pub const STOKES_CHANNELS: [&str; 12] = [
+    "S0.R", "S0.G", "S0.B", "S1.R", "S1.G", "S1.B", "S2.R", "S2.G", "S2.B", "S3.R", "S3.G", "S3.B",
+];
+
+impl RenderResult {
+    fn all_images(&self) -> Vec<&FilmImage> {
+        std::iter::once(&self.image).chain(&self.stokes).collect()
+    }
+
+    fn join(
+        &self,
+        format: crate::ir::PixelFormat,
+        f: impl Fn(&FilmImage, crate::ir::PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>),
+    ) -> (Vec<&'static str>, Vec<Vec<f32>>) {
+        let (mut names, mut rows) = f(&self.image, format);
+        if !self.stokes.is_empty() {
+            names.extend(STOKES_CHANNELS);
+            for img in self.all_images() {
+                let (_, extra) = f(img, crate::ir::PixelFormat::Rgb);
+                for (row, e) in rows.iter_mut().zip(extra) {
+                    row.extend(e);
+                }
+            }
+        }
+        (names, rows)
+    }
+
+    /// Channel names and per-pixel values: the film's channels, then S0.R..S3.B when the
+    /// integrator is `stokes` (as Mitsuba writes them).
+    pub fn develop(&self, format: crate::ir::PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>) {
+        self.join(format, |i, f| i.develop(f))
+    }
+
+    /// The variance of the per-pixel mean in the channels of [`RenderResult::develop`].
+    pub fn develop_variance(
+        &self,
+        format: crate::ir::PixelFormat,
+    ) -> (Vec<&'static str>, Vec<Vec<f32>>) {
+        self.join(format, |i, f| i.develop_variance(f))
+    }
+
+    /// Per batch, the image mean of each channel of [`RenderResult::develop`].
+    pub fn batch_image_means(&self, format: crate::ir::PixelFormat) -> Vec<Vec<f32>> {
+        let mut means = self.image.batch_image_means(format);
+        if !self.stokes.is_empty() {
+            for img in self.all_images() {
+                for (m, e) in means
+                    .iter_mut()
+                    .zip(img.batch_image_means(crate::ir::PixelFormat::Rgb))
+                {
+                    m.extend(e);
+                }
+            }
+        }
+        means
+    }
+}
+
 /// Renders the world. Deterministic for a given seed whatever the number of threads.
+///
+/// A world with polarizing elements, or whose integrator is `stokes`, is traced in the
+/// polarized mode (Mueller matrices along the path); with `stokes`, the result also holds
+/// the S1..S3 images. Otherwise the scalar path runs.
 pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
+    let settings = world.path_settings();
+    let up = world.camera.up();
+    if world.stokes {
+        let (images, stats) = render_images::<4>(world, opts, |ray, wl, rng| {
+            let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
+            (s.0, alpha)
+        });
+        let [s0, s1, s2, s3] = images;
+        RenderResult {
+            image: s0,
+            stokes: vec![s1, s2, s3],
+            stats,
+        }
+    } else if world.polarized {
+        let (images, stats) = render_images::<1>(world, opts, |ray, wl, rng| {
+            let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
+            ([s.0[0]], alpha)
+        });
+        let [image] = images;
+        RenderResult {
+            image,
+            stokes: Vec::new(),
+            stats,
+        }
+    } else {
+        let (images, stats) = render_images::<1>(world, opts, |ray, wl, rng| {
+            let (l, alpha) = path::li(world, &settings, ray, wl, rng);
+            ([l], alpha)
+        });
+        let [image] = images;
+        RenderResult {
+            image,
+            stokes: Vec::new(),
+            stats,
+        }
+    }
+}
+
+/// The tile loop: `N` images from one sample function (radiance, or S0..S3).
+fn render_images<const N: usize>(
+    world: &World,
+    opts: &RenderOptions,
+    sample: impl Fn(
+        crate::geometry::Ray,
+        &mut Wavelengths,
+        &mut SampleStream,
+    ) -> ([crate::spectral::SampledSpectrum; N], f32)
+    + Sync,
+) -> ([FilmImage; N], RenderStats) {
     let start = Instant::now();
     let (w, h) = (world.film.width, world.film.height);
     let filter = world.film.reconstruction_filter();
-    let settings = world.path_settings();
     let spp = opts.spp.max(1);
     let batches = opts.batches.clamp(1, spp);
     let mut tiles = Vec::new();
@@ -81,15 +190,16 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
     }
     let bar = progress_bar(opts.progress, tiles.len() as u64 * batches as u64);
     let nonfinite = AtomicU64::new(0);
-    let mut image = FilmImage::new(w, h);
+    let mut images: [FilmImage; N] = std::array::from_fn(|_| FilmImage::new(w, h));
     for b in 0..batches {
         // Samples [s0, s1) of every pixel belong to batch b.
         let s0 = (spp as u64 * b as u64 / batches as u64) as u32;
         let s1 = (spp as u64 * (b as u64 + 1) / batches as u64) as u32;
-        let blocks: Vec<Block> = tiles
+        let blocks: Vec<[Block; N]> = tiles
             .par_iter()
             .map(|&(x0, y0, tw, th)| {
-                let mut block = Block::for_tile(x0, y0, tw, th, &filter);
+                let mut blocks: [Block; N] =
+                    std::array::from_fn(|_| Block::for_tile(x0, y0, tw, th, &filter));
                 let mut bad = 0u64;
                 for y in y0..y0 + th {
                     for x in x0..x0 + tw {
@@ -99,10 +209,12 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
                             let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
                             let mut wl = Wavelengths::sample_visible(rng.next_1d());
                             let ray = world.camera.generate_ray(pos);
-                            let (l, alpha) = path::li(world, &settings, ray, &mut wl, &mut rng);
-                            let xyz = cie::spectrum_to_xyz(l, &wl);
-                            if xyz.iter().all(|v| v.is_finite()) {
-                                block.splat(&filter, pos.x, pos.y, xyz, alpha);
+                            let (l, alpha) = sample(ray, &mut wl, &mut rng);
+                            let xyz = l.map(|l| cie::spectrum_to_xyz(l, &wl));
+                            if xyz.iter().flatten().all(|v| v.is_finite()) {
+                                for (block, xyz) in blocks.iter_mut().zip(xyz) {
+                                    block.splat(&filter, pos.x, pos.y, xyz, alpha);
+                                }
                             } else {
                                 bad += 1;
                             }
@@ -115,26 +227,28 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
                 if let Some(bar) = &bar {
                     bar.inc(1);
                 }
-                block
+                blocks
             })
             .collect();
-        let mut batch = BatchImage::new(w, h);
-        for block in &blocks {
-            batch.add_block(block);
+        for (i, image) in images.iter_mut().enumerate() {
+            let mut batch = BatchImage::new(w, h);
+            for block in &blocks {
+                batch.add_block(&block[i]);
+            }
+            image.add_batch(&batch);
         }
-        image.add_batch(&batch);
     }
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    RenderResult {
-        image,
-        stats: RenderStats {
+    (
+        images,
+        RenderStats {
             elapsed: start.elapsed(),
             samples: w as u64 * h as u64 * spp as u64,
             nonfinite: nonfinite.into_inner(),
         },
-    }
+    )
 }
 
 fn progress_bar(enabled: bool, total: u64) -> Option<indicatif::ProgressBar> {

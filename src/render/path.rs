@@ -1,11 +1,144 @@
 //! The path integrator: unidirectional path tracing with next-event estimation, MIS with
 //! the power heuristic, and Mitsuba's Russian roulette. It sees spectra only.
+//!
+//! The loop is generic over what a path carries ([`Carrier`]): a `SampledSpectrum`
+//! throughput in the scalar mode, or one Mueller matrix per wavelength in the polarized
+//! mode (like Mitsuba's templated Spectrum). The scalar instance is the same code as
+//! before the polarized mode existed.
 
 use super::bind::World;
-use super::bsdf::ShadingPoint;
-use crate::geometry::Ray;
+use super::bsdf::{Bsdf, BsdfSample, ShadingPoint};
+use super::polarization::{self, MuellerSpectrum, StokesSpectrum};
+use crate::geometry::{Frame, Ray};
 use crate::sample::SampleStream;
 use crate::spectral::{SampledSpectrum, Wavelengths};
+use glam::{Vec2, Vec3};
+
+/// What a path carries from the camera to its current vertex.
+pub trait Carrier: Copy {
+    /// What the path accumulates: radiance, or a Stokes vector per wavelength.
+    type Radiance: Copy + Default + std::ops::AddAssign;
+    fn one() -> Self;
+    /// Unpolarized radiance `l` arriving through this throughput, times `w`.
+    fn add_unpolarized(&self, l: SampledSpectrum, w: f32) -> Self::Radiance;
+    /// This throughput followed by an interaction of value `m`.
+    fn then(&self, m: &Self) -> Self;
+    fn scaled(&self, s: f32) -> Self;
+    /// The largest intensity over the wavelengths (for Russian roulette).
+    fn max_intensity(&self) -> f32;
+    fn is_black(&self) -> bool;
+    fn bsdf_eval(
+        b: &Bsdf,
+        sp: &ShadingPoint,
+        frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> Self;
+    fn bsdf_sample(
+        b: &Bsdf,
+        sp: &ShadingPoint,
+        frame: &Frame,
+        wi: Vec3,
+        u1: f32,
+        u2: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<(BsdfSample, Self)>;
+}
+
+impl Carrier for SampledSpectrum {
+    type Radiance = SampledSpectrum;
+    #[inline]
+    fn one() -> Self {
+        SampledSpectrum::ONE
+    }
+    #[inline]
+    fn add_unpolarized(&self, l: SampledSpectrum, w: f32) -> SampledSpectrum {
+        *self * l * w
+    }
+    #[inline]
+    fn then(&self, m: &Self) -> Self {
+        *self * *m
+    }
+    #[inline]
+    fn scaled(&self, s: f32) -> Self {
+        *self * s
+    }
+    #[inline]
+    fn max_intensity(&self) -> f32 {
+        self.max_value()
+    }
+    #[inline]
+    fn is_black(&self) -> bool {
+        SampledSpectrum::is_black(*self)
+    }
+    #[inline]
+    fn bsdf_eval(
+        b: &Bsdf,
+        sp: &ShadingPoint,
+        _frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> Self {
+        b.eval(sp, wi, wo, wl)
+    }
+    #[inline]
+    fn bsdf_sample(
+        b: &Bsdf,
+        sp: &ShadingPoint,
+        _frame: &Frame,
+        wi: Vec3,
+        u1: f32,
+        u2: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<(BsdfSample, Self)> {
+        b.sample(sp, wi, u1, u2, wl).map(|bs| (bs, bs.weight))
+    }
+}
+
+impl Carrier for MuellerSpectrum {
+    type Radiance = StokesSpectrum;
+    fn one() -> Self {
+        MuellerSpectrum::IDENTITY
+    }
+    fn add_unpolarized(&self, l: SampledSpectrum, w: f32) -> StokesSpectrum {
+        self.apply_unpolarized(l * w)
+    }
+    fn then(&self, m: &Self) -> Self {
+        self.mul(m)
+    }
+    fn scaled(&self, s: f32) -> Self {
+        self.scale(SampledSpectrum::splat(s))
+    }
+    fn max_intensity(&self) -> f32 {
+        self.intensity().max_value()
+    }
+    fn is_black(&self) -> bool {
+        self.intensity().is_black()
+    }
+    fn bsdf_eval(
+        b: &Bsdf,
+        sp: &ShadingPoint,
+        frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> Self {
+        polarization::bsdf::eval(b, sp, frame, wi, wo, wl)
+    }
+    fn bsdf_sample(
+        b: &Bsdf,
+        sp: &ShadingPoint,
+        frame: &Frame,
+        wi: Vec3,
+        u1: f32,
+        u2: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<(BsdfSample, Self)> {
+        polarization::bsdf::sample(b, sp, frame, wi, u1, u2, wl)
+    }
+}
 
 /// Settings of the `path` integrator.
 #[derive(Clone, Copy, Debug)]
@@ -33,18 +166,46 @@ fn power_heuristic(a: f32, b: f32) -> f32 {
 pub fn li(
     world: &World,
     settings: &PathSettings,
-    mut ray: Ray,
+    ray: Ray,
     wl: &mut Wavelengths,
     rng: &mut SampleStream,
 ) -> (SampledSpectrum, f32) {
+    li_generic::<SampledSpectrum>(world, settings, ray, wl, rng)
+}
+
+/// Polarized [`li`]: the Stokes vector per wavelength arriving along `ray`, in the basis
+/// whose x axis is `ray.d × up` (Mitsuba's `stokes` integrator, `up` the camera's +y).
+pub fn li_stokes(
+    world: &World,
+    settings: &PathSettings,
+    ray: Ray,
+    up: Vec3,
+    wl: &mut Wavelengths,
+    rng: &mut SampleStream,
+) -> (StokesSpectrum, f32) {
+    let d = ray.d;
+    let (s, alpha) = li_generic::<MuellerSpectrum>(world, settings, ray, wl, rng);
+    let fwd = -d;
+    let r = polarization::rotate_stokes_basis(fwd, polarization::stokes_basis(fwd), d.cross(up));
+    (s.transformed(&r), alpha)
+}
+
+/// The path loop for either carrier.
+pub fn li_generic<T: Carrier>(
+    world: &World,
+    settings: &PathSettings,
+    mut ray: Ray,
+    wl: &mut Wavelengths,
+    rng: &mut SampleStream,
+) -> (T::Radiance, f32) {
     let n_emitters = world.emitters.len();
     let select_pdf = if n_emitters > 0 {
         1.0 / n_emitters as f32
     } else {
         0.0
     };
-    let mut result = SampledSpectrum::ZERO;
-    let mut throughput = SampledSpectrum::ONE;
+    let mut result = T::Radiance::default();
+    let mut throughput = T::one();
     let mut eta = 1.0f32;
     let mut depth = 0u32;
     let mut prev_p = ray.o;
@@ -65,7 +226,7 @@ pub fn li(
                     } else {
                         power_heuristic(prev_pdf, pdf)
                     };
-                    result += throughput * le * w;
+                    result += throughput.add_unpolarized(le, w);
                 }
             }
             if depth == 0
@@ -92,7 +253,7 @@ pub fn li(
                     } else {
                         power_heuristic(prev_pdf, e.pdf_hit(&hit, prev_p, select_pdf))
                     };
-                    result += throughput * le * w;
+                    result += throughput.add_unpolarized(le, w);
                 }
             } else if settings.hide_emitters && depth == 0 {
                 // Camera rays pass through hidden emitters and see what lies behind them.
@@ -119,7 +280,7 @@ pub fn li(
                 emitter.sample(world.accel.primitives(), hit.p, u_pos, &*wl, select_pdf)
             {
                 let wo = hit.frame.to_local(es.dir);
-                let f = bsdf.eval(&sp, wi, wo, &*wl);
+                let f = T::bsdf_eval(bsdf, &sp, &hit.frame, wi, wo, &*wl);
                 if !f.is_black() {
                     let shadow = if es.infinite {
                         hit.spawn_ray(es.dir)
@@ -132,7 +293,7 @@ pub fn li(
                         } else {
                             power_heuristic(es.pdf, bsdf.pdf(&sp, wi, wo))
                         };
-                        result += throughput * f * es.weight * w;
+                        result += throughput.then(&f).add_unpolarized(es.weight, w);
                     }
                 }
             }
@@ -141,7 +302,7 @@ pub fn li(
         // BSDF sampling.
         let u1 = rng.next_1d();
         let u2 = rng.next_2d();
-        let Some(bs) = bsdf.sample(&sp, wi, u1, u2, wl) else {
+        let Some((bs, weight)) = T::bsdf_sample(bsdf, &sp, &hit.frame, wi, u1, u2, wl) else {
             break;
         };
         let wo_world = hit.frame.to_world(bs.wo);
@@ -149,7 +310,7 @@ pub fn li(
         if wo_world.dot(hit.ng) * bs.wo.z <= 0.0 && !bs.delta {
             break;
         }
-        throughput *= bs.weight;
+        throughput = throughput.then(&weight);
         eta *= bs.eta;
         prev_p = hit.p;
         prev_pdf = bs.pdf;
@@ -158,7 +319,7 @@ pub fn li(
         depth += 1;
 
         // Russian roulette (Mitsuba: on the throughput times η², capped at 0.95).
-        let tmax = throughput.max_value();
+        let tmax = throughput.max_intensity();
         if tmax <= 0.0 || !tmax.is_finite() {
             break;
         }
@@ -167,7 +328,7 @@ pub fn li(
             if rng.next_1d() >= q {
                 break;
             }
-            throughput *= 1.0 / q;
+            throughput = throughput.scaled(1.0 / q);
         }
     }
     (result, alpha)

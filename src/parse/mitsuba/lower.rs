@@ -255,13 +255,23 @@ impl Object {
 
 /// Plugin element names and the types spektral supports for each.
 const PLUGIN_TAGS: &[(&str, &[&str])] = &[
-    ("integrator", &["path", "moment"]),
+    ("integrator", &["path", "moment", "stokes"]),
     ("sensor", &["perspective"]),
     ("film", &["hdrfilm"]),
     ("sampler", &["independent"]),
     ("rfilter", &["box", "tent", "gaussian"]),
     ("shape", &["sphere", "rectangle", "cube", "disk", "obj"]),
-    ("bsdf", &["diffuse", "dielectric", "conductor", "twosided"]),
+    (
+        "bsdf",
+        &[
+            "diffuse",
+            "dielectric",
+            "conductor",
+            "twosided",
+            "polarizer",
+            "retarder",
+        ],
+    ),
     ("emitter", &["area", "point", "constant"]),
     ("texture", &[]),
 ];
@@ -404,6 +414,21 @@ impl Props {
                     Ok(v)
                 }
             }
+        }
+    }
+
+    /// An angle in degrees: a `<float>` or a uniform `<spectrum>` (Mitsuba takes a texture;
+    /// spektral a constant).
+    fn angle(&self, name: &str, default: f64) -> Result<f64> {
+        let Some(p) = self.take(name) else {
+            return Ok(default);
+        };
+        match p.value {
+            Value::Float(v) | Value::UniformSpectrum(v) => Ok(v),
+            Value::Integer(v) => Ok(v as f64),
+            _ => Err(self
+                .wrong_type(p, "<float> or a uniform <spectrum>")
+                .with_hint("spektral takes a constant angle here (no textures or spectra)")),
         }
     }
 
@@ -903,6 +928,9 @@ impl<'d> Lowerer<'d> {
         let props = self.props(node, format!("{tag} \"{}\"", ty.value))?;
         let obj = match tag {
             "integrator" if ty.value == "moment" => Object::Integrator(moment(&props)?),
+            "integrator" if ty.value == "stokes" => Object::Integrator(Integrator::Stokes {
+                inner: Box::new(moment(&props)?),
+            }),
             "integrator" => Object::Integrator(integrator(&props)?),
             "sensor" => Object::Sensor(Box::new(sensor(&props)?)),
             "film" => Object::Film(film(&props)?),
@@ -1386,12 +1414,15 @@ fn moment(props: &Props) -> Result<Integrator> {
         [(Object::Integrator(i), _)] => Ok(i.clone()),
         [] => Err(Diagnostic::at(
             &props.span,
-            "integrator \"moment\" needs a nested integrator",
+            format!("{} needs a nested integrator", props.what),
         )
         .with_hint("e.g. <integrator type=\"moment\"><integrator type=\"path\"/></integrator>")),
         [_, (_, p), ..] => Err(Diagnostic::at(
             &p.span,
-            "integrator \"moment\" takes one nested integrator, found a second one",
+            format!(
+                "{} takes one nested integrator, found a second one",
+                props.what
+            ),
         )),
         _ => unreachable!(),
     }
@@ -1765,6 +1796,28 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
                 eta,
                 k,
                 specular_reflectance,
+            }
+        }
+        "polarizer" => {
+            let theta = props.angle("theta", 0.0)?;
+            let transmittance = props.spectrum("transmittance", 1.0, SpecUse::Reflectance)?;
+            let polarizing = props.boolean("polarizing", true)?;
+            props.finish(&["theta", "transmittance", "polarizing"])?;
+            Bsdf::Polarizer {
+                theta,
+                transmittance,
+                polarizing,
+            }
+        }
+        "retarder" => {
+            let theta = props.angle("theta", 0.0)?;
+            let delta = props.angle("delta", 90.0)?;
+            let transmittance = props.spectrum("transmittance", 1.0, SpecUse::Reflectance)?;
+            props.finish(&["theta", "delta", "transmittance"])?;
+            Bsdf::Retarder {
+                theta,
+                delta,
+                transmittance,
             }
         }
         "twosided" => {

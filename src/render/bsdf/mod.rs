@@ -2,6 +2,8 @@
 //! away from the surface: `wi` toward where the path came from, `wo` toward where it goes.
 //! Like Mitsuba, `eval` returns f·|cos θo| and `sample` returns that divided by the pdf.
 
+pub mod polarizer;
+
 use super::fresnel::{fresnel_conductor, fresnel_dielectric};
 use super::texture::Tex;
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
@@ -35,6 +37,10 @@ pub enum Bsdf {
     },
     /// Different BSDFs on the two sides; the back one sees mirrored directions.
     TwoSided { front: Box<Bsdf>, back: Box<Bsdf> },
+    /// Ideal linear polarizer sheet (a null interaction; polarizer.rs).
+    Polarizer(polarizer::Polarizer),
+    /// Ideal linear retarder sheet (a null interaction; polarizer.rs).
+    Retarder(polarizer::Retarder),
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -55,6 +61,7 @@ impl Bsdf {
         match self {
             Bsdf::Diffuse { .. } => false,
             Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => true,
+            Bsdf::Polarizer(_) | Bsdf::Retarder(_) => true,
             Bsdf::TwoSided { front, back } => front.is_delta() && back.is_delta(),
         }
     }
@@ -67,7 +74,10 @@ impl Bsdf {
                 }
                 reflectance.eval(sp.uv, wl) * (wo.z * std::f32::consts::FRAC_1_PI)
             }
-            Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => SampledSpectrum::ZERO,
+            Bsdf::Dielectric { .. }
+            | Bsdf::Conductor { .. }
+            | Bsdf::Polarizer(_)
+            | Bsdf::Retarder(_) => SampledSpectrum::ZERO,
             Bsdf::TwoSided { front, back } => match side(wi) {
                 Side::Front => front.eval(sp, wi, wo, wl),
                 Side::Back => back.eval(sp, mirror(wi), mirror(wo), wl),
@@ -84,7 +94,10 @@ impl Bsdf {
                     cosine_hemisphere_pdf(wo)
                 }
             }
-            Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => 0.0,
+            Bsdf::Dielectric { .. }
+            | Bsdf::Conductor { .. }
+            | Bsdf::Polarizer(_)
+            | Bsdf::Retarder(_) => 0.0,
             Bsdf::TwoSided { front, back } => match side(wi) {
                 Side::Front => front.pdf(sp, wi, wo),
                 Side::Back => back.pdf(sp, mirror(wi), mirror(wo)),
@@ -188,6 +201,8 @@ impl Bsdf {
                     eta: 1.0,
                 })
             }
+            Bsdf::Polarizer(p) => Some(polarizer::sample_null(sp, wi, &p.transmittance, 0.5, wl)),
+            Bsdf::Retarder(r) => Some(polarizer::sample_null(sp, wi, &r.transmittance, 1.0, wl)),
             Bsdf::TwoSided { front, back } => match side(wi) {
                 Side::Front => front.sample(sp, wi, u1, u2, wl),
                 Side::Back => back.sample(sp, mirror(wi), u1, u2, wl).map(|mut s| {
