@@ -118,6 +118,25 @@ fn brewster_angle() {
     )
     .1;
     let (ms, mp, mg) = (mean_rgb(&s.image), mean_rgb(&p.image), mean_rgb(&g.image));
+    // The level itself against the closed form, within 4 standard errors (the only noise is
+    // spectral: enough samples for a tight bound).
+    let g_hi = render_scene(
+        &load_xml(&brewster_scene(0.0).replace(
+            "polarizer\"><float name=\"theta\" value=\"0\"/>",
+            "polarizer\"><boolean name=\"polarizing\" value=\"false\"/>",
+        )),
+        512,
+        2,
+    )
+    .1;
+    let level = mean_test_against_constant(&g_hi.image, UNIT.map(|u| u * 0.25 * r_s));
+    for t in &level {
+        eprintln!(
+            "Brewster level: {:.6} vs {:.6} ({:.1} SE)",
+            t.mean_a, t.mean_b, t.sigmas
+        );
+        assert!(t.passed);
+    }
     for c in 0..3 {
         let expect = UNIT[c] * 0.5 * r_s;
         eprintln!(
@@ -126,8 +145,6 @@ fn brewster_angle() {
             ms[c] / (2.0 * mg[c]),
             mp[c] / (2.0 * mg[c])
         );
-        // Open: the absolute level of this scene reads 0.102 where R_s/2·L gives 0.089
-        // (reported, not asserted); the ratios below are the closed form of Brewster's angle.
         assert!(
             (ms[c] / (2.0 * mg[c]) - 1.0).abs() < 1e-3,
             "s: {}",
