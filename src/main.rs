@@ -160,6 +160,10 @@ struct RenderArgs {
     /// How RGB reflectances become spectra: Jakob–Hanika (what Mitsuba does) or Smits 1999.
     #[arg(long, value_enum, default_value_t = Upsample::JakobHanika)]
     upsample: Upsample,
+    /// Re-light every emitter with a named CIE illuminant (D65, A, FL11, F2, LED-B1, …;
+    /// an unknown name lists them all) at its original luminance.
+    #[arg(long, value_name = "NAME")]
+    illuminant: Option<String>,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -302,6 +306,19 @@ fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         &scene,
         &render::BindOptions {
             upsample: args.upsample.into(),
+            illuminant: match &args.illuminant {
+                None => None,
+                Some(name) => {
+                    if spektral::spectral::named::illuminant(name).is_none() {
+                        return Err(Diagnostic::new(format!("unknown illuminant '{name}'"))
+                            .with_hint(format!(
+                                "known: {}",
+                                spektral::spectral::named::illuminant_names().join(", ")
+                            )));
+                    }
+                    Some(&*Box::leak(name.clone().into_boxed_str()))
+                }
+            },
         },
     )?;
     for note in &world.notes {

@@ -40,6 +40,9 @@ pub struct BindOptions {
     /// How RGB reflectances become spectra (emitters always use Jakob–Hanika: Smits' basis
     /// is for reflectances).
     pub upsample: Upsampling,
+    /// Re-light: every emitter's spectrum becomes this named CIE illuminant
+    /// (`spectral::named::illuminant`), scaled to the emitter's original luminance.
+    pub illuminant: Option<&'static str>,
 }
 
 /// What binding carries along: the options and the notes for the render log.
@@ -185,7 +188,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         shape_bsdf.push(bsdf);
         match &shape.emitter {
             Some(ir::Emitter::Area { radiance, span }) => {
-                let radiance = bind_spectrum(radiance, Role::Emission, span, &mut cx)?;
+                let radiance = bind_emission(radiance, span, &mut cx)?;
                 shape_emitter.push(Some(emitters.len() as u32));
                 area_emitter_shapes.push((emitters.len(), id));
                 emitters.push(Emitter::Area {
@@ -267,14 +270,14 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 intensity,
                 span,
             } => {
-                let intensity = bind_spectrum(intensity, Role::Emission, span, &mut cx)?;
+                let intensity = bind_emission(intensity, span, &mut cx)?;
                 emitters.push(Emitter::Point {
                     position: (*position - camera_origin).as_vec3(),
                     intensity,
                 });
             }
             ir::Emitter::Constant { radiance, span } => {
-                let radiance = bind_spectrum(radiance, Role::Emission, span, &mut cx)?;
+                let radiance = bind_emission(radiance, span, &mut cx)?;
                 emitters.push(Emitter::Constant {
                     radiance,
                     radius: scene_radius,
@@ -528,6 +531,29 @@ fn bind_eta(
     let values: Vec<f32> = lambdas.iter().map(|&l| ratio(l as f64)).collect();
     let table = Spectrum::pointwise(lambdas, values).map_err(|e| Diagnostic::at(span, e))?;
     Ok((ratio(587.5618), Some(table)))
+}
+
+/// An emitter's spectrum; with `--illuminant`, that illuminant at the same luminance
+/// (Y = ∫ S ȳ dλ over 360–830 nm), so the scene is as bright but lit in another colour.
+fn bind_emission(d: &ir::SpectrumDesc, span: &Span, cx: &mut Cx) -> Result<Spectrum> {
+    let s = bind_spectrum(d, Role::Emission, span, cx)?;
+    let Some(name) = cx.opts.illuminant else {
+        return Ok(s);
+    };
+    let ill = named::illuminant(name)
+        .ok_or_else(|| Diagnostic::new(format!("unknown illuminant '{name}'")))?;
+    let (y, yi) = (
+        crate::spectral::colorimetry::luminance_integral(&s),
+        crate::spectral::colorimetry::luminance_integral(&ill),
+    );
+    cx.note(format!(
+        "every emitter re-lit with illuminant {name} at its own luminance"
+    ));
+    Ok(if yi > 0.0 {
+        ill.scaled((y / yi) as f32)
+    } else {
+        Spectrum::constant(0.0)
+    })
 }
 
 /// A parameter that may vary over the surface (Mitsuba lets a `<texture>` stand for it).
