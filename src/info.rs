@@ -113,8 +113,15 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         .count();
     let _ = writeln!(
         s,
-        "features    dispersion: {}; polarization: no; fluorescence: no",
-        if dispersive > 0 { "yes" } else { "no" }
+        "features    dispersion: {}; polarization: {}; fluorescence: no",
+        if dispersive > 0 { "yes" } else { "no" },
+        if world.stokes {
+            "yes (Stokes output)"
+        } else if world.polarized {
+            "yes (polarizing elements)"
+        } else {
+            "no"
+        }
     );
     let _ = writeln!(s, "paths taken:");
     if dispersive > 0 {
@@ -130,7 +137,12 @@ pub fn describe(scene: &Scene, world: &World) -> String {
     }
     let _ = writeln!(
         s,
-        "  transport    scalar spectra (no polarizing element: no Stokes vectors, no Mueller matrices)"
+        "  transport    {}",
+        if world.polarized {
+            "polarized: a Mueller matrix per wavelength along each path, Stokes vectors at the camera"
+        } else {
+            "scalar spectra (no polarizing element: no Stokes vectors, no Mueller matrices)"
+        }
     );
     let all_delta = !world.shape_bsdf.is_empty() && world.shape_bsdf.iter().all(|b| b.is_delta());
     let _ = writeln!(

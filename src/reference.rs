@@ -21,7 +21,7 @@ pub const NOT_COMPARED: &[(&str, &str)] = &[
     ),
     (
         "polarized-crossed",
-        "open: image means agree within 2 SE on 14 of 15 channels but 3711 of 34560 values are rejected (near-deterministic pixels with tiny variance); not yet resolved",
+        "open: 5781 of 34560 values rejected at 2048 spp, image means within 0.06% (3-7 SE); most rejected values lie where the crossed polarizers overlap: the closed form is 0, which spektral renders, while Mitsuba 3.9.1 leaks 1e-5..1e-3 (float32 acos in its Stokes-frame rotations, presumably) with almost no variance; a few sheet-edge values differ by up to 0.008 and are not explained yet",
     ),
 ];
 

@@ -456,18 +456,25 @@ impl W {
                     num(n)
                 )
             }
-            Bsdf::Polarizer { .. } | Bsdf::Retarder { .. } => {
-                let kind = if matches!(b, Bsdf::Polarizer { .. }) {
-                    "polarizer"
+            // POV-Ray has no polarization: Mitsuba's unpolarized behaviour (a polarizer passes
+            // half the light, a retarder all of it, times the transmittance), as a clear
+            // sheet with that `transmit`.
+            Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
+                let (kind, factor) = if matches!(b, Bsdf::Polarizer { .. }) {
+                    ("polarizer", 0.5)
                 } else {
-                    "retarder"
+                    ("retarder", 1.0)
                 };
-                return Err(Diagnostic::at(
-                    span,
-                    format!(
-                        "bsdf \"{kind}\" cannot be written for POV-Ray: it has no polarization"
-                    ),
+                let t = self.rgb(transmittance, span, true, "transmittance")?;
+                let tr = factor * (t[0] + t[1] + t[2]) / 3.0;
+                self.note(format!(
+                    "{span}: bsdf \"{kind}\" becomes a clear sheet transmitting {} (POV-Ray has no polarization)",
+                    num(tr)
                 ));
+                format!(
+                    "  pigment {{ color rgbt <0, 0, 0, {}> }}\n  finish {{ ambient 0 diffuse 0 }}\n",
+                    num(tr)
+                )
             }
             Bsdf::TwoSided { .. } => unreachable!(),
         })
