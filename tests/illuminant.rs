@@ -50,7 +50,7 @@ fn metameric_pair_under_three_illuminants() {
     let mut de = Vec::new();
     let mut white_y = Vec::new();
     for ill in ["D65", "A", "FL11"] {
-        let (w, rows) = render_xyz(Some(ill), 256);
+        let (w, rows) = render_xyz(Some(ill), 1024);
         let (a, b, white) = (
             patch(w, &rows, 6, 8),
             patch(w, &rows, 24, 8),
