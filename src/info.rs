@@ -46,6 +46,8 @@ fn bsdf_kind(b: &Bsdf) -> String {
             bsdf_kind(&b.first),
             bsdf_kind(&b.second)
         ),
+        Bsdf::Polarizer(_) => "polarizer".into(),
+        Bsdf::Retarder(_) => "retarder".into(),
         Bsdf::TwoSided { front, back } => {
             let (f, k) = (bsdf_kind(front), bsdf_kind(back));
             if f == k {
@@ -166,9 +168,12 @@ fn textures(scene: &Scene) -> Vec<String> {
                 bsdf(first, out);
                 bsdf(second, out);
             }
+            ir::Bsdf::Polarizer { transmittance, .. }
+            | ir::Bsdf::Retarder { transmittance, .. } => spec(transmittance, out),
         }
     }
     fn alpha(m: &ir::MicrofacetDesc, out: &mut Vec<String>) {
+        // (textures of roughness parameters)
         match &m.alpha {
             ir::Roughness::Isotropic(a) => spec(a, out),
             ir::Roughness::Anisotropic { u, v } => {
@@ -234,7 +239,12 @@ pub fn describe(scene: &Scene, world: &World) -> String {
     } else {
         max_depth.to_string()
     };
-    let _ = match scene.integrator {
+    let _ = match &scene.integrator {
+        ir::Integrator::Stokes { inner } => writeln!(
+            s,
+            "integrator  stokes around {}: the polarized mode, S0..S3 written after the film's channels; max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",
+            inner.plugin_name()
+        ),
         ir::Integrator::Path { .. } => writeln!(
             s,
             "integrator  path: max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}"
@@ -291,8 +301,15 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         .count();
     let _ = writeln!(
         s,
-        "features    dispersion: {}; polarization: no; fluorescence: no",
-        if dispersive > 0 { "yes" } else { "no" }
+        "features    dispersion: {}; polarization: {}; fluorescence: no",
+        if dispersive > 0 { "yes" } else { "no" },
+        if world.stokes {
+            "yes (Stokes output)"
+        } else if world.polarized {
+            "yes (polarizing elements)"
+        } else {
+            "no"
+        }
     );
     let _ = writeln!(s, "paths taken:");
     if dispersive > 0 {
@@ -308,7 +325,12 @@ pub fn describe(scene: &Scene, world: &World) -> String {
     }
     let _ = writeln!(
         s,
-        "  transport    scalar spectra (no polarizing element: no Stokes vectors, no Mueller matrices)"
+        "  transport    {}",
+        if world.polarized {
+            "polarized: a Mueller matrix per wavelength along each path, Stokes vectors at the camera"
+        } else {
+            "scalar spectra (no polarizing element: no Stokes vectors, no Mueller matrices)"
+        }
     );
     let all_delta = !world.shape_bsdf.is_empty() && world.shape_bsdf.iter().all(|b| b.is_delta());
     let _ = writeln!(

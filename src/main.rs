@@ -178,6 +178,10 @@ struct RenderArgs {
     /// How RGB reflectances become spectra: Jakob–Hanika (what Mitsuba does) or Smits 1999.
     #[arg(long, value_enum, default_value_t = Upsample::JakobHanika)]
     upsample: Upsample,
+    /// Re-light every emitter with a named CIE illuminant (D65, A, FL11, F2, LED-B1, …;
+    /// an unknown name lists them all) at its original luminance.
+    #[arg(long, value_name = "NAME")]
+    illuminant: Option<String>,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -349,6 +353,19 @@ fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         &scene,
         &render::BindOptions {
             upsample: args.upsample.into(),
+            illuminant: match &args.illuminant {
+                None => None,
+                Some(name) => {
+                    if spektral::spectral::named::illuminant(name).is_none() {
+                        return Err(Diagnostic::new(format!("unknown illuminant '{name}'"))
+                            .with_hint(format!(
+                                "known: {}",
+                                spektral::spectral::named::illuminant_names().join(", ")
+                            )));
+                    }
+                    Some(&*Box::leak(name.clone().into_boxed_str()))
+                }
+            },
         },
     )?;
     for note in &world.notes {
@@ -367,14 +384,14 @@ fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     let (w, h) = (film.width, film.height);
     let png_path = output.with_extension("png");
     if !png_only {
-        let (names, rows) = result.image.develop(film.pixel_format);
+        let (names, rows) = result.develop(film.pixel_format);
         let half = film.component_format == ComponentFormat::Float16;
         io::write_exr(&output, w, h, &names, &rows, half).map_err(Diagnostic::new)?;
     }
     io::write_png(&png_path, w, h, &film::to_linear_srgb(&result.image))
         .map_err(Diagnostic::new)?;
     if let Some(var_path) = &args.variance {
-        let (names, rows) = result.image.develop_variance(film.pixel_format);
+        let (names, rows) = result.develop_variance(film.pixel_format);
         io::write_exr(var_path, w, h, &names, &rows, false).map_err(Diagnostic::new)?;
     }
     let secs = result.stats.elapsed.as_secs_f64();

@@ -137,6 +137,9 @@ fn normalise_bsdf(b: &mut Bsdf) {
             normalise_bsdf(first);
             normalise_bsdf(second);
         }
+        Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
+            normalise_spectrum(transmittance)
+        }
         Bsdf::TwoSided { .. } => {}
     }
 }

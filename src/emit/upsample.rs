@@ -132,6 +132,9 @@ fn bsdf(b: &mut Bsdf, method: Upsampling, log: &mut Vec<Rewritten>) {
             bsdf(first, method, log);
             bsdf(second, method, log);
         }
+        Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
+            reflectance(transmittance, method, log)
+        }
     }
 }
 

@@ -44,13 +44,17 @@ pub enum Integrator {
         bsdf_samples: u32,
         hide_emitters: bool,
     },
+    /// Mitsuba's `stokes`: the nested integrator in the polarized mode, writing the Stokes
+    /// vector S0..S3 as extra channels.
+    Stokes { inner: Box<Integrator> },
 }
 
 impl Integrator {
     /// The path-tracing settings this integrator amounts to: (max_depth, rr_depth,
-    /// hide_emitters). Direct illumination is a path of two segments without roulette.
+    /// hide_emitters), through any `stokes` wrapper. Direct illumination is a path of two
+    /// segments without roulette.
     pub fn as_path(&self) -> (i32, u32, bool) {
-        match *self {
+        match self {
             Integrator::Path {
                 max_depth,
                 rr_depth,
@@ -60,8 +64,9 @@ impl Integrator {
                 max_depth,
                 rr_depth,
                 hide_emitters,
-            } => (max_depth, rr_depth, hide_emitters),
-            Integrator::Direct { hide_emitters, .. } => (2, u32::MAX, hide_emitters),
+            } => (*max_depth, *rr_depth, *hide_emitters),
+            Integrator::Direct { hide_emitters, .. } => (2, u32::MAX, *hide_emitters),
+            Integrator::Stokes { inner } => inner.as_path(),
         }
     }
 
@@ -71,7 +76,13 @@ impl Integrator {
             Integrator::Path { .. } => "path",
             Integrator::ParticleTracer { .. } => "ptracer",
             Integrator::Direct { .. } => "direct",
+            Integrator::Stokes { .. } => "stokes",
         }
+    }
+
+    /// True when the scene asks for Stokes output.
+    pub fn is_stokes(&self) -> bool {
+        matches!(self, Integrator::Stokes { .. })
     }
 }
 
@@ -295,6 +306,22 @@ pub enum Bsdf {
         first: Box<Bsdf>,
         second: Box<Bsdf>,
     },
+    /// Mitsuba's ideal linear polarizer (transmission axis along U at θ = 0).
+    Polarizer {
+        /// Degrees about the optical axis.
+        theta: f64,
+        transmittance: SpectrumDesc,
+        /// false: a neutral density filter passing half the light.
+        polarizing: bool,
+    },
+    /// Mitsuba's ideal linear retarder (fast axis along U at θ = 0).
+    Retarder {
+        /// Degrees about the optical axis.
+        theta: f64,
+        /// Retardance in degrees (360 = one wavelength); 90 is a quarter-wave plate.
+        delta: f64,
+        transmittance: SpectrumDesc,
+    },
 }
 
 /// Options shared by `bumpmap` and `normalmap` (Mitsuba 3.9: both true by default).
@@ -398,6 +425,22 @@ pub struct MicrofacetDesc {
 pub enum Roughness {
     Isotropic(SpectrumDesc),
     Anisotropic { u: SpectrumDesc, v: SpectrumDesc },
+}
+
+impl Bsdf {
+    /// True for the elements that make the renderer trace polarization.
+    pub fn is_polarizing(&self) -> bool {
+        match self {
+            Bsdf::Polarizer { polarizing, .. } => *polarizing,
+            Bsdf::Retarder { .. } => true,
+            Bsdf::TwoSided { front, back } => front.is_polarizing() || back.is_polarizing(),
+            Bsdf::Blend { first, second, .. } => first.is_polarizing() || second.is_polarizing(),
+            Bsdf::Mask { nested, .. }
+            | Bsdf::BumpMap { nested, .. }
+            | Bsdf::NormalMap { nested, .. } => nested.is_polarizing(),
+            _ => false,
+        }
+    }
 }
 
 /// An index of refraction: a number (Mitsuba's named IORs are resolved to theirs), or a

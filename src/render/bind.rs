@@ -31,6 +31,10 @@ pub struct World {
     /// Per shape: its mesh if the mesh file carried attributes (`vertex_*`/`face_*`), for
     /// `TriMesh::attribute_at(name, hit.face, hit.bary)` (the `mesh_attribute` texture).
     pub shape_mesh: Vec<Option<std::sync::Arc<TriMesh>>>,
+    /// Trace polarization (a polarizing element, or Stokes output asked for).
+    pub polarized: bool,
+    /// Write the Stokes vector S0..S3 (the `stokes` integrator).
+    pub stokes: bool,
 }
 
 /// Choices that shape how descriptions become spectra.
@@ -39,6 +43,9 @@ pub struct BindOptions {
     /// How RGB reflectances become spectra (emitters always use Jakob–Hanika: Smits' basis
     /// is for reflectances).
     pub upsample: Upsampling,
+    /// Re-light: every emitter's spectrum becomes this named CIE illuminant
+    /// (`spectral::named::illuminant`), scaled to the emitter's original luminance.
+    pub illuminant: Option<&'static str>,
 }
 
 /// What binding carries along: the options and the notes for the render log.
@@ -48,6 +55,9 @@ struct Cx {
     /// Bitmaps already loaded, by (file, raw, filter, wrap, to_uv): BSDFs that use the same
     /// image the same way share it.
     bitmaps: Vec<(BitmapKey, std::sync::Arc<texture::Bitmap>)>,
+    /// The U direction (world) of the shape being bound, where it has a constant one
+    /// (rectangles): the axis of polarizers and retarders.
+    shape_u: Option<Vec3>,
 }
 
 type BitmapKey = (
@@ -91,6 +101,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         opts: *opts,
         notes: Vec::new(),
         bitmaps: Vec::new(),
+        shape_u: None,
     };
     let mut prims = Vec::new();
     let mut shape_bsdf = Vec::new();
@@ -203,6 +214,10 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 }
             }
         }
+        cx.shape_u = match shape.kind {
+            ir::ShapeKind::Rectangle => Some(Vec3::from(to_world.matrix3.x_axis).normalize()),
+            _ => None,
+        };
         let bsdf = match (&shape.bsdf, &shape.emitter) {
             (Some(b), _) => bind_bsdf(b, &shape.span, &mut cx)?,
             // Mitsuba: a shape without a BSDF is diffuse 0.5, or black if it emits.
@@ -216,7 +231,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         shape_bsdf.push(bsdf);
         match &shape.emitter {
             Some(ir::Emitter::Area { radiance, span }) => {
-                let radiance = bind_spectrum(radiance, Role::Emission, span, &mut cx)?;
+                let radiance = bind_emission(radiance, span, &mut cx)?;
                 shape_emitter.push(Some(emitters.len() as u32));
                 area_emitter_shapes.push((emitters.len(), id));
                 emitters.push(Emitter::Area {
@@ -298,14 +313,14 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 intensity,
                 span,
             } => {
-                let intensity = bind_spectrum(intensity, Role::Emission, span, &mut cx)?;
+                let intensity = bind_emission(intensity, span, &mut cx)?;
                 emitters.push(Emitter::Point {
                     position: (*position - camera_origin).as_vec3(),
                     intensity,
                 });
             }
             ir::Emitter::Constant { radiance, span } => {
-                let radiance = bind_spectrum(radiance, Role::Emission, span, &mut cx)?;
+                let radiance = bind_emission(radiance, span, &mut cx)?;
                 emitters.push(Emitter::Constant {
                     radiance,
                     radius: scene_radius,
@@ -424,7 +439,27 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         ));
     }
 
+    let stokes = scene.integrator.is_stokes();
+    let polarized = stokes
+        || scene
+            .shapes
+            .iter()
+            .any(|s| s.bsdf.as_ref().is_some_and(ir::Bsdf::is_polarizing));
+    if polarized {
+        for b in &shape_bsdf {
+            if !super::polarization::bsdf::has_polarized_model(b) {
+                let kind = format!("{b:?}");
+                let kind = kind.split([' ', '{', '(']).next().unwrap_or("a BSDF");
+                cx.note(format!(
+                    "polarized mode: bsdf {kind} has no polarized model yet: it depolarizes light"
+                ));
+            }
+        }
+    }
+
     Ok(World {
+        polarized,
+        stokes,
         accel,
         camera,
         shape_bsdf,
@@ -613,6 +648,26 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             normalmap: bind_rgb_tex(normalmap, cx)?,
             nested: Box::new(bind_bsdf(nested, span, cx)?),
         },
+        ir::Bsdf::Polarizer {
+            theta,
+            transmittance,
+            polarizing,
+        } => Bsdf::Polarizer(super::bsdf::polarizer::Polarizer {
+            theta: theta.to_radians() as f32,
+            transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
+            polarizing: *polarizing,
+            u_axis: polarizer_axis(span, cx, "polarizer")?,
+        }),
+        ir::Bsdf::Retarder {
+            theta,
+            delta,
+            transmittance,
+        } => Bsdf::Retarder(super::bsdf::polarizer::Retarder {
+            theta: theta.to_radians() as f32,
+            delta: delta.to_radians() as f32,
+            transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
+            u_axis: polarizer_axis(span, cx, "retarder")?,
+        }),
         other => bind_rough_bsdf(other, span, cx)?,
     })
 }
@@ -763,7 +818,20 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         | ir::Bsdf::TwoSided { .. }
         | ir::Bsdf::Mask { .. }
         | ir::Bsdf::BumpMap { .. }
-        | ir::Bsdf::NormalMap { .. } => unreachable!("bound by bind_bsdf"),
+        | ir::Bsdf::NormalMap { .. }
+        | ir::Bsdf::Polarizer { .. }
+        | ir::Bsdf::Retarder { .. } => unreachable!("bound by bind_bsdf"),
+    })
+}
+
+/// The U axis a polarizer or retarder turns about: its rectangle's.
+fn polarizer_axis(span: &Span, cx: &Cx, kind: &str) -> Result<Vec3> {
+    cx.shape_u.ok_or_else(|| {
+        Diagnostic::at(
+            span,
+            format!("bsdf \"{kind}\" is supported on rectangles only (its axis follows the rectangle's U direction)"),
+        )
+        .with_hint("put the polarizing sheet on a <shape type=\"rectangle\">")
     })
 }
 
@@ -808,6 +876,29 @@ fn bind_eta(
     let values: Vec<f32> = lambdas.iter().map(|&l| ratio(l as f64)).collect();
     let table = Spectrum::pointwise(lambdas, values).map_err(|e| Diagnostic::at(span, e))?;
     Ok((ratio(587.5618), Some(table)))
+}
+
+/// An emitter's spectrum; with `--illuminant`, that illuminant at the same luminance
+/// (Y = ∫ S ȳ dλ over 360–830 nm), so the scene is as bright but lit in another colour.
+fn bind_emission(d: &ir::SpectrumDesc, span: &Span, cx: &mut Cx) -> Result<Spectrum> {
+    let s = bind_spectrum(d, Role::Emission, span, cx)?;
+    let Some(name) = cx.opts.illuminant else {
+        return Ok(s);
+    };
+    let ill = named::illuminant(name)
+        .ok_or_else(|| Diagnostic::new(format!("unknown illuminant '{name}'")))?;
+    let (y, yi) = (
+        crate::spectral::colorimetry::luminance_integral(&s),
+        crate::spectral::colorimetry::luminance_integral(&ill),
+    );
+    cx.note(format!(
+        "every emitter re-lit with illuminant {name} at its own luminance"
+    ));
+    Ok(if yi > 0.0 {
+        ill.scaled((y / yi) as f32)
+    } else {
+        Spectrum::constant(0.0)
+    })
 }
 
 /// A parameter that may vary over the surface (Mitsuba lets a `<texture>` stand for it).
@@ -982,6 +1073,7 @@ pub fn runtime_spectrum(d: &ir::SpectrumDesc, role: Role, span: &Span) -> Result
             opts: BindOptions::default(),
             notes: Vec::new(),
             bitmaps: Vec::new(),
+            shape_u: None,
         },
     )
 }

@@ -21,6 +21,17 @@ impl Camera {
         matches!(self, Camera::ThinLens(_))
     }
 
+    /// The camera's up direction (+y of camera space) in world space, not normalised: the
+    /// reference for the Stokes vectors it records.
+    pub fn up(&self) -> Vec3 {
+        let to_world = match self {
+            Camera::Perspective(c) => &c.to_world,
+            Camera::Orthographic(c) => &c.to_world,
+            Camera::ThinLens(c) => &c.to_world,
+        };
+        Vec3::from(to_world.transform_vector3a(Vec3A::Y))
+    }
+
     /// The ray through continuous film position `film` (pixels); `aperture` ∈ [0,1)² picks
     /// the point on a thin lens.
     #[inline]

@@ -5,6 +5,7 @@
 pub mod blend;
 pub mod microfacet;
 pub mod plastic;
+pub mod polarizer;
 #[cfg(test)]
 mod rough_tests;
 pub mod roughconductor;
@@ -93,6 +94,10 @@ pub enum Bsdf {
     Plastic(Box<plastic::Plastic>),
     RoughPlastic(Box<plastic::RoughPlastic>),
     Blend(Box<blend::Blend>),
+    /// Ideal linear polarizer sheet (a null interaction; polarizer.rs).
+    Polarizer(polarizer::Polarizer),
+    /// Ideal linear retarder sheet (a null interaction; polarizer.rs).
+    Retarder(polarizer::Retarder),
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -113,6 +118,7 @@ impl Bsdf {
         match self {
             Bsdf::Diffuse { .. } => false,
             Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => true,
+            Bsdf::Polarizer(_) | Bsdf::Retarder(_) => true,
             Bsdf::TwoSided { front, back } => front.is_delta() && back.is_delta(),
             Bsdf::Mask { nested, .. }
             | Bsdf::BumpMap { nested, .. }
@@ -177,7 +183,10 @@ impl Bsdf {
                 }
                 reflectance.eval(sp.uv, wl) * (wo.z * std::f32::consts::FRAC_1_PI)
             }
-            Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => SampledSpectrum::ZERO,
+            Bsdf::Dielectric { .. }
+            | Bsdf::Conductor { .. }
+            | Bsdf::Polarizer(_)
+            | Bsdf::Retarder(_) => SampledSpectrum::ZERO,
             Bsdf::TwoSided { front, back } => match side(wi) {
                 Side::Front => front.eval(sp, wi, wo, wl),
                 Side::Back => back.eval(sp, mirror(wi), mirror(wo), wl),
@@ -211,7 +220,10 @@ impl Bsdf {
                     cosine_hemisphere_pdf(wo)
                 }
             }
-            Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => 0.0,
+            Bsdf::Dielectric { .. }
+            | Bsdf::Conductor { .. }
+            | Bsdf::Polarizer(_)
+            | Bsdf::Retarder(_) => 0.0,
             Bsdf::TwoSided { front, back } => match side(wi) {
                 Side::Front => front.pdf(sp, wi, wo),
                 Side::Back => back.pdf(sp, mirror(wi), mirror(wo)),
@@ -338,6 +350,8 @@ impl Bsdf {
                     eta: 1.0,
                 })
             }
+            Bsdf::Polarizer(p) => Some(polarizer::sample_null(sp, wi, &p.transmittance, 0.5, wl)),
+            Bsdf::Retarder(r) => Some(polarizer::sample_null(sp, wi, &r.transmittance, 1.0, wl)),
             Bsdf::TwoSided { front, back } => match side(wi) {
                 Side::Front => front.sample(sp, wi, u1, u2, wl),
                 Side::Back => back.sample(sp, mirror(wi), u1, u2, wl).map(|mut s| {
