@@ -635,7 +635,7 @@ fn exponential_expansion_is_refused() {
     }
     text += "object { A39 }\n";
     std::fs::write(&pov, text).unwrap();
-    for (scene, needle) in [(&xml, "grows past"), (&pov, "expands to")] {
+    for (scene, needle) in [(&xml, "grows past"), (&pov, "has grown to")] {
         let start = std::time::Instant::now();
         let o = spektral().arg("info").arg(scene).output().unwrap();
         let stderr = String::from_utf8_lossy(&o.stderr);
