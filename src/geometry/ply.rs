@@ -465,6 +465,9 @@ pub fn parse_ply(bytes: &[u8]) -> Result<TriMesh, String> {
             "face" if !seen_vertex => {
                 return Err("the \"face\" element comes before \"vertex\"".into());
             }
+            // An element without properties holds no data, whatever its count says (and
+            // 10^12 empty rows must not take 10^12 steps).
+            _ if el.props.is_empty() => {}
             _ => {
                 for _ in 0..el.count {
                     for p in &el.props {
@@ -775,6 +778,10 @@ mod tests {
         let e = parse_ply(ascii(&format!("{BODY}7\n")).as_bytes()).unwrap_err();
         assert!(e.contains("after the last element"), "{e}");
         assert!(parse_ply(b"ply\nformat ascii 2.0\nend_header\n").is_err());
+        // Empty elements with huge counts are skipped at once.
+        let empty = "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n\
+                     property float z\nelement junk 1000000000000000\nend_header\n";
+        assert!(parse_ply(empty.as_bytes()).is_ok());
         assert!(parse_ply(b"PLY\n").is_err());
         assert!(parse_ply(b"").is_err());
     }
