@@ -7,6 +7,7 @@
 import sys
 import time
 
+import drjit as dr
 import mitsuba as mi
 
 variant, scene_path = sys.argv[1], sys.argv[2]
@@ -15,13 +16,12 @@ t0 = time.perf_counter()
 scene = mi.load_file(scene_path)
 t1 = time.perf_counter()
 img = mi.render(scene, spp=16)
-if hasattr(mi, "dr"):
-    mi.dr.eval(img)
-    mi.dr.sync_thread()
+dr.eval(img)
+dr.sync_thread()
 t2 = time.perf_counter()
 img = mi.render(scene, spp=16, seed=1)  # second render: without the JIT's first compile
-mi.dr.eval(img)
-mi.dr.sync_thread()
+dr.eval(img)
+dr.sync_thread()
 t3 = time.perf_counter()
 samples = 128 * 128 * 16
 print(f"{variant}: load+build {t1 - t0:.2f} s, render {t2 - t1:.2f} s "

@@ -12,7 +12,9 @@ use std::f32::consts::PI;
 #[derive(Clone, Debug)]
 pub enum Primitive {
     Triangle(Triangle),
-    Patch(AffinePatch),
+    /// Boxed: a patch (two affine maps) is twice a triangle's size, and a million-triangle
+    /// mesh should not pay for the few patches a scene has.
+    Patch(Box<AffinePatch>),
 }
 
 #[derive(Clone, Debug)]

@@ -94,24 +94,24 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         let id = index as u32;
         let to_world = affine_of(&(recentre * shape.to_world), &shape.span)?;
         match &shape.kind {
-            ir::ShapeKind::Sphere => prims.push(Primitive::Patch(AffinePatch::new(
+            ir::ShapeKind::Sphere => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
                 PatchKind::Sphere,
                 to_world,
                 id,
                 shape.flip_normals,
-            ))),
-            ir::ShapeKind::Rectangle => prims.push(Primitive::Patch(AffinePatch::new(
+            )))),
+            ir::ShapeKind::Rectangle => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
                 PatchKind::Rectangle,
                 to_world,
                 id,
                 shape.flip_normals,
-            ))),
-            ir::ShapeKind::Disk => prims.push(Primitive::Patch(AffinePatch::new(
+            )))),
+            ir::ShapeKind::Disk => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
                 PatchKind::Disk,
                 to_world,
                 id,
                 shape.flip_normals,
-            ))),
+            )))),
             ir::ShapeKind::Cube => {
                 triangle_count += push_mesh(
                     &mut prims,
@@ -152,12 +152,12 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 triangle_count +=
                     push_mesh(&mut prims, &tri, to_world, id, shape.flip_normals, false);
             }
-            ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(AffinePatch::new(
+            ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
                 PatchKind::Cylinder,
                 to_world,
                 id,
                 shape.flip_normals,
-            ))),
+            )))),
             ir::ShapeKind::Obj { face_normals, .. }
             | ir::ShapeKind::Ply { face_normals, .. }
             | ir::ShapeKind::Serialized { face_normals, .. } => {
