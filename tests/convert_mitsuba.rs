@@ -88,7 +88,10 @@ fn normalised(scene: &Scene) -> String {
     for sh in &mut s.shapes {
         sh.span = Span::synthetic("-");
         sh.to_world = unsigned_zeros(sh.to_world);
-        if let ShapeKind::Obj { path, .. } = &mut sh.kind {
+        if let ShapeKind::Obj { path, .. }
+        | ShapeKind::Ply { path, .. }
+        | ShapeKind::Serialized { path, .. } = &mut sh.kind
+        {
             *path = path
                 .canonicalize()
                 .unwrap_or_else(|e| panic!("{}: {e}", path.display()));

@@ -90,7 +90,16 @@ macro_rules! target_tests {
     };
 }
 
-target_tests!(mitsuba_xml, pov, obj, agf, exr, spectrum_file);
+target_tests!(
+    mitsuba_xml,
+    pov,
+    obj,
+    agf,
+    exr,
+    spectrum_file,
+    ply,
+    serialized
+);
 
 /// Every folder under `fuzz/corpus/` and `fuzz/regressions/` names a target (a typo would
 /// silently skip its inputs), and every target has a test above.
@@ -98,7 +107,7 @@ target_tests!(mitsuba_xml, pov, obj, agf, exr, spectrum_file);
 fn folders_name_targets() {
     assert_eq!(
         entry::TARGETS.len(),
-        6,
+        8,
         "add the new target to target_tests! above"
     );
     for kind in ["corpus", "regressions"] {

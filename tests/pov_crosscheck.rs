@@ -303,6 +303,9 @@ fn ir_sources() -> Vec<PathBuf> {
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "xml"))
+        // An orthographic sensor has no POV translation (the POV subset has no orthographic
+        // camera either): that scene is left out.
+        .filter(|p| !p.ends_with("orthographic.xml"))
         .collect();
     v.sort();
     v.push(PathBuf::from("scenes/cornell-box.xml"));
@@ -358,7 +361,10 @@ fn ir_to_pov_round_trips() {
             src.display()
         );
         let (a, b) = (&scene.sensor, &back.sensor);
-        let spektral::ir::SensorKind::Perspective { fov_x: fa } = a.kind else {
+        // A thin lens is written as a pinhole of the same field of view.
+        let (spektral::ir::SensorKind::Perspective { fov_x: fa }
+        | spektral::ir::SensorKind::ThinLens { fov_x: fa, .. }) = a.kind
+        else {
             panic!("not a perspective sensor")
         };
         let spektral::ir::SensorKind::Perspective { fov_x: fb } = b.kind else {
