@@ -16,75 +16,36 @@ const ROOT: &str = "../shared/mitsuba-suite";
 /// Scenes that do not pass yet, and why.
 const NOT_YET: &[(&str, &str)] = &[
     (
-        "test_arealight_path",
-        "sphere_grid: bitmap textures, mask, plastic, rough BSDFs",
-    ),
-    ("test_bumpmap_path", "bumpmap, bitmap, envmap"),
-    (
-        "test_constant_path",
-        "sphere_grid: bitmap textures, mask, plastic, rough BSDFs",
-    ),
-    ("test_envmap_path", "envmap"),
-    (
-        "test_normalmap_identity_roughconductor_path",
-        "normalmap, rawconstant, roughconductor, envmap",
-    ),
-    ("test_normalmap_path", "normalmap, bitmap, envmap"),
-    (
-        "test_normalmap_roughconductor_path",
-        "normalmap, bitmap, roughconductor, envmap",
-    ),
-    (
-        "test_pointlight_path",
-        "sphere_grid: bitmap textures, mask, plastic, rough BSDFs",
-    ),
-    ("test_roughdielectric_path", "roughdielectric, envmap"),
-    ("test_roughplastic_linear_path", "roughplastic, envmap"),
-    ("test_roughplastic_nonlinear_path", "roughplastic, envmap"),
-    ("test_textured_diffuse_path", "bitmap, envmap"),
-    (
         "test_textured_roughconductor_path",
-        "checkerboard, roughconductor, envmap",
+        "roughconductor with a textured alpha_u/alpha_v",
     ),
-    (
-        "test_texturedprincipled1_path",
-        "principled, checkerboard, envmap",
-    ),
-    (
-        "test_texturedprincipled2_path",
-        "principled, checkerboard, envmap",
-    ),
-    (
-        "test_texturedprincipledthin_path",
-        "principledthin, checkerboard, envmap",
-    ),
-    ("test_directional_direct", "directional"),
-    ("scene_path", "envmap"),
-    ("test_instancing_path", "shapegroup, instance"),
+    ("test_texturedprincipled1_path", "principled"),
+    ("test_texturedprincipled2_path", "principled"),
+    ("test_texturedprincipledthin_path", "principledthin"),
     (
         "test_mesh_attributes_1_face_direct",
-        "ply, mesh_attribute, blendbsdf, directional",
+        "the mesh_attribute texture",
     ),
     (
         "test_mesh_attributes_3_face_direct",
-        "ply, mesh_attribute, directional",
+        "the mesh_attribute texture",
     ),
     (
         "test_mesh_attributes_3_vertex_direct",
-        "ply, mesh_attribute, directional",
+        "the mesh_attribute texture",
     ),
-    ("test_orthographic_path", "orthographic, checkerboard"),
-    ("test_projector_constant_direct", "projector"),
-    ("test_projector_textured_direct", "projector, bitmap"),
-    ("test_spot_direct", "spot, bitmap"),
-    ("test_texture_interp_direct", "bitmap"),
+    (
+        "test_projector_textured_direct",
+        "projector with a bitmap irradiance",
+    ),
+    ("test_spot_direct", "spot with a texture"),
     (
         "test_various_emitters_ptracer",
-        "bitmap, envmap, projector, spot",
+        "area emitter with a textured radiance",
     ),
     (
         "test_various_shapes_path",
-        "checkerboard, cylinder, ply, serialized, sdfgrid, shapegroup, instance",
+        "a mirroring to_world on a serialized mesh (Mitsuba flips it), sdfgrid",
     ),
 ];
 

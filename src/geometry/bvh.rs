@@ -85,9 +85,13 @@ impl Accel {
     /// The ray in BVH coordinates.
     #[inline]
     fn bvh_ray(&self, ray: &Ray) -> obvhs::ray::Ray {
+        // + 0.0 turns a negative zero into +0: obvhs picks the ray's octant with `d < 0`
+        // (false for -0.0) but inverts it with signum (−1 for -0.0), and the two disagree,
+        // so a ray along an axis with a -0.0 component missed every box (found: the shadow
+        // rays of a directional light pointing straight down, -(0, 0, -1) = (-0, -0, 1)).
         obvhs::ray::Ray::new(
             Vec3A::from(ray.o) * self.inv_scale,
-            Vec3A::from(ray.d),
+            Vec3A::from(ray.d) + Vec3A::ZERO,
             0.0,
             ray.tmax * self.inv_scale,
         )
@@ -154,5 +158,46 @@ impl Accel {
     /// World units per BVH unit (the smallest primitive's size).
     pub fn scale(&self) -> f32 {
         self.scale
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{AffinePatch, PatchKind};
+    use glam::{Affine3A, Vec3};
+
+    /// Rays along an axis whose other components are -0.0 hit what lies on that axis,
+    /// like the same rays with +0.0 (obvhs's octant and its inverse direction disagree
+    /// about -0.0; `bvh_ray` normalises the sign).
+    #[test]
+    fn axis_rays_with_negative_zeros_hit() {
+        let sphere = |c: Vec3| {
+            Primitive::Patch(Box::new(AffinePatch::new(
+                PatchKind::Sphere,
+                Affine3A::from_scale_rotation_translation(
+                    Vec3::splat(0.1),
+                    glam::Quat::IDENTITY,
+                    c,
+                ),
+                0,
+                false,
+            )))
+        };
+        let accel = Accel::build(vec![
+            sphere(Vec3::new(0.0, 0.0, 1.0)),
+            sphere(Vec3::new(3.0, 0.0, 0.0)),
+        ]);
+        for d in [
+            Vec3::new(0.0, 0.0, 1.0),
+            Vec3::new(-0.0, -0.0, 1.0),
+            Vec3::new(0.0, -0.0, 1.0),
+        ] {
+            for x in [0.0f32, 0.05] {
+                let r = Ray::new(Vec3::new(x, 0.02, 0.0), d, f32::INFINITY);
+                assert!(accel.intersect(&r).is_some(), "{d:?} from x = {x}");
+                assert!(!accel.unoccluded(&r), "{d:?} from x = {x}");
+            }
+        }
     }
 }
