@@ -1,7 +1,8 @@
 //! Mitsuba 3's own render test suite (../shared/mitsuba-suite, beside the checkout; never
 //! copied into the project), judged exactly as Mitsuba judges itself (`spektral::suite`):
 //! per-value Z-test against its spectral references, Šidák α, at most 0.25% of values
-//! rejected. Every scene outside `participating_media/` runs.
+//! rejected; and the image mean within 6 standard errors (stricter than Mitsuba). Every
+//! scene outside `participating_media/` runs.
 //!
 //! `NOT_YET` lists the scenes spektral cannot pass yet, each with the reason; the test
 //! asserts that the list is the truth both ways: a listed scene must still fail (when it
@@ -12,6 +13,9 @@ use spektral::suite;
 use std::path::Path;
 
 const ROOT: &str = "../shared/mitsuba-suite";
+
+/// Largest image-mean difference accepted, in standard errors of spektral's mean.
+const MEAN_SIGMAS: f64 = 6.0;
 
 /// Scenes that do not pass yet, and why.
 const NOT_YET: &[(&str, &str)] = &[
@@ -95,7 +99,11 @@ fn mitsuba_render_suite_outside_participating_media() {
             ),
         };
         eprintln!("{line}");
-        let ok = matches!(&outcome, Ok(r) if r.passed && r.nonfinite == 0);
+        // Mitsuba's criterion, and, stricter than Mitsuba, the image mean within 6 standard
+        // errors per XYZ channel: the per-value test alone passed a directional light that
+        // cast no shadow (+10.8 SE on Y) and a 2% brighter reference.
+        let ok = matches!(&outcome, Ok(r) if r.passed && r.nonfinite == 0
+            && r.mean_sigmas.iter().all(|z| z.abs() <= MEAN_SIGMAS));
         passed += ok as usize;
         match (NOT_YET.iter().find(|(n, _)| *n == sc.name), ok) {
             (None, false) => wrong.push(format!("{line}: expected to pass")),
