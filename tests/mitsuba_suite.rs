@@ -19,10 +19,6 @@ const MEAN_SIGMAS: f64 = 6.0;
 
 /// Scenes that do not pass yet, and why.
 const NOT_YET: &[(&str, &str)] = &[
-    (
-        "test_textured_roughconductor_path",
-        "roughconductor with a textured alpha_u/alpha_v",
-    ),
     ("test_texturedprincipled1_path", "principled"),
     ("test_texturedprincipled2_path", "principled"),
     ("test_texturedprincipledthin_path", "principledthin"),

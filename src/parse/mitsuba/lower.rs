@@ -2584,7 +2584,7 @@ fn microfacet(props: &Props, textured: bool, aniso: bool) -> Result<MicrofacetDe
     };
     let alpha_of = |name: &str| -> Result<SpectrumDesc> {
         if textured {
-            props.spectrum(name, 0.1, SpecUse::Unbounded)
+            props.spectrum_or_texture(name, 0.1, SpecUse::Unbounded)
         } else {
             Ok(SpectrumDesc::Uniform(
                 props.float(name)?.map(|(v, _)| v).unwrap_or(0.1),
