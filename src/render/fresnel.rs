@@ -1,5 +1,7 @@
 //! Fresnel reflectance of dielectric and conductor interfaces (unpolarised).
 
+use super::complex::Complex as C;
+
 /// The outcome of light meeting a dielectric interface.
 #[derive(Clone, Copy, Debug)]
 pub struct DielectricFresnel {
@@ -68,60 +70,6 @@ pub fn fresnel_conductor(cos_theta_i: f32, eta: f32, k: f32) -> f32 {
         r.clamp(0.0, 1.0) as f32
     } else {
         1.0
-    }
-}
-
-/// Just enough complex arithmetic for Fresnel.
-#[derive(Clone, Copy, Debug)]
-struct C {
-    re: f64,
-    im: f64,
-}
-
-impl C {
-    fn new(re: f64, im: f64) -> Self {
-        C { re, im }
-    }
-    fn norm_sqr(self) -> f64 {
-        self.re * self.re + self.im * self.im
-    }
-    fn sqrt(self) -> C {
-        let r = self.norm_sqr().sqrt();
-        let re = ((r + self.re) * 0.5).max(0.0).sqrt();
-        let im = ((r - self.re) * 0.5).max(0.0).sqrt().copysign(self.im);
-        C::new(re, im)
-    }
-}
-
-impl std::ops::Add for C {
-    type Output = C;
-    fn add(self, o: C) -> C {
-        C::new(self.re + o.re, self.im + o.im)
-    }
-}
-impl std::ops::Sub for C {
-    type Output = C;
-    fn sub(self, o: C) -> C {
-        C::new(self.re - o.re, self.im - o.im)
-    }
-}
-impl std::ops::Mul for C {
-    type Output = C;
-    fn mul(self, o: C) -> C {
-        C::new(
-            self.re * o.re - self.im * o.im,
-            self.re * o.im + self.im * o.re,
-        )
-    }
-}
-impl std::ops::Div for C {
-    type Output = C;
-    fn div(self, o: C) -> C {
-        let d = o.norm_sqr();
-        C::new(
-            (self.re * o.re + self.im * o.im) / d,
-            (self.im * o.re - self.re * o.im) / d,
-        )
     }
 }
 

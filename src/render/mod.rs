@@ -4,6 +4,7 @@
 pub mod bind;
 pub mod bsdf;
 pub mod camera;
+pub mod complex;
 pub mod direct;
 pub mod emitter;
 pub mod fresnel;

@@ -2009,6 +2009,12 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
 /// The horizontal field of view of a perspective or thin-lens camera, from Mitsuba's
 /// `fov`/`fov_axis`/`focal_length`.
 fn sensor_fov_x(props: &Props, film: &Film) -> Result<f64> {
+    fov_x(props, film.width, film.height)
+}
+
+/// The horizontal field of view of an image of `width`×`height` from fov and fov_axis, or
+/// focal_length (default 50 mm), read as Mitsuba's perspective sensor and projector do.
+fn fov_x(props: &Props, width: u32, height: u32) -> Result<f64> {
     // Mitsuba reads fov_axis only together with fov: beside focal_length it is unused.
     let fov_axis = if props.has("fov") {
         props.string("fov_axis")?
@@ -2044,7 +2050,7 @@ fn sensor_fov_x(props: &Props, film: &Film) -> Result<f64> {
                 format!("fov must lie in (0, 180) degrees, found {fov}"),
             ));
         }
-        fov_to_x(fov, axis, film.width, film.height)
+        fov_to_x(fov, axis, width, height)
     } else {
         let f = match props.string("focal_length")? {
             None => DEFAULT_FOCAL_LENGTH_MM,
@@ -2066,8 +2072,8 @@ fn sensor_fov_x(props: &Props, film: &Film) -> Result<f64> {
         fov_to_x(
             focal_length_to_diagonal_fov(f),
             FovAxis::Diagonal,
-            film.width,
-            film.height,
+            width,
+            height,
         )
     })
 }
@@ -2462,62 +2468,7 @@ fn nested_bsdf(props: &Props) -> Result<Bsdf> {
 /// fov_axis, or focal_length, default 50 mm) for its texture's resolution: 1×1 for the
 /// constant irradiance spektral supports.
 fn projector_fov_x(props: &Props) -> Result<f64> {
-    let (w, h) = (1, 1);
-    if props.has("fov") {
-        if let Some(p) = props.find("focal_length") {
-            return Err(Diagnostic::at(
-                &p.span,
-                format!("{}: give either fov or focal_length, not both", props.what),
-            ));
-        }
-        let axis = match props.string("fov_axis")? {
-            None => FovAxis::X,
-            Some((s, p)) => match s.to_ascii_lowercase().as_str() {
-                "x" => FovAxis::X,
-                "y" => FovAxis::Y,
-                "diagonal" => FovAxis::Diagonal,
-                "smaller" => FovAxis::Smaller,
-                "larger" => FovAxis::Larger,
-                _ => {
-                    return Err(
-                        Diagnostic::at(&p.value_span, format!("unknown fov_axis \"{s}\""))
-                            .with_hint("fov_axis is one of x, y, diagonal, smaller, larger"),
-                    );
-                }
-            },
-        };
-        let (fov, p) = props.float("fov")?.unwrap();
-        if !(fov > 0.0 && fov < 180.0) {
-            return Err(Diagnostic::at(
-                &p.value_span,
-                format!("fov must lie in (0, 180) degrees, found {fov}"),
-            ));
-        }
-        return Ok(fov_to_x(fov, axis, w, h));
-    }
-    let f = match props.string("focal_length")? {
-        None => DEFAULT_FOCAL_LENGTH_MM,
-        Some((s, p)) => {
-            let t = s.trim();
-            let t = t.strip_suffix("mm").unwrap_or(t).trim();
-            match t.parse::<f64>() {
-                Ok(v) if v.is_finite() && v > 0.0 => v,
-                _ => {
-                    return Err(Diagnostic::at(
-                        &p.value_span,
-                        format!("focal_length \"{s}\" is not a positive length in millimetres"),
-                    )
-                    .with_hint("e.g. value=\"50mm\""));
-                }
-            }
-        }
-    };
-    Ok(fov_to_x(
-        focal_length_to_diagonal_fov(f),
-        FovAxis::Diagonal,
-        w,
-        h,
-    ))
+    fov_x(props, 1, 1)
 }
 
 /// A conductor's (η, k): `material` (a Mitsuba preset, default "none") or explicit eta/k.

@@ -4,65 +4,7 @@
 //! direction (perpendicular to the plane of incidence).
 
 use super::Mueller;
-
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct C {
-    re: f64,
-    im: f64,
-}
-
-impl C {
-    const fn new(re: f64, im: f64) -> C {
-        C { re, im }
-    }
-    fn norm_sqr(self) -> f64 {
-        self.re * self.re + self.im * self.im
-    }
-    fn sqrt(self) -> C {
-        let r = self.norm_sqr().sqrt();
-        let re = ((r + self.re) * 0.5).max(0.0).sqrt();
-        let im = ((r - self.re) * 0.5).max(0.0).sqrt();
-        C::new(re, if self.im < 0.0 { -im } else { im })
-    }
-    fn scale(self, s: f64) -> C {
-        C::new(self.re * s, self.im * s)
-    }
-    fn conj(self) -> C {
-        C::new(self.re, -self.im)
-    }
-    fn recip(self) -> C {
-        let d = self.norm_sqr();
-        C::new(self.re / d, -self.im / d)
-    }
-}
-
-impl std::ops::Add for C {
-    type Output = C;
-    fn add(self, o: C) -> C {
-        C::new(self.re + o.re, self.im + o.im)
-    }
-}
-impl std::ops::Sub for C {
-    type Output = C;
-    fn sub(self, o: C) -> C {
-        C::new(self.re - o.re, self.im - o.im)
-    }
-}
-impl std::ops::Mul for C {
-    type Output = C;
-    fn mul(self, o: C) -> C {
-        C::new(
-            self.re * o.re - self.im * o.im,
-            self.re * o.im + self.im * o.re,
-        )
-    }
-}
-impl std::ops::Div for C {
-    type Output = C;
-    fn div(self, o: C) -> C {
-        self * o.recip()
-    }
-}
+use crate::render::complex::Complex as C;
 
 /// Complex reflection amplitudes (a_s, a_p) for light meeting the interface with signed
 /// `cos_theta_i` (positive on the normal's side) and relative index η + ik (interior over
