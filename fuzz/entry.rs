@@ -21,6 +21,7 @@ pub const TARGETS: &[(&str, fn(&[u8]))] = &[
     ("spectrum_file", spectrum_file),
     ("ply", ply),
     ("serialized", serialized),
+    ("bfc", bfc),
 ];
 
 /// Text parsers take `&str`: invalid UTF-8 is replaced rather than thrown away, so that
@@ -119,4 +120,18 @@ fn temp_file(ext: &str, data: &[u8]) -> PathBuf {
     });
     std::fs::write(&path, data).expect("cannot write the fuzz temp file");
     path
+}
+
+/// `spectral::bfc::parse_bfc`, and on what parses, the row totals, reflectance and
+/// excitation sampling at a few wavelengths.
+pub fn bfc(data: &[u8]) {
+    let text = text(data);
+    if let Ok(m) = spektral::spectral::bfc::parse_bfc(&text) {
+        for lambda in [300.0, 380.0, 555.0, 830.0] {
+            let _ = m.row_total(lambda);
+            let _ = m.reflectance(lambda);
+            let _ = m.sample_excitation(lambda, [0.3, 0.7]);
+            let _ = m.sample_excitation(lambda, [0.999, 0.0]);
+        }
+    }
 }

@@ -98,7 +98,8 @@ target_tests!(
     exr,
     spectrum_file,
     ply,
-    serialized
+    serialized,
+    bfc
 );
 
 /// Every folder under `fuzz/corpus/` and `fuzz/regressions/` names a target (a typo would
@@ -107,7 +108,7 @@ target_tests!(
 fn folders_name_targets() {
     assert_eq!(
         entry::TARGETS.len(),
-        8,
+        9,
         "add the new target to target_tests! above"
     );
     for kind in ["corpus", "regressions"] {

@@ -7,6 +7,7 @@
 mod sampled;
 pub use sampled::{N_WAVELENGTHS, SampledSpectrum, Wavelengths};
 
+pub mod bfc;
 pub mod blackbody;
 pub mod cie;
 pub mod color;
