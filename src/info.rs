@@ -28,6 +28,7 @@ fn count<'a>(items: impl Iterator<Item = &'a str>) -> String {
 fn bsdf_kind(b: &Bsdf) -> String {
     match b {
         Bsdf::Diffuse { .. } => "diffuse".into(),
+        Bsdf::Fluorescent(_) => "fluorescent".into(),
         Bsdf::Dielectric {
             dispersion: Some(_),
             ..
@@ -89,6 +90,10 @@ fn textures(scene: &Scene) -> Vec<String> {
     fn bsdf(b: &ir::Bsdf, out: &mut Vec<String>) {
         match b {
             ir::Bsdf::Diffuse { reflectance } => spec(reflectance, out),
+            ir::Bsdf::Fluorescent(f) => match &**f {
+                ir::Fluorescence::Parametric { reflectance, .. } => spec(reflectance, out),
+                ir::Fluorescence::File { .. } => out.push("BFC matrix".into()),
+            },
             ir::Bsdf::Dielectric {
                 specular_reflectance,
                 specular_transmittance,
@@ -301,7 +306,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         .count();
     let _ = writeln!(
         s,
-        "features    dispersion: {}; polarization: {}; fluorescence: no",
+        "features    dispersion: {}; polarization: {}; fluorescence: {}",
         if dispersive > 0 { "yes" } else { "no" },
         if world.stokes {
             "yes (Stokes output)"
@@ -309,9 +314,20 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             "yes (polarizing elements)"
         } else {
             "no"
+        },
+        if world.fluorescent {
+            "yes (fluorescent bsdf)"
+        } else {
+            "no"
         }
     );
     let _ = writeln!(s, "paths taken:");
+    if world.fluorescent {
+        let _ = writeln!(
+            s,
+            "  fluorescence at a fluorescent surface the path keeps only the hero wavelength, draws the excitation wavelength from the matrix row of its emission wavelength (the diagonal: plain reflection) and goes on at it; the film keeps the camera wavelength (integrator path only; other integrators see the diagonal reflectance)"
+        );
+    }
     if dispersive > 0 {
         let _ = writeln!(
             s,

@@ -826,6 +826,21 @@ impl Writer<'_> {
                 self.bsdf(nested, span)?;
                 self.close("bsdf");
             }
+            Bsdf::Fluorescent(f) => {
+                // Documented approximation: Mitsuba has no re-radiating BSDF.
+                self.comment(&format!(
+                    "spektral fluorescent bsdf ({}) written as diffuse with its ordinary (diagonal) reflectance: Mitsuba has no re-radiation, so the wavelength-shifted emission is lost",
+                    f.describe()
+                ));
+                self.note(
+                    span,
+                    "the fluorescent bsdf is written as a diffuse one (its diagonal reflectance)"
+                        .into(),
+                );
+                self.open("<bsdf type=\"diffuse\">");
+                self.spectrum("reflectance", &f.diagonal(), Use::Reflectance, span)?;
+                self.close("bsdf");
+            }
             Bsdf::Diffuse { reflectance } => {
                 self.open("<bsdf type=\"diffuse\">");
                 self.spectrum("reflectance", reflectance, Use::Reflectance, span)?;

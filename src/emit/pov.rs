@@ -514,6 +514,18 @@ impl W {
                 ));
                 return self.material(Some(nested), span);
             }
+            Bsdf::Fluorescent(f) => {
+                // Documented approximation: POV-Ray has no re-radiation.
+                self.note(format!(
+                    "{span}: the fluorescent bsdf ({}) is written as a diffuse finish with its ordinary (diagonal) reflectance; POV-Ray has no re-radiation",
+                    f.describe()
+                ));
+                let c = self.rgb(&f.diagonal(), span, true, "fluorescent reflectance")?;
+                format!(
+                    "  // spektral fluorescent bsdf approximated as diffuse (diagonal reflectance)\n  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 }}\n",
+                    rgbs(c)
+                )
+            }
             Bsdf::Diffuse { reflectance } => {
                 let c = self.rgb(reflectance, span, true, "diffuse reflectance")?;
                 format!(

@@ -82,6 +82,11 @@ fn emission(desc: &mut SpectrumDesc, method: Upsampling, log: &mut Vec<Rewritten
 fn bsdf(b: &mut Bsdf, method: Upsampling, log: &mut Vec<Rewritten>) {
     match b {
         Bsdf::Diffuse { reflectance: r } => reflectance(r, method, log),
+        Bsdf::Fluorescent(f) => {
+            if let crate::ir::Fluorescence::Parametric { reflectance: r, .. } = &mut **f {
+                reflectance(r, method, log);
+            }
+        }
         Bsdf::Dielectric {
             specular_reflectance,
             specular_transmittance,

@@ -322,6 +322,61 @@ pub enum Bsdf {
         delta: f64,
         transmittance: SpectrumDesc,
     },
+    /// spektral's `fluorescent` (Mitsuba has none): a diffuse surface that re-radiates
+    /// light at other wavelengths (a Donaldson matrix).
+    Fluorescent(Box<Fluorescence>),
+}
+
+impl Fluorescence {
+    /// The ordinary (wavelength-keeping) reflectance: the matrix diagonal, or the
+    /// parametric model's `reflectance`. Emitters that cannot express re-radiation write a
+    /// diffuse BSDF with it (a documented approximation).
+    pub fn diagonal(&self) -> SpectrumDesc {
+        match self {
+            Fluorescence::Parametric { reflectance, .. } => reflectance.clone(),
+            Fluorescence::File { matrix, .. } => {
+                let (wavelengths, values) = (0..matrix.n_emission)
+                    .map(|e| {
+                        let l = matrix.emission_lambda(e);
+                        (l as f64, matrix.reflectance(l) as f64)
+                    })
+                    .unzip();
+                SpectrumDesc::Pointwise {
+                    wavelengths,
+                    values,
+                }
+            }
+        }
+    }
+
+    /// A short description, e.g. for `spektral info` and emitter comments.
+    pub fn describe(&self) -> String {
+        match self {
+            Fluorescence::File { filename, matrix } => format!(
+                "BFC matrix {filename} ({} emission × {} excitation wavelengths)",
+                matrix.n_emission, matrix.n_excitation
+            ),
+            Fluorescence::Parametric { params: p, .. } => format!(
+                "parametric: excitation {}±{} nm, emission {}±{} nm, quantum yield {}",
+                p.excitation, p.excitation_width, p.emission, p.emission_width, p.quantum_yield
+            ),
+        }
+    }
+}
+
+/// Where a `fluorescent` BSDF's re-radiation matrix comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Fluorescence {
+    /// A BFC-450 file, read when the scene loads (`filename` as the scene wrote it).
+    File {
+        filename: String,
+        matrix: std::sync::Arc<crate::spectral::bfc::Reradiation>,
+    },
+    /// The parametric model (bands, quantum yield) plus a diffuse reflectance.
+    Parametric {
+        params: crate::spectral::bfc::Parametric,
+        reflectance: SpectrumDesc,
+    },
 }
 
 /// Options shared by `bumpmap` and `normalmap` (Mitsuba 3.9: both true by default).

@@ -33,6 +33,12 @@ pub struct World {
     pub shape_mesh: Vec<Option<std::sync::Arc<TriMesh>>>,
     /// Trace polarization (a polarizing element, or Stokes output asked for).
     pub polarized: bool,
+    /// Some shape has a `fluorescent` BSDF: the path integrator carries a transport
+    /// wavelength apart from the film's (render/path.rs).
+    pub fluorescent: bool,
+    /// The angular part of a fluorescent surface (white Lambertian) that the path
+    /// integrator uses once it has applied the re-radiation weight.
+    pub fluorescence_white: Bsdf,
     /// Write the Stokes vector S0..S3 (the `stokes` integrator).
     pub stokes: bool,
 }
@@ -457,7 +463,12 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         }
     }
 
+    let fluorescent = shape_bsdf.iter().any(|b| b.fluorescence().is_some());
     Ok(World {
+        fluorescent,
+        fluorescence_white: Bsdf::Diffuse {
+            reflectance: Tex::constant(1.0),
+        },
         polarized,
         stokes,
         accel,
@@ -589,6 +600,16 @@ fn push_mesh(
 
 fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
     Ok(match b {
+        ir::Bsdf::Fluorescent(f) => Bsdf::Fluorescent(match &**f {
+            ir::Fluorescence::File { matrix, .. } => matrix.clone(),
+            ir::Fluorescence::Parametric {
+                params,
+                reflectance,
+            } => {
+                let r = bind_spectrum(reflectance, Role::Reflectance, span, cx)?;
+                std::sync::Arc::new(params.matrix(|l| r.eval_at(l)))
+            }
+        }),
         ir::Bsdf::Diffuse { reflectance } => Bsdf::Diffuse {
             reflectance: bind_tex(reflectance, Role::Reflectance, span, cx)?,
         },
@@ -820,7 +841,8 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         | ir::Bsdf::BumpMap { .. }
         | ir::Bsdf::NormalMap { .. }
         | ir::Bsdf::Polarizer { .. }
-        | ir::Bsdf::Retarder { .. } => unreachable!("bound by bind_bsdf"),
+        | ir::Bsdf::Retarder { .. }
+        | ir::Bsdf::Fluorescent(_) => unreachable!("bound by bind_bsdf"),
     })
 }
 

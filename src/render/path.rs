@@ -212,6 +212,11 @@ pub fn li_generic<T: Carrier>(
     let mut prev_pdf = 1.0f32;
     let mut prev_delta = true;
     let mut alpha = 0.0;
+    // The wavelengths light travels at. The film keeps `wl` (the camera sample's
+    // wavelengths: radiance is converted to XYZ with those); a fluorescent surface changes
+    // the transport wavelength to the excitation one it samples, so emitters and BSDFs
+    // beyond it are evaluated at `twl`. Without fluorescence the two stay equal.
+    let mut twl = *wl;
 
     loop {
         let hit = world.accel.intersect(&ray);
@@ -220,7 +225,7 @@ pub fn li_generic<T: Carrier>(
             // Escaped: infinite emitters.
             if visible_emitters {
                 for e in world.emitters.iter().filter(|e| e.is_infinite()) {
-                    let (le, pdf) = e.eval_infinite(ray.d, &*wl, select_pdf);
+                    let (le, pdf) = e.eval_infinite(ray.d, &twl, select_pdf);
                     let w = if prev_delta {
                         1.0
                     } else {
@@ -246,7 +251,7 @@ pub fn li_generic<T: Carrier>(
         if let Some(ei) = world.shape_emitter[shape] {
             if visible_emitters {
                 let e = &world.emitters[ei as usize];
-                let le = e.eval_hit(&hit, ray.d, &*wl);
+                let le = e.eval_hit(&hit, ray.d, &twl);
                 if !le.is_black() {
                     let w = if prev_delta {
                         1.0
@@ -266,8 +271,24 @@ pub fn li_generic<T: Carrier>(
         if depth + 1 >= settings.max_depth {
             break;
         }
-        let bsdf = &world.shape_bsdf[shape];
+        let mut bsdf = &world.shape_bsdf[shape];
         let wi = hit.frame.to_local(-ray.d);
+        if world.fluorescent {
+            if let Some(m) = bsdf.fluorescence() {
+                // Re-radiation: light leaving at the emission wavelength λ_o came in at an
+                // excitation λ_i drawn from the row M(λ_o, ·) (the diagonal keeps λ_o).
+                // One bundle cannot follow four excitations: keep the hero only.
+                twl.terminate_secondary();
+                let u = rng.next_2d();
+                let Some(s) = m.sample_excitation(twl.lambda[0], [u.x, u.y]) else {
+                    break;
+                };
+                throughput = throughput.scaled(s.weight);
+                twl.lambda = [s.lambda; crate::spectral::N_WAVELENGTHS];
+                // The angular part: Lambertian; the spectral weight is applied above.
+                bsdf = &world.fluorescence_white;
+            }
+        }
         let sp = ShadingPoint::at(&hit);
 
         // Next-event estimation.
@@ -277,10 +298,10 @@ pub fn li_generic<T: Carrier>(
             let idx = ((u_sel * n_emitters as f32) as usize).min(n_emitters - 1);
             let emitter = &world.emitters[idx];
             if let Some(es) =
-                emitter.sample(world.accel.primitives(), hit.p, u_pos, &*wl, select_pdf)
+                emitter.sample(world.accel.primitives(), hit.p, u_pos, &twl, select_pdf)
             {
                 let wo = hit.frame.to_local(es.dir);
-                let f = T::bsdf_eval(bsdf, &sp, &hit.frame, wi, wo, &*wl);
+                let f = T::bsdf_eval(bsdf, &sp, &hit.frame, wi, wo, &twl);
                 if !f.is_black() {
                     let shadow = if es.infinite {
                         hit.spawn_ray(es.dir)
@@ -302,7 +323,7 @@ pub fn li_generic<T: Carrier>(
         // BSDF sampling.
         let u1 = rng.next_1d();
         let u2 = rng.next_2d();
-        let Some((bs, weight)) = T::bsdf_sample(bsdf, &sp, &hit.frame, wi, u1, u2, wl) else {
+        let Some((bs, weight)) = T::bsdf_sample(bsdf, &sp, &hit.frame, wi, u1, u2, &mut twl) else {
             break;
         };
         let wo_world = hit.frame.to_world(bs.wo);
@@ -330,6 +351,9 @@ pub fn li_generic<T: Carrier>(
             }
             throughput = throughput.scaled(1.0 / q);
         }
+    }
+    if twl.secondary_terminated() {
+        wl.terminate_secondary();
     }
     (result, alpha)
 }

@@ -11,7 +11,8 @@
 //! `e_min e_max e_step n_x x_min x_step` (emission range and step, number of excitation
 //! columns, excitation start and step), a line `r:c:` followed by the `n_x` excitation
 //! wavelengths, and one row per emission wavelength: the wavelength, then `n_x` values.
-//! Small negative values are measurement noise and are clamped to 0.
+//! A line `EOD` ends the data. Small negative values are measurement noise and are
+//! clamped to 0.
 
 use std::fmt;
 
@@ -184,6 +185,9 @@ pub fn parse_bfc(text: &str) -> Result<Reradiation, BfcError> {
         let t = tokens(l);
         if t.is_empty() {
             continue;
+        }
+        if t[0].1.eq_ignore_ascii_case("EOD") {
+            break;
         }
         if row >= n_e {
             return Err(err(j + 1, t[0].0, format!("more than {n_e} emission rows")));

@@ -309,6 +309,7 @@ const PLUGIN_TAGS: &[(&str, &[&str])] = &[
             "blendbsdf",
             "polarizer",
             "retarder",
+            "fluorescent",
         ],
     ),
     (
@@ -2349,6 +2350,7 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
                 transmittance,
             }
         }
+        "fluorescent" => fluorescent(props)?,
         "twosided" => {
             let inner: Vec<Bsdf> = props
                 .objects("bsdf")
@@ -2448,6 +2450,73 @@ fn perturb_options(props: &Props) -> Result<crate::ir::Perturb> {
 }
 
 /// The one nested BSDF of an adapter (mask, bumpmap, normalmap).
+/// spektral's `fluorescent`: `filename` (a BFC-450 matrix) or the parametric model.
+fn fluorescent(props: &Props) -> Result<Bsdf> {
+    use crate::ir::Fluorescence;
+    use crate::spectral::bfc;
+    const PARAMS: [&str; 6] = [
+        "excitation",
+        "excitation_width",
+        "emission",
+        "emission_width",
+        "quantum_yield",
+        "reflectance",
+    ];
+    if let Some((name, p)) = props.string("filename")? {
+        props.finish(&["filename"])?;
+        let path = resolve_file(name, &p.base_dir, &[]).ok_or_else(|| {
+            Diagnostic::at(&p.value_span, format!("BFC file \"{name}\" not found"))
+        })?;
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            Diagnostic::at(
+                &p.value_span,
+                format!("cannot read {}: {e}", path.display()),
+            )
+        })?;
+        let matrix = bfc::parse_bfc(&text).map_err(|e| {
+            let at = crate::diag::Span::new(
+                std::sync::Arc::new(path.clone()),
+                e.line as u32,
+                e.col as u32,
+            );
+            Diagnostic::at(&at, format!("BFC-450 matrix: {}", e.message))
+                .with_hint(format!("read for the fluorescent bsdf at {}", p.value_span))
+        })?;
+        return Ok(Bsdf::Fluorescent(Box::new(Fluorescence::File {
+            filename: name.to_string(),
+            matrix: std::sync::Arc::new(matrix),
+        })));
+    }
+    let get = |name: &str, default: f64| -> Result<(f32, Option<Span>)> {
+        Ok(match props.float(name)? {
+            Some((v, p)) => (v as f32, Some(p.value_span.clone())),
+            None => (default as f32, None),
+        })
+    };
+    let (excitation, s_x) = get("excitation", 380.0)?;
+    let (excitation_width, _) = get("excitation_width", 10.0)?;
+    let (emission, s_e) = get("emission", 450.0)?;
+    let (emission_width, _) = get("emission_width", 20.0)?;
+    let (quantum_yield, s_q) = get("quantum_yield", 0.8)?;
+    let reflectance = props.spectrum("reflectance", 0.5, SpecUse::Reflectance)?;
+    props.finish(&PARAMS)?;
+    let params = bfc::Parametric {
+        excitation,
+        excitation_width,
+        emission,
+        emission_width,
+        quantum_yield,
+    };
+    if let Err(msg) = params.validate() {
+        let span = s_q.or(s_e).or(s_x).unwrap_or_else(|| props.span.clone());
+        return Err(Diagnostic::at(&span, format!("fluorescent: {msg}")));
+    }
+    Ok(Bsdf::Fluorescent(Box::new(Fluorescence::Parametric {
+        params,
+        reflectance,
+    })))
+}
+
 fn nested_bsdf(props: &Props) -> Result<Bsdf> {
     match props.single_object("bsdf")? {
         Some((Object::Bsdf(b), _)) => Ok(b.clone()),

@@ -98,6 +98,10 @@ pub enum Bsdf {
     Polarizer(polarizer::Polarizer),
     /// Ideal linear retarder sheet (a null interaction; polarizer.rs).
     Retarder(polarizer::Retarder),
+    /// Lambertian re-radiating surface. Evaluated here (and by every integrator but
+    /// `path`), it is a diffuse surface with the matrix's diagonal reflectance; the path
+    /// integrator changes the wavelength at it instead (`fluorescence()`, render/path.rs).
+    Fluorescent(std::sync::Arc<crate::spectral::bfc::Reradiation>),
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -116,7 +120,7 @@ impl Bsdf {
     /// True when every lobe is a delta: emitter sampling cannot help and is skipped.
     pub fn is_delta(&self) -> bool {
         match self {
-            Bsdf::Diffuse { .. } => false,
+            Bsdf::Diffuse { .. } | Bsdf::Fluorescent(_) => false,
             Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => true,
             Bsdf::Polarizer(_) | Bsdf::Retarder(_) => true,
             Bsdf::TwoSided { front, back } => front.is_delta() && back.is_delta(),
@@ -183,6 +187,13 @@ impl Bsdf {
                 }
                 reflectance.eval(sp.uv, wl) * (wo.z * std::f32::consts::FRAC_1_PI)
             }
+            Bsdf::Fluorescent(m) => {
+                if wi.z <= 0.0 || wo.z <= 0.0 {
+                    return SampledSpectrum::ZERO;
+                }
+                SampledSpectrum(wl.lambda.map(|l| m.reflectance(l)))
+                    * (wo.z * std::f32::consts::FRAC_1_PI)
+            }
             Bsdf::Dielectric { .. }
             | Bsdf::Conductor { .. }
             | Bsdf::Polarizer(_)
@@ -213,7 +224,7 @@ impl Bsdf {
 
     pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
         match self {
-            Bsdf::Diffuse { .. } => {
+            Bsdf::Diffuse { .. } | Bsdf::Fluorescent(_) => {
                 if wi.z <= 0.0 || wo.z <= 0.0 {
                     0.0
                 } else {
@@ -245,6 +256,15 @@ impl Bsdf {
             Bsdf::Plastic(b) => b.pdf(wi, wo),
             Bsdf::RoughPlastic(b) => b.pdf(wi, wo),
             Bsdf::Blend(b) => b.pdf(sp, wi, wo),
+        }
+    }
+
+    /// The re-radiation matrix of a fluorescent surface (top level only: nested in another
+    /// BSDF it acts as its diagonal reflectance).
+    pub fn fluorescence(&self) -> Option<&crate::spectral::bfc::Reradiation> {
+        match self {
+            Bsdf::Fluorescent(m) => Some(m),
+            _ => None,
         }
     }
 
@@ -287,6 +307,23 @@ impl Bsdf {
                     wo,
                     pdf,
                     weight: reflectance.eval(sp.uv, wl),
+                    delta: false,
+                    eta: 1.0,
+                })
+            }
+            Bsdf::Fluorescent(m) => {
+                if wi.z <= 0.0 {
+                    return None;
+                }
+                let wo = square_to_cosine_hemisphere(u2);
+                let pdf = cosine_hemisphere_pdf(wo);
+                if pdf <= 0.0 {
+                    return None;
+                }
+                Some(BsdfSample {
+                    wo,
+                    pdf,
+                    weight: SampledSpectrum(wl.lambda.map(|l| m.reflectance(l))),
                     delta: false,
                     eta: 1.0,
                 })
