@@ -72,6 +72,12 @@ fn normalise_bsdf(b: &mut Bsdf) {
             normalise_bsdf(front);
             normalise_bsdf(back);
         }
+        // Mitsuba has no re-radiation: the emitter writes a fluorescent BSDF as a diffuse
+        // one with its diagonal reflectance (documented approximation).
+        Bsdf::Fluorescent(f) => {
+            let reflectance = f.diagonal();
+            *b = Bsdf::Diffuse { reflectance };
+        }
         _ => {}
     }
     // Texture spans and image paths (canonicalised), wherever they sit.
@@ -140,7 +146,7 @@ fn normalise_bsdf(b: &mut Bsdf) {
         Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
             normalise_spectrum(transmittance)
         }
-        Bsdf::TwoSided { .. } => {}
+        Bsdf::TwoSided { .. } | Bsdf::Fluorescent(_) => {}
     }
 }
 

@@ -65,6 +65,11 @@ fn reference(name: &str, manifest: &serde_json::Value) -> Result<PathBuf, String
         }
         return Ok(PathBuf::from(format!("scenes/{n}.xml")));
     }
+    // spektral's own plugins (no Mitsuba counterpart, so no Mitsuba image): a scene in
+    // scenes/ that uses them; their closed-form tests live in tests/.
+    if let Some(n) = name.strip_prefix("spektral/") {
+        return Ok(PathBuf::from(format!("scenes/{n}.xml")));
+    }
     if let Some(n) = name.strip_prefix("suite/") {
         let file = Path::new(SUITE).join(format!("{n}.xml"));
         let (group, stem) = n
@@ -84,7 +89,7 @@ fn reference(name: &str, manifest: &serde_json::Value) -> Result<PathBuf, String
         return Ok(file);
     }
     Err(format!(
-        "{name}: a reference is golden/NAME, scene/NAME or suite/GROUP/FILE"
+        "{name}: a reference is golden/NAME, scene/NAME, suite/GROUP/FILE or (spektral-only plugins) spektral/NAME"
     ))
 }
 
