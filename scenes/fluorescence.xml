@@ -54,5 +54,5 @@
         <emitter type="area"><spectrum name="radiance" value="360:2, 400:2"/></emitter>
     </shape>
     <!-- dim white fill -->
-    <emitter type="constant"><spectrum name="radiance" value="0.05"/></emitter>
+    <emitter type="constant"><spectrum name="radiance" value="0.3"/></emitter>
 </scene>

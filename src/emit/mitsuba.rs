@@ -827,15 +827,14 @@ impl Writer<'_> {
                 self.close("bsdf");
             }
             Bsdf::Fluorescent(f) => {
-                // Documented approximation: Mitsuba has no re-radiating BSDF.
-                self.comment(&format!(
-                    "spektral fluorescent bsdf ({}) written as diffuse with its ordinary (diagonal) reflectance: Mitsuba has no re-radiation, so the wavelength-shifted emission is lost",
-                    f.describe()
-                ));
+                // Documented approximation: Mitsuba has no re-radiating BSDF (the note is
+                // also written into the XML as a comment).
                 self.note(
                     span,
-                    "the fluorescent bsdf is written as a diffuse one (its diagonal reflectance)"
-                        .into(),
+                    format!(
+                        "spektral fluorescent bsdf ({}) written as diffuse with its ordinary (diagonal) reflectance: Mitsuba has no re-radiation, so the wavelength-shifted emission is lost",
+                        f.describe()
+                    ),
                 );
                 self.open("<bsdf type=\"diffuse\">");
                 self.spectrum("reflectance", &f.diagonal(), Use::Reflectance, span)?;
