@@ -164,8 +164,9 @@ fn near_uv_band_reemitted_in_emission_band_with_quantum_yield() {
 
 /// White furnace: under a uniform radiance 1, an energy-conserving fluorescent surface
 /// (column sums ≤ 1; emission band at least as wide as the excitation band, so every row
-/// sum is ≤ 1 too) reads at most 1 at every wavelength: Y ≤ 1, and it matches the
-/// quadrature of its row totals.
+/// sum is ≤ 1 too) reads at most 1 at every wavelength: Y ≤ 1 (an sRGB channel of a
+/// spectrum ≤ 1 may exceed 1, so Y is the one to bound), its spectral energy out is at
+/// most what comes in, and the render matches the quadrature of its row totals.
 #[test]
 fn furnace_gains_no_energy() {
     let p = Parametric {
@@ -175,12 +176,18 @@ fn furnace_gains_no_energy() {
         emission_width: 25.0,
         quantum_yield: 1.0,
     };
-    let m = p.matrix(|_| 0.3);
+    let m = p.matrix(|_| 0.9);
+    // Spectral energy: out (∫ of the row totals) ≤ in (470 nm of radiance 1).
+    let energy_out: f64 = (0..4700)
+        .map(|i| m.row_total(360.0 + (i as f32 + 0.5) * 0.1) as f64 * 0.1)
+        .sum();
+    eprintln!("furnace: energy out / in = {:.5}", energy_out / 470.0);
+    assert!(energy_out <= 470.0);
     let max_row = (0..4700)
         .map(|i| m.row_total(360.0 + i as f32 * 0.1))
         .fold(0.0f32, f32::max);
     assert!(max_row <= 1.0, "{max_row}");
-    let xml = patch_scene(&parametric_bsdf(&p, 0.3), "1", 64);
+    let xml = patch_scene(&parametric_bsdf(&p, 0.9), "1", 64);
     let (_, r) = render_scene(&load_xml(&xml), 64, 13);
     assert_eq!(r.stats.nonfinite, 0);
     let expected = expected_srgb(|l| m.row_total(l));
