@@ -826,6 +826,20 @@ impl Writer<'_> {
                 self.bsdf(nested, span)?;
                 self.close("bsdf");
             }
+            Bsdf::Fluorescent(f) => {
+                // Documented approximation: Mitsuba has no re-radiating BSDF (the note is
+                // also written into the XML as a comment).
+                self.note(
+                    span,
+                    format!(
+                        "spektral fluorescent bsdf ({}) written as diffuse with its ordinary (diagonal) reflectance: Mitsuba has no re-radiation, so the wavelength-shifted emission is lost",
+                        f.describe()
+                    ),
+                );
+                self.open("<bsdf type=\"diffuse\">");
+                self.spectrum("reflectance", &f.diagonal(), Use::Reflectance, span)?;
+                self.close("bsdf");
+            }
             Bsdf::Diffuse { reflectance } => {
                 self.open("<bsdf type=\"diffuse\">");
                 self.spectrum("reflectance", reflectance, Use::Reflectance, span)?;
