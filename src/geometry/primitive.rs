@@ -118,23 +118,11 @@ impl AffinePatch {
             PatchKind::Sphere => {
                 // Solve in f64: the quadratic loses half its digits near grazing hits.
                 let (o, d) = (o.as_dvec3(), d.as_dvec3());
-                let a = d.length_squared();
-                let b = 2.0 * o.dot(d);
-                let c = o.length_squared() - 1.0;
-                let disc = b * b - 4.0 * a * c;
-                if disc < 0.0 {
+                let Some((t0, t1)) =
+                    quadratic_roots(d.length_squared(), 2.0 * o.dot(d), o.length_squared() - 1.0)
+                else {
                     return f32::INFINITY;
-                }
-                let sq = disc.sqrt();
-                let q = if b < 0.0 {
-                    -0.5 * (b - sq)
-                } else {
-                    -0.5 * (b + sq)
                 };
-                let (mut t0, mut t1) = (q / a, c / q);
-                if t0 > t1 {
-                    std::mem::swap(&mut t0, &mut t1);
-                }
                 let tmax = ray.tmax as f64;
                 let t = if t0 > 0.0 && t0 < tmax {
                     t0
@@ -153,20 +141,9 @@ impl AffinePatch {
                 }
                 let b = 2.0 * (o.x * d.x + o.y * d.y);
                 let c = o.x * o.x + o.y * o.y - 1.0;
-                let disc = b * b - 4.0 * a * c;
-                if disc < 0.0 {
+                let Some((t0, t1)) = quadratic_roots(a, b, c) else {
                     return f32::INFINITY;
-                }
-                let sq = disc.sqrt();
-                let q = if b < 0.0 {
-                    -0.5 * (b - sq)
-                } else {
-                    -0.5 * (b + sq)
                 };
-                let (mut t0, mut t1) = (q / a, c / q);
-                if t0 > t1 {
-                    std::mem::swap(&mut t0, &mut t1);
-                }
                 let tmax = ray.tmax as f64;
                 for t in [t0, t1] {
                     let z = o.z + t * d.z;
@@ -451,6 +428,23 @@ pub(crate) fn bounds_of(points: impl Iterator<Item = Vec3>) -> (Vec3, Vec3) {
         (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
         |(lo, hi), p| (lo.min(p), hi.max(p)),
     )
+}
+
+/// The real roots t0 ≤ t1 of a·t² + b·t + c (a ≠ 0), computed without the cancellation of
+/// the textbook formula (q = −½(b ± √disc) with the sign of b; t = q/a and c/q).
+fn quadratic_roots(a: f64, b: f64, c: f64) -> Option<(f64, f64)> {
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return None;
+    }
+    let sq = disc.sqrt();
+    let q = if b < 0.0 {
+        -0.5 * (b - sq)
+    } else {
+        -0.5 * (b + sq)
+    };
+    let (t0, t1) = (q / a, c / q);
+    Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
 }
 
 #[cfg(test)]

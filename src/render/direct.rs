@@ -27,11 +27,7 @@ pub fn li(
     rng: &mut SampleStream,
 ) -> (SampledSpectrum, f32) {
     let n_emitters = world.emitters.len();
-    let select_pdf = if n_emitters > 0 {
-        1.0 / n_emitters as f32
-    } else {
-        0.0
-    };
+    let select_pdf = world.emitter_select_pdf();
     let mut result = SampledSpectrum::ZERO;
     let Some(hit) = world.accel.intersect(&ray) else {
         let mut alpha = 0.0;
@@ -61,34 +57,20 @@ pub fn li(
         for _ in 0..ne {
             let u_sel = rng.next_1d();
             let u_pos = rng.next_2d();
-            let idx = ((u_sel * n_emitters as f32) as usize).min(n_emitters - 1);
-            let Some(es) = world.emitters[idx].sample(
-                world.accel.primitives(),
-                hit.p,
-                u_pos,
-                &*wl,
-                select_pdf,
-            ) else {
+            let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &*wl) else {
                 continue;
             };
             let wo = hit.frame.to_local(es.dir);
             let f = bsdf.eval(&sp, wi, wo, &*wl);
-            if f.is_black() {
+            if f.is_black() || !world.reaches(&hit, &es) {
                 continue;
             }
-            let shadow = if es.infinite {
-                hit.spawn_ray(es.dir)
+            let w = if es.delta {
+                1.0
             } else {
-                hit.spawn_ray_to(es.target)
+                power_heuristic(es.pdf * frac_emitter, bsdf.pdf(&sp, wi, wo) * frac_bsdf)
             };
-            if world.accel.unoccluded(&shadow) {
-                let w = if es.delta {
-                    1.0
-                } else {
-                    power_heuristic(es.pdf * frac_emitter, bsdf.pdf(&sp, wi, wo) * frac_bsdf)
-                };
-                result += f * es.weight * (w / ne as f32);
-            }
+            result += f * es.weight * (w / ne as f32);
         }
     }
 

@@ -51,6 +51,53 @@ pub struct RenderResult {
 }
 
 impl World {
+    /// The probability with which next-event estimation picks each emitter (uniform).
+    pub(crate) fn emitter_select_pdf(&self) -> f32 {
+        if self.emitters.is_empty() {
+            0.0
+        } else {
+            1.0 / self.emitters.len() as f32
+        }
+    }
+
+    /// Next-event estimation's emitter sample from `hit`: an emitter chosen uniformly with
+    /// `u_sel`, a direction toward it with `u_pos` (visibility is [`World::reaches`], asked
+    /// only when the BSDF lets the light through).
+    pub(crate) fn sample_emitter(
+        &self,
+        hit: &crate::geometry::SurfaceHit,
+        u_sel: f32,
+        u_pos: Vec2,
+        wl: &Wavelengths,
+    ) -> Option<emitter::EmitterSample> {
+        let n = self.emitters.len();
+        if n == 0 {
+            return None;
+        }
+        let idx = ((u_sel * n as f32) as usize).min(n - 1);
+        self.emitters[idx].sample(
+            self.accel.primitives(),
+            hit.p,
+            u_pos,
+            wl,
+            self.emitter_select_pdf(),
+        )
+    }
+
+    /// True when nothing blocks the light of `es` on its way to `hit`.
+    pub(crate) fn reaches(
+        &self,
+        hit: &crate::geometry::SurfaceHit,
+        es: &emitter::EmitterSample,
+    ) -> bool {
+        let shadow = if es.infinite {
+            hit.spawn_ray(es.dir)
+        } else {
+            hit.spawn_ray_to(es.target)
+        };
+        self.accel.unoccluded(&shadow)
+    }
+
     fn path_settings(&self) -> path::PathSettings {
         let (max_depth, rr_depth, hide_emitters) = self.integrator.as_path();
         path::PathSettings {

@@ -199,11 +199,7 @@ pub fn li_generic<T: Carrier>(
     rng: &mut SampleStream,
 ) -> (T::Radiance, f32) {
     let n_emitters = world.emitters.len();
-    let select_pdf = if n_emitters > 0 {
-        1.0 / n_emitters as f32
-    } else {
-        0.0
-    };
+    let select_pdf = world.emitter_select_pdf();
     let mut result = T::Radiance::default();
     let mut throughput = T::one();
     let mut eta = 1.0f32;
@@ -295,27 +291,16 @@ pub fn li_generic<T: Carrier>(
         if n_emitters > 0 && !bsdf.is_delta() {
             let u_sel = rng.next_1d();
             let u_pos = rng.next_2d();
-            let idx = ((u_sel * n_emitters as f32) as usize).min(n_emitters - 1);
-            let emitter = &world.emitters[idx];
-            if let Some(es) =
-                emitter.sample(world.accel.primitives(), hit.p, u_pos, &twl, select_pdf)
-            {
+            if let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &twl) {
                 let wo = hit.frame.to_local(es.dir);
                 let f = T::bsdf_eval(bsdf, &sp, &hit.frame, wi, wo, &twl);
-                if !f.is_black() {
-                    let shadow = if es.infinite {
-                        hit.spawn_ray(es.dir)
+                if !f.is_black() && world.reaches(&hit, &es) {
+                    let w = if es.delta {
+                        1.0
                     } else {
-                        hit.spawn_ray_to(es.target)
+                        power_heuristic(es.pdf, bsdf.pdf(&sp, wi, wo))
                     };
-                    if world.accel.unoccluded(&shadow) {
-                        let w = if es.delta {
-                            1.0
-                        } else {
-                            power_heuristic(es.pdf, bsdf.pdf(&sp, wi, wo))
-                        };
-                        result += throughput.then(&f).add_unpolarized(es.weight, w);
-                    }
+                    result += throughput.then(&f).add_unpolarized(es.weight, w);
                 }
             }
         }
