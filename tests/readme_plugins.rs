@@ -10,6 +10,10 @@ use std::path::{Path, PathBuf};
 
 const SUITE: &str = "../shared/mitsuba-suite/tests/scenes";
 
+/// Plugins Mitsuba does not have: only these may name a `spektral/NAME` scene (without a
+/// Mitsuba image) as their reference.
+const SPEKTRAL_ONLY: &[&str] = &["fluorescent"];
+
 struct Row {
     line: usize,
     element: String,
@@ -141,6 +145,12 @@ fn readme_plugin_table_matches_the_parser_and_the_references() {
             ));
         }
         for name in &r.references {
+            if name.starts_with("spektral/") && !SPEKTRAL_ONLY.contains(&r.plugin.as_str()) {
+                problems.push(format!(
+                    "README:{}: {} {} exists in Mitsuba: its reference {name} needs Mitsuba's image (golden/, scene/ or suite/)",
+                    r.line, r.element, r.plugin
+                ));
+            }
             match reference(name, &manifest) {
                 Ok(file) => {
                     let text = scene_text(&file);
