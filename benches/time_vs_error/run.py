@@ -65,7 +65,9 @@ def venv_python():
     return VENV / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
 
 
-def bootstrap():
+def bootstrap(script=None):
+    """Re-executes `script` (default: this file) with the project's venv interpreter."""
+    script = Path(script or __file__).resolve()
     if os.environ.get("SPEKTRAL_BENCH_PYTHON_OK") == "1":
         return
     if Path(sys.prefix).resolve() == VENV.resolve():
@@ -78,7 +80,7 @@ def bootstrap():
         print(f"[time_vs_error] installing {MITSUBA_PIN} {NUMPY_PIN} into {VENV}", file=sys.stderr)
         subprocess.check_call([str(py), "-m", "pip", "install", "--upgrade", "pip"])
         subprocess.check_call([str(py), "-m", "pip", "install", MITSUBA_PIN, NUMPY_PIN])
-    os.execv(str(py), [str(py), str(Path(__file__).resolve())] + sys.argv[1:])
+    os.execv(str(py), [str(py), str(script)] + sys.argv[1:])
 
 
 def cpu_model():
@@ -141,7 +143,7 @@ def child_main(a):
         return time.perf_counter() - t0, arr
 
     t0 = time.perf_counter()
-    scene = mi.load_file(a.scene_file)
+    scene = mi.load_file(a.scene_file, **dict(d.split("=", 1) for d in a.define))
     info["load_seconds"] = round(time.perf_counter() - t0, 4)
     runs = []
     for i, spp in enumerate(a.spps):
@@ -176,7 +178,7 @@ def run_mitsuba(variant, scene_file, spps, work, args):
     cmd = [sys.executable, str(Path(__file__).resolve()), "--child", variant, "--scene-file", str(scene_file),
            "--spp", ",".join(map(str, spps)), "--out", str(work),
            "--min-time", str(args.min_time), "--max-repeats", str(args.max_repeats),
-           "--min-images", str(args.min_images)]
+           "--min-images", str(args.min_images)] + [f"--define={d}" for d in args.define]
     env = dict(os.environ, SPEKTRAL_BENCH_PYTHON_OK="1")
     p = subprocess.run(cmd, env=env)
     res_path = Path(work) / f"{variant}.json"
@@ -191,9 +193,9 @@ def run_mitsuba(variant, scene_file, spps, work, args):
 SUMMARY_RE = re.compile(r"rendered (\d+)\D+(\d+) at (\d+) spp in ([0-9.]+) s \(([0-9.]+) M samples/s\)")
 
 
-def spektral_once(scene_file, spp, seed, out_exr):
+def spektral_once(scene_file, spp, seed, out_exr, defines=()):
     cmd = [str(BIN), "render", str(scene_file), "--spp", str(spp), "--seed", str(seed), "--batches", "1",
-           "-o", str(out_exr)]
+           "-o", str(out_exr)] + [f"-D{d}" for d in defines]
     t0 = time.perf_counter()
     p = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.perf_counter() - t0
@@ -220,13 +222,14 @@ def run_spektral(scene_file, spps, work, args):
     for i, spp in enumerate(spps):
         rec = {"spp": spp, "seed": SEED_ERROR + i, "loadavg_before": loadavg()}
         c0 = os.times()
-        first = spektral_once(scene_file, spp, SEED_ERROR + i, Path(work) / f"spektral_{spp}_0.exr")
+        first = spektral_once(scene_file, spp, SEED_ERROR + i, Path(work) / f"spektral_{spp}_0.exr", args.define)
         c1 = os.times()
         rec["cpu_seconds_first"] = round((c1.children_user - c0.children_user) + (c1.children_system - c0.children_system), 4)
         reps = [first]
         r = 1
         while r < args.max_repeats and (r < args.min_images or sum(x["render_seconds"] for x in reps) < args.min_time):
-            reps.append(spektral_once(scene_file, spp, SEED_REPEAT + 100 * r + i, Path(work) / f"spektral_{spp}_{r}.exr"))
+            reps.append(spektral_once(scene_file, spp, SEED_REPEAT + 100 * r + i, Path(work) / f"spektral_{spp}_{r}.exr",
+                                     args.define))
             r += 1
         rec["times"] = [round(x["render_seconds"], 5) for x in reps]
         rec["process_times"] = [round(x["process_seconds"], 5) for x in reps]
@@ -588,6 +591,8 @@ def parse_args():
     p.add_argument("--min-images", type=int, default=3,
                    help="at least this many independent renders per point; relMSE is their mean (default 3)")
     p.add_argument("--keep-images", help="copy the rendered images (EXR/NPY) into this folder")
+    p.add_argument("--define", action="append", default=[], metavar="KEY=VALUE",
+                   help="scene parameter for both renderers (spektral -D, Mitsuba load_file keyword)")
     # internal: Mitsuba child process
     p.add_argument("--child", help=argparse.SUPPRESS)
     p.add_argument("--scene-file", help=argparse.SUPPRESS)

@@ -170,14 +170,22 @@ impl RoughPlastic {
     ) -> Self {
         let distr = Microfacet::new(kind, alpha, alpha, sample_visible);
         let table_distr = Microfacet::new(kind, alpha, alpha, true);
-        let mut ext = Vec::with_capacity(TRANSMITTANCE_RES);
-        let mut internal = 0.0f64;
-        for i in 0..TRANSMITTANCE_RES {
-            let mu = (i as f32 / (TRANSMITTANCE_RES - 1) as f32).max(1e-6);
-            let wi = Vec3::new((1.0 - mu * mu).sqrt(), 0.0, mu);
-            ext.push(rough_transmittance(&table_distr, wi, eta));
-            internal += (rough_reflectance(&table_distr, wi, 1.0 / eta) * mu) as f64;
-        }
+        // 64 cosines × (32² + 128²) quadrature nodes: over a million microfacet samples, the
+        // bulk of a suite scene's load time when done on one core.
+        use rayon::prelude::*;
+        let rows: Vec<(f32, f64)> = (0..TRANSMITTANCE_RES)
+            .into_par_iter()
+            .map(|i| {
+                let mu = (i as f32 / (TRANSMITTANCE_RES - 1) as f32).max(1e-6);
+                let wi = Vec3::new((1.0 - mu * mu).sqrt(), 0.0, mu);
+                (
+                    rough_transmittance(&table_distr, wi, eta),
+                    (rough_reflectance(&table_distr, wi, 1.0 / eta) * mu) as f64,
+                )
+            })
+            .collect();
+        let ext: Vec<f32> = rows.iter().map(|r| r.0).collect();
+        let internal: f64 = rows.iter().map(|r| r.1).sum();
         RoughPlastic {
             distr,
             eta,
