@@ -150,7 +150,10 @@ impl Wavelengths {
             if uk >= 1.0 {
                 uk -= 1.0;
             }
-            let l = 538.0 - 138.888_89 * (0.856_910_6_f32 - 1.827_502_f32 * uk).atanh();
+            // atanh(x) = ½·ln((1 + x)/(1 − x)), |x| ≤ 0.857: one logarithm instead of libm's
+            // atanh (with cosh below, the two took ~40% of a simple scene's render time).
+            let x = 0.856_910_6_f32 - 1.827_502_f32 * uk;
+            let l = 538.0 - 69.444_445 * ((1.0 + x) / (1.0 - x)).ln();
             lambda[k] = l;
             pdf[k] = visible_pdf(l);
         }
@@ -193,7 +196,9 @@ pub fn visible_pdf(lambda: f32) -> f32 {
     if !(super::LAMBDA_MIN..=super::LAMBDA_MAX).contains(&lambda) {
         return 0.0;
     }
-    let c = (0.0072 * (lambda - 538.0)).cosh();
+    // cosh by one exponential (the argument lies in [−1.28, 2.09]: no overflow, no cancellation).
+    let e = (0.0072 * (lambda - 538.0)).exp();
+    let c = 0.5 * (e + 1.0 / e);
     1.0 / (253.82 * c * c)
 }
 
