@@ -85,6 +85,7 @@ fn textures(scene: &Scene) -> Vec<String> {
                 spec(color1, out);
             }
             ir::Texture::RawConstant { .. } => out.push("rawconstant".into()),
+            ir::Texture::MeshAttribute { name, .. } => out.push(format!("mesh_attribute '{name}'")),
         }
     }
     fn bsdf(b: &ir::Bsdf, out: &mut Vec<String>) {

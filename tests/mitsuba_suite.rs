@@ -23,27 +23,6 @@ const NOT_YET: &[(&str, &str)] = &[
     ("test_texturedprincipled2_path", "principled"),
     ("test_texturedprincipledthin_path", "principledthin"),
     (
-        "test_mesh_attributes_1_face_direct",
-        "the mesh_attribute texture",
-    ),
-    (
-        "test_mesh_attributes_3_face_direct",
-        "the mesh_attribute texture",
-    ),
-    (
-        "test_mesh_attributes_3_vertex_direct",
-        "the mesh_attribute texture",
-    ),
-    (
-        "test_projector_textured_direct",
-        "projector with a bitmap irradiance",
-    ),
-    ("test_spot_direct", "spot with a texture"),
-    (
-        "test_various_emitters_ptracer",
-        "area emitter with a textured radiance",
-    ),
-    (
         "test_various_shapes_path",
         "a mirroring to_world on a serialized mesh (Mitsuba flips it), sdfgrid",
     ),

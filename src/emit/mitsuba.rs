@@ -709,6 +709,12 @@ impl Writer<'_> {
                     self.line(&format!("<vector name=\"value\" value=\"{v}\"/>"));
                 }
             },
+            Texture::MeshAttribute { name, scale, span } => {
+                self.line(&format!("<string name=\"name\" value=\"{}\"/>", esc(name)));
+                if *scale != 1.0 || self.opts.explicit_defaults {
+                    self.float("scale", *scale, span, "the mesh_attribute scale")?;
+                }
+            }
         }
         self.close("texture");
         Ok(())
@@ -1017,6 +1023,7 @@ impl Writer<'_> {
                 intensity,
                 cutoff_angle,
                 beam_width,
+                texture,
                 span,
             } => {
                 self.open("<emitter type=\"spot\">");
@@ -1031,6 +1038,9 @@ impl Writer<'_> {
                     "the spot's cutoff_angle",
                 )?;
                 self.float("beam_width", *beam_width, span, "the spot's beam_width")?;
+                if let Some(t) = texture {
+                    self.texture("texture", t)?;
+                }
             }
             Emitter::Projector {
                 to_world,

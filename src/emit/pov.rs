@@ -408,8 +408,16 @@ impl W {
                 intensity,
                 cutoff_angle,
                 beam_width,
+                texture,
                 span,
             } => {
+                if texture.is_some() {
+                    return Err(Diagnostic::at(
+                        span,
+                        "a `spot` emitter with a texture has no POV-Ray form (POV-Ray's spotlights project no image)",
+                    )
+                    .with_hint("remove the spot's texture to translate it"));
+                }
                 let pos = to_world.transform_point3(DVec3::ZERO);
                 let axis = to_world.transform_vector3(DVec3::Z);
                 finite(
@@ -809,6 +817,9 @@ impl W {
                 )
             }
             Texture::RawConstant { .. } => return unsupported("as a reflectance"),
+            Texture::MeshAttribute { .. } => {
+                return unsupported("(POV-Ray's mesh2 vertex colours are not written by spektral)");
+            }
         };
         self.note(format!(
             "{span}: the {} texture is mapped with POV-Ray's uv_mapping, whose uv on spheres and boxes differs from Mitsuba's",

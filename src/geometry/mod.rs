@@ -129,4 +129,8 @@ pub struct AreaSample {
     pub p: Vec3,
     pub n: Vec3,
     pub pdf_area: f32,
+    /// The surface's uv there, and the triangle and barycentrics (0 on analytic shapes).
+    pub uv: Vec2,
+    pub face: u32,
+    pub bary: Vec2,
 }

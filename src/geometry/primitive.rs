@@ -261,6 +261,22 @@ impl AffinePatch {
             p,
             n,
             pdf_area: 1.0 / self.area,
+            uv: self.local_uv(pl),
+            face: 0,
+            bary: Vec2::ZERO,
+        }
+    }
+
+    /// Mitsuba's uv of a local point on the patch (as `surface_hit` computes it).
+    fn local_uv(&self, pl: Vec3) -> Vec2 {
+        let turn = |phi: f32| (if phi < 0.0 { phi + 2.0 * PI } else { phi }) / (2.0 * PI);
+        match self.kind {
+            PatchKind::Rectangle => Vec2::new(0.5 * (pl.x + 1.0), 0.5 * (pl.y + 1.0)),
+            PatchKind::Disk => Vec2::new(pl.truncate().length(), turn(pl.y.atan2(pl.x))),
+            PatchKind::Sphere => {
+                Vec2::new(turn(pl.y.atan2(pl.x)), pl.z.clamp(-1.0, 1.0).acos() / PI)
+            }
+            PatchKind::Cylinder => Vec2::new(turn(pl.y.atan2(pl.x)), pl.z),
         }
     }
 
@@ -389,6 +405,9 @@ impl Triangle {
             p,
             n,
             pdf_area: 1.0 / self.area(),
+            uv: self.uv[0] * (1.0 - b.x - b.y) + self.uv[1] * b.x + self.uv[2] * b.y,
+            face: self.face,
+            bary: b,
         }
     }
 }

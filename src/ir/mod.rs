@@ -421,6 +421,13 @@ pub enum Texture {
     /// A value used as it is (no upsampling): a float, or an RGB triple for `eval_3`
     /// (normal maps).
     RawConstant { value: RawValue, span: Span },
+    /// Mitsuba's `mesh_attribute`: a `vertex_*` (interpolated) or `face_*` attribute of the
+    /// mesh the BSDF sits on, times `scale`.
+    MeshAttribute {
+        name: String,
+        scale: f64,
+        span: Span,
+    },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -447,7 +454,8 @@ impl Texture {
         match self {
             Texture::Bitmap { span, .. }
             | Texture::Checkerboard { span, .. }
-            | Texture::RawConstant { span, .. } => span,
+            | Texture::RawConstant { span, .. }
+            | Texture::MeshAttribute { span, .. } => span,
         }
     }
 
@@ -457,6 +465,7 @@ impl Texture {
             Texture::Bitmap { .. } => "bitmap",
             Texture::Checkerboard { .. } => "checkerboard",
             Texture::RawConstant { .. } => "rawconstant",
+            Texture::MeshAttribute { .. } => "mesh_attribute",
         }
     }
 }
@@ -516,7 +525,9 @@ pub enum Ior {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Emitter {
-    /// Attached to a shape; emits on the side its normal faces.
+    /// Attached to a shape; emits on the side its normal faces. `radiance` may be a bitmap
+    /// texture read at the surface's uv (its upsampled texels as they are, no D65, as
+    /// Mitsuba 3.9.1 does).
     Area { radiance: SpectrumDesc, span: Span },
     Point {
         position: DVec3,
@@ -533,6 +544,9 @@ pub enum Emitter {
         intensity: SpectrumDesc,
         cutoff_angle: f64,
         beam_width: f64,
+        /// An image projected along the cone (`texture`, a bitmap): uv spans
+        /// ±tan(cutoff_angle) of the local x/z and y/z.
+        texture: Option<Box<Texture>>,
         span: Span,
     },
     /// Mitsuba's `directional`: light from infinity travelling along `direction` (unit,
@@ -542,9 +556,11 @@ pub enum Emitter {
         irradiance: SpectrumDesc,
         span: Span,
     },
-    /// Mitsuba's `projector`: a pinhole at `to_world`'s origin projecting along its +z a
-    /// uniform image (`irradiance`, a reflectance-like spectrum, times D65·`scale`) over a
-    /// square field of view `fov_x` degrees wide (a constant texture is 1×1 pixels).
+    /// Mitsuba's `projector`: a pinhole at `to_world`'s origin projecting along its +z an
+    /// image over a field of view `fov_x` degrees wide (its height follows the image's
+    /// aspect ratio): a uniform `irradiance` (a reflectance-like spectrum, times
+    /// D65·`scale`, a 1×1 image), or a bitmap texture (its upsampled texels times `scale`,
+    /// no D65, as Mitsuba 3.9.1 does).
     Projector {
         to_world: DMat4,
         irradiance: SpectrumDesc,

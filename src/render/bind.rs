@@ -64,7 +64,13 @@ struct Cx {
     /// The U direction (world) of the shape being bound, where it has a constant one
     /// (rectangles): the axis of polarizers and retarders.
     shape_u: Option<Vec3>,
+    /// The mesh (with its attributes) of the shape being bound, for `mesh_attribute`.
+    shape_mesh: Option<std::sync::Arc<TriMesh>>,
+    /// Mesh attributes already bound, by (mesh, name, scale bits).
+    mesh_attrs: Vec<(MeshAttrKey, std::sync::Arc<texture::MeshAttr>)>,
 }
+
+type MeshAttrKey = (usize, String, u64);
 
 type BitmapKey = (
     std::path::PathBuf,
@@ -108,6 +114,8 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         notes: Vec::new(),
         bitmaps: Vec::new(),
         shape_u: None,
+        shape_mesh: None,
+        mesh_attrs: Vec::new(),
     };
     let mut prims = Vec::new();
     let mut shape_bsdf = Vec::new();
@@ -220,6 +228,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 }
             }
         }
+        cx.shape_mesh = shape_mesh.get(index).cloned().flatten();
         cx.shape_u = match shape.kind {
             ir::ShapeKind::Rectangle => Some(Vec3::from(to_world.matrix3.x_axis).normalize()),
             _ => None,
@@ -237,7 +246,10 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         shape_bsdf.push(bsdf);
         match &shape.emitter {
             Some(ir::Emitter::Area { radiance, span }) => {
-                let radiance = bind_emission(radiance, span, &mut cx)?;
+                let radiance = match radiance {
+                    ir::SpectrumDesc::Texture(t) => emitter_tex(t, &mut cx)?,
+                    d => Tex::Uniform(bind_emission(d, span, &mut cx)?),
+                };
                 shape_emitter.push(Some(emitters.len() as u32));
                 area_emitter_shapes.push((emitters.len(), id));
                 emitters.push(Emitter::Area {
@@ -337,18 +349,23 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 intensity,
                 cutoff_angle,
                 beam_width,
+                texture,
                 span,
             } => {
                 let intensity = bind_spectrum(intensity, Role::Emission, span, &mut cx)?;
                 let m = affine_of(&(recentre * *to_world), span)?;
                 let to_local = Mat3::from(m.matrix3).inverse();
-                emitters.push(Emitter::Spot(spot::Spot::new(
+                let mut s = spot::Spot::new(
                     Vec3::from(m.translation),
                     to_local,
                     intensity,
                     *cutoff_angle as f32,
                     *beam_width as f32,
-                )));
+                );
+                if let Some(t) = texture {
+                    s.texture = Some(emitter_tex(t, &mut cx)?);
+                }
+                emitters.push(Emitter::Spot(s));
             }
             ir::Emitter::Projector {
                 to_world,
@@ -357,15 +374,33 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 fov_x,
                 span,
             } => {
-                let irradiance = bind_spectrum(irradiance, Role::Reflectance, span, &mut cx)?;
+                // A uniform irradiance is relative to D65 (times scale); a bitmap's texels
+                // are used as they are, times scale (Mitsuba 3.9.1).
+                let (irradiance, emission, aspect) = match irradiance {
+                    ir::SpectrumDesc::Texture(t) => {
+                        let tex = emitter_tex(t, &mut cx)?;
+                        let aspect = match &tex {
+                            Tex::Bitmap(b) => b.width as f32 / b.height as f32,
+                            _ => 1.0,
+                        };
+                        (tex, Spectrum::constant(*scale as f32), aspect)
+                    }
+                    d => (
+                        Tex::Uniform(bind_spectrum(d, Role::Reflectance, span, &mut cx)?),
+                        Spectrum::d65(*scale as f32),
+                        1.0,
+                    ),
+                };
                 let m = affine_of(&(recentre * *to_world), span)?;
+                let tan_half = (0.5 * fov_x.to_radians()).tan() as f32;
                 emitters.push(Emitter::Projector(projector::Projector {
                     position: Vec3::from(m.translation),
                     to_local: m.inverse(),
                     axis: Vec3::from(m.matrix3.z_axis),
-                    tan_half: (0.5 * fov_x.to_radians()).tan() as f32,
+                    tan_half,
+                    tan_half_y: tan_half / aspect,
                     irradiance,
-                    d65: Spectrum::d65(*scale as f32),
+                    emission,
                 }));
             }
             ir::Emitter::Directional {
@@ -829,7 +864,7 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             first,
             second,
         } => Bsdf::Blend(Box::new(blend::Blend {
-            weight: bind_tex(weight, Role::Reflectance, span, cx)?,
+            weight: bind_float_tex(weight, "the weight of blendbsdf", span, cx)?,
             first: bind_bsdf(first, span, cx)?,
             second: bind_bsdf(second, span, cx)?,
         })),
@@ -965,7 +1000,108 @@ fn bind_tex(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut Cx) -> Resul
                 ));
             }
         },
+        ir::Texture::MeshAttribute { name, scale, span } => {
+            bind_mesh_attribute(name, *scale, span, false, cx)?
+        }
     })
+}
+
+/// A texture on an emitter (area radiance, spot texture, projector irradiance): a bitmap,
+/// whose upsampled texels Mitsuba 3.9.1 uses as they are (no D65). `--illuminant` does not
+/// re-light it.
+fn emitter_tex(t: &ir::Texture, cx: &mut Cx) -> Result<Tex> {
+    if cx.opts.illuminant.is_some() {
+        cx.note(format!(
+            "{}: a textured emitter keeps its own colours under --illuminant",
+            t.span()
+        ));
+    }
+    match t {
+        ir::Texture::Bitmap { .. } => bind_tex(
+            &ir::SpectrumDesc::Texture(Box::new(t.clone())),
+            Role::Reflectance,
+            t.span(),
+            cx,
+        ),
+        other => Err(Diagnostic::at(
+            other.span(),
+            format!(
+                "an emitter cannot take a {} texture in spektral",
+                other.plugin()
+            ),
+        )),
+    }
+}
+
+/// Binds a `mesh_attribute` texture to the mesh of the shape being bound.
+fn bind_mesh_attribute(
+    name: &str,
+    scale: f64,
+    span: &Span,
+    scalar: bool,
+    cx: &mut Cx,
+) -> Result<Tex> {
+    let Some(mesh) = cx.shape_mesh.clone() else {
+        return Err(Diagnostic::at(
+            span,
+            format!("mesh_attribute \"{name}\": the shape has no mesh attributes"),
+        )
+        .with_hint("mesh attributes come from the extra vertex_/face_ properties of a PLY file"));
+    };
+    let key: MeshAttrKey = (
+        std::sync::Arc::as_ptr(&mesh) as usize,
+        name.to_string(),
+        scale.to_bits(),
+    );
+    if let Some((_, a)) = cx.mesh_attrs.iter().find(|(k, _)| *k == key) {
+        return Ok(Tex::MeshAttribute(a.clone()));
+    }
+    let Some(attr) = mesh.attributes.iter().find(|a| a.name == name) else {
+        let names: Vec<&str> = mesh.attributes.iter().map(|a| a.name.as_str()).collect();
+        return Err(
+            Diagnostic::at(span, format!("the mesh has no attribute \"{name}\""))
+                .with_hint(format!("its attributes: {}", names.join(", "))),
+        );
+    };
+    if attr.dim != 1 && attr.dim != 3 {
+        return Err(Diagnostic::at(
+            span,
+            format!(
+                "mesh attribute \"{name}\" has {} components; mesh_attribute reads 1 or 3",
+                attr.dim
+            ),
+        ));
+    }
+    if scalar && attr.dim != 1 {
+        return Err(Diagnostic::at(
+            span,
+            format!("mesh attribute \"{name}\" has 3 components, but a single number is read here"),
+        )
+        .with_hint("use a one-component attribute (e.g. face_weight)"));
+    }
+    let data = if attr.dim == 3 && name.contains("color") {
+        // Mitsuba's PLY loader stores colour attributes as upsampling coefficients.
+        use rayon::prelude::*;
+        attr.data
+            .par_chunks_exact(3)
+            .flat_map_iter(|c| {
+                crate::spectral::jakob_hanika::coefficients(
+                    [c[0], c[1], c[2]].map(|v| (v as f64).clamp(0.0, 1.0)),
+                )
+            })
+            .collect()
+    } else {
+        attr.data.clone()
+    };
+    let a = std::sync::Arc::new(texture::MeshAttr {
+        indices: std::sync::Arc::new(mesh.indices.clone()),
+        per_face: attr.per_face,
+        dim: attr.dim,
+        data,
+        scale: scale as f32,
+    });
+    cx.mesh_attrs.push((key, a.clone()));
+    Ok(Tex::MeshAttribute(a))
 }
 
 fn perturb_options(p: &ir::Perturb) -> super::bsdf::perturb::Options {
@@ -1010,6 +1146,9 @@ fn bind_float_tex(d: &ir::SpectrumDesc, what: &str, span: &Span, cx: &mut Cx) ->
                     format!("{what} reads one number, but this rawconstant has three"),
                 )),
             },
+            ir::Texture::MeshAttribute { name, scale, span } => {
+                bind_mesh_attribute(name, *scale, span, true, cx)
+            }
         },
         _ => Err(Diagnostic::at(
             span,
@@ -1038,6 +1177,10 @@ fn bind_rgb_tex(t: &ir::Texture, cx: &mut Cx) -> Result<Tex> {
         ir::Texture::Checkerboard { span, .. } => Err(Diagnostic::at(
             span,
             "a checkerboard cannot serve as a normal map (Mitsuba reads it as a spectrum)",
+        )),
+        ir::Texture::MeshAttribute { span, .. } => Err(Diagnostic::at(
+            span,
+            "a mesh_attribute cannot serve as a normal map in spektral",
         )),
     }
 }
@@ -1096,6 +1239,8 @@ pub fn runtime_spectrum(d: &ir::SpectrumDesc, role: Role, span: &Span) -> Result
             notes: Vec::new(),
             bitmaps: Vec::new(),
             shape_u: None,
+            shape_mesh: None,
+            mesh_attrs: Vec::new(),
         },
     )
 }

@@ -24,6 +24,117 @@ pub enum Tex {
     Checkerboard(Arc<Checkerboard>),
     /// Mitsuba's `rawconstant` with three values (only `eval_3` reads them).
     RawRgb(Vec3),
+    /// Mitsuba's `mesh_attribute`, bound to the mesh of the shape that carries the BSDF.
+    MeshAttribute(Arc<MeshAttr>),
+}
+
+/// Where a texture is read: the surface's uv, and for mesh attributes the triangle and
+/// its barycentrics (b1, b2).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TexCoord {
+    pub uv: Vec2,
+    pub face: u32,
+    pub bary: Vec2,
+}
+
+impl From<Vec2> for TexCoord {
+    fn from(uv: Vec2) -> TexCoord {
+        TexCoord {
+            uv,
+            ..Default::default()
+        }
+    }
+}
+
+impl From<&crate::render::bsdf::ShadingPoint> for TexCoord {
+    fn from(sp: &crate::render::bsdf::ShadingPoint) -> TexCoord {
+        TexCoord {
+            uv: sp.uv,
+            face: sp.face,
+            bary: sp.bary,
+        }
+    }
+}
+
+impl From<&crate::geometry::SurfaceHit> for TexCoord {
+    fn from(h: &crate::geometry::SurfaceHit) -> TexCoord {
+        TexCoord {
+            uv: h.uv,
+            face: h.face,
+            bary: h.bary,
+        }
+    }
+}
+
+/// One attribute of one mesh, as Mitsuba 3.9.1's `mesh_attribute` reads it in a spectral
+/// variant: one number per vertex or face (a flat spectrum, or the float of `eval_1`), or
+/// three. Three numbers are Jakob–Hanika coefficients: Mitsuba's PLY loader turns an
+/// attribute whose name contains "color" from RGB (clamped to [0, 1]) into coefficients,
+/// and reads any other three-number attribute as coefficients as they are. A vertex
+/// attribute evaluates the three vertices' spectra and interpolates those (not the RGB).
+#[derive(Debug)]
+pub struct MeshAttr {
+    /// The mesh's triangles (three vertex indices each).
+    pub indices: Arc<Vec<u32>>,
+    pub per_face: bool,
+    /// 1 or 3.
+    pub dim: usize,
+    pub data: Vec<f32>,
+    pub scale: f32,
+}
+
+impl MeshAttr {
+    fn value(&self, i: usize, wl: &Wavelengths) -> SampledSpectrum {
+        if self.dim == 1 {
+            return SampledSpectrum::splat(self.data.get(i).copied().unwrap_or(0.0));
+        }
+        let Some(c) = self.data.get(3 * i..3 * i + 3) else {
+            return SampledSpectrum::ZERO;
+        };
+        let mut out = SampledSpectrum::ZERO;
+        for (o, &l) in out.0.iter_mut().zip(&wl.lambda) {
+            *o = sigmoid_eval([c[0], c[1], c[2]], l);
+        }
+        out
+    }
+
+    fn corners(&self, tc: &TexCoord) -> Option<([usize; 3], [f32; 3])> {
+        let f = tc.face as usize;
+        let t = self.indices.get(3 * f..3 * f + 3)?;
+        let (b1, b2) = (tc.bary.x, tc.bary.y);
+        Some((
+            [t[0] as usize, t[1] as usize, t[2] as usize],
+            [1.0 - b1 - b2, b1, b2],
+        ))
+    }
+
+    pub fn eval(&self, tc: &TexCoord, wl: &Wavelengths) -> SampledSpectrum {
+        let v = if self.per_face {
+            self.value(tc.face as usize, wl)
+        } else {
+            let Some((idx, w)) = self.corners(tc) else {
+                return SampledSpectrum::ZERO;
+            };
+            (0..3).fold(SampledSpectrum::ZERO, |acc, k| {
+                acc + self.value(idx[k], wl) * w[k]
+            })
+        };
+        v * self.scale
+    }
+
+    /// The one-number reading (bind allows it for one-number attributes only).
+    pub fn eval_1(&self, tc: &TexCoord) -> f32 {
+        let get = |i: usize| self.data.get(i * self.dim).copied().unwrap_or(0.0);
+        let v = if self.per_face {
+            get(tc.face as usize)
+        } else {
+            match self.corners(tc) {
+                Some((idx, w)) => (0..3).map(|k| w[k] * get(idx[k])).sum(),
+                None => 0.0,
+            }
+        };
+        v * self.scale
+    }
 }
 
 /// What a bitmap's texels hold.
@@ -260,55 +371,61 @@ impl Tex {
         Tex::Uniform(Spectrum::constant(v))
     }
 
-    /// The spectrum at surface coordinates `uv`, at the four wavelengths.
+    /// The spectrum at a surface point (uv, or the triangle for mesh attributes), at the
+    /// four wavelengths.
     #[inline]
-    pub fn eval(&self, uv: Vec2, wl: &Wavelengths) -> SampledSpectrum {
+    pub fn eval(&self, at: impl Into<TexCoord>, wl: &Wavelengths) -> SampledSpectrum {
+        let tc = at.into();
         match self {
             Tex::Uniform(s) => s.eval(wl),
-            Tex::Bitmap(b) => b.eval(uv, wl),
+            Tex::Bitmap(b) => b.eval(tc.uv, wl),
             Tex::Checkerboard(c) => {
-                if c.first(uv) {
-                    c.color0.eval(uv, wl)
+                if c.first(tc.uv) {
+                    c.color0.eval(tc, wl)
                 } else {
-                    c.color1.eval(uv, wl)
+                    c.color1.eval(tc, wl)
                 }
             }
             Tex::RawRgb(v) => SampledSpectrum::splat(luminance(*v)),
+            Tex::MeshAttribute(m) => m.eval(&tc, wl),
         }
     }
 
     /// A scalar reading (roughness, opacity, height), as Mitsuba's `eval_1`.
     #[inline]
-    pub fn eval_1(&self, uv: Vec2) -> f32 {
+    pub fn eval_1(&self, at: impl Into<TexCoord>) -> f32 {
+        let tc = at.into();
         match self {
             Tex::Uniform(s) => s.is_constant().unwrap_or_else(|| s.eval_at(550.0)),
-            Tex::Bitmap(b) => b.eval_1(uv),
+            Tex::Bitmap(b) => b.eval_1(tc.uv),
             // Mitsuba 3.9.1's checkerboard swaps its colours in `eval_1` (checked: uv
             // (0.25, 0.25) gives color0 from `eval`, color1 from `eval_1`); so does spektral.
             Tex::Checkerboard(c) => {
-                if c.first(uv) {
-                    c.color1.eval_1(uv)
+                if c.first(tc.uv) {
+                    c.color1.eval_1(tc)
                 } else {
-                    c.color0.eval_1(uv)
+                    c.color0.eval_1(tc)
                 }
             }
             Tex::RawRgb(v) => luminance(*v),
+            Tex::MeshAttribute(m) => m.eval_1(&tc),
         }
     }
 
     /// Three stored numbers (normal maps).
-    pub fn eval_3(&self, uv: Vec2) -> Vec3 {
+    pub fn eval_3(&self, at: impl Into<TexCoord>) -> Vec3 {
+        let tc = at.into();
         match self {
-            Tex::Bitmap(b) => b.eval_3(uv),
+            Tex::Bitmap(b) => b.eval_3(tc.uv),
             Tex::RawRgb(v) => *v,
-            other => Vec3::splat(other.eval_1(uv)),
+            other => Vec3::splat(other.eval_1(tc)),
         }
     }
 
     /// d/du, d/dv of `eval_1` (bump maps). Piecewise-constant textures have none.
-    pub fn eval_1_grad(&self, uv: Vec2) -> Vec2 {
+    pub fn eval_1_grad(&self, at: impl Into<TexCoord>) -> Vec2 {
         match self {
-            Tex::Bitmap(b) => b.eval_1_grad(uv),
+            Tex::Bitmap(b) => b.eval_1_grad(at.into().uv),
             _ => Vec2::ZERO,
         }
     }

@@ -14,7 +14,7 @@ use crate::ir::{
 use glam::{DMat3, DMat4, DVec3, DVec4};
 use std::cell::Cell;
 use std::collections::HashMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 // ---------------------------------------------------------------------------------------------
 // Mitsuba's defaults and tables (Mitsuba 3.9, checked against the `scalar_spectral` variant).
@@ -324,7 +324,10 @@ const PLUGIN_TAGS: &[(&str, &[&str])] = &[
             "projector",
         ],
     ),
-    ("texture", &["bitmap", "checkerboard", "rawconstant"]),
+    (
+        "texture",
+        &["bitmap", "checkerboard", "rawconstant", "mesh_attribute"],
+    ),
 ];
 
 const PROPERTY_TAGS: &[&str] = &[
@@ -1423,6 +1426,26 @@ impl<'d> Lowerer<'d> {
                 };
                 props.finish(&["value"])?;
                 Texture::RawConstant { value, span }
+            }
+            "mesh_attribute" => {
+                let Some((name, p)) = props.string("name")? else {
+                    return Err(Diagnostic::at(
+                        &node.span,
+                        "texture \"mesh_attribute\" needs a name",
+                    )
+                    .with_hint("add <string name=\"name\" value=\"vertex_color\"/>"));
+                };
+                if !(name.starts_with("vertex_") || name.starts_with("face_")) {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("mesh attribute name \"{name}\" must start with \"vertex_\" or \"face_\""),
+                    )
+                    .with_hint("Mitsuba names a PLY file's extra vertex properties vertex_NAME, face properties face_NAME"));
+                }
+                let name = name.to_string();
+                let scale = props.float("scale")?.map_or(1.0, |(v, _)| v);
+                props.finish(&["name", "scale"])?;
+                Texture::MeshAttribute { name, scale, span }
             }
             _ => unreachable!(),
         };
@@ -2536,8 +2559,31 @@ fn nested_bsdf(props: &Props) -> Result<Bsdf> {
 /// A projector's horizontal field of view, read like a perspective camera's (fov with
 /// fov_axis, or focal_length, default 50 mm) for its texture's resolution: 1×1 for the
 /// constant irradiance spektral supports.
-fn projector_fov_x(props: &Props) -> Result<f64> {
-    fov_x(props, 1, 1)
+/// Emitters take bitmap textures only (what Mitsuba's test scenes use; a checkerboard or
+/// mesh attribute in an emitter is refused).
+fn emitter_bitmap_only(d: &SpectrumDesc, what: &str) -> Result<()> {
+    if let SpectrumDesc::Texture(t) = d {
+        if !matches!(**t, Texture::Bitmap { .. }) {
+            return Err(Diagnostic::at(
+                t.span(),
+                format!("{what} cannot be a {} texture in spektral", t.plugin()),
+            )
+            .with_hint("use a bitmap texture or a constant spectrum"));
+        }
+    }
+    Ok(())
+}
+
+/// The pixel size of an image file (for a projector's aspect ratio).
+fn image_size(path: &Path, span: &Span) -> Result<(u32, u32)> {
+    let img = crate::render::texture::decode_image(path).map_err(|e| Diagnostic::at(span, e))?;
+    if img.width == 0 || img.height == 0 {
+        return Err(Diagnostic::at(
+            span,
+            format!("image '{}' has no pixels", path.display()),
+        ));
+    }
+    Ok((img.width as u32, img.height as u32))
 }
 
 /// A conductor's (η, k): `material` (a Mitsuba preset, default "none") or explicit eta/k.
@@ -2801,7 +2847,7 @@ fn rough_bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
                     "bsdf \"blendbsdf\" needs a \"weight\" (a float or texture in [0, 1])",
                 ));
             }
-            let weight = props.spectrum("weight", 0.5, SpecUse::Unbounded)?;
+            let weight = props.float_or_texture("weight", 0.5)?;
             props.finish(&["weight", "two bsdfs"])?;
             if inner.len() != 2 {
                 return Err(Diagnostic::at(
@@ -2828,7 +2874,8 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
     let span = props.span.clone();
     let e = match ty {
         "area" => {
-            let radiance = props.spectrum("radiance", 1.0, SpecUse::Emission)?;
+            let radiance = props.spectrum_or_texture("radiance", 1.0, SpecUse::Emission)?;
+            emitter_bitmap_only(&radiance, "the radiance of emitter \"area\"")?;
             props.finish(&["radiance"])?;
             Emitter::Area { radiance, span }
         }
@@ -2886,7 +2933,29 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                 )
                 .with_hint("the beam is the fully lit core of the cone: beam_width ≤ cutoff_angle (Mitsuba asserts this)"));
             }
-            props.finish(&["intensity", "cutoff_angle", "beam_width", "to_world"])?;
+            let texture = match props.find("texture") {
+                None => None,
+                Some(p) => match &p.value {
+                    Value::Object(Object::Texture(t)) => {
+                        p.used.set(true);
+                        let d = SpectrumDesc::Texture(Box::new(t.clone()));
+                        emitter_bitmap_only(&d, "the texture of emitter \"spot\"")?;
+                        Some(Box::new(t.clone()))
+                    }
+                    _ => {
+                        return Err(
+                            props.wrong_type(p, "a <texture> (Mitsuba: it must vary spatially)")
+                        );
+                    }
+                },
+            };
+            props.finish(&[
+                "intensity",
+                "cutoff_angle",
+                "beam_width",
+                "texture",
+                "to_world",
+            ])?;
             if DMat3::from_mat4(to_world).determinant() == 0.0 {
                 return Err(Diagnostic::at(
                     &span,
@@ -2898,6 +2967,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                 intensity,
                 cutoff_angle,
                 beam_width,
+                texture,
                 span,
             }
         }
@@ -2941,16 +3011,25 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
         "projector" => {
             if !props.has("irradiance") {
                 return Err(Diagnostic::at(&span, "emitter \"projector\" needs an irradiance")
-                    .with_hint("add e.g. <rgb name=\"irradiance\" value=\"1\"/> (bitmap textures are not supported yet)"));
+                    .with_hint("add e.g. <rgb name=\"irradiance\" value=\"1\"/> or a bitmap <texture name=\"irradiance\">"));
             }
             // Mitsuba reads the irradiance as a texture: an RGB is a reflectance-like colour
-            // in [0, 1], a float a flat spectrum; D65·scale multiplies it.
-            let irradiance = props.spectrum("irradiance", 1.0, SpecUse::Reflectance)?;
+            // in [0, 1], a float a flat spectrum; D65·scale multiplies it. A bitmap gives its
+            // texels times scale, and its resolution sets the aspect ratio.
+            let irradiance = props.spectrum_or_texture("irradiance", 1.0, SpecUse::Reflectance)?;
+            emitter_bitmap_only(&irradiance, "the irradiance of emitter \"projector\"")?;
+            let (img_w, img_h) = match &irradiance {
+                SpectrumDesc::Texture(t) => match &**t {
+                    Texture::Bitmap { path, span, .. } => image_size(path, span)?,
+                    _ => unreachable!("checked above"),
+                },
+                _ => (1, 1),
+            };
             let scale = props.positive_float("scale", 1.0, true)?;
             let to_world = props
                 .transform("to_world")?
                 .map_or(DMat4::IDENTITY, |(m, _)| m);
-            let fov_x = projector_fov_x(props)?;
+            let fov_x = fov_x(props, img_w, img_h)?;
             props.finish(&[
                 "irradiance",
                 "scale",

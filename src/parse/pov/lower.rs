@@ -2268,6 +2268,7 @@ impl<'o> Lowerer<'o> {
                         intensity,
                         cutoff_angle,
                         beam_width,
+                        texture: None,
                         span,
                     });
                     return Ok(());

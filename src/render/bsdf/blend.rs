@@ -18,7 +18,7 @@ pub struct Blend {
 
 impl Blend {
     pub fn weight(&self, sp: &ShadingPoint) -> f32 {
-        let w = self.weight.eval_1(sp.uv);
+        let w = self.weight.eval_1(sp);
         if w.is_nan() { 0.0 } else { w.clamp(0.0, 1.0) }
     }
 

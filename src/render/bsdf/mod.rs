@@ -30,6 +30,9 @@ pub struct ShadingPoint {
     pub dp_dv: Vec3,
     /// The geometric normal in the shading frame.
     pub ng: Vec3,
+    /// The mesh triangle and barycentrics (b1, b2), for `mesh_attribute` textures.
+    pub face: u32,
+    pub bary: Vec2,
 }
 
 impl ShadingPoint {
@@ -40,6 +43,8 @@ impl ShadingPoint {
             dp_du: hit.frame.to_local(hit.dp_du),
             dp_dv: hit.frame.to_local(hit.dp_dv),
             ng: hit.frame.to_local(hit.ng),
+            face: hit.face,
+            bary: hit.bary,
         }
     }
 }
@@ -144,7 +149,7 @@ impl Bsdf {
                 opts,
                 ..
             } => {
-                let g = height.eval_1_grad(sp.uv) * *scale;
+                let g = height.eval_1_grad(sp) * *scale;
                 Some(perturb::perturbed_frame(
                     perturb::bump_normal(sp, g),
                     wi,
@@ -154,7 +159,7 @@ impl Bsdf {
             Bsdf::NormalMap {
                 normalmap, opts, ..
             } => Some(perturb::perturbed_frame(
-                perturb::map_normal(normalmap.eval_3(sp.uv)),
+                perturb::map_normal(normalmap.eval_3(sp)),
                 wi,
                 opts.flip_invalid_normals,
             )),
@@ -175,7 +180,7 @@ impl Bsdf {
     }
 
     fn mask_opacity(opacity: &Tex, sp: &ShadingPoint) -> f32 {
-        let a = opacity.eval_1(sp.uv);
+        let a = opacity.eval_1(sp);
         if a.is_nan() { 0.0 } else { a.clamp(0.0, 1.0) }
     }
 
@@ -185,7 +190,7 @@ impl Bsdf {
                 if wi.z <= 0.0 || wo.z <= 0.0 {
                     return SampledSpectrum::ZERO;
                 }
-                reflectance.eval(sp.uv, wl) * (wo.z * std::f32::consts::FRAC_1_PI)
+                reflectance.eval(sp, wl) * (wo.z * std::f32::consts::FRAC_1_PI)
             }
             Bsdf::Fluorescent(m) => {
                 if wi.z <= 0.0 || wo.z <= 0.0 {
@@ -306,7 +311,7 @@ impl Bsdf {
                 Some(BsdfSample {
                     wo,
                     pdf,
-                    weight: reflectance.eval(sp.uv, wl),
+                    weight: reflectance.eval(sp, wl),
                     delta: false,
                     eta: 1.0,
                 })
@@ -347,7 +352,7 @@ impl Bsdf {
                     Some(BsdfSample {
                         wo,
                         pdf: f.reflectance,
-                        weight: reflectance.eval(sp.uv, wl),
+                        weight: reflectance.eval(sp, wl),
                         delta: true,
                         eta: 1.0,
                     })
@@ -359,7 +364,7 @@ impl Bsdf {
                     Some(BsdfSample {
                         wo,
                         pdf: 1.0 - f.reflectance,
-                        weight: transmittance.eval(sp.uv, wl) * factor,
+                        weight: transmittance.eval(sp, wl) * factor,
                         delta: true,
                         eta: f.eta_it,
                     })
@@ -382,7 +387,7 @@ impl Bsdf {
                 Some(BsdfSample {
                     wo,
                     pdf: 1.0,
-                    weight: f * reflectance.eval(sp.uv, wl),
+                    weight: f * reflectance.eval(sp, wl),
                     delta: true,
                     eta: 1.0,
                 })
@@ -457,6 +462,8 @@ mod tests {
         dp_du: Vec3::X,
         dp_dv: Vec3::Y,
         ng: Vec3::Z,
+        face: 0,
+        bary: Vec2::ZERO,
     };
 
     fn wl() -> Wavelengths {

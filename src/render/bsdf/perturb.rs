@@ -87,6 +87,8 @@ pub fn nested_point(sp: &ShadingPoint, f: &Frame) -> ShadingPoint {
         dp_du: f.to_local(sp.dp_du),
         dp_dv: f.to_local(sp.dp_dv),
         ng: f.to_local(sp.ng),
+        face: sp.face,
+        bary: sp.bary,
     }
 }
 

@@ -67,7 +67,7 @@ impl Plastic {
     }
 
     fn diffuse_term(&self, sp: &ShadingPoint, wl: &Wavelengths, internal: f32) -> SampledSpectrum {
-        let rho = self.diffuse.eval(sp.uv, wl);
+        let rho = self.diffuse.eval(sp, wl);
         if self.nonlinear {
             rho.map(|r| r / (1.0 - r * internal))
         } else {
@@ -116,7 +116,7 @@ impl Plastic {
             return Some(BsdfSample {
                 wo: Vec3::new(-wi.x, -wi.y, wi.z),
                 pdf: ps,
-                weight: self.specular.eval(sp.uv, wl) * (f_i / ps),
+                weight: self.specular.eval(sp, wl) * (f_i / ps),
                 delta: true,
                 eta: 1.0,
             });
@@ -219,10 +219,10 @@ impl RoughPlastic {
         let spec = f * d.d(h) * d.g(wi, wo, h) / (4.0 * wi.z);
         let mut out = SampledSpectrum::ZERO;
         if spec.is_finite() && spec > 0.0 {
-            out = self.specular.eval(sp.uv, wl) * spec;
+            out = self.specular.eval(sp, wl) * spec;
         }
         let (t_i, t_o) = (self.transmittance(wi.z), self.transmittance(wo.z));
-        let rho = self.diffuse.eval(sp.uv, wl);
+        let rho = self.diffuse.eval(sp, wl);
         let ri = self.internal_reflectance;
         let diff = if self.nonlinear {
             rho.map(|r| r / (1.0 - r * ri))

@@ -44,7 +44,7 @@ pub fn sample_null(
     BsdfSample {
         wo: -wi,
         pdf: 1.0,
-        weight: t.eval(sp.uv, wl) * factor,
+        weight: t.eval(sp, wl) * factor,
         delta: true,
         eta: 1.0,
     }

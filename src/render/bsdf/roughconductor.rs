@@ -27,8 +27,8 @@ impl RoughConductor {
     fn distr(&self, sp: &ShadingPoint) -> Microfacet {
         Microfacet::new(
             self.kind,
-            self.alpha_u.eval_1(sp.uv),
-            self.alpha_v.eval_1(sp.uv),
+            self.alpha_u.eval_1(sp),
+            self.alpha_v.eval_1(sp),
             self.sample_visible,
         )
     }
@@ -56,7 +56,7 @@ impl RoughConductor {
         if !v.is_finite() {
             return SampledSpectrum::ZERO;
         }
-        self.fresnel(wi.dot(h), wl) * self.reflectance.eval(sp.uv, wl) * v
+        self.fresnel(wi.dot(h), wl) * self.reflectance.eval(sp, wl) * v
     }
 
     pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
@@ -101,7 +101,7 @@ impl RoughConductor {
         Some(BsdfSample {
             wo,
             pdf,
-            weight: self.fresnel(wi.dot(m), wl) * self.reflectance.eval(sp.uv, wl) * w,
+            weight: self.fresnel(wi.dot(m), wl) * self.reflectance.eval(sp, wl) * w,
             delta: false,
             eta: 1.0,
         })

@@ -35,8 +35,8 @@ impl RoughDielectric {
     fn distr(&self, sp: &ShadingPoint) -> Microfacet {
         Microfacet::new(
             self.kind,
-            self.alpha_u.eval_1(sp.uv),
-            self.alpha_v.eval_1(sp.uv),
+            self.alpha_u.eval_1(sp),
+            self.alpha_v.eval_1(sp),
             self.sample_visible,
         )
     }
@@ -94,7 +94,7 @@ impl RoughDielectric {
         } else {
             &self.transmittance
         };
-        tint.eval(sp.uv, wl) * v
+        tint.eval(sp, wl) * v
     }
 
     /// Zero for a dispersive surface: its samples act as delta lobes.
@@ -149,7 +149,7 @@ impl RoughDielectric {
             let wo = reflect(wi, m);
             (
                 wo,
-                self.reflectance.eval(sp.uv, &*wl),
+                self.reflectance.eval(sp, &*wl),
                 f,
                 1.0,
                 1.0 / (4.0 * wo.dot(m)),
@@ -162,7 +162,7 @@ impl RoughDielectric {
             let j = e * e * wo.dot(m) / (c + e * wo.dot(m)).powi(2);
             (
                 wo,
-                self.transmittance.eval(sp.uv, &*wl) * factor,
+                self.transmittance.eval(sp, &*wl) * factor,
                 1.0 - f,
                 e,
                 j,

@@ -54,14 +54,14 @@ impl ThinDielectric {
             (
                 Vec3::new(-wi.x, -wi.y, wi.z),
                 rh,
-                r * (1.0 / rh) * self.reflectance.eval(sp.uv, wl),
+                r * (1.0 / rh) * self.reflectance.eval(sp, wl),
             )
         } else {
             let t = SampledSpectrum::ONE - r;
             (
                 -wi,
                 1.0 - rh,
-                t * (1.0 / (1.0 - rh)) * self.transmittance.eval(sp.uv, wl),
+                t * (1.0 / (1.0 - rh)) * self.transmittance.eval(sp, wl),
             )
         };
         if !(pdf > 0.0) || !weight.is_finite() {

@@ -21,6 +21,7 @@ pub mod projector;
 pub mod spot;
 
 use crate::geometry::{Primitive, SurfaceHit};
+use crate::render::texture::{Tex, TexCoord};
 use crate::sample::square_to_uniform_sphere;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
@@ -29,7 +30,8 @@ use glam::{Vec2, Vec3};
 pub enum Emitter {
     /// Emits `radiance` from the side its shape's normal faces.
     Area {
-        radiance: Spectrum,
+        /// A spectrum, or a bitmap read at the surface's uv.
+        radiance: Tex,
         prims: Vec<u32>,
         cdf: Vec<f32>,
         area: f32,
@@ -115,7 +117,14 @@ impl Emitter {
                     dir,
                     pdf,
                     delta: false,
-                    weight: radiance.eval(wl) / pdf,
+                    weight: radiance.eval(
+                        TexCoord {
+                            uv: s.uv,
+                            face: s.face,
+                            bary: s.bary,
+                        },
+                        wl,
+                    ) / pdf,
                     infinite: false,
                 })
             }
@@ -205,7 +214,7 @@ impl Emitter {
     /// Radiance leaving an area emitter toward `-ray_dir` at `hit`.
     pub fn eval_hit(&self, hit: &SurfaceHit, ray_dir: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         match self {
-            Emitter::Area { radiance, .. } if ray_dir.dot(hit.ng) < 0.0 => radiance.eval(wl),
+            Emitter::Area { radiance, .. } if ray_dir.dot(hit.ng) < 0.0 => radiance.eval(hit, wl),
             _ => SampledSpectrum::ZERO,
         }
     }

@@ -1,15 +1,19 @@
-//! Mitsuba's `projector` with a constant irradiance: a pinhole at the origin of its frame
-//! projecting along +z through a square image plane at z = 1 (its texture is 1×1 pixels, so
-//! the field of view is `fov_x` both ways). A delta position, reached by next-event
-//! estimation only.
+//! Mitsuba's `projector`: a pinhole at the origin of its frame projecting along +z an image
+//! on the plane z = 1, `fov_x` wide and as high as the image's aspect ratio says (a
+//! constant irradiance is a 1×1 image). A delta position, reached by next-event estimation
+//! only.
 //!
-//! As in Mitsuba, the value arriving at a point p (local coordinates x, y, z with z > 0 and
-//! |x|, |y| ≤ z·tan(fov_x/2)) from the pinhole is π·E(λ)·D65(λ)·scale / (z²·cos θ), θ the
-//! angle between the axis and the direction to p: a surface facing the projector at z = 1
-//! then receives the same value everywhere on the image, whatever the field of view.
+//! As in Mitsuba, the value arriving at a point p (local coordinates x, y, z with z > 0,
+//! |x| ≤ z·tan(fov_x/2), |y| ≤ z·tan(fov_x/2)/aspect) from the pinhole is
+//! π·E(uv, λ)·S(λ) / (z²·cos θ), θ the angle between the axis and the direction to p, uv =
+//! ½ − ½·(x/(z·tan_x), y/(z·tan_y)) (Mitsuba's perspective mapping: u grows toward local
+//! −x), and S = D65·scale for a uniform irradiance, scale alone for a bitmap (Mitsuba
+//! 3.9.1 multiplies a bitmap's upsampled texels by no illuminant). A surface facing the
+//! projector at z = 1 then receives the image's value, whatever the field of view.
 
+use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
-use glam::{Affine3A, Vec3};
+use glam::{Affine3A, Vec2, Vec3};
 
 #[derive(Clone, Debug)]
 pub struct Projector {
@@ -20,9 +24,11 @@ pub struct Projector {
     pub axis: Vec3,
     /// tan(fov_x / 2).
     pub tan_half: f32,
-    pub irradiance: Spectrum,
-    /// D65 times scale.
-    pub d65: Spectrum,
+    /// tan_half / aspect (width / height of the image).
+    pub tan_half_y: f32,
+    pub irradiance: Tex,
+    /// D65 times scale (uniform irradiance), or scale (bitmap).
+    pub emission: Spectrum,
 }
 
 impl Projector {
@@ -32,10 +38,11 @@ impl Projector {
         if !(local.z > 0.0) {
             return None;
         }
-        let lim = local.z * self.tan_half;
-        if local.x.abs() > lim || local.y.abs() > lim {
+        let (lx, ly) = (local.z * self.tan_half, local.z * self.tan_half_y);
+        if local.x.abs() > lx || local.y.abs() > ly {
             return None;
         }
+        let uv = Vec2::new(0.5 - 0.5 * local.x / lx, 0.5 - 0.5 * local.y / ly);
         let to = self.position - p;
         let dist = to.length();
         if !(dist > 0.0) {
@@ -47,6 +54,9 @@ impl Projector {
             return None;
         }
         let k = std::f32::consts::PI / (local.z * local.z * cos);
-        Some((dir, self.irradiance.eval(wl) * self.d65.eval(wl) * k))
+        Some((
+            dir,
+            self.irradiance.eval(uv, wl) * self.emission.eval(wl) * k,
+        ))
     }
 }

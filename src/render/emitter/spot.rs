@@ -2,11 +2,14 @@
 //!
 //! Intensity is full within `beam_width` of the axis, falls linearly in *angle* to zero at
 //! `cutoff_angle`, and is zero beyond (Mitsuba 3's falloff curve; there is no cos^n term).
+//! An optional `texture` multiplies the intensity, read at uv = ½ + ½·(x, y)/(z·tan
+//! cutoff_angle) of the local direction (Mitsuba 3.9.1's `direction_to_uv`).
 //! It is a delta light: only next-event estimation sees it, and it is invisible to camera
 //! and BSDF rays.
 
+use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
-use glam::{Mat3, Vec3};
+use glam::{Mat3, Vec2, Vec3};
 
 #[derive(Clone, Debug)]
 pub struct Spot {
@@ -19,6 +22,9 @@ pub struct Spot {
     pub cos_cutoff: f32,
     pub cos_beam: f32,
     pub inv_transition: f32,
+    /// tan(cutoff): the local x/z (y/z) that maps to u (v) = 1.
+    pub uv_factor: f32,
+    pub texture: Option<Tex>,
 }
 
 impl Spot {
@@ -40,6 +46,8 @@ impl Spot {
             cos_cutoff: cutoff.cos(),
             cos_beam: beam.cos(),
             inv_transition: 1.0 / (cutoff - beam),
+            uv_factor: cutoff.tan(),
+            texture: None,
         }
     }
 
@@ -70,7 +78,18 @@ impl Spot {
         if f <= 0.0 {
             return None;
         }
-        Some((dir, dist2, self.intensity.eval(wl) * (f / dist2)))
+        let mut value = self.intensity.eval(wl) * (f / dist2);
+        if let Some(t) = &self.texture {
+            value = value * t.eval(self.uv(-dir), wl);
+        }
+        Some((dir, dist2, value))
+    }
+
+    /// The texture coordinates of a world direction leaving the light (inside the cone).
+    pub fn uv(&self, dir_world: Vec3) -> Vec2 {
+        let l = self.to_local * dir_world;
+        let k = 0.5 / (l.z * self.uv_factor);
+        Vec2::new(0.5 + l.x * k, 0.5 + l.y * k)
     }
 }
 
