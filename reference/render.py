@@ -145,6 +145,22 @@ GOLDEN = {
     "plastic": dict(spp=64, k=32),
     "rough-plastic": dict(spp=64, k=32),
     "blendbsdf": dict(spp=64, k=32),
+    "mesh-attribute": dict(
+        spp=64,
+        k=32,
+        deps=["scenes/golden/meshes/attributes.ply", "scenes/golden/meshes/icosphere.ply"],
+    ),
+    "spot-textured": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
+    "projector-textured": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
+    "area-textured": dict(
+        spp=64,
+        k=32,
+        deps=[
+            "scenes/golden/textures/asym.png",
+            "scenes/golden/textures/grey6x4.png",
+            "scenes/golden/meshes/icosahedron.obj",
+        ],
+    ),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),

@@ -175,12 +175,23 @@ fn normalise_texture(t: &mut spektral::ir::Texture) {
             normalise_spectrum(color1);
             *span = Span::synthetic("-");
         }
-        Texture::RawConstant { span, .. } => *span = Span::synthetic("-"),
+        Texture::RawConstant { span, .. } | Texture::MeshAttribute { span, .. } => {
+            *span = Span::synthetic("-")
+        }
     }
 }
 
 fn normalise_emitter(e: &mut Emitter) {
     let s = Span::synthetic("-");
+    match e {
+        Emitter::Area { radiance: d, .. } | Emitter::Projector { irradiance: d, .. } => {
+            normalise_spectrum(d)
+        }
+        Emitter::Spot {
+            texture: Some(t), ..
+        } => normalise_texture(t),
+        _ => {}
+    }
     match e {
         Emitter::Area { span, .. }
         | Emitter::Point { span, .. }
