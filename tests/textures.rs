@@ -66,3 +66,70 @@ fn grey_and_raw_bitmaps_bind_for_scalar_readings() {
     let scene = spektral::load_scene(&p, &[]).unwrap();
     spektral::render::bind::bind(&scene).unwrap_or_else(|e| panic!("{e}"));
 }
+
+fn ply_scene_file(name: &str, bsdf: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("spektral-textures-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mesh = std::fs::canonicalize("scenes/golden/meshes/attributes.ply").unwrap();
+    let text = format!(
+        "<scene version=\"3.0.0\"><shape type=\"ply\"><string name=\"filename\" value=\"{}\"/>{bsdf}</shape></scene>",
+        mesh.display()
+    );
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn mesh_attributes_that_cannot_be_read_are_errors() {
+    let on_sphere = bind_error(&scene_file(
+        "attr_on_sphere.xml",
+        r#"<bsdf type="diffuse"><texture type="mesh_attribute" name="reflectance"><string name="name" value="vertex_color"/></texture></bsdf>"#,
+    ));
+    assert!(on_sphere.contains("has no mesh attributes"), "{on_sphere}");
+    let cases = [
+        (
+            "attr_missing.xml",
+            r#"<bsdf type="diffuse"><texture type="mesh_attribute" name="reflectance"><string name="name" value="vertex_nope"/></texture></bsdf>"#,
+            "the mesh has no attribute \"vertex_nope\"",
+        ),
+        (
+            "attr_three_as_weight.xml",
+            r#"<bsdf type="blendbsdf"><texture type="mesh_attribute" name="weight"><string name="name" value="face_color"/></texture><bsdf type="diffuse"/><bsdf type="diffuse"/></bsdf>"#,
+            "has 3 components, but a single number is read here",
+        ),
+    ];
+    for (name, bsdf, want) in cases {
+        let e = bind_error(&ply_scene_file(name, bsdf));
+        assert!(e.contains(want), "{name}: {e}");
+        assert!(e.contains(name), "{name}: the error is not located: {e}");
+    }
+    // A name that is neither vertex_ nor face_ is refused when the scene is read.
+    let p = ply_scene_file(
+        "attr_bad_name.xml",
+        r#"<bsdf type="diffuse"><texture type="mesh_attribute" name="reflectance"><string name="name" value="color"/></texture></bsdf>"#,
+    );
+    let e = spektral::load_scene(&p, &[]).unwrap_err().to_string();
+    assert!(
+        e.contains("must start with \"vertex_\" or \"face_\""),
+        "{e}"
+    );
+}
+
+#[test]
+fn emitters_take_bitmaps_only() {
+    let dir = std::env::temp_dir().join(format!("spektral-textures-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("spot_checker.xml");
+    std::fs::write(
+        &p,
+        r#"<scene version="3.0.0"><emitter type="spot"><texture type="checkerboard" name="texture"/></emitter></scene>"#,
+    )
+    .unwrap();
+    let e = spektral::load_scene(&p, &[]).unwrap_err().to_string();
+    assert!(
+        e.contains("the texture of emitter \"spot\" cannot be a checkerboard texture"),
+        "{e}"
+    );
+    assert!(e.contains("spot_checker.xml:1:"), "not located: {e}");
+}

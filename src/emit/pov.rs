@@ -818,7 +818,7 @@ impl W {
             }
             Texture::RawConstant { .. } => return unsupported("as a reflectance"),
             Texture::MeshAttribute { .. } => {
-                return unsupported("(POV-Ray's mesh2 vertex colours are not written by spektral)");
+                return unsupported("as a reflectance (spektral writes no POV-Ray vertex colours)");
             }
         };
         self.note(format!(

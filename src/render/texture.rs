@@ -707,6 +707,44 @@ mod tests {
         let _ = std::fs::remove_dir_all(&dir);
     }
 
+    /// A vertex colour attribute interpolates the three vertices' spectra (Mitsuba 3.9.1),
+    /// a face attribute is the triangle's own; one-number attributes read with scale.
+    #[test]
+    fn mesh_attributes_interpolate_spectra() {
+        let c = [[1e-4f32, -0.1, 20.0], [-2e-4, 0.2, -40.0], [0.0, 0.0, 0.5]];
+        let vert = MeshAttr {
+            indices: Arc::new(vec![0, 1, 2]),
+            per_face: false,
+            dim: 3,
+            data: c.concat(),
+            scale: 0.5,
+        };
+        let wl = Wavelengths::sample_visible(0.6);
+        let tc = TexCoord {
+            uv: Vec2::ZERO,
+            face: 0,
+            bary: Vec2::new(0.2, 0.3),
+        };
+        let got = vert.eval(&tc, &wl);
+        for (i, &l) in wl.lambda.iter().enumerate() {
+            let want = 0.5
+                * (0.5 * sigmoid_eval(c[0], l)
+                    + 0.2 * sigmoid_eval(c[1], l)
+                    + 0.3 * sigmoid_eval(c[2], l));
+            assert!((got.0[i] - want).abs() < 1e-6, "{} vs {want}", got.0[i]);
+        }
+        let face = MeshAttr {
+            indices: Arc::new(vec![0, 1, 2, 2, 1, 0]),
+            per_face: true,
+            dim: 1,
+            data: vec![0.25, 0.75],
+            scale: 2.0,
+        };
+        let tc1 = TexCoord { face: 1, ..tc };
+        assert_eq!(face.eval_1(&tc1), 1.5);
+        assert_eq!(face.eval(&tc1, &wl).0, [1.5; 4]);
+    }
+
     #[test]
     fn uv_transform_uses_translation_column() {
         // Mitsuba turns a 4×4 `to_uv` into 3×3 by dropping z: translate x by .5, scale 2.

@@ -117,4 +117,22 @@ mod tests {
         assert_eq!(at(20.5), 0.0);
         assert_eq!(s.falloff(Vec3::new(0.0, 0.0, -1.0)), 0.0);
     }
+
+    /// Mitsuba 3.9.1's `direction_to_uv`: ½ + ½·(x, y)/(z·tan cutoff).
+    #[test]
+    fn texture_uv_spans_the_cutoff_cone() {
+        let s = Spot::new(
+            Vec3::ZERO,
+            Mat3::IDENTITY,
+            Spectrum::constant(1.0),
+            20.0,
+            15.0,
+        );
+        let t = 20f32.to_radians().tan();
+        let uv = s.uv(Vec3::new(0.1, 0.05, 1.0).normalize());
+        assert!((uv - Vec2::new(0.5 + 0.05 / t, 0.5 + 0.025 / t)).length() < 1e-6);
+        // The cone's edge along +x reaches u = 1.
+        let e = 20f32.to_radians();
+        assert!((s.uv(Vec3::new(e.sin(), 0.0, e.cos())).x - 1.0).abs() < 1e-5);
+    }
 }
