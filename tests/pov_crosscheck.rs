@@ -327,6 +327,19 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ("envmap.xml", "envmap"),
     ("envmap-rotated.xml", "envmap"),
     ("projector.xml", "projector"),
+    (
+        "area-textured.xml",
+        "area emitter radiance: a bitmap texture has no POV-Ray form",
+    ),
+    (
+        "mesh-attribute.xml",
+        "a mesh_attribute texture as a reflectance",
+    ),
+    (
+        "spot-textured.xml",
+        "a `spot` emitter with a texture has no POV-Ray form",
+    ),
+    ("projector-textured.xml", "projector"),
 ];
 
 fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {
