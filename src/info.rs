@@ -48,6 +48,8 @@ fn bsdf_kind(b: &Bsdf) -> String {
             bsdf_kind(&b.second)
         ),
         Bsdf::Polarizer(_) => "polarizer".into(),
+        Bsdf::Principled(_) => "principled".into(),
+        Bsdf::PrincipledThin(_) => "principledthin".into(),
         Bsdf::Retarder(_) => "retarder".into(),
         Bsdf::TwoSided { front, back } => {
             let (f, k) = (bsdf_kind(front), bsdf_kind(back));
@@ -175,6 +177,39 @@ fn textures(scene: &Scene) -> Vec<String> {
             }
             ir::Bsdf::Polarizer { transmittance, .. }
             | ir::Bsdf::Retarder { transmittance, .. } => spec(transmittance, out),
+            ir::Bsdf::Principled(p) => {
+                for d in [
+                    &p.base_color,
+                    &p.roughness,
+                    &p.anisotropic,
+                    &p.metallic,
+                    &p.spec_trans,
+                    &p.spec_tint,
+                    &p.sheen,
+                    &p.sheen_tint,
+                    &p.flatness,
+                    &p.clearcoat,
+                    &p.clearcoat_gloss,
+                ] {
+                    spec(d, out);
+                }
+            }
+            ir::Bsdf::PrincipledThin(p) => {
+                for d in [
+                    &p.base_color,
+                    &p.roughness,
+                    &p.anisotropic,
+                    &p.spec_trans,
+                    &p.eta,
+                    &p.spec_tint,
+                    &p.sheen,
+                    &p.sheen_tint,
+                    &p.flatness,
+                    &p.diff_trans,
+                ] {
+                    spec(d, out);
+                }
+            }
         }
     }
     fn alpha(m: &ir::MicrofacetDesc, out: &mut Vec<String>) {

@@ -792,6 +792,21 @@ impl Writer<'_> {
         Ok(())
     }
 
+    /// A parameter of the Disney BSDFs, left out when it is the number `default`.
+    fn disney_param(
+        &mut self,
+        name: &str,
+        d: &SpectrumDesc,
+        default: f64,
+        usage: Use,
+        span: &Span,
+    ) -> Result<()> {
+        if matches!(d, SpectrumDesc::Uniform(v) if *v == default) && !self.opts.explicit_defaults {
+            return Ok(());
+        }
+        self.spectrum(name, d, usage, span)
+    }
+
     fn bsdf(&mut self, b: &Bsdf, span: &Span) -> Result<()> {
         match b {
             Bsdf::Mask { opacity, nested } => {
@@ -838,6 +853,87 @@ impl Writer<'_> {
                 );
                 self.open("<bsdf type=\"diffuse\">");
                 self.spectrum("reflectance", &f.diagonal(), Use::Reflectance, span)?;
+                self.close("bsdf");
+            }
+            Bsdf::Principled(p) => {
+                self.open("<bsdf type=\"principled\">");
+                self.disney_param("base_color", &p.base_color, 0.5, Use::Reflectance, span)?;
+                for (name, d, default) in [
+                    ("roughness", &p.roughness, 0.5),
+                    ("anisotropic", &p.anisotropic, 0.0),
+                    ("metallic", &p.metallic, 0.0),
+                    ("spec_trans", &p.spec_trans, 0.0),
+                    ("spec_tint", &p.spec_tint, 0.0),
+                    ("sheen", &p.sheen, 0.0),
+                    ("sheen_tint", &p.sheen_tint, 0.0),
+                    ("flatness", &p.flatness, 0.0),
+                    ("clearcoat", &p.clearcoat, 0.0),
+                    ("clearcoat_gloss", &p.clearcoat_gloss, 0.0),
+                ] {
+                    self.disney_param(name, d, default, Use::Unbounded, span)?;
+                }
+                match p.ior {
+                    crate::ir::PrincipledIor::Eta(e) => {
+                        self.float("eta", e, span, "principled's eta")?
+                    }
+                    crate::ir::PrincipledIor::Specular(v) => {
+                        if v != 0.5 || self.opts.explicit_defaults {
+                            self.float("specular", v, span, "principled's specular")?;
+                        }
+                    }
+                }
+                for (name, v) in [
+                    ("main_specular_sampling_rate", p.main_specular_sampling_rate),
+                    ("clearcoat_sampling_rate", p.clearcoat_sampling_rate),
+                    (
+                        "diffuse_reflectance_sampling_rate",
+                        p.diffuse_reflectance_sampling_rate,
+                    ),
+                ] {
+                    if v != 1.0 || self.opts.explicit_defaults {
+                        self.float(name, v, span, name)?;
+                    }
+                }
+                self.close("bsdf");
+            }
+            Bsdf::PrincipledThin(p) => {
+                self.open("<bsdf type=\"principledthin\">");
+                self.disney_param("base_color", &p.base_color, 0.5, Use::Reflectance, span)?;
+                for (name, d, default) in [
+                    ("roughness", &p.roughness, 0.5),
+                    ("anisotropic", &p.anisotropic, 0.0),
+                    ("spec_trans", &p.spec_trans, 0.0),
+                    ("eta", &p.eta, 1.5),
+                    ("spec_tint", &p.spec_tint, 0.0),
+                    ("sheen", &p.sheen, 0.0),
+                    ("sheen_tint", &p.sheen_tint, 0.0),
+                    ("flatness", &p.flatness, 0.0),
+                    ("diff_trans", &p.diff_trans, 0.0),
+                ] {
+                    self.disney_param(name, d, default, Use::Unbounded, span)?;
+                }
+                for (name, v) in [
+                    (
+                        "specular_reflectance_sampling_rate",
+                        p.specular_reflectance_sampling_rate,
+                    ),
+                    (
+                        "specular_transmittance_sampling_rate",
+                        p.specular_transmittance_sampling_rate,
+                    ),
+                    (
+                        "diffuse_reflectance_sampling_rate",
+                        p.diffuse_reflectance_sampling_rate,
+                    ),
+                    (
+                        "diffuse_transmittance_sampling_rate",
+                        p.diffuse_transmittance_sampling_rate,
+                    ),
+                ] {
+                    if v != 1.0 || self.opts.explicit_defaults {
+                        self.float(name, v, span, name)?;
+                    }
+                }
                 self.close("bsdf");
             }
             Bsdf::Diffuse { reflectance } => {

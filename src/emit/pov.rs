@@ -738,6 +738,65 @@ impl W {
                     num(tr)
                 )
             }
+            // Documented approximation: the Disney models' diffuse base, a Fresnel mirror
+            // (metallic: tinted, as POV's `metallic`) and their transmission as filter; the
+            // rough, sheen and clearcoat lobes are dropped. Textured parameters are errors.
+            Bsdf::Principled(p) => {
+                let c = self.rgb(&p.base_color, span, true, "principled's base_color")?;
+                let num1 = |s: &mut Self, d: &SpectrumDesc, what: &str| -> Result<f64> {
+                    Ok(s.rgb(d, span, false, what)?[0])
+                };
+                let m = num1(self, &p.metallic, "principled's metallic")?.clamp(0.0, 1.0);
+                let t = num1(self, &p.spec_trans, "principled's spec_trans")?.clamp(0.0, 1.0);
+                let n = match p.ior {
+                    crate::ir::PrincipledIor::Eta(e) => e,
+                    crate::ir::PrincipledIor::Specular(v) => {
+                        crate::render::bsdf::principled::eta_from_specular(v)
+                    }
+                };
+                finite(span, "the index of refraction", &[n])?;
+                let f = (1.0 - m) * t;
+                self.note(format!(
+                    "{span}: principled becomes a diffuse pigment (weight (1 − metallic)(1 − spec_trans)) under a Fresnel mirror of ior {} (metallic {} tints it), filtering {} of the light; roughness, anisotropy, sheen, clearcoat, spec_tint and flatness are dropped (POV-Ray has no microfacet lobes)",
+                    num(n),
+                    num(m),
+                    num(f)
+                ));
+                format!(
+                    "  pigment {{ color rgbf <{}, {}, {}, {}> }}\n  finish {{ ambient 0 diffuse {} reflection {{ {}, 1 fresnel on metallic {} }} conserve_energy }}\n  interior {{ ior {} }}\n",
+                    num(c[0]),
+                    num(c[1]),
+                    num(c[2]),
+                    num(f),
+                    num((1.0 - m) * (1.0 - t)),
+                    num(m),
+                    num(m),
+                    num(n)
+                )
+            }
+            Bsdf::PrincipledThin(p) => {
+                let c = self.rgb(&p.base_color, span, true, "principledthin's base_color")?;
+                let num1 = |s: &mut Self, d: &SpectrumDesc, what: &str| -> Result<f64> {
+                    Ok(s.rgb(d, span, false, what)?[0])
+                };
+                let t = num1(self, &p.spec_trans, "principledthin's spec_trans")?.clamp(0.0, 1.0);
+                let dt = (num1(self, &p.diff_trans, "principledthin's diff_trans")? / 2.0)
+                    .clamp(0.0, 1.0);
+                let f = t + (1.0 - t) * dt;
+                self.note(format!(
+                    "{span}: principledthin becomes a filtering sheet (ior 1) passing {} of the light with a diffuse share {}; its specular, sheen and roughness lobes are dropped",
+                    num(f),
+                    num((1.0 - t) * (1.0 - dt))
+                ));
+                format!(
+                    "  pigment {{ color rgbf <{}, {}, {}, {}> }}\n  finish {{ ambient 0 diffuse {} }}\n  interior {{ ior 1 }}\n",
+                    num(c[0]),
+                    num(c[1]),
+                    num(c[2]),
+                    num(f),
+                    num((1.0 - t) * (1.0 - dt))
+                )
+            }
             Bsdf::TwoSided { .. } => unreachable!(),
         })
     }

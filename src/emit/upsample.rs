@@ -140,6 +140,9 @@ fn bsdf(b: &mut Bsdf, method: Upsampling, log: &mut Vec<Rewritten>) {
         Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
             reflectance(transmittance, method, log)
         }
+        // The other parameters are floats.
+        Bsdf::Principled(p) => reflectance(&mut p.base_color, method, log),
+        Bsdf::PrincipledThin(p) => reflectance(&mut p.base_color, method, log),
     }
 }
 

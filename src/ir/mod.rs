@@ -325,6 +325,72 @@ pub enum Bsdf {
     /// spektral's `fluorescent` (Mitsuba has none): a diffuse surface that re-radiates
     /// light at other wavelengths (a Donaldson matrix).
     Fluorescent(Box<Fluorescence>),
+
+    /// Mitsuba's `principled` (the Disney BSDF).
+    Principled(Box<Principled>),
+    /// Mitsuba's `principledthin` (the Disney BSDF for thin sheets).
+    PrincipledThin(Box<PrincipledThin>),
+}
+
+/// How `principled` was given its index of refraction (exactly one of the two; Mitsuba
+/// rejects both).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PrincipledIor {
+    /// Burley's `specular` (default 0.5): η = 2 / (1 − √(0.08·specular)) − 1.
+    Specular(f64),
+    /// Interior / exterior index.
+    Eta(f64),
+}
+
+/// The parameters of Mitsuba's `principled`, as written. Every float parameter is a
+/// `Uniform` or a `Texture` (read with `eval_1`); `base_color` is a reflectance. A float
+/// parameter that is the number 0 switches its lobe off (Mitsuba's `get_flag`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Principled {
+    pub base_color: SpectrumDesc,
+    pub roughness: SpectrumDesc,
+    pub anisotropic: SpectrumDesc,
+    pub metallic: SpectrumDesc,
+    pub spec_trans: SpectrumDesc,
+    pub ior: PrincipledIor,
+    pub spec_tint: SpectrumDesc,
+    pub sheen: SpectrumDesc,
+    pub sheen_tint: SpectrumDesc,
+    pub flatness: SpectrumDesc,
+    pub clearcoat: SpectrumDesc,
+    pub clearcoat_gloss: SpectrumDesc,
+    pub main_specular_sampling_rate: f64,
+    pub clearcoat_sampling_rate: f64,
+    pub diffuse_reflectance_sampling_rate: f64,
+}
+
+/// The parameters of Mitsuba's `principledthin`, as written (see [`Principled`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PrincipledThin {
+    pub base_color: SpectrumDesc,
+    pub roughness: SpectrumDesc,
+    pub anisotropic: SpectrumDesc,
+    pub spec_trans: SpectrumDesc,
+    /// The sheet's relative index (float or texture, default 1.5).
+    pub eta: SpectrumDesc,
+    pub spec_tint: SpectrumDesc,
+    pub sheen: SpectrumDesc,
+    pub sheen_tint: SpectrumDesc,
+    pub flatness: SpectrumDesc,
+    /// 0–2: twice the transmitted share of the diffuse light.
+    pub diff_trans: SpectrumDesc,
+    pub specular_reflectance_sampling_rate: f64,
+    pub specular_transmittance_sampling_rate: f64,
+    pub diffuse_reflectance_sampling_rate: f64,
+    pub diffuse_transmittance_sampling_rate: f64,
+}
+
+impl SpectrumDesc {
+    /// Whether a Disney-model parameter switches its lobe on: anything but an absent value
+    /// or the number 0 (Mitsuba's `get_flag`; a texture counts even if it is 0 everywhere).
+    pub fn lobe_on(&self) -> bool {
+        !matches!(self, SpectrumDesc::Uniform(v) if *v == 0.0)
+    }
 }
 
 impl Fluorescence {

@@ -689,6 +689,10 @@ fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
             u_axis: polarizer_axis(span, cx, "retarder")?,
         }),
+        ir::Bsdf::Principled(p) => Bsdf::Principled(Box::new(bind_principled(p, span, cx)?)),
+        ir::Bsdf::PrincipledThin(p) => {
+            Bsdf::PrincipledThin(Box::new(bind_principled_thin(p, span, cx)?))
+        }
         other => bind_rough_bsdf(other, span, cx)?,
     })
 }
@@ -842,7 +846,89 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         | ir::Bsdf::NormalMap { .. }
         | ir::Bsdf::Polarizer { .. }
         | ir::Bsdf::Retarder { .. }
-        | ir::Bsdf::Fluorescent(_) => unreachable!("bound by bind_bsdf"),
+        | ir::Bsdf::Fluorescent(_)
+        | ir::Bsdf::Principled(_)
+        | ir::Bsdf::PrincipledThin(_) => unreachable!("bound by bind_bsdf"),
+    })
+}
+
+/// A Disney-model parameter: `None` when Mitsuba switches its lobe off (absent or 0).
+fn bind_lobe(d: &ir::SpectrumDesc, what: &str, span: &Span, cx: &mut Cx) -> Result<Option<Tex>> {
+    if d.lobe_on() {
+        Ok(Some(bind_float_tex(d, what, span, cx)?))
+    } else {
+        Ok(None)
+    }
+}
+
+fn bind_principled(
+    p: &ir::Principled,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<bsdf::principled::Principled> {
+    let spec_trans = bind_lobe(&p.spec_trans, "principled's spec_trans", span, cx)?;
+    // Mitsuba nudges the index off 1 when there is transmission (η = 1 cannot refract).
+    let eta = match p.ior {
+        ir::PrincipledIor::Eta(e) => {
+            if spec_trans.is_some() && e == 1.0 {
+                1.001
+            } else {
+                e
+            }
+        }
+        ir::PrincipledIor::Specular(s) => {
+            let s = if spec_trans.is_some() && s == 0.0 {
+                1e-3
+            } else {
+                s
+            };
+            bsdf::principled::eta_from_specular(s)
+        }
+    } as f32;
+    Ok(bsdf::principled::Principled {
+        base_color: bind_tex(&p.base_color, Role::Reflectance, span, cx)?,
+        roughness: bind_float_tex(&p.roughness, "principled's roughness", span, cx)?,
+        anisotropic: bind_lobe(&p.anisotropic, "principled's anisotropic", span, cx)?,
+        metallic: bind_lobe(&p.metallic, "principled's metallic", span, cx)?,
+        spec_trans,
+        spec_tint: bind_lobe(&p.spec_tint, "principled's spec_tint", span, cx)?,
+        sheen: bind_lobe(&p.sheen, "principled's sheen", span, cx)?,
+        sheen_tint: bind_lobe(&p.sheen_tint, "principled's sheen_tint", span, cx)?,
+        flatness: bind_lobe(&p.flatness, "principled's flatness", span, cx)?,
+        clearcoat: bind_lobe(&p.clearcoat, "principled's clearcoat", span, cx)?,
+        clearcoat_gloss: bind_float_tex(
+            &p.clearcoat_gloss,
+            "principled's clearcoat_gloss",
+            span,
+            cx,
+        )?,
+        eta,
+        spec_srate: p.main_specular_sampling_rate as f32,
+        clearcoat_srate: p.clearcoat_sampling_rate as f32,
+        diff_refl_srate: p.diffuse_reflectance_sampling_rate as f32,
+    })
+}
+
+fn bind_principled_thin(
+    p: &ir::PrincipledThin,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<bsdf::principledthin::PrincipledThin> {
+    Ok(bsdf::principledthin::PrincipledThin {
+        base_color: bind_tex(&p.base_color, Role::Reflectance, span, cx)?,
+        roughness: bind_float_tex(&p.roughness, "principledthin's roughness", span, cx)?,
+        anisotropic: bind_lobe(&p.anisotropic, "principledthin's anisotropic", span, cx)?,
+        spec_trans: bind_lobe(&p.spec_trans, "principledthin's spec_trans", span, cx)?,
+        spec_tint: bind_lobe(&p.spec_tint, "principledthin's spec_tint", span, cx)?,
+        sheen: bind_lobe(&p.sheen, "principledthin's sheen", span, cx)?,
+        sheen_tint: bind_lobe(&p.sheen_tint, "principledthin's sheen_tint", span, cx)?,
+        flatness: bind_lobe(&p.flatness, "principledthin's flatness", span, cx)?,
+        diff_trans: bind_lobe(&p.diff_trans, "principledthin's diff_trans", span, cx)?,
+        eta: bind_float_tex(&p.eta, "principledthin's eta", span, cx)?,
+        spec_refl_srate: p.specular_reflectance_sampling_rate as f32,
+        spec_trans_srate: p.specular_transmittance_sampling_rate as f32,
+        diff_refl_srate: p.diffuse_reflectance_sampling_rate as f32,
+        diff_trans_srate: p.diffuse_transmittance_sampling_rate as f32,
     })
 }
 

@@ -8,8 +8,8 @@ use super::xml::{Attr, Document, Node, check_attrs, resolve_file};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{
     Bsdf, ComponentFormat, Emitter, Film, Filter, Integrator, Ior, MicrofacetDesc, MicrofacetKind,
-    PixelFormat, RawValue, Roughness, Sampler, SamplerKind, Scene, Sensor, SensorKind, Shape,
-    ShapeKind, SpectrumDesc, TexFilter, TexWrap, Texture,
+    PixelFormat, PrincipledIor, RawValue, Roughness, Sampler, SamplerKind, Scene, Sensor,
+    SensorKind, Shape, ShapeKind, SpectrumDesc, TexFilter, TexWrap, Texture,
 };
 use glam::{DMat3, DMat4, DVec3, DVec4};
 use std::cell::Cell;
@@ -310,6 +310,8 @@ const PLUGIN_TAGS: &[(&str, &[&str])] = &[
             "polarizer",
             "retarder",
             "fluorescent",
+            "principled",
+            "principledthin",
         ],
     ),
     (
@@ -2357,6 +2359,8 @@ fn bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
             }
         }
         "fluorescent" => fluorescent(props)?,
+        "principled" => principled(props)?,
+        "principledthin" => principled_thin(props)?,
         "twosided" => {
             let inner: Vec<Bsdf> = props
                 .objects("bsdf")
@@ -2700,6 +2704,157 @@ const MICROFACET_READS: [&str; 5] = [
     "alpha_v",
     "sample_visible",
 ];
+
+/// A sampling rate of the Disney BSDFs: a float ≥ 0 (default 1).
+fn sampling_rate(props: &Props, name: &str) -> Result<f64> {
+    props.positive_float(name, 1.0, true)
+}
+
+/// Mitsuba's `principled` (Mitsuba 3.9.1's defaults; floats may be textures except eta,
+/// specular and the sampling rates).
+fn principled(props: &Props) -> Result<Bsdf> {
+    let f = |name: &str, default: f64| props.float_or_texture(name, default);
+    let base_color = props.spectrum_or_texture("base_color", 0.5, SpecUse::Reflectance)?;
+    let roughness = f("roughness", 0.5)?;
+    let anisotropic = f("anisotropic", 0.0)?;
+    let metallic = f("metallic", 0.0)?;
+    let spec_trans = f("spec_trans", 0.0)?;
+    let ior = match (props.find("eta"), props.find("specular")) {
+        (Some(_), Some(p)) => {
+            return Err(Diagnostic::at(
+                &p.span,
+                "bsdf \"principled\": give either eta or specular, not both (Mitsuba rejects both)",
+            )
+            .with_hint("specular s means eta = 2 / (1 - sqrt(0.08 s)) - 1"));
+        }
+        (Some(_), None) => {
+            let eta = props.positive_float("eta", 1.5, false)?;
+            PrincipledIor::Eta(eta)
+        }
+        (None, _) => {
+            let s = props.positive_float("specular", 0.5, true)?;
+            if 0.08 * s >= 1.0 {
+                let p = props.find("specular").unwrap();
+                return Err(Diagnostic::at(
+                    &p.value_span,
+                    format!(
+                        "specular {s} of bsdf \"principled\" has no index of refraction: it must be below 12.5"
+                    ),
+                ));
+            }
+            PrincipledIor::Specular(s)
+        }
+    };
+    let spec_tint = f("spec_tint", 0.0)?;
+    let sheen = f("sheen", 0.0)?;
+    let sheen_tint = f("sheen_tint", 0.0)?;
+    let flatness = f("flatness", 0.0)?;
+    let clearcoat = f("clearcoat", 0.0)?;
+    let clearcoat_gloss = f("clearcoat_gloss", 0.0)?;
+    let main_specular_sampling_rate = sampling_rate(props, "main_specular_sampling_rate")?;
+    let clearcoat_sampling_rate = sampling_rate(props, "clearcoat_sampling_rate")?;
+    let diffuse_reflectance_sampling_rate =
+        sampling_rate(props, "diffuse_reflectance_sampling_rate")?;
+    props.finish(&[
+        "base_color",
+        "roughness",
+        "anisotropic",
+        "metallic",
+        "spec_trans",
+        "eta",
+        "specular",
+        "spec_tint",
+        "sheen",
+        "sheen_tint",
+        "flatness",
+        "clearcoat",
+        "clearcoat_gloss",
+        "main_specular_sampling_rate",
+        "clearcoat_sampling_rate",
+        "diffuse_reflectance_sampling_rate",
+    ])?;
+    Ok(Bsdf::Principled(Box::new(crate::ir::Principled {
+        base_color,
+        roughness,
+        anisotropic,
+        metallic,
+        spec_trans,
+        ior,
+        spec_tint,
+        sheen,
+        sheen_tint,
+        flatness,
+        clearcoat,
+        clearcoat_gloss,
+        main_specular_sampling_rate,
+        clearcoat_sampling_rate,
+        diffuse_reflectance_sampling_rate,
+    })))
+}
+
+/// Mitsuba's `principledthin` (every float but the sampling rates may be a texture, eta too).
+fn principled_thin(props: &Props) -> Result<Bsdf> {
+    let f = |name: &str, default: f64| props.float_or_texture(name, default);
+    let base_color = props.spectrum_or_texture("base_color", 0.5, SpecUse::Reflectance)?;
+    let roughness = f("roughness", 0.5)?;
+    let anisotropic = f("anisotropic", 0.0)?;
+    let spec_trans = f("spec_trans", 0.0)?;
+    let eta = f("eta", 1.5)?;
+    if let SpectrumDesc::Uniform(v) = eta {
+        if v <= 0.0 {
+            let p = props.find("eta").unwrap();
+            return Err(Diagnostic::at(
+                &p.value_span,
+                format!("eta of bsdf \"principledthin\" must be > 0, found {v}"),
+            ));
+        }
+    }
+    let spec_tint = f("spec_tint", 0.0)?;
+    let sheen = f("sheen", 0.0)?;
+    let sheen_tint = f("sheen_tint", 0.0)?;
+    let flatness = f("flatness", 0.0)?;
+    let diff_trans = f("diff_trans", 0.0)?;
+    let specular_reflectance_sampling_rate =
+        sampling_rate(props, "specular_reflectance_sampling_rate")?;
+    let specular_transmittance_sampling_rate =
+        sampling_rate(props, "specular_transmittance_sampling_rate")?;
+    let diffuse_reflectance_sampling_rate =
+        sampling_rate(props, "diffuse_reflectance_sampling_rate")?;
+    let diffuse_transmittance_sampling_rate =
+        sampling_rate(props, "diffuse_transmittance_sampling_rate")?;
+    props.finish(&[
+        "base_color",
+        "roughness",
+        "anisotropic",
+        "spec_trans",
+        "eta",
+        "spec_tint",
+        "sheen",
+        "sheen_tint",
+        "flatness",
+        "diff_trans",
+        "specular_reflectance_sampling_rate",
+        "specular_transmittance_sampling_rate",
+        "diffuse_reflectance_sampling_rate",
+        "diffuse_transmittance_sampling_rate",
+    ])?;
+    Ok(Bsdf::PrincipledThin(Box::new(crate::ir::PrincipledThin {
+        base_color,
+        roughness,
+        anisotropic,
+        spec_trans,
+        eta,
+        spec_tint,
+        sheen,
+        sheen_tint,
+        flatness,
+        diff_trans,
+        specular_reflectance_sampling_rate,
+        specular_transmittance_sampling_rate,
+        diffuse_reflectance_sampling_rate,
+        diffuse_transmittance_sampling_rate,
+    })))
+}
 
 fn rough_bsdf(props: &Props, ty: &str) -> Result<Bsdf> {
     let refl = |name: &str| props.spectrum(name, 1.0, SpecUse::Reflectance);

@@ -6,6 +6,8 @@ pub mod blend;
 pub mod microfacet;
 pub mod plastic;
 pub mod polarizer;
+pub mod principled;
+pub mod principledthin;
 #[cfg(test)]
 mod rough_tests;
 pub mod roughconductor;
@@ -94,6 +96,8 @@ pub enum Bsdf {
     Plastic(Box<plastic::Plastic>),
     RoughPlastic(Box<plastic::RoughPlastic>),
     Blend(Box<blend::Blend>),
+    Principled(Box<principled::Principled>),
+    PrincipledThin(Box<principledthin::PrincipledThin>),
     /// Ideal linear polarizer sheet (a null interaction; polarizer.rs).
     Polarizer(polarizer::Polarizer),
     /// Ideal linear retarder sheet (a null interaction; polarizer.rs).
@@ -131,6 +135,7 @@ impl Bsdf {
             // Dispersive: every sample is treated as a delta lobe (no emitter connection).
             Bsdf::RoughDielectric(b) => b.dispersion.is_some(),
             Bsdf::RoughConductor(_) | Bsdf::Plastic(_) | Bsdf::RoughPlastic(_) => false,
+            Bsdf::Principled(_) | Bsdf::PrincipledThin(_) => false,
             Bsdf::Blend(b) => b.first.is_delta() && b.second.is_delta(),
         }
     }
@@ -219,6 +224,8 @@ impl Bsdf {
             Bsdf::Plastic(b) => b.eval(sp, wi, wo, wl),
             Bsdf::RoughPlastic(b) => b.eval(sp, wi, wo, wl),
             Bsdf::Blend(b) => b.eval(sp, wi, wo, wl),
+            Bsdf::Principled(b) => b.eval(sp, wi, wo, wl),
+            Bsdf::PrincipledThin(b) => b.eval(sp, wi, wo, wl),
         }
     }
 
@@ -256,6 +263,8 @@ impl Bsdf {
             Bsdf::Plastic(b) => b.pdf(wi, wo),
             Bsdf::RoughPlastic(b) => b.pdf(wi, wo),
             Bsdf::Blend(b) => b.pdf(sp, wi, wo),
+            Bsdf::Principled(b) => b.pdf(sp, wi, wo),
+            Bsdf::PrincipledThin(b) => b.pdf(sp, wi, wo),
         }
     }
 
@@ -431,6 +440,8 @@ impl Bsdf {
             Bsdf::Plastic(b) => b.sample(sp, wi, u1, u2, wl),
             Bsdf::RoughPlastic(b) => b.sample(sp, wi, u1, u2, wl),
             Bsdf::Blend(b) => b.sample(sp, wi, u1, u2, wl),
+            Bsdf::Principled(b) => b.sample(sp, wi, u1, u2, wl),
+            Bsdf::PrincipledThin(b) => b.sample(sp, wi, u1, u2, wl),
         }
     }
 }
