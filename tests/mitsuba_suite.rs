@@ -19,9 +19,6 @@ const MEAN_SIGMAS: f64 = 6.0;
 
 /// Scenes that do not pass yet, and why.
 const NOT_YET: &[(&str, &str)] = &[
-    ("test_texturedprincipled1_path", "principled"),
-    ("test_texturedprincipled2_path", "principled"),
-    ("test_texturedprincipledthin_path", "principledthin"),
     (
         "test_mesh_attributes_1_face_direct",
         "the mesh_attribute texture",
