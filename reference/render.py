@@ -144,6 +144,8 @@ GOLDEN = {
     "thin-dielectric": dict(spp=64, k=32),
     "plastic": dict(spp=64, k=32),
     "rough-plastic": dict(spp=64, k=32),
+    "principled": dict(spp=64, k=32),
+    "principledthin": dict(spp=64, k=32),
     "blendbsdf": dict(spp=64, k=32),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),

@@ -146,6 +146,39 @@ fn normalise_bsdf(b: &mut Bsdf) {
         Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
             normalise_spectrum(transmittance)
         }
+        Bsdf::Principled(p) => {
+            for d in [
+                &mut p.base_color,
+                &mut p.roughness,
+                &mut p.anisotropic,
+                &mut p.metallic,
+                &mut p.spec_trans,
+                &mut p.spec_tint,
+                &mut p.sheen,
+                &mut p.sheen_tint,
+                &mut p.flatness,
+                &mut p.clearcoat,
+                &mut p.clearcoat_gloss,
+            ] {
+                normalise_spectrum(d);
+            }
+        }
+        Bsdf::PrincipledThin(p) => {
+            for d in [
+                &mut p.base_color,
+                &mut p.roughness,
+                &mut p.anisotropic,
+                &mut p.spec_trans,
+                &mut p.eta,
+                &mut p.spec_tint,
+                &mut p.sheen,
+                &mut p.sheen_tint,
+                &mut p.flatness,
+                &mut p.diff_trans,
+            ] {
+                normalise_spectrum(d);
+            }
+        }
         Bsdf::TwoSided { .. } | Bsdf::Fluorescent(_) => {}
     }
 }

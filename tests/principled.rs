@@ -398,3 +398,51 @@ fn rendered_white_furnace() {
         }
     }
 }
+
+/// What spektral does not take is an error at the property, as for the other plugins.
+#[test]
+fn unsupported_parameters_are_located_errors() {
+    let load = |bsdf: &str| {
+        let xml = format!(
+            "<scene version=\"3.0.0\">\n<shape type=\"sphere\">\n{bsdf}\n</shape>\n</scene>"
+        );
+        spektral::parse::mitsuba::load_str(&xml, Path::new("p.xml"), &[])
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default()
+    };
+    for (bsdf, want) in [
+        (
+            r#"<bsdf type="principled"><float name="eta" value="1.5"/><float name="specular" value="0.5"/></bsdf>"#,
+            "either eta or specular",
+        ),
+        (
+            r#"<bsdf type="principled"><rgb name="metallic" value="0.5, 0.5, 0.5"/></bsdf>"#,
+            "wrong type",
+        ),
+        (
+            r#"<bsdf type="principled"><float name="subsurface" value="0.5"/></bsdf>"#,
+            "unused property \"subsurface\"",
+        ),
+        (
+            r#"<bsdf type="principled"><float name="specular" value="13"/></bsdf>"#,
+            "below 12.5",
+        ),
+        (
+            r#"<bsdf type="principled"><texture name="eta" type="checkerboard"/></bsdf>"#,
+            "wrong type",
+        ),
+        (
+            r#"<bsdf type="principledthin"><float name="clearcoat" value="0.5"/></bsdf>"#,
+            "unused property \"clearcoat\"",
+        ),
+        (
+            r#"<bsdf type="principledthin"><float name="eta" value="-1"/></bsdf>"#,
+            "must be > 0",
+        ),
+    ] {
+        let err = load(bsdf);
+        assert!(err.contains(want), "{bsdf}: {err}");
+        assert!(err.contains("p.xml:3:"), "{bsdf}: not located: {err}");
+    }
+}

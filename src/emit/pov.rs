@@ -479,6 +479,29 @@ impl W {
         Ok(())
     }
 
+    /// A float parameter of the Disney BSDFs as one number: a checkerboard of two numbers
+    /// becomes their mean (with a note); other textures are errors.
+    fn disney_float(&mut self, d: &SpectrumDesc, span: &Span, what: &str) -> Result<f64> {
+        if let SpectrumDesc::Texture(t) = d {
+            if let crate::ir::Texture::Checkerboard {
+                color0: SpectrumDesc::Uniform(a),
+                color1: SpectrumDesc::Uniform(b),
+                ..
+            } = &**t
+            {
+                let m = 0.5 * (a + b);
+                self.note(format!(
+                    "{span}: {what} is a checkerboard of {} and {}: POV-Ray gets their mean {}",
+                    num(*a),
+                    num(*b),
+                    num(m)
+                ));
+                return Ok(m);
+            }
+        }
+        Ok(self.rgb(d, span, false, what)?[0])
+    }
+
     /// Pigment, finish and interior text for a shape's BSDF (None = Mitsuba's default).
     fn material(&mut self, bsdf: Option<&Bsdf>, span: &Span) -> Result<String> {
         let Some(mut b) = bsdf else {
@@ -743,9 +766,8 @@ impl W {
             // rough, sheen and clearcoat lobes are dropped. Textured parameters are errors.
             Bsdf::Principled(p) => {
                 let c = self.rgb(&p.base_color, span, true, "principled's base_color")?;
-                let num1 = |s: &mut Self, d: &SpectrumDesc, what: &str| -> Result<f64> {
-                    Ok(s.rgb(d, span, false, what)?[0])
-                };
+                let num1 =
+                    |s: &mut Self, d: &SpectrumDesc, what: &str| s.disney_float(d, span, what);
                 let m = num1(self, &p.metallic, "principled's metallic")?.clamp(0.0, 1.0);
                 let t = num1(self, &p.spec_trans, "principled's spec_trans")?.clamp(0.0, 1.0);
                 let n = match p.ior {
@@ -776,9 +798,8 @@ impl W {
             }
             Bsdf::PrincipledThin(p) => {
                 let c = self.rgb(&p.base_color, span, true, "principledthin's base_color")?;
-                let num1 = |s: &mut Self, d: &SpectrumDesc, what: &str| -> Result<f64> {
-                    Ok(s.rgb(d, span, false, what)?[0])
-                };
+                let num1 =
+                    |s: &mut Self, d: &SpectrumDesc, what: &str| s.disney_float(d, span, what);
                 let t = num1(self, &p.spec_trans, "principledthin's spec_trans")?.clamp(0.0, 1.0);
                 let dt = (num1(self, &p.diff_trans, "principledthin's diff_trans")? / 2.0)
                     .clamp(0.0, 1.0);
