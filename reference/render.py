@@ -144,6 +144,8 @@ GOLDEN = {
     "thin-dielectric": dict(spp=64, k=32),
     "plastic": dict(spp=64, k=32),
     "rough-plastic": dict(spp=64, k=32),
+    "principled": dict(spp=64, k=32),
+    "principledthin": dict(spp=64, k=32),
     "blendbsdf": dict(spp=64, k=32),
     "mesh-attribute": dict(
         spp=64,

@@ -19,9 +19,6 @@ const MEAN_SIGMAS: f64 = 6.0;
 
 /// Scenes that do not pass yet, and why.
 const NOT_YET: &[(&str, &str)] = &[
-    ("test_texturedprincipled1_path", "principled"),
-    ("test_texturedprincipled2_path", "principled"),
-    ("test_texturedprincipledthin_path", "principledthin"),
     (
         "test_various_shapes_path",
         "a mirroring to_world on a serialized mesh (Mitsuba flips it), sdfgrid",
