@@ -52,6 +52,8 @@ const SP: ShadingPoint = ShadingPoint {
     dp_du: Vec3::X,
     dp_dv: Vec3::Y,
     ng: Vec3::Z,
+    face: 0,
+    bary: Vec2::ZERO,
 };
 
 #[test]
