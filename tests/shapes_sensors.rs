@@ -288,3 +288,88 @@ fn orthographic_and_thinlens_lower_and_bind() {
     let e = spektral::parse::mitsuba::load_str(no_aperture, Path::new("t.xml"), &[]).unwrap_err();
     assert!(e.to_string().contains("aperture_radius"), "{e}");
 }
+
+/// Mirroring to_worlds as Mitsuba 3.9.1 renders them (probed with its Python bindings:
+/// `si.n` and `si.sh_frame.n` of a ray cast at each shape). A quad facing the camera, one-sided
+/// diffuse of albedo ½ under a constant environment of 1: it reads ½ where Mitsuba's shading
+/// normal faces the camera and 0 where it faces away. Given vertex normals go through the
+/// inverse transpose (mirroring x keeps +z, mirroring z turns it); normals Mitsuba computes
+/// on load and face normals follow the world-space winding, which a mirror turns over; a
+/// mirrored sphere points inward.
+#[test]
+fn mirroring_to_worlds_shade_as_in_mitsuba() {
+    let dir = temp_dir("mirror");
+    let quad_vn =
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n";
+    std::fs::write(dir.join("quad_vn.obj"), quad_vn).unwrap();
+    std::fs::write(dir.join("quad.obj"), QUAD_OBJ).unwrap();
+    let shape = |file: &str, scale: &str, extra: &str| {
+        format!(
+            r#"<shape type="obj"><string name="filename" value="{file}"/>{extra}
+  <transform name="to_world"><scale {scale}/></transform>
+  <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>"#
+        )
+    };
+    let cases = [
+        ("unmirrored", shape("quad_vn.obj", r#"value="10""#, ""), 0.5),
+        ("x mirrored, file normals", shape("quad_vn.obj", r#"x="-10" y="10" z="10""#, ""), 0.5),
+        ("z mirrored, file normals", shape("quad_vn.obj", r#"x="10" y="10" z="-10""#, ""), 0.0),
+        ("point mirrored, file normals", shape("quad_vn.obj", r#"value="-10""#, ""), 0.0),
+        (
+            "point mirrored, flip_normals",
+            shape("quad_vn.obj", r#"value="-10""#, r#"<boolean name="flip_normals" value="true"/>"#),
+            0.5,
+        ),
+        ("x mirrored, computed normals", shape("quad.obj", r#"x="-10" y="10" z="10""#, ""), 0.0),
+        (
+            "x mirrored, face normals",
+            shape("quad_vn.obj", r#"x="-10" y="10" z="10""#, r#"<boolean name="face_normals" value="true"/>"#),
+            0.0,
+        ),
+        (
+            "mirrored sphere",
+            r#"<shape type="sphere"><transform name="to_world"><scale x="-1" y="1" z="1"/></transform>
+  <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>"#
+                .to_string(),
+            -1.0,
+        ),
+        (
+            "mirrored disk (normal by the inverse transpose)",
+            r#"<shape type="disk"><transform name="to_world"><scale x="-20" y="20" z="1"/></transform>
+  <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>"#
+                .to_string(),
+            0.5,
+        ),
+        (
+            "mirrored rectangle",
+            r#"<shape type="rectangle"><transform name="to_world"><scale x="10" y="-10" z="1"/></transform>
+  <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>"#
+                .to_string(),
+            0.5,
+        ),
+    ];
+    for (name, shape, expected) in cases {
+        let path = write_scene(&dir, "m.xml", &scene_with(&shape));
+        let scene = load_file(&path, &[]).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let (_, r) = common::render_scene(&scene, 64, 5);
+        assert_eq!(r.stats.nonfinite, 0, "{name}");
+        if expected > 0.0 {
+            common::assert_matches_constant(name, &r.image, [expected; 3]);
+        } else {
+            // Black where the surface is (the sphere: its silhouette; the environment
+            // around it is 1), as Mitsuba's one-sided diffuse gives from behind.
+            let m = common::image_mean_rgb(&r.image);
+            let limit = if expected < 0.0 { 0.75 } else { 1e-6 };
+            for (c, (mean, _)) in m.iter().enumerate() {
+                assert!(*mean <= limit, "{name}: channel {c} mean {mean}");
+            }
+            if expected < 0.0 {
+                // The sphere's centre pixel is black (its inside-facing normal).
+                let (planes, _) = common::rgb_planes(&r.image);
+                let w = 16;
+                let centre = (8 * w + 8) * 3;
+                assert!(planes[centre] < 1e-6, "{name}: centre {}", planes[centre]);
+            }
+        }
+    }
+}

@@ -116,18 +116,22 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     let mut area_emitter_shapes = Vec::new();
     let mut triangle_count = 0;
     let mut shape_mesh: Vec<Option<std::sync::Arc<TriMesh>>> = Vec::new();
-    let mut mesh_cache: std::collections::HashMap<String, (std::sync::Arc<TriMesh>, bool)> =
+    let mut mesh_cache: std::collections::HashMap<String, (std::sync::Arc<TriMesh>, bool, bool)> =
         std::collections::HashMap::new();
 
     for (index, shape) in scene.shapes.iter().enumerate() {
         let id = index as u32;
         let to_world = affine_of(&(recentre * shape.to_world), &shape.span)?;
         match &shape.kind {
+            // Mitsuba's sphere (src/shapes/sphere.cpp, `update`) turns its normals inward
+            // when to_world mirrors it, as if flip_normals were toggled; its disk and
+            // cylinder, and spektral's patches, carry the normal through the inverse
+            // transpose, which keeps them outward.
             ir::ShapeKind::Sphere => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
                 PatchKind::Sphere,
                 to_world,
                 id,
-                shape.flip_normals,
+                shape.flip_normals ^ mirrors(&to_world),
             )))),
             ir::ShapeKind::Rectangle => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
                 PatchKind::Rectangle,
@@ -148,7 +152,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                     to_world,
                     id,
                     shape.flip_normals,
-                    false,
+                    MeshNormals::Given,
                 )
             }
             ir::ShapeKind::Mesh(m) => {
@@ -178,8 +182,14 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                     indices: m.indices.clone(),
                     attributes: Vec::new(),
                 };
-                triangle_count +=
-                    push_mesh(&mut prims, &tri, to_world, id, shape.flip_normals, false);
+                triangle_count += push_mesh(
+                    &mut prims,
+                    &tri,
+                    to_world,
+                    id,
+                    shape.flip_normals,
+                    MeshNormals::Given,
+                );
             }
             ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
                 PatchKind::Cylinder,
@@ -192,28 +202,30 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
             | ir::ShapeKind::Serialized { face_normals, .. } => {
                 // Instances of one group share the file: read it once.
                 let key = format!("{:?}", shape.kind);
-                let (m, file_face_normals) = match mesh_cache.get(&key) {
+                let (m, file_face_normals, computed) = match mesh_cache.get(&key) {
                     Some(v) => v.clone(),
                     None => {
                         let (mut m, f) = load_shape_mesh(&shape.kind)
                             .expect("a mesh-file shape")
                             .map_err(|e| Diagnostic::at(&shape.span, e))?;
-                        if m.normals.is_empty() && !(*face_normals || f) {
+                        let computed = m.normals.is_empty() && !(*face_normals || f);
+                        if computed {
                             m.compute_vertex_normals();
                         }
-                        let v = (std::sync::Arc::new(m), f);
+                        let v = (std::sync::Arc::new(m), f, computed);
                         mesh_cache.insert(key, v.clone());
                         v
                     }
                 };
-                triangle_count += push_mesh(
-                    &mut prims,
-                    &m,
-                    to_world,
-                    id,
-                    shape.flip_normals,
-                    *face_normals || file_face_normals,
-                );
+                let normals = if *face_normals || file_face_normals {
+                    MeshNormals::Face
+                } else if computed {
+                    MeshNormals::Computed
+                } else {
+                    MeshNormals::Given
+                };
+                triangle_count +=
+                    push_mesh(&mut prims, &m, to_world, id, shape.flip_normals, normals);
                 if !m.attributes.is_empty() {
                     shape_mesh.resize(index + 1, None);
                     shape_mesh[index] = Some(m.clone());
@@ -547,26 +559,64 @@ fn affine_of(m: &DMat4, span: &Span) -> Result<Affine3A> {
     Ok(a)
 }
 
+/// Does this to_world mirror space (negative determinant)?
+fn mirrors(to_world: &Affine3A) -> bool {
+    Mat3::from(to_world.matrix3).determinant() < 0.0
+}
+
+/// Where a mesh's shading normals come from.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum MeshNormals {
+    /// From the file (or the built-in cube): object space, carried by the inverse transpose.
+    Given,
+    /// Computed on load because the file has none (Mitsuba computes them from the
+    /// world-space positions).
+    Computed,
+    /// None: the face normal shades (face_normals, or a PLY with face normals only).
+    Face,
+}
+
+/// A mesh's triangles in world space, as Mitsuba 3.9.1 builds them (src/render/mesh.cpp,
+/// src/shapes/{obj,ply,serialized}.cpp): positions through to_world, face indices kept,
+/// file normals through the inverse transpose, missing normals computed from the
+/// world-space positions. Under a mirroring to_world the winding therefore turns inside
+/// out while file normals keep their sense, so Mitsuba's geometric normal (the winding's)
+/// and its shading normal point to opposite sides; only the shading normal is observable
+/// there (BSDFs and area emitters read the shading frame; the geometric normal only picks
+/// the side a ray is offset to, which follows the ray). spektral's geometric normal also
+/// decides which BSDF samples leave through the surface (path.rs), so for given normals it
+/// is put on the shading normal's side: the same image, and no sample is discarded that
+/// Mitsuba keeps. With computed or face normals both follow the world-space winding, as in
+/// Mitsuba (a mirrored mesh without normals is seen from its other side).
 fn push_mesh(
     prims: &mut Vec<Primitive>,
     m: &TriMesh,
     to_world: Affine3A,
     shape: u32,
     flip: bool,
-    face_normals: bool,
+    normals: MeshNormals,
 ) -> usize {
+    let mirror = mirrors(&to_world);
     let normal_matrix = Mat3::from(to_world.matrix3).inverse().transpose();
     let pos: Vec<Vec3> = m
         .positions
         .iter()
         .map(|&p| to_world.transform_point3(p))
         .collect();
+    // The stored normals are multiplied by the orientation (as is the winding normal), so a
+    // sign on both moves the geometric normal to the other side and keeps the shading one.
+    let (ng_sign, n_sign) = match (mirror, normals) {
+        (true, MeshNormals::Given) => (-1.0, -1.0),
+        (true, MeshNormals::Computed) => (1.0, -1.0),
+        _ => (1.0, 1.0),
+    };
     let nrm: Vec<Vec3> = m
         .normals
         .iter()
-        .map(|&n| (normal_matrix * n).normalize_or_zero())
+        .map(|&n| (normal_matrix * n).normalize_or_zero() * n_sign)
         .collect();
-    let use_normals = !face_normals && nrm.len() == pos.len();
+    let orientation = if flip { -ng_sign } else { ng_sign };
+    let use_normals = normals != MeshNormals::Face && nrm.len() == pos.len();
     let has_uv = m.uvs.len() == pos.len();
     let mut count = 0;
     for (face, t) in m.indices.chunks_exact(3).enumerate() {
@@ -590,7 +640,7 @@ fn push_mesh(
             n,
             uv,
             shape,
-            orientation: if flip { -1.0 } else { 1.0 },
+            orientation,
             face: face as u32,
         }));
         count += 1;

@@ -1574,13 +1574,8 @@ impl<'d> Lowerer<'d> {
                 ),
             ));
         }
-        if det < 0.0 && !flip_normals {
-            return Err(Diagnostic::at(
-                &to_world_span,
-                format!("the to_world of {} mirrors it (negative determinant), which turns it inside out", props.what),
-            )
-            .with_hint("add <boolean name=\"flip_normals\" value=\"true\"/> if that is intended"));
-        }
+        // A mirroring to_world (negative determinant) is accepted as Mitsuba accepts it;
+        // bind.rs reproduces what each of Mitsuba's shapes then does with its normals.
         Ok(Shape {
             kind,
             to_world,
@@ -1666,11 +1661,14 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
         ));
     }
     if det < 0.0 {
+        // Mitsuba carries an instance's hits through its to_world (normals by the inverse
+        // transpose), which differs from a mirrored to_world on the shape itself (spheres
+        // stay outward, face-normal meshes turn): flattening cannot tell the two apart yet.
         return Err(Diagnostic::at(
             &tw_span,
-            "the to_world of the instance mirrors it (negative determinant), which turns its shapes inside out",
+            "a mirroring instance to_world (negative determinant) is not supported yet",
         )
-        .with_hint("mirror the shapes inside the shapegroup instead (with flip_normals)"));
+        .with_hint("mirror the shapes' own to_world inside the shapegroup instead"));
     }
     // Errors about a shape (e.g. its mesh file) keep pointing at the shape in the group.
     Ok(group

@@ -2366,8 +2366,9 @@ impl<'o> Lowerer<'o> {
         let mut kind = kind;
         let mut flip_normals = false;
         if let ir::ShapeKind::Mesh(m) = &mut kind {
-            if det < 0.0 {
-                // A mirroring transform turns triangle faces inside out.
+            if det < 0.0 && m.normals.is_empty() {
+                // A mirroring transform turns triangle faces inside out (a mesh with vertex
+                // normals keeps their side: bind puts its geometric normal there).
                 for t in m.indices.chunks_mut(3) {
                     t.swap(1, 2);
                 }
