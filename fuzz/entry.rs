@@ -22,7 +22,50 @@ pub const TARGETS: &[(&str, fn(&[u8]))] = &[
     ("ply", ply),
     ("serialized", serialized),
     ("bfc", bfc),
+    ("vol", vol),
 ];
+
+/// `geometry::sdfgrid::parse_vol`; a grid that parses (up to 32³) is placed in the unit
+/// cube and traced by a fan of rays through every voxel that holds surface, each hit
+/// resolved with both normal modes.
+pub fn vol(data: &[u8]) {
+    use spektral::geometry::Ray;
+    use spektral::geometry::sdfgrid::{SdfShape, SdfVoxel, parse_vol};
+    use std::sync::Arc;
+    let Ok(grid) = parse_vol(data) else {
+        return;
+    };
+    if grid.dims.iter().product::<u32>() > 32 * 32 * 32 {
+        return;
+    }
+    let grid = Arc::new(grid);
+    let voxels = grid.occupied_voxels();
+    for smooth in [false, true] {
+        let sdf = Arc::new(SdfShape::new(
+            grid.clone(),
+            glam::DAffine3::IDENTITY,
+            smooth,
+            0,
+        ));
+        for &corner in voxels.iter().take(256) {
+            let v = SdfVoxel {
+                sdf: sdf.clone(),
+                corner,
+            };
+            let (lo, hi) = v.bounds();
+            let c = 0.5 * (lo + hi);
+            for k in 0..8 {
+                let a = k as f32 * 0.9;
+                let o = c + glam::Vec3::new(a.cos(), a.sin(), 0.3 * (a * 2.0).sin()) * 3.0;
+                let ray = Ray::new(o, (c - o).normalize(), f32::INFINITY);
+                let t = v.intersect(&ray);
+                if t.is_finite() {
+                    let _ = v.surface_hit(&ray, t);
+                }
+            }
+        }
+    }
+}
 
 /// Text parsers take `&str`: invalid UTF-8 is replaced rather than thrown away, so that
 /// mutations which break one byte still reach the parser.

@@ -145,6 +145,7 @@ GOLDEN = {
     "plastic": dict(spp=64, k=32),
     "rough-plastic": dict(spp=64, k=32),
     "blendbsdf": dict(spp=64, k=32),
+    "sdfgrid": dict(spp=64, k=32, deps=["scenes/golden/volumes/sdf-shapes.vol"]),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),

@@ -276,6 +276,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         ir::ShapeKind::Ply { .. } => "ply",
         ir::ShapeKind::Serialized { .. } => "serialized",
         ir::ShapeKind::Cylinder => "cylinder",
+        ir::ShapeKind::SdfGrid { .. } => "sdfgrid",
         ir::ShapeKind::Mesh(_) => "inline mesh",
     });
     let _ = writeln!(s, "shapes      {}", count(shape_kinds));

@@ -206,7 +206,8 @@ fn normalised(scene: &Scene) -> String {
         sh.to_world = unsigned_zeros(sh.to_world);
         if let ShapeKind::Obj { path, .. }
         | ShapeKind::Ply { path, .. }
-        | ShapeKind::Serialized { path, .. } = &mut sh.kind
+        | ShapeKind::Serialized { path, .. }
+        | ShapeKind::SdfGrid { path, .. } = &mut sh.kind
         {
             *path = path
                 .canonicalize()

@@ -99,7 +99,8 @@ target_tests!(
     spectrum_file,
     ply,
     serialized,
-    bfc
+    bfc,
+    vol
 );
 
 /// Every folder under `fuzz/corpus/` and `fuzz/regressions/` names a target (a typo would
@@ -108,7 +109,7 @@ target_tests!(
 fn folders_name_targets() {
     assert_eq!(
         entry::TARGETS.len(),
-        9,
+        10,
         "add the new target to target_tests! above"
     );
     for kind in ["corpus", "regressions"] {

@@ -43,10 +43,6 @@ const NOT_YET: &[(&str, &str)] = &[
         "test_various_emitters_ptracer",
         "area emitter with a textured radiance",
     ),
-    (
-        "test_various_shapes_path",
-        "a mirroring to_world on a serialized mesh (Mitsuba flips it), sdfgrid",
-    ),
 ];
 
 #[test]

@@ -327,6 +327,7 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ("envmap.xml", "envmap"),
     ("envmap-rotated.xml", "envmap"),
     ("projector.xml", "projector"),
+    ("sdfgrid.xml", "an sdfgrid has no POV-Ray form"),
 ];
 
 fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {

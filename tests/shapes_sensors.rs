@@ -373,3 +373,66 @@ fn mirroring_to_worlds_shade_as_in_mitsuba() {
         }
     }
 }
+
+/// sdfgrid: bad properties and bad `.vol` files are located errors; `info` lists the shape;
+/// the grid is read once for all instances of a group.
+#[test]
+fn sdfgrid_errors_are_located_and_info_lists_it() {
+    use spektral::geometry::sdfgrid::{SdfGrid, write_vol};
+    let dir = temp_dir("sdfgrid");
+    let g = SdfGrid::from_fn([6, 6, 6], |p| (p - glam::DVec3::splat(0.5)).length() - 0.3);
+    std::fs::write(dir.join("ball.vol"), write_vol(&g)).unwrap();
+    let mut truncated = write_vol(&g);
+    truncated.truncate(100);
+    std::fs::write(dir.join("short.vol"), truncated).unwrap();
+    let empty = SdfGrid::from_fn([3, 3, 3], |_| 1.0);
+    std::fs::write(dir.join("empty.vol"), write_vol(&empty)).unwrap();
+    let sdf = |file: &str, extra: &str| {
+        format!(r#"<shape type="sdfgrid"><string name="filename" value="{file}"/>{extra}</shape>"#)
+    };
+    let fails = |shape: String, what: &str| {
+        let path = write_scene(&dir, "e.xml", &scene_with(&shape));
+        let err = load_file(&path, &[])
+            .and_then(|s| spektral::render::bind(&s).map(|_| ()))
+            .expect_err(what)
+            .to_string();
+        assert!(err.contains(what), "{err}");
+        assert!(err.contains("e.xml:"), "not located: {err}");
+    };
+    fails(
+        sdf("ball.vol", r#"<boolean name="flip_normals" value="true"/>"#),
+        "no flip_normals",
+    );
+    fails(
+        sdf("ball.vol", r#"<string name="normals" value="phong"/>"#),
+        "sdfgrid normals \"phong\"",
+    );
+    fails(
+        sdf("ball.vol", r#"<emitter type="area"/>"#),
+        "cannot carry an area emitter",
+    );
+    fails(sdf("missing.vol", ""), "not found");
+    fails(sdf("short.vol", ""), "takes 912 bytes, the file has 100");
+    fails(
+        sdf("empty.vol", ""),
+        "no voxel of the SDF grid changes sign",
+    );
+
+    let group = format!(
+        r#"<shape type="shapegroup" id="g">{}</shape>
+  <shape type="instance"><ref id="g"/></shape>
+  <shape type="instance"><ref id="g"/><transform name="to_world"><translate x="2"/></transform></shape>"#,
+        sdf("ball.vol", r#"<string name="normals" value="analytic"/>"#)
+    );
+    let path = write_scene(&dir, "ok.xml", &scene_with(&group));
+    let scene = load_file(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+    assert!(matches!(
+        scene.shapes[0].kind,
+        ShapeKind::SdfGrid { smooth: false, .. }
+    ));
+    let world = spektral::render::bind(&scene).unwrap_or_else(|e| panic!("{e}"));
+    let info = spektral::info::describe(&scene, &world);
+    assert!(info.contains("sdfgrid"), "{info}");
+    let voxels = g.occupied_voxels().len();
+    assert_eq!(world.accel.primitives().len(), 2 * voxels);
+}

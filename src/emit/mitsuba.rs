@@ -1102,6 +1102,7 @@ impl Writer<'_> {
             ShapeKind::Ply { .. } => "ply",
             ShapeKind::Serialized { .. } => "serialized",
             ShapeKind::Cylinder => "cylinder",
+            ShapeKind::SdfGrid { .. } => "sdfgrid",
         };
         let mut head = format!("<shape type=\"{ty}\"");
         let mut dropped_id = None;
@@ -1167,6 +1168,16 @@ impl Writer<'_> {
                     self.line("<boolean name=\"face_normals\" value=\"true\"/>");
                 }
                 self.files.push((rel, bytes));
+            }
+            ShapeKind::SdfGrid { path, smooth } => {
+                let name = self.file_name(path, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&name)
+                ));
+                if !*smooth {
+                    self.line("<string name=\"normals\" value=\"analytic\"/>");
+                }
             }
             ShapeKind::Sphere if !is_similarity(&s.to_world) => {
                 self.note(

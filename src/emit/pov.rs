@@ -826,6 +826,13 @@ impl W {
         let lin = DMat3::from_mat4(m);
         let mut centre = m.transform_point3(DVec3::ZERO);
         let (area, planar_normal): (f64, Option<DVec3>) = match &s.kind {
+            ShapeKind::SdfGrid { .. } => {
+                return Err(Diagnostic::at(
+                    span,
+                    "an sdfgrid has no POV-Ray form (an isosurface of a density file is outside what spektral writes)",
+                )
+                .with_hint("leave the sdfgrid out, or convert it to a mesh first"));
+            }
             ShapeKind::Sphere => {
                 let _ = writeln!(body, "sphere {{ <0, 0, 0>, 1\n  matrix {}", pov_matrix(m));
                 // Surface of an ellipsoid ≈ that of the sphere of mean radius.

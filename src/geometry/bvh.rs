@@ -119,6 +119,7 @@ impl Accel {
                     None => return f32::INFINITY,
                 },
                 Primitive::Patch(p) => p.intersect(&local),
+                Primitive::SdfVoxel(v) => v.intersect(&local),
             };
             if t < best_t {
                 best_t = t;
@@ -138,6 +139,7 @@ impl Accel {
         Some(match &self.prims[best_prim as usize] {
             Primitive::Triangle(tri) => tri.surface_hit(&found, best_t, bary.0, bary.1),
             Primitive::Patch(p) => p.surface_hit(&found, best_t),
+            Primitive::SdfVoxel(v) => v.surface_hit(&found, best_t),
         })
     }
 
@@ -150,6 +152,7 @@ impl Accel {
             let t = match &self.prims[id] {
                 Primitive::Triangle(tri) => tri.intersect_bary(ray).map_or(f32::INFINITY, |h| h.0),
                 Primitive::Patch(p) => p.intersect(ray),
+                Primitive::SdfVoxel(v) => v.intersect(ray),
             };
             t * self.inv_scale
         })

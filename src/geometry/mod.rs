@@ -5,6 +5,7 @@ mod bvh;
 pub mod mesh;
 pub mod ply;
 mod primitive;
+pub mod sdfgrid;
 pub mod serialized;
 
 pub use bvh::Accel;

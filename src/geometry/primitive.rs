@@ -2,6 +2,7 @@
 //! or unit sphere under an affine map. Patches are intersected in their local space, so any
 //! affine `to_world` (including non-uniform scale) is exact.
 
+use super::sdfgrid::SdfVoxel;
 use super::{AreaSample, Frame, Ray, SurfaceHit};
 use crate::sample::{
     square_to_uniform_disk_concentric, square_to_uniform_sphere, square_to_uniform_triangle,
@@ -15,6 +16,8 @@ pub enum Primitive {
     /// Boxed: a patch (two affine maps) is twice a triangle's size, and a million-triangle
     /// mesh should not pay for the few patches a scene has.
     Patch(Box<AffinePatch>),
+    /// One voxel of an `sdfgrid` that holds surface (src/geometry/sdfgrid.rs).
+    SdfVoxel(SdfVoxel),
 }
 
 #[derive(Clone, Debug)]
@@ -398,12 +401,15 @@ impl Primitive {
         match self {
             Primitive::Triangle(t) => t.shape,
             Primitive::Patch(p) => p.shape,
+            Primitive::SdfVoxel(v) => v.sdf.shape,
         }
     }
 
     pub fn area(&self) -> f32 {
         match self {
             Primitive::Triangle(t) => t.area(),
+            // Mitsuba's sdfgrid reports no area and cannot emit.
+            Primitive::SdfVoxel(_) => 0.0,
             Primitive::Patch(p) => p.area,
         }
     }
@@ -412,6 +418,16 @@ impl Primitive {
         match self {
             Primitive::Triangle(t) => t.sample_area(u),
             Primitive::Patch(p) => p.sample_area(u),
+            // Never drawn (an sdfgrid cannot carry an emitter): a zero density says so.
+            Primitive::SdfVoxel(v) => {
+                let (lo, _) = v.bounds();
+                let _ = u;
+                AreaSample {
+                    p: lo,
+                    n: Vec3::Z,
+                    pdf_area: 0.0,
+                }
+            }
         }
     }
 
@@ -419,6 +435,7 @@ impl Primitive {
         match self {
             Primitive::Triangle(t) => bounds_of(t.p.iter().copied()),
             Primitive::Patch(p) => p.world_bounds(),
+            Primitive::SdfVoxel(v) => v.bounds(),
         }
     }
 }

@@ -214,6 +214,10 @@ pub enum ShapeKind {
         shape_index: u32,
         face_normals: bool,
     },
+    /// Mitsuba's `sdfgrid`: the zero level set of a signed distance grid over [0, 1]³,
+    /// read from a `.vol` file at bind time (src/geometry/sdfgrid.rs); `smooth` selects
+    /// the smooth shading normals (Mitsuba's default), else the analytic gradient.
+    SdfGrid { path: PathBuf, smooth: bool },
     /// Mitsuba's `cylinder`: the open tube x² + y² = 1, 0 ≤ z ≤ 1, no caps, normals
     /// outward (p0, p1 and radius are folded into `to_world`).
     Cylinder,

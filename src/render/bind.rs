@@ -7,7 +7,7 @@ use super::camera::{Camera, OrthographicCamera, PerspectiveCamera, ThinLensCamer
 use super::emitter::{Emitter, directional, envmap, projector, spot};
 use super::texture::{self, Tex};
 use crate::diag::{Diagnostic, Result, Span};
-use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh};
+use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh, sdfgrid};
 use crate::ir;
 use crate::spectral::colorimetry::Upsampling;
 use crate::spectral::{LAMBDA_MAX, LAMBDA_MIN, Spectrum, glass, metals, named, smits};
@@ -118,6 +118,10 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     let mut shape_mesh: Vec<Option<std::sync::Arc<TriMesh>>> = Vec::new();
     let mut mesh_cache: std::collections::HashMap<String, (std::sync::Arc<TriMesh>, bool, bool)> =
         std::collections::HashMap::new();
+    let mut sdf_cache: std::collections::HashMap<
+        std::path::PathBuf,
+        std::sync::Arc<sdfgrid::SdfGrid>,
+    > = std::collections::HashMap::new();
 
     for (index, shape) in scene.shapes.iter().enumerate() {
         let id = index as u32;
@@ -190,6 +194,41 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                     shape.flip_normals,
                     MeshNormals::Given,
                 );
+            }
+            ir::ShapeKind::SdfGrid { path, smooth } => {
+                // Instances of one group share the grid: read it once.
+                let grid = match sdf_cache.get(path) {
+                    Some(g) => std::sync::Arc::clone(g),
+                    None => {
+                        let g =
+                            sdfgrid::load_vol(path).map_err(|e| Diagnostic::at(&shape.span, e))?;
+                        let g = std::sync::Arc::new(g);
+                        sdf_cache.insert(path.clone(), g.clone());
+                        g
+                    }
+                };
+                let voxels = grid.occupied_voxels();
+                if voxels.is_empty() {
+                    return Err(Diagnostic::at(
+                        &shape.span,
+                        format!(
+                            "{}: no voxel of the SDF grid changes sign, so it has no surface",
+                            path.display()
+                        ),
+                    ));
+                }
+                let sdf = std::sync::Arc::new(sdfgrid::SdfShape::new(
+                    grid,
+                    glam::DAffine3::from_mat4(recentre * shape.to_world),
+                    *smooth,
+                    id,
+                ));
+                prims.extend(voxels.into_iter().map(|corner| {
+                    Primitive::SdfVoxel(sdfgrid::SdfVoxel {
+                        sdf: sdf.clone(),
+                        corner,
+                    })
+                }));
             }
             ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
                 PatchKind::Cylinder,

@@ -287,6 +287,7 @@ const PLUGIN_TAGS: &[(&str, &[&str])] = &[
             "ply",
             "serialized",
             "cylinder",
+            "sdfgrid",
             "shapegroup",
             "instance",
         ],
@@ -1524,6 +1525,46 @@ impl<'d> Lowerer<'d> {
                         }
                     }
                 }
+            }
+            "sdfgrid" => {
+                // Mitsuba's sdfgrid reads neither flip_normals nor an emitter.
+                if let Some(p) = props.find("flip_normals") {
+                    return Err(
+                        Diagnostic::at(&p.span, "Mitsuba's sdfgrid has no flip_normals")
+                            .with_hint("negate the grid's values to turn the surface inside out"),
+                    );
+                }
+                if let Some((_, p)) = props.single_object("emitter")? {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        "an sdfgrid cannot carry an area emitter (Mitsuba's cannot either)",
+                    ));
+                }
+                reads.extend(["filename", "normals"]);
+                let smooth = match props.string("normals")? {
+                    None | Some(("smooth", _)) => true,
+                    Some(("analytic", _)) => false,
+                    Some((other, p)) => {
+                        return Err(Diagnostic::at(
+                            &p.value_span,
+                            format!("sdfgrid normals \"{other}\""),
+                        )
+                        .with_hint("Mitsuba's modes: smooth (the default), analytic"));
+                    }
+                };
+                let Some((name, p)) = props.string("filename")? else {
+                    return Err(Diagnostic::at(&node.span, "shape \"sdfgrid\" needs a filename")
+                        .with_hint("add <string name=\"filename\" value=\"grid.vol\"/> (a Mitsuba grid volume)"));
+                };
+                let path =
+                    resolve_file(name, &p.base_dir, &self.doc.search_paths).ok_or_else(|| {
+                        Diagnostic::at(&p.value_span, format!("SDF grid file \"{name}\" not found"))
+                            .with_hint(format!(
+                                "looked in {}, the scene's folder and the <path> folders",
+                                display_dir(&p.base_dir)
+                            ))
+                    })?;
+                ShapeKind::SdfGrid { path, smooth }
             }
             "cylinder" => {
                 reads.extend(["p0", "p1", "radius"]);
