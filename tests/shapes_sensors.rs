@@ -436,3 +436,76 @@ fn sdfgrid_errors_are_located_and_info_lists_it() {
     let voxels = g.occupied_voxels().len();
     assert_eq!(world.accel.primitives().len(), 2 * voxels);
 }
+
+/// The golden grid against Mitsuba 3.9.1 ray for ray (tests/corpus/sdfgrid-rays.json, made
+/// by tools/sdfgrid_rays.py): the same rays hit and miss, at the same distance, with the
+/// same geometric and shading normals, smooth and analytic, also on the sphere that the
+/// grid boundary cuts open.
+#[test]
+fn sdfgrid_hits_match_mitsuba_ray_for_ray() {
+    use spektral::geometry::Ray;
+    use spektral::geometry::sdfgrid::{SdfShape, SdfVoxel, load_vol};
+    use std::sync::Arc;
+    let data: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("tests/corpus/sdfgrid-rays.json").unwrap())
+            .unwrap();
+    let grid = Arc::new(load_vol(Path::new(data["vol"].as_str().unwrap())).unwrap());
+    let v3 = |v: &serde_json::Value| {
+        let a: Vec<f32> = v
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap() as f32)
+            .collect();
+        glam::Vec3::new(a[0], a[1], a[2])
+    };
+    let (mut hits, mut worst_t, mut worst_n, mut worst_ns) = (0, 0f32, 0f32, 0f32);
+    for smooth in [true, false] {
+        let sdf = Arc::new(SdfShape::new(
+            grid.clone(),
+            glam::DAffine3::IDENTITY,
+            smooth,
+            0,
+        ));
+        let voxels: Vec<SdfVoxel> = grid
+            .occupied_voxels()
+            .into_iter()
+            .map(|corner| SdfVoxel {
+                sdf: sdf.clone(),
+                corner,
+            })
+            .collect();
+        let mode = if smooth { "smooth" } else { "analytic" };
+        for r in data["rays"].as_array().unwrap() {
+            if r["normals"] != mode {
+                continue;
+            }
+            let ray = Ray::new(v3(&r["o"]), v3(&r["d"]), f32::INFINITY);
+            let ours = voxels
+                .iter()
+                .map(|v| (v.intersect(&ray), v))
+                .filter(|(t, _)| t.is_finite())
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            match (ours, r.get("t")) {
+                (None, None) => {}
+                (Some((t, v)), Some(tm)) => {
+                    let h = v.surface_hit(&ray, t);
+                    hits += 1;
+                    worst_t = worst_t.max((t - tm.as_f64().unwrap() as f32).abs());
+                    worst_n = worst_n.max(1.0 - h.ng.dot(v3(&r["n"])));
+                    worst_ns = worst_ns.max(1.0 - h.frame.n.dot(v3(&r["ns"])));
+                }
+                (a, b) => panic!(
+                    "{mode}: spektral {:?}, Mitsuba {b:?} for {r}",
+                    a.map(|x| x.0)
+                ),
+            }
+        }
+    }
+    eprintln!(
+        "{hits} hits; worst |Δt| {worst_t}, 1 − cos: geometric {worst_n}, shading {worst_ns}"
+    );
+    assert!(hits > 300);
+    assert!(worst_t < 1e-4, "|Δt| {worst_t}");
+    assert!(worst_n < 1e-5 && worst_ns < 1e-5, "{worst_n} {worst_ns}");
+}

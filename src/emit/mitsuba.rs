@@ -1178,6 +1178,29 @@ impl Writer<'_> {
                 if !*smooth {
                     self.line("<string name=\"normals\" value=\"analytic\"/>");
                 }
+                let lin = glam::DMat3::from_mat4(s.to_world);
+                let off_diagonal = [
+                    lin.x_axis.y,
+                    lin.x_axis.z,
+                    lin.y_axis.x,
+                    lin.y_axis.z,
+                    lin.z_axis.x,
+                    lin.z_axis.y,
+                ];
+                if off_diagonal.iter().any(|v| {
+                    v.abs()
+                        > 1e-9
+                            * lin
+                                .abs()
+                                .to_cols_array()
+                                .iter()
+                                .fold(0.0f64, |a, b| a.max(*b))
+                }) {
+                    self.note(
+                        span,
+                        "sdfgrid with a rotating to_world (instances are written flattened): Mitsuba 3.9.1 warns that an sdfgrid's to_world should not rotate and asks for a shapegroup + instance instead".to_string(),
+                    );
+                }
             }
             ShapeKind::Sphere if !is_similarity(&s.to_world) => {
                 self.note(
