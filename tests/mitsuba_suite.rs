@@ -18,12 +18,7 @@ const ROOT: &str = "../shared/mitsuba-suite";
 const MEAN_SIGMAS: f64 = 6.0;
 
 /// Scenes that do not pass yet, and why.
-const NOT_YET: &[(&str, &str)] = &[
-    (
-        "test_various_shapes_path",
-        "a mirroring to_world on a serialized mesh (Mitsuba flips it), sdfgrid",
-    ),
-];
+const NOT_YET: &[(&str, &str)] = &[];
 
 #[test]
 fn mitsuba_render_suite_outside_participating_media() {

@@ -340,6 +340,7 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
         "a `spot` emitter with a texture has no POV-Ray form",
     ),
     ("projector-textured.xml", "projector"),
+    ("sdfgrid.xml", "an sdfgrid has no POV-Ray form"),
 ];
 
 fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {

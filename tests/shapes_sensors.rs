@@ -288,3 +288,224 @@ fn orthographic_and_thinlens_lower_and_bind() {
     let e = spektral::parse::mitsuba::load_str(no_aperture, Path::new("t.xml"), &[]).unwrap_err();
     assert!(e.to_string().contains("aperture_radius"), "{e}");
 }
+
+/// Mirroring to_worlds as Mitsuba 3.9.1 renders them (probed with its Python bindings:
+/// `si.n` and `si.sh_frame.n` of a ray cast at each shape). A quad facing the camera, one-sided
+/// diffuse of albedo ½ under a constant environment of 1: it reads ½ where Mitsuba's shading
+/// normal faces the camera and 0 where it faces away. Given vertex normals go through the
+/// inverse transpose (mirroring x keeps +z, mirroring z turns it); normals Mitsuba computes
+/// on load and face normals follow the world-space winding, which a mirror turns over; a
+/// mirrored sphere points inward.
+#[test]
+fn mirroring_to_worlds_shade_as_in_mitsuba() {
+    let dir = temp_dir("mirror");
+    let quad_vn =
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n";
+    std::fs::write(dir.join("quad_vn.obj"), quad_vn).unwrap();
+    std::fs::write(dir.join("quad.obj"), QUAD_OBJ).unwrap();
+    let shape = |file: &str, scale: &str, extra: &str| {
+        format!(
+            r#"<shape type="obj"><string name="filename" value="{file}"/>{extra}
+  <transform name="to_world"><scale {scale}/></transform>
+  <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>"#
+        )
+    };
+    let cases = [
+        ("unmirrored", shape("quad_vn.obj", r#"value="10""#, ""), 0.5),
+        ("x mirrored, file normals", shape("quad_vn.obj", r#"x="-10" y="10" z="10""#, ""), 0.5),
+        ("z mirrored, file normals", shape("quad_vn.obj", r#"x="10" y="10" z="-10""#, ""), 0.0),
+        ("point mirrored, file normals", shape("quad_vn.obj", r#"value="-10""#, ""), 0.0),
+        (
+            "point mirrored, flip_normals",
+            shape("quad_vn.obj", r#"value="-10""#, r#"<boolean name="flip_normals" value="true"/>"#),
+            0.5,
+        ),
+        ("x mirrored, computed normals", shape("quad.obj", r#"x="-10" y="10" z="10""#, ""), 0.0),
+        (
+            "x mirrored, face normals",
+            shape("quad_vn.obj", r#"x="-10" y="10" z="10""#, r#"<boolean name="face_normals" value="true"/>"#),
+            0.0,
+        ),
+        (
+            "mirrored sphere",
+            r#"<shape type="sphere"><transform name="to_world"><scale x="-1" y="1" z="1"/></transform>
+  <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>"#
+                .to_string(),
+            -1.0,
+        ),
+        (
+            "mirrored disk (normal by the inverse transpose)",
+            r#"<shape type="disk"><transform name="to_world"><scale x="-20" y="20" z="1"/></transform>
+  <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>"#
+                .to_string(),
+            0.5,
+        ),
+        (
+            "mirrored rectangle",
+            r#"<shape type="rectangle"><transform name="to_world"><scale x="10" y="-10" z="1"/></transform>
+  <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>"#
+                .to_string(),
+            0.5,
+        ),
+    ];
+    for (name, shape, expected) in cases {
+        let path = write_scene(&dir, "m.xml", &scene_with(&shape));
+        let scene = load_file(&path, &[]).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let (_, r) = common::render_scene(&scene, 64, 5);
+        assert_eq!(r.stats.nonfinite, 0, "{name}");
+        if expected > 0.0 {
+            common::assert_matches_constant(name, &r.image, [expected; 3]);
+        } else {
+            // Black where the surface is (the sphere: its silhouette; the environment
+            // around it is 1), as Mitsuba's one-sided diffuse gives from behind.
+            let m = common::image_mean_rgb(&r.image);
+            let limit = if expected < 0.0 { 0.75 } else { 1e-6 };
+            for (c, (mean, _)) in m.iter().enumerate() {
+                assert!(*mean <= limit, "{name}: channel {c} mean {mean}");
+            }
+            if expected < 0.0 {
+                // The sphere's centre pixel is black (its inside-facing normal).
+                let (planes, _) = common::rgb_planes(&r.image);
+                let w = 16;
+                let centre = (8 * w + 8) * 3;
+                assert!(planes[centre] < 1e-6, "{name}: centre {}", planes[centre]);
+            }
+        }
+    }
+}
+
+/// sdfgrid: bad properties and bad `.vol` files are located errors; `info` lists the shape;
+/// the grid is read once for all instances of a group.
+#[test]
+fn sdfgrid_errors_are_located_and_info_lists_it() {
+    use spektral::geometry::sdfgrid::{SdfGrid, write_vol};
+    let dir = temp_dir("sdfgrid");
+    let g = SdfGrid::from_fn([6, 6, 6], |p| (p - glam::DVec3::splat(0.5)).length() - 0.3);
+    std::fs::write(dir.join("ball.vol"), write_vol(&g)).unwrap();
+    let mut truncated = write_vol(&g);
+    truncated.truncate(100);
+    std::fs::write(dir.join("short.vol"), truncated).unwrap();
+    let empty = SdfGrid::from_fn([3, 3, 3], |_| 1.0);
+    std::fs::write(dir.join("empty.vol"), write_vol(&empty)).unwrap();
+    let sdf = |file: &str, extra: &str| {
+        format!(r#"<shape type="sdfgrid"><string name="filename" value="{file}"/>{extra}</shape>"#)
+    };
+    let fails = |shape: String, what: &str| {
+        let path = write_scene(&dir, "e.xml", &scene_with(&shape));
+        let err = load_file(&path, &[])
+            .and_then(|s| spektral::render::bind(&s).map(|_| ()))
+            .expect_err(what)
+            .to_string();
+        assert!(err.contains(what), "{err}");
+        assert!(err.contains("e.xml:"), "not located: {err}");
+    };
+    fails(
+        sdf("ball.vol", r#"<boolean name="flip_normals" value="true"/>"#),
+        "no flip_normals",
+    );
+    fails(
+        sdf("ball.vol", r#"<string name="normals" value="phong"/>"#),
+        "sdfgrid normals \"phong\"",
+    );
+    fails(
+        sdf("ball.vol", r#"<emitter type="area"/>"#),
+        "cannot carry an area emitter",
+    );
+    fails(sdf("missing.vol", ""), "not found");
+    fails(sdf("short.vol", ""), "takes 912 bytes, the file has 100");
+    fails(
+        sdf("empty.vol", ""),
+        "no voxel of the SDF grid changes sign",
+    );
+
+    let group = format!(
+        r#"<shape type="shapegroup" id="g">{}</shape>
+  <shape type="instance"><ref id="g"/></shape>
+  <shape type="instance"><ref id="g"/><transform name="to_world"><translate x="2"/></transform></shape>"#,
+        sdf("ball.vol", r#"<string name="normals" value="analytic"/>"#)
+    );
+    let path = write_scene(&dir, "ok.xml", &scene_with(&group));
+    let scene = load_file(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+    assert!(matches!(
+        scene.shapes[0].kind,
+        ShapeKind::SdfGrid { smooth: false, .. }
+    ));
+    let world = spektral::render::bind(&scene).unwrap_or_else(|e| panic!("{e}"));
+    let info = spektral::info::describe(&scene, &world);
+    assert!(info.contains("sdfgrid"), "{info}");
+    let voxels = g.occupied_voxels().len();
+    assert_eq!(world.accel.primitives().len(), 2 * voxels);
+}
+
+/// The golden grid against Mitsuba 3.9.1 ray for ray (tests/corpus/sdfgrid-rays.json, made
+/// by tools/sdfgrid_rays.py): the same rays hit and miss, at the same distance, with the
+/// same geometric and shading normals, smooth and analytic, also on the sphere that the
+/// grid boundary cuts open.
+#[test]
+fn sdfgrid_hits_match_mitsuba_ray_for_ray() {
+    use spektral::geometry::Ray;
+    use spektral::geometry::sdfgrid::{SdfShape, SdfVoxel, load_vol};
+    use std::sync::Arc;
+    let data: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("tests/corpus/sdfgrid-rays.json").unwrap())
+            .unwrap();
+    let grid = Arc::new(load_vol(Path::new(data["vol"].as_str().unwrap())).unwrap());
+    let v3 = |v: &serde_json::Value| {
+        let a: Vec<f32> = v
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap() as f32)
+            .collect();
+        glam::Vec3::new(a[0], a[1], a[2])
+    };
+    let (mut hits, mut worst_t, mut worst_n, mut worst_ns) = (0, 0f32, 0f32, 0f32);
+    for smooth in [true, false] {
+        let sdf = Arc::new(SdfShape::new(
+            grid.clone(),
+            glam::DAffine3::IDENTITY,
+            smooth,
+            0,
+        ));
+        let voxels: Vec<SdfVoxel> = grid
+            .occupied_voxels()
+            .into_iter()
+            .map(|corner| SdfVoxel {
+                sdf: sdf.clone(),
+                corner,
+            })
+            .collect();
+        let mode = if smooth { "smooth" } else { "analytic" };
+        for r in data["rays"].as_array().unwrap() {
+            if r["normals"] != mode {
+                continue;
+            }
+            let ray = Ray::new(v3(&r["o"]), v3(&r["d"]), f32::INFINITY);
+            let ours = voxels
+                .iter()
+                .map(|v| (v.intersect(&ray), v))
+                .filter(|(t, _)| t.is_finite())
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            match (ours, r.get("t")) {
+                (None, None) => {}
+                (Some((t, v)), Some(tm)) => {
+                    let h = v.surface_hit(&ray, t);
+                    hits += 1;
+                    worst_t = worst_t.max((t - tm.as_f64().unwrap() as f32).abs());
+                    worst_n = worst_n.max(1.0 - h.ng.dot(v3(&r["n"])));
+                    worst_ns = worst_ns.max(1.0 - h.frame.n.dot(v3(&r["ns"])));
+                }
+                (a, b) => panic!(
+                    "{mode}: spektral {:?}, Mitsuba {b:?} for {r}",
+                    a.map(|x| x.0)
+                ),
+            }
+        }
+    }
+    eprintln!(
+        "{hits} hits; worst |Δt| {worst_t}, 1 − cos: geometric {worst_n}, shading {worst_ns}"
+    );
+    assert!(hits > 300);
+    assert!(worst_t < 1e-4, "|Δt| {worst_t}");
+    assert!(worst_n < 1e-5 && worst_ns < 1e-5, "{worst_n} {worst_ns}");
+}

@@ -287,6 +287,7 @@ const PLUGIN_TAGS: &[(&str, &[&str])] = &[
             "ply",
             "serialized",
             "cylinder",
+            "sdfgrid",
             "shapegroup",
             "instance",
         ],
@@ -1550,6 +1551,46 @@ impl<'d> Lowerer<'d> {
                     }
                 }
             }
+            "sdfgrid" => {
+                // Mitsuba's sdfgrid reads neither flip_normals nor an emitter.
+                if let Some(p) = props.find("flip_normals") {
+                    return Err(
+                        Diagnostic::at(&p.span, "Mitsuba's sdfgrid has no flip_normals")
+                            .with_hint("negate the grid's values to turn the surface inside out"),
+                    );
+                }
+                if let Some((_, p)) = props.single_object("emitter")? {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        "an sdfgrid cannot carry an area emitter (Mitsuba's cannot either)",
+                    ));
+                }
+                reads.extend(["filename", "normals"]);
+                let smooth = match props.string("normals")? {
+                    None | Some(("smooth", _)) => true,
+                    Some(("analytic", _)) => false,
+                    Some((other, p)) => {
+                        return Err(Diagnostic::at(
+                            &p.value_span,
+                            format!("sdfgrid normals \"{other}\""),
+                        )
+                        .with_hint("Mitsuba's modes: smooth (the default), analytic"));
+                    }
+                };
+                let Some((name, p)) = props.string("filename")? else {
+                    return Err(Diagnostic::at(&node.span, "shape \"sdfgrid\" needs a filename")
+                        .with_hint("add <string name=\"filename\" value=\"grid.vol\"/> (a Mitsuba grid volume)"));
+                };
+                let path =
+                    resolve_file(name, &p.base_dir, &self.doc.search_paths).ok_or_else(|| {
+                        Diagnostic::at(&p.value_span, format!("SDF grid file \"{name}\" not found"))
+                            .with_hint(format!(
+                                "looked in {}, the scene's folder and the <path> folders",
+                                display_dir(&p.base_dir)
+                            ))
+                    })?;
+                ShapeKind::SdfGrid { path, smooth }
+            }
             "cylinder" => {
                 reads.extend(["p0", "p1", "radius"]);
                 let p0 = props.vector("p0")?.unwrap_or(DVec3::ZERO);
@@ -1599,13 +1640,8 @@ impl<'d> Lowerer<'d> {
                 ),
             ));
         }
-        if det < 0.0 && !flip_normals {
-            return Err(Diagnostic::at(
-                &to_world_span,
-                format!("the to_world of {} mirrors it (negative determinant), which turns it inside out", props.what),
-            )
-            .with_hint("add <boolean name=\"flip_normals\" value=\"true\"/> if that is intended"));
-        }
+        // A mirroring to_world (negative determinant) is accepted as Mitsuba accepts it;
+        // bind.rs reproduces what each of Mitsuba's shapes then does with its normals.
         Ok(Shape {
             kind,
             to_world,
@@ -1691,11 +1727,14 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
         ));
     }
     if det < 0.0 {
+        // Mitsuba carries an instance's hits through its to_world (normals by the inverse
+        // transpose), which differs from a mirrored to_world on the shape itself (spheres
+        // stay outward, face-normal meshes turn): flattening cannot tell the two apart yet.
         return Err(Diagnostic::at(
             &tw_span,
-            "the to_world of the instance mirrors it (negative determinant), which turns its shapes inside out",
+            "a mirroring instance to_world (negative determinant) is not supported yet",
         )
-        .with_hint("mirror the shapes inside the shapegroup instead (with flip_normals)"));
+        .with_hint("mirror the shapes' own to_world inside the shapegroup instead"));
     }
     // Errors about a shape (e.g. its mesh file) keep pointing at the shape in the group.
     Ok(group
