@@ -14,16 +14,10 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 /// Scenes whose Mitsuba reference is known to be wrong, and what tests them instead.
-pub const NOT_COMPARED: &[(&str, &str)] = &[
-    (
-        "furnace-sphere",
-        "Mitsuba 3.9.1's sphere MIS pdf disagrees with its own sampling (it renders 2.0177 where the closed form is 2.0); the closed-form tests cover this scene",
-    ),
-    (
-        "polarized-crossed",
-        "open: 5781 of 34560 values rejected at 2048 spp, image means within 0.06% (3-7 SE); most rejected values lie where the crossed polarizers overlap: the closed form is 0, which spektral renders, while Mitsuba 3.9.1 leaks 1e-5..1e-3 (float32 acos in its Stokes-frame rotations, presumably) with almost no variance; a few sheet-edge values differ by up to 0.008 and are not explained yet",
-    ),
-];
+pub const NOT_COMPARED: &[(&str, &str)] = &[(
+    "furnace-sphere",
+    "Mitsuba 3.9.1's sphere MIS pdf disagrees with its own sampling (it renders 2.0177 where the closed form is 2.0); the closed-form tests cover this scene",
+)];
 
 /// One scene of the manifest.
 #[derive(Clone, Debug)]

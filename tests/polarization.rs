@@ -16,19 +16,28 @@ fn mean_rgb(img: &spektral::film::FilmImage) -> [f64; 3] {
     std::array::from_fn(|c| rows.iter().map(|r| r[c] as f64).sum::<f64>() / n)
 }
 
+/// Two sheets seen head-on (fov 1°: every ray within 0.7° of the normal, where the tilted
+/// polarizer's leak is below 1e-9).
 fn sheets(front: &str, back: &str) -> String {
+    sheets_seen_from(front, back, [0.0, 0.0, 4.0])
+}
+
+/// Two large sheets (U = world x, V = world y) in front of a uniform emitter, seen from
+/// `eye` through a 1° field of view aimed at the origin.
+fn sheets_seen_from(front: &str, back: &str, eye: [f64; 3]) -> String {
     format!(
         r#"<scene version="3.0.0">
   <integrator type="path"/>
-  <sensor type="perspective"><float name="fov" value="20"/>
-    <transform name="to_world"><lookat origin="0,0,4" target="0,0,0" up="0,1,0"/></transform>
+  <sensor type="perspective"><float name="fov" value="1"/>
+    <transform name="to_world"><lookat origin="{},{},{}" target="0,0,0" up="0,1,0"/></transform>
     <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/>
       <rfilter type="box"/></film></sensor>
   <shape type="rectangle"><transform name="to_world"><scale value="20"/><translate z="1"/></transform>{front}</shape>
   <shape type="rectangle"><transform name="to_world"><scale value="20"/></transform>{back}</shape>
   <shape type="rectangle"><transform name="to_world"><scale value="50"/><translate z="-1"/></transform>
     <emitter type="area"><spectrum name="radiance" value="1"/></emitter></shape>
-</scene>"#
+</scene>"#,
+        eye[0], eye[1], eye[2]
     )
 }
 
@@ -67,6 +76,58 @@ fn malus_law() {
                 (m[c] / m0[c] - c2).abs() < 1e-4,
                 "θ = {theta}: {} vs {c2}",
                 m[c] / m0[c]
+            );
+        }
+    }
+}
+
+/// A sheet polarizer seen obliquely (Korger et al. 2013; Mitsuba 3.9.1's model): θ turns
+/// the absorbing axis within the sheet, a = U sin θ + V cos θ, and light travelling along f
+/// is analysed along f × a⊥, a⊥ = a − (a·f)f. Two sheets then pass cos²ψ of what the first
+/// passes, cos ψ = (a₁·a₂ − (a₁·f)(a₂·f)) / √((1 − (a₁·f)²)(1 − (a₂·f)²)): crossed
+/// sheets leak off the normal (the well-known off-axis leak of crossed polarizers), and
+/// Malus's law holds only head-on.
+#[test]
+fn tilted_sheets_closed_form() {
+    // The view 35° off the normal, 30° round from U (neither along U nor V).
+    let (tilt, az) = (35f64.to_radians(), 30f64.to_radians());
+    let f = [tilt.sin() * az.cos(), tilt.sin() * az.sin(), tilt.cos()];
+    let eye = f.map(|c| 4.0 * c);
+    let axis = |deg: f64| {
+        let t = deg.to_radians();
+        [t.sin(), t.cos(), 0.0]
+    };
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let render = |t1: f64, t2: f64| {
+        mean_rgb(
+            &render_scene(
+                &load_xml(&sheets_seen_from(&polarizer(t1), &polarizer(t2), eye)),
+                16,
+                1,
+            )
+            .1
+            .image,
+        )
+    };
+    for (t1, t2) in [
+        (0.0, 90.0),
+        (20.0, 110.0),
+        (30.0, 0.0),
+        (45.0, -45.0),
+        (10.0, 70.0),
+    ] {
+        let (a1, a2) = (axis(t1), axis(t2));
+        let (f1, f2) = (dot(a1, f), dot(a2, f));
+        let cos_psi = (dot(a1, a2) - f1 * f2) / ((1.0 - f1 * f1) * (1.0 - f2 * f2)).sqrt();
+        let want = cos_psi * cos_psi;
+        // The same seed gives the same paths: the ratio to the aligned pair is exact.
+        let (m, m0) = (render(t1, t2), render(t1, t1));
+        for c in 0..3 {
+            let got = m[c] / m0[c];
+            eprintln!("tilted θ1={t1} θ2={t2}: channel {c} ratio {got:.6} vs {want:.6}");
+            assert!(
+                (got - want).abs() < 1e-4 + 1e-3 * want,
+                "θ1 = {t1}, θ2 = {t2}: {got} vs closed form {want}"
             );
         }
     }

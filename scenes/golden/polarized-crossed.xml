@@ -4,9 +4,11 @@
   90° behind) with a retarder (θ = 30°, δ = 70°) between them over the middle, a
   quarter-wave plate (θ = 45°) in front of the left part, the whole stack turned by 20°
   about the view axis, in front of a large area light. Where the polarizers overlap alone
-  they block everything; through the retarder light comes back, linearly polarized along
-  the front polarizer (S1 and S2, from the 20° turn); the quarter-wave plate makes it
-  elliptical (S3). Covers polarizer, retarder, rotations of the Stokes frame.
+  they block everything head-on and leak up to 0.3% off the normal (tilted sheets: θ turns
+  the absorbing axis within the sheet); through the retarder light comes back, linearly
+  polarized along the front polarizer (S1 and S2, from the 20° turn); the quarter-wave plate
+  makes it elliptical (S3). Covers polarizer, retarder, rotations of the Stokes frame, and
+  (at the sheet edges) the filter's discretised tail.
 -->
 <scene version="3.0.0">
     <default name="spp" value="64"/>

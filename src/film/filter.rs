@@ -1,18 +1,25 @@
 //! Reconstruction filters as Mitsuba defines them: box (radius ½), tent (radius 1) and
 //! gaussian (stddev ½, radius 4σ, shifted so it reaches zero at the radius).
 //!
-//! Splatting evaluates the filter ~10 times a sample, so it reads a table (linear
-//! interpolation over 2048 intervals; the largest deviation from the gaussian is < 1e-6).
+//! Mitsuba 3.9.1 does not splat with these functions themselves but with their
+//! discretisation (`ReconstructionFilter::eval_discretized`, used by `ImageBlock::put`):
+//! 31 steps over the radius, step i holding the filter's value at its start, i·r/31, and
+//! 0 from the radius on. For the default gaussian that is up to 13% above the function
+//! (0.1533 instead of 0.1350 one pixel away) and twice it in the tail; it matters only
+//! where an image jumps (sheet edges seen through a filter tail), but there it shows, so
+//! spektral splats with the same steps (measured in Mitsuba: `reference/FACTS.md`).
+//! The box filter keeps its exact form (a sample lands in its own pixel).
 
 use crate::ir::Filter;
 
-const TABLE: usize = 2048;
+/// Steps of Mitsuba's discretisation (its `MI_FILTER_RESOLUTION`).
+const STEPS: usize = 31;
 
 #[derive(Clone, Debug)]
 pub struct ReconstructionFilter {
     kind: Filter,
     radius: f32,
-    /// The filter at |x| = i·radius/TABLE.
+    /// The filter at |x| = i·radius/STEPS, i < STEPS (step i covers [i, i+1)·radius/STEPS).
     table: Vec<f32>,
     scale: f32,
 }
@@ -40,14 +47,14 @@ impl ReconstructionFilter {
                 radius
             }
         };
-        let table = (0..=TABLE)
-            .map(|i| exact(kind, radius * i as f64 / TABLE as f64) as f32)
+        let table = (0..STEPS)
+            .map(|i| exact(kind, radius * i as f64 / STEPS as f64) as f32)
             .collect();
         ReconstructionFilter {
             kind,
             radius: radius as f32,
             table,
-            scale: TABLE as f32 / radius as f32,
+            scale: (STEPS as f64 / radius) as f32,
         }
     }
 
@@ -64,7 +71,8 @@ impl ReconstructionFilter {
         matches!(self.kind, Filter::Box { .. }) && self.radius <= 0.5
     }
 
-    /// The 1D filter at offset x (pixels); the 2D filter is separable.
+    /// The 1D splatting weight at offset x (pixels), Mitsuba's discretisation; the 2D
+    /// weight is separable.
     #[inline]
     pub fn eval(&self, x: f32) -> f32 {
         let ax = x.abs();
@@ -74,10 +82,11 @@ impl ReconstructionFilter {
         if matches!(self.kind, Filter::Box { .. }) {
             return 1.0;
         }
-        let t = ax * self.scale;
-        let i = (t as usize).min(TABLE - 1);
-        let w = t - i as f32;
-        self.table[i] * (1.0 - w) + self.table[i + 1] * w
+        // `as usize` saturates; a NaN never gets here.
+        self.table
+            .get((ax * self.scale) as usize)
+            .copied()
+            .unwrap_or(0.0)
     }
 }
 
@@ -86,7 +95,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn table_matches_the_exact_filters() {
+    fn steps_are_the_filter_at_their_start() {
         for kind in [
             Filter::Gaussian {
                 stddev: 0.5,
@@ -102,14 +111,60 @@ mod tests {
             let r = f.radius() as f64;
             for i in 0..=10_000 {
                 let x = -1.1 * r + 2.2 * r * i as f64 / 10_000.0;
+                let step = (x.abs() * STEPS as f64 / r).floor();
+                let want = if step >= STEPS as f64 {
+                    0.0
+                } else {
+                    exact(kind, step * r / STEPS as f64)
+                };
                 let got = f.eval(x as f32) as f64;
+                // x on a step boundary may round to either side in f32
+                let near_boundary =
+                    ((x.abs() * STEPS as f64 / r) - (x.abs() * STEPS as f64 / r).round()).abs()
+                        < 1e-5;
                 assert!(
-                    (got - exact(kind, x.abs())).abs() < 2e-6,
-                    "{kind:?} at {x}: {got}"
+                    near_boundary || (got - want).abs() < 1e-6,
+                    "{kind:?} at {x}: {got}, want {want}"
                 );
             }
         }
         let b = ReconstructionFilter::new(Filter::Box { radius: 0.5 });
         assert_eq!((b.eval(0.49), b.eval(0.51)), (1.0, 0.0));
+    }
+
+    /// Mitsuba 3.9.1 `eval_discretized` of the default gaussian (printed by
+    /// `mi.load_dict({'type': 'gaussian'}).eval_discretized(x)`), and of the tent; the
+    /// gaussian's steps are the same for every stddev. Mitsuba's exp is a few 1e-4 off
+    /// the exact one, hence the tolerance; the steps themselves differ by up to 13%.
+    #[test]
+    fn matches_mitsuba_discretisation() {
+        let g = ReconstructionFilter::new(Filter::Gaussian {
+            stddev: 0.5,
+            radius: 2.0,
+        });
+        for (x, m) in [
+            (0.0, 0.9992471),
+            (0.5, 0.6649566),
+            (1.0, 0.1532613),
+            (1.5, 0.011879710),
+            (1.9, 0.0005745846),
+            (1.99, 0.0002207871),
+            (2.01, 0.0),
+        ] {
+            let got = g.eval(x);
+            assert!(
+                (got - m).abs() <= 1e-3 * m.max(0.02),
+                "gaussian at {x}: {got}, Mitsuba {m}"
+            );
+        }
+        let t = ReconstructionFilter::new(Filter::Tent { radius: 1.0 });
+        for (x, m) in [
+            (0.0, 1.0),
+            (0.5, 0.516129),
+            (0.95, 0.06451613),
+            (0.99, 0.03225809),
+        ] {
+            assert!((t.eval(x) - m).abs() < 1e-6, "tent at {x}: {}", t.eval(x));
+        }
     }
 }

@@ -269,3 +269,72 @@ impl FilmDesc {
         ReconstructionFilter::new(self.filter)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ir::Filter;
+
+    /// One sample splatted at film position (8.25, 8.7) (gaussian) and (3.25, 3.7) (tent):
+    /// the weights Mitsuba 3.9.1's `ImageBlock.put` stores (printed from an ImageBlock with
+    /// the default gaussian and tent filters; pixel (x, y)).
+    #[test]
+    fn splat_weights_match_mitsuba_image_block() {
+        let cases: [(Filter, (f32, f32), &[((i32, i32), f32)]); 2] = [
+            (
+                Filter::Gaussian {
+                    stddev: 0.5,
+                    radius: 2.0,
+                },
+                (8.25, 8.7),
+                &[
+                    ((6, 7), 0.000_132_079_05),
+                    ((7, 7), 0.024_469_746),
+                    ((8, 7), 0.062_197_82),
+                    ((9, 7), 0.003_299_836_3),
+                    ((6, 8), 0.001_826_190_2),
+                    ((7, 8), 0.338_330_8),
+                    ((8, 8), 0.859_977_8),
+                    ((9, 8), 0.045_625_165),
+                    ((6, 9), 0.000_593_032_4),
+                    ((7, 9), 0.109_868_7),
+                    ((8, 9), 0.279_267),
+                    ((9, 9), 0.014_816_201),
+                    ((6, 10), 3.877_972_6e-6),
+                    ((7, 10), 0.000_718_456_2),
+                    ((8, 10), 0.001_826_190_2),
+                    ((9, 10), 9.688_649e-5),
+                ],
+            ),
+            (
+                Filter::Tent { radius: 1.0 },
+                (3.25, 3.7),
+                &[
+                    ((2, 3), 0.208_116_55),
+                    ((3, 3), 0.624_349_6),
+                    ((2, 4), 0.058_272_637),
+                    ((3, 4), 0.174_817_9),
+                ],
+            ),
+        ];
+        for (kind, (px, py), want) in cases {
+            let f = ReconstructionFilter::new(kind);
+            let mut b = Block::for_tile(0, 0, 16, 16, &f);
+            b.splat(&f, px, py, [1.0, 0.0, 0.0], 1.0);
+            let mut n = 0;
+            for y in b.y0..b.y0 + b.h {
+                for x in b.x0..b.x0 + b.w {
+                    let got = b.data[((y - b.y0) * b.w + (x - b.x0)) as usize][4];
+                    let m = want.iter().find(|(p, _)| *p == (x, y)).map_or(0.0, |w| w.1);
+                    // Mitsuba's exp is a few 1e-4 off the exact one (see filter.rs)
+                    assert!(
+                        (got - m).abs() <= 2e-3 * m.max(0.005),
+                        "{kind:?}: pixel ({x}, {y}) weight {got}, Mitsuba {m}"
+                    );
+                    n += (got != 0.0) as usize;
+                }
+            }
+            assert_eq!(n, want.len(), "{kind:?}: pixels touched");
+        }
+    }
+}

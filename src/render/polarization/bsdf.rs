@@ -123,17 +123,23 @@ fn model(b: &Bsdf, frame: &Frame, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> Pol {
                     out_basis: Vec3::X,
                 });
             }
+            // A tilted sheet (Korger et al. 2013, as Mitsuba 3.9.1 models it): θ turns the
+            // absorbing axis within the sheet, from V towards U (a = U sin θ + V cos θ);
+            // the light sees its projection onto the wavefront, and transmits the direction
+            // across it. At normal incidence this is the polarizer turned by θ about the
+            // ray; obliquely, crossed sheets leak ½((a₁·f)(a₂·f))²/(|a₁⊥|²|a₂⊥|²), as
+            // real crossed sheets do.
             let f = wi; // light travels along wi (= −wo)
             let u = frame.to_local(p.u_axis);
             let u = tangent(Vec3::new(u.x, u.y, 0.0), Vec3::Z).unwrap_or(Vec3::X);
             let v = Vec3::Z.cross(u);
-            let Some(a) = tangent(v, f) else {
+            let (sin_t, cos_t) = p.theta.sin_cos();
+            let Some(a) = tangent(u * sin_t + v * cos_t, f) else {
                 return Pol::Depolarizing;
             };
             let t_axis = f.cross(a);
-            let lp = Mueller::rotated_element(p.theta, &Mueller::linear_polarizer());
             Pol::Normalised(Local {
-                m: MuellerSpectrum([lp.scale(2.0); N_WAVELENGTHS]),
+                m: MuellerSpectrum([Mueller::linear_polarizer().scale(2.0); N_WAVELENGTHS]),
                 in_basis: t_axis,
                 out_basis: t_axis,
             })
