@@ -332,3 +332,83 @@ fn showcase_scene_loads_and_renders() {
     let info = spektral::info::describe(&scene, &world);
     assert!(info.contains("fluorescence: yes"), "{info}");
 }
+
+/// The fluorescent BSDFs of a scene, in shape order.
+fn fluorescent_bsdfs(scene: &spektral::ir::Scene) -> Vec<spektral::ir::Fluorescence> {
+    scene
+        .shapes
+        .iter()
+        .filter_map(|s| match &s.bsdf {
+            Some(spektral::ir::Bsdf::Fluorescent(f)) => Some((**f).clone()),
+            _ => None,
+        })
+        .collect()
+}
+
+/// scenes/fluorescence.pov (spektral's `finish { fluorescent }`) lowers to exactly the
+/// fluorescent BSDFs of scenes/fluorescence.xml, and renders with re-radiation.
+#[test]
+fn pov_showcase_has_the_xml_materials() {
+    let xml = spektral::load_scene(Path::new("scenes/fluorescence.xml"), &[]).unwrap();
+    let pov = spektral::load_scene(Path::new("scenes/fluorescence.pov"), &[]).unwrap();
+    let (a, b) = (fluorescent_bsdfs(&xml), fluorescent_bsdfs(&pov));
+    assert_eq!(a.len(), 2);
+    assert_eq!(a, b);
+    let world = render::bind(&pov).unwrap();
+    assert!(world.fluorescent);
+}
+
+/// `spektral convert` to POV writes the `fluorescent` finish that the POV front end reads
+/// back into the same IR: every form of the parametric reflectance, and a BFC file.
+#[test]
+fn pov_export_round_trips_fluorescent() {
+    let dir = std::env::temp_dir().join(format!("spektral-fluo-pov-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("dye.bfc"),
+        "VEC_01\t1\nBFC-450 Matrix File\n400\t420\t10\t3\t390\t10\nr:c:\t390\t400\t410\n\
+         400\t0.1\t0.5\t0.0\n410\t0.2\t0.3\t0.6\n420\t0\t0.1\t0.05\nEOD\n",
+    )
+    .unwrap();
+    let bsdfs = [
+        r#"<string name="filename" value="dye.bfc"/>"#.to_string(),
+        String::new(),
+        r#"<float name="excitation" value="371.3"/><float name="excitation_width" value="7.25"/>
+           <float name="emission" value="455.1"/><float name="emission_width" value="0.3"/>
+           <float name="quantum_yield" value="0.123456"/><float name="reflectance" value="0.0625"/>"#
+            .to_string(),
+        r#"<rgb name="reflectance" value="0.1, 0.25, 0.7"/>"#.to_string(),
+        r#"<spectrum name="reflectance" value="360:0.1, 500:0.1, 560:0.6, 830:0.7"/>"#.to_string(),
+        r#"<float name="quantum_yield" value="1"/><spectrum name="reflectance" value="0.3"/>"#
+            .to_string(),
+    ];
+    let mut xml = String::from(
+        r#"<scene version="3.0.0"><integrator type="path"/>
+        <sensor type="perspective"><transform name="to_world"><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+        <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/></film></sensor>
+        <emitter type="constant"><spectrum name="radiance" value="1"/></emitter>"#,
+    );
+    for (k, b) in bsdfs.iter().enumerate() {
+        xml += &format!(
+            r#"<shape type="sphere"><point name="center" x="{}" y="0" z="0"/><float name="radius" value="0.3"/>
+               <bsdf type="fluorescent">{b}</bsdf></shape>"#,
+            k as f64 - 2.5
+        );
+    }
+    xml += "</scene>";
+    let src = dir.join("fluo.xml");
+    std::fs::write(&src, &xml).unwrap();
+    let scene = spektral::load_scene(&src, &[]).unwrap();
+    let out = dir.join("fluo.pov");
+    let emitted = spektral::emit::pov::to_pov(&scene, &out).unwrap();
+    emitted.write(&out).unwrap();
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.contains("fluorescent \"dye.bfc\""), "{text}");
+    assert!(text.contains("reflectance spectrum { <360, 0.1>"), "{text}");
+    let back = spektral::load_scene(&out, &[]).unwrap_or_else(|e| panic!("{e}\n{text}"));
+    let (a, b) = (fluorescent_bsdfs(&scene), fluorescent_bsdfs(&back));
+    assert_eq!(a.len(), bsdfs.len());
+    assert_eq!(a, b, "{text}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

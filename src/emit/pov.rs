@@ -33,7 +33,9 @@
 //!   (times specular_reflectance), reduced to linear sRGB under D65 (an approximation: POV
 //!   has no angle-dependent conductor Fresnel); a dielectric → `pigment { rgbf <T, 1> }`
 //!   (the transmittance as a filter), Fresnel-weighted reflection, `conserve_energy` and
-//!   `interior { ior int/ext }` (a catalogue glass by its n_d).
+//!   `interior { ior int/ext }` (a catalogue glass by its n_d); a fluorescent BSDF →
+//!   spektral's `finish { fluorescent … }` extension, exactly what the POV front end reads
+//!   back (POV-Ray 3.7 does not read it: a comment beside it gives a diffuse stand-in).
 //! - **Textures** on a diffuse reflectance, in POV's `uv_mapping` (whose uv on spheres and
 //!   boxes differs from Mitsuba's; a note says so): a checkerboard → `checker` scaled by ½
 //!   (Mitsuba's squares are ½ uv wide); a bitmap without raw, to_uv or a wrap mode other than
@@ -110,6 +112,52 @@ fn vec3s(v: DVec3) -> String {
 
 fn rgbs(c: [f64; 3]) -> String {
     format!("<{}, {}, {}>", num(c[0]), num(c[1]), num(c[2]))
+}
+
+/// A POV string literal (the escapes `parse::pov` reads).
+fn pov_string(s: &str) -> String {
+    format!("\"{}\"", s.replace('\\', "\\\\").replace('"', "\\\""))
+}
+
+/// The argument of spektral's `fluorescent` finish for `f` (grammar/pov.ebnf): the BFC file
+/// name as the scene gave it, or the parametric block (numbers in their shortest exact
+/// form, so the POV front end reads back the same IR).
+fn fluorescent_sdl(f: &crate::ir::Fluorescence, span: &Span) -> Result<String> {
+    use crate::ir::Fluorescence;
+    Ok(match f {
+        Fluorescence::File { filename, .. } => pov_string(filename),
+        Fluorescence::Parametric {
+            params: p,
+            reflectance,
+        } => {
+            let r = match reflectance {
+                SpectrumDesc::Uniform(v) => num(*v),
+                SpectrumDesc::Rgb(c) => format!("rgb {}", rgbs(*c)),
+                SpectrumDesc::Pointwise {
+                    wavelengths,
+                    values,
+                } => {
+                    let pts: Vec<String> = wavelengths
+                        .iter()
+                        .zip(values)
+                        .map(|(l, v)| format!("<{}, {}>", num(*l), num(*v)))
+                        .collect();
+                    format!("spectrum {{ {} }}", pts.join(", "))
+                }
+                SpectrumDesc::Named(n) => format!("spectrum {}", pov_string(n)),
+                SpectrumDesc::Blackbody { .. } | SpectrumDesc::Texture(_) => {
+                    return Err(Diagnostic::at(
+                        span,
+                        "a fluorescent bsdf with a blackbody or textured reflectance has no POV form (spektral's `fluorescent` finish takes a float, a colour or a spectrum)",
+                    ));
+                }
+            };
+            format!(
+                "{{ excitation {} excitation_width {} emission {} emission_width {} quantum_yield {} reflectance {r} }}",
+                p.excitation, p.excitation_width, p.emission, p.emission_width, p.quantum_yield
+            )
+        }
+    })
 }
 
 /// The POV spotlight `radius` (falloff = cutoff, tightness 0) whose profile halves where
@@ -515,15 +563,17 @@ impl W {
                 return self.material(Some(nested), span);
             }
             Bsdf::Fluorescent(f) => {
-                // Documented approximation: POV-Ray has no re-radiation.
+                // spektral's extension, exactly what `parse::pov` reads back; POV-Ray itself
+                // has no re-radiation, so a diffuse stand-in is given in a comment.
+                let c = self.rgb(&f.diagonal(), span, true, "fluorescent reflectance")?;
                 self.note(format!(
-                    "{span}: the fluorescent bsdf ({}) is written as a diffuse finish with its ordinary (diagonal) reflectance; POV-Ray has no re-radiation",
+                    "{span}: the fluorescent bsdf ({}) is written as spektral's `finish {{ fluorescent }}` extension, which POV-Ray 3.7 does not read: for POV-Ray, use the diffuse stand-in in the comment beside it (its ordinary reflectance)",
                     f.describe()
                 ));
-                let c = self.rgb(&f.diagonal(), span, true, "fluorescent reflectance")?;
                 format!(
-                    "  // spektral fluorescent bsdf approximated as diffuse (diagonal reflectance)\n  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 }}\n",
-                    rgbs(c)
+                    "  // for POV-Ray 3.7: pigment {{ color rgb {} }} finish {{ ambient 0 diffuse 1 }}\n  finish {{ fluorescent {} }}\n",
+                    rgbs(c),
+                    fluorescent_sdl(f, span)?
                 )
             }
             Bsdf::Diffuse { reflectance } => {

@@ -246,6 +246,22 @@ pub struct Parametric {
     pub quantum_yield: f32,
 }
 
+/// The `fluorescent` bsdf's defaults (XML and POV): a near-UV band re-emitted as blue.
+impl Default for Parametric {
+    fn default() -> Self {
+        Parametric {
+            excitation: 380.0,
+            excitation_width: 10.0,
+            emission: 450.0,
+            emission_width: 20.0,
+            quantum_yield: 0.8,
+        }
+    }
+}
+
+/// The default diagonal reflectance of the parametric model.
+pub const DEFAULT_REFLECTANCE: f64 = 0.5;
+
 /// The grid the parametric model is built on (nm): 2 nm steps over the visible range.
 pub const PARAMETRIC_MIN: f32 = 360.0;
 pub const PARAMETRIC_MAX: f32 = 830.0;

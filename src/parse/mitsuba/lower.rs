@@ -2499,12 +2499,17 @@ fn fluorescent(props: &Props) -> Result<Bsdf> {
             None => (default as f32, None),
         })
     };
-    let (excitation, s_x) = get("excitation", 380.0)?;
-    let (excitation_width, _) = get("excitation_width", 10.0)?;
-    let (emission, s_e) = get("emission", 450.0)?;
-    let (emission_width, _) = get("emission_width", 20.0)?;
-    let (quantum_yield, s_q) = get("quantum_yield", 0.8)?;
-    let reflectance = props.spectrum("reflectance", 0.5, SpecUse::Reflectance)?;
+    let d = bfc::Parametric::default();
+    let (excitation, s_x) = get("excitation", d.excitation as f64)?;
+    let (excitation_width, _) = get("excitation_width", d.excitation_width as f64)?;
+    let (emission, s_e) = get("emission", d.emission as f64)?;
+    let (emission_width, _) = get("emission_width", d.emission_width as f64)?;
+    let (quantum_yield, s_q) = get("quantum_yield", d.quantum_yield as f64)?;
+    let reflectance = props.spectrum(
+        "reflectance",
+        bfc::DEFAULT_REFLECTANCE,
+        SpecUse::Reflectance,
+    )?;
     props.finish(&PARAMS)?;
     let params = bfc::Parametric {
         excitation,

@@ -431,6 +431,7 @@ const KEYWORDS: &[&str] = &[
     "ior",
     "spectrum",
     "conductor",
+    "fluorescent",
     "dispersion",
     "dispersion_samples",
     "location",
@@ -1070,6 +1071,11 @@ enum Arg {
     Reflection,
     /// `checker c1, c2` (the colours are optional).
     List,
+    /// `fluorescent "dye.bfc"` or `fluorescent { ... }`.
+    Fluorescent,
+    /// `reflectance 0.5`, `reflectance rgb <..>`, `reflectance spectrum "name"` or
+    /// `reflectance spectrum { <λ, v>, ... }`.
+    Reflectance,
     /// Outside the subset: skipped.
     Unsupported,
 }
@@ -1241,6 +1247,17 @@ fn prop_value<'a>(before: &'a str, r: &'a str, w: &str, arg: Arg) -> R<'a, PropV
             }
             (r, PropValue::List(list))
         }
+        Arg::Fluorescent => {
+            if skip_ws_lenient(r).starts_with('{') {
+                let (r, b) = fluorescent(r)?;
+                (r, PropValue::Block(b))
+            } else {
+                let (r, e) =
+                    required_expr(r, "after `fluorescent` (a quoted BFC file name or `{`)")?;
+                (r, PropValue::Expr(e))
+            }
+        }
+        Arg::Reflectance => reflectance(r)?,
         Arg::Unsupported => {
             let (r, ()) = skip_unsupported_args(r)?;
             (r, PropValue::Unsupported)
@@ -1382,6 +1399,7 @@ pub fn pigment(i: &str) -> R<'_, Block> {
 /// finish_item = ( "ambient" | "diffuse" | "emission" | "specular" | "roughness" | "phong"
 ///             | "phong_size" | "brilliance" ) expr | "metallic" [ expr ]
 ///             | "reflection" ( expr | reflection ) | "conserve_energy"
+///             | "conductor" string | "fluorescent" fluorescent
 ///             | ( "irid" | "crand" | "subsurface" ) unsupported ;
 pub fn finish(i: &str) -> R<'_, Block> {
     block(
@@ -1401,12 +1419,78 @@ pub fn finish(i: &str) -> R<'_, Block> {
             ("reflection", Arg::Reflection),
             ("conserve_energy", Arg::Flag),
             ("conductor", Arg::Expr),
+            ("fluorescent", Arg::Fluorescent),
             ("irid", Arg::Unsupported),
             ("crand", Arg::Unsupported),
             ("subsurface", Arg::Unsupported),
         ],
         false,
     )
+}
+
+/// fluorescent = string
+///             | "{" { ( "excitation" | "excitation_width" | "emission" | "emission_width"
+///             | "quantum_yield" ) expr | "reflectance" reflectance } "}" ;
+/// (after the keyword `fluorescent`; spektral extension: a BFC-450 file, or the
+/// parametric re-radiation model with the parameters of the XML `fluorescent` bsdf. The
+/// string form is read by the caller as an expression.)
+pub fn fluorescent(i: &str) -> R<'_, Block> {
+    let (i, ()) = ws(i)?;
+    let pos = Pos::of(i);
+    let (r, _) = expect_sym(i, '{', "after `fluorescent`")?;
+    let (r, props) = prop_list(
+        r,
+        "fluorescent",
+        &[
+            ("excitation", Arg::Expr),
+            ("excitation_width", Arg::Expr),
+            ("emission", Arg::Expr),
+            ("emission_width", Arg::Expr),
+            ("quantum_yield", Arg::Expr),
+            ("reflectance", Arg::Reflectance),
+        ],
+        false,
+    )?;
+    let (r, _) = expect_sym(r, '}', "or a property of `fluorescent`")?;
+    Ok((
+        r,
+        Block {
+            keyword: "fluorescent",
+            pos,
+            base: None,
+            props,
+        },
+    ))
+}
+
+/// reflectance = expr | "spectrum" ( string | "{" expr { [ "," ] expr } "}" ) ;
+/// (after the keyword `reflectance`: a float or colour is an `Expr`; the `spectrum`
+/// forms are a `List`, of one string (a catalogue name) or of `<λ, value>` points.)
+fn reflectance(i: &str) -> R<'_, PropValue> {
+    if peek_word(i) != Some("spectrum") {
+        let (r, e) = required_expr(i, "after `reflectance`")?;
+        return Ok((r, PropValue::Expr(e)));
+    }
+    let (r, _) = kw("spectrum")(i)?;
+    if !skip_ws_lenient(r).starts_with('{') {
+        let (r, e) = required_expr(
+            r,
+            "after `spectrum` (a quoted name or `{ <λ, value>, ... }`)",
+        )?;
+        return Ok((r, PropValue::List(vec![e])));
+    }
+    let (mut r, _) = expect_sym(r, '{', "after `spectrum`")?;
+    let mut points = Vec::new();
+    loop {
+        if skip_ws_lenient(r).starts_with('}') {
+            break;
+        }
+        let (r2, e) = required_expr(r, "in `spectrum { }` (points `<λ, value>`)")?;
+        points.push(e);
+        r = opt(sym(',')).parse(r2)?.0;
+    }
+    let (r, _) = expect_sym(r, '}', "after the points of `spectrum { }`")?;
+    Ok((r, PropValue::List(points)))
 }
 
 /// reflection = "{" colour [ [ "," ] colour ] { "metallic" [ expr ] | "fresnel" expr

@@ -136,6 +136,9 @@ struct Fin {
     metallic: Option<f64>,
     /// `conductor "Au"`: one of Mitsuba's conductor presets (spektral extension).
     conductor: Option<String>,
+    /// `fluorescent "dye.bfc"` or `fluorescent { ... }` (spektral extension): the XML
+    /// `fluorescent` bsdf; like `conductor` it replaces the pigment and the other items.
+    fluorescent: Option<Box<ir::Fluorescence>>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -1222,6 +1225,15 @@ impl<'o> Lowerer<'o> {
                             )));
                     }
                     f.conductor = Some(name);
+                    f.fluorescent = None;
+                }
+                ("fluorescent", PropValue::Expr(e)) => {
+                    f.fluorescent = Some(Box::new(self.fluorescent_file(ctx, e)?));
+                    f.conductor = None;
+                }
+                ("fluorescent", PropValue::Block(fb)) => {
+                    f.fluorescent = Some(Box::new(self.fluorescent_model(ctx, fb)?));
+                    f.conductor = None;
                 }
                 ("conserve_energy", _) => {}
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
@@ -1229,6 +1241,244 @@ impl<'o> Lowerer<'o> {
             }
         }
         Ok(f)
+    }
+
+    /// `fluorescent "dye.bfc"`: a BFC-450 re-radiation matrix, relative to this file.
+    fn fluorescent_file(&self, ctx: &Ctx, e: &Expr) -> Result<ir::Fluorescence> {
+        let ExprKind::Str(name) = &e.kind else {
+            return Err(self
+                .err(
+                    ctx,
+                    e.pos,
+                    "`fluorescent` takes a quoted BFC-450 file name or a `{ ... }` block",
+                )
+                .with_hint("fluorescent \"dye.bfc\" or fluorescent { excitation 380 emission 450 quantum_yield 0.8 }; see grammar/pov.ebnf"));
+        };
+        let dir = ctx.file.parent().unwrap_or(Path::new(""));
+        let path = dir.join(name);
+        if !path.is_file() {
+            return Err(self
+                .err(ctx, e.pos, format!("BFC file \"{name}\" not found"))
+                .with_hint(format!(
+                    "the name is relative to the folder of {} ({})",
+                    ctx.file.display(),
+                    path.display()
+                )));
+        }
+        let text = std::fs::read_to_string(&path).map_err(|err| {
+            self.err(
+                ctx,
+                e.pos,
+                format!("cannot read the BFC file {}: {err}", path.display()),
+            )
+        })?;
+        let matrix = crate::spectral::bfc::parse_bfc(&text).map_err(|be| {
+            let at = Span::new(Arc::new(path.clone()), be.line as u32, be.col as u32);
+            Diagnostic::at(&at, format!("BFC-450 matrix: {}", be.message)).with_hint(format!(
+                "read for the fluorescent finish at {}",
+                self.span(ctx, e.pos)
+            ))
+        })?;
+        Ok(ir::Fluorescence::File {
+            filename: name.clone(),
+            matrix: Arc::new(matrix),
+        })
+    }
+
+    /// `fluorescent { excitation .. emission .. quantum_yield .. reflectance .. }`: the
+    /// parametric model with the XML bsdf's parameters and defaults, checked where written.
+    fn fluorescent_model(&mut self, ctx: &Ctx, b: &Block) -> Result<ir::Fluorescence> {
+        use crate::spectral::bfc;
+        let mut params = bfc::Parametric::default();
+        let mut reflectance = ir::SpectrumDesc::Uniform(bfc::DEFAULT_REFLECTANCE);
+        let mut at: HashMap<&str, Pos> = HashMap::new();
+        for p in &b.props {
+            match (p.name.as_str(), &p.value) {
+                ("reflectance", v) => reflectance = self.fluorescent_reflectance(ctx, p, v)?,
+                (name, PropValue::Expr(e)) => {
+                    let v = self.float(ctx, e)? as f32;
+                    if !v.is_finite() {
+                        return Err(self.err(ctx, e.pos, format!("{name} {v} is out of range")));
+                    }
+                    match name {
+                        "excitation" => params.excitation = v,
+                        "excitation_width" => params.excitation_width = v,
+                        "emission" => params.emission = v,
+                        "emission_width" => params.emission_width = v,
+                        _ => params.quantum_yield = v,
+                    }
+                    at.insert(
+                        match name {
+                            "excitation" => "excitation",
+                            "excitation_width" => "excitation_width",
+                            "emission" => "emission",
+                            "emission_width" => "emission_width",
+                            _ => "quantum_yield",
+                        },
+                        e.pos,
+                    );
+                }
+                _ => {}
+            }
+        }
+        let pos = |k: &str| at.get(k).copied().unwrap_or(b.pos);
+        for (name, w) in [
+            ("excitation_width", params.excitation_width),
+            ("emission_width", params.emission_width),
+        ] {
+            if !(w > 0.0) {
+                return Err(self
+                    .err(ctx, pos(name), format!("{name} must be > 0, got {w}"))
+                    .with_hint("the band's standard deviation in nm, e.g. 10"));
+            }
+        }
+        let q = params.quantum_yield;
+        if !(0.0..=1.0).contains(&q) {
+            return Err(self
+                .err(
+                    ctx,
+                    pos("quantum_yield"),
+                    format!("quantum_yield must be in [0, 1], got {q}"),
+                )
+                .with_hint("the fraction of the absorbed energy that is re-emitted"));
+        }
+        if params.emission <= params.excitation {
+            let p = at
+                .get("emission")
+                .or(at.get("excitation"))
+                .copied()
+                .unwrap_or(b.pos);
+            return Err(self
+                .err(
+                    ctx,
+                    p,
+                    format!(
+                        "emission ({} nm) must be Stokes-shifted to a longer wavelength than excitation ({} nm)",
+                        params.emission, params.excitation
+                    ),
+                )
+                .with_hint("fluorescence re-emits at longer wavelengths than it absorbs, e.g. excitation 380 emission 450"));
+        }
+        if let Err(msg) = params.validate() {
+            return Err(self.err(ctx, b.pos, format!("fluorescent: {msg}")));
+        }
+        Ok(ir::Fluorescence::Parametric {
+            params,
+            reflectance,
+        })
+    }
+
+    /// The `reflectance` of a `fluorescent { }` block: a float (flat), a colour (linear
+    /// sRGB), `spectrum "name"` (a catalogue reflectance) or `spectrum { <λ, v>, ... }`
+    /// (points, linear in between). Every value lies in [0, 1].
+    fn fluorescent_reflectance(
+        &mut self,
+        ctx: &Ctx,
+        p: &Prop,
+        v: &PropValue,
+    ) -> Result<ir::SpectrumDesc> {
+        use ir::SpectrumDesc as S;
+        const HINT: &str = "a reflectance lies in [0, 1] (re-radiation is separate: quantum_yield)";
+        match v {
+            PropValue::Expr(e) => {
+                if let ExprKind::Str(name) = &e.kind {
+                    return Err(self
+                        .err(ctx, e.pos, format!("a reflectance name needs `spectrum`: reflectance spectrum \"{name}\""))
+                        .with_hint("reflectance 0.5, reflectance rgb <r, g, b>, reflectance spectrum \"colorchecker:3\" or reflectance spectrum { <400, 0.1>, <700, 0.8> }"));
+                }
+                match self.eval(ctx, e)? {
+                    Num::F(x) => {
+                        if !(0.0..=1.0).contains(&x) {
+                            return Err(self
+                                .err(ctx, e.pos, format!("reflectance {x} is outside [0, 1]"))
+                                .with_hint(HINT));
+                        }
+                        Ok(S::Uniform(x))
+                    }
+                    Num::V(c) => {
+                        if c.len() < 3 || c[3..].iter().any(|&x| x != 0.0) {
+                            return Err(self
+                                .err(ctx, e.pos, format!("a reflectance colour has 3 components (red, green, blue), found {}", c.len()))
+                                .with_hint("rgb <r, g, b> (filter and transmit have no meaning here)"));
+                        }
+                        let rgb = [c[0], c[1], c[2]];
+                        if rgb.iter().any(|x| !(0.0..=1.0).contains(x)) {
+                            return Err(self
+                                .err(
+                                    ctx,
+                                    e.pos,
+                                    format!(
+                                        "reflectance rgb <{}, {}, {}> is outside [0, 1]",
+                                        rgb[0], rgb[1], rgb[2]
+                                    ),
+                                )
+                                .with_hint(HINT));
+                        }
+                        Ok(S::Rgb(rgb))
+                    }
+                }
+            }
+            PropValue::List(list) => {
+                if let [e] = list.as_slice() {
+                    if let ExprKind::Str(name) = &e.kind {
+                        if crate::spectral::named::lookup(name).is_none() {
+                            return Err(self
+                                .err(ctx, e.pos, format!("unknown spectrum \"{name}\""))
+                                .with_hint("colorchecker:<patch> (1–24 or a name such as \"dark skin\"), or a CIE illuminant; see grammar/pov.ebnf"));
+                        }
+                        return Ok(S::Named(name.clone()));
+                    }
+                }
+                if list.len() < 2 {
+                    return Err(self
+                        .err(ctx, p.pos, format!("a spectrum needs at least 2 points <λ, value>, found {}", list.len()))
+                        .with_hint("spectrum { <400, 0.1>, <700, 0.8> } (λ in nm, ascending; linear in between)"));
+                }
+                let (mut wavelengths, mut values) = (Vec::new(), Vec::new());
+                for e in list {
+                    let (l, x) = match self.eval(ctx, e)? {
+                        Num::V(v) if v.len() == 2 => (v[0], v[1]),
+                        _ => {
+                            return Err(self
+                                .err(ctx, e.pos, "a spectrum point is a 2-vector <λ, value>")
+                                .with_hint("spectrum { <400, 0.1>, <700, 0.8> } (λ in nm)"));
+                        }
+                    };
+                    if !(l > 0.0) {
+                        return Err(self
+                            .err(ctx, e.pos, format!("wavelength {l} nm must be > 0"))
+                            .with_hint("λ in nm, e.g. <550, 0.5>"));
+                    }
+                    if let Some(&prev) = wavelengths.last() {
+                        if l <= prev {
+                            return Err(self
+                                .err(
+                                    ctx,
+                                    e.pos,
+                                    format!("wavelengths must ascend: {l} nm after {prev} nm"),
+                                )
+                                .with_hint("write the points in increasing λ, each λ once"));
+                        }
+                    }
+                    if !(0.0..=1.0).contains(&x) {
+                        return Err(self
+                            .err(
+                                ctx,
+                                e.pos,
+                                format!("reflectance {x} at {l} nm is outside [0, 1]"),
+                            )
+                            .with_hint(HINT));
+                    }
+                    wavelengths.push(l);
+                    values.push(x);
+                }
+                Ok(S::Pointwise {
+                    wavelengths,
+                    values,
+                })
+            }
+            _ => Err(self.err(ctx, p.pos, "expected a reflectance")),
+        }
     }
 
     fn texture(&mut self, ctx: &Ctx, b: &Block, base: Option<Tex>) -> Result<Tex> {
@@ -2363,6 +2613,8 @@ impl<'o> Lowerer<'o> {
         };
         let to_world = rh * placement;
         let (bsdf, emitter) = self.bsdf_of(tex, int, &obj.span);
+        // One-sided surfaces (emitters, fluorescent finishes) on open shapes face the camera.
+        let one_sided = emitter.is_some() || matches!(bsdf, ir::Bsdf::Fluorescent(_));
         let mut kind = kind;
         let mut flip_normals = false;
         if let ir::ShapeKind::Mesh(m) = &mut kind {
@@ -2372,10 +2624,10 @@ impl<'o> Lowerer<'o> {
                     t.swap(1, 2);
                 }
             }
-            if emitter.is_some() && open {
+            if one_sided && open {
                 face_camera(m, &to_world, out.camera);
             }
-        } else if emitter.is_some() && open {
+        } else if one_sided && open {
             // Disk, rectangle: emit toward the camera.
             let nm = DMat3::from_mat4(to_world).inverse().transpose();
             let n = nm * DVec3::Z;
@@ -2402,7 +2654,8 @@ impl<'o> Lowerer<'o> {
         span: &Span,
     ) -> (ir::Bsdf, Option<ir::Emitter>) {
         use ir::SpectrumDesc as S;
-        if tex.is_none_or(|t| t.pigment.is_none()) {
+        let fluorescent = tex.and_then(|t| t.finish.fluorescent.clone());
+        if fluorescent.is_none() && tex.is_none_or(|t| t.pigment.is_none()) {
             self.warn(
                 span,
                 "an object without a pigment is black (POV-Ray's default pigment)",
@@ -2424,7 +2677,15 @@ impl<'o> Lowerer<'o> {
                 "phong and specular highlights are dropped (the IR has no glossy BSDF)",
             );
         }
-        let bsdf = if let Some(name) = &fin.conductor {
+        let bsdf = if let Some(f) = fluorescent {
+            if tex.pigment.is_some() {
+                self.warn(
+                    span,
+                    "the pigment is not used: a fluorescent finish has its own reflectance (`reflectance` in `fluorescent { }`)",
+                );
+            }
+            ir::Bsdf::Fluorescent(f)
+        } else if let Some(name) = &fin.conductor {
             ir::Bsdf::Conductor {
                 eta: S::Named(format!("mitsuba-ior:{name}.eta")),
                 k: S::Named(format!("mitsuba-ior:{name}.k")),
@@ -2504,8 +2765,11 @@ impl<'o> Lowerer<'o> {
         // POV surfaces are two-sided. A dielectric already is (it refracts from both
         // sides); wrapping it would treat every exit as an entry, and Mitsuba refuses a
         // transmissive BSDF inside twosided.
+        // A fluorescent surface stays one-sided, as in the XML: the renderer re-radiates
+        // only at a top-level `fluorescent` (nested, it is its diagonal reflectance).
+        // Closed objects show their outside; planes and discs face the camera.
         let bsdf = match bsdf {
-            ir::Bsdf::Dielectric { .. } => bsdf,
+            ir::Bsdf::Dielectric { .. } | ir::Bsdf::Fluorescent(_) => bsdf,
             _ => ir::Bsdf::TwoSided {
                 front: Box::new(bsdf.clone()),
                 back: Box::new(bsdf),
