@@ -412,3 +412,37 @@ fn pov_export_round_trips_fluorescent() {
     assert_eq!(a, b, "{text}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(24))]
+    /// Any valid parametric fluorescent bsdf survives XML → POV → IR unchanged.
+    #[test]
+    fn pov_round_trip_of_random_parametric_models(
+        x in 300.0f64..600.0,
+        xw in 0.01f64..80.0,
+        shift in 0.5f64..200.0,
+        ew in 0.01f64..80.0,
+        q in 0.0f64..=1.0,
+        form in 0usize..3,
+        r in proptest::collection::vec(0.0f64..=1.0, 3),
+    ) {
+        let refl = match form {
+            0 => format!(r#"<float name="reflectance" value="{}"/>"#, r[0]),
+            1 => format!(r#"<rgb name="reflectance" value="{}, {}, {}"/>"#, r[0], r[1], r[2]),
+            _ => format!(r#"<spectrum name="reflectance" value="380:{}, 555.5:{}, 790:{}"/>"#, r[0], r[1], r[2]),
+        };
+        let bsdf = format!(
+            r#"<bsdf type="fluorescent"><float name="excitation" value="{x}"/><float name="excitation_width" value="{xw}"/>
+               <float name="emission" value="{}"/><float name="emission_width" value="{ew}"/>
+               <float name="quantum_yield" value="{q}"/>{refl}</bsdf>"#,
+            x + shift
+        );
+        let scene = load_xml(&patch_scene(&bsdf, "1", 4));
+        let dir = std::env::temp_dir().join(format!("spektral-fluo-prop-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let out = dir.join("p.pov");
+        spektral::emit::pov::to_pov(&scene, &out).unwrap().write(&out).unwrap();
+        let back = spektral::load_scene(&out, &[]).unwrap();
+        proptest::prop_assert_eq!(fluorescent_bsdfs(&scene), fluorescent_bsdfs(&back));
+    }
+}
