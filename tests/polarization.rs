@@ -225,7 +225,7 @@ fn brewster_angle() {
 fn stokes_references_match_mitsuba() {
     let m = reference::load_manifest(Path::new("reference")).unwrap();
     let mut failed = Vec::new();
-    for name in ["polarized-brewster", "polarized-metal"] {
+    for name in ["polarized-brewster", "polarized-crossed", "polarized-metal"] {
         let s = m.scenes.iter().find(|s| s.name == name).expect(name);
         assert_eq!(s.channels.len(), 15, "{name}: {:?}", s.channels);
         let v = reference::judge(&m, s, reference::default_spp(s), 17, 1.0).unwrap();
