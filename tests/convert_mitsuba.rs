@@ -596,12 +596,15 @@ fn mitsuba_loads_every_emitted_golden_scene() {
     let script = r#"
 import sys
 import mitsuba as mi
-mi.set_variant('scalar_spectral')
 bad = 0
 for p in sys.argv[1:]:
+    # Mitsuba loads polarizing plugins and the stokes integrator only in a polarized variant.
+    text = open(p).read()
+    polarized = any(f'"{t}"' in text for t in ('stokes', 'polarizer', 'retarder'))
+    mi.set_variant('scalar_spectral_polarized' if polarized else 'scalar_spectral')
     try:
         mi.load_file(p)
-        print('ok', p)
+        print('spektral-load-ok', p)
     except Exception as e:
         bad += 1
         print('FAIL', p, e)
@@ -620,7 +623,10 @@ sys.exit(1 if bad else 0)
     );
     assert!(res.status.success(), "Mitsuba failed to load:\n{text}");
     assert_eq!(
-        text.lines().filter(|l| l.starts_with("ok ")).count(),
+        // Mitsuba's warnings go to stdout too, ending in a colour code on the same line.
+        text.lines()
+            .filter(|l| l.contains("spektral-load-ok "))
+            .count(),
         outs.len(),
         "{text}"
     );

@@ -352,21 +352,7 @@ fn sampling_agrees_with_eval_and_pdf() {
 fn rendered_white_furnace() {
     use common::*;
     let env = expected_srgb(|_| 1.0);
-    let furnace = |bsdf: &str| {
-        let xml = format!(
-            r#"<scene version="3.0.0">
-                <integrator type="path"/>
-                <sensor type="perspective">
-                    <float name="fov" value="40"/>
-                    <transform name="to_world"><lookat origin="0, 0, -4" target="0, 0, 0" up="0, 1, 0"/></transform>
-                    <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="24"/></film>
-                </sensor>
-                <emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
-                <shape type="sphere">{bsdf}</shape>
-            </scene>"#
-        );
-        render_scene(&load_xml(&xml), 64, 5).1
-    };
+    let furnace = |bsdf: &str| render_furnace(bsdf, None, 5);
     let r = furnace(
         r#"<bsdf type="principledthin"><float name="base_color" value="1"/><float name="diff_trans" value="2"/></bsdf>"#,
     );

@@ -102,22 +102,7 @@ fn white_rgb_emitter_seen_directly() {
 #[test]
 fn white_furnace() {
     let env = expected_srgb(|_| 1.0);
-    let furnace = |bsdf: &str| {
-        let xml = format!(
-            r#"<scene version="3.0.0">
-                <integrator type="path"/>
-                <sensor type="perspective">
-                    <float name="fov" value="40"/>
-                    <transform name="to_world"><lookat origin="0, 0, -4" target="0, 0, 0" up="0, 1, 0"/></transform>
-                    <sampler type="independent"><integer name="sample_count" value="64"/></sampler>
-                    <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="24"/></film>
-                </sensor>
-                <emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
-                <shape type="sphere">{bsdf}</shape>
-            </scene>"#
-        );
-        render_scene(&load_xml(&xml), 64, 3).1
-    };
+    let furnace = |bsdf: &str| render_furnace(bsdf, None, 3);
     for (name, bsdf) in [
         (
             "diffuse albedo 1",

@@ -7,20 +7,7 @@ mod common;
 use common::*;
 
 fn furnace(bsdf: &str) -> spektral::render::RenderResult {
-    let xml = format!(
-        r#"<scene version="3.0.0">
-            <integrator type="path"><integer name="max_depth" value="64"/></integrator>
-            <sensor type="perspective">
-                <float name="fov" value="40"/>
-                <transform name="to_world"><lookat origin="0, 0, -4" target="0, 0, 0" up="0, 1, 0"/></transform>
-                <sampler type="independent"><integer name="sample_count" value="64"/></sampler>
-                <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="24"/></film>
-            </sensor>
-            <emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
-            <shape type="sphere">{bsdf}</shape>
-        </scene>"#
-    );
-    render_scene(&load_xml(&xml), 64, 3).1
+    render_furnace(bsdf, Some(64), 3)
 }
 
 /// No channel's image mean above the environment (beyond 4 standard errors).

@@ -43,6 +43,12 @@ impl SampledSpectrum {
         self.0.iter().all(|v| v.is_finite())
     }
 
+    /// Itself, or zero if any wavelength is NaN or infinite (a BSDF's last guard).
+    #[inline]
+    pub fn finite_or_zero(self) -> Self {
+        if self.is_finite() { self } else { Self::ZERO }
+    }
+
     /// Division that yields 0 where the divisor is 0 (for pdf-weighted estimates).
     #[inline]
     pub fn safe_div(self, d: SampledSpectrum) -> Self {

@@ -142,3 +142,29 @@ pub fn assert_same_image(name: &str, a: &spektral::ir::Scene, b: &spektral::ir::
         );
     }
 }
+
+/// A white furnace: a unit sphere with `bsdf` (an XML `<bsdf>` element) in a constant
+/// environment of radiance 1 and nothing else, seen by a 24×24 camera at 64 spp. An object
+/// that loses no energy is invisible in it. `max_depth` None keeps the path default.
+pub fn render_furnace(bsdf: &str, max_depth: Option<u32>, seed: u64) -> RenderResult {
+    let integrator = match max_depth {
+        Some(d) => format!(
+            r#"<integrator type="path"><integer name="max_depth" value="{d}"/></integrator>"#
+        ),
+        None => r#"<integrator type="path"/>"#.to_string(),
+    };
+    let xml = format!(
+        r#"<scene version="3.0.0">
+            {integrator}
+            <sensor type="perspective">
+                <float name="fov" value="40"/>
+                <transform name="to_world"><lookat origin="0, 0, -4" target="0, 0, 0" up="0, 1, 0"/></transform>
+                <sampler type="independent"><integer name="sample_count" value="64"/></sampler>
+                <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="24"/></film>
+            </sensor>
+            <emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
+            <shape type="sphere">{bsdf}</shape>
+        </scene>"#
+    );
+    render_scene(&load_xml(&xml), 64, seed).1
+}

@@ -136,12 +136,7 @@ impl PrincipledThin {
     }
 
     pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        let v = self.eval_inner(sp, wi, wo, wl);
-        if v.0.iter().all(|x| x.is_finite()) {
-            v
-        } else {
-            SampledSpectrum::ZERO
-        }
+        self.eval_inner(sp, wi, wo, wl).finite_or_zero()
     }
 
     fn eval_inner(
@@ -290,7 +285,7 @@ impl PrincipledThin {
             return None;
         }
         let weight = self.eval(sp, wi_in, wo, wl) * (1.0 / pdf);
-        if !weight.0.iter().all(|x| x.is_finite()) {
+        if !weight.is_finite() {
             return None;
         }
         Some(BsdfSample {
