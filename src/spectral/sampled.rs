@@ -161,7 +161,9 @@ impl Wavelengths {
             let x = 0.856_910_6_f32 - 1.827_502_f32 * uk;
             let l = 538.0 - 69.444_445 * ((1.0 + x) / (1.0 - x)).ln();
             lambda[k] = l;
-            pdf[k] = visible_pdf(l);
+            // 0.0072·(λ − 538) = −atanh(x) (0.0072 = 1/138.888…), and cosh(atanh x) =
+            // 1/√(1 − x²): the density is a polynomial in x, no exponential needed.
+            pdf[k] = (1.0 - x * x) / 253.82;
         }
         Wavelengths { lambda, pdf }
     }
@@ -198,6 +200,7 @@ impl Wavelengths {
 }
 
 /// The density of `Wavelengths::sample_visible` at λ, zero outside 360–830 nm.
+#[cfg(test)]
 pub fn visible_pdf(lambda: f32) -> f32 {
     if !(super::LAMBDA_MIN..=super::LAMBDA_MAX).contains(&lambda) {
         return 0.0;
@@ -241,6 +244,20 @@ mod tests {
             let l = Wavelengths::sample_visible(u).lambda[0];
             let rel = (dldu * visible_pdf(l) - 1.0).abs();
             assert!(rel < 2e-3, "u={u}: {rel}");
+        }
+    }
+
+    /// The density `sample_visible` returns (a polynomial in the warp's argument) is
+    /// `visible_pdf` at the wavelength it drew, over the whole range.
+    #[test]
+    fn sampled_pdf_is_visible_pdf() {
+        for i in 0..=1000 {
+            let wl = Wavelengths::sample_visible(i as f32 / 1000.0 * 0.999_99);
+            for k in 0..N_WAVELENGTHS {
+                let want = visible_pdf(wl.lambda[k]);
+                let rel = (wl.pdf[k] / want - 1.0).abs();
+                assert!(rel < 2e-5, "λ {}: {} vs {want}", wl.lambda[k], wl.pdf[k]);
+            }
         }
     }
 
