@@ -25,7 +25,9 @@ fn count<'a>(items: impl Iterator<Item = &'a str>) -> String {
         .join(", ")
 }
 
-fn bsdf_kind(b: &Bsdf) -> String {
+/// A runtime BSDF's plugin name with what it wraps ("mask roughconductor"); also names
+/// BSDFs in bind's notes.
+pub(crate) fn bsdf_kind(b: &Bsdf) -> String {
     match b {
         Bsdf::Diffuse { .. } => "diffuse".into(),
         Bsdf::Fluorescent(_) => "fluorescent".into(),

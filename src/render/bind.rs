@@ -540,8 +540,8 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     if polarized {
         for b in &shape_bsdf {
             if !super::polarization::bsdf::has_polarized_model(b) {
-                let kind = format!("{b:?}");
-                let kind = kind.split([' ', '{', '(']).next().unwrap_or("a BSDF");
+                // Named by plugin, not by Debug: a bitmap's Debug prints all its texels.
+                let kind = crate::info::bsdf_kind(b);
                 cx.note(format!(
                     "polarized mode: bsdf {kind} has no polarized model yet: it depolarizes light"
                 ));
@@ -826,27 +826,29 @@ fn bind_microfacet(
     m: &ir::MicrofacetDesc,
     span: &Span,
     cx: &mut Cx,
-) -> Result<(bsdf::microfacet::MicrofacetType, Tex, Tex, bool)> {
+) -> Result<bsdf::microfacet::TexturedMicrofacet> {
     let kind = match m.distribution {
         ir::MicrofacetKind::Beckmann => bsdf::microfacet::MicrofacetType::Beckmann,
         ir::MicrofacetKind::Ggx => bsdf::microfacet::MicrofacetType::Ggx,
     };
     let (u, v) = match &m.alpha {
-        ir::Roughness::Isotropic(a) => {
-            let t = bind_tex(a, Role::Reflectance, span, cx)?;
-            (t.clone(), t)
-        }
+        ir::Roughness::Isotropic(a) => (bind_tex(a, Role::Reflectance, span, cx)?, None),
         ir::Roughness::Anisotropic { u, v } => (
             bind_tex(u, Role::Reflectance, span, cx)?,
-            bind_tex(v, Role::Reflectance, span, cx)?,
+            Some(bind_tex(v, Role::Reflectance, span, cx)?),
         ),
     };
-    Ok((kind, u, v, m.sample_visible))
+    Ok(bsdf::microfacet::TexturedMicrofacet {
+        kind,
+        alpha_u: u,
+        alpha_v: v,
+        sample_visible: m.sample_visible,
+    })
 }
 
 /// The mean of a reflectance over 360–830 nm (Mitsuba's `Texture::mean`, which steers
 /// plastic's choice between its lobes).
-fn mean_reflectance(t: &Tex) -> f32 {
+pub(crate) fn mean_reflectance(t: &Tex) -> f32 {
     if let Some(v) = t.is_constant() {
         return v;
     }
@@ -872,12 +874,9 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             k,
             specular_reflectance,
         } => {
-            let (kind, alpha_u, alpha_v, sample_visible) = bind_microfacet(microfacet, span, cx)?;
+            let microfacet = bind_microfacet(microfacet, span, cx)?;
             Bsdf::RoughConductor(Box::new(roughconductor::RoughConductor {
-                kind,
-                alpha_u,
-                alpha_v,
-                sample_visible,
+                microfacet,
                 eta: bind_spectrum(eta, Role::ComplexIor, span, cx)?,
                 k: bind_spectrum(k, Role::ComplexIor, span, cx)?,
                 reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
@@ -890,13 +889,10 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             specular_reflectance,
             specular_transmittance,
         } => {
-            let (kind, alpha_u, alpha_v, sample_visible) = bind_microfacet(microfacet, span, cx)?;
+            let microfacet = bind_microfacet(microfacet, span, cx)?;
             let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, cx)?;
             Bsdf::RoughDielectric(Box::new(roughdielectric::RoughDielectric {
-                kind,
-                alpha_u,
-                alpha_v,
-                sample_visible,
+                microfacet,
                 eta,
                 dispersion,
                 reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
@@ -934,14 +930,14 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
                     eta, diffuse, specular, *nonlinear, d_mean, s_mean,
                 ))),
                 Some(m) => {
-                    let (kind, alpha, _, sample_visible) = bind_microfacet(m, span, cx)?;
-                    let alpha = alpha.is_constant().ok_or_else(|| {
+                    let m = bind_microfacet(m, span, cx)?;
+                    let alpha = m.alpha_u.is_constant().ok_or_else(|| {
                         Diagnostic::at(span, "roughplastic's alpha must be a number")
                     })?;
                     Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::new(
-                        kind,
+                        m.kind,
                         alpha,
-                        sample_visible,
+                        m.sample_visible,
                         eta,
                         diffuse,
                         specular,

@@ -16,6 +16,25 @@ pub enum MicrofacetType {
     Ggx,
 }
 
+/// A distribution whose roughness may be a texture (Mitsuba's `alpha` or `alpha_u`/`alpha_v`
+/// as floats or textures): the per-hit [`Microfacet`] is read at the shading point.
+#[derive(Clone, Debug)]
+pub struct TexturedMicrofacet {
+    pub kind: MicrofacetType,
+    pub alpha_u: crate::render::texture::Tex,
+    /// None when isotropic: α_v is α_u, read once.
+    pub alpha_v: Option<crate::render::texture::Tex>,
+    pub sample_visible: bool,
+}
+
+impl TexturedMicrofacet {
+    pub fn at(&self, sp: &super::ShadingPoint) -> Microfacet {
+        let u = self.alpha_u.eval_1(sp);
+        let v = self.alpha_v.as_ref().map_or(u, |t| t.eval_1(sp));
+        Microfacet::new(self.kind, u, v, self.sample_visible)
+    }
+}
+
 /// Mitsuba's smallest roughness; smaller ones are raised to it.
 pub const MIN_ALPHA: f32 = 1e-4;
 

@@ -125,6 +125,38 @@ pub struct BsdfSample {
     pub eta: f32,
 }
 
+impl BsdfSample {
+    /// A non-delta sample whose weight is `value` (f·|cos θo|, what `eval` returns) over
+    /// `pdf`; None when the density is not positive and finite or the weight not finite.
+    pub fn from_eval(wo: Vec3, pdf: f32, value: SampledSpectrum, eta: f32) -> Option<Self> {
+        if !(pdf > 0.0 && pdf.is_finite()) {
+            return None;
+        }
+        let weight = value * (1.0 / pdf);
+        weight.is_finite().then_some(BsdfSample {
+            wo,
+            pdf,
+            weight,
+            delta: false,
+            eta,
+        })
+    }
+
+    /// A cosine-distributed reflection off a Lambertian lobe of albedo `albedo` (the weight
+    /// f·cos θ/pdf is the albedo itself).
+    fn lambertian(u2: Vec2, albedo: SampledSpectrum) -> Option<Self> {
+        let wo = square_to_cosine_hemisphere(u2);
+        let pdf = cosine_hemisphere_pdf(wo);
+        (pdf > 0.0).then_some(BsdfSample {
+            wo,
+            pdf,
+            weight: albedo,
+            delta: false,
+            eta: 1.0,
+        })
+    }
+}
+
 impl Bsdf {
     /// True when every lobe is a delta: emitter sampling cannot help and is skipped.
     pub fn is_delta(&self) -> bool {
@@ -312,35 +344,13 @@ impl Bsdf {
                 if wi.z <= 0.0 {
                     return None;
                 }
-                let wo = square_to_cosine_hemisphere(u2);
-                let pdf = cosine_hemisphere_pdf(wo);
-                if pdf <= 0.0 {
-                    return None;
-                }
-                Some(BsdfSample {
-                    wo,
-                    pdf,
-                    weight: reflectance.eval(sp, wl),
-                    delta: false,
-                    eta: 1.0,
-                })
+                BsdfSample::lambertian(u2, reflectance.eval(sp, wl))
             }
             Bsdf::Fluorescent(m) => {
                 if wi.z <= 0.0 {
                     return None;
                 }
-                let wo = square_to_cosine_hemisphere(u2);
-                let pdf = cosine_hemisphere_pdf(wo);
-                if pdf <= 0.0 {
-                    return None;
-                }
-                Some(BsdfSample {
-                    wo,
-                    pdf,
-                    weight: SampledSpectrum(wl.lambda.map(|l| m.reflectance(l))),
-                    delta: false,
-                    eta: 1.0,
-                })
+                BsdfSample::lambertian(u2, SampledSpectrum(wl.lambda.map(|l| m.reflectance(l))))
             }
             Bsdf::Dielectric {
                 eta,

@@ -274,20 +274,6 @@ impl RoughPlastic {
         } else {
             square_to_cosine_hemisphere(u2)
         };
-        let pdf = self.pdf(wi, wo);
-        if !(pdf > 0.0 && pdf.is_finite()) {
-            return None;
-        }
-        let weight = self.eval(sp, wi, wo, wl) * (1.0 / pdf);
-        if !weight.is_finite() {
-            return None;
-        }
-        Some(BsdfSample {
-            wo,
-            pdf,
-            weight,
-            delta: false,
-            eta: 1.0,
-        })
+        BsdfSample::from_eval(wo, self.pdf(wi, wo), self.eval(sp, wi, wo, wl), 1.0)
     }
 }

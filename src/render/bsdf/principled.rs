@@ -515,20 +515,6 @@ impl Principled {
             }
             (wo, 1.0)
         };
-        let pdf = self.pdf(sp, wi, wo);
-        if !(pdf > 0.0) {
-            return None;
-        }
-        let weight = self.eval(sp, wi, wo, wl) * (1.0 / pdf);
-        if !weight.is_finite() {
-            return None;
-        }
-        Some(BsdfSample {
-            wo,
-            pdf,
-            weight,
-            delta: false,
-            eta,
-        })
+        BsdfSample::from_eval(wo, self.pdf(sp, wi, wo), self.eval(sp, wi, wo, wl), eta)
     }
 }

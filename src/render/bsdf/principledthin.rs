@@ -281,19 +281,6 @@ impl PrincipledThin {
         };
         let wo = up(wo, ci);
         let pdf = self.pdf(sp, wi_in, wo);
-        if !(pdf > 0.0) {
-            return None;
-        }
-        let weight = self.eval(sp, wi_in, wo, wl) * (1.0 / pdf);
-        if !weight.is_finite() {
-            return None;
-        }
-        Some(BsdfSample {
-            wo,
-            pdf,
-            weight,
-            delta: false,
-            eta: 1.0,
-        })
+        BsdfSample::from_eval(wo, pdf, self.eval(sp, wi_in, wo, wl), 1.0)
     }
 }

@@ -1,7 +1,7 @@
 //! Tests of the rough and layered BSDFs: sample/eval/pdf consistency, energy, dispersion,
 //! and numbers measured with Mitsuba 3.9.1 (scalar_spectral, Python API).
 
-use super::microfacet::MicrofacetType;
+use super::microfacet::{MicrofacetType, TexturedMicrofacet};
 use super::plastic::RoughPlastic;
 use super::roughconductor::RoughConductor;
 use super::roughdielectric::RoughDielectric;
@@ -27,10 +27,12 @@ fn wl() -> Wavelengths {
 
 fn rough_conductor(kind: MicrofacetType, au: f32, av: f32, visible: bool) -> Bsdf {
     Bsdf::RoughConductor(Box::new(RoughConductor {
-        kind,
-        alpha_u: Tex::constant(au),
-        alpha_v: Tex::constant(av),
-        sample_visible: visible,
+        microfacet: TexturedMicrofacet {
+            kind,
+            alpha_u: Tex::constant(au),
+            alpha_v: Some(Tex::constant(av)),
+            sample_visible: visible,
+        },
         eta: Spectrum::constant(0.0),
         k: Spectrum::constant(1.0),
         reflectance: Tex::constant(1.0),
@@ -44,10 +46,12 @@ fn rough_dielectric(
     dispersion: Option<Spectrum>,
 ) -> Bsdf {
     Bsdf::RoughDielectric(Box::new(RoughDielectric {
-        kind,
-        alpha_u: Tex::constant(a),
-        alpha_v: Tex::constant(a),
-        sample_visible: visible,
+        microfacet: TexturedMicrofacet {
+            kind,
+            alpha_u: Tex::constant(a),
+            alpha_v: None,
+            sample_visible: visible,
+        },
         eta: 1.5,
         dispersion,
         reflectance: Tex::constant(1.0),
@@ -299,12 +303,13 @@ fn rough_plastic_diffuse_matches_mitsuba() {
 
 /// plastic's lobe choice uses the mean diffuse reflectance; for RGB (0.8, 0.2, 0.1) Mitsuba's
 /// `srgb` texture reports mean() = 0.56147 (its specular_sampling_weight 0.640421 = 1/(1 + mean)).
-/// spektral's 1 nm mean over 360–830 nm is 0.5550, 1.2 % lower (Mitsuba averages the curve
-/// differently); it only steers which lobe is sampled, never the expected value.
+/// spektral's 1 nm mean over 360–830 nm (`bind::mean_reflectance`, what plastic uses) is
+/// 0.5550, 1.2 % lower: Mitsuba averages the curve differently. It only steers which lobe is
+/// sampled, never the expected value; the test pins spektral's value and the known gap.
 #[test]
-fn mean_of_an_rgb_reflectance_is_mitsubas() {
-    let s = Spectrum::srgb_reflectance([0.8, 0.2, 0.1]);
-    let n = 471;
-    let mean: f32 = (0..n).map(|i| s.eval_at(360.0 + i as f32)).sum::<f32>() / n as f32;
-    assert!((mean - 0.561_471_9).abs() < 0.01, "{mean}");
+fn mean_of_an_rgb_reflectance_is_within_1_2_percent_of_mitsubas() {
+    let t = Tex::Uniform(Spectrum::srgb_reflectance([0.8, 0.2, 0.1]));
+    let mean = crate::render::bind::mean_reflectance(&t);
+    assert!((mean - 0.5550).abs() < 5e-4, "{mean}");
+    assert!((mean / 0.561_471_9 - 1.0).abs() < 0.012, "{mean}");
 }

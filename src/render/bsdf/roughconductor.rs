@@ -5,7 +5,7 @@
 //! `sample_visible` is false. One-sided; energy lost to multiple scattering between the
 //! facets is not restored (as in Mitsuba), so very rough metals look darker.
 
-use super::microfacet::{Microfacet, MicrofacetType, reflect};
+use super::microfacet::{Microfacet, TexturedMicrofacet, reflect};
 use super::{BsdfSample, ShadingPoint};
 use crate::render::fresnel::fresnel_conductor;
 use crate::render::texture::Tex;
@@ -14,10 +14,7 @@ use glam::{Vec2, Vec3};
 
 #[derive(Clone, Debug)]
 pub struct RoughConductor {
-    pub kind: MicrofacetType,
-    pub alpha_u: Tex,
-    pub alpha_v: Tex,
-    pub sample_visible: bool,
+    pub microfacet: TexturedMicrofacet,
     pub eta: Spectrum,
     pub k: Spectrum,
     pub reflectance: Tex,
@@ -25,12 +22,7 @@ pub struct RoughConductor {
 
 impl RoughConductor {
     fn distr(&self, sp: &ShadingPoint) -> Microfacet {
-        Microfacet::new(
-            self.kind,
-            self.alpha_u.eval_1(sp),
-            self.alpha_v.eval_1(sp),
-            self.sample_visible,
-        )
+        self.microfacet.at(sp)
     }
 
     fn fresnel(&self, cos: f32, wl: &Wavelengths) -> SampledSpectrum {

@@ -10,7 +10,7 @@
 //! first sampled interaction keeps only the hero wavelength (the others are terminated),
 //! and such a surface is not connected to emitters (its value would differ per λ).
 
-use super::microfacet::{Microfacet, MicrofacetType, reflect};
+use super::microfacet::{Microfacet, TexturedMicrofacet, reflect};
 use super::{BsdfSample, ShadingPoint};
 use crate::render::fresnel::fresnel_dielectric;
 use crate::render::texture::Tex;
@@ -19,10 +19,7 @@ use glam::{Vec2, Vec3};
 
 #[derive(Clone, Debug)]
 pub struct RoughDielectric {
-    pub kind: MicrofacetType,
-    pub alpha_u: Tex,
-    pub alpha_v: Tex,
-    pub sample_visible: bool,
+    pub microfacet: TexturedMicrofacet,
     /// Interior / exterior index (at 587.6 nm when dispersive).
     pub eta: f32,
     /// η(λ) of a catalogue glass.
@@ -33,12 +30,7 @@ pub struct RoughDielectric {
 
 impl RoughDielectric {
     fn distr(&self, sp: &ShadingPoint) -> Microfacet {
-        Microfacet::new(
-            self.kind,
-            self.alpha_u.eval_1(sp),
-            self.alpha_v.eval_1(sp),
-            self.sample_visible,
-        )
+        self.microfacet.at(sp)
     }
 
     /// The hero wavelength's η (the only one alive after a dispersive interaction).

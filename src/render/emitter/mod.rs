@@ -160,7 +160,7 @@ impl Emitter {
                 })
             }
             Emitter::Spot(s) => {
-                let (dir, _, arriving) = s.arriving(p, wl)?;
+                let (dir, arriving) = s.arriving(p, wl)?;
                 Some(EmitterSample {
                     target: s.position,
                     dir,

@@ -51,9 +51,8 @@ impl Spot {
         }
     }
 
-    /// The falloff factor in [0, 1] for a world direction leaving the light.
-    pub fn falloff(&self, dir_world: Vec3) -> f32 {
-        let local = (self.to_local * dir_world).normalize_or_zero();
+    /// The falloff factor in [0, 1] for a unit direction leaving the light, in its local frame.
+    pub fn falloff(&self, local: Vec3) -> f32 {
         let cos_theta = local.z;
         if !(cos_theta > self.cos_cutoff) {
             return 0.0;
@@ -67,27 +66,27 @@ impl Spot {
 
     /// Intensity toward `p` divided by the squared distance (irradiance on a surface facing
     /// the light), and the unit direction from `p` to the light.
-    pub fn arriving(&self, p: Vec3, wl: &Wavelengths) -> Option<(Vec3, f32, SampledSpectrum)> {
+    pub fn arriving(&self, p: Vec3, wl: &Wavelengths) -> Option<(Vec3, SampledSpectrum)> {
         let to = self.position - p;
         let dist2 = to.length_squared();
         if !(dist2 > 0.0) {
             return None;
         }
         let dir = to / dist2.sqrt();
-        let f = self.falloff(-dir);
+        let local = (self.to_local * -dir).normalize_or_zero();
+        let f = self.falloff(local);
         if f <= 0.0 {
             return None;
         }
         let mut value = self.intensity.eval(wl) * (f / dist2);
         if let Some(t) = &self.texture {
-            value = value * t.eval(self.uv(-dir), wl);
+            value = value * t.eval(self.uv(local), wl);
         }
-        Some((dir, dist2, value))
+        Some((dir, value))
     }
 
-    /// The texture coordinates of a world direction leaving the light (inside the cone).
-    pub fn uv(&self, dir_world: Vec3) -> Vec2 {
-        let l = self.to_local * dir_world;
+    /// The texture coordinates of a direction leaving the light (local frame, inside the cone).
+    pub fn uv(&self, l: Vec3) -> Vec2 {
         let k = 0.5 / (l.z * self.uv_factor);
         Vec2::new(0.5 + l.x * k, 0.5 + l.y * k)
     }
