@@ -179,10 +179,14 @@ pub fn run(scene: &SuiteScene, spp_factor: u32) -> Result<SuiteResult> {
     let reference_mean_xyz = sum_theirs.map(|s| s / n);
     let mean_sigmas = std::array::from_fn(|c| {
         let se = (sum_var[c] / spp as f64).sqrt() / n;
+        let d = mean_xyz[c] - reference_mean_xyz[c];
         if se > 0.0 {
-            (mean_xyz[c] - reference_mean_xyz[c]) / se
-        } else {
+            d / se
+        } else if d == 0.0 {
             0.0
+        } else {
+            // No variance to judge by: any difference is infinitely many standard errors.
+            f64::INFINITY.copysign(d)
         }
     });
     let values = 3 * pixels as usize;

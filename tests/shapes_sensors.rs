@@ -183,11 +183,17 @@ fn samplers_round_their_sample_count_like_mitsuba() {
             let s = common::load_xml(&xml);
             assert_eq!(s.sensor.sampler.sample_count, want, "{ty} {n}");
             assert_eq!(s.sensor.sampler.seed, 3);
-            assert!(matches!(
-                s.sensor.sampler.kind,
-                SamplerKind::Stratified { jitter: true }
-                    | SamplerKind::MultiJitter { jitter: true }
-            ));
+            let kind_ok = match ty {
+                "stratified" => matches!(
+                    s.sensor.sampler.kind,
+                    SamplerKind::Stratified { jitter: true }
+                ),
+                _ => matches!(
+                    s.sensor.sampler.kind,
+                    SamplerKind::MultiJitter { jitter: true }
+                ),
+            };
+            assert!(kind_ok, "{ty}: {:?}", s.sensor.sampler.kind);
         }
     }
 }
