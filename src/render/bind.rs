@@ -28,9 +28,6 @@ pub struct World {
     /// Messages for the render log (e.g. catalogue data extended past its range).
     pub notes: Vec<String>,
     pub triangle_count: usize,
-    /// Per shape: its mesh if the mesh file carried attributes (`vertex_*`/`face_*`), for
-    /// `TriMesh::attribute_at(name, hit.face, hit.bary)` (the `mesh_attribute` texture).
-    pub shape_mesh: Vec<Option<std::sync::Arc<TriMesh>>>,
     /// Trace polarization (a polarizing element, or Stokes output asked for).
     pub polarized: bool,
     /// Some shape has a `fluorescent` BSDF: the path integrator carries a transport
@@ -568,10 +565,6 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         seed: sensor.sampler.seed,
         notes: cx.notes,
         triangle_count,
-        shape_mesh: {
-            shape_mesh.resize(scene.shapes.len(), None);
-            shape_mesh
-        },
     })
 }
 

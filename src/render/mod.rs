@@ -219,8 +219,10 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
             stats,
         }
     } else if world.polarized {
+        // Only S0 is kept, and S0 does not depend on the Stokes basis: no rotation needed.
         let (images, stats) = render_images::<1>(world, opts, |ray, wl, rng| {
-            let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
+            let (s, alpha) =
+                path::li_generic::<polarization::MuellerSpectrum>(world, &settings, ray, wl, rng);
             ([s.0[0]], alpha)
         });
         let [image] = images;
