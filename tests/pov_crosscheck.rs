@@ -309,9 +309,6 @@ fn ir_sources() -> Vec<PathBuf> {
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "xml"))
-        // An orthographic sensor has no POV translation (the POV subset has no orthographic
-        // camera either): that scene is left out.
-        .filter(|p| !p.ends_with("orthographic.xml"))
         .collect();
     v.sort();
     v.push(PathBuf::from("scenes/cornell-box.xml"));
@@ -324,9 +321,16 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
         "textures-diffuse.xml",
         "bitmap texture with raw, a wrap mode other than repeat, or to_uv has no POV-Ray form",
     ),
-    ("envmap.xml", "envmap"),
-    ("envmap-rotated.xml", "envmap"),
-    ("projector.xml", "projector"),
+    (
+        "orthographic.xml",
+        "an orthographic sensor has no POV-Ray translation yet",
+    ),
+    ("envmap.xml", "an `envmap` emitter has no POV-Ray form"),
+    (
+        "envmap-rotated.xml",
+        "an `envmap` emitter has no POV-Ray form",
+    ),
+    ("projector.xml", "a `projector` emitter has no POV-Ray form"),
     (
         "area-textured.xml",
         "area emitter radiance: a bitmap texture has no POV-Ray form",
@@ -339,12 +343,23 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
         "spot-textured.xml",
         "a `spot` emitter with a texture has no POV-Ray form",
     ),
-    ("projector-textured.xml", "projector"),
+    (
+        "projector-textured.xml",
+        "a `projector` emitter has no POV-Ray form",
+    ),
     ("sdfgrid.xml", "an sdfgrid has no POV-Ray form"),
 ];
 
 fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {
-    ir_sources()
+    // The list must stay true: every entry names a scene that exists (and so is checked below).
+    let sources = ir_sources();
+    for (name, _) in POV_INEXPRESSIBLE {
+        assert!(
+            sources.iter().any(|p| p.ends_with(name)),
+            "POV_INEXPRESSIBLE names {name}, which is not a golden scene"
+        );
+    }
+    sources
         .into_iter()
         .filter_map(|src| {
             let scene = spektral::load_scene(&src, &[])
