@@ -1,7 +1,7 @@
 //! Mitsuba 3's own render test suite (../shared/mitsuba-suite, beside the checkout; never
 //! copied into the project), judged exactly as Mitsuba judges itself (`spektral::suite`):
 //! per-value Z-test against its spectral references, Šidák α, at most 0.25% of values
-//! rejected; and the image mean within 6 standard errors (stricter than Mitsuba). Every
+//! rejected; and the image mean within 4 standard errors (stricter than Mitsuba). Every
 //! scene outside `participating_media/` runs.
 //!
 //! `NOT_YET` lists the scenes spektral cannot pass yet, each with the reason; the test
@@ -14,8 +14,11 @@ use std::path::Path;
 
 const ROOT: &str = "../shared/mitsuba-suite";
 
-/// Largest image-mean difference accepted, in standard errors of spektral's mean.
-const MEAN_SIGMAS: f64 = 6.0;
+/// Largest image-mean difference accepted, in standard errors of spektral's mean: 29 scenes
+/// × 3 channels are 87 tests, and Šidák at a family-wise 1% gives 3.9 SE; 4 as in the rest of
+/// the project (src/reference.rs). The largest seen on the current suite is 3.3 (Z of
+/// texturedprincipledthin).
+const MEAN_SIGMAS: f64 = 4.0;
 
 /// Scenes that do not pass yet, and why.
 const NOT_YET: &[(&str, &str)] = &[];
@@ -43,7 +46,7 @@ fn mitsuba_render_suite_outside_participating_media() {
             Ok(r) => {
                 seconds += r.seconds;
                 format!(
-                    "{}/{}: {} spp, rejected {} of {} (allowed {}), {:.2} s, {} NaN/Inf, Y mean {:.5} vs {:.5} ({:+.1} SE){}",
+                    "{}/{}: {} spp, rejected {} of {} (allowed {}), {:.2} s, {} NaN/Inf, Y mean {:.5} vs {:.5} ({:+.1} SE; X {:+.1}, Z {:+.1}){}",
                     sc.group,
                     sc.name,
                     r.spp,
@@ -55,6 +58,8 @@ fn mitsuba_render_suite_outside_participating_media() {
                     r.mean_xyz[1],
                     r.reference_mean_xyz[1],
                     r.mean_sigmas[1],
+                    r.mean_sigmas[0],
+                    r.mean_sigmas[2],
                     if r.passed { "" } else { "  FAIL" }
                 )
             }
@@ -66,8 +71,8 @@ fn mitsuba_render_suite_outside_participating_media() {
             ),
         };
         eprintln!("{line}");
-        // Mitsuba's criterion, and, stricter than Mitsuba, the image mean within 6 standard
-        // errors per XYZ channel: the per-value test alone passed a directional light that
+        // Mitsuba's criterion, and, stricter than Mitsuba, the image mean within MEAN_SIGMAS
+        // standard errors per XYZ channel: the per-value test alone passed a directional light that
         // cast no shadow (+10.8 SE on Y) and a 2% brighter reference.
         let ok = matches!(&outcome, Ok(r) if r.passed && r.nonfinite == 0
             && r.mean_sigmas.iter().all(|z| z.abs() <= MEAN_SIGMAS));
