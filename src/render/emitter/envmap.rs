@@ -193,7 +193,21 @@ impl EnvMap {
 
     /// Radiance arriving from (travelling against) the world direction `dir`.
     pub fn eval(&self, dir: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        let (x, y) = self.grid(dir);
+        self.eval_grid(self.grid(dir), wl)
+    }
+
+    /// Solid-angle density of `sample` producing the world direction `dir`.
+    pub fn pdf(&self, dir: Vec3) -> f32 {
+        self.pdf_grid(self.grid(dir))
+    }
+
+    /// `eval` and `pdf` together, the direction mapped to the grid once (escaped rays).
+    pub fn eval_pdf(&self, dir: Vec3, wl: &Wavelengths) -> (SampledSpectrum, f32) {
+        let g = self.grid(dir);
+        (self.eval_grid(g, wl), self.pdf_grid(g))
+    }
+
+    fn eval_grid(&self, (x, y): (f32, f32), wl: &Wavelengths) -> SampledSpectrum {
         let px = (x as usize).min(self.width - 1);
         let py = (y as usize).min(self.height - 2);
         let (wx, wy) = (x - px as f32, y - py as f32);
@@ -219,9 +233,7 @@ impl EnvMap {
         d65 * sig
     }
 
-    /// Solid-angle density of `sample` producing the world direction `dir`.
-    pub fn pdf(&self, dir: Vec3) -> f32 {
-        let (x, y) = self.grid(dir);
+    fn pdf_grid(&self, (x, y): (f32, f32)) -> f32 {
         let i = (x as usize).min(self.width - 1);
         let j = (y as usize).min(self.height - 2);
         let omega =

@@ -248,7 +248,10 @@ impl Emitter {
             Emitter::Constant { radiance, .. } => {
                 (radiance.eval(wl), select_pdf / (4.0 * std::f32::consts::PI))
             }
-            Emitter::Envmap(m) => (m.eval(dir, wl), m.pdf(dir) * select_pdf),
+            Emitter::Envmap(m) => {
+                let (le, pdf) = m.eval_pdf(dir, wl);
+                (le, pdf * select_pdf)
+            }
             _ => (SampledSpectrum::ZERO, 0.0),
         }
     }
