@@ -11,6 +11,7 @@ pub mod film;
 pub mod geometry;
 pub mod info;
 pub mod ir;
+pub mod optics;
 pub mod parse;
 pub mod reference;
 pub mod render;

@@ -228,7 +228,7 @@ impl W {
     /// A spectrum for a non-emitter role (η, k, specular_reflectance), as a curve: the
     /// renderer's own reading of it (RGB η and k clamped as Mitsuba does).
     fn curve(&mut self, d: &SpectrumDesc, span: &Span) -> Result<Spectrum> {
-        crate::render::bind::runtime_spectrum(d, crate::render::bind::Role::ComplexIor, span)
+        crate::ir::resolve::curve(d, crate::ir::resolve::Role::ComplexIor, span)
     }
 
     /// An RGB colour for a spectrum; `reflectance` picks D65 weighting for non-RGB spectra.
@@ -766,7 +766,7 @@ impl W {
                 };
                 let n = (ior(int_ior)? / ior(ext_ior)?) as f32;
                 finite(span, "the index of refraction", &[n as f64])?;
-                let r = crate::render::bsdf::thindielectric::thin_reflectance(1.0, n) as f64;
+                let r = crate::optics::thin_reflectance(1.0, n) as f64;
                 let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
                 self.note(format!(
                     "{span}: thindielectric becomes a filtering surface with ior 1 (no refraction) and a constant reflection {} (its normal-incidence 2R/(1+R)); POV has no angle-dependent thin-slab reflectance",
@@ -831,7 +831,7 @@ impl W {
                 let n = match p.ior {
                     crate::ir::PrincipledIor::Eta(e) => e,
                     crate::ir::PrincipledIor::Specular(v) => {
-                        crate::render::bsdf::principled::eta_from_specular(v)
+                        crate::optics::eta_from_specular(v)
                     }
                 };
                 finite(span, "the index of refraction", &[n])?;

@@ -5,6 +5,8 @@
 //! temperature, a preset name, a file path. Turning them into runtime spectra is `bind`'s job.
 //! Every node that can be wrong at bind time carries the `Span` it came from.
 
+pub mod resolve;
+
 use crate::diag::Span;
 use glam::{DMat3, DMat4, DVec3};
 use std::path::PathBuf;

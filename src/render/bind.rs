@@ -9,8 +9,9 @@ use super::texture::{self, Tex};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh, sdfgrid};
 use crate::ir;
+use crate::ir::resolve::Role;
 use crate::spectral::colorimetry::Upsampling;
-use crate::spectral::{LAMBDA_MAX, LAMBDA_MIN, Spectrum, glass, metals, named, smits};
+use crate::spectral::{LAMBDA_MAX, LAMBDA_MIN, Spectrum, glass, named};
 use glam::{Affine3A, DMat4, Mat3, Vec2, Vec3};
 
 /// Everything the integrator needs, with no trace of the file it came from.
@@ -85,16 +86,6 @@ impl Cx {
     }
 }
 
-/// What a spectrum means where it is used.
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-pub enum Role {
-    /// Bounded reflectance in [0, 1]: Jakob–Hanika sigmoid.
-    Reflectance,
-    /// Emission: RGB and floats are relative to D65, like Mitsuba's `d65`.
-    Emission,
-    /// η and k given as RGB (Mitsuba clamps these to reflectances).
-    ComplexIor,
-}
 
 pub fn bind(scene: &ir::Scene) -> Result<World> {
     bind_with(scene, &BindOptions::default())
@@ -1391,93 +1382,7 @@ fn load_bitmap(t: &ir::Texture, cx: &mut Cx) -> Result<std::sync::Arc<texture::B
     Ok(b)
 }
 
-/// The runtime spectrum a description stands for in `role` (with Jakob–Hanika
-/// upsampling), for translators that need the curve itself.
-pub fn runtime_spectrum(d: &ir::SpectrumDesc, role: Role, span: &Span) -> Result<Spectrum> {
-    bind_spectrum(
-        d,
-        role,
-        span,
-        &mut Cx {
-            opts: BindOptions::default(),
-            notes: Vec::new(),
-            bitmaps: Vec::new(),
-            shape_u: None,
-            shape_mesh: None,
-            mesh_attrs: Vec::new(),
-        },
-    )
-}
-
 fn bind_spectrum(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut Cx) -> Result<Spectrum> {
-    use ir::SpectrumDesc as S;
-    Ok(match d {
-        S::Uniform(v) => match role {
-            Role::Emission => Spectrum::d65(*v as f32),
-            _ => Spectrum::constant(*v as f32),
-        },
-        S::Rgb(rgb) => match role {
-            Role::Reflectance => {
-                if rgb.iter().any(|&c| !(0.0..=1.0).contains(&c)) {
-                    return Err(Diagnostic::at(
-                        span,
-                        format!("reflectance RGB {rgb:?} is outside [0, 1]"),
-                    ));
-                }
-                match cx.opts.upsample {
-                    Upsampling::JakobHanika => Spectrum::srgb_reflectance(*rgb),
-                    Upsampling::Smits => smits::smits_reflectance(*rgb),
-                }
-            }
-            Role::Emission => Spectrum::srgb_emitter(*rgb),
-            // Mitsuba 3.9 upsamples an RGB η or k like a reflectance, clamped to [0, 1]
-            // (k = 3.9 becomes 1): do the same, so files render alike, and say so.
-            Role::ComplexIor => {
-                if rgb.iter().any(|&c| !(0.0..=1.0).contains(&c)) {
-                    let note = format!(
-                        "{span}: RGB {rgb:?} for a conductor's η or k is clamped to [0, 1], as Mitsuba does; give a <spectrum> for physical values"
-                    );
-                    cx.note(note);
-                }
-                Spectrum::srgb_reflectance(rgb.map(|c| c.clamp(0.0, 1.0)))
-            }
-        },
-        S::Pointwise {
-            wavelengths,
-            values,
-        } => Spectrum::pointwise(
-            wavelengths.iter().map(|&x| x as f32).collect(),
-            values.iter().map(|&x| x as f32).collect(),
-        )
-        .map_err(|e| Diagnostic::at(span, e))?,
-        S::Blackbody { temperature } => Spectrum::blackbody(*temperature as f32),
-        S::Texture(t) => {
-            return Err(Diagnostic::at(
-                t.span(),
-                format!("a {} texture cannot be used here", t.plugin()),
-            )
-            .with_hint(
-                "spektral takes textures for reflectances, opacities and bump/normal maps",
-            ));
-        }
-        S::Named(name) => {
-            if let Some(rest) = name.strip_prefix("mitsuba-ior:") {
-                let (material, which) = rest.rsplit_once('.').unwrap_or((rest, "eta"));
-                let (eta, k) = metals::mitsuba_preset(material).ok_or_else(|| {
-                    Diagnostic::at(span, format!("unknown conductor preset '{material}'"))
-                })?;
-                if metals::preset_is_extended(material) {
-                    let note = format!(
-                        "conductor preset '{material}' ends inside 360–830 nm: extended by its nearest value"
-                    );
-                    cx.note(note);
-                }
-                if which == "k" { k } else { eta }
-            } else {
-                named::lookup(name).ok_or_else(|| {
-                    Diagnostic::at(span, format!("unknown named spectrum '{name}'"))
-                })?
-            }
-        }
-    })
+    let upsample = cx.opts.upsample;
+    ir::resolve::spectrum(d, role, upsample, span, &mut |note| cx.note(note))
 }

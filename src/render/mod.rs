@@ -4,10 +4,8 @@
 pub mod bind;
 pub mod bsdf;
 pub mod camera;
-pub mod complex;
 pub mod direct;
 pub mod emitter;
-pub mod fresnel;
 pub mod path;
 pub mod polarization;
 pub mod texture;

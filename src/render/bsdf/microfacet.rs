@@ -392,7 +392,7 @@ pub fn rough_transmittance(distr: &Microfacet, wi: Vec3, eta: f32) -> f32 {
 }
 
 fn rough_quadrature(distr: &Microfacet, wi: Vec3, eta: f32, transmit: bool) -> f32 {
-    use crate::render::fresnel::fresnel_dielectric;
+    use crate::optics::fresnel::fresnel_dielectric;
     let visible = Microfacet {
         sample_visible: true,
         ..*distr
@@ -626,7 +626,7 @@ mod tests {
         let d = Microfacet::new(MicrofacetType::Ggx, 1e-4, 1e-4, true);
         let wi = Vec3::new(0.6, 0.0, 0.8);
         let r = rough_reflectance(&d, wi, 1.5);
-        let f = crate::render::fresnel::fresnel_dielectric(0.8, 1.5).reflectance;
+        let f = crate::optics::fresnel::fresnel_dielectric(0.8, 1.5).reflectance;
         assert!((r - f).abs() < 1e-3, "{r} vs {f}");
         let t = rough_transmittance(&d, wi, 1.5);
         assert!((t - (1.0 - f)).abs() < 1e-3, "{t}");

@@ -14,7 +14,7 @@ pub mod roughconductor;
 pub mod roughdielectric;
 pub mod thindielectric;
 
-use super::fresnel::{fresnel_conductor, fresnel_dielectric};
+use crate::optics::fresnel::{fresnel_conductor, fresnel_dielectric};
 use super::texture::Tex;
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};

@@ -19,7 +19,7 @@ use super::microfacet::{
     Microfacet, MicrofacetType, reflect, rough_reflectance, rough_transmittance,
 };
 use super::{BsdfSample, ShadingPoint};
-use crate::render::fresnel::fresnel_dielectric;
+use crate::optics::fresnel::fresnel_dielectric;
 use crate::render::texture::Tex;
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
 use crate::spectral::{SampledSpectrum, Wavelengths};

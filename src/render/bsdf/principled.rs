@@ -36,7 +36,7 @@
 
 use super::microfacet::{Microfacet, MicrofacetType, reflect};
 use super::{BsdfSample, ShadingPoint};
-use crate::render::fresnel::fresnel_dielectric;
+use crate::optics::fresnel::fresnel_dielectric;
 use crate::render::texture::Tex;
 use crate::sample::square_to_cosine_hemisphere;
 use crate::spectral::{SampledSpectrum, Wavelengths};
@@ -71,10 +71,7 @@ pub struct Principled {
     pub diff_refl_srate: f32,
 }
 
-/// Burley's `specular` to η (Mitsuba's mapping).
-pub fn eta_from_specular(specular: f64) -> f64 {
-    2.0 / (1.0 - (0.08 * specular).sqrt()) - 1.0
-}
+pub use crate::optics::eta_from_specular;
 
 /// Schlick's weight (1 − cos)⁵, the argument clamped to [0, 1].
 pub fn schlick_weight(cos: f32) -> f32 {

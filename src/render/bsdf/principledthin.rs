@@ -26,7 +26,7 @@ use super::principled::{
 };
 use super::{BsdfSample, ShadingPoint};
 use crate::render::bsdf::microfacet::{Microfacet, reflect};
-use crate::render::fresnel::fresnel_dielectric;
+use crate::optics::fresnel::fresnel_dielectric;
 use crate::render::texture::Tex;
 use crate::sample::square_to_cosine_hemisphere;
 use crate::spectral::{SampledSpectrum, Wavelengths};

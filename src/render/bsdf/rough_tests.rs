@@ -188,7 +188,7 @@ fn thin_dielectric_conserves_energy_per_wavelength_and_keeps_all_four() {
     // R' + T' = 1 at each λ, R' = 2R/(1+R) from the λ's own η.
     let r = b.reflectance_per_lambda(wi.z, &w0);
     for i in 0..4 {
-        let f = crate::render::fresnel::fresnel_dielectric(0.8, curve.eval_at(w0.lambda[i]))
+        let f = crate::optics::fresnel::fresnel_dielectric(0.8, curve.eval_at(w0.lambda[i]))
             .reflectance;
         assert!((r.0[i] - 2.0 * f / (1.0 + f)).abs() < 1e-6);
     }
@@ -215,7 +215,7 @@ fn thin_dielectric_conserves_energy_per_wavelength_and_keeps_all_four() {
         assert!((v / n as f64 - 1.0).abs() < 1e-3, "{}", v / n as f64);
     }
     // Mitsuba's closed form at normal incidence for bk7 (1.5046 / 1.000277).
-    let f = crate::render::fresnel::fresnel_dielectric(1.0, 1.5046 / 1.000277).reflectance;
+    let f = crate::optics::fresnel::fresnel_dielectric(1.0, 1.5046 / 1.000277).reflectance;
     let rt = super::thindielectric::thin_reflectance(1.0, 1.5046 / 1.000277);
     assert!((rt - (f + (1.0 - f).powi(2) * f / (1.0 - f * f))).abs() < 1e-6);
 }

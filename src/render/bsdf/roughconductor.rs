@@ -7,7 +7,7 @@
 
 use super::microfacet::{Microfacet, TexturedMicrofacet, reflect};
 use super::{BsdfSample, ShadingPoint};
-use crate::render::fresnel::fresnel_conductor;
+use crate::optics::fresnel::fresnel_conductor;
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};

@@ -12,7 +12,7 @@
 
 use super::microfacet::{Microfacet, TexturedMicrofacet, reflect};
 use super::{BsdfSample, ShadingPoint};
-use crate::render::fresnel::fresnel_dielectric;
+use crate::optics::fresnel::fresnel_dielectric;
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};

@@ -8,7 +8,6 @@
 //! R'/R'_hero or T'/T'_hero.
 
 use super::{BsdfSample, ShadingPoint};
-use crate::render::fresnel::fresnel_dielectric;
 use crate::render::texture::Tex;
 use crate::spectral::{N_WAVELENGTHS, SampledSpectrum, Spectrum, Wavelengths};
 use glam::Vec3;
@@ -21,11 +20,7 @@ pub struct ThinDielectric {
     pub transmittance: Tex,
 }
 
-/// The slab's total reflectance at |cos θ| for relative index `eta`.
-pub fn thin_reflectance(cos_theta: f32, eta: f32) -> f32 {
-    let r = fresnel_dielectric(cos_theta.abs(), eta).reflectance;
-    r * 2.0 / (1.0 + r)
-}
+pub use crate::optics::thin_reflectance;
 
 impl ThinDielectric {
     /// R' at each of the four wavelengths.

@@ -4,7 +4,7 @@
 //! direction (perpendicular to the plane of incidence).
 
 use super::Mueller;
-use crate::render::complex::Complex as C;
+use crate::optics::complex::Complex as C;
 
 /// Complex reflection amplitudes (a_s, a_p) for light meeting the interface with signed
 /// `cos_theta_i` (positive on the normal's side) and relative index η + ik (interior over
@@ -188,7 +188,7 @@ mod tests {
         assert!((r_s - 0.1479290).abs() < 1e-5, "R_s = {r_s}");
         // Unpolarized reflectance agrees with the scalar Fresnel.
         for c in [0.1f32, 0.5, 0.9, -0.3, -0.9] {
-            let scalar = crate::render::fresnel::fresnel_dielectric(c, n).reflectance;
+            let scalar = crate::optics::fresnel::fresnel_dielectric(c, n).reflectance;
             assert!((specular_reflection(c, n, 0.0).0[0][0] - scalar).abs() < 1e-5);
         }
     }
