@@ -25,48 +25,6 @@ fn count<'a>(items: impl Iterator<Item = &'a str>) -> String {
         .join(", ")
 }
 
-/// A runtime BSDF's plugin name with what it wraps ("mask roughconductor"); also names
-/// BSDFs in bind's notes.
-pub(crate) fn bsdf_kind(b: &Bsdf) -> String {
-    match b {
-        Bsdf::Diffuse { .. } => "diffuse".into(),
-        Bsdf::Fluorescent(_) => "fluorescent".into(),
-        Bsdf::Dielectric {
-            dispersion: Some(_),
-            ..
-        } => "dielectric (dispersive)".into(),
-        Bsdf::Dielectric { .. } => "dielectric".into(),
-        Bsdf::Conductor { .. } => "conductor".into(),
-        Bsdf::RoughConductor(_) => "roughconductor".into(),
-        Bsdf::RoughDielectric(b) if b.dispersion.is_some() => "roughdielectric (dispersive)".into(),
-        Bsdf::RoughDielectric(_) => "roughdielectric".into(),
-        Bsdf::ThinDielectric(b) if b.dispersion.is_some() => "thindielectric (dispersive)".into(),
-        Bsdf::ThinDielectric(_) => "thindielectric".into(),
-        Bsdf::Plastic(_) => "plastic".into(),
-        Bsdf::RoughPlastic(_) => "roughplastic".into(),
-        Bsdf::Blend(b) => format!(
-            "blendbsdf({}, {})",
-            bsdf_kind(&b.first),
-            bsdf_kind(&b.second)
-        ),
-        Bsdf::Polarizer(_) => "polarizer".into(),
-        Bsdf::Principled(_) => "principled".into(),
-        Bsdf::PrincipledThin(_) => "principledthin".into(),
-        Bsdf::Retarder(_) => "retarder".into(),
-        Bsdf::TwoSided { front, back } => {
-            let (f, k) = (bsdf_kind(front), bsdf_kind(back));
-            if f == k {
-                format!("twosided {f}")
-            } else {
-                format!("twosided {f}/{k}")
-            }
-        }
-        Bsdf::Mask { nested, .. } => format!("mask {}", bsdf_kind(nested)),
-        Bsdf::BumpMap { nested, .. } => format!("bumpmap {}", bsdf_kind(nested)),
-        Bsdf::NormalMap { nested, .. } => format!("normalmap {}", bsdf_kind(nested)),
-    }
-}
-
 /// Every texture of the scene's BSDFs, as "bitmap 'file'" / "checkerboard" / "rawconstant".
 fn textures(scene: &Scene) -> Vec<String> {
     fn spec(d: &ir::SpectrumDesc, out: &mut Vec<String>) {
@@ -324,7 +282,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         world.accel.primitives().len(),
         world.triangle_count
     );
-    let kinds: Vec<String> = world.shape_bsdf.iter().map(bsdf_kind).collect();
+    let kinds: Vec<String> = world.shape_bsdf.iter().map(Bsdf::describe).collect();
     let _ = writeln!(s, "bsdfs       {}", count(kinds.iter().map(String::as_str)));
     let emitter_kinds = world.emitters.iter().map(|e| match e {
         Emitter::Area { .. } => "area",

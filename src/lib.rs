@@ -8,6 +8,7 @@ pub mod bindings;
 pub mod diag;
 pub mod emit;
 pub mod film;
+pub mod format;
 pub mod geometry;
 pub mod info;
 pub mod ir;

@@ -80,10 +80,10 @@ impl Emitted {
             std::fs::create_dir_all(dir)?;
         }
         for (rel, bytes) in &self.files {
-            super::write_atomically(&dir.join(rel), bytes)?;
+            crate::format::write_atomically(&dir.join(rel), bytes)?;
         }
         // The scene file last, through a temporary name.
-        super::write_atomically(out_path, self.xml.as_bytes())
+        crate::format::write_atomically(out_path, self.xml.as_bytes())
     }
 }
 
@@ -607,7 +607,7 @@ impl Writer<'_> {
                 self.float(name, *v, span, name)
             }
             Ior::Glass(g) => {
-                let (glass, nd) = super::glass_at_d_line(g, span)?;
+                let (glass, nd) = crate::format::glass_at_d_line(g, span)?;
                 let v = self.num(nd, span, name)?;
                 self.note(
                     span,

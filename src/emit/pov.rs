@@ -67,7 +67,7 @@ pub struct EmittedPov {
 impl EmittedPov {
     /// Writes the SDL to `out_path` (creating its folder).
     pub fn write(&self, out_path: &Path) -> std::io::Result<()> {
-        super::write_atomically(out_path, self.sdl.as_bytes())
+        crate::format::write_atomically(out_path, self.sdl.as_bytes())
     }
 }
 
@@ -655,7 +655,7 @@ impl W {
                     Ok(match i {
                         Ior::Value(v) => *v,
                         Ior::Glass(name) => {
-                            let (_, nd) = super::glass_at_d_line(name, span)?;
+                            let (_, nd) = crate::format::glass_at_d_line(name, span)?;
                             self.note(format!(
                                 "{span}: glass {name} becomes its n_d = {nd} (no dispersion)"
                             ));
@@ -760,7 +760,7 @@ impl W {
                 let ior = |i: &Ior| -> Result<f64> {
                     Ok(match i {
                         Ior::Value(v) => *v,
-                        Ior::Glass(name) => super::glass_at_d_line(name, span)?.1,
+                        Ior::Glass(name) => crate::format::glass_at_d_line(name, span)?.1,
                         Ior::PovDispersion { ior, .. } => *ior,
                     })
                 };
@@ -830,9 +830,7 @@ impl W {
                 let t = num1(self, &p.spec_trans, "principled's spec_trans")?.clamp(0.0, 1.0);
                 let n = match p.ior {
                     crate::ir::PrincipledIor::Eta(e) => e,
-                    crate::ir::PrincipledIor::Specular(v) => {
-                        crate::optics::eta_from_specular(v)
-                    }
+                    crate::ir::PrincipledIor::Specular(v) => crate::optics::eta_from_specular(v),
                 };
                 finite(span, "the index of refraction", &[n])?;
                 let f = (1.0 - m) * t;

@@ -86,7 +86,6 @@ impl Cx {
     }
 }
 
-
 pub fn bind(scene: &ir::Scene) -> Result<World> {
     bind_with(scene, &BindOptions::default())
 }
@@ -529,7 +528,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         for b in &shape_bsdf {
             if !super::polarization::bsdf::has_polarized_model(b) {
                 // Named by plugin, not by Debug: a bitmap's Debug prints all its texels.
-                let kind = crate::info::bsdf_kind(b);
+                let kind = b.describe();
                 cx.note(format!(
                     "polarized mode: bsdf {kind} has no polarized model yet: it depolarizes light"
                 ));

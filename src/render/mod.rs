@@ -8,6 +8,7 @@ pub mod direct;
 pub mod emitter;
 pub mod path;
 pub mod polarization;
+pub mod shading;
 pub mod texture;
 
 pub use bind::{BindOptions, World, bind, bind_with};

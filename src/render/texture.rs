@@ -46,8 +46,8 @@ impl From<Vec2> for TexCoord {
     }
 }
 
-impl From<&crate::render::bsdf::ShadingPoint> for TexCoord {
-    fn from(sp: &crate::render::bsdf::ShadingPoint) -> TexCoord {
+impl From<&super::shading::ShadingPoint> for TexCoord {
+    fn from(sp: &super::shading::ShadingPoint) -> TexCoord {
         TexCoord {
             uv: sp.uv,
             face: sp.face,

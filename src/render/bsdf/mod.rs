@@ -14,42 +14,15 @@ pub mod roughconductor;
 pub mod roughdielectric;
 pub mod thindielectric;
 
-use crate::optics::fresnel::{fresnel_conductor, fresnel_dielectric};
 use super::texture::Tex;
+use crate::optics::fresnel::{fresnel_conductor, fresnel_dielectric};
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
 pub mod perturb;
 
-/// What a BSDF may read about the surface point besides the directions: texture
-/// coordinates and the local geometry, in the shading frame's coordinates.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct ShadingPoint {
-    pub uv: Vec2,
-    /// ∂p/∂u and ∂p/∂v (unnormalised, Mitsuba's conventions), in the shading frame.
-    pub dp_du: Vec3,
-    pub dp_dv: Vec3,
-    /// The geometric normal in the shading frame.
-    pub ng: Vec3,
-    /// The mesh triangle and barycentrics (b1, b2), for `mesh_attribute` textures.
-    pub face: u32,
-    pub bary: Vec2,
-}
-
-impl ShadingPoint {
-    /// What a BSDF at `hit` may read, in the hit's shading frame.
-    pub fn at(hit: &crate::geometry::SurfaceHit) -> ShadingPoint {
-        ShadingPoint {
-            uv: hit.uv,
-            dp_du: hit.frame.to_local(hit.dp_du),
-            dp_dv: hit.frame.to_local(hit.dp_dv),
-            ng: hit.frame.to_local(hit.ng),
-            face: hit.face,
-            bary: hit.bary,
-        }
-    }
-}
+pub use super::shading::ShadingPoint;
 
 #[derive(Clone, Debug)]
 pub enum Bsdf {
@@ -158,6 +131,52 @@ impl BsdfSample {
 }
 
 impl Bsdf {
+    /// The plugin name with what it wraps ("mask roughconductor"), for `spektral info`
+    /// and bind's notes.
+    pub fn describe(&self) -> String {
+        match self {
+            Bsdf::Diffuse { .. } => "diffuse".into(),
+            Bsdf::Fluorescent(_) => "fluorescent".into(),
+            Bsdf::Dielectric {
+                dispersion: Some(_),
+                ..
+            } => "dielectric (dispersive)".into(),
+            Bsdf::Dielectric { .. } => "dielectric".into(),
+            Bsdf::Conductor { .. } => "conductor".into(),
+            Bsdf::RoughConductor(_) => "roughconductor".into(),
+            Bsdf::RoughDielectric(b) if b.dispersion.is_some() => {
+                "roughdielectric (dispersive)".into()
+            }
+            Bsdf::RoughDielectric(_) => "roughdielectric".into(),
+            Bsdf::ThinDielectric(b) if b.dispersion.is_some() => {
+                "thindielectric (dispersive)".into()
+            }
+            Bsdf::ThinDielectric(_) => "thindielectric".into(),
+            Bsdf::Plastic(_) => "plastic".into(),
+            Bsdf::RoughPlastic(_) => "roughplastic".into(),
+            Bsdf::Blend(b) => format!(
+                "blendbsdf({}, {})",
+                Bsdf::describe(&b.first),
+                Bsdf::describe(&b.second)
+            ),
+            Bsdf::Polarizer(_) => "polarizer".into(),
+            Bsdf::Principled(_) => "principled".into(),
+            Bsdf::PrincipledThin(_) => "principledthin".into(),
+            Bsdf::Retarder(_) => "retarder".into(),
+            Bsdf::TwoSided { front, back } => {
+                let (f, k) = (Bsdf::describe(front), Bsdf::describe(back));
+                if f == k {
+                    format!("twosided {f}")
+                } else {
+                    format!("twosided {f}/{k}")
+                }
+            }
+            Bsdf::Mask { nested, .. } => format!("mask {}", Bsdf::describe(nested)),
+            Bsdf::BumpMap { nested, .. } => format!("bumpmap {}", Bsdf::describe(nested)),
+            Bsdf::NormalMap { nested, .. } => format!("normalmap {}", Bsdf::describe(nested)),
+        }
+    }
+
     /// True when every lobe is a delta: emitter sampling cannot help and is skipped.
     pub fn is_delta(&self) -> bool {
         match self {

@@ -25,8 +25,8 @@ use super::principled::{
     schlick_weight, sheen_color, tint_color,
 };
 use super::{BsdfSample, ShadingPoint};
-use crate::render::bsdf::microfacet::{Microfacet, reflect};
 use crate::optics::fresnel::fresnel_dielectric;
+use crate::render::bsdf::microfacet::{Microfacet, reflect};
 use crate::render::texture::Tex;
 use crate::sample::square_to_cosine_hemisphere;
 use crate::spectral::{SampledSpectrum, Wavelengths};

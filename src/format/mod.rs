@@ -1,0 +1,39 @@
+//! Scene formats: each reads a file into the `ir::Scene` and writes an `ir::Scene` back out
+//! (Mitsuba 3 XML in `mitsuba/`, POV-Ray SDL in `pov/`). A format imports `ir`, `spectral`,
+//! `optics`, `diag` and `geometry`'s loaders, never `render` (ARCHITECTURE.md). What a target
+//! cannot express is either an error located at the IR node that holds it, or an
+//! approximation listed in the writer's notes (and in a comment beside the value).
+//!
+//! This module holds what both writers share.
+
+/// Writes `bytes` to `path` through a temporary name beside it, so a failed write never
+/// leaves a half-written scene over a good one.
+pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
+    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d)?;
+    }
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    std::fs::write(&tmp, bytes)
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .inspect_err(|_| {
+            let _ = std::fs::remove_file(&tmp);
+        })
+}
+
+/// A catalogue glass for a target without dispersion: the glass and its n at the d line
+/// (587.56 nm), or a located error. Both emitters write glasses this way.
+pub(crate) fn glass_at_d_line(
+    name: &str,
+    span: &crate::diag::Span,
+) -> crate::diag::Result<(crate::spectral::glass::Glass, f64)> {
+    let glass = crate::spectral::glass::lookup(name).ok_or_else(|| {
+        crate::diag::Diagnostic::at(span, format!("unknown catalogue glass \"{name}\""))
+            .with_hint("`spektral glass --list` lists the catalogue")
+    })?;
+    let nd = glass.n_d();
+    Ok((glass, nd))
+}
