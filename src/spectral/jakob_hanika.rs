@@ -203,6 +203,27 @@ fn solve3(mut a: [[f64; 3]; 3], mut b: [f64; 3]) -> Option<[f64; 3]> {
     x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
+/// One Newton step from `c` with residual `r` there: the Jacobian by central differences of
+/// half-width `eps`, solved; None when the system is singular or the step leaves the
+/// coefficients' valid range.
+fn newton_step(c: [f64; 3], r: [f64; 3], target_lab: &[f64; 3], eps: f64) -> Option<[f64; 3]> {
+    let mut j = [[0.0; 3]; 3];
+    for k in 0..3 {
+        let (mut lo, mut hi) = (c, c);
+        lo[k] -= eps;
+        hi[k] += eps;
+        let (r0, r1) = (residual(lo, target_lab), residual(hi, target_lab));
+        for row in 0..3 {
+            j[row][k] = (r1[row] - r0[row]) / (2.0 * eps);
+        }
+    }
+    let dx = solve3(j, r)?;
+    let next = [c[0] - dx[0], c[1] - dx[1], c[2] - dx[2]];
+    next.iter()
+        .all(|v| v.is_finite() && v.abs() < COEFF_LIMIT)
+        .then_some(next)
+}
+
 /// Newton iterations from `c` towards `target_lab` (3 equations, 3 unknowns, central
 /// finite-difference Jacobian). Stops when the squared residual drops below `tol2`.
 /// Returns the coefficients and the squared residual at them.
@@ -214,21 +235,9 @@ fn newton(mut c: [f64; 3], target_lab: &[f64; 3], iters: usize, tol2: f64) -> ([
         if sq(r) < tol2 {
             break;
         }
-        let mut j = [[0.0; 3]; 3];
-        for k in 0..3 {
-            let (mut lo, mut hi) = (c, c);
-            lo[k] -= EPS;
-            hi[k] += EPS;
-            let (r0, r1) = (residual(lo, target_lab), residual(hi, target_lab));
-            for row in 0..3 {
-                j[row][k] = (r1[row] - r0[row]) / (2.0 * EPS);
-            }
-        }
-        let Some(dx) = solve3(j, r) else { break };
-        let next = [c[0] - dx[0], c[1] - dx[1], c[2] - dx[2]];
-        if !next.iter().all(|v| v.is_finite() && v.abs() < COEFF_LIMIT) {
+        let Some(next) = newton_step(c, r, target_lab, EPS) else {
             break;
-        }
+        };
         c = next;
         r = residual(c, target_lab);
     }
@@ -242,21 +251,9 @@ fn newton_table(mut c: [f64; 3], target_lab: &[f64; 3]) -> [f64; 3] {
     const EPS: f64 = 1e-4;
     for _ in 0..15 {
         let r = residual(c, target_lab);
-        let mut j = [[0.0; 3]; 3];
-        for k in 0..3 {
-            let (mut lo, mut hi) = (c, c);
-            lo[k] -= EPS;
-            hi[k] = c[k] + EPS;
-            let (r0, r1) = (residual(lo, target_lab), residual(hi, target_lab));
-            for row in 0..3 {
-                j[row][k] = (r1[row] - r0[row]) / (2.0 * EPS);
-            }
-        }
-        let Some(dx) = solve3(j, r) else { break };
-        let next = [c[0] - dx[0], c[1] - dx[1], c[2] - dx[2]];
-        if !next.iter().all(|v| v.is_finite() && v.abs() < COEFF_LIMIT) {
+        let Some(next) = newton_step(c, r, target_lab, EPS) else {
             break;
-        }
+        };
         c = next;
         if r[0] * r[0] + r[1] * r[1] + r[2] * r[2] < 1e-6 {
             break;
