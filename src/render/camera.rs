@@ -27,7 +27,7 @@ impl Camera {
         let to_world = match self {
             Camera::Perspective(c) => &c.to_world,
             Camera::Orthographic(c) => &c.to_world,
-            Camera::ThinLens(c) => &c.to_world,
+            Camera::ThinLens(c) => &c.pinhole.to_world,
         };
         Vec3::from(to_world.transform_vector3a(Vec3A::Y))
     }
@@ -89,13 +89,8 @@ impl OrthographicCamera {
 /// `aperture_radius` at the origin and meet again on the plane z = focus_distance.
 #[derive(Clone, Debug)]
 pub struct ThinLensCamera {
-    to_world: Affine3A,
-    tan_half_x: f32,
-    tan_half_y: f32,
-    width: f32,
-    height: f32,
-    near_clip: f32,
-    far_clip: f32,
+    /// The same camera through a pinhole: its film mapping and clipping.
+    pinhole: PerspectiveCamera,
     aperture_radius: f32,
     focus_distance: f32,
 }
@@ -112,37 +107,21 @@ impl ThinLensCamera {
         aperture_radius: f32,
         focus_distance: f32,
     ) -> Self {
-        let tan_half_x = (0.5 * fov_x_deg.to_radians()).tan();
         ThinLensCamera {
-            to_world,
-            tan_half_x,
-            tan_half_y: tan_half_x * height as f32 / width as f32,
-            width: width as f32,
-            height: height as f32,
-            near_clip,
-            far_clip,
+            pinhole: PerspectiveCamera::new(
+                to_world, fov_x_deg, width, height, near_clip, far_clip,
+            ),
             aperture_radius,
             focus_distance,
         }
     }
 
     pub fn generate_ray(&self, film: Vec2, aperture: Vec2) -> Ray {
-        let sx = film.x / self.width;
-        let sy = film.y / self.height;
         // The point on the plane in focus this film position sees through the lens centre.
-        let focus = Vec3::new(
-            (1.0 - 2.0 * sx) * self.tan_half_x,
-            (1.0 - 2.0 * sy) * self.tan_half_y,
-            1.0,
-        ) * self.focus_distance;
+        let focus = self.pinhole.on_unit_plane(film) * self.focus_distance;
         let a = square_to_uniform_disk_concentric(aperture) * self.aperture_radius;
         let lens = Vec3::new(a.x, a.y, 0.0);
-        let local = (focus - lens).normalize();
-        let o = Vec3::from(self.to_world.transform_point3a(Vec3A::from(lens)));
-        let d = Vec3::from(self.to_world.transform_vector3a(Vec3A::from(local))).normalize();
-        let near_t = self.near_clip / local.z;
-        let far_t = self.far_clip / local.z;
-        Ray::new(o + d * near_t, d, far_t - near_t)
+        self.pinhole.clipped_ray(lens, (focus - lens).normalize())
     }
 }
 
@@ -181,19 +160,29 @@ impl PerspectiveCamera {
 
     /// The ray through continuous film position `film` (in pixels).
     pub fn generate_ray(&self, film: Vec2) -> Ray {
+        self.clipped_ray(Vec3::ZERO, self.on_unit_plane(film).normalize())
+    }
+
+    /// The camera-space point on the plane z = 1 that film position `film` sees through
+    /// the pinhole (+x is the image's left, as in Mitsuba).
+    fn on_unit_plane(&self, film: Vec2) -> Vec3 {
         let sx = film.x / self.width;
         let sy = film.y / self.height;
-        let local = Vec3::new(
+        Vec3::new(
             (1.0 - 2.0 * sx) * self.tan_half_x,
             (1.0 - 2.0 * sy) * self.tan_half_y,
             1.0,
         )
-        .normalize();
-        let origin = Vec3::from(self.to_world.transform_point3a(Vec3A::ZERO));
+    }
+
+    /// The world ray from camera-space `origin` along the unit camera-space direction
+    /// `local`, clipped to near_clip ≤ z ≤ far_clip (Mitsuba clips along the axis, not the ray).
+    fn clipped_ray(&self, origin: Vec3, local: Vec3) -> Ray {
+        let o = Vec3::from(self.to_world.transform_point3a(Vec3A::from(origin)));
         let d = Vec3::from(self.to_world.transform_vector3a(Vec3A::from(local))).normalize();
         let near_t = self.near_clip / local.z;
         let far_t = self.far_clip / local.z;
-        Ray::new(origin + d * near_t, d, far_t - near_t)
+        Ray::new(o + d * near_t, d, far_t - near_t)
     }
 }
 
