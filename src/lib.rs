@@ -14,6 +14,7 @@ pub mod info;
 pub mod ir;
 pub mod optics;
 pub mod parse;
+pub mod raster;
 pub mod reference;
 pub mod render;
 pub mod sample;

@@ -10,7 +10,7 @@
 //! spektral splats with the same steps (measured in Mitsuba: `reference/FACTS.md`).
 //! The box filter keeps its exact form (a sample lands in its own pixel).
 
-use crate::ir::Filter;
+use crate::raster::Filter;
 
 /// Steps of Mitsuba's discretisation (its `MI_FILTER_RESOLUTION`).
 const STEPS: usize = 31;

@@ -10,7 +10,7 @@ pub mod stats;
 
 pub use filter::ReconstructionFilter;
 
-use crate::ir::{Film as FilmDesc, PixelFormat};
+use crate::raster::{ComponentFormat, Filter, PixelFormat};
 use crate::spectral::color;
 
 /// Channels accumulated per pixel: X, Y, Z, alpha, filter weight.
@@ -264,7 +264,18 @@ pub fn to_linear_srgb(img: &FilmImage) -> Vec<[f32; 3]> {
         .collect()
 }
 
-impl FilmDesc {
+/// The film a world renders to: its size in pixels, the channels and precision it is
+/// written with, and the filter samples are splatted through.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FilmSettings {
+    pub width: u32,
+    pub height: u32,
+    pub pixel_format: PixelFormat,
+    pub component_format: ComponentFormat,
+    pub filter: Filter,
+}
+
+impl FilmSettings {
     pub fn reconstruction_filter(&self) -> ReconstructionFilter {
         ReconstructionFilter::new(self.filter)
     }
@@ -273,7 +284,6 @@ impl FilmDesc {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ir::Filter;
 
     /// One sample splatted at film position (8.25, 8.7) (gaussian) and (3.25, 3.7) (tent):
     /// the weights Mitsuba 3.9.1's `ImageBlock.put` stores (printed from an ImageBlock with

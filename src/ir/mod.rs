@@ -8,6 +8,8 @@
 pub mod resolve;
 
 use crate::diag::Span;
+/// How the film and bitmaps sample and store images: plain enums the runtime shares.
+pub use crate::raster::{ComponentFormat, Filter, PixelFormat, TexFilter, TexWrap};
 use glam::{DMat3, DMat4, DVec3};
 use std::path::PathBuf;
 
@@ -126,33 +128,6 @@ pub struct Film {
     pub pixel_format: PixelFormat,
     pub component_format: ComponentFormat,
     pub filter: Filter,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PixelFormat {
-    Rgb,
-    Rgba,
-    Xyz,
-    Xyza,
-    Luminance,
-    LuminanceAlpha,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ComponentFormat {
-    Float16,
-    Float32,
-}
-
-/// Reconstruction filters, radii in pixels (Mitsuba's defaults in the comments).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Filter {
-    /// radius 0.5
-    Box { radius: f64 },
-    /// radius 1
-    Tent { radius: f64 },
-    /// stddev 0.5, radius 4·stddev
-    Gaussian { stddev: f64, radius: f64 },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -506,19 +481,6 @@ pub enum Texture {
 pub enum RawValue {
     Float(f64),
     Rgb([f64; 3]),
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TexFilter {
-    Bilinear,
-    Nearest,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TexWrap {
-    Repeat,
-    Mirror,
-    Clamp,
 }
 
 impl Texture {

@@ -3,9 +3,9 @@
 //! `bsdf_samples` BSDF samples per hit, combined by the power heuristic over the two
 //! sampling fractions (Mitsuba's `direct`). No interreflection, no Russian roulette.
 
-use super::bind::World;
 use super::bsdf::ShadingPoint;
 use super::path::power_heuristic;
+use super::world::World;
 use crate::geometry::Ray;
 use crate::sample::SampleStream;
 use crate::spectral::{SampledSpectrum, Wavelengths};

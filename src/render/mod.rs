@@ -10,10 +10,13 @@ pub mod path;
 pub mod polarization;
 pub mod shading;
 pub mod texture;
+pub mod world;
 
-pub use bind::{BindOptions, World, bind, bind_with};
+pub use bind::{BindOptions, bind, bind_with};
+pub use world::World;
 
 use crate::film::{BatchImage, Block, FilmImage};
+use crate::raster::PixelFormat;
 use crate::sample::SampleStream;
 use crate::spectral::{Wavelengths, cie};
 use glam::Vec2;
@@ -49,96 +52,6 @@ pub struct RenderResult {
     pub stats: RenderStats,
 }
 
-impl World {
-    /// The probability with which next-event estimation picks each emitter (uniform).
-    pub(crate) fn emitter_select_pdf(&self) -> f32 {
-        if self.emitters.is_empty() {
-            0.0
-        } else {
-            1.0 / self.emitters.len() as f32
-        }
-    }
-
-    /// Next-event estimation's emitter sample from `hit`: an emitter chosen uniformly with
-    /// `u_sel`, a direction toward it with `u_pos` (visibility is [`World::reaches`], asked
-    /// only when the BSDF lets the light through).
-    pub(crate) fn sample_emitter(
-        &self,
-        hit: &crate::geometry::SurfaceHit,
-        u_sel: f32,
-        u_pos: Vec2,
-        wl: &Wavelengths,
-    ) -> Option<emitter::EmitterSample> {
-        let n = self.emitters.len();
-        if n == 0 {
-            return None;
-        }
-        let idx = ((u_sel * n as f32) as usize).min(n - 1);
-        self.emitters[idx].sample(
-            self.accel.primitives(),
-            hit.p,
-            u_pos,
-            wl,
-            self.emitter_select_pdf(),
-        )
-    }
-
-    /// True when nothing blocks the light of `es` on its way to `hit`.
-    pub(crate) fn reaches(
-        &self,
-        hit: &crate::geometry::SurfaceHit,
-        es: &emitter::EmitterSample,
-    ) -> bool {
-        let shadow = if es.infinite {
-            hit.spawn_ray(es.dir)
-        } else {
-            hit.spawn_ray_to(es.target)
-        };
-        self.accel.unoccluded(&shadow)
-    }
-
-    fn path_settings(&self) -> path::PathSettings {
-        let (max_depth, rr_depth, hide_emitters) = self.integrator.as_path();
-        path::PathSettings {
-            max_depth: if max_depth < 0 {
-                u32::MAX
-            } else {
-                max_depth as u32
-            },
-            rr_depth,
-            hide_emitters,
-        }
-    }
-
-    /// Radiance and alpha along a camera ray, by the scene's integrator.
-    fn li(
-        &self,
-        path_settings: &path::PathSettings,
-        ray: crate::geometry::Ray,
-        wl: &mut Wavelengths,
-        rng: &mut SampleStream,
-    ) -> (crate::spectral::SampledSpectrum, f32) {
-        match self.integrator {
-            crate::ir::Integrator::Direct {
-                emitter_samples,
-                bsdf_samples,
-                hide_emitters,
-            } => direct::li(
-                self,
-                &direct::DirectSettings {
-                    emitter_samples,
-                    bsdf_samples,
-                    hide_emitters,
-                },
-                ray,
-                wl,
-                rng,
-            ),
-            _ => path::li(self, path_settings, ray, wl, rng),
-        }
-    }
-}
-
 /// Channel names of the Stokes images, after the film's own (Mitsuba's `stokes` order).
 pub const STOKES_CHANNELS: [&str; 12] = [
     "S0.R", "S0.G", "S0.B", "S1.R", "S1.G", "S1.B", "S2.R", "S2.G", "S2.B", "S3.R", "S3.G", "S3.B",
@@ -151,14 +64,14 @@ impl RenderResult {
 
     fn join(
         &self,
-        format: crate::ir::PixelFormat,
-        f: impl Fn(&FilmImage, crate::ir::PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>),
+        format: PixelFormat,
+        f: impl Fn(&FilmImage, PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>),
     ) -> (Vec<&'static str>, Vec<Vec<f32>>) {
         let (mut names, mut rows) = f(&self.image, format);
         if !self.stokes.is_empty() {
             names.extend(STOKES_CHANNELS);
             for img in self.all_images() {
-                let (_, extra) = f(img, crate::ir::PixelFormat::Rgb);
+                let (_, extra) = f(img, PixelFormat::Rgb);
                 for (row, e) in rows.iter_mut().zip(extra) {
                     row.extend(e);
                 }
@@ -169,26 +82,23 @@ impl RenderResult {
 
     /// Channel names and per-pixel values: the film's channels, then S0.R..S3.B when the
     /// integrator is `stokes` (as Mitsuba writes them).
-    pub fn develop(&self, format: crate::ir::PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>) {
+    pub fn develop(&self, format: PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>) {
         self.join(format, |i, f| i.develop(f))
     }
 
     /// The variance of the per-pixel mean in the channels of [`RenderResult::develop`].
-    pub fn develop_variance(
-        &self,
-        format: crate::ir::PixelFormat,
-    ) -> (Vec<&'static str>, Vec<Vec<f32>>) {
+    pub fn develop_variance(&self, format: PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>) {
         self.join(format, |i, f| i.develop_variance(f))
     }
 
     /// Per batch, the image mean of each channel of [`RenderResult::develop`].
-    pub fn batch_image_means(&self, format: crate::ir::PixelFormat) -> Vec<Vec<f32>> {
+    pub fn batch_image_means(&self, format: PixelFormat) -> Vec<Vec<f32>> {
         let mut means = self.image.batch_image_means(format);
         if !self.stokes.is_empty() {
             for img in self.all_images() {
                 for (m, e) in means
                     .iter_mut()
-                    .zip(img.batch_image_means(crate::ir::PixelFormat::Rgb))
+                    .zip(img.batch_image_means(PixelFormat::Rgb))
                 {
                     m.extend(e);
                 }
@@ -204,7 +114,7 @@ impl RenderResult {
 /// polarized mode (Mueller matrices along the path); with `stokes`, the result also holds
 /// the S1..S3 images. Otherwise the scalar path runs.
 pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
-    let settings = world.path_settings();
+    let settings = world.integrator.path_settings();
     let up = world.camera.up();
     if world.stokes {
         let (images, stats) = render_images::<4>(world, opts, |ray, wl, rng| {
@@ -232,7 +142,7 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
         }
     } else {
         let (images, stats) = render_images::<1>(world, opts, |ray, wl, rng| {
-            let (l, alpha) = world.li(&settings, ray, wl, rng);
+            let (l, alpha) = world.li(ray, wl, rng);
             ([l], alpha)
         });
         let [image] = images;

@@ -6,9 +6,9 @@
 //! mode (like Mitsuba's templated Spectrum). The scalar instance is the same code as
 //! before the polarized mode existed.
 
-use super::bind::World;
 use super::bsdf::{Bsdf, BsdfSample, ShadingPoint};
 use super::polarization::{self, MuellerSpectrum, StokesSpectrum};
+use super::world::World;
 use crate::geometry::{Frame, Ray};
 use crate::sample::SampleStream;
 use crate::spectral::{SampledSpectrum, Wavelengths};

@@ -8,7 +8,7 @@
 //! Jakob–Hanika coefficients when the image is loaded, and a bilinear lookup evaluates the
 //! four texels' spectra and interpolates those (not the RGB); `raw` keeps the stored numbers.
 
-use crate::ir::{TexFilter, TexWrap};
+use crate::raster::{TexFilter, TexWrap};
 use crate::spectral::jakob_hanika::sigmoid_eval;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{DMat3, Vec2, Vec3};

@@ -6,6 +6,8 @@ use super::bsdf::{self, Bsdf};
 use super::camera::{Camera, OrthographicCamera, PerspectiveCamera, ThinLensCamera};
 use super::emitter::{Emitter, directional, envmap, projector, spot};
 use super::texture::{self, Tex};
+use super::world::{Integrator, World};
+use super::{direct, path};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::geometry::{Accel, AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh, sdfgrid};
 use crate::ir;
@@ -13,33 +15,6 @@ use crate::ir::resolve::Role;
 use crate::spectral::colorimetry::Upsampling;
 use crate::spectral::{LAMBDA_MAX, LAMBDA_MIN, Spectrum, glass, named};
 use glam::{Affine3A, DMat4, Mat3, Vec2, Vec3};
-
-/// Everything the integrator needs, with no trace of the file it came from.
-pub struct World {
-    pub accel: Accel,
-    pub camera: Camera,
-    /// Per shape: its BSDF and the index of its emitter, if any.
-    pub shape_bsdf: Vec<Bsdf>,
-    pub shape_emitter: Vec<Option<u32>>,
-    pub emitters: Vec<Emitter>,
-    pub integrator: ir::Integrator,
-    pub film: ir::Film,
-    pub spp: u32,
-    pub seed: u64,
-    /// Messages for the render log (e.g. catalogue data extended past its range).
-    pub notes: Vec<String>,
-    pub triangle_count: usize,
-    /// Trace polarization (a polarizing element, or Stokes output asked for).
-    pub polarized: bool,
-    /// Some shape has a `fluorescent` BSDF: the path integrator carries a transport
-    /// wavelength apart from the film's (render/path.rs).
-    pub fluorescent: bool,
-    /// The angular part of a fluorescent surface (white Lambertian) that the path
-    /// integrator uses once it has applied the re-radiation weight.
-    pub fluorescence_white: Bsdf,
-    /// Write the Stokes vector S0..S3 (the `stokes` integrator).
-    pub stokes: bool,
-}
 
 /// Choices that shape how descriptions become spectra.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -549,13 +524,53 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         shape_bsdf,
         shape_emitter,
         emitters,
-        integrator: scene.integrator.clone(),
-        film: sensor.film.clone(),
-        spp: sensor.sampler.sample_count,
-        seed: sensor.sampler.seed,
+        integrator: lower_integrator(&scene.integrator),
+        film: film_settings(&sensor.film),
         notes: cx.notes,
         triangle_count,
     })
+}
+
+/// The integrator's settings as the tracer reads them; `stokes` (the world's flag) is
+/// looked through.
+fn lower_integrator(i: &ir::Integrator) -> Integrator {
+    match i {
+        ir::Integrator::Path {
+            max_depth,
+            rr_depth,
+            hide_emitters,
+        }
+        | ir::Integrator::ParticleTracer {
+            max_depth,
+            rr_depth,
+            hide_emitters,
+        } => Integrator::Path(path::PathSettings {
+            // -1 (unbounded) becomes the largest depth.
+            max_depth: u32::try_from(*max_depth).unwrap_or(u32::MAX),
+            rr_depth: *rr_depth,
+            hide_emitters: *hide_emitters,
+        }),
+        ir::Integrator::Direct {
+            emitter_samples,
+            bsdf_samples,
+            hide_emitters,
+        } => Integrator::Direct(direct::DirectSettings {
+            emitter_samples: *emitter_samples,
+            bsdf_samples: *bsdf_samples,
+            hide_emitters: *hide_emitters,
+        }),
+        ir::Integrator::Stokes { inner } => lower_integrator(inner),
+    }
+}
+
+fn film_settings(f: &ir::Film) -> crate::film::FilmSettings {
+    crate::film::FilmSettings {
+        width: f.width,
+        height: f.height,
+        pixel_format: f.pixel_format,
+        component_format: f.component_format,
+        filter: f.filter,
+    }
 }
 
 /// The triangle mesh of a mesh-file shape (OBJ, PLY, serialized) and whether the file asks

@@ -1,0 +1,122 @@
+//! `World`: everything the integrators need to trace a scene, in runtime types only. `bind`
+//! builds it (the one place that reads the scene description); the integrators and the
+//! tile loop read it and never see the file it came from.
+
+use super::bsdf::Bsdf;
+use super::camera::Camera;
+use super::emitter::{self, Emitter};
+use super::{direct, path};
+use crate::film::FilmSettings;
+use crate::geometry::{Accel, Ray, SurfaceHit};
+use crate::sample::SampleStream;
+use crate::spectral::{SampledSpectrum, Wavelengths};
+use glam::Vec2;
+
+/// Everything the integrator needs, with no trace of the file it came from.
+pub struct World {
+    pub accel: Accel,
+    pub camera: Camera,
+    /// Per shape: its BSDF and the index of its emitter, if any.
+    pub shape_bsdf: Vec<Bsdf>,
+    pub shape_emitter: Vec<Option<u32>>,
+    pub emitters: Vec<Emitter>,
+    /// The integrator that traces camera rays (`stokes` is the flag below, around it).
+    pub integrator: Integrator,
+    pub film: FilmSettings,
+    /// Messages for the render log (e.g. catalogue data extended past its range).
+    pub notes: Vec<String>,
+    pub triangle_count: usize,
+    /// Trace polarization (a polarizing element, or Stokes output asked for).
+    pub polarized: bool,
+    /// Some shape has a `fluorescent` BSDF: the path integrator carries a transport
+    /// wavelength apart from the film's (render/path.rs).
+    pub fluorescent: bool,
+    /// The angular part of a fluorescent surface (white Lambertian) that the path
+    /// integrator uses once it has applied the re-radiation weight.
+    pub fluorescence_white: Bsdf,
+    /// Write the Stokes vector S0..S3 (the `stokes` integrator).
+    pub stokes: bool,
+}
+
+/// The scene's integrator with its settings, lowered once by `bind` (so no sample matches
+/// a description).
+#[derive(Clone, Copy, Debug)]
+pub enum Integrator {
+    /// Path tracing (Mitsuba's `path`, and `ptracer`, whose image has the same expectation).
+    Path(path::PathSettings),
+    /// Direct illumination only.
+    Direct(direct::DirectSettings),
+}
+
+impl Integrator {
+    /// The path-tracing settings this integrator amounts to (the polarized modes trace
+    /// paths only). Direct illumination is a path of two segments without roulette.
+    pub fn path_settings(&self) -> path::PathSettings {
+        match *self {
+            Integrator::Path(settings) => settings,
+            Integrator::Direct(d) => path::PathSettings {
+                max_depth: 2,
+                rr_depth: u32::MAX,
+                hide_emitters: d.hide_emitters,
+            },
+        }
+    }
+}
+
+impl World {
+    /// The probability with which next-event estimation picks each emitter (uniform).
+    pub(crate) fn emitter_select_pdf(&self) -> f32 {
+        if self.emitters.is_empty() {
+            0.0
+        } else {
+            1.0 / self.emitters.len() as f32
+        }
+    }
+
+    /// Next-event estimation's emitter sample from `hit`: an emitter chosen uniformly with
+    /// `u_sel`, a direction toward it with `u_pos` (visibility is [`World::reaches`], asked
+    /// only when the BSDF lets the light through).
+    pub(crate) fn sample_emitter(
+        &self,
+        hit: &SurfaceHit,
+        u_sel: f32,
+        u_pos: Vec2,
+        wl: &Wavelengths,
+    ) -> Option<emitter::EmitterSample> {
+        let n = self.emitters.len();
+        if n == 0 {
+            return None;
+        }
+        let idx = ((u_sel * n as f32) as usize).min(n - 1);
+        self.emitters[idx].sample(
+            self.accel.primitives(),
+            hit.p,
+            u_pos,
+            wl,
+            self.emitter_select_pdf(),
+        )
+    }
+
+    /// True when nothing blocks the light of `es` on its way to `hit`.
+    pub(crate) fn reaches(&self, hit: &SurfaceHit, es: &emitter::EmitterSample) -> bool {
+        let shadow = if es.infinite {
+            hit.spawn_ray(es.dir)
+        } else {
+            hit.spawn_ray_to(es.target)
+        };
+        self.accel.unoccluded(&shadow)
+    }
+
+    /// Radiance and alpha along a camera ray, by the scene's integrator (scalar mode).
+    pub(crate) fn li(
+        &self,
+        ray: Ray,
+        wl: &mut Wavelengths,
+        rng: &mut SampleStream,
+    ) -> (SampledSpectrum, f32) {
+        match &self.integrator {
+            Integrator::Direct(settings) => direct::li(self, settings, ray, wl, rng),
+            Integrator::Path(settings) => path::li(self, settings, ray, wl, rng),
+        }
+    }
+}
