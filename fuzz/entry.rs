@@ -108,11 +108,11 @@ pub fn agf(data: &[u8]) {
     }
 }
 
-/// `film::io::read_exr` on the bytes written to a temporary `.exr` file; what reads is
+/// `image::read_exr` on the bytes written to a temporary `.exr` file; what reads is
 /// also run through `film::compare::compare_files` (the `compare` command) against itself.
 pub fn exr(data: &[u8]) {
     let path = temp_file("exr", data);
-    if let Ok(img) = spektral::film::io::read_exr(&path) {
+    if let Ok(img) = spektral::image::read_exr(&path) {
         let _ = img.rgb();
         let _ = spektral::film::compare::compare_files(&path, &path, None, None);
     }

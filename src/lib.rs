@@ -10,6 +10,7 @@ pub mod emit;
 pub mod film;
 pub mod format;
 pub mod geometry;
+pub mod image;
 pub mod info;
 pub mod ir;
 pub mod optics;

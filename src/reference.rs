@@ -5,8 +5,9 @@
 //! The judgement is design notes §5: the per-value test (Welch t, Šidák-corrected, at most
 //! 0.25% rejected) and the image-mean test (4 standard errors from sub-image means).
 
-use crate::film::io::{read_exr, write_png};
+use crate::film::io::write_png;
 use crate::film::stats::{self, MeanTestReport, ValueTestReport};
+use crate::image::read_exr;
 use crate::render::{self, RenderOptions};
 use serde_json::Value;
 use sha2::{Digest, Sha256};

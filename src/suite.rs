@@ -12,8 +12,8 @@
 //! The suite's data is not part of spektral: point `discover` at a checkout of it.
 
 use crate::diag::Result;
-use crate::film::io::read_exr;
 use crate::film::stats::normal_two_sided_p;
+use crate::image::read_exr;
 use crate::ir::PixelFormat;
 use crate::render::{self, RenderOptions};
 use std::path::{Path, PathBuf};

@@ -117,7 +117,7 @@ fn render_writes_exr_and_png_with_the_films_channels() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     assert!(stderr.contains("0 NaN/Inf"), "{stderr}");
-    let img = spektral::film::io::read_exr(&out_path).unwrap();
+    let img = spektral::image::read_exr(&out_path).unwrap();
     assert_eq!((img.width, img.height), (32, 24));
     let names: Vec<&str> = img.channels.iter().map(|c| c.0.as_str()).collect();
     assert_eq!(names, ["B", "G", "R"]);
@@ -146,7 +146,7 @@ fn xyz_film_writes_xyz_channels() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let img = spektral::film::io::read_exr(&dir.join("xyz.exr")).unwrap();
+    let img = spektral::image::read_exr(&dir.join("xyz.exr")).unwrap();
     let names: Vec<&str> = img.channels.iter().map(|c| c.0.as_str()).collect();
     assert_eq!(names, ["A", "X", "Y", "Z"]);
 }

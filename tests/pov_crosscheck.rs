@@ -239,7 +239,7 @@ fn pov_to_mitsuba_translation_matches() {
             String::from_utf8_lossy(&out.stderr)
         );
         let read = |f: &str| {
-            let img = spektral::film::io::read_exr(&dir.join(f)).unwrap_or_else(|e| panic!("{e}"));
+            let img = spektral::image::read_exr(&dir.join(f)).unwrap_or_else(|e| panic!("{e}"));
             let [r, g, b] = img.rgb().unwrap_or_else(|e| panic!("{e}"));
             (0..r.len())
                 .flat_map(|i| [r[i] as f64, g[i] as f64, b[i] as f64])

@@ -1,8 +1,8 @@
 //! `spektral compare`: two EXR images (and optionally the variances of their means) side by
 //! side: relMSE, MAE and mean bias per channel, the per-value test, a false-colour error map.
 
-use super::io::{ExrImage, read_exr};
 use super::stats;
+use crate::image::{ExrImage, read_exr};
 use std::fmt::Write as _;
 use std::path::Path;
 

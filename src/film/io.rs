@@ -1,4 +1,4 @@
-//! Image files. Every output is written to a temporary file beside its target and renamed
+//! Writing image files (reading them is `crate::image`'s). Every output is written to a temporary file beside its target and renamed
 //! over it only when complete, so a failed write never destroys a good image.
 
 use exr::prelude::*;
@@ -68,100 +68,6 @@ pub fn write_png(
     atomic_write(path, |tmp| {
         img.save_with_format(tmp, image::ImageFormat::Png)
             .map_err(|e| e.to_string())
-    })
-}
-
-/// An EXR read back: channel names and planar float data.
-pub struct ExrImage {
-    pub width: u32,
-    pub height: u32,
-    pub channels: Vec<(String, Vec<f32>)>,
-}
-
-impl ExrImage {
-    pub fn channel(&self, name: &str) -> Option<&[f32]> {
-        self.channels
-            .iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, v)| v.as_slice())
-    }
-
-    /// R, G, B planes (or an error naming what is there).
-    pub fn rgb(&self) -> std::result::Result<[&[f32]; 3], String> {
-        match (self.channel("R"), self.channel("G"), self.channel("B")) {
-            (Some(r), Some(g), Some(b)) => Ok([r, g, b]),
-            _ => Err(format!(
-                "expected channels R, G, B; found {}",
-                self.channels
-                    .iter()
-                    .map(|c| c.0.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )),
-        }
-    }
-}
-
-/// The largest EXR `read_exr` accepts (pixels × channels), checked from the header before
-/// the pixels are read.
-pub const MAX_EXR_VALUES: usize = 1 << 26;
-
-/// Reads the first valid layer of an EXR. Malformed files are an error, never a panic or
-/// an unbounded allocation: the header's size is checked first, and a panic inside the
-/// decoder (found by fuzzing) is caught and reported.
-pub fn read_exr(path: &Path) -> std::result::Result<ExrImage, String> {
-    let bad = |e: String| format!("cannot read EXR '{}': {e}", path.display());
-    let path_owned = path.to_path_buf();
-    match std::panic::catch_unwind(move || read_exr_unguarded(&path_owned)) {
-        Ok(result) => result,
-        Err(_) => Err(bad("the file is malformed (the decoder gave up)".into())),
-    }
-}
-
-fn read_exr_unguarded(path: &Path) -> std::result::Result<ExrImage, String> {
-    let meta = exr::meta::MetaData::read_from_file(path, false)
-        .map_err(|e| format!("cannot read EXR '{}': {e}", path.display()))?;
-    for h in meta.headers.iter() {
-        let values = h
-            .layer_size
-            .0
-            .saturating_mul(h.layer_size.1)
-            .saturating_mul(h.channels.list.len().max(1));
-        if values > MAX_EXR_VALUES {
-            return Err(format!(
-                "EXR '{}' declares {}×{} pixels with {} channels, more than spektral reads ({MAX_EXR_VALUES} values)",
-                path.display(),
-                h.layer_size.0,
-                h.layer_size.1,
-                h.channels.list.len()
-            ));
-        }
-    }
-    let image = read()
-        .no_deep_data()
-        .largest_resolution_level()
-        .all_channels()
-        .first_valid_layer()
-        .all_attributes()
-        .from_file(path)
-        .map_err(|e| format!("cannot read EXR '{}': {e}", path.display()))?;
-    let size = image.layer_data.size;
-    let channels = image
-        .layer_data
-        .channel_data
-        .list
-        .iter()
-        .map(|c| {
-            (
-                c.name.to_string(),
-                c.sample_data.values_as_f32().collect::<Vec<f32>>(),
-            )
-        })
-        .collect();
-    Ok(ExrImage {
-        width: size.0 as u32,
-        height: size.1 as u32,
-        channels,
     })
 }
 

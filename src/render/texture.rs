@@ -439,97 +439,15 @@ impl Tex {
     }
 }
 
-/// The largest image a bitmap texture reads (pixels).
-pub const MAX_TEXTURE_PIXELS: usize = 1 << 26;
-
-/// Pixels of an image file as linear-or-encoded floats, before Mitsuba's conversions.
-pub struct DecodedImage {
-    pub width: usize,
-    pub height: usize,
-    /// 1 (grey) or 3 (RGB) values per pixel, rows from the top.
-    pub channels: usize,
-    pub data: Vec<f32>,
-    /// Integer formats (PNG, JPEG, BMP, 8 or 16 bit) store sRGB-encoded values; EXR linear.
-    pub srgb: bool,
-}
-
-/// Reads PNG, JPEG, BMP or OpenEXR. Alpha is dropped (Mitsuba keeps Y or RGB).
-pub fn decode_image(path: &std::path::Path) -> Result<DecodedImage, String> {
-    let is_exr = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("exr"));
-    if is_exr {
-        let img = crate::film::io::read_exr(path)?;
-        let (w, h) = (img.width as usize, img.height as usize);
-        let get = |name: &str| {
-            img.channels
-                .iter()
-                .find(|(n, _)| n.eq_ignore_ascii_case(name))
-                .map(|(_, v)| v)
-        };
-        let data = match (get("R"), get("G"), get("B"), get("Y")) {
-            (Some(r), Some(g), Some(b), _) => {
-                let mut d = Vec::with_capacity(3 * w * h);
-                for i in 0..w * h {
-                    d.extend_from_slice(&[r[i], g[i], b[i]]);
-                }
-                (3, d)
-            }
-            (_, _, _, Some(y)) => (1, y.clone()),
-            _ => {
-                return Err(format!(
-                    "EXR '{}' has neither R, G, B nor Y channels",
-                    path.display()
-                ));
-            }
-        };
-        return Ok(DecodedImage {
-            width: w,
-            height: h,
-            channels: data.0,
-            data: data.1,
-            srgb: false,
-        });
-    }
-    let reader = image::ImageReader::open(path)
-        .map_err(|e| format!("cannot read image '{}': {e}", path.display()))?
-        .with_guessed_format()
-        .map_err(|e| format!("cannot read image '{}': {e}", path.display()))?;
-    let (w, h) = reader
-        .into_dimensions()
-        .map_err(|e| format!("cannot read image '{}': {e}", path.display()))?;
-    if (w as usize).saturating_mul(h as usize) > MAX_TEXTURE_PIXELS {
-        return Err(format!(
-            "image '{}' is {w}×{h}, more than the {MAX_TEXTURE_PIXELS} pixels spektral reads",
-            path.display()
-        ));
-    }
-    let img = image::ImageReader::open(path)
-        .and_then(|r| r.with_guessed_format())
-        .map_err(|e| format!("cannot read image '{}': {e}", path.display()))?
-        .decode()
-        .map_err(|e| format!("cannot read image '{}': {e}", path.display()))?;
-    let grey = !img.color().has_color();
-    let (channels, data): (usize, Vec<f32>) = if grey {
-        (1, img.to_luma32f().into_raw())
-    } else {
-        (3, img.to_rgb32f().into_raw())
-    };
-    Ok(DecodedImage {
-        width: w as usize,
-        height: h as usize,
-        channels,
-        data,
-        srgb: true,
-    })
-}
+/// The image reader bitmaps use, under the name `parse` still calls it by (the Mitsuba
+/// reader decodes a projector's image for its size; it moves to bind with the format split).
+pub use crate::image::decode as decode_image;
 
 /// Mitsuba's `bitmap` conversions for a spectral variant: sRGB-encoded texels are decoded
 /// (unless `raw`), RGB texels become Jakob–Hanika coefficients (unless `raw`; clamped to
 /// [0, 1] first, as Mitsuba's table lookup does). `fit` maps linear RGB to coefficients.
 pub fn make_bitmap(
-    img: DecodedImage,
+    img: crate::image::DecodedImage,
     raw: bool,
     filter: TexFilter,
     wrap: TexWrap,
@@ -685,7 +603,7 @@ mod tests {
         for ext in ["bmp", "png"] {
             let path = dir.join(format!("t.{ext}"));
             img.save(&path).unwrap();
-            let d = decode_image(&path).unwrap();
+            let d = crate::image::decode(&path).unwrap();
             assert!(d.srgb && d.channels == 3 && d.width == 2 && d.height == 1);
             assert!((d.data[3] - 128.0 / 255.0).abs() < 1e-6);
             let b = make_bitmap(

@@ -435,7 +435,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 span,
             } => {
                 let (w, h, rgb) =
-                    envmap::load_rgb(filename).map_err(|e| Diagnostic::at(span, e))?;
+                    crate::image::read_linear_rgb(filename).map_err(|e| Diagnostic::at(span, e))?;
                 let m = Mat3::from(affine_of(to_world, span)?.matrix3);
                 let mut map = envmap::EnvMap::new(w, h, &rgb, *scale as f32, m)
                     .map_err(|e| Diagnostic::at(span, format!("{}: {e}", filename.display())))?;
@@ -1371,7 +1371,7 @@ fn load_bitmap(t: &ir::Texture, cx: &mut Cx) -> Result<std::sync::Arc<texture::B
     if let Some((_, b)) = cx.bitmaps.iter().find(|(k, _)| *k == key) {
         return Ok(b.clone());
     }
-    let img = texture::decode_image(path).map_err(|e| Diagnostic::at(span, e))?;
+    let img = crate::image::decode(path).map_err(|e| Diagnostic::at(span, e))?;
     if img.width == 0 || img.height == 0 {
         return Err(Diagnostic::at(
             span,

@@ -20,7 +20,6 @@
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths, jakob_hanika};
 use glam::{Mat3, Vec2, Vec3};
 use std::f32::consts::PI;
-use std::path::Path;
 
 #[derive(Clone, Copy, Debug)]
 struct Texel {
@@ -45,40 +44,6 @@ pub struct EnvMap {
     cos_theta: Vec<f32>,
     /// Bounds the scene, for the point a shadow ray aims at.
     pub radius: f32,
-}
-
-/// Linear RGB of an image file: OpenEXR (R, G, B channels), Radiance .hdr, or PNG/JPEG
-/// (sRGB-encoded 8-bit values are decoded to linear, as Mitsuba does).
-pub fn load_rgb(path: &Path) -> Result<(usize, usize, Vec<[f32; 3]>), String> {
-    let ext = path
-        .extension()
-        .map(|e| e.to_string_lossy().to_ascii_lowercase())
-        .unwrap_or_default();
-    if ext == "exr" {
-        let img = crate::film::io::read_exr(path)?;
-        let [r, g, b] = img
-            .rgb()
-            .map_err(|e| format!("'{}': {e}", path.display()))?;
-        let rgb = (0..r.len()).map(|i| [r[i], g[i], b[i]]).collect();
-        return Ok((img.width as usize, img.height as usize, rgb));
-    }
-    let img = image::open(path).map_err(|e| format!("cannot read '{}': {e}", path.display()))?;
-    let (w, h) = (img.width() as usize, img.height() as usize);
-    let linear = ext == "hdr";
-    let rgb = if linear {
-        img.into_rgb32f()
-            .pixels()
-            .map(|p| [p.0[0], p.0[1], p.0[2]])
-            .collect()
-    } else {
-        img.into_rgb8()
-            .pixels()
-            .map(|p| {
-                p.0.map(|c| crate::spectral::color::srgb_decode(c as f32 / 255.0))
-            })
-            .collect()
-    };
-    Ok((w, h, rgb))
 }
 
 impl EnvMap {
@@ -333,7 +298,7 @@ mod tests {
         let hdr = dir.join("t.hdr");
         let img = image::Rgb32FImage::from_fn(3, 1, |x, _| image::Rgb(px[x as usize]));
         image::DynamicImage::ImageRgb32F(img).save(&hdr).unwrap();
-        let (w, h, rgb) = load_rgb(&hdr).unwrap();
+        let (w, h, rgb) = crate::image::read_linear_rgb(&hdr).unwrap();
         assert_eq!((w, h), (3, 1));
         for (a, b) in rgb.iter().zip(&px) {
             for k in 0..3 {
@@ -348,7 +313,7 @@ mod tests {
         image::RgbImage::from_pixel(2, 1, image::Rgb([188, 0, 255]))
             .save(&png)
             .unwrap();
-        let (_, _, rgb) = load_rgb(&png).unwrap();
+        let (_, _, rgb) = crate::image::read_linear_rgb(&png).unwrap();
         assert!((rgb[0][0] - 0.5029).abs() < 1e-3 && rgb[0][1] == 0.0 && rgb[0][2] == 1.0);
     }
 

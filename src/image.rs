@@ -1,0 +1,231 @@
+//! The one image reader: OpenEXR, Radiance HDR, PNG, JPEG and BMP. Every file's size is
+//! checked against the caps before its pixels are decoded, and a malformed file is an
+//! error, never a panic or an unbounded allocation. Bitmap textures, environment maps and
+//! the comparisons (`compare`, references, Mitsuba's suite) all read through here; writing
+//! images is `film::io`'s.
+
+use std::path::Path;
+
+/// The largest EXR [`read_exr`] accepts (pixels × channels), checked from the header before
+/// the pixels are read.
+pub const MAX_EXR_VALUES: usize = 1 << 26;
+
+/// The largest HDR, PNG, JPEG or BMP image read (pixels), checked from the header.
+pub const MAX_PIXELS: usize = 1 << 26;
+
+/// An EXR read back: channel names and planar float data.
+pub struct ExrImage {
+    pub width: u32,
+    pub height: u32,
+    pub channels: Vec<(String, Vec<f32>)>,
+}
+
+impl ExrImage {
+    pub fn channel(&self, name: &str) -> Option<&[f32]> {
+        self.channels
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| v.as_slice())
+    }
+
+    /// R, G, B planes (or an error naming what is there).
+    pub fn rgb(&self) -> std::result::Result<[&[f32]; 3], String> {
+        match (self.channel("R"), self.channel("G"), self.channel("B")) {
+            (Some(r), Some(g), Some(b)) => Ok([r, g, b]),
+            _ => Err(format!(
+                "expected channels R, G, B; found {}",
+                self.channels
+                    .iter()
+                    .map(|c| c.0.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )),
+        }
+    }
+}
+
+/// Reads the first valid layer of an EXR. Malformed files are an error, never a panic or
+/// an unbounded allocation: the header's size is checked first, and a panic inside the
+/// decoder (found by fuzzing) is caught and reported.
+pub fn read_exr(path: &Path) -> std::result::Result<ExrImage, String> {
+    let bad = |e: String| format!("cannot read EXR '{}': {e}", path.display());
+    let path_owned = path.to_path_buf();
+    match std::panic::catch_unwind(move || read_exr_unguarded(&path_owned)) {
+        Ok(result) => result,
+        Err(_) => Err(bad("the file is malformed (the decoder gave up)".into())),
+    }
+}
+
+fn read_exr_unguarded(path: &Path) -> std::result::Result<ExrImage, String> {
+    use exr::prelude::*;
+    let meta = exr::meta::MetaData::read_from_file(path, false)
+        .map_err(|e| format!("cannot read EXR '{}': {e}", path.display()))?;
+    for h in meta.headers.iter() {
+        let values = h
+            .layer_size
+            .0
+            .saturating_mul(h.layer_size.1)
+            .saturating_mul(h.channels.list.len().max(1));
+        if values > MAX_EXR_VALUES {
+            return Err(format!(
+                "EXR '{}' declares {}×{} pixels with {} channels, more than spektral reads ({MAX_EXR_VALUES} values)",
+                path.display(),
+                h.layer_size.0,
+                h.layer_size.1,
+                h.channels.list.len()
+            ));
+        }
+    }
+    let image = read()
+        .no_deep_data()
+        .largest_resolution_level()
+        .all_channels()
+        .first_valid_layer()
+        .all_attributes()
+        .from_file(path)
+        .map_err(|e| format!("cannot read EXR '{}': {e}", path.display()))?;
+    let size = image.layer_data.size;
+    let channels = image
+        .layer_data
+        .channel_data
+        .list
+        .iter()
+        .map(|c| {
+            (
+                c.name.to_string(),
+                c.sample_data.values_as_f32().collect::<Vec<f32>>(),
+            )
+        })
+        .collect();
+    Ok(ExrImage {
+        width: size.0 as u32,
+        height: size.1 as u32,
+        channels,
+    })
+}
+
+fn is_exr(path: &Path) -> bool {
+    extension(path) == "exr"
+}
+
+fn extension(path: &Path) -> String {
+    path.extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default()
+}
+
+/// Decodes an HDR, PNG, JPEG or BMP file (format from its content, else its name) after
+/// checking its size in the header against [`MAX_PIXELS`].
+fn open_capped(path: &Path) -> Result<::image::DynamicImage, String> {
+    let cannot = |e: &dyn std::fmt::Display| format!("cannot read image '{}': {e}", path.display());
+    let reader = ::image::ImageReader::open(path)
+        .map_err(|e| cannot(&e))?
+        .with_guessed_format()
+        .map_err(|e| cannot(&e))?;
+    let (w, h) = reader.into_dimensions().map_err(|e| cannot(&e))?;
+    if (w as usize).saturating_mul(h as usize) > MAX_PIXELS {
+        return Err(format!(
+            "image '{}' is {w}×{h}, more than the {MAX_PIXELS} pixels spektral reads",
+            path.display()
+        ));
+    }
+    ::image::ImageReader::open(path)
+        .and_then(|r| r.with_guessed_format())
+        .map_err(|e| cannot(&e))?
+        .decode()
+        .map_err(|e| cannot(&e))
+}
+
+/// Pixels of an image file as linear-or-encoded floats, before Mitsuba's conversions.
+pub struct DecodedImage {
+    pub width: usize,
+    pub height: usize,
+    /// 1 (grey) or 3 (RGB) values per pixel, rows from the top.
+    pub channels: usize,
+    pub data: Vec<f32>,
+    /// Integer formats (PNG, JPEG, BMP, 8 or 16 bit) store sRGB-encoded values; EXR linear.
+    pub srgb: bool,
+}
+
+/// Reads PNG, JPEG, BMP or OpenEXR for a bitmap texture. Alpha is dropped (Mitsuba keeps
+/// Y or RGB).
+pub fn decode(path: &Path) -> Result<DecodedImage, String> {
+    if is_exr(path) {
+        let img = read_exr(path)?;
+        let (w, h) = (img.width as usize, img.height as usize);
+        let get = |name: &str| {
+            img.channels
+                .iter()
+                .find(|(n, _)| n.eq_ignore_ascii_case(name))
+                .map(|(_, v)| v)
+        };
+        let data = match (get("R"), get("G"), get("B"), get("Y")) {
+            (Some(r), Some(g), Some(b), _) => {
+                let mut d = Vec::with_capacity(3 * w * h);
+                for i in 0..w * h {
+                    d.extend_from_slice(&[r[i], g[i], b[i]]);
+                }
+                (3, d)
+            }
+            (_, _, _, Some(y)) => (1, y.clone()),
+            _ => {
+                return Err(format!(
+                    "EXR '{}' has neither R, G, B nor Y channels",
+                    path.display()
+                ));
+            }
+        };
+        return Ok(DecodedImage {
+            width: w,
+            height: h,
+            channels: data.0,
+            data: data.1,
+            srgb: false,
+        });
+    }
+    let img = open_capped(path)?;
+    let (w, h) = (img.width(), img.height());
+    let grey = !img.color().has_color();
+    let (channels, data): (usize, Vec<f32>) = if grey {
+        (1, img.to_luma32f().into_raw())
+    } else {
+        (3, img.to_rgb32f().into_raw())
+    };
+    Ok(DecodedImage {
+        width: w as usize,
+        height: h as usize,
+        channels,
+        data,
+        srgb: true,
+    })
+}
+
+/// Linear RGB of an image file, for an environment map: OpenEXR (R, G, B channels),
+/// Radiance .hdr, or PNG/JPEG/BMP (sRGB-encoded 8-bit values are decoded to linear, as
+/// Mitsuba does). Width, height and the pixels, rows from the top.
+pub fn read_linear_rgb(path: &Path) -> Result<(usize, usize, Vec<[f32; 3]>), String> {
+    if is_exr(path) {
+        let img = read_exr(path)?;
+        let [r, g, b] = img
+            .rgb()
+            .map_err(|e| format!("'{}': {e}", path.display()))?;
+        let rgb = (0..r.len()).map(|i| [r[i], g[i], b[i]]).collect();
+        return Ok((img.width as usize, img.height as usize, rgb));
+    }
+    let img = open_capped(path)?;
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    let rgb = if extension(path) == "hdr" {
+        img.into_rgb32f()
+            .pixels()
+            .map(|p| [p.0[0], p.0[1], p.0[2]])
+            .collect()
+    } else {
+        img.into_rgb8()
+            .pixels()
+            .map(|p| {
+                p.0.map(|c| crate::spectral::color::srgb_decode(c as f32 / 255.0))
+            })
+            .collect()
+    };
+    Ok((w, h, rgb))
+}
