@@ -363,7 +363,7 @@ fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
                                 spektral::spectral::named::illuminant_names().join(", ")
                             )));
                     }
-                    Some(&*Box::leak(name.clone().into_boxed_str()))
+                    Some(name.as_str())
                 }
             },
         },

@@ -1,0 +1,361 @@
+//! BSDFs: each `ir::Bsdf` becomes a `render::bsdf::Bsdf`, its spectra and textures bound
+//! by role; the microfacet distributions, the principled models, and the axis a polarizer
+//! turns about (its rectangle's).
+
+use super::Cx;
+use super::spectra::{bind_eta, bind_spectrum};
+use super::textures::{bind_float_tex, bind_rgb_tex, bind_tex};
+use crate::diag::{Diagnostic, Result, Span};
+use crate::ir;
+use crate::ir::resolve::Role;
+use crate::render::bsdf::{self, Bsdf};
+use crate::render::texture::Tex;
+use glam::Vec3;
+
+pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
+    Ok(match b {
+        ir::Bsdf::Fluorescent(f) => Bsdf::Fluorescent(match &**f {
+            ir::Fluorescence::File { matrix, .. } => matrix.clone(),
+            ir::Fluorescence::Parametric {
+                params,
+                reflectance,
+            } => {
+                let r = bind_spectrum(reflectance, Role::Reflectance, span, cx)?;
+                std::sync::Arc::new(params.matrix(|l| r.eval_at(l)))
+            }
+        }),
+        ir::Bsdf::Diffuse { reflectance } => Bsdf::Diffuse {
+            reflectance: bind_tex(reflectance, Role::Reflectance, span, cx)?,
+        },
+        ir::Bsdf::Dielectric {
+            int_ior,
+            ext_ior,
+            specular_reflectance,
+            specular_transmittance,
+        } => {
+            let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, cx)?;
+            Bsdf::Dielectric {
+                eta,
+                dispersion,
+                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+                transmittance: bind_tex(specular_transmittance, Role::Reflectance, span, cx)?,
+            }
+        }
+        ir::Bsdf::Conductor {
+            eta,
+            k,
+            specular_reflectance,
+        } => Bsdf::Conductor {
+            eta: bind_spectrum(eta, Role::ComplexIor, span, cx)?,
+            k: bind_spectrum(k, Role::ComplexIor, span, cx)?,
+            reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+        },
+        ir::Bsdf::TwoSided { front, back } => Bsdf::TwoSided {
+            front: Box::new(bind_bsdf(front, span, cx)?),
+            back: Box::new(bind_bsdf(back, span, cx)?),
+        },
+        ir::Bsdf::Mask { opacity, nested } => Bsdf::Mask {
+            opacity: bind_float_tex(opacity, "the mask's opacity", span, cx)?,
+            nested: Box::new(bind_bsdf(nested, span, cx)?),
+        },
+        ir::Bsdf::BumpMap {
+            height,
+            scale,
+            perturb,
+            nested,
+        } => Bsdf::BumpMap {
+            opts: perturb_options(perturb),
+            height: bind_float_tex(
+                &ir::SpectrumDesc::Texture(height.clone()),
+                "the bump map's height",
+                span,
+                cx,
+            )?,
+            scale: *scale as f32,
+            nested: Box::new(bind_bsdf(nested, span, cx)?),
+        },
+        ir::Bsdf::NormalMap {
+            normalmap,
+            perturb,
+            nested,
+        } => Bsdf::NormalMap {
+            opts: perturb_options(perturb),
+            normalmap: bind_rgb_tex(normalmap, cx)?,
+            nested: Box::new(bind_bsdf(nested, span, cx)?),
+        },
+        ir::Bsdf::Polarizer {
+            theta,
+            transmittance,
+            polarizing,
+        } => Bsdf::Polarizer(bsdf::polarizer::Polarizer {
+            theta: theta.to_radians() as f32,
+            transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
+            polarizing: *polarizing,
+            u_axis: polarizer_axis(span, cx, "polarizer")?,
+        }),
+        ir::Bsdf::Retarder {
+            theta,
+            delta,
+            transmittance,
+        } => Bsdf::Retarder(bsdf::polarizer::Retarder {
+            theta: theta.to_radians() as f32,
+            delta: delta.to_radians() as f32,
+            transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
+            u_axis: polarizer_axis(span, cx, "retarder")?,
+        }),
+        ir::Bsdf::Principled(p) => Bsdf::Principled(Box::new(bind_principled(p, span, cx)?)),
+        ir::Bsdf::PrincipledThin(p) => {
+            Bsdf::PrincipledThin(Box::new(bind_principled_thin(p, span, cx)?))
+        }
+        other => bind_rough_bsdf(other, span, cx)?,
+    })
+}
+
+/// The microfacet distribution's type, roughness textures and sampling switch.
+fn bind_microfacet(
+    m: &ir::MicrofacetDesc,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<bsdf::microfacet::TexturedMicrofacet> {
+    let kind = match m.distribution {
+        ir::MicrofacetKind::Beckmann => bsdf::microfacet::MicrofacetType::Beckmann,
+        ir::MicrofacetKind::Ggx => bsdf::microfacet::MicrofacetType::Ggx,
+    };
+    let (u, v) = match &m.alpha {
+        ir::Roughness::Isotropic(a) => (bind_tex(a, Role::Reflectance, span, cx)?, None),
+        ir::Roughness::Anisotropic { u, v } => (
+            bind_tex(u, Role::Reflectance, span, cx)?,
+            Some(bind_tex(v, Role::Reflectance, span, cx)?),
+        ),
+    };
+    Ok(bsdf::microfacet::TexturedMicrofacet {
+        kind,
+        alpha_u: u,
+        alpha_v: v,
+        sample_visible: m.sample_visible,
+    })
+}
+
+/// The mean of a reflectance over 360–830 nm (Mitsuba's `Texture::mean`, which steers
+/// plastic's choice between its lobes).
+pub(crate) fn mean_reflectance(t: &Tex) -> f32 {
+    if let Some(v) = t.is_constant() {
+        return v;
+    }
+    let n = 471;
+    (0..n)
+        .map(|i| {
+            let wl = crate::spectral::Wavelengths {
+                lambda: [360.0 + i as f32; 4],
+                pdf: [1.0; 4],
+            };
+            t.eval(glam::Vec2::ZERO, &wl).0[0]
+        })
+        .sum::<f32>()
+        / n as f32
+}
+
+fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
+    use bsdf::{blend, plastic, roughconductor, roughdielectric, thindielectric};
+    Ok(match b {
+        ir::Bsdf::RoughConductor {
+            microfacet,
+            eta,
+            k,
+            specular_reflectance,
+        } => {
+            let microfacet = bind_microfacet(microfacet, span, cx)?;
+            Bsdf::RoughConductor(Box::new(roughconductor::RoughConductor {
+                microfacet,
+                eta: bind_spectrum(eta, Role::ComplexIor, span, cx)?,
+                k: bind_spectrum(k, Role::ComplexIor, span, cx)?,
+                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+            }))
+        }
+        ir::Bsdf::RoughDielectric {
+            microfacet,
+            int_ior,
+            ext_ior,
+            specular_reflectance,
+            specular_transmittance,
+        } => {
+            let microfacet = bind_microfacet(microfacet, span, cx)?;
+            let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, cx)?;
+            Bsdf::RoughDielectric(Box::new(roughdielectric::RoughDielectric {
+                microfacet,
+                eta,
+                dispersion,
+                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+                transmittance: bind_tex(specular_transmittance, Role::Reflectance, span, cx)?,
+            }))
+        }
+        ir::Bsdf::ThinDielectric {
+            int_ior,
+            ext_ior,
+            specular_reflectance,
+            specular_transmittance,
+        } => {
+            let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, cx)?;
+            Bsdf::ThinDielectric(Box::new(thindielectric::ThinDielectric {
+                eta,
+                dispersion,
+                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+                transmittance: bind_tex(specular_transmittance, Role::Reflectance, span, cx)?,
+            }))
+        }
+        ir::Bsdf::Plastic {
+            microfacet,
+            int_ior,
+            ext_ior,
+            diffuse_reflectance,
+            specular_reflectance,
+            nonlinear,
+        } => {
+            let eta = (int_ior / ext_ior) as f32;
+            let diffuse = bind_tex(diffuse_reflectance, Role::Reflectance, span, cx)?;
+            let specular = bind_tex(specular_reflectance, Role::Reflectance, span, cx)?;
+            let (d_mean, s_mean) = (mean_reflectance(&diffuse), mean_reflectance(&specular));
+            match microfacet {
+                None => Bsdf::Plastic(Box::new(plastic::Plastic::new(
+                    eta, diffuse, specular, *nonlinear, d_mean, s_mean,
+                ))),
+                Some(m) => {
+                    let m = bind_microfacet(m, span, cx)?;
+                    let alpha = m.alpha_u.is_constant().ok_or_else(|| {
+                        Diagnostic::at(span, "roughplastic's alpha must be a number")
+                    })?;
+                    Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::new(
+                        m.kind,
+                        alpha,
+                        m.sample_visible,
+                        eta,
+                        diffuse,
+                        specular,
+                        *nonlinear,
+                        d_mean,
+                        s_mean,
+                    )))
+                }
+            }
+        }
+        ir::Bsdf::Blend {
+            weight,
+            first,
+            second,
+        } => Bsdf::Blend(Box::new(blend::Blend {
+            weight: bind_float_tex(weight, "the weight of blendbsdf", span, cx)?,
+            first: bind_bsdf(first, span, cx)?,
+            second: bind_bsdf(second, span, cx)?,
+        })),
+        ir::Bsdf::Diffuse { .. }
+        | ir::Bsdf::Dielectric { .. }
+        | ir::Bsdf::Conductor { .. }
+        | ir::Bsdf::TwoSided { .. }
+        | ir::Bsdf::Mask { .. }
+        | ir::Bsdf::BumpMap { .. }
+        | ir::Bsdf::NormalMap { .. }
+        | ir::Bsdf::Polarizer { .. }
+        | ir::Bsdf::Retarder { .. }
+        | ir::Bsdf::Fluorescent(_)
+        | ir::Bsdf::Principled(_)
+        | ir::Bsdf::PrincipledThin(_) => unreachable!("bound by bind_bsdf"),
+    })
+}
+
+/// A Disney-model parameter: `None` when Mitsuba switches its lobe off (absent or 0).
+fn bind_lobe(d: &ir::SpectrumDesc, what: &str, span: &Span, cx: &mut Cx) -> Result<Option<Tex>> {
+    if d.lobe_on() {
+        Ok(Some(bind_float_tex(d, what, span, cx)?))
+    } else {
+        Ok(None)
+    }
+}
+
+fn bind_principled(
+    p: &ir::Principled,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<bsdf::principled::Principled> {
+    let spec_trans = bind_lobe(&p.spec_trans, "principled's spec_trans", span, cx)?;
+    // Mitsuba nudges the index off 1 when there is transmission (η = 1 cannot refract).
+    let eta = match p.ior {
+        ir::PrincipledIor::Eta(e) => {
+            if spec_trans.is_some() && e == 1.0 {
+                1.001
+            } else {
+                e
+            }
+        }
+        ir::PrincipledIor::Specular(s) => {
+            let s = if spec_trans.is_some() && s == 0.0 {
+                1e-3
+            } else {
+                s
+            };
+            bsdf::principled::eta_from_specular(s)
+        }
+    } as f32;
+    Ok(bsdf::principled::Principled {
+        base_color: bind_tex(&p.base_color, Role::Reflectance, span, cx)?,
+        roughness: bind_float_tex(&p.roughness, "principled's roughness", span, cx)?,
+        anisotropic: bind_lobe(&p.anisotropic, "principled's anisotropic", span, cx)?,
+        metallic: bind_lobe(&p.metallic, "principled's metallic", span, cx)?,
+        spec_trans,
+        spec_tint: bind_lobe(&p.spec_tint, "principled's spec_tint", span, cx)?,
+        sheen: bind_lobe(&p.sheen, "principled's sheen", span, cx)?,
+        sheen_tint: bind_lobe(&p.sheen_tint, "principled's sheen_tint", span, cx)?,
+        flatness: bind_lobe(&p.flatness, "principled's flatness", span, cx)?,
+        clearcoat: bind_lobe(&p.clearcoat, "principled's clearcoat", span, cx)?,
+        clearcoat_gloss: bind_float_tex(
+            &p.clearcoat_gloss,
+            "principled's clearcoat_gloss",
+            span,
+            cx,
+        )?,
+        eta,
+        spec_srate: p.main_specular_sampling_rate as f32,
+        clearcoat_srate: p.clearcoat_sampling_rate as f32,
+        diff_refl_srate: p.diffuse_reflectance_sampling_rate as f32,
+    })
+}
+
+fn bind_principled_thin(
+    p: &ir::PrincipledThin,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<bsdf::principledthin::PrincipledThin> {
+    Ok(bsdf::principledthin::PrincipledThin {
+        base_color: bind_tex(&p.base_color, Role::Reflectance, span, cx)?,
+        roughness: bind_float_tex(&p.roughness, "principledthin's roughness", span, cx)?,
+        anisotropic: bind_lobe(&p.anisotropic, "principledthin's anisotropic", span, cx)?,
+        spec_trans: bind_lobe(&p.spec_trans, "principledthin's spec_trans", span, cx)?,
+        spec_tint: bind_lobe(&p.spec_tint, "principledthin's spec_tint", span, cx)?,
+        sheen: bind_lobe(&p.sheen, "principledthin's sheen", span, cx)?,
+        sheen_tint: bind_lobe(&p.sheen_tint, "principledthin's sheen_tint", span, cx)?,
+        flatness: bind_lobe(&p.flatness, "principledthin's flatness", span, cx)?,
+        diff_trans: bind_lobe(&p.diff_trans, "principledthin's diff_trans", span, cx)?,
+        eta: bind_float_tex(&p.eta, "principledthin's eta", span, cx)?,
+        spec_refl_srate: p.specular_reflectance_sampling_rate as f32,
+        spec_trans_srate: p.specular_transmittance_sampling_rate as f32,
+        diff_refl_srate: p.diffuse_reflectance_sampling_rate as f32,
+        diff_trans_srate: p.diffuse_transmittance_sampling_rate as f32,
+    })
+}
+
+/// The U axis a polarizer or retarder turns about: its rectangle's.
+fn polarizer_axis(span: &Span, cx: &Cx, kind: &str) -> Result<Vec3> {
+    cx.shape_u.ok_or_else(|| {
+        Diagnostic::at(
+            span,
+            format!("bsdf \"{kind}\" is supported on rectangles only (its axis follows the rectangle's U direction)"),
+        )
+        .with_hint("put the polarizing sheet on a <shape type=\"rectangle\">")
+    })
+}
+
+fn perturb_options(p: &ir::Perturb) -> bsdf::perturb::Options {
+    bsdf::perturb::Options {
+        flip_invalid_normals: p.flip_invalid_normals,
+        use_shadowing_function: p.use_shadowing_function,
+    }
+}

@@ -1,0 +1,67 @@
+//! The sensor: the camera (placed by `recentre`, the camera moved to the origin), the
+//! film settings the tile loop and the writer read, and what is said about the sampler.
+
+use super::Cx;
+use super::shapes::affine_of;
+use crate::diag::Result;
+use crate::film::FilmSettings;
+use crate::ir;
+use crate::render::camera::{Camera, OrthographicCamera, PerspectiveCamera, ThinLensCamera};
+use glam::DMat4;
+
+pub(super) fn bind_camera(sensor: &ir::Sensor, recentre: DMat4) -> Result<Camera> {
+    let cam_to_world = affine_of(&(recentre * sensor.to_world), &sensor.span)?;
+    let (w, h) = (sensor.film.width, sensor.film.height);
+    let (near, far) = (sensor.near_clip as f32, sensor.far_clip as f32);
+    Ok(match sensor.kind {
+        ir::SensorKind::Perspective { fov_x } => Camera::Perspective(PerspectiveCamera::new(
+            cam_to_world,
+            fov_x as f32,
+            w,
+            h,
+            near,
+            far,
+        )),
+        ir::SensorKind::Orthographic => {
+            Camera::Orthographic(OrthographicCamera::new(cam_to_world, w, h, near, far))
+        }
+        ir::SensorKind::ThinLens {
+            fov_x,
+            aperture_radius,
+            focus_distance,
+        } => Camera::ThinLens(ThinLensCamera::new(
+            cam_to_world,
+            fov_x as f32,
+            w,
+            h,
+            near,
+            far,
+            aperture_radius as f32,
+            focus_distance as f32,
+        )),
+    })
+}
+
+pub(super) fn film_settings(f: &ir::Film) -> FilmSettings {
+    FilmSettings {
+        width: f.width,
+        height: f.height,
+        pixel_format: f.pixel_format,
+        component_format: f.component_format,
+        filter: f.filter,
+    }
+}
+
+/// spektral draws independent samples only: says so when the scene asks for another sampler.
+pub(super) fn note_sampler(sensor: &ir::Sensor, cx: &mut Cx) {
+    if !matches!(sensor.sampler.kind, ir::SamplerKind::Independent) {
+        cx.note(format!(
+            "{}: the {} sampler is rendered with independent samples (the same mean, somewhat more noise)",
+            sensor.span,
+            match sensor.sampler.kind {
+                ir::SamplerKind::Stratified { .. } => "stratified",
+                _ => "multijitter",
+            }
+        ));
+    }
+}

@@ -1,0 +1,431 @@
+//! Shapes: each `ir::Shape` becomes primitives of the one BVH (affine patches, triangles,
+//! SDF voxels), with its BSDF and, if it emits, its area emitter. Mesh and SDF files that
+//! several shapes (instances) use are read once. Also the checks every transform passes.
+
+use super::Cx;
+use super::bsdfs::bind_bsdf;
+use super::emitters::area_emitter;
+use crate::diag::{Diagnostic, Result, Span};
+use crate::geometry::{AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh, sdfgrid};
+use crate::ir;
+use crate::render::bsdf::Bsdf;
+use crate::render::emitter::Emitter;
+use crate::render::texture::Tex;
+use glam::{Affine3A, DMat4, Mat3, Vec2, Vec3};
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// What the shapes of a scene become, in scene order.
+#[derive(Default)]
+pub(super) struct BoundShapes {
+    pub prims: Vec<Primitive>,
+    /// Per shape: its BSDF, and the index of its emitter in `emitters`.
+    pub bsdfs: Vec<Bsdf>,
+    pub emitter: Vec<Option<u32>>,
+    /// The area emitters, each with the shape it samples (their tables are filled in
+    /// once the BVH holds the primitives: `emitters::sample_by_area`).
+    pub emitters: Vec<(Emitter, u32)>,
+    pub triangle_count: usize,
+}
+
+/// Binds every shape, placed by `recentre · to_world` (the camera at the origin).
+pub(super) fn bind_shapes(
+    shapes: &[ir::Shape],
+    recentre: DMat4,
+    cx: &mut Cx,
+) -> Result<BoundShapes> {
+    let mut out = BoundShapes::default();
+    let mut files = SharedFiles::default();
+    for (index, shape) in shapes.iter().enumerate() {
+        let id = index as u32;
+        let to_world = affine_of(&(recentre * shape.to_world), &shape.span)?;
+        let (triangles, with_attributes) =
+            geometry(shape, id, to_world, recentre, &mut files, &mut out.prims)?;
+        out.triangle_count += triangles;
+        cx.shape_mesh = with_attributes;
+        cx.shape_u = match shape.kind {
+            ir::ShapeKind::Rectangle => Some(Vec3::from(to_world.matrix3.x_axis).normalize()),
+            _ => None,
+        };
+        let bsdf = match (&shape.bsdf, &shape.emitter) {
+            (Some(b), _) => bind_bsdf(b, &shape.span, cx)?,
+            // Mitsuba: a shape without a BSDF is diffuse 0.5, or black if it emits.
+            (None, Some(_)) => Bsdf::Diffuse {
+                reflectance: Tex::constant(0.0),
+            },
+            (None, None) => Bsdf::Diffuse {
+                reflectance: Tex::constant(0.5),
+            },
+        };
+        out.bsdfs.push(bsdf);
+        match &shape.emitter {
+            Some(e) => {
+                out.emitter.push(Some(out.emitters.len() as u32));
+                out.emitters.push((area_emitter(e, cx)?, id));
+            }
+            None => out.emitter.push(None),
+        }
+    }
+    Ok(out)
+}
+
+/// Files that instances of one group share, read once: meshes (with whether the file
+/// asks for face normals and whether normals were computed on load) and SDF grids.
+#[derive(Default)]
+struct SharedFiles {
+    meshes: HashMap<MeshFileKey, (Arc<TriMesh>, bool, bool)>,
+    sdf: HashMap<PathBuf, Arc<sdfgrid::SdfGrid>>,
+}
+
+/// A mesh file read one way: its loader with the settings that change what it loads, and
+/// `face_normals` (which decides whether normals are computed on load).
+#[derive(Clone, PartialEq, Eq, Hash)]
+enum MeshFileKey {
+    Obj {
+        path: PathBuf,
+        flip_tex_coords: bool,
+        face_normals: bool,
+    },
+    Ply {
+        path: PathBuf,
+        face_normals: bool,
+    },
+    Serialized {
+        path: PathBuf,
+        shape_index: u32,
+        face_normals: bool,
+    },
+}
+
+impl MeshFileKey {
+    /// The key of a mesh-file shape; `None` for other shapes.
+    fn of(kind: &ir::ShapeKind) -> Option<MeshFileKey> {
+        Some(match kind {
+            ir::ShapeKind::Obj {
+                path,
+                face_normals,
+                flip_tex_coords,
+            } => MeshFileKey::Obj {
+                path: path.clone(),
+                flip_tex_coords: *flip_tex_coords,
+                face_normals: *face_normals,
+            },
+            ir::ShapeKind::Ply { path, face_normals } => MeshFileKey::Ply {
+                path: path.clone(),
+                face_normals: *face_normals,
+            },
+            ir::ShapeKind::Serialized {
+                path,
+                shape_index,
+                face_normals,
+            } => MeshFileKey::Serialized {
+                path: path.clone(),
+                shape_index: *shape_index,
+                face_normals: *face_normals,
+            },
+            _ => return None,
+        })
+    }
+}
+
+/// A shape's primitives, pushed onto `prims`: the number of triangles, and the mesh when
+/// it carries attributes (for `mesh_attribute` textures).
+fn geometry(
+    shape: &ir::Shape,
+    id: u32,
+    to_world: Affine3A,
+    recentre: DMat4,
+    files: &mut SharedFiles,
+    prims: &mut Vec<Primitive>,
+) -> Result<(usize, Option<Arc<TriMesh>>)> {
+    let mut triangles = 0;
+    let mut with_attributes = None;
+    match &shape.kind {
+        // Mitsuba's sphere (src/shapes/sphere.cpp, `update`) turns its normals inward
+        // when to_world mirrors it, as if flip_normals were toggled; its disk and
+        // cylinder, and spektral's patches, carry the normal through the inverse
+        // transpose, which keeps them outward.
+        ir::ShapeKind::Sphere => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
+            PatchKind::Sphere,
+            to_world,
+            id,
+            shape.flip_normals ^ mirrors(&to_world),
+        )))),
+        ir::ShapeKind::Rectangle => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
+            PatchKind::Rectangle,
+            to_world,
+            id,
+            shape.flip_normals,
+        )))),
+        ir::ShapeKind::Disk => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
+            PatchKind::Disk,
+            to_world,
+            id,
+            shape.flip_normals,
+        )))),
+        ir::ShapeKind::Cube => {
+            triangles += push_mesh(
+                prims,
+                &mesh::cube(),
+                to_world,
+                id,
+                shape.flip_normals,
+                MeshNormals::Given,
+            )
+        }
+        ir::ShapeKind::Mesh(m) => {
+            if let Some(&bad) = m.indices.iter().find(|&&i| i as usize >= m.positions.len()) {
+                return Err(Diagnostic::at(
+                    &shape.span,
+                    format!(
+                        "mesh index {bad} is past its {} vertices",
+                        m.positions.len()
+                    ),
+                ));
+            }
+            if m.positions.iter().chain(&m.normals).any(|p| !p.is_finite()) {
+                return Err(Diagnostic::at(
+                    &shape.span,
+                    "mesh has a NaN or infinite vertex",
+                ));
+            }
+            let tri = TriMesh {
+                positions: m.positions.iter().map(|p| p.as_vec3()).collect(),
+                normals: if m.normals.len() == m.positions.len() {
+                    m.normals.iter().map(|n| n.as_vec3()).collect()
+                } else {
+                    Vec::new()
+                },
+                uvs: Vec::new(),
+                indices: m.indices.clone(),
+                attributes: Vec::new(),
+            };
+            triangles += push_mesh(
+                prims,
+                &tri,
+                to_world,
+                id,
+                shape.flip_normals,
+                MeshNormals::Given,
+            );
+        }
+        ir::ShapeKind::SdfGrid { path, smooth } => {
+            // Instances of one group share the grid: read it once.
+            let grid = match files.sdf.get(path) {
+                Some(g) => Arc::clone(g),
+                None => {
+                    let g = sdfgrid::load_vol(path).map_err(|e| Diagnostic::at(&shape.span, e))?;
+                    let g = Arc::new(g);
+                    files.sdf.insert(path.clone(), g.clone());
+                    g
+                }
+            };
+            let voxels = grid.occupied_voxels();
+            if voxels.is_empty() {
+                return Err(Diagnostic::at(
+                    &shape.span,
+                    format!(
+                        "{}: no voxel of the SDF grid changes sign, so it has no surface",
+                        path.display()
+                    ),
+                ));
+            }
+            let sdf = Arc::new(sdfgrid::SdfShape::new(
+                grid,
+                glam::DAffine3::from_mat4(recentre * shape.to_world),
+                *smooth,
+                id,
+            ));
+            prims.extend(voxels.into_iter().map(|corner| {
+                Primitive::SdfVoxel(sdfgrid::SdfVoxel {
+                    sdf: sdf.clone(),
+                    corner,
+                })
+            }));
+        }
+        ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
+            PatchKind::Cylinder,
+            to_world,
+            id,
+            shape.flip_normals,
+        )))),
+        ir::ShapeKind::Obj { face_normals, .. }
+        | ir::ShapeKind::Ply { face_normals, .. }
+        | ir::ShapeKind::Serialized { face_normals, .. } => {
+            // Instances of one group share the file: read it once.
+            let key = MeshFileKey::of(&shape.kind).expect("a mesh-file shape");
+            let (m, file_face_normals, computed) = match files.meshes.get(&key) {
+                Some(v) => v.clone(),
+                None => {
+                    let (mut m, f) = load_shape_mesh(&shape.kind)
+                        .expect("a mesh-file shape")
+                        .map_err(|e| Diagnostic::at(&shape.span, e))?;
+                    let computed = m.normals.is_empty() && !(*face_normals || f);
+                    if computed {
+                        m.compute_vertex_normals();
+                    }
+                    let v = (Arc::new(m), f, computed);
+                    files.meshes.insert(key, v.clone());
+                    v
+                }
+            };
+            let normals = if *face_normals || file_face_normals {
+                MeshNormals::Face
+            } else if computed {
+                MeshNormals::Computed
+            } else {
+                MeshNormals::Given
+            };
+            triangles += push_mesh(prims, &m, to_world, id, shape.flip_normals, normals);
+            if !m.attributes.is_empty() {
+                with_attributes = Some(m.clone());
+            }
+        }
+    }
+
+    Ok((triangles, with_attributes))
+}
+
+/// The triangle mesh of a mesh-file shape (OBJ, PLY, serialized) and whether the file asks
+/// for face normals; `None` for other shapes. Errors name the file and what is wrong in it.
+pub fn load_shape_mesh(
+    kind: &ir::ShapeKind,
+) -> Option<std::result::Result<(TriMesh, bool), String>> {
+    Some(match kind {
+        ir::ShapeKind::Obj {
+            path,
+            flip_tex_coords,
+            ..
+        } => mesh::load_obj(path).map(|mut m| {
+            if *flip_tex_coords {
+                m.uvs.iter_mut().for_each(|uv| uv.y = 1.0 - uv.y);
+            }
+            (m, false)
+        }),
+        ir::ShapeKind::Ply { path, .. } => crate::geometry::ply::load_ply(path).map(|m| (m, false)),
+        ir::ShapeKind::Serialized {
+            path, shape_index, ..
+        } => crate::geometry::serialized::load_serialized(path, *shape_index)
+            .map(|s| (s.mesh, s.face_normals)),
+        _ => return None,
+    })
+}
+
+pub(super) fn affine_of(m: &DMat4, span: &Span) -> Result<Affine3A> {
+    let f = m.as_mat4();
+    if !f.is_finite() {
+        return Err(Diagnostic::at(
+            span,
+            "transform has a NaN or infinite entry",
+        ));
+    }
+    let row3 = f.row(3);
+    if (row3 - glam::Vec4::new(0.0, 0.0, 0.0, 1.0))
+        .abs()
+        .max_element()
+        > 1e-6
+    {
+        return Err(Diagnostic::at(
+            span,
+            "projective transforms are not supported for shapes and cameras",
+        ));
+    }
+    let a = Affine3A::from_mat4(f);
+    if Mat3::from(a.matrix3).determinant() == 0.0 {
+        return Err(
+            Diagnostic::at(span, "transform is singular (it flattens the object)")
+                .with_hint("check for a zero scale"),
+        );
+    }
+    Ok(a)
+}
+
+/// Does this to_world mirror space (negative determinant)?
+fn mirrors(to_world: &Affine3A) -> bool {
+    Mat3::from(to_world.matrix3).determinant() < 0.0
+}
+
+/// Where a mesh's shading normals come from.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum MeshNormals {
+    /// From the file (or the built-in cube): object space, carried by the inverse transpose.
+    Given,
+    /// Computed on load because the file has none (Mitsuba computes them from the
+    /// world-space positions).
+    Computed,
+    /// None: the face normal shades (face_normals, or a PLY with face normals only).
+    Face,
+}
+
+/// A mesh's triangles in world space, as Mitsuba 3.9.1 builds them (src/render/mesh.cpp,
+/// src/shapes/{obj,ply,serialized}.cpp): positions through to_world, face indices kept,
+/// file normals through the inverse transpose, missing normals computed from the
+/// world-space positions. Under a mirroring to_world the winding therefore turns inside
+/// out while file normals keep their sense, so Mitsuba's geometric normal (the winding's)
+/// and its shading normal point to opposite sides; only the shading normal is observable
+/// there (BSDFs and area emitters read the shading frame; the geometric normal only picks
+/// the side a ray is offset to, which follows the ray). spektral's geometric normal also
+/// decides which BSDF samples leave through the surface (path.rs), so for given normals it
+/// is put on the shading normal's side: the same image, and no sample is discarded that
+/// Mitsuba keeps. With computed or face normals both follow the world-space winding, as in
+/// Mitsuba (a mirrored mesh without normals is seen from its other side).
+fn push_mesh(
+    prims: &mut Vec<Primitive>,
+    m: &TriMesh,
+    to_world: Affine3A,
+    shape: u32,
+    flip: bool,
+    normals: MeshNormals,
+) -> usize {
+    let mirror = mirrors(&to_world);
+    let normal_matrix = Mat3::from(to_world.matrix3).inverse().transpose();
+    let pos: Vec<Vec3> = m
+        .positions
+        .iter()
+        .map(|&p| to_world.transform_point3(p))
+        .collect();
+    // The stored normals are multiplied by the orientation (as is the winding normal), so a
+    // sign on both moves the geometric normal to the other side and keeps the shading one.
+    let (ng_sign, n_sign) = match (mirror, normals) {
+        (true, MeshNormals::Given) => (-1.0, -1.0),
+        (true, MeshNormals::Computed) => (1.0, -1.0),
+        _ => (1.0, 1.0),
+    };
+    let nrm: Vec<Vec3> = m
+        .normals
+        .iter()
+        .map(|&n| (normal_matrix * n).normalize_or_zero() * n_sign)
+        .collect();
+    let orientation = if flip { -ng_sign } else { ng_sign };
+    let use_normals = normals != MeshNormals::Face && nrm.len() == pos.len();
+    let has_uv = m.uvs.len() == pos.len();
+    let mut count = 0;
+    for (face, t) in m.indices.chunks_exact(3).enumerate() {
+        let [a, b, c] = [t[0] as usize, t[1] as usize, t[2] as usize];
+        let p = [pos[a], pos[b], pos[c]];
+        if (p[1] - p[0]).cross(p[2] - p[0]).length_squared() == 0.0 {
+            continue; // zero-area triangles can neither be hit nor sampled
+        }
+        let n = if use_normals {
+            Some([nrm[a], nrm[b], nrm[c]])
+        } else {
+            None
+        };
+        let uv = if has_uv {
+            [m.uvs[a], m.uvs[b], m.uvs[c]]
+        } else {
+            [Vec2::ZERO, Vec2::X, Vec2::Y]
+        };
+        prims.push(Primitive::Triangle(Triangle {
+            p,
+            n,
+            uv,
+            shape,
+            orientation,
+            face: face as u32,
+        }));
+        count += 1;
+    }
+    count
+}
