@@ -13,7 +13,7 @@ use crate::render::emitter::Emitter;
 use crate::render::texture::Tex;
 use glam::{Affine3A, DMat4, Mat3, Vec2, Vec3};
 use std::collections::HashMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// What the shapes of a scene become, in scene order.
@@ -140,7 +140,6 @@ fn geometry(
     prims: &mut Vec<Primitive>,
 ) -> Result<(usize, Option<Arc<TriMesh>>)> {
     let mut triangles = 0;
-    let mut with_attributes = None;
     match &shape.kind {
         // Mitsuba's sphere (src/shapes/sphere.cpp, `update`) turns its normals inward
         // when to_world mirrors it, as if flip_normals were toggled; its disk and
@@ -211,38 +210,7 @@ fn geometry(
             );
         }
         ir::ShapeKind::SdfGrid { path, smooth } => {
-            // Instances of one group share the grid: read it once.
-            let grid = match files.sdf.get(path) {
-                Some(g) => Arc::clone(g),
-                None => {
-                    let g = sdfgrid::load_vol(path).map_err(|e| Diagnostic::at(&shape.span, e))?;
-                    let g = Arc::new(g);
-                    files.sdf.insert(path.clone(), g.clone());
-                    g
-                }
-            };
-            let voxels = grid.occupied_voxels();
-            if voxels.is_empty() {
-                return Err(Diagnostic::at(
-                    &shape.span,
-                    format!(
-                        "{}: no voxel of the SDF grid changes sign, so it has no surface",
-                        path.display()
-                    ),
-                ));
-            }
-            let sdf = Arc::new(sdfgrid::SdfShape::new(
-                grid,
-                glam::DAffine3::from_mat4(recentre * shape.to_world),
-                *smooth,
-                id,
-            ));
-            prims.extend(voxels.into_iter().map(|corner| {
-                Primitive::SdfVoxel(sdfgrid::SdfVoxel {
-                    sdf: sdf.clone(),
-                    corner,
-                })
-            }));
+            sdf_voxels(shape, path, *smooth, id, recentre, files, prims)?
         }
         ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
             PatchKind::Cylinder,
@@ -253,38 +221,93 @@ fn geometry(
         ir::ShapeKind::Obj { face_normals, .. }
         | ir::ShapeKind::Ply { face_normals, .. }
         | ir::ShapeKind::Serialized { face_normals, .. } => {
-            // Instances of one group share the file: read it once.
-            let key = MeshFileKey::of(&shape.kind).expect("a mesh-file shape");
-            let (m, file_face_normals, computed) = match files.meshes.get(&key) {
-                Some(v) => v.clone(),
-                None => {
-                    let (mut m, f) = load_shape_mesh(&shape.kind)
-                        .expect("a mesh-file shape")
-                        .map_err(|e| Diagnostic::at(&shape.span, e))?;
-                    let computed = m.normals.is_empty() && !(*face_normals || f);
-                    if computed {
-                        m.compute_vertex_normals();
-                    }
-                    let v = (Arc::new(m), f, computed);
-                    files.meshes.insert(key, v.clone());
-                    v
-                }
-            };
-            let normals = if *face_normals || file_face_normals {
-                MeshNormals::Face
-            } else if computed {
-                MeshNormals::Computed
-            } else {
-                MeshNormals::Given
-            };
-            triangles += push_mesh(prims, &m, to_world, id, shape.flip_normals, normals);
-            if !m.attributes.is_empty() {
-                with_attributes = Some(m.clone());
-            }
+            return mesh_file(shape, *face_normals, id, to_world, files, prims);
         }
     }
+    Ok((triangles, None))
+}
 
-    Ok((triangles, with_attributes))
+/// The triangles of a mesh-file shape (OBJ, PLY, serialized), its file read once for all
+/// shapes that use it the same way.
+fn mesh_file(
+    shape: &ir::Shape,
+    face_normals: bool,
+    id: u32,
+    to_world: Affine3A,
+    files: &mut SharedFiles,
+    prims: &mut Vec<Primitive>,
+) -> Result<(usize, Option<Arc<TriMesh>>)> {
+    // Instances of one group share the file: read it once.
+    let key = MeshFileKey::of(&shape.kind).expect("a mesh-file shape");
+    let (m, file_face_normals, computed) = match files.meshes.get(&key) {
+        Some(v) => v.clone(),
+        None => {
+            let (mut m, f) = load_shape_mesh(&shape.kind)
+                .expect("a mesh-file shape")
+                .map_err(|e| Diagnostic::at(&shape.span, e))?;
+            let computed = m.normals.is_empty() && !(face_normals || f);
+            if computed {
+                m.compute_vertex_normals();
+            }
+            let v = (Arc::new(m), f, computed);
+            files.meshes.insert(key, v.clone());
+            v
+        }
+    };
+    let normals = if face_normals || file_face_normals {
+        MeshNormals::Face
+    } else if computed {
+        MeshNormals::Computed
+    } else {
+        MeshNormals::Given
+    };
+    let triangles = push_mesh(prims, &m, to_world, id, shape.flip_normals, normals);
+    Ok((triangles, (!m.attributes.is_empty()).then_some(m)))
+}
+
+/// An SDF grid's occupied voxels, each a primitive of the BVH.
+fn sdf_voxels(
+    shape: &ir::Shape,
+    path: &Path,
+    smooth: bool,
+    id: u32,
+    recentre: DMat4,
+    files: &mut SharedFiles,
+    prims: &mut Vec<Primitive>,
+) -> Result<()> {
+    // Instances of one group share the grid: read it once.
+    let grid = match files.sdf.get(path) {
+        Some(g) => Arc::clone(g),
+        None => {
+            let g = sdfgrid::load_vol(path).map_err(|e| Diagnostic::at(&shape.span, e))?;
+            let g = Arc::new(g);
+            files.sdf.insert(path.to_path_buf(), g.clone());
+            g
+        }
+    };
+    let voxels = grid.occupied_voxels();
+    if voxels.is_empty() {
+        return Err(Diagnostic::at(
+            &shape.span,
+            format!(
+                "{}: no voxel of the SDF grid changes sign, so it has no surface",
+                path.display()
+            ),
+        ));
+    }
+    let sdf = Arc::new(sdfgrid::SdfShape::new(
+        grid,
+        glam::DAffine3::from_mat4(recentre * shape.to_world),
+        smooth,
+        id,
+    ));
+    prims.extend(voxels.into_iter().map(|corner| {
+        Primitive::SdfVoxel(sdfgrid::SdfVoxel {
+            sdf: sdf.clone(),
+            corner,
+        })
+    }));
+    Ok(())
 }
 
 /// The triangle mesh of a mesh-file shape (OBJ, PLY, serialized) and whether the file asks
