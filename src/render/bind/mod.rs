@@ -1,0 +1,140 @@
+//! `bind`: the one place where scene descriptions become runtime objects. RGB and named
+//! spectra become `Spectrum`s (by the role they play), shapes become primitives in one BVH,
+//! emitters get their sampling tables. This module walks the scene; what each part becomes
+//! is decided in the module named after it.
+
+mod bsdfs;
+mod camera;
+mod emitters;
+mod integrator;
+mod shapes;
+mod spectra;
+mod textures;
+
+#[cfg(test)]
+pub(crate) use bsdfs::mean_reflectance;
+pub use shapes::load_shape_mesh;
+
+use super::bsdf::Bsdf;
+use super::texture::{self, Tex};
+use super::world::World;
+use crate::diag::Result;
+use crate::geometry::{Accel, TriMesh};
+use crate::ir;
+use crate::spectral::colorimetry::Upsampling;
+use glam::{DMat4, Vec3};
+use std::sync::Arc;
+
+/// Choices that shape how descriptions become spectra.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BindOptions<'a> {
+    /// How RGB reflectances become spectra (emitters always use Jakob–Hanika: Smits' basis
+    /// is for reflectances).
+    pub upsample: Upsampling,
+    /// Re-light: every emitter's spectrum becomes this named CIE illuminant
+    /// (`spectral::named::illuminant`), scaled to the emitter's original luminance.
+    pub illuminant: Option<&'a str>,
+}
+
+/// What binding carries along: the options, the notes for the render log, what is shared
+/// between BSDFs, and what the shape being bound lends its BSDF.
+struct Cx<'a> {
+    opts: BindOptions<'a>,
+    notes: Vec<String>,
+    /// Bitmaps already loaded: BSDFs that use the same image the same way share it.
+    bitmaps: Vec<(textures::BitmapKey, Arc<texture::Bitmap>)>,
+    /// The U direction (world) of the shape being bound, where it has a constant one
+    /// (rectangles): the axis of polarizers and retarders.
+    shape_u: Option<Vec3>,
+    /// The mesh (with its attributes) of the shape being bound, for `mesh_attribute`.
+    shape_mesh: Option<Arc<TriMesh>>,
+    /// Mesh attributes already bound.
+    mesh_attrs: Vec<(textures::MeshAttrKey, Arc<texture::MeshAttr>)>,
+}
+
+impl Cx<'_> {
+    fn note(&mut self, note: String) {
+        if !self.notes.contains(&note) {
+            self.notes.push(note);
+        }
+    }
+}
+
+pub fn bind(scene: &ir::Scene) -> Result<World> {
+    bind_with(scene, &BindOptions::default())
+}
+
+pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
+    // The world is bound relative to the camera, in f64 before rounding to f32: a scene
+    // 1e6 units from the origin keeps the precision it has near the camera.
+    shapes::affine_of(&scene.sensor.to_world, &scene.sensor.span)?;
+    let camera_origin = scene.sensor.to_world.w_axis.truncate();
+    let recentre = DMat4::from_translation(-camera_origin);
+    let mut cx = Cx {
+        opts: *opts,
+        notes: Vec::new(),
+        bitmaps: Vec::new(),
+        shape_u: None,
+        shape_mesh: None,
+        mesh_attrs: Vec::new(),
+    };
+
+    let shapes = shapes::bind_shapes(&scene.shapes, recentre, &mut cx)?;
+    let accel = Accel::build(shapes.prims);
+    let scene_radius = emitters::scene_radius(&accel);
+    let mut shape_emitter = shapes.emitter;
+    let mut emitters = emitters::sample_by_area(&accel, shapes.emitters, &mut shape_emitter);
+    for e in &scene.emitters {
+        emitters.push(emitters::bind_emitter(
+            e,
+            recentre,
+            camera_origin,
+            scene_radius,
+            &mut cx,
+        )?);
+    }
+
+    let camera = camera::bind_camera(&scene.sensor, recentre)?;
+    camera::note_sampler(&scene.sensor, &mut cx);
+    let stokes = scene.integrator.is_stokes();
+    let polarized = stokes
+        || scene
+            .shapes
+            .iter()
+            .any(|s| s.bsdf.as_ref().is_some_and(ir::Bsdf::is_polarizing));
+    if polarized {
+        note_depolarizing(&shapes.bsdfs, &mut cx);
+    }
+
+    let fluorescent = shapes.bsdfs.iter().any(|b| b.fluorescence().is_some());
+    Ok(World {
+        fluorescent,
+        fluorescence_white: Bsdf::Diffuse {
+            reflectance: Tex::constant(1.0),
+        },
+        polarized,
+        stokes,
+        accel,
+        camera,
+        shape_bsdf: shapes.bsdfs,
+        shape_emitter,
+        emitters,
+        integrator: integrator::lower_integrator(&scene.integrator),
+        film: camera::film_settings(&scene.sensor.film),
+        notes: cx.notes,
+        triangle_count: shapes.triangle_count,
+    })
+}
+
+/// In the polarized mode, names each BSDF that has no polarized model (it depolarizes).
+fn note_depolarizing(bsdfs: &[Bsdf], cx: &mut Cx) {
+    for b in bsdfs {
+        if !super::polarization::bsdf::has_polarized_model(b) {
+            // Named by plugin, not by Debug: a bitmap's Debug prints all its texels.
+            let kind = b.describe();
+            cx.note(format!(
+                "polarized mode: bsdf {kind} has no polarized model yet: it depolarizes light"
+            ));
+        }
+    }
+}
