@@ -90,7 +90,7 @@ fn eval_and_pdf_match_mitsuba() {
         for p in case["points"].as_array().unwrap() {
             let (wi, wo) = (v3(&p["wi"]), v3(&p["wo"]));
             let f = b.eval(&SP, wi, wo, &wl);
-            let pdf = b.pdf(&SP, wi, wo);
+            let pdf = b.pdf(&SP, wi, wo, &wl);
             let want_pdf = p["pdf"].as_f64().unwrap();
             let close = |got: f64, want: f64| (got - want).abs() <= 1e-4 * want.abs().max(1.0);
             assert!(
@@ -315,7 +315,7 @@ fn sampling_agrees_with_eval_and_pdf() {
                 let Some(smp) = b.sample(&SP, wi, u1, u2, &mut wl) else {
                     continue;
                 };
-                let pdf = b.pdf(&SP, wi, smp.wo);
+                let pdf = b.pdf(&SP, wi, smp.wo, &wl);
                 assert!(
                     (pdf - smp.pdf).abs() <= 1e-4 * pdf.max(1.0),
                     "{plugin} {ps:?}: sample pdf {} vs pdf() {pdf}",

@@ -61,14 +61,14 @@ pub fn li(
                 continue;
             };
             let wo = hit.frame.to_local(es.dir);
-            let f = bsdf.eval(&sp, wi, wo, &*wl);
+            let (f, pdf) = bsdf.eval_pdf(&sp, wi, wo, &*wl);
             if f.is_black() || !world.reaches(&hit, &es) {
                 continue;
             }
             let w = if es.delta {
                 1.0
             } else {
-                power_heuristic(es.pdf * frac_emitter, bsdf.pdf(&sp, wi, wo) * frac_bsdf)
+                power_heuristic(es.pdf * frac_emitter, pdf * frac_bsdf)
             };
             result += f * es.weight * (w / ne as f32);
         }

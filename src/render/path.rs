@@ -27,14 +27,15 @@ pub trait Carrier: Copy {
     /// The largest intensity over the wavelengths (for Russian roulette).
     fn max_intensity(&self) -> f32;
     fn is_black(&self) -> bool;
-    fn bsdf_eval(
+    /// The BSDF's value as this carrier, and its pdf.
+    fn bsdf_eval_pdf(
         b: &Bsdf,
         sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
-    ) -> Self;
+    ) -> (Self, f32);
     fn bsdf_sample(
         b: &Bsdf,
         sp: &ShadingPoint,
@@ -73,15 +74,15 @@ impl Carrier for SampledSpectrum {
         SampledSpectrum::is_black(*self)
     }
     #[inline]
-    fn bsdf_eval(
+    fn bsdf_eval_pdf(
         b: &Bsdf,
         sp: &ShadingPoint,
         _frame: &Frame,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
-    ) -> Self {
-        b.eval(sp, wi, wo, wl)
+    ) -> (Self, f32) {
+        b.eval_pdf(sp, wi, wo, wl)
     }
     #[inline]
     fn bsdf_sample(
@@ -117,15 +118,18 @@ impl Carrier for MuellerSpectrum {
     fn is_black(&self) -> bool {
         self.intensity().is_black()
     }
-    fn bsdf_eval(
+    fn bsdf_eval_pdf(
         b: &Bsdf,
         sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
-    ) -> Self {
-        polarization::bsdf::eval(b, sp, frame, wi, wo, wl)
+    ) -> (Self, f32) {
+        (
+            polarization::bsdf::eval(b, sp, frame, wi, wo, wl),
+            b.pdf(sp, wi, wo, wl),
+        )
     }
     fn bsdf_sample(
         b: &Bsdf,
@@ -293,12 +297,12 @@ pub fn li_generic<T: Carrier>(
             let u_pos = rng.next_2d();
             if let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &twl) {
                 let wo = hit.frame.to_local(es.dir);
-                let f = T::bsdf_eval(bsdf, &sp, &hit.frame, wi, wo, &twl);
+                let (f, pdf) = T::bsdf_eval_pdf(bsdf, &sp, &hit.frame, wi, wo, &twl);
                 if !f.is_black() && world.reaches(&hit, &es) {
                     let w = if es.delta {
                         1.0
                     } else {
-                        power_heuristic(es.pdf, bsdf.pdf(&sp, wi, wo))
+                        power_heuristic(es.pdf, pdf)
                     };
                     result += throughput.then(&f).add_unpolarized(es.weight, w);
                 }

@@ -4,7 +4,7 @@
 //! with its own sample (value = weight·pdf, a delta lobe with its discrete probability), the
 //! other with its eval and pdf at the sampled direction.
 
-use super::{Bsdf, BsdfSample, ShadingPoint};
+use super::{Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
@@ -21,18 +21,37 @@ impl Blend {
         let w = self.weight.eval_1(sp);
         if w.is_nan() { 0.0 } else { w.clamp(0.0, 1.0) }
     }
+}
 
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+impl BsdfModel for Blend {
+    fn flags(&self) -> BsdfFlags {
+        self.first.flags() | self.second.flags()
+    }
+
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         let w = self.weight(sp);
         self.first.eval(sp, wi, wo, wl) * (1.0 - w) + self.second.eval(sp, wi, wo, wl) * w
     }
 
-    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
+    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
         let w = self.weight(sp);
-        self.first.pdf(sp, wi, wo) * (1.0 - w) + self.second.pdf(sp, wi, wo) * w
+        self.first.pdf(sp, wi, wo, wl) * (1.0 - w) + self.second.pdf(sp, wi, wo, wl) * w
     }
 
-    pub fn sample(
+    fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        let w = self.weight(sp);
+        let (f1, p1) = self.first.eval_pdf(sp, wi, wo, wl);
+        let (f2, p2) = self.second.eval_pdf(sp, wi, wo, wl);
+        (f1 * (1.0 - w) + f2 * w, p1 * (1.0 - w) + p2 * w)
+    }
+
+    fn sample(
         &self,
         sp: &ShadingPoint,
         wi: Vec3,
@@ -51,8 +70,9 @@ impl Blend {
         let mut value = s.weight * (s.pdf * w_s);
         let mut pdf = s.pdf * w_s;
         if w_o > 0.0 {
-            value += other.eval(sp, wi, s.wo, wl) * w_o;
-            pdf += other.pdf(sp, wi, s.wo) * w_o;
+            let (f, p) = other.eval_pdf(sp, wi, s.wo, wl);
+            value += f * w_o;
+            pdf += p * w_o;
         }
         if !(pdf > 0.0 && pdf.is_finite()) {
             return None;

@@ -1,9 +1,22 @@
 //! Runtime BSDFs, evaluated in the local shading frame (+z is the normal). Directions point
 //! away from the surface: `wi` toward where the path came from, `wo` toward where it goes.
 //! Like Mitsuba, `eval` returns f·|cos θo| and `sample` returns that divided by the pdf.
+//!
+//! One interface, [`BsdfModel`], that every BSDF implements with the same signatures; one
+//! file per BSDF. [`Bsdf`] is the enum bind builds (runtime polymorphism by enum, no
+//! `Box<dyn>` in the hot loop); it dispatches each call to its variant's model. The
+//! variants with inline fields (`Diffuse { .. }`, `Mask { .. }`, …) are modelled by small
+//! views that borrow those fields (`diffuse::Diffuse`, `mask::Mask`, …), made for free at
+//! each call.
 
 pub mod blend;
+pub mod conductor;
+pub mod dielectric;
+pub mod diffuse;
+pub mod fluorescent;
+pub mod mask;
 pub mod microfacet;
+pub mod perturb;
 pub mod plastic;
 pub mod polarizer;
 pub mod principled;
@@ -13,16 +26,89 @@ mod rough_tests;
 pub mod roughconductor;
 pub mod roughdielectric;
 pub mod thindielectric;
+pub mod twosided;
 
 use super::texture::Tex;
-use crate::optics::fresnel::{fresnel_conductor, fresnel_dielectric};
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
-pub mod perturb;
-
 pub use super::shading::ShadingPoint;
+
+/// What every BSDF answers. Directions are local to the shading frame; `wl` the
+/// wavelengths the light travels at.
+pub trait BsdfModel {
+    /// Which lobes it has (and whether it is dispersive).
+    fn flags(&self) -> BsdfFlags;
+
+    /// f·|cos θo|.
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum;
+
+    /// The solid-angle density with which `sample` picks `wo` (0 for delta lobes).
+    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32;
+
+    /// `eval` and `pdf` together; BSDFs whose two share work (the half vector, the
+    /// roughness, the lobe weights) compute it once.
+    fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        (self.eval(sp, wi, wo, wl), self.pdf(sp, wi, wo, wl))
+    }
+
+    /// Samples an outgoing direction: `u_lobe` picks the lobe, `u_dir` the direction in
+    /// it. A dispersive interface terminates the secondary wavelengths of `wl`.
+    fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        u_lobe: f32,
+        u_dir: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<BsdfSample>;
+}
+
+/// The lobes of a BSDF (Mitsuba's BSDFFlags, reduced to what spektral asks).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BsdfFlags(u8);
+
+impl BsdfFlags {
+    pub const NONE: BsdfFlags = BsdfFlags(0);
+    pub const DIFFUSE_REFLECTION: BsdfFlags = BsdfFlags(1);
+    pub const GLOSSY_REFLECTION: BsdfFlags = BsdfFlags(2);
+    pub const DELTA_REFLECTION: BsdfFlags = BsdfFlags(4);
+    pub const DIFFUSE_TRANSMISSION: BsdfFlags = BsdfFlags(8);
+    pub const GLOSSY_TRANSMISSION: BsdfFlags = BsdfFlags(16);
+    /// A delta transmission, including straight pass-through (null) events.
+    pub const DELTA_TRANSMISSION: BsdfFlags = BsdfFlags(32);
+    /// The outcome depends on the wavelength: sampling terminates the secondary ones.
+    pub const DISPERSIVE: BsdfFlags = BsdfFlags(64);
+
+    const SMOOTH: u8 = 1 | 2 | 8 | 16;
+
+    pub fn contains(self, other: BsdfFlags) -> bool {
+        self.0 & other.0 == other.0
+    }
+
+    /// Every lobe is a delta: emitter sampling cannot help and is skipped.
+    pub fn is_delta(self) -> bool {
+        self.0 & Self::SMOOTH == 0
+    }
+
+    pub fn is_dispersive(self) -> bool {
+        self.contains(BsdfFlags::DISPERSIVE)
+    }
+}
+
+impl std::ops::BitOr for BsdfFlags {
+    type Output = BsdfFlags;
+    fn bitor(self, o: BsdfFlags) -> BsdfFlags {
+        BsdfFlags(self.0 | o.0)
+    }
+}
 
 #[derive(Clone, Debug)]
 pub enum Bsdf {
@@ -50,7 +136,7 @@ pub enum Bsdf {
         back: Box<Bsdf>,
     },
     /// `nested` with probability `opacity` (clamped to [0, 1]), else a straight
-    /// pass-through (a delta event with weight 1, Mitsuba's null component).
+    /// pass-through (a delta event with weight 1, Mitsuba's null component; mask.rs).
     Mask {
         opacity: Tex,
         nested: Box<Bsdf>,
@@ -117,7 +203,7 @@ impl BsdfSample {
 
     /// A cosine-distributed reflection off a Lambertian lobe of albedo `albedo` (the weight
     /// f·cos θ/pdf is the albedo itself).
-    fn lambertian(u2: Vec2, albedo: SampledSpectrum) -> Option<Self> {
+    pub(crate) fn lambertian(u2: Vec2, albedo: SampledSpectrum) -> Option<Self> {
         let wo = square_to_cosine_hemisphere(u2);
         let pdf = cosine_hemisphere_pdf(wo);
         (pdf > 0.0).then_some(BsdfSample {
@@ -128,6 +214,125 @@ impl BsdfSample {
             eta: 1.0,
         })
     }
+}
+
+/// `$body` with `$m` bound to the model of `$bsdf`'s variant (a borrowed view or the boxed
+/// struct): the one place that matches over the variants for the BSDF interface.
+macro_rules! with_model {
+    ($bsdf:expr, $m:ident => $body:expr) => {
+        match $bsdf {
+            Bsdf::Diffuse { reflectance } => {
+                let $m = diffuse::Diffuse { reflectance };
+                $body
+            }
+            Bsdf::Fluorescent(matrix) => {
+                let $m = fluorescent::Fluorescent { matrix };
+                $body
+            }
+            Bsdf::Dielectric {
+                eta,
+                dispersion,
+                reflectance,
+                transmittance,
+            } => {
+                let $m = dielectric::Dielectric {
+                    eta: *eta,
+                    dispersion: dispersion.as_ref(),
+                    reflectance,
+                    transmittance,
+                };
+                $body
+            }
+            Bsdf::Conductor {
+                eta,
+                k,
+                reflectance,
+            } => {
+                let $m = conductor::Conductor {
+                    eta,
+                    k,
+                    reflectance,
+                };
+                $body
+            }
+            Bsdf::TwoSided { front, back } => {
+                let $m = twosided::TwoSided { front, back };
+                $body
+            }
+            Bsdf::Mask { opacity, nested } => {
+                let $m = mask::Mask { opacity, nested };
+                $body
+            }
+            Bsdf::BumpMap {
+                height,
+                scale,
+                opts,
+                nested,
+            } => {
+                let $m = perturb::Perturbed {
+                    normal: perturb::NormalSource::Bump {
+                        height,
+                        scale: *scale,
+                    },
+                    opts: *opts,
+                    nested,
+                };
+                $body
+            }
+            Bsdf::NormalMap {
+                normalmap,
+                opts,
+                nested,
+            } => {
+                let $m = perturb::Perturbed {
+                    normal: perturb::NormalSource::Map { normalmap },
+                    opts: *opts,
+                    nested,
+                };
+                $body
+            }
+            Bsdf::RoughConductor(b) => {
+                let $m = &**b;
+                $body
+            }
+            Bsdf::RoughDielectric(b) => {
+                let $m = &**b;
+                $body
+            }
+            Bsdf::ThinDielectric(b) => {
+                let $m = &**b;
+                $body
+            }
+            Bsdf::Plastic(b) => {
+                let $m = &**b;
+                $body
+            }
+            Bsdf::RoughPlastic(b) => {
+                let $m = &**b;
+                $body
+            }
+            Bsdf::Blend(b) => {
+                let $m = &**b;
+                $body
+            }
+            Bsdf::Principled(b) => {
+                let $m = &**b;
+                $body
+            }
+            Bsdf::PrincipledThin(b) => {
+                let $m = &**b;
+                $body
+            }
+            Bsdf::Polarizer(p) => {
+                let $m = p;
+                $body
+            }
+            Bsdf::Retarder(r) => {
+                let $m = r;
+                $body
+            }
+        }
+    };
 }
 
 impl Bsdf {
@@ -177,153 +382,6 @@ impl Bsdf {
         }
     }
 
-    /// True when every lobe is a delta: emitter sampling cannot help and is skipped.
-    pub fn is_delta(&self) -> bool {
-        match self {
-            Bsdf::Diffuse { .. } | Bsdf::Fluorescent(_) => false,
-            Bsdf::Dielectric { .. } | Bsdf::Conductor { .. } => true,
-            Bsdf::Polarizer(_) | Bsdf::Retarder(_) => true,
-            Bsdf::TwoSided { front, back } => front.is_delta() && back.is_delta(),
-            Bsdf::Mask { nested, .. }
-            | Bsdf::BumpMap { nested, .. }
-            | Bsdf::NormalMap { nested, .. } => nested.is_delta(),
-            Bsdf::ThinDielectric(_) => true,
-            // Dispersive: every sample is treated as a delta lobe (no emitter connection).
-            Bsdf::RoughDielectric(b) => b.dispersion.is_some(),
-            Bsdf::RoughConductor(_) | Bsdf::Plastic(_) | Bsdf::RoughPlastic(_) => false,
-            Bsdf::Principled(_) | Bsdf::PrincipledThin(_) => false,
-            Bsdf::Blend(b) => b.first.is_delta() && b.second.is_delta(),
-        }
-    }
-
-    /// The perturbed frame of a bump or normal map at `sp` for incident `wi` (local).
-    fn perturbation(&self, sp: &ShadingPoint, wi: Vec3) -> Option<crate::geometry::Frame> {
-        match self {
-            Bsdf::BumpMap {
-                height,
-                scale,
-                opts,
-                ..
-            } => {
-                let g = height.eval_1_grad(sp) * *scale;
-                Some(perturb::perturbed_frame(
-                    perturb::bump_normal(sp, g),
-                    wi,
-                    opts.flip_invalid_normals,
-                ))
-            }
-            Bsdf::NormalMap {
-                normalmap, opts, ..
-            } => Some(perturb::perturbed_frame(
-                perturb::map_normal(normalmap.eval_3(sp)),
-                wi,
-                opts.flip_invalid_normals,
-            )),
-            _ => None,
-        }
-    }
-
-    /// The shadow-terminator weight of a bump or normal map (1 when switched off).
-    fn shadowing(&self, n: Vec3, wo: Vec3) -> f32 {
-        match self {
-            Bsdf::BumpMap { opts, .. } | Bsdf::NormalMap { opts, .. }
-                if opts.use_shadowing_function =>
-            {
-                perturb::shadow_terminator(n, wo)
-            }
-            _ => 1.0,
-        }
-    }
-
-    fn mask_opacity(opacity: &Tex, sp: &ShadingPoint) -> f32 {
-        let a = opacity.eval_1(sp);
-        if a.is_nan() { 0.0 } else { a.clamp(0.0, 1.0) }
-    }
-
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        match self {
-            Bsdf::Diffuse { reflectance } => {
-                if wi.z <= 0.0 || wo.z <= 0.0 {
-                    return SampledSpectrum::ZERO;
-                }
-                reflectance.eval(sp, wl) * (wo.z * std::f32::consts::FRAC_1_PI)
-            }
-            Bsdf::Fluorescent(m) => {
-                if wi.z <= 0.0 || wo.z <= 0.0 {
-                    return SampledSpectrum::ZERO;
-                }
-                SampledSpectrum(wl.lambda.map(|l| m.reflectance(l)))
-                    * (wo.z * std::f32::consts::FRAC_1_PI)
-            }
-            Bsdf::Dielectric { .. }
-            | Bsdf::Conductor { .. }
-            | Bsdf::Polarizer(_)
-            | Bsdf::Retarder(_) => SampledSpectrum::ZERO,
-            Bsdf::TwoSided { front, back } => match side(wi) {
-                Side::Front => front.eval(sp, wi, wo, wl),
-                Side::Back => back.eval(sp, mirror(wi), mirror(wo), wl),
-            },
-            Bsdf::Mask { opacity, nested } => {
-                nested.eval(sp, wi, wo, wl) * Self::mask_opacity(opacity, sp)
-            }
-            Bsdf::BumpMap { nested, .. } | Bsdf::NormalMap { nested, .. } => {
-                let f = self.perturbation(sp, wi).unwrap();
-                let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
-                if wo.z * pwo.z <= 0.0 {
-                    return SampledSpectrum::ZERO;
-                }
-                nested.eval(&perturb::nested_point(sp, &f), pwi, pwo, wl) * self.shadowing(f.n, wo)
-            }
-            Bsdf::RoughConductor(b) => b.eval(sp, wi, wo, wl),
-            Bsdf::RoughDielectric(b) => b.eval(sp, wi, wo, wl),
-            Bsdf::ThinDielectric(_) => SampledSpectrum::ZERO,
-            Bsdf::Plastic(b) => b.eval(sp, wi, wo, wl),
-            Bsdf::RoughPlastic(b) => b.eval(sp, wi, wo, wl),
-            Bsdf::Blend(b) => b.eval(sp, wi, wo, wl),
-            Bsdf::Principled(b) => b.eval(sp, wi, wo, wl),
-            Bsdf::PrincipledThin(b) => b.eval(sp, wi, wo, wl),
-        }
-    }
-
-    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
-        match self {
-            Bsdf::Diffuse { .. } | Bsdf::Fluorescent(_) => {
-                if wi.z <= 0.0 || wo.z <= 0.0 {
-                    0.0
-                } else {
-                    cosine_hemisphere_pdf(wo)
-                }
-            }
-            Bsdf::Dielectric { .. }
-            | Bsdf::Conductor { .. }
-            | Bsdf::Polarizer(_)
-            | Bsdf::Retarder(_) => 0.0,
-            Bsdf::TwoSided { front, back } => match side(wi) {
-                Side::Front => front.pdf(sp, wi, wo),
-                Side::Back => back.pdf(sp, mirror(wi), mirror(wo)),
-            },
-            Bsdf::Mask { opacity, nested } => {
-                nested.pdf(sp, wi, wo) * Self::mask_opacity(opacity, sp)
-            }
-            Bsdf::BumpMap { nested, .. } | Bsdf::NormalMap { nested, .. } => {
-                let f = self.perturbation(sp, wi).unwrap();
-                let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
-                if wo.z * pwo.z <= 0.0 {
-                    return 0.0;
-                }
-                nested.pdf(&perturb::nested_point(sp, &f), pwi, pwo)
-            }
-            Bsdf::RoughConductor(b) => b.pdf(sp, wi, wo),
-            Bsdf::RoughDielectric(b) => b.pdf(sp, wi, wo),
-            Bsdf::ThinDielectric(_) => 0.0,
-            Bsdf::Plastic(b) => b.pdf(wi, wo),
-            Bsdf::RoughPlastic(b) => b.pdf(wi, wo),
-            Bsdf::Blend(b) => b.pdf(sp, wi, wo),
-            Bsdf::Principled(b) => b.pdf(sp, wi, wo),
-            Bsdf::PrincipledThin(b) => b.pdf(sp, wi, wo),
-        }
-    }
-
     /// The re-radiation matrix of a fluorescent surface (top level only: nested in another
     /// BSDF it acts as its diagonal reflectance).
     pub fn fluorescence(&self) -> Option<&crate::spectral::bfc::Reradiation> {
@@ -333,19 +391,36 @@ impl Bsdf {
         }
     }
 
+    pub fn flags(&self) -> BsdfFlags {
+        with_model!(self, m => m.flags())
+    }
+
+    /// True when every lobe is a delta: emitter sampling cannot help and is skipped.
+    pub fn is_delta(&self) -> bool {
+        self.flags().is_delta()
+    }
+
     /// True when the outcome depends on the wavelength (a dispersive interface).
     pub fn is_dispersive(&self) -> bool {
-        match self {
-            Bsdf::Dielectric { dispersion, .. } => dispersion.is_some(),
-            Bsdf::TwoSided { front, back } => front.is_dispersive() || back.is_dispersive(),
-            Bsdf::Mask { nested, .. }
-            | Bsdf::BumpMap { nested, .. }
-            | Bsdf::NormalMap { nested, .. } => nested.is_dispersive(),
-            Bsdf::RoughDielectric(b) => b.dispersion.is_some(),
-            Bsdf::ThinDielectric(b) => b.dispersion.is_some(),
-            Bsdf::Blend(b) => b.first.is_dispersive() || b.second.is_dispersive(),
-            _ => false,
-        }
+        self.flags().is_dispersive()
+    }
+
+    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        with_model!(self, m => m.eval(sp, wi, wo, wl))
+    }
+
+    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
+        with_model!(self, m => m.pdf(sp, wi, wo, wl))
+    }
+
+    pub fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        with_model!(self, m => m.eval_pdf(sp, wi, wo, wl))
     }
 
     /// Samples an outgoing direction. A dispersive interface terminates the secondary
@@ -354,143 +429,44 @@ impl Bsdf {
         &self,
         sp: &ShadingPoint,
         wi: Vec3,
-        u1: f32,
-        u2: Vec2,
+        u_lobe: f32,
+        u_dir: Vec2,
         wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
-        match self {
-            Bsdf::Diffuse { reflectance } => {
-                if wi.z <= 0.0 {
-                    return None;
-                }
-                BsdfSample::lambertian(u2, reflectance.eval(sp, wl))
-            }
-            Bsdf::Fluorescent(m) => {
-                if wi.z <= 0.0 {
-                    return None;
-                }
-                BsdfSample::lambertian(u2, SampledSpectrum(wl.lambda.map(|l| m.reflectance(l))))
-            }
-            Bsdf::Dielectric {
-                eta,
-                dispersion,
-                reflectance,
-                transmittance,
-            } => {
-                let eta = match dispersion {
-                    Some(curve) => {
-                        wl.terminate_secondary();
-                        curve.eval_at(wl.lambda[0])
-                    }
-                    None => *eta,
-                };
-                let f = fresnel_dielectric(wi.z, eta);
-                if u1 <= f.reflectance {
-                    let wo = Vec3::new(-wi.x, -wi.y, wi.z);
-                    Some(BsdfSample {
-                        wo,
-                        pdf: f.reflectance,
-                        weight: reflectance.eval(sp, wl),
-                        delta: true,
-                        eta: 1.0,
-                    })
-                } else {
-                    let wo =
-                        Vec3::new(-f.eta_ti * wi.x, -f.eta_ti * wi.y, f.cos_theta_t).normalize();
-                    // Radiance is compressed entering a denser medium: scale by (η_t/η_i)⁻².
-                    let factor = f.eta_ti * f.eta_ti;
-                    Some(BsdfSample {
-                        wo,
-                        pdf: 1.0 - f.reflectance,
-                        weight: transmittance.eval(sp, wl) * factor,
-                        delta: true,
-                        eta: f.eta_it,
-                    })
-                }
-            }
-            Bsdf::Conductor {
-                eta,
-                k,
-                reflectance,
-            } => {
-                if wi.z <= 0.0 {
-                    return None;
-                }
-                let (e, kk) = (eta.eval(wl), k.eval(wl));
-                let mut f = SampledSpectrum::ZERO;
-                for i in 0..f.0.len() {
-                    f.0[i] = fresnel_conductor(wi.z, e.0[i], kk.0[i]);
-                }
-                let wo = Vec3::new(-wi.x, -wi.y, wi.z);
-                Some(BsdfSample {
-                    wo,
-                    pdf: 1.0,
-                    weight: f * reflectance.eval(sp, wl),
-                    delta: true,
-                    eta: 1.0,
-                })
-            }
-            Bsdf::Polarizer(p) => Some(polarizer::sample_null(sp, wi, &p.transmittance, 0.5, wl)),
-            Bsdf::Retarder(r) => Some(polarizer::sample_null(sp, wi, &r.transmittance, 1.0, wl)),
-            Bsdf::TwoSided { front, back } => match side(wi) {
-                Side::Front => front.sample(sp, wi, u1, u2, wl),
-                Side::Back => back.sample(sp, mirror(wi), u1, u2, wl).map(|mut s| {
-                    s.wo = mirror(s.wo);
-                    s
-                }),
-            },
-            Bsdf::Mask { opacity, nested } => {
-                let a = Self::mask_opacity(opacity, sp);
-                if u1 >= a {
-                    // The transparent part: straight through, weight (1 − a)/(1 − a).
-                    Some(BsdfSample {
-                        wo: -wi,
-                        pdf: 1.0 - a,
-                        weight: SampledSpectrum::ONE,
-                        delta: true,
-                        eta: 1.0,
-                    })
-                } else {
-                    let mut s = nested.sample(sp, wi, u1 / a, u2, wl)?;
-                    s.pdf *= a;
-                    Some(s)
-                }
-            }
-            Bsdf::BumpMap { nested, .. } | Bsdf::NormalMap { nested, .. } => {
-                let f = self.perturbation(sp, wi).unwrap();
-                let mut s =
-                    nested.sample(&perturb::nested_point(sp, &f), f.to_local(wi), u1, u2, wl)?;
-                let pwo = s.wo;
-                s.wo = f.to_world(pwo);
-                if pwo.z * s.wo.z <= 0.0 {
-                    return None;
-                }
-                s.weight = s.weight * self.shadowing(f.n, s.wo);
-                Some(s)
-            }
-            Bsdf::RoughConductor(b) => b.sample(sp, wi, u2, wl),
-            Bsdf::RoughDielectric(b) => b.sample(sp, wi, u1, u2, wl),
-            Bsdf::ThinDielectric(b) => b.sample(sp, wi, u1, wl),
-            Bsdf::Plastic(b) => b.sample(sp, wi, u1, u2, wl),
-            Bsdf::RoughPlastic(b) => b.sample(sp, wi, u1, u2, wl),
-            Bsdf::Blend(b) => b.sample(sp, wi, u1, u2, wl),
-            Bsdf::Principled(b) => b.sample(sp, wi, u1, u2, wl),
-            Bsdf::PrincipledThin(b) => b.sample(sp, wi, u1, u2, wl),
-        }
+        with_model!(self, m => m.sample(sp, wi, u_lobe, u_dir, wl))
     }
 }
 
-enum Side {
-    Front,
-    Back,
-}
-
-fn side(wi: Vec3) -> Side {
-    if wi.z >= 0.0 { Side::Front } else { Side::Back }
-}
-
-fn mirror(v: Vec3) -> Vec3 {
-    Vec3::new(v.x, v.y, -v.z)
+/// The enum is a model too (nested BSDFs are called through it).
+impl BsdfModel for Bsdf {
+    fn flags(&self) -> BsdfFlags {
+        Bsdf::flags(self)
+    }
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        Bsdf::eval(self, sp, wi, wo, wl)
+    }
+    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
+        Bsdf::pdf(self, sp, wi, wo, wl)
+    }
+    fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        Bsdf::eval_pdf(self, sp, wi, wo, wl)
+    }
+    fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        u_lobe: f32,
+        u_dir: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<BsdfSample> {
+        Bsdf::sample(self, sp, wi, u_lobe, u_dir, wl)
+    }
 }
 
 #[cfg(test)]
@@ -520,7 +496,7 @@ mod tests {
             .sample(&SP, wi, 0.5, Vec2::new(0.3, 0.8), &mut wl())
             .unwrap();
         let f = b.eval(&SP, wi, s.wo, &wl());
-        let pdf = b.pdf(&SP, wi, s.wo);
+        let pdf = b.pdf(&SP, wi, s.wo, &wl());
         assert!((f.0[0] / pdf - s.weight.0[0]).abs() < 1e-5);
         assert!((s.weight.0[0] - 0.7).abs() < 1e-6);
         // One-sided: nothing from below.

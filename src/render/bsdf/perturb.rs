@@ -1,4 +1,4 @@
-//! Mitsuba's `mask`, `bumpmap` and `normalmap` adapters (3.9 semantics).
+//! Mitsuba's `bumpmap` and `normalmap` adapters (3.9 semantics).
 //!
 //! `bumpmap` and `normalmap` compute a perturbed normal relative to the shading frame, keep
 //! it on the incident side (`flip_invalid_normals`, on by default), build a frame whose
@@ -6,9 +6,11 @@
 //! the directions in that frame, refuse directions that change side, and weight the result
 //! with the shadowing term of Conty Estevez et al. 2019 (`use_shadowing_function`, on).
 
-use super::ShadingPoint;
+use super::{Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::geometry::Frame;
-use glam::Vec3;
+use crate::render::texture::Tex;
+use crate::spectral::{SampledSpectrum, Wavelengths};
+use glam::{Vec2, Vec3};
 
 /// `flip_invalid_normals` and `use_shadowing_function` (Mitsuba's defaults: both on).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -92,6 +94,105 @@ pub fn nested_point(sp: &ShadingPoint, f: &Frame) -> ShadingPoint {
     }
 }
 
+/// Where the perturbed normal comes from.
+#[derive(Clone, Copy, Debug)]
+pub enum NormalSource<'a> {
+    /// `bumpmap`: the gradient of `scale · height`.
+    Bump { height: &'a Tex, scale: f32 },
+    /// `normalmap`: 2·rgb − 1 of the texture, in the shading frame.
+    Map { normalmap: &'a Tex },
+}
+
+/// `Bsdf::BumpMap`'s or `Bsdf::NormalMap`'s fields, borrowed (bind builds the variants;
+/// this is their model): `nested` in the perturbed frame.
+#[derive(Clone, Copy, Debug)]
+pub struct Perturbed<'a> {
+    pub normal: NormalSource<'a>,
+    pub opts: Options,
+    pub nested: &'a Bsdf,
+}
+
+impl Perturbed<'_> {
+    /// The perturbed frame at `sp` for incident `wi` (local).
+    fn frame(&self, sp: &ShadingPoint, wi: Vec3) -> Frame {
+        let n = match self.normal {
+            NormalSource::Bump { height, scale } => bump_normal(sp, height.eval_1_grad(sp) * scale),
+            NormalSource::Map { normalmap } => map_normal(normalmap.eval_3(sp)),
+        };
+        perturbed_frame(n, wi, self.opts.flip_invalid_normals)
+    }
+
+    /// The shadow-terminator weight (1 when switched off).
+    fn shadowing(&self, n: Vec3, wo: Vec3) -> f32 {
+        if self.opts.use_shadowing_function {
+            shadow_terminator(n, wo)
+        } else {
+            1.0
+        }
+    }
+}
+
+impl BsdfModel for Perturbed<'_> {
+    fn flags(&self) -> BsdfFlags {
+        self.nested.flags()
+    }
+
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        let f = self.frame(sp, wi);
+        let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
+        if wo.z * pwo.z <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        self.nested.eval(&nested_point(sp, &f), pwi, pwo, wl) * self.shadowing(f.n, wo)
+    }
+
+    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
+        let f = self.frame(sp, wi);
+        let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
+        if wo.z * pwo.z <= 0.0 {
+            return 0.0;
+        }
+        self.nested.pdf(&nested_point(sp, &f), pwi, pwo, wl)
+    }
+
+    fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        let f = self.frame(sp, wi);
+        let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
+        if wo.z * pwo.z <= 0.0 {
+            return (SampledSpectrum::ZERO, 0.0);
+        }
+        let (v, pdf) = self.nested.eval_pdf(&nested_point(sp, &f), pwi, pwo, wl);
+        (v * self.shadowing(f.n, wo), pdf)
+    }
+
+    fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        u_lobe: f32,
+        u_dir: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<BsdfSample> {
+        let f = self.frame(sp, wi);
+        let mut s = self
+            .nested
+            .sample(&nested_point(sp, &f), f.to_local(wi), u_lobe, u_dir, wl)?;
+        let pwo = s.wo;
+        s.wo = f.to_world(pwo);
+        if pwo.z * s.wo.z <= 0.0 {
+            return None;
+        }
+        s.weight = s.weight * self.shadowing(f.n, s.wo);
+        Some(s)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -103,33 +204,6 @@ mod tests {
         assert!((f.s - Vec3::X).length() < 1e-6);
         assert!((f.t - Vec3::Y).length() < 1e-6);
         assert_eq!(shadow_terminator(Vec3::Z, Vec3::new(0.6, 0.0, 0.8)), 1.0);
-    }
-
-    #[test]
-    fn mask_weights_and_pass_through() {
-        use crate::render::bsdf::Bsdf;
-        use crate::render::texture::Tex;
-        use crate::spectral::Wavelengths;
-        let b = Bsdf::Mask {
-            opacity: Tex::constant(0.3),
-            nested: Box::new(Bsdf::Diffuse {
-                reflectance: Tex::constant(0.5),
-            }),
-        };
-        let sp = ShadingPoint::default();
-        let wi = Vec3::new(0.2, 0.1, 0.9).normalize();
-        let mut wl = Wavelengths::sample_visible(0.3);
-        let s = b
-            .sample(&sp, wi, 0.9, glam::Vec2::new(0.2, 0.7), &mut wl)
-            .unwrap();
-        assert!(s.delta && s.wo == -wi && (s.pdf - 0.7).abs() < 1e-6 && s.weight.0[0] == 1.0);
-        let s = b
-            .sample(&sp, wi, 0.1, glam::Vec2::new(0.2, 0.7), &mut wl)
-            .unwrap();
-        assert!(!s.delta && (s.weight.0[0] - 0.5).abs() < 1e-6);
-        let f = b.eval(&sp, wi, s.wo, &wl).0[0];
-        assert!((f / b.pdf(&sp, wi, s.wo) - s.weight.0[0]).abs() < 1e-5);
-        assert!((s.pdf - b.pdf(&sp, wi, s.wo)).abs() < 1e-5);
     }
 
     #[test]
@@ -161,7 +235,7 @@ mod tests {
             .sample(&sp, wi, 0.5, glam::Vec2::new(0.3, 0.6), &mut w)
             .unwrap();
         let f = b.eval(&sp, wi, s.wo, &wl).0[0];
-        let pdf = b.pdf(&sp, wi, s.wo);
+        let pdf = b.pdf(&sp, wi, s.wo, &wl);
         assert!(
             (f / pdf - s.weight.0[0]).abs() < 1e-4,
             "{f} {pdf} {:?}",

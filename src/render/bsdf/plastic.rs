@@ -18,7 +18,7 @@
 use super::microfacet::{
     Microfacet, MicrofacetType, reflect, rough_reflectance, rough_transmittance,
 };
-use super::{BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::optics::fresnel::fresnel_dielectric;
 use crate::render::texture::Tex;
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
@@ -80,8 +80,14 @@ impl Plastic {
         let pd = (1.0 - f_i) * (1.0 - self.specular_sampling_weight);
         ps / (ps + pd)
     }
+}
 
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+impl BsdfModel for Plastic {
+    fn flags(&self) -> BsdfFlags {
+        BsdfFlags::DELTA_REFLECTION | BsdfFlags::DIFFUSE_REFLECTION
+    }
+
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
@@ -91,7 +97,7 @@ impl Plastic {
             * (cosine_hemisphere_pdf(wo) / (self.eta * self.eta) * (1.0 - f_i) * (1.0 - f_o))
     }
 
-    pub fn pdf(&self, wi: Vec3, wo: Vec3) -> f32 {
+    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return 0.0;
         }
@@ -99,14 +105,15 @@ impl Plastic {
         cosine_hemisphere_pdf(wo) * (1.0 - self.prob_specular(f_i))
     }
 
-    pub fn sample(
+    fn sample(
         &self,
         sp: &ShadingPoint,
         wi: Vec3,
         u1: f32,
         u2: Vec2,
-        wl: &Wavelengths,
+        wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
+        let wl = &*wl;
         if wi.z <= 0.0 {
             return None;
         }
@@ -217,12 +224,16 @@ impl RoughPlastic {
         ps / (ps + pd)
     }
 
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        if wi.z <= 0.0 || wo.z <= 0.0 {
-            return SampledSpectrum::ZERO;
-        }
+    /// `eval` for the half vector `h` (both directions above the surface).
+    fn eval_with(
+        &self,
+        sp: &ShadingPoint,
+        h: Vec3,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> SampledSpectrum {
         let d = &self.distr;
-        let h = (wo + wi).normalize();
         let f = fresnel_dielectric(wi.dot(h), self.eta).reflectance;
         let spec = f * d.d(h) * d.g(wi, wo, h) / (4.0 * wi.z);
         let mut out = SampledSpectrum::ZERO;
@@ -240,12 +251,9 @@ impl RoughPlastic {
         out + diff * (std::f32::consts::FRAC_1_PI / (self.eta * self.eta) * wo.z * t_i * t_o)
     }
 
-    pub fn pdf(&self, wi: Vec3, wo: Vec3) -> f32 {
-        if wi.z <= 0.0 || wo.z <= 0.0 {
-            return 0.0;
-        }
+    /// `pdf` for the half vector `h` (both directions above the surface).
+    fn pdf_with(&self, h: Vec3, wi: Vec3, wo: Vec3) -> f32 {
         let ps = self.prob_specular(self.transmittance(wi.z));
-        let h = (wo + wi).normalize();
         let d = &self.distr;
         let spec = if d.sample_visible {
             d.d(h) * d.g1(wi, h) / (4.0 * wi.z)
@@ -255,14 +263,48 @@ impl RoughPlastic {
         let spec = if spec.is_finite() { spec } else { 0.0 };
         ps * spec + (1.0 - ps) * cosine_hemisphere_pdf(wo)
     }
+}
 
-    pub fn sample(
+impl BsdfModel for RoughPlastic {
+    fn flags(&self) -> BsdfFlags {
+        BsdfFlags::GLOSSY_REFLECTION | BsdfFlags::DIFFUSE_REFLECTION
+    }
+
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        self.eval_with(sp, (wo + wi).normalize(), wi, wo, wl)
+    }
+
+    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return 0.0;
+        }
+        self.pdf_with((wo + wi).normalize(), wi, wo)
+    }
+
+    fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return (SampledSpectrum::ZERO, 0.0);
+        }
+        let h = (wo + wi).normalize();
+        (self.eval_with(sp, h, wi, wo, wl), self.pdf_with(h, wi, wo))
+    }
+
+    fn sample(
         &self,
         sp: &ShadingPoint,
         wi: Vec3,
         u1: f32,
         u2: Vec2,
-        wl: &Wavelengths,
+        wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         if wi.z <= 0.0 {
             return None;
@@ -274,6 +316,7 @@ impl RoughPlastic {
         } else {
             square_to_cosine_hemisphere(u2)
         };
-        BsdfSample::from_eval(wo, self.pdf(wi, wo), self.eval(sp, wi, wo, wl), 1.0)
+        let (value, pdf) = self.eval_pdf(sp, wi, wo, wl);
+        BsdfSample::from_eval(wo, pdf, value, 1.0)
     }
 }

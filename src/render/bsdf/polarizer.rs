@@ -5,10 +5,10 @@
 //! as these switch the polarized mode on) they behave as Mitsuba's unpolarized variants
 //! do: a polarizer passes half the light, a retarder all of it (times `transmittance`).
 
-use super::{BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::render::texture::Tex;
-use crate::spectral::Wavelengths;
-use glam::Vec3;
+use crate::spectral::{SampledSpectrum, Wavelengths};
+use glam::{Vec2, Vec3};
 
 #[derive(Clone, Debug)]
 pub struct Polarizer {
@@ -33,14 +33,41 @@ pub struct Retarder {
     pub u_axis: Vec3,
 }
 
+/// Both sheets: a null interaction, only sampled.
+macro_rules! null_model {
+    ($t:ty, $factor:expr) => {
+        impl BsdfModel for $t {
+            fn flags(&self) -> BsdfFlags {
+                BsdfFlags::DELTA_TRANSMISSION
+            }
+
+            fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
+                SampledSpectrum::ZERO
+            }
+
+            fn pdf(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> f32 {
+                0.0
+            }
+
+            fn sample(
+                &self,
+                sp: &ShadingPoint,
+                wi: Vec3,
+                _u_lobe: f32,
+                _u_dir: Vec2,
+                wl: &mut Wavelengths,
+            ) -> Option<BsdfSample> {
+                Some(sample_null(sp, wi, &self.transmittance, $factor, wl))
+            }
+        }
+    };
+}
+
+null_model!(Polarizer, 0.5);
+null_model!(Retarder, 1.0);
+
 /// Straight through, with the unpolarized weight.
-pub fn sample_null(
-    sp: &ShadingPoint,
-    wi: Vec3,
-    t: &Tex,
-    factor: f32,
-    wl: &Wavelengths,
-) -> BsdfSample {
+fn sample_null(sp: &ShadingPoint, wi: Vec3, t: &Tex, factor: f32, wl: &Wavelengths) -> BsdfSample {
     BsdfSample {
         wo: -wi,
         pdf: 1.0,

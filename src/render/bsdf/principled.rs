@@ -35,7 +35,7 @@
 //! The model's building blocks that `principledthin` shares live here too.
 
 use super::microfacet::{Microfacet, MicrofacetType, reflect};
-use super::{BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::optics::fresnel::fresnel_dielectric;
 use crate::render::texture::Tex;
 use crate::sample::square_to_cosine_hemisphere;
@@ -239,6 +239,18 @@ struct Params {
     clearcoat: f32,
 }
 
+/// What `eval` and `pdf` share for one pair of directions (wi.z ≠ 0).
+struct Pair {
+    p: Params,
+    front: bool,
+    h: Vec3,
+    reflect: bool,
+    refract: bool,
+    eta_path: f32,
+    d: Microfacet,
+    fr: f32,
+}
+
 /// The lobe-selection probabilities (diffuse, clearcoat, transmission, reflection),
 /// normalised, for the dielectric Fresnel `f`.
 struct Probs {
@@ -325,31 +337,49 @@ impl Principled {
         (h, reflect, refract, eta_path)
     }
 
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        self.eval_inner(sp, wi, wo, wl).finite_or_zero()
+    /// The shared part of `eval` and `pdf` (wi.z ≠ 0).
+    fn pair(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> Pair {
+        let p = self.params(sp.uv);
+        let front = wi.z > 0.0;
+        let (h, reflect, refract, eta_path) = self.half(wi, wo);
+        let d = self.distr(&p);
+        let fr = fresnel_dielectric(wi.dot(h), self.eta).reflectance;
+        Pair {
+            p,
+            front,
+            h,
+            reflect,
+            refract,
+            eta_path,
+            d,
+            fr,
+        }
     }
 
-    fn eval_inner(
+    fn eval_pair(
         &self,
+        pair: &Pair,
         sp: &ShadingPoint,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
     ) -> SampledSpectrum {
         let ci = wi.z;
-        if ci == 0.0 {
-            return SampledSpectrum::ZERO;
-        }
         let uv = sp.uv;
-        let p = self.params(uv);
+        let Pair {
+            ref p,
+            front,
+            h,
+            reflect,
+            refract,
+            eta_path,
+            ref d,
+            fr,
+        } = *pair;
         let base = self.base_color.eval(uv, wl);
         let brdf = (1.0 - p.metallic) * (1.0 - p.spec_trans);
         let bsdf = (1.0 - p.metallic) * p.spec_trans;
         let co = wo.z;
-        let front = ci > 0.0;
-        let (h, reflect, refract, eta_path) = self.half(wi, wo);
-        let d = self.distr(&p);
-        let fr = fresnel_dielectric(wi.dot(h), self.eta).reflectance;
         let refl_ok = compatible(h, wi, wo, ci, true);
         let refr_ok = compatible(h, wi, wo, ci, false);
 
@@ -414,23 +444,20 @@ impl Principled {
         value
     }
 
-    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
-        let v = self.pdf_inner(sp, wi, wo);
-        if v.is_finite() { v } else { 0.0 }
-    }
-
-    fn pdf_inner(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
+    fn pdf_pair(&self, pair: &Pair, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
         let ci = wi.z;
-        if ci == 0.0 {
-            return 0.0;
-        }
         let uv = sp.uv;
-        let p = self.params(uv);
-        let front = ci > 0.0;
-        let (h, reflect, refract, eta_path) = self.half(wi, wo);
-        let d = self.distr(&p);
-        let fr = fresnel_dielectric(wi.dot(h), self.eta).reflectance;
-        let pr = self.probs(&p, front, fr);
+        let Pair {
+            ref p,
+            front,
+            h,
+            reflect,
+            refract,
+            eta_path,
+            ref d,
+            fr,
+        } = *pair;
+        let pr = self.probs(p, front, fr);
         let (dih, doh) = (wi.dot(h), wo.dot(h));
         let dwh_dwo = if self.spec_trans.is_some() && !reflect {
             (eta_path * eta_path * doh / (dih + eta_path * doh).powi(2)).abs()
@@ -455,14 +482,57 @@ impl Principled {
         }
         pdf
     }
+}
 
-    pub fn sample(
+impl BsdfModel for Principled {
+    fn flags(&self) -> BsdfFlags {
+        let f = BsdfFlags::DIFFUSE_REFLECTION | BsdfFlags::GLOSSY_REFLECTION;
+        if self.spec_trans.is_some() {
+            f | BsdfFlags::GLOSSY_TRANSMISSION
+        } else {
+            f
+        }
+    }
+
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z == 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        let pair = self.pair(sp, wi, wo);
+        self.eval_pair(&pair, sp, wi, wo, wl).finite_or_zero()
+    }
+
+    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+        if wi.z == 0.0 {
+            return 0.0;
+        }
+        let v = self.pdf_pair(&self.pair(sp, wi, wo), sp, wi, wo);
+        if v.is_finite() { v } else { 0.0 }
+    }
+
+    fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        if wi.z == 0.0 {
+            return (SampledSpectrum::ZERO, 0.0);
+        }
+        let pair = self.pair(sp, wi, wo);
+        let v = self.eval_pair(&pair, sp, wi, wo, wl).finite_or_zero();
+        let pdf = self.pdf_pair(&pair, sp, wi, wo);
+        (v, if pdf.is_finite() { pdf } else { 0.0 })
+    }
+
+    fn sample(
         &self,
         sp: &ShadingPoint,
         wi: Vec3,
         u1: f32,
         u2: Vec2,
-        wl: &Wavelengths,
+        wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         let ci = wi.z;
         if ci == 0.0 {
@@ -512,6 +582,7 @@ impl Principled {
             }
             (wo, 1.0)
         };
-        BsdfSample::from_eval(wo, self.pdf(sp, wi, wo), self.eval(sp, wi, wo, wl), eta)
+        let (value, pdf) = self.eval_pdf(sp, wi, wo, wl);
+        BsdfSample::from_eval(wo, pdf, value, eta)
     }
 }

@@ -24,7 +24,7 @@ use super::principled::{
     Lobe, compatible, diffuse_shape, dist_params, ggx, luminance, r0_of_eta, schlick_spectrum,
     schlick_weight, sheen_color, tint_color,
 };
-use super::{BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::optics::fresnel::fresnel_dielectric;
 use crate::render::bsdf::microfacet::{Microfacet, reflect};
 use crate::render::texture::Tex;
@@ -135,22 +135,16 @@ impl PrincipledThin {
         }
     }
 
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        self.eval_inner(sp, wi, wo, wl).finite_or_zero()
-    }
-
-    fn eval_inner(
+    /// `eval` (wi.z ≠ 0) with the point's parameters `p`.
+    fn eval_params(
         &self,
+        p: &Params,
         sp: &ShadingPoint,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
     ) -> SampledSpectrum {
-        if wi.z == 0.0 {
-            return SampledSpectrum::ZERO;
-        }
         let uv = sp.uv;
-        let p = self.params(uv);
         let base = self.base_color.eval(uv, wl);
         // Turn both directions so that wi is on the front.
         let (wi, wo) = (up(wi, wi.z), up(wo, wi.z));
@@ -205,16 +199,8 @@ impl PrincipledThin {
         value
     }
 
-    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
-        let v = self.pdf_inner(sp, wi, wo);
-        if v.is_finite() { v } else { 0.0 }
-    }
-
-    fn pdf_inner(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
-        if wi.z == 0.0 {
-            return 0.0;
-        }
-        let p = self.params(sp.uv);
+    /// `pdf` (wi.z ≠ 0) with the point's parameters `p`.
+    fn pdf_params(&self, p: &Params, wi: Vec3, wo: Vec3) -> f32 {
         let (wi, wo) = (up(wi, wi.z), up(wo, wi.z));
         let co = wo.z;
         let reflect = co > 0.0;
@@ -240,14 +226,55 @@ impl PrincipledThin {
         }
         pdf
     }
+}
 
-    pub fn sample(
+impl BsdfModel for PrincipledThin {
+    fn flags(&self) -> BsdfFlags {
+        BsdfFlags::DIFFUSE_REFLECTION
+            | BsdfFlags::GLOSSY_REFLECTION
+            | BsdfFlags::GLOSSY_TRANSMISSION
+            | BsdfFlags::DIFFUSE_TRANSMISSION
+    }
+
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z == 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        let p = self.params(sp.uv);
+        self.eval_params(&p, sp, wi, wo, wl).finite_or_zero()
+    }
+
+    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+        if wi.z == 0.0 {
+            return 0.0;
+        }
+        let v = self.pdf_params(&self.params(sp.uv), wi, wo);
+        if v.is_finite() { v } else { 0.0 }
+    }
+
+    fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        if wi.z == 0.0 {
+            return (SampledSpectrum::ZERO, 0.0);
+        }
+        let p = self.params(sp.uv);
+        let v = self.eval_params(&p, sp, wi, wo, wl).finite_or_zero();
+        let pdf = self.pdf_params(&p, wi, wo);
+        (v, if pdf.is_finite() { pdf } else { 0.0 })
+    }
+
+    fn sample(
         &self,
         sp: &ShadingPoint,
         wi_in: Vec3,
         u1: f32,
         u2: Vec2,
-        wl: &Wavelengths,
+        wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         let ci = wi_in.z;
         if ci == 0.0 {
@@ -280,7 +307,7 @@ impl PrincipledThin {
             return None;
         };
         let wo = up(wo, ci);
-        let pdf = self.pdf(sp, wi_in, wo);
-        BsdfSample::from_eval(wo, pdf, self.eval(sp, wi_in, wo, wl), 1.0)
+        let (value, pdf) = self.eval_pdf(sp, wi_in, wo, wl);
+        BsdfSample::from_eval(wo, pdf, value, 1.0)
     }
 }

@@ -87,7 +87,7 @@ fn check_consistency(b: &Bsdf, wi: Vec3) {
             continue;
         }
         let f = b.eval(&SP, wi, s.wo, &w);
-        let p = b.pdf(&SP, wi, s.wo);
+        let p = b.pdf(&SP, wi, s.wo, &w);
         assert!(
             (p - s.pdf).abs() <= 2e-3 * p.max(1e-3),
             "{b:?} wi={wi} wo={}: pdf {p} vs {}",

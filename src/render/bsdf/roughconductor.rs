@@ -6,7 +6,7 @@
 //! facets is not restored (as in Mitsuba), so very rough metals look darker.
 
 use super::microfacet::{Microfacet, TexturedMicrofacet, reflect};
-use super::{BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::optics::fresnel::fresnel_conductor;
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
@@ -34,12 +34,19 @@ impl RoughConductor {
         f
     }
 
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+    /// `eval` for the half vector `h` and the distribution `d` at the point.
+    fn eval_with(
+        &self,
+        sp: &ShadingPoint,
+        d: &Microfacet,
+        h: Vec3,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> SampledSpectrum {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
-        let h = (wi + wo).normalize();
-        let d = self.distr(sp);
         let dv = d.d(h);
         if dv == 0.0 {
             return SampledSpectrum::ZERO;
@@ -51,12 +58,11 @@ impl RoughConductor {
         self.fresnel(wi.dot(h), wl) * self.reflectance.eval(sp, wl) * v
     }
 
-    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
-        let m = (wi + wo).normalize();
+    /// `pdf` for the half vector `m` and the distribution `d` at the point.
+    fn pdf_with(d: &Microfacet, m: Vec3, wi: Vec3, wo: Vec3) -> f32 {
         if wi.z <= 0.0 || wo.z <= 0.0 || wi.dot(m) <= 0.0 || wo.dot(m) <= 0.0 {
             return 0.0;
         }
-        let d = self.distr(sp);
         let p = if d.sample_visible {
             d.d(m) * d.g1(wi, m) / (4.0 * wi.z)
         } else {
@@ -64,13 +70,54 @@ impl RoughConductor {
         };
         if p.is_finite() { p } else { 0.0 }
     }
+}
 
-    pub fn sample(
+impl BsdfModel for RoughConductor {
+    fn flags(&self) -> BsdfFlags {
+        BsdfFlags::GLOSSY_REFLECTION
+    }
+
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        let h = (wi + wo).normalize();
+        self.eval_with(sp, &self.distr(sp), h, wi, wo, wl)
+    }
+
+    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+        let m = (wi + wo).normalize();
+        if wi.z <= 0.0 || wo.z <= 0.0 || wi.dot(m) <= 0.0 || wo.dot(m) <= 0.0 {
+            return 0.0;
+        }
+        Self::pdf_with(&self.distr(sp), m, wi, wo)
+    }
+
+    fn eval_pdf(
         &self,
         sp: &ShadingPoint,
         wi: Vec3,
-        u2: Vec2,
+        wo: Vec3,
         wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return (SampledSpectrum::ZERO, 0.0);
+        }
+        let h = (wi + wo).normalize();
+        let d = self.distr(sp);
+        (
+            self.eval_with(sp, &d, h, wi, wo, wl),
+            Self::pdf_with(&d, h, wi, wo),
+        )
+    }
+
+    fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        _u_lobe: f32,
+        u2: Vec2,
+        wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         if wi.z <= 0.0 {
             return None;
@@ -93,7 +140,7 @@ impl RoughConductor {
         Some(BsdfSample {
             wo,
             pdf,
-            weight: self.fresnel(wi.dot(m), wl) * self.reflectance.eval(sp, wl) * w,
+            weight: self.fresnel(wi.dot(m), wl) * self.reflectance.eval(sp, &*wl) * w,
             delta: false,
             eta: 1.0,
         })

@@ -11,7 +11,7 @@
 //! and such a surface is not connected to emitters (its value would differ per λ).
 
 use super::microfacet::{Microfacet, TexturedMicrofacet, reflect};
-use super::{BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::optics::fresnel::fresnel_dielectric;
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
@@ -59,14 +59,18 @@ impl RoughDielectric {
         (if m.z < 0.0 { -m } else { m }, reflect, e)
     }
 
-    /// Zero for a dispersive surface: it is reached only through its own samples.
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        if wi.z == 0.0 || self.dispersion.is_some() {
-            return SampledSpectrum::ZERO;
-        }
+    /// `eval` (non-dispersive, wi.z ≠ 0) for the half vector and the distribution.
+    #[allow(clippy::too_many_arguments)]
+    fn eval_with(
+        &self,
+        sp: &ShadingPoint,
+        d: &Microfacet,
+        (m, reflect, e): (Vec3, bool, f32),
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> SampledSpectrum {
         let eta = self.eta;
-        let (m, reflect, e) = Self::half(wi, wo, eta);
-        let d = self.distr(sp);
         let dv = d.d(m);
         let f = fresnel_dielectric(wi.dot(m), eta).reflectance;
         let g = d.g(wi, wo, m);
@@ -89,13 +93,15 @@ impl RoughDielectric {
         tint.eval(sp, wl) * v
     }
 
-    /// Zero for a dispersive surface: its samples act as delta lobes.
-    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
-        if wi.z == 0.0 || self.dispersion.is_some() {
-            return 0.0;
-        }
+    /// `pdf` (non-dispersive, wi.z ≠ 0) for the half vector and the distribution.
+    fn pdf_with(
+        &self,
+        d: &Microfacet,
+        (m, reflect, e): (Vec3, bool, f32),
+        wi: Vec3,
+        wo: Vec3,
+    ) -> f32 {
         let eta = self.eta;
-        let (m, reflect, e) = Self::half(wi, wo, eta);
         if wi.dot(m) * wi.z <= 0.0 || wo.dot(m) * wo.z <= 0.0 {
             return 0.0;
         }
@@ -104,15 +110,65 @@ impl RoughDielectric {
         } else {
             e * e * wo.dot(m) / (wi.dot(m) + e * wo.dot(m)).powi(2)
         };
-        let d = self.distr(sp);
-        let sd = self.sample_distr(&d, wi.z);
+        let sd = self.sample_distr(d, wi.z);
         let wi_up = if wi.z < 0.0 { -wi } else { wi };
         let f = fresnel_dielectric(wi.dot(m), eta).reflectance;
         let p = sd.pdf(wi_up, m) * if reflect { f } else { 1.0 - f } * dwh_dwo.abs();
         if p.is_finite() { p } else { 0.0 }
     }
+}
 
-    pub fn sample(
+impl BsdfModel for RoughDielectric {
+    fn flags(&self) -> BsdfFlags {
+        if self.dispersion.is_some() {
+            // Every sample is treated as a delta lobe (no emitter connection).
+            BsdfFlags::DELTA_REFLECTION | BsdfFlags::DELTA_TRANSMISSION | BsdfFlags::DISPERSIVE
+        } else {
+            BsdfFlags::GLOSSY_REFLECTION | BsdfFlags::GLOSSY_TRANSMISSION
+        }
+    }
+
+    /// Zero for a dispersive surface: it is reached only through its own samples.
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z == 0.0 || self.dispersion.is_some() {
+            return SampledSpectrum::ZERO;
+        }
+        let half = Self::half(wi, wo, self.eta);
+        self.eval_with(sp, &self.distr(sp), half, wi, wo, wl)
+    }
+
+    /// Zero for a dispersive surface: its samples act as delta lobes.
+    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+        if wi.z == 0.0 || self.dispersion.is_some() {
+            return 0.0;
+        }
+        let half = Self::half(wi, wo, self.eta);
+        let (m, _, _) = half;
+        if wi.dot(m) * wi.z <= 0.0 || wo.dot(m) * wo.z <= 0.0 {
+            return 0.0;
+        }
+        self.pdf_with(&self.distr(sp), half, wi, wo)
+    }
+
+    fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        if wi.z == 0.0 || self.dispersion.is_some() {
+            return (SampledSpectrum::ZERO, 0.0);
+        }
+        let half = Self::half(wi, wo, self.eta);
+        let d = self.distr(sp);
+        (
+            self.eval_with(sp, &d, half, wi, wo, wl),
+            self.pdf_with(&d, half, wi, wo),
+        )
+    }
+
+    fn sample(
         &self,
         sp: &ShadingPoint,
         wi: Vec3,

@@ -7,10 +7,10 @@
 //! continue, the lobe is chosen by the hero's R' and the others weighted by their own
 //! R'/R'_hero or T'/T'_hero.
 
-use super::{BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::render::texture::Tex;
 use crate::spectral::{N_WAVELENGTHS, SampledSpectrum, Spectrum, Wavelengths};
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 
 #[derive(Clone, Debug)]
 pub struct ThinDielectric {
@@ -35,14 +35,35 @@ impl ThinDielectric {
         }
         r
     }
+}
 
-    pub fn sample(
+impl BsdfModel for ThinDielectric {
+    fn flags(&self) -> BsdfFlags {
+        let f = BsdfFlags::DELTA_REFLECTION | BsdfFlags::DELTA_TRANSMISSION;
+        if self.dispersion.is_some() {
+            f | BsdfFlags::DISPERSIVE
+        } else {
+            f
+        }
+    }
+
+    fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
+        SampledSpectrum::ZERO
+    }
+
+    fn pdf(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> f32 {
+        0.0
+    }
+
+    fn sample(
         &self,
         sp: &ShadingPoint,
         wi: Vec3,
         u1: f32,
-        wl: &Wavelengths,
+        _u_dir: Vec2,
+        wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
+        let wl = &*wl;
         let r = self.reflectance_per_lambda(wi.z, wl);
         let rh = r.0[0];
         let (wo, pdf, weight) = if u1 <= rh {

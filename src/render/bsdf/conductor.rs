@@ -1,0 +1,56 @@
+//! `conductor`: a smooth metal (a delta reflection), one-sided, with the complex index
+//! η + ik relative to the exterior.
+
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
+use crate::optics::fresnel::fresnel_conductor;
+use crate::render::texture::Tex;
+use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
+use glam::{Vec2, Vec3};
+
+/// `Bsdf::Conductor`'s fields, borrowed (bind builds the variant; this is its model).
+#[derive(Clone, Copy, Debug)]
+pub struct Conductor<'a> {
+    pub eta: &'a Spectrum,
+    pub k: &'a Spectrum,
+    pub reflectance: &'a Tex,
+}
+
+impl BsdfModel for Conductor<'_> {
+    fn flags(&self) -> BsdfFlags {
+        BsdfFlags::DELTA_REFLECTION
+    }
+
+    fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
+        SampledSpectrum::ZERO
+    }
+
+    fn pdf(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> f32 {
+        0.0
+    }
+
+    fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        _u_lobe: f32,
+        _u_dir: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<BsdfSample> {
+        if wi.z <= 0.0 {
+            return None;
+        }
+        let (e, kk) = (self.eta.eval(wl), self.k.eval(wl));
+        let mut f = SampledSpectrum::ZERO;
+        for i in 0..f.0.len() {
+            f.0[i] = fresnel_conductor(wi.z, e.0[i], kk.0[i]);
+        }
+        let wo = Vec3::new(-wi.x, -wi.y, wi.z);
+        Some(BsdfSample {
+            wo,
+            pdf: 1.0,
+            weight: f * self.reflectance.eval(sp, wl),
+            delta: true,
+            eta: 1.0,
+        })
+    }
+}

@@ -1,0 +1,58 @@
+//! `diffuse`: Lambertian reflection, one-sided (the back is black unless wrapped in
+//! `twosided`).
+
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
+use crate::render::texture::Tex;
+use crate::sample::cosine_hemisphere_pdf;
+use crate::spectral::{SampledSpectrum, Wavelengths};
+use glam::{Vec2, Vec3};
+
+/// `Bsdf::Diffuse`'s fields, borrowed (bind builds the variant; this is its model).
+#[derive(Clone, Copy, Debug)]
+pub struct Diffuse<'a> {
+    pub reflectance: &'a Tex,
+}
+
+/// f·cos θo of a Lambertian lobe of albedo `albedo` (both directions above the surface).
+pub(super) fn lambertian_eval(albedo: SampledSpectrum, wo: Vec3) -> SampledSpectrum {
+    albedo * (wo.z * std::f32::consts::FRAC_1_PI)
+}
+
+pub(super) fn lambertian_pdf(wi: Vec3, wo: Vec3) -> f32 {
+    if wi.z <= 0.0 || wo.z <= 0.0 {
+        0.0
+    } else {
+        cosine_hemisphere_pdf(wo)
+    }
+}
+
+impl BsdfModel for Diffuse<'_> {
+    fn flags(&self) -> BsdfFlags {
+        BsdfFlags::DIFFUSE_REFLECTION
+    }
+
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        lambertian_eval(self.reflectance.eval(sp, wl), wo)
+    }
+
+    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+        lambertian_pdf(wi, wo)
+    }
+
+    fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        _u_lobe: f32,
+        u_dir: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<BsdfSample> {
+        if wi.z <= 0.0 {
+            return None;
+        }
+        BsdfSample::lambertian(u_dir, self.reflectance.eval(sp, wl))
+    }
+}
