@@ -7,7 +7,7 @@
 //! before the polarized mode existed.
 
 use super::bind::World;
-use super::bsdf::{Bsdf, BsdfSample, ShadingPoint};
+use super::bsdf::{Bsdf, BsdfModel, BsdfSample, ShadingPoint};
 use super::polarization::{self, MuellerSpectrum, StokesSpectrum};
 use crate::geometry::{Frame, Ray};
 use crate::sample::SampleStream;
@@ -127,7 +127,7 @@ impl Carrier for MuellerSpectrum {
         wl: &Wavelengths,
     ) -> (Self, f32) {
         (
-            polarization::bsdf::eval(b, sp, frame, wi, wo, wl),
+            b.eval_polarized(sp, frame, wi, wo, wl),
             b.pdf(sp, wi, wo, wl),
         )
     }
@@ -140,7 +140,7 @@ impl Carrier for MuellerSpectrum {
         u2: Vec2,
         wl: &mut Wavelengths,
     ) -> Option<(BsdfSample, Self)> {
-        polarization::bsdf::sample(b, sp, frame, wi, u1, u2, wl)
+        b.sample_polarized(sp, frame, wi, u1, u2, wl)
     }
 }
 

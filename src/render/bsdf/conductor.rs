@@ -1,8 +1,13 @@
 //! `conductor`: a smooth metal (a delta reflection), one-sided, with the complex index
-//! η + ik relative to the exterior.
+//! η + ik relative to the exterior. Polarized: Fresnel's s/p reflectances and the
+//! retardance of reflection, in the basis of the s direction.
 
 use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
+use crate::geometry::Frame;
 use crate::optics::fresnel::fresnel_conductor;
+use crate::render::polarization::MuellerSpectrum;
+use crate::render::polarization::bsdf::{LocalMueller, PolarizedModel, normalised, s_axis};
+use crate::render::polarization::fresnel::specular_reflection;
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
@@ -51,6 +56,31 @@ impl BsdfModel for Conductor<'_> {
             weight: f * self.reflectance.eval(sp, wl),
             delta: true,
             eta: 1.0,
+        })
+    }
+
+    fn has_polarized_model(&self) -> bool {
+        true
+    }
+
+    fn polarized_model(
+        &self,
+        _frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> PolarizedModel {
+        if wi.z <= 0.0 {
+            return PolarizedModel::Depolarizing;
+        }
+        let (e, kk) = (self.eta.eval(wl), self.k.eval(wl));
+        let m = MuellerSpectrum(std::array::from_fn(|i| {
+            normalised(specular_reflection(wo.z, e.0[i], kk.0[i]))
+        }));
+        PolarizedModel::Normalised(LocalMueller {
+            m,
+            in_basis: s_axis(-wo),
+            out_basis: s_axis(wi),
         })
     }
 }

@@ -1,9 +1,15 @@
 //! `dielectric`: a smooth interface between two dielectrics (both lobes delta). `eta` is
 //! interior / exterior; with `dispersion` (η as a function of λ) the interaction keeps only
 //! the hero wavelength, pbrt-v4's scheme: one refracted direction serves one λ.
+//! Polarized: Fresnel's s/p reflectances (with the retardance of total internal
+//! reflection) and transmittances, in the basis of the s direction.
 
 use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
+use crate::geometry::Frame;
 use crate::optics::fresnel::fresnel_dielectric;
+use crate::render::polarization::MuellerSpectrum;
+use crate::render::polarization::bsdf::{LocalMueller, PolarizedModel, normalised, s_axis};
+use crate::render::polarization::fresnel::{specular_reflection, specular_transmission};
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
@@ -72,5 +78,35 @@ impl BsdfModel for Dielectric<'_> {
                 eta: f.eta_it,
             })
         }
+    }
+
+    fn has_polarized_model(&self) -> bool {
+        true
+    }
+
+    fn polarized_model(
+        &self,
+        _frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> PolarizedModel {
+        let m = MuellerSpectrum(std::array::from_fn(|i| {
+            let eta = match self.dispersion {
+                Some(c) => c.eval_at(wl.lambda[i]),
+                None => self.eta,
+            };
+            let reflect = wi.z * wo.z > 0.0;
+            normalised(if reflect {
+                specular_reflection(wo.z, eta, 0.0)
+            } else {
+                specular_transmission(wo.z, eta)
+            })
+        }));
+        PolarizedModel::Normalised(LocalMueller {
+            m,
+            in_basis: s_axis(-wo),
+            out_basis: s_axis(wi),
+        })
     }
 }

@@ -31,6 +31,11 @@ impl BsdfModel for Diffuse<'_> {
         BsdfFlags::DIFFUSE_REFLECTION
     }
 
+    /// An ideal depolarizer (the default model), and that is its polarized model.
+    fn has_polarized_model(&self) -> bool {
+        true
+    }
+
     fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;

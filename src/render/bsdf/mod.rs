@@ -28,7 +28,10 @@ pub mod roughdielectric;
 pub mod thindielectric;
 pub mod twosided;
 
+use super::polarization::MuellerSpectrum;
+use super::polarization::bsdf::{PolarizedModel, to_world};
 use super::texture::Tex;
+use crate::geometry::Frame;
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
@@ -69,6 +72,63 @@ pub trait BsdfModel {
         u_dir: Vec2,
         wl: &mut Wavelengths,
     ) -> Option<BsdfSample>;
+
+    /// Whether it has a polarized model; the polarized mode depolarizes at those that do
+    /// not (bind writes a note in the render log).
+    fn has_polarized_model(&self) -> bool {
+        false
+    }
+
+    /// How it changes polarization between the local directions `wi` (toward the camera
+    /// side) and `wo` (toward the light side); `frame` is the shading frame (for the axes
+    /// of polarizers). Built on the scalar model: it only says how the scalar value is
+    /// spread over the Stokes components.
+    fn polarized_model(
+        &self,
+        _frame: &Frame,
+        _wi: Vec3,
+        _wo: Vec3,
+        _wl: &Wavelengths,
+    ) -> PolarizedModel {
+        PolarizedModel::Depolarizing
+    }
+
+    /// Polarized `eval` (f·|cos θo| as a Mueller matrix in implicit world bases).
+    fn eval_polarized(
+        &self,
+        sp: &ShadingPoint,
+        frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> MuellerSpectrum {
+        let v = self.eval(sp, wi, wo, wl);
+        if v.is_black() {
+            return MuellerSpectrum::ZERO;
+        }
+        to_world(self.polarized_model(frame, wi, wo, wl), v, frame, wi, wo)
+    }
+
+    /// Polarized `sample`: the scalar sample and its weight as a Mueller matrix.
+    fn sample_polarized(
+        &self,
+        sp: &ShadingPoint,
+        frame: &Frame,
+        wi: Vec3,
+        u_lobe: f32,
+        u_dir: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<(BsdfSample, MuellerSpectrum)> {
+        let bs = self.sample(sp, wi, u_lobe, u_dir, wl)?;
+        let m = to_world(
+            self.polarized_model(frame, wi, bs.wo, wl),
+            bs.weight,
+            frame,
+            wi,
+            bs.wo,
+        );
+        Some((bs, m))
+    }
 }
 
 /// The lobes of a BSDF (Mitsuba's BSDFFlags, reduced to what spektral asks).
@@ -435,6 +495,20 @@ impl Bsdf {
     ) -> Option<BsdfSample> {
         with_model!(self, m => m.sample(sp, wi, u_lobe, u_dir, wl))
     }
+
+    pub fn has_polarized_model(&self) -> bool {
+        with_model!(self, m => m.has_polarized_model())
+    }
+
+    pub fn polarized_model(
+        &self,
+        frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> PolarizedModel {
+        with_model!(self, m => m.polarized_model(frame, wi, wo, wl))
+    }
 }
 
 /// The enum is a model too (nested BSDFs are called through it).
@@ -466,6 +540,18 @@ impl BsdfModel for Bsdf {
         wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         Bsdf::sample(self, sp, wi, u_lobe, u_dir, wl)
+    }
+    fn has_polarized_model(&self) -> bool {
+        Bsdf::has_polarized_model(self)
+    }
+    fn polarized_model(
+        &self,
+        frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> PolarizedModel {
+        Bsdf::polarized_model(self, frame, wi, wo, wl)
     }
 }
 

@@ -1,13 +1,16 @@
 //! `polarizer` and `retarder` (Mitsuba 3's ideal linear polarizer and linear retarder):
 //! sheets that light passes straight through (a null interaction: a forward delta), which
-//! change only its polarization. Their polarized behaviour is in
-//! `render::polarization::bsdf`; in the scalar mode (never used for a scene that has one,
+//! change only its polarization (their polarized models are Mitsuba's ideal elements, about
+//! the surface's U direction); in the scalar mode (never used for a scene that has one,
 //! as these switch the polarized mode on) they behave as Mitsuba's unpolarized variants
 //! do: a polarizer passes half the light, a retarder all of it (times `transmittance`).
 
 use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
+use crate::geometry::Frame;
+use crate::render::polarization::bsdf::{LocalMueller, PolarizedModel};
+use crate::render::polarization::{Mueller, MuellerSpectrum, stokes_basis};
 use crate::render::texture::Tex;
-use crate::spectral::{SampledSpectrum, Wavelengths};
+use crate::spectral::{N_WAVELENGTHS, SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
 #[derive(Clone, Debug)]
@@ -59,8 +62,101 @@ macro_rules! null_model {
             ) -> Option<BsdfSample> {
                 Some(sample_null(sp, wi, &self.transmittance, $factor, wl))
             }
+
+            fn has_polarized_model(&self) -> bool {
+                true
+            }
+
+            fn polarized_model(
+                &self,
+                frame: &Frame,
+                wi: Vec3,
+                _wo: Vec3,
+                _wl: &Wavelengths,
+            ) -> PolarizedModel {
+                self.model(frame, wi)
+            }
         }
     };
+}
+
+impl Polarizer {
+    /// The polarized model for light travelling along `wi` (local).
+    fn model(&self, frame: &Frame, wi: Vec3) -> PolarizedModel {
+        if !self.polarizing {
+            // A neutral density filter: the identity times the scalar weight.
+            return PolarizedModel::Normalised(LocalMueller {
+                m: MuellerSpectrum::IDENTITY,
+                in_basis: Vec3::X,
+                out_basis: Vec3::X,
+            });
+        }
+        // A tilted sheet (Korger et al. 2013, as Mitsuba 3.9.1 models it): θ turns the
+        // absorbing axis within the sheet, from V towards U (a = U sin θ + V cos θ);
+        // the light sees its projection onto the wavefront, and transmits the direction
+        // across it. At normal incidence this is the polarizer turned by θ about the
+        // ray; obliquely, crossed sheets leak ½((a₁·f)(a₂·f))²/(|a₁⊥|²|a₂⊥|²), as
+        // real crossed sheets do.
+        let f = wi; // light travels along wi (= −wo)
+        let u = frame.to_local(self.u_axis);
+        let u = tangent(Vec3::new(u.x, u.y, 0.0), Vec3::Z).unwrap_or(Vec3::X);
+        let v = Vec3::Z.cross(u);
+        let (sin_t, cos_t) = self.theta.sin_cos();
+        let Some(a) = tangent(u * sin_t + v * cos_t, f) else {
+            return PolarizedModel::Depolarizing;
+        };
+        let t_axis = f.cross(a);
+        PolarizedModel::Normalised(LocalMueller {
+            m: MuellerSpectrum([Mueller::linear_polarizer().scale(2.0); N_WAVELENGTHS]),
+            in_basis: t_axis,
+            out_basis: t_axis,
+        })
+    }
+}
+
+impl Retarder {
+    /// The polarized model for light travelling along `wi` (local).
+    fn model(&self, frame: &Frame, wi: Vec3) -> PolarizedModel {
+        // Mitsuba's shading frame: s along U, t = n × s.
+        let n = frame.n;
+        let s = tangent(self.u_axis, n).unwrap_or(frame.s);
+        let mframe = Frame {
+            s,
+            t: n.cross(s),
+            n,
+        };
+        let f_m = mframe.to_local(frame.to_world(wi));
+        let basis = frame.to_local(mframe.to_world(mitsuba_retarder_basis(Vec3::X, f_m)));
+        let m = Mueller::rotated_element(
+            self.theta,
+            &Mueller::linear_retarder(self.delta * wi.z.abs()),
+        );
+        PolarizedModel::Normalised(LocalMueller {
+            m: MuellerSpectrum([m; N_WAVELENGTHS]),
+            in_basis: basis,
+            out_basis: basis,
+        })
+    }
+}
+
+/// The fast-axis basis of a retarder as Mitsuba 3 takes it: the surface's U direction is
+/// used as a Stokes basis even when it is not perpendicular to the light (oblique
+/// incidence), its angle to the implicit basis being the 3D angle between the two. Kept so
+/// that images agree with Mitsuba's; at normal incidence it is exactly U.
+fn mitsuba_retarder_basis(u: Vec3, f: Vec3) -> Vec3 {
+    let tgt = stokes_basis(f);
+    let mut theta = u.dot(tgt).clamp(-1.0, 1.0).acos();
+    if f.dot(u.cross(tgt)) < 0.0 {
+        theta = -theta;
+    }
+    let (s, c) = (-theta).sin_cos();
+    tgt * c + f.cross(tgt) * s
+}
+
+/// `u` projected perpendicular to the unit vector `f`, normalised (None if parallel).
+fn tangent(u: Vec3, f: Vec3) -> Option<Vec3> {
+    let t = u - f * u.dot(f);
+    (t.length_squared() > 1e-12).then(|| t.normalize())
 }
 
 null_model!(Polarizer, 0.5);

@@ -1,7 +1,9 @@
 //! `twosided`: a BSDF on each side of the surface; the back one sees mirrored directions
-//! (its +z is the surface's −z).
+//! (its +z is the surface's −z), and polarized, mirrored Stokes bases.
 
 use super::{Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
+use crate::geometry::Frame;
+use crate::render::polarization::bsdf::{LocalMueller, PolarizedModel};
 use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
@@ -24,6 +26,25 @@ pub(crate) fn side(wi: Vec3) -> Side {
 
 pub(crate) fn mirror(v: Vec3) -> Vec3 {
     Vec3::new(v.x, v.y, -v.z)
+}
+
+/// The back side's Mueller matrix seen from the front: mirroring turns y = f × x into −y,
+/// which flips S2 and S3: conjugate by diag(1, 1, −1, −1).
+fn mirror_local(l: LocalMueller) -> LocalMueller {
+    let d = [1.0f32, 1.0, -1.0, -1.0];
+    let mut m = l.m;
+    for mm in m.0.iter_mut() {
+        for r in 0..4 {
+            for c in 0..4 {
+                mm.0[r][c] *= d[r] * d[c];
+            }
+        }
+    }
+    LocalMueller {
+        m,
+        in_basis: mirror(l.in_basis),
+        out_basis: mirror(l.out_basis),
+    }
 }
 
 impl BsdfModel for TwoSided<'_> {
@@ -75,6 +96,36 @@ impl BsdfModel for TwoSided<'_> {
                     s.wo = mirror(s.wo);
                     s
                 }),
+        }
+    }
+
+    fn has_polarized_model(&self) -> bool {
+        self.front.has_polarized_model() && self.back.has_polarized_model()
+    }
+
+    fn polarized_model(
+        &self,
+        frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> PolarizedModel {
+        if wi.z >= 0.0 {
+            self.front.polarized_model(frame, wi, wo, wl)
+        } else {
+            // The back BSDF sees mirrored directions.
+            let mframe = Frame {
+                s: frame.s,
+                t: frame.t,
+                n: -frame.n,
+            };
+            match self
+                .back
+                .polarized_model(&mframe, mirror(wi), mirror(wo), wl)
+            {
+                PolarizedModel::Normalised(l) => PolarizedModel::Normalised(mirror_local(l)),
+                PolarizedModel::Depolarizing => PolarizedModel::Depolarizing,
+            }
         }
     }
 }
