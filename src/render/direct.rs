@@ -4,7 +4,7 @@
 //! sampling fractions (Mitsuba's `direct`). No interreflection, no Russian roulette.
 
 use super::bind::World;
-use super::bsdf::ShadingPoint;
+use super::bsdf::{BsdfModel, ShadingPoint};
 use super::path::power_heuristic;
 use crate::geometry::Ray;
 use crate::sample::SampleStream;
@@ -46,14 +46,15 @@ pub fn li(
             result += e.eval_hit(&hit, ray.d, &*wl);
         }
     }
-    let bsdf = &world.shape_bsdf[shape];
     let wi = hit.frame.to_local(-ray.d);
     let sp = ShadingPoint::at(&hit);
+    // The BSDF's textures, read once for all emitter and BSDF samples.
+    let bsdf = world.shape_bsdf[shape].at(&sp, &*wl);
     let (ne, nb) = (settings.emitter_samples, settings.bsdf_samples);
     let total = (ne + nb).max(1) as f32;
     let (frac_emitter, frac_bsdf) = (ne as f32 / total, nb as f32 / total);
 
-    if n_emitters > 0 && !bsdf.is_delta() {
+    if n_emitters > 0 && !bsdf.flags().is_delta() {
         for _ in 0..ne {
             let u_sel = rng.next_1d();
             let u_pos = rng.next_2d();

@@ -7,7 +7,7 @@
 //! before the polarized mode existed.
 
 use super::bind::World;
-use super::bsdf::{Bsdf, BsdfModel, BsdfSample, ShadingPoint};
+use super::bsdf::{BsdfModel, BsdfSample, ShadedBsdf, ShadingPoint};
 use super::polarization::{self, MuellerSpectrum, StokesSpectrum};
 use crate::geometry::{Frame, Ray};
 use crate::sample::SampleStream;
@@ -29,7 +29,7 @@ pub trait Carrier: Copy {
     fn is_black(&self) -> bool;
     /// The BSDF's value as this carrier, and its pdf.
     fn bsdf_eval_pdf(
-        b: &Bsdf,
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
@@ -37,7 +37,7 @@ pub trait Carrier: Copy {
         wl: &Wavelengths,
     ) -> (Self, f32);
     fn bsdf_sample(
-        b: &Bsdf,
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
@@ -75,7 +75,7 @@ impl Carrier for SampledSpectrum {
     }
     #[inline]
     fn bsdf_eval_pdf(
-        b: &Bsdf,
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         _frame: &Frame,
         wi: Vec3,
@@ -86,7 +86,7 @@ impl Carrier for SampledSpectrum {
     }
     #[inline]
     fn bsdf_sample(
-        b: &Bsdf,
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         _frame: &Frame,
         wi: Vec3,
@@ -119,7 +119,7 @@ impl Carrier for MuellerSpectrum {
         self.intensity().is_black()
     }
     fn bsdf_eval_pdf(
-        b: &Bsdf,
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
@@ -132,7 +132,7 @@ impl Carrier for MuellerSpectrum {
         )
     }
     fn bsdf_sample(
-        b: &Bsdf,
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
@@ -290,14 +290,16 @@ pub fn li_generic<T: Carrier>(
             }
         }
         let sp = ShadingPoint::at(&hit);
+        // The BSDF's textures, read once for emitter sampling, MIS and BSDF sampling.
+        let bsdf = bsdf.at(&sp, &twl);
 
         // Next-event estimation.
-        if n_emitters > 0 && !bsdf.is_delta() {
+        if n_emitters > 0 && !bsdf.flags().is_delta() {
             let u_sel = rng.next_1d();
             let u_pos = rng.next_2d();
             if let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &twl) {
                 let wo = hit.frame.to_local(es.dir);
-                let (f, pdf) = T::bsdf_eval_pdf(bsdf, &sp, &hit.frame, wi, wo, &twl);
+                let (f, pdf) = T::bsdf_eval_pdf(&bsdf, &sp, &hit.frame, wi, wo, &twl);
                 if !f.is_black() && world.reaches(&hit, &es) {
                     let w = if es.delta {
                         1.0
@@ -312,7 +314,8 @@ pub fn li_generic<T: Carrier>(
         // BSDF sampling.
         let u1 = rng.next_1d();
         let u2 = rng.next_2d();
-        let Some((bs, weight)) = T::bsdf_sample(bsdf, &sp, &hit.frame, wi, u1, u2, &mut twl) else {
+        let Some((bs, weight)) = T::bsdf_sample(&bsdf, &sp, &hit.frame, wi, u1, u2, &mut twl)
+        else {
             break;
         };
         let wo_world = hit.frame.to_world(bs.wo);

@@ -12,17 +12,35 @@ use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
-/// `Bsdf::Conductor`'s fields, borrowed (bind builds the variant; this is its model).
+pub const FLAGS: BsdfFlags = BsdfFlags::DELTA_REFLECTION;
+
+/// `Bsdf::Conductor` at one shading point: its reflectance texture evaluated.
 #[derive(Clone, Copy, Debug)]
 pub struct Conductor<'a> {
     pub eta: &'a Spectrum,
     pub k: &'a Spectrum,
-    pub reflectance: &'a Tex,
+    pub reflectance: SampledSpectrum,
+}
+
+impl<'a> Conductor<'a> {
+    pub fn at(
+        eta: &'a Spectrum,
+        k: &'a Spectrum,
+        reflectance: &Tex,
+        sp: &ShadingPoint,
+        wl: &Wavelengths,
+    ) -> Self {
+        Conductor {
+            eta,
+            k,
+            reflectance: reflectance.eval(sp, wl),
+        }
+    }
 }
 
 impl BsdfModel for Conductor<'_> {
     fn flags(&self) -> BsdfFlags {
-        BsdfFlags::DELTA_REFLECTION
+        FLAGS
     }
 
     fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
@@ -35,7 +53,7 @@ impl BsdfModel for Conductor<'_> {
 
     fn sample(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         _u_lobe: f32,
         _u_dir: Vec2,
@@ -53,18 +71,15 @@ impl BsdfModel for Conductor<'_> {
         Some(BsdfSample {
             wo,
             pdf: 1.0,
-            weight: f * self.reflectance.eval(sp, wl),
+            weight: f * self.reflectance,
             delta: true,
             eta: 1.0,
         })
     }
 
-    fn has_polarized_model(&self) -> bool {
-        true
-    }
-
     fn polarized_model(
         &self,
+        _sp: &ShadingPoint,
         _frame: &Frame,
         wi: Vec3,
         wo: Vec3,

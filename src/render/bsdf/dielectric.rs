@@ -14,23 +14,45 @@ use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
-/// `Bsdf::Dielectric`'s fields, borrowed (bind builds the variant; this is its model).
+/// `Bsdf::Dielectric` at one shading point: its textures evaluated.
 #[derive(Clone, Copy, Debug)]
 pub struct Dielectric<'a> {
     pub eta: f32,
     pub dispersion: Option<&'a Spectrum>,
-    pub reflectance: &'a Tex,
-    pub transmittance: &'a Tex,
+    pub reflectance: SampledSpectrum,
+    pub transmittance: SampledSpectrum,
 }
 
-impl BsdfModel for Dielectric<'_> {
-    fn flags(&self) -> BsdfFlags {
+impl<'a> Dielectric<'a> {
+    pub fn at(
+        eta: f32,
+        dispersion: Option<&'a Spectrum>,
+        reflectance: &Tex,
+        transmittance: &Tex,
+        sp: &ShadingPoint,
+        wl: &Wavelengths,
+    ) -> Self {
+        Dielectric {
+            eta,
+            dispersion,
+            reflectance: reflectance.eval(sp, wl),
+            transmittance: transmittance.eval(sp, wl),
+        }
+    }
+
+    pub fn flags(dispersive: bool) -> BsdfFlags {
         let f = BsdfFlags::DELTA_REFLECTION | BsdfFlags::DELTA_TRANSMISSION;
-        if self.dispersion.is_some() {
+        if dispersive {
             f | BsdfFlags::DISPERSIVE
         } else {
             f
         }
+    }
+}
+
+impl BsdfModel for Dielectric<'_> {
+    fn flags(&self) -> BsdfFlags {
+        Self::flags(self.dispersion.is_some())
     }
 
     fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
@@ -43,7 +65,7 @@ impl BsdfModel for Dielectric<'_> {
 
     fn sample(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         u_lobe: f32,
         _u_dir: Vec2,
@@ -62,7 +84,7 @@ impl BsdfModel for Dielectric<'_> {
             Some(BsdfSample {
                 wo,
                 pdf: f.reflectance,
-                weight: self.reflectance.eval(sp, wl),
+                weight: self.reflectance,
                 delta: true,
                 eta: 1.0,
             })
@@ -73,19 +95,16 @@ impl BsdfModel for Dielectric<'_> {
             Some(BsdfSample {
                 wo,
                 pdf: 1.0 - f.reflectance,
-                weight: self.transmittance.eval(sp, wl) * factor,
+                weight: self.transmittance * factor,
                 delta: true,
                 eta: f.eta_it,
             })
         }
     }
 
-    fn has_polarized_model(&self) -> bool {
-        true
-    }
-
     fn polarized_model(
         &self,
+        _sp: &ShadingPoint,
         _frame: &Frame,
         wi: Vec3,
         wo: Vec3,

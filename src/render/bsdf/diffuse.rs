@@ -7,10 +7,21 @@ use crate::sample::cosine_hemisphere_pdf;
 use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
-/// `Bsdf::Diffuse`'s fields, borrowed (bind builds the variant; this is its model).
+/// The lobes of a Lambertian surface.
+pub const FLAGS: BsdfFlags = BsdfFlags::DIFFUSE_REFLECTION;
+
+/// `Bsdf::Diffuse` at one shading point: its reflectance texture evaluated.
 #[derive(Clone, Copy, Debug)]
-pub struct Diffuse<'a> {
-    pub reflectance: &'a Tex,
+pub struct Diffuse {
+    pub reflectance: SampledSpectrum,
+}
+
+impl Diffuse {
+    pub fn at(reflectance: &Tex, sp: &ShadingPoint, wl: &Wavelengths) -> Diffuse {
+        Diffuse {
+            reflectance: reflectance.eval(sp, wl),
+        }
+    }
 }
 
 /// f·cos θo of a Lambertian lobe of albedo `albedo` (both directions above the surface).
@@ -26,21 +37,16 @@ pub(super) fn lambertian_pdf(wi: Vec3, wo: Vec3) -> f32 {
     }
 }
 
-impl BsdfModel for Diffuse<'_> {
+impl BsdfModel for Diffuse {
     fn flags(&self) -> BsdfFlags {
-        BsdfFlags::DIFFUSE_REFLECTION
+        FLAGS
     }
 
-    /// An ideal depolarizer (the default model), and that is its polarized model.
-    fn has_polarized_model(&self) -> bool {
-        true
-    }
-
-    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> SampledSpectrum {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
-        lambertian_eval(self.reflectance.eval(sp, wl), wo)
+        lambertian_eval(self.reflectance, wo)
     }
 
     fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
@@ -49,15 +55,15 @@ impl BsdfModel for Diffuse<'_> {
 
     fn sample(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         _u_lobe: f32,
         u_dir: Vec2,
-        wl: &mut Wavelengths,
+        _wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         if wi.z <= 0.0 {
             return None;
         }
-        BsdfSample::lambertian(u_dir, self.reflectance.eval(sp, wl))
+        BsdfSample::lambertian(u_dir, self.reflectance)
     }
 }

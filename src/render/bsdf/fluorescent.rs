@@ -24,7 +24,7 @@ impl Fluorescent<'_> {
 
 impl BsdfModel for Fluorescent<'_> {
     fn flags(&self) -> BsdfFlags {
-        BsdfFlags::DIFFUSE_REFLECTION
+        super::diffuse::FLAGS
     }
 
     fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {

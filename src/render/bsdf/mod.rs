@@ -73,18 +73,13 @@ pub trait BsdfModel {
         wl: &mut Wavelengths,
     ) -> Option<BsdfSample>;
 
-    /// Whether it has a polarized model; the polarized mode depolarizes at those that do
-    /// not (bind writes a note in the render log).
-    fn has_polarized_model(&self) -> bool {
-        false
-    }
-
     /// How it changes polarization between the local directions `wi` (toward the camera
     /// side) and `wo` (toward the light side); `frame` is the shading frame (for the axes
     /// of polarizers). Built on the scalar model: it only says how the scalar value is
     /// spread over the Stokes components.
     fn polarized_model(
         &self,
+        _sp: &ShadingPoint,
         _frame: &Frame,
         _wi: Vec3,
         _wo: Vec3,
@@ -106,7 +101,13 @@ pub trait BsdfModel {
         if v.is_black() {
             return MuellerSpectrum::ZERO;
         }
-        to_world(self.polarized_model(frame, wi, wo, wl), v, frame, wi, wo)
+        to_world(
+            self.polarized_model(sp, frame, wi, wo, wl),
+            v,
+            frame,
+            wi,
+            wo,
+        )
     }
 
     /// Polarized `sample`: the scalar sample and its weight as a Mueller matrix.
@@ -121,7 +122,7 @@ pub trait BsdfModel {
     ) -> Option<(BsdfSample, MuellerSpectrum)> {
         let bs = self.sample(sp, wi, u_lobe, u_dir, wl)?;
         let m = to_world(
-            self.polarized_model(frame, wi, bs.wo, wl),
+            self.polarized_model(sp, frame, wi, bs.wo, wl),
             bs.weight,
             frame,
             wi,
@@ -148,6 +149,10 @@ impl BsdfFlags {
     pub const DISPERSIVE: BsdfFlags = BsdfFlags(64);
 
     const SMOOTH: u8 = 1 | 2 | 8 | 16;
+
+    pub const fn union(self, o: BsdfFlags) -> BsdfFlags {
+        BsdfFlags(self.0 | o.0)
+    }
 
     pub fn contains(self, other: BsdfFlags) -> bool {
         self.0 & other.0 == other.0
@@ -276,47 +281,67 @@ impl BsdfSample {
     }
 }
 
-/// `$body` with `$m` bound to the model of `$bsdf`'s variant (a borrowed view or the boxed
-/// struct): the one place that matches over the variants for the BSDF interface.
-macro_rules! with_model {
+/// A BSDF at one shading point (what [`Bsdf::at`] makes): the texture-free value of a
+/// BSDF that nests no other, a two-sided pair of those, or an adapter, which is evaluated
+/// through its nested BSDFs.
+#[derive(Clone, Debug)]
+pub enum ShadedBsdf<'a> {
+    Leaf(Leaf<'a>),
+    TwoSided(twosided::TwoSided<Leaf<'a>>),
+    /// Mask, bump or normal map, blend, or a two-sided pair with one of those inside.
+    Composite(&'a Bsdf),
+}
+
+/// A BSDF that nests no other, at one shading point.
+#[derive(Clone, Debug)]
+pub enum Leaf<'a> {
+    Diffuse(diffuse::Diffuse),
+    Fluorescent(fluorescent::Fluorescent<'a>),
+    Dielectric(dielectric::Dielectric<'a>),
+    Conductor(conductor::Conductor<'a>),
+    RoughConductor(roughconductor::RoughConductorAt<'a>),
+    RoughDielectric(roughdielectric::RoughDielectricAt<'a>),
+    ThinDielectric(thindielectric::ThinDielectricAt<'a>),
+    Plastic(plastic::PlasticAt<'a>),
+    RoughPlastic(plastic::RoughPlasticAt<'a>),
+    /// Still reads its textures per call (its parameters are many; not yet split).
+    Principled(&'a principled::Principled),
+    PrincipledThin(&'a principledthin::PrincipledThin),
+    Polarizer(polarizer::SheetAt<'a, polarizer::Polarizer>),
+    Retarder(polarizer::SheetAt<'a, polarizer::Retarder>),
+}
+
+/// `$body` with `$m` bound to the model of the leaf `$leaf`.
+macro_rules! leaf_model {
+    ($leaf:expr, $m:ident => $body:expr) => {
+        match $leaf {
+            Leaf::Diffuse($m) => $body,
+            Leaf::Fluorescent($m) => $body,
+            Leaf::Dielectric($m) => $body,
+            Leaf::Conductor($m) => $body,
+            Leaf::RoughConductor($m) => $body,
+            Leaf::RoughDielectric($m) => $body,
+            Leaf::ThinDielectric($m) => $body,
+            Leaf::Plastic($m) => $body,
+            Leaf::RoughPlastic($m) => $body,
+            Leaf::Principled($m) => $body,
+            Leaf::PrincipledThin($m) => $body,
+            Leaf::Polarizer($m) => $body,
+            Leaf::Retarder($m) => $body,
+        }
+    };
+}
+
+/// `$body` with `$m` bound to the model of the adapter `$bsdf` (a view of its fields or its
+/// boxed struct); the leaves are modelled by their shaded values instead.
+macro_rules! composite_model {
     ($bsdf:expr, $m:ident => $body:expr) => {
         match $bsdf {
-            Bsdf::Diffuse { reflectance } => {
-                let $m = diffuse::Diffuse { reflectance };
-                $body
-            }
-            Bsdf::Fluorescent(matrix) => {
-                let $m = fluorescent::Fluorescent { matrix };
-                $body
-            }
-            Bsdf::Dielectric {
-                eta,
-                dispersion,
-                reflectance,
-                transmittance,
-            } => {
-                let $m = dielectric::Dielectric {
-                    eta: *eta,
-                    dispersion: dispersion.as_ref(),
-                    reflectance,
-                    transmittance,
-                };
-                $body
-            }
-            Bsdf::Conductor {
-                eta,
-                k,
-                reflectance,
-            } => {
-                let $m = conductor::Conductor {
-                    eta,
-                    k,
-                    reflectance,
-                };
-                $body
-            }
             Bsdf::TwoSided { front, back } => {
-                let $m = twosided::TwoSided { front, back };
+                let $m = twosided::TwoSided {
+                    front: &**front,
+                    back: &**back,
+                };
                 $body
             }
             Bsdf::Mask { opacity, nested } => {
@@ -351,48 +376,130 @@ macro_rules! with_model {
                 };
                 $body
             }
-            Bsdf::RoughConductor(b) => {
-                let $m = &**b;
-                $body
-            }
-            Bsdf::RoughDielectric(b) => {
-                let $m = &**b;
-                $body
-            }
-            Bsdf::ThinDielectric(b) => {
-                let $m = &**b;
-                $body
-            }
-            Bsdf::Plastic(b) => {
-                let $m = &**b;
-                $body
-            }
-            Bsdf::RoughPlastic(b) => {
-                let $m = &**b;
-                $body
-            }
             Bsdf::Blend(b) => {
                 let $m = &**b;
                 $body
             }
-            Bsdf::Principled(b) => {
-                let $m = &**b;
-                $body
-            }
-            Bsdf::PrincipledThin(b) => {
-                let $m = &**b;
-                $body
-            }
-            Bsdf::Polarizer(p) => {
-                let $m = p;
-                $body
-            }
-            Bsdf::Retarder(r) => {
-                let $m = r;
-                $body
-            }
+            _ => unreachable!("a BSDF that nests no other is shaded by Bsdf::at"),
         }
     };
+}
+
+/// `$body` with `$m` bound to the model of the shaded BSDF `$s`.
+macro_rules! shaded_model {
+    ($s:expr, $m:ident => $body:expr) => {
+        match $s {
+            ShadedBsdf::Leaf(l) => leaf_model!(l, $m => $body),
+            ShadedBsdf::TwoSided($m) => $body,
+            ShadedBsdf::Composite(b) => composite_model!(b, $m => $body),
+        }
+    };
+}
+
+/// Forwards every method of [`BsdfModel`] to `$m` as bound by `$dispatch`.
+macro_rules! forward_model {
+    ($dispatch:ident) => {
+        fn flags(&self) -> BsdfFlags {
+            $dispatch!(self, m => m.flags())
+        }
+        fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+            $dispatch!(self, m => m.eval(sp, wi, wo, wl))
+        }
+        fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
+            $dispatch!(self, m => m.pdf(sp, wi, wo, wl))
+        }
+        fn eval_pdf(
+            &self,
+            sp: &ShadingPoint,
+            wi: Vec3,
+            wo: Vec3,
+            wl: &Wavelengths,
+        ) -> (SampledSpectrum, f32) {
+            $dispatch!(self, m => m.eval_pdf(sp, wi, wo, wl))
+        }
+        fn sample(
+            &self,
+            sp: &ShadingPoint,
+            wi: Vec3,
+            u_lobe: f32,
+            u_dir: Vec2,
+            wl: &mut Wavelengths,
+        ) -> Option<BsdfSample> {
+            $dispatch!(self, m => m.sample(sp, wi, u_lobe, u_dir, wl))
+        }
+        fn polarized_model(
+            &self,
+            sp: &ShadingPoint,
+            frame: &Frame,
+            wi: Vec3,
+            wo: Vec3,
+            wl: &Wavelengths,
+        ) -> PolarizedModel {
+            $dispatch!(self, m => m.polarized_model(sp, frame, wi, wo, wl))
+        }
+    };
+}
+
+impl BsdfModel for Leaf<'_> {
+    forward_model!(leaf_model);
+}
+
+impl BsdfModel for ShadedBsdf<'_> {
+    forward_model!(shaded_model);
+}
+
+/// The enum is a model too (nested BSDFs are called through it).
+impl BsdfModel for Bsdf {
+    fn flags(&self) -> BsdfFlags {
+        Bsdf::flags(self)
+    }
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        Bsdf::eval(self, sp, wi, wo, wl)
+    }
+    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
+        Bsdf::pdf(self, sp, wi, wo, wl)
+    }
+    fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        Bsdf::eval_pdf(self, sp, wi, wo, wl)
+    }
+    fn sample(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        u_lobe: f32,
+        u_dir: Vec2,
+        wl: &mut Wavelengths,
+    ) -> Option<BsdfSample> {
+        Bsdf::sample(self, sp, wi, u_lobe, u_dir, wl)
+    }
+    fn polarized_model(
+        &self,
+        sp: &ShadingPoint,
+        frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> PolarizedModel {
+        Bsdf::polarized_model(self, sp, frame, wi, wo, wl)
+    }
+}
+
+macro_rules! deref_model {
+    ($s:expr, $m:ident => $body:expr) => {{
+        let $m = &**$s;
+        $body
+    }};
+}
+
+/// A reference to a model is the model (the adapters hold `&Bsdf`).
+impl<T: BsdfModel + ?Sized> BsdfModel for &T {
+    forward_model!(deref_model);
 }
 
 impl Bsdf {
@@ -451,8 +558,83 @@ impl Bsdf {
         }
     }
 
+    /// This BSDF at the shading point `sp` and wavelengths `wl`, its textures evaluated
+    /// (pbrt-v4's material → BxDF step): integrators make it once per hit and use it for
+    /// emitter sampling, MIS and BSDF sampling. Textures draw no random numbers, so this
+    /// changes no image. The adapters that nest arbitrary BSDFs (mask, bump and normal
+    /// maps, blends, two-sided pairs of those) still read their textures per call.
+    pub fn at<'a>(&'a self, sp: &ShadingPoint, wl: &Wavelengths) -> ShadedBsdf<'a> {
+        if let Bsdf::TwoSided { front, back } = self {
+            if let (Some(f), Some(b)) = (front.leaf_at(sp, wl), back.leaf_at(sp, wl)) {
+                return ShadedBsdf::TwoSided(twosided::TwoSided { front: f, back: b });
+            }
+        }
+        match self.leaf_at(sp, wl) {
+            Some(l) => ShadedBsdf::Leaf(l),
+            None => ShadedBsdf::Composite(self),
+        }
+    }
+
+    /// The shaded value of a BSDF that nests no other (None for the adapters).
+    fn leaf_at<'a>(&'a self, sp: &ShadingPoint, wl: &Wavelengths) -> Option<Leaf<'a>> {
+        Some(match self {
+            Bsdf::Diffuse { reflectance } => {
+                Leaf::Diffuse(diffuse::Diffuse::at(reflectance, sp, wl))
+            }
+            Bsdf::Fluorescent(matrix) => Leaf::Fluorescent(fluorescent::Fluorescent { matrix }),
+            Bsdf::Dielectric {
+                eta,
+                dispersion,
+                reflectance,
+                transmittance,
+            } => Leaf::Dielectric(dielectric::Dielectric::at(
+                *eta,
+                dispersion.as_ref(),
+                reflectance,
+                transmittance,
+                sp,
+                wl,
+            )),
+            Bsdf::Conductor {
+                eta,
+                k,
+                reflectance,
+            } => Leaf::Conductor(conductor::Conductor::at(eta, k, reflectance, sp, wl)),
+            Bsdf::RoughConductor(b) => Leaf::RoughConductor(b.at(sp, wl)),
+            Bsdf::RoughDielectric(b) => Leaf::RoughDielectric(b.at(sp, wl)),
+            Bsdf::ThinDielectric(b) => Leaf::ThinDielectric(b.at(sp, wl)),
+            Bsdf::Plastic(b) => Leaf::Plastic(b.at(sp, wl)),
+            Bsdf::RoughPlastic(b) => Leaf::RoughPlastic(b.at(sp, wl)),
+            Bsdf::Principled(b) => Leaf::Principled(b),
+            Bsdf::PrincipledThin(b) => Leaf::PrincipledThin(b),
+            Bsdf::Polarizer(p) => Leaf::Polarizer(p.at(sp, wl)),
+            Bsdf::Retarder(r) => Leaf::Retarder(r.at(sp, wl)),
+            Bsdf::TwoSided { .. }
+            | Bsdf::Mask { .. }
+            | Bsdf::BumpMap { .. }
+            | Bsdf::NormalMap { .. }
+            | Bsdf::Blend(_) => return None,
+        })
+    }
+
+    /// Which lobes it has (known without a shading point).
     pub fn flags(&self) -> BsdfFlags {
-        with_model!(self, m => m.flags())
+        match self {
+            Bsdf::Diffuse { .. } | Bsdf::Fluorescent(_) => diffuse::FLAGS,
+            Bsdf::Dielectric { dispersion, .. } => {
+                dielectric::Dielectric::flags(dispersion.is_some())
+            }
+            Bsdf::Conductor { .. } => conductor::FLAGS,
+            Bsdf::RoughConductor(_) => roughconductor::FLAGS,
+            Bsdf::RoughDielectric(b) => b.flags(),
+            Bsdf::ThinDielectric(b) => b.flags(),
+            Bsdf::Plastic(_) => plastic::PLASTIC_FLAGS,
+            Bsdf::RoughPlastic(_) => plastic::ROUGH_PLASTIC_FLAGS,
+            Bsdf::Principled(b) => b.flags(),
+            Bsdf::PrincipledThin(b) => b.flags(),
+            Bsdf::Polarizer(_) | Bsdf::Retarder(_) => polarizer::FLAGS,
+            _ => composite_model!(self, m => m.flags()),
+        }
     }
 
     /// True when every lobe is a delta: emitter sampling cannot help and is skipped.
@@ -465,12 +647,28 @@ impl Bsdf {
         self.flags().is_dispersive()
     }
 
+    /// Whether it has a polarized model (the BSDFs whose files define `polarized_model`);
+    /// the polarized mode depolarizes at the others (bind writes a note in the render log).
+    pub fn has_polarized_model(&self) -> bool {
+        match self {
+            Bsdf::Diffuse { .. }
+            | Bsdf::Dielectric { .. }
+            | Bsdf::Conductor { .. }
+            | Bsdf::Polarizer(_)
+            | Bsdf::Retarder(_) => true,
+            Bsdf::TwoSided { front, back } => {
+                front.has_polarized_model() && back.has_polarized_model()
+            }
+            _ => false,
+        }
+    }
+
     pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        with_model!(self, m => m.eval(sp, wi, wo, wl))
+        self.at(sp, wl).eval(sp, wi, wo, wl)
     }
 
     pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
-        with_model!(self, m => m.pdf(sp, wi, wo, wl))
+        self.at(sp, wl).pdf(sp, wi, wo, wl)
     }
 
     pub fn eval_pdf(
@@ -480,7 +678,7 @@ impl Bsdf {
         wo: Vec3,
         wl: &Wavelengths,
     ) -> (SampledSpectrum, f32) {
-        with_model!(self, m => m.eval_pdf(sp, wi, wo, wl))
+        self.at(sp, wl).eval_pdf(sp, wi, wo, wl)
     }
 
     /// Samples an outgoing direction. A dispersive interface terminates the secondary
@@ -493,65 +691,18 @@ impl Bsdf {
         u_dir: Vec2,
         wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
-        with_model!(self, m => m.sample(sp, wi, u_lobe, u_dir, wl))
-    }
-
-    pub fn has_polarized_model(&self) -> bool {
-        with_model!(self, m => m.has_polarized_model())
+        self.at(sp, wl).sample(sp, wi, u_lobe, u_dir, wl)
     }
 
     pub fn polarized_model(
         &self,
+        sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
     ) -> PolarizedModel {
-        with_model!(self, m => m.polarized_model(frame, wi, wo, wl))
-    }
-}
-
-/// The enum is a model too (nested BSDFs are called through it).
-impl BsdfModel for Bsdf {
-    fn flags(&self) -> BsdfFlags {
-        Bsdf::flags(self)
-    }
-    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        Bsdf::eval(self, sp, wi, wo, wl)
-    }
-    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
-        Bsdf::pdf(self, sp, wi, wo, wl)
-    }
-    fn eval_pdf(
-        &self,
-        sp: &ShadingPoint,
-        wi: Vec3,
-        wo: Vec3,
-        wl: &Wavelengths,
-    ) -> (SampledSpectrum, f32) {
-        Bsdf::eval_pdf(self, sp, wi, wo, wl)
-    }
-    fn sample(
-        &self,
-        sp: &ShadingPoint,
-        wi: Vec3,
-        u_lobe: f32,
-        u_dir: Vec2,
-        wl: &mut Wavelengths,
-    ) -> Option<BsdfSample> {
-        Bsdf::sample(self, sp, wi, u_lobe, u_dir, wl)
-    }
-    fn has_polarized_model(&self) -> bool {
-        Bsdf::has_polarized_model(self)
-    }
-    fn polarized_model(
-        &self,
-        frame: &Frame,
-        wi: Vec3,
-        wo: Vec3,
-        wl: &Wavelengths,
-    ) -> PolarizedModel {
-        Bsdf::polarized_model(self, frame, wi, wo, wl)
+        self.at(sp, wl).polarized_model(sp, frame, wi, wo, wl)
     }
 }
 

@@ -36,6 +36,11 @@ pub fn fresnel_diffuse_reflectance(eta: f32) -> f32 {
     }
 }
 
+pub const PLASTIC_FLAGS: BsdfFlags =
+    BsdfFlags::DELTA_REFLECTION.union(BsdfFlags::DIFFUSE_REFLECTION);
+pub const ROUGH_PLASTIC_FLAGS: BsdfFlags =
+    BsdfFlags::GLOSSY_REFLECTION.union(BsdfFlags::DIFFUSE_REFLECTION);
+
 #[derive(Clone, Debug)]
 pub struct Plastic {
     pub eta: f32,
@@ -66,8 +71,16 @@ impl Plastic {
         }
     }
 
-    fn diffuse_term(&self, sp: &ShadingPoint, wl: &Wavelengths, internal: f32) -> SampledSpectrum {
-        let rho = self.diffuse.eval(sp, wl);
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> PlasticAt<'_> {
+        PlasticAt {
+            m: self,
+            diffuse: self.diffuse.eval(sp, wl),
+            specular: self.specular.eval(sp, wl),
+        }
+    }
+
+    /// The diffuse part's albedo for the evaluated diffuse reflectance `rho`.
+    fn diffuse_term(&self, rho: SampledSpectrum, internal: f32) -> SampledSpectrum {
         if self.nonlinear {
             rho.map(|r| r / (1.0 - r * internal))
         } else {
@@ -82,48 +95,55 @@ impl Plastic {
     }
 }
 
-impl BsdfModel for Plastic {
+/// A `Plastic` at one shading point: its diffuse and specular reflectances evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct PlasticAt<'a> {
+    pub m: &'a Plastic,
+    pub diffuse: SampledSpectrum,
+    pub specular: SampledSpectrum,
+}
+
+impl BsdfModel for PlasticAt<'_> {
     fn flags(&self) -> BsdfFlags {
-        BsdfFlags::DELTA_REFLECTION | BsdfFlags::DIFFUSE_REFLECTION
+        PLASTIC_FLAGS
     }
 
-    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> SampledSpectrum {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
-        let f_i = fresnel_dielectric(wi.z, self.eta).reflectance;
-        let f_o = fresnel_dielectric(wo.z, self.eta).reflectance;
-        self.diffuse_term(sp, wl, self.fdr_int)
-            * (cosine_hemisphere_pdf(wo) / (self.eta * self.eta) * (1.0 - f_i) * (1.0 - f_o))
+        let f_i = fresnel_dielectric(wi.z, self.m.eta).reflectance;
+        let f_o = fresnel_dielectric(wo.z, self.m.eta).reflectance;
+        self.m.diffuse_term(self.diffuse, self.m.fdr_int)
+            * (cosine_hemisphere_pdf(wo) / (self.m.eta * self.m.eta) * (1.0 - f_i) * (1.0 - f_o))
     }
 
     fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return 0.0;
         }
-        let f_i = fresnel_dielectric(wi.z, self.eta).reflectance;
-        cosine_hemisphere_pdf(wo) * (1.0 - self.prob_specular(f_i))
+        let f_i = fresnel_dielectric(wi.z, self.m.eta).reflectance;
+        cosine_hemisphere_pdf(wo) * (1.0 - self.m.prob_specular(f_i))
     }
 
     fn sample(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         u1: f32,
         u2: Vec2,
-        wl: &mut Wavelengths,
+        _wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
-        let wl = &*wl;
         if wi.z <= 0.0 {
             return None;
         }
-        let f_i = fresnel_dielectric(wi.z, self.eta).reflectance;
-        let ps = self.prob_specular(f_i);
+        let f_i = fresnel_dielectric(wi.z, self.m.eta).reflectance;
+        let ps = self.m.prob_specular(f_i);
         if u1 < ps {
             return Some(BsdfSample {
                 wo: Vec3::new(-wi.x, -wi.y, wi.z),
                 pdf: ps,
-                weight: self.specular.eval(sp, wl) * (f_i / ps),
+                weight: self.specular * (f_i / ps),
                 delta: true,
                 eta: 1.0,
             });
@@ -134,9 +154,9 @@ impl BsdfModel for Plastic {
         if !(pdf > 0.0) {
             return None;
         }
-        let f_o = fresnel_dielectric(wo.z, self.eta).reflectance;
-        let w = self.diffuse_term(sp, wl, self.fdr_int)
-            * ((1.0 - f_i) * (1.0 - f_o) / (self.eta * self.eta * pd));
+        let f_o = fresnel_dielectric(wo.z, self.m.eta).reflectance;
+        let w = self.m.diffuse_term(self.diffuse, self.m.fdr_int)
+            * ((1.0 - f_i) * (1.0 - f_o) / (self.m.eta * self.m.eta * pd));
         Some(BsdfSample {
             wo,
             pdf,
@@ -224,37 +244,55 @@ impl RoughPlastic {
         ps / (ps + pd)
     }
 
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> RoughPlasticAt<'_> {
+        RoughPlasticAt {
+            m: self,
+            diffuse: self.diffuse.eval(sp, wl),
+            specular: self.specular.eval(sp, wl),
+        }
+    }
+}
+
+/// A `RoughPlastic` at one shading point: its diffuse and specular reflectances evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct RoughPlasticAt<'a> {
+    pub m: &'a RoughPlastic,
+    pub diffuse: SampledSpectrum,
+    pub specular: SampledSpectrum,
+}
+
+impl RoughPlasticAt<'_> {
     /// `eval` for the half vector `h` (both directions above the surface).
     fn eval_with(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         h: Vec3,
         wi: Vec3,
         wo: Vec3,
-        wl: &Wavelengths,
+        _wl: &Wavelengths,
     ) -> SampledSpectrum {
-        let d = &self.distr;
-        let f = fresnel_dielectric(wi.dot(h), self.eta).reflectance;
+        let d = &self.m.distr;
+        let f = fresnel_dielectric(wi.dot(h), self.m.eta).reflectance;
         let spec = f * d.d(h) * d.g(wi, wo, h) / (4.0 * wi.z);
         let mut out = SampledSpectrum::ZERO;
         if spec.is_finite() && spec > 0.0 {
-            out = self.specular.eval(sp, wl) * spec;
+            out = self.specular * spec;
         }
-        let (t_i, t_o) = (self.transmittance(wi.z), self.transmittance(wo.z));
-        let rho = self.diffuse.eval(sp, wl);
-        let ri = self.internal_reflectance;
-        let diff = if self.nonlinear {
+        let (t_i, t_o) = (self.m.transmittance(wi.z), self.m.transmittance(wo.z));
+        let rho = self.diffuse;
+        let ri = self.m.internal_reflectance;
+        let diff = if self.m.nonlinear {
             rho.map(|r| r / (1.0 - r * ri))
         } else {
             rho * (1.0 / (1.0 - ri))
         };
-        out + diff * (std::f32::consts::FRAC_1_PI / (self.eta * self.eta) * wo.z * t_i * t_o)
+        out + diff * (std::f32::consts::FRAC_1_PI / (self.m.eta * self.m.eta) * wo.z * t_i * t_o)
     }
 
     /// `pdf` for the half vector `h` (both directions above the surface).
     fn pdf_with(&self, h: Vec3, wi: Vec3, wo: Vec3) -> f32 {
-        let ps = self.prob_specular(self.transmittance(wi.z));
-        let d = &self.distr;
+        let ps = self.m.prob_specular(self.m.transmittance(wi.z));
+        let d = &self.m.distr;
         let spec = if d.sample_visible {
             d.d(h) * d.g1(wi, h) / (4.0 * wi.z)
         } else {
@@ -265,9 +303,9 @@ impl RoughPlastic {
     }
 }
 
-impl BsdfModel for RoughPlastic {
+impl BsdfModel for RoughPlasticAt<'_> {
     fn flags(&self) -> BsdfFlags {
-        BsdfFlags::GLOSSY_REFLECTION | BsdfFlags::DIFFUSE_REFLECTION
+        ROUGH_PLASTIC_FLAGS
     }
 
     fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
@@ -309,9 +347,9 @@ impl BsdfModel for RoughPlastic {
         if wi.z <= 0.0 {
             return None;
         }
-        let ps = self.prob_specular(self.transmittance(wi.z));
+        let ps = self.m.prob_specular(self.m.transmittance(wi.z));
         let wo = if u1 < ps {
-            let (m, _) = self.distr.sample(wi, u2);
+            let (m, _) = self.m.distr.sample(wi, u2);
             reflect(wi, m)
         } else {
             square_to_cosine_hemisphere(u2)

@@ -36,12 +36,31 @@ pub struct Retarder {
     pub u_axis: Vec3,
 }
 
+/// A sheet is a null interaction: only sampled, straight through.
+pub const FLAGS: BsdfFlags = BsdfFlags::DELTA_TRANSMISSION;
+
+/// A sheet at one shading point: its transmittance texture evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct SheetAt<'a, T> {
+    pub sheet: &'a T,
+    pub transmittance: SampledSpectrum,
+}
+
 /// Both sheets: a null interaction, only sampled.
 macro_rules! null_model {
     ($t:ty, $factor:expr) => {
-        impl BsdfModel for $t {
+        impl $t {
+            pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> SheetAt<'_, $t> {
+                SheetAt {
+                    sheet: self,
+                    transmittance: self.transmittance.eval(sp, wl),
+                }
+            }
+        }
+
+        impl BsdfModel for SheetAt<'_, $t> {
             fn flags(&self) -> BsdfFlags {
-                BsdfFlags::DELTA_TRANSMISSION
+                FLAGS
             }
 
             fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
@@ -54,27 +73,24 @@ macro_rules! null_model {
 
             fn sample(
                 &self,
-                sp: &ShadingPoint,
+                _sp: &ShadingPoint,
                 wi: Vec3,
                 _u_lobe: f32,
                 _u_dir: Vec2,
-                wl: &mut Wavelengths,
+                _wl: &mut Wavelengths,
             ) -> Option<BsdfSample> {
-                Some(sample_null(sp, wi, &self.transmittance, $factor, wl))
-            }
-
-            fn has_polarized_model(&self) -> bool {
-                true
+                Some(sample_null(wi, self.transmittance, $factor))
             }
 
             fn polarized_model(
                 &self,
+                _sp: &ShadingPoint,
                 frame: &Frame,
                 wi: Vec3,
                 _wo: Vec3,
                 _wl: &Wavelengths,
             ) -> PolarizedModel {
-                self.model(frame, wi)
+                self.sheet.model(frame, wi)
             }
         }
     };
@@ -163,11 +179,11 @@ null_model!(Polarizer, 0.5);
 null_model!(Retarder, 1.0);
 
 /// Straight through, with the unpolarized weight.
-fn sample_null(sp: &ShadingPoint, wi: Vec3, t: &Tex, factor: f32, wl: &Wavelengths) -> BsdfSample {
+fn sample_null(wi: Vec3, t: SampledSpectrum, factor: f32) -> BsdfSample {
     BsdfSample {
         wo: -wi,
         pdf: 1.0,
-        weight: t.eval(sp, wl) * factor,
+        weight: t * factor,
         delta: true,
         eta: 1.0,
     }

@@ -12,6 +12,8 @@ use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
+pub const FLAGS: BsdfFlags = BsdfFlags::GLOSSY_REFLECTION;
+
 #[derive(Clone, Debug)]
 pub struct RoughConductor {
     pub microfacet: TexturedMicrofacet,
@@ -21,8 +23,12 @@ pub struct RoughConductor {
 }
 
 impl RoughConductor {
-    fn distr(&self, sp: &ShadingPoint) -> Microfacet {
-        self.microfacet.at(sp)
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> RoughConductorAt<'_> {
+        RoughConductorAt {
+            m: self,
+            d: self.microfacet.at(sp),
+            reflectance: self.reflectance.eval(sp, wl),
+        }
     }
 
     fn fresnel(&self, cos: f32, wl: &Wavelengths) -> SampledSpectrum {
@@ -33,11 +39,20 @@ impl RoughConductor {
         }
         f
     }
+}
 
+/// A `RoughConductor` at one shading point: its roughness and reflectance evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct RoughConductorAt<'a> {
+    pub m: &'a RoughConductor,
+    pub d: Microfacet,
+    pub reflectance: SampledSpectrum,
+}
+
+impl RoughConductorAt<'_> {
     /// `eval` for the half vector `h` and the distribution `d` at the point.
     fn eval_with(
         &self,
-        sp: &ShadingPoint,
         d: &Microfacet,
         h: Vec3,
         wi: Vec3,
@@ -55,7 +70,7 @@ impl RoughConductor {
         if !v.is_finite() {
             return SampledSpectrum::ZERO;
         }
-        self.fresnel(wi.dot(h), wl) * self.reflectance.eval(sp, wl) * v
+        self.m.fresnel(wi.dot(h), wl) * self.reflectance * v
     }
 
     /// `pdf` for the half vector `m` and the distribution `d` at the point.
@@ -72,30 +87,30 @@ impl RoughConductor {
     }
 }
 
-impl BsdfModel for RoughConductor {
+impl BsdfModel for RoughConductorAt<'_> {
     fn flags(&self) -> BsdfFlags {
-        BsdfFlags::GLOSSY_REFLECTION
+        FLAGS
     }
 
-    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
         let h = (wi + wo).normalize();
-        self.eval_with(sp, &self.distr(sp), h, wi, wo, wl)
+        self.eval_with(&self.d, h, wi, wo, wl)
     }
 
-    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
         let m = (wi + wo).normalize();
         if wi.z <= 0.0 || wo.z <= 0.0 || wi.dot(m) <= 0.0 || wo.dot(m) <= 0.0 {
             return 0.0;
         }
-        Self::pdf_with(&self.distr(sp), m, wi, wo)
+        Self::pdf_with(&self.d, m, wi, wo)
     }
 
     fn eval_pdf(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
@@ -104,16 +119,15 @@ impl BsdfModel for RoughConductor {
             return (SampledSpectrum::ZERO, 0.0);
         }
         let h = (wi + wo).normalize();
-        let d = self.distr(sp);
         (
-            self.eval_with(sp, &d, h, wi, wo, wl),
-            Self::pdf_with(&d, h, wi, wo),
+            self.eval_with(&self.d, h, wi, wo, wl),
+            Self::pdf_with(&self.d, h, wi, wo),
         )
     }
 
     fn sample(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         _u_lobe: f32,
         u2: Vec2,
@@ -122,7 +136,7 @@ impl BsdfModel for RoughConductor {
         if wi.z <= 0.0 {
             return None;
         }
-        let d = self.distr(sp);
+        let d = self.d;
         let (m, pdf_m) = d.sample(wi, u2);
         let wo = reflect(wi, m);
         if pdf_m == 0.0 || wo.z <= 0.0 {
@@ -140,7 +154,7 @@ impl BsdfModel for RoughConductor {
         Some(BsdfSample {
             wo,
             pdf,
-            weight: self.fresnel(wi.dot(m), wl) * self.reflectance.eval(sp, &*wl) * w,
+            weight: self.m.fresnel(wi.dot(m), wl) * self.reflectance * w,
             delta: false,
             eta: 1.0,
         })

@@ -29,8 +29,22 @@ pub struct RoughDielectric {
 }
 
 impl RoughDielectric {
-    fn distr(&self, sp: &ShadingPoint) -> Microfacet {
-        self.microfacet.at(sp)
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> RoughDielectricAt<'_> {
+        RoughDielectricAt {
+            m: self,
+            d: self.microfacet.at(sp),
+            reflectance: self.reflectance.eval(sp, wl),
+            transmittance: self.transmittance.eval(sp, wl),
+        }
+    }
+
+    pub fn flags(&self) -> BsdfFlags {
+        if self.dispersion.is_some() {
+            // Every sample is treated as a delta lobe (no emitter connection).
+            BsdfFlags::DELTA_REFLECTION | BsdfFlags::DELTA_TRANSMISSION | BsdfFlags::DISPERSIVE
+        } else {
+            BsdfFlags::GLOSSY_REFLECTION | BsdfFlags::GLOSSY_TRANSMISSION
+        }
     }
 
     /// The hero wavelength's η (the only one alive after a dispersive interaction).
@@ -58,19 +72,27 @@ impl RoughDielectric {
         let m = (wi + wo * if reflect { 1.0 } else { e }).normalize();
         (if m.z < 0.0 { -m } else { m }, reflect, e)
     }
+}
 
+/// A `RoughDielectric` at one shading point: its roughness and tints evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct RoughDielectricAt<'a> {
+    pub m: &'a RoughDielectric,
+    pub d: Microfacet,
+    pub reflectance: SampledSpectrum,
+    pub transmittance: SampledSpectrum,
+}
+
+impl RoughDielectricAt<'_> {
     /// `eval` (non-dispersive, wi.z ≠ 0) for the half vector and the distribution.
-    #[allow(clippy::too_many_arguments)]
     fn eval_with(
         &self,
-        sp: &ShadingPoint,
         d: &Microfacet,
         (m, reflect, e): (Vec3, bool, f32),
         wi: Vec3,
         wo: Vec3,
-        wl: &Wavelengths,
     ) -> SampledSpectrum {
-        let eta = self.eta;
+        let eta = self.m.eta;
         let dv = d.d(m);
         let f = fresnel_dielectric(wi.dot(m), eta).reflectance;
         let g = d.g(wi, wo, m);
@@ -86,11 +108,11 @@ impl RoughDielectric {
             return SampledSpectrum::ZERO;
         }
         let tint = if reflect {
-            &self.reflectance
+            self.reflectance
         } else {
-            &self.transmittance
+            self.transmittance
         };
-        tint.eval(sp, wl) * v
+        tint * v
     }
 
     /// `pdf` (non-dispersive, wi.z ≠ 0) for the half vector and the distribution.
@@ -101,7 +123,7 @@ impl RoughDielectric {
         wi: Vec3,
         wo: Vec3,
     ) -> f32 {
-        let eta = self.eta;
+        let eta = self.m.eta;
         if wi.dot(m) * wi.z <= 0.0 || wo.dot(m) * wo.z <= 0.0 {
             return 0.0;
         }
@@ -110,7 +132,7 @@ impl RoughDielectric {
         } else {
             e * e * wo.dot(m) / (wi.dot(m) + e * wo.dot(m)).powi(2)
         };
-        let sd = self.sample_distr(d, wi.z);
+        let sd = self.m.sample_distr(d, wi.z);
         let wi_up = if wi.z < 0.0 { -wi } else { wi };
         let f = fresnel_dielectric(wi.dot(m), eta).reflectance;
         let p = sd.pdf(wi_up, m) * if reflect { f } else { 1.0 - f } * dwh_dwo.abs();
@@ -118,59 +140,53 @@ impl RoughDielectric {
     }
 }
 
-impl BsdfModel for RoughDielectric {
+impl BsdfModel for RoughDielectricAt<'_> {
     fn flags(&self) -> BsdfFlags {
-        if self.dispersion.is_some() {
-            // Every sample is treated as a delta lobe (no emitter connection).
-            BsdfFlags::DELTA_REFLECTION | BsdfFlags::DELTA_TRANSMISSION | BsdfFlags::DISPERSIVE
-        } else {
-            BsdfFlags::GLOSSY_REFLECTION | BsdfFlags::GLOSSY_TRANSMISSION
-        }
+        self.m.flags()
     }
 
     /// Zero for a dispersive surface: it is reached only through its own samples.
-    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        if wi.z == 0.0 || self.dispersion.is_some() {
+    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z == 0.0 || self.m.dispersion.is_some() {
             return SampledSpectrum::ZERO;
         }
-        let half = Self::half(wi, wo, self.eta);
-        self.eval_with(sp, &self.distr(sp), half, wi, wo, wl)
+        let half = RoughDielectric::half(wi, wo, self.m.eta);
+        self.eval_with(&self.d, half, wi, wo)
     }
 
     /// Zero for a dispersive surface: its samples act as delta lobes.
-    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
-        if wi.z == 0.0 || self.dispersion.is_some() {
+    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+        if wi.z == 0.0 || self.m.dispersion.is_some() {
             return 0.0;
         }
-        let half = Self::half(wi, wo, self.eta);
+        let half = RoughDielectric::half(wi, wo, self.m.eta);
         let (m, _, _) = half;
         if wi.dot(m) * wi.z <= 0.0 || wo.dot(m) * wo.z <= 0.0 {
             return 0.0;
         }
-        self.pdf_with(&self.distr(sp), half, wi, wo)
+        self.pdf_with(&self.d, half, wi, wo)
     }
 
     fn eval_pdf(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         wo: Vec3,
-        wl: &Wavelengths,
+        _wl: &Wavelengths,
     ) -> (SampledSpectrum, f32) {
-        if wi.z == 0.0 || self.dispersion.is_some() {
+        if wi.z == 0.0 || self.m.dispersion.is_some() {
             return (SampledSpectrum::ZERO, 0.0);
         }
-        let half = Self::half(wi, wo, self.eta);
-        let d = self.distr(sp);
+        let half = RoughDielectric::half(wi, wo, self.m.eta);
         (
-            self.eval_with(sp, &d, half, wi, wo, wl),
-            self.pdf_with(&d, half, wi, wo),
+            self.eval_with(&self.d, half, wi, wo),
+            self.pdf_with(&self.d, half, wi, wo),
         )
     }
 
     fn sample(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         u1: f32,
         u2: Vec2,
@@ -179,12 +195,12 @@ impl BsdfModel for RoughDielectric {
         if wi.z == 0.0 {
             return None;
         }
-        if self.dispersion.is_some() {
+        if self.m.dispersion.is_some() {
             wl.terminate_secondary();
         }
-        let eta = self.eta_for(wl);
-        let d = self.distr(sp);
-        let sd = self.sample_distr(&d, wi.z);
+        let eta = self.m.eta_for(wl);
+        let d = self.d;
+        let sd = self.m.sample_distr(&d, wi.z);
         let wi_up = if wi.z < 0.0 { -wi } else { wi };
         let (m, pdf_m) = sd.sample(wi_up, u2);
         if pdf_m == 0.0 {
@@ -195,26 +211,14 @@ impl BsdfModel for RoughDielectric {
         let reflect_lobe = u1 <= f;
         let (wo, mut weight, pdf_lobe, bs_eta, dwh_dwo) = if reflect_lobe {
             let wo = reflect(wi, m);
-            (
-                wo,
-                self.reflectance.eval(sp, &*wl),
-                f,
-                1.0,
-                1.0 / (4.0 * wo.dot(m)),
-            )
+            (wo, self.reflectance, f, 1.0, 1.0 / (4.0 * wo.dot(m)))
         } else {
             let c = wi.dot(m);
             let wo = m * (c * fr.eta_ti + fr.cos_theta_t) - wi * fr.eta_ti;
             let factor = fr.eta_ti * fr.eta_ti;
             let e = fr.eta_it;
             let j = e * e * wo.dot(m) / (c + e * wo.dot(m)).powi(2);
-            (
-                wo,
-                self.transmittance.eval(sp, &*wl) * factor,
-                1.0 - f,
-                e,
-                j,
-            )
+            (wo, self.transmittance * factor, 1.0 - f, e, j)
         };
         let g = if d.sample_visible {
             d.g1(wo, m)
@@ -239,7 +243,7 @@ impl BsdfModel for RoughDielectric {
             pdf,
             weight,
             // A dispersive surface is not connected to emitters; its samples take all the weight.
-            delta: self.dispersion.is_some(),
+            delta: self.m.dispersion.is_some(),
             eta: bs_eta,
         })
     }

@@ -35,16 +35,36 @@ impl ThinDielectric {
         }
         r
     }
-}
 
-impl BsdfModel for ThinDielectric {
-    fn flags(&self) -> BsdfFlags {
+    pub fn flags(&self) -> BsdfFlags {
         let f = BsdfFlags::DELTA_REFLECTION | BsdfFlags::DELTA_TRANSMISSION;
         if self.dispersion.is_some() {
             f | BsdfFlags::DISPERSIVE
         } else {
             f
         }
+    }
+
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> ThinDielectricAt<'_> {
+        ThinDielectricAt {
+            m: self,
+            reflectance: self.reflectance.eval(sp, wl),
+            transmittance: self.transmittance.eval(sp, wl),
+        }
+    }
+}
+
+/// A `ThinDielectric` at one shading point: its textures evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct ThinDielectricAt<'a> {
+    pub m: &'a ThinDielectric,
+    pub reflectance: SampledSpectrum,
+    pub transmittance: SampledSpectrum,
+}
+
+impl BsdfModel for ThinDielectricAt<'_> {
+    fn flags(&self) -> BsdfFlags {
+        self.m.flags()
     }
 
     fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
@@ -57,28 +77,24 @@ impl BsdfModel for ThinDielectric {
 
     fn sample(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         u1: f32,
         _u_dir: Vec2,
         wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         let wl = &*wl;
-        let r = self.reflectance_per_lambda(wi.z, wl);
+        let r = self.m.reflectance_per_lambda(wi.z, wl);
         let rh = r.0[0];
         let (wo, pdf, weight) = if u1 <= rh {
             (
                 Vec3::new(-wi.x, -wi.y, wi.z),
                 rh,
-                r * (1.0 / rh) * self.reflectance.eval(sp, wl),
+                r * (1.0 / rh) * self.reflectance,
             )
         } else {
             let t = SampledSpectrum::ONE - r;
-            (
-                -wi,
-                1.0 - rh,
-                t * (1.0 / (1.0 - rh)) * self.transmittance.eval(sp, wl),
-            )
+            (-wi, 1.0 - rh, t * (1.0 / (1.0 - rh)) * self.transmittance)
         };
         if !(pdf > 0.0) || !weight.is_finite() {
             return None;

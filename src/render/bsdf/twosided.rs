@@ -1,17 +1,17 @@
 //! `twosided`: a BSDF on each side of the surface; the back one sees mirrored directions
 //! (its +z is the surface's −z), and polarized, mirrored Stokes bases.
 
-use super::{Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::geometry::Frame;
 use crate::render::polarization::bsdf::{LocalMueller, PolarizedModel};
 use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
-/// `Bsdf::TwoSided`'s fields, borrowed (bind builds the variant; this is its model).
+/// The two sides: `&Bsdf` for `Bsdf::TwoSided`'s fields, or their shaded values.
 #[derive(Clone, Copy, Debug)]
-pub struct TwoSided<'a> {
-    pub front: &'a Bsdf,
-    pub back: &'a Bsdf,
+pub struct TwoSided<B> {
+    pub front: B,
+    pub back: B,
 }
 
 pub(crate) enum Side {
@@ -47,7 +47,7 @@ fn mirror_local(l: LocalMueller) -> LocalMueller {
     }
 }
 
-impl BsdfModel for TwoSided<'_> {
+impl<B: BsdfModel> BsdfModel for TwoSided<B> {
     fn flags(&self) -> BsdfFlags {
         self.front.flags() | self.back.flags()
     }
@@ -99,19 +99,16 @@ impl BsdfModel for TwoSided<'_> {
         }
     }
 
-    fn has_polarized_model(&self) -> bool {
-        self.front.has_polarized_model() && self.back.has_polarized_model()
-    }
-
     fn polarized_model(
         &self,
+        sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
     ) -> PolarizedModel {
         if wi.z >= 0.0 {
-            self.front.polarized_model(frame, wi, wo, wl)
+            self.front.polarized_model(sp, frame, wi, wo, wl)
         } else {
             // The back BSDF sees mirrored directions.
             let mframe = Frame {
@@ -121,7 +118,7 @@ impl BsdfModel for TwoSided<'_> {
             };
             match self
                 .back
-                .polarized_model(&mframe, mirror(wi), mirror(wo), wl)
+                .polarized_model(sp, &mframe, mirror(wi), mirror(wo), wl)
             {
                 PolarizedModel::Normalised(l) => PolarizedModel::Normalised(mirror_local(l)),
                 PolarizedModel::Depolarizing => PolarizedModel::Depolarizing,
