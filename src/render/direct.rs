@@ -3,7 +3,7 @@
 //! `bsdf_samples` BSDF samples per hit, combined by the power heuristic over the two
 //! sampling fractions (Mitsuba's `direct`). No interreflection, no Russian roulette.
 
-use super::bsdf::ShadingPoint;
+use super::bsdf::{BsdfModel, ShadingPoint};
 use super::path::power_heuristic;
 use super::world::World;
 use crate::geometry::Ray;
@@ -46,14 +46,15 @@ pub fn li(
             result += e.eval_hit(&hit, ray.d, &*wl);
         }
     }
-    let bsdf = &world.shape_bsdf[shape];
     let wi = hit.frame.to_local(-ray.d);
     let sp = ShadingPoint::at(&hit);
+    // The BSDF's textures, read once for all emitter and BSDF samples.
+    let bsdf = world.shape_bsdf[shape].at(&sp, &*wl);
     let (ne, nb) = (settings.emitter_samples, settings.bsdf_samples);
     let total = (ne + nb).max(1) as f32;
     let (frac_emitter, frac_bsdf) = (ne as f32 / total, nb as f32 / total);
 
-    if n_emitters > 0 && !bsdf.is_delta() {
+    if n_emitters > 0 && !bsdf.flags().is_delta() {
         for _ in 0..ne {
             let u_sel = rng.next_1d();
             let u_pos = rng.next_2d();
@@ -61,14 +62,14 @@ pub fn li(
                 continue;
             };
             let wo = hit.frame.to_local(es.dir);
-            let f = bsdf.eval(&sp, wi, wo, &*wl);
+            let (f, pdf) = bsdf.eval_pdf(&sp, wi, wo, &*wl);
             if f.is_black() || !world.reaches(&hit, &es) {
                 continue;
             }
             let w = if es.delta {
                 1.0
             } else {
-                power_heuristic(es.pdf * frac_emitter, bsdf.pdf(&sp, wi, wo) * frac_bsdf)
+                power_heuristic(es.pdf * frac_emitter, pdf * frac_bsdf)
             };
             result += f * es.weight * (w / ne as f32);
         }

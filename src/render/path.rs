@@ -6,7 +6,7 @@
 //! mode (like Mitsuba's templated Spectrum). The scalar instance is the same code as
 //! before the polarized mode existed.
 
-use super::bsdf::{Bsdf, BsdfSample, ShadingPoint};
+use super::bsdf::{BsdfModel, BsdfSample, ShadedBsdf, ShadingPoint};
 use super::polarization::{self, MuellerSpectrum, StokesSpectrum};
 use super::world::World;
 use crate::geometry::{Frame, Ray};
@@ -27,16 +27,17 @@ pub trait Carrier: Copy {
     /// The largest intensity over the wavelengths (for Russian roulette).
     fn max_intensity(&self) -> f32;
     fn is_black(&self) -> bool;
-    fn bsdf_eval(
-        b: &Bsdf,
+    /// The BSDF's value as this carrier, and its pdf.
+    fn bsdf_eval_pdf(
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
-    ) -> Self;
+    ) -> (Self, f32);
     fn bsdf_sample(
-        b: &Bsdf,
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
@@ -73,19 +74,19 @@ impl Carrier for SampledSpectrum {
         SampledSpectrum::is_black(*self)
     }
     #[inline]
-    fn bsdf_eval(
-        b: &Bsdf,
+    fn bsdf_eval_pdf(
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         _frame: &Frame,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
-    ) -> Self {
-        b.eval(sp, wi, wo, wl)
+    ) -> (Self, f32) {
+        b.eval_pdf(sp, wi, wo, wl)
     }
     #[inline]
     fn bsdf_sample(
-        b: &Bsdf,
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         _frame: &Frame,
         wi: Vec3,
@@ -117,18 +118,21 @@ impl Carrier for MuellerSpectrum {
     fn is_black(&self) -> bool {
         self.intensity().is_black()
     }
-    fn bsdf_eval(
-        b: &Bsdf,
+    fn bsdf_eval_pdf(
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
-    ) -> Self {
-        polarization::bsdf::eval(b, sp, frame, wi, wo, wl)
+    ) -> (Self, f32) {
+        (
+            b.eval_polarized(sp, frame, wi, wo, wl),
+            b.pdf(sp, wi, wo, wl),
+        )
     }
     fn bsdf_sample(
-        b: &Bsdf,
+        b: &ShadedBsdf,
         sp: &ShadingPoint,
         frame: &Frame,
         wi: Vec3,
@@ -136,7 +140,7 @@ impl Carrier for MuellerSpectrum {
         u2: Vec2,
         wl: &mut Wavelengths,
     ) -> Option<(BsdfSample, Self)> {
-        polarization::bsdf::sample(b, sp, frame, wi, u1, u2, wl)
+        b.sample_polarized(sp, frame, wi, u1, u2, wl)
     }
 }
 
@@ -286,19 +290,21 @@ pub fn li_generic<T: Carrier>(
             }
         }
         let sp = ShadingPoint::at(&hit);
+        // The BSDF's textures, read once for emitter sampling, MIS and BSDF sampling.
+        let bsdf = bsdf.at(&sp, &twl);
 
         // Next-event estimation.
-        if n_emitters > 0 && !bsdf.is_delta() {
+        if n_emitters > 0 && !bsdf.flags().is_delta() {
             let u_sel = rng.next_1d();
             let u_pos = rng.next_2d();
             if let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &twl) {
                 let wo = hit.frame.to_local(es.dir);
-                let f = T::bsdf_eval(bsdf, &sp, &hit.frame, wi, wo, &twl);
+                let (f, pdf) = T::bsdf_eval_pdf(&bsdf, &sp, &hit.frame, wi, wo, &twl);
                 if !f.is_black() && world.reaches(&hit, &es) {
                     let w = if es.delta {
                         1.0
                     } else {
-                        power_heuristic(es.pdf, bsdf.pdf(&sp, wi, wo))
+                        power_heuristic(es.pdf, pdf)
                     };
                     result += throughput.then(&f).add_unpolarized(es.weight, w);
                 }
@@ -308,7 +314,8 @@ pub fn li_generic<T: Carrier>(
         // BSDF sampling.
         let u1 = rng.next_1d();
         let u2 = rng.next_2d();
-        let Some((bs, weight)) = T::bsdf_sample(bsdf, &sp, &hit.frame, wi, u1, u2, &mut twl) else {
+        let Some((bs, weight)) = T::bsdf_sample(&bsdf, &sp, &hit.frame, wi, u1, u2, &mut twl)
+        else {
             break;
         };
         let wo_world = hit.frame.to_world(bs.wo);

@@ -18,7 +18,7 @@
 use super::microfacet::{
     Microfacet, MicrofacetType, reflect, rough_reflectance, rough_transmittance,
 };
-use super::{BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::optics::fresnel::fresnel_dielectric;
 use crate::render::texture::Tex;
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
@@ -35,6 +35,11 @@ pub fn fresnel_diffuse_reflectance(eta: f32) -> f32 {
         c.iter().rev().fold(0.0, |acc, &k| acc * inv + k)
     }
 }
+
+pub const PLASTIC_FLAGS: BsdfFlags =
+    BsdfFlags::DELTA_REFLECTION.union(BsdfFlags::DIFFUSE_REFLECTION);
+pub const ROUGH_PLASTIC_FLAGS: BsdfFlags =
+    BsdfFlags::GLOSSY_REFLECTION.union(BsdfFlags::DIFFUSE_REFLECTION);
 
 #[derive(Clone, Debug)]
 pub struct Plastic {
@@ -66,8 +71,16 @@ impl Plastic {
         }
     }
 
-    fn diffuse_term(&self, sp: &ShadingPoint, wl: &Wavelengths, internal: f32) -> SampledSpectrum {
-        let rho = self.diffuse.eval(sp, wl);
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> PlasticAt<'_> {
+        PlasticAt {
+            m: self,
+            diffuse: self.diffuse.eval(sp, wl),
+            specular: self.specular.eval(sp, wl),
+        }
+    }
+
+    /// The diffuse part's albedo for the evaluated diffuse reflectance `rho`.
+    fn diffuse_term(&self, rho: SampledSpectrum, internal: f32) -> SampledSpectrum {
         if self.nonlinear {
             rho.map(|r| r / (1.0 - r * internal))
         } else {
@@ -80,43 +93,57 @@ impl Plastic {
         let pd = (1.0 - f_i) * (1.0 - self.specular_sampling_weight);
         ps / (ps + pd)
     }
+}
 
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+/// A `Plastic` at one shading point: its diffuse and specular reflectances evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct PlasticAt<'a> {
+    pub m: &'a Plastic,
+    pub diffuse: SampledSpectrum,
+    pub specular: SampledSpectrum,
+}
+
+impl BsdfModel for PlasticAt<'_> {
+    fn flags(&self) -> BsdfFlags {
+        PLASTIC_FLAGS
+    }
+
+    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> SampledSpectrum {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
-        let f_i = fresnel_dielectric(wi.z, self.eta).reflectance;
-        let f_o = fresnel_dielectric(wo.z, self.eta).reflectance;
-        self.diffuse_term(sp, wl, self.fdr_int)
-            * (cosine_hemisphere_pdf(wo) / (self.eta * self.eta) * (1.0 - f_i) * (1.0 - f_o))
+        let f_i = fresnel_dielectric(wi.z, self.m.eta).reflectance;
+        let f_o = fresnel_dielectric(wo.z, self.m.eta).reflectance;
+        self.m.diffuse_term(self.diffuse, self.m.fdr_int)
+            * (cosine_hemisphere_pdf(wo) / (self.m.eta * self.m.eta) * (1.0 - f_i) * (1.0 - f_o))
     }
 
-    pub fn pdf(&self, wi: Vec3, wo: Vec3) -> f32 {
+    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return 0.0;
         }
-        let f_i = fresnel_dielectric(wi.z, self.eta).reflectance;
-        cosine_hemisphere_pdf(wo) * (1.0 - self.prob_specular(f_i))
+        let f_i = fresnel_dielectric(wi.z, self.m.eta).reflectance;
+        cosine_hemisphere_pdf(wo) * (1.0 - self.m.prob_specular(f_i))
     }
 
-    pub fn sample(
+    fn sample(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         u1: f32,
         u2: Vec2,
-        wl: &Wavelengths,
+        _wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         if wi.z <= 0.0 {
             return None;
         }
-        let f_i = fresnel_dielectric(wi.z, self.eta).reflectance;
-        let ps = self.prob_specular(f_i);
+        let f_i = fresnel_dielectric(wi.z, self.m.eta).reflectance;
+        let ps = self.m.prob_specular(f_i);
         if u1 < ps {
             return Some(BsdfSample {
                 wo: Vec3::new(-wi.x, -wi.y, wi.z),
                 pdf: ps,
-                weight: self.specular.eval(sp, wl) * (f_i / ps),
+                weight: self.specular * (f_i / ps),
                 delta: true,
                 eta: 1.0,
             });
@@ -127,9 +154,9 @@ impl Plastic {
         if !(pdf > 0.0) {
             return None;
         }
-        let f_o = fresnel_dielectric(wo.z, self.eta).reflectance;
-        let w = self.diffuse_term(sp, wl, self.fdr_int)
-            * ((1.0 - f_i) * (1.0 - f_o) / (self.eta * self.eta * pd));
+        let f_o = fresnel_dielectric(wo.z, self.m.eta).reflectance;
+        let w = self.m.diffuse_term(self.diffuse, self.m.fdr_int)
+            * ((1.0 - f_i) * (1.0 - f_o) / (self.m.eta * self.m.eta * pd));
         Some(BsdfSample {
             wo,
             pdf,
@@ -217,36 +244,55 @@ impl RoughPlastic {
         ps / (ps + pd)
     }
 
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        if wi.z <= 0.0 || wo.z <= 0.0 {
-            return SampledSpectrum::ZERO;
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> RoughPlasticAt<'_> {
+        RoughPlasticAt {
+            m: self,
+            diffuse: self.diffuse.eval(sp, wl),
+            specular: self.specular.eval(sp, wl),
         }
-        let d = &self.distr;
-        let h = (wo + wi).normalize();
-        let f = fresnel_dielectric(wi.dot(h), self.eta).reflectance;
+    }
+}
+
+/// A `RoughPlastic` at one shading point: its diffuse and specular reflectances evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct RoughPlasticAt<'a> {
+    pub m: &'a RoughPlastic,
+    pub diffuse: SampledSpectrum,
+    pub specular: SampledSpectrum,
+}
+
+impl RoughPlasticAt<'_> {
+    /// `eval` for the half vector `h` (both directions above the surface).
+    fn eval_with(
+        &self,
+        _sp: &ShadingPoint,
+        h: Vec3,
+        wi: Vec3,
+        wo: Vec3,
+        _wl: &Wavelengths,
+    ) -> SampledSpectrum {
+        let d = &self.m.distr;
+        let f = fresnel_dielectric(wi.dot(h), self.m.eta).reflectance;
         let spec = f * d.d(h) * d.g(wi, wo, h) / (4.0 * wi.z);
         let mut out = SampledSpectrum::ZERO;
         if spec.is_finite() && spec > 0.0 {
-            out = self.specular.eval(sp, wl) * spec;
+            out = self.specular * spec;
         }
-        let (t_i, t_o) = (self.transmittance(wi.z), self.transmittance(wo.z));
-        let rho = self.diffuse.eval(sp, wl);
-        let ri = self.internal_reflectance;
-        let diff = if self.nonlinear {
+        let (t_i, t_o) = (self.m.transmittance(wi.z), self.m.transmittance(wo.z));
+        let rho = self.diffuse;
+        let ri = self.m.internal_reflectance;
+        let diff = if self.m.nonlinear {
             rho.map(|r| r / (1.0 - r * ri))
         } else {
             rho * (1.0 / (1.0 - ri))
         };
-        out + diff * (std::f32::consts::FRAC_1_PI / (self.eta * self.eta) * wo.z * t_i * t_o)
+        out + diff * (std::f32::consts::FRAC_1_PI / (self.m.eta * self.m.eta) * wo.z * t_i * t_o)
     }
 
-    pub fn pdf(&self, wi: Vec3, wo: Vec3) -> f32 {
-        if wi.z <= 0.0 || wo.z <= 0.0 {
-            return 0.0;
-        }
-        let ps = self.prob_specular(self.transmittance(wi.z));
-        let h = (wo + wi).normalize();
-        let d = &self.distr;
+    /// `pdf` for the half vector `h` (both directions above the surface).
+    fn pdf_with(&self, h: Vec3, wi: Vec3, wo: Vec3) -> f32 {
+        let ps = self.m.prob_specular(self.m.transmittance(wi.z));
+        let d = &self.m.distr;
         let spec = if d.sample_visible {
             d.d(h) * d.g1(wi, h) / (4.0 * wi.z)
         } else {
@@ -255,25 +301,60 @@ impl RoughPlastic {
         let spec = if spec.is_finite() { spec } else { 0.0 };
         ps * spec + (1.0 - ps) * cosine_hemisphere_pdf(wo)
     }
+}
 
-    pub fn sample(
+impl BsdfModel for RoughPlasticAt<'_> {
+    fn flags(&self) -> BsdfFlags {
+        ROUGH_PLASTIC_FLAGS
+    }
+
+    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        self.eval_with(sp, (wo + wi).normalize(), wi, wo, wl)
+    }
+
+    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return 0.0;
+        }
+        self.pdf_with((wo + wi).normalize(), wi, wo)
+    }
+
+    fn eval_pdf(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return (SampledSpectrum::ZERO, 0.0);
+        }
+        let h = (wo + wi).normalize();
+        (self.eval_with(sp, h, wi, wo, wl), self.pdf_with(h, wi, wo))
+    }
+
+    fn sample(
         &self,
         sp: &ShadingPoint,
         wi: Vec3,
         u1: f32,
         u2: Vec2,
-        wl: &Wavelengths,
+        wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         if wi.z <= 0.0 {
             return None;
         }
-        let ps = self.prob_specular(self.transmittance(wi.z));
+        let ps = self.m.prob_specular(self.m.transmittance(wi.z));
         let wo = if u1 < ps {
-            let (m, _) = self.distr.sample(wi, u2);
+            let (m, _) = self.m.distr.sample(wi, u2);
             reflect(wi, m)
         } else {
             square_to_cosine_hemisphere(u2)
         };
-        BsdfSample::from_eval(wo, self.pdf(wi, wo), self.eval(sp, wi, wo, wl), 1.0)
+        let (value, pdf) = self.eval_pdf(sp, wi, wo, wl);
+        BsdfSample::from_eval(wo, pdf, value, 1.0)
     }
 }

@@ -6,11 +6,13 @@
 //! facets is not restored (as in Mitsuba), so very rough metals look darker.
 
 use super::microfacet::{Microfacet, TexturedMicrofacet, reflect};
-use super::{BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::optics::fresnel::fresnel_conductor;
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
+
+pub const FLAGS: BsdfFlags = BsdfFlags::GLOSSY_REFLECTION;
 
 #[derive(Clone, Debug)]
 pub struct RoughConductor {
@@ -21,8 +23,12 @@ pub struct RoughConductor {
 }
 
 impl RoughConductor {
-    fn distr(&self, sp: &ShadingPoint) -> Microfacet {
-        self.microfacet.at(sp)
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> RoughConductorAt<'_> {
+        RoughConductorAt {
+            m: self,
+            d: self.microfacet.at(sp),
+            reflectance: self.reflectance.eval(sp, wl),
+        }
     }
 
     fn fresnel(&self, cos: f32, wl: &Wavelengths) -> SampledSpectrum {
@@ -33,13 +39,29 @@ impl RoughConductor {
         }
         f
     }
+}
 
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+/// A `RoughConductor` at one shading point: its roughness and reflectance evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct RoughConductorAt<'a> {
+    pub m: &'a RoughConductor,
+    pub d: Microfacet,
+    pub reflectance: SampledSpectrum,
+}
+
+impl RoughConductorAt<'_> {
+    /// `eval` for the half vector `h` and the distribution `d` at the point.
+    fn eval_with(
+        &self,
+        d: &Microfacet,
+        h: Vec3,
+        wi: Vec3,
+        wo: Vec3,
+        wl: &Wavelengths,
+    ) -> SampledSpectrum {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
-        let h = (wi + wo).normalize();
-        let d = self.distr(sp);
         let dv = d.d(h);
         if dv == 0.0 {
             return SampledSpectrum::ZERO;
@@ -48,15 +70,14 @@ impl RoughConductor {
         if !v.is_finite() {
             return SampledSpectrum::ZERO;
         }
-        self.fresnel(wi.dot(h), wl) * self.reflectance.eval(sp, wl) * v
+        self.m.fresnel(wi.dot(h), wl) * self.reflectance * v
     }
 
-    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
-        let m = (wi + wo).normalize();
+    /// `pdf` for the half vector `m` and the distribution `d` at the point.
+    fn pdf_with(d: &Microfacet, m: Vec3, wi: Vec3, wo: Vec3) -> f32 {
         if wi.z <= 0.0 || wo.z <= 0.0 || wi.dot(m) <= 0.0 || wo.dot(m) <= 0.0 {
             return 0.0;
         }
-        let d = self.distr(sp);
         let p = if d.sample_visible {
             d.d(m) * d.g1(wi, m) / (4.0 * wi.z)
         } else {
@@ -64,18 +85,58 @@ impl RoughConductor {
         };
         if p.is_finite() { p } else { 0.0 }
     }
+}
 
-    pub fn sample(
+impl BsdfModel for RoughConductorAt<'_> {
+    fn flags(&self) -> BsdfFlags {
+        FLAGS
+    }
+
+    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        let h = (wi + wo).normalize();
+        self.eval_with(&self.d, h, wi, wo, wl)
+    }
+
+    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+        let m = (wi + wo).normalize();
+        if wi.z <= 0.0 || wo.z <= 0.0 || wi.dot(m) <= 0.0 || wo.dot(m) <= 0.0 {
+            return 0.0;
+        }
+        Self::pdf_with(&self.d, m, wi, wo)
+    }
+
+    fn eval_pdf(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
-        u2: Vec2,
+        wo: Vec3,
         wl: &Wavelengths,
+    ) -> (SampledSpectrum, f32) {
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            return (SampledSpectrum::ZERO, 0.0);
+        }
+        let h = (wi + wo).normalize();
+        (
+            self.eval_with(&self.d, h, wi, wo, wl),
+            Self::pdf_with(&self.d, h, wi, wo),
+        )
+    }
+
+    fn sample(
+        &self,
+        _sp: &ShadingPoint,
+        wi: Vec3,
+        _u_lobe: f32,
+        u2: Vec2,
+        wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         if wi.z <= 0.0 {
             return None;
         }
-        let d = self.distr(sp);
+        let d = self.d;
         let (m, pdf_m) = d.sample(wi, u2);
         let wo = reflect(wi, m);
         if pdf_m == 0.0 || wo.z <= 0.0 {
@@ -93,7 +154,7 @@ impl RoughConductor {
         Some(BsdfSample {
             wo,
             pdf,
-            weight: self.fresnel(wi.dot(m), wl) * self.reflectance.eval(sp, wl) * w,
+            weight: self.m.fresnel(wi.dot(m), wl) * self.reflectance * w,
             delta: false,
             eta: 1.0,
         })

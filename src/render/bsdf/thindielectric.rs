@@ -7,10 +7,10 @@
 //! continue, the lobe is chosen by the hero's R' and the others weighted by their own
 //! R'/R'_hero or T'/T'_hero.
 
-use super::{BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::render::texture::Tex;
 use crate::spectral::{N_WAVELENGTHS, SampledSpectrum, Spectrum, Wavelengths};
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 
 #[derive(Clone, Debug)]
 pub struct ThinDielectric {
@@ -36,28 +36,65 @@ impl ThinDielectric {
         r
     }
 
-    pub fn sample(
+    pub fn flags(&self) -> BsdfFlags {
+        let f = BsdfFlags::DELTA_REFLECTION | BsdfFlags::DELTA_TRANSMISSION;
+        if self.dispersion.is_some() {
+            f | BsdfFlags::DISPERSIVE
+        } else {
+            f
+        }
+    }
+
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> ThinDielectricAt<'_> {
+        ThinDielectricAt {
+            m: self,
+            reflectance: self.reflectance.eval(sp, wl),
+            transmittance: self.transmittance.eval(sp, wl),
+        }
+    }
+}
+
+/// A `ThinDielectric` at one shading point: its textures evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct ThinDielectricAt<'a> {
+    pub m: &'a ThinDielectric,
+    pub reflectance: SampledSpectrum,
+    pub transmittance: SampledSpectrum,
+}
+
+impl BsdfModel for ThinDielectricAt<'_> {
+    fn flags(&self) -> BsdfFlags {
+        self.m.flags()
+    }
+
+    fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
+        SampledSpectrum::ZERO
+    }
+
+    fn pdf(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> f32 {
+        0.0
+    }
+
+    fn sample(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         u1: f32,
-        wl: &Wavelengths,
+        _u_dir: Vec2,
+        wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
-        let r = self.reflectance_per_lambda(wi.z, wl);
+        let wl = &*wl;
+        let r = self.m.reflectance_per_lambda(wi.z, wl);
         let rh = r.0[0];
         let (wo, pdf, weight) = if u1 <= rh {
             (
                 Vec3::new(-wi.x, -wi.y, wi.z),
                 rh,
-                r * (1.0 / rh) * self.reflectance.eval(sp, wl),
+                r * (1.0 / rh) * self.reflectance,
             )
         } else {
             let t = SampledSpectrum::ONE - r;
-            (
-                -wi,
-                1.0 - rh,
-                t * (1.0 / (1.0 - rh)) * self.transmittance.eval(sp, wl),
-            )
+            (-wi, 1.0 - rh, t * (1.0 / (1.0 - rh)) * self.transmittance)
         };
         if !(pdf > 0.0) || !weight.is_finite() {
             return None;
