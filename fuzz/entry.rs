@@ -73,10 +73,10 @@ fn text(data: &[u8]) -> Cow<'_, str> {
     String::from_utf8_lossy(data)
 }
 
-/// `parse::mitsuba::load_str`, then `render::bind` on what loads (never rendered).
+/// `format::mitsuba::load_str`, then `render::bind` on what loads (never rendered).
 pub fn mitsuba_xml(data: &[u8]) {
     let text = text(data);
-    if let Ok(scene) = spektral::parse::mitsuba::load_str(&text, Path::new("fuzz.xml"), &[]) {
+    if let Ok(scene) = spektral::format::mitsuba::load_str(&text, Path::new("fuzz.xml"), &[]) {
         let _ = spektral::render::bind(&scene);
     }
 }

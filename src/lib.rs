@@ -51,7 +51,7 @@ pub fn load_scene_with(
     opts: &LoadOptions,
 ) -> Result<(ir::Scene, Vec<Diagnostic>)> {
     match path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref() {
-        Some("xml") => Ok((parse::mitsuba::load_file(path, defines)?, Vec::new())),
+        Some("xml") => Ok((format::mitsuba::load_file(path, defines)?, Vec::new())),
         Some("pov") => {
             let loaded = parse::pov::load_file_with(path, defines, &parse::pov::PovOptions { skip_unsupported: opts.skip_unsupported })?;
             Ok((loaded.scene, loaded.warnings))
@@ -63,7 +63,45 @@ pub fn load_scene_with(
 
 /// The built-in showcase scene.
 pub fn showcase_scene(defines: &[(String, String)]) -> Result<ir::Scene> {
-    parse::mitsuba::load_str(SHOWCASE_XML, Path::new("showcase.xml (built in)"), defines)
+    format::mitsuba::load_str(SHOWCASE_XML, Path::new("showcase.xml (built in)"), defines)
+}
+
+/// Gives every projector of `scene` its horizontal field of view for its image (a bitmap's
+/// pixel size read from the file, 1×1 for a uniform irradiance), as `fov` along x. The IR
+/// keeps a projector's fov as written because the parser decodes no image; `convert`
+/// resolves it here so that the Mitsuba writer writes one `fov`, as Mitsuba reads it.
+pub fn resolve_projector_fovs(scene: &mut ir::Scene) -> Result<()> {
+    for e in &mut scene.emitters {
+        if let ir::Emitter::Projector {
+            irradiance, fov, ..
+        } = e
+        {
+            let (width, height) = match irradiance {
+                ir::SpectrumDesc::Texture(t) => match &**t {
+                    ir::Texture::Bitmap { path, span, .. } => image_size(path, span)?,
+                    _ => (1, 1),
+                },
+                _ => (1, 1),
+            };
+            *fov = ir::Fov::Angle {
+                degrees: fov.x_degrees(width, height),
+                axis: ir::FovAxis::X,
+            };
+        }
+    }
+    Ok(())
+}
+
+/// The pixel size of an image file (for a projector's aspect ratio).
+fn image_size(path: &Path, span: &diag::Span) -> Result<(u32, u32)> {
+    let img = render::texture::decode_image(path).map_err(|e| Diagnostic::at(span, e))?;
+    if img.width == 0 || img.height == 0 {
+        return Err(Diagnostic::at(
+            span,
+            format!("image '{}' has no pixels", path.display()),
+        ));
+    }
+    Ok((img.width as u32, img.height as u32))
 }
 
 /// Checks that a film and sample count are within what can be allocated and finished.

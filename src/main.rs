@@ -449,8 +449,8 @@ fn cmd_convert(
     }
     let mut scene = load_with_warnings(input, defines, skip_unsupported)?;
     if let Some(method) = upsample {
-        let log = spektral::emit::upsample::rgb_to_spectra(&mut scene, method.into());
-        let mut unique: Vec<&spektral::emit::upsample::Rewritten> = Vec::new();
+        let log = spektral::format::upsample::rgb_to_spectra(&mut scene, method.into());
+        let mut unique: Vec<&spektral::format::upsample::Rewritten> = Vec::new();
         for r in &log {
             if !unique
                 .iter()
@@ -484,7 +484,8 @@ fn cmd_convert(
         eprintln!("wrote {}", output.display());
         return Ok(());
     }
-    let emitted = spektral::emit::mitsuba::to_mitsuba_xml(&scene, output)?;
+    spektral::resolve_projector_fovs(&mut scene)?;
+    let emitted = spektral::format::mitsuba::to_mitsuba_xml(&scene, output)?;
     for note in &emitted.notes {
         eprintln!("note: {note}");
     }
@@ -703,7 +704,7 @@ fn cmd_bench(
     set_threads(threads);
     let scene = match &scene {
         Some(p) => spektral::load_scene(p, &[])?,
-        None => spektral::parse::mitsuba::load_str(
+        None => spektral::format::mitsuba::load_str(
             include_str!("../scenes/cornell-box.xml"),
             Path::new("cornell-box.xml (built in)"),
             &[],

@@ -135,7 +135,7 @@ pub fn run(scene: &SuiteScene, spp_factor: u32) -> Result<SuiteResult> {
         ("spp".to_string(), spp.to_string()),
     ];
     let start = Instant::now();
-    let ir = crate::parse::mitsuba::load_file(&scene.file, &defines)?;
+    let ir = crate::format::mitsuba::load_file(&scene.file, &defines)?;
     let world = render::bind(&ir)?;
     if (world.film.width, world.film.height) != (w, h) {
         return Err(crate::diag::Diagnostic::new(format!(

@@ -1,4 +1,4 @@
-//! The Mitsuba emitter (`emit::mitsuba`): parse → emit → parse gives back the same IR.
+//! The Mitsuba emitter (`format::mitsuba`): parse → emit → parse gives back the same IR.
 //!
 //! - every scene in `scenes/*.xml`, `scenes/golden/*.xml` and `tests/corpus/mitsuba/ok/*.xml`
 //!   round-trips exactly (f64 for f64, spans aside; mesh paths compared canonicalised;
@@ -11,9 +11,9 @@
 
 use glam::{DMat4, DVec3};
 use spektral::diag::Span;
-use spektral::emit::mitsuba::{Emitted, to_mitsuba_xml};
+use spektral::format::mitsuba::{Emitted, to_mitsuba_xml};
+use spektral::format::mitsuba::{load_file, load_str};
 use spektral::ir::{Bsdf, Emitter, InlineMesh, Ior, Scene, Shape, ShapeKind, SpectrumDesc};
-use spektral::parse::mitsuba::{load_file, load_str};
 use std::fs;
 use std::path::{Path, PathBuf};
 

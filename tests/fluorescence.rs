@@ -295,7 +295,7 @@ fn located_errors() {
         "1",
         4,
     );
-    let e = spektral::parse::mitsuba::load_str(&bad, Path::new("t.xml"), &[]).unwrap_err();
+    let e = spektral::format::mitsuba::load_str(&bad, Path::new("t.xml"), &[]).unwrap_err();
     assert!(e.to_string().contains("quantum_yield"), "{e}");
     assert!(e.to_string().contains("t.xml:"), "{e}");
     let bad = patch_scene(
@@ -303,14 +303,14 @@ fn located_errors() {
         "1",
         4,
     );
-    let e = spektral::parse::mitsuba::load_str(&bad, Path::new("t.xml"), &[]).unwrap_err();
+    let e = spektral::format::mitsuba::load_str(&bad, Path::new("t.xml"), &[]).unwrap_err();
     assert!(e.to_string().contains("Stokes"), "{e}");
     let bad = patch_scene(
         r#"<bsdf type="fluorescent"><string name="filename" value="nope.BFC"/></bsdf>"#,
         "1",
         4,
     );
-    let e = spektral::parse::mitsuba::load_str(&bad, Path::new("t.xml"), &[]).unwrap_err();
+    let e = spektral::format::mitsuba::load_str(&bad, Path::new("t.xml"), &[]).unwrap_err();
     assert!(e.to_string().contains("nope.BFC"), "{e}");
 }
 

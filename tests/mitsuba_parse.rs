@@ -8,7 +8,7 @@
 //! `UPDATE_SNAPSHOTS=1 cargo test --test mitsuba_parse` (re)writes the expected files.
 //! Paths are relative to the crate root (cargo runs tests there), so snapshots are stable.
 
-use spektral::parse::mitsuba::{load_file, load_str};
+use spektral::format::mitsuba::{load_file, load_str};
 use std::fs;
 use std::path::{Path, PathBuf};
 

@@ -214,8 +214,8 @@ fn pov_to_mitsuba_translation_matches() {
         let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
         let dir = tmp_dir(&format!("mitsuba-{name}"));
         let xml = dir.join(format!("{name}.xml"));
-        let emitted =
-            spektral::emit::mitsuba::to_mitsuba_xml(&scene, &xml).unwrap_or_else(|e| panic!("{e}"));
+        let emitted = spektral::format::mitsuba::to_mitsuba_xml(&scene, &xml)
+            .unwrap_or_else(|e| panic!("{e}"));
         emitted.write(&xml).unwrap();
         let out = Command::new(&python)
             .arg("tests/pov_mitsuba_render.py")

@@ -394,7 +394,7 @@ fn unsupported_parameters_are_located_errors() {
         let xml = format!(
             "<scene version=\"3.0.0\">\n<shape type=\"sphere\">\n{bsdf}\n</shape>\n</scene>"
         );
-        spektral::parse::mitsuba::load_str(&xml, Path::new("p.xml"), &[])
+        spektral::format::mitsuba::load_str(&xml, Path::new("p.xml"), &[])
             .err()
             .map(|e| e.to_string())
             .unwrap_or_default()

@@ -118,11 +118,10 @@ fn readme_plugin_table_matches_the_parser_and_the_references() {
     .expect("manifest is JSON");
     let rows = table();
     let mut problems = Vec::new();
-    let supported: BTreeSet<(String, String)> =
-        spektral::parse::mitsuba::lower::supported_plugins()
-            .iter()
-            .flat_map(|(el, ps)| ps.iter().map(move |p| (el.to_string(), p.to_string())))
-            .collect();
+    let supported: BTreeSet<(String, String)> = spektral::format::mitsuba::supported_plugins()
+        .iter()
+        .flat_map(|(el, ps)| ps.iter().map(move |p| (el.to_string(), p.to_string())))
+        .collect();
     let mut listed = BTreeSet::new();
     for r in &rows {
         let key = (r.element.clone(), r.plugin.clone());

@@ -3,9 +3,9 @@
 
 mod common;
 
+use spektral::format::mitsuba::load_file;
 use spektral::geometry::{TriMesh, serialized};
 use spektral::ir::{SamplerKind, SensorKind, ShapeKind};
-use spektral::parse::mitsuba::load_file;
 use std::path::{Path, PathBuf};
 
 fn temp_dir(name: &str) -> PathBuf {
@@ -142,7 +142,7 @@ fn cylinder_shapegroup_and_instances() {
         r#"<shape type="shapegroup" id="g"><shape type="sphere"/></shape>
   <shape type="shapegroup" id="h"><shape type="instance"><ref id="g"/></shape></shape>"#,
     );
-    let e = spektral::parse::mitsuba::load_str(&nested, Path::new("n.xml"), &[]).unwrap_err();
+    let e = spektral::format::mitsuba::load_str(&nested, Path::new("n.xml"), &[]).unwrap_err();
     assert!(e.to_string().contains("nested instancing"), "{e}");
 }
 
@@ -230,7 +230,7 @@ fn old_scenes_get_snake_case_names() {
     assert_eq!(old.sensor.sampler, new.sensor.sampler);
     assert_eq!(old.sensor.kind, new.sensor.kind);
     // From 2.0 on, names are taken as written (Mitsuba: "fooBar" stays unreferenced).
-    let e = spektral::parse::mitsuba::load_str(
+    let e = spektral::format::mitsuba::load_str(
         &body(
             "2.0.0",
             ["maxDepth", "fov_axis", "sample_count", "int_ior", "ext_ior"],
@@ -240,7 +240,7 @@ fn old_scenes_get_snake_case_names() {
     )
     .unwrap_err();
     assert!(e.to_string().contains("maxDepth"), "{e}");
-    use spektral::parse::mitsuba::xml::camel_to_snake;
+    use spektral::format::mitsuba::xml::camel_to_snake;
     for (a, b) in [
         ("intIOR", "int_ior"),
         ("toWorld", "to_world"),
@@ -291,7 +291,7 @@ fn orthographic_and_thinlens_lower_and_bind() {
     };
     assert_eq!((aperture_radius, focus_distance), (0.2, 4.0));
     let no_aperture = r#"<scene version="3.0.0"><sensor type="thinlens"/></scene>"#;
-    let e = spektral::parse::mitsuba::load_str(no_aperture, Path::new("t.xml"), &[]).unwrap_err();
+    let e = spektral::format::mitsuba::load_str(no_aperture, Path::new("t.xml"), &[]).unwrap_err();
     assert!(e.to_string().contains("aperture_radius"), "{e}");
 }
 

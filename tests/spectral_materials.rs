@@ -89,7 +89,7 @@ fn named_illuminants_have_d65_luminance() {
 fn unknown_named_spectrum_is_a_located_error() {
     let xml = patch_scene(r#"<spectrum name="reflectance" value="colorchecker:mauve"/>"#);
     let e =
-        spektral::parse::mitsuba::load_str(&xml, std::path::Path::new("t.xml"), &[]).unwrap_err();
+        spektral::format::mitsuba::load_str(&xml, std::path::Path::new("t.xml"), &[]).unwrap_err();
     let text = e.to_string();
     assert!(
         text.starts_with("t.xml:")
@@ -103,7 +103,7 @@ fn unknown_named_spectrum_is_a_located_error() {
 /// 5 nm samples of the sigmoid); Smits' spectra render a different, nearby image.
 #[test]
 fn rgb_rewritten_as_spectra_renders_the_same() {
-    use spektral::emit::upsample::rgb_to_spectra;
+    use spektral::format::upsample::rgb_to_spectra;
     use spektral::spectral::colorimetry::Upsampling;
     let mut base = load_xml(&std::fs::read_to_string("scenes/cornell-box.xml").unwrap());
     base.sensor.film.width = 48;

@@ -4,7 +4,11 @@
 //! cannot express is either an error located at the IR node that holds it, or an
 //! approximation listed in the writer's notes (and in a comment beside the value).
 //!
-//! This module holds what both writers share.
+//! This module holds what both writers share, and `upsample` (an IR → IR pass `convert` can
+//! run before writing: RGB colours rewritten as spectra).
+
+pub mod mitsuba;
+pub mod upsample;
 
 /// Writes `bytes` to `path` through a temporary name beside it, so a failed write never
 /// leaves a half-written scene over a good one.

@@ -5,7 +5,10 @@
 //! temperature, a preset name, a file path. Turning them into runtime spectra is `bind`'s job.
 //! Every node that can be wrong at bind time carries the `Span` it came from.
 
+pub mod fov;
 pub mod resolve;
+
+pub use fov::{Fov, FovAxis};
 
 use crate::diag::Span;
 use glam::{DMat3, DMat4, DVec3};
@@ -629,15 +632,16 @@ pub enum Emitter {
         span: Span,
     },
     /// Mitsuba's `projector`: a pinhole at `to_world`'s origin projecting along its +z an
-    /// image over a field of view `fov_x` degrees wide (its height follows the image's
-    /// aspect ratio): a uniform `irradiance` (a reflectance-like spectrum, times
-    /// D65·`scale`, a 1×1 image), or a bitmap texture (its upsampled texels times `scale`,
-    /// no D65, as Mitsuba 3.9.1 does).
+    /// image over a field of view `fov` (as written; its horizontal angle, and the height,
+    /// follow from the image's aspect ratio, which bind learns when it loads the image): a
+    /// uniform `irradiance` (a reflectance-like spectrum, times D65·`scale`, a 1×1 image),
+    /// or a bitmap texture (its upsampled texels times `scale`, no D65, as Mitsuba 3.9.1
+    /// does).
     Projector {
         to_world: DMat4,
         irradiance: SpectrumDesc,
         scale: f64,
-        fov_x: f64,
+        fov: Fov,
         span: Span,
     },
     /// Mitsuba's `envmap`: radiance from infinity read from a latitude–longitude image

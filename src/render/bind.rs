@@ -409,26 +409,29 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
                 to_world,
                 irradiance,
                 scale,
-                fov_x,
+                fov,
                 span,
             } => {
                 // A uniform irradiance is relative to D65 (times scale); a bitmap's texels
-                // are used as they are, times scale (Mitsuba 3.9.1).
-                let (irradiance, emission, aspect) = match irradiance {
+                // are used as they are, times scale (Mitsuba 3.9.1). The image's size sets
+                // the aspect and, with the fov as written, the horizontal field of view.
+                let (irradiance, emission, (width, height)) = match irradiance {
                     ir::SpectrumDesc::Texture(t) => {
                         let tex = emitter_tex(t, &mut cx)?;
-                        let aspect = match &tex {
-                            Tex::Bitmap(b) => b.width as f32 / b.height as f32,
-                            _ => 1.0,
+                        let size = match &tex {
+                            Tex::Bitmap(b) => (b.width, b.height),
+                            _ => (1, 1),
                         };
-                        (tex, Spectrum::constant(*scale as f32), aspect)
+                        (tex, Spectrum::constant(*scale as f32), size)
                     }
                     d => (
                         Tex::Uniform(bind_spectrum(d, Role::Reflectance, span, &mut cx)?),
                         Spectrum::d65(*scale as f32),
-                        1.0,
+                        (1, 1),
                     ),
                 };
+                let aspect = width as f32 / height as f32;
+                let fov_x = fov.x_degrees(width as u32, height as u32);
                 let m = affine_of(&(recentre * *to_world), span)?;
                 let tan_half = (0.5 * fov_x.to_radians()).tan() as f32;
                 emitters.push(Emitter::Projector(projector::Projector {

@@ -12,7 +12,7 @@ use std::path::Path;
 pub const K: u32 = 32;
 
 pub fn load_xml(xml: &str) -> spektral::ir::Scene {
-    spektral::parse::mitsuba::load_str(xml, Path::new("inline-test.xml"), &[])
+    spektral::format::mitsuba::load_str(xml, Path::new("inline-test.xml"), &[])
         .unwrap_or_else(|e| panic!("{e}"))
 }
 

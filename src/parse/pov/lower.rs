@@ -2486,8 +2486,8 @@ impl<'o> Lowerer<'o> {
                 }
                 let intensity = ir::SpectrumDesc::Rgb(l.colour.map(|c| c * scale));
                 if let LightKind::Spot = l.kind {
-                    let to_world =
-                        crate::parse::mitsuba::lower::look_at(p, at, None).ok_or_else(|| {
+                    let to_world = crate::format::mitsuba::transform::look_at(p, at, None)
+                        .ok_or_else(|| {
                             Diagnostic::at(
                                 &span,
                                 "a spotlight's point_at equals its location: no direction",

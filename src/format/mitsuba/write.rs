@@ -24,13 +24,12 @@
 //! Inline meshes (`ShapeKind::Mesh`) have no XML form in Mitsuba: they become OBJ files
 //! beside the XML ([`Emitted::files`]), named `<stem>_mesh<K>.obj`.
 
+use super::defaults::BOX_RADIUS;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{
-    Bsdf, ComponentFormat, Emitter, Filter, Integrator, Ior, MicrofacetDesc, MicrofacetKind,
-    PixelFormat, RawValue, Roughness, SamplerKind, Scene, Sensor, SensorKind, Shape, ShapeKind,
-    SpectrumDesc, TexFilter, TexWrap, Texture,
+    ComponentFormat, Emitter, Filter, Fov, FovAxis, Integrator, PixelFormat, RawValue, SamplerKind,
+    Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumDesc, TexFilter, TexWrap, Texture,
 };
-use crate::parse::mitsuba::lower::BOX_RADIUS;
 use glam::{DMat3, DMat4};
 use std::collections::HashSet;
 use std::fmt::Write as _;
@@ -126,7 +125,7 @@ pub fn to_mitsuba_xml_with(scene: &Scene, out_path: &Path, opts: &EmitOptions) -
 
 /// A number as text that parses back to the same f64 (shortest round-trip digits; an
 /// exponent for very large or small magnitudes so the text stays short).
-fn fmt_f64(x: f64) -> String {
+pub(crate) fn fmt_f64(x: f64) -> String {
     let a = x.abs();
     if x == 0.0 || (1e-5..1e16).contains(&a) {
         format!("{x}")
@@ -136,7 +135,7 @@ fn fmt_f64(x: f64) -> String {
 }
 
 /// Escapes text for an attribute value in double quotes.
-fn esc(s: &str) -> String {
+pub(crate) fn esc(s: &str) -> String {
     let mut o = String::with_capacity(s.len());
     for c in s.chars() {
         match c {
@@ -168,7 +167,7 @@ fn comment_text(s: &str) -> String {
 
 /// How a spectrum is used: decides which element carries it and which checks apply.
 #[derive(Clone, Copy, PartialEq, Eq)]
-enum Use {
+pub(crate) enum Use {
     /// Reflectance or transmittance: an RGB must lie in [0, 1] (Mitsuba rejects it otherwise).
     Reflectance,
     /// η, k.
@@ -177,21 +176,21 @@ enum Use {
     Emission,
 }
 
-struct Writer<'a> {
-    out: String,
-    depth: usize,
-    opts: &'a EmitOptions,
+pub(crate) struct Writer<'a> {
+    pub(crate) out: String,
+    pub(crate) depth: usize,
+    pub(crate) opts: &'a EmitOptions,
     /// The XML's folder, absolute.
-    out_dir: PathBuf,
-    stem: String,
-    files: Vec<(PathBuf, Vec<u8>)>,
-    notes: Vec<String>,
-    mesh_count: usize,
-    ids: HashSet<String>,
+    pub(crate) out_dir: PathBuf,
+    pub(crate) stem: String,
+    pub(crate) files: Vec<(PathBuf, Vec<u8>)>,
+    pub(crate) notes: Vec<String>,
+    pub(crate) mesh_count: usize,
+    pub(crate) ids: HashSet<String>,
 }
 
 impl Writer<'_> {
-    fn line(&mut self, s: &str) {
+    pub(crate) fn line(&mut self, s: &str) {
         for _ in 0..self.depth {
             self.out.push_str("    ");
         }
@@ -199,28 +198,28 @@ impl Writer<'_> {
         self.out.push('\n');
     }
 
-    fn open(&mut self, s: &str) {
+    pub(crate) fn open(&mut self, s: &str) {
         self.line(s);
         self.depth += 1;
     }
 
-    fn close(&mut self, tag: &str) {
+    pub(crate) fn close(&mut self, tag: &str) {
         self.depth -= 1;
         self.line(&format!("</{tag}>"));
     }
 
-    fn comment(&mut self, s: &str) {
+    pub(crate) fn comment(&mut self, s: &str) {
         self.line(&format!("<!-- {} -->", comment_text(s)));
     }
 
     /// Records an approximation: a note for the caller and a comment in the XML.
-    fn note(&mut self, span: &Span, s: String) {
+    pub(crate) fn note(&mut self, span: &Span, s: String) {
         self.comment(&s);
         self.notes.push(format!("{span}: {s}"));
     }
 
     /// A finite number as text, or an error at `span` naming `what`.
-    fn num(&self, x: f64, span: &Span, what: &str) -> Result<String> {
+    pub(crate) fn num(&self, x: f64, span: &Span, what: &str) -> Result<String> {
         if x.is_finite() {
             Ok(fmt_f64(x))
         } else {
@@ -231,18 +230,18 @@ impl Writer<'_> {
         }
     }
 
-    fn nums(&self, xs: &[f64], sep: &str, span: &Span, what: &str) -> Result<String> {
+    pub(crate) fn nums(&self, xs: &[f64], sep: &str, span: &Span, what: &str) -> Result<String> {
         let v: Result<Vec<String>> = xs.iter().map(|&x| self.num(x, span, what)).collect();
         Ok(v?.join(sep))
     }
 
-    fn float(&mut self, name: &str, x: f64, span: &Span, what: &str) -> Result<()> {
+    pub(crate) fn float(&mut self, name: &str, x: f64, span: &Span, what: &str) -> Result<()> {
         let v = self.num(x, span, what)?;
         self.line(&format!("<float name=\"{}\" value=\"{v}\"/>", esc(name)));
         Ok(())
     }
 
-    fn matrix(&mut self, name: &str, m: &DMat4, span: &Span, what: &str) -> Result<()> {
+    pub(crate) fn matrix(&mut self, name: &str, m: &DMat4, span: &Span, what: &str) -> Result<()> {
         // Row-major: the rows of the matrix one after the other.
         let rows = m.transpose().to_cols_array();
         let v = self.nums(&rows, " ", span, what)?;
@@ -470,7 +469,13 @@ impl Writer<'_> {
     // -----------------------------------------------------------------------------------------
     // Spectra.
 
-    fn spectrum(&mut self, name: &str, s: &SpectrumDesc, usage: Use, span: &Span) -> Result<()> {
+    pub(crate) fn spectrum(
+        &mut self,
+        name: &str,
+        s: &SpectrumDesc,
+        usage: Use,
+        span: &Span,
+    ) -> Result<()> {
         let what = format!("\"{name}\"");
         match s {
             SpectrumDesc::Texture(t) => self.texture(name, t),
@@ -586,59 +591,9 @@ impl Writer<'_> {
         }
     }
 
-    /// A reflectance that is written only when it differs from Mitsuba's default of 1
-    /// (or when the options ask for every default).
-    fn spectrum_unless_one(&mut self, name: &str, s: &SpectrumDesc, span: &Span) -> Result<()> {
-        if !self.opts.explicit_defaults && *s == SpectrumDesc::Uniform(1.0) {
-            return Ok(());
-        }
-        self.spectrum(name, s, Use::Reflectance, span)
-    }
-
-    fn ior(&mut self, name: &str, ior: &Ior, span: &Span) -> Result<()> {
-        match ior {
-            Ior::Value(v) => {
-                if v.is_nan() || *v <= 0.0 {
-                    return Err(Diagnostic::at(
-                        span,
-                        format!("{name} {v}: an index of refraction must be > 0"),
-                    ));
-                }
-                self.float(name, *v, span, name)
-            }
-            Ior::Glass(g) => {
-                let (glass, nd) = crate::format::glass_at_d_line(g, span)?;
-                let v = self.num(nd, span, name)?;
-                self.note(
-                    span,
-                    format!(
-                        "{name}: Schott {} written as its n(λd = {} nm) = {v}; Mitsuba has no dispersion",
-                        glass.name,
-                        crate::spectral::glass::LAMBDA_D
-                    ),
-                );
-                self.line(&format!("<float name=\"{name}\" value=\"{v}\"/>"));
-                Ok(())
-            }
-            Ior::PovDispersion { ior, dispersion } => {
-                let lambda_d = crate::spectral::glass::LAMBDA_D;
-                let nd = crate::spectral::glass::pov_dispersion_n(*ior, *dispersion, lambda_d);
-                let v = self.num(nd, span, name)?;
-                self.note(
-                    span,
-                    format!(
-                        "{name}: POV-Ray ior {ior} dispersion {dispersion} written as its n(λd = {lambda_d} nm) = {v}; Mitsuba has no dispersion"
-                    ),
-                );
-                self.line(&format!("<float name=\"{name}\" value=\"{v}\"/>"));
-                Ok(())
-            }
-        }
-    }
-
     /// `<texture type=... name=...>`; `to_uv` as a 4×4 matrix whose z row and column are
     /// the identity's (Mitsuba drops them again).
-    fn texture(&mut self, name: &str, t: &Texture) -> Result<()> {
+    pub(crate) fn texture(&mut self, name: &str, t: &Texture) -> Result<()> {
         let span = t.span();
         self.open(&format!(
             "<texture type=\"{}\" name=\"{}\">",
@@ -720,375 +675,6 @@ impl Writer<'_> {
         Ok(())
     }
 
-    fn perturb(&mut self, p: &crate::ir::Perturb) {
-        let d = crate::ir::Perturb::default();
-        if p.flip_invalid_normals != d.flip_invalid_normals || self.opts.explicit_defaults {
-            self.line(&format!(
-                "<boolean name=\"flip_invalid_normals\" value=\"{}\"/>",
-                p.flip_invalid_normals
-            ));
-        }
-        if p.use_shadowing_function != d.use_shadowing_function || self.opts.explicit_defaults {
-            self.line(&format!(
-                "<boolean name=\"use_shadowing_function\" value=\"{}\"/>",
-                p.use_shadowing_function
-            ));
-        }
-    }
-
-    /// A conductor's η and k: one of Mitsuba's presets by name, or two spectra.
-    fn conductor_ior(&mut self, eta: &SpectrumDesc, k: &SpectrumDesc, span: &Span) -> Result<()> {
-        match (eta, k) {
-            (SpectrumDesc::Named(a), SpectrumDesc::Named(b)) => {
-                let pa = a
-                    .strip_prefix("mitsuba-ior:")
-                    .and_then(|s| s.strip_suffix(".eta"));
-                let pb = b
-                    .strip_prefix("mitsuba-ior:")
-                    .and_then(|s| s.strip_suffix(".k"));
-                match (pa, pb) {
-                    (Some(x), Some(y))
-                        if x == y
-                            && crate::spectral::metals::mitsuba_preset_names().contains(&x) =>
-                    {
-                        self.line(&format!("<string name=\"material\" value=\"{}\"/>", esc(x)));
-                    }
-                    _ => {
-                        return Err(Diagnostic::at(
-                            span,
-                            format!(
-                                "conductor with eta \"{a}\" and k \"{b}\": Mitsuba names only its own presets, with eta and k of the same one"
-                            ),
-                        ));
-                    }
-                }
-            }
-            (SpectrumDesc::Named(n), _) | (_, SpectrumDesc::Named(n)) => {
-                return Err(Diagnostic::at(
-                    span,
-                    format!(
-                        "conductor with the catalogue spectrum \"{n}\" beside an explicit one: Mitsuba takes a preset for both eta and k, or neither"
-                    ),
-                ));
-            }
-            _ => {
-                self.spectrum("eta", eta, Use::Unbounded, span)?;
-                self.spectrum("k", k, Use::Unbounded, span)?;
-            }
-        }
-        Ok(())
-    }
-
-    fn microfacet(&mut self, m: &MicrofacetDesc, span: &Span) -> Result<()> {
-        let d = match m.distribution {
-            MicrofacetKind::Beckmann => "beckmann",
-            MicrofacetKind::Ggx => "ggx",
-        };
-        self.line(&format!("<string name=\"distribution\" value=\"{d}\"/>"));
-        match &m.alpha {
-            Roughness::Isotropic(a) => self.spectrum("alpha", a, Use::Unbounded, span)?,
-            Roughness::Anisotropic { u, v } => {
-                self.spectrum("alpha_u", u, Use::Unbounded, span)?;
-                self.spectrum("alpha_v", v, Use::Unbounded, span)?;
-            }
-        }
-        if !m.sample_visible {
-            self.line("<boolean name=\"sample_visible\" value=\"false\"/>");
-        }
-        Ok(())
-    }
-
-    /// A parameter of the Disney BSDFs, left out when it is the number `default`.
-    fn disney_param(
-        &mut self,
-        name: &str,
-        d: &SpectrumDesc,
-        default: f64,
-        usage: Use,
-        span: &Span,
-    ) -> Result<()> {
-        if matches!(d, SpectrumDesc::Uniform(v) if *v == default) && !self.opts.explicit_defaults {
-            return Ok(());
-        }
-        self.spectrum(name, d, usage, span)
-    }
-
-    fn bsdf(&mut self, b: &Bsdf, span: &Span) -> Result<()> {
-        match b {
-            Bsdf::Mask { opacity, nested } => {
-                self.open("<bsdf type=\"mask\">");
-                self.spectrum("opacity", opacity, Use::Unbounded, span)?;
-                self.bsdf(nested, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::BumpMap {
-                height,
-                scale,
-                perturb,
-                nested,
-            } => {
-                self.open("<bsdf type=\"bumpmap\">");
-                self.texture("height", height)?;
-                if *scale != 1.0 || self.opts.explicit_defaults {
-                    self.float("scale", *scale, span, "the bump scale")?;
-                }
-                self.perturb(perturb);
-                self.bsdf(nested, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::NormalMap {
-                normalmap,
-                perturb,
-                nested,
-            } => {
-                self.open("<bsdf type=\"normalmap\">");
-                self.texture("normalmap", normalmap)?;
-                self.perturb(perturb);
-                self.bsdf(nested, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::Fluorescent(f) => {
-                // Documented approximation: Mitsuba has no re-radiating BSDF (the note is
-                // also written into the XML as a comment).
-                self.note(
-                    span,
-                    format!(
-                        "spektral fluorescent bsdf ({}) written as diffuse with its ordinary (diagonal) reflectance: Mitsuba has no re-radiation, so the wavelength-shifted emission is lost",
-                        f.describe()
-                    ),
-                );
-                self.open("<bsdf type=\"diffuse\">");
-                self.spectrum("reflectance", &f.diagonal(), Use::Reflectance, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::Principled(p) => {
-                self.open("<bsdf type=\"principled\">");
-                self.disney_param("base_color", &p.base_color, 0.5, Use::Reflectance, span)?;
-                for (name, d, default) in [
-                    ("roughness", &p.roughness, 0.5),
-                    ("anisotropic", &p.anisotropic, 0.0),
-                    ("metallic", &p.metallic, 0.0),
-                    ("spec_trans", &p.spec_trans, 0.0),
-                    ("spec_tint", &p.spec_tint, 0.0),
-                    ("sheen", &p.sheen, 0.0),
-                    ("sheen_tint", &p.sheen_tint, 0.0),
-                    ("flatness", &p.flatness, 0.0),
-                    ("clearcoat", &p.clearcoat, 0.0),
-                    ("clearcoat_gloss", &p.clearcoat_gloss, 0.0),
-                ] {
-                    self.disney_param(name, d, default, Use::Unbounded, span)?;
-                }
-                match p.ior {
-                    crate::ir::PrincipledIor::Eta(e) => {
-                        self.float("eta", e, span, "principled's eta")?
-                    }
-                    crate::ir::PrincipledIor::Specular(v) => {
-                        if v != 0.5 || self.opts.explicit_defaults {
-                            self.float("specular", v, span, "principled's specular")?;
-                        }
-                    }
-                }
-                for (name, v) in [
-                    ("main_specular_sampling_rate", p.main_specular_sampling_rate),
-                    ("clearcoat_sampling_rate", p.clearcoat_sampling_rate),
-                    (
-                        "diffuse_reflectance_sampling_rate",
-                        p.diffuse_reflectance_sampling_rate,
-                    ),
-                ] {
-                    if v != 1.0 || self.opts.explicit_defaults {
-                        self.float(name, v, span, name)?;
-                    }
-                }
-                self.close("bsdf");
-            }
-            Bsdf::PrincipledThin(p) => {
-                self.open("<bsdf type=\"principledthin\">");
-                self.disney_param("base_color", &p.base_color, 0.5, Use::Reflectance, span)?;
-                for (name, d, default) in [
-                    ("roughness", &p.roughness, 0.5),
-                    ("anisotropic", &p.anisotropic, 0.0),
-                    ("spec_trans", &p.spec_trans, 0.0),
-                    ("eta", &p.eta, 1.5),
-                    ("spec_tint", &p.spec_tint, 0.0),
-                    ("sheen", &p.sheen, 0.0),
-                    ("sheen_tint", &p.sheen_tint, 0.0),
-                    ("flatness", &p.flatness, 0.0),
-                    ("diff_trans", &p.diff_trans, 0.0),
-                ] {
-                    self.disney_param(name, d, default, Use::Unbounded, span)?;
-                }
-                for (name, v) in [
-                    (
-                        "specular_reflectance_sampling_rate",
-                        p.specular_reflectance_sampling_rate,
-                    ),
-                    (
-                        "specular_transmittance_sampling_rate",
-                        p.specular_transmittance_sampling_rate,
-                    ),
-                    (
-                        "diffuse_reflectance_sampling_rate",
-                        p.diffuse_reflectance_sampling_rate,
-                    ),
-                    (
-                        "diffuse_transmittance_sampling_rate",
-                        p.diffuse_transmittance_sampling_rate,
-                    ),
-                ] {
-                    if v != 1.0 || self.opts.explicit_defaults {
-                        self.float(name, v, span, name)?;
-                    }
-                }
-                self.close("bsdf");
-            }
-            Bsdf::Diffuse { reflectance } => {
-                self.open("<bsdf type=\"diffuse\">");
-                self.spectrum("reflectance", reflectance, Use::Reflectance, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::Dielectric {
-                int_ior,
-                ext_ior,
-                specular_reflectance,
-                specular_transmittance,
-            } => {
-                self.open("<bsdf type=\"dielectric\">");
-                self.ior("int_ior", int_ior, span)?;
-                self.ior("ext_ior", ext_ior, span)?;
-                self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
-                self.spectrum_unless_one("specular_transmittance", specular_transmittance, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::Conductor {
-                eta,
-                k,
-                specular_reflectance,
-            } => {
-                self.open("<bsdf type=\"conductor\">");
-                self.conductor_ior(eta, k, span)?;
-                self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::RoughConductor {
-                microfacet,
-                eta,
-                k,
-                specular_reflectance,
-            } => {
-                self.open("<bsdf type=\"roughconductor\">");
-                self.microfacet(microfacet, span)?;
-                self.conductor_ior(eta, k, span)?;
-                self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::RoughDielectric {
-                microfacet,
-                int_ior,
-                ext_ior,
-                specular_reflectance,
-                specular_transmittance,
-            } => {
-                self.open("<bsdf type=\"roughdielectric\">");
-                self.microfacet(microfacet, span)?;
-                self.ior("int_ior", int_ior, span)?;
-                self.ior("ext_ior", ext_ior, span)?;
-                self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
-                self.spectrum_unless_one("specular_transmittance", specular_transmittance, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::ThinDielectric {
-                int_ior,
-                ext_ior,
-                specular_reflectance,
-                specular_transmittance,
-            } => {
-                self.open("<bsdf type=\"thindielectric\">");
-                self.ior("int_ior", int_ior, span)?;
-                self.ior("ext_ior", ext_ior, span)?;
-                self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
-                self.spectrum_unless_one("specular_transmittance", specular_transmittance, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::Plastic {
-                microfacet,
-                int_ior,
-                ext_ior,
-                diffuse_reflectance,
-                specular_reflectance,
-                nonlinear,
-            } => {
-                match microfacet {
-                    None => self.open("<bsdf type=\"plastic\">"),
-                    Some(m) => {
-                        self.open("<bsdf type=\"roughplastic\">");
-                        self.microfacet(m, span)?;
-                    }
-                }
-                self.ior("int_ior", &Ior::Value(*int_ior), span)?;
-                self.ior("ext_ior", &Ior::Value(*ext_ior), span)?;
-                self.spectrum(
-                    "diffuse_reflectance",
-                    diffuse_reflectance,
-                    Use::Reflectance,
-                    span,
-                )?;
-                self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
-                if *nonlinear {
-                    self.line("<boolean name=\"nonlinear\" value=\"true\"/>");
-                }
-                self.close("bsdf");
-            }
-            Bsdf::Blend {
-                weight,
-                first,
-                second,
-            } => {
-                self.open("<bsdf type=\"blendbsdf\">");
-                self.spectrum("weight", weight, Use::Unbounded, span)?;
-                self.bsdf(first, span)?;
-                self.bsdf(second, span)?;
-                self.close("bsdf");
-            }
-            Bsdf::TwoSided { front, back } => {
-                self.open("<bsdf type=\"twosided\">");
-                self.bsdf(front, span)?;
-                if front != back {
-                    self.bsdf(back, span)?;
-                }
-                self.close("bsdf");
-            }
-            Bsdf::Polarizer {
-                theta,
-                transmittance,
-                polarizing,
-            } => {
-                self.open("<bsdf type=\"polarizer\">");
-                let t = self.nums(&[*theta], "", span, "the polarizer's theta")?;
-                self.line(&format!("<float name=\"theta\" value=\"{t}\"/>"));
-                self.spectrum_unless_one("transmittance", transmittance, span)?;
-                if !polarizing {
-                    self.line("<boolean name=\"polarizing\" value=\"false\"/>");
-                }
-                self.close("bsdf");
-            }
-            Bsdf::Retarder {
-                theta,
-                delta,
-                transmittance,
-            } => {
-                self.open("<bsdf type=\"retarder\">");
-                let t = self.nums(&[*theta], "", span, "the retarder's theta")?;
-                self.line(&format!("<float name=\"theta\" value=\"{t}\"/>"));
-                let d = self.nums(&[*delta], "", span, "the retarder's delta")?;
-                self.line(&format!("<float name=\"delta\" value=\"{d}\"/>"));
-                self.spectrum_unless_one("transmittance", transmittance, span)?;
-                self.close("bsdf");
-            }
-        }
-        Ok(())
-    }
-
     fn emitter(&mut self, e: &Emitter) -> Result<()> {
         match e {
             Emitter::Area { radiance, span } => {
@@ -1142,7 +728,7 @@ impl Writer<'_> {
                 to_world,
                 irradiance,
                 scale,
-                fov_x,
+                fov,
                 span,
             } => {
                 self.open("<emitter type=\"projector\">");
@@ -1153,7 +739,27 @@ impl Writer<'_> {
                 if *scale != 1.0 {
                     self.float("scale", *scale, span, "the projector's scale")?;
                 }
-                self.float("fov", *fov_x, span, "the projector's fov")?;
+                // As written: the horizontal angle depends on the image's aspect, which only
+                // bind reads (`resolve_projector_fovs` turns it into fov along x first).
+                match *fov {
+                    Fov::Angle { degrees, axis } => {
+                        self.float("fov", degrees, span, "the projector's fov")?;
+                        if axis != FovAxis::X {
+                            let a = match axis {
+                                FovAxis::X => "x",
+                                FovAxis::Y => "y",
+                                FovAxis::Diagonal => "diagonal",
+                                FovAxis::Smaller => "smaller",
+                                FovAxis::Larger => "larger",
+                            };
+                            self.line(&format!("<string name=\"fov_axis\" value=\"{a}\"/>"));
+                        }
+                    }
+                    Fov::FocalLength { mm } => {
+                        let v = self.num(mm, span, "the projector's focal_length")?;
+                        self.line(&format!("<string name=\"focal_length\" value=\"{v}mm\"/>"));
+                    }
+                }
             }
             Emitter::Directional {
                 direction,
@@ -1323,7 +929,7 @@ impl Writer<'_> {
             self.line("<boolean name=\"flip_normals\" value=\"true\"/>");
         }
         if let Some(b) = &s.bsdf {
-            self.bsdf(b, span)?;
+            super::bsdf::write(self, b, span)?;
         }
         if let Some(e) = &s.emitter {
             match e {
@@ -1342,7 +948,7 @@ impl Writer<'_> {
 
     /// How a mesh file is named in the XML: relative to the XML's folder if possible,
     /// absolute otherwise.
-    fn file_name(&self, path: &Path, span: &Span) -> Result<String> {
+    pub(crate) fn file_name(&self, path: &Path, span: &Span) -> Result<String> {
         let abs = absolute(path);
         let abs = abs.canonicalize().unwrap_or(abs);
         match relative_to(&abs, &self.out_dir) {

@@ -1,0 +1,83 @@
+//! BSDF plugins, one file per plugin holding both directions (`read`: properties → `ir::Bsdf`,
+//! `write`: `ir::Bsdf` → XML) with the plugin's README row as its doc comment; `common`
+//! holds what several of them share.
+//!
+//! Adding a BSDF: its file here with `read` and `write`, one line in [`PLUGINS`] (its XML
+//! name, which is also what the parser accepts and `supported_plugins` lists), one arm in
+//! [`write`] for its IR variant, and its README row.
+
+mod blendbsdf;
+mod bumpmap;
+mod common;
+mod conductor;
+mod dielectric;
+mod diffuse;
+mod fluorescent;
+mod mask;
+mod normalmap;
+mod plastic;
+mod polarizer;
+mod principled;
+mod principledthin;
+mod retarder;
+mod roughconductor;
+mod roughdielectric;
+mod roughplastic;
+mod thindielectric;
+mod twosided;
+
+use super::props::Props;
+use super::write::Writer;
+use crate::diag::{Result, Span};
+use crate::ir::Bsdf;
+
+/// The BSDF types spektral reads, by XML name (in the order error hints list them).
+pub(crate) const PLUGINS: &[(&str, fn(&Props) -> Result<Bsdf>)] = &[
+    ("diffuse", diffuse::read),
+    ("dielectric", dielectric::read),
+    ("conductor", conductor::read),
+    ("twosided", twosided::read),
+    ("mask", mask::read),
+    ("bumpmap", bumpmap::read),
+    ("normalmap", normalmap::read),
+    ("roughconductor", roughconductor::read),
+    ("roughdielectric", roughdielectric::read),
+    ("thindielectric", thindielectric::read),
+    ("plastic", plastic::read),
+    ("roughplastic", roughplastic::read),
+    ("blendbsdf", blendbsdf::read),
+    ("polarizer", polarizer::read),
+    ("retarder", retarder::read),
+    ("fluorescent", fluorescent::read),
+    ("principled", principled::read),
+    ("principledthin", principledthin::read),
+];
+
+/// Writes a BSDF: each IR variant to the plugin that writes it.
+pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
+    match b {
+        Bsdf::Diffuse { .. } => diffuse::write(w, b, span),
+        Bsdf::Dielectric { .. } => dielectric::write(w, b, span),
+        Bsdf::Conductor { .. } => conductor::write(w, b, span),
+        Bsdf::TwoSided { .. } => twosided::write(w, b, span),
+        Bsdf::Mask { .. } => mask::write(w, b, span),
+        Bsdf::BumpMap { .. } => bumpmap::write(w, b, span),
+        Bsdf::NormalMap { .. } => normalmap::write(w, b, span),
+        Bsdf::RoughConductor { .. } => roughconductor::write(w, b, span),
+        Bsdf::RoughDielectric { .. } => roughdielectric::write(w, b, span),
+        Bsdf::ThinDielectric { .. } => thindielectric::write(w, b, span),
+        Bsdf::Plastic {
+            microfacet: None, ..
+        } => plastic::write(w, b, span),
+        Bsdf::Plastic {
+            microfacet: Some(_),
+            ..
+        } => roughplastic::write(w, b, span),
+        Bsdf::Blend { .. } => blendbsdf::write(w, b, span),
+        Bsdf::Polarizer { .. } => polarizer::write(w, b, span),
+        Bsdf::Retarder { .. } => retarder::write(w, b, span),
+        Bsdf::Fluorescent(_) => fluorescent::write(w, b, span),
+        Bsdf::Principled(_) => principled::write(w, b, span),
+        Bsdf::PrincipledThin(_) => principledthin::write(w, b, span),
+    }
+}

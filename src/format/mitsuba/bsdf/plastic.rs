@@ -1,0 +1,93 @@
+//! Mitsuba's `plastic` BSDF, both directions: `read` turns `<bsdf type="plastic">` into
+//! `ir::Bsdf::Plastic` without a microfacet, `write` turns that back into XML.
+//!
+//! Parameters: diffuse_reflectance, specular_reflectance, int_ior, ext_ior (numbers or names),
+//! nonlinear.
+//!
+//! Not supported (an error naming it): catalogue glasses.
+//!
+//! Reference scenes: golden/plastic. (README.md, the plugin table, row `bsdf | plastic`.)
+
+use super::super::defaults::DEFAULT_DIFFUSE_REFLECTANCE;
+use super::super::props::{Props, SpecUse};
+use super::super::write::{Use, Writer};
+use super::common::number_ior;
+use crate::diag::{Result, Span};
+use crate::ir::{Bsdf, Ior, MicrofacetDesc};
+
+/// Reads `<bsdf type="plastic">`.
+pub(crate) fn read(props: &Props) -> Result<Bsdf> {
+    let int_ior = number_ior(props, "int_ior", "polypropylene")?;
+    let ext_ior = number_ior(props, "ext_ior", "air")?;
+    read_layers(props, None, int_ior, ext_ior, &["int_ior", "ext_ior"])
+}
+
+/// Writes `ir::Bsdf::Plastic` without a microfacet as `<bsdf type="plastic">`.
+pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
+    let Bsdf::Plastic {
+        microfacet: None, ..
+    } = b
+    else {
+        unreachable!("dispatched by variant")
+    };
+    w.open("<bsdf type=\"plastic\">");
+    write_layers(w, b, span)
+}
+
+/// What plastic and roughplastic share after their IORs and microfacet: the diffuse and
+/// specular layers, `nonlinear`, and the finish (`reads` are the names read before).
+pub(super) fn read_layers(
+    props: &Props,
+    microfacet: Option<MicrofacetDesc>,
+    int_ior: f64,
+    ext_ior: f64,
+    reads: &[&str],
+) -> Result<Bsdf> {
+    let diffuse_reflectance = props.spectrum(
+        "diffuse_reflectance",
+        DEFAULT_DIFFUSE_REFLECTANCE,
+        SpecUse::Reflectance,
+    )?;
+    let specular_reflectance = props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
+    let nonlinear = props.boolean("nonlinear", false)?;
+    let mut reads = reads.to_vec();
+    reads.extend(["diffuse_reflectance", "specular_reflectance", "nonlinear"]);
+    props.finish(&reads)?;
+    Ok(Bsdf::Plastic {
+        microfacet,
+        int_ior,
+        ext_ior,
+        diffuse_reflectance,
+        specular_reflectance,
+        nonlinear,
+    })
+}
+
+/// The body both plastics write after their opening element (and microfacet).
+pub(super) fn write_layers(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
+    let Bsdf::Plastic {
+        int_ior,
+        ext_ior,
+        diffuse_reflectance,
+        specular_reflectance,
+        nonlinear,
+        ..
+    } = b
+    else {
+        unreachable!("dispatched by variant")
+    };
+    w.ior("int_ior", &Ior::Value(*int_ior), span)?;
+    w.ior("ext_ior", &Ior::Value(*ext_ior), span)?;
+    w.spectrum(
+        "diffuse_reflectance",
+        diffuse_reflectance,
+        Use::Reflectance,
+        span,
+    )?;
+    w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
+    if *nonlinear {
+        w.line("<boolean name=\"nonlinear\" value=\"true\"/>");
+    }
+    w.close("bsdf");
+    Ok(())
+}

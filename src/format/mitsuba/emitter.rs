@@ -1,0 +1,264 @@
+//! Emitter plugins: `area` (inside a shape), `point`, `constant`, `spot`, `directional`,
+//! `envmap` (a file path), `projector` (its field of view as written: the image that sets
+//! its aspect is read at bind time).
+
+use super::props::{Object, Props, SpecUse, Value};
+use super::scene::{Reader, display_dir};
+use super::sensor::read_fov;
+use super::xml::resolve_file;
+use crate::diag::{Diagnostic, Result};
+use crate::ir::{Emitter, SpectrumDesc, Texture};
+use glam::{DMat3, DMat4, DVec3};
+use std::path::PathBuf;
+
+/// The emitter types spektral reads, by XML name.
+pub(crate) const PLUGINS: &[(&str, Reader<Emitter>)] = &[
+    ("area", |p, s| emitter(p, "area", s.search_paths)),
+    ("point", |p, s| emitter(p, "point", s.search_paths)),
+    ("constant", |p, s| emitter(p, "constant", s.search_paths)),
+    ("spot", |p, s| emitter(p, "spot", s.search_paths)),
+    ("directional", |p, s| {
+        emitter(p, "directional", s.search_paths)
+    }),
+    ("envmap", |p, s| emitter(p, "envmap", s.search_paths)),
+    ("projector", |p, s| emitter(p, "projector", s.search_paths)),
+];
+
+fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter> {
+    let span = props.span.clone();
+    let e = match ty {
+        "area" => {
+            let radiance = props.spectrum_or_texture("radiance", 1.0, SpecUse::Emission)?;
+            emitter_bitmap_only(&radiance, "the radiance of emitter \"area\"")?;
+            props.finish(&["radiance"])?;
+            Emitter::Area { radiance, span }
+        }
+        "point" => {
+            let position = if props.has("position") {
+                if let Some(p) = props.find("to_world") {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        "emitter \"point\": give either position or to_world, not both",
+                    ));
+                }
+                props.vector("position")?.unwrap()
+            } else {
+                let m = props
+                    .transform("to_world")?
+                    .map_or(DMat4::IDENTITY, |(m, _)| m);
+                m.transform_point3(DVec3::ZERO)
+            };
+            let intensity = props.spectrum("intensity", 1.0, SpecUse::Emission)?;
+            props.finish(&["position", "to_world", "intensity"])?;
+            Emitter::Point {
+                position,
+                intensity,
+                span,
+            }
+        }
+        "constant" => {
+            let radiance = props.spectrum("radiance", 1.0, SpecUse::Emission)?;
+            props.finish(&["radiance"])?;
+            Emitter::Constant { radiance, span }
+        }
+        "spot" => {
+            let intensity = props.spectrum("intensity", 1.0, SpecUse::Emission)?;
+            let to_world = props
+                .transform("to_world")?
+                .map_or(DMat4::IDENTITY, |(m, _)| m);
+            let cutoff_span = props.find("cutoff_angle").map(|p| p.value_span.clone());
+            let cutoff_angle = props.positive_float("cutoff_angle", 20.0, false)?;
+            if cutoff_angle > 180.0 {
+                return Err(Diagnostic::at(
+                    cutoff_span.as_ref().unwrap_or(&span),
+                    format!(
+                        "cutoff_angle of emitter \"spot\" must be at most 180 degrees, found {cutoff_angle}"
+                    ),
+                ));
+            }
+            let beam_span = props.find("beam_width").map(|p| p.value_span.clone());
+            let beam_width = props.positive_float("beam_width", cutoff_angle * 0.75, true)?;
+            if beam_width > cutoff_angle {
+                return Err(Diagnostic::at(
+                    beam_span.as_ref().unwrap_or(&span),
+                    format!(
+                        "beam_width ({beam_width}) of emitter \"spot\" exceeds its cutoff_angle ({cutoff_angle})"
+                    ),
+                )
+                .with_hint("the beam is the fully lit core of the cone: beam_width ≤ cutoff_angle (Mitsuba asserts this)"));
+            }
+            let texture = match props.find("texture") {
+                None => None,
+                Some(p) => match &p.value {
+                    Value::Object(Object::Texture(t)) => {
+                        p.used.set(true);
+                        let d = SpectrumDesc::Texture(Box::new(t.clone()));
+                        emitter_bitmap_only(&d, "the texture of emitter \"spot\"")?;
+                        Some(Box::new(t.clone()))
+                    }
+                    _ => {
+                        return Err(
+                            props.wrong_type(p, "a <texture> (Mitsuba: it must vary spatially)")
+                        );
+                    }
+                },
+            };
+            props.finish(&[
+                "intensity",
+                "cutoff_angle",
+                "beam_width",
+                "texture",
+                "to_world",
+            ])?;
+            if DMat3::from_mat4(to_world).determinant() == 0.0 {
+                return Err(Diagnostic::at(
+                    &span,
+                    "the to_world of emitter \"spot\" is singular",
+                ));
+            }
+            Emitter::Spot {
+                to_world,
+                intensity,
+                cutoff_angle,
+                beam_width,
+                texture,
+                span,
+            }
+        }
+        "directional" => {
+            let direction = if props.has("direction") {
+                if let Some(p) = props.find("to_world") {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        "emitter \"directional\": give either direction or to_world, not both",
+                    ));
+                }
+                let vspan = props
+                    .find("direction")
+                    .map(|p| p.value_span.clone())
+                    .unwrap();
+                let d = props.vector("direction")?.unwrap();
+                d.try_normalize().ok_or_else(|| {
+                    Diagnostic::at(&vspan, "the direction of emitter \"directional\" is zero")
+                })?
+            } else {
+                let m = props
+                    .transform("to_world")?
+                    .map_or(DMat4::IDENTITY, |(m, _)| m);
+                m.transform_vector3(DVec3::Z)
+                    .try_normalize()
+                    .ok_or_else(|| {
+                        Diagnostic::at(
+                            &span,
+                            "the to_world of emitter \"directional\" maps +z to zero",
+                        )
+                    })?
+            };
+            let irradiance = props.spectrum("irradiance", 1.0, SpecUse::Emission)?;
+            props.finish(&["irradiance", "direction", "to_world"])?;
+            Emitter::Directional {
+                direction,
+                irradiance,
+                span,
+            }
+        }
+        "projector" => {
+            if !props.has("irradiance") {
+                return Err(Diagnostic::at(&span, "emitter \"projector\" needs an irradiance")
+                    .with_hint("add e.g. <rgb name=\"irradiance\" value=\"1\"/> or a bitmap <texture name=\"irradiance\">"));
+            }
+            // Mitsuba reads the irradiance as a texture: an RGB is a reflectance-like colour
+            // in [0, 1], a float a flat spectrum; D65·scale multiplies it. A bitmap gives its
+            // texels times scale, and its resolution sets the aspect ratio (bind reads it).
+            let irradiance = props.spectrum_or_texture("irradiance", 1.0, SpecUse::Reflectance)?;
+            emitter_bitmap_only(&irradiance, "the irradiance of emitter \"projector\"")?;
+            let scale = props.positive_float("scale", 1.0, true)?;
+            let to_world = props
+                .transform("to_world")?
+                .map_or(DMat4::IDENTITY, |(m, _)| m);
+            let fov = read_fov(props)?;
+            props.finish(&[
+                "irradiance",
+                "scale",
+                "to_world",
+                "fov",
+                "fov_axis",
+                "focal_length",
+            ])?;
+            if DMat3::from_mat4(to_world).determinant() == 0.0 {
+                return Err(Diagnostic::at(
+                    &span,
+                    "the to_world of emitter \"projector\" is singular",
+                ));
+            }
+            Emitter::Projector {
+                to_world,
+                irradiance,
+                scale,
+                fov,
+                span,
+            }
+        }
+        "envmap" => {
+            let Some((name, p)) = props.string("filename")? else {
+                return Err(Diagnostic::at(&span, "emitter \"envmap\" needs a filename")
+                    .with_hint("add <string name=\"filename\" value=\"sky.exr\"/>"));
+            };
+            let filename = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
+                Diagnostic::at(
+                    &p.value_span,
+                    format!("environment map \"{name}\" not found"),
+                )
+                .with_hint(format!(
+                    "looked in {}, the scene's folder and the <path> folders",
+                    display_dir(&p.base_dir)
+                ))
+            })?;
+            let scale = match props.float("scale")? {
+                None => 1.0,
+                Some((v, _)) if v >= 0.0 => v,
+                Some((v, p)) => {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("scale of emitter \"envmap\" must be ≥ 0, found {v}"),
+                    ));
+                }
+            };
+            let to_world = props
+                .transform("to_world")?
+                .map_or(DMat4::IDENTITY, |(m, _)| m);
+            // Mitsuba's default; spektral's sampling has no compensation term to turn on.
+            props.boolean("mis_compensation", false)?;
+            props.finish(&["filename", "scale", "to_world", "mis_compensation"])?;
+            if DMat3::from_mat4(to_world).determinant() == 0.0 {
+                return Err(Diagnostic::at(
+                    &span,
+                    "the to_world of emitter \"envmap\" is singular",
+                ));
+            }
+            Emitter::Envmap {
+                filename,
+                scale,
+                to_world,
+                span,
+            }
+        }
+        _ => unreachable!(),
+    };
+    Ok(e)
+}
+
+/// Emitters take bitmap textures only (what Mitsuba's test scenes use; a checkerboard or
+/// mesh attribute in an emitter is refused).
+fn emitter_bitmap_only(d: &SpectrumDesc, what: &str) -> Result<()> {
+    if let SpectrumDesc::Texture(t) = d {
+        if !matches!(**t, Texture::Bitmap { .. }) {
+            return Err(Diagnostic::at(
+                t.span(),
+                format!("{what} cannot be a {} texture in spektral", t.plugin()),
+            )
+            .with_hint("use a bitmap texture or a constant spectrum"));
+        }
+    }
+    Ok(())
+}

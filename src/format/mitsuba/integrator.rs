@@ -1,0 +1,90 @@
+//! Integrator plugins: `path`, `direct`, `ptracer`, and the wrappers `moment` (Mitsuba's test
+//! suite uses it for variance images) and `stokes` (polarization).
+
+use super::props::{Object, Prop, Props};
+use super::scene::Reader;
+use crate::diag::{Diagnostic, Result};
+use crate::ir::Integrator;
+
+/// The integrator types spektral reads, by XML name.
+pub(crate) const PLUGINS: &[(&str, Reader<Integrator>)] = &[
+    ("path", |p, _| integrator(p, "path")),
+    ("direct", |p, _| integrator(p, "direct")),
+    ("ptracer", |p, _| integrator(p, "ptracer")),
+    ("moment", |p, _| moment(p)),
+    ("stokes", |p, _| {
+        Ok(Integrator::Stokes {
+            inner: Box::new(moment(p)?),
+        })
+    }),
+];
+
+fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
+    let hide_emitters = props.boolean("hide_emitters", false)?;
+    if ty == "direct" {
+        // Mitsuba: `shading_samples` sets both counts and excludes the other two.
+        let shading = props.int_in("shading_samples", 1, 0, 1 << 20)? as u32;
+        if props.has("shading_samples")
+            && (props.has("emitter_samples") || props.has("bsdf_samples"))
+        {
+            return Err(Diagnostic::at(
+                &props.span,
+                "integrator \"direct\": give either shading_samples or emitter_samples/bsdf_samples, not both",
+            ));
+        }
+        let emitter_samples = props.int_in("emitter_samples", shading as i64, 0, 1 << 20)? as u32;
+        let bsdf_samples = props.int_in("bsdf_samples", shading as i64, 0, 1 << 20)? as u32;
+        props.finish(&[
+            "shading_samples",
+            "emitter_samples",
+            "bsdf_samples",
+            "hide_emitters",
+        ])?;
+        return Ok(Integrator::Direct {
+            emitter_samples,
+            bsdf_samples,
+            hide_emitters,
+        });
+    }
+    let max_depth = props.int_in("max_depth", -1, -1, i32::MAX as i64)? as i32;
+    let rr_depth = props.int_in("rr_depth", 5, 1, u32::MAX as i64)? as u32;
+    if ty == "ptracer" {
+        // Mitsuba's ptracer also has samples_per_pass and a timeout; neither changes the image.
+        props.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
+        return Ok(Integrator::ParticleTracer {
+            max_depth,
+            rr_depth,
+            hide_emitters,
+        });
+    }
+    props.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
+    Ok(Integrator::Path {
+        max_depth,
+        rr_depth,
+        hide_emitters,
+    })
+}
+
+/// `moment` wraps one integrator and also outputs its second moment (Mitsuba's test suite
+/// uses it to get variance images). The IR has no such wrapper: this lowers to the nested
+/// integrator, and the renderer's variance output stands in for the moments.
+fn moment(props: &Props) -> Result<Integrator> {
+    let inner: Vec<(&Object, &Prop)> = props.objects("integrator");
+    props.finish(&["one nested integrator"])?;
+    match inner.as_slice() {
+        [(Object::Integrator(i), _)] => Ok(i.clone()),
+        [] => Err(Diagnostic::at(
+            &props.span,
+            format!("{} needs a nested integrator", props.what),
+        )
+        .with_hint("e.g. <integrator type=\"moment\"><integrator type=\"path\"/></integrator>")),
+        [_, (_, p), ..] => Err(Diagnostic::at(
+            &p.span,
+            format!(
+                "{} takes one nested integrator, found a second one",
+                props.what
+            ),
+        )),
+        _ => unreachable!(),
+    }
+}

@@ -1,0 +1,469 @@
+//! The scene walk: the located node tree → `ir::Scene`.
+//!
+//! Each plugin is lowered bottom-up, as Mitsuba instantiates them: the children of an element
+//! become its properties (named values and nested objects), the plugin reads the ones it
+//! knows (with Mitsuba's defaults), and the first property it did not read is an error.
+//! This module owns what is not a plugin: objects with an `id` and `<ref>`s to them,
+//! property elements, and the dispatch of a plugin element to its category's table.
+
+use super::props::{Object, Prop, Props, Value, parse_number, parse_xyz, required};
+use super::xml::{Attr, Document, Node, check_attrs};
+use super::{
+    bsdf, emitter, film, integrator, rfilter, sampler, sensor, shape, spectrum, texture, transform,
+};
+use crate::diag::{Diagnostic, Result, Span};
+use crate::ir::{Emitter, Integrator, Scene, Sensor};
+use std::cell::Cell;
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+/// What a plugin's reader gets beside its properties: its element (where errors about the
+/// whole plugin point) and the folders files are looked up in.
+pub(crate) struct Site<'a> {
+    pub(crate) node: &'a Node,
+    pub(crate) search_paths: &'a [PathBuf],
+}
+
+/// A category's reader of one plugin type.
+pub(crate) type Reader<T> = fn(&Props, &Site) -> Result<T>;
+
+/// The plugin elements, in the order hints list them.
+const CATEGORIES: &[&str] = &[
+    "integrator",
+    "sensor",
+    "film",
+    "sampler",
+    "rfilter",
+    "shape",
+    "bsdf",
+    "emitter",
+    "texture",
+];
+
+/// The types spektral supports for a plugin element, from its category's table.
+fn plugin_types(tag: &str) -> Vec<&'static str> {
+    fn names<T>(table: &[(&'static str, T)]) -> Vec<&'static str> {
+        table.iter().map(|(n, _)| *n).collect()
+    }
+    match tag {
+        "integrator" => names(integrator::PLUGINS),
+        "sensor" => names(sensor::PLUGINS),
+        "film" => names(film::PLUGINS),
+        "sampler" => names(sampler::PLUGINS),
+        "rfilter" => names(rfilter::PLUGINS),
+        "shape" => names(shape::PLUGINS),
+        "bsdf" => names(bsdf::PLUGINS),
+        "emitter" => names(emitter::PLUGINS),
+        "texture" => names(texture::PLUGINS),
+        _ => Vec::new(),
+    }
+}
+
+/// Every plugin element and the types spektral supports for it, for documentation checks
+/// (README).
+pub fn supported_plugins() -> Vec<(&'static str, Vec<&'static str>)> {
+    CATEGORIES.iter().map(|&c| (c, plugin_types(c))).collect()
+}
+
+/// The reader of `ty` in a category's table (the type was checked against it).
+fn reader<T: Copy>(table: &[(&str, T)], ty: &str) -> T {
+    table
+        .iter()
+        .find(|(n, _)| *n == ty)
+        .map(|(_, f)| *f)
+        .expect("the type was checked against the table")
+}
+
+const PROPERTY_TAGS: &[&str] = &[
+    "float",
+    "integer",
+    "boolean",
+    "string",
+    "rgb",
+    "spectrum",
+    "point",
+    "vector",
+    "transform",
+];
+
+pub struct Lowerer<'d> {
+    doc: &'d Document,
+    /// Objects with an `id`, in definition order.
+    ids: HashMap<String, (Object, Span)>,
+}
+
+pub fn lower(doc: &Document) -> Result<Scene> {
+    let mut l = Lowerer {
+        doc,
+        ids: HashMap::new(),
+    };
+    l.scene(&doc.root)
+}
+
+impl<'d> Lowerer<'d> {
+    fn scene(&mut self, root: &Node) -> Result<Scene> {
+        check_attrs(root, &["version"])?;
+        let mut integrator: Option<(Integrator, Span)> = None;
+        let mut sensor: Option<Sensor> = None;
+        let mut shapes = Vec::new();
+        let mut emitters = Vec::new();
+        for child in &root.children {
+            let (obj, span) = match child.tag.as_str() {
+                "ref" => {
+                    check_attrs(child, &["id"])?;
+                    let (o, _) = self.lookup_ref(child)?;
+                    (o, child.span.clone())
+                }
+                tag if CATEGORIES.contains(&tag) => {
+                    let has_id = child.attr("id").is_some();
+                    let o = self.object(child)?;
+                    if has_id
+                        && !matches!(
+                            o,
+                            Object::Shape(_)
+                                | Object::Instances(_)
+                                | Object::Sensor(_)
+                                | Object::Integrator(_)
+                        )
+                    {
+                        // A named bsdf, emitter, ... at the top level is only a definition
+                        // (except non-area emitters, which are part of the scene).
+                        if !matches!(&o, Object::Emitter(e) if !matches!(e, Emitter::Area { .. })) {
+                            continue;
+                        }
+                    }
+                    (o, child.span.clone())
+                }
+                tag if PROPERTY_TAGS.contains(&tag) => {
+                    return Err(Diagnostic::at(
+                        &child.span,
+                        format!("<{tag}> cannot stand at the top level of a scene"),
+                    )
+                    .with_hint("properties go inside a plugin element such as <bsdf> or <shape>"));
+                }
+                other => return Err(unknown_tag(child, other, true)),
+            };
+            match obj {
+                Object::Integrator(i) => {
+                    if let Some((_, first)) = &integrator {
+                        return Err(Diagnostic::at(
+                            &span,
+                            "a scene takes one <integrator>, found a second one",
+                        )
+                        .with_hint(format!("the first is at {first}")));
+                    }
+                    integrator = Some((i, span));
+                }
+                Object::Sensor(s) => {
+                    // Mitsuba renders the first sensor unless told otherwise.
+                    if sensor.is_none() {
+                        sensor = Some(*s);
+                    }
+                }
+                Object::Shape(s) => shapes.push(*s),
+                Object::Instances(v) => shapes.extend(v),
+                Object::Emitter(e) => {
+                    if let Emitter::Area { span, .. } = &e {
+                        return Err(Diagnostic::at(
+                            span,
+                            "an area emitter must be a child of a <shape>",
+                        )
+                        .with_hint("put <emitter type=\"area\"> inside the shape that emits"));
+                    }
+                    if e.is_environment() {
+                        if let Some(first) = emitters.iter().find(|x: &&Emitter| x.is_environment())
+                        {
+                            let first = first.span();
+                            return Err(Diagnostic::at(
+                                e.span(),
+                                "a scene takes one environment emitter (constant or envmap), found a second one",
+                            )
+                            .with_hint(format!("the first is at {first} (Mitsuba rejects this too)")));
+                        }
+                    }
+                    emitters.push(e)
+                }
+                // Unnamed films, samplers, bsdfs ... at the top level are ignored, as in Mitsuba.
+                _ => {}
+            }
+        }
+        let integrator = integrator.map_or(
+            Integrator::Path {
+                max_depth: -1,
+                rr_depth: 5,
+                hide_emitters: false,
+            },
+            |(i, _)| i,
+        );
+        let sensor = match sensor {
+            Some(s) => s,
+            None => sensor::default_sensor(root.span.clone()),
+        };
+        Ok(Scene {
+            integrator,
+            sensor,
+            shapes,
+            emitters,
+        })
+    }
+
+    fn lookup_ref(&self, node: &Node) -> Result<(Object, Span)> {
+        let id = required(node, "id")?;
+        match self.ids.get(&id.value) {
+            Some((o, s)) => Ok((o.clone(), s.clone())),
+            None => {
+                let mut known: Vec<&str> = self.ids.keys().map(String::as_str).collect();
+                known.sort();
+                let hint = if known.is_empty() {
+                    "no object with an id is defined before this point".to_string()
+                } else {
+                    format!("ids defined before this point: {}", known.join(", "))
+                };
+                Err(Diagnostic::at(
+                    &id.span,
+                    format!("<ref>: no object with id \"{}\"", id.value),
+                )
+                .with_hint(hint))
+            }
+        }
+    }
+
+    /// Lowers a plugin element (`<bsdf type=...>` etc.) and records its id.
+    fn object(&mut self, node: &Node) -> Result<Object> {
+        let tag = node.tag.as_str();
+        let supported = plugin_types(tag);
+        check_attrs(node, &["type", "id", "name"])?;
+        let ty = required(node, "type")?;
+        if !supported.contains(&ty.value.as_str()) {
+            let hint = if supported.is_empty() {
+                format!("spektral supports no {tag} plugins yet")
+            } else {
+                format!("supported {tag} types: {}", supported.join(", "))
+            };
+            return Err(
+                Diagnostic::at(&ty.span, format!("unknown {tag} type \"{}\"", ty.value))
+                    .with_hint(hint),
+            );
+        }
+        let props = self.props(node, format!("{tag} \"{}\"", ty.value))?;
+        let site = Site {
+            node,
+            search_paths: &self.doc.search_paths,
+        };
+        let ty = ty.value.as_str();
+        let obj = match tag {
+            "integrator" => Object::Integrator(reader(integrator::PLUGINS, ty)(&props, &site)?),
+            "sensor" => Object::Sensor(Box::new(reader(sensor::PLUGINS, ty)(&props, &site)?)),
+            "film" => Object::Film(reader(film::PLUGINS, ty)(&props, &site)?),
+            "sampler" => Object::Sampler(reader(sampler::PLUGINS, ty)(&props, &site)?),
+            "rfilter" => Object::Filter(reader(rfilter::PLUGINS, ty)(&props, &site)?),
+            "shape" => reader(shape::PLUGINS, ty)(&props, &site)?,
+            "bsdf" => Object::Bsdf(reader(bsdf::PLUGINS, ty)(&props)?),
+            "emitter" => Object::Emitter(reader(emitter::PLUGINS, ty)(&props, &site)?),
+            "texture" => Object::Texture(reader(texture::PLUGINS, ty)(&props, &site)?),
+            _ => unreachable!("every plugin tag is handled"),
+        };
+        if let Some(id) = node.attr("id") {
+            if let Some((_, first)) = self.ids.get(&id.value) {
+                return Err(
+                    Diagnostic::at(&id.span, format!("duplicate id \"{}\"", id.value))
+                        .with_hint(format!("it was first defined at {first}")),
+                );
+            }
+            self.ids
+                .insert(id.value.clone(), (obj.clone(), node.span.clone()));
+        }
+        Ok(obj)
+    }
+
+    /// Collects a plugin element's children as properties.
+    fn props(&mut self, node: &Node, what: String) -> Result<Props> {
+        let mut list: Vec<Prop> = Vec::new();
+        for child in &node.children {
+            let tag = child.tag.as_str();
+            let (name, anonymous, value, value_span) = if tag == "ref" {
+                check_attrs(child, &["id", "name"])?;
+                let (o, _) = self.lookup_ref(child)?;
+                let name = child.attr_value("name").map(str::to_string);
+                (
+                    name.clone().unwrap_or_default(),
+                    name.is_none(),
+                    Value::Object(o),
+                    child.span.clone(),
+                )
+            } else if CATEGORIES.contains(&tag) {
+                let name = child.attr_value("name").map(str::to_string);
+                let o = self.object(child)?;
+                (
+                    name.clone().unwrap_or_default(),
+                    name.is_none(),
+                    Value::Object(o),
+                    child.span.clone(),
+                )
+            } else if tag == "spectrum" && child.attr("type").is_some() {
+                let name = required(child, "name")?.value.clone();
+                let v = self.spectrum_plugin(child)?;
+                (name, false, v, child.span.clone())
+            } else if PROPERTY_TAGS.contains(&tag) {
+                let name = required(child, "name")?.value.clone();
+                let (v, vs) = self.property_value(child)?;
+                (name, false, v, vs)
+            } else {
+                return Err(unknown_tag(child, tag, false));
+            };
+            let name = if anonymous {
+                format!("_arg_{}", list.len())
+            } else {
+                name
+            };
+            if !anonymous {
+                if let Some(prev) = list.iter().find(|p| !p.anonymous && p.name == name) {
+                    return Err(Diagnostic::at(
+                        &child.span,
+                        format!("property \"{name}\" of {what} is given twice"),
+                    )
+                    .with_hint(format!("the first is at {}", prev.span)));
+                }
+            }
+            list.push(Prop {
+                name,
+                anonymous,
+                value,
+                span: child.span.clone(),
+                value_span,
+                base_dir: child.base_dir.clone(),
+                used: Cell::new(false),
+            });
+        }
+        Ok(Props {
+            what,
+            span: node.span.clone(),
+            list,
+        })
+    }
+
+    /// `<spectrum type="blackbody" name="..."><float name="temperature" .../></spectrum>`.
+    fn spectrum_plugin(&mut self, node: &Node) -> Result<Value> {
+        check_attrs(node, &["type", "name"])?;
+        let ty = required(node, "type")?;
+        if ty.value != "blackbody" {
+            return Err(Diagnostic::at(
+                &ty.span,
+                format!("unknown spectrum type \"{}\"", ty.value),
+            )
+            .with_hint(
+                "supported spectrum types: blackbody; or give value=\"...\" without a type",
+            ));
+        }
+        let props = self.props(node, "spectrum \"blackbody\"".to_string())?;
+        spectrum::blackbody(&props, node)
+    }
+
+    /// A property element's value, and the span value errors point at.
+
+    fn property_value(&mut self, node: &Node) -> Result<(Value, Span)> {
+        let tag = node.tag.as_str();
+        let value_attr = || required(node, "value");
+        let vspan = |a: &Attr| a.span.clone();
+        Ok(match tag {
+            "float" => {
+                check_attrs(node, &["name", "value"])?;
+                let a = value_attr()?;
+                (Value::Float(parse_number(&a.value, a)?), vspan(a))
+            }
+            "integer" => {
+                check_attrs(node, &["name", "value"])?;
+                let a = value_attr()?;
+                let t = a.value.trim();
+                let v = t.parse::<i64>().map_err(|_| {
+                    Diagnostic::at(
+                        &a.span,
+                        format!("attribute \"value\": expected an integer, found \"{t}\""),
+                    )
+                })?;
+                (Value::Integer(v), vspan(a))
+            }
+            "boolean" => {
+                check_attrs(node, &["name", "value"])?;
+                let a = value_attr()?;
+                let v = match a.value.trim().to_ascii_lowercase().as_str() {
+                    "true" => true,
+                    "false" => false,
+                    _ => {
+                        return Err(Diagnostic::at(
+                            &a.span,
+                            format!(
+                                "attribute \"value\": expected true or false, found \"{}\"",
+                                a.value
+                            ),
+                        ));
+                    }
+                };
+                (Value::Boolean(v), vspan(a))
+            }
+            "string" => {
+                check_attrs(node, &["name", "value"])?;
+                let a = value_attr()?;
+                (Value::Str(a.value.clone()), vspan(a))
+            }
+            "rgb" => spectrum::rgb_value(node)?,
+            "spectrum" => spectrum::spectrum_value(node, &self.doc.search_paths)?,
+            "point" | "vector" => {
+                check_attrs(node, &["name", "value", "x", "y", "z"])?;
+                (
+                    Value::Vector(parse_xyz(node, None, false)?),
+                    node.span.clone(),
+                )
+            }
+            "transform" => {
+                check_attrs(node, &["name"])?;
+                (
+                    Value::Transform(transform::transform(node)?),
+                    node.span.clone(),
+                )
+            }
+            _ => unreachable!(),
+        })
+    }
+}
+
+pub(crate) fn display_dir(d: &std::path::Path) -> String {
+    if d.as_os_str().is_empty() {
+        "the current folder".into()
+    } else {
+        d.display().to_string()
+    }
+}
+
+pub(crate) fn missing_file(f: &Attr, what: &str, node: &Node) -> Diagnostic {
+    Diagnostic::at(&f.span, format!("{what} \"{}\" not found", f.value)).with_hint(format!(
+        "looked in {}, the scene's folder and the <path> folders",
+        display_dir(&node.base_dir)
+    ))
+}
+
+fn unknown_tag(node: &Node, tag: &str, top_level: bool) -> Diagnostic {
+    let plugins = CATEGORIES;
+    let hint = if top_level {
+        format!(
+            "a scene holds {}, ref, include, default and path elements",
+            plugins.join(", ")
+        )
+    } else {
+        format!(
+            "inside a plugin: properties ({}), nested plugins ({}) or <ref>",
+            PROPERTY_TAGS.join(", "),
+            plugins.join(", ")
+        )
+    };
+    let msg = match tag {
+        "blackbody" => "unknown element <blackbody>".to_string(),
+        _ => format!("unknown element <{tag}>"),
+    };
+    let d = Diagnostic::at(&node.span, msg);
+    if tag == "blackbody" {
+        d.with_hint("write <spectrum type=\"blackbody\" name=\"...\"><float name=\"temperature\" value=\"...\"/></spectrum>")
+    } else {
+        d.with_hint(hint)
+    }
+}

@@ -1,0 +1,206 @@
+//! Sensor plugins: `perspective`, `thinlens` and `orthographic`, with their film and sampler,
+//! and the sensor of a scene that has none (Mitsuba's defaults).
+
+use super::defaults::{DEFAULT_FAR_CLIP, DEFAULT_FOCAL_LENGTH_MM, DEFAULT_NEAR_CLIP};
+use super::film::default_film;
+use super::props::{Object, Props};
+use super::sampler::default_sampler;
+use super::scene::Reader;
+use crate::diag::{Diagnostic, Result, Span};
+use crate::ir::fov::{focal_length_to_diagonal_fov, fov_to_x};
+use crate::ir::{Film, Fov, FovAxis, Sensor, SensorKind};
+use glam::{DMat3, DMat4};
+
+/// The sensor types spektral reads, by XML name.
+pub(crate) const PLUGINS: &[(&str, Reader<Sensor>)] = &[
+    ("perspective", |p, _| sensor(p, "perspective")),
+    ("orthographic", |p, _| sensor(p, "orthographic")),
+    ("thinlens", |p, _| sensor(p, "thinlens")),
+];
+
+/// The sensor of a scene that has none: Mitsuba's `perspective` defaults.
+pub(crate) fn default_sensor(span: Span) -> Sensor {
+    let film = default_film();
+    let fov_x = fov_to_x(
+        focal_length_to_diagonal_fov(DEFAULT_FOCAL_LENGTH_MM),
+        FovAxis::Diagonal,
+        film.width,
+        film.height,
+    );
+    Sensor {
+        kind: SensorKind::Perspective { fov_x },
+        to_world: DMat4::IDENTITY,
+        near_clip: DEFAULT_NEAR_CLIP,
+        far_clip: DEFAULT_FAR_CLIP,
+        film,
+        sampler: default_sampler(),
+        span,
+    }
+}
+
+fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
+    let film = match props.single_object("film")? {
+        Some((Object::Film(f), _)) => f.clone(),
+        _ => default_film(),
+    };
+    let sampler = match props.single_object("sampler")? {
+        Some((Object::Sampler(s), _)) => s.clone(),
+        _ => default_sampler(),
+    };
+    let (to_world, to_world_span) = props
+        .transform("to_world")?
+        .map_or((DMat4::IDENTITY, props.span.clone()), |(m, p)| {
+            (m, p.span.clone())
+        });
+    let near_clip = props.positive_float("near_clip", DEFAULT_NEAR_CLIP, false)?;
+    let far_clip = props.positive_float("far_clip", DEFAULT_FAR_CLIP, false)?;
+    if far_clip <= near_clip {
+        return Err(Diagnostic::at(
+            &props.span,
+            format!(
+                "{}: far_clip ({far_clip}) must exceed near_clip ({near_clip})",
+                props.what
+            ),
+        ));
+    }
+    if ty == "orthographic" {
+        props.finish(&["to_world", "near_clip", "far_clip", "a film", "a sampler"])?;
+        return Ok(Sensor {
+            kind: SensorKind::Orthographic,
+            to_world,
+            near_clip,
+            far_clip,
+            film,
+            sampler,
+            span: props.span.clone(),
+        });
+    }
+    let fov_x = sensor_fov_x(props, &film)?;
+    let kind = if ty == "thinlens" {
+        let Some((aperture_radius, p)) = props.float("aperture_radius")? else {
+            return Err(Diagnostic::at(
+                &props.span,
+                "sensor \"thinlens\" needs an aperture_radius",
+            )
+            .with_hint(
+                "add <float name=\"aperture_radius\" value=\"0.1\"/> (Mitsuba requires it too)",
+            ));
+        };
+        if aperture_radius < 0.0 {
+            return Err(Diagnostic::at(
+                &p.value_span,
+                format!("aperture_radius must be ≥ 0, found {aperture_radius}"),
+            ));
+        }
+        let focus_distance = props.positive_float("focus_distance", far_clip, false)?;
+        // Mitsuba: "Scale factors in the camera-to-world transformation are not allowed!"
+        let lin = DMat3::from_mat4(to_world);
+        let scaled = [lin.x_axis, lin.y_axis, lin.z_axis]
+            .iter()
+            .any(|c| (c.length() - 1.0).abs() > 1e-3);
+        if scaled {
+            return Err(Diagnostic::at(
+                &to_world_span,
+                "the to_world of sensor \"thinlens\" scales (Mitsuba does not allow that)",
+            )
+            .with_hint("use only rotations, translations and lookat"));
+        }
+        SensorKind::ThinLens {
+            fov_x,
+            aperture_radius,
+            focus_distance,
+        }
+    } else {
+        SensorKind::Perspective { fov_x }
+    };
+    let mut reads = vec![
+        "to_world",
+        "fov",
+        "fov_axis",
+        "focal_length",
+        "near_clip",
+        "far_clip",
+        "a film",
+        "a sampler",
+    ];
+    if ty == "thinlens" {
+        reads.extend(["aperture_radius", "focus_distance"]);
+    }
+    props.finish(&reads)?;
+    Ok(Sensor {
+        kind,
+        to_world,
+        near_clip,
+        far_clip,
+        film,
+        sampler,
+        span: props.span.clone(),
+    })
+}
+
+/// The horizontal field of view of a perspective or thin-lens camera, from Mitsuba's
+/// `fov`/`fov_axis`/`focal_length`.
+fn sensor_fov_x(props: &Props, film: &Film) -> Result<f64> {
+    Ok(read_fov(props)?.x_degrees(film.width, film.height))
+}
+
+/// The field of view as written: fov and fov_axis, or focal_length (default 50 mm), read
+/// as Mitsuba's perspective sensor and projector do.
+pub(crate) fn read_fov(props: &Props) -> Result<Fov> {
+    // Mitsuba reads fov_axis only together with fov: beside focal_length it is unused.
+    let fov_axis = if props.has("fov") {
+        props.string("fov_axis")?
+    } else {
+        None
+    };
+    let axis = match fov_axis {
+        None => FovAxis::X,
+        Some((s, p)) => match s.to_ascii_lowercase().as_str() {
+            "x" => FovAxis::X,
+            "y" => FovAxis::Y,
+            "diagonal" => FovAxis::Diagonal,
+            "smaller" => FovAxis::Smaller,
+            "larger" => FovAxis::Larger,
+            _ => {
+                return Err(
+                    Diagnostic::at(&p.value_span, format!("unknown fov_axis \"{s}\""))
+                        .with_hint("fov_axis is one of x, y, diagonal, smaller, larger"),
+                );
+            }
+        },
+    };
+    Ok(if props.has("fov") && props.has("focal_length") {
+        let p = props.find("focal_length").unwrap();
+        return Err(Diagnostic::at(
+            &p.span,
+            format!("{}: give either fov or focal_length, not both", props.what),
+        ));
+    } else if let Some((fov, p)) = props.float("fov")? {
+        if !(fov > 0.0 && fov < 180.0) {
+            return Err(Diagnostic::at(
+                &p.value_span,
+                format!("fov must lie in (0, 180) degrees, found {fov}"),
+            ));
+        }
+        Fov::Angle { degrees: fov, axis }
+    } else {
+        let f = match props.string("focal_length")? {
+            None => DEFAULT_FOCAL_LENGTH_MM,
+            Some((s, p)) => {
+                let t = s.trim();
+                let t = t.strip_suffix("mm").unwrap_or(t).trim();
+                match t.parse::<f64>() {
+                    Ok(v) if v.is_finite() && v > 0.0 => v,
+                    _ => {
+                        return Err(Diagnostic::at(
+                            &p.value_span,
+                            format!("focal_length \"{s}\" is not a positive length in millimetres"),
+                        )
+                        .with_hint("e.g. value=\"50mm\""));
+                    }
+                }
+            }
+        };
+        Fov::FocalLength { mm: f }
+    })
+}

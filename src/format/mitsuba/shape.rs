@@ -1,0 +1,325 @@
+//! Shape plugins: `sphere`, `rectangle`, `cube`, `disk`, the mesh files (`obj`, `ply`,
+//! `serialized`; paths only, read at bind time), `cylinder`, `sdfgrid`, and instancing
+//! (`shapegroup`, `instance`, flattened here).
+
+use super::props::{Object, Props};
+use super::scene::{Reader, Site, display_dir};
+use super::transform::{coordinate_system_first, scale, translate};
+use super::xml::{Node, resolve_file};
+use crate::diag::{Diagnostic, Result};
+use crate::ir::{Emitter, Shape, ShapeKind};
+use glam::{DMat3, DMat4, DVec3, DVec4};
+use std::path::PathBuf;
+
+/// The shape types spektral reads, by XML name.
+pub(crate) const PLUGINS: &[(&str, Reader<Object>)] = &[
+    ("sphere", |p, s| shape_object(p, s, "sphere")),
+    ("rectangle", |p, s| shape_object(p, s, "rectangle")),
+    ("cube", |p, s| shape_object(p, s, "cube")),
+    ("disk", |p, s| shape_object(p, s, "disk")),
+    ("obj", |p, s| shape_object(p, s, "obj")),
+    ("ply", |p, s| shape_object(p, s, "ply")),
+    ("serialized", |p, s| shape_object(p, s, "serialized")),
+    ("cylinder", |p, s| shape_object(p, s, "cylinder")),
+    ("sdfgrid", |p, s| shape_object(p, s, "sdfgrid")),
+    ("shapegroup", |p, _| Ok(Object::ShapeGroup(shapegroup(p)?))),
+    ("instance", |p, s| {
+        Ok(Object::Instances(instance(p, s.node)?))
+    }),
+];
+
+fn shape_object(props: &Props, site: &Site, ty: &str) -> Result<Object> {
+    Ok(Object::Shape(Box::new(shape(
+        props,
+        site.node,
+        ty,
+        site.search_paths,
+    )?)))
+}
+
+fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Result<Shape> {
+    let mut to_world = DMat4::IDENTITY;
+    let mut to_world_span = props.span.clone();
+    if let Some((m, p)) = props.transform("to_world")? {
+        to_world = m;
+        to_world_span = p.span.clone();
+    }
+    let flip_normals = props.boolean("flip_normals", false)?;
+    let bsdf = match props.single_object("bsdf")? {
+        Some((Object::Bsdf(b), _)) => Some(b.clone()),
+        _ => None,
+    };
+    let emitter = match props.single_object("emitter")? {
+        Some((Object::Emitter(e), p)) => {
+            if !matches!(e, Emitter::Area { .. }) {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    format!("{} can only carry an area emitter", props.what),
+                )
+                .with_hint("move point and constant emitters to the top level of the scene"));
+            }
+            Some(e.clone())
+        }
+        _ => None,
+    };
+    let mut reads = vec!["to_world", "flip_normals", "a bsdf", "an area emitter"];
+    let kind = match ty {
+        "sphere" => {
+            reads.extend(["center", "radius"]);
+            let center = props.vector("center")?.unwrap_or(DVec3::ZERO);
+            let radius = match props.float("radius")? {
+                None => 1.0,
+                Some((r, p)) => {
+                    if r <= 0.0 {
+                        let msg = if r < 0.0 {
+                            format!("negative sphere radius {r}")
+                        } else {
+                            "sphere radius 0".to_string()
+                        };
+                        return Err(Diagnostic::at(&p.value_span, msg).with_hint(
+                            "the radius must be > 0 (use flip_normals to turn a sphere inside out)",
+                        ));
+                    }
+                    r
+                }
+            };
+            to_world = to_world * translate(center) * scale(DVec3::splat(radius));
+            ShapeKind::Sphere
+        }
+        "rectangle" => ShapeKind::Rectangle,
+        "cube" => ShapeKind::Cube,
+        "disk" => ShapeKind::Disk,
+        "obj" | "ply" | "serialized" => {
+            reads.extend(["filename", "face_normals"]);
+            let face_normals = props.boolean("face_normals", false)?;
+            let Some((name, p)) = props.string("filename")? else {
+                let ext = if ty == "serialized" { "serialized" } else { ty };
+                return Err(
+                    Diagnostic::at(&node.span, format!("shape \"{ty}\" needs a filename"))
+                        .with_hint(format!(
+                            "add <string name=\"filename\" value=\"mesh.{ext}\"/>"
+                        )),
+                );
+            };
+            let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
+                Diagnostic::at(&p.value_span, format!("mesh file \"{name}\" not found")).with_hint(
+                    format!(
+                        "looked in {}, the scene's folder and the <path> folders",
+                        display_dir(&p.base_dir)
+                    ),
+                )
+            })?;
+            match ty {
+                "obj" => {
+                    reads.push("flip_tex_coords");
+                    let flip_tex_coords = props.boolean("flip_tex_coords", true)?;
+                    ShapeKind::Obj {
+                        path,
+                        face_normals,
+                        flip_tex_coords,
+                    }
+                }
+                "ply" => ShapeKind::Ply { path, face_normals },
+                _ => {
+                    reads.push("shape_index");
+                    let shape_index = props.int_in("shape_index", 0, 0, u32::MAX as i64)? as u32;
+                    ShapeKind::Serialized {
+                        path,
+                        shape_index,
+                        face_normals,
+                    }
+                }
+            }
+        }
+        "sdfgrid" => {
+            // Mitsuba's sdfgrid reads neither flip_normals nor an emitter.
+            if let Some(p) = props.find("flip_normals") {
+                return Err(
+                    Diagnostic::at(&p.span, "Mitsuba's sdfgrid has no flip_normals")
+                        .with_hint("negate the grid's values to turn the surface inside out"),
+                );
+            }
+            if let Some((_, p)) = props.single_object("emitter")? {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    "an sdfgrid cannot carry an area emitter (Mitsuba's cannot either)",
+                ));
+            }
+            reads.extend(["filename", "normals"]);
+            let smooth = match props.string("normals")? {
+                None | Some(("smooth", _)) => true,
+                Some(("analytic", _)) => false,
+                Some((other, p)) => {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("sdfgrid normals \"{other}\""),
+                    )
+                    .with_hint("Mitsuba's modes: smooth (the default), analytic"));
+                }
+            };
+            let Some((name, p)) = props.string("filename")? else {
+                return Err(Diagnostic::at(&node.span, "shape \"sdfgrid\" needs a filename")
+                    .with_hint("add <string name=\"filename\" value=\"grid.vol\"/> (a Mitsuba grid volume)"));
+            };
+            let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
+                Diagnostic::at(&p.value_span, format!("SDF grid file \"{name}\" not found"))
+                    .with_hint(format!(
+                        "looked in {}, the scene's folder and the <path> folders",
+                        display_dir(&p.base_dir)
+                    ))
+            })?;
+            ShapeKind::SdfGrid { path, smooth }
+        }
+        "cylinder" => {
+            reads.extend(["p0", "p1", "radius"]);
+            let p0 = props.vector("p0")?.unwrap_or(DVec3::ZERO);
+            let p1 = props.vector("p1")?.unwrap_or(DVec3::Z);
+            let radius = match props.float("radius")? {
+                None => 1.0,
+                Some((r, p)) if r > 0.0 => {
+                    let _ = p;
+                    r
+                }
+                Some((r, p)) => {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("cylinder radius must be > 0, found {r}"),
+                    ));
+                }
+            };
+            let axis = p1 - p0;
+            let length = axis.length();
+            if !(length > 0.0) {
+                return Err(Diagnostic::at(
+                    &props.span,
+                    "cylinder: p0 and p1 coincide (the cylinder has no length)",
+                ));
+            }
+            // As Mitsuba: to_world · translate(p0) · frame(axis) · scale(r, r, length),
+            // the frame's tangents from Duff et al.'s construction.
+            let n = axis / length;
+            let sx = coordinate_system_first(n);
+            let sy = n.cross(sx);
+            let frame = DMat4::from_cols(sx.extend(0.0), sy.extend(0.0), n.extend(0.0), DVec4::W);
+            to_world = to_world * translate(p0) * frame * scale(DVec3::new(radius, radius, length));
+            ShapeKind::Cylinder
+        }
+        _ => unreachable!(),
+    };
+    props.finish(&reads)?;
+    let det = DMat3::from_mat4(to_world).determinant();
+    if det == 0.0 {
+        return Err(Diagnostic::at(
+            &to_world_span,
+            format!(
+                "the to_world of {} is singular (it flattens the shape)",
+                props.what
+            ),
+        ));
+    }
+    // A mirroring to_world (negative determinant) is accepted as Mitsuba accepts it;
+    // bind.rs reproduces what each of Mitsuba's shapes then does with its normals.
+    Ok(Shape {
+        kind,
+        to_world,
+        flip_normals,
+        bsdf,
+        emitter,
+        id: node.attr_value("id").map(str::to_string),
+        span: node.span.clone(),
+    })
+}
+
+/// `shapegroup`: its nested shapes, which only appear through instances. Mitsuba forbids
+/// nesting groups and instances, and emitters inside a group.
+fn shapegroup(props: &Props) -> Result<Vec<Shape>> {
+    let mut out = Vec::new();
+    for (o, p) in props.objects("shape") {
+        match o {
+            Object::Shape(s) => {
+                if s.emitter.is_some() {
+                    return Err(Diagnostic::at(
+                        &p.span,
+                        "a shapegroup cannot hold an emitting shape (Mitsuba does not instance emitters)",
+                    ));
+                }
+                out.push((**s).clone())
+            }
+            _ => {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    "a shapegroup cannot hold instances or other shapegroups (Mitsuba forbids nested instancing)",
+                ));
+            }
+        }
+    }
+    if let Some((_, p)) = props.objects("shapegroup").first() {
+        return Err(Diagnostic::at(
+            &p.span,
+            "a shapegroup cannot hold other shapegroups (Mitsuba forbids nested instancing)",
+        ));
+    }
+    props.finish(&["shapes"])?;
+    Ok(out)
+}
+
+/// `instance`: a `<ref>` to a shapegroup and a `to_world`. Flattened here: each shape of
+/// the group becomes its own shape with `to_world · shape.to_world` (a mesh is read once
+/// per instance at bind time, and its triangles are stored once per instance).
+fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
+    let (to_world, tw_span) = props
+        .transform("to_world")?
+        .map_or((DMat4::IDENTITY, props.span.clone()), |(m, p)| {
+            (m, p.span.clone())
+        });
+    let groups = props.objects("shapegroup");
+    let shapes = props.objects("shape");
+    if let Some((_, p)) = shapes.first() {
+        return Err(Diagnostic::at(
+            &p.span,
+            "an instance takes a shapegroup (by <ref>), not a shape",
+        ));
+    }
+    props.finish(&["to_world", "one shapegroup"])?;
+    let group = match groups.as_slice() {
+        [(Object::ShapeGroup(g), _)] => g,
+        [] => {
+            return Err(Diagnostic::at(&node.span, "an instance needs a shapegroup")
+                .with_hint("add <ref id=\"...\"/> naming a <shape type=\"shapegroup\">"));
+        }
+        [_, (_, p), ..] => {
+            return Err(Diagnostic::at(
+                &p.span,
+                "an instance takes one shapegroup, found a second one",
+            ));
+        }
+        _ => unreachable!(),
+    };
+    let det = DMat3::from_mat4(to_world).determinant();
+    if det == 0.0 {
+        return Err(Diagnostic::at(
+            &tw_span,
+            "the to_world of the instance is singular",
+        ));
+    }
+    if det < 0.0 {
+        // Mitsuba carries an instance's hits through its to_world (normals by the inverse
+        // transpose), which differs from a mirrored to_world on the shape itself (spheres
+        // stay outward, face-normal meshes turn): flattening cannot tell the two apart yet.
+        return Err(Diagnostic::at(
+            &tw_span,
+            "a mirroring instance to_world (negative determinant) is not supported yet",
+        )
+        .with_hint("mirror the shapes' own to_world inside the shapegroup instead"));
+    }
+    // Errors about a shape (e.g. its mesh file) keep pointing at the shape in the group.
+    Ok(group
+        .iter()
+        .map(|s| {
+            let mut s = s.clone();
+            s.to_world = to_world * s.to_world;
+            s.id = None;
+            s
+        })
+        .collect())
+}

@@ -1,0 +1,149 @@
+//! Texture plugins: `bitmap` (a file path and how it is sampled; the image is read at bind
+//! time), `checkerboard`, `rawconstant`, `mesh_attribute`.
+
+use super::props::{Props, SpecUse, Value};
+use super::scene::{Reader, display_dir};
+use super::xml::{Node, resolve_file};
+use crate::diag::{Diagnostic, Result};
+use crate::ir::{RawValue, TexFilter, TexWrap, Texture};
+use std::path::PathBuf;
+
+/// The texture types spektral reads, by XML name.
+pub(crate) const PLUGINS: &[(&str, Reader<Texture>)] = &[
+    ("bitmap", |p, s| {
+        texture(p, s.node, "bitmap", s.search_paths)
+    }),
+    ("checkerboard", |p, s| {
+        texture(p, s.node, "checkerboard", s.search_paths)
+    }),
+    ("rawconstant", |p, s| {
+        texture(p, s.node, "rawconstant", s.search_paths)
+    }),
+    ("mesh_attribute", |p, s| {
+        texture(p, s.node, "mesh_attribute", s.search_paths)
+    }),
+];
+
+fn texture(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Result<Texture> {
+    let span = node.span.clone();
+    let t = match ty {
+        "bitmap" => {
+            let Some((name, p)) = props.string("filename")? else {
+                return Err(
+                    Diagnostic::at(&node.span, "texture \"bitmap\" needs a filename")
+                        .with_hint("add <string name=\"filename\" value=\"image.png\"/>"),
+                );
+            };
+            let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
+                Diagnostic::at(&p.value_span, format!("image file \"{name}\" not found")).with_hint(
+                    format!(
+                        "looked in {}, the scene's folder and the <path> folders",
+                        display_dir(&p.base_dir)
+                    ),
+                )
+            })?;
+            let filter = match props.string("filter_type")? {
+                None | Some(("bilinear", _)) => TexFilter::Bilinear,
+                Some(("nearest", _)) => TexFilter::Nearest,
+                Some((other, p)) => {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("unknown filter_type \"{other}\""),
+                    )
+                    .with_hint("Mitsuba's filter types: bilinear, nearest"));
+                }
+            };
+            let wrap = match props.string("wrap_mode")? {
+                None | Some(("repeat", _)) => TexWrap::Repeat,
+                Some(("mirror", _)) => TexWrap::Mirror,
+                Some(("clamp", _)) => TexWrap::Clamp,
+                Some((other, p)) => {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("unknown wrap_mode \"{other}\""),
+                    )
+                    .with_hint("Mitsuba's wrap modes: repeat, mirror, clamp"));
+                }
+            };
+            // Spectral variants store every format at the variant's precision.
+            match props.string("format")? {
+                None | Some(("auto", _)) | Some(("variant", _)) => {}
+                Some((other, p)) => {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("texture format \"{other}\" is not supported"),
+                    )
+                    .with_hint("spektral stores textures as 32-bit floats (auto, variant)"));
+                }
+            }
+            let raw = props.boolean("raw", false)?;
+            // Hardware interpolation only exists on CUDA; it changes nothing here.
+            props.boolean("accel", true)?;
+            let to_uv = props.uv_transform()?;
+            props.finish(&[
+                "filename",
+                "filter_type",
+                "wrap_mode",
+                "format",
+                "raw",
+                "accel",
+                "to_uv",
+            ])?;
+            Texture::Bitmap {
+                path,
+                filter,
+                wrap,
+                raw,
+                to_uv,
+                span,
+            }
+        }
+        "checkerboard" => {
+            let color0 = props.spectrum_or_texture("color0", 0.4, SpecUse::Reflectance)?;
+            let color1 = props.spectrum_or_texture("color1", 0.2, SpecUse::Reflectance)?;
+            let to_uv = props.uv_transform()?;
+            props.finish(&["color0", "color1", "to_uv"])?;
+            Texture::Checkerboard {
+                color0,
+                color1,
+                to_uv,
+                span,
+            }
+        }
+        "rawconstant" => {
+            let value = match props.take("value") {
+                None => RawValue::Float(1.0),
+                Some(p) => match &p.value {
+                    Value::Float(v) => RawValue::Float(*v),
+                    Value::Integer(v) => RawValue::Float(*v as f64),
+                    // Mitsuba takes three values as a <vector> (it refuses <rgb>).
+                    Value::Vector(v) => RawValue::Rgb(v.to_array()),
+                    _ => return Err(props.wrong_type(p, "<float> or <vector>")),
+                },
+            };
+            props.finish(&["value"])?;
+            Texture::RawConstant { value, span }
+        }
+        "mesh_attribute" => {
+            let Some((name, p)) = props.string("name")? else {
+                return Err(
+                    Diagnostic::at(&node.span, "texture \"mesh_attribute\" needs a name")
+                        .with_hint("add <string name=\"name\" value=\"vertex_color\"/>"),
+                );
+            };
+            if !(name.starts_with("vertex_") || name.starts_with("face_")) {
+                return Err(Diagnostic::at(
+                    &p.value_span,
+                    format!("mesh attribute name \"{name}\" must start with \"vertex_\" or \"face_\""),
+                )
+                .with_hint("Mitsuba names a PLY file's extra vertex properties vertex_NAME, face properties face_NAME"));
+            }
+            let name = name.to_string();
+            let scale = props.float("scale")?.map_or(1.0, |(v, _)| v);
+            props.finish(&["name", "scale"])?;
+            Texture::MeshAttribute { name, scale, span }
+        }
+        _ => unreachable!(),
+    };
+    Ok(t)
+}
