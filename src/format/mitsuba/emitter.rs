@@ -5,9 +5,10 @@
 use super::props::{Object, Props, SpecUse, Value};
 use super::scene::{Reader, display_dir};
 use super::sensor::read_fov;
+use super::write::{Use, Writer, esc};
 use super::xml::resolve_file;
 use crate::diag::{Diagnostic, Result};
-use crate::ir::{Emitter, SpectrumDesc, Texture};
+use crate::ir::{Emitter, Fov, FovAxis, SpectrumDesc, Texture};
 use glam::{DMat3, DMat4, DVec3};
 use std::path::PathBuf;
 
@@ -261,4 +262,134 @@ fn emitter_bitmap_only(d: &SpectrumDesc, what: &str) -> Result<()> {
         }
     }
     Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+impl Writer<'_> {
+    pub(crate) fn emitter(&mut self, e: &Emitter) -> Result<()> {
+        match e {
+            Emitter::Area { radiance, span } => {
+                self.open("<emitter type=\"area\">");
+                self.spectrum("radiance", radiance, Use::Emission, span)?;
+            }
+            Emitter::Point {
+                position,
+                intensity,
+                span,
+            } => {
+                self.open("<emitter type=\"point\">");
+                let p = self.nums(
+                    &position.to_array(),
+                    ", ",
+                    span,
+                    "the point light's position",
+                )?;
+                self.line(&format!("<point name=\"position\" value=\"{p}\"/>"));
+                self.spectrum("intensity", intensity, Use::Emission, span)?;
+            }
+            Emitter::Constant { radiance, span } => {
+                self.open("<emitter type=\"constant\">");
+                self.spectrum("radiance", radiance, Use::Emission, span)?;
+            }
+            Emitter::Spot {
+                to_world,
+                intensity,
+                cutoff_angle,
+                beam_width,
+                texture,
+                span,
+            } => {
+                self.open("<emitter type=\"spot\">");
+                if *to_world != DMat4::IDENTITY {
+                    self.matrix("to_world", to_world, span, "the spot light's to_world")?;
+                }
+                self.spectrum("intensity", intensity, Use::Emission, span)?;
+                self.float(
+                    "cutoff_angle",
+                    *cutoff_angle,
+                    span,
+                    "the spot's cutoff_angle",
+                )?;
+                self.float("beam_width", *beam_width, span, "the spot's beam_width")?;
+                if let Some(t) = texture {
+                    self.texture("texture", t)?;
+                }
+            }
+            Emitter::Projector {
+                to_world,
+                irradiance,
+                scale,
+                fov,
+                span,
+            } => {
+                self.open("<emitter type=\"projector\">");
+                if *to_world != DMat4::IDENTITY {
+                    self.matrix("to_world", to_world, span, "the projector's to_world")?;
+                }
+                self.spectrum("irradiance", irradiance, Use::Reflectance, span)?;
+                if *scale != 1.0 {
+                    self.float("scale", *scale, span, "the projector's scale")?;
+                }
+                // As written: the horizontal angle depends on the image's aspect, which only
+                // bind reads (`resolve_projector_fovs` turns it into fov along x first).
+                match *fov {
+                    Fov::Angle { degrees, axis } => {
+                        self.float("fov", degrees, span, "the projector's fov")?;
+                        if axis != FovAxis::X {
+                            let a = match axis {
+                                FovAxis::X => "x",
+                                FovAxis::Y => "y",
+                                FovAxis::Diagonal => "diagonal",
+                                FovAxis::Smaller => "smaller",
+                                FovAxis::Larger => "larger",
+                            };
+                            self.line(&format!("<string name=\"fov_axis\" value=\"{a}\"/>"));
+                        }
+                    }
+                    Fov::FocalLength { mm } => {
+                        let v = self.num(mm, span, "the projector's focal_length")?;
+                        self.line(&format!("<string name=\"focal_length\" value=\"{v}mm\"/>"));
+                    }
+                }
+            }
+            Emitter::Directional {
+                direction,
+                irradiance,
+                span,
+            } => {
+                self.open("<emitter type=\"directional\">");
+                let d = self.nums(
+                    &direction.to_array(),
+                    ", ",
+                    span,
+                    "the directional light's direction",
+                )?;
+                self.line(&format!("<vector name=\"direction\" value=\"{d}\"/>"));
+                self.spectrum("irradiance", irradiance, Use::Emission, span)?;
+            }
+            Emitter::Envmap {
+                filename,
+                scale,
+                to_world,
+                span,
+            } => {
+                self.open("<emitter type=\"envmap\">");
+                let name = self.file_name(filename, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&name)
+                ));
+                if *scale != 1.0 {
+                    self.float("scale", *scale, span, "the envmap's scale")?;
+                }
+                if *to_world != DMat4::IDENTITY {
+                    self.matrix("to_world", to_world, span, "the envmap's to_world")?;
+                }
+            }
+        }
+        self.close("emitter");
+        Ok(())
+    }
 }

@@ -4,7 +4,8 @@
 use super::defaults::{DEFAULT_FILM_SIZE, DEFAULT_GAUSSIAN_STDDEV};
 use super::props::{Object, Props};
 use super::scene::Reader;
-use crate::diag::{Diagnostic, Result};
+use super::write::Writer;
+use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{ComponentFormat, Film, Filter, PixelFormat};
 
 /// The film types spektral reads, by XML name.
@@ -82,4 +83,38 @@ fn film(props: &Props) -> Result<Film> {
         component_format,
         filter,
     })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+impl Writer<'_> {
+    /// The film, inside the sensor (`span`, where its errors point).
+    pub(crate) fn film(&mut self, f: &Film, span: &Span) -> Result<()> {
+        self.open("<film type=\"hdrfilm\">");
+        self.line(&format!("<integer name=\"width\" value=\"{}\"/>", f.width));
+        self.line(&format!(
+            "<integer name=\"height\" value=\"{}\"/>",
+            f.height
+        ));
+        let pf = match f.pixel_format {
+            PixelFormat::Rgb => "rgb",
+            PixelFormat::Rgba => "rgba",
+            PixelFormat::Xyz => "xyz",
+            PixelFormat::Xyza => "xyza",
+            PixelFormat::Luminance => "luminance",
+            PixelFormat::LuminanceAlpha => "luminance_alpha",
+        };
+        self.line(&format!("<string name=\"pixel_format\" value=\"{pf}\"/>"));
+        let cf = match f.component_format {
+            ComponentFormat::Float16 => "float16",
+            ComponentFormat::Float32 => "float32",
+        };
+        self.line(&format!(
+            "<string name=\"component_format\" value=\"{cf}\"/>"
+        ));
+        self.rfilter(f.filter, span)?;
+        self.close("film");
+        Ok(())
+    }
 }

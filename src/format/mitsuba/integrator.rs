@@ -3,6 +3,7 @@
 
 use super::props::{Object, Prop, Props};
 use super::scene::Reader;
+use super::write::Writer;
 use crate::diag::{Diagnostic, Result};
 use crate::ir::Integrator;
 
@@ -86,5 +87,59 @@ fn moment(props: &Props) -> Result<Integrator> {
             ),
         )),
         _ => unreachable!(),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+impl Writer<'_> {
+    pub(crate) fn integrator(&mut self, i: &Integrator) -> Result<()> {
+        self.open(&format!("<integrator type=\"{}\">", i.plugin_name()));
+        match i {
+            Integrator::Path {
+                max_depth,
+                rr_depth,
+                hide_emitters,
+            }
+            | Integrator::ParticleTracer {
+                max_depth,
+                rr_depth,
+                hide_emitters,
+            } => {
+                self.line(&format!(
+                    "<integer name=\"max_depth\" value=\"{max_depth}\"/>"
+                ));
+                if *rr_depth > i32::MAX as u32 {
+                    return Err(Diagnostic::new(format!(
+                        "rr_depth {rr_depth} is out of Mitsuba's range (a 32-bit signed integer)"
+                    )));
+                }
+                self.line(&format!(
+                    "<integer name=\"rr_depth\" value=\"{rr_depth}\"/>"
+                ));
+                self.line(&format!(
+                    "<boolean name=\"hide_emitters\" value=\"{hide_emitters}\"/>"
+                ));
+            }
+            Integrator::Direct {
+                emitter_samples,
+                bsdf_samples,
+                hide_emitters,
+            } => {
+                self.line(&format!(
+                    "<integer name=\"emitter_samples\" value=\"{emitter_samples}\"/>"
+                ));
+                self.line(&format!(
+                    "<integer name=\"bsdf_samples\" value=\"{bsdf_samples}\"/>"
+                ));
+                self.line(&format!(
+                    "<boolean name=\"hide_emitters\" value=\"{hide_emitters}\"/>"
+                ));
+            }
+            Integrator::Stokes { inner } => self.integrator(inner)?,
+        }
+        self.close("integrator");
+        Ok(())
     }
 }

@@ -3,7 +3,8 @@
 use super::defaults::{BOX_RADIUS, DEFAULT_GAUSSIAN_STDDEV, DEFAULT_TENT_RADIUS};
 use super::props::Props;
 use super::scene::Reader;
-use crate::diag::Result;
+use super::write::{Writer, fmt_f64};
+use crate::diag::{Result, Span};
 use crate::ir::Filter;
 
 /// The filter types spektral reads, by XML name.
@@ -35,4 +36,47 @@ fn rfilter(props: &Props, ty: &str) -> Result<Filter> {
         _ => unreachable!(),
     };
     Ok(f)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+impl Writer<'_> {
+    /// The film's reconstruction filter (`span`, the sensor's, where its errors point).
+    pub(crate) fn rfilter(&mut self, filter: Filter, span: &Span) -> Result<()> {
+        match filter {
+            Filter::Box { radius } => {
+                if radius != BOX_RADIUS {
+                    let r = self.num(radius, span, "the box filter's radius")?;
+                    self.note(
+                        span,
+                        format!("box filter radius {r} px written as Mitsuba's box, whose radius is always 0.5 px"),
+                    );
+                }
+                self.line("<rfilter type=\"box\"/>");
+            }
+            Filter::Tent { radius } => {
+                self.open("<rfilter type=\"tent\">");
+                self.float("radius", radius, span, "the tent filter's radius")?;
+                self.close("rfilter");
+            }
+            Filter::Gaussian { stddev, radius } => {
+                let sd = self.num(stddev, span, "the gaussian filter's stddev")?;
+                if radius != 4.0 * stddev {
+                    let r = self.num(radius, span, "the gaussian filter's radius")?;
+                    self.note(
+                        span,
+                        format!(
+                            "gaussian filter radius {r} px: Mitsuba always cuts its gaussian at 4 stddev = {} px",
+                            fmt_f64(4.0 * stddev)
+                        ),
+                    );
+                }
+                self.open("<rfilter type=\"gaussian\">");
+                self.line(&format!("<float name=\"stddev\" value=\"{sd}\"/>"));
+                self.close("rfilter");
+            }
+        }
+        Ok(())
+    }
 }

@@ -4,7 +4,8 @@
 use super::defaults::DEFAULT_SAMPLE_COUNT;
 use super::props::Props;
 use super::scene::Reader;
-use crate::diag::{Diagnostic, Result};
+use super::write::Writer;
+use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{Sampler, SamplerKind};
 
 /// The sampler types spektral reads, by XML name.
@@ -65,4 +66,40 @@ fn sampler(props: &Props, ty: &str) -> Result<Sampler> {
         sample_count,
         seed,
     })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+impl Writer<'_> {
+    /// The sampler, inside the sensor (`span`, where its errors point).
+    pub(crate) fn sampler(&mut self, sm: &Sampler, span: &Span) -> Result<()> {
+        match sm.kind {
+            SamplerKind::Independent => self.open("<sampler type=\"independent\">"),
+            SamplerKind::Stratified { .. } => self.open("<sampler type=\"stratified\">"),
+            SamplerKind::MultiJitter { .. } => self.open("<sampler type=\"multijitter\">"),
+        }
+        if let SamplerKind::Stratified { jitter: false }
+        | SamplerKind::MultiJitter { jitter: false } = sm.kind
+        {
+            self.line("<boolean name=\"jitter\" value=\"false\"/>");
+        }
+        self.line(&format!(
+            "<integer name=\"sample_count\" value=\"{}\"/>",
+            sm.sample_count
+        ));
+        if sm.seed > u32::MAX as u64 {
+            return Err(Diagnostic::at(
+                span,
+                format!(
+                    "sampler seed {} is out of Mitsuba's range [0, {}]",
+                    sm.seed,
+                    u32::MAX
+                ),
+            ));
+        }
+        self.line(&format!("<integer name=\"seed\" value=\"{}\"/>", sm.seed));
+        self.close("sampler");
+        Ok(())
+    }
 }

@@ -6,6 +6,7 @@ use super::film::default_film;
 use super::props::{Object, Props};
 use super::sampler::default_sampler;
 use super::scene::Reader;
+use super::write::Writer;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::fov::{focal_length_to_diagonal_fov, fov_to_x};
 use crate::ir::{Film, Fov, FovAxis, Sensor, SensorKind};
@@ -203,4 +204,48 @@ pub(crate) fn read_fov(props: &Props) -> Result<Fov> {
         };
         Fov::FocalLength { mm: f }
     })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+impl Writer<'_> {
+    pub(crate) fn sensor(&mut self, s: &Sensor) -> Result<()> {
+        let span = &s.span;
+        match &s.kind {
+            SensorKind::Perspective { fov_x } => {
+                if !(*fov_x > 0.0 && *fov_x < 180.0) {
+                    return Err(Diagnostic::at(
+                        span,
+                        format!(
+                            "a horizontal field of view of {fov_x}° has no Mitsuba form (it must lie in (0, 180))"
+                        ),
+                    ));
+                }
+                self.open("<sensor type=\"perspective\">");
+                self.float("fov", *fov_x, span, "the field of view")?;
+                self.line("<string name=\"fov_axis\" value=\"x\"/>");
+            }
+            SensorKind::Orthographic => self.open("<sensor type=\"orthographic\">"),
+            SensorKind::ThinLens {
+                fov_x,
+                aperture_radius,
+                focus_distance,
+            } => {
+                self.open("<sensor type=\"thinlens\">");
+                self.float("fov", *fov_x, span, "the field of view")?;
+                self.line("<string name=\"fov_axis\" value=\"x\"/>");
+                self.float("aperture_radius", *aperture_radius, span, "aperture_radius")?;
+                self.float("focus_distance", *focus_distance, span, "focus_distance")?;
+            }
+        }
+        self.float("near_clip", s.near_clip, span, "near_clip")?;
+        self.float("far_clip", s.far_clip, span, "far_clip")?;
+        self.matrix("to_world", &s.to_world, span, "the camera's to_world")?;
+
+        self.sampler(&s.sampler, span)?;
+        self.film(&s.film, span)?;
+        self.close("sensor");
+        Ok(())
+    }
 }

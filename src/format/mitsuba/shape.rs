@@ -5,10 +5,12 @@
 use super::props::{Object, Props};
 use super::scene::{Reader, Site, display_dir};
 use super::transform::{coordinate_system_first, scale, translate};
+use super::write::{Writer, esc, path_text};
 use super::xml::{Node, resolve_file};
-use crate::diag::{Diagnostic, Result};
+use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{Emitter, Shape, ShapeKind};
 use glam::{DMat3, DMat4, DVec3, DVec4};
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 /// The shape types spektral reads, by XML name.
@@ -322,4 +324,224 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
             s
         })
         .collect())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+impl Writer<'_> {
+    pub(crate) fn shape(&mut self, s: &Shape) -> Result<()> {
+        let span = &s.span;
+        let ty = match &s.kind {
+            ShapeKind::Sphere => "sphere",
+            ShapeKind::Rectangle => "rectangle",
+            ShapeKind::Cube => "cube",
+            ShapeKind::Disk => "disk",
+            ShapeKind::Obj { .. } | ShapeKind::Mesh(_) => "obj",
+            ShapeKind::Ply { .. } => "ply",
+            ShapeKind::Serialized { .. } => "serialized",
+            ShapeKind::Cylinder => "cylinder",
+            ShapeKind::SdfGrid { .. } => "sdfgrid",
+        };
+        let mut head = format!("<shape type=\"{ty}\"");
+        let mut dropped_id = None;
+        if let Some(id) = &s.id {
+            if self.ids.insert(id.clone()) {
+                let _ = write!(head, " id=\"{}\"", esc(id));
+            } else {
+                dropped_id = Some(id.clone());
+            }
+        }
+        head.push('>');
+        self.open(&head);
+        if let Some(id) = dropped_id {
+            self.note(
+                span,
+                format!(
+                    "a second shape with id \"{id}\": the id is left out (Mitsuba ids are unique)"
+                ),
+            );
+        }
+        match &s.kind {
+            ShapeKind::Obj {
+                path, face_normals, ..
+            }
+            | ShapeKind::Ply { path, face_normals }
+            | ShapeKind::Serialized {
+                path, face_normals, ..
+            } => {
+                let name = self.file_name(path, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&name)
+                ));
+                if *face_normals {
+                    self.line("<boolean name=\"face_normals\" value=\"true\"/>");
+                }
+                match &s.kind {
+                    ShapeKind::Obj {
+                        flip_tex_coords: false,
+                        ..
+                    } => self.line("<boolean name=\"flip_tex_coords\" value=\"false\"/>"),
+                    ShapeKind::Serialized { shape_index, .. } if *shape_index != 0 => self.line(
+                        &format!("<integer name=\"shape_index\" value=\"{shape_index}\"/>"),
+                    ),
+                    _ => {}
+                }
+            }
+            ShapeKind::Mesh(m) => {
+                if !self.opts.meshes_as_obj {
+                    return Err(Diagnostic::at(
+                        span,
+                        "an inline triangle mesh has no Mitsuba XML form",
+                    )
+                    .with_hint("let convert write it as an OBJ file beside the XML"));
+                }
+                let (rel, bytes, face_normals) = self.mesh_obj(m, span)?;
+                let name = path_text(&rel, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&name)
+                ));
+                if face_normals {
+                    self.line("<boolean name=\"face_normals\" value=\"true\"/>");
+                }
+                self.files.push((rel, bytes));
+            }
+            ShapeKind::SdfGrid { path, smooth } => {
+                let name = self.file_name(path, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&name)
+                ));
+                if !*smooth {
+                    self.line("<string name=\"normals\" value=\"analytic\"/>");
+                }
+                let lin = glam::DMat3::from_mat4(s.to_world);
+                let off_diagonal = [
+                    lin.x_axis.y,
+                    lin.x_axis.z,
+                    lin.y_axis.x,
+                    lin.y_axis.z,
+                    lin.z_axis.x,
+                    lin.z_axis.y,
+                ];
+                if off_diagonal.iter().any(|v| {
+                    v.abs()
+                        > 1e-9
+                            * lin
+                                .abs()
+                                .to_cols_array()
+                                .iter()
+                                .fold(0.0f64, |a, b| a.max(*b))
+                }) {
+                    self.note(
+                        span,
+                        "sdfgrid with a rotating to_world (instances are written flattened): Mitsuba 3.9.1 warns that an sdfgrid's to_world should not rotate and asks for a shapegroup + instance instead".to_string(),
+                    );
+                }
+            }
+            ShapeKind::Sphere if !is_similarity(&s.to_world) => {
+                self.note(
+                    span,
+                    "sphere with a non-uniform scale or shear: Mitsuba keeps spheres round (it warns and uses the centre and one axis length)".to_string(),
+                );
+            }
+            _ => {}
+        }
+        if s.to_world != DMat4::IDENTITY {
+            self.matrix("to_world", &s.to_world, span, "the shape's to_world")?;
+        }
+        if s.flip_normals {
+            self.line("<boolean name=\"flip_normals\" value=\"true\"/>");
+        }
+        if let Some(b) = &s.bsdf {
+            super::bsdf::write(self, b, span)?;
+        }
+        if let Some(e) = &s.emitter {
+            match e {
+                Emitter::Area { .. } => self.emitter(e)?,
+                other => {
+                    return Err(Diagnostic::at(
+                        other.span(),
+                        "only an area emitter can be attached to a shape in Mitsuba",
+                    ));
+                }
+            }
+        }
+        self.close("shape");
+        Ok(())
+    }
+
+    /// An inline mesh as OBJ text: its file name (relative to the XML), bytes, and whether
+    /// Mitsuba must shade it with face normals (the IR mesh has no per-vertex normals).
+    pub(crate) fn mesh_obj(
+        &mut self,
+        m: &crate::ir::InlineMesh,
+        span: &Span,
+    ) -> Result<(PathBuf, Vec<u8>, bool)> {
+        if m.indices.is_empty() || !m.indices.len().is_multiple_of(3) {
+            return Err(Diagnostic::at(
+                span,
+                format!(
+                    "inline mesh with {} indices: a mesh needs three per triangle and at least one triangle",
+                    m.indices.len()
+                ),
+            ));
+        }
+        if let Some(&bad) = m.indices.iter().find(|&&i| i as usize >= m.positions.len()) {
+            return Err(Diagnostic::at(
+                span,
+                format!(
+                    "inline mesh index {bad} is past its {} vertices",
+                    m.positions.len()
+                ),
+            ));
+        }
+        // As in `bind`: normals count only if there is one per position.
+        let normals = m.normals.len() == m.positions.len();
+        let mut t = String::new();
+        let _ = writeln!(
+            t,
+            "# inline mesh written by spektral (convert), from {span}"
+        );
+        for p in &m.positions {
+            let v = self.nums(&p.to_array(), " ", span, "a mesh vertex")?;
+            let _ = writeln!(t, "v {v}");
+        }
+        if normals {
+            for n in &m.normals {
+                let v = self.nums(&n.to_array(), " ", span, "a mesh normal")?;
+                let _ = writeln!(t, "vn {v}");
+            }
+        }
+        for tri in m.indices.chunks_exact(3) {
+            let [a, b, c] = [tri[0] + 1, tri[1] + 1, tri[2] + 1];
+            if normals {
+                let _ = writeln!(t, "f {a}//{a} {b}//{b} {c}//{c}");
+            } else {
+                let _ = writeln!(t, "f {a} {b} {c}");
+            }
+        }
+        let name = format!("{}_mesh{}.obj", self.stem, self.mesh_count);
+        self.mesh_count += 1;
+        let rel = self.opts.mesh_dir.join(name);
+        Ok((rel, t.into_bytes(), !normals))
+    }
+}
+
+/// Whether the linear part of `m` is a rotation times a uniform scale (up to rounding).
+fn is_similarity(m: &DMat4) -> bool {
+    let l = DMat3::from_mat4(*m);
+    let c = [l.x_axis, l.y_axis, l.z_axis];
+    let len = c.map(|v| v.length());
+    let s = len[0];
+    if s.is_nan() || s <= 0.0 {
+        return false;
+    }
+    let tol = 1e-6;
+    len.iter().all(|&x| ((x - s) / s).abs() < tol)
+        && (c[0].dot(c[1]) / (s * s)).abs() < tol
+        && (c[0].dot(c[2]) / (s * s)).abs() < tol
+        && (c[1].dot(c[2]) / (s * s)).abs() < tol
 }

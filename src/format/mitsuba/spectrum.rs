@@ -7,9 +7,11 @@ use super::props::{
     Object, Props, SpecUse, Value, parse_number, parse_numbers, required, split_list,
 };
 use super::scene::missing_file;
+use super::write::{Use, Writer, esc};
 use super::xml::{Attr, Node, check_attrs, resolve_file};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::SpectrumDesc;
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 impl Props {
@@ -257,4 +259,131 @@ pub(crate) fn read_spd(path: &std::path::Path, attr: &Attr) -> Result<SpectrumDe
         wavelengths,
         values,
     })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+impl Writer<'_> {
+    pub(crate) fn spectrum(
+        &mut self,
+        name: &str,
+        s: &SpectrumDesc,
+        usage: Use,
+        span: &Span,
+    ) -> Result<()> {
+        let what = format!("\"{name}\"");
+        match s {
+            SpectrumDesc::Texture(t) => self.texture(name, t),
+            SpectrumDesc::Uniform(v) => self.float(name, *v, span, &what),
+            SpectrumDesc::Rgb(c) => {
+                if usage == Use::Reflectance && c.iter().any(|x| !(0.0..=1.0).contains(x)) {
+                    return Err(Diagnostic::at(
+                        span,
+                        format!(
+                            "RGB {what} [{}, {}, {}] lies outside [0, 1], which Mitsuba rejects for a reflectance",
+                            c[0], c[1], c[2]
+                        ),
+                    ));
+                }
+                let v = self.nums(c, ", ", span, &what)?;
+                self.line(&format!("<rgb name=\"{}\" value=\"{v}\"/>", esc(name)));
+                Ok(())
+            }
+            SpectrumDesc::Pointwise {
+                wavelengths,
+                values,
+            } => {
+                if wavelengths.len() != values.len() || wavelengths.len() < 2 {
+                    return Err(Diagnostic::at(
+                        span,
+                        format!(
+                            "spectrum {what} has {} wavelengths and {} values: Mitsuba needs two or more (λ, value) pairs",
+                            wavelengths.len(),
+                            values.len()
+                        ),
+                    ));
+                }
+                if wavelengths.windows(2).any(|w| w[0] >= w[1]) {
+                    return Err(Diagnostic::at(
+                        span,
+                        format!("spectrum {what}: the wavelengths must increase"),
+                    ));
+                }
+                if usage == Use::Emission
+                    && wavelengths[..] == [360.0, 830.0]
+                    && values[0] == values[1]
+                {
+                    // Flat over Mitsuba's whole sampled range: Mitsuba's uniform spectrum.
+                    let v = self.num(values[0], span, &what)?;
+                    self.line(&format!("<spectrum name=\"{}\" value=\"{v}\"/>", esc(name)));
+                    return Ok(());
+                }
+                let mut text = String::new();
+                for (i, (l, v)) in wavelengths.iter().zip(values).enumerate() {
+                    if i > 0 {
+                        text.push_str(", ");
+                    }
+                    let _ = write!(
+                        text,
+                        "{}:{}",
+                        self.num(*l, span, &what)?,
+                        self.num(*v, span, &what)?
+                    );
+                }
+                self.line(&format!(
+                    "<spectrum name=\"{}\" value=\"{text}\"/>",
+                    esc(name)
+                ));
+                Ok(())
+            }
+            SpectrumDesc::Blackbody { temperature } => {
+                if temperature.is_nan() || *temperature <= 0.0 {
+                    return Err(Diagnostic::at(
+                        span,
+                        format!("blackbody {what} at {temperature} K: the temperature must be > 0"),
+                    ));
+                }
+                self.open(&format!(
+                    "<spectrum type=\"blackbody\" name=\"{}\">",
+                    esc(name)
+                ));
+                self.float(
+                    "temperature",
+                    *temperature,
+                    span,
+                    "the blackbody temperature",
+                )?;
+                self.close("spectrum");
+                Ok(())
+            }
+            SpectrumDesc::Named(n) => match crate::spectral::named::lookup(n) {
+                // Mitsuba knows no catalogue names: write the values at 5 nm, and say so.
+                Some(curve) => {
+                    let wavelengths: Vec<f64> = (0..=94).map(|i| 360.0 + 5.0 * i as f64).collect();
+                    let values: Vec<f64> = wavelengths
+                        .iter()
+                        .map(|&l| curve.eval_at(l as f32) as f64)
+                        .collect();
+                    self.notes.push(format!("{span}: the catalogue spectrum \"{n}\" is written as its values at 5 nm over 360-830 nm"));
+                    self.spectrum(
+                        name,
+                        &SpectrumDesc::Pointwise {
+                            wavelengths,
+                            values,
+                        },
+                        usage,
+                        span,
+                    )
+                }
+                None => Err(Diagnostic::at(
+                    span,
+                    format!("the catalogue spectrum \"{n}\" used as {what} has no Mitsuba form"),
+                )
+                .with_hint(
+                    "Mitsuba names spectra only as conductor presets (material=\"Au\", ...)",
+                )),
+            },
+        }
+    }
 }

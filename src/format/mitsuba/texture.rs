@@ -3,9 +3,11 @@
 
 use super::props::{Props, SpecUse, Value};
 use super::scene::{Reader, display_dir};
+use super::write::{Use, Writer, esc};
 use super::xml::{Node, resolve_file};
 use crate::diag::{Diagnostic, Result};
 use crate::ir::{RawValue, TexFilter, TexWrap, Texture};
+use glam::{DMat3, DMat4};
 use std::path::PathBuf;
 
 /// The texture types spektral reads, by XML name.
@@ -146,4 +148,93 @@ fn texture(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Re
         _ => unreachable!(),
     };
     Ok(t)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+impl Writer<'_> {
+    /// `<texture type=... name=...>`; `to_uv` as a 4×4 matrix whose z row and column are
+    /// the identity's (Mitsuba drops them again).
+    pub(crate) fn texture(&mut self, name: &str, t: &Texture) -> Result<()> {
+        let span = t.span();
+        self.open(&format!(
+            "<texture type=\"{}\" name=\"{}\">",
+            t.plugin(),
+            esc(name)
+        ));
+        let to_uv = |s: &mut Self, m: &DMat3| -> Result<()> {
+            if *m == DMat3::IDENTITY {
+                return Ok(());
+            }
+            let (c0, c1, c2) = (m.x_axis, m.y_axis, m.z_axis);
+            let m4 = DMat4::from_cols(
+                glam::DVec4::new(c0.x, c0.y, 0.0, c0.z),
+                glam::DVec4::new(c1.x, c1.y, 0.0, c1.z),
+                glam::DVec4::new(0.0, 0.0, 1.0, 0.0),
+                glam::DVec4::new(c2.x, c2.y, 0.0, c2.z),
+            );
+            s.matrix("to_uv", &m4, span, "the texture's to_uv")
+        };
+        match t {
+            Texture::Bitmap {
+                path,
+                filter,
+                wrap,
+                raw,
+                to_uv: m,
+                span,
+            } => {
+                let file = self.file_name(path, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&file)
+                ));
+                if *filter == TexFilter::Nearest || self.opts.explicit_defaults {
+                    let f = match filter {
+                        TexFilter::Bilinear => "bilinear",
+                        TexFilter::Nearest => "nearest",
+                    };
+                    self.line(&format!("<string name=\"filter_type\" value=\"{f}\"/>"));
+                }
+                if *wrap != TexWrap::Repeat || self.opts.explicit_defaults {
+                    let w = match wrap {
+                        TexWrap::Repeat => "repeat",
+                        TexWrap::Mirror => "mirror",
+                        TexWrap::Clamp => "clamp",
+                    };
+                    self.line(&format!("<string name=\"wrap_mode\" value=\"{w}\"/>"));
+                }
+                if *raw {
+                    self.line("<boolean name=\"raw\" value=\"true\"/>");
+                }
+                to_uv(self, m)?;
+            }
+            Texture::Checkerboard {
+                color0,
+                color1,
+                to_uv: m,
+                span,
+            } => {
+                self.spectrum("color0", color0, Use::Reflectance, span)?;
+                self.spectrum("color1", color1, Use::Reflectance, span)?;
+                to_uv(self, m)?;
+            }
+            Texture::RawConstant { value, span } => match value {
+                RawValue::Float(v) => self.float("value", *v, span, "the rawconstant value")?,
+                RawValue::Rgb(c) => {
+                    let v = self.nums(c, ", ", span, "the rawconstant value")?;
+                    self.line(&format!("<vector name=\"value\" value=\"{v}\"/>"));
+                }
+            },
+            Texture::MeshAttribute { name, scale, span } => {
+                self.line(&format!("<string name=\"name\" value=\"{}\"/>", esc(name)));
+                if *scale != 1.0 || self.opts.explicit_defaults {
+                    self.float("scale", *scale, span, "the mesh_attribute scale")?;
+                }
+            }
+        }
+        self.close("texture");
+        Ok(())
+    }
 }

@@ -2,7 +2,7 @@
 //!
 //! This stage knows XML and the scene-file directives that are pure text processing:
 //! `<scene version>`, `<default>`, `$name` substitution, `<include>`, `<path>`. It knows
-//! nothing about plugins; `lower.rs` does.
+//! nothing about plugins; `scene.rs` and the category modules do.
 
 use crate::diag::{Diagnostic, LineIndex, Result, Span};
 use quick_xml::events::Event;

@@ -5,7 +5,7 @@
 //! one-number mesh_attribute), two nested BSDFs (the mixture's pdf and value, as the installed
 //! Mitsuba 3.9.1 does).
 //!
-//! Nothing it reads is refused.
+//! Not supported: nothing (no parameter of it is refused).
 //!
 //! Reference scenes: golden/blendbsdf, golden/mesh-attribute. (README.md, the plugin table, row
 //! `bsdf | blendbsdf`.)

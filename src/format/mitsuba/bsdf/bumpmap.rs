@@ -4,7 +4,7 @@
 //! Parameters: one nested texture (grey or raw: the height), scale, flip_invalid_normals,
 //! use_shadowing_function, one nested BSDF.
 //!
-//! Nothing it reads is refused.
+//! Not supported: nothing (no parameter of it is refused).
 //!
 //! Reference scenes: golden/bump-normal. (README.md, the plugin table, row `bsdf | bumpmap`.)
 

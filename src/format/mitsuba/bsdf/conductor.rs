@@ -3,7 +3,7 @@
 //!
 //! Parameters: material (Mitsuba's 71 presets), eta, k, specular_reflectance.
 //!
-//! Nothing it reads is refused.
+//! Not supported: nothing (no parameter of it is refused).
 //!
 //! Reference scenes: golden/conductor-presets, golden/conductor-etak. (README.md, the plugin
 //! table, row `bsdf | conductor`.)

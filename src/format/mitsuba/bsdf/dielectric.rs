@@ -5,7 +5,7 @@
 //! `N-BK7` / `schott:N-SF11`, which is dispersive), specular_reflectance,
 //! specular_transmittance.
 //!
-//! Nothing it reads is refused.
+//! Not supported: nothing (no parameter of it is refused).
 //!
 //! Reference scenes: golden/dielectric-sphere. (README.md, the plugin table, row `bsdf |
 //! dielectric`.)

@@ -3,7 +3,7 @@
 //!
 //! Parameters: reflectance.
 //!
-//! Nothing it reads is refused.
+//! Not supported: nothing (no parameter of it is refused).
 //!
 //! Reference scenes: golden/diffuse-rgb-spheres, golden/diffuse-spectrum. (README.md, the
 //! plugin table, row `bsdf | diffuse`.)

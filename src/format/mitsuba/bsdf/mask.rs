@@ -4,7 +4,7 @@
 //! Parameters: opacity (float or texture), one nested BSDF (the transparent part is a null
 //! pass-through; shadow rays stop at it, as in Mitsuba's path).
 //!
-//! Nothing it reads is refused.
+//! Not supported: nothing (no parameter of it is refused).
 //!
 //! Reference scenes: golden/mask. (README.md, the plugin table, row `bsdf | mask`.)
 

@@ -6,7 +6,7 @@
 //! specular_reflectance, specular_transmittance, sample_visible (sample_visible false is
 //! unbiased here; Mitsuba's weight leaves out D/D_sample).
 //!
-//! Nothing it reads is refused.
+//! Not supported: nothing (no parameter of it is refused).
 //!
 //! Reference scenes: golden/rough-dielectric. (README.md, the plugin table, row `bsdf |
 //! roughdielectric`.)

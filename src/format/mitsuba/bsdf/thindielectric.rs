@@ -4,7 +4,7 @@
 //! Parameters: int_ior, ext_ior (a Schott glass keeps all four wavelengths: only R and T depend
 //! on λ), specular_reflectance, specular_transmittance.
 //!
-//! Nothing it reads is refused.
+//! Not supported: nothing (no parameter of it is refused).
 //!
 //! Reference scenes: golden/thin-dielectric. (README.md, the plugin table, row `bsdf |
 //! thindielectric`.)

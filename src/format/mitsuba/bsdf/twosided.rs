@@ -3,7 +3,7 @@
 //!
 //! Parameters: one or two nested BSDFs.
 //!
-//! Nothing it reads is refused.
+//! Not supported: nothing (no parameter of it is refused).
 //!
 //! Reference scenes: golden/twosided-disk. (README.md, the plugin table, row `bsdf |
 //! twosided`.)
