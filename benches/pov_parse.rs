@@ -1,10 +1,10 @@
 //! Parse + lower speed of the POV-Ray front end on a big mesh2 (harness = false):
 //!   cargo bench --bench pov_parse
 //! Generates a 224 × 224-quad grid (100 352 triangles, 50 625 vertices, with normals) as POV
-//! text, then times `parse::pov::load_str` (grammar + lowering into the IR) over a few runs
+//! text, then times `format::pov::load_str` (grammar + lowering into the IR) over a few runs
 //! and prints the best and median seconds. Target: under 1 s in release.
 
-use spektral::parse::pov::load_str;
+use spektral::format::pov::load_str;
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;

@@ -81,10 +81,10 @@ pub fn mitsuba_xml(data: &[u8]) {
     }
 }
 
-/// `parse::pov::load_str`, then `render::bind` on what loads (never rendered).
+/// `format::pov::load_str`, then `render::bind` on what loads (never rendered).
 pub fn pov(data: &[u8]) {
     let text = text(data);
-    if let Ok(scene) = spektral::parse::pov::load_str(&text, Path::new("fuzz.pov"), &[]) {
+    if let Ok(scene) = spektral::format::pov::load_str(&text, Path::new("fuzz.pov"), &[]) {
         let _ = spektral::render::bind(&scene);
     }
 }

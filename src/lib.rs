@@ -53,7 +53,7 @@ pub fn load_scene_with(
     match path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref() {
         Some("xml") => Ok((parse::mitsuba::load_file(path, defines)?, Vec::new())),
         Some("pov") => {
-            let loaded = parse::pov::load_file_with(path, defines, &parse::pov::PovOptions { skip_unsupported: opts.skip_unsupported })?;
+            let loaded = format::pov::load_file_with(path, defines, &format::pov::PovOptions { skip_unsupported: opts.skip_unsupported })?;
             Ok((loaded.scene, loaded.warnings))
         }
         _ => Err(Diagnostic::new(format!("cannot tell the format of '{}'", path.display()))

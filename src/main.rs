@@ -476,7 +476,7 @@ fn cmd_convert(
     let write_err =
         |e: std::io::Error| Diagnostic::new(format!("cannot write '{}': {e}", output.display()));
     if ext.as_deref() == Some("pov") {
-        let emitted = spektral::emit::pov::to_pov(&scene, output)?;
+        let emitted = spektral::format::pov::to_pov(&scene, output)?;
         for note in &emitted.notes {
             eprintln!("note: {note}");
         }

@@ -401,7 +401,7 @@ fn pov_export_round_trips_fluorescent() {
     std::fs::write(&src, &xml).unwrap();
     let scene = spektral::load_scene(&src, &[]).unwrap();
     let out = dir.join("fluo.pov");
-    let emitted = spektral::emit::pov::to_pov(&scene, &out).unwrap();
+    let emitted = spektral::format::pov::to_pov(&scene, &out).unwrap();
     emitted.write(&out).unwrap();
     let text = std::fs::read_to_string(&out).unwrap();
     assert!(text.contains("fluorescent \"dye.bfc\""), "{text}");
@@ -441,7 +441,7 @@ proptest::proptest! {
         let dir = std::env::temp_dir().join(format!("spektral-fluo-prop-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let out = dir.join("p.pov");
-        spektral::emit::pov::to_pov(&scene, &out).unwrap().write(&out).unwrap();
+        spektral::format::pov::to_pov(&scene, &out).unwrap().write(&out).unwrap();
         let back = spektral::load_scene(&out, &[]).unwrap();
         proptest::prop_assert_eq!(fluorescent_bsdfs(&scene), fluorescent_bsdfs(&back));
     }

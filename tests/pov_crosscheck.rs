@@ -6,7 +6,7 @@
 //!   Mitsuba XML, rendered by Mitsuba (`tests/pov_mitsuba_render.py`, K = 16 seeds) against
 //!   spektral's native render of the .pov (K = 32 batches), with the per-value and
 //!   image-mean tests of design.md §5;
-//! - `ir_to_pov_round_trips` (always runs): `emit::pov::to_pov` of every golden scene and the
+//! - `ir_to_pov_round_trips` (always runs): `format::pov::to_pov` of every golden scene and the
 //!   Cornell box, read back by spektral's POV front end with the same number of shapes;
 //! - `povray_parses_emitted_pov` (ignored: needs `povray`): POV-Ray reads every one of them.
 //!
@@ -367,14 +367,14 @@ fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {
             let name = src.file_name().unwrap().to_string_lossy().into_owned();
             if let Some((_, msg)) = POV_INEXPRESSIBLE.iter().find(|(n, _)| *n == name) {
                 let out = dir.join(src.with_extension("pov").file_name().unwrap());
-                let err = spektral::emit::pov::to_pov(&scene, &out)
+                let err = spektral::format::pov::to_pov(&scene, &out)
                     .err()
                     .unwrap_or_else(|| panic!("{name}: POV emission should fail"));
                 assert!(err.to_string().contains(msg), "{name}: {err}");
                 return None;
             }
             let out = dir.join(src.with_extension("pov").file_name().unwrap());
-            let e = spektral::emit::pov::to_pov(&scene, &out)
+            let e = spektral::format::pov::to_pov(&scene, &out)
                 .unwrap_or_else(|e| panic!("{}: to_pov: {e}", src.display()));
             e.write(&out).unwrap();
             Some((src, scene, out))

@@ -13,9 +13,9 @@
 
 use glam::{DMat4, DVec3};
 use proptest::prelude::*;
+use spektral::format::pov::eval::{Num, eval_str, pov_matrix, pov_rotate, to_right_handed};
+use spektral::format::pov::{PovOptions, load_file, load_file_with, load_str};
 use spektral::ir;
-use spektral::parse::pov::lower::{Num, eval_str, pov_matrix, pov_rotate, to_right_handed};
-use spektral::parse::pov::{PovOptions, load_file, load_file_with, load_str};
 use std::fs;
 use std::path::{Path, PathBuf};
 

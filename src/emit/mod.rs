@@ -6,7 +6,6 @@
 //! (and in a comment beside the value in the text).
 
 pub mod mitsuba;
-pub mod pov;
 pub mod upsample;
 
 pub use mitsuba::{EmitOptions, Emitted, to_mitsuba_xml, to_mitsuba_xml_with};

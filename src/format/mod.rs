@@ -6,6 +6,8 @@
 //!
 //! This module holds what both writers share.
 
+pub mod pov;
+
 /// Writes `bytes` to `path` through a temporary name beside it, so a failed write never
 /// leaves a half-written scene over a good one.
 pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {

@@ -1,4 +1,3 @@
 //! Front ends: scene files → `ir::Scene`. Parsers know syntax and plugin defaults, never colour.
 
 pub mod mitsuba;
-pub mod pov;

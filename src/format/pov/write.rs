@@ -164,7 +164,7 @@ fn fluorescent_sdl(f: &crate::ir::Fluorescence, span: &Span) -> Result<String> {
 /// Mitsuba's linear ramp from `beam` to `cutoff` does, at (beam + cutoff)/2: the inverse of
 /// the POV front end's `spot_cone`. A ramp wider than POV's widest (radius 0) gets radius 0.
 fn pov_radius_for(beam: f64, cutoff: f64) -> f64 {
-    use crate::parse::pov::lower::pov_spot_profile;
+    use super::eval::pov_spot_profile;
     if beam >= cutoff {
         return cutoff;
     }
@@ -1196,7 +1196,7 @@ mod tests {
 
     #[test]
     fn spot_cone_round_trips_through_pov() {
-        use crate::parse::pov::lower::spot_cone;
+        use super::super::eval::spot_cone;
         // A ramp wider than POV's widest (radius 0) cannot be matched: radius 0 is nearest.
         assert!(pov_radius_for(10.0, 35.0) < 1e-6);
         for (beam, cutoff) in [(15.0, 20.0), (25.0, 35.0), (12.0, 12.0), (8.0, 10.0)] {
@@ -1208,7 +1208,7 @@ mod tests {
             );
         }
     }
-    use crate::parse::pov::lower::{pov_matrix as parse_matrix, to_right_handed};
+    use super::super::eval::{pov_matrix as parse_matrix, to_right_handed};
 
     #[test]
     fn matrix_inverts_the_front_end() {

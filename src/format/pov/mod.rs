@@ -71,8 +71,11 @@
 
 pub mod ast;
 pub mod colors;
+pub mod eval;
 pub mod grammar;
-pub mod lower;
+pub mod write;
+
+pub use write::{EmittedPov, to_pov};
 
 use crate::diag::{Diagnostic, Result};
 use crate::ir::Scene;
@@ -124,5 +127,5 @@ pub fn load_str_with(
     defines: &[(String, String)],
     opts: &PovOptions,
 ) -> Result<Loaded> {
-    lower::lower(text, path, defines, opts)
+    eval::lower(text, path, defines, opts)
 }
