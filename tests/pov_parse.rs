@@ -13,7 +13,8 @@
 
 use glam::{DMat4, DVec3};
 use proptest::prelude::*;
-use spektral::format::pov::eval::{Num, eval_str, pov_matrix, pov_rotate, to_right_handed};
+use spektral::format::pov::convention::{pov_matrix, pov_rotate, to_right_handed};
+use spektral::format::pov::eval::{Num, eval_str};
 use spektral::format::pov::{PovOptions, load_file, load_file_with, load_str};
 use spektral::ir;
 use std::fs;

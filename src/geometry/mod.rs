@@ -1,5 +1,6 @@
 //! Geometry in world space: rays, local frames, the primitives every shape is made of,
-//! their intersection and area sampling, and the BVH over all of them.
+//! their intersection and area sampling, the BVH over all of them, the mesh file loaders
+//! and the tessellation of analytic primitives into triangles.
 
 mod bvh;
 pub mod mesh;
@@ -7,6 +8,7 @@ pub mod ply;
 mod primitive;
 pub mod sdfgrid;
 pub mod serialized;
+pub mod tessellate;
 
 pub use bvh::Accel;
 pub use mesh::TriMesh;

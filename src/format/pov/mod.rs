@@ -70,9 +70,16 @@
 //!   POV-Ray without radiosity doesn't.
 
 pub mod ast;
+mod camera;
 pub mod colors;
+pub mod convention;
 pub mod eval;
+mod flatten;
+mod fluorescent;
 pub mod grammar;
+mod light;
+mod material;
+mod object;
 pub mod write;
 
 pub use write::{EmittedPov, to_pov};

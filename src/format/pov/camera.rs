@@ -1,0 +1,333 @@
+//! The camera both ways: POV's `camera` block (its defaults, its fixed order of items and
+//! `look_at`'s rebuilt frame) into the IR sensor, and the IR sensor back into a `camera`.
+
+use super::ast::*;
+use super::convention::flip_z;
+use super::eval::{Ctx, Lowerer, Value};
+use super::write::{W, finite, num, vec3s};
+use crate::diag::{Diagnostic, Result, Span};
+use crate::ir::{self, Scene, SensorKind, ShapeKind};
+use glam::{DMat4, DVec3};
+use std::fmt::Write as _;
+
+pub const SAMPLE_COUNT: u32 = 4;
+
+pub const NEAR_CLIP: f64 = 1e-3;
+
+pub const FAR_CLIP: f64 = 1e5;
+
+#[derive(Clone, Debug)]
+pub(super) struct CamVal {
+    pub(super) location: DVec3,
+    pub(super) direction: DVec3,
+    pub(super) right: DVec3,
+    pub(super) up: DVec3,
+    pub(super) sky: DVec3,
+    pub(super) angle: Option<f64>,
+    pub(super) look_at: Option<DVec3>,
+    pub(super) transform: DMat4,
+    pub(super) span: Span,
+}
+
+impl CamVal {
+    /// POV-Ray's default camera: at the origin looking along +z, right 1.33·x, up y, sky y.
+    pub(super) fn pov_default(span: Span) -> CamVal {
+        CamVal {
+            location: DVec3::ZERO,
+            direction: DVec3::Z,
+            right: DVec3::new(1.33, 0.0, 0.0),
+            up: DVec3::Y,
+            sky: DVec3::Y,
+            angle: None,
+            look_at: None,
+            transform: DMat4::IDENTITY,
+            span,
+        }
+    }
+}
+
+impl<'o> Lowerer<'o> {
+    // ---- camera --------------------------------------------------------------------
+
+    pub(super) fn camera_block(&mut self, ctx: &Ctx, b: &Block) -> Result<CamVal> {
+        let mut c = CamVal::pov_default(self.span(ctx, b.pos));
+        if let Some(e) = &b.base {
+            match self.ident_value(ctx, e)? {
+                Some(Value::Camera(d)) => c = *d,
+                _ => return Err(self.err(ctx, e.pos, "expected a camera name")),
+            }
+            c.span = self.span(ctx, b.pos);
+        }
+        for p in &b.props {
+            match p.name.as_str() {
+                "perspective" => {}
+                "location" => c.location = self.vec3(ctx, self.prop_expr(ctx, p)?)?,
+                "look_at" => c.look_at = Some(self.vec3(ctx, self.prop_expr(ctx, p)?)?),
+                "right" => c.right = self.vec3(ctx, self.prop_expr(ctx, p)?)?,
+                "up" => c.up = self.vec3(ctx, self.prop_expr(ctx, p)?)?,
+                "direction" => c.direction = self.vec3(ctx, self.prop_expr(ctx, p)?)?,
+                "sky" => c.sky = self.vec3(ctx, self.prop_expr(ctx, p)?)?,
+                "angle" => {
+                    let e = self.prop_expr(ctx, p)?;
+                    let a = self.float(ctx, e)?;
+                    if !(a > 0.0 && a < 180.0) {
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!("camera angle must lie in (0, 180) degrees, found {a}"),
+                        ));
+                    }
+                    c.angle = Some(a);
+                }
+                _ if matches!(p.value, PropValue::Unsupported) => self.unsupported(
+                    ctx,
+                    &p.name,
+                    p.pos,
+                    "spektral has a perspective camera only",
+                )?,
+                _ => {
+                    if let Some(t) = self.transform_prop(ctx, p)? {
+                        c.transform = t * c.transform;
+                    }
+                }
+            }
+        }
+        for (v, what) in [(c.right, "right"), (c.up, "up"), (c.direction, "direction")] {
+            if v.length() == 0.0 {
+                return Err(Diagnostic::at(
+                    &c.span,
+                    format!("the camera's {what} vector is zero"),
+                ));
+            }
+        }
+        Ok(c)
+    }
+
+    /// The camera in POV space after POV's fixed order (right, direction, angle, up, sky,
+    /// location, look_at) and the camera's transforms: (location, direction, right, up,
+    /// target for light intensities).
+    pub(super) fn camera_frame(&self, c: &CamVal) -> Result<(DVec3, DVec3, DVec3, DVec3, DVec3)> {
+        let mut right = c.right;
+        let mut up = c.up;
+        let mut dir = c.direction;
+        if let Some(a) = c.angle {
+            dir = dir.normalize() * (0.5 * right.length() / (a.to_radians() * 0.5).tan());
+        }
+        let mut target = c.location;
+        if let Some(la) = c.look_at {
+            let d = la - c.location;
+            if d.length() < 1e-12 {
+                return Err(Diagnostic::at(
+                    &c.span,
+                    "the camera's look_at is its location",
+                ));
+            }
+            // POV keeps the handedness of (up, direction, right) through look_at.
+            let handed = if up.cross(dir).dot(right) < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
+            dir = d.normalize() * dir.length();
+            let r = c.sky.cross(dir);
+            if r.length() < 1e-12 * dir.length() * c.sky.length().max(1e-300) {
+                return Err(Diagnostic::at(
+                    &c.span,
+                    "the camera's sky is parallel to its view direction",
+                )
+                .with_hint("give a sky vector (e.g. sky z) that is not along location → look_at"));
+            }
+            right = r.normalize() * right.length() * handed;
+            up = dir.cross(right).normalize() * up.length() * handed;
+            target = la;
+        }
+        let t = c.transform;
+        Ok((
+            t.transform_point3(c.location),
+            t.transform_vector3(dir),
+            t.transform_vector3(right),
+            t.transform_vector3(up),
+            t.transform_point3(target),
+        ))
+    }
+
+    /// The IR sensor of the scene's camera (POV's default camera if none was given), and
+    /// the camera location and look_at target in right-handed space (for planes, emitters
+    /// facing the camera and light intensities).
+    pub(super) fn sensor(&mut self) -> Result<(ir::Sensor, DVec3, DVec3)> {
+        let cam = match self.camera.clone() {
+            Some(c) => c,
+            None => {
+                let span = self.root.clone();
+                self.warn(
+                    &span,
+                    "no camera: POV-Ray's default camera at the origin looking along +z",
+                );
+                CamVal::pov_default(span)
+            }
+        };
+        let (loc, dir, right, up, target) = self.camera_frame(&cam)?;
+        let (o, d, r, u) = (flip_z(loc), flip_z(dir), flip_z(right), flip_z(up));
+        let dir_n = d.normalize();
+        let left = u.cross(d);
+        if left.length() < 1e-12 * u.length() * d.length() {
+            return Err(Diagnostic::at(
+                &cam.span,
+                "the camera's up is parallel to its direction",
+            ));
+        }
+        let left = left.normalize();
+        let up_n = dir_n.cross(left);
+        if left.dot(-r.normalize()) < 0.0 {
+            self.warn(&cam.span, "the camera is mirrored (a right-handed right vector): spektral renders it unmirrored");
+        }
+        if u.dot(d).abs() > 1e-6 * u.length() * d.length()
+            || r.dot(d).abs() > 1e-6 * r.length() * d.length()
+        {
+            self.warn(&cam.span, "the camera's up or right is not perpendicular to its direction: spektral uses a perpendicular frame");
+        }
+        let aspect = u.length() / r.length();
+        let film_aspect = self.height as f64 / self.width as f64;
+        if (aspect / film_aspect - 1.0).abs() > 0.01 {
+            self.warn(
+                &cam.span,
+                format!(
+                    "|up|/|right| = {aspect:.4} but the film is {}×{} ({film_aspect:.4}): POV-Ray would stretch the image, spektral keeps square pixels (use right x*image_width/image_height)",
+                    self.width, self.height
+                ),
+            );
+        }
+        let fov_x = 2.0 * (0.5 * r.length() / d.length()).atan().to_degrees();
+        let sensor = ir::Sensor {
+            kind: ir::SensorKind::Perspective { fov_x },
+            to_world: DMat4::from_cols(
+                left.extend(0.0),
+                up_n.extend(0.0),
+                dir_n.extend(0.0),
+                o.extend(1.0),
+            ),
+            near_clip: NEAR_CLIP,
+            far_clip: FAR_CLIP,
+            film: ir::Film {
+                width: self.width,
+                height: self.height,
+                pixel_format: ir::PixelFormat::Rgb,
+                component_format: ir::ComponentFormat::Float32,
+                filter: ir::Filter::Box { radius: 0.5 },
+            },
+            sampler: ir::Sampler {
+                kind: ir::SamplerKind::Independent,
+                sample_count: SAMPLE_COUNT,
+                seed: 0,
+            },
+            span: cam.span.clone(),
+        };
+        Ok((sensor, o, flip_z(target)))
+    }
+}
+
+impl W {
+    /// World-space bounding box of the shapes, in IR coordinates.
+    pub(super) fn bounds(scene: &Scene) -> Option<(DVec3, DVec3)> {
+        let mut lo = DVec3::splat(f64::INFINITY);
+        let mut hi = DVec3::splat(f64::NEG_INFINITY);
+        let mut add = |p: DVec3| {
+            if p.is_finite() {
+                lo = lo.min(p);
+                hi = hi.max(p);
+            }
+        };
+        for s in &scene.shapes {
+            match &s.kind {
+                ShapeKind::Mesh(m) => m
+                    .positions
+                    .iter()
+                    .for_each(|&p| add(s.to_world.transform_point3(p))),
+                _ => {
+                    for i in 0..8 {
+                        let c = DVec3::new(
+                            if i & 1 == 0 { -1.0 } else { 1.0 },
+                            if i & 2 == 0 { -1.0 } else { 1.0 },
+                            if i & 4 == 0 { -1.0 } else { 1.0 },
+                        );
+                        add(s.to_world.transform_point3(c));
+                    }
+                }
+            }
+        }
+        (lo.x <= hi.x).then_some((lo, hi))
+    }
+
+    pub(super) fn camera(&mut self, scene: &Scene) -> Result<()> {
+        let s = &scene.sensor;
+        let fov_x = match s.kind {
+            SensorKind::Perspective { fov_x } => fov_x,
+            SensorKind::ThinLens { fov_x, .. } => {
+                self.note(format!(
+                    "{}: the thin lens is written as a pinhole camera (no depth of field)",
+                    s.span
+                ));
+                fov_x
+            }
+            SensorKind::Orthographic => {
+                return Err(Diagnostic::at(
+                    &s.span,
+                    "an orthographic sensor has no POV-Ray translation yet",
+                ));
+            }
+        };
+        let m = s.to_world;
+        finite(&s.span, "the camera transform", &m.to_cols_array())?;
+        let (left0, up0, dir0, o) = (
+            m.x_axis.truncate(),
+            m.y_axis.truncate(),
+            m.z_axis.truncate(),
+            m.w_axis.truncate(),
+        );
+        let dir = dir0.normalize_or_zero();
+        let left = up0.cross(dir).normalize_or_zero();
+        if dir == DVec3::ZERO || left == DVec3::ZERO {
+            return Err(Diagnostic::at(&s.span, "the camera's frame is degenerate"));
+        }
+        if left0.dot(left) < 0.0 {
+            self.note(format!(
+                "{}: the camera is mirrored: POV-Ray's camera is written unmirrored",
+                s.span
+            ));
+        }
+        let up = dir.cross(left);
+        if s.near_clip > 0.0101 || s.far_clip < 9999.0 {
+            self.note(format!(
+                "{}: clip planes (near {}, far {}) have no POV-Ray counterpart",
+                s.span, s.near_clip, s.far_clip
+            ));
+        }
+        // look_at on the view axis, nearest the centre of the shapes.
+        let t = match Self::bounds(scene) {
+            Some((lo, hi)) => {
+                let c = 0.5 * (lo + hi);
+                let t = (c - o).dot(dir);
+                if t > 1e-6 * (c - o).length() {
+                    t
+                } else {
+                    (c - o).length().max(1.0)
+                }
+            }
+            None => 1.0,
+        };
+        let target = o + dir * t;
+        self.target = flip_z(target);
+        let _ = writeln!(
+            self.out,
+            "camera {{\n  perspective\n  location {}\n  right {}*image_width/image_height\n  up {}\n  direction {}\n  sky {}\n  angle {}\n  look_at {}\n}}\n",
+            vec3s(flip_z(o)),
+            vec3s(flip_z(-left)),
+            vec3s(flip_z(up)),
+            vec3s(flip_z(dir)),
+            vec3s(flip_z(up)),
+            num(fov_x),
+            vec3s(self.target),
+        );
+        Ok(())
+    }
+}

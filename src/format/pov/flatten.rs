@@ -1,0 +1,235 @@
+//! Object transforms and flattening: transform items evaluate to POV-space matrices that
+//! compose down the object tree; at the end of the run unions and merges dissolve into
+//! their members, each placed in the IR's right-handed space with its BSDF and emitter.
+
+use super::ast::*;
+use super::convention::{pov_matrix, pov_rotate, to_right_handed};
+use super::eval::{Ctx, Lowerer, Value};
+use super::material::{Int, Tex};
+use super::object::{Obj, ObjKind};
+use crate::diag::{Diagnostic, Result};
+use crate::ir;
+use glam::{DMat3, DMat4, DVec3};
+
+impl<'o> Lowerer<'o> {
+    // ---- transforms ----------------------------------------------------------------
+
+    /// A transform modifier, or `None` if `p` is not one.
+    pub(super) fn transform_prop(&mut self, ctx: &Ctx, p: &Prop) -> Result<Option<DMat4>> {
+        Ok(Some(match p.name.as_str() {
+            "translate" => DMat4::from_translation(self.vec3(ctx, self.prop_expr(ctx, p)?)?),
+            "rotate" => pov_rotate(self.vec3(ctx, self.prop_expr(ctx, p)?)?),
+            "scale" => {
+                let e = self.prop_expr(ctx, p)?;
+                let s = self.vec3(ctx, e)?;
+                if s.x == 0.0 || s.y == 0.0 || s.z == 0.0 {
+                    return Err(self.err(ctx, e.pos, "scale by zero flattens the object"));
+                }
+                DMat4::from_scale(s)
+            }
+            "matrix" => {
+                let e = self.prop_expr(ctx, p)?;
+                let ExprKind::Vector(comps) = &e.kind else {
+                    return Err(self.err(
+                        ctx,
+                        e.pos,
+                        "matrix takes <a,b,c, d,e,f, g,h,i, j,k,l> (12 numbers)",
+                    ));
+                };
+                if comps.len() != 12 {
+                    return Err(self.err(
+                        ctx,
+                        e.pos,
+                        format!(
+                            "matrix takes 12 numbers <a,b,c, d,e,f, g,h,i, j,k,l>, found {}",
+                            comps.len()
+                        ),
+                    ));
+                }
+                let mut m = [0.0; 12];
+                for (k, c) in comps.iter().enumerate() {
+                    m[k] = self.float(ctx, c)?;
+                }
+                pov_matrix(&m)
+            }
+            "transform" => match &p.value {
+                PropValue::Ident(n) => match self.lookup(n) {
+                    Some(Value::Transform(m)) => *m,
+                    Some(v) => {
+                        let k = v.kind();
+                        return Err(self.err(
+                            ctx,
+                            p.pos,
+                            format!("`{n}` is a {k}, not a transform"),
+                        ));
+                    }
+                    None => {
+                        return Err(self.err(ctx, p.pos, format!("undefined identifier `{n}`")));
+                    }
+                },
+                PropValue::Block(b) => self.transform_block(ctx, b)?,
+                _ => unreachable!(),
+            },
+            _ => return Ok(None),
+        }))
+    }
+
+    pub(super) fn transform_block(&mut self, ctx: &Ctx, b: &Block) -> Result<DMat4> {
+        let mut m = DMat4::IDENTITY;
+        if let Some(e) = &b.base {
+            m = match &e.kind {
+                ExprKind::Ident(n) => match self.lookup(n) {
+                    Some(Value::Transform(t)) => *t,
+                    Some(v) => {
+                        let k = v.kind();
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!("`{n}` is a {k}, not a transform"),
+                        ));
+                    }
+                    None => {
+                        return Err(self.err(ctx, e.pos, format!("undefined identifier `{n}`")));
+                    }
+                },
+                _ => return Err(self.err(ctx, e.pos, "expected a transform name")),
+            };
+        }
+        let mut inverse = false;
+        for p in &b.props {
+            if p.name == "inverse" {
+                inverse = true;
+            } else if let Some(t) = self.transform_prop(ctx, p)? {
+                m = t * m;
+            }
+        }
+        if inverse {
+            if m.determinant() == 0.0 {
+                return Err(self.err(ctx, b.pos, "this transform has no inverse"));
+            }
+            m = m.inverse();
+        }
+        Ok(m)
+    }
+
+    // ---- the scene -----------------------------------------------------------------
+
+    pub(super) fn scene(&mut self) -> Result<ir::Scene> {
+        let (sensor, camera, target) = self.sensor()?;
+        let mut out = Out {
+            shapes: Vec::new(),
+            emitters: Vec::new(),
+            camera,
+            target,
+        };
+        let objects = std::mem::take(&mut self.objects);
+        for obj in &objects {
+            self.flatten(obj, DMat4::IDENTITY, None, None, &mut out)?;
+        }
+        Ok(ir::Scene {
+            integrator: ir::Integrator::Path {
+                max_depth: -1,
+                rr_depth: 5,
+                hide_emitters: false,
+            },
+            sensor,
+            shapes: out.shapes,
+            emitters: out.emitters,
+        })
+    }
+
+    pub(super) fn flatten(
+        &mut self,
+        obj: &Obj,
+        parent: DMat4,
+        tex: Option<&Tex>,
+        int: Option<&Int>,
+        out: &mut Out,
+    ) -> Result<()> {
+        let tf = parent * obj.transform;
+        let tex = obj.texture.as_ref().or(tex);
+        let int = obj.interior.as_ref().or(int);
+        let det = DMat3::from_mat4(tf).determinant();
+        if det.abs() < 1e-300 {
+            return Err(Diagnostic::at(
+                &obj.span,
+                "the transforms of this object are singular (they flatten it)",
+            ));
+        }
+        let rh = to_right_handed(tf);
+        if obj.no_shadow {
+            self.warn(
+                &obj.span,
+                "no_shadow has no counterpart in the IR: the object casts shadows",
+            );
+        }
+        let (kind, placement, open) = match &obj.kind {
+            ObjKind::Union(children) => {
+                for c in children {
+                    self.flatten(c, tf, tex, int, out)?;
+                }
+                return Ok(());
+            }
+            ObjKind::Light(l) => return self.light(l, tf, obj.span.clone(), out),
+            _ => obj.shape(rh, out.camera, out.target),
+        };
+        let to_world = rh * placement;
+        let (bsdf, emitter) = self.bsdf_of(tex, int, &obj.span);
+        // One-sided surfaces (emitters, fluorescent finishes) on open shapes face the camera.
+        let one_sided = emitter.is_some() || matches!(bsdf, ir::Bsdf::Fluorescent(_));
+        let mut kind = kind;
+        let mut flip_normals = false;
+        if let ir::ShapeKind::Mesh(m) = &mut kind {
+            if det < 0.0 && m.normals.is_empty() {
+                // A mirroring transform turns triangle faces inside out (a mesh with vertex
+                // normals keeps their side: bind puts its geometric normal there).
+                for t in m.indices.chunks_mut(3) {
+                    t.swap(1, 2);
+                }
+            }
+            if one_sided && open {
+                face_camera(m, &to_world, out.camera);
+            }
+        } else if one_sided && open {
+            // Disk, rectangle: emit toward the camera.
+            let nm = DMat3::from_mat4(to_world).inverse().transpose();
+            let n = nm * DVec3::Z;
+            let c = to_world.transform_point3(DVec3::ZERO);
+            flip_normals = n.dot(out.camera - c) < 0.0;
+        }
+        out.shapes.push(ir::Shape {
+            kind,
+            to_world,
+            flip_normals,
+            bsdf: Some(bsdf),
+            emitter,
+            id: None,
+            span: obj.span.clone(),
+        });
+        Ok(())
+    }
+}
+
+pub(super) struct Out {
+    pub(super) shapes: Vec<ir::Shape>,
+    pub(super) emitters: Vec<ir::Emitter>,
+    /// Camera location and look_at target, right-handed.
+    pub(super) camera: DVec3,
+    pub(super) target: DVec3,
+}
+
+/// Winds every triangle of an emitting open mesh to face the camera (area emitters are
+/// one-sided in the IR; POV's glowing surfaces are seen from both sides).
+pub(super) fn face_camera(m: &mut ir::InlineMesh, to_world: &DMat4, camera: DVec3) {
+    for t in m.indices.chunks_mut(3) {
+        let p: Vec<DVec3> = t
+            .iter()
+            .map(|&k| to_world.transform_point3(m.positions[k as usize]))
+            .collect();
+        let ng = (p[1] - p[0]).cross(p[2] - p[0]);
+        let centre = (p[0] + p[1] + p[2]) / 3.0;
+        if ng.dot(camera - centre) < 0.0 {
+            t.swap(1, 2);
+        }
+    }
+}

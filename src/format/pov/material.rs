@@ -1,0 +1,907 @@
+//! Materials both ways: POV's pigment, finish, texture, interior and material blocks are
+//! read into POV values and lowered to one IR BSDF (plus an area emitter for a glowing
+//! finish); the writer turns each IR BSDF into pigment, finish and interior text. The
+//! mapping is described in the module documentation of `format::pov`.
+
+use super::ast::*;
+use super::eval::{Ctx, Lowerer, Value};
+use super::fluorescent::fluorescent_sdl;
+use super::write::{W, finite, num, rgbs, spectrum_srgb};
+use crate::diag::{Diagnostic, Result, Span};
+use crate::ir::{self, Bsdf, Ior, SpectrumDesc};
+use crate::spectral::Spectrum;
+
+// ---------------------------------------------------------------------------------------
+// Reading
+// ---------------------------------------------------------------------------------------
+
+/// POV-Ray's default `diffuse`.
+pub const DEFAULT_DIFFUSE: f64 = 0.6;
+
+#[derive(Clone, Debug, Default)]
+pub(super) struct Pig {
+    pub(super) colour: [f64; 5],
+    /// `spectrum "colorchecker:dark skin"`: a measured reflectance (spektral extension).
+    pub(super) spectrum: Option<String>,
+}
+
+#[derive(Clone, Debug, Default)]
+pub(super) struct Fin {
+    pub(super) ambient: Option<[f64; 3]>,
+    pub(super) emission: Option<[f64; 3]>,
+    pub(super) diffuse: Option<f64>,
+    pub(super) highlights: Option<Span>,
+    pub(super) reflection: Option<[f64; 3]>,
+    pub(super) metallic: Option<f64>,
+    /// `conductor "Au"`: one of Mitsuba's conductor presets (spektral extension).
+    pub(super) conductor: Option<String>,
+    /// `fluorescent "dye.bfc"` or `fluorescent { ... }` (spektral extension): the XML
+    /// `fluorescent` bsdf; like `conductor` it replaces the pigment and the other items.
+    pub(super) fluorescent: Option<Box<ir::Fluorescence>>,
+}
+
+#[derive(Clone, Debug, Default)]
+pub(super) struct Tex {
+    pub(super) pigment: Option<Pig>,
+    pub(super) finish: Fin,
+}
+
+#[derive(Clone, Debug, Default)]
+pub(super) struct Int {
+    pub(super) ior: Option<f64>,
+    /// `ior "N-BK7"`: a catalogue glass (spektral extension); it replaces a numeric ior.
+    pub(super) glass: Option<String>,
+    pub(super) dispersion: Option<(f64, Span)>,
+}
+
+#[derive(Clone, Debug, Default)]
+pub(super) struct Mat {
+    pub(super) texture: Option<Tex>,
+    pub(super) interior: Option<Int>,
+}
+
+impl<'o> Lowerer<'o> {
+    pub(super) fn pigment(&mut self, ctx: &Ctx, b: &Block, base: Option<Pig>) -> Result<Pig> {
+        let mut p = base.unwrap_or_default();
+        if let Some(e) = &b.base {
+            match self.ident_value(ctx, e)? {
+                Some(Value::Pigment(q)) => p = q,
+                Some(Value::Num(_)) | None => p.colour = self.colour(ctx, e)?,
+                Some(v) => {
+                    let k = v.kind();
+                    return Err(self.err(
+                        ctx,
+                        e.pos,
+                        format!("expected a pigment or colour, found a {k}"),
+                    ));
+                }
+            }
+        }
+        for prop in &b.props {
+            match (prop.name.as_str(), &prop.value) {
+                ("checker", PropValue::List(list)) => {
+                    let span = self.span(ctx, prop.pos);
+                    if list.len() > 2 {
+                        return Err(self.err(
+                            ctx,
+                            list[2].pos,
+                            format!("checker takes at most 2 colours, found {}", list.len()),
+                        ));
+                    }
+                    // POV-Ray's default checker colours are blue and green.
+                    p.colour = match list.first() {
+                        Some(e) => self.colour(ctx, e)?,
+                        None => [0.0, 0.0, 1.0, 0.0, 0.0],
+                    };
+                    for e in list.iter().skip(1) {
+                        self.colour(ctx, e)?;
+                    }
+                    self.warn(
+                        &span,
+                        "checker pigment is lowered as its first colour (the IR has no textures)",
+                    );
+                }
+                (_, PropValue::Unsupported) => self.unsupported(ctx, &prop.name, prop.pos, "")?,
+                ("quick_color" | "quick_colour", PropValue::Expr(e)) => {
+                    self.colour(ctx, e)?;
+                }
+                ("spectrum", PropValue::Expr(e)) => {
+                    let name = self.catalogue_name(ctx, e, "spectrum")?;
+                    if crate::spectral::named::lookup(&name).is_none() {
+                        return Err(self
+                            .err(ctx, e.pos, format!("unknown spectrum \"{name}\""))
+                            .with_hint("colorchecker:<patch> (1–24 or a name such as \"dark skin\"), or a CIE illuminant; see grammar/pov.ebnf"));
+                    }
+                    // Opaque white stands in for the colour wherever a colour decides (the
+                    // reflectance itself is the spectrum).
+                    p.colour = [1.0, 1.0, 1.0, 0.0, 0.0];
+                    p.spectrum = Some(name);
+                }
+                _ => {
+                    // Pattern transforms: a flat colour does not change.
+                    self.transform_prop(ctx, prop)?;
+                }
+            }
+        }
+        Ok(p)
+    }
+
+    pub(super) fn finish(&mut self, ctx: &Ctx, b: &Block, base: Fin) -> Result<Fin> {
+        let mut f = base;
+        if let Some(e) = &b.base {
+            match self.ident_value(ctx, e)? {
+                Some(Value::Finish(g)) => f = g,
+                Some(v) => {
+                    let k = v.kind();
+                    return Err(self.err(ctx, e.pos, format!("expected a finish, found a {k}")));
+                }
+                None => return Err(self.err(ctx, e.pos, "expected a finish name")),
+            }
+        }
+        for p in &b.props {
+            let span = self.span(ctx, p.pos);
+            match (p.name.as_str(), &p.value) {
+                ("ambient", PropValue::Expr(e)) => f.ambient = Some(self.colour3(ctx, e)?),
+                ("emission", PropValue::Expr(e)) => f.emission = Some(self.colour3(ctx, e)?),
+                ("diffuse", PropValue::Expr(e)) => f.diffuse = Some(self.float(ctx, e)?),
+                (
+                    "specular" | "phong" | "roughness" | "phong_size" | "brilliance",
+                    PropValue::Expr(e),
+                ) => {
+                    let v = self.float(ctx, e)?;
+                    if matches!(p.name.as_str(), "specular" | "phong") && v > 0.0 {
+                        f.highlights = Some(span);
+                    }
+                }
+                ("metallic", PropValue::Flag) => f.metallic = Some(1.0),
+                ("metallic", PropValue::Expr(e)) => f.metallic = Some(self.float(ctx, e)?),
+                ("reflection", PropValue::Expr(e)) => f.reflection = Some(self.colour3(ctx, e)?),
+                ("reflection", PropValue::Block(rb)) => {
+                    let first = rb.base.as_ref().unwrap();
+                    f.reflection = Some(self.colour3(ctx, first)?);
+                    for q in &rb.props {
+                        match (q.name.as_str(), &q.value) {
+                            ("metallic", PropValue::Flag) => f.metallic = Some(1.0),
+                            ("metallic", PropValue::Expr(e)) => {
+                                f.metallic = Some(self.float(ctx, e)?)
+                            }
+                            (name, PropValue::Expr(e)) => {
+                                self.eval(ctx, e)?;
+                                let s = self.span(ctx, q.pos);
+                                self.warn(&s, format!("reflection {name} is parsed and has no effect (the mirror uses the first reflection colour)"));
+                            }
+                            _ => {}
+                        }
+                    }
+                }
+                ("conductor", PropValue::Expr(e)) => {
+                    let name = self.catalogue_name(ctx, e, "conductor")?;
+                    if crate::spectral::metals::mitsuba_preset(&name).is_none() {
+                        return Err(self
+                            .err(ctx, e.pos, format!("unknown conductor \"{name}\""))
+                            .with_hint(format!(
+                                "known: {}",
+                                crate::spectral::metals::mitsuba_preset_names().join(", ")
+                            )));
+                    }
+                    f.conductor = Some(name);
+                    f.fluorescent = None;
+                }
+                ("fluorescent", PropValue::Expr(e)) => {
+                    f.fluorescent = Some(Box::new(self.fluorescent_file(ctx, e)?));
+                    f.conductor = None;
+                }
+                ("fluorescent", PropValue::Block(fb)) => {
+                    f.fluorescent = Some(Box::new(self.fluorescent_model(ctx, fb)?));
+                    f.conductor = None;
+                }
+                ("conserve_energy", _) => {}
+                (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
+                _ => {}
+            }
+        }
+        Ok(f)
+    }
+
+    pub(super) fn texture(&mut self, ctx: &Ctx, b: &Block, base: Option<Tex>) -> Result<Tex> {
+        let mut t = base.unwrap_or_default();
+        if let Some(e) = &b.base {
+            match self.ident_value(ctx, e)? {
+                Some(Value::Texture(u)) => t = u,
+                Some(v) => {
+                    let k = v.kind();
+                    return Err(self.err(ctx, e.pos, format!("expected a texture, found a {k}")));
+                }
+                None => return Err(self.err(ctx, e.pos, "expected a texture name")),
+            }
+        }
+        for p in &b.props {
+            match (p.name.as_str(), &p.value) {
+                ("pigment", PropValue::Block(pb)) => {
+                    let old = t.pigment.take();
+                    t.pigment = Some(self.pigment(ctx, pb, old)?);
+                }
+                ("finish", PropValue::Block(fb)) => {
+                    let old = std::mem::take(&mut t.finish);
+                    t.finish = self.finish(ctx, fb, old)?;
+                }
+                (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
+                _ => {
+                    self.transform_prop(ctx, p)?;
+                }
+            }
+        }
+        Ok(t)
+    }
+
+    pub(super) fn interior(&mut self, ctx: &Ctx, b: &Block, base: Option<Int>) -> Result<Int> {
+        let mut it = base.unwrap_or_default();
+        if let Some(e) = &b.base {
+            match self.ident_value(ctx, e)? {
+                Some(Value::Interior(j)) => it = j,
+                Some(v) => {
+                    let k = v.kind();
+                    return Err(self.err(ctx, e.pos, format!("expected an interior, found a {k}")));
+                }
+                None => return Err(self.err(ctx, e.pos, "expected an interior name")),
+            }
+        }
+        for p in &b.props {
+            let span = self.span(ctx, p.pos);
+            match (p.name.as_str(), &p.value) {
+                ("ior", PropValue::Expr(e)) if matches!(e.kind, ExprKind::Str(_)) => {
+                    let name = self.catalogue_name(ctx, e, "ior")?;
+                    let Some(g) = crate::spectral::glass::lookup(&name) else {
+                        return Err(self
+                            .err(ctx, e.pos, format!("unknown glass \"{name}\""))
+                            .with_hint("a Schott catalogue name such as \"N-BK7\" (`spektral glass --list`), or a glass of --glass-catalog"));
+                    };
+                    it.glass = Some(g.name);
+                    it.ior = None;
+                }
+                ("ior", PropValue::Expr(e)) => {
+                    it.glass = None;
+                    let v = self.float(ctx, e)?;
+                    if v <= 0.0 {
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!("ior must be positive, found {v}"),
+                        ));
+                    }
+                    it.ior = Some(v);
+                }
+                ("dispersion", PropValue::Expr(e)) => {
+                    let v = self.float(ctx, e)?;
+                    if v <= 0.0 {
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!(
+                                "dispersion is a ratio of indices and must be positive, found {v}"
+                            ),
+                        ));
+                    }
+                    it.dispersion = Some((v, span));
+                }
+                (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
+                (name, PropValue::Expr(e)) => {
+                    self.eval(ctx, e)?;
+                    if name != "dispersion_samples" {
+                        self.warn(
+                            &span,
+                            format!("interior {name} is parsed and has no effect"),
+                        );
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(it)
+    }
+
+    pub(super) fn material(&mut self, ctx: &Ctx, b: &Block) -> Result<Mat> {
+        let mut m = Mat::default();
+        if let Some(e) = &b.base {
+            match self.ident_value(ctx, e)? {
+                Some(Value::Material(n)) => m = n,
+                Some(v) => {
+                    let k = v.kind();
+                    return Err(self.err(ctx, e.pos, format!("expected a material, found a {k}")));
+                }
+                None => return Err(self.err(ctx, e.pos, "expected a material name")),
+            }
+        }
+        for p in &b.props {
+            match (p.name.as_str(), &p.value) {
+                ("texture", PropValue::Block(tb)) => m.texture = Some(self.texture(ctx, tb, None)?),
+                ("interior", PropValue::Block(ib)) => {
+                    let old = m.interior.take();
+                    m.interior = Some(self.interior(ctx, ib, old)?)
+                }
+                (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
+                _ => {
+                    self.transform_prop(ctx, p)?;
+                }
+            }
+        }
+        Ok(m)
+    }
+
+    /// The BSDF (wrapped in TwoSided, dielectrics aside) and area emitter of a texture and interior.
+    pub(super) fn bsdf_of(
+        &mut self,
+        tex: Option<&Tex>,
+        int: Option<&Int>,
+        span: &Span,
+    ) -> (ir::Bsdf, Option<ir::Emitter>) {
+        use ir::SpectrumDesc as S;
+        let fluorescent = tex.and_then(|t| t.finish.fluorescent.clone());
+        if fluorescent.is_none() && tex.is_none_or(|t| t.pigment.is_none()) {
+            self.warn(
+                span,
+                "an object without a pigment is black (POV-Ray's default pigment)",
+            );
+        }
+        let default = Tex::default();
+        let tex = tex.unwrap_or(&default);
+        let c = tex.pigment.as_ref().map_or([0.0; 5], |p| p.colour);
+        let rgb = [c[0], c[1], c[2]];
+        let (f, t) = (c[3].max(0.0), c[4].max(0.0));
+        let fin = &tex.finish;
+        let k = fin.diffuse.unwrap_or(DEFAULT_DIFFUSE);
+        let diffuse = rgb.map(|x| (x * k).max(0.0));
+        let max3 = |v: [f64; 3]| v[0].max(v[1]).max(v[2]);
+        if fin.highlights.is_some() {
+            let s = fin.highlights.clone().unwrap();
+            self.warn(
+                &s,
+                "phong and specular highlights are dropped (the IR has no glossy BSDF)",
+            );
+        }
+        let bsdf = if let Some(f) = fluorescent {
+            if tex.pigment.is_some() {
+                self.warn(
+                    span,
+                    "the pigment is not used: a fluorescent finish has its own reflectance (`reflectance` in `fluorescent { }`)",
+                );
+            }
+            ir::Bsdf::Fluorescent(f)
+        } else if let Some(name) = &fin.conductor {
+            ir::Bsdf::Conductor {
+                eta: S::Named(format!("mitsuba-ior:{name}.eta")),
+                k: S::Named(format!("mitsuba-ior:{name}.k")),
+                specular_reflectance: S::Uniform(1.0),
+            }
+        } else if f + t > 0.5 {
+            let ior = int.and_then(|i| i.ior).unwrap_or(1.0);
+            let dispersion = int.and_then(|i| i.dispersion.clone());
+            let int_ior = match (int.and_then(|i| i.glass.clone()), dispersion) {
+                (Some(glass), d) => {
+                    if let Some((_, s)) = d {
+                        self.warn(
+                            &s,
+                            "interior dispersion is ignored: the catalogue glass has its own n(λ)",
+                        );
+                    }
+                    ir::Ior::Glass(glass)
+                }
+                (None, Some((d, _))) if d != 1.0 => ir::Ior::PovDispersion { ior, dispersion: d },
+                _ => ir::Ior::Value(ior),
+            };
+            let w = f / (f + t);
+            let trans = rgb.map(|x| (x * w + (1.0 - w)).clamp(0.0, 1.0));
+            ir::Bsdf::Dielectric {
+                int_ior,
+                ext_ior: ir::Ior::Value(1.0),
+                specular_reflectance: S::Uniform(1.0),
+                specular_transmittance: S::Rgb(trans),
+            }
+        } else if let Some(r) = fin
+            .reflection
+            .filter(|r| max3(*r) > 0.0 && max3(*r) >= max3(diffuse))
+        {
+            let m = fin.metallic.unwrap_or(0.0);
+            let refl = [0, 1, 2].map(|j| (r[j] * (1.0 - m + m * rgb[j])).clamp(0.0, 1.0));
+            if max3(diffuse) > 0.0 {
+                self.warn(span, "reflection and diffuse together: the IR holds one BSDF per shape, the mirror is kept");
+            }
+            ir::Bsdf::Conductor {
+                eta: S::Uniform(0.0),
+                k: S::Uniform(1.0),
+                specular_reflectance: S::Rgb(refl),
+            }
+        } else {
+            if fin.reflection.is_some_and(|r| max3(r) > 0.0) {
+                self.warn(span, "a reflection weaker than the diffuse colour is dropped (the IR holds one BSDF per shape)");
+            }
+            match tex.pigment.as_ref().and_then(|p| p.spectrum.clone()) {
+                // A measured reflectance is the reflectance: finish diffuse does not scale it.
+                Some(name) => {
+                    if fin.diffuse.is_some_and(|k| k != 1.0) {
+                        self.warn(span, "finish diffuse does not scale a measured `spectrum` pigment (it is the reflectance)");
+                    }
+                    ir::Bsdf::Diffuse {
+                        reflectance: S::Named(name),
+                    }
+                }
+                None => {
+                    if max3(diffuse) > 1.0 {
+                        self.warn(span, "pigment × diffuse is above 1: clamped to 1");
+                    }
+                    ir::Bsdf::Diffuse {
+                        reflectance: S::Rgb(diffuse.map(|x| x.min(1.0))),
+                    }
+                }
+            }
+        };
+        let glow = fin.emission.filter(|e| max3(*e) > 0.0).or_else(|| {
+            fin.ambient
+                .map(|a| [0, 1, 2].map(|j| a[j] * self.ambient_light[j]))
+                .filter(|a| max3(*a) > 0.0)
+        });
+        let emitter = glow.map(|g| ir::Emitter::Area {
+            radiance: S::Rgb([0, 1, 2].map(|j| (rgb[j] * g[j]).max(0.0))),
+            span: span.clone(),
+        });
+        // POV surfaces are two-sided. A dielectric already is (it refracts from both
+        // sides); wrapping it would treat every exit as an entry, and Mitsuba refuses a
+        // transmissive BSDF inside twosided.
+        // A fluorescent surface stays one-sided, as in the XML: the renderer re-radiates
+        // only at a top-level `fluorescent` (nested, it is its diagonal reflectance).
+        // Closed objects show their outside; planes and discs face the camera.
+        let bsdf = match bsdf {
+            ir::Bsdf::Dielectric { .. } | ir::Bsdf::Fluorescent(_) => bsdf,
+            _ => ir::Bsdf::TwoSided {
+                front: Box::new(bsdf.clone()),
+                back: Box::new(bsdf),
+            },
+        };
+        (bsdf, emitter)
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Writing
+// ---------------------------------------------------------------------------------------
+
+impl W {
+    /// A float parameter of the Disney BSDFs as one number: a checkerboard of two numbers
+    /// becomes their mean (with a note); other textures are errors.
+    pub(super) fn disney_float(
+        &mut self,
+        d: &SpectrumDesc,
+        span: &Span,
+        what: &str,
+    ) -> Result<f64> {
+        if let SpectrumDesc::Texture(t) = d {
+            if let crate::ir::Texture::Checkerboard {
+                color0: SpectrumDesc::Uniform(a),
+                color1: SpectrumDesc::Uniform(b),
+                ..
+            } = &**t
+            {
+                let m = 0.5 * (a + b);
+                self.note(format!(
+                    "{span}: {what} is a checkerboard of {} and {}: POV-Ray gets their mean {}",
+                    num(*a),
+                    num(*b),
+                    num(m)
+                ));
+                return Ok(m);
+            }
+        }
+        Ok(self.rgb(d, span, false, what)?[0])
+    }
+
+    /// Pigment, finish and interior text for a shape's BSDF (None = Mitsuba's default).
+    pub(super) fn material(&mut self, bsdf: Option<&Bsdf>, span: &Span) -> Result<String> {
+        let Some(mut b) = bsdf else {
+            return Ok("  pigment { color rgb 0.5 }\n  finish { ambient 0 diffuse 1 }\n".into());
+        };
+        while let Bsdf::TwoSided { front, back } = b {
+            if front != back {
+                self.note(format!(
+                    "{span}: a two-sided BSDF with a different back side: POV-Ray uses the front on both"
+                ));
+            }
+            b = front;
+        }
+        Ok(match b {
+            Bsdf::Diffuse {
+                reflectance: SpectrumDesc::Texture(t),
+            } => {
+                let pigment = self.texture_pigment(t)?;
+                format!("  pigment {{ {pigment} }}\n  finish {{ ambient 0 diffuse 1 }}\n")
+            }
+            // Documented approximations: POV renders the nested BSDF, without the
+            // cut-outs or the perturbed normals.
+            Bsdf::Mask { nested, .. }
+            | Bsdf::BumpMap { nested, .. }
+            | Bsdf::NormalMap { nested, .. } => {
+                let name = match b {
+                    Bsdf::Mask { .. } => "mask (its opacity)",
+                    Bsdf::BumpMap { .. } => "bumpmap (its height texture)",
+                    _ => "normalmap (its normal texture)",
+                };
+                self.note(format!(
+                    "{span}: the {name} is dropped; POV-Ray renders the nested BSDF"
+                ));
+                return self.material(Some(nested), span);
+            }
+            Bsdf::Fluorescent(f) => {
+                // spektral's extension, exactly what `parse::pov` reads back; POV-Ray itself
+                // has no re-radiation, so a diffuse stand-in is given in a comment.
+                let c = self.rgb(&f.diagonal(), span, true, "fluorescent reflectance")?;
+                self.note(format!(
+                    "{span}: the fluorescent bsdf ({}) is written as spektral's `finish {{ fluorescent }}` extension, which POV-Ray 3.7 does not read: for POV-Ray, use the diffuse stand-in in the comment beside it (its ordinary reflectance)",
+                    f.describe()
+                ));
+                format!(
+                    "  // for POV-Ray 3.7: pigment {{ color rgb {} }} finish {{ ambient 0 diffuse 1 }}\n  finish {{ fluorescent {} }}\n",
+                    rgbs(c),
+                    fluorescent_sdl(f, span)?
+                )
+            }
+            Bsdf::Diffuse { reflectance } => {
+                let c = self.rgb(reflectance, span, true, "diffuse reflectance")?;
+                format!(
+                    "  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 }}\n",
+                    rgbs(c)
+                )
+            }
+            Bsdf::Conductor {
+                eta,
+                k,
+                specular_reflectance,
+            } => {
+                let (eta, k, sr) = (
+                    self.curve(eta, span)?,
+                    self.curve(k, span)?,
+                    self.curve(specular_reflectance, span)?,
+                );
+                let mut ls = Vec::new();
+                let mut vs = Vec::new();
+                for l in (360..=830).step_by(5) {
+                    let l = l as f32;
+                    let (n, kk) = (eta.eval_at(l) as f64, k.eval_at(l) as f64);
+                    let f0 = ((n - 1.0).powi(2) + kk * kk) / ((n + 1.0).powi(2) + kk * kk);
+                    ls.push(l);
+                    vs.push((f0 * sr.eval_at(l) as f64) as f32);
+                }
+                let f0 = Spectrum::pointwise(ls, vs).map_err(|e| Diagnostic::at(span, e))?;
+                let c = spectrum_srgb(&f0, true).map(|v| v.clamp(0.0, 1.0));
+                finite(span, "conductor reflectance", &c)?;
+                self.note(format!(
+                    "{span}: the conductor becomes a mirror with its normal-incidence reflectance {} (POV-Ray has no conductor Fresnel)",
+                    rgbs(c)
+                ));
+                format!(
+                    "  pigment {{ color rgb 0 }}\n  finish {{ ambient 0 diffuse 0 reflection {{ rgb {} }} }}\n",
+                    rgbs(c)
+                )
+            }
+            Bsdf::Dielectric {
+                int_ior,
+                ext_ior,
+                specular_reflectance,
+                specular_transmittance,
+            } => {
+                let mut ior = |i: &Ior| -> Result<f64> {
+                    Ok(match i {
+                        Ior::Value(v) => *v,
+                        Ior::Glass(name) => {
+                            let (_, nd) = crate::format::glass_at_d_line(name, span)?;
+                            self.note(format!(
+                                "{span}: glass {name} becomes its n_d = {nd} (no dispersion)"
+                            ));
+                            nd
+                        }
+                        // POV's own law: written back as it came (below).
+                        Ior::PovDispersion { ior, .. } => *ior,
+                    })
+                };
+                // POV-Ray's `dispersion` is a property of the interior's own index.
+                let dispersion = match (int_ior, ext_ior) {
+                    (Ior::PovDispersion { dispersion, .. }, Ior::Value(e)) if *e == 1.0 => {
+                        format!(" dispersion {}", num(*dispersion))
+                    }
+                    _ => String::new(),
+                };
+                let n = ior(int_ior)? / ior(ext_ior)?;
+                finite(span, "the index of refraction", &[n])?;
+                if *ext_ior != Ior::Value(1.0) {
+                    self.note(format!(
+                        "{span}: the exterior IOR is folded into a relative IOR {n}"
+                    ));
+                }
+                if *specular_reflectance != SpectrumDesc::Uniform(1.0) {
+                    self.note(format!(
+                        "{span}: a dielectric's specular_reflectance is dropped (POV's reflection is Fresnel-weighted)"
+                    ));
+                }
+                let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
+                format!(
+                    "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ 0, 1 fresnel 1 }} conserve_energy }}\n  interior {{ ior {}{dispersion} }}\n",
+                    num(t[0]),
+                    num(t[1]),
+                    num(t[2]),
+                    num(n)
+                )
+            }
+            Bsdf::RoughConductor {
+                eta,
+                k,
+                specular_reflectance,
+                ..
+            } => {
+                self.note(format!(
+                    "{span}: roughconductor's roughness is dropped: POV-Ray has no microfacet reflection"
+                ));
+                let smooth = Bsdf::Conductor {
+                    eta: eta.clone(),
+                    k: k.clone(),
+                    specular_reflectance: specular_reflectance.clone(),
+                };
+                return self.material(Some(&smooth), span);
+            }
+            Bsdf::RoughDielectric {
+                int_ior,
+                ext_ior,
+                specular_reflectance,
+                specular_transmittance,
+                ..
+            } => {
+                self.note(format!(
+                    "{span}: roughdielectric's roughness is dropped: POV-Ray has no microfacet refraction"
+                ));
+                let smooth = Bsdf::Dielectric {
+                    int_ior: int_ior.clone(),
+                    ext_ior: ext_ior.clone(),
+                    specular_reflectance: specular_reflectance.clone(),
+                    specular_transmittance: specular_transmittance.clone(),
+                };
+                return self.material(Some(&smooth), span);
+            }
+            Bsdf::Plastic {
+                microfacet,
+                int_ior,
+                ext_ior,
+                diffuse_reflectance,
+                ..
+            } => {
+                let n = int_ior / ext_ior;
+                finite(span, "the index of refraction", &[n])?;
+                let c = self.rgb(diffuse_reflectance, span, true, "diffuse reflectance")?;
+                let what = if microfacet.is_some() {
+                    "roughplastic (roughness dropped)"
+                } else {
+                    "plastic"
+                };
+                self.note(format!(
+                    "{span}: {what} becomes a diffuse pigment under a Fresnel-weighted mirror of ior {n}; the coating's (1 − F) losses and internal reflections are not modelled"
+                ));
+                format!(
+                    "  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 reflection {{ 0, 1 fresnel on }} }}\n  interior {{ ior {} }}\n",
+                    rgbs(c),
+                    num(n)
+                )
+            }
+            Bsdf::ThinDielectric {
+                int_ior,
+                ext_ior,
+                specular_transmittance,
+                ..
+            } => {
+                let ior = |i: &Ior| -> Result<f64> {
+                    Ok(match i {
+                        Ior::Value(v) => *v,
+                        Ior::Glass(name) => crate::format::glass_at_d_line(name, span)?.1,
+                        Ior::PovDispersion { ior, .. } => *ior,
+                    })
+                };
+                let n = (ior(int_ior)? / ior(ext_ior)?) as f32;
+                finite(span, "the index of refraction", &[n as f64])?;
+                let r = crate::optics::thin_reflectance(1.0, n) as f64;
+                let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
+                self.note(format!(
+                    "{span}: thindielectric becomes a filtering surface with ior 1 (no refraction) and a constant reflection {} (its normal-incidence 2R/(1+R)); POV has no angle-dependent thin-slab reflectance",
+                    num(r)
+                ));
+                format!(
+                    "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ {} }} }}\n  interior {{ ior 1 }}\n",
+                    num(t[0] * (1.0 - r)),
+                    num(t[1] * (1.0 - r)),
+                    num(t[2] * (1.0 - r)),
+                    num(r)
+                )
+            }
+            Bsdf::Blend {
+                weight,
+                first,
+                second,
+            } => {
+                let w = match weight {
+                    SpectrumDesc::Uniform(v) => v.clamp(0.0, 1.0),
+                    _ => 0.5,
+                };
+                let (pick, which) = if w > 0.5 {
+                    (second, "second")
+                } else {
+                    (first, "first")
+                };
+                self.note(format!(
+                    "{span}: blendbsdf (weight {w}) becomes its {which} BSDF: a POV finish cannot mix two materials"
+                ));
+                return self.material(Some(pick), span);
+            }
+            // POV-Ray has no polarization: Mitsuba's unpolarized behaviour (a polarizer passes
+            // half the light, a retarder all of it, times the transmittance), as a clear
+            // sheet with that `transmit`.
+            Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
+                let (kind, factor) = if matches!(b, Bsdf::Polarizer { .. }) {
+                    ("polarizer", 0.5)
+                } else {
+                    ("retarder", 1.0)
+                };
+                let t = self.rgb(transmittance, span, true, "transmittance")?;
+                let tr = factor * (t[0] + t[1] + t[2]) / 3.0;
+                self.note(format!(
+                    "{span}: bsdf \"{kind}\" becomes a clear sheet transmitting {} (POV-Ray has no polarization)",
+                    num(tr)
+                ));
+                format!(
+                    "  pigment {{ color rgbt <0, 0, 0, {}> }}\n  finish {{ ambient 0 diffuse 0 }}\n",
+                    num(tr)
+                )
+            }
+            // Documented approximation: the Disney models' diffuse base, a Fresnel mirror
+            // (metallic: tinted, as POV's `metallic`) and their transmission as filter; the
+            // rough, sheen and clearcoat lobes are dropped. Textured parameters are errors.
+            Bsdf::Principled(p) => {
+                let c = self.rgb(&p.base_color, span, true, "principled's base_color")?;
+                let num1 =
+                    |s: &mut Self, d: &SpectrumDesc, what: &str| s.disney_float(d, span, what);
+                let m = num1(self, &p.metallic, "principled's metallic")?.clamp(0.0, 1.0);
+                let t = num1(self, &p.spec_trans, "principled's spec_trans")?.clamp(0.0, 1.0);
+                let n = match p.ior {
+                    crate::ir::PrincipledIor::Eta(e) => e,
+                    crate::ir::PrincipledIor::Specular(v) => crate::optics::eta_from_specular(v),
+                };
+                finite(span, "the index of refraction", &[n])?;
+                let f = (1.0 - m) * t;
+                self.note(format!(
+                    "{span}: principled becomes a diffuse pigment (weight (1 − metallic)(1 − spec_trans)) under a Fresnel mirror of ior {} (metallic {} tints it), filtering {} of the light; roughness, anisotropy, sheen, clearcoat, spec_tint and flatness are dropped (POV-Ray has no microfacet lobes)",
+                    num(n),
+                    num(m),
+                    num(f)
+                ));
+                format!(
+                    "  pigment {{ color rgbf <{}, {}, {}, {}> }}\n  finish {{ ambient 0 diffuse {} reflection {{ {}, 1 fresnel on metallic {} }} conserve_energy }}\n  interior {{ ior {} }}\n",
+                    num(c[0]),
+                    num(c[1]),
+                    num(c[2]),
+                    num(f),
+                    num((1.0 - m) * (1.0 - t)),
+                    num(m),
+                    num(m),
+                    num(n)
+                )
+            }
+            Bsdf::PrincipledThin(p) => {
+                let c = self.rgb(&p.base_color, span, true, "principledthin's base_color")?;
+                let num1 =
+                    |s: &mut Self, d: &SpectrumDesc, what: &str| s.disney_float(d, span, what);
+                let t = num1(self, &p.spec_trans, "principledthin's spec_trans")?.clamp(0.0, 1.0);
+                let dt = (num1(self, &p.diff_trans, "principledthin's diff_trans")? / 2.0)
+                    .clamp(0.0, 1.0);
+                let f = t + (1.0 - t) * dt;
+                self.note(format!(
+                    "{span}: principledthin becomes a filtering sheet (ior 1) passing {} of the light with a diffuse share {}; its specular, sheen and roughness lobes are dropped",
+                    num(f),
+                    num((1.0 - t) * (1.0 - dt))
+                ));
+                format!(
+                    "  pigment {{ color rgbf <{}, {}, {}, {}> }}\n  finish {{ ambient 0 diffuse {} }}\n  interior {{ ior 1 }}\n",
+                    num(c[0]),
+                    num(c[1]),
+                    num(c[2]),
+                    num(f),
+                    num((1.0 - t) * (1.0 - dt))
+                )
+            }
+            Bsdf::TwoSided { .. } => unreachable!(),
+        })
+    }
+
+    /// A diffuse texture as a POV pigment in the object's uv coordinates: a checkerboard
+    /// becomes `checker` (Mitsuba's squares are ½ uv wide), a plain bitmap an `image_map`
+    /// (v flipped: Mitsuba's v = 0 is the image's top row, POV's its bottom).
+    pub(super) fn texture_pigment(&mut self, t: &crate::ir::Texture) -> Result<String> {
+        use crate::ir::{TexFilter, TexWrap, Texture};
+        let span = t.span().clone();
+        let unsupported = |why: &str| {
+            Err(Diagnostic::at(
+                &span,
+                format!("a {} texture {why} has no POV-Ray form", t.plugin()),
+            ))
+        };
+        let out = match t {
+            Texture::Checkerboard {
+                color0,
+                color1,
+                to_uv,
+                ..
+            } => {
+                if *to_uv != glam::DMat3::IDENTITY {
+                    return unsupported("with a to_uv transform");
+                }
+                let c0 = self.rgb(color0, &span, true, "checkerboard color0")?;
+                let c1 = self.rgb(color1, &span, true, "checkerboard color1")?;
+                format!(
+                    "uv_mapping checker color rgb {}, color rgb {} scale 0.5",
+                    rgbs(c0),
+                    rgbs(c1)
+                )
+            }
+            Texture::Bitmap {
+                path,
+                filter,
+                wrap,
+                raw,
+                to_uv,
+                ..
+            } => {
+                let ext = path
+                    .extension()
+                    .and_then(|e| e.to_str())
+                    .map(|e| e.to_ascii_lowercase());
+                let kind = match ext.as_deref() {
+                    Some("png") => "png",
+                    Some("jpg") | Some("jpeg") => "jpeg",
+                    Some("bmp") => "sys",
+                    Some("exr") => "exr",
+                    _ => return unsupported("of this file type"),
+                };
+                if *raw || *wrap != TexWrap::Repeat || *to_uv != glam::DMat3::IDENTITY {
+                    return unsupported("with raw, a wrap mode other than repeat, or to_uv");
+                }
+                let interpolate = match filter {
+                    TexFilter::Bilinear => " interpolate 2",
+                    TexFilter::Nearest => "",
+                };
+                // Absolute: the .pov may be written elsewhere than the scene.
+                let abs = std::fs::canonicalize(path).unwrap_or_else(|_| path.clone());
+                let file = abs
+                    .to_string_lossy()
+                    .replace('\\', "/")
+                    .replace('"', "\\\"");
+                format!(
+                    "uv_mapping image_map {{ {kind} \"{file}\"{interpolate} }} scale <1, -1, 1>"
+                )
+            }
+            Texture::RawConstant { .. } => return unsupported("as a reflectance"),
+            Texture::MeshAttribute { .. } => {
+                return unsupported("as a reflectance (spektral writes no POV-Ray vertex colours)");
+            }
+        };
+        self.note(format!(
+            "{span}: the {} texture is mapped with POV-Ray's uv_mapping, whose uv on spheres and boxes differs from Mitsuba's",
+            t.plugin()
+        ));
+        Ok(out)
+    }
+}
+
+pub(super) fn is_black(b: &Bsdf) -> bool {
+    match b {
+        Bsdf::Diffuse { reflectance } => {
+            matches!(
+                reflectance,
+                SpectrumDesc::Uniform(v) if *v == 0.0
+            ) || matches!(reflectance, SpectrumDesc::Rgb(c) if c.iter().all(|v| *v == 0.0))
+        }
+        Bsdf::TwoSided { front, back } => is_black(front) && is_black(back),
+        _ => false,
+    }
+}

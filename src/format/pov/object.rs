@@ -1,0 +1,731 @@
+//! Objects: primitives, mesh, mesh2, union/merge, object references and light sources are
+//! evaluated into POV-space `Obj`s with their modifiers (transforms, textures, interiors,
+//! light properties); `flatten` later places them in the IR.
+
+use super::ast::*;
+use super::convention::flip_z;
+use super::eval::{Ctx, Lowerer, Value};
+use super::light::LightVal;
+use super::material::{Int, Tex};
+use crate::diag::{Result, Span};
+use crate::geometry::tessellate::{self, SEGMENTS, TORUS_TUBE_SEGMENTS, Tessellation};
+use crate::ir;
+use glam::{DMat3, DMat4, DVec3};
+
+#[derive(Clone, Debug)]
+pub(super) enum ObjKind {
+    Sphere {
+        c: DVec3,
+        r: f64,
+    },
+    Box {
+        a: DVec3,
+        b: DVec3,
+    },
+    Plane {
+        n: DVec3,
+        d: f64,
+    },
+    Cylinder {
+        a: DVec3,
+        b: DVec3,
+        r: f64,
+    },
+    Cone {
+        a: DVec3,
+        ra: f64,
+        b: DVec3,
+        rb: f64,
+    },
+    Torus {
+        major: f64,
+        minor: f64,
+    },
+    Disc {
+        c: DVec3,
+        n: DVec3,
+        r: f64,
+        hole: f64,
+    },
+    /// In POV coordinates; `normals` empty or one per position.
+    Mesh {
+        positions: Vec<DVec3>,
+        normals: Vec<DVec3>,
+        indices: Vec<u32>,
+    },
+    Union(Vec<Obj>),
+    Light(LightVal),
+}
+
+/// The most objects (a mesh counts once) and triangles a whole scene may build, counting
+/// every copy of a declared object: beyond them memory, not the file, is the limit (a few
+/// kilobytes per object and about a hundred bytes per triangle until the BVH is built).
+pub(super) const MAX_OBJECTS: usize = 500_000;
+
+pub(super) const MAX_TRIANGLES: usize = 20_000_000;
+
+impl Obj {
+    /// (objects, mesh triangles) below and including this one.
+    pub(super) fn size(&self) -> (usize, usize) {
+        match &self.kind {
+            ObjKind::Union(children) => children
+                .iter()
+                .map(Obj::size)
+                .fold((1, 0), |(a, b), (c, d)| (a + c, b + d)),
+            ObjKind::Mesh { indices, .. } => (1, indices.len() / 3),
+            // Tessellated at the end of lowering: count what they will become (side and
+            // both caps; a torus has SEGMENTS × TORUS_TUBE_SEGMENTS quads).
+            ObjKind::Cylinder { .. } | ObjKind::Cone { .. } => (1, 4 * SEGMENTS),
+            ObjKind::Torus { .. } => (1, 2 * SEGMENTS * TORUS_TUBE_SEGMENTS),
+            _ => (1, 0),
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub(super) struct Obj {
+    pub(super) kind: ObjKind,
+    /// POV-space transform, applied after the shape's own placement.
+    pub(super) transform: DMat4,
+    pub(super) texture: Option<Tex>,
+    pub(super) interior: Option<Int>,
+    pub(super) no_shadow: bool,
+    pub(super) open: bool,
+    pub(super) span: Span,
+}
+
+impl Obj {
+    /// The IR shape of a primitive, its placement (before the object's right-handed
+    /// transform `rh`) and whether it is an open surface. `camera` and `target` (the look_at
+    /// point), right-handed, centre the rings of a plane's disc.
+    pub(super) fn shape(
+        &self,
+        rh: DMat4,
+        camera: DVec3,
+        target: DVec3,
+    ) -> (ir::ShapeKind, DMat4, bool) {
+        match &self.kind {
+            ObjKind::Sphere { c, r } => (
+                ir::ShapeKind::Sphere,
+                DMat4::from_translation(flip_z(*c)) * DMat4::from_scale(DVec3::splat(*r)),
+                false,
+            ),
+            ObjKind::Box { a, b } => {
+                let (a, b) = (flip_z(*a), flip_z(*b));
+                (
+                    ir::ShapeKind::Cube,
+                    DMat4::from_translation((a + b) * 0.5) * DMat4::from_scale((b - a).abs() * 0.5),
+                    false,
+                )
+            }
+            ObjKind::Plane { n, d } => {
+                let n = flip_z(n.normalize());
+                // Centre the rings where the camera looks: the look_at point projected onto
+                // the plane (in the plane's own space, before the object's transforms).
+                let inv = rh.inverse();
+                let t = inv.transform_point3(target);
+                let c = t - n * (t.dot(n) - *d);
+                let scale = (target - camera).length().max(1e-6)
+                    / DMat3::from_mat4(rh).determinant().abs().cbrt();
+                (
+                    tessellated(tessellate::plane_mesh(c, n, scale)),
+                    DMat4::IDENTITY,
+                    true,
+                )
+            }
+            ObjKind::Disc { c, n, r, hole } => {
+                let (c, n) = (flip_z(*c), flip_z(n.normalize()));
+                if *hole > 0.0 {
+                    (
+                        tessellated(tessellate::annulus(c, n, *r, *hole)),
+                        DMat4::IDENTITY,
+                        true,
+                    )
+                } else {
+                    (
+                        ir::ShapeKind::Disk,
+                        DMat4::from_translation(c)
+                            * tessellate::frame_z(n)
+                            * DMat4::from_scale(DVec3::new(*r, *r, 1.0)),
+                        true,
+                    )
+                }
+            }
+            ObjKind::Cylinder { a, b, r } => (
+                tessellated(tessellate::frustum(
+                    flip_z(*a),
+                    *r,
+                    flip_z(*b),
+                    *r,
+                    self.open,
+                )),
+                DMat4::IDENTITY,
+                self.open,
+            ),
+            ObjKind::Cone { a, ra, b, rb } => (
+                tessellated(tessellate::frustum(
+                    flip_z(*a),
+                    *ra,
+                    flip_z(*b),
+                    *rb,
+                    self.open,
+                )),
+                DMat4::IDENTITY,
+                self.open,
+            ),
+            ObjKind::Torus { major, minor } => (
+                tessellated(tessellate::torus(*major, *minor)),
+                DMat4::IDENTITY,
+                false,
+            ),
+            ObjKind::Mesh {
+                positions,
+                normals,
+                indices,
+            } => {
+                let mut idx = indices.clone();
+                // F reverses orientation: swap the winding to keep each face's sense.
+                for t in idx.chunks_mut(3) {
+                    t.swap(1, 2);
+                }
+                (
+                    ir::ShapeKind::Mesh(ir::InlineMesh {
+                        positions: positions.iter().map(|&p| flip_z(p)).collect(),
+                        normals: normals.iter().map(|&n| flip_z(n)).collect(),
+                        indices: idx,
+                    }),
+                    DMat4::IDENTITY,
+                    true,
+                )
+            }
+            ObjKind::Union(_) | ObjKind::Light(_) => unreachable!("flattened by the caller"),
+        }
+    }
+}
+
+impl<'o> Lowerer<'o> {
+    // ---- objects -------------------------------------------------------------------
+
+    pub(super) fn object(&mut self, ctx: &Ctx, o: &Object) -> Result<Option<Obj>> {
+        let span = self.span(ctx, o.pos);
+        let Some(mut obj) = self.object_kind(ctx, o, span)? else {
+            return Ok(None);
+        };
+        // Declared unions of unions double at every step and many declared meshes add up
+        // (both found by fuzzing): stop before memory does, counting what is built now (a
+        // copy of a declared object costs its whole size; a union only itself, its children
+        // were counted as they were built).
+        let cost = match (&o.kind, &obj.kind) {
+            (ObjectKind::Ident(_), _) => obj.size(),
+            (_, ObjKind::Union(_)) => (1, 0),
+            _ => obj.size(),
+        };
+        self.built = (self.built.0 + cost.0, self.built.1 + cost.1);
+        if self.built.0 > MAX_OBJECTS || self.built.1 > MAX_TRIANGLES {
+            return Err(self
+                .err(
+                    ctx,
+                    o.pos,
+                    format!(
+                        "the scene has grown to {} objects and {} triangles here, more than spektral accepts ({MAX_OBJECTS} objects, {MAX_TRIANGLES} triangles, counting every copy of a declared object)",
+                        self.built.0, self.built.1
+                    ),
+                )
+                .with_hint("a mesh counts as one object: merge many small objects into a mesh2"));
+        }
+        self.modifiers(ctx, &mut obj, &o.mods)?;
+        Ok(Some(obj))
+    }
+
+    pub(super) fn object_kind(&mut self, ctx: &Ctx, o: &Object, span: Span) -> Result<Option<Obj>> {
+        Ok(Some(match &o.kind {
+            ObjectKind::Primitive { name, args } => Obj {
+                kind: self.primitive(ctx, o.pos, name, args)?,
+                transform: DMat4::IDENTITY,
+                texture: None,
+                interior: None,
+                no_shadow: false,
+                open: false,
+                span,
+            },
+            ObjectKind::Ident(n) => match self.lookup(n) {
+                Some(Value::Object(b)) => {
+                    let mut b = (**b).clone();
+                    b.span = span;
+                    b
+                }
+                Some(v) => {
+                    let k = v.kind();
+                    return Err(self.err(ctx, o.pos, format!("`{n}` is a {k}, not an object")));
+                }
+                None => {
+                    return Err(self
+                        .err(ctx, o.pos, format!("undefined identifier `{n}`"))
+                        .with_hint(format!("declare it first: #declare {n} = sphere {{ ... }}")));
+                }
+            },
+            ObjectKind::Union { children, .. } => {
+                let mut kids = Vec::new();
+                for c in children {
+                    if let Some(k) = self.object(ctx, c)? {
+                        kids.push(k);
+                    }
+                }
+                self.bare(ObjKind::Union(kids), span)
+            }
+            ObjectKind::Mesh(tris) => {
+                let mut positions = Vec::new();
+                let mut normals = Vec::new();
+                let mut smooth = false;
+                for t in tris {
+                    if let Some(m) = t.mods.first() {
+                        return Err(self.err(ctx, m.pos, format!("`{}` on a single triangle of a mesh is not in spektral's POV subset; see grammar/pov.ebnf", m.name))
+                            .with_hint("give the texture to the whole mesh"));
+                    }
+                    let ObjectKind::Primitive { name, args } = &t.kind else {
+                        unreachable!()
+                    };
+                    let k = self.primitive(ctx, t.pos, name, args)?;
+                    let ObjKind::Mesh {
+                        positions: p,
+                        normals: n,
+                        ..
+                    } = k
+                    else {
+                        unreachable!()
+                    };
+                    if !n.is_empty() {
+                        smooth = true;
+                    }
+                    let face = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
+                    normals.extend(if n.is_empty() { vec![face; 3] } else { n });
+                    positions.extend(p);
+                }
+                if !smooth {
+                    normals.clear();
+                }
+                let indices = (0..positions.len() as u32).collect();
+                self.bare(
+                    ObjKind::Mesh {
+                        positions,
+                        normals,
+                        indices,
+                    },
+                    span,
+                )
+            }
+            ObjectKind::Mesh2 {
+                vertices,
+                normals,
+                faces,
+                normal_indices,
+            } => self.mesh2(ctx, o.pos, vertices, normals, faces, normal_indices, span)?,
+            ObjectKind::Light { position } => {
+                let position = self.vec3(ctx, position)?;
+                self.bare(ObjKind::Light(LightVal::at(position)), span)
+            }
+            ObjectKind::Unsupported(what) => {
+                self.unsupported(ctx, what, o.pos, "")?;
+                return Ok(None);
+            }
+        }))
+    }
+
+    pub(super) fn bare(&self, kind: ObjKind, span: Span) -> Obj {
+        Obj {
+            kind,
+            transform: DMat4::IDENTITY,
+            texture: None,
+            interior: None,
+            no_shadow: false,
+            open: false,
+            span,
+        }
+    }
+
+    pub(super) fn primitive(
+        &mut self,
+        ctx: &Ctx,
+        pos: Pos,
+        name: &str,
+        args: &[Expr],
+    ) -> Result<ObjKind> {
+        let (counts, names): (&[usize], &str) = match name {
+            "sphere" => (&[2], "center, radius"),
+            "box" => (&[2], "corner1, corner2"),
+            "plane" => (&[2], "normal, distance"),
+            "cylinder" => (&[3], "base point, cap point, radius"),
+            "cone" => (&[4], "base point, base radius, cap point, cap radius"),
+            "torus" => (&[2], "major radius, minor radius"),
+            "disc" => (&[3, 4], "center, normal, radius [, hole radius]"),
+            "triangle" => (&[3], "three corners"),
+            "smooth_triangle" => (&[6], "corner1, normal1, corner2, normal2, corner3, normal3"),
+            _ => unreachable!("{name}"),
+        };
+        if !counts.contains(&args.len()) {
+            let n = counts
+                .iter()
+                .map(|c| c.to_string())
+                .collect::<Vec<_>>()
+                .join(" or ");
+            return Err(self
+                .err(
+                    ctx,
+                    pos,
+                    format!(
+                        "`{name}` takes {n} arguments ({names}), found {}",
+                        args.len()
+                    ),
+                )
+                .with_hint(GRAMMAR_OBJECT_HINT));
+        }
+        let positive = |l: &Self, v: f64, e: &Expr, what: &str| -> Result<f64> {
+            if v > 0.0 {
+                Ok(v)
+            } else {
+                Err(l.err(
+                    ctx,
+                    e.pos,
+                    format!("{name}: the {what} must be positive, found {v}"),
+                ))
+            }
+        };
+        let nonneg = |l: &Self, v: f64, e: &Expr, what: &str| -> Result<f64> {
+            if v >= 0.0 {
+                Ok(v)
+            } else {
+                Err(l.err(
+                    ctx,
+                    e.pos,
+                    format!("{name}: the {what} must not be negative, found {v}"),
+                ))
+            }
+        };
+        Ok(match name {
+            "sphere" => {
+                let c = self.vec3(ctx, &args[0])?;
+                let r = self.float(ctx, &args[1])?;
+                ObjKind::Sphere {
+                    c,
+                    r: positive(self, r, &args[1], "radius")?,
+                }
+            }
+            "box" => {
+                let a = self.vec3(ctx, &args[0])?;
+                let b = self.vec3(ctx, &args[1])?;
+                let d = (b - a).abs();
+                if d.x == 0.0 || d.y == 0.0 || d.z == 0.0 {
+                    return Err(self.err(ctx, pos, "box: the corners give it zero thickness"));
+                }
+                ObjKind::Box { a, b }
+            }
+            "plane" => {
+                let n = self.vec3(ctx, &args[0])?;
+                if n.length() == 0.0 {
+                    return Err(self.err(ctx, args[0].pos, "plane: the normal is zero"));
+                }
+                ObjKind::Plane {
+                    n,
+                    d: self.float(ctx, &args[1])?,
+                }
+            }
+            "cylinder" => {
+                let a = self.vec3(ctx, &args[0])?;
+                let b = self.vec3(ctx, &args[1])?;
+                let r = self.float(ctx, &args[2])?;
+                if (b - a).length() == 0.0 {
+                    return Err(self.err(ctx, pos, "cylinder: base and cap are the same point"));
+                }
+                ObjKind::Cylinder {
+                    a,
+                    b,
+                    r: positive(self, r, &args[2], "radius")?,
+                }
+            }
+            "cone" => {
+                let a = self.vec3(ctx, &args[0])?;
+                let ra = self.float(ctx, &args[1])?;
+                let b = self.vec3(ctx, &args[2])?;
+                let rb = self.float(ctx, &args[3])?;
+                let ra = nonneg(self, ra, &args[1], "base radius")?;
+                let rb = nonneg(self, rb, &args[3], "cap radius")?;
+                if (b - a).length() == 0.0 {
+                    return Err(self.err(ctx, pos, "cone: base and cap are the same point"));
+                }
+                if ra == 0.0 && rb == 0.0 {
+                    return Err(self.err(ctx, pos, "cone: both radii are zero"));
+                }
+                ObjKind::Cone { a, ra, b, rb }
+            }
+            "torus" => {
+                let major = self.float(ctx, &args[0])?;
+                let minor = self.float(ctx, &args[1])?;
+                ObjKind::Torus {
+                    major: positive(self, major, &args[0], "major radius")?,
+                    minor: positive(self, minor, &args[1], "minor radius")?,
+                }
+            }
+            "disc" => {
+                let c = self.vec3(ctx, &args[0])?;
+                let n = self.vec3(ctx, &args[1])?;
+                if n.length() == 0.0 {
+                    return Err(self.err(ctx, args[1].pos, "disc: the normal is zero"));
+                }
+                let r = self.float(ctx, &args[2])?;
+                let r = positive(self, r, &args[2], "radius")?;
+                let hole = match args.get(3) {
+                    Some(e) => {
+                        let h = self.float(ctx, e)?;
+                        let h = nonneg(self, h, e, "hole radius")?;
+                        if h >= r {
+                            return Err(self.err(
+                                ctx,
+                                e.pos,
+                                "disc: the hole is as large as the disc",
+                            ));
+                        }
+                        h
+                    }
+                    None => 0.0,
+                };
+                ObjKind::Disc { c, n, r, hole }
+            }
+            "triangle" => {
+                let mut p = Vec::new();
+                for a in args {
+                    p.push(self.vec3(ctx, a)?);
+                }
+                ObjKind::Mesh {
+                    positions: p,
+                    normals: Vec::new(),
+                    indices: vec![0, 1, 2],
+                }
+            }
+            _ => {
+                let mut p = Vec::new();
+                let mut n = Vec::new();
+                for (k, a) in args.iter().enumerate() {
+                    let v = self.vec3(ctx, a)?;
+                    if k % 2 == 0 {
+                        p.push(v);
+                    } else {
+                        n.push(v.normalize_or_zero());
+                    }
+                }
+                ObjKind::Mesh {
+                    positions: p,
+                    normals: n,
+                    indices: vec![0, 1, 2],
+                }
+            }
+        })
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn mesh2(
+        &mut self,
+        ctx: &Ctx,
+        pos: Pos,
+        vertices: &[Expr],
+        normals: &[Expr],
+        faces: &[Expr],
+        normal_indices: &[Expr],
+        span: Span,
+    ) -> Result<Obj> {
+        let list = |l: &mut Self, items: &[Expr], what: &str| -> Result<Vec<DVec3>> {
+            let Some((count, rest)) = items.split_first() else {
+                return Err(l.err(
+                    ctx,
+                    pos,
+                    format!("{what} is empty: it starts with the number of entries"),
+                ));
+            };
+            let n = l.float(ctx, count)?;
+            if n != rest.len() as f64 {
+                return Err(l.err(
+                    ctx,
+                    count.pos,
+                    format!("{what} says {n} entries but lists {}", rest.len()),
+                ));
+            }
+            rest.iter().map(|e| l.vec3(ctx, e)).collect()
+        };
+        let v = list(self, vertices, "vertex_vectors")?;
+        let n = if normals.is_empty() {
+            Vec::new()
+        } else {
+            list(self, normals, "normal_vectors")?
+        };
+        let check = |l: &Self,
+                     idx: &[DVec3],
+                     bound: usize,
+                     what: &str,
+                     items: &[Expr]|
+         -> Result<Vec<u32>> {
+            let mut out = Vec::new();
+            for (k, t) in idx.iter().enumerate() {
+                for c in [t.x, t.y, t.z] {
+                    if c < 0.0 || c.fract() != 0.0 || c as usize >= bound {
+                        return Err(l.err(
+                            ctx,
+                            items[k + 1].pos,
+                            format!("{what}: index {c} is not one of the {bound} vectors"),
+                        ));
+                    }
+                    out.push(c as u32);
+                }
+            }
+            Ok(out)
+        };
+        let f = list(self, faces, "face_indices")?;
+        let fi = check(self, &f, v.len(), "face_indices", faces)?;
+        let (positions, normals, indices) = if n.is_empty() {
+            (v, Vec::new(), fi)
+        } else if normal_indices.is_empty() {
+            if n.len() != v.len() {
+                return Err(self.err(
+                    ctx,
+                    pos,
+                    format!(
+                        "mesh2 has {} normal_vectors for {} vertex_vectors: give normal_indices",
+                        n.len(),
+                        v.len()
+                    ),
+                ));
+            }
+            (v, n.iter().map(|x| x.normalize_or_zero()).collect(), fi)
+        } else {
+            let ni = list(self, normal_indices, "normal_indices")?;
+            if ni.len() != f.len() {
+                return Err(self.err(
+                    ctx,
+                    pos,
+                    format!(
+                        "mesh2 has {} normal_indices for {} face_indices",
+                        ni.len(),
+                        f.len()
+                    ),
+                ));
+            }
+            let nidx = check(self, &ni, n.len(), "normal_indices", normal_indices)?;
+            // Different indices for positions and normals: one vertex per corner.
+            let p: Vec<DVec3> = fi.iter().map(|&k| v[k as usize]).collect();
+            let nn: Vec<DVec3> = nidx
+                .iter()
+                .map(|&k| n[k as usize].normalize_or_zero())
+                .collect();
+            (p, nn, (0..fi.len() as u32).collect())
+        };
+        Ok(self.bare(
+            ObjKind::Mesh {
+                positions,
+                normals,
+                indices,
+            },
+            span,
+        ))
+    }
+
+    pub(super) fn modifiers(&mut self, ctx: &Ctx, obj: &mut Obj, mods: &[Prop]) -> Result<()> {
+        for p in mods {
+            if let Some(t) = self.transform_prop(ctx, p)? {
+                obj.transform = t * obj.transform;
+                continue;
+            }
+            let is_light = matches!(obj.kind, ObjKind::Light(_));
+            let span = self.span(ctx, p.pos);
+            match (p.name.as_str(), &p.value) {
+                (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
+                (
+                    "color" | "spotlight" | "parallel" | "shadowless" | "point_at" | "radius"
+                    | "falloff" | "tightness" | "fade_distance" | "fade_power"
+                    | "media_interaction" | "media_attenuation",
+                    v,
+                ) => {
+                    let ObjKind::Light(l) = &mut obj.kind else {
+                        return Err(self.err(
+                            ctx,
+                            p.pos,
+                            format!("`{}` is a light_source property", p.name),
+                        ));
+                    };
+                    let mut l = l.clone();
+                    self.light_property(ctx, &mut l, p, v, &span)?;
+                    obj.kind = ObjKind::Light(l);
+                }
+                _ if is_light => {
+                    return Err(self.err(
+                        ctx,
+                        p.pos,
+                        format!("`{}` does not apply to a light_source", p.name),
+                    ));
+                }
+                ("texture", PropValue::Block(b)) => obj.texture = Some(self.texture(ctx, b, None)?),
+                ("pigment", PropValue::Block(b)) => {
+                    let mut t = obj.texture.take().unwrap_or_default();
+                    let old = t.pigment.take();
+                    t.pigment = Some(self.pigment(ctx, b, old)?);
+                    obj.texture = Some(t);
+                }
+                ("finish", PropValue::Block(b)) => {
+                    let mut t = obj.texture.take().unwrap_or_default();
+                    let old = std::mem::take(&mut t.finish);
+                    t.finish = self.finish(ctx, b, old)?;
+                    obj.texture = Some(t);
+                }
+                ("interior", PropValue::Block(b)) => {
+                    let old = obj.interior.take();
+                    obj.interior = Some(self.interior(ctx, b, old)?);
+                }
+                ("material", PropValue::Block(b)) => {
+                    let m = self.material(ctx, b)?;
+                    if m.texture.is_some() {
+                        obj.texture = m.texture;
+                    }
+                    if m.interior.is_some() {
+                        obj.interior = m.interior;
+                    }
+                }
+                ("no_shadow", _) => obj.no_shadow = true,
+                ("open", _) => {
+                    if !matches!(obj.kind, ObjKind::Cylinder { .. } | ObjKind::Cone { .. }) {
+                        return Err(self.err(
+                            ctx,
+                            p.pos,
+                            "`open` applies to cylinder and cone only",
+                        ));
+                    }
+                    obj.open = true;
+                }
+                ("hollow" | "sturm", v) => {
+                    if let PropValue::Expr(e) = v {
+                        self.eval(ctx, e)?;
+                    }
+                }
+                ("inside_vector", PropValue::Expr(e)) => {
+                    if !matches!(obj.kind, ObjKind::Mesh { .. }) {
+                        return Err(self.err(
+                            ctx,
+                            p.pos,
+                            "`inside_vector` applies to mesh and mesh2 only",
+                        ));
+                    }
+                    self.vec3(ctx, e)?;
+                }
+                _ => return Err(self.err(ctx, p.pos, format!("`{}` cannot be used here", p.name))),
+            }
+        }
+        Ok(())
+    }
+}
+
+pub(super) const GRAMMAR_OBJECT_HINT: &str = "see the rule `primitive` in grammar/pov.ebnf";
+
+/// A tessellated primitive as an IR mesh.
+fn tessellated(t: Tessellation) -> ir::ShapeKind {
+    ir::ShapeKind::Mesh(ir::InlineMesh {
+        positions: t.positions,
+        normals: t.normals,
+        indices: t.indices,
+    })
+}
