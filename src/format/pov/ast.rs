@@ -1,9 +1,9 @@
 //! The syntax tree of one POV-Ray file, as `grammar` reads it. It holds syntax only:
-//! identifiers are not resolved and numbers are not evaluated (that is `lower`'s job).
+//! identifiers are not resolved and numbers are not evaluated (that is `eval`'s job).
 //!
 //! Positions are [`Pos`]: the number of bytes from the node's first character to the end of
 //! its file's text, so that a parser working on `&str` slices can record them without
-//! knowing the whole text. `lower` turns them into `Span`s.
+//! knowing the whole text. `eval` turns them into `Span`s.
 
 /// Where a node starts: bytes from there to the end of the file's text.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,7 +42,7 @@ pub enum Item {
     Background(Block),
     GlobalSettings(Block),
     Object(Object),
-    /// A construct outside the subset, skipped over by the parser so that `lower` can
+    /// A construct outside the subset, skipped over by the parser so that `eval` can
     /// report it (or, with `skip_unsupported`, warn and go on).
     Unsupported {
         what: String,
@@ -105,7 +105,7 @@ pub struct Object {
 #[derive(Clone, Debug, PartialEq)]
 pub enum ObjectKind {
     /// sphere, box, plane, cylinder, cone, torus, disc, triangle, smooth_triangle with their
-    /// comma-separated arguments (their count is checked by `lower`).
+    /// comma-separated arguments (their count is checked by `object`).
     Primitive { name: &'static str, args: Vec<Expr> },
     /// `object { Name ... }`
     Ident(String),

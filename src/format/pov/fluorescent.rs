@@ -4,7 +4,7 @@
 
 use super::ast::*;
 use super::eval::{Ctx, Lowerer, Num};
-use super::write::{num, pov_string, rgbs};
+use super::write::{W, num, pov_string, rgbs};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{self, SpectrumDesc};
 use std::collections::HashMap;
@@ -290,4 +290,22 @@ pub(super) fn fluorescent_sdl(f: &crate::ir::Fluorescence, span: &Span) -> Resul
             )
         }
     })
+}
+
+impl W {
+    /// A fluorescent BSDF as spektral's `finish { fluorescent … }`.
+    pub(super) fn fluorescent(&mut self, f: &ir::Fluorescence, span: &Span) -> Result<String> {
+        // spektral's extension, exactly what the reader above takes back; POV-Ray itself
+        // has no re-radiation, so a diffuse stand-in is given in a comment.
+        let c = self.rgb(&f.diagonal(), span, true, "fluorescent reflectance")?;
+        self.note(format!(
+            "{span}: the fluorescent bsdf ({}) is written as spektral's `finish {{ fluorescent }}` extension, which POV-Ray 3.7 does not read: for POV-Ray, use the diffuse stand-in in the comment beside it (its ordinary reflectance)",
+            f.describe()
+        ));
+        Ok(format!(
+            "  // for POV-Ray 3.7: pigment {{ color rgb {} }} finish {{ ambient 0 diffuse 1 }}\n  finish {{ fluorescent {} }}\n",
+            rgbs(c),
+            fluorescent_sdl(f, span)?
+        ))
+    }
 }

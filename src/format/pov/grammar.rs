@@ -1,9 +1,9 @@
 //! The POV-Ray subset's grammar, one nom function per rule of `grammar/pov.ebnf` (the rule
 //! is in each function's doc comment). The parser produces an `ast::File`; it knows syntax
-//! only: identifiers are resolved and numbers evaluated by `lower`.
+//! only: identifiers are resolved and numbers evaluated by `eval`.
 //!
 //! Constructs outside the subset are *skipped* (their braces, or a directive up to its
-//! `#end`) and recorded as `Unsupported` nodes, so that `lower` can either report them with
+//! `#end`) and recorded as `Unsupported` nodes, so that `eval` can either report them with
 //! their location or, with `skip_unsupported`, warn and leave them out.
 //!
 //! Errors are `PErr`: the input where the problem is and a message; `parse_file` turns them
@@ -928,11 +928,6 @@ fn is_object_start(w: &str) -> bool {
 }
 
 /// directive = declare | include | version | unsupported_directive ;
-/// declare = ( "#declare" | "#local" ) ident "=" decl_value [ ";" ] ;
-/// include = "#include" string ;
-/// version = "#version" expr [ ";" ] ;
-/// unsupported_directive = ( "#macro" | "#while" | "#if" | "#ifdef" | "#ifndef" | "#for" | "#switch" ) ... "#end"
-///                       | "#" ident ... ;
 pub fn directive(i: &str) -> R<'_, Item> {
     let (i, ()) = ws(i)?;
     let pos = Pos::of(i);
@@ -941,80 +936,95 @@ pub fn directive(i: &str) -> R<'_, Item> {
         return fail(i, "expected a directive name after `#`");
     };
     match w {
-        "declare" | "local" => {
-            let Ok((r, name)) = ident(r) else {
-                let at = skip_ws_lenient(r);
-                return fail(
-                    at,
-                    format!("expected a name after #{w}, found {}", found(at)),
-                );
-            };
-            if is_keyword(name)
-                || FUNCTIONS.contains(&name)
-                || matches!(name, "x" | "y" | "z" | "pi")
-            {
-                return fail(
-                    skip_ws_lenient(r),
-                    format!("`{name}` is a POV-Ray keyword and cannot be declared"),
-                );
-            }
-            let (r, _) = expect_sym(r, '=', &format!("after `#{w} {name}`"))?;
-            let (r, value) = decl_value(r)?;
-            let (r, _) = opt(sym(';')).parse(r)?;
-            Ok((
-                r,
-                Item::Declare {
-                    name: name.to_string(),
-                    local: w == "local",
-                    value,
-                    pos,
-                },
-            ))
-        }
-        "include" => {
-            let Ok((r, file)) = string(r) else {
-                let at = skip_ws_lenient(r);
-                return fail(
-                    at,
-                    format!(
-                        "expected a file name in quotes after #include, found {}",
-                        found(at)
-                    ),
-                );
-            };
-            Ok((r, Item::Include { file, pos }))
-        }
-        "version" => {
-            let (r, _) = required_expr(r, "after #version")?;
-            let (r, _) = opt(sym(';')).parse(r)?;
-            Ok((r, Item::Version(pos)))
-        }
-        w if BLOCK_DIRECTIVES.contains(&w) => {
-            let (r, ()) = skip_to_end(i, r)?;
-            Ok((
-                r,
-                Item::Unsupported {
-                    what: format!("#{w}"),
-                    pos,
-                },
-            ))
-        }
-        w => {
-            // Other directives (#debug, #undef, #default, ...): skip a brace block or the
-            // rest of the line.
-            let r = match skip_braces(r) {
-                Ok((r, ())) => r,
-                Err(nom::Err::Failure(e)) => return Err(nom::Err::Failure(e)),
-                Err(_) => r.find('\n').map_or("", |n| &r[n..]),
-            };
-            Ok((
-                r,
-                Item::Unsupported {
-                    what: format!("#{w}"),
-                    pos,
-                },
-            ))
-        }
+        "declare" | "local" => declare(r, w, pos),
+        "include" => include(r, pos),
+        "version" => version(r, pos),
+        w => unsupported_directive(i, r, w, pos),
+    }
+}
+
+/// declare = ( "#declare" | "#local" ) ident "=" decl_value [ ";" ] ;
+/// (after the directive word `w`, "declare" or "local")
+fn declare<'a>(r: &'a str, w: &str, pos: Pos) -> R<'a, Item> {
+    let Ok((r, name)) = ident(r) else {
+        let at = skip_ws_lenient(r);
+        return fail(
+            at,
+            format!("expected a name after #{w}, found {}", found(at)),
+        );
+    };
+    if is_keyword(name) || FUNCTIONS.contains(&name) || matches!(name, "x" | "y" | "z" | "pi") {
+        return fail(
+            skip_ws_lenient(r),
+            format!("`{name}` is a POV-Ray keyword and cannot be declared"),
+        );
+    }
+    let (r, _) = expect_sym(r, '=', &format!("after `#{w} {name}`"))?;
+    let (r, value) = decl_value(r)?;
+    let (r, _) = opt(sym(';')).parse(r)?;
+    Ok((
+        r,
+        Item::Declare {
+            name: name.to_string(),
+            local: w == "local",
+            value,
+            pos,
+        },
+    ))
+}
+
+/// include = "#include" string ;
+/// (after the directive word)
+fn include(r: &str, pos: Pos) -> R<'_, Item> {
+    let Ok((r, file)) = string(r) else {
+        let at = skip_ws_lenient(r);
+        return fail(
+            at,
+            format!(
+                "expected a file name in quotes after #include, found {}",
+                found(at)
+            ),
+        );
+    };
+    Ok((r, Item::Include { file, pos }))
+}
+
+/// version = "#version" expr [ ";" ] ;
+/// (after the directive word)
+fn version(r: &str, pos: Pos) -> R<'_, Item> {
+    let (r, _) = required_expr(r, "after #version")?;
+    let (r, _) = opt(sym(';')).parse(r)?;
+    Ok((r, Item::Version(pos)))
+}
+
+/// unsupported_directive = ( "#macro" | "#while" | "#if" | "#ifdef" | "#ifndef" | "#for" | "#switch" ) ... "#end"
+///                       | "#" ident ... ;
+/// (`i` at the `#`, `r` after the directive word `w`)
+fn unsupported_directive<'a>(i: &'a str, r: &'a str, w: &str, pos: Pos) -> R<'a, Item> {
+    if BLOCK_DIRECTIVES.contains(&w) {
+        let (r, ()) = skip_to_end(i, r)?;
+        Ok((
+            r,
+            Item::Unsupported {
+                what: format!("#{w}"),
+                pos,
+            },
+        ))
+    } else {
+        // Other directives (#debug, #undef, #default, ...): skip a brace block or the
+        // rest of the line.
+        let r = match skip_braces(r) {
+            Ok((r, ())) => r,
+            Err(nom::Err::Failure(e)) => return Err(nom::Err::Failure(e)),
+            Err(_) => r.find('\n').map_or("", |n| &r[n..]),
+        };
+        Ok((
+            r,
+            Item::Unsupported {
+                what: format!("#{w}"),
+                pos,
+            },
+        ))
     }
 }
 
@@ -1354,7 +1364,8 @@ pub fn texture(i: &str) -> R<'_, Block> {
 }
 
 /// pigment = "pigment" "{" [ colour | ident ] { "checker" [ colour [ "," ] colour ]
-///         | "quick_color" colour | transform_item | pattern unsupported } "}" ;
+///         | "quick_color" colour | "spectrum" string | transform_item
+///         | pattern unsupported } "}" ;
 /// pattern = "gradient" | "bozo" | "marble" | "agate" | "image_map" | "color_map" | ... ;
 pub fn pigment(i: &str) -> R<'_, Block> {
     block(
@@ -1546,7 +1557,7 @@ pub fn reflection(i: &str) -> R<'_, Block> {
 
 /// interior = "interior" "{" [ ident ] { ( "ior" | "dispersion" | "dispersion_samples"
 ///          | "caustics" | "fade_distance" | "fade_power" | "fade_color" ) expr
-///          | "media" unsupported } "}" ;
+///          | "ior" string | "media" unsupported } "}" ;
 pub fn interior(i: &str) -> R<'_, Block> {
     block(
         i,
@@ -1764,7 +1775,6 @@ pub fn mesh(i: &str) -> R<'_, Object> {
 
 /// mesh2 = "mesh2" "{" "vertex_vectors" list [ "normal_vectors" list ]
 ///         "face_indices" list [ "normal_indices" list ] { modifier } "}" ;
-/// list = "{" expr { "," expr } "}" ;   (the first expr is the count)
 pub fn mesh2(i: &str) -> R<'_, Object> {
     let (i, ()) = ws(i)?;
     let pos = Pos::of(i);
@@ -1785,7 +1795,7 @@ pub fn mesh2(i: &str) -> R<'_, Object> {
                 return fail(at, format!("`{w}` is given twice in this mesh2"));
             }
             let (r2, _) = ident(r)?;
-            let (r2, l) = mesh2_list(r2, w)?;
+            let (r2, l) = list(r2, w)?;
             lists[k] = Some(l);
             r = r2;
         } else if matches!(w, "uv_vectors" | "uv_indices" | "texture_list") {
@@ -1825,7 +1835,9 @@ pub fn mesh2(i: &str) -> R<'_, Object> {
     ))
 }
 
-fn mesh2_list<'a>(r: &'a str, w: &str) -> R<'a, Vec<Expr>> {
+/// list = "{" expr { "," expr } "}" ;   (the first expr is the count)
+/// (after the list's keyword `w`, which names it in errors)
+fn list<'a>(r: &'a str, w: &str) -> R<'a, Vec<Expr>> {
     let (mut r, _) = expect_sym(r, '{', &format!("after `{w}`"))?;
     let mut items = Vec::new();
     loop {

@@ -5,7 +5,6 @@
 
 use super::ast::*;
 use super::eval::{Ctx, Lowerer, Value};
-use super::fluorescent::fluorescent_sdl;
 use super::write::{W, finite, num, rgbs, spectrum_srgb};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{self, Bsdf, Ior, SpectrumDesc};
@@ -507,311 +506,401 @@ impl W {
             }
             b = front;
         }
-        Ok(match b {
+        match b {
             Bsdf::Diffuse {
                 reflectance: SpectrumDesc::Texture(t),
-            } => {
-                let pigment = self.texture_pigment(t)?;
-                format!("  pigment {{ {pigment} }}\n  finish {{ ambient 0 diffuse 1 }}\n")
-            }
-            // Documented approximations: POV renders the nested BSDF, without the
-            // cut-outs or the perturbed normals.
+            } => self.textured_diffuse(t),
             Bsdf::Mask { nested, .. }
             | Bsdf::BumpMap { nested, .. }
-            | Bsdf::NormalMap { nested, .. } => {
-                let name = match b {
-                    Bsdf::Mask { .. } => "mask (its opacity)",
-                    Bsdf::BumpMap { .. } => "bumpmap (its height texture)",
-                    _ => "normalmap (its normal texture)",
-                };
-                self.note(format!(
-                    "{span}: the {name} is dropped; POV-Ray renders the nested BSDF"
-                ));
-                return self.material(Some(nested), span);
-            }
-            Bsdf::Fluorescent(f) => {
-                // spektral's extension, exactly what `parse::pov` reads back; POV-Ray itself
-                // has no re-radiation, so a diffuse stand-in is given in a comment.
-                let c = self.rgb(&f.diagonal(), span, true, "fluorescent reflectance")?;
-                self.note(format!(
-                    "{span}: the fluorescent bsdf ({}) is written as spektral's `finish {{ fluorescent }}` extension, which POV-Ray 3.7 does not read: for POV-Ray, use the diffuse stand-in in the comment beside it (its ordinary reflectance)",
-                    f.describe()
-                ));
-                format!(
-                    "  // for POV-Ray 3.7: pigment {{ color rgb {} }} finish {{ ambient 0 diffuse 1 }}\n  finish {{ fluorescent {} }}\n",
-                    rgbs(c),
-                    fluorescent_sdl(f, span)?
-                )
-            }
-            Bsdf::Diffuse { reflectance } => {
-                let c = self.rgb(reflectance, span, true, "diffuse reflectance")?;
-                format!(
-                    "  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 }}\n",
-                    rgbs(c)
-                )
-            }
+            | Bsdf::NormalMap { nested, .. } => self.nested_only(b, nested, span),
+            Bsdf::Fluorescent(f) => self.fluorescent(f, span),
+            Bsdf::Diffuse { reflectance } => self.diffuse(reflectance, span),
             Bsdf::Conductor {
                 eta,
                 k,
                 specular_reflectance,
-            } => {
-                let (eta, k, sr) = (
-                    self.curve(eta, span)?,
-                    self.curve(k, span)?,
-                    self.curve(specular_reflectance, span)?,
-                );
-                let mut ls = Vec::new();
-                let mut vs = Vec::new();
-                for l in (360..=830).step_by(5) {
-                    let l = l as f32;
-                    let (n, kk) = (eta.eval_at(l) as f64, k.eval_at(l) as f64);
-                    let f0 = ((n - 1.0).powi(2) + kk * kk) / ((n + 1.0).powi(2) + kk * kk);
-                    ls.push(l);
-                    vs.push((f0 * sr.eval_at(l) as f64) as f32);
-                }
-                let f0 = Spectrum::pointwise(ls, vs).map_err(|e| Diagnostic::at(span, e))?;
-                let c = spectrum_srgb(&f0, true).map(|v| v.clamp(0.0, 1.0));
-                finite(span, "conductor reflectance", &c)?;
-                self.note(format!(
-                    "{span}: the conductor becomes a mirror with its normal-incidence reflectance {} (POV-Ray has no conductor Fresnel)",
-                    rgbs(c)
-                ));
-                format!(
-                    "  pigment {{ color rgb 0 }}\n  finish {{ ambient 0 diffuse 0 reflection {{ rgb {} }} }}\n",
-                    rgbs(c)
-                )
-            }
+            } => self.conductor(eta, k, specular_reflectance, span),
             Bsdf::Dielectric {
                 int_ior,
                 ext_ior,
                 specular_reflectance,
                 specular_transmittance,
-            } => {
-                let mut ior = |i: &Ior| -> Result<f64> {
-                    Ok(match i {
-                        Ior::Value(v) => *v,
-                        Ior::Glass(name) => {
-                            let (_, nd) = crate::format::glass_at_d_line(name, span)?;
-                            self.note(format!(
-                                "{span}: glass {name} becomes its n_d = {nd} (no dispersion)"
-                            ));
-                            nd
-                        }
-                        // POV's own law: written back as it came (below).
-                        Ior::PovDispersion { ior, .. } => *ior,
-                    })
-                };
-                // POV-Ray's `dispersion` is a property of the interior's own index.
-                let dispersion = match (int_ior, ext_ior) {
-                    (Ior::PovDispersion { dispersion, .. }, Ior::Value(e)) if *e == 1.0 => {
-                        format!(" dispersion {}", num(*dispersion))
-                    }
-                    _ => String::new(),
-                };
-                let n = ior(int_ior)? / ior(ext_ior)?;
-                finite(span, "the index of refraction", &[n])?;
-                if *ext_ior != Ior::Value(1.0) {
-                    self.note(format!(
-                        "{span}: the exterior IOR is folded into a relative IOR {n}"
-                    ));
-                }
-                if *specular_reflectance != SpectrumDesc::Uniform(1.0) {
-                    self.note(format!(
-                        "{span}: a dielectric's specular_reflectance is dropped (POV's reflection is Fresnel-weighted)"
-                    ));
-                }
-                let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
-                format!(
-                    "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ 0, 1 fresnel 1 }} conserve_energy }}\n  interior {{ ior {}{dispersion} }}\n",
-                    num(t[0]),
-                    num(t[1]),
-                    num(t[2]),
-                    num(n)
-                )
-            }
+            } => self.dielectric(
+                int_ior,
+                ext_ior,
+                specular_reflectance,
+                specular_transmittance,
+                span,
+            ),
             Bsdf::RoughConductor {
                 eta,
                 k,
                 specular_reflectance,
                 ..
-            } => {
-                self.note(format!(
-                    "{span}: roughconductor's roughness is dropped: POV-Ray has no microfacet reflection"
-                ));
-                let smooth = Bsdf::Conductor {
-                    eta: eta.clone(),
-                    k: k.clone(),
-                    specular_reflectance: specular_reflectance.clone(),
-                };
-                return self.material(Some(&smooth), span);
-            }
+            } => self.rough_conductor(eta, k, specular_reflectance, span),
             Bsdf::RoughDielectric {
                 int_ior,
                 ext_ior,
                 specular_reflectance,
                 specular_transmittance,
                 ..
-            } => {
-                self.note(format!(
-                    "{span}: roughdielectric's roughness is dropped: POV-Ray has no microfacet refraction"
-                ));
-                let smooth = Bsdf::Dielectric {
-                    int_ior: int_ior.clone(),
-                    ext_ior: ext_ior.clone(),
-                    specular_reflectance: specular_reflectance.clone(),
-                    specular_transmittance: specular_transmittance.clone(),
-                };
-                return self.material(Some(&smooth), span);
-            }
+            } => self.rough_dielectric(
+                int_ior,
+                ext_ior,
+                specular_reflectance,
+                specular_transmittance,
+                span,
+            ),
             Bsdf::Plastic {
                 microfacet,
                 int_ior,
                 ext_ior,
                 diffuse_reflectance,
                 ..
-            } => {
-                let n = int_ior / ext_ior;
-                finite(span, "the index of refraction", &[n])?;
-                let c = self.rgb(diffuse_reflectance, span, true, "diffuse reflectance")?;
-                let what = if microfacet.is_some() {
-                    "roughplastic (roughness dropped)"
-                } else {
-                    "plastic"
-                };
-                self.note(format!(
-                    "{span}: {what} becomes a diffuse pigment under a Fresnel-weighted mirror of ior {n}; the coating's (1 − F) losses and internal reflections are not modelled"
-                ));
-                format!(
-                    "  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 reflection {{ 0, 1 fresnel on }} }}\n  interior {{ ior {} }}\n",
-                    rgbs(c),
-                    num(n)
-                )
-            }
+            } => self.plastic(microfacet, int_ior, ext_ior, diffuse_reflectance, span),
             Bsdf::ThinDielectric {
                 int_ior,
                 ext_ior,
                 specular_transmittance,
                 ..
-            } => {
-                let ior = |i: &Ior| -> Result<f64> {
-                    Ok(match i {
-                        Ior::Value(v) => *v,
-                        Ior::Glass(name) => crate::format::glass_at_d_line(name, span)?.1,
-                        Ior::PovDispersion { ior, .. } => *ior,
-                    })
-                };
-                let n = (ior(int_ior)? / ior(ext_ior)?) as f32;
-                finite(span, "the index of refraction", &[n as f64])?;
-                let r = crate::optics::thin_reflectance(1.0, n) as f64;
-                let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
-                self.note(format!(
-                    "{span}: thindielectric becomes a filtering surface with ior 1 (no refraction) and a constant reflection {} (its normal-incidence 2R/(1+R)); POV has no angle-dependent thin-slab reflectance",
-                    num(r)
-                ));
-                format!(
-                    "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ {} }} }}\n  interior {{ ior 1 }}\n",
-                    num(t[0] * (1.0 - r)),
-                    num(t[1] * (1.0 - r)),
-                    num(t[2] * (1.0 - r)),
-                    num(r)
-                )
-            }
+            } => self.thin_dielectric(int_ior, ext_ior, specular_transmittance, span),
             Bsdf::Blend {
                 weight,
                 first,
                 second,
-            } => {
-                let w = match weight {
-                    SpectrumDesc::Uniform(v) => v.clamp(0.0, 1.0),
-                    _ => 0.5,
-                };
-                let (pick, which) = if w > 0.5 {
-                    (second, "second")
-                } else {
-                    (first, "first")
-                };
-                self.note(format!(
-                    "{span}: blendbsdf (weight {w}) becomes its {which} BSDF: a POV finish cannot mix two materials"
-                ));
-                return self.material(Some(pick), span);
-            }
-            // POV-Ray has no polarization: Mitsuba's unpolarized behaviour (a polarizer passes
-            // half the light, a retarder all of it, times the transmittance), as a clear
-            // sheet with that `transmit`.
+            } => self.blend(weight, first, second, span),
             Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
-                let (kind, factor) = if matches!(b, Bsdf::Polarizer { .. }) {
-                    ("polarizer", 0.5)
-                } else {
-                    ("retarder", 1.0)
-                };
-                let t = self.rgb(transmittance, span, true, "transmittance")?;
-                let tr = factor * (t[0] + t[1] + t[2]) / 3.0;
-                self.note(format!(
-                    "{span}: bsdf \"{kind}\" becomes a clear sheet transmitting {} (POV-Ray has no polarization)",
-                    num(tr)
-                ));
-                format!(
-                    "  pigment {{ color rgbt <0, 0, 0, {}> }}\n  finish {{ ambient 0 diffuse 0 }}\n",
-                    num(tr)
-                )
+                self.polarizing(b, transmittance, span)
             }
-            // Documented approximation: the Disney models' diffuse base, a Fresnel mirror
-            // (metallic: tinted, as POV's `metallic`) and their transmission as filter; the
-            // rough, sheen and clearcoat lobes are dropped. Textured parameters are errors.
-            Bsdf::Principled(p) => {
-                let c = self.rgb(&p.base_color, span, true, "principled's base_color")?;
-                let num1 =
-                    |s: &mut Self, d: &SpectrumDesc, what: &str| s.disney_float(d, span, what);
-                let m = num1(self, &p.metallic, "principled's metallic")?.clamp(0.0, 1.0);
-                let t = num1(self, &p.spec_trans, "principled's spec_trans")?.clamp(0.0, 1.0);
-                let n = match p.ior {
-                    crate::ir::PrincipledIor::Eta(e) => e,
-                    crate::ir::PrincipledIor::Specular(v) => crate::optics::eta_from_specular(v),
-                };
-                finite(span, "the index of refraction", &[n])?;
-                let f = (1.0 - m) * t;
-                self.note(format!(
-                    "{span}: principled becomes a diffuse pigment (weight (1 − metallic)(1 − spec_trans)) under a Fresnel mirror of ior {} (metallic {} tints it), filtering {} of the light; roughness, anisotropy, sheen, clearcoat, spec_tint and flatness are dropped (POV-Ray has no microfacet lobes)",
-                    num(n),
-                    num(m),
-                    num(f)
-                ));
-                format!(
-                    "  pigment {{ color rgbf <{}, {}, {}, {}> }}\n  finish {{ ambient 0 diffuse {} reflection {{ {}, 1 fresnel on metallic {} }} conserve_energy }}\n  interior {{ ior {} }}\n",
-                    num(c[0]),
-                    num(c[1]),
-                    num(c[2]),
-                    num(f),
-                    num((1.0 - m) * (1.0 - t)),
-                    num(m),
-                    num(m),
-                    num(n)
-                )
-            }
-            Bsdf::PrincipledThin(p) => {
-                let c = self.rgb(&p.base_color, span, true, "principledthin's base_color")?;
-                let num1 =
-                    |s: &mut Self, d: &SpectrumDesc, what: &str| s.disney_float(d, span, what);
-                let t = num1(self, &p.spec_trans, "principledthin's spec_trans")?.clamp(0.0, 1.0);
-                let dt = (num1(self, &p.diff_trans, "principledthin's diff_trans")? / 2.0)
-                    .clamp(0.0, 1.0);
-                let f = t + (1.0 - t) * dt;
-                self.note(format!(
-                    "{span}: principledthin becomes a filtering sheet (ior 1) passing {} of the light with a diffuse share {}; its specular, sheen and roughness lobes are dropped",
-                    num(f),
-                    num((1.0 - t) * (1.0 - dt))
-                ));
-                format!(
-                    "  pigment {{ color rgbf <{}, {}, {}, {}> }}\n  finish {{ ambient 0 diffuse {} }}\n  interior {{ ior 1 }}\n",
-                    num(c[0]),
-                    num(c[1]),
-                    num(c[2]),
-                    num(f),
-                    num((1.0 - t) * (1.0 - dt))
-                )
-            }
+            Bsdf::Principled(p) => self.principled(p, span),
+            Bsdf::PrincipledThin(p) => self.principled_thin(p, span),
             Bsdf::TwoSided { .. } => unreachable!(),
-        })
+        }
+    }
+
+    /// A diffuse BSDF with a textured reflectance: the texture as a pigment.
+    pub(super) fn textured_diffuse(&mut self, t: &ir::Texture) -> Result<String> {
+        let pigment = self.texture_pigment(t)?;
+        Ok(format!(
+            "  pigment {{ {pigment} }}\n  finish {{ ambient 0 diffuse 1 }}\n"
+        ))
+    }
+
+    /// Documented approximations: POV renders the nested BSDF, without the
+    /// cut-outs or the perturbed normals.
+    pub(super) fn nested_only(&mut self, b: &Bsdf, nested: &Bsdf, span: &Span) -> Result<String> {
+        let name = match b {
+            Bsdf::Mask { .. } => "mask (its opacity)",
+            Bsdf::BumpMap { .. } => "bumpmap (its height texture)",
+            _ => "normalmap (its normal texture)",
+        };
+        self.note(format!(
+            "{span}: the {name} is dropped; POV-Ray renders the nested BSDF"
+        ));
+        self.material(Some(nested), span)
+    }
+
+    /// diffuse ρ → `pigment { rgb ρ } finish { ambient 0 diffuse 1 }`.
+    pub(super) fn diffuse(&mut self, reflectance: &SpectrumDesc, span: &Span) -> Result<String> {
+        let c = self.rgb(reflectance, span, true, "diffuse reflectance")?;
+        Ok(format!(
+            "  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 }}\n",
+            rgbs(c)
+        ))
+    }
+
+    /// A conductor → a mirror of its normal-incidence reflectance, reduced to linear sRGB.
+    pub(super) fn conductor(
+        &mut self,
+        eta: &SpectrumDesc,
+        k: &SpectrumDesc,
+        specular_reflectance: &SpectrumDesc,
+        span: &Span,
+    ) -> Result<String> {
+        let (eta, k, sr) = (
+            self.curve(eta, span)?,
+            self.curve(k, span)?,
+            self.curve(specular_reflectance, span)?,
+        );
+        let mut ls = Vec::new();
+        let mut vs = Vec::new();
+        for l in (360..=830).step_by(5) {
+            let l = l as f32;
+            let (n, kk) = (eta.eval_at(l) as f64, k.eval_at(l) as f64);
+            let f0 = ((n - 1.0).powi(2) + kk * kk) / ((n + 1.0).powi(2) + kk * kk);
+            ls.push(l);
+            vs.push((f0 * sr.eval_at(l) as f64) as f32);
+        }
+        let f0 = Spectrum::pointwise(ls, vs).map_err(|e| Diagnostic::at(span, e))?;
+        let c = spectrum_srgb(&f0, true).map(|v| v.clamp(0.0, 1.0));
+        finite(span, "conductor reflectance", &c)?;
+        self.note(format!(
+            "{span}: the conductor becomes a mirror with its normal-incidence reflectance {} (POV-Ray has no conductor Fresnel)",
+            rgbs(c)
+        ));
+        Ok(format!(
+            "  pigment {{ color rgb 0 }}\n  finish {{ ambient 0 diffuse 0 reflection {{ rgb {} }} }}\n",
+            rgbs(c)
+        ))
+    }
+
+    /// A dielectric → a filtering pigment, a Fresnel-weighted reflection and its ior.
+    pub(super) fn dielectric(
+        &mut self,
+        int_ior: &Ior,
+        ext_ior: &Ior,
+        specular_reflectance: &SpectrumDesc,
+        specular_transmittance: &SpectrumDesc,
+        span: &Span,
+    ) -> Result<String> {
+        let mut ior = |i: &Ior| -> Result<f64> {
+            Ok(match i {
+                Ior::Value(v) => *v,
+                Ior::Glass(name) => {
+                    let (_, nd) = crate::format::glass_at_d_line(name, span)?;
+                    self.note(format!(
+                        "{span}: glass {name} becomes its n_d = {nd} (no dispersion)"
+                    ));
+                    nd
+                }
+                // POV's own law: written back as it came (below).
+                Ior::PovDispersion { ior, .. } => *ior,
+            })
+        };
+        // POV-Ray's `dispersion` is a property of the interior's own index.
+        let dispersion = match (int_ior, ext_ior) {
+            (Ior::PovDispersion { dispersion, .. }, Ior::Value(e)) if *e == 1.0 => {
+                format!(" dispersion {}", num(*dispersion))
+            }
+            _ => String::new(),
+        };
+        let n = ior(int_ior)? / ior(ext_ior)?;
+        finite(span, "the index of refraction", &[n])?;
+        if *ext_ior != Ior::Value(1.0) {
+            self.note(format!(
+                "{span}: the exterior IOR is folded into a relative IOR {n}"
+            ));
+        }
+        if *specular_reflectance != SpectrumDesc::Uniform(1.0) {
+            self.note(format!(
+                "{span}: a dielectric's specular_reflectance is dropped (POV's reflection is Fresnel-weighted)"
+            ));
+        }
+        let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
+        Ok(format!(
+            "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ 0, 1 fresnel 1 }} conserve_energy }}\n  interior {{ ior {}{dispersion} }}\n",
+            num(t[0]),
+            num(t[1]),
+            num(t[2]),
+            num(n)
+        ))
+    }
+
+    /// roughconductor → the smooth conductor (roughness dropped, with a note).
+    pub(super) fn rough_conductor(
+        &mut self,
+        eta: &SpectrumDesc,
+        k: &SpectrumDesc,
+        specular_reflectance: &SpectrumDesc,
+        span: &Span,
+    ) -> Result<String> {
+        self.note(format!(
+            "{span}: roughconductor's roughness is dropped: POV-Ray has no microfacet reflection"
+        ));
+        let smooth = Bsdf::Conductor {
+            eta: eta.clone(),
+            k: k.clone(),
+            specular_reflectance: specular_reflectance.clone(),
+        };
+        self.material(Some(&smooth), span)
+    }
+
+    /// roughdielectric → the smooth dielectric (roughness dropped, with a note).
+    pub(super) fn rough_dielectric(
+        &mut self,
+        int_ior: &Ior,
+        ext_ior: &Ior,
+        specular_reflectance: &SpectrumDesc,
+        specular_transmittance: &SpectrumDesc,
+        span: &Span,
+    ) -> Result<String> {
+        self.note(format!(
+            "{span}: roughdielectric's roughness is dropped: POV-Ray has no microfacet refraction"
+        ));
+        let smooth = Bsdf::Dielectric {
+            int_ior: int_ior.clone(),
+            ext_ior: ext_ior.clone(),
+            specular_reflectance: specular_reflectance.clone(),
+            specular_transmittance: specular_transmittance.clone(),
+        };
+        self.material(Some(&smooth), span)
+    }
+
+    /// plastic, roughplastic → a diffuse pigment under a Fresnel-weighted mirror.
+    pub(super) fn plastic(
+        &mut self,
+        microfacet: &Option<ir::MicrofacetDesc>,
+        int_ior: &f64,
+        ext_ior: &f64,
+        diffuse_reflectance: &SpectrumDesc,
+        span: &Span,
+    ) -> Result<String> {
+        let n = int_ior / ext_ior;
+        finite(span, "the index of refraction", &[n])?;
+        let c = self.rgb(diffuse_reflectance, span, true, "diffuse reflectance")?;
+        let what = if microfacet.is_some() {
+            "roughplastic (roughness dropped)"
+        } else {
+            "plastic"
+        };
+        self.note(format!(
+            "{span}: {what} becomes a diffuse pigment under a Fresnel-weighted mirror of ior {n}; the coating's (1 − F) losses and internal reflections are not modelled"
+        ));
+        Ok(format!(
+            "  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 reflection {{ 0, 1 fresnel on }} }}\n  interior {{ ior {} }}\n",
+            rgbs(c),
+            num(n)
+        ))
+    }
+
+    /// thindielectric → a filtering surface with ior 1 and a constant reflection.
+    pub(super) fn thin_dielectric(
+        &mut self,
+        int_ior: &Ior,
+        ext_ior: &Ior,
+        specular_transmittance: &SpectrumDesc,
+        span: &Span,
+    ) -> Result<String> {
+        let ior = |i: &Ior| -> Result<f64> {
+            Ok(match i {
+                Ior::Value(v) => *v,
+                Ior::Glass(name) => crate::format::glass_at_d_line(name, span)?.1,
+                Ior::PovDispersion { ior, .. } => *ior,
+            })
+        };
+        let n = (ior(int_ior)? / ior(ext_ior)?) as f32;
+        finite(span, "the index of refraction", &[n as f64])?;
+        let r = crate::optics::thin_reflectance(1.0, n) as f64;
+        let t = self.rgb(specular_transmittance, span, true, "specular transmittance")?;
+        self.note(format!(
+            "{span}: thindielectric becomes a filtering surface with ior 1 (no refraction) and a constant reflection {} (its normal-incidence 2R/(1+R)); POV has no angle-dependent thin-slab reflectance",
+            num(r)
+        ));
+        Ok(format!(
+            "  pigment {{ color rgbf <{}, {}, {}, 1> }}\n  finish {{ ambient 0 diffuse 0 reflection {{ {} }} }}\n  interior {{ ior 1 }}\n",
+            num(t[0] * (1.0 - r)),
+            num(t[1] * (1.0 - r)),
+            num(t[2] * (1.0 - r)),
+            num(r)
+        ))
+    }
+
+    /// blendbsdf → the BSDF of the larger weight.
+    pub(super) fn blend(
+        &mut self,
+        weight: &SpectrumDesc,
+        first: &Bsdf,
+        second: &Bsdf,
+        span: &Span,
+    ) -> Result<String> {
+        let w = match weight {
+            SpectrumDesc::Uniform(v) => v.clamp(0.0, 1.0),
+            _ => 0.5,
+        };
+        let (pick, which) = if w > 0.5 {
+            (second, "second")
+        } else {
+            (first, "first")
+        };
+        self.note(format!(
+            "{span}: blendbsdf (weight {w}) becomes its {which} BSDF: a POV finish cannot mix two materials"
+        ));
+        self.material(Some(pick), span)
+    }
+
+    /// POV-Ray has no polarization: Mitsuba's unpolarized behaviour (a polarizer passes
+    /// half the light, a retarder all of it, times the transmittance), as a clear
+    /// sheet with that `transmit`.
+    pub(super) fn polarizing(
+        &mut self,
+        b: &Bsdf,
+        transmittance: &SpectrumDesc,
+        span: &Span,
+    ) -> Result<String> {
+        let (kind, factor) = if matches!(b, Bsdf::Polarizer { .. }) {
+            ("polarizer", 0.5)
+        } else {
+            ("retarder", 1.0)
+        };
+        let t = self.rgb(transmittance, span, true, "transmittance")?;
+        let tr = factor * (t[0] + t[1] + t[2]) / 3.0;
+        self.note(format!(
+            "{span}: bsdf \"{kind}\" becomes a clear sheet transmitting {} (POV-Ray has no polarization)",
+            num(tr)
+        ));
+        Ok(format!(
+            "  pigment {{ color rgbt <0, 0, 0, {}> }}\n  finish {{ ambient 0 diffuse 0 }}\n",
+            num(tr)
+        ))
+    }
+
+    /// Documented approximation: the Disney models' diffuse base, a Fresnel mirror
+    /// (metallic: tinted, as POV's `metallic`) and their transmission as filter; the
+    /// rough, sheen and clearcoat lobes are dropped. Textured parameters are errors.
+    pub(super) fn principled(&mut self, p: &ir::Principled, span: &Span) -> Result<String> {
+        let c = self.rgb(&p.base_color, span, true, "principled's base_color")?;
+        let num1 = |s: &mut Self, d: &SpectrumDesc, what: &str| s.disney_float(d, span, what);
+        let m = num1(self, &p.metallic, "principled's metallic")?.clamp(0.0, 1.0);
+        let t = num1(self, &p.spec_trans, "principled's spec_trans")?.clamp(0.0, 1.0);
+        let n = match p.ior {
+            crate::ir::PrincipledIor::Eta(e) => e,
+            crate::ir::PrincipledIor::Specular(v) => crate::optics::eta_from_specular(v),
+        };
+        finite(span, "the index of refraction", &[n])?;
+        let f = (1.0 - m) * t;
+        self.note(format!(
+            "{span}: principled becomes a diffuse pigment (weight (1 − metallic)(1 − spec_trans)) under a Fresnel mirror of ior {} (metallic {} tints it), filtering {} of the light; roughness, anisotropy, sheen, clearcoat, spec_tint and flatness are dropped (POV-Ray has no microfacet lobes)",
+            num(n),
+            num(m),
+            num(f)
+        ));
+        Ok(format!(
+            "  pigment {{ color rgbf <{}, {}, {}, {}> }}\n  finish {{ ambient 0 diffuse {} reflection {{ {}, 1 fresnel on metallic {} }} conserve_energy }}\n  interior {{ ior {} }}\n",
+            num(c[0]),
+            num(c[1]),
+            num(c[2]),
+            num(f),
+            num((1.0 - m) * (1.0 - t)),
+            num(m),
+            num(m),
+            num(n)
+        ))
+    }
+
+    /// principledthin → a filtering sheet (ior 1) with a diffuse share.
+    pub(super) fn principled_thin(
+        &mut self,
+        p: &ir::PrincipledThin,
+        span: &Span,
+    ) -> Result<String> {
+        let c = self.rgb(&p.base_color, span, true, "principledthin's base_color")?;
+        let num1 = |s: &mut Self, d: &SpectrumDesc, what: &str| s.disney_float(d, span, what);
+        let t = num1(self, &p.spec_trans, "principledthin's spec_trans")?.clamp(0.0, 1.0);
+        let dt = (num1(self, &p.diff_trans, "principledthin's diff_trans")? / 2.0).clamp(0.0, 1.0);
+        let f = t + (1.0 - t) * dt;
+        self.note(format!(
+            "{span}: principledthin becomes a filtering sheet (ior 1) passing {} of the light with a diffuse share {}; its specular, sheen and roughness lobes are dropped",
+            num(f),
+            num((1.0 - t) * (1.0 - dt))
+        ));
+        Ok(format!(
+            "  pigment {{ color rgbf <{}, {}, {}, {}> }}\n  finish {{ ambient 0 diffuse {} }}\n  interior {{ ior 1 }}\n",
+            num(c[0]),
+            num(c[1]),
+            num(c[2]),
+            num(f),
+            num((1.0 - t) * (1.0 - dt))
+        ))
     }
 
     /// A diffuse texture as a POV pigment in the object's uv coordinates: a checkerboard

@@ -1,9 +1,25 @@
-//! POV-Ray scenes (a documented subset of POV-Ray 3.7 SDL, `grammar/pov.ebnf`) → `ir::Scene`.
+//! POV-Ray SDL both ways: a documented subset of POV-Ray 3.7 (`grammar/pov.ebnf`) is read
+//! into an `ir::Scene`, and an `ir::Scene` is written back as POV-Ray 3.7 SDL.
 //!
-//! Two stages: `grammar` (nom, one function per grammar rule) reads each file into an
-//! `ast::File`; `lower` runs the directives in order (`#declare`, `#local`, `#include`),
-//! evaluates expressions and lowers objects into the IR. Every error is a `Diagnostic` with
-//! file:line:col.
+//! # Layout
+//!
+//! Reading has two stages: `grammar` (nom, one function per rule of the EBNF) reads each
+//! file into an `ast::File` (`ast`); `eval` runs the directives in order (`#declare`,
+//! `#local`, `#include`, with `colors` for colors.inc) and evaluates expressions, and the
+//! modules by meaning lower what it evaluates:
+//!
+//! - `material`: pigment, finish, texture, interior, material → one IR BSDF and emitter;
+//!   `fluorescent`: spektral's fluorescent finish;
+//! - `camera`: the camera block → the IR sensor;
+//! - `light`: `light_source` → point, spot and directional emitters;
+//! - `object`: primitives, meshes, unions and their modifiers → POV-space objects, and
+//!   their IR shapes (tessellated by `geometry::tessellate`);
+//! - `flatten`: transforms, and the object tree → the IR's shapes and emitters;
+//! - `convention`: the POV ↔ physical conventions below that reader and writer share.
+//!
+//! Writing (`write`, entry point [`to_pov`]) inverts the reader: `write` holds the scene,
+//! shapes and meshes, and `camera`, `light`, `material` and `fluorescent` write their own
+//! parts beside the code that reads them. Every error is a `Diagnostic` with file:line:col.
 //!
 //! # Conventions (how POV-Ray's meaning is kept)
 //!
@@ -33,7 +49,7 @@
 //!   `fade_power` p, POV's factor 2/(1 + (d/fd)^p) at the same d multiplies I. A
 //!   `spotlight` becomes a `spot` of the same I aimed at point_at, cutoff_angle = falloff
 //!   and beam_width = 2·θ½ − cutoff with θ½ the angle where POV's profile (cos^tightness θ
-//!   times a smoothstep in cos θ from falloff to radius) halves ([`lower::spot_cone`]); a
+//!   times a smoothstep in cos θ from falloff to radius) halves ([`convention::spot_cone`]); a
 //!   `parallel` light becomes a `directional` along point_at − location with irradiance π·c.
 //! - **Materials.** Every BSDF but a dielectric (which already refracts from both sides) is
 //!   wrapped in `TwoSided` (POV surfaces are two-sided).

@@ -1,8 +1,11 @@
 //! `ir::Scene` → POV-Ray 3.7 SDL, for the part of the IR that POV-Ray can express.
 //!
 //! The output reads in POV-Ray 3.7 (`povray +Iout.pov +W.. +H..`) and in spektral's own POV
-//! front end (`parse::pov`), which reads it back into an IR with the same shapes. The
-//! mapping is the inverse of `parse::pov::lower` wherever that one is invertible:
+//! front end (`format::pov`'s reader), which reads it back into an IR with the same shapes.
+//! The mapping is the inverse of the reader's wherever that one is invertible (the shared
+//! formulas are in `convention`). This file holds the entry point, the scene, the shapes
+//! and meshes and the number formatting; `camera`, `light`, `material` and `fluorescent`
+//! write their own parts.
 //!
 //! - **Coordinates.** POV-Ray is left-handed; every point and vector gets its z negated
 //!   (F = diag(1, 1, −1)) and an object transform M becomes F·M·F, written as one row-form
@@ -19,7 +22,7 @@
 //! - **Lights.** A physical point light of intensity I falls off as 1/r²; POV's
 //!   `light_source` doesn't. The colour is c = I / (π·d²), d the distance from the light
 //!   to the `look_at` point: a diffuse surface at that distance looks as bright in both
-//!   renderers (`parse::pov::lower` maps c back to I = π·c·d²). A shape's area emitter
+//!   renderers (the reader maps c back to I = π·c·d², `convention`). A shape's area emitter
 //!   becomes `finish { emission L }` on a white pigment (seen, but POV does not light the
 //!   scene with it) plus an approximating `light_source` at the shape's centre (nudged off
 //!   a planar emitter along its normal) with intensity I = L·A/4 for closed shapes and
@@ -109,7 +112,7 @@ pub(super) fn rgbs(c: [f64; 3]) -> String {
     format!("<{}, {}, {}>", num(c[0]), num(c[1]), num(c[2]))
 }
 
-/// A POV string literal (the escapes `parse::pov` reads).
+/// A POV string literal (the escapes `grammar::string` reads).
 pub(super) fn pov_string(s: &str) -> String {
     format!("\"{}\"", s.replace('\\', "\\\\").replace('"', "\\\""))
 }
