@@ -138,6 +138,9 @@ impl<'o> Lowerer<'o> {
         })
     }
 
+    /// Places `obj` under the POV-space transform `parent`, with the texture and interior
+    /// it inherits from enclosing unions (its own win): unions recurse, lights become
+    /// emitters, every other object one IR shape.
     pub(super) fn flatten(
         &mut self,
         obj: &Obj,
@@ -210,6 +213,7 @@ impl<'o> Lowerer<'o> {
     }
 }
 
+/// What flattening builds: the IR's shapes and emitters.
 pub(super) struct Out {
     pub(super) shapes: Vec<ir::Shape>,
     pub(super) emitters: Vec<ir::Emitter>,
@@ -220,7 +224,7 @@ pub(super) struct Out {
 
 /// Winds every triangle of an emitting open mesh to face the camera (area emitters are
 /// one-sided in the IR; POV's glowing surfaces are seen from both sides).
-pub(super) fn face_camera(m: &mut ir::InlineMesh, to_world: &DMat4, camera: DVec3) {
+fn face_camera(m: &mut ir::InlineMesh, to_world: &DMat4, camera: DVec3) {
     for t in m.indices.chunks_mut(3) {
         let p: Vec<DVec3> = t
             .iter()
