@@ -16,6 +16,7 @@ pub const NEAR_CLIP: f64 = 1e-3;
 
 pub const FAR_CLIP: f64 = 1e5;
 
+/// A camera block as written (POV space), before POV's fixed order is applied.
 #[derive(Clone, Debug)]
 pub(super) struct CamVal {
     pub(super) location: DVec3,

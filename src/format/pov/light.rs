@@ -15,6 +15,7 @@ use crate::ir::{self, Emitter};
 use glam::{DMat4, DVec3};
 use std::fmt::Write as _;
 
+/// The kind of a `light_source`.
 #[derive(Clone, Debug)]
 pub(super) enum LightKind {
     Point,
@@ -22,6 +23,7 @@ pub(super) enum LightKind {
     Parallel,
 }
 
+/// A `light_source` in POV space, with what of its properties was written.
 #[derive(Clone, Debug)]
 pub(super) struct LightVal {
     pub(super) position: DVec3,

@@ -17,6 +17,7 @@ use crate::spectral::Spectrum;
 /// POV-Ray's default `diffuse`.
 pub const DEFAULT_DIFFUSE: f64 = 0.6;
 
+/// A pigment: its colour <r, g, b, filter, transmit>, or a catalogue reflectance.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Pig {
     pub(super) colour: [f64; 5],
@@ -24,6 +25,7 @@ pub(super) struct Pig {
     pub(super) spectrum: Option<String>,
 }
 
+/// A finish: what of it was written (None: POV's default).
 #[derive(Clone, Debug, Default)]
 pub(super) struct Fin {
     pub(super) ambient: Option<[f64; 3]>,
@@ -39,12 +41,14 @@ pub(super) struct Fin {
     pub(super) fluorescent: Option<Box<ir::Fluorescence>>,
 }
 
+/// A texture: pigment and finish.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Tex {
     pub(super) pigment: Option<Pig>,
     pub(super) finish: Fin,
 }
 
+/// An interior: the index of refraction (a number or a catalogue glass) and dispersion.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Int {
     pub(super) ior: Option<f64>,
@@ -53,6 +57,7 @@ pub(super) struct Int {
     pub(super) dispersion: Option<(f64, Span)>,
 }
 
+/// A material: texture and interior.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Mat {
     pub(super) texture: Option<Tex>,
@@ -467,12 +472,7 @@ impl<'o> Lowerer<'o> {
 impl W {
     /// A float parameter of the Disney BSDFs as one number: a checkerboard of two numbers
     /// becomes their mean (with a note); other textures are errors.
-    pub(super) fn disney_float(
-        &mut self,
-        d: &SpectrumDesc,
-        span: &Span,
-        what: &str,
-    ) -> Result<f64> {
+    fn disney_float(&mut self, d: &SpectrumDesc, span: &Span, what: &str) -> Result<f64> {
         if let SpectrumDesc::Texture(t) = d {
             if let crate::ir::Texture::Checkerboard {
                 color0: SpectrumDesc::Uniform(a),
@@ -579,7 +579,7 @@ impl W {
     }
 
     /// A diffuse BSDF with a textured reflectance: the texture as a pigment.
-    pub(super) fn textured_diffuse(&mut self, t: &ir::Texture) -> Result<String> {
+    fn textured_diffuse(&mut self, t: &ir::Texture) -> Result<String> {
         let pigment = self.texture_pigment(t)?;
         Ok(format!(
             "  pigment {{ {pigment} }}\n  finish {{ ambient 0 diffuse 1 }}\n"
@@ -588,7 +588,7 @@ impl W {
 
     /// Documented approximations: POV renders the nested BSDF, without the
     /// cut-outs or the perturbed normals.
-    pub(super) fn nested_only(&mut self, b: &Bsdf, nested: &Bsdf, span: &Span) -> Result<String> {
+    fn nested_only(&mut self, b: &Bsdf, nested: &Bsdf, span: &Span) -> Result<String> {
         let name = match b {
             Bsdf::Mask { .. } => "mask (its opacity)",
             Bsdf::BumpMap { .. } => "bumpmap (its height texture)",
@@ -601,7 +601,7 @@ impl W {
     }
 
     /// diffuse ρ → `pigment { rgb ρ } finish { ambient 0 diffuse 1 }`.
-    pub(super) fn diffuse(&mut self, reflectance: &SpectrumDesc, span: &Span) -> Result<String> {
+    fn diffuse(&mut self, reflectance: &SpectrumDesc, span: &Span) -> Result<String> {
         let c = self.rgb(reflectance, span, true, "diffuse reflectance")?;
         Ok(format!(
             "  pigment {{ color rgb {} }}\n  finish {{ ambient 0 diffuse 1 }}\n",
@@ -610,7 +610,7 @@ impl W {
     }
 
     /// A conductor → a mirror of its normal-incidence reflectance, reduced to linear sRGB.
-    pub(super) fn conductor(
+    fn conductor(
         &mut self,
         eta: &SpectrumDesc,
         k: &SpectrumDesc,
@@ -645,7 +645,7 @@ impl W {
     }
 
     /// A dielectric → a filtering pigment, a Fresnel-weighted reflection and its ior.
-    pub(super) fn dielectric(
+    fn dielectric(
         &mut self,
         int_ior: &Ior,
         ext_ior: &Ior,
@@ -697,7 +697,7 @@ impl W {
     }
 
     /// roughconductor → the smooth conductor (roughness dropped, with a note).
-    pub(super) fn rough_conductor(
+    fn rough_conductor(
         &mut self,
         eta: &SpectrumDesc,
         k: &SpectrumDesc,
@@ -716,7 +716,7 @@ impl W {
     }
 
     /// roughdielectric → the smooth dielectric (roughness dropped, with a note).
-    pub(super) fn rough_dielectric(
+    fn rough_dielectric(
         &mut self,
         int_ior: &Ior,
         ext_ior: &Ior,
@@ -737,7 +737,7 @@ impl W {
     }
 
     /// plastic, roughplastic → a diffuse pigment under a Fresnel-weighted mirror.
-    pub(super) fn plastic(
+    fn plastic(
         &mut self,
         microfacet: &Option<ir::MicrofacetDesc>,
         int_ior: &f64,
@@ -764,7 +764,7 @@ impl W {
     }
 
     /// thindielectric → a filtering surface with ior 1 and a constant reflection.
-    pub(super) fn thin_dielectric(
+    fn thin_dielectric(
         &mut self,
         int_ior: &Ior,
         ext_ior: &Ior,
@@ -796,7 +796,7 @@ impl W {
     }
 
     /// blendbsdf → the BSDF of the larger weight.
-    pub(super) fn blend(
+    fn blend(
         &mut self,
         weight: &SpectrumDesc,
         first: &Bsdf,
@@ -821,7 +821,7 @@ impl W {
     /// POV-Ray has no polarization: Mitsuba's unpolarized behaviour (a polarizer passes
     /// half the light, a retarder all of it, times the transmittance), as a clear
     /// sheet with that `transmit`.
-    pub(super) fn polarizing(
+    fn polarizing(
         &mut self,
         b: &Bsdf,
         transmittance: &SpectrumDesc,
@@ -847,7 +847,7 @@ impl W {
     /// Documented approximation: the Disney models' diffuse base, a Fresnel mirror
     /// (metallic: tinted, as POV's `metallic`) and their transmission as filter; the
     /// rough, sheen and clearcoat lobes are dropped. Textured parameters are errors.
-    pub(super) fn principled(&mut self, p: &ir::Principled, span: &Span) -> Result<String> {
+    fn principled(&mut self, p: &ir::Principled, span: &Span) -> Result<String> {
         let c = self.rgb(&p.base_color, span, true, "principled's base_color")?;
         let num1 = |s: &mut Self, d: &SpectrumDesc, what: &str| s.disney_float(d, span, what);
         let m = num1(self, &p.metallic, "principled's metallic")?.clamp(0.0, 1.0);
@@ -878,11 +878,7 @@ impl W {
     }
 
     /// principledthin → a filtering sheet (ior 1) with a diffuse share.
-    pub(super) fn principled_thin(
-        &mut self,
-        p: &ir::PrincipledThin,
-        span: &Span,
-    ) -> Result<String> {
+    fn principled_thin(&mut self, p: &ir::PrincipledThin, span: &Span) -> Result<String> {
         let c = self.rgb(&p.base_color, span, true, "principledthin's base_color")?;
         let num1 = |s: &mut Self, d: &SpectrumDesc, what: &str| s.disney_float(d, span, what);
         let t = num1(self, &p.spec_trans, "principledthin's spec_trans")?.clamp(0.0, 1.0);
@@ -906,7 +902,7 @@ impl W {
     /// A diffuse texture as a POV pigment in the object's uv coordinates: a checkerboard
     /// becomes `checker` (Mitsuba's squares are ½ uv wide), a plain bitmap an `image_map`
     /// (v flipped: Mitsuba's v = 0 is the image's top row, POV's its bottom).
-    pub(super) fn texture_pigment(&mut self, t: &crate::ir::Texture) -> Result<String> {
+    fn texture_pigment(&mut self, t: &crate::ir::Texture) -> Result<String> {
         use crate::ir::{TexFilter, TexWrap, Texture};
         let span = t.span().clone();
         let unsupported = |why: &str| {

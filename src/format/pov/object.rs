@@ -12,6 +12,7 @@ use crate::geometry::tessellate::{self, SEGMENTS, TORUS_TUBE_SEGMENTS, Tessellat
 use crate::ir;
 use glam::{DMat3, DMat4, DVec3};
 
+/// What an object is, with its arguments in POV coordinates.
 #[derive(Clone, Debug)]
 pub(super) enum ObjKind {
     Sphere {
@@ -82,6 +83,7 @@ impl Obj {
     }
 }
 
+/// An evaluated object with its modifiers.
 #[derive(Clone, Debug)]
 pub(super) struct Obj {
     pub(super) kind: ObjKind,
