@@ -10,7 +10,7 @@ out=${OUT:-target/same-images}
 rm -rf "$out"; mkdir -p "$out/old" "$out/new"
 scenes=$(ls scenes/golden/*.xml scenes/*.xml scenes/*.pov)
 if [ -d ../shared/mitsuba-suite/tests ]; then
-  scenes="$scenes $(find ../shared/mitsuba-suite/tests -name '*.xml' | grep -v participating_media | grep -v '/ref' | sort)"
+  scenes="$scenes $(find ../shared/mitsuba-suite/tests -name '*.xml' | grep -v -e participating_media -e /fragments/ -e '/ref' | sort)"
 fi
 n=0; differ=0
 for s in $scenes; do
@@ -20,10 +20,11 @@ for s in $scenes; do
     d="$out/$side"
     "$bin" render "$s" --spp 4 --seed 7 --threads 2 --batches 4 -o "$d/$name.exr" --variance "$d/$name.var.exr" >"$d/$name.render.log" 2>&1
     echo "exit $?" >>"$d/$name.render.log"
-    sed -i -E 's/[0-9.]+ ?(s|ms|µs)\b|[0-9.]+ [MK]?samples\/s|in [0-9.]+ ?s//g' "$d/$name.render.log"
     "$bin" convert "$s" -o "$d/$name.conv.xml" >"$d/$name.convx.log" 2>&1; echo "exit $?" >>"$d/$name.convx.log"
     "$bin" convert "$s" -o "$d/$name.conv.pov" >"$d/$name.convp.log" 2>&1; echo "exit $?" >>"$d/$name.convp.log"
     "$bin" info "$s" >"$d/$name.info" 2>&1; echo "exit $?" >>"$d/$name.info"
+    # Logs name the side's folder and the speed: neither is the binary's output proper.
+    sed -i -E "s#$d/#OUT/#g; s/[0-9.]+ [MK]? ?samples\/s//g" "$d/$name".*log
   done
   n=$((n+1))
 done
