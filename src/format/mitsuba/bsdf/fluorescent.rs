@@ -94,7 +94,8 @@ pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     })))
 }
 
-/// Writes `ir::Bsdf::Fluorescent` (spektral's own: a BFC-450 matrix from `filename`, or the parametric model) as `<bsdf type="fluorescent">`.
+/// Writes `ir::Bsdf::Fluorescent` as Mitsuba can take it: a `diffuse` with the diagonal
+/// reflectance, and a note.
 pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::Fluorescent(f) = b else {
         unreachable!("dispatched by variant")

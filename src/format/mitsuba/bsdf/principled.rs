@@ -104,7 +104,7 @@ pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     })))
 }
 
-/// Writes `ir::Bsdf::Principled` (Mitsuba 3.9.1's defaults; floats may be textures except eta, specular and the sampling rates) as `<bsdf type="principled">`.
+/// Writes `ir::Bsdf::Principled` as `<bsdf type="principled">`.
 pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::Principled(p) = b else {
         unreachable!("dispatched by variant")

@@ -85,7 +85,7 @@ pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     })))
 }
 
-/// Writes `ir::Bsdf::PrincipledThin` (every float but the sampling rates may be a texture, eta too) as `<bsdf type="principledthin">`.
+/// Writes `ir::Bsdf::PrincipledThin` as `<bsdf type="principledthin">`.
 pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::PrincipledThin(p) = b else {
         unreachable!("dispatched by variant")
