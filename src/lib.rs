@@ -6,7 +6,6 @@
 
 pub mod bindings;
 pub mod diag;
-pub mod emit;
 pub mod film;
 pub mod format;
 pub mod geometry;
@@ -14,7 +13,6 @@ pub mod image;
 pub mod info;
 pub mod ir;
 pub mod optics;
-pub mod parse;
 pub mod raster;
 pub mod reference;
 pub mod render;
@@ -96,7 +94,7 @@ pub fn resolve_projector_fovs(scene: &mut ir::Scene) -> Result<()> {
 
 /// The pixel size of an image file (for a projector's aspect ratio).
 fn image_size(path: &Path, span: &diag::Span) -> Result<(u32, u32)> {
-    let img = render::texture::decode_image(path).map_err(|e| Diagnostic::at(span, e))?;
+    let img = image::decode(path).map_err(|e| Diagnostic::at(span, e))?;
     if img.width == 0 || img.height == 0 {
         return Err(Diagnostic::at(
             span,

@@ -437,11 +437,26 @@ impl Tex {
             _ => None,
         }
     }
-}
 
-/// The image reader bitmaps use, under the name `parse` still calls it by (the Mitsuba
-/// reader decodes a projector's image for its size; it moves to bind with the format split).
-pub use crate::image::decode as decode_image;
+    /// The mean over 360–830 nm at 1 nm steps, read at uv (0, 0) (Mitsuba's
+    /// `Texture::mean`, which steers plastic's choice between its lobes).
+    pub fn mean(&self) -> f32 {
+        if let Some(v) = self.is_constant() {
+            return v;
+        }
+        let n = 471;
+        (0..n)
+            .map(|i| {
+                let wl = crate::spectral::Wavelengths {
+                    lambda: [360.0 + i as f32; 4],
+                    pdf: [1.0; 4],
+                };
+                self.eval(glam::Vec2::ZERO, &wl).0[0]
+            })
+            .sum::<f32>()
+            / n as f32
+    }
+}
 
 /// Mitsuba's `bitmap` conversions for a spectral variant: sRGB-encoded texels are decoded
 /// (unless `raw`), RGB texels become Jakob–Hanika coefficients (unless `raw`; clamped to

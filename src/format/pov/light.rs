@@ -175,12 +175,13 @@ impl<'o> Lowerer<'o> {
         }
         let intensity = ir::SpectrumDesc::Rgb(l.colour.map(|c| c * scale));
         if let LightKind::Spot = l.kind {
-            let to_world = crate::format::mitsuba::transform::look_at(p, at, None).ok_or_else(|| {
-                Diagnostic::at(
-                    &span,
-                    "a spotlight's point_at equals its location: no direction",
-                )
-            })?;
+            let to_world =
+                crate::format::mitsuba::transform::look_at(p, at, None).ok_or_else(|| {
+                    Diagnostic::at(
+                        &span,
+                        "a spotlight's point_at equals its location: no direction",
+                    )
+                })?;
             let (radius, falloff, tightness) = (
                 l.radius.unwrap_or(30.0),
                 l.falloff.unwrap_or(45.0),

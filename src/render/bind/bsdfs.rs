@@ -136,25 +136,6 @@ fn bind_microfacet(
     })
 }
 
-/// The mean of a reflectance over 360–830 nm (Mitsuba's `Texture::mean`, which steers
-/// plastic's choice between its lobes).
-pub(crate) fn mean_reflectance(t: &Tex) -> f32 {
-    if let Some(v) = t.is_constant() {
-        return v;
-    }
-    let n = 471;
-    (0..n)
-        .map(|i| {
-            let wl = crate::spectral::Wavelengths {
-                lambda: [360.0 + i as f32; 4],
-                pdf: [1.0; 4],
-            };
-            t.eval(glam::Vec2::ZERO, &wl).0[0]
-        })
-        .sum::<f32>()
-        / n as f32
-}
-
 fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
     use bsdf::{blend, plastic, roughconductor, roughdielectric, thindielectric};
     Ok(match b {
@@ -214,7 +195,7 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             let eta = (int_ior / ext_ior) as f32;
             let diffuse = bind_tex(diffuse_reflectance, Role::Reflectance, span, cx)?;
             let specular = bind_tex(specular_reflectance, Role::Reflectance, span, cx)?;
-            let (d_mean, s_mean) = (mean_reflectance(&diffuse), mean_reflectance(&specular));
+            let (d_mean, s_mean) = (diffuse.mean(), specular.mean());
             match microfacet {
                 None => Bsdf::Plastic(Box::new(plastic::Plastic::new(
                     eta, diffuse, specular, *nonlinear, d_mean, s_mean,

@@ -12,9 +12,6 @@ mod spectra;
 mod textures;
 
 #[cfg(test)]
-pub(crate) use bsdfs::mean_reflectance;
-pub use shapes::load_shape_mesh;
-
 use super::bsdf::Bsdf;
 use super::texture::{self, Tex};
 use super::world::World;

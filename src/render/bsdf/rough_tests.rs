@@ -303,13 +303,13 @@ fn rough_plastic_diffuse_matches_mitsuba() {
 
 /// plastic's lobe choice uses the mean diffuse reflectance; for RGB (0.8, 0.2, 0.1) Mitsuba's
 /// `srgb` texture reports mean() = 0.56147 (its specular_sampling_weight 0.640421 = 1/(1 + mean)).
-/// spektral's 1 nm mean over 360–830 nm (`bind::mean_reflectance`, what plastic uses) is
+/// spektral's 1 nm mean over 360–830 nm (`Tex::mean`, what plastic uses) is
 /// 0.5550, 1.2 % lower: Mitsuba averages the curve differently. It only steers which lobe is
 /// sampled, never the expected value; the test pins spektral's value and the known gap.
 #[test]
 fn mean_of_an_rgb_reflectance_is_within_1_2_percent_of_mitsubas() {
     let t = Tex::Uniform(Spectrum::srgb_reflectance([0.8, 0.2, 0.1]));
-    let mean = crate::render::bind::mean_reflectance(&t);
+    let mean = t.mean();
     assert!((mean - 0.5550).abs() < 5e-4, "{mean}");
     assert!((mean / 0.561_471_9 - 1.0).abs() < 0.012, "{mean}");
 }
