@@ -11,7 +11,6 @@ mod shapes;
 mod spectra;
 mod textures;
 
-#[cfg(test)]
 use super::bsdf::Bsdf;
 use super::texture::{self, Tex};
 use super::world::World;
