@@ -304,9 +304,8 @@ pub enum Leaf<'a> {
     ThinDielectric(thindielectric::ThinDielectricAt<'a>),
     Plastic(plastic::PlasticAt<'a>),
     RoughPlastic(plastic::RoughPlasticAt<'a>),
-    /// Still reads its textures per call (its parameters are many; not yet split).
-    Principled(&'a principled::Principled),
-    PrincipledThin(&'a principledthin::PrincipledThin),
+    Principled(principled::PrincipledAt<'a>),
+    PrincipledThin(principledthin::PrincipledThinAt<'a>),
     Polarizer(polarizer::SheetAt<'a, polarizer::Polarizer>),
     Retarder(polarizer::SheetAt<'a, polarizer::Retarder>),
 }
@@ -605,8 +604,8 @@ impl Bsdf {
             Bsdf::ThinDielectric(b) => Leaf::ThinDielectric(b.at(sp, wl)),
             Bsdf::Plastic(b) => Leaf::Plastic(b.at(sp, wl)),
             Bsdf::RoughPlastic(b) => Leaf::RoughPlastic(b.at(sp, wl)),
-            Bsdf::Principled(b) => Leaf::Principled(b),
-            Bsdf::PrincipledThin(b) => Leaf::PrincipledThin(b),
+            Bsdf::Principled(b) => Leaf::Principled(b.at(sp, wl)),
+            Bsdf::PrincipledThin(b) => Leaf::PrincipledThin(b.at(sp, wl)),
             Bsdf::Polarizer(p) => Leaf::Polarizer(p.at(sp, wl)),
             Bsdf::Retarder(r) => Leaf::Retarder(r.at(sp, wl)),
             Bsdf::TwoSided { .. }

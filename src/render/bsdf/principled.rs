@@ -231,6 +231,7 @@ fn smith_ggx1(v: Vec3, m: Vec3, alpha: f32) -> f32 {
 }
 
 /// Per-point parameters of `principled`.
+#[derive(Clone, Copy, Debug)]
 struct Params {
     anisotropic: f32,
     roughness: f32,
@@ -261,6 +262,32 @@ struct Probs {
 }
 
 impl Principled {
+    /// This BSDF at one shading point: every texture read once.
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> PrincipledAt<'_> {
+        let uv = sp.uv;
+        let p = self.params(uv);
+        PrincipledAt {
+            m: self,
+            d: self.distr(&p),
+            p,
+            base: self.base_color.eval(uv, wl),
+            spec_tint: read(&self.spec_tint, uv),
+            coat: self.coat(uv),
+            flatness: self.flatness.as_ref().map(|t| t.eval_1(uv)),
+            sheen: read(&self.sheen, uv),
+            sheen_tint: self.sheen_tint.as_ref().map(|t| t.eval_1(uv)),
+        }
+    }
+
+    pub fn flags(&self) -> BsdfFlags {
+        let f = BsdfFlags::DIFFUSE_REFLECTION | BsdfFlags::GLOSSY_REFLECTION;
+        if self.spec_trans.is_some() {
+            f | BsdfFlags::GLOSSY_TRANSMISSION
+        } else {
+            f
+        }
+    }
+
     fn params(&self, uv: Vec2) -> Params {
         Params {
             anisotropic: read(&self.anisotropic, uv),
@@ -336,14 +363,30 @@ impl Principled {
         let h = if h.z.is_sign_negative() { -h } else { h };
         (h, reflect, refract, eta_path)
     }
+}
 
+/// A `Principled` at one shading point: its parameters and colours read.
+#[derive(Clone, Copy, Debug)]
+pub struct PrincipledAt<'a> {
+    pub m: &'a Principled,
+    p: Params,
+    d: Microfacet,
+    base: SampledSpectrum,
+    spec_tint: f32,
+    coat: Gtr1,
+    flatness: Option<f32>,
+    sheen: f32,
+    sheen_tint: Option<f32>,
+}
+
+impl PrincipledAt<'_> {
     /// The shared part of `eval` and `pdf` (wi.z ≠ 0).
-    fn pair(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> Pair {
-        let p = self.params(sp.uv);
+    fn pair(&self, wi: Vec3, wo: Vec3) -> Pair {
+        let p = self.p;
         let front = wi.z > 0.0;
-        let (h, reflect, refract, eta_path) = self.half(wi, wo);
-        let d = self.distr(&p);
-        let fr = fresnel_dielectric(wi.dot(h), self.eta).reflectance;
+        let (h, reflect, refract, eta_path) = self.m.half(wi, wo);
+        let d = self.d;
+        let fr = fresnel_dielectric(wi.dot(h), self.m.eta).reflectance;
         Pair {
             p,
             front,
@@ -356,16 +399,8 @@ impl Principled {
         }
     }
 
-    fn eval_pair(
-        &self,
-        pair: &Pair,
-        sp: &ShadingPoint,
-        wi: Vec3,
-        wo: Vec3,
-        wl: &Wavelengths,
-    ) -> SampledSpectrum {
+    fn eval_pair(&self, pair: &Pair, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         let ci = wi.z;
-        let uv = sp.uv;
         let Pair {
             ref p,
             front,
@@ -376,7 +411,7 @@ impl Principled {
             ref d,
             fr,
         } = *pair;
-        let base = self.base_color.eval(uv, wl);
+        let base = self.base;
         let brdf = (1.0 - p.metallic) * (1.0 - p.spec_trans);
         let bsdf = (1.0 - p.metallic) * p.spec_trans;
         let co = wo.z;
@@ -389,18 +424,22 @@ impl Principled {
 
         // Main reflection.
         if reflect && refl_ok && fr > 0.0 {
-            let spec_tint = read(&self.spec_tint, uv);
+            let spec_tint = self.spec_tint;
             let cos = wi.dot(h);
             let f = if front {
                 let mut f_schlick = SampledSpectrum::ZERO;
-                if self.metallic.is_some() {
-                    f_schlick = f_schlick + schlick_spectrum(base, cos, self.eta) * p.metallic;
+                if self.m.metallic.is_some() {
+                    f_schlick = f_schlick + schlick_spectrum(base, cos, self.m.eta) * p.metallic;
                 }
-                if self.spec_tint.is_some() {
-                    let eta_it = if cos >= 0.0 { self.eta } else { 1.0 / self.eta };
+                if self.m.spec_tint.is_some() {
+                    let eta_it = if cos >= 0.0 {
+                        self.m.eta
+                    } else {
+                        1.0 / self.m.eta
+                    };
                     let f0 = tint_color(base, luminance(base, wl)) * r0_of_eta(eta_it);
                     f_schlick = f_schlick
-                        + schlick_spectrum(f0, cos, self.eta) * ((1.0 - p.metallic) * spec_tint);
+                        + schlick_spectrum(f0, cos, self.m.eta) * ((1.0 - p.metallic) * spec_tint);
                 }
                 f_schlick + SampledSpectrum::splat((1.0 - p.metallic) * (1.0 - spec_tint) * fr)
             } else {
@@ -410,7 +449,7 @@ impl Principled {
         }
 
         // Main transmission.
-        if self.spec_trans.is_some() && bsdf > 0.0 && refract && refr_ok && fr < 1.0 {
+        if self.m.spec_trans.is_some() && bsdf > 0.0 && refract && refr_ok && fr < 1.0 {
             let scale = 1.0 / (eta_path * eta_path);
             let (dih, doh) = (wi.dot(h), wo.dot(h));
             let t = (scale * (1.0 - fr) * dv * g * eta_path * eta_path * dih * doh
@@ -420,9 +459,9 @@ impl Principled {
         }
 
         // Clearcoat.
-        if self.clearcoat.is_some() && p.clearcoat > 0.0 && reflect && refl_ok && front {
-            let fcc = schlick(0.04, wi.dot(h), self.eta);
-            let dcc = self.coat(uv).d(h);
+        if self.m.clearcoat.is_some() && p.clearcoat > 0.0 && reflect && refl_ok && front {
+            let fcc = schlick(0.04, wi.dot(h), self.m.eta);
+            let dcc = self.coat.d(h);
             let gcc = smith_ggx1(wi, h, 0.25) * smith_ggx1(wo, h, 0.25);
             value = value + SampledSpectrum::splat(p.clearcoat * 0.25 * fcc * dcc * gcc * co.abs());
         }
@@ -430,13 +469,13 @@ impl Principled {
         // Diffuse, retro-reflection, fake subsurface and sheen.
         if brdf > 0.0 && reflect && front {
             let cos_d = h.dot(wo);
-            let flat = self.flatness.as_ref().map(|t| t.eval_1(uv));
+            let flat = self.flatness;
             let shape = diffuse_shape(ci.abs(), co.abs(), cos_d, p.roughness, flat);
             value = value + base * (brdf * co.abs() * FRAC_1_PI * shape);
-            let sheen = read(&self.sheen, uv);
-            if self.sheen.is_some() && sheen > 0.0 && 1.0 - p.metallic > 0.0 {
+            let sheen = self.sheen;
+            if self.m.sheen.is_some() && sheen > 0.0 && 1.0 - p.metallic > 0.0 {
                 let fd = schlick_weight(cos_d.abs());
-                let tint = self.sheen_tint.as_ref().map(|t| t.eval_1(uv));
+                let tint = self.sheen_tint;
                 value = value
                     + sheen_color(base, tint, wl) * (sheen * (1.0 - p.metallic) * fd * co.abs());
             }
@@ -444,9 +483,8 @@ impl Principled {
         value
     }
 
-    fn pdf_pair(&self, pair: &Pair, sp: &ShadingPoint, wi: Vec3, wo: Vec3) -> f32 {
+    fn pdf_pair(&self, pair: &Pair, wi: Vec3, wo: Vec3) -> f32 {
         let ci = wi.z;
-        let uv = sp.uv;
         let Pair {
             ref p,
             front,
@@ -457,9 +495,9 @@ impl Principled {
             ref d,
             fr,
         } = *pair;
-        let pr = self.probs(p, front, fr);
+        let pr = self.m.probs(p, front, fr);
         let (dih, doh) = (wi.dot(h), wo.dot(h));
-        let dwh_dwo = if self.spec_trans.is_some() && !reflect {
+        let dwh_dwo = if self.m.spec_trans.is_some() && !reflect {
             (eta_path * eta_path * doh / (dih + eta_path * doh).powi(2)).abs()
         } else {
             (1.0 / (4.0 * doh)).abs()
@@ -474,45 +512,40 @@ impl Principled {
             // Mitsuba's cosine pdf, unclamped (its weight is 0 where wo.z < 0).
             pdf += pr.diffuse * wo.z * FRAC_1_PI;
         }
-        if self.spec_trans.is_some() && compatible(h, wi, wo, ci, false) && refract {
+        if self.m.spec_trans.is_some() && compatible(h, wi, wo, ci, false) && refract {
             pdf += pr.trans * d.pdf(wi_up, h) * dwh_dwo;
         }
-        if self.clearcoat.is_some() && refl_ok {
-            pdf += pr.clearcoat * self.coat(uv).pdf(h) * dwh_dwo;
+        if self.m.clearcoat.is_some() && refl_ok {
+            pdf += pr.clearcoat * self.coat.pdf(h) * dwh_dwo;
         }
         pdf
     }
 }
 
-impl BsdfModel for Principled {
+impl BsdfModel for PrincipledAt<'_> {
     fn flags(&self) -> BsdfFlags {
-        let f = BsdfFlags::DIFFUSE_REFLECTION | BsdfFlags::GLOSSY_REFLECTION;
-        if self.spec_trans.is_some() {
-            f | BsdfFlags::GLOSSY_TRANSMISSION
-        } else {
-            f
-        }
+        self.m.flags()
     }
 
-    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         if wi.z == 0.0 {
             return SampledSpectrum::ZERO;
         }
-        let pair = self.pair(sp, wi, wo);
-        self.eval_pair(&pair, sp, wi, wo, wl).finite_or_zero()
+        let pair = self.pair(wi, wo);
+        self.eval_pair(&pair, wi, wo, wl).finite_or_zero()
     }
 
-    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
         if wi.z == 0.0 {
             return 0.0;
         }
-        let v = self.pdf_pair(&self.pair(sp, wi, wo), sp, wi, wo);
+        let v = self.pdf_pair(&self.pair(wi, wo), wi, wo);
         if v.is_finite() { v } else { 0.0 }
     }
 
     fn eval_pdf(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
@@ -520,9 +553,9 @@ impl BsdfModel for Principled {
         if wi.z == 0.0 {
             return (SampledSpectrum::ZERO, 0.0);
         }
-        let pair = self.pair(sp, wi, wo);
-        let v = self.eval_pair(&pair, sp, wi, wo, wl).finite_or_zero();
-        let pdf = self.pdf_pair(&pair, sp, wi, wo);
+        let pair = self.pair(wi, wo);
+        let v = self.eval_pair(&pair, wi, wo, wl).finite_or_zero();
+        let pdf = self.pdf_pair(&pair, wi, wo);
         (v, if pdf.is_finite() { pdf } else { 0.0 })
     }
 
@@ -538,9 +571,8 @@ impl BsdfModel for Principled {
         if ci == 0.0 {
             return None;
         }
-        let uv = sp.uv;
-        let p = self.params(uv);
-        let bsdf = if self.spec_trans.is_some() {
+        let p = self.p;
+        let bsdf = if self.m.spec_trans.is_some() {
             (1.0 - p.metallic) * p.spec_trans
         } else {
             0.0
@@ -549,11 +581,11 @@ impl BsdfModel for Principled {
         if !(front || bsdf > 0.0) {
             return None;
         }
-        let d = self.distr(&p);
+        let d = self.d;
         let wi_up = if ci < 0.0 { -wi } else { wi };
         let (m, _) = d.sample(wi_up, u2);
-        let fr = fresnel_dielectric(wi.dot(m), self.eta);
-        let pr = self.probs(&p, front, fr.reflectance);
+        let fr = fresnel_dielectric(wi.dot(m), self.m.eta);
+        let pr = self.m.probs(&p, front, fr.reflectance);
 
         let (wo, eta) = if u1 < pr.diffuse {
             let wo = square_to_cosine_hemisphere(u2);
@@ -561,14 +593,14 @@ impl BsdfModel for Principled {
                 return None;
             }
             (wo, 1.0)
-        } else if self.clearcoat.is_some() && u1 < pr.diffuse + pr.clearcoat {
-            let mc = self.coat(uv).sample(u2);
+        } else if self.m.clearcoat.is_some() && u1 < pr.diffuse + pr.clearcoat {
+            let mc = self.coat.sample(u2);
             let wo = reflect(wi, mc);
             if !(compatible(mc, wi, wo, ci, true) && ci * wo.z > 0.0) {
                 return None;
             }
             (wo, 1.0)
-        } else if self.spec_trans.is_some() && u1 < pr.diffuse + pr.clearcoat + pr.trans {
+        } else if self.m.spec_trans.is_some() && u1 < pr.diffuse + pr.clearcoat + pr.trans {
             let c = wi.dot(m);
             let wo = m * (c * fr.eta_ti + fr.cos_theta_t) - wi * fr.eta_ti;
             if !(compatible(m, wi, wo, ci, false) && ci * wo.z < 0.0) {

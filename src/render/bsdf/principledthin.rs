@@ -51,6 +51,7 @@ pub struct PrincipledThin {
     pub diff_trans_srate: f32,
 }
 
+#[derive(Clone, Copy, Debug)]
 struct Params {
     anisotropic: f32,
     roughness: f32,
@@ -78,6 +79,30 @@ fn up(v: Vec3, cos: f32) -> Vec3 {
 }
 
 impl PrincipledThin {
+    /// This BSDF at one shading point: every texture read once.
+    pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> PrincipledThinAt<'_> {
+        let uv = sp.uv;
+        let p = self.params(uv);
+        PrincipledThinAt {
+            m: self,
+            reflect_d: self.reflect_distr(&p),
+            trans_d: self.trans_distr(&p),
+            p,
+            base: self.base_color.eval(uv, wl),
+            spec_tint: read(&self.spec_tint, uv),
+            flatness: self.flatness.as_ref().map(|t| t.eval_1(uv)),
+            sheen: read(&self.sheen, uv),
+            sheen_tint: self.sheen_tint.as_ref().map(|t| t.eval_1(uv)),
+        }
+    }
+
+    pub fn flags(&self) -> BsdfFlags {
+        BsdfFlags::DIFFUSE_REFLECTION
+            | BsdfFlags::GLOSSY_REFLECTION
+            | BsdfFlags::GLOSSY_TRANSMISSION
+            | BsdfFlags::DIFFUSE_TRANSMISSION
+    }
+
     fn params(&self, uv: Vec2) -> Params {
         Params {
             anisotropic: read(&self.anisotropic, uv),
@@ -134,18 +159,27 @@ impl PrincipledThin {
             diff_trans: dt * inv,
         }
     }
+}
 
-    /// `eval` (wi.z ≠ 0) with the point's parameters `p`.
-    fn eval_params(
-        &self,
-        p: &Params,
-        sp: &ShadingPoint,
-        wi: Vec3,
-        wo: Vec3,
-        wl: &Wavelengths,
-    ) -> SampledSpectrum {
-        let uv = sp.uv;
-        let base = self.base_color.eval(uv, wl);
+/// A `PrincipledThin` at one shading point: its parameters and colours read.
+#[derive(Clone, Copy, Debug)]
+pub struct PrincipledThinAt<'a> {
+    pub m: &'a PrincipledThin,
+    p: Params,
+    reflect_d: Microfacet,
+    trans_d: Microfacet,
+    base: SampledSpectrum,
+    spec_tint: f32,
+    flatness: Option<f32>,
+    sheen: f32,
+    sheen_tint: Option<f32>,
+}
+
+impl PrincipledThinAt<'_> {
+    /// `eval` (wi.z ≠ 0), before the finiteness check.
+    fn eval_inner(&self, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        let p = &self.p;
+        let base = self.base;
         // Turn both directions so that wi is on the front.
         let (wi, wo) = (up(wi, wi.z), up(wo, wi.z));
         let ci = wi.z;
@@ -158,12 +192,12 @@ impl PrincipledThin {
         let dt = p.diff_trans;
         let mut value = SampledSpectrum::ZERO;
 
-        if self.spec_trans.is_some() {
+        if self.m.spec_trans.is_some() {
             let fr = fresnel_dielectric(wi.dot(h), p.eta).reflectance;
             if st > 0.0 && reflect && compatible(h, wi, wo, ci, true) {
-                let d = self.reflect_distr(&p);
-                let spec_tint = read(&self.spec_tint, uv);
-                let f_schlick = if self.spec_tint.is_some() {
+                let d = self.reflect_d;
+                let spec_tint = self.spec_tint;
+                let f_schlick = if self.m.spec_tint.is_some() {
                     let f0 = tint_color(base, luminance(base, wl)) * r0_of_eta(p.eta);
                     schlick_spectrum(f0, wi.dot(h), p.eta)
                 } else {
@@ -173,88 +207,86 @@ impl PrincipledThin {
                 value = value + f * (st * d.d(h) * d.g(wi, wo, h) / (4.0 * ci));
             }
             if st > 0.0 && refract && compatible(h, wi, wo, ci, false) {
-                let d = self.trans_distr(&p);
+                let d = self.trans_d;
                 value = value + base * (st * (1.0 - fr) * d.d(h) * d.g(wi, wo, h) / (4.0 * ci));
             }
         }
 
         if reflect && st < 1.0 && dt < 1.0 {
             let cos_d = h.dot(wo);
-            let flat = self.flatness.as_ref().map(|t| t.eval_1(uv));
+            let flat = self.flatness;
             let shape = diffuse_shape(ci, co.abs(), cos_d, p.roughness, flat);
             value = value + base * ((1.0 - st) * co * FRAC_1_PI * (1.0 - dt) * shape);
-            let sheen = read(&self.sheen, uv);
-            if self.sheen.is_some() && sheen > 0.0 {
+            let sheen = self.sheen;
+            if self.m.sheen.is_some() && sheen > 0.0 {
                 let fd = schlick_weight(cos_d.abs());
-                let tint = self.sheen_tint.as_ref().map(|t| t.eval_1(uv));
+                let tint = self.sheen_tint;
                 value = value
                     + sheen_color(base, tint, wl)
                         * (sheen * (1.0 - st) * fd * (1.0 - dt) * co.abs());
             }
         }
 
-        if self.diff_trans.is_some() && refract && st < 1.0 && dt > 0.0 {
+        if self.m.diff_trans.is_some() && refract && st < 1.0 && dt > 0.0 {
             value = value + base * ((1.0 - st) * dt * FRAC_1_PI * co.abs());
         }
         value
     }
 
     /// `pdf` (wi.z ≠ 0) with the point's parameters `p`.
-    fn pdf_params(&self, p: &Params, wi: Vec3, wo: Vec3) -> f32 {
+    /// `pdf` (wi.z ≠ 0), before the finiteness check.
+    fn pdf_inner(&self, wi: Vec3, wo: Vec3) -> f32 {
+        let p = &self.p;
         let (wi, wo) = (up(wi, wi.z), up(wo, wi.z));
         let co = wo.z;
         let reflect = co > 0.0;
         let refract = co < 0.0;
-        let pr = self.probs(&p);
+        let pr = self.m.probs(p);
         let mut pdf = 0.0;
-        if self.spec_trans.is_some() {
+        if self.m.spec_trans.is_some() {
             let wo_r = Vec3::new(wo.x, wo.y, wo.z.abs());
             let h = (wi + wo_r).normalize();
             let dwh_dwo = (1.0 / (4.0 * wo_r.dot(h))).abs();
             if compatible(h, wi, wo, wi.z, true) && reflect {
-                pdf += pr.spec_reflect * self.reflect_distr(&p).pdf(wi, h) * dwh_dwo;
+                pdf += pr.spec_reflect * self.reflect_d.pdf(wi, h) * dwh_dwo;
             }
             if compatible(h, wi, wo, wi.z, false) && refract {
-                pdf += pr.spec_trans * self.trans_distr(&p).pdf(wi, h) * dwh_dwo;
+                pdf += pr.spec_trans * self.trans_d.pdf(wi, h) * dwh_dwo;
             }
         }
         if reflect {
             pdf += pr.diff_reflect * co * FRAC_1_PI;
         }
-        if self.diff_trans.is_some() && refract {
+        if self.m.diff_trans.is_some() && refract {
             pdf += pr.diff_trans * (-co) * FRAC_1_PI;
         }
         pdf
     }
 }
 
-impl BsdfModel for PrincipledThin {
+impl BsdfModel for PrincipledThinAt<'_> {
     fn flags(&self) -> BsdfFlags {
-        BsdfFlags::DIFFUSE_REFLECTION
-            | BsdfFlags::GLOSSY_REFLECTION
-            | BsdfFlags::GLOSSY_TRANSMISSION
-            | BsdfFlags::DIFFUSE_TRANSMISSION
+        self.m.flags()
     }
 
-    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         if wi.z == 0.0 {
             return SampledSpectrum::ZERO;
         }
-        let p = self.params(sp.uv);
-        self.eval_params(&p, sp, wi, wo, wl).finite_or_zero()
+        self.eval_inner(wi, wo, wl).finite_or_zero()
     }
 
-    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
         if wi.z == 0.0 {
             return 0.0;
         }
-        let v = self.pdf_params(&self.params(sp.uv), wi, wo);
+        let v = self.pdf_inner(wi, wo);
         if v.is_finite() { v } else { 0.0 }
     }
 
     fn eval_pdf(
         &self,
-        sp: &ShadingPoint,
+        _sp: &ShadingPoint,
         wi: Vec3,
         wo: Vec3,
         wl: &Wavelengths,
@@ -262,9 +294,8 @@ impl BsdfModel for PrincipledThin {
         if wi.z == 0.0 {
             return (SampledSpectrum::ZERO, 0.0);
         }
-        let p = self.params(sp.uv);
-        let v = self.eval_params(&p, sp, wi, wo, wl).finite_or_zero();
-        let pdf = self.pdf_params(&p, wi, wo);
+        let v = self.eval_inner(wi, wo, wl).finite_or_zero();
+        let pdf = self.pdf_inner(wi, wo);
         (v, if pdf.is_finite() { pdf } else { 0.0 })
     }
 
@@ -280,19 +311,19 @@ impl BsdfModel for PrincipledThin {
         if ci == 0.0 {
             return None;
         }
-        let p = self.params(sp.uv);
+        let p = self.p;
         let wi = up(wi_in, ci);
-        let pr = self.probs(&p);
-        let has_st = self.spec_trans.is_some();
+        let pr = self.m.probs(&p);
+        let has_st = self.m.spec_trans.is_some();
         let wo = if has_st && u1 < pr.spec_reflect {
-            let (m, _) = self.reflect_distr(&p).sample(wi, u2);
+            let (m, _) = self.reflect_d.sample(wi, u2);
             let wo = reflect(wi, m);
             if !(wo.z > 0.0 && compatible(m, wi, wo, wi.z, true)) {
                 return None;
             }
             wo
         } else if has_st && u1 < pr.spec_reflect + pr.spec_trans {
-            let (m, _) = self.trans_distr(&p).sample(wi, u2);
+            let (m, _) = self.trans_d.sample(wi, u2);
             let r = reflect(wi, m);
             let wo = Vec3::new(r.x, r.y, -r.z);
             if !(wo.z < 0.0 && compatible(m, wi, wo, wi.z, false)) {
@@ -301,7 +332,7 @@ impl BsdfModel for PrincipledThin {
             wo
         } else if u1 < pr.spec_reflect + pr.spec_trans + pr.diff_reflect {
             square_to_cosine_hemisphere(u2)
-        } else if self.diff_trans.is_some() {
+        } else if self.m.diff_trans.is_some() {
             -square_to_cosine_hemisphere(u2)
         } else {
             return None;
