@@ -3,11 +3,14 @@
 //! Like Mitsuba, `eval` returns f·|cos θo| and `sample` returns that divided by the pdf.
 //!
 //! One interface, [`BsdfModel`], that every BSDF implements with the same signatures; one
-//! file per BSDF. [`Bsdf`] is the enum bind builds (runtime polymorphism by enum, no
-//! `Box<dyn>` in the hot loop); it dispatches each call to its variant's model. The
-//! variants with inline fields (`Diffuse { .. }`, `Mask { .. }`, …) are modelled by small
-//! views that borrow those fields (`diffuse::Diffuse`, `mask::Mask`, …), made for free at
-//! each call.
+//! file per BSDF, holding its scalar and its polarized model. [`Bsdf`] is the material bind
+//! builds (runtime polymorphism by enum, no `Box<dyn>` in the hot loop). At a hit,
+//! [`Bsdf::at`] reads its textures once and gives a [`ShadedBsdf`] (pbrt-v4's material →
+//! BxDF step): each BSDF that nests no other has a texture-free value (`diffuse::Diffuse`,
+//! `roughconductor::RoughConductorAt`, …) whose eval/pdf/sample read plain numbers. The
+//! adapters (`twosided`, `mask`, `bumpmap`/`normalmap`, `blendbsdf`) are modelled by views
+//! of the enum's fields that call their nested BSDFs; a two-sided pair of plain BSDFs is
+//! shaded too. The matches over the variants are the macros below.
 
 pub mod blend;
 pub mod conductor;
