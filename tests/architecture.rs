@@ -11,6 +11,8 @@ use std::path::{Path, PathBuf};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 enum Layer {
     Diag,
+    /// Plain image enums (pixel format, filters, wrap modes) shared by ir, film and render.
+    Raster,
     Spectral,
     Optics,
     Sample,
@@ -33,20 +35,23 @@ use Layer::*;
 fn allowed(from: Layer) -> &'static [Layer] {
     match from {
         Diag => &[],
+        Raster => &[],
         Spectral => &[Diag],
         Optics => &[Spectral, Diag],
         Sample => &[Spectral, Diag],
         Image => &[Spectral, Diag],
         Geometry => &[Sample, Spectral, Diag],
-        Film => &[Image, Spectral, Diag],
-        Ir => &[Spectral, Diag],
-        Format => &[Ir, Geometry, Optics, Spectral, Diag],
-        Render => &[Film, Image, Geometry, Sample, Optics, Spectral, Diag],
+        Film => &[Raster, Image, Spectral, Diag],
+        Ir => &[Raster, Spectral, Diag],
+        Format => &[Ir, Raster, Geometry, Optics, Spectral, Diag],
+        Render => &[
+            Film, Raster, Image, Geometry, Sample, Optics, Spectral, Diag,
+        ],
         Bind => &[
-            Render, Ir, Film, Image, Geometry, Sample, Optics, Spectral, Diag,
+            Render, Ir, Film, Raster, Image, Geometry, Sample, Optics, Spectral, Diag,
         ],
         App => &[
-            Bind, Render, Format, Ir, Film, Geometry, Image, Sample, Optics, Spectral, Diag,
+            Bind, Render, Format, Ir, Film, Geometry, Image, Raster, Sample, Optics, Spectral, Diag,
         ],
     }
 }
@@ -58,6 +63,7 @@ fn layer_of(module: &[String]) -> Option<Layer> {
     Some(match seg(0) {
         None => App,
         Some("diag") => Diag,
+        Some("raster") => Raster,
         Some("spectral") => Spectral,
         Some("optics") => Optics,
         Some("sample") => Sample,
@@ -478,6 +484,7 @@ fn every_layer_of_the_table_is_documented() {
             .expect("ARCHITECTURE.md");
     for (name, layer) in [
         ("diag", Diag),
+        ("raster", Raster),
         ("spectral", Spectral),
         ("optics", Optics),
         ("sample", Sample),
@@ -508,6 +515,7 @@ fn every_layer_of_the_table_is_documented() {
             .iter()
             .map(|l| match l {
                 Diag => "diag",
+                Raster => "raster",
                 Spectral => "spectral",
                 Optics => "optics",
                 Sample => "sample",
