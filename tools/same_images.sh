@@ -24,7 +24,7 @@ for s in $scenes; do
     "$bin" convert "$s" -o "$d/$name.conv.pov" >"$d/$name.convp.log" 2>&1; echo "exit $?" >>"$d/$name.convp.log"
     "$bin" info "$s" >"$d/$name.info" 2>&1; echo "exit $?" >>"$d/$name.info"
     # Logs name the side's folder and the speed: neither is the binary's output proper.
-    sed -i -E "s#$d/#OUT/#g; s/[0-9.]+ [MK]? ?samples\/s//g" "$d/$name".*log
+    sed -i -E "s#$d/#OUT/#g; s/[0-9.]+ [MK]? ?samples\/s//g; s/ in [0-9.]+ ?m?s / in T /g" "$d/$name".*log
   done
   n=$((n+1))
 done
