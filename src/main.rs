@@ -2,10 +2,7 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use spektral::diag::Diagnostic;
-use spektral::film::{self, io};
-use spektral::ir::ComponentFormat;
-use spektral::render::{self, RenderOptions};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -28,9 +25,6 @@ struct Cli {
     #[arg(long, global = true, value_name = "bind.toml")]
     materials: Option<PathBuf>,
 }
-
-/// The `--materials` file, applied to every scene this run loads.
-static MATERIALS: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
 
 #[derive(Subcommand)]
 enum Command {
@@ -202,14 +196,14 @@ impl From<Upsample> for spektral::spectral::colorimetry::Upsampling {
 /// Prints to stdout. A closed pipe (`spektral info scene.xml | head`) ends the program
 /// quietly, as Unix tools do, instead of panicking as `println!` would.
 macro_rules! outln {
-    () => { write_stdout(format_args!("\n")) };
-    ($($t:tt)*) => { write_stdout(format_args!("{}\n", format_args!($($t)*))) };
+    () => { $crate::write_stdout(format_args!("\n")) };
+    ($($t:tt)*) => { $crate::write_stdout(format_args!("{}\n", format_args!($($t)*))) };
 }
 macro_rules! out {
-    ($($t:tt)*) => { write_stdout(format_args!($($t)*)) };
+    ($($t:tt)*) => { $crate::write_stdout(format_args!($($t)*)) };
 }
 
-fn write_stdout(args: std::fmt::Arguments) {
+pub(crate) fn write_stdout(args: std::fmt::Arguments) {
     use std::io::Write;
     let mut stdout = std::io::stdout().lock();
     if let Err(e) = stdout.write_fmt(args).and_then(|_| stdout.flush()) {
@@ -227,6 +221,8 @@ fn parse_define(s: &str) -> Result<(String, String), String> {
         .ok_or_else(|| format!("expected KEY=VALUE, got '{s}'"))
 }
 
+mod cmd;
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     if let Some(path) = &cli.glass_catalog {
@@ -239,36 +235,36 @@ fn main() -> ExitCode {
         }
     }
     if let Some(path) = cli.materials {
-        let _ = MATERIALS.set(path);
+        let _ = cmd::MATERIALS.set(path);
     }
     let result = match cli.command {
-        Some(Command::Render(args)) => cmd_render(args),
+        Some(Command::Render(args)) => cmd::cmd_render(args),
         // A bare `spektral` behaves like `spektral render`.
         None => match Cli::parse_from(["spektral", "render"]).command {
-            Some(Command::Render(args)) => cmd_render(args),
+            Some(Command::Render(args)) => cmd::cmd_render(args),
             _ => unreachable!("`render` parses as the render command"),
         },
-        Some(Command::Info { scene, define }) => cmd_info(&scene, &define),
+        Some(Command::Info { scene, define }) => cmd::cmd_info(&scene, &define),
         Some(Command::Suite {
             dir,
             only,
             spp_factor,
             exclude,
             threads,
-        }) => cmd_suite(&dir, only.as_deref(), spp_factor, &exclude, threads),
+        }) => cmd::cmd_suite(&dir, only.as_deref(), spp_factor, &exclude, threads),
         Some(Command::Convert {
             input,
             output,
             define,
             skip_unsupported,
             upsample,
-        }) => cmd_convert(&input, &output, &define, skip_unsupported, upsample),
+        }) => cmd::cmd_convert(&input, &output, &define, skip_unsupported, upsample),
         Some(Command::Compare {
             references: Some(dir),
             report,
             spp,
             ..
-        }) => cmd_compare_references(&dir, report.as_deref(), spp),
+        }) => cmd::cmd_compare_references(&dir, report.as_deref(), spp),
         Some(Command::Compare {
             a: Some(a),
             b: Some(b),
@@ -276,20 +272,20 @@ fn main() -> ExitCode {
             var_b,
             map,
             ..
-        }) => cmd_compare(&a, &b, var_a.as_deref(), var_b.as_deref(), map.as_deref()),
+        }) => cmd::cmd_compare(&a, &b, var_a.as_deref(), var_b.as_deref(), map.as_deref()),
         Some(Command::Compare { .. }) => Err(Diagnostic::new(
             "compare needs two images A and B, or --references DIR",
         )),
         Some(Command::Glass { name, plot, list }) => {
-            cmd_glass(name.as_deref(), plot.as_deref(), list)
+            cmd::cmd_glass(name.as_deref(), plot.as_deref(), list)
         }
-        Some(Command::Metamer { a, b }) => cmd_metamer(&a, &b),
+        Some(Command::Metamer { a, b }) => cmd::cmd_metamer(&a, &b),
         Some(Command::Bench {
             scene,
             spp,
             repeat,
             threads,
-        }) => cmd_bench(scene, spp, repeat, threads),
+        }) => cmd::cmd_bench(scene, spp, repeat, threads),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -298,444 +294,4 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
-}
-
-fn set_threads(threads: Option<usize>) {
-    if let Some(n) = threads {
-        let _ = rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
-            .build_global();
-    }
-}
-
-fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
-    set_threads(args.threads);
-    let (mut scene, stem) = match &args.scene {
-        Some(path) => (
-            load_with_warnings(path, &args.define, args.skip_unsupported)?,
-            path.file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or("out".into()),
-        ),
-        None => (
-            spektral::showcase_scene(&args.define)?,
-            "showcase".to_string(),
-        ),
-    };
-    if let Some(w) = args.width {
-        scene.sensor.film.width = w;
-    }
-    if let Some(h) = args.height {
-        scene.sensor.film.height = h;
-    }
-    let spp = args.spp.unwrap_or(scene.sensor.sampler.sample_count);
-    let seed = args.seed.unwrap_or(scene.sensor.sampler.seed);
-    spektral::check_budget(&scene, spp)?;
-    let output = args
-        .output
-        .clone()
-        .unwrap_or_else(|| PathBuf::from(format!("{stem}.exr")));
-    let png_only = output
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
-    if !png_only
-        && !output
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("exr"))
-    {
-        return Err(Diagnostic::new(format!(
-            "output '{}' must end in .exr or .png",
-            output.display()
-        )));
-    }
-
-    let world = render::bind_with(
-        &scene,
-        &render::BindOptions {
-            upsample: args.upsample.into(),
-            illuminant: match &args.illuminant {
-                None => None,
-                Some(name) => {
-                    if spektral::spectral::named::illuminant(name).is_none() {
-                        return Err(Diagnostic::new(format!("unknown illuminant '{name}'"))
-                            .with_hint(format!(
-                                "known: {}",
-                                spektral::spectral::named::illuminant_names().join(", ")
-                            )));
-                    }
-                    Some(name.as_str())
-                }
-            },
-        },
-    )?;
-    for note in &world.notes {
-        eprintln!("note: {note}");
-    }
-    let result = render::render(
-        &world,
-        &RenderOptions {
-            spp,
-            seed,
-            batches: args.batches,
-            progress: true,
-        },
-    );
-    let film = &scene.sensor.film;
-    let (w, h) = (film.width, film.height);
-    let png_path = output.with_extension("png");
-    if !png_only {
-        let (names, rows) = result.develop(film.pixel_format);
-        let half = film.component_format == ComponentFormat::Float16;
-        io::write_exr(&output, w, h, &names, &rows, half).map_err(Diagnostic::new)?;
-    }
-    io::write_png(&png_path, w, h, &film::to_linear_srgb(&result.image))
-        .map_err(Diagnostic::new)?;
-    if let Some(var_path) = &args.variance {
-        let (names, rows) = result.develop_variance(film.pixel_format);
-        io::write_exr(var_path, w, h, &names, &rows, false).map_err(Diagnostic::new)?;
-    }
-    let secs = result.stats.elapsed.as_secs_f64();
-    let written = if png_only {
-        png_path.display().to_string()
-    } else {
-        format!("{}, {}", output.display(), png_path.display())
-    };
-    eprintln!(
-        "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {} NaN/Inf samples dropped → {written}",
-        result.stats.samples as f64 / secs / 1e6,
-        result.stats.nonfinite
-    );
-    Ok(())
-}
-
-/// Loads a scene, applies `--materials`, and prints its located warnings (approximations,
-/// skipped constructs) and the bindings applied.
-fn load_with_warnings(
-    path: &Path,
-    defines: &[(String, String)],
-    skip_unsupported: bool,
-) -> Result<spektral::ir::Scene, Diagnostic> {
-    let (mut scene, warnings) =
-        spektral::load_scene_with(path, defines, &spektral::LoadOptions { skip_unsupported })?;
-    for w in &warnings {
-        eprintln!("{}", w.to_string().replacen("error:", "warning:", 1));
-    }
-    if let Some(bind) = MATERIALS.get() {
-        let text = std::fs::read_to_string(bind)
-            .map_err(|e| Diagnostic::new(format!("cannot read '{}': {e}", bind.display())))?;
-        for line in spektral::bindings::apply(&mut scene, &text, bind)? {
-            eprintln!("note: {line}");
-        }
-    }
-    Ok(scene)
-}
-
-fn cmd_convert(
-    input: &Path,
-    output: &Path,
-    defines: &[(String, String)],
-    skip_unsupported: bool,
-    upsample: Option<Upsample>,
-) -> Result<(), Diagnostic> {
-    let ext = output
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    if !matches!(ext.as_deref(), Some("xml") | Some("pov")) {
-        return Err(Diagnostic::new(format!(
-            "cannot write '{}': spektral convert writes Mitsuba 3 XML (.xml) or POV-Ray SDL (.pov)",
-            output.display()
-        )));
-    }
-    let mut scene = load_with_warnings(input, defines, skip_unsupported)?;
-    if let Some(method) = upsample {
-        let log = spektral::format::upsample::rgb_to_spectra(&mut scene, method.into());
-        let mut unique: Vec<&spektral::format::upsample::Rewritten> = Vec::new();
-        for r in &log {
-            if !unique
-                .iter()
-                .any(|u| u.rgb == r.rgb && u.emission == r.emission)
-            {
-                unique.push(r);
-            }
-        }
-        eprintln!(
-            "{} RGB colour(s) rewritten as spectra ({method:?}):",
-            unique.len()
-        );
-        for r in unique {
-            match r.round_trip_de2000 {
-                Some(de) => eprintln!(
-                    "  reflectance {:?}: round trip under D65 ΔE2000 {de:.4}",
-                    r.rgb
-                ),
-                None => eprintln!("  emission {:?}", r.rgb),
-            }
-        }
-    }
-    let write_err =
-        |e: std::io::Error| Diagnostic::new(format!("cannot write '{}': {e}", output.display()));
-    if ext.as_deref() == Some("pov") {
-        let emitted = spektral::format::pov::to_pov(&scene, output)?;
-        for note in &emitted.notes {
-            eprintln!("note: {note}");
-        }
-        emitted.write(output).map_err(write_err)?;
-        eprintln!("wrote {}", output.display());
-        return Ok(());
-    }
-    spektral::resolve_projector_fovs(&mut scene)?;
-    let emitted = spektral::format::mitsuba::to_mitsuba_xml(&scene, output)?;
-    for note in &emitted.notes {
-        eprintln!("note: {note}");
-    }
-    emitted.write(output).map_err(write_err)?;
-    eprintln!(
-        "wrote {} ({} mesh file(s) beside it)",
-        output.display(),
-        emitted.files.len()
-    );
-    Ok(())
-}
-
-fn cmd_info(path: &Path, defines: &[(String, String)]) -> Result<(), Diagnostic> {
-    let scene = load_with_warnings(path, defines, false)?;
-    let world = render::bind(&scene)?;
-    outln!("scene       {}", path.display());
-    out!("{}", spektral::info::describe(&scene, &world));
-    Ok(())
-}
-
-fn cmd_glass(name: Option<&str>, plot: Option<&Path>, list: bool) -> Result<(), Diagnostic> {
-    use spektral::spectral::glass;
-    if list || name.is_none() {
-        for n in glass::schott_names() {
-            outln!("{n}");
-        }
-        return Ok(());
-    }
-    let name = name.unwrap_or_default();
-    let g = glass::lookup(name).ok_or_else(|| {
-        Diagnostic::new(format!("no glass named '{name}' in the Schott catalogue"))
-            .with_hint("`spektral glass --list` lists the catalogue")
-    })?;
-    outln!("{}", glass::describe(&g).trim_end());
-    if let Some(path) = plot {
-        let svg = glass::plot_svg(&g, 360.0, 830.0);
-        let tmp = path.with_extension("svg.tmp");
-        std::fs::write(&tmp, svg)
-            .and_then(|_| std::fs::rename(&tmp, path))
-            .map_err(|e| Diagnostic::new(format!("cannot write '{}': {e}", path.display())))?;
-        outln!("plot → {}", path.display());
-    }
-    Ok(())
-}
-
-fn material_spectrum(text: &str) -> Result<spektral::spectral::Spectrum, Diagnostic> {
-    use spektral::spectral::{Spectrum, colorimetry, named};
-    let rgb = |s: &str| -> Result<[f64; 3], Diagnostic> {
-        let v: Vec<f64> = s
-            .split(',')
-            .map(|x| x.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .map_err(|_| Diagnostic::new(format!("'{text}': expected three numbers R,G,B")))?;
-        match v.as_slice() {
-            [r, g, b] if v.iter().all(|c| (0.0..=1.0).contains(c)) => Ok([*r, *g, *b]),
-            _ => Err(Diagnostic::new(format!(
-                "'{text}': expected three numbers R,G,B in [0, 1]"
-            ))),
-        }
-    };
-    if let Some(v) = text.strip_prefix("rgb:") {
-        return Ok(Spectrum::srgb_reflectance(rgb(v)?));
-    }
-    if let Some(v) = text.strip_prefix("smits:") {
-        return Ok(colorimetry::upsample(
-            rgb(v)?,
-            colorimetry::Upsampling::Smits,
-        ));
-    }
-    if let Some(s) = named::lookup(text) {
-        return Ok(s);
-    }
-    let path = Path::new(text);
-    if path.is_file() {
-        return named::load_spectrum_file(path).map_err(Diagnostic::new);
-    }
-    Err(Diagnostic::new(format!("'{text}' is neither a named spectrum, rgb:/smits: colour nor a file"))
-        .with_hint("e.g. colorchecker:\"dark skin\", cie:FL11, rgb:0.2,0.1,0.05, smits:0.2,0.1,0.05, measured.spd"))
-}
-
-fn cmd_metamer(a: &str, b: &str) -> Result<(), Diagnostic> {
-    let (sa, sb) = (material_spectrum(a)?, material_spectrum(b)?);
-    outln!("CIEDE2000 between {a} and {b}:");
-    for (illuminant, de) in spektral::spectral::colorimetry::metamerism(&sa, &sb) {
-        outln!("  under {illuminant:<5} ΔE2000 = {de:.3}");
-    }
-    Ok(())
-}
-
-fn cmd_compare(
-    a: &Path,
-    b: &Path,
-    var_a: Option<&Path>,
-    var_b: Option<&Path>,
-    map: Option<&Path>,
-) -> Result<(), Diagnostic> {
-    let report =
-        spektral::film::compare::compare_files(a, b, var_a, var_b).map_err(Diagnostic::new)?;
-    out!("{}", report.to_text());
-    if let Some(map) = map {
-        spektral::film::compare::error_map(a, b, map).map_err(Diagnostic::new)?;
-        outln!("error map → {}", map.display());
-    }
-    Ok(())
-}
-
-fn cmd_compare_references(
-    dir: &Path,
-    report: Option<&Path>,
-    spp: Option<u32>,
-) -> Result<(), Diagnostic> {
-    use spektral::reference;
-    let manifest = reference::load_manifest(dir).map_err(Diagnostic::new)?;
-    let mut verdicts = Vec::new();
-    let mut skipped = Vec::new();
-    for s in &manifest.scenes {
-        if let Some((_, why)) = reference::NOT_COMPARED.iter().find(|(n, _)| *n == s.name) {
-            outln!("{}: not compared ({why})", s.name);
-            skipped.push((s.name.clone(), why.to_string()));
-            continue;
-        }
-        let v = reference::judge(
-            &manifest,
-            s,
-            spp.unwrap_or_else(|| reference::default_spp(s)),
-            17,
-            1.0,
-        )
-        .map_err(Diagnostic::new)?;
-        outln!("{}", v.summary());
-        verdicts.push(v);
-    }
-    let passed = verdicts.iter().filter(|v| v.passed()).count();
-    outln!("{passed} passed, {} failed", verdicts.len() - passed);
-    if let Some(out) = report {
-        let page = reference::write_report(out, &verdicts, &skipped).map_err(Diagnostic::new)?;
-        outln!("report → {}", page.display());
-    }
-    if passed < verdicts.len() {
-        return Err(Diagnostic::new(format!(
-            "{} scene(s) do not match their Mitsuba reference",
-            verdicts.len() - passed
-        )));
-    }
-    Ok(())
-}
-
-fn cmd_suite(
-    dir: &Path,
-    only: Option<&str>,
-    spp_factor: u32,
-    exclude: &[String],
-    threads: Option<usize>,
-) -> Result<(), Diagnostic> {
-    set_threads(threads);
-    let exclude: Vec<&str> = exclude.iter().map(|s| s.as_str()).collect();
-    let scenes = spektral::suite::discover(dir, &exclude).map_err(|e| {
-        Diagnostic::new(format!("cannot read the suite at '{}': {e}", dir.display()))
-    })?;
-    let (mut passed, mut total) = (0, 0);
-    outln!(
-        "| scene | integrator | spp | rejected | allowed | result | seconds | Y mean: spektral / Mitsuba (SE) |"
-    );
-    outln!("|---|---|---|---|---|---|---|---|");
-    for sc in scenes
-        .iter()
-        .filter(|s| only.is_none_or(|o| s.name.contains(o)))
-    {
-        total += 1;
-        match spektral::suite::run(sc, spp_factor) {
-            Ok(r) => {
-                passed += r.passed as usize;
-                outln!(
-                    "| {}/{} | {} | {} | {} | {} | {} | {:.2} | {:.5} / {:.5} ({:+.1}) |",
-                    sc.group,
-                    sc.name,
-                    sc.integrator,
-                    r.spp,
-                    r.rejected,
-                    r.allowed,
-                    if r.passed { "pass" } else { "FAIL" },
-                    r.seconds,
-                    r.mean_xyz[1],
-                    r.reference_mean_xyz[1],
-                    r.mean_sigmas[1]
-                );
-            }
-            Err(e) => {
-                let first = e.to_string().lines().next().unwrap_or("").to_string();
-                outln!(
-                    "| {}/{} | {} | | | | cannot render: {first} | | |",
-                    sc.group,
-                    sc.name,
-                    sc.integrator
-                );
-            }
-        }
-    }
-    outln!("{passed} of {total} scenes pass");
-    if passed == total {
-        Ok(())
-    } else {
-        Err(Diagnostic::new(format!(
-            "{} of {total} suite scenes do not pass",
-            total - passed
-        )))
-    }
-}
-
-fn cmd_bench(
-    scene: Option<PathBuf>,
-    spp: u32,
-    repeat: u32,
-    threads: Option<usize>,
-) -> Result<(), Diagnostic> {
-    set_threads(threads);
-    let scene = match &scene {
-        Some(p) => spektral::load_scene(p, &[])?,
-        None => spektral::format::mitsuba::load_str(
-            include_str!("../scenes/cornell-box.xml"),
-            Path::new("cornell-box.xml (built in)"),
-            &[],
-        )?,
-    };
-    spektral::check_budget(&scene, spp)?;
-    let world = render::bind(&scene)?;
-    let mut times = Vec::new();
-    let mut samples = 0;
-    for i in 0..repeat.max(1) {
-        let r = render::render(
-            &world,
-            &RenderOptions {
-                spp,
-                seed: i as u64,
-                batches: 1,
-                progress: false,
-            },
-        );
-        samples = r.stats.samples;
-        times.push(r.stats.elapsed.as_secs_f64());
-    }
-    times.sort_by(f64::total_cmp);
-    let best = times[0];
-    let median = times[times.len() / 2];
-    outln!(
-        "{{\"spp\": {spp}, \"width\": {}, \"height\": {}, \"threads\": {}, \"best_s\": {best:.4}, \"median_s\": {median:.4}, \"samples_per_s\": {:.0}}}",
-        scene.sensor.film.width,
-        scene.sensor.film.height,
-        rayon::current_num_threads(),
-        samples as f64 / best
-    );
-    Ok(())
 }

@@ -23,7 +23,7 @@ enum Layer {
     Format,
     Render,
     Bind,
-    /// The library root and the application around it: lib.rs, main.rs (CLI), info, suite,
+    /// The library root and the application around it: lib.rs, main.rs and cmd/ (the CLI), info, suite,
     /// reference, bindings. May import anything.
     App,
 }
@@ -74,7 +74,7 @@ fn layer_of(module: &[String]) -> Option<Layer> {
         Some("format") => Format,
         Some("render") if seg(1) == Some("bind") => Bind,
         Some("render") => Render,
-        Some("main" | "info" | "suite" | "reference" | "bindings") => App,
+        Some("main" | "cmd" | "info" | "suite" | "reference" | "bindings") => App,
         Some(_) => return None,
     })
 }

@@ -1,0 +1,63 @@
+//! `spektral compare`: two images with their variances, or every golden scene against its
+//! Mitsuba reference.
+
+use spektral::diag::Diagnostic;
+use std::path::Path;
+
+pub fn cmd_compare(
+    a: &Path,
+    b: &Path,
+    var_a: Option<&Path>,
+    var_b: Option<&Path>,
+    map: Option<&Path>,
+) -> Result<(), Diagnostic> {
+    let report =
+        spektral::film::compare::compare_files(a, b, var_a, var_b).map_err(Diagnostic::new)?;
+    out!("{}", report.to_text());
+    if let Some(map) = map {
+        spektral::film::compare::error_map(a, b, map).map_err(Diagnostic::new)?;
+        outln!("error map → {}", map.display());
+    }
+    Ok(())
+}
+
+pub fn cmd_compare_references(
+    dir: &Path,
+    report: Option<&Path>,
+    spp: Option<u32>,
+) -> Result<(), Diagnostic> {
+    use spektral::reference;
+    let manifest = reference::load_manifest(dir).map_err(Diagnostic::new)?;
+    let mut verdicts = Vec::new();
+    let mut skipped = Vec::new();
+    for s in &manifest.scenes {
+        if let Some((_, why)) = reference::NOT_COMPARED.iter().find(|(n, _)| *n == s.name) {
+            outln!("{}: not compared ({why})", s.name);
+            skipped.push((s.name.clone(), why.to_string()));
+            continue;
+        }
+        let v = reference::judge(
+            &manifest,
+            s,
+            spp.unwrap_or_else(|| reference::default_spp(s)),
+            17,
+            1.0,
+        )
+        .map_err(Diagnostic::new)?;
+        outln!("{}", v.summary());
+        verdicts.push(v);
+    }
+    let passed = verdicts.iter().filter(|v| v.passed()).count();
+    outln!("{passed} passed, {} failed", verdicts.len() - passed);
+    if let Some(out) = report {
+        let page = reference::write_report(out, &verdicts, &skipped).map_err(Diagnostic::new)?;
+        outln!("report → {}", page.display());
+    }
+    if passed < verdicts.len() {
+        return Err(Diagnostic::new(format!(
+            "{} scene(s) do not match their Mitsuba reference",
+            verdicts.len() - passed
+        )));
+    }
+    Ok(())
+}

@@ -1,0 +1,75 @@
+//! `spektral convert`: a scene read into the IR and written as Mitsuba XML or POV-Ray SDL,
+//! optionally with its RGB colours rewritten as spectra.
+
+use super::load_with_warnings;
+use crate::Upsample;
+use spektral::diag::Diagnostic;
+use std::path::Path;
+
+pub fn cmd_convert(
+    input: &Path,
+    output: &Path,
+    defines: &[(String, String)],
+    skip_unsupported: bool,
+    upsample: Option<Upsample>,
+) -> Result<(), Diagnostic> {
+    let ext = output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    if !matches!(ext.as_deref(), Some("xml") | Some("pov")) {
+        return Err(Diagnostic::new(format!(
+            "cannot write '{}': spektral convert writes Mitsuba 3 XML (.xml) or POV-Ray SDL (.pov)",
+            output.display()
+        )));
+    }
+    let mut scene = load_with_warnings(input, defines, skip_unsupported)?;
+    if let Some(method) = upsample {
+        let log = spektral::format::upsample::rgb_to_spectra(&mut scene, method.into());
+        let mut unique: Vec<&spektral::format::upsample::Rewritten> = Vec::new();
+        for r in &log {
+            if !unique
+                .iter()
+                .any(|u| u.rgb == r.rgb && u.emission == r.emission)
+            {
+                unique.push(r);
+            }
+        }
+        eprintln!(
+            "{} RGB colour(s) rewritten as spectra ({method:?}):",
+            unique.len()
+        );
+        for r in unique {
+            match r.round_trip_de2000 {
+                Some(de) => eprintln!(
+                    "  reflectance {:?}: round trip under D65 ΔE2000 {de:.4}",
+                    r.rgb
+                ),
+                None => eprintln!("  emission {:?}", r.rgb),
+            }
+        }
+    }
+    let write_err =
+        |e: std::io::Error| Diagnostic::new(format!("cannot write '{}': {e}", output.display()));
+    if ext.as_deref() == Some("pov") {
+        let emitted = spektral::format::pov::to_pov(&scene, output)?;
+        for note in &emitted.notes {
+            eprintln!("note: {note}");
+        }
+        emitted.write(output).map_err(write_err)?;
+        eprintln!("wrote {}", output.display());
+        return Ok(());
+    }
+    spektral::resolve_projector_fovs(&mut scene)?;
+    let emitted = spektral::format::mitsuba::to_mitsuba_xml(&scene, output)?;
+    for note in &emitted.notes {
+        eprintln!("note: {note}");
+    }
+    emitted.write(output).map_err(write_err)?;
+    eprintln!(
+        "wrote {} ({} mesh file(s) beside it)",
+        output.display(),
+        emitted.files.len()
+    );
+    Ok(())
+}

@@ -1,0 +1,58 @@
+//! The commands behind the CLI's subcommands, one module per command (or family of small
+//! ones); `main.rs` parses the arguments and calls them. What they share lives here.
+
+mod catalogue;
+mod compare;
+mod convert;
+mod render;
+mod suite;
+
+pub use catalogue::{cmd_glass, cmd_metamer};
+pub use compare::{cmd_compare, cmd_compare_references};
+pub use convert::cmd_convert;
+pub use render::cmd_render;
+pub use suite::{cmd_bench, cmd_suite};
+
+use spektral::diag::Diagnostic;
+use std::path::{Path, PathBuf};
+
+/// `--materials bind.toml`, applied to every scene a command loads.
+pub static MATERIALS: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+
+pub fn set_threads(threads: Option<usize>) {
+    if let Some(n) = threads {
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build_global();
+    }
+}
+
+/// Loads a scene, applies `--materials`, and prints its located warnings (approximations,
+/// skipped constructs) and the bindings applied.
+pub fn load_with_warnings(
+    path: &Path,
+    defines: &[(String, String)],
+    skip_unsupported: bool,
+) -> Result<spektral::ir::Scene, Diagnostic> {
+    let (mut scene, warnings) =
+        spektral::load_scene_with(path, defines, &spektral::LoadOptions { skip_unsupported })?;
+    for w in &warnings {
+        eprintln!("{}", w.to_string().replacen("error:", "warning:", 1));
+    }
+    if let Some(bind) = MATERIALS.get() {
+        let text = std::fs::read_to_string(bind)
+            .map_err(|e| Diagnostic::new(format!("cannot read '{}': {e}", bind.display())))?;
+        for line in spektral::bindings::apply(&mut scene, &text, bind)? {
+            eprintln!("note: {line}");
+        }
+    }
+    Ok(scene)
+}
+
+pub fn cmd_info(path: &Path, defines: &[(String, String)]) -> Result<(), Diagnostic> {
+    let scene = load_with_warnings(path, defines, false)?;
+    let world = spektral::render::bind(&scene)?;
+    outln!("scene       {}", path.display());
+    out!("{}", spektral::info::describe(&scene, &world));
+    Ok(())
+}
