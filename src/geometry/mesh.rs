@@ -87,6 +87,12 @@ pub const MAX_MESH_FILE_BYTES: u64 = 4 << 30;
 /// The bytes of a mesh file: only regular files of a sane size (`filename="/dev/zero"` must
 /// not read forever).
 pub fn read_mesh_file(path: &Path, what: &str) -> Result<Vec<u8>, String> {
+    check_mesh_file(path, what)?;
+    std::fs::read(path).map_err(|e| format!("cannot read {what} file '{}': {e}", path.display()))
+}
+
+/// Refuses a mesh file that is not a regular file or is larger than spektral reads.
+fn check_mesh_file(path: &Path, what: &str) -> Result<(), String> {
     let meta = std::fs::metadata(path)
         .map_err(|e| format!("cannot read {what} file '{}': {e}", path.display()))?;
     if !meta.is_file() {
@@ -102,7 +108,7 @@ pub fn read_mesh_file(path: &Path, what: &str) -> Result<Vec<u8>, String> {
             meta.len()
         ));
     }
-    std::fs::read(path).map_err(|e| format!("cannot read {what} file '{}': {e}", path.display()))
+    Ok(())
 }
 
 /// Reads an OBJ file; polygons are triangulated, all groups become one mesh.
@@ -114,21 +120,7 @@ pub fn load_obj(path: &Path) -> Result<TriMesh, String> {
         ignore_lines: true,
     };
     // Only regular files of a sane size: `filename="/dev/zero"` must not read forever.
-    let meta = std::fs::metadata(path)
-        .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
-    if !meta.is_file() {
-        return Err(format!(
-            "OBJ file '{}' is not a regular file",
-            path.display()
-        ));
-    }
-    if meta.len() > MAX_MESH_FILE_BYTES {
-        return Err(format!(
-            "OBJ file '{}' is {} bytes, more than the {MAX_MESH_FILE_BYTES} spektral reads",
-            path.display(),
-            meta.len()
-        ));
-    }
+    check_mesh_file(path, "OBJ")?;
     let file = std::fs::File::open(path)
         .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
     // Materials (mtllib) are not used; not reading them also keeps `mtllib /dev/zero` out
