@@ -339,6 +339,24 @@ fn half_to_f32(h: u16) -> f32 {
     }
 }
 
+/// One empty attribute per group of [`group_attributes`], with room for `n` vertices or
+/// faces (`per_face`).
+fn empty_attributes(
+    groups: &[(String, Vec<usize>)],
+    n: usize,
+    per_face: bool,
+) -> Vec<MeshAttribute> {
+    groups
+        .iter()
+        .map(|(name, idx)| MeshAttribute {
+            name: name.clone(),
+            dim: idx.len(),
+            per_face,
+            data: Vec::with_capacity(n * idx.len()),
+        })
+        .collect()
+}
+
 /// Mitsuba's grouping of the other properties of an element into named attributes:
 /// (attribute name, property indices).
 fn group_attributes(
@@ -547,15 +565,7 @@ fn read_vertices(el: &Element, body: &mut Body, mesh: &mut TriMesh) -> Result<()
     if uv.is_some() {
         mesh.uvs.reserve_exact(n);
     }
-    let mut attrs: Vec<MeshAttribute> = groups
-        .iter()
-        .map(|(name, idx)| MeshAttribute {
-            name: name.clone(),
-            dim: idx.len(),
-            per_face: false,
-            data: Vec::with_capacity(n * idx.len()),
-        })
-        .collect();
+    let mut attrs = empty_attributes(&groups, n, false);
     let mut row = vec![0f64; el.props.len()];
     for v in 0..n {
         for (k, p) in el.props.iter().enumerate() {
@@ -603,15 +613,7 @@ fn read_faces(
     let n = el.count as usize;
     // At least one triangle per face; a fan only grows it as the file proves it is there.
     mesh.indices.reserve(3 * n);
-    let mut attrs: Vec<MeshAttribute> = groups
-        .iter()
-        .map(|(name, idx)| MeshAttribute {
-            name: name.clone(),
-            dim: idx.len(),
-            per_face: true,
-            data: Vec::with_capacity(n * idx.len()),
-        })
-        .collect();
+    let mut attrs = empty_attributes(&groups, n, true);
     let mut row = vec![0f64; el.props.len()];
     let mut poly: Vec<u32> = Vec::new();
     for f in 0..n {
