@@ -192,17 +192,9 @@ pub fn parse_serialized(bytes: &[u8], shape_index: u32) -> Result<SerializedMesh
         out
     };
     let mut mesh = TriMesh::default();
-    let p = floats(3 * nv);
-    mesh.positions = p
-        .chunks_exact(3)
-        .map(|c| Vec3::new(c[0], c[1], c[2]))
-        .collect();
+    mesh.positions = vec3s(&floats(3 * nv));
     if flags & HAS_NORMALS != 0 {
-        let n = floats(3 * nv);
-        mesh.normals = n
-            .chunks_exact(3)
-            .map(|c| Vec3::new(c[0], c[1], c[2]))
-            .collect();
+        mesh.normals = vec3s(&floats(3 * nv));
     }
     if flags & HAS_TEXCOORDS != 0 {
         let t = floats(2 * nv);
@@ -241,6 +233,13 @@ pub fn parse_serialized(bytes: &[u8], shape_index: u32) -> Result<SerializedMesh
         face_normals: flags & FACE_NORMALS != 0,
         name,
     })
+}
+
+/// Consecutive (x, y, z) triples as vectors.
+fn vec3s(xyz: &[f32]) -> Vec<Vec3> {
+    xyz.chunks_exact(3)
+        .map(|c| Vec3::new(c[0], c[1], c[2]))
+        .collect()
 }
 
 /// Writes meshes as a version-4 `.serialized` file (single precision), for tests and for
