@@ -17,6 +17,7 @@
 //! density is positive wherever the radiance is, so MIS with BSDF sampling stays unbiased
 //! (it need not be Mitsuba's density, only its radiance).
 
+use super::pick;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths, jakob_hanika};
 use glam::{Mat3, Vec2, Vec3};
 use std::f32::consts::PI;
@@ -234,19 +235,6 @@ impl EnvMap {
         }
         Some((dir, pdf))
     }
-}
-
-/// Index of the interval of the cumulative `cdf` that holds `x`, and where in it (0..1).
-fn pick(cdf: &[f32], x: f32) -> (usize, f32) {
-    let i = cdf.partition_point(|&c| c <= x).min(cdf.len() - 1);
-    let lo = if i == 0 { 0.0 } else { cdf[i - 1] };
-    let span = cdf[i] - lo;
-    let t = if span > 0.0 {
-        ((x - lo) / span).clamp(0.0, 0.999_999_94)
-    } else {
-        0.5
-    };
-    (i, t)
 }
 
 #[cfg(test)]

@@ -88,15 +88,7 @@ impl Emitter {
                 area,
             } => {
                 // Pick a primitive by area, reusing u.x.
-                let x = u.x * cdf[cdf.len() - 1];
-                let i = cdf.partition_point(|&c| c <= x).min(ids.len() - 1);
-                let lo = if i == 0 { 0.0 } else { cdf[i - 1] };
-                let span = cdf[i] - lo;
-                let ux = if span > 0.0 {
-                    ((x - lo) / span).clamp(0.0, 0.999_999_94)
-                } else {
-                    0.5
-                };
+                let (i, ux) = pick(cdf, u.x * cdf[cdf.len() - 1]);
                 let s = prims[ids[i] as usize].sample_area(Vec2::new(ux, u.y));
                 let to = s.p - p;
                 let dist2 = to.length_squared();
@@ -255,4 +247,17 @@ impl Emitter {
             _ => (SampledSpectrum::ZERO, 0.0),
         }
     }
+}
+
+/// Index of the interval of the cumulative `cdf` that holds `x`, and where in it (0..1).
+fn pick(cdf: &[f32], x: f32) -> (usize, f32) {
+    let i = cdf.partition_point(|&c| c <= x).min(cdf.len() - 1);
+    let lo = if i == 0 { 0.0 } else { cdf[i - 1] };
+    let span = cdf[i] - lo;
+    let t = if span > 0.0 {
+        ((x - lo) / span).clamp(0.0, 0.999_999_94)
+    } else {
+        0.5
+    };
+    (i, t)
 }
