@@ -65,6 +65,20 @@ pub struct EmitterSample {
     pub infinite: bool,
 }
 
+impl EmitterSample {
+    /// A light at one point (spot, projector): `arriving` along `dir` from `target`.
+    fn delta_at(target: Vec3, dir: Vec3, arriving: SampledSpectrum, select_pdf: f32) -> Self {
+        EmitterSample {
+            target,
+            dir,
+            pdf: select_pdf,
+            delta: true,
+            weight: arriving / select_pdf,
+            infinite: false,
+        }
+    }
+}
+
 impl Emitter {
     /// An environment (non-delta emitter at infinity): escaped rays see it.
     pub fn is_infinite(&self) -> bool {
@@ -153,25 +167,18 @@ impl Emitter {
             }
             Emitter::Spot(s) => {
                 let (dir, arriving) = s.arriving(p, wl)?;
-                Some(EmitterSample {
-                    target: s.position,
-                    dir,
-                    pdf: select_pdf,
-                    delta: true,
-                    weight: arriving / select_pdf,
-                    infinite: false,
-                })
+                Some(EmitterSample::delta_at(
+                    s.position, dir, arriving, select_pdf,
+                ))
             }
             Emitter::Projector(pr) => {
                 let (dir, arriving) = pr.arriving(p, wl)?;
-                Some(EmitterSample {
-                    target: pr.position,
+                Some(EmitterSample::delta_at(
+                    pr.position,
                     dir,
-                    pdf: select_pdf,
-                    delta: true,
-                    weight: arriving / select_pdf,
-                    infinite: false,
-                })
+                    arriving,
+                    select_pdf,
+                ))
             }
             Emitter::Directional(d) => {
                 let dir = -d.direction;
