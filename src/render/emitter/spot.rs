@@ -96,15 +96,20 @@ impl Spot {
 mod tests {
     use super::*;
 
-    #[test]
-    fn falloff_is_linear_in_angle() {
-        let s = Spot::new(
+    /// A unit spot at the origin facing +z: cutoff 20°, beam width 15°.
+    fn spot_20_15() -> Spot {
+        Spot::new(
             Vec3::ZERO,
             Mat3::IDENTITY,
             Spectrum::constant(1.0),
             20.0,
             15.0,
-        );
+        )
+    }
+
+    #[test]
+    fn falloff_is_linear_in_angle() {
+        let s = spot_20_15();
         let at = |deg: f32| {
             let t = deg.to_radians();
             s.falloff(Vec3::new(t.sin(), 0.0, t.cos()))
@@ -120,13 +125,7 @@ mod tests {
     /// Mitsuba 3.9.1's `direction_to_uv`: ½ + ½·(x, y)/(z·tan cutoff).
     #[test]
     fn texture_uv_spans_the_cutoff_cone() {
-        let s = Spot::new(
-            Vec3::ZERO,
-            Mat3::IDENTITY,
-            Spectrum::constant(1.0),
-            20.0,
-            15.0,
-        );
+        let s = spot_20_15();
         let t = 20f32.to_radians().tan();
         let uv = s.uv(Vec3::new(0.1, 0.05, 1.0).normalize());
         assert!((uv - Vec2::new(0.5 + 0.05 / t, 0.5 + 0.025 / t)).length() < 1e-6);
