@@ -198,18 +198,22 @@ impl Verdict {
         self.value.passed && self.means.iter().all(|m| m.passed) && self.nonfinite == 0
     }
 
-    pub fn summary(&self) -> String {
-        let means: Vec<String> = self
-            .channels
+    /// Each channel's mean test, `R{after_name} 0.12345 vs 0.12340 (0.4 SE)`.
+    fn channel_means(&self, after_name: &str) -> Vec<String> {
+        self.channels
             .iter()
             .zip(&self.means)
             .map(|(c, m)| {
                 format!(
-                    "{c} {:.5} vs {:.5} ({:.1} SE)",
+                    "{c}{after_name} {:.5} vs {:.5} ({:.1} SE)",
                     m.mean_a, m.mean_b, m.sigmas
                 )
             })
-            .collect();
+            .collect()
+    }
+
+    pub fn summary(&self) -> String {
+        let means = self.channel_means("");
         format!(
             "{}: {} spp, rejected {} of {} (allowed {}); {}{}",
             self.name,
@@ -431,17 +435,7 @@ pub fn write_report(
     );
     html.push_str("<table><tr><th>scene</th><th>spektral</th><th>Mitsuba</th><th>error</th><th>numbers</th></tr>\n");
     for v in verdicts {
-        let means: Vec<String> = v
-            .channels
-            .iter()
-            .zip(&v.means)
-            .map(|(c, m)| {
-                format!(
-                    "{c}: {:.5} vs {:.5} ({:.1} SE)",
-                    m.mean_a, m.mean_b, m.sigmas
-                )
-            })
-            .collect();
+        let means = v.channel_means(":");
         let _ = writeln!(
             html,
             "<tr><td><b>{n}</b><br>{spp} spp, {s:.2} s</td><td><img src=\"{n}-spektral.png\"></td><td><img src=\"{n}-mitsuba.png\"></td><td><img src=\"{n}-error.png\"></td><td class=\"{cls}\">{verdict}<br>rejected {r} of {t} values (allowed {a})<br>{m}</td></tr>",
