@@ -150,48 +150,21 @@ impl Spectrum {
     }
 
     /// The spectrum times `s`.
-    pub fn scaled(self, s: f32) -> Spectrum {
+    pub fn scaled(mut self, s: f32) -> Spectrum {
+        *self.factor_mut() *= s;
+        self
+    }
+
+    /// The factor every variant is multiplied by (a constant's value).
+    fn factor_mut(&mut self) -> &mut f32 {
         match self {
-            Spectrum::Constant(v) => Spectrum::Constant(v * s),
-            Spectrum::Sigmoid { coeffs, scale } => Spectrum::Sigmoid {
-                coeffs,
-                scale: scale * s,
-            },
-            Spectrum::D65Sigmoid { coeffs, scale } => Spectrum::D65Sigmoid {
-                coeffs,
-                scale: scale * s,
-            },
-            Spectrum::D65 { scale } => Spectrum::D65 { scale: scale * s },
-            Spectrum::Regular {
-                lambda_min,
-                lambda_max,
-                inv_step,
-                values,
-                clamp,
-                scale,
-            } => Spectrum::Regular {
-                lambda_min,
-                lambda_max,
-                inv_step,
-                values,
-                clamp,
-                scale: scale * s,
-            },
-            Spectrum::Irregular {
-                lambdas,
-                values,
-                clamp,
-                scale,
-            } => Spectrum::Irregular {
-                lambdas,
-                values,
-                clamp,
-                scale: scale * s,
-            },
-            Spectrum::Blackbody { temperature, scale } => Spectrum::Blackbody {
-                temperature,
-                scale: scale * s,
-            },
+            Spectrum::Constant(v) => v,
+            Spectrum::Sigmoid { scale, .. }
+            | Spectrum::D65Sigmoid { scale, .. }
+            | Spectrum::D65 { scale }
+            | Spectrum::Regular { scale, .. }
+            | Spectrum::Irregular { scale, .. }
+            | Spectrum::Blackbody { scale, .. } => scale,
         }
     }
 
