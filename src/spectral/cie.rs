@@ -267,6 +267,18 @@ pub fn spectrum_to_xyz(s: SampledSpectrum, wl: &Wavelengths) -> [f32; 3] {
     xyz.map(|v| v * norm)
 }
 
+/// The film's estimate of Y for the spectrum 1 everywhere, over a stratified grid of `n`
+/// visible-range wavelength samples (for tests).
+#[cfg(test)]
+pub(super) fn mean_y_of_unit_spectrum(n: usize) -> f64 {
+    let mut y = 0.0f64;
+    for j in 0..n {
+        let wl = Wavelengths::sample_visible((j as f32 + 0.5) / n as f32);
+        y += spectrum_to_xyz(SampledSpectrum::ONE, &wl)[1] as f64;
+    }
+    y / n as f64
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -351,13 +363,7 @@ mod tests {
     fn xyz_of_a_unit_spectrum() {
         // Exact quadrature over all wavelengths with weight 1/pdf = 470/4 nm... use a
         // fine stratified grid of the visible-range sampler.
-        let n = 20_000;
-        let mut y = 0.0f64;
-        for j in 0..n {
-            let wl = Wavelengths::sample_visible((j as f32 + 0.5) / n as f32);
-            y += spectrum_to_xyz(SampledSpectrum::ONE, &wl)[1] as f64;
-        }
-        y /= n as f64;
+        let y = mean_y_of_unit_spectrum(20_000);
         assert!((y - 1.0010).abs() < 2e-4, "{y}");
     }
 

@@ -304,13 +304,7 @@ mod tests {
 
     #[test]
     fn unit_y_of_uniform_spectrum() {
-        let n = 40_000;
-        let mut y = 0.0f64;
-        for j in 0..n {
-            let wl = Wavelengths::sample_visible((j as f32 + 0.5) / n as f32);
-            y += cie::spectrum_to_xyz(SampledSpectrum::ONE, &wl)[1] as f64;
-        }
-        y /= n as f64;
+        let y = cie::mean_y_of_unit_spectrum(40_000);
         assert!((y - 1.0010).abs() < 1e-4, "{y}");
     }
 
