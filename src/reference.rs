@@ -395,24 +395,17 @@ fn z_map(v: &Verdict) -> Vec<[f32; 3]> {
 /// Writes ours, Mitsuba's and the error map as PNGs into `dir` (named after the scene).
 pub fn write_images(v: &Verdict, dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create '{}': {e}", dir.display()))?;
-    write_png(
-        &dir.join(format!("{}-spektral.png", v.name)),
-        v.width,
-        v.height,
-        &display_rgb(&v.ours, &v.channels),
-    )?;
-    write_png(
-        &dir.join(format!("{}-mitsuba.png", v.name)),
-        v.width,
-        v.height,
-        &display_rgb(&v.reference, &v.channels),
-    )?;
-    write_png(
-        &dir.join(format!("{}-error.png", v.name)),
-        v.width,
-        v.height,
-        &z_map(v),
-    )
+    let png = |what: &str, rgb: &[[f32; 3]]| {
+        write_png(
+            &dir.join(format!("{}-{what}.png", v.name)),
+            v.width,
+            v.height,
+            rgb,
+        )
+    };
+    png("spektral", &display_rgb(&v.ours, &v.channels))?;
+    png("mitsuba", &display_rgb(&v.reference, &v.channels))?;
+    png("error", &z_map(v))
 }
 
 /// An HTML page: per scene the two images and the error map side by side, and the numbers.
