@@ -198,18 +198,22 @@ impl Verdict {
         self.value.passed && self.means.iter().all(|m| m.passed) && self.nonfinite == 0
     }
 
-    pub fn summary(&self) -> String {
-        let means: Vec<String> = self
-            .channels
+    /// Each channel's mean test, `R{after_name} 0.12345 vs 0.12340 (0.4 SE)`.
+    fn channel_means(&self, after_name: &str) -> Vec<String> {
+        self.channels
             .iter()
             .zip(&self.means)
             .map(|(c, m)| {
                 format!(
-                    "{c} {:.5} vs {:.5} ({:.1} SE)",
+                    "{c}{after_name} {:.5} vs {:.5} ({:.1} SE)",
                     m.mean_a, m.mean_b, m.sigmas
                 )
             })
-            .collect();
+            .collect()
+    }
+
+    pub fn summary(&self) -> String {
+        let means = self.channel_means("");
         format!(
             "{}: {} spp, rejected {} of {} (allowed {}); {}{}",
             self.name,
@@ -391,24 +395,17 @@ fn z_map(v: &Verdict) -> Vec<[f32; 3]> {
 /// Writes ours, Mitsuba's and the error map as PNGs into `dir` (named after the scene).
 pub fn write_images(v: &Verdict, dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create '{}': {e}", dir.display()))?;
-    write_png(
-        &dir.join(format!("{}-spektral.png", v.name)),
-        v.width,
-        v.height,
-        &display_rgb(&v.ours, &v.channels),
-    )?;
-    write_png(
-        &dir.join(format!("{}-mitsuba.png", v.name)),
-        v.width,
-        v.height,
-        &display_rgb(&v.reference, &v.channels),
-    )?;
-    write_png(
-        &dir.join(format!("{}-error.png", v.name)),
-        v.width,
-        v.height,
-        &z_map(v),
-    )
+    let png = |what: &str, rgb: &[[f32; 3]]| {
+        write_png(
+            &dir.join(format!("{}-{what}.png", v.name)),
+            v.width,
+            v.height,
+            rgb,
+        )
+    };
+    png("spektral", &display_rgb(&v.ours, &v.channels))?;
+    png("mitsuba", &display_rgb(&v.reference, &v.channels))?;
+    png("error", &z_map(v))
 }
 
 /// An HTML page: per scene the two images and the error map side by side, and the numbers.
@@ -431,17 +428,7 @@ pub fn write_report(
     );
     html.push_str("<table><tr><th>scene</th><th>spektral</th><th>Mitsuba</th><th>error</th><th>numbers</th></tr>\n");
     for v in verdicts {
-        let means: Vec<String> = v
-            .channels
-            .iter()
-            .zip(&v.means)
-            .map(|(c, m)| {
-                format!(
-                    "{c}: {:.5} vs {:.5} ({:.1} SE)",
-                    m.mean_a, m.mean_b, m.sigmas
-                )
-            })
-            .collect();
+        let means = v.channel_means(":");
         let _ = writeln!(
             html,
             "<tr><td><b>{n}</b><br>{spp} spp, {s:.2} s</td><td><img src=\"{n}-spektral.png\"></td><td><img src=\"{n}-mitsuba.png\"></td><td><img src=\"{n}-error.png\"></td><td class=\"{cls}\">{verdict}<br>rejected {r} of {t} values (allowed {a})<br>{m}</td></tr>",

@@ -150,48 +150,21 @@ impl Spectrum {
     }
 
     /// The spectrum times `s`.
-    pub fn scaled(self, s: f32) -> Spectrum {
+    pub fn scaled(mut self, s: f32) -> Spectrum {
+        *self.factor_mut() *= s;
+        self
+    }
+
+    /// The factor every variant is multiplied by (a constant's value).
+    fn factor_mut(&mut self) -> &mut f32 {
         match self {
-            Spectrum::Constant(v) => Spectrum::Constant(v * s),
-            Spectrum::Sigmoid { coeffs, scale } => Spectrum::Sigmoid {
-                coeffs,
-                scale: scale * s,
-            },
-            Spectrum::D65Sigmoid { coeffs, scale } => Spectrum::D65Sigmoid {
-                coeffs,
-                scale: scale * s,
-            },
-            Spectrum::D65 { scale } => Spectrum::D65 { scale: scale * s },
-            Spectrum::Regular {
-                lambda_min,
-                lambda_max,
-                inv_step,
-                values,
-                clamp,
-                scale,
-            } => Spectrum::Regular {
-                lambda_min,
-                lambda_max,
-                inv_step,
-                values,
-                clamp,
-                scale: scale * s,
-            },
-            Spectrum::Irregular {
-                lambdas,
-                values,
-                clamp,
-                scale,
-            } => Spectrum::Irregular {
-                lambdas,
-                values,
-                clamp,
-                scale: scale * s,
-            },
-            Spectrum::Blackbody { temperature, scale } => Spectrum::Blackbody {
-                temperature,
-                scale: scale * s,
-            },
+            Spectrum::Constant(v) => v,
+            Spectrum::Sigmoid { scale, .. }
+            | Spectrum::D65Sigmoid { scale, .. }
+            | Spectrum::D65 { scale }
+            | Spectrum::Regular { scale, .. }
+            | Spectrum::Irregular { scale, .. }
+            | Spectrum::Blackbody { scale, .. } => scale,
         }
     }
 
@@ -331,13 +304,7 @@ mod tests {
 
     #[test]
     fn unit_y_of_uniform_spectrum() {
-        let n = 40_000;
-        let mut y = 0.0f64;
-        for j in 0..n {
-            let wl = Wavelengths::sample_visible((j as f32 + 0.5) / n as f32);
-            y += cie::spectrum_to_xyz(SampledSpectrum::ONE, &wl)[1] as f64;
-        }
-        y /= n as f64;
+        let y = cie::mean_y_of_unit_spectrum(40_000);
         assert!((y - 1.0010).abs() < 1e-4, "{y}");
     }
 

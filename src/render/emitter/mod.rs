@@ -65,6 +65,20 @@ pub struct EmitterSample {
     pub infinite: bool,
 }
 
+impl EmitterSample {
+    /// A light at one point (spot, projector): `arriving` along `dir` from `target`.
+    fn delta_at(target: Vec3, dir: Vec3, arriving: SampledSpectrum, select_pdf: f32) -> Self {
+        EmitterSample {
+            target,
+            dir,
+            pdf: select_pdf,
+            delta: true,
+            weight: arriving / select_pdf,
+            infinite: false,
+        }
+    }
+}
+
 impl Emitter {
     /// An environment (non-delta emitter at infinity): escaped rays see it.
     pub fn is_infinite(&self) -> bool {
@@ -88,15 +102,7 @@ impl Emitter {
                 area,
             } => {
                 // Pick a primitive by area, reusing u.x.
-                let x = u.x * cdf[cdf.len() - 1];
-                let i = cdf.partition_point(|&c| c <= x).min(ids.len() - 1);
-                let lo = if i == 0 { 0.0 } else { cdf[i - 1] };
-                let span = cdf[i] - lo;
-                let ux = if span > 0.0 {
-                    ((x - lo) / span).clamp(0.0, 0.999_999_94)
-                } else {
-                    0.5
-                };
+                let (i, ux) = pick(cdf, u.x * cdf[cdf.len() - 1]);
                 let s = prims[ids[i] as usize].sample_area(Vec2::new(ux, u.y));
                 let to = s.p - p;
                 let dist2 = to.length_squared();
@@ -161,25 +167,18 @@ impl Emitter {
             }
             Emitter::Spot(s) => {
                 let (dir, arriving) = s.arriving(p, wl)?;
-                Some(EmitterSample {
-                    target: s.position,
-                    dir,
-                    pdf: select_pdf,
-                    delta: true,
-                    weight: arriving / select_pdf,
-                    infinite: false,
-                })
+                Some(EmitterSample::delta_at(
+                    s.position, dir, arriving, select_pdf,
+                ))
             }
             Emitter::Projector(pr) => {
                 let (dir, arriving) = pr.arriving(p, wl)?;
-                Some(EmitterSample {
-                    target: pr.position,
+                Some(EmitterSample::delta_at(
+                    pr.position,
                     dir,
-                    pdf: select_pdf,
-                    delta: true,
-                    weight: arriving / select_pdf,
-                    infinite: false,
-                })
+                    arriving,
+                    select_pdf,
+                ))
             }
             Emitter::Directional(d) => {
                 let dir = -d.direction;
@@ -255,4 +254,17 @@ impl Emitter {
             _ => (SampledSpectrum::ZERO, 0.0),
         }
     }
+}
+
+/// Index of the interval of the cumulative `cdf` that holds `x`, and where in it (0..1).
+fn pick(cdf: &[f32], x: f32) -> (usize, f32) {
+    let i = cdf.partition_point(|&c| c <= x).min(cdf.len() - 1);
+    let lo = if i == 0 { 0.0 } else { cdf[i - 1] };
+    let span = cdf[i] - lo;
+    let t = if span > 0.0 {
+        ((x - lo) / span).clamp(0.0, 0.999_999_94)
+    } else {
+        0.5
+    };
+    (i, t)
 }
