@@ -124,8 +124,7 @@ pub fn apply(scene: &mut Scene, text: &str, path: &Path) -> Result<Vec<String>> 
                             )));
                         }
                         shape.bsdf = Some(Bsdf::Conductor {
-                            eta: SpectrumDesc::Named(format!("mitsuba-ior:{name}.eta")),
-                            k: SpectrumDesc::Named(format!("mitsuba-ior:{name}.k")),
+                            ior: crate::ir::ConductorIor::Preset(name.to_string()),
                             specular_reflectance: SpectrumDesc::Uniform(1.0),
                         });
                     }

@@ -13,7 +13,9 @@ use glam::{DMat4, DVec3};
 use spektral::diag::Span;
 use spektral::format::mitsuba::{Emitted, to_mitsuba_xml};
 use spektral::format::mitsuba::{load_file, load_str};
-use spektral::ir::{Bsdf, Emitter, InlineMesh, Ior, Scene, Shape, ShapeKind, SpectrumDesc};
+use spektral::ir::{
+    Bsdf, ConductorIor, Emitter, InlineMesh, Ior, Scene, Shape, ShapeKind, SpectrumDesc,
+};
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -669,9 +671,11 @@ fn extreme_numbers_and_approximations_round_trip() {
             },
         }),
         back: Box::new(Bsdf::Conductor {
-            eta: SpectrumDesc::Rgb([0.2, 0.9, 1.1]),
-            k: SpectrumDesc::Blackbody {
-                temperature: 5000.5,
+            ior: ConductorIor::Explicit {
+                eta: SpectrumDesc::Rgb([0.2, 0.9, 1.1]),
+                k: SpectrumDesc::Blackbody {
+                    temperature: 5000.5,
+                },
             },
             specular_reflectance: SpectrumDesc::Uniform(0.75),
         }),

@@ -226,8 +226,7 @@ pub enum Bsdf {
         specular_transmittance: SpectrumDesc,
     },
     Conductor {
-        eta: SpectrumDesc,
-        k: SpectrumDesc,
+        ior: ConductorIor,
         specular_reflectance: SpectrumDesc,
     },
     /// Front side uses `front`, back side uses `back` (the same BSDF if given once).
@@ -258,8 +257,7 @@ pub enum Bsdf {
     },
     RoughConductor {
         microfacet: MicrofacetDesc,
-        eta: SpectrumDesc,
-        k: SpectrumDesc,
+        ior: ConductorIor,
         specular_reflectance: SpectrumDesc,
     },
     RoughDielectric {
@@ -314,6 +312,16 @@ pub enum Bsdf {
     Principled(Box<Principled>),
     /// Mitsuba's `principledthin` (the Disney BSDF for thin sheets).
     PrincipledThin(Box<PrincipledThin>),
+}
+
+/// A conductor's complex index of refraction (η, k).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ConductorIor {
+    /// One of Mitsuba's conductor presets by its name (already checked against
+    /// `spectral::metals::mitsuba_preset_names`), e.g. "Au": both curves come from it.
+    Preset(String),
+    /// η and k given as spectra (Mitsuba's `material="none"` is η 0, k 1).
+    Explicit { eta: SpectrumDesc, k: SpectrumDesc },
 }
 
 /// How `principled` was given its index of refraction (exactly one of the two; Mitsuba
@@ -652,7 +660,8 @@ pub enum SpectrumDesc {
     },
     /// Planck's law at this temperature in kelvin, unnormalised radiance.
     Blackbody { temperature: f64 },
-    /// A catalogue entry, e.g. `mitsuba-ior:Au.eta` for Mitsuba's conductor presets.
+    /// A catalogue entry by name (`spectral::named`), e.g. a measured reflectance or an
+    /// illuminant.
     Named(String),
     /// A texture, where Mitsuba accepts one (reflectances, opacity, checkerboard colours).
     Texture(Box<Texture>),

@@ -3,7 +3,7 @@
 //! the renderer's `bind` and the scene writers (which sometimes need the curve, e.g. to
 //! average it into a POV colour) call it, so the meaning is decided once.
 
-use super::SpectrumDesc;
+use super::{ConductorIor, SpectrumDesc};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::spectral::colorimetry::Upsampling;
 use crate::spectral::{Spectrum, metals, named, smits};
@@ -76,25 +76,8 @@ pub fn spectrum(
                 "spektral takes textures for reflectances, opacities and bump/normal maps",
             ));
         }
-        S::Named(name) => {
-            if let Some(rest) = name.strip_prefix("mitsuba-ior:") {
-                let (material, which) = rest.rsplit_once('.').unwrap_or((rest, "eta"));
-                let (eta, k) = metals::mitsuba_preset(material).ok_or_else(|| {
-                    Diagnostic::at(span, format!("unknown conductor preset '{material}'"))
-                })?;
-                if metals::preset_is_extended(material) {
-                    let msg = format!(
-                        "conductor preset '{material}' ends inside 360–830 nm: extended by its nearest value"
-                    );
-                    note(msg);
-                }
-                if which == "k" { k } else { eta }
-            } else {
-                named::lookup(name).ok_or_else(|| {
-                    Diagnostic::at(span, format!("unknown named spectrum '{name}'"))
-                })?
-            }
-        }
+        S::Named(name) => named::lookup(name)
+            .ok_or_else(|| Diagnostic::at(span, format!("unknown named spectrum '{name}'")))?,
     })
 }
 
@@ -102,4 +85,36 @@ pub fn spectrum(
 /// that need the curve itself.
 pub fn curve(d: &SpectrumDesc, role: Role, span: &Span) -> Result<Spectrum> {
     spectrum(d, role, Upsampling::default(), span, &mut |_| {})
+}
+
+/// A conductor's (η, k) curves: a preset's two (noted once when its data is extended to
+/// cover 360–830 nm), or the explicit spectra as complex IORs.
+pub fn conductor_ior(
+    ior: &ConductorIor,
+    upsample: Upsampling,
+    span: &Span,
+    note: &mut dyn FnMut(String),
+) -> Result<(Spectrum, Spectrum)> {
+    match ior {
+        ConductorIor::Preset(material) => {
+            let (eta, k) = metals::mitsuba_preset(material).ok_or_else(|| {
+                Diagnostic::at(span, format!("unknown conductor preset '{material}'"))
+            })?;
+            if metals::preset_is_extended(material) {
+                note(format!(
+                    "conductor preset '{material}' ends inside 360–830 nm: extended by its nearest value"
+                ));
+            }
+            Ok((eta, k))
+        }
+        ConductorIor::Explicit { eta, k } => Ok((
+            spectrum(eta, Role::ComplexIor, upsample, span, note)?,
+            spectrum(k, Role::ComplexIor, upsample, span, note)?,
+        )),
+    }
+}
+
+/// A conductor's (η, k) curves, Jakob–Hanika upsampled, notes dropped: for writers.
+pub fn conductor_curves(ior: &ConductorIor, span: &Span) -> Result<(Spectrum, Spectrum)> {
+    conductor_ior(ior, Upsampling::default(), span, &mut |_| {})
 }

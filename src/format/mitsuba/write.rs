@@ -16,10 +16,11 @@
 //! | `Pointwise` `[360, 830]`, `[v, v]`   | `<spectrum value="λ:v">` | `<spectrum value="v">`        |
 //! | `Pointwise`                          | `<spectrum value="λ:v, ...">` (both)                     |
 //! | `Blackbody`                          | `<spectrum type="blackbody">` (both)                     |
-//! | `Named("mitsuba-ior:X.eta"/".k")`    | conductor `material="X"` |                               |
+//!
+//! A conductor's `ConductorIor::Preset("X")` is written as `material="X"`.
 //!
 //! What Mitsuba cannot express is either an error located at the IR node (`Named` spectra
-//! other than conductor presets, an area emitter outside a shape, an RGB reflectance outside
+//! (Mitsuba has only its conductor presets), an area emitter outside a shape, an RGB reflectance outside
 //! [0, 1], malformed spectra or meshes, non-finite numbers), or an approximation reported in
 //! [`Emitted::notes`] and in an XML comment beside the value: a catalogue glass becomes its
 //! n(λ_d) (Mitsuba has no dispersion), a filter radius Mitsuba derives itself, a sphere whose

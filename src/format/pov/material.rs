@@ -373,8 +373,7 @@ impl<'o> Lowerer<'o> {
             ir::Bsdf::Fluorescent(f)
         } else if let Some(name) = &fin.conductor {
             ir::Bsdf::Conductor {
-                eta: S::Named(format!("mitsuba-ior:{name}.eta")),
-                k: S::Named(format!("mitsuba-ior:{name}.k")),
+                ior: ir::ConductorIor::Preset(name.clone()),
                 specular_reflectance: S::Uniform(1.0),
             }
         } else if f + t > 0.5 {
@@ -411,8 +410,10 @@ impl<'o> Lowerer<'o> {
                 self.warn(span, "reflection and diffuse together: the IR holds one BSDF per shape, the mirror is kept");
             }
             ir::Bsdf::Conductor {
-                eta: S::Uniform(0.0),
-                k: S::Uniform(1.0),
+                ior: ir::ConductorIor::Explicit {
+                    eta: S::Uniform(0.0),
+                    k: S::Uniform(1.0),
+                },
                 specular_reflectance: S::Rgb(refl),
             }
         } else {
@@ -516,10 +517,9 @@ impl W {
             Bsdf::Fluorescent(f) => self.fluorescent(f, span),
             Bsdf::Diffuse { reflectance } => self.diffuse(reflectance, span),
             Bsdf::Conductor {
-                eta,
-                k,
+                ior,
                 specular_reflectance,
-            } => self.conductor(eta, k, specular_reflectance, span),
+            } => self.conductor(ior, specular_reflectance, span),
             Bsdf::Dielectric {
                 int_ior,
                 ext_ior,
@@ -533,11 +533,10 @@ impl W {
                 span,
             ),
             Bsdf::RoughConductor {
-                eta,
-                k,
+                ior,
                 specular_reflectance,
                 ..
-            } => self.rough_conductor(eta, k, specular_reflectance, span),
+            } => self.rough_conductor(ior, specular_reflectance, span),
             Bsdf::RoughDielectric {
                 int_ior,
                 ext_ior,
@@ -612,16 +611,12 @@ impl W {
     /// A conductor → a mirror of its normal-incidence reflectance, reduced to linear sRGB.
     fn conductor(
         &mut self,
-        eta: &SpectrumDesc,
-        k: &SpectrumDesc,
+        ior: &ir::ConductorIor,
         specular_reflectance: &SpectrumDesc,
         span: &Span,
     ) -> Result<String> {
-        let (eta, k, sr) = (
-            self.curve(eta, span)?,
-            self.curve(k, span)?,
-            self.curve(specular_reflectance, span)?,
-        );
+        let (eta, k) = crate::ir::resolve::conductor_curves(ior, span)?;
+        let sr = self.curve(specular_reflectance, span)?;
         let mut ls = Vec::new();
         let mut vs = Vec::new();
         for l in (360..=830).step_by(5) {
@@ -699,8 +694,7 @@ impl W {
     /// roughconductor → the smooth conductor (roughness dropped, with a note).
     fn rough_conductor(
         &mut self,
-        eta: &SpectrumDesc,
-        k: &SpectrumDesc,
+        ior: &ir::ConductorIor,
         specular_reflectance: &SpectrumDesc,
         span: &Span,
     ) -> Result<String> {
@@ -708,8 +702,7 @@ impl W {
             "{span}: roughconductor's roughness is dropped: POV-Ray has no microfacet reflection"
         ));
         let smooth = Bsdf::Conductor {
-            eta: eta.clone(),
-            k: k.clone(),
+            ior: ior.clone(),
             specular_reflectance: specular_reflectance.clone(),
         };
         self.material(Some(&smooth), span)

@@ -3,7 +3,7 @@
 //! turns about (its rectangle's).
 
 use super::Cx;
-use super::spectra::{bind_eta, bind_spectrum};
+use super::spectra::{bind_conductor_ior, bind_eta, bind_spectrum};
 use super::textures::{bind_float_tex, bind_rgb_tex, bind_tex};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir;
@@ -42,14 +42,16 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             }
         }
         ir::Bsdf::Conductor {
-            eta,
-            k,
+            ior,
             specular_reflectance,
-        } => Bsdf::Conductor {
-            eta: bind_spectrum(eta, Role::ComplexIor, span, cx)?,
-            k: bind_spectrum(k, Role::ComplexIor, span, cx)?,
-            reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
-        },
+        } => {
+            let (eta, k) = bind_conductor_ior(ior, span, cx)?;
+            Bsdf::Conductor {
+                eta,
+                k,
+                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+            }
+        }
         ir::Bsdf::TwoSided { front, back } => Bsdf::TwoSided {
             front: Box::new(bind_bsdf(front, span, cx)?),
             back: Box::new(bind_bsdf(back, span, cx)?),
@@ -141,15 +143,15 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
     Ok(match b {
         ir::Bsdf::RoughConductor {
             microfacet,
-            eta,
-            k,
+            ior,
             specular_reflectance,
         } => {
             let microfacet = bind_microfacet(microfacet, span, cx)?;
+            let (eta, k) = bind_conductor_ior(ior, span, cx)?;
             Bsdf::RoughConductor(Box::new(roughconductor::RoughConductor {
                 microfacet,
-                eta: bind_spectrum(eta, Role::ComplexIor, span, cx)?,
-                k: bind_spectrum(k, Role::ComplexIor, span, cx)?,
+                eta,
+                k,
                 reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
             }))
         }

@@ -19,6 +19,16 @@ pub(super) fn bind_spectrum(
     ir::resolve::spectrum(d, role, upsample, span, &mut |note| cx.note(note))
 }
 
+/// A conductor's (η, k): a preset resolved once (both curves), or two complex IORs.
+pub(super) fn bind_conductor_ior(
+    ior: &ir::ConductorIor,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<(Spectrum, Spectrum)> {
+    let upsample = cx.opts.upsample;
+    ir::resolve::conductor_ior(ior, upsample, span, &mut |note| cx.note(note))
+}
+
 /// An emitter's spectrum; with `--illuminant`, that illuminant at the same luminance
 /// (Y = ∫ S ȳ dλ over 360–830 nm), so the scene is as bright but lit in another colour.
 pub(super) fn bind_emission(d: &ir::SpectrumDesc, span: &Span, cx: &mut Cx) -> Result<Spectrum> {

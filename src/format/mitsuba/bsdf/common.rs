@@ -7,7 +7,9 @@ use super::super::defaults::{NAMED_IORS, named_ior};
 use super::super::props::{Object, Props, SpecUse, Value};
 use super::super::write::{Use, Writer, esc};
 use crate::diag::{Diagnostic, Result, Span};
-use crate::ir::{Bsdf, Ior, MicrofacetDesc, MicrofacetKind, Perturb, Roughness, SpectrumDesc};
+use crate::ir::{
+    Bsdf, ConductorIor, Ior, MicrofacetDesc, MicrofacetKind, Perturb, Roughness, SpectrumDesc,
+};
 
 // ---------------------------------------------------------------------------------------------
 // Reading.
@@ -72,8 +74,8 @@ pub(crate) fn nested_bsdf(props: &Props) -> Result<Bsdf> {
 }
 
 /// A conductor's (η, k): `material` (a Mitsuba preset, default "none") or explicit eta/k.
-/// Returns them and the names read.
-pub(crate) fn conductor_ior(props: &Props) -> Result<(SpectrumDesc, SpectrumDesc, bool)> {
+/// Returns them and whether eta/k were read (the explicit form).
+pub(crate) fn conductor_ior(props: &Props) -> Result<(ConductorIor, bool)> {
     let material = match props.string("material")? {
         None => None,
         Some((s, p)) => Some((s.to_string(), p)),
@@ -89,11 +91,11 @@ pub(crate) fn conductor_ior(props: &Props) -> Result<(SpectrumDesc, SpectrumDesc
                 ),
             ));
         }
-        return Ok((
-            props.spectrum("eta", 0.0, SpecUse::Unbounded)?,
-            props.spectrum("k", 1.0, SpecUse::Unbounded)?,
-            true,
-        ));
+        let ior = ConductorIor::Explicit {
+            eta: props.spectrum("eta", 0.0, SpecUse::Unbounded)?,
+            k: props.spectrum("k", 1.0, SpecUse::Unbounded)?,
+        };
+        return Ok((ior, true));
     }
     let (m, p) = material.as_ref().unwrap();
     if !crate::spectral::metals::mitsuba_preset_names().contains(&m.as_str()) {
@@ -106,11 +108,7 @@ pub(crate) fn conductor_ior(props: &Props) -> Result<(SpectrumDesc, SpectrumDesc
             ),
         );
     }
-    Ok((
-        SpectrumDesc::Named(format!("mitsuba-ior:{m}.eta")),
-        SpectrumDesc::Named(format!("mitsuba-ior:{m}.k")),
-        false,
-    ))
+    Ok((ConductorIor::Preset(m.clone()), false))
 }
 
 /// Mitsuba's microfacet properties: distribution (beckmann default, or ggx), alpha (0.1) or
@@ -313,36 +311,22 @@ impl Writer<'_> {
     }
 
     /// A conductor's η and k: one of Mitsuba's presets by name, or two spectra.
-    pub(crate) fn conductor_ior(
-        &mut self,
-        eta: &SpectrumDesc,
-        k: &SpectrumDesc,
-        span: &Span,
-    ) -> Result<()> {
+    pub(crate) fn conductor_ior(&mut self, ior: &ConductorIor, span: &Span) -> Result<()> {
+        let (eta, k) = match ior {
+            ConductorIor::Preset(m) => {
+                self.line(&format!("<string name=\"material\" value=\"{}\"/>", esc(m)));
+                return Ok(());
+            }
+            ConductorIor::Explicit { eta, k } => (eta, k),
+        };
         match (eta, k) {
             (SpectrumDesc::Named(a), SpectrumDesc::Named(b)) => {
-                let pa = a
-                    .strip_prefix("mitsuba-ior:")
-                    .and_then(|s| s.strip_suffix(".eta"));
-                let pb = b
-                    .strip_prefix("mitsuba-ior:")
-                    .and_then(|s| s.strip_suffix(".k"));
-                match (pa, pb) {
-                    (Some(x), Some(y))
-                        if x == y
-                            && crate::spectral::metals::mitsuba_preset_names().contains(&x) =>
-                    {
-                        self.line(&format!("<string name=\"material\" value=\"{}\"/>", esc(x)));
-                    }
-                    _ => {
-                        return Err(Diagnostic::at(
-                            span,
-                            format!(
-                                "conductor with eta \"{a}\" and k \"{b}\": Mitsuba names only its own presets, with eta and k of the same one"
-                            ),
-                        ));
-                    }
-                }
+                return Err(Diagnostic::at(
+                    span,
+                    format!(
+                        "conductor with eta \"{a}\" and k \"{b}\": Mitsuba names only its own presets, with eta and k of the same one"
+                    ),
+                ));
             }
             (SpectrumDesc::Named(n), _) | (_, SpectrumDesc::Named(n)) => {
                 return Err(Diagnostic::at(

@@ -16,7 +16,7 @@ use crate::ir::Bsdf;
 
 /// Reads `<bsdf type="conductor">`.
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
-    let (eta, k, explicit) = conductor_ior(props)?;
+    let (ior, explicit) = conductor_ior(props)?;
     let specular_reflectance =
         props.spectrum_or_texture("specular_reflectance", 1.0, SpecUse::Reflectance)?;
     let reads: &[&str] = if explicit {
@@ -26,8 +26,7 @@ pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     };
     props.finish(reads)?;
     Ok(Bsdf::Conductor {
-        eta,
-        k,
+        ior,
         specular_reflectance,
     })
 }
@@ -35,15 +34,14 @@ pub(crate) fn read(props: &Props) -> Result<Bsdf> {
 /// Writes `ir::Bsdf::Conductor` as `<bsdf type="conductor">`.
 pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::Conductor {
-        eta,
-        k,
+        ior,
         specular_reflectance,
     } = b
     else {
         unreachable!("dispatched by variant")
     };
     w.open("<bsdf type=\"conductor\">");
-    w.conductor_ior(eta, k, span)?;
+    w.conductor_ior(ior, span)?;
     w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
     w.close("bsdf");
     Ok(())

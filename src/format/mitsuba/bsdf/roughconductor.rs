@@ -18,7 +18,7 @@ use crate::ir::Bsdf;
 
 /// Reads `<bsdf type="roughconductor">`.
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
-    let (eta, k, explicit) = conductor_ior(props)?;
+    let (ior, explicit) = conductor_ior(props)?;
     let microfacet = microfacet(props, true, true)?;
     let specular_reflectance = props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
     let mut reads = vec!["material"];
@@ -30,8 +30,7 @@ pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     props.finish(&reads)?;
     Ok(Bsdf::RoughConductor {
         microfacet,
-        eta,
-        k,
+        ior,
         specular_reflectance,
     })
 }
@@ -40,8 +39,7 @@ pub(crate) fn read(props: &Props) -> Result<Bsdf> {
 pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::RoughConductor {
         microfacet,
-        eta,
-        k,
+        ior,
         specular_reflectance,
     } = b
     else {
@@ -49,7 +47,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     };
     w.open("<bsdf type=\"roughconductor\">");
     w.microfacet(microfacet, span)?;
-    w.conductor_ior(eta, k, span)?;
+    w.conductor_ior(ior, span)?;
     w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
     w.close("bsdf");
     Ok(())
