@@ -115,15 +115,17 @@ fn textures(scene: &Scene) -> Vec<String> {
                 spec(specular_reflectance, out);
                 spec(specular_transmittance, out);
             }
+            // roughplastic's alpha is a number, never a texture.
             ir::Bsdf::Plastic {
-                microfacet,
+                diffuse_reflectance,
+                specular_reflectance,
+                ..
+            }
+            | ir::Bsdf::RoughPlastic {
                 diffuse_reflectance,
                 specular_reflectance,
                 ..
             } => {
-                if let Some(m) = microfacet {
-                    alpha(m, out);
-                }
                 spec(diffuse_reflectance, out);
                 spec(specular_reflectance, out);
             }

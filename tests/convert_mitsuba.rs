@@ -132,6 +132,11 @@ fn normalise_bsdf(b: &mut Bsdf) {
             diffuse_reflectance,
             specular_reflectance,
             ..
+        }
+        | Bsdf::RoughPlastic {
+            diffuse_reflectance,
+            specular_reflectance,
+            ..
         } => {
             normalise_spectrum(diffuse_reflectance);
             normalise_spectrum(specular_reflectance);

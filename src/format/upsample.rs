@@ -129,6 +129,11 @@ fn bsdf(b: &mut Bsdf, method: Upsampling, log: &mut Vec<Rewritten>) {
             diffuse_reflectance,
             specular_reflectance,
             ..
+        }
+        | Bsdf::RoughPlastic {
+            diffuse_reflectance,
+            specular_reflectance,
+            ..
         } => {
             reflectance(diffuse_reflectance, method, log);
             reflectance(specular_reflectance, method, log);

@@ -273,9 +273,22 @@ pub enum Bsdf {
         specular_reflectance: SpectrumDesc,
         specular_transmittance: SpectrumDesc,
     },
-    /// Smooth (`microfacet` None) or rough plastic; the IORs are numbers.
+    /// Mitsuba's `plastic`: a diffuse base under a smooth dielectric coating; the IORs are
+    /// numbers.
     Plastic {
-        microfacet: Option<MicrofacetDesc>,
+        int_ior: f64,
+        ext_ior: f64,
+        diffuse_reflectance: SpectrumDesc,
+        specular_reflectance: SpectrumDesc,
+        nonlinear: bool,
+    },
+    /// Mitsuba's `roughplastic`: `plastic` with an isotropic microfacet coating. `alpha` is
+    /// a number: Mitsuba's roughplastic takes no texture there (it tabulates the coating's
+    /// transmittance for one roughness).
+    RoughPlastic {
+        distribution: MicrofacetKind,
+        alpha: f64,
+        sample_visible: bool,
         int_ior: f64,
         ext_ior: f64,
         diffuse_reflectance: SpectrumDesc,

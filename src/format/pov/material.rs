@@ -551,12 +551,17 @@ impl W {
                 span,
             ),
             Bsdf::Plastic {
-                microfacet,
                 int_ior,
                 ext_ior,
                 diffuse_reflectance,
                 ..
-            } => self.plastic(microfacet, int_ior, ext_ior, diffuse_reflectance, span),
+            } => self.plastic(false, int_ior, ext_ior, diffuse_reflectance, span),
+            Bsdf::RoughPlastic {
+                int_ior,
+                ext_ior,
+                diffuse_reflectance,
+                ..
+            } => self.plastic(true, int_ior, ext_ior, diffuse_reflectance, span),
             Bsdf::ThinDielectric {
                 int_ior,
                 ext_ior,
@@ -732,7 +737,7 @@ impl W {
     /// plastic, roughplastic → a diffuse pigment under a Fresnel-weighted mirror.
     fn plastic(
         &mut self,
-        microfacet: &Option<ir::MicrofacetDesc>,
+        rough: bool,
         int_ior: &f64,
         ext_ior: &f64,
         diffuse_reflectance: &SpectrumDesc,
@@ -741,7 +746,7 @@ impl W {
         let n = int_ior / ext_ior;
         finite(span, "the index of refraction", &[n])?;
         let c = self.rgb(diffuse_reflectance, span, true, "diffuse reflectance")?;
-        let what = if microfacet.is_some() {
+        let what = if rough {
             "roughplastic (roughness dropped)"
         } else {
             "plastic"

@@ -119,10 +119,7 @@ fn bind_microfacet(
     span: &Span,
     cx: &mut Cx,
 ) -> Result<bsdf::microfacet::TexturedMicrofacet> {
-    let kind = match m.distribution {
-        ir::MicrofacetKind::Beckmann => bsdf::microfacet::MicrofacetType::Beckmann,
-        ir::MicrofacetKind::Ggx => bsdf::microfacet::MicrofacetType::Ggx,
-    };
+    let kind = microfacet_type(m.distribution);
     let (u, v) = match &m.alpha {
         ir::Roughness::Isotropic(a) => (bind_tex(a, Role::Reflectance, span, cx)?, None),
         ir::Roughness::Anisotropic { u, v } => (
@@ -136,6 +133,13 @@ fn bind_microfacet(
         alpha_v: v,
         sample_visible: m.sample_visible,
     })
+}
+
+fn microfacet_type(k: ir::MicrofacetKind) -> bsdf::microfacet::MicrofacetType {
+    match k {
+        ir::MicrofacetKind::Beckmann => bsdf::microfacet::MicrofacetType::Beckmann,
+        ir::MicrofacetKind::Ggx => bsdf::microfacet::MicrofacetType::Ggx,
+    }
 }
 
 fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
@@ -187,7 +191,6 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             }))
         }
         ir::Bsdf::Plastic {
-            microfacet,
             int_ior,
             ext_ior,
             diffuse_reflectance,
@@ -198,28 +201,35 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             let diffuse = bind_tex(diffuse_reflectance, Role::Reflectance, span, cx)?;
             let specular = bind_tex(specular_reflectance, Role::Reflectance, span, cx)?;
             let (d_mean, s_mean) = (diffuse.mean(), specular.mean());
-            match microfacet {
-                None => Bsdf::Plastic(Box::new(plastic::Plastic::new(
-                    eta, diffuse, specular, *nonlinear, d_mean, s_mean,
-                ))),
-                Some(m) => {
-                    let m = bind_microfacet(m, span, cx)?;
-                    let alpha = m.alpha_u.is_constant().ok_or_else(|| {
-                        Diagnostic::at(span, "roughplastic's alpha must be a number")
-                    })?;
-                    Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::new(
-                        m.kind,
-                        alpha,
-                        m.sample_visible,
-                        eta,
-                        diffuse,
-                        specular,
-                        *nonlinear,
-                        d_mean,
-                        s_mean,
-                    )))
-                }
-            }
+            Bsdf::Plastic(Box::new(plastic::Plastic::new(
+                eta, diffuse, specular, *nonlinear, d_mean, s_mean,
+            )))
+        }
+        ir::Bsdf::RoughPlastic {
+            distribution,
+            alpha,
+            sample_visible,
+            int_ior,
+            ext_ior,
+            diffuse_reflectance,
+            specular_reflectance,
+            nonlinear,
+        } => {
+            let eta = (int_ior / ext_ior) as f32;
+            let diffuse = bind_tex(diffuse_reflectance, Role::Reflectance, span, cx)?;
+            let specular = bind_tex(specular_reflectance, Role::Reflectance, span, cx)?;
+            let (d_mean, s_mean) = (diffuse.mean(), specular.mean());
+            Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::new(
+                microfacet_type(*distribution),
+                *alpha as f32,
+                *sample_visible,
+                eta,
+                diffuse,
+                specular,
+                *nonlinear,
+                d_mean,
+                s_mean,
+            )))
         }
         ir::Bsdf::Blend {
             weight,

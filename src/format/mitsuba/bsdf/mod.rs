@@ -66,13 +66,8 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
         Bsdf::RoughConductor { .. } => roughconductor::write(w, b, span),
         Bsdf::RoughDielectric { .. } => roughdielectric::write(w, b, span),
         Bsdf::ThinDielectric { .. } => thindielectric::write(w, b, span),
-        Bsdf::Plastic {
-            microfacet: None, ..
-        } => plastic::write(w, b, span),
-        Bsdf::Plastic {
-            microfacet: Some(_),
-            ..
-        } => roughplastic::write(w, b, span),
+        Bsdf::Plastic { .. } => plastic::write(w, b, span),
+        Bsdf::RoughPlastic { .. } => roughplastic::write(w, b, span),
         Bsdf::Blend { .. } => blendbsdf::write(w, b, span),
         Bsdf::Polarizer { .. } => polarizer::write(w, b, span),
         Bsdf::Retarder { .. } => retarder::write(w, b, span),

@@ -1,5 +1,5 @@
 //! Mitsuba's `plastic` BSDF, both directions: `read` turns `<bsdf type="plastic">` into
-//! `ir::Bsdf::Plastic` without a microfacet, `write` turns that back into XML.
+//! `ir::Bsdf::Plastic`, `write` turns that back into XML.
 //!
 //! Parameters: diffuse_reflectance, specular_reflectance, int_ior, ext_ior (numbers or names),
 //! nonlinear.
@@ -13,36 +13,41 @@ use super::super::props::{Props, SpecUse};
 use super::super::write::{Use, Writer};
 use super::common::number_ior;
 use crate::diag::{Result, Span};
-use crate::ir::{Bsdf, Ior, MicrofacetDesc};
+use crate::ir::{Bsdf, Ior, SpectrumDesc};
 
 /// Reads `<bsdf type="plastic">`.
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     let int_ior = number_ior(props, "int_ior", "polypropylene")?;
     let ext_ior = number_ior(props, "ext_ior", "air")?;
-    read_layers(props, None, int_ior, ext_ior, &["int_ior", "ext_ior"])
+    let l = read_layers(props, &["int_ior", "ext_ior"])?;
+    Ok(Bsdf::Plastic {
+        int_ior,
+        ext_ior,
+        diffuse_reflectance: l.diffuse_reflectance,
+        specular_reflectance: l.specular_reflectance,
+        nonlinear: l.nonlinear,
+    })
 }
 
-/// Writes `ir::Bsdf::Plastic` without a microfacet as `<bsdf type="plastic">`.
+/// Writes `ir::Bsdf::Plastic` as `<bsdf type="plastic">`.
 pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
-    let Bsdf::Plastic {
-        microfacet: None, ..
-    } = b
-    else {
+    let Bsdf::Plastic { .. } = b else {
         unreachable!("dispatched by variant")
     };
     w.open("<bsdf type=\"plastic\">");
     write_layers(w, b, span)
 }
 
+/// The diffuse and specular layers and `nonlinear`, which plastic and roughplastic share.
+pub(super) struct Layers {
+    pub(super) diffuse_reflectance: SpectrumDesc,
+    pub(super) specular_reflectance: SpectrumDesc,
+    pub(super) nonlinear: bool,
+}
+
 /// What plastic and roughplastic share after their IORs and microfacet: the diffuse and
 /// specular layers, `nonlinear`, and the finish (`reads` are the names read before).
-pub(super) fn read_layers(
-    props: &Props,
-    microfacet: Option<MicrofacetDesc>,
-    int_ior: f64,
-    ext_ior: f64,
-    reads: &[&str],
-) -> Result<Bsdf> {
+pub(super) fn read_layers(props: &Props, reads: &[&str]) -> Result<Layers> {
     let diffuse_reflectance = props.spectrum(
         "diffuse_reflectance",
         DEFAULT_DIFFUSE_REFLECTANCE,
@@ -53,10 +58,7 @@ pub(super) fn read_layers(
     let mut reads = reads.to_vec();
     reads.extend(["diffuse_reflectance", "specular_reflectance", "nonlinear"]);
     props.finish(&reads)?;
-    Ok(Bsdf::Plastic {
-        microfacet,
-        int_ior,
-        ext_ior,
+    Ok(Layers {
         diffuse_reflectance,
         specular_reflectance,
         nonlinear,
@@ -65,14 +67,21 @@ pub(super) fn read_layers(
 
 /// The body both plastics write after their opening element (and microfacet).
 pub(super) fn write_layers(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
-    let Bsdf::Plastic {
+    let (Bsdf::Plastic {
+        int_ior,
+        ext_ior,
+        diffuse_reflectance,
+        specular_reflectance,
+        nonlinear,
+    }
+    | Bsdf::RoughPlastic {
         int_ior,
         ext_ior,
         diffuse_reflectance,
         specular_reflectance,
         nonlinear,
         ..
-    } = b
+    }) = b
     else {
         unreachable!("dispatched by variant")
     };
