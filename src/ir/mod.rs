@@ -550,6 +550,30 @@ pub enum Roughness {
 }
 
 impl Bsdf {
+    /// Mitsuba's plugin name for this BSDF (`fluorescent` for spektral's own).
+    pub fn plugin_name(&self) -> &'static str {
+        match self {
+            Bsdf::Diffuse { .. } => "diffuse",
+            Bsdf::Dielectric { .. } => "dielectric",
+            Bsdf::Conductor { .. } => "conductor",
+            Bsdf::TwoSided { .. } => "twosided",
+            Bsdf::Mask { .. } => "mask",
+            Bsdf::BumpMap { .. } => "bumpmap",
+            Bsdf::NormalMap { .. } => "normalmap",
+            Bsdf::RoughConductor { .. } => "roughconductor",
+            Bsdf::RoughDielectric { .. } => "roughdielectric",
+            Bsdf::ThinDielectric { .. } => "thindielectric",
+            Bsdf::Plastic { .. } => "plastic",
+            Bsdf::RoughPlastic { .. } => "roughplastic",
+            Bsdf::Blend { .. } => "blendbsdf",
+            Bsdf::Polarizer { .. } => "polarizer",
+            Bsdf::Retarder { .. } => "retarder",
+            Bsdf::Fluorescent(_) => "fluorescent",
+            Bsdf::Principled(_) => "principled",
+            Bsdf::PrincipledThin(_) => "principledthin",
+        }
+    }
+
     /// True for the elements that make the renderer trace polarization.
     pub fn is_polarizing(&self) -> bool {
         match self {

@@ -555,13 +555,13 @@ impl W {
                 ext_ior,
                 diffuse_reflectance,
                 ..
-            } => self.plastic(false, int_ior, ext_ior, diffuse_reflectance, span),
+            } => self.plastic(b, int_ior, ext_ior, diffuse_reflectance, span),
             Bsdf::RoughPlastic {
                 int_ior,
                 ext_ior,
                 diffuse_reflectance,
                 ..
-            } => self.plastic(true, int_ior, ext_ior, diffuse_reflectance, span),
+            } => self.plastic(b, int_ior, ext_ior, diffuse_reflectance, span),
             Bsdf::ThinDielectric {
                 int_ior,
                 ext_ior,
@@ -593,11 +593,12 @@ impl W {
     /// Documented approximations: POV renders the nested BSDF, without the
     /// cut-outs or the perturbed normals.
     fn nested_only(&mut self, b: &Bsdf, nested: &Bsdf, span: &Span) -> Result<String> {
-        let name = match b {
-            Bsdf::Mask { .. } => "mask (its opacity)",
-            Bsdf::BumpMap { .. } => "bumpmap (its height texture)",
-            _ => "normalmap (its normal texture)",
+        let what = match b {
+            Bsdf::Mask { .. } => "its opacity",
+            Bsdf::BumpMap { .. } => "its height texture",
+            _ => "its normal texture",
         };
+        let name = format!("{} ({what})", b.plugin_name());
         self.note(format!(
             "{span}: the {name} is dropped; POV-Ray renders the nested BSDF"
         ));
@@ -737,7 +738,7 @@ impl W {
     /// plastic, roughplastic → a diffuse pigment under a Fresnel-weighted mirror.
     fn plastic(
         &mut self,
-        rough: bool,
+        b: &Bsdf,
         int_ior: &f64,
         ext_ior: &f64,
         diffuse_reflectance: &SpectrumDesc,
@@ -746,10 +747,9 @@ impl W {
         let n = int_ior / ext_ior;
         finite(span, "the index of refraction", &[n])?;
         let c = self.rgb(diffuse_reflectance, span, true, "diffuse reflectance")?;
-        let what = if rough {
-            "roughplastic (roughness dropped)"
-        } else {
-            "plastic"
+        let what = match b {
+            Bsdf::RoughPlastic { .. } => format!("{} (roughness dropped)", b.plugin_name()),
+            _ => b.plugin_name().to_string(),
         };
         self.note(format!(
             "{span}: {what} becomes a diffuse pigment under a Fresnel-weighted mirror of ior {n}; the coating's (1 − F) losses and internal reflections are not modelled"
@@ -825,10 +825,11 @@ impl W {
         transmittance: &SpectrumDesc,
         span: &Span,
     ) -> Result<String> {
-        let (kind, factor) = if matches!(b, Bsdf::Polarizer { .. }) {
-            ("polarizer", 0.5)
+        let kind = b.plugin_name();
+        let factor = if matches!(b, Bsdf::Polarizer { .. }) {
+            0.5
         } else {
-            ("retarder", 1.0)
+            1.0
         };
         let t = self.rgb(transmittance, span, true, "transmittance")?;
         let tr = factor * (t[0] + t[1] + t[2]) / 3.0;

@@ -93,7 +93,7 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             theta: theta.to_radians() as f32,
             transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
             polarizing: *polarizing,
-            u_axis: polarizer_axis(span, cx, "polarizer")?,
+            u_axis: polarizer_axis(span, cx, b.plugin_name())?,
         }),
         ir::Bsdf::Retarder {
             theta,
@@ -103,7 +103,7 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             theta: theta.to_radians() as f32,
             delta: delta.to_radians() as f32,
             transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
-            u_axis: polarizer_axis(span, cx, "retarder")?,
+            u_axis: polarizer_axis(span, cx, b.plugin_name())?,
         }),
         ir::Bsdf::Principled(p) => Bsdf::Principled(Box::new(bind_principled(p, span, cx)?)),
         ir::Bsdf::PrincipledThin(p) => {

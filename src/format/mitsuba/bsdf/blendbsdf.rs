@@ -60,7 +60,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"blendbsdf\">");
+    w.open_bsdf(b);
     w.spectrum("weight", weight, Use::Unbounded, span)?;
     super::write(w, first, span)?;
     super::write(w, second, span)?;

@@ -52,7 +52,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"bumpmap\">");
+    w.open_bsdf(b);
     w.texture("height", height)?;
     if *scale != 1.0 || w.opts.explicit_defaults {
         w.float("scale", *scale, span, "the bump scale")?;

@@ -239,6 +239,11 @@ pub(crate) fn sampling_rate(props: &Props, name: &str) -> Result<f64> {
 // Writing.
 
 impl Writer<'_> {
+    /// Opens `<bsdf type="…">` with the plugin name of `b`'s variant.
+    pub(crate) fn open_bsdf(&mut self, b: &Bsdf) {
+        self.open(&format!("<bsdf type=\"{}\">", b.plugin_name()));
+    }
+
     /// A reflectance that is written only when it differs from Mitsuba's default of 1
     /// (or when the options ask for every default).
     pub(crate) fn spectrum_unless_one(

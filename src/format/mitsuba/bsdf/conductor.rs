@@ -40,7 +40,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"conductor\">");
+    w.open_bsdf(b);
     w.conductor_ior(ior, span)?;
     w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
     w.close("bsdf");

@@ -49,7 +49,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"dielectric\">");
+    w.open_bsdf(b);
     w.ior("int_ior", int_ior, span)?;
     w.ior("ext_ior", ext_ior, span)?;
     w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;

@@ -30,7 +30,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::Diffuse { reflectance } = b else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"diffuse\">");
+    w.open_bsdf(b);
     w.spectrum("reflectance", reflectance, Use::Reflectance, span)?;
     w.close("bsdf");
     Ok(())

@@ -30,7 +30,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::Mask { opacity, nested } = b else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"mask\">");
+    w.open_bsdf(b);
     w.spectrum("opacity", opacity, Use::Unbounded, span)?;
     super::write(w, nested, span)?;
     w.close("bsdf");

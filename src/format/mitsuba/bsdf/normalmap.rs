@@ -48,7 +48,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"normalmap\">");
+    w.open_bsdf(b);
     w.texture("normalmap", normalmap)?;
     w.perturb(perturb);
     super::write(w, nested, span)?;

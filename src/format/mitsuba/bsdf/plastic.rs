@@ -34,7 +34,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::Plastic { .. } = b else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"plastic\">");
+    w.open_bsdf(b);
     write_layers(w, b, span)
 }
 

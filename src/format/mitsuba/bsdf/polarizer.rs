@@ -40,7 +40,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"polarizer\">");
+    w.open_bsdf(b);
     let t = w.nums(&[*theta], "", span, "the polarizer's theta")?;
     w.line(&format!("<float name=\"theta\" value=\"{t}\"/>"));
     w.spectrum_unless_one("transmittance", transmittance, span)?;

@@ -109,7 +109,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::Principled(p) = b else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"principled\">");
+    w.open_bsdf(b);
     w.disney_param("base_color", &p.base_color, 0.5, Use::Reflectance, span)?;
     for (name, d, default) in [
         ("roughness", &p.roughness, 0.5),

@@ -90,7 +90,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::PrincipledThin(p) = b else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"principledthin\">");
+    w.open_bsdf(b);
     w.disney_param("base_color", &p.base_color, 0.5, Use::Reflectance, span)?;
     for (name, d, default) in [
         ("roughness", &p.roughness, 0.5),

@@ -36,7 +36,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"retarder\">");
+    w.open_bsdf(b);
     let t = w.nums(&[*theta], "", span, "the retarder's theta")?;
     w.line(&format!("<float name=\"theta\" value=\"{t}\"/>"));
     let d = w.nums(&[*delta], "", span, "the retarder's delta")?;

@@ -45,7 +45,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"roughconductor\">");
+    w.open_bsdf(b);
     w.microfacet(microfacet, span)?;
     w.conductor_ior(ior, span)?;
     w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;

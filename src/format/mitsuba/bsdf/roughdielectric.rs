@@ -51,7 +51,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"roughdielectric\">");
+    w.open_bsdf(b);
     w.microfacet(microfacet, span)?;
     w.ior("int_ior", int_ior, span)?;
     w.ior("ext_ior", ext_ior, span)?;

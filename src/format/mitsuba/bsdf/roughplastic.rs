@@ -53,7 +53,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"roughplastic\">");
+    w.open_bsdf(b);
     // Written as the other rough plugins write theirs (the same reader reads it back).
     let m = MicrofacetDesc {
         distribution: *distribution,

@@ -48,7 +48,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     let Bsdf::TwoSided { front, back } = b else {
         unreachable!("dispatched by variant")
     };
-    w.open("<bsdf type=\"twosided\">");
+    w.open_bsdf(b);
     super::write(w, front, span)?;
     if front != back {
         super::write(w, back, span)?;
