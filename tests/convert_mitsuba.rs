@@ -77,7 +77,8 @@ fn normalise_bsdf(b: &mut Bsdf) {
         // Mitsuba has no re-radiation: the emitter writes a fluorescent BSDF as a diffuse
         // one with its diagonal reflectance (documented approximation).
         Bsdf::Fluorescent(f) => {
-            let reflectance = f.diagonal();
+            let reflectance = spektral::format::fluorescence_diagonal(f, &Span::synthetic("test"))
+                .expect("the BFC file reads");
             *b = Bsdf::Diffuse { reflectance };
         }
         _ => {}

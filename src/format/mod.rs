@@ -43,3 +43,38 @@ pub(crate) fn glass_at_d_line(
     let nd = glass.n_d();
     Ok((glass, nd))
 }
+
+/// The ordinary (wavelength-keeping) reflectance of a fluorescent BSDF: its BFC matrix's
+/// diagonal (the file read again through `spectral::bfc`), or the parametric model's
+/// `reflectance`. Writers whose target cannot express re-radiation write a diffuse BSDF
+/// with it (a documented approximation).
+pub fn fluorescence_diagonal(
+    f: &crate::ir::Fluorescence,
+    span: &crate::diag::Span,
+) -> crate::diag::Result<crate::ir::SpectrumDesc> {
+    use crate::ir::{Fluorescence, SpectrumDesc};
+    match f {
+        Fluorescence::Parametric { reflectance, .. } => Ok(reflectance.clone()),
+        Fluorescence::File { path, .. } => {
+            let matrix = std::fs::read_to_string(path)
+                .map_err(|e| e.to_string())
+                .and_then(|text| crate::spectral::bfc::parse_bfc(&text).map_err(|e| e.to_string()))
+                .map_err(|e| {
+                    crate::diag::Diagnostic::at(
+                        span,
+                        format!("BFC-450 matrix {}: {e}", path.display()),
+                    )
+                })?;
+            let (wavelengths, values) = (0..matrix.n_emission)
+                .map(|e| {
+                    let l = matrix.emission_lambda(e);
+                    (l as f64, matrix.reflectance(l) as f64)
+                })
+                .unzip();
+            Ok(SpectrumDesc::Pointwise {
+                wavelengths,
+                values,
+            })
+        }
+    }
+}

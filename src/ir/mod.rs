@@ -399,33 +399,16 @@ impl SpectrumDesc {
 }
 
 impl Fluorescence {
-    /// The ordinary (wavelength-keeping) reflectance: the matrix diagonal, or the
-    /// parametric model's `reflectance`. Emitters that cannot express re-radiation write a
-    /// diffuse BSDF with it (a documented approximation).
-    pub fn diagonal(&self) -> SpectrumDesc {
-        match self {
-            Fluorescence::Parametric { reflectance, .. } => reflectance.clone(),
-            Fluorescence::File { matrix, .. } => {
-                let (wavelengths, values) = (0..matrix.n_emission)
-                    .map(|e| {
-                        let l = matrix.emission_lambda(e);
-                        (l as f64, matrix.reflectance(l) as f64)
-                    })
-                    .unzip();
-                SpectrumDesc::Pointwise {
-                    wavelengths,
-                    values,
-                }
-            }
-        }
-    }
-
     /// A short description, e.g. for `spektral info` and emitter comments.
     pub fn describe(&self) -> String {
         match self {
-            Fluorescence::File { filename, matrix } => format!(
-                "BFC matrix {filename} ({} emission × {} excitation wavelengths)",
-                matrix.n_emission, matrix.n_excitation
+            Fluorescence::File {
+                filename,
+                n_emission,
+                n_excitation,
+                ..
+            } => format!(
+                "BFC matrix {filename} ({n_emission} emission × {n_excitation} excitation wavelengths)"
             ),
             Fluorescence::Parametric { params: p, .. } => format!(
                 "parametric: excitation {}±{} nm, emission {}±{} nm, quantum yield {}",
@@ -438,10 +421,16 @@ impl Fluorescence {
 /// Where a `fluorescent` BSDF's re-radiation matrix comes from.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Fluorescence {
-    /// A BFC-450 file, read when the scene loads (`filename` as the scene wrote it).
+    /// A BFC-450 file (`filename` as the scene wrote it, `path` where it was found). The
+    /// reader checked that it parses, so its errors are located when the scene loads; bind
+    /// parses it into the runtime matrix (`spectral::bfc`), and so do the writers that need
+    /// its diagonal.
     File {
         filename: String,
-        matrix: std::sync::Arc<crate::spectral::bfc::Reradiation>,
+        path: PathBuf,
+        /// The matrix's size, for descriptions.
+        n_emission: usize,
+        n_excitation: usize,
     },
     /// The parametric model (bands, quantum yield) plus a diffuse reflectance.
     Parametric {

@@ -48,9 +48,12 @@ impl<'o> Lowerer<'o> {
                 self.span(ctx, e.pos)
             ))
         })?;
+        // Checked here for its located errors; bind parses it again into the runtime matrix.
         Ok(ir::Fluorescence::File {
             filename: name.clone(),
-            matrix: Arc::new(matrix),
+            path,
+            n_emission: matrix.n_emission,
+            n_excitation: matrix.n_excitation,
         })
     }
 
@@ -297,7 +300,8 @@ impl W {
     pub(super) fn fluorescent(&mut self, f: &ir::Fluorescence, span: &Span) -> Result<String> {
         // spektral's extension, exactly what the reader above takes back; POV-Ray itself
         // has no re-radiation, so a diffuse stand-in is given in a comment.
-        let c = self.rgb(&f.diagonal(), span, true, "fluorescent reflectance")?;
+        let diagonal = crate::format::fluorescence_diagonal(f, span)?;
+        let c = self.rgb(&diagonal, span, true, "fluorescent reflectance")?;
         self.note(format!(
             "{span}: the fluorescent bsdf ({}) is written as spektral's `finish {{ fluorescent }}` extension, which POV-Ray 3.7 does not read: for POV-Ray, use the diffuse stand-in in the comment beside it (its ordinary reflectance)",
             f.describe()

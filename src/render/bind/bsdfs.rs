@@ -15,7 +15,7 @@ use glam::Vec3;
 pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
     Ok(match b {
         ir::Bsdf::Fluorescent(f) => Bsdf::Fluorescent(match &**f {
-            ir::Fluorescence::File { matrix, .. } => matrix.clone(),
+            ir::Fluorescence::File { path, .. } => bind_reradiation(path, span, cx)?,
             ir::Fluorescence::Parametric {
                 params,
                 reflectance,
@@ -111,6 +111,25 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
         }
         other => bind_rough_bsdf(other, span, cx)?,
     })
+}
+
+/// A BFC file's re-radiation matrix, parsed once per file (the reader has checked it, so
+/// an error here means the file changed since the scene loaded).
+fn bind_reradiation(
+    path: &std::path::Path,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<std::sync::Arc<crate::spectral::bfc::Reradiation>> {
+    if let Some((_, m)) = cx.reradiation.iter().find(|(p, _)| p == path) {
+        return Ok(m.clone());
+    }
+    let matrix = std::fs::read_to_string(path)
+        .map_err(|e| e.to_string())
+        .and_then(|text| crate::spectral::bfc::parse_bfc(&text).map_err(|e| e.to_string()))
+        .map_err(|e| Diagnostic::at(span, format!("BFC-450 matrix {}: {e}", path.display())))?;
+    let matrix = std::sync::Arc::new(matrix);
+    cx.reradiation.push((path.to_path_buf(), matrix.clone()));
+    Ok(matrix)
 }
 
 /// The microfacet distribution's type, roughness textures and sampling switch.

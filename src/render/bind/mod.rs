@@ -46,6 +46,8 @@ struct Cx<'a> {
     shape_mesh: Option<Arc<TriMesh>>,
     /// Mesh attributes already bound.
     mesh_attrs: Vec<(textures::MeshAttrKey, Arc<texture::MeshAttr>)>,
+    /// BFC re-radiation matrices already parsed, by file: shapes that use one share it.
+    reradiation: Vec<(std::path::PathBuf, Arc<crate::spectral::bfc::Reradiation>)>,
 }
 
 impl Cx<'_> {
@@ -73,6 +75,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         shape_u: None,
         shape_mesh: None,
         mesh_attrs: Vec::new(),
+        reradiation: Vec::new(),
     };
 
     let shapes = shapes::bind_shapes(&scene.shapes, recentre, &mut cx)?;

@@ -54,9 +54,12 @@ pub(crate) fn read(props: &Props) -> Result<Bsdf> {
             Diagnostic::at(&at, format!("BFC-450 matrix: {}", e.message))
                 .with_hint(format!("read for the fluorescent bsdf at {}", p.value_span))
         })?;
+        // Checked here for its located errors; bind parses it again into the runtime matrix.
         return Ok(Bsdf::Fluorescent(Box::new(Fluorescence::File {
             filename: name.to_string(),
-            matrix: std::sync::Arc::new(matrix),
+            path,
+            n_emission: matrix.n_emission,
+            n_excitation: matrix.n_excitation,
         })));
     }
     let get = |name: &str, default: f64| -> Result<(f32, Option<Span>)> {
@@ -110,7 +113,8 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
         ),
     );
     w.open("<bsdf type=\"diffuse\">");
-    w.spectrum("reflectance", &f.diagonal(), Use::Reflectance, span)?;
+    let diagonal = crate::format::fluorescence_diagonal(f, span)?;
+    w.spectrum("reflectance", &diagonal, Use::Reflectance, span)?;
     w.close("bsdf");
     Ok(())
 }
