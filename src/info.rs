@@ -1,5 +1,6 @@
 //! `spektral info`: what a scene uses, and which paths the renderer takes because of it.
 
+use crate::ir::visit::Item;
 use crate::ir::{self, Scene};
 use crate::render::World;
 use crate::render::bsdf::Bsdf;
@@ -25,171 +26,31 @@ fn count<'a>(items: impl Iterator<Item = &'a str>) -> String {
         .join(", ")
 }
 
-/// Every texture of the scene's BSDFs, as "bitmap 'file'" / "checkerboard" / "rawconstant".
+/// Every texture of the scene's BSDFs, as "bitmap 'file'" / "checkerboard" / "rawconstant",
+/// and "BFC matrix" for a fluorescent BSDF read from a file.
 fn textures(scene: &Scene) -> Vec<String> {
-    fn spec(d: &ir::SpectrumDesc, out: &mut Vec<String>) {
-        if let ir::SpectrumDesc::Texture(t) = d {
-            tex(t, out);
-        }
-    }
-    fn tex(t: &ir::Texture, out: &mut Vec<String>) {
-        match t {
-            ir::Texture::Bitmap { path, raw, .. } => out.push(format!(
-                "bitmap '{}'{}",
-                path.file_name()
-                    .map(|n| n.to_string_lossy().into_owned())
-                    .unwrap_or_default(),
-                if *raw { " (raw)" } else { "" }
-            )),
-            ir::Texture::Checkerboard { color0, color1, .. } => {
-                out.push("checkerboard".into());
-                spec(color0, out);
-                spec(color1, out);
-            }
-            ir::Texture::RawConstant { .. } => out.push("rawconstant".into()),
-            ir::Texture::MeshAttribute { name, .. } => out.push(format!("mesh_attribute '{name}'")),
-        }
-    }
-    fn bsdf(b: &ir::Bsdf, out: &mut Vec<String>) {
-        match b {
-            ir::Bsdf::Diffuse { reflectance } => spec(reflectance, out),
-            ir::Bsdf::Fluorescent(f) => match &**f {
-                ir::Fluorescence::Parametric { reflectance, .. } => spec(reflectance, out),
-                ir::Fluorescence::File { .. } => out.push("BFC matrix".into()),
-            },
-            ir::Bsdf::Dielectric {
-                specular_reflectance,
-                specular_transmittance,
-                ..
-            } => {
-                spec(specular_reflectance, out);
-                spec(specular_transmittance, out);
-            }
-            ir::Bsdf::Conductor {
-                specular_reflectance,
-                ..
-            } => spec(specular_reflectance, out),
-            ir::Bsdf::TwoSided { front, back } => {
-                bsdf(front, out);
-                if front != back {
-                    bsdf(back, out);
-                }
-            }
-            ir::Bsdf::Mask { opacity, nested } => {
-                spec(opacity, out);
-                bsdf(nested, out);
-            }
-            ir::Bsdf::BumpMap { height, nested, .. } => {
-                tex(height, out);
-                bsdf(nested, out);
-            }
-            ir::Bsdf::NormalMap {
-                normalmap, nested, ..
-            } => {
-                tex(normalmap, out);
-                bsdf(nested, out);
-            }
-            ir::Bsdf::RoughConductor {
-                microfacet,
-                specular_reflectance,
-                ..
-            } => {
-                alpha(microfacet, out);
-                spec(specular_reflectance, out);
-            }
-            ir::Bsdf::RoughDielectric {
-                microfacet,
-                specular_reflectance,
-                specular_transmittance,
-                ..
-            } => {
-                alpha(microfacet, out);
-                spec(specular_reflectance, out);
-                spec(specular_transmittance, out);
-            }
-            ir::Bsdf::ThinDielectric {
-                specular_reflectance,
-                specular_transmittance,
-                ..
-            } => {
-                spec(specular_reflectance, out);
-                spec(specular_transmittance, out);
-            }
-            // roughplastic's alpha is a number, never a texture.
-            ir::Bsdf::Plastic {
-                diffuse_reflectance,
-                specular_reflectance,
-                ..
-            }
-            | ir::Bsdf::RoughPlastic {
-                diffuse_reflectance,
-                specular_reflectance,
-                ..
-            } => {
-                spec(diffuse_reflectance, out);
-                spec(specular_reflectance, out);
-            }
-            ir::Bsdf::Blend {
-                weight,
-                first,
-                second,
-            } => {
-                spec(weight, out);
-                bsdf(first, out);
-                bsdf(second, out);
-            }
-            ir::Bsdf::Polarizer { transmittance, .. }
-            | ir::Bsdf::Retarder { transmittance, .. } => spec(transmittance, out),
-            ir::Bsdf::Principled(p) => {
-                for d in [
-                    &p.base_color,
-                    &p.roughness,
-                    &p.anisotropic,
-                    &p.metallic,
-                    &p.spec_trans,
-                    &p.spec_tint,
-                    &p.sheen,
-                    &p.sheen_tint,
-                    &p.flatness,
-                    &p.clearcoat,
-                    &p.clearcoat_gloss,
-                ] {
-                    spec(d, out);
-                }
-            }
-            ir::Bsdf::PrincipledThin(p) => {
-                for d in [
-                    &p.base_color,
-                    &p.roughness,
-                    &p.anisotropic,
-                    &p.spec_trans,
-                    &p.eta,
-                    &p.spec_tint,
-                    &p.sheen,
-                    &p.sheen_tint,
-                    &p.flatness,
-                    &p.diff_trans,
-                ] {
-                    spec(d, out);
-                }
-            }
-        }
-    }
-    fn alpha(m: &ir::MicrofacetDesc, out: &mut Vec<String>) {
-        // (textures of roughness parameters)
-        match &m.alpha {
-            ir::Roughness::Isotropic(a) => spec(a, out),
-            ir::Roughness::Anisotropic { u, v } => {
-                spec(u, out);
-                spec(v, out);
-            }
-        }
-    }
     let mut out = Vec::new();
     for sh in &scene.shapes {
-        if let Some(b) = &sh.bsdf {
-            bsdf(b, &mut out);
-        }
+        let Some(b) = &sh.bsdf else { continue };
+        b.visit(&mut |item| match item {
+            Item::Texture(t) => out.push(match t {
+                ir::Texture::Bitmap { path, raw, .. } => format!(
+                    "bitmap '{}'{}",
+                    path.file_name()
+                        .map(|n| n.to_string_lossy().into_owned())
+                        .unwrap_or_default(),
+                    if *raw { " (raw)" } else { "" }
+                ),
+                ir::Texture::MeshAttribute { name, .. } => format!("mesh_attribute '{name}'"),
+                other => other.plugin().to_string(),
+            }),
+            Item::Bsdf(ir::Bsdf::Fluorescent(f)) => {
+                if let ir::Fluorescence::File { .. } = **f {
+                    out.push("BFC matrix".into());
+                }
+            }
+            _ => {}
+        });
     }
     out
 }

@@ -13,6 +13,7 @@ use glam::{DMat4, DVec3};
 use spektral::diag::Span;
 use spektral::format::mitsuba::{Emitted, to_mitsuba_xml};
 use spektral::format::mitsuba::{load_file, load_str};
+use spektral::ir::visit::ItemMut;
 use spektral::ir::{
     Bsdf, ConductorIor, Emitter, InlineMesh, Ior, Scene, Shape, ShapeKind, SpectrumDesc,
 };
@@ -53,150 +54,42 @@ fn unsigned_zeros(m: DMat4) -> DMat4 {
     DMat4::from_cols_array(&m.to_cols_array().map(|x| x + 0.0))
 }
 
+/// Glasses as their n_d, fluorescent BSDFs as what the writer makes of them, texture spans
+/// and image paths (canonicalised), wherever they sit.
 fn normalise_bsdf(b: &mut Bsdf) {
-    match b {
-        Bsdf::Dielectric {
-            int_ior, ext_ior, ..
-        }
-        | Bsdf::RoughDielectric {
-            int_ior, ext_ior, ..
-        }
-        | Bsdf::ThinDielectric {
-            int_ior, ext_ior, ..
-        } => {
-            for ior in [int_ior, ext_ior] {
-                if let Ior::Glass(g) = ior {
-                    *ior = Ior::Value(spektral::spectral::glass::schott(g).unwrap().n_d());
+    b.visit_mut(&mut |item| match item {
+        ItemMut::Bsdf(b) => match b {
+            Bsdf::Dielectric {
+                int_ior, ext_ior, ..
+            }
+            | Bsdf::RoughDielectric {
+                int_ior, ext_ior, ..
+            }
+            | Bsdf::ThinDielectric {
+                int_ior, ext_ior, ..
+            } => {
+                for ior in [int_ior, ext_ior] {
+                    if let Ior::Glass(g) = ior {
+                        *ior = Ior::Value(spektral::spectral::glass::schott(g).unwrap().n_d());
+                    }
                 }
             }
-        }
-        Bsdf::TwoSided { front, back } => {
-            normalise_bsdf(front);
-            normalise_bsdf(back);
-        }
-        // Mitsuba has no re-radiation: the emitter writes a fluorescent BSDF as a diffuse
-        // one with its diagonal reflectance (documented approximation).
-        Bsdf::Fluorescent(f) => {
-            let reflectance = spektral::format::fluorescence_diagonal(f, &Span::synthetic("test"))
-                .expect("the BFC file reads");
-            *b = Bsdf::Diffuse { reflectance };
-        }
-        _ => {}
-    }
-    // Texture spans and image paths (canonicalised), wherever they sit.
-    match b {
-        Bsdf::Diffuse { reflectance: d }
-        | Bsdf::Conductor {
-            specular_reflectance: d,
-            ..
-        } => normalise_spectrum(d),
-        Bsdf::Dielectric {
-            specular_reflectance,
-            specular_transmittance,
-            ..
-        } => {
-            normalise_spectrum(specular_reflectance);
-            normalise_spectrum(specular_transmittance);
-        }
-        Bsdf::Mask { opacity, nested } => {
-            normalise_spectrum(opacity);
-            normalise_bsdf(nested);
-        }
-        Bsdf::BumpMap { height, nested, .. } => {
-            normalise_texture(height);
-            normalise_bsdf(nested);
-        }
-        Bsdf::NormalMap {
-            normalmap, nested, ..
-        } => {
-            normalise_texture(normalmap);
-            normalise_bsdf(nested);
-        }
-        Bsdf::RoughConductor {
-            specular_reflectance,
-            ..
-        } => normalise_spectrum(specular_reflectance),
-        Bsdf::RoughDielectric {
-            specular_reflectance,
-            specular_transmittance,
-            ..
-        }
-        | Bsdf::ThinDielectric {
-            specular_reflectance,
-            specular_transmittance,
-            ..
-        } => {
-            normalise_spectrum(specular_reflectance);
-            normalise_spectrum(specular_transmittance);
-        }
-        Bsdf::Plastic {
-            diffuse_reflectance,
-            specular_reflectance,
-            ..
-        }
-        | Bsdf::RoughPlastic {
-            diffuse_reflectance,
-            specular_reflectance,
-            ..
-        } => {
-            normalise_spectrum(diffuse_reflectance);
-            normalise_spectrum(specular_reflectance);
-        }
-        Bsdf::Blend {
-            weight,
-            first,
-            second,
-        } => {
-            normalise_spectrum(weight);
-            normalise_bsdf(first);
-            normalise_bsdf(second);
-        }
-        Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
-            normalise_spectrum(transmittance)
-        }
-        Bsdf::Principled(p) => {
-            for d in [
-                &mut p.base_color,
-                &mut p.roughness,
-                &mut p.anisotropic,
-                &mut p.metallic,
-                &mut p.spec_trans,
-                &mut p.spec_tint,
-                &mut p.sheen,
-                &mut p.sheen_tint,
-                &mut p.flatness,
-                &mut p.clearcoat,
-                &mut p.clearcoat_gloss,
-            ] {
-                normalise_spectrum(d);
+            // Mitsuba has no re-radiation: the emitter writes a fluorescent BSDF as a diffuse
+            // one with its diagonal reflectance (documented approximation).
+            Bsdf::Fluorescent(f) => {
+                let reflectance =
+                    spektral::format::fluorescence_diagonal(f, &Span::synthetic("test"))
+                        .expect("the BFC file reads");
+                *b = Bsdf::Diffuse { reflectance };
             }
-        }
-        Bsdf::PrincipledThin(p) => {
-            for d in [
-                &mut p.base_color,
-                &mut p.roughness,
-                &mut p.anisotropic,
-                &mut p.spec_trans,
-                &mut p.eta,
-                &mut p.spec_tint,
-                &mut p.sheen,
-                &mut p.sheen_tint,
-                &mut p.flatness,
-                &mut p.diff_trans,
-            ] {
-                normalise_spectrum(d);
-            }
-        }
-        Bsdf::TwoSided { .. } | Bsdf::Fluorescent(_) => {}
-    }
+            _ => {}
+        },
+        ItemMut::Texture(t) => normalise_texture(t),
+        ItemMut::Spectrum(..) => {}
+    });
 }
 
-fn normalise_spectrum(d: &mut spektral::ir::SpectrumDesc) {
-    if let spektral::ir::SpectrumDesc::Texture(t) = d {
-        normalise_texture(t);
-    }
-}
-
+/// A texture's span and image path (its nested colours are reached by the walk).
 fn normalise_texture(t: &mut spektral::ir::Texture) {
     use spektral::ir::Texture;
     match t {
@@ -206,33 +99,19 @@ fn normalise_texture(t: &mut spektral::ir::Texture) {
                 .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
             *span = Span::synthetic("-");
         }
-        Texture::Checkerboard {
-            color0,
-            color1,
-            span,
-            ..
-        } => {
-            normalise_spectrum(color0);
-            normalise_spectrum(color1);
-            *span = Span::synthetic("-");
-        }
-        Texture::RawConstant { span, .. } | Texture::MeshAttribute { span, .. } => {
-            *span = Span::synthetic("-")
-        }
+        Texture::Checkerboard { span, .. }
+        | Texture::RawConstant { span, .. }
+        | Texture::MeshAttribute { span, .. } => *span = Span::synthetic("-"),
     }
 }
 
 fn normalise_emitter(e: &mut Emitter) {
     let s = Span::synthetic("-");
-    match e {
-        Emitter::Area { radiance: d, .. } | Emitter::Projector { irradiance: d, .. } => {
-            normalise_spectrum(d)
+    e.visit_mut(&mut |item| {
+        if let ItemMut::Texture(t) = item {
+            normalise_texture(t)
         }
-        Emitter::Spot {
-            texture: Some(t), ..
-        } => normalise_texture(t),
-        _ => {}
-    }
+    });
     match e {
         Emitter::Area { span, .. }
         | Emitter::Point { span, .. }

@@ -2,7 +2,8 @@
 //! as a `<spectrum>` (5 nm samples over 360–830 nm), by Jakob–Hanika or Smits, with the
 //! round-trip error of each colour (RGB → spectrum → RGB under D65, CIEDE2000).
 
-use crate::ir::{Bsdf, Emitter, Scene, SpectrumDesc};
+use crate::ir::visit::Role;
+use crate::ir::{Scene, SpectrumDesc};
 use crate::spectral::Spectrum;
 use crate::spectral::colorimetry::{self, Upsampling};
 
@@ -28,13 +29,6 @@ fn sampled(curve: impl Fn(f32) -> f32) -> SpectrumDesc {
 }
 
 fn reflectance(desc: &mut SpectrumDesc, method: Upsampling, log: &mut Vec<Rewritten>) {
-    if let SpectrumDesc::Texture(t) = desc {
-        if let crate::ir::Texture::Checkerboard { color0, color1, .. } = &mut **t {
-            reflectance(color0, method, log);
-            reflectance(color1, method, log);
-        }
-        return;
-    }
     if let SpectrumDesc::Rgb(rgb) = *desc {
         let curve = colorimetry::upsample(rgb, method);
         *desc = sampled(|l| curve.eval_at(l));
@@ -79,107 +73,16 @@ fn emission(desc: &mut SpectrumDesc, method: Upsampling, log: &mut Vec<Rewritten
     }
 }
 
-fn bsdf(b: &mut Bsdf, method: Upsampling, log: &mut Vec<Rewritten>) {
-    match b {
-        Bsdf::Diffuse { reflectance: r } => reflectance(r, method, log),
-        Bsdf::Fluorescent(f) => {
-            if let crate::ir::Fluorescence::Parametric { reflectance: r, .. } = &mut **f {
-                reflectance(r, method, log);
-            }
-        }
-        Bsdf::Dielectric {
-            specular_reflectance,
-            specular_transmittance,
-            ..
-        } => {
-            reflectance(specular_reflectance, method, log);
-            reflectance(specular_transmittance, method, log);
-        }
-        // η and k keep Mitsuba's RGB semantics (a clamped reflectance upsampling).
-        Bsdf::Conductor {
-            specular_reflectance,
-            ..
-        } => reflectance(specular_reflectance, method, log),
-        Bsdf::TwoSided { front, back } => {
-            bsdf(front, method, log);
-            bsdf(back, method, log);
-        }
-        // Textures stay textures; opacity is a float.
-        Bsdf::Mask { nested, .. }
-        | Bsdf::BumpMap { nested, .. }
-        | Bsdf::NormalMap { nested, .. } => bsdf(nested, method, log),
-        Bsdf::RoughConductor {
-            specular_reflectance,
-            ..
-        } => reflectance(specular_reflectance, method, log),
-        Bsdf::RoughDielectric {
-            specular_reflectance,
-            specular_transmittance,
-            ..
-        }
-        | Bsdf::ThinDielectric {
-            specular_reflectance,
-            specular_transmittance,
-            ..
-        } => {
-            reflectance(specular_reflectance, method, log);
-            reflectance(specular_transmittance, method, log);
-        }
-        Bsdf::Plastic {
-            diffuse_reflectance,
-            specular_reflectance,
-            ..
-        }
-        | Bsdf::RoughPlastic {
-            diffuse_reflectance,
-            specular_reflectance,
-            ..
-        } => {
-            reflectance(diffuse_reflectance, method, log);
-            reflectance(specular_reflectance, method, log);
-        }
-        Bsdf::Blend { first, second, .. } => {
-            bsdf(first, method, log);
-            bsdf(second, method, log);
-        }
-        Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
-            reflectance(transmittance, method, log)
-        }
-        // The other parameters are floats.
-        Bsdf::Principled(p) => reflectance(&mut p.base_color, method, log),
-        Bsdf::PrincipledThin(p) => reflectance(&mut p.base_color, method, log),
-    }
-}
-
-fn emitter(e: &mut Emitter, method: Upsampling, log: &mut Vec<Rewritten>) {
-    match e {
-        Emitter::Area { radiance, .. } | Emitter::Constant { radiance, .. } => {
-            emission(radiance, method, log)
-        }
-        Emitter::Point { intensity, .. } | Emitter::Spot { intensity, .. } => {
-            emission(intensity, method, log)
-        }
-        Emitter::Directional { irradiance, .. } => emission(irradiance, method, log),
-        // The map's texels stay RGB: Mitsuba upsamples them itself.
-        Emitter::Envmap { .. } => {}
-        // A reflectance-like colour (times D65·scale in the emitter).
-        Emitter::Projector { irradiance, .. } => reflectance(irradiance, method, log),
-    }
-}
-
 /// Rewrites the scene in place and returns what was rewritten.
 pub fn rgb_to_spectra(scene: &mut Scene, method: Upsampling) -> Vec<Rewritten> {
     let mut log = Vec::new();
-    for shape in &mut scene.shapes {
-        if let Some(b) = &mut shape.bsdf {
-            bsdf(b, method, &mut log);
-        }
-        if let Some(e) = &mut shape.emitter {
-            emitter(e, method, &mut log);
-        }
-    }
-    for e in &mut scene.emitters {
-        emitter(e, method, &mut log);
-    }
+    // η and k keep Mitsuba's RGB semantics (a clamped reflectance upsampling); scalar
+    // parameters are floats; a texture stays a texture (the walk reaches a checkerboard's
+    // colours in the texture's role).
+    scene.for_each_spectrum_mut(&mut |d, role, _| match role {
+        Role::Reflectance => reflectance(d, method, &mut log),
+        Role::Emission => emission(d, method, &mut log),
+        Role::ComplexIor | Role::Scalar => {}
+    });
     log
 }

@@ -7,6 +7,7 @@
 
 pub mod fov;
 pub mod resolve;
+pub mod visit;
 
 pub use fov::{Fov, FovAxis};
 
