@@ -7,6 +7,7 @@
 
 pub mod fov;
 pub mod resolve;
+pub mod visit;
 
 pub use fov::{Fov, FovAxis};
 
@@ -226,8 +227,7 @@ pub enum Bsdf {
         specular_transmittance: SpectrumDesc,
     },
     Conductor {
-        eta: SpectrumDesc,
-        k: SpectrumDesc,
+        ior: ConductorIor,
         specular_reflectance: SpectrumDesc,
     },
     /// Front side uses `front`, back side uses `back` (the same BSDF if given once).
@@ -258,8 +258,7 @@ pub enum Bsdf {
     },
     RoughConductor {
         microfacet: MicrofacetDesc,
-        eta: SpectrumDesc,
-        k: SpectrumDesc,
+        ior: ConductorIor,
         specular_reflectance: SpectrumDesc,
     },
     RoughDielectric {
@@ -275,9 +274,22 @@ pub enum Bsdf {
         specular_reflectance: SpectrumDesc,
         specular_transmittance: SpectrumDesc,
     },
-    /// Smooth (`microfacet` None) or rough plastic; the IORs are numbers.
+    /// Mitsuba's `plastic`: a diffuse base under a smooth dielectric coating; the IORs are
+    /// numbers.
     Plastic {
-        microfacet: Option<MicrofacetDesc>,
+        int_ior: f64,
+        ext_ior: f64,
+        diffuse_reflectance: SpectrumDesc,
+        specular_reflectance: SpectrumDesc,
+        nonlinear: bool,
+    },
+    /// Mitsuba's `roughplastic`: `plastic` with an isotropic microfacet coating. `alpha` is
+    /// a number: Mitsuba's roughplastic takes no texture there (it tabulates the coating's
+    /// transmittance for one roughness).
+    RoughPlastic {
+        distribution: MicrofacetKind,
+        alpha: f64,
+        sample_visible: bool,
         int_ior: f64,
         ext_ior: f64,
         diffuse_reflectance: SpectrumDesc,
@@ -314,6 +326,16 @@ pub enum Bsdf {
     Principled(Box<Principled>),
     /// Mitsuba's `principledthin` (the Disney BSDF for thin sheets).
     PrincipledThin(Box<PrincipledThin>),
+}
+
+/// A conductor's complex index of refraction (η, k).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ConductorIor {
+    /// One of Mitsuba's conductor presets by its name (already checked against
+    /// `spectral::metals::mitsuba_preset_names`), e.g. "Au": both curves come from it.
+    Preset(String),
+    /// η and k given as spectra (Mitsuba's `material="none"` is η 0, k 1).
+    Explicit { eta: SpectrumDesc, k: SpectrumDesc },
 }
 
 /// How `principled` was given its index of refraction (exactly one of the two; Mitsuba
@@ -378,33 +400,16 @@ impl SpectrumDesc {
 }
 
 impl Fluorescence {
-    /// The ordinary (wavelength-keeping) reflectance: the matrix diagonal, or the
-    /// parametric model's `reflectance`. Emitters that cannot express re-radiation write a
-    /// diffuse BSDF with it (a documented approximation).
-    pub fn diagonal(&self) -> SpectrumDesc {
-        match self {
-            Fluorescence::Parametric { reflectance, .. } => reflectance.clone(),
-            Fluorescence::File { matrix, .. } => {
-                let (wavelengths, values) = (0..matrix.n_emission)
-                    .map(|e| {
-                        let l = matrix.emission_lambda(e);
-                        (l as f64, matrix.reflectance(l) as f64)
-                    })
-                    .unzip();
-                SpectrumDesc::Pointwise {
-                    wavelengths,
-                    values,
-                }
-            }
-        }
-    }
-
     /// A short description, e.g. for `spektral info` and emitter comments.
     pub fn describe(&self) -> String {
         match self {
-            Fluorescence::File { filename, matrix } => format!(
-                "BFC matrix {filename} ({} emission × {} excitation wavelengths)",
-                matrix.n_emission, matrix.n_excitation
+            Fluorescence::File {
+                filename,
+                n_emission,
+                n_excitation,
+                ..
+            } => format!(
+                "BFC matrix {filename} ({n_emission} emission × {n_excitation} excitation wavelengths)"
             ),
             Fluorescence::Parametric { params: p, .. } => format!(
                 "parametric: excitation {}±{} nm, emission {}±{} nm, quantum yield {}",
@@ -417,10 +422,16 @@ impl Fluorescence {
 /// Where a `fluorescent` BSDF's re-radiation matrix comes from.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Fluorescence {
-    /// A BFC-450 file, read when the scene loads (`filename` as the scene wrote it).
+    /// A BFC-450 file (`filename` as the scene wrote it, `path` where it was found). The
+    /// reader checked that it parses, so its errors are located when the scene loads; bind
+    /// parses it into the runtime matrix (`spectral::bfc`), and so do the writers that need
+    /// its diagonal.
     File {
         filename: String,
-        matrix: std::sync::Arc<crate::spectral::bfc::Reradiation>,
+        path: PathBuf,
+        /// The matrix's size, for descriptions.
+        n_emission: usize,
+        n_excitation: usize,
     },
     /// The parametric model (bands, quantum yield) plus a diffuse reflectance.
     Parametric {
@@ -529,6 +540,30 @@ pub enum Roughness {
 }
 
 impl Bsdf {
+    /// Mitsuba's plugin name for this BSDF (`fluorescent` for spektral's own).
+    pub fn plugin_name(&self) -> &'static str {
+        match self {
+            Bsdf::Diffuse { .. } => "diffuse",
+            Bsdf::Dielectric { .. } => "dielectric",
+            Bsdf::Conductor { .. } => "conductor",
+            Bsdf::TwoSided { .. } => "twosided",
+            Bsdf::Mask { .. } => "mask",
+            Bsdf::BumpMap { .. } => "bumpmap",
+            Bsdf::NormalMap { .. } => "normalmap",
+            Bsdf::RoughConductor { .. } => "roughconductor",
+            Bsdf::RoughDielectric { .. } => "roughdielectric",
+            Bsdf::ThinDielectric { .. } => "thindielectric",
+            Bsdf::Plastic { .. } => "plastic",
+            Bsdf::RoughPlastic { .. } => "roughplastic",
+            Bsdf::Blend { .. } => "blendbsdf",
+            Bsdf::Polarizer { .. } => "polarizer",
+            Bsdf::Retarder { .. } => "retarder",
+            Bsdf::Fluorescent(_) => "fluorescent",
+            Bsdf::Principled(_) => "principled",
+            Bsdf::PrincipledThin(_) => "principledthin",
+        }
+    }
+
     /// True for the elements that make the renderer trace polarization.
     pub fn is_polarizing(&self) -> bool {
         match self {
@@ -652,7 +687,8 @@ pub enum SpectrumDesc {
     },
     /// Planck's law at this temperature in kelvin, unnormalised radiance.
     Blackbody { temperature: f64 },
-    /// A catalogue entry, e.g. `mitsuba-ior:Au.eta` for Mitsuba's conductor presets.
+    /// A catalogue entry by name (`spectral::named`), e.g. a measured reflectance or an
+    /// illuminant.
     Named(String),
     /// A texture, where Mitsuba accepts one (reflectances, opacity, checkerboard colours).
     Texture(Box<Texture>),

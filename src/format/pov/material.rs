@@ -373,8 +373,7 @@ impl<'o> Lowerer<'o> {
             ir::Bsdf::Fluorescent(f)
         } else if let Some(name) = &fin.conductor {
             ir::Bsdf::Conductor {
-                eta: S::Named(format!("mitsuba-ior:{name}.eta")),
-                k: S::Named(format!("mitsuba-ior:{name}.k")),
+                ior: ir::ConductorIor::Preset(name.clone()),
                 specular_reflectance: S::Uniform(1.0),
             }
         } else if f + t > 0.5 {
@@ -411,8 +410,10 @@ impl<'o> Lowerer<'o> {
                 self.warn(span, "reflection and diffuse together: the IR holds one BSDF per shape, the mirror is kept");
             }
             ir::Bsdf::Conductor {
-                eta: S::Uniform(0.0),
-                k: S::Uniform(1.0),
+                ior: ir::ConductorIor::Explicit {
+                    eta: S::Uniform(0.0),
+                    k: S::Uniform(1.0),
+                },
                 specular_reflectance: S::Rgb(refl),
             }
         } else {
@@ -516,10 +517,9 @@ impl W {
             Bsdf::Fluorescent(f) => self.fluorescent(f, span),
             Bsdf::Diffuse { reflectance } => self.diffuse(reflectance, span),
             Bsdf::Conductor {
-                eta,
-                k,
+                ior,
                 specular_reflectance,
-            } => self.conductor(eta, k, specular_reflectance, span),
+            } => self.conductor(ior, specular_reflectance, span),
             Bsdf::Dielectric {
                 int_ior,
                 ext_ior,
@@ -533,11 +533,10 @@ impl W {
                 span,
             ),
             Bsdf::RoughConductor {
-                eta,
-                k,
+                ior,
                 specular_reflectance,
                 ..
-            } => self.rough_conductor(eta, k, specular_reflectance, span),
+            } => self.rough_conductor(ior, specular_reflectance, span),
             Bsdf::RoughDielectric {
                 int_ior,
                 ext_ior,
@@ -552,12 +551,17 @@ impl W {
                 span,
             ),
             Bsdf::Plastic {
-                microfacet,
                 int_ior,
                 ext_ior,
                 diffuse_reflectance,
                 ..
-            } => self.plastic(microfacet, int_ior, ext_ior, diffuse_reflectance, span),
+            } => self.plastic(b, int_ior, ext_ior, diffuse_reflectance, span),
+            Bsdf::RoughPlastic {
+                int_ior,
+                ext_ior,
+                diffuse_reflectance,
+                ..
+            } => self.plastic(b, int_ior, ext_ior, diffuse_reflectance, span),
             Bsdf::ThinDielectric {
                 int_ior,
                 ext_ior,
@@ -589,11 +593,12 @@ impl W {
     /// Documented approximations: POV renders the nested BSDF, without the
     /// cut-outs or the perturbed normals.
     fn nested_only(&mut self, b: &Bsdf, nested: &Bsdf, span: &Span) -> Result<String> {
-        let name = match b {
-            Bsdf::Mask { .. } => "mask (its opacity)",
-            Bsdf::BumpMap { .. } => "bumpmap (its height texture)",
-            _ => "normalmap (its normal texture)",
+        let what = match b {
+            Bsdf::Mask { .. } => "its opacity",
+            Bsdf::BumpMap { .. } => "its height texture",
+            _ => "its normal texture",
         };
+        let name = format!("{} ({what})", b.plugin_name());
         self.note(format!(
             "{span}: the {name} is dropped; POV-Ray renders the nested BSDF"
         ));
@@ -612,16 +617,12 @@ impl W {
     /// A conductor → a mirror of its normal-incidence reflectance, reduced to linear sRGB.
     fn conductor(
         &mut self,
-        eta: &SpectrumDesc,
-        k: &SpectrumDesc,
+        ior: &ir::ConductorIor,
         specular_reflectance: &SpectrumDesc,
         span: &Span,
     ) -> Result<String> {
-        let (eta, k, sr) = (
-            self.curve(eta, span)?,
-            self.curve(k, span)?,
-            self.curve(specular_reflectance, span)?,
-        );
+        let (eta, k) = crate::ir::resolve::conductor_curves(ior, span)?;
+        let sr = self.curve(specular_reflectance, span)?;
         let mut ls = Vec::new();
         let mut vs = Vec::new();
         for l in (360..=830).step_by(5) {
@@ -699,8 +700,7 @@ impl W {
     /// roughconductor → the smooth conductor (roughness dropped, with a note).
     fn rough_conductor(
         &mut self,
-        eta: &SpectrumDesc,
-        k: &SpectrumDesc,
+        ior: &ir::ConductorIor,
         specular_reflectance: &SpectrumDesc,
         span: &Span,
     ) -> Result<String> {
@@ -708,8 +708,7 @@ impl W {
             "{span}: roughconductor's roughness is dropped: POV-Ray has no microfacet reflection"
         ));
         let smooth = Bsdf::Conductor {
-            eta: eta.clone(),
-            k: k.clone(),
+            ior: ior.clone(),
             specular_reflectance: specular_reflectance.clone(),
         };
         self.material(Some(&smooth), span)
@@ -739,7 +738,7 @@ impl W {
     /// plastic, roughplastic → a diffuse pigment under a Fresnel-weighted mirror.
     fn plastic(
         &mut self,
-        microfacet: &Option<ir::MicrofacetDesc>,
+        b: &Bsdf,
         int_ior: &f64,
         ext_ior: &f64,
         diffuse_reflectance: &SpectrumDesc,
@@ -748,10 +747,9 @@ impl W {
         let n = int_ior / ext_ior;
         finite(span, "the index of refraction", &[n])?;
         let c = self.rgb(diffuse_reflectance, span, true, "diffuse reflectance")?;
-        let what = if microfacet.is_some() {
-            "roughplastic (roughness dropped)"
-        } else {
-            "plastic"
+        let what = match b {
+            Bsdf::RoughPlastic { .. } => format!("{} (roughness dropped)", b.plugin_name()),
+            _ => b.plugin_name().to_string(),
         };
         self.note(format!(
             "{span}: {what} becomes a diffuse pigment under a Fresnel-weighted mirror of ior {n}; the coating's (1 − F) losses and internal reflections are not modelled"
@@ -827,10 +825,11 @@ impl W {
         transmittance: &SpectrumDesc,
         span: &Span,
     ) -> Result<String> {
-        let (kind, factor) = if matches!(b, Bsdf::Polarizer { .. }) {
-            ("polarizer", 0.5)
+        let kind = b.plugin_name();
+        let factor = if matches!(b, Bsdf::Polarizer { .. }) {
+            0.5
         } else {
-            ("retarder", 1.0)
+            1.0
         };
         let t = self.rgb(transmittance, span, true, "transmittance")?;
         let tr = factor * (t[0] + t[1] + t[2]) / 3.0;

@@ -3,7 +3,7 @@
 //! turns about (its rectangle's).
 
 use super::Cx;
-use super::spectra::{bind_eta, bind_spectrum};
+use super::spectra::{bind_conductor_ior, bind_eta, bind_spectrum};
 use super::textures::{bind_float_tex, bind_rgb_tex, bind_tex};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir;
@@ -15,7 +15,7 @@ use glam::Vec3;
 pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
     Ok(match b {
         ir::Bsdf::Fluorescent(f) => Bsdf::Fluorescent(match &**f {
-            ir::Fluorescence::File { matrix, .. } => matrix.clone(),
+            ir::Fluorescence::File { path, .. } => bind_reradiation(path, span, cx)?,
             ir::Fluorescence::Parametric {
                 params,
                 reflectance,
@@ -42,14 +42,16 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             }
         }
         ir::Bsdf::Conductor {
-            eta,
-            k,
+            ior,
             specular_reflectance,
-        } => Bsdf::Conductor {
-            eta: bind_spectrum(eta, Role::ComplexIor, span, cx)?,
-            k: bind_spectrum(k, Role::ComplexIor, span, cx)?,
-            reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
-        },
+        } => {
+            let (eta, k) = bind_conductor_ior(ior, span, cx)?;
+            Bsdf::Conductor {
+                eta,
+                k,
+                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
+            }
+        }
         ir::Bsdf::TwoSided { front, back } => Bsdf::TwoSided {
             front: Box::new(bind_bsdf(front, span, cx)?),
             back: Box::new(bind_bsdf(back, span, cx)?),
@@ -91,7 +93,7 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             theta: theta.to_radians() as f32,
             transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
             polarizing: *polarizing,
-            u_axis: polarizer_axis(span, cx, "polarizer")?,
+            u_axis: polarizer_axis(span, cx, b.plugin_name())?,
         }),
         ir::Bsdf::Retarder {
             theta,
@@ -101,7 +103,7 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             theta: theta.to_radians() as f32,
             delta: delta.to_radians() as f32,
             transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
-            u_axis: polarizer_axis(span, cx, "retarder")?,
+            u_axis: polarizer_axis(span, cx, b.plugin_name())?,
         }),
         ir::Bsdf::Principled(p) => Bsdf::Principled(Box::new(bind_principled(p, span, cx)?)),
         ir::Bsdf::PrincipledThin(p) => {
@@ -111,16 +113,32 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
     })
 }
 
+/// A BFC file's re-radiation matrix, parsed once per file (the reader has checked it, so
+/// an error here means the file changed since the scene loaded).
+fn bind_reradiation(
+    path: &std::path::Path,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<std::sync::Arc<crate::spectral::bfc::Reradiation>> {
+    if let Some((_, m)) = cx.reradiation.iter().find(|(p, _)| p == path) {
+        return Ok(m.clone());
+    }
+    let matrix = std::fs::read_to_string(path)
+        .map_err(|e| e.to_string())
+        .and_then(|text| crate::spectral::bfc::parse_bfc(&text).map_err(|e| e.to_string()))
+        .map_err(|e| Diagnostic::at(span, format!("BFC-450 matrix {}: {e}", path.display())))?;
+    let matrix = std::sync::Arc::new(matrix);
+    cx.reradiation.push((path.to_path_buf(), matrix.clone()));
+    Ok(matrix)
+}
+
 /// The microfacet distribution's type, roughness textures and sampling switch.
 fn bind_microfacet(
     m: &ir::MicrofacetDesc,
     span: &Span,
     cx: &mut Cx,
 ) -> Result<bsdf::microfacet::TexturedMicrofacet> {
-    let kind = match m.distribution {
-        ir::MicrofacetKind::Beckmann => bsdf::microfacet::MicrofacetType::Beckmann,
-        ir::MicrofacetKind::Ggx => bsdf::microfacet::MicrofacetType::Ggx,
-    };
+    let kind = microfacet_type(m.distribution);
     let (u, v) = match &m.alpha {
         ir::Roughness::Isotropic(a) => (bind_tex(a, Role::Reflectance, span, cx)?, None),
         ir::Roughness::Anisotropic { u, v } => (
@@ -136,20 +154,27 @@ fn bind_microfacet(
     })
 }
 
+fn microfacet_type(k: ir::MicrofacetKind) -> bsdf::microfacet::MicrofacetType {
+    match k {
+        ir::MicrofacetKind::Beckmann => bsdf::microfacet::MicrofacetType::Beckmann,
+        ir::MicrofacetKind::Ggx => bsdf::microfacet::MicrofacetType::Ggx,
+    }
+}
+
 fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
     use bsdf::{blend, plastic, roughconductor, roughdielectric, thindielectric};
     Ok(match b {
         ir::Bsdf::RoughConductor {
             microfacet,
-            eta,
-            k,
+            ior,
             specular_reflectance,
         } => {
             let microfacet = bind_microfacet(microfacet, span, cx)?;
+            let (eta, k) = bind_conductor_ior(ior, span, cx)?;
             Bsdf::RoughConductor(Box::new(roughconductor::RoughConductor {
                 microfacet,
-                eta: bind_spectrum(eta, Role::ComplexIor, span, cx)?,
-                k: bind_spectrum(k, Role::ComplexIor, span, cx)?,
+                eta,
+                k,
                 reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
             }))
         }
@@ -185,7 +210,6 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             }))
         }
         ir::Bsdf::Plastic {
-            microfacet,
             int_ior,
             ext_ior,
             diffuse_reflectance,
@@ -196,28 +220,35 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             let diffuse = bind_tex(diffuse_reflectance, Role::Reflectance, span, cx)?;
             let specular = bind_tex(specular_reflectance, Role::Reflectance, span, cx)?;
             let (d_mean, s_mean) = (diffuse.mean(), specular.mean());
-            match microfacet {
-                None => Bsdf::Plastic(Box::new(plastic::Plastic::new(
-                    eta, diffuse, specular, *nonlinear, d_mean, s_mean,
-                ))),
-                Some(m) => {
-                    let m = bind_microfacet(m, span, cx)?;
-                    let alpha = m.alpha_u.is_constant().ok_or_else(|| {
-                        Diagnostic::at(span, "roughplastic's alpha must be a number")
-                    })?;
-                    Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::new(
-                        m.kind,
-                        alpha,
-                        m.sample_visible,
-                        eta,
-                        diffuse,
-                        specular,
-                        *nonlinear,
-                        d_mean,
-                        s_mean,
-                    )))
-                }
-            }
+            Bsdf::Plastic(Box::new(plastic::Plastic::new(
+                eta, diffuse, specular, *nonlinear, d_mean, s_mean,
+            )))
+        }
+        ir::Bsdf::RoughPlastic {
+            distribution,
+            alpha,
+            sample_visible,
+            int_ior,
+            ext_ior,
+            diffuse_reflectance,
+            specular_reflectance,
+            nonlinear,
+        } => {
+            let eta = (int_ior / ext_ior) as f32;
+            let diffuse = bind_tex(diffuse_reflectance, Role::Reflectance, span, cx)?;
+            let specular = bind_tex(specular_reflectance, Role::Reflectance, span, cx)?;
+            let (d_mean, s_mean) = (diffuse.mean(), specular.mean());
+            Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::new(
+                microfacet_type(*distribution),
+                *alpha as f32,
+                *sample_visible,
+                eta,
+                diffuse,
+                specular,
+                *nonlinear,
+                d_mean,
+                s_mean,
+            )))
         }
         ir::Bsdf::Blend {
             weight,
