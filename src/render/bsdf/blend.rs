@@ -16,25 +16,43 @@ pub struct Blend {
     pub second: Bsdf,
 }
 
+/// A blend's lobes: those of both.
+pub fn flags(first: BsdfFlags, second: BsdfFlags) -> BsdfFlags {
+    first | second
+}
+
+/// A `Blend` at one shading point: its weight read (clamped to [0, 1], NaN as 0), and the
+/// two BSDFs' shaded values (or, nested deeper than [`Bsdf::at`] shades, the BSDFs).
+#[derive(Clone, Copy, Debug)]
+pub struct BlendAt<B> {
+    pub weight: f32,
+    pub first: B,
+    pub second: B,
+}
+
 impl Blend {
-    pub fn weight(&self, sp: &ShadingPoint) -> f32 {
+    pub fn at<B>(&self, sp: &ShadingPoint, first: B, second: B) -> BlendAt<B> {
         let w = self.weight.eval_1(sp);
-        if w.is_nan() { 0.0 } else { w.clamp(0.0, 1.0) }
+        BlendAt {
+            weight: if w.is_nan() { 0.0 } else { w.clamp(0.0, 1.0) },
+            first,
+            second,
+        }
     }
 }
 
-impl BsdfModel for Blend {
+impl<B: BsdfModel> BsdfModel for BlendAt<B> {
     fn flags(&self) -> BsdfFlags {
-        self.first.flags() | self.second.flags()
+        flags(self.first.flags(), self.second.flags())
     }
 
     fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        let w = self.weight(sp);
+        let w = self.weight;
         self.first.eval(sp, wi, wo, wl) * (1.0 - w) + self.second.eval(sp, wi, wo, wl) * w
     }
 
     fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
-        let w = self.weight(sp);
+        let w = self.weight;
         self.first.pdf(sp, wi, wo, wl) * (1.0 - w) + self.second.pdf(sp, wi, wo, wl) * w
     }
 
@@ -45,7 +63,7 @@ impl BsdfModel for Blend {
         wo: Vec3,
         wl: &Wavelengths,
     ) -> (SampledSpectrum, f32) {
-        let w = self.weight(sp);
+        let w = self.weight;
         let (f1, p1) = self.first.eval_pdf(sp, wi, wo, wl);
         let (f2, p2) = self.second.eval_pdf(sp, wi, wo, wl);
         (f1 * (1.0 - w) + f2 * w, p1 * (1.0 - w) + p2 * w)
@@ -59,7 +77,7 @@ impl BsdfModel for Blend {
         u2: Vec2,
         wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
-        let w = self.weight(sp);
+        let w = self.weight;
         let (s, other, w_s, w_o) = if u1 > w {
             let s = self.first.sample(sp, wi, (u1 - w) / (1.0 - w), u2, wl)?;
             (s, &self.second, 1.0 - w, w)

@@ -5,8 +5,7 @@
 use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::geometry::Frame;
 use crate::optics::fresnel::fresnel_conductor;
-use crate::render::polarization::MuellerSpectrum;
-use crate::render::polarization::bsdf::{LocalMueller, PolarizedModel, normalised, s_axis};
+use crate::render::polarization::bsdf::{PolarizedModel, fresnel_model};
 use crate::render::polarization::fresnel::specular_reflection;
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
@@ -14,42 +13,45 @@ use glam::{Vec2, Vec3};
 
 pub const FLAGS: BsdfFlags = BsdfFlags::DELTA_REFLECTION;
 
-/// `Bsdf::Conductor` at one shading point: its reflectance texture evaluated.
+/// `Bsdf::Conductor` at one shading point: η, k and the reflectance texture evaluated.
 #[derive(Clone, Copy, Debug)]
-pub struct Conductor<'a> {
-    pub eta: &'a Spectrum,
-    pub k: &'a Spectrum,
+pub struct Conductor {
+    pub eta: SampledSpectrum,
+    pub k: SampledSpectrum,
     pub reflectance: SampledSpectrum,
 }
 
-impl<'a> Conductor<'a> {
+impl Conductor {
     pub fn at(
-        eta: &'a Spectrum,
-        k: &'a Spectrum,
+        eta: &Spectrum,
+        k: &Spectrum,
         reflectance: &Tex,
         sp: &ShadingPoint,
         wl: &Wavelengths,
     ) -> Self {
         Conductor {
-            eta,
-            k,
+            eta: eta.eval(wl),
+            k: k.eval(wl),
             reflectance: reflectance.eval(sp, wl),
         }
     }
 }
 
-impl BsdfModel for Conductor<'_> {
+/// The conductor Fresnel reflectance at cosine `cos` for η + ik, per wavelength.
+pub fn fresnel(cos: f32, eta: SampledSpectrum, k: SampledSpectrum) -> SampledSpectrum {
+    let mut f = SampledSpectrum::ZERO;
+    for i in 0..f.0.len() {
+        f.0[i] = fresnel_conductor(cos, eta.0[i], k.0[i]);
+    }
+    f
+}
+
+impl BsdfModel for Conductor {
     fn flags(&self) -> BsdfFlags {
         FLAGS
     }
 
-    fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
-        SampledSpectrum::ZERO
-    }
-
-    fn pdf(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> f32 {
-        0.0
-    }
+    delta_lobes_only!();
 
     fn sample(
         &self,
@@ -57,16 +59,12 @@ impl BsdfModel for Conductor<'_> {
         wi: Vec3,
         _u_lobe: f32,
         _u_dir: Vec2,
-        wl: &mut Wavelengths,
+        _wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         if wi.z <= 0.0 {
             return None;
         }
-        let (e, kk) = (self.eta.eval(wl), self.k.eval(wl));
-        let mut f = SampledSpectrum::ZERO;
-        for i in 0..f.0.len() {
-            f.0[i] = fresnel_conductor(wi.z, e.0[i], kk.0[i]);
-        }
+        let f = fresnel(wi.z, self.eta, self.k);
         let wo = Vec3::new(-wi.x, -wi.y, wi.z);
         Some(BsdfSample {
             wo,
@@ -83,19 +81,12 @@ impl BsdfModel for Conductor<'_> {
         _frame: &Frame,
         wi: Vec3,
         wo: Vec3,
-        wl: &Wavelengths,
+        _wl: &Wavelengths,
     ) -> PolarizedModel {
         if wi.z <= 0.0 {
             return PolarizedModel::Depolarizing;
         }
-        let (e, kk) = (self.eta.eval(wl), self.k.eval(wl));
-        let m = MuellerSpectrum(std::array::from_fn(|i| {
-            normalised(specular_reflection(wo.z, e.0[i], kk.0[i]))
-        }));
-        PolarizedModel::Normalised(LocalMueller {
-            m,
-            in_basis: s_axis(-wo),
-            out_basis: s_axis(wi),
-        })
+        let (e, kk) = (self.eta, self.k);
+        fresnel_model(|i| specular_reflection(wo.z, e.0[i], kk.0[i]), wi, wo)
     }
 }

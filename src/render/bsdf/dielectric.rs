@@ -7,8 +7,7 @@
 use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::geometry::Frame;
 use crate::optics::fresnel::fresnel_dielectric;
-use crate::render::polarization::MuellerSpectrum;
-use crate::render::polarization::bsdf::{LocalMueller, PolarizedModel, normalised, s_axis};
+use crate::render::polarization::bsdf::{PolarizedModel, fresnel_model};
 use crate::render::polarization::fresnel::{specular_reflection, specular_transmission};
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
@@ -55,13 +54,7 @@ impl BsdfModel for Dielectric<'_> {
         Self::flags(self.dispersion.is_some())
     }
 
-    fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
-        SampledSpectrum::ZERO
-    }
-
-    fn pdf(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> f32 {
-        0.0
-    }
+    delta_lobes_only!();
 
     fn sample(
         &self,
@@ -110,22 +103,18 @@ impl BsdfModel for Dielectric<'_> {
         wo: Vec3,
         wl: &Wavelengths,
     ) -> PolarizedModel {
-        let m = MuellerSpectrum(std::array::from_fn(|i| {
+        let fresnel = |i: usize| {
             let eta = match self.dispersion {
                 Some(c) => c.eval_at(wl.lambda[i]),
                 None => self.eta,
             };
             let reflect = wi.z * wo.z > 0.0;
-            normalised(if reflect {
+            if reflect {
                 specular_reflection(wo.z, eta, 0.0)
             } else {
                 specular_transmission(wo.z, eta)
-            })
-        }));
-        PolarizedModel::Normalised(LocalMueller {
-            m,
-            in_basis: s_axis(-wo),
-            out_basis: s_axis(wi),
-        })
+            }
+        };
+        fresnel_model(fresnel, wi, wo)
     }
 }

@@ -24,19 +24,6 @@ impl Diffuse {
     }
 }
 
-/// f·cos θo of a Lambertian lobe of albedo `albedo` (both directions above the surface).
-pub(super) fn lambertian_eval(albedo: SampledSpectrum, wo: Vec3) -> SampledSpectrum {
-    albedo * (wo.z * std::f32::consts::FRAC_1_PI)
-}
-
-pub(super) fn lambertian_pdf(wi: Vec3, wo: Vec3) -> f32 {
-    if wi.z <= 0.0 || wo.z <= 0.0 {
-        0.0
-    } else {
-        cosine_hemisphere_pdf(wo)
-    }
-}
-
 impl BsdfModel for Diffuse {
     fn flags(&self) -> BsdfFlags {
         FLAGS
@@ -46,11 +33,15 @@ impl BsdfModel for Diffuse {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
-        lambertian_eval(self.reflectance, wo)
+        self.reflectance * (wo.z * std::f32::consts::FRAC_1_PI)
     }
 
     fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
-        lambertian_pdf(wi, wo)
+        if wi.z <= 0.0 || wo.z <= 0.0 {
+            0.0
+        } else {
+            cosine_hemisphere_pdf(wo)
+        }
     }
 
     fn sample(

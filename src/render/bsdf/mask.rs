@@ -1,36 +1,46 @@
 //! `mask`: the nested BSDF with probability `opacity` (clamped to [0, 1], NaN as 0), else
 //! a straight pass-through (a delta event with weight 1, Mitsuba's null component).
 
-use super::{Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
-/// `Bsdf::Mask`'s fields, borrowed (bind builds the variant; this is its model).
+/// `Bsdf::Mask` at one shading point: its opacity read, and its nested BSDF's shaded value
+/// (or, nested deeper than [`super::Bsdf::at`] shades, the nested BSDF itself).
 #[derive(Clone, Copy, Debug)]
-pub struct Mask<'a> {
-    pub opacity: &'a Tex,
-    pub nested: &'a Bsdf,
+pub struct Mask<B> {
+    /// In [0, 1].
+    pub opacity: f32,
+    pub nested: B,
 }
 
-impl Mask<'_> {
-    fn opacity(&self, sp: &ShadingPoint) -> f32 {
-        let a = self.opacity.eval_1(sp);
-        if a.is_nan() { 0.0 } else { a.clamp(0.0, 1.0) }
+impl<B> Mask<B> {
+    pub fn at(opacity: &Tex, sp: &ShadingPoint, nested: B) -> Self {
+        let a = opacity.eval_1(sp);
+        Mask {
+            opacity: if a.is_nan() { 0.0 } else { a.clamp(0.0, 1.0) },
+            nested,
+        }
     }
 }
 
-impl BsdfModel for Mask<'_> {
+/// A mask's lobes: the nested ones and the pass-through.
+pub fn flags(nested: BsdfFlags) -> BsdfFlags {
+    nested | BsdfFlags::DELTA_TRANSMISSION
+}
+
+impl<B: BsdfModel> BsdfModel for Mask<B> {
     fn flags(&self) -> BsdfFlags {
-        self.nested.flags() | BsdfFlags::DELTA_TRANSMISSION
+        flags(self.nested.flags())
     }
 
     fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        self.nested.eval(sp, wi, wo, wl) * self.opacity(sp)
+        self.nested.eval(sp, wi, wo, wl) * self.opacity
     }
 
     fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
-        self.nested.pdf(sp, wi, wo, wl) * self.opacity(sp)
+        self.nested.pdf(sp, wi, wo, wl) * self.opacity
     }
 
     fn eval_pdf(
@@ -41,7 +51,7 @@ impl BsdfModel for Mask<'_> {
         wl: &Wavelengths,
     ) -> (SampledSpectrum, f32) {
         let (f, pdf) = self.nested.eval_pdf(sp, wi, wo, wl);
-        let a = self.opacity(sp);
+        let a = self.opacity;
         (f * a, pdf * a)
     }
 
@@ -53,7 +63,7 @@ impl BsdfModel for Mask<'_> {
         u_dir: Vec2,
         wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
-        let a = self.opacity(sp);
+        let a = self.opacity;
         if u_lobe >= a {
             // The transparent part: straight through, weight (1 − a)/(1 − a).
             Some(BsdfSample {
@@ -74,6 +84,7 @@ impl BsdfModel for Mask<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::render::bsdf::Bsdf;
 
     #[test]
     fn mask_weights_and_pass_through() {

@@ -12,6 +12,20 @@
 //! of the enum's fields that call their nested BSDFs; a two-sided pair of plain BSDFs is
 //! shaded too. The matches over the variants are the macros below.
 
+/// `eval` and `pdf` of a BSDF whose lobes are all deltas: there is nothing to evaluate
+/// between two given directions (it is only sampled).
+macro_rules! delta_lobes_only {
+    () => {
+        fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
+            SampledSpectrum::ZERO
+        }
+
+        fn pdf(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> f32 {
+            0.0
+        }
+    };
+}
+
 pub mod blend;
 pub mod conductor;
 pub mod dielectric;
@@ -28,6 +42,7 @@ pub mod principledthin;
 mod rough_tests;
 pub mod roughconductor;
 pub mod roughdielectric;
+mod shaded;
 pub mod thindielectric;
 pub mod twosided;
 
@@ -40,6 +55,7 @@ use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
 pub use super::shading::ShadingPoint;
+pub use shaded::{Adapter, Layer, Leaf, ShadedBsdf};
 
 /// What every BSDF answers. Directions are local to the shading frame; `wl` the
 /// wavelengths the light travels at.
@@ -284,226 +300,6 @@ impl BsdfSample {
     }
 }
 
-/// A BSDF at one shading point (what [`Bsdf::at`] makes): the texture-free value of a
-/// BSDF that nests no other, a two-sided pair of those, or an adapter, which is evaluated
-/// through its nested BSDFs.
-#[derive(Clone, Debug)]
-pub enum ShadedBsdf<'a> {
-    Leaf(Leaf<'a>),
-    TwoSided(twosided::TwoSided<Leaf<'a>>),
-    /// Mask, bump or normal map, blend, or a two-sided pair with one of those inside.
-    Composite(&'a Bsdf),
-}
-
-/// A BSDF that nests no other, at one shading point.
-#[derive(Clone, Debug)]
-pub enum Leaf<'a> {
-    Diffuse(diffuse::Diffuse),
-    Fluorescent(fluorescent::Fluorescent<'a>),
-    Dielectric(dielectric::Dielectric<'a>),
-    Conductor(conductor::Conductor<'a>),
-    RoughConductor(roughconductor::RoughConductorAt<'a>),
-    RoughDielectric(roughdielectric::RoughDielectricAt<'a>),
-    ThinDielectric(thindielectric::ThinDielectricAt<'a>),
-    Plastic(plastic::PlasticAt<'a>),
-    RoughPlastic(plastic::RoughPlasticAt<'a>),
-    Principled(principled::PrincipledAt<'a>),
-    PrincipledThin(principledthin::PrincipledThinAt<'a>),
-    Polarizer(polarizer::SheetAt<'a, polarizer::Polarizer>),
-    Retarder(polarizer::SheetAt<'a, polarizer::Retarder>),
-}
-
-/// `$body` with `$m` bound to the model of the leaf `$leaf`.
-macro_rules! leaf_model {
-    ($leaf:expr, $m:ident => $body:expr) => {
-        match $leaf {
-            Leaf::Diffuse($m) => $body,
-            Leaf::Fluorescent($m) => $body,
-            Leaf::Dielectric($m) => $body,
-            Leaf::Conductor($m) => $body,
-            Leaf::RoughConductor($m) => $body,
-            Leaf::RoughDielectric($m) => $body,
-            Leaf::ThinDielectric($m) => $body,
-            Leaf::Plastic($m) => $body,
-            Leaf::RoughPlastic($m) => $body,
-            Leaf::Principled($m) => $body,
-            Leaf::PrincipledThin($m) => $body,
-            Leaf::Polarizer($m) => $body,
-            Leaf::Retarder($m) => $body,
-        }
-    };
-}
-
-/// `$body` with `$m` bound to the model of the adapter `$bsdf` (a view of its fields or its
-/// boxed struct); the leaves are modelled by their shaded values instead.
-macro_rules! composite_model {
-    ($bsdf:expr, $m:ident => $body:expr) => {
-        match $bsdf {
-            Bsdf::TwoSided { front, back } => {
-                let $m = twosided::TwoSided {
-                    front: &**front,
-                    back: &**back,
-                };
-                $body
-            }
-            Bsdf::Mask { opacity, nested } => {
-                let $m = mask::Mask { opacity, nested };
-                $body
-            }
-            Bsdf::BumpMap {
-                height,
-                scale,
-                opts,
-                nested,
-            } => {
-                let $m = perturb::Perturbed {
-                    normal: perturb::NormalSource::Bump {
-                        height,
-                        scale: *scale,
-                    },
-                    opts: *opts,
-                    nested,
-                };
-                $body
-            }
-            Bsdf::NormalMap {
-                normalmap,
-                opts,
-                nested,
-            } => {
-                let $m = perturb::Perturbed {
-                    normal: perturb::NormalSource::Map { normalmap },
-                    opts: *opts,
-                    nested,
-                };
-                $body
-            }
-            Bsdf::Blend(b) => {
-                let $m = &**b;
-                $body
-            }
-            _ => unreachable!("a BSDF that nests no other is shaded by Bsdf::at"),
-        }
-    };
-}
-
-/// `$body` with `$m` bound to the model of the shaded BSDF `$s`.
-macro_rules! shaded_model {
-    ($s:expr, $m:ident => $body:expr) => {
-        match $s {
-            ShadedBsdf::Leaf(l) => leaf_model!(l, $m => $body),
-            ShadedBsdf::TwoSided($m) => $body,
-            ShadedBsdf::Composite(b) => composite_model!(b, $m => $body),
-        }
-    };
-}
-
-/// Forwards every method of [`BsdfModel`] to `$m` as bound by `$dispatch`.
-macro_rules! forward_model {
-    ($dispatch:ident) => {
-        fn flags(&self) -> BsdfFlags {
-            $dispatch!(self, m => m.flags())
-        }
-        fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-            $dispatch!(self, m => m.eval(sp, wi, wo, wl))
-        }
-        fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
-            $dispatch!(self, m => m.pdf(sp, wi, wo, wl))
-        }
-        fn eval_pdf(
-            &self,
-            sp: &ShadingPoint,
-            wi: Vec3,
-            wo: Vec3,
-            wl: &Wavelengths,
-        ) -> (SampledSpectrum, f32) {
-            $dispatch!(self, m => m.eval_pdf(sp, wi, wo, wl))
-        }
-        fn sample(
-            &self,
-            sp: &ShadingPoint,
-            wi: Vec3,
-            u_lobe: f32,
-            u_dir: Vec2,
-            wl: &mut Wavelengths,
-        ) -> Option<BsdfSample> {
-            $dispatch!(self, m => m.sample(sp, wi, u_lobe, u_dir, wl))
-        }
-        fn polarized_model(
-            &self,
-            sp: &ShadingPoint,
-            frame: &Frame,
-            wi: Vec3,
-            wo: Vec3,
-            wl: &Wavelengths,
-        ) -> PolarizedModel {
-            $dispatch!(self, m => m.polarized_model(sp, frame, wi, wo, wl))
-        }
-    };
-}
-
-impl BsdfModel for Leaf<'_> {
-    forward_model!(leaf_model);
-}
-
-impl BsdfModel for ShadedBsdf<'_> {
-    forward_model!(shaded_model);
-}
-
-/// The enum is a model too (nested BSDFs are called through it).
-impl BsdfModel for Bsdf {
-    fn flags(&self) -> BsdfFlags {
-        Bsdf::flags(self)
-    }
-    fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        Bsdf::eval(self, sp, wi, wo, wl)
-    }
-    fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
-        Bsdf::pdf(self, sp, wi, wo, wl)
-    }
-    fn eval_pdf(
-        &self,
-        sp: &ShadingPoint,
-        wi: Vec3,
-        wo: Vec3,
-        wl: &Wavelengths,
-    ) -> (SampledSpectrum, f32) {
-        Bsdf::eval_pdf(self, sp, wi, wo, wl)
-    }
-    fn sample(
-        &self,
-        sp: &ShadingPoint,
-        wi: Vec3,
-        u_lobe: f32,
-        u_dir: Vec2,
-        wl: &mut Wavelengths,
-    ) -> Option<BsdfSample> {
-        Bsdf::sample(self, sp, wi, u_lobe, u_dir, wl)
-    }
-    fn polarized_model(
-        &self,
-        sp: &ShadingPoint,
-        frame: &Frame,
-        wi: Vec3,
-        wo: Vec3,
-        wl: &Wavelengths,
-    ) -> PolarizedModel {
-        Bsdf::polarized_model(self, sp, frame, wi, wo, wl)
-    }
-}
-
-macro_rules! deref_model {
-    ($s:expr, $m:ident => $body:expr) => {{
-        let $m = &**$s;
-        $body
-    }};
-}
-
-/// A reference to a model is the model (the adapters hold `&Bsdf`).
-impl<T: BsdfModel + ?Sized> BsdfModel for &T {
-    forward_model!(deref_model);
-}
-
 impl Bsdf {
     /// The plugin name with what it wraps ("mask roughconductor"), for `spektral info`
     /// and bind's notes.
@@ -560,65 +356,6 @@ impl Bsdf {
         }
     }
 
-    /// This BSDF at the shading point `sp` and wavelengths `wl`, its textures evaluated
-    /// (pbrt-v4's material → BxDF step): integrators make it once per hit and use it for
-    /// emitter sampling, MIS and BSDF sampling. Textures draw no random numbers, so this
-    /// changes no image. The adapters that nest arbitrary BSDFs (mask, bump and normal
-    /// maps, blends, two-sided pairs of those) still read their textures per call.
-    pub fn at<'a>(&'a self, sp: &ShadingPoint, wl: &Wavelengths) -> ShadedBsdf<'a> {
-        if let Bsdf::TwoSided { front, back } = self {
-            if let (Some(f), Some(b)) = (front.leaf_at(sp, wl), back.leaf_at(sp, wl)) {
-                return ShadedBsdf::TwoSided(twosided::TwoSided { front: f, back: b });
-            }
-        }
-        match self.leaf_at(sp, wl) {
-            Some(l) => ShadedBsdf::Leaf(l),
-            None => ShadedBsdf::Composite(self),
-        }
-    }
-
-    /// The shaded value of a BSDF that nests no other (None for the adapters).
-    fn leaf_at<'a>(&'a self, sp: &ShadingPoint, wl: &Wavelengths) -> Option<Leaf<'a>> {
-        Some(match self {
-            Bsdf::Diffuse { reflectance } => {
-                Leaf::Diffuse(diffuse::Diffuse::at(reflectance, sp, wl))
-            }
-            Bsdf::Fluorescent(matrix) => Leaf::Fluorescent(fluorescent::Fluorescent { matrix }),
-            Bsdf::Dielectric {
-                eta,
-                dispersion,
-                reflectance,
-                transmittance,
-            } => Leaf::Dielectric(dielectric::Dielectric::at(
-                *eta,
-                dispersion.as_ref(),
-                reflectance,
-                transmittance,
-                sp,
-                wl,
-            )),
-            Bsdf::Conductor {
-                eta,
-                k,
-                reflectance,
-            } => Leaf::Conductor(conductor::Conductor::at(eta, k, reflectance, sp, wl)),
-            Bsdf::RoughConductor(b) => Leaf::RoughConductor(b.at(sp, wl)),
-            Bsdf::RoughDielectric(b) => Leaf::RoughDielectric(b.at(sp, wl)),
-            Bsdf::ThinDielectric(b) => Leaf::ThinDielectric(b.at(sp, wl)),
-            Bsdf::Plastic(b) => Leaf::Plastic(b.at(sp, wl)),
-            Bsdf::RoughPlastic(b) => Leaf::RoughPlastic(b.at(sp, wl)),
-            Bsdf::Principled(b) => Leaf::Principled(b.at(sp, wl)),
-            Bsdf::PrincipledThin(b) => Leaf::PrincipledThin(b.at(sp, wl)),
-            Bsdf::Polarizer(p) => Leaf::Polarizer(p.at(sp, wl)),
-            Bsdf::Retarder(r) => Leaf::Retarder(r.at(sp, wl)),
-            Bsdf::TwoSided { .. }
-            | Bsdf::Mask { .. }
-            | Bsdf::BumpMap { .. }
-            | Bsdf::NormalMap { .. }
-            | Bsdf::Blend(_) => return None,
-        })
-    }
-
     /// Which lobes it has (known without a shading point).
     pub fn flags(&self) -> BsdfFlags {
         match self {
@@ -635,7 +372,10 @@ impl Bsdf {
             Bsdf::Principled(b) => b.flags(),
             Bsdf::PrincipledThin(b) => b.flags(),
             Bsdf::Polarizer(_) | Bsdf::Retarder(_) => polarizer::FLAGS,
-            _ => composite_model!(self, m => m.flags()),
+            Bsdf::TwoSided { front, back } => front.flags() | back.flags(),
+            Bsdf::Mask { nested, .. } => mask::flags(nested.flags()),
+            Bsdf::BumpMap { nested, .. } | Bsdf::NormalMap { nested, .. } => nested.flags(),
+            Bsdf::Blend(b) => blend::flags(b.first.flags(), b.second.flags()),
         }
     }
 
@@ -663,48 +403,6 @@ impl Bsdf {
             }
             _ => false,
         }
-    }
-
-    pub fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        self.at(sp, wl).eval(sp, wi, wo, wl)
-    }
-
-    pub fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
-        self.at(sp, wl).pdf(sp, wi, wo, wl)
-    }
-
-    pub fn eval_pdf(
-        &self,
-        sp: &ShadingPoint,
-        wi: Vec3,
-        wo: Vec3,
-        wl: &Wavelengths,
-    ) -> (SampledSpectrum, f32) {
-        self.at(sp, wl).eval_pdf(sp, wi, wo, wl)
-    }
-
-    /// Samples an outgoing direction. A dispersive interface terminates the secondary
-    /// wavelengths of `wl` (pbrt-v4's scheme): one refracted direction serves one λ.
-    pub fn sample(
-        &self,
-        sp: &ShadingPoint,
-        wi: Vec3,
-        u_lobe: f32,
-        u_dir: Vec2,
-        wl: &mut Wavelengths,
-    ) -> Option<BsdfSample> {
-        self.at(sp, wl).sample(sp, wi, u_lobe, u_dir, wl)
-    }
-
-    pub fn polarized_model(
-        &self,
-        sp: &ShadingPoint,
-        frame: &Frame,
-        wi: Vec3,
-        wo: Vec3,
-        wl: &Wavelengths,
-    ) -> PolarizedModel {
-        self.at(sp, wl).polarized_model(sp, frame, wi, wo, wl)
     }
 }
 

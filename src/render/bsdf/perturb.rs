@@ -6,7 +6,7 @@
 //! the directions in that frame, refuse directions that change side, and weight the result
 //! with the shadowing term of Conty Estevez et al. 2019 (`use_shadowing_function`, on).
 
-use super::{Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::geometry::Frame;
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Wavelengths};
@@ -94,32 +94,56 @@ pub fn nested_point(sp: &ShadingPoint, f: &Frame) -> ShadingPoint {
     }
 }
 
-/// Where the perturbed normal comes from.
+/// `Bsdf::BumpMap` or `Bsdf::NormalMap` at one shading point: the perturbed normal read
+/// from its texture, and the nested BSDF's shaded value (or, nested deeper than
+/// [`super::Bsdf::at`] shades, the nested BSDF itself), evaluated in the perturbed frame.
 #[derive(Clone, Copy, Debug)]
-pub enum NormalSource<'a> {
-    /// `bumpmap`: the gradient of `scale · height`.
-    Bump { height: &'a Tex, scale: f32 },
-    /// `normalmap`: 2·rgb − 1 of the texture, in the shading frame.
-    Map { normalmap: &'a Tex },
-}
-
-/// `Bsdf::BumpMap`'s or `Bsdf::NormalMap`'s fields, borrowed (bind builds the variants;
-/// this is their model): `nested` in the perturbed frame.
-#[derive(Clone, Copy, Debug)]
-pub struct Perturbed<'a> {
-    pub normal: NormalSource<'a>,
+pub struct Perturbed<B> {
+    /// The perturbed normal (unnormalised, in the shading frame), before it is kept on the
+    /// incident side.
+    pub normal: Vec3,
     pub opts: Options,
-    pub nested: &'a Bsdf,
+    pub nested: B,
 }
 
-impl Perturbed<'_> {
-    /// The perturbed frame at `sp` for incident `wi` (local).
-    fn frame(&self, sp: &ShadingPoint, wi: Vec3) -> Frame {
-        let n = match self.normal {
-            NormalSource::Bump { height, scale } => bump_normal(sp, height.eval_1_grad(sp) * scale),
-            NormalSource::Map { normalmap } => map_normal(normalmap.eval_3(sp)),
-        };
-        perturbed_frame(n, wi, self.opts.flip_invalid_normals)
+impl<B> Perturbed<B> {
+    /// `bumpmap`: the normal from the gradient of `scale · height`.
+    pub fn bump(height: &Tex, scale: f32, opts: Options, sp: &ShadingPoint, nested: B) -> Self {
+        Perturbed {
+            normal: bump_normal(sp, height.eval_1_grad(sp) * scale),
+            opts,
+            nested,
+        }
+    }
+
+    /// `normalmap`: 2·rgb − 1 of the texture, in the shading frame.
+    pub fn map(normalmap: &Tex, opts: Options, sp: &ShadingPoint, nested: B) -> Self {
+        Perturbed {
+            normal: map_normal(normalmap.eval_3(sp)),
+            opts,
+            nested,
+        }
+    }
+
+    /// The perturbed frame for incident `wi` (local).
+    fn frame(&self, wi: Vec3) -> Frame {
+        perturbed_frame(self.normal, wi, self.opts.flip_invalid_normals)
+    }
+
+    /// The perturbed frame, the point and the directions as the nested BSDF sees them;
+    /// None when `wo` changes side in the perturbed frame.
+    fn nested_view(
+        &self,
+        sp: &ShadingPoint,
+        wi: Vec3,
+        wo: Vec3,
+    ) -> Option<(Frame, ShadingPoint, Vec3, Vec3)> {
+        let f = self.frame(wi);
+        let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
+        if wo.z * pwo.z <= 0.0 {
+            return None;
+        }
+        Some((f, nested_point(sp, &f), pwi, pwo))
     }
 
     /// The shadow-terminator weight (1 when switched off).
@@ -132,27 +156,23 @@ impl Perturbed<'_> {
     }
 }
 
-impl BsdfModel for Perturbed<'_> {
+impl<B: BsdfModel> BsdfModel for Perturbed<B> {
     fn flags(&self) -> BsdfFlags {
         self.nested.flags()
     }
 
     fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        let f = self.frame(sp, wi);
-        let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
-        if wo.z * pwo.z <= 0.0 {
+        let Some((f, psp, pwi, pwo)) = self.nested_view(sp, wi, wo) else {
             return SampledSpectrum::ZERO;
-        }
-        self.nested.eval(&nested_point(sp, &f), pwi, pwo, wl) * self.shadowing(f.n, wo)
+        };
+        self.nested.eval(&psp, pwi, pwo, wl) * self.shadowing(f.n, wo)
     }
 
     fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
-        let f = self.frame(sp, wi);
-        let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
-        if wo.z * pwo.z <= 0.0 {
+        let Some((_, psp, pwi, pwo)) = self.nested_view(sp, wi, wo) else {
             return 0.0;
-        }
-        self.nested.pdf(&nested_point(sp, &f), pwi, pwo, wl)
+        };
+        self.nested.pdf(&psp, pwi, pwo, wl)
     }
 
     fn eval_pdf(
@@ -162,12 +182,10 @@ impl BsdfModel for Perturbed<'_> {
         wo: Vec3,
         wl: &Wavelengths,
     ) -> (SampledSpectrum, f32) {
-        let f = self.frame(sp, wi);
-        let (pwi, pwo) = (f.to_local(wi), f.to_local(wo));
-        if wo.z * pwo.z <= 0.0 {
+        let Some((f, psp, pwi, pwo)) = self.nested_view(sp, wi, wo) else {
             return (SampledSpectrum::ZERO, 0.0);
-        }
-        let (v, pdf) = self.nested.eval_pdf(&nested_point(sp, &f), pwi, pwo, wl);
+        };
+        let (v, pdf) = self.nested.eval_pdf(&psp, pwi, pwo, wl);
         (v * self.shadowing(f.n, wo), pdf)
     }
 
@@ -179,7 +197,7 @@ impl BsdfModel for Perturbed<'_> {
         u_dir: Vec2,
         wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
-        let f = self.frame(sp, wi);
+        let f = self.frame(wi);
         let mut s = self
             .nested
             .sample(&nested_point(sp, &f), f.to_local(wi), u_lobe, u_dir, wl)?;

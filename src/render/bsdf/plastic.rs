@@ -36,6 +36,17 @@ pub fn fresnel_diffuse_reflectance(eta: f32) -> f32 {
     }
 }
 
+/// The diffuse base's albedo under the coating for the evaluated diffuse reflectance `rho`
+/// and the coating's internal reflectance: ρ/(1 − ρ·internal) when `nonlinear`, else
+/// ρ/(1 − internal).
+fn diffuse_term(rho: SampledSpectrum, internal: f32, nonlinear: bool) -> SampledSpectrum {
+    if nonlinear {
+        rho.map(|r| r / (1.0 - r * internal))
+    } else {
+        rho * (1.0 / (1.0 - internal))
+    }
+}
+
 pub const PLASTIC_FLAGS: BsdfFlags =
     BsdfFlags::DELTA_REFLECTION.union(BsdfFlags::DIFFUSE_REFLECTION);
 pub const ROUGH_PLASTIC_FLAGS: BsdfFlags =
@@ -79,15 +90,6 @@ impl Plastic {
         }
     }
 
-    /// The diffuse part's albedo for the evaluated diffuse reflectance `rho`.
-    fn diffuse_term(&self, rho: SampledSpectrum, internal: f32) -> SampledSpectrum {
-        if self.nonlinear {
-            rho.map(|r| r / (1.0 - r * internal))
-        } else {
-            rho * (1.0 / (1.0 - internal))
-        }
-    }
-
     fn prob_specular(&self, f_i: f32) -> f32 {
         let ps = f_i * self.specular_sampling_weight;
         let pd = (1.0 - f_i) * (1.0 - self.specular_sampling_weight);
@@ -114,7 +116,7 @@ impl BsdfModel for PlasticAt<'_> {
         }
         let f_i = fresnel_dielectric(wi.z, self.m.eta).reflectance;
         let f_o = fresnel_dielectric(wo.z, self.m.eta).reflectance;
-        self.m.diffuse_term(self.diffuse, self.m.fdr_int)
+        diffuse_term(self.diffuse, self.m.fdr_int, self.m.nonlinear)
             * (cosine_hemisphere_pdf(wo) / (self.m.eta * self.m.eta) * (1.0 - f_i) * (1.0 - f_o))
     }
 
@@ -155,7 +157,7 @@ impl BsdfModel for PlasticAt<'_> {
             return None;
         }
         let f_o = fresnel_dielectric(wo.z, self.m.eta).reflectance;
-        let w = self.m.diffuse_term(self.diffuse, self.m.fdr_int)
+        let w = diffuse_term(self.diffuse, self.m.fdr_int, self.m.nonlinear)
             * ((1.0 - f_i) * (1.0 - f_o) / (self.m.eta * self.m.eta * pd));
         Some(BsdfSample {
             wo,
@@ -279,13 +281,7 @@ impl RoughPlasticAt<'_> {
             out = self.specular * spec;
         }
         let (t_i, t_o) = (self.m.transmittance(wi.z), self.m.transmittance(wo.z));
-        let rho = self.diffuse;
-        let ri = self.m.internal_reflectance;
-        let diff = if self.m.nonlinear {
-            rho.map(|r| r / (1.0 - r * ri))
-        } else {
-            rho * (1.0 / (1.0 - ri))
-        };
+        let diff = diffuse_term(self.diffuse, self.m.internal_reflectance, self.m.nonlinear);
         out + diff * (std::f32::consts::FRAC_1_PI / (self.m.eta * self.m.eta) * wo.z * t_i * t_o)
     }
 

@@ -63,13 +63,7 @@ macro_rules! null_model {
                 FLAGS
             }
 
-            fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
-                SampledSpectrum::ZERO
-            }
-
-            fn pdf(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> f32 {
-                0.0
-            }
+            delta_lobes_only!();
 
             fn sample(
                 &self,

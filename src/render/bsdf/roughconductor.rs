@@ -6,8 +6,7 @@
 //! facets is not restored (as in Mitsuba), so very rough metals look darker.
 
 use super::microfacet::{Microfacet, TexturedMicrofacet, reflect};
-use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
-use crate::optics::fresnel::fresnel_conductor;
+use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint, conductor};
 use crate::render::texture::Tex;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
@@ -27,41 +26,31 @@ impl RoughConductor {
         RoughConductorAt {
             m: self,
             d: self.microfacet.at(sp),
+            eta: self.eta.eval(wl),
+            k: self.k.eval(wl),
             reflectance: self.reflectance.eval(sp, wl),
         }
     }
-
-    fn fresnel(&self, cos: f32, wl: &Wavelengths) -> SampledSpectrum {
-        let (e, k) = (self.eta.eval(wl), self.k.eval(wl));
-        let mut f = SampledSpectrum::ZERO;
-        for i in 0..f.0.len() {
-            f.0[i] = fresnel_conductor(cos, e.0[i], k.0[i]);
-        }
-        f
-    }
 }
 
-/// A `RoughConductor` at one shading point: its roughness and reflectance evaluated.
+/// A `RoughConductor` at one shading point: its roughness, η, k and reflectance evaluated.
 #[derive(Clone, Copy, Debug)]
 pub struct RoughConductorAt<'a> {
     pub m: &'a RoughConductor,
     pub d: Microfacet,
+    pub eta: SampledSpectrum,
+    pub k: SampledSpectrum,
     pub reflectance: SampledSpectrum,
 }
 
 impl RoughConductorAt<'_> {
-    /// `eval` for the half vector `h` and the distribution `d` at the point.
-    fn eval_with(
-        &self,
-        d: &Microfacet,
-        h: Vec3,
-        wi: Vec3,
-        wo: Vec3,
-        wl: &Wavelengths,
-    ) -> SampledSpectrum {
-        if wi.z <= 0.0 || wo.z <= 0.0 {
-            return SampledSpectrum::ZERO;
-        }
+    fn fresnel(&self, cos: f32) -> SampledSpectrum {
+        conductor::fresnel(cos, self.eta, self.k)
+    }
+
+    /// `eval` for the half vector `h` (both directions above the surface).
+    fn eval_half(&self, h: Vec3, wi: Vec3, wo: Vec3) -> SampledSpectrum {
+        let d = &self.d;
         let dv = d.d(h);
         if dv == 0.0 {
             return SampledSpectrum::ZERO;
@@ -70,11 +59,12 @@ impl RoughConductorAt<'_> {
         if !v.is_finite() {
             return SampledSpectrum::ZERO;
         }
-        self.m.fresnel(wi.dot(h), wl) * self.reflectance * v
+        self.fresnel(wi.dot(h)) * self.reflectance * v
     }
 
-    /// `pdf` for the half vector `m` and the distribution `d` at the point.
-    fn pdf_with(d: &Microfacet, m: Vec3, wi: Vec3, wo: Vec3) -> f32 {
+    /// `pdf` for the half vector `m`.
+    fn pdf_half(&self, m: Vec3, wi: Vec3, wo: Vec3) -> f32 {
+        let d = &self.d;
         if wi.z <= 0.0 || wo.z <= 0.0 || wi.dot(m) <= 0.0 || wo.dot(m) <= 0.0 {
             return 0.0;
         }
@@ -92,20 +82,15 @@ impl BsdfModel for RoughConductorAt<'_> {
         FLAGS
     }
 
-    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> SampledSpectrum {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
-        let h = (wi + wo).normalize();
-        self.eval_with(&self.d, h, wi, wo, wl)
+        self.eval_half((wi + wo).normalize(), wi, wo)
     }
 
     fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
-        let m = (wi + wo).normalize();
-        if wi.z <= 0.0 || wo.z <= 0.0 || wi.dot(m) <= 0.0 || wo.dot(m) <= 0.0 {
-            return 0.0;
-        }
-        Self::pdf_with(&self.d, m, wi, wo)
+        self.pdf_half((wi + wo).normalize(), wi, wo)
     }
 
     fn eval_pdf(
@@ -113,16 +98,13 @@ impl BsdfModel for RoughConductorAt<'_> {
         _sp: &ShadingPoint,
         wi: Vec3,
         wo: Vec3,
-        wl: &Wavelengths,
+        _wl: &Wavelengths,
     ) -> (SampledSpectrum, f32) {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return (SampledSpectrum::ZERO, 0.0);
         }
         let h = (wi + wo).normalize();
-        (
-            self.eval_with(&self.d, h, wi, wo, wl),
-            Self::pdf_with(&self.d, h, wi, wo),
-        )
+        (self.eval_half(h, wi, wo), self.pdf_half(h, wi, wo))
     }
 
     fn sample(
@@ -131,7 +113,7 @@ impl BsdfModel for RoughConductorAt<'_> {
         wi: Vec3,
         _u_lobe: f32,
         u2: Vec2,
-        wl: &mut Wavelengths,
+        _wl: &mut Wavelengths,
     ) -> Option<BsdfSample> {
         if wi.z <= 0.0 {
             return None;
@@ -154,7 +136,7 @@ impl BsdfModel for RoughConductorAt<'_> {
         Some(BsdfSample {
             wo,
             pdf,
-            weight: self.m.fresnel(wi.dot(m), wl) * self.reflectance * w,
+            weight: self.fresnel(wi.dot(m)) * self.reflectance * w,
             delta: false,
             eta: 1.0,
         })

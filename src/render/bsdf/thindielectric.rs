@@ -67,13 +67,7 @@ impl BsdfModel for ThinDielectricAt<'_> {
         self.m.flags()
     }
 
-    fn eval(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> SampledSpectrum {
-        SampledSpectrum::ZERO
-    }
-
-    fn pdf(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> f32 {
-        0.0
-    }
+    delta_lobes_only!();
 
     fn sample(
         &self,

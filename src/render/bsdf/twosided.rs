@@ -7,7 +7,8 @@ use crate::render::polarization::bsdf::{LocalMueller, PolarizedModel};
 use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
-/// The two sides: `&Bsdf` for `Bsdf::TwoSided`'s fields, or their shaded values.
+/// `Bsdf::TwoSided` at one shading point: the two sides' shaded values (or, nested deeper
+/// than [`super::Bsdf::at`] shades, the sides themselves).
 #[derive(Clone, Copy, Debug)]
 pub struct TwoSided<B> {
     pub front: B,
@@ -47,23 +48,27 @@ fn mirror_local(l: LocalMueller) -> LocalMueller {
     }
 }
 
+impl<B> TwoSided<B> {
+    /// `call` on the side `wi` arrives from, with the directions that side sees.
+    fn on_side<R>(&self, wi: Vec3, wo: Vec3, call: impl FnOnce(&B, Vec3, Vec3) -> R) -> R {
+        match side(wi) {
+            Side::Front => call(&self.front, wi, wo),
+            Side::Back => call(&self.back, mirror(wi), mirror(wo)),
+        }
+    }
+}
+
 impl<B: BsdfModel> BsdfModel for TwoSided<B> {
     fn flags(&self) -> BsdfFlags {
         self.front.flags() | self.back.flags()
     }
 
     fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        match side(wi) {
-            Side::Front => self.front.eval(sp, wi, wo, wl),
-            Side::Back => self.back.eval(sp, mirror(wi), mirror(wo), wl),
-        }
+        self.on_side(wi, wo, |b, wi, wo| b.eval(sp, wi, wo, wl))
     }
 
     fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
-        match side(wi) {
-            Side::Front => self.front.pdf(sp, wi, wo, wl),
-            Side::Back => self.back.pdf(sp, mirror(wi), mirror(wo), wl),
-        }
+        self.on_side(wi, wo, |b, wi, wo| b.pdf(sp, wi, wo, wl))
     }
 
     fn eval_pdf(
@@ -73,10 +78,7 @@ impl<B: BsdfModel> BsdfModel for TwoSided<B> {
         wo: Vec3,
         wl: &Wavelengths,
     ) -> (SampledSpectrum, f32) {
-        match side(wi) {
-            Side::Front => self.front.eval_pdf(sp, wi, wo, wl),
-            Side::Back => self.back.eval_pdf(sp, mirror(wi), mirror(wo), wl),
-        }
+        self.on_side(wi, wo, |b, wi, wo| b.eval_pdf(sp, wi, wo, wl))
     }
 
     fn sample(

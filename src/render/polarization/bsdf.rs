@@ -51,6 +51,16 @@ pub fn s_axis(w: Vec3) -> Vec3 {
     }
 }
 
+/// The model of a smooth interface from its Fresnel matrix at each wavelength index (in
+/// the basis of the s direction, see [`s_axis`]), normalised to unit intensity.
+pub fn fresnel_model(fresnel: impl Fn(usize) -> Mueller, wi: Vec3, wo: Vec3) -> PolarizedModel {
+    PolarizedModel::Normalised(LocalMueller {
+        m: MuellerSpectrum(std::array::from_fn(|i| normalised(fresnel(i)))),
+        in_basis: s_axis(-wo),
+        out_basis: s_axis(wi),
+    })
+}
+
 /// `m` scaled to unit intensity (zero where it passes nothing).
 pub fn normalised(m: Mueller) -> Mueller {
     let a = m.0[0][0];

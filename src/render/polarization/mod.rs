@@ -104,23 +104,6 @@ impl Mueller {
     pub fn apply(&self, s: [f32; 4]) -> [f32; 4] {
         std::array::from_fn(|r| (0..4).map(|k| self.0[r][k] * s[k]).sum())
     }
-
-    /// Mitsuba's `rotate_mueller_basis`: `self` maps Stokes vectors in basis `in_cur`
-    /// (light travelling along `in_fwd`) to basis `out_cur` (along `out_fwd`); the result
-    /// does the same between `in_tgt` and `out_tgt`.
-    pub fn rebased(
-        &self,
-        in_fwd: Vec3,
-        in_cur: Vec3,
-        in_tgt: Vec3,
-        out_fwd: Vec3,
-        out_cur: Vec3,
-        out_tgt: Vec3,
-    ) -> Mueller {
-        let r_in = rotate_stokes_basis(in_fwd, in_cur, in_tgt);
-        let r_out = rotate_stokes_basis(out_fwd, out_cur, out_tgt);
-        r_out.mul(self).mul(&r_in.transpose())
-    }
 }
 
 /// The implicit Stokes basis of light travelling along unit vector `forward`.
@@ -182,6 +165,9 @@ impl MuellerSpectrum {
         }))
     }
 
+    /// Mitsuba's `rotate_mueller_basis`: `self` maps Stokes vectors in basis `in_cur`
+    /// (light travelling along `in_fwd`) to basis `out_cur` (along `out_fwd`); the result
+    /// does the same between `in_tgt` and `out_tgt`.
     pub fn rebased(
         &self,
         in_fwd: Vec3,
