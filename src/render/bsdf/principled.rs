@@ -230,6 +230,42 @@ fn smith_ggx1(v: Vec3, m: Vec3, alpha: f32) -> f32 {
     2.0 / (1.0 + (1.0 + alpha * alpha * t2).sqrt())
 }
 
+/// The guards `principled` and `principledthin` share around their eval and pdf (as
+/// Mitsuba has them): nothing when wi lies in the surface (wi.z = 0), a value or density
+/// that is not finite counts as 0. `eval_pdf` computes their shared part once.
+pub(super) trait Guarded {
+    /// What eval and pdf share for one pair of directions.
+    type Pair;
+    fn pair(&self, wi: Vec3, wo: Vec3) -> Self::Pair;
+    fn value(&self, pair: &Self::Pair, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum;
+    fn density(&self, pair: &Self::Pair, wi: Vec3, wo: Vec3) -> f32;
+
+    fn guarded_eval(&self, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+        if wi.z == 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        self.value(&self.pair(wi, wo), wi, wo, wl).finite_or_zero()
+    }
+
+    fn guarded_pdf(&self, wi: Vec3, wo: Vec3) -> f32 {
+        if wi.z == 0.0 {
+            return 0.0;
+        }
+        let v = self.density(&self.pair(wi, wo), wi, wo);
+        if v.is_finite() { v } else { 0.0 }
+    }
+
+    fn guarded_eval_pdf(&self, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> (SampledSpectrum, f32) {
+        if wi.z == 0.0 {
+            return (SampledSpectrum::ZERO, 0.0);
+        }
+        let pair = self.pair(wi, wo);
+        let v = self.value(&pair, wi, wo, wl).finite_or_zero();
+        let pdf = self.density(&pair, wi, wo);
+        (v, if pdf.is_finite() { pdf } else { 0.0 })
+    }
+}
+
 /// Per-point parameters of `principled`.
 #[derive(Clone, Copy, Debug)]
 struct Params {
@@ -241,7 +277,7 @@ struct Params {
 }
 
 /// What `eval` and `pdf` share for one pair of directions (wi.z ≠ 0).
-struct Pair {
+pub(super) struct Pair {
     p: Params,
     front: bool,
     h: Vec3,
@@ -379,7 +415,9 @@ pub struct PrincipledAt<'a> {
     sheen_tint: Option<f32>,
 }
 
-impl PrincipledAt<'_> {
+impl Guarded for PrincipledAt<'_> {
+    type Pair = Pair;
+
     /// The shared part of `eval` and `pdf` (wi.z ≠ 0).
     fn pair(&self, wi: Vec3, wo: Vec3) -> Pair {
         let p = self.p;
@@ -399,7 +437,7 @@ impl PrincipledAt<'_> {
         }
     }
 
-    fn eval_pair(&self, pair: &Pair, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+    fn value(&self, pair: &Pair, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         let ci = wi.z;
         let Pair {
             ref p,
@@ -483,7 +521,7 @@ impl PrincipledAt<'_> {
         value
     }
 
-    fn pdf_pair(&self, pair: &Pair, wi: Vec3, wo: Vec3) -> f32 {
+    fn density(&self, pair: &Pair, wi: Vec3, wo: Vec3) -> f32 {
         let ci = wi.z;
         let Pair {
             ref p,
@@ -528,19 +566,11 @@ impl BsdfModel for PrincipledAt<'_> {
     }
 
     fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        if wi.z == 0.0 {
-            return SampledSpectrum::ZERO;
-        }
-        let pair = self.pair(wi, wo);
-        self.eval_pair(&pair, wi, wo, wl).finite_or_zero()
+        self.guarded_eval(wi, wo, wl)
     }
 
     fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
-        if wi.z == 0.0 {
-            return 0.0;
-        }
-        let v = self.pdf_pair(&self.pair(wi, wo), wi, wo);
-        if v.is_finite() { v } else { 0.0 }
+        self.guarded_pdf(wi, wo)
     }
 
     fn eval_pdf(
@@ -550,13 +580,7 @@ impl BsdfModel for PrincipledAt<'_> {
         wo: Vec3,
         wl: &Wavelengths,
     ) -> (SampledSpectrum, f32) {
-        if wi.z == 0.0 {
-            return (SampledSpectrum::ZERO, 0.0);
-        }
-        let pair = self.pair(wi, wo);
-        let v = self.eval_pair(&pair, wi, wo, wl).finite_or_zero();
-        let pdf = self.pdf_pair(&pair, wi, wo);
-        (v, if pdf.is_finite() { pdf } else { 0.0 })
+        self.guarded_eval_pdf(wi, wo, wl)
     }
 
     fn sample(

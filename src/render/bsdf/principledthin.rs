@@ -21,8 +21,8 @@
 //! rates may be textures.
 
 use super::principled::{
-    Lobe, compatible, diffuse_shape, dist_params, ggx, luminance, r0_of_eta, schlick_spectrum,
-    schlick_weight, sheen_color, tint_color,
+    Guarded, Lobe, compatible, diffuse_shape, dist_params, ggx, luminance, r0_of_eta,
+    schlick_spectrum, schlick_weight, sheen_color, tint_color,
 };
 use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::optics::fresnel::fresnel_dielectric;
@@ -175,9 +175,14 @@ pub struct PrincipledThinAt<'a> {
     sheen_tint: Option<f32>,
 }
 
-impl PrincipledThinAt<'_> {
+impl Guarded for PrincipledThinAt<'_> {
+    /// Nothing: eval and pdf share no work.
+    type Pair = ();
+
+    fn pair(&self, _wi: Vec3, _wo: Vec3) {}
+
     /// `eval` (wi.z ≠ 0), before the finiteness check.
-    fn eval_inner(&self, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
+    fn value(&self, _: &(), wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         let p = &self.p;
         let base = self.base;
         // Turn both directions so that wi is on the front.
@@ -233,9 +238,8 @@ impl PrincipledThinAt<'_> {
         value
     }
 
-    /// `pdf` (wi.z ≠ 0) with the point's parameters `p`.
     /// `pdf` (wi.z ≠ 0), before the finiteness check.
-    fn pdf_inner(&self, wi: Vec3, wo: Vec3) -> f32 {
+    fn density(&self, _: &(), wi: Vec3, wo: Vec3) -> f32 {
         let p = &self.p;
         let (wi, wo) = (up(wi, wi.z), up(wo, wi.z));
         let co = wo.z;
@@ -270,18 +274,11 @@ impl BsdfModel for PrincipledThinAt<'_> {
     }
 
     fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        if wi.z == 0.0 {
-            return SampledSpectrum::ZERO;
-        }
-        self.eval_inner(wi, wo, wl).finite_or_zero()
+        self.guarded_eval(wi, wo, wl)
     }
 
     fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
-        if wi.z == 0.0 {
-            return 0.0;
-        }
-        let v = self.pdf_inner(wi, wo);
-        if v.is_finite() { v } else { 0.0 }
+        self.guarded_pdf(wi, wo)
     }
 
     fn eval_pdf(
@@ -291,12 +288,7 @@ impl BsdfModel for PrincipledThinAt<'_> {
         wo: Vec3,
         wl: &Wavelengths,
     ) -> (SampledSpectrum, f32) {
-        if wi.z == 0.0 {
-            return (SampledSpectrum::ZERO, 0.0);
-        }
-        let v = self.eval_inner(wi, wo, wl).finite_or_zero();
-        let pdf = self.pdf_inner(wi, wo);
-        (v, if pdf.is_finite() { pdf } else { 0.0 })
+        self.guarded_eval_pdf(wi, wo, wl)
     }
 
     fn sample(

@@ -177,56 +177,12 @@ impl Bsdf {
     }
 }
 
-/// `$body` with `$m` bound to the model of the leaf `$leaf`.
-macro_rules! leaf_model {
-    ($leaf:expr, $m:ident => $body:expr) => {
-        match $leaf {
-            Leaf::Diffuse($m) => $body,
-            Leaf::Dielectric($m) => $body,
-            Leaf::Conductor($m) => $body,
-            Leaf::RoughConductor($m) => $body,
-            Leaf::RoughDielectric($m) => $body,
-            Leaf::ThinDielectric($m) => $body,
-            Leaf::Plastic($m) => $body,
-            Leaf::RoughPlastic($m) => $body,
-            Leaf::Principled($m) => $body,
-            Leaf::PrincipledThin($m) => $body,
-            Leaf::Polarizer($m) => $body,
-            Leaf::Retarder($m) => $body,
-        }
-    };
-}
-
-/// `$body` with `$m` bound to the model of the layer `$l`.
-macro_rules! layer_model {
-    ($l:expr, $m:ident => $body:expr) => {
-        match $l {
-            Layer::Leaf($m) => $body,
-            Layer::Adapter($m) => $body,
-        }
-    };
-}
-
-/// `$body` with `$m` bound to the model of the adapter `$a`.
-macro_rules! adapter_model {
-    ($a:expr, $m:ident => $body:expr) => {
-        match $a {
-            Adapter::TwoSided($m) => $body,
-            Adapter::Mask($m) => $body,
-            Adapter::Perturbed($m) => $body,
-            Adapter::Blend($m) => $body,
-        }
-    };
-}
-
-/// `$body` with `$m` bound to the model of the shaded BSDF `$s`.
-macro_rules! shaded_model {
-    ($s:expr, $m:ident => $body:expr) => {
+/// `$body` with `$m` bound to the value in the variant of `$s` (an enum `$e` whose
+/// variants `$v` each hold one model).
+macro_rules! variants {
+    ($s:expr, [$e:ident: $($v:ident),+], $m:ident => $body:expr) => {
         match $s {
-            ShadedBsdf::Leaf($m) => $body,
-            ShadedBsdf::Adapter($m) => $body,
-            ShadedBsdf::Nested($m) => $body,
-            ShadedBsdf::Composite($m) => $body,
+            $($e::$v($m) => $body,)+
         }
     };
 }
@@ -247,15 +203,18 @@ macro_rules! deref_model {
     }};
 }
 
-/// The methods of [`BsdfModel`] that take a shading point, written once: bodies
-/// `$dispatch!(self, m => m.method(…))` with `m` the model `$dispatch` binds.
-macro_rules! per_call_methods {
-    ($dispatch:ident) => {
+/// Every method of [`BsdfModel`], written once: bodies `$dispatch!(self, [$list,] m =>
+/// m.method(…))`, `m` the model `$dispatch` binds.
+macro_rules! forwarded_methods {
+    ($dispatch:ident $(, $list:tt)?) => {
+        fn flags(&self) -> BsdfFlags {
+            $dispatch!(self, $($list,)? m => m.flags())
+        }
         fn eval(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-            $dispatch!(self, m => m.eval(sp, wi, wo, wl))
+            $dispatch!(self, $($list,)? m => m.eval(sp, wi, wo, wl))
         }
         fn pdf(&self, sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> f32 {
-            $dispatch!(self, m => m.pdf(sp, wi, wo, wl))
+            $dispatch!(self, $($list,)? m => m.pdf(sp, wi, wo, wl))
         }
         fn eval_pdf(
             &self,
@@ -264,7 +223,7 @@ macro_rules! per_call_methods {
             wo: Vec3,
             wl: &Wavelengths,
         ) -> (SampledSpectrum, f32) {
-            $dispatch!(self, m => m.eval_pdf(sp, wi, wo, wl))
+            $dispatch!(self, $($list,)? m => m.eval_pdf(sp, wi, wo, wl))
         }
         fn sample(
             &self,
@@ -274,7 +233,7 @@ macro_rules! per_call_methods {
             u_dir: Vec2,
             wl: &mut Wavelengths,
         ) -> Option<BsdfSample> {
-            $dispatch!(self, m => m.sample(sp, wi, u_lobe, u_dir, wl))
+            $dispatch!(self, $($list,)? m => m.sample(sp, wi, u_lobe, u_dir, wl))
         }
         fn polarized_model(
             &self,
@@ -284,42 +243,39 @@ macro_rules! per_call_methods {
             wo: Vec3,
             wl: &Wavelengths,
         ) -> PolarizedModel {
-            $dispatch!(self, m => m.polarized_model(sp, frame, wi, wo, wl))
+            $dispatch!(self, $($list,)? m => m.polarized_model(sp, frame, wi, wo, wl))
         }
     };
 }
 
-/// Implements [`BsdfModel`] for `$t` by forwarding every method to `$dispatch`'s model.
-macro_rules! forward_model {
-    ($t:ty, $dispatch:ident) => {
-        impl BsdfModel for $t {
-            fn flags(&self) -> BsdfFlags {
-                $dispatch!(self, m => m.flags())
-            }
-            per_call_methods!($dispatch);
-        }
-    };
+impl BsdfModel for Leaf<'_> {
+    forwarded_methods!(
+        variants,
+        [Leaf: Diffuse, Dielectric, Conductor, RoughConductor, RoughDielectric, ThinDielectric,
+            Plastic, RoughPlastic, Principled, PrincipledThin, Polarizer, Retarder]
+    );
 }
 
-forward_model!(Leaf<'_>, leaf_model);
-forward_model!(Layer<'_>, layer_model);
-forward_model!(ShadedBsdf<'_>, shaded_model);
-// The enum is a model too (deeply nested BSDFs are called through it).
-forward_model!(Bsdf, itself);
+impl BsdfModel for Layer<'_> {
+    forwarded_methods!(variants, [Layer: Leaf, Adapter]);
+}
 
 impl<B: BsdfModel> BsdfModel for Adapter<B> {
-    fn flags(&self) -> BsdfFlags {
-        adapter_model!(self, m => m.flags())
-    }
-    per_call_methods!(adapter_model);
+    forwarded_methods!(variants, [Adapter: TwoSided, Mask, Perturbed, Blend]);
+}
+
+impl BsdfModel for ShadedBsdf<'_> {
+    forwarded_methods!(variants, [ShadedBsdf: Leaf, Adapter, Nested, Composite]);
+}
+
+/// The enum is a model too (deeply nested BSDFs are called through it).
+impl BsdfModel for Bsdf {
+    forwarded_methods!(itself);
 }
 
 /// A reference to a model is the model (the deepest adapters hold `&Bsdf`).
 impl<T: BsdfModel + ?Sized> BsdfModel for &T {
-    fn flags(&self) -> BsdfFlags {
-        deref_model!(self, m => m.flags())
-    }
-    per_call_methods!(deref_model);
+    forwarded_methods!(deref_model);
 }
 
 /// The enum's own methods shade it at every call (for tests and one-off queries; the
