@@ -120,6 +120,17 @@ impl Microfacet {
         }
     }
 
+    /// Density of the reflected direction wo = reflect(wi, m) when `sample` picks m (wi
+    /// above the surface; not checked for finiteness). With visible normals it is written
+    /// D·G1/(4 cos θi), which `pdf`/(4 wo·m) equals, as Mitsuba writes it.
+    pub fn reflection_pdf(&self, wi: Vec3, wo: Vec3, m: Vec3) -> f32 {
+        if self.sample_visible {
+            self.d(m) * self.g1(wi, m) / (4.0 * wi.z)
+        } else {
+            self.pdf(wi, m) / (4.0 * wo.dot(m))
+        }
+    }
+
     /// A normal m and its density. `wi` must lie above the macro surface (z > 0).
     pub fn sample(&self, wi: Vec3, u: Vec2) -> (Vec3, f32) {
         if self.sample_visible {

@@ -6,11 +6,12 @@
 //! file per BSDF, holding its scalar and its polarized model. [`Bsdf`] is the material bind
 //! builds (runtime polymorphism by enum, no `Box<dyn>` in the hot loop). At a hit,
 //! [`Bsdf::at`] reads its textures once and gives a [`ShadedBsdf`] (pbrt-v4's material →
-//! BxDF step): each BSDF that nests no other has a texture-free value (`diffuse::Diffuse`,
-//! `roughconductor::RoughConductorAt`, …) whose eval/pdf/sample read plain numbers. The
-//! adapters (`twosided`, `mask`, `bumpmap`/`normalmap`, `blendbsdf`) are modelled by views
-//! of the enum's fields that call their nested BSDFs; a two-sided pair of plain BSDFs is
-//! shaded too. The matches over the variants are the macros below.
+//! BxDF step, shaded.rs): each BSDF that nests no other has a texture-free value
+//! (`diffuse::Diffuse`, `roughconductor::RoughConductorAt`, …) whose eval/pdf/sample read
+//! plain numbers; the adapters (`twosided`, `mask`, `bumpmap`/`normalmap`, `blendbsdf`) are
+//! generic over what they nest, so they hold their own texture values and their nested
+//! BSDFs' shaded values, two levels deep. The method sets several BSDFs share are the
+//! macros below.
 
 /// `eval` and `pdf` of a BSDF whose lobes are all deltas: there is nothing to evaluate
 /// between two given directions (it is only sampled).
@@ -22,6 +23,36 @@ macro_rules! delta_lobes_only {
 
         fn pdf(&self, _: &ShadingPoint, _: Vec3, _: Vec3, _: &Wavelengths) -> f32 {
             0.0
+        }
+    };
+}
+
+/// `eval`, `pdf` and `eval_pdf` of a Disney model, through the guards it shares
+/// (`principled::Guarded`).
+macro_rules! guarded_eval_pdf {
+    () => {
+        fn eval(
+            &self,
+            _sp: &ShadingPoint,
+            wi: Vec3,
+            wo: Vec3,
+            wl: &Wavelengths,
+        ) -> SampledSpectrum {
+            self.guarded_eval(wi, wo, wl)
+        }
+
+        fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
+            self.guarded_pdf(wi, wo)
+        }
+
+        fn eval_pdf(
+            &self,
+            _sp: &ShadingPoint,
+            wi: Vec3,
+            wo: Vec3,
+            wl: &Wavelengths,
+        ) -> (SampledSpectrum, f32) {
+            self.guarded_eval_pdf(wi, wo, wl)
         }
     };
 }

@@ -83,11 +83,7 @@ impl Plastic {
     }
 
     pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> PlasticAt<'_> {
-        PlasticAt {
-            m: self,
-            diffuse: self.diffuse.eval(sp, wl),
-            specular: self.specular.eval(sp, wl),
-        }
+        Coated::at(self, &self.diffuse, &self.specular, sp, wl)
     }
 
     fn prob_specular(&self, f_i: f32) -> f32 {
@@ -97,13 +93,27 @@ impl Plastic {
     }
 }
 
-/// A `Plastic` at one shading point: its diffuse and specular reflectances evaluated.
+/// A `Plastic` or `RoughPlastic` (`M`) at one shading point: its diffuse and specular
+/// reflectances evaluated.
 #[derive(Clone, Copy, Debug)]
-pub struct PlasticAt<'a> {
-    pub m: &'a Plastic,
+pub struct Coated<'a, M> {
+    pub m: &'a M,
     pub diffuse: SampledSpectrum,
     pub specular: SampledSpectrum,
 }
+
+impl<'a, M> Coated<'a, M> {
+    fn at(m: &'a M, diffuse: &Tex, specular: &Tex, sp: &ShadingPoint, wl: &Wavelengths) -> Self {
+        Coated {
+            m,
+            diffuse: diffuse.eval(sp, wl),
+            specular: specular.eval(sp, wl),
+        }
+    }
+}
+
+pub type PlasticAt<'a> = Coated<'a, Plastic>;
+pub type RoughPlasticAt<'a> = Coated<'a, RoughPlastic>;
 
 impl BsdfModel for PlasticAt<'_> {
     fn flags(&self) -> BsdfFlags {
@@ -247,20 +257,8 @@ impl RoughPlastic {
     }
 
     pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> RoughPlasticAt<'_> {
-        RoughPlasticAt {
-            m: self,
-            diffuse: self.diffuse.eval(sp, wl),
-            specular: self.specular.eval(sp, wl),
-        }
+        Coated::at(self, &self.diffuse, &self.specular, sp, wl)
     }
-}
-
-/// A `RoughPlastic` at one shading point: its diffuse and specular reflectances evaluated.
-#[derive(Clone, Copy, Debug)]
-pub struct RoughPlasticAt<'a> {
-    pub m: &'a RoughPlastic,
-    pub diffuse: SampledSpectrum,
-    pub specular: SampledSpectrum,
 }
 
 impl RoughPlasticAt<'_> {
@@ -288,12 +286,7 @@ impl RoughPlasticAt<'_> {
     /// `pdf` for the half vector `h` (both directions above the surface).
     fn pdf_with(&self, h: Vec3, wi: Vec3, wo: Vec3) -> f32 {
         let ps = self.m.prob_specular(self.m.transmittance(wi.z));
-        let d = &self.m.distr;
-        let spec = if d.sample_visible {
-            d.d(h) * d.g1(wi, h) / (4.0 * wi.z)
-        } else {
-            d.pdf(wi, h) / (4.0 * wo.dot(h))
-        };
+        let spec = self.m.distr.reflection_pdf(wi, wo, h);
         let spec = if spec.is_finite() { spec } else { 0.0 };
         ps * spec + (1.0 - ps) * cosine_hemisphere_pdf(wo)
     }

@@ -565,23 +565,7 @@ impl BsdfModel for PrincipledAt<'_> {
         self.m.flags()
     }
 
-    fn eval(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, wl: &Wavelengths) -> SampledSpectrum {
-        self.guarded_eval(wi, wo, wl)
-    }
-
-    fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
-        self.guarded_pdf(wi, wo)
-    }
-
-    fn eval_pdf(
-        &self,
-        _sp: &ShadingPoint,
-        wi: Vec3,
-        wo: Vec3,
-        wl: &Wavelengths,
-    ) -> (SampledSpectrum, f32) {
-        self.guarded_eval_pdf(wi, wo, wl)
-    }
+    guarded_eval_pdf!();
 
     fn sample(
         &self,

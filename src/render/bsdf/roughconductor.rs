@@ -64,15 +64,10 @@ impl RoughConductorAt<'_> {
 
     /// `pdf` for the half vector `m`.
     fn pdf_half(&self, m: Vec3, wi: Vec3, wo: Vec3) -> f32 {
-        let d = &self.d;
         if wi.z <= 0.0 || wo.z <= 0.0 || wi.dot(m) <= 0.0 || wo.dot(m) <= 0.0 {
             return 0.0;
         }
-        let p = if d.sample_visible {
-            d.d(m) * d.g1(wi, m) / (4.0 * wi.z)
-        } else {
-            d.pdf(wi, m) / (4.0 * wo.dot(m))
-        };
+        let p = self.d.reflection_pdf(wi, wo, m);
         if p.is_finite() { p } else { 0.0 }
     }
 }
