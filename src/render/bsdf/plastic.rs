@@ -36,6 +36,17 @@ pub fn fresnel_diffuse_reflectance(eta: f32) -> f32 {
     }
 }
 
+/// The diffuse base's albedo under the coating for the evaluated diffuse reflectance `rho`
+/// and the coating's internal reflectance: ρ/(1 − ρ·internal) when `nonlinear`, else
+/// ρ/(1 − internal).
+fn diffuse_term(rho: SampledSpectrum, internal: f32, nonlinear: bool) -> SampledSpectrum {
+    if nonlinear {
+        rho.map(|r| r / (1.0 - r * internal))
+    } else {
+        rho * (1.0 / (1.0 - internal))
+    }
+}
+
 pub const PLASTIC_FLAGS: BsdfFlags =
     BsdfFlags::DELTA_REFLECTION.union(BsdfFlags::DIFFUSE_REFLECTION);
 pub const ROUGH_PLASTIC_FLAGS: BsdfFlags =
@@ -72,20 +83,7 @@ impl Plastic {
     }
 
     pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> PlasticAt<'_> {
-        PlasticAt {
-            m: self,
-            diffuse: self.diffuse.eval(sp, wl),
-            specular: self.specular.eval(sp, wl),
-        }
-    }
-
-    /// The diffuse part's albedo for the evaluated diffuse reflectance `rho`.
-    fn diffuse_term(&self, rho: SampledSpectrum, internal: f32) -> SampledSpectrum {
-        if self.nonlinear {
-            rho.map(|r| r / (1.0 - r * internal))
-        } else {
-            rho * (1.0 / (1.0 - internal))
-        }
+        Coated::at(self, &self.diffuse, &self.specular, sp, wl)
     }
 
     fn prob_specular(&self, f_i: f32) -> f32 {
@@ -95,13 +93,27 @@ impl Plastic {
     }
 }
 
-/// A `Plastic` at one shading point: its diffuse and specular reflectances evaluated.
+/// A `Plastic` or `RoughPlastic` (`M`) at one shading point: its diffuse and specular
+/// reflectances evaluated.
 #[derive(Clone, Copy, Debug)]
-pub struct PlasticAt<'a> {
-    pub m: &'a Plastic,
+pub struct Coated<'a, M> {
+    pub m: &'a M,
     pub diffuse: SampledSpectrum,
     pub specular: SampledSpectrum,
 }
+
+impl<'a, M> Coated<'a, M> {
+    fn at(m: &'a M, diffuse: &Tex, specular: &Tex, sp: &ShadingPoint, wl: &Wavelengths) -> Self {
+        Coated {
+            m,
+            diffuse: diffuse.eval(sp, wl),
+            specular: specular.eval(sp, wl),
+        }
+    }
+}
+
+pub type PlasticAt<'a> = Coated<'a, Plastic>;
+pub type RoughPlasticAt<'a> = Coated<'a, RoughPlastic>;
 
 impl BsdfModel for PlasticAt<'_> {
     fn flags(&self) -> BsdfFlags {
@@ -114,7 +126,7 @@ impl BsdfModel for PlasticAt<'_> {
         }
         let f_i = fresnel_dielectric(wi.z, self.m.eta).reflectance;
         let f_o = fresnel_dielectric(wo.z, self.m.eta).reflectance;
-        self.m.diffuse_term(self.diffuse, self.m.fdr_int)
+        diffuse_term(self.diffuse, self.m.fdr_int, self.m.nonlinear)
             * (cosine_hemisphere_pdf(wo) / (self.m.eta * self.m.eta) * (1.0 - f_i) * (1.0 - f_o))
     }
 
@@ -155,7 +167,7 @@ impl BsdfModel for PlasticAt<'_> {
             return None;
         }
         let f_o = fresnel_dielectric(wo.z, self.m.eta).reflectance;
-        let w = self.m.diffuse_term(self.diffuse, self.m.fdr_int)
+        let w = diffuse_term(self.diffuse, self.m.fdr_int, self.m.nonlinear)
             * ((1.0 - f_i) * (1.0 - f_o) / (self.m.eta * self.m.eta * pd));
         Some(BsdfSample {
             wo,
@@ -245,20 +257,8 @@ impl RoughPlastic {
     }
 
     pub fn at(&self, sp: &ShadingPoint, wl: &Wavelengths) -> RoughPlasticAt<'_> {
-        RoughPlasticAt {
-            m: self,
-            diffuse: self.diffuse.eval(sp, wl),
-            specular: self.specular.eval(sp, wl),
-        }
+        Coated::at(self, &self.diffuse, &self.specular, sp, wl)
     }
-}
-
-/// A `RoughPlastic` at one shading point: its diffuse and specular reflectances evaluated.
-#[derive(Clone, Copy, Debug)]
-pub struct RoughPlasticAt<'a> {
-    pub m: &'a RoughPlastic,
-    pub diffuse: SampledSpectrum,
-    pub specular: SampledSpectrum,
 }
 
 impl RoughPlasticAt<'_> {
@@ -279,25 +279,14 @@ impl RoughPlasticAt<'_> {
             out = self.specular * spec;
         }
         let (t_i, t_o) = (self.m.transmittance(wi.z), self.m.transmittance(wo.z));
-        let rho = self.diffuse;
-        let ri = self.m.internal_reflectance;
-        let diff = if self.m.nonlinear {
-            rho.map(|r| r / (1.0 - r * ri))
-        } else {
-            rho * (1.0 / (1.0 - ri))
-        };
+        let diff = diffuse_term(self.diffuse, self.m.internal_reflectance, self.m.nonlinear);
         out + diff * (std::f32::consts::FRAC_1_PI / (self.m.eta * self.m.eta) * wo.z * t_i * t_o)
     }
 
     /// `pdf` for the half vector `h` (both directions above the surface).
     fn pdf_with(&self, h: Vec3, wi: Vec3, wo: Vec3) -> f32 {
         let ps = self.m.prob_specular(self.m.transmittance(wi.z));
-        let d = &self.m.distr;
-        let spec = if d.sample_visible {
-            d.d(h) * d.g1(wi, h) / (4.0 * wi.z)
-        } else {
-            d.pdf(wi, h) / (4.0 * wo.dot(h))
-        };
+        let spec = self.m.distr.reflection_pdf(wi, wo, h);
         let spec = if spec.is_finite() { spec } else { 0.0 };
         ps * spec + (1.0 - ps) * cosine_hemisphere_pdf(wo)
     }
