@@ -34,11 +34,13 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             specular_transmittance,
         } => {
             let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, cx)?;
+            let (reflectance, transmittance) =
+                bind_specular_pair(specular_reflectance, specular_transmittance, span, cx)?;
             Bsdf::Dielectric {
                 eta,
                 dispersion,
-                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
-                transmittance: bind_tex(specular_transmittance, Role::Reflectance, span, cx)?,
+                reflectance,
+                transmittance,
             }
         }
         ir::Bsdf::Conductor {
@@ -187,12 +189,14 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         } => {
             let microfacet = bind_microfacet(microfacet, span, cx)?;
             let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, cx)?;
+            let (reflectance, transmittance) =
+                bind_specular_pair(specular_reflectance, specular_transmittance, span, cx)?;
             Bsdf::RoughDielectric(Box::new(roughdielectric::RoughDielectric {
                 microfacet,
                 eta,
                 dispersion,
-                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
-                transmittance: bind_tex(specular_transmittance, Role::Reflectance, span, cx)?,
+                reflectance,
+                transmittance,
             }))
         }
         ir::Bsdf::ThinDielectric {
@@ -202,11 +206,13 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             specular_transmittance,
         } => {
             let (eta, dispersion) = bind_eta(int_ior, ext_ior, span, cx)?;
+            let (reflectance, transmittance) =
+                bind_specular_pair(specular_reflectance, specular_transmittance, span, cx)?;
             Bsdf::ThinDielectric(Box::new(thindielectric::ThinDielectric {
                 eta,
                 dispersion,
-                reflectance: bind_tex(specular_reflectance, Role::Reflectance, span, cx)?,
-                transmittance: bind_tex(specular_transmittance, Role::Reflectance, span, cx)?,
+                reflectance,
+                transmittance,
             }))
         }
         ir::Bsdf::Plastic {
@@ -216,10 +222,14 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             specular_reflectance,
             nonlinear,
         } => {
-            let eta = (int_ior / ext_ior) as f32;
-            let diffuse = bind_tex(diffuse_reflectance, Role::Reflectance, span, cx)?;
-            let specular = bind_tex(specular_reflectance, Role::Reflectance, span, cx)?;
-            let (d_mean, s_mean) = (diffuse.mean(), specular.mean());
+            let (eta, diffuse, specular, d_mean, s_mean) = bind_plastic_lobes(
+                *int_ior,
+                *ext_ior,
+                diffuse_reflectance,
+                specular_reflectance,
+                span,
+                cx,
+            )?;
             Bsdf::Plastic(Box::new(plastic::Plastic::new(
                 eta, diffuse, specular, *nonlinear, d_mean, s_mean,
             )))
@@ -234,10 +244,14 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             specular_reflectance,
             nonlinear,
         } => {
-            let eta = (int_ior / ext_ior) as f32;
-            let diffuse = bind_tex(diffuse_reflectance, Role::Reflectance, span, cx)?;
-            let specular = bind_tex(specular_reflectance, Role::Reflectance, span, cx)?;
-            let (d_mean, s_mean) = (diffuse.mean(), specular.mean());
+            let (eta, diffuse, specular, d_mean, s_mean) = bind_plastic_lobes(
+                *int_ior,
+                *ext_ior,
+                diffuse_reflectance,
+                specular_reflectance,
+                span,
+                cx,
+            )?;
             Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::new(
                 microfacet_type(*distribution),
                 *alpha as f32,
@@ -272,6 +286,36 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         | ir::Bsdf::Principled(_)
         | ir::Bsdf::PrincipledThin(_) => unreachable!("bound by bind_bsdf"),
     })
+}
+
+/// A dielectric's specular reflectance and transmittance, both bound as reflectances
+/// (reflectance first, so an error in both reports the reflectance).
+fn bind_specular_pair(
+    reflectance: &ir::SpectrumDesc,
+    transmittance: &ir::SpectrumDesc,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<(Tex, Tex)> {
+    let reflectance = bind_tex(reflectance, Role::Reflectance, span, cx)?;
+    let transmittance = bind_tex(transmittance, Role::Reflectance, span, cx)?;
+    Ok((reflectance, transmittance))
+}
+
+/// What plastic and roughplastic share: the relative index, the diffuse and specular
+/// textures, and their means (which weight the lobes when sampling).
+fn bind_plastic_lobes(
+    int_ior: f64,
+    ext_ior: f64,
+    diffuse_reflectance: &ir::SpectrumDesc,
+    specular_reflectance: &ir::SpectrumDesc,
+    span: &Span,
+    cx: &mut Cx,
+) -> Result<(f32, Tex, Tex, f32, f32)> {
+    let eta = (int_ior / ext_ior) as f32;
+    let diffuse = bind_tex(diffuse_reflectance, Role::Reflectance, span, cx)?;
+    let specular = bind_tex(specular_reflectance, Role::Reflectance, span, cx)?;
+    let (d_mean, s_mean) = (diffuse.mean(), specular.mean());
+    Ok((eta, diffuse, specular, d_mean, s_mean))
 }
 
 /// A Disney-model parameter: `None` when Mitsuba switches its lobe off (absent or 0).
