@@ -7,7 +7,7 @@ use super::scene::{Reader, display_dir};
 use super::sensor::read_fov;
 use super::write::{Use, Writer, esc};
 use super::xml::resolve_file;
-use crate::diag::{Diagnostic, Result};
+use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{Emitter, Fov, FovAxis, SpectrumDesc, Texture};
 use glam::{DMat3, DMat4, DVec3};
 use std::path::PathBuf;
@@ -44,9 +44,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                 }
                 props.vector("position")?.unwrap()
             } else {
-                let m = props
-                    .transform("to_world")?
-                    .map_or(DMat4::IDENTITY, |(m, _)| m);
+                let m = to_world_or_identity(props)?;
                 m.transform_point3(DVec3::ZERO)
             };
             let intensity = props.spectrum("intensity", 1.0, SpecUse::Emission)?;
@@ -64,9 +62,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
         }
         "spot" => {
             let intensity = props.spectrum("intensity", 1.0, SpecUse::Emission)?;
-            let to_world = props
-                .transform("to_world")?
-                .map_or(DMat4::IDENTITY, |(m, _)| m);
+            let to_world = to_world_or_identity(props)?;
             let cutoff_span = props.find("cutoff_angle").map(|p| p.value_span.clone());
             let cutoff_angle = props.positive_float("cutoff_angle", 20.0, false)?;
             if cutoff_angle > 180.0 {
@@ -111,12 +107,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                 "texture",
                 "to_world",
             ])?;
-            if DMat3::from_mat4(to_world).determinant() == 0.0 {
-                return Err(Diagnostic::at(
-                    &span,
-                    "the to_world of emitter \"spot\" is singular",
-                ));
-            }
+            check_invertible(&to_world, "spot", &span)?;
             Emitter::Spot {
                 to_world,
                 intensity,
@@ -143,9 +134,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                     Diagnostic::at(&vspan, "the direction of emitter \"directional\" is zero")
                 })?
             } else {
-                let m = props
-                    .transform("to_world")?
-                    .map_or(DMat4::IDENTITY, |(m, _)| m);
+                let m = to_world_or_identity(props)?;
                 m.transform_vector3(DVec3::Z)
                     .try_normalize()
                     .ok_or_else(|| {
@@ -174,9 +163,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
             let irradiance = props.spectrum_or_texture("irradiance", 1.0, SpecUse::Reflectance)?;
             emitter_bitmap_only(&irradiance, "the irradiance of emitter \"projector\"")?;
             let scale = props.positive_float("scale", 1.0, true)?;
-            let to_world = props
-                .transform("to_world")?
-                .map_or(DMat4::IDENTITY, |(m, _)| m);
+            let to_world = to_world_or_identity(props)?;
             let fov = read_fov(props)?;
             props.finish(&[
                 "irradiance",
@@ -186,12 +173,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                 "fov_axis",
                 "focal_length",
             ])?;
-            if DMat3::from_mat4(to_world).determinant() == 0.0 {
-                return Err(Diagnostic::at(
-                    &span,
-                    "the to_world of emitter \"projector\" is singular",
-                ));
-            }
+            check_invertible(&to_world, "projector", &span)?;
             Emitter::Projector {
                 to_world,
                 irradiance,
@@ -225,18 +207,11 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                     ));
                 }
             };
-            let to_world = props
-                .transform("to_world")?
-                .map_or(DMat4::IDENTITY, |(m, _)| m);
+            let to_world = to_world_or_identity(props)?;
             // Mitsuba's default; spektral's sampling has no compensation term to turn on.
             props.boolean("mis_compensation", false)?;
             props.finish(&["filename", "scale", "to_world", "mis_compensation"])?;
-            if DMat3::from_mat4(to_world).determinant() == 0.0 {
-                return Err(Diagnostic::at(
-                    &span,
-                    "the to_world of emitter \"envmap\" is singular",
-                ));
-            }
+            check_invertible(&to_world, "envmap", &span)?;
             Emitter::Envmap {
                 filename,
                 scale,
@@ -247,6 +222,24 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
         _ => unreachable!(),
     };
     Ok(e)
+}
+
+/// An emitter's `to_world`, the identity when absent.
+fn to_world_or_identity(props: &Props) -> Result<DMat4> {
+    Ok(props
+        .transform("to_world")?
+        .map_or(DMat4::IDENTITY, |(m, _)| m))
+}
+
+/// A spot, projector or envmap frame must be invertible (its rays are mapped back through it).
+fn check_invertible(to_world: &DMat4, ty: &str, span: &Span) -> Result<()> {
+    if DMat3::from_mat4(*to_world).determinant() == 0.0 {
+        return Err(Diagnostic::at(
+            span,
+            format!("the to_world of emitter \"{ty}\" is singular"),
+        ));
+    }
+    Ok(())
 }
 
 /// Emitters take bitmap textures only (what Mitsuba's test scenes use; a checkerboard or
