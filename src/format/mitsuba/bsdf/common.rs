@@ -55,6 +55,14 @@ pub(crate) fn ior(props: &Props, name: &str, default: &str) -> Result<Ior> {
     Ok(Ior::Value(v))
 }
 
+/// A dielectric's `int_ior` and `ext_ior`, with Mitsuba's defaults (BK7 inside, air
+/// outside): dielectric, thindielectric and roughdielectric read them alike.
+pub(crate) fn dielectric_iors(props: &Props) -> Result<(Ior, Ior)> {
+    let int_ior = ior(props, "int_ior", "bk7")?;
+    let ext_ior = ior(props, "ext_ior", "air")?;
+    Ok((int_ior, ext_ior))
+}
+
 pub(crate) fn perturb_options(props: &Props) -> Result<Perturb> {
     Ok(Perturb {
         flip_invalid_normals: props.boolean("flip_invalid_normals", true)?,
@@ -256,6 +264,22 @@ impl Writer<'_> {
             return Ok(());
         }
         self.spectrum(name, s, Use::Reflectance, span)
+    }
+
+    /// What the three dielectrics write alike: both indices, then the specular
+    /// reflectance and transmittance unless they are 1.
+    pub(crate) fn dielectric_iors_and_specular(
+        &mut self,
+        int_ior: &Ior,
+        ext_ior: &Ior,
+        specular_reflectance: &SpectrumDesc,
+        specular_transmittance: &SpectrumDesc,
+        span: &Span,
+    ) -> Result<()> {
+        self.ior("int_ior", int_ior, span)?;
+        self.ior("ext_ior", ext_ior, span)?;
+        self.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
+        self.spectrum_unless_one("specular_transmittance", specular_transmittance, span)
     }
 
     pub(crate) fn ior(&mut self, name: &str, ior: &Ior, span: &Span) -> Result<()> {

@@ -12,14 +12,13 @@
 
 use super::super::props::{Props, SpecUse};
 use super::super::write::Writer;
-use super::common::ior;
+use super::common::dielectric_iors;
 use crate::diag::{Result, Span};
 use crate::ir::Bsdf;
 
 /// Reads `<bsdf type="dielectric">`.
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
-    let int_ior = ior(props, "int_ior", "bk7")?;
-    let ext_ior = ior(props, "ext_ior", "air")?;
+    let (int_ior, ext_ior) = dielectric_iors(props)?;
     let specular_reflectance =
         props.spectrum_or_texture("specular_reflectance", 1.0, SpecUse::Reflectance)?;
     let specular_transmittance =
@@ -50,10 +49,13 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
         unreachable!("dispatched by variant")
     };
     w.open_bsdf(b);
-    w.ior("int_ior", int_ior, span)?;
-    w.ior("ext_ior", ext_ior, span)?;
-    w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
-    w.spectrum_unless_one("specular_transmittance", specular_transmittance, span)?;
+    w.dielectric_iors_and_specular(
+        int_ior,
+        ext_ior,
+        specular_reflectance,
+        specular_transmittance,
+        span,
+    )?;
     w.close("bsdf");
     Ok(())
 }

@@ -13,14 +13,13 @@
 
 use super::super::props::{Props, SpecUse};
 use super::super::write::Writer;
-use super::common::{MICROFACET_READS, ior, iors_differ, microfacet};
+use super::common::{MICROFACET_READS, dielectric_iors, iors_differ, microfacet};
 use crate::diag::{Result, Span};
 use crate::ir::Bsdf;
 
 /// Reads `<bsdf type="roughdielectric">`.
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
-    let int_ior = ior(props, "int_ior", "bk7")?;
-    let ext_ior = ior(props, "ext_ior", "air")?;
+    let (int_ior, ext_ior) = dielectric_iors(props)?;
     iors_differ(props, &int_ior, &ext_ior)?;
     let microfacet = microfacet(props, true, true)?;
     let specular_reflectance = props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
@@ -53,10 +52,13 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     };
     w.open_bsdf(b);
     w.microfacet(microfacet, span)?;
-    w.ior("int_ior", int_ior, span)?;
-    w.ior("ext_ior", ext_ior, span)?;
-    w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
-    w.spectrum_unless_one("specular_transmittance", specular_transmittance, span)?;
+    w.dielectric_iors_and_specular(
+        int_ior,
+        ext_ior,
+        specular_reflectance,
+        specular_transmittance,
+        span,
+    )?;
     w.close("bsdf");
     Ok(())
 }
