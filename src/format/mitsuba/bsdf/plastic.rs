@@ -17,8 +17,7 @@ use crate::ir::{Bsdf, Ior, SpectrumDesc};
 
 /// Reads `<bsdf type="plastic">`.
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
-    let int_ior = number_ior(props, "int_ior", "polypropylene")?;
-    let ext_ior = number_ior(props, "ext_ior", "air")?;
+    let (int_ior, ext_ior) = read_iors(props)?;
     let l = read_layers(props, &["int_ior", "ext_ior"])?;
     Ok(Bsdf::Plastic {
         int_ior,
@@ -36,6 +35,14 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     };
     w.open_bsdf(b);
     write_layers(w, b, span)
+}
+
+/// Both plastics' indices, numbers only, with Mitsuba's defaults (polypropylene inside,
+/// air outside).
+pub(super) fn read_iors(props: &Props) -> Result<(f64, f64)> {
+    let int_ior = number_ior(props, "int_ior", "polypropylene")?;
+    let ext_ior = number_ior(props, "ext_ior", "air")?;
+    Ok((int_ior, ext_ior))
 }
 
 /// The diffuse and specular layers and `nonlinear`, which plastic and roughplastic share.

@@ -12,15 +12,14 @@
 
 use super::super::props::Props;
 use super::super::write::Writer;
-use super::common::{MICROFACET_READS, iors_differ, microfacet, number_ior};
+use super::common::{MICROFACET_READS, iors_differ, microfacet};
 use super::plastic;
 use crate::diag::{Result, Span};
 use crate::ir::{Bsdf, Ior, MicrofacetDesc, Roughness, SpectrumDesc};
 
 /// Reads `<bsdf type="roughplastic">`.
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
-    let int_ior = number_ior(props, "int_ior", "polypropylene")?;
-    let ext_ior = number_ior(props, "ext_ior", "air")?;
+    let (int_ior, ext_ior) = plastic::read_iors(props)?;
     iors_differ(props, &Ior::Value(int_ior), &Ior::Value(ext_ior))?;
     // Read as floats only (`textured` false): a texture is a located error here.
     let m = microfacet(props, false, false)?;
