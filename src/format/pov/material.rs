@@ -130,17 +130,37 @@ impl<'o> Lowerer<'o> {
         Ok(p)
     }
 
+    /// The declared value a block starts from (`finish { F_Name … }`): `None` when the block
+    /// names none; an error worded with `what` ("a finish") when the name is undeclared or
+    /// of another kind. `pick` takes the value out of its kind.
+    fn block_base<T>(
+        &self,
+        ctx: &Ctx,
+        b: &Block,
+        what: &str,
+        pick: fn(Value) -> Option<T>,
+    ) -> Result<Option<T>> {
+        let Some(e) = &b.base else {
+            return Ok(None);
+        };
+        match self.ident_value(ctx, e)? {
+            Some(v) => {
+                let k = v.kind();
+                pick(v)
+                    .map(Some)
+                    .ok_or_else(|| self.err(ctx, e.pos, format!("expected {what}, found a {k}")))
+            }
+            None => Err(self.err(ctx, e.pos, format!("expected {what} name"))),
+        }
+    }
+
     pub(super) fn finish(&mut self, ctx: &Ctx, b: &Block, base: Fin) -> Result<Fin> {
         let mut f = base;
-        if let Some(e) = &b.base {
-            match self.ident_value(ctx, e)? {
-                Some(Value::Finish(g)) => f = g,
-                Some(v) => {
-                    let k = v.kind();
-                    return Err(self.err(ctx, e.pos, format!("expected a finish, found a {k}")));
-                }
-                None => return Err(self.err(ctx, e.pos, "expected a finish name")),
-            }
+        if let Some(u) = self.block_base(ctx, b, "a finish", |v| match v {
+            Value::Finish(u) => Some(u),
+            _ => None,
+        })? {
+            f = u;
         }
         for p in &b.props {
             let span = self.span(ctx, p.pos);
@@ -209,15 +229,11 @@ impl<'o> Lowerer<'o> {
 
     pub(super) fn texture(&mut self, ctx: &Ctx, b: &Block, base: Option<Tex>) -> Result<Tex> {
         let mut t = base.unwrap_or_default();
-        if let Some(e) = &b.base {
-            match self.ident_value(ctx, e)? {
-                Some(Value::Texture(u)) => t = u,
-                Some(v) => {
-                    let k = v.kind();
-                    return Err(self.err(ctx, e.pos, format!("expected a texture, found a {k}")));
-                }
-                None => return Err(self.err(ctx, e.pos, "expected a texture name")),
-            }
+        if let Some(u) = self.block_base(ctx, b, "a texture", |v| match v {
+            Value::Texture(u) => Some(u),
+            _ => None,
+        })? {
+            t = u;
         }
         for p in &b.props {
             match (p.name.as_str(), &p.value) {
@@ -240,15 +256,11 @@ impl<'o> Lowerer<'o> {
 
     pub(super) fn interior(&mut self, ctx: &Ctx, b: &Block, base: Option<Int>) -> Result<Int> {
         let mut it = base.unwrap_or_default();
-        if let Some(e) = &b.base {
-            match self.ident_value(ctx, e)? {
-                Some(Value::Interior(j)) => it = j,
-                Some(v) => {
-                    let k = v.kind();
-                    return Err(self.err(ctx, e.pos, format!("expected an interior, found a {k}")));
-                }
-                None => return Err(self.err(ctx, e.pos, "expected an interior name")),
-            }
+        if let Some(u) = self.block_base(ctx, b, "an interior", |v| match v {
+            Value::Interior(u) => Some(u),
+            _ => None,
+        })? {
+            it = u;
         }
         for p in &b.props {
             let span = self.span(ctx, p.pos);
@@ -306,15 +318,11 @@ impl<'o> Lowerer<'o> {
 
     pub(super) fn material(&mut self, ctx: &Ctx, b: &Block) -> Result<Mat> {
         let mut m = Mat::default();
-        if let Some(e) = &b.base {
-            match self.ident_value(ctx, e)? {
-                Some(Value::Material(n)) => m = n,
-                Some(v) => {
-                    let k = v.kind();
-                    return Err(self.err(ctx, e.pos, format!("expected a material, found a {k}")));
-                }
-                None => return Err(self.err(ctx, e.pos, "expected a material name")),
-            }
+        if let Some(u) = self.block_base(ctx, b, "a material", |v| match v {
+            Value::Material(u) => Some(u),
+            _ => None,
+        })? {
+            m = u;
         }
         for p in &b.props {
             match (p.name.as_str(), &p.value) {
