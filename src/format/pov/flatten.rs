@@ -53,20 +53,7 @@ impl<'o> Lowerer<'o> {
                 pov_matrix(&m)
             }
             "transform" => match &p.value {
-                PropValue::Ident(n) => match self.lookup(n) {
-                    Some(Value::Transform(m)) => *m,
-                    Some(v) => {
-                        let k = v.kind();
-                        return Err(self.err(
-                            ctx,
-                            p.pos,
-                            format!("`{n}` is a {k}, not a transform"),
-                        ));
-                    }
-                    None => {
-                        return Err(self.err(ctx, p.pos, format!("undefined identifier `{n}`")));
-                    }
-                },
+                PropValue::Ident(n) => self.declared_transform(ctx, n, p.pos)?,
                 PropValue::Block(b) => self.transform_block(ctx, b)?,
                 _ => unreachable!(),
             },
@@ -74,24 +61,24 @@ impl<'o> Lowerer<'o> {
         }))
     }
 
+    /// The transform declared as `n` (`transform { T_Name }` or `transform T_Name`); an
+    /// error at `pos` when `n` is undefined or not a transform.
+    fn declared_transform(&self, ctx: &Ctx, n: &str, pos: Pos) -> Result<DMat4> {
+        match self.lookup(n) {
+            Some(Value::Transform(t)) => Ok(*t),
+            Some(v) => {
+                let k = v.kind();
+                Err(self.err(ctx, pos, format!("`{n}` is a {k}, not a transform")))
+            }
+            None => Err(self.err(ctx, pos, format!("undefined identifier `{n}`"))),
+        }
+    }
+
     pub(super) fn transform_block(&mut self, ctx: &Ctx, b: &Block) -> Result<DMat4> {
         let mut m = DMat4::IDENTITY;
         if let Some(e) = &b.base {
             m = match &e.kind {
-                ExprKind::Ident(n) => match self.lookup(n) {
-                    Some(Value::Transform(t)) => *t,
-                    Some(v) => {
-                        let k = v.kind();
-                        return Err(self.err(
-                            ctx,
-                            e.pos,
-                            format!("`{n}` is a {k}, not a transform"),
-                        ));
-                    }
-                    None => {
-                        return Err(self.err(ctx, e.pos, format!("undefined identifier `{n}`")));
-                    }
-                },
+                ExprKind::Ident(n) => self.declared_transform(ctx, n, e.pos)?,
                 _ => return Err(self.err(ctx, e.pos, "expected a transform name")),
             };
         }
