@@ -97,6 +97,34 @@ pub(super) struct Lowerer<'o> {
     pub(super) root: Span,
 }
 
+impl<'o> Lowerer<'o> {
+    /// A lowerer with nothing declared or built yet: a scene file's (with its include
+    /// stack, `colors.inc` not yet read) or a test expression's.
+    fn new(
+        opts: &'o PovOptions,
+        include_stack: Vec<PathBuf>,
+        colors_inc: bool,
+        root: Span,
+    ) -> Self {
+        Lowerer {
+            opts,
+            warnings: Vec::new(),
+            warned: HashSet::new(),
+            globals: HashMap::new(),
+            locals: vec![HashMap::new()],
+            include_stack,
+            colors_inc,
+            camera: None,
+            objects: Vec::new(),
+            built: (0, 0),
+            ambient_light: [1.0; 3],
+            width: DEFAULT_FILM_SIZE.0,
+            height: DEFAULT_FILM_SIZE.1,
+            root,
+        }
+    }
+}
+
 /// Loads `text` (read from `path`) into a scene.
 pub fn lower(
     text: &str,
@@ -105,22 +133,12 @@ pub fn lower(
     opts: &PovOptions,
 ) -> Result<Loaded> {
     let ctx = Ctx::new(Arc::new(path.to_path_buf()), text);
-    let mut l = Lowerer {
+    let mut l = Lowerer::new(
         opts,
-        warnings: Vec::new(),
-        warned: HashSet::new(),
-        globals: HashMap::new(),
-        locals: vec![HashMap::new()],
-        include_stack: vec![path.canonicalize().unwrap_or_else(|_| path.to_path_buf())],
-        colors_inc: false,
-        camera: None,
-        objects: Vec::new(),
-        built: (0, 0),
-        ambient_light: [1.0; 3],
-        width: DEFAULT_FILM_SIZE.0,
-        height: DEFAULT_FILM_SIZE.1,
-        root: Span::new(ctx.file.clone(), 1, 1),
-    };
+        vec![path.canonicalize().unwrap_or_else(|_| path.to_path_buf())],
+        false,
+        Span::new(ctx.file.clone(), 1, 1),
+    );
     for (k, v) in defines {
         let bad = || {
             Diagnostic::new(format!(
@@ -781,22 +799,7 @@ pub fn eval_str(text: &str) -> Result<Num> {
         )));
     }
     let opts = PovOptions::default();
-    let mut l = Lowerer {
-        opts: &opts,
-        warnings: Vec::new(),
-        warned: HashSet::new(),
-        globals: HashMap::new(),
-        locals: vec![HashMap::new()],
-        include_stack: Vec::new(),
-        colors_inc: true,
-        camera: None,
-        objects: Vec::new(),
-        built: (0, 0),
-        ambient_light: [1.0; 3],
-        width: DEFAULT_FILM_SIZE.0,
-        height: DEFAULT_FILM_SIZE.1,
-        root: Span::synthetic("<expr>"),
-    };
+    let mut l = Lowerer::new(&opts, Vec::new(), true, Span::synthetic("<expr>"));
     let ctx = Ctx::new(file, text);
     l.eval(&ctx, &e)
 }
