@@ -97,6 +97,16 @@ pub(super) struct Obj {
 }
 
 impl Obj {
+    /// A cylinder or cone (a cylinder is a cone with equal radii), tessellated in place
+    /// (POV's left-handed ends flipped), open when the object says `open`.
+    fn frustum(&self, a: DVec3, ra: f64, b: DVec3, rb: f64) -> (ir::ShapeKind, DMat4, bool) {
+        (
+            tessellated(tessellate::frustum(flip_z(a), ra, flip_z(b), rb, self.open)),
+            DMat4::IDENTITY,
+            self.open,
+        )
+    }
+
     /// The IR shape of a primitive, its placement (before the object's right-handed
     /// transform `rh`) and whether it is an open surface. `camera` and `target` (the look_at
     /// point), right-handed, centre the rings of a plane's disc.
@@ -153,28 +163,8 @@ impl Obj {
                     )
                 }
             }
-            ObjKind::Cylinder { a, b, r } => (
-                tessellated(tessellate::frustum(
-                    flip_z(*a),
-                    *r,
-                    flip_z(*b),
-                    *r,
-                    self.open,
-                )),
-                DMat4::IDENTITY,
-                self.open,
-            ),
-            ObjKind::Cone { a, ra, b, rb } => (
-                tessellated(tessellate::frustum(
-                    flip_z(*a),
-                    *ra,
-                    flip_z(*b),
-                    *rb,
-                    self.open,
-                )),
-                DMat4::IDENTITY,
-                self.open,
-            ),
+            ObjKind::Cylinder { a, b, r } => self.frustum(*a, *r, *b, *r),
+            ObjKind::Cone { a, ra, b, rb } => self.frustum(*a, *ra, *b, *rb),
             ObjKind::Torus { major, minor } => (
                 tessellated(tessellate::torus(*major, *minor)),
                 DMat4::IDENTITY,
