@@ -231,15 +231,10 @@ impl<'o> Lowerer<'o> {
 
     pub(super) fn object_kind(&mut self, ctx: &Ctx, o: &Object, span: Span) -> Result<Option<Obj>> {
         Ok(Some(match &o.kind {
-            ObjectKind::Primitive { name, args } => Obj {
-                kind: self.primitive(ctx, o.pos, name, args)?,
-                transform: DMat4::IDENTITY,
-                texture: None,
-                interior: None,
-                no_shadow: false,
-                open: false,
-                span,
-            },
+            ObjectKind::Primitive { name, args } => {
+                let kind = self.primitive(ctx, o.pos, name, args)?;
+                self.bare(kind, span)
+            }
             ObjectKind::Ident(n) => match self.lookup(n) {
                 Some(Value::Object(b)) => {
                     let mut b = (**b).clone();
