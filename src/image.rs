@@ -143,11 +143,12 @@ pub struct DecodedImage {
     /// 1 (grey) or 3 (RGB) values per pixel, rows from the top.
     pub channels: usize,
     pub data: Vec<f32>,
-    /// Integer formats (PNG, JPEG, BMP, 8 or 16 bit) store sRGB-encoded values; EXR linear.
+    /// Integer formats (PNG, JPEG, BMP, 8 or 16 bit) store sRGB-encoded values; EXR and
+    /// Radiance .hdr linear.
     pub srgb: bool,
 }
 
-/// Reads PNG, JPEG, BMP or OpenEXR for a bitmap texture. Alpha is dropped (Mitsuba keeps
+/// Reads PNG, JPEG, BMP, Radiance .hdr or OpenEXR for a bitmap texture. Alpha is dropped (Mitsuba keeps
 /// Y or RGB).
 pub fn decode(path: &Path) -> Result<DecodedImage, String> {
     if is_exr(path) {
@@ -185,6 +186,11 @@ pub fn decode(path: &Path) -> Result<DecodedImage, String> {
     }
     let img = open_capped(path)?;
     let (w, h) = (img.width(), img.height());
+    // Float formats (Radiance .hdr) hold linear values, as Mitsuba reads them.
+    let linear = matches!(
+        img.color(),
+        ::image::ColorType::Rgb32F | ::image::ColorType::Rgba32F
+    );
     let grey = !img.color().has_color();
     let (channels, data): (usize, Vec<f32>) = if grey {
         (1, img.to_luma32f().into_raw())
@@ -196,7 +202,7 @@ pub fn decode(path: &Path) -> Result<DecodedImage, String> {
         height: h as usize,
         channels,
         data,
-        srgb: true,
+        srgb: !linear,
     })
 }
 
@@ -228,4 +234,27 @@ pub fn read_linear_rgb(path: &Path) -> Result<(usize, usize, Vec<[f32; 3]>), Str
             .collect()
     };
     Ok((w, h, rgb))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A Radiance .hdr bitmap holds linear values (Mitsuba reads it so): no sRGB decoding.
+    #[test]
+    fn hdr_textures_are_linear() {
+        let dir = std::env::temp_dir().join(format!("spektral-hdr-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("t.hdr");
+        let px = [0.5f32, 0.25, 2.0];
+        let img = ::image::Rgb32FImage::from_fn(2, 1, |_, _| ::image::Rgb(px));
+        ::image::DynamicImage::ImageRgb32F(img).save(&path).unwrap();
+        let d = decode(&path).unwrap();
+        assert!(!d.srgb, "a .hdr image is linear");
+        assert_eq!((d.width, d.height, d.channels), (2, 1, 3));
+        for k in 0..3 {
+            assert!((d.data[k] - px[k]).abs() < 0.01 * px[k], "{:?}", &d.data[..3]);
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

@@ -284,3 +284,87 @@ fn dark_nodes_reproduce_their_colour() {
     }
     eprintln!("dark nodes: worst squared Lab residual of our fit {worst:.2e}");
 }
+
+impl Table {
+    /// The reference lookup (trilinear, keyed on the largest channel), for comparisons.
+    fn fetch(&self, rgb: [f32; 3]) -> [f64; 3] {
+        let rgb = rgb.map(|v| v.clamp(0.0, 1.0));
+        let mut l = 0;
+        for j in 1..3 {
+            if rgb[j] >= rgb[l] {
+                l = j;
+            }
+        }
+        let z = rgb[l];
+        let r = self.res;
+        let x = rgb[(l + 1) % 3] / z * (r - 1) as f32;
+        let y = rgb[(l + 2) % 3] / z * (r - 1) as f32;
+        let (xi, yi) = ((x as usize).min(r - 2), (y as usize).min(r - 2));
+        let zi = self.scale.partition_point(|&v| v <= z).saturating_sub(1).min(r - 2);
+        let (x1, y1) = ((x - xi as f32) as f64, (y - yi as f32) as f64);
+        let z1 = ((z - self.scale[zi]) / (self.scale[zi + 1] - self.scale[zi])) as f64;
+        let mut out = [0.0; 3];
+        for (dz, wz) in [(0, 1.0 - z1), (1, z1)] {
+            for (dy, wy) in [(0, 1.0 - y1), (1, y1)] {
+                for (dx, wx) in [(0, 1.0 - x1), (1, x1)] {
+                    let n = self.node(l, zi + dz, yi + dy, xi + dx);
+                    for k in 0..3 {
+                        out[k] += wz * wy * wx * n[k];
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// spektral's own table (built by its solver) read as Mitsuba reads its table: on colours
+/// between the nodes, its spectra match Mitsuba's table lookups closely.
+#[test]
+fn own_table_lookups_match_mitsubas_table() {
+    let theirs = Table::load();
+    let ours = spektral::spectral::rgb_table::table();
+    let mut s = 0x9e3779b9u32;
+    let mut next = || {
+        s ^= s << 13;
+        s ^= s >> 17;
+        s ^= s << 5;
+        s as f32 / u32::MAX as f32
+    };
+    let mut diffs = Vec::new();
+    for _ in 0..2000 {
+        let rgb = [next(), next(), next()];
+        if rgb.iter().cloned().fold(0.0, f32::max) < 0.02 {
+            continue;
+        }
+        let a = ours.fetch(rgb).map(f64::from);
+        let b = theirs.fetch(rgb);
+        diffs.push((max_spectral_diff(a, b), rgb));
+    }
+    diffs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let n = diffs.len();
+    let (median, p99, worst) = (diffs[n / 2].0, diffs[n * 99 / 100].0, diffs[n - 1]);
+    eprintln!("own table vs Mitsuba's: median {median:.2e}, 99% {p99:.2e}, worst {:.2e} at {:?}", worst.0, worst.1);
+    // The two are solved alike (the same objective and continuation), so they differ by
+    // the solvers' convergence only, far below the table's interpolation error (~1e-2).
+    assert!(median < 1e-5, "{median}");
+    assert!(p99 < 1e-4, "{p99}");
+    assert!(worst.0 < 1e-3, "{worst:?}");
+}
+
+/// Mitsuba's runtime reflectances (above) from spektral's table lookup.
+#[test]
+fn own_table_vs_mitsuba_runtime_reflectance() {
+    use spektral::spectral::jakob_hanika::sigmoid_eval;
+    let mut worst = 0.0f64;
+    for (rgb, want) in MITSUBA_RUNTIME {
+        let c = spektral::spectral::rgb_table::fetch(rgb.map(|v| v as f32));
+        let d = (0..11)
+            .map(|i| (sigmoid_eval(c, 360.0 + 47.0 * i as f32) as f64 - want[i]).abs())
+            .fold(0.0, f64::max);
+        eprintln!("rgb {rgb:?}: max |table − Mitsuba| = {d:.2e}");
+        worst = worst.max(d);
+    }
+    // Closer than the exact fit (1e-3 above): both interpolate the same nodes.
+    assert!(worst < 2e-5, "{worst}");
+}

@@ -260,13 +260,15 @@ impl Body<'_> {
     }
 
     /// One value of type `s`, as f64 (integers up to 2^53 exactly; larger ones are only
-    /// ever out of range anyway).
-    fn value(&mut self, s: Scalar, what: &str) -> Result<f64, String> {
+    /// ever out of range anyway). `what` names the value for an error; it is only called
+    /// then (formatting it per value would dominate the reading of a large mesh).
+    fn value(&mut self, s: Scalar, what: impl Fn() -> String) -> Result<f64, String> {
         if self.format == Format::Ascii {
             let line = self.line;
             let Some(t) = self.token() else {
                 return Err(format!(
-                    "line {line}: the file ends where {what} was expected"
+                    "line {line}: the file ends where {} was expected",
+                    what()
                 ));
             };
             let t = t.to_string();
@@ -277,8 +279,9 @@ impl Body<'_> {
             };
             let Some(v) = v else {
                 return Err(self.at(format!(
-                    "\"{t}\" is not a valid {} for {what}",
-                    if s.is_float() { "number" } else { "integer" }
+                    "\"{t}\" is not a valid {} for {}",
+                    if s.is_float() { "number" } else { "integer" },
+                    what()
                 )));
             };
             let (lo, hi) = match s {
@@ -291,13 +294,13 @@ impl Body<'_> {
                 _ => (f64::NEG_INFINITY, f64::INFINITY),
             };
             if !s.is_float() && !(lo..=hi).contains(&v) {
-                return Err(self.at(format!("{t} is out of range for {what}")));
+                return Err(self.at(format!("{t} is out of range for {}", what())));
             }
             return Ok(v);
         }
         let n = s.size();
         if self.pos + n > self.bytes.len() {
-            return Err(self.at(format!("the file ends where {what} was expected")));
+            return Err(self.at(format!("the file ends where {} was expected", what())));
         }
         let mut b = [0u8; 8];
         b[..n].copy_from_slice(&self.bytes[self.pos..self.pos + n]);
@@ -509,18 +512,18 @@ pub fn parse_ply(bytes: &[u8]) -> Result<TriMesh, String> {
 }
 
 fn skip_property(body: &mut Body, p: &Property, el: &str) -> Result<(), String> {
-    let what = format!("property \"{}\" of {el}", p.name);
+    let what = || format!("property \"{}\" of {el}", p.name);
     match p.kind {
         Kind::Scalar(s) => {
-            body.value(s, &what)?;
+            body.value(s, what)?;
         }
         Kind::List { count, item } => {
-            let n = body.value(count, &what)?;
+            let n = body.value(count, what)?;
             if n < 0.0 || n > MAX_POLYGON as f64 {
-                return Err(body.at(format!("list length {n} of {what} is out of range")));
+                return Err(body.at(format!("list length {n} of {} is out of range", what())));
             }
             for _ in 0..n as usize {
-                body.value(item, &what)?;
+                body.value(item, what)?;
             }
         }
     }
@@ -571,7 +574,7 @@ fn read_vertices(el: &Element, body: &mut Body, mesh: &mut TriMesh) -> Result<()
         for (k, p) in el.props.iter().enumerate() {
             match p.kind {
                 Kind::Scalar(s) => {
-                    row[k] = body.value(s, &format!("\"{}\" of vertex {v}", p.name))?;
+                    row[k] = body.value(s, || format!("\"{}\" of vertex {v}", p.name))?;
                 }
                 Kind::List { .. } => skip_property(body, p, "vertex")?,
             }
@@ -621,11 +624,10 @@ fn read_faces(
         for (k, p) in el.props.iter().enumerate() {
             match p.kind {
                 Kind::Scalar(s) => {
-                    row[k] = body.value(s, &format!("\"{}\" of face {f}", p.name))?;
+                    row[k] = body.value(s, || format!("\"{}\" of face {f}", p.name))?;
                 }
                 Kind::List { count, item } if k == list => {
-                    let what = format!("the corner count of face {f}");
-                    let c = body.value(count, &what)?;
+                    let c = body.value(count, || format!("the corner count of face {f}"))?;
                     if !(3.0..=MAX_POLYGON as f64).contains(&c) {
                         return Err(body.at(format!(
                             "face {f} has {c} corners (3 to {MAX_POLYGON} expected)"
@@ -633,7 +635,7 @@ fn read_faces(
                     }
                     poly.clear();
                     for corner in 0..c as usize {
-                        let i = body.value(item, &format!("corner {corner} of face {f}"))?;
+                        let i = body.value(item, || format!("corner {corner} of face {f}"))?;
                         if !(i >= 0.0 && i < nv && i.fract() == 0.0) {
                             return Err(body.at(format!(
                                 "face {f} refers to vertex {i}, but there are {nv} vertices"

@@ -5,7 +5,7 @@
 //! Bitmaps follow Mitsuba 3.9's `bitmap` plugin in its spectral variants: texel (0, 0) is the
 //! image's top-left pixel and uv (0, 0) its top-left corner (v grows downwards, no flip);
 //! bilinear lookups read the four texels around uv·size − ½; an sRGB texel becomes
-//! Jakob–Hanika coefficients when the image is loaded, and a bilinear lookup evaluates the
+//! Jakob–Hanika coefficients (from the table) when the image is loaded, and a bilinear lookup evaluates the
 //! four texels' spectra and interpolates those (not the RGB); `raw` keeps the stored numbers.
 
 use crate::raster::{TexFilter, TexWrap};
@@ -459,43 +459,31 @@ impl Tex {
 }
 
 /// Mitsuba's `bitmap` conversions for a spectral variant: sRGB-encoded texels are decoded
-/// (unless `raw`), RGB texels become Jakob–Hanika coefficients (unless `raw`; clamped to
-/// [0, 1] first, as Mitsuba's table lookup does). `fit` maps linear RGB to coefficients.
+/// (unless `raw`), RGB texels become Jakob–Hanika coefficients (unless `raw`), looked up
+/// in the coefficient table (`spectral::rgb_table`, clamped to [0, 1] as Mitsuba's lookup
+/// does).
 pub fn make_bitmap(
     img: crate::image::DecodedImage,
     raw: bool,
     filter: TexFilter,
     wrap: TexWrap,
     to_uv: UvTransform,
-    fit: impl Fn([f64; 3]) -> [f32; 3] + Sync,
 ) -> Bitmap {
     use rayon::prelude::*;
     let mut data = img.data;
     if img.srgb && !raw {
-        for v in data.iter_mut() {
-            *v = crate::spectral::color::srgb_decode(*v);
-        }
+        data.par_iter_mut()
+            .for_each(|v| *v = crate::spectral::color::srgb_decode(*v));
     }
     let kind = match (img.channels, raw) {
         (1, _) => TexelKind::Grey,
         (_, true) => TexelKind::RawRgb,
         _ => {
-            // Fit each distinct colour once (photos repeat colours; fits are not free).
-            let key = |c: &[f32]| [c[0].to_bits(), c[1].to_bits(), c[2].to_bits()];
-            let mut distinct: Vec<[u32; 3]> = data.chunks_exact(3).map(key).collect();
-            distinct.par_sort_unstable();
-            distinct.dedup();
-            let coeffs: Vec<[f32; 3]> = distinct
-                .par_iter()
-                .map(|c| {
-                    let rgb = c.map(|b| (f32::from_bits(b) as f64).clamp(0.0, 1.0));
-                    fit(rgb)
-                })
-                .collect();
-            for px in data.chunks_exact_mut(3) {
-                let i = distinct.binary_search(&key(px)).unwrap_or(0);
-                px.copy_from_slice(&coeffs[i]);
-            }
+            let table = crate::spectral::rgb_table::table();
+            data.par_chunks_exact_mut(3).for_each(|px| {
+                let c = table.fetch([px[0], px[1], px[2]]);
+                px.copy_from_slice(&c);
+            });
             TexelKind::Coefficients
         }
     };
@@ -627,7 +615,6 @@ mod tests {
                 TexFilter::Nearest,
                 TexWrap::Clamp,
                 UvTransform::IDENTITY,
-                |rgb| crate::spectral::jakob_hanika::coefficients(rgb),
             );
             assert_eq!(b.kind, TexelKind::Coefficients);
             // The grey texel: sRGB 128 decodes to 0.2158, a flat spectrum.

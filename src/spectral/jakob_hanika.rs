@@ -262,6 +262,107 @@ fn newton_table(mut c: [f64; 3], target_lab: &[f64; 3]) -> [f64; 3] {
     c
 }
 
+/// The residual and its exact Jacobian (∂ residual / ∂ c, normalised domain) in one pass
+/// over the quadrature: the table build's inner loop, 7 times cheaper than central
+/// differences and as accurate (the differences agree to ~1e-8).
+fn residual_and_jacobian(c: [f64; 3], target_lab: &[f64; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
+    let tb = tables();
+    let mut rgb = [0.0; 3];
+    let mut drgb = [[0.0; 3]; 3];
+    for i in 0..N_FINE {
+        let t = tb.t[i];
+        let x = (c[0] * t + c[1]) * t + c[2];
+        let q = 1.0 / (1.0 + x * x).sqrt();
+        let s = (0.5 + 0.5 * x * q).max(0.0);
+        // d s / d x = ½ (1 + x²)^(−3/2)
+        let ds = 0.5 * q * q * q;
+        let basis = [t * t, t, 1.0];
+        for k in 0..3 {
+            let w = tb.rgb[i][k];
+            rgb[k] += w * s;
+            for (j, b) in basis.iter().enumerate() {
+                drgb[k][j] += w * ds * b;
+            }
+        }
+    }
+    let white = &tb.white;
+    let lab_now = lab(rgb, white);
+    // d Lab / d XYZ: f'(u)/white per axis, then L = 116 fy − 16, a = 500 (fx − fy),
+    // b = 200 (fy − fz).
+    let xyz: [f64; 3] = std::array::from_fn(|k| (0..3).map(|j| RGB_TO_XYZ[k][j] * rgb[j]).sum());
+    let df = |v: f64, w: f64| {
+        const D: f64 = 6.0 / 29.0;
+        let u = v / w;
+        (if u > D * D * D {
+            u.cbrt() / (3.0 * u)
+        } else {
+            1.0 / (3.0 * D * D)
+        }) / w
+    };
+    let (fx, fy, fz) = (df(xyz[0], white[0]), df(xyz[1], white[1]), df(xyz[2], white[2]));
+    let mut jac = [[0.0; 3]; 3];
+    for j in 0..3 {
+        let dxyz: [f64; 3] =
+            std::array::from_fn(|k| (0..3).map(|m| RGB_TO_XYZ[k][m] * drgb[m][j]).sum());
+        jac[0][j] = 116.0 * fy * dxyz[1];
+        jac[1][j] = 500.0 * (fx * dxyz[0] - fy * dxyz[1]);
+        jac[2][j] = 200.0 * (fy * dxyz[1] - fz * dxyz[2]);
+    }
+    let r = std::array::from_fn(|k| lab_now[k] - target_lab[k]);
+    (r, jac)
+}
+
+/// The table's Gauss–Newton run ([`newton_table`]'s stopping rule: at most 15 steps, stop
+/// after a step taken from a squared residual below 1e-6) with the exact Jacobian.
+fn newton_table_exact(mut c: [f64; 3], target_lab: &[f64; 3]) -> [f64; 3] {
+    for _ in 0..15 {
+        let (r, j) = residual_and_jacobian(c, target_lab);
+        let Some(dx) = solve3(j, r) else {
+            break;
+        };
+        let next = [c[0] - dx[0], c[1] - dx[1], c[2] - dx[2]];
+        if !next.iter().all(|v| v.is_finite() && v.abs() < COEFF_LIMIT) {
+            break;
+        }
+        c = next;
+        if r[0] * r[0] + r[1] * r[1] + r[2] * r[2] < 1e-6 {
+            break;
+        }
+    }
+    c
+}
+
+/// One column of an RGB → coefficient table (see `spectral::rgb_table`): the nm-domain
+/// coefficients of the colours `ratios · levels[k]` for every k, solved by continuation as
+/// Jakob and Hanika build their table: from flat coefficients at level `start`, each level
+/// warm-started from the one before, once upwards to the last level and once downwards to 0.
+pub(crate) fn table_column(ratios: [f64; 3], levels: &[f64], start: usize) -> Vec<[f64; 3]> {
+    let white = &tables().white;
+    let mut out = vec![[0.0; 3]; levels.len()];
+    let solve = |c: [f64; 3], k: usize| {
+        let col = ratios.map(|v| v * levels[k]);
+        newton_table_exact(c, &lab(col, white))
+    };
+    let mut c = [0.0; 3];
+    for k in start..levels.len() {
+        c = solve(c, k);
+        out[k] = to_nm(c);
+    }
+    let mut c = [0.0; 3];
+    for k in (0..=start).rev() {
+        c = solve(c, k);
+        out[k] = to_nm(c);
+    }
+    out
+}
+
+/// The brightness level `k` of a table of `res` levels: smoothstep(smoothstep(k/(res−1))),
+/// rounded to f32 as the table stores it.
+pub(crate) fn table_level(k: usize, res: usize) -> f32 {
+    let s = |x: f64| x * x * (3.0 - 2.0 * x);
+    s(s(k as f64 / (res - 1) as f64)) as f32
+}
+
 /// Normalised-domain coefficients (polynomial in t = (λ−360)/470) → nm-domain.
 fn to_nm(c: [f64; 3]) -> [f64; 3] {
     let (a, b, cc) = (c[0], c[1], c[2]);
@@ -290,8 +391,7 @@ pub fn grey_coefficients(v: f64) -> [f64; 3] {
 /// (The table stores them as f32; rounding the same way makes a table node's own colour land
 /// exactly on its level.)
 fn continuation_level(k: usize) -> f64 {
-    let s = |x: f64| x * x * (3.0 - 2.0 * x);
-    s(s(k as f64 / 63.0)) as f32 as f64
+    table_level(k, 64) as f64
 }
 
 /// Fit nm-domain sigmoid coefficients to a linear sRGB reflectance in [0, 1]³ (values
@@ -506,6 +606,30 @@ mod tests {
         let b = coefficients(rgb);
         assert_eq!(a, b);
         assert_eq!(a, fit(rgb).map(|v| v as f32));
+    }
+
+    #[test]
+    fn exact_jacobian_matches_central_differences() {
+        let target = lab([0.7, 0.2, 0.4], &tables().white);
+        for c in [[0.0, 0.0, 0.0], [3.0, -2.0, 0.5], [-20.0, 15.0, -1.0]] {
+            let (r, j) = residual_and_jacobian(c, &target);
+            let r0 = residual(c, &target);
+            for k in 0..3 {
+                assert!((r[k] - r0[k]).abs() < 1e-9, "{r:?} vs {r0:?}");
+                let (mut lo, mut hi) = (c, c);
+                lo[k] -= 1e-5;
+                hi[k] += 1e-5;
+                let (a, b) = (residual(lo, &target), residual(hi, &target));
+                for row in 0..3 {
+                    let fd = (b[row] - a[row]) / 2e-5;
+                    assert!(
+                        (fd - j[row][k]).abs() <= 1e-5 * (1.0 + fd.abs()),
+                        "c {c:?} d{row}/dc{k}: {} vs {fd}",
+                        j[row][k]
+                    );
+                }
+            }
+        }
     }
 
     #[test]

@@ -17,6 +17,7 @@ pub mod glass;
 pub mod jakob_hanika;
 pub mod metals;
 pub mod named;
+pub mod rgb_table;
 pub mod smits;
 
 pub use curve::Spectrum;

@@ -252,16 +252,12 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
                 span,
                 cx,
             )?;
-            Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::new(
-                microfacet_type(*distribution),
-                *alpha as f32,
-                *sample_visible,
-                eta,
-                diffuse,
-                specular,
-                *nonlinear,
-                d_mean,
-                s_mean,
+            let kind = microfacet_type(*distribution);
+            let alpha = *alpha as f32;
+            let tables = coating_tables(kind, alpha, eta, cx);
+            let distr = bsdf::microfacet::Microfacet::new(kind, alpha, alpha, *sample_visible);
+            Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::with_tables(
+                distr, eta, diffuse, specular, *nonlinear, d_mean, s_mean, tables,
             )))
         }
         ir::Bsdf::Blend {
@@ -286,6 +282,23 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         | ir::Bsdf::Principled(_)
         | ir::Bsdf::PrincipledThin(_) => unreachable!("bound by bind_bsdf"),
     })
+}
+
+/// A rough coating's tables, computed once per (distribution, roughness, index): shapes
+/// and instances that share a roughplastic share them.
+fn coating_tables(
+    kind: bsdf::microfacet::MicrofacetType,
+    alpha: f32,
+    eta: f32,
+    cx: &mut Cx,
+) -> std::sync::Arc<bsdf::plastic::CoatingTables> {
+    let key = (kind, alpha.to_bits(), eta.to_bits());
+    if let Some((_, t)) = cx.coatings.iter().find(|(k, _)| *k == key) {
+        return t.clone();
+    }
+    let t = std::sync::Arc::new(bsdf::plastic::CoatingTables::new(kind, alpha, eta));
+    cx.coatings.push((key, t.clone()));
+    t
 }
 
 /// A dielectric's specular reflectance and transmittance, both bound as reflectances

@@ -48,6 +48,11 @@ struct Cx<'a> {
     mesh_attrs: Vec<(textures::MeshAttrKey, Arc<texture::MeshAttr>)>,
     /// BFC re-radiation matrices already parsed, by file: shapes that use one share it.
     reradiation: Vec<(std::path::PathBuf, Arc<crate::spectral::bfc::Reradiation>)>,
+    /// Rough coatings already tabulated, by (distribution, α bits, η bits).
+    coatings: Vec<(
+        (super::bsdf::microfacet::MicrofacetType, u32, u32),
+        Arc<super::bsdf::plastic::CoatingTables>,
+    )>,
 }
 
 impl Cx<'_> {
@@ -76,6 +81,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         shape_mesh: None,
         mesh_attrs: Vec::new(),
         reradiation: Vec::new(),
+        coatings: Vec::new(),
     };
 
     let shapes = shapes::bind_shapes(&scene.shapes, recentre, &mut cx)?;

@@ -150,13 +150,10 @@ fn bind_mesh_attribute(
     let data = if attr.dim == 3 && name.contains("color") {
         // Mitsuba's PLY loader stores colour attributes as upsampling coefficients.
         use rayon::prelude::*;
+        let table = crate::spectral::rgb_table::table();
         attr.data
             .par_chunks_exact(3)
-            .flat_map_iter(|c| {
-                crate::spectral::jakob_hanika::coefficients(
-                    [c[0], c[1], c[2]].map(|v| (v as f64).clamp(0.0, 1.0)),
-                )
-            })
+            .flat_map_iter(|c| table.fetch([c[0], c[1], c[2]]))
             .collect()
     } else {
         attr.data.clone()
@@ -291,7 +288,6 @@ fn load_bitmap(t: &ir::Texture, cx: &mut Cx) -> Result<Arc<texture::Bitmap>> {
         *filter,
         *wrap,
         texture::UvTransform::from_mat3(to_uv),
-        crate::spectral::jakob_hanika::coefficients,
     ));
     cx.bitmaps.push((key, b.clone()));
     Ok(b)

@@ -24,6 +24,7 @@ use crate::render::texture::Tex;
 use crate::sample::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
 use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
+use std::sync::Arc;
 
 /// Mitsuba's diffuse Fresnel reflectance fit (Egan–Hilgeman for η < 1, d'Eon–Irving above).
 pub fn fresnel_diffuse_reflectance(eta: f32) -> f32 {
@@ -190,24 +191,21 @@ pub struct RoughPlastic {
     pub specular: Tex,
     pub nonlinear: bool,
     pub specular_sampling_weight: f32,
+    /// The coating's tables, shared by every roughplastic with the same coating.
+    pub tables: Arc<CoatingTables>,
+}
+
+/// A rough coating's transmittance table and internal reflectance, which depend on the
+/// distribution, roughness and relative index only (bind shares them between BSDFs).
+#[derive(Debug)]
+pub struct CoatingTables {
     /// T(μ) at μ = i/63 (μ ≥ 1e-6), for light entering from outside.
     pub external_transmittance: Vec<f32>,
     pub internal_reflectance: f32,
 }
 
-impl RoughPlastic {
-    pub fn new(
-        kind: MicrofacetType,
-        alpha: f32,
-        sample_visible: bool,
-        eta: f32,
-        diffuse: Tex,
-        specular: Tex,
-        nonlinear: bool,
-        d_mean: f32,
-        s_mean: f32,
-    ) -> Self {
-        let distr = Microfacet::new(kind, alpha, alpha, sample_visible);
+impl CoatingTables {
+    pub fn new(kind: MicrofacetType, alpha: f32, eta: f32) -> Self {
         let table_distr = Microfacet::new(kind, alpha, alpha, true);
         // 64 cosines × (32² + 128²) quadrature nodes: over a million microfacet samples, the
         // bulk of a suite scene's load time when done on one core.
@@ -223,8 +221,46 @@ impl RoughPlastic {
                 )
             })
             .collect();
-        let ext: Vec<f32> = rows.iter().map(|r| r.0).collect();
         let internal: f64 = rows.iter().map(|r| r.1).sum();
+        CoatingTables {
+            external_transmittance: rows.iter().map(|r| r.0).collect(),
+            internal_reflectance: (internal / TRANSMITTANCE_RES as f64 * 2.0) as f32,
+        }
+    }
+}
+
+impl RoughPlastic {
+    /// A roughplastic with its own coating tables.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        kind: MicrofacetType,
+        alpha: f32,
+        sample_visible: bool,
+        eta: f32,
+        diffuse: Tex,
+        specular: Tex,
+        nonlinear: bool,
+        d_mean: f32,
+        s_mean: f32,
+    ) -> Self {
+        let tables = Arc::new(CoatingTables::new(kind, alpha, eta));
+        let distr = Microfacet::new(kind, alpha, alpha, sample_visible);
+        Self::with_tables(distr, eta, diffuse, specular, nonlinear, d_mean, s_mean, tables)
+    }
+
+    /// A roughplastic whose coating `tables` were made for `distr`'s kind and roughness
+    /// and `eta`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_tables(
+        distr: Microfacet,
+        eta: f32,
+        diffuse: Tex,
+        specular: Tex,
+        nonlinear: bool,
+        d_mean: f32,
+        s_mean: f32,
+        tables: Arc<CoatingTables>,
+    ) -> Self {
         RoughPlastic {
             distr,
             eta,
@@ -232,8 +268,7 @@ impl RoughPlastic {
             specular,
             nonlinear,
             specular_sampling_weight: s_mean / (d_mean + s_mean),
-            external_transmittance: ext,
-            internal_reflectance: (internal / TRANSMITTANCE_RES as f64 * 2.0) as f32,
+            tables,
         }
     }
 
@@ -244,8 +279,8 @@ impl RoughPlastic {
         let i = (x.max(0.0) as usize).min(n - 2);
         let t = x - i as f32;
         let (a, b) = (
-            self.external_transmittance[i],
-            self.external_transmittance[i + 1],
+            self.tables.external_transmittance[i],
+            self.tables.external_transmittance[i + 1],
         );
         a + (b - a) * t
     }
@@ -279,7 +314,7 @@ impl RoughPlasticAt<'_> {
             out = self.specular * spec;
         }
         let (t_i, t_o) = (self.m.transmittance(wi.z), self.m.transmittance(wo.z));
-        let diff = diffuse_term(self.diffuse, self.m.internal_reflectance, self.m.nonlinear);
+        let diff = diffuse_term(self.diffuse, self.m.tables.internal_reflectance, self.m.nonlinear);
         out + diff * (std::f32::consts::FRAC_1_PI / (self.m.eta * self.m.eta) * wo.z * t_i * t_o)
     }
 

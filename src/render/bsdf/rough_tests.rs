@@ -286,7 +286,7 @@ fn rough_plastic_diffuse_matches_mitsuba() {
         for (wo, e) in wos.iter().zip(expect) {
             // The diffuse part alone: the total minus the specular microfacet term.
             let rho = p.diffuse.eval(Vec2::ZERO, &wl()).0[0];
-            let ri = p.internal_reflectance;
+            let ri = p.tables.internal_reflectance;
             let d = if p.nonlinear {
                 rho / (1.0 - rho * ri)
             } else {

@@ -20,6 +20,7 @@
 use super::pick;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths, jakob_hanika};
 use glam::{Mat3, Vec2, Vec3};
+use rayon::prelude::*;
 use std::f32::consts::PI;
 
 #[derive(Clone, Copy, Debug)]
@@ -76,15 +77,16 @@ impl EnvMap {
         if !(det.abs() > 1e-12) || !det.is_finite() {
             return Err("the envmap's to_world is singular".into());
         }
+        let table = crate::spectral::rgb_table::table();
         let texels: Vec<Texel> = rgb
-            .iter()
+            .par_iter()
             .map(|c| {
                 let c = c.map(|v| v.max(0.0) as f64);
                 let m = c[0].max(c[1]).max(c[2]);
                 if m > 0.0 {
                     let f = 2.0 * m;
                     Texel {
-                        coeffs: jakob_hanika::coefficients(c.map(|v| v / f)),
+                        coeffs: table.fetch(c.map(|v| (v / f) as f32)),
                         factor: f as f32,
                     }
                 } else {
