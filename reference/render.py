@@ -164,6 +164,17 @@ GOLDEN = {
         ],
     ),
     "sdfgrid": dict(spp=64, k=32, deps=["scenes/golden/volumes/sdf-shapes.vol"]),
+    "textured-plastic": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
+    "textured-conductor": dict(
+        spp=64,
+        k=32,
+        deps=["scenes/golden/textures/asym.png", "scenes/golden/textures/grey6x4.png"],
+    ),
+    "textured-dielectric-emitter": dict(
+        spp=64,
+        k=32,
+        deps=["scenes/golden/textures/asym.png", "scenes/golden/textures/grey6x4.png"],
+    ),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),

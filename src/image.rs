@@ -253,7 +253,11 @@ mod tests {
         assert!(!d.srgb, "a .hdr image is linear");
         assert_eq!((d.width, d.height, d.channels), (2, 1, 3));
         for k in 0..3 {
-            assert!((d.data[k] - px[k]).abs() < 0.01 * px[k], "{:?}", &d.data[..3]);
+            assert!(
+                (d.data[k] - px[k]).abs() < 0.01 * px[k],
+                "{:?}",
+                &d.data[..3]
+            );
         }
         let _ = std::fs::remove_dir_all(&dir);
     }

@@ -300,7 +300,11 @@ impl Table {
         let x = rgb[(l + 1) % 3] / z * (r - 1) as f32;
         let y = rgb[(l + 2) % 3] / z * (r - 1) as f32;
         let (xi, yi) = ((x as usize).min(r - 2), (y as usize).min(r - 2));
-        let zi = self.scale.partition_point(|&v| v <= z).saturating_sub(1).min(r - 2);
+        let zi = self
+            .scale
+            .partition_point(|&v| v <= z)
+            .saturating_sub(1)
+            .min(r - 2);
         let (x1, y1) = ((x - xi as f32) as f64, (y - yi as f32) as f64);
         let z1 = ((z - self.scale[zi]) / (self.scale[zi + 1] - self.scale[zi])) as f64;
         let mut out = [0.0; 3];
@@ -344,7 +348,10 @@ fn own_table_lookups_match_mitsubas_table() {
     diffs.sort_by(|a, b| a.0.total_cmp(&b.0));
     let n = diffs.len();
     let (median, p99, worst) = (diffs[n / 2].0, diffs[n * 99 / 100].0, diffs[n - 1]);
-    eprintln!("own table vs Mitsuba's: median {median:.2e}, 99% {p99:.2e}, worst {:.2e} at {:?}", worst.0, worst.1);
+    eprintln!(
+        "own table vs Mitsuba's: median {median:.2e}, 99% {p99:.2e}, worst {:.2e} at {:?}",
+        worst.0, worst.1
+    );
     // The two are solved alike (the same objective and continuation), so they differ by
     // the solvers' convergence only, far below the table's interpolation error (~1e-2).
     assert!(median < 1e-5, "{median}");

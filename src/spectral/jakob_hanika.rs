@@ -299,7 +299,11 @@ fn residual_and_jacobian(c: [f64; 3], target_lab: &[f64; 3]) -> ([f64; 3], [[f64
             1.0 / (3.0 * D * D)
         }) / w
     };
-    let (fx, fy, fz) = (df(xyz[0], white[0]), df(xyz[1], white[1]), df(xyz[2], white[2]));
+    let (fx, fy, fz) = (
+        df(xyz[0], white[0]),
+        df(xyz[1], white[1]),
+        df(xyz[2], white[2]),
+    );
     let mut jac = [[0.0; 3]; 3];
     for j in 0..3 {
         let dxyz: [f64; 3] =

@@ -237,9 +237,17 @@ mod tests {
         }
         diffs.sort_by(f32::total_cmp);
         let median = diffs[diffs.len() / 2];
-        eprintln!("table vs exact: median {median:.2e}, worst {:.2e} at {:?}; colour {worst_rgb:.2e}", worst.0, worst.1);
+        eprintln!(
+            "table vs exact: median {median:.2e}, worst {:.2e} at {:?}; colour {worst_rgb:.2e}",
+            worst.0, worst.1
+        );
         assert!(median < 2e-3, "median spectral difference {median}");
-        assert!(worst.0 < 0.02, "spectra differ by {} at {:?}", worst.0, worst.1);
+        assert!(
+            worst.0 < 0.02,
+            "spectra differ by {} at {:?}",
+            worst.0,
+            worst.1
+        );
         assert!(worst_rgb < 0.005, "colour reproduced within {worst_rgb}");
     }
 

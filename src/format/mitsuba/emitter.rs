@@ -8,7 +8,7 @@ use super::sensor::read_fov;
 use super::write::{Use, Writer, esc};
 use super::xml::resolve_file;
 use crate::diag::{Diagnostic, Result, Span};
-use crate::ir::{Emitter, Fov, FovAxis, SpectrumDesc, Texture};
+use crate::ir::{Emitter, Fov, FovAxis};
 use glam::{DMat3, DMat4, DVec3};
 use std::path::PathBuf;
 
@@ -30,7 +30,6 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
     let e = match ty {
         "area" => {
             let radiance = props.spectrum_or_texture("radiance", 1.0, SpecUse::Emission)?;
-            emitter_bitmap_only(&radiance, "the radiance of emitter \"area\"")?;
             props.finish(&["radiance"])?;
             Emitter::Area { radiance, span }
         }
@@ -89,8 +88,6 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                 Some(p) => match &p.value {
                     Value::Object(Object::Texture(t)) => {
                         p.used.set(true);
-                        let d = SpectrumDesc::Texture(Box::new(t.clone()));
-                        emitter_bitmap_only(&d, "the texture of emitter \"spot\"")?;
                         Some(Box::new(t.clone()))
                     }
                     _ => {
@@ -161,7 +158,6 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
             // in [0, 1], a float a flat spectrum; D65·scale multiplies it. A bitmap gives its
             // texels times scale, and its resolution sets the aspect ratio (bind reads it).
             let irradiance = props.spectrum_or_texture("irradiance", 1.0, SpecUse::Reflectance)?;
-            emitter_bitmap_only(&irradiance, "the irradiance of emitter \"projector\"")?;
             let scale = props.positive_float("scale", 1.0, true)?;
             let to_world = to_world_or_identity(props)?;
             let fov = read_fov(props)?;
@@ -238,21 +234,6 @@ fn check_invertible(to_world: &DMat4, ty: &str, span: &Span) -> Result<()> {
             span,
             format!("the to_world of emitter \"{ty}\" is singular"),
         ));
-    }
-    Ok(())
-}
-
-/// Emitters take bitmap textures only (what Mitsuba's test scenes use; a checkerboard or
-/// mesh attribute in an emitter is refused).
-fn emitter_bitmap_only(d: &SpectrumDesc, what: &str) -> Result<()> {
-    if let SpectrumDesc::Texture(t) = d {
-        if !matches!(**t, Texture::Bitmap { .. }) {
-            return Err(Diagnostic::at(
-                t.span(),
-                format!("{what} cannot be a {} texture in spektral", t.plugin()),
-            )
-            .with_hint("use a bitmap texture or a constant spectrum"));
-        }
     }
     Ok(())
 }

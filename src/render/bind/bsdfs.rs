@@ -141,11 +141,12 @@ fn bind_microfacet(
     cx: &mut Cx,
 ) -> Result<bsdf::microfacet::TexturedMicrofacet> {
     let kind = microfacet_type(m.distribution);
+    // Roughness is one number per point (Mitsuba's `eval_1`).
     let (u, v) = match &m.alpha {
-        ir::Roughness::Isotropic(a) => (bind_tex(a, Role::Reflectance, span, cx)?, None),
+        ir::Roughness::Isotropic(a) => (bind_float_tex(a, "the roughness alpha", span, cx)?, None),
         ir::Roughness::Anisotropic { u, v } => (
-            bind_tex(u, Role::Reflectance, span, cx)?,
-            Some(bind_tex(v, Role::Reflectance, span, cx)?),
+            bind_float_tex(u, "the roughness alpha_u", span, cx)?,
+            Some(bind_float_tex(v, "the roughness alpha_v", span, cx)?),
         ),
     };
     Ok(bsdf::microfacet::TexturedMicrofacet {

@@ -67,6 +67,9 @@ pub(super) fn bind_shapes(
             None => out.emitter.push(None),
         }
     }
+    // What a shape lends its BSDF and emitter is not the scene emitters' to use.
+    cx.shape_mesh = None;
+    cx.shape_u = None;
     Ok(out)
 }
 

@@ -4,9 +4,11 @@
 //! `ir::resolve`; this module calls it and adds what only binding knows.
 
 use super::Cx;
+use super::textures::bind_tex;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir;
 use crate::ir::resolve::Role;
+use crate::render::texture::Tex;
 use crate::spectral::{LAMBDA_MAX, LAMBDA_MIN, Spectrum, glass, named};
 
 pub(super) fn bind_spectrum(
@@ -19,14 +21,25 @@ pub(super) fn bind_spectrum(
     ir::resolve::spectrum(d, role, upsample, span, &mut |note| cx.note(note))
 }
 
-/// A conductor's (η, k): a preset resolved once (both curves), or two complex IORs.
+/// A conductor's (η, k): a preset resolved once (both curves), or two complex IORs, each
+/// a spectrum or a texture.
 pub(super) fn bind_conductor_ior(
     ior: &ir::ConductorIor,
     span: &Span,
     cx: &mut Cx,
-) -> Result<(Spectrum, Spectrum)> {
+) -> Result<(Tex, Tex)> {
+    if let ir::ConductorIor::Explicit { eta, k } = ior {
+        if matches!(eta, ir::SpectrumDesc::Texture(_)) || matches!(k, ir::SpectrumDesc::Texture(_))
+        {
+            return Ok((
+                bind_tex(eta, Role::ComplexIor, span, cx)?,
+                bind_tex(k, Role::ComplexIor, span, cx)?,
+            ));
+        }
+    }
     let upsample = cx.opts.upsample;
-    ir::resolve::conductor_ior(ior, upsample, span, &mut |note| cx.note(note))
+    let (eta, k) = ir::resolve::conductor_ior(ior, upsample, span, &mut |note| cx.note(note))?;
+    Ok((Tex::Uniform(eta), Tex::Uniform(k)))
 }
 
 /// An emitter's spectrum; with `--illuminant`, that illuminant at the same luminance

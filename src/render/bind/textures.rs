@@ -31,12 +31,13 @@ pub(super) fn bind_tex(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut C
     let ir::SpectrumDesc::Texture(t) = d else {
         return Ok(Tex::Uniform(bind_spectrum(d, role, span, cx)?));
     };
-    if role != Role::Reflectance {
-        return Err(Diagnostic::at(
-            t.span(),
-            format!("a {} texture cannot be used here", t.plugin()),
-        ));
-    }
+    // A texture's texels are read as reflectances (upsampled, clamped to [0, 1]) in every
+    // role: Mitsuba reads a conductor's textured η and k so, and an emitter's texels
+    // without D65 (`emitter_tex`).
+    let role = match role {
+        Role::Emission => Role::Reflectance,
+        r => r,
+    };
     Ok(match &**t {
         ir::Texture::Bitmap { raw, span, .. } => {
             let b = load_bitmap(t, cx)?;
@@ -74,9 +75,9 @@ pub(super) fn bind_tex(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut C
     })
 }
 
-/// A texture on an emitter (area radiance, spot texture, projector irradiance): a bitmap,
-/// whose upsampled texels Mitsuba 3.9.1 uses as they are (no D65). `--illuminant` does not
-/// re-light it.
+/// A texture on an emitter (area radiance, spot texture, projector irradiance): its
+/// upsampled values Mitsuba 3.9.1 uses as they are (no D65), as for a reflectance.
+/// `--illuminant` does not re-light it.
 pub(super) fn emitter_tex(t: &ir::Texture, cx: &mut Cx) -> Result<Tex> {
     if cx.opts.illuminant.is_some() {
         cx.note(format!(
@@ -84,21 +85,12 @@ pub(super) fn emitter_tex(t: &ir::Texture, cx: &mut Cx) -> Result<Tex> {
             t.span()
         ));
     }
-    match t {
-        ir::Texture::Bitmap { .. } => bind_tex(
-            &ir::SpectrumDesc::Texture(Box::new(t.clone())),
-            Role::Reflectance,
-            t.span(),
-            cx,
-        ),
-        other => Err(Diagnostic::at(
-            other.span(),
-            format!(
-                "an emitter cannot take a {} texture in spektral",
-                other.plugin()
-            ),
-        )),
-    }
+    bind_tex(
+        &ir::SpectrumDesc::Texture(Box::new(t.clone())),
+        Role::Reflectance,
+        t.span(),
+        cx,
+    )
 }
 
 /// Binds a `mesh_attribute` texture to the mesh of the shape being bound.

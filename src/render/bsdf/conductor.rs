@@ -8,7 +8,7 @@ use crate::optics::fresnel::fresnel_conductor;
 use crate::render::polarization::bsdf::{PolarizedModel, fresnel_model};
 use crate::render::polarization::fresnel::specular_reflection;
 use crate::render::texture::Tex;
-use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
+use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
 pub const FLAGS: BsdfFlags = BsdfFlags::DELTA_REFLECTION;
@@ -22,16 +22,10 @@ pub struct Conductor {
 }
 
 impl Conductor {
-    pub fn at(
-        eta: &Spectrum,
-        k: &Spectrum,
-        reflectance: &Tex,
-        sp: &ShadingPoint,
-        wl: &Wavelengths,
-    ) -> Self {
+    pub fn at(eta: &Tex, k: &Tex, reflectance: &Tex, sp: &ShadingPoint, wl: &Wavelengths) -> Self {
         Conductor {
-            eta: eta.eval(wl),
-            k: k.eval(wl),
+            eta: eta.eval(sp, wl),
+            k: k.eval(sp, wl),
             reflectance: reflectance.eval(sp, wl),
         }
     }

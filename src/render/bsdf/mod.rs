@@ -241,8 +241,8 @@ pub enum Bsdf {
     },
     /// Smooth conductor with complex index η + ik (relative to the exterior), one-sided.
     Conductor {
-        eta: Spectrum,
-        k: Spectrum,
+        eta: Tex,
+        k: Tex,
         reflectance: Tex,
     },
     /// Different BSDFs on the two sides; the back one sees mirrored directions.

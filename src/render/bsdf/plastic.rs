@@ -245,7 +245,9 @@ impl RoughPlastic {
     ) -> Self {
         let tables = Arc::new(CoatingTables::new(kind, alpha, eta));
         let distr = Microfacet::new(kind, alpha, alpha, sample_visible);
-        Self::with_tables(distr, eta, diffuse, specular, nonlinear, d_mean, s_mean, tables)
+        Self::with_tables(
+            distr, eta, diffuse, specular, nonlinear, d_mean, s_mean, tables,
+        )
     }
 
     /// A roughplastic whose coating `tables` were made for `distr`'s kind and roughness
@@ -314,7 +316,11 @@ impl RoughPlasticAt<'_> {
             out = self.specular * spec;
         }
         let (t_i, t_o) = (self.m.transmittance(wi.z), self.m.transmittance(wo.z));
-        let diff = diffuse_term(self.diffuse, self.m.tables.internal_reflectance, self.m.nonlinear);
+        let diff = diffuse_term(
+            self.diffuse,
+            self.m.tables.internal_reflectance,
+            self.m.nonlinear,
+        );
         out + diff * (std::f32::consts::FRAC_1_PI / (self.m.eta * self.m.eta) * wo.z * t_i * t_o)
     }
 

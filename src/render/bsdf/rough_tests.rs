@@ -33,8 +33,8 @@ fn rough_conductor(kind: MicrofacetType, au: f32, av: f32, visible: bool) -> Bsd
             alpha_v: Some(Tex::constant(av)),
             sample_visible: visible,
         },
-        eta: Spectrum::constant(0.0),
-        k: Spectrum::constant(1.0),
+        eta: Tex::constant(0.0),
+        k: Tex::constant(1.0),
         reflectance: Tex::constant(1.0),
     }))
 }

@@ -8,7 +8,7 @@
 use super::microfacet::{Microfacet, TexturedMicrofacet, reflect};
 use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint, conductor};
 use crate::render::texture::Tex;
-use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
+use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
 pub const FLAGS: BsdfFlags = BsdfFlags::GLOSSY_REFLECTION;
@@ -16,8 +16,8 @@ pub const FLAGS: BsdfFlags = BsdfFlags::GLOSSY_REFLECTION;
 #[derive(Clone, Debug)]
 pub struct RoughConductor {
     pub microfacet: TexturedMicrofacet,
-    pub eta: Spectrum,
-    pub k: Spectrum,
+    pub eta: Tex,
+    pub k: Tex,
     pub reflectance: Tex,
 }
 
@@ -26,8 +26,8 @@ impl RoughConductor {
         RoughConductorAt {
             m: self,
             d: self.microfacet.at(sp),
-            eta: self.eta.eval(wl),
-            k: self.k.eval(wl),
+            eta: self.eta.eval(sp, wl),
+            k: self.k.eval(sp, wl),
             reflectance: self.reflectance.eval(sp, wl),
         }
     }

@@ -100,8 +100,8 @@ pub(crate) fn conductor_ior(props: &Props) -> Result<(ConductorIor, bool)> {
             ));
         }
         let ior = ConductorIor::Explicit {
-            eta: props.spectrum("eta", 0.0, SpecUse::Unbounded)?,
-            k: props.spectrum("k", 1.0, SpecUse::Unbounded)?,
+            eta: props.spectrum_or_texture("eta", 0.0, SpecUse::Unbounded)?,
+            k: props.spectrum_or_texture("k", 1.0, SpecUse::Unbounded)?,
         };
         return Ok((ior, true));
     }

@@ -1,11 +1,13 @@
 //! Mitsuba's `conductor` BSDF, both directions: `read` turns `<bsdf type="conductor">` into
 //! `ir::Bsdf::Conductor`, `write` turns that back into XML.
 //!
-//! Parameters: material (Mitsuba's 71 presets), eta, k, specular_reflectance.
+//! Parameters: material (Mitsuba's 71 presets), eta, k, specular_reflectance (eta, k and
+//! specular_reflectance spectra or textures).
 //!
 //! Not supported: nothing (no parameter of it is refused).
 //!
-//! Reference scenes: golden/conductor-presets, golden/conductor-etak. (README.md, the plugin
+//! Reference scenes: golden/conductor-presets, golden/conductor-etak,
+//! golden/textured-conductor. (README.md, the plugin
 //! table, row `bsdf | conductor`.)
 
 use super::super::props::{Props, SpecUse};

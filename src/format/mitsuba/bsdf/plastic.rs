@@ -1,12 +1,12 @@
 //! Mitsuba's `plastic` BSDF, both directions: `read` turns `<bsdf type="plastic">` into
 //! `ir::Bsdf::Plastic`, `write` turns that back into XML.
 //!
-//! Parameters: diffuse_reflectance, specular_reflectance, int_ior, ext_ior (numbers or names),
-//! nonlinear.
+//! Parameters: diffuse_reflectance, specular_reflectance (spectra or textures), int_ior,
+//! ext_ior (numbers or names), nonlinear.
 //!
 //! Not supported (an error naming it): catalogue glasses.
 //!
-//! Reference scenes: golden/plastic. (README.md, the plugin table, row `bsdf | plastic`.)
+//! Reference scenes: golden/plastic, golden/textured-plastic. (README.md, the plugin table, row `bsdf | plastic`.)
 
 use super::super::defaults::DEFAULT_DIFFUSE_REFLECTANCE;
 use super::super::props::{Props, SpecUse};
@@ -55,12 +55,13 @@ pub(super) struct Layers {
 /// What plastic and roughplastic share after their IORs and microfacet: the diffuse and
 /// specular layers, `nonlinear`, and the finish (`reads` are the names read before).
 pub(super) fn read_layers(props: &Props, reads: &[&str]) -> Result<Layers> {
-    let diffuse_reflectance = props.spectrum(
+    let diffuse_reflectance = props.spectrum_or_texture(
         "diffuse_reflectance",
         DEFAULT_DIFFUSE_REFLECTANCE,
         SpecUse::Reflectance,
     )?;
-    let specular_reflectance = props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
+    let specular_reflectance =
+        props.spectrum_or_texture("specular_reflectance", 1.0, SpecUse::Reflectance)?;
     let nonlinear = props.boolean("nonlinear", false)?;
     let mut reads = reads.to_vec();
     reads.extend(["diffuse_reflectance", "specular_reflectance", "nonlinear"]);

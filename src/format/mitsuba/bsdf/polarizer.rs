@@ -20,7 +20,7 @@ use crate::ir::Bsdf;
 /// Reads `<bsdf type="polarizer">`.
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     let theta = props.angle("theta", 0.0)?;
-    let transmittance = props.spectrum("transmittance", 1.0, SpecUse::Reflectance)?;
+    let transmittance = props.spectrum_or_texture("transmittance", 1.0, SpecUse::Reflectance)?;
     let polarizing = props.boolean("polarizing", true)?;
     props.finish(&["theta", "transmittance", "polarizing"])?;
     Ok(Bsdf::Polarizer {

@@ -17,7 +17,7 @@ use crate::ir::Bsdf;
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     let theta = props.angle("theta", 0.0)?;
     let delta = props.angle("delta", 90.0)?;
-    let transmittance = props.spectrum("transmittance", 1.0, SpecUse::Reflectance)?;
+    let transmittance = props.spectrum_or_texture("transmittance", 1.0, SpecUse::Reflectance)?;
     props.finish(&["theta", "delta", "transmittance"])?;
     Ok(Bsdf::Retarder {
         theta,

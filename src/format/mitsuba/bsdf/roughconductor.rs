@@ -2,11 +2,12 @@
 //! type="roughconductor">` into `ir::Bsdf::RoughConductor`, `write` turns that back into XML.
 //!
 //! Parameters: material (presets, "none"), eta, k, distribution (beckmann, ggx), alpha or
-//! alpha_u/alpha_v (float or texture), specular_reflectance, sample_visible.
+//! alpha_u/alpha_v (float or texture), specular_reflectance, sample_visible; eta, k and
+//! specular_reflectance may be textures.
 //!
-//! Not supported (an error naming it): textured eta/k.
+//! Not supported: nothing (no parameter of it is refused).
 //!
-//! Reference scenes: golden/rough-conductor,
+//! Reference scenes: golden/rough-conductor, golden/textured-conductor,
 //! suite/bsdf_spheres/test_textured_roughconductor_path. (README.md, the plugin table, row
 //! `bsdf | roughconductor`.)
 
@@ -20,7 +21,8 @@ use crate::ir::Bsdf;
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     let (ior, explicit) = conductor_ior(props)?;
     let microfacet = microfacet(props, true, true)?;
-    let specular_reflectance = props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
+    let specular_reflectance =
+        props.spectrum_or_texture("specular_reflectance", 1.0, SpecUse::Reflectance)?;
     let mut reads = vec!["material"];
     if explicit {
         reads.extend(["eta", "k"]);

@@ -22,9 +22,10 @@ pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     let (int_ior, ext_ior) = dielectric_iors(props)?;
     iors_differ(props, &int_ior, &ext_ior)?;
     let microfacet = microfacet(props, true, true)?;
-    let specular_reflectance = props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
+    let specular_reflectance =
+        props.spectrum_or_texture("specular_reflectance", 1.0, SpecUse::Reflectance)?;
     let specular_transmittance =
-        props.spectrum("specular_transmittance", 1.0, SpecUse::Reflectance)?;
+        props.spectrum_or_texture("specular_transmittance", 1.0, SpecUse::Reflectance)?;
     let mut reads = vec!["int_ior", "ext_ior"];
     reads.extend(MICROFACET_READS);
     reads.extend(["specular_reflectance", "specular_transmittance"]);

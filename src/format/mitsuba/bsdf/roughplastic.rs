@@ -1,13 +1,14 @@
 //! Mitsuba's `roughplastic` BSDF, both directions: `read` turns `<bsdf type="roughplastic">`
 //! into `ir::Bsdf::RoughPlastic`, `write` turns that back into XML.
 //!
-//! Parameters: as plastic, plus distribution, alpha (float), sample_visible (Mitsuba's
-//! tabulated rough transmittance and internal reflectance).
+//! Parameters: as plastic (diffuse_reflectance and specular_reflectance spectra or
+//! textures), plus distribution, alpha (float), sample_visible (Mitsuba's tabulated rough
+//! transmittance and internal reflectance).
 //!
-//! Not supported (an error naming it): anisotropic or textured alpha (Mitsuba rejects
-//! anisotropy too).
+//! Not supported (an error naming it): anisotropic or textured alpha (Mitsuba rejects both:
+//! its tables are for one roughness).
 //!
-//! Reference scenes: golden/rough-plastic. (README.md, the plugin table, row `bsdf |
+//! Reference scenes: golden/rough-plastic, golden/textured-roughplastic. (README.md, the plugin table, row `bsdf |
 //! roughplastic`.)
 
 use super::super::props::Props;

@@ -18,9 +18,10 @@ use crate::ir::Bsdf;
 /// Reads `<bsdf type="thindielectric">`.
 pub(crate) fn read(props: &Props) -> Result<Bsdf> {
     let (int_ior, ext_ior) = dielectric_iors(props)?;
-    let specular_reflectance = props.spectrum("specular_reflectance", 1.0, SpecUse::Reflectance)?;
+    let specular_reflectance =
+        props.spectrum_or_texture("specular_reflectance", 1.0, SpecUse::Reflectance)?;
     let specular_transmittance =
-        props.spectrum("specular_transmittance", 1.0, SpecUse::Reflectance)?;
+        props.spectrum_or_texture("specular_transmittance", 1.0, SpecUse::Reflectance)?;
     props.finish(&[
         "int_ior",
         "ext_ior",
