@@ -192,10 +192,14 @@ pub fn decode(path: &Path) -> Result<DecodedImage, String> {
         ::image::ColorType::Rgb32F | ::image::ColorType::Rgba32F
     );
     let grey = !img.color().has_color();
-    let (channels, data): (usize, Vec<f32>) = if grey {
-        (1, img.to_luma32f().into_raw())
-    } else {
-        (3, img.to_rgb32f().into_raw())
+    // 8-bit images (most JPEGs and PNGs) by hand: the generic conversion costs more than
+    // the rest of a texture's loading.
+    let byte = |v: &u8| *v as f32 / 255.0;
+    let (channels, data): (usize, Vec<f32>) = match (&img, grey) {
+        (::image::DynamicImage::ImageLuma8(b), _) => (1, b.as_raw().iter().map(byte).collect()),
+        (::image::DynamicImage::ImageRgb8(b), _) => (3, b.as_raw().iter().map(byte).collect()),
+        (_, true) => (1, img.to_luma32f().into_raw()),
+        (_, false) => (3, img.to_rgb32f().into_raw()),
     };
     Ok(DecodedImage {
         width: w as usize,

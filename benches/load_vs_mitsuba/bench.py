@@ -110,14 +110,14 @@ def make_scenes(out):
         )
     (out / "instances.xml").write_text(
         scene(
-            """    <shapegroup id="group">
+            """    <shape type="shapegroup" id="group">
         <shape type="sphere"><float name="radius" value="0.3"/>
             <bsdf type="roughplastic"><float name="alpha" value="0.25"/><rgb name="diffuse_reflectance" value="0.7, 0.2, 0.1"/></bsdf>
         </shape>
         <shape type="sphere"><float name="radius" value="0.1"/><point name="center" x="0.35" y="0" z="0"/>
             <bsdf type="roughplastic"><string name="distribution" value="ggx"/><float name="alpha" value="0.1"/></bsdf>
         </shape>
-    </shapegroup>
+    </shape>
 """
             + "\n".join(inst)
             + "\n    <emitter type=\"constant\"/>"

@@ -472,8 +472,17 @@ pub fn make_bitmap(
     use rayon::prelude::*;
     let mut data = img.data;
     if img.srgb && !raw {
-        data.par_iter_mut()
-            .for_each(|v| *v = crate::spectral::color::srgb_decode(*v));
+        // 8-bit values (k/255 exactly) from a table of their 256 decodings, others computed.
+        let lut: [f32; 256] =
+            std::array::from_fn(|k| crate::spectral::color::srgb_decode(k as f32 / 255.0));
+        data.par_iter_mut().for_each(|v| {
+            let k = (*v * 255.0).round();
+            *v = if (0.0..=255.0).contains(&k) && k / 255.0 == *v {
+                lut[k as usize]
+            } else {
+                crate::spectral::color::srgb_decode(*v)
+            };
+        });
     }
     let kind = match (img.channels, raw) {
         (1, _) => TexelKind::Grey,

@@ -51,10 +51,12 @@ impl Props {
                 _ => SpectrumDesc::Uniform(*v),
             }),
             Value::Spectrum(s) => Ok(s.clone()),
+            // Every parameter Mitsuba 3.9.1 reads as a texture is read with
+            // `spectrum_or_texture`; the others want a value that does not vary in space.
             Value::Object(Object::Texture(t)) => Err(Diagnostic::at(
                 &p.span,
                 format!(
-                    "\"{}\" of {} cannot take a texture in spektral (a {} texture was given)",
+                    "\"{}\" of {} takes no texture (a {} texture was given): it is one value for the whole plugin, as in Mitsuba",
                     p.name,
                     self.what,
                     t.plugin()

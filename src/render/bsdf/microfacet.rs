@@ -180,8 +180,22 @@ impl Microfacet {
     /// Visible normals: stretch wi to the α = 1 configuration, sample a slope there for an
     /// incident direction in the xz-plane, rotate it back by wi's azimuth, unstretch.
     fn sample_visible_normal(&self, wi: Vec3, u: Vec2) -> (Vec3, f32) {
-        let (au, av) = (self.alpha_u, self.alpha_v);
-        let ws = Vec3::new(au * wi.x, av * wi.y, wi.z).normalize();
+        let (ws, sin_phi, cos_phi) = self.stretched(wi);
+        let s = match self.kind {
+            MicrofacetType::Beckmann => beckmann_visible_slope(ws.z, u),
+            MicrofacetType::Ggx => ggx_visible_slope(ws.z, u),
+        };
+        let m = self.unstretch_slope(s, sin_phi, cos_phi);
+        if !m.is_finite() {
+            return (Vec3::Z, 0.0);
+        }
+        let pdf = self.d(m) * self.g1(wi, m) * wi.dot(m).abs() / wi.z;
+        (m, if pdf.is_finite() { pdf } else { 0.0 })
+    }
+
+    /// wi stretched to the α = 1 configuration, and its azimuth (sin φ, cos φ).
+    fn stretched(&self, wi: Vec3) -> (Vec3, f32, f32) {
+        let ws = Vec3::new(self.alpha_u * wi.x, self.alpha_v * wi.y, wi.z).normalize();
         let st2 = ws.x * ws.x + ws.y * ws.y;
         let (sin_phi, cos_phi) = if st2 <= 4.0 * f32::EPSILON {
             (0.0, 1.0)
@@ -189,18 +203,47 @@ impl Microfacet {
             let r = 1.0 / st2.sqrt();
             ((ws.y * r).clamp(-1.0, 1.0), (ws.x * r).clamp(-1.0, 1.0))
         };
-        let s = match self.kind {
-            MicrofacetType::Beckmann => beckmann_visible_slope(ws.z, u),
-            MicrofacetType::Ggx => ggx_visible_slope(ws.z, u),
-        };
+        (ws, sin_phi, cos_phi)
+    }
+
+    /// The normal of the α = 1 slope `s` (sampled for wi's azimuth φ), rotated back by φ
+    /// and unstretched.
+    fn unstretch_slope(&self, s: Vec2, sin_phi: f32, cos_phi: f32) -> Vec3 {
+        let (au, av) = (self.alpha_u, self.alpha_v);
         let sx = (cos_phi * s.x - sin_phi * s.y) * au;
         let sy = (sin_phi * s.x + cos_phi * s.y) * av;
-        let m = Vec3::new(-sx, -sy, 1.0).normalize();
-        if !m.is_finite() {
-            return (Vec3::Z, 0.0);
+        Vec3::new(-sx, -sy, 1.0).normalize()
+    }
+
+    /// The visible normals `sample(wi, (ux[i], uy[j]))` would give, for every i and j
+    /// (row-major in i), without their pdfs. Beckmann's slope splits into an x part that
+    /// depends on ux alone (a Newton inversion) and a y part on uy alone, so each is
+    /// solved once per node instead of once per pair: what makes roughplastic's coating
+    /// tables cheap.
+    pub fn visible_normals_on_grid(&self, wi: Vec3, ux: &[f32], uy: &[f32]) -> Vec<Vec3> {
+        let mut out = Vec::with_capacity(ux.len() * uy.len());
+        let visible = Microfacet {
+            sample_visible: true,
+            ..*self
+        };
+        if self.kind != MicrofacetType::Beckmann {
+            for &x in ux {
+                for &y in uy {
+                    out.push(visible.sample(wi, Vec2::new(x, y)).0);
+                }
+            }
+            return out;
         }
-        let pdf = self.d(m) * self.g1(wi, m) * wi.dot(m).abs() / wi.z;
-        (m, if pdf.is_finite() { pdf } else { 0.0 })
+        let (ws, sin_phi, cos_phi) = self.stretched(wi);
+        let ys: Vec<f32> = uy.iter().map(|&y| beckmann_slope_y(y)).collect();
+        for &x in ux {
+            let sx = beckmann_slope_x(ws.z, x);
+            for &sy in &ys {
+                let m = self.unstretch_slope(Vec2::new(sx, sy), sin_phi, cos_phi);
+                out.push(if m.is_finite() { m } else { Vec3::Z });
+            }
+        }
+        out
     }
 }
 
@@ -224,7 +267,18 @@ fn ggx_visible_slope(cos_theta_i: f32, u: Vec2) -> Vec2 {
 /// x < cot θi, whose CDF (1 + erf x + tan θi e^(−x²)/√π, up to normalisation) is inverted by
 /// safeguarded Newton iteration; the y-slope is an independent Gaussian.
 fn beckmann_visible_slope(cos_theta_i: f32, u: Vec2) -> Vec2 {
-    let u = Vec2::new(u.x.clamp(1e-6, 1.0 - 1e-6), u.y.clamp(1e-6, 1.0 - 1e-6));
+    Vec2::new(beckmann_slope_x(cos_theta_i, u.x), beckmann_slope_y(u.y))
+}
+
+/// The y part of [`beckmann_visible_slope`]: a Gaussian.
+fn beckmann_slope_y(uy: f32) -> f32 {
+    let uy = uy.clamp(1e-6, 1.0 - 1e-6);
+    erfinv(2.0 * uy as f64 - 1.0) as f32
+}
+
+/// The x part of [`beckmann_visible_slope`].
+fn beckmann_slope_x(cos_theta_i: f32, ux: f32) -> f32 {
+    let ux = ux.clamp(1e-6, 1.0 - 1e-6);
     let ct = (cos_theta_i as f64).clamp(1e-7, 1.0);
     let tan_t = (1.0 - ct * ct).max(0.0).sqrt() / ct;
     const INV_SQRT_PI: f64 = 0.564_189_583_547_756_3;
@@ -235,7 +289,7 @@ fn beckmann_visible_slope(cos_theta_i: f32, u: Vec2) -> Vec2 {
     } else {
         6.0
     };
-    let target = u.x as f64 * cdf(hi);
+    let target = ux as f64 * cdf(hi);
     let (mut lo, mut up) = (-6.0f64, hi);
     let mut x = 0.5 * (lo + up).clamp(-3.0, 3.0);
     for _ in 0..60 {
@@ -259,11 +313,52 @@ fn beckmann_visible_slope(cos_theta_i: f32, u: Vec2) -> Vec2 {
         }
         x = nx;
     }
-    Vec2::new(x as f32, erfinv(2.0 * u.y as f64 - 1.0) as f32)
+    x as f32
 }
 
-/// erf to ~1e-15 (series for small |x|, continued fraction for the complement otherwise).
+/// erf to ~1e-15: cubic Hermite interpolation in a table of erf and its derivative
+/// (2/√π·e^(−x²)) on [0, 6] at 2⁻¹² steps, whose error bound h⁴/384·max|erf⁽⁴⁾| is ~5e-17.
+/// (Beckmann's visible-normal sampling inverts a CDF built on erf by Newton iteration, and
+/// roughplastic's coating tables do that a million times when a scene loads: the series
+/// below costs ~40 terms per call, the table a few multiplications.)
 pub fn erf(x: f64) -> f64 {
+    const STEPS_PER_UNIT: f64 = 4096.0;
+    const N: usize = 6 * 4096;
+    static TABLE: std::sync::OnceLock<Vec<[f64; 2]>> = std::sync::OnceLock::new();
+    let ax = x.abs();
+    if ax.is_nan() {
+        return x;
+    }
+    if ax >= 6.0 {
+        return 1.0f64.copysign(x);
+    }
+    let table = TABLE.get_or_init(|| {
+        (0..=N)
+            .map(|i| {
+                let t = i as f64 / STEPS_PER_UNIT;
+                [
+                    erf_series(t),
+                    std::f64::consts::FRAC_2_SQRT_PI * (-t * t).exp(),
+                ]
+            })
+            .collect()
+    });
+    let p = ax * STEPS_PER_UNIT;
+    let i = (p as usize).min(N - 1);
+    let t = p - i as f64;
+    let h = 1.0 / STEPS_PER_UNIT;
+    let ([f0, d0], [f1, d1]) = (table[i], table[i + 1]);
+    let (t2, t3) = (t * t, t * t * t);
+    let r = (2.0 * t3 - 3.0 * t2 + 1.0) * f0
+        + (t3 - 2.0 * t2 + t) * h * d0
+        + (-2.0 * t3 + 3.0 * t2) * f1
+        + (t3 - t2) * h * d1;
+    r.copysign(x)
+}
+
+/// erf to ~1e-15 (series for small |x|, continued fraction for the complement otherwise):
+/// the values [`erf`] interpolates.
+fn erf_series(x: f64) -> f64 {
     let ax = x.abs();
     let r = if ax < 2.5 {
         // Maclaurin series: erf x = 2/√π Σ (−1)ⁿ x^(2n+1) / (n! (2n+1)).
@@ -414,10 +509,11 @@ fn rough_quadrature(distr: &Microfacet, wi: Vec3, eta: f32, transmit: bool) -> f
     if wi.z <= 0.0 {
         return 0.0;
     }
-    for (i, &nx) in nodes.iter().enumerate() {
-        for (j, &ny) in nodes.iter().enumerate() {
-            let u = Vec2::new((nx * 0.5 + 0.5) as f32, (ny * 0.5 + 0.5) as f32);
-            let (m, _) = visible.sample(wi, u);
+    let u: Vec<f32> = nodes.iter().map(|&x| (x * 0.5 + 0.5) as f32).collect();
+    let normals = visible.visible_normals_on_grid(wi, &u, &u);
+    for i in 0..n {
+        for j in 0..n {
+            let m = normals[i * n + j];
             let f = fresnel_dielectric(wi.dot(m), eta);
             let w = weights[i] * weights[j] * 0.25;
             let v = if transmit {
@@ -512,6 +608,41 @@ mod tests {
         let d = Microfacet::new(MicrofacetType::Ggx, 0.0, f32::NAN, true);
         assert_eq!(d.alpha_u, MIN_ALPHA);
         assert_eq!(d.alpha_v, MIN_ALPHA);
+    }
+
+    /// The grid shortcut gives exactly the normals `sample` gives, node by node.
+    #[test]
+    fn visible_normals_on_grid_are_the_sampled_ones() {
+        let u = [1e-7f32, 0.013, 0.31, 0.5, 0.77, 0.999_99];
+        for m in all_kinds() {
+            for wi in [
+                Vec3::new(0.6, 0.0, 0.8),
+                Vec3::new(-0.3, 0.5, 0.812_404),
+                Vec3::new(0.0, 0.0, 1.0),
+            ] {
+                let grid = m.visible_normals_on_grid(wi, &u, &u);
+                let visible = Microfacet {
+                    sample_visible: true,
+                    ..m
+                };
+                for (i, &x) in u.iter().enumerate() {
+                    for (j, &y) in u.iter().enumerate() {
+                        let want = visible.sample(wi, Vec2::new(x, y)).0;
+                        assert_eq!(grid[i * u.len() + j], want, "{m:?} {wi} ({x}, {y})");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn erf_table_matches_the_series() {
+        let mut worst = 0.0f64;
+        for i in 0..20_000 {
+            let x = -6.5 + 13.0 * (i as f64 + 0.37) / 20_000.0;
+            worst = worst.max((erf(x) - erf_series(x)).abs());
+        }
+        assert!(worst < 1e-14, "{worst}");
     }
 
     #[test]
