@@ -318,9 +318,14 @@ mod tests {
         let d = Vec3::new(phi.sin(), 0.0, -phi.cos());
         let wl = Wavelengths::sample_visible(0.3);
         let at = m.eval(d, &wl);
+        // White is 2·D65 times the grey ½, whose spectrum comes from the coefficient table
+        // (within ~1e-4 of the exact ½ that `srgb_emitter` uses).
         let expect = Spectrum::srgb_emitter([1.0, 1.0, 1.0]).eval(&wl);
+        let grey = crate::spectral::rgb_table::fetch([0.5; 3]);
         for k in 0..4 {
-            assert!((at.0[k] - expect.0[k]).abs() < 1e-4 * expect.0[k]);
+            let want = expect.0[k] * jakob_hanika::sigmoid_eval(grey, wl.lambda[k]) / 0.5;
+            assert!((at.0[k] - want).abs() < 1e-4 * want, "{} vs {want}", at.0[k]);
+            assert!((want - expect.0[k]).abs() < 1e-3 * expect.0[k]);
         }
         assert!(m.eval(-d, &wl).is_black());
     }
