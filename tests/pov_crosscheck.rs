@@ -336,6 +336,18 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
         "area emitter radiance: a bitmap texture has no POV-Ray form",
     ),
     (
+        "textured-plastic.xml",
+        "diffuse reflectance: a bitmap texture has no POV-Ray form here",
+    ),
+    (
+        "textured-conductor.xml",
+        "a bitmap texture cannot be used here",
+    ),
+    (
+        "textured-dielectric-emitter.xml",
+        "specular transmittance: a checkerboard texture has no POV-Ray form here",
+    ),
+    (
         "mesh-attribute.xml",
         "a mesh_attribute texture as a reflectance",
     ),

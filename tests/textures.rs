@@ -116,20 +116,31 @@ fn mesh_attributes_that_cannot_be_read_are_errors() {
     );
 }
 
+/// Emitters take any texture where Mitsuba takes one (a spot's texture, an area
+/// radiance), and none where Mitsuba wants a value that does not vary in space (a point
+/// light's intensity): a located error there.
 #[test]
-fn emitters_take_bitmaps_only() {
+fn emitters_take_textures_where_mitsuba_does() {
     let dir = std::env::temp_dir().join(format!("spektral-textures-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let p = dir.join("spot_checker.xml");
     std::fs::write(
         &p,
-        r#"<scene version="3.0.0"><emitter type="spot"><texture type="checkerboard" name="texture"/></emitter></scene>"#,
+        r#"<scene version="3.0.0"><emitter type="spot"><texture type="checkerboard" name="texture"/></emitter><shape type="sphere"/></scene>"#,
+    )
+    .unwrap();
+    let scene = spektral::load_scene(&p, &[]).unwrap();
+    spektral::render::bind(&scene).unwrap();
+    let p = dir.join("point_checker.xml");
+    std::fs::write(
+        &p,
+        r#"<scene version="3.0.0"><emitter type="point"><texture type="checkerboard" name="intensity"/></emitter></scene>"#,
     )
     .unwrap();
     let e = spektral::load_scene(&p, &[]).unwrap_err().to_string();
     assert!(
-        e.contains("the texture of emitter \"spot\" cannot be a checkerboard texture"),
+        e.contains("\"intensity\" of emitter \"point\" takes no texture"),
         "{e}"
     );
-    assert!(e.contains("spot_checker.xml:1:"), "not located: {e}");
+    assert!(e.contains("point_checker.xml:1:"), "not located: {e}");
 }

@@ -72,9 +72,7 @@ pub fn spectrum(
                 t.span(),
                 format!("a {} texture cannot be used here", t.plugin()),
             )
-            .with_hint(
-                "spektral takes textures for reflectances, opacities and bump/normal maps",
-            ));
+            .with_hint("one curve is needed here, and a texture varies over the surface"));
         }
         S::Named(name) => named::lookup(name)
             .ok_or_else(|| Diagnostic::at(span, format!("unknown named spectrum '{name}'")))?,

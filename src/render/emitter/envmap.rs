@@ -324,7 +324,11 @@ mod tests {
         let grey = crate::spectral::rgb_table::fetch([0.5; 3]);
         for k in 0..4 {
             let want = expect.0[k] * jakob_hanika::sigmoid_eval(grey, wl.lambda[k]) / 0.5;
-            assert!((at.0[k] - want).abs() < 1e-4 * want, "{} vs {want}", at.0[k]);
+            assert!(
+                (at.0[k] - want).abs() < 1e-4 * want,
+                "{} vs {want}",
+                at.0[k]
+            );
             assert!((want - expect.0[k]).abs() < 1e-3 * expect.0[k]);
         }
         assert!(m.eval(-d, &wl).is_black());

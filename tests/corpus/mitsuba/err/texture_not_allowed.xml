@@ -1,7 +1,5 @@
 <scene version="3.0.0">
-    <shape type="sphere">
-        <emitter type="area">
-            <texture type="checkerboard" name="radiance"/>
-        </emitter>
-    </shape>
+    <emitter type="point">
+        <texture type="checkerboard" name="intensity"/>
+    </emitter>
 </scene>
