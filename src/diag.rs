@@ -118,6 +118,8 @@ pub struct Diagnostic {
     pub hint: Option<String>,
     /// The text of the source line the span points into, for the caret display.
     pub source_line: Option<String>,
+    /// A bug in spektral rather than in its input: the CLI exits 1 instead of 2.
+    pub internal: bool,
 }
 
 impl Diagnostic {
@@ -127,7 +129,16 @@ impl Diagnostic {
             message: message.into(),
             hint: None,
             source_line: None,
+            internal: false,
         }
+    }
+
+    /// An error that is spektral's fault, not the input's.
+    pub fn internal(message: impl Into<String>) -> Self {
+        let mut d = Diagnostic::new(format!("internal error: {}", message.into()));
+        d.internal = true;
+        d.hint = Some("this is a bug in spektral; please report it with the input".into());
+        d
     }
 
     pub fn at(span: &Span, message: impl Into<String>) -> Self {
@@ -149,7 +160,15 @@ fn read_source_line(span: &Span) -> Option<String> {
     if span.line == 0 {
         return None;
     }
-    let text = std::fs::read_to_string(span.path()).ok()?;
+    // Capped: a span may point into a device or a huge file (the file was read with a cap).
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    std::fs::File::open(span.path())
+        .ok()?
+        .take(1 << 28)
+        .read_to_end(&mut bytes)
+        .ok()?;
+    let text = String::from_utf8(bytes).ok()?;
     text.lines()
         .nth(span.line as usize - 1)
         .map(|l| l.to_string())

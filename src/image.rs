@@ -58,6 +58,7 @@ pub fn read_exr(path: &Path) -> std::result::Result<ExrImage, String> {
 
 fn read_exr_unguarded(path: &Path) -> std::result::Result<ExrImage, String> {
     use exr::prelude::*;
+    crate::files::note_input(path);
     let meta = exr::meta::MetaData::read_from_file(path, false)
         .map_err(|e| format!("cannot read EXR '{}': {e}", path.display()))?;
     for h in meta.headers.iter() {
@@ -118,6 +119,7 @@ fn extension(path: &Path) -> String {
 /// checking its size in the header against [`MAX_PIXELS`].
 fn open_capped(path: &Path) -> Result<::image::DynamicImage, String> {
     let cannot = |e: &dyn std::fmt::Display| format!("cannot read image '{}': {e}", path.display());
+    crate::files::note_input(path);
     let reader = ::image::ImageReader::open(path)
         .map_err(|e| cannot(&e))?
         .with_guessed_format()

@@ -6,6 +6,7 @@
 
 pub mod bindings;
 pub mod diag;
+pub mod files;
 pub mod film;
 pub mod format;
 pub mod geometry;
@@ -27,8 +28,8 @@ use std::path::Path;
 pub const SHOWCASE_XML: &str = include_str!("../scenes/showcase.xml");
 
 /// Largest film and sample budget accepted before any allocation (spektral refuses what
-/// cannot fit in memory rather than dying half-way): 2^26 pixels (8192×8192) need 8 GiB
-/// of film statistics (`info::FILM_BYTES_PER_PIXEL`).
+/// cannot fit in memory rather than dying half-way); the film's memory is checked against
+/// `--max-film-memory` too ([`DEFAULT_FILM_MEMORY`]).
 pub const MAX_PIXELS: u64 = 1 << 26;
 pub const MAX_SAMPLES: u64 = 1 << 40;
 
@@ -104,8 +105,14 @@ fn image_size(path: &Path, span: &diag::Span) -> Result<(u32, u32)> {
     Ok((img.width as u32, img.height as u32))
 }
 
-/// Checks that a film and sample count are within what can be allocated and finished.
-pub fn check_budget(scene: &ir::Scene, spp: u32) -> Result<()> {
+/// The default of `--max-film-memory`: what a render's film may need (see
+/// [`film::memory_bytes`]); a 4096×4096 RGB film fits, an 8192×8192 one needs the flag.
+pub const DEFAULT_FILM_MEMORY: u64 = 4 << 30;
+
+/// Checks that a film and sample count are within what can be allocated and finished:
+/// at most [`MAX_PIXELS`] pixels, [`MAX_SAMPLES`] samples and `max_film_bytes` of film
+/// memory (every per-pixel buffer counted, see [`film::memory_bytes`]).
+pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u64) -> Result<()> {
     let film = &scene.sensor.film;
     let pixels = film.width as u64 * film.height as u64;
     if film.width == 0 || film.height == 0 || pixels > MAX_PIXELS {
@@ -124,6 +131,26 @@ pub fn check_budget(scene: &ir::Scene, spp: u32) -> Result<()> {
                 "{spp} samples per pixel on {pixels} pixels is outside what spektral renders (1 to {MAX_SAMPLES} samples in all)"
             ),
         ));
+    }
+    let stokes = scene.integrator.is_stokes();
+    let images = if stokes { 4 } else { 1 };
+    let channels = film::channel_names(film.pixel_format).len() as u64 + if stokes { 12 } else { 0 };
+    let border = film::ReconstructionFilter::new(film.filter).border();
+    let batches = batches.clamp(1, spp) as u64;
+    let need = film::memory_bytes(pixels, images, channels, batches, render::TILE, border);
+    if need > max_film_bytes {
+        return Err(Diagnostic::at(
+            &scene.sensor.span,
+            format!(
+                "a {}×{} film{} needs {} of memory, more than the {} allowed",
+                film.width,
+                film.height,
+                if stokes { " with Stokes images" } else { "" },
+                files::human_bytes(need),
+                files::human_bytes(max_film_bytes)
+            ),
+        )
+        .with_hint("render a smaller film (--width, --height), or allow more with --max-film-memory SIZE (e.g. 16G)"));
     }
     Ok(())
 }

@@ -64,7 +64,8 @@ enum Command {
         /// Groups to leave out.
         #[arg(long, default_value = "participating_media", value_delimiter = ',')]
         exclude: Vec<String>,
-        #[arg(long)]
+        /// Worker threads (1 to 1024; default: all cores).
+        #[arg(long, value_parser = parse_threads)]
         threads: Option<usize>,
     },
     /// Print what a scene contains and which paths the renderer takes for it.
@@ -127,8 +128,12 @@ enum Command {
         /// How many timed repetitions (the best and the median are reported).
         #[arg(long, default_value_t = 3)]
         repeat: u32,
-        #[arg(long)]
+        /// Worker threads (1 to 1024; default: all cores).
+        #[arg(long, value_parser = parse_threads)]
         threads: Option<usize>,
+        /// The most memory the film may need (see `render --max-film-memory`).
+        #[arg(long, value_name = "SIZE", value_parser = parse_size, default_value = "4G")]
+        max_film_memory: u64,
     },
 }
 
@@ -147,8 +152,8 @@ struct RenderArgs {
     /// Random seed (overrides the scene's sampler); the same seed gives the same image.
     #[arg(long)]
     seed: Option<u64>,
-    /// Worker threads (default: all cores). The image does not depend on it.
-    #[arg(long)]
+    /// Worker threads (1 to 1024; default: all cores). The image does not depend on it.
+    #[arg(long, value_parser = parse_threads)]
     threads: Option<usize>,
     /// Film width in pixels (overrides the scene).
     #[arg(long)]
@@ -162,6 +167,11 @@ struct RenderArgs {
     /// Also write the per-pixel variance of the result to this EXR.
     #[arg(long, value_name = "VAR.exr")]
     variance: Option<PathBuf>,
+    /// The most memory the film may need, counted over every per-pixel buffer (statistics,
+    /// batches, worker blocks, Stokes images, the developed output): bytes, or with K, M, G
+    /// (powers of 1024). A larger film is refused before anything is allocated.
+    #[arg(long, value_name = "SIZE", value_parser = parse_size, default_value = "4G")]
+    max_film_memory: u64,
     /// Set a scene parameter, like Mitsuba's -D (overrides <default>).
     #[arg(short = 'D', value_name = "KEY=VALUE", value_parser = parse_define)]
     define: Vec<(String, String)>,
@@ -215,6 +225,36 @@ pub(crate) fn write_stdout(args: std::fmt::Arguments) {
     }
 }
 
+/// The most worker threads accepted: far more than any machine has cores, and far fewer
+/// than would exhaust the process's thread limit.
+const MAX_THREADS: usize = 1024;
+
+fn parse_threads(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(n) if (1..=MAX_THREADS).contains(&n) => Ok(n),
+        _ => Err(format!("expected a number of threads from 1 to {MAX_THREADS}, got '{s}'")),
+    }
+}
+
+/// A size in bytes: `123`, `64K`, `512M`, `4G` (powers of 1024; `KiB`, `MB`, … also read).
+fn parse_size(s: &str) -> Result<u64, String> {
+    let t = s.trim();
+    let digits = t.find(|c: char| !c.is_ascii_digit()).unwrap_or(t.len());
+    let (num, unit) = t.split_at(digits);
+    let n: u64 = num.parse().map_err(|_| format!("expected a size such as 4G or 512M, got '{s}'"))?;
+    let shift = match unit.trim().to_ascii_uppercase().trim_end_matches('B').trim_end_matches('I') {
+        "" => 0,
+        "K" => 10,
+        "M" => 20,
+        "G" => 30,
+        "T" => 40,
+        _ => return Err(format!("expected a size such as 4G or 512M, got '{s}'")),
+    };
+    n.checked_mul(1 << shift)
+        .filter(|&b| b > 0)
+        .ok_or_else(|| format!("size '{s}' is out of range"))
+}
+
 fn parse_define(s: &str) -> Result<(String, String), String> {
     s.split_once('=')
         .map(|(k, v)| (k.to_string(), v.to_string()))
@@ -224,12 +264,30 @@ fn parse_define(s: &str) -> Result<(String, String), String> {
 mod cmd;
 
 fn main() -> ExitCode {
+    // A panic is a bug in spektral, never the input's fault: one diagnostic, exit code 1.
+    std::panic::set_hook(Box::new(|info| {
+        let what = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        let at = info.location().map(|l| format!(" at {l}")).unwrap_or_default();
+        eprintln!("{}", Diagnostic::internal(format!("{what}{at}")));
+    }));
+    match std::panic::catch_unwind(run) {
+        Ok(code) => code,
+        Err(_) => ExitCode::from(1),
+    }
+}
+
+fn run() -> ExitCode {
     let cli = Cli::parse();
     if let Some(path) = &cli.glass_catalog {
         match spektral::spectral::glass::load_user_catalogue(path) {
             Ok(n) => eprintln!("note: {n} glasses from {}", path.display()),
-            Err(e) => {
-                eprintln!("error: {e}");
+            Err(d) => {
+                eprintln!("{d}");
                 return ExitCode::from(2);
             }
         }
@@ -285,13 +343,14 @@ fn main() -> ExitCode {
             spp,
             repeat,
             threads,
-        }) => cmd::cmd_bench(scene, spp, repeat, threads),
+            max_film_memory,
+        }) => cmd::cmd_bench(scene, spp, repeat, threads, max_film_memory),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(d) => {
             eprintln!("{d}");
-            ExitCode::from(2)
+            ExitCode::from(if d.internal { 1 } else { 2 })
         }
     }
 }

@@ -11,6 +11,9 @@ use std::path::{Path, PathBuf};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 enum Layer {
     Diag,
+    /// Capped reads, remembered inputs, output transactions: below everything that reads or
+    /// writes a file.
+    Files,
     /// Plain image enums (pixel format, filters, wrap modes) shared by ir, film and render.
     Raster,
     Spectral,
@@ -35,23 +38,24 @@ use Layer::*;
 fn allowed(from: Layer) -> &'static [Layer] {
     match from {
         Diag => &[],
+        Files => &[Diag],
         Raster => &[],
-        Spectral => &[Diag],
+        Spectral => &[Files, Diag],
         Optics => &[Spectral, Diag],
         Sample => &[Spectral, Diag],
-        Image => &[Spectral, Diag],
-        Geometry => &[Sample, Spectral, Diag],
-        Film => &[Raster, Image, Spectral, Diag],
+        Image => &[Spectral, Files, Diag],
+        Geometry => &[Sample, Spectral, Files, Diag],
+        Film => &[Raster, Image, Spectral, Files, Diag],
         Ir => &[Raster, Spectral, Diag],
-        Format => &[Ir, Raster, Geometry, Optics, Spectral, Diag],
+        Format => &[Ir, Raster, Geometry, Optics, Spectral, Files, Diag],
         Render => &[
-            Film, Raster, Image, Geometry, Sample, Optics, Spectral, Diag,
+            Film, Raster, Image, Geometry, Sample, Optics, Spectral, Files, Diag,
         ],
         Bind => &[
-            Render, Ir, Film, Raster, Image, Geometry, Sample, Optics, Spectral, Diag,
+            Render, Ir, Film, Raster, Image, Geometry, Sample, Optics, Spectral, Files, Diag,
         ],
         App => &[
-            Bind, Render, Format, Ir, Film, Geometry, Image, Raster, Sample, Optics, Spectral, Diag,
+            Bind, Render, Format, Ir, Film, Geometry, Image, Raster, Sample, Optics, Spectral, Files, Diag,
         ],
     }
 }
@@ -63,6 +67,7 @@ fn layer_of(module: &[String]) -> Option<Layer> {
     Some(match seg(0) {
         None => App,
         Some("diag") => Diag,
+        Some("files") => Files,
         Some("raster") => Raster,
         Some("spectral") => Spectral,
         Some("optics") => Optics,

@@ -20,10 +20,12 @@ pub fn cmd_glass(name: Option<&str>, plot: Option<&Path>, list: bool) -> Result<
     outln!("{}", glass::describe(&g).trim_end());
     if let Some(path) = plot {
         let svg = glass::plot_svg(&g, 360.0, 830.0);
-        let tmp = path.with_extension("svg.tmp");
-        std::fs::write(&tmp, svg)
-            .and_then(|_| std::fs::rename(&tmp, path))
-            .map_err(|e| Diagnostic::new(format!("cannot write '{}': {e}", path.display())))?;
+        // A transaction of one file: its temporary never outlives a failed write or rename.
+        let inputs = spektral::files::inputs_read();
+        let mut out = spektral::files::Outputs::new();
+        let k = out.plan(path, "plot", &inputs).map_err(Diagnostic::new)?;
+        out.write_bytes(k, svg.as_bytes()).map_err(Diagnostic::new)?;
+        out.commit().map_err(Diagnostic::new)?;
         outln!("plot → {}", path.display());
     }
     Ok(())

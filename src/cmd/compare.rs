@@ -11,11 +11,28 @@ pub fn cmd_compare(
     var_b: Option<&Path>,
     map: Option<&Path>,
 ) -> Result<(), Diagnostic> {
+    use spektral::files::{Outputs, canonical_target};
+    // The map may not replace any of the images compared.
+    let inputs: Vec<_> = [Some(a), Some(b), var_a, var_b]
+        .into_iter()
+        .flatten()
+        .filter_map(|p| canonical_target(p).ok())
+        .collect();
+    let mut outputs = Outputs::new();
+    let map_out = match map {
+        Some(m) => Some(outputs.plan(m, "error map", &inputs).map_err(Diagnostic::new)?),
+        None => None,
+    };
     let report =
         spektral::film::compare::compare_files(a, b, var_a, var_b).map_err(Diagnostic::new)?;
     out!("{}", report.to_text());
-    if let Some(map) = map {
-        spektral::film::compare::error_map(a, b, map).map_err(Diagnostic::new)?;
+    if let (Some(k), Some(map)) = (map_out, map) {
+        let (w, h, px) =
+            spektral::film::compare::error_map_pixels(a, b).map_err(Diagnostic::new)?;
+        outputs
+            .write(k, |tmp| spektral::film::io::png_to(tmp, w, h, &px))
+            .map_err(Diagnostic::new)?;
+        outputs.commit().map_err(Diagnostic::new)?;
         outln!("error map → {}", map.display());
     }
     Ok(())

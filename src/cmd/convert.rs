@@ -49,14 +49,14 @@ pub fn cmd_convert(
             }
         }
     }
-    let write_err =
-        |e: std::io::Error| Diagnostic::new(format!("cannot write '{}': {e}", output.display()));
+    // Every input has been read: no file written may replace one.
+    let inputs = spektral::files::inputs_read();
     if ext.as_deref() == Some("pov") {
         let emitted = spektral::format::pov::to_pov(&scene, output)?;
         for note in &emitted.notes {
             eprintln!("note: {note}");
         }
-        emitted.write(output).map_err(write_err)?;
+        emitted.write_checked(output, &inputs).map_err(Diagnostic::new)?;
         eprintln!("wrote {}", output.display());
         return Ok(());
     }
@@ -65,7 +65,7 @@ pub fn cmd_convert(
     for note in &emitted.notes {
         eprintln!("note: {note}");
     }
-    emitted.write(output).map_err(write_err)?;
+    emitted.write_checked(output, &inputs).map_err(Diagnostic::new)?;
     eprintln!(
         "wrote {} ({} mesh file(s) beside it)",
         output.display(),

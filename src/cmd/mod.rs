@@ -19,12 +19,18 @@ use std::path::{Path, PathBuf};
 /// `--materials bind.toml`, applied to every scene a command loads.
 pub static MATERIALS: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
 
-pub fn set_threads(threads: Option<usize>) {
-    if let Some(n) = threads {
-        let _ = rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
-            .build_global();
-    }
+/// Sets the worker pool's size (`--threads`, checked to 1..=1024 by the argument parser).
+/// A pool that cannot be started (the system refuses that many threads) is an error here,
+/// not a panic later.
+pub fn set_threads(threads: Option<usize>) -> Result<(), Diagnostic> {
+    let Some(n) = threads else { return Ok(()) };
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n.max(1))
+        .build_global()
+        .map_err(|e| {
+            Diagnostic::new(format!("cannot start {n} worker threads: {e}"))
+                .with_hint("ask for fewer with --threads")
+        })
 }
 
 /// Loads a scene, applies `--materials`, and prints its located warnings (approximations,
@@ -40,8 +46,7 @@ pub fn load_with_warnings(
         eprintln!("{}", w.to_string().replacen("error:", "warning:", 1));
     }
     if let Some(bind) = MATERIALS.get() {
-        let text = std::fs::read_to_string(bind)
-            .map_err(|e| Diagnostic::new(format!("cannot read '{}': {e}", bind.display())))?;
+        let text = spektral::files::read_text(bind, "materials file", spektral::files::Encodings::Utf8)?;
         for line in spektral::bindings::apply(&mut scene, &text, bind)? {
             eprintln!("note: {line}");
         }

@@ -3,13 +3,14 @@
 use super::{load_with_warnings, set_threads};
 use crate::RenderArgs;
 use spektral::diag::Diagnostic;
+use spektral::files::{self, Outputs};
 use spektral::film::{self, io};
 use spektral::ir::ComponentFormat;
 use spektral::render::{self, RenderOptions};
 use std::path::PathBuf;
 
 pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
-    set_threads(args.threads);
+    set_threads(args.threads)?;
     let (mut scene, stem) = match &args.scene {
         Some(path) => (
             load_with_warnings(path, &args.define, args.skip_unsupported)?,
@@ -30,7 +31,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     }
     let spp = args.spp.unwrap_or(scene.sensor.sampler.sample_count);
     let seed = args.seed.unwrap_or(scene.sensor.sampler.seed);
-    spektral::check_budget(&scene, spp)?;
+    spektral::check_budget(&scene, spp, args.batches, args.max_film_memory)?;
     let output = args
         .output
         .clone()
@@ -71,6 +72,21 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     for note in &world.notes {
         eprintln!("note: {note}");
     }
+    // Every input has been read (scene, includes, meshes, textures, catalogues): plan the
+    // outputs before rendering, so a bad path fails in a second, not after the render.
+    let inputs = files::inputs_read();
+    let png_path = output.with_extension("png");
+    let mut outputs = Outputs::new();
+    let exr_out = if png_only {
+        None
+    } else {
+        Some(outputs.plan(&output, "image", &inputs).map_err(Diagnostic::new)?)
+    };
+    let png_out = outputs.plan(&png_path, "PNG image", &inputs).map_err(Diagnostic::new)?;
+    let var_out = match &args.variance {
+        Some(v) => Some(outputs.plan(v, "variance", &inputs).map_err(Diagnostic::new)?),
+        None => None,
+    };
     let result = render::render(
         &world,
         &RenderOptions {
@@ -82,28 +98,47 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     );
     let film = &scene.sensor.film;
     let (w, h) = (film.width, film.height);
-    let png_path = output.with_extension("png");
-    if !png_only {
+    // All outputs go to temporaries first; they replace the old files only when all are
+    // written (files::Outputs).
+    if let Some(k) = exr_out {
         let (names, rows) = result.develop(film.pixel_format);
         let half = film.component_format == ComponentFormat::Float16;
-        io::write_exr(&output, w, h, &names, &rows, half).map_err(Diagnostic::new)?;
+        outputs
+            .write(k, |tmp| io::exr_to(tmp, w, h, &names, &rows, half))
+            .map_err(Diagnostic::new)?;
     }
-    io::write_png(&png_path, w, h, &film::to_linear_srgb(&result.image))
+    outputs
+        .write(png_out, |tmp| io::png_to(tmp, w, h, &film::to_linear_srgb(&result.image)))
         .map_err(Diagnostic::new)?;
-    if let Some(var_path) = &args.variance {
+    if let Some(k) = var_out {
         let (names, rows) = result.develop_variance(film.pixel_format);
-        io::write_exr(var_path, w, h, &names, &rows, false).map_err(Diagnostic::new)?;
+        outputs
+            .write(k, |tmp| io::exr_to(tmp, w, h, &names, &rows, false))
+            .map_err(Diagnostic::new)?;
     }
+    outputs.commit().map_err(Diagnostic::new)?;
     let secs = result.stats.elapsed.as_secs_f64();
-    let written = if png_only {
-        png_path.display().to_string()
-    } else {
-        format!("{}, {}", output.display(), png_path.display())
-    };
+    let mut written = vec![];
+    if !png_only {
+        written.push(output.display().to_string());
+    }
+    written.push(png_path.display().to_string());
+    if let Some(v) = &args.variance {
+        written.push(v.display().to_string());
+    }
     eprintln!(
-        "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {} NaN/Inf samples dropped → {written}",
+        "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {} NaN/Inf samples dropped → {}",
         result.stats.samples as f64 / secs / 1e6,
-        result.stats.nonfinite
+        result.stats.nonfinite,
+        written.join(", ")
     );
+    if result.stats.nonfinite > 0 {
+        eprintln!(
+            "warning: {} of {} samples ({:.3}%) were NaN or infinite and were left out: the image is missing light (a value too large for f32 arithmetic, or a bug: please report it)",
+            result.stats.nonfinite,
+            result.stats.samples,
+            100.0 * result.stats.nonfinite as f64 / result.stats.samples.max(1) as f64
+        );
+    }
     Ok(())
 }

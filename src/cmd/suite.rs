@@ -13,7 +13,7 @@ pub fn cmd_suite(
     exclude: &[String],
     threads: Option<usize>,
 ) -> Result<(), Diagnostic> {
-    set_threads(threads);
+    set_threads(threads)?;
     let exclude: Vec<&str> = exclude.iter().map(|s| s.as_str()).collect();
     let scenes = spektral::suite::discover(dir, &exclude).map_err(|e| {
         Diagnostic::new(format!("cannot read the suite at '{}': {e}", dir.display()))
@@ -73,8 +73,9 @@ pub fn cmd_bench(
     spp: u32,
     repeat: u32,
     threads: Option<usize>,
+    max_film_memory: u64,
 ) -> Result<(), Diagnostic> {
-    set_threads(threads);
+    set_threads(threads)?;
     let scene = match &scene {
         Some(p) => spektral::load_scene(p, &[])?,
         None => spektral::format::mitsuba::load_str(
@@ -83,7 +84,7 @@ pub fn cmd_bench(
             &[],
         )?,
     };
-    spektral::check_budget(&scene, spp)?;
+    spektral::check_budget(&scene, spp, 1, max_film_memory)?;
     let world = render::bind(&scene)?;
     let mut times = Vec::new();
     let mut samples = 0;

@@ -29,8 +29,8 @@ fn load(path: &Path, what: &str) -> Result<ExrImage, String> {
     if !path.exists() {
         return Err(format!("{what} '{}' does not exist", path.display()));
     }
-    let magic =
-        std::fs::read(path).map_err(|e| format!("cannot read {what} '{}': {e}", path.display()))?;
+    // Only the magic number: the EXR reader checks the header's size before the pixels.
+    let magic = crate::files::read_head(path, 4, what)?;
     if magic.len() < 4 || magic[..4] != [0x76, 0x2f, 0x31, 0x01] {
         return Err(format!(
             "{what} '{}' is not an OpenEXR file",
@@ -158,6 +158,12 @@ impl CompareReport {
 /// A false-colour map of the relative error per pixel (mean over channels of
 /// (a − b)/(|b| + 0.1)): blue where A is darker, red where brighter, full colour at ±10%.
 pub fn error_map(a: &Path, b: &Path, out: &Path) -> Result<(), String> {
+    let (w, h, px) = error_map_pixels(a, b)?;
+    super::io::write_png(out, w, h, &px)
+}
+
+/// [`error_map`]'s pixels (width, height, linear RGB), for a caller that writes them itself.
+pub fn error_map_pixels(a: &Path, b: &Path) -> Result<(u32, u32, Vec<[f32; 3]>), String> {
     let ia = load(a, "image A")?;
     let ib = load(b, "image B")?;
     same_shape(&ia, &ib, "image A", "image B")?;
@@ -179,5 +185,5 @@ pub fn error_map(a: &Path, b: &Path, out: &Path) -> Result<(), String> {
             }
         })
         .collect();
-    super::io::write_png(out, ia.width, ia.height, &px)
+    Ok((ia.width, ia.height, px))
 }

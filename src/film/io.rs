@@ -1,12 +1,27 @@
-//! Writing image files (reading them is `crate::image`'s). Every output is written to a temporary file beside its target and renamed
-//! over it only when complete, so a failed write never destroys a good image.
+//! Writing image files (reading them is `crate::image`'s). `write_exr` and `write_png` write
+//! a temporary file beside their target and rename it over the target only when complete,
+//! so a failed write never destroys a good image; `exr_to` and `png_to` write straight to a
+//! path, for a run whose outputs are one `files::Outputs` transaction.
 
+use crate::files;
 use exr::prelude::*;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Writes `rows` (one Vec per pixel, row-major from the top) as an EXR with the given
 /// channel names, float32 or float16.
 pub fn write_exr(
+    path: &Path,
+    width: u32,
+    height: u32,
+    names: &[&str],
+    rows: &[Vec<f32>],
+    half: bool,
+) -> std::result::Result<(), String> {
+    files::write_atomically(path, "image", |tmp| exr_to(tmp, width, height, names, rows, half))
+}
+
+/// [`write_exr`] without the temporary: writes `path` directly.
+pub fn exr_to(
     path: &Path,
     width: u32,
     height: u32,
@@ -41,13 +56,21 @@ pub fn write_exr(
         AnyChannels::sort(channels.into()),
     );
     let image = Image::from_layer(layer);
-    atomic_write(path, |tmp| {
-        image.write().to_file(tmp).map_err(|e| e.to_string())
-    })
+    image.write().to_file(path).map_err(|e| e.to_string())
 }
 
 /// Writes 8-bit sRGB-encoded PNG from linear sRGB values (clamped to [0, 1]).
 pub fn write_png(
+    path: &Path,
+    width: u32,
+    height: u32,
+    linear_rgb: &[[f32; 3]],
+) -> std::result::Result<(), String> {
+    files::write_atomically(path, "image", |tmp| png_to(tmp, width, height, linear_rgb))
+}
+
+/// [`write_png`] without the temporary: writes `path` directly.
+pub fn png_to(
     path: &Path,
     width: u32,
     height: u32,
@@ -65,36 +88,6 @@ pub fn write_png(
         }
     }
     let img = image::RgbImage::from_raw(width, height, bytes).ok_or("internal: PNG buffer size")?;
-    atomic_write(path, |tmp| {
-        img.save_with_format(tmp, image::ImageFormat::Png)
-            .map_err(|e| e.to_string())
-    })
-}
-
-fn atomic_write(
-    path: &Path,
-    write: impl FnOnce(&Path) -> std::result::Result<(), String>,
-) -> std::result::Result<(), String> {
-    let tmp = temp_path(path);
-    match write(&tmp) {
-        Ok(()) => std::fs::rename(&tmp, path).map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            format!(
-                "cannot move the finished image to '{}': {e}",
-                path.display()
-            )
-        }),
-        Err(e) => {
-            let _ = std::fs::remove_file(&tmp);
-            Err(format!("cannot write '{}': {e}", path.display()))
-        }
-    }
-}
-
-fn temp_path(path: &Path) -> PathBuf {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
+    img.save_with_format(path, image::ImageFormat::Png)
+        .map_err(|e| e.to_string())
 }

@@ -264,6 +264,31 @@ pub fn to_linear_srgb(img: &FilmImage) -> Vec<[f32; 3]> {
         .collect()
 }
 
+/// The memory a render's film needs, in bytes, counted over every per-pixel buffer: per
+/// image (one, or four for Stokes S0–S3) the statistics kept across batches (mean and M2 of
+/// every statistic, f64), one batch's accumulation and the workers' blocks (tiles of
+/// `tile`² pixels grown by the filter's `border`), each batch's image means, and when the
+/// result is written the developed rows of one output (`channels` f32 per pixel in a row of
+/// its own), its EXR planes, the linear sRGB copy and the PNG bytes.
+pub fn memory_bytes(
+    pixels: u64,
+    images: u64,
+    channels: u64,
+    batches: u64,
+    tile: u32,
+    border: u32,
+) -> u64 {
+    let (tile, border) = (tile.max(1) as u64, border as u64);
+    let stats = 2 * STATS as u64 * 8;
+    let acc = ACC as u64 * 4;
+    let blocks = (acc * (tile + 2 * border).pow(2)).div_ceil(tile * tile);
+    // A Vec per row: its header and its allocation (rounded up to 16 bytes).
+    let row = 24 + (4 * channels).div_ceil(16) * 16;
+    let per_pixel = images * (stats + acc + blocks) + row + 4 * channels + 12 + 3;
+    pixels.saturating_mul(per_pixel)
+        .saturating_add(images.saturating_mul(batches).saturating_mul(STATS as u64 * 8))
+}
+
 /// The film a world renders to: its size in pixels, the channels and precision it is
 /// written with, and the filter samples are splatted through.
 #[derive(Clone, Debug, PartialEq)]

@@ -12,22 +12,45 @@ pub mod upsample;
 
 pub mod pov;
 
-/// Writes `bytes` to `path` through a temporary name beside it, so a failed write never
-/// leaves a half-written scene over a good one.
-pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
-    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(d)?;
+/// Writes a converted scene's files (`(path, bytes)`, the scene file last) as one
+/// transaction (`files::Outputs`): none may replace one of `inputs` or another of them, all
+/// are written to temporaries first and renamed into place together, so a failure leaves
+/// every old file as it was, no temporary, and no folder this call created.
+pub fn write_all(outputs: &[(std::path::PathBuf, &[u8])], inputs: &[std::path::PathBuf]) -> Result<(), String> {
+    let mut created: Vec<std::path::PathBuf> = Vec::new();
+    let result = (|| {
+        let mut tx = crate::files::Outputs::new();
+        let mut planned = Vec::new();
+        for (path, bytes) in outputs {
+            if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                create_dirs(d, &mut created)?;
+            }
+            planned.push((tx.plan(path, "converted file", inputs)?, *bytes));
+        }
+        for (k, bytes) in planned {
+            tx.write_bytes(k, bytes)?;
+        }
+        tx.commit()
+    })();
+    if result.is_err() {
+        for d in created.iter().rev() {
+            let _ = std::fs::remove_dir(d);
+        }
     }
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    std::fs::write(&tmp, bytes)
-        .and_then(|_| std::fs::rename(&tmp, path))
-        .inspect_err(|_| {
-            let _ = std::fs::remove_file(&tmp);
-        })
+    result
+}
+
+/// `create_dir_all`, remembering every folder it made.
+fn create_dirs(dir: &std::path::Path, created: &mut Vec<std::path::PathBuf>) -> Result<(), String> {
+    if dir.is_dir() {
+        return Ok(());
+    }
+    if let Some(parent) = dir.parent().filter(|d| !d.as_os_str().is_empty()) {
+        create_dirs(parent, created)?;
+    }
+    std::fs::create_dir(dir).map_err(|e| format!("cannot create folder '{}': {e}", dir.display()))?;
+    created.push(dir.to_path_buf());
+    Ok(())
 }
 
 /// A catalogue glass for a target without dispersion: the glass and its n at the d line
@@ -56,8 +79,7 @@ pub fn fluorescence_diagonal(
     match f {
         Fluorescence::Parametric { reflectance, .. } => Ok(reflectance.clone()),
         Fluorescence::File { path, .. } => {
-            let matrix = std::fs::read_to_string(path)
-                .map_err(|e| e.to_string())
+            let matrix = crate::files::read_string(path)
                 .and_then(|text| crate::spectral::bfc::parse_bfc(&text).map_err(|e| e.to_string()))
                 .map_err(|e| {
                     crate::diag::Diagnostic::at(

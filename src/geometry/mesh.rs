@@ -88,7 +88,7 @@ pub const MAX_MESH_FILE_BYTES: u64 = 4 << 30;
 /// not read forever).
 pub fn read_mesh_file(path: &Path, what: &str) -> Result<Vec<u8>, String> {
     check_mesh_file(path, what)?;
-    std::fs::read(path).map_err(|e| format!("cannot read {what} file '{}': {e}", path.display()))
+    crate::files::read_capped(path, MAX_MESH_FILE_BYTES, &format!("{what} file"))
 }
 
 /// Refuses a mesh file that is not a regular file or is larger than spektral reads.
@@ -121,12 +121,11 @@ pub fn load_obj(path: &Path) -> Result<TriMesh, String> {
     };
     // Only regular files of a sane size: `filename="/dev/zero"` must not read forever.
     check_mesh_file(path, "OBJ")?;
-    let file = std::fs::File::open(path)
-        .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
     // Materials (mtllib) are not used; not reading them also keeps `mtllib /dev/zero` out
     // (found by fuzzing).
-    let text = std::io::read_to_string(file)
-        .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
+    let bytes = crate::files::read_capped(path, MAX_MESH_FILE_BYTES, "OBJ file")?;
+    let text = String::from_utf8(bytes)
+        .map_err(|e| format!("OBJ file '{}' is not UTF-8 text (byte offset {})", path.display(), e.utf8_error().valid_up_to()))?;
     check_face_indices(&text).map_err(|(line, e)| format!("{}:{line}: {e}", path.display()))?;
     let (models, _materials) =
         tobj::load_obj_buf(&mut std::io::Cursor::new(text.as_bytes()), &opts, |_| {

@@ -145,7 +145,7 @@ pub fn parse_vol(bytes: &[u8]) -> Result<SdfGrid, String> {
 
 /// Reads and parses a `.vol` file; errors name the file.
 pub fn load_vol(path: &Path) -> Result<SdfGrid, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let bytes = crate::files::read_capped(path, super::mesh::MAX_MESH_FILE_BYTES, "volume file")?;
     parse_vol(&bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 

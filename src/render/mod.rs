@@ -24,7 +24,8 @@ use rayon::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
-const TILE: u32 = 16;
+/// The side of a render tile in pixels (the film budget counts its blocks).
+pub const TILE: u32 = 16;
 
 #[derive(Clone, Debug)]
 pub struct RenderOptions {

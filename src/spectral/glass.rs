@@ -232,11 +232,14 @@ static USER_CATALOGUE: std::sync::RwLock<Vec<Glass>> = std::sync::RwLock::new(Ve
 
 /// Reads a Zemax AGF catalogue and makes its glasses available to [`lookup`]; returns how
 /// many it added.
-pub fn load_user_catalogue(path: &std::path::Path) -> Result<usize, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read glass catalogue '{}': {e}", path.display()))?;
-    let glasses =
-        parse_agf(&text).map_err(|e| format!("{}:{}: {}", path.display(), e.line, e.message))?;
+pub fn load_user_catalogue(path: &std::path::Path) -> Result<usize, crate::diag::Diagnostic> {
+    use crate::diag::{Diagnostic, Span};
+    let file = std::sync::Arc::new(path.to_path_buf());
+    let bytes = crate::files::read_capped(path, crate::files::MAX_TEXT_BYTES, "glass catalogue")
+        .map_err(Diagnostic::new)?;
+    let text = crate::files::decode_text(bytes, &file, "glass catalogue", crate::files::Encodings::Utf8)?;
+    let glasses = parse_agf(&text)
+        .map_err(|e| Diagnostic::at(&Span::new(file.clone(), e.line as u32, 1), e.message))?;
     let n = glasses.len();
     USER_CATALOGUE
         .write()

@@ -272,7 +272,7 @@ pub fn load_spectrum_file(path: &Path) -> Result<Spectrum, String> {
             ));
         }
     };
-    let bytes = std::fs::read(path).map_err(|e| format!("{shown}: cannot read: {e}"))?;
+    let bytes = crate::files::read_capped(path, crate::files::MAX_TEXT_BYTES, "spectrum file")?;
     let text = String::from_utf8(bytes).map_err(|e| {
         format!(
             "{shown}: not UTF-8 text (invalid byte at offset {})",

@@ -212,7 +212,7 @@ pub(crate) fn parse_pointwise(attr: &Attr) -> Result<SpectrumDesc> {
 
 /// A `.spd` file: lines of `wavelength value`, `#` comments.
 pub(crate) fn read_spd(path: &std::path::Path, attr: &Attr) -> Result<SpectrumDesc> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    let text = crate::files::read_string(path).map_err(|e| {
         Diagnostic::at(
             &attr.span,
             format!("cannot read spectrum file \"{}\": {e}", attr.value),

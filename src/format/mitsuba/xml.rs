@@ -54,8 +54,7 @@ pub struct Document {
 
 /// Reads `path` and everything it includes.
 pub fn parse_file(path: &Path, defines: &[(String, String)]) -> Result<Document> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Diagnostic::new(format!("cannot read scene file {}: {e}", path.display())))?;
+    let text = crate::files::read_text(path, "scene file", crate::files::Encodings::Utf8OrUtf16)?;
     parse_str(&text, path, defines)
 }
 
@@ -522,12 +521,14 @@ impl Ctx {
                             format!("includes nested deeper than {MAX_INCLUDE_DEPTH} levels"),
                         ));
                     }
-                    let text = std::fs::read_to_string(&path).map_err(|e| {
-                        Diagnostic::at(
-                            &fname.span,
-                            format!("<include>: cannot read \"{}\": {e}", fname.value),
-                        )
-                    })?;
+                    let bytes = crate::files::read_capped(&path, crate::files::MAX_TEXT_BYTES, "included file")
+                        .map_err(|e| Diagnostic::at(&fname.span, format!("<include>: {e}")))?;
+                    let text = crate::files::decode_text(
+                        bytes,
+                        &Arc::new(path.clone()),
+                        "included file",
+                        crate::files::Encodings::Utf8OrUtf16,
+                    )?;
                     // Keep the path as the user would see it (the including folder joined
                     // with the relative name), so diagnostics stay relative.
                     let inc_file = Arc::new(path.clone());

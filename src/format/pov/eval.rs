@@ -376,7 +376,7 @@ impl<'o> Lowerer<'o> {
                 format!("#include nests deeper than {MAX_INCLUDE_DEPTH} files"),
             ));
         }
-        let text = std::fs::read_to_string(&path).map_err(|e| {
+        let text = crate::files::read_string(&path).map_err(|e| {
             self.err(
                 ctx,
                 pos,

@@ -34,7 +34,7 @@ impl<'o> Lowerer<'o> {
                     path.display()
                 )));
         }
-        let text = std::fs::read_to_string(&path).map_err(|err| {
+        let text = crate::files::read_string(&path).map_err(|err| {
             self.err(
                 ctx,
                 e.pos,

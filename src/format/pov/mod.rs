@@ -138,8 +138,7 @@ pub fn load_file_with(
     defines: &[(String, String)],
     opts: &PovOptions,
 ) -> Result<Loaded> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Diagnostic::new(format!("cannot read '{}': {e}", path.display())))?;
+    let text = crate::files::read_text(path, "scene file", crate::files::Encodings::Utf8)?;
     load_str_with(&text, path, defines, opts)
 }
 

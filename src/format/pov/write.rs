@@ -73,7 +73,16 @@ pub struct EmittedPov {
 impl EmittedPov {
     /// Writes the SDL to `out_path` (creating its folder).
     pub fn write(&self, out_path: &Path) -> std::io::Result<()> {
-        crate::format::write_atomically(out_path, self.sdl.as_bytes())
+        self.write_checked(out_path, &[]).map_err(std::io::Error::other)
+    }
+
+    /// [`EmittedPov::write`], refusing to replace one of `inputs` (canonical paths).
+    pub fn write_checked(
+        &self,
+        out_path: &Path,
+        inputs: &[std::path::PathBuf],
+    ) -> std::result::Result<(), String> {
+        crate::format::write_all(&[(out_path.to_path_buf(), self.sdl.as_bytes())], inputs)
     }
 }
 

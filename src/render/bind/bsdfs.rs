@@ -125,8 +125,7 @@ fn bind_reradiation(
     if let Some((_, m)) = cx.reradiation.iter().find(|(p, _)| p == path) {
         return Ok(m.clone());
     }
-    let matrix = std::fs::read_to_string(path)
-        .map_err(|e| e.to_string())
+    let matrix = crate::files::read_string(path)
         .and_then(|text| crate::spectral::bfc::parse_bfc(&text).map_err(|e| e.to_string()))
         .map_err(|e| Diagnostic::at(span, format!("BFC-450 matrix {}: {e}", path.display())))?;
     let matrix = std::sync::Arc::new(matrix);

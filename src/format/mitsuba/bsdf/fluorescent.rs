@@ -39,7 +39,7 @@ pub(crate) fn read(props: &Props) -> Result<Bsdf> {
         let path = resolve_file(name, &p.base_dir, &[]).ok_or_else(|| {
             Diagnostic::at(&p.value_span, format!("BFC file \"{name}\" not found"))
         })?;
-        let text = std::fs::read_to_string(&path).map_err(|e| {
+        let text = crate::files::read_string(&path).map_err(|e| {
             Diagnostic::at(
                 &p.value_span,
                 format!("cannot read {}: {e}", path.display()),
