@@ -7,9 +7,18 @@
 //! size of the smallest primitive: the clamp then culls only boxes closer than 1e-4 of the
 //! smallest primitive, whatever the scene's units. Primitives are intersected in world
 //! units; only the box tests see the scaled ray.
+//!
+//! obvhs' PLOC builder merges only mutual nearest neighbours, and on tied merge costs every
+//! node picks its right-most candidate, so a run of k boxes whose neighbouring pairs cost
+//! the same (coincident boxes, or equal boxes evenly spaced along a line) merges one pair
+//! per pass: O(k²) (60,000 identical triangles took 225 s). Such runs are looked for first,
+//! in O(n log n) ([`has_long_tie_run`]); a scene that has one gets a BVH built top-down by
+//! median splits ([`median_split_bvh2`]) instead, which ties cannot slow down.
 
 use super::{Primitive, Ray, SurfaceHit};
 use glam::Vec3A;
+use obvhs::bvh2::{Bvh2, node::Bvh2Node};
+use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
 use obvhs::{BvhBuildParams, aabb::Aabb, cwbvh::CwBvh, cwbvh::builder::build_cwbvh, ray::RayHit};
 use std::time::Duration;
 
@@ -59,8 +68,13 @@ impl Accel {
                 Aabb::new(lo - pad, hi + pad)
             })
             .collect();
-        let mut build_time = Duration::ZERO;
-        let mut bvh = build_cwbvh(&aabbs, BvhBuildParams::medium_build(), &mut build_time);
+        let params = BvhBuildParams::medium_build();
+        let mut bvh = if has_long_tie_run(&aabbs) {
+            bvh2_to_cwbvh(&median_split_bvh2(&aabbs), params.max_prims_per_leaf.clamp(1, 3), true, false)
+        } else {
+            let mut build_time = Duration::ZERO;
+            build_cwbvh(&aabbs, params, &mut build_time)
+        };
         let ordered: Vec<Primitive> = bvh
             .primitive_indices
             .iter()
@@ -202,5 +216,161 @@ mod tests {
                 assert!(!accel.unoccluded(&r), "{d:?} from x = {x}");
             }
         }
+    }
+}
+
+/// Longest run of equal neighbouring merge costs PLOC is left to handle (a run of k costs it
+/// about k² box unions; 1024² is a few milliseconds).
+const MAX_TIE_RUN: usize = 1024;
+
+/// Whether, in Morton order of the box centres (as PLOC orders them), more than
+/// [`MAX_TIE_RUN`] neighbouring pairs in a row have the same merge cost (the surface area of
+/// their union).
+fn has_long_tie_run(aabbs: &[Aabb]) -> bool {
+    if aabbs.len() <= MAX_TIE_RUN {
+        return false;
+    }
+    let mut bounds = Aabb::empty();
+    for b in aabbs {
+        bounds.extend(b.center());
+    }
+    let extent = (bounds.max - bounds.min).max(Vec3A::splat(f32::MIN_POSITIVE));
+    let code = |b: &Aabb| -> u64 {
+        let q = ((b.center() - bounds.min) / extent * 1023.0).clamp(Vec3A::ZERO, Vec3A::splat(1023.0));
+        let spread = |v: f32| -> u64 {
+            let mut x = v as u64;
+            x = (x | (x << 16)) & 0x0300_00FF;
+            x = (x | (x << 8)) & 0x0300_F00F;
+            x = (x | (x << 4)) & 0x030C_30C3;
+            (x | (x << 2)) & 0x0924_9249
+        };
+        spread(q.x) | (spread(q.y) << 1) | (spread(q.z) << 2)
+    };
+    let mut order: Vec<(u64, u32)> = aabbs.iter().enumerate().map(|(i, b)| (code(b), i as u32)).collect();
+    order.sort_unstable();
+    let cost = |k: usize| {
+        aabbs[order[k].1 as usize]
+            .union(&aabbs[order[k + 1].1 as usize])
+            .half_area()
+    };
+    let mut run = 0;
+    let mut last = f32::NAN;
+    for k in 0..order.len() - 1 {
+        let c = cost(k);
+        run = if c == last { run + 1 } else { 0 };
+        if run >= MAX_TIE_RUN {
+            return true;
+        }
+        last = c;
+    }
+    false
+}
+
+/// A BVH2 built top-down: each node splits its boxes in two halves at the median of their
+/// centres along the widest axis. O(n log n) whatever the boxes, one primitive per leaf (the
+/// CWBVH conversion gathers leaves).
+fn median_split_bvh2(aabbs: &[Aabb]) -> Bvh2 {
+    let n = aabbs.len();
+    let centers: Vec<Vec3A> = aabbs.iter().map(Aabb::center).collect();
+    let mut order: Vec<u32> = (0..n as u32).collect();
+    let mut nodes = vec![Bvh2Node::default(); 2 * n - 1];
+    let mut next = 1;
+    let mut depth = 0;
+    // (node, first, end, depth) of the boxes order[first..end]
+    let mut stack = vec![(0usize, 0usize, n, 1usize)];
+    while let Some((node, first, end, d)) = stack.pop() {
+        depth = depth.max(d);
+        let slice = &mut order[first..end];
+        let mut bounds = Aabb::empty();
+        let mut cbounds = Aabb::empty();
+        for &i in slice.iter() {
+            bounds = bounds.union(&aabbs[i as usize]);
+            cbounds.extend(centers[i as usize]);
+        }
+        if slice.len() == 1 {
+            nodes[node] = Bvh2Node::new(bounds, 1, first as u32);
+            continue;
+        }
+        let e = cbounds.max - cbounds.min;
+        let axis = if e.x >= e.y && e.x >= e.z { 0 } else if e.y >= e.z { 1 } else { 2 };
+        let mid = slice.len() / 2;
+        slice.select_nth_unstable_by(mid, |&a, &b| {
+            centers[a as usize][axis]
+                .total_cmp(&centers[b as usize][axis])
+                .then(a.cmp(&b))
+        });
+        nodes[node] = Bvh2Node::new(bounds, 0, next as u32);
+        stack.push((next, first, first + mid, d + 1));
+        stack.push((next + 1, first + mid, end, d + 1));
+        next += 2;
+    }
+    Bvh2 {
+        nodes,
+        primitive_indices: order,
+        max_depth: obvhs::bvh2::DEFAULT_MAX_STACK_DEPTH.max(depth + 1),
+        children_are_ordered_after_parents: true,
+        ..Default::default()
+    }
+}
+
+#[cfg(test)]
+mod tie_tests {
+    use super::*;
+
+    fn boxes(n: usize, spacing: f32) -> Vec<Aabb> {
+        (0..n)
+            .map(|i| {
+                let o = Vec3A::new(i as f32 * spacing, 0.0, 0.0);
+                Aabb::new(o, o + Vec3A::ONE)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn coincident_and_evenly_spaced_boxes_are_found_and_built_fast() {
+        for spacing in [0.0, 2.0] {
+            let b = boxes(60_000, spacing);
+            assert!(has_long_tie_run(&b), "spacing {spacing}");
+            let start = std::time::Instant::now();
+            let bvh = bvh2_to_cwbvh(&median_split_bvh2(&b), 3, true, false);
+            assert!(start.elapsed().as_secs_f64() < 5.0, "{:?}", start.elapsed());
+            let mut seen = bvh.primitive_indices.clone();
+            seen.sort_unstable();
+            assert_eq!(seen, (0..60_000u32).collect::<Vec<_>>());
+        }
+        // A few ties are left to PLOC.
+        let random: Vec<Aabb> = (0..5000)
+            .map(|i| {
+                let f = (i as f32 * 0.618_034).fract();
+                let o = Vec3A::new(f * 100.0, (f * 7.3).fract() * 50.0, i as f32 * 0.01);
+                Aabb::new(o, o + Vec3A::splat(0.5 + f))
+            })
+            .collect();
+        assert!(!has_long_tie_run(&random));
+    }
+
+    #[test]
+    fn the_median_split_bvh_finds_every_hit() {
+        // Coincident triangles: every ray through them reports the nearest.
+        use crate::geometry::{Primitive, Ray};
+        let tri = |z: f32| crate::geometry::primitive::Triangle {
+            p: [
+                glam::Vec3::new(-1.0, -1.0, z),
+                glam::Vec3::new(1.0, -1.0, z),
+                glam::Vec3::new(0.0, 1.0, z),
+            ],
+            n: None,
+            uv: [glam::Vec2::ZERO; 3],
+            shape: 0,
+            orientation: 1.0,
+            face: 0,
+        };
+        let mut prims: Vec<Primitive> = (0..3000).map(|_| Primitive::Triangle(tri(1.0))).collect();
+        prims.push(Primitive::Triangle(tri(0.5)));
+        let accel = Accel::build(prims);
+        let hit = accel
+            .intersect(&Ray { o: glam::Vec3::new(0.0, 0.0, -1.0), d: glam::Vec3::Z, tmax: f32::INFINITY })
+            .expect("hit");
+        assert!((hit.t - 1.5).abs() < 1e-4, "t = {}", hit.t);
     }
 }

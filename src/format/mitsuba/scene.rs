@@ -86,18 +86,57 @@ const PROPERTY_TAGS: &[&str] = &[
     "transform",
 ];
 
+/// The most plugin objects a scene may expand to, counting every copy that a `<ref>` or a
+/// one-BSDF `twosided` makes (each copies the whole tree it names): chains of such copies
+/// grow exponentially, and this stops them long before memory runs out.
+pub const MAX_EXPANDED_OBJECTS: u64 = 1 << 20;
+
 pub struct Lowerer<'d> {
     doc: &'d Document,
-    /// Objects with an `id`, in definition order.
-    ids: HashMap<String, (Object, Span)>,
+    /// Every plugin element with an `id` in the document (includes expanded), found before
+    /// lowering: a `<ref>` may name an object defined later, as in Mitsuba.
+    defs: HashMap<String, &'d Node>,
+    /// Objects lowered so far by id: the object, where it is defined, and how many objects
+    /// it expands to (its weight, what each copy of it costs).
+    ids: HashMap<String, (Object, Span, u64)>,
+    /// Ids whose objects are being lowered, outermost first (a `<ref>` to one of them is
+    /// circular).
+    resolving: Vec<String>,
+    /// Objects expanded so far, every copy counted.
+    expanded: u64,
 }
 
 pub fn lower(doc: &Document) -> Result<Scene> {
+    let mut defs = HashMap::new();
+    collect_defs(&doc.root, &mut defs)?;
     let mut l = Lowerer {
         doc,
+        defs,
         ids: HashMap::new(),
+        resolving: Vec::new(),
+        expanded: 0,
     };
     l.scene(&doc.root)
+}
+
+/// Finds every plugin element with an id below `node`; a second definition of an id is an
+/// error (Mitsuba: "duplicate ID").
+fn collect_defs<'d>(node: &'d Node, defs: &mut HashMap<String, &'d Node>) -> Result<()> {
+    for child in &node.children {
+        if CATEGORIES.contains(&child.tag.as_str()) {
+            if let Some(id) = child.attr("id") {
+                if let Some(first) = defs.get(&id.value) {
+                    return Err(
+                        Diagnostic::at(&id.span, format!("duplicate id \"{}\"", id.value))
+                            .with_hint(format!("it was first defined at {}", first.span)),
+                    );
+                }
+                defs.insert(id.value.clone(), child);
+            }
+        }
+        collect_defs(child, defs)?;
+    }
+    Ok(())
 }
 
 impl<'d> Lowerer<'d> {
@@ -116,7 +155,7 @@ impl<'d> Lowerer<'d> {
                 }
                 tag if CATEGORIES.contains(&tag) => {
                     let has_id = child.attr("id").is_some();
-                    let o = self.object(child)?;
+                    let (o, _) = self.object(child)?;
                     if has_id
                         && !matches!(
                             o,
@@ -207,17 +246,36 @@ impl<'d> Lowerer<'d> {
         })
     }
 
-    fn lookup_ref(&self, node: &Node) -> Result<(Object, Span)> {
+    /// The object a `<ref id>` names, defined before or after it, and its weight. The copy
+    /// is counted against [`MAX_EXPANDED_OBJECTS`] before it is made.
+    fn lookup_ref(&mut self, node: &Node) -> Result<(Object, u64)> {
         let id = required(node, "id")?;
-        match self.ids.get(&id.value) {
-            Some((o, s)) => Ok((o.clone(), s.clone())),
+        if let Some(k) = self.resolving.iter().position(|r| *r == id.value) {
+            let chain: Vec<&str> = self.resolving[k..]
+                .iter()
+                .map(String::as_str)
+                .chain(std::iter::once(id.value.as_str()))
+                .collect();
+            return Err(Diagnostic::at(
+                &id.span,
+                format!("circular reference: {}", chain.join(" → ")),
+            )
+            .with_hint("an object cannot contain a reference to itself, directly or through others (Mitsuba refuses this too)"));
+        }
+        if let Some((o, _, w)) = self.ids.get(&id.value) {
+            let (o, w) = (o.clone(), *w);
+            self.charge(w, &id.span)?;
+            return Ok((o, w));
+        }
+        match self.defs.get(id.value.as_str()).copied() {
+            Some(def) => self.object(def),
             None => {
-                let mut known: Vec<&str> = self.ids.keys().map(String::as_str).collect();
+                let mut known: Vec<&str> = self.defs.keys().map(String::as_str).collect();
                 known.sort();
                 let hint = if known.is_empty() {
-                    "no object with an id is defined before this point".to_string()
+                    "the scene defines no object with an id".to_string()
                 } else {
-                    format!("ids defined before this point: {}", known.join(", "))
+                    format!("ids defined in the scene: {}", known.join(", "))
                 };
                 Err(Diagnostic::at(
                     &id.span,
@@ -228,8 +286,49 @@ impl<'d> Lowerer<'d> {
         }
     }
 
-    /// Lowers a plugin element (`<bsdf type=...>` etc.) and records its id.
-    fn object(&mut self, node: &Node) -> Result<Object> {
+    /// Counts `weight` more expanded objects; an error at `span` past the budget.
+    fn charge(&mut self, weight: u64, span: &Span) -> Result<()> {
+        self.expanded = self.expanded.saturating_add(weight);
+        if self.expanded > MAX_EXPANDED_OBJECTS {
+            return Err(Diagnostic::at(
+                span,
+                format!(
+                    "the scene expands to more than {MAX_EXPANDED_OBJECTS} objects here, counting every copy that a <ref> or a one-BSDF twosided makes"
+                ),
+            )
+            .with_hint("objects that each use the one before several times grow exponentially; use each object fewer times"));
+        }
+        Ok(())
+    }
+
+    /// Lowers a plugin element (`<bsdf type=...>` etc.) and records its id; returns the
+    /// object and its weight. An element already lowered (through a `<ref>` before its
+    /// definition) is not lowered twice: its object is copied.
+    fn object(&mut self, node: &Node) -> Result<(Object, u64)> {
+        let id = node.attr("id").map(|a| a.value.clone());
+        if let Some(id) = &id {
+            if let Some((o, span, w)) = self.ids.get(id) {
+                if *span == node.span {
+                    let (o, w) = (o.clone(), *w);
+                    self.charge(w, &node.span)?;
+                    return Ok((o, w));
+                }
+            }
+            self.resolving.push(id.clone());
+        }
+        let lowered = self.lower_object(node);
+        if id.is_some() {
+            self.resolving.pop();
+        }
+        let (obj, weight) = lowered?;
+        if let Some(id) = id {
+            self.ids
+                .insert(id, (obj.clone(), node.span.clone(), weight));
+        }
+        Ok((obj, weight))
+    }
+
+    fn lower_object(&mut self, node: &Node) -> Result<(Object, u64)> {
         let tag = node.tag.as_str();
         let supported = plugin_types(tag);
         check_attrs(node, &["type", "id", "name"])?;
@@ -245,7 +344,14 @@ impl<'d> Lowerer<'d> {
                     .with_hint(hint),
             );
         }
-        let props = self.props(node, format!("{tag} \"{}\"", ty.value))?;
+        let (props, weights) = self.props(node, format!("{tag} \"{}\"", ty.value))?;
+        self.charge(1, &node.span)?;
+        let mut weight = 1u64.saturating_add(weights.iter().fold(0u64, |a, &w| a.saturating_add(w)));
+        if tag == "bsdf" && ty.value == "twosided" && weights.len() == 1 {
+            // One nested BSDF becomes both sides: a copy.
+            self.charge(weights[0], &node.span)?;
+            weight = weight.saturating_add(weights[0]);
+        }
         let site = Site {
             node,
             search_paths: &self.doc.search_paths,
@@ -263,27 +369,20 @@ impl<'d> Lowerer<'d> {
             "texture" => Object::Texture(reader(texture::PLUGINS, ty)(&props, &site)?),
             _ => unreachable!("every plugin tag is handled"),
         };
-        if let Some(id) = node.attr("id") {
-            if let Some((_, first)) = self.ids.get(&id.value) {
-                return Err(
-                    Diagnostic::at(&id.span, format!("duplicate id \"{}\"", id.value))
-                        .with_hint(format!("it was first defined at {first}")),
-                );
-            }
-            self.ids
-                .insert(id.value.clone(), (obj.clone(), node.span.clone()));
-        }
-        Ok(obj)
+        Ok((obj, weight))
     }
 
-    /// Collects a plugin element's children as properties.
-    fn props(&mut self, node: &Node, what: String) -> Result<Props> {
+    /// Collects a plugin element's children as properties, with the weight of each nested
+    /// object (in order).
+    fn props(&mut self, node: &Node, what: String) -> Result<(Props, Vec<u64>)> {
         let mut list: Vec<Prop> = Vec::new();
+        let mut weights = Vec::new();
         for child in &node.children {
             let tag = child.tag.as_str();
             let (name, anonymous, value, value_span) = if tag == "ref" {
                 check_attrs(child, &["id", "name"])?;
-                let (o, _) = self.lookup_ref(child)?;
+                let (o, w) = self.lookup_ref(child)?;
+                weights.push(w);
                 let name = child.attr_value("name").map(str::to_string);
                 (
                     name.clone().unwrap_or_default(),
@@ -293,7 +392,8 @@ impl<'d> Lowerer<'d> {
                 )
             } else if CATEGORIES.contains(&tag) {
                 let name = child.attr_value("name").map(str::to_string);
-                let o = self.object(child)?;
+                let (o, w) = self.object(child)?;
+                weights.push(w);
                 (
                     name.clone().unwrap_or_default(),
                     name.is_none(),
@@ -335,11 +435,14 @@ impl<'d> Lowerer<'d> {
                 used: Cell::new(false),
             });
         }
-        Ok(Props {
-            what,
-            span: node.span.clone(),
-            list,
-        })
+        Ok((
+            Props {
+                what,
+                span: node.span.clone(),
+                list,
+            },
+            weights,
+        ))
     }
 
     /// `<spectrum type="blackbody" name="..."><float name="temperature" .../></spectrum>`.
@@ -355,7 +458,7 @@ impl<'d> Lowerer<'d> {
                 "supported spectrum types: blackbody; or give value=\"...\" without a type",
             ));
         }
-        let props = self.props(node, "spectrum \"blackbody\"".to_string())?;
+        let (props, _) = self.props(node, "spectrum \"blackbody\"".to_string())?;
         spectrum::blackbody(&props, node)
     }
 

@@ -13,6 +13,12 @@ use std::sync::Arc;
 /// Deepest chain of nested `<include>`s accepted.
 pub const MAX_INCLUDE_DEPTH: usize = 32;
 
+/// The most `<include>`s one scene expands (every inclusion of a file counted) and the most
+/// bytes they read in all: a file that includes the next one twice per level would
+/// otherwise be read 2^depth times.
+pub const MAX_INCLUDES: usize = 10_000;
+pub const MAX_INCLUDED_BYTES: u64 = crate::files::MAX_TEXT_BYTES;
+
 /// One attribute, with the span of its name (where errors about it point).
 #[derive(Clone, Debug)]
 pub struct Attr {
@@ -74,6 +80,8 @@ pub fn parse_str(text: &str, path: &Path, defines: &[(String, String)]) -> Resul
         params: Vec::new(),
         defined: HashMap::new(),
         search_paths: vec![root_dir],
+        includes: 0,
+        included_bytes: 0,
     };
     for (name, value) in defines {
         ctx.set_param(name, value);
@@ -287,6 +295,8 @@ fn raw_element(
     }
     let tag = content[..i].to_string();
     let mut attrs: Vec<Attr> = Vec::new();
+    // Names seen, to find a repeated one in O(1) (80k attributes took 23 s with a scan).
+    let mut seen: std::collections::HashSet<&str> = std::collections::HashSet::new();
     loop {
         while i < bytes.len() && is_ws(bytes[i]) {
             i += 1;
@@ -338,7 +348,7 @@ fn raw_element(
             Diagnostic::at(&span_at(value_start), format!("malformed XML: {err}"))
         })?;
         let span = span_at(name_start);
-        if attrs.iter().any(|a| a.name == name) {
+        if !seen.insert(name) {
             return Err(Diagnostic::at(
                 &span,
                 format!("malformed XML: attribute \"{name}\" is given twice"),
@@ -364,6 +374,9 @@ struct Ctx {
     params: Vec<(String, String)>,
     defined: HashMap<String, usize>,
     search_paths: Vec<PathBuf>,
+    /// `<include>`s expanded so far and the bytes they read (see [`MAX_INCLUDES`]).
+    includes: usize,
+    included_bytes: u64,
 }
 
 impl Ctx {
@@ -523,6 +536,20 @@ impl Ctx {
                     }
                     let bytes = crate::files::read_capped(&path, crate::files::MAX_TEXT_BYTES, "included file")
                         .map_err(|e| Diagnostic::at(&fname.span, format!("<include>: {e}")))?;
+                    self.includes += 1;
+                    self.included_bytes += bytes.len() as u64;
+                    if self.includes > MAX_INCLUDES || self.included_bytes > MAX_INCLUDED_BYTES {
+                        return Err(Diagnostic::at(
+                            &fname.span,
+                            format!(
+                                "the scene has expanded {} includes ({}) here, more than spektral reads ({MAX_INCLUDES} includes, {} in all, every inclusion of a file counted)",
+                                self.includes,
+                                crate::files::human_bytes(self.included_bytes),
+                                crate::files::human_bytes(MAX_INCLUDED_BYTES)
+                            ),
+                        )
+                        .with_hint("a file included several times by each of several levels is read exponentially often"));
+                    }
                     let text = crate::files::decode_text(
                         bytes,
                         &Arc::new(path.clone()),
