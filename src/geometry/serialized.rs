@@ -26,6 +26,11 @@ const DOUBLE: u32 = 0x2000;
 /// DEFLATE's largest expansion ratio is about 1032:1.
 const MAX_RATIO: u128 = 1100;
 
+/// The most bytes one mesh may decompress to (about 40 million vertices with normals and
+/// texture coordinates): a small file that claims more is a zlib bomb, refused before
+/// anything is inflated.
+pub const MAX_DECOMPRESSED_BYTES: u128 = 1 << 30;
+
 /// A mesh read from a `.serialized` file, and whether its flags ask for face normals.
 pub struct SerializedMesh {
     pub mesh: TriMesh,
@@ -123,7 +128,13 @@ pub fn parse_serialized(bytes: &[u8], shape_index: u32) -> Result<SerializedMesh
     let compressed = &chunk[4..];
     let mut z = flate2::read::ZlibDecoder::new(compressed);
     let mut head = Vec::new();
-    let zerr = |e: std::io::Error| format!("mesh {shape_index}: the zlib stream is corrupt ({e})");
+    let zerr = |e: std::io::Error| {
+        if e.kind() == std::io::ErrorKind::UnexpectedEof {
+            format!("mesh {shape_index}: the zlib stream ends before the mesh header does")
+        } else {
+            format!("mesh {shape_index}: the zlib stream is corrupt ({e})")
+        }
+    };
     // Flags, name (at most 64 KiB) and the counts come first.
     let mut b4 = [0u8; 4];
     z.read_exact(&mut b4).map_err(zerr)?;
@@ -155,6 +166,12 @@ pub fn parse_serialized(bytes: &[u8], shape_index: u32) -> Result<SerializedMesh
         + if flags & HAS_COLORS != 0 { 3 } else { 0 };
     let isize: u128 = if nv > u32::MAX as u64 { 8 } else { 4 };
     let need = nv as u128 * per_vertex * fsize + nt as u128 * 3 * isize;
+    if need > MAX_DECOMPRESSED_BYTES {
+        return Err(format!(
+            "mesh {shape_index} claims {nv} vertices and {nt} triangles: {need} bytes once decompressed from {} bytes, more than the {MAX_DECOMPRESSED_BYTES} bytes spektral inflates for one mesh (a zlib bomb, or a file that is not a Mitsuba mesh)",
+            compressed.len()
+        ));
+    }
     if need > compressed.len() as u128 * MAX_RATIO {
         return Err(format!(
             "mesh {shape_index} claims {nv} vertices and {nt} triangles ({need} bytes), more than its {} compressed bytes can hold",

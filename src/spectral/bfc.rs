@@ -19,6 +19,11 @@ use std::fmt;
 /// The largest matrix accepted (rows × columns), checked before allocating.
 const MAX_CELLS: usize = 1 << 20;
 
+/// The most excitation columns (and emission rows) accepted: every shading call walks the
+/// columns of a row, so a 1 × 2^20 matrix made an 8×8 render take seconds. 1024 columns is a
+/// 0.5 nm grid over the visible range, finer than any measured matrix.
+pub const MAX_SIDE: usize = 1024;
+
 /// A re-radiation matrix on regular emission and excitation grids (wavelengths in nm).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Reradiation {
@@ -113,6 +118,12 @@ pub fn parse_bfc(text: &str) -> Result<Reradiation, BfcError> {
         .map(|(c, s)| number(ln, *c, s, "the size line"))
         .collect::<Result<_, _>>()?;
     let (e_min, e_max, e_step, n_x, x_min, x_step) = (v[0], v[1], v[2], v[3], v[4], v[5]);
+    // Wavelengths are kept in f32: refuse what would overflow it (or mean nothing).
+    for k in [0, 1, 2, 4, 5] {
+        if v[k].abs() > 1e6 {
+            return Err(err(ln, t[k].0, format!("wavelength {} nm is out of range (at most 1e6)", t[k].1)));
+        }
+    }
     if !(e_step > 0.0) || e_max < e_min {
         return Err(err(
             ln,
@@ -123,11 +134,25 @@ pub fn parse_bfc(text: &str) -> Result<Reradiation, BfcError> {
     if !(x_step > 0.0) {
         return Err(err(ln, t[5].0, "excitation step must be > 0".into()));
     }
-    if n_x < 1.0 || n_x.fract() != 0.0 || n_x > MAX_CELLS as f64 {
+    if n_x < 1.0 || n_x.fract() != 0.0 {
         return Err(err(ln, t[3].0, format!("bad excitation count {n_x}")));
+    }
+    if n_x > MAX_SIDE as f64 {
+        return Err(err(
+            ln,
+            t[3].0,
+            format!("{n_x} excitation columns, more than the {MAX_SIDE} spektral accepts"),
+        ));
     }
     let n_x = n_x as usize;
     let n_e_f = ((e_max - e_min) / e_step).round() + 1.0;
+    if n_e_f > MAX_SIDE as f64 {
+        return Err(err(
+            ln,
+            t[0].0,
+            format!("{n_e_f} emission rows, more than the {MAX_SIDE} spektral accepts"),
+        ));
+    }
     if n_e_f * n_x as f64 > MAX_CELLS as f64 {
         return Err(err(
             ln,
@@ -210,6 +235,16 @@ pub fn parse_bfc(text: &str) -> Result<Reradiation, BfcError> {
         }
         for (k, (c, s)) in t[1..].iter().enumerate() {
             let v = number(j + 1, *c, s, "a matrix entry")?;
+            if !(v.abs() <= super::MAX_VALUE) {
+                return Err(err(
+                    j + 1,
+                    *c,
+                    format!(
+                        "matrix entry {s} is outside what spektral computes with (at most {:e} in size)",
+                        super::MAX_VALUE
+                    ),
+                ));
+            }
             m[row * n_x + k] = v.max(0.0) as f32;
         }
         row += 1;

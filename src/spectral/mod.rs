@@ -22,6 +22,13 @@ pub mod smits;
 pub use curve::Spectrum;
 
 /// The visible range Mitsuba samples and tabulates, in nm.
+/// The largest magnitude of a spectral value (radiance, intensity, reflectance, a matrix
+/// entry) spektral accepts. The renderer computes in f32 (largest 3.4e38): a value is
+/// multiplied by wavelength weights up to ~4300 (1/pdf at 830 nm), the colour matching
+/// functions (up to 1.8) and path throughputs, and summed over a pixel's samples; 1e30
+/// leaves room for all of that with up to ~10^7 samples per pixel.
+pub const MAX_VALUE: f64 = 1e30;
+
 pub const LAMBDA_MIN: f32 = 360.0;
 pub const LAMBDA_MAX: f32 = 830.0;
 

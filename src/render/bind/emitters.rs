@@ -4,7 +4,7 @@
 
 use super::Cx;
 use super::shapes::affine_of;
-use super::spectra::{bind_emission, bind_spectrum};
+use super::spectra::{bind_emission, bind_spectrum, checked_scale};
 use super::textures::emitter_tex;
 use crate::diag::{Diagnostic, Result};
 use crate::geometry::Accel;
@@ -174,11 +174,11 @@ pub(super) fn bind_emitter(
                         Tex::Bitmap(b) => (b.width, b.height),
                         _ => (1, 1),
                     };
-                    (tex, Spectrum::constant(*scale as f32), size)
+                    (tex, Spectrum::constant(checked_scale(*scale, span)?), size)
                 }
                 d => (
                     Tex::Uniform(bind_spectrum(d, Role::Reflectance, span, cx)?),
-                    Spectrum::d65(*scale as f32),
+                    Spectrum::d65(checked_scale(*scale, span)?),
                     (1, 1),
                 ),
             };
@@ -217,7 +217,7 @@ pub(super) fn bind_emitter(
             let (w, h, rgb) =
                 crate::image::read_linear_rgb(filename).map_err(|e| Diagnostic::at(span, e))?;
             let m = Mat3::from(affine_of(to_world, span)?.matrix3);
-            let mut map = envmap::EnvMap::new(w, h, &rgb, *scale as f32, m)
+            let mut map = envmap::EnvMap::new(w, h, &rgb, checked_scale(*scale, span)?, m)
                 .map_err(|e| Diagnostic::at(span, format!("{}: {e}", filename.display())))?;
             map.radius = scene_radius;
             Emitter::Envmap(Box::new(map))

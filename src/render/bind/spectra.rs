@@ -16,7 +16,51 @@ pub(super) fn bind_spectrum(
     cx: &mut Cx,
 ) -> Result<Spectrum> {
     let upsample = cx.opts.upsample;
-    ir::resolve::spectrum(d, role, upsample, span, &mut |note| cx.note(note))
+    let s = ir::resolve::spectrum(d, role, upsample, span, &mut |note| cx.note(note))?;
+    check_range(&s, role, span)?;
+    Ok(s)
+}
+
+/// Refuses a spectrum whose values the f32 renderer cannot carry: one finite in f64 but
+/// infinite in f32 (radiance 1e39), or finite but so large that weighting it into XYZ
+/// overflows (radiance 3e38). Such samples would be dropped silently, a third of the image
+/// missing light; this is an error at the value's element, saying what works.
+fn check_range(s: &Spectrum, role: Role, span: &Span) -> Result<()> {
+    let max = crate::spectral::MAX_VALUE;
+    let worst = (0..=((LAMBDA_MAX - LAMBDA_MIN) as u32))
+        .map(|k| s.eval_at(LAMBDA_MIN + k as f32).abs())
+        .fold(0.0f32, |a, v| if v.is_nan() || v > a { v } else { a });
+    if worst as f64 <= max {
+        return Ok(());
+    }
+    let what = match role {
+        Role::Reflectance => "reflectance",
+        Role::Emission => "emission",
+        Role::ComplexIor => "index of refraction",
+    };
+    let reached = if worst.is_finite() {
+        format!("reaches {worst:e}")
+    } else {
+        "is larger than 32-bit floats hold (3.4e38)".to_string()
+    };
+    Err(Diagnostic::at(
+        span,
+        format!("this {what} {reached}: the largest value spektral renders is {max:e}"),
+    )
+    .with_hint("spektral computes in 32-bit floats; scale the scene's values down (an image is the same up to exposure)"))
+}
+
+/// A scale factor as f32, refused past [`crate::spectral::MAX_VALUE`] as [`check_range`] does.
+pub(super) fn checked_scale(v: f64, span: &Span) -> Result<f32> {
+    let max = crate::spectral::MAX_VALUE;
+    if v.abs() <= max {
+        return Ok(v as f32);
+    }
+    Err(Diagnostic::at(
+        span,
+        format!("scale {v:e} is larger than spektral renders (at most {max:e})"),
+    )
+    .with_hint("spektral computes in 32-bit floats; scale the scene's values down"))
 }
 
 /// A conductor's (η, k): a preset resolved once (both curves), or two complex IORs.
