@@ -23,6 +23,7 @@ pub const TARGETS: &[(&str, fn(&[u8]))] = &[
     ("serialized", serialized),
     ("bfc", bfc),
     ("vol", vol),
+    ("text", text_file),
 ];
 
 /// `geometry::sdfgrid::parse_vol`; a grid that parses (up to 32³) is placed in the unit
@@ -175,6 +176,22 @@ pub fn bfc(data: &[u8]) {
             let _ = m.reflectance(lambda);
             let _ = m.sample_excitation(lambda, [0.3, 0.7]);
             let _ = m.sample_excitation(lambda, [0.999, 0.0]);
+        }
+    }
+}
+
+/// `files::decode_text` (how every scene, include, catalogue and materials file is read), in
+/// both its encodings: bytes decode, or the error points at a line and column inside them
+/// (never past the end, never 0).
+pub fn text_file(data: &[u8]) {
+    use spektral::files::{Encodings, decode_text};
+    let file = std::sync::Arc::new(PathBuf::from("fuzz.txt"));
+    for enc in [Encodings::Utf8, Encodings::Utf8OrUtf16] {
+        if let Err(d) = decode_text(data.to_vec(), &file, "fuzz input", enc) {
+            let span = d.span.as_ref().expect("a decoding error is located");
+            let lines = data.iter().filter(|&&b| b == b'\n').count() as u32 + 1;
+            assert!(span.line >= 1 && span.col >= 1, "{d}");
+            assert!(span.line <= lines.max(1) + data.len() as u32 / 2, "{d}");
         }
     }
 }

@@ -100,7 +100,8 @@ target_tests!(
     ply,
     serialized,
     bfc,
-    vol
+    vol,
+    text
 );
 
 /// Every folder under `fuzz/corpus/` and `fuzz/regressions/` names a target (a typo would
@@ -109,7 +110,7 @@ target_tests!(
 fn folders_name_targets() {
     assert_eq!(
         entry::TARGETS.len(),
-        10,
+        11,
         "add the new target to target_tests! above"
     );
     for kind in ["corpus", "regressions"] {

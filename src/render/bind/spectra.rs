@@ -17,37 +17,54 @@ pub(super) fn bind_spectrum(
 ) -> Result<Spectrum> {
     let upsample = cx.opts.upsample;
     let s = ir::resolve::spectrum(d, role, upsample, span, &mut |note| cx.note(note))?;
-    check_range(&s, role, span)?;
+    check_range(d, &s, role, span)?;
     Ok(s)
 }
 
 /// Refuses a spectrum whose values the f32 renderer cannot carry: one finite in f64 but
 /// infinite in f32 (radiance 1e39), or finite but so large that weighting it into XYZ
 /// overflows (radiance 3e38). Such samples would be dropped silently, a third of the image
-/// missing light; this is an error at the value's element, saying what works.
-fn check_range(s: &Spectrum, role: Role, span: &Span) -> Result<()> {
+/// missing light; this is an error at the value's element, saying what works: values as
+/// written up to [`crate::spectral::MAX_VALUE`] (their spectra, after RGB upsampling and
+/// D65, may reach a few times that, which the renderer still carries).
+fn check_range(d: &ir::SpectrumDesc, s: &Spectrum, role: Role, span: &Span) -> Result<()> {
     let max = crate::spectral::MAX_VALUE;
-    let worst = (0..=((LAMBDA_MAX - LAMBDA_MIN) as u32))
-        .map(|k| s.eval_at(LAMBDA_MIN + k as f32).abs())
-        .fold(0.0f32, |a, v| if v.is_nan() || v > a { v } else { a });
-    if worst as f64 <= max {
-        return Ok(());
-    }
     let what = match role {
         Role::Reflectance => "reflectance",
         Role::Emission => "emission",
         Role::ComplexIor => "index of refraction",
     };
-    let reached = if worst.is_finite() {
-        format!("reaches {worst:e}")
-    } else {
-        "is larger than 32-bit floats hold (3.4e38)".to_string()
+    let written = match d {
+        ir::SpectrumDesc::Uniform(v) => Some(v.abs()),
+        ir::SpectrumDesc::Rgb(c) => Some(c.iter().fold(0.0f64, |a, v| a.max(v.abs()))),
+        ir::SpectrumDesc::Pointwise { values, .. } => {
+            Some(values.iter().fold(0.0f64, |a, v| a.max(v.abs())))
+        }
+        _ => None,
     };
-    Err(Diagnostic::at(
-        span,
-        format!("this {what} {reached}: the largest value spektral renders is {max:e}"),
-    )
-    .with_hint("spektral computes in 32-bit floats; scale the scene's values down (an image is the same up to exposure)"))
+    let too_large = |shown: String| {
+        Err(Diagnostic::at(
+            span,
+            format!("this {what} {shown}: the largest value spektral renders is {max:e}"),
+        )
+        .with_hint("spektral computes in 32-bit floats; scale the scene's values down (an image is the same up to exposure)"))
+    };
+    if let Some(v) = written {
+        if !(v <= max) {
+            return too_large(format!("is {v:e} as written"));
+        }
+    }
+    let worst = (0..=((LAMBDA_MAX - LAMBDA_MIN) as u32))
+        .map(|k| s.eval_at(LAMBDA_MIN + k as f32).abs())
+        .fold(0.0f32, |a, v| if v.is_nan() || v > a { v } else { a });
+    if (worst as f64) <= 8.0 * max {
+        return Ok(());
+    }
+    too_large(if worst.is_finite() {
+        format!("reaches {worst:e} as a spectrum")
+    } else {
+        "is larger than 32-bit floats hold (3.4e38) as a spectrum".to_string()
+    })
 }
 
 /// A scale factor as f32, refused past [`crate::spectral::MAX_VALUE`] as [`check_range`] does.

@@ -1,0 +1,42 @@
+<scene version="3.0.0">
+<bsdf type="diffuse" id="b0"/>
+<bsdf type="blendbsdf" id="b1"><float name="weight" value="0.5"/><ref id="b0"/><ref id="b0"/></bsdf>
+<bsdf type="blendbsdf" id="b2"><float name="weight" value="0.5"/><ref id="b1"/><ref id="b1"/></bsdf>
+<bsdf type="blendbsdf" id="b3"><float name="weight" value="0.5"/><ref id="b2"/><ref id="b2"/></bsdf>
+<bsdf type="blendbsdf" id="b4"><float name="weight" value="0.5"/><ref id="b3"/><ref id="b3"/></bsdf>
+<bsdf type="blendbsdf" id="b5"><float name="weight" value="0.5"/><ref id="b4"/><ref id="b4"/></bsdf>
+<bsdf type="blendbsdf" id="b6"><float name="weight" value="0.5"/><ref id="b5"/><ref id="b5"/></bsdf>
+<bsdf type="blendbsdf" id="b7"><float name="weight" value="0.5"/><ref id="b6"/><ref id="b6"/></bsdf>
+<bsdf type="blendbsdf" id="b8"><float name="weight" value="0.5"/><ref id="b7"/><ref id="b7"/></bsdf>
+<bsdf type="blendbsdf" id="b9"><float name="weight" value="0.5"/><ref id="b8"/><ref id="b8"/></bsdf>
+<bsdf type="blendbsdf" id="b10"><float name="weight" value="0.5"/><ref id="b9"/><ref id="b9"/></bsdf>
+<bsdf type="blendbsdf" id="b11"><float name="weight" value="0.5"/><ref id="b10"/><ref id="b10"/></bsdf>
+<bsdf type="blendbsdf" id="b12"><float name="weight" value="0.5"/><ref id="b11"/><ref id="b11"/></bsdf>
+<bsdf type="blendbsdf" id="b13"><float name="weight" value="0.5"/><ref id="b12"/><ref id="b12"/></bsdf>
+<bsdf type="blendbsdf" id="b14"><float name="weight" value="0.5"/><ref id="b13"/><ref id="b13"/></bsdf>
+<bsdf type="blendbsdf" id="b15"><float name="weight" value="0.5"/><ref id="b14"/><ref id="b14"/></bsdf>
+<bsdf type="blendbsdf" id="b16"><float name="weight" value="0.5"/><ref id="b15"/><ref id="b15"/></bsdf>
+<bsdf type="blendbsdf" id="b17"><float name="weight" value="0.5"/><ref id="b16"/><ref id="b16"/></bsdf>
+<bsdf type="blendbsdf" id="b18"><float name="weight" value="0.5"/><ref id="b17"/><ref id="b17"/></bsdf>
+<bsdf type="blendbsdf" id="b19"><float name="weight" value="0.5"/><ref id="b18"/><ref id="b18"/></bsdf>
+<bsdf type="blendbsdf" id="b20"><float name="weight" value="0.5"/><ref id="b19"/><ref id="b19"/></bsdf>
+<bsdf type="blendbsdf" id="b21"><float name="weight" value="0.5"/><ref id="b20"/><ref id="b20"/></bsdf>
+<bsdf type="blendbsdf" id="b22"><float name="weight" value="0.5"/><ref id="b21"/><ref id="b21"/></bsdf>
+<bsdf type="blendbsdf" id="b23"><float name="weight" value="0.5"/><ref id="b22"/><ref id="b22"/></bsdf>
+<bsdf type="blendbsdf" id="b24"><float name="weight" value="0.5"/><ref id="b23"/><ref id="b23"/></bsdf>
+<bsdf type="blendbsdf" id="b25"><float name="weight" value="0.5"/><ref id="b24"/><ref id="b24"/></bsdf>
+<bsdf type="blendbsdf" id="b26"><float name="weight" value="0.5"/><ref id="b25"/><ref id="b25"/></bsdf>
+<bsdf type="blendbsdf" id="b27"><float name="weight" value="0.5"/><ref id="b26"/><ref id="b26"/></bsdf>
+<bsdf type="blendbsdf" id="b28"><float name="weight" value="0.5"/><ref id="b27"/><ref id="b27"/></bsdf>
+<bsdf type="blendbsdf" id="b29"><float name="weight" value="0.5"/><ref id="b28"/><ref id="b28"/></bsdf>
+<bsdf type="blendbsdf" id="b30"><float name="weight" value="0.5"/><ref id="b29"/><ref id="b29"/></bsdf>
+<bsdf type="blendbsdf" id="b31"><float name="weight" value="0.5"/><ref id="b30"/><ref id="b30"/></bsdf>
+<bsdf type="blendbsdf" id="b32"><float name="weight" value="0.5"/><ref id="b31"/><ref id="b31"/></bsdf>
+<bsdf type="blendbsdf" id="b33"><float name="weight" value="0.5"/><ref id="b32"/><ref id="b32"/></bsdf>
+<bsdf type="blendbsdf" id="b34"><float name="weight" value="0.5"/><ref id="b33"/><ref id="b33"/></bsdf>
+<bsdf type="blendbsdf" id="b35"><float name="weight" value="0.5"/><ref id="b34"/><ref id="b34"/></bsdf>
+<bsdf type="blendbsdf" id="b36"><float name="weight" value="0.5"/><ref id="b35"/><ref id="b35"/></bsdf>
+<bsdf type="blendbsdf" id="b37"><float name="weight" value="0.5"/><ref id="b36"/><ref id="b36"/></bsdf>
+<bsdf type="blendbsdf" id="b38"><float name="weight" value="0.5"/><ref id="b37"/><ref id="b37"/></bsdf>
+<bsdf type="blendbsdf" id="b39"><float name="weight" value="0.5"/><ref id="b38"/><ref id="b38"/></bsdf>
+<shape type="sphere"><ref id="b39"/></shape></scene>
