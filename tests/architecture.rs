@@ -489,6 +489,7 @@ fn every_layer_of_the_table_is_documented() {
             .expect("ARCHITECTURE.md");
     for (name, layer) in [
         ("diag", Diag),
+        ("files", Files),
         ("raster", Raster),
         ("spectral", Spectral),
         ("optics", Optics),
@@ -520,6 +521,7 @@ fn every_layer_of_the_table_is_documented() {
             .iter()
             .map(|l| match l {
                 Diag => "diag",
+                Files => "files",
                 Raster => "raster",
                 Spectral => "spectral",
                 Optics => "optics",

@@ -280,7 +280,7 @@ fn parser_budgets_stop_exponential_scenes_quickly() {
         let text = lines.join("\n") + "\n<shape type=\"sphere\"><ref id=\"b47\"/></shape></scene>\n";
         std::fs::write(dir.join(name), text).unwrap();
         let r = assert_refused(&dir, &["info", name], "expands to more than");
-        assert!(r.elapsed < Duration::from_secs(10), "{name}: {:?}", r.elapsed);
+        assert!(r.elapsed < Duration::from_secs(2), "{name}: {:?}", r.elapsed);
     }
     // twosided with one child copies it to both sides: nested 60 deep.
     let nest = format!(
@@ -289,7 +289,17 @@ fn parser_budgets_stop_exponential_scenes_quickly() {
         "</bsdf>".repeat(60)
     );
     std::fs::write(dir.join("nest.xml"), nest).unwrap();
-    assert_refused(&dir, &["info", "nest.xml"], "twosided");
+    let r = assert_refused(&dir, &["info", "nest.xml"], "twosided");
+    assert!(r.elapsed < Duration::from_secs(2), "{:?}", r.elapsed);
+    // Many small copies are fine: 3000 shapes sharing one material by reference.
+    let shapes: String = (0..3000).map(|_| "<shape type=\"sphere\"><ref id=\"mat\"/></shape>\n").collect();
+    std::fs::write(
+        dir.join("shared.xml"),
+        format!("<scene version=\"3.0.0\"><bsdf type=\"blendbsdf\" id=\"mat\"><float name=\"weight\" value=\"0.5\"/><bsdf type=\"diffuse\"/><bsdf type=\"conductor\"/></bsdf>{shapes}</scene>"),
+    )
+    .unwrap();
+    let r = run_in(&dir, &["info", "shared.xml"]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
     // 80,000 attributes, the last repeating the first: found in linear time.
     let attrs: String = (0..80_000).map(|k| format!(" a{k}=\"\"")).collect();
     std::fs::write(dir.join("attrs.xml"), format!("<scene version=\"3.0.0\"><shape type=\"sphere\"{attrs} a0=\"\"/></scene>")).unwrap();
@@ -508,5 +518,59 @@ fn threads_are_bounded_on_every_command() {
     for cmd in [&["bench", "scene.xml", "--spp", "1", "--repeat", "1"][..], &["suite", "."][..]] {
         let args = [cmd, &["--threads", "5000"]].concat();
         assert_refused(&dir, &args, "1 to 1024");
+    }
+}
+
+mod properties {
+    use proptest::prelude::*;
+    use spektral::files::{Encodings, decode_text};
+    use std::path::{Path, PathBuf};
+    use std::sync::Arc;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        /// A byte that starts no UTF-8 character, anywhere in any text, is reported at
+        /// its own line and column (counted in characters).
+        #[test]
+        fn an_invalid_byte_is_located(lines in prop::collection::vec("[a-zé✓ <>=\"]{0,12}", 1..8), at_line in 0usize..8, at_col in 0usize..13) {
+            let at_line = at_line % lines.len();
+            let line = &lines[at_line];
+            let chars: Vec<char> = line.chars().collect();
+            let at_col = at_col.min(chars.len());
+            let mut bytes = Vec::new();
+            for (k, l) in lines.iter().enumerate() {
+                if k == at_line {
+                    let prefix: String = chars[..at_col].iter().collect();
+                    let rest: String = chars[at_col..].iter().collect();
+                    bytes.extend(prefix.as_bytes());
+                    bytes.push(0xFF);
+                    bytes.extend(rest.as_bytes());
+                } else {
+                    bytes.extend(l.as_bytes());
+                }
+                bytes.push(b'\n');
+            }
+            let file = Arc::new(PathBuf::from("p.xml"));
+            let e = decode_text(bytes, &file, "scene file", Encodings::Utf8OrUtf16).unwrap_err();
+            let span = e.span.expect("located");
+            prop_assert_eq!((span.line, span.col), (at_line as u32 + 1, at_col as u32 + 1));
+        }
+
+        /// Attributes repeated anywhere in a long list are found, and only then.
+        #[test]
+        fn repeated_attributes_are_found(names in prop::collection::vec(0u32..400, 1..300)) {
+            let attrs: String = names.iter().map(|n| format!(" a{n}=\"\"")).collect();
+            let text = format!("<scene version=\"3.0.0\"><shape type=\"sphere\"{attrs}/></scene>");
+            let r = spektral::format::mitsuba::xml::parse_str(&text, Path::new("p.xml"), &[]);
+            let mut sorted = names.clone();
+            sorted.sort_unstable();
+            sorted.dedup();
+            let repeated = sorted.len() < names.len();
+            match r {
+                Err(e) => prop_assert_eq!(e.message.contains("is given twice"), repeated, "{}", e),
+                Ok(_) => prop_assert!(!repeated),
+            }
+        }
     }
 }

@@ -166,15 +166,15 @@ pub fn parse_serialized(bytes: &[u8], shape_index: u32) -> Result<SerializedMesh
         + if flags & HAS_COLORS != 0 { 3 } else { 0 };
     let isize: u128 = if nv > u32::MAX as u64 { 8 } else { 4 };
     let need = nv as u128 * per_vertex * fsize + nt as u128 * 3 * isize;
-    if need > MAX_DECOMPRESSED_BYTES {
-        return Err(format!(
-            "mesh {shape_index} claims {nv} vertices and {nt} triangles: {need} bytes once decompressed from {} bytes, more than the {MAX_DECOMPRESSED_BYTES} bytes spektral inflates for one mesh (a zlib bomb, or a file that is not a Mitsuba mesh)",
-            compressed.len()
-        ));
-    }
     if need > compressed.len() as u128 * MAX_RATIO {
         return Err(format!(
             "mesh {shape_index} claims {nv} vertices and {nt} triangles ({need} bytes), more than its {} compressed bytes can hold",
+            compressed.len()
+        ));
+    }
+    if need > MAX_DECOMPRESSED_BYTES {
+        return Err(format!(
+            "mesh {shape_index} claims {nv} vertices and {nt} triangles: {need} bytes once decompressed from {} bytes, more than the {MAX_DECOMPRESSED_BYTES} bytes spektral inflates for one mesh (a zlib bomb, or a file that is not a Mitsuba mesh)",
             compressed.len()
         ));
     }

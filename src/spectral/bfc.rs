@@ -118,12 +118,6 @@ pub fn parse_bfc(text: &str) -> Result<Reradiation, BfcError> {
         .map(|(c, s)| number(ln, *c, s, "the size line"))
         .collect::<Result<_, _>>()?;
     let (e_min, e_max, e_step, n_x, x_min, x_step) = (v[0], v[1], v[2], v[3], v[4], v[5]);
-    // Wavelengths are kept in f32: refuse what would overflow it (or mean nothing).
-    for k in [0, 1, 2, 4, 5] {
-        if v[k].abs() > 1e6 {
-            return Err(err(ln, t[k].0, format!("wavelength {} nm is out of range (at most 1e6)", t[k].1)));
-        }
-    }
     if !(e_step > 0.0) || e_max < e_min {
         return Err(err(
             ln,
@@ -134,18 +128,25 @@ pub fn parse_bfc(text: &str) -> Result<Reradiation, BfcError> {
     if !(x_step > 0.0) {
         return Err(err(ln, t[5].0, "excitation step must be > 0".into()));
     }
-    if n_x < 1.0 || n_x.fract() != 0.0 {
+    if n_x < 1.0 || n_x.fract() != 0.0 || n_x > MAX_CELLS as f64 {
         return Err(err(ln, t[3].0, format!("bad excitation count {n_x}")));
     }
-    if n_x > MAX_SIDE as f64 {
+    let n_x = n_x as usize;
+    let n_e_f = ((e_max - e_min) / e_step).round() + 1.0;
+    if n_e_f * n_x as f64 > MAX_CELLS as f64 {
+        return Err(err(
+            ln,
+            1,
+            format!("matrix {n_e_f} × {n_x} is larger than {MAX_CELLS} cells"),
+        ));
+    }
+    if n_x > MAX_SIDE {
         return Err(err(
             ln,
             t[3].0,
             format!("{n_x} excitation columns, more than the {MAX_SIDE} spektral accepts"),
         ));
     }
-    let n_x = n_x as usize;
-    let n_e_f = ((e_max - e_min) / e_step).round() + 1.0;
     if n_e_f > MAX_SIDE as f64 {
         return Err(err(
             ln,
@@ -153,12 +154,11 @@ pub fn parse_bfc(text: &str) -> Result<Reradiation, BfcError> {
             format!("{n_e_f} emission rows, more than the {MAX_SIDE} spektral accepts"),
         ));
     }
-    if n_e_f * n_x as f64 > MAX_CELLS as f64 {
-        return Err(err(
-            ln,
-            1,
-            format!("matrix {n_e_f} × {n_x} is larger than {MAX_CELLS} cells"),
-        ));
+    // Wavelengths are kept in f32: refuse what would overflow it (or mean nothing).
+    for k in [0, 1, 2, 4, 5] {
+        if v[k].abs() > 1e6 {
+            return Err(err(ln, t[k].0, format!("wavelength {} nm is out of range (at most 1e6)", t[k].1)));
+        }
     }
     let n_e = n_e_f as usize;
     // The `r:c:` line.

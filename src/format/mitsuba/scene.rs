@@ -91,6 +91,11 @@ const PROPERTY_TAGS: &[&str] = &[
 /// grow exponentially, and this stops them long before memory runs out.
 pub const MAX_EXPANDED_OBJECTS: u64 = 1 << 20;
 
+/// The most objects one object may expand to (its whole tree, every copy counted): no real
+/// BSDF or shape tree comes near, and an exponential chain stops here in a fraction of a
+/// second, before it has cloned much.
+pub const MAX_OBJECT_WEIGHT: u64 = 1 << 16;
+
 pub struct Lowerer<'d> {
     doc: &'d Document,
     /// Every plugin element with an `id` in the document (includes expanded), found before
@@ -150,7 +155,7 @@ impl<'d> Lowerer<'d> {
             let (obj, span) = match child.tag.as_str() {
                 "ref" => {
                     check_attrs(child, &["id"])?;
-                    let (o, _) = self.lookup_ref(child)?;
+                    let (o, _) = self.lookup_ref(child, MAX_OBJECT_WEIGHT)?;
                     (o, child.span.clone())
                 }
                 tag if CATEGORIES.contains(&tag) => {
@@ -248,7 +253,8 @@ impl<'d> Lowerer<'d> {
 
     /// The object a `<ref id>` names, defined before or after it, and its weight. The copy
     /// is counted against [`MAX_EXPANDED_OBJECTS`] before it is made.
-    fn lookup_ref(&mut self, node: &Node) -> Result<(Object, u64)> {
+    /// `room` is how much more the object holding the reference may grow.
+    fn lookup_ref(&mut self, node: &Node, room: u64) -> Result<(Object, u64)> {
         let id = required(node, "id")?;
         if let Some(k) = self.resolving.iter().position(|r| *r == id.value) {
             let chain: Vec<&str> = self.resolving[k..]
@@ -262,13 +268,22 @@ impl<'d> Lowerer<'d> {
             )
             .with_hint("an object cannot contain a reference to itself, directly or through others (Mitsuba refuses this too)"));
         }
-        if let Some((o, _, w)) = self.ids.get(&id.value) {
-            let (o, w) = (o.clone(), *w);
-            self.charge(w, &id.span)?;
-            return Ok((o, w));
+        if let Some((_, _, w)) = self.ids.get(&id.value) {
+            if *w > room {
+                return Err(too_heavy(&id.span));
+            }
+            self.charge(*w, &id.span)?;
+            let (o, _, w) = &self.ids[&id.value];
+            return Ok((o.clone(), *w));
         }
         match self.defs.get(id.value.as_str()).copied() {
-            Some(def) => self.object(def),
+            Some(def) => {
+                let (o, w) = self.object(def)?;
+                if w > room {
+                    return Err(too_heavy(&id.span));
+                }
+                Ok((o, w))
+            }
             None => {
                 let mut known: Vec<&str> = self.defs.keys().map(String::as_str).collect();
                 known.sort();
@@ -286,7 +301,8 @@ impl<'d> Lowerer<'d> {
         }
     }
 
-    /// Counts `weight` more expanded objects; an error at `span` past the budget.
+    /// Counts `weight` more expanded objects (checked before the copy is made); an error at
+    /// `span` past the budget.
     fn charge(&mut self, weight: u64, span: &Span) -> Result<()> {
         self.expanded = self.expanded.saturating_add(weight);
         if self.expanded > MAX_EXPANDED_OBJECTS {
@@ -349,8 +365,11 @@ impl<'d> Lowerer<'d> {
         let mut weight = 1u64.saturating_add(weights.iter().fold(0u64, |a, &w| a.saturating_add(w)));
         if tag == "bsdf" && ty.value == "twosided" && weights.len() == 1 {
             // One nested BSDF becomes both sides: a copy.
-            self.charge(weights[0], &node.span)?;
             weight = weight.saturating_add(weights[0]);
+            if weight > MAX_OBJECT_WEIGHT {
+                return Err(too_heavy(&node.span));
+            }
+            self.charge(weights[0], &node.span)?;
         }
         let site = Site {
             node,
@@ -377,11 +396,14 @@ impl<'d> Lowerer<'d> {
     fn props(&mut self, node: &Node, what: String) -> Result<(Props, Vec<u64>)> {
         let mut list: Vec<Prop> = Vec::new();
         let mut weights = Vec::new();
+        let room = |weights: &Vec<u64>| {
+            MAX_OBJECT_WEIGHT.saturating_sub(1 + weights.iter().fold(0u64, |a, &w| a.saturating_add(w)))
+        };
         for child in &node.children {
             let tag = child.tag.as_str();
             let (name, anonymous, value, value_span) = if tag == "ref" {
                 check_attrs(child, &["id", "name"])?;
-                let (o, w) = self.lookup_ref(child)?;
+                let (o, w) = self.lookup_ref(child, room(&weights))?;
                 weights.push(w);
                 let name = child.attr_value("name").map(str::to_string);
                 (
@@ -393,6 +415,9 @@ impl<'d> Lowerer<'d> {
             } else if CATEGORIES.contains(&tag) {
                 let name = child.attr_value("name").map(str::to_string);
                 let (o, w) = self.object(child)?;
+                if w > room(&weights) {
+                    return Err(too_heavy(&child.span));
+                }
                 weights.push(w);
                 (
                     name.clone().unwrap_or_default(),
@@ -528,6 +553,16 @@ impl<'d> Lowerer<'d> {
             _ => unreachable!(),
         })
     }
+}
+
+fn too_heavy(span: &Span) -> Diagnostic {
+    Diagnostic::at(
+        span,
+        format!(
+            "an object here expands to more than {MAX_OBJECT_WEIGHT} objects, counting every copy that a <ref> or a one-BSDF twosided makes"
+        ),
+    )
+    .with_hint("objects that each use the one before several times grow exponentially; use each object fewer times")
 }
 
 pub(crate) fn display_dir(d: &std::path::Path) -> String {
