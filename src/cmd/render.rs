@@ -123,9 +123,6 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         written.push(output.display().to_string());
     }
     written.push(png_path.display().to_string());
-    if let Some(v) = &args.variance {
-        written.push(v.display().to_string());
-    }
     eprintln!(
         "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {} NaN/Inf samples dropped → {}",
         result.stats.samples as f64 / secs / 1e6,
