@@ -75,13 +75,32 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         "film        {}×{}, {:?}, {:?}, {:?}",
         film.width, film.height, film.pixel_format, film.component_format, film.filter
     );
+    if let Some(c) = film.crop {
+        let _ = writeln!(
+            s,
+            "crop        {}×{} at ({}, {}): the image written",
+            c.width, c.height, c.x, c.y
+        );
+    }
+    if film.sample_border {
+        let _ = writeln!(s, "film        sample_border: samples also outside the window");
+    }
     let sampler = match scene.sensor.sampler.kind {
         ir::SamplerKind::Independent => "independent",
         ir::SamplerKind::Stratified { .. } => "stratified (rendered as independent)",
         ir::SamplerKind::MultiJitter { .. } => "multijitter (rendered as independent)",
     };
     let sensor = match scene.sensor.kind {
-        ir::SensorKind::Perspective { fov_x } => format!("perspective, fov_x {fov_x:.3}°"),
+        ir::SensorKind::Perspective {
+            fov_x,
+            principal_point_offset: [x, y],
+        } => {
+            if x == 0.0 && y == 0.0 {
+                format!("perspective, fov_x {fov_x:.3}°")
+            } else {
+                format!("perspective, fov_x {fov_x:.3}°, principal point offset ({x}, {y})")
+            }
+        }
         ir::SensorKind::Orthographic => "orthographic".to_string(),
         ir::SensorKind::ThinLens {
             fov_x,
@@ -220,7 +239,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             "next-event estimation + BSDF sampling, power-heuristic MIS (emitters chosen uniformly)"
         }
     );
-    let pixels = film.width as u64 * film.height as u64;
+    let pixels = film.window().width as u64 * film.window().height as u64;
     let prim_bytes = world.accel.primitives().len() as u64
         * std::mem::size_of::<crate::geometry::Primitive>() as u64;
     let _ = writeln!(

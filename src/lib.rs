@@ -106,7 +106,8 @@ fn image_size(path: &Path, span: &diag::Span) -> Result<(u32, u32)> {
 
 /// Checks that a film and sample count are within what can be allocated and finished.
 pub fn check_budget(scene: &ir::Scene, spp: u32) -> Result<()> {
-    let film = &scene.sensor.film;
+    // The pixels written: the crop window of the film.
+    let film = scene.sensor.film.window();
     let pixels = film.width as u64 * film.height as u64;
     if film.width == 0 || film.height == 0 || pixels > MAX_PIXELS {
         return Err(Diagnostic::at(

@@ -20,6 +20,10 @@ pub enum ComponentFormat {
     Float32,
 }
 
+/// The widest reconstruction filter the film splats (pixels): a sample then touches at
+/// most 64 columns. Readers reject wider ones with a located error.
+pub const MAX_FILTER_RADIUS: f64 = 31.5;
+
 /// Reconstruction filters, radii in pixels (Mitsuba's defaults in the comments).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Filter {
@@ -29,6 +33,24 @@ pub enum Filter {
     Tent { radius: f64 },
     /// stddev 0.5, radius 4·stddev
     Gaussian { stddev: f64, radius: f64 },
+    /// Mitchell–Netravali cubic with parameters B and C (Mitsuba: ⅓, ⅓), radius 2.
+    /// Mitsuba's `catmullrom` is B = 0, C = ½.
+    Mitchell { b: f64, c: f64 },
+    /// Windowed sinc, sinc(x)·sinc(x/lobes), radius = lobes (Mitsuba: 3).
+    Lanczos { lobes: u32 },
+}
+
+impl Filter {
+    /// The filter's support radius in pixels.
+    pub fn radius(&self) -> f64 {
+        match *self {
+            Filter::Box { radius } | Filter::Tent { radius } | Filter::Gaussian { radius, .. } => {
+                radius
+            }
+            Filter::Mitchell { .. } => 2.0,
+            Filter::Lanczos { lobes } => lobes as f64,
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -119,7 +119,7 @@ fn defaults_without_sensor() {
     assert_eq!(s.sensor.film.width, 768);
     assert_eq!(s.sensor.film.height, 576);
     assert_eq!(s.sensor.sampler.sample_count, 4);
-    let spektral::ir::SensorKind::Perspective { fov_x } = s.sensor.kind else {
+    let spektral::ir::SensorKind::Perspective { fov_x, .. } = s.sensor.kind else {
         panic!("not a perspective sensor")
     };
     // Mitsuba 3.9: x_fov of the default perspective camera on a 768×576 film.

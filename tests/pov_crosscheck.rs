@@ -420,12 +420,12 @@ fn ir_to_pov_round_trips() {
         );
         let (a, b) = (&scene.sensor, &back.sensor);
         // A thin lens is written as a pinhole of the same field of view.
-        let (spektral::ir::SensorKind::Perspective { fov_x: fa }
+        let (spektral::ir::SensorKind::Perspective { fov_x: fa, .. }
         | spektral::ir::SensorKind::ThinLens { fov_x: fa, .. }) = a.kind
         else {
             panic!("not a perspective sensor")
         };
-        let spektral::ir::SensorKind::Perspective { fov_x: fb } = b.kind else {
+        let spektral::ir::SensorKind::Perspective { fov_x: fb, .. } = b.kind else {
             panic!("not a perspective sensor")
         };
         assert!(

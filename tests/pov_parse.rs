@@ -356,7 +356,7 @@ fn camera_centre_ray_goes_to_look_at() {
     .unwrap();
     let c = to_camera(&scene, DVec3::new(1.0, 0.5, 2.0));
     assert!(c.z > 0.0 && c.x.abs() < 1e-9 && c.y.abs() < 1e-9, "{c:?}");
-    let ir::SensorKind::Perspective { fov_x } = scene.sensor.kind else {
+    let ir::SensorKind::Perspective { fov_x, .. } = scene.sensor.kind else {
         panic!("not a perspective sensor")
     };
     assert!((fov_x - 50.0).abs() < 1e-9, "{fov_x}");
@@ -382,7 +382,7 @@ fn camera_pov_right_is_image_right() {
     let c = to_camera(&scene, DVec3::new(0.0, 1.0, 0.0));
     assert!(c.y > 0.0, "{c:?}");
     // The default fov: 2·atan(1.33/2 / 1).
-    let ir::SensorKind::Perspective { fov_x } = scene.sensor.kind else {
+    let ir::SensorKind::Perspective { fov_x, .. } = scene.sensor.kind else {
         panic!("not a perspective sensor")
     };
     assert!((fov_x - 2.0 * (0.665f64).atan().to_degrees()).abs() < 1e-9);

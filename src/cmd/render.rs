@@ -28,6 +28,10 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     if let Some(h) = args.height {
         scene.sensor.film.height = h;
     }
+    if args.width.is_some() || args.height.is_some() {
+        // A crop window is in the file's pixels: a new film size renders the whole film.
+        scene.sensor.film.crop = None;
+    }
     let spp = args.spp.unwrap_or(scene.sensor.sampler.sample_count);
     let seed = args.seed.unwrap_or(scene.sensor.sampler.seed);
     spektral::check_budget(&scene, spp)?;
@@ -81,7 +85,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         },
     );
     let film = &scene.sensor.film;
-    let (w, h) = (film.width, film.height);
+    let (w, h) = (film.window().width, film.window().height);
     let png_path = output.with_extension("png");
     if !png_only {
         let (names, rows) = result.develop(film.pixel_format);

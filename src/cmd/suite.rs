@@ -105,8 +105,8 @@ pub fn cmd_bench(
     let median = times[times.len() / 2];
     outln!(
         "{{\"spp\": {spp}, \"width\": {}, \"height\": {}, \"threads\": {}, \"best_s\": {best:.4}, \"median_s\": {median:.4}, \"samples_per_s\": {:.0}}}",
-        scene.sensor.film.width,
-        scene.sensor.film.height,
+        scene.sensor.film.window().width,
+        scene.sensor.film.window().height,
         rayon::current_num_threads(),
         samples as f64 / best
     );

@@ -1,5 +1,8 @@
-//! Reconstruction filters as Mitsuba defines them: box (radius ½), tent (radius 1) and
-//! gaussian (stddev ½, radius 4σ, shifted so it reaches zero at the radius).
+//! Reconstruction filters as Mitsuba defines them: box (radius ½), tent (radius 1),
+//! gaussian (stddev ½, radius 4σ, shifted so it reaches zero at the radius), the
+//! Mitchell–Netravali cubic (B, C; radius 2; Catmull–Rom is B = 0, C = ½) and Lanczos
+//! (sinc windowed by a wider sinc, radius = lobes). The last two have negative lobes: a
+//! pixel is still Σ w·v / Σ w, as in Mitsuba.
 //!
 //! Mitsuba 3.9.1 does not splat with these functions themselves but with their
 //! discretisation (`ReconstructionFilter::eval_discretized`, used by `ImageBlock::put`):
@@ -37,16 +40,36 @@ fn exact(kind: Filter, x: f64) -> f64 {
                 ((alpha * x * x).exp() - (alpha * radius * radius).exp()).max(0.0)
             }
         }
+        Filter::Mitchell { b, c } => {
+            let (x2, x3) = (x * x, x * x * x);
+            let v = if x < 1.0 {
+                (12.0 - 9.0 * b - 6.0 * c) * x3 + (-18.0 + 12.0 * b + 6.0 * c) * x2 + (6.0 - 2.0 * b)
+            } else if x < 2.0 {
+                (-b - 6.0 * c) * x3 + (6.0 * b + 30.0 * c) * x2 + (-12.0 * b - 48.0 * c) * x
+                    + (8.0 * b + 24.0 * c)
+            } else {
+                0.0
+            };
+            v / 6.0
+        }
+        Filter::Lanczos { lobes } => {
+            let r = lobes as f64;
+            if x < 1e-7 {
+                1.0
+            } else if x > r {
+                0.0
+            } else {
+                let x1 = std::f64::consts::PI * x;
+                let x2 = x1 / r;
+                x1.sin() * x2.sin() / (x1 * x2)
+            }
+        }
     }
 }
 
 impl ReconstructionFilter {
     pub fn new(kind: Filter) -> Self {
-        let radius = match kind {
-            Filter::Box { radius } | Filter::Tent { radius } | Filter::Gaussian { radius, .. } => {
-                radius
-            }
-        };
+        let radius = kind.radius();
         let table = (0..STEPS)
             .map(|i| exact(kind, radius * i as f64 / STEPS as f64) as f32)
             .collect();
@@ -166,5 +189,49 @@ mod tests {
         ] {
             assert!((t.eval(x) - m).abs() < 1e-6, "tent at {x}: {}", t.eval(x));
         }
+    }
+
+    /// Mitsuba 3.9.1's `eval_discretized` of mitchell (default and B 0.2, C 0.6),
+    /// catmullrom and lanczos (3 and 2 lobes), printed with
+    /// `mi.load_dict({'type': 'mitchell', ...}).eval_discretized(x)`: the negative lobes
+    /// included.
+    #[test]
+    fn cubic_and_sinc_filters_match_mitsuba() {
+        let xs = [0.0, 0.3, 0.9, 1.2, 1.7, 2.5, 2.95];
+        let cases: [(Filter, [f32; 7]); 5] = [
+            (
+                Filter::Mitchell {
+                    b: 1.0 / 3.0,
+                    c: 1.0 / 3.0,
+                },
+                [0.888889, 0.7757451, 0.1703274, -0.0050425, -0.0216322, 0.0, 0.0],
+            ),
+            (
+                Filter::Mitchell { b: 0.2, c: 0.6 },
+                [0.9333333, 0.8190438, 0.17544, -0.0484084, -0.0411759, 0.0, 0.0],
+            ),
+            (
+                Filter::Mitchell { b: 0.0, c: 0.5 },
+                [1.0, 0.8592864, 0.1263805, -0.0567285, -0.0352457, 0.0, 0.0],
+            ),
+            (
+                Filter::Lanczos { lobes: 3 },
+                [1.0, 0.8537122, 0.1249565, -0.1025746, -0.0996665, 0.0287192, 0.0010922],
+            ),
+            (
+                Filter::Lanczos { lobes: 2 },
+                [1.0, 0.8697127, 0.1353409, -0.0705945, -0.0296609, 0.0, 0.0],
+            ),
+        ];
+        for (kind, want) in cases {
+            let f = ReconstructionFilter::new(kind);
+            for (x, m) in xs.iter().zip(want) {
+                let got = f.eval(*x);
+                assert!((got - m).abs() < 2e-6, "{kind:?} at {x}: {got}, Mitsuba {m}");
+                assert_eq!(f.eval(-*x), got, "{kind:?} is even");
+            }
+        }
+        assert_eq!(ReconstructionFilter::new(Filter::Lanczos { lobes: 3 }).border(), 3);
+        assert_eq!(ReconstructionFilter::new(Filter::Mitchell { b: 0.0, c: 0.5 }).border(), 2);
     }
 }

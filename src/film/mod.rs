@@ -27,12 +27,12 @@ pub struct Block {
 
 impl Block {
     /// A block for pixels [x0, x0+w) × [y0, y0+h), grown by the filter's border.
-    pub fn for_tile(x0: u32, y0: u32, w: u32, h: u32, filter: &ReconstructionFilter) -> Self {
+    pub fn for_tile(x0: i32, y0: i32, w: i32, h: i32, filter: &ReconstructionFilter) -> Self {
         let b = filter.border() as i32;
-        let (bw, bh) = (w as i32 + 2 * b, h as i32 + 2 * b);
+        let (bw, bh) = (w + 2 * b, h + 2 * b);
         Block {
-            x0: x0 as i32 - b,
-            y0: y0 as i32 - b,
+            x0: x0 - b,
+            y0: y0 - b,
             w: bw,
             h: bh,
             data: vec![[0.0; ACC]; (bw * bh) as usize],
@@ -64,8 +64,9 @@ impl Block {
             }
             return;
         }
-        let mut wx = [0.0f32; 16];
-        for (k, x) in (xa..=xb).enumerate().take(16) {
+        // A radius ≤ raster::MAX_FILTER_RADIUS covers at most 64 columns.
+        let mut wx = [0.0f32; 64];
+        for (k, x) in (xa..=xb).enumerate().take(64) {
             wx[k] = filter.eval(x as f32 + 0.5 - px);
         }
         for y in ya..=yb {
@@ -74,7 +75,7 @@ impl Block {
                 continue;
             }
             let row = ((y - self.y0) * self.w) as usize;
-            for (k, x) in (xa..=xb).enumerate().take(16) {
+            for (k, x) in (xa..=xb).enumerate().take(64) {
                 let w = wx[k] * wy;
                 if w != 0.0 {
                     add(&mut self.data[row + (x - self.x0) as usize], xyz, alpha, w);
@@ -268,8 +269,12 @@ pub fn to_linear_srgb(img: &FilmImage) -> Vec<[f32; 3]> {
 /// written with, and the filter samples are splatted through.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FilmSettings {
+    /// The pixels rendered and written (a crop window's size).
     pub width: u32,
     pub height: u32,
+    /// Also trace the ring of pixels just outside, whose filter reaches in (Mitsuba's
+    /// `sample_border`).
+    pub sample_border: bool,
     pub pixel_format: PixelFormat,
     pub component_format: ComponentFormat,
     pub filter: Filter,

@@ -2,8 +2,8 @@
 //! plugin reads them:
 //!
 //! - `vertex`: `x y z` (required), `nx ny nz`, texture coordinates as `u v`, `texture_u
-//!   texture_v`, `s t` or `texture_s texture_t` (not flipped: Mitsuba's `ply` has no
-//!   `flip_tex_coords`);
+//!   texture_v`, `s t` or `texture_s texture_t`, as stored (the shape's `flip_tex_coords`,
+//!   default false as in Mitsuba's `ply`, is applied by bind);
 //! - `face`: the list `vertex_indices` (or `vertex_index`); polygons with more than three
 //!   corners are fanned into triangles (spektral's extension: Mitsuba 3.9 rejects them);
 //! - every other scalar property of `vertex`/`face` becomes a mesh attribute, grouped as

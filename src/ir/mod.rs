@@ -110,7 +110,13 @@ pub struct Sensor {
 pub enum SensorKind {
     /// Pinhole camera; `fov_x` is the full horizontal field of view in degrees, already
     /// resolved from Mitsuba's fov/fov_axis/focal_length and the film's aspect ratio.
-    Perspective { fov_x: f64 },
+    /// `principal_point_offset` (Mitsuba's `principal_point_offset_x/y`) moves the point the
+    /// optical axis meets the film, in fractions of the full film's width and height: film
+    /// position (u, v) ∈ [0, 1]² sees what (u + x, v + y) sees without the offset.
+    Perspective {
+        fov_x: f64,
+        principal_point_offset: [f64; 2],
+    },
     /// Parallel projection along +z: the film covers camera-space x ∈ [-1, 1] and
     /// y ∈ [-h/w, h/w] on the near plane (Mitsuba's `orthographic`; `to_world` may scale
     /// the view volume). Rays start on the near plane and run `far_clip − near_clip`.
@@ -127,11 +133,39 @@ pub enum SensorKind {
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Film {
+    /// The full film, which the camera's field of view spans.
     pub width: u32,
     pub height: u32,
+    /// The part of the film that is rendered and written (Mitsuba's crop window); `None`
+    /// is the whole film.
+    pub crop: Option<CropWindow>,
+    /// Mitsuba's `sample_border`: also trace samples in the ring of pixels just outside the
+    /// crop window whose filter reaches into it, so edge pixels get their full support.
+    pub sample_border: bool,
     pub pixel_format: PixelFormat,
     pub component_format: ComponentFormat,
     pub filter: Filter,
+}
+
+/// A rectangle of the film in pixels: `x`, `y` its top-left corner.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CropWindow {
+    pub x: u32,
+    pub y: u32,
+    pub width: u32,
+    pub height: u32,
+}
+
+impl Film {
+    /// The rendered window: the crop, or the whole film.
+    pub fn window(&self) -> CropWindow {
+        self.crop.unwrap_or(CropWindow {
+            x: 0,
+            y: 0,
+            width: self.width,
+            height: self.height,
+        })
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -186,9 +220,14 @@ pub enum ShapeKind {
         face_normals: bool,
         flip_tex_coords: bool,
     },
-    /// A Stanford PLY mesh, read at bind time (texture coordinates as stored, extra
-    /// vertex/face properties as mesh attributes).
-    Ply { path: PathBuf, face_normals: bool },
+    /// A Stanford PLY mesh, read at bind time (texture coordinates as stored unless
+    /// `flip_tex_coords`, which Mitsuba's `ply` defaults to false; extra vertex/face
+    /// properties as mesh attributes).
+    Ply {
+        path: PathBuf,
+        face_normals: bool,
+        flip_tex_coords: bool,
+    },
     /// Mesh number `shape_index` of a Mitsuba `.serialized` file, read at bind time.
     Serialized {
         path: PathBuf,

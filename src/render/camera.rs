@@ -1,6 +1,8 @@
 //! Cameras: perspective (pinhole), orthographic and thin lens, as Mitsuba's sensors of those
 //! names. Camera space follows Mitsuba: +z forward, +y up, +x toward the image's left; film
-//! position (0,0) is the top-left corner.
+//! position (0,0) is the top-left corner of the rendered window, which `film_offset` (a
+//! crop window's corner, plus a perspective camera's principal point offset) places on the
+//! full film the field of view spans.
 
 use crate::geometry::Ray;
 use crate::sample::square_to_uniform_disk_concentric;
@@ -32,7 +34,18 @@ impl Camera {
         Vec3::from(to_world.transform_vector3a(Vec3A::Y))
     }
 
-    /// The ray through continuous film position `film` (pixels); `aperture` ∈ [0,1)² picks
+    /// Moves the rendered window on the film: window position p is film position
+    /// p + `offset` (pixels of the full film).
+    pub fn with_film_offset(mut self, offset: Vec2) -> Self {
+        match &mut self {
+            Camera::Perspective(c) => c.film_offset = offset,
+            Camera::Orthographic(c) => c.film_offset = offset,
+            Camera::ThinLens(c) => c.pinhole.film_offset = offset,
+        }
+        self
+    }
+
+    /// The ray through continuous window position `film` (pixels); `aperture` ∈ [0,1)² picks
     /// the point on a thin lens.
     #[inline]
     pub fn generate_ray(&self, film: Vec2, aperture: Vec2) -> Ray {
@@ -56,6 +69,7 @@ pub struct OrthographicCamera {
     height: f32,
     near_clip: f32,
     length: f32,
+    film_offset: Vec2,
 }
 
 impl OrthographicCamera {
@@ -69,10 +83,12 @@ impl OrthographicCamera {
             height: height as f32,
             near_clip,
             length: far_clip - near_clip,
+            film_offset: Vec2::ZERO,
         }
     }
 
     pub fn generate_ray(&self, film: Vec2) -> Ray {
+        let film = film + self.film_offset;
         let sx = film.x / self.width;
         let sy = film.y / self.height;
         let local = Vec3::new(
@@ -134,6 +150,7 @@ pub struct PerspectiveCamera {
     height: f32,
     near_clip: f32,
     far_clip: f32,
+    film_offset: Vec2,
 }
 
 impl PerspectiveCamera {
@@ -155,10 +172,11 @@ impl PerspectiveCamera {
             height: height as f32,
             near_clip,
             far_clip,
+            film_offset: Vec2::ZERO,
         }
     }
 
-    /// The ray through continuous film position `film` (in pixels).
+    /// The ray through continuous window position `film` (in pixels).
     pub fn generate_ray(&self, film: Vec2) -> Ray {
         self.clipped_ray(Vec3::ZERO, self.on_unit_plane(film).normalize())
     }
@@ -166,6 +184,7 @@ impl PerspectiveCamera {
     /// The camera-space point on the plane z = 1 that film position `film` sees through
     /// the pinhole (+x is the image's left, as in Mitsuba).
     fn on_unit_plane(&self, film: Vec2) -> Vec3 {
+        let film = film + self.film_offset;
         let sx = film.x / self.width;
         let sy = film.y / self.height;
         Vec3::new(

@@ -170,10 +170,25 @@ fn render_images<const N: usize>(
     let filter = world.film.reconstruction_filter();
     let spp = opts.spp.max(1);
     let batches = opts.batches.clamp(1, spp);
+    // With `sample_border`, the ring of `border` pixels outside the film is traced too (its
+    // samples splat into the film's edge pixels); pixel indices then count on that wider
+    // grid. Without it, the indices are the film's own.
+    let border = if world.film.sample_border {
+        filter.border() as i32
+    } else {
+        0
+    };
+    let (gw, gh) = (w as i32 + 2 * border, h as i32 + 2 * border);
     let mut tiles = Vec::new();
-    for y0 in (0..h).step_by(TILE as usize) {
-        for x0 in (0..w).step_by(TILE as usize) {
-            tiles.push((x0, y0, TILE.min(w - x0), TILE.min(h - y0)));
+    for y0 in (-border..h as i32 + border).step_by(TILE as usize) {
+        for x0 in (-border..w as i32 + border).step_by(TILE as usize) {
+            let (tw, th) = (TILE as i32, TILE as i32);
+            tiles.push((
+                x0,
+                y0,
+                tw.min(w as i32 + border - x0),
+                th.min(h as i32 + border - y0),
+            ));
         }
     }
     let bar = progress_bar(opts.progress, tiles.len() as u64 * batches as u64);
@@ -191,7 +206,7 @@ fn render_images<const N: usize>(
                 let mut bad = 0u64;
                 for y in y0..y0 + th {
                     for x in x0..x0 + tw {
-                        let pixel_index = y as u64 * w as u64 + x as u64;
+                        let pixel_index = (y + border) as u64 * gw as u64 + (x + border) as u64;
                         for s in s0..s1 {
                             let mut rng = SampleStream::new(opts.seed, pixel_index, s as u64);
                             let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
@@ -238,7 +253,7 @@ fn render_images<const N: usize>(
         images,
         RenderStats {
             elapsed: start.elapsed(),
-            samples: w as u64 * h as u64 * spp as u64,
+            samples: gw as u64 * gh as u64 * spp as u64,
             nonfinite: nonfinite.into_inner(),
         },
     )

@@ -27,11 +27,21 @@ pub(crate) const PLUGINS: &[(&str, Reader<Emitter>)] = &[
 
 fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter> {
     let span = props.span.clone();
+    // Every Mitsuba emitter reads how often next-event estimation picks it: it changes the
+    // noise, not the image, and spektral picks emitters uniformly.
+    props.positive_float("sampling_weight", 1.0, true)?;
     let e = match ty {
         "area" => {
             let radiance = props.spectrum_or_texture("radiance", 1.0, SpecUse::Emission)?;
             emitter_bitmap_only(&radiance, "the radiance of emitter \"area\"")?;
-            props.finish(&["radiance"])?;
+            if let Some(p) = props.find("to_world") {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    "an area emitter takes no to_world: it inherits its shape's (Mitsuba rejects it too)",
+                )
+                .with_hint("move the transform to the shape"));
+            }
+            props.finish(&["sampling_weight", "radiance"])?;
             Emitter::Area { radiance, span }
         }
         "point" => {
@@ -48,7 +58,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                 m.transform_point3(DVec3::ZERO)
             };
             let intensity = props.spectrum("intensity", 1.0, SpecUse::Emission)?;
-            props.finish(&["position", "to_world", "intensity"])?;
+            props.finish(&["sampling_weight", "position", "to_world", "intensity"])?;
             Emitter::Point {
                 position,
                 intensity,
@@ -57,7 +67,9 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
         }
         "constant" => {
             let radiance = props.spectrum("radiance", 1.0, SpecUse::Emission)?;
-            props.finish(&["radiance"])?;
+            // Mitsuba reads a to_world; a uniform environment looks the same any way round.
+            props.transform("to_world")?;
+            props.finish(&["sampling_weight", "radiance", "to_world"])?;
             Emitter::Constant { radiance, span }
         }
         "spot" => {
@@ -100,7 +112,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                     }
                 },
             };
-            props.finish(&[
+            props.finish(&["sampling_weight", 
                 "intensity",
                 "cutoff_angle",
                 "beam_width",
@@ -145,7 +157,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                     })?
             };
             let irradiance = props.spectrum("irradiance", 1.0, SpecUse::Emission)?;
-            props.finish(&["irradiance", "direction", "to_world"])?;
+            props.finish(&["sampling_weight", "irradiance", "direction", "to_world"])?;
             Emitter::Directional {
                 direction,
                 irradiance,
@@ -153,19 +165,16 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
             }
         }
         "projector" => {
-            if !props.has("irradiance") {
-                return Err(Diagnostic::at(&span, "emitter \"projector\" needs an irradiance")
-                    .with_hint("add e.g. <rgb name=\"irradiance\" value=\"1\"/> or a bitmap <texture name=\"irradiance\">"));
-            }
             // Mitsuba reads the irradiance as a texture: an RGB is a reflectance-like colour
-            // in [0, 1], a float a flat spectrum; D65·scale multiplies it. A bitmap gives its
+            // in [0, 1], a float a flat spectrum (default 1, a 1×1 image); D65·scale
+            // multiplies it. A bitmap gives its
             // texels times scale, and its resolution sets the aspect ratio (bind reads it).
             let irradiance = props.spectrum_or_texture("irradiance", 1.0, SpecUse::Reflectance)?;
             emitter_bitmap_only(&irradiance, "the irradiance of emitter \"projector\"")?;
             let scale = props.positive_float("scale", 1.0, true)?;
             let to_world = to_world_or_identity(props)?;
             let fov = read_fov(props)?;
-            props.finish(&[
+            props.finish(&["sampling_weight", 
                 "irradiance",
                 "scale",
                 "to_world",
@@ -210,7 +219,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
             let to_world = to_world_or_identity(props)?;
             // Mitsuba's default; spektral's sampling has no compensation term to turn on.
             props.boolean("mis_compensation", false)?;
-            props.finish(&["filename", "scale", "to_world", "mis_compensation"])?;
+            props.finish(&["sampling_weight", "filename", "scale", "to_world", "mis_compensation"])?;
             check_invertible(&to_world, "envmap", &span)?;
             Emitter::Envmap {
                 filename,

@@ -1,12 +1,16 @@
-//! The film plugin `hdrfilm` (size, pixel and component format, its reconstruction filter)
-//! and the film of a sensor that has none.
+//! The film plugin `hdrfilm` (size, crop window, sample_border, pixel and component
+//! format, its reconstruction filter) and the film of a sensor that has none.
+//!
+//! Mitsuba 3.9.1's `hdrfilm` also reads `banner` (a logo stamped into 8-bit outputs, which
+//! spektral's EXRs never carry) and `compensate` (removed in Mitsuba, which warns and
+//! ignores it): both are accepted and change nothing.
 
 use super::defaults::{DEFAULT_FILM_SIZE, DEFAULT_GAUSSIAN_STDDEV};
 use super::props::{Object, Props};
 use super::scene::Reader;
 use super::write::Writer;
 use crate::diag::{Diagnostic, Result, Span};
-use crate::ir::{ComponentFormat, Film, Filter, PixelFormat};
+use crate::ir::{ComponentFormat, CropWindow, Film, Filter, PixelFormat};
 
 /// The film types spektral reads, by XML name.
 pub(crate) const PLUGINS: &[(&str, Reader<Film>)] = &[("hdrfilm", |p, _| film(p))];
@@ -15,6 +19,8 @@ pub(crate) fn default_film() -> Film {
     Film {
         width: DEFAULT_FILM_SIZE.0,
         height: DEFAULT_FILM_SIZE.1,
+        crop: None,
+        sample_border: false,
         pixel_format: PixelFormat::Rgb,
         component_format: ComponentFormat::Float16,
         filter: Filter::Gaussian {
@@ -68,21 +74,73 @@ fn film(props: &Props) -> Result<Film> {
         Some((Object::Filter(f), _)) => *f,
         _ => default_film().filter,
     };
+    let crop = crop_window(props, width, height)?;
+    let sample_border = props.boolean("sample_border", false)?;
+    // Read by Mitsuba, no effect on the image (see the module's documentation).
+    props.boolean("banner", true)?;
+    props.boolean("compensate", false)?;
     props.finish(&[
         "width",
         "height",
+        "crop_offset_x",
+        "crop_offset_y",
+        "crop_width",
+        "crop_height",
+        "sample_border",
         "pixel_format",
         "component_format",
         "file_format",
+        "banner",
+        "compensate",
         "an rfilter",
     ])?;
     Ok(Film {
         width,
         height,
+        crop,
+        sample_border,
         pixel_format,
         component_format,
         filter,
     })
+}
+
+/// Mitsuba's crop window: `crop_offset_x/y` (default 0) and `crop_width/height` (default
+/// the film's size, not what is left of it beside the offset), inside the film. `None` when
+/// it is the whole film. An empty window, which Mitsuba accepts, is an error here.
+fn crop_window(props: &Props, width: u32, height: u32) -> Result<Option<CropWindow>> {
+    let x = props.int_in("crop_offset_x", 0, 0, u32::MAX as i64)? as u32;
+    let y = props.int_in("crop_offset_y", 0, 0, u32::MAX as i64)? as u32;
+    let w = props.int_in("crop_width", width as i64, 1, u32::MAX as i64)? as u32;
+    let h = props.int_in("crop_height", height as i64, 1, u32::MAX as i64)? as u32;
+    if x as u64 + w as u64 > width as u64 || y as u64 + h as u64 > height as u64 {
+        let at = ["crop_width", "crop_height", "crop_offset_x", "crop_offset_y"]
+            .iter()
+            .find_map(|n| props.find(n))
+            .map_or(&props.span, |p| &p.span);
+        return Err(Diagnostic::at(
+            at,
+            format!(
+                "{}: the crop window ({w}×{h} at {x}, {y}) does not fit in the {width}×{height} film",
+                props.what
+            ),
+        )
+        .with_hint("crop_offset + crop_width/height must stay within width/height (Mitsuba rejects it too)"));
+    }
+    let crop = CropWindow {
+        x,
+        y,
+        width: w,
+        height: h,
+    };
+    Ok((crop
+        != CropWindow {
+            x: 0,
+            y: 0,
+            width,
+            height,
+        })
+    .then_some(crop))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -97,6 +155,19 @@ impl Writer<'_> {
             "<integer name=\"height\" value=\"{}\"/>",
             f.height
         ));
+        if let Some(c) = f.crop {
+            for (name, v) in [
+                ("crop_offset_x", c.x),
+                ("crop_offset_y", c.y),
+                ("crop_width", c.width),
+                ("crop_height", c.height),
+            ] {
+                self.line(&format!("<integer name=\"{name}\" value=\"{v}\"/>"));
+            }
+        }
+        if f.sample_border {
+            self.line("<boolean name=\"sample_border\" value=\"true\"/>");
+        }
         let pf = match f.pixel_format {
             PixelFormat::Rgb => "rgb",
             PixelFormat::Rgba => "rgba",

@@ -20,8 +20,25 @@ pub(crate) const PLUGINS: &[(&str, Reader<Integrator>)] = &[
     }),
 ];
 
+/// What Mitsuba 3.9.1's sampling integrators read beside their own parameters, none of
+/// which changes the expected image: `samples_per_pass` (how the samples are split into
+/// passes; Mitsuba deprecates it), `block_size` (the tile size; not on `ptracer`) and `timeout` (a wall-clock
+/// limit in seconds, −1 none, after which Mitsuba stops early and keeps a noisier image;
+/// spektral always takes every sample).
+fn scheduling(props: &Props, ty: &str) -> Result<Vec<&'static str>> {
+    props.int_in("samples_per_pass", 0, 0, u32::MAX as i64)?;
+    props.float("timeout")?;
+    let mut reads = vec!["samples_per_pass", "timeout"];
+    if ty != "ptracer" {
+        props.int_in("block_size", 0, 0, u32::MAX as i64)?;
+        reads.push("block_size");
+    }
+    Ok(reads)
+}
+
 fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
     let hide_emitters = props.boolean("hide_emitters", false)?;
+    let scheduling = scheduling(props, ty)?;
     if ty == "direct" {
         // Mitsuba: `shading_samples` sets both counts and excludes the other two.
         let shading = props.int_in("shading_samples", 1, 0, 1 << 20)? as u32;
@@ -35,12 +52,13 @@ fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
         }
         let emitter_samples = props.int_in("emitter_samples", shading as i64, 0, 1 << 20)? as u32;
         let bsdf_samples = props.int_in("bsdf_samples", shading as i64, 0, 1 << 20)? as u32;
-        props.finish(&[
-            "shading_samples",
-            "emitter_samples",
-            "bsdf_samples",
-            "hide_emitters",
-        ])?;
+        props.finish(
+            &[
+                &["shading_samples", "emitter_samples", "bsdf_samples", "hide_emitters"][..],
+                &scheduling,
+            ]
+            .concat(),
+        )?;
         return Ok(Integrator::Direct {
             emitter_samples,
             bsdf_samples,
@@ -50,15 +68,14 @@ fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
     let max_depth = props.int_in("max_depth", -1, -1, i32::MAX as i64)? as i32;
     let rr_depth = props.int_in("rr_depth", 5, 1, u32::MAX as i64)? as u32;
     if ty == "ptracer" {
-        // Mitsuba's ptracer also has samples_per_pass and a timeout; neither changes the image.
-        props.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
+        props.finish(&[&["max_depth", "rr_depth", "hide_emitters"][..], &scheduling].concat())?;
         return Ok(Integrator::ParticleTracer {
             max_depth,
             rr_depth,
             hide_emitters,
         });
     }
-    props.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
+    props.finish(&[&["max_depth", "rr_depth", "hide_emitters"][..], &scheduling].concat())?;
     Ok(Integrator::Path {
         max_depth,
         rr_depth,

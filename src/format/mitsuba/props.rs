@@ -110,6 +110,9 @@ pub(crate) struct Props {
     pub(crate) list: Vec<Prop>,
 }
 
+/// Plugins Mitsuba does not have, whose unused properties say nothing about Mitsuba.
+const SPEKTRAL_ONLY: &[&str] = &["bsdf \"fluorescent\""];
+
 pub(crate) fn fmt_names(names: &[&str]) -> String {
     if names.is_empty() {
         "none".to_string()
@@ -367,8 +370,15 @@ impl Props {
                     _ => "object",
                 };
                 format!("unused nested {cat} in {}", self.what)
-            } else {
+            } else if SPEKTRAL_ONLY.contains(&self.what.as_str()) {
                 format!("unused property \"{}\" in {}", p.name, self.what)
+            } else {
+                // Every name Mitsuba 3.9.1 reads on a plugin is read here (checked plugin by
+                // plugin against its loader), so what is left Mitsuba rejects as well.
+                format!(
+                    "unused property \"{}\" in {} (Mitsuba 3.9.1 does not read it either)",
+                    p.name, self.what
+                )
             };
             let hint = format!("{} reads: {}", self.what, fmt_names(reads));
             return Err(Diagnostic::at(&p.span, msg).with_hint(hint));

@@ -100,6 +100,22 @@ pub fn lower(doc: &Document) -> Result<Scene> {
     l.scene(&doc.root)
 }
 
+/// Adds a scene-level emitter; a scene takes one environment emitter.
+fn add_emitter(emitters: &mut Vec<Emitter>, e: Emitter) -> Result<()> {
+    if e.is_environment() {
+        if let Some(first) = emitters.iter().find(|x: &&Emitter| x.is_environment()) {
+            let first = first.span();
+            return Err(Diagnostic::at(
+                e.span(),
+                "a scene takes one environment emitter (constant or envmap), found a second one",
+            )
+            .with_hint(format!("the first is at {first} (Mitsuba rejects this too)")));
+        }
+    }
+    emitters.push(e);
+    Ok(())
+}
+
 impl<'d> Lowerer<'d> {
     fn scene(&mut self, root: &Node) -> Result<Scene> {
         check_attrs(root, &["version"])?;
@@ -160,7 +176,13 @@ impl<'d> Lowerer<'d> {
                         sensor = Some(*s);
                     }
                 }
-                Object::Shape(s) => shapes.push(*s),
+                Object::Shape(mut s) => {
+                    // A non-area emitter inside a shape lights the scene on its own (Mitsuba).
+                    if matches!(&s.emitter, Some(e) if !matches!(e, Emitter::Area { .. })) {
+                        add_emitter(&mut emitters, s.emitter.take().unwrap())?;
+                    }
+                    shapes.push(*s)
+                }
                 Object::Instances(v) => shapes.extend(v),
                 Object::Emitter(e) => {
                     if let Emitter::Area { span, .. } = &e {
@@ -170,18 +192,7 @@ impl<'d> Lowerer<'d> {
                         )
                         .with_hint("put <emitter type=\"area\"> inside the shape that emits"));
                     }
-                    if e.is_environment() {
-                        if let Some(first) = emitters.iter().find(|x: &&Emitter| x.is_environment())
-                        {
-                            let first = first.span();
-                            return Err(Diagnostic::at(
-                                e.span(),
-                                "a scene takes one environment emitter (constant or envmap), found a second one",
-                            )
-                            .with_hint(format!("the first is at {first} (Mitsuba rejects this too)")));
-                        }
-                    }
-                    emitters.push(e)
+                    add_emitter(&mut emitters, e)?;
                 }
                 // Unnamed films, samplers, bsdfs ... at the top level are ignored, as in Mitsuba.
                 _ => {}

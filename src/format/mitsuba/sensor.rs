@@ -1,5 +1,14 @@
 //! Sensor plugins: `perspective`, `thinlens` and `orthographic`, with their film and sampler,
 //! and the sensor of a scene that has none (Mitsuba's defaults).
+//!
+//! Every property Mitsuba 3.9.1 reads on these is read: its sensor base (`shutter_open`,
+//! `shutter_close`, `srf`), its projective-camera base (`near_clip`, `far_clip`, and
+//! `focus_distance`, which only the thin lens uses: Mitsuba reads it on all three), the
+//! field of view (`fov`, `fov_axis`, `focal_length`), `principal_point_offset_x/y` on
+//! `perspective` (the thin lens and orthographic cameras do not read it) and `aperture_radius`
+//! on `thinlens`. The shutter times only matter for animated transforms, which neither
+//! Mitsuba's XML nor spektral has: they are checked (open ≤ close, as Mitsuba) and change
+//! nothing.
 
 use super::defaults::{DEFAULT_FAR_CLIP, DEFAULT_FOCAL_LENGTH_MM, DEFAULT_NEAR_CLIP};
 use super::film::default_film;
@@ -29,7 +38,10 @@ pub(crate) fn default_sensor(span: Span) -> Sensor {
         film.height,
     );
     Sensor {
-        kind: SensorKind::Perspective { fov_x },
+        kind: SensorKind::Perspective {
+            fov_x,
+            principal_point_offset: [0.0; 2],
+        },
         to_world: DMat4::IDENTITY,
         near_clip: DEFAULT_NEAR_CLIP,
         far_clip: DEFAULT_FAR_CLIP,
@@ -64,8 +76,21 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
             ),
         ));
     }
+    shutter(props)?;
+    srf(props)?;
+    // The projective base reads focus_distance on every camera; only the thin lens uses it.
+    let focus_distance = props.positive_float("focus_distance", far_clip, false)?;
     if ty == "orthographic" {
-        props.finish(&["to_world", "near_clip", "far_clip", "a film", "a sampler"])?;
+        props.finish(&[
+            "to_world",
+            "near_clip",
+            "far_clip",
+            "focus_distance",
+            "shutter_open",
+            "shutter_close",
+            "a film",
+            "a sampler",
+        ])?;
         return Ok(Sensor {
             kind: SensorKind::Orthographic,
             to_world,
@@ -93,7 +118,6 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
                 format!("aperture_radius must be ≥ 0, found {aperture_radius}"),
             ));
         }
-        let focus_distance = props.positive_float("focus_distance", far_clip, false)?;
         // Mitsuba: "Scale factors in the camera-to-world transformation are not allowed!"
         let lin = DMat3::from_mat4(to_world);
         let scaled = [lin.x_axis, lin.y_axis, lin.z_axis]
@@ -112,7 +136,14 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
             focus_distance,
         }
     } else {
-        SensorKind::Perspective { fov_x }
+        let offset = |name| props.float(name).map(|v| v.map_or(0.0, |(v, _)| v));
+        SensorKind::Perspective {
+            fov_x,
+            principal_point_offset: [
+                offset("principal_point_offset_x")?,
+                offset("principal_point_offset_y")?,
+            ],
+        }
     };
     let mut reads = vec![
         "to_world",
@@ -121,11 +152,16 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
         "focal_length",
         "near_clip",
         "far_clip",
+        "focus_distance",
+        "shutter_open",
+        "shutter_close",
         "a film",
         "a sampler",
     ];
     if ty == "thinlens" {
-        reads.extend(["aperture_radius", "focus_distance"]);
+        reads.push("aperture_radius");
+    } else {
+        reads.extend(["principal_point_offset_x", "principal_point_offset_y"]);
     }
     props.finish(&reads)?;
     Ok(Sensor {
@@ -137,6 +173,42 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
         sampler,
         span: props.span.clone(),
     })
+}
+
+/// `shutter_open` and `shutter_close` (default 0, 0): read and checked as Mitsuba does.
+fn shutter(props: &Props) -> Result<()> {
+    let open = props.float("shutter_open")?.map_or(0.0, |(v, _)| v);
+    if let Some((close, p)) = props.float("shutter_close")? {
+        if close < open {
+            return Err(Diagnostic::at(
+                &p.value_span,
+                format!("shutter_close ({close}) is before shutter_open ({open})"),
+            )
+            .with_hint("the shutter must open before it closes (Mitsuba rejects it too)"));
+        }
+    } else if open > 0.0 {
+        let p = props.find("shutter_open").unwrap();
+        return Err(Diagnostic::at(
+            &p.value_span,
+            format!("shutter_open ({open}) is after the default shutter_close (0)"),
+        )
+        .with_hint("give shutter_close too (Mitsuba rejects this as well)"));
+    }
+    Ok(())
+}
+
+/// `srf`, a sensor response curve: Mitsuba reads it (spectral variants) and weights every
+/// wavelength by it; spektral does not yet, so it is a located error rather than an image
+/// that silently differs.
+fn srf(props: &Props) -> Result<()> {
+    if let Some(p) = props.take("srf") {
+        return Err(Diagnostic::at(
+            &p.span,
+            format!("{}: spektral does not support a sensor response function (srf) yet", props.what),
+        )
+        .with_hint("Mitsuba reads it and weights each wavelength by it; remove it to render with the CIE 1931 observer alone"));
+    }
+    Ok(())
 }
 
 /// The horizontal field of view of a perspective or thin-lens camera, from Mitsuba's
@@ -213,7 +285,10 @@ impl Writer<'_> {
     pub(crate) fn sensor(&mut self, s: &Sensor) -> Result<()> {
         let span = &s.span;
         match &s.kind {
-            SensorKind::Perspective { fov_x } => {
+            SensorKind::Perspective {
+                fov_x,
+                principal_point_offset: [ppx, ppy],
+            } => {
                 if !(*fov_x > 0.0 && *fov_x < 180.0) {
                     return Err(Diagnostic::at(
                         span,
@@ -225,6 +300,10 @@ impl Writer<'_> {
                 self.open("<sensor type=\"perspective\">");
                 self.float("fov", *fov_x, span, "the field of view")?;
                 self.line("<string name=\"fov_axis\" value=\"x\"/>");
+                if *ppx != 0.0 || *ppy != 0.0 {
+                    self.float("principal_point_offset_x", *ppx, span, "the principal point offset")?;
+                    self.float("principal_point_offset_y", *ppy, span, "the principal point offset")?;
+                }
             }
             SensorKind::Orthographic => self.open("<sensor type=\"orthographic\">"),
             SensorKind::ThinLens {

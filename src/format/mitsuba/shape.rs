@@ -8,7 +8,7 @@ use super::transform::{coordinate_system_first, scale, translate};
 use super::write::{Writer, esc, path_text};
 use super::xml::{Node, resolve_file};
 use crate::diag::{Diagnostic, Result, Span};
-use crate::ir::{Emitter, Shape, ShapeKind};
+use crate::ir::{Bsdf, Emitter, Shape, ShapeKind, SpectrumDesc};
 use glam::{DMat3, DMat4, DVec3, DVec4};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -51,20 +51,21 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
         Some((Object::Bsdf(b), _)) => Some(b.clone()),
         _ => None,
     };
+    // Mitsuba 3.9.1 takes any emitter inside a shape. Only an area emitter is attached to
+    // it; any other (a spot, a point, ...) keeps its own to_world and lights the scene as if
+    // it stood at the top level (the scene moves it there), but the shape still counts as
+    // emitting: its default BSDF is black.
     let emitter = match props.single_object("emitter")? {
-        Some((Object::Emitter(e), p)) => {
-            if !matches!(e, Emitter::Area { .. }) {
-                return Err(Diagnostic::at(
-                    &p.span,
-                    format!("{} can only carry an area emitter", props.what),
-                )
-                .with_hint("move point and constant emitters to the top level of the scene"));
-            }
-            Some(e.clone())
-        }
+        Some((Object::Emitter(e), _)) => Some(e.clone()),
         _ => None,
     };
-    let mut reads = vec!["to_world", "flip_normals", "a bsdf", "an area emitter"];
+    let bsdf = match (&bsdf, &emitter) {
+        (None, Some(e)) if !matches!(e, Emitter::Area { .. }) => Some(Bsdf::Diffuse {
+            reflectance: SpectrumDesc::Uniform(0.0),
+        }),
+        _ => bsdf,
+    };
+    let mut reads = vec!["to_world", "flip_normals", "a bsdf", "an emitter"];
     let kind = match ty {
         "sphere" => {
             reads.extend(["center", "radius"]);
@@ -88,8 +89,16 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
             to_world = to_world * translate(center) * scale(DVec3::splat(radius));
             ShapeKind::Sphere
         }
-        "rectangle" => ShapeKind::Rectangle,
-        "cube" => ShapeKind::Cube,
+        "rectangle" | "cube" => {
+            // Mitsuba reads face_normals on both; their faces are flat either way.
+            reads.push("face_normals");
+            props.boolean("face_normals", false)?;
+            if ty == "rectangle" {
+                ShapeKind::Rectangle
+            } else {
+                ShapeKind::Cube
+            }
+        }
         "disk" => ShapeKind::Disk,
         "obj" | "ply" | "serialized" => {
             reads.extend(["filename", "face_normals"]);
@@ -121,7 +130,14 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                         flip_tex_coords,
                     }
                 }
-                "ply" => ShapeKind::Ply { path, face_normals },
+                "ply" => {
+                    reads.push("flip_tex_coords");
+                    ShapeKind::Ply {
+                        path,
+                        face_normals,
+                        flip_tex_coords: props.boolean("flip_tex_coords", false)?,
+                    }
+                }
                 _ => {
                     reads.push("shape_index");
                     let shape_index = props.int_in("shape_index", 0, 0, u32::MAX as i64)? as u32;
@@ -366,7 +382,9 @@ impl Writer<'_> {
             ShapeKind::Obj {
                 path, face_normals, ..
             }
-            | ShapeKind::Ply { path, face_normals }
+            | ShapeKind::Ply {
+                path, face_normals, ..
+            }
             | ShapeKind::Serialized {
                 path, face_normals, ..
             } => {
@@ -383,6 +401,10 @@ impl Writer<'_> {
                         flip_tex_coords: false,
                         ..
                     } => self.line("<boolean name=\"flip_tex_coords\" value=\"false\"/>"),
+                    ShapeKind::Ply {
+                        flip_tex_coords: true,
+                        ..
+                    } => self.line("<boolean name=\"flip_tex_coords\" value=\"true\"/>"),
                     ShapeKind::Serialized { shape_index, .. } if *shape_index != 0 => self.line(
                         &format!("<integer name=\"shape_index\" value=\"{shape_index}\"/>"),
                     ),

@@ -200,7 +200,10 @@ impl<'o> Lowerer<'o> {
         }
         let fov_x = 2.0 * (0.5 * r.length() / d.length()).atan().to_degrees();
         let sensor = ir::Sensor {
-            kind: ir::SensorKind::Perspective { fov_x },
+            kind: ir::SensorKind::Perspective {
+                fov_x,
+                principal_point_offset: [0.0; 2],
+            },
             to_world: DMat4::from_cols(
                 left.extend(0.0),
                 up_n.extend(0.0),
@@ -212,6 +215,8 @@ impl<'o> Lowerer<'o> {
             film: ir::Film {
                 width: self.width,
                 height: self.height,
+                crop: None,
+                sample_border: false,
                 pixel_format: ir::PixelFormat::Rgb,
                 component_format: ir::ComponentFormat::Float32,
                 filter: ir::Filter::Box { radius: 0.5 },
@@ -261,8 +266,24 @@ impl W {
 
     pub(super) fn camera(&mut self, scene: &Scene) -> Result<()> {
         let s = &scene.sensor;
+        if s.film.crop.is_some() {
+            return Err(Diagnostic::at(
+                &s.span,
+                "a film crop window has no POV-Ray translation yet",
+            )
+            .with_hint("remove crop_offset_x/y and crop_width/height to translate the whole film"));
+        }
         let fov_x = match s.kind {
-            SensorKind::Perspective { fov_x } => fov_x,
+            SensorKind::Perspective {
+                principal_point_offset: [x, y],
+                ..
+            } if x != 0.0 || y != 0.0 => {
+                return Err(Diagnostic::at(
+                    &s.span,
+                    "a principal point offset (an off-centre image plane) has no POV-Ray translation yet",
+                ));
+            }
+            SensorKind::Perspective { fov_x, .. } => fov_x,
             SensorKind::ThinLens { fov_x, .. } => {
                 self.note(format!(
                     "{}: the thin lens is written as a pinhole camera (no depth of field)",

@@ -90,6 +90,7 @@ enum MeshFileKey {
     Ply {
         path: PathBuf,
         face_normals: bool,
+        flip_tex_coords: bool,
     },
     Serialized {
         path: PathBuf,
@@ -111,9 +112,14 @@ impl MeshFileKey {
                 flip_tex_coords: *flip_tex_coords,
                 face_normals: *face_normals,
             },
-            ir::ShapeKind::Ply { path, face_normals } => MeshFileKey::Ply {
+            ir::ShapeKind::Ply {
+                path,
+                face_normals,
+                flip_tex_coords,
+            } => MeshFileKey::Ply {
                 path: path.clone(),
                 face_normals: *face_normals,
+                flip_tex_coords: *flip_tex_coords,
             },
             ir::ShapeKind::Serialized {
                 path,
@@ -326,7 +332,16 @@ pub fn load_shape_mesh(
             }
             (m, false)
         }),
-        ir::ShapeKind::Ply { path, .. } => crate::geometry::ply::load_ply(path).map(|m| (m, false)),
+        ir::ShapeKind::Ply {
+            path,
+            flip_tex_coords,
+            ..
+        } => crate::geometry::ply::load_ply(path).map(|mut m| {
+            if *flip_tex_coords {
+                m.uvs.iter_mut().for_each(|uv| uv.y = 1.0 - uv.y);
+            }
+            (m, false)
+        }),
         ir::ShapeKind::Serialized {
             path, shape_index, ..
         } => crate::geometry::serialized::load_serialized(path, *shape_index)

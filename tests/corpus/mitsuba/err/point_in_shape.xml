@@ -1,5 +1,0 @@
-<scene version="3.0.0">
-    <shape type="sphere">
-        <emitter type="point"/>
-    </shape>
-</scene>
