@@ -4,7 +4,8 @@
   is the window, the field of view that of the whole film), sample_border (samples also in
   the ring just outside the window, which the filter carries into its edge pixels) and a
   mitchell filter with B 0.2, C 0.4 (negative lobes). The window's edges cut through the
-  bright squares and the lit sphere of the fov stage.
+  squares of the fov stage; a bright strip stands just left of the window (film columns
+  20-21), so the window's first columns see it only through sample_border.
 -->
 <scene version="3.0.0">
     <default name="spp" value="64"/>
@@ -41,5 +42,9 @@
     <shape type="rectangle">
         <transform name="to_world"><scale x="0.3" y="0.08"/><translate x="-0.65" y="0.62" z="-1.5"/></transform>
         <emitter type="area"><rgb name="radiance" value="30, 26, 20"/></emitter>
+    </shape>
+    <shape type="rectangle">
+        <transform name="to_world"><scale x="0.03" y="0.5"/><translate x="-1.52" y="0" z="-1.5"/></transform>
+        <emitter type="area"><rgb name="radiance" value="60, 60, 60"/></emitter>
     </shape>
 </scene>
