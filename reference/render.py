@@ -121,6 +121,7 @@ GOLDEN = {
     "rfilter-lanczos": dict(spp=64, k=32, deps=_FOV_STAGE),
     "rfilter-catmullrom": dict(spp=64, k=32, deps=_FOV_STAGE),
     "spot-in-shape": dict(spp=64, k=32),
+    "moment": dict(spp=64, k=32),
     "sampler-stratified": dict(spp=64, k=32),
     "sampler-multijitter": dict(spp=64, k=32),
     "spot-light": dict(spp=64, k=32),
@@ -254,7 +255,7 @@ def pixel_format_key(bitmap):
 def write_exr(mi, np, path, arr, pf_key="RGB"):
     """Write a float32 EXR whose channels are those of Mitsuba pixel format `pf_key`."""
     arr = np.ascontiguousarray(arr, dtype=np.float32)
-    if pf_key == "MultiChannel":
+    if pf_key == "MultiChannel" or pf_key.startswith("Moment:"):
         bmp = mi.Bitmap(arr, mi.Bitmap.PixelFormat.MultiChannel, PIXEL_FORMATS[pf_key][1])
     else:
         bmp = mi.Bitmap(arr, getattr(mi.Bitmap.PixelFormat, pf_key))
@@ -270,6 +271,16 @@ def exr_pixel_format(mi, path):
     """(Mitsuba pixel format key, channel names) of an EXR file on disk."""
     bmp = mi.Bitmap(str(path))
     return pixel_format_key(bmp), [bmp.struct_()[i].name for i in range(bmp.channel_count())]
+
+
+def moment_channels(names):
+    """The nested integrator's name if `names` are an rgb film's under the `moment`
+    integrator (R, G, B, {name}.X/Y/Z, m2_{name}.X/Y/Z), else None."""
+    if len(names) != 9 or names[:3] != ["R", "G", "B"] or not names[3].endswith(".X"):
+        return None
+    n = names[3][:-2]
+    expected = ["R", "G", "B"] + [f"{p}.{c}" for p in (n, "m2_" + n) for c in "XYZ"]
+    return n if names == expected else None
 
 
 def render_stack(mi, np, scene_path, spp, seeds, label):
@@ -293,6 +304,11 @@ def render_stack(mi, np, scene_path, spp, seeds, label):
             if pf_key not in PIXEL_FORMATS:
                 raise SystemExit(f"{scene_path}: unsupported film pixel format {pf_key}")
             names = [bmp.struct_()[j].name for j in range(bmp.channel_count())]
+            moment = moment_channels(names)
+            if pf_key == "MultiChannel" and moment:
+                # the `moment` integrator on an rgb film: R,G,B, {name}.X..Z, m2_{name}.X..Z
+                pf_key = "Moment:" + moment
+                PIXEL_FORMATS[pf_key] = ("rgb", names)
             if names != PIXEL_FORMATS[pf_key][1]:
                 raise SystemExit(f"{scene_path}: film channels {names}, expected {PIXEL_FORMATS[pf_key][1]}")
         if a.ndim == 2:
@@ -440,7 +456,12 @@ def render_reference(mi, np, names):
         for fname, arr in outputs:
             write_exr(mi, np, out / fname, arr, pf_key)
             files[fname] = sha256(out / fname)
-        _, written = exr_pixel_format(mi, out / "mean.exr")
+        _, on_disk = exr_pixel_format(mi, out / "mean.exr")
+        # The film's channel order (the order of every per-channel list below); an EXR keeps
+        # channels by name, and reads extra ones back sorted (a moment's m2_… first).
+        written = PIXEL_FORMATS[pf_key][1]
+        if sorted(on_disk) != sorted(written):
+            raise SystemExit(f"{scene_path}: wrote channels {on_disk}, expected {written}")
 
         h, w, _ = mean.shape
         entry = {

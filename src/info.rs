@@ -128,6 +128,11 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             "integrator  stokes around {}: the polarized mode, S0..S3 written after the film's channels; max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",
             inner.plugin_name()
         ),
+        ir::Integrator::Moment { inner, name } => writeln!(
+            s,
+            "integrator  moment around {}: the image, then its first and second moments as {name}.X/Y/Z and m2_{name}.X/Y/Z; max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",
+            inner.plugin_name()
+        ),
         ir::Integrator::Path { .. } => writeln!(
             s,
             "integrator  path: max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}"

@@ -89,6 +89,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     let png_path = output.with_extension("png");
     if !png_only {
         let (names, rows) = result.develop(film.pixel_format);
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
         let half = film.component_format == ComponentFormat::Float16;
         io::write_exr(&output, w, h, &names, &rows, half).map_err(Diagnostic::new)?;
     }
@@ -96,6 +97,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         .map_err(Diagnostic::new)?;
     if let Some(var_path) = &args.variance {
         let (names, rows) = result.develop_variance(film.pixel_format);
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
         io::write_exr(var_path, w, h, &names, &rows, false).map_err(Diagnostic::new)?;
     }
     let secs = result.stats.elapsed.as_secs_f64();

@@ -55,6 +55,14 @@ pub enum Integrator {
     /// Mitsuba's `stokes`: the nested integrator in the polarized mode, writing the Stokes
     /// vector S0..S3 as extra channels.
     Stokes { inner: Box<Integrator> },
+    /// Mitsuba's `moment`: the nested integrator's image, plus its first and second moments
+    /// (the filtered mean of each sample's X, Y, Z and of their squares) as extra channels
+    /// `{name}.X/Y/Z` and `m2_{name}.X/Y/Z`, `name` being the nested integrator's (`_arg_0`
+    /// when it has none, as in Mitsuba).
+    Moment {
+        inner: Box<Integrator>,
+        name: String,
+    },
 }
 
 impl Integrator {
@@ -74,7 +82,7 @@ impl Integrator {
                 hide_emitters,
             } => (*max_depth, *rr_depth, *hide_emitters),
             Integrator::Direct { hide_emitters, .. } => (2, u32::MAX, *hide_emitters),
-            Integrator::Stokes { inner } => inner.as_path(),
+            Integrator::Stokes { inner } | Integrator::Moment { inner, .. } => inner.as_path(),
         }
     }
 
@@ -85,6 +93,7 @@ impl Integrator {
             Integrator::ParticleTracer { .. } => "ptracer",
             Integrator::Direct { .. } => "direct",
             Integrator::Stokes { .. } => "stokes",
+            Integrator::Moment { .. } => "moment",
         }
     }
 

@@ -49,6 +49,9 @@ pub struct RenderResult {
     pub image: FilmImage,
     /// S1, S2, S3 when the integrator is `stokes` (empty otherwise).
     pub stokes: Vec<FilmImage>,
+    /// With the `moment` integrator: its name and the image of each sample's squared X, Y,
+    /// Z (the second moment; the first is `image`'s X, Y, Z).
+    pub moment: Option<(String, FilmImage)>,
     pub stats: RenderStats,
 }
 
@@ -66,34 +69,54 @@ impl RenderResult {
         &self,
         format: PixelFormat,
         f: impl Fn(&FilmImage, PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>),
-    ) -> (Vec<&'static str>, Vec<Vec<f32>>) {
-        let (mut names, mut rows) = f(&self.image, format);
-        if !self.stokes.is_empty() {
-            names.extend(STOKES_CHANNELS);
-            for img in self.all_images() {
-                let (_, extra) = f(img, PixelFormat::Rgb);
-                for (row, e) in rows.iter_mut().zip(extra) {
-                    row.extend(e);
-                }
+    ) -> (Vec<String>, Vec<Vec<f32>>) {
+        let (names, mut rows) = f(&self.image, format);
+        let mut names: Vec<String> = names.into_iter().map(String::from).collect();
+        let extend = |rows: &mut Vec<Vec<f32>>, img: &FilmImage, format| {
+            let (_, extra) = f(img, format);
+            for (row, e) in rows.iter_mut().zip(extra) {
+                row.extend(e);
             }
+        };
+        if !self.stokes.is_empty() {
+            names.extend(STOKES_CHANNELS.map(String::from));
+            for img in self.all_images() {
+                extend(&mut rows, img, PixelFormat::Rgb);
+            }
+        }
+        if let Some((name, m2)) = &self.moment {
+            for prefix in [name.clone(), format!("m2_{name}")] {
+                names.extend(["X", "Y", "Z"].map(|c| format!("{prefix}.{c}")));
+            }
+            extend(&mut rows, &self.image, PixelFormat::Xyz);
+            extend(&mut rows, m2, PixelFormat::Xyz);
         }
         (names, rows)
     }
 
     /// Channel names and per-pixel values: the film's channels, then S0.R..S3.B when the
-    /// integrator is `stokes` (as Mitsuba writes them).
-    pub fn develop(&self, format: PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>) {
+    /// integrator is `stokes`, or `{name}.X..Z` and `m2_{name}.X..Z` when it is `moment`
+    /// (as Mitsuba writes them).
+    pub fn develop(&self, format: PixelFormat) -> (Vec<String>, Vec<Vec<f32>>) {
         self.join(format, |i, f| i.develop(f))
     }
 
     /// The variance of the per-pixel mean in the channels of [`RenderResult::develop`].
-    pub fn develop_variance(&self, format: PixelFormat) -> (Vec<&'static str>, Vec<Vec<f32>>) {
+    pub fn develop_variance(&self, format: PixelFormat) -> (Vec<String>, Vec<Vec<f32>>) {
         self.join(format, |i, f| i.develop_variance(f))
     }
 
     /// Per batch, the image mean of each channel of [`RenderResult::develop`].
     pub fn batch_image_means(&self, format: PixelFormat) -> Vec<Vec<f32>> {
         let mut means = self.image.batch_image_means(format);
+        if let Some((_, m2)) = &self.moment {
+            for img in [&self.image, m2] {
+                for (m, e) in means.iter_mut().zip(img.batch_image_means(PixelFormat::Xyz)) {
+                    m.extend(e);
+                }
+            }
+            return means;
+        }
         if !self.stokes.is_empty() {
             for img in self.all_images() {
                 for (m, e) in means
@@ -116,8 +139,29 @@ impl RenderResult {
 pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
     let settings = world.integrator.path_settings();
     let up = world.camera.up();
+    if let Some(name) = &world.moment {
+        // Two images of the same samples: X, Y, Z, and their squares.
+        let (images, stats) = render_images::<2>(world, opts, [false, true], |ray, wl, rng| {
+            let (l, alpha) = if world.polarized {
+                let (s, alpha) = path::li_generic::<polarization::MuellerSpectrum>(
+                    world, &settings, ray, wl, rng,
+                );
+                (s.0[0], alpha)
+            } else {
+                world.li(ray, wl, rng)
+            };
+            ([l, l], alpha)
+        });
+        let [image, m2] = images;
+        return RenderResult {
+            image,
+            stokes: Vec::new(),
+            moment: Some((name.clone(), m2)),
+            stats,
+        };
+    }
     if world.stokes {
-        let (images, stats) = render_images::<4>(world, opts, |ray, wl, rng| {
+        let (images, stats) = render_images::<4>(world, opts, [false; 4], |ray, wl, rng| {
             let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
             (s.0, alpha)
         });
@@ -125,11 +169,12 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
         RenderResult {
             image: s0,
             stokes: vec![s1, s2, s3],
+            moment: None,
             stats,
         }
     } else if world.polarized {
         // Only S0 is kept, and S0 does not depend on the Stokes basis: no rotation needed.
-        let (images, stats) = render_images::<1>(world, opts, |ray, wl, rng| {
+        let (images, stats) = render_images::<1>(world, opts, [false], |ray, wl, rng| {
             let (s, alpha) =
                 path::li_generic::<polarization::MuellerSpectrum>(world, &settings, ray, wl, rng);
             ([s.0[0]], alpha)
@@ -138,10 +183,11 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
         RenderResult {
             image,
             stokes: Vec::new(),
+            moment: None,
             stats,
         }
     } else {
-        let (images, stats) = render_images::<1>(world, opts, |ray, wl, rng| {
+        let (images, stats) = render_images::<1>(world, opts, [false], |ray, wl, rng| {
             let (l, alpha) = world.li(ray, wl, rng);
             ([l], alpha)
         });
@@ -149,15 +195,18 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
         RenderResult {
             image,
             stokes: Vec::new(),
+            moment: None,
             stats,
         }
     }
 }
 
-/// The tile loop: `N` images from one sample function (radiance, or S0..S3).
+/// The tile loop: `N` images from one sample function (radiance, or S0..S3); image i
+/// splats each sample's X, Y, Z squared where `squared[i]` (a second moment).
 fn render_images<const N: usize>(
     world: &World,
     opts: &RenderOptions,
+    squared: [bool; N],
     sample: impl Fn(
         crate::geometry::Ray,
         &mut Wavelengths,
@@ -220,7 +269,8 @@ fn render_images<const N: usize>(
                             let (l, alpha) = sample(ray, &mut wl, &mut rng);
                             let xyz = l.map(|l| cie::spectrum_to_xyz(l, &wl));
                             if xyz.iter().flatten().all(|v| v.is_finite()) {
-                                for (block, xyz) in blocks.iter_mut().zip(xyz) {
+                                for ((block, xyz), sq) in blocks.iter_mut().zip(xyz).zip(squared) {
+                                    let xyz = if sq { xyz.map(|v| v * v) } else { xyz };
                                     block.splat(&filter, pos.x, pos.y, xyz, alpha);
                                 }
                             } else {

@@ -36,6 +36,8 @@ pub struct World {
     pub fluorescence_white: Bsdf,
     /// Write the Stokes vector S0..S3 (the `stokes` integrator).
     pub stokes: bool,
+    /// Write the first and second moments under this name (the `moment` integrator).
+    pub moment: Option<String>,
 }
 
 /// The scene's integrator with its settings, lowered once by `bind` (so no sample matches

@@ -1,9 +1,11 @@
-//! Integrator plugins: `path`, `direct`, `ptracer`, and the wrappers `moment` (Mitsuba's test
-//! suite uses it for variance images) and `stokes` (polarization).
+//! Integrator plugins: `path`, `direct`, `ptracer`, and the wrappers `moment` (the nested
+//! integrator's image plus its first and second moments as extra channels, as Mitsuba
+//! writes them; Mitsuba's test suite uses it for variance images) and `stokes`
+//! (polarization).
 
 use super::props::{Object, Prop, Props};
 use super::scene::Reader;
-use super::write::Writer;
+use super::write::{Writer, esc};
 use crate::diag::{Diagnostic, Result};
 use crate::ir::Integrator;
 
@@ -12,10 +14,16 @@ pub(crate) const PLUGINS: &[(&str, Reader<Integrator>)] = &[
     ("path", |p, _| integrator(p, "path")),
     ("direct", |p, _| integrator(p, "direct")),
     ("ptracer", |p, _| integrator(p, "ptracer")),
-    ("moment", |p, _| moment(p)),
+    ("moment", |p, _| {
+        let (inner, name) = nested(p)?;
+        Ok(Integrator::Moment {
+            inner: Box::new(inner),
+            name,
+        })
+    }),
     ("stokes", |p, _| {
         Ok(Integrator::Stokes {
-            inner: Box::new(moment(p)?),
+            inner: Box::new(nested(p)?.0),
         })
     }),
 ];
@@ -83,14 +91,20 @@ fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
     })
 }
 
-/// `moment` wraps one integrator and also outputs its second moment (Mitsuba's test suite
-/// uses it to get variance images). The IR has no such wrapper: this lowers to the nested
-/// integrator, and the renderer's variance output stands in for the moments.
-fn moment(props: &Props) -> Result<Integrator> {
+/// The one integrator a wrapper (`moment`, `stokes`) holds, and its name (Mitsuba names
+/// the moments' channels after it; an unnamed one is `_arg_N`). Mitsuba's `moment` takes
+/// several; spektral one.
+fn nested(props: &Props) -> Result<(Integrator, String)> {
     let inner: Vec<(&Object, &Prop)> = props.objects("integrator");
     props.finish(&["one nested integrator"])?;
     match inner.as_slice() {
-        [(Object::Integrator(i), _)] => Ok(i.clone()),
+        [(Object::Integrator(Integrator::Moment { .. } | Integrator::Stokes { .. }), p)] => {
+            Err(Diagnostic::at(
+                &p.span,
+                format!("{} cannot wrap another moment or stokes integrator in spektral", props.what),
+            ))
+        }
+        [(Object::Integrator(i), p)] => Ok((i.clone(), p.name.clone())),
         [] => Err(Diagnostic::at(
             &props.span,
             format!("{} needs a nested integrator", props.what),
@@ -112,7 +126,19 @@ fn moment(props: &Props) -> Result<Integrator> {
 
 impl Writer<'_> {
     pub(crate) fn integrator(&mut self, i: &Integrator) -> Result<()> {
-        self.open(&format!("<integrator type=\"{}\">", i.plugin_name()));
+        self.integrator_named(i, None)
+    }
+
+    /// An integrator element, with a `name` unless it is none or Mitsuba's automatic one.
+    fn integrator_named(&mut self, i: &Integrator, name: Option<&str>) -> Result<()> {
+        match name.filter(|n| !n.starts_with("_arg_")) {
+            Some(n) => self.open(&format!(
+                "<integrator type=\"{}\" name=\"{}\">",
+                i.plugin_name(),
+                esc(n)
+            )),
+            None => self.open(&format!("<integrator type=\"{}\">", i.plugin_name())),
+        }
         match i {
             Integrator::Path {
                 max_depth,
@@ -155,6 +181,8 @@ impl Writer<'_> {
                 ));
             }
             Integrator::Stokes { inner } => self.integrator(inner)?,
+            // The nested integrator's name keeps the moments' channel names.
+            Integrator::Moment { inner, name } => self.integrator_named(inner, Some(name))?,
         }
         self.close("integrator");
         Ok(())

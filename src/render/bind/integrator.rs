@@ -32,6 +32,8 @@ pub(super) fn lower_integrator(i: &ir::Integrator) -> Integrator {
             bsdf_samples: *bsdf_samples,
             hide_emitters: *hide_emitters,
         }),
-        ir::Integrator::Stokes { inner } => lower_integrator(inner),
+        ir::Integrator::Stokes { inner } | ir::Integrator::Moment { inner, .. } => {
+            lower_integrator(inner)
+        }
     }
 }

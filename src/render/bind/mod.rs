@@ -113,6 +113,10 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         },
         polarized,
         stokes,
+        moment: match &scene.integrator {
+            ir::Integrator::Moment { name, .. } => Some(name.clone()),
+            _ => None,
+        },
         accel,
         camera,
         shape_bsdf: shapes.bsdfs,
