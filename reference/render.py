@@ -122,6 +122,7 @@ GOLDEN = {
     "rfilter-catmullrom": dict(spp=64, k=32, deps=_FOV_STAGE),
     "spot-in-shape": dict(spp=64, k=32),
     "moment": dict(spp=64, k=32),
+    "legacy-upgrade": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
     "sampler-stratified": dict(spp=64, k=32),
     "sampler-multijitter": dict(spp=64, k=32),
     "spot-light": dict(spp=64, k=32),

@@ -51,7 +51,7 @@ pub fn load_scene_with(
     opts: &LoadOptions,
 ) -> Result<(ir::Scene, Vec<Diagnostic>)> {
     match path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref() {
-        Some("xml") => Ok((format::mitsuba::load_file(path, defines)?, Vec::new())),
+        Some("xml") => format::mitsuba::load_file_with_notes(path, defines),
         Some("pov") => {
             let loaded = format::pov::load_file_with(path, defines, &format::pov::PovOptions { skip_unsupported: opts.skip_unsupported })?;
             Ok((loaded.scene, loaded.warnings))

@@ -213,3 +213,79 @@ fn try_files() {
         }
     }
 }
+
+/// A Mitsuba 0.6 file: one note for the file, naming every mapping beyond Mitsuba 3.9.1's
+/// own upgrade; a version 3 file gets none.
+#[test]
+fn legacy_files_say_what_was_mapped() {
+    use spektral::format::mitsuba::load_file_with_notes;
+    let (scene, notes) =
+        load_file_with_notes(Path::new("tests/corpus/mitsuba/ok/legacy_v06.xml"), &[]).unwrap();
+    assert_eq!(notes.len(), 1, "{notes:?}");
+    let note = notes[0].to_string();
+    for mapped in [
+        "<lookAt> → <lookat>",
+        "high_quality_edges → sample_border",
+        "adaptive integrator → its nested path",
+        "ldsampler → independent",
+        "<srgb> → <rgb>",
+    ] {
+        assert!(note.contains(mapped), "{mapped} missing from {note}");
+    }
+    assert!(scene.sensor.film.sample_border);
+    assert_eq!(scene.integrator.as_path().0, 8, "the nested path's max_depth");
+    let (_, none) =
+        load_file_with_notes(Path::new("tests/corpus/mitsuba/ok/blender_export.xml"), &[]).unwrap();
+    assert!(none.is_empty(), "{none:?}");
+}
+
+/// Mitsuba 3.9.1's upgrade of a version < 2 file, rule by rule (measured with its parser):
+/// uv offsets and scales become to_uv when either differs from the identity; diffuse's
+/// `diffuseReflectance` is renamed only when there is no `reflectance`; a `<default>` keeps
+/// its camelCase name; version 2 files are not upgraded.
+#[test]
+fn old_version_upgrade_matches_mitsuba() {
+    let load = |body: &str, version: &str| {
+        load_str(
+            &format!("<scene version=\"{version}\">{body}</scene>"),
+            Path::new("upgrade.xml"),
+            &[],
+        )
+    };
+    let tex = |floats: &str| {
+        format!(
+            "<shape type=\"sphere\"><bsdf type=\"diffuse\"><texture type=\"checkerboard\" name=\"diffuseReflectance\">{floats}</texture></bsdf></shape>"
+        )
+    };
+    let to_uv = |scene: spektral::ir::Scene| -> glam::DMat3 {
+        let Some(spektral::ir::Bsdf::Diffuse {
+            reflectance: spektral::ir::SpectrumDesc::Texture(t),
+        }) = &scene.shapes[0].bsdf
+        else {
+            panic!("not a textured diffuse")
+        };
+        let spektral::ir::Texture::Checkerboard { to_uv, .. } = &**t else {
+            panic!("not a checkerboard")
+        };
+        *to_uv
+    };
+    // One offset alone is kept (Mitsuba 3.9.1), scale after translate: uv' = s·(uv + o).
+    let m = to_uv(load(&tex("<float name=\"uoffset\" value=\"0.5\"/><float name=\"uscale\" value=\"2\"/>"), "0.5.0").unwrap());
+    assert_eq!(m.transform_point2(glam::DVec2::ZERO), glam::DVec2::new(1.0, 0.0));
+    assert_eq!(m.transform_point2(glam::DVec2::new(1.0, 1.0)), glam::DVec2::new(3.0, 1.0));
+    // float32 values, as Mitsuba reads them.
+    let m = to_uv(load(&tex("<float name=\"voffset\" value=\"0.1234567\"/>"), "0.6.0").unwrap());
+    assert_eq!(m.transform_point2(glam::DVec2::ZERO).y, 0.1234567f32 as f64);
+    // Both names on a diffuse: the old one stays, an error as in Mitsuba.
+    let both = "<shape type=\"sphere\"><bsdf type=\"diffuse\"><rgb name=\"diffuseReflectance\" value=\"0.5\"/><rgb name=\"reflectance\" value=\"0.5\"/></bsdf></shape>";
+    let e = load(both, "0.5.0").unwrap_err().to_string();
+    assert!(e.contains("unused property \"diffuse_reflectance\""), "{e}");
+    // <default> names are not upgraded: $fooBar works, $foo_bar does not.
+    let d = "<default name=\"fooBar\" value=\"2\"/><shape type=\"sphere\"><float name=\"radius\" value=\"$fooBar\"/></shape>";
+    assert!(load(d, "0.5.0").is_ok());
+    assert!(load(&d.replace("$fooBar", "$foo_bar"), "0.5.0").is_err());
+    // Version 2 and later: no upgrade.
+    let camel = "<shape type=\"sphere\"><bsdf type=\"plastic\"><float name=\"intIOR\" value=\"1.6\"/></bsdf></shape>";
+    assert!(load(camel, "1.9.9").is_ok());
+    assert!(load(camel, "2.0.0").is_err());
+}

@@ -33,6 +33,7 @@ mod shape;
 mod spectrum;
 mod texture;
 pub mod transform;
+mod upgrade;
 mod write;
 pub mod xml;
 
@@ -46,8 +47,18 @@ use std::path::Path;
 /// Loads a scene file. `defines` are `-D name=value` from the command line; they override
 /// the file's `<default>`s.
 pub fn load_file(path: &Path, defines: &[(String, String)]) -> Result<Scene> {
+    load_file_with_notes(path, defines).map(|(scene, _)| scene)
+}
+
+/// [`load_file`], also returning the notes on what was mapped from older Mitsuba versions
+/// (one per file that needed more than Mitsuba's own upgrade).
+pub fn load_file_with_notes(
+    path: &Path,
+    defines: &[(String, String)],
+) -> Result<(Scene, Vec<crate::diag::Diagnostic>)> {
     let doc = xml::parse_file(path, defines)?;
-    scene::lower(&doc)
+    let scene = scene::lower(&doc)?;
+    Ok((scene, doc.notes))
 }
 
 /// Loads a scene from text, as if read from `path` (which locates errors, includes and

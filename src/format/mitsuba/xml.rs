@@ -50,6 +50,8 @@ pub struct Document {
     pub root: Node,
     pub version: (u32, u32, u32),
     pub search_paths: Vec<PathBuf>,
+    /// What was mapped from older Mitsuba versions, one note per file (`upgrade.rs`).
+    pub notes: Vec<Diagnostic>,
 }
 
 /// Reads `path` and everything it includes.
@@ -75,11 +77,15 @@ pub fn parse_str(text: &str, path: &Path, defines: &[(String, String)]) -> Resul
         params: Vec::new(),
         defined: HashMap::new(),
         search_paths: vec![root_dir],
+        notes: Vec::new(),
     };
     for (name, value) in defines {
         ctx.set_param(name, value);
     }
     let mut stack = vec![canonical(path)];
+    let mut raw = raw;
+    let mut notes = Vec::new();
+    upgrade_raw(&mut raw, &mut notes);
     let root = ctx.process(raw, &mut stack)?;
     let version_attr = root.attr("version").ok_or_else(|| {
         Diagnostic::at(&root.span, "<scene> needs a version attribute")
@@ -92,51 +98,16 @@ pub fn parse_str(text: &str, path: &Path, defines: &[(String, String)]) -> Resul
         )
         .with_hint("expected major.minor.patch, e.g. \"3.0.0\"")
     })?;
-    let mut root = root;
-    if version.0 < 2 {
-        upgrade_names(&mut root);
-    }
+    notes.append(&mut ctx.notes);
     Ok(Document {
         root,
         version,
         search_paths: ctx.search_paths,
+        notes,
     })
 }
 
-/// Mitsuba's upgrade of scenes older than 2.0: every `name` attribute in camelCase becomes
-/// snake_case. As Mitsuba 3.9 does it (checked with its parser): each lowercase letter
-/// followed by a run of capitals gets `_` and the run in lowercase (`intIOR` → `int_ior`,
-/// `toWorld` → `to_world`, `fooBAR2Baz` → `foo_bar2Baz`; `ABCdef`, `ior2Name` and `x_Yz`
-/// stay as they are).
-pub fn upgrade_names(node: &mut Node) {
-    for a in &mut node.attrs {
-        if a.name == "name" {
-            a.value = camel_to_snake(&a.value);
-        }
-    }
-    for c in &mut node.children {
-        upgrade_names(c);
-    }
-}
-
-pub fn camel_to_snake(name: &str) -> String {
-    let chars: Vec<char> = name.chars().collect();
-    let mut out = String::with_capacity(name.len() + 4);
-    let mut i = 0;
-    while i < chars.len() {
-        let c = chars[i];
-        out.push(c);
-        i += 1;
-        if c.is_ascii_lowercase() && i < chars.len() && chars[i].is_ascii_uppercase() {
-            out.push('_');
-            while i < chars.len() && chars[i].is_ascii_uppercase() {
-                out.push(chars[i].to_ascii_lowercase());
-                i += 1;
-            }
-        }
-    }
-    out
-}
+pub use super::upgrade::camel_to_snake;
 
 fn parse_version(s: &str) -> Option<(u32, u32, u32)> {
     let parts: Vec<&str> = s.trim().split('.').collect();
@@ -155,11 +126,48 @@ fn canonical(p: &Path) -> PathBuf {
 }
 
 /// An element as written, before any directive was applied.
-struct RawNode {
-    tag: String,
-    attrs: Vec<Attr>,
-    children: Vec<RawNode>,
-    span: Span,
+pub(super) struct RawNode {
+    pub(super) tag: String,
+    pub(super) attrs: Vec<Attr>,
+    pub(super) children: Vec<RawNode>,
+    pub(super) span: Span,
+}
+
+impl RawNode {
+    /// An attribute made by an upgrade, located at `span`.
+    pub(super) fn attr_at(name: &str, value: String, span: &Span) -> Attr {
+        Attr {
+            name: name.to_string(),
+            value,
+            span: span.clone(),
+        }
+    }
+}
+
+/// Upgrades one file's raw tree by its own `version` attribute (left for the reader to
+/// check when it is missing or malformed), noting what was mapped beyond Mitsuba.
+fn upgrade_raw(raw: &mut RawNode, notes: &mut Vec<Diagnostic>) {
+    let Some(version) = raw
+        .attrs
+        .iter()
+        .find(|a| a.name == "version")
+        .and_then(|a| parse_version(&a.value))
+    else {
+        return;
+    };
+    let mapped = super::upgrade::upgrade(raw, version);
+    if !mapped.is_empty() {
+        notes.push(Diagnostic::at(
+            &raw.span,
+            format!(
+                "a version {}.{}.{} file, read as Mitsuba 0.6 defined it: {}",
+                version.0,
+                version.1,
+                version.2,
+                mapped.join("; ")
+            ),
+        ));
+    }
 }
 
 /// How deep elements may nest in one file.
@@ -365,6 +373,8 @@ struct Ctx {
     params: Vec<(String, String)>,
     defined: HashMap<String, usize>,
     search_paths: Vec<PathBuf>,
+    /// Upgrade notes of included files.
+    notes: Vec<Diagnostic>,
 }
 
 impl Ctx {
@@ -542,6 +552,8 @@ impl Ctx {
                         ));
                     }
                     stack.push(canon);
+                    let mut raw_inc = raw_inc;
+                    upgrade_raw(&mut raw_inc, &mut self.notes);
                     let inc_root = self.process(raw_inc, stack)?;
                     stack.pop();
                     check_attrs(&inc_root, &["version"])?;

@@ -1,0 +1,269 @@
+//! Reading scene files written for older Mitsuba versions, one file at a time by its own
+//! `version` attribute (an included file by its own), before `<default>` and `$name`
+//! substitution, as Mitsuba does.
+//!
+//! Files older than 2.0.0 get what Mitsuba 3.9.1's parser does to them (measured with it,
+//! rule by rule):
+//! - every `name` attribute, except on `<default>` (whose `$name`s stay as written), from
+//!   camelCase to snake_case ([`camel_to_snake`]);
+//! - `diffuse_reflectance` directly inside a `diffuse` bsdf becomes `reflectance`, unless
+//!   it also has a `reflectance` (then it stays, an unused property);
+//! - the floats `uoffset`, `voffset`, `uscale`, `vscale` of any element become its
+//!   `<transform name="to_uv">`: translate(uoffset, voffset) when either is non-zero, then
+//!   scale(uscale, vscale) when either differs from 1 (uv' = scale·(uv + offset)), with
+//!   the values read as float32 as Mitsuba reads them.
+//!
+//! (Mitsuba 3's older XML reader also renamed `<lookAt>` and ids starting with `_`; 3.9.1
+//! rejects `<lookAt>` and keeps such ids as they are.)
+//!
+//! Beyond Mitsuba 3.9.1, which rejects them, such files may also use what Mitsuba 0.5/0.6
+//! defined, mapped to its Mitsuba 3 equivalent; each mapping is said once per file:
+//! - `<lookAt>` (0.4–0.6) becomes `<lookat>`;
+//! - the film's `high_quality_edges` (0.6: also sample just outside the film) becomes
+//!   `sample_border`; `attach_log` (a log in the EXR header) is dropped;
+//! - an integrator's `strict_normals` (0.6: reject paths where shading and geometric
+//!   normals disagree) is dropped;
+//! - the `adaptive` integrator (0.6: more samples where the error estimate is large)
+//!   becomes the integrator it wraps, rendered with the scene's sample count (the same
+//!   expected image);
+//! - the low-discrepancy samplers `ldsampler`, `halton`, `hammersley`, `sobol` become
+//!   `independent` (the same expectation, a little more noise);
+//! - `<srgb value="r, g, b">` (0.6: a gamma-encoded sRGB colour) becomes the `<rgb>` of its
+//!   linear values.
+
+use super::xml::RawNode;
+use crate::diag::Span;
+use std::collections::BTreeSet;
+
+/// Upgrades one file's raw tree written for `version`; returns what was mapped beyond
+/// Mitsuba's own upgrade (empty when nothing was), for one note per file.
+pub(super) fn upgrade(root: &mut RawNode, version: (u32, u32, u32)) -> Vec<String> {
+    let mut mapped = BTreeSet::new();
+    if version.0 < 2 {
+        mitsuba_upgrade(root);
+        legacy(root, &mut mapped);
+    }
+    mapped.into_iter().collect()
+}
+
+fn mitsuba_upgrade(node: &mut RawNode) {
+    if node.tag != "default" {
+        for a in &mut node.attrs {
+            if a.name == "name" {
+                a.value = camel_to_snake(&a.value);
+            }
+        }
+    }
+    for c in &mut node.children {
+        mitsuba_upgrade(c);
+    }
+    // After the children's names are upgraded (`diffuseReflectance` first).
+    let has_reflectance = node.children.iter().any(|c| attr(c, "name") == Some("reflectance"));
+    if node.tag == "bsdf" && attr(node, "type") == Some("diffuse") && !has_reflectance {
+        for c in &mut node.children {
+            for a in &mut c.attrs {
+                if a.name == "name" && a.value == "diffuse_reflectance" {
+                    a.value = "reflectance".into();
+                }
+            }
+        }
+    }
+    uv_transform(node);
+}
+
+/// `uoffset`/`voffset`/`uscale`/`vscale` → `<transform name="to_uv">`, as Mitsuba does it.
+fn uv_transform(node: &mut RawNode) {
+    const NAMES: [&str; 4] = ["uoffset", "voffset", "uscale", "vscale"];
+    let is_uv = |c: &RawNode| c.tag == "float" && attr(c, "name").is_some_and(|n| NAMES.contains(&n));
+    if !node.children.iter().any(is_uv) {
+        return;
+    }
+    let mut values = [0.0f32, 0.0, 1.0, 1.0];
+    let mut span: Option<Span> = None;
+    for (i, name) in NAMES.iter().enumerate() {
+        // Mitsuba removes the first float of each name.
+        if let Some(k) = node
+            .children
+            .iter()
+            .position(|c| c.tag == "float" && attr(c, "name") == Some(name))
+        {
+            let c = node.children.remove(k);
+            // Mitsuba's stof: a value it cannot read makes its load fail; spektral keeps
+            // the element, whose unused property is then the error.
+            match attr(&c, "value").and_then(|v| v.trim().parse::<f32>().ok()) {
+                Some(v) => values[i] = v,
+                None => {
+                    node.children.insert(k, c);
+                    continue;
+                }
+            }
+            span.get_or_insert(c.span.clone());
+        }
+    }
+    let Some(span) = span else { return };
+    let op = |tag: &str, x: f32, y: f32| RawNode {
+        tag: tag.into(),
+        attrs: vec![
+            RawNode::attr_at("x", format!("{}", x as f64), &span),
+            RawNode::attr_at("y", format!("{}", y as f64), &span),
+        ],
+        children: Vec::new(),
+        span: span.clone(),
+    };
+    let mut ops = Vec::new();
+    if values[0] != 0.0 || values[1] != 0.0 {
+        ops.push(op("translate", values[0], values[1]));
+    }
+    if values[2] != 1.0 || values[3] != 1.0 {
+        ops.push(op("scale", values[2], values[3]));
+    }
+    node.children.push(RawNode {
+        tag: "transform".into(),
+        attrs: vec![RawNode::attr_at("name", "to_uv".into(), &span)],
+        children: ops,
+        span: span.clone(),
+    });
+}
+
+/// What Mitsuba 0.5/0.6 defined and Mitsuba 3 rejects, mapped (see the module's docs).
+fn legacy(node: &mut RawNode, mapped: &mut BTreeSet<String>) {
+    let ty = attr(node, "type").map(str::to_string);
+    match (node.tag.as_str(), ty.as_deref()) {
+        ("lookAt", _) => {
+            node.tag = "lookat".into();
+            mapped.insert("<lookAt> → <lookat>".into());
+        }
+        ("film", _) => {
+            for c in &mut node.children {
+                if attr(c, "name") == Some("high_quality_edges") {
+                    set_attr(c, "name", "sample_border");
+                    mapped.insert("high_quality_edges → sample_border".into());
+                }
+            }
+            let before = node.children.len();
+            node.children
+                .retain(|c| attr(c, "name") != Some("attach_log"));
+            if node.children.len() != before {
+                mapped.insert("attach_log dropped".into());
+            }
+        }
+        ("integrator", _) if node.children.iter().any(|c| attr(c, "name") == Some("strict_normals")) => {
+            node.children
+                .retain(|c| attr(c, "name") != Some("strict_normals"));
+            mapped.insert("strictNormals dropped (it only matters where shading and geometric normals disagree)".into());
+            legacy(node, mapped);
+            return;
+        }
+        ("integrator", Some("adaptive")) => {
+            // The wrapped integrator takes the wrapper's place (name and id kept).
+            if let Some(k) = node.children.iter().position(|c| c.tag == "integrator") {
+                let inner = node.children.remove(k);
+                let keep: Vec<_> = node
+                    .attrs
+                    .iter()
+                    .filter(|a| a.name == "id" || a.name == "name")
+                    .cloned()
+                    .collect();
+                *node = inner;
+                node.attrs.retain(|a| a.name != "id" && a.name != "name");
+                node.attrs.extend(keep);
+                mapped.insert(format!(
+                    "the adaptive integrator → its nested {} (the scene's sample count everywhere)",
+                    attr(node, "type").unwrap_or("integrator")
+                ));
+                // The nested integrator now stands here: map it as itself.
+                legacy(node, mapped);
+                return;
+            }
+        }
+        ("sampler", Some(t @ ("ldsampler" | "halton" | "hammersley" | "sobol"))) => {
+            mapped.insert(format!("sampler {t} → independent"));
+            set_attr(node, "type", "independent");
+            // Their scramble settings have no independent counterpart.
+            node.children
+                .retain(|c| !matches!(attr(c, "name"), Some("scramble" | "dimension")));
+        }
+        ("srgb", _) => {
+            if let Some(rgb) = attr(node, "value").and_then(srgb_to_linear) {
+                node.tag = "rgb".into();
+                set_attr(node, "value", &rgb);
+                mapped.insert("<srgb> → <rgb> (linearised)".into());
+            }
+        }
+        _ => {}
+    }
+    for c in &mut node.children {
+        legacy(c, mapped);
+    }
+}
+
+/// "r, g, b" (or one number, or `#rrggbb`) in gamma-encoded sRGB → linear "r, g, b".
+fn srgb_to_linear(v: &str) -> Option<String> {
+    let t = v.trim();
+    let encoded: Vec<f64> = if let Some(hex) = t.strip_prefix('#') {
+        if hex.len() != 6 {
+            return None;
+        }
+        (0..3)
+            .map(|i| u8::from_str_radix(&hex[2 * i..2 * i + 2], 16).ok().map(|b| b as f64 / 255.0))
+            .collect::<Option<_>>()?
+    } else {
+        let n: Vec<f64> = t
+            .split(|c: char| c == ',' || c.is_whitespace())
+            .filter(|s| !s.is_empty())
+            .map(|s| s.parse().ok())
+            .collect::<Option<_>>()?;
+        match n.len() {
+            1 => vec![n[0]; 3],
+            3 => n,
+            _ => return None,
+        }
+    };
+    let lin = |c: f64| {
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    Some(
+        encoded
+            .iter()
+            .map(|&c| format!("{}", lin(c)))
+            .collect::<Vec<_>>()
+            .join(", "),
+    )
+}
+
+fn attr<'a>(n: &'a RawNode, name: &str) -> Option<&'a str> {
+    n.attrs.iter().find(|a| a.name == name).map(|a| a.value.as_str())
+}
+
+fn set_attr(n: &mut RawNode, name: &str, value: &str) {
+    if let Some(a) = n.attrs.iter_mut().find(|a| a.name == name) {
+        a.value = value.to_string();
+    }
+}
+
+/// Mitsuba's upgrade of names older than 2.0: each lowercase letter followed by a run of
+/// capitals gets `_` and the run in lowercase (`intIOR` → `int_ior`, `toWorld` →
+/// `to_world`, `fooBAR2Baz` → `foo_bar2Baz`; `ABCdef`, `ior2Name` and `x_Yz` stay as
+/// they are), checked with Mitsuba 3.9's parser.
+pub fn camel_to_snake(name: &str) -> String {
+    let chars: Vec<char> = name.chars().collect();
+    let mut out = String::with_capacity(name.len() + 4);
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        out.push(c);
+        i += 1;
+        if c.is_ascii_lowercase() && i < chars.len() && chars[i].is_ascii_uppercase() {
+            out.push('_');
+            while i < chars.len() && chars[i].is_ascii_uppercase() {
+                out.push(chars[i].to_ascii_lowercase());
+                i += 1;
+            }
+        }
+    }
+    out
+}
