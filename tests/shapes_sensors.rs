@@ -515,3 +515,25 @@ fn sdfgrid_hits_match_mitsuba_ray_for_ray() {
     assert!(worst_t < 1e-4, "|Δt| {worst_t}");
     assert!(worst_n < 1e-5 && worst_ns < 1e-5, "{worst_n} {worst_ns}");
 }
+
+/// The conductor RGB clamping note comes once per value, however many materials use it.
+#[test]
+fn conductor_rgb_clamp_noted_once_per_value() {
+    let shape = |eta: &str| {
+        format!(
+            "<shape type=\"sphere\"><bsdf type=\"conductor\"><rgb name=\"eta\" value=\"{eta}\"/><rgb name=\"k\" value=\"3.9, 2.4, 2.1\"/></bsdf></shape>"
+        )
+    };
+    let xml = format!(
+        "<scene version=\"3.0.0\">{}{}{}</scene>",
+        shape("0.2, 0.9, 1.1"),
+        shape("0.2, 0.9, 1.1"),
+        shape("0.2, 0.9, 1.1")
+    );
+    let scene =
+        spektral::format::mitsuba::load_str(&xml, std::path::Path::new("clamp.xml"), &[]).unwrap();
+    let world = spektral::render::bind(&scene).unwrap();
+    let clamped: Vec<_> = world.notes.iter().filter(|n| n.contains("clamped")).collect();
+    // One for the shared η, one for the shared k.
+    assert_eq!(clamped.len(), 2, "{clamped:#?}");
+}

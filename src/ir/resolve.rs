@@ -50,10 +50,12 @@ pub fn spectrum(
             // (k = 3.9 becomes 1): do the same, so files render alike, and say so.
             Role::ComplexIor => {
                 if rgb.iter().any(|&c| !(0.0..=1.0).contains(&c)) {
-                    let msg = format!(
-                        "{span}: RGB {rgb:?} for a conductor's η or k is clamped to [0, 1], as Mitsuba does; give a <spectrum> for physical values"
-                    );
-                    note(msg);
+                    // One note per value, not per use: a scene that gives many conductors
+                    // the same RGB η hears of it once (the render log drops repeats).
+                    let _ = span;
+                    note(format!(
+                        "RGB {rgb:?} given as a conductor's η or k is clamped to [0, 1], as Mitsuba does; give a <spectrum> for physical values"
+                    ));
                 }
                 Spectrum::srgb_reflectance(rgb.map(|c| c.clamp(0.0, 1.0)))
             }
