@@ -318,6 +318,22 @@ fn ir_sources() -> Vec<PathBuf> {
 /// Golden scenes that use what the POV writer refuses (an error naming it), and that error.
 const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     (
+        "camera-offset.xml",
+        "a principal point offset (an off-centre image plane) has no POV-Ray translation yet",
+    ),
+    (
+        "film-crop.xml",
+        "a film crop window has no POV-Ray translation yet",
+    ),
+    (
+        "rfilter-lanczos.xml",
+        "an orthographic sensor has no POV-Ray translation yet",
+    ),
+    (
+        "legacy-upgrade.xml",
+        "bitmap texture with raw, a wrap mode other than repeat, or to_uv has no POV-Ray form",
+    ),
+    (
         "textures-diffuse.xml",
         "bitmap texture with raw, a wrap mode other than repeat, or to_uv has no POV-Ray form",
     ),
