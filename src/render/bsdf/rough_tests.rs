@@ -33,8 +33,8 @@ fn rough_conductor(kind: MicrofacetType, au: f32, av: f32, visible: bool) -> Bsd
             alpha_v: Some(Tex::constant(av)),
             sample_visible: visible,
         },
-        eta: Spectrum::constant(0.0),
-        k: Spectrum::constant(1.0),
+        eta: Tex::constant(0.0),
+        k: Tex::constant(1.0),
         reflectance: Tex::constant(1.0),
     }))
 }
@@ -286,7 +286,7 @@ fn rough_plastic_diffuse_matches_mitsuba() {
         for (wo, e) in wos.iter().zip(expect) {
             // The diffuse part alone: the total minus the specular microfacet term.
             let rho = p.diffuse.eval(Vec2::ZERO, &wl()).0[0];
-            let ri = p.internal_reflectance;
+            let ri = p.tables.internal_reflectance;
             let d = if p.nonlinear {
                 rho / (1.0 - rho * ri)
             } else {

@@ -20,6 +20,7 @@
 use super::pick;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths, jakob_hanika};
 use glam::{Mat3, Vec2, Vec3};
+use rayon::prelude::*;
 use std::f32::consts::PI;
 
 #[derive(Clone, Copy, Debug)]
@@ -76,15 +77,16 @@ impl EnvMap {
         if !(det.abs() > 1e-12) || !det.is_finite() {
             return Err("the envmap's to_world is singular".into());
         }
+        let table = crate::spectral::rgb_table::table();
         let texels: Vec<Texel> = rgb
-            .iter()
+            .par_iter()
             .map(|c| {
                 let c = c.map(|v| v.max(0.0) as f64);
                 let m = c[0].max(c[1]).max(c[2]);
                 if m > 0.0 {
                     let f = 2.0 * m;
                     Texel {
-                        coeffs: jakob_hanika::coefficients(c.map(|v| v / f)),
+                        coeffs: table.fetch(c.map(|v| (v / f) as f32)),
                         factor: f as f32,
                     }
                 } else {
@@ -316,9 +318,18 @@ mod tests {
         let d = Vec3::new(phi.sin(), 0.0, -phi.cos());
         let wl = Wavelengths::sample_visible(0.3);
         let at = m.eval(d, &wl);
+        // White is 2·D65 times the grey ½, whose spectrum comes from the coefficient table
+        // (within ~1e-4 of the exact ½ that `srgb_emitter` uses).
         let expect = Spectrum::srgb_emitter([1.0, 1.0, 1.0]).eval(&wl);
+        let grey = crate::spectral::rgb_table::fetch([0.5; 3]);
         for k in 0..4 {
-            assert!((at.0[k] - expect.0[k]).abs() < 1e-4 * expect.0[k]);
+            let want = expect.0[k] * jakob_hanika::sigmoid_eval(grey, wl.lambda[k]) / 0.5;
+            assert!(
+                (at.0[k] - want).abs() < 1e-4 * want,
+                "{} vs {want}",
+                at.0[k]
+            );
+            assert!((want - expect.0[k]).abs() < 1e-3 * expect.0[k]);
         }
         assert!(m.eval(-d, &wl).is_black());
     }
