@@ -52,7 +52,7 @@ pub fn load_scene_with(
     opts: &LoadOptions,
 ) -> Result<(ir::Scene, Vec<Diagnostic>)> {
     match path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref() {
-        Some("xml") => Ok((format::mitsuba::load_file(path, defines)?, Vec::new())),
+        Some("xml") => format::mitsuba::load_file_with_notes(path, defines),
         Some("pov") => {
             let loaded = format::pov::load_file_with(path, defines, &format::pov::PovOptions { skip_unsupported: opts.skip_unsupported })?;
             Ok((loaded.scene, loaded.warnings))
@@ -114,13 +114,15 @@ pub const DEFAULT_FILM_MEMORY: u64 = 4 << 30;
 /// memory (every per-pixel buffer counted, see [`film::memory_bytes`]).
 pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u64) -> Result<()> {
     let film = &scene.sensor.film;
-    let pixels = film.width as u64 * film.height as u64;
-    if film.width == 0 || film.height == 0 || pixels > MAX_PIXELS {
+    // The pixels written: the crop window of the film.
+    let window = film.window();
+    let pixels = window.width as u64 * window.height as u64;
+    if window.width == 0 || window.height == 0 || pixels > MAX_PIXELS {
         return Err(Diagnostic::at(
             &scene.sensor.span,
             format!(
                 "a {}×{} film is outside what spektral renders (1 to {MAX_PIXELS} pixels)",
-                film.width, film.height
+                window.width, window.height
             ),
         ));
     }
@@ -143,8 +145,8 @@ pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u
             &scene.sensor.span,
             format!(
                 "a {}×{} film{} needs {} of memory, more than the {} allowed",
-                film.width,
-                film.height,
+                window.width,
+                window.height,
                 if stokes { " with Stokes images" } else { "" },
                 files::human_bytes(need),
                 files::human_bytes(max_film_bytes)

@@ -29,6 +29,10 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     if let Some(h) = args.height {
         scene.sensor.film.height = h;
     }
+    if args.width.is_some() || args.height.is_some() {
+        // A crop window is in the file's pixels: a new film size renders the whole film.
+        scene.sensor.film.crop = None;
+    }
     let spp = args.spp.unwrap_or(scene.sensor.sampler.sample_count);
     let seed = args.seed.unwrap_or(scene.sensor.sampler.seed);
     spektral::check_budget(&scene, spp, args.batches, args.max_film_memory)?;
@@ -97,11 +101,12 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         },
     );
     let film = &scene.sensor.film;
-    let (w, h) = (film.width, film.height);
+    let (w, h) = (film.window().width, film.window().height);
     // All outputs go to temporaries first; they replace the old files only when all are
     // written (files::Outputs).
     if let Some(k) = exr_out {
         let (names, rows) = result.develop(film.pixel_format);
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
         let half = film.component_format == ComponentFormat::Float16;
         outputs
             .write(k, |tmp| io::exr_to(tmp, w, h, &names, &rows, half))
@@ -112,6 +117,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         .map_err(Diagnostic::new)?;
     if let Some(k) = var_out {
         let (names, rows) = result.develop_variance(film.pixel_format);
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
         outputs
             .write(k, |tmp| io::exr_to(tmp, w, h, &names, &rows, false))
             .map_err(Diagnostic::new)?;

@@ -1,9 +1,11 @@
-//! Integrator plugins: `path`, `direct`, `ptracer`, and the wrappers `moment` (Mitsuba's test
-//! suite uses it for variance images) and `stokes` (polarization).
+//! Integrator plugins: `path`, `direct`, `ptracer`, and the wrappers `moment` (the nested
+//! integrator's image plus its first and second moments as extra channels, as Mitsuba
+//! writes them; Mitsuba's test suite uses it for variance images) and `stokes`
+//! (polarization).
 
 use super::props::{Object, Prop, Props};
 use super::scene::Reader;
-use super::write::Writer;
+use super::write::{Writer, esc};
 use crate::diag::{Diagnostic, Result};
 use crate::ir::Integrator;
 
@@ -12,16 +14,39 @@ pub(crate) const PLUGINS: &[(&str, Reader<Integrator>)] = &[
     ("path", |p, _| integrator(p, "path")),
     ("direct", |p, _| integrator(p, "direct")),
     ("ptracer", |p, _| integrator(p, "ptracer")),
-    ("moment", |p, _| moment(p)),
+    ("moment", |p, _| {
+        let (inner, name) = nested(p)?;
+        Ok(Integrator::Moment {
+            inner: Box::new(inner),
+            name,
+        })
+    }),
     ("stokes", |p, _| {
         Ok(Integrator::Stokes {
-            inner: Box::new(moment(p)?),
+            inner: Box::new(nested(p)?.0),
         })
     }),
 ];
 
+/// What Mitsuba 3.9.1's sampling integrators read beside their own parameters, none of
+/// which changes the expected image: `samples_per_pass` (how the samples are split into
+/// passes; Mitsuba deprecates it), `block_size` (the tile size; not on `ptracer`) and `timeout` (a wall-clock
+/// limit in seconds, −1 none, after which Mitsuba stops early and keeps a noisier image;
+/// spektral always takes every sample).
+fn scheduling(props: &Props, ty: &str) -> Result<Vec<&'static str>> {
+    props.int_in("samples_per_pass", 0, 0, u32::MAX as i64)?;
+    props.float("timeout")?;
+    let mut reads = vec!["samples_per_pass", "timeout"];
+    if ty != "ptracer" {
+        props.int_in("block_size", 0, 0, u32::MAX as i64)?;
+        reads.push("block_size");
+    }
+    Ok(reads)
+}
+
 fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
     let hide_emitters = props.boolean("hide_emitters", false)?;
+    let scheduling = scheduling(props, ty)?;
     if ty == "direct" {
         // Mitsuba: `shading_samples` sets both counts and excludes the other two.
         let shading = props.int_in("shading_samples", 1, 0, 1 << 20)? as u32;
@@ -35,12 +60,13 @@ fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
         }
         let emitter_samples = props.int_in("emitter_samples", shading as i64, 0, 1 << 20)? as u32;
         let bsdf_samples = props.int_in("bsdf_samples", shading as i64, 0, 1 << 20)? as u32;
-        props.finish(&[
-            "shading_samples",
-            "emitter_samples",
-            "bsdf_samples",
-            "hide_emitters",
-        ])?;
+        props.finish(
+            &[
+                &["shading_samples", "emitter_samples", "bsdf_samples", "hide_emitters"][..],
+                &scheduling,
+            ]
+            .concat(),
+        )?;
         return Ok(Integrator::Direct {
             emitter_samples,
             bsdf_samples,
@@ -50,15 +76,14 @@ fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
     let max_depth = props.int_in("max_depth", -1, -1, i32::MAX as i64)? as i32;
     let rr_depth = props.int_in("rr_depth", 5, 1, u32::MAX as i64)? as u32;
     if ty == "ptracer" {
-        // Mitsuba's ptracer also has samples_per_pass and a timeout; neither changes the image.
-        props.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
+        props.finish(&[&["max_depth", "rr_depth", "hide_emitters"][..], &scheduling].concat())?;
         return Ok(Integrator::ParticleTracer {
             max_depth,
             rr_depth,
             hide_emitters,
         });
     }
-    props.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
+    props.finish(&[&["max_depth", "rr_depth", "hide_emitters"][..], &scheduling].concat())?;
     Ok(Integrator::Path {
         max_depth,
         rr_depth,
@@ -66,14 +91,20 @@ fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
     })
 }
 
-/// `moment` wraps one integrator and also outputs its second moment (Mitsuba's test suite
-/// uses it to get variance images). The IR has no such wrapper: this lowers to the nested
-/// integrator, and the renderer's variance output stands in for the moments.
-fn moment(props: &Props) -> Result<Integrator> {
+/// The one integrator a wrapper (`moment`, `stokes`) holds, and its name (Mitsuba names
+/// the moments' channels after it; an unnamed one is `_arg_N`). Mitsuba's `moment` takes
+/// several; spektral one.
+fn nested(props: &Props) -> Result<(Integrator, String)> {
     let inner: Vec<(&Object, &Prop)> = props.objects("integrator");
     props.finish(&["one nested integrator"])?;
     match inner.as_slice() {
-        [(Object::Integrator(i), _)] => Ok(i.clone()),
+        [(Object::Integrator(Integrator::Moment { .. } | Integrator::Stokes { .. }), p)] => {
+            Err(Diagnostic::at(
+                &p.span,
+                format!("{} cannot wrap another moment or stokes integrator in spektral", props.what),
+            ))
+        }
+        [(Object::Integrator(i), p)] => Ok((i.clone(), p.name.clone())),
         [] => Err(Diagnostic::at(
             &props.span,
             format!("{} needs a nested integrator", props.what),
@@ -95,7 +126,19 @@ fn moment(props: &Props) -> Result<Integrator> {
 
 impl Writer<'_> {
     pub(crate) fn integrator(&mut self, i: &Integrator) -> Result<()> {
-        self.open(&format!("<integrator type=\"{}\">", i.plugin_name()));
+        self.integrator_named(i, None)
+    }
+
+    /// An integrator element, with a `name` unless it is none or Mitsuba's automatic one.
+    fn integrator_named(&mut self, i: &Integrator, name: Option<&str>) -> Result<()> {
+        match name.filter(|n| !n.starts_with("_arg_")) {
+            Some(n) => self.open(&format!(
+                "<integrator type=\"{}\" name=\"{}\">",
+                i.plugin_name(),
+                esc(n)
+            )),
+            None => self.open(&format!("<integrator type=\"{}\">", i.plugin_name())),
+        }
         match i {
             Integrator::Path {
                 max_depth,
@@ -138,6 +181,8 @@ impl Writer<'_> {
                 ));
             }
             Integrator::Stokes { inner } => self.integrator(inner)?,
+            // The nested integrator's name keeps the moments' channel names.
+            Integrator::Moment { inner, name } => self.integrator_named(inner, Some(name))?,
         }
         self.close("integrator");
         Ok(())
