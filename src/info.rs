@@ -113,6 +113,16 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             s,
             "integrator  path: max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}"
         ),
+        ir::Integrator::VolPath { spectral_mis, .. } => writeln!(
+            s,
+            "integrator  {}: path tracing through media, {}; max_depth {depth} (null interfaces not counted), Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",
+            scene.integrator.plugin_name(),
+            if *spectral_mis {
+                "distances sampled at the hero wavelength, all four weighted by the spectral MIS (balance heuristic) of their path densities"
+            } else {
+                "distances sampled at the hero wavelength and weighted by its density alone (Mitsuba's volpath estimator)"
+            }
+        ),
         ir::Integrator::ParticleTracer { .. } => writeln!(
             s,
             "integrator  ptracer, rendered by path tracing (the same expected image): max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}"

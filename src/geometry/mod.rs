@@ -9,6 +9,7 @@ mod primitive;
 pub mod sdfgrid;
 pub mod serialized;
 pub mod tessellate;
+pub mod volgrid;
 
 pub use bvh::Accel;
 pub use mesh::TriMesh;

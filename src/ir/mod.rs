@@ -6,10 +6,12 @@
 //! Every node that can be wrong at bind time carries the `Span` it came from.
 
 pub mod fov;
+pub mod medium;
 pub mod resolve;
 pub mod visit;
 
 pub use fov::{Fov, FovAxis};
+pub use medium::{GridVolume, GridWrap, Medium, MediumKind, Phase, ShapeMedia, Volume};
 
 use crate::diag::Span;
 /// How the film and bitmaps sample and store images: plain enums the runtime shares.
@@ -55,6 +57,14 @@ pub enum Integrator {
     /// Mitsuba's `stokes`: the nested integrator in the polarized mode, writing the Stokes
     /// vector S0..S3 as extra channels.
     Stokes { inner: Box<Integrator> },
+    /// Mitsuba's `volpath` (`spectral_mis` false) and `volpathmis` (true): path tracing
+    /// through participating media. Null interfaces are crossed without counting a bounce.
+    VolPath {
+        max_depth: i32,
+        rr_depth: u32,
+        hide_emitters: bool,
+        spectral_mis: bool,
+    },
 }
 
 impl Integrator {
@@ -75,6 +85,12 @@ impl Integrator {
             } => (*max_depth, *rr_depth, *hide_emitters),
             Integrator::Direct { hide_emitters, .. } => (2, u32::MAX, *hide_emitters),
             Integrator::Stokes { inner } => inner.as_path(),
+            Integrator::VolPath {
+                max_depth,
+                rr_depth,
+                hide_emitters,
+                ..
+            } => (*max_depth, *rr_depth, *hide_emitters),
         }
     }
 
@@ -85,6 +101,11 @@ impl Integrator {
             Integrator::ParticleTracer { .. } => "ptracer",
             Integrator::Direct { .. } => "direct",
             Integrator::Stokes { .. } => "stokes",
+            Integrator::VolPath {
+                spectral_mis: false,
+                ..
+            } => "volpath",
+            Integrator::VolPath { .. } => "volpathmis",
         }
     }
 
@@ -103,6 +124,8 @@ pub struct Sensor {
     pub far_clip: f64,
     pub film: Film,
     pub sampler: Sampler,
+    /// The medium the camera sits in (Mitsuba's sensor `medium`), if any.
+    pub medium: Option<Box<Medium>>,
     pub span: Span,
 }
 
@@ -165,6 +188,8 @@ pub struct Shape {
     /// `None` means Mitsuba's default: diffuse 0.5, or black if the shape emits.
     pub bsdf: Option<Bsdf>,
     pub emitter: Option<Emitter>,
+    /// The media inside and outside its surface (Mitsuba's `interior`/`exterior`).
+    pub media: ShapeMedia,
     pub id: Option<String>,
     pub span: Span,
 }
@@ -326,6 +351,9 @@ pub enum Bsdf {
     Principled(Box<Principled>),
     /// Mitsuba's `principledthin` (the Disney BSDF for thin sheets).
     PrincipledThin(Box<PrincipledThin>),
+    /// Mitsuba's `null`: no surface at all, light passes straight through (an index-matched
+    /// boundary of a medium).
+    Null,
 }
 
 /// A conductor's complex index of refraction (η, k).
@@ -561,6 +589,7 @@ impl Bsdf {
             Bsdf::Fluorescent(_) => "fluorescent",
             Bsdf::Principled(_) => "principled",
             Bsdf::PrincipledThin(_) => "principledthin",
+            Bsdf::Null => "null",
         }
     }
 

@@ -183,6 +183,7 @@ macro_rules! walkers {
                         $spectrum(d, Scalar, f);
                     }
                 }
+                Bsdf::Null => {}
                 Bsdf::PrincipledThin(p) => {
                     $spectrum(&$($m)? p.base_color, Reflectance, f);
                     for d in [

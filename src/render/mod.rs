@@ -6,10 +6,12 @@ pub mod bsdf;
 pub mod camera;
 pub mod direct;
 pub mod emitter;
+pub mod medium;
 pub mod path;
 pub mod polarization;
 pub mod shading;
 pub mod texture;
+pub mod volpath;
 pub mod world;
 
 pub use bind::{BindOptions, bind, bind_with};

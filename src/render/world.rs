@@ -5,12 +5,13 @@
 use super::bsdf::Bsdf;
 use super::camera::Camera;
 use super::emitter::{self, Emitter};
-use super::{direct, path};
+use super::medium::Medium;
+use super::{direct, path, volpath};
 use crate::film::FilmSettings;
 use crate::geometry::{Accel, Ray, SurfaceHit};
 use crate::sample::SampleStream;
 use crate::spectral::{SampledSpectrum, Wavelengths};
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 
 /// Everything the integrator needs, with no trace of the file it came from.
 pub struct World {
@@ -36,6 +37,37 @@ pub struct World {
     pub fluorescence_white: Bsdf,
     /// Write the Stokes vector S0..S3 (the `stokes` integrator).
     pub stokes: bool,
+    /// The participating media (empty in a scene without any: nothing else is paid).
+    pub media: Vec<Medium>,
+    /// Per shape (empty when the scene has no media): the media inside and outside it.
+    pub shape_media: Vec<ShapeMedia>,
+    /// The medium the camera sits in.
+    pub camera_medium: Option<u32>,
+}
+
+/// The media on the two sides of a shape's surface, as indices into `World::media`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ShapeMedia {
+    pub interior: Option<u32>,
+    pub exterior: Option<u32>,
+}
+
+impl ShapeMedia {
+    /// A ray crossing the surface changes medium only if the shape names one.
+    #[inline]
+    pub fn is_transition(&self) -> bool {
+        self.interior.is_some() || self.exterior.is_some()
+    }
+
+    /// The medium a ray leaving the surface in direction `d` enters (`ng` its normal).
+    #[inline]
+    pub fn target(&self, d: Vec3, ng: Vec3) -> Option<u32> {
+        if d.dot(ng) > 0.0 {
+            self.exterior
+        } else {
+            self.interior
+        }
+    }
 }
 
 /// The scene's integrator with its settings, lowered once by `bind` (so no sample matches
@@ -46,6 +78,8 @@ pub enum Integrator {
     Path(path::PathSettings),
     /// Direct illumination only.
     Direct(direct::DirectSettings),
+    /// Path tracing through participating media (`volpath`, `volpathmis`).
+    VolPath(volpath::VolPathSettings),
 }
 
 impl Integrator {
@@ -58,6 +92,11 @@ impl Integrator {
                 max_depth: 2,
                 rr_depth: u32::MAX,
                 hide_emitters: d.hide_emitters,
+            },
+            Integrator::VolPath(v) => path::PathSettings {
+                max_depth: v.max_depth,
+                rr_depth: v.rr_depth,
+                hide_emitters: v.hide_emitters,
             },
         }
     }
@@ -117,6 +156,7 @@ impl World {
         match &self.integrator {
             Integrator::Direct(settings) => direct::li(self, settings, ray, wl, rng),
             Integrator::Path(settings) => path::li(self, settings, ray, wl, rng),
+            Integrator::VolPath(settings) => volpath::li(self, settings, ray, wl, rng),
         }
     }
 }

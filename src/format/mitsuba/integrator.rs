@@ -1,4 +1,4 @@
-//! Integrator plugins: `path`, `direct`, `ptracer`, and the wrappers `moment` (Mitsuba's test
+//! Integrator plugins: `path`, `direct`, `ptracer`, `volpath`, `volpathmis`, and the wrappers `moment` (Mitsuba's test
 //! suite uses it for variance images) and `stokes` (polarization).
 
 use super::props::{Object, Prop, Props};
@@ -12,6 +12,8 @@ pub(crate) const PLUGINS: &[(&str, Reader<Integrator>)] = &[
     ("path", |p, _| integrator(p, "path")),
     ("direct", |p, _| integrator(p, "direct")),
     ("ptracer", |p, _| integrator(p, "ptracer")),
+    ("volpath", |p, _| integrator(p, "volpath")),
+    ("volpathmis", |p, _| integrator(p, "volpathmis")),
     ("moment", |p, _| moment(p)),
     ("stokes", |p, _| {
         Ok(Integrator::Stokes {
@@ -56,6 +58,22 @@ fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
             max_depth,
             rr_depth,
             hide_emitters,
+        });
+    }
+    if ty == "volpath" || ty == "volpathmis" {
+        // volpathmis's `use_spectral_mis` (default true) switches its spectral MIS off,
+        // which makes it volpath's estimator.
+        let spectral_mis = ty == "volpathmis" && props.boolean("use_spectral_mis", true)?;
+        let mut reads = vec!["max_depth", "rr_depth", "hide_emitters"];
+        if ty == "volpathmis" {
+            reads.push("use_spectral_mis");
+        }
+        props.finish(&reads)?;
+        return Ok(Integrator::VolPath {
+            max_depth,
+            rr_depth,
+            hide_emitters,
+            spectral_mis,
         });
     }
     props.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
@@ -106,6 +124,12 @@ impl Writer<'_> {
                 max_depth,
                 rr_depth,
                 hide_emitters,
+            }
+            | Integrator::VolPath {
+                max_depth,
+                rr_depth,
+                hide_emitters,
+                ..
             } => {
                 self.line(&format!(
                     "<integer name=\"max_depth\" value=\"{max_depth}\"/>"

@@ -5,7 +5,8 @@
 use super::xml::{Attr, Node};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{
-    Bsdf, Emitter, Film, Filter, Integrator, Sampler, Sensor, Shape, SpectrumDesc, Texture,
+    Bsdf, Emitter, Film, Filter, Integrator, Medium, Phase, Sampler, Sensor, Shape, SpectrumDesc,
+    Texture, Volume,
 };
 use glam::{DMat3, DMat4, DVec3};
 use std::cell::Cell;
@@ -59,6 +60,9 @@ pub(crate) enum Object {
     Sensor(Box<Sensor>),
     Integrator(Integrator),
     Texture(Texture),
+    Medium(Medium),
+    Phase(Phase),
+    Volume(Volume),
 }
 
 impl Object {
@@ -74,6 +78,9 @@ impl Object {
             Object::Sensor(_) => "sensor",
             Object::Integrator(_) => "integrator",
             Object::Texture(_) => "texture",
+            Object::Medium(_) => "medium",
+            Object::Phase(_) => "phase",
+            Object::Volume(_) => "volume",
         }
     }
 }

@@ -9,7 +9,8 @@
 use super::props::{Object, Prop, Props, Value, parse_number, parse_xyz, required};
 use super::xml::{Attr, Document, Node, check_attrs};
 use super::{
-    bsdf, emitter, film, integrator, rfilter, sampler, sensor, shape, spectrum, texture, transform,
+    bsdf, emitter, film, integrator, medium, phase, rfilter, sampler, sensor, shape, spectrum,
+    texture, transform, volume,
 };
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{Emitter, Integrator, Scene, Sensor};
@@ -38,6 +39,9 @@ const CATEGORIES: &[&str] = &[
     "bsdf",
     "emitter",
     "texture",
+    "medium",
+    "phase",
+    "volume",
 ];
 
 /// The types spektral supports for a plugin element, from its category's table.
@@ -55,6 +59,9 @@ fn plugin_types(tag: &str) -> Vec<&'static str> {
         "bsdf" => names(bsdf::PLUGINS),
         "emitter" => names(emitter::PLUGINS),
         "texture" => names(texture::PLUGINS),
+        "medium" => names(medium::PLUGINS),
+        "phase" => names(phase::PLUGINS),
+        "volume" => names(volume::PLUGINS),
         _ => Vec::new(),
     }
 }
@@ -261,6 +268,9 @@ impl<'d> Lowerer<'d> {
             "bsdf" => Object::Bsdf(reader(bsdf::PLUGINS, ty)(&props)?),
             "emitter" => Object::Emitter(reader(emitter::PLUGINS, ty)(&props, &site)?),
             "texture" => Object::Texture(reader(texture::PLUGINS, ty)(&props, &site)?),
+            "medium" => Object::Medium(reader(medium::PLUGINS, ty)(&props, &site)?),
+            "phase" => Object::Phase(reader(phase::PLUGINS, ty)(&props, &site)?),
+            "volume" => Object::Volume(reader(volume::PLUGINS, ty)(&props, &site)?),
             _ => unreachable!("every plugin tag is handled"),
         };
         if let Some(id) = node.attr("id") {

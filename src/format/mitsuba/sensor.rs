@@ -35,11 +35,13 @@ pub(crate) fn default_sensor(span: Span) -> Sensor {
         far_clip: DEFAULT_FAR_CLIP,
         film,
         sampler: default_sampler(),
+        medium: None,
         span,
     }
 }
 
 fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
+    let medium = super::medium::sensor_medium(props)?;
     let film = match props.single_object("film")? {
         Some((Object::Film(f), _)) => f.clone(),
         _ => default_film(),
@@ -65,7 +67,14 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
         ));
     }
     if ty == "orthographic" {
-        props.finish(&["to_world", "near_clip", "far_clip", "a film", "a sampler"])?;
+        props.finish(&[
+            "to_world",
+            "near_clip",
+            "far_clip",
+            "a film",
+            "a sampler",
+            "a medium",
+        ])?;
         return Ok(Sensor {
             kind: SensorKind::Orthographic,
             to_world,
@@ -73,6 +82,7 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
             far_clip,
             film,
             sampler,
+            medium,
             span: props.span.clone(),
         });
     }
@@ -123,6 +133,7 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
         "far_clip",
         "a film",
         "a sampler",
+        "a medium",
     ];
     if ty == "thinlens" {
         reads.extend(["aperture_radius", "focus_distance"]);
@@ -135,6 +146,7 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
         far_clip,
         film,
         sampler,
+        medium,
         span: props.span.clone(),
     })
 }
@@ -245,6 +257,7 @@ impl Writer<'_> {
 
         self.sampler(&s.sampler, span)?;
         self.film(&s.film, span)?;
+        self.sensor_medium_ref(&s.medium);
         self.close("sensor");
         Ok(())
     }

@@ -64,7 +64,15 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
         }
         _ => None,
     };
-    let mut reads = vec!["to_world", "flip_normals", "a bsdf", "an area emitter"];
+    let media = super::medium::shape_media(props)?;
+    let mut reads = vec![
+        "to_world",
+        "flip_normals",
+        "a bsdf",
+        "an area emitter",
+        "interior",
+        "exterior",
+    ];
     let kind = match ty {
         "sphere" => {
             reads.extend(["center", "radius"]);
@@ -227,6 +235,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
         flip_normals,
         bsdf,
         emitter,
+        media,
         id: node.attr_value("id").map(str::to_string),
         span: node.span.clone(),
     })
@@ -469,6 +478,7 @@ impl Writer<'_> {
                 }
             }
         }
+        self.shape_media_refs(&s.media);
         self.close("shape");
         Ok(())
     }

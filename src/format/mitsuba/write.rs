@@ -111,6 +111,7 @@ pub fn to_mitsuba_xml_with(scene: &Scene, out_path: &Path, opts: &EmitOptions) -
         notes: Vec::new(),
         mesh_count: 0,
         ids: HashSet::new(),
+        media: Vec::new(),
     };
     w.scene(scene)?;
     Ok(Emitted {
@@ -187,6 +188,8 @@ pub(crate) struct Writer<'a> {
     pub(crate) notes: Vec<String>,
     pub(crate) mesh_count: usize,
     pub(crate) ids: HashSet<String>,
+    /// The media written at the top level, with the ids shapes and the sensor refer to.
+    pub(crate) media: Vec<(crate::ir::Medium, String)>,
 }
 
 impl Writer<'_> {
@@ -257,6 +260,7 @@ impl Writer<'_> {
         self.comment("Mitsuba 3 scene written by spektral (convert)");
         self.open("<scene version=\"3.0.0\">");
         self.integrator(&scene.integrator)?;
+        self.media(scene)?;
         self.sensor(&scene.sensor)?;
         let mut constant: Option<&Span> = None;
         for e in &scene.emitters {

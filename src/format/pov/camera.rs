@@ -221,6 +221,7 @@ impl<'o> Lowerer<'o> {
                 sample_count: SAMPLE_COUNT,
                 seed: 0,
             },
+            medium: None,
             span: cam.span.clone(),
         };
         Ok((sensor, o, flip_z(target)))

@@ -193,6 +193,7 @@ impl<'o> Lowerer<'o> {
             flip_normals,
             bsdf: Some(bsdf),
             emitter,
+            media: ir::ShapeMedia::default(),
             id: None,
             span: obj.span.clone(),
         });

@@ -586,6 +586,8 @@ impl W {
             }
             Bsdf::Principled(p) => self.principled(p, span),
             Bsdf::PrincipledThin(p) => self.principled_thin(p, span),
+            // No surface: a clear filter with no interior passes light straight on.
+            Bsdf::Null => Ok("  pigment { color rgbf 1 }\n  finish { ambient 0 diffuse 0 }\n".into()),
             Bsdf::TwoSided { .. } => unreachable!(),
         }
     }

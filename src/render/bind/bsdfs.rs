@@ -111,6 +111,7 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
         ir::Bsdf::PrincipledThin(p) => {
             Bsdf::PrincipledThin(Box::new(bind_principled_thin(p, span, cx)?))
         }
+        ir::Bsdf::Null => Bsdf::Null,
         other => bind_rough_bsdf(other, span, cx)?,
     })
 }
@@ -284,7 +285,8 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         | ir::Bsdf::Retarder { .. }
         | ir::Bsdf::Fluorescent(_)
         | ir::Bsdf::Principled(_)
-        | ir::Bsdf::PrincipledThin(_) => unreachable!("bound by bind_bsdf"),
+        | ir::Bsdf::PrincipledThin(_)
+        | ir::Bsdf::Null => unreachable!("bound by bind_bsdf"),
     })
 }
 

@@ -2,7 +2,7 @@
 
 use crate::ir;
 use crate::render::world::Integrator;
-use crate::render::{direct, path};
+use crate::render::{direct, path, volpath};
 
 /// The integrator's settings as the tracer reads them; `stokes` (the world's flag) is
 /// looked through.
@@ -33,5 +33,16 @@ pub(super) fn lower_integrator(i: &ir::Integrator) -> Integrator {
             hide_emitters: *hide_emitters,
         }),
         ir::Integrator::Stokes { inner } => lower_integrator(inner),
+        ir::Integrator::VolPath {
+            max_depth,
+            rr_depth,
+            hide_emitters,
+            spectral_mis,
+        } => Integrator::VolPath(volpath::VolPathSettings {
+            max_depth: u32::try_from(*max_depth).unwrap_or(u32::MAX),
+            rr_depth: *rr_depth,
+            hide_emitters: *hide_emitters,
+            spectral_mis: *spectral_mis,
+        }),
     }
 }

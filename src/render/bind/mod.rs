@@ -7,6 +7,7 @@ mod bsdfs;
 mod camera;
 mod emitters;
 mod integrator;
+mod media;
 mod shapes;
 mod spectra;
 mod textures;
@@ -93,6 +94,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         )?);
     }
 
+    let media = media::bind_media(scene, recentre, &mut cx)?;
     let camera = camera::bind_camera(&scene.sensor, recentre)?;
     camera::note_sampler(&scene.sensor, &mut cx);
     let stokes = scene.integrator.is_stokes();
@@ -122,6 +124,9 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         film: camera::film_settings(&scene.sensor.film),
         notes: cx.notes,
         triangle_count: shapes.triangle_count,
+        media: media.media,
+        shape_media: media.shape_media,
+        camera_medium: media.camera,
     })
 }
 

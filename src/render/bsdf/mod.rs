@@ -64,6 +64,7 @@ pub mod diffuse;
 pub mod fluorescent;
 pub mod mask;
 pub mod microfacet;
+pub mod null;
 pub mod perturb;
 pub mod plastic;
 pub mod polarizer;
@@ -285,6 +286,8 @@ pub enum Bsdf {
     /// `path`), it is a diffuse surface with the matrix's diagonal reflectance; the path
     /// integrator changes the wavelength at it instead (`fluorescence()`, render/path.rs).
     Fluorescent(std::sync::Arc<crate::spectral::bfc::Reradiation>),
+    /// No surface: light passes straight through (Mitsuba's `null`; null.rs).
+    Null,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -364,6 +367,7 @@ impl Bsdf {
             Bsdf::Principled(_) => "principled".into(),
             Bsdf::PrincipledThin(_) => "principledthin".into(),
             Bsdf::Retarder(_) => "retarder".into(),
+            Bsdf::Null => "null".into(),
             Bsdf::TwoSided { front, back } => {
                 let (f, k) = (Bsdf::describe(front), Bsdf::describe(back));
                 if f == k {
@@ -403,6 +407,7 @@ impl Bsdf {
             Bsdf::Principled(b) => b.flags(),
             Bsdf::PrincipledThin(b) => b.flags(),
             Bsdf::Polarizer(_) | Bsdf::Retarder(_) => polarizer::FLAGS,
+            Bsdf::Null => null::FLAGS,
             Bsdf::TwoSided { front, back } => front.flags() | back.flags(),
             Bsdf::Mask { nested, .. } => mask::flags(nested.flags()),
             Bsdf::BumpMap { nested, .. } | Bsdf::NormalMap { nested, .. } => nested.flags(),

@@ -11,7 +11,7 @@ use super::perturb::Perturbed;
 use super::twosided::TwoSided;
 use super::{
     Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint, conductor, dielectric, diffuse,
-    fluorescent, plastic, polarizer, principled, principledthin, roughconductor, roughdielectric,
+    fluorescent, null, plastic, polarizer, principled, principledthin, roughconductor, roughdielectric,
     thindielectric,
 };
 use crate::geometry::Frame;
@@ -47,6 +47,7 @@ pub enum Leaf<'a> {
     PrincipledThin(principledthin::PrincipledThinAt<'a>),
     Polarizer(polarizer::SheetAt<'a, polarizer::Polarizer>),
     Retarder(polarizer::SheetAt<'a, polarizer::Retarder>),
+    Null(null::Null),
 }
 
 /// A leaf or an adapter of leaves: what a two-level adapter nests.
@@ -168,6 +169,7 @@ impl Bsdf {
             Bsdf::PrincipledThin(b) => Leaf::PrincipledThin(b.at(sp, wl)),
             Bsdf::Polarizer(p) => Leaf::Polarizer(p.at(sp, wl)),
             Bsdf::Retarder(r) => Leaf::Retarder(r.at(sp, wl)),
+            Bsdf::Null => Leaf::Null(null::Null),
             Bsdf::TwoSided { .. }
             | Bsdf::Mask { .. }
             | Bsdf::BumpMap { .. }
@@ -252,7 +254,7 @@ impl BsdfModel for Leaf<'_> {
     forwarded_methods!(
         variants,
         [Leaf: Diffuse, Dielectric, Conductor, RoughConductor, RoughDielectric, ThinDielectric,
-            Plastic, RoughPlastic, Principled, PrincipledThin, Polarizer, Retarder]
+            Plastic, RoughPlastic, Principled, PrincipledThin, Polarizer, Retarder, Null]
     );
 }
 

@@ -15,6 +15,7 @@ mod diffuse;
 mod fluorescent;
 mod mask;
 mod normalmap;
+mod null;
 mod plastic;
 mod polarizer;
 mod principled;
@@ -51,6 +52,7 @@ pub(crate) const PLUGINS: &[(&str, fn(&Props) -> Result<Bsdf>)] = &[
     ("fluorescent", fluorescent::read),
     ("principled", principled::read),
     ("principledthin", principledthin::read),
+    ("null", null::read),
 ];
 
 /// Writes a BSDF: each IR variant to the plugin that writes it.
@@ -74,5 +76,6 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
         Bsdf::Fluorescent(_) => fluorescent::write(w, b, span),
         Bsdf::Principled(_) => principled::write(w, b, span),
         Bsdf::PrincipledThin(_) => principledthin::write(w, b, span),
+        Bsdf::Null => null::write(w, b, span),
     }
 }
