@@ -164,6 +164,15 @@ GOLDEN = {
         ],
     ),
     "sdfgrid": dict(spp=64, k=32, deps=["scenes/golden/volumes/sdf-shapes.vol"]),
+    # Participating media (volpath, volpathmis): 16 spp per sub-render, media are slow
+    "media-phases": dict(spp=16, k=32),
+    "media-camera": dict(spp=16, k=32),
+    "media-glass": dict(spp=16, k=32),
+    "media-grid": dict(
+        spp=16,
+        k=32,
+        deps=["scenes/golden/volumes/density.vol", "scenes/golden/volumes/albedo-rgb.vol"],
+    ),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),

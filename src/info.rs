@@ -169,6 +169,23 @@ pub fn describe(scene: &Scene, world: &World) -> String {
     let _ = writeln!(s, "emitters    {}", count(emitter_kinds));
     let tex = textures(scene);
     let _ = writeln!(s, "textures    {}", count(tex.iter().map(String::as_str)));
+    // Only scenes with media get these lines (earlier reports stay byte for byte).
+    for (i, m) in world.media.iter().enumerate() {
+        let i = i as u32;
+        let inside = world.shape_media.iter().filter(|sm| sm.interior == Some(i)).count();
+        let outside = world.shape_media.iter().filter(|sm| sm.exterior == Some(i)).count();
+        let mut at = Vec::new();
+        if world.camera_medium == Some(i) {
+            at.push("the camera's".to_string());
+        }
+        if inside > 0 {
+            at.push(format!("inside {inside} shape(s)"));
+        }
+        if outside > 0 {
+            at.push(format!("outside {outside} shape(s)"));
+        }
+        let _ = writeln!(s, "medium      {}; {}", m.description, at.join(", "));
+    }
     let dispersive = world
         .shape_bsdf
         .iter()
@@ -218,6 +235,21 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             "scalar spectra (no polarizing element: no Stokes vectors, no Mueller matrices)"
         }
     );
+    if let crate::render::world::Integrator::VolPath(v) = &world.integrator {
+        let homogeneous = world.media.iter().filter(|m| m.homogeneous).count();
+        let heterogeneous = world.media.len() - homogeneous;
+        let _ = writeln!(
+            s,
+            "  media        {} homogeneous (distances in closed form, shadow rays exp(−σt·d)), {} heterogeneous (delta tracking against the majorant scale·max σt, shadow rays by ratio tracking); distances drawn at the hero wavelength, {}; null surfaces crossed without counting a bounce",
+            homogeneous,
+            heterogeneous,
+            if v.spectral_mis {
+                "the four wavelengths weighted by spectral MIS (balance heuristic over their path densities)"
+            } else {
+                "each event weighted by the hero's density alone (Mitsuba's volpath)"
+            }
+        );
+    }
     let all_delta = !world.shape_bsdf.is_empty() && world.shape_bsdf.iter().all(|b| b.is_delta());
     let _ = writeln!(
         s,

@@ -30,10 +30,10 @@
 use super::bsdf::null::{is_pass_through, null_transmission};
 use super::bsdf::{BsdfModel, ShadingPoint};
 use super::emitter::EmitterSample;
-use super::medium::Medium;
+use super::medium::{Coefficients, Medium};
 use super::path::power_heuristic;
 use super::world::{ShapeMedia, World};
-use crate::geometry::{Ray, SHADOW_EPSILON};
+use crate::geometry::{Ray, SHADOW_EPSILON, SurfaceHit};
 use crate::sample::SampleStream;
 use crate::spectral::{N_WAVELENGTHS, SampledSpectrum, Wavelengths};
 use glam::Vec3;
@@ -99,7 +99,7 @@ impl Throughput {
             self.beta = SampledSpectrum::ZERO;
             return;
         }
-        self.beta = (f * (1.0 / p_used)).finite_or_zero();
+        self.beta = (self.beta * f * (1.0 / p_used)).finite_or_zero();
         if self.mis {
             self.ratio = (self.ratio * p_all * (1.0 / p_used)).finite_or_zero();
             // Keep the ratios near 1 (the estimate is invariant to scaling both).
@@ -146,60 +146,13 @@ fn track(
         let u = rng.next_1d();
         let t = t0 - (1.0 - u).ln() / mu.0[0];
         if !(t < t1) {
-            // No collision before the end: the free-flight probability, e^(−μ·(t_end − t0)).
-            let tr = exp_neg(mu, t_end - t0);
-            if m.spectral {
-                thr.event(tr, tr.0[0], tr);
-            }
+            free_flight(m, thr, mu, t_end - t0);
             return None;
         }
         let p = o + d * t;
-        let tr = exp_neg(mu, t - t0);
         let c = m.coefficients(p, wl);
-        let sigma_n = if m.homogeneous {
-            SampledSpectrum::ZERO
-        } else {
-            mu - c.sigma_t
-        };
-        let u_event = rng.next_1d();
-        let real = if m.homogeneous {
-            true
-        } else {
-            u_event < c.sigma_t.0[0] / mu.0[0]
-        };
-        if !m.spectral {
-            // Mitsuba's shortcut for a medium without spectral extinction: σs/σt.
-            if real {
-                thr.scale(c.sigma_s.safe_div(c.sigma_t));
-            }
-        } else if thr.mis {
-            // Clamped probabilities: what the hero's choice really was, and each
-            // wavelength's density of the same event.
-            let prob_real = (0..N_WAVELENGTHS).fold(SampledSpectrum::ZERO, |mut acc, k| {
-                acc.0[k] = if mu.0[k] > 0.0 {
-                    (c.sigma_t.0[k] / mu.0[k]).clamp(0.0, 1.0)
-                } else {
-                    1.0
-                };
-                acc
-            });
-            let prob = if real {
-                prob_real
-            } else {
-                SampledSpectrum::ONE - prob_real
-            };
-            let p_all = mu * tr * prob;
-            let f = tr * if real { c.sigma_s } else { sigma_n };
-            thr.event(f, p_all.0[0], p_all);
-        } else {
-            // Mitsuba's volpath: tr/(tr₀·μ₀) and then σs·μ₀/σt₀ or σn·μ₀/σn₀.
-            let (f, p0) = if real {
-                (tr * c.sigma_s, tr.0[0] * c.sigma_t.0[0])
-            } else {
-                (tr * sigma_n, tr.0[0] * sigma_n.0[0])
-            };
-            thr.event(f, p0, SampledSpectrum::ONE);
-        }
+        let real = m.homogeneous || rng.next_1d() < c.sigma_t.0[0] / mu.0[0];
+        collision(m, thr, mu, exp_neg(mu, t - t0), c, real);
         if real {
             return Some(p);
         }
@@ -210,6 +163,93 @@ fn track(
     }
     thr.beta = SampledSpectrum::ZERO;
     None
+}
+
+/// No collision over `len`: the free-flight probability e^(−μ·len), at every wavelength.
+#[inline]
+fn free_flight(m: &Medium, thr: &mut Throughput, mu: SampledSpectrum, len: f32) {
+    if m.spectral {
+        let tr = exp_neg(mu, len);
+        thr.event(tr, tr.0[0], tr);
+    }
+}
+
+/// A tentative collision after the free flight `tr` with coefficients `c`, real or null
+/// (`real` the hero's choice), weighted as the integrator's estimator says.
+fn collision(
+    m: &Medium,
+    thr: &mut Throughput,
+    mu: SampledSpectrum,
+    tr: SampledSpectrum,
+    c: Coefficients,
+    real: bool,
+) {
+    let sigma_n = if m.homogeneous {
+        SampledSpectrum::ZERO
+    } else {
+        mu - c.sigma_t
+    };
+    if !m.spectral {
+        // Mitsuba's shortcut for a medium without spectral extinction: σs/σt.
+        if real {
+            thr.scale(c.sigma_s.safe_div(c.sigma_t));
+        }
+    } else if thr.mis {
+        // Clamped probabilities: what the hero's choice really was, and each wavelength's
+        // density of the same event.
+        let mut prob_real = SampledSpectrum::ONE;
+        for k in 0..N_WAVELENGTHS {
+            if mu.0[k] > 0.0 {
+                prob_real.0[k] = (c.sigma_t.0[k] / mu.0[k]).clamp(0.0, 1.0);
+            }
+        }
+        let prob = if real {
+            prob_real
+        } else {
+            SampledSpectrum::ONE - prob_real
+        };
+        let p_all = mu * tr * prob;
+        let f = tr * if real { c.sigma_s } else { sigma_n };
+        thr.event(f, p_all.0[0], p_all);
+    } else {
+        // Mitsuba's volpath: tr/(tr₀·μ₀), then σs·μ₀/σt₀ or σn·μ₀/σn₀.
+        let (f, p0) = if real {
+            (tr * c.sigma_s, tr.0[0] * c.sigma_t.0[0])
+        } else {
+            (tr * sigma_n, tr.0[0] * sigma_n.0[0])
+        };
+        thr.event(f, p0, SampledSpectrum::ONE);
+    }
+}
+
+/// A homogeneous medium's segment: the collision distance is drawn first and the scene
+/// intersected only up to it (as Mitsuba does), which keeps short segments cheap. Returns
+/// the surface reached (if any) and the scattering point (if any).
+fn homogeneous_segment(
+    world: &World,
+    m: &Medium,
+    thr: &mut Throughput,
+    ray: &Ray,
+    wl: &Wavelengths,
+    rng: &mut SampleStream,
+) -> (Option<SurfaceHit>, Option<Vec3>) {
+    let mu = m.combined_extinction(wl);
+    let t = -(1.0 - rng.next_1d()).ln() / mu.0[0];
+    let hit = world
+        .accel
+        .intersect(&Ray::new(ray.o, ray.d, t.min(ray.tmax)));
+    if let Some(h) = hit {
+        free_flight(m, thr, mu, h.t);
+        return (Some(h), None);
+    }
+    if !(t < ray.tmax) {
+        free_flight(m, thr, mu, f32::INFINITY);
+        return (None, None);
+    }
+    let p = ray.o + ray.d * t;
+    let c = m.coefficients(p, wl);
+    collision(m, thr, mu, exp_neg(mu, t), c, true);
+    (None, Some(p))
 }
 
 /// The transmittance of `m` along [0, len] of `o + t·d`: closed form when homogeneous,
@@ -371,13 +411,18 @@ pub fn li(
     let mut crossings = 0u32;
 
     while depth < settings.max_depth {
-        let hit = world.accel.intersect(&ray);
-        let t_surface = hit.as_ref().map_or(f32::INFINITY, |h| h.t);
-
-        // ---------------- The medium the ray travels in.
+        // ---------------- The medium the ray travels in, and the surface it reaches.
+        let (hit, scatter) = match medium.map(|mi| &world.media[mi as usize]) {
+            None => (world.accel.intersect(&ray), None),
+            Some(m) if m.homogeneous => homogeneous_segment(world, m, &mut thr, &ray, wl, rng),
+            Some(m) => {
+                let hit = world.accel.intersect(&ray);
+                let t_surface = hit.as_ref().map_or(f32::INFINITY, |h| h.t);
+                (hit, track(m, &mut thr, ray.o, ray.d, t_surface, wl, rng))
+            }
+        };
         if let Some(mi) = medium {
             let m = &world.media[mi as usize];
-            let scatter = track(m, &mut thr, ray.o, ray.d, t_surface, wl, rng);
             if thr.beta.is_black() {
                 break;
             }

@@ -203,6 +203,17 @@ impl W {
     }
 
     pub(super) fn scene(&mut self, scene: &Scene, out_path: &Path) -> Result<()> {
+        if let Some(m) = scene.media().first() {
+            return Err(Diagnostic::at(
+                &m.span,
+                format!(
+                    "the {} medium{} has no POV-Ray form in spektral's writer yet",
+                    m.kind.plugin_name(),
+                    m.id.as_ref().map_or(String::new(), |id| format!(" \"{id}\""))
+                ),
+            )
+            .with_hint("POV-Ray's media/fog are not mapped yet: convert to Mitsuba XML to keep the medium, or remove it"));
+        }
         let film = &scene.sensor.film;
         let name = out_path
             .file_name()
