@@ -61,8 +61,8 @@ enum Command {
         /// Render with this many times Mitsuba's spp (2,000,000 / pixels).
         #[arg(long, default_value_t = 1)]
         spp_factor: u32,
-        /// Groups to leave out.
-        #[arg(long, default_value = "participating_media", value_delimiter = ',')]
+        /// Groups to leave out (none by default: all 41 scenes, media included).
+        #[arg(long, value_delimiter = ',')]
         exclude: Vec<String>,
         #[arg(long)]
         threads: Option<usize>,

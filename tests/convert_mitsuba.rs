@@ -126,6 +126,28 @@ fn normalise_emitter(e: &mut Emitter) {
     }
 }
 
+fn normalise_medium(m: &mut spektral::ir::Medium) {
+    use spektral::ir::Volume;
+    m.span = Span::synthetic("-");
+    for v in [&mut m.sigma_t, &mut m.albedo] {
+        match v {
+            Volume::Value(_) => {}
+            Volume::Const { span, to_world, .. } => {
+                *span = Span::synthetic("-");
+                *to_world = unsigned_zeros(*to_world);
+            }
+            Volume::Grid(g) => {
+                g.span = Span::synthetic("-");
+                g.to_world = unsigned_zeros(g.to_world);
+                g.path = g
+                    .path
+                    .canonicalize()
+                    .unwrap_or_else(|e| panic!("{}: {e}", g.path.display()));
+            }
+        }
+    }
+}
+
 /// The IR with spans cleared, mesh paths canonicalised, signed matrix zeros unsigned, and
 /// catalogue glasses replaced by the n(λ_d) the emitter writes (a documented approximation).
 fn normalised(scene: &Scene) -> String {
@@ -150,6 +172,15 @@ fn normalised(scene: &Scene) -> String {
         if let Some(e) = &mut sh.emitter {
             normalise_emitter(e);
         }
+        for m in [&mut sh.media.interior, &mut sh.media.exterior]
+            .into_iter()
+            .flatten()
+        {
+            normalise_medium(m);
+        }
+    }
+    if let Some(m) = &mut s.sensor.medium {
+        normalise_medium(m);
     }
     for e in &mut s.emitters {
         normalise_emitter(e);
@@ -252,6 +283,7 @@ fn shape(kind: ShapeKind) -> Shape {
         flip_normals: false,
         bsdf: None,
         emitter: None,
+        media: Default::default(),
         id: None,
         span: Span::synthetic("test"),
     }

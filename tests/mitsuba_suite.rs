@@ -2,7 +2,8 @@
 //! copied into the project), judged exactly as Mitsuba judges itself (`spektral::suite`):
 //! per-value Z-test against its spectral references, Šidák α, at most 0.25% of values
 //! rejected; and the image mean within 4 standard errors (stricter than Mitsuba). Every
-//! scene outside `participating_media/` runs.
+//! scene runs: the 29 outside `participating_media/` in one test, the 12 media scenes
+//! (volpath, volpathmis) in another, so the two can run side by side.
 //!
 //! `NOT_YET` lists the scenes spektral cannot pass yet, each with the reason; the test
 //! asserts that the list is the truth both ways: a listed scene must still fail (when it
@@ -14,10 +15,10 @@ use std::path::Path;
 
 const ROOT: &str = "../shared/mitsuba-suite";
 
-/// Largest image-mean difference accepted, in standard errors of spektral's mean: 29 scenes
-/// × 3 channels are 87 tests, and Šidák at a family-wise 1% gives 3.9 SE; 4 as in the rest of
-/// the project (src/reference.rs). The largest seen on the current suite is 3.3 (Z of
-/// texturedprincipledthin).
+/// Largest image-mean difference accepted, in standard errors of spektral's mean: 41 scenes
+/// × 3 channels are 123 tests, and Šidák at a family-wise 1% gives 4.0 SE; 4 as in the rest
+/// of the project (src/reference.rs). The largest seen on the current suite is 3.3 (Z of
+/// texturedprincipledthin; 3.1 for the media scenes, Y of test_hetero_spectral_sigmat).
 const MEAN_SIGMAS: f64 = 4.0;
 
 /// Scenes that do not pass yet, and why.
@@ -25,22 +26,44 @@ const NOT_YET: &[(&str, &str)] = &[];
 
 #[test]
 fn mitsuba_render_suite_outside_participating_media() {
+    let scenes = scenes(|group| group != "participating_media");
+    assert!(scenes.len() >= 29, "found only {} scenes", scenes.len());
+    judge(&scenes);
+}
+
+#[test]
+fn mitsuba_render_suite_participating_media() {
+    let scenes = scenes(|group| group == "participating_media");
+    assert!(scenes.len() >= 12, "found only {} media scenes", scenes.len());
+    judge(&scenes);
+}
+
+/// The suite's scenes whose group `keep` accepts.
+fn scenes(keep: impl Fn(&str) -> bool) -> Vec<suite::SuiteScene> {
     let root = Path::new(ROOT);
     assert!(
         root.join("tests/scenes").is_dir(),
         "Mitsuba's render suite is missing at {ROOT} (it comes with the checkout's ../shared)"
     );
-    let scenes = suite::discover(root, &["participating_media"]).expect("read the suite");
-    assert!(scenes.len() >= 29, "found only {} scenes", scenes.len());
+    let mut scenes = suite::discover(root, &[]).expect("read the suite");
+    scenes.retain(|s| keep(&s.group));
+    scenes
+}
+
+/// Renders and judges `scenes`; fails on any scene whose outcome disagrees with NOT_YET.
+fn judge(scenes: &[suite::SuiteScene]) {
     for (name, _) in NOT_YET {
         assert!(
-            scenes.iter().any(|s| s.name == *name),
+            suite::discover(Path::new(ROOT), &[])
+                .expect("read the suite")
+                .iter()
+                .any(|s| s.name == *name),
             "NOT_YET names {name}, which is not in the suite"
         );
     }
     let mut wrong = Vec::new();
     let (mut passed, mut seconds) = (0, 0.0);
-    for sc in &scenes {
+    for sc in scenes {
         let outcome = suite::run(sc, 1);
         let line = match &outcome {
             Ok(r) => {

@@ -37,7 +37,7 @@ tve = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(tve)
 
 BUDGETS = [2 ** 17, 2 ** 19, 2 ** 21]
-EXCLUDE = ["participating_media"]
+EXCLUDE = []  # every group, participating_media included (volpath, volpathmis)
 
 
 def discover(root):

@@ -8,7 +8,7 @@
 //!
 //! Not supported: nothing (it has no parameter).
 //!
-//! Reference scenes: golden/media-null-sphere, Mitsuba's participating_media suite. (README.md,
+//! Reference scenes: golden/media-phases, Mitsuba's participating_media suite. (README.md,
 //! the plugin table, row `bsdf | null`.)
 
 use super::super::props::Props;
