@@ -584,3 +584,137 @@ fn roulette(
     }
     true
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::medium::grid::{Grid, GridData, Wrap};
+    use crate::render::medium::phase::PhaseFunction;
+    use crate::render::medium::Field;
+    use crate::spectral::Spectrum;
+    use glam::Mat4;
+    use std::sync::Arc;
+
+    /// A heterogeneous medium over the unit cube: a 4×3×2 density grid times `scale`.
+    fn grid_medium(scale: f32) -> Medium {
+        let values: Vec<f32> = (0..24).map(|i| 0.2 + (i % 7) as f32 * 0.3).collect();
+        let max = values.iter().cloned().fold(0.0, f32::max);
+        Medium {
+            homogeneous: false,
+            sigma_t: Field::Grid(Arc::new(Grid {
+                to_local: Mat4::IDENTITY,
+                dims: [4, 3, 2],
+                trilinear: true,
+                wrap: Wrap::Clamp,
+                data: GridData::Scalar(values),
+                max,
+            })),
+            albedo: Field::Constant(Spectrum::constant(0.0)),
+            scale,
+            majorant: scale * max,
+            bounds: Some((Vec3::ZERO, Vec3::ONE)),
+            spectral: true,
+            sample_emitters: true,
+            phase: PhaseFunction::Isotropic,
+            description: String::new(),
+        }
+    }
+
+    /// ∫σt along the ray by the midpoint rule (the grid's own interpolation), inside the
+    /// unit cube.
+    fn optical_depth(m: &Medium, o: Vec3, d: Vec3, len: f32, wl: &Wavelengths) -> f32 {
+        let n = 20_000;
+        (0..n)
+            .map(|i| {
+                let p = o + d * (i as f32 + 0.5) * len / n as f32;
+                // The medium is only inside its bounds.
+                let inside = p.cmpge(Vec3::ZERO).all() && p.cmple(Vec3::ONE).all();
+                if inside {
+                    m.coefficients(p, wl).sigma_t.0[0] * len / n as f32
+                } else {
+                    0.0
+                }
+            })
+            .sum()
+    }
+
+    /// Ratio tracking (shadow rays) and delta tracking (a path through an absorbing medium:
+    /// the fraction that gets through) both estimate exp(−∫σt): they agree with it and with
+    /// each other, within 4 standard errors.
+    #[test]
+    fn ratio_and_delta_tracking_agree_with_the_optical_depth() {
+        let m = grid_medium(1.7);
+        let wl = Wavelengths::sample_visible(0.4);
+        let o = Vec3::new(-0.5, 0.3, 0.4);
+        let d = Vec3::new(1.0, 0.2, 0.1).normalize();
+        let len = 3.0;
+        let exact = (-optical_depth(&m, o, d, len, &wl)).exp() as f64;
+        let n = 40_000;
+        let mut rng = SampleStream::new(11, 0, 0);
+        let (mut ratio, mut ratio2, mut delta) = (0.0f64, 0.0f64, 0.0f64);
+        for _ in 0..n {
+            let r = transmittance(&m, o, d, len, &wl, &mut rng).0[0] as f64;
+            ratio += r;
+            ratio2 += r * r;
+            let mut thr = Throughput::new(false);
+            let scattered = track(&m, &mut thr, o, d, len, &wl, &mut rng);
+            if scattered.is_none() {
+                delta += thr.beta.0[0] as f64;
+            }
+        }
+        let (ratio, delta) = (ratio / n as f64, delta / n as f64);
+        let se_ratio = ((ratio2 / n as f64 - ratio * ratio) / n as f64).sqrt();
+        let se_delta = (delta * (1.0 - delta) / n as f64).sqrt();
+        assert!((ratio - exact).abs() < 4.0 * se_ratio + 1e-4, "ratio {ratio} vs {exact}");
+        assert!((delta - exact).abs() < 4.0 * se_delta + 1e-4, "delta {delta} vs {exact}");
+        assert!(exact > 0.05 && exact < 0.6, "a useful optical depth: {exact}");
+    }
+
+    /// Homogeneous transmittance is exp(−σt(λ)·d) at each wavelength, exactly.
+    #[test]
+    fn homogeneous_transmittance_per_wavelength() {
+        let sigma = Spectrum::pointwise(vec![360.0, 830.0], vec![0.5, 3.0]).unwrap();
+        let m = Medium {
+            homogeneous: true,
+            sigma_t: Field::Constant(sigma.clone()),
+            albedo: Field::Constant(Spectrum::constant(0.5)),
+            scale: 2.0,
+            majorant: 0.0,
+            bounds: None,
+            spectral: true,
+            sample_emitters: true,
+            phase: PhaseFunction::Isotropic,
+            description: String::new(),
+        };
+        let wl = Wavelengths::sample_visible(0.77);
+        let mut rng = SampleStream::new(1, 2, 3);
+        let t = transmittance(&m, Vec3::ZERO, Vec3::X, 0.4, &wl, &mut rng);
+        for k in 0..N_WAVELENGTHS {
+            let e = (-2.0 * sigma.eval_at(wl.lambda[k]) * 0.4).exp();
+            assert!((t.0[k] - e).abs() < 1e-6, "λ {}: {} vs {e}", wl.lambda[k], t.0[k]);
+        }
+        // Nothing to cross: nothing lost; an infinite distance through it: all lost.
+        assert_eq!(transmittance(&m, Vec3::ZERO, Vec3::X, 0.0, &wl, &mut rng), SampledSpectrum::ONE);
+        assert!(transmittance(&m, Vec3::ZERO, Vec3::X, f32::INFINITY, &wl, &mut rng).is_black());
+    }
+
+    /// The spectral-MIS weight is the balance heuristic: beta over the mean of the
+    /// wavelengths' density ratios, and the hero's own weight once the others are gone.
+    #[test]
+    fn throughput_weights() {
+        let mut t = Throughput::new(true);
+        let p = SampledSpectrum([2.0, 1.0, 4.0, 1.0]);
+        t.event(SampledSpectrum::splat(3.0), 2.0, p);
+        // beta = 3/2; ratios p/p₀ = (1, ½, 2, ½), mean 1: value 1.5.
+        let mut wl = Wavelengths::sample_visible(0.2);
+        assert!((t.value(&wl).0[1] - 1.5).abs() < 1e-6);
+        t.event(SampledSpectrum::ONE, 1.0, SampledSpectrum([1.0, 4.0, 1.0, 2.0]));
+        // ratios (1, 2, 2, 1): mean 1.5.
+        assert!((t.value(&wl).0[0] - 1.0).abs() < 1e-6);
+        wl.terminate_secondary();
+        assert!((t.value(&wl).0[0] - 1.5).abs() < 1e-6);
+        // A zero density kills the path rather than dividing by it.
+        t.event(SampledSpectrum::ONE, 0.0, SampledSpectrum::ONE);
+        assert!(t.value(&wl).is_black());
+    }
+}
