@@ -325,3 +325,48 @@ fn info_names_media_and_estimator() {
     let report = spektral::info::describe(&plain, &world);
     assert!(!report.contains("medium"), "{report}");
 }
+
+/// Absorbing glass with dispersion: an orthographic camera looks at a uniform environment
+/// through a slab of Schott N-SF11 (n(λ) from the catalogue, so the first refraction keeps
+/// only the hero wavelength) holding a chromatic absorbing medium. At normal incidence each
+/// wavelength reads R + T²τ/(1 − R²τ²), R = ((n−1)/(n+1))², T = 1 − R, τ = exp(−σt(λ)·d):
+/// the front reflection plus every internal bounce (Beer–Lambert colour).
+#[test]
+fn absorbing_dispersive_glass_slab_matches_its_closed_form() {
+    let d = 0.5f32;
+    let glass = spektral::spectral::glass::schott("N-SF11").expect("N-SF11 in the catalogue");
+    let sigma = sigma_curve();
+    let expected = expected_srgb(|l| {
+        let n = glass.n(l as f64) as f32;
+        let r = ((n - 1.0) / (n + 1.0)).powi(2);
+        let tau = (-sigma.eval_at(l) * d).exp();
+        r + (1.0 - r).powi(2) * tau / (1.0 - r * r * tau * tau)
+    });
+    for integrator in INTEGRATORS {
+        let xml = format!(
+            r#"<scene version="3.0.0">
+                <integrator type="{integrator}"><integer name="rr_depth" value="1000"/></integrator>
+                <sensor type="orthographic">
+                    <transform name="to_world"><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+                    <sampler type="independent"><integer name="sample_count" value="64"/></sampler>
+                    <film type="hdrfilm"><integer name="width" value="6"/><integer name="height" value="6"/>
+                        <rfilter type="box"/></film>
+                </sensor>
+                <emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
+                <medium type="homogeneous" id="tint">
+                    <spectrum name="sigma_t" value="{SIGMA}"/>
+                    <float name="albedo" value="0"/>
+                </medium>
+                <shape type="cube">
+                    <transform name="to_world"><scale x="20" y="20" z="{}"/></transform>
+                    <bsdf type="dielectric"><string name="int_ior" value="schott:N-SF11"/></bsdf>
+                    <ref id="tint" name="interior"/>
+                </shape>
+            </scene>"#,
+            d / 2.0
+        );
+        let (_, r) = render_scene(&load_xml(&xml), 256, 13);
+        assert_eq!(r.stats.nonfinite, 0);
+        assert_matches_constant(&format!("absorbing N-SF11 ({integrator})"), &r.image, expected);
+    }
+}
