@@ -10,6 +10,11 @@
 //! conductor = "Au"                       # one of Mitsuba's measured conductor presets
 //! [shape.lamp]
 //! emission = "cie:FL11"                  # an area light with a CIE illuminant, at D65's luminance
+//! [shape.ball2]
+//! glass = "N-SF11"
+//! absorption = "0.1, 0.6, 0.9"           # an absorbing interior (σt per scene unit: RGB in
+//!                                        # [0, 1], or one number): Beer–Lambert colour with
+//!                                        # volpath or volpathmis
 //! ```
 //!
 //! Each value is checked where it is used; a mistake is an error naming the file, the line
@@ -20,7 +25,7 @@ use crate::ir::{Bsdf, Emitter, Ior, Scene, SpectrumDesc};
 use std::path::Path;
 use std::sync::Arc;
 
-const KEYS: &[&str] = &["glass", "reflectance", "conductor", "emission"];
+const KEYS: &[&str] = &["glass", "reflectance", "conductor", "emission", "absorption"];
 
 /// The span of the first line of `text` containing `needle` (for located errors).
 fn find(file: &Arc<std::path::PathBuf>, text: &str, needle: &str) -> Span {
@@ -89,6 +94,23 @@ pub fn apply(scene: &mut Scene, text: &str, path: &Path) -> Result<Vec<String>> 
                     key,
                 );
                 let at = Span::new(file.clone(), here.line + at.line - 1, at.col);
+                if key == "absorption" {
+                    let sigma_t = absorption(v, &at)?;
+                    let shape = &mut scene.shapes[index];
+                    shape.media.interior = Some(Box::new(crate::ir::Medium {
+                        kind: crate::ir::MediumKind::Homogeneous,
+                        sigma_t: crate::ir::Volume::Value(sigma_t),
+                        albedo: crate::ir::Volume::Value(SpectrumDesc::Uniform(0.0)),
+                        scale: 1.0,
+                        sample_emitters: true,
+                        spectral_extinction: true,
+                        phase: crate::ir::Phase::Isotropic,
+                        id: Some(format!("{id}-absorption")),
+                        span: at.clone(),
+                    }));
+                    log.push(format!("shape \"{id}\": absorption = {v}"));
+                    continue;
+                }
                 let Some(name) = v.as_str() else {
                     return Err(Diagnostic::at(&at, format!("{key} must be a string")));
                 };
@@ -145,6 +167,31 @@ pub fn apply(scene: &mut Scene, text: &str, path: &Path) -> Result<Vec<String>> 
         }
     }
     Ok(log)
+}
+
+/// An absorption coefficient: one non-negative number, or "r, g, b" in [0, 1].
+fn absorption(v: &toml::Value, at: &Span) -> Result<SpectrumDesc> {
+    let bad = || {
+        Diagnostic::at(at, "absorption must be a number ≥ 0 or \"r, g, b\" in [0, 1]")
+            .with_hint("e.g. absorption = 0.5 or absorption = \"0.1, 0.6, 0.9\" (per scene unit)")
+    };
+    if let Some(x) = v.as_float().or(v.as_integer().map(|i| i as f64)) {
+        return if x >= 0.0 && x.is_finite() {
+            Ok(SpectrumDesc::Uniform(x))
+        } else {
+            Err(bad())
+        };
+    }
+    let text = v.as_str().ok_or_else(bad)?;
+    let c: Vec<f64> = text
+        .split(',')
+        .map(|t| t.trim().parse::<f64>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| bad())?;
+    match c.as_slice() {
+        [r, g, b] if c.iter().all(|x| (0.0..=1.0).contains(x)) => Ok(SpectrumDesc::Rgb([*r, *g, *b])),
+        _ => Err(bad()),
+    }
 }
 
 fn named_spectrum(name: &str, at: &Span) -> Result<()> {

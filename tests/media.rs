@@ -370,3 +370,37 @@ fn absorbing_dispersive_glass_slab_matches_its_closed_form() {
         assert_matches_constant(&format!("absorbing N-SF11 ({integrator})"), &r.image, expected);
     }
 }
+
+/// `--materials bind.toml` can give a shape an absorbing interior: it becomes a
+/// homogeneous medium of albedo 0 inside the shape; bad values are located errors.
+#[test]
+fn bindings_attach_an_absorbing_interior() {
+    let mut scene = load_xml(
+        r#"<scene version="3.0.0"><shape type="sphere" id="ball"><bsdf type="dielectric"/></shape></scene>"#,
+    );
+    let log = spektral::bindings::apply(
+        &mut scene,
+        "[shape.ball]\nglass = \"N-SF11\"\nabsorption = \"0.1, 0.6, 0.9\"\n",
+        Path::new("bind.toml"),
+    )
+    .unwrap();
+    assert_eq!(log.len(), 2, "{log:?}");
+    let m = scene.shapes[0].media.interior.as_ref().expect("an interior medium");
+    assert_eq!(
+        m.sigma_t,
+        spektral::ir::Volume::Value(spektral::ir::SpectrumDesc::Rgb([0.1, 0.6, 0.9]))
+    );
+    assert_eq!(
+        m.albedo,
+        spektral::ir::Volume::Value(spektral::ir::SpectrumDesc::Uniform(0.0))
+    );
+    let e = spektral::bindings::apply(
+        &mut scene,
+        "[shape.ball]\nabsorption = \"2, 0, 0\"\n",
+        Path::new("bind.toml"),
+    )
+    .err()
+    .unwrap()
+    .to_string();
+    assert!(e.contains("bind.toml:2:") && e.contains("absorption"), "{e}");
+}
