@@ -105,6 +105,12 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
             .any(|s| s.bsdf.as_ref().is_some_and(ir::Bsdf::is_polarizing));
     if polarized {
         note_depolarizing(&shapes.bsdfs, &mut cx);
+        if !media.media.is_empty() {
+            cx.note(
+                "the polarized mode traces paths without media: the scene's media are ignored"
+                    .to_string(),
+            );
+        }
     }
 
     let fluorescent = shapes.bsdfs.iter().any(|b| b.fluorescence().is_some());

@@ -433,7 +433,8 @@ impl Bsdf {
             | Bsdf::Dielectric { .. }
             | Bsdf::Conductor { .. }
             | Bsdf::Polarizer(_)
-            | Bsdf::Retarder(_) => true,
+            | Bsdf::Retarder(_)
+            | Bsdf::Null => true,
             Bsdf::TwoSided { front, back } => {
                 front.has_polarized_model() && back.has_polarized_model()
             }

@@ -5,6 +5,9 @@
 //! a pass-through ([`is_pass_through`]), which does not count as a bounce there.
 
 use super::{Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
+use crate::geometry::Frame;
+use crate::render::polarization::MuellerSpectrum;
+use crate::render::polarization::bsdf::{LocalMueller, PolarizedModel, s_axis};
 use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
@@ -21,6 +24,22 @@ impl BsdfModel for Null {
     }
 
     delta_lobes_only!();
+
+    /// Straight through, polarization unchanged.
+    fn polarized_model(
+        &self,
+        _sp: &ShadingPoint,
+        _frame: &Frame,
+        wi: Vec3,
+        wo: Vec3,
+        _wl: &Wavelengths,
+    ) -> PolarizedModel {
+        PolarizedModel::Normalised(LocalMueller {
+            m: MuellerSpectrum::IDENTITY,
+            in_basis: s_axis(-wo),
+            out_basis: s_axis(wi),
+        })
+    }
 
     fn sample(
         &self,
