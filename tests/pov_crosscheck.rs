@@ -317,6 +317,10 @@ fn ir_sources() -> Vec<PathBuf> {
 
 /// Golden scenes that use what the POV writer refuses (an error naming it), and that error.
 const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
+    ("media-camera.xml", "medium \"fog\" has no POV-Ray form"),
+    ("media-glass.xml", "medium \"ink\" has no POV-Ray form"),
+    ("media-grid.xml", "medium \"smoke\" has no POV-Ray form"),
+    ("media-phases.xml", "medium \"hg\" has no POV-Ray form"),
     (
         "textures-diffuse.xml",
         "bitmap texture with raw, a wrap mode other than repeat, or to_uv has no POV-Ray form",
