@@ -182,6 +182,15 @@ GOLDEN = {
         k=32,
         deps=["scenes/golden/textures/asym.png", "scenes/golden/textures/grey6x4.png"],
     ),
+    # Participating media (volpath, volpathmis): 16 spp per sub-render, media are slow
+    "media-phases": dict(spp=16, k=32),
+    "media-camera": dict(spp=16, k=32),
+    "media-glass": dict(spp=16, k=32),
+    "media-grid": dict(
+        spp=16,
+        k=32,
+        deps=["scenes/golden/volumes/density.vol", "scenes/golden/volumes/albedo-rgb.vol"],
+    ),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),

@@ -1,7 +1,7 @@
-//! Integrator plugins: `path`, `direct`, `ptracer`, and the wrappers `moment` (the nested
-//! integrator's image plus its first and second moments as extra channels, as Mitsuba
-//! writes them; Mitsuba's test suite uses it for variance images) and `stokes`
-//! (polarization).
+//! Integrator plugins: `path`, `direct`, `ptracer`, `volpath`, `volpathmis` (media), and
+//! the wrappers `moment` (the nested integrator's image plus its first and second moments as
+//! extra channels, as Mitsuba writes them; Mitsuba's test suite uses it for variance images)
+//! and `stokes` (polarization).
 
 use super::props::{Object, Prop, Props};
 use super::scene::Reader;
@@ -14,6 +14,8 @@ pub(crate) const PLUGINS: &[(&str, Reader<Integrator>)] = &[
     ("path", |p, _| integrator(p, "path")),
     ("direct", |p, _| integrator(p, "direct")),
     ("ptracer", |p, _| integrator(p, "ptracer")),
+    ("volpath", |p, _| integrator(p, "volpath")),
+    ("volpathmis", |p, _| integrator(p, "volpathmis")),
     ("moment", |p, _| {
         let (inner, name) = nested(p)?;
         Ok(Integrator::Moment {
@@ -83,6 +85,22 @@ fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
             hide_emitters,
         });
     }
+    if ty == "volpath" || ty == "volpathmis" {
+        // volpathmis's `use_spectral_mis` (default true) switches its spectral MIS off,
+        // which makes it volpath's estimator.
+        let spectral_mis = ty == "volpathmis" && props.boolean("use_spectral_mis", true)?;
+        let mut reads = vec!["max_depth", "rr_depth", "hide_emitters"];
+        if ty == "volpathmis" {
+            reads.push("use_spectral_mis");
+        }
+        props.finish(&[&reads[..], &scheduling].concat())?;
+        return Ok(Integrator::VolPath {
+            max_depth,
+            rr_depth,
+            hide_emitters,
+            spectral_mis,
+        });
+    }
     props.finish(&[&["max_depth", "rr_depth", "hide_emitters"][..], &scheduling].concat())?;
     Ok(Integrator::Path {
         max_depth,
@@ -149,6 +167,12 @@ impl Writer<'_> {
                 max_depth,
                 rr_depth,
                 hide_emitters,
+            }
+            | Integrator::VolPath {
+                max_depth,
+                rr_depth,
+                hide_emitters,
+                ..
             } => {
                 self.line(&format!(
                     "<integer name=\"max_depth\" value=\"{max_depth}\"/>"

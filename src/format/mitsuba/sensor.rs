@@ -47,11 +47,13 @@ pub(crate) fn default_sensor(span: Span) -> Sensor {
         far_clip: DEFAULT_FAR_CLIP,
         film,
         sampler: default_sampler(),
+        medium: None,
         span,
     }
 }
 
 fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
+    let medium = super::medium::sensor_medium(props)?;
     let film = match props.single_object("film")? {
         Some((Object::Film(f), _)) => f.clone(),
         _ => default_film(),
@@ -90,6 +92,7 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
             "shutter_close",
             "a film",
             "a sampler",
+            "a medium",
         ])?;
         return Ok(Sensor {
             kind: SensorKind::Orthographic,
@@ -98,6 +101,7 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
             far_clip,
             film,
             sampler,
+            medium,
             span: props.span.clone(),
         });
     }
@@ -157,6 +161,7 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
         "shutter_close",
         "a film",
         "a sampler",
+        "a medium",
     ];
     if ty == "thinlens" {
         reads.push("aperture_radius");
@@ -171,6 +176,7 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
         far_clip,
         film,
         sampler,
+        medium,
         span: props.span.clone(),
     })
 }
@@ -324,6 +330,7 @@ impl Writer<'_> {
 
         self.sampler(&s.sampler, span)?;
         self.film(&s.film, span)?;
+        self.sensor_medium_ref(&s.medium);
         self.close("sensor");
         Ok(())
     }

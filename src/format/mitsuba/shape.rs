@@ -65,7 +65,15 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
         }),
         _ => bsdf,
     };
-    let mut reads = vec!["to_world", "flip_normals", "a bsdf", "an emitter"];
+    let media = super::medium::shape_media(props)?;
+    let mut reads = vec![
+        "to_world",
+        "flip_normals",
+        "a bsdf",
+        "an emitter",
+        "interior",
+        "exterior",
+    ];
     let kind = match ty {
         "sphere" => {
             reads.extend(["center", "radius"]);
@@ -243,6 +251,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
         flip_normals,
         bsdf,
         emitter,
+        media,
         id: node.attr_value("id").map(str::to_string),
         span: node.span.clone(),
     })
@@ -491,6 +500,7 @@ impl Writer<'_> {
                 }
             }
         }
+        self.shape_media_refs(&s.media);
         self.close("shape");
         Ok(())
     }

@@ -7,6 +7,7 @@ mod bsdfs;
 mod camera;
 mod emitters;
 mod integrator;
+mod media;
 mod shapes;
 mod spectra;
 mod textures;
@@ -99,6 +100,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         )?);
     }
 
+    let media = media::bind_media(scene, recentre, &mut cx)?;
     let camera = camera::bind_camera(&scene.sensor, recentre)?;
     camera::note_sampler(&scene.sensor, &mut cx);
     let stokes = scene.integrator.is_stokes();
@@ -109,6 +111,12 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
             .any(|s| s.bsdf.as_ref().is_some_and(ir::Bsdf::is_polarizing));
     if polarized {
         note_depolarizing(&shapes.bsdfs, &mut cx);
+        if !media.media.is_empty() {
+            cx.note(
+                "the polarized mode traces paths without media: the scene's media are ignored"
+                    .to_string(),
+            );
+        }
     }
 
     let fluorescent = shapes.bsdfs.iter().any(|b| b.fluorescence().is_some());
@@ -132,6 +140,9 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         film: camera::film_settings(&scene.sensor.film),
         notes: cx.notes,
         triangle_count: shapes.triangle_count,
+        media: media.media,
+        shape_media: media.shape_media,
+        camera_medium: media.camera,
     })
 }
 
