@@ -45,6 +45,7 @@ import json
 import os
 import platform
 import subprocess
+import re
 import sys
 import time
 import venv
@@ -118,6 +119,11 @@ GOLDEN = {
     "thinlens": dict(spp=64, k=32),
     "sampler-stratified": dict(spp=64, k=32),
     "sampler-multijitter": dict(spp=64, k=32),
+    "sampler-orthogonal": dict(spp=49, k=32),
+    # Mitsuba 3.9.1's own ldsampler is biased on this scene (image mean −0.9% against its
+    # independent, stratified, multijitter and orthogonal samplers: its dimensions share one
+    # scramble and correlate), so the expected image comes from its independent sampler.
+    "sampler-ldsampler": dict(spp=64, k=32, mitsuba_sampler="independent"),
     "spot-light": dict(spp=64, k=32),
     "directional-light": dict(spp=64, k=32),
     "envmap": dict(spp=64, k=32, deps=_SKY),
@@ -413,7 +419,18 @@ def render_reference(mi, np, names):
         mi.set_variant(cfg.get("variant", VARIANT))
 
         seeds = list(range(MEAN_SEED0, MEAN_SEED0 + cfg["k"]))
-        stack, t_mean, pf_key = render_stack(mi, np, scene_path, cfg["spp"], seeds, "mean")
+        render_path = scene_path
+        if "mitsuba_sampler" in cfg:
+            # Beside the scene, so that its relative paths still resolve.
+            text = re.sub(r'<sampler type="\w+">', f'<sampler type="{cfg["mitsuba_sampler"]}">',
+                          scene_path.read_text())
+            render_path = scene_path.with_name(f".{name}.mitsuba-sampler.xml")
+            render_path.write_text(text)
+        try:
+            stack, t_mean, pf_key = render_stack(mi, np, render_path, cfg["spp"], seeds, "mean")
+        finally:
+            if render_path != scene_path:
+                render_path.unlink()
         t_all += t_mean
         mean, var = mean_and_var_of_mean(np, stack)
         means_k = image_means(np, stack)
@@ -440,6 +457,7 @@ def render_reference(mi, np, names):
         h, w, _ = mean.shape
         entry = {
             "variant": cfg.get("variant", VARIANT),
+            **({"mitsuba_sampler": cfg["mitsuba_sampler"]} if "mitsuba_sampler" in cfg else {}),
             "scene_file": rel,
             "scene_sha256": sha256(scene_path),
             "dependencies": dependency_hashes(name),

@@ -75,10 +75,15 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         "film        {}×{}, {:?}, {:?}, {:?}",
         film.width, film.height, film.pixel_format, film.component_format, film.filter
     );
-    let sampler = match scene.sensor.sampler.kind {
-        ir::SamplerKind::Independent => "independent",
-        ir::SamplerKind::Stratified { .. } => "stratified (rendered as independent)",
-        ir::SamplerKind::MultiJitter { .. } => "multijitter (rendered as independent)",
+    let kind = scene.sensor.sampler.kind;
+    let sampler = if kind == ir::SamplerKind::Independent {
+        "independent (16 batches by default, the variance from their spread)".to_string()
+    } else {
+        format!(
+            "{} (one randomization of all samples by default; --variance splits them into 16, \
+             keeping only each batch's stratification)",
+            kind.name()
+        )
     };
     let sensor = match scene.sensor.kind {
         ir::SensorKind::Perspective { fov_x } => format!("perspective, fov_x {fov_x:.3}°"),

@@ -157,8 +157,15 @@ struct RenderArgs {
     #[arg(long)]
     height: Option<u32>,
     /// Independent batches the samples are split into; their spread gives the variance.
-    #[arg(long, default_value_t = 16)]
-    batches: u32,
+    /// Default: 16 with the independent sampler; with a stratifying one, 1 (all samples in
+    /// one stratified set), or 16 when --variance asks for a variance.
+    #[arg(long)]
+    batches: Option<u32>,
+    /// Sampler, overriding the scene's: independent, stratified, multijitter, orthogonal,
+    /// ldsampler (Mitsuba's, with Mitsuba's rounding of the sample count) or sobol
+    /// (spektral's Owen-scrambled Sobol).
+    #[arg(long, value_name = "NAME", value_parser = parse_sampler)]
+    sampler: Option<spektral::ir::SamplerKind>,
     /// Also write the per-pixel variance of the result to this EXR.
     #[arg(long, value_name = "VAR.exr")]
     variance: Option<PathBuf>,
@@ -213,6 +220,17 @@ pub(crate) fn write_stdout(args: std::fmt::Arguments) {
         eprintln!("error: cannot write to standard output: {e}");
         std::process::exit(2);
     }
+}
+
+fn parse_sampler(name: &str) -> Result<spektral::ir::SamplerKind, String> {
+    spektral::ir::SamplerKind::NAMED
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|&(_, k)| k)
+        .ok_or_else(|| {
+            let names: Vec<&str> = spektral::ir::SamplerKind::NAMED.iter().map(|(n, _)| *n).collect();
+            format!("unknown sampler '{name}' (known: {})", names.join(", "))
+        })
 }
 
 fn parse_define(s: &str) -> Result<(String, String), String> {

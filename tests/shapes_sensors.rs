@@ -174,6 +174,30 @@ fn samplers_round_their_sample_count_like_mitsuba() {
                 (127, 132),
             ],
         ),
+        (
+            "orthogonal",
+            [
+                (1, 4),
+                (5, 9),
+                (10, 25),
+                (32, 49),
+                (64, 121),
+                (128, 169),
+                (1000, 1369),
+            ],
+        ),
+        (
+            "ldsampler",
+            [
+                (1, 4),
+                (5, 16),
+                (16, 16),
+                (17, 64),
+                (100, 256),
+                (256, 256),
+                (1000, 1024),
+            ],
+        ),
     ];
     for (ty, pairs) in cases {
         for (n, want) in pairs {
@@ -188,6 +212,11 @@ fn samplers_round_their_sample_count_like_mitsuba() {
                     s.sensor.sampler.kind,
                     SamplerKind::Stratified { jitter: true }
                 ),
+                "orthogonal" => matches!(
+                    s.sensor.sampler.kind,
+                    SamplerKind::Orthogonal { jitter: true }
+                ),
+                "ldsampler" => s.sensor.sampler.kind == SamplerKind::LowDiscrepancy,
                 _ => matches!(
                     s.sensor.sampler.kind,
                     SamplerKind::MultiJitter { jitter: true }

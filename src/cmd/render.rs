@@ -28,7 +28,20 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     if let Some(h) = args.height {
         scene.sensor.film.height = h;
     }
-    let spp = args.spp.unwrap_or(scene.sensor.sampler.sample_count);
+    if let Some(kind) = args.sampler {
+        scene.sensor.sampler.kind = kind;
+    }
+    let kind = scene.sensor.sampler.kind;
+    let requested = args.spp.unwrap_or(scene.sensor.sampler.sample_count);
+    let spp = u32::try_from(kind.round_sample_count(requested))
+        .map_err(|_| Diagnostic::new(format!("--spp {requested} is too large")))?;
+    if spp != requested {
+        eprintln!(
+            "note: the {} sampler takes {spp} samples per pixel for {requested}, as Mitsuba does",
+            kind.name()
+        );
+    }
+    scene.sensor.sampler.sample_count = spp;
     let seed = args.seed.unwrap_or(scene.sensor.sampler.seed);
     spektral::check_budget(&scene, spp)?;
     let output = args
@@ -71,12 +84,16 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     for note in &world.notes {
         eprintln!("note: {note}");
     }
+    let batches = args
+        .batches
+        .unwrap_or_else(|| render::default_batches(world.sampler, args.variance.is_some()))
+        .clamp(1, spp);
     let result = render::render(
         &world,
         &RenderOptions {
             spp,
             seed,
-            batches: args.batches,
+            batches,
             progress: true,
         },
     );
@@ -101,8 +118,9 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         format!("{}, {}", output.display(), png_path.display())
     };
     eprintln!(
-        "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {} NaN/Inf samples dropped → {written}",
+        "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {}, {} NaN/Inf samples dropped → {written}",
         result.stats.samples as f64 / secs / 1e6,
+        render::describe_batches(world.sampler, spp, batches),
         result.stats.nonfinite
     );
     Ok(())

@@ -144,17 +144,84 @@ pub struct Sampler {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SamplerKind {
     Independent,
-    /// Mitsuba's `stratified` (sample_count already rounded up to a square, as Mitsuba
-    /// does). spektral renders it with independent samples: the same mean, a little more
-    /// noise.
-    Stratified {
-        jitter: bool,
-    },
-    /// Mitsuba's `multijitter` (sample_count rounded as Mitsuba rounds it), rendered with
-    /// independent samples like `Stratified`.
-    MultiJitter {
-        jitter: bool,
-    },
+    /// Mitsuba's `stratified`: sample_count rounded up to a square.
+    Stratified { jitter: bool },
+    /// Mitsuba's `multijitter` (correlated multi-jittered): ⌊√n⌋ rows, as many columns as
+    /// needed.
+    MultiJitter { jitter: bool },
+    /// Mitsuba's `orthogonal` (orthogonal array of strength 2): the square of a prime.
+    Orthogonal { jitter: bool },
+    /// Mitsuba's `ldsampler` ((0,2)-sequence): a power of four, at least 4.
+    LowDiscrepancy,
+    /// spektral's own Owen-scrambled Sobol sampler (any count; `--sampler sobol`).
+    Sobol,
+}
+
+impl SamplerKind {
+    /// Every kind by name (the Mitsuba plugin names, then `sobol`), with jitter on.
+    pub const NAMED: [(&'static str, SamplerKind); 6] = [
+        ("independent", SamplerKind::Independent),
+        ("stratified", SamplerKind::Stratified { jitter: true }),
+        ("multijitter", SamplerKind::MultiJitter { jitter: true }),
+        ("orthogonal", SamplerKind::Orthogonal { jitter: true }),
+        ("ldsampler", SamplerKind::LowDiscrepancy),
+        ("sobol", SamplerKind::Sobol),
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            SamplerKind::Independent => "independent",
+            SamplerKind::Stratified { .. } => "stratified",
+            SamplerKind::MultiJitter { .. } => "multijitter",
+            SamplerKind::Orthogonal { .. } => "orthogonal",
+            SamplerKind::LowDiscrepancy => "ldsampler",
+            SamplerKind::Sobol => "sobol",
+        }
+    }
+
+    /// The sample count Mitsuba 3.9.1 uses for a requested `n` (checked against it):
+    /// stratified rounds up to a square, multijitter to ⌊√n⌋ rows of ⌈n/rows⌉, orthogonal
+    /// to the square of the smallest prime p with p² ≥ n, ldsampler to a power of four ≥ 4.
+    pub fn round_sample_count(self, n: u32) -> u64 {
+        let n = n.max(1) as u64;
+        let floor_sqrt = |n: u64| {
+            let mut r = (n as f64).sqrt() as u64;
+            while (r + 1) * (r + 1) <= n {
+                r += 1;
+            }
+            while r * r > n {
+                r -= 1;
+            }
+            r
+        };
+        match self {
+            SamplerKind::Independent | SamplerKind::Sobol => n,
+            SamplerKind::Stratified { .. } => {
+                let r = floor_sqrt(n);
+                let r = if r * r == n { r } else { r + 1 };
+                r * r
+            }
+            SamplerKind::MultiJitter { .. } => {
+                let rows = floor_sqrt(n).max(1);
+                n.div_ceil(rows) * rows
+            }
+            SamplerKind::Orthogonal { .. } => {
+                let is_prime = |x: u64| (2..).take_while(|i| i * i <= x).all(|i| x % i != 0);
+                let mut p = 2u64;
+                while p * p < n || !is_prime(p) {
+                    p += 1;
+                }
+                p * p
+            }
+            SamplerKind::LowDiscrepancy => {
+                let mut r = 2u64;
+                while r * r < n {
+                    r = (r + 1).next_power_of_two();
+                }
+                r * r
+            }
+        }
+    }
 }
 
 #[derive(Clone, Debug)]

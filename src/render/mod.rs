@@ -1,5 +1,6 @@
 //! The renderer: bind a scene, then trace it over owned tiles with rayon, in K independent
-//! batches whose spread gives the variance of the result.
+//! batches (each a randomization of the sampler's pattern) whose spread gives the variance
+//! of the result.
 
 pub mod bind;
 pub mod bsdf;
@@ -17,14 +18,13 @@ pub use world::World;
 
 use crate::film::{BatchImage, Block, FilmImage};
 use crate::raster::PixelFormat;
-use crate::sample::SampleStream;
+use crate::sample::{Pattern, SampleSet, SampleStream};
 use crate::spectral::{Wavelengths, cie};
 use glam::Vec2;
-use rayon::prelude::*;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::collections::{BTreeMap, VecDeque};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
-
-const TILE: u32 = 16;
 
 #[derive(Clone, Debug)]
 pub struct RenderOptions {
@@ -108,6 +108,27 @@ impl RenderResult {
     }
 }
 
+/// How many batches a render has unless told (design §5.1): 16 for independent samples,
+/// whose split costs nothing; for a stratifying pattern, one set of all the samples (its
+/// full gain), or 16 when a variance is asked for.
+pub fn default_batches(pattern: Pattern, variance: bool) -> u32 {
+    if !pattern.stratifies() || variance { 16 } else { 1 }
+}
+
+/// The render summary's words on the sampler and its batches.
+pub fn describe_batches(pattern: Pattern, spp: u32, batches: u32) -> String {
+    let per = spp / batches.max(1);
+    match (pattern.stratifies(), batches) {
+        (_, 1) => format!("{} sampler, one batch", pattern.name()),
+        (false, k) => format!("{} sampler, {k} batches", pattern.name()),
+        (true, k) => format!(
+            "{} sampler in {k} batches of {per} spp (each batch stratified on its own: more \
+             noise than one set of {spp})",
+            pattern.name()
+        ),
+    }
+}
+
 /// Renders the world. Deterministic for a given seed whatever the number of threads.
 ///
 /// A world with polarizing elements, or whose integrator is `stokes`, is traced in the
@@ -155,6 +176,11 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
 }
 
 /// The tile loop: `N` images from one sample function (radiance, or S0..S3).
+///
+/// One parallel loop over (batch, tile) pairs, claimed in order from an atomic counter, so
+/// no batch waits for another: a worker renders its tile's block alone and hands it to the
+/// [`Assembly`], which adds blocks into their batch in tile order and batches into the film
+/// in batch order (the same bits whatever the thread count).
 fn render_images<const N: usize>(
     world: &World,
     opts: &RenderOptions,
@@ -170,70 +196,89 @@ fn render_images<const N: usize>(
     let filter = world.film.reconstruction_filter();
     let spp = opts.spp.max(1);
     let batches = opts.batches.clamp(1, spp);
+    // Batch b holds samples [s0, s1) of every pixel, one randomization of the pattern.
+    let sets: Vec<SampleSet> = (0..batches)
+        .map(|b| {
+            let s0 = (spp as u64 * b as u64 / batches as u64) as u32;
+            let s1 = (spp as u64 * (b as u64 + 1) / batches as u64) as u32;
+            world.sampler.set(opts.seed, b, s0, s1 - s0)
+        })
+        .collect();
+    let tile = tile_size(w, h, batches);
     let mut tiles = Vec::new();
-    for y0 in (0..h).step_by(TILE as usize) {
-        for x0 in (0..w).step_by(TILE as usize) {
-            tiles.push((x0, y0, TILE.min(w - x0), TILE.min(h - y0)));
+    for y0 in (0..h).step_by(tile as usize) {
+        for x0 in (0..w).step_by(tile as usize) {
+            tiles.push((x0, y0, tile.min(w - x0), tile.min(h - y0)));
         }
     }
-    let bar = progress_bar(opts.progress, tiles.len() as u64 * batches as u64);
+    let items = tiles.len() * batches as usize;
+    let bar = progress_bar(opts.progress, items as u64);
     let nonfinite = AtomicU64::new(0);
-    let mut images: [FilmImage; N] = std::array::from_fn(|_| FilmImage::new(w, h));
-    for b in 0..batches {
-        // Samples [s0, s1) of every pixel belong to batch b.
-        let s0 = (spp as u64 * b as u64 / batches as u64) as u32;
-        let s1 = (spp as u64 * (b as u64 + 1) / batches as u64) as u32;
-        let blocks: Vec<[Block; N]> = tiles
-            .par_iter()
-            .map(|&(x0, y0, tw, th)| {
-                let mut blocks: [Block; N] =
-                    std::array::from_fn(|_| Block::for_tile(x0, y0, tw, th, &filter));
-                let mut bad = 0u64;
-                for y in y0..y0 + th {
-                    for x in x0..x0 + tw {
-                        let pixel_index = y as u64 * w as u64 + x as u64;
-                        for s in s0..s1 {
-                            let mut rng = SampleStream::new(opts.seed, pixel_index, s as u64);
-                            let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
-                            let mut wl = Wavelengths::sample_visible(rng.next_1d());
-                            let aperture = if world.camera.needs_aperture_sample() {
-                                rng.next_2d()
-                            } else {
-                                Vec2::ZERO
-                            };
-                            let ray = world.camera.generate_ray(pos, aperture);
-                            let (l, alpha) = sample(ray, &mut wl, &mut rng);
-                            let xyz = l.map(|l| cie::spectrum_to_xyz(l, &wl));
-                            if xyz.iter().flatten().all(|v| v.is_finite()) {
-                                for (block, xyz) in blocks.iter_mut().zip(xyz) {
-                                    block.splat(&filter, pos.x, pos.y, xyz, alpha);
-                                }
-                            } else {
-                                bad += 1;
+    let next = AtomicUsize::new(0);
+    let assembly = Mutex::new(Assembly::<N>::new(w, h, tiles.len()));
+    let needs_aperture = world.camera.needs_aperture_sample();
+    let worker = || {
+        loop {
+            let item = next.fetch_add(1, Ordering::Relaxed);
+            if item >= items {
+                break;
+            }
+            let (b, t) = (item / tiles.len(), item % tiles.len());
+            let (x0, y0, tw, th) = tiles[t];
+            let set = &sets[b];
+            let mut blocks: [Block; N] =
+                std::array::from_fn(|_| Block::for_tile(x0, y0, tw, th, &filter));
+            let mut bad = 0u64;
+            for y in y0..y0 + th {
+                for x in x0..x0 + tw {
+                    let pixel_index = y as u64 * w as u64 + x as u64;
+                    for i in 0..set.count() {
+                        let mut rng = set.stream(pixel_index, i);
+                        let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
+                        let mut wl = Wavelengths::sample_visible(rng.next_1d());
+                        let aperture = if needs_aperture {
+                            rng.next_2d()
+                        } else {
+                            Vec2::ZERO
+                        };
+                        let ray = world.camera.generate_ray(pos, aperture);
+                        let (l, alpha) = sample(ray, &mut wl, &mut rng);
+                        let xyz = l.map(|l| cie::spectrum_to_xyz(l, &wl));
+                        if xyz.iter().flatten().all(|v| v.is_finite()) {
+                            for (block, xyz) in blocks.iter_mut().zip(xyz) {
+                                block.splat(&filter, pos.x, pos.y, xyz, alpha);
                             }
+                        } else {
+                            bad += 1;
                         }
                     }
                 }
-                if bad > 0 {
-                    nonfinite.fetch_add(bad, Ordering::Relaxed);
-                }
-                if let Some(bar) = &bar {
-                    bar.inc(1);
-                }
-                blocks
-            })
-            .collect();
-        for (i, image) in images.iter_mut().enumerate() {
-            let mut batch = BatchImage::new(w, h);
-            for block in &blocks {
-                batch.add_block(&block[i]);
             }
-            image.add_batch(&batch);
+            if bad > 0 {
+                nonfinite.fetch_add(bad, Ordering::Relaxed);
+            }
+            if let Some(bar) = &bar {
+                bar.inc(1);
+            }
+            // A poisoned lock means another worker panicked: its panic is the one to see.
+            if let Ok(mut a) = assembly.lock() {
+                a.add(b, t, blocks);
+            }
         }
-    }
+    };
+    let workers = rayon::current_num_threads().min(items).max(1);
+    rayon::scope(|s| {
+        for _ in 0..workers {
+            s.spawn(|_| worker());
+        }
+    });
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
+    let images = assembly
+        .into_inner()
+        .unwrap_or_else(|e| e.into_inner())
+        .images;
     (
         images,
         RenderStats {
@@ -242,6 +287,79 @@ fn render_images<const N: usize>(
             nonfinite: nonfinite.into_inner(),
         },
     )
+}
+
+/// The tile side for a w × h film in `batches` batches: 16, or 8 when 16 would give fewer
+/// than 64 (batch, tile) work items, so that a small image (or a single-batch render)
+/// keeps every core busy to the end. A function of the film and the batch count only: the
+/// thread count never changes the image.
+fn tile_size(w: u32, h: u32, batches: u32) -> u32 {
+    let items = |t: u32| w.div_ceil(t) as u64 * h.div_ceil(t) as u64 * batches as u64;
+    if items(16) >= 64 { 16 } else { 8 }
+}
+
+/// Puts finished blocks together in a fixed order: within a batch by tile index, batches
+/// into the film by batch index. Workers claim items in order, so only the few batches in
+/// flight are held at once.
+struct Assembly<const N: usize> {
+    width: u32,
+    height: u32,
+    tiles: usize,
+    images: [FilmImage; N],
+    /// The first batch not yet in the film, and from it on, the batches in flight.
+    first: usize,
+    open: VecDeque<OpenBatch<N>>,
+}
+
+struct OpenBatch<const N: usize> {
+    images: Option<[BatchImage; N]>,
+    /// Tiles added so far (0..added), and the blocks that arrived ahead of their turn.
+    added: usize,
+    waiting: BTreeMap<usize, [Block; N]>,
+}
+
+impl<const N: usize> Assembly<N> {
+    fn new(width: u32, height: u32, tiles: usize) -> Self {
+        Assembly {
+            width,
+            height,
+            tiles,
+            images: std::array::from_fn(|_| FilmImage::new(width, height)),
+            first: 0,
+            open: VecDeque::new(),
+        }
+    }
+
+    fn add(&mut self, batch: usize, tile: usize, blocks: [Block; N]) {
+        let slot = batch - self.first;
+        while self.open.len() <= slot {
+            self.open.push_back(OpenBatch {
+                images: None,
+                added: 0,
+                waiting: BTreeMap::new(),
+            });
+        }
+        let (w, h) = (self.width, self.height);
+        let open = &mut self.open[slot];
+        open.waiting.insert(tile, blocks);
+        while let Some(blocks) = open.waiting.remove(&open.added) {
+            let images = open
+                .images
+                .get_or_insert_with(|| std::array::from_fn(|_| BatchImage::new(w, h)));
+            for (image, block) in images.iter_mut().zip(&blocks) {
+                image.add_block(block);
+            }
+            open.added += 1;
+        }
+        while self.open.front().is_some_and(|o| o.added == self.tiles) {
+            if let Some(done) = self.open.pop_front().and_then(|o| o.images) {
+                for (image, batch) in self.images.iter_mut().zip(&done) {
+                    image.add_batch(batch);
+                }
+            }
+            self.first += 1;
+        }
+    }
 }
 
 fn progress_bar(enabled: bool, total: u64) -> Option<indicatif::ProgressBar> {

@@ -8,7 +8,7 @@ use super::emitter::{self, Emitter};
 use super::{direct, path};
 use crate::film::FilmSettings;
 use crate::geometry::{Accel, Ray, SurfaceHit};
-use crate::sample::SampleStream;
+use crate::sample::{Pattern, SampleStream};
 use crate::spectral::{SampledSpectrum, Wavelengths};
 use glam::Vec2;
 
@@ -23,6 +23,8 @@ pub struct World {
     /// The integrator that traces camera rays (`stokes` is the flag below, around it).
     pub integrator: Integrator,
     pub film: FilmSettings,
+    /// The sensor's sampler: how each batch lays out a pixel's samples.
+    pub sampler: Pattern,
     /// Messages for the render log (e.g. catalogue data extended past its range).
     pub notes: Vec<String>,
     pub triangle_count: usize,

@@ -1,5 +1,6 @@
-//! Sampler plugins: `independent`, `stratified`, `multijitter` (with Mitsuba's rounding of
-//! the sample count), and the sampler of a sensor that has none.
+//! Sampler plugins: `independent`, `stratified`, `multijitter`, `orthogonal` and `ldsampler`
+//! (with Mitsuba's rounding of the sample count), and the sampler of a sensor that has none.
+//! spektral renders each with its own pattern (`sample::Pattern`).
 
 use super::defaults::DEFAULT_SAMPLE_COUNT;
 use super::props::Props;
@@ -13,6 +14,8 @@ pub(crate) const PLUGINS: &[(&str, Reader<Sampler>)] = &[
     ("independent", |p, _| sampler(p, "independent")),
     ("stratified", |p, _| sampler(p, "stratified")),
     ("multijitter", |p, _| sampler(p, "multijitter")),
+    ("orthogonal", |p, _| sampler(p, "orthogonal")),
+    ("ldsampler", |p, _| sampler(p, "ldsampler")),
 ];
 
 pub(crate) fn default_sampler() -> Sampler {
@@ -32,34 +35,29 @@ fn sampler(props: &Props, ty: &str) -> Result<Sampler> {
     )? as u32;
     let seed = props.int_in("seed", 0, 0, i64::MAX)? as u64;
     let mut reads = vec!["sample_count", "seed"];
-    let (kind, sample_count) = match ty {
-        "stratified" | "multijitter" => {
+    let kind = match ty {
+        "stratified" | "multijitter" | "orthogonal" => {
             reads.push("jitter");
             let jitter = props.boolean("jitter", true)?;
-            let n = requested as u64;
-            let rounded = if ty == "stratified" {
-                // Mitsuba rounds up to the next square.
-                let r = (n as f64).sqrt().ceil() as u64;
-                let r = if (r - 1) * (r - 1) >= n { r - 1 } else { r };
-                r * r
-            } else {
-                // Mitsuba: ⌊√n⌋ columns, as many rows as needed.
-                let a = ((n as f64).sqrt().floor() as u64).max(1);
-                let a = if (a + 1) * (a + 1) <= n { a + 1 } else { a };
-                n.div_ceil(a) * a
-            };
-            let rounded = u32::try_from(rounded).map_err(|_| {
-                Diagnostic::at(&props.span, format!("sample_count {n} is too large"))
-            })?;
-            let kind = if ty == "stratified" {
-                SamplerKind::Stratified { jitter }
-            } else {
-                SamplerKind::MultiJitter { jitter }
-            };
-            (kind, rounded)
+            match ty {
+                "stratified" => SamplerKind::Stratified { jitter },
+                "multijitter" => SamplerKind::MultiJitter { jitter },
+                _ => {
+                    // Mitsuba's orthogonal sampler reads `strength`; spektral builds the
+                    // strength-2 array (Mitsuba's default) only.
+                    reads.push("strength");
+                    let strength = props.int_in("strength", 2, 2, 2)?;
+                    debug_assert_eq!(strength, 2);
+                    SamplerKind::Orthogonal { jitter }
+                }
+            }
         }
-        _ => (SamplerKind::Independent, requested),
+        "ldsampler" => SamplerKind::LowDiscrepancy,
+        _ => SamplerKind::Independent,
     };
+    let sample_count = u32::try_from(kind.round_sample_count(requested)).map_err(|_| {
+        Diagnostic::at(&props.span, format!("sample_count {requested} is too large"))
+    })?;
     props.finish(&reads)?;
     Ok(Sampler {
         kind,
@@ -78,9 +76,14 @@ impl Writer<'_> {
             SamplerKind::Independent => self.open("<sampler type=\"independent\">"),
             SamplerKind::Stratified { .. } => self.open("<sampler type=\"stratified\">"),
             SamplerKind::MultiJitter { .. } => self.open("<sampler type=\"multijitter\">"),
+            SamplerKind::Orthogonal { .. } => self.open("<sampler type=\"orthogonal\">"),
+            SamplerKind::LowDiscrepancy => self.open("<sampler type=\"ldsampler\">"),
+            // Mitsuba has no Sobol sampler: its (0,2)-sequence sampler is the nearest.
+            SamplerKind::Sobol => self.open("<sampler type=\"ldsampler\">"),
         }
         if let SamplerKind::Stratified { jitter: false }
-        | SamplerKind::MultiJitter { jitter: false } = sm.kind
+        | SamplerKind::MultiJitter { jitter: false }
+        | SamplerKind::Orthogonal { jitter: false } = sm.kind
         {
             self.line("<boolean name=\"jitter\" value=\"false\"/>");
         }

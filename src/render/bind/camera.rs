@@ -1,12 +1,12 @@
 //! The sensor: the camera (placed by `recentre`, the camera moved to the origin), the
-//! film settings the tile loop and the writer read, and what is said about the sampler.
+//! film settings the tile loop and the writer read, and the sampler's pattern.
 
-use super::Cx;
 use super::shapes::affine_of;
 use crate::diag::Result;
 use crate::film::FilmSettings;
 use crate::ir;
 use crate::render::camera::{Camera, OrthographicCamera, PerspectiveCamera, ThinLensCamera};
+use crate::sample::Pattern;
 use glam::DMat4;
 
 pub(super) fn bind_camera(sensor: &ir::Sensor, recentre: DMat4) -> Result<Camera> {
@@ -52,16 +52,14 @@ pub(super) fn film_settings(f: &ir::Film) -> FilmSettings {
     }
 }
 
-/// spektral draws independent samples only: says so when the scene asks for another sampler.
-pub(super) fn note_sampler(sensor: &ir::Sensor, cx: &mut Cx) {
-    if !matches!(sensor.sampler.kind, ir::SamplerKind::Independent) {
-        cx.note(format!(
-            "{}: the {} sampler is rendered with independent samples (the same mean, somewhat more noise)",
-            sensor.span,
-            match sensor.sampler.kind {
-                ir::SamplerKind::Stratified { .. } => "stratified",
-                _ => "multijitter",
-            }
-        ));
+/// The sampler's pattern (the sample count is the scene's, already rounded as Mitsuba does).
+pub(super) fn bind_sampler(sampler: &ir::Sampler) -> Pattern {
+    match sampler.kind {
+        ir::SamplerKind::Independent => Pattern::Independent,
+        ir::SamplerKind::Stratified { jitter } => Pattern::Stratified { jitter },
+        ir::SamplerKind::MultiJitter { jitter } => Pattern::MultiJitter { jitter },
+        ir::SamplerKind::Orthogonal { jitter } => Pattern::Orthogonal { jitter },
+        ir::SamplerKind::LowDiscrepancy => Pattern::LowDiscrepancy,
+        ir::SamplerKind::Sobol => Pattern::Sobol,
     }
 }

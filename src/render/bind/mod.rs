@@ -94,7 +94,6 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     }
 
     let camera = camera::bind_camera(&scene.sensor, recentre)?;
-    camera::note_sampler(&scene.sensor, &mut cx);
     let stokes = scene.integrator.is_stokes();
     let polarized = stokes
         || scene
@@ -120,6 +119,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         emitters,
         integrator: integrator::lower_integrator(&scene.integrator),
         film: camera::film_settings(&scene.sensor.film),
+        sampler: camera::bind_sampler(&scene.sensor.sampler),
         notes: cx.notes,
         triangle_count: shapes.triangle_count,
     })
