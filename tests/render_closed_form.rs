@@ -155,36 +155,45 @@ fn white_furnace() {
     }
 }
 
-/// The same seed gives the same image whatever the thread count.
+/// The same seed gives the same image whatever the thread count, with every sampler, in
+/// one batch and in several.
 #[test]
 fn deterministic_across_thread_counts() {
+    use spektral::sample::Pattern;
     let xml = std::fs::read_to_string("scenes/cornell-box.xml").unwrap();
     let mut scene = load_xml(&xml);
     scene.sensor.film.width = 32;
     scene.sensor.film.height = 32;
-    let world = spektral::render::bind(&scene).unwrap();
-    let opts = spektral::render::RenderOptions {
-        spp: 8,
-        seed: 5,
-        batches: 4,
-        progress: false,
-    };
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(|| spektral::render::render(&world, &opts));
-    let two = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
-        .build()
-        .unwrap()
-        .install(|| spektral::render::render(&world, &opts));
-    let (a, _) = rgb_planes(&one.image);
-    let (b, _) = rgb_planes(&two.image);
-    assert_eq!(a, b);
-    let other =
-        spektral::render::render(&world, &spektral::render::RenderOptions { seed: 6, ..opts });
-    assert_ne!(a, rgb_planes(&other.image).0);
+    let mut world = spektral::render::bind(&scene).unwrap();
+    let pool = |n| rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
+    for pattern in [
+        Pattern::Independent,
+        Pattern::Stratified { jitter: true },
+        Pattern::MultiJitter { jitter: true },
+        Pattern::Orthogonal { jitter: true },
+        Pattern::LowDiscrepancy,
+        Pattern::Sobol,
+    ] {
+        world.sampler = pattern;
+        for batches in [1, 4] {
+            let opts = spektral::render::RenderOptions {
+                spp: 8,
+                seed: 5,
+                batches,
+                progress: false,
+            };
+            let one = pool(1).install(|| spektral::render::render(&world, &opts));
+            let three = pool(3).install(|| spektral::render::render(&world, &opts));
+            let (a, _) = rgb_planes(&one.image);
+            assert_eq!(a, rgb_planes(&three.image).0, "{pattern:?}, {batches} batches");
+            assert_eq!(one.image.batches, batches);
+            let other = spektral::render::render(
+                &world,
+                &spektral::render::RenderOptions { seed: 6, ..opts },
+            );
+            assert_ne!(a, rgb_planes(&other.image).0, "{pattern:?}");
+        }
+    }
 }
 
 /// An inline triangle mesh (what POV meshes and tessellated primitives lower to) is a
