@@ -33,9 +33,23 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         // A crop window is in the file's pixels: a new film size renders the whole film.
         scene.sensor.film.crop = None;
     }
-    let spp = args.spp.unwrap_or(scene.sensor.sampler.sample_count);
+    if let Some(kind) = args.sampler {
+        scene.sensor.sampler.kind = kind;
+    }
+    let kind = scene.sensor.sampler.kind;
+    let requested = args.spp.unwrap_or(scene.sensor.sampler.sample_count);
+    let spp = u32::try_from(kind.round_sample_count(requested))
+        .map_err(|_| Diagnostic::new(format!("--spp {requested} is too large")))?;
+    if spp != requested {
+        eprintln!(
+            "note: the {} sampler takes {spp} samples per pixel for {requested}, as Mitsuba does",
+            kind.name()
+        );
+    }
+    scene.sensor.sampler.sample_count = spp;
     let seed = args.seed.unwrap_or(scene.sensor.sampler.seed);
-    spektral::check_budget(&scene, spp, args.batches, args.max_film_memory)?;
+    // The budget counts the most batches a render takes unless told (16).
+    spektral::check_budget(&scene, spp, args.batches.unwrap_or(16), args.max_film_memory)?;
     let output = args
         .output
         .clone()
@@ -91,12 +105,16 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         Some(v) => Some(outputs.plan(v, "variance", &inputs).map_err(Diagnostic::new)?),
         None => None,
     };
+    let batches = args
+        .batches
+        .unwrap_or_else(|| render::default_batches(world.sampler, args.variance.is_some()))
+        .clamp(1, spp);
     let result = render::render(
         &world,
         &RenderOptions {
             spp,
             seed,
-            batches: args.batches,
+            batches,
             progress: true,
         },
     );
@@ -130,8 +148,9 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     }
     written.push(png_path.display().to_string());
     eprintln!(
-        "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {} NaN/Inf samples dropped → {}",
+        "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {}, {} NaN/Inf samples dropped → {}",
         result.stats.samples as f64 / secs / 1e6,
+        render::describe_batches(world.sampler, spp, batches),
         result.stats.nonfinite,
         written.join(", ")
     );
