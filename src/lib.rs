@@ -37,6 +37,8 @@ pub const MAX_SAMPLES: u64 = 1 << 40;
 pub struct LoadOptions {
     /// POV constructs outside spektral's subset become warnings and are left out.
     pub skip_unsupported: bool,
+    /// POV scenes: folders searched for include files after the scene's own (`-L`).
+    pub pov_library_paths: Vec<std::path::PathBuf>,
 }
 
 /// Reads a scene file of any supported format, chosen by its extension.
@@ -53,7 +55,10 @@ pub fn load_scene_with(
     match path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref() {
         Some("xml") => Ok((format::mitsuba::load_file(path, defines)?, Vec::new())),
         Some("pov") => {
-            let loaded = format::pov::load_file_with(path, defines, &format::pov::PovOptions { skip_unsupported: opts.skip_unsupported })?;
+            let loaded = format::pov::load_file_with(path, defines, &format::pov::PovOptions {
+                skip_unsupported: opts.skip_unsupported,
+                library_paths: opts.pov_library_paths.clone(),
+            })?;
             Ok((loaded.scene, loaded.warnings))
         }
         _ => Err(Diagnostic::new(format!("cannot tell the format of '{}'", path.display()))

@@ -24,6 +24,11 @@ struct Cli {
     /// editing the scene ([shape.ID] glass / reflectance / conductor / emission).
     #[arg(long, global = true, value_name = "bind.toml")]
     materials: Option<PathBuf>,
+    /// POV scenes: a folder searched for #include files, images and fonts after the
+    /// scene's own folder (POV-Ray's +L); repeatable. POV-Ray's own povray.ini
+    /// Library_Path entries are searched after these.
+    #[arg(short = 'L', long = "library-path", global = true, value_name = "DIR")]
+    library_path: Vec<PathBuf>,
 }
 
 #[derive(Subcommand)]
@@ -234,6 +239,7 @@ fn main() -> ExitCode {
             }
         }
     }
+    let _ = cmd::POV_LIBRARY.set(cli.library_path.clone());
     if let Some(path) = cli.materials {
         let _ = cmd::MATERIALS.set(path);
     }

@@ -128,6 +128,7 @@ fn err_corpus() {
 fn skip_unsupported_turns_errors_into_warnings() {
     let opts = PovOptions {
         skip_unsupported: true,
+        ..PovOptions::default()
     };
     for name in ["csg-difference", "macro"] {
         let path = PathBuf::from(format!("{ERR_DIR}/{name}.pov"));

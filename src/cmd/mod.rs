@@ -17,6 +17,8 @@ use spektral::diag::Diagnostic;
 use std::path::{Path, PathBuf};
 
 /// `--materials bind.toml`, applied to every scene a command loads.
+/// `-L DIR`: POV-Ray library folders, set once by `main`.
+pub static POV_LIBRARY: std::sync::OnceLock<Vec<PathBuf>> = std::sync::OnceLock::new();
 pub static MATERIALS: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
 
 pub fn set_threads(threads: Option<usize>) {
@@ -35,7 +37,10 @@ pub fn load_with_warnings(
     skip_unsupported: bool,
 ) -> Result<spektral::ir::Scene, Diagnostic> {
     let (mut scene, warnings) =
-        spektral::load_scene_with(path, defines, &spektral::LoadOptions { skip_unsupported })?;
+        spektral::load_scene_with(path, defines, &spektral::LoadOptions {
+            skip_unsupported,
+            pov_library_paths: POV_LIBRARY.get().cloned().unwrap_or_default(),
+        })?;
     for w in &warnings {
         eprintln!("{}", w.to_string().replacen("error:", "warning:", 1));
     }

@@ -1,23 +1,14 @@
-//! The syntax tree of one POV-Ray file, as `grammar` reads it. It holds syntax only:
-//! identifiers are not resolved and numbers are not evaluated (that is `eval`'s job).
+//! The scene as `grammar` leaves it: directives have run, macros are expanded, and every
+//! expression is a value (a number, a vector, a string, or the name of a declared object,
+//! texture, ... emitted before as a `Declare` item). `eval` and the lowering modules turn it
+//! into the IR.
 //!
-//! Positions are [`Pos`]: the number of bytes from the node's first character to the end of
-//! its file's text, so that a parser working on `&str` slices can record them without
-//! knowing the whole text. `eval` turns them into `Span`s.
+//! Positions are [`Pos`]: global byte offsets into the files read (`source::Sources`), so a
+//! node made by a macro in an include file points at that file's line.
 
-/// Where a node starts: bytes from there to the end of the file's text.
+/// Where a node starts: a global offset (see `source::Sources`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Pos(pub usize);
-
-impl Pos {
-    pub fn of(rest: &str) -> Pos {
-        Pos(rest.len())
-    }
-    /// The byte offset of this position in `text` (the text it was parsed from).
-    pub fn offset(self, text: &str) -> usize {
-        text.len().saturating_sub(self.0)
-    }
-}
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct File {
@@ -32,14 +23,12 @@ pub enum Item {
         value: DeclValue,
         pos: Pos,
     },
-    Include {
-        file: String,
-        pos: Pos,
-    },
-    /// `#version 3.7;` (accepted, has no effect).
-    Version(Pos),
+    /// `#default { texture / pigment / finish }`: what objects without one get.
+    Default(Block),
     Camera(Block),
     Background(Block),
+    /// `sky_sphere { pigment { ... } }`.
+    SkySphere(Block),
     GlobalSettings(Block),
     Object(Object),
     /// A construct outside the subset, skipped over by the parser so that `eval` can
@@ -91,6 +80,12 @@ pub enum PropValue {
     Block(Block),
     /// `transform Name` without braces.
     Ident(String),
+    /// `color_map`, `pigment_map`, `texture_map`: (value, entry) in order; a colour map's
+    /// entries are blocks named `color` whose base is the colour.
+    Map(Vec<(f64, Block)>),
+    /// A POV construct spektral reads and leaves out with a note (bump mapping, radiosity
+    /// settings, ...): `eval` says what is lost.
+    Noted,
     Unsupported,
 }
 
@@ -111,6 +106,8 @@ pub enum ObjectKind {
     Ident(String),
     /// union and merge (lowered alike).
     Union { merge: bool, children: Vec<Object> },
+    /// `difference` and `intersection` (`op`), with their members in order.
+    Csg { op: &'static str, children: Vec<Object> },
     /// `mesh { triangle {..} smooth_triangle {..} ... }`
     Mesh(Vec<Object>),
     Mesh2 {

@@ -27,6 +27,10 @@ pub(super) struct CamVal {
     pub(super) angle: Option<f64>,
     pub(super) look_at: Option<DVec3>,
     pub(super) transform: DMat4,
+    pub(super) orthographic: bool,
+    /// `aperture` and `focal_point` (POV space): a thin lens.
+    pub(super) aperture: Option<f64>,
+    pub(super) focal_point: Option<DVec3>,
     pub(super) span: Span,
 }
 
@@ -42,6 +46,9 @@ impl CamVal {
             angle: None,
             look_at: None,
             transform: DMat4::IDENTITY,
+            orthographic: false,
+            aperture: None,
+            focal_point: None,
             span,
         }
     }
@@ -61,7 +68,18 @@ impl<'o> Lowerer<'o> {
         }
         for p in &b.props {
             match p.name.as_str() {
-                "perspective" => {}
+                "perspective" => c.orthographic = false,
+                "orthographic" => c.orthographic = true,
+                "aperture" => {
+                    let e = self.prop_expr(ctx, p)?;
+                    let a = self.float(ctx, e)?;
+                    if a < 0.0 {
+                        return Err(self.err(ctx, e.pos, format!("aperture must not be negative, found {a}")));
+                    }
+                    c.aperture = Some(a);
+                }
+                "focal_point" => c.focal_point = Some(self.vec3(ctx, self.prop_expr(ctx, p)?)?),
+                _ if matches!(p.value, PropValue::Noted) => self.note(ctx, &p.name, p.pos),
                 "location" => c.location = self.vec3(ctx, self.prop_expr(ctx, p)?)?,
                 "look_at" => c.look_at = Some(self.vec3(ctx, self.prop_expr(ctx, p)?)?),
                 "right" => c.right = self.vec3(ctx, self.prop_expr(ctx, p)?)?,
@@ -199,11 +217,30 @@ impl<'o> Lowerer<'o> {
             );
         }
         let fov_x = 2.0 * (0.5 * r.length() / d.length()).atan().to_degrees();
+        // Orthographic: the film spans |right| (POV-Ray 3.7: with an angle, the width the
+        // perspective camera would see at the look_at distance).
+        let mut half_width = 1.0;
+        let kind = if cam.orthographic {
+            let dist = cam.look_at.map_or(d.length(), |t| (t - cam.location).length());
+            half_width = match cam.angle {
+                Some(a) => dist * (0.5 * a).to_radians().tan(),
+                None => 0.5 * r.length(),
+            };
+            ir::SensorKind::Orthographic
+        } else if let (Some(a), true) = (cam.aperture, cam.aperture.unwrap_or(0.0) > 0.0) {
+            // POV's aperture is the lens diameter; focus at focal_point's depth (default:
+            // the look_at point).
+            let fp = cam.focal_point.or(cam.look_at).map(flip_z).unwrap_or(o + dir_n);
+            let focus = (fp - o).dot(dir_n).max(1e-6);
+            ir::SensorKind::ThinLens { fov_x, aperture_radius: 0.5 * a, focus_distance: focus }
+        } else {
+            ir::SensorKind::Perspective { fov_x }
+        };
         let sensor = ir::Sensor {
-            kind: ir::SensorKind::Perspective { fov_x },
+            kind,
             to_world: DMat4::from_cols(
-                left.extend(0.0),
-                up_n.extend(0.0),
+                (left * half_width).extend(0.0),
+                (up_n * half_width).extend(0.0),
                 dir_n.extend(0.0),
                 o.extend(1.0),
             ),

@@ -7,8 +7,10 @@ use super::ast::*;
 use super::camera::CamVal;
 use super::material::{Fin, Int, Mat, Pig, Tex};
 use super::object::Obj;
-use super::{Loaded, PovOptions, colors, grammar};
-use crate::diag::{Diagnostic, LineIndex, Result, Span};
+use super::grammar::{Interp, Val};
+use super::source::{Sources, library_paths};
+use super::{Loaded, PovOptions, colors};
+use crate::diag::{Diagnostic, Result, Span};
 use glam::{DMat4, DVec3};
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
@@ -40,6 +42,10 @@ pub(super) enum Value {
     Material(Mat),
     Transform(DMat4),
     Camera(Box<CamVal>),
+    /// A declared normal, color_map, media, ...: kinds only unsupported constructs use.
+    Other,
+    /// A declaration whose lowering failed: the error is reported where it is used.
+    Failed(Box<Diagnostic>),
 }
 
 impl Value {
@@ -55,25 +61,24 @@ impl Value {
             Value::Material(_) => "material",
             Value::Transform(_) => "transform",
             Value::Camera(_) => "camera",
+            Value::Other => "declared value of a kind spektral does not render",
+            Value::Failed(_) => "declaration with an error",
         }
     }
 }
 
-/// The file being run.
+/// The files the scene was read from: positions are located through them.
 #[derive(Clone)]
 pub(super) struct Ctx {
+    /// The main scene file.
     pub(super) file: Arc<PathBuf>,
-    pub(super) text: Arc<str>,
-    pub(super) lines: Arc<LineIndex>,
+    pub(super) src: Arc<Sources>,
 }
 
 impl Ctx {
-    pub(super) fn new(file: Arc<PathBuf>, text: &str) -> Ctx {
-        Ctx {
-            file,
-            lines: Arc::new(LineIndex::new(text)),
-            text: Arc::from(text),
-        }
+    /// The file a position is in (for paths written relative to it).
+    pub(super) fn file_of(&self, pos: Pos) -> Arc<PathBuf> {
+        self.src.path_of(pos).unwrap_or_else(|| self.file.clone())
     }
 }
 
@@ -82,10 +87,8 @@ pub(super) struct Lowerer<'o> {
     pub(super) warnings: Vec<Diagnostic>,
     pub(super) warned: HashSet<String>,
     pub(super) globals: HashMap<String, Value>,
-    /// `#local` names, one table per open file (the main file is the first).
-    pub(super) locals: Vec<HashMap<String, Value>>,
-    /// Canonical paths of the open files, outermost first.
-    pub(super) include_stack: Vec<PathBuf>,
+    /// `#default { texture { ... } }`: the texture of objects that have none.
+    pub(super) default: Option<Tex>,
     pub(super) colors_inc: bool,
     pub(super) camera: Option<CamVal>,
     pub(super) objects: Vec<Obj>,
@@ -98,21 +101,14 @@ pub(super) struct Lowerer<'o> {
 }
 
 impl<'o> Lowerer<'o> {
-    /// A lowerer with nothing declared or built yet: a scene file's (with its include
-    /// stack, `colors.inc` not yet read) or a test expression's.
-    fn new(
-        opts: &'o PovOptions,
-        include_stack: Vec<PathBuf>,
-        colors_inc: bool,
-        root: Span,
-    ) -> Self {
+    /// A lowerer with nothing declared or built yet.
+    fn new(opts: &'o PovOptions, colors_inc: bool, root: Span) -> Self {
         Lowerer {
             opts,
             warnings: Vec::new(),
             warned: HashSet::new(),
             globals: HashMap::new(),
-            locals: vec![HashMap::new()],
-            include_stack,
+            default: None,
             colors_inc,
             camera: None,
             objects: Vec::new(),
@@ -132,13 +128,10 @@ pub fn lower(
     defines: &[(String, String)],
     opts: &PovOptions,
 ) -> Result<Loaded> {
-    let ctx = Ctx::new(Arc::new(path.to_path_buf()), text);
-    let mut l = Lowerer::new(
-        opts,
-        vec![path.canonicalize().unwrap_or_else(|_| path.to_path_buf())],
-        false,
-        Span::new(ctx.file.clone(), 1, 1),
-    );
+    let file = Arc::new(path.to_path_buf());
+    let mut width = DEFAULT_FILM_SIZE.0;
+    let mut height = DEFAULT_FILM_SIZE.1;
+    let mut floats: Vec<(String, f64)> = Vec::new();
     for (k, v) in defines {
         let bad = || {
             Diagnostic::new(format!(
@@ -146,27 +139,37 @@ pub fn lower(
             ))
         };
         match k.as_str() {
-            "width" => l.width = v.trim().parse().ok().filter(|&w| w > 0).ok_or_else(bad)?,
-            "height" => l.height = v.trim().parse().ok().filter(|&h| h > 0).ok_or_else(bad)?,
+            "width" => width = v.trim().parse().ok().filter(|&w| w > 0).ok_or_else(bad)?,
+            "height" => height = v.trim().parse().ok().filter(|&h| h > 0).ok_or_else(bad)?,
             _ => {
                 if let Ok(f) = v.trim().parse::<f64>() {
                     if f.is_finite() {
-                        l.globals.insert(k.clone(), Value::Num(Num::F(f)));
+                        floats.push((k.clone(), f));
                     }
                 }
             }
         }
     }
-    // POV-Ray's built-in identifiers of the subset.
-    l.globals
-        .insert("image_width".into(), Value::Num(Num::F(l.width as f64)));
-    l.globals
-        .insert("image_height".into(), Value::Num(Num::F(l.height as f64)));
-    l.globals
-        .entry("clock".into())
-        .or_insert(Value::Num(Num::F(0.0)));
-    let file = grammar::parse_file(text, &ctx.file)?;
-    l.run(&ctx, &file)?;
+    let scene_dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
+    let mut interp = Interp::new(library_paths(&opts.library_paths), scene_dir);
+    // POV-Ray's built-in identifiers that depend on the run.
+    let globals = &mut interp.scopes[0];
+    globals.insert("image_width".into(), Val::F(width as f64));
+    globals.insert("image_height".into(), Val::F(height as f64));
+    for (k, f) in floats {
+        globals.insert(k, Val::F(f));
+    }
+    let run = interp.run_main(path, text);
+    let src = Arc::new(std::mem::take(&mut interp.src));
+    let ctx = Ctx { file: file.clone(), src };
+    run?;
+    let mut l = Lowerer::new(opts, interp.colors_inc, Span::new(file, 1, 1));
+    l.width = width;
+    l.height = height;
+    l.warnings.append(&mut interp.warnings);
+    let items = std::mem::take(&mut interp.items);
+    drop(interp);
+    l.run(&ctx, &items)?;
     let scene = l.scene()?;
     Ok(Loaded {
         scene,
@@ -178,17 +181,11 @@ impl<'o> Lowerer<'o> {
     // ---- diagnostics ---------------------------------------------------------------
 
     pub(super) fn span(&self, ctx: &Ctx, pos: Pos) -> Span {
-        ctx.lines.span(&ctx.file, &ctx.text, pos.offset(&ctx.text))
+        ctx.src.span(pos)
     }
 
     pub(super) fn err(&self, ctx: &Ctx, pos: Pos, msg: impl Into<String>) -> Diagnostic {
-        let off = pos.offset(&ctx.text);
-        let span = self.span(ctx, pos);
-        let mut d = Diagnostic::new(msg);
-        let start = ctx.text[..off].rfind('\n').map_or(0, |n| n + 1);
-        d.source_line = Some(ctx.text[start..].lines().next().unwrap_or("").to_string());
-        d.span = Some(span);
-        d
+        ctx.src.err(pos, msg)
     }
 
     /// A warning, once per distinct message.
@@ -226,10 +223,16 @@ impl<'o> Lowerer<'o> {
         }
     }
 
+    /// A construct read and left out (`PropValue::Noted`): a warning saying what is lost.
+    pub(super) fn note(&mut self, ctx: &Ctx, name: &str, pos: Pos) {
+        let span = self.span(ctx, pos);
+        self.warn(&span, format!("`{name}` is left out: {}", note_reason(name)));
+    }
+
     // ---- directives ----------------------------------------------------------------
 
-    pub(super) fn run(&mut self, ctx: &Ctx, file: &File) -> Result<()> {
-        for item in &file.items {
+    pub(super) fn run(&mut self, ctx: &Ctx, items: &[Item]) -> Result<()> {
+        for item in items {
             self.item(ctx, item)?;
         }
         Ok(())
@@ -238,19 +241,41 @@ impl<'o> Lowerer<'o> {
     pub(super) fn item(&mut self, ctx: &Ctx, item: &Item) -> Result<()> {
         match item {
             Item::Declare {
-                name, local, value, ..
+                name, value, ..
             } => {
-                if let Some(v) = self.decl_value(ctx, value)? {
-                    if *local {
-                        self.locals.last_mut().unwrap().insert(name.clone(), v);
-                    } else {
+                // A declaration is lowered where it stands (its warnings belong there), but
+                // an error in it (a construct outside the subset, say) only counts where
+                // the name is used: include files declare much that a scene never uses.
+                match self.decl_value(ctx, value) {
+                    Ok(Some(v)) => {
                         self.globals.insert(name.clone(), v);
+                    }
+                    Ok(None) => {}
+                    Err(d) => {
+                        self.globals.insert(name.clone(), Value::Failed(Box::new(d)));
                     }
                 }
                 Ok(())
             }
-            Item::Include { file, pos } => self.include(ctx, file, *pos),
-            Item::Version(_) => Ok(()),
+            Item::Default(b) => {
+                let mut t = self.default.clone().unwrap_or_default();
+                for p in &b.props {
+                    match (p.name.as_str(), &p.value) {
+                        ("texture", PropValue::Block(tb)) => t = self.texture(ctx, tb, Some(t))?,
+                        ("pigment", PropValue::Block(pb)) => {
+                            let old = t.pigment.take();
+                            t.pigment = Some(self.pigment(ctx, pb, old)?);
+                        }
+                        ("finish", PropValue::Block(fb)) => {
+                            let old = std::mem::take(&mut t.finish);
+                            t.finish = self.finish(ctx, fb, old)?;
+                        }
+                        _ => self.unsupported(ctx, &p.name, p.pos, "")?,
+                    }
+                }
+                self.default = Some(t);
+                Ok(())
+            }
             Item::Camera(b) => {
                 let c = self.camera_block(ctx, b)?;
                 if let Some(prev) = &self.camera {
@@ -277,6 +302,23 @@ impl<'o> Lowerer<'o> {
                 }
                 Ok(())
             }
+            Item::SkySphere(b) => {
+                // Like background: seen by camera rays only in POV-Ray (it lights objects
+                // only under radiosity); the IR has no camera-only environment.
+                let span = self.span(ctx, b.pos);
+                let mut colour = [0.0; 3];
+                for p in &b.props {
+                    if let ("pigment", PropValue::Block(pb)) = (p.name.as_str(), &p.value) {
+                        let pig = self.pigment(ctx, pb, None)?;
+                        colour = [pig.colour[0], pig.colour[1], pig.colour[2]];
+                    }
+                }
+                self.warn(
+                    &span,
+                    format!("sky_sphere is left out (average colour {:.3} {:.3} {:.3}): in POV-Ray it is seen by camera rays and reflections only, which the IR cannot express without also lighting the scene", colour[0], colour[1], colour[2]),
+                );
+                Ok(())
+            }
             Item::GlobalSettings(b) => {
                 for p in &b.props {
                     let span = self.span(ctx, p.pos);
@@ -291,6 +333,7 @@ impl<'o> Lowerer<'o> {
                             }
                         }
                         (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
+                        (_, PropValue::Noted) => self.note(ctx, &p.name, p.pos),
                         (_, PropValue::Expr(e)) => {
                             self.eval(ctx, e)?;
                             self.warn(
@@ -313,92 +356,8 @@ impl<'o> Lowerer<'o> {
         }
     }
 
-    pub(super) fn include(&mut self, ctx: &Ctx, name: &str, pos: Pos) -> Result<()> {
-        if name == "colors.inc" {
-            self.colors_inc = true;
-            return Ok(());
-        }
-        let dir = ctx.file.parent().unwrap_or(Path::new(""));
-        let path = dir.join(name);
-        if !path.is_file() {
-            const STANDARD: &[&str] = &[
-                "textures.inc",
-                "metals.inc",
-                "glass.inc",
-                "woods.inc",
-                "stones.inc",
-                "shapes.inc",
-                "functions.inc",
-                "math.inc",
-                "transforms.inc",
-                "finish.inc",
-                "golds.inc",
-                "skies.inc",
-                "consts.inc",
-                "strings.inc",
-                "stdinc.inc",
-                "shapes2.inc",
-                "arrays.inc",
-                "rand.inc",
-                "glass_old.inc",
-                "stars.inc",
-            ];
-            if STANDARD.contains(&name) {
-                return self.unsupported(
-                    ctx,
-                    &format!("#include \"{name}\""),
-                    pos,
-                    "of POV-Ray's standard include files only colors.inc is built in",
-                );
-            }
-            return Err(self
-                .err(ctx, pos, format!("include file \"{name}\" not found"))
-                .with_hint(format!("looked for {}", path.display())));
-        }
-        let canon = path.canonicalize().unwrap_or_else(|_| path.clone());
-        if let Some(k) = self.include_stack.iter().position(|p| *p == canon) {
-            let chain: Vec<String> = self.include_stack[k..]
-                .iter()
-                .chain(std::iter::once(&canon))
-                .map(|p| {
-                    p.file_name()
-                        .map_or(String::new(), |f| f.to_string_lossy().into_owned())
-                })
-                .collect();
-            return Err(self
-                .err(ctx, pos, format!("include cycle: {}", chain.join(" → ")))
-                .with_hint("a file cannot include itself, directly or through others"));
-        }
-        if self.include_stack.len() > MAX_INCLUDE_DEPTH {
-            return Err(self.err(
-                ctx,
-                pos,
-                format!("#include nests deeper than {MAX_INCLUDE_DEPTH} files"),
-            ));
-        }
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            self.err(
-                ctx,
-                pos,
-                format!("cannot read include file \"{name}\": {e}"),
-            )
-        })?;
-        let sub = Ctx::new(Arc::new(path), &text);
-        let parsed = grammar::parse_file(&text, &sub.file)?;
-        self.include_stack.push(canon);
-        self.locals.push(HashMap::new());
-        let r = self.run(&sub, &parsed);
-        self.locals.pop();
-        self.include_stack.pop();
-        r
-    }
-
     pub(super) fn lookup(&self, name: &str) -> Option<&Value> {
-        self.locals
-            .iter()
-            .rev()
-            .find_map(|t| t.get(name))
-            .or_else(|| self.globals.get(name))
+        self.globals.get(name)
     }
 
     pub(super) fn decl_value(&mut self, ctx: &Ctx, v: &DeclValue) -> Result<Option<Value>> {
@@ -424,10 +383,7 @@ impl<'o> Lowerer<'o> {
                 }
                 Value::Num(self.eval(ctx, e)?)
             }
-            DeclValue::Unsupported { what, pos } => {
-                self.unsupported(ctx, what, *pos, "")?;
-                return Ok(None);
-            }
+            DeclValue::Unsupported { .. } => Value::Other,
         }))
     }
 
@@ -756,6 +712,7 @@ impl<'o> Lowerer<'o> {
     pub(super) fn ident_value(&self, ctx: &Ctx, e: &Expr) -> Result<Option<Value>> {
         if let ExprKind::Ident(n) = &e.kind {
             match self.lookup(n) {
+                Some(Value::Failed(d)) => return Err((**d).clone()),
                 Some(v) => return Ok(Some(v.clone())),
                 None if colors::lookup(n).is_some() && self.colors_inc => return Ok(None),
                 None if colors::lookup(n).is_some() => return Ok(None),
@@ -786,20 +743,44 @@ impl<'o> Lowerer<'o> {
     }
 }
 
+/// What leaving out a noted construct costs (the README's POV table says the same).
+fn note_reason(name: &str) -> &'static str {
+    match name {
+        "normal" => "spektral does not render bump mapping; the surface is smooth",
+        "area_light" | "adaptive" | "jitter" | "circular" | "orient" | "area_illumination" => {
+            "an area light is rendered as a point light at its centre (hard shadows)"
+        }
+        "looks_like" => "the light's visible shape is not rendered",
+        "radiosity" => "spektral's path tracer computes indirect light itself",
+        "photons" => "spektral's path tracer renders caustics without a photon map",
+        "no_image" | "no_reflection" | "no_radiosity" | "double_illuminate" => {
+            "spektral renders every object for every ray"
+        }
+        "bounded_by" | "split_union" => "a bounding hint only",
+        "irid" | "crand" | "reflection_exponent" | "specular_albedo" => {
+            "this finish effect is not rendered"
+        }
+        "uv_mapping" => "the pattern is rendered as its average colour, mapping does not change it",
+        "blur_samples" | "variance" | "confidence" => "spektral's sampler sets its own sample counts",
+        "charset" | "max_intersections" | "noise_generator" | "irid_wavelength" => "it has no effect in spektral",
+        _ => "a pattern is rendered as its average colour, so what changes its layout does not matter",
+    }
+}
+
 pub(super) const GRAMMAR_FUNCTIONS_HINT: &str = "see the rule `call` in grammar/pov.ebnf";
 
-/// For tests: evaluates a float or vector expression with no declarations.
+/// For tests: evaluates a float or vector expression with no declarations (colors.inc's
+/// names are known).
 pub fn eval_str(text: &str) -> Result<Num> {
-    let file = Arc::new(PathBuf::from("<expr>"));
-    let (rest, e) =
-        grammar::expr(text).map_err(|_| Diagnostic::new(format!("cannot parse `{text}`")))?;
-    if !rest.trim().is_empty() {
-        return Err(Diagnostic::new(format!(
-            "trailing text after the expression: `{rest}`"
-        )));
+    let path = PathBuf::from("<expr>");
+    let src = format!("#declare Spektral_Expr_Value = {text};");
+    let mut interp = Interp::new(Vec::new(), PathBuf::new());
+    interp.colors_inc_builtin();
+    interp.run_main(&path, &src)?;
+    match interp.lookup("Spektral_Expr_Value") {
+        Some(Val::F(f)) => Ok(Num::F(*f)),
+        Some(Val::V(v)) => Ok(Num::V(v.clone())),
+        Some(v) => Err(Diagnostic::new(format!("`{text}` is a {}, not a number", v.kind()))),
+        None => Err(Diagnostic::new(format!("cannot evaluate `{text}`"))),
     }
-    let opts = PovOptions::default();
-    let mut l = Lowerer::new(&opts, Vec::new(), true, Span::synthetic("<expr>"));
-    let ctx = Ctx::new(file, text);
-    l.eval(&ctx, &e)
 }

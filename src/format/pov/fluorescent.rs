@@ -23,14 +23,15 @@ impl<'o> Lowerer<'o> {
                 )
                 .with_hint("fluorescent \"dye.bfc\" or fluorescent { excitation 380 emission 450 quantum_yield 0.8 }; see grammar/pov.ebnf"));
         };
-        let dir = ctx.file.parent().unwrap_or(Path::new(""));
+        let file = ctx.file_of(e.pos);
+        let dir = file.parent().unwrap_or(Path::new(""));
         let path = dir.join(name);
         if !path.is_file() {
             return Err(self
                 .err(ctx, e.pos, format!("BFC file \"{name}\" not found"))
                 .with_hint(format!(
                     "the name is relative to the folder of {} ({})",
-                    ctx.file.display(),
+                    file.display(),
                     path.display()
                 )));
         }

@@ -81,6 +81,8 @@ impl<'o> Lowerer<'o> {
                 }
             }
         }
+        let mut pattern: Option<(String, Pos)> = None;
+        let mut pattern_map = false;
         for prop in &b.props {
             match (prop.name.as_str(), &prop.value) {
                 ("checker", PropValue::List(list)) => {
@@ -106,6 +108,29 @@ impl<'o> Lowerer<'o> {
                     );
                 }
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &prop.name, prop.pos, "")?,
+                (_, PropValue::Noted) => {}
+                ("color_map" | "colour_map" | "pigment_map", PropValue::Map(m)) => {
+                    let c = self.map_average(ctx, m)?;
+                    p.colour = c;
+                    pattern_map = true;
+                }
+                (name, v) if super::grammar::is_pattern(name) => {
+                    if let PropValue::List(list) = v {
+                        // checker-like patterns with their colours listed
+                        if !list.is_empty() && name != "julia" && name != "magnet" {
+                            let mut sum = [0.0; 5];
+                            for e in list {
+                                let c = self.colour(ctx, e)?;
+                                for k in 0..5 {
+                                    sum[k] += c[k] / list.len() as f64;
+                                }
+                            }
+                            p.colour = sum;
+                            pattern_map = true;
+                        }
+                    }
+                    pattern = Some((name.to_string(), prop.pos));
+                }
                 ("quick_color" | "quick_colour", PropValue::Expr(e)) => {
                     self.colour(ctx, e)?;
                 }
@@ -127,7 +152,49 @@ impl<'o> Lowerer<'o> {
                 }
             }
         }
+        if let Some((name, pos)) = pattern {
+            if !pattern_map {
+                // POV-Ray's default colour map runs from black to white.
+                p.colour = [0.5, 0.5, 0.5, 0.0, 0.0];
+            }
+            let span = self.span(ctx, pos);
+            let c = p.colour;
+            self.warn(
+                &span,
+                format!("pigment pattern `{name}` is rendered as its average colour <{:.3}, {:.3}, {:.3}> (spektral has no procedural patterns yet)", c[0], c[1], c[2]),
+            );
+        }
         Ok(p)
+    }
+
+    /// The average colour of a colour or pigment map over pattern values 0 to 1 (the map
+    /// is linear between its entries and constant beyond the first and last).
+    pub(super) fn map_average(&mut self, ctx: &Ctx, m: &[(f64, Block)]) -> Result<[f64; 5]> {
+        let mut pts: Vec<(f64, [f64; 5])> = Vec::new();
+        for (v, b) in m {
+            let c = if b.keyword == "color" {
+                self.colour(ctx, b.base.as_ref().unwrap())?
+            } else {
+                self.pigment(ctx, b, None)?.colour
+            };
+            pts.push((v.clamp(0.0, 1.0), c));
+        }
+        let mut avg = [0.0; 5];
+        let mut add = |w: f64, c: &[f64; 5]| {
+            for k in 0..5 {
+                avg[k] += w * c[k];
+            }
+        };
+        add(pts[0].0, &pts[0].1);
+        for w in pts.windows(2) {
+            let (a, b) = (&w[0], &w[1]);
+            let len = (b.0 - a.0).max(0.0);
+            let mid: [f64; 5] = std::array::from_fn(|k| 0.5 * (a.1[k] + b.1[k]));
+            add(len, &mid);
+        }
+        let last = pts.last().unwrap();
+        add(1.0 - last.0, &last.1);
+        Ok(avg)
     }
 
     /// The declared value a block starts from (`finish { F_Name … }`): `None` when the block
@@ -220,6 +287,7 @@ impl<'o> Lowerer<'o> {
                     f.conductor = None;
                 }
                 ("conserve_energy", _) => {}
+                (_, PropValue::Noted) => self.note(ctx, &p.name, p.pos),
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
                 _ => {}
             }
@@ -245,6 +313,31 @@ impl<'o> Lowerer<'o> {
                     let old = std::mem::take(&mut t.finish);
                     t.finish = self.finish(ctx, fb, old)?;
                 }
+                ("texture_map", PropValue::Map(m)) => {
+                    // The first entry's texture with the map's average colour.
+                    let mut first: Option<Tex> = None;
+                    let mut pm = Vec::new();
+                    for (v, tb) in m {
+                        let tx = self.texture(ctx, tb, None)?;
+                        let pig = tx.pigment.clone().unwrap_or_default();
+                        let mut cb = tb.clone();
+                        cb.keyword = "color";
+                        cb.base = Some(Expr {
+                            kind: ExprKind::Vector(pig.colour.iter().map(|&f| Expr { kind: ExprKind::Num(f), pos: tb.pos }).collect()),
+                            pos: tb.pos,
+                        });
+                        cb.props.clear();
+                        pm.push((*v, cb));
+                        first.get_or_insert(tx);
+                    }
+                    let c = self.map_average(ctx, &pm)?;
+                    let mut tx = first.unwrap_or_default();
+                    tx.pigment = Some(Pig { colour: c, spectrum: None });
+                    t = tx;
+                    let span = self.span(ctx, p.pos);
+                    self.warn(&span, "texture_map is rendered as its first texture with the map's average colour (spektral has no procedural patterns yet)");
+                }
+                (_, PropValue::Noted) => self.note(ctx, &p.name, p.pos),
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
                 _ => {
                     self.transform_prop(ctx, p)?;

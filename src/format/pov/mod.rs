@@ -93,9 +93,11 @@ pub mod eval;
 mod flatten;
 mod fluorescent;
 pub mod grammar;
+pub mod lex;
 mod light;
 mod material;
 mod object;
+pub mod source;
 pub mod write;
 
 pub use write::{EmittedPov, to_pov};
@@ -110,6 +112,9 @@ pub struct PovOptions {
     /// Constructs outside the subset (CSG, macros, isosurfaces, fog, ...) become warnings
     /// and are left out, instead of errors.
     pub skip_unsupported: bool,
+    /// Folders searched for `#include` files, images and fonts after the scene's own
+    /// folder (`-L` / POV-Ray's `+L`); POV-Ray's configured `Library_Path`s follow.
+    pub library_paths: Vec<std::path::PathBuf>,
 }
 
 /// A loaded scene and what was approximated or left out on the way.

@@ -241,6 +241,7 @@ impl<'o> Lowerer<'o> {
                     b.span = span;
                     b
                 }
+                Some(Value::Failed(d)) => return Err((**d).clone()),
                 Some(v) => {
                     let k = v.kind();
                     return Err(self.err(ctx, o.pos, format!("`{n}` is a {k}, not an object")));
@@ -310,6 +311,29 @@ impl<'o> Lowerer<'o> {
             ObjectKind::Light { position } => {
                 let position = self.vec3(ctx, position)?;
                 self.bare(ObjKind::Light(LightVal::at(position)), span)
+            }
+            ObjectKind::Csg { op, children } => {
+                // Not yet real ray–CSG: a difference is rendered as the object it cuts
+                // from, an intersection as its first bounded member (a plane is a
+                // half-space there), each with a warning.
+                let pick = match *op {
+                    "difference" => children.first(),
+                    _ => children
+                        .iter()
+                        .find(|c| !matches!(&c.kind, ObjectKind::Primitive { name: "plane", .. }))
+                        .or(children.first()),
+                };
+                let Some(first) = pick else {
+                    return Ok(None);
+                };
+                self.warn(
+                    &span,
+                    format!("`{op}` is approximated by {} (spektral does not cut objects yet: no ray–CSG)", if *op == "difference" { "its first member, without the cuts" } else { "one of its members, uncut" }),
+                );
+                let Some(k) = self.object(ctx, first)? else {
+                    return Ok(None);
+                };
+                self.bare(ObjKind::Union(vec![k]), span)
             }
             ObjectKind::Unsupported(what) => {
                 self.unsupported(ctx, what, o.pos, "")?;
@@ -623,6 +647,7 @@ impl<'o> Lowerer<'o> {
             let span = self.span(ctx, p.pos);
             match (p.name.as_str(), &p.value) {
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
+                (_, PropValue::Noted) => self.note(ctx, &p.name, p.pos),
                 (
                     "color" | "spotlight" | "parallel" | "shadowless" | "point_at" | "radius"
                     | "falloff" | "tightness" | "fade_distance" | "fade_power"

@@ -1,42 +1,39 @@
-//! Keyword blocks with property lists: camera, background, global_settings, transform,
-//! texture, pigment, finish (with spektral's fluorescent), interior and material.
+//! Keyword blocks (rules `camera`, `texture`, `pigment`, `finish`, `interior`, `material`,
+//! `transform`, `global_settings`, ... of grammar/pov.ebnf): a table per block of the
+//! properties spektral renders and how each is written. A POV-Ray keyword the table does not
+//! hold is read over (its braces or values) and recorded as `Unsupported`, so that `eval`
+//! reports it located (or, with `skip_unsupported`, warns); a word that is no POV keyword is
+//! an error here.
 
 use super::*;
+use crate::format::pov::lex::Tok;
 
-// ---------------------------------------------------------------------------------------
-// Keyword blocks
-// ---------------------------------------------------------------------------------------
-
-/// How a property keyword inside a block takes its value.
 #[derive(Clone, Copy)]
 pub(super) enum Arg {
     Flag,
     Expr,
     OptExpr,
-    /// A nested block parsed by this rule.
-    Sub(for<'a> fn(&'a str) -> R<'a, Block>),
-    /// `transform { ... }` or `transform Name`.
+    Sub(fn(&mut Interp, Pos) -> Result<Block>),
     Transform,
-    /// `reflection 0.5` or `reflection { ... }`.
     Reflection,
-    /// `checker c1, c2` (the colours are optional).
     List,
-    /// `fluorescent "dye.bfc"` or `fluorescent { ... }`.
     Fluorescent,
-    /// `reflectance 0.5`, `reflectance rgb <..>`, `reflectance spectrum "name"` or
-    /// `reflectance spectrum { <λ, v>, ... }`.
     Reflectance,
-    /// Outside the subset: skipped.
+    /// `color_map { [v colour] ... }` (or a declared map).
+    ColorMap,
+    /// `pigment_map` / `texture_map { [v body] ... }` (bodies as in `pigment { }`).
+    BodyMap(&'static str),
+    /// Read over and left out with a note (see `eval::note`).
+    Noted,
     Unsupported,
 }
 
-/// What may stand before the properties.
 #[derive(Clone, Copy, PartialEq)]
 pub(super) enum Base {
     None,
-    /// An identifier to start from (`finish { F_Shiny phong 1 }`).
+    /// A declared name of the block's kind may come first.
     Ident,
-    /// An expression (a colour for `pigment` and `background`).
+    /// A declared name or an expression (a colour) may come first.
     Expr,
 }
 
@@ -48,314 +45,606 @@ pub(super) const TRANSFORM_PROPS: &[(&str, Arg)] = &[
     ("transform", Arg::Transform),
 ];
 
-/// Parses `keyword { [base] { prop } }` with the given property table (plus the transform
-/// modifiers when `transforms`).
-pub(super) fn block<'a>(
-    i: &'a str,
-    keyword: &'static str,
-    base: Base,
-    props: &[(&str, Arg)],
-    transforms: bool,
-) -> R<'a, Block> {
-    let (i, ()) = ws(i)?;
-    let pos = Pos::of(i);
-    let (r, _) = kw(keyword)(i)?;
-    let (r, _) = expect_sym(r, '{', &format!("after `{keyword}`"))?;
-    let (r, base) = match base {
-        Base::None => (r, None),
-        Base::Ident => match ident(r) {
-            Ok((_, w)) if !is_keyword(w) => {
-                let (r2, e) = primary(r)?;
-                (r2, Some(e))
-            }
-            _ => (r, None),
-        },
-        Base::Expr => {
-            if starts_expr(r)
-                || matches!(
-                    peek_word(r),
-                    Some("color" | "colour" | "rgb" | "rgbf" | "rgbt" | "rgbft")
-                )
-            {
-                let (r2, e) = required_expr(r, &format!("in `{keyword}`"))?;
-                (r2, Some(e))
-            } else {
-                (r, None)
-            }
+impl Interp {
+    /// An evaluated value as a constant syntax node.
+    pub(super) fn const_expr(&self, v: Val, pos: Pos) -> Result<Expr> {
+        let finite = match &v {
+            Val::F(f) => f.is_finite(),
+            Val::V(v) => v.iter().all(|f| f.is_finite()),
+            _ => true,
+        };
+        if !finite {
+            return Err(self.err(pos, "this expression is not a finite number (NaN or infinity)"));
         }
-    };
-    let (r, props) = prop_list(r, keyword, props, transforms)?;
-    let (r, _) = expect_sym(r, '}', &format!("or a property of `{keyword}`"))?;
-    Ok((
-        r,
-        Block {
-            keyword,
-            pos,
-            base,
-            props,
-        },
-    ))
-}
+        let kind = match v {
+            Val::F(f) => ExprKind::Num(f),
+            Val::V(v) => ExprKind::Vector(v.into_iter().map(|f| Expr { kind: ExprKind::Num(f), pos }).collect()),
+            Val::S(s) => ExprKind::Str(s),
+            Val::Decl { name, .. } => ExprKind::Ident(name),
+            o => return Err(self.err(pos, format!("a {} cannot be used here", o.kind()))),
+        };
+        Ok(Expr { kind, pos })
+    }
 
-/// Properties until `}` (not consumed). Unknown keywords are errors naming the block.
-pub(super) fn prop_list<'a>(
-    mut r: &'a str,
-    keyword: &str,
-    table: &[(&str, Arg)],
-    transforms: bool,
-) -> R<'a, Vec<Prop>> {
-    let mut props = Vec::new();
-    loop {
-        let (r1, ()) = ws(r)?;
-        r = r1;
-        if r.starts_with('}') || r.is_empty() {
-            return Ok((r, props));
+    /// An expression, evaluated, as a constant node.
+    pub(super) fn expr_node(&mut self, context: &str) -> Result<Expr> {
+        let p = self.here()?;
+        let declared = matches!(self.peek_word()?, Some(w) if matches!(self.lookup(&w), Some(Val::Decl { .. })));
+        if !declared && !self.starts_expr()? {
+            let found = match self.peek()? {
+                Some(t) => describe(&t.tok),
+                None => "the end of the file".into(),
+            };
+            return Err(self.err(p, format!("expected a value {context}, found {found}")));
         }
-        let pos = Pos::of(r);
-        let Some(w) = peek_word(r) else {
-            return fail(
-                r,
-                format!(
-                    "expected a property of `{keyword}` or `}}`, found {}",
-                    found(r)
-                ),
-            );
+        let v = self.value()?;
+        self.const_expr(v, p)
+    }
+
+    /// Reads a block `{ ... }` after its keyword.
+    pub(super) fn block(
+        &mut self,
+        keyword: &'static str,
+        pos: Pos,
+        base: Base,
+        props: &[(&str, Arg)],
+        transforms: bool,
+    ) -> Result<Block> {
+        self.expect_sym('{', &format!("after `{keyword}`"))?;
+        let b = self.block_body(keyword, pos, base, props, transforms)?;
+        self.expect_sym('}', &format!("or a property of `{keyword}`"))?;
+        Ok(b)
+    }
+
+    /// A block's inside (without its braces): for map entries `[v body]` too.
+    pub(super) fn block_body(
+        &mut self,
+        keyword: &'static str,
+        pos: Pos,
+        base: Base,
+        props: &[(&str, Arg)],
+        transforms: bool,
+    ) -> Result<Block> {
+        self.enter(pos)?;
+        let base = match base {
+            Base::None => None,
+            Base::Ident => match self.peek_word()? {
+                Some(w) if matches!(self.lookup(&w), Some(Val::Decl { .. } | Val::Arr(_))) => {
+                    Some(self.expr_node(&format!("in `{keyword}`"))?)
+                }
+                _ => None,
+            },
+            Base::Expr => {
+                let is_value = self.starts_expr()?
+                    || matches!(self.peek_word()?, Some(w) if matches!(self.lookup(&w), Some(Val::Decl { .. })));
+                if is_value {
+                    Some(self.expr_node(&format!("in `{keyword}`"))?)
+                } else {
+                    None
+                }
+            }
         };
-        let arg = table
-            .iter()
-            .chain(if transforms { TRANSFORM_PROPS } else { &[] })
-            .find(|(n, _)| *n == w)
-            .map(|(_, a)| *a);
-        let Some(arg) = arg else {
-            return fail(
-                r,
-                format!("`{w}` is not a property of `{keyword}` in spektral's POV subset"),
-            );
+        let props = self.prop_list(keyword, props, transforms)?;
+        self.leave();
+        Ok(Block { keyword, pos, base, props })
+    }
+
+    pub(super) fn prop_list(&mut self, keyword: &str, table: &[(&str, Arg)], transforms: bool) -> Result<Vec<Prop>> {
+        let mut props = Vec::new();
+        loop {
+            let Some(t) = self.peek()? else { return Ok(props) };
+            let pos = t.pos;
+            let w = match &t.tok {
+                Tok::Sym('}' | ']') => return Ok(props),
+                Tok::Word(w) => w.clone(),
+                other => {
+                    let f = describe(other);
+                    return Err(self.err(pos, format!("expected a property of `{keyword}` or `}}`, found {f}")));
+                }
+            };
+            let arg = table
+                .iter()
+                .chain(if transforms { TRANSFORM_PROPS } else { &[] })
+                .find(|(n, _)| *n == w)
+                .map(|(_, a)| *a);
+            let arg = match arg {
+                Some(a) => a,
+                None if is_reserved(&w) && !self.is_declared(&w) => Arg::Unsupported,
+                None => {
+                    if self.is_declared(&w) {
+                        let k = self.lookup(&w).map_or("", |v| v.kind());
+                        return Err(self.err(pos, format!("`{w}` (a declared {k}) cannot stand here in `{keyword}`")));
+                    }
+                    let hint = if crate::format::pov::colors::lookup(&w).is_some() {
+                        format!("`{w}` is defined in colors.inc: add #include \"colors.inc\"")
+                    } else {
+                        format!("a typo of a property, or declare it first: #declare {w} = ...;")
+                    };
+                    return Err(self
+                        .err(pos, format!("`{w}` is neither a property of `{keyword}` nor a declared identifier"))
+                        .with_hint(hint));
+                }
+            };
+            self.next()?;
+            let value = self.prop_value(pos, &w, arg)?;
+            props.push(Prop { name: w, pos, value });
+        }
+    }
+
+    pub(super) fn prop_value(&mut self, pos: Pos, w: &str, arg: Arg) -> Result<PropValue> {
+        Ok(match arg {
+            Arg::Flag => PropValue::Flag,
+            Arg::Expr => PropValue::Expr(self.expr_node(&format!("after `{w}`"))?),
+            Arg::OptExpr => {
+                if self.starts_expr()? {
+                    PropValue::Expr(self.expr_node("")?)
+                } else {
+                    PropValue::Flag
+                }
+            }
+            Arg::Sub(f) => PropValue::Block(f(self, pos)?),
+            Arg::Transform => {
+                if let Some(n) = self.peek_word()? {
+                    if let Some(Val::Decl { name, .. }) = self.lookup(&n).cloned() {
+                        self.next()?;
+                        return Ok(PropValue::Ident(name));
+                    }
+                }
+                PropValue::Block(transform(self, pos)?)
+            }
+            Arg::Reflection => {
+                if self.peek_sym('{')? {
+                    PropValue::Block(reflection(self, pos)?)
+                } else {
+                    PropValue::Expr(self.expr_node("after `reflection`")?)
+                }
+            }
+            Arg::List => {
+                let mut list = Vec::new();
+                while self.starts_expr()? || matches!(self.peek_word()?, Some(w) if matches!(self.lookup(&w), Some(Val::Decl{..}))) {
+                    list.push(self.expr_node("")?);
+                    self.eat_sym(',')?;
+                }
+                PropValue::List(list)
+            }
+            Arg::Fluorescent => {
+                if self.peek_sym('{')? {
+                    PropValue::Block(fluorescent(self, pos)?)
+                } else {
+                    PropValue::Expr(self.expr_node("after `fluorescent` (a quoted BFC file name or `{`)")?)
+                }
+            }
+            Arg::Reflectance => self.reflectance()?,
+            Arg::Unsupported => {
+                self.skip_args()?;
+                PropValue::Unsupported
+            }
+            Arg::Noted => {
+                self.skip_args()?;
+                PropValue::Noted
+            }
+            Arg::ColorMap => PropValue::Map(self.color_map(pos)?),
+            Arg::BodyMap(kind) => PropValue::Map(self.body_map(kind, pos)?),
+        })
+    }
+
+    /// Reads over an unsupported keyword's arguments: a brace block, or the values that
+    /// follow (directives inside still run, as POV-Ray would run them).
+    pub(super) fn skip_args(&mut self) -> Result<()> {
+        if self.peek_sym('{')? {
+            return self.skip_braces();
+        }
+        while self.starts_expr()? {
+            self.value()?;
+            self.eat_sym(',')?;
+        }
+        Ok(())
+    }
+
+    pub(super) fn skip_braces(&mut self) -> Result<()> {
+        let open = self.expect_sym('{', "")?;
+        let mut depth = 1usize;
+        loop {
+            let Some(t) = self.next()? else {
+                return Err(self.err(open, "this `{` is never closed"));
+            };
+            match t.tok {
+                Tok::Sym('{') => depth += 1,
+                Tok::Sym('}') => {
+                    depth -= 1;
+                    if depth == 0 {
+                        return Ok(());
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// `{ [v colour] ... }`, `{ [v1, v2 colour colour] ... }` (POV 3.1's form), or
+    /// `{ Declared_Map }`.
+    pub(super) fn color_map(&mut self, pos: Pos) -> Result<Vec<(f64, Block)>> {
+        self.expect_sym('{', "after `color_map`")?;
+        let mut out = Vec::new();
+        if let Some(w) = self.peek_word()? {
+            if let Some(Val::Map(m)) = self.lookup(&w).cloned() {
+                self.next()?;
+                self.expect_sym('}', "after the colour map's name")?;
+                return Ok((*m).clone());
+            }
+        }
+        while self.eat_sym('[')? {
+            let p = self.here()?;
+            let v = self.float_expr()?;
+            if self.eat_sym(',')? {
+                let v2 = self.float_expr()?;
+                let c1 = self.expr_node("(the first colour)")?;
+                let c2 = self.expr_node("(the second colour)")?;
+                out.push((v, Block { keyword: "color", pos: p, base: Some(c1), props: Vec::new() }));
+                out.push((v2, Block { keyword: "color", pos: p, base: Some(c2), props: Vec::new() }));
+            } else {
+                let c = self.expr_node("(the entry's colour)")?;
+                out.push((v, Block { keyword: "color", pos: p, base: Some(c), props: Vec::new() }));
+            }
+            self.expect_sym(']', "after the colour map entry")?;
+        }
+        self.expect_sym('}', "or `[` in `color_map`")?;
+        if out.is_empty() {
+            return Err(self.err(pos, "a color_map needs entries `[value colour]`"));
+        }
+        Ok(out)
+    }
+
+    /// `pigment_map { [v pigment_body] ... }`, `texture_map { [v texture_body] ... }`.
+    fn body_map(&mut self, kind: &'static str, pos: Pos) -> Result<Vec<(f64, Block)>> {
+        self.expect_sym('{', &format!("after `{kind}_map`"))?;
+        let mut out = Vec::new();
+        while self.eat_sym('[')? {
+            let p = self.here()?;
+            let v = self.float_expr()?;
+            self.eat_sym(',')?;
+            let b = match kind {
+                "pigment" => self.block_body("pigment", p, Base::Expr, PIGMENT_PROPS, true)?,
+                _ => self.block_body("texture", p, Base::Ident, TEXTURE_PROPS, true)?,
+            };
+            self.expect_sym(']', "after the map entry")?;
+            out.push((v, b));
+        }
+        self.expect_sym('}', &format!("or `[` in `{kind}_map`"))?;
+        if out.is_empty() {
+            return Err(self.err(pos, format!("a {kind}_map needs entries `[value ...]`")));
+        }
+        Ok(out)
+    }
+
+    fn reflectance(&mut self) -> Result<PropValue> {
+        if self.peek_word()?.as_deref() != Some("spectrum") {
+            return Ok(PropValue::Expr(self.expr_node("after `reflectance`")?));
+        }
+        self.next()?;
+        if !self.peek_sym('{')? {
+            let e = self.expr_node("after `spectrum` (a quoted name or `{ <λ, value>, ... }`)")?;
+            return Ok(PropValue::List(vec![e]));
+        }
+        self.next()?;
+        let mut points = Vec::new();
+        while !self.peek_sym('}')? {
+            points.push(self.expr_node("in `spectrum { }` (points `<λ, value>`)")?);
+            self.eat_sym(',')?;
+        }
+        self.expect_sym('}', "after the points of `spectrum { }`")?;
+        Ok(PropValue::List(points))
+    }
+
+    /// What follows `#declare Name =`.
+    pub(super) fn decl_value(&mut self, name: &str) -> Result<Val> {
+        let p = self.here()?;
+        let Some(w) = self.peek_word()? else {
+            return self.value();
         };
-        let (r2, _) = ident(r)?;
-        let (r2, value) = prop_value(r, r2, w, arg)?;
-        props.push(Prop {
-            name: w.to_string(),
+        let emit = |s: &mut Interp, kind: &'static str, value: DeclValue| {
+            let n = s.emit_name(name);
+            s.items.push(Item::Declare { name: n.clone(), local: false, value, pos: p });
+            Val::Decl { name: n, kind }
+        };
+        if super::object::is_object_start(&w) {
+            let o = self.object()?;
+            return Ok(emit(self, "object", DeclValue::Object(o)));
+        }
+        let block_fn: Option<(&'static str, fn(&mut Interp, Pos) -> Result<Block>)> = match w.as_str() {
+            "texture" => Some(("texture", texture)),
+            "pigment" => Some(("pigment", pigment)),
+            "finish" => Some(("finish", finish)),
+            "interior" => Some(("interior", interior)),
+            "material" => Some(("material", material)),
+            "transform" => Some(("transform", transform)),
+            "camera" => Some(("camera", super::object::camera)),
+            _ => None,
+        };
+        if let Some((kind, f)) = block_fn {
+            self.next()?;
+            let b = f(self, p)?;
+            let layered = |s: &mut Interp| -> Result<bool> { Ok(matches!(s.peek_cont()?, Some(Tok::Word(w)) if w == "texture")) };
+            if kind == "texture" && layered(self)? {
+                // A layered texture: the layers on top are approximated away.
+                let lp = self.here()?;
+                while layered(self)? {
+                    self.next()?;
+                    texture(self, lp)?;
+                }
+                self.warn(lp, format!("`{name}` is a layered texture: spektral renders its first layer only"));
+            }
+            let value = match kind {
+                "texture" => DeclValue::Texture(b),
+                "pigment" => DeclValue::Pigment(b),
+                "finish" => DeclValue::Finish(b),
+                "interior" => DeclValue::Interior(b),
+                "material" => DeclValue::Material(b),
+                "transform" => DeclValue::Transform(b),
+                _ => DeclValue::Camera(b),
+            };
+            return Ok(emit(self, kind, value));
+        }
+        match w.as_str() {
+            "array" => {
+                self.next()?;
+                return self.array_value(p);
+            }
+            "function" => {
+                self.next()?;
+                return self.function_value(p);
+            }
+            "color_map" | "colour_map" => {
+                self.next()?;
+                let m = self.color_map(p)?;
+                return Ok(Val::Map(Rc::new(m)));
+            }
+            "normal" | "pigment_map" | "normal_map" | "texture_map"
+            | "slope_map" | "density_map" | "media" | "density" | "fog" | "rainbow" | "sky_sphere"
+            | "spline" | "photons" | "light_group" | "material_map" | "interior_texture" => {
+                // Kinds that only unsupported constructs use: kept by name, an error where used.
+                self.next()?;
+                let kind: &'static str = KIND_NAMES.iter().find(|k| **k == w).copied().unwrap_or("value");
+                self.skip_args()?;
+                let n = self.emit_name(name);
+                self.items.push(Item::Declare { name: n.clone(), local: false, value: DeclValue::Unsupported { what: kind.to_string(), pos: p }, pos: p });
+                return Ok(Val::Decl { name: n, kind });
+            }
+            _ => {}
+        }
+        self.value()
+    }
+
+    /// `array [n][m]... [ { values } ]` after `array`.
+    fn array_value(&mut self, p: Pos) -> Result<Val> {
+        let mut dims = Vec::new();
+        while self.peek_sym('[')? {
+            self.next()?;
+            if self.peek_sym(']')? {
+                return Err(self.err(p, "an array needs its size (`array[N]`)"));
+            }
+            let dp = self.here()?;
+            let n = self.float_expr()?;
+            if !(n >= 1.0 && n <= 1e7) {
+                return Err(self.err(dp, format!("an array size must be 1 to 10⁷, found {n}")));
+            }
+            dims.push(n as usize);
+            self.expect_sym(']', "after the array size")?;
+        }
+        if dims.is_empty() {
+            return Err(self.err(p, "expected `[` and the array's size after `array`"));
+        }
+        let total: usize = dims.iter().product();
+        if total > 10_000_000 {
+            return Err(self.err(p, "this array has more than 10⁷ elements"));
+        }
+        let mut data = vec![None; total];
+        if self.peek_sym('{')? {
+            let mut flat = Vec::new();
+            self.array_init(&mut flat)?;
+            if flat.len() > total {
+                return Err(self.err(p, format!("the array has {total} elements, its initializer {}", flat.len())));
+            }
+            for (k, v) in flat.into_iter().enumerate() {
+                data[k] = Some(v);
+            }
+        }
+        Ok(Val::Arr(Box::new(super::expr::Array { dims, data })))
+    }
+
+    /// `{ v, v, ... }` and nested `{ {..}, {..} }`, flattened in order.
+    fn array_init(&mut self, out: &mut Vec<Val>) -> Result<()> {
+        self.expect_sym('{', "")?;
+        loop {
+            if self.eat_sym('}')? {
+                return Ok(());
+            }
+            if self.peek_sym('{')? {
+                self.array_init(out)?;
+            } else {
+                let p = self.here()?;
+                let w = self.peek_word()?;
+                match w {
+                    Some(w) if super::object::is_object_start(&w) || matches!(w.as_str(), "texture" | "pigment" | "finish" | "material" | "interior" | "normal") => {
+                        let v = self.decl_value(&format!("array element {}", out.len()))?;
+                        out.push(v);
+                    }
+                    _ => {
+                        let v = self.value()?;
+                        let _ = p;
+                        out.push(v);
+                    }
+                }
+            }
+            if !self.eat_sym(',')? {
+                self.expect_sym('}', "or `,` in the array's values")?;
+                return Ok(());
+            }
+        }
+    }
+
+    /// `function [ (params) ] { body }` after `function`: the body is kept as tokens and
+    /// evaluated when called. A pattern or pigment function has no float body.
+    pub(super) fn function_value(&mut self, p: Pos) -> Result<Val> {
+        let mut params = Vec::new();
+        if self.eat_sym('(')? {
+            loop {
+                match self.next()? {
+                    Some(Token { tok: Tok::Sym(')'), .. }) => break,
+                    Some(Token { tok: Tok::Sym(','), .. }) => {}
+                    Some(Token { tok: Tok::Word(w), .. }) => params.push(w),
+                    _ => return Err(self.err(p, "expected the function's parameter names")),
+                }
+            }
+        }
+        let open = self.expect_sym('{', "after `function`")?;
+        // The body's tokens, raw: a function body is an expression of its own language.
+        let mut body = Vec::new();
+        let mut depth = 1usize;
+        loop {
+            let Some(t) = self.raw()? else {
+                return Err(self.err(open, "this function's `{` is never closed"));
+            };
+            match t.tok {
+                Tok::Sym('{') => depth += 1,
+                Tok::Sym('}') => {
+                    depth -= 1;
+                    if depth == 0 {
+                        break;
+                    }
+                }
+                _ => {}
+            }
+            body.push(t);
+        }
+        let is_float = !matches!(body.first(), Some(Token { tok: Tok::Word(w), .. }) if matches!(w.as_str(), "pigment" | "pattern" | "internal" | "spline" | "transform"));
+        Ok(Val::Func(Rc::new(super::expr::Function {
+            params,
+            body: is_float.then(|| Arc::new(body)),
+            pos: p,
+        })))
+    }
+
+    /// `#default { texture {..} | pigment {..} | finish {..} | normal {..} }`
+    pub(super) fn default_block(&mut self, pos: Pos) -> Result<()> {
+        let b = self.block(
+            "#default",
             pos,
-            value,
-        });
-        r = r2;
+            Base::None,
+            &[
+                ("texture", Arg::Sub(texture)),
+                ("pigment", Arg::Sub(pigment)),
+                ("finish", Arg::Sub(finish)),
+                ("normal", Arg::Unsupported),
+            ],
+            false,
+        )?;
+        self.items.push(Item::Default(b));
+        Ok(())
     }
 }
 
-/// `before` starts at the keyword `w`, `r` just after it.
-pub(super) fn prop_value<'a>(before: &'a str, r: &'a str, w: &str, arg: Arg) -> R<'a, PropValue> {
-    Ok(match arg {
-        Arg::Flag => (r, PropValue::Flag),
-        Arg::Expr => {
-            let (r, e) = required_expr(r, &format!("after `{w}`"))?;
-            (r, PropValue::Expr(e))
-        }
-        Arg::OptExpr => {
-            if starts_expr(r) {
-                let (r, e) = expr(r)?;
-                (r, PropValue::Expr(e))
-            } else {
-                (r, PropValue::Flag)
-            }
-        }
-        Arg::Sub(f) => {
-            // The sub-rule reads its keyword itself.
-            let (r, b) = f(before)?;
-            (r, PropValue::Block(b))
-        }
-        Arg::Transform => {
-            if let Ok((r2, name)) = ident(r) {
-                if !is_keyword(name) {
-                    return Ok((r2, PropValue::Ident(name.to_string())));
-                }
-            }
-            let (r, b) = transform(before)?;
-            (r, PropValue::Block(b))
-        }
-        Arg::Reflection => {
-            if skip_ws_lenient(r).starts_with('{') {
-                let (r, b) = reflection(r)?;
-                (r, PropValue::Block(b))
-            } else {
-                let (r, e) = required_expr(r, "after `reflection`")?;
-                (r, PropValue::Expr(e))
-            }
-        }
-        Arg::List => {
-            let mut list = Vec::new();
-            let mut r = r;
-            while starts_expr(r)
-                || matches!(
-                    peek_word(r),
-                    Some("color" | "colour" | "rgb" | "rgbf" | "rgbt" | "rgbft")
-                )
-            {
-                let (r2, e) = expr(r)?;
-                list.push(e);
-                r = opt(sym(',')).parse(r2)?.0;
-            }
-            (r, PropValue::List(list))
-        }
-        Arg::Fluorescent => {
-            if skip_ws_lenient(r).starts_with('{') {
-                let (r, b) = fluorescent(r)?;
-                (r, PropValue::Block(b))
-            } else {
-                let (r, e) =
-                    required_expr(r, "after `fluorescent` (a quoted BFC file name or `{`)")?;
-                (r, PropValue::Expr(e))
-            }
-        }
-        Arg::Reflectance => reflectance(r)?,
-        Arg::Unsupported => {
-            let (r, ()) = skip_unsupported_args(r)?;
-            (r, PropValue::Unsupported)
-        }
-    })
+const KIND_NAMES: &[&str] = &[
+    "normal", "color_map", "colour_map", "pigment_map", "normal_map", "texture_map", "slope_map",
+    "density_map", "media", "density", "fog", "rainbow", "sky_sphere", "spline", "photons",
+    "light_group", "material_map", "interior_texture",
+];
+
+pub fn transform(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block("transform", pos, Base::Ident, &[("inverse", Arg::Flag)], true)
 }
 
-/// camera = "camera" "{" [ ident ] { camera_item } "}" ;
-/// camera_item = "perspective" | ( "location" | "look_at" | "angle" | "right" | "up"
-///             | "direction" | "sky" ) expr | transform_item
-///             | ( "orthographic" | "fisheye" | "panoramic" | "spherical" | "cylinder"
-///             | "aperture" | "blur_samples" | "focal_point" ) unsupported ;
-pub fn camera(i: &str) -> R<'_, Block> {
-    block(
-        i,
-        "camera",
-        Base::Ident,
-        &[
-            ("perspective", Arg::Flag),
-            ("location", Arg::Expr),
-            ("look_at", Arg::Expr),
-            ("angle", Arg::Expr),
-            ("right", Arg::Expr),
-            ("up", Arg::Expr),
-            ("direction", Arg::Expr),
-            ("sky", Arg::Expr),
-            ("orthographic", Arg::Unsupported),
-            ("fisheye", Arg::Unsupported),
-            ("panoramic", Arg::Unsupported),
-            ("spherical", Arg::Unsupported),
-            ("cylinder", Arg::Unsupported),
-            ("ultra_wide_angle", Arg::Unsupported),
-            ("omnimax", Arg::Unsupported),
-            ("aperture", Arg::Unsupported),
-            ("blur_samples", Arg::Unsupported),
-            ("focal_point", Arg::Unsupported),
-            ("normal", Arg::Unsupported),
-        ],
-        true,
-    )
+const TEXTURE_PROPS: &[(&str, Arg)] = &[
+    ("pigment", Arg::Sub(pigment)),
+    ("finish", Arg::Sub(finish)),
+    ("normal", Arg::Noted),
+    ("texture_map", Arg::BodyMap("texture")),
+    ("uv_mapping", Arg::Noted),
+];
+
+pub fn texture(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block("texture", pos, Base::Ident, TEXTURE_PROPS, true)
 }
 
-/// background = "background" "{" colour "}" ;
-pub fn background(i: &str) -> R<'_, Block> {
-    block(i, "background", Base::Expr, &[], false)
+/// Pattern modifiers that change where a pattern's colours fall, not which colours it
+/// has: spektral renders a pattern as its average colour, so they are read and unused.
+const PATTERN_MODIFIERS: &[&str] = &[
+    "turbulence", "octaves", "omega", "lambda", "frequency", "phase", "noise_generator",
+    "ramp_wave", "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave", "poly_wave",
+    "warp", "agate_turb", "brick_size", "mortar", "metric", "offset", "solid", "repeat",
+    "orientation", "accuracy", "map_type", "once", "interpolate", "use_index", "use_color",
+    "use_colour", "form", "coords", "exponent", "control0", "control1", "flip", "tolerance",
+];
+
+/// Patterns: (name, how its argument is written).
+pub const PATTERNS: &[(&str, Arg)] = &[
+    ("gradient", Arg::Expr),
+    ("bozo", Arg::Flag),
+    ("spotted", Arg::Flag),
+    ("marble", Arg::Flag),
+    ("agate", Arg::Flag),
+    ("granite", Arg::Flag),
+    ("wood", Arg::Flag),
+    ("leopard", Arg::Flag),
+    ("onion", Arg::Flag),
+    ("crackle", Arg::Flag),
+    ("ripples", Arg::Flag),
+    ("waves", Arg::Flag),
+    ("wrinkles", Arg::Flag),
+    ("bumps", Arg::Flag),
+    ("dents", Arg::Flag),
+    ("radial", Arg::Flag),
+    ("spiral1", Arg::Expr),
+    ("spiral2", Arg::Expr),
+    ("mandel", Arg::Expr),
+    ("julia", Arg::List),
+    ("magnet", Arg::List),
+    ("cells", Arg::Flag),
+    ("boxed", Arg::Flag),
+    ("cylindrical", Arg::Flag),
+    ("spherical", Arg::Flag),
+    ("planar", Arg::Flag),
+    ("quilted", Arg::Flag),
+    ("facets", Arg::Flag),
+    ("hexagon", Arg::List),
+    ("brick", Arg::List),
+    ("square", Arg::List),
+    ("triangular", Arg::List),
+    ("tiling", Arg::Expr),
+    ("pavement", Arg::Flag),
+    ("average", Arg::Flag),
+    ("slope", Arg::Expr),
+    ("aoi", Arg::OptExpr),
+    ("cubic", Arg::Flag),
+    ("dents", Arg::Flag),
+];
+
+const PIGMENT_PROPS: &[(&str, Arg)] = &[
+    ("checker", Arg::List),
+    ("quick_color", Arg::Expr),
+    ("quick_colour", Arg::Expr),
+    ("spectrum", Arg::Expr),
+    ("color_map", Arg::ColorMap),
+    ("colour_map", Arg::ColorMap),
+    ("pigment_map", Arg::BodyMap("pigment")),
+    ("uv_mapping", Arg::Noted),
+];
+
+pub fn pigment(s: &mut Interp, pos: Pos) -> Result<Block> {
+    let mut props: Vec<(&str, Arg)> = PIGMENT_PROPS.to_vec();
+    for (n, a) in PATTERNS {
+        props.push((n, *a));
+    }
+    for n in PATTERN_MODIFIERS {
+        props.push((n, Arg::Noted));
+    }
+    s.block("pigment", pos, Base::Expr, &props, true)
 }
 
-/// global_settings = "global_settings" "{" { ( "assumed_gamma" | "ambient_light"
-///                 | "max_trace_level" | "adc_bailout" | "number_of_waves" ) expr
-///                 | ( "radiosity" | "photons" | "subsurface" ) unsupported } "}" ;
-pub fn global_settings(i: &str) -> R<'_, Block> {
-    block(
-        i,
-        "global_settings",
-        Base::None,
-        &[
-            ("assumed_gamma", Arg::Expr),
-            ("ambient_light", Arg::Expr),
-            ("max_trace_level", Arg::Expr),
-            ("adc_bailout", Arg::Expr),
-            ("number_of_waves", Arg::Expr),
-            ("charset", Arg::Unsupported),
-            ("radiosity", Arg::Unsupported),
-            ("photons", Arg::Unsupported),
-            ("subsurface", Arg::Unsupported),
-            ("irid_wavelength", Arg::Unsupported),
-        ],
-        false,
-    )
-}
-
-/// transform = "transform" "{" [ ident ] { transform_item | "inverse" } "}" ;
-/// transform_item = "translate" expr | "rotate" expr | "scale" expr | "matrix" expr
-///                | "transform" ( ident | transform ) ;
-pub fn transform(i: &str) -> R<'_, Block> {
-    block(i, "transform", Base::Ident, &[("inverse", Arg::Flag)], true)
-}
-
-/// texture = "texture" "{" [ ident ] { "pigment" pigment | "finish" finish
-///         | transform_item | "normal" unsupported } "}" ;
-pub fn texture(i: &str) -> R<'_, Block> {
-    block(
-        i,
-        "texture",
-        Base::Ident,
-        &[
-            ("pigment", Arg::Sub(pigment)),
-            ("finish", Arg::Sub(finish)),
-            ("normal", Arg::Unsupported),
-            ("uv_mapping", Arg::Unsupported),
-        ],
-        true,
-    )
-}
-
-/// pigment = "pigment" "{" [ colour | ident ] { "checker" [ colour [ "," ] colour ]
-///         | "quick_color" colour | "spectrum" string | transform_item
-///         | pattern unsupported } "}" ;
-/// pattern = "gradient" | "bozo" | "marble" | "agate" | "image_map" | "color_map" | ... ;
-pub fn pigment(i: &str) -> R<'_, Block> {
-    block(
-        i,
-        "pigment",
-        Base::Expr,
-        &[
-            ("checker", Arg::List),
-            ("quick_color", Arg::Expr),
-            ("spectrum", Arg::Expr),
-            ("quick_colour", Arg::Expr),
-            ("color_map", Arg::Unsupported),
-            ("colour_map", Arg::Unsupported),
-            ("pigment_map", Arg::Unsupported),
-            ("image_map", Arg::Unsupported),
-            ("gradient", Arg::Unsupported),
-            ("bozo", Arg::Unsupported),
-            ("spotted", Arg::Unsupported),
-            ("marble", Arg::Unsupported),
-            ("agate", Arg::Unsupported),
-            ("granite", Arg::Unsupported),
-            ("wood", Arg::Unsupported),
-            ("leopard", Arg::Unsupported),
-            ("onion", Arg::Unsupported),
-            ("hexagon", Arg::Unsupported),
-            ("brick", Arg::Unsupported),
-            ("radial", Arg::Unsupported),
-            ("wrinkles", Arg::Unsupported),
-            ("bumps", Arg::Unsupported),
-            ("ripples", Arg::Unsupported),
-            ("waves", Arg::Unsupported),
-            ("crackle", Arg::Unsupported),
-            ("turbulence", Arg::Unsupported),
-            ("warp", Arg::Unsupported),
-            ("uv_mapping", Arg::Unsupported),
-        ],
-        true,
-    )
-}
-
-/// finish = "finish" "{" [ ident ] { finish_item } "}" ;
-/// finish_item = ( "ambient" | "diffuse" | "emission" | "specular" | "roughness" | "phong"
-///             | "phong_size" | "brilliance" ) expr | "metallic" [ expr ]
-///             | "reflection" ( expr | reflection ) | "conserve_energy"
-///             | "conductor" string | "fluorescent" fluorescent
-///             | ( "irid" | "crand" | "subsurface" ) unsupported ;
-pub fn finish(i: &str) -> R<'_, Block> {
-    block(
-        i,
+pub fn finish(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block(
         "finish",
+        pos,
         Base::Ident,
         &[
             ("ambient", Arg::Expr),
@@ -371,26 +660,18 @@ pub fn finish(i: &str) -> R<'_, Block> {
             ("conserve_energy", Arg::Flag),
             ("conductor", Arg::Expr),
             ("fluorescent", Arg::Fluorescent),
-            ("irid", Arg::Unsupported),
-            ("crand", Arg::Unsupported),
-            ("subsurface", Arg::Unsupported),
+            ("irid", Arg::Noted),
+            ("crand", Arg::Noted),
+            ("reflection_exponent", Arg::Noted),
+            ("specular_albedo", Arg::Noted),
         ],
         false,
     )
 }
 
-/// fluorescent = string
-///             | "{" { ( "excitation" | "excitation_width" | "emission" | "emission_width"
-///             | "quantum_yield" ) expr | "reflectance" reflectance } "}" ;
-/// (after the keyword `fluorescent`; spektral extension: a BFC-450 file, or the
-/// parametric re-radiation model with the parameters of the XML `fluorescent` bsdf. The
-/// string form is read by the caller as an expression.)
-pub fn fluorescent(i: &str) -> R<'_, Block> {
-    let (i, ()) = ws(i)?;
-    let pos = Pos::of(i);
-    let (r, _) = expect_sym(i, '{', "after `fluorescent`")?;
-    let (r, props) = prop_list(
-        r,
+pub fn fluorescent(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.expect_sym('{', "after `fluorescent`")?;
+    let props = s.prop_list(
         "fluorescent",
         &[
             ("excitation", Arg::Expr),
@@ -402,106 +683,39 @@ pub fn fluorescent(i: &str) -> R<'_, Block> {
         ],
         false,
     )?;
-    let (r, _) = expect_sym(r, '}', "or a property of `fluorescent`")?;
-    Ok((
-        r,
-        Block {
-            keyword: "fluorescent",
-            pos,
-            base: None,
-            props,
-        },
-    ))
+    s.expect_sym('}', "or a property of `fluorescent`")?;
+    Ok(Block { keyword: "fluorescent", pos, base: None, props })
 }
 
-/// reflectance = expr | "spectrum" ( string | "{" expr { [ "," ] expr } "}" ) ;
-/// (after the keyword `reflectance`: a float or colour is an `Expr`; the `spectrum`
-/// forms are a `List`, of one string (a catalogue name) or of `<λ, value>` points.)
-pub(super) fn reflectance(i: &str) -> R<'_, PropValue> {
-    if peek_word(i) != Some("spectrum") {
-        let (r, e) = required_expr(i, "after `reflectance`")?;
-        return Ok((r, PropValue::Expr(e)));
-    }
-    let (r, _) = kw("spectrum")(i)?;
-    if !skip_ws_lenient(r).starts_with('{') {
-        let (r, e) = required_expr(
-            r,
-            "after `spectrum` (a quoted name or `{ <λ, value>, ... }`)",
-        )?;
-        return Ok((r, PropValue::List(vec![e])));
-    }
-    let (mut r, _) = expect_sym(r, '{', "after `spectrum`")?;
-    let mut points = Vec::new();
-    loop {
-        if skip_ws_lenient(r).starts_with('}') {
-            break;
-        }
-        let (r2, e) = required_expr(r, "in `spectrum { }` (points `<λ, value>`)")?;
-        points.push(e);
-        r = opt(sym(',')).parse(r2)?.0;
-    }
-    let (r, _) = expect_sym(r, '}', "after the points of `spectrum { }`")?;
-    Ok((r, PropValue::List(points)))
-}
-
-/// reflection = "{" colour [ [ "," ] colour ] { "metallic" [ expr ] | "fresnel" expr
-///            | "falloff" expr | "exponent" expr } "}" ;
-/// (the block form, after the keyword `reflection`)
-pub fn reflection(i: &str) -> R<'_, Block> {
-    let (i, ()) = ws(i)?;
-    let pos = Pos::of(i);
-    let (r, _) = expect_sym(i, '{', "after `reflection`")?;
-    let (r, first) = required_expr(r, "in `reflection { }`")?;
-    let (r, _) = opt(sym(',')).parse(r)?;
+pub fn reflection(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.expect_sym('{', "after `reflection`")?;
+    let first = s.expr_node("in `reflection { }`")?;
+    s.eat_sym(',')?;
     let mut props = Vec::new();
-    let mut r = r;
-    if starts_expr(r)
-        || matches!(
-            peek_word(r),
-            Some("color" | "colour" | "rgb" | "rgbf" | "rgbt" | "rgbft")
-        )
-    {
-        // `reflection { min, max }`: the second colour is the one seen at grazing angles.
-        let p = Pos::of(skip_ws_lenient(r));
-        let (r2, e) = expr(r)?;
-        props.push(Prop {
-            name: "max".into(),
-            pos: p,
-            value: PropValue::Expr(e),
-        });
-        r = r2;
+    if s.starts_expr()? {
+        let p = s.here()?;
+        let e = s.expr_node("")?;
+        props.push(Prop { name: "max".into(), pos: p, value: PropValue::Expr(e) });
     }
-    let (r, mut more) = prop_list(
-        r,
+    let mut more = s.prop_list(
         "reflection",
         &[
             ("metallic", Arg::OptExpr),
-            ("fresnel", Arg::Expr),
+            ("fresnel", Arg::OptExpr),
             ("falloff", Arg::Expr),
             ("exponent", Arg::Expr),
         ],
         false,
     )?;
     props.append(&mut more);
-    let (r, _) = expect_sym(r, '}', "or a property of `reflection`")?;
-    Ok((
-        r,
-        Block {
-            keyword: "reflection",
-            pos,
-            base: Some(first),
-            props,
-        },
-    ))
+    s.expect_sym('}', "or a property of `reflection`")?;
+    Ok(Block { keyword: "reflection", pos, base: Some(first), props })
 }
 
-/// interior = "interior" "{" [ ident ] { ( "ior" | "dispersion" | "dispersion_samples"
-///          | "caustics" | "fade_distance" | "fade_power" | "fade_color" ) expr
-///          | "ior" string | "media" unsupported } "}" ;
-pub fn interior(i: &str) -> R<'_, Block> {
-    block(
-        i,
+pub fn interior(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block(
         "interior",
+        pos,
         Base::Ident,
         &[
             ("ior", Arg::Expr),
@@ -512,78 +726,99 @@ pub fn interior(i: &str) -> R<'_, Block> {
             ("fade_power", Arg::Expr),
             ("fade_color", Arg::Expr),
             ("fade_colour", Arg::Expr),
-            ("media", Arg::Unsupported),
         ],
         false,
     )
 }
 
-/// material = "material" "{" [ ident ] { "texture" texture | "interior" interior
-///          | transform_item } "}" ;
-pub fn material(i: &str) -> R<'_, Block> {
-    block(
-        i,
+pub fn material(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block(
         "material",
+        pos,
         Base::Ident,
-        &[
-            ("texture", Arg::Sub(texture)),
-            ("interior", Arg::Sub(interior)),
-            ("interior_texture", Arg::Unsupported),
-        ],
+        &[("texture", Arg::Sub(texture)), ("interior", Arg::Sub(interior))],
         true,
     )
 }
 
-// ---------------------------------------------------------------------------------------
-// Objects
-// ---------------------------------------------------------------------------------------
+/// POV-Ray 3.7's reserved words (those a scene may not declare); a word in this list that
+/// a block's table does not hold is a construct spektral reads over and reports.
+pub fn is_reserved(w: &str) -> bool {
+    RESERVED.binary_search(&w).is_ok()
+}
 
-/// Object modifiers (and light_source properties).
-pub(super) const MODIFIERS: &[(&str, Arg)] = &[
-    ("texture", Arg::Sub(texture)),
-    ("pigment", Arg::Sub(pigment)),
-    ("finish", Arg::Sub(finish)),
-    ("interior", Arg::Sub(interior)),
-    ("material", Arg::Sub(material)),
-    ("no_shadow", Arg::Flag),
-    ("hollow", Arg::OptExpr),
-    ("open", Arg::Flag),
-    ("sturm", Arg::OptExpr),
-    // light_source
-    ("spotlight", Arg::Flag),
-    ("parallel", Arg::Flag),
-    ("shadowless", Arg::Flag),
-    ("point_at", Arg::Expr),
-    ("radius", Arg::Expr),
-    ("falloff", Arg::Expr),
-    ("tightness", Arg::Expr),
-    ("fade_distance", Arg::Expr),
-    ("fade_power", Arg::Expr),
-    ("media_interaction", Arg::OptExpr),
-    ("media_attenuation", Arg::OptExpr),
-    ("area_light", Arg::Unsupported),
-    ("adaptive", Arg::Unsupported),
-    ("jitter", Arg::Unsupported),
-    ("circular", Arg::Unsupported),
-    ("orient", Arg::Unsupported),
-    ("area_illumination", Arg::Unsupported),
-    ("looks_like", Arg::Unsupported),
-    ("projected_through", Arg::Unsupported),
-    ("cylinder", Arg::Unsupported),
-    // mesh
-    ("inside_vector", Arg::Expr),
-    // outside the subset
-    ("normal", Arg::Unsupported),
-    ("photons", Arg::Unsupported),
-    ("radiosity", Arg::Unsupported),
-    ("clipped_by", Arg::Unsupported),
-    ("bounded_by", Arg::Unsupported),
-    ("interior_texture", Arg::Unsupported),
-    ("no_image", Arg::Unsupported),
-    ("no_reflection", Arg::Unsupported),
-    ("no_radiosity", Arg::Unsupported),
-    ("double_illuminate", Arg::Unsupported),
-    ("inverse", Arg::Unsupported),
-    ("uv_mapping", Arg::Unsupported),
-    ("split_union", Arg::Unsupported),
+const RESERVED: &[&str] = &[
+    "aa_level", "aa_threshold", "abs", "absorption", "accuracy", "acos", "acosh", "adaptive",
+    "adc_bailout", "agate", "agate_turb", "all", "all_intersections", "alpha", "altitude",
+    "always_sample", "ambient", "ambient_light", "angle", "aoi", "aperture", "append", "arc_angle",
+    "area_illumination", "area_light", "array", "asc", "ascii", "asin", "asinh", "assumed_gamma",
+    "atan", "atan2", "atanh", "autostop", "average", "b_spline", "background", "bezier_spline",
+    "bicubic_patch", "black_hole", "blob", "blue", "blur_samples", "bounded_by", "box",
+    "boxed", "bozo", "brick", "brick_size", "brightness", "brilliance", "bump_map", "bump_size",
+    "bumps", "camera", "caustics", "ceil", "cells", "charset", "checker", "chr", "circular",
+    "clipped_by", "clock", "clock_delta", "clock_on", "collect", "color", "color_map", "colour",
+    "colour_map", "component", "composite", "concat", "cone", "confidence", "conic_sweep",
+    "conserve_energy", "contained_by", "control0", "control1", "coords", "cos", "cosh", "count",
+    "crackle", "crand", "cube", "cubic", "cubic_spline", "cubic_wave", "cutaway_textures",
+    "cylinder", "cylindrical", "datetime", "debug", "declare", "default", "defined", "degrees",
+    "density", "density_file", "density_map", "dents", "df3", "difference", "diffuse",
+    "dimension_size", "dimensions", "direction", "disc", "dispersion", "dispersion_samples",
+    "dist_exp", "distance", "div", "double_illuminate", "eccentricity", "else", "emission",
+    "end", "error", "error_bound", "evaluate", "exp", "expand_thresholds", "exponent", "exterior",
+    "extinction", "face_indices", "facets", "fade_color", "fade_colour", "fade_distance",
+    "fade_power", "falloff", "falloff_angle", "false", "fclose", "file_exists", "filter",
+    "final_clock", "final_frame", "finish", "fisheye", "flatness", "flip", "floor", "focal_point",
+    "fog", "fog_alt", "fog_offset", "fog_type", "fopen", "form", "frame_number", "frequency",
+    "fresnel", "function", "gather", "gif", "global_lights", "global_settings", "gradient",
+    "granite", "gray", "gray_threshold", "green", "height_field", "hexagon", "hf_gray_16",
+    "hierarchy", "hypercomplex", "hollow", "if", "ifdef", "iff", "ifndef", "image_height",
+    "image_map", "image_pattern", "image_width", "include", "initial_clock", "initial_frame",
+    "inside", "inside_vector", "int", "interior", "interior_texture", "internal", "interpolate",
+    "intersection", "intervals", "inverse", "ior", "irid", "irid_wavelength", "isosurface",
+    "jitter", "jpeg", "julia", "julia_fractal", "lambda", "lathe", "leopard", "light_group",
+    "light_source", "linear_spline", "linear_sweep", "ln", "load_file", "local", "location",
+    "log", "look_at", "looks_like", "low_error_factor", "macro", "magnet", "major_radius",
+    "mandel", "map_type", "marble", "material", "material_map", "matrix", "max", "max_extent",
+    "max_gradient", "max_intersections", "max_iteration", "max_sample", "max_trace",
+    "max_trace_level", "media", "media_attenuation", "media_interaction", "merge", "mesh",
+    "mesh2", "metallic", "method", "metric", "min", "min_extent", "minimum_reuse", "mod",
+    "mortar", "natural_spline", "nearest_count", "no", "no_bump_scale", "no_image",
+    "no_radiosity", "no_reflection", "no_shadow", "noise_generator", "normal", "normal_indices",
+    "normal_map", "normal_vectors", "number_of_waves", "object", "octaves", "off", "offset",
+    "omega", "omnimax", "on", "once", "onion", "open", "orient", "orientation", "orthographic",
+    "ovus", "panoramic", "parallel", "parametric", "pass_through", "pattern", "perspective",
+    "pgm", "phase", "phong", "phong_size", "photons", "pi", "pigment", "pigment_map",
+    "pigment_pattern", "planar", "plane", "png", "point_at", "poly", "poly_wave", "polygon",
+    "polynomial", "pot", "pow", "ppm", "precision", "precompute", "pretrace_end",
+    "pretrace_start", "prism", "prod", "projected_through", "pwr", "quadratic_spline", "quadric",
+    "quartic", "quaternion", "quick_color", "quick_colour", "quilted", "radial", "radians",
+    "radiosity", "radius", "rainbow", "ramp_wave", "rand", "range", "ratio", "read",
+    "reciprocal", "recursion_limit", "red", "reflection", "reflection_exponent", "refraction",
+    "render", "repeat", "rgb", "rgbf", "rgbft", "rgbt", "right", "ripples", "rotate",
+    "roughness", "samples", "save_file", "scale", "scallop_wave", "scattering", "seed",
+    "select", "shadowless", "sin", "sine_wave", "sinh", "size", "sky", "sky_sphere", "slice",
+    "slope", "slope_map", "smooth", "smooth_triangle", "solid", "sor", "spacing", "specular",
+    "sphere", "sphere_sweep", "spherical", "spiral1", "spiral2", "spline", "split_union",
+    "spotlight", "spotted", "sqr", "sqrt", "srgb", "srgbf", "srgbft", "srgbt", "statistics",
+    "str", "strcmp", "strength", "strlen", "strlwr", "strupr", "sturm", "subsurface", "substr",
+    "sum", "superellipsoid", "switch", "sys", "tan", "tanh", "target", "test_camera_1",
+    "test_camera_2", "test_camera_3", "test_camera_4", "text", "texture", "texture_list",
+    "texture_map", "tga", "thickness", "threshold", "tiff", "tightness", "tile2", "tiles",
+    "tolerance", "toroidal", "torus", "trace", "transform", "translate", "transmit",
+    "triangle", "triangle_wave", "true", "ttf", "turb_depth", "turbulence", "type",
+    "u_steps", "ultra_wide_angle", "undef", "union", "up", "use_alpha", "use_color",
+    "use_colour", "use_index", "utf8", "uv_indices", "uv_mapping", "uv_vectors", "v_steps",
+    "val", "variance", "vaxis_rotate", "vcross", "vdot", "version", "vertex_vectors", "vlength",
+    "vnormalize", "vrotate", "vstr", "vturbulence", "warning", "warp", "water_level", "waves",
+    "while", "width", "wood", "wrinkles", "write", "yes",
 ];
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn reserved_words_are_sorted() {
+        let mut s = super::RESERVED.to_vec();
+        s.sort_unstable();
+        assert_eq!(s, super::RESERVED, "RESERVED must stay sorted for binary search");
+    }
+}

@@ -1,284 +1,351 @@
-//! Objects: primitives, union/merge, mesh and mesh2, light sources and object references.
+//! Top-level items and objects (rules `item`, `camera`, `object`, `primitive`, `union`,
+//! `csg`, `mesh`, `mesh2`, `light_source`, `object_ref` of grammar/pov.ebnf).
 
+use super::block::{Arg, Base, finish, interior, material, pigment, texture};
 use super::*;
+use crate::format::pov::lex::Tok;
 
-/// modifier = transform_item | "texture" texture | "pigment" pigment | "finish" finish
-///          | "interior" interior | "material" material | "no_shadow" | "hollow" [ expr ]
-///          | "open" | "sturm" [ expr ] | light_item | "inside_vector" expr
-///          | ( "normal" | "photons" | "clipped_by" | "bounded_by" | "no_image" | ... ) unsupported ;
-/// light_item = "spotlight" | "parallel" | "shadowless" | ( "point_at" | "radius" | "falloff"
-///            | "tightness" | "fade_distance" | "fade_power" ) expr
-///            | ( "area_light" | "looks_like" | "projected_through" ) unsupported ;
-pub(super) fn modifiers<'a>(r: &'a str, keyword: &str) -> R<'a, Vec<Prop>> {
-    prop_list(r, keyword, MODIFIERS, true)
+const PRIMITIVES: &[&str] = &[
+    "sphere", "box", "plane", "cylinder", "cone", "torus", "disc", "triangle", "smooth_triangle",
+];
+
+/// Objects POV-Ray has and spektral reads over (and reports where they are used).
+pub const UNSUPPORTED_OBJECTS: &[&str] = &[
+    "isosurface", "text", "blob", "lathe", "sor", "prism", "height_field", "julia_fractal",
+    "superellipsoid", "sphere_sweep", "polygon", "bicubic_patch", "quadric", "cubic", "quartic",
+    "poly", "polynomial", "parametric", "ovus", "lemon", "light_group",
+];
+
+/// Scene items other than objects that spektral reads over and reports.
+const UNSUPPORTED_ITEMS: &[&str] = &["fog", "media", "rainbow", "photons", "radiosity"];
+
+pub fn is_object_start(w: &str) -> bool {
+    PRIMITIVES.contains(&w)
+        || UNSUPPORTED_OBJECTS.contains(&w)
+        || matches!(w, "union" | "merge" | "difference" | "intersection" | "mesh" | "mesh2" | "light_source" | "object")
 }
 
-/// object = primitive | union | mesh | mesh2 | light_source | object_ref | unsupported_object ;
-/// unsupported_object = ( "difference" | "intersection" | "isosurface" | "text" | "blob"
-///                    | "lathe" | "sor" | "prism" | "height_field" | ... ) "{" ... "}" ;
-pub fn object(i: &str) -> R<'_, Object> {
-    let _depth = nest(i)?;
-    let (i, ()) = ws(i)?;
-    let pos = Pos::of(i);
-    let Some(w) = peek_word(i) else {
-        return fail(i, format!("expected an object, found {}", found(i)));
-    };
-    match w {
-        w if PRIMITIVES.contains(&w) => primitive(i),
-        "union" | "merge" => union(i),
-        "mesh" => mesh(i),
-        "mesh2" => mesh2(i),
-        "light_source" => light_source(i),
-        "object" => object_ref(i),
-        w if UNSUPPORTED_OBJECTS.contains(&w) => {
-            let (r, _) = ident(i)?;
-            let (r, ()) = skip_unsupported_args(r)?;
-            Ok((
-                r,
-                Object {
-                    kind: ObjectKind::Unsupported(w.to_string()),
-                    pos,
-                    mods: Vec::new(),
-                },
-            ))
-        }
-        w => fail(i, format!("expected an object, found `{w}`")),
-    }
+pub(super) const MODIFIERS: &[(&str, Arg)] = &[
+    ("texture", Arg::Sub(texture)),
+    ("pigment", Arg::Sub(pigment)),
+    ("finish", Arg::Sub(finish)),
+    ("interior", Arg::Sub(interior)),
+    ("material", Arg::Sub(material)),
+    ("no_shadow", Arg::Flag),
+    ("hollow", Arg::OptExpr),
+    ("open", Arg::Flag),
+    ("sturm", Arg::OptExpr),
+    ("spotlight", Arg::Flag),
+    ("parallel", Arg::Flag),
+    ("shadowless", Arg::Flag),
+    ("point_at", Arg::Expr),
+    ("radius", Arg::Expr),
+    ("falloff", Arg::Expr),
+    ("tightness", Arg::Expr),
+    ("fade_distance", Arg::Expr),
+    ("fade_power", Arg::Expr),
+    ("media_interaction", Arg::OptExpr),
+    ("media_attenuation", Arg::OptExpr),
+    ("inside_vector", Arg::Expr),
+    // Read and left out with a note (see eval::note).
+    ("normal", Arg::Noted),
+    ("area_light", Arg::Noted),
+    ("adaptive", Arg::Noted),
+    ("jitter", Arg::Noted),
+    ("circular", Arg::Noted),
+    ("orient", Arg::Noted),
+    ("area_illumination", Arg::Noted),
+    ("looks_like", Arg::Noted),
+    ("photons", Arg::Noted),
+    ("radiosity", Arg::Noted),
+    ("no_image", Arg::Noted),
+    ("no_reflection", Arg::Noted),
+    ("no_radiosity", Arg::Noted),
+    ("double_illuminate", Arg::Noted),
+    ("bounded_by", Arg::Noted),
+    ("split_union", Arg::Noted),
+    ("uv_mapping", Arg::Noted),
+];
+
+pub fn camera(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block(
+        "camera",
+        pos,
+        Base::Ident,
+        &[
+            ("perspective", Arg::Flag),
+            ("location", Arg::Expr),
+            ("look_at", Arg::Expr),
+            ("angle", Arg::Expr),
+            ("right", Arg::Expr),
+            ("up", Arg::Expr),
+            ("direction", Arg::Expr),
+            ("sky", Arg::Expr),
+            ("orthographic", Arg::Flag),
+            ("focal_point", Arg::Expr),
+            ("aperture", Arg::Expr),
+            ("blur_samples", Arg::Noted),
+            ("variance", Arg::Noted),
+            ("confidence", Arg::Noted),
+        ],
+        true,
+    )
 }
 
-/// primitive = ( "sphere" | "box" | "plane" | "cylinder" | "cone" | "torus" | "disc"
-///           | "triangle" | "smooth_triangle" ) "{" expr { [ "," ] expr } { modifier } "}" ;
-pub fn primitive(i: &str) -> R<'_, Object> {
-    let (i, ()) = ws(i)?;
-    let pos = Pos::of(i);
-    let (r, w) = ident(i)?;
-    let name = *PRIMITIVES
-        .iter()
-        .find(|p| **p == w)
-        .ok_or_else(|| nom::Err::Error(PErr { at: i, msg: None }))?;
-    let (mut r, _) = expect_sym(r, '{', &format!("after `{name}`"))?;
-    let mut args = Vec::new();
-    while starts_expr(r) {
-        let (r2, e) = expr(r)?;
-        args.push(e);
-        r = opt(sym(',')).parse(r2)?.0;
-    }
-    let (r, mods) = modifiers(r, name)?;
-    let (r, _) = expect_sym(r, '}', &format!("or a modifier of `{name}`"))?;
-    Ok((
-        r,
-        Object {
-            kind: ObjectKind::Primitive { name, args },
-            pos,
-            mods,
-        },
-    ))
-}
-
-/// union = ( "union" | "merge" ) "{" { object } { modifier } "}" ;
-pub fn union(i: &str) -> R<'_, Object> {
-    let (i, ()) = ws(i)?;
-    let pos = Pos::of(i);
-    let (r, w) = ident(i)?;
-    let (mut r, _) = expect_sym(r, '{', &format!("after `{w}`"))?;
-    let mut children = Vec::new();
-    while let Some(c) = peek_word(r).filter(|c| is_object_start(c)) {
-        let _ = c;
-        let (r2, o) = object(r)?;
-        children.push(o);
-        r = r2;
-    }
-    let (r, mods) = modifiers(r, w)?;
-    let (r, _) = expect_sym(r, '}', &format!("or an object or modifier in `{w}`"))?;
-    Ok((
-        r,
-        Object {
-            kind: ObjectKind::Union {
-                merge: w == "merge",
-                children,
-            },
-            pos,
-            mods,
-        },
-    ))
-}
-
-/// mesh = "mesh" "{" { triangle | smooth_triangle } { modifier } "}" ;
-pub fn mesh(i: &str) -> R<'_, Object> {
-    let (i, ()) = ws(i)?;
-    let pos = Pos::of(i);
-    let (r, _) = kw("mesh")(i)?;
-    let (mut r, _) = expect_sym(r, '{', "after `mesh`")?;
-    let mut tris = Vec::new();
-    while matches!(peek_word(r), Some("triangle" | "smooth_triangle")) {
-        let (r2, t) = primitive(r)?;
-        tris.push(t);
-        r = r2;
-    }
-    let (r, mods) = modifiers(r, "mesh")?;
-    let (r, _) = expect_sym(r, '}', "or a triangle or modifier in `mesh`")?;
-    Ok((
-        r,
-        Object {
-            kind: ObjectKind::Mesh(tris),
-            pos,
-            mods,
-        },
-    ))
-}
-
-/// mesh2 = "mesh2" "{" "vertex_vectors" list [ "normal_vectors" list ]
-///         "face_indices" list [ "normal_indices" list ] { modifier } "}" ;
-pub fn mesh2(i: &str) -> R<'_, Object> {
-    let (i, ()) = ws(i)?;
-    let pos = Pos::of(i);
-    let (r, _) = kw("mesh2")(i)?;
-    let (mut r, _) = expect_sym(r, '{', "after `mesh2`")?;
-    let mut lists: [Option<Vec<Expr>>; 4] = [None, None, None, None];
-    const NAMES: [&str; 4] = [
-        "vertex_vectors",
-        "normal_vectors",
-        "face_indices",
-        "normal_indices",
-    ];
-    loop {
-        let Some(w) = peek_word(r) else { break };
-        if let Some(k) = NAMES.iter().position(|n| *n == w) {
-            let at = skip_ws_lenient(r);
-            if lists[k].is_some() {
-                return fail(at, format!("`{w}` is given twice in this mesh2"));
+impl Interp {
+    /// One top-level item: a camera, background, global settings, or an object.
+    pub(super) fn item(&mut self) -> Result<()> {
+        let t = self.need("")?;
+        let pos = t.pos;
+        let Tok::Word(w) = &t.tok else {
+            let f = describe(&t.tok);
+            return Err(self.err(pos, format!("expected an object, camera, light or directive, found {f}")));
+        };
+        let item = match w.as_str() {
+            "camera" => Item::Camera(camera(self, pos)?),
+            // Directives may be written without `#` in old scenes; only `default` is seen
+            // at the top level.
+            "default" => {
+                self.default_block(pos)?;
+                return Ok(());
             }
-            let (r2, _) = ident(r)?;
-            let (r2, l) = list(r2, w)?;
-            lists[k] = Some(l);
-            r = r2;
-        } else if matches!(w, "uv_vectors" | "uv_indices" | "texture_list") {
-            let at = skip_ws_lenient(r);
-            let (r2, _) = ident(r)?;
-            let (r2, ()) = skip_braces(r2)?;
-            let _ = r2;
-            return fail(
-                at,
-                format!("`{w}` is not in spektral's POV subset; see grammar/pov.ebnf"),
-            );
-        } else {
-            break;
-        }
+            "background" => Item::Background(self.block("background", pos, Base::Expr, &[], false)?),
+            "global_settings" => Item::GlobalSettings(self.block(
+                "global_settings",
+                pos,
+                Base::None,
+                &[
+                    ("assumed_gamma", Arg::Expr),
+                    ("ambient_light", Arg::Expr),
+                    ("max_trace_level", Arg::Expr),
+                    ("adc_bailout", Arg::Expr),
+                    ("number_of_waves", Arg::Expr),
+                    ("radiosity", Arg::Noted),
+                    ("photons", Arg::Noted),
+                    ("charset", Arg::Noted),
+                    ("max_intersections", Arg::Noted),
+                    ("noise_generator", Arg::Noted),
+                    ("irid_wavelength", Arg::Noted),
+                ],
+                false,
+            )?),
+            "sky_sphere" => {
+                let b = self.block(
+                    "sky_sphere",
+                    pos,
+                    Base::Ident,
+                    &[("pigment", Arg::Sub(pigment)), ("emission", Arg::Expr)],
+                    true,
+                )?;
+                Item::SkySphere(b)
+            }
+            w if UNSUPPORTED_ITEMS.contains(&w) => {
+                let what = w.to_string();
+                self.skip_args()?;
+                Item::Unsupported { what, pos }
+            }
+            w if is_object_start(w) => {
+                self.unread(t);
+                Item::Object(self.object()?)
+            }
+            w => {
+                let w = w.to_string();
+                let msg = match self.lookup(&w) {
+                    Some(v) => format!("`{w}` is a {} and cannot stand alone here", v.kind()),
+                    None if super::block::is_reserved(&w) => format!("`{w}` cannot stand at the top level of a scene"),
+                    None => format!("unknown keyword `{w}`"),
+                };
+                let hint = if matches!(self.lookup(&w), Some(Val::Decl { kind: "object", .. })) {
+                    format!("write object {{ {w} }} to place a declared object")
+                } else {
+                    GRAMMAR_HINT.to_string()
+                };
+                return Err(self.err(pos, msg).with_hint(hint));
+            }
+        };
+        self.items.push(item);
+        Ok(())
     }
-    let [v, n, f, ni] = lists;
-    let Some(v) = v else {
-        return fail(skip_ws_lenient(r), "a mesh2 needs vertex_vectors");
-    };
-    let Some(f) = f else {
-        return fail(skip_ws_lenient(r), "a mesh2 needs face_indices");
-    };
-    let (r, mods) = modifiers(r, "mesh2")?;
-    let (r, _) = expect_sym(r, '}', "or a modifier in `mesh2`")?;
-    Ok((
-        r,
-        Object {
-            kind: ObjectKind::Mesh2 {
-                vertices: v,
-                normals: n.unwrap_or_default(),
-                faces: f,
-                normal_indices: ni.unwrap_or_default(),
-            },
-            pos,
-            mods,
-        },
-    ))
-}
 
-/// list = "{" expr { "," expr } "}" ;   (the first expr is the count)
-/// (after the list's keyword `w`, which names it in errors)
-pub(super) fn list<'a>(r: &'a str, w: &str) -> R<'a, Vec<Expr>> {
-    let (mut r, _) = expect_sym(r, '{', &format!("after `{w}`"))?;
-    let mut items = Vec::new();
-    loop {
-        if let Ok((r2, _)) = sym('}')(r) {
-            return Ok((r2, items));
-        }
-        let (r2, e) = required_expr(r, &format!("in `{w}`"))?;
-        items.push(e);
-        r = r2;
-        if let Ok((r2, _)) = sym(',')(r) {
-            r = r2;
-        } else {
-            let (r2, _) = expect_sym(r, '}', &format!("or `,` in `{w}`"))?;
-            return Ok((r2, items));
-        }
-    }
-}
-
-/// light_source = "light_source" "{" expr [ "," ] colour { modifier } "}" ;
-pub fn light_source(i: &str) -> R<'_, Object> {
-    let (i, ()) = ws(i)?;
-    let pos = Pos::of(i);
-    let (r, _) = kw("light_source")(i)?;
-    let (r, _) = expect_sym(r, '{', "after `light_source`")?;
-    let (r, position) = required_expr(r, "(the light's position)")?;
-    let (r, _) = opt(sym(',')).parse(r)?;
-    let mut mods = Vec::new();
-    let at = skip_ws_lenient(r);
-    let r = if starts_expr(r)
-        || matches!(
-            peek_word(r),
-            Some("color" | "colour" | "rgb" | "rgbf" | "rgbt" | "rgbft")
-        ) {
-        let (r2, c) = expr(r)?;
-        mods.push(Prop {
-            name: "color".into(),
-            pos: Pos::of(at),
-            value: PropValue::Expr(c),
-        });
-        r2
-    } else {
+    pub(super) fn object(&mut self) -> Result<Object> {
+        let t = self.need("where an object was expected")?;
+        let pos = t.pos;
+        let w = match &t.tok {
+            Tok::Word(w) if is_object_start(w) => w.clone(),
+            other => {
+                let f = describe(other);
+                return Err(self.err(pos, format!("expected an object, found {f}")));
+            }
+        };
+        self.enter(pos)?;
+        let r = self.object_body(&w, pos);
+        self.leave();
         r
-    };
-    let (r, mut more) = modifiers(r, "light_source")?;
-    mods.append(&mut more);
-    let (r, _) = expect_sym(r, '}', "or a modifier of `light_source`")?;
-    Ok((
-        r,
-        Object {
-            kind: ObjectKind::Light { position },
+    }
+
+    fn modifiers(&mut self, keyword: &str) -> Result<Vec<Prop>> {
+        self.prop_list(keyword, MODIFIERS, true)
+    }
+
+    fn object_body(&mut self, w: &str, pos: Pos) -> Result<Object> {
+        if let Some(name) = PRIMITIVES.iter().find(|p| **p == w) {
+            self.expect_sym('{', &format!("after `{name}`"))?;
+            let mut args = Vec::new();
+            while self.starts_expr()? {
+                args.push(self.expr_node("")?);
+                self.eat_sym(',')?;
+            }
+            let mods = self.modifiers(name)?;
+            self.expect_sym('}', &format!("or a modifier of `{name}`"))?;
+            return Ok(Object { kind: ObjectKind::Primitive { name, args }, pos, mods });
+        }
+        match w {
+            "union" | "merge" | "difference" | "intersection" => {
+                self.expect_sym('{', &format!("after `{w}`"))?;
+                let mut children = Vec::new();
+                while let Some(c) = self.peek_word()? {
+                    if !is_object_start(&c) {
+                        break;
+                    }
+                    children.push(self.object()?);
+                }
+                let mods = self.modifiers(w)?;
+                self.expect_sym('}', &format!("or an object or modifier in `{w}`"))?;
+                let kind = match w {
+                    "union" | "merge" => ObjectKind::Union { merge: w == "merge", children },
+                    "difference" => ObjectKind::Csg { op: "difference", children },
+                    _ => ObjectKind::Csg { op: "intersection", children },
+                };
+                Ok(Object { kind, pos, mods })
+            }
+            "mesh" => {
+                self.expect_sym('{', "after `mesh`")?;
+                let mut tris = Vec::new();
+                while matches!(self.peek_word()?.as_deref(), Some("triangle" | "smooth_triangle")) {
+                    tris.push(self.object()?);
+                }
+                let mods = self.modifiers("mesh")?;
+                self.expect_sym('}', "or a triangle or modifier in `mesh`")?;
+                Ok(Object { kind: ObjectKind::Mesh(tris), pos, mods })
+            }
+            "mesh2" => self.mesh2(pos),
+            "light_source" => {
+                self.expect_sym('{', "after `light_source`")?;
+                let position = self.expr_node("(the light's position)")?;
+                self.eat_sym(',')?;
+                let mut mods = Vec::new();
+                if self.starts_expr()? {
+                    let cp = self.here()?;
+                    let c = self.expr_node("")?;
+                    mods.push(Prop { name: "color".into(), pos: cp, value: PropValue::Expr(c) });
+                }
+                mods.extend(self.modifiers("light_source")?);
+                self.expect_sym('}', "or a modifier of `light_source`")?;
+                Ok(Object { kind: ObjectKind::Light { position }, pos, mods })
+            }
+            "object" => {
+                self.expect_sym('{', "after `object`")?;
+                let kind = match self.peek_word()? {
+                    Some(n) if matches!(self.lookup(&n), Some(Val::Decl { .. } | Val::Arr(_))) => {
+                        let p = self.here()?;
+                        match self.value()? {
+                            Val::Decl { name, kind: "object" } => ObjectKind::Ident(name),
+                            Val::Decl { name, kind } => {
+                                return Err(self.err(p, format!("`{name}` is a {kind}, not an object")));
+                            }
+                            o => return Err(self.err(p, format!("expected an object, found a {}", o.kind()))),
+                        }
+                    }
+                    Some(n) if is_object_start(&n) => {
+                        let o = self.object()?;
+                        ObjectKind::Union { merge: false, children: vec![o] }
+                    }
+                    _ => {
+                        let p = self.here()?;
+                        let found = match self.peek()? {
+                            Some(t) => describe(&t.tok),
+                            None => "the end of the file".into(),
+                        };
+                        return Err(self.err(p, format!("expected the name of a declared object, found {found}")));
+                    }
+                };
+                let mods = self.modifiers("object")?;
+                self.expect_sym('}', "or a modifier of `object`")?;
+                Ok(Object { kind, pos, mods })
+            }
+            _ => {
+                // An object outside the subset: read over, reported where it is used.
+                self.skip_args()?;
+                Ok(Object { kind: ObjectKind::Unsupported(w.to_string()), pos, mods: Vec::new() })
+            }
+        }
+    }
+
+    fn mesh2(&mut self, pos: Pos) -> Result<Object> {
+        self.expect_sym('{', "after `mesh2`")?;
+        let mut lists: [Option<Vec<Expr>>; 4] = [None, None, None, None];
+        const NAMES: [&str; 4] = ["vertex_vectors", "normal_vectors", "face_indices", "normal_indices"];
+        while let Some(w) = self.peek_word()? {
+            if let Some(k) = NAMES.iter().position(|n| *n == w) {
+                let at = self.here()?;
+                if lists[k].is_some() {
+                    return Err(self.err(at, format!("`{w}` is given twice in this mesh2")));
+                }
+                self.next()?;
+                lists[k] = Some(self.list(&w)?);
+            } else if matches!(w.as_str(), "uv_vectors" | "uv_indices" | "texture_list" | "inside_vector") {
+                let at = self.here()?;
+                self.next()?;
+                if w == "inside_vector" {
+                    self.value()?;
+                } else {
+                    self.skip_braces()?;
+                }
+                if w == "texture_list" {
+                    return Err(self.err(at, format!("`{w}` is not in spektral's POV subset; see grammar/pov.ebnf")));
+                }
+            } else {
+                break;
+            }
+        }
+        let [v, n, f, ni] = lists;
+        let Some(v) = v else {
+            let p = self.here()?;
+            return Err(self.err(p, "a mesh2 needs vertex_vectors"));
+        };
+        let Some(f) = f else {
+            let p = self.here()?;
+            return Err(self.err(p, "a mesh2 needs face_indices"));
+        };
+        let mods = self.modifiers("mesh2")?;
+        self.expect_sym('}', "or a modifier in `mesh2`")?;
+        Ok(Object {
+            kind: ObjectKind::Mesh2 { vertices: v, normals: n.unwrap_or_default(), faces: f, normal_indices: ni.unwrap_or_default() },
             pos,
             mods,
-        },
-    ))
-}
+        })
+    }
 
-/// object_ref = "object" "{" ident { modifier } "}" ;
-pub fn object_ref(i: &str) -> R<'_, Object> {
-    let (i, ()) = ws(i)?;
-    let pos = Pos::of(i);
-    let (r, _) = kw("object")(i)?;
-    let (r, _) = expect_sym(r, '{', "after `object`")?;
-    let (r, kind) = match ident(r) {
-        Ok((r2, w)) if !is_keyword(w) => (r2, ObjectKind::Ident(w.to_string())),
-        Ok((_, w)) if is_object_start(w) => {
-            // `object { sphere { ... } modifiers }` wraps an object.
-            let (r2, o) = object(r)?;
-            (
-                r2,
-                ObjectKind::Union {
-                    merge: false,
-                    children: vec![o],
-                },
-            )
+    /// `{ count, e, e, ... }` of mesh2 (the first expression is the count). A face of
+    /// face_indices may carry texture indices after it, which are read over.
+    fn list(&mut self, w: &str) -> Result<Vec<Expr>> {
+        self.expect_sym('{', &format!("after `{w}`"))?;
+        let mut items = Vec::new();
+        loop {
+            if self.eat_sym('}')? {
+                return Ok(items);
+            }
+            items.push(self.expr_node(&format!("in `{w}`"))?);
+            if self.eat_sym(',')? {
+                continue;
+            }
+            if self.starts_expr()? && w == "face_indices" && items.len() > 1 {
+                // <a, b, c>, tex: texture_list indices after a face.
+                let p = self.here()?;
+                return Err(self.err(p, "texture indices in face_indices are not in spektral's POV subset"));
+            }
+            self.expect_sym('}', &format!("or `,` in `{w}`"))?;
+            return Ok(items);
         }
-        _ => {
-            let at = skip_ws_lenient(r);
-            return fail(
-                at,
-                format!(
-                    "expected the name of a declared object, found {}",
-                    found(at)
-                ),
-            );
-        }
-    };
-    let (r, mods) = modifiers(r, "object")?;
-    let (r, _) = expect_sym(r, '}', "or a modifier of `object`")?;
-    Ok((r, Object { kind, pos, mods }))
+    }
 }
