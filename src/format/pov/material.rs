@@ -313,7 +313,11 @@ impl<'o> Lowerer<'o> {
                     let old = std::mem::take(&mut t.finish);
                     t.finish = self.finish(ctx, fb, old)?;
                 }
-                ("texture_map", PropValue::Map(m)) => {
+                (name, PropValue::Map(m)) if name != "texture_map" && m.is_empty() => {
+                    // A pattern whose texture_map follows.
+                    let _ = name;
+                }
+                (name, PropValue::Map(m)) if name == "texture_map" || super::grammar::is_pattern(name) || name == "checker" => {
                     // The first entry's texture with the map's average colour.
                     let mut first: Option<Tex> = None;
                     let mut pm = Vec::new();

@@ -25,6 +25,9 @@ pub(super) enum Arg {
     BodyMap(&'static str),
     /// Read over and left out with a note (see `eval::note`).
     Noted,
+    /// A pattern inside `texture { }`: its own argument, then the textures it picks
+    /// between (`checker texture {..} texture {..}`), as a map.
+    TexPattern,
     Unsupported,
 }
 
@@ -118,7 +121,27 @@ impl Interp {
                 let is_value = self.starts_expr()?
                     || matches!(self.peek_word()?, Some(w) if matches!(self.lookup(&w), Some(Val::Decl { .. })));
                 if is_value {
-                    Some(self.expr_node(&format!("in `{keyword}`"))?)
+                    let mut e = self.expr_node(&format!("in `{keyword}`"))?;
+                    // `pigment { White filter 0.9 }`: components after a colour name.
+                    if let ExprKind::Vector(comps) = &mut e.kind {
+                        while let Some(w) = self.peek_word()? {
+                            let k = match w.as_str() {
+                                "red" => 0,
+                                "green" => 1,
+                                "blue" => 2,
+                                "filter" => 3,
+                                "transmit" => 4,
+                                _ => break,
+                            };
+                            self.next()?;
+                            let f = self.float_expr()?;
+                            while comps.len() < 5 {
+                                comps.push(Expr { kind: ExprKind::Num(0.0), pos: e.pos });
+                            }
+                            comps[k] = Expr { kind: ExprKind::Num(f), pos: e.pos };
+                        }
+                    }
+                    Some(e)
                 } else {
                     None
                 }
@@ -174,6 +197,12 @@ impl Interp {
     pub(super) fn prop_value(&mut self, pos: Pos, w: &str, arg: Arg) -> Result<PropValue> {
         Ok(match arg {
             Arg::Flag => PropValue::Flag,
+            Arg::Expr if w == "matrix" => {
+                self.long_vector = true;
+                let e = self.expr_node("after `matrix`");
+                self.long_vector = false;
+                PropValue::Expr(e?)
+            }
             Arg::Expr => PropValue::Expr(self.expr_node(&format!("after `{w}`"))?),
             Arg::OptExpr => {
                 if self.starts_expr()? {
@@ -224,6 +253,25 @@ impl Interp {
                 PropValue::Noted
             }
             Arg::ColorMap => PropValue::Map(self.color_map(pos)?),
+            Arg::TexPattern => {
+                match PATTERNS.iter().find(|(n, _)| *n == w).map(|(_, a)| *a) {
+                    Some(Arg::Expr) => {
+                        self.value()?;
+                    }
+                    Some(Arg::OptExpr | Arg::List) if self.starts_expr()? => {
+                        self.value()?;
+                    }
+                    _ => {}
+                }
+                let mut textures = Vec::new();
+                while matches!(self.peek_cont()?, Some(Tok::Word(t)) if t == "texture") {
+                    let tp = self.next()?.unwrap().pos;
+                    textures.push(texture(self, tp)?);
+                    self.eat_sym(',')?;
+                }
+                let n = textures.len().max(2) as f64 - 1.0;
+                PropValue::Map(textures.into_iter().enumerate().map(|(k, b)| (k as f64 / n, b)).collect())
+            }
             Arg::BodyMap(kind) => PropValue::Map(self.body_map(kind, pos)?),
         })
     }
@@ -275,18 +323,31 @@ impl Interp {
         }
         while self.eat_sym('[')? {
             let p = self.here()?;
-            let v = self.float_expr()?;
-            if self.eat_sym(',')? {
-                let v2 = self.float_expr()?;
-                let c1 = self.expr_node("(the first colour)")?;
-                let c2 = self.expr_node("(the second colour)")?;
-                out.push((v, Block { keyword: "color", pos: p, base: Some(c1), props: Vec::new() }));
-                out.push((v2, Block { keyword: "color", pos: p, base: Some(c2), props: Vec::new() }));
-            } else {
-                let c = self.expr_node("(the entry's colour)")?;
-                out.push((v, Block { keyword: "color", pos: p, base: Some(c), props: Vec::new() }));
+            // `[v colour]` or POV 3.1's `[v1 v2 colour1 colour2]`, commas optional.
+            let mut vals: Vec<(Val, Pos)> = Vec::new();
+            while !self.peek_sym(']')? {
+                let vp = self.here()?;
+                vals.push((self.value()?, vp));
+                self.eat_sym(',')?;
+                if vals.len() > 4 {
+                    break;
+                }
             }
             self.expect_sym(']', "after the colour map entry")?;
+            let entry = |s: &Interp, v: &(Val, Pos), c: &(Val, Pos)| -> Result<(f64, Block)> {
+                let Val::F(f) = v.0 else {
+                    return Err(s.err(v.1, "a colour map entry starts with its value (a float)"));
+                };
+                Ok((f, Block { keyword: "color", pos: p, base: Some(s.const_expr(c.0.clone(), c.1)?), props: Vec::new() }))
+            };
+            match vals.len() {
+                2 => out.push(entry(self, &vals[0], &vals[1])?),
+                4 => {
+                    out.push(entry(self, &vals[0], &vals[2])?);
+                    out.push(entry(self, &vals[1], &vals[3])?);
+                }
+                n => return Err(self.err(p, format!("a colour map entry is `[value colour]` (or `[v1 v2 colour1 colour2]`), found {n} values"))),
+            }
         }
         self.expect_sym('}', "or `[` in `color_map`")?;
         if out.is_empty() {
@@ -304,7 +365,7 @@ impl Interp {
             let v = self.float_expr()?;
             self.eat_sym(',')?;
             let b = match kind {
-                "pigment" => self.block_body("pigment", p, Base::Expr, PIGMENT_PROPS, true)?,
+                "pigment" => self.block_body("pigment", p, Base::Expr, &pigment_props(), true)?,
                 _ => self.block_body("texture", p, Base::Ident, TEXTURE_PROPS, true)?,
             };
             self.expect_sym(']', "after the map entry")?;
@@ -418,7 +479,7 @@ impl Interp {
     /// `array [n][m]... [ { values } ]` after `array`.
     fn array_value(&mut self, p: Pos) -> Result<Val> {
         let mut dims = Vec::new();
-        while self.peek_sym('[')? {
+        while self.cont_is('[')? {
             self.next()?;
             if self.peek_sym(']')? {
                 return Err(self.err(p, "an array needs its size (`array[N]`)"));
@@ -439,7 +500,7 @@ impl Interp {
             return Err(self.err(p, "this array has more than 10⁷ elements"));
         }
         let mut data = vec![None; total];
-        if self.peek_sym('{')? {
+        if self.cont_is('{')? {
             let mut flat = Vec::new();
             self.array_init(&mut flat)?;
             if flat.len() > total {
@@ -563,7 +624,15 @@ const TEXTURE_PROPS: &[(&str, Arg)] = &[
 ];
 
 pub fn texture(s: &mut Interp, pos: Pos) -> Result<Block> {
-    s.block("texture", pos, Base::Ident, TEXTURE_PROPS, true)
+    let mut props: Vec<(&str, Arg)> = TEXTURE_PROPS.to_vec();
+    props.push(("checker", Arg::TexPattern));
+    for (n, _) in PATTERNS {
+        props.push((n, Arg::TexPattern));
+    }
+    for n in PATTERN_MODIFIERS {
+        props.push((n, Arg::Noted));
+    }
+    s.block("texture", pos, Base::Ident, &props, true)
 }
 
 /// Pattern modifiers that change where a pattern's colours fall, not which colours it
@@ -630,7 +699,7 @@ const PIGMENT_PROPS: &[(&str, Arg)] = &[
     ("uv_mapping", Arg::Noted),
 ];
 
-pub fn pigment(s: &mut Interp, pos: Pos) -> Result<Block> {
+fn pigment_props() -> Vec<(&'static str, Arg)> {
     let mut props: Vec<(&str, Arg)> = PIGMENT_PROPS.to_vec();
     for (n, a) in PATTERNS {
         props.push((n, *a));
@@ -638,7 +707,11 @@ pub fn pigment(s: &mut Interp, pos: Pos) -> Result<Block> {
     for n in PATTERN_MODIFIERS {
         props.push((n, Arg::Noted));
     }
-    s.block("pigment", pos, Base::Expr, &props, true)
+    props
+}
+
+pub fn pigment(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block("pigment", pos, Base::Expr, &pigment_props(), true)
 }
 
 pub fn finish(s: &mut Interp, pos: Pos) -> Result<Block> {

@@ -390,7 +390,7 @@ impl Interp {
                     self.expect_sym('>', "or `,` in the vector")?;
                     break;
                 }
-                if comps.len() > 5 {
+                if comps.len() > 5 && !(self.long_vector && comps.len() == 12) {
                     return Err(self.err(p, format!("a vector has at most 5 components, this one has {}", comps.len())));
                 }
                 Ok(if comps.len() == 1 { Val::F(comps[0]) } else { Val::V(comps) })

@@ -96,8 +96,16 @@ pub struct Interp {
     steps: u64,
     pub(crate) version: f64,
     nesting: u32,
+    /// Inside `matrix < ... >`: a vector may have 12 components.
+    pub(crate) long_vector: bool,
     /// Where the main file is.
     scene_dir: PathBuf,
+    /// Files a scene writes with `#fopen … write` (kept in memory: spektral writes no
+    /// file while reading a scene), readable again by `#include` and `#read`.
+    written: HashMap<String, String>,
+    /// Open `#fopen` handles: (file name, read position in its tokens if reading).
+    open_files: HashMap<String, (String, Option<(Arc<Vec<Token>>, usize)>)>,
+    memory_files: usize,
     /// `colors.inc` was included (used when it is not found on disk: built in).
     pub colors_inc: bool,
 }
@@ -118,7 +126,11 @@ impl Interp {
             steps: 0,
             version: 3.7,
             nesting: 0,
+            long_vector: false,
             scene_dir,
+            written: HashMap::new(),
+            open_files: HashMap::new(),
+            memory_files: 0,
             colors_inc: false,
         }
     }
@@ -240,6 +252,21 @@ impl Interp {
 
     fn include(&mut self, pos: Pos) -> Result<()> {
         let name = self.string_expr()?;
+        if let Some(text) = self.written.get(&name).cloned() {
+            // A file the scene wrote itself (strings.inc's Parse_String does so).
+            self.memory_files += 1;
+            let label = PathBuf::from(format!("{name} (written by the scene, #{})", self.memory_files));
+            let k = self.src.add(label, &text);
+            let base = self.src.files[k].base;
+            let src = &self.src;
+            let toks = Arc::new(tokenize(&text, base, &|p, m| src.err(p, m).with_hint(GRAMMAR_HINT))?);
+            if self.frames.iter().filter(|f| f.kind == FrameKind::File).count() > 32 {
+                return Err(self.err(pos, "#include nests deeper than 32 files"));
+            }
+            self.frames.push(Frame { end: toks.len(), toks, at: 0, kind: FrameKind::File, conds: Vec::new(), dir: self.scene_dir.clone() });
+            self.scopes.push(HashMap::new());
+            return Ok(());
+        }
         let Some(path) = self.find_include(&name) else {
             if name.eq_ignore_ascii_case("colors.inc") {
                 // POV-Ray is not installed: its colour names are built in.
@@ -686,9 +713,17 @@ impl Interp {
                 }
                 Ok(())
             }
-            "fopen" | "fclose" | "read" | "write" => Err(self
-                .err(pos, format!("`#{d}` (file input and output) is not in spektral's POV subset"))
-                .with_hint("spektral reads scenes without touching other files than includes, images and fonts")),
+            "fopen" => self.fopen(pos),
+            "fclose" => {
+                let (h, _) = self.raw_word("a file handle", pos)?;
+                self.open_files.remove(&h);
+                for s in self.scopes.iter_mut() {
+                    s.remove(&h);
+                }
+                Ok(())
+            }
+            "write" => self.write_file(pos),
+            "read" => self.read_file(pos),
             _ => Err(self.err(pos, format!("unknown directive `#{d}`"))),
         }
     }
@@ -897,7 +932,9 @@ impl Interp {
                 continue;
             }
             let ap = self.here()?;
-            let v = self.value()?;
+            // An argument is anything #declare takes (a pigment block too).
+            let pname = m.params.get(k).map_or("arg".to_string(), |p| p.0.clone());
+            let v = self.decl_value(&pname)?;
             if k >= m.params.len() {
                 return Err(self.err(
                     ap,
@@ -969,6 +1006,150 @@ impl Interp {
             return Err(self.err(t.pos, format!("unexpected {} in a function body", describe(&t.tok))));
         }
         Ok(v)
+    }
+
+    /// `#fopen Handle "name" read | write | append`
+    fn fopen(&mut self, pos: Pos) -> Result<()> {
+        let (h, _) = self.raw_word("a file handle", pos)?;
+        let name = self.string_expr()?;
+        let (mode, mp) = self.raw_word("read, write or append", pos)?;
+        match mode.as_str() {
+            "write" => {
+                self.written.insert(name.clone(), String::new());
+                self.open_files.insert(h.clone(), (name.clone(), None));
+            }
+            "append" => {
+                self.written.entry(name.clone()).or_default();
+                self.open_files.insert(h.clone(), (name.clone(), None));
+            }
+            "read" => {
+                let text = match self.written.get(&name) {
+                    Some(t) => t.clone(),
+                    None => {
+                        let Some(path) = self.find_file(&name) else {
+                            return Err(self.err(pos, format!("#fopen: file \"{name}\" not found")));
+                        };
+                        std::fs::read_to_string(&path).map_err(|e| self.err(pos, format!("#fopen: cannot read \"{name}\": {e}")))?
+                    }
+                };
+                let k = self.src.add(PathBuf::from(&name), &text);
+                let base = self.src.files[k].base;
+                let src = &self.src;
+                let toks = Arc::new(tokenize(&text, base, &|p, m| src.err(p, m))?);
+                let at_end = toks.is_empty();
+                self.open_files.insert(h.clone(), (name.clone(), Some((toks, 0))));
+                if at_end {
+                    return Ok(());
+                }
+            }
+            _ => return Err(self.err(mp, format!("expected read, write or append after the file name, found `{mode}`"))),
+        }
+        self.scopes[0].insert(h, Val::S(name));
+        Ok(())
+    }
+
+    /// `#write (Handle, value, ...)`: into the scene's in-memory file.
+    fn write_file(&mut self, pos: Pos) -> Result<()> {
+        self.expect_sym('(', "after #write")?;
+        let (h, hp) = self.raw_word("a file handle", pos)?;
+        let Some((name, None)) = self.open_files.get(&h).cloned() else {
+            return Err(self.err(hp, format!("`{h}` is not a file opened for writing")));
+        };
+        let mut out = String::new();
+        loop {
+            let comma = self.eat_sym(',')?;
+            if !comma && !self.starts_expr()? {
+                break;
+            }
+            let p = self.here()?;
+            match self.value()? {
+                Val::S(s) => out += &s,
+                Val::F(f) => out += &format!("{f}"),
+                Val::V(v) => {
+                    let parts: Vec<String> = v.iter().map(|f| format!("{f}")).collect();
+                    out += &format!("<{}>", parts.join(","));
+                }
+                o => return Err(self.err(p, format!("#write writes strings, floats and vectors, found a {}", o.kind()))),
+            }
+        }
+        self.expect_sym(')', "to close #write")?;
+        if let Some(t) = self.written.get_mut(&name) {
+            if t.len() + out.len() > 64 << 20 {
+                return Err(self.err(pos, "the scene writes more than 64 MiB to a file"));
+            }
+            t.push_str(&out);
+        }
+        Ok(())
+    }
+
+    /// `#read (Handle, Var, ...)`: values separated by commas, as #write writes them.
+    fn read_file(&mut self, pos: Pos) -> Result<()> {
+        self.expect_sym('(', "after #read")?;
+        let (h, hp) = self.raw_word("a file handle", pos)?;
+        let Some((_, Some((toks, mut at)))) = self.open_files.get(&h).cloned() else {
+            return Err(self.err(hp, format!("`{h}` is not a file opened for reading")));
+        };
+        while self.eat_sym(',')? {
+            let (var, vp) = self.raw_word("a variable name", pos)?;
+            let tok = |k: usize| toks.get(k).map(|t| t.tok.clone());
+            let mut sign = 1.0;
+            if tok(at) == Some(Tok::Sym('-')) {
+                sign = -1.0;
+                at += 1;
+            }
+            let v = match tok(at) {
+                Some(Tok::Num(f)) => {
+                    at += 1;
+                    Val::F(sign * f)
+                }
+                Some(Tok::Str(s)) => {
+                    at += 1;
+                    Val::S(s)
+                }
+                Some(Tok::Sym('<')) => {
+                    at += 1;
+                    let mut comps = Vec::new();
+                    loop {
+                        let mut sg = 1.0;
+                        if tok(at) == Some(Tok::Sym('-')) {
+                            sg = -1.0;
+                            at += 1;
+                        }
+                        match tok(at) {
+                            Some(Tok::Num(f)) => comps.push(sg * f),
+                            _ => return Err(self.err(vp, "#read: a malformed vector in the file")),
+                        }
+                        at += 1;
+                        match tok(at) {
+                            Some(Tok::Sym(',')) => at += 1,
+                            Some(Tok::Sym('>')) => {
+                                at += 1;
+                                break;
+                            }
+                            _ => return Err(self.err(vp, "#read: a malformed vector in the file")),
+                        }
+                    }
+                    Val::V(comps)
+                }
+                None => break,
+                Some(t) => return Err(self.err(vp, format!("#read: expected a number, vector or string in the file, found {}", describe(&t)))),
+            };
+            if tok(at) == Some(Tok::Sym(',')) {
+                at += 1;
+            }
+            self.set(&var, v, false);
+        }
+        self.expect_sym(')', "to close #read")?;
+        if at >= toks.len() {
+            // At the end of the file the handle is undefined, as in POV-Ray.
+            self.open_files.remove(&h);
+            for s in self.scopes.iter_mut() {
+                s.remove(&h);
+            }
+        } else if let Some(f) = self.open_files.get_mut(&h) {
+            f.1 = Some((toks, at));
+        }
+        Ok(())
     }
 
     /// `#declare Name [ [i]... ] = value [;]`
