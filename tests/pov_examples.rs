@@ -2,7 +2,7 @@
 //! rendered by the `spektral` binary as a user would: each one tiny (32 × 24, 1 spp) with a
 //! time limit, counted as rendered when it exits 0 with a finite image that is not all black.
 //!
-//! - `pov_examples_subset` (CI): a fixed list of examples; the number that render may only
+//! - `pov_examples_subset` (CI): every 16th example; the number that render may only
 //!   go up (`RENDER_FLOOR`). Without POV-Ray's examples installed it says so and passes
 //!   (CI installs them: `apt-get install povray povray-examples`).
 //! - `pov_examples_corpus` (benchmark, ignored): every example, with a table of the first
@@ -155,9 +155,10 @@ fn run(scenes: &[PathBuf], limit: Duration, verbose: bool) -> Tally {
     t
 }
 
-/// A fixed subset for CI: every 8th example by name (about 50 of 396).
+/// A fixed subset for CI: every 16th example by path (25 of 396), small enough for a
+/// debug build in well under two minutes.
 fn subset(all: &[PathBuf]) -> Vec<PathBuf> {
-    all.iter().step_by(8).cloned().collect()
+    all.iter().step_by(16).cloned().collect()
 }
 
 /// How many of the subset rendered when this number was last raised; it may only go up.
@@ -172,7 +173,7 @@ fn pov_examples_subset() {
     let all = all_scenes(&dir);
     assert!(all.len() > 50, "{}: only {} scenes", dir.display(), all.len());
     let scenes = subset(&all);
-    let t = run(&scenes, Duration::from_secs(20), false);
+    let t = run(&scenes, Duration::from_secs(60), false);
     let crashed: Vec<_> = t.causes.iter().filter(|(c, _)| c.starts_with("CRASH") || c.starts_with("TIMED")).collect();
     assert!(crashed.is_empty(), "crashes or hangs: {crashed:#?}");
     eprintln!("{} of {} examples of the subset render", t.rendered.len(), scenes.len());

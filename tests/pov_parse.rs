@@ -130,7 +130,7 @@ fn skip_unsupported_turns_errors_into_warnings() {
         skip_unsupported: true,
         ..PovOptions::default()
     };
-    for name in ["csg-difference", "macro"] {
+    for name in ["unsupported-object"] {
         let path = PathBuf::from(format!("{ERR_DIR}/{name}.pov"));
         let loaded = load_file_with(&path, &[], &opts)
             .unwrap_or_else(|d| panic!("{name}: should load with skip_unsupported:\n{d}"));
@@ -141,7 +141,7 @@ fn skip_unsupported_turns_errors_into_warnings() {
         );
     }
     let loaded = load_file_with(
-        Path::new(&format!("{ERR_DIR}/csg-difference.pov")),
+        Path::new(&format!("{ERR_DIR}/unsupported-object.pov")),
         &[],
         &opts,
     )
@@ -149,7 +149,7 @@ fn skip_unsupported_turns_errors_into_warnings() {
     assert_eq!(
         loaded.scene.shapes.len(),
         1,
-        "the difference is left out, the sphere kept"
+        "the text is left out, the sphere kept"
     );
 }
 

@@ -3,10 +3,13 @@
 //!
 //! # Layout
 //!
-//! Reading has two stages: `grammar` (nom, one function per rule of the EBNF) reads each
-//! file into an `ast::File` (`ast`); `eval` runs the directives in order (`#declare`,
-//! `#local`, `#include`, with `colors` for colors.inc) and evaluates expressions, and the
-//! modules by meaning lower what it evaluates:
+//! Reading has two stages. `grammar` is POV-Ray's language as POV-Ray runs it: `lex` turns
+//! each file into tokens once, and a recursive-descent parser (one function per rule of the
+//! EBNF) reads a token stream in which directives (`#declare`, `#local`, `#if`, `#while`,
+//! `#for`, `#switch`, `#macro` calls, `#include` found through `source`'s library paths, ...)
+//! act where they stand, evaluating expressions as it reads. It emits a flat `ast` whose
+//! expressions are values and whose declared objects and textures are `Declare` items under
+//! unique names. `eval` runs those items in order, and the modules by meaning lower them:
 //!
 //! - `material`: pigment, finish, texture, interior, material → one IR BSDF and emitter;
 //!   `fluorescent`: spektral's fluorescent finish;
@@ -77,7 +80,14 @@
 //!   keeps triangles near the camera small, so hit points stay precise); cylinder,
 //!   cone (64 segments, with caps unless `open`), torus (64 × 32) and triangle,
 //!   smooth_triangle, mesh, mesh2 → `Mesh`. union and merge → their members.
-//! - **Checker** pigments are lowered as their first colour (a warning says so).
+//! - **Checker** pigments are lowered as their first colour (a warning says so); other
+//!   patterns as their colour or pigment map's average colour, `texture_map`s as their
+//!   first texture with the map's average colour, each with a warning.
+//! - **difference / intersection** are approximated (no ray–CSG yet): a difference by its
+//!   first member, an intersection by its first member that is not a plane; a warning says so.
+//! - Constructs read and left out with a note (`PropValue::Noted`, `eval::note_reason`):
+//!   `normal`, `area_light` (a point light), `looks_like`, `photons`, `radiosity`, ...;
+//!   `sky_sphere` is left out like `background`.
 //! - **background** is what camera rays see when they miss; the IR has no such thing (a
 //!   constant emitter would also light the scene, which POV's background doesn't), so it is
 //!   left out with a warning unless it is black.

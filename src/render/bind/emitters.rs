@@ -47,14 +47,24 @@ pub(super) fn sample_by_area(
     shape_emitter: &mut [Option<u32>],
 ) -> Vec<Emitter> {
     let mut emitters = Vec::with_capacity(area_emitters.len());
+    // The primitives of each emitting shape, in one pass (a scene of thousands of glowing
+    // objects made this quadratic).
+    let mut by_shape: std::collections::HashMap<u32, Vec<u32>> =
+        area_emitters.iter().map(|(_, s)| (*s, Vec::new())).collect();
+    for (i, p) in accel.primitives().iter().enumerate() {
+        if let Some(v) = by_shape.get_mut(&p.shape()) {
+            v.push(i as u32);
+        }
+    }
     for (mut emitter, shape) in area_emitters {
         let mut ids = Vec::new();
         let mut cdf = Vec::new();
         let mut total = 0.0;
-        for (i, p) in accel.primitives().iter().enumerate() {
-            if p.shape() == shape && p.area() > 0.0 {
+        for &i in by_shape.get(&shape).map_or(&[][..], |v| v.as_slice()) {
+            let p = &accel.primitives()[i as usize];
+            if p.area() > 0.0 {
                 total += p.area();
-                ids.push(i as u32);
+                ids.push(i);
                 cdf.push(total);
             }
         }

@@ -178,14 +178,18 @@ impl Interp {
                         let k = self.lookup(&w).map_or("", |v| v.kind());
                         return Err(self.err(pos, format!("`{w}` (a declared {k}) cannot stand here in `{keyword}`")));
                     }
-                    let hint = if crate::format::pov::colors::lookup(&w).is_some() {
-                        format!("`{w}` is defined in colors.inc: add #include \"colors.inc\"")
-                    } else {
-                        format!("a typo of a property, or declare it first: #declare {w} = ...;")
-                    };
-                    return Err(self
-                        .err(pos, format!("`{w}` is neither a property of `{keyword}` nor a declared identifier"))
-                        .with_hint(hint));
+                    if crate::format::pov::colors::lookup(&w).is_some() {
+                        return Err(self
+                            .err(pos, format!("undefined identifier `{w}`"))
+                            .with_hint(format!("`{w}` is defined in colors.inc: add #include \"colors.inc\"")));
+                    }
+                    // POV-Ray's keywords are lower case; a capitalised word is a name.
+                    if w.starts_with(|c: char| c.is_ascii_uppercase()) {
+                        return Err(self
+                            .err(pos, format!("undefined identifier `{w}`"))
+                            .with_hint(format!("declare it first, e.g. #declare {w} = 1;")));
+                    }
+                    return Err(self.err(pos, format!("`{w}` is not a property of `{keyword}` in spektral's POV subset")));
                 }
             };
             self.next()?;

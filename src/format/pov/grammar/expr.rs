@@ -116,6 +116,7 @@ impl Interp {
                 Tok::Sym(c) => matches!(c, '<' | '(' | '-' | '+' | '!'),
                 Tok::Word(w) => {
                     starts_expr_word(w)
+                        || (self.colors_inc && !self.is_declared(w) && crate::format::pov::colors::lookup(w).is_some())
                         || matches!(self.lookup(w), Some(Val::F(_) | Val::V(_) | Val::S(_) | Val::Arr(_) | Val::Func(_)))
                 }
                 _ => false,
@@ -384,10 +385,10 @@ impl Interp {
                         o => return Err(self.err(cp, format!("a vector component must be a float, found a {}", o.kind()))),
                     }
                     // Commas between components are optional in POV-Ray: < -1 0 0 >.
-                    if self.eat_sym(',')? || !self.peek_sym('>')? {
+                    if self.eat_sym(',')? || (!self.peek_sym('>')? && self.starts_expr()?) {
                         continue;
                     }
-                    self.expect_sym('>', "or `,` in the vector")?;
+                    self.expect_sym('>', "or `,` in a vector")?;
                     break;
                 }
                 if comps.len() > 5 && !(self.long_vector && comps.len() == 12) {
@@ -449,6 +450,11 @@ impl Interp {
             _ => {
                 if super::block::is_reserved(w) {
                     return Err(self.err(p, format!("expected a value, found the keyword `{w}`")));
+                }
+                if self.colors_inc {
+                    if let Some(c) = crate::format::pov::colors::lookup(w) {
+                        return Ok(Val::V(c.to_vec()));
+                    }
                 }
                 let hint = if crate::format::pov::colors::lookup(w).is_some() {
                     format!("`{w}` is defined in colors.inc: add #include \"colors.inc\"")

@@ -1190,11 +1190,8 @@ impl Interp {
                 Ok(())
             }
             Some(idx) => {
-                let found = if local {
-                    self.scopes.last_mut().unwrap().get_mut(&name)
-                } else {
-                    self.lookup_mut(&name)
-                };
+                // An element is set in the array wherever it is visible.
+                let found = self.lookup_mut(&name);
                 match found {
                     Some(Val::Arr(a)) => {
                         let n = a.dims.clone();

@@ -1,4 +1,0 @@
-#macro Ball(R)
-  sphere { 0, R }
-#end
-camera { location <0, 0, -5> look_at 0 }
