@@ -205,15 +205,7 @@ impl<'o> Lowerer<'o> {
         } else {
             format!("`{what}` is not yet supported ({why}); see grammar/pov.ebnf")
         };
-        let hint = match what {
-            "difference" | "intersection" => {
-                "spektral renders union and merge only; constructive solid geometry is not in the subset"
-            }
-            w if w.starts_with('#') => {
-                "spektral has no macros or control flow: write the objects out, or load with skip_unsupported to leave this out"
-            }
-            _ => "load with skip_unsupported to leave it out with a warning",
-        };
+        let hint = "load with skip_unsupported to leave it out with a warning";
         let d = self.err(ctx, pos, msg).with_hint(hint);
         if self.opts.skip_unsupported {
             self.warnings.push(d);

@@ -197,7 +197,7 @@ mod tests {
     #[test]
     fn lexemes() {
         assert_eq!(
-            toks("#declare A=.5e1;// c\n/* a /* nested */ */ <1,2>=b.x \"q\\\"\" # end <= 1.x"),
+            toks("#declare A=.5e1;// c\n/* a /* nested */ */ <1,2> =b.x \"q\\\"\" # end <= 1.x"),
             vec![
                 Tok::Directive("declare".into()),
                 Tok::Word("A".into()),

@@ -782,20 +782,14 @@ impl Interp {
             "vrotate" => {
                 want(2, 2, self)?;
                 let (a, r) = (vec3(0, self)?, vec3(1, self)?);
-                let m = glam::DMat4::from_rotation_z(r[2].to_radians())
-                    * glam::DMat4::from_rotation_y(r[1].to_radians())
-                    * glam::DMat4::from_rotation_x(r[0].to_radians());
-                // POV-Ray is left-handed: its rotations turn the other way round the axis.
-                let q = pov_rotate(a, r);
-                let _ = m;
-                v3(q)
+                v3(pov_rotate(a, r))
             }
             "vaxis_rotate" => {
                 want(3, 3, self)?;
                 let (a, ax, ang) = (vec3(0, self)?, vec3(1, self)?, fl(2, self)?);
                 let axis = glam::DVec3::from(ax).normalize_or_zero();
-                // Left-handed sense, as vrotate.
-                let m = glam::DMat3::from_axis_angle(axis, -ang.to_radians());
+                // The same sense as vrotate (POV-Ray: vaxis_rotate(z, y, 90) = x).
+                let m = glam::DMat3::from_axis_angle(axis, ang.to_radians());
                 v3((m * glam::DVec3::from(a)).to_array())
             }
             "strlen" => {
@@ -931,8 +925,21 @@ mod tests {
     }
 
     #[test]
+    fn rand_and_rotations_are_povrays() {
+        use crate::format::pov::eval::{Num, eval_str};
+        // POV-Ray 3.7 prints 0.735664 for rand(seed(1234)), and <1, 0, 0> for both
+        // vrotate(z, y*90) and vaxis_rotate(z, y, 90).
+        let Ok(Num::F(r)) = eval_str("rand(seed(1234))") else { panic!() };
+        assert!((r - 0.735664).abs() < 1e-6, "{r}");
+        for e in ["vrotate(z, y*90)", "vaxis_rotate(z, y, 90)"] {
+            let Ok(Num::V(v)) = eval_str(e) else { panic!("{e}") };
+            assert!((v[0] - 1.0).abs() < 1e-12 && v[2].abs() < 1e-12, "{e}: {v:?}");
+        }
+    }
+
+    #[test]
     fn str_formats_as_pov() {
-        assert_eq!(pov_str(3.14159, 0, 2.0), "3.14");
+        assert_eq!(pov_str(3.14159, 0.0, 2.0), "3.14");
         assert_eq!(pov_str(7.0, -3.0, 0.0), "007");
         assert_eq!(pov_str(7.0, 3.0, 0.0), "  7");
     }
