@@ -22,7 +22,7 @@ camera {
     #local K = K + 1;
   #end
 #end
-Ring(9, 3.6, 0.35)
+Ring(7, 3.6, 0.55)
 
 // A recursive macro: a tower of shrinking boxes.
 #macro Tower(Level, Base, Y)
@@ -35,14 +35,14 @@ Tower(4, 0.8, 0)
 
 // Random placements: POV-Ray's generator decides where these go.
 #declare R = seed(1234);
-#for (I, 1, 6)
+#for (I, 1, 5)
   #local P = <-4 + 8 * rand(R), 2.5 + 2 * rand(R), 1 + 2 * rand(R)>;
   #switch (mod(I, 3))
     #case (0)
-      sphere { P, 0.3 texture { Flat } }
+      sphere { P, 0.5 texture { Flat } }
     #break
     #else
-      box { P - 0.25, P + 0.25 texture { Flat } }
+      box { P - 0.4, P + 0.4 texture { Flat } }
   #end
 #end
 
