@@ -71,27 +71,7 @@ fn read_u32(b: &[u8], at: usize) -> u32 {
 /// Reads a Mitsuba grid volume holding one float32 channel. Errors say what is wrong and at
 /// which byte; the length is checked against the header before anything is allocated.
 pub fn parse_vol(bytes: &[u8]) -> Result<SdfGrid, String> {
-    if bytes.len() < VOL_HEADER_LEN {
-        return Err(format!(
-            "not a Mitsuba grid volume: {} bytes, shorter than the {VOL_HEADER_LEN}-byte header",
-            bytes.len()
-        ));
-    }
-    if &bytes[..3] != b"VOL" {
-        return Err("not a Mitsuba grid volume: it does not start with \"VOL\"".into());
-    }
-    if bytes[3] != 3 {
-        return Err(format!(
-            "byte 3: grid volume version {}, only version 3 exists",
-            bytes[3]
-        ));
-    }
-    let ty = read_u32(bytes, 4);
-    if ty != 1 {
-        return Err(format!(
-            "byte 4: grid volume data type {ty}, only 1 (float32) is supported"
-        ));
-    }
+    super::volgrid::check_header(bytes)?;
     let dims = [read_u32(bytes, 8), read_u32(bytes, 12), read_u32(bytes, 16)];
     for (axis, &n) in ["x", "y", "z"].iter().zip(&dims) {
         if !(2..=1 << 20).contains(&n) {

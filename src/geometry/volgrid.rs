@@ -30,9 +30,10 @@ fn read_f32(b: &[u8], at: usize) -> f32 {
     f32::from_le_bytes([b[at], b[at + 1], b[at + 2], b[at + 3]])
 }
 
-/// Parses a grid volume; errors say what is wrong and at which byte (or voxel). The
-/// length is checked against the header before anything is allocated.
-pub fn parse(bytes: &[u8]) -> Result<VolumeGrid, String> {
+/// The part of a grid volume's header that every reader checks the same way: the length
+/// of the header, the "VOL" magic, version 3 and the float32 data type (the dimensions and
+/// channels are checked by each reader against what it can hold).
+pub fn check_header(bytes: &[u8]) -> Result<(), String> {
     if bytes.len() < VOL_HEADER_LEN {
         return Err(format!(
             "not a Mitsuba grid volume: {} bytes, shorter than the {VOL_HEADER_LEN}-byte header",
@@ -54,6 +55,13 @@ pub fn parse(bytes: &[u8]) -> Result<VolumeGrid, String> {
             "byte 4: grid volume data type {ty}, only 1 (float32) is supported (as in Mitsuba 3)"
         ));
     }
+    Ok(())
+}
+
+/// Parses a grid volume; errors say what is wrong and at which byte (or voxel). The
+/// length is checked against the header before anything is allocated.
+pub fn parse(bytes: &[u8]) -> Result<VolumeGrid, String> {
+    check_header(bytes)?;
     let dims = [read_u32(bytes, 8), read_u32(bytes, 12), read_u32(bytes, 16)];
     for (i, &n) in dims.iter().enumerate() {
         if !(1..=1 << 16).contains(&n) {
