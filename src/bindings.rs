@@ -25,7 +25,13 @@ use crate::ir::{Bsdf, Emitter, Ior, Scene, SpectrumDesc};
 use std::path::Path;
 use std::sync::Arc;
 
-const KEYS: &[&str] = &["glass", "reflectance", "conductor", "emission", "absorption"];
+const KEYS: &[&str] = &[
+    "glass",
+    "reflectance",
+    "conductor",
+    "emission",
+    "absorption",
+];
 
 /// The span of the first line of `text` containing `needle` (for located errors).
 fn find(file: &Arc<std::path::PathBuf>, text: &str, needle: &str) -> Span {
@@ -172,8 +178,11 @@ pub fn apply(scene: &mut Scene, text: &str, path: &Path) -> Result<Vec<String>> 
 /// An absorption coefficient: one non-negative number, or "r, g, b" in [0, 1].
 fn absorption(v: &toml::Value, at: &Span) -> Result<SpectrumDesc> {
     let bad = || {
-        Diagnostic::at(at, "absorption must be a number ≥ 0 or \"r, g, b\" in [0, 1]")
-            .with_hint("e.g. absorption = 0.5 or absorption = \"0.1, 0.6, 0.9\" (per scene unit)")
+        Diagnostic::at(
+            at,
+            "absorption must be a number ≥ 0 or \"r, g, b\" in [0, 1]",
+        )
+        .with_hint("e.g. absorption = 0.5 or absorption = \"0.1, 0.6, 0.9\" (per scene unit)")
     };
     if let Some(x) = v.as_float().or(v.as_integer().map(|i| i as f64)) {
         return if x >= 0.0 && x.is_finite() {
@@ -189,7 +198,9 @@ fn absorption(v: &toml::Value, at: &Span) -> Result<SpectrumDesc> {
         .collect::<std::result::Result<_, _>>()
         .map_err(|_| bad())?;
     match c.as_slice() {
-        [r, g, b] if c.iter().all(|x| (0.0..=1.0).contains(x)) => Ok(SpectrumDesc::Rgb([*r, *g, *b])),
+        [r, g, b] if c.iter().all(|x| (0.0..=1.0).contains(x)) => {
+            Ok(SpectrumDesc::Rgb([*r, *g, *b]))
+        }
         _ => Err(bad()),
     }
 }

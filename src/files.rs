@@ -40,16 +40,24 @@ pub fn inputs_read() -> Vec<PathBuf> {
 /// file", "glass catalogue", …). A folder, or a file (or device) longer than the cap, is an
 /// error that says so.
 pub fn read_capped(path: &Path, cap: u64, what: &str) -> Result<Vec<u8>, String> {
-    let cannot = |e: &dyn std::fmt::Display| format!("cannot read {what} '{}': {e}", path.display());
+    let cannot =
+        |e: &dyn std::fmt::Display| format!("cannot read {what} '{}': {e}", path.display());
     let meta = std::fs::metadata(path).map_err(|e| cannot(&e))?;
     if meta.is_dir() {
-        return Err(format!("{what} '{}' is a folder, not a file", path.display()));
+        return Err(format!(
+            "{what} '{}' is a folder, not a file",
+            path.display()
+        ));
     }
     if meta.is_file() && meta.len() > cap {
         return Err(too_long(path, what, Some(meta.len()), cap));
     }
     let file = std::fs::File::open(path).map_err(|e| cannot(&e))?;
-    let mut bytes = Vec::with_capacity(if meta.is_file() { meta.len() as usize } else { 0 });
+    let mut bytes = Vec::with_capacity(if meta.is_file() {
+        meta.len() as usize
+    } else {
+        0
+    });
     // Devices and pipes have no length: read one byte past the cap to know it is exceeded.
     file.take(cap + 1)
         .read_to_end(&mut bytes)
@@ -95,10 +103,14 @@ pub fn read_string(path: &Path) -> Result<String, String> {
 /// The first `n` bytes of `path` (fewer if it is shorter): enough to check a magic number
 /// without reading the file.
 pub fn read_head(path: &Path, n: usize, what: &str) -> Result<Vec<u8>, String> {
-    let cannot = |e: &dyn std::fmt::Display| format!("cannot read {what} '{}': {e}", path.display());
+    let cannot =
+        |e: &dyn std::fmt::Display| format!("cannot read {what} '{}': {e}", path.display());
     let meta = std::fs::metadata(path).map_err(|e| cannot(&e))?;
     if meta.is_dir() {
-        return Err(format!("{what} '{}' is a folder, not a file", path.display()));
+        return Err(format!(
+            "{what} '{}' is a folder, not a file",
+            path.display()
+        ));
     }
     let mut head = Vec::with_capacity(n);
     std::fs::File::open(path)
@@ -198,7 +210,10 @@ fn decode_utf16(
             }
         }
     }
-    Ok(text.strip_prefix('\u{feff}').map(str::to_string).unwrap_or(text))
+    Ok(text
+        .strip_prefix('\u{feff}')
+        .map(str::to_string)
+        .unwrap_or(text))
 }
 
 /// Line and column (1-based, in characters) just after `prefix`.
@@ -236,8 +251,13 @@ pub fn canonical_target(path: &Path) -> Result<PathBuf, String> {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    let dir = std::fs::canonicalize(dir)
-        .map_err(|e| format!("cannot write '{}': folder '{}': {e}", path.display(), dir.display()))?;
+    let dir = std::fs::canonicalize(dir).map_err(|e| {
+        format!(
+            "cannot write '{}': folder '{}': {e}",
+            path.display(),
+            dir.display()
+        )
+    })?;
     Ok(dir.join(name))
 }
 
@@ -308,7 +328,9 @@ impl Outputs {
 
     /// Writes `bytes` as output `index`.
     pub fn write_bytes(&mut self, index: usize, bytes: &[u8]) -> Result<(), String> {
-        self.write(index, |tmp| std::fs::write(tmp, bytes).map_err(|e| e.to_string()))
+        self.write(index, |tmp| {
+            std::fs::write(tmp, bytes).map_err(|e| e.to_string())
+        })
     }
 
     /// Renames every written output into place. If one rename fails, the outputs already
@@ -322,7 +344,10 @@ impl Outputs {
             let backup = temp_path(&s.target, "old");
             let had_old = match std::fs::symlink_metadata(&s.target) {
                 Ok(m) if m.is_dir() => {
-                    failure = Some(format!("cannot write '{}': it is a folder", s.target.display()));
+                    failure = Some(format!(
+                        "cannot write '{}': it is a folder",
+                        s.target.display()
+                    ));
                     break;
                 }
                 Ok(_) => match std::fs::rename(&s.target, &backup) {
@@ -340,7 +365,10 @@ impl Outputs {
                     if had_old {
                         let _ = std::fs::rename(&backup, &s.target);
                     }
-                    failure = Some(format!("cannot move the finished file to '{}': {e}", s.target.display()));
+                    failure = Some(format!(
+                        "cannot move the finished file to '{}': {e}",
+                        s.target.display()
+                    ));
                     break;
                 }
             }
@@ -462,14 +490,18 @@ mod tests {
         std::fs::write(&scene, "<scene/>").unwrap();
         let inputs = vec![canonical_target(&scene).unwrap()];
         let mut out = Outputs::new();
-        let e = out.plan(&d.join("./scene.xml"), "variance", &inputs).unwrap_err();
+        let e = out
+            .plan(&d.join("./scene.xml"), "variance", &inputs)
+            .unwrap_err();
         assert!(e.contains("would replace an input"), "{e}");
         out.plan(&d.join("x.exr"), "image", &inputs).unwrap();
         let e = out.plan(&d.join("sub/../x.exr"), "variance", &inputs);
         // sub does not exist: refused either way, never accepted.
         assert!(e.is_err());
         std::fs::create_dir(d.join("sub")).unwrap();
-        let e = out.plan(&d.join("sub/../x.exr"), "variance", &inputs).unwrap_err();
+        let e = out
+            .plan(&d.join("sub/../x.exr"), "variance", &inputs)
+            .unwrap_err();
         assert!(e.contains("same file as output"), "{e}");
         let e = out.plan(&d.join("sub"), "image", &inputs).unwrap_err();
         assert!(e.contains("is a folder"), "{e}");
@@ -491,21 +523,45 @@ mod tests {
     #[test]
     fn bad_text_is_located() {
         let file = Arc::new(PathBuf::from("t.xml"));
-        let e = decode_text(b"ab\ncd\xffe".to_vec(), &file, "scene file", Encodings::Utf8).unwrap_err();
-        assert_eq!(e.span.as_ref().map(|s| (s.line, s.col)), Some((2, 3)), "{e}");
+        let e = decode_text(
+            b"ab\ncd\xffe".to_vec(),
+            &file,
+            "scene file",
+            Encodings::Utf8,
+        )
+        .unwrap_err();
+        assert_eq!(
+            e.span.as_ref().map(|s| (s.line, s.col)),
+            Some((2, 3)),
+            "{e}"
+        );
         // UTF-16LE with a BOM: "<a\n>" then an unpaired high surrogate.
         let mut b = vec![0xFF, 0xFE];
-        for u in ['<' as u16, 'a' as u16, '\n' as u16, '>' as u16, 0xD800, 'x' as u16] {
+        for u in [
+            '<' as u16,
+            'a' as u16,
+            '\n' as u16,
+            '>' as u16,
+            0xD800,
+            'x' as u16,
+        ] {
             b.extend(u.to_le_bytes());
         }
         let e = decode_text(b.clone(), &file, "scene file", Encodings::Utf8OrUtf16).unwrap_err();
-        assert_eq!(e.span.as_ref().map(|s| (s.line, s.col)), Some((2, 2)), "{e}");
+        assert_eq!(
+            e.span.as_ref().map(|s| (s.line, s.col)),
+            Some((2, 2)),
+            "{e}"
+        );
         let e = decode_text(b, &file, "scene file", Encodings::Utf8).unwrap_err();
         assert!(e.message.contains("UTF-16"), "{e}");
         let mut good = vec![0xFE, 0xFF];
         for u in "<scene/>".encode_utf16() {
             good.extend(u.to_be_bytes());
         }
-        assert_eq!(decode_text(good, &file, "scene file", Encodings::Utf8OrUtf16).unwrap(), "<scene/>");
+        assert_eq!(
+            decode_text(good, &file, "scene file", Encodings::Utf8OrUtf16).unwrap(),
+            "<scene/>"
+        );
     }
 }

@@ -83,7 +83,10 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         );
     }
     if film.sample_border {
-        let _ = writeln!(s, "film        sample_border: samples also outside the window");
+        let _ = writeln!(
+            s,
+            "film        sample_border: samples also outside the window"
+        );
     }
     let kind = scene.sensor.sampler.kind;
     let sampler = if kind == ir::SamplerKind::Independent {
@@ -201,8 +204,16 @@ pub fn describe(scene: &Scene, world: &World) -> String {
     // Only scenes with media get these lines (earlier reports stay byte for byte).
     for (i, m) in world.media.iter().enumerate() {
         let i = i as u32;
-        let inside = world.shape_media.iter().filter(|sm| sm.interior == Some(i)).count();
-        let outside = world.shape_media.iter().filter(|sm| sm.exterior == Some(i)).count();
+        let inside = world
+            .shape_media
+            .iter()
+            .filter(|sm| sm.interior == Some(i))
+            .count();
+        let outside = world
+            .shape_media
+            .iter()
+            .filter(|sm| sm.exterior == Some(i))
+            .count();
         let mut at = Vec::new();
         if world.camera_medium == Some(i) {
             at.push("the camera's".to_string());

@@ -141,7 +141,8 @@ pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u
     }
     let stokes = scene.integrator.is_stokes();
     let images = if stokes { 4 } else { 1 };
-    let channels = film::channel_names(film.pixel_format).len() as u64 + if stokes { 12 } else { 0 };
+    let channels =
+        film::channel_names(film.pixel_format).len() as u64 + if stokes { 12 } else { 0 };
     let border = film::ReconstructionFilter::new(film.filter).border();
     let batches = batches.clamp(1, spp) as u64;
     let need = film::memory_bytes(pixels, images, channels, batches, render::TILE, border);

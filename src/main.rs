@@ -244,7 +244,9 @@ const MAX_THREADS: usize = 1024;
 fn parse_threads(s: &str) -> Result<usize, String> {
     match s.trim().parse::<usize>() {
         Ok(n) if (1..=MAX_THREADS).contains(&n) => Ok(n),
-        _ => Err(format!("expected a number of threads from 1 to {MAX_THREADS}, got '{s}'")),
+        _ => Err(format!(
+            "expected a number of threads from 1 to {MAX_THREADS}, got '{s}'"
+        )),
     }
 }
 
@@ -253,8 +255,15 @@ fn parse_size(s: &str) -> Result<u64, String> {
     let t = s.trim();
     let digits = t.find(|c: char| !c.is_ascii_digit()).unwrap_or(t.len());
     let (num, unit) = t.split_at(digits);
-    let n: u64 = num.parse().map_err(|_| format!("expected a size such as 4G or 512M, got '{s}'"))?;
-    let shift = match unit.trim().to_ascii_uppercase().trim_end_matches('B').trim_end_matches('I') {
+    let n: u64 = num
+        .parse()
+        .map_err(|_| format!("expected a size such as 4G or 512M, got '{s}'"))?;
+    let shift = match unit
+        .trim()
+        .to_ascii_uppercase()
+        .trim_end_matches('B')
+        .trim_end_matches('I')
+    {
         "" => 0,
         "K" => 10,
         "M" => 20,
@@ -273,7 +282,10 @@ fn parse_sampler(name: &str) -> Result<spektral::ir::SamplerKind, String> {
         .find(|(n, _)| *n == name)
         .map(|&(_, k)| k)
         .ok_or_else(|| {
-            let names: Vec<&str> = spektral::ir::SamplerKind::NAMED.iter().map(|(n, _)| *n).collect();
+            let names: Vec<&str> = spektral::ir::SamplerKind::NAMED
+                .iter()
+                .map(|(n, _)| *n)
+                .collect();
             format!("unknown sampler '{name}' (known: {})", names.join(", "))
         })
 }
@@ -295,7 +307,10 @@ fn main() -> ExitCode {
             .map(|s| s.to_string())
             .or_else(|| info.payload().downcast_ref::<String>().cloned())
             .unwrap_or_default();
-        let at = info.location().map(|l| format!(" at {l}")).unwrap_or_default();
+        let at = info
+            .location()
+            .map(|l| format!(" at {l}"))
+            .unwrap_or_default();
         eprintln!("{}", Diagnostic::internal(format!("{what}{at}")));
     }));
     match std::panic::catch_unwind(run) {

@@ -55,7 +55,8 @@ fn allowed(from: Layer) -> &'static [Layer] {
             Render, Ir, Film, Raster, Image, Geometry, Sample, Optics, Spectral, Files, Diag,
         ],
         App => &[
-            Bind, Render, Format, Ir, Film, Geometry, Image, Raster, Sample, Optics, Spectral, Files, Diag,
+            Bind, Render, Format, Ir, Film, Geometry, Image, Raster, Sample, Optics, Spectral,
+            Files, Diag,
         ],
     }
 }

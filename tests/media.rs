@@ -46,8 +46,14 @@ fn spectral_mis_cuts_the_colour_noise_of_chromatic_media() {
         var.iter().sum::<f64>() / var.len() as f64
     };
     let (hero, mis) = (noise("volpath"), noise("volpathmis"));
-    eprintln!("mean variance of the pixel mean: volpath {hero:.3e}, volpathmis {mis:.3e} ({:.1}×)", hero / mis);
-    assert!(hero > 4.0 * mis, "volpath {hero:.3e} vs volpathmis {mis:.3e}");
+    eprintln!(
+        "mean variance of the pixel mean: volpath {hero:.3e}, volpathmis {mis:.3e} ({:.1}×)",
+        hero / mis
+    );
+    assert!(
+        hero > 4.0 * mis,
+        "volpath {hero:.3e} vs volpathmis {mis:.3e}"
+    );
 }
 
 fn furnace(integrator: &str, sigma_t: &str, unbiased: bool) {
@@ -243,7 +249,11 @@ fn bad_grids_are_located_errors() {
         bbox: ([0.0; 3], [1.0; 3]),
         values: vec![0.5, 1.0, -0.25, 0.0],
     };
-    std::fs::write(dir.join("neg.vol"), spektral::geometry::volgrid::write(&grid)).unwrap();
+    std::fs::write(
+        dir.join("neg.vol"),
+        spektral::geometry::volgrid::write(&grid),
+    )
+    .unwrap();
     let scene = |file: &str| {
         format!(
             r#"<scene version="3.0.0">
@@ -260,7 +270,10 @@ fn bad_grids_are_located_errors() {
     let path = dir.join("scene.xml");
     std::fs::write(&path, scene("neg.vol")).unwrap();
     let ir = spektral::format::mitsuba::load_file(&path, &[]).unwrap();
-    let e = spektral::render::bind(&ir).err().expect("a negative voxel").to_string();
+    let e = spektral::render::bind(&ir)
+        .err()
+        .expect("a negative voxel")
+        .to_string();
     assert!(e.contains("scene.xml:4:"), "{e}");
     assert!(e.contains("voxel (0, 1, 0)") && e.contains("-0.25"), "{e}");
     std::fs::write(&path, scene("missing.vol")).unwrap();
@@ -268,7 +281,10 @@ fn bad_grids_are_located_errors() {
         .err()
         .expect("a missing grid")
         .to_string();
-    assert!(e.contains("scene.xml:5:") && e.contains("missing.vol"), "{e}");
+    assert!(
+        e.contains("scene.xml:5:") && e.contains("missing.vol"),
+        "{e}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
     assert!(!Path::new(&dir).exists());
 }
@@ -295,14 +311,16 @@ fn media_errors_are_located() {
         ),
     ];
     for (body, expect) in cases {
-        let xml = format!(
-            r#"<scene version="3.0.0"><medium type="homogeneous" id="m"/>{body}</scene>"#
-        );
+        let xml =
+            format!(r#"<scene version="3.0.0"><medium type="homogeneous" id="m"/>{body}</scene>"#);
         let e = spektral::format::mitsuba::load_str(&xml, Path::new("media.xml"), &[])
             .err()
             .unwrap_or_else(|| panic!("{body}: accepted"))
             .to_string();
-        assert!(e.contains("media.xml:1:") && e.contains(expect), "{body}: {e}");
+        assert!(
+            e.contains("media.xml:1:") && e.contains(expect),
+            "{body}: {e}"
+        );
     }
 }
 
@@ -367,7 +385,11 @@ fn absorbing_dispersive_glass_slab_matches_its_closed_form() {
         );
         let (_, r) = render_scene(&load_xml(&xml), 256, 13);
         assert_eq!(r.stats.nonfinite, 0);
-        assert_matches_constant(&format!("absorbing N-SF11 ({integrator})"), &r.image, expected);
+        assert_matches_constant(
+            &format!("absorbing N-SF11 ({integrator})"),
+            &r.image,
+            expected,
+        );
     }
 }
 
@@ -385,7 +407,11 @@ fn bindings_attach_an_absorbing_interior() {
     )
     .unwrap();
     assert_eq!(log.len(), 2, "{log:?}");
-    let m = scene.shapes[0].media.interior.as_ref().expect("an interior medium");
+    let m = scene.shapes[0]
+        .media
+        .interior
+        .as_ref()
+        .expect("an interior medium");
     assert_eq!(
         m.sigma_t,
         spektral::ir::Volume::Value(spektral::ir::SpectrumDesc::Rgb([0.1, 0.6, 0.9]))
@@ -402,5 +428,8 @@ fn bindings_attach_an_absorbing_interior() {
     .err()
     .unwrap()
     .to_string();
-    assert!(e.contains("bind.toml:2:") && e.contains("absorption"), "{e}");
+    assert!(
+        e.contains("bind.toml:2:") && e.contains("absorption"),
+        "{e}"
+    );
 }

@@ -233,7 +233,11 @@ fn legacy_files_say_what_was_mapped() {
         assert!(note.contains(mapped), "{mapped} missing from {note}");
     }
     assert!(scene.sensor.film.sample_border);
-    assert_eq!(scene.integrator.as_path().0, 8, "the nested path's max_depth");
+    assert_eq!(
+        scene.integrator.as_path().0,
+        8,
+        "the nested path's max_depth"
+    );
     let (_, none) =
         load_file_with_notes(Path::new("tests/corpus/mitsuba/ok/blender_export.xml"), &[]).unwrap();
     assert!(none.is_empty(), "{none:?}");
@@ -270,11 +274,29 @@ fn old_version_upgrade_matches_mitsuba() {
         *to_uv
     };
     // One offset alone is kept (Mitsuba 3.9.1), scale after translate: uv' = s·(uv + o).
-    let m = to_uv(load(&tex("<float name=\"uoffset\" value=\"0.5\"/><float name=\"uscale\" value=\"2\"/>"), "0.5.0").unwrap());
-    assert_eq!(m.transform_point2(glam::DVec2::ZERO), glam::DVec2::new(1.0, 0.0));
-    assert_eq!(m.transform_point2(glam::DVec2::new(1.0, 1.0)), glam::DVec2::new(3.0, 1.0));
+    let m = to_uv(
+        load(
+            &tex("<float name=\"uoffset\" value=\"0.5\"/><float name=\"uscale\" value=\"2\"/>"),
+            "0.5.0",
+        )
+        .unwrap(),
+    );
+    assert_eq!(
+        m.transform_point2(glam::DVec2::ZERO),
+        glam::DVec2::new(1.0, 0.0)
+    );
+    assert_eq!(
+        m.transform_point2(glam::DVec2::new(1.0, 1.0)),
+        glam::DVec2::new(3.0, 1.0)
+    );
     // float32 values, as Mitsuba reads them.
-    let m = to_uv(load(&tex("<float name=\"voffset\" value=\"0.1234567\"/>"), "0.6.0").unwrap());
+    let m = to_uv(
+        load(
+            &tex("<float name=\"voffset\" value=\"0.1234567\"/>"),
+            "0.6.0",
+        )
+        .unwrap(),
+    );
     assert_eq!(m.transform_point2(glam::DVec2::ZERO).y, 0.1234567f32 as f64);
     // Both names on a diffuse: the old one stays, an error as in Mitsuba.
     let both = "<shape type=\"sphere\"><bsdf type=\"diffuse\"><rgb name=\"diffuseReflectance\" value=\"0.5\"/><rgb name=\"reflectance\" value=\"0.5\"/></bsdf></shape>";

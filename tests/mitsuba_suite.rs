@@ -37,7 +37,11 @@ fn mitsuba_render_suite_outside_participating_media() {
 #[test]
 fn mitsuba_render_suite_participating_media() {
     let scenes = scenes(|group| group == "participating_media");
-    assert!(scenes.len() >= 12, "found only {} media scenes", scenes.len());
+    assert!(
+        scenes.len() >= 12,
+        "found only {} media scenes",
+        scenes.len()
+    );
     judge(&scenes);
 }
 

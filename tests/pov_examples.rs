@@ -34,7 +34,9 @@ fn all_scenes(dir: &Path) -> Vec<PathBuf> {
     let mut out = Vec::new();
     let mut stack = vec![dir.to_path_buf()];
     while let Some(d) = stack.pop() {
-        let Ok(rd) = std::fs::read_dir(&d) else { continue };
+        let Ok(rd) = std::fs::read_dir(&d) else {
+            continue;
+        };
         for e in rd.flatten() {
             let p = e.path();
             if p.is_dir() {
@@ -64,7 +66,18 @@ fn render(scene: &Path, out: &Path, limit: Duration) -> Outcome {
         .arg(scene)
         .args(["-o"])
         .arg(out)
-        .args(["--spp", "1", "--width", "32", "--height", "24", "--threads", "1", "--batches", "1"])
+        .args([
+            "--spp",
+            "1",
+            "--width",
+            "32",
+            "--height",
+            "24",
+            "--threads",
+            "1",
+            "--batches",
+            "1",
+        ])
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
@@ -116,7 +129,9 @@ fn cause(line: &str) -> String {
     let msg = line.trim_start_matches("error:").trim();
     // "file:line:col: message" → message
     let msg = match msg.find(": ") {
-        Some(k) if msg[..k].contains(':') && msg[..k].chars().any(|c| c.is_ascii_digit()) => &msg[k + 2..],
+        Some(k) if msg[..k].contains(':') && msg[..k].chars().any(|c| c.is_ascii_digit()) => {
+            &msg[k + 2..]
+        }
         _ => msg,
     };
     let mut s: String = msg.chars().take(90).collect();
@@ -134,7 +149,10 @@ struct Tally {
 fn run(scenes: &[PathBuf], limit: Duration, verbose: bool) -> Tally {
     let tmp = std::env::temp_dir().join(format!("spektral-pov-examples-{}", std::process::id()));
     std::fs::create_dir_all(&tmp).unwrap();
-    let mut t = Tally { rendered: Vec::new(), causes: BTreeMap::new() };
+    let mut t = Tally {
+        rendered: Vec::new(),
+        causes: BTreeMap::new(),
+    };
     for (k, s) in scenes.iter().enumerate() {
         let out = tmp.join(format!("{k}.exr"));
         let o = render(s, &out, limit);
@@ -145,9 +163,21 @@ fn run(scenes: &[PathBuf], limit: Duration, verbose: bool) -> Tally {
         }
         match o {
             Outcome::Rendered => t.rendered.push(s.clone()),
-            Outcome::Black => t.causes.entry("renders black".into()).or_default().push(s.clone()),
-            Outcome::TimedOut => t.causes.entry("TIMED OUT".into()).or_default().push(s.clone()),
-            Outcome::Crashed(m) => t.causes.entry(format!("CRASH: {m}")).or_default().push(s.clone()),
+            Outcome::Black => t
+                .causes
+                .entry("renders black".into())
+                .or_default()
+                .push(s.clone()),
+            Outcome::TimedOut => t
+                .causes
+                .entry("TIMED OUT".into())
+                .or_default()
+                .push(s.clone()),
+            Outcome::Crashed(m) => t
+                .causes
+                .entry(format!("CRASH: {m}"))
+                .or_default()
+                .push(s.clone()),
             Outcome::Failed(line) => t.causes.entry(cause(&line)).or_default().push(s.clone()),
         }
     }
@@ -167,22 +197,40 @@ const RENDER_FLOOR: usize = 5;
 #[test]
 fn pov_examples_subset() {
     let Some(dir) = examples_dir() else {
-        eprintln!("POV-Ray's example scenes are not installed (apt-get install povray-examples, or set SPEKTRAL_POV_EXAMPLES): nothing to count");
+        eprintln!(
+            "POV-Ray's example scenes are not installed (apt-get install povray-examples, or set SPEKTRAL_POV_EXAMPLES): nothing to count"
+        );
         return;
     };
     let all = all_scenes(&dir);
-    assert!(all.len() > 50, "{}: only {} scenes", dir.display(), all.len());
+    assert!(
+        all.len() > 50,
+        "{}: only {} scenes",
+        dir.display(),
+        all.len()
+    );
     let scenes = subset(&all);
     let t = run(&scenes, Duration::from_secs(60), false);
-    let crashed: Vec<_> = t.causes.iter().filter(|(c, _)| c.starts_with("CRASH") || c.starts_with("TIMED")).collect();
+    let crashed: Vec<_> = t
+        .causes
+        .iter()
+        .filter(|(c, _)| c.starts_with("CRASH") || c.starts_with("TIMED"))
+        .collect();
     assert!(crashed.is_empty(), "crashes or hangs: {crashed:#?}");
-    eprintln!("{} of {} examples of the subset render", t.rendered.len(), scenes.len());
+    eprintln!(
+        "{} of {} examples of the subset render",
+        t.rendered.len(),
+        scenes.len()
+    );
     assert!(
         t.rendered.len() >= RENDER_FLOOR,
         "only {} of {} render, fewer than before ({RENDER_FLOOR}); causes: {:#?}",
         t.rendered.len(),
         scenes.len(),
-        t.causes.iter().map(|(c, v)| (c, v.len())).collect::<Vec<_>>()
+        t.causes
+            .iter()
+            .map(|(c, v)| (c, v.len()))
+            .collect::<Vec<_>>()
     );
 }
 
@@ -190,18 +238,30 @@ fn pov_examples_subset() {
 #[ignore = "benchmark: every POV-Ray example (minutes); run with --ignored --nocapture"]
 fn pov_examples_corpus() {
     let Some(dir) = examples_dir() else {
-        panic!("POV-Ray's example scenes are not installed (apt-get install povray-examples, or set SPEKTRAL_POV_EXAMPLES)");
+        panic!(
+            "POV-Ray's example scenes are not installed (apt-get install povray-examples, or set SPEKTRAL_POV_EXAMPLES)"
+        );
     };
     let all = all_scenes(&dir);
     let only = std::env::var("SPEKTRAL_POV_ONLY").ok();
-    let scenes: Vec<PathBuf> = all.into_iter().filter(|p| only.as_ref().is_none_or(|o| p.to_string_lossy().contains(o.as_str()))).collect();
+    let scenes: Vec<PathBuf> = all
+        .into_iter()
+        .filter(|p| {
+            only.as_ref()
+                .is_none_or(|o| p.to_string_lossy().contains(o.as_str()))
+        })
+        .collect();
     let verbose = std::env::var("SPEKTRAL_POV_VERBOSE").is_ok();
     let t = run(&scenes, Duration::from_secs(60), verbose);
     let mut causes: Vec<_> = t.causes.iter().collect();
     causes.sort_by_key(|(c, v)| (std::cmp::Reverse(v.len()), (*c).clone()));
     println!("{} of {} examples render", t.rendered.len(), scenes.len());
     for (c, v) in causes {
-        let names: Vec<String> = v.iter().take(3).map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
+        let names: Vec<String> = v
+            .iter()
+            .take(3)
+            .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+            .collect();
         println!("{:>4}  {c}   [{}]", v.len(), names.join(", "));
     }
 }

@@ -165,7 +165,12 @@ fn deterministic_across_thread_counts() {
     scene.sensor.film.width = 32;
     scene.sensor.film.height = 32;
     let mut world = spektral::render::bind(&scene).unwrap();
-    let pool = |n| rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
+    let pool = |n| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+    };
     for pattern in [
         Pattern::Independent,
         Pattern::Stratified { jitter: true },
@@ -185,7 +190,11 @@ fn deterministic_across_thread_counts() {
             let one = pool(1).install(|| spektral::render::render(&world, &opts));
             let three = pool(3).install(|| spektral::render::render(&world, &opts));
             let (a, _) = rgb_planes(&one.image);
-            assert_eq!(a, rgb_planes(&three.image).0, "{pattern:?}, {batches} batches");
+            assert_eq!(
+                a,
+                rgb_planes(&three.image).0,
+                "{pattern:?}, {batches} batches"
+            );
             assert_eq!(one.image.batches, batches);
             let other = spektral::render::render(
                 &world,

@@ -15,7 +15,9 @@ fn spektral() -> Command {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("safety").join(name);
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("safety")
+        .join(name);
     if dir.exists() {
         make_writable(&dir);
         let _ = std::fs::remove_dir_all(&dir);
@@ -65,7 +67,16 @@ fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Option<Vec<u8>>> {
                 out.insert(rel, None);
                 stack.push(p);
             } else if meta.file_type().is_symlink() {
-                out.insert(rel, Some(std::fs::read_link(&p).unwrap().to_string_lossy().as_bytes().to_vec()));
+                out.insert(
+                    rel,
+                    Some(
+                        std::fs::read_link(&p)
+                            .unwrap()
+                            .to_string_lossy()
+                            .as_bytes()
+                            .to_vec(),
+                    ),
+                );
             } else {
                 out.insert(rel, Some(std::fs::read(&p).unwrap()));
             }
@@ -96,7 +107,12 @@ fn assert_refused(dir: &Path, args: &[&str], needle: &str) -> Run {
     let before = snapshot(dir);
     let r = run_in(dir, args);
     assert_eq!(r.code, Some(2), "{args:?}: {}", r.stderr);
-    assert_eq!(r.stderr.matches("error:").count(), 1, "{args:?}: one diagnostic expected:\n{}", r.stderr);
+    assert_eq!(
+        r.stderr.matches("error:").count(),
+        1,
+        "{args:?}: one diagnostic expected:\n{}",
+        r.stderr
+    );
     assert!(
         r.stderr.to_lowercase().contains(&needle.to_lowercase()),
         "{args:?}: expected '{needle}' in:\n{}",
@@ -107,17 +123,34 @@ fn assert_refused(dir: &Path, args: &[&str], needle: &str) -> Run {
         .iter()
         .filter(|(p, v)| before.get(*p) != Some(v))
         .map(|(p, _)| p.display().to_string())
-        .chain(before.keys().filter(|p| !after.contains_key(*p)).map(|p| format!("{} (removed)", p.display())))
+        .chain(
+            before
+                .keys()
+                .filter(|p| !after.contains_key(*p))
+                .map(|p| format!("{} (removed)", p.display())),
+        )
         .collect();
-    assert!(changed.is_empty(), "{args:?} changed or left behind: {changed:?}\n{}", r.stderr);
+    assert!(
+        changed.is_empty(),
+        "{args:?} changed or left behind: {changed:?}\n{}",
+        r.stderr
+    );
     r
 }
 
 /// A folder with a scene, a texture it reads and outputs from an earlier run.
 fn workspace(name: &str) -> PathBuf {
     let dir = scratch(name);
-    std::fs::write(dir.join("scene.xml"), tiny_scene(r#"<emitter type="constant"/>"#)).unwrap();
-    for (f, bytes) in [("out.exr", "old exr"), ("out.png", "old png"), ("var.exr", "old variance")] {
+    std::fs::write(
+        dir.join("scene.xml"),
+        tiny_scene(r#"<emitter type="constant"/>"#),
+    )
+    .unwrap();
+    for (f, bytes) in [
+        ("out.exr", "old exr"),
+        ("out.png", "old png"),
+        ("var.exr", "old variance"),
+    ] {
         std::fs::write(dir.join(f), bytes).unwrap();
     }
     dir
@@ -130,33 +163,106 @@ fn every_error_exit_leaves_every_output_as_it_was() {
     std::fs::create_dir(dir.join("pngdir")).unwrap();
     std::fs::create_dir(dir.join("pngdir/out.png")).unwrap();
     std::fs::write(dir.join("pngdir/out.exr"), "old exr in pngdir").unwrap();
-    std::fs::write(dir.join("bad.xml"), "<scene version=\"3.0.0\"><shape type=\"nope\"/></scene>").unwrap();
+    std::fs::write(
+        dir.join("bad.xml"),
+        "<scene version=\"3.0.0\"><shape type=\"nope\"/></scene>",
+    )
+    .unwrap();
     let r = "render";
     let cases: &[(&[&str], &str)] = &[
         // an input named as an output
-        (&[r, "scene.xml", "-o", "out.exr", "--variance", "scene.xml"], "replace an input"),
-        (&[r, "scene.xml", "-o", "out.exr", "--variance", "./sub/../scene.xml"], "folder"),
-        (&[r, "scene.xml", "-o", "out.exr", "--variance", "out.png"], "same file as output"),
-        (&[r, "scene.xml", "-o", "out.png", "--variance", "out.png"], "same file as output"),
+        (
+            &[r, "scene.xml", "-o", "out.exr", "--variance", "scene.xml"],
+            "replace an input",
+        ),
+        (
+            &[
+                r,
+                "scene.xml",
+                "-o",
+                "out.exr",
+                "--variance",
+                "./sub/../scene.xml",
+            ],
+            "folder",
+        ),
+        (
+            &[r, "scene.xml", "-o", "out.exr", "--variance", "out.png"],
+            "same file as output",
+        ),
+        (
+            &[r, "scene.xml", "-o", "out.png", "--variance", "out.png"],
+            "same file as output",
+        ),
         // a folder where an output goes
-        (&[r, "scene.xml", "-o", "out.exr", "--variance", "folder.exr"], "is a folder"),
+        (
+            &[r, "scene.xml", "-o", "out.exr", "--variance", "folder.exr"],
+            "is a folder",
+        ),
         (&[r, "scene.xml", "-o", "pngdir/out.exr"], "is a folder"),
         (&[r, "scene.xml", "-o", "folder.exr"], "is a folder"),
         (&[r, "scene.xml", "-o", "missing/out.exr"], "missing"),
         // bad input, bad limits
-        (&[r, "bad.xml", "-o", "out.exr", "--variance", "var.exr"], "unknown shape type"),
-        (&[r, "scene.xml", "-o", "out.exr", "--threads", "0"], "1 to 1024"),
-        (&[r, "scene.xml", "-o", "out.exr", "--width", "8192", "--height", "8192"], "--max-film-memory"),
-        (&[r, "scene.xml", "-o", "out.exr", "--illuminant", "nope"], "unknown illuminant"),
-        (&[r, "scene.xml", "-o", "out.tiff"], "must end in .exr or .png"),
-        (&["--materials", "nothing.toml", r, "scene.xml", "-o", "out.exr"], "nothing.toml"),
-        (&["compare", "out.exr", "var.exr", "--map", "out.exr"], "replace an input"),
-        (&["convert", "scene.xml", "-o", "scene.xml"], "replace an input"),
-        (&["convert", "scene.xml", "-o", "scene.xml/x.xml"], "scene.xml"),
+        (
+            &[r, "bad.xml", "-o", "out.exr", "--variance", "var.exr"],
+            "unknown shape type",
+        ),
+        (
+            &[r, "scene.xml", "-o", "out.exr", "--threads", "0"],
+            "1 to 1024",
+        ),
+        (
+            &[
+                r,
+                "scene.xml",
+                "-o",
+                "out.exr",
+                "--width",
+                "8192",
+                "--height",
+                "8192",
+            ],
+            "--max-film-memory",
+        ),
+        (
+            &[r, "scene.xml", "-o", "out.exr", "--illuminant", "nope"],
+            "unknown illuminant",
+        ),
+        (
+            &[r, "scene.xml", "-o", "out.tiff"],
+            "must end in .exr or .png",
+        ),
+        (
+            &[
+                "--materials",
+                "nothing.toml",
+                r,
+                "scene.xml",
+                "-o",
+                "out.exr",
+            ],
+            "nothing.toml",
+        ),
+        (
+            &["compare", "out.exr", "var.exr", "--map", "out.exr"],
+            "replace an input",
+        ),
+        (
+            &["convert", "scene.xml", "-o", "scene.xml"],
+            "replace an input",
+        ),
+        (
+            &["convert", "scene.xml", "-o", "scene.xml/x.xml"],
+            "scene.xml",
+        ),
     ];
     for (args, needle) in cases {
         let run = assert_refused(&dir, args, needle);
-        assert!(run.elapsed < Duration::from_secs(20), "{args:?} took {:?}", run.elapsed);
+        assert!(
+            run.elapsed < Duration::from_secs(20),
+            "{args:?} took {:?}",
+            run.elapsed
+        );
     }
 }
 
@@ -172,12 +278,22 @@ fn a_failed_write_replaces_no_output() {
     // other half is what can be checked (every output replaced together).
     let privileged = std::fs::write(ro.join(".probe"), b"").is_ok();
     let _ = std::fs::remove_file(ro.join(".probe"));
-    let args = ["render", "scene.xml", "-o", "out.exr", "--variance", "ro/var.exr"];
+    let args = [
+        "render",
+        "scene.xml",
+        "-o",
+        "out.exr",
+        "--variance",
+        "ro/var.exr",
+    ];
     if privileged {
         let r = run_in(&dir, &args);
         assert_eq!(r.code, Some(0), "{}", r.stderr);
         for f in ["out.exr", "out.png", "ro/var.exr"] {
-            assert!(!std::fs::read(dir.join(f)).unwrap().starts_with(b"old"), "{f} not replaced");
+            assert!(
+                !std::fs::read(dir.join(f)).unwrap().starts_with(b"old"),
+                "{f} not replaced"
+            );
         }
     } else {
         assert_refused(&dir, &args, "ro/var.exr");
@@ -190,31 +306,76 @@ fn cli_limits_are_checked_and_documented() {
     let dir = workspace("cli");
     for t in ["0", "1025", "3000", "100000", "-1"] {
         let arg = format!("--threads={t}");
-        assert_refused(&dir, &["render", "scene.xml", "-o", "x.exr", &arg], "threads");
+        assert_refused(
+            &dir,
+            &["render", "scene.xml", "-o", "x.exr", &arg],
+            "threads",
+        );
     }
-    let r = run_in(&dir, &["render", "scene.xml", "-o", "t.exr", "--threads", "3"]);
+    let r = run_in(
+        &dir,
+        &["render", "scene.xml", "-o", "t.exr", "--threads", "3"],
+    );
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     // The film budget counts bytes: 256×256 needs more than 8 MiB, less than 32 MiB.
-    let small = ["render", "scene.xml", "-o", "b.exr", "--width", "256", "--height", "256", "--spp", "1"];
-    let refused = assert_refused(&dir, &[&small[..], &["--max-film-memory", "8M"]].concat(), "8 MiB");
+    let small = [
+        "render",
+        "scene.xml",
+        "-o",
+        "b.exr",
+        "--width",
+        "256",
+        "--height",
+        "256",
+        "--spp",
+        "1",
+    ];
+    let refused = assert_refused(
+        &dir,
+        &[&small[..], &["--max-film-memory", "8M"]].concat(),
+        "8 MiB",
+    );
     assert!(refused.stderr.contains("needs"), "{}", refused.stderr);
     let r = run_in(&dir, &[&small[..], &["--max-film-memory", "32M"]].concat());
     assert_eq!(r.code, Some(0), "{}", r.stderr);
-    assert_refused(&dir, &[&small[..], &["--max-film-memory", "lots"]].concat(), "size");
+    assert_refused(
+        &dir,
+        &[&small[..], &["--max-film-memory", "lots"]].concat(),
+        "size",
+    );
     let help = spektral().args(["render", "--help"]).output().unwrap();
     let help = String::from_utf8_lossy(&help.stdout);
-    assert!(help.contains("--max-film-memory") && help.contains("1 to 1024"), "{help}");
+    assert!(
+        help.contains("--max-film-memory") && help.contains("1 to 1024"),
+        "{help}"
+    );
 }
 
 #[test]
 fn a_successful_render_replaces_all_its_outputs_and_leaves_no_temporary() {
     let dir = workspace("success");
-    let r = run_in(&dir, &["render", "scene.xml", "-o", "out.exr", "--variance", "var.exr"]);
+    let r = run_in(
+        &dir,
+        &[
+            "render",
+            "scene.xml",
+            "-o",
+            "out.exr",
+            "--variance",
+            "var.exr",
+        ],
+    );
     assert_eq!(r.code, Some(0), "{}", r.stderr);
-    let names: Vec<_> = snapshot(&dir).keys().map(|p| p.display().to_string()).collect();
+    let names: Vec<_> = snapshot(&dir)
+        .keys()
+        .map(|p| p.display().to_string())
+        .collect();
     assert_eq!(names, ["out.exr", "out.png", "scene.xml", "var.exr"]);
     for f in ["out.exr", "out.png", "var.exr"] {
-        assert!(!std::fs::read(dir.join(f)).unwrap().starts_with(b"old"), "{f}");
+        assert!(
+            !std::fs::read(dir.join(f)).unwrap().starts_with(b"old"),
+            "{f}"
+        );
     }
 }
 
@@ -222,10 +383,17 @@ fn a_successful_render_replaces_all_its_outputs_and_leaves_no_temporary() {
 fn glass_plot_leaves_no_temporary() {
     let dir = scratch("glass");
     std::fs::create_dir(dir.join("plot.svg")).unwrap();
-    assert_refused(&dir, &["glass", "N-BK7", "--plot", "plot.svg"], "is a folder");
+    assert_refused(
+        &dir,
+        &["glass", "N-BK7", "--plot", "plot.svg"],
+        "is a folder",
+    );
     let r = run_in(&dir, &["glass", "N-BK7", "--plot", "n.svg"]);
     assert_eq!(r.code, Some(0), "{}", r.stderr);
-    let names: Vec<_> = snapshot(&dir).keys().map(|p| p.display().to_string()).collect();
+    let names: Vec<_> = snapshot(&dir)
+        .keys()
+        .map(|p| p.display().to_string())
+        .collect();
     assert_eq!(names, ["n.svg", "plot.svg"]);
 }
 
@@ -244,10 +412,17 @@ fn convert_writes_meshes_and_scene_together() {
     // Into a folder that does not exist yet: created with everything, or not at all.
     let r = run_in(&dir, &["convert", "m.pov", "-o", "new/scene.xml"]);
     assert_eq!(r.code, Some(0), "{}", r.stderr);
-    let names: Vec<_> = snapshot(&dir.join("new")).keys().map(|p| p.display().to_string()).collect();
+    let names: Vec<_> = snapshot(&dir.join("new"))
+        .keys()
+        .map(|p| p.display().to_string())
+        .collect();
     assert_eq!(names, ["scene.xml", "scene_mesh0.obj"], "{}", r.stderr);
     // The scene over its own input: refused before anything is written.
-    assert_refused(&dir, &["convert", "m.pov", "-o", "m.pov"], "replace an input");
+    assert_refused(
+        &dir,
+        &["convert", "m.pov", "-o", "m.pov"],
+        "replace an input",
+    );
 }
 
 #[test]
@@ -258,15 +433,26 @@ fn parser_budgets_stop_exponential_scenes_quickly() {
         let body = if k == 19 {
             String::new()
         } else {
-            format!("<include filename=\"i{}.xml\"/><include filename=\"i{}.xml\"/>", k + 1, k + 1)
+            format!(
+                "<include filename=\"i{}.xml\"/><include filename=\"i{}.xml\"/>",
+                k + 1,
+                k + 1
+            )
         };
-        std::fs::write(dir.join(format!("i{k}.xml")), format!("<scene version=\"3.0.0\">{body}</scene>")).unwrap();
+        std::fs::write(
+            dir.join(format!("i{k}.xml")),
+            format!("<scene version=\"3.0.0\">{body}</scene>"),
+        )
+        .unwrap();
     }
     let r = assert_refused(&dir, &["info", "i0.xml"], "includes");
     assert!(r.elapsed < Duration::from_secs(10), "{:?}", r.elapsed);
     assert!(r.stderr.starts_with("i"), "located: {}", r.stderr);
     // References that each use the one before twice, forwards and backwards.
-    let mut chain = vec!["<scene version=\"3.0.0\">".to_string(), "<bsdf type=\"diffuse\" id=\"b0\"/>".into()];
+    let mut chain = vec![
+        "<scene version=\"3.0.0\">".to_string(),
+        "<bsdf type=\"diffuse\" id=\"b0\"/>".into(),
+    ];
     for k in 1..48 {
         chain.push(format!(
             "<bsdf type=\"blendbsdf\" id=\"b{k}\"><float name=\"weight\" value=\"0.5\"/><ref id=\"b{}\"/><ref id=\"b{}\"/></bsdf>",
@@ -277,10 +463,15 @@ fn parser_budgets_stop_exponential_scenes_quickly() {
     let mut backwards = chain.clone();
     backwards[1..].reverse();
     for (name, lines) in [("chain.xml", chain), ("backwards.xml", backwards)] {
-        let text = lines.join("\n") + "\n<shape type=\"sphere\"><ref id=\"b47\"/></shape></scene>\n";
+        let text =
+            lines.join("\n") + "\n<shape type=\"sphere\"><ref id=\"b47\"/></shape></scene>\n";
         std::fs::write(dir.join(name), text).unwrap();
         let r = assert_refused(&dir, &["info", name], "expands to more than");
-        assert!(r.elapsed < Duration::from_secs(2), "{name}: {:?}", r.elapsed);
+        assert!(
+            r.elapsed < Duration::from_secs(2),
+            "{name}: {:?}",
+            r.elapsed
+        );
     }
     // twosided with one child copies it to both sides: nested 60 deep.
     let nest = format!(
@@ -292,7 +483,9 @@ fn parser_budgets_stop_exponential_scenes_quickly() {
     let r = assert_refused(&dir, &["info", "nest.xml"], "twosided");
     assert!(r.elapsed < Duration::from_secs(2), "{:?}", r.elapsed);
     // Many small copies are fine: 3000 shapes sharing one material by reference.
-    let shapes: String = (0..3000).map(|_| "<shape type=\"sphere\"><ref id=\"mat\"/></shape>\n").collect();
+    let shapes: String = (0..3000)
+        .map(|_| "<shape type=\"sphere\"><ref id=\"mat\"/></shape>\n")
+        .collect();
     std::fs::write(
         dir.join("shared.xml"),
         format!("<scene version=\"3.0.0\"><bsdf type=\"blendbsdf\" id=\"mat\"><float name=\"weight\" value=\"0.5\"/><bsdf type=\"diffuse\"/><bsdf type=\"conductor\"/></bsdf>{shapes}</scene>"),
@@ -302,7 +495,11 @@ fn parser_budgets_stop_exponential_scenes_quickly() {
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     // 80,000 attributes, the last repeating the first: found in linear time.
     let attrs: String = (0..80_000).map(|k| format!(" a{k}=\"\"")).collect();
-    std::fs::write(dir.join("attrs.xml"), format!("<scene version=\"3.0.0\"><shape type=\"sphere\"{attrs} a0=\"\"/></scene>")).unwrap();
+    std::fs::write(
+        dir.join("attrs.xml"),
+        format!("<scene version=\"3.0.0\"><shape type=\"sphere\"{attrs} a0=\"\"/></scene>"),
+    )
+    .unwrap();
     let r = assert_refused(&dir, &["info", "attrs.xml"], "given twice");
     assert!(r.elapsed < Duration::from_secs(5), "{:?}", r.elapsed);
 }
@@ -333,7 +530,11 @@ fn forward_refs_render_like_the_scene_in_definition_order() {
         <transform name="to_world"><scale value="4"/><translate z="-1"/></transform></shape>"#;
     let include = "\n    <include filename=\"defs.xml\"/>";
     // Definitions after their uses (the rectangle holding `inner` also comes later).
-    std::fs::write(dir.join("forward.xml"), format!("{head}{uses}{red}{holder}{include}\n</scene>\n")).unwrap();
+    std::fs::write(
+        dir.join("forward.xml"),
+        format!("{head}{uses}{red}{holder}{include}\n</scene>\n"),
+    )
+    .unwrap();
     // Definitions first; the rectangle keeps its place in the shape order after the spheres.
     let in_order = format!(
         "{head}{include}{red}\n    <bsdf type=\"diffuse\" id=\"inner_first\"><rgb name=\"reflectance\" value=\"0.1, 0.7, 0.2\"/></bsdf>{}{}\n</scene>\n",
@@ -342,24 +543,48 @@ fn forward_refs_render_like_the_scene_in_definition_order() {
     );
     std::fs::write(dir.join("ordered.xml"), in_order).unwrap();
     for name in ["forward", "ordered"] {
-        let r = run_in(&dir, &["render", &format!("{name}.xml"), "-o", &format!("{name}.exr"), "--seed", "3"]);
+        let r = run_in(
+            &dir,
+            &[
+                "render",
+                &format!("{name}.xml"),
+                "-o",
+                &format!("{name}.exr"),
+                "--seed",
+                "3",
+            ],
+        );
         assert_eq!(r.code, Some(0), "{name}: {}", r.stderr);
     }
-    let (a, b) = (std::fs::read(dir.join("forward.exr")).unwrap(), std::fs::read(dir.join("ordered.exr")).unwrap());
-    assert!(a == b, "forward references render differently from the same scene in order");
+    let (a, b) = (
+        std::fs::read(dir.join("forward.exr")).unwrap(),
+        std::fs::read(dir.join("ordered.exr")).unwrap(),
+    );
+    assert!(
+        a == b,
+        "forward references render differently from the same scene in order"
+    );
     // What Mitsuba refuses: circular references, and a reference to no object.
     std::fs::write(
         dir.join("circular.xml"),
         "<scene version=\"3.0.0\">\n<bsdf type=\"twosided\" id=\"x\"><ref id=\"y\"/></bsdf>\n<bsdf type=\"twosided\" id=\"y\"><ref id=\"x\"/></bsdf>\n<shape type=\"sphere\"><ref id=\"x\"/></shape>\n</scene>\n",
     )
     .unwrap();
-    let r = assert_refused(&dir, &["info", "circular.xml"], "circular reference: x → y → x");
+    let r = assert_refused(
+        &dir,
+        &["info", "circular.xml"],
+        "circular reference: x → y → x",
+    );
     assert!(r.stderr.starts_with("circular.xml:3:"), "{}", r.stderr);
     std::fs::write(dir.join("self.xml"), "<scene version=\"3.0.0\">\n<shape type=\"sphere\" id=\"s\"><ref id=\"s\"/></shape>\n</scene>\n").unwrap();
     assert_refused(&dir, &["info", "self.xml"], "circular reference: s → s");
     std::fs::write(dir.join("missing.xml"), "<scene version=\"3.0.0\">\n<shape type=\"sphere\"><ref id=\"nope\"/></shape>\n<bsdf type=\"diffuse\" id=\"other\"/>\n</scene>\n").unwrap();
     let r = assert_refused(&dir, &["info", "missing.xml"], "no object with id \"nope\"");
-    assert!(r.stderr.contains("other"), "the hint lists the ids: {}", r.stderr);
+    assert!(
+        r.stderr.contains("other"),
+        "the hint lists the ids: {}",
+        r.stderr
+    );
     std::fs::write(dir.join("dup.xml"), "<scene version=\"3.0.0\">\n<shape type=\"sphere\"><ref id=\"m\"/></shape>\n<bsdf type=\"diffuse\" id=\"m\"/>\n<bsdf type=\"conductor\" id=\"m\"/>\n</scene>\n").unwrap();
     let r = assert_refused(&dir, &["info", "dup.xml"], "duplicate id");
     assert!(r.stderr.starts_with("dup.xml:4:"), "{}", r.stderr);
@@ -369,16 +594,32 @@ fn forward_refs_render_like_the_scene_in_definition_order() {
 fn values_past_f32_are_located_errors_saying_what_works() {
     let dir = scratch("numeric");
     let cases = [
-        ("radiance-1e39", r#"<emitter type="constant"><rgb name="radiance" value="1e39"/></emitter>"#),
-        ("radiance-3e38", r#"<emitter type="constant"><rgb name="radiance" value="3e38"/></emitter>"#),
-        ("intensity-1e300", r#"<emitter type="constant"/><emitter type="point"><spectrum name="intensity" value="1e300"/></emitter>"#),
-        ("spectrum-1e35", r#"<emitter type="constant"><spectrum name="radiance" value="400:1, 500:1e35, 600:1"/></emitter>"#),
+        (
+            "radiance-1e39",
+            r#"<emitter type="constant"><rgb name="radiance" value="1e39"/></emitter>"#,
+        ),
+        (
+            "radiance-3e38",
+            r#"<emitter type="constant"><rgb name="radiance" value="3e38"/></emitter>"#,
+        ),
+        (
+            "intensity-1e300",
+            r#"<emitter type="constant"/><emitter type="point"><spectrum name="intensity" value="1e300"/></emitter>"#,
+        ),
+        (
+            "spectrum-1e35",
+            r#"<emitter type="constant"><spectrum name="radiance" value="400:1, 500:1e35, 600:1"/></emitter>"#,
+        ),
     ];
     for (name, emitter) in cases {
         let file = format!("{name}.xml");
         std::fs::write(dir.join(&file), tiny_scene(emitter)).unwrap();
         let r = assert_refused(&dir, &["render", &file, "-o", "x.exr"], "1e30");
-        assert!(r.stderr.starts_with(&format!("{file}:")), "{name}: not located: {}", r.stderr);
+        assert!(
+            r.stderr.starts_with(&format!("{file}:")),
+            "{name}: not located: {}",
+            r.stderr
+        );
     }
     // POV: an emission past f32.
     std::fs::write(
@@ -400,12 +641,24 @@ fn values_past_f32_are_located_errors_saying_what_works() {
     )
     .unwrap();
     let r = assert_refused(&dir, &["render", "bfc.xml", "-o", "x.exr"], "1e30");
-    assert!(r.stderr.contains("m.bfc:7:"), "located in the matrix: {}", r.stderr);
+    assert!(
+        r.stderr.contains("m.bfc:7:"),
+        "located in the matrix: {}",
+        r.stderr
+    );
     // The largest value that works renders with no dropped sample.
-    std::fs::write(dir.join("big.xml"), tiny_scene(r#"<emitter type="constant"><rgb name="radiance" value="1e30"/></emitter>"#)).unwrap();
+    std::fs::write(
+        dir.join("big.xml"),
+        tiny_scene(r#"<emitter type="constant"><rgb name="radiance" value="1e30"/></emitter>"#),
+    )
+    .unwrap();
     let r = run_in(&dir, &["render", "big.xml", "-o", "big.exr"]);
     assert_eq!(r.code, Some(0), "{}", r.stderr);
-    assert!(r.stderr.contains(" 0 NaN/Inf samples dropped") && !r.stderr.contains("warning"), "{}", r.stderr);
+    assert!(
+        r.stderr.contains(" 0 NaN/Inf samples dropped") && !r.stderr.contains("warning"),
+        "{}",
+        r.stderr
+    );
 }
 
 /// A BFC matrix of 1 × 2^20 columns is refused (every shading call walked its columns).
@@ -413,13 +666,21 @@ fn values_past_f32_are_located_errors_saying_what_works() {
 fn a_huge_bfc_matrix_is_refused_at_its_size_line() {
     let dir = scratch("bfc-size");
     let cols = 1 << 20;
-    std::fs::write(dir.join("wide.bfc"), format!("VEC_01\t1\nBFC-450 Matrix File\n;x\n400\t400\t10\t{cols}\t390\t0.0001\n")).unwrap();
+    std::fs::write(
+        dir.join("wide.bfc"),
+        format!("VEC_01\t1\nBFC-450 Matrix File\n;x\n400\t400\t10\t{cols}\t390\t0.0001\n"),
+    )
+    .unwrap();
     std::fs::write(
         dir.join("s.xml"),
         tiny_scene(r#"<emitter type="constant"/><shape type="rectangle"><bsdf type="fluorescent"><string name="filename" value="wide.bfc"/></bsdf></shape>"#),
     )
     .unwrap();
-    let r = assert_refused(&dir, &["render", "s.xml", "-o", "x.exr"], "more than the 1024");
+    let r = assert_refused(
+        &dir,
+        &["render", "s.xml", "-o", "x.exr"],
+        "more than the 1024",
+    );
     assert!(r.stderr.contains("wide.bfc:4:"), "{}", r.stderr);
 }
 
@@ -430,32 +691,60 @@ fn loaders_read_with_caps_and_locate_bad_text() {
     std::os::unix::fs::symlink("/dev/zero", dir.join("zero.toml")).unwrap();
     std::os::unix::fs::symlink("/dev/zero", dir.join("zero.agf")).unwrap();
     std::os::unix::fs::symlink("/dev/zero", dir.join("zero.exr")).unwrap();
-    std::fs::write(dir.join("s.xml"), tiny_scene(r#"<emitter type="constant"/>"#)).unwrap();
+    std::fs::write(
+        dir.join("s.xml"),
+        tiny_scene(r#"<emitter type="constant"/>"#),
+    )
+    .unwrap();
     let r = assert_refused(&dir, &["info", "zero.xml"], "past the 256 MiB");
     assert!(r.elapsed < Duration::from_secs(20), "{:?}", r.elapsed);
-    assert_refused(&dir, &["--materials", "zero.toml", "info", "s.xml"], "past the 256 MiB");
-    assert_refused(&dir, &["--glass-catalog", "zero.agf", "info", "s.xml"], "past the 256 MiB");
+    assert_refused(
+        &dir,
+        &["--materials", "zero.toml", "info", "s.xml"],
+        "past the 256 MiB",
+    );
+    assert_refused(
+        &dir,
+        &["--glass-catalog", "zero.agf", "info", "s.xml"],
+        "past the 256 MiB",
+    );
     // compare reads the magic number only.
     let r = assert_refused(&dir, &["compare", "zero.exr", "zero.exr"], "not an OpenEXR");
     assert!(r.elapsed < Duration::from_secs(2), "{:?}", r.elapsed);
     // Invalid UTF-8 and UTF-16 are located at their line and column.
-    std::fs::write(dir.join("u8.xml"), b"<scene version=\"3.0.0\">\n  <shape type=\"sph\xffere\"/>\n</scene>\n").unwrap();
+    std::fs::write(
+        dir.join("u8.xml"),
+        b"<scene version=\"3.0.0\">\n  <shape type=\"sph\xffere\"/>\n</scene>\n",
+    )
+    .unwrap();
     let r = assert_refused(&dir, &["info", "u8.xml"], "not valid UTF-8");
     assert!(r.stderr.starts_with("u8.xml:2:19:"), "{}", r.stderr);
     let mut u16 = vec![0xFF, 0xFE];
-    for u in "<scene version=\"3.0.0\">\n<shape type=\"".encode_utf16().chain([0xDC00]).chain("\"/></scene>".encode_utf16()) {
+    for u in "<scene version=\"3.0.0\">\n<shape type=\""
+        .encode_utf16()
+        .chain([0xDC00])
+        .chain("\"/></scene>".encode_utf16())
+    {
         u16.extend(u.to_le_bytes());
     }
     std::fs::write(dir.join("u16.xml"), u16).unwrap();
     let r = assert_refused(&dir, &["info", "u16.xml"], "not valid UTF-16");
     assert!(r.stderr.starts_with("u16.xml:2:14:"), "{}", r.stderr);
-    std::fs::write(dir.join("u8.pov"), b"camera { location <0, 0, -5> look_at 0 }\n// \xc3\x28\n").unwrap();
+    std::fs::write(
+        dir.join("u8.pov"),
+        b"camera { location <0, 0, -5> look_at 0 }\n// \xc3\x28\n",
+    )
+    .unwrap();
     let r = assert_refused(&dir, &["info", "u8.pov"], "not valid UTF-8");
     assert!(r.stderr.starts_with("u8.pov:2:4:"), "{}", r.stderr);
     // A valid UTF-16 scene loads, as Mitsuba's parser reads it.
     let good: Vec<u8> = [0xFE, 0xFF]
         .into_iter()
-        .chain(tiny_scene(r#"<emitter type="constant"/>"#).encode_utf16().flat_map(|u| u.to_be_bytes()))
+        .chain(
+            tiny_scene(r#"<emitter type="constant"/>"#)
+                .encode_utf16()
+                .flat_map(|u| u.to_be_bytes()),
+        )
         .collect();
     std::fs::write(dir.join("good16.xml"), good).unwrap();
     let r = run_in(&dir, &["info", "good16.xml"]);
@@ -493,8 +782,12 @@ fn a_serialized_zlib_bomb_is_reported_as_such() {
 #[test]
 fn coincident_primitives_build_fast() {
     let dir = scratch("coincident");
-    let tris: String = (0..60_000).map(|_| "v 0 0 0\nv 1 0 0\nv 0 1 0\n").collect::<String>()
-        + &(0..60_000).map(|k| format!("f {} {} {}\n", 3 * k + 1, 3 * k + 2, 3 * k + 3)).collect::<String>();
+    let tris: String = (0..60_000)
+        .map(|_| "v 0 0 0\nv 1 0 0\nv 0 1 0\n")
+        .collect::<String>()
+        + &(0..60_000)
+            .map(|k| format!("f {} {} {}\n", 3 * k + 1, 3 * k + 2, 3 * k + 3))
+            .collect::<String>();
     std::fs::write(dir.join("same.obj"), tris).unwrap();
     std::fs::write(
         dir.join("tris.xml"),
@@ -502,11 +795,19 @@ fn coincident_primitives_build_fast() {
     )
     .unwrap();
     let spheres: String = (0..20_000).map(|_| "<shape type=\"sphere\"/>\n").collect();
-    std::fs::write(dir.join("spheres.xml"), tiny_scene(&format!("<emitter type=\"constant\"/>{spheres}"))).unwrap();
+    std::fs::write(
+        dir.join("spheres.xml"),
+        tiny_scene(&format!("<emitter type=\"constant\"/>{spheres}")),
+    )
+    .unwrap();
     for name in ["tris.xml", "spheres.xml"] {
         let r = run_in(&dir, &["info", name]);
         assert_eq!(r.code, Some(0), "{name}: {}", r.stderr);
-        assert!(r.elapsed < Duration::from_secs(15), "{name}: {:?}", r.elapsed);
+        assert!(
+            r.elapsed < Duration::from_secs(15),
+            "{name}: {:?}",
+            r.elapsed
+        );
     }
 }
 
@@ -515,7 +816,10 @@ fn coincident_primitives_build_fast() {
 #[test]
 fn threads_are_bounded_on_every_command() {
     let dir = workspace("threads");
-    for cmd in [&["bench", "scene.xml", "--spp", "1", "--repeat", "1"][..], &["suite", "."][..]] {
+    for cmd in [
+        &["bench", "scene.xml", "--spp", "1", "--repeat", "1"][..],
+        &["suite", "."][..],
+    ] {
         let args = [cmd, &["--threads", "5000"]].concat();
         assert_refused(&dir, &args, "1 to 1024");
     }

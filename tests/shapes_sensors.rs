@@ -562,7 +562,11 @@ fn conductor_rgb_clamp_noted_once_per_value() {
     let scene =
         spektral::format::mitsuba::load_str(&xml, std::path::Path::new("clamp.xml"), &[]).unwrap();
     let world = spektral::render::bind(&scene).unwrap();
-    let clamped: Vec<_> = world.notes.iter().filter(|n| n.contains("clamped")).collect();
+    let clamped: Vec<_> = world
+        .notes
+        .iter()
+        .filter(|n| n.contains("clamped"))
+        .collect();
     // One for the shared η, one for the shared k.
     assert_eq!(clamped.len(), 2, "{clamped:#?}");
 }

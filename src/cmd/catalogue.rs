@@ -24,7 +24,8 @@ pub fn cmd_glass(name: Option<&str>, plot: Option<&Path>, list: bool) -> Result<
         let inputs = spektral::files::inputs_read();
         let mut out = spektral::files::Outputs::new();
         let k = out.plan(path, "plot", &inputs).map_err(Diagnostic::new)?;
-        out.write_bytes(k, svg.as_bytes()).map_err(Diagnostic::new)?;
+        out.write_bytes(k, svg.as_bytes())
+            .map_err(Diagnostic::new)?;
         out.commit().map_err(Diagnostic::new)?;
         outln!("plot → {}", path.display());
     }

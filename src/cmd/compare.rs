@@ -20,7 +20,11 @@ pub fn cmd_compare(
         .collect();
     let mut outputs = Outputs::new();
     let map_out = match map {
-        Some(m) => Some(outputs.plan(m, "error map", &inputs).map_err(Diagnostic::new)?),
+        Some(m) => Some(
+            outputs
+                .plan(m, "error map", &inputs)
+                .map_err(Diagnostic::new)?,
+        ),
         None => None,
     };
     let report =

@@ -56,7 +56,9 @@ pub fn cmd_convert(
         for note in &emitted.notes {
             eprintln!("note: {note}");
         }
-        emitted.write_checked(output, &inputs).map_err(Diagnostic::new)?;
+        emitted
+            .write_checked(output, &inputs)
+            .map_err(Diagnostic::new)?;
         eprintln!("wrote {}", output.display());
         return Ok(());
     }
@@ -65,7 +67,9 @@ pub fn cmd_convert(
     for note in &emitted.notes {
         eprintln!("note: {note}");
     }
-    emitted.write_checked(output, &inputs).map_err(Diagnostic::new)?;
+    emitted
+        .write_checked(output, &inputs)
+        .map_err(Diagnostic::new)?;
     eprintln!(
         "wrote {} ({} mesh file(s) beside it)",
         output.display(),

@@ -42,16 +42,20 @@ pub fn load_with_warnings(
     defines: &[(String, String)],
     skip_unsupported: bool,
 ) -> Result<spektral::ir::Scene, Diagnostic> {
-    let (mut scene, warnings) =
-        spektral::load_scene_with(path, defines, &spektral::LoadOptions {
+    let (mut scene, warnings) = spektral::load_scene_with(
+        path,
+        defines,
+        &spektral::LoadOptions {
             skip_unsupported,
             pov_library_paths: POV_LIBRARY.get().cloned().unwrap_or_default(),
-        })?;
+        },
+    )?;
     for w in &warnings {
         eprintln!("{}", w.to_string().replacen("error:", "warning:", 1));
     }
     if let Some(bind) = MATERIALS.get() {
-        let text = spektral::files::read_text(bind, "materials file", spektral::files::Encodings::Utf8)?;
+        let text =
+            spektral::files::read_text(bind, "materials file", spektral::files::Encodings::Utf8)?;
         for line in spektral::bindings::apply(&mut scene, &text, bind)? {
             eprintln!("note: {line}");
         }

@@ -49,7 +49,12 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     scene.sensor.sampler.sample_count = spp;
     let seed = args.seed.unwrap_or(scene.sensor.sampler.seed);
     // The budget counts the most batches a render takes unless told (16).
-    spektral::check_budget(&scene, spp, args.batches.unwrap_or(16), args.max_film_memory)?;
+    spektral::check_budget(
+        &scene,
+        spp,
+        args.batches.unwrap_or(16),
+        args.max_film_memory,
+    )?;
     let output = args
         .output
         .clone()
@@ -98,11 +103,21 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     let exr_out = if png_only {
         None
     } else {
-        Some(outputs.plan(&output, "image", &inputs).map_err(Diagnostic::new)?)
+        Some(
+            outputs
+                .plan(&output, "image", &inputs)
+                .map_err(Diagnostic::new)?,
+        )
     };
-    let png_out = outputs.plan(&png_path, "PNG image", &inputs).map_err(Diagnostic::new)?;
+    let png_out = outputs
+        .plan(&png_path, "PNG image", &inputs)
+        .map_err(Diagnostic::new)?;
     let var_out = match &args.variance {
-        Some(v) => Some(outputs.plan(v, "variance", &inputs).map_err(Diagnostic::new)?),
+        Some(v) => Some(
+            outputs
+                .plan(v, "variance", &inputs)
+                .map_err(Diagnostic::new)?,
+        ),
         None => None,
     };
     let batches = args
@@ -131,7 +146,9 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
             .map_err(Diagnostic::new)?;
     }
     outputs
-        .write(png_out, |tmp| io::png_to(tmp, w, h, &film::to_linear_srgb(&result.image)))
+        .write(png_out, |tmp| {
+            io::png_to(tmp, w, h, &film::to_linear_srgb(&result.image))
+        })
         .map_err(Diagnostic::new)?;
     if let Some(k) = var_out {
         let (names, rows) = result.develop_variance(film.pixel_format);

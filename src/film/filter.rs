@@ -43,9 +43,13 @@ fn exact(kind: Filter, x: f64) -> f64 {
         Filter::Mitchell { b, c } => {
             let (x2, x3) = (x * x, x * x * x);
             let v = if x < 1.0 {
-                (12.0 - 9.0 * b - 6.0 * c) * x3 + (-18.0 + 12.0 * b + 6.0 * c) * x2 + (6.0 - 2.0 * b)
+                (12.0 - 9.0 * b - 6.0 * c) * x3
+                    + (-18.0 + 12.0 * b + 6.0 * c) * x2
+                    + (6.0 - 2.0 * b)
             } else if x < 2.0 {
-                (-b - 6.0 * c) * x3 + (6.0 * b + 30.0 * c) * x2 + (-12.0 * b - 48.0 * c) * x
+                (-b - 6.0 * c) * x3
+                    + (6.0 * b + 30.0 * c) * x2
+                    + (-12.0 * b - 48.0 * c) * x
                     + (8.0 * b + 24.0 * c)
             } else {
                 0.0
@@ -204,11 +208,15 @@ mod tests {
                     b: 1.0 / 3.0,
                     c: 1.0 / 3.0,
                 },
-                [0.888889, 0.7757451, 0.1703274, -0.0050425, -0.0216322, 0.0, 0.0],
+                [
+                    0.888889, 0.7757451, 0.1703274, -0.0050425, -0.0216322, 0.0, 0.0,
+                ],
             ),
             (
                 Filter::Mitchell { b: 0.2, c: 0.6 },
-                [0.9333333, 0.8190438, 0.17544, -0.0484084, -0.0411759, 0.0, 0.0],
+                [
+                    0.9333333, 0.8190438, 0.17544, -0.0484084, -0.0411759, 0.0, 0.0,
+                ],
             ),
             (
                 Filter::Mitchell { b: 0.0, c: 0.5 },
@@ -216,7 +224,9 @@ mod tests {
             ),
             (
                 Filter::Lanczos { lobes: 3 },
-                [1.0, 0.8537122, 0.1249565, -0.1025746, -0.0996665, 0.0287192, 0.0010922],
+                [
+                    1.0, 0.8537122, 0.1249565, -0.1025746, -0.0996665, 0.0287192, 0.0010922,
+                ],
             ),
             (
                 Filter::Lanczos { lobes: 2 },
@@ -227,11 +237,20 @@ mod tests {
             let f = ReconstructionFilter::new(kind);
             for (x, m) in xs.iter().zip(want) {
                 let got = f.eval(*x);
-                assert!((got - m).abs() < 2e-6, "{kind:?} at {x}: {got}, Mitsuba {m}");
+                assert!(
+                    (got - m).abs() < 2e-6,
+                    "{kind:?} at {x}: {got}, Mitsuba {m}"
+                );
                 assert_eq!(f.eval(-*x), got, "{kind:?} is even");
             }
         }
-        assert_eq!(ReconstructionFilter::new(Filter::Lanczos { lobes: 3 }).border(), 3);
-        assert_eq!(ReconstructionFilter::new(Filter::Mitchell { b: 0.0, c: 0.5 }).border(), 2);
+        assert_eq!(
+            ReconstructionFilter::new(Filter::Lanczos { lobes: 3 }).border(),
+            3
+        );
+        assert_eq!(
+            ReconstructionFilter::new(Filter::Mitchell { b: 0.0, c: 0.5 }).border(),
+            2
+        );
     }
 }

@@ -17,7 +17,9 @@ pub fn write_exr(
     rows: &[Vec<f32>],
     half: bool,
 ) -> std::result::Result<(), String> {
-    files::write_atomically(path, "image", |tmp| exr_to(tmp, width, height, names, rows, half))
+    files::write_atomically(path, "image", |tmp| {
+        exr_to(tmp, width, height, names, rows, half)
+    })
 }
 
 /// [`write_exr`] without the temporary: writes `path` directly.

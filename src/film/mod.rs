@@ -286,8 +286,11 @@ pub fn memory_bytes(
     // A Vec per row: its header and its allocation (rounded up to 16 bytes).
     let row = 24 + (4 * channels).div_ceil(16) * 16;
     let per_pixel = images * (stats + acc + blocks) + row + 4 * channels + 12 + 3;
-    pixels.saturating_mul(per_pixel)
-        .saturating_add(images.saturating_mul(batches).saturating_mul(STATS as u64 * 8))
+    pixels.saturating_mul(per_pixel).saturating_add(
+        images
+            .saturating_mul(batches)
+            .saturating_mul(STATS as u64 * 8),
+    )
 }
 
 /// The film a world renders to: its size in pixels, the channels and precision it is

@@ -16,7 +16,10 @@ pub mod pov;
 /// transaction (`files::Outputs`): none may replace one of `inputs` or another of them, all
 /// are written to temporaries first and renamed into place together, so a failure leaves
 /// every old file as it was, no temporary, and no folder this call created.
-pub fn write_all(outputs: &[(std::path::PathBuf, &[u8])], inputs: &[std::path::PathBuf]) -> Result<(), String> {
+pub fn write_all(
+    outputs: &[(std::path::PathBuf, &[u8])],
+    inputs: &[std::path::PathBuf],
+) -> Result<(), String> {
     let mut created: Vec<std::path::PathBuf> = Vec::new();
     let result = (|| {
         let mut tx = crate::files::Outputs::new();
@@ -48,7 +51,8 @@ fn create_dirs(dir: &std::path::Path, created: &mut Vec<std::path::PathBuf>) -> 
     if let Some(parent) = dir.parent().filter(|d| !d.as_os_str().is_empty()) {
         create_dirs(parent, created)?;
     }
-    std::fs::create_dir(dir).map_err(|e| format!("cannot create folder '{}': {e}", dir.display()))?;
+    std::fs::create_dir(dir)
+        .map_err(|e| format!("cannot create folder '{}': {e}", dir.display()))?;
     created.push(dir.to_path_buf());
     Ok(())
 }

@@ -70,7 +70,12 @@ impl Accel {
             .collect();
         let params = BvhBuildParams::medium_build();
         let mut bvh = if has_long_tie_run(&aabbs) {
-            bvh2_to_cwbvh(&median_split_bvh2(&aabbs), params.max_prims_per_leaf.clamp(1, 3), true, false)
+            bvh2_to_cwbvh(
+                &median_split_bvh2(&aabbs),
+                params.max_prims_per_leaf.clamp(1, 3),
+                true,
+                false,
+            )
         } else {
             let mut build_time = Duration::ZERO;
             build_cwbvh(&aabbs, params, &mut build_time)
@@ -236,7 +241,8 @@ fn has_long_tie_run(aabbs: &[Aabb]) -> bool {
     }
     let extent = (bounds.max - bounds.min).max(Vec3A::splat(f32::MIN_POSITIVE));
     let code = |b: &Aabb| -> u64 {
-        let q = ((b.center() - bounds.min) / extent * 1023.0).clamp(Vec3A::ZERO, Vec3A::splat(1023.0));
+        let q =
+            ((b.center() - bounds.min) / extent * 1023.0).clamp(Vec3A::ZERO, Vec3A::splat(1023.0));
         let spread = |v: f32| -> u64 {
             let mut x = v as u64;
             x = (x | (x << 16)) & 0x0300_00FF;
@@ -246,7 +252,11 @@ fn has_long_tie_run(aabbs: &[Aabb]) -> bool {
         };
         spread(q.x) | (spread(q.y) << 1) | (spread(q.z) << 2)
     };
-    let mut order: Vec<(u64, u32)> = aabbs.iter().enumerate().map(|(i, b)| (code(b), i as u32)).collect();
+    let mut order: Vec<(u64, u32)> = aabbs
+        .iter()
+        .enumerate()
+        .map(|(i, b)| (code(b), i as u32))
+        .collect();
     order.sort_unstable();
     let cost = |k: usize| {
         aabbs[order[k].1 as usize]
@@ -292,7 +302,13 @@ fn median_split_bvh2(aabbs: &[Aabb]) -> Bvh2 {
             continue;
         }
         let e = cbounds.max - cbounds.min;
-        let axis = if e.x >= e.y && e.x >= e.z { 0 } else if e.y >= e.z { 1 } else { 2 };
+        let axis = if e.x >= e.y && e.x >= e.z {
+            0
+        } else if e.y >= e.z {
+            1
+        } else {
+            2
+        };
         let mid = slice.len() / 2;
         slice.select_nth_unstable_by(mid, |&a, &b| {
             centers[a as usize][axis]
@@ -369,7 +385,11 @@ mod tie_tests {
         prims.push(Primitive::Triangle(tri(0.5)));
         let accel = Accel::build(prims);
         let hit = accel
-            .intersect(&Ray { o: glam::Vec3::new(0.0, 0.0, -1.0), d: glam::Vec3::Z, tmax: f32::INFINITY })
+            .intersect(&Ray {
+                o: glam::Vec3::new(0.0, 0.0, -1.0),
+                d: glam::Vec3::Z,
+                tmax: f32::INFINITY,
+            })
             .expect("hit");
         assert!((hit.t - 1.5).abs() < 1e-4, "t = {}", hit.t);
     }

@@ -124,8 +124,13 @@ pub fn load_obj(path: &Path) -> Result<TriMesh, String> {
     // Materials (mtllib) are not used; not reading them also keeps `mtllib /dev/zero` out
     // (found by fuzzing).
     let bytes = crate::files::read_capped(path, MAX_MESH_FILE_BYTES, "OBJ file")?;
-    let text = String::from_utf8(bytes)
-        .map_err(|e| format!("OBJ file '{}' is not UTF-8 text (byte offset {})", path.display(), e.utf8_error().valid_up_to()))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "OBJ file '{}' is not UTF-8 text (byte offset {})",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        )
+    })?;
     check_face_indices(&text).map_err(|(line, e)| format!("{}:{line}: {e}", path.display()))?;
     let (models, _materials) =
         tobj::load_obj_buf(&mut std::io::Cursor::new(text.as_bytes()), &opts, |_| {

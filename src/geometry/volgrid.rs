@@ -96,8 +96,16 @@ pub fn parse(bytes: &[u8]) -> Result<VolumeGrid, String> {
         ));
     }
     let bbox = (
-        [read_f32(bytes, 24), read_f32(bytes, 28), read_f32(bytes, 32)],
-        [read_f32(bytes, 36), read_f32(bytes, 40), read_f32(bytes, 44)],
+        [
+            read_f32(bytes, 24),
+            read_f32(bytes, 28),
+            read_f32(bytes, 32),
+        ],
+        [
+            read_f32(bytes, 36),
+            read_f32(bytes, 40),
+            read_f32(bytes, 44),
+        ],
     );
     let mut values = Vec::with_capacity(count as usize);
     let (nc, nx, ny) = (channels as usize, dims[0] as usize, dims[1] as usize);

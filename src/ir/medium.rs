@@ -114,7 +114,9 @@ impl GridWrap {
 pub enum Phase {
     Isotropic,
     /// Henyey–Greenstein with mean cosine `g` in (−1, 1) (g > 0 scatters forward).
-    HenyeyGreenstein { g: f64 },
+    HenyeyGreenstein {
+        g: f64,
+    },
     /// Rayleigh scattering: 3/(16π)·(1 + cos²θ).
     Rayleigh,
     /// (1 − weight)·first + weight·second.
@@ -125,7 +127,9 @@ pub enum Phase {
     },
     /// Mitsuba's `tabphase`: values over cos θ ∈ [−1, 1], evenly spaced, linear in between
     /// (normalised when bound). θ is the scattering angle (0 is straight on).
-    Tabulated { values: Vec<f64> },
+    Tabulated {
+        values: Vec<f64>,
+    },
 }
 
 impl Phase {

@@ -211,12 +211,18 @@ pub struct Sampler {
 pub enum SamplerKind {
     Independent,
     /// Mitsuba's `stratified`: sample_count rounded up to a square.
-    Stratified { jitter: bool },
+    Stratified {
+        jitter: bool,
+    },
     /// Mitsuba's `multijitter` (correlated multi-jittered): ⌊√n⌋ rows, as many columns as
     /// needed.
-    MultiJitter { jitter: bool },
+    MultiJitter {
+        jitter: bool,
+    },
     /// Mitsuba's `orthogonal` (orthogonal array of strength 2): the square of a prime.
-    Orthogonal { jitter: bool },
+    Orthogonal {
+        jitter: bool,
+    },
     /// Mitsuba's `ldsampler` ((0,2)-sequence): a power of four, at least 4.
     LowDiscrepancy,
     /// spektral's own Owen-scrambled Sobol sampler (any count; `--sampler sobol`).

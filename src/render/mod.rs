@@ -113,7 +113,10 @@ impl RenderResult {
         let mut means = self.image.batch_image_means(format);
         if let Some((_, m2)) = &self.moment {
             for img in [&self.image, m2] {
-                for (m, e) in means.iter_mut().zip(img.batch_image_means(PixelFormat::Xyz)) {
+                for (m, e) in means
+                    .iter_mut()
+                    .zip(img.batch_image_means(PixelFormat::Xyz))
+                {
                     m.extend(e);
                 }
             }
@@ -137,7 +140,11 @@ impl RenderResult {
 /// whose split costs nothing; for a stratifying pattern, one set of all the samples (its
 /// full gain), or 16 when a variance is asked for.
 pub fn default_batches(pattern: Pattern, variance: bool) -> u32 {
-    if !pattern.stratifies() || variance { 16 } else { 1 }
+    if !pattern.stratifies() || variance {
+        16
+    } else {
+        1
+    }
 }
 
 /// The render summary's words on the sampler and its batches.

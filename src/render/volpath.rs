@@ -588,9 +588,9 @@ fn roulette(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::render::medium::Field;
     use crate::render::medium::grid::{Grid, GridData, Wrap};
     use crate::render::medium::phase::PhaseFunction;
-    use crate::render::medium::Field;
     use crate::spectral::Spectrum;
     use glam::Mat4;
     use std::sync::Arc;
@@ -665,9 +665,18 @@ mod tests {
         let (ratio, delta) = (ratio / n as f64, delta / n as f64);
         let se_ratio = ((ratio2 / n as f64 - ratio * ratio) / n as f64).sqrt();
         let se_delta = (delta * (1.0 - delta) / n as f64).sqrt();
-        assert!((ratio - exact).abs() < 4.0 * se_ratio + 1e-4, "ratio {ratio} vs {exact}");
-        assert!((delta - exact).abs() < 4.0 * se_delta + 1e-4, "delta {delta} vs {exact}");
-        assert!(exact > 0.05 && exact < 0.6, "a useful optical depth: {exact}");
+        assert!(
+            (ratio - exact).abs() < 4.0 * se_ratio + 1e-4,
+            "ratio {ratio} vs {exact}"
+        );
+        assert!(
+            (delta - exact).abs() < 4.0 * se_delta + 1e-4,
+            "delta {delta} vs {exact}"
+        );
+        assert!(
+            exact > 0.05 && exact < 0.6,
+            "a useful optical depth: {exact}"
+        );
     }
 
     /// Homogeneous transmittance is exp(−σt(λ)·d) at each wavelength, exactly.
@@ -691,10 +700,18 @@ mod tests {
         let t = transmittance(&m, Vec3::ZERO, Vec3::X, 0.4, &wl, &mut rng);
         for k in 0..N_WAVELENGTHS {
             let e = (-2.0 * sigma.eval_at(wl.lambda[k]) * 0.4).exp();
-            assert!((t.0[k] - e).abs() < 1e-6, "λ {}: {} vs {e}", wl.lambda[k], t.0[k]);
+            assert!(
+                (t.0[k] - e).abs() < 1e-6,
+                "λ {}: {} vs {e}",
+                wl.lambda[k],
+                t.0[k]
+            );
         }
         // Nothing to cross: nothing lost; an infinite distance through it: all lost.
-        assert_eq!(transmittance(&m, Vec3::ZERO, Vec3::X, 0.0, &wl, &mut rng), SampledSpectrum::ONE);
+        assert_eq!(
+            transmittance(&m, Vec3::ZERO, Vec3::X, 0.0, &wl, &mut rng),
+            SampledSpectrum::ONE
+        );
         assert!(transmittance(&m, Vec3::ZERO, Vec3::X, f32::INFINITY, &wl, &mut rng).is_black());
     }
 
@@ -708,7 +725,11 @@ mod tests {
         // beta = 3/2; ratios p/p₀ = (1, ½, 2, ½), mean 1: value 1.5.
         let mut wl = Wavelengths::sample_visible(0.2);
         assert!((t.value(&wl).0[1] - 1.5).abs() < 1e-6);
-        t.event(SampledSpectrum::ONE, 1.0, SampledSpectrum([1.0, 4.0, 1.0, 2.0]));
+        t.event(
+            SampledSpectrum::ONE,
+            1.0,
+            SampledSpectrum([1.0, 4.0, 1.0, 2.0]),
+        );
         // ratios (1, 2, 2, 1): mean 1.5.
         assert!((t.value(&wl).0[0] - 1.0).abs() < 1e-6);
         wl.terminate_secondary();

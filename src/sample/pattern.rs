@@ -301,7 +301,11 @@ impl SampleStream {
         let row = if run == 0 {
             self.index
         } else {
-            permute(self.local, self.set.b, derive(self.pixel_key, u64::MAX - run as u64))
+            permute(
+                self.local,
+                self.set.b,
+                derive(self.pixel_key, u64::MAX - run as u64),
+            )
         };
         let (a0, a1) = (row / p, row % p);
         let column = |c: u32| match c {
@@ -320,7 +324,10 @@ impl SampleStream {
     /// Dimension d of the Owen-scrambled Sobol sequence, seeded per pixel and batch; past
     /// the crate's 256 dimensions and 2¹⁶ samples, further seeds (independent blocks).
     fn sobol(&self, d: u32) -> f32 {
-        let (block, dim) = (d / sobol_burley::NUM_DIMENSIONS, d % sobol_burley::NUM_DIMENSIONS);
+        let (block, dim) = (
+            d / sobol_burley::NUM_DIMENSIONS,
+            d % sobol_burley::NUM_DIMENSIONS,
+        );
         let (chunk, index) = (self.index >> 16, self.index & 0xFFFF);
         let key = if block == 0 && chunk == 0 {
             self.pixel_key
@@ -406,7 +413,10 @@ mod tests {
             .collect();
         let mean = v.iter().sum::<f64>() / n as f64;
         let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
-        assert!((mean - 0.5).abs() < 4.0 * (1.0 / 12.0f64 / n as f64).sqrt(), "{mean}");
+        assert!(
+            (mean - 0.5).abs() < 4.0 * (1.0 / 12.0f64 / n as f64).sqrt(),
+            "{mean}"
+        );
         assert!((var - 1.0 / 12.0).abs() < 2e-3, "{var}");
         assert!(v.iter().all(|&x| (0.0..1.0).contains(&x)));
     }
@@ -441,8 +451,7 @@ mod tests {
                     }
                 }
                 for (k, c) in cols.iter().enumerate() {
-                    let mut strata: Vec<u32> =
-                        c.iter().map(|&v| (v * n as f32) as u32).collect();
+                    let mut strata: Vec<u32> = c.iter().map(|&v| (v * n as f32) as u32).collect();
                     assert!(c.iter().all(|v| (0.0..1.0).contains(v)));
                     strata.sort();
                     let expect: Vec<u32> = (0..n).collect();
@@ -496,10 +505,17 @@ mod tests {
             let mut sq = [0.0f64; 6];
             for pixel in 0..n {
                 let mut s = set.stream(pixel, 5);
-                let v = [s.next_1d(), s.next_2d().x, s.next_1d(), {
-                    let u = s.next_2d();
-                    u.y
-                }, s.next_1d(), s.next_1d()];
+                let v = [
+                    s.next_1d(),
+                    s.next_2d().x,
+                    s.next_1d(),
+                    {
+                        let u = s.next_2d();
+                        u.y
+                    },
+                    s.next_1d(),
+                    s.next_1d(),
+                ];
                 for k in 0..6 {
                     sums[k] += v[k] as f64;
                     sq[k] += (v[k] as f64).powi(2);
@@ -512,7 +528,10 @@ mod tests {
                     (mean - 0.5).abs() < 4.5 * (1.0 / 12.0 / n as f64).sqrt(),
                     "{pattern:?} value {k}: mean {mean}"
                 );
-                assert!((var - 1.0 / 12.0).abs() < 4e-3, "{pattern:?} value {k}: var {var}");
+                assert!(
+                    (var - 1.0 / 12.0).abs() < 4e-3,
+                    "{pattern:?} value {k}: var {var}"
+                );
             }
         }
     }

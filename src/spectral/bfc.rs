@@ -157,7 +157,11 @@ pub fn parse_bfc(text: &str) -> Result<Reradiation, BfcError> {
     // Wavelengths are kept in f32: refuse what would overflow it (or mean nothing).
     for k in [0, 1, 2, 4, 5] {
         if v[k].abs() > 1e6 {
-            return Err(err(ln, t[k].0, format!("wavelength {} nm is out of range (at most 1e6)", t[k].1)));
+            return Err(err(
+                ln,
+                t[k].0,
+                format!("wavelength {} nm is out of range (at most 1e6)", t[k].1),
+            ));
         }
     }
     let n_e = n_e_f as usize;

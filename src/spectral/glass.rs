@@ -237,7 +237,12 @@ pub fn load_user_catalogue(path: &std::path::Path) -> Result<usize, crate::diag:
     let file = std::sync::Arc::new(path.to_path_buf());
     let bytes = crate::files::read_capped(path, crate::files::MAX_TEXT_BYTES, "glass catalogue")
         .map_err(Diagnostic::new)?;
-    let text = crate::files::decode_text(bytes, &file, "glass catalogue", crate::files::Encodings::Utf8)?;
+    let text = crate::files::decode_text(
+        bytes,
+        &file,
+        "glass catalogue",
+        crate::files::Encodings::Utf8,
+    )?;
     let glasses = parse_agf(&text)
         .map_err(|e| Diagnostic::at(&Span::new(file.clone(), e.line as u32, 1), e.message))?;
     let n = glasses.len();

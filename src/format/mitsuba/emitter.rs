@@ -109,7 +109,8 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                     }
                 },
             };
-            props.finish(&["sampling_weight", 
+            props.finish(&[
+                "sampling_weight",
                 "intensity",
                 "cutoff_angle",
                 "beam_width",
@@ -170,7 +171,8 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
             let scale = props.positive_float("scale", 1.0, true)?;
             let to_world = to_world_or_identity(props)?;
             let fov = read_fov(props)?;
-            props.finish(&["sampling_weight", 
+            props.finish(&[
+                "sampling_weight",
                 "irradiance",
                 "scale",
                 "to_world",
@@ -215,7 +217,13 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
             let to_world = to_world_or_identity(props)?;
             // Mitsuba's default; spektral's sampling has no compensation term to turn on.
             props.boolean("mis_compensation", false)?;
-            props.finish(&["sampling_weight", "filename", "scale", "to_world", "mis_compensation"])?;
+            props.finish(&[
+                "sampling_weight",
+                "filename",
+                "scale",
+                "to_world",
+                "mis_compensation",
+            ])?;
             check_invertible(&to_world, "envmap", &span)?;
             Emitter::Envmap {
                 filename,

@@ -114,10 +114,15 @@ fn crop_window(props: &Props, width: u32, height: u32) -> Result<Option<CropWind
     let w = props.int_in("crop_width", width as i64, 1, u32::MAX as i64)? as u32;
     let h = props.int_in("crop_height", height as i64, 1, u32::MAX as i64)? as u32;
     if x as u64 + w as u64 > width as u64 || y as u64 + h as u64 > height as u64 {
-        let at = ["crop_width", "crop_height", "crop_offset_x", "crop_offset_y"]
-            .iter()
-            .find_map(|n| props.find(n))
-            .map_or(&props.span, |p| &p.span);
+        let at = [
+            "crop_width",
+            "crop_height",
+            "crop_offset_x",
+            "crop_offset_y",
+        ]
+        .iter()
+        .find_map(|n| props.find(n))
+        .map_or(&props.span, |p| &p.span);
         return Err(Diagnostic::at(
             at,
             format!(

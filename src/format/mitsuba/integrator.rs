@@ -64,7 +64,12 @@ fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
         let bsdf_samples = props.int_in("bsdf_samples", shading as i64, 0, 1 << 20)? as u32;
         props.finish(
             &[
-                &["shading_samples", "emitter_samples", "bsdf_samples", "hide_emitters"][..],
+                &[
+                    "shading_samples",
+                    "emitter_samples",
+                    "bsdf_samples",
+                    "hide_emitters",
+                ][..],
                 &scheduling,
             ]
             .concat(),
@@ -119,7 +124,10 @@ fn nested(props: &Props) -> Result<(Integrator, String)> {
         [(Object::Integrator(Integrator::Moment { .. } | Integrator::Stokes { .. }), p)] => {
             Err(Diagnostic::at(
                 &p.span,
-                format!("{} cannot wrap another moment or stokes integrator in spektral", props.what),
+                format!(
+                    "{} cannot wrap another moment or stokes integrator in spektral",
+                    props.what
+                ),
             ))
         }
         [(Object::Integrator(i), p)] => Ok((i.clone(), p.name.clone())),

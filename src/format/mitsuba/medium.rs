@@ -20,7 +20,9 @@ use crate::ir::{Medium, MediumKind, Phase, ShapeMedia, SpectrumDesc, Volume};
 /// The medium types spektral reads, by XML name.
 pub(crate) const PLUGINS: &[(&str, Reader<Medium>)] = &[
     ("homogeneous", |p, s| read(p, s, MediumKind::Homogeneous)),
-    ("heterogeneous", |p, s| read(p, s, MediumKind::Heterogeneous)),
+    ("heterogeneous", |p, s| {
+        read(p, s, MediumKind::Heterogeneous)
+    }),
 ];
 
 fn read(props: &Props, site: &Site, kind: MediumKind) -> Result<Medium> {
@@ -104,11 +106,10 @@ pub(crate) fn check_non_negative(s: &SpectrumDesc, props: &Props, name: &str) ->
     };
     if negative {
         let span = props.find(name).map_or(&props.span, |p| &p.value_span);
-        return Err(Diagnostic::at(
-            span,
-            format!("\"{name}\" of {} is negative", props.what),
-        )
-        .with_hint("extinction and albedo must be ≥ 0"));
+        return Err(
+            Diagnostic::at(span, format!("\"{name}\" of {} is negative", props.what))
+                .with_hint("extinction and albedo must be ≥ 0"),
+        );
     }
     Ok(())
 }
@@ -124,7 +125,10 @@ pub(crate) fn shape_media(props: &Props) -> Result<ShapeMedia> {
             _ => {
                 return Err(Diagnostic::at(
                     &p.span,
-                    format!("a medium of {} must be named interior or exterior", props.what),
+                    format!(
+                        "a medium of {} must be named interior or exterior",
+                        props.what
+                    ),
                 )
                 .with_hint("e.g. <ref id=\"fog\" name=\"interior\"/>"));
             }
@@ -197,7 +201,10 @@ impl Writer<'_> {
         for (name, m) in [("interior", &media.interior), ("exterior", &media.exterior)] {
             if let Some(m) = m {
                 let id = self.medium_id(m);
-                self.line(&format!("<ref id=\"{}\" name=\"{name}\"/>", super::write::esc(&id)));
+                self.line(&format!(
+                    "<ref id=\"{}\" name=\"{name}\"/>",
+                    super::write::esc(&id)
+                ));
             }
         }
     }
@@ -206,7 +213,10 @@ impl Writer<'_> {
     pub(crate) fn sensor_medium_ref(&mut self, m: &Option<Box<Medium>>) {
         if let Some(m) = m {
             let id = self.medium_id(m);
-            self.line(&format!("<ref id=\"{}\" name=\"medium\"/>", super::write::esc(&id)));
+            self.line(&format!(
+                "<ref id=\"{}\" name=\"medium\"/>",
+                super::write::esc(&id)
+            ));
         }
     }
 

@@ -34,9 +34,9 @@ mod sensor;
 mod shape;
 mod spectrum;
 mod texture;
-mod volume;
 pub mod transform;
 mod upgrade;
+mod volume;
 mod write;
 pub mod xml;
 

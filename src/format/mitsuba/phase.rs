@@ -36,7 +36,9 @@ fn hg(props: &Props) -> Result<Phase> {
                     &p.value_span,
                     format!("phase \"hg\": g must lie in (−1, 1), found {g}"),
                 )
-                .with_hint("g is the mean cosine of the scattering angle (Mitsuba requires |g| < 1)"));
+                .with_hint(
+                    "g is the mean cosine of the scattering angle (Mitsuba requires |g| < 1)",
+                ));
             }
             g
         }
@@ -85,8 +87,11 @@ fn blend(props: &Props, _site: &Site) -> Result<Phase> {
 
 fn tabulated(props: &Props, _site: &Site) -> Result<Phase> {
     let Some(p) = props.take("values") else {
-        return Err(Diagnostic::at(&props.span, "phase \"tabphase\" needs values")
-            .with_hint("add <string name=\"values\" value=\"0.5, 1, 1.5\"/> (over cos θ from −1 to 1)"));
+        return Err(
+            Diagnostic::at(&props.span, "phase \"tabphase\" needs values").with_hint(
+                "add <string name=\"values\" value=\"0.5, 1, 1.5\"/> (over cos θ from −1 to 1)",
+            ),
+        );
     };
     let Value::Str(text) = &p.value else {
         return Err(props.wrong_type(p, "a <string> of comma-separated numbers"));

@@ -56,7 +56,10 @@ fn sampler(props: &Props, ty: &str) -> Result<Sampler> {
         _ => SamplerKind::Independent,
     };
     let sample_count = u32::try_from(kind.round_sample_count(requested)).map_err(|_| {
-        Diagnostic::at(&props.span, format!("sample_count {requested} is too large"))
+        Diagnostic::at(
+            &props.span,
+            format!("sample_count {requested} is too large"),
+        )
     })?;
     props.finish(&reads)?;
     Ok(Sampler {

@@ -160,7 +160,9 @@ fn add_emitter(emitters: &mut Vec<Emitter>, e: Emitter) -> Result<()> {
                 e.span(),
                 "a scene takes one environment emitter (constant or envmap), found a second one",
             )
-            .with_hint(format!("the first is at {first} (Mitsuba rejects this too)")));
+            .with_hint(format!(
+                "the first is at {first} (Mitsuba rejects this too)"
+            )));
         }
     }
     emitters.push(e);
@@ -380,7 +382,8 @@ impl<'d> Lowerer<'d> {
         }
         let (props, weights) = self.props(node, format!("{tag} \"{}\"", ty.value))?;
         self.charge(1, &node.span)?;
-        let mut weight = 1u64.saturating_add(weights.iter().fold(0u64, |a, &w| a.saturating_add(w)));
+        let mut weight =
+            1u64.saturating_add(weights.iter().fold(0u64, |a, &w| a.saturating_add(w)));
         if tag == "bsdf" && ty.value == "twosided" && weights.len() == 1 {
             // One nested BSDF becomes both sides: a copy.
             weight = weight.saturating_add(weights[0]);
@@ -418,7 +421,8 @@ impl<'d> Lowerer<'d> {
         let mut list: Vec<Prop> = Vec::new();
         let mut weights = Vec::new();
         let room = |weights: &Vec<u64>| {
-            MAX_OBJECT_WEIGHT.saturating_sub(1 + weights.iter().fold(0u64, |a, &w| a.saturating_add(w)))
+            MAX_OBJECT_WEIGHT
+                .saturating_sub(1 + weights.iter().fold(0u64, |a, &w| a.saturating_add(w)))
         };
         for child in &node.children {
             let tag = child.tag.as_str();

@@ -307,8 +307,18 @@ impl Writer<'_> {
                 self.float("fov", *fov_x, span, "the field of view")?;
                 self.line("<string name=\"fov_axis\" value=\"x\"/>");
                 if *ppx != 0.0 || *ppy != 0.0 {
-                    self.float("principal_point_offset_x", *ppx, span, "the principal point offset")?;
-                    self.float("principal_point_offset_y", *ppy, span, "the principal point offset")?;
+                    self.float(
+                        "principal_point_offset_x",
+                        *ppx,
+                        span,
+                        "the principal point offset",
+                    )?;
+                    self.float(
+                        "principal_point_offset_y",
+                        *ppy,
+                        span,
+                        "the principal point offset",
+                    )?;
                 }
             }
             SensorKind::Orthographic => self.open("<sensor type=\"orthographic\">"),

@@ -58,7 +58,10 @@ fn mitsuba_upgrade(node: &mut RawNode) {
         mitsuba_upgrade(c);
     }
     // After the children's names are upgraded (`diffuseReflectance` first).
-    let has_reflectance = node.children.iter().any(|c| attr(c, "name") == Some("reflectance"));
+    let has_reflectance = node
+        .children
+        .iter()
+        .any(|c| attr(c, "name") == Some("reflectance"));
     if node.tag == "bsdf" && attr(node, "type") == Some("diffuse") && !has_reflectance {
         for c in &mut node.children {
             for a in &mut c.attrs {
@@ -74,7 +77,8 @@ fn mitsuba_upgrade(node: &mut RawNode) {
 /// `uoffset`/`voffset`/`uscale`/`vscale` → `<transform name="to_uv">`, as Mitsuba does it.
 fn uv_transform(node: &mut RawNode) {
     const NAMES: [&str; 4] = ["uoffset", "voffset", "uscale", "vscale"];
-    let is_uv = |c: &RawNode| c.tag == "float" && attr(c, "name").is_some_and(|n| NAMES.contains(&n));
+    let is_uv =
+        |c: &RawNode| c.tag == "float" && attr(c, "name").is_some_and(|n| NAMES.contains(&n));
     if !node.children.iter().any(is_uv) {
         return;
     }
@@ -147,7 +151,12 @@ fn legacy(node: &mut RawNode, mapped: &mut BTreeSet<String>) {
                 mapped.insert("attach_log dropped".into());
             }
         }
-        ("integrator", _) if node.children.iter().any(|c| attr(c, "name") == Some("strict_normals")) => {
+        ("integrator", _)
+            if node
+                .children
+                .iter()
+                .any(|c| attr(c, "name") == Some("strict_normals")) =>
+        {
             node.children
                 .retain(|c| attr(c, "name") != Some("strict_normals"));
             mapped.insert("strictNormals dropped (it only matters where shading and geometric normals disagree)".into());
@@ -205,7 +214,11 @@ fn srgb_to_linear(v: &str) -> Option<String> {
             return None;
         }
         (0..3)
-            .map(|i| u8::from_str_radix(&hex[2 * i..2 * i + 2], 16).ok().map(|b| b as f64 / 255.0))
+            .map(|i| {
+                u8::from_str_radix(&hex[2 * i..2 * i + 2], 16)
+                    .ok()
+                    .map(|b| b as f64 / 255.0)
+            })
             .collect::<Option<_>>()?
     } else {
         let n: Vec<f64> = t
@@ -236,7 +249,10 @@ fn srgb_to_linear(v: &str) -> Option<String> {
 }
 
 fn attr<'a>(n: &'a RawNode, name: &str) -> Option<&'a str> {
-    n.attrs.iter().find(|a| a.name == name).map(|a| a.value.as_str())
+    n.attrs
+        .iter()
+        .find(|a| a.name == name)
+        .map(|a| a.value.as_str())
 }
 
 fn set_attr(n: &mut RawNode, name: &str, value: &str) {

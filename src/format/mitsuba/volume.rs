@@ -16,13 +16,13 @@ use crate::ir::{GridVolume, GridWrap, Volume};
 use glam::DMat4;
 
 /// The volume types spektral reads, by XML name.
-pub(crate) const PLUGINS: &[(&str, Reader<Volume>)] = &[
-    ("constvolume", constvolume),
-    ("gridvolume", gridvolume),
-];
+pub(crate) const PLUGINS: &[(&str, Reader<Volume>)] =
+    &[("constvolume", constvolume), ("gridvolume", gridvolume)];
 
 fn to_world(props: &Props) -> Result<DMat4> {
-    Ok(props.transform("to_world")?.map_or(DMat4::IDENTITY, |(m, _)| m))
+    Ok(props
+        .transform("to_world")?
+        .map_or(DMat4::IDENTITY, |(m, _)| m))
 }
 
 fn constvolume(props: &Props, site: &Site) -> Result<Volume> {
@@ -40,17 +40,20 @@ fn constvolume(props: &Props, site: &Site) -> Result<Volume> {
 fn gridvolume(props: &Props, site: &Site) -> Result<Volume> {
     let Some((name, p)) = props.string("filename")? else {
         return Err(
-            Diagnostic::at(&props.span, "volume \"gridvolume\" needs a filename")
-                .with_hint("add <string name=\"filename\" value=\"density.vol\"/> (a Mitsuba grid volume)"),
+            Diagnostic::at(&props.span, "volume \"gridvolume\" needs a filename").with_hint(
+                "add <string name=\"filename\" value=\"density.vol\"/> (a Mitsuba grid volume)",
+            ),
         );
     };
     let path = super::xml::resolve_file(name, &p.base_dir, site.search_paths).ok_or_else(|| {
-        Diagnostic::at(&p.value_span, format!("grid volume file \"{name}\" not found")).with_hint(
-            format!(
-                "looked in {}, the scene's folder and the <path> folders",
-                display_dir(&p.base_dir)
-            ),
+        Diagnostic::at(
+            &p.value_span,
+            format!("grid volume file \"{name}\" not found"),
         )
+        .with_hint(format!(
+            "looked in {}, the scene's folder and the <path> folders",
+            display_dir(&p.base_dir)
+        ))
     })?;
     let trilinear = match props.string("filter_type")? {
         None | Some(("trilinear", _)) => true,
@@ -68,11 +71,10 @@ fn gridvolume(props: &Props, site: &Site) -> Result<Volume> {
         Some(("repeat", _)) => GridWrap::Repeat,
         Some(("mirror", _)) => GridWrap::Mirror,
         Some((other, p)) => {
-            return Err(Diagnostic::at(
-                &p.value_span,
-                format!("gridvolume wrap_mode \"{other}\""),
-            )
-            .with_hint("Mitsuba's modes: clamp (the default), repeat, mirror"));
+            return Err(
+                Diagnostic::at(&p.value_span, format!("gridvolume wrap_mode \"{other}\""))
+                    .with_hint("Mitsuba's modes: clamp (the default), repeat, mirror"),
+            );
         }
     };
     let use_grid_bbox = props.boolean("use_grid_bbox", false)?;

@@ -74,15 +74,23 @@ impl Emitted {
     /// Writes the XML to `out_path` and every extra file relative to its folder (creating
     /// folders as needed), all as one transaction (see [`Emitted::write_checked`]).
     pub fn write(&self, out_path: &Path) -> std::io::Result<()> {
-        self.write_checked(out_path, &[]).map_err(std::io::Error::other)
+        self.write_checked(out_path, &[])
+            .map_err(std::io::Error::other)
     }
 
     /// [`Emitted::write`], refusing any file that would replace one of `inputs` (canonical
     /// paths) or another file of this scene: nothing is written unless everything is.
-    pub fn write_checked(&self, out_path: &Path, inputs: &[PathBuf]) -> std::result::Result<(), String> {
+    pub fn write_checked(
+        &self,
+        out_path: &Path,
+        inputs: &[PathBuf],
+    ) -> std::result::Result<(), String> {
         let dir = out_path.parent().unwrap_or(Path::new(""));
-        let mut all: Vec<(PathBuf, &[u8])> =
-            self.files.iter().map(|(rel, bytes)| (dir.join(rel), bytes.as_slice())).collect();
+        let mut all: Vec<(PathBuf, &[u8])> = self
+            .files
+            .iter()
+            .map(|(rel, bytes)| (dir.join(rel), bytes.as_slice()))
+            .collect();
         all.push((out_path.to_path_buf(), self.xml.as_bytes()));
         crate::format::write_all(&all, inputs)
     }

@@ -544,8 +544,12 @@ impl Ctx {
                             format!("includes nested deeper than {MAX_INCLUDE_DEPTH} levels"),
                         ));
                     }
-                    let bytes = crate::files::read_capped(&path, crate::files::MAX_TEXT_BYTES, "included file")
-                        .map_err(|e| Diagnostic::at(&fname.span, format!("<include>: {e}")))?;
+                    let bytes = crate::files::read_capped(
+                        &path,
+                        crate::files::MAX_TEXT_BYTES,
+                        "included file",
+                    )
+                    .map_err(|e| Diagnostic::at(&fname.span, format!("<include>: {e}")))?;
                     self.includes += 1;
                     self.included_bytes += bytes.len() as u64;
                     if self.includes > MAX_INCLUDES || self.included_bytes > MAX_INCLUDED_BYTES {

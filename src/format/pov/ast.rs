@@ -107,7 +107,10 @@ pub enum ObjectKind {
     /// union and merge (lowered alike).
     Union { merge: bool, children: Vec<Object> },
     /// `difference` and `intersection` (`op`), with their members in order.
-    Csg { op: &'static str, children: Vec<Object> },
+    Csg {
+        op: &'static str,
+        children: Vec<Object>,
+    },
     /// `mesh { triangle {..} smooth_triangle {..} ... }`
     Mesh(Vec<Object>),
     Mesh2 {

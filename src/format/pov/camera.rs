@@ -74,7 +74,11 @@ impl<'o> Lowerer<'o> {
                     let e = self.prop_expr(ctx, p)?;
                     let a = self.float(ctx, e)?;
                     if a < 0.0 {
-                        return Err(self.err(ctx, e.pos, format!("aperture must not be negative, found {a}")));
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!("aperture must not be negative, found {a}"),
+                        ));
                     }
                     c.aperture = Some(a);
                 }
@@ -221,7 +225,9 @@ impl<'o> Lowerer<'o> {
         // perspective camera would see at the look_at distance).
         let mut half_width = 1.0;
         let kind = if cam.orthographic {
-            let dist = cam.look_at.map_or(d.length(), |t| (t - cam.location).length());
+            let dist = cam
+                .look_at
+                .map_or(d.length(), |t| (t - cam.location).length());
             half_width = match cam.angle {
                 Some(a) => dist * (0.5 * a).to_radians().tan(),
                 None => 0.5 * r.length(),
@@ -230,9 +236,17 @@ impl<'o> Lowerer<'o> {
         } else if let (Some(a), true) = (cam.aperture, cam.aperture.unwrap_or(0.0) > 0.0) {
             // POV's aperture is the lens diameter; focus at focal_point's depth (default:
             // the look_at point).
-            let fp = cam.focal_point.or(cam.look_at).map(flip_z).unwrap_or(o + dir_n);
+            let fp = cam
+                .focal_point
+                .or(cam.look_at)
+                .map(flip_z)
+                .unwrap_or(o + dir_n);
             let focus = (fp - o).dot(dir_n).max(1e-6);
-            ir::SensorKind::ThinLens { fov_x, aperture_radius: 0.5 * a, focus_distance: focus }
+            ir::SensorKind::ThinLens {
+                fov_x,
+                aperture_radius: 0.5 * a,
+                focus_distance: focus,
+            }
         } else {
             ir::SensorKind::Perspective {
                 fov_x,
@@ -309,7 +323,9 @@ impl W {
                 &s.span,
                 "a film crop window has no POV-Ray translation yet",
             )
-            .with_hint("remove crop_offset_x/y and crop_width/height to translate the whole film"));
+            .with_hint(
+                "remove crop_offset_x/y and crop_width/height to translate the whole film",
+            ));
         }
         let fov_x = match s.kind {
             SensorKind::Perspective {

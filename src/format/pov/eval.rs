@@ -5,9 +5,9 @@
 
 use super::ast::*;
 use super::camera::CamVal;
+use super::grammar::{Interp, Val};
 use super::material::{Fin, Int, Mat, Pig, Tex};
 use super::object::Obj;
-use super::grammar::{Interp, Val};
 use super::source::{Sources, library_paths};
 use super::{Loaded, PovOptions, colors};
 use crate::diag::{Diagnostic, Result, Span};
@@ -161,7 +161,10 @@ pub fn lower(
     }
     let run = interp.run_main(path, text);
     let src = Arc::new(std::mem::take(&mut interp.src));
-    let ctx = Ctx { file: file.clone(), src };
+    let ctx = Ctx {
+        file: file.clone(),
+        src,
+    };
     run?;
     let mut l = Lowerer::new(opts, interp.colors_inc, Span::new(file, 1, 1));
     l.width = width;
@@ -218,7 +221,10 @@ impl<'o> Lowerer<'o> {
     /// A construct read and left out (`PropValue::Noted`): a warning saying what is lost.
     pub(super) fn note(&mut self, ctx: &Ctx, name: &str, pos: Pos) {
         let span = self.span(ctx, pos);
-        self.warn(&span, format!("`{name}` is left out: {}", note_reason(name)));
+        self.warn(
+            &span,
+            format!("`{name}` is left out: {}", note_reason(name)),
+        );
     }
 
     // ---- directives ----------------------------------------------------------------
@@ -232,9 +238,7 @@ impl<'o> Lowerer<'o> {
 
     pub(super) fn item(&mut self, ctx: &Ctx, item: &Item) -> Result<()> {
         match item {
-            Item::Declare {
-                name, value, ..
-            } => {
+            Item::Declare { name, value, .. } => {
                 // A declaration is lowered where it stands (its warnings belong there), but
                 // an error in it (a construct outside the subset, say) only counts where
                 // the name is used: include files declare much that a scene never uses.
@@ -244,7 +248,8 @@ impl<'o> Lowerer<'o> {
                     }
                     Ok(None) => {}
                     Err(d) => {
-                        self.globals.insert(name.clone(), Value::Failed(Box::new(d)));
+                        self.globals
+                            .insert(name.clone(), Value::Failed(Box::new(d)));
                     }
                 }
                 Ok(())
@@ -753,9 +758,15 @@ fn note_reason(name: &str) -> &'static str {
             "this finish effect is not rendered"
         }
         "uv_mapping" => "the pattern is rendered as its average colour, mapping does not change it",
-        "blur_samples" | "variance" | "confidence" => "spektral's sampler sets its own sample counts",
-        "charset" | "max_intersections" | "noise_generator" | "irid_wavelength" => "it has no effect in spektral",
-        _ => "a pattern is rendered as its average colour, so what changes its layout does not matter",
+        "blur_samples" | "variance" | "confidence" => {
+            "spektral's sampler sets its own sample counts"
+        }
+        "charset" | "max_intersections" | "noise_generator" | "irid_wavelength" => {
+            "it has no effect in spektral"
+        }
+        _ => {
+            "a pattern is rendered as its average colour, so what changes its layout does not matter"
+        }
     }
 }
 
@@ -772,7 +783,10 @@ pub fn eval_str(text: &str) -> Result<Num> {
     match interp.lookup("Spektral_Expr_Value") {
         Some(Val::F(f)) => Ok(Num::F(*f)),
         Some(Val::V(v)) => Ok(Num::V(v.clone())),
-        Some(v) => Err(Diagnostic::new(format!("`{text}` is a {}, not a number", v.kind()))),
+        Some(v) => Err(Diagnostic::new(format!(
+            "`{text}` is a {}, not a number",
+            v.kind()
+        ))),
         None => Err(Diagnostic::new(format!("cannot evaluate `{text}`"))),
     }
 }

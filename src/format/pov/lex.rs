@@ -54,7 +54,10 @@ pub fn tokenize(
             let mut depth = 0usize;
             loop {
                 if i >= b.len() {
-                    return Err(err(pos(start), "this comment is never closed (`*/`)".into()));
+                    return Err(err(
+                        pos(start),
+                        "this comment is never closed (`*/`)".into(),
+                    ));
                 }
                 if b[i] == b'/' && b.get(i + 1) == Some(&b'*') {
                     depth += 1;
@@ -76,7 +79,12 @@ pub fn tokenize(
             while i < b.len() && b[i].is_ascii_digit() {
                 i += 1;
             }
-            if i < b.len() && b[i] == b'.' && !b.get(i + 1).is_some_and(|d| d.is_ascii_alphabetic() && *d != b'e' && *d != b'E') {
+            if i < b.len()
+                && b[i] == b'.'
+                && !b
+                    .get(i + 1)
+                    .is_some_and(|d| d.is_ascii_alphabetic() && *d != b'e' && *d != b'E')
+            {
                 i += 1;
                 while i < b.len() && b[i].is_ascii_digit() {
                     i += 1;
@@ -97,14 +105,20 @@ pub fn tokenize(
             let v: f64 = text[start..i]
                 .parse()
                 .map_err(|_| err(pos(start), format!("bad number `{}`", &text[start..i])))?;
-            out.push(Token { tok: Tok::Num(v), pos: pos(start) });
+            out.push(Token {
+                tok: Tok::Num(v),
+                pos: pos(start),
+            });
             continue;
         }
         if c.is_ascii_alphabetic() || c == b'_' {
             while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {
                 i += 1;
             }
-            out.push(Token { tok: Tok::Word(text[start..i].to_string()), pos: pos(start) });
+            out.push(Token {
+                tok: Tok::Word(text[start..i].to_string()),
+                pos: pos(start),
+            });
             continue;
         }
         if c == b'#' {
@@ -117,9 +131,15 @@ pub fn tokenize(
                 i += 1;
             }
             if w == i {
-                return Err(err(pos(start), "`#` must be followed by a directive name (#declare, #if, ...)".into()));
+                return Err(err(
+                    pos(start),
+                    "`#` must be followed by a directive name (#declare, #if, ...)".into(),
+                ));
             }
-            out.push(Token { tok: Tok::Directive(text[w..i].to_string()), pos: pos(start) });
+            out.push(Token {
+                tok: Tok::Directive(text[w..i].to_string()),
+                pos: pos(start),
+            });
             continue;
         }
         if c == b'"' {
@@ -157,7 +177,10 @@ pub fn tokenize(
                 s.push(ch);
                 i += ch.len_utf8();
             }
-            out.push(Token { tok: Tok::Str(s), pos: pos(start) });
+            out.push(Token {
+                tok: Tok::Str(s),
+                pos: pos(start),
+            });
             continue;
         }
         let two = |a: u8, bb: u8| c == a && b.get(i + 1) == Some(&bb);
@@ -167,12 +190,18 @@ pub fn tokenize(
                 b'>' => ">=",
                 _ => "!=",
             };
-            out.push(Token { tok: Tok::Op(op), pos: pos(start) });
+            out.push(Token {
+                tok: Tok::Op(op),
+                pos: pos(start),
+            });
             i += 2;
             continue;
         }
         if b"{}()[]<>,;+-*/=!?:&|.".contains(&c) {
-            out.push(Token { tok: Tok::Sym(c as char), pos: pos(start) });
+            out.push(Token {
+                tok: Tok::Sym(c as char),
+                pos: pos(start),
+            });
             i += 1;
             continue;
         }

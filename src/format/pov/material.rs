@@ -317,7 +317,11 @@ impl<'o> Lowerer<'o> {
                     // A pattern whose texture_map follows.
                     let _ = name;
                 }
-                (name, PropValue::Map(m)) if name == "texture_map" || super::grammar::is_pattern(name) || name == "checker" => {
+                (name, PropValue::Map(m))
+                    if name == "texture_map"
+                        || super::grammar::is_pattern(name)
+                        || name == "checker" =>
+                {
                     // The first entry's texture with the map's average colour.
                     let mut first: Option<Tex> = None;
                     let mut pm = Vec::new();
@@ -327,7 +331,15 @@ impl<'o> Lowerer<'o> {
                         let mut cb = tb.clone();
                         cb.keyword = "color";
                         cb.base = Some(Expr {
-                            kind: ExprKind::Vector(pig.colour.iter().map(|&f| Expr { kind: ExprKind::Num(f), pos: tb.pos }).collect()),
+                            kind: ExprKind::Vector(
+                                pig.colour
+                                    .iter()
+                                    .map(|&f| Expr {
+                                        kind: ExprKind::Num(f),
+                                        pos: tb.pos,
+                                    })
+                                    .collect(),
+                            ),
                             pos: tb.pos,
                         });
                         cb.props.clear();
@@ -336,7 +348,10 @@ impl<'o> Lowerer<'o> {
                     }
                     let c = self.map_average(ctx, &pm)?;
                     let mut tx = first.unwrap_or_default();
-                    tx.pigment = Some(Pig { colour: c, spectrum: None });
+                    tx.pigment = Some(Pig {
+                        colour: c,
+                        spectrum: None,
+                    });
                     t = tx;
                     let span = self.span(ctx, p.pos);
                     self.warn(&span, "texture_map is rendered as its first texture with the map's average colour (spektral has no procedural patterns yet)");
@@ -684,7 +699,9 @@ impl W {
             Bsdf::Principled(p) => self.principled(p, span),
             Bsdf::PrincipledThin(p) => self.principled_thin(p, span),
             // No surface: a clear filter with no interior passes light straight on.
-            Bsdf::Null => Ok("  pigment { color rgbf 1 }\n  finish { ambient 0 diffuse 0 }\n".into()),
+            Bsdf::Null => {
+                Ok("  pigment { color rgbf 1 }\n  finish { ambient 0 diffuse 0 }\n".into())
+            }
             Bsdf::TwoSided { .. } => unreachable!(),
         }
     }

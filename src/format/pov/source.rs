@@ -169,8 +169,14 @@ mod tests {
         s.add(PathBuf::from("b.inc"), "x\n  y");
         let b = s.files[1].base;
         let sp = s.span(Pos(b + 4));
-        assert_eq!((sp.path().to_str().unwrap(), sp.line, sp.col), ("b.inc", 2, 3));
+        assert_eq!(
+            (sp.path().to_str().unwrap(), sp.line, sp.col),
+            ("b.inc", 2, 3)
+        );
         let sp = s.span(Pos(4));
-        assert_eq!((sp.path().to_str().unwrap(), sp.line, sp.col), ("a.pov", 2, 1));
+        assert_eq!(
+            (sp.path().to_str().unwrap(), sp.line, sp.col),
+            ("a.pov", 2, 1)
+        );
     }
 }

@@ -73,7 +73,8 @@ pub struct EmittedPov {
 impl EmittedPov {
     /// Writes the SDL to `out_path` (creating its folder).
     pub fn write(&self, out_path: &Path) -> std::io::Result<()> {
-        self.write_checked(out_path, &[]).map_err(std::io::Error::other)
+        self.write_checked(out_path, &[])
+            .map_err(std::io::Error::other)
     }
 
     /// [`EmittedPov::write`], refusing to replace one of `inputs` (canonical paths).

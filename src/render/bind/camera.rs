@@ -23,33 +23,29 @@ pub(super) fn bind_camera(sensor: &ir::Sensor, recentre: DMat4) -> Result<Camera
         _ => Vec2::ZERO,
     };
     let offset = Vec2::new(window.x as f32, window.y as f32) + principal;
-    let camera = match sensor.kind {
-        ir::SensorKind::Perspective { fov_x, .. } => Camera::Perspective(PerspectiveCamera::new(
-            cam_to_world,
-            fov_x as f32,
-            w,
-            h,
-            near,
-            far,
-        )),
-        ir::SensorKind::Orthographic => {
-            Camera::Orthographic(OrthographicCamera::new(cam_to_world, w, h, near, far))
-        }
-        ir::SensorKind::ThinLens {
-            fov_x,
-            aperture_radius,
-            focus_distance,
-        } => Camera::ThinLens(ThinLensCamera::new(
-            cam_to_world,
-            fov_x as f32,
-            w,
-            h,
-            near,
-            far,
-            aperture_radius as f32,
-            focus_distance as f32,
-        )),
-    };
+    let camera =
+        match sensor.kind {
+            ir::SensorKind::Perspective { fov_x, .. } => Camera::Perspective(
+                PerspectiveCamera::new(cam_to_world, fov_x as f32, w, h, near, far),
+            ),
+            ir::SensorKind::Orthographic => {
+                Camera::Orthographic(OrthographicCamera::new(cam_to_world, w, h, near, far))
+            }
+            ir::SensorKind::ThinLens {
+                fov_x,
+                aperture_radius,
+                focus_distance,
+            } => Camera::ThinLens(ThinLensCamera::new(
+                cam_to_world,
+                fov_x as f32,
+                w,
+                h,
+                near,
+                far,
+                aperture_radius as f32,
+                focus_distance as f32,
+            )),
+        };
     Ok(camera.with_film_offset(offset))
 }
 

@@ -49,8 +49,10 @@ pub(super) fn sample_by_area(
     let mut emitters = Vec::with_capacity(area_emitters.len());
     // The primitives of each emitting shape, in one pass (a scene of thousands of glowing
     // objects made this quadratic).
-    let mut by_shape: std::collections::HashMap<u32, Vec<u32>> =
-        area_emitters.iter().map(|(_, s)| (*s, Vec::new())).collect();
+    let mut by_shape: std::collections::HashMap<u32, Vec<u32>> = area_emitters
+        .iter()
+        .map(|(_, s)| (*s, Vec::new()))
+        .collect();
     for (i, p) in accel.primitives().iter().enumerate() {
         if let Some(v) = by_shape.get_mut(&p.shape()) {
             v.push(i as u32);

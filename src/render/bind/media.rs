@@ -133,9 +133,7 @@ fn constant_max(d: &ir::SpectrumDesc, s: &Spectrum) -> f32 {
     } else if let Some(v) = s.is_constant() {
         v
     } else {
-        (360..=830)
-            .map(|l| s.eval_at(l as f32))
-            .fold(0.0, f32::max)
+        (360..=830).map(|l| s.eval_at(l as f32)).fold(0.0, f32::max)
     }
 }
 
@@ -175,7 +173,8 @@ fn bind_volume(
 
 fn bind_grid(g: &ir::GridVolume, recentre: DMat4) -> Result<(Grid, DMat4)> {
     let file = volgrid::load(&g.path).map_err(|e| {
-        Diagnostic::at(&g.span, e).with_hint("gridvolume reads Mitsuba's .vol format (version 3, float32)")
+        Diagnostic::at(&g.span, e)
+            .with_hint("gridvolume reads Mitsuba's .vol format (version 3, float32)")
     })?;
     let mut to_world = recentre * g.to_world;
     if g.use_grid_bbox {
@@ -195,9 +194,7 @@ fn bind_grid(g: &ir::GridVolume, recentre: DMat4) -> Result<(Grid, DMat4)> {
                 ),
             ));
         }
-        to_world = to_world
-            * DMat4::from_translation(lo)
-            * DMat4::from_scale(ext);
+        to_world = to_world * DMat4::from_translation(lo) * DMat4::from_scale(ext);
     }
     if to_world.determinant() == 0.0 || !to_world.is_finite() {
         return Err(Diagnostic::at(
@@ -279,9 +276,8 @@ fn bind_phase(p: &ir::Phase, span: &Span) -> Result<PhaseFunction> {
             second: Box::new(bind_phase(second, span)?),
         },
         ir::Phase::Tabulated { values } => PhaseFunction::Tabulated(
-            Tabulated::new(values).ok_or_else(|| {
-                Diagnostic::at(span, "tabphase: its values cannot be normalised")
-            })?,
+            Tabulated::new(values)
+                .ok_or_else(|| Diagnostic::at(span, "tabphase: its values cannot be normalised"))?,
         ),
     })
 }

@@ -126,12 +126,17 @@ mod tests {
     fn null_passes_everything_straight_on() {
         let wl = Wavelengths::sample_visible(0.3);
         let wi = Vec3::new(0.3, -0.2, 0.9).normalize();
-        let s = Bsdf::Null.sample(&SP, wi, 0.7, Vec2::ZERO, &mut wl.clone()).unwrap();
+        let s = Bsdf::Null
+            .sample(&SP, wi, 0.7, Vec2::ZERO, &mut wl.clone())
+            .unwrap();
         assert_eq!(s.wo, -wi);
         assert_eq!(s.weight, SampledSpectrum::ONE);
         assert!(is_pass_through(&s, wi));
         assert!(Bsdf::Null.is_delta());
-        assert_eq!(null_transmission(&Bsdf::Null, &SP, wi, &wl), SampledSpectrum::ONE);
+        assert_eq!(
+            null_transmission(&Bsdf::Null, &SP, wi, &wl),
+            SampledSpectrum::ONE
+        );
         // An opaque surface stops shadow rays.
         let d = Bsdf::Diffuse {
             reflectance: Tex::constant(0.5),
@@ -149,15 +154,24 @@ mod tests {
             transmittance: Tex::constant(1.0),
         };
         // Normal incidence: R = 0.04, R' = 2R/(1+R), T' = 1 − R'.
-        let t = null_transmission(&Bsdf::ThinDielectric(Box::new(b.clone())), &SP, Vec3::Z, &wl);
+        let t = null_transmission(
+            &Bsdf::ThinDielectric(Box::new(b.clone())),
+            &SP,
+            Vec3::Z,
+            &wl,
+        );
         let r = 0.04f32;
         assert!((t.0[2] - (1.0 - 2.0 * r / (1.0 + r))).abs() < 1e-5, "{t:?}");
         // Its transmission lobe is a pass-through, its reflection not.
         let bsdf = Bsdf::ThinDielectric(Box::new(b));
         let wi = Vec3::new(0.0, 0.6, 0.8);
-        let through = bsdf.sample(&SP, wi, 0.99, Vec2::ZERO, &mut wl.clone()).unwrap();
+        let through = bsdf
+            .sample(&SP, wi, 0.99, Vec2::ZERO, &mut wl.clone())
+            .unwrap();
         assert!(is_pass_through(&through, wi));
-        let mirror = bsdf.sample(&SP, wi, 0.0, Vec2::ZERO, &mut wl.clone()).unwrap();
+        let mirror = bsdf
+            .sample(&SP, wi, 0.0, Vec2::ZERO, &mut wl.clone())
+            .unwrap();
         assert!(!is_pass_through(&mirror, wi));
     }
 }

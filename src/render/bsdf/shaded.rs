@@ -11,8 +11,8 @@ use super::perturb::Perturbed;
 use super::twosided::TwoSided;
 use super::{
     Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint, conductor, dielectric, diffuse,
-    fluorescent, null, plastic, polarizer, principled, principledthin, roughconductor, roughdielectric,
-    thindielectric,
+    fluorescent, null, plastic, polarizer, principled, principledthin, roughconductor,
+    roughdielectric, thindielectric,
 };
 use crate::geometry::Frame;
 use crate::render::polarization::bsdf::PolarizedModel;

@@ -56,13 +56,25 @@ impl Grid {
     /// The eight (or, nearest, one) voxels around `p` (world) and their weights.
     fn stencil(&self, p: Vec3) -> ([usize; 8], [f32; 8], usize) {
         let q = self.to_local.transform_point3(p);
-        let res = Vec3::new(self.dims[0] as f32, self.dims[1] as f32, self.dims[2] as f32);
-        let n = [self.dims[0] as i64, self.dims[1] as i64, self.dims[2] as i64];
+        let res = Vec3::new(
+            self.dims[0] as f32,
+            self.dims[1] as f32,
+            self.dims[2] as f32,
+        );
+        let n = [
+            self.dims[0] as i64,
+            self.dims[1] as i64,
+            self.dims[2] as i64,
+        ];
         if !self.trilinear {
             let v = (q * res).floor();
             let ix = [v.x as i64, v.y as i64, v.z as i64];
             let w = |a: usize| wrap_index(ix[a], n[a], self.wrap);
-            return ([self.index(w(0), w(1), w(2)), 0, 0, 0, 0, 0, 0, 0], [1.0; 8], 1);
+            return (
+                [self.index(w(0), w(1), w(2)), 0, 0, 0, 0, 0, 0, 0],
+                [1.0; 8],
+                1,
+            );
         }
         let s = q * res - Vec3::splat(0.5);
         let f = s.floor();

@@ -93,7 +93,11 @@ impl Medium {
         // NaN (0·∞ on an axis-parallel ray in a face) counts as no constraint.
         let (mut t0, mut t1) = (0.0f32, tmax);
         for k in 0..3 {
-            let (near, far) = if a[k] <= b[k] { (a[k], b[k]) } else { (b[k], a[k]) };
+            let (near, far) = if a[k] <= b[k] {
+                (a[k], b[k])
+            } else {
+                (b[k], a[k])
+            };
             if !near.is_nan() {
                 t0 = t0.max(near);
             }
@@ -135,9 +139,15 @@ mod tests {
             .interval(Vec3::new(-1.0, 0.5, 0.5), Vec3::X, 10.0)
             .unwrap();
         assert!((t0 - 1.0).abs() < 1e-6 && (t1 - 2.0).abs() < 1e-6);
-        assert!(m.interval(Vec3::new(-1.0, 2.0, 0.5), Vec3::X, 10.0).is_none());
+        assert!(
+            m.interval(Vec3::new(-1.0, 2.0, 0.5), Vec3::X, 10.0)
+                .is_none()
+        );
         // Stopped short of the box: nothing.
-        assert!(m.interval(Vec3::new(-1.0, 0.5, 0.5), Vec3::X, 0.5).is_none());
+        assert!(
+            m.interval(Vec3::new(-1.0, 0.5, 0.5), Vec3::X, 0.5)
+                .is_none()
+        );
         let h = hetero(None);
         assert_eq!(h.interval(Vec3::ZERO, Vec3::Y, 4.0), Some((0.0, 4.0)));
         assert_eq!(h.combined_extinction(&wl), SampledSpectrum::splat(3.0));

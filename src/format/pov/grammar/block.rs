@@ -57,11 +57,21 @@ impl Interp {
             _ => true,
         };
         if !finite {
-            return Err(self.err(pos, "this expression is not a finite number (NaN or infinity)"));
+            return Err(self.err(
+                pos,
+                "this expression is not a finite number (NaN or infinity)",
+            ));
         }
         let kind = match v {
             Val::F(f) => ExprKind::Num(f),
-            Val::V(v) => ExprKind::Vector(v.into_iter().map(|f| Expr { kind: ExprKind::Num(f), pos }).collect()),
+            Val::V(v) => ExprKind::Vector(
+                v.into_iter()
+                    .map(|f| Expr {
+                        kind: ExprKind::Num(f),
+                        pos,
+                    })
+                    .collect(),
+            ),
             Val::S(s) => ExprKind::Str(s),
             Val::Decl { name, .. } => ExprKind::Ident(name),
             o => return Err(self.err(pos, format!("a {} cannot be used here", o.kind()))),
@@ -136,9 +146,15 @@ impl Interp {
                             self.next()?;
                             let f = self.float_expr()?;
                             while comps.len() < 5 {
-                                comps.push(Expr { kind: ExprKind::Num(0.0), pos: e.pos });
+                                comps.push(Expr {
+                                    kind: ExprKind::Num(0.0),
+                                    pos: e.pos,
+                                });
                             }
-                            comps[k] = Expr { kind: ExprKind::Num(f), pos: e.pos };
+                            comps[k] = Expr {
+                                kind: ExprKind::Num(f),
+                                pos: e.pos,
+                            };
                         }
                     }
                     Some(e)
@@ -149,20 +165,35 @@ impl Interp {
         };
         let props = self.prop_list(keyword, props, transforms)?;
         self.leave();
-        Ok(Block { keyword, pos, base, props })
+        Ok(Block {
+            keyword,
+            pos,
+            base,
+            props,
+        })
     }
 
-    pub(super) fn prop_list(&mut self, keyword: &str, table: &[(&str, Arg)], transforms: bool) -> Result<Vec<Prop>> {
+    pub(super) fn prop_list(
+        &mut self,
+        keyword: &str,
+        table: &[(&str, Arg)],
+        transforms: bool,
+    ) -> Result<Vec<Prop>> {
         let mut props = Vec::new();
         loop {
-            let Some(t) = self.peek()? else { return Ok(props) };
+            let Some(t) = self.peek()? else {
+                return Ok(props);
+            };
             let pos = t.pos;
             let w = match &t.tok {
                 Tok::Sym('}' | ']') => return Ok(props),
                 Tok::Word(w) => w.clone(),
                 other => {
                     let f = describe(other);
-                    return Err(self.err(pos, format!("expected a property of `{keyword}` or `}}`, found {f}")));
+                    return Err(self.err(
+                        pos,
+                        format!("expected a property of `{keyword}` or `}}`, found {f}"),
+                    ));
                 }
             };
             let arg = table
@@ -176,12 +207,17 @@ impl Interp {
                 None => {
                     if self.is_declared(&w) {
                         let k = self.lookup(&w).map_or("", |v| v.kind());
-                        return Err(self.err(pos, format!("`{w}` (a declared {k}) cannot stand here in `{keyword}`")));
+                        return Err(self.err(
+                            pos,
+                            format!("`{w}` (a declared {k}) cannot stand here in `{keyword}`"),
+                        ));
                     }
                     if crate::format::pov::colors::lookup(&w).is_some() {
                         return Err(self
                             .err(pos, format!("undefined identifier `{w}`"))
-                            .with_hint(format!("`{w}` is defined in colors.inc: add #include \"colors.inc\"")));
+                            .with_hint(format!(
+                                "`{w}` is defined in colors.inc: add #include \"colors.inc\""
+                            )));
                     }
                     // POV-Ray's keywords are lower case; a capitalised word is a name.
                     if w.starts_with(|c: char| c.is_ascii_uppercase()) {
@@ -189,12 +225,19 @@ impl Interp {
                             .err(pos, format!("undefined identifier `{w}`"))
                             .with_hint(format!("declare it first, e.g. #declare {w} = 1;")));
                     }
-                    return Err(self.err(pos, format!("`{w}` is not a property of `{keyword}` in spektral's POV subset")));
+                    return Err(self.err(
+                        pos,
+                        format!("`{w}` is not a property of `{keyword}` in spektral's POV subset"),
+                    ));
                 }
             };
             self.next()?;
             let value = self.prop_value(pos, &w, arg)?;
-            props.push(Prop { name: w, pos, value });
+            props.push(Prop {
+                name: w,
+                pos,
+                value,
+            });
         }
     }
 
@@ -234,7 +277,9 @@ impl Interp {
             }
             Arg::List => {
                 let mut list = Vec::new();
-                while self.starts_expr()? || matches!(self.peek_word()?, Some(w) if matches!(self.lookup(&w), Some(Val::Decl{..}))) {
+                while self.starts_expr()?
+                    || matches!(self.peek_word()?, Some(w) if matches!(self.lookup(&w), Some(Val::Decl{..})))
+                {
                     list.push(self.expr_node("")?);
                     self.eat_sym(',')?;
                 }
@@ -244,7 +289,9 @@ impl Interp {
                 if self.peek_sym('{')? {
                     PropValue::Block(fluorescent(self, pos)?)
                 } else {
-                    PropValue::Expr(self.expr_node("after `fluorescent` (a quoted BFC file name or `{`)")?)
+                    PropValue::Expr(
+                        self.expr_node("after `fluorescent` (a quoted BFC file name or `{`)")?,
+                    )
                 }
             }
             Arg::Reflectance => self.reflectance()?,
@@ -274,7 +321,13 @@ impl Interp {
                     self.eat_sym(',')?;
                 }
                 let n = textures.len().max(2) as f64 - 1.0;
-                PropValue::Map(textures.into_iter().enumerate().map(|(k, b)| (k as f64 / n, b)).collect())
+                PropValue::Map(
+                    textures
+                        .into_iter()
+                        .enumerate()
+                        .map(|(k, b)| (k as f64 / n, b))
+                        .collect(),
+                )
             }
             Arg::BodyMap(kind) => PropValue::Map(self.body_map(kind, pos)?),
         })
@@ -342,7 +395,15 @@ impl Interp {
                 let Val::F(f) = v.0 else {
                     return Err(s.err(v.1, "a colour map entry starts with its value (a float)"));
                 };
-                Ok((f, Block { keyword: "color", pos: p, base: Some(s.const_expr(c.0.clone(), c.1)?), props: Vec::new() }))
+                Ok((
+                    f,
+                    Block {
+                        keyword: "color",
+                        pos: p,
+                        base: Some(s.const_expr(c.0.clone(), c.1)?),
+                        props: Vec::new(),
+                    },
+                ))
             };
             match vals.len() {
                 2 => out.push(entry(self, &vals[0], &vals[1])?),
@@ -409,27 +470,35 @@ impl Interp {
         };
         let emit = |s: &mut Interp, kind: &'static str, value: DeclValue| {
             let n = s.emit_name(name);
-            s.items.push(Item::Declare { name: n.clone(), local: false, value, pos: p });
+            s.items.push(Item::Declare {
+                name: n.clone(),
+                local: false,
+                value,
+                pos: p,
+            });
             Val::Decl { name: n, kind }
         };
         if super::object::is_object_start(&w) {
             let o = self.object()?;
             return Ok(emit(self, "object", DeclValue::Object(o)));
         }
-        let block_fn: Option<(&'static str, fn(&mut Interp, Pos) -> Result<Block>)> = match w.as_str() {
-            "texture" => Some(("texture", texture)),
-            "pigment" => Some(("pigment", pigment)),
-            "finish" => Some(("finish", finish)),
-            "interior" => Some(("interior", interior)),
-            "material" => Some(("material", material)),
-            "transform" => Some(("transform", transform)),
-            "camera" => Some(("camera", super::object::camera)),
-            _ => None,
-        };
+        let block_fn: Option<(&'static str, fn(&mut Interp, Pos) -> Result<Block>)> =
+            match w.as_str() {
+                "texture" => Some(("texture", texture)),
+                "pigment" => Some(("pigment", pigment)),
+                "finish" => Some(("finish", finish)),
+                "interior" => Some(("interior", interior)),
+                "material" => Some(("material", material)),
+                "transform" => Some(("transform", transform)),
+                "camera" => Some(("camera", super::object::camera)),
+                _ => None,
+            };
         if let Some((kind, f)) = block_fn {
             self.next()?;
             let b = f(self, p)?;
-            let layered = |s: &mut Interp| -> Result<bool> { Ok(matches!(s.peek_cont()?, Some(Tok::Word(w)) if w == "texture")) };
+            let layered = |s: &mut Interp| -> Result<bool> {
+                Ok(matches!(s.peek_cont()?, Some(Tok::Word(w)) if w == "texture"))
+            };
             if kind == "texture" && layered(self)? {
                 // A layered texture: the layers on top are approximated away.
                 let lp = self.here()?;
@@ -437,7 +506,10 @@ impl Interp {
                     self.next()?;
                     texture(self, lp)?;
                 }
-                self.warn(lp, format!("`{name}` is a layered texture: spektral renders its first layer only"));
+                self.warn(
+                    lp,
+                    format!("`{name}` is a layered texture: spektral renders its first layer only"),
+                );
             }
             let value = match kind {
                 "texture" => DeclValue::Texture(b),
@@ -464,15 +536,27 @@ impl Interp {
                 let m = self.color_map(p)?;
                 return Ok(Val::Map(Rc::new(m)));
             }
-            "normal" | "pigment_map" | "normal_map" | "texture_map"
-            | "slope_map" | "density_map" | "media" | "density" | "fog" | "rainbow" | "sky_sphere"
-            | "spline" | "photons" | "light_group" | "material_map" | "interior_texture" => {
+            "normal" | "pigment_map" | "normal_map" | "texture_map" | "slope_map"
+            | "density_map" | "media" | "density" | "fog" | "rainbow" | "sky_sphere" | "spline"
+            | "photons" | "light_group" | "material_map" | "interior_texture" => {
                 // Kinds that only unsupported constructs use: kept by name, an error where used.
                 self.next()?;
-                let kind: &'static str = KIND_NAMES.iter().find(|k| **k == w).copied().unwrap_or("value");
+                let kind: &'static str = KIND_NAMES
+                    .iter()
+                    .find(|k| **k == w)
+                    .copied()
+                    .unwrap_or("value");
                 self.skip_args()?;
                 let n = self.emit_name(name);
-                self.items.push(Item::Declare { name: n.clone(), local: false, value: DeclValue::Unsupported { what: kind.to_string(), pos: p }, pos: p });
+                self.items.push(Item::Declare {
+                    name: n.clone(),
+                    local: false,
+                    value: DeclValue::Unsupported {
+                        what: kind.to_string(),
+                        pos: p,
+                    },
+                    pos: p,
+                });
                 return Ok(Val::Decl { name: n, kind });
             }
             _ => {}
@@ -508,7 +592,13 @@ impl Interp {
             let mut flat = Vec::new();
             self.array_init(&mut flat)?;
             if flat.len() > total {
-                return Err(self.err(p, format!("the array has {total} elements, its initializer {}", flat.len())));
+                return Err(self.err(
+                    p,
+                    format!(
+                        "the array has {total} elements, its initializer {}",
+                        flat.len()
+                    ),
+                ));
             }
             for (k, v) in flat.into_iter().enumerate() {
                 data[k] = Some(v);
@@ -530,7 +620,18 @@ impl Interp {
                 let p = self.here()?;
                 let w = self.peek_word()?;
                 match w {
-                    Some(w) if super::object::is_object_start(&w) || matches!(w.as_str(), "texture" | "pigment" | "finish" | "material" | "interior" | "normal") => {
+                    Some(w)
+                        if super::object::is_object_start(&w)
+                            || matches!(
+                                w.as_str(),
+                                "texture"
+                                    | "pigment"
+                                    | "finish"
+                                    | "material"
+                                    | "interior"
+                                    | "normal"
+                            ) =>
+                    {
                         let v = self.decl_value(&format!("array element {}", out.len()))?;
                         out.push(v);
                     }
@@ -555,9 +656,15 @@ impl Interp {
         if self.eat_sym('(')? {
             loop {
                 match self.next()? {
-                    Some(Token { tok: Tok::Sym(')'), .. }) => break,
-                    Some(Token { tok: Tok::Sym(','), .. }) => {}
-                    Some(Token { tok: Tok::Word(w), .. }) => params.push(w),
+                    Some(Token {
+                        tok: Tok::Sym(')'), ..
+                    }) => break,
+                    Some(Token {
+                        tok: Tok::Sym(','), ..
+                    }) => {}
+                    Some(Token {
+                        tok: Tok::Word(w), ..
+                    }) => params.push(w),
                     _ => return Err(self.err(p, "expected the function's parameter names")),
                 }
             }
@@ -610,13 +717,34 @@ impl Interp {
 }
 
 const KIND_NAMES: &[&str] = &[
-    "normal", "color_map", "colour_map", "pigment_map", "normal_map", "texture_map", "slope_map",
-    "density_map", "media", "density", "fog", "rainbow", "sky_sphere", "spline", "photons",
-    "light_group", "material_map", "interior_texture",
+    "normal",
+    "color_map",
+    "colour_map",
+    "pigment_map",
+    "normal_map",
+    "texture_map",
+    "slope_map",
+    "density_map",
+    "media",
+    "density",
+    "fog",
+    "rainbow",
+    "sky_sphere",
+    "spline",
+    "photons",
+    "light_group",
+    "material_map",
+    "interior_texture",
 ];
 
 pub fn transform(s: &mut Interp, pos: Pos) -> Result<Block> {
-    s.block("transform", pos, Base::Ident, &[("inverse", Arg::Flag)], true)
+    s.block(
+        "transform",
+        pos,
+        Base::Ident,
+        &[("inverse", Arg::Flag)],
+        true,
+    )
 }
 
 const TEXTURE_PROPS: &[(&str, Arg)] = &[
@@ -642,11 +770,42 @@ pub fn texture(s: &mut Interp, pos: Pos) -> Result<Block> {
 /// Pattern modifiers that change where a pattern's colours fall, not which colours it
 /// has: spektral renders a pattern as its average colour, so they are read and unused.
 const PATTERN_MODIFIERS: &[&str] = &[
-    "turbulence", "octaves", "omega", "lambda", "frequency", "phase", "noise_generator",
-    "ramp_wave", "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave", "poly_wave",
-    "warp", "agate_turb", "brick_size", "mortar", "metric", "offset", "solid", "repeat",
-    "orientation", "accuracy", "map_type", "once", "interpolate", "use_index", "use_color",
-    "use_colour", "form", "coords", "exponent", "control0", "control1", "flip", "tolerance",
+    "turbulence",
+    "octaves",
+    "omega",
+    "lambda",
+    "frequency",
+    "phase",
+    "noise_generator",
+    "ramp_wave",
+    "triangle_wave",
+    "sine_wave",
+    "scallop_wave",
+    "cubic_wave",
+    "poly_wave",
+    "warp",
+    "agate_turb",
+    "brick_size",
+    "mortar",
+    "metric",
+    "offset",
+    "solid",
+    "repeat",
+    "orientation",
+    "accuracy",
+    "map_type",
+    "once",
+    "interpolate",
+    "use_index",
+    "use_color",
+    "use_colour",
+    "form",
+    "coords",
+    "exponent",
+    "control0",
+    "control1",
+    "flip",
+    "tolerance",
 ];
 
 /// Patterns: (name, how its argument is written).
@@ -761,7 +920,12 @@ pub fn fluorescent(s: &mut Interp, pos: Pos) -> Result<Block> {
         false,
     )?;
     s.expect_sym('}', "or a property of `fluorescent`")?;
-    Ok(Block { keyword: "fluorescent", pos, base: None, props })
+    Ok(Block {
+        keyword: "fluorescent",
+        pos,
+        base: None,
+        props,
+    })
 }
 
 pub fn reflection(s: &mut Interp, pos: Pos) -> Result<Block> {
@@ -772,7 +936,11 @@ pub fn reflection(s: &mut Interp, pos: Pos) -> Result<Block> {
     if s.starts_expr()? {
         let p = s.here()?;
         let e = s.expr_node("")?;
-        props.push(Prop { name: "max".into(), pos: p, value: PropValue::Expr(e) });
+        props.push(Prop {
+            name: "max".into(),
+            pos: p,
+            value: PropValue::Expr(e),
+        });
     }
     let mut more = s.prop_list(
         "reflection",
@@ -786,7 +954,12 @@ pub fn reflection(s: &mut Interp, pos: Pos) -> Result<Block> {
     )?;
     props.append(&mut more);
     s.expect_sym('}', "or a property of `reflection`")?;
-    Ok(Block { keyword: "reflection", pos, base: Some(first), props })
+    Ok(Block {
+        keyword: "reflection",
+        pos,
+        base: Some(first),
+        props,
+    })
 }
 
 pub fn interior(s: &mut Interp, pos: Pos) -> Result<Block> {
@@ -813,7 +986,10 @@ pub fn material(s: &mut Interp, pos: Pos) -> Result<Block> {
         "material",
         pos,
         Base::Ident,
-        &[("texture", Arg::Sub(texture)), ("interior", Arg::Sub(interior))],
+        &[
+            ("texture", Arg::Sub(texture)),
+            ("interior", Arg::Sub(interior)),
+        ],
         true,
     )
 }
@@ -825,69 +1001,471 @@ pub fn is_reserved(w: &str) -> bool {
 }
 
 const RESERVED: &[&str] = &[
-    "aa_level", "aa_threshold", "abs", "absorption", "accuracy", "acos", "acosh", "adaptive",
-    "adc_bailout", "agate", "agate_turb", "all", "all_intersections", "alpha", "altitude",
-    "always_sample", "ambient", "ambient_light", "angle", "aoi", "aperture", "append",
-    "arc_angle", "area_illumination", "area_light", "array", "asc", "ascii", "asin", "asinh",
-    "assumed_gamma", "atan", "atan2", "atanh", "autostop", "average", "b_spline", "background",
-    "bezier_spline", "bicubic_patch", "black_hole", "blob", "blue", "blur_samples",
-    "bounded_by", "box", "boxed", "bozo", "brick", "brick_size", "brightness", "brilliance",
-    "bump_map", "bump_size", "bumps", "camera", "caustics", "ceil", "cells", "charset",
-    "checker", "chr", "circular", "clipped_by", "clock", "clock_delta", "clock_on", "collect",
-    "color", "color_map", "colour", "colour_map", "component", "composite", "concat", "cone",
-    "confidence", "conic_sweep", "conserve_energy", "contained_by", "control0", "control1",
-    "coords", "cos", "cosh", "count", "crackle", "crand", "cube", "cubic", "cubic_spline",
-    "cubic_wave", "cutaway_textures", "cylinder", "cylindrical", "datetime", "debug", "declare",
-    "default", "defined", "degrees", "density", "density_file", "density_map", "dents", "df3",
-    "difference", "diffuse", "dimension_size", "dimensions", "direction", "disc", "dispersion",
-    "dispersion_samples", "dist_exp", "distance", "div", "double_illuminate", "eccentricity",
-    "else", "emission", "end", "error", "error_bound", "evaluate", "exp", "expand_thresholds",
-    "exponent", "exterior", "extinction", "face_indices", "facets", "fade_color", "fade_colour",
-    "fade_distance", "fade_power", "falloff", "falloff_angle", "false", "fclose", "file_exists",
-    "filter", "final_clock", "final_frame", "finish", "fisheye", "flatness", "flip", "floor",
-    "focal_point", "fog", "fog_alt", "fog_offset", "fog_type", "fopen", "form", "frame_number",
-    "frequency", "fresnel", "function", "gather", "gif", "global_lights", "global_settings",
-    "gradient", "granite", "gray", "gray_threshold", "green", "height_field", "hexagon",
-    "hf_gray_16", "hierarchy", "hollow", "hypercomplex", "if", "ifdef", "iff", "ifndef",
-    "image_height", "image_map", "image_pattern", "image_width", "include", "initial_clock",
-    "initial_frame", "inside", "inside_vector", "int", "interior", "interior_texture",
-    "internal", "interpolate", "intersection", "intervals", "inverse", "ior", "irid",
-    "irid_wavelength", "isosurface", "jitter", "jpeg", "julia", "julia_fractal", "lambda",
-    "lathe", "leopard", "light_group", "light_source", "linear_spline", "linear_sweep", "ln",
-    "load_file", "local", "location", "log", "look_at", "looks_like", "low_error_factor",
-    "macro", "magnet", "major_radius", "mandel", "map_type", "marble", "material",
-    "material_map", "matrix", "max", "max_extent", "max_gradient", "max_intersections",
-    "max_iteration", "max_sample", "max_trace", "max_trace_level", "media", "media_attenuation",
-    "media_interaction", "merge", "mesh", "mesh2", "metallic", "method", "metric", "min",
-    "min_extent", "minimum_reuse", "mod", "mortar", "natural_spline", "nearest_count", "no",
-    "no_bump_scale", "no_image", "no_radiosity", "no_reflection", "no_shadow",
-    "noise_generator", "normal", "normal_indices", "normal_map", "normal_vectors",
-    "number_of_waves", "object", "octaves", "off", "offset", "omega", "omnimax", "on", "once",
-    "onion", "open", "orient", "orientation", "orthographic", "ovus", "panoramic", "parallel",
-    "parametric", "pass_through", "pattern", "perspective", "pgm", "phase", "phong",
-    "phong_size", "photons", "pi", "pigment", "pigment_map", "pigment_pattern", "planar",
-    "plane", "png", "point_at", "poly", "poly_wave", "polygon", "polynomial", "pot", "pow",
-    "ppm", "precision", "precompute", "pretrace_end", "pretrace_start", "prism", "prod",
-    "projected_through", "pwr", "quadratic_spline", "quadric", "quartic", "quaternion",
-    "quick_color", "quick_colour", "quilted", "radial", "radians", "radiosity", "radius",
-    "rainbow", "ramp_wave", "rand", "range", "ratio", "read", "reciprocal", "recursion_limit",
-    "red", "reflection", "reflection_exponent", "refraction", "render", "repeat", "rgb", "rgbf",
-    "rgbft", "rgbt", "right", "ripples", "rotate", "roughness", "samples", "save_file", "scale",
-    "scallop_wave", "scattering", "seed", "select", "shadowless", "sin", "sine_wave", "sinh",
-    "size", "sky", "sky_sphere", "slice", "slope", "slope_map", "smooth", "smooth_triangle",
-    "solid", "sor", "spacing", "specular", "sphere", "sphere_sweep", "spherical", "spiral1",
-    "spiral2", "spline", "split_union", "spotlight", "spotted", "sqr", "sqrt", "srgb", "srgbf",
-    "srgbft", "srgbt", "statistics", "str", "strcmp", "strength", "strlen", "strlwr", "strupr",
-    "sturm", "substr", "subsurface", "sum", "superellipsoid", "switch", "sys", "tan", "tanh",
-    "target", "test_camera_1", "test_camera_2", "test_camera_3", "test_camera_4", "text",
-    "texture", "texture_list", "texture_map", "tga", "thickness", "threshold", "tiff",
-    "tightness", "tile2", "tiles", "tolerance", "toroidal", "torus", "trace", "transform",
-    "translate", "transmit", "triangle", "triangle_wave", "true", "ttf", "turb_depth",
-    "turbulence", "type", "u_steps", "ultra_wide_angle", "undef", "union", "up", "use_alpha",
-    "use_color", "use_colour", "use_index", "utf8", "uv_indices", "uv_mapping", "uv_vectors",
-    "v_steps", "val", "variance", "vaxis_rotate", "vcross", "vdot", "version", "vertex_vectors",
-    "vlength", "vnormalize", "vrotate", "vstr", "vturbulence", "warning", "warp", "water_level",
-    "waves", "while", "width", "wood", "wrinkles", "write", "yes",
+    "aa_level",
+    "aa_threshold",
+    "abs",
+    "absorption",
+    "accuracy",
+    "acos",
+    "acosh",
+    "adaptive",
+    "adc_bailout",
+    "agate",
+    "agate_turb",
+    "all",
+    "all_intersections",
+    "alpha",
+    "altitude",
+    "always_sample",
+    "ambient",
+    "ambient_light",
+    "angle",
+    "aoi",
+    "aperture",
+    "append",
+    "arc_angle",
+    "area_illumination",
+    "area_light",
+    "array",
+    "asc",
+    "ascii",
+    "asin",
+    "asinh",
+    "assumed_gamma",
+    "atan",
+    "atan2",
+    "atanh",
+    "autostop",
+    "average",
+    "b_spline",
+    "background",
+    "bezier_spline",
+    "bicubic_patch",
+    "black_hole",
+    "blob",
+    "blue",
+    "blur_samples",
+    "bounded_by",
+    "box",
+    "boxed",
+    "bozo",
+    "brick",
+    "brick_size",
+    "brightness",
+    "brilliance",
+    "bump_map",
+    "bump_size",
+    "bumps",
+    "camera",
+    "caustics",
+    "ceil",
+    "cells",
+    "charset",
+    "checker",
+    "chr",
+    "circular",
+    "clipped_by",
+    "clock",
+    "clock_delta",
+    "clock_on",
+    "collect",
+    "color",
+    "color_map",
+    "colour",
+    "colour_map",
+    "component",
+    "composite",
+    "concat",
+    "cone",
+    "confidence",
+    "conic_sweep",
+    "conserve_energy",
+    "contained_by",
+    "control0",
+    "control1",
+    "coords",
+    "cos",
+    "cosh",
+    "count",
+    "crackle",
+    "crand",
+    "cube",
+    "cubic",
+    "cubic_spline",
+    "cubic_wave",
+    "cutaway_textures",
+    "cylinder",
+    "cylindrical",
+    "datetime",
+    "debug",
+    "declare",
+    "default",
+    "defined",
+    "degrees",
+    "density",
+    "density_file",
+    "density_map",
+    "dents",
+    "df3",
+    "difference",
+    "diffuse",
+    "dimension_size",
+    "dimensions",
+    "direction",
+    "disc",
+    "dispersion",
+    "dispersion_samples",
+    "dist_exp",
+    "distance",
+    "div",
+    "double_illuminate",
+    "eccentricity",
+    "else",
+    "emission",
+    "end",
+    "error",
+    "error_bound",
+    "evaluate",
+    "exp",
+    "expand_thresholds",
+    "exponent",
+    "exterior",
+    "extinction",
+    "face_indices",
+    "facets",
+    "fade_color",
+    "fade_colour",
+    "fade_distance",
+    "fade_power",
+    "falloff",
+    "falloff_angle",
+    "false",
+    "fclose",
+    "file_exists",
+    "filter",
+    "final_clock",
+    "final_frame",
+    "finish",
+    "fisheye",
+    "flatness",
+    "flip",
+    "floor",
+    "focal_point",
+    "fog",
+    "fog_alt",
+    "fog_offset",
+    "fog_type",
+    "fopen",
+    "form",
+    "frame_number",
+    "frequency",
+    "fresnel",
+    "function",
+    "gather",
+    "gif",
+    "global_lights",
+    "global_settings",
+    "gradient",
+    "granite",
+    "gray",
+    "gray_threshold",
+    "green",
+    "height_field",
+    "hexagon",
+    "hf_gray_16",
+    "hierarchy",
+    "hollow",
+    "hypercomplex",
+    "if",
+    "ifdef",
+    "iff",
+    "ifndef",
+    "image_height",
+    "image_map",
+    "image_pattern",
+    "image_width",
+    "include",
+    "initial_clock",
+    "initial_frame",
+    "inside",
+    "inside_vector",
+    "int",
+    "interior",
+    "interior_texture",
+    "internal",
+    "interpolate",
+    "intersection",
+    "intervals",
+    "inverse",
+    "ior",
+    "irid",
+    "irid_wavelength",
+    "isosurface",
+    "jitter",
+    "jpeg",
+    "julia",
+    "julia_fractal",
+    "lambda",
+    "lathe",
+    "leopard",
+    "light_group",
+    "light_source",
+    "linear_spline",
+    "linear_sweep",
+    "ln",
+    "load_file",
+    "local",
+    "location",
+    "log",
+    "look_at",
+    "looks_like",
+    "low_error_factor",
+    "macro",
+    "magnet",
+    "major_radius",
+    "mandel",
+    "map_type",
+    "marble",
+    "material",
+    "material_map",
+    "matrix",
+    "max",
+    "max_extent",
+    "max_gradient",
+    "max_intersections",
+    "max_iteration",
+    "max_sample",
+    "max_trace",
+    "max_trace_level",
+    "media",
+    "media_attenuation",
+    "media_interaction",
+    "merge",
+    "mesh",
+    "mesh2",
+    "metallic",
+    "method",
+    "metric",
+    "min",
+    "min_extent",
+    "minimum_reuse",
+    "mod",
+    "mortar",
+    "natural_spline",
+    "nearest_count",
+    "no",
+    "no_bump_scale",
+    "no_image",
+    "no_radiosity",
+    "no_reflection",
+    "no_shadow",
+    "noise_generator",
+    "normal",
+    "normal_indices",
+    "normal_map",
+    "normal_vectors",
+    "number_of_waves",
+    "object",
+    "octaves",
+    "off",
+    "offset",
+    "omega",
+    "omnimax",
+    "on",
+    "once",
+    "onion",
+    "open",
+    "orient",
+    "orientation",
+    "orthographic",
+    "ovus",
+    "panoramic",
+    "parallel",
+    "parametric",
+    "pass_through",
+    "pattern",
+    "perspective",
+    "pgm",
+    "phase",
+    "phong",
+    "phong_size",
+    "photons",
+    "pi",
+    "pigment",
+    "pigment_map",
+    "pigment_pattern",
+    "planar",
+    "plane",
+    "png",
+    "point_at",
+    "poly",
+    "poly_wave",
+    "polygon",
+    "polynomial",
+    "pot",
+    "pow",
+    "ppm",
+    "precision",
+    "precompute",
+    "pretrace_end",
+    "pretrace_start",
+    "prism",
+    "prod",
+    "projected_through",
+    "pwr",
+    "quadratic_spline",
+    "quadric",
+    "quartic",
+    "quaternion",
+    "quick_color",
+    "quick_colour",
+    "quilted",
+    "radial",
+    "radians",
+    "radiosity",
+    "radius",
+    "rainbow",
+    "ramp_wave",
+    "rand",
+    "range",
+    "ratio",
+    "read",
+    "reciprocal",
+    "recursion_limit",
+    "red",
+    "reflection",
+    "reflection_exponent",
+    "refraction",
+    "render",
+    "repeat",
+    "rgb",
+    "rgbf",
+    "rgbft",
+    "rgbt",
+    "right",
+    "ripples",
+    "rotate",
+    "roughness",
+    "samples",
+    "save_file",
+    "scale",
+    "scallop_wave",
+    "scattering",
+    "seed",
+    "select",
+    "shadowless",
+    "sin",
+    "sine_wave",
+    "sinh",
+    "size",
+    "sky",
+    "sky_sphere",
+    "slice",
+    "slope",
+    "slope_map",
+    "smooth",
+    "smooth_triangle",
+    "solid",
+    "sor",
+    "spacing",
+    "specular",
+    "sphere",
+    "sphere_sweep",
+    "spherical",
+    "spiral1",
+    "spiral2",
+    "spline",
+    "split_union",
+    "spotlight",
+    "spotted",
+    "sqr",
+    "sqrt",
+    "srgb",
+    "srgbf",
+    "srgbft",
+    "srgbt",
+    "statistics",
+    "str",
+    "strcmp",
+    "strength",
+    "strlen",
+    "strlwr",
+    "strupr",
+    "sturm",
+    "substr",
+    "subsurface",
+    "sum",
+    "superellipsoid",
+    "switch",
+    "sys",
+    "tan",
+    "tanh",
+    "target",
+    "test_camera_1",
+    "test_camera_2",
+    "test_camera_3",
+    "test_camera_4",
+    "text",
+    "texture",
+    "texture_list",
+    "texture_map",
+    "tga",
+    "thickness",
+    "threshold",
+    "tiff",
+    "tightness",
+    "tile2",
+    "tiles",
+    "tolerance",
+    "toroidal",
+    "torus",
+    "trace",
+    "transform",
+    "translate",
+    "transmit",
+    "triangle",
+    "triangle_wave",
+    "true",
+    "ttf",
+    "turb_depth",
+    "turbulence",
+    "type",
+    "u_steps",
+    "ultra_wide_angle",
+    "undef",
+    "union",
+    "up",
+    "use_alpha",
+    "use_color",
+    "use_colour",
+    "use_index",
+    "utf8",
+    "uv_indices",
+    "uv_mapping",
+    "uv_vectors",
+    "v_steps",
+    "val",
+    "variance",
+    "vaxis_rotate",
+    "vcross",
+    "vdot",
+    "version",
+    "vertex_vectors",
+    "vlength",
+    "vnormalize",
+    "vrotate",
+    "vstr",
+    "vturbulence",
+    "warning",
+    "warp",
+    "water_level",
+    "waves",
+    "while",
+    "width",
+    "wood",
+    "wrinkles",
+    "write",
+    "yes",
 ];
 
 #[cfg(test)]
@@ -896,6 +1474,10 @@ mod tests {
     fn reserved_words_are_sorted() {
         let mut s = super::RESERVED.to_vec();
         s.sort_unstable();
-        assert_eq!(s, super::RESERVED, "RESERVED must stay sorted for binary search");
+        assert_eq!(
+            s,
+            super::RESERVED,
+            "RESERVED must stay sorted for binary search"
+        );
     }
 }

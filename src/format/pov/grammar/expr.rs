@@ -15,7 +15,10 @@ pub enum Val {
     S(String),
     Arr(Box<Array>),
     /// A declared object, texture, pigment, ...: the name it is emitted under and its kind.
-    Decl { name: String, kind: &'static str },
+    Decl {
+        name: String,
+        kind: &'static str,
+    },
     Macro(Rc<Macro>),
     /// A user function: its parameters and body tokens; `None` body: a built-in
     /// (`internal(N)`) or pattern function, which only isosurfaces and patterns use.
@@ -73,7 +76,9 @@ impl Val {
     }
 }
 
-const COLOR_KWS: &[&str] = &["color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "srgb", "srgbf", "srgbt", "srgbft"];
+const COLOR_KWS: &[&str] = &[
+    "color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "srgb", "srgbf", "srgbt", "srgbft",
+];
 
 /// Words that begin an expression whatever is declared.
 pub fn starts_expr_word(w: &str) -> bool {
@@ -84,19 +89,93 @@ pub fn starts_expr_word(w: &str) -> bool {
 }
 
 const FLOAT_CONSTANTS: &[&str] = &[
-    "pi", "tau", "true", "false", "yes", "no", "on", "off", "clock", "clock_delta", "clock_on",
-    "initial_clock", "final_clock", "initial_frame", "final_frame", "frame_number", "image_width",
-    "image_height", "version", "now", "input_file_name",
+    "pi",
+    "tau",
+    "true",
+    "false",
+    "yes",
+    "no",
+    "on",
+    "off",
+    "clock",
+    "clock_delta",
+    "clock_on",
+    "initial_clock",
+    "final_clock",
+    "initial_frame",
+    "final_frame",
+    "frame_number",
+    "image_width",
+    "image_height",
+    "version",
+    "now",
+    "input_file_name",
 ];
 
 const FUNCTIONS: &[&str] = &[
-    "abs", "acos", "acosh", "asin", "asinh", "atan", "atanh", "atan2", "ceil", "cos", "cosh",
-    "defined", "degrees", "dimensions", "dimension_size", "div", "exp", "floor", "int", "ln",
-    "log", "max", "min", "mod", "pow", "radians", "rand", "seed", "select", "sin", "sinh",
-    "sqrt", "tan", "tanh", "vdot", "vlength", "strlen", "strcmp", "val", "asc", "file_exists",
-    "bitwise_and", "bitwise_or", "bitwise_xor", "vaxis_rotate", "vcross", "vnormalize",
-    "vrotate", "concat", "chr", "str", "substr", "strupr", "strlwr", "vstr", "datetime",
-    "min_extent", "max_extent", "trace", "inside", "vturbulence", "prod", "sum",
+    "abs",
+    "acos",
+    "acosh",
+    "asin",
+    "asinh",
+    "atan",
+    "atanh",
+    "atan2",
+    "ceil",
+    "cos",
+    "cosh",
+    "defined",
+    "degrees",
+    "dimensions",
+    "dimension_size",
+    "div",
+    "exp",
+    "floor",
+    "int",
+    "ln",
+    "log",
+    "max",
+    "min",
+    "mod",
+    "pow",
+    "radians",
+    "rand",
+    "seed",
+    "select",
+    "sin",
+    "sinh",
+    "sqrt",
+    "tan",
+    "tanh",
+    "vdot",
+    "vlength",
+    "strlen",
+    "strcmp",
+    "val",
+    "asc",
+    "file_exists",
+    "bitwise_and",
+    "bitwise_or",
+    "bitwise_xor",
+    "vaxis_rotate",
+    "vcross",
+    "vnormalize",
+    "vrotate",
+    "concat",
+    "chr",
+    "str",
+    "substr",
+    "strupr",
+    "strlwr",
+    "vstr",
+    "datetime",
+    "min_extent",
+    "max_extent",
+    "trace",
+    "inside",
+    "vturbulence",
+    "prod",
+    "sum",
 ];
 
 fn num_of(v: &Val) -> Option<Vec<f64>> {
@@ -116,8 +195,13 @@ impl Interp {
                 Tok::Sym(c) => matches!(c, '<' | '(' | '-' | '+' | '!'),
                 Tok::Word(w) => {
                     starts_expr_word(w)
-                        || (self.colors_inc && !self.is_declared(w) && crate::format::pov::colors::lookup(w).is_some())
-                        || matches!(self.lookup(w), Some(Val::F(_) | Val::V(_) | Val::S(_) | Val::Arr(_) | Val::Func(_)))
+                        || (self.colors_inc
+                            && !self.is_declared(w)
+                            && crate::format::pov::colors::lookup(w).is_some())
+                        || matches!(
+                            self.lookup(w),
+                            Some(Val::F(_) | Val::V(_) | Val::S(_) | Val::Arr(_) | Val::Func(_))
+                        )
                 }
                 _ => false,
             },
@@ -211,7 +295,10 @@ impl Interp {
     fn truth(&self, v: &Val, p: Pos) -> Result<bool> {
         match v {
             Val::F(f) => Ok(f.abs() > 1e-10),
-            _ => Err(self.err(p, format!("a logical operator needs floats, found a {}", v.kind()))),
+            _ => Err(self.err(
+                p,
+                format!("a logical operator needs floats, found a {}", v.kind()),
+            )),
         }
     }
 
@@ -232,7 +319,14 @@ impl Interp {
             let (Val::F(x), Val::F(y)) = (&a, &b) else {
                 // POV compares vectors by their first component only in some builds; here
                 // a comparison of vectors is an error rather than a guess.
-                return Err(self.err(p, format!("`{op}` compares floats, found a {} and a {}", a.kind(), b.kind())));
+                return Err(self.err(
+                    p,
+                    format!(
+                        "`{op}` compares floats, found a {} and a {}",
+                        a.kind(),
+                        b.kind()
+                    ),
+                ));
             };
             let (x, y) = (*x, *y);
             let r = match op {
@@ -296,11 +390,22 @@ impl Interp {
             (Val::F(x), Val::V(w)) => Val::V(w.iter().map(|&y| f(x, y)).collect()),
             (Val::V(v), Val::V(w)) => {
                 let n = v.len().max(w.len());
-                Val::V((0..n).map(|k| f(*v.get(k).unwrap_or(&0.0), *w.get(k).unwrap_or(&0.0))).collect())
+                Val::V(
+                    (0..n)
+                        .map(|k| f(*v.get(k).unwrap_or(&0.0), *w.get(k).unwrap_or(&0.0)))
+                        .collect(),
+                )
             }
             (Val::S(s), Val::S(t)) if op == '+' => Val::S(s + &t),
             (a, b) => {
-                return Err(self.err(p, format!("`{op}` needs numbers, found a {} and a {}", a.kind(), b.kind())));
+                return Err(self.err(
+                    p,
+                    format!(
+                        "`{op}` needs numbers, found a {} and a {}",
+                        a.kind(),
+                        b.kind()
+                    ),
+                ));
             }
         })
     }
@@ -332,7 +437,9 @@ impl Interp {
         while self.cont_is('.')? {
             let p = self.next()?.unwrap().pos;
             let c = match self.next()? {
-                Some(Token { tok: Tok::Word(w), .. }) => w,
+                Some(Token {
+                    tok: Tok::Word(w), ..
+                }) => w,
                 _ => return Err(self.err(p, "expected a component name after `.`")),
             };
             let k = match c.as_str() {
@@ -382,7 +489,12 @@ impl Interp {
                     self.leave();
                     match c? {
                         Val::F(f) => comps.push(f),
-                        o => return Err(self.err(cp, format!("a vector component must be a float, found a {}", o.kind()))),
+                        o => {
+                            return Err(self.err(
+                                cp,
+                                format!("a vector component must be a float, found a {}", o.kind()),
+                            ));
+                        }
                     }
                     // Commas between components are optional in POV-Ray: < -1 0 0 >.
                     if self.eat_sym(',')? || (!self.peek_sym('>')? && self.starts_expr()?) {
@@ -392,9 +504,19 @@ impl Interp {
                     break;
                 }
                 if comps.len() > 5 && !(self.long_vector && comps.len() == 12) {
-                    return Err(self.err(p, format!("a vector has at most 5 components, this one has {}", comps.len())));
+                    return Err(self.err(
+                        p,
+                        format!(
+                            "a vector has at most 5 components, this one has {}",
+                            comps.len()
+                        ),
+                    ));
                 }
-                Ok(if comps.len() == 1 { Val::F(comps[0]) } else { Val::V(comps) })
+                Ok(if comps.len() == 1 {
+                    Val::F(comps[0])
+                } else {
+                    Val::V(comps)
+                })
             }
             Tok::Word(w) => self.word_value(&w, p),
             other => {
@@ -414,8 +536,13 @@ impl Interp {
                     let idx = self.array_indices()?;
                     match a.get(&idx) {
                         Some(Some(v)) => Ok(v.clone()),
-                        Some(None) => Err(self.err(p, format!("element {idx:?} of `{w}` was never set"))),
-                        None => Err(self.err(p, format!("index {idx:?} is outside `{w}` (dimensions {:?})", a.dims))),
+                        Some(None) => {
+                            Err(self.err(p, format!("element {idx:?} of `{w}` was never set")))
+                        }
+                        None => Err(self.err(
+                            p,
+                            format!("index {idx:?} is outside `{w}` (dimensions {:?})", a.dims),
+                        )),
                     }
                 }
                 Val::Func(f) => self.call_user(&f, w, p),
@@ -437,14 +564,18 @@ impl Interp {
             "true" | "yes" | "on" => Val::F(1.0),
             "false" | "no" | "off" => Val::F(0.0),
             "version" => Val::F(self.version),
-            "clock" | "initial_clock" | "clock_delta" | "clock_on" | "initial_frame" | "final_frame"
-            | "frame_number" | "final_clock" | "now" => Val::F(match w {
+            "clock" | "initial_clock" | "clock_delta" | "clock_on" | "initial_frame"
+            | "final_frame" | "frame_number" | "final_clock" | "now" => Val::F(match w {
                 "final_clock" => 1.0,
                 "clock_delta" | "initial_frame" | "final_frame" | "frame_number" => 1.0,
                 _ => 0.0,
             }),
             "input_file_name" => Val::S(
-                self.src.files.first().and_then(|f| f.path.file_name()).map_or(String::new(), |n| n.to_string_lossy().into_owned()),
+                self.src
+                    .files
+                    .first()
+                    .and_then(|f| f.path.file_name())
+                    .map_or(String::new(), |n| n.to_string_lossy().into_owned()),
             ),
             _ if FUNCTIONS.contains(&w) => return self.call(w, p),
             _ => {
@@ -461,7 +592,9 @@ impl Interp {
                 } else {
                     format!("declare it first, e.g. #declare {w} = 1;")
                 };
-                return Err(self.err(p, format!("undefined identifier `{w}`")).with_hint(hint));
+                return Err(self
+                    .err(p, format!("undefined identifier `{w}`"))
+                    .with_hint(hint));
             }
         })
     }
@@ -480,7 +613,11 @@ impl Interp {
         let srgb = kw.starts_with("srgb");
         let base = kw.trim_start_matches('s');
         let mut c = [0.0; 5];
-        let has_value = self.starts_expr()? && !matches!(self.peek_word()?.as_deref(), Some("red" | "green" | "blue" | "filter" | "transmit" | "gray"));
+        let has_value = self.starts_expr()?
+            && !matches!(
+                self.peek_word()?.as_deref(),
+                Some("red" | "green" | "blue" | "filter" | "transmit" | "gray")
+            );
         if has_value {
             let vp = self.here()?;
             let v = self.add(false)?;
@@ -509,7 +646,11 @@ impl Interp {
         }
         if srgb {
             for v in &mut c[..3] {
-                *v = if *v <= 0.04045 { *v / 12.92 } else { ((*v + 0.055) / 1.055).powf(2.4) };
+                *v = if *v <= 0.04045 {
+                    *v / 12.92
+                } else {
+                    ((*v + 0.055) / 1.055).powf(2.4)
+                };
             }
         }
         while let Some(w) = self.peek_word()? {
@@ -553,7 +694,12 @@ impl Interp {
         for (a, ap) in &args {
             match a {
                 Val::F(v) => xs.push(*v),
-                o => return Err(self.err(*ap, format!("a function argument must be a float, found a {}", o.kind()))),
+                o => {
+                    return Err(self.err(
+                        *ap,
+                        format!("a function argument must be a float, found a {}", o.kind()),
+                    ));
+                }
             }
         }
         let Some(body) = &f.body else {
@@ -561,7 +707,11 @@ impl Interp {
                 .err(p, format!("function `{name}` is a pattern or built-in function, which spektral evaluates only inside isosurfaces and patterns"))
                 .with_hint("use a float expression here"));
         };
-        let params = if f.params.is_empty() { vec!["x".into(), "y".into(), "z".into()] } else { f.params.clone() };
+        let params = if f.params.is_empty() {
+            vec!["x".into(), "y".into(), "z".into()]
+        } else {
+            f.params.clone()
+        };
         Ok(Val::F(self.call_function(body, &params, &xs, p)?))
     }
 
@@ -584,7 +734,10 @@ impl Interp {
             }
             "min_extent" | "max_extent" | "trace" | "inside" | "vturbulence" | "prod" | "sum" => {
                 return Err(self
-                    .err(p, format!("the function `{name}` is not in spektral's POV subset"))
+                    .err(
+                        p,
+                        format!("the function `{name}` is not in spektral's POV subset"),
+                    )
                     .with_hint("it needs the object's geometry or a pattern at parse time"));
             }
             _ => {}
@@ -593,8 +746,16 @@ impl Interp {
         let n = args.len();
         let want = |lo: usize, hi: usize, s: &Self| -> Result<()> {
             if n < lo || n > hi {
-                let expect = if lo == hi { format!("{lo} argument{}", if lo == 1 { "" } else { "s" }) } else if hi == usize::MAX { format!("at least {lo} arguments") } else { format!("{lo} to {hi} arguments") };
-                Err(s.err(p, format!("`{name}` takes {expect}, found {n}")).with_hint("see the rule `call` in grammar/pov.ebnf"))
+                let expect = if lo == hi {
+                    format!("{lo} argument{}", if lo == 1 { "" } else { "s" })
+                } else if hi == usize::MAX {
+                    format!("at least {lo} arguments")
+                } else {
+                    format!("{lo} to {hi} arguments")
+                };
+                Err(s
+                    .err(p, format!("`{name}` takes {expect}, found {n}"))
+                    .with_hint("see the rule `call` in grammar/pov.ebnf"))
             } else {
                 Ok(())
             }
@@ -603,20 +764,29 @@ impl Interp {
             match &args[k].0 {
                 Val::F(f) => Ok(*f),
                 Val::V(v) => Ok(v[0]),
-                o => Err(s.err(args[k].1, format!("`{name}` needs a float, found a {}", o.kind()))),
+                o => Err(s.err(
+                    args[k].1,
+                    format!("`{name}` needs a float, found a {}", o.kind()),
+                )),
             }
         };
         let vec3 = |k: usize, s: &Self| -> Result<[f64; 3]> {
             match &args[k].0 {
                 Val::F(f) => Ok([*f; 3]),
                 Val::V(v) => Ok([v[0], v[1], *v.get(2).unwrap_or(&0.0)]),
-                o => Err(s.err(args[k].1, format!("`{name}` needs a vector, found a {}", o.kind()))),
+                o => Err(s.err(
+                    args[k].1,
+                    format!("`{name}` needs a vector, found a {}", o.kind()),
+                )),
             }
         };
         let st = |k: usize, s: &Self| -> Result<String> {
             match &args[k].0 {
                 Val::S(x) => Ok(x.clone()),
-                o => Err(s.err(args[k].1, format!("`{name}` needs a string, found a {}", o.kind()))),
+                o => Err(s.err(
+                    args[k].1,
+                    format!("`{name}` needs a string, found a {}", o.kind()),
+                )),
             }
         };
         let v3 = |a: [f64; 3]| Val::V(a.to_vec());
@@ -625,7 +795,11 @@ impl Interp {
             Ok(Val::F(g(fl(0, s)?)))
         };
         let dom = |ok: bool, s: &Self| -> Result<()> {
-            if ok { Ok(()) } else { Err(s.err(p, format!("`{name}` of this value is undefined"))) }
+            if ok {
+                Ok(())
+            } else {
+                Err(s.err(p, format!("`{name}` of this value is undefined")))
+            }
         };
         Ok(match name {
             "abs" => f1(self, f64::abs)?,
@@ -683,7 +857,11 @@ impl Interp {
                 if b == 0.0 {
                     return Err(self.err(p, format!("`{name}` by zero")));
                 }
-                Val::F(if name == "mod" { a % b } else { (a / b).trunc() })
+                Val::F(if name == "mod" {
+                    a % b
+                } else {
+                    (a / b).trunc()
+                })
             }
             "min" | "max" => {
                 want(1, usize::MAX, self)?;
@@ -698,7 +876,11 @@ impl Interp {
                 want(3, 4, self)?;
                 let c = fl(0, self)?;
                 if n == 3 {
-                    if c < 0.0 { args[1].0.clone() } else { args[2].0.clone() }
+                    if c < 0.0 {
+                        args[1].0.clone()
+                    } else {
+                        args[2].0.clone()
+                    }
                 } else if c < 0.0 {
                     args[1].0.clone()
                 } else if c == 0.0 {
@@ -750,7 +932,10 @@ impl Interp {
                     want(2, 2, self)?;
                     let d = fl(1, self)? as usize;
                     if d == 0 || d > a.dims.len() {
-                        return Err(self.err(p, format!("the array has {} dimensions, not {d}", a.dims.len())));
+                        return Err(self.err(
+                            p,
+                            format!("the array has {} dimensions, not {d}", a.dims.len()),
+                        ));
                     }
                     Val::F(a.dims[d - 1] as f64)
                 }
@@ -768,7 +953,11 @@ impl Interp {
             "vcross" => {
                 want(2, 2, self)?;
                 let (a, b) = (vec3(0, self)?, vec3(1, self)?);
-                v3([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+                v3([
+                    a[1] * b[2] - a[2] * b[1],
+                    a[2] * b[0] - a[0] * b[2],
+                    a[0] * b[1] - a[1] * b[0],
+                ])
             }
             "vnormalize" => {
                 want(1, 1, self)?;
@@ -842,7 +1031,9 @@ impl Interp {
                 let k = (fl(0, self)? as usize).clamp(2, 5);
                 let sep = st(2, self)?;
                 let (w, d) = (fl(3, self)?, fl(4, self)?);
-                let parts: Vec<String> = (0..k).map(|i| pov_str(*v.get(i).unwrap_or(&0.0), w, d)).collect();
+                let parts: Vec<String> = (0..k)
+                    .map(|i| pov_str(*v.get(i).unwrap_or(&0.0), w, d))
+                    .collect();
                 Val::S(parts.join(&sep))
             }
             "substr" => {
@@ -890,7 +1081,11 @@ fn pov_str(v: f64, w: f64, d: f64) -> String {
     if w < 0 {
         let n = (-w) as usize;
         if s.len() < n {
-            let (sign, digits) = if let Some(r) = s.strip_prefix('-') { ("-", r) } else { ("", s.as_str()) };
+            let (sign, digits) = if let Some(r) = s.strip_prefix('-') {
+                ("-", r)
+            } else {
+                ("", s.as_str())
+            };
             return format!("{sign}{}{digits}", "0".repeat(n - s.len()));
         }
         s
@@ -929,11 +1124,18 @@ mod tests {
         use crate::format::pov::eval::{Num, eval_str};
         // POV-Ray 3.7 prints 0.735664 for rand(seed(1234)), and <1, 0, 0> for both
         // vrotate(z, y*90) and vaxis_rotate(z, y, 90).
-        let Ok(Num::F(r)) = eval_str("rand(seed(1234))") else { panic!() };
+        let Ok(Num::F(r)) = eval_str("rand(seed(1234))") else {
+            panic!()
+        };
         assert!((r - 0.735664).abs() < 1e-6, "{r}");
         for e in ["vrotate(z, y*90)", "vaxis_rotate(z, y, 90)"] {
-            let Ok(Num::V(v)) = eval_str(e) else { panic!("{e}") };
-            assert!((v[0] - 1.0).abs() < 1e-12 && v[2].abs() < 1e-12, "{e}: {v:?}");
+            let Ok(Num::V(v)) = eval_str(e) else {
+                panic!("{e}")
+            };
+            assert!(
+                (v[0] - 1.0).abs() < 1e-12 && v[2].abs() < 1e-12,
+                "{e}: {v:?}"
+            );
         }
     }
 

@@ -55,8 +55,15 @@ pub struct Macro {
 #[derive(Clone, Debug)]
 enum Cond {
     If,
-    While { cond_at: usize },
-    For { var: String, end: f64, step: f64, body_at: usize },
+    While {
+        cond_at: usize,
+    },
+    For {
+        var: String,
+        end: f64,
+        step: f64,
+        body_at: usize,
+    },
     Switch,
 }
 
@@ -194,8 +201,9 @@ impl Interp {
                 // Capped and remembered as an input (no output may replace it). Bytes that
                 // are not UTF-8 are read leniently: POV-Ray's own include files carry
                 // Latin-1 comments (makegrass.inc), which POV-Ray reads as bytes.
-                let bytes = crate::files::read_capped(path, crate::files::MAX_TEXT_BYTES, "include file")
-                    .map_err(Diagnostic::new)?;
+                let bytes =
+                    crate::files::read_capped(path, crate::files::MAX_TEXT_BYTES, "include file")
+                        .map_err(Diagnostic::new)?;
                 owned = String::from_utf8(bytes)
                     .unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned());
                 &owned
@@ -240,7 +248,12 @@ impl Interp {
         if p.is_absolute() {
             return p.is_file().then(|| p.to_path_buf());
         }
-        let here = self.frames.iter().rev().find(|f| f.kind == FrameKind::File).map(|f| f.dir.clone());
+        let here = self
+            .frames
+            .iter()
+            .rev()
+            .find(|f| f.kind == FrameKind::File)
+            .map(|f| f.dir.clone());
         let mut dirs: Vec<PathBuf> = here.into_iter().collect();
         dirs.push(self.scene_dir.clone());
         dirs.extend(self.lib.iter().cloned());
@@ -257,15 +270,33 @@ impl Interp {
         if let Some(text) = self.written.get(&name).cloned() {
             // A file the scene wrote itself (strings.inc's Parse_String does so).
             self.memory_files += 1;
-            let label = PathBuf::from(format!("{name} (written by the scene, #{})", self.memory_files));
+            let label = PathBuf::from(format!(
+                "{name} (written by the scene, #{})",
+                self.memory_files
+            ));
             let k = self.src.add(label, &text);
             let base = self.src.files[k].base;
             let src = &self.src;
-            let toks = Arc::new(tokenize(&text, base, &|p, m| src.err(p, m).with_hint(GRAMMAR_HINT))?);
-            if self.frames.iter().filter(|f| f.kind == FrameKind::File).count() > 32 {
+            let toks = Arc::new(tokenize(&text, base, &|p, m| {
+                src.err(p, m).with_hint(GRAMMAR_HINT)
+            })?);
+            if self
+                .frames
+                .iter()
+                .filter(|f| f.kind == FrameKind::File)
+                .count()
+                > 32
+            {
                 return Err(self.err(pos, "#include nests deeper than 32 files"));
             }
-            self.frames.push(Frame { end: toks.len(), toks, at: 0, kind: FrameKind::File, conds: Vec::new(), dir: self.scene_dir.clone() });
+            self.frames.push(Frame {
+                end: toks.len(),
+                toks,
+                at: 0,
+                kind: FrameKind::File,
+                conds: Vec::new(),
+                dir: self.scene_dir.clone(),
+            });
             self.scopes.push(HashMap::new());
             return Ok(());
         }
@@ -284,7 +315,11 @@ impl Interp {
                     looked.join(", ")
                 )));
         };
-        let depth = self.frames.iter().filter(|f| f.kind == FrameKind::File).count();
+        let depth = self
+            .frames
+            .iter()
+            .filter(|f| f.kind == FrameKind::File)
+            .count();
         if depth > 32 {
             return Err(self.err(pos, "#include nests deeper than 32 files"));
         }
@@ -302,7 +337,10 @@ impl Interp {
             let chain: Vec<String> = open[k..]
                 .iter()
                 .chain(std::iter::once(&canon))
-                .map(|p| p.file_name().map_or(String::new(), |f| f.to_string_lossy().into_owned()))
+                .map(|p| {
+                    p.file_name()
+                        .map_or(String::new(), |f| f.to_string_lossy().into_owned())
+                })
                 .collect();
             return Err(self
                 .err(pos, format!("include cycle: {}", chain.join(" → ")))
@@ -312,7 +350,10 @@ impl Interp {
             if e.span.is_some() {
                 e
             } else {
-                self.err(pos, format!("cannot read include file \"{name}\": {}", e.message))
+                self.err(
+                    pos,
+                    format!("cannot read include file \"{name}\": {}", e.message),
+                )
             }
         })?;
         self.frames.push(Frame {
@@ -332,7 +373,9 @@ impl Interp {
         self.colors_inc = true;
         for n in super::colors::names() {
             if let Some(c) = super::colors::lookup(n) {
-                self.scopes[0].entry(n.to_string()).or_insert(Val::V(c.to_vec()));
+                self.scopes[0]
+                    .entry(n.to_string())
+                    .or_insert(Val::V(c.to_vec()));
             }
         }
     }
@@ -371,7 +414,10 @@ impl Interp {
                             Cond::Switch => "#switch",
                         };
                         let p = f.toks.last().map_or(Pos(0), |t| t.pos);
-                        return Err(self.err(p, format!("this file ends inside a {what} (a missing #end)")));
+                        return Err(self.err(
+                            p,
+                            format!("this file ends inside a {what} (a missing #end)"),
+                        ));
                     }
                     let main = self.frames.len() == 1;
                     self.frames.pop();
@@ -439,7 +485,9 @@ impl Interp {
 
     pub fn peek_word(&mut self) -> Result<Option<String>> {
         Ok(match self.peek()? {
-            Some(Token { tok: Tok::Word(w), .. }) => Some(w),
+            Some(Token {
+                tok: Tok::Word(w), ..
+            }) => Some(w),
             _ => None,
         })
     }
@@ -460,7 +508,10 @@ impl Interp {
 
     pub fn expect_sym(&mut self, c: char, context: &str) -> Result<Pos> {
         match self.next()? {
-            Some(Token { tok: Tok::Sym(s), pos }) if s == c => Ok(pos),
+            Some(Token {
+                tok: Tok::Sym(s),
+                pos,
+            }) if s == c => Ok(pos),
             Some(t) => {
                 let p = t.pos;
                 let f = describe(&t.tok);
@@ -468,7 +519,10 @@ impl Interp {
             }
             None => {
                 let p = self.end_pos();
-                Err(self.err(p, format!("expected `{c}` {context}, found the end of the file")))
+                Err(self.err(
+                    p,
+                    format!("expected `{c}` {context}, found the end of the file"),
+                ))
             }
         }
     }
@@ -521,7 +575,10 @@ impl Interp {
 
     fn raw_word(&mut self, what: &str, pos: Pos) -> Result<(String, Pos)> {
         match self.raw()? {
-            Some(Token { tok: Tok::Word(w), pos }) => Ok((w, pos)),
+            Some(Token {
+                tok: Tok::Word(w),
+                pos,
+            }) => Ok((w, pos)),
             Some(t) => {
                 let f = describe(&t.tok);
                 Err(self.err(t.pos, format!("expected {what}, found {f}")))
@@ -536,7 +593,10 @@ impl Interp {
 
     /// `( float )` of #if, #while, #case: true when non-zero.
     fn condition(&mut self, what: &str) -> Result<bool> {
-        self.expect_sym('(', &format!("after {what} (the condition is written in parentheses)"))?;
+        self.expect_sym(
+            '(',
+            &format!("after {what} (the condition is written in parentheses)"),
+        )?;
         let p = self.here()?;
         let v = self.float_expr()?;
         self.expect_sym(')', &format!("to close the condition of {what}"))?;
@@ -555,13 +615,17 @@ impl Interp {
             if let Some(t) = self.back.last() {
                 return Ok(Some(t.tok.clone()));
             }
-            let Some(f) = self.frames.last() else { return Ok(None) };
+            let Some(f) = self.frames.last() else {
+                return Ok(None);
+            };
             if f.at >= f.end {
                 // An expression does not continue past the end of its file.
                 return Ok(None);
             }
             match &f.toks[f.at].tok {
-                Tok::Directive(d) if d == "end" && f.kind == FrameKind::Macro && f.conds.is_empty() => {
+                Tok::Directive(d)
+                    if d == "end" && f.kind == FrameKind::Macro && f.conds.is_empty() =>
+                {
                     self.frames.pop();
                     self.scopes.pop();
                 }
@@ -643,17 +707,30 @@ impl Interp {
                 let start = self.float_expr()?;
                 self.expect_sym(',', "after the #for start")?;
                 let end = self.float_expr()?;
-                let step = if self.eat_sym(',')? { self.float_expr()? } else { 1.0 };
+                let step = if self.eat_sym(',')? {
+                    self.float_expr()?
+                } else {
+                    1.0
+                };
                 self.expect_sym(')', "to close #for")?;
                 if step == 0.0 || !step.is_finite() {
                     return Err(self.err(pos, "#for with a step of 0 never ends"));
                 }
                 let local = self.scopes.len() > 1;
                 self.set(&var, Val::F(start), local);
-                let within = if step > 0.0 { start <= end } else { start >= end };
+                let within = if step > 0.0 {
+                    start <= end
+                } else {
+                    start >= end
+                };
                 if within {
                     let body_at = self.frame().at;
-                    self.frame().conds.push(Cond::For { var, end, step, body_at });
+                    self.frame().conds.push(Cond::For {
+                        var,
+                        end,
+                        step,
+                        body_at,
+                    });
                     Ok(())
                 } else {
                     self.skip_to_end(pos, 1)
@@ -682,10 +759,7 @@ impl Interp {
             },
             "break" => {
                 let conds = &self.frame().conds;
-                let Some(k) = conds
-                    .iter()
-                    .rposition(|c| !matches!(c, Cond::If))
-                else {
+                let Some(k) = conds.iter().rposition(|c| !matches!(c, Cond::If)) else {
                     return Err(self.err(pos, "#break outside #switch, #while or #for"));
                 };
                 let n = conds.len() - k;
@@ -751,10 +825,20 @@ impl Interp {
                     self.skip_to_end(pos, 1)
                 }
             }
-            Cond::For { var, end, step, body_at } => {
+            Cond::For {
+                var,
+                end,
+                step,
+                body_at,
+            } => {
                 let v = match self.lookup(&var) {
                     Some(Val::F(f)) => *f + step,
-                    _ => return Err(self.err(pos, format!("the #for variable `{var}` is no longer a float"))),
+                    _ => {
+                        return Err(self.err(
+                            pos,
+                            format!("the #for variable `{var}` is no longer a float"),
+                        ));
+                    }
                 };
                 let within = if step > 0.0 { v <= end } else { v >= end };
                 if within {
@@ -763,7 +847,12 @@ impl Interp {
                         None => unreachable!(),
                     }
                     self.frame().at = body_at;
-                    self.frame().conds.push(Cond::For { var, end, step, body_at });
+                    self.frame().conds.push(Cond::For {
+                        var,
+                        end,
+                        step,
+                        body_at,
+                    });
                 } else if let Some(slot) = self.lookup_mut(&var) {
                     *slot = Val::F(v);
                 }
@@ -884,9 +973,16 @@ impl Interp {
         let mut params = Vec::new();
         loop {
             match self.raw()? {
-                Some(Token { tok: Tok::Sym(')'), .. }) => break,
-                Some(Token { tok: Tok::Sym(','), .. }) => {}
-                Some(Token { tok: Tok::Word(w), pos: wp }) => {
+                Some(Token {
+                    tok: Tok::Sym(')'), ..
+                }) => break,
+                Some(Token {
+                    tok: Tok::Sym(','), ..
+                }) => {}
+                Some(Token {
+                    tok: Tok::Word(w),
+                    pos: wp,
+                }) => {
                     if w == "optional" {
                         let (p, _) = self.raw_word("a parameter name", wp)?;
                         params.push((p, true));
@@ -906,16 +1002,32 @@ impl Interp {
         let body_at = f.at;
         let file = self.file_index_of(&toks);
         self.skip_to_end(pos, 1)?;
-        let m = Macro { name: name.clone(), toks, file, body_at, params };
+        let m = Macro {
+            name: name.clone(),
+            toks,
+            file,
+            body_at,
+            params,
+        };
         self.scopes[0].insert(name, Val::Macro(Rc::new(m)));
         Ok(())
     }
 
     fn call_macro(&mut self, m: &Rc<Macro>, pos: Pos) -> Result<()> {
-        let depth = self.frames.iter().filter(|f| f.kind == FrameKind::Macro).count();
+        let depth = self
+            .frames
+            .iter()
+            .filter(|f| f.kind == FrameKind::Macro)
+            .count();
         if depth >= MAX_CALL_DEPTH {
             return Err(self
-                .err(pos, format!("macro `{}` calls nest more than {MAX_CALL_DEPTH} deep", m.name))
+                .err(
+                    pos,
+                    format!(
+                        "macro `{}` calls nest more than {MAX_CALL_DEPTH} deep",
+                        m.name
+                    ),
+                )
                 .with_hint("a recursive macro needs a condition that ends the recursion"));
         }
         self.expect_sym('(', &format!("after the macro name `{}`", m.name))?;
@@ -940,7 +1052,11 @@ impl Interp {
             if k >= m.params.len() {
                 return Err(self.err(
                     ap,
-                    format!("macro `{}` takes {} arguments, found more", m.name, m.params.len()),
+                    format!(
+                        "macro `{}` takes {} arguments, found more",
+                        m.name,
+                        m.params.len()
+                    ),
                 ));
             }
             scope.insert(m.params[k].0.clone(), v);
@@ -950,11 +1066,19 @@ impl Interp {
             if !optional {
                 return Err(self.err(
                     pos,
-                    format!("macro `{}` takes {} arguments, found {k} (`{p}` is missing)", m.name, m.params.len()),
+                    format!(
+                        "macro `{}` takes {} arguments, found {k} (`{p}` is missing)",
+                        m.name,
+                        m.params.len()
+                    ),
                 ));
             }
         }
-        let dir = self.src.files[m.file].path.parent().unwrap_or(Path::new("")).to_path_buf();
+        let dir = self.src.files[m.file]
+            .path
+            .parent()
+            .unwrap_or(Path::new(""))
+            .to_path_buf();
         self.scopes.push(scope);
         self.frames.push(Frame {
             end: m.toks.len(),
@@ -976,9 +1100,16 @@ impl Interp {
         args: &[f64],
         pos: Pos,
     ) -> Result<f64> {
-        let depth = self.frames.iter().filter(|f| f.kind == FrameKind::Function).count();
+        let depth = self
+            .frames
+            .iter()
+            .filter(|f| f.kind == FrameKind::Function)
+            .count();
         if depth >= MAX_CALL_DEPTH {
-            return Err(self.err(pos, format!("function calls nest more than {MAX_CALL_DEPTH} deep")));
+            return Err(self.err(
+                pos,
+                format!("function calls nest more than {MAX_CALL_DEPTH} deep"),
+            ));
         }
         let mut scope = HashMap::new();
         for (k, p) in params.iter().enumerate() {
@@ -1005,7 +1136,10 @@ impl Interp {
         self.back = saved_back;
         let v = r?;
         if let Some(t) = rest? {
-            return Err(self.err(t.pos, format!("unexpected {} in a function body", describe(&t.tok))));
+            return Err(self.err(
+                t.pos,
+                format!("unexpected {} in a function body", describe(&t.tok)),
+            ));
         }
         Ok(v)
     }
@@ -1031,7 +1165,9 @@ impl Interp {
                         let Some(path) = self.find_file(&name) else {
                             return Err(self.err(pos, format!("#fopen: file \"{name}\" not found")));
                         };
-                        crate::files::read_string(&path).map_err(|e| self.err(pos, format!("#fopen: cannot read \"{name}\": {e}")))?
+                        crate::files::read_string(&path).map_err(|e| {
+                            self.err(pos, format!("#fopen: cannot read \"{name}\": {e}"))
+                        })?
                     }
                 };
                 let k = self.src.add(PathBuf::from(&name), &text);
@@ -1039,12 +1175,18 @@ impl Interp {
                 let src = &self.src;
                 let toks = Arc::new(tokenize(&text, base, &|p, m| src.err(p, m))?);
                 let at_end = toks.is_empty();
-                self.open_files.insert(h.clone(), (name.clone(), Some((toks, 0))));
+                self.open_files
+                    .insert(h.clone(), (name.clone(), Some((toks, 0))));
                 if at_end {
                     return Ok(());
                 }
             }
-            _ => return Err(self.err(mp, format!("expected read, write or append after the file name, found `{mode}`"))),
+            _ => {
+                return Err(self.err(
+                    mp,
+                    format!("expected read, write or append after the file name, found `{mode}`"),
+                ));
+            }
         }
         self.scopes[0].insert(h, Val::S(name));
         Ok(())
@@ -1071,7 +1213,15 @@ impl Interp {
                     let parts: Vec<String> = v.iter().map(|f| format!("{f}")).collect();
                     out += &format!("<{}>", parts.join(","));
                 }
-                o => return Err(self.err(p, format!("#write writes strings, floats and vectors, found a {}", o.kind()))),
+                o => {
+                    return Err(self.err(
+                        p,
+                        format!(
+                            "#write writes strings, floats and vectors, found a {}",
+                            o.kind()
+                        ),
+                    ));
+                }
             }
         }
         self.expect_sym(')', "to close #write")?;
@@ -1134,7 +1284,15 @@ impl Interp {
                     Val::V(comps)
                 }
                 None => break,
-                Some(t) => return Err(self.err(vp, format!("#read: expected a number, vector or string in the file, found {}", describe(&t)))),
+                Some(t) => {
+                    return Err(self.err(
+                        vp,
+                        format!(
+                            "#read: expected a number, vector or string in the file, found {}",
+                            describe(&t)
+                        ),
+                    ));
+                }
             };
             if tok(at) == Some(Tok::Sym(',')) {
                 at += 1;
@@ -1163,17 +1321,33 @@ impl Interp {
             if matches!(&t, Some(Token { tok: Tok::Word(w), .. }) if w == "once") {
                 t = self.raw()?;
             }
-            if !matches!(t, Some(Token { tok: Tok::Str(_), .. })) {
-                return Err(self.err(npos, "expected the deprecation message (a string) after `deprecated`"));
+            if !matches!(
+                t,
+                Some(Token {
+                    tok: Tok::Str(_),
+                    ..
+                })
+            ) {
+                return Err(self.err(
+                    npos,
+                    "expected the deprecation message (a string) after `deprecated`",
+                ));
             }
             (name, npos) = self.raw_word("an identifier after the deprecation message", pos)?;
         }
         if super::grammar::block::is_reserved(&name) {
             return Err(self
-                .err(npos, format!("`{name}` is a POV-Ray keyword and cannot be declared"))
+                .err(
+                    npos,
+                    format!("`{name}` is a POV-Ray keyword and cannot be declared"),
+                )
                 .with_hint("choose another name (POV-Ray's style: names with a capital letter)"));
         }
-        let idx = if self.peek_sym('[')? { Some(self.array_indices()?) } else { None };
+        let idx = if self.peek_sym('[')? {
+            Some(self.array_indices()?)
+        } else {
+            None
+        };
         self.expect_sym('=', &format!("after #declare {name}"))?;
         let v = self.decl_value(&name)?;
         if self.cont_is(';')? {
@@ -1183,7 +1357,11 @@ impl Interp {
             None => {
                 // #declare of a name a macro holds as a parameter or #local changes that one.
                 if !local {
-                    if let Some(slot) = self.scopes[1..].iter_mut().rev().find_map(|s| s.get_mut(&name)) {
+                    if let Some(slot) = self.scopes[1..]
+                        .iter_mut()
+                        .rev()
+                        .find_map(|s| s.get_mut(&name))
+                    {
                         *slot = v;
                         return Ok(());
                     }
@@ -1202,7 +1380,10 @@ impl Interp {
                                 *s = Some(v);
                                 Ok(())
                             }
-                            None => Err(self.err(npos, format!("index {idx:?} is outside `{name}` (dimensions {n:?})"))),
+                            None => Err(self.err(
+                                npos,
+                                format!("index {idx:?} is outside `{name}` (dimensions {n:?})"),
+                            )),
                         }
                     }
                     Some(_) => Err(self.err(npos, format!("`{name}` is not an array"))),

@@ -6,14 +6,40 @@ use super::*;
 use crate::format::pov::lex::Tok;
 
 const PRIMITIVES: &[&str] = &[
-    "sphere", "box", "plane", "cylinder", "cone", "torus", "disc", "triangle", "smooth_triangle",
+    "sphere",
+    "box",
+    "plane",
+    "cylinder",
+    "cone",
+    "torus",
+    "disc",
+    "triangle",
+    "smooth_triangle",
 ];
 
 /// Objects POV-Ray has and spektral reads over (and reports where they are used).
 pub const UNSUPPORTED_OBJECTS: &[&str] = &[
-    "isosurface", "text", "blob", "lathe", "sor", "prism", "height_field", "julia_fractal",
-    "superellipsoid", "sphere_sweep", "polygon", "bicubic_patch", "quadric", "cubic", "quartic",
-    "poly", "polynomial", "parametric", "ovus", "lemon", "light_group",
+    "isosurface",
+    "text",
+    "blob",
+    "lathe",
+    "sor",
+    "prism",
+    "height_field",
+    "julia_fractal",
+    "superellipsoid",
+    "sphere_sweep",
+    "polygon",
+    "bicubic_patch",
+    "quadric",
+    "cubic",
+    "quartic",
+    "poly",
+    "polynomial",
+    "parametric",
+    "ovus",
+    "lemon",
+    "light_group",
 ];
 
 /// Scene items other than objects that spektral reads over and reports.
@@ -22,7 +48,17 @@ const UNSUPPORTED_ITEMS: &[&str] = &["fog", "media", "rainbow", "photons", "radi
 pub fn is_object_start(w: &str) -> bool {
     PRIMITIVES.contains(&w)
         || UNSUPPORTED_OBJECTS.contains(&w)
-        || matches!(w, "union" | "merge" | "difference" | "intersection" | "mesh" | "mesh2" | "light_source" | "object")
+        || matches!(
+            w,
+            "union"
+                | "merge"
+                | "difference"
+                | "intersection"
+                | "mesh"
+                | "mesh2"
+                | "light_source"
+                | "object"
+        )
 }
 
 pub(super) const MODIFIERS: &[(&str, Arg)] = &[
@@ -99,7 +135,10 @@ impl Interp {
         let pos = t.pos;
         let Tok::Word(w) = &t.tok else {
             let f = describe(&t.tok);
-            return Err(self.err(pos, format!("expected an object, camera, light or directive, found {f}")));
+            return Err(self.err(
+                pos,
+                format!("expected an object, camera, light or directive, found {f}"),
+            ));
         };
         let item = match w.as_str() {
             "camera" => Item::Camera(camera(self, pos)?),
@@ -109,7 +148,9 @@ impl Interp {
                 self.default_block(pos)?;
                 return Ok(());
             }
-            "background" => Item::Background(self.block("background", pos, Base::Expr, &[], false)?),
+            "background" => {
+                Item::Background(self.block("background", pos, Base::Expr, &[], false)?)
+            }
             "global_settings" => Item::GlobalSettings(self.block(
                 "global_settings",
                 pos,
@@ -152,7 +193,9 @@ impl Interp {
                 let w = w.to_string();
                 let msg = match self.lookup(&w) {
                     Some(v) => format!("`{w}` is a {} and cannot stand alone here", v.kind()),
-                    None if super::block::is_reserved(&w) => format!("`{w}` cannot stand at the top level of a scene"),
+                    None if super::block::is_reserved(&w) => {
+                        format!("`{w}` cannot stand at the top level of a scene")
+                    }
                     None => format!("unknown keyword `{w}`"),
                 };
                 let hint = if matches!(self.lookup(&w), Some(Val::Decl { kind: "object", .. })) {
@@ -197,7 +240,11 @@ impl Interp {
             }
             let mods = self.modifiers(name)?;
             self.expect_sym('}', &format!("or a modifier of `{name}`"))?;
-            return Ok(Object { kind: ObjectKind::Primitive { name, args }, pos, mods });
+            return Ok(Object {
+                kind: ObjectKind::Primitive { name, args },
+                pos,
+                mods,
+            });
         }
         match w {
             "union" | "merge" | "difference" | "intersection" => {
@@ -212,21 +259,37 @@ impl Interp {
                 let mods = self.modifiers(w)?;
                 self.expect_sym('}', &format!("or an object or modifier in `{w}`"))?;
                 let kind = match w {
-                    "union" | "merge" => ObjectKind::Union { merge: w == "merge", children },
-                    "difference" => ObjectKind::Csg { op: "difference", children },
-                    _ => ObjectKind::Csg { op: "intersection", children },
+                    "union" | "merge" => ObjectKind::Union {
+                        merge: w == "merge",
+                        children,
+                    },
+                    "difference" => ObjectKind::Csg {
+                        op: "difference",
+                        children,
+                    },
+                    _ => ObjectKind::Csg {
+                        op: "intersection",
+                        children,
+                    },
                 };
                 Ok(Object { kind, pos, mods })
             }
             "mesh" => {
                 self.expect_sym('{', "after `mesh`")?;
                 let mut tris = Vec::new();
-                while matches!(self.peek_word()?.as_deref(), Some("triangle" | "smooth_triangle")) {
+                while matches!(
+                    self.peek_word()?.as_deref(),
+                    Some("triangle" | "smooth_triangle")
+                ) {
                     tris.push(self.object()?);
                 }
                 let mods = self.modifiers("mesh")?;
                 self.expect_sym('}', "or a triangle or modifier in `mesh`")?;
-                Ok(Object { kind: ObjectKind::Mesh(tris), pos, mods })
+                Ok(Object {
+                    kind: ObjectKind::Mesh(tris),
+                    pos,
+                    mods,
+                })
             }
             "mesh2" => self.mesh2(pos),
             "light_source" => {
@@ -237,11 +300,19 @@ impl Interp {
                 if self.starts_expr()? {
                     let cp = self.here()?;
                     let c = self.expr_node("")?;
-                    mods.push(Prop { name: "color".into(), pos: cp, value: PropValue::Expr(c) });
+                    mods.push(Prop {
+                        name: "color".into(),
+                        pos: cp,
+                        value: PropValue::Expr(c),
+                    });
                 }
                 mods.extend(self.modifiers("light_source")?);
                 self.expect_sym('}', "or a modifier of `light_source`")?;
-                Ok(Object { kind: ObjectKind::Light { position }, pos, mods })
+                Ok(Object {
+                    kind: ObjectKind::Light { position },
+                    pos,
+                    mods,
+                })
             }
             "object" => {
                 self.expect_sym('{', "after `object`")?;
@@ -249,16 +320,27 @@ impl Interp {
                     Some(n) if matches!(self.lookup(&n), Some(Val::Decl { .. } | Val::Arr(_))) => {
                         let p = self.here()?;
                         match self.value()? {
-                            Val::Decl { name, kind: "object" } => ObjectKind::Ident(name),
+                            Val::Decl {
+                                name,
+                                kind: "object",
+                            } => ObjectKind::Ident(name),
                             Val::Decl { name, kind } => {
-                                return Err(self.err(p, format!("`{name}` is a {kind}, not an object")));
+                                return Err(
+                                    self.err(p, format!("`{name}` is a {kind}, not an object"))
+                                );
                             }
-                            o => return Err(self.err(p, format!("expected an object, found a {}", o.kind()))),
+                            o => {
+                                return Err(self
+                                    .err(p, format!("expected an object, found a {}", o.kind())));
+                            }
                         }
                     }
                     Some(n) if is_object_start(&n) => {
                         let o = self.object()?;
-                        ObjectKind::Union { merge: false, children: vec![o] }
+                        ObjectKind::Union {
+                            merge: false,
+                            children: vec![o],
+                        }
                     }
                     _ => {
                         let p = self.here()?;
@@ -266,7 +348,10 @@ impl Interp {
                             Some(t) => describe(&t.tok),
                             None => "the end of the file".into(),
                         };
-                        return Err(self.err(p, format!("expected the name of a declared object, found {found}")));
+                        return Err(self.err(
+                            p,
+                            format!("expected the name of a declared object, found {found}"),
+                        ));
                     }
                 };
                 let mods = self.modifiers("object")?;
@@ -276,7 +361,11 @@ impl Interp {
             _ => {
                 // An object outside the subset: read over, reported where it is used.
                 self.skip_args()?;
-                Ok(Object { kind: ObjectKind::Unsupported(w.to_string()), pos, mods: Vec::new() })
+                Ok(Object {
+                    kind: ObjectKind::Unsupported(w.to_string()),
+                    pos,
+                    mods: Vec::new(),
+                })
             }
         }
     }
@@ -284,7 +373,12 @@ impl Interp {
     fn mesh2(&mut self, pos: Pos) -> Result<Object> {
         self.expect_sym('{', "after `mesh2`")?;
         let mut lists: [Option<Vec<Expr>>; 4] = [None, None, None, None];
-        const NAMES: [&str; 4] = ["vertex_vectors", "normal_vectors", "face_indices", "normal_indices"];
+        const NAMES: [&str; 4] = [
+            "vertex_vectors",
+            "normal_vectors",
+            "face_indices",
+            "normal_indices",
+        ];
         while let Some(w) = self.peek_word()? {
             if let Some(k) = NAMES.iter().position(|n| *n == w) {
                 let at = self.here()?;
@@ -293,7 +387,10 @@ impl Interp {
                 }
                 self.next()?;
                 lists[k] = Some(self.list(&w)?);
-            } else if matches!(w.as_str(), "uv_vectors" | "uv_indices" | "texture_list" | "inside_vector") {
+            } else if matches!(
+                w.as_str(),
+                "uv_vectors" | "uv_indices" | "texture_list" | "inside_vector"
+            ) {
                 let at = self.here()?;
                 self.next()?;
                 if w == "inside_vector" {
@@ -302,7 +399,10 @@ impl Interp {
                     self.skip_braces()?;
                 }
                 if w == "texture_list" {
-                    return Err(self.err(at, format!("`{w}` is not in spektral's POV subset; see grammar/pov.ebnf")));
+                    return Err(self.err(
+                        at,
+                        format!("`{w}` is not in spektral's POV subset; see grammar/pov.ebnf"),
+                    ));
                 }
             } else {
                 break;
@@ -320,7 +420,12 @@ impl Interp {
         let mods = self.modifiers("mesh2")?;
         self.expect_sym('}', "or a modifier in `mesh2`")?;
         Ok(Object {
-            kind: ObjectKind::Mesh2 { vertices: v, normals: n.unwrap_or_default(), faces: f, normal_indices: ni.unwrap_or_default() },
+            kind: ObjectKind::Mesh2 {
+                vertices: v,
+                normals: n.unwrap_or_default(),
+                faces: f,
+                normal_indices: ni.unwrap_or_default(),
+            },
             pos,
             mods,
         })
@@ -342,7 +447,10 @@ impl Interp {
             if self.starts_expr()? && w == "face_indices" && items.len() > 1 {
                 // <a, b, c>, tex: texture_list indices after a face.
                 let p = self.here()?;
-                return Err(self.err(p, "texture indices in face_indices are not in spektral's POV subset"));
+                return Err(self.err(
+                    p,
+                    "texture indices in face_indices are not in spektral's POV subset",
+                ));
             }
             self.expect_sym('}', &format!("or `,` in `{w}`"))?;
             return Ok(items);
