@@ -871,7 +871,7 @@ impl Interp {
             };
             if let Tok::Directive(d) = &t.tok {
                 match d.as_str() {
-                    "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro" => depth += 1,
+                    d if opens_block(d) => depth += 1,
                     "end" => {
                         depth -= 1;
                         if depth == 0 {
@@ -896,28 +896,43 @@ impl Interp {
         }
     }
 
-    /// After a false #if / #elseif: skips to the branch that runs (#else, a true #elseif) or
-    /// to the #end.
-    fn skip_to_else(&mut self, pos: Pos) -> Result<()> {
-        self.back.clear();
+    /// The next directive at the current block's own level (nested blocks are skipped
+    /// whole), or None at the block's #end, whose condition is then popped. `unclosed` is
+    /// the error when the frame ends first.
+    fn next_branch(&mut self, pos: Pos, unclosed: &str) -> Result<Option<String>> {
         let mut depth = 0usize;
         loop {
             if self.steps > MAX_STEPS {
                 return Err(self.err(pos, "the scene runs too long"));
             }
             let Some(t) = self.raw_in_frame() else {
-                return Err(self.err(pos, "this #if is never closed by #end"));
+                return Err(self.err(pos, unclosed.to_string()));
             };
-            let Tok::Directive(d) = &t.tok else { continue };
+            let Tok::Directive(d) = t.tok else { continue };
             match d.as_str() {
-                "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro" => depth += 1,
+                d if opens_block(d) => depth += 1,
                 "end" if depth > 0 => depth -= 1,
                 "end" => {
                     self.frame().conds.pop();
-                    return Ok(());
+                    return Ok(None);
                 }
-                "else" if depth == 0 => return Ok(()),
-                "elseif" if depth == 0 => {
+                _ if depth == 0 => return Ok(Some(d)),
+                _ => {}
+            }
+        }
+    }
+
+    /// After a false #if / #elseif: skips to the branch that runs (#else, a true #elseif) or
+    /// to the #end.
+    fn skip_to_else(&mut self, pos: Pos) -> Result<()> {
+        self.back.clear();
+        loop {
+            match self
+                .next_branch(pos, "this #if is never closed by #end")?
+                .as_deref()
+            {
+                None | Some("else") => return Ok(()),
+                Some("elseif") => {
                     if self.condition("#elseif")? {
                         return Ok(());
                     }
@@ -930,21 +945,13 @@ impl Interp {
     /// In a #switch on `v`: skips to the first #case / #range that holds, or #else, or #end.
     fn switch_scan(&mut self, v: f64, pos: Pos) -> Result<()> {
         self.back.clear();
-        let mut depth = 0usize;
         loop {
-            let Some(t) = self.raw_in_frame() else {
-                return Err(self.err(pos, "this #switch is never closed by #end"));
-            };
-            let Tok::Directive(d) = &t.tok else { continue };
-            match d.as_str() {
-                "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro" => depth += 1,
-                "end" if depth > 0 => depth -= 1,
-                "end" => {
-                    self.frame().conds.pop();
-                    return Ok(());
-                }
-                "else" if depth == 0 => return Ok(()),
-                "case" if depth == 0 => {
+            match self
+                .next_branch(pos, "this #switch is never closed by #end")?
+                .as_deref()
+            {
+                None | Some("else") => return Ok(()),
+                Some("case") => {
                     self.expect_sym('(', "after #case")?;
                     let c = self.float_expr()?;
                     self.expect_sym(')', "to close #case")?;
@@ -952,7 +959,7 @@ impl Interp {
                         return Ok(());
                     }
                 }
-                "range" if depth == 0 => {
+                Some("range") => {
                     self.expect_sym('(', "after #range")?;
                     let a = self.float_expr()?;
                     self.expect_sym(',', "in #range")?;
@@ -1420,4 +1427,12 @@ pub fn describe(t: &Tok) -> String {
         Tok::Sym(c) => format!("`{c}`"),
         Tok::Op(o) => format!("`{o}`"),
     }
+}
+
+/// The directives that open a block closed by `#end`.
+fn opens_block(d: &str) -> bool {
+    matches!(
+        d,
+        "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro"
+    )
 }
