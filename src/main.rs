@@ -198,6 +198,31 @@ struct RenderArgs {
     /// an unknown name lists them all) at its original luminance.
     #[arg(long, value_name = "NAME")]
     illuminant: Option<String>,
+    /// Render whole batches until the next one would end after S seconds (counted from the
+    /// start of the command); the image and variance are those of the batches done.
+    #[arg(long, value_name = "S", value_parser = parse_positive)]
+    time_limit: Option<f64>,
+    /// With a budget (--time-limit, --target-error, --adaptive): the most samples per pixel
+    /// (mean samples per pixel with --adaptive). Default 4096.
+    #[arg(long, value_name = "N")]
+    spp_max: Option<u32>,
+    /// Stop when the image's relMSE, estimated from its own batch variance (mean over pixels
+    /// and channels of var / (value² + 0.01)), is at most E.
+    #[arg(long, value_name = "E", value_parser = parse_positive)]
+    target_error: Option<f64>,
+    /// Stop when the RMS over pixels of CIEDE2000 of the display image (the PNG: linear
+    /// sRGB clipped to [0, 1], exposure 0 EV), estimated from the batch covariance by the
+    /// delta method, is at most E.
+    #[arg(long, value_name = "E", value_parser = parse_positive, conflicts_with = "target_error")]
+    target_error_de: Option<f64>,
+    /// Adaptive sampling: after a uniform pilot of 8 batches, each batch gives a pixel from
+    /// ¼ to 8× the batch's samples, by its estimated error (perceptual, or relMSE with
+    /// --target-error). Writes an `spp` channel to the EXR and OUT.spp.png (a heat map).
+    #[arg(long)]
+    adaptive: bool,
+    /// With a budget: samples per pixel in each batch (default 4).
+    #[arg(long, value_name = "N")]
+    batch_spp: Option<u32>,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -240,6 +265,14 @@ pub(crate) fn write_stdout(args: std::fmt::Arguments) {
 /// The most worker threads accepted: far more than any machine has cores, and far fewer
 /// than would exhaust the process's thread limit.
 const MAX_THREADS: usize = 1024;
+
+/// A positive finite number (seconds, an error target).
+fn parse_positive(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 && v <= 1e9 => Ok(v),
+        _ => Err(format!("expected a positive number (at most 1e9), got '{s}'")),
+    }
+}
 
 fn parse_threads(s: &str) -> Result<usize, String> {
     match s.trim().parse::<usize>() {

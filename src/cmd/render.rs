@@ -6,11 +6,30 @@ use spektral::diag::Diagnostic;
 use spektral::files::{self, Outputs};
 use spektral::film::{self, io};
 use spektral::ir::ComponentFormat;
+use spektral::render::adaptive::{self, Budget, Metric, Stop, Target};
 use spektral::render::{self, RenderOptions};
 use std::path::PathBuf;
+use std::time::{Duration, Instant};
 
 pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
+    let started = Instant::now();
     set_threads(args.threads)?;
+    let budgeted = args.time_limit.is_some()
+        || args.target_error.is_some()
+        || args.target_error_de.is_some()
+        || args.adaptive
+        || args.spp_max.is_some();
+    if budgeted && (args.spp.is_some() || args.batches.is_some()) {
+        return Err(Diagnostic::new(
+            "--spp and --batches fix the samples; a budget (--time-limit, --target-error, \
+             --target-error-de, --adaptive, --spp-max) chooses them",
+        )
+        .with_hint("give --spp-max N for the most samples, --batch-spp N for a batch's size"));
+    }
+    if !budgeted && args.batch_spp.is_some() {
+        return Err(Diagnostic::new("--batch-spp needs a budget")
+            .with_hint("add --time-limit, --target-error, --target-error-de, --adaptive or --spp-max"));
+    }
     let (mut scene, stem) = match &args.scene {
         Some(path) => (
             load_with_warnings(path, &args.define, args.skip_unsupported)?,
@@ -37,10 +56,42 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         scene.sensor.sampler.kind = kind;
     }
     let kind = scene.sensor.sampler.kind;
-    let requested = args.spp.unwrap_or(scene.sensor.sampler.sample_count);
+    let budget = if budgeted {
+        let batch_spp = u32::try_from(kind.round_sample_count(
+            args.batch_spp.unwrap_or(Budget::DEFAULT_BATCH_SPP).max(1),
+        ))
+        .map_err(|_| Diagnostic::new("--batch-spp is too large"))?;
+        let spp_max = args.spp_max.unwrap_or(4096).max(1);
+        Some(Budget {
+            batch_spp,
+            max_batches: (spp_max / batch_spp).max(2),
+            min_batches: Budget::MIN_BATCHES,
+            deadline: args
+                .time_limit
+                .map(|s| started + Duration::from_secs_f64(s)),
+            target: match (args.target_error, args.target_error_de) {
+                (Some(e), _) => Some(Target {
+                    metric: Metric::RelMse,
+                    value: e,
+                }),
+                (_, Some(e)) => Some(Target {
+                    metric: Metric::DeltaE2000,
+                    value: e,
+                }),
+                _ => None,
+            },
+            adaptive: args.adaptive,
+        })
+    } else {
+        None
+    };
+    let requested = match &budget {
+        Some(b) => b.batch_spp * b.max_batches,
+        None => args.spp.unwrap_or(scene.sensor.sampler.sample_count),
+    };
     let spp = u32::try_from(kind.round_sample_count(requested))
         .map_err(|_| Diagnostic::new(format!("--spp {requested} is too large")))?;
-    if spp != requested {
+    if spp != requested && budget.is_none() {
         eprintln!(
             "note: the {} sampler takes {spp} samples per pixel for {requested}, as Mitsuba does",
             kind.name()
@@ -112,6 +163,15 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     let png_out = outputs
         .plan(&png_path, "PNG image", &inputs)
         .map_err(Diagnostic::new)?;
+    let spp_png = output.with_extension("spp.png");
+    let heat_out = match budget.as_ref().filter(|b| b.adaptive) {
+        Some(_) => Some(
+            outputs
+                .plan(&spp_png, "samples-per-pixel map", &inputs)
+                .map_err(Diagnostic::new)?,
+        ),
+        None => None,
+    };
     let var_out = match &args.variance {
         Some(v) => Some(
             outputs
@@ -124,7 +184,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         .batches
         .unwrap_or_else(|| render::default_batches(world.sampler, args.variance.is_some()))
         .clamp(1, spp);
-    let result = render::render(
+    let result = render::render_to(
         &world,
         &RenderOptions {
             spp,
@@ -132,13 +192,26 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
             batches,
             progress: true,
         },
+        budget.as_ref(),
     );
+    // An adaptive render's samples per pixel, as an extra EXR channel and a heat map.
+    let spp_map = result
+        .budget
+        .as_ref()
+        .filter(|_| args.adaptive)
+        .map(|o| &o.samples_per_pixel);
     let film = &scene.sensor.film;
     let (w, h) = (film.window().width, film.window().height);
     // All outputs go to temporaries first; they replace the old files only when all are
     // written (files::Outputs).
     if let Some(k) = exr_out {
-        let (names, rows) = result.develop(film.pixel_format);
+        let (mut names, mut rows) = result.develop(film.pixel_format);
+        if let Some(map) = spp_map {
+            names.push("spp".into());
+            for (row, &s) in rows.iter_mut().zip(map) {
+                row.push(s as f32);
+            }
+        }
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
         let half = film.component_format == ComponentFormat::Float16;
         outputs
@@ -150,6 +223,11 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
             io::png_to(tmp, w, h, &film::to_linear_srgb(&result.image))
         })
         .map_err(Diagnostic::new)?;
+    if let (Some(k), Some(map)) = (heat_out, spp_map) {
+        outputs
+            .write(k, |tmp| io::png_to(tmp, w, h, &adaptive::heat_map(map)))
+            .map_err(Diagnostic::new)?;
+    }
     if let Some(k) = var_out {
         let (names, rows) = result.develop_variance(film.pixel_format);
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
@@ -164,6 +242,45 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         written.push(output.display().to_string());
     }
     written.push(png_path.display().to_string());
+    if spp_map.is_some() {
+        written.push(spp_png.display().to_string());
+    }
+    if let (Some(o), Some(b)) = (&result.budget, &budget) {
+        let why = match o.stop {
+            Stop::Target => "the error target was met".to_string(),
+            Stop::Deadline => "the next batch would have passed the time limit".to_string(),
+            Stop::MaxSamples => format!("--spp-max was reached ({} batches)", b.max_batches),
+        };
+        let estimate = o.last().map_or(String::new(), |c| {
+            format!(
+                ": estimated relMSE {:.3e}, RMS ΔE2000 {:.3}",
+                c.relmse, c.delta_e
+            )
+        });
+        eprintln!(
+            "stopped after {} batches of {} spp{} ({:.1} spp per pixel on average) because {why}{estimate}",
+            o.batches,
+            b.batch_spp,
+            if b.adaptive { " (adaptive: ¼× to 8× per pixel)" } else { "" },
+            o.mean_spp()
+        );
+        if let Some(t) = b.target
+            && o.stop != Stop::Target
+        {
+            eprintln!(
+                "warning: the target {} {} was not reached",
+                t.metric.name(),
+                t.value
+            );
+        }
+    }
+    let (spp, batches) = match &result.budget {
+        Some(o) => (
+            (o.mean_spp().round() as u32).max(1),
+            o.batches,
+        ),
+        None => (spp, batches),
+    };
     eprintln!(
         "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {}, {} NaN/Inf samples dropped → {}",
         result.stats.samples as f64 / secs / 1e6,

@@ -49,6 +49,21 @@ impl Block {
         xyz: [f32; 3],
         alpha: f32,
     ) {
+        self.splat_scaled(filter, px, py, xyz, alpha, 1.0);
+    }
+
+    /// [`Block::splat`] with the filter weight times `scale` (adaptive sampling divides it
+    /// by the sample's pixel count, so neighbours with more samples do not weigh more).
+    #[inline]
+    pub fn splat_scaled(
+        &mut self,
+        filter: &ReconstructionFilter,
+        px: f32,
+        py: f32,
+        xyz: [f32; 3],
+        alpha: f32,
+        scale: f32,
+    ) {
         let r = filter.radius();
         // Pixels whose centres (i + 0.5) lie within the radius of the sample.
         let xa = ((px - 0.5 - r).ceil() as i32).max(self.x0);
@@ -60,7 +75,7 @@ impl Block {
             let (ix, iy) = (px.floor() as i32, py.floor() as i32);
             if ix >= self.x0 && iy >= self.y0 && ix < self.x0 + self.w && iy < self.y0 + self.h {
                 let acc = &mut self.data[((iy - self.y0) * self.w + (ix - self.x0)) as usize];
-                add(acc, xyz, alpha, 1.0);
+                add(acc, xyz, alpha, scale);
             }
             return;
         }
@@ -76,7 +91,7 @@ impl Block {
             }
             let row = ((y - self.y0) * self.w) as usize;
             for (k, x) in (xa..=xb).enumerate().take(64) {
-                let w = wx[k] * wy;
+                let w = wx[k] * wy * scale;
                 if w != 0.0 {
                     add(&mut self.data[row + (x - self.x0) as usize], xyz, alpha, w);
                 }
@@ -211,6 +226,35 @@ impl FilmImage {
             channel_names(format),
             self.mean.iter().map(|m| select(m, format)).collect(),
         )
+    }
+
+    /// The image's relMSE estimated from its own variance: the mean over pixels and the
+    /// channels of `format` of var / (mean² + 0.01) (design §5; the expected relMSE
+    /// against the limit); infinite with fewer than two batches.
+    pub fn estimated_relmse(&self, format: PixelFormat) -> f64 {
+        let k = self.batches as f64;
+        if k < 2.0 || self.mean.is_empty() {
+            return f64::INFINITY;
+        }
+        let channels = select(&[0.0; STATS], format).len();
+        let idx: Vec<usize> = (0..STATS)
+            .filter(|&c| {
+                let mut probe = [0.0; STATS];
+                probe[c] = 1.0;
+                select(&probe, format).contains(&1.0)
+            })
+            .collect();
+        let sum: f64 = self
+            .mean
+            .iter()
+            .zip(&self.m2)
+            .map(|(m, m2)| {
+                idx.iter()
+                    .map(|&c| m2[c] / (k - 1.0) / k / (m[c] * m[c] + 0.01))
+                    .sum::<f64>()
+            })
+            .sum();
+        sum / (self.mean.len() * channels) as f64
     }
 
     /// The variance of the per-pixel mean (sample variance over batches divided by their

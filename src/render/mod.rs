@@ -2,6 +2,7 @@
 //! batches (each a randomization of the sampler's pattern) whose spread gives the variance
 //! of the result.
 
+pub mod adaptive;
 pub mod bind;
 pub mod bsdf;
 pub mod camera;
@@ -20,7 +21,7 @@ pub use world::World;
 
 use crate::film::{BatchImage, Block, FilmImage};
 use crate::raster::PixelFormat;
-use crate::sample::{Pattern, SampleSet, SampleStream};
+use crate::sample::{Pattern, SampleStream};
 use crate::spectral::{Wavelengths, cie};
 use glam::Vec2;
 use std::collections::{BTreeMap, VecDeque};
@@ -55,6 +56,9 @@ pub struct RenderResult {
     /// Z (the second moment; the first is `image`'s X, Y, Z).
     pub moment: Option<(String, FilmImage)>,
     pub stats: RenderStats,
+    /// What a budget render ([`render_to`]) did: its batches, why it stopped, samples per
+    /// pixel, the error estimates along the way.
+    pub budget: Option<adaptive::Outcome>,
 }
 
 /// Channel names of the Stokes images, after the film's own (Mitsuba's `stokes` order).
@@ -167,11 +171,22 @@ pub fn describe_batches(pattern: Pattern, spp: u32, batches: u32) -> String {
 /// polarized mode (Mueller matrices along the path); with `stokes`, the result also holds
 /// the S1..S3 images. Otherwise the scalar path runs.
 pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
+    render_to(world, opts, None)
+}
+
+/// [`render`] to a budget (a deadline, a samples cap, an error target, adaptive sampling;
+/// see [`adaptive`]): `opts.spp` and `opts.batches` are then replaced by the budget's
+/// open-ended batches of `batch_spp`.
+pub fn render_to(
+    world: &World,
+    opts: &RenderOptions,
+    budget: Option<&adaptive::Budget>,
+) -> RenderResult {
     let settings = world.integrator.path_settings();
     let up = world.camera.up();
     if let Some(name) = &world.moment {
         // Two images of the same samples: X, Y, Z, and their squares.
-        let (images, stats) = render_images::<2>(world, opts, [false, true], |ray, wl, rng| {
+        let (images, stats, budget) = render_images::<2>(world, opts, budget, [false, true], |ray, wl, rng| {
             let (l, alpha) = if world.polarized {
                 let (s, alpha) = path::li_generic::<polarization::MuellerSpectrum>(
                     world, &settings, ray, wl, rng,
@@ -188,10 +203,11 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
             stokes: Vec::new(),
             moment: Some((name.clone(), m2)),
             stats,
+            budget,
         };
     }
     if world.stokes {
-        let (images, stats) = render_images::<4>(world, opts, [false; 4], |ray, wl, rng| {
+        let (images, stats, budget) = render_images::<4>(world, opts, budget, [false; 4], |ray, wl, rng| {
             let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
             (s.0, alpha)
         });
@@ -201,10 +217,11 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
             stokes: vec![s1, s2, s3],
             moment: None,
             stats,
+            budget,
         }
     } else if world.polarized {
         // Only S0 is kept, and S0 does not depend on the Stokes basis: no rotation needed.
-        let (images, stats) = render_images::<1>(world, opts, [false], |ray, wl, rng| {
+        let (images, stats, budget) = render_images::<1>(world, opts, budget, [false], |ray, wl, rng| {
             let (s, alpha) =
                 path::li_generic::<polarization::MuellerSpectrum>(world, &settings, ray, wl, rng);
             ([s.0[0]], alpha)
@@ -215,9 +232,10 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
             stokes: Vec::new(),
             moment: None,
             stats,
+            budget,
         }
     } else {
-        let (images, stats) = render_images::<1>(world, opts, [false], |ray, wl, rng| {
+        let (images, stats, budget) = render_images::<1>(world, opts, budget, [false], |ray, wl, rng| {
             let (l, alpha) = world.li(ray, wl, rng);
             ([l], alpha)
         });
@@ -227,6 +245,7 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
             stokes: Vec::new(),
             moment: None,
             stats,
+            budget,
         }
     }
 }
@@ -241,6 +260,7 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
 fn render_images<const N: usize>(
     world: &World,
     opts: &RenderOptions,
+    budget: Option<&adaptive::Budget>,
     squared: [bool; N],
     sample: impl Fn(
         crate::geometry::Ray,
@@ -248,20 +268,15 @@ fn render_images<const N: usize>(
         &mut SampleStream,
     ) -> ([crate::spectral::SampledSpectrum; N], f32)
     + Sync,
-) -> ([FilmImage; N], RenderStats) {
+) -> ([FilmImage; N], RenderStats, Option<adaptive::Outcome>) {
     let start = Instant::now();
     let (w, h) = (world.film.width, world.film.height);
     let filter = world.film.reconstruction_filter();
     let spp = opts.spp.max(1);
-    let batches = opts.batches.clamp(1, spp);
-    // Batch b holds samples [s0, s1) of every pixel, one randomization of the pattern.
-    let sets: Vec<SampleSet> = (0..batches)
-        .map(|b| {
-            let s0 = (spp as u64 * b as u64 / batches as u64) as u32;
-            let s1 = (spp as u64 * (b as u64 + 1) / batches as u64) as u32;
-            world.sampler.set(opts.seed, b, s0, s1 - s0)
-        })
-        .collect();
+    let batches = match budget {
+        Some(b) => b.max_batches.max(1),
+        None => opts.batches.clamp(1, spp),
+    };
     // With `sample_border`, the ring of `border` pixels outside the film is traced too (its
     // samples splat into the film's edge pixels); pixel indices then count on that wider
     // grid. Without it, the indices are the film's own.
@@ -283,83 +298,156 @@ fn render_images<const N: usize>(
             ));
         }
     }
-    let items = tiles.len() * batches as usize;
-    let bar = progress_bar(opts.progress, items as u64);
+    let bar = match budget {
+        Some(_) => budget_progress(opts.progress),
+        None => progress_bar(opts.progress, tiles.len() as u64 * batches as u64),
+    };
+    let controller = budget.map(|b| {
+        adaptive::Controller::new(
+            b,
+            world.sampler,
+            opts.seed,
+            adaptive::Grid {
+                border: border as u32,
+                tiles: tiles.len(),
+            },
+        )
+    });
     let nonfinite = AtomicU64::new(0);
-    let next = AtomicUsize::new(0);
-    let assembly = Mutex::new(Assembly::<N>::new(w, h, tiles.len()));
+    let mut assembly = Assembly::<N>::new(w, h, tiles.len());
+    assembly.tracker = budget
+        .map(|b| adaptive::Tracker::new(w, h, world.film.pixel_format, b, bar.clone()));
+    let assembly = Mutex::new(assembly);
     let needs_aperture = world.camera.needs_aperture_sample();
-    let worker = || {
-        loop {
-            let item = next.fetch_add(1, Ordering::Relaxed);
-            if item >= items {
-                break;
-            }
-            let (b, t) = (item / tiles.len(), item % tiles.len());
-            let (x0, y0, tw, th) = tiles[t];
-            let set = &sets[b];
-            let mut blocks: [Block; N] =
-                std::array::from_fn(|_| Block::for_tile(x0, y0, tw, th, &filter));
-            let mut bad = 0u64;
-            for y in y0..y0 + th {
-                for x in x0..x0 + tw {
-                    let pixel_index = (y + border) as u64 * gw as u64 + (x + border) as u64;
-                    for i in 0..set.count() {
-                        let mut rng = set.stream(pixel_index, i);
-                        let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
-                        let mut wl = Wavelengths::sample_visible(rng.next_1d());
-                        let aperture = if needs_aperture {
-                            rng.next_2d()
-                        } else {
-                            Vec2::ZERO
-                        };
-                        let ray = world.camera.generate_ray(pos, aperture);
-                        let (l, alpha) = sample(ray, &mut wl, &mut rng);
-                        let xyz = l.map(|l| cie::spectrum_to_xyz(l, &wl));
-                        if xyz.iter().flatten().all(|v| v.is_finite()) {
-                            for ((block, xyz), sq) in blocks.iter_mut().zip(xyz).zip(squared) {
-                                let xyz = if sq { xyz.map(|v| v * v) } else { xyz };
-                                block.splat(&filter, pos.x, pos.y, xyz, alpha);
+    // Runs of batches: one for a fixed render (batch b holds samples [s0, s1) of every
+    // pixel, one randomization of the pattern); a budget render's controller plans them.
+    let mut segment = match &controller {
+        None => Some(adaptive::Segment::fixed(
+            (0..batches)
+                .map(|b| {
+                    let s0 = (spp as u64 * b as u64 / batches as u64) as u32;
+                    let s1 = (spp as u64 * (b as u64 + 1) / batches as u64) as u32;
+                    world.sampler.set(opts.seed, b, s0, s1 - s0)
+                })
+                .collect(),
+        )),
+        Some(c) => lock(&assembly)
+            .tracker
+            .as_ref()
+            .and_then(|t| c.next_segment(0, t)),
+    };
+    while let Some(seg) = segment.take() {
+        let items = tiles.len() * (seg.end - seg.first) as usize;
+        let next = AtomicUsize::new(0);
+        let worker = || {
+            loop {
+                let item = next.fetch_add(1, Ordering::Relaxed);
+                if item >= items {
+                    break;
+                }
+                let (b, t) = (seg.first + (item / tiles.len()) as u32, item % tiles.len());
+                if controller.as_ref().is_some_and(|c| !c.admit(b)) {
+                    break;
+                }
+                let (x0, y0, tw, th) = tiles[t];
+                let mut blocks: [Block; N] =
+                    std::array::from_fn(|_| Block::for_tile(x0, y0, tw, th, &filter));
+                let mut bad = 0u64;
+                for y in y0..y0 + th {
+                    for x in x0..x0 + tw {
+                        let pixel_index = (y + border) as u64 * gw as u64 + (x + border) as u64;
+                        let (set, scale) = seg.pixel(b, pixel_index);
+                        for i in 0..set.count() {
+                            let mut rng = set.stream(pixel_index, i);
+                            let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
+                            let mut wl = Wavelengths::sample_visible(rng.next_1d());
+                            let aperture = if needs_aperture {
+                                rng.next_2d()
+                            } else {
+                                Vec2::ZERO
+                            };
+                            let ray = world.camera.generate_ray(pos, aperture);
+                            let (l, alpha) = sample(ray, &mut wl, &mut rng);
+                            let xyz = l.map(|l| cie::spectrum_to_xyz(l, &wl));
+                            if xyz.iter().flatten().all(|v| v.is_finite()) {
+                                for ((block, xyz), sq) in blocks.iter_mut().zip(xyz).zip(squared)
+                                {
+                                    let xyz = if sq { xyz.map(|v| v * v) } else { xyz };
+                                    block.splat_scaled(&filter, pos.x, pos.y, xyz, alpha, scale);
+                                }
+                            } else {
+                                bad += 1;
                             }
-                        } else {
-                            bad += 1;
                         }
                     }
                 }
+                if bad > 0 {
+                    nonfinite.fetch_add(bad, Ordering::Relaxed);
+                }
+                if let Some(bar) = &bar {
+                    bar.inc(1);
+                }
+                if let Some(c) = &controller {
+                    c.item_done();
+                }
+                // A poisoned lock means another worker panicked: its panic is the one to see.
+                if let Ok(mut a) = assembly.lock() {
+                    if let Some(stop) = a.add(b as usize, t, blocks, &seg)
+                        && let Some(c) = &controller
+                    {
+                        c.stop(stop as u32);
+                    }
+                }
             }
-            if bad > 0 {
-                nonfinite.fetch_add(bad, Ordering::Relaxed);
+        };
+        let workers = rayon::current_num_threads().min(items).max(1);
+        rayon::scope(|s| {
+            for _ in 0..workers {
+                s.spawn(|_| worker());
             }
-            if let Some(bar) = &bar {
-                bar.inc(1);
-            }
-            // A poisoned lock means another worker panicked: its panic is the one to see.
-            if let Ok(mut a) = assembly.lock() {
-                a.add(b, t, blocks);
-            }
+        });
+        if let Some(c) = &controller {
+            let a = lock(&assembly);
+            segment = a
+                .tracker
+                .as_ref()
+                .and_then(|t| c.next_segment(a.first as u32, t));
         }
-    };
-    let workers = rayon::current_num_threads().min(items).max(1);
-    rayon::scope(|s| {
-        for _ in 0..workers {
-            s.spawn(|_| worker());
-        }
-    });
+    }
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let images = assembly
-        .into_inner()
-        .unwrap_or_else(|e| e.into_inner())
-        .images;
+    let assembly = assembly.into_inner().unwrap_or_else(|e| e.into_inner());
+    let outcome = assembly.tracker.map(|mut t| {
+        t.final_check(&assembly.images[0]);
+        let stop = match &controller {
+            Some(c) if c.stopped_by_deadline() => adaptive::Stop::Deadline,
+            Some(c) if c.stop_at() <= t.batches() => adaptive::Stop::Target,
+            _ => adaptive::Stop::MaxSamples,
+        };
+        t.into_outcome(stop)
+    });
+    let samples = match &outcome {
+        // Every traced pixel of the grid, the border ring at its nearest film pixel's count.
+        Some(o) => {
+            let film: u64 = o.samples_per_pixel.iter().map(|&s| s as u64).sum();
+            film * (gw as u64 * gh as u64) / (w as u64 * h as u64).max(1)
+        }
+        None => gw as u64 * gh as u64 * spp as u64,
+    };
     (
-        images,
+        assembly.images,
         RenderStats {
             elapsed: start.elapsed(),
-            samples: gw as u64 * gh as u64 * spp as u64,
+            samples,
             nonfinite: nonfinite.into_inner(),
         },
+        outcome,
     )
+}
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 /// The tile side for a w × h film in `batches` batches: 16, or 8 when 16 would give fewer
@@ -385,6 +473,10 @@ struct Assembly<const N: usize> {
     /// The first batch not yet in the film, and from it on, the batches in flight.
     first: usize,
     open: VecDeque<OpenBatch<N>>,
+    /// Batches from this one on are left out (a budget render's stop).
+    limit: usize,
+    /// A budget render's watcher of the batches joining the film.
+    tracker: Option<adaptive::Tracker>,
 }
 
 struct OpenBatch<const N: usize> {
@@ -403,10 +495,23 @@ impl<const N: usize> Assembly<N> {
             images: std::array::from_fn(|_| FilmImage::new(width, height)),
             first: 0,
             open: VecDeque::new(),
+            limit: usize::MAX,
+            tracker: None,
         }
     }
 
-    fn add(&mut self, batch: usize, tile: usize, blocks: [Block; N]) {
+    /// Adds a tile's blocks; returns the batch count at which a budget render stops when
+    /// a batch joining the film meets its target.
+    fn add(
+        &mut self,
+        batch: usize,
+        tile: usize,
+        blocks: [Block; N],
+        segment: &adaptive::Segment,
+    ) -> Option<usize> {
+        if batch >= self.limit {
+            return None;
+        }
         let slot = batch - self.first;
         while self.open.len() <= slot {
             self.open.push_back(OpenBatch {
@@ -427,15 +532,37 @@ impl<const N: usize> Assembly<N> {
             }
             open.added += 1;
         }
-        while self.open.front().is_some_and(|o| o.added == self.tiles) {
+        while self.first < self.limit && self.open.front().is_some_and(|o| o.added == self.tiles)
+        {
             if let Some(done) = self.open.pop_front().and_then(|o| o.images) {
                 for (image, batch) in self.images.iter_mut().zip(&done) {
                     image.add_batch(batch);
                 }
+                if let Some(t) = &mut self.tracker
+                    && t.on_batch(self.first as u32, &done[0], &self.images[0], segment)
+                {
+                    self.limit = self.first + 1;
+                }
             }
             self.first += 1;
         }
+        (self.limit < usize::MAX).then_some(self.limit)
     }
+}
+
+/// A budget render's progress: time, and the error estimate falling (in its message).
+fn budget_progress(enabled: bool) -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if !enabled || !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new_spinner();
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} rendering {elapsed} {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
+    );
+    bar.enable_steady_tick(Duration::from_millis(200));
+    Some(bar)
 }
 
 fn progress_bar(enabled: bool, total: u64) -> Option<indicatif::ProgressBar> {

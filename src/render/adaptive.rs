@@ -1,0 +1,629 @@
+//! Rendering to a budget: a time limit, a most-samples cap, an error target, and adaptive
+//! sampling per pixel — all as whole batches (design §5.1), so the image stays the mean of
+//! its batches and its variance the spread of those batches.
+//!
+//! - **Open-ended batches.** A budget render is a sequence of batches of `batch_spp`
+//!   samples per pixel, batch b holding sample indices [b·stride, b·stride + count) (so a
+//!   uniform budget render of K batches is bit for bit `--spp K·batch_spp --batches K`).
+//! - **Deadline.** Each batch is admitted or refused when its first tile is claimed, from
+//!   the rate at which tiles have been finishing; every tile of an admitted batch is
+//!   rendered, so the image is always made of whole batches (at least two, for a variance).
+//! - **Error target.** After batch k the image's error is estimated from its own batch
+//!   spread: relMSE = mean over pixels and channels of var/(mean² + 0.01) (design §5), or
+//!   the RMS over pixels of CIEDE2000 of the display image (linear sRGB clipped to [0, 1],
+//!   as the PNG, exposure 0 EV), its variance propagated from the batch covariance of linear
+//!   RGB through sRGB → Lab by the delta method (see [`Tracker::delta_e2`]). The render stops
+//!   at the first check whose estimate is under the target; the result depends on the seed
+//!   only, not on timing or threads.
+//! - **Adaptive per pixel.** After a uniform pilot, each later batch gives pixel p a
+//!   complete sample set of its own size m_p ∈ {c0, 2c0, …, 2^L c0}, chosen from the
+//!   batches before it (∝ the pixel's per-sample error, with a floor: a minimum count and
+//!   half the largest error of its 3×3 neighbourhood, so a pixel whose first samples all
+//!   missed a small light keeps being sampled). The pixel's estimate is still the plain mean
+//!   of its batches: a batch's expectation does not depend on how many samples it got, so
+//!   choosing that number from earlier batches leaves the mean unbiased and the batch spread
+//!   an unbiased estimate of its variance. Within a batch a sample's filter weight is
+//!   divided by its pixel's count, so a wide filter mixing neighbours with different counts
+//!   still weighs the scene as the uniform film does.
+
+use crate::film::{BatchImage, FilmImage};
+use crate::raster::PixelFormat;
+use crate::sample::{Pattern, SampleSet};
+use crate::spectral::colorimetry;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+
+/// What an error target measures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Metric {
+    /// mean((a − b)² / (b² + 0.01)) over pixels and the film's channels (design §5).
+    RelMse,
+    /// RMS over pixels of CIEDE2000 between the display sRGB images (clipped, 0 EV).
+    DeltaE2000,
+}
+
+impl Metric {
+    pub fn name(self) -> &'static str {
+        match self {
+            Metric::RelMse => "relMSE",
+            Metric::DeltaE2000 => "RMS ΔE2000",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct Target {
+    pub metric: Metric,
+    pub value: f64,
+}
+
+/// How long a budget render may run and when it stops.
+#[derive(Clone, Debug)]
+pub struct Budget {
+    /// Samples per pixel of a uniform batch (the pilot's, and the average of an adaptive one).
+    pub batch_spp: u32,
+    /// The most batches (the samples cap divided by `batch_spp`).
+    pub max_batches: u32,
+    /// Batches before an error target may stop the render (its estimate needs a spread).
+    pub min_batches: u32,
+    /// Start no batch that would end after this.
+    pub deadline: Option<Instant>,
+    pub target: Option<Target>,
+    pub adaptive: bool,
+}
+
+impl Budget {
+    /// The default batch size: small enough that a deadline is met closely and an adaptive
+    /// batch can move samples between pixels.
+    pub const DEFAULT_BATCH_SPP: u32 = 4;
+    /// Batches of the uniform pilot before adaptive batches, and before a target may stop.
+    pub const MIN_BATCHES: u32 = 8;
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stop {
+    /// The error estimate fell under the target.
+    Target,
+    /// The next batch would have ended after the deadline.
+    Deadline,
+    /// All `max_batches` were rendered.
+    MaxSamples,
+}
+
+/// One error estimate along the render.
+#[derive(Clone, Copy, Debug)]
+pub struct Checkpoint {
+    pub seconds: f64,
+    pub batches: u32,
+    /// Mean samples per pixel so far.
+    pub spp: f64,
+    pub relmse: f64,
+    /// RMS ΔE2000 (NaN when not estimated).
+    pub delta_e: f64,
+}
+
+/// What a budget render did.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    pub batches: u32,
+    pub stop: Stop,
+    /// Samples each film pixel took (its own samples; a wide filter also splats
+    /// neighbours' into it).
+    pub samples_per_pixel: Vec<u32>,
+    pub history: Vec<Checkpoint>,
+}
+
+impl Outcome {
+    pub fn mean_spp(&self) -> f64 {
+        self.samples_per_pixel.iter().map(|&s| s as f64).sum::<f64>()
+            / self.samples_per_pixel.len().max(1) as f64
+    }
+
+    /// The last error estimate.
+    pub fn last(&self) -> Option<&Checkpoint> {
+        self.history.last()
+    }
+}
+
+/// Levels of an adaptive batch: pixel counts c0·2^l for l in 0..=LEVELS-1, c0 = ¼ of the
+/// uniform batch (at least 1), so a pixel gets from ¼ to 8× (or 32× for one-sample
+/// batches) the uniform count.
+const LEVELS: usize = 6;
+
+/// A run of batches rendered with one allotment of samples to pixels.
+pub(super) struct Segment {
+    pub first: u32,
+    pub end: u32,
+    /// Per batch (from `first`), the sample set of each level.
+    sets: Vec<Vec<SampleSet>>,
+    /// Per grid pixel (the film grown by the sampled border), its level; `None`: level 0.
+    levels: Option<Vec<u8>>,
+    grid_width: u32,
+    border: u32,
+}
+
+impl Segment {
+    /// The fixed render: one set per batch, every pixel the same.
+    pub fn fixed(sets: Vec<SampleSet>) -> Segment {
+        Segment {
+            first: 0,
+            end: sets.len() as u32,
+            sets: sets.into_iter().map(|s| vec![s]).collect(),
+            levels: None,
+            grid_width: 0,
+            border: 0,
+        }
+    }
+
+    fn level(&self, pixel_index: u64) -> usize {
+        self.levels
+            .as_ref()
+            .map_or(0, |l| l[pixel_index as usize] as usize)
+    }
+
+    /// The set pixel `pixel_index` (grid numbering) draws in batch `b`, and the factor on
+    /// its samples' filter weights (1 at level 0).
+    #[inline]
+    pub fn pixel(&self, b: u32, pixel_index: u64) -> (&SampleSet, f32) {
+        let sets = &self.sets[(b - self.first) as usize];
+        let set = &sets[self.level(pixel_index)];
+        (set, sets[0].count() as f32 / set.count() as f32)
+    }
+
+    /// Samples film pixel (x, y) takes in batch `b`.
+    fn count(&self, b: u32, x: u32, y: u32) -> u32 {
+        let i = (y + self.border) as u64 * self.grid_width as u64 + (x + self.border) as u64;
+        self.pixel(b, i).0.count()
+    }
+}
+
+/// The film's shape as the render loop numbers it.
+#[derive(Clone, Copy)]
+pub(super) struct Grid {
+    pub border: u32,
+    pub tiles: usize,
+}
+
+/// Shared by the workers: admits batches against the deadline, plans segments.
+pub(super) struct Controller<'a> {
+    budget: &'a Budget,
+    pattern: Pattern,
+    seed: u64,
+    grid: Grid,
+    start: Instant,
+    /// Batches admitted below `.0`; refused from `.1` on.
+    admission: Mutex<(u32, u32)>,
+    items_done: AtomicU64,
+    /// The first batch not in the image (`u32::MAX` while undecided).
+    stop_at: AtomicU32,
+    refused_by_deadline: AtomicU32,
+}
+
+impl<'a> Controller<'a> {
+    pub fn new(budget: &'a Budget, pattern: Pattern, seed: u64, grid: Grid) -> Self {
+        Controller {
+            budget,
+            pattern,
+            seed,
+            grid,
+            start: Instant::now(),
+            admission: Mutex::new((0, u32::MAX)),
+            items_done: AtomicU64::new(0),
+            stop_at: AtomicU32::new(u32::MAX),
+            refused_by_deadline: AtomicU32::new(0),
+        }
+    }
+
+    pub fn stop_at(&self) -> u32 {
+        self.stop_at.load(Ordering::Acquire)
+    }
+
+    pub fn stop(&self, batches: u32) {
+        self.stop_at.fetch_min(batches, Ordering::AcqRel);
+    }
+
+    pub fn item_done(&self) {
+        self.items_done.fetch_add(1, Ordering::Relaxed);
+    }
+
+    /// Whether batch `b` is rendered: every tile of a batch gets the same answer.
+    pub fn admit(&self, b: u32) -> bool {
+        if b >= self.stop_at() || b >= self.budget.max_batches {
+            return false;
+        }
+        let Ok(mut a) = self.admission.lock() else {
+            return false;
+        };
+        if b < a.0 {
+            return true;
+        }
+        if b >= a.1 {
+            return false;
+        }
+        let ok = b < 2
+            || self.budget.deadline.is_none_or(|deadline| {
+                let done = self.items_done.load(Ordering::Relaxed);
+                let elapsed = self.start.elapsed().as_secs_f64();
+                if done == 0 {
+                    return Instant::now() < deadline;
+                }
+                // Items still to finish up to the end of batch b, at the rate seen so far.
+                let left = ((b as u64 + 1) * self.grid.tiles as u64).saturating_sub(done);
+                let eta = left as f64 * elapsed / done as f64;
+                Instant::now() + Duration::from_secs_f64(eta) <= deadline
+            });
+        if ok {
+            a.0 = b + 1;
+        } else {
+            a.1 = b;
+            self.refused_by_deadline.store(1, Ordering::Relaxed);
+            self.stop(b);
+        }
+        ok
+    }
+
+    pub fn stopped_by_deadline(&self) -> bool {
+        self.refused_by_deadline.load(Ordering::Relaxed) == 1
+    }
+
+    fn sets(&self, first: u32, end: u32, counts: &[u32]) -> Vec<Vec<SampleSet>> {
+        let stride = counts.iter().copied().max().unwrap_or(1);
+        (first..end)
+            .map(|b| {
+                counts
+                    .iter()
+                    .map(|&c| self.pattern.set(self.seed, b, b * stride, c))
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The next run of batches after `done`, or `None` when the render is over.
+    pub fn next_segment(&self, done: u32, tracker: &Tracker) -> Option<Segment> {
+        let max = self.budget.max_batches.min(self.stop_at());
+        if done >= max {
+            return None;
+        }
+        let b = self.budget;
+        let pilot = b.min_batches.max(2);
+        let (w, h) = (tracker.width, tracker.height);
+        if !b.adaptive || done < pilot {
+            let end = if b.adaptive { pilot.min(max) } else { max };
+            return Some(Segment {
+                first: done,
+                end,
+                sets: self.sets(done, end, &[b.batch_spp]),
+                levels: None,
+                grid_width: w + 2 * self.grid.border,
+                border: self.grid.border,
+            });
+        }
+        // Adaptive: the segment grows with the render (a few barriers in all), its
+        // allotment from every batch so far.
+        let end = (done + (done / 2).max(4)).min(max);
+        let c0 = (b.batch_spp / 4).max(1);
+        let counts: Vec<u32> = (0..LEVELS).map(|l| c0 << l).collect();
+        let film_levels = tracker.allot(b.batch_spp, &counts);
+        let border = self.grid.border;
+        let (gw, gh) = (w + 2 * border, h + 2 * border);
+        let mut levels = vec![0u8; (gw * gh) as usize];
+        for gy in 0..gh {
+            let y = (gy as i64 - border as i64).clamp(0, h as i64 - 1) as u32;
+            for gx in 0..gw {
+                let x = (gx as i64 - border as i64).clamp(0, w as i64 - 1) as u32;
+                levels[(gy * gw + gx) as usize] = film_levels[(y * w + x) as usize];
+            }
+        }
+        Some(Segment {
+            first: done,
+            end,
+            sets: self.sets(done, end, &counts),
+            levels: Some(levels),
+            grid_width: gw,
+            border,
+        })
+    }
+}
+
+/// Watches the batches as they join the film (under the assembly's lock): the batch
+/// covariance of each pixel's linear RGB, the samples each pixel took, the error estimates.
+pub(super) struct Tracker {
+    width: u32,
+    height: u32,
+    format: PixelFormat,
+    target: Option<Target>,
+    min_batches: u32,
+    start: Instant,
+    batches: u32,
+    rgb_mean: Vec<[f64; 3]>,
+    /// Co-moments of R, G, B across batches: RR, GG, BB, RG, RB, GB.
+    rgb_comoment: Vec<[f64; 6]>,
+    /// Σ over batches of 1 / (the pixel's sample count): with the per-sample variance σ²,
+    /// the variance of the mean of K batches is σ²·Σ(1/m)/K².
+    inverse_counts: Vec<f64>,
+    samples: Vec<u32>,
+    last_check: u32,
+    history: Vec<Checkpoint>,
+    progress: Option<indicatif::ProgressBar>,
+}
+
+impl Tracker {
+    pub fn new(
+        width: u32,
+        height: u32,
+        format: PixelFormat,
+        budget: &Budget,
+        progress: Option<indicatif::ProgressBar>,
+    ) -> Self {
+        let n = (width * height) as usize;
+        Tracker {
+            width,
+            height,
+            format,
+            target: budget.target,
+            min_batches: budget.min_batches.max(2),
+            start: Instant::now(),
+            batches: 0,
+            rgb_mean: vec![[0.0; 3]; n],
+            rgb_comoment: vec![[0.0; 6]; n],
+            inverse_counts: vec![0.0; n],
+            samples: vec![0; n],
+            last_check: 0,
+            history: Vec::new(),
+            progress,
+        }
+    }
+
+    /// Batch `b` (its image `batch`) has just joined `film`. Returns true when the error
+    /// target is met with it.
+    pub fn on_batch(
+        &mut self,
+        b: u32,
+        batch: &BatchImage,
+        film: &FilmImage,
+        segment: &Segment,
+    ) -> bool {
+        self.batches += 1;
+        let k = self.batches as f64;
+        for y in 0..self.height {
+            for x in 0..self.width {
+                let i = (y * self.width + x) as usize;
+                let m = segment.count(b, x, y);
+                self.samples[i] = self.samples[i].saturating_add(m);
+                self.inverse_counts[i] += 1.0 / m as f64;
+                let v = batch.pixel(i);
+                let rgb = crate::spectral::color::xyz_to_linear_srgb([v[0], v[1], v[2]])
+                    .map(|c| c as f64);
+                let mean = &mut self.rgb_mean[i];
+                let d = [rgb[0] - mean[0], rgb[1] - mean[1], rgb[2] - mean[2]];
+                for c in 0..3 {
+                    mean[c] += d[c] / k;
+                }
+                let e = [rgb[0] - mean[0], rgb[1] - mean[1], rgb[2] - mean[2]];
+                let cm = &mut self.rgb_comoment[i];
+                cm[0] += d[0] * e[0];
+                cm[1] += d[1] * e[1];
+                cm[2] += d[2] * e[2];
+                cm[3] += d[0] * e[1];
+                cm[4] += d[0] * e[2];
+                cm[5] += d[1] * e[2];
+            }
+        }
+        let n = self.batches;
+        // Checks spaced by an eighth of the batches so far: a few dozen in all.
+        if n < self.min_batches || n - self.last_check < (n / 8).max(1) {
+            return false;
+        }
+        self.last_check = n;
+        let relmse = film.estimated_relmse(self.format);
+        let delta_e = if self.target.is_some_and(|t| t.metric == Metric::DeltaE2000)
+            || self.progress.is_some()
+        {
+            self.estimated_delta_e()
+        } else {
+            f64::NAN
+        };
+        let spp = self.samples.iter().map(|&s| s as f64).sum::<f64>() / self.samples.len() as f64;
+        self.history.push(Checkpoint {
+            seconds: self.start.elapsed().as_secs_f64(),
+            batches: n,
+            spp,
+            relmse,
+            delta_e,
+        });
+        if let Some(bar) = &self.progress {
+            bar.set_message(format!(
+                "{n} batches, {spp:.0} spp, estimated relMSE {relmse:.2e}, RMS ΔE2000 {delta_e:.3}"
+            ));
+        }
+        self.target.is_some_and(|t| {
+            let e = match t.metric {
+                Metric::RelMse => relmse,
+                Metric::DeltaE2000 => delta_e,
+            };
+            e <= t.value
+        })
+    }
+
+    /// The covariance of pixel i's mean linear RGB (batch co-moments / (K(K − 1))).
+    fn covariance_of_mean(&self, i: usize) -> [f64; 6] {
+        let k = self.batches as f64;
+        if k < 2.0 {
+            return [0.0; 6];
+        }
+        self.rgb_comoment[i].map(|v| v / (k * (k - 1.0)))
+    }
+
+    /// The expected squared ΔE2000 between pixel i's display colour and its limit: with the
+    /// Cholesky factor L of the mean's RGB covariance (columns l_j), E[ΔE²] ≈ Σ_j ΔE(μ, μ ±
+    /// l_j)², the delta method for a locally quadratic ΔE² (averaged over ± so clipping and
+    /// curvature count on both sides).
+    fn delta_e2(&self, i: usize) -> f64 {
+        let c = self.covariance_of_mean(i);
+        let mu = self.rgb_mean[i];
+        let display = |rgb: [f64; 3]| {
+            colorimetry::linear_srgb_to_lab(rgb.map(|v| if v.is_finite() { v.clamp(0.0, 1.0) } else { 0.0 }))
+        };
+        let lab0 = display(mu);
+        let mut sum = 0.0;
+        for col in cholesky3(c) {
+            for sign in [1.0, -1.0] {
+                let p = [
+                    mu[0] + sign * col[0],
+                    mu[1] + sign * col[1],
+                    mu[2] + sign * col[2],
+                ];
+                let de = colorimetry::ciede2000(lab0, display(p));
+                if de.is_finite() {
+                    sum += 0.5 * de * de;
+                }
+            }
+        }
+        sum
+    }
+
+    /// RMS over pixels of the expected ΔE2000 of the display image.
+    pub fn estimated_delta_e(&self) -> f64 {
+        let n = self.rgb_mean.len();
+        ((0..n).map(|i| self.delta_e2(i)).sum::<f64>() / n.max(1) as f64).sqrt()
+    }
+
+    /// Each pixel's per-sample error: the squared error of its mean (ΔE², or its relMSE
+    /// term from the same covariance) times K² / Σ(1/m).
+    fn per_sample_error(&self) -> Vec<f64> {
+        let k2 = (self.batches as f64).powi(2);
+        let perceptual = self.target.is_none_or(|t| t.metric == Metric::DeltaE2000);
+        (0..self.rgb_mean.len())
+            .map(|i| {
+                let e2 = if perceptual {
+                    self.delta_e2(i)
+                } else {
+                    let c = self.covariance_of_mean(i);
+                    let m = self.rgb_mean[i];
+                    (0..3).map(|j| c[j] / (m[j] * m[j] + 0.01)).sum::<f64>() / 3.0
+                };
+                (e2 * k2 / self.inverse_counts[i].max(1e-12)).max(0.0).sqrt()
+            })
+            .collect()
+    }
+
+    /// The level of every film pixel for the next batches: m_p ∝ the per-sample error σ_p
+    /// (what minimises Σ σ²/m for a fixed total, the image's squared error), floored at
+    /// half the largest σ of its 3×3 neighbourhood, the whole summing to about
+    /// `batch_spp` per pixel; counts rounded to the nearest level.
+    fn allot(&self, batch_spp: u32, counts: &[u32]) -> Vec<u8> {
+        let (w, h) = (self.width as i64, self.height as i64);
+        let sigma = self.per_sample_error();
+        let floored: Vec<f64> = (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .map(|(x, y)| {
+                let mut m = 0.0f64;
+                for dy in -1..=1 {
+                    for dx in -1..=1 {
+                        let (xx, yy) = (x + dx, y + dy);
+                        if xx >= 0 && yy >= 0 && xx < w && yy < h {
+                            m = m.max(sigma[(yy * w + xx) as usize]);
+                        }
+                    }
+                }
+                sigma[(y * w + x) as usize].max(0.5 * m)
+            })
+            .collect();
+        let total: f64 = floored.iter().sum();
+        let n = floored.len() as f64;
+        let top = counts.len() - 1;
+        floored
+            .iter()
+            .map(|&s| {
+                if total <= 0.0 || !total.is_finite() {
+                    // Nothing measured yet: the uniform count.
+                    return counts.iter().position(|&c| c >= batch_spp).unwrap_or(top) as u8;
+                }
+                let m = batch_spp as f64 * n * s / total;
+                let l = (m / counts[0] as f64).max(1.0).log2().round();
+                (l as usize).min(top) as u8
+            })
+            .collect()
+    }
+
+    pub fn batches(&self) -> u32 {
+        self.batches
+    }
+
+    pub fn into_outcome(self, stop: Stop) -> Outcome {
+        Outcome {
+            batches: self.batches,
+            stop,
+            samples_per_pixel: self.samples,
+            history: self.history,
+        }
+    }
+
+    /// Records a final estimate (for the summary) unless the last check was of this image.
+    pub fn final_check(&mut self, film: &FilmImage) {
+        if self.history.last().is_some_and(|c| c.batches == self.batches) || self.batches < 2 {
+            return;
+        }
+        let spp = self.samples.iter().map(|&s| s as f64).sum::<f64>() / self.samples.len() as f64;
+        self.history.push(Checkpoint {
+            seconds: self.start.elapsed().as_secs_f64(),
+            batches: self.batches,
+            spp,
+            relmse: film.estimated_relmse(self.format),
+            delta_e: self.estimated_delta_e(),
+        });
+    }
+}
+
+/// The columns of the lower Cholesky factor of a 3×3 covariance [xx, yy, zz, xy, xz, yz]
+/// (a non-positive pivot, from a degenerate or rounding-negative matrix, gives a zero column).
+fn cholesky3(c: [f64; 6]) -> [[f64; 3]; 3] {
+    let [xx, yy, zz, xy, xz, yz] = c;
+    let l00 = xx.max(0.0).sqrt();
+    let (l10, l20) = if l00 > 0.0 { (xy / l00, xz / l00) } else { (0.0, 0.0) };
+    let l11 = (yy - l10 * l10).max(0.0).sqrt();
+    let l21 = if l11 > 0.0 { (yz - l20 * l10) / l11 } else { 0.0 };
+    let l22 = (zz - l20 * l20 - l21 * l21).max(0.0).sqrt();
+    [[l00, l10, l20], [0.0, l11, l21], [0.0, 0.0, l22]]
+}
+
+/// A heat map of samples per pixel for a PNG: black (fewest) through red and yellow to
+/// white (most), on a log scale, as linear sRGB.
+pub fn heat_map(samples: &[u32]) -> Vec<[f32; 3]> {
+    let lo = samples.iter().copied().min().unwrap_or(1).max(1) as f32;
+    let hi = samples.iter().copied().max().unwrap_or(1).max(1) as f32;
+    let span = (hi / lo).ln().max(1e-6);
+    samples
+        .iter()
+        .map(|&s| {
+            let t = ((s.max(1) as f32 / lo).ln() / span).clamp(0.0, 1.0);
+            let ramp = |a: f32| ((t - a) * 3.0).clamp(0.0, 1.0);
+            [ramp(0.0), ramp(1.0 / 3.0), ramp(2.0 / 3.0)].map(|v| v * v)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cholesky_reproduces_the_covariance() {
+        let c = [4.0, 5.0, 6.0, 2.0, 1.0, 1.5];
+        let l = cholesky3(c);
+        let at = |i: usize, j: usize| (0..3).map(|k| l[k][i] * l[k][j]).sum::<f64>();
+        let want = [(0, 0, 4.0), (1, 1, 5.0), (2, 2, 6.0), (0, 1, 2.0), (0, 2, 1.0), (1, 2, 1.5)];
+        for (i, j, v) in want {
+            assert!((at(i, j) - v).abs() < 1e-12, "({i},{j}): {} vs {v}", at(i, j));
+        }
+    }
+
+    #[test]
+    fn heat_map_runs_from_black_to_white() {
+        let m = heat_map(&[4, 16, 64]);
+        assert_eq!(m[0], [0.0; 3]);
+        assert_eq!(m[2], [1.0; 3]);
+        assert!(m[1][0] > m[1][2]);
+    }
+}
