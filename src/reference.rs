@@ -267,6 +267,20 @@ pub fn judge(
     seed: u64,
     scale: f64,
 ) -> Result<Verdict, String> {
+    judge_with(manifest, s, spp, seed, scale, false)
+}
+
+/// [`judge`], with `adaptive` sampling on (render::adaptive): the same 32 batches of
+/// spp/32, the first 8 a uniform pilot, the others spread over the pixels by their
+/// estimated perceptual error (spp is then the mean per pixel).
+pub fn judge_with(
+    manifest: &Manifest,
+    s: &ReferenceScene,
+    spp: u32,
+    seed: u64,
+    scale: f64,
+    adaptive: bool,
+) -> Result<Verdict, String> {
     manifest.check_fresh(s)?;
     let (w, h, reference) = read_channels(&manifest.root.join(&s.mean_exr), &s.channels)?;
     let (_, _, reference_var) = read_channels(&manifest.root.join(&s.var_exr), &s.channels)?;
@@ -274,7 +288,15 @@ pub fn judge(
         crate::load_scene(&manifest.root.join(&s.scene_file), &[]).map_err(|d| d.to_string())?;
     let format = scene.sensor.film.pixel_format;
     let world = render::bind(&scene).map_err(|d| d.to_string())?;
-    let r = render::render(
+    let budget = render::adaptive::Budget {
+        batch_spp: (spp / 32).max(1),
+        max_batches: 32,
+        min_batches: render::adaptive::Budget::MIN_BATCHES,
+        deadline: None,
+        target: None,
+        adaptive: true,
+    };
+    let r = render::render_to(
         &world,
         &RenderOptions {
             spp,
@@ -282,6 +304,7 @@ pub fn judge(
             batches: 32,
             progress: false,
         },
+        adaptive.then_some(&budget),
     );
     if (r.image.width, r.image.height) != (w, h) {
         return Err(format!(

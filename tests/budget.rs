@@ -197,3 +197,45 @@ fn spp_with_a_budget_is_refused() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// Adaptive sampling leaves no visible bias: golden scenes (box, gaussian and tent filters,
+/// spectral and RGB) rendered adaptively pass the per-value and image-mean tests against
+/// Mitsuba's references, and the same render 2% brighter fails.
+#[test]
+fn adaptive_golden_scenes_match_mitsuba() {
+    use spektral::reference;
+    let m = reference::load_manifest(Path::new("reference")).unwrap_or_else(|e| panic!("{e}"));
+    let mut failures = Vec::new();
+    for name in ["point-light", "diffuse-spectrum", "constant-env", "diffuse-rgb-spheres"] {
+        let s = m.scenes.iter().find(|s| s.name == name).expect("golden scene");
+        let v = reference::judge_with(&m, s, reference::default_spp(s), 29, 1.0, true)
+            .unwrap_or_else(|e| panic!("{e}"));
+        eprintln!("adaptive {}", v.summary());
+        if !v.passed() {
+            failures.push(name);
+        }
+    }
+    assert!(failures.is_empty(), "adaptive renders off Mitsuba: {failures:?}");
+    let s = m.scenes.iter().find(|s| s.name == "point-light").unwrap();
+    let v = reference::judge_with(&m, s, 128, 29, 1.02, true).unwrap();
+    assert!(!v.passed(), "2% brighter passed: {}", v.summary());
+}
+
+/// The allotment moves samples: after the pilot, pixels get from ¼ to 8× the batch's
+/// samples, every pixel keeps at least one per batch, and the mean stays near batch_spp.
+#[test]
+fn adaptive_batches_move_samples_and_starve_no_pixel() {
+    let w = world("constant-env", 32);
+    let r = render::render_to(&w, &options(5), Some(&budget(24, None, true)));
+    let o = r.budget.as_ref().unwrap();
+    let (lo, hi) = (
+        *o.samples_per_pixel.iter().min().unwrap(),
+        *o.samples_per_pixel.iter().max().unwrap(),
+    );
+    // 8 pilot batches of 4, then 16 batches of 1 to 32.
+    assert!(lo >= 8 * 4 + 16, "a pixel got only {lo} samples");
+    assert!(hi > 2 * lo, "samples per pixel {lo}..{hi}: nothing moved");
+    let mean = o.mean_spp();
+    assert!((0.5 * 96.0..=2.0 * 96.0).contains(&mean), "mean spp {mean}");
+    assert_eq!(r.image.batches, 24);
+}
