@@ -1,0 +1,424 @@
+//! Rendering to an error target, measured (issue 19): does `--target-error` /
+//! `--target-error-de` stop where the error really is, and does adaptive sampling get there
+//! sooner than uniform sampling?
+//!
+//!     cargo bench --profile dev --bench target_error                 # golden set + suite
+//!     cargo bench --profile dev --bench target_error -- --quick      # 4 golden scenes
+//!     cargo bench --profile dev --bench target_error -- --suite DIR  # suite checkout
+//!
+//! For every golden scene (scenes/golden, references in reference/: 32 Mitsuba renders of
+//! 64 spp, 2048 spp in all) and each target — relMSE 0.01 and 0.002 (design §5, on the
+//! film's channels) and RMS CIEDE2000 1.0 (display sRGB, clipped, 0 EV) — it renders with
+//! uniform and with adaptive batches of 4 spp until the estimate says the target is met,
+//! then measures the error against the reference:
+//! - relMSE: mean(((a − b)² − var_b) / (b² + 0.01)), the reference's own variance taken out;
+//! - RMS ΔE2000: √(mean ΔE(a, b)² − the reference's own part), that part by the delta
+//!   method from the reference's per-channel variance (luminance films are left out).
+//!
+//! On the suite (default ../shared/mitsuba-suite) it measures time and samples to the
+//! perceptual target, uniform against adaptive (the suite's references are Mitsuba's own;
+//! measured ΔE against them is reported too). Writes benches/target_error/results.md.
+
+use spektral::ir::PixelFormat;
+use spektral::reference::{self, NOT_COMPARED};
+use spektral::render::adaptive::{Budget, Metric, Outcome, Stop, Target};
+use spektral::render::{self, RenderOptions, World};
+use spektral::spectral::color::xyz_to_linear_srgb;
+use spektral::spectral::colorimetry::{ciede2000, linear_srgb_to_lab};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+const TARGETS: [(Metric, f64); 3] = [
+    (Metric::RelMse, 0.01),
+    (Metric::RelMse, 0.002),
+    (Metric::DeltaE2000, 1.0),
+];
+
+struct Run {
+    seconds: f64,
+    spp: f64,
+    outcome: Outcome,
+    rgb: Vec<[f64; 3]>,
+    values: Vec<f64>,
+}
+
+fn run(
+    world: &World,
+    format: PixelFormat,
+    target: Target,
+    adaptive: bool,
+    seed: u64,
+    seconds: Option<f64>,
+) -> Run {
+    let budget = Budget {
+        batch_spp: 4,
+        max_batches: 1024,
+        min_batches: Budget::MIN_BATCHES,
+        deadline: seconds.map(|s| std::time::Instant::now() + std::time::Duration::from_secs_f64(s)),
+        target: Some(target),
+        adaptive,
+    };
+    let r = render::render_to(
+        world,
+        &RenderOptions {
+            spp: 1,
+            seed,
+            batches: 1,
+            progress: false,
+        },
+        Some(&budget),
+    );
+    let rgb = r
+        .image
+        .develop(PixelFormat::Rgb)
+        .1
+        .iter()
+        .map(|p| [p[0] as f64, p[1] as f64, p[2] as f64])
+        .collect();
+    let values = r.develop(format).1.iter().flatten().map(|&v| v as f64).collect();
+    let outcome = r.budget.expect("a budget render");
+    Run {
+        seconds: r.stats.elapsed.as_secs_f64(),
+        spp: outcome.mean_spp(),
+        outcome,
+        rgb,
+        values,
+    }
+}
+
+fn display(rgb: [f64; 3]) -> [f64; 3] {
+    linear_srgb_to_lab(rgb.map(|v| if v.is_finite() { v.clamp(0.0, 1.0) } else { 0.0 }))
+}
+
+/// RMS ΔE2000 of `ours` against `reference`, the reference's own noise (per-channel
+/// variance `reference_var`, delta method) taken out in quadrature.
+fn measured_delta_e(ours: &[[f64; 3]], reference: &[[f64; 3]], reference_var: &[[f64; 3]]) -> f64 {
+    let n = ours.len().max(1) as f64;
+    let mut raw = 0.0;
+    let mut own = 0.0;
+    for ((a, b), v) in ours.iter().zip(reference).zip(reference_var) {
+        let lb = display(*b);
+        raw += ciede2000(display(*a), lb).powi(2);
+        for c in 0..3 {
+            for s in [1.0, -1.0] {
+                let mut p = *b;
+                p[c] += s * v[c].max(0.0).sqrt();
+                own += 0.5 * ciede2000(lb, display(p)).powi(2);
+            }
+        }
+    }
+    ((raw - own) / n).max(0.0).sqrt()
+}
+
+fn measured_relmse(ours: &[f64], reference: &[f64], reference_var: &[f64]) -> f64 {
+    ours.iter()
+        .zip(reference)
+        .zip(reference_var)
+        .map(|((a, b), v)| ((a - b).powi(2) - v) / (b * b + 0.01))
+        .sum::<f64>()
+        / ours.len().max(1) as f64
+}
+
+/// Linear sRGB of a reference's channels (None for luminance films).
+fn reference_rgb(channels: &[String], values: &[f64]) -> Option<Vec<[f64; 3]>> {
+    let nc = channels.len();
+    let first = channels.first()?.as_str();
+    if first == "Y" {
+        return None;
+    }
+    Some(
+        values
+            .chunks(nc)
+            .map(|p| {
+                if first == "X" {
+                    xyz_to_linear_srgb([p[0] as f32, p[1] as f32, p[2] as f32]).map(|v| v as f64)
+                } else {
+                    [p[0], p[1], p[2]]
+                }
+            })
+            .collect(),
+    )
+}
+
+/// The variance of a reference's linear sRGB (XYZ variances through the squared matrix:
+/// covariances left out, as the reference does not store them).
+fn reference_rgb_var(channels: &[String], var: &[f64]) -> Option<Vec<[f64; 3]>> {
+    let nc = channels.len();
+    let first = channels.first()?.as_str();
+    if first == "Y" {
+        return None;
+    }
+    const M: [[f64; 3]; 3] = [
+        [3.240_454_2, -1.537_138_5, -0.498_531_4],
+        [-0.969_266, 1.876_010_8, 0.041_556],
+        [0.055_643_4, -0.204_025_9, 1.057_225_2],
+    ];
+    Some(
+        var.chunks(nc)
+            .map(|p| {
+                if first == "X" {
+                    M.map(|r| (0..3).map(|j| r[j] * r[j] * p[j]).sum())
+                } else {
+                    [p[0], p[1], p[2]]
+                }
+            })
+            .collect(),
+    )
+}
+
+struct Row {
+    scene: String,
+    metric: Metric,
+    target: f64,
+    uniform: (Run, f64),
+    adaptive: (Run, f64),
+}
+
+fn stop_word(s: Stop) -> &'static str {
+    match s {
+        Stop::Target => "",
+        Stop::Deadline => " (deadline)",
+        Stop::MaxSamples => " (cap)",
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let quick = args.iter().any(|a| a == "--quick");
+    let suite_dir = args
+        .iter()
+        .position(|a| a == "--suite")
+        .and_then(|i| args.get(i + 1))
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("../shared/mitsuba-suite"));
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let m = reference::load_manifest(&repo.join("reference")).unwrap_or_else(|e| panic!("{e}"));
+    let mut rows: Vec<Row> = Vec::new();
+    let quick_set = ["point-light", "constant-env", "dielectric-sphere", "diffuse-spectrum"];
+    for (k, s) in m.scenes.iter().enumerate() {
+        if NOT_COMPARED.iter().any(|(n, _)| *n == s.name)
+            || (quick && !quick_set.contains(&s.name.as_str()))
+        {
+            continue;
+        }
+        let scene = spektral::load_scene(&m.root.join(&s.scene_file), &[])
+            .unwrap_or_else(|e| panic!("{e}"));
+        let format = scene.sensor.film.pixel_format;
+        let world = render::bind(&scene).unwrap_or_else(|e| panic!("{e}"));
+        let (_, _, refv) = reference::read_channels(&m.root.join(&s.mean_exr), &s.channels)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let (_, _, refvar) = reference::read_channels(&m.root.join(&s.var_exr), &s.channels)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let ref_rgb = reference_rgb(&s.channels, &refv);
+        let ref_rgb_var = reference_rgb_var(&s.channels, &refvar);
+        for (t, &(metric, target)) in TARGETS.iter().enumerate() {
+            if metric == Metric::DeltaE2000 && ref_rgb.is_none() {
+                continue;
+            }
+            let measure = |r: &Run| match metric {
+                Metric::RelMse => measured_relmse(&r.values, &refv, &refvar),
+                Metric::DeltaE2000 => measured_delta_e(
+                    &r.rgb,
+                    ref_rgb.as_deref().unwrap_or(&[]),
+                    ref_rgb_var.as_deref().unwrap_or(&[]),
+                ),
+            };
+            let seed = 5000 + 10 * k as u64 + t as u64;
+            let t = Target { metric, value: target };
+            let u = run(&world, format, t, false, seed, None);
+            let a = run(&world, format, t, true, seed, None);
+            let (mu, ma) = (measure(&u), measure(&a));
+            eprintln!(
+                "{:24} {} {target}: uniform {:.2} s {:.0} spp measured {mu:.3e}{}; adaptive {:.2} s {:.0} spp measured {ma:.3e}{}",
+                s.name,
+                metric.name(),
+                u.seconds,
+                u.spp,
+                stop_word(u.outcome.stop),
+                a.seconds,
+                a.spp,
+                stop_word(a.outcome.stop)
+            );
+            rows.push(Row {
+                scene: s.name.clone(),
+                metric,
+                target,
+                uniform: (u, mu),
+                adaptive: (a, ma),
+            });
+        }
+    }
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "# Rendering to an error target (benches/target_error.rs)\n\n\
+         Golden scenes against Mitsuba's references (2048 spp); batches of 4 spp, a check every \
+         eighth of the batches so far, at least 8 batches (32 spp). `measured/target`: the \
+         error against the reference (its own noise taken out) over the target; the render \
+         stopped at the first estimate under the target. Times on a shared 2-core machine \
+         (other jobs running): samples are the steadier measure.\n"
+    );
+    let _ = writeln!(md, "## Does the estimate stop at the target?\n");
+    let _ = writeln!(
+        md,
+        "| target | mode | scenes | measured ≤ 1.5× target | measured within 1.5× of the estimate | median measured/target |\n|---|---|---|---|---|---|"
+    );
+    for &(metric, target) in &TARGETS {
+        for (mode, pick) in [("uniform", 0), ("adaptive", 1)] {
+            let sel: Vec<(&Run, f64)> = rows
+                .iter()
+                .filter(|r| r.metric == metric && r.target == target)
+                .map(|r| {
+                    let (run, m) = if pick == 0 { &r.uniform } else { &r.adaptive };
+                    (run, *m)
+                })
+                .collect();
+            if sel.is_empty() {
+                continue;
+            }
+            let ok = sel
+                .iter()
+                .filter(|(r, m)| r.outcome.stop == Stop::Target && *m <= 1.5 * target)
+                .count();
+            let honest = sel
+                .iter()
+                .filter(|(r, m)| {
+                    let est = r.outcome.last().map_or(f64::NAN, |c| match metric {
+                        Metric::RelMse => c.relmse,
+                        Metric::DeltaE2000 => c.delta_e,
+                    });
+                    (est / 1.5..=est * 1.5).contains(m)
+                })
+                .count();
+            let mut ratios: Vec<f64> = sel.iter().map(|(_, m)| m / target).collect();
+            ratios.sort_by(f64::total_cmp);
+            let _ = writeln!(
+                md,
+                "| {} {target} | {mode} | {} | {ok} ({:.0}%) | {honest} ({:.0}%) | {:.2} |",
+                metric.name(),
+                sel.len(),
+                100.0 * ok as f64 / sel.len() as f64,
+                100.0 * honest as f64 / sel.len() as f64,
+                ratios[ratios.len() / 2]
+            );
+        }
+    }
+    let _ = writeln!(md, "\n## Adaptive against uniform: time and samples to the target\n");
+    let _ = writeln!(
+        md,
+        "Only scenes where both reached the target.\n\n| target | scenes | adaptive fewer samples | adaptive less time | median samples adaptive/uniform | median time adaptive/uniform |\n|---|---|---|---|---|---|"
+    );
+    let summary = |md: &mut String, label: String, sel: Vec<(&Run, &Run)>| {
+        let sel: Vec<(&Run, &Run)> = sel
+            .into_iter()
+            .filter(|(u, a)| u.outcome.stop == Stop::Target && a.outcome.stop == Stop::Target)
+            .collect();
+        if sel.is_empty() {
+            return;
+        }
+        let fewer = sel.iter().filter(|(u, a)| a.spp < u.spp).count();
+        let faster = sel.iter().filter(|(u, a)| a.seconds < u.seconds).count();
+        let med = |mut v: Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            v[v.len() / 2]
+        };
+        let _ = writeln!(
+            md,
+            "| {label} | {} | {fewer} | {faster} | {:.2} | {:.2} |",
+            sel.len(),
+            med(sel.iter().map(|(u, a)| a.spp / u.spp).collect()),
+            med(sel.iter().map(|(u, a)| a.seconds / u.seconds).collect()),
+        );
+    };
+    for &(metric, target) in &TARGETS {
+        summary(
+            &mut md,
+            format!("golden, {} {target}", metric.name()),
+            rows.iter()
+                .filter(|r| r.metric == metric && r.target == target)
+                .map(|r| (&r.uniform.0, &r.adaptive.0))
+                .collect(),
+        );
+    }
+    let suite = if quick { Vec::new() } else { suite_runs(&suite_dir) };
+    summary(
+        &mut md,
+        "suite, RMS ΔE2000 1".into(),
+        suite.iter().map(|(_, u, a)| (u, a)).collect(),
+    );
+    let _ = writeln!(md, "\n## Per scene\n");
+    let _ = writeln!(
+        md,
+        "| scene | target | uniform s | uniform spp | uniform measured | adaptive s | adaptive spp | adaptive measured |\n|---|---|---|---|---|---|---|---|"
+    );
+    for r in &rows {
+        let (u, mu) = &r.uniform;
+        let (a, ma) = &r.adaptive;
+        let _ = writeln!(
+            md,
+            "| {} | {} {} | {:.2} | {:.0}{} | {mu:.3e} | {:.2} | {:.0}{} | {ma:.3e} |",
+            r.scene,
+            r.metric.name(),
+            r.target,
+            u.seconds,
+            u.spp,
+            stop_word(u.outcome.stop),
+            a.seconds,
+            a.spp,
+            stop_word(a.outcome.stop)
+        );
+    }
+    for (name, u, a) in &suite {
+        let _ = writeln!(
+            md,
+            "| suite {name} | RMS ΔE2000 1 | {:.2} | {:.0}{} | | {:.2} | {:.0}{} | |",
+            u.seconds,
+            u.spp,
+            stop_word(u.outcome.stop),
+            a.seconds,
+            a.spp,
+            stop_word(a.outcome.stop)
+        );
+    }
+    let out = repo.join("benches/target_error/results.md");
+    let _ = std::fs::create_dir_all(out.parent().unwrap());
+    std::fs::write(&out, &md).unwrap_or_else(|e| panic!("{}: {e}", out.display()));
+    println!("{md}");
+}
+
+/// A suite render's time limit: a run that meets it is marked "(deadline)".
+const SUITE_SECONDS: f64 = 8.0;
+
+/// The suite's scenes at their own size, to RMS ΔE2000 1: (name, uniform, adaptive). Scenes
+/// spektral cannot load are left out (and printed).
+fn suite_runs(dir: &Path) -> Vec<(String, Run, Run)> {
+    let Ok(scenes) = spektral::suite::discover(dir, &[]) else {
+        eprintln!("no suite at {}: skipped", dir.display());
+        return Vec::new();
+    };
+    let target = Target {
+        metric: Metric::DeltaE2000,
+        value: 1.0,
+    };
+    let mut out = Vec::new();
+    for s in scenes {
+        let defines = vec![("integrator".to_string(), s.integrator.clone())];
+        let Ok(ir) = spektral::format::mitsuba::load_file(&s.file, &defines) else {
+            eprintln!("suite {}: not loaded", s.name);
+            continue;
+        };
+        let Ok(world) = render::bind(&ir) else {
+            eprintln!("suite {}: not bound", s.name);
+            continue;
+        };
+        let format = ir.sensor.film.pixel_format;
+        let u = run(&world, format, target, false, 9000, Some(SUITE_SECONDS));
+        let a = run(&world, format, target, true, 9000, Some(SUITE_SECONDS));
+        eprintln!(
+            "suite {:40} uniform {:.2} s {:.0} spp; adaptive {:.2} s {:.0} spp",
+            s.name, u.seconds, u.spp, a.seconds, a.spp
+        );
+        out.push((s.name, u, a));
+    }
+    out
+}
