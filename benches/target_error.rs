@@ -5,6 +5,7 @@
 //!     cargo bench --profile dev --bench target_error                 # golden set + suite
 //!     cargo bench --profile dev --bench target_error -- --quick      # 4 golden scenes
 //!     cargo bench --profile dev --bench target_error -- --suite DIR  # suite checkout
+//!     cargo bench --profile dev --bench target_error -- --scenes a,b # these golden scenes
 //!
 //! For every golden scene (scenes/golden, references in reference/: 32 Mitsuba renders of
 //! 64 spp, 2048 spp in all) and each target — relMSE 0.01 and 0.002 (design §5, on the
@@ -54,7 +55,8 @@ fn run(
         batch_spp: 4,
         max_batches: 1024,
         min_batches: Budget::MIN_BATCHES,
-        deadline: seconds.map(|s| std::time::Instant::now() + std::time::Duration::from_secs_f64(s)),
+        deadline: seconds
+            .map(|s| std::time::Instant::now() + std::time::Duration::from_secs_f64(s)),
         target: Some(target),
         adaptive,
     };
@@ -75,7 +77,13 @@ fn run(
         .iter()
         .map(|p| [p[0] as f64, p[1] as f64, p[2] as f64])
         .collect();
-    let values = r.develop(format).1.iter().flatten().map(|&v| v as f64).collect();
+    let values = r
+        .develop(format)
+        .1
+        .iter()
+        .flatten()
+        .map(|&v| v as f64)
+        .collect();
     let outcome = r.budget.expect("a budget render");
     Run {
         seconds: r.stats.elapsed.as_secs_f64(),
@@ -87,7 +95,13 @@ fn run(
 }
 
 fn display(rgb: [f64; 3]) -> [f64; 3] {
-    linear_srgb_to_lab(rgb.map(|v| if v.is_finite() { v.clamp(0.0, 1.0) } else { 0.0 }))
+    linear_srgb_to_lab(rgb.map(|v| {
+        if v.is_finite() {
+            v.clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    }))
 }
 
 /// RMS ΔE2000 of `ours` against `reference`, the reference's own noise (per-channel
@@ -194,10 +208,25 @@ fn main() {
     let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
     let m = reference::load_manifest(&repo.join("reference")).unwrap_or_else(|e| panic!("{e}"));
     let mut rows: Vec<Row> = Vec::new();
-    let quick_set = ["point-light", "constant-env", "dielectric-sphere", "diffuse-spectrum"];
+    let mut only: Vec<String> = args
+        .iter()
+        .position(|a| a == "--scenes")
+        .and_then(|i| args.get(i + 1))
+        .map(|l| l.split(',').map(String::from).collect())
+        .unwrap_or_default();
+    if quick {
+        only = [
+            "point-light",
+            "constant-env",
+            "dielectric-sphere",
+            "diffuse-spectrum",
+        ]
+        .map(String::from)
+        .into();
+    }
     for (k, s) in m.scenes.iter().enumerate() {
         if NOT_COMPARED.iter().any(|(n, _)| *n == s.name)
-            || (quick && !quick_set.contains(&s.name.as_str()))
+            || (!only.is_empty() && !only.contains(&s.name))
         {
             continue;
         }
@@ -224,7 +253,10 @@ fn main() {
                 ),
             };
             let seed = 5000 + 10 * k as u64 + t as u64;
-            let t = Target { metric, value: target };
+            let t = Target {
+                metric,
+                value: target,
+            };
             let u = run(&world, format, t, false, seed, None);
             let a = run(&world, format, t, true, seed, None);
             let (mu, ma) = (measure(&u), measure(&a));
@@ -303,7 +335,10 @@ fn main() {
             );
         }
     }
-    let _ = writeln!(md, "\n## Adaptive against uniform: time and samples to the target\n");
+    let _ = writeln!(
+        md,
+        "\n## Adaptive against uniform: time and samples to the target\n"
+    );
     let _ = writeln!(
         md,
         "Only scenes where both reached the target.\n\n| target | scenes | adaptive fewer samples | adaptive less time | median samples adaptive/uniform | median time adaptive/uniform |\n|---|---|---|---|---|---|"
@@ -340,7 +375,11 @@ fn main() {
                 .collect(),
         );
     }
-    let suite = if quick { Vec::new() } else { suite_runs(&suite_dir) };
+    let suite = if !only.is_empty() {
+        Vec::new()
+    } else {
+        suite_runs(&suite_dir)
+    };
     summary(
         &mut md,
         "suite, RMS ΔE2000 1".into(),

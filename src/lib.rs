@@ -118,6 +118,18 @@ pub const DEFAULT_FILM_MEMORY: u64 = 4 << 30;
 /// at most [`MAX_PIXELS`] pixels, [`MAX_SAMPLES`] samples and `max_film_bytes` of film
 /// memory (every per-pixel buffer counted, see [`film::memory_bytes`]).
 pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u64) -> Result<()> {
+    check_budget_with(scene, spp, batches, max_film_bytes, 0)
+}
+
+/// [`check_budget`] with `extra_per_pixel` bytes more per pixel (a budget render's tracker,
+/// [`render::adaptive::TRACKER_BYTES_PER_PIXEL`]).
+pub fn check_budget_with(
+    scene: &ir::Scene,
+    spp: u32,
+    batches: u32,
+    max_film_bytes: u64,
+    extra_per_pixel: u64,
+) -> Result<()> {
     let film = &scene.sensor.film;
     // The pixels written: the crop window of the film.
     let window = film.window();
@@ -145,7 +157,8 @@ pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u
         film::channel_names(film.pixel_format).len() as u64 + if stokes { 12 } else { 0 };
     let border = film::ReconstructionFilter::new(film.filter).border();
     let batches = batches.clamp(1, spp) as u64;
-    let need = film::memory_bytes(pixels, images, channels, batches, render::TILE, border);
+    let need = film::memory_bytes(pixels, images, channels, batches, render::TILE, border)
+        .saturating_add(pixels.saturating_mul(extra_per_pixel));
     if need > max_film_bytes {
         return Err(Diagnostic::at(
             &scene.sensor.span,

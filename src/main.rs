@@ -270,7 +270,9 @@ const MAX_THREADS: usize = 1024;
 fn parse_positive(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
         Ok(v) if v.is_finite() && v > 0.0 && v <= 1e9 => Ok(v),
-        _ => Err(format!("expected a positive number (at most 1e9), got '{s}'")),
+        _ => Err(format!(
+            "expected a positive number (at most 1e9), got '{s}'"
+        )),
     }
 }
 

@@ -135,7 +135,10 @@ fn a_delta_e_target_is_honest() {
         .sum::<f64>()
         / n as f64;
     let ratio = ms.sqrt() / (2f64.sqrt() * target);
-    eprintln!("RMS ΔE2000 between two renders to {target}: {:.3} ({ratio:.2}× √2·E)", ms.sqrt());
+    eprintln!(
+        "RMS ΔE2000 between two renders to {target}: {:.3} ({ratio:.2}× √2·E)",
+        ms.sqrt()
+    );
     assert!(
         (1.0 / 1.5..=1.5).contains(&ratio),
         "RMS ΔE2000 between two renders to {target}: {:.3} ({ratio:.2}× √2·E)",
@@ -161,7 +164,12 @@ fn a_time_limit_gives_a_valid_image_in_time() {
     let var = dir.join("v.exr");
     let start = Instant::now();
     let o = spektral()
-        .args(["render", "scenes/golden/point-light.xml", "--time-limit", "1.5"])
+        .args([
+            "render",
+            "scenes/golden/point-light.xml",
+            "--time-limit",
+            "1.5",
+        ])
         .args(["--width", "48", "--height", "48", "--spp-max", "100000"])
         .arg("-o")
         .arg(&out)
@@ -185,14 +193,26 @@ fn a_time_limit_gives_a_valid_image_in_time() {
 #[test]
 fn spp_with_a_budget_is_refused() {
     let o = spektral()
-        .args(["render", "scenes/golden/point-light.xml", "--time-limit", "1", "--spp", "8"])
+        .args([
+            "render",
+            "scenes/golden/point-light.xml",
+            "--time-limit",
+            "1",
+            "--spp",
+            "8",
+        ])
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("--spp-max"), "{err}");
     let o = spektral()
-        .args(["render", "scenes/golden/point-light.xml", "--time-limit", "-1"])
+        .args([
+            "render",
+            "scenes/golden/point-light.xml",
+            "--time-limit",
+            "-1",
+        ])
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
@@ -206,8 +226,17 @@ fn adaptive_golden_scenes_match_mitsuba() {
     use spektral::reference;
     let m = reference::load_manifest(Path::new("reference")).unwrap_or_else(|e| panic!("{e}"));
     let mut failures = Vec::new();
-    for name in ["point-light", "diffuse-spectrum", "constant-env", "diffuse-rgb-spheres"] {
-        let s = m.scenes.iter().find(|s| s.name == name).expect("golden scene");
+    for name in [
+        "point-light",
+        "diffuse-spectrum",
+        "constant-env",
+        "diffuse-rgb-spheres",
+    ] {
+        let s = m
+            .scenes
+            .iter()
+            .find(|s| s.name == name)
+            .expect("golden scene");
         let v = reference::judge_with(&m, s, reference::default_spp(s), 29, 1.0, true)
             .unwrap_or_else(|e| panic!("{e}"));
         eprintln!("adaptive {}", v.summary());
@@ -215,7 +244,10 @@ fn adaptive_golden_scenes_match_mitsuba() {
             failures.push(name);
         }
     }
-    assert!(failures.is_empty(), "adaptive renders off Mitsuba: {failures:?}");
+    assert!(
+        failures.is_empty(),
+        "adaptive renders off Mitsuba: {failures:?}"
+    );
     let s = m.scenes.iter().find(|s| s.name == "point-light").unwrap();
     let v = reference::judge_with(&m, s, 128, 29, 1.02, true).unwrap();
     assert!(!v.passed(), "2% brighter passed: {}", v.summary());

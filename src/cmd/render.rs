@@ -27,8 +27,9 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         .with_hint("give --spp-max N for the most samples, --batch-spp N for a batch's size"));
     }
     if !budgeted && args.batch_spp.is_some() {
-        return Err(Diagnostic::new("--batch-spp needs a budget")
-            .with_hint("add --time-limit, --target-error, --target-error-de, --adaptive or --spp-max"));
+        return Err(Diagnostic::new("--batch-spp needs a budget").with_hint(
+            "add --time-limit, --target-error, --target-error-de, --adaptive or --spp-max",
+        ));
     }
     let (mut scene, stem) = match &args.scene {
         Some(path) => (
@@ -57,9 +58,9 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     }
     let kind = scene.sensor.sampler.kind;
     let budget = if budgeted {
-        let batch_spp = u32::try_from(kind.round_sample_count(
-            args.batch_spp.unwrap_or(Budget::DEFAULT_BATCH_SPP).max(1),
-        ))
+        let batch_spp = u32::try_from(
+            kind.round_sample_count(args.batch_spp.unwrap_or(Budget::DEFAULT_BATCH_SPP).max(1)),
+        )
         .map_err(|_| Diagnostic::new("--batch-spp is too large"))?;
         let spp_max = args.spp_max.unwrap_or(4096).max(1);
         Some(Budget {
@@ -100,11 +101,16 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     scene.sensor.sampler.sample_count = spp;
     let seed = args.seed.unwrap_or(scene.sensor.sampler.seed);
     // The budget counts the most batches a render takes unless told (16).
-    spektral::check_budget(
+    spektral::check_budget_with(
         &scene,
         spp,
         args.batches.unwrap_or(16),
         args.max_film_memory,
+        if budget.is_some() {
+            adaptive::TRACKER_BYTES_PER_PIXEL
+        } else {
+            0
+        },
     )?;
     let output = args
         .output
@@ -261,7 +267,11 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
             "stopped after {} batches of {} spp{} ({:.1} spp per pixel on average) because {why}{estimate}",
             o.batches,
             b.batch_spp,
-            if b.adaptive { " (adaptive: ¼× to 8× per pixel)" } else { "" },
+            if b.adaptive {
+                " (adaptive: ¼× to 8× per pixel)"
+            } else {
+                ""
+            },
             o.mean_spp()
         );
         if let Some(t) = b.target
@@ -275,10 +285,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         }
     }
     let (spp, batches) = match &result.budget {
-        Some(o) => (
-            (o.mean_spp().round() as u32).max(1),
-            o.batches,
-        ),
+        Some(o) => ((o.mean_spp().round() as u32).max(1), o.batches),
         None => (spp, batches),
     };
     eprintln!(

@@ -116,7 +116,10 @@ pub struct Outcome {
 
 impl Outcome {
     pub fn mean_spp(&self) -> f64 {
-        self.samples_per_pixel.iter().map(|&s| s as f64).sum::<f64>()
+        self.samples_per_pixel
+            .iter()
+            .map(|&s| s as f64)
+            .sum::<f64>()
             / self.samples_per_pixel.len().max(1) as f64
     }
 
@@ -326,6 +329,10 @@ impl<'a> Controller<'a> {
     }
 }
 
+/// The memory a budget render's [`Tracker`] and allotment take per pixel (RGB mean and
+/// co-moments, Σ 1/m, the sample count, and the allotment's per-pixel errors and levels).
+pub const TRACKER_BYTES_PER_PIXEL: u64 = 3 * 8 + 6 * 8 + 8 + 4 + 3 * 8 + 2;
+
 /// Watches the batches as they join the film (under the assembly's lock): the batch
 /// covariance of each pixel's linear RGB, the samples each pixel took, the error estimates.
 pub(super) struct Tracker {
@@ -463,7 +470,13 @@ impl Tracker {
         let c = self.covariance_of_mean(i);
         let mu = self.rgb_mean[i];
         let display = |rgb: [f64; 3]| {
-            colorimetry::linear_srgb_to_lab(rgb.map(|v| if v.is_finite() { v.clamp(0.0, 1.0) } else { 0.0 }))
+            colorimetry::linear_srgb_to_lab(rgb.map(|v| {
+                if v.is_finite() {
+                    v.clamp(0.0, 1.0)
+                } else {
+                    0.0
+                }
+            }))
         };
         let lab0 = display(mu);
         let mut sum = 0.0;
@@ -503,7 +516,9 @@ impl Tracker {
                     let m = self.rgb_mean[i];
                     (0..3).map(|j| c[j] / (m[j] * m[j] + 0.01)).sum::<f64>() / 3.0
                 };
-                (e2 * k2 / self.inverse_counts[i].max(1e-12)).max(0.0).sqrt()
+                (e2 * k2 / self.inverse_counts[i].max(1e-12))
+                    .max(0.0)
+                    .sqrt()
             })
             .collect()
     }
@@ -562,7 +577,12 @@ impl Tracker {
 
     /// Records a final estimate (for the summary) unless the last check was of this image.
     pub fn final_check(&mut self, film: &FilmImage) {
-        if self.history.last().is_some_and(|c| c.batches == self.batches) || self.batches < 2 {
+        if self
+            .history
+            .last()
+            .is_some_and(|c| c.batches == self.batches)
+            || self.batches < 2
+        {
             return;
         }
         let spp = self.samples.iter().map(|&s| s as f64).sum::<f64>() / self.samples.len() as f64;
@@ -581,9 +601,17 @@ impl Tracker {
 fn cholesky3(c: [f64; 6]) -> [[f64; 3]; 3] {
     let [xx, yy, zz, xy, xz, yz] = c;
     let l00 = xx.max(0.0).sqrt();
-    let (l10, l20) = if l00 > 0.0 { (xy / l00, xz / l00) } else { (0.0, 0.0) };
+    let (l10, l20) = if l00 > 0.0 {
+        (xy / l00, xz / l00)
+    } else {
+        (0.0, 0.0)
+    };
     let l11 = (yy - l10 * l10).max(0.0).sqrt();
-    let l21 = if l11 > 0.0 { (yz - l20 * l10) / l11 } else { 0.0 };
+    let l21 = if l11 > 0.0 {
+        (yz - l20 * l10) / l11
+    } else {
+        0.0
+    };
     let l22 = (zz - l20 * l20 - l21 * l21).max(0.0).sqrt();
     [[l00, l10, l20], [0.0, l11, l21], [0.0, 0.0, l22]]
 }
@@ -613,9 +641,20 @@ mod tests {
         let c = [4.0, 5.0, 6.0, 2.0, 1.0, 1.5];
         let l = cholesky3(c);
         let at = |i: usize, j: usize| (0..3).map(|k| l[k][i] * l[k][j]).sum::<f64>();
-        let want = [(0, 0, 4.0), (1, 1, 5.0), (2, 2, 6.0), (0, 1, 2.0), (0, 2, 1.0), (1, 2, 1.5)];
+        let want = [
+            (0, 0, 4.0),
+            (1, 1, 5.0),
+            (2, 2, 6.0),
+            (0, 1, 2.0),
+            (0, 2, 1.0),
+            (1, 2, 1.5),
+        ];
         for (i, j, v) in want {
-            assert!((at(i, j) - v).abs() < 1e-12, "({i},{j}): {} vs {v}", at(i, j));
+            assert!(
+                (at(i, j) - v).abs() < 1e-12,
+                "({i},{j}): {} vs {v}",
+                at(i, j)
+            );
         }
     }
 

@@ -186,17 +186,18 @@ pub fn render_to(
     let up = world.camera.up();
     if let Some(name) = &world.moment {
         // Two images of the same samples: X, Y, Z, and their squares.
-        let (images, stats, budget) = render_images::<2>(world, opts, budget, [false, true], |ray, wl, rng| {
-            let (l, alpha) = if world.polarized {
-                let (s, alpha) = path::li_generic::<polarization::MuellerSpectrum>(
-                    world, &settings, ray, wl, rng,
-                );
-                (s.0[0], alpha)
-            } else {
-                world.li(ray, wl, rng)
-            };
-            ([l, l], alpha)
-        });
+        let (images, stats, budget) =
+            render_images::<2>(world, opts, budget, [false, true], |ray, wl, rng| {
+                let (l, alpha) = if world.polarized {
+                    let (s, alpha) = path::li_generic::<polarization::MuellerSpectrum>(
+                        world, &settings, ray, wl, rng,
+                    );
+                    (s.0[0], alpha)
+                } else {
+                    world.li(ray, wl, rng)
+                };
+                ([l, l], alpha)
+            });
         let [image, m2] = images;
         return RenderResult {
             image,
@@ -207,10 +208,11 @@ pub fn render_to(
         };
     }
     if world.stokes {
-        let (images, stats, budget) = render_images::<4>(world, opts, budget, [false; 4], |ray, wl, rng| {
-            let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
-            (s.0, alpha)
-        });
+        let (images, stats, budget) =
+            render_images::<4>(world, opts, budget, [false; 4], |ray, wl, rng| {
+                let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
+                (s.0, alpha)
+            });
         let [s0, s1, s2, s3] = images;
         RenderResult {
             image: s0,
@@ -221,11 +223,13 @@ pub fn render_to(
         }
     } else if world.polarized {
         // Only S0 is kept, and S0 does not depend on the Stokes basis: no rotation needed.
-        let (images, stats, budget) = render_images::<1>(world, opts, budget, [false], |ray, wl, rng| {
-            let (s, alpha) =
-                path::li_generic::<polarization::MuellerSpectrum>(world, &settings, ray, wl, rng);
-            ([s.0[0]], alpha)
-        });
+        let (images, stats, budget) =
+            render_images::<1>(world, opts, budget, [false], |ray, wl, rng| {
+                let (s, alpha) = path::li_generic::<polarization::MuellerSpectrum>(
+                    world, &settings, ray, wl, rng,
+                );
+                ([s.0[0]], alpha)
+            });
         let [image] = images;
         RenderResult {
             image,
@@ -235,10 +239,11 @@ pub fn render_to(
             budget,
         }
     } else {
-        let (images, stats, budget) = render_images::<1>(world, opts, budget, [false], |ray, wl, rng| {
-            let (l, alpha) = world.li(ray, wl, rng);
-            ([l], alpha)
-        });
+        let (images, stats, budget) =
+            render_images::<1>(world, opts, budget, [false], |ray, wl, rng| {
+                let (l, alpha) = world.li(ray, wl, rng);
+                ([l], alpha)
+            });
         let [image] = images;
         RenderResult {
             image,
@@ -315,8 +320,8 @@ fn render_images<const N: usize>(
     });
     let nonfinite = AtomicU64::new(0);
     let mut assembly = Assembly::<N>::new(w, h, tiles.len());
-    assembly.tracker = budget
-        .map(|b| adaptive::Tracker::new(w, h, world.film.pixel_format, b, bar.clone()));
+    assembly.tracker =
+        budget.map(|b| adaptive::Tracker::new(w, h, world.film.pixel_format, b, bar.clone()));
     let assembly = Mutex::new(assembly);
     let needs_aperture = world.camera.needs_aperture_sample();
     // Runs of batches: one for a fixed render (batch b holds samples [s0, s1) of every
@@ -370,8 +375,7 @@ fn render_images<const N: usize>(
                             let (l, alpha) = sample(ray, &mut wl, &mut rng);
                             let xyz = l.map(|l| cie::spectrum_to_xyz(l, &wl));
                             if xyz.iter().flatten().all(|v| v.is_finite()) {
-                                for ((block, xyz), sq) in blocks.iter_mut().zip(xyz).zip(squared)
-                                {
+                                for ((block, xyz), sq) in blocks.iter_mut().zip(xyz).zip(squared) {
                                     let xyz = if sq { xyz.map(|v| v * v) } else { xyz };
                                     block.splat_scaled(&filter, pos.x, pos.y, xyz, alpha, scale);
                                 }
@@ -532,8 +536,7 @@ impl<const N: usize> Assembly<N> {
             }
             open.added += 1;
         }
-        while self.first < self.limit && self.open.front().is_some_and(|o| o.added == self.tiles)
-        {
+        while self.first < self.limit && self.open.front().is_some_and(|o| o.added == self.tiles) {
             if let Some(done) = self.open.pop_front().and_then(|o| o.images) {
                 for (image, batch) in self.images.iter_mut().zip(&done) {
                     image.add_batch(batch);
