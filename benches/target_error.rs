@@ -8,16 +8,17 @@
 //!     cargo bench --profile dev --bench target_error -- --scenes a,b # these golden scenes
 //!
 //! For every golden scene (scenes/golden, references in reference/: 32 Mitsuba renders of
-//! 64 spp, 2048 spp in all) and each target — relMSE 0.01 and 0.002 (design §5, on the
-//! film's channels) and RMS CIEDE2000 1.0 (display sRGB, clipped, 0 EV) — it renders with
+//! 64 spp, 2048 spp in all) and each target — relMSE 0.01 and 0.004 (design §5, on the
+//! film's channels) and RMS CIEDE2000 2 (display sRGB, clipped, 0 EV) — it renders with
 //! uniform and with adaptive batches of 4 spp until the estimate says the target is met,
 //! then measures the error against the reference:
-//! - relMSE: mean(((a − b)² − var_b) / (b² + 0.01)), the reference's own variance taken out;
-//! - RMS ΔE2000: √(mean ΔE(a, b)² − the reference's own part), that part by the delta
-//!   method from the reference's per-channel variance (luminance films are left out).
+//! - relMSE: mean(((a − b)² − var_b) / (max(b² − var_b, 0) + 0.01)), the reference's own
+//!   variance taken out of the difference and of the limit's square;
+//! - RMS ΔE2000: √(mean ΔE(a, b)²), the reference's noise left in (luminance films are
+//!   left out).
 //!
 //! On the suite (default ../shared/mitsuba-suite) it measures time and samples to the
-//! perceptual target, uniform against adaptive (the suite's references are Mitsuba's own;
+//! perceptual target (RMS ΔE2000 2), uniform against adaptive (the suite's references are Mitsuba's own;
 //! measured ΔE against them is reported too). Writes benches/target_error/results.md.
 
 use spektral::ir::PixelFormat;
@@ -31,8 +32,8 @@ use std::path::{Path, PathBuf};
 
 const TARGETS: [(Metric, f64); 3] = [
     (Metric::RelMse, 0.01),
-    (Metric::RelMse, 0.002),
-    (Metric::DeltaE2000, 1.0),
+    (Metric::RelMse, 0.004),
+    (Metric::DeltaE2000, 2.0),
 ];
 
 struct Run {
@@ -104,31 +105,24 @@ fn display(rgb: [f64; 3]) -> [f64; 3] {
     }))
 }
 
-/// RMS ΔE2000 of `ours` against `reference`, the reference's own noise (per-channel
-/// variance `reference_var`, delta method) taken out in quadrature.
-fn measured_delta_e(ours: &[[f64; 3]], reference: &[[f64; 3]], reference_var: &[[f64; 3]]) -> f64 {
+/// RMS ΔE2000 of `ours` against `reference`. The reference's own noise is left in (an
+/// upper bound on ours): its per-channel variance lacks the RGB covariances a delta-method
+/// correction would need, and at the 2 ΔE target spektral takes ≲ ¼ of its 2048 spp.
+fn measured_delta_e(ours: &[[f64; 3]], reference: &[[f64; 3]]) -> f64 {
     let n = ours.len().max(1) as f64;
-    let mut raw = 0.0;
-    let mut own = 0.0;
-    for ((a, b), v) in ours.iter().zip(reference).zip(reference_var) {
-        let lb = display(*b);
-        raw += ciede2000(display(*a), lb).powi(2);
-        for c in 0..3 {
-            for s in [1.0, -1.0] {
-                let mut p = *b;
-                p[c] += s * v[c].max(0.0).sqrt();
-                own += 0.5 * ciede2000(lb, display(p)).powi(2);
-            }
-        }
-    }
-    ((raw - own) / n).max(0.0).sqrt()
+    let raw: f64 = ours
+        .iter()
+        .zip(reference)
+        .map(|(a, b)| ciede2000(display(*a), display(*b)).powi(2))
+        .sum();
+    (raw / n).sqrt()
 }
 
 fn measured_relmse(ours: &[f64], reference: &[f64], reference_var: &[f64]) -> f64 {
     ours.iter()
         .zip(reference)
         .zip(reference_var)
-        .map(|((a, b), v)| ((a - b).powi(2) - v) / (b * b + 0.01))
+        .map(|((a, b), v)| ((a - b).powi(2) - v) / ((b * b - v).max(0.0) + 0.01))
         .sum::<f64>()
         / ours.len().max(1) as f64
 }
@@ -146,32 +140,6 @@ fn reference_rgb(channels: &[String], values: &[f64]) -> Option<Vec<[f64; 3]>> {
             .map(|p| {
                 if first == "X" {
                     xyz_to_linear_srgb([p[0] as f32, p[1] as f32, p[2] as f32]).map(|v| v as f64)
-                } else {
-                    [p[0], p[1], p[2]]
-                }
-            })
-            .collect(),
-    )
-}
-
-/// The variance of a reference's linear sRGB (XYZ variances through the squared matrix:
-/// covariances left out, as the reference does not store them).
-fn reference_rgb_var(channels: &[String], var: &[f64]) -> Option<Vec<[f64; 3]>> {
-    let nc = channels.len();
-    let first = channels.first()?.as_str();
-    if first == "Y" {
-        return None;
-    }
-    const M: [[f64; 3]; 3] = [
-        [3.240_454_2, -1.537_138_5, -0.498_531_4],
-        [-0.969_266, 1.876_010_8, 0.041_556],
-        [0.055_643_4, -0.204_025_9, 1.057_225_2],
-    ];
-    Some(
-        var.chunks(nc)
-            .map(|p| {
-                if first == "X" {
-                    M.map(|r| (0..3).map(|j| r[j] * r[j] * p[j]).sum())
                 } else {
                     [p[0], p[1], p[2]]
                 }
@@ -239,18 +207,15 @@ fn main() {
         let (_, _, refvar) = reference::read_channels(&m.root.join(&s.var_exr), &s.channels)
             .unwrap_or_else(|e| panic!("{e}"));
         let ref_rgb = reference_rgb(&s.channels, &refv);
-        let ref_rgb_var = reference_rgb_var(&s.channels, &refvar);
         for (t, &(metric, target)) in TARGETS.iter().enumerate() {
             if metric == Metric::DeltaE2000 && ref_rgb.is_none() {
                 continue;
             }
             let measure = |r: &Run| match metric {
                 Metric::RelMse => measured_relmse(&r.values, &refv, &refvar),
-                Metric::DeltaE2000 => measured_delta_e(
-                    &r.rgb,
-                    ref_rgb.as_deref().unwrap_or(&[]),
-                    ref_rgb_var.as_deref().unwrap_or(&[]),
-                ),
+                Metric::DeltaE2000 => {
+                    measured_delta_e(&r.rgb, ref_rgb.as_deref().unwrap_or(&[]))
+                }
             };
             let seed = 5000 + 10 * k as u64 + t as u64;
             let t = Target {
@@ -286,7 +251,7 @@ fn main() {
         "# Rendering to an error target (benches/target_error.rs)\n\n\
          Golden scenes against Mitsuba's references (2048 spp); batches of 4 spp, a check every \
          eighth of the batches so far, at least 8 batches (32 spp). `measured/target`: the \
-         error against the reference (its own noise taken out) over the target; the render \
+         error against the reference over the target (relMSE: the reference's variance taken out; ΔE: its noise left in); the render \
          stopped at the first estimate under the target. Times on a shared 2-core machine \
          (other jobs running): samples are the steadier measure.\n"
     );
@@ -382,7 +347,7 @@ fn main() {
     };
     summary(
         &mut md,
-        "suite, RMS ΔE2000 1".into(),
+        "suite, RMS ΔE2000 2".into(),
         suite.iter().map(|(_, u, a)| (u, a)).collect(),
     );
     let _ = writeln!(md, "\n## Per scene\n");
@@ -410,7 +375,7 @@ fn main() {
     for (name, u, a) in &suite {
         let _ = writeln!(
             md,
-            "| suite {name} | RMS ΔE2000 1 | {:.2} | {:.0}{} | | {:.2} | {:.0}{} | |",
+            "| suite {name} | RMS ΔE2000 2 | {:.2} | {:.0}{} | | {:.2} | {:.0}{} | |",
             u.seconds,
             u.spp,
             stop_word(u.outcome.stop),
@@ -426,9 +391,9 @@ fn main() {
 }
 
 /// A suite render's time limit: a run that meets it is marked "(deadline)".
-const SUITE_SECONDS: f64 = 8.0;
+const SUITE_SECONDS: f64 = 6.0;
 
-/// The suite's scenes at their own size, to RMS ΔE2000 1: (name, uniform, adaptive). Scenes
+/// The suite's scenes at their own size, to RMS ΔE2000 2: (name, uniform, adaptive). Scenes
 /// spektral cannot load are left out (and printed).
 fn suite_runs(dir: &Path) -> Vec<(String, Run, Run)> {
     let Ok(scenes) = spektral::suite::discover(dir, &[]) else {
@@ -437,7 +402,7 @@ fn suite_runs(dir: &Path) -> Vec<(String, Run, Run)> {
     };
     let target = Target {
         metric: Metric::DeltaE2000,
-        value: 1.0,
+        value: 2.0,
     };
     let mut out = Vec::new();
     for s in scenes {

@@ -207,7 +207,7 @@ struct RenderArgs {
     #[arg(long, value_name = "N")]
     spp_max: Option<u32>,
     /// Stop when the image's relMSE, estimated from its own batch variance (mean over pixels
-    /// and channels of var / (value² + 0.01)), is at most E.
+    /// and channels of var / (max(value² − var, 0) + 0.01)), is at most E.
     #[arg(long, value_name = "E", value_parser = parse_positive)]
     target_error: Option<f64>,
     /// Stop when the RMS over pixels of CIEDE2000 of the display image (the PNG: linear

@@ -229,8 +229,9 @@ impl FilmImage {
     }
 
     /// The image's relMSE estimated from its own variance: the mean over pixels and the
-    /// channels of `format` of var / (mean² + 0.01) (design §5; the expected relMSE
-    /// against the limit); infinite with fewer than two batches.
+    /// channels of `format` of var / (max(mean² − var, 0) + 0.01) (design §5's relMSE
+    /// against the limit, whose square mean² − var estimates); infinite with fewer than
+    /// two batches.
     pub fn estimated_relmse(&self, format: PixelFormat) -> f64 {
         let k = self.batches as f64;
         if k < 2.0 || self.mean.is_empty() {
@@ -250,7 +251,12 @@ impl FilmImage {
             .zip(&self.m2)
             .map(|(m, m2)| {
                 idx.iter()
-                    .map(|&c| m2[c] / (k - 1.0) / k / (m[c] * m[c] + 0.01))
+                    .map(|&c| {
+                        let var = m2[c] / (k - 1.0) / k;
+                        // mean² − var estimates the limit's square without the noise's
+                        // part (mean² alone would shrink the term where noise dominates).
+                        var / ((m[c] * m[c] - var).max(0.0) + 0.01)
+                    })
                     .sum::<f64>()
             })
             .sum();

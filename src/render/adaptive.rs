@@ -9,7 +9,8 @@
 //!   the rate at which tiles have been finishing; every tile of an admitted batch is
 //!   rendered, so the image is always made of whole batches (at least two, for a variance).
 //! - **Error target.** After batch k the image's error is estimated from its own batch
-//!   spread: relMSE = mean over pixels and channels of var/(mean² + 0.01) (design §5), or
+//!   spread: relMSE = mean over pixels and channels of var/(max(mean² − var, 0) + 0.01)
+//!   (design §5, mean² − var estimating the limit's square), or
 //!   the RMS over pixels of CIEDE2000 of the display image (linear sRGB clipped to [0, 1],
 //!   as the PNG, exposure 0 EV), its variance propagated from the batch covariance of linear
 //!   RGB through sRGB → Lab by the delta method (see [`Tracker::delta_e2`]). The render stops
@@ -514,7 +515,10 @@ impl Tracker {
                 } else {
                     let c = self.covariance_of_mean(i);
                     let m = self.rgb_mean[i];
-                    (0..3).map(|j| c[j] / (m[j] * m[j] + 0.01)).sum::<f64>() / 3.0
+                    (0..3)
+                        .map(|j| c[j] / ((m[j] * m[j] - c[j]).max(0.0) + 0.01))
+                        .sum::<f64>()
+                        / 3.0
                 };
                 (e2 * k2 / self.inverse_counts[i].max(1e-12))
                     .max(0.0)
