@@ -213,9 +213,7 @@ fn main() {
             }
             let measure = |r: &Run| match metric {
                 Metric::RelMse => measured_relmse(&r.values, &refv, &refvar),
-                Metric::DeltaE2000 => {
-                    measured_delta_e(&r.rgb, ref_rgb.as_deref().unwrap_or(&[]))
-                }
+                Metric::DeltaE2000 => measured_delta_e(&r.rgb, ref_rgb.as_deref().unwrap_or(&[])),
             };
             let seed = 5000 + 10 * k as u64 + t as u64;
             let t = Target {
