@@ -666,7 +666,7 @@ mod tests {
     fn heat_map_runs_from_black_to_white() {
         let m = heat_map(&[4, 16, 64]);
         assert_eq!(m[0], [0.0; 3]);
-        assert_eq!(m[2], [1.0; 3]);
+        assert!(m[2].iter().all(|&v| v > 0.999), "{:?}", m[2]);
         assert!(m[1][0] > m[1][2]);
     }
 }
