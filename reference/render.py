@@ -72,6 +72,7 @@ SCENES = {
 GOLDEN_DIR = "scenes/golden"
 _FILM_STAGE = ["scenes/golden/include/film-stage.xml"]
 _FOV_STAGE = ["scenes/golden/include/fov-stage.xml"]
+_BRIGHT_BOX = ["scenes/golden/include/bright-box.xml"]
 _MESHES = ["scenes/golden/meshes/icosphere.obj", "scenes/golden/meshes/icosahedron.obj"]
 _PLY_MESHES = [
     "scenes/golden/meshes/icosphere.ply",
@@ -197,6 +198,12 @@ GOLDEN = {
         k=32,
         deps=["scenes/golden/volumes/density.vol", "scenes/golden/volumes/albedo-rgb.vol"],
     ),
+    # Mitsuba's differentiable integrators exist only in its JIT variants
+    "integrator-prb": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
+    "integrator-prb-basic": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
+    "integrator-prb-projective": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
+    "integrator-direct-projective": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
+    "integrator-prbvolpath": dict(spp=16, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),

@@ -129,6 +129,9 @@ fn normalise_emitter(e: &mut Emitter) {
 fn normalise_medium(m: &mut spektral::ir::Medium) {
     use spektral::ir::Volume;
     m.span = Span::synthetic("-");
+    // The writer defines each medium once at the top level and refers to it, so it names
+    // the unnamed ones ("medium", "medium_2", …): a label, not part of what is rendered.
+    m.id = None;
     for v in [&mut m.sigma_t, &mut m.albedo] {
         match v {
             Volume::Value(_) => {}

@@ -1,5 +1,8 @@
-//! Integrator plugins: `path`, `direct`, `ptracer`, `volpath`, `volpathmis` (media), and
-//! the wrappers `moment` (the nested integrator's image plus its first and second moments as
+//! Integrator plugins: `path`, `direct`, `ptracer`, `volpath`, `volpathmis` (media), the
+//! differentiable integrators of Mitsuba's JIT variants read as the image they render
+//! (`prb`, `prb_basic`, `prb_projective` as `path`, `prbvolpath` as `volpath`,
+//! `direct_projective` as `direct`: their primal images are those integrators' own; only
+//! their gradients differ, which spektral does not compute), and the wrappers `moment` (the nested integrator's image plus its first and second moments as
 //! extra channels, as Mitsuba writes them; Mitsuba's test suite uses it for variance images)
 //! and `stokes` (polarization).
 
@@ -16,6 +19,13 @@ pub(crate) const PLUGINS: &[(&str, Reader<Integrator>)] = &[
     ("ptracer", |p, _| integrator(p, "ptracer")),
     ("volpath", |p, _| integrator(p, "volpath")),
     ("volpathmis", |p, _| integrator(p, "volpathmis")),
+    ("prb", |p, _| differentiable(p, "prb")),
+    ("prb_basic", |p, _| differentiable(p, "prb_basic")),
+    ("prb_projective", |p, _| differentiable(p, "prb_projective")),
+    ("prbvolpath", |p, _| differentiable(p, "prbvolpath")),
+    ("direct_projective", |p, _| {
+        differentiable(p, "direct_projective")
+    }),
     ("moment", |p, _| {
         let (inner, name) = nested(p)?;
         Ok(Integrator::Moment {
@@ -111,6 +121,62 @@ fn integrator(props: &Props, ty: &str) -> Result<Integrator> {
         max_depth,
         rr_depth,
         hide_emitters,
+    })
+}
+
+/// Mitsuba 3.9.1's differentiable integrators (Python plugins of its `llvm_ad_*` and
+/// `cuda_ad_*` variants). Their defaults differ from `path`'s: max_depth 6, rr_depth 5. The
+/// projective ones also read how many samples estimate each gradient term (`sppc`, `sppp`,
+/// `sppi`) and how silhouettes are guided (`guiding`, `guiding_proj`, `guiding_rounds`),
+/// none of which changes the image; `direct_projective` reads max_depth and rr_depth but
+/// always renders direct light (Mitsuba sets both to 2).
+fn differentiable(props: &Props, ty: &str) -> Result<Integrator> {
+    let hide_emitters = props.boolean("hide_emitters", false)?;
+    let max_depth = props.int_in("max_depth", 6, -1, i32::MAX as i64)? as i32;
+    let rr_depth = props.int_in("rr_depth", 5, 1, u32::MAX as i64)? as u32;
+    let mut reads = vec!["max_depth", "rr_depth", "hide_emitters"];
+    reads.extend(scheduling(props, ty)?);
+    if ty.ends_with("_projective") {
+        for n in ["sppc", "sppp", "sppi", "guiding_rounds"] {
+            props.int_in(n, 0, 0, u32::MAX as i64)?;
+        }
+        props.boolean("guiding_proj", true)?;
+        if let Some((g, p)) = props.string("guiding")? {
+            if !["none", "grid", "octree"].contains(&g) {
+                return Err(Diagnostic::at(
+                    &p.value_span,
+                    format!("integrator \"{ty}\": unknown guiding \"{g}\""),
+                )
+                .with_hint("Mitsuba's guiding modes are none, grid and octree"));
+            }
+        }
+        reads.extend([
+            "sppc",
+            "sppp",
+            "sppi",
+            "guiding",
+            "guiding_proj",
+            "guiding_rounds",
+        ]);
+    }
+    props.finish(&reads)?;
+    Ok(match ty {
+        "prbvolpath" => Integrator::VolPath {
+            max_depth,
+            rr_depth,
+            hide_emitters,
+            spectral_mis: false,
+        },
+        "direct_projective" => Integrator::Direct {
+            emitter_samples: 1,
+            bsdf_samples: 1,
+            hide_emitters,
+        },
+        _ => Integrator::Path {
+            max_depth,
+            rr_depth,
+            hide_emitters,
+        },
     })
 }
 

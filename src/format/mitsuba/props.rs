@@ -23,6 +23,12 @@ pub(crate) enum Value {
     /// `<spectrum value="v">`: constant over wavelength, taken as it is (no D65 for emitters).
     UniformSpectrum(f64),
     Spectrum(SpectrumDesc),
+    /// A spectrum plugin (`d65`, `srgb`) whose curve differs where it is emitted light:
+    /// the description for emitters and the one for everything else.
+    SpectrumByUse {
+        emission: SpectrumDesc,
+        other: SpectrumDesc,
+    },
     Vector(DVec3),
     Transform(DMat4),
     Object(Object),
@@ -36,7 +42,9 @@ impl Value {
             Value::Boolean(_) => "<boolean>".into(),
             Value::Str(_) => "<string>".into(),
             Value::Rgb(_) => "<rgb>".into(),
-            Value::UniformSpectrum(_) | Value::Spectrum(_) => "<spectrum>".into(),
+            Value::UniformSpectrum(_) | Value::Spectrum(_) | Value::SpectrumByUse { .. } => {
+                "<spectrum>".into()
+            }
             Value::Vector(_) => "<point>/<vector>".into(),
             Value::Transform(_) => "<transform>".into(),
             Value::Object(o) => format!("a {} object", o.category()),

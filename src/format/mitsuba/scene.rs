@@ -495,21 +495,12 @@ impl<'d> Lowerer<'d> {
         ))
     }
 
-    /// `<spectrum type="blackbody" name="..."><float name="temperature" .../></spectrum>`.
+    /// `<spectrum type="..." name="...">` with nested properties (see `spectrum::plugin`).
     fn spectrum_plugin(&mut self, node: &Node) -> Result<Value> {
         check_attrs(node, &["type", "name"])?;
         let ty = required(node, "type")?;
-        if ty.value != "blackbody" {
-            return Err(Diagnostic::at(
-                &ty.span,
-                format!("unknown spectrum type \"{}\"", ty.value),
-            )
-            .with_hint(
-                "supported spectrum types: blackbody; or give value=\"...\" without a type",
-            ));
-        }
-        let (props, _) = self.props(node, "spectrum \"blackbody\"".to_string())?;
-        spectrum::blackbody(&props, node)
+        let (props, _) = self.props(node, format!("spectrum \"{}\"", ty.value))?;
+        spectrum::plugin(ty, &props, node)
     }
 
     /// A property element's value, and the span value errors point at.

@@ -3,6 +3,7 @@
 //! how a plugin reads one (with the checks its use asks for: a reflectance RGB lies in
 //! [0, 1], an emitter's `<spectrum value="v">` is flat rather than grey D65).
 
+use super::props::Prop;
 use super::props::{
     Object, Props, SpecUse, Value, parse_number, parse_numbers, required, split_list,
 };
@@ -11,6 +12,7 @@ use super::write::{Use, Writer, esc};
 use super::xml::{Attr, Node, check_attrs, resolve_file};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::SpectrumDesc;
+use crate::spectral::{Spectrum, cie};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -51,6 +53,10 @@ impl Props {
                 _ => SpectrumDesc::Uniform(*v),
             }),
             Value::Spectrum(s) => Ok(s.clone()),
+            Value::SpectrumByUse { emission, other } => Ok(match usage {
+                SpecUse::Emission => emission.clone(),
+                _ => other.clone(),
+            }),
             // Every parameter Mitsuba 3.9.1 reads as a texture is read with
             // `spectrum_or_texture`; the others want a value that does not vary in space.
             Value::Object(Object::Texture(t)) => Err(Diagnostic::at(
@@ -152,22 +158,265 @@ pub(crate) fn spectrum_value(node: &Node, search_paths: &[PathBuf]) -> Result<(V
     })
 }
 
-/// The properties of `<spectrum type="blackbody">`: a temperature in kelvin.
-pub(crate) fn blackbody(props: &Props, node: &Node) -> Result<Value> {
-    let Some((t, p)) = props.float("temperature")? else {
-        return Err(
-            Diagnostic::at(&node.span, "spectrum \"blackbody\" needs a temperature")
-                .with_hint("add <float name=\"temperature\" value=\"3000\"/> (kelvin)"),
-        );
+/// The spectrum plugins of Mitsuba 3.9.1, `<spectrum type="..." name="...">` with nested
+/// properties:
+/// - `uniform`: `value`, flat over wavelength (also for emitters: no D65);
+/// - `regular`: `wavelength_min`, `wavelength_max`, `values` (a list evenly spread over the
+///   range), and `irregular`: `wavelengths`, `values` — linear between the points, zero
+///   outside, as `value="λ:v, …"`;
+/// - `d65`: `scale`, optionally `color` (what Mitsuba makes of an emitter's `<rgb>`);
+/// - `srgb`: `color` in [0, 1] (what Mitsuba makes of a reflectance's `<rgb>`), or any
+///   colour with `unbounded`;
+/// - `blackbody`: `temperature` in kelvin, optionally `wavelength_min`/`wavelength_max`
+///   (zero outside; default 360–830 nm).
+///
+/// `d65` and `srgb` mean different curves for emitted light and for reflectances (an
+/// emitter's RGB or float means a D65-relative colour in spektral's IR), so they become a
+/// description for each use.
+pub(crate) fn plugin(ty: &Attr, props: &Props, node: &Node) -> Result<Value> {
+    let list = |name: &str| -> Result<Option<(Vec<f64>, &Prop)>> {
+        match props.string(name)? {
+            None => Ok(None),
+            Some((text, p)) => split_list(text)
+                .into_iter()
+                .map(|t| {
+                    t.parse::<f64>()
+                        .ok()
+                        .filter(|v| v.is_finite())
+                        .ok_or_else(|| {
+                            Diagnostic::at(
+                                &p.value_span,
+                                format!(
+                                    "\"{name}\" of spectrum \"{}\": \"{t}\" is not a number",
+                                    ty.value
+                                ),
+                            )
+                        })
+                })
+                .collect::<Result<Vec<_>>>()
+                .map(|v| Some((v, p))),
+        }
     };
-    if t <= 0.0 {
-        return Err(Diagnostic::at(
-            &p.value_span,
-            format!("blackbody temperature must be > 0 K, found {t}"),
-        ));
+    let needs = |what: &str, example: &str| {
+        Diagnostic::at(
+            &node.span,
+            format!("spectrum \"{}\" needs {what}", ty.value),
+        )
+        .with_hint(format!("add {example}"))
+    };
+    let color = |required: bool| -> Result<Option<([f64; 3], &Prop)>> {
+        match props.take("color") {
+            None if required => Err(needs(
+                "a color",
+                "<rgb name=\"color\" value=\"0.5, 0.5, 0.5\"/>",
+            )),
+            None => Ok(None),
+            Some(p) => match p.value {
+                Value::Rgb(c) => Ok(Some((c, p))),
+                Value::Float(v) => Ok(Some(([v; 3], p))),
+                _ => Err(props.wrong_type(p, "<rgb>")),
+            },
+        }
+    };
+    let value = match ty.value.as_str() {
+        "uniform" => {
+            let v = props.float("value")?.map_or(1.0, |(v, _)| v);
+            props.finish(&["value"])?;
+            Value::UniformSpectrum(v)
+        }
+        "regular" => {
+            let (min, max) = match (
+                props.float("wavelength_min")?,
+                props.float("wavelength_max")?,
+            ) {
+                (Some((a, _)), Some((b, p))) => {
+                    if !(a < b) {
+                        return Err(Diagnostic::at(
+                            &p.value_span,
+                            format!(
+                                "spectrum \"regular\": wavelength_max ({b}) must exceed wavelength_min ({a})"
+                            ),
+                        ));
+                    }
+                    (a, b)
+                }
+                _ => {
+                    return Err(needs(
+                        "wavelength_min and wavelength_max",
+                        "<float name=\"wavelength_min\" value=\"400\"/> and <float name=\"wavelength_max\" value=\"700\"/>",
+                    ));
+                }
+            };
+            let Some((values, p)) = list("values")? else {
+                return Err(needs(
+                    "values",
+                    "<string name=\"values\" value=\"0.1, 0.5, 0.9\"/>",
+                ));
+            };
+            if values.len() < 2 {
+                return Err(Diagnostic::at(
+                    &p.value_span,
+                    "spectrum \"regular\" needs at least two values",
+                ));
+            }
+            props.finish(&["wavelength_min", "wavelength_max", "values"])?;
+            let n = (values.len() - 1) as f64;
+            let wavelengths = (0..values.len())
+                .map(|i| min + (max - min) * i as f64 / n)
+                .collect();
+            Value::Spectrum(SpectrumDesc::Pointwise {
+                wavelengths,
+                values,
+            })
+        }
+        "irregular" => {
+            let (Some((wavelengths, pw)), Some((values, pv))) =
+                (list("wavelengths")?, list("values")?)
+            else {
+                return Err(needs(
+                    "wavelengths and values",
+                    "<string name=\"wavelengths\" value=\"400, 500, 700\"/> and <string name=\"values\" value=\"0.1, 0.5, 0.9\"/>",
+                ));
+            };
+            if wavelengths.len() != values.len() || values.len() < 2 {
+                return Err(Diagnostic::at(
+                    &pv.value_span,
+                    format!(
+                        "spectrum \"irregular\": {} wavelengths and {} values; give as many of each, at least two",
+                        wavelengths.len(),
+                        values.len()
+                    ),
+                ));
+            }
+            if let Some(w) = wavelengths.windows(2).find(|w| !(w[0] < w[1])) {
+                return Err(Diagnostic::at(
+                    &pw.value_span,
+                    format!(
+                        "spectrum \"irregular\": wavelengths must increase: {} follows {}",
+                        w[1], w[0]
+                    ),
+                ));
+            }
+            props.finish(&["wavelengths", "values"])?;
+            Value::Spectrum(SpectrumDesc::Pointwise {
+                wavelengths,
+                values,
+            })
+        }
+        "d65" => {
+            let scale = props.float("scale")?.map_or(1.0, |(v, _)| v);
+            let color = color(false)?.map(|(c, _)| c);
+            props.finish(&["scale", "color"])?;
+            let emission = match color {
+                Some(c) => SpectrumDesc::Rgb(c.map(|x| x * scale)),
+                None => SpectrumDesc::Uniform(scale),
+            };
+            let other = match color {
+                Some(c) => {
+                    let curve = Spectrum::srgb_emitter(c.map(|x| x * scale));
+                    sampled(
+                        |l| curve.eval_at(l) as f64,
+                        cie::CMF_MIN as f64,
+                        cie::CMF_MAX as f64,
+                    )
+                }
+                None => sampled(
+                    |l| cie::d65_normalized(l) as f64 * scale,
+                    cie::CMF_MIN as f64,
+                    cie::CMF_MAX as f64,
+                ),
+            };
+            Value::SpectrumByUse { emission, other }
+        }
+        "srgb" => {
+            let (c, p) = color(true)?.expect("a required colour");
+            let unbounded = props.boolean("unbounded", false)?;
+            props.finish(&["color", "unbounded"])?;
+            let inside = c.iter().all(|x| (0.0..=1.0).contains(x));
+            if !inside && !unbounded {
+                return Err(Diagnostic::at(
+                    &p.value_span,
+                    format!(
+                        "spectrum \"srgb\": invalid RGB reflectance [{}, {}, {}]: each component must lie in [0, 1] (Mitsuba rejects it too)",
+                        c[0], c[1], c[2]
+                    ),
+                )
+                .with_hint("add <boolean name=\"unbounded\" value=\"true\"/> for a colour that is not a reflectance"));
+            }
+            let curve = if inside {
+                Spectrum::srgb_reflectance(c)
+            } else {
+                Spectrum::srgb_unbounded(c)
+            };
+            let samples = sampled(
+                |l| curve.eval_at(l) as f64,
+                cie::CMF_MIN as f64,
+                cie::CMF_MAX as f64,
+            );
+            Value::SpectrumByUse {
+                emission: samples.clone(),
+                other: if inside {
+                    SpectrumDesc::Rgb(c)
+                } else {
+                    samples
+                },
+            }
+        }
+        "blackbody" => {
+            let Some((t, p)) = props.float("temperature")? else {
+                return Err(needs(
+                    "a temperature",
+                    "<float name=\"temperature\" value=\"3000\"/> (kelvin)",
+                ));
+            };
+            if !(t > 0.0) {
+                return Err(Diagnostic::at(
+                    &p.value_span,
+                    format!("blackbody temperature must be > 0 K, found {t}"),
+                ));
+            }
+            let lo = props.float("wavelength_min")?.map(|(v, _)| v);
+            let hi = props.float("wavelength_max")?.map(|(v, _)| v);
+            props.finish(&["temperature", "wavelength_min", "wavelength_max"])?;
+            let (min, max) = (
+                lo.unwrap_or(cie::CMF_MIN as f64),
+                hi.unwrap_or(cie::CMF_MAX as f64),
+            );
+            if lo.is_none() && hi.is_none() {
+                Value::Spectrum(SpectrumDesc::Blackbody { temperature: t })
+            } else if !(min < max) {
+                return Err(Diagnostic::at(
+                    &node.span,
+                    format!(
+                        "spectrum \"blackbody\": wavelength_max ({max}) must exceed wavelength_min ({min})"
+                    ),
+                ));
+            } else {
+                let planck = Spectrum::blackbody(t as f32);
+                Value::Spectrum(sampled(|l| planck.eval_at(l) as f64, min, max))
+            }
+        }
+        other => {
+            return Err(Diagnostic::at(&ty.span, format!("unknown spectrum type \"{other}\""))
+                .with_hint("Mitsuba's spectrum types: uniform, regular, irregular, d65, srgb, blackbody; or give value=\"...\" without a type"));
+        }
+    };
+    Ok(value)
+}
+
+/// A curve given as a function, tabulated at 1 nm from `min` to `max` (and zero outside, as
+/// Mitsuba's spectra are): linear interpolation of these smooth curves at 1 nm is within
+/// 1e-4 of the function.
+fn sampled(f: impl Fn(f32) -> f64, min: f64, max: f64) -> SpectrumDesc {
+    let n = ((max - min).ceil() as usize).max(1);
+    let wavelengths: Vec<f64> = (0..=n)
+        .map(|i| min + (max - min) * i as f64 / n as f64)
+        .collect();
+    let values = wavelengths.iter().map(|&l| f(l as f32)).collect();
+    SpectrumDesc::Pointwise {
+        wavelengths,
+        values,
     }
-    props.finish(&["temperature"])?;
-    Ok(Value::Spectrum(SpectrumDesc::Blackbody { temperature: t }))
 }
 
 /// `value="400:0.1, 500:0.5"` (λ strictly ascending).
