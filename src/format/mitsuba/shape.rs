@@ -28,6 +28,7 @@ pub(crate) const PLUGINS: &[(&str, Reader<Object>)] = &[
     ("instance", |p, s| {
         Ok(Object::Instances(instance(p, s.node)?))
     }),
+    ("merge", |p, _| Ok(Object::Instances(merge(p)?))),
 ];
 
 fn shape_object(props: &Props, site: &Site, ty: &str) -> Result<Object> {
@@ -286,6 +287,24 @@ fn shapegroup(props: &Props) -> Result<Vec<Shape>> {
             "a shapegroup cannot hold other shapegroups (Mitsuba forbids nested instancing)",
         ));
     }
+    props.finish(&["shapes"])?;
+    Ok(out)
+}
+
+/// `merge` (Mitsuba 3.5 and later): its nested shapes, which Mitsuba merges into one mesh
+/// per BSDF to save memory; each keeps its own BSDF and emitter, so the image is that of the
+/// shapes side by side, which is how spektral reads it. Nested instances and merges are
+/// flattened too; a shapegroup defined inside is not drawn (as anywhere else).
+fn merge(props: &Props) -> Result<Vec<Shape>> {
+    let mut out = Vec::new();
+    for (o, _) in props.objects("shape") {
+        match o {
+            Object::Shape(s) => out.push((**s).clone()),
+            Object::Instances(v) => out.extend(v.iter().cloned()),
+            _ => {}
+        }
+    }
+    props.objects("shapegroup");
     props.finish(&["shapes"])?;
     Ok(out)
 }
