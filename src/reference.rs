@@ -5,7 +5,8 @@
 //! The judgement is design notes §5: the per-value test (Welch t, Šidák-corrected, at most
 //! 0.25% rejected) and the image-mean test (4 standard errors from sub-image means).
 
-use crate::film::io::write_png;
+use crate::files;
+use crate::film::io::{png_to, write_png};
 use crate::film::stats::{self, MeanTestReport, ValueTestReport};
 use crate::image::read_exr;
 use crate::render::{self, RenderOptions};
@@ -392,30 +393,50 @@ fn z_map(v: &Verdict) -> Vec<[f32; 3]> {
         .collect()
 }
 
-/// Writes ours, Mitsuba's and the error map as PNGs into `dir` (named after the scene).
+/// The three PNGs of a verdict (spektral, Mitsuba, error map) in `dir`, each written
+/// whole or not at all (a folder of failure images for tests).
 pub fn write_images(v: &Verdict, dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create '{}': {e}", dir.display()))?;
-    let png = |what: &str, rgb: &[[f32; 3]]| {
+    for (what, rgb) in verdict_images(v) {
         write_png(
             &dir.join(format!("{}-{what}.png", v.name)),
             v.width,
             v.height,
-            rgb,
-        )
-    };
-    png("spektral", &display_rgb(&v.ours, &v.channels))?;
-    png("mitsuba", &display_rgb(&v.reference, &v.channels))?;
-    png("error", &z_map(v))
+            &rgb,
+        )?;
+    }
+    Ok(())
+}
+
+/// A verdict's images by file-name suffix: spektral's, Mitsuba's, and the error map.
+fn verdict_images(v: &Verdict) -> [(&'static str, Vec<[f32; 3]>); 3] {
+    [
+        ("spektral", display_rgb(&v.ours, &v.channels)),
+        ("mitsuba", display_rgb(&v.reference, &v.channels)),
+        ("error", z_map(v)),
+    ]
 }
 
 /// An HTML page: per scene the two images and the error map side by side, and the numbers.
+/// The page and its images are one transaction ([`files::Outputs`]): all of them replace
+/// what the folder held, or none does; none may be an input of this run.
 pub fn write_report(
     dir: &Path,
     verdicts: &[Verdict],
     skipped: &[(String, String)],
 ) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create '{}': {e}", dir.display()))?;
+    let inputs = files::inputs_read();
+    let mut outputs = files::Outputs::new();
     for v in verdicts {
-        write_images(v, dir)?;
+        for (what, rgb) in verdict_images(v) {
+            let i = outputs.plan(
+                &dir.join(format!("{}-{what}.png", v.name)),
+                "report image",
+                &inputs,
+            )?;
+            outputs.write(i, |tmp| png_to(tmp, v.width, v.height, &rgb))?;
+        }
     }
     let mut html = String::from(
         "<!doctype html><meta charset=\"utf-8\"><title>spektral vs Mitsuba</title>\n<style>body{font-family:sans-serif;margin:2em}td,th{padding:4px 8px;border-bottom:1px solid #ddd;text-align:left}img{width:192px;image-rendering:pixelated}.fail{color:#b00}</style>\n<h1>spektral against Mitsuba 3 references</h1>\n",
@@ -448,6 +469,8 @@ pub fn write_report(
         let _ = writeln!(html, "<p>{name}: not compared ({why}).</p>");
     }
     let path = dir.join("index.html");
-    std::fs::write(&path, html).map_err(|e| format!("cannot write '{}': {e}", path.display()))?;
+    let page = outputs.plan(&path, "report", &inputs)?;
+    outputs.write_bytes(page, html.as_bytes())?;
+    outputs.commit()?;
     Ok(path)
 }

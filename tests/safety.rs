@@ -878,3 +878,91 @@ mod properties {
         }
     }
 }
+
+/// `compare --references --report DIR` writes its page and images as one transaction: a
+/// report that cannot be written whole (here `index.html` is a folder) leaves every image
+/// the folder held as it was; a report folder that is a file is refused before rendering.
+#[test]
+fn the_comparison_report_is_one_transaction() {
+    let dir = scratch("report");
+    let refs = dir.join("reference");
+    std::fs::create_dir_all(refs.join("direct")).unwrap();
+    std::fs::create_dir_all(dir.join("scenes/golden")).unwrap();
+    std::fs::copy(
+        "scenes/golden/direct.xml",
+        dir.join("scenes/golden/direct.xml"),
+    )
+    .unwrap();
+    for f in ["mean.exr", "var.exr"] {
+        std::fs::copy(
+            Path::new("reference/direct").join(f),
+            refs.join("direct").join(f),
+        )
+        .unwrap();
+    }
+    let mut manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("reference/manifest.json").unwrap()).unwrap();
+    let only = manifest["scenes"]["direct"].clone();
+    manifest["scenes"] = serde_json::json!({ "direct": only });
+    std::fs::write(refs.join("manifest.json"), manifest.to_string()).unwrap();
+
+    let report = dir.join("report");
+    std::fs::create_dir_all(report.join("index.html")).unwrap();
+    let old = report.join("direct-spektral.png");
+    std::fs::write(&old, b"an earlier report's image").unwrap();
+    let out = spektral()
+        .args(["compare", "--spp", "4", "--references"])
+        .arg(&refs)
+        .arg("--report")
+        .arg(&report)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{err}");
+    assert!(
+        err.contains("index.html") && err.contains("folder"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read(&old).unwrap(), b"an earlier report's image");
+    let names: Vec<_> = std::fs::read_dir(&report)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    assert_eq!(names.len(), 2, "only what was there before: {names:?}");
+
+    // With the folder in order the whole report is written.
+    std::fs::remove_dir(report.join("index.html")).unwrap();
+    let out = spektral()
+        .args(["compare", "--spp", "4", "--references"])
+        .arg(&refs)
+        .arg("--report")
+        .arg(&report)
+        .output()
+        .unwrap();
+    assert!(
+        report.join("index.html").is_file(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_ne!(std::fs::read(&old).unwrap(), b"an earlier report's image");
+
+    // A report "folder" that is a file: refused at once, the file kept.
+    let file = dir.join("report.txt");
+    std::fs::write(&file, b"notes").unwrap();
+    let start = Instant::now();
+    let out = spektral()
+        .args(["compare", "--references"])
+        .arg(&refs)
+        .arg("--report")
+        .arg(&file)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("is a file"), "{err}");
+    assert!(
+        start.elapsed() < Duration::from_secs(5),
+        "refused before rendering"
+    );
+    assert_eq!(std::fs::read(&file).unwrap(), b"notes");
+}

@@ -48,6 +48,13 @@ pub fn cmd_compare_references(
     spp: Option<u32>,
 ) -> Result<(), Diagnostic> {
     use spektral::reference;
+    // A report folder that cannot be one is refused before anything renders.
+    if let Some(out) = report.filter(|o| o.exists() && !o.is_dir()) {
+        return Err(
+            Diagnostic::new(format!("the report folder '{}' is a file", out.display()))
+                .with_hint("--report names a folder: it receives index.html and the images"),
+        );
+    }
     let manifest = reference::load_manifest(dir).map_err(Diagnostic::new)?;
     let mut verdicts = Vec::new();
     let mut skipped = Vec::new();
