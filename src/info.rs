@@ -8,10 +8,6 @@ use crate::render::emitter::Emitter;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-/// Bytes the film needs per pixel: one batch accumulator (X, Y, Z, A, weight as f32) and
-/// the running mean and M2 of 7 statistics as f64.
-pub const FILM_BYTES_PER_PIXEL: u64 = 5 * 4 + 2 * 7 * 8;
-
 fn count<'a>(items: impl Iterator<Item = &'a str>) -> String {
     let mut m: BTreeMap<&str, usize> = BTreeMap::new();
     for i in items {
@@ -302,13 +298,17 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             "next-event estimation + BSDF sampling, power-heuristic MIS (emitters chosen uniformly)"
         }
     );
-    let pixels = film.window().width as u64 * film.window().height as u64;
     let prim_bytes = world.accel.primitives().len() as u64
         * std::mem::size_of::<crate::geometry::Primitive>() as u64;
     let _ = writeln!(
         s,
-        "memory      film {} + geometry {} (primitives; the BVH adds about as much)",
-        human_bytes(pixels * FILM_BYTES_PER_PIXEL),
+        "memory      film {} ({} spp in up to 16 batches; `--max-film-memory` bounds it) + geometry {} (primitives; the BVH adds about as much)",
+        human_bytes(crate::film_memory(
+            scene,
+            scene.sensor.sampler.sample_count,
+            16
+        )),
+        scene.sensor.sampler.sample_count,
         human_bytes(prim_bytes)
     );
     for note in &world.notes {

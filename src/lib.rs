@@ -114,6 +114,26 @@ fn image_size(path: &Path, span: &diag::Span) -> Result<(u32, u32)> {
 /// [`film::memory_bytes`]); a 4096×4096 RGB film fits, an 8192×8192 one needs the flag.
 pub const DEFAULT_FILM_MEMORY: u64 = 4 << 30;
 
+/// The memory a render of `scene` with `spp` samples in `batches` batches needs for its
+/// film ([`film::memory_bytes`] over every image the integrator keeps: `stokes` four,
+/// `moment` two, each with the film's channels, and Stokes' twelve extra channels).
+pub fn film_memory(scene: &ir::Scene, spp: u32, batches: u32) -> u64 {
+    let film = &scene.sensor.film;
+    let window = film.window();
+    let pixels = window.width as u64 * window.height as u64;
+    let stokes = scene.integrator.is_stokes();
+    let images = match &scene.integrator {
+        ir::Integrator::Stokes { .. } => 4,
+        ir::Integrator::Moment { .. } => 2,
+        _ => 1,
+    };
+    let channels =
+        film::channel_names(film.pixel_format).len() as u64 + if stokes { 12 } else { 0 };
+    let border = film::ReconstructionFilter::new(film.filter).border();
+    let batches = batches.clamp(1, spp.max(1)) as u64;
+    film::memory_bytes(pixels, images, channels, batches, render::TILE, border)
+}
+
 /// Checks that a film and sample count are within what can be allocated and finished:
 /// at most [`MAX_PIXELS`] pixels, [`MAX_SAMPLES`] samples and `max_film_bytes` of film
 /// memory (every per-pixel buffer counted, see [`film::memory_bytes`]).
@@ -139,13 +159,8 @@ pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u
             ),
         ));
     }
+    let need = film_memory(scene, spp, batches);
     let stokes = scene.integrator.is_stokes();
-    let images = if stokes { 4 } else { 1 };
-    let channels =
-        film::channel_names(film.pixel_format).len() as u64 + if stokes { 12 } else { 0 };
-    let border = film::ReconstructionFilter::new(film.filter).border();
-    let batches = batches.clamp(1, spp) as u64;
-    let need = film::memory_bytes(pixels, images, channels, batches, render::TILE, border);
     if need > max_film_bytes {
         return Err(Diagnostic::at(
             &scene.sensor.span,

@@ -966,3 +966,31 @@ fn the_comparison_report_is_one_transaction() {
     );
     assert_eq!(std::fs::read(&file).unwrap(), b"notes");
 }
+
+/// The film budget counts every image an integrator keeps: `moment` keeps the image and its
+/// second moments (two), `stokes` four; `info` reports the same number the budget checks.
+#[test]
+fn film_memory_counts_every_image_an_integrator_keeps() {
+    let scene = |integrator: &str| {
+        let xml = format!(
+            r#"<scene version="3.0.0">{integrator}
+                <sensor type="perspective"><film type="hdrfilm"><integer name="width" value="256"/>
+                <integer name="height" value="256"/></film></sensor></scene>"#
+        );
+        spektral::format::mitsuba::load_str(&xml, Path::new("m.xml"), &[]).unwrap()
+    };
+    let path = spektral::film_memory(&scene(r#"<integrator type="path"/>"#), 64, 16);
+    let moment = spektral::film_memory(
+        &scene(r#"<integrator type="moment"><integrator type="path"/></integrator>"#),
+        64,
+        16,
+    );
+    let stokes = spektral::film_memory(
+        &scene(r#"<integrator type="stokes"><integrator type="path"/></integrator>"#),
+        64,
+        16,
+    );
+    // The statistics of a second image (the output rows are shared).
+    assert!(moment > path * 3 / 2, "{moment} vs {path}");
+    assert!(stokes > moment * 2, "{stokes} vs {moment}");
+}
