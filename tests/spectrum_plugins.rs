@@ -144,6 +144,30 @@ fn blackbody_may_be_limited_to_a_band() {
         1e-3,
         "a 500–600 nm blackbody",
     );
+    // A band far wider than the visible range is tabulated over 360–830 nm only (not a
+    // trillion points), and one outside it is black.
+    let (r, _) = scene(
+        r#"<spectrum type="blackbody" name="reflectance"><float name="temperature" value="3000"/>
+           <float name="wavelength_min" value="0"/><float name="wavelength_max" value="1e12"/></spectrum>"#,
+        "",
+    );
+    close(
+        values(&r, Role::Emission),
+        [72.197395, 386.54233, 641.59015],
+        1e-3,
+        "a wide band",
+    );
+    let (r, _) = scene(
+        r#"<spectrum type="blackbody" name="reflectance"><float name="temperature" value="3000"/>
+           <float name="wavelength_min" value="900"/><float name="wavelength_max" value="1e3"/></spectrum>"#,
+        "",
+    );
+    close(
+        values(&r, Role::Emission),
+        [0.0; 3],
+        1e-3,
+        "an infrared band",
+    );
 }
 
 fn error(plugin: &str) -> String {

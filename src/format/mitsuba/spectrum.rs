@@ -392,8 +392,17 @@ pub(crate) fn plugin(ty: &Attr, props: &Props, node: &Node) -> Result<Value> {
                     ),
                 ));
             } else {
-                let planck = Spectrum::blackbody(t as f32);
-                Value::Spectrum(sampled(|l| planck.eval_at(l) as f64, min, max))
+                // Only 360–830 nm is ever sampled: tabulate the band's part of it.
+                let (lo, hi) = (min.max(cie::CMF_MIN as f64), max.min(cie::CMF_MAX as f64));
+                if lo >= hi {
+                    Value::Spectrum(SpectrumDesc::Pointwise {
+                        wavelengths: vec![cie::CMF_MIN as f64, cie::CMF_MAX as f64],
+                        values: vec![0.0, 0.0],
+                    })
+                } else {
+                    let planck = Spectrum::blackbody(t as f32);
+                    Value::Spectrum(sampled(|l| planck.eval_at(l) as f64, lo, hi))
+                }
             }
         }
         other => {
