@@ -907,16 +907,19 @@ fn the_comparison_report_is_one_transaction() {
     std::fs::write(refs.join("manifest.json"), manifest.to_string()).unwrap();
 
     let report = dir.join("report");
+    let compare = || {
+        spektral()
+            .args(["compare", "--spp", "4", "--references"])
+            .arg(&refs)
+            .arg("--report")
+            .arg(&report)
+            .output()
+            .unwrap()
+    };
     std::fs::create_dir_all(report.join("index.html")).unwrap();
     let old = report.join("direct-spektral.png");
     std::fs::write(&old, b"an earlier report's image").unwrap();
-    let out = spektral()
-        .args(["compare", "--spp", "4", "--references"])
-        .arg(&refs)
-        .arg("--report")
-        .arg(&report)
-        .output()
-        .unwrap();
+    let out = compare();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "{err}");
     assert!(
@@ -932,13 +935,7 @@ fn the_comparison_report_is_one_transaction() {
 
     // With the folder in order the whole report is written.
     std::fs::remove_dir(report.join("index.html")).unwrap();
-    let out = spektral()
-        .args(["compare", "--spp", "4", "--references"])
-        .arg(&refs)
-        .arg("--report")
-        .arg(&report)
-        .output()
-        .unwrap();
+    let out = compare();
     assert!(
         report.join("index.html").is_file(),
         "{}",

@@ -133,41 +133,31 @@ fn blackbody_may_be_limited_to_a_band() {
         [72.197395, 386.54233, 641.59015],
         1e-3,
     );
-    let (r, _) = scene(
-        r#"<spectrum type="blackbody" name="reflectance"><float name="temperature" value="3000"/>
-           <float name="wavelength_min" value="500"/><float name="wavelength_max" value="600"/></spectrum>"#,
-        "",
-    );
+    // A band; one far wider than the visible range is tabulated over 360–830 nm only (not
+    // a trillion points), and one outside it is black.
+    let band = |min: &str, max: &str| {
+        let (r, _) = scene(
+            &format!(
+                r#"<spectrum type="blackbody" name="reflectance"><float name="temperature" value="3000"/>
+                   <float name="wavelength_min" value="{min}"/><float name="wavelength_max" value="{max}"/></spectrum>"#
+            ),
+            "",
+        );
+        values(&r, Role::Emission)
+    };
     close(
-        values(&r, Role::Emission),
+        band("500", "600"),
         [0.0, 386.54233, 0.0],
         1e-3,
-        "a 500–600 nm blackbody",
-    );
-    // A band far wider than the visible range is tabulated over 360–830 nm only (not a
-    // trillion points), and one outside it is black.
-    let (r, _) = scene(
-        r#"<spectrum type="blackbody" name="reflectance"><float name="temperature" value="3000"/>
-           <float name="wavelength_min" value="0"/><float name="wavelength_max" value="1e12"/></spectrum>"#,
-        "",
+        "500–600 nm",
     );
     close(
-        values(&r, Role::Emission),
+        band("0", "1e12"),
         [72.197395, 386.54233, 641.59015],
         1e-3,
-        "a wide band",
+        "0–1e12 nm",
     );
-    let (r, _) = scene(
-        r#"<spectrum type="blackbody" name="reflectance"><float name="temperature" value="3000"/>
-           <float name="wavelength_min" value="900"/><float name="wavelength_max" value="1e3"/></spectrum>"#,
-        "",
-    );
-    close(
-        values(&r, Role::Emission),
-        [0.0; 3],
-        1e-3,
-        "an infrared band",
-    );
+    close(band("900", "1e3"), [0.0; 3], 1e-3, "900–1000 nm");
 }
 
 fn error(plugin: &str) -> String {
