@@ -199,6 +199,7 @@ GOLDEN = {
         deps=["scenes/golden/volumes/density.vol", "scenes/golden/volumes/albedo-rgb.vol"],
     ),
     "merge": dict(spp=64, k=32, deps=_BRIGHT_BOX),
+    "pplastic": dict(spp=64, k=32, deps=_BRIGHT_BOX),
     # Mitsuba's differentiable integrators exist only in its JIT variants
     "integrator-prb": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
     "integrator-prb-basic": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),

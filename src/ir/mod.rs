@@ -442,6 +442,15 @@ pub enum Bsdf {
         specular_reflectance: SpectrumDesc,
         nonlinear: bool,
     },
+    /// Mitsuba's `pplastic`: a rough dielectric reflection plus a Lambertian term reached and
+    /// left through two smooth refractions (render/bsdf/pplastic.rs).
+    PolarizedPlastic {
+        microfacet: MicrofacetDesc,
+        int_ior: f64,
+        ext_ior: f64,
+        diffuse_reflectance: SpectrumDesc,
+        specular_reflectance: SpectrumDesc,
+    },
     /// (1 − weight)·first + weight·second.
     Blend {
         weight: SpectrumDesc,
@@ -704,6 +713,7 @@ impl Bsdf {
             Bsdf::ThinDielectric { .. } => "thindielectric",
             Bsdf::Plastic { .. } => "plastic",
             Bsdf::RoughPlastic { .. } => "roughplastic",
+            Bsdf::PolarizedPlastic { .. } => "pplastic",
             Bsdf::Blend { .. } => "blendbsdf",
             Bsdf::Polarizer { .. } => "polarizer",
             Bsdf::Retarder { .. } => "retarder",

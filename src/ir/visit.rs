@@ -154,6 +154,16 @@ macro_rules! walkers {
                     $spectrum(diffuse_reflectance, Reflectance, f);
                     $spectrum(specular_reflectance, Reflectance, f);
                 }
+                Bsdf::PolarizedPlastic {
+                    microfacet,
+                    diffuse_reflectance,
+                    specular_reflectance,
+                    ..
+                } => {
+                    alpha(&$($m)? microfacet.alpha, f);
+                    $spectrum(diffuse_reflectance, Reflectance, f);
+                    $spectrum(specular_reflectance, Reflectance, f);
+                }
                 Bsdf::Blend {
                     weight,
                     first,

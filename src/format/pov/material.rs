@@ -681,6 +681,12 @@ impl W {
                 ext_ior,
                 diffuse_reflectance,
                 ..
+            }
+            | Bsdf::PolarizedPlastic {
+                int_ior,
+                ext_ior,
+                diffuse_reflectance,
+                ..
             } => self.plastic(b, int_ior, ext_ior, diffuse_reflectance, span),
             Bsdf::ThinDielectric {
                 int_ior,
@@ -872,7 +878,9 @@ impl W {
         finite(span, "the index of refraction", &[n])?;
         let c = self.rgb(diffuse_reflectance, span, true, "diffuse reflectance")?;
         let what = match b {
-            Bsdf::RoughPlastic { .. } => format!("{} (roughness dropped)", b.plugin_name()),
+            Bsdf::RoughPlastic { .. } | Bsdf::PolarizedPlastic { .. } => {
+                format!("{} (roughness dropped)", b.plugin_name())
+            }
             _ => b.plugin_name().to_string(),
         };
         self.note(format!(

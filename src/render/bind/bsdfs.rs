@@ -165,7 +165,7 @@ fn microfacet_type(k: ir::MicrofacetKind) -> bsdf::microfacet::MicrofacetType {
 }
 
 fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
-    use bsdf::{blend, plastic, roughconductor, roughdielectric, thindielectric};
+    use bsdf::{blend, plastic, pplastic, roughconductor, roughdielectric, thindielectric};
     Ok(match b {
         ir::Bsdf::RoughConductor {
             microfacet,
@@ -260,6 +260,29 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
             Bsdf::RoughPlastic(Box::new(plastic::RoughPlastic::with_tables(
                 distr, eta, diffuse, specular, *nonlinear, d_mean, s_mean, tables,
             )))
+        }
+        ir::Bsdf::PolarizedPlastic {
+            microfacet,
+            int_ior,
+            ext_ior,
+            diffuse_reflectance,
+            specular_reflectance,
+        } => {
+            let (eta, diffuse, specular, d_mean, s_mean) = bind_plastic_lobes(
+                *int_ior,
+                *ext_ior,
+                diffuse_reflectance,
+                specular_reflectance,
+                span,
+                cx,
+            )?;
+            Bsdf::PolarizedPlastic(Box::new(pplastic::PolarizedPlastic {
+                microfacet: bind_microfacet(microfacet, span, cx)?,
+                eta,
+                diffuse,
+                specular,
+                specular_sampling_weight: s_mean / (d_mean + s_mean),
+            }))
         }
         ir::Bsdf::Blend {
             weight,

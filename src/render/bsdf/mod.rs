@@ -68,6 +68,7 @@ pub mod null;
 pub mod perturb;
 pub mod plastic;
 pub mod polarizer;
+pub mod pplastic;
 pub mod principled;
 pub mod principledthin;
 #[cfg(test)]
@@ -275,6 +276,7 @@ pub enum Bsdf {
     ThinDielectric(Box<thindielectric::ThinDielectric>),
     Plastic(Box<plastic::Plastic>),
     RoughPlastic(Box<plastic::RoughPlastic>),
+    PolarizedPlastic(Box<pplastic::PolarizedPlastic>),
     Blend(Box<blend::Blend>),
     Principled(Box<principled::Principled>),
     PrincipledThin(Box<principledthin::PrincipledThin>),
@@ -358,6 +360,7 @@ impl Bsdf {
             Bsdf::ThinDielectric(_) => "thindielectric".into(),
             Bsdf::Plastic(_) => "plastic".into(),
             Bsdf::RoughPlastic(_) => "roughplastic".into(),
+            Bsdf::PolarizedPlastic(_) => "pplastic".into(),
             Bsdf::Blend(b) => format!(
                 "blendbsdf({}, {})",
                 Bsdf::describe(&b.first),
@@ -404,6 +407,7 @@ impl Bsdf {
             Bsdf::ThinDielectric(b) => b.flags(),
             Bsdf::Plastic(_) => plastic::PLASTIC_FLAGS,
             Bsdf::RoughPlastic(_) => plastic::ROUGH_PLASTIC_FLAGS,
+            Bsdf::PolarizedPlastic(_) => pplastic::FLAGS,
             Bsdf::Principled(b) => b.flags(),
             Bsdf::PrincipledThin(b) => b.flags(),
             Bsdf::Polarizer(_) | Bsdf::Retarder(_) => polarizer::FLAGS,

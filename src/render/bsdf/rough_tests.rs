@@ -3,10 +3,11 @@
 
 use super::microfacet::{MicrofacetType, TexturedMicrofacet};
 use super::plastic::RoughPlastic;
+use super::pplastic::PolarizedPlastic;
 use super::roughconductor::RoughConductor;
 use super::roughdielectric::RoughDielectric;
 use super::thindielectric::ThinDielectric;
-use super::{Bsdf, ShadingPoint};
+use super::{Bsdf, BsdfModel, ShadingPoint};
 use crate::render::texture::Tex;
 use crate::sample::SampleStream;
 use crate::spectral::{Spectrum, Wavelengths};
@@ -73,6 +74,21 @@ fn rough_plastic(kind: MicrofacetType, a: f32, int_ior: f32, rho: f32, nonlinear
     )))
 }
 
+fn pplastic(kind: MicrofacetType, au: f32, av: f32, eta: f32, rho: f32) -> Bsdf {
+    Bsdf::PolarizedPlastic(Box::new(PolarizedPlastic {
+        microfacet: TexturedMicrofacet {
+            kind,
+            alpha_u: Tex::constant(au),
+            alpha_v: Some(Tex::constant(av)),
+            sample_visible: true,
+        },
+        eta,
+        diffuse: Tex::constant(rho),
+        specular: Tex::constant(1.0),
+        specular_sampling_weight: 1.0 / (1.0 + rho),
+    }))
+}
+
 /// For non-delta samples, weight = eval / pdf and the sample's pdf = pdf().
 fn check_consistency(b: &Bsdf, wi: Vec3) {
     let mut rng = SampleStream::new(3, 4, 5);
@@ -126,6 +142,8 @@ fn sample_weights_are_eval_over_pdf() {
         }
         for wi in wis {
             check_consistency(&rough_plastic(kind, 0.2, 1.49, 0.6, false), wi);
+            check_consistency(&pplastic(kind, 0.2, 0.2, 1.5, 0.5), wi);
+            check_consistency(&pplastic(kind, 0.05, 0.4, 1.49, 0.3), wi);
         }
     }
 }
@@ -297,6 +315,67 @@ fn rough_plastic_diffuse_matches_mitsuba() {
                 * p.transmittance(wi.z)
                 * p.transmittance(wo.z);
             assert!((v / e - 1.0).abs() < 2e-3, "{wo}: {v} vs Mitsuba {e}");
+        }
+    }
+}
+
+/// pplastic's eval (f·cos θo) and pdf against Mitsuba 3.9.1 (`scalar_spectral`,
+/// `mi.load_dict({'type': 'pplastic', …}).eval/pdf`) at wi 30° from the normal.
+#[test]
+fn pplastic_matches_mitsuba() {
+    let dir = |t: f32, p: f32| {
+        let (t, p) = (t.to_radians(), p.to_radians());
+        Vec3::new(t.sin() * p.cos(), t.sin() * p.sin(), t.cos())
+    };
+    let wi = dir(30.0, 0.0);
+    let wos = [
+        (30.0, 180.0),
+        (60.0, 180.0),
+        (10.0, 90.0),
+        (75.0, 30.0),
+        (45.0, 200.0),
+    ];
+    let cases: [(Bsdf, [(f32, f32); 5]); 2] = [
+        (
+            // ggx, alpha 0.2, int_ior 1.5 / ext_ior 1, diffuse 0.5
+            pplastic(MicrofacetType::Ggx, 0.2, 0.2, 1.5, 0.5),
+            [
+                (0.221_378_83, 1.618_286_4),
+                (0.085_907_39, 0.277_519_6),
+                (0.155_804_62, 0.297_197_76),
+                (0.029_824_51, 0.033_610_59),
+                (0.133_098_66, 0.545_185_15),
+            ],
+        ),
+        (
+            // beckmann, alpha_u 0.1, alpha_v 0.3, defaults (polypropylene / air), diffuse 0.3
+            pplastic(MicrofacetType::Beckmann, 0.1, 0.3, 1.49 / 1.000_277, 0.3),
+            [
+                (0.199_235_59, 2.419_721_8),
+                (0.041_951_35, 0.038_790_24),
+                (0.086_857_41, 0.074_032_57),
+                (0.017_766_34, 0.019_011_84),
+                (0.097_578_33, 0.702_061_7),
+            ],
+        ),
+    ];
+    for (b, expect) in &cases {
+        let Bsdf::PolarizedPlastic(p) = b else {
+            unreachable!()
+        };
+        let at = p.at(&SP, &wl());
+        for (&(t, ph), &(e, pdf)) in wos.iter().zip(expect) {
+            let wo = dir(t, ph);
+            let (v, q) = at.eval_pdf(&SP, wi, wo, &wl());
+            assert!(
+                (v.0[0] / e - 1.0).abs() < 2e-3,
+                "{t}° {ph}°: {} vs Mitsuba {e}",
+                v.0[0]
+            );
+            assert!(
+                (q / pdf - 1.0).abs() < 2e-3,
+                "{t}° {ph}°: pdf {q} vs Mitsuba {pdf}"
+            );
         }
     }
 }

@@ -11,7 +11,7 @@ use super::perturb::Perturbed;
 use super::twosided::TwoSided;
 use super::{
     Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint, conductor, dielectric, diffuse,
-    fluorescent, null, plastic, polarizer, principled, principledthin, roughconductor,
+    fluorescent, null, plastic, polarizer, pplastic, principled, principledthin, roughconductor,
     roughdielectric, thindielectric,
 };
 use crate::geometry::Frame;
@@ -43,6 +43,7 @@ pub enum Leaf<'a> {
     ThinDielectric(thindielectric::ThinDielectricAt<'a>),
     Plastic(plastic::PlasticAt<'a>),
     RoughPlastic(plastic::RoughPlasticAt<'a>),
+    PolarizedPlastic(pplastic::PolarizedPlasticAt<'a>),
     Principled(principled::PrincipledAt<'a>),
     PrincipledThin(principledthin::PrincipledThinAt<'a>),
     Polarizer(polarizer::SheetAt<'a, polarizer::Polarizer>),
@@ -165,6 +166,7 @@ impl Bsdf {
             Bsdf::ThinDielectric(b) => Leaf::ThinDielectric(b.at(sp, wl)),
             Bsdf::Plastic(b) => Leaf::Plastic(b.at(sp, wl)),
             Bsdf::RoughPlastic(b) => Leaf::RoughPlastic(b.at(sp, wl)),
+            Bsdf::PolarizedPlastic(b) => Leaf::PolarizedPlastic(b.at(sp, wl)),
             Bsdf::Principled(b) => Leaf::Principled(b.at(sp, wl)),
             Bsdf::PrincipledThin(b) => Leaf::PrincipledThin(b.at(sp, wl)),
             Bsdf::Polarizer(p) => Leaf::Polarizer(p.at(sp, wl)),
@@ -254,7 +256,7 @@ impl BsdfModel for Leaf<'_> {
     forwarded_methods!(
         variants,
         [Leaf: Diffuse, Dielectric, Conductor, RoughConductor, RoughDielectric, ThinDielectric,
-            Plastic, RoughPlastic, Principled, PrincipledThin, Polarizer, Retarder, Null]
+            Plastic, RoughPlastic, PolarizedPlastic, Principled, PrincipledThin, Polarizer, Retarder, Null]
     );
 }
 

@@ -18,6 +18,7 @@ mod normalmap;
 mod null;
 mod plastic;
 mod polarizer;
+mod pplastic;
 mod principled;
 mod principledthin;
 mod retarder;
@@ -46,6 +47,7 @@ pub(crate) const PLUGINS: &[(&str, fn(&Props) -> Result<Bsdf>)] = &[
     ("thindielectric", thindielectric::read),
     ("plastic", plastic::read),
     ("roughplastic", roughplastic::read),
+    ("pplastic", pplastic::read),
     ("blendbsdf", blendbsdf::read),
     ("polarizer", polarizer::read),
     ("retarder", retarder::read),
@@ -70,6 +72,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
         Bsdf::ThinDielectric { .. } => thindielectric::write(w, b, span),
         Bsdf::Plastic { .. } => plastic::write(w, b, span),
         Bsdf::RoughPlastic { .. } => roughplastic::write(w, b, span),
+        Bsdf::PolarizedPlastic { .. } => pplastic::write(w, b, span),
         Bsdf::Blend { .. } => blendbsdf::write(w, b, span),
         Bsdf::Polarizer { .. } => polarizer::write(w, b, span),
         Bsdf::Retarder { .. } => retarder::write(w, b, span),
