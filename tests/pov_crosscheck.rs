@@ -322,6 +322,7 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ("media-glass.xml", "medium \"ink\" has no POV-Ray form"),
     ("media-grid.xml", "medium \"smoke\" has no POV-Ray form"),
     ("media-phases.xml", "medium \"hg\" has no POV-Ray form"),
+    ("integrator-prbvolpath.xml", "homogeneous medium has no POV-Ray form"),
     (
         "camera-offset.xml",
         "a principal point offset (an off-centre image plane) has no POV-Ray translation yet",
