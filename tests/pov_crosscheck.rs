@@ -323,6 +323,7 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ("media-grid.xml", "medium \"smoke\" has no POV-Ray form"),
     ("media-phases.xml", "medium \"hg\" has no POV-Ray form"),
     ("integrator-prbvolpath.xml", "homogeneous medium has no POV-Ray form"),
+    ("pplastic.xml", "a checkerboard texture has no POV-Ray form here"),
     (
         "camera-offset.xml",
         "a principal point offset (an off-centre image plane) has no POV-Ray translation yet",
