@@ -7,7 +7,7 @@
 
 use std::sync::Arc;
 
-use super::{SampledSpectrum, Wavelengths, blackbody, cie, jakob_hanika};
+use super::{SampledSpectrum, Wavelengths, blackbody, cie, jakob_hanika, rgb_table};
 
 /// A spectrum, cheap to clone (tables are shared) and to evaluate.
 #[derive(Clone, Debug, PartialEq)]
@@ -47,10 +47,12 @@ impl Spectrum {
         Spectrum::Constant(v)
     }
 
-    /// Mitsuba's bounded `srgb` reflectance. The caller has checked 0 ≤ rgb ≤ 1.
+    /// Mitsuba's bounded `srgb` reflectance. The caller has checked 0 ≤ rgb ≤ 1. The
+    /// coefficients come from the coefficient table, read as Mitsuba reads its own
+    /// (`rgb_table::fetch`: greys exact, other colours interpolated).
     pub fn srgb_reflectance(rgb: [f64; 3]) -> Spectrum {
         Spectrum::Sigmoid {
-            coeffs: jakob_hanika::coefficients(rgb),
+            coeffs: rgb_table::fetch(rgb.map(|v| v as f32)),
             scale: 1.0,
         }
     }
@@ -269,7 +271,7 @@ fn split_factor(rgb: [f64; 3]) -> Option<([f32; 3], f32)> {
         return None;
     }
     let factor = 2.0 * m;
-    let coeffs = jakob_hanika::coefficients(rgb.map(|v| (v / factor).max(0.0)));
+    let coeffs = rgb_table::fetch(rgb.map(|v| (v / factor).max(0.0) as f32));
     Some((coeffs, factor as f32))
 }
 
@@ -431,7 +433,7 @@ mod tests {
         match Spectrum::srgb_unbounded([4.0, 1.0, 2.0]) {
             Spectrum::Sigmoid { scale, coeffs } => {
                 assert_eq!(scale, 8.0);
-                assert_eq!(coeffs, jakob_hanika::coefficients([0.5, 0.125, 0.25]));
+                assert_eq!(coeffs, rgb_table::fetch([0.5, 0.125, 0.25]));
             }
             other => panic!("{other:?}"),
         }

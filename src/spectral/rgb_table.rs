@@ -1,5 +1,11 @@
-//! The RGB → Jakob–Hanika coefficient table for images (bitmap texels, environment maps,
-//! mesh colours): a solve per texel costs ~10 µs, a lookup in this table ~20 ns.
+//! The RGB → Jakob–Hanika coefficient table every RGB reflectance is read through (constant
+//! colours, bitmap texels, environment maps, mesh colours, RGB grid voxels), as Mitsuba reads
+//! its own table for all of them: a solve per colour costs ~10 µs, a lookup ~20 ns, and the
+//! table's interpolated coefficients are what Mitsuba renders. (They can differ from the exact
+//! solve by much more than interpolation error: near white the fit can land on another family
+//! of sigmoids: (0.99, 0.999, 0.99) solves to a narrow hump that falls to 0 at 360 and 830 nm,
+//! the table, like Mitsuba's, holds a nearly flat 0.996; a bright medium scattering many
+//! times makes the difference visible.)
 //!
 //! The table is spektral's own, solved by its own solver (`jakob_hanika::table_column`):
 //! for each largest channel l, the other two channels as fractions x, y ∈ [0, 1] of it
@@ -13,7 +19,7 @@
 //! build of the table is rebuilt; a cache directory that cannot be written only costs the
 //! rebuild in every process.
 
-use super::jakob_hanika::{table_column, table_level};
+use super::jakob_hanika::{grey_coefficients, table_column, table_level};
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::sync::OnceLock;
@@ -72,10 +78,15 @@ impl CoefficientTable {
     }
 
     /// The nm-domain coefficients of a linear sRGB reflectance (clamped to [0, 1]; NaN
-    /// counts as 0), trilinear in the table.
+    /// counts as 0): a grey's exact closed form, any other colour trilinear in the table.
+    /// (Mitsuba 3.9.1 does the same: a grey 0.99, as a constant or a texel, evaluates to
+    /// 0.99 at every wavelength, where interpolating grey nodes gives 0.9895..0.9902.)
     #[inline]
     pub fn fetch(&self, rgb: [f32; 3]) -> [f32; 3] {
         let rgb = rgb.map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 });
+        if rgb[0] == rgb[1] && rgb[1] == rgb[2] {
+            return grey_coefficients(rgb[0] as f64).map(|c| c as f32);
+        }
         // The largest channel (the last of equal ones, as the reference lookup does).
         let mut l = 0;
         for j in 1..3 {
@@ -84,9 +95,6 @@ impl CoefficientTable {
             }
         }
         let z = rgb[l];
-        if z <= 0.0 {
-            return [self.data[0], self.data[1], self.data[2]];
-        }
         let n = (RES - 1) as f32;
         let x = rgb[(l + 1) % 3] / z * n;
         let y = rgb[(l + 2) % 3] / z * n;
@@ -264,15 +272,36 @@ mod tests {
         let i = 3 * (((l * RES + z) * RES + y) * RES + x);
         let node = [t.data[i], t.data[i + 1], t.data[i + 2]];
         assert!(max_diff(t.fetch(rgb), node) < 1e-4);
-        // Black is the black node; values outside [0, 1] clamp; NaN is 0.
-        assert_eq!(t.fetch([0.0; 3]), [t.data[0], t.data[1], t.data[2]]);
+        // Values outside [0, 1] clamp; NaN is 0.
         assert_eq!(t.fetch([2.0, 0.5, -1.0]), t.fetch([1.0, 0.5, 0.0]));
         assert_eq!(t.fetch([f32::NAN, 0.5, 0.25]), t.fetch([0.0, 0.5, 0.25]));
-        // A bright grey is nearly flat at its value.
-        let g = t.fetch([0.8; 3]);
-        for l in (360..=830).step_by(50) {
-            assert!((sigmoid_eval(g, l as f32) - 0.8).abs() < 2e-3);
+        // Greys (black and white too, also after clamping) are exact and flat, as Mitsuba's
+        // (coefficients (0, 0, 4.92469) for 0.99, ±8192 for white and black).
+        let g = t.fetch([0.99; 3]);
+        assert!(
+            g[0] == 0.0 && g[1] == 0.0 && (g[2] - 4.92469).abs() < 1e-4,
+            "{g:?}"
+        );
+        assert_eq!(t.fetch([0.0; 3]), [0.0, 0.0, -8192.0]);
+        assert_eq!(t.fetch([3.0, 1.0, 1.5]), [0.0, 0.0, 8192.0]);
+        for v in [0.2f32, 0.5, 0.8] {
+            let g = t.fetch([v; 3]);
+            for l in (360..=830).step_by(50) {
+                assert!((sigmoid_eval(g, l as f32) - v).abs() < 1e-6);
+            }
         }
+        // Near white, off grey: the nearly flat spectrum Mitsuba's table holds (mean 0.99569,
+        // least 0.97421 over 360..830 nm at 5 nm, evaluated in Mitsuba 3.9.1), not the exact
+        // solve's narrow hump (mean 0.64).
+        let c = t.fetch([0.99, 0.999, 0.99]);
+        let v: Vec<f32> = (360..=830)
+            .step_by(5)
+            .map(|l| sigmoid_eval(c, l as f32))
+            .collect();
+        let mean = v.iter().sum::<f32>() / v.len() as f32;
+        let least = v.iter().cloned().fold(1.0, f32::min);
+        assert!((mean - 0.99569).abs() < 5e-4, "mean {mean}");
+        assert!((least - 0.97421).abs() < 6e-3, "least {least}");
     }
 
     #[test]
