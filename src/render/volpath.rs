@@ -318,13 +318,20 @@ fn shadow(
     wl: &Wavelengths,
     rng: &mut SampleStream,
 ) -> SampledSpectrum {
-    let d = es.dir;
-    let mut o = from;
-    let mut remaining = if es.infinite {
-        f32::INFINITY
+    // Aimed at the emitter's point from `from` itself (an offset surface point), not along
+    // `es.dir` (drawn from the unoffset point): off by the offset, a ray grazing the
+    // emitter's face would end inside it and be blocked by the emitter itself.
+    let (d, mut remaining) = if es.infinite {
+        (es.dir, f32::INFINITY)
     } else {
-        (es.target - from).length() * (1.0 - SHADOW_EPSILON)
+        let to = es.target - from;
+        let dist = to.length();
+        if !(dist > 0.0) {
+            return SampledSpectrum::ZERO;
+        }
+        (to / dist, dist * (1.0 - SHADOW_EPSILON))
     };
+    let mut o = from;
     let mut tr = SampledSpectrum::ONE;
     for _ in 0..MAX_CROSSINGS {
         let hit = world.accel.intersect(&Ray::new(o, d, remaining));
