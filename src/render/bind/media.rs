@@ -16,7 +16,7 @@ use crate::render::medium::grid::{Grid, GridData, Wrap};
 use crate::render::medium::phase::{PhaseFunction, Tabulated};
 use crate::render::medium::{Field, Medium};
 use crate::render::world::ShapeMedia;
-use crate::spectral::{Spectrum, jakob_hanika};
+use crate::spectral::{Spectrum, rgb_table};
 use glam::{DMat4, DVec3, Vec3};
 use rayon::prelude::*;
 use std::sync::Arc;
@@ -44,10 +44,15 @@ pub(super) fn bind_media(scene: &ir::Scene, recentre: DMat4, cx: &mut Cx) -> Res
         shape_media.push(ShapeMedia { interior, exterior });
     }
     out.shape_media = shape_media;
-    if !matches!(scene.integrator, ir::Integrator::VolPath { .. }) {
+    // The integrator that traces the paths, inside any `moment` or `stokes` wrapper.
+    let mut tracer = &scene.integrator;
+    while let ir::Integrator::Moment { inner, .. } | ir::Integrator::Stokes { inner } = tracer {
+        tracer = inner;
+    }
+    if !matches!(tracer, ir::Integrator::VolPath { .. }) {
         cx.note(format!(
             "the scene has participating media, which the {} integrator ignores (as Mitsuba's does); use volpath or volpathmis",
-            scene.integrator.plugin_name()
+            tracer.plugin_name()
         ));
     }
     Ok(out)
@@ -137,6 +142,12 @@ fn constant_max(d: &ir::SpectrumDesc, s: &Spectrum) -> f32 {
     }
 }
 
+/// The field of a `volume` texture: the volume as a medium would see it (placed in the
+/// camera-centred world).
+pub(super) fn bind_field(v: &ir::Volume, span: &Span, cx: &mut Cx) -> Result<Field> {
+    Ok(bind_volume(v, cx.recentre, span, cx)?.0)
+}
+
 /// A volume: its field, its largest value (Mitsuba's `max()`) and its world bounds.
 fn bind_volume(
     v: &ir::Volume,
@@ -220,8 +231,8 @@ fn bind_grid(g: &ir::GridVolume, recentre: DMat4) -> Result<(Grid, DMat4)> {
                         file.values[3 * i + 2] as f64,
                     ];
                     let s = 2.0 * rgb[0].max(rgb[1]).max(rgb[2]);
-                    let norm = rgb.map(|c| c / s.max(1e-8));
-                    (jakob_hanika::coefficients(norm), s as f32)
+                    let norm = rgb.map(|c| (c / s.max(1e-8)) as f32);
+                    (rgb_table::fetch(norm), s as f32)
                 })
                 .collect();
             let max = voxels.iter().map(|v| v.1).fold(0.0, f32::max);
