@@ -22,10 +22,7 @@ const ROOT: &str = "../shared/mitsuba-suite";
 const MEAN_SIGMAS: f64 = 4.0;
 
 /// Scenes that do not pass yet, and why.
-const NOT_YET: &[(&str, &str)] = &[(
-    "test_homo_area_light_volpath",
-    "image mean 1% low in X and Z (−4.2 SE; −4.4 and −5.1 with seeds 1 and 2), also with null boundaries instead of thindielectric: its albedo RGB (0.99, 0.999, 0.99) is upsampled by spektral's own Jakob–Hanika fit where Mitsuba interpolates its coefficient table, and at albedo 0.99 the many scatterings amplify the small spectral difference (suspected; the table lookup of issue 14 should settle it)",
-)];
+const NOT_YET: &[(&str, &str)] = &[];
 
 #[test]
 fn mitsuba_render_suite_outside_participating_media() {
