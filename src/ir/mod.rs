@@ -638,6 +638,9 @@ pub enum Texture {
         scale: f64,
         span: Span,
     },
+    /// Mitsuba's `volume`: a volume (`constvolume`, `gridvolume`, or a bare value) read at
+    /// the surface point's world position (a 3D texture on a 2D surface).
+    Volume { volume: Box<Volume>, span: Span },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -652,7 +655,8 @@ impl Texture {
             Texture::Bitmap { span, .. }
             | Texture::Checkerboard { span, .. }
             | Texture::RawConstant { span, .. }
-            | Texture::MeshAttribute { span, .. } => span,
+            | Texture::MeshAttribute { span, .. }
+            | Texture::Volume { span, .. } => span,
         }
     }
 
@@ -663,6 +667,7 @@ impl Texture {
             Texture::Checkerboard { .. } => "checkerboard",
             Texture::RawConstant { .. } => "rawconstant",
             Texture::MeshAttribute { .. } => "mesh_attribute",
+            Texture::Volume { .. } => "volume",
         }
     }
 }

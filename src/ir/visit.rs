@@ -8,7 +8,9 @@
 //! read-only walk reports a two-sided BSDF given once (front == back) once; the mutable one
 //! visits both sides, so both stay the same.
 
-use super::{Bsdf, ConductorIor, Emitter, Fluorescence, Roughness, Scene, SpectrumDesc, Texture};
+use super::{
+    Bsdf, ConductorIor, Emitter, Fluorescence, Roughness, Scene, SpectrumDesc, Texture, Volume,
+};
 use crate::diag::Span;
 
 /// What a spectrum stands for where it sits.
@@ -52,9 +54,18 @@ macro_rules! walkers {
 
         fn $texture(t: &$($m)? Texture, role: Role, f: &mut dyn FnMut($item<'_>)) {
             f($item::Texture(&$($m)? *t));
-            if let Texture::Checkerboard { color0, color1, .. } = t {
-                $spectrum(color0, role, f);
-                $spectrum(color1, role, f);
+            match t {
+                Texture::Checkerboard { color0, color1, .. } => {
+                    $spectrum(color0, role, f);
+                    $spectrum(color1, role, f);
+                }
+                Texture::Volume { volume, .. } => match &$($m)? **volume {
+                    Volume::Value(value) | Volume::Const { value, .. } => {
+                        $spectrum(value, role, f)
+                    }
+                    Volume::Grid(_) => {}
+                },
+                _ => {}
             }
         }
 

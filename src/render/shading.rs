@@ -16,6 +16,8 @@ pub struct ShadingPoint {
     /// The mesh triangle and barycentrics (b1, b2), for `mesh_attribute` textures.
     pub face: u32,
     pub bary: Vec2,
+    /// The point in the (camera-centred) world, for `volume` textures.
+    pub p: Vec3,
 }
 
 impl ShadingPoint {
@@ -28,6 +30,7 @@ impl ShadingPoint {
             ng: hit.frame.to_local(hit.ng),
             face: hit.face,
             bary: hit.bary,
+            p: hit.p,
         }
     }
 }

@@ -8,6 +8,7 @@
 //! Jakob–Hanika coefficients (from the table) when the image is loaded, and a bilinear lookup evaluates the
 //! four texels' spectra and interpolates those (not the RGB); `raw` keeps the stored numbers.
 
+use super::medium::Field;
 use crate::raster::{TexFilter, TexWrap};
 use crate::spectral::jakob_hanika::sigmoid_eval;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
@@ -26,15 +27,18 @@ pub enum Tex {
     RawRgb(Vec3),
     /// Mitsuba's `mesh_attribute`, bound to the mesh of the shape that carries the BSDF.
     MeshAttribute(Arc<MeshAttr>),
+    /// Mitsuba's `volume`: a volume (constant or grid) read at the point's world position.
+    Volume(Arc<Field>),
 }
 
-/// Where a texture is read: the surface's uv, and for mesh attributes the triangle and
-/// its barycentrics (b1, b2).
+/// Where a texture is read: the surface's uv, for mesh attributes the triangle and its
+/// barycentrics (b1, b2), for volumes the point in the (camera-centred) world.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct TexCoord {
     pub uv: Vec2,
     pub face: u32,
     pub bary: Vec2,
+    pub p: Vec3,
 }
 
 impl From<Vec2> for TexCoord {
@@ -52,6 +56,7 @@ impl From<&super::shading::ShadingPoint> for TexCoord {
             uv: sp.uv,
             face: sp.face,
             bary: sp.bary,
+            p: sp.p,
         }
     }
 }
@@ -62,6 +67,7 @@ impl From<&crate::geometry::SurfaceHit> for TexCoord {
             uv: h.uv,
             face: h.face,
             bary: h.bary,
+            p: h.p,
         }
     }
 }
@@ -388,6 +394,7 @@ impl Tex {
             }
             Tex::RawRgb(v) => SampledSpectrum::splat(luminance(*v)),
             Tex::MeshAttribute(m) => m.eval(&tc, wl),
+            Tex::Volume(f) => f.eval(tc.p, wl),
         }
     }
 
@@ -409,6 +416,7 @@ impl Tex {
             }
             Tex::RawRgb(v) => luminance(*v),
             Tex::MeshAttribute(m) => m.eval_1(&tc),
+            Tex::Volume(f) => f.eval_1(tc.p),
         }
     }
 

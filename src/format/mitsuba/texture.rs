@@ -1,7 +1,8 @@
 //! Texture plugins: `bitmap` (a file path and how it is sampled; the image is read at bind
-//! time), `checkerboard`, `rawconstant`, `mesh_attribute`.
+//! time), `checkerboard`, `rawconstant`, `mesh_attribute`, `volume` (a nested
+//! `constvolume` or `gridvolume` read at the surface point's world position).
 
-use super::props::{Props, SpecUse, Value};
+use super::props::{Object, Props, SpecUse, Value};
 use super::scene::{Reader, display_dir};
 use super::write::{Use, Writer, esc};
 use super::xml::{Node, resolve_file};
@@ -23,6 +24,9 @@ pub(crate) const PLUGINS: &[(&str, Reader<Texture>)] = &[
     }),
     ("mesh_attribute", |p, s| {
         texture(p, s.node, "mesh_attribute", s.search_paths)
+    }),
+    ("volume", |p, s| {
+        texture(p, s.node, "volume", s.search_paths)
     }),
 ];
 
@@ -145,6 +149,36 @@ fn texture(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Re
             props.finish(&["name", "scale"])?;
             Texture::MeshAttribute { name, scale, span }
         }
+        "volume" => {
+            // Mitsuba 3.9.1 reads `volume` as an object only (a float or colour there is
+            // "the wrong type (expected object)"), and has no usable default.
+            let volume = match props.find("volume") {
+                Some(p) => match &p.value {
+                    Value::Object(Object::Volume(v)) => {
+                        p.used.set(true);
+                        v.clone()
+                    }
+                    _ => {
+                        return Err(props.wrong_type(
+                            p,
+                            "a nested <volume> (Mitsuba 3.9.1 takes no float, <rgb> or <spectrum> here: wrap it in a constvolume)",
+                        ));
+                    }
+                },
+                None => {
+                    return Err(Diagnostic::at(
+                        &node.span,
+                        "texture \"volume\" needs a nested volume",
+                    )
+                    .with_hint("add <volume type=\"gridvolume\" name=\"volume\"> (or a constvolume) inside it"));
+                }
+            };
+            props.finish(&["volume"])?;
+            Texture::Volume {
+                volume: Box::new(volume),
+                span,
+            }
+        }
         _ => unreachable!(),
     };
     Ok(t)
@@ -233,6 +267,7 @@ impl Writer<'_> {
                     self.float("scale", *scale, span, "the mesh_attribute scale")?;
                 }
             }
+            Texture::Volume { volume, span } => self.volume("volume", volume, span)?,
         }
         self.close("texture");
         Ok(())

@@ -1092,6 +1092,11 @@ impl W {
             Texture::MeshAttribute { .. } => {
                 return unsupported("as a reflectance (spektral writes no POV-Ray vertex colours)");
             }
+            Texture::Volume { .. } => {
+                return unsupported(
+                    "(a volume read at world positions; POV-Ray's density files are for media)",
+                );
+            }
         };
         self.note(format!(
             "{span}: the {} texture is mapped with POV-Ray's uv_mapping, whose uv on spheres and boxes differs from Mitsuba's",

@@ -49,6 +49,9 @@ struct Cx<'a> {
     mesh_attrs: Vec<(textures::MeshAttrKey, Arc<texture::MeshAttr>)>,
     /// BFC re-radiation matrices already parsed, by file: shapes that use one share it.
     reradiation: Vec<(std::path::PathBuf, Arc<crate::spectral::bfc::Reradiation>)>,
+    /// World → the camera-centred frame the world is bound in (volume textures place
+    /// their volumes with it).
+    recentre: DMat4,
     /// Rough coatings already tabulated, by (distribution, α bits, η bits).
     coatings: Vec<(
         (super::bsdf::microfacet::MicrofacetType, u32, u32),
@@ -82,6 +85,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         shape_mesh: None,
         mesh_attrs: Vec::new(),
         reradiation: Vec::new(),
+        recentre,
         coatings: Vec::new(),
     };
 

@@ -8,6 +8,8 @@ use crate::diag::{Diagnostic, Result, Span};
 use crate::ir;
 use crate::ir::resolve::Role;
 use crate::raster::{TexFilter, TexWrap};
+use crate::render::medium::Field;
+use crate::render::medium::grid::GridData;
 use crate::render::texture::{self, Tex};
 use crate::spectral::colorimetry::Upsampling;
 use glam::Vec3;
@@ -71,6 +73,9 @@ pub(super) fn bind_tex(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut C
         },
         ir::Texture::MeshAttribute { name, scale, span } => {
             bind_mesh_attribute(name, *scale, span, false, cx)?
+        }
+        ir::Texture::Volume { volume, span } => {
+            Tex::Volume(Arc::new(super::media::bind_field(volume, span, cx)?))
         }
     })
 }
@@ -202,6 +207,19 @@ pub(super) fn bind_float_tex(
             ir::Texture::MeshAttribute { name, scale, span } => {
                 bind_mesh_attribute(name, *scale, span, true, cx)
             }
+            ir::Texture::Volume { volume, span } => {
+                let field = super::media::bind_field(volume, span, cx)?;
+                if let Field::Grid(g) = &field {
+                    if let GridData::Spectral(_) = g.data {
+                        return Err(Diagnostic::at(
+                            span,
+                            format!("{what} reads one number, but this volume texture's grid has three channels"),
+                        )
+                        .with_hint("use a one-channel gridvolume"));
+                    }
+                }
+                Ok(Tex::Volume(Arc::new(field)))
+            }
         },
         _ => Err(Diagnostic::at(
             span,
@@ -234,6 +252,10 @@ pub(super) fn bind_rgb_tex(t: &ir::Texture, cx: &mut Cx) -> Result<Tex> {
         ir::Texture::MeshAttribute { span, .. } => Err(Diagnostic::at(
             span,
             "a mesh_attribute cannot serve as a normal map in spektral",
+        )),
+        ir::Texture::Volume { span, .. } => Err(Diagnostic::at(
+            span,
+            "a volume texture cannot serve as a normal map in spektral",
         )),
     }
 }

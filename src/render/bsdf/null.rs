@@ -120,6 +120,7 @@ mod tests {
         ng: Vec3::Z,
         face: 0,
         bary: Vec2::ZERO,
+        p: Vec3::ZERO,
     };
 
     #[test]

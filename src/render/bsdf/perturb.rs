@@ -91,6 +91,7 @@ pub fn nested_point(sp: &ShadingPoint, f: &Frame) -> ShadingPoint {
         ng: f.to_local(sp.ng),
         face: sp.face,
         bary: sp.bary,
+        p: sp.p,
     }
 }
 

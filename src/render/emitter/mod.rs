@@ -128,6 +128,7 @@ impl Emitter {
                             uv: s.uv,
                             face: s.face,
                             bary: s.bary,
+                            p: s.p,
                         },
                         wl,
                     ) / pdf,

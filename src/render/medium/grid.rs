@@ -119,6 +119,16 @@ impl Grid {
             }
         }
     }
+
+    /// One number at `p` (world), as a scalar texture reads it (`eval_1`): a one-channel
+    /// grid's value (an RGB grid's at 550 nm; bind refuses RGB grids where one number is read).
+    pub fn eval_1(&self, p: Vec3) -> f32 {
+        let wl = Wavelengths {
+            lambda: [550.0; N_WAVELENGTHS],
+            pdf: [1.0; N_WAVELENGTHS],
+        };
+        self.eval(p, &wl).0[0]
+    }
 }
 
 #[cfg(test)]

@@ -29,6 +29,15 @@ impl Field {
             Field::Grid(g) => g.eval(p, wl),
         }
     }
+
+    /// One number at `p` (a scalar texture's `eval_1`).
+    #[inline]
+    pub fn eval_1(&self, p: Vec3) -> f32 {
+        match self {
+            Field::Constant(s) => s.is_constant().unwrap_or_else(|| s.eval_at(550.0)),
+            Field::Grid(g) => g.eval_1(p),
+        }
+    }
 }
 
 #[derive(Clone, Debug)]
