@@ -276,6 +276,30 @@ fn bad_grids_are_located_errors() {
         .to_string();
     assert!(e.contains("scene.xml:4:"), "{e}");
     assert!(e.contains("voxel (0, 1, 0)") && e.contains("-0.25"), "{e}");
+    // NaN and infinite voxels (a broken simulation's output) are refused the same way, by
+    // position, before any of them can reach a majorant or the film.
+    for (bad, shown) in [(f32::NAN, "NaN"), (f32::INFINITY, "inf")] {
+        let grid = spektral::geometry::volgrid::VolumeGrid {
+            values: vec![0.5, 1.0, 0.0, bad],
+            ..grid.clone()
+        };
+        std::fs::write(
+            dir.join("bad.vol"),
+            spektral::geometry::volgrid::write(&grid),
+        )
+        .unwrap();
+        std::fs::write(&path, scene("bad.vol")).unwrap();
+        let ir = spektral::format::mitsuba::load_file(&path, &[]).unwrap();
+        let e = spektral::render::bind(&ir)
+            .err()
+            .unwrap_or_else(|| panic!("a {shown} voxel was accepted"))
+            .to_string();
+        assert!(e.contains("scene.xml:4:"), "{e}");
+        assert!(
+            e.contains("voxel (1, 1, 0)") && e.contains(shown) && e.contains("finite"),
+            "{e}"
+        );
+    }
     std::fs::write(&path, scene("missing.vol")).unwrap();
     let e = spektral::format::mitsuba::load_file(&path, &[])
         .err()
