@@ -54,6 +54,7 @@ const SP: ShadingPoint = ShadingPoint {
     ng: Vec3::Z,
     face: 0,
     bary: Vec2::ZERO,
+    p: Vec3::ZERO,
 };
 
 #[test]
