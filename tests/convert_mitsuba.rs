@@ -102,6 +102,10 @@ fn normalise_texture(t: &mut spektral::ir::Texture) {
         Texture::Checkerboard { span, .. }
         | Texture::RawConstant { span, .. }
         | Texture::MeshAttribute { span, .. } => *span = Span::synthetic("-"),
+        Texture::Volume { volume, span } => {
+            *span = Span::synthetic("-");
+            normalise_volume(volume);
+        }
     }
 }
 
@@ -127,23 +131,26 @@ fn normalise_emitter(e: &mut Emitter) {
 }
 
 fn normalise_medium(m: &mut spektral::ir::Medium) {
-    use spektral::ir::Volume;
     m.span = Span::synthetic("-");
-    for v in [&mut m.sigma_t, &mut m.albedo] {
-        match v {
-            Volume::Value(_) => {}
-            Volume::Const { span, to_world, .. } => {
-                *span = Span::synthetic("-");
-                *to_world = unsigned_zeros(*to_world);
-            }
-            Volume::Grid(g) => {
-                g.span = Span::synthetic("-");
-                g.to_world = unsigned_zeros(g.to_world);
-                g.path = g
-                    .path
-                    .canonicalize()
-                    .unwrap_or_else(|e| panic!("{}: {e}", g.path.display()));
-            }
+    normalise_volume(&mut m.sigma_t);
+    normalise_volume(&mut m.albedo);
+}
+
+fn normalise_volume(v: &mut spektral::ir::Volume) {
+    use spektral::ir::Volume;
+    match v {
+        Volume::Value(_) => {}
+        Volume::Const { span, to_world, .. } => {
+            *span = Span::synthetic("-");
+            *to_world = unsigned_zeros(*to_world);
+        }
+        Volume::Grid(g) => {
+            g.span = Span::synthetic("-");
+            g.to_world = unsigned_zeros(g.to_world);
+            g.path = g
+                .path
+                .canonicalize()
+                .unwrap_or_else(|e| panic!("{}: {e}", g.path.display()));
         }
     }
 }
