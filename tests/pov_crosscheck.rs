@@ -323,6 +323,10 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ("media-grid.xml", "medium \"smoke\" has no POV-Ray form"),
     ("media-phases.xml", "medium \"hg\" has no POV-Ray form"),
     (
+        "texture-volume.xml",
+        "a volume texture (a volume read at world positions; POV-Ray's density files are for media) has no POV-Ray form",
+    ),
+    (
         "camera-offset.xml",
         "a principal point offset (an off-centre image plane) has no POV-Ray translation yet",
     ),
