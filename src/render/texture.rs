@@ -661,6 +661,7 @@ mod tests {
             uv: Vec2::ZERO,
             face: 0,
             bary: Vec2::new(0.2, 0.3),
+            p: Vec3::ZERO,
         };
         let got = vert.eval(&tc, &wl);
         for (i, &l) in wl.lambda.iter().enumerate() {
