@@ -206,6 +206,12 @@ GOLDEN = {
     "integrator-prb-projective": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
     "integrator-direct-projective": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
     "integrator-prbvolpath": dict(spp=16, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
+    # The `volume` texture: grids read at surface points
+    "texture-volume": dict(
+        spp=64,
+        k=32,
+        deps=["scenes/golden/volumes/density.vol", "scenes/golden/volumes/albedo-rgb.vol"],
+    ),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),

@@ -325,6 +325,10 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ("integrator-prbvolpath.xml", "homogeneous medium has no POV-Ray form"),
     ("pplastic.xml", "a checkerboard texture has no POV-Ray form here"),
     (
+        "texture-volume.xml",
+        "a volume texture (a volume read at world positions; POV-Ray's density files are for media) has no POV-Ray form",
+    ),
+    (
         "camera-offset.xml",
         "a principal point offset (an off-centre image plane) has no POV-Ray translation yet",
     ),
