@@ -141,6 +141,38 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             "integrator  moment around {}: the image, then its first and second moments as {name}.X/Y/Z and m2_{name}.X/Y/Z; max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",
             inner.plugin_name()
         ),
+        ir::Integrator::Aov {
+            outputs,
+            integrators,
+        } => {
+            let nested: Vec<String> = integrators
+                .iter()
+                .map(|(n, i)| format!("{n} ({})", i.plugin_name()))
+                .collect();
+            let outs: Vec<String> = outputs
+                .iter()
+                .map(|o| format!("{}:{}", o.name, o.kind.name()))
+                .collect();
+            writeln!(
+                s,
+                "integrator  aov: the film is {}; then each nested integrator's R/G/B/A ({}), then {}; max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",
+                if integrators.is_empty() {
+                    "black (no nested integrator)"
+                } else {
+                    "the first nested integrator's image"
+                },
+                if nested.is_empty() {
+                    "none".to_string()
+                } else {
+                    nested.join(", ")
+                },
+                if outs.is_empty() {
+                    "no AOV".to_string()
+                } else {
+                    outs.join(", ")
+                }
+            )
+        }
         ir::Integrator::Path { .. } => writeln!(
             s,
             "integrator  path: max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}"

@@ -140,9 +140,10 @@ pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u
         ));
     }
     let stokes = scene.integrator.is_stokes();
-    let images = if stokes { 4 } else { 1 };
-    let channels =
-        film::channel_names(film.pixel_format).len() as u64 + if stokes { 12 } else { 0 };
+    // Stokes S1..S3, a second moment, AOV images: kept beside the film's own.
+    let (extra_images, extra_channels) = scene.integrator.extra_images_and_channels();
+    let images = 1 + extra_images;
+    let channels = film::channel_names(film.pixel_format).len() as u64 + extra_channels;
     let border = film::ReconstructionFilter::new(film.filter).border();
     let batches = batches.clamp(1, spp) as u64;
     let need = film::memory_bytes(pixels, images, channels, batches, render::TILE, border);
@@ -153,7 +154,13 @@ pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u
                 "a {}×{} film{} needs {} of memory, more than the {} allowed",
                 window.width,
                 window.height,
-                if stokes { " with Stokes images" } else { "" },
+                if stokes {
+                    " with Stokes images"
+                } else if extra_images > 0 {
+                    " with its integrator's extra images"
+                } else {
+                    ""
+                },
                 files::human_bytes(need),
                 files::human_bytes(max_film_bytes)
             ),

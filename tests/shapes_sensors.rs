@@ -570,3 +570,61 @@ fn conductor_rgb_clamp_noted_once_per_value() {
     // One for the shared η, one for the shared k.
     assert_eq!(clamped.len(), 2, "{clamped:#?}");
 }
+
+/// The `aov` integrator: the shape index counts the scene's shapes from 1 in file order (as
+/// Mitsuba 3.9.1's JIT variants number them; its scalar variants number them in whatever
+/// order they were built, so the golden scene leaves this AOV out), the triangle index
+/// counts in the mesh, 0 where the ray meets nothing; and the film's image is the first
+/// nested integrator's, sample for sample the image it renders on its own.
+#[test]
+fn aov_indices_count_shapes_from_one_and_film_is_the_nested_image() {
+    let shapes = r#"
+  <shape type="sphere"><point name="center" x="-1.2" y="0" z="0"/><float name="radius" value="0.5"/></shape>
+  <shape type="cube"><transform name="to_world"><scale value="0.5"/><translate x="1.2"/></transform></shape>"#;
+    let aov = scene_with(shapes).replace(
+        "<sensor",
+        r#"<integrator type="aov"><string name="aovs" value="si:shape_index, pi:prim_index"/>
+             <integrator type="path" name="pt"/></integrator><sensor"#,
+    );
+    let aov = aov.replace("</film>", r#"<rfilter type="box"/></film>"#);
+    let plain = aov.replace(
+        "<string name=\"aovs\" value=\"si:shape_index, pi:prim_index\"/>",
+        "",
+    );
+    let plain = plain.replace(
+        r#"<integrator type="aov">
+             <integrator type="path" name="pt"/></integrator>"#,
+        r#"<integrator type="path"/>"#,
+    );
+    assert!(!plain.contains("aov"), "{plain}");
+    let (_, r) = common::render_scene(&common::load_xml(&aov), 4, 7);
+    let (_, p) = common::render_scene(&common::load_xml(&plain), 4, 7);
+    let (names, rows) = r.develop(spektral::ir::PixelFormat::Rgb);
+    assert_eq!(
+        names,
+        [
+            "R", "G", "B", "pt.R", "pt.G", "pt.B", "pt.A", "si.I", "pi.I"
+        ]
+    );
+    let (_, plain_rows) = p.develop(spektral::ir::PixelFormat::Rgb);
+    for (a, b) in rows.iter().zip(&plain_rows) {
+        assert_eq!(
+            &a[..3],
+            &b[..3],
+            "the film is the nested path tracer's image"
+        );
+        assert_eq!(&a[..3], &a[3..6], "pt.R/G/B repeat the film's");
+    }
+    // Pixel centres: row 8 of 16 crosses both shapes.
+    let at = |x: usize| &rows[8 * 16 + x];
+    let (left, centre, right) = (at(3), at(8), at(12));
+    // The camera looks down −z from +z, so world +x is on the image's right.
+    assert_eq!(left[7], 1.0, "sphere, the first shape: {left:?}");
+    assert_eq!(right[7], 2.0, "cube, the second shape: {right:?}");
+    assert_eq!(centre[7], 0.0, "nothing between them: {centre:?}");
+    assert_eq!(left[8], 0.0, "a sphere has one primitive");
+    assert!(
+        right[8] == right[8].round() && (0.0..12.0).contains(&right[8]),
+        "a cube triangle: {right:?}"
+    );
+}

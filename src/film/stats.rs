@@ -82,8 +82,14 @@ pub struct MeanTestReport {
     pub passed: bool,
 }
 
+///
+/// The images are float32, so means closer than float32's resolution of them are equal: the
+/// standard error is at least one float32 epsilon of the larger mean (a channel that is 1 in
+/// every pixel, such as an alpha, has a spread of rounding noise only: 1 − 1.2e-8 in
+/// Mitsuba's image against spektral's 1 is no difference).
 pub fn mean_test(mean_a: f64, se_a: f64, mean_b: f64, se_b: f64, bound: f64) -> MeanTestReport {
-    let se = (se_a * se_a + se_b * se_b).sqrt();
+    let resolution = f32::EPSILON as f64 * mean_a.abs().max(mean_b.abs());
+    let se = (se_a * se_a + se_b * se_b).sqrt().max(resolution);
     let sigmas = if se > 0.0 {
         (mean_a - mean_b).abs() / se
     } else if mean_a == mean_b {

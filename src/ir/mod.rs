@@ -73,6 +73,89 @@ pub enum Integrator {
         hide_emitters: bool,
         spectral_mis: bool,
     },
+    /// Mitsuba's `aov`: the film's channels are the first nested integrator's image (black,
+    /// alpha 0, without one), then `{name}.R/G/B/A` of each nested integrator (by its name,
+    /// `_arg_N` when unnamed), then the `outputs` in the order written.
+    Aov {
+        outputs: Vec<AovOutput>,
+        integrators: Vec<(String, Integrator)>,
+    },
+}
+
+/// One arbitrary output variable of the `aov` integrator: its channel prefix and what it
+/// holds at the surface the camera ray sees first (0 where it sees none).
+#[derive(Clone, Debug, PartialEq)]
+pub struct AovOutput {
+    pub name: String,
+    pub kind: AovKind,
+}
+
+/// What an AOV holds (Mitsuba's AOV types that spektral writes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AovKind {
+    /// The BSDF's diffuse reflectance (Mitsuba's `eval_diffuse_reflectance`), linear sRGB.
+    Albedo,
+    /// The ray's distance to the hit, from where the camera ray starts (the near plane).
+    Depth,
+    Position,
+    Uv,
+    GeoNormal,
+    ShNormal,
+    DpDu,
+    DpDv,
+    /// The triangle's index in its mesh (0 on analytic shapes).
+    PrimIndex,
+    /// The shape's index in the scene counted from 1 (0 for no hit).
+    ShapeIndex,
+}
+
+impl AovKind {
+    /// By Mitsuba's type name.
+    pub fn from_name(name: &str) -> Option<AovKind> {
+        Some(match name {
+            "albedo" => AovKind::Albedo,
+            "depth" => AovKind::Depth,
+            "position" => AovKind::Position,
+            "uv" => AovKind::Uv,
+            "geo_normal" => AovKind::GeoNormal,
+            "sh_normal" => AovKind::ShNormal,
+            "dp_du" => AovKind::DpDu,
+            "dp_dv" => AovKind::DpDv,
+            "prim_index" => AovKind::PrimIndex,
+            "shape_index" => AovKind::ShapeIndex,
+            _ => return None,
+        })
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            AovKind::Albedo => "albedo",
+            AovKind::Depth => "depth",
+            AovKind::Position => "position",
+            AovKind::Uv => "uv",
+            AovKind::GeoNormal => "geo_normal",
+            AovKind::ShNormal => "sh_normal",
+            AovKind::DpDu => "dp_du",
+            AovKind::DpDv => "dp_dv",
+            AovKind::PrimIndex => "prim_index",
+            AovKind::ShapeIndex => "shape_index",
+        }
+    }
+
+    /// The channel suffixes Mitsuba writes after `{name}.`.
+    pub fn components(self) -> &'static [&'static str] {
+        match self {
+            AovKind::Albedo => &["R", "G", "B"],
+            AovKind::Depth => &["T"],
+            AovKind::Uv => &["U", "V"],
+            AovKind::PrimIndex | AovKind::ShapeIndex => &["I"],
+            AovKind::Position
+            | AovKind::GeoNormal
+            | AovKind::ShNormal
+            | AovKind::DpDu
+            | AovKind::DpDv => &["X", "Y", "Z"],
+        }
+    }
 }
 
 impl Integrator {
@@ -93,6 +176,10 @@ impl Integrator {
             } => (*max_depth, *rr_depth, *hide_emitters),
             Integrator::Direct { hide_emitters, .. } => (2, u32::MAX, *hide_emitters),
             Integrator::Stokes { inner } | Integrator::Moment { inner, .. } => inner.as_path(),
+            Integrator::Aov { integrators, .. } => match integrators.first() {
+                Some((_, inner)) => inner.as_path(),
+                None => (-1, 5, false),
+            },
             Integrator::VolPath {
                 max_depth,
                 rr_depth,
@@ -110,6 +197,7 @@ impl Integrator {
             Integrator::Direct { .. } => "direct",
             Integrator::Stokes { .. } => "stokes",
             Integrator::Moment { .. } => "moment",
+            Integrator::Aov { .. } => "aov",
             Integrator::VolPath {
                 spectral_mis: false,
                 ..
@@ -121,6 +209,38 @@ impl Integrator {
     /// True when the scene asks for Stokes output.
     pub fn is_stokes(&self) -> bool {
         matches!(self, Integrator::Stokes { .. })
+    }
+
+    /// The integrator that traces the film's image: the one inside a wrapper (the first of
+    /// `aov`'s; None when `aov` nests none).
+    pub fn traced(&self) -> Option<&Integrator> {
+        match self {
+            Integrator::Stokes { inner } | Integrator::Moment { inner, .. } => Some(inner),
+            Integrator::Aov { integrators, .. } => integrators.first().map(|(_, i)| i),
+            _ => Some(self),
+        }
+    }
+
+    /// The images a render keeps beside the film's own, and the channels they add to the
+    /// output: Stokes S1..S3, a moment's second moment, an AOV's per output and per nested
+    /// integrator beyond the first.
+    pub fn extra_images_and_channels(&self) -> (u64, u64) {
+        match self {
+            Integrator::Stokes { .. } => (3, 12),
+            Integrator::Moment { .. } => (1, 6),
+            Integrator::Aov {
+                outputs,
+                integrators,
+            } => (
+                (outputs.len() + integrators.len().saturating_sub(1)) as u64,
+                (4 * integrators.len()
+                    + outputs
+                        .iter()
+                        .map(|o| o.kind.components().len())
+                        .sum::<usize>()) as u64,
+            ),
+            _ => (0, 0),
+        }
     }
 }
 

@@ -30,14 +30,14 @@ pub fn li(
     let select_pdf = world.emitter_select_pdf();
     let mut result = SampledSpectrum::ZERO;
     let Some(hit) = world.accel.intersect(&ray) else {
-        let mut alpha = 0.0;
         if !settings.hide_emitters {
             for e in world.emitters.iter().filter(|e| e.is_infinite()) {
                 result += e.eval_infinite(ray.d, &*wl, select_pdf).0;
-                alpha = 1.0;
             }
         }
-        return (result, alpha);
+        // Mitsuba 3.9.1's direct integrator: alpha is 1 where the camera ray hits a
+        // surface only (an environment seen directly leaves it 0, unlike `path`).
+        return (result, 0.0);
     };
     let shape = hit.shape as usize;
     let emitter_of = |shape: usize| world.shape_emitter[shape].map(|i| &world.emitters[i as usize]);

@@ -2,6 +2,7 @@
 //! batches (each a randomization of the sampler's pattern) whose spread gives the variance
 //! of the result.
 
+pub mod aov;
 pub mod bind;
 pub mod bsdf;
 pub mod camera;
@@ -54,6 +55,8 @@ pub struct RenderResult {
     /// With the `moment` integrator: its name and the image of each sample's squared X, Y,
     /// Z (the second moment; the first is `image`'s X, Y, Z).
     pub moment: Option<(String, FilmImage)>,
+    /// With the `aov` integrator: its extra channels, in Mitsuba's order.
+    pub aov: Vec<aov::AovImage>,
     pub stats: RenderStats,
 }
 
@@ -67,6 +70,17 @@ impl RenderResult {
         std::iter::once(&self.image).chain(&self.stokes).collect()
     }
 
+    /// A result of the film's image alone.
+    fn plain(image: FilmImage, stats: RenderStats) -> RenderResult {
+        RenderResult {
+            image,
+            stokes: Vec::new(),
+            moment: None,
+            aov: Vec::new(),
+            stats,
+        }
+    }
+
     fn join(
         &self,
         format: PixelFormat,
@@ -74,31 +88,36 @@ impl RenderResult {
     ) -> (Vec<String>, Vec<Vec<f32>>) {
         let (names, mut rows) = f(&self.image, format);
         let mut names: Vec<String> = names.into_iter().map(String::from).collect();
-        let extend = |rows: &mut Vec<Vec<f32>>, img: &FilmImage, format| {
+        let extend = |rows: &mut Vec<Vec<f32>>, img: &FilmImage, format, keep: usize| {
             let (_, extra) = f(img, format);
             for (row, e) in rows.iter_mut().zip(extra) {
-                row.extend(e);
+                row.extend(&e[..keep.min(e.len())]);
             }
         };
         if !self.stokes.is_empty() {
             names.extend(STOKES_CHANNELS.map(String::from));
             for img in self.all_images() {
-                extend(&mut rows, img, PixelFormat::Rgb);
+                extend(&mut rows, img, PixelFormat::Rgb, 3);
             }
         }
         if let Some((name, m2)) = &self.moment {
             for prefix in [name.clone(), format!("m2_{name}")] {
                 names.extend(["X", "Y", "Z"].map(|c| format!("{prefix}.{c}")));
             }
-            extend(&mut rows, &self.image, PixelFormat::Xyz);
-            extend(&mut rows, m2, PixelFormat::Xyz);
+            extend(&mut rows, &self.image, PixelFormat::Xyz, 3);
+            extend(&mut rows, m2, PixelFormat::Xyz, 3);
+        }
+        for a in &self.aov {
+            names.extend(a.names.iter().cloned());
+            let (format, keep) = a.channels();
+            extend(&mut rows, &a.image, format, keep);
         }
         (names, rows)
     }
 
     /// Channel names and per-pixel values: the film's channels, then S0.R..S3.B when the
-    /// integrator is `stokes`, or `{name}.X..Z` and `m2_{name}.X..Z` when it is `moment`
-    /// (as Mitsuba writes them).
+    /// integrator is `stokes`, `{name}.X..Z` and `m2_{name}.X..Z` when it is `moment`, or
+    /// the AOV channels when it is `aov` (as Mitsuba writes them).
     pub fn develop(&self, format: PixelFormat) -> (Vec<String>, Vec<Vec<f32>>) {
         self.join(format, |i, f| i.develop(f))
     }
@@ -111,26 +130,24 @@ impl RenderResult {
     /// Per batch, the image mean of each channel of [`RenderResult::develop`].
     pub fn batch_image_means(&self, format: PixelFormat) -> Vec<Vec<f32>> {
         let mut means = self.image.batch_image_means(format);
+        let mut extend = |img: &FilmImage, format, keep: usize| {
+            for (m, e) in means.iter_mut().zip(img.batch_image_means(format)) {
+                m.extend(&e[..keep.min(e.len())]);
+            }
+        };
         if let Some((_, m2)) = &self.moment {
             for img in [&self.image, m2] {
-                for (m, e) in means
-                    .iter_mut()
-                    .zip(img.batch_image_means(PixelFormat::Xyz))
-                {
-                    m.extend(e);
-                }
+                extend(img, PixelFormat::Xyz, 3);
             }
-            return means;
         }
         if !self.stokes.is_empty() {
             for img in self.all_images() {
-                for (m, e) in means
-                    .iter_mut()
-                    .zip(img.batch_image_means(PixelFormat::Rgb))
-                {
-                    m.extend(e);
-                }
+                extend(img, PixelFormat::Rgb, 3);
             }
+        }
+        for a in &self.aov {
+            let (format, keep) = a.channels();
+            extend(&a.image, format, keep);
         }
         means
     }
@@ -161,6 +178,9 @@ pub fn describe_batches(pattern: Pattern, spp: u32, batches: u32) -> String {
     }
 }
 
+/// One image's share of a sample: XYZ (or, for an AOV, up to three plain values) and alpha.
+pub(crate) type Splat = ([f32; 3], f32);
+
 /// Renders the world. Deterministic for a given seed whatever the number of threads.
 ///
 /// A world with polarizing elements, or whose integrator is `stokes`, is traced in the
@@ -169,86 +189,62 @@ pub fn describe_batches(pattern: Pattern, spp: u32, batches: u32) -> String {
 pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
     let settings = world.integrator.path_settings();
     let up = world.camera.up();
+    if let Some(setup) = &world.aov {
+        return aov::render(world, setup, opts);
+    }
     if let Some(name) = &world.moment {
         // Two images of the same samples: X, Y, Z, and their squares.
-        let (images, stats) = render_images::<2>(world, opts, [false, true], |ray, wl, rng| {
-            let (l, alpha) = if world.polarized {
-                let (s, alpha) = path::li_generic::<polarization::MuellerSpectrum>(
-                    world, &settings, ray, wl, rng,
-                );
-                (s.0[0], alpha)
-            } else {
-                world.li(ray, wl, rng)
-            };
-            ([l, l], alpha)
+        let (images, stats) = render_images(world, opts, 2, |ray, wl, rng, out| {
+            let (l, alpha) = world.radiance(&world.integrator, ray, wl, rng);
+            let xyz = cie::spectrum_to_xyz(l, wl);
+            out[0] = (xyz, alpha);
+            out[1] = (xyz.map(|v| v * v), alpha);
         });
-        let [image, m2] = images;
+        let [image, m2]: [FilmImage; 2] = images.try_into().expect("two images");
         return RenderResult {
-            image,
-            stokes: Vec::new(),
             moment: Some((name.clone(), m2)),
-            stats,
+            ..RenderResult::plain(image, stats)
         };
     }
     if world.stokes {
-        let (images, stats) = render_images::<4>(world, opts, [false; 4], |ray, wl, rng| {
+        let (images, stats) = render_images(world, opts, 4, |ray, wl, rng, out| {
             let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
-            (s.0, alpha)
+            for (o, s) in out.iter_mut().zip(s.0) {
+                *o = (cie::spectrum_to_xyz(s, wl), alpha);
+            }
         });
-        let [s0, s1, s2, s3] = images;
+        let mut images = images.into_iter();
+        let s0 = images.next().expect("four images");
         RenderResult {
-            image: s0,
-            stokes: vec![s1, s2, s3],
-            moment: None,
-            stats,
-        }
-    } else if world.polarized {
-        // Only S0 is kept, and S0 does not depend on the Stokes basis: no rotation needed.
-        let (images, stats) = render_images::<1>(world, opts, [false], |ray, wl, rng| {
-            let (s, alpha) =
-                path::li_generic::<polarization::MuellerSpectrum>(world, &settings, ray, wl, rng);
-            ([s.0[0]], alpha)
-        });
-        let [image] = images;
-        RenderResult {
-            image,
-            stokes: Vec::new(),
-            moment: None,
-            stats,
+            stokes: images.collect(),
+            ..RenderResult::plain(s0, stats)
         }
     } else {
-        let (images, stats) = render_images::<1>(world, opts, [false], |ray, wl, rng| {
-            let (l, alpha) = world.li(ray, wl, rng);
-            ([l], alpha)
+        // Polarized without `stokes`: only S0 is kept, and S0 does not depend on the Stokes
+        // basis (no rotation needed).
+        let (images, stats) = render_images(world, opts, 1, |ray, wl, rng, out| {
+            let (l, alpha) = world.radiance(&world.integrator, ray, wl, rng);
+            out[0] = (cie::spectrum_to_xyz(l, wl), alpha);
         });
-        let [image] = images;
-        RenderResult {
-            image,
-            stokes: Vec::new(),
-            moment: None,
-            stats,
-        }
+        let image = images.into_iter().next().expect("one image");
+        RenderResult::plain(image, stats)
     }
 }
 
-/// The tile loop: `N` images from one sample function (radiance, or S0..S3); image i
-/// splats each sample's X, Y, Z squared where `squared[i]` (a second moment).
+/// The tile loop: `n` images from one sample function, which writes each image's share of
+/// a sample into its slice (radiance as XYZ, S0..S3, a second moment, AOVs). A sample with
+/// any non-finite value is dropped from every image.
 ///
 /// One parallel loop over (batch, tile) pairs, claimed in order from an atomic counter, so
 /// no batch waits for another: a worker renders its tile's block alone and hands it to the
 /// [`Assembly`], which adds blocks into their batch in tile order and batches into the film
 /// in batch order (the same bits whatever the thread count).
-fn render_images<const N: usize>(
+pub(crate) fn render_images(
     world: &World,
     opts: &RenderOptions,
-    squared: [bool; N],
-    sample: impl Fn(
-        crate::geometry::Ray,
-        &mut Wavelengths,
-        &mut SampleStream,
-    ) -> ([crate::spectral::SampledSpectrum; N], f32)
-    + Sync,
-) -> ([FilmImage; N], RenderStats) {
+    n: usize,
+    sample: impl Fn(crate::geometry::Ray, &mut Wavelengths, &mut SampleStream, &mut [Splat]) + Sync,
+) -> (Vec<FilmImage>, RenderStats) {
     let start = Instant::now();
     let (w, h) = (world.film.width, world.film.height);
     let filter = world.film.reconstruction_filter();
@@ -287,9 +283,10 @@ fn render_images<const N: usize>(
     let bar = progress_bar(opts.progress, items as u64);
     let nonfinite = AtomicU64::new(0);
     let next = AtomicUsize::new(0);
-    let assembly = Mutex::new(Assembly::<N>::new(w, h, tiles.len()));
+    let assembly = Mutex::new(Assembly::new(w, h, tiles.len(), n));
     let needs_aperture = world.camera.needs_aperture_sample();
     let worker = || {
+        let mut out: Vec<Splat> = vec![([0.0; 3], 0.0); n];
         loop {
             let item = next.fetch_add(1, Ordering::Relaxed);
             if item >= items {
@@ -298,8 +295,9 @@ fn render_images<const N: usize>(
             let (b, t) = (item / tiles.len(), item % tiles.len());
             let (x0, y0, tw, th) = tiles[t];
             let set = &sets[b];
-            let mut blocks: [Block; N] =
-                std::array::from_fn(|_| Block::for_tile(x0, y0, tw, th, &filter));
+            let mut blocks: Vec<Block> = (0..n)
+                .map(|_| Block::for_tile(x0, y0, tw, th, &filter))
+                .collect();
             let mut bad = 0u64;
             for y in y0..y0 + th {
                 for x in x0..x0 + tw {
@@ -314,12 +312,13 @@ fn render_images<const N: usize>(
                             Vec2::ZERO
                         };
                         let ray = world.camera.generate_ray(pos, aperture);
-                        let (l, alpha) = sample(ray, &mut wl, &mut rng);
-                        let xyz = l.map(|l| cie::spectrum_to_xyz(l, &wl));
-                        if xyz.iter().flatten().all(|v| v.is_finite()) {
-                            for ((block, xyz), sq) in blocks.iter_mut().zip(xyz).zip(squared) {
-                                let xyz = if sq { xyz.map(|v| v * v) } else { xyz };
-                                block.splat(&filter, pos.x, pos.y, xyz, alpha);
+                        sample(ray, &mut wl, &mut rng, &mut out);
+                        if out
+                            .iter()
+                            .all(|(v, a)| v.iter().all(|v| v.is_finite()) && a.is_finite())
+                        {
+                            for (block, &(v, alpha)) in blocks.iter_mut().zip(&out) {
+                                block.splat(&filter, pos.x, pos.y, v, alpha);
                             }
                         } else {
                             bad += 1;
@@ -377,36 +376,36 @@ pub const TILE: u32 = 16;
 /// Puts finished blocks together in a fixed order: within a batch by tile index, batches
 /// into the film by batch index. Workers claim items in order, so only the few batches in
 /// flight are held at once.
-struct Assembly<const N: usize> {
+struct Assembly {
     width: u32,
     height: u32,
     tiles: usize,
-    images: [FilmImage; N],
+    images: Vec<FilmImage>,
     /// The first batch not yet in the film, and from it on, the batches in flight.
     first: usize,
-    open: VecDeque<OpenBatch<N>>,
+    open: VecDeque<OpenBatch>,
 }
 
-struct OpenBatch<const N: usize> {
-    images: Option<[BatchImage; N]>,
+struct OpenBatch {
+    images: Option<Vec<BatchImage>>,
     /// Tiles added so far (0..added), and the blocks that arrived ahead of their turn.
     added: usize,
-    waiting: BTreeMap<usize, [Block; N]>,
+    waiting: BTreeMap<usize, Vec<Block>>,
 }
 
-impl<const N: usize> Assembly<N> {
-    fn new(width: u32, height: u32, tiles: usize) -> Self {
+impl Assembly {
+    fn new(width: u32, height: u32, tiles: usize, n: usize) -> Self {
         Assembly {
             width,
             height,
             tiles,
-            images: std::array::from_fn(|_| FilmImage::new(width, height)),
+            images: (0..n).map(|_| FilmImage::new(width, height)).collect(),
             first: 0,
             open: VecDeque::new(),
         }
     }
 
-    fn add(&mut self, batch: usize, tile: usize, blocks: [Block; N]) {
+    fn add(&mut self, batch: usize, tile: usize, blocks: Vec<Block>) {
         let slot = batch - self.first;
         while self.open.len() <= slot {
             self.open.push_back(OpenBatch {
@@ -415,13 +414,13 @@ impl<const N: usize> Assembly<N> {
                 waiting: BTreeMap::new(),
             });
         }
-        let (w, h) = (self.width, self.height);
+        let (w, h, n) = (self.width, self.height, self.images.len());
         let open = &mut self.open[slot];
         open.waiting.insert(tile, blocks);
         while let Some(blocks) = open.waiting.remove(&open.added) {
             let images = open
                 .images
-                .get_or_insert_with(|| std::array::from_fn(|_| BatchImage::new(w, h)));
+                .get_or_insert_with(|| (0..n).map(|_| BatchImage::new(w, h)).collect());
             for (image, block) in images.iter_mut().zip(&blocks) {
                 image.add_block(block);
             }

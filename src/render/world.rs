@@ -41,6 +41,9 @@ pub struct World {
     pub stokes: bool,
     /// Write the first and second moments under this name (the `moment` integrator).
     pub moment: Option<String>,
+    /// The `aov` integrator's nested integrators and outputs (`integrator` is then its first
+    /// nested one).
+    pub aov: Option<super::aov::AovSetup>,
     /// The participating media (empty in a scene without any: nothing else is paid).
     pub media: Vec<Medium>,
     /// Per shape (empty when the scene has no media): the media inside and outside it.
@@ -150,17 +153,41 @@ impl World {
         self.accel.unoccluded(&shadow)
     }
 
-    /// Radiance and alpha along a camera ray, by the scene's integrator (scalar mode).
-    pub(crate) fn li(
+    /// Radiance and alpha along a camera ray by `integrator` (scalar mode).
+    fn li_by(
         &self,
+        integrator: &Integrator,
         ray: Ray,
         wl: &mut Wavelengths,
         rng: &mut SampleStream,
     ) -> (SampledSpectrum, f32) {
-        match &self.integrator {
+        match integrator {
             Integrator::Direct(settings) => direct::li(self, settings, ray, wl, rng),
             Integrator::Path(settings) => path::li(self, settings, ray, wl, rng),
             Integrator::VolPath(settings) => volpath::li(self, settings, ray, wl, rng),
+        }
+    }
+
+    /// Radiance (S0 in the polarized mode, whose paths follow `integrator`'s path
+    /// settings) and alpha along a camera ray by `integrator`.
+    pub(crate) fn radiance(
+        &self,
+        integrator: &Integrator,
+        ray: Ray,
+        wl: &mut Wavelengths,
+        rng: &mut SampleStream,
+    ) -> (SampledSpectrum, f32) {
+        if self.polarized {
+            let (s, alpha) = path::li_generic::<super::polarization::MuellerSpectrum>(
+                self,
+                &integrator.path_settings(),
+                ray,
+                wl,
+                rng,
+            );
+            (s.0[0], alpha)
+        } else {
+            self.li_by(integrator, ray, wl, rng)
         }
     }
 }

@@ -1,13 +1,14 @@
 //! Integrator plugins: `path`, `direct`, `ptracer`, `volpath`, `volpathmis` (media), and
 //! the wrappers `moment` (the nested integrator's image plus its first and second moments as
 //! extra channels, as Mitsuba writes them; Mitsuba's test suite uses it for variance images)
-//! and `stokes` (polarization).
+//! and `stokes` (polarization), and `aov` (its nested integrators' images and the
+//! arbitrary output variables listed in `aovs` as extra channels, in Mitsuba's layout).
 
 use super::props::{Object, Prop, Props};
 use super::scene::Reader;
 use super::write::{Writer, esc};
 use crate::diag::{Diagnostic, Result};
-use crate::ir::Integrator;
+use crate::ir::{AovKind, AovOutput, Integrator};
 
 /// The integrator types spektral reads, by XML name.
 pub(crate) const PLUGINS: &[(&str, Reader<Integrator>)] = &[
@@ -28,7 +29,86 @@ pub(crate) const PLUGINS: &[(&str, Reader<Integrator>)] = &[
             inner: Box::new(nested(p)?.0),
         })
     }),
+    ("aov", |p, _| aov(p)),
 ];
+
+/// Mitsuba 3.9.1's `aov`: `aovs` (required) lists `name:type` pairs separated by commas or
+/// spaces; any number of nested integrators (sampling ones: not `ptracer`).
+fn aov(props: &Props) -> Result<Integrator> {
+    let Some((list, prop)) = props.string("aovs")? else {
+        return Err(Diagnostic::at(
+            &props.span,
+            "integrator \"aov\" needs the string \"aovs\" (Mitsuba 3.9.1 requires it too)",
+        )
+        .with_hint("e.g. <string name=\"aovs\" value=\"dd:depth, nn:sh_normal\"/>"));
+    };
+    let mut outputs = Vec::new();
+    for item in list.split([',', ' ']).filter(|t| !t.is_empty()) {
+        let parts: Vec<&str> = item.split(':').filter(|t| !t.is_empty()).collect();
+        let [name, kind] = parts[..] else {
+            return Err(Diagnostic::at(
+                &prop.value_span,
+                format!("AOV \"{item}\" of integrator \"aov\" is not a <name>:<type> pair"),
+            )
+            .with_hint(
+                "e.g. \"dd:depth\"; Mitsuba 3.9.1 warns on it and then misreads it or crashes",
+            ));
+        };
+        let kind = AovKind::from_name(kind).ok_or_else(|| {
+            Diagnostic::at(
+                &prop.value_span,
+                format!("invalid AOV type \"{kind}\" in \"{item}\" (Mitsuba 3.9.1 refuses it too)"),
+            )
+            .with_hint(if kind == "duv_dx" || kind == "duv_dy" {
+                "spektral does not write the uv screen-space partials (duv_dx, duv_dy) yet".to_string()
+            } else {
+                "types: albedo, depth, position, uv, geo_normal, sh_normal, dp_du, dp_dv, prim_index, shape_index".to_string()
+            })
+        })?;
+        outputs.push(AovOutput {
+            name: name.to_string(),
+            kind,
+        });
+    }
+    props.boolean("hide_emitters", false)?;
+    let scheduling = scheduling(props, "aov")?;
+    let mut integrators = Vec::new();
+    for (o, p) in props.objects("integrator") {
+        match o {
+            Object::Integrator(Integrator::ParticleTracer { .. }) => {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    "integrator \"aov\" nests sampling integrators only, not ptracer (as in Mitsuba 3.9.1)",
+                ));
+            }
+            Object::Integrator(
+                i
+                @ (Integrator::Moment { .. } | Integrator::Stokes { .. } | Integrator::Aov { .. }),
+            ) => {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    format!(
+                        "integrator \"aov\" cannot nest a {} integrator in spektral",
+                        i.plugin_name()
+                    ),
+                ));
+            }
+            Object::Integrator(i) => integrators.push((p.name.clone(), i.clone())),
+            _ => unreachable!("objects of the integrator category are integrators"),
+        }
+    }
+    props.finish(
+        &[
+            &["aovs", "hide_emitters", "nested integrators"][..],
+            &scheduling,
+        ]
+        .concat(),
+    )?;
+    Ok(Integrator::Aov {
+        outputs,
+        integrators,
+    })
+}
 
 /// What Mitsuba 3.9.1's sampling integrators read beside their own parameters, none of
 /// which changes the expected image: `samples_per_pass` (how the samples are split into
@@ -213,6 +293,22 @@ impl Writer<'_> {
                 ));
             }
             Integrator::Stokes { inner } => self.integrator(inner)?,
+            Integrator::Aov {
+                outputs,
+                integrators,
+            } => {
+                let list: Vec<String> = outputs
+                    .iter()
+                    .map(|o| format!("{}:{}", o.name, o.kind.name()))
+                    .collect();
+                self.line(&format!(
+                    "<string name=\"aovs\" value=\"{}\"/>",
+                    esc(&list.join(","))
+                ));
+                for (name, i) in integrators {
+                    self.integrator_named(i, Some(name))?;
+                }
+            }
             // The nested integrator's name keeps the moments' channel names.
             Integrator::Moment { inner, name } => self.integrator_named(inner, Some(name))?,
         }

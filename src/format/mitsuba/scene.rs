@@ -461,8 +461,10 @@ impl<'d> Lowerer<'d> {
             } else {
                 return Err(unknown_tag(child, tag, false));
             };
+            // Mitsuba 3.9.1 counts the unnamed objects only (`_arg_0` after any number of
+            // named properties; measured on `aov`).
             let name = if anonymous {
-                format!("_arg_{}", list.len())
+                format!("_arg_{}", list.iter().filter(|p| p.anonymous).count())
             } else {
                 name
             };

@@ -1,8 +1,10 @@
 //! The integrator, lowered once to the settings the tracer reads (`render::world::Integrator`).
 
 use crate::ir;
+use crate::render::aov::{AovSetup, Output};
 use crate::render::world::Integrator;
 use crate::render::{direct, path, volpath};
+use glam::DVec3;
 
 /// The integrator's settings as the tracer reads them; `stokes` (the world's flag) is
 /// looked through.
@@ -35,6 +37,16 @@ pub(super) fn lower_integrator(i: &ir::Integrator) -> Integrator {
         ir::Integrator::Stokes { inner } | ir::Integrator::Moment { inner, .. } => {
             lower_integrator(inner)
         }
+        // The film's image is the first nested integrator's; without one it is black and
+        // nothing is traced but the AOVs' camera rays.
+        ir::Integrator::Aov { integrators, .. } => match integrators.first() {
+            Some((_, inner)) => lower_integrator(inner),
+            None => lower_integrator(&ir::Integrator::Path {
+                max_depth: -1,
+                rr_depth: 5,
+                hide_emitters: false,
+            }),
+        },
         ir::Integrator::VolPath {
             max_depth,
             rr_depth,
@@ -46,5 +58,50 @@ pub(super) fn lower_integrator(i: &ir::Integrator) -> Integrator {
             hide_emitters: *hide_emitters,
             spectral_mis: *spectral_mis,
         }),
+    }
+}
+
+/// The `aov` integrator's nested integrators and outputs, with their channel names.
+pub(super) fn bind_aov(i: &ir::Integrator, camera_origin: DVec3) -> Option<AovSetup> {
+    let ir::Integrator::Aov {
+        outputs,
+        integrators,
+    } = i
+    else {
+        return None;
+    };
+    Some(AovSetup {
+        integrators: integrators
+            .iter()
+            .map(|(name, i)| (name.clone(), lower_integrator(i)))
+            .collect(),
+        outputs: outputs
+            .iter()
+            .map(|o| {
+                let names = o
+                    .kind
+                    .components()
+                    .iter()
+                    .map(|c| format!("{}.{c}", o.name))
+                    .collect();
+                (names, output(o.kind))
+            })
+            .collect(),
+        scene_origin: camera_origin.as_vec3(),
+    })
+}
+
+fn output(kind: ir::AovKind) -> Output {
+    match kind {
+        ir::AovKind::Albedo => Output::Albedo,
+        ir::AovKind::Depth => Output::Depth,
+        ir::AovKind::Position => Output::Position,
+        ir::AovKind::Uv => Output::Uv,
+        ir::AovKind::GeoNormal => Output::GeoNormal,
+        ir::AovKind::ShNormal => Output::ShNormal,
+        ir::AovKind::DpDu => Output::DpDu,
+        ir::AovKind::DpDv => Output::DpDv,
+        ir::AovKind::PrimIndex => Output::PrimIndex,
+        ir::AovKind::ShapeIndex => Output::ShapeIndex,
     }
 }

@@ -44,10 +44,13 @@ pub(super) fn bind_media(scene: &ir::Scene, recentre: DMat4, cx: &mut Cx) -> Res
         shape_media.push(ShapeMedia { interior, exterior });
     }
     out.shape_media = shape_media;
-    if !matches!(scene.integrator, ir::Integrator::VolPath { .. }) {
+    if !matches!(
+        scene.integrator.traced(),
+        Some(ir::Integrator::VolPath { .. })
+    ) {
         cx.note(format!(
             "the scene has participating media, which the {} integrator ignores (as Mitsuba's does); use volpath or volpathmis",
-            scene.integrator.plugin_name()
+            scene.integrator.traced().unwrap_or(&scene.integrator).plugin_name()
         ));
     }
     Ok(out)

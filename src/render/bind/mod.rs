@@ -130,6 +130,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
             ir::Integrator::Moment { name, .. } => Some(name.clone()),
             _ => None,
         },
+        aov: integrator::bind_aov(&scene.integrator, camera_origin),
         accel,
         camera,
         shape_bsdf: shapes.bsdfs,
