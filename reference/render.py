@@ -202,6 +202,9 @@ GOLDEN = {
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-metal": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
+    "polarized-shapes": dict(
+        spp=64, k=32, variant="scalar_spectral_polarized", deps=["scenes/golden/meshes/icosahedron.obj"]
+    ),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

@@ -10,7 +10,6 @@ use crate::ir;
 use crate::ir::resolve::Role;
 use crate::render::bsdf::{self, Bsdf};
 use crate::render::texture::Tex;
-use glam::Vec3;
 
 pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
     Ok(match b {
@@ -95,7 +94,6 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             theta: theta.to_radians() as f32,
             transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
             polarizing: *polarizing,
-            u_axis: polarizer_axis(span, cx, b.plugin_name())?,
         }),
         ir::Bsdf::Retarder {
             theta,
@@ -105,7 +103,6 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             theta: theta.to_radians() as f32,
             delta: delta.to_radians() as f32,
             transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
-            u_axis: polarizer_axis(span, cx, b.plugin_name())?,
         }),
         ir::Bsdf::Principled(p) => Bsdf::Principled(Box::new(bind_principled(p, span, cx)?)),
         ir::Bsdf::PrincipledThin(p) => {
@@ -410,17 +407,6 @@ fn bind_principled_thin(
         spec_trans_srate: p.specular_transmittance_sampling_rate as f32,
         diff_refl_srate: p.diffuse_reflectance_sampling_rate as f32,
         diff_trans_srate: p.diffuse_transmittance_sampling_rate as f32,
-    })
-}
-
-/// The U axis a polarizer or retarder turns about: its rectangle's.
-fn polarizer_axis(span: &Span, cx: &Cx, kind: &str) -> Result<Vec3> {
-    cx.shape_u.ok_or_else(|| {
-        Diagnostic::at(
-            span,
-            format!("bsdf \"{kind}\" is supported on rectangles only (its axis follows the rectangle's U direction)"),
-        )
-        .with_hint("put the polarizing sheet on a <shape type=\"rectangle\">")
     })
 }
 

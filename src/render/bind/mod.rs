@@ -19,7 +19,7 @@ use crate::diag::Result;
 use crate::geometry::{Accel, TriMesh};
 use crate::ir;
 use crate::spectral::colorimetry::Upsampling;
-use glam::{DMat4, Vec3};
+use glam::DMat4;
 use std::sync::Arc;
 
 /// Choices that shape how descriptions become spectra.
@@ -40,9 +40,6 @@ struct Cx<'a> {
     notes: Vec<String>,
     /// Bitmaps already loaded: BSDFs that use the same image the same way share it.
     bitmaps: Vec<(textures::BitmapKey, Arc<texture::Bitmap>)>,
-    /// The U direction (world) of the shape being bound, where it has a constant one
-    /// (rectangles): the axis of polarizers and retarders.
-    shape_u: Option<Vec3>,
     /// The mesh (with its attributes) of the shape being bound, for `mesh_attribute`.
     shape_mesh: Option<Arc<TriMesh>>,
     /// Mesh attributes already bound.
@@ -78,7 +75,6 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         opts: *opts,
         notes: Vec::new(),
         bitmaps: Vec::new(),
-        shape_u: None,
         shape_mesh: None,
         mesh_attrs: Vec::new(),
         reradiation: Vec::new(),

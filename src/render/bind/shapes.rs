@@ -44,10 +44,6 @@ pub(super) fn bind_shapes(
             geometry(shape, id, to_world, recentre, &mut files, &mut out.prims)?;
         out.triangle_count += triangles;
         cx.shape_mesh = with_attributes;
-        cx.shape_u = match shape.kind {
-            ir::ShapeKind::Rectangle => Some(Vec3::from(to_world.matrix3.x_axis).normalize()),
-            _ => None,
-        };
         let bsdf = match (&shape.bsdf, &shape.emitter) {
             (Some(b), _) => bind_bsdf(b, &shape.span, cx)?,
             // Mitsuba: a shape without a BSDF is diffuse 0.5, or black if it emits.
@@ -69,7 +65,6 @@ pub(super) fn bind_shapes(
     }
     // What a shape lends its BSDF and emitter is not the scene emitters' to use.
     cx.shape_mesh = None;
-    cx.shape_u = None;
     Ok(out)
 }
 

@@ -1,7 +1,8 @@
 //! `polarizer` and `retarder` (Mitsuba 3's ideal linear polarizer and linear retarder):
 //! sheets that light passes straight through (a null interaction: a forward delta), which
 //! change only its polarization (their polarized models are Mitsuba's ideal elements, about
-//! the surface's U direction); in the scalar mode (never used for a scene that has one,
+//! the shading frame's first axis, which is the surface's ∂p/∂u made perpendicular to the
+//! shading normal, as Mitsuba's Gram–Schmidt frame is: on any shape); in the scalar mode (never used for a scene that has one,
 //! as these switch the polarized mode on) they behave as Mitsuba's unpolarized variants
 //! do: a polarizer passes half the light, a retarder all of it (times `transmittance`).
 
@@ -19,10 +20,8 @@ pub struct Polarizer {
     pub theta: f32,
     pub transmittance: Tex,
     /// false: a neutral density filter passing half the light, even in polarized mode.
+    /// At θ = 0 the transmission axis is the surface's U direction, the absorbing one V.
     pub polarizing: bool,
-    /// The surface's U direction in world space (the transmission axis at θ = 0; the
-    /// absorbing axis is V).
-    pub u_axis: Vec3,
 }
 
 #[derive(Clone, Debug)]
@@ -30,10 +29,9 @@ pub struct Retarder {
     /// Rotation of the fast axis about the optical axis, radians.
     pub theta: f32,
     /// Retardance at normal incidence, radians (falls off with |cos θi|, as in Mitsuba).
+    /// At θ = 0 the fast axis is the surface's U direction.
     pub delta: f32,
     pub transmittance: Tex,
-    /// The surface's U direction in world space (the fast axis at θ = 0).
-    pub u_axis: Vec3,
 }
 
 /// A sheet is a null interaction: only sampled, straight through.
@@ -78,21 +76,28 @@ macro_rules! null_model {
 
             fn polarized_model(
                 &self,
-                _sp: &ShadingPoint,
-                frame: &Frame,
+                sp: &ShadingPoint,
+                _frame: &Frame,
                 wi: Vec3,
                 _wo: Vec3,
                 _wl: &Wavelengths,
             ) -> PolarizedModel {
-                self.sheet.model(frame, wi)
+                self.sheet.model(u_axis(sp), wi)
             }
         }
     };
 }
 
+/// Mitsuba's shading frame's first axis in the local shading frame: ∂p/∂u made
+/// perpendicular to the normal (x where ∂p/∂u is along the normal or zero).
+fn u_axis(sp: &ShadingPoint) -> Vec3 {
+    tangent(Vec3::new(sp.dp_du.x, sp.dp_du.y, 0.0), Vec3::Z).unwrap_or(Vec3::X)
+}
+
 impl Polarizer {
-    /// The polarized model for light travelling along `wi` (local).
-    fn model(&self, frame: &Frame, wi: Vec3) -> PolarizedModel {
+    /// The polarized model for light travelling along `wi` (local), `u` the surface's U
+    /// direction (local, in the tangent plane).
+    fn model(&self, u: Vec3, wi: Vec3) -> PolarizedModel {
         if !self.polarizing {
             // A neutral density filter: the identity times the scalar weight.
             return PolarizedModel::Normalised(LocalMueller {
@@ -108,8 +113,6 @@ impl Polarizer {
         // ray; obliquely, crossed sheets leak ½((a₁·f)(a₂·f))²/(|a₁⊥|²|a₂⊥|²), as
         // real crossed sheets do.
         let f = wi; // light travels along wi (= −wo)
-        let u = frame.to_local(self.u_axis);
-        let u = tangent(Vec3::new(u.x, u.y, 0.0), Vec3::Z).unwrap_or(Vec3::X);
         let v = Vec3::Z.cross(u);
         let (sin_t, cos_t) = self.theta.sin_cos();
         let Some(a) = tangent(u * sin_t + v * cos_t, f) else {
@@ -125,22 +128,20 @@ impl Polarizer {
 }
 
 impl Retarder {
-    /// The polarized model for light travelling along `wi` (local).
-    fn model(&self, frame: &Frame, wi: Vec3) -> PolarizedModel {
-        // Mitsuba's shading frame: s along U, t = n × s.
-        let n = frame.n;
-        let s = tangent(self.u_axis, n).unwrap_or(frame.s);
+    /// The polarized model for light travelling along `wi` (local), `u` the surface's U
+    /// direction (local, in the tangent plane).
+    fn model(&self, u: Vec3, wi: Vec3) -> PolarizedModel {
+        // Mitsuba's shading frame (s along U, t = n × s) in local coordinates.
         let mframe = Frame {
-            s,
-            t: n.cross(s),
-            n,
+            s: u,
+            t: Vec3::Z.cross(u),
+            n: Vec3::Z,
         };
-        let f_m = mframe.to_local(frame.to_world(wi));
-        let basis = frame.to_local(mframe.to_world(mitsuba_retarder_basis(Vec3::X, f_m)));
-        let m = Mueller::rotated_element(
-            self.theta,
-            &Mueller::linear_retarder(self.delta * wi.z.abs()),
-        );
+        let f_m = mframe.to_local(wi);
+        let basis = mframe.to_world(mitsuba_retarder_basis(Vec3::X, f_m));
+        // Met from the back, the element is turned by −θ (as Mitsuba 3.9.1 does).
+        let theta = if wi.z < 0.0 { -self.theta } else { self.theta };
+        let m = Mueller::rotated_element(theta, &Mueller::linear_retarder(self.delta * wi.z.abs()));
         PolarizedModel::Normalised(LocalMueller {
             m: MuellerSpectrum([m; N_WAVELENGTHS]),
             in_basis: basis,
@@ -180,5 +181,61 @@ fn sample_null(wi: Vec3, t: SampledSpectrum, factor: f32) -> BsdfSample {
         weight: t * factor,
         delta: true,
         eta: 1.0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::polarization::rotate_stokes_basis;
+
+    /// A retarder (θ = −25°, δ = 60°) met from the front and from the back at the same
+    /// oblique angle: its Mueller matrix in the local implicit Stokes basis of the light's
+    /// direction, as Mitsuba 3.9.1's `retarder.sample` gives it (scalar_spectral_polarized,
+    /// shading frame = the local axes). From the back the element is turned by −θ.
+    #[test]
+    fn retarder_matches_mitsuba_on_both_sides() {
+        let cases = [
+            (
+                Vec3::new(0.3, 0.1, 0.948_683_3),
+                [
+                    [0.5493, -0.0397, 0.8347],
+                    [-0.0397, 0.9965, 0.0736],
+                    [-0.8347, -0.0736, 0.5458],
+                ],
+            ),
+            (
+                Vec3::new(0.3, 0.1, -0.948_683_3),
+                [
+                    [0.5493, 0.0397, -0.8347],
+                    [0.0397, 0.9965, 0.0736],
+                    [0.8347, -0.0736, 0.5458],
+                ],
+            ),
+        ];
+        let r = Retarder {
+            theta: (-25.0f32).to_radians(),
+            delta: 60f32.to_radians(),
+            transmittance: Tex::constant(1.0),
+        };
+        for (wi, want) in cases {
+            let PolarizedModel::Normalised(l) = r.model(Vec3::X, wi) else {
+                panic!("a retarder has a polarized model");
+            };
+            // Re-expressed from the model's basis in the implicit one.
+            let rot = rotate_stokes_basis(wi, l.in_basis, stokes_basis(wi));
+            let m = rot.mul(&l.m.0[0]).mul(&rot.transpose());
+            for (i, row) in want.iter().enumerate() {
+                for (j, w) in row.iter().enumerate() {
+                    let got = m.0[i + 1][j + 1];
+                    assert!(
+                        (got - w).abs() < 2e-4,
+                        "wi {wi:?}: M[{}][{}] = {got}, Mitsuba {w}",
+                        i + 1,
+                        j + 1
+                    );
+                }
+            }
+        }
     }
 }

@@ -1,15 +1,16 @@
 //! Mitsuba's `polarizer` BSDF, both directions: `read` turns `<bsdf type="polarizer">` into
 //! `ir::Bsdf::Polarizer`, `write` turns that back into XML.
 //!
-//! Parameters: theta (float or uniform spectrum), transmittance, polarizing; on rectangles only
-//! (the absorbing axis is the rectangle's V turned by θ within the sheet; seen obliquely the
+//! Parameters: theta (float or uniform spectrum), transmittance, polarizing; on any shape
+//! (the absorbing axis is the surface's V turned by θ within the sheet, U being the shading
+//! frame's first axis: ∂p/∂u made perpendicular to the normal, as Mitsuba's frame; seen obliquely the
 //! light is analysed across its projection, the tilted-sheet model of Korger et al. 2013 that
 //! Mitsuba 3.9.1 uses, so crossed sheets leak off the normal); Malus's law and the oblique
 //! closed form are tests (tests/polarization.rs).
 //!
-//! Not supported (an error naming it): theta as a texture; other shapes.
+//! Not supported (an error naming it): theta as a texture.
 //!
-//! Reference scenes: golden/polarized-crossed. (README.md, the plugin table, row `bsdf |
+//! Reference scenes: golden/polarized-crossed golden/polarized-shapes. (README.md, the plugin table, row `bsdf |
 //! polarizer`.)
 
 use super::super::props::{Props, SpecUse};

@@ -1,11 +1,12 @@
 //! Mitsuba's `retarder` BSDF, both directions: `read` turns `<bsdf type="retarder">` into
 //! `ir::Bsdf::Retarder`, `write` turns that back into XML.
 //!
-//! Parameters: theta, delta, transmittance; on rectangles only.
+//! Parameters: theta, delta, transmittance; on any shape (the fast axis at θ = 0 is the
+//! shading frame's first axis: ∂p/∂u made perpendicular to the normal, as Mitsuba's frame).
 //!
-//! Not supported (an error naming it): textured theta/delta; other shapes.
+//! Not supported (an error naming it): textured theta/delta.
 //!
-//! Reference scenes: golden/polarized-crossed. (README.md, the plugin table, row `bsdf |
+//! Reference scenes: golden/polarized-crossed golden/polarized-shapes. (README.md, the plugin table, row `bsdf |
 //! retarder`.)
 
 use super::super::props::{Props, SpecUse};
