@@ -124,6 +124,7 @@ GOLDEN = {
     "spot-in-shape": dict(spp=64, k=32),
     "moment": dict(spp=64, k=32),
     "aov": dict(spp=64, k=32, deps=["scenes/golden/meshes/icosahedron.obj"]),
+    "specfilm": dict(spp=64, k=32),
     "legacy-upgrade": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
     "sampler-stratified": dict(spp=64, k=32),
     "sampler-multijitter": dict(spp=64, k=32),
@@ -286,7 +287,7 @@ def pixel_format_key(bitmap):
 def write_exr(mi, np, path, arr, pf_key="RGB"):
     """Write a float32 EXR whose channels are those of Mitsuba pixel format `pf_key`."""
     arr = np.ascontiguousarray(arr, dtype=np.float32)
-    if pf_key == "MultiChannel" or pf_key.startswith(("Moment:", "Aov:")):
+    if pf_key == "MultiChannel" or pf_key.startswith(("Moment:", "Aov:", "Spec:")):
         bmp = mi.Bitmap(arr, mi.Bitmap.PixelFormat.MultiChannel, PIXEL_FORMATS[pf_key][1])
     else:
         bmp = mi.Bitmap(arr, getattr(mi.Bitmap.PixelFormat, pf_key))
@@ -325,13 +326,15 @@ def render_stack(mi, np, scene_path, spp, seeds, label):
     # the AOVs; what Mitsuba writes to the EXR is the film of its last pass (the film's
     # channels, then {name}.R/G/B/A per nested integrator, then the AOVs).
     aov = str(scene.integrator()).startswith("AOVIntegrator")
+    # A `specfilm`'s channels are its bands, in the order written.
+    spectral_film = str(scene.sensors()[0].film()).startswith("SpecFilm")
     imgs = []
     t_render = 0.0
     pf_key = None
     for i, s in enumerate(seeds):
         t0 = time.perf_counter()
         img = mi.render(scene, seed=int(s), spp=spp)
-        if aov:
+        if aov or spectral_film:
             img = scene.sensors()[0].film().bitmap()
         a = np.array(img, dtype=np.float64)
         t_render += time.perf_counter() - t0
@@ -346,9 +349,9 @@ def render_stack(mi, np, scene_path, spp, seeds, label):
                 # the `moment` integrator on an rgb film: R,G,B, {name}.X..Z, m2_{name}.X..Z
                 pf_key = "Moment:" + moment
                 PIXEL_FORMATS[pf_key] = ("rgb", names)
-            elif pf_key == "MultiChannel" and aov:
-                pf_key = "Aov:" + ",".join(names)
-                PIXEL_FORMATS[pf_key] = ("rgb", names)
+            elif pf_key == "MultiChannel" and (aov or spectral_film):
+                pf_key = ("Aov:" if aov else "Spec:") + ",".join(names)
+                PIXEL_FORMATS[pf_key] = ("rgb" if aov else "spectral", names)
             if names != PIXEL_FORMATS[pf_key][1]:
                 raise SystemExit(f"{scene_path}: film channels {names}, expected {PIXEL_FORMATS[pf_key][1]}")
         if a.ndim == 2:

@@ -75,6 +75,14 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         "film        {}×{}, {:?}, {:?}, {:?}",
         film.width, film.height, film.pixel_format, film.component_format, film.filter
     );
+    if !film.bands.is_empty() {
+        let names: Vec<&str> = film.bands.iter().map(|b| b.name.as_str()).collect();
+        let _ = writeln!(
+            s,
+            "film        specfilm: the channels are the bands {} (each ∫ L(λ)·S(λ) dλ for its sensitivity), not the pixel format's",
+            names.join(", ")
+        );
+    }
     if let Some(c) = film.crop {
         let _ = writeln!(
             s,

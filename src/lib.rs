@@ -141,9 +141,14 @@ pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u
     }
     let stokes = scene.integrator.is_stokes();
     // Stokes S1..S3, a second moment, AOV images: kept beside the film's own.
-    let (extra_images, extra_channels) = scene.integrator.extra_images_and_channels();
+    let (mut extra_images, extra_channels) = scene.integrator.extra_images_and_channels();
+    let mut channels = film::channel_names(film.pixel_format).len() as u64 + extra_channels;
+    if !film.bands.is_empty() {
+        // A specfilm: its bands, three to an image, in place of the pixel format's channels.
+        extra_images += film.bands.len().div_ceil(3) as u64;
+        channels = film.bands.len() as u64;
+    }
     let images = 1 + extra_images;
-    let channels = film::channel_names(film.pixel_format).len() as u64 + extra_channels;
     let border = film::ReconstructionFilter::new(film.filter).border();
     let batches = batches.clamp(1, spp) as u64;
     let need = film::memory_bytes(pixels, images, channels, batches, render::TILE, border);

@@ -297,6 +297,19 @@ pub struct Film {
     pub pixel_format: PixelFormat,
     pub component_format: ComponentFormat,
     pub filter: Filter,
+    /// Mitsuba's `specfilm`: the film's channels are these bands instead of the pixel
+    /// format's, each pixel the filtered ∫ L(λ)·S(λ) dλ of its samples for the band's
+    /// sensitivity S (a curve of (λ, value) points, nonzero within 360–830 nm). Empty for
+    /// `hdrfilm`.
+    pub bands: Vec<SpectralBand>,
+}
+
+/// One channel of a `specfilm`: its name (the property's) and sensitivity curve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpectralBand {
+    pub name: String,
+    pub sensitivity: SpectrumDesc,
+    pub span: Span,
 }
 
 /// A rectangle of the film in pixels: `x`, `y` its top-left corner.

@@ -10,10 +10,8 @@
 
 use super::bsdf::{Bsdf, BsdfModel, ShadingPoint};
 use super::world::{Integrator, World};
-use super::{RenderOptions, RenderResult, Splat, render_images};
-use crate::film::FilmImage;
+use super::{Channels, ExtraImage, RenderOptions, RenderResult, Splat, render_images};
 use crate::geometry::{Ray, SurfaceHit};
-use crate::raster::PixelFormat;
 use crate::sample::SampleStream;
 use crate::spectral::{SampledSpectrum, Wavelengths, cie};
 use glam::Vec3;
@@ -62,36 +60,6 @@ pub struct AovSetup {
     pub scene_origin: Vec3,
 }
 
-/// How an extra image becomes channels.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Channels {
-    /// A nested integrator's radiance: R, G, B, A.
-    Rgba,
-    /// A colour (the albedo): XYZ developed to R, G, B.
-    Rgb,
-    /// The first n of the three values, as they are.
-    Raw(usize),
-}
-
-/// An extra image of the `aov` integrator and the channels it writes.
-#[derive(Clone, Debug)]
-pub struct AovImage {
-    pub names: Vec<String>,
-    pub image: FilmImage,
-    pub channels: Channels,
-}
-
-impl AovImage {
-    /// The film pixel format to develop it in and how many of those channels to keep.
-    pub fn channels(&self) -> (PixelFormat, usize) {
-        match self.channels {
-            Channels::Rgba => (PixelFormat::Rgba, 4),
-            Channels::Rgb => (PixelFormat::Rgb, 3),
-            Channels::Raw(n) => (PixelFormat::Xyz, n),
-        }
-    }
-}
-
 /// Renders the film's image and every AOV in one pass over the samples.
 pub fn render(world: &World, setup: &AovSetup, opts: &RenderOptions) -> RenderResult {
     let inner = setup.integrators.len();
@@ -109,14 +77,14 @@ pub fn render(world: &World, setup: &AovSetup, opts: &RenderOptions) -> RenderRe
         } else {
             images.next().expect("a nested integrator's image")
         };
-        aov.push(AovImage {
+        aov.push(ExtraImage {
             names: ["R", "G", "B", "A"].map(|c| format!("{name}.{c}")).to_vec(),
             image,
             channels: Channels::Rgba,
         });
     }
     for ((names, output), image) in setup.outputs.iter().zip(images) {
-        aov.push(AovImage {
+        aov.push(ExtraImage {
             names: names.clone(),
             image,
             channels: match output {
@@ -126,7 +94,7 @@ pub fn render(world: &World, setup: &AovSetup, opts: &RenderOptions) -> RenderRe
         });
     }
     RenderResult {
-        aov,
+        extra: aov,
         ..RenderResult::plain(film, stats)
     }
 }

@@ -3,6 +3,7 @@
 //! of the result.
 
 pub mod aov;
+pub mod bands;
 pub mod bind;
 pub mod bsdf;
 pub mod camera;
@@ -55,9 +56,43 @@ pub struct RenderResult {
     /// With the `moment` integrator: its name and the image of each sample's squared X, Y,
     /// Z (the second moment; the first is `image`'s X, Y, Z).
     pub moment: Option<(String, FilmImage)>,
-    /// With the `aov` integrator: its extra channels, in Mitsuba's order.
-    pub aov: Vec<aov::AovImage>,
+    /// Channels after the film's own (the `aov` integrator's, in Mitsuba's order), or in
+    /// place of them (a `specfilm`'s bands).
+    pub extra: Vec<ExtraImage>,
+    /// Whether the film's own channels come first (false for a `specfilm`, whose bands are
+    /// its channels; `image` is then only the preview PNG's colour).
+    pub film_channels: bool,
     pub stats: RenderStats,
+}
+
+/// How an extra image becomes channels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Channels {
+    /// A nested integrator's radiance: R, G, B, A.
+    Rgba,
+    /// A colour (an albedo): XYZ developed to R, G, B.
+    Rgb,
+    /// The first n of the three values, as they are.
+    Raw(usize),
+}
+
+/// An extra image of a render and the channels it writes.
+#[derive(Clone, Debug)]
+pub struct ExtraImage {
+    pub names: Vec<String>,
+    pub image: FilmImage,
+    pub channels: Channels,
+}
+
+impl ExtraImage {
+    /// The film pixel format to develop it in and how many of those channels to keep.
+    pub fn channels(&self) -> (PixelFormat, usize) {
+        match self.channels {
+            Channels::Rgba => (PixelFormat::Rgba, 4),
+            Channels::Rgb => (PixelFormat::Rgb, 3),
+            Channels::Raw(n) => (PixelFormat::Xyz, n),
+        }
+    }
 }
 
 /// Channel names of the Stokes images, after the film's own (Mitsuba's `stokes` order).
@@ -76,7 +111,8 @@ impl RenderResult {
             image,
             stokes: Vec::new(),
             moment: None,
-            aov: Vec::new(),
+            extra: Vec::new(),
+            film_channels: true,
             stats,
         }
     }
@@ -88,6 +124,10 @@ impl RenderResult {
     ) -> (Vec<String>, Vec<Vec<f32>>) {
         let (names, mut rows) = f(&self.image, format);
         let mut names: Vec<String> = names.into_iter().map(String::from).collect();
+        if !self.film_channels {
+            names.clear();
+            rows.iter_mut().for_each(Vec::clear);
+        }
         let extend = |rows: &mut Vec<Vec<f32>>, img: &FilmImage, format, keep: usize| {
             let (_, extra) = f(img, format);
             for (row, e) in rows.iter_mut().zip(extra) {
@@ -107,7 +147,7 @@ impl RenderResult {
             extend(&mut rows, &self.image, PixelFormat::Xyz, 3);
             extend(&mut rows, m2, PixelFormat::Xyz, 3);
         }
-        for a in &self.aov {
+        for a in &self.extra {
             names.extend(a.names.iter().cloned());
             let (format, keep) = a.channels();
             extend(&mut rows, &a.image, format, keep);
@@ -130,6 +170,9 @@ impl RenderResult {
     /// Per batch, the image mean of each channel of [`RenderResult::develop`].
     pub fn batch_image_means(&self, format: PixelFormat) -> Vec<Vec<f32>> {
         let mut means = self.image.batch_image_means(format);
+        if !self.film_channels {
+            means.iter_mut().for_each(Vec::clear);
+        }
         let mut extend = |img: &FilmImage, format, keep: usize| {
             for (m, e) in means.iter_mut().zip(img.batch_image_means(format)) {
                 m.extend(&e[..keep.min(e.len())]);
@@ -145,7 +188,7 @@ impl RenderResult {
                 extend(img, PixelFormat::Rgb, 3);
             }
         }
-        for a in &self.aov {
+        for a in &self.extra {
             let (format, keep) = a.channels();
             extend(&a.image, format, keep);
         }
@@ -191,6 +234,9 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
     let up = world.camera.up();
     if let Some(setup) = &world.aov {
         return aov::render(world, setup, opts);
+    }
+    if !world.bands.is_empty() {
+        return bands::render(world, opts);
     }
     if let Some(name) = &world.moment {
         // Two images of the same samples: X, Y, Z, and their squares.

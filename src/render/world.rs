@@ -44,6 +44,8 @@ pub struct World {
     /// The `aov` integrator's nested integrators and outputs (`integrator` is then its first
     /// nested one).
     pub aov: Option<super::aov::AovSetup>,
+    /// Mitsuba's `specfilm`: the film's channels are these bands (name, sensitivity).
+    pub bands: Vec<(String, crate::spectral::Spectrum)>,
     /// The participating media (empty in a scene without any: nothing else is paid).
     pub media: Vec<Medium>,
     /// Per shape (empty when the scene has no media): the media inside and outside it.

@@ -1,19 +1,27 @@
-//! The film plugin `hdrfilm` (size, crop window, sample_border, pixel and component
-//! format, its reconstruction filter) and the film of a sensor that has none.
+//! The film plugins `hdrfilm` (size, crop window, sample_border, pixel and component
+//! format, its reconstruction filter) and `specfilm` (the same without a pixel format, and
+//! one channel per sensitivity curve given as a `<spectrum>`), and the film of a sensor that
+//! has none.
 //!
 //! Mitsuba 3.9.1's `hdrfilm` also reads `banner` (a logo stamped into 8-bit outputs, which
 //! spektral's EXRs never carry) and `compensate` (removed in Mitsuba, which warns and
 //! ignores it): both are accepted and change nothing.
 
 use super::defaults::{DEFAULT_FILM_SIZE, DEFAULT_GAUSSIAN_STDDEV};
-use super::props::{Object, Props};
+use super::props::{Object, Props, Value};
 use super::scene::Reader;
-use super::write::Writer;
+use super::write::{Use, Writer};
 use crate::diag::{Diagnostic, Result, Span};
-use crate::ir::{ComponentFormat, CropWindow, Film, Filter, PixelFormat};
+use crate::ir::{
+    ComponentFormat, CropWindow, Film, Filter, PixelFormat, SpectralBand, SpectrumDesc,
+};
+use crate::spectral::{LAMBDA_MAX, LAMBDA_MIN};
 
 /// The film types spektral reads, by XML name.
-pub(crate) const PLUGINS: &[(&str, Reader<Film>)] = &[("hdrfilm", |p, _| film(p))];
+pub(crate) const PLUGINS: &[(&str, Reader<Film>)] = &[
+    ("hdrfilm", |p, _| film(p)),
+    ("specfilm", |p, _| specfilm(p)),
+];
 
 pub(crate) fn default_film() -> Film {
     Film {
@@ -27,7 +35,118 @@ pub(crate) fn default_film() -> Film {
             stddev: DEFAULT_GAUSSIAN_STDDEV,
             radius: 4.0 * DEFAULT_GAUSSIAN_STDDEV,
         },
+        bands: Vec::new(),
     }
+}
+
+/// Mitsuba 3.9.1's `specfilm`: width, height, the crop window, sample_border,
+/// component_format, an rfilter, and one or more sensitivity curves (every `<spectrum>` of
+/// (λ, value) points or `.spd` file, named by its property; Mitsuba refuses a uniform or
+/// blackbody one). The channels are in the order the curves are written (what Mitsuba's
+/// film holds; its EXR, like spektral's, stores them sorted by name).
+fn specfilm(props: &Props) -> Result<Film> {
+    let width = props.int_in("width", DEFAULT_FILM_SIZE.0 as i64, 1, 1 << 16)? as u32;
+    let height = props.int_in("height", DEFAULT_FILM_SIZE.1 as i64, 1, 1 << 16)? as u32;
+    let component_format = component_format(props)?;
+    let filter = match props.single_object("rfilter")? {
+        Some((Object::Filter(f), _)) => *f,
+        _ => default_film().filter,
+    };
+    let crop = crop_window(props, width, height)?;
+    let sample_border = props.boolean("sample_border", false)?;
+    let mut bands = Vec::new();
+    for p in &props.list {
+        let curve = match &p.value {
+            Value::Spectrum(
+                s @ SpectrumDesc::Pointwise {
+                    wavelengths,
+                    values,
+                },
+            ) => {
+                let outside = wavelengths.iter().zip(values).find(|&(&l, &v)| {
+                    v != 0.0 && !(LAMBDA_MIN as f64..=LAMBDA_MAX as f64).contains(&l)
+                });
+                if let Some((l, _)) = outside {
+                    return Err(Diagnostic::at(
+                        &p.value_span,
+                        format!(
+                            "the sensitivity \"{}\" of {} is nonzero at {l} nm, outside the {LAMBDA_MIN}–{LAMBDA_MAX} nm spektral samples",
+                            p.name, props.what
+                        ),
+                    )
+                    .with_hint("spektral's spectra (and Mitsuba's emitters and upsampled colours) are defined over 360–830 nm; end the curve at 0 there"));
+                }
+                s.clone()
+            }
+            Value::Spectrum(_) | Value::UniformSpectrum(_) => {
+                return Err(Diagnostic::at(
+                    &p.value_span,
+                    format!(
+                        "the sensitivity \"{}\" of {} must be a curve of wavelength:value points or a .spd file",
+                        p.name, props.what
+                    ),
+                )
+                .with_hint("Mitsuba 3.9.1 refuses a uniform or blackbody sensitivity too (\"Regular spectrum requires at least 2 values\")"));
+            }
+            _ => continue,
+        };
+        p.used.set(true);
+        bands.push(SpectralBand {
+            name: p.name.clone(),
+            sensitivity: curve,
+            span: p.span.clone(),
+        });
+    }
+    props.finish(&[
+        "width",
+        "height",
+        "crop_offset_x",
+        "crop_offset_y",
+        "crop_width",
+        "crop_height",
+        "sample_border",
+        "component_format",
+        "an rfilter",
+        "sensitivity <spectrum>s",
+    ])?;
+    if bands.is_empty() {
+        return Err(Diagnostic::at(
+            &props.span,
+            format!(
+                "{} needs at least one sensitivity curve (Mitsuba 3.9.1 requires one too)",
+                props.what
+            ),
+        )
+        .with_hint("e.g. <spectrum name=\"blue\" value=\"400:0, 450:1, 500:0\"/>"));
+    }
+    Ok(Film {
+        width,
+        height,
+        crop,
+        sample_border,
+        pixel_format: PixelFormat::Rgb,
+        component_format,
+        filter,
+        bands,
+    })
+}
+
+/// `component_format`: float16 (Mitsuba's default) or float32.
+fn component_format(props: &Props) -> Result<ComponentFormat> {
+    Ok(match props.string("component_format")? {
+        None => ComponentFormat::Float16,
+        Some((s, p)) => match s.to_ascii_lowercase().as_str() {
+            "float16" => ComponentFormat::Float16,
+            "float32" => ComponentFormat::Float32,
+            _ => {
+                return Err(Diagnostic::at(
+                    &p.value_span,
+                    format!("unsupported component_format \"{s}\""),
+                )
+                .with_hint("component_format is float16 or float32"));
+            }
+        },
+    })
 }
 
 fn film(props: &Props) -> Result<Film> {
@@ -48,20 +167,7 @@ fn film(props: &Props) -> Result<Film> {
             }
         },
     };
-    let component_format = match props.string("component_format")? {
-        None => ComponentFormat::Float16,
-        Some((s, p)) => match s.to_ascii_lowercase().as_str() {
-            "float16" => ComponentFormat::Float16,
-            "float32" => ComponentFormat::Float32,
-            _ => {
-                return Err(Diagnostic::at(
-                    &p.value_span,
-                    format!("unsupported component_format \"{s}\""),
-                )
-                .with_hint("component_format is float16 or float32"));
-            }
-        },
-    };
+    let component_format = component_format(props)?;
     if let Some((s, p)) = props.string("file_format")? {
         if !matches!(s.to_ascii_lowercase().as_str(), "openexr" | "exr") {
             return Err(
@@ -102,6 +208,7 @@ fn film(props: &Props) -> Result<Film> {
         pixel_format,
         component_format,
         filter,
+        bands: Vec::new(),
     })
 }
 
@@ -154,7 +261,12 @@ fn crop_window(props: &Props, width: u32, height: u32) -> Result<Option<CropWind
 impl Writer<'_> {
     /// The film, inside the sensor (`span`, where its errors point).
     pub(crate) fn film(&mut self, f: &Film, span: &Span) -> Result<()> {
-        self.open("<film type=\"hdrfilm\">");
+        let spectral = !f.bands.is_empty();
+        self.open(if spectral {
+            "<film type=\"specfilm\">"
+        } else {
+            "<film type=\"hdrfilm\">"
+        });
         self.line(&format!("<integer name=\"width\" value=\"{}\"/>", f.width));
         self.line(&format!(
             "<integer name=\"height\" value=\"{}\"/>",
@@ -181,7 +293,13 @@ impl Writer<'_> {
             PixelFormat::Luminance => "luminance",
             PixelFormat::LuminanceAlpha => "luminance_alpha",
         };
-        self.line(&format!("<string name=\"pixel_format\" value=\"{pf}\"/>"));
+        if spectral {
+            for b in &f.bands {
+                self.spectrum(&b.name, &b.sensitivity, Use::Unbounded, &b.span)?;
+            }
+        } else {
+            self.line(&format!("<string name=\"pixel_format\" value=\"{pf}\"/>"));
+        }
         let cf = match f.component_format {
             ComponentFormat::Float16 => "float16",
             ComponentFormat::Float32 => "float32",

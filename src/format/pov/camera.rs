@@ -271,6 +271,7 @@ impl<'o> Lowerer<'o> {
                 pixel_format: ir::PixelFormat::Rgb,
                 component_format: ir::ComponentFormat::Float32,
                 filter: ir::Filter::Box { radius: 0.5 },
+                bands: Vec::new(),
             },
             sampler: ir::Sampler {
                 kind: ir::SamplerKind::Independent,

@@ -18,6 +18,7 @@ use super::world::World;
 use crate::diag::Result;
 use crate::geometry::{Accel, TriMesh};
 use crate::ir;
+use crate::ir::resolve::Role;
 use crate::spectral::colorimetry::Upsampling;
 use glam::DMat4;
 use std::sync::Arc;
@@ -127,6 +128,17 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
             _ => None,
         },
         aov: integrator::bind_aov(&scene.integrator, camera_origin),
+        bands: scene
+            .sensor
+            .film
+            .bands
+            .iter()
+            .map(|b| {
+                let s =
+                    spectra::bind_spectrum(&b.sensitivity, Role::Reflectance, &b.span, &mut cx)?;
+                Ok((b.name.clone(), s))
+            })
+            .collect::<Result<_>>()?,
         accel,
         camera,
         shape_bsdf: shapes.bsdfs,
