@@ -125,6 +125,7 @@ GOLDEN = {
     "moment": dict(spp=64, k=32),
     "aov": dict(spp=64, k=32, deps=["scenes/golden/meshes/icosahedron.obj"]),
     "specfilm": dict(spp=64, k=32),
+    "sensor-srf": dict(spp=64, k=32),
     "legacy-upgrade": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
     "sampler-stratified": dict(spp=64, k=32),
     "sampler-multijitter": dict(spp=64, k=32),

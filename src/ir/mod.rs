@@ -255,6 +255,10 @@ pub struct Sensor {
     pub sampler: Sampler,
     /// The medium the camera sits in (Mitsuba's sensor `medium`), if any.
     pub medium: Option<Box<Medium>>,
+    /// Mitsuba's sensor `srf`: a response curve that weights the radiance at each
+    /// wavelength before the film's colour matching (1 everywhere without one), and where
+    /// it was written.
+    pub srf: Option<(SpectrumDesc, Span)>,
     pub span: Span,
 }
 

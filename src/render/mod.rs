@@ -256,7 +256,10 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
         let (images, stats) = render_images(world, opts, 4, |ray, wl, rng, out| {
             let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
             for (o, s) in out.iter_mut().zip(s.0) {
-                *o = (cie::spectrum_to_xyz(s, wl), alpha);
+                *o = (
+                    cie::spectrum_to_xyz(world.sensor_response(s, wl), wl),
+                    alpha,
+                );
             }
         });
         let mut images = images.into_iter();

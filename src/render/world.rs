@@ -44,6 +44,8 @@ pub struct World {
     /// The `aov` integrator's nested integrators and outputs (`integrator` is then its first
     /// nested one).
     pub aov: Option<super::aov::AovSetup>,
+    /// The sensor's response curve (Mitsuba's `srf`), weighting the radiance per wavelength.
+    pub srf: Option<crate::spectral::Spectrum>,
     /// Mitsuba's `specfilm`: the film's channels are these bands (name, sensitivity).
     pub bands: Vec<(String, crate::spectral::Spectrum)>,
     /// The participating media (empty in a scene without any: nothing else is paid).
@@ -179,7 +181,7 @@ impl World {
         wl: &mut Wavelengths,
         rng: &mut SampleStream,
     ) -> (SampledSpectrum, f32) {
-        if self.polarized {
+        let (l, alpha) = if self.polarized {
             let (s, alpha) = path::li_generic::<super::polarization::MuellerSpectrum>(
                 self,
                 &integrator.path_settings(),
@@ -190,6 +192,16 @@ impl World {
             (s.0[0], alpha)
         } else {
             self.li_by(integrator, ray, wl, rng)
+        };
+        (self.sensor_response(l, wl), alpha)
+    }
+
+    /// `l` weighted by the sensor's response curve at `wl`, if it has one.
+    #[inline]
+    pub(crate) fn sensor_response(&self, l: SampledSpectrum, wl: &Wavelengths) -> SampledSpectrum {
+        match &self.srf {
+            Some(srf) => l * srf.eval(wl),
+            None => l,
         }
     }
 }

@@ -12,13 +12,13 @@
 
 use super::defaults::{DEFAULT_FAR_CLIP, DEFAULT_FOCAL_LENGTH_MM, DEFAULT_NEAR_CLIP};
 use super::film::default_film;
-use super::props::{Object, Props};
+use super::props::{Object, Props, SpecUse};
 use super::sampler::default_sampler;
 use super::scene::Reader;
 use super::write::Writer;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::fov::{focal_length_to_diagonal_fov, fov_to_x};
-use crate::ir::{Film, Fov, FovAxis, Sensor, SensorKind};
+use crate::ir::{Film, Fov, FovAxis, Sensor, SensorKind, SpectrumDesc};
 use glam::{DMat3, DMat4};
 
 /// The sensor types spektral reads, by XML name.
@@ -48,6 +48,7 @@ pub(crate) fn default_sensor(span: Span) -> Sensor {
         film,
         sampler: default_sampler(),
         medium: None,
+        srf: None,
         span,
     }
 }
@@ -79,7 +80,14 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
         ));
     }
     shutter(props)?;
-    srf(props)?;
+    let srf = srf(props)?;
+    if let (Some((_, span)), false) = (&srf, film.bands.is_empty()) {
+        return Err(Diagnostic::at(
+            span,
+            format!("{}: a sensor srf beside a specfilm's sensitivity curves", props.what),
+        )
+        .with_hint("Mitsuba 3.9.1 refuses it too (\"Spectral response function defined previously in sensor, but another was found in film\"); fold the srf into the bands"));
+    }
     // The projective base reads focus_distance on every camera; only the thin lens uses it.
     let focus_distance = props.positive_float("focus_distance", far_clip, false)?;
     if ty == "orthographic" {
@@ -102,6 +110,7 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
             film,
             sampler,
             medium,
+            srf,
             span: props.span.clone(),
         });
     }
@@ -177,6 +186,7 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
         film,
         sampler,
         medium,
+        srf,
         span: props.span.clone(),
     })
 }
@@ -203,18 +213,18 @@ fn shutter(props: &Props) -> Result<()> {
     Ok(())
 }
 
-/// `srf`, a sensor response curve: Mitsuba reads it (spectral variants) and weights every
-/// wavelength by it; spektral does not yet, so it is a located error rather than an image
-/// that silently differs.
-fn srf(props: &Props) -> Result<()> {
-    if let Some(p) = props.take("srf") {
-        return Err(Diagnostic::at(
-            &p.span,
-            format!("{}: spektral does not support a sensor response function (srf) yet", props.what),
-        )
-        .with_hint("Mitsuba reads it and weights each wavelength by it; remove it to render with the CIE 1931 observer alone"));
-    }
-    Ok(())
+/// `srf`, a sensor response curve: Mitsuba 3.9.1 (spectral variants) weights the radiance
+/// at each wavelength by it before the film's colour matching (measured: a curve of 2
+/// everywhere doubles the image, a 400–500 nm box keeps only that light).
+fn srf(props: &Props) -> Result<Option<(SpectrumDesc, Span)>> {
+    let Some(p) = props.find("srf") else {
+        return Ok(None);
+    };
+    let span = p.span.clone();
+    Ok(Some((
+        props.spectrum("srf", 1.0, SpecUse::Unbounded)?,
+        span,
+    )))
 }
 
 /// The horizontal field of view of a perspective or thin-lens camera, from Mitsuba's
@@ -339,6 +349,9 @@ impl Writer<'_> {
         self.matrix("to_world", &s.to_world, span, "the camera's to_world")?;
 
         self.sampler(&s.sampler, span)?;
+        if let Some((srf, srf_span)) = &s.srf {
+            self.spectrum("srf", srf, super::write::Use::Unbounded, srf_span)?;
+        }
         self.film(&s.film, span)?;
         self.sensor_medium_ref(&s.medium);
         self.close("sensor");

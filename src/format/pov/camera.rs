@@ -279,6 +279,7 @@ impl<'o> Lowerer<'o> {
                 seed: 0,
             },
             medium: None,
+            srf: None,
             span: cam.span.clone(),
         };
         Ok((sensor, o, flip_z(target)))

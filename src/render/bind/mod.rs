@@ -128,6 +128,16 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
             _ => None,
         },
         aov: integrator::bind_aov(&scene.integrator, camera_origin),
+        srf: match &scene.sensor.srf {
+            None => None,
+            Some((_, span)) if matches!(scene.integrator, ir::Integrator::Aov { .. }) => {
+                return Err(crate::diag::Diagnostic::at(
+                    span,
+                    "a sensor srf with the aov integrator is not supported in spektral (Mitsuba weights the film's channels by it but not the nested integrators' own)",
+                ));
+            }
+            Some((d, span)) => Some(spectra::bind_spectrum(d, Role::Reflectance, span, &mut cx)?),
+        },
         bands: scene
             .sensor
             .film
