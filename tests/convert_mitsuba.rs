@@ -154,6 +154,12 @@ fn normalised(scene: &Scene) -> String {
     let mut s = scene.clone();
     s.sensor.span = Span::synthetic("-");
     s.sensor.to_world = unsigned_zeros(s.sensor.to_world);
+    if let Some((_, span)) = &mut s.sensor.srf {
+        *span = Span::synthetic("-");
+    }
+    for b in &mut s.sensor.film.bands {
+        b.span = Span::synthetic("-");
+    }
     for sh in &mut s.shapes {
         sh.span = Span::synthetic("-");
         sh.to_world = unsigned_zeros(sh.to_world);
