@@ -124,6 +124,9 @@ GOLDEN = {
     "rfilter-catmullrom": dict(spp=64, k=32, deps=_FOV_STAGE),
     "spot-in-shape": dict(spp=64, k=32),
     "moment": dict(spp=64, k=32),
+    "aov": dict(spp=64, k=32, deps=["scenes/golden/meshes/icosahedron.obj"]),
+    "specfilm": dict(spp=64, k=32),
+    "sensor-srf": dict(spp=64, k=32),
     "legacy-upgrade": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
     "sampler-stratified": dict(spp=64, k=32),
     "sampler-multijitter": dict(spp=64, k=32),
@@ -216,6 +219,9 @@ GOLDEN = {
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-metal": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
+    "polarized-shapes": dict(
+        spp=64, k=32, variant="scalar_spectral_polarized", deps=["scenes/golden/meshes/icosahedron.obj"]
+    ),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")
@@ -297,7 +303,7 @@ def pixel_format_key(bitmap):
 def write_exr(mi, np, path, arr, pf_key="RGB"):
     """Write a float32 EXR whose channels are those of Mitsuba pixel format `pf_key`."""
     arr = np.ascontiguousarray(arr, dtype=np.float32)
-    if pf_key == "MultiChannel" or pf_key.startswith("Moment:"):
+    if pf_key == "MultiChannel" or pf_key.startswith(("Moment:", "Aov:", "Spec:")):
         bmp = mi.Bitmap(arr, mi.Bitmap.PixelFormat.MultiChannel, PIXEL_FORMATS[pf_key][1])
     else:
         bmp = mi.Bitmap(arr, getattr(mi.Bitmap.PixelFormat, pf_key))
@@ -332,12 +338,20 @@ def render_stack(mi, np, scene_path, spp, seeds, label):
     film, e.g. "RGB" or "XYZA"). The channels are those of the film's developed image, which
     are also the channels Mitsuba writes to its EXR (checked against film.bitmap())."""
     scene = mi.load_file(str(scene_path), spp=spp)
+    # The `aov` integrator's render() returns its nested integrators' separate renders and
+    # the AOVs; what Mitsuba writes to the EXR is the film of its last pass (the film's
+    # channels, then {name}.R/G/B/A per nested integrator, then the AOVs).
+    aov = str(scene.integrator()).startswith("AOVIntegrator")
+    # A `specfilm`'s channels are its bands, in the order written.
+    spectral_film = str(scene.sensors()[0].film()).startswith("SpecFilm")
     imgs = []
     t_render = 0.0
     pf_key = None
     for i, s in enumerate(seeds):
         t0 = time.perf_counter()
         img = mi.render(scene, seed=int(s), spp=spp)
+        if aov or spectral_film:
+            img = scene.sensors()[0].film().bitmap()
         a = np.array(img, dtype=np.float64)
         t_render += time.perf_counter() - t0
         if pf_key is None:
@@ -351,6 +365,9 @@ def render_stack(mi, np, scene_path, spp, seeds, label):
                 # the `moment` integrator on an rgb film: R,G,B, {name}.X..Z, m2_{name}.X..Z
                 pf_key = "Moment:" + moment
                 PIXEL_FORMATS[pf_key] = ("rgb", names)
+            elif pf_key == "MultiChannel" and (aov or spectral_film):
+                pf_key = ("Aov:" if aov else "Spec:") + ",".join(names)
+                PIXEL_FORMATS[pf_key] = ("rgb" if aov else "spectral", names)
             if names != PIXEL_FORMATS[pf_key][1]:
                 raise SystemExit(f"{scene_path}: film channels {names}, expected {PIXEL_FORMATS[pf_key][1]}")
         if a.ndim == 2:

@@ -121,14 +121,15 @@ pub fn film_memory(scene: &ir::Scene, spp: u32, batches: u32) -> u64 {
     let film = &scene.sensor.film;
     let window = film.window();
     let pixels = window.width as u64 * window.height as u64;
-    let stokes = scene.integrator.is_stokes();
-    let images = match &scene.integrator {
-        ir::Integrator::Stokes { .. } => 4,
-        ir::Integrator::Moment { .. } => 2,
-        _ => 1,
-    };
-    let channels =
-        film::channel_names(film.pixel_format).len() as u64 + if stokes { 12 } else { 0 };
+    // Stokes S1..S3, a second moment, AOV images: kept beside the film's own.
+    let (mut extra_images, extra_channels) = scene.integrator.extra_images_and_channels();
+    let mut channels = film::channel_names(film.pixel_format).len() as u64 + extra_channels;
+    if !film.bands.is_empty() {
+        // A specfilm: its bands, three to an image, in place of the pixel format's channels.
+        extra_images += film.bands.len().div_ceil(3) as u64;
+        channels = film.bands.len() as u64;
+    }
+    let images = 1 + extra_images;
     let border = film::ReconstructionFilter::new(film.filter).border();
     let batches = batches.clamp(1, spp.max(1)) as u64;
     film::memory_bytes(pixels, images, channels, batches, render::TILE, border)
@@ -168,7 +169,13 @@ pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u
                 "a {}×{} film{} needs {} of memory, more than the {} allowed",
                 window.width,
                 window.height,
-                if stokes { " with Stokes images" } else { "" },
+                if stokes {
+                    " with Stokes images"
+                } else if extra_images > 0 {
+                    " with its integrator's extra images"
+                } else {
+                    ""
+                },
                 files::human_bytes(need),
                 files::human_bytes(max_film_bytes)
             ),
