@@ -162,6 +162,7 @@ pub fn check_budget(scene: &ir::Scene, spp: u32, batches: u32, max_film_bytes: u
     }
     let need = film_memory(scene, spp, batches);
     let stokes = scene.integrator.is_stokes();
+    let extra_images = scene.integrator.extra_images_and_channels().0;
     if need > max_film_bytes {
         return Err(Diagnostic::at(
             &scene.sensor.span,

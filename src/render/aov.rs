@@ -214,6 +214,7 @@ mod tests {
         ng: Vec3::Z,
         face: 0,
         bary: Vec2::ZERO,
+        p: Vec3::ZERO,
     };
 
     /// As Mitsuba 3.9.1's: a diffuse surface's reflectance from either side, a mask's and a
