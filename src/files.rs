@@ -21,14 +21,38 @@ use std::sync::{Arc, Mutex};
 pub const MAX_TEXT_BYTES: u64 = 256 << 20;
 
 static INPUTS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+/// Every read in order, repeats included, so that one load's inputs can be told apart from
+/// an earlier load's in a long-lived process (the Python package): see [`inputs_since`].
+static READS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 
 /// Remembers `path` as an input of this process.
 pub fn note_input(path: &Path) {
     let canon = canonical_target(path).unwrap_or_else(|_| path.to_path_buf());
+    let mut reads = READS.lock().unwrap_or_else(|e| e.into_inner());
+    if reads.last() != Some(&canon) {
+        reads.push(canon.clone());
+    }
     let mut inputs = INPUTS.lock().unwrap_or_else(|e| e.into_inner());
     if !inputs.contains(&canon) {
         inputs.push(canon);
     }
+}
+
+/// A mark in the log of reads, for [`inputs_since`].
+pub fn reads_mark() -> usize {
+    READS.lock().unwrap_or_else(|e| e.into_inner()).len()
+}
+
+/// The files read since `mark` (canonical paths, each once, in the order first read).
+pub fn inputs_since(mark: usize) -> Vec<PathBuf> {
+    let reads = READS.lock().unwrap_or_else(|e| e.into_inner());
+    let mut seen = Vec::new();
+    for p in reads.iter().skip(mark) {
+        if !seen.contains(p) {
+            seen.push(p.clone());
+        }
+    }
+    seen
 }
 
 /// Every file read so far through this module (canonical paths).

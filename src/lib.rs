@@ -110,6 +110,43 @@ fn image_size(path: &Path, span: &diag::Span) -> Result<(u32, u32)> {
     Ok((img.width as u32, img.height as u32))
 }
 
+/// The scene hash a part file carries (`render --part`): SHA-256 over the contents of the
+/// files the load read (scene, includes, meshes, textures, catalogues: their bytes, not
+/// their paths, so machines that mount the scene elsewhere agree), the scene's own text when
+/// it has no file (`source`), and the `-D` parameters.
+pub fn scene_hash(
+    inputs: &[std::path::PathBuf],
+    source: Option<&str>,
+    defines: &[(String, String)],
+) -> std::result::Result<String, String> {
+    let mut extra: Vec<String> = source.map(String::from).into_iter().collect();
+    extra.extend(defines.iter().map(|(k, v)| format!("-D {k}={v}")));
+    render::parts::content_hash(inputs, &extra)
+}
+
+/// The settings of a render that change its image beyond the scene's files, as part files
+/// carry them (merging refuses parts whose settings differ).
+pub fn part_settings(
+    scene: &ir::Scene,
+    world: &render::World,
+    spp: u32,
+    batches: u32,
+    upsample: &str,
+    illuminant: Option<&str>,
+) -> serde_json::Value {
+    let film = &scene.sensor.film;
+    serde_json::json!({
+        "spp": spp,
+        "batches": batches,
+        "sampler": format!("{:?}", world.sampler),
+        "width": film.width,
+        "height": film.height,
+        "crop": format!("{:?}", film.crop),
+        "upsample": upsample,
+        "illuminant": illuminant,
+    })
+}
+
 /// The default of `--max-film-memory`: what a render's film may need (see
 /// [`film::memory_bytes`]); a 4096×4096 RGB film fits, an 8192×8192 one needs the flag.
 pub const DEFAULT_FILM_MEMORY: u64 = 4 << 30;

@@ -124,6 +124,20 @@ enum Command {
     /// (colorchecker:<patch>, cie:<illuminant>), rgb:R,G,B (Jakob–Hanika upsampled),
     /// smits:R,G,B (Smits upsampled), or a .spd/.csv file.
     Metamer { a: String, b: String },
+    /// Merge the part files of a split render (`render --part K/N`) into its image: every
+    /// part of one render (same scene, seed, settings, spektral version), each once; the
+    /// result is bit for bit the single render with the same batches.
+    Merge {
+        /// The part files, in any order.
+        #[arg(required = true)]
+        parts: Vec<PathBuf>,
+        /// Output image: OUT.exr (also writes OUT.png beside it) or OUT.png.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Also write the per-pixel variance of the result to this EXR.
+        #[arg(long, value_name = "VAR.exr")]
+        variance: Option<PathBuf>,
+    },
     /// Measure rendering throughput on a scene (default: the built-in Cornell box), in samples per second.
     Bench {
         /// Scene to render (default: scenes/cornell-box.xml built into the binary).
@@ -198,6 +212,11 @@ struct RenderArgs {
     /// an unknown name lists them all) at its original luminance.
     #[arg(long, value_name = "NAME")]
     illuminant: Option<String>,
+    /// Render only part K of N (K counted from 0: 0/4 … 3/4) of the render's batches, to a
+    /// part file (-o, default SCENE.part-K-of-N.spkpart) that `spektral merge` combines with
+    /// the others into exactly the single render. Batches: as without --part, at least N.
+    #[arg(long, value_name = "K/N", value_parser = spektral::render::parts::PartSpec::parse)]
+    part: Option<spektral::render::parts::PartSpec>,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -377,6 +396,11 @@ fn run() -> ExitCode {
             cmd::cmd_glass(name.as_deref(), plot.as_deref(), list)
         }
         Some(Command::Metamer { a, b }) => cmd::cmd_metamer(&a, &b),
+        Some(Command::Merge {
+            parts,
+            output,
+            variance,
+        }) => cmd::cmd_merge(&parts, &output, variance.as_deref()),
         Some(Command::Bench {
             scene,
             spp,

@@ -4,12 +4,14 @@
 mod catalogue;
 mod compare;
 mod convert;
+mod merge;
 mod render;
 mod suite;
 
 pub use catalogue::{cmd_glass, cmd_metamer};
 pub use compare::{cmd_compare, cmd_compare_references};
 pub use convert::cmd_convert;
+pub use merge::cmd_merge;
 pub use render::cmd_render;
 pub use suite::{cmd_bench, cmd_suite};
 

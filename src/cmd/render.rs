@@ -6,8 +6,10 @@ use spektral::diag::Diagnostic;
 use spektral::files::{self, Outputs};
 use spektral::film::{self, io};
 use spektral::ir::ComponentFormat;
-use spektral::render::{self, RenderOptions};
-use std::path::PathBuf;
+use spektral::raster::PixelFormat;
+use spektral::render::parts::{self, PartSpec};
+use spektral::render::{self, RenderOptions, RenderResult};
+use std::path::{Path, PathBuf};
 
 pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     set_threads(args.threads)?;
@@ -55,26 +57,61 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         args.batches.unwrap_or(16),
         args.max_film_memory,
     )?;
+    if let Some(part) = args.part {
+        return render_part(&args, &scene, &stem, spp, seed, part);
+    }
+    let world = bind(&args, &scene)?;
+    // Every input has been read (scene, includes, meshes, textures, catalogues): plan the
+    // outputs before rendering, so a bad path fails in a second, not after the render.
     let output = args
         .output
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("{stem}.exr")));
-    let png_only = output
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
-    if !png_only
-        && !output
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("exr"))
-    {
-        return Err(Diagnostic::new(format!(
-            "output '{}' must end in .exr or .png",
-            output.display()
-        )));
-    }
+    let mut outputs = Outputs::new();
+    let planned = plan_images(&mut outputs, &output, args.variance.as_deref())?;
+    let batches = args
+        .batches
+        .unwrap_or_else(|| render::default_batches(world.sampler, args.variance.is_some()))
+        .clamp(1, spp);
+    let result = render::render(
+        &world,
+        &RenderOptions {
+            spp,
+            seed,
+            batches,
+            progress: true,
+        },
+    );
+    let film = &scene.sensor.film;
+    let (w, h) = (film.window().width, film.window().height);
+    let half = film.component_format == ComponentFormat::Float16;
+    let written = write_images(outputs, &planned, &result, film.pixel_format, half)?;
+    let secs = result.stats.elapsed.as_secs_f64();
+    eprintln!(
+        "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {}, {} NaN/Inf samples dropped → {}",
+        result.stats.samples as f64 / secs / 1e6,
+        render::describe_batches(world.sampler, spp, batches),
+        result.stats.nonfinite,
+        written
+    );
+    warn_nonfinite(&result);
+    Ok(())
+}
 
+fn warn_nonfinite(result: &RenderResult) {
+    if result.stats.nonfinite > 0 {
+        eprintln!(
+            "warning: {} of {} samples ({:.3}%) were NaN or infinite and were left out: the image is missing light (a value too large for f32 arithmetic, or a bug: please report it)",
+            result.stats.nonfinite,
+            result.stats.samples,
+            100.0 * result.stats.nonfinite as f64 / result.stats.samples.max(1) as f64
+        );
+    }
+}
+
+fn bind(args: &RenderArgs, scene: &spektral::ir::Scene) -> Result<render::World, Diagnostic> {
     let world = render::bind_with(
-        &scene,
+        scene,
         &render::BindOptions {
             upsample: args.upsample.into(),
             illuminant: match &args.illuminant {
@@ -95,24 +132,54 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     for note in &world.notes {
         eprintln!("note: {note}");
     }
-    // Every input has been read (scene, includes, meshes, textures, catalogues): plan the
-    // outputs before rendering, so a bad path fails in a second, not after the render.
+    Ok(world)
+}
+
+/// The image outputs of a render (or a merge), planned before the work starts.
+pub(super) struct PlannedImages {
+    exr: Option<(usize, PathBuf)>,
+    png: (usize, PathBuf),
+    variance: Option<usize>,
+}
+
+/// Plans OUT.exr and OUT.png beside it (or OUT.png alone) and the variance EXR, refusing
+/// an output that is an input of this run (every input has been read by now).
+pub(super) fn plan_images(
+    outputs: &mut Outputs,
+    output: &Path,
+    variance: Option<&Path>,
+) -> Result<PlannedImages, Diagnostic> {
+    let is = |e: &str| {
+        output
+            .extension()
+            .is_some_and(|x| x.eq_ignore_ascii_case(e))
+    };
+    let png_only = is("png");
+    if !png_only && !is("exr") {
+        return Err(Diagnostic::new(format!(
+            "output '{}' must end in .exr or .png",
+            output.display()
+        )));
+    }
     let inputs = files::inputs_read();
     let png_path = output.with_extension("png");
-    let mut outputs = Outputs::new();
-    let exr_out = if png_only {
+    let exr = if png_only {
         None
     } else {
-        Some(
+        Some((
             outputs
-                .plan(&output, "image", &inputs)
+                .plan(output, "image", &inputs)
                 .map_err(Diagnostic::new)?,
-        )
+            output.to_path_buf(),
+        ))
     };
-    let png_out = outputs
-        .plan(&png_path, "PNG image", &inputs)
-        .map_err(Diagnostic::new)?;
-    let var_out = match &args.variance {
+    let png = (
+        outputs
+            .plan(&png_path, "PNG image", &inputs)
+            .map_err(Diagnostic::new)?,
+        png_path,
+    );
+    let variance = match variance {
         Some(v) => Some(
             outputs
                 .plan(v, "variance", &inputs)
@@ -120,11 +187,119 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         ),
         None => None,
     };
+    Ok(PlannedImages { exr, png, variance })
+}
+
+/// Writes the planned images of `result` and commits them together; returns what was
+/// written, for the summary line.
+pub(super) fn write_images(
+    mut outputs: Outputs,
+    planned: &PlannedImages,
+    result: &RenderResult,
+    format: PixelFormat,
+    half: bool,
+) -> Result<String, Diagnostic> {
+    let (w, h) = (result.image.width, result.image.height);
+    // All outputs go to temporaries first; they replace the old files only when all are
+    // written (files::Outputs).
+    if let Some((k, _)) = &planned.exr {
+        let (names, rows) = result.develop(format);
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        outputs
+            .write(*k, |tmp| io::exr_to(tmp, w, h, &names, &rows, half))
+            .map_err(Diagnostic::new)?;
+    }
+    outputs
+        .write(planned.png.0, |tmp| {
+            io::png_to(tmp, w, h, &film::to_linear_srgb(&result.image))
+        })
+        .map_err(Diagnostic::new)?;
+    if let Some(k) = planned.variance {
+        let (names, rows) = result.develop_variance(format);
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        outputs
+            .write(k, |tmp| io::exr_to(tmp, w, h, &names, &rows, false))
+            .map_err(Diagnostic::new)?;
+    }
+    outputs.commit().map_err(Diagnostic::new)?;
+    let mut written = vec![];
+    if let Some((_, p)) = &planned.exr {
+        written.push(p.display().to_string());
+    }
+    written.push(planned.png.1.display().to_string());
+    Ok(written.join(", "))
+}
+
+/// `render --part K/N`: trace part K's batches of the render and write them as a part
+/// file for `spektral merge` (design §5.1).
+fn render_part(
+    args: &RenderArgs,
+    scene: &spektral::ir::Scene,
+    stem: &str,
+    spp: u32,
+    seed: u64,
+    part: PartSpec,
+) -> Result<(), Diagnostic> {
+    if args.variance.is_some() {
+        return Err(
+            Diagnostic::new("--variance is written by `spektral merge`, not by a part")
+                .with_hint("spektral merge PARTS… -o OUT.exr --variance VAR.exr"),
+        );
+    }
+    let world = bind(args, scene)?;
+    // As many batches as the unsplit render has, and at least one per part.
     let batches = args
         .batches
-        .unwrap_or_else(|| render::default_batches(world.sampler, args.variance.is_some()))
+        .unwrap_or_else(|| render::default_batches(world.sampler, false).max(part.count))
         .clamp(1, spp);
-    let result = render::render(
+    if part.count > batches {
+        return Err(Diagnostic::new(format!(
+            "cannot split {batches} batches into {} parts of whole batches",
+            part.count
+        ))
+        .with_hint(format!(
+            "ask for at least {} batches (--batches) and samples per pixel (--spp)",
+            part.count
+        )));
+    }
+    let film = &scene.sensor.film;
+    let (w, h) = (film.window().width, film.window().height);
+    let range = part.batches(batches);
+    let images = if scene.integrator.is_stokes() { 4 } else { 2 };
+    let kept = parts::kept_bytes(w as u64 * h as u64, images, range.len() as u64);
+    if kept > args.max_film_memory {
+        return Err(Diagnostic::new(format!(
+            "part {}/{} keeps {} batches of a {w}×{h} film: {} of memory, more than the {} allowed",
+            part.index,
+            part.count,
+            range.len(),
+            files::human_bytes(kept),
+            files::human_bytes(args.max_film_memory)
+        ))
+        .with_hint("split into more parts, or allow more with --max-film-memory SIZE"));
+    }
+    let source = args.scene.is_none().then_some(spektral::SHOWCASE_XML);
+    let hash = spektral::scene_hash(&files::inputs_read(), source, &args.define)
+        .map_err(Diagnostic::new)?;
+    let settings = spektral::part_settings(
+        scene,
+        &world,
+        spp,
+        batches,
+        &format!("{:?}", args.upsample),
+        args.illuminant.as_deref(),
+    );
+    let output = args.output.clone().unwrap_or_else(|| {
+        PathBuf::from(format!(
+            "{stem}.part-{}-of-{}.spkpart",
+            part.index, part.count
+        ))
+    });
+    let mut outputs = Outputs::new();
+    let out = outputs
+        .plan(&output, "part file", &files::inputs_read())
+        .map_err(Diagnostic::new)?;
+    let result = render::render_with(
         &world,
         &RenderOptions {
             spp,
@@ -132,52 +307,38 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
             batches,
             progress: true,
         },
+        &render::Control {
+            batches: Some(range.clone()),
+            keep_batches: true,
+            ..Default::default()
+        },
     );
-    let film = &scene.sensor.film;
-    let (w, h) = (film.window().width, film.window().height);
-    // All outputs go to temporaries first; they replace the old files only when all are
-    // written (files::Outputs).
-    if let Some(k) = exr_out {
-        let (names, rows) = result.develop(film.pixel_format);
-        let names: Vec<&str> = names.iter().map(String::as_str).collect();
-        let half = film.component_format == ComponentFormat::Float16;
-        outputs
-            .write(k, |tmp| io::exr_to(tmp, w, h, &names, &rows, half))
-            .map_err(Diagnostic::new)?;
-    }
+    let half = film.component_format == ComponentFormat::Float16;
+    let header = parts::header_for(
+        &result,
+        hash,
+        seed,
+        spp,
+        settings,
+        part,
+        batches,
+        film.pixel_format,
+        half,
+    );
     outputs
-        .write(png_out, |tmp| {
-            io::png_to(tmp, w, h, &film::to_linear_srgb(&result.image))
-        })
+        .write(out, |tmp| parts::write_part(tmp, &header, &result))
         .map_err(Diagnostic::new)?;
-    if let Some(k) = var_out {
-        let (names, rows) = result.develop_variance(film.pixel_format);
-        let names: Vec<&str> = names.iter().map(String::as_str).collect();
-        outputs
-            .write(k, |tmp| io::exr_to(tmp, w, h, &names, &rows, false))
-            .map_err(Diagnostic::new)?;
-    }
     outputs.commit().map_err(Diagnostic::new)?;
-    let secs = result.stats.elapsed.as_secs_f64();
-    let mut written = vec![];
-    if !png_only {
-        written.push(output.display().to_string());
-    }
-    written.push(png_path.display().to_string());
     eprintln!(
-        "rendered {w}×{h} at {spp} spp in {secs:.2} s ({:.2} M samples/s), {}, {} NaN/Inf samples dropped → {}",
-        result.stats.samples as f64 / secs / 1e6,
-        render::describe_batches(world.sampler, spp, batches),
-        result.stats.nonfinite,
-        written.join(", ")
+        "rendered part {}/{} (batches {}..{} of {batches}, {} of {spp} spp) of {w}×{h} in {:.2} s → {}",
+        part.index,
+        part.count,
+        range.start,
+        range.end,
+        header.samples,
+        result.stats.elapsed.as_secs_f64(),
+        output.display()
     );
-    if result.stats.nonfinite > 0 {
-        eprintln!(
-            "warning: {} of {} samples ({:.3}%) were NaN or infinite and were left out: the image is missing light (a value too large for f32 arithmetic, or a bug: please report it)",
-            result.stats.nonfinite,
-            result.stats.samples,
-            100.0 * result.stats.nonfinite as f64 / result.stats.samples.max(1) as f64
-        );
-    }
+    warn_nonfinite(&result);
     Ok(())
 }

@@ -159,6 +159,10 @@ pub struct FilmImage {
     m2: Vec<[f64; STATS]>,
     /// Each batch's image mean of every statistic, for the image-mean test.
     pub batch_means: Vec<[f64; STATS]>,
+    /// When kept (a part of a split render): each batch's normalised XYZA per pixel, in
+    /// batch order, exactly what [`FilmImage::add_batch`] consumed, so that replaying them
+    /// elsewhere gives the same bits.
+    pub kept: Option<Vec<Vec<[f32; 4]>>>,
 }
 
 impl FilmImage {
@@ -171,15 +175,42 @@ impl FilmImage {
             mean: vec![[0.0; STATS]; n],
             m2: vec![[0.0; STATS]; n],
             batch_means: Vec::new(),
+            kept: None,
+        }
+    }
+
+    /// A film that also keeps every batch's pixels (see [`FilmImage::kept`]).
+    pub fn keeping_batches(width: u32, height: u32) -> Self {
+        FilmImage {
+            kept: Some(Vec::new()),
+            ..FilmImage::new(width, height)
         }
     }
 
     pub fn add_batch(&mut self, b: &BatchImage) {
+        if let Some(kept) = &mut self.kept {
+            kept.push((0..self.mean.len()).map(|i| b.pixel(i)).collect());
+        }
+        self.add_pixels(|i| b.pixel(i));
+    }
+
+    /// Adds one batch given as its normalised XYZA per pixel (a batch read back from a part
+    /// file); the same arithmetic as [`FilmImage::add_batch`].
+    pub fn add_batch_pixels(&mut self, pixels: &[[f32; 4]]) {
+        assert_eq!(
+            pixels.len(),
+            self.mean.len(),
+            "a batch of another film size"
+        );
+        self.add_pixels(|i| pixels[i]);
+    }
+
+    fn add_pixels(&mut self, pixel: impl Fn(usize) -> [f32; 4]) {
         self.batches += 1;
         let k = self.batches as f64;
         let mut sum = [0.0f64; STATS];
         for i in 0..self.mean.len() {
-            let v = b.pixel(i);
+            let v = pixel(i);
             let rgb = color::xyz_to_linear_srgb([v[0], v[1], v[2]]);
             let x = [v[0], v[1], v[2], v[3], rgb[0], rgb[1], rgb[2]];
             for c in 0..STATS {

@@ -8,6 +8,7 @@ pub mod camera;
 pub mod direct;
 pub mod emitter;
 pub mod medium;
+pub mod parts;
 pub mod path;
 pub mod polarization;
 pub mod shading;
@@ -44,6 +45,22 @@ pub struct RenderStats {
     pub samples: u64,
     /// Samples whose value was NaN or infinite: dropped, never put on the film.
     pub nonfinite: u64,
+    /// The render was stopped through [`Control::cancel`] before all its batches were done
+    /// (the images then hold the batches finished so far).
+    pub cancelled: bool,
+}
+
+/// What a caller steers of a render beyond its options: which of its batches to trace (a
+/// part of a split render, design §5.1: a set of whole batches, each seeded by its index in
+/// the whole render), whether to keep each batch's pixels for a part file, and a flag that
+/// stops it between tiles (Ctrl-C in Python) and a count of finished (batch, tile) items.
+#[derive(Default)]
+pub struct Control<'a> {
+    /// The batches to trace; `None`: all of them.
+    pub batches: Option<std::ops::Range<u32>>,
+    pub keep_batches: bool,
+    pub cancel: Option<&'a std::sync::atomic::AtomicBool>,
+    pub items_done: Option<&'a AtomicUsize>,
 }
 
 pub struct RenderResult {
@@ -167,21 +184,27 @@ pub fn describe_batches(pattern: Pattern, spp: u32, batches: u32) -> String {
 /// polarized mode (Mueller matrices along the path); with `stokes`, the result also holds
 /// the S1..S3 images. Otherwise the scalar path runs.
 pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
+    render_with(world, opts, &Control::default())
+}
+
+/// [`render`] steered by `control`: some of the batches, kept, cancellable.
+pub fn render_with(world: &World, opts: &RenderOptions, control: &Control) -> RenderResult {
     let settings = world.integrator.path_settings();
     let up = world.camera.up();
     if let Some(name) = &world.moment {
         // Two images of the same samples: X, Y, Z, and their squares.
-        let (images, stats) = render_images::<2>(world, opts, [false, true], |ray, wl, rng| {
-            let (l, alpha) = if world.polarized {
-                let (s, alpha) = path::li_generic::<polarization::MuellerSpectrum>(
-                    world, &settings, ray, wl, rng,
-                );
-                (s.0[0], alpha)
-            } else {
-                world.li(ray, wl, rng)
-            };
-            ([l, l], alpha)
-        });
+        let (images, stats) =
+            render_images::<2>(world, opts, control, [false, true], |ray, wl, rng| {
+                let (l, alpha) = if world.polarized {
+                    let (s, alpha) = path::li_generic::<polarization::MuellerSpectrum>(
+                        world, &settings, ray, wl, rng,
+                    );
+                    (s.0[0], alpha)
+                } else {
+                    world.li(ray, wl, rng)
+                };
+                ([l, l], alpha)
+            });
         let [image, m2] = images;
         return RenderResult {
             image,
@@ -191,10 +214,11 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
         };
     }
     if world.stokes {
-        let (images, stats) = render_images::<4>(world, opts, [false; 4], |ray, wl, rng| {
-            let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
-            (s.0, alpha)
-        });
+        let (images, stats) =
+            render_images::<4>(world, opts, control, [false; 4], |ray, wl, rng| {
+                let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
+                (s.0, alpha)
+            });
         let [s0, s1, s2, s3] = images;
         RenderResult {
             image: s0,
@@ -204,7 +228,7 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
         }
     } else if world.polarized {
         // Only S0 is kept, and S0 does not depend on the Stokes basis: no rotation needed.
-        let (images, stats) = render_images::<1>(world, opts, [false], |ray, wl, rng| {
+        let (images, stats) = render_images::<1>(world, opts, control, [false], |ray, wl, rng| {
             let (s, alpha) =
                 path::li_generic::<polarization::MuellerSpectrum>(world, &settings, ray, wl, rng);
             ([s.0[0]], alpha)
@@ -217,7 +241,7 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
             stats,
         }
     } else {
-        let (images, stats) = render_images::<1>(world, opts, [false], |ray, wl, rng| {
+        let (images, stats) = render_images::<1>(world, opts, control, [false], |ray, wl, rng| {
             let (l, alpha) = world.li(ray, wl, rng);
             ([l], alpha)
         });
@@ -241,6 +265,7 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
 fn render_images<const N: usize>(
     world: &World,
     opts: &RenderOptions,
+    control: &Control,
     squared: [bool; N],
     sample: impl Fn(
         crate::geometry::Ray,
@@ -283,19 +308,32 @@ fn render_images<const N: usize>(
             ));
         }
     }
-    let items = tiles.len() * batches as usize;
+    // A part traces only its batches; they keep the seeds and tiles of the whole render.
+    let traced = control.batches.clone().unwrap_or(0..batches);
+    let traced = traced.start.min(batches)..traced.end.min(batches);
+    let items = tiles.len() * traced.len();
     let bar = progress_bar(opts.progress, items as u64);
     let nonfinite = AtomicU64::new(0);
     let next = AtomicUsize::new(0);
-    let assembly = Mutex::new(Assembly::<N>::new(w, h, tiles.len()));
+    let assembly = Mutex::new(Assembly::<N>::new(
+        w,
+        h,
+        tiles.len(),
+        traced.start as usize,
+        control.keep_batches,
+    ));
+    let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
     let needs_aperture = world.camera.needs_aperture_sample();
     let worker = || {
         loop {
             let item = next.fetch_add(1, Ordering::Relaxed);
-            if item >= items {
+            if item >= items || cancelled() {
                 break;
             }
-            let (b, t) = (item / tiles.len(), item % tiles.len());
+            let (b, t) = (
+                traced.start as usize + item / tiles.len(),
+                item % tiles.len(),
+            );
             let (x0, y0, tw, th) = tiles[t];
             let set = &sets[b];
             let mut blocks: [Block; N] =
@@ -333,6 +371,9 @@ fn render_images<const N: usize>(
             if let Some(bar) = &bar {
                 bar.inc(1);
             }
+            if let Some(done) = control.items_done {
+                done.fetch_add(1, Ordering::Relaxed);
+            }
             // A poisoned lock means another worker panicked: its panic is the one to see.
             if let Ok(mut a) = assembly.lock() {
                 a.add(b, t, blocks);
@@ -348,18 +389,25 @@ fn render_images<const N: usize>(
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let images = assembly
-        .into_inner()
-        .unwrap_or_else(|e| e.into_inner())
-        .images;
+    let assembly = assembly.into_inner().unwrap_or_else(|e| e.into_inner());
+    let complete = assembly.first == traced.end as usize;
+    let images = assembly.images;
     (
         images,
         RenderStats {
             elapsed: start.elapsed(),
-            samples: gw as u64 * gh as u64 * spp as u64,
+            samples: gw as u64
+                * gh as u64
+                * set_samples(&sets[traced.start as usize..traced.end as usize]),
             nonfinite: nonfinite.into_inner(),
+            cancelled: !complete,
         },
     )
+}
+
+/// Samples per pixel in these batches.
+fn set_samples(sets: &[SampleSet]) -> u64 {
+    sets.iter().map(|s| s.count() as u64).sum()
 }
 
 /// The tile side for a w × h film in `batches` batches: 16, or 8 when 16 would give fewer
@@ -395,13 +443,20 @@ struct OpenBatch<const N: usize> {
 }
 
 impl<const N: usize> Assembly<N> {
-    fn new(width: u32, height: u32, tiles: usize) -> Self {
+    /// Assembles batches `first..` (a part starts at its first batch).
+    fn new(width: u32, height: u32, tiles: usize, first: usize, keep: bool) -> Self {
         Assembly {
             width,
             height,
             tiles,
-            images: std::array::from_fn(|_| FilmImage::new(width, height)),
-            first: 0,
+            images: std::array::from_fn(|_| {
+                if keep {
+                    FilmImage::keeping_batches(width, height)
+                } else {
+                    FilmImage::new(width, height)
+                }
+            }),
+            first,
             open: VecDeque::new(),
         }
     }
