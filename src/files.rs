@@ -28,10 +28,10 @@ static READS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 /// Remembers `path` as an input of this process.
 pub fn note_input(path: &Path) {
     let canon = canonical_target(path).unwrap_or_else(|_| path.to_path_buf());
-    let mut reads = READS.lock().unwrap_or_else(|e| e.into_inner());
-    if reads.last() != Some(&canon) {
-        reads.push(canon.clone());
-    }
+    READS
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .push(canon.clone());
     let mut inputs = INPUTS.lock().unwrap_or_else(|e| e.into_inner());
     if !inputs.contains(&canon) {
         inputs.push(canon);

@@ -340,6 +340,10 @@ fn render_images<const N: usize>(
                 std::array::from_fn(|_| Block::for_tile(x0, y0, tw, th, &filter));
             let mut bad = 0u64;
             for y in y0..y0 + th {
+                // A stopped render drops the tile it is in (the result is incomplete anyway).
+                if cancelled() {
+                    return;
+                }
                 for x in x0..x0 + tw {
                     let pixel_index = (y + border) as u64 * gw as u64 + (x + border) as u64;
                     for i in 0..set.count() {

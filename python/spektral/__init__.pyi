@@ -1,0 +1,69 @@
+# Type stubs of the spektral package (editors complete from these).
+import os
+from typing import Any, Iterable, List, Optional, Sequence, Union
+
+import numpy as np
+
+__version__: str
+
+PathLike = Union[str, os.PathLike[str]]
+ArrayLike = Union["Image", np.ndarray]
+
+class SpektralError(Exception):
+    """A scene or call error: `message`, and where known its `file`, `line`, `column`
+    (1-based) and a `hint`."""
+    message: str
+    file: Optional[str]
+    line: Optional[int]
+    column: Optional[int]
+    hint: Optional[str]
+
+class Scene:
+    """A loaded scene."""
+    @property
+    def width(self) -> int: ...
+    @property
+    def height(self) -> int: ...
+    @property
+    def spp(self) -> int: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def hash(self) -> str: ...
+    def info(self) -> str: ...
+
+class Glass:
+    """A catalogue glass."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def nd(self) -> float: ...
+    @property
+    def vd(self) -> float: ...
+    def n(self, wavelength_nm: float) -> float: ...
+
+class Image:
+    array: np.ndarray
+    channels: List[str]
+    variance: Optional[np.ndarray]
+    @property
+    def shape(self) -> tuple: ...
+    def __array__(self, dtype: Any = ..., copy: Any = ...) -> np.ndarray: ...
+
+def load_file(path: PathLike, **params: Any) -> Scene: ...
+def load_string(xml: str, **params: Any) -> Scene: ...
+def render(scene: Scene, spp: Optional[int] = ..., seed: Optional[int] = ...,
+           threads: Optional[int] = ..., variance: bool = ...,
+           batches: Optional[int] = ...) -> Image: ...
+def render_part(scene: Scene, path: PathLike, index: int, count: int,
+                spp: Optional[int] = ..., seed: Optional[int] = ...,
+                threads: Optional[int] = ..., batches: Optional[int] = ...) -> dict: ...
+def merge(paths: Iterable[PathLike], variance: bool = ...) -> Image: ...
+def write(path: PathLike, image: ArrayLike, channels: Optional[Sequence[str]] = ...) -> None: ...
+def compare(a: Union[ArrayLike, PathLike], b: Union[ArrayLike, PathLike],
+            var_a: Union[np.ndarray, PathLike, None] = ...,
+            var_b: Union[np.ndarray, PathLike, None] = ...) -> dict: ...
+def glass(name: str) -> Glass: ...
+def rgb_to_spectrum(rgb: Sequence[float],
+                    wavelengths: Union[Sequence[float], np.ndarray, None] = ...,
+                    method: str = ...) -> np.ndarray: ...
