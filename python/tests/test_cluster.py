@@ -11,8 +11,9 @@ import pytest
 
 import spektral
 
-distributed = pytest.importorskip("distributed", reason="pip install 'dask[distributed]'")
-import spektral.cluster  # noqa: E402
+import distributed  # pip install "./python[test]": the driver's test is never skipped
+
+import spektral.cluster
 
 
 @pytest.fixture
