@@ -39,7 +39,7 @@ def main():
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                           dashboard_address=None, silence_logs=40) as cluster, \
                 Client(cluster) as client:
-            client.run(lambda: spektral.glass("N-BK7"))  # import spektral on every worker
+            client.run(lambda: spektral.glass("N-BK7").nd)  # import spektral on every worker
             t, img = timed(lambda: spektral.cluster.render(
                 args.scene, client, parts=args.parts, spp=args.spp, seed=1, progress=False))
             assert np.array_equal(img.array, single.array), "the cluster render differs"
