@@ -61,11 +61,16 @@ pub struct AovSetup {
 }
 
 /// Renders the film's image and every AOV in one pass over the samples.
-pub fn render(world: &World, setup: &AovSetup, opts: &RenderOptions) -> RenderResult {
+pub fn render(
+    world: &World,
+    setup: &AovSetup,
+    opts: &RenderOptions,
+    control: &super::Control,
+) -> RenderResult {
     let inner = setup.integrators.len();
     // Images: one per nested integrator (the first is also the film's), one per output.
     let n = inner.max(1) + setup.outputs.len();
-    let (images, stats) = render_images(world, opts, n, |ray, wl, rng, out| {
+    let (images, stats) = render_images(world, opts, control, n, |ray, wl, rng, out| {
         sample(world, setup, ray, wl, rng, out)
     });
     let mut images = images.into_iter();

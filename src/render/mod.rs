@@ -10,6 +10,7 @@ pub mod camera;
 pub mod direct;
 pub mod emitter;
 pub mod medium;
+pub mod parts;
 pub mod path;
 pub mod polarization;
 pub mod shading;
@@ -46,6 +47,22 @@ pub struct RenderStats {
     pub samples: u64,
     /// Samples whose value was NaN or infinite: dropped, never put on the film.
     pub nonfinite: u64,
+    /// The render was stopped through [`Control::cancel`] before all its batches were done
+    /// (the images then hold the batches finished so far).
+    pub cancelled: bool,
+}
+
+/// What a caller steers of a render beyond its options: which of its batches to trace (a
+/// part of a split render, design §5.1: a set of whole batches, each seeded by its index in
+/// the whole render), whether to keep each batch's pixels for a part file, and a flag that
+/// stops it between tiles (Ctrl-C in Python) and a count of finished (batch, tile) items.
+#[derive(Default)]
+pub struct Control<'a> {
+    /// The batches to trace; `None`: all of them.
+    pub batches: Option<std::ops::Range<u32>>,
+    pub keep_batches: bool,
+    pub cancel: Option<&'a std::sync::atomic::AtomicBool>,
+    pub items_done: Option<&'a AtomicUsize>,
 }
 
 pub struct RenderResult {
@@ -230,17 +247,22 @@ pub(crate) type Splat = ([f32; 3], f32);
 /// polarized mode (Mueller matrices along the path); with `stokes`, the result also holds
 /// the S1..S3 images. Otherwise the scalar path runs.
 pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
+    render_with(world, opts, &Control::default())
+}
+
+/// [`render`] steered by `control`: some of the batches, kept, cancellable.
+pub fn render_with(world: &World, opts: &RenderOptions, control: &Control) -> RenderResult {
     let settings = world.integrator.path_settings();
     let up = world.camera.up();
     if let Some(setup) = &world.aov {
-        return aov::render(world, setup, opts);
+        return aov::render(world, setup, opts, control);
     }
     if !world.bands.is_empty() {
-        return bands::render(world, opts);
+        return bands::render(world, opts, control);
     }
     if let Some(name) = &world.moment {
         // Two images of the same samples: X, Y, Z, and their squares.
-        let (images, stats) = render_images(world, opts, 2, |ray, wl, rng, out| {
+        let (images, stats) = render_images(world, opts, control, 2, |ray, wl, rng, out| {
             let (l, alpha) = world.radiance(&world.integrator, ray, wl, rng);
             let xyz = cie::spectrum_to_xyz(l, wl);
             out[0] = (xyz, alpha);
@@ -253,7 +275,7 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
         };
     }
     if world.stokes {
-        let (images, stats) = render_images(world, opts, 4, |ray, wl, rng, out| {
+        let (images, stats) = render_images(world, opts, control, 4, |ray, wl, rng, out| {
             let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
             for (o, s) in out.iter_mut().zip(s.0) {
                 *o = (
@@ -271,7 +293,7 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
     } else {
         // Polarized without `stokes`: only S0 is kept, and S0 does not depend on the Stokes
         // basis (no rotation needed).
-        let (images, stats) = render_images(world, opts, 1, |ray, wl, rng, out| {
+        let (images, stats) = render_images(world, opts, control, 1, |ray, wl, rng, out| {
             let (l, alpha) = world.radiance(&world.integrator, ray, wl, rng);
             out[0] = (cie::spectrum_to_xyz(l, wl), alpha);
         });
@@ -291,6 +313,7 @@ pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
 pub(crate) fn render_images(
     world: &World,
     opts: &RenderOptions,
+    control: &Control,
     n: usize,
     sample: impl Fn(crate::geometry::Ray, &mut Wavelengths, &mut SampleStream, &mut [Splat]) + Sync,
 ) -> (Vec<FilmImage>, RenderStats) {
@@ -328,20 +351,34 @@ pub(crate) fn render_images(
             ));
         }
     }
-    let items = tiles.len() * batches as usize;
+    // A part traces only its batches; they keep the seeds and tiles of the whole render.
+    let traced = control.batches.clone().unwrap_or(0..batches);
+    let traced = traced.start.min(batches)..traced.end.min(batches);
+    let items = tiles.len() * traced.len();
     let bar = progress_bar(opts.progress, items as u64);
     let nonfinite = AtomicU64::new(0);
     let next = AtomicUsize::new(0);
-    let assembly = Mutex::new(Assembly::new(w, h, tiles.len(), n));
+    let assembly = Mutex::new(Assembly::new(
+        w,
+        h,
+        tiles.len(),
+        n,
+        traced.start as usize,
+        control.keep_batches,
+    ));
+    let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
     let needs_aperture = world.camera.needs_aperture_sample();
     let worker = || {
         let mut out: Vec<Splat> = vec![([0.0; 3], 0.0); n];
         loop {
             let item = next.fetch_add(1, Ordering::Relaxed);
-            if item >= items {
+            if item >= items || cancelled() {
                 break;
             }
-            let (b, t) = (item / tiles.len(), item % tiles.len());
+            let (b, t) = (
+                traced.start as usize + item / tiles.len(),
+                item % tiles.len(),
+            );
             let (x0, y0, tw, th) = tiles[t];
             let set = &sets[b];
             let mut blocks: Vec<Block> = (0..n)
@@ -349,6 +386,10 @@ pub(crate) fn render_images(
                 .collect();
             let mut bad = 0u64;
             for y in y0..y0 + th {
+                // A stopped render drops the tile it is in (the result is incomplete anyway).
+                if cancelled() {
+                    return;
+                }
                 for x in x0..x0 + tw {
                     let pixel_index = (y + border) as u64 * gw as u64 + (x + border) as u64;
                     for i in 0..set.count() {
@@ -381,6 +422,9 @@ pub(crate) fn render_images(
             if let Some(bar) = &bar {
                 bar.inc(1);
             }
+            if let Some(done) = control.items_done {
+                done.fetch_add(1, Ordering::Relaxed);
+            }
             // A poisoned lock means another worker panicked: its panic is the one to see.
             if let Ok(mut a) = assembly.lock() {
                 a.add(b, t, blocks);
@@ -396,18 +440,25 @@ pub(crate) fn render_images(
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let images = assembly
-        .into_inner()
-        .unwrap_or_else(|e| e.into_inner())
-        .images;
+    let assembly = assembly.into_inner().unwrap_or_else(|e| e.into_inner());
+    let complete = assembly.first == traced.end as usize;
+    let images = assembly.images;
     (
         images,
         RenderStats {
             elapsed: start.elapsed(),
-            samples: gw as u64 * gh as u64 * spp as u64,
+            samples: gw as u64
+                * gh as u64
+                * set_samples(&sets[traced.start as usize..traced.end as usize]),
             nonfinite: nonfinite.into_inner(),
+            cancelled: !complete,
         },
     )
+}
+
+/// Samples per pixel in these batches.
+fn set_samples(sets: &[SampleSet]) -> u64 {
+    sets.iter().map(|s| s.count() as u64).sum()
 }
 
 /// The tile side for a w × h film in `batches` batches: 16, or 8 when 16 would give fewer
@@ -443,13 +494,22 @@ struct OpenBatch {
 }
 
 impl Assembly {
-    fn new(width: u32, height: u32, tiles: usize, n: usize) -> Self {
+    /// Assembles `n` images of batches `first..` (a part starts at its first batch).
+    fn new(width: u32, height: u32, tiles: usize, n: usize, first: usize, keep: bool) -> Self {
         Assembly {
             width,
             height,
             tiles,
-            images: (0..n).map(|_| FilmImage::new(width, height)).collect(),
-            first: 0,
+            images: (0..n)
+                .map(|_| {
+                    if keep {
+                        FilmImage::keeping_batches(width, height)
+                    } else {
+                        FilmImage::new(width, height)
+                    }
+                })
+                .collect(),
+            first,
             open: VecDeque::new(),
         }
     }
