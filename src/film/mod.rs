@@ -11,7 +11,7 @@ pub mod stats;
 pub use filter::ReconstructionFilter;
 
 use crate::raster::{ComponentFormat, Filter, PixelFormat};
-use crate::spectral::color;
+use crate::spectral::{ceil, color, floor};
 
 /// Channels accumulated per pixel: X, Y, Z, alpha, filter weight.
 const ACC: usize = 5;
@@ -51,13 +51,13 @@ impl Block {
     ) {
         let r = filter.radius();
         // Pixels whose centres (i + 0.5) lie within the radius of the sample.
-        let xa = ((px - 0.5 - r).ceil() as i32).max(self.x0);
-        let xb = ((px - 0.5 + r).floor() as i32).min(self.x0 + self.w - 1);
-        let ya = ((py - 0.5 - r).ceil() as i32).max(self.y0);
-        let yb = ((py - 0.5 + r).floor() as i32).min(self.y0 + self.h - 1);
+        let xa = (ceil(px - 0.5 - r) as i32).max(self.x0);
+        let xb = (floor(px - 0.5 + r) as i32).min(self.x0 + self.w - 1);
+        let ya = (ceil(py - 0.5 - r) as i32).max(self.y0);
+        let yb = (floor(py - 0.5 + r) as i32).min(self.y0 + self.h - 1);
         if filter.is_box() {
             // The box filter of radius ½ puts the whole sample in its pixel.
-            let (ix, iy) = (px.floor() as i32, py.floor() as i32);
+            let (ix, iy) = (floor(px) as i32, floor(py) as i32);
             if ix >= self.x0 && iy >= self.y0 && ix < self.x0 + self.w && iy < self.y0 + self.h {
                 let acc = &mut self.data[((iy - self.y0) * self.w + (ix - self.x0)) as usize];
                 add(acc, xyz, alpha, 1.0);

@@ -16,10 +16,11 @@
 //! median splits ([`median_split_bvh2`]) instead, which ties cannot slow down.
 
 use super::{Primitive, Ray, SurfaceHit};
+use glam::UVec2;
 use glam::Vec3A;
 use obvhs::bvh2::{Bvh2, node::Bvh2Node};
 use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
-use obvhs::{BvhBuildParams, aabb::Aabb, cwbvh::CwBvh, cwbvh::builder::build_cwbvh, ray::RayHit};
+use obvhs::{BvhBuildParams, aabb::Aabb, cwbvh::CwBvh, cwbvh::builder::build_cwbvh};
 use std::time::Duration;
 
 pub struct Accel {
@@ -29,6 +30,43 @@ pub struct Accel {
     /// World units per BVH unit, and its inverse.
     scale: f32,
     inv_scale: f32,
+    /// The compiled copy of the traversal this CPU runs.
+    isa: Isa,
+}
+
+/// The instruction sets the traversal is compiled for. The binary targets baseline x86-64;
+/// the traversal is compiled a second time for x86-64-v3 (AVX2, FMA, BMI1/2, LZCNT,
+/// POPCNT: CWBVH traversal counts and scans bits at every node), and the copy is chosen
+/// when the BVH is built. Both copies compute the same bits (no instruction here rounds
+/// differently), so the choice never changes an image.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Isa {
+    Baseline,
+    V3,
+}
+
+impl Isa {
+    /// The best copy this CPU runs; `SPEKTRAL_ISA=baseline` forces the baseline one (to
+    /// time the two copies against each other in one binary).
+    pub fn detect() -> Isa {
+        static DETECTED: std::sync::OnceLock<Isa> = std::sync::OnceLock::new();
+        *DETECTED.get_or_init(|| {
+            if std::env::var_os("SPEKTRAL_ISA").is_some_and(|v| v == "baseline") {
+                return Isa::Baseline;
+            }
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+                && std::arch::is_x86_feature_detected!("bmi1")
+                && std::arch::is_x86_feature_detected!("bmi2")
+                && std::arch::is_x86_feature_detected!("lzcnt")
+                && std::arch::is_x86_feature_detected!("popcnt")
+            {
+                return Isa::V3;
+            }
+            Isa::Baseline
+        })
+    }
 }
 
 impl Accel {
@@ -39,6 +77,7 @@ impl Accel {
                 prims,
                 scale: 1.0,
                 inv_scale: 1.0,
+                isa: Isa::detect(),
             };
         }
         let bounds: Vec<_> = prims.iter().map(|p| p.bounds()).collect();
@@ -94,7 +133,13 @@ impl Accel {
             prims: ordered,
             scale,
             inv_scale,
+            isa: Isa::detect(),
         }
+    }
+
+    /// Which compiled copy of the traversal runs.
+    pub fn isa(&self) -> Isa {
+        self.isa
     }
 
     pub fn primitives(&self) -> &[Primitive] {
@@ -117,37 +162,84 @@ impl Accel {
     }
 
     /// Closest hit along the ray.
+    #[inline]
     pub fn intersect(&self, ray: &Ray) -> Option<SurfaceHit> {
+        #[cfg(target_arch = "x86_64")]
+        if self.isa == Isa::V3 {
+            // SAFETY: `Isa::V3` is chosen only on a CPU that has these features.
+            return unsafe { self.intersect_v3(ray) };
+        }
+        self.intersect_in(ray)
+    }
+
+    /// True when nothing blocks the ray before its tmax.
+    #[inline]
+    pub fn unoccluded(&self, ray: &Ray) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if self.isa == Isa::V3 {
+            // SAFETY: as in `intersect`.
+            return unsafe { self.unoccluded_v3(ray) };
+        }
+        self.unoccluded_in(ray)
+    }
+
+    /// The traversal compiled for x86-64-v3: popcnt, lzcnt and VEX-encoded node tests.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,bmi1,bmi2,lzcnt,popcnt")]
+    fn intersect_v3(&self, ray: &Ray) -> Option<SurfaceHit> {
+        self.intersect_in(ray)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,bmi1,bmi2,lzcnt,popcnt")]
+    fn unoccluded_v3(&self, ray: &Ray) -> bool {
+        self.unoccluded_in(ray)
+    }
+
+    /// The closest-hit traversal, inlined into each compiled copy (obvhs' `traverse!`
+    /// expands here, so its bit scans and node tests get the copy's instructions).
+    #[inline(always)]
+    fn intersect_in(&self, ray: &Ray) -> Option<SurfaceHit> {
         let bvh = self.bvh.as_ref()?;
-        let mut hit = RayHit::none();
+        let mut traverse_ray = self.bvh_ray(ray);
+        let mut state = bvh.new_traversal(traverse_ray.direction);
+        let mut node;
         let mut bary = (0.0f32, 0.0f32);
         let mut best_t = ray.tmax;
         let mut best_prim = u32::MAX;
-        bvh.ray_traverse(self.bvh_ray(ray), &mut hit, |_, id| {
-            let local = Ray {
-                o: ray.o,
-                d: ray.d,
-                tmax: best_t,
-            };
-            let t = match &self.prims[id] {
-                Primitive::Triangle(tri) => match tri.intersect_bary(&local) {
-                    Some((t, b1, b2)) => {
-                        bary = (b1, b2);
-                        t
+        obvhs::traverse!(
+            bvh,
+            node,
+            state,
+            node.intersect_ray(&traverse_ray, state.oct_inv4),
+            {
+                let id = state.primitive_id as usize;
+                let local = Ray {
+                    o: ray.o,
+                    d: ray.d,
+                    tmax: best_t,
+                };
+                let t = match &self.prims[id] {
+                    Primitive::Triangle(tri) => match tri.intersect_bary(&local) {
+                        Some((t, b1, b2)) => {
+                            bary = (b1, b2);
+                            t
+                        }
+                        None => f32::INFINITY,
+                    },
+                    Primitive::Patch(p) => p.intersect(&local),
+                    Primitive::SdfVoxel(v) => v.intersect(&local),
+                };
+                if t < best_t {
+                    best_t = t;
+                    best_prim = id as u32;
+                    let t_bvh = t * self.inv_scale;
+                    if t_bvh < traverse_ray.tmax {
+                        traverse_ray.tmax = t_bvh;
                     }
-                    None => return f32::INFINITY,
-                },
-                Primitive::Patch(p) => p.intersect(&local),
-                Primitive::SdfVoxel(v) => v.intersect(&local),
-            };
-            if t < best_t {
-                best_t = t;
-                best_prim = id as u32;
-                t * self.inv_scale
-            } else {
-                f32::INFINITY
+                }
             }
-        });
+        );
         if best_prim == u32::MAX {
             return None;
         }
@@ -162,19 +254,38 @@ impl Accel {
         })
     }
 
-    /// True when nothing blocks the ray before its tmax.
-    pub fn unoccluded(&self, ray: &Ray) -> bool {
+    /// The any-hit traversal of shadow rays, inlined into each compiled copy.
+    #[inline(always)]
+    fn unoccluded_in(&self, ray: &Ray) -> bool {
         let Some(bvh) = self.bvh.as_ref() else {
             return true;
         };
-        bvh.ray_traverse_miss(self.bvh_ray(ray), |_, id| {
-            let t = match &self.prims[id] {
-                Primitive::Triangle(tri) => tri.intersect_bary(ray).map_or(f32::INFINITY, |h| h.0),
-                Primitive::Patch(p) => p.intersect(ray),
-                Primitive::SdfVoxel(v) => v.intersect(ray),
-            };
-            t * self.inv_scale
-        })
+        let bvh_ray = self.bvh_ray(ray);
+        let mut state = bvh.new_traversal(bvh_ray.direction);
+        let mut node;
+        let mut miss = true;
+        'outer: {
+            obvhs::traverse!(
+                bvh,
+                node,
+                state,
+                node.intersect_ray(&bvh_ray, state.oct_inv4),
+                {
+                    let t = match &self.prims[state.primitive_id as usize] {
+                        Primitive::Triangle(tri) => {
+                            tri.intersect_bary(ray).map_or(f32::INFINITY, |h| h.0)
+                        }
+                        Primitive::Patch(p) => p.intersect(ray),
+                        Primitive::SdfVoxel(v) => v.intersect(ray),
+                    };
+                    if t * self.inv_scale < bvh_ray.tmax {
+                        miss = false;
+                        break 'outer;
+                    }
+                }
+            );
+        }
+        miss
     }
 
     /// World units per BVH unit (the smallest primitive's size).
@@ -221,6 +332,93 @@ mod tests {
                 assert!(!accel.unoccluded(&r), "{d:?} from x = {x}");
             }
         }
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod isa_tests {
+    use super::*;
+    use crate::geometry::primitive::Triangle;
+    use crate::geometry::{AffinePatch, PatchKind};
+    use glam::{Affine3A, Quat, Vec2, Vec3};
+
+    /// The x86-64-v3 copy of the traversal finds the same hits, to the bit, as the baseline
+    /// copy (on a CPU without it, there is nothing to compare: the test says so and checks
+    /// the baseline copy is the one chosen).
+    #[test]
+    fn both_compiled_traversals_give_the_same_bits() {
+        let state = std::cell::Cell::new(0x9e37_79b9_7f4a_7c15u64);
+        let next = || {
+            let mut x = state.get();
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            state.set(x);
+            (x >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let point = |s: f32| Vec3::new(next(), next(), next()) * s - Vec3::splat(s / 2.0);
+        let mut prims: Vec<Primitive> = (0..2000)
+            .map(|i| {
+                let c = point(10.0);
+                let p = [c + point(1.0), c + point(1.0), c + point(1.0)];
+                Primitive::Triangle(Triangle {
+                    p,
+                    n: None,
+                    uv: [Vec2::ZERO, Vec2::X, Vec2::Y],
+                    shape: 0,
+                    orientation: 1.0,
+                    face: i,
+                })
+            })
+            .collect();
+        for k in 0..20 {
+            prims.push(Primitive::Patch(Box::new(AffinePatch::new(
+                [PatchKind::Sphere, PatchKind::Rectangle][k % 2],
+                Affine3A::from_scale_rotation_translation(
+                    Vec3::splat(0.5),
+                    Quat::from_rotation_x(k as f32),
+                    point(10.0),
+                ),
+                1,
+                false,
+            ))));
+        }
+        let mut accel = Accel::build(prims);
+        if !std::arch::is_x86_feature_detected!("avx2")
+            || !std::arch::is_x86_feature_detected!("bmi2")
+        {
+            assert_eq!(accel.isa(), Isa::Baseline);
+            eprintln!("this CPU has no x86-64-v3: only the baseline traversal ran");
+            return;
+        }
+        let (mut hits, mut blocked) = (0, 0);
+        for _ in 0..20_000 {
+            let o = point(16.0);
+            let d = (point(10.0) - o).normalize();
+            let tmax = if next() < 0.5 {
+                f32::INFINITY
+            } else {
+                12.0 * next()
+            };
+            let ray = Ray::new(o, d, tmax);
+            accel.isa = Isa::Baseline;
+            let (a, a_free) = (accel.intersect(&ray), accel.unoccluded(&ray));
+            accel.isa = Isa::V3;
+            let (b, b_free) = (accel.intersect(&ray), accel.unoccluded(&ray));
+            assert_eq!(a_free, b_free, "{ray:?}");
+            assert_eq!(a.is_some(), b.is_some(), "{ray:?}");
+            if let (Some(a), Some(b)) = (a, b) {
+                assert_eq!(a.t.to_bits(), b.t.to_bits(), "{ray:?}");
+                assert_eq!((a.face, a.shape, a.p, a.ng), (b.face, b.shape, b.p, b.ng));
+                hits += 1;
+            }
+            blocked += usize::from(!a_free);
+        }
+        // The rays met geometry often enough for the comparison to mean something.
+        assert!(
+            hits > 5000 && blocked > 5000,
+            "{hits} hits, {blocked} blocked"
+        );
     }
 }
 

@@ -10,7 +10,7 @@
 
 use crate::raster::{TexFilter, TexWrap};
 use crate::spectral::jakob_hanika::sigmoid_eval;
-use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
+use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths, floor};
 use glam::{DMat3, Vec2, Vec3};
 use std::sync::Arc;
 
@@ -248,8 +248,8 @@ impl Bitmap {
         let uv = if bad { Vec2::ZERO } else { uv };
         match self.filter {
             TexFilter::Nearest => {
-                let x = wrap_index((uv.x * w as f32).floor() as i64, w, self.wrap);
-                let y = wrap_index((uv.y * h as f32).floor() as i64, h, self.wrap);
+                let x = wrap_index(floor(uv.x * w as f32) as i64, w, self.wrap);
+                let y = wrap_index(floor(uv.y * h as f32) as i64, h, self.wrap);
                 Footprint {
                     idx: [y * w + x, 0, 0, 0],
                     w: [1.0, 0.0, 0.0, 0.0],
@@ -259,7 +259,7 @@ impl Bitmap {
             TexFilter::Bilinear => {
                 let px = uv.x * w as f32 - 0.5;
                 let py = uv.y * h as f32 - 0.5;
-                let (fx, fy) = (px.floor(), py.floor());
+                let (fx, fy) = (floor(px), floor(py));
                 let (ix, iy) = (fx as i64, fy as i64);
                 let (wx, wy) = (px - fx, py - fy);
                 let x0 = wrap_index(ix, w, self.wrap);
@@ -360,8 +360,8 @@ impl Checkerboard {
     /// of ½).
     fn first(&self, uv: Vec2) -> bool {
         let uv = self.to_uv.apply(uv);
-        let mx = uv.x - uv.x.floor() > 0.5;
-        let my = uv.y - uv.y.floor() > 0.5;
+        let mx = uv.x - floor(uv.x) > 0.5;
+        let my = uv.y - floor(uv.y) > 0.5;
         mx == my
     }
 }

@@ -173,12 +173,18 @@ impl Spectrum {
     pub fn eval(&self, wl: &Wavelengths) -> SampledSpectrum {
         match self {
             Spectrum::Constant(v) => SampledSpectrum::splat(*v),
-            _ => SampledSpectrum(wl.lambda.map(|l| self.eval_at(l))),
+            // The lookup inlined into each lane: four calls cost as much as the lookups.
+            _ => SampledSpectrum(wl.lambda.map(|l| self.value_at(l))),
         }
     }
 
     /// Value at `lambda` nm.
     pub fn eval_at(&self, lambda: f32) -> f32 {
+        self.value_at(lambda)
+    }
+
+    #[inline(always)]
+    fn value_at(&self, lambda: f32) -> f32 {
         match self {
             Spectrum::Constant(v) => *v,
             Spectrum::Sigmoid { coeffs, scale } => {
@@ -207,7 +213,7 @@ impl Spectrum {
                     }
                 } else {
                     let t = (lambda - lambda_min) * inv_step;
-                    let i = (t.floor().max(0.0) as usize).min(n - 2);
+                    let i = (super::floor(t).max(0.0) as usize).min(n - 2);
                     let w1 = t - i as f32;
                     super::fmadd(1.0 - w1, values[i], w1 * values[i + 1])
                 };

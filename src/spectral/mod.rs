@@ -33,6 +33,26 @@ pub const MAX_VALUE: f64 = 1e30;
 pub const LAMBDA_MIN: f32 = 360.0;
 pub const LAMBDA_MAX: f32 = 830.0;
 
+/// ⌊x⌋, bit for bit what `f32::floor` returns (−0.0, NaN and infinities included), without
+/// its call: baseline x86-64 has no rounding instruction (SSE4.1's `roundss`), so
+/// `f32::floor` is a libm call, a few percent of the render loop's instructions in table
+/// lookups, texel and pixel indices.
+#[inline(always)]
+pub fn floor(x: f32) -> f32 {
+    // |x| ≥ 2^23 is already an integer (and NaN, ±inf are their own floor).
+    if !(x.abs() < 8_388_608.0) {
+        return x;
+    }
+    let t = x as i32 as f32; // exact: |x| < 2^23
+    (if t > x { t - 1.0 } else { t }).copysign(x)
+}
+
+/// ⌈x⌉, bit for bit what `f32::ceil` returns, without its call (see [`floor`]).
+#[inline(always)]
+pub fn ceil(x: f32) -> f32 {
+    -floor(-x)
+}
+
 /// a·b + c, fused when the target has FMA (then bit-identical to Mitsuba's table lookups);
 /// otherwise plain arithmetic, since a software fused multiply-add costs more than the
 /// lookup itself (the results differ by at most one ulp).
@@ -42,5 +62,52 @@ pub(crate) fn fmadd(a: f32, b: f32, c: f32) -> f32 {
         a.mul_add(b, c)
     } else {
         a * b + c
+    }
+}
+
+#[cfg(test)]
+mod rounding_tests {
+    /// `floor` and `ceil` give `f32::floor`'s and `f32::ceil`'s bits on the edge cases and
+    /// on two million bit patterns spread over the whole f32 range.
+    #[test]
+    fn floor_and_ceil_match_the_standard_library_bit_for_bit() {
+        let mut values = vec![
+            0.0f32,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            0.999_999_94,
+            -0.999_999_94,
+            8_388_607.5,
+            -8_388_607.5,
+            8_388_608.0,
+            -8_388_609.0,
+            2.5e9,
+            -2.5e9,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            f32::MAX,
+            f32::MIN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ];
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..2_000_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            values.push(f32::from_bits(state as u32));
+        }
+        for x in values {
+            assert_eq!(
+                super::floor(x).to_bits(),
+                x.floor().to_bits(),
+                "floor({x:e})"
+            );
+            assert_eq!(super::ceil(x).to_bits(), x.ceil().to_bits(), "ceil({x:e})");
+        }
     }
 }

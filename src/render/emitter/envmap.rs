@@ -18,7 +18,7 @@
 //! (it need not be Mitsuba's density, only its radiance).
 
 use super::pick;
-use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths, jakob_hanika};
+use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths, floor, jakob_hanika};
 use glam::{Mat3, Vec2, Vec3};
 use rayon::prelude::*;
 use std::f32::consts::PI;
@@ -154,7 +154,7 @@ impl EnvMap {
     fn grid(&self, dir_world: Vec3) -> (f32, f32) {
         let d = (self.to_local * dir_world).normalize_or_zero();
         let u = d.x.atan2(-d.z) / (2.0 * PI) - 0.5 / self.width as f32;
-        let u = u - u.floor();
+        let u = u - floor(u);
         let v = d.y.clamp(-1.0, 1.0).acos() / PI;
         (u * self.width as f32, v * (self.height - 1) as f32)
     }
