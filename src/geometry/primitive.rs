@@ -323,8 +323,9 @@ impl Triangle {
             .length()
     }
 
-    /// Möller–Trumbore; returns (t, b1, b2) for a hit in (0, tmax).
-    #[inline]
+    /// Möller–Trumbore; returns (t, b1, b2) for a hit in (0, tmax). Always inlined: the
+    /// BVH's x86-64-v3 traversal then runs it with its instructions too.
+    #[inline(always)]
     pub fn intersect_bary(&self, ray: &Ray) -> Option<(f32, f32, f32)> {
         let e1 = self.p[1] - self.p[0];
         let e2 = self.p[2] - self.p[0];
