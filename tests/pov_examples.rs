@@ -115,7 +115,7 @@ fn render(scene: &Path, out: &Path, limit: Duration) -> Outcome {
         Some(2) | Some(1) => {
             let line = err
                 .lines()
-                .find(|l| l.starts_with("error"))
+                .find(|l| l.starts_with("error") || l.contains(": error: "))
                 .unwrap_or("error: (no message)")
                 .to_string();
             Outcome::Failed(line)
@@ -126,7 +126,11 @@ fn render(scene: &Path, out: &Path, limit: Duration) -> Outcome {
 
 /// The cause of an error message, without its location: what the tally groups by.
 fn cause(line: &str) -> String {
-    let msg = line.trim_start_matches("error:").trim();
+    // "file:line:col: error: message" → message
+    let msg = match line.find(": error: ") {
+        Some(k) => &line[k + 9..],
+        None => line.trim_start_matches("error:").trim(),
+    };
     // "file:line:col: message" → message
     let msg = match msg.find(": ") {
         Some(k) if msg[..k].contains(':') && msg[..k].chars().any(|c| c.is_ascii_digit()) => {

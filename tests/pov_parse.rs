@@ -435,3 +435,39 @@ fn point_light_matches_pov_brightness_at_look_at() {
         (i[0] - k).abs() < 1e-9 && (i[1] - 0.5 * k).abs() < 1e-9 && (i[2] - 0.25 * k).abs() < 1e-9
     );
 }
+
+#[test]
+fn array_element_set_from_an_array_element_before_the_next_directive() {
+    // html_gen.inc's pattern: `#local A[H]=Data[I]` followed by directives that use A.
+    // Reading past `Data[I]` must not run `#local K=K+1` (and the loop's #end) before A[H] is set.
+    let scene = load_str(
+        "#macro M(Data, N)
+           #local A = array[N]
+           #local K = 0;
+           #while (K < N)
+             #local A[K]=Data[N-1-K]
+             #local K = K + 1;
+           #end
+           #local K = 0;
+           #while (K < N)
+             sphere { <A[K], 0, 0>, 0.25 pigment { rgb 1 } }
+             #local K = K + 1;
+           #end
+         #end
+         #declare D = array[3] {1, 2, 3}
+         M(D, 3)
+         camera { location <0,0,-5> look_at 0 }",
+        Path::new("a.pov"),
+        &[],
+    )
+    .unwrap();
+    let xs: Vec<f64> = scene
+        .shapes
+        .iter()
+        .map(|s| match &s.kind {
+            ir::ShapeKind::Sphere => s.to_world.w_axis.x,
+            k => panic!("{k:?}"),
+        })
+        .collect();
+    assert_eq!(xs, vec![3.0, 2.0, 1.0]);
+}

@@ -1403,7 +1403,9 @@ impl Interp {
     /// `[i][j]...` after an array's name.
     pub(crate) fn array_indices(&mut self) -> Result<Vec<usize>> {
         let mut idx = Vec::new();
-        while self.peek_sym('[')? {
+        // `cont_is`, not `peek_sym`: peeking past the last `]` must not run the directive
+        // that follows (`#local A[i] = B[j]` then `#local ...` would run before A is set).
+        while self.cont_is('[')? {
             self.next()?;
             let p = self.here()?;
             let f = self.float_expr()?;
