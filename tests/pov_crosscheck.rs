@@ -500,3 +500,53 @@ fn povray_parses_emitted_pov() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// Black fog and absorbing interior media (scenes/pov-fog.pov, scenes/pov-media.pov) keep
+/// what POV-Ray keeps of a glowing surface behind them: per band of 8 rows, the mean
+/// luminance within 5% (or 0.01 where dark) of POV-Ray's, and the image mean within 2%.
+#[test]
+#[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck -- --ignored"]
+fn fog_and_media_absorb_as_povray() {
+    require_povray();
+    let (w, h) = (128u32, 96u32);
+    let dir = tmp_dir("fog-media");
+    let mut failures = Vec::new();
+    for name in ["pov-fog", "pov-media"] {
+        let pov = PathBuf::from(format!("scenes/{name}.pov"));
+        let png = povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"])
+            .unwrap_or_else(|e| panic!("{e}"));
+        let img = image::open(&png)
+            .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
+            .to_rgb32f();
+        let pov_lum = luminance(
+            &img.pixels()
+                .flat_map(|p| p.0.map(|v| v as f64))
+                .collect::<Vec<_>>(),
+        );
+        let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
+        let ours = luminance(&render_native(&scene, 32, 2, 11).mean);
+        let band = |l: &[f64], b: usize| -> f64 {
+            let rows = (b * 8 * w as usize)..((b + 1) * 8 * w as usize);
+            l[rows].iter().sum::<f64>() / (8 * w) as f64
+        };
+        for b in 0..(h as usize / 8) {
+            let (p, o) = (band(&pov_lum, b), band(&ours, b));
+            if (o - p).abs() > (0.05 * p).max(0.01) {
+                failures.push(format!(
+                    "{name}: rows {}..{}: POV-Ray {p:.4}, spektral {o:.4}",
+                    b * 8,
+                    b * 8 + 8
+                ));
+            }
+        }
+        let mean = |l: &[f64]| l.iter().sum::<f64>() / l.len() as f64;
+        let (p, o) = (mean(&pov_lum), mean(&ours));
+        eprintln!("{name}: image mean POV-Ray {p:.4}, spektral {o:.4}");
+        if (o - p).abs() > 0.02 * p {
+            failures.push(format!(
+                "{name}: image mean POV-Ray {p:.4}, spektral {o:.4}"
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -471,3 +471,41 @@ fn array_element_set_from_an_array_element_before_the_next_directive() {
         .collect();
     assert_eq!(xs, vec![3.0, 2.0, 1.0]);
 }
+
+#[test]
+fn fog_and_media_become_homogeneous_media() {
+    let scene = load_str(
+        "camera { location <0,0,-5> look_at 0 }
+         fog { distance 4 color rgb <0.5, 0.25, 0> }
+         #declare M = media { absorption 0.5 scattering { 1, rgb <1.5, 0, 0> } }
+         sphere { 0, 1 hollow pigment { rgbt 1 } interior { media { M } } }",
+        Path::new("f.pov"),
+        &[],
+    )
+    .unwrap();
+    assert!(matches!(scene.integrator, ir::Integrator::VolPath { .. }));
+    let fog = scene.sensor.medium.as_ref().expect("fog around the camera");
+    assert_eq!(
+        fog.sigma_t,
+        ir::Volume::Value(ir::SpectrumDesc::Rgb([0.25; 3]))
+    );
+    assert_eq!(
+        fog.albedo,
+        ir::Volume::Value(ir::SpectrumDesc::Rgb([0.5, 0.25, 0.0]))
+    );
+    let inside = scene.shapes[0]
+        .media
+        .interior
+        .as_ref()
+        .expect("interior media");
+    // σt = absorption + scattering, albedo = scattering / σt.
+    assert_eq!(
+        inside.sigma_t,
+        ir::Volume::Value(ir::SpectrumDesc::Rgb([2.0, 0.5, 0.5]))
+    );
+    assert_eq!(
+        inside.albedo,
+        ir::Volume::Value(ir::SpectrumDesc::Rgb([0.75, 0.0, 0.0]))
+    );
+    assert_eq!(scene.shapes[0].media.exterior.as_deref(), Some(&**fog));
+}

@@ -30,6 +30,10 @@ pub enum Item {
     /// `sky_sphere { pigment { ... } }`.
     SkySphere(Block),
     GlobalSettings(Block),
+    /// `fog { ... }`: becomes a medium around the camera.
+    Fog(Block),
+    /// `media { ... }` at the top level: the atmosphere, a medium around the camera.
+    Media(Block),
     Object(Object),
     /// A construct outside the subset, skipped over by the parser so that `eval` can
     /// report it (or, with `skip_unsupported`, warn and go on).
@@ -46,6 +50,7 @@ pub enum DeclValue {
     Pigment(Block),
     Finish(Block),
     Interior(Block),
+    Media(Block),
     Material(Block),
     Transform(Block),
     Camera(Block),

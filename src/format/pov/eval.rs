@@ -42,6 +42,7 @@ pub(super) enum Value {
     Material(Mat),
     Transform(DMat4),
     Camera(Box<CamVal>),
+    Media(Box<crate::ir::Medium>),
     /// A declared normal, color_map, media, ...: kinds only unsupported constructs use.
     Other,
     /// A declaration whose lowering failed: the error is reported where it is used.
@@ -58,6 +59,7 @@ impl Value {
             Value::Pigment(_) => "pigment",
             Value::Finish(_) => "finish",
             Value::Interior(_) => "interior",
+            Value::Media(_) => "media",
             Value::Material(_) => "material",
             Value::Transform(_) => "transform",
             Value::Camera(_) => "camera",
@@ -95,6 +97,8 @@ pub(super) struct Lowerer<'o> {
     /// (objects, triangles) built so far, declarations and their copies included.
     pub(super) built: (usize, usize),
     pub(super) ambient_light: [f64; 3],
+    /// The medium around the camera (`fog`, or `media` at the top level).
+    pub(super) atmosphere: Option<crate::ir::Medium>,
     pub(super) width: u32,
     pub(super) height: u32,
     pub(super) root: Span,
@@ -114,6 +118,7 @@ impl<'o> Lowerer<'o> {
             objects: Vec::new(),
             built: (0, 0),
             ambient_light: [1.0; 3],
+            atmosphere: None,
             width: DEFAULT_FILM_SIZE.0,
             height: DEFAULT_FILM_SIZE.1,
             root,
@@ -343,6 +348,18 @@ impl<'o> Lowerer<'o> {
                 }
                 Ok(())
             }
+            Item::Fog(b) | Item::Media(b) => {
+                let m = match item {
+                    Item::Fog(_) => self.fog(ctx, b)?,
+                    _ => self.media(ctx, b)?,
+                };
+                if self.atmosphere.is_some() {
+                    let span = self.span(ctx, b.pos);
+                    self.warn(&span, "a second fog or atmospheric media replaces the first (spektral keeps one medium around the camera)");
+                }
+                self.atmosphere = Some(m);
+                Ok(())
+            }
             Item::Object(o) => {
                 if let Some(obj) = self.object(ctx, o)? {
                     self.objects.push(obj);
@@ -367,6 +384,7 @@ impl<'o> Lowerer<'o> {
             DeclValue::Pigment(b) => Value::Pigment(self.pigment(ctx, b, None)?),
             DeclValue::Finish(b) => Value::Finish(self.finish(ctx, b, Fin::default())?),
             DeclValue::Interior(b) => Value::Interior(self.interior(ctx, b, None)?),
+            DeclValue::Media(b) => Value::Media(Box::new(self.media(ctx, b)?)),
             DeclValue::Material(b) => Value::Material(self.material(ctx, b)?),
             DeclValue::Transform(b) => Value::Transform(self.transform_block(ctx, b)?),
             DeclValue::Camera(b) => Value::Camera(Box::new(self.camera_block(ctx, b)?)),

@@ -113,12 +113,27 @@ impl<'o> Lowerer<'o> {
         for obj in &objects {
             self.flatten(obj, DMat4::IDENTITY, None, None, &mut out)?;
         }
-        Ok(ir::Scene {
-            integrator: ir::Integrator::Path {
+        let mut sensor = sensor;
+        sensor.medium = self.atmosphere.clone().map(Box::new);
+        let has_media =
+            sensor.medium.is_some() || out.shapes.iter().any(|s| s.media.is_transition());
+        // Media need the volumetric path tracer; without them the plain one (same image).
+        let integrator = if has_media {
+            ir::Integrator::VolPath {
                 max_depth: -1,
                 rr_depth: 5,
                 hide_emitters: false,
-            },
+                spectral_mis: false,
+            }
+        } else {
+            ir::Integrator::Path {
+                max_depth: -1,
+                rr_depth: 5,
+                hide_emitters: false,
+            }
+        };
+        Ok(ir::Scene {
+            integrator,
             sensor,
             shapes: out.shapes,
             emitters: out.emitters,
@@ -193,7 +208,14 @@ impl<'o> Lowerer<'o> {
             flip_normals,
             bsdf: Some(bsdf),
             emitter,
-            media: ir::ShapeMedia::default(),
+            // A medium inside: the atmosphere (if any) is outside.
+            media: match int.and_then(|i| i.media.clone()) {
+                Some(m) => ir::ShapeMedia {
+                    interior: Some(m),
+                    exterior: self.atmosphere.clone().map(Box::new),
+                },
+                None => ir::ShapeMedia::default(),
+            },
             id: None,
             span: obj.span.clone(),
         });

@@ -55,6 +55,8 @@ pub(super) struct Int {
     /// `ior "N-BK7"`: a catalogue glass (spektral extension); it replaces a numeric ior.
     pub(super) glass: Option<String>,
     pub(super) dispersion: Option<(f64, Span)>,
+    /// `media { ... }`: the medium inside the object.
+    pub(super) media: Option<Box<crate::ir::Medium>>,
 }
 
 /// A material: texture and interior.
@@ -411,6 +413,13 @@ impl<'o> Lowerer<'o> {
                         ));
                     }
                     it.dispersion = Some((v, span));
+                }
+                ("media", PropValue::Block(mb)) => {
+                    let m = self.media(ctx, mb)?;
+                    if it.media.is_some() {
+                        self.warn(&span, "a second media in this interior replaces the first (spektral keeps one medium per interior)");
+                    }
+                    it.media = Some(Box::new(m));
                 }
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
                 (name, PropValue::Expr(e)) => {

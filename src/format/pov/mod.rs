@@ -96,6 +96,7 @@
 //!   POV-Ray without radiosity doesn't.
 
 pub mod ast;
+mod atmosphere;
 mod camera;
 pub mod colors;
 pub mod convention;

@@ -488,6 +488,7 @@ impl Interp {
                 "pigment" => Some(("pigment", pigment)),
                 "finish" => Some(("finish", finish)),
                 "interior" => Some(("interior", interior)),
+                "media" => Some(("media", media)),
                 "material" => Some(("material", material)),
                 "transform" => Some(("transform", transform)),
                 "camera" => Some(("camera", super::object::camera)),
@@ -516,6 +517,7 @@ impl Interp {
                 "pigment" => DeclValue::Pigment(b),
                 "finish" => DeclValue::Finish(b),
                 "interior" => DeclValue::Interior(b),
+                "media" => DeclValue::Media(b),
                 "material" => DeclValue::Material(b),
                 "transform" => DeclValue::Transform(b),
                 _ => DeclValue::Camera(b),
@@ -537,7 +539,7 @@ impl Interp {
                 return Ok(Val::Map(Rc::new(m)));
             }
             "normal" | "pigment_map" | "normal_map" | "texture_map" | "slope_map"
-            | "density_map" | "media" | "density" | "fog" | "rainbow" | "sky_sphere" | "spline"
+            | "density_map" | "density" | "fog" | "rainbow" | "sky_sphere" | "spline"
             | "photons" | "light_group" | "material_map" | "interior_texture" => {
                 // Kinds that only unsupported constructs use: kept by name, an error where used.
                 self.next()?;
@@ -976,9 +978,88 @@ pub fn interior(s: &mut Interp, pos: Pos) -> Result<Block> {
             ("fade_power", Arg::Expr),
             ("fade_color", Arg::Expr),
             ("fade_colour", Arg::Expr),
+            ("media", Arg::Sub(media)),
         ],
         false,
     )
+}
+
+/// `fog { [colour] fog_type, distance, colour, fog_offset, fog_alt, turbulence ... }`.
+pub fn fog(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block(
+        "fog",
+        pos,
+        Base::Expr,
+        &[
+            ("fog_type", Arg::Expr),
+            ("distance", Arg::Expr),
+            ("color", Arg::Expr),
+            ("colour", Arg::Expr),
+            ("fog_offset", Arg::Expr),
+            ("fog_alt", Arg::Expr),
+            ("up", Arg::Expr),
+            ("turbulence", Arg::Expr),
+            ("turb_depth", Arg::Expr),
+            ("octaves", Arg::Expr),
+            ("omega", Arg::Expr),
+            ("lambda", Arg::Expr),
+        ],
+        true,
+    )
+}
+
+/// `media { absorption c emission c scattering { type, c ... } density { ... } ... }`
+/// (the sampling settings are read and have no meaning for a path tracer).
+pub fn media(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block(
+        "media",
+        pos,
+        Base::Ident,
+        &[
+            ("absorption", Arg::Expr),
+            ("emission", Arg::Expr),
+            ("scattering", Arg::Sub(scattering)),
+            ("density", Arg::Noted),
+            ("method", Arg::Expr),
+            ("intervals", Arg::Expr),
+            ("samples", Arg::List),
+            ("confidence", Arg::Expr),
+            ("variance", Arg::Expr),
+            ("ratio", Arg::Expr),
+            ("jitter", Arg::Expr),
+            ("aa_level", Arg::Expr),
+            ("aa_threshold", Arg::Expr),
+        ],
+        true,
+    )
+}
+
+/// `scattering { type, colour [eccentricity e] [extinction x] }`: the type is the block's
+/// base, the colour a `color` property.
+pub fn scattering(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.expect_sym('{', "after `scattering`")?;
+    let kind = s.expr_node("as the scattering type")?;
+    s.expect_sym(',', "between the scattering type and its colour")?;
+    let cp = s.here()?;
+    let colour = s.expr_node("as the scattering colour")?;
+    let mut b = s.block_body(
+        "scattering",
+        pos,
+        Base::None,
+        &[("eccentricity", Arg::Expr), ("extinction", Arg::Expr)],
+        false,
+    )?;
+    s.expect_sym('}', "or a property of `scattering`")?;
+    b.base = Some(kind);
+    b.props.insert(
+        0,
+        Prop {
+            name: "color".into(),
+            pos: cp,
+            value: PropValue::Expr(colour),
+        },
+    );
+    Ok(b)
 }
 
 pub fn material(s: &mut Interp, pos: Pos) -> Result<Block> {

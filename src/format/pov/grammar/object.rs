@@ -43,7 +43,7 @@ pub const UNSUPPORTED_OBJECTS: &[&str] = &[
 ];
 
 /// Scene items other than objects that spektral reads over and reports.
-const UNSUPPORTED_ITEMS: &[&str] = &["fog", "media", "rainbow", "photons", "radiosity"];
+const UNSUPPORTED_ITEMS: &[&str] = &["rainbow", "photons", "radiosity"];
 
 pub fn is_object_start(w: &str) -> bool {
     PRIMITIVES.contains(&w)
@@ -170,6 +170,8 @@ impl Interp {
                 ],
                 false,
             )?),
+            "fog" => Item::Fog(super::block::fog(self, pos)?),
+            "media" => Item::Media(super::block::media(self, pos)?),
             "sky_sphere" => {
                 let b = self.block(
                     "sky_sphere",

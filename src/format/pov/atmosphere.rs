@@ -1,0 +1,209 @@
+//! `fog` and `media` → homogeneous IR media.
+//!
+//! - **fog** becomes a homogeneous medium around the camera with extinction 1/`distance`
+//!   (POV's fog keeps exp(−d/distance) of what lies behind it, the same transmittance) and
+//!   single-scattering albedo the fog colour, scattering isotropically. POV-Ray blends toward
+//!   the fog colour whatever the lighting; here the fog is lit by the scene's lights, so its
+//!   brightness differs (a warning says so). Ground fog (`fog_type 2`) and turbulence are
+//!   taken as constant fog, with a warning.
+//! - **media** (in an `interior`, or at the top level for the atmosphere): σa = absorption,
+//!   σs = the scattering colour, σt = σa + extinction·σs, albedo σs/σt. Scattering type 1 is
+//!   isotropic, 4 Rayleigh, 5 Henyey–Greenstein with the eccentricity; the Mie types 2 and 3
+//!   are approximated by Henyey–Greenstein (g 0.2 and 0.6, with a warning). A `density`
+//!   pattern is taken as 1 everywhere and `emission` is left out, each with a warning;
+//!   sampling settings (`method`, `intervals`, `samples`, ...) mean nothing to a path tracer.
+
+use super::ast::*;
+use super::eval::{Ctx, Lowerer, Value};
+use crate::diag::{Result, Span};
+use crate::ir;
+
+/// Transforms move a homogeneous medium nowhere.
+const TRANSFORM_NAMES: &[&str] = &["translate", "rotate", "scale", "matrix", "transform"];
+
+/// A homogeneous medium of extinction `sigma_t` and albedo `albedo` (linear RGB).
+fn homogeneous(sigma_t: [f64; 3], albedo: [f64; 3], phase: ir::Phase, span: Span) -> ir::Medium {
+    ir::Medium {
+        kind: ir::MediumKind::Homogeneous,
+        sigma_t: ir::Volume::Value(ir::SpectrumDesc::Rgb(sigma_t)),
+        albedo: ir::Volume::Value(ir::SpectrumDesc::Rgb(albedo)),
+        scale: 1.0,
+        sample_emitters: true,
+        spectral_extinction: true,
+        phase,
+        id: None,
+        span,
+    }
+}
+
+impl<'o> Lowerer<'o> {
+    pub(super) fn fog(&mut self, ctx: &Ctx, b: &Block) -> Result<ir::Medium> {
+        let span = self.span(ctx, b.pos);
+        let mut colour = [0.0; 5];
+        if let Some(e) = &b.base {
+            colour = self.colour(ctx, e)?;
+        }
+        let mut distance = None;
+        for p in &b.props {
+            let PropValue::Expr(e) = &p.value else {
+                continue;
+            };
+            let pspan = self.span(ctx, p.pos);
+            match p.name.as_str() {
+                "color" | "colour" => colour = self.colour(ctx, e)?,
+                "distance" => {
+                    let d = self.float(ctx, e)?;
+                    if !(d > 0.0 && d.is_finite()) {
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!("fog distance must be positive, found {d}"),
+                        ));
+                    }
+                    distance = Some(d);
+                }
+                "fog_type" => {
+                    let t = self.float(ctx, e)?;
+                    if t == 2.0 {
+                        self.warn(&pspan, "ground fog (fog_type 2) is approximated by constant fog of the same distance (its fall-off with height is left out)");
+                    }
+                }
+                "turbulence" => {
+                    self.eval(ctx, e)?;
+                    self.warn(&pspan, "fog turbulence is left out: the fog is homogeneous");
+                }
+                _ => {
+                    self.eval(ctx, e)?;
+                }
+            }
+        }
+        let Some(distance) = distance else {
+            return Err(self
+                .err(ctx, b.pos, "fog needs a `distance`")
+                .with_hint("fog { distance 50 color rgb <0.7, 0.7, 0.8> }"));
+        };
+        let albedo = [0, 1, 2].map(|k| colour[k].clamp(0.0, 0.999));
+        self.warn(
+            &span,
+            format!(
+                "fog is approximated by a homogeneous scattering medium around the camera (extinction 1/{distance}, albedo {:.3} {:.3} {:.3}): POV-Ray blends toward the fog colour whatever the lighting, here the fog is lit by the scene's lights",
+                albedo[0], albedo[1], albedo[2]
+            ),
+        );
+        if colour[3] != 0.0 || colour[4] != 0.0 {
+            self.warn(&span, "the fog colour's filter and transmit are left out");
+        }
+        Ok(homogeneous(
+            [1.0 / distance; 3],
+            albedo,
+            ir::Phase::Isotropic,
+            span,
+        ))
+    }
+
+    pub(super) fn media(&mut self, ctx: &Ctx, b: &Block) -> Result<ir::Medium> {
+        let span = self.span(ctx, b.pos);
+        if let Some(e) = &b.base {
+            let ExprKind::Ident(n) = &e.kind else {
+                return Err(self.err(ctx, e.pos, "expected a declared media"));
+            };
+            let m = match self.lookup(n) {
+                Some(Value::Media(m)) => (**m).clone(),
+                Some(v) => {
+                    let k = v.kind();
+                    return Err(self.err(ctx, e.pos, format!("`{n}` is a {k}, not a media")));
+                }
+                None => return Err(self.err(ctx, e.pos, format!("undefined identifier `{n}`"))),
+            };
+            if b.props.iter().any(|p| {
+                !matches!(p.value, PropValue::Noted) && TRANSFORM_NAMES.iter().all(|t| *t != p.name)
+            }) {
+                let span = self.span(ctx, b.pos);
+                self.warn(
+                    &span,
+                    format!("the changes to the declared media `{n}` are left out"),
+                );
+            }
+            return Ok(m);
+        }
+        let mut absorption = [0.0; 3];
+        let mut scattering = [0.0; 3];
+        let mut extinction = 1.0;
+        let mut phase = ir::Phase::Isotropic;
+        for p in &b.props {
+            let pspan = self.span(ctx, p.pos);
+            match (p.name.as_str(), &p.value) {
+                ("absorption", PropValue::Expr(e)) => absorption = self.colour3(ctx, e)?,
+                ("emission", PropValue::Expr(e)) => {
+                    let c = self.colour3(ctx, e)?;
+                    if c.iter().any(|&v| v != 0.0) {
+                        self.warn(&pspan, "media emission is left out (the IR's media do not emit)");
+                    }
+                }
+                ("scattering", PropValue::Block(s)) => {
+                    let kind = match &s.base {
+                        Some(e) => self.float(ctx, e)?,
+                        None => 1.0,
+                    };
+                    let mut g = 0.0;
+                    for sp in &s.props {
+                        let PropValue::Expr(e) = &sp.value else {
+                            continue;
+                        };
+                        match sp.name.as_str() {
+                            "color" => scattering = self.colour3(ctx, e)?,
+                            "eccentricity" => g = self.float(ctx, e)?,
+                            "extinction" => extinction = self.float(ctx, e)?,
+                            _ => {}
+                        }
+                    }
+                    phase = match kind as i64 {
+                        1 => ir::Phase::Isotropic,
+                        2 | 3 => {
+                            let g = if kind as i64 == 2 { 0.2 } else { 0.6 };
+                            self.warn(&pspan, format!("Mie scattering (type {kind}) is approximated by Henyey–Greenstein with g = {g}"));
+                            ir::Phase::HenyeyGreenstein { g }
+                        }
+                        4 => ir::Phase::Rayleigh,
+                        5 => {
+                            if !(g > -1.0 && g < 1.0) {
+                                return Err(self.err(ctx, s.pos, format!("eccentricity must lie between -1 and 1, found {g}")));
+                            }
+                            ir::Phase::HenyeyGreenstein { g }
+                        }
+                        _ => {
+                            return Err(self
+                                .err(ctx, s.pos, format!("unknown scattering type {kind}"))
+                                .with_hint("1 isotropic, 2 Mie haze, 3 Mie murky, 4 Rayleigh, 5 Henyey–Greenstein"));
+                        }
+                    };
+                }
+                ("density", PropValue::Noted) => self.warn(
+                    &pspan,
+                    "the media's density pattern is left out: the medium is homogeneous (density 1)",
+                ),
+                (_, PropValue::Expr(e)) => {
+                    self.eval(ctx, e)?;
+                }
+                _ => {}
+            }
+        }
+        if absorption
+            .iter()
+            .chain(&scattering)
+            .any(|v| *v < 0.0 || !v.is_finite())
+            || extinction < 0.0
+        {
+            return Err(self.err(ctx, b.pos, "media coefficients must be non-negative"));
+        }
+        let sigma_t = [0, 1, 2].map(|k| absorption[k] + extinction * scattering[k]);
+        let albedo = [0, 1, 2].map(|k| {
+            if sigma_t[k] > 0.0 {
+                (scattering[k] / sigma_t[k]).min(1.0)
+            } else {
+                0.0
+            }
+        });
+        Ok(homogeneous(sigma_t, albedo, phase, span))
+    }
+}
