@@ -153,6 +153,7 @@ fn silhouettes_match_povray() {
         "pov-spotlight",
         "pov-parallel",
         "pov-language",
+        "pov-text",
     ] {
         let pov = PathBuf::from(format!("scenes/{name}.pov"));
         // Every pixel that differs from a neighbour is supersampled on a fixed 5×5 grid

@@ -124,6 +124,13 @@ pub enum ObjectKind {
         faces: Vec<Expr>,
         normal_indices: Vec<Expr>,
     },
+    /// `text { ttf "font" "string" thickness, offset }` with the font file found.
+    Text {
+        font: std::path::PathBuf,
+        text: String,
+        thickness: Expr,
+        offset: Expr,
+    },
     /// `light_source { position, colour, modifiers }`; the colour is the first modifier.
     Light { position: Expr },
     /// A construct outside the subset (difference, isosurface, ...), skipped.

@@ -109,6 +109,7 @@ mod light;
 mod material;
 mod object;
 pub mod source;
+mod text;
 pub mod write;
 
 pub use write::{EmittedPov, to_pov};

@@ -4,7 +4,7 @@
 
 use super::ast::*;
 use super::convention::flip_z;
-use super::eval::{Ctx, Lowerer, Value};
+use super::eval::{Ctx, Lowerer, Num, Value};
 use super::light::LightVal;
 use super::material::{Int, Tex};
 use crate::diag::{Result, Span};
@@ -308,6 +308,42 @@ impl<'o> Lowerer<'o> {
                 faces,
                 normal_indices,
             } => self.mesh2(ctx, o.pos, vertices, normals, faces, normal_indices, span)?,
+            ObjectKind::Text {
+                font,
+                text,
+                thickness,
+                offset,
+            } => {
+                let thickness = self.float(ctx, thickness)?;
+                let offset = match self.eval(ctx, offset)? {
+                    Num::F(f) => DVec3::new(f, 0.0, 0.0),
+                    Num::V(v) => DVec3::new(
+                        v.first().copied().unwrap_or(0.0),
+                        v.get(1).copied().unwrap_or(0.0),
+                        v.get(2).copied().unwrap_or(0.0),
+                    ),
+                };
+                let data = crate::files::read_capped(font, 64 << 20, "font")
+                    .map_err(|e| self.err(ctx, o.pos, format!("{}: {e}", font.display())))?;
+                let (positions, indices, missing) =
+                    super::text::text_mesh(&data, text, thickness, offset)
+                        .map_err(|e| self.err(ctx, o.pos, format!("{}: {e}", font.display())))?;
+                if !missing.is_empty() {
+                    let m: String = missing.iter().collect();
+                    self.warn(
+                        &span,
+                        format!("{} has no glyphs for \"{m}\": left out", font.display()),
+                    );
+                }
+                self.bare(
+                    ObjKind::Mesh {
+                        positions,
+                        normals: Vec::new(),
+                        indices,
+                    },
+                    span,
+                )
+            }
             ObjectKind::Light { position } => {
                 let position = self.vec3(ctx, position)?;
                 self.bare(ObjKind::Light(LightVal::at(position)), span)

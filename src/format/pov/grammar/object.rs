@@ -20,7 +20,6 @@ const PRIMITIVES: &[&str] = &[
 /// Objects POV-Ray has and spektral reads over (and reports where they are used).
 pub const UNSUPPORTED_OBJECTS: &[&str] = &[
     "isosurface",
-    "text",
     "blob",
     "lathe",
     "sor",
@@ -56,6 +55,7 @@ pub fn is_object_start(w: &str) -> bool {
                 | "intersection"
                 | "mesh"
                 | "mesh2"
+                | "text"
                 | "light_source"
                 | "object"
         )
@@ -294,6 +294,38 @@ impl Interp {
                 })
             }
             "mesh2" => self.mesh2(pos),
+            "text" => {
+                self.expect_sym('{', "after `text`")?;
+                let t = self.need("`ttf` after `text {`")?;
+                if !matches!(&t.tok, Tok::Word(w) if w == "ttf") {
+                    return Err(self
+                        .err(t.pos, format!("expected `ttf`, found {}", describe(&t.tok)))
+                        .with_hint("text { ttf \"timrom.ttf\" \"Hello\" 0.2, 0 }"));
+                }
+                let fp = self.here()?;
+                let name = self.string_expr()?;
+                let Some(font) = self.find_file(&name) else {
+                    return Err(self
+                        .err(fp, format!("font \"{name}\" not found in the scene's folder or POV-Ray's library path"))
+                        .with_hint("install POV-Ray's fonts (Debian: fonts-povray, povray-includes) or give -L with the folder that holds the font"));
+                };
+                let text = self.string_expr()?;
+                let thickness = self.expr_node("as the text's thickness")?;
+                self.eat_sym(',')?;
+                let offset = self.expr_node("as the text's offset")?;
+                let mods = self.modifiers("text")?;
+                self.expect_sym('}', "or a modifier of `text`")?;
+                Ok(Object {
+                    kind: ObjectKind::Text {
+                        font,
+                        text,
+                        thickness,
+                        offset,
+                    },
+                    pos,
+                    mods,
+                })
+            }
             "light_source" => {
                 self.expect_sym('{', "after `light_source`")?;
                 let position = self.expr_node("(the light's position)")?;
