@@ -304,12 +304,18 @@ impl Interp {
                 }
                 let fp = self.here()?;
                 let name = self.string_expr()?;
-                let Some(font) = self.find_file(&name) else {
+                self.eat_sym(',')?;
+                // POV-Ray adds `.ttf` to a font named without it.
+                let found = self
+                    .find_file(&name)
+                    .or_else(|| self.find_file(&format!("{name}.ttf")));
+                let Some(font) = found else {
                     return Err(self
                         .err(fp, format!("font \"{name}\" not found in the scene's folder or POV-Ray's library path"))
                         .with_hint("install POV-Ray's fonts (Debian: fonts-povray, povray-includes) or give -L with the folder that holds the font"));
                 };
                 let text = self.string_expr()?;
+                self.eat_sym(',')?;
                 let thickness = self.expr_node("as the text's thickness")?;
                 self.eat_sym(',')?;
                 let offset = self.expr_node("as the text's offset")?;
