@@ -15,7 +15,7 @@ use glam::{DMat4, DVec3};
 use proptest::prelude::*;
 use spektral::format::pov::convention::{pov_matrix, pov_rotate, to_right_handed};
 use spektral::format::pov::eval::{Num, eval_str};
-use spektral::format::pov::{PovOptions, load_file, load_file_with, load_str};
+use spektral::format::pov::{PovOptions, load_file, load_file_with, load_str, load_str_with};
 use spektral::ir;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -149,7 +149,7 @@ fn skip_unsupported_turns_errors_into_warnings() {
     assert_eq!(
         loaded.scene.shapes.len(),
         1,
-        "the text is left out, the sphere kept"
+        "the blob is left out, the sphere kept"
     );
 }
 
@@ -508,4 +508,31 @@ fn fog_and_media_become_homogeneous_media() {
         ir::Volume::Value(ir::SpectrumDesc::Rgb([0.75, 0.0, 0.0]))
     );
     assert_eq!(scene.shapes[0].media.exterior.as_deref(), Some(&**fog));
+}
+
+#[test]
+fn a_flat_box_is_a_thin_slab_with_a_warning() {
+    // screen.inc's screen plane: box { <0,0,0>, <1,1,0> } is a visible rectangle in POV-Ray.
+    let l = load_str_with(
+        "camera { location <0.5,0.5,-3> look_at <0.5,0.5,0> }
+         box { <0,0,0>, <1,1,0> pigment { rgb 1 } }",
+        Path::new("b.pov"),
+        &[],
+        &PovOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(l.scene.shapes.len(), 1);
+    let m = l.scene.shapes[0].to_world;
+    // The cube is placed with its full x and y extent and a thickness far below either.
+    let (sx, sz) = (m.x_axis.length(), m.z_axis.length());
+    assert!(sx > 0.4 && sz > 0.0 && sz < 1e-5 * sx, "{m:?}");
+    assert!(
+        l.warnings
+            .iter()
+            .any(|w| w.to_string().contains("zero thickness")),
+        "{:?}",
+        l.warnings
+    );
+    // Two flat axes stay an error.
+    assert!(load_str("box { <0,0,0>, <1,0,0> }", Path::new("b.pov"), &[]).is_err());
 }

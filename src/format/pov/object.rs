@@ -459,10 +459,27 @@ impl<'o> Lowerer<'o> {
             }
             "box" => {
                 let a = self.vec3(ctx, &args[0])?;
-                let b = self.vec3(ctx, &args[1])?;
+                let mut b = self.vec3(ctx, &args[1])?;
                 let d = (b - a).abs();
-                if d.x == 0.0 || d.y == 0.0 || d.z == 0.0 {
-                    return Err(self.err(ctx, pos, "box: the corners give it zero thickness"));
+                let flat = [d.x, d.y, d.z].iter().filter(|v| **v == 0.0).count();
+                if flat > 1 {
+                    return Err(self.err(
+                        ctx,
+                        pos,
+                        "box: the corners give it zero extent along two axes (a line)",
+                    ));
+                }
+                if flat == 1 {
+                    // POV-Ray shows a flat box as a rectangle (screen.inc's screen plane is
+                    // one): a slab a millionth of its size thick has the same silhouette.
+                    let t = 1e-6 * d.max_element();
+                    let span = self.span(ctx, pos);
+                    self.warn(&span, format!("box: the corners give it zero thickness: rendered as a slab {t:.1e} thick (POV-Ray shows the rectangle)"));
+                    for k in 0..3 {
+                        if d[k] == 0.0 {
+                            b[k] += t;
+                        }
+                    }
                 }
                 ObjKind::Box { a, b }
             }
