@@ -323,8 +323,18 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ("media-glass.xml", "medium \"ink\" has no POV-Ray form"),
     ("media-grid.xml", "medium \"smoke\" has no POV-Ray form"),
     ("media-phases.xml", "medium \"hg\" has no POV-Ray form"),
-    ("integrator-prbvolpath.xml", "homogeneous medium has no POV-Ray form"),
-    ("pplastic.xml", "a checkerboard texture has no POV-Ray form here"),
+    (
+        "integrator-prbvolpath.xml",
+        "homogeneous medium has no POV-Ray form",
+    ),
+    (
+        "aov.xml",
+        "a checkerboard texture with a to_uv transform has no POV-Ray form",
+    ),
+    (
+        "pplastic.xml",
+        "a checkerboard texture has no POV-Ray form here",
+    ),
     (
         "texture-volume.xml",
         "a volume texture (a volume read at world positions; POV-Ray's density files are for media) has no POV-Ray form",

@@ -110,11 +110,16 @@ fn rgb_rewritten_as_spectra_renders_the_same() {
     base.sensor.film.height = 48;
     let mut jh = base.clone();
     let log = rgb_to_spectra(&mut jh, Upsampling::JakobHanika);
-    assert!(
-        log.iter()
-            .all(|r| r.round_trip_de2000.is_none_or(|d| d < 0.01)),
-        "{log:?}"
-    );
+    // The spectra are the coefficient table's (trilinear over 64³ nodes, as Mitsuba reads
+    // its own), not an exact fit per colour: greys come back exactly, saturated colours
+    // within the table's interpolation error (ΔE2000 0.024 for the Cornell box's red;
+    // 1 is a just-noticeable difference).
+    for r in &log {
+        if let Some(d) = r.round_trip_de2000 {
+            let grey = r.rgb[0] == r.rgb[1] && r.rgb[1] == r.rgb[2];
+            assert!(d < if grey { 1e-3 } else { 0.05 }, "{r:?}");
+        }
+    }
     assert!(
         jh.shapes
             .iter()
