@@ -93,18 +93,37 @@ pub(super) fn write_layers(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> 
     else {
         unreachable!("dispatched by variant")
     };
-    w.ior("int_ior", &Ior::Value(*int_ior), span)?;
-    w.ior("ext_ior", &Ior::Value(*ext_ior), span)?;
+    write_coating(
+        w,
+        *int_ior,
+        *ext_ior,
+        diffuse_reflectance,
+        specular_reflectance,
+        span,
+    )?;
+    if *nonlinear {
+        w.line("<boolean name=\"nonlinear\" value=\"true\"/>");
+    }
+    w.close("bsdf");
+    Ok(())
+}
+
+/// The IORs and the two reflectances every plastic writes (plastic, roughplastic, pplastic).
+pub(super) fn write_coating(
+    w: &mut Writer,
+    int_ior: f64,
+    ext_ior: f64,
+    diffuse_reflectance: &SpectrumDesc,
+    specular_reflectance: &SpectrumDesc,
+    span: &Span,
+) -> Result<()> {
+    w.ior("int_ior", &Ior::Value(int_ior), span)?;
+    w.ior("ext_ior", &Ior::Value(ext_ior), span)?;
     w.spectrum(
         "diffuse_reflectance",
         diffuse_reflectance,
         Use::Reflectance,
         span,
     )?;
-    w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
-    if *nonlinear {
-        w.line("<boolean name=\"nonlinear\" value=\"true\"/>");
-    }
-    w.close("bsdf");
-    Ok(())
+    w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)
 }

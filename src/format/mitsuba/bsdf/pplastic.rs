@@ -13,7 +13,7 @@
 
 use super::super::defaults::DEFAULT_DIFFUSE_REFLECTANCE;
 use super::super::props::{Props, SpecUse};
-use super::super::write::{Use, Writer};
+use super::super::write::Writer;
 use super::common::{MICROFACET_READS, iors_differ, microfacet};
 use super::plastic;
 use crate::diag::{Result, Span};
@@ -62,15 +62,14 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     };
     w.open_bsdf(b);
     w.microfacet(microfacet, span)?;
-    w.ior("int_ior", &Ior::Value(*int_ior), span)?;
-    w.ior("ext_ior", &Ior::Value(*ext_ior), span)?;
-    w.spectrum(
-        "diffuse_reflectance",
+    plastic::write_coating(
+        w,
+        *int_ior,
+        *ext_ior,
         diffuse_reflectance,
-        Use::Reflectance,
+        specular_reflectance,
         span,
     )?;
-    w.spectrum_unless_one("specular_reflectance", specular_reflectance, span)?;
     w.close("bsdf");
     Ok(())
 }
