@@ -1,7 +1,10 @@
 """Benchmark of the Dask driver on this machine: scaling over 1, 2, 4 worker processes
 (one thread each) on a fixed render, and the overhead of splitting, per part.
 
-    python python/bench_cluster.py [--spp 256] [--parts 8]
+    python benches/cluster_scaling.py [--spp 256] [--parts 8]
+
+(with the package installed: `pip install ./python`; it lives outside python/ so that the
+uncompiled source package cannot shadow the installed one)
 
 Prints one line per measurement (the README's numbers come from it)."""
 
