@@ -24,6 +24,7 @@ use std::sync::Arc;
 mod block;
 mod expr;
 mod object;
+mod reserved;
 
 pub use expr::Val;
 
