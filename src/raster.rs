@@ -1,5 +1,6 @@
 //! Plain enums that say how an image is sampled and stored: the film's pixel and component
-//! formats and reconstruction filter, a bitmap texture's filter and wrap mode. The scene
+//! formats and reconstruction filter, a bitmap texture's filter and wrap mode, what an AOV
+//! channel holds. The scene
 //! description holds them (`ir` re-exports them), the writers print them and the runtime
 //! (`film`, `render::texture`) uses them as they are, so they live below all three and
 //! import nothing.
@@ -64,4 +65,78 @@ pub enum TexWrap {
     Repeat,
     Mirror,
     Clamp,
+}
+
+/// What an AOV holds (Mitsuba's AOV types that spektral writes): the scene reads it by
+/// name, the renderer fills its values and the film names its channels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AovKind {
+    /// The BSDF's diffuse reflectance (Mitsuba's `eval_diffuse_reflectance`), linear sRGB.
+    Albedo,
+    /// The ray's distance to the hit, from where the camera ray starts (the near plane).
+    Depth,
+    Position,
+    Uv,
+    GeoNormal,
+    ShNormal,
+    DpDu,
+    DpDv,
+    /// The triangle's index in its mesh (0 on analytic shapes).
+    PrimIndex,
+    /// The shape's index in the scene counted from 1 (0 for no hit).
+    ShapeIndex,
+}
+
+impl AovKind {
+    /// By Mitsuba's type name.
+    pub fn from_name(name: &str) -> Option<AovKind> {
+        Some(match name {
+            "albedo" => AovKind::Albedo,
+            "depth" => AovKind::Depth,
+            "position" => AovKind::Position,
+            "uv" => AovKind::Uv,
+            "geo_normal" => AovKind::GeoNormal,
+            "sh_normal" => AovKind::ShNormal,
+            "dp_du" => AovKind::DpDu,
+            "dp_dv" => AovKind::DpDv,
+            "prim_index" => AovKind::PrimIndex,
+            "shape_index" => AovKind::ShapeIndex,
+            _ => return None,
+        })
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            AovKind::Albedo => "albedo",
+            AovKind::Depth => "depth",
+            AovKind::Position => "position",
+            AovKind::Uv => "uv",
+            AovKind::GeoNormal => "geo_normal",
+            AovKind::ShNormal => "sh_normal",
+            AovKind::DpDu => "dp_du",
+            AovKind::DpDv => "dp_dv",
+            AovKind::PrimIndex => "prim_index",
+            AovKind::ShapeIndex => "shape_index",
+        }
+    }
+
+    /// How many values it has (at most 3).
+    pub fn len(self) -> usize {
+        self.components().len()
+    }
+
+    /// The channel suffixes Mitsuba writes after `{name}.`.
+    pub fn components(self) -> &'static [&'static str] {
+        match self {
+            AovKind::Albedo => &["R", "G", "B"],
+            AovKind::Depth => &["T"],
+            AovKind::Uv => &["U", "V"],
+            AovKind::PrimIndex | AovKind::ShapeIndex => &["I"],
+            AovKind::Position
+            | AovKind::GeoNormal
+            | AovKind::ShNormal
+            | AovKind::DpDu
+            | AovKind::DpDv => &["X", "Y", "Z"],
+        }
+    }
 }

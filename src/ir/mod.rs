@@ -15,7 +15,7 @@ pub use medium::{GridVolume, GridWrap, Medium, MediumKind, Phase, ShapeMedia, Vo
 
 use crate::diag::Span;
 /// How the film and bitmaps sample and store images: plain enums the runtime shares.
-pub use crate::raster::{ComponentFormat, Filter, PixelFormat, TexFilter, TexWrap};
+pub use crate::raster::{AovKind, ComponentFormat, Filter, PixelFormat, TexFilter, TexWrap};
 use glam::{DMat3, DMat4, DVec3};
 use std::path::PathBuf;
 
@@ -88,74 +88,6 @@ pub enum Integrator {
 pub struct AovOutput {
     pub name: String,
     pub kind: AovKind,
-}
-
-/// What an AOV holds (Mitsuba's AOV types that spektral writes).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum AovKind {
-    /// The BSDF's diffuse reflectance (Mitsuba's `eval_diffuse_reflectance`), linear sRGB.
-    Albedo,
-    /// The ray's distance to the hit, from where the camera ray starts (the near plane).
-    Depth,
-    Position,
-    Uv,
-    GeoNormal,
-    ShNormal,
-    DpDu,
-    DpDv,
-    /// The triangle's index in its mesh (0 on analytic shapes).
-    PrimIndex,
-    /// The shape's index in the scene counted from 1 (0 for no hit).
-    ShapeIndex,
-}
-
-impl AovKind {
-    /// By Mitsuba's type name.
-    pub fn from_name(name: &str) -> Option<AovKind> {
-        Some(match name {
-            "albedo" => AovKind::Albedo,
-            "depth" => AovKind::Depth,
-            "position" => AovKind::Position,
-            "uv" => AovKind::Uv,
-            "geo_normal" => AovKind::GeoNormal,
-            "sh_normal" => AovKind::ShNormal,
-            "dp_du" => AovKind::DpDu,
-            "dp_dv" => AovKind::DpDv,
-            "prim_index" => AovKind::PrimIndex,
-            "shape_index" => AovKind::ShapeIndex,
-            _ => return None,
-        })
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            AovKind::Albedo => "albedo",
-            AovKind::Depth => "depth",
-            AovKind::Position => "position",
-            AovKind::Uv => "uv",
-            AovKind::GeoNormal => "geo_normal",
-            AovKind::ShNormal => "sh_normal",
-            AovKind::DpDu => "dp_du",
-            AovKind::DpDv => "dp_dv",
-            AovKind::PrimIndex => "prim_index",
-            AovKind::ShapeIndex => "shape_index",
-        }
-    }
-
-    /// The channel suffixes Mitsuba writes after `{name}.`.
-    pub fn components(self) -> &'static [&'static str] {
-        match self {
-            AovKind::Albedo => &["R", "G", "B"],
-            AovKind::Depth => &["T"],
-            AovKind::Uv => &["U", "V"],
-            AovKind::PrimIndex | AovKind::ShapeIndex => &["I"],
-            AovKind::Position
-            | AovKind::GeoNormal
-            | AovKind::ShNormal
-            | AovKind::DpDu
-            | AovKind::DpDv => &["X", "Y", "Z"],
-        }
-    }
 }
 
 impl Integrator {

@@ -16,45 +16,14 @@ use crate::sample::SampleStream;
 use crate::spectral::{SampledSpectrum, Wavelengths, cie};
 use glam::Vec3;
 
-/// What an output holds at the first surface a camera ray meets (0 where it meets none).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Output {
-    /// The BSDF's diffuse reflectance ([`diffuse_reflectance`]), linear sRGB.
-    Albedo,
-    /// The distance along the ray from where it starts (the near plane).
-    Depth,
-    /// The point in the scene's coordinates.
-    Position,
-    Uv,
-    /// The geometric normal, on the side the shape's BSDF faces (not turned to the ray).
-    GeoNormal,
-    /// The shading frame's normal (interpolated on meshes; before any bump or normal map).
-    ShNormal,
-    DpDu,
-    DpDv,
-    /// The triangle's index in its mesh (0 on analytic shapes).
-    PrimIndex,
-    /// The shape's index in the scene counted from 1.
-    ShapeIndex,
-}
-
-impl Output {
-    /// How many values it has (at most 3).
-    pub fn len(self) -> usize {
-        match self {
-            Output::Depth | Output::PrimIndex | Output::ShapeIndex => 1,
-            Output::Uv => 2,
-            _ => 3,
-        }
-    }
-}
+use crate::raster::AovKind;
 
 /// The `aov` integrator as bound: its nested integrators with their names, and the
 /// outputs with the channel names each writes.
 #[derive(Clone, Debug)]
 pub struct AovSetup {
     pub integrators: Vec<(String, Integrator)>,
-    pub outputs: Vec<(Vec<String>, Output)>,
+    pub outputs: Vec<(Vec<String>, AovKind)>,
     /// Where the scene's origin is in the world bind built (which puts the camera at 0):
     /// positions are written in the scene's coordinates.
     pub scene_origin: Vec3,
@@ -93,7 +62,7 @@ pub fn render(
             names: names.clone(),
             image,
             channels: match output {
-                Output::Albedo => Channels::Rgb,
+                AovKind::Albedo => Channels::Rgb,
                 o => Channels::Raw(o.len()),
             },
         });
@@ -141,28 +110,28 @@ fn sample(
 fn value(
     world: &World,
     setup: &AovSetup,
-    output: Output,
+    output: AovKind,
     ray: &Ray,
     hit: &SurfaceHit,
     wl: &Wavelengths,
 ) -> [f32; 3] {
     let v3 = |v: Vec3| v.to_array();
     match output {
-        Output::Albedo => {
+        AovKind::Albedo => {
             let bsdf = &world.shape_bsdf[hit.shape as usize];
             let sp = ShadingPoint::at(hit);
             let wi = hit.frame.to_local(-ray.d);
             cie::spectrum_to_xyz(diffuse_reflectance(bsdf, &sp, wi, wl), wl)
         }
-        Output::Depth => [hit.t, 0.0, 0.0],
-        Output::Position => v3(hit.p + setup.scene_origin),
-        Output::Uv => [hit.uv.x, hit.uv.y, 0.0],
-        Output::GeoNormal => v3(hit.ng),
-        Output::ShNormal => v3(hit.frame.n),
-        Output::DpDu => v3(hit.dp_du),
-        Output::DpDv => v3(hit.dp_dv),
-        Output::PrimIndex => [hit.face as f32, 0.0, 0.0],
-        Output::ShapeIndex => [(hit.shape + 1) as f32, 0.0, 0.0],
+        AovKind::Depth => [hit.t, 0.0, 0.0],
+        AovKind::Position => v3(hit.p + setup.scene_origin),
+        AovKind::Uv => [hit.uv.x, hit.uv.y, 0.0],
+        AovKind::GeoNormal => v3(hit.ng),
+        AovKind::ShNormal => v3(hit.frame.n),
+        AovKind::DpDu => v3(hit.dp_du),
+        AovKind::DpDv => v3(hit.dp_dv),
+        AovKind::PrimIndex => [hit.face as f32, 0.0, 0.0],
+        AovKind::ShapeIndex => [(hit.shape + 1) as f32, 0.0, 0.0],
     }
 }
 

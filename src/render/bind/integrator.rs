@@ -1,7 +1,7 @@
 //! The integrator, lowered once to the settings the tracer reads (`render::world::Integrator`).
 
 use crate::ir;
-use crate::render::aov::{AovSetup, Output};
+use crate::render::aov::AovSetup;
 use crate::render::world::Integrator;
 use crate::render::{direct, path, volpath};
 use glam::DVec3;
@@ -84,24 +84,9 @@ pub(super) fn bind_aov(i: &ir::Integrator, camera_origin: DVec3) -> Option<AovSe
                     .iter()
                     .map(|c| format!("{}.{c}", o.name))
                     .collect();
-                (names, output(o.kind))
+                (names, o.kind)
             })
             .collect(),
         scene_origin: camera_origin.as_vec3(),
     })
-}
-
-fn output(kind: ir::AovKind) -> Output {
-    match kind {
-        ir::AovKind::Albedo => Output::Albedo,
-        ir::AovKind::Depth => Output::Depth,
-        ir::AovKind::Position => Output::Position,
-        ir::AovKind::Uv => Output::Uv,
-        ir::AovKind::GeoNormal => Output::GeoNormal,
-        ir::AovKind::ShNormal => Output::ShNormal,
-        ir::AovKind::DpDu => Output::DpDu,
-        ir::AovKind::DpDv => Output::DpDv,
-        ir::AovKind::PrimIndex => Output::PrimIndex,
-        ir::AovKind::ShapeIndex => Output::ShapeIndex,
-    }
 }
