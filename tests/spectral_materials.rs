@@ -125,5 +125,33 @@ fn rgb_rewritten_as_spectra_renders_the_same() {
             .iter()
             .all(|s| !format!("{:?}", s.bsdf).contains("Rgb("))
     );
+    // What is written is the curve the renderer makes of that RGB, node for node.
+    use spektral::ir::{Bsdf, SpectrumDesc};
+    let mut compared = 0;
+    for (a, b) in base.shapes.iter().zip(&jh.shapes) {
+        if let (
+            Some(Bsdf::Diffuse {
+                reflectance: SpectrumDesc::Rgb(rgb),
+            }),
+            Some(Bsdf::Diffuse {
+                reflectance:
+                    SpectrumDesc::Pointwise {
+                        wavelengths,
+                        values,
+                    },
+            }),
+        ) = (&a.bsdf, &b.bsdf)
+        {
+            let curve = Spectrum::srgb_reflectance(*rgb);
+            for (&l, &v) in wavelengths.iter().zip(values) {
+                assert!(
+                    (curve.eval_at(l as f32) as f64 - v).abs() < 1e-6,
+                    "{rgb:?} at {l} nm"
+                );
+            }
+            compared += 1;
+        }
+    }
+    assert!(compared >= 3, "only {compared} diffuse RGB shapes compared");
     assert_same_image("Jakob–Hanika spectra vs RGB", &base, &jh, 128);
 }
