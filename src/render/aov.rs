@@ -179,17 +179,8 @@ pub fn diffuse_reflectance(
 mod tests {
     use super::*;
     use crate::render::texture::Tex;
-    use glam::Vec2;
 
-    const SP: ShadingPoint = ShadingPoint {
-        uv: Vec2::ZERO,
-        dp_du: Vec3::X,
-        dp_dv: Vec3::Y,
-        ng: Vec3::Z,
-        face: 0,
-        bary: Vec2::ZERO,
-        p: Vec3::ZERO,
-    };
+    const SP: ShadingPoint = ShadingPoint::FLAT;
 
     /// As Mitsuba 3.9.1's: a diffuse surface's reflectance from either side, a mask's and a
     /// blend's nested values unweighted and mixed, twosided's back from below.

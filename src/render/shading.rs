@@ -21,6 +21,19 @@ pub struct ShadingPoint {
 }
 
 impl ShadingPoint {
+    /// A point at the origin of a flat surface facing +z, its frame the axes (for tests of
+    /// BSDFs and textures).
+    #[cfg(test)]
+    pub const FLAT: ShadingPoint = ShadingPoint {
+        uv: Vec2::ZERO,
+        dp_du: Vec3::X,
+        dp_dv: Vec3::Y,
+        ng: Vec3::Z,
+        face: 0,
+        bary: Vec2::ZERO,
+        p: Vec3::ZERO,
+    };
+
     /// What a BSDF at `hit` may read, in the hit's shading frame.
     pub fn at(hit: &crate::geometry::SurfaceHit) -> ShadingPoint {
         ShadingPoint {

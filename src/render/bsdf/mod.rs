@@ -451,15 +451,7 @@ impl Bsdf {
 mod tests {
     use super::*;
 
-    const SP: ShadingPoint = ShadingPoint {
-        uv: Vec2::ZERO,
-        dp_du: Vec3::X,
-        dp_dv: Vec3::Y,
-        ng: Vec3::Z,
-        face: 0,
-        bary: Vec2::ZERO,
-        p: Vec3::ZERO,
-    };
+    const SP: ShadingPoint = ShadingPoint::FLAT;
 
     fn wl() -> Wavelengths {
         Wavelengths::sample_visible(0.25)

@@ -113,15 +113,7 @@ mod tests {
     use crate::render::bsdf::thindielectric::ThinDielectric;
     use crate::render::texture::Tex;
 
-    const SP: ShadingPoint = ShadingPoint {
-        uv: Vec2::ZERO,
-        dp_du: Vec3::X,
-        dp_dv: Vec3::Y,
-        ng: Vec3::Z,
-        face: 0,
-        bary: Vec2::ZERO,
-        p: Vec3::ZERO,
-    };
+    const SP: ShadingPoint = ShadingPoint::FLAT;
 
     #[test]
     fn null_passes_everything_straight_on() {

@@ -13,15 +13,7 @@ use crate::sample::SampleStream;
 use crate::spectral::{Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
-const SP: ShadingPoint = ShadingPoint {
-    uv: Vec2::ZERO,
-    dp_du: Vec3::X,
-    dp_dv: Vec3::Y,
-    ng: Vec3::Z,
-    face: 0,
-    bary: Vec2::ZERO,
-    p: Vec3::ZERO,
-};
+const SP: ShadingPoint = ShadingPoint::FLAT;
 
 fn wl() -> Wavelengths {
     Wavelengths::sample_visible(0.37)
