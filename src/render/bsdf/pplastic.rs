@@ -57,9 +57,8 @@ impl PolarizedPlasticAt<'_> {
         fresnel_dielectric(cos, self.m.eta).reflectance
     }
 
-    /// Both lobes for directions above the surface.
-    fn value(&self, wi: Vec3, wo: Vec3) -> SampledSpectrum {
-        let h = (wi + wo).normalize();
+    /// Both lobes for directions above the surface, `h` their half vector.
+    fn value(&self, wi: Vec3, wo: Vec3, h: Vec3) -> SampledSpectrum {
         let mut spec = self.d.d(h) * self.d.g(wi, wo, h) / (4.0 * wi.z);
         if !spec.is_finite() {
             spec = 0.0;
@@ -69,8 +68,7 @@ impl PolarizedPlasticAt<'_> {
         spec + self.diffuse * (through * wo.z * std::f32::consts::FRAC_1_PI)
     }
 
-    fn density(&self, wi: Vec3, wo: Vec3) -> f32 {
-        let h = (wi + wo).normalize();
+    fn density(&self, wi: Vec3, wo: Vec3, h: Vec3) -> f32 {
         let specular = if wi.dot(h) <= 0.0 || wo.dot(h) <= 0.0 {
             0.0
         } else {
@@ -91,14 +89,14 @@ impl BsdfModel for PolarizedPlasticAt<'_> {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
-        self.value(wi, wo)
+        self.value(wi, wo, (wi + wo).normalize())
     }
 
     fn pdf(&self, _sp: &ShadingPoint, wi: Vec3, wo: Vec3, _wl: &Wavelengths) -> f32 {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return 0.0;
         }
-        self.density(wi, wo)
+        self.density(wi, wo, (wi + wo).normalize())
     }
 
     fn eval_pdf(
@@ -111,7 +109,8 @@ impl BsdfModel for PolarizedPlasticAt<'_> {
         if wi.z <= 0.0 || wo.z <= 0.0 {
             return (SampledSpectrum::ZERO, 0.0);
         }
-        (self.value(wi, wo), self.density(wi, wo))
+        let h = (wi + wo).normalize();
+        (self.value(wi, wo, h), self.density(wi, wo, h))
     }
 
     fn sample(
@@ -137,14 +136,15 @@ impl BsdfModel for PolarizedPlasticAt<'_> {
         if wo.z <= 0.0 {
             return None;
         }
-        let pdf = self.density(wi, wo);
+        let h = (wi + wo).normalize();
+        let pdf = self.density(wi, wo, h);
         if !(pdf > 0.0 && pdf.is_finite()) {
             return None;
         }
         Some(BsdfSample {
             wo,
             pdf,
-            weight: self.value(wi, wo) * (1.0 / pdf),
+            weight: self.value(wi, wo, h) * (1.0 / pdf),
             delta: false,
             eta: 1.0,
         })
