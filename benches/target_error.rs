@@ -85,7 +85,7 @@ fn run(
         .flatten()
         .map(|&v| v as f64)
         .collect();
-    let outcome = r.budget.expect("a budget render");
+    let outcome = r.stats.budget.expect("a budget render");
     Run {
         seconds: r.stats.elapsed.as_secs_f64(),
         spp: outcome.mean_spp(),

@@ -72,6 +72,7 @@ SCENES = {
 GOLDEN_DIR = "scenes/golden"
 _FILM_STAGE = ["scenes/golden/include/film-stage.xml"]
 _FOV_STAGE = ["scenes/golden/include/fov-stage.xml"]
+_BRIGHT_BOX = ["scenes/golden/include/bright-box.xml"]
 _MESHES = ["scenes/golden/meshes/icosphere.obj", "scenes/golden/meshes/icosahedron.obj"]
 _PLY_MESHES = [
     "scenes/golden/meshes/icosphere.ply",
@@ -123,6 +124,9 @@ GOLDEN = {
     "rfilter-catmullrom": dict(spp=64, k=32, deps=_FOV_STAGE),
     "spot-in-shape": dict(spp=64, k=32),
     "moment": dict(spp=64, k=32),
+    "aov": dict(spp=64, k=32, deps=["scenes/golden/meshes/icosahedron.obj"]),
+    "specfilm": dict(spp=64, k=32),
+    "sensor-srf": dict(spp=64, k=32),
     "legacy-upgrade": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
     "sampler-stratified": dict(spp=64, k=32),
     "sampler-multijitter": dict(spp=64, k=32),
@@ -197,10 +201,27 @@ GOLDEN = {
         k=32,
         deps=["scenes/golden/volumes/density.vol", "scenes/golden/volumes/albedo-rgb.vol"],
     ),
+    "merge": dict(spp=64, k=32, deps=_BRIGHT_BOX),
+    "pplastic": dict(spp=64, k=32, deps=_BRIGHT_BOX),
+    # Mitsuba's differentiable integrators exist only in its JIT variants
+    "integrator-prb": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
+    "integrator-prb-basic": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
+    "integrator-prb-projective": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
+    "integrator-direct-projective": dict(spp=64, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
+    "integrator-prbvolpath": dict(spp=16, k=32, variant="llvm_ad_spectral", deps=_BRIGHT_BOX),
+    # The `volume` texture: grids read at surface points
+    "texture-volume": dict(
+        spp=64,
+        k=32,
+        deps=["scenes/golden/volumes/density.vol", "scenes/golden/volumes/albedo-rgb.vol"],
+    ),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-metal": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
+    "polarized-shapes": dict(
+        spp=64, k=32, variant="scalar_spectral_polarized", deps=["scenes/golden/meshes/icosahedron.obj"]
+    ),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")
@@ -282,7 +303,7 @@ def pixel_format_key(bitmap):
 def write_exr(mi, np, path, arr, pf_key="RGB"):
     """Write a float32 EXR whose channels are those of Mitsuba pixel format `pf_key`."""
     arr = np.ascontiguousarray(arr, dtype=np.float32)
-    if pf_key == "MultiChannel" or pf_key.startswith("Moment:"):
+    if pf_key == "MultiChannel" or pf_key.startswith(("Moment:", "Aov:", "Spec:")):
         bmp = mi.Bitmap(arr, mi.Bitmap.PixelFormat.MultiChannel, PIXEL_FORMATS[pf_key][1])
     else:
         bmp = mi.Bitmap(arr, getattr(mi.Bitmap.PixelFormat, pf_key))
@@ -317,12 +338,20 @@ def render_stack(mi, np, scene_path, spp, seeds, label):
     film, e.g. "RGB" or "XYZA"). The channels are those of the film's developed image, which
     are also the channels Mitsuba writes to its EXR (checked against film.bitmap())."""
     scene = mi.load_file(str(scene_path), spp=spp)
+    # The `aov` integrator's render() returns its nested integrators' separate renders and
+    # the AOVs; what Mitsuba writes to the EXR is the film of its last pass (the film's
+    # channels, then {name}.R/G/B/A per nested integrator, then the AOVs).
+    aov = str(scene.integrator()).startswith("AOVIntegrator")
+    # A `specfilm`'s channels are its bands, in the order written.
+    spectral_film = str(scene.sensors()[0].film()).startswith("SpecFilm")
     imgs = []
     t_render = 0.0
     pf_key = None
     for i, s in enumerate(seeds):
         t0 = time.perf_counter()
         img = mi.render(scene, seed=int(s), spp=spp)
+        if aov or spectral_film:
+            img = scene.sensors()[0].film().bitmap()
         a = np.array(img, dtype=np.float64)
         t_render += time.perf_counter() - t0
         if pf_key is None:
@@ -336,6 +365,9 @@ def render_stack(mi, np, scene_path, spp, seeds, label):
                 # the `moment` integrator on an rgb film: R,G,B, {name}.X..Z, m2_{name}.X..Z
                 pf_key = "Moment:" + moment
                 PIXEL_FORMATS[pf_key] = ("rgb", names)
+            elif pf_key == "MultiChannel" and (aov or spectral_film):
+                pf_key = ("Aov:" if aov else "Spec:") + ",".join(names)
+                PIXEL_FORMATS[pf_key] = ("rgb" if aov else "spectral", names)
             if names != PIXEL_FORMATS[pf_key][1]:
                 raise SystemExit(f"{scene_path}: film channels {names}, expected {PIXEL_FORMATS[pf_key][1]}")
         if a.ndim == 2:

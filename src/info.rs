@@ -8,10 +8,6 @@ use crate::render::emitter::Emitter;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-/// Bytes the film needs per pixel: one batch accumulator (X, Y, Z, A, weight as f32) and
-/// the running mean and M2 of 7 statistics as f64.
-pub const FILM_BYTES_PER_PIXEL: u64 = 5 * 4 + 2 * 7 * 8;
-
 fn count<'a>(items: impl Iterator<Item = &'a str>) -> String {
     let mut m: BTreeMap<&str, usize> = BTreeMap::new();
     for i in items {
@@ -75,6 +71,14 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         "film        {}×{}, {:?}, {:?}, {:?}",
         film.width, film.height, film.pixel_format, film.component_format, film.filter
     );
+    if !film.bands.is_empty() {
+        let names: Vec<&str> = film.bands.iter().map(|b| b.name.as_str()).collect();
+        let _ = writeln!(
+            s,
+            "film        specfilm: the channels are the bands {} (each ∫ L(λ)·S(λ) dλ for its sensitivity), not the pixel format's",
+            names.join(", ")
+        );
+    }
     if let Some(c) = film.crop {
         let _ = writeln!(
             s,
@@ -141,6 +145,38 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             "integrator  moment around {}: the image, then its first and second moments as {name}.X/Y/Z and m2_{name}.X/Y/Z; max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",
             inner.plugin_name()
         ),
+        ir::Integrator::Aov {
+            outputs,
+            integrators,
+        } => {
+            let nested: Vec<String> = integrators
+                .iter()
+                .map(|(n, i)| format!("{n} ({})", i.plugin_name()))
+                .collect();
+            let outs: Vec<String> = outputs
+                .iter()
+                .map(|o| format!("{}:{}", o.name, o.kind.name()))
+                .collect();
+            writeln!(
+                s,
+                "integrator  aov: the film is {}; then each nested integrator's R/G/B/A ({}), then {}; max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",
+                if integrators.is_empty() {
+                    "black (no nested integrator)"
+                } else {
+                    "the first nested integrator's image"
+                },
+                if nested.is_empty() {
+                    "none".to_string()
+                } else {
+                    nested.join(", ")
+                },
+                if outs.is_empty() {
+                    "no AOV".to_string()
+                } else {
+                    outs.join(", ")
+                }
+            )
+        }
         ir::Integrator::Path { .. } => writeln!(
             s,
             "integrator  path: max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}"
@@ -302,13 +338,17 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             "next-event estimation + BSDF sampling, power-heuristic MIS (emitters chosen uniformly)"
         }
     );
-    let pixels = film.window().width as u64 * film.window().height as u64;
     let prim_bytes = world.accel.primitives().len() as u64
         * std::mem::size_of::<crate::geometry::Primitive>() as u64;
     let _ = writeln!(
         s,
-        "memory      film {} + geometry {} (primitives; the BVH adds about as much)",
-        human_bytes(pixels * FILM_BYTES_PER_PIXEL),
+        "memory      film {} ({} spp in up to 16 batches; `--max-film-memory` bounds it) + geometry {} (primitives; the BVH adds about as much)",
+        human_bytes(crate::film_memory(
+            scene,
+            scene.sensor.sampler.sample_count,
+            16
+        )),
+        scene.sensor.sampler.sample_count,
         human_bytes(prim_bytes)
     );
     for note in &world.notes {

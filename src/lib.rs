@@ -110,9 +110,67 @@ fn image_size(path: &Path, span: &diag::Span) -> Result<(u32, u32)> {
     Ok((img.width as u32, img.height as u32))
 }
 
+/// The scene hash a part file carries (`render --part`): SHA-256 over the contents of the
+/// files the load read (scene, includes, meshes, textures, catalogues: their bytes, not
+/// their paths, so machines that mount the scene elsewhere agree), the scene's own text when
+/// it has no file (`source`), and the `-D` parameters.
+pub fn scene_hash(
+    inputs: &[std::path::PathBuf],
+    source: Option<&str>,
+    defines: &[(String, String)],
+) -> std::result::Result<String, String> {
+    let mut extra: Vec<String> = source.map(String::from).into_iter().collect();
+    extra.extend(defines.iter().map(|(k, v)| format!("-D {k}={v}")));
+    render::parts::content_hash(inputs, &extra)
+}
+
+/// The settings of a render that change its image beyond the scene's files, as part files
+/// carry them (merging refuses parts whose settings differ).
+pub fn part_settings(
+    scene: &ir::Scene,
+    world: &render::World,
+    spp: u32,
+    batches: u32,
+    upsample: &str,
+    illuminant: Option<&str>,
+) -> serde_json::Value {
+    let film = &scene.sensor.film;
+    serde_json::json!({
+        "spp": spp,
+        "batches": batches,
+        "sampler": format!("{:?}", world.sampler),
+        "width": film.width,
+        "height": film.height,
+        "crop": format!("{:?}", film.crop),
+        "upsample": upsample,
+        "illuminant": illuminant,
+    })
+}
+
 /// The default of `--max-film-memory`: what a render's film may need (see
 /// [`film::memory_bytes`]); a 4096×4096 RGB film fits, an 8192×8192 one needs the flag.
 pub const DEFAULT_FILM_MEMORY: u64 = 4 << 30;
+
+/// The memory a render of `scene` with `spp` samples in `batches` batches needs for its
+/// film ([`film::memory_bytes`] over every image the integrator keeps: `stokes` four,
+/// `moment` two, each with the film's channels, and Stokes' twelve extra channels).
+pub fn film_memory(scene: &ir::Scene, spp: u32, batches: u32) -> u64 {
+    let film = &scene.sensor.film;
+    let window = film.window();
+    let pixels = window.width as u64 * window.height as u64;
+    // Stokes S1..S3, a second moment, AOV images: kept beside the film's own.
+    let (mut extra_images, extra_channels) = scene.integrator.extra_images_and_channels();
+    let mut channels = film::channel_names(film.pixel_format).len() as u64 + extra_channels;
+    if !film.bands.is_empty() {
+        // A specfilm: its bands, three to an image, in place of the pixel format's channels.
+        extra_images += film.bands.len().div_ceil(3) as u64;
+        channels = film.bands.len() as u64;
+    }
+    let images = 1 + extra_images;
+    let border = film::ReconstructionFilter::new(film.filter).border();
+    let batches = batches.clamp(1, spp.max(1)) as u64;
+    film::memory_bytes(pixels, images, channels, batches, render::TILE, border)
+}
 
 /// Checks that a film and sample count are within what can be allocated and finished:
 /// at most [`MAX_PIXELS`] pixels, [`MAX_SAMPLES`] samples and `max_film_bytes` of film
@@ -151,14 +209,10 @@ pub fn check_budget_with(
             ),
         ));
     }
+    let need = film_memory(scene, spp, batches);
     let stokes = scene.integrator.is_stokes();
-    let images = if stokes { 4 } else { 1 };
-    let channels =
-        film::channel_names(film.pixel_format).len() as u64 + if stokes { 12 } else { 0 };
-    let border = film::ReconstructionFilter::new(film.filter).border();
-    let batches = batches.clamp(1, spp) as u64;
-    let need = film::memory_bytes(pixels, images, channels, batches, render::TILE, border)
-        .saturating_add(pixels.saturating_mul(extra_per_pixel));
+    let need = need.saturating_add(pixels.saturating_mul(extra_per_pixel));
+    let extra_images = scene.integrator.extra_images_and_channels().0;
     if need > max_film_bytes {
         return Err(Diagnostic::at(
             &scene.sensor.span,
@@ -166,7 +220,13 @@ pub fn check_budget_with(
                 "a {}×{} film{} needs {} of memory, more than the {} allowed",
                 window.width,
                 window.height,
-                if stokes { " with Stokes images" } else { "" },
+                if stokes {
+                    " with Stokes images"
+                } else if extra_images > 0 {
+                    " with its integrator's extra images"
+                } else {
+                    ""
+                },
                 files::human_bytes(need),
                 files::human_bytes(max_film_bytes)
             ),

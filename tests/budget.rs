@@ -62,7 +62,7 @@ fn a_samples_cap_is_the_fixed_render_of_as_many_batches() {
             progress: false,
         },
     );
-    let o = capped.budget.as_ref().expect("a budget outcome");
+    let o = capped.stats.budget.as_ref().expect("a budget outcome");
     assert_eq!((o.batches, o.stop), (6, Stop::MaxSamples));
     assert!(o.samples_per_pixel.iter().all(|&s| s == 24));
     assert_eq!(rgb(&capped), rgb(&fixed));
@@ -83,7 +83,7 @@ fn a_relmse_target_stops_when_the_estimate_says_so_and_the_estimate_is_honest() 
         .map(|seed| render::render_to(&w, &options(seed), Some(&budget(512, t, false))))
         .into();
     for r in &runs {
-        let o = r.budget.as_ref().expect("outcome");
+        let o = r.stats.budget.as_ref().expect("outcome");
         assert_eq!(o.stop, Stop::Target, "stopped by {:?}", o.stop);
         let est = r.image.estimated_relmse(PixelFormat::Rgb);
         assert!(est <= target, "estimate {est} above the target");
@@ -120,7 +120,7 @@ fn a_delta_e_target_is_honest() {
     let runs: Vec<Vec<f64>> = [21, 22]
         .map(|seed| {
             let r = render::render_to(&w, &options(seed), Some(&budget(512, t, false)));
-            let o = r.budget.as_ref().expect("outcome");
+            let o = r.stats.budget.as_ref().expect("outcome");
             assert_eq!(o.stop, Stop::Target);
             assert!(o.last().is_some_and(|c| c.delta_e <= target));
             rgb(&r)
@@ -259,7 +259,7 @@ fn adaptive_golden_scenes_match_mitsuba() {
 fn adaptive_batches_move_samples_and_starve_no_pixel() {
     let w = world("constant-env", 32);
     let r = render::render_to(&w, &options(5), Some(&budget(24, None, true)));
-    let o = r.budget.as_ref().unwrap();
+    let o = r.stats.budget.as_ref().unwrap();
     let (lo, hi) = (
         *o.samples_per_pixel.iter().min().unwrap(),
         *o.samples_per_pixel.iter().max().unwrap(),

@@ -102,6 +102,10 @@ fn normalise_texture(t: &mut spektral::ir::Texture) {
         Texture::Checkerboard { span, .. }
         | Texture::RawConstant { span, .. }
         | Texture::MeshAttribute { span, .. } => *span = Span::synthetic("-"),
+        Texture::Volume { volume, span } => {
+            *span = Span::synthetic("-");
+            normalise_volume(volume);
+        }
     }
 }
 
@@ -127,23 +131,29 @@ fn normalise_emitter(e: &mut Emitter) {
 }
 
 fn normalise_medium(m: &mut spektral::ir::Medium) {
-    use spektral::ir::Volume;
     m.span = Span::synthetic("-");
-    for v in [&mut m.sigma_t, &mut m.albedo] {
-        match v {
-            Volume::Value(_) => {}
-            Volume::Const { span, to_world, .. } => {
-                *span = Span::synthetic("-");
-                *to_world = unsigned_zeros(*to_world);
-            }
-            Volume::Grid(g) => {
-                g.span = Span::synthetic("-");
-                g.to_world = unsigned_zeros(g.to_world);
-                g.path = g
-                    .path
-                    .canonicalize()
-                    .unwrap_or_else(|e| panic!("{}: {e}", g.path.display()));
-            }
+    // The writer defines each medium once at the top level and refers to it, so it names
+    // the unnamed ones ("medium", "medium_2", …): a label, not part of what is rendered.
+    m.id = None;
+    normalise_volume(&mut m.sigma_t);
+    normalise_volume(&mut m.albedo);
+}
+
+fn normalise_volume(v: &mut spektral::ir::Volume) {
+    use spektral::ir::Volume;
+    match v {
+        Volume::Value(_) => {}
+        Volume::Const { span, to_world, .. } => {
+            *span = Span::synthetic("-");
+            *to_world = unsigned_zeros(*to_world);
+        }
+        Volume::Grid(g) => {
+            g.span = Span::synthetic("-");
+            g.to_world = unsigned_zeros(g.to_world);
+            g.path = g
+                .path
+                .canonicalize()
+                .unwrap_or_else(|e| panic!("{}: {e}", g.path.display()));
         }
     }
 }
@@ -154,6 +164,12 @@ fn normalised(scene: &Scene) -> String {
     let mut s = scene.clone();
     s.sensor.span = Span::synthetic("-");
     s.sensor.to_world = unsigned_zeros(s.sensor.to_world);
+    if let Some((_, span)) = &mut s.sensor.srf {
+        *span = Span::synthetic("-");
+    }
+    for b in &mut s.sensor.film.bands {
+        b.span = Span::synthetic("-");
+    }
     for sh in &mut s.shapes {
         sh.span = Span::synthetic("-");
         sh.to_world = unsigned_zeros(sh.to_world);

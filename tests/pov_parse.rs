@@ -15,7 +15,7 @@ use glam::{DMat4, DVec3};
 use proptest::prelude::*;
 use spektral::format::pov::convention::{pov_matrix, pov_rotate, to_right_handed};
 use spektral::format::pov::eval::{Num, eval_str};
-use spektral::format::pov::{PovOptions, load_file, load_file_with, load_str};
+use spektral::format::pov::{PovOptions, load_file, load_file_with, load_str, load_str_with};
 use spektral::ir;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -149,7 +149,7 @@ fn skip_unsupported_turns_errors_into_warnings() {
     assert_eq!(
         loaded.scene.shapes.len(),
         1,
-        "the text is left out, the sphere kept"
+        "the blob is left out, the sphere kept"
     );
 }
 
@@ -434,4 +434,105 @@ fn point_light_matches_pov_brightness_at_look_at() {
     assert!(
         (i[0] - k).abs() < 1e-9 && (i[1] - 0.5 * k).abs() < 1e-9 && (i[2] - 0.25 * k).abs() < 1e-9
     );
+}
+
+#[test]
+fn array_element_set_from_an_array_element_before_the_next_directive() {
+    // html_gen.inc's pattern: `#local A[H]=Data[I]` followed by directives that use A.
+    // Reading past `Data[I]` must not run `#local K=K+1` (and the loop's #end) before A[H] is set.
+    let scene = load_str(
+        "#macro M(Data, N)
+           #local A = array[N]
+           #local K = 0;
+           #while (K < N)
+             #local A[K]=Data[N-1-K]
+             #local K = K + 1;
+           #end
+           #local K = 0;
+           #while (K < N)
+             sphere { <A[K], 0, 0>, 0.25 pigment { rgb 1 } }
+             #local K = K + 1;
+           #end
+         #end
+         #declare D = array[3] {1, 2, 3}
+         M(D, 3)
+         camera { location <0,0,-5> look_at 0 }",
+        Path::new("a.pov"),
+        &[],
+    )
+    .unwrap();
+    let xs: Vec<f64> = scene
+        .shapes
+        .iter()
+        .map(|s| match &s.kind {
+            ir::ShapeKind::Sphere => s.to_world.w_axis.x,
+            k => panic!("{k:?}"),
+        })
+        .collect();
+    assert_eq!(xs, vec![3.0, 2.0, 1.0]);
+}
+
+#[test]
+fn fog_and_media_become_homogeneous_media() {
+    let scene = load_str(
+        "camera { location <0,0,-5> look_at 0 }
+         fog { distance 4 color rgb <0.5, 0.25, 0> }
+         #declare M = media { absorption 0.5 scattering { 1, rgb <1.5, 0, 0> } }
+         sphere { 0, 1 hollow pigment { rgbt 1 } interior { media { M } } }",
+        Path::new("f.pov"),
+        &[],
+    )
+    .unwrap();
+    assert!(matches!(scene.integrator, ir::Integrator::VolPath { .. }));
+    let fog = scene.sensor.medium.as_ref().expect("fog around the camera");
+    assert_eq!(
+        fog.sigma_t,
+        ir::Volume::Value(ir::SpectrumDesc::Rgb([0.25; 3]))
+    );
+    assert_eq!(
+        fog.albedo,
+        ir::Volume::Value(ir::SpectrumDesc::Rgb([0.5, 0.25, 0.0]))
+    );
+    let inside = scene.shapes[0]
+        .media
+        .interior
+        .as_ref()
+        .expect("interior media");
+    // σt = absorption + scattering, albedo = scattering / σt.
+    assert_eq!(
+        inside.sigma_t,
+        ir::Volume::Value(ir::SpectrumDesc::Rgb([2.0, 0.5, 0.5]))
+    );
+    assert_eq!(
+        inside.albedo,
+        ir::Volume::Value(ir::SpectrumDesc::Rgb([0.75, 0.0, 0.0]))
+    );
+    assert_eq!(scene.shapes[0].media.exterior.as_deref(), Some(&**fog));
+}
+
+#[test]
+fn a_flat_box_is_a_thin_slab_with_a_warning() {
+    // screen.inc's screen plane: box { <0,0,0>, <1,1,0> } is a visible rectangle in POV-Ray.
+    let l = load_str_with(
+        "camera { location <0.5,0.5,-3> look_at <0.5,0.5,0> }
+         box { <0,0,0>, <1,1,0> pigment { rgb 1 } }",
+        Path::new("b.pov"),
+        &[],
+        &PovOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(l.scene.shapes.len(), 1);
+    let m = l.scene.shapes[0].to_world;
+    // The cube is placed with its full x and y extent and a thickness far below either.
+    let (sx, sz) = (m.x_axis.length(), m.z_axis.length());
+    assert!(sx > 0.4 && sz > 0.0 && sz < 1e-5 * sx, "{m:?}");
+    assert!(
+        l.warnings
+            .iter()
+            .any(|w| w.to_string().contains("zero thickness")),
+        "{:?}",
+        l.warnings
+    );
+    // Two flat axes stay an error.
+    assert!(load_str("box { <0,0,0>, <1,0,0> }", Path::new("b.pov"), &[]).is_err());
 }

@@ -110,15 +110,48 @@ fn rgb_rewritten_as_spectra_renders_the_same() {
     base.sensor.film.height = 48;
     let mut jh = base.clone();
     let log = rgb_to_spectra(&mut jh, Upsampling::JakobHanika);
-    assert!(
-        log.iter()
-            .all(|r| r.round_trip_de2000.is_none_or(|d| d < 0.01)),
-        "{log:?}"
-    );
+    // The spectra are the coefficient table's (trilinear over 64³ nodes, as Mitsuba reads
+    // its own), not an exact fit per colour: greys come back exactly, saturated colours
+    // within the table's interpolation error (ΔE2000 0.024 for the Cornell box's red;
+    // 1 is a just-noticeable difference).
+    for r in &log {
+        if let Some(d) = r.round_trip_de2000 {
+            let grey = r.rgb[0] == r.rgb[1] && r.rgb[1] == r.rgb[2];
+            assert!(d < if grey { 1e-3 } else { 0.05 }, "{r:?}");
+        }
+    }
     assert!(
         jh.shapes
             .iter()
             .all(|s| !format!("{:?}", s.bsdf).contains("Rgb("))
     );
+    // What is written is the curve the renderer makes of that RGB, node for node.
+    use spektral::ir::{Bsdf, SpectrumDesc};
+    let mut compared = 0;
+    for (a, b) in base.shapes.iter().zip(&jh.shapes) {
+        if let (
+            Some(Bsdf::Diffuse {
+                reflectance: SpectrumDesc::Rgb(rgb),
+            }),
+            Some(Bsdf::Diffuse {
+                reflectance:
+                    SpectrumDesc::Pointwise {
+                        wavelengths,
+                        values,
+                    },
+            }),
+        ) = (&a.bsdf, &b.bsdf)
+        {
+            let curve = Spectrum::srgb_reflectance(*rgb);
+            for (&l, &v) in wavelengths.iter().zip(values) {
+                assert!(
+                    (curve.eval_at(l as f32) as f64 - v).abs() < 1e-6,
+                    "{rgb:?} at {l} nm"
+                );
+            }
+            compared += 1;
+        }
+    }
+    assert!(compared >= 3, "only {compared} diffuse RGB shapes compared");
     assert_same_image("Jakob–Hanika spectra vs RGB", &base, &jh, 128);
 }

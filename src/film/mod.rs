@@ -11,7 +11,7 @@ pub mod stats;
 pub use filter::ReconstructionFilter;
 
 use crate::raster::{ComponentFormat, Filter, PixelFormat};
-use crate::spectral::color;
+use crate::spectral::{ceil, color, floor};
 
 /// Channels accumulated per pixel: X, Y, Z, alpha, filter weight.
 const ACC: usize = 5;
@@ -66,13 +66,13 @@ impl Block {
     ) {
         let r = filter.radius();
         // Pixels whose centres (i + 0.5) lie within the radius of the sample.
-        let xa = ((px - 0.5 - r).ceil() as i32).max(self.x0);
-        let xb = ((px - 0.5 + r).floor() as i32).min(self.x0 + self.w - 1);
-        let ya = ((py - 0.5 - r).ceil() as i32).max(self.y0);
-        let yb = ((py - 0.5 + r).floor() as i32).min(self.y0 + self.h - 1);
+        let xa = (ceil(px - 0.5 - r) as i32).max(self.x0);
+        let xb = (floor(px - 0.5 + r) as i32).min(self.x0 + self.w - 1);
+        let ya = (ceil(py - 0.5 - r) as i32).max(self.y0);
+        let yb = (floor(py - 0.5 + r) as i32).min(self.y0 + self.h - 1);
         if filter.is_box() {
             // The box filter of radius ½ puts the whole sample in its pixel.
-            let (ix, iy) = (px.floor() as i32, py.floor() as i32);
+            let (ix, iy) = (floor(px) as i32, floor(py) as i32);
             if ix >= self.x0 && iy >= self.y0 && ix < self.x0 + self.w && iy < self.y0 + self.h {
                 let acc = &mut self.data[((iy - self.y0) * self.w + (ix - self.x0)) as usize];
                 add(acc, xyz, alpha, scale);
@@ -174,6 +174,10 @@ pub struct FilmImage {
     m2: Vec<[f64; STATS]>,
     /// Each batch's image mean of every statistic, for the image-mean test.
     pub batch_means: Vec<[f64; STATS]>,
+    /// When kept (a part of a split render): each batch's normalised XYZA per pixel, in
+    /// batch order, exactly what [`FilmImage::add_batch`] consumed, so that replaying them
+    /// elsewhere gives the same bits.
+    pub kept: Option<Vec<Vec<[f32; 4]>>>,
 }
 
 impl FilmImage {
@@ -186,15 +190,42 @@ impl FilmImage {
             mean: vec![[0.0; STATS]; n],
             m2: vec![[0.0; STATS]; n],
             batch_means: Vec::new(),
+            kept: None,
+        }
+    }
+
+    /// A film that also keeps every batch's pixels (see [`FilmImage::kept`]).
+    pub fn keeping_batches(width: u32, height: u32) -> Self {
+        FilmImage {
+            kept: Some(Vec::new()),
+            ..FilmImage::new(width, height)
         }
     }
 
     pub fn add_batch(&mut self, b: &BatchImage) {
+        if let Some(kept) = &mut self.kept {
+            kept.push((0..self.mean.len()).map(|i| b.pixel(i)).collect());
+        }
+        self.add_pixels(|i| b.pixel(i));
+    }
+
+    /// Adds one batch given as its normalised XYZA per pixel (a batch read back from a part
+    /// file); the same arithmetic as [`FilmImage::add_batch`].
+    pub fn add_batch_pixels(&mut self, pixels: &[[f32; 4]]) {
+        assert_eq!(
+            pixels.len(),
+            self.mean.len(),
+            "a batch of another film size"
+        );
+        self.add_pixels(|i| pixels[i]);
+    }
+
+    fn add_pixels(&mut self, pixel: impl Fn(usize) -> [f32; 4]) {
         self.batches += 1;
         let k = self.batches as f64;
         let mut sum = [0.0f64; STATS];
         for i in 0..self.mean.len() {
-            let v = b.pixel(i);
+            let v = pixel(i);
             let rgb = color::xyz_to_linear_srgb([v[0], v[1], v[2]]);
             let x = [v[0], v[1], v[2], v[3], rgb[0], rgb[1], rgb[2]];
             for c in 0..STATS {

@@ -15,7 +15,7 @@ pub use medium::{GridVolume, GridWrap, Medium, MediumKind, Phase, ShapeMedia, Vo
 
 use crate::diag::Span;
 /// How the film and bitmaps sample and store images: plain enums the runtime shares.
-pub use crate::raster::{ComponentFormat, Filter, PixelFormat, TexFilter, TexWrap};
+pub use crate::raster::{AovKind, ComponentFormat, Filter, PixelFormat, TexFilter, TexWrap};
 use glam::{DMat3, DMat4, DVec3};
 use std::path::PathBuf;
 
@@ -73,6 +73,21 @@ pub enum Integrator {
         hide_emitters: bool,
         spectral_mis: bool,
     },
+    /// Mitsuba's `aov`: the film's channels are the first nested integrator's image (black,
+    /// alpha 0, without one), then `{name}.R/G/B/A` of each nested integrator (by its name,
+    /// `_arg_N` when unnamed), then the `outputs` in the order written.
+    Aov {
+        outputs: Vec<AovOutput>,
+        integrators: Vec<(String, Integrator)>,
+    },
+}
+
+/// One arbitrary output variable of the `aov` integrator: its channel prefix and what it
+/// holds at the surface the camera ray sees first (0 where it sees none).
+#[derive(Clone, Debug, PartialEq)]
+pub struct AovOutput {
+    pub name: String,
+    pub kind: AovKind,
 }
 
 impl Integrator {
@@ -93,6 +108,10 @@ impl Integrator {
             } => (*max_depth, *rr_depth, *hide_emitters),
             Integrator::Direct { hide_emitters, .. } => (2, u32::MAX, *hide_emitters),
             Integrator::Stokes { inner } | Integrator::Moment { inner, .. } => inner.as_path(),
+            Integrator::Aov { integrators, .. } => match integrators.first() {
+                Some((_, inner)) => inner.as_path(),
+                None => (-1, 5, false),
+            },
             Integrator::VolPath {
                 max_depth,
                 rr_depth,
@@ -110,6 +129,7 @@ impl Integrator {
             Integrator::Direct { .. } => "direct",
             Integrator::Stokes { .. } => "stokes",
             Integrator::Moment { .. } => "moment",
+            Integrator::Aov { .. } => "aov",
             Integrator::VolPath {
                 spectral_mis: false,
                 ..
@@ -121,6 +141,38 @@ impl Integrator {
     /// True when the scene asks for Stokes output.
     pub fn is_stokes(&self) -> bool {
         matches!(self, Integrator::Stokes { .. })
+    }
+
+    /// The integrator that traces the film's image: the one inside a wrapper (the first of
+    /// `aov`'s; None when `aov` nests none).
+    pub fn traced(&self) -> Option<&Integrator> {
+        match self {
+            Integrator::Stokes { inner } | Integrator::Moment { inner, .. } => Some(inner),
+            Integrator::Aov { integrators, .. } => integrators.first().map(|(_, i)| i),
+            _ => Some(self),
+        }
+    }
+
+    /// The images a render keeps beside the film's own, and the channels they add to the
+    /// output: Stokes S1..S3, a moment's second moment, an AOV's per output and per nested
+    /// integrator beyond the first.
+    pub fn extra_images_and_channels(&self) -> (u64, u64) {
+        match self {
+            Integrator::Stokes { .. } => (3, 12),
+            Integrator::Moment { .. } => (1, 6),
+            Integrator::Aov {
+                outputs,
+                integrators,
+            } => (
+                (outputs.len() + integrators.len().saturating_sub(1)) as u64,
+                (4 * integrators.len()
+                    + outputs
+                        .iter()
+                        .map(|o| o.kind.components().len())
+                        .sum::<usize>()) as u64,
+            ),
+            _ => (0, 0),
+        }
     }
 }
 
@@ -135,6 +187,10 @@ pub struct Sensor {
     pub sampler: Sampler,
     /// The medium the camera sits in (Mitsuba's sensor `medium`), if any.
     pub medium: Option<Box<Medium>>,
+    /// Mitsuba's sensor `srf`: a response curve that weights the radiance at each
+    /// wavelength before the film's colour matching (1 everywhere without one), and where
+    /// it was written.
+    pub srf: Option<(SpectrumDesc, Span)>,
     pub span: Span,
 }
 
@@ -177,6 +233,19 @@ pub struct Film {
     pub pixel_format: PixelFormat,
     pub component_format: ComponentFormat,
     pub filter: Filter,
+    /// Mitsuba's `specfilm`: the film's channels are these bands instead of the pixel
+    /// format's, each pixel the filtered ∫ L(λ)·S(λ) dλ of its samples for the band's
+    /// sensitivity S (a curve of (λ, value) points, nonzero within 360–830 nm). Empty for
+    /// `hdrfilm`.
+    pub bands: Vec<SpectralBand>,
+}
+
+/// One channel of a `specfilm`: its name (the property's) and sensitivity curve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpectralBand {
+    pub name: String,
+    pub sensitivity: SpectrumDesc,
+    pub span: Span,
 }
 
 /// A rectangle of the film in pixels: `x`, `y` its top-left corner.
@@ -442,6 +511,15 @@ pub enum Bsdf {
         specular_reflectance: SpectrumDesc,
         nonlinear: bool,
     },
+    /// Mitsuba's `pplastic`: a rough dielectric reflection plus a Lambertian term reached and
+    /// left through two smooth refractions (render/bsdf/pplastic.rs).
+    PolarizedPlastic {
+        microfacet: MicrofacetDesc,
+        int_ior: f64,
+        ext_ior: f64,
+        diffuse_reflectance: SpectrumDesc,
+        specular_reflectance: SpectrumDesc,
+    },
     /// (1 − weight)·first + weight·second.
     Blend {
         weight: SpectrumDesc,
@@ -638,6 +716,9 @@ pub enum Texture {
         scale: f64,
         span: Span,
     },
+    /// Mitsuba's `volume`: a volume (`constvolume`, `gridvolume`, or a bare value) read at
+    /// the surface point's world position (a 3D texture on a 2D surface).
+    Volume { volume: Box<Volume>, span: Span },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -652,7 +733,8 @@ impl Texture {
             Texture::Bitmap { span, .. }
             | Texture::Checkerboard { span, .. }
             | Texture::RawConstant { span, .. }
-            | Texture::MeshAttribute { span, .. } => span,
+            | Texture::MeshAttribute { span, .. }
+            | Texture::Volume { span, .. } => span,
         }
     }
 
@@ -663,6 +745,7 @@ impl Texture {
             Texture::Checkerboard { .. } => "checkerboard",
             Texture::RawConstant { .. } => "rawconstant",
             Texture::MeshAttribute { .. } => "mesh_attribute",
+            Texture::Volume { .. } => "volume",
         }
     }
 }
@@ -704,6 +787,7 @@ impl Bsdf {
             Bsdf::ThinDielectric { .. } => "thindielectric",
             Bsdf::Plastic { .. } => "plastic",
             Bsdf::RoughPlastic { .. } => "roughplastic",
+            Bsdf::PolarizedPlastic { .. } => "pplastic",
             Bsdf::Blend { .. } => "blendbsdf",
             Bsdf::Polarizer { .. } => "polarizer",
             Bsdf::Retarder { .. } => "retarder",

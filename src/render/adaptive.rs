@@ -148,16 +148,22 @@ pub(super) struct Segment {
 }
 
 impl Segment {
-    /// The fixed render: one set per batch, every pixel the same.
-    pub fn fixed(sets: Vec<SampleSet>) -> Segment {
+    /// The fixed render's batches `first..` (all of them, or a part's): one set per
+    /// batch, every pixel the same.
+    pub fn fixed(first: u32, sets: Vec<SampleSet>) -> Segment {
         Segment {
-            first: 0,
-            end: sets.len() as u32,
+            first,
+            end: first + sets.len() as u32,
             sets: sets.into_iter().map(|s| vec![s]).collect(),
             levels: None,
             grid_width: 0,
             border: 0,
         }
+    }
+
+    /// Samples per pixel over the segment's batches at level 0 (all of a fixed render's).
+    pub fn samples_per_pixel(&self) -> u64 {
+        self.sets.iter().map(|s| s[0].count() as u64).sum()
     }
 
     fn level(&self, pixel_index: u64) -> usize {

@@ -3,12 +3,15 @@
 //! of the result.
 
 pub mod adaptive;
+pub mod aov;
+pub mod bands;
 pub mod bind;
 pub mod bsdf;
 pub mod camera;
 pub mod direct;
 pub mod emitter;
 pub mod medium;
+pub mod parts;
 pub mod path;
 pub mod polarization;
 pub mod shading;
@@ -45,6 +48,29 @@ pub struct RenderStats {
     pub samples: u64,
     /// Samples whose value was NaN or infinite: dropped, never put on the film.
     pub nonfinite: u64,
+    /// The render was stopped through [`Control::cancel`] before all its batches were done
+    /// (the images then hold the batches finished so far).
+    pub cancelled: bool,
+    /// What a budget render ([`Control::budget`]) did: its batches, why it stopped,
+    /// samples per pixel, the error estimates along the way.
+    pub budget: Option<adaptive::Outcome>,
+}
+
+/// What a caller steers of a render beyond its options: which of its batches to trace (a
+/// part of a split render, design §5.1: a set of whole batches, each seeded by its index in
+/// the whole render), whether to keep each batch's pixels for a part file, and a flag that
+/// stops it between tiles (Ctrl-C in Python) and a count of finished (batch, tile) items.
+#[derive(Default)]
+pub struct Control<'a> {
+    /// The batches to trace; `None`: all of them.
+    pub batches: Option<std::ops::Range<u32>>,
+    pub keep_batches: bool,
+    pub cancel: Option<&'a std::sync::atomic::AtomicBool>,
+    pub items_done: Option<&'a AtomicUsize>,
+    /// Render to a budget (a deadline, a samples cap, an error target, adaptive sampling;
+    /// see [`adaptive`]): `opts.spp` and `opts.batches` are then replaced by the budget's
+    /// open-ended batches of `batch_spp`. Not with `batches` (a part is a fixed render's).
+    pub budget: Option<&'a adaptive::Budget>,
 }
 
 pub struct RenderResult {
@@ -55,10 +81,43 @@ pub struct RenderResult {
     /// With the `moment` integrator: its name and the image of each sample's squared X, Y,
     /// Z (the second moment; the first is `image`'s X, Y, Z).
     pub moment: Option<(String, FilmImage)>,
+    /// Channels after the film's own (the `aov` integrator's, in Mitsuba's order), or in
+    /// place of them (a `specfilm`'s bands).
+    pub extra: Vec<ExtraImage>,
+    /// Whether the film's own channels come first (false for a `specfilm`, whose bands are
+    /// its channels; `image` is then only the preview PNG's colour).
+    pub film_channels: bool,
     pub stats: RenderStats,
-    /// What a budget render ([`render_to`]) did: its batches, why it stopped, samples per
-    /// pixel, the error estimates along the way.
-    pub budget: Option<adaptive::Outcome>,
+}
+
+/// How an extra image becomes channels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Channels {
+    /// A nested integrator's radiance: R, G, B, A.
+    Rgba,
+    /// A colour (an albedo): XYZ developed to R, G, B.
+    Rgb,
+    /// The first n of the three values, as they are.
+    Raw(usize),
+}
+
+/// An extra image of a render and the channels it writes.
+#[derive(Clone, Debug)]
+pub struct ExtraImage {
+    pub names: Vec<String>,
+    pub image: FilmImage,
+    pub channels: Channels,
+}
+
+impl ExtraImage {
+    /// The film pixel format to develop it in and how many of those channels to keep.
+    pub fn channels(&self) -> (PixelFormat, usize) {
+        match self.channels {
+            Channels::Rgba => (PixelFormat::Rgba, 4),
+            Channels::Rgb => (PixelFormat::Rgb, 3),
+            Channels::Raw(n) => (PixelFormat::Xyz, n),
+        }
+    }
 }
 
 /// Channel names of the Stokes images, after the film's own (Mitsuba's `stokes` order).
@@ -71,6 +130,18 @@ impl RenderResult {
         std::iter::once(&self.image).chain(&self.stokes).collect()
     }
 
+    /// A result of the film's image alone.
+    fn plain(image: FilmImage, stats: RenderStats) -> RenderResult {
+        RenderResult {
+            image,
+            stokes: Vec::new(),
+            moment: None,
+            extra: Vec::new(),
+            film_channels: true,
+            stats,
+        }
+    }
+
     fn join(
         &self,
         format: PixelFormat,
@@ -78,31 +149,40 @@ impl RenderResult {
     ) -> (Vec<String>, Vec<Vec<f32>>) {
         let (names, mut rows) = f(&self.image, format);
         let mut names: Vec<String> = names.into_iter().map(String::from).collect();
-        let extend = |rows: &mut Vec<Vec<f32>>, img: &FilmImage, format| {
+        if !self.film_channels {
+            names.clear();
+            rows.iter_mut().for_each(Vec::clear);
+        }
+        let extend = |rows: &mut Vec<Vec<f32>>, img: &FilmImage, format, keep: usize| {
             let (_, extra) = f(img, format);
             for (row, e) in rows.iter_mut().zip(extra) {
-                row.extend(e);
+                row.extend(&e[..keep.min(e.len())]);
             }
         };
         if !self.stokes.is_empty() {
             names.extend(STOKES_CHANNELS.map(String::from));
             for img in self.all_images() {
-                extend(&mut rows, img, PixelFormat::Rgb);
+                extend(&mut rows, img, PixelFormat::Rgb, 3);
             }
         }
         if let Some((name, m2)) = &self.moment {
             for prefix in [name.clone(), format!("m2_{name}")] {
                 names.extend(["X", "Y", "Z"].map(|c| format!("{prefix}.{c}")));
             }
-            extend(&mut rows, &self.image, PixelFormat::Xyz);
-            extend(&mut rows, m2, PixelFormat::Xyz);
+            extend(&mut rows, &self.image, PixelFormat::Xyz, 3);
+            extend(&mut rows, m2, PixelFormat::Xyz, 3);
+        }
+        for a in &self.extra {
+            names.extend(a.names.iter().cloned());
+            let (format, keep) = a.channels();
+            extend(&mut rows, &a.image, format, keep);
         }
         (names, rows)
     }
 
     /// Channel names and per-pixel values: the film's channels, then S0.R..S3.B when the
-    /// integrator is `stokes`, or `{name}.X..Z` and `m2_{name}.X..Z` when it is `moment`
-    /// (as Mitsuba writes them).
+    /// integrator is `stokes`, `{name}.X..Z` and `m2_{name}.X..Z` when it is `moment`, or
+    /// the AOV channels when it is `aov` (as Mitsuba writes them).
     pub fn develop(&self, format: PixelFormat) -> (Vec<String>, Vec<Vec<f32>>) {
         self.join(format, |i, f| i.develop(f))
     }
@@ -115,26 +195,27 @@ impl RenderResult {
     /// Per batch, the image mean of each channel of [`RenderResult::develop`].
     pub fn batch_image_means(&self, format: PixelFormat) -> Vec<Vec<f32>> {
         let mut means = self.image.batch_image_means(format);
+        if !self.film_channels {
+            means.iter_mut().for_each(Vec::clear);
+        }
+        let mut extend = |img: &FilmImage, format, keep: usize| {
+            for (m, e) in means.iter_mut().zip(img.batch_image_means(format)) {
+                m.extend(&e[..keep.min(e.len())]);
+            }
+        };
         if let Some((_, m2)) = &self.moment {
             for img in [&self.image, m2] {
-                for (m, e) in means
-                    .iter_mut()
-                    .zip(img.batch_image_means(PixelFormat::Xyz))
-                {
-                    m.extend(e);
-                }
+                extend(img, PixelFormat::Xyz, 3);
             }
-            return means;
         }
         if !self.stokes.is_empty() {
             for img in self.all_images() {
-                for (m, e) in means
-                    .iter_mut()
-                    .zip(img.batch_image_means(PixelFormat::Rgb))
-                {
-                    m.extend(e);
-                }
+                extend(img, PixelFormat::Rgb, 3);
             }
+        }
+        for a in &self.extra {
+            let (format, keep) = a.channels();
+            extend(&a.image, format, keep);
         }
         means
     }
@@ -165,119 +246,106 @@ pub fn describe_batches(pattern: Pattern, spp: u32, batches: u32) -> String {
     }
 }
 
+/// One image's share of a sample: XYZ (or, for an AOV, up to three plain values) and alpha.
+pub(crate) type Splat = ([f32; 3], f32);
+
 /// Renders the world. Deterministic for a given seed whatever the number of threads.
 ///
 /// A world with polarizing elements, or whose integrator is `stokes`, is traced in the
 /// polarized mode (Mueller matrices along the path); with `stokes`, the result also holds
 /// the S1..S3 images. Otherwise the scalar path runs.
 pub fn render(world: &World, opts: &RenderOptions) -> RenderResult {
-    render_to(world, opts, None)
+    render_with(world, opts, &Control::default())
 }
 
-/// [`render`] to a budget (a deadline, a samples cap, an error target, adaptive sampling;
-/// see [`adaptive`]): `opts.spp` and `opts.batches` are then replaced by the budget's
-/// open-ended batches of `batch_spp`.
+/// [`render`] to a budget (see [`Control::budget`]).
 pub fn render_to(
     world: &World,
     opts: &RenderOptions,
     budget: Option<&adaptive::Budget>,
 ) -> RenderResult {
+    render_with(
+        world,
+        opts,
+        &Control {
+            budget,
+            ..Control::default()
+        },
+    )
+}
+
+/// [`render`] steered by `control`: some of the batches, kept, cancellable.
+pub fn render_with(world: &World, opts: &RenderOptions, control: &Control) -> RenderResult {
     let settings = world.integrator.path_settings();
     let up = world.camera.up();
+    if let Some(setup) = &world.aov {
+        return aov::render(world, setup, opts, control);
+    }
+    if !world.bands.is_empty() {
+        return bands::render(world, opts, control);
+    }
     if let Some(name) = &world.moment {
         // Two images of the same samples: X, Y, Z, and their squares.
-        let (images, stats, budget) =
-            render_images::<2>(world, opts, budget, [false, true], |ray, wl, rng| {
-                let (l, alpha) = if world.polarized {
-                    let (s, alpha) = path::li_generic::<polarization::MuellerSpectrum>(
-                        world, &settings, ray, wl, rng,
-                    );
-                    (s.0[0], alpha)
-                } else {
-                    world.li(ray, wl, rng)
-                };
-                ([l, l], alpha)
-            });
-        let [image, m2] = images;
+        let (images, stats) = render_images(world, opts, control, 2, |ray, wl, rng, out| {
+            let (l, alpha) = world.radiance(&world.integrator, ray, wl, rng);
+            let xyz = cie::spectrum_to_xyz(l, wl);
+            out[0] = (xyz, alpha);
+            out[1] = (xyz.map(|v| v * v), alpha);
+        });
+        let [image, m2]: [FilmImage; 2] = images.try_into().expect("two images");
         return RenderResult {
-            image,
-            stokes: Vec::new(),
             moment: Some((name.clone(), m2)),
-            stats,
-            budget,
+            ..RenderResult::plain(image, stats)
         };
     }
     if world.stokes {
-        let (images, stats, budget) =
-            render_images::<4>(world, opts, budget, [false; 4], |ray, wl, rng| {
-                let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
-                (s.0, alpha)
-            });
-        let [s0, s1, s2, s3] = images;
-        RenderResult {
-            image: s0,
-            stokes: vec![s1, s2, s3],
-            moment: None,
-            stats,
-            budget,
-        }
-    } else if world.polarized {
-        // Only S0 is kept, and S0 does not depend on the Stokes basis: no rotation needed.
-        let (images, stats, budget) =
-            render_images::<1>(world, opts, budget, [false], |ray, wl, rng| {
-                let (s, alpha) = path::li_generic::<polarization::MuellerSpectrum>(
-                    world, &settings, ray, wl, rng,
+        let (images, stats) = render_images(world, opts, control, 4, |ray, wl, rng, out| {
+            let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
+            for (o, s) in out.iter_mut().zip(s.0) {
+                *o = (
+                    cie::spectrum_to_xyz(world.sensor_response(s, wl), wl),
+                    alpha,
                 );
-                ([s.0[0]], alpha)
-            });
-        let [image] = images;
+            }
+        });
+        let mut images = images.into_iter();
+        let s0 = images.next().expect("four images");
         RenderResult {
-            image,
-            stokes: Vec::new(),
-            moment: None,
-            stats,
-            budget,
+            stokes: images.collect(),
+            ..RenderResult::plain(s0, stats)
         }
     } else {
-        let (images, stats, budget) =
-            render_images::<1>(world, opts, budget, [false], |ray, wl, rng| {
-                let (l, alpha) = world.li(ray, wl, rng);
-                ([l], alpha)
-            });
-        let [image] = images;
-        RenderResult {
-            image,
-            stokes: Vec::new(),
-            moment: None,
-            stats,
-            budget,
-        }
+        // Polarized without `stokes`: only S0 is kept, and S0 does not depend on the Stokes
+        // basis (no rotation needed).
+        let (images, stats) = render_images(world, opts, control, 1, |ray, wl, rng, out| {
+            let (l, alpha) = world.radiance(&world.integrator, ray, wl, rng);
+            out[0] = (cie::spectrum_to_xyz(l, wl), alpha);
+        });
+        let image = images.into_iter().next().expect("one image");
+        RenderResult::plain(image, stats)
     }
 }
 
-/// The tile loop: `N` images from one sample function (radiance, or S0..S3); image i
-/// splats each sample's X, Y, Z squared where `squared[i]` (a second moment).
+/// The tile loop: `n` images from one sample function, which writes each image's share of
+/// a sample into its slice (radiance as XYZ, S0..S3, a second moment, AOVs). A sample with
+/// any non-finite value is dropped from every image.
 ///
 /// One parallel loop over (batch, tile) pairs, claimed in order from an atomic counter, so
 /// no batch waits for another: a worker renders its tile's block alone and hands it to the
 /// [`Assembly`], which adds blocks into their batch in tile order and batches into the film
 /// in batch order (the same bits whatever the thread count).
-fn render_images<const N: usize>(
+pub(crate) fn render_images(
     world: &World,
     opts: &RenderOptions,
-    budget: Option<&adaptive::Budget>,
-    squared: [bool; N],
-    sample: impl Fn(
-        crate::geometry::Ray,
-        &mut Wavelengths,
-        &mut SampleStream,
-    ) -> ([crate::spectral::SampledSpectrum; N], f32)
-    + Sync,
-) -> ([FilmImage; N], RenderStats, Option<adaptive::Outcome>) {
+    control: &Control,
+    n: usize,
+    sample: impl Fn(crate::geometry::Ray, &mut Wavelengths, &mut SampleStream, &mut [Splat]) + Sync,
+) -> (Vec<FilmImage>, RenderStats) {
     let start = Instant::now();
     let (w, h) = (world.film.width, world.film.height);
     let filter = world.film.reconstruction_filter();
     let spp = opts.spp.max(1);
+    let budget = control.budget;
     let batches = match budget {
         Some(b) => b.max_batches.max(1),
         None => opts.batches.clamp(1, spp),
@@ -303,9 +371,12 @@ fn render_images<const N: usize>(
             ));
         }
     }
+    // A part traces only its batches; they keep the seeds and tiles of the whole render.
+    let traced = control.batches.clone().unwrap_or(0..batches);
+    let traced = traced.start.min(batches)..traced.end.min(batches);
     let bar = match budget {
         Some(_) => budget_progress(opts.progress),
-        None => progress_bar(opts.progress, tiles.len() as u64 * batches as u64),
+        None => progress_bar(opts.progress, (tiles.len() * traced.len()) as u64),
     };
     let controller = budget.map(|b| {
         adaptive::Controller::new(
@@ -319,16 +390,26 @@ fn render_images<const N: usize>(
         )
     });
     let nonfinite = AtomicU64::new(0);
-    let mut assembly = Assembly::<N>::new(w, h, tiles.len());
+    let mut assembly = Assembly::new(
+        w,
+        h,
+        tiles.len(),
+        n,
+        traced.start as usize,
+        control.keep_batches,
+    );
     assembly.tracker =
         budget.map(|b| adaptive::Tracker::new(w, h, world.film.pixel_format, b, bar.clone()));
     let assembly = Mutex::new(assembly);
+    let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
     let needs_aperture = world.camera.needs_aperture_sample();
     // Runs of batches: one for a fixed render (batch b holds samples [s0, s1) of every
     // pixel, one randomization of the pattern); a budget render's controller plans them.
     let mut segment = match &controller {
         None => Some(adaptive::Segment::fixed(
-            (0..batches)
+            traced.start,
+            traced
+                .clone()
                 .map(|b| {
                     let s0 = (spp as u64 * b as u64 / batches as u64) as u32;
                     let s1 = (spp as u64 * (b as u64 + 1) / batches as u64) as u32;
@@ -341,75 +422,31 @@ fn render_images<const N: usize>(
             .as_ref()
             .and_then(|t| c.next_segment(0, t)),
     };
+    let mut traced_samples = 0u64;
     while let Some(seg) = segment.take() {
-        let items = tiles.len() * (seg.end - seg.first) as usize;
-        let next = AtomicUsize::new(0);
-        let worker = || {
-            loop {
-                let item = next.fetch_add(1, Ordering::Relaxed);
-                if item >= items {
-                    break;
-                }
-                let (b, t) = (seg.first + (item / tiles.len()) as u32, item % tiles.len());
-                if controller.as_ref().is_some_and(|c| !c.admit(b)) {
-                    break;
-                }
-                let (x0, y0, tw, th) = tiles[t];
-                let mut blocks: [Block; N] =
-                    std::array::from_fn(|_| Block::for_tile(x0, y0, tw, th, &filter));
-                let mut bad = 0u64;
-                for y in y0..y0 + th {
-                    for x in x0..x0 + tw {
-                        let pixel_index = (y + border) as u64 * gw as u64 + (x + border) as u64;
-                        let (set, scale) = seg.pixel(b, pixel_index);
-                        for i in 0..set.count() {
-                            let mut rng = set.stream(pixel_index, i);
-                            let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
-                            let mut wl = Wavelengths::sample_visible(rng.next_1d());
-                            let aperture = if needs_aperture {
-                                rng.next_2d()
-                            } else {
-                                Vec2::ZERO
-                            };
-                            let ray = world.camera.generate_ray(pos, aperture);
-                            let (l, alpha) = sample(ray, &mut wl, &mut rng);
-                            let xyz = l.map(|l| cie::spectrum_to_xyz(l, &wl));
-                            if xyz.iter().flatten().all(|v| v.is_finite()) {
-                                for ((block, xyz), sq) in blocks.iter_mut().zip(xyz).zip(squared) {
-                                    let xyz = if sq { xyz.map(|v| v * v) } else { xyz };
-                                    block.splat_scaled(&filter, pos.x, pos.y, xyz, alpha, scale);
-                                }
-                            } else {
-                                bad += 1;
-                            }
-                        }
-                    }
-                }
-                if bad > 0 {
-                    nonfinite.fetch_add(bad, Ordering::Relaxed);
-                }
-                if let Some(bar) = &bar {
-                    bar.inc(1);
-                }
-                if let Some(c) = &controller {
-                    c.item_done();
-                }
-                // A poisoned lock means another worker panicked: its panic is the one to see.
-                if let Ok(mut a) = assembly.lock() {
-                    if let Some(stop) = a.add(b as usize, t, blocks, &seg)
-                        && let Some(c) = &controller
-                    {
-                        c.stop(stop as u32);
-                    }
-                }
-            }
-        };
-        let workers = rayon::current_num_threads().min(items).max(1);
-        rayon::scope(|s| {
-            for _ in 0..workers {
-                s.spawn(|_| worker());
-            }
-        });
+        if controller.is_none() {
+            traced_samples = seg.samples_per_pixel();
+        }
+        run_segment(
+            &seg,
+            &tiles,
+            world,
+            n,
+            &filter,
+            (border, gw),
+            needs_aperture,
+            &sample,
+            &Shared {
+                assembly: &assembly,
+                controller: controller.as_ref(),
+                control,
+                bar: bar.as_ref(),
+                nonfinite: &nonfinite,
+            },
+        );
+        if cancelled() {
+            break;
+        }
         if let Some(c) = &controller {
             let a = lock(&assembly);
             segment = a
@@ -437,7 +474,11 @@ fn render_images<const N: usize>(
             let film: u64 = o.samples_per_pixel.iter().map(|&s| s as u64).sum();
             film * (gw as u64 * gh as u64) / (w as u64 * h as u64).max(1)
         }
-        None => gw as u64 * gh as u64 * spp as u64,
+        None => gw as u64 * gh as u64 * traced_samples,
+    };
+    let complete = match &outcome {
+        Some(_) => !cancelled(),
+        None => assembly.first == traced.end as usize,
     };
     (
         assembly.images,
@@ -445,9 +486,115 @@ fn render_images<const N: usize>(
             elapsed: start.elapsed(),
             samples,
             nonfinite: nonfinite.into_inner(),
+            cancelled: !complete,
+            budget: outcome,
         },
-        outcome,
     )
+}
+
+/// What the workers of a segment share beside the scene.
+struct Shared<'a> {
+    assembly: &'a Mutex<Assembly>,
+    controller: Option<&'a adaptive::Controller<'a>>,
+    control: &'a Control<'a>,
+    bar: Option<&'a indicatif::ProgressBar>,
+    nonfinite: &'a AtomicU64,
+}
+
+/// Traces one segment's (batch, tile) items on every thread, claimed in order from an
+/// atomic counter.
+#[allow(clippy::too_many_arguments)]
+fn run_segment(
+    seg: &adaptive::Segment,
+    tiles: &[(i32, i32, i32, i32)],
+    world: &World,
+    n: usize,
+    filter: &crate::film::ReconstructionFilter,
+    (border, gw): (i32, i32),
+    needs_aperture: bool,
+    sample: &(impl Fn(crate::geometry::Ray, &mut Wavelengths, &mut SampleStream, &mut [Splat]) + Sync),
+    shared: &Shared,
+) {
+    let items = tiles.len() * (seg.end - seg.first) as usize;
+    let next = AtomicUsize::new(0);
+    let control = shared.control;
+    let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+    let worker = || {
+        let mut out: Vec<Splat> = vec![([0.0; 3], 0.0); n];
+        loop {
+            let item = next.fetch_add(1, Ordering::Relaxed);
+            if item >= items || cancelled() {
+                break;
+            }
+            let (b, t) = (seg.first + (item / tiles.len()) as u32, item % tiles.len());
+            if shared.controller.is_some_and(|c| !c.admit(b)) {
+                break;
+            }
+            let (x0, y0, tw, th) = tiles[t];
+            let mut blocks: Vec<Block> = (0..n)
+                .map(|_| Block::for_tile(x0, y0, tw, th, filter))
+                .collect();
+            let mut bad = 0u64;
+            for y in y0..y0 + th {
+                // A stopped render drops the tile it is in (the result is incomplete anyway).
+                if cancelled() {
+                    return;
+                }
+                for x in x0..x0 + tw {
+                    let pixel_index = (y + border) as u64 * gw as u64 + (x + border) as u64;
+                    let (set, scale) = seg.pixel(b, pixel_index);
+                    for i in 0..set.count() {
+                        let mut rng = set.stream(pixel_index, i);
+                        let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
+                        let mut wl = Wavelengths::sample_visible(rng.next_1d());
+                        let aperture = if needs_aperture {
+                            rng.next_2d()
+                        } else {
+                            Vec2::ZERO
+                        };
+                        let ray = world.camera.generate_ray(pos, aperture);
+                        sample(ray, &mut wl, &mut rng, &mut out);
+                        if out
+                            .iter()
+                            .all(|(v, a)| v.iter().all(|v| v.is_finite()) && a.is_finite())
+                        {
+                            for (block, &(v, alpha)) in blocks.iter_mut().zip(&out) {
+                                block.splat_scaled(filter, pos.x, pos.y, v, alpha, scale);
+                            }
+                        } else {
+                            bad += 1;
+                        }
+                    }
+                }
+            }
+            if bad > 0 {
+                shared.nonfinite.fetch_add(bad, Ordering::Relaxed);
+            }
+            if let Some(bar) = shared.bar {
+                bar.inc(1);
+            }
+            if let Some(c) = shared.controller {
+                c.item_done();
+            }
+            if let Some(done) = control.items_done {
+                done.fetch_add(1, Ordering::Relaxed);
+            }
+            // A poisoned lock means another worker panicked: its panic is the one to see.
+            if let Ok(mut a) = shared.assembly.lock() {
+                if let Some(stop) = a.add(b as usize, t, blocks, seg)
+                    && let Some(c) = shared.controller
+                {
+                    c.stop(stop as u32);
+                }
+            }
+        }
+    };
+    let workers = rayon::current_num_threads().min(items).max(1);
+    rayon::scope(|s| {
+        for _ in 0..workers {
+            s.spawn(|_| worker());
+        }
+    });
 }
 
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
@@ -469,35 +616,44 @@ pub const TILE: u32 = 16;
 /// Puts finished blocks together in a fixed order: within a batch by tile index, batches
 /// into the film by batch index. Workers claim items in order, so only the few batches in
 /// flight are held at once.
-struct Assembly<const N: usize> {
+struct Assembly {
     width: u32,
     height: u32,
     tiles: usize,
-    images: [FilmImage; N],
+    images: Vec<FilmImage>,
     /// The first batch not yet in the film, and from it on, the batches in flight.
     first: usize,
-    open: VecDeque<OpenBatch<N>>,
+    open: VecDeque<OpenBatch>,
     /// Batches from this one on are left out (a budget render's stop).
     limit: usize,
     /// A budget render's watcher of the batches joining the film.
     tracker: Option<adaptive::Tracker>,
 }
 
-struct OpenBatch<const N: usize> {
-    images: Option<[BatchImage; N]>,
+struct OpenBatch {
+    images: Option<Vec<BatchImage>>,
     /// Tiles added so far (0..added), and the blocks that arrived ahead of their turn.
     added: usize,
-    waiting: BTreeMap<usize, [Block; N]>,
+    waiting: BTreeMap<usize, Vec<Block>>,
 }
 
-impl<const N: usize> Assembly<N> {
-    fn new(width: u32, height: u32, tiles: usize) -> Self {
+impl Assembly {
+    /// Assembles `n` images of batches `first..` (a part starts at its first batch).
+    fn new(width: u32, height: u32, tiles: usize, n: usize, first: usize, keep: bool) -> Self {
         Assembly {
             width,
             height,
             tiles,
-            images: std::array::from_fn(|_| FilmImage::new(width, height)),
-            first: 0,
+            images: (0..n)
+                .map(|_| {
+                    if keep {
+                        FilmImage::keeping_batches(width, height)
+                    } else {
+                        FilmImage::new(width, height)
+                    }
+                })
+                .collect(),
+            first,
             open: VecDeque::new(),
             limit: usize::MAX,
             tracker: None,
@@ -510,7 +666,7 @@ impl<const N: usize> Assembly<N> {
         &mut self,
         batch: usize,
         tile: usize,
-        blocks: [Block; N],
+        blocks: Vec<Block>,
         segment: &adaptive::Segment,
     ) -> Option<usize> {
         if batch >= self.limit {
@@ -524,13 +680,13 @@ impl<const N: usize> Assembly<N> {
                 waiting: BTreeMap::new(),
             });
         }
-        let (w, h) = (self.width, self.height);
+        let (w, h, n) = (self.width, self.height, self.images.len());
         let open = &mut self.open[slot];
         open.waiting.insert(tile, blocks);
         while let Some(blocks) = open.waiting.remove(&open.added) {
             let images = open
                 .images
-                .get_or_insert_with(|| std::array::from_fn(|_| BatchImage::new(w, h)));
+                .get_or_insert_with(|| (0..n).map(|_| BatchImage::new(w, h)).collect());
             for (image, block) in images.iter_mut().zip(&blocks) {
                 image.add_block(block);
             }

@@ -16,9 +16,24 @@ pub struct ShadingPoint {
     /// The mesh triangle and barycentrics (b1, b2), for `mesh_attribute` textures.
     pub face: u32,
     pub bary: Vec2,
+    /// The point in the (camera-centred) world, for `volume` textures.
+    pub p: Vec3,
 }
 
 impl ShadingPoint {
+    /// A point at the origin of a flat surface facing +z, its frame the axes (for tests of
+    /// BSDFs and textures).
+    #[cfg(test)]
+    pub const FLAT: ShadingPoint = ShadingPoint {
+        uv: Vec2::ZERO,
+        dp_du: Vec3::X,
+        dp_dv: Vec3::Y,
+        ng: Vec3::Z,
+        face: 0,
+        bary: Vec2::ZERO,
+        p: Vec3::ZERO,
+    };
+
     /// What a BSDF at `hit` may read, in the hit's shading frame.
     pub fn at(hit: &crate::geometry::SurfaceHit) -> ShadingPoint {
         ShadingPoint {
@@ -28,6 +43,7 @@ impl ShadingPoint {
             ng: hit.frame.to_local(hit.ng),
             face: hit.face,
             bary: hit.bary,
+            p: hit.p,
         }
     }
 }

@@ -8,9 +8,10 @@
 //! Jakob–Hanika coefficients (from the table) when the image is loaded, and a bilinear lookup evaluates the
 //! four texels' spectra and interpolates those (not the RGB); `raw` keeps the stored numbers.
 
+use super::medium::Field;
 use crate::raster::{TexFilter, TexWrap};
 use crate::spectral::jakob_hanika::sigmoid_eval;
-use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
+use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths, floor};
 use glam::{DMat3, Vec2, Vec3};
 use std::sync::Arc;
 
@@ -26,15 +27,18 @@ pub enum Tex {
     RawRgb(Vec3),
     /// Mitsuba's `mesh_attribute`, bound to the mesh of the shape that carries the BSDF.
     MeshAttribute(Arc<MeshAttr>),
+    /// Mitsuba's `volume`: a volume (constant or grid) read at the point's world position.
+    Volume(Arc<Field>),
 }
 
-/// Where a texture is read: the surface's uv, and for mesh attributes the triangle and
-/// its barycentrics (b1, b2).
+/// Where a texture is read: the surface's uv, for mesh attributes the triangle and its
+/// barycentrics (b1, b2), for volumes the point in the (camera-centred) world.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct TexCoord {
     pub uv: Vec2,
     pub face: u32,
     pub bary: Vec2,
+    pub p: Vec3,
 }
 
 impl From<Vec2> for TexCoord {
@@ -52,6 +56,7 @@ impl From<&super::shading::ShadingPoint> for TexCoord {
             uv: sp.uv,
             face: sp.face,
             bary: sp.bary,
+            p: sp.p,
         }
     }
 }
@@ -62,6 +67,7 @@ impl From<&crate::geometry::SurfaceHit> for TexCoord {
             uv: h.uv,
             face: h.face,
             bary: h.bary,
+            p: h.p,
         }
     }
 }
@@ -248,8 +254,8 @@ impl Bitmap {
         let uv = if bad { Vec2::ZERO } else { uv };
         match self.filter {
             TexFilter::Nearest => {
-                let x = wrap_index((uv.x * w as f32).floor() as i64, w, self.wrap);
-                let y = wrap_index((uv.y * h as f32).floor() as i64, h, self.wrap);
+                let x = wrap_index(floor(uv.x * w as f32) as i64, w, self.wrap);
+                let y = wrap_index(floor(uv.y * h as f32) as i64, h, self.wrap);
                 Footprint {
                     idx: [y * w + x, 0, 0, 0],
                     w: [1.0, 0.0, 0.0, 0.0],
@@ -259,7 +265,7 @@ impl Bitmap {
             TexFilter::Bilinear => {
                 let px = uv.x * w as f32 - 0.5;
                 let py = uv.y * h as f32 - 0.5;
-                let (fx, fy) = (px.floor(), py.floor());
+                let (fx, fy) = (floor(px), floor(py));
                 let (ix, iy) = (fx as i64, fy as i64);
                 let (wx, wy) = (px - fx, py - fy);
                 let x0 = wrap_index(ix, w, self.wrap);
@@ -360,8 +366,8 @@ impl Checkerboard {
     /// of ½).
     fn first(&self, uv: Vec2) -> bool {
         let uv = self.to_uv.apply(uv);
-        let mx = uv.x - uv.x.floor() > 0.5;
-        let my = uv.y - uv.y.floor() > 0.5;
+        let mx = uv.x - floor(uv.x) > 0.5;
+        let my = uv.y - floor(uv.y) > 0.5;
         mx == my
     }
 }
@@ -388,6 +394,7 @@ impl Tex {
             }
             Tex::RawRgb(v) => SampledSpectrum::splat(luminance(*v)),
             Tex::MeshAttribute(m) => m.eval(&tc, wl),
+            Tex::Volume(f) => f.eval(tc.p, wl),
         }
     }
 
@@ -409,6 +416,7 @@ impl Tex {
             }
             Tex::RawRgb(v) => luminance(*v),
             Tex::MeshAttribute(m) => m.eval_1(&tc),
+            Tex::Volume(f) => f.eval_1(tc.p),
         }
     }
 
@@ -653,6 +661,7 @@ mod tests {
             uv: Vec2::ZERO,
             face: 0,
             bary: Vec2::new(0.2, 0.3),
+            p: Vec3::ZERO,
         };
         let got = vert.eval(&tc, &wl);
         for (i, &l) in wl.lambda.iter().enumerate() {

@@ -271,6 +271,7 @@ impl<'o> Lowerer<'o> {
                 pixel_format: ir::PixelFormat::Rgb,
                 component_format: ir::ComponentFormat::Float32,
                 filter: ir::Filter::Box { radius: 0.5 },
+                bands: Vec::new(),
             },
             sampler: ir::Sampler {
                 kind: ir::SamplerKind::Independent,
@@ -278,6 +279,7 @@ impl<'o> Lowerer<'o> {
                 seed: 0,
             },
             medium: None,
+            srf: None,
             span: cam.span.clone(),
         };
         Ok((sensor, o, flip_z(target)))

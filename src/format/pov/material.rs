@@ -55,6 +55,8 @@ pub(super) struct Int {
     /// `ior "N-BK7"`: a catalogue glass (spektral extension); it replaces a numeric ior.
     pub(super) glass: Option<String>,
     pub(super) dispersion: Option<(f64, Span)>,
+    /// `media { ... }`: the medium inside the object.
+    pub(super) media: Option<Box<crate::ir::Medium>>,
 }
 
 /// A material: texture and interior.
@@ -412,6 +414,13 @@ impl<'o> Lowerer<'o> {
                     }
                     it.dispersion = Some((v, span));
                 }
+                ("media", PropValue::Block(mb)) => {
+                    let m = self.media(ctx, mb)?;
+                    if it.media.is_some() {
+                        self.warn(&span, "a second media in this interior replaces the first (spektral keeps one medium per interior)");
+                    }
+                    it.media = Some(Box::new(m));
+                }
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
                 (name, PropValue::Expr(e)) => {
                     self.eval(ctx, e)?;
@@ -681,6 +690,12 @@ impl W {
                 ext_ior,
                 diffuse_reflectance,
                 ..
+            }
+            | Bsdf::PolarizedPlastic {
+                int_ior,
+                ext_ior,
+                diffuse_reflectance,
+                ..
             } => self.plastic(b, int_ior, ext_ior, diffuse_reflectance, span),
             Bsdf::ThinDielectric {
                 int_ior,
@@ -872,7 +887,9 @@ impl W {
         finite(span, "the index of refraction", &[n])?;
         let c = self.rgb(diffuse_reflectance, span, true, "diffuse reflectance")?;
         let what = match b {
-            Bsdf::RoughPlastic { .. } => format!("{} (roughness dropped)", b.plugin_name()),
+            Bsdf::RoughPlastic { .. } | Bsdf::PolarizedPlastic { .. } => {
+                format!("{} (roughness dropped)", b.plugin_name())
+            }
             _ => b.plugin_name().to_string(),
         };
         self.note(format!(
@@ -1091,6 +1108,11 @@ impl W {
             Texture::RawConstant { .. } => return unsupported("as a reflectance"),
             Texture::MeshAttribute { .. } => {
                 return unsupported("as a reflectance (spektral writes no POV-Ray vertex colours)");
+            }
+            Texture::Volume { .. } => {
+                return unsupported(
+                    "(a volume read at world positions; POV-Ray's density files are for media)",
+                );
             }
         };
         self.note(format!(

@@ -96,6 +96,7 @@
 //!   POV-Ray without radiosity doesn't.
 
 pub mod ast;
+mod atmosphere;
 mod camera;
 pub mod colors;
 pub mod convention;
@@ -108,6 +109,7 @@ mod light;
 mod material;
 mod object;
 pub mod source;
+mod text;
 pub mod write;
 
 pub use write::{EmittedPov, to_pov};

@@ -4,7 +4,7 @@
 
 use super::ast::*;
 use super::convention::flip_z;
-use super::eval::{Ctx, Lowerer, Value};
+use super::eval::{Ctx, Lowerer, Num, Value};
 use super::light::LightVal;
 use super::material::{Int, Tex};
 use crate::diag::{Result, Span};
@@ -308,6 +308,42 @@ impl<'o> Lowerer<'o> {
                 faces,
                 normal_indices,
             } => self.mesh2(ctx, o.pos, vertices, normals, faces, normal_indices, span)?,
+            ObjectKind::Text {
+                font,
+                text,
+                thickness,
+                offset,
+            } => {
+                let thickness = self.float(ctx, thickness)?;
+                let offset = match self.eval(ctx, offset)? {
+                    Num::F(f) => DVec3::new(f, 0.0, 0.0),
+                    Num::V(v) => DVec3::new(
+                        v.first().copied().unwrap_or(0.0),
+                        v.get(1).copied().unwrap_or(0.0),
+                        v.get(2).copied().unwrap_or(0.0),
+                    ),
+                };
+                let data = crate::files::read_capped(font, 64 << 20, "font")
+                    .map_err(|e| self.err(ctx, o.pos, format!("{}: {e}", font.display())))?;
+                let (positions, indices, missing) =
+                    super::text::text_mesh(&data, text, thickness, offset)
+                        .map_err(|e| self.err(ctx, o.pos, format!("{}: {e}", font.display())))?;
+                if !missing.is_empty() {
+                    let m: String = missing.iter().collect();
+                    self.warn(
+                        &span,
+                        format!("{} has no glyphs for \"{m}\": left out", font.display()),
+                    );
+                }
+                self.bare(
+                    ObjKind::Mesh {
+                        positions,
+                        normals: Vec::new(),
+                        indices,
+                    },
+                    span,
+                )
+            }
             ObjectKind::Light { position } => {
                 let position = self.vec3(ctx, position)?;
                 self.bare(ObjKind::Light(LightVal::at(position)), span)
@@ -423,10 +459,27 @@ impl<'o> Lowerer<'o> {
             }
             "box" => {
                 let a = self.vec3(ctx, &args[0])?;
-                let b = self.vec3(ctx, &args[1])?;
+                let mut b = self.vec3(ctx, &args[1])?;
                 let d = (b - a).abs();
-                if d.x == 0.0 || d.y == 0.0 || d.z == 0.0 {
-                    return Err(self.err(ctx, pos, "box: the corners give it zero thickness"));
+                let flat = [d.x, d.y, d.z].iter().filter(|v| **v == 0.0).count();
+                if flat > 1 {
+                    return Err(self.err(
+                        ctx,
+                        pos,
+                        "box: the corners give it zero extent along two axes (a line)",
+                    ));
+                }
+                if flat == 1 {
+                    // POV-Ray shows a flat box as a rectangle (screen.inc's screen plane is
+                    // one): a slab a millionth of its size thick has the same silhouette.
+                    let t = 1e-6 * d.max_element();
+                    let span = self.span(ctx, pos);
+                    self.warn(&span, format!("box: the corners give it zero thickness: rendered as a slab {t:.1e} thick (POV-Ray shows the rectangle)"));
+                    for k in 0..3 {
+                        if d[k] == 0.0 {
+                            b[k] += t;
+                        }
+                    }
                 }
                 ObjKind::Box { a, b }
             }

@@ -18,8 +18,9 @@ use super::world::World;
 use crate::diag::Result;
 use crate::geometry::{Accel, TriMesh};
 use crate::ir;
+use crate::ir::resolve::Role;
 use crate::spectral::colorimetry::Upsampling;
-use glam::{DMat4, Vec3};
+use glam::DMat4;
 use std::sync::Arc;
 
 /// Choices that shape how descriptions become spectra.
@@ -40,15 +41,15 @@ struct Cx<'a> {
     notes: Vec<String>,
     /// Bitmaps already loaded: BSDFs that use the same image the same way share it.
     bitmaps: Vec<(textures::BitmapKey, Arc<texture::Bitmap>)>,
-    /// The U direction (world) of the shape being bound, where it has a constant one
-    /// (rectangles): the axis of polarizers and retarders.
-    shape_u: Option<Vec3>,
     /// The mesh (with its attributes) of the shape being bound, for `mesh_attribute`.
     shape_mesh: Option<Arc<TriMesh>>,
     /// Mesh attributes already bound.
     mesh_attrs: Vec<(textures::MeshAttrKey, Arc<texture::MeshAttr>)>,
     /// BFC re-radiation matrices already parsed, by file: shapes that use one share it.
     reradiation: Vec<(std::path::PathBuf, Arc<crate::spectral::bfc::Reradiation>)>,
+    /// World → the camera-centred frame the world is bound in (volume textures place
+    /// their volumes with it).
+    recentre: DMat4,
     /// Rough coatings already tabulated, by (distribution, α bits, η bits).
     coatings: Vec<(
         (super::bsdf::microfacet::MicrofacetType, u32, u32),
@@ -78,10 +79,10 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         opts: *opts,
         notes: Vec::new(),
         bitmaps: Vec::new(),
-        shape_u: None,
         shape_mesh: None,
         mesh_attrs: Vec::new(),
         reradiation: Vec::new(),
+        recentre,
         coatings: Vec::new(),
     };
 
@@ -130,6 +131,28 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
             ir::Integrator::Moment { name, .. } => Some(name.clone()),
             _ => None,
         },
+        aov: integrator::bind_aov(&scene.integrator, camera_origin),
+        srf: match &scene.sensor.srf {
+            None => None,
+            Some((_, span)) if matches!(scene.integrator, ir::Integrator::Aov { .. }) => {
+                return Err(crate::diag::Diagnostic::at(
+                    span,
+                    "a sensor srf with the aov integrator is not supported in spektral (Mitsuba weights the film's channels by it but not the nested integrators' own)",
+                ));
+            }
+            Some((d, span)) => Some(spectra::bind_spectrum(d, Role::Reflectance, span, &mut cx)?),
+        },
+        bands: scene
+            .sensor
+            .film
+            .bands
+            .iter()
+            .map(|b| {
+                let s =
+                    spectra::bind_spectrum(&b.sensitivity, Role::Reflectance, &b.span, &mut cx)?;
+                Ok((b.name.clone(), s))
+            })
+            .collect::<Result<_>>()?,
         accel,
         camera,
         shape_bsdf: shapes.bsdfs,
