@@ -216,6 +216,21 @@ fn spp_with_a_budget_is_refused() {
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
+    // A part is a share of a fixed render's batches; a budget decides its batches itself.
+    let o = spektral()
+        .args([
+            "render",
+            "scenes/golden/point-light.xml",
+            "--spp-max",
+            "64",
+            "--part",
+            "0/2",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("--part"), "{err}");
 }
 
 /// Adaptive sampling leaves no visible bias: golden scenes (box, gaussian and tent filters,

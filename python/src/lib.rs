@@ -378,7 +378,7 @@ fn render_part(
                 batches: Some(range),
                 keep_batches: true,
                 cancel: Some(cancel),
-                items_done: None,
+                ..Default::default()
             },
         )
     })?;
