@@ -234,6 +234,12 @@ struct RenderArgs {
     /// --target-error). Writes an `spp` channel to the EXR and OUT.spp.png (a heat map).
     #[arg(long)]
     adaptive: bool,
+    /// Adaptive in wavelength (a budget flag, with or without --adaptive): after the pilot,
+    /// each render tile draws its wavelengths from a density learned from its own colour
+    /// signal (half the visible density, half the signal's spectrum in 32 bins): more
+    /// wavelengths where narrow-band lights, dispersion or fluorescence put the colour.
+    #[arg(long)]
+    adaptive_wavelengths: bool,
     /// With a budget: samples per pixel in each batch (default 4).
     #[arg(long, value_name = "N")]
     batch_spp: Option<u32>,

@@ -296,6 +296,8 @@ pub fn judge_with(
         deadline: None,
         target: None,
         adaptive: true,
+        // Both halves: samples move between pixels and between wavelengths.
+        adaptive_wavelengths: true,
     };
     let r = render::render_to(
         &world,

@@ -34,6 +34,7 @@ fn budget(max_batches: u32, target: Option<Target>, adaptive: bool) -> Budget {
         deadline: None,
         target,
         adaptive,
+        adaptive_wavelengths: false,
     }
 }
 
@@ -285,4 +286,104 @@ fn adaptive_batches_move_samples_and_starve_no_pixel() {
     let mean = o.mean_spp();
     assert!((0.5 * 96.0..=2.0 * 96.0).contains(&mean), "mean spp {mean}");
     assert_eq!(r.image.batches, 24);
+}
+
+/// Per-value RGB and its variance (of the mean) of a render.
+fn rgb_and_variance(r: &RenderResult) -> (Vec<f64>, Vec<f64>) {
+    let var = r
+        .image
+        .develop_variance(PixelFormat::Rgb)
+        .1
+        .iter()
+        .flatten()
+        .map(|&v| v as f64)
+        .collect();
+    (rgb(r), var)
+}
+
+/// Adaptive in wavelength on a lamp of narrow lines (benches/wavelength_adaptive): the image
+/// agrees with a 4096-spp uniform render within its noise (image mean per channel within
+/// 4 SE, per-value normalised squared difference ≈ 1), and at equal samples its error
+/// (the spread between two independent renders) is under half of uniform sampling's. (The image mean here is only
+/// known to ~3%: the lamp's lines make uniform sampling that noisy. The test with power
+/// against a 2% bias is `adaptive_golden_scenes_match_mitsuba`, whose adaptive renders
+/// learn wavelengths too.)
+#[test]
+fn wavelength_adaptivity_is_unbiased_and_pays_on_narrow_lines() {
+    let mut scene = spektral::load_scene(
+        Path::new("benches/wavelength_adaptive/sodium-lamp.xml"),
+        &[],
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    scene.sensor.film.width = 16;
+    scene.sensor.film.height = 16;
+    let w = render::bind(&scene).unwrap_or_else(|e| panic!("{e}"));
+    let reference = render::render(
+        &w,
+        &RenderOptions {
+            spp: 4096,
+            seed: 1,
+            batches: 32,
+            progress: false,
+        },
+    );
+    let (b, bv) = rgb_and_variance(&reference);
+    let mut learned = budget(48, None, false);
+    learned.adaptive_wavelengths = true;
+    let r = render::render_to(&w, &options(2), Some(&learned));
+    let (a, av) = rgb_and_variance(&r);
+    // A second independent render of each mode: the spread between two renders measures
+    // their error without the reference's own noise.
+    let (a2, _) = rgb_and_variance(&render::render_to(&w, &options(4), Some(&learned)));
+    let uniform = |seed| {
+        rgb_and_variance(&render::render_to(
+            &w,
+            &options(seed),
+            Some(&budget(48, None, false)),
+        ))
+        .0
+    };
+    let (u, u2) = (uniform(3), uniform(5));
+    let n = a.len() as f64;
+    let image_mean_z = |scale: f64| -> f64 {
+        (0..3)
+            .map(|c| {
+                let (mut d, mut v) = (0.0, 0.0);
+                for i in (c..a.len()).step_by(3) {
+                    d += scale * a[i] - b[i];
+                    v += scale * scale * av[i] + bv[i];
+                }
+                (d / v.sqrt()).abs()
+            })
+            .fold(0.0, f64::max)
+    };
+    assert!(
+        image_mean_z(1.0) < 4.0,
+        "image mean off: z {}",
+        image_mean_z(1.0)
+    );
+    let chi: f64 = (0..a.len())
+        .map(|i| (a[i] - b[i]).powi(2) / (av[i] + bv[i]).max(1e-30))
+        .sum::<f64>()
+        / n;
+    assert!(
+        (0.7..1.4).contains(&chi),
+        "normalised squared difference {chi}"
+    );
+    // relMSE of one render: half the mean squared difference of two, relative to the
+    // reference's value (design §5).
+    let relmse = |x: &[f64], y: &[f64]| {
+        x.iter()
+            .zip(y)
+            .zip(&b)
+            .map(|((x, y), b)| 0.5 * (x - y).powi(2) / (b * b + 0.01))
+            .sum::<f64>()
+            / n
+    };
+    let (ea, eu) = (relmse(&a, &a2), relmse(&u, &u2));
+    eprintln!("relMSE at 192 spp: learned wavelengths {ea:.3e}, uniform {eu:.3e}");
+    assert!(
+        ea < 0.5 * eu,
+        "learned wavelengths {ea:.3e} vs uniform {eu:.3e}"
+    );
 }

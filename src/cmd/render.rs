@@ -20,6 +20,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         || args.target_error.is_some()
         || args.target_error_de.is_some()
         || args.adaptive
+        || args.adaptive_wavelengths
         || args.spp_max.is_some();
     if budgeted && (args.spp.is_some() || args.batches.is_some()) {
         return Err(Diagnostic::new(
@@ -91,6 +92,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
                 _ => None,
             },
             adaptive: args.adaptive,
+            adaptive_wavelengths: args.adaptive_wavelengths,
         })
     } else {
         None
@@ -211,10 +213,11 @@ fn report_budget(o: &adaptive::Outcome, b: &Budget) {
         "stopped after {} batches of {} spp{} ({:.1} spp per pixel on average) because {why}{estimate}",
         o.batches,
         b.batch_spp,
-        if b.adaptive {
-            " (adaptive: ¼× to 8× per pixel)"
-        } else {
-            ""
+        match (b.adaptive, b.adaptive_wavelengths) {
+            (true, true) => " (adaptive: ¼× to 8× per pixel, wavelengths learned per tile)",
+            (true, false) => " (adaptive: ¼× to 8× per pixel)",
+            (false, true) => " (wavelengths learned per tile)",
+            (false, false) => "",
         },
         o.mean_spp()
     );

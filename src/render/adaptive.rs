@@ -26,11 +26,18 @@
 //!   an unbiased estimate of its variance. Within a batch a sample's filter weight is
 //!   divided by its pixel's count, so a wide filter mixing neighbours with different counts
 //!   still weighs the scene as the uniform film does.
+//! - **Adaptive in wavelength.** With `adaptive_wavelengths`, the workers measure each
+//!   render tile's colour signal per wavelength bin ([`crate::spectral::density::Energy`]),
+//!   summed in batch and tile order; after the pilot, every segment's batches draw a tile's
+//!   wavelengths from the density learned from the batches before it
+//!   ([`crate::spectral::density::WavelengthDensity`], half the visible density, half the
+//!   signal). A wavelength's weight is 1/its density, fixed before its batch: unbiased.
 
 use crate::film::{BatchImage, FilmImage};
 use crate::raster::PixelFormat;
 use crate::sample::{Pattern, SampleSet};
 use crate::spectral::colorimetry;
+use crate::spectral::density::{BINS, Energy, WavelengthDensity};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 use std::time::{Duration, Instant};
@@ -72,6 +79,10 @@ pub struct Budget {
     pub deadline: Option<Instant>,
     pub target: Option<Target>,
     pub adaptive: bool,
+    /// Adaptive in wavelength: after the pilot, each render tile draws its wavelengths from
+    /// a density learned from its colour signal in the batches before (see
+    /// [`crate::spectral::density`]).
+    pub adaptive_wavelengths: bool,
 }
 
 impl Budget {
@@ -80,6 +91,8 @@ impl Budget {
     pub const DEFAULT_BATCH_SPP: u32 = 4;
     /// Batches of the uniform pilot before adaptive batches, and before a target may stop.
     pub const MIN_BATCHES: u32 = 8;
+    /// The learned share of a wavelength density (the rest is the visible density).
+    pub const WAVELENGTH_MIX: f64 = 0.5;
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -143,6 +156,8 @@ pub(super) struct Segment {
     sets: Vec<Vec<SampleSet>>,
     /// Per grid pixel (the film grown by the sampled border), its level; `None`: level 0.
     levels: Option<Vec<u8>>,
+    /// Per render tile, its learned wavelength density; `None`: the visible density.
+    densities: Option<Vec<Option<WavelengthDensity>>>,
     grid_width: u32,
     border: u32,
 }
@@ -156,9 +171,16 @@ impl Segment {
             end: first + sets.len() as u32,
             sets: sets.into_iter().map(|s| vec![s]).collect(),
             levels: None,
+            densities: None,
             grid_width: 0,
             border: 0,
         }
+    }
+
+    /// The wavelength density of render tile `tile` (`None`: the visible density).
+    #[inline]
+    pub fn density(&self, tile: usize) -> Option<&WavelengthDensity> {
+        self.densities.as_ref()?.get(tile)?.as_ref()
     }
 
     /// Samples per pixel over the segment's batches at level 0 (all of a fixed render's).
@@ -273,6 +295,11 @@ impl<'a> Controller<'a> {
         ok
     }
 
+    /// Whether the workers measure each tile's colour signal per wavelength bin.
+    pub fn learns_wavelengths(&self) -> bool {
+        self.budget.adaptive_wavelengths
+    }
+
     pub fn stopped_by_deadline(&self) -> bool {
         self.refused_by_deadline.load(Ordering::Relaxed) == 1
     }
@@ -298,13 +325,15 @@ impl<'a> Controller<'a> {
         let b = self.budget;
         let pilot = b.min_batches.max(2);
         let (w, h) = (tracker.width, tracker.height);
-        if !b.adaptive || done < pilot {
-            let end = if b.adaptive { pilot.min(max) } else { max };
+        let adapts = b.adaptive || b.adaptive_wavelengths;
+        if !adapts || done < pilot {
+            let end = if adapts { pilot.min(max) } else { max };
             return Some(Segment {
                 first: done,
                 end,
                 sets: self.sets(done, end, &[b.batch_spp]),
                 levels: None,
+                densities: None,
                 grid_width: w + 2 * self.grid.border,
                 border: self.grid.border,
             });
@@ -312,6 +341,18 @@ impl<'a> Controller<'a> {
         // Adaptive: the segment grows with the render (a few barriers in all), its
         // allotment from every batch so far.
         let end = (done + (done / 2).max(4)).min(max);
+        let densities = b.adaptive_wavelengths.then(|| tracker.densities());
+        if !b.adaptive {
+            return Some(Segment {
+                first: done,
+                end,
+                sets: self.sets(done, end, &[b.batch_spp]),
+                levels: None,
+                densities,
+                grid_width: w + 2 * self.grid.border,
+                border: self.grid.border,
+            });
+        }
         let c0 = (b.batch_spp / 4).max(1);
         let counts: Vec<u32> = (0..LEVELS).map(|l| c0 << l).collect();
         let film_levels = tracker.allot(b.batch_spp, &counts);
@@ -330,6 +371,7 @@ impl<'a> Controller<'a> {
             end,
             sets: self.sets(done, end, &counts),
             levels: Some(levels),
+            densities,
             grid_width: gw,
             border,
         })
@@ -360,12 +402,16 @@ pub(super) struct Tracker {
     last_check: u32,
     history: Vec<Checkpoint>,
     progress: Option<indicatif::ProgressBar>,
+    /// Per render tile, its colour signal per wavelength bin over the batches so far
+    /// (wavelength adaptivity only).
+    energy: Option<Vec<[f64; BINS]>>,
 }
 
 impl Tracker {
     pub fn new(
         width: u32,
         height: u32,
+        tiles: usize,
         format: PixelFormat,
         budget: &Budget,
         progress: Option<indicatif::ProgressBar>,
@@ -386,7 +432,30 @@ impl Tracker {
             last_check: 0,
             history: Vec::new(),
             progress,
+            energy: budget
+                .adaptive_wavelengths
+                .then(|| vec![[0.0; BINS]; tiles]),
         }
+    }
+
+    /// A batch's colour signal per tile (in tile order) joins the sums.
+    pub fn add_energy(&mut self, tiles: &[Energy]) {
+        if let Some(sums) = &mut self.energy {
+            for (sum, e) in sums.iter_mut().zip(tiles) {
+                for (s, &v) in sum.iter_mut().zip(&e.0) {
+                    *s += v as f64;
+                }
+            }
+        }
+    }
+
+    /// Each tile's wavelength density from its signal so far.
+    fn densities(&self) -> Vec<Option<WavelengthDensity>> {
+        self.energy.as_ref().map_or(Vec::new(), |sums| {
+            sums.iter()
+                .map(|e| WavelengthDensity::from_energy(e, Budget::WAVELENGTH_MIX))
+                .collect()
+        })
     }
 
     /// Batch `b` (its image `batch`) has just joined `film`. Returns true when the error

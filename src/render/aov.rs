@@ -39,7 +39,7 @@ pub fn render(
     let inner = setup.integrators.len();
     // Images: one per nested integrator (the first is also the film's), one per output.
     let n = inner.max(1) + setup.outputs.len();
-    let (images, stats) = render_images(world, opts, control, n, |ray, wl, rng, out| {
+    let (images, stats) = render_images(world, opts, control, n, |ray, wl, rng, out, _| {
         sample(world, setup, ray, wl, rng, out)
     });
     let mut images = images.into_iter();

@@ -25,7 +25,8 @@ pub use world::World;
 use crate::film::{BatchImage, Block, FilmImage};
 use crate::raster::PixelFormat;
 use crate::sample::{Pattern, SampleStream};
-use crate::spectral::{Wavelengths, cie};
+use crate::spectral::density::Energy;
+use crate::spectral::{SampledSpectrum, Wavelengths, cie};
 use glam::Vec2;
 use std::collections::{BTreeMap, VecDeque};
 use std::sync::Mutex;
@@ -286,8 +287,9 @@ pub fn render_with(world: &World, opts: &RenderOptions, control: &Control) -> Re
     }
     if let Some(name) = &world.moment {
         // Two images of the same samples: X, Y, Z, and their squares.
-        let (images, stats) = render_images(world, opts, control, 2, |ray, wl, rng, out| {
+        let (images, stats) = render_images(world, opts, control, 2, |ray, wl, rng, out, tap| {
             let (l, alpha) = world.radiance(&world.integrator, ray, wl, rng);
+            *tap = l;
             let xyz = cie::spectrum_to_xyz(l, wl);
             out[0] = (xyz, alpha);
             out[1] = (xyz.map(|v| v * v), alpha);
@@ -299,8 +301,9 @@ pub fn render_with(world: &World, opts: &RenderOptions, control: &Control) -> Re
         };
     }
     if world.stokes {
-        let (images, stats) = render_images(world, opts, control, 4, |ray, wl, rng, out| {
+        let (images, stats) = render_images(world, opts, control, 4, |ray, wl, rng, out, tap| {
             let (s, alpha) = path::li_stokes(world, &settings, ray, up, wl, rng);
+            *tap = world.sensor_response(s.0[0], wl);
             for (o, s) in out.iter_mut().zip(s.0) {
                 *o = (
                     cie::spectrum_to_xyz(world.sensor_response(s, wl), wl),
@@ -317,8 +320,9 @@ pub fn render_with(world: &World, opts: &RenderOptions, control: &Control) -> Re
     } else {
         // Polarized without `stokes`: only S0 is kept, and S0 does not depend on the Stokes
         // basis (no rotation needed).
-        let (images, stats) = render_images(world, opts, control, 1, |ray, wl, rng, out| {
+        let (images, stats) = render_images(world, opts, control, 1, |ray, wl, rng, out, tap| {
             let (l, alpha) = world.radiance(&world.integrator, ray, wl, rng);
+            *tap = l;
             out[0] = (cie::spectrum_to_xyz(l, wl), alpha);
         });
         let image = images.into_iter().next().expect("one image");
@@ -339,7 +343,13 @@ pub(crate) fn render_images(
     opts: &RenderOptions,
     control: &Control,
     n: usize,
-    sample: impl Fn(crate::geometry::Ray, &mut Wavelengths, &mut SampleStream, &mut [Splat]) + Sync,
+    sample: impl Fn(
+        crate::geometry::Ray,
+        &mut Wavelengths,
+        &mut SampleStream,
+        &mut [Splat],
+        &mut SampledSpectrum,
+    ) + Sync,
 ) -> (Vec<FilmImage>, RenderStats) {
     let start = Instant::now();
     let (w, h) = (world.film.width, world.film.height);
@@ -398,8 +408,9 @@ pub(crate) fn render_images(
         traced.start as usize,
         control.keep_batches,
     );
-    assembly.tracker =
-        budget.map(|b| adaptive::Tracker::new(w, h, world.film.pixel_format, b, bar.clone()));
+    assembly.tracker = budget.map(|b| {
+        adaptive::Tracker::new(w, h, tiles.len(), world.film.pixel_format, b, bar.clone())
+    });
     let assembly = Mutex::new(assembly);
     let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
     let needs_aperture = world.camera.needs_aperture_sample();
@@ -512,10 +523,20 @@ fn run_segment(
     filter: &crate::film::ReconstructionFilter,
     (border, gw): (i32, i32),
     needs_aperture: bool,
-    sample: &(impl Fn(crate::geometry::Ray, &mut Wavelengths, &mut SampleStream, &mut [Splat]) + Sync),
+    sample: &(
+         impl Fn(
+        crate::geometry::Ray,
+        &mut Wavelengths,
+        &mut SampleStream,
+        &mut [Splat],
+        &mut SampledSpectrum,
+    ) + Sync
+     ),
     shared: &Shared,
 ) {
     let items = tiles.len() * (seg.end - seg.first) as usize;
+    // Adaptive in wavelength: each tile learns the spectrum of its colour signal.
+    let learn = shared.controller.is_some_and(|c| c.learns_wavelengths());
     let next = AtomicUsize::new(0);
     let control = shared.control;
     let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
@@ -535,6 +556,8 @@ fn run_segment(
                 .map(|_| Block::for_tile(x0, y0, tw, th, filter))
                 .collect();
             let mut bad = 0u64;
+            let density = seg.density(t);
+            let mut energy = learn.then(Energy::default);
             for y in y0..y0 + th {
                 // A stopped render drops the tile it is in (the result is incomplete anyway).
                 if cancelled() {
@@ -546,20 +569,27 @@ fn run_segment(
                     for i in 0..set.count() {
                         let mut rng = set.stream(pixel_index, i);
                         let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
-                        let mut wl = Wavelengths::sample_visible(rng.next_1d());
+                        let mut wl = match density {
+                            Some(d) => d.sample(rng.next_1d()),
+                            None => Wavelengths::sample_visible(rng.next_1d()),
+                        };
                         let aperture = if needs_aperture {
                             rng.next_2d()
                         } else {
                             Vec2::ZERO
                         };
                         let ray = world.camera.generate_ray(pos, aperture);
-                        sample(ray, &mut wl, &mut rng, &mut out);
+                        let mut tap = SampledSpectrum::ZERO;
+                        sample(ray, &mut wl, &mut rng, &mut out, &mut tap);
                         if out
                             .iter()
                             .all(|(v, a)| v.iter().all(|v| v.is_finite()) && a.is_finite())
                         {
                             for (block, &(v, alpha)) in blocks.iter_mut().zip(&out) {
                                 block.splat_scaled(filter, pos.x, pos.y, v, alpha, scale);
+                            }
+                            if let Some(e) = &mut energy {
+                                e.add(&tap, &wl);
                             }
                         } else {
                             bad += 1;
@@ -581,7 +611,7 @@ fn run_segment(
             }
             // A poisoned lock means another worker panicked: its panic is the one to see.
             if let Ok(mut a) = shared.assembly.lock() {
-                if let Some(stop) = a.add(b as usize, t, blocks, seg)
+                if let Some(stop) = a.add(b as usize, t, blocks, energy, seg)
                     && let Some(c) = shared.controller
                 {
                     c.stop(stop as u32);
@@ -632,9 +662,11 @@ struct Assembly {
 
 struct OpenBatch {
     images: Option<Vec<BatchImage>>,
+    /// Each tile's colour signal per wavelength bin, in tile order (wavelength adaptivity).
+    energy: Vec<Energy>,
     /// Tiles added so far (0..added), and the blocks that arrived ahead of their turn.
     added: usize,
-    waiting: BTreeMap<usize, Vec<Block>>,
+    waiting: BTreeMap<usize, (Vec<Block>, Option<Energy>)>,
 }
 
 impl Assembly {
@@ -667,6 +699,7 @@ impl Assembly {
         batch: usize,
         tile: usize,
         blocks: Vec<Block>,
+        energy: Option<Energy>,
         segment: &adaptive::Segment,
     ) -> Option<usize> {
         if batch >= self.limit {
@@ -676,31 +709,38 @@ impl Assembly {
         while self.open.len() <= slot {
             self.open.push_back(OpenBatch {
                 images: None,
+                energy: Vec::new(),
                 added: 0,
                 waiting: BTreeMap::new(),
             });
         }
         let (w, h, n) = (self.width, self.height, self.images.len());
         let open = &mut self.open[slot];
-        open.waiting.insert(tile, blocks);
-        while let Some(blocks) = open.waiting.remove(&open.added) {
+        open.waiting.insert(tile, (blocks, energy));
+        while let Some((blocks, energy)) = open.waiting.remove(&open.added) {
             let images = open
                 .images
                 .get_or_insert_with(|| (0..n).map(|_| BatchImage::new(w, h)).collect());
             for (image, block) in images.iter_mut().zip(&blocks) {
                 image.add_block(block);
             }
+            open.energy.extend(energy);
             open.added += 1;
         }
         while self.first < self.limit && self.open.front().is_some_and(|o| o.added == self.tiles) {
-            if let Some(done) = self.open.pop_front().and_then(|o| o.images) {
+            let Some(o) = self.open.pop_front() else {
+                break;
+            };
+            if let Some(done) = o.images {
                 for (image, batch) in self.images.iter_mut().zip(&done) {
                     image.add_batch(batch);
                 }
-                if let Some(t) = &mut self.tracker
-                    && t.on_batch(self.first as u32, &done[0], &self.images[0], segment)
-                {
-                    self.limit = self.first + 1;
+                if let Some(t) = &mut self.tracker {
+                    // In batch and tile order: the learned densities do not depend on timing.
+                    t.add_energy(&o.energy);
+                    if t.on_batch(self.first as u32, &done[0], &self.images[0], segment) {
+                        self.limit = self.first + 1;
+                    }
                 }
             }
             self.first += 1;

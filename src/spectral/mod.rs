@@ -13,6 +13,7 @@ pub mod cie;
 pub mod color;
 pub mod colorimetry;
 pub mod curve;
+pub mod density;
 pub mod glass;
 pub mod jakob_hanika;
 pub mod metals;

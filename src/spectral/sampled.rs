@@ -152,20 +152,35 @@ impl Wavelengths {
         let mut lambda = [0.0; N_WAVELENGTHS];
         let mut pdf = [0.0; N_WAVELENGTHS];
         for k in 0..N_WAVELENGTHS {
-            let mut uk = u + k as f32 / N_WAVELENGTHS as f32;
-            if uk >= 1.0 {
-                uk -= 1.0;
-            }
-            // atanh(x) = ½·ln((1 + x)/(1 − x)), |x| ≤ 0.857: one logarithm instead of libm's
-            // atanh (with cosh below, the two took ~40% of a simple scene's render time).
-            let x = 0.856_910_6_f32 - 1.827_502_f32 * uk;
-            let l = 538.0 - 69.444_445 * ((1.0 + x) / (1.0 - x)).ln();
-            lambda[k] = l;
-            // 0.0072·(λ − 538) = −atanh(x) (0.0072 = 1/138.888…), and cosh(atanh x) =
-            // 1/√(1 − x²): the density is a polynomial in x, no exponential needed.
-            pdf[k] = (1.0 - x * x) / 253.82;
+            (lambda[k], pdf[k]) = Self::warp_visible(Self::stratum(u, k));
         }
         Wavelengths { lambda, pdf }
+    }
+
+    /// The k-th of the four stratified numbers of `u`: u + k/4, wrapped into [0, 1).
+    #[inline]
+    pub fn stratum(u: f32, k: usize) -> f32 {
+        let uk = u + k as f32 / N_WAVELENGTHS as f32;
+        if uk >= 1.0 { uk - 1.0 } else { uk }
+    }
+
+    /// The visible-range warp of one uniform number: (λ, pdf(λ)).
+    #[inline]
+    pub fn warp_visible(uk: f32) -> (f32, f32) {
+        // atanh(x) = ½·ln((1 + x)/(1 − x)), |x| ≤ 0.857: one logarithm instead of libm's
+        // atanh (with cosh below, the two took ~40% of a simple scene's render time).
+        let x = 0.856_910_6_f32 - 1.827_502_f32 * uk;
+        let l = 538.0 - 69.444_445 * ((1.0 + x) / (1.0 - x)).ln();
+        // 0.0072·(λ − 538) = −atanh(x) (0.0072 = 1/138.888…), and cosh(atanh x) =
+        // 1/√(1 − x²): the density is a polynomial in x, no exponential needed.
+        (l, (1.0 - x * x) / 253.82)
+    }
+
+    /// The inverse of [`Wavelengths::warp_visible`]: the uniform number that gives λ
+    /// (its place in the visible density's CDF), clamped to [0, 1].
+    pub fn visible_cdf(lambda: f32) -> f32 {
+        let x = ((538.0 - lambda) / 138.888_89).tanh();
+        ((0.856_910_6 - x) / 1.827_502).clamp(0.0, 1.0)
     }
 
     /// One wavelength sample's weight 1/pdf (0 for terminated ones).
