@@ -181,6 +181,16 @@ GOLDEN = {
         ],
     ),
     "sdfgrid": dict(spp=64, k=32, deps=["scenes/golden/volumes/sdf-shapes.vol"]),
+    "curves-linear": dict(
+        spp=64,
+        k=32,
+        deps=["scenes/golden/curves/strands.txt", "scenes/golden/curves/zigzag.txt"],
+    ),
+    "curves-bspline": dict(
+        spp=64,
+        k=32,
+        deps=["scenes/golden/curves/hook.txt", "scenes/golden/curves/strands.txt"],
+    ),
     "textured-plastic": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
     "textured-conductor": dict(
         spp=64,

@@ -214,6 +214,8 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         ir::ShapeKind::Serialized { .. } => "serialized",
         ir::ShapeKind::Cylinder => "cylinder",
         ir::ShapeKind::SdfGrid { .. } => "sdfgrid",
+        ir::ShapeKind::Curve { bspline: false, .. } => "linearcurve",
+        ir::ShapeKind::Curve { bspline: true, .. } => "bsplinecurve",
         ir::ShapeKind::Mesh(_) => "inline mesh",
     });
     let _ = writeln!(s, "shapes      {}", count(shape_kinds));

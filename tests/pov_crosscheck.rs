@@ -398,6 +398,8 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
         "a `projector` emitter has no POV-Ray form",
     ),
     ("sdfgrid.xml", "an sdfgrid has no POV-Ray form"),
+    ("curves-linear.xml", "a linearcurve has no POV-Ray form"),
+    ("curves-bspline.xml", "a bsplinecurve has no POV-Ray form"),
 ];
 
 fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {

@@ -1,8 +1,9 @@
 //! Geometry in world space: rays, local frames, the primitives every shape is made of,
-//! their intersection and area sampling, the BVH over all of them, the mesh file loaders
+//! their intersection and area sampling, the BVH over all of them, the mesh and curve file loaders
 //! and the tessellation of analytic primitives into triangles.
 
 mod bvh;
+pub mod curve;
 pub mod mesh;
 pub mod ply;
 mod primitive;

@@ -2,6 +2,7 @@
 //! or unit sphere under an affine map. Patches are intersected in their local space, so any
 //! affine `to_world` (including non-uniform scale) is exact.
 
+use super::curve::CurvePiece;
 use super::sdfgrid::SdfVoxel;
 use super::{AreaSample, Frame, Ray, SurfaceHit};
 use crate::sample::{
@@ -18,6 +19,9 @@ pub enum Primitive {
     Patch(Box<AffinePatch>),
     /// One voxel of an `sdfgrid` that holds surface (src/geometry/sdfgrid.rs).
     SdfVoxel(SdfVoxel),
+    /// A segment (or a piece of one) of a `linearcurve` or `bsplinecurve`
+    /// (src/geometry/curve.rs).
+    Curve(CurvePiece),
 }
 
 #[derive(Clone, Debug)]
@@ -422,14 +426,15 @@ impl Primitive {
             Primitive::Triangle(t) => t.shape,
             Primitive::Patch(p) => p.shape,
             Primitive::SdfVoxel(v) => v.sdf.shape,
+            Primitive::Curve(c) => c.shape(),
         }
     }
 
     pub fn area(&self) -> f32 {
         match self {
             Primitive::Triangle(t) => t.area(),
-            // Mitsuba's sdfgrid reports no area and cannot emit.
-            Primitive::SdfVoxel(_) => 0.0,
+            // Mitsuba's sdfgrid and curves report no area and cannot emit.
+            Primitive::SdfVoxel(_) | Primitive::Curve(_) => 0.0,
             Primitive::Patch(p) => p.area,
         }
     }
@@ -438,9 +443,10 @@ impl Primitive {
         match self {
             Primitive::Triangle(t) => t.sample_area(u),
             Primitive::Patch(p) => p.sample_area(u),
-            // Never drawn (an sdfgrid cannot carry an emitter): a zero density says so.
-            Primitive::SdfVoxel(v) => {
-                let (lo, _) = v.bounds();
+            // Never drawn (neither an sdfgrid nor a curve carries an emitter): a zero
+            // density says so.
+            Primitive::SdfVoxel(_) | Primitive::Curve(_) => {
+                let (lo, _) = self.bounds();
                 let _ = u;
                 AreaSample {
                     p: lo,
@@ -459,6 +465,7 @@ impl Primitive {
             Primitive::Triangle(t) => bounds_of(t.p.iter().copied()),
             Primitive::Patch(p) => p.world_bounds(),
             Primitive::SdfVoxel(v) => v.bounds(),
+            Primitive::Curve(c) => c.bounds(),
         }
     }
 }

@@ -414,6 +414,16 @@ pub enum ShapeKind {
     /// read from a `.vol` file at bind time (src/geometry/sdfgrid.rs); `smooth` selects
     /// the smooth shading normals (Mitsuba's default), else the analytic gradient.
     SdfGrid { path: PathBuf, smooth: bool },
+    /// Mitsuba's `linearcurve` (`bspline: false`) or `bsplinecurve`: tubes along the curves
+    /// of a text file of control points, read at bind time (src/geometry/curve.rs).
+    /// `points_to_world` is the shape's own to_world, which moves the control points only
+    /// (Mitsuba leaves the radii as written); `Shape::to_world` is the identity unless an
+    /// instance placed the shape, and then scales the tubes as a whole.
+    Curve {
+        path: PathBuf,
+        bspline: bool,
+        points_to_world: DMat4,
+    },
     /// Mitsuba's `cylinder`: the open tube x² + y² = 1, 0 ≤ z ≤ 1, no caps, normals
     /// outward (p0, p1 and radius are folded into `to_world`).
     Cylinder,

@@ -1,5 +1,6 @@
 //! Shape plugins: `sphere`, `rectangle`, `cube`, `disk`, the mesh files (`obj`, `ply`,
-//! `serialized`; paths only, read at bind time), `cylinder`, `sdfgrid`, and instancing
+//! `serialized`; paths only, read at bind time), `cylinder`, `sdfgrid`, the curves
+//! (`linearcurve`, `bsplinecurve`; their files read at bind time) and instancing
 //! (`shapegroup`, `instance`, flattened here).
 
 use super::props::{Object, Props};
@@ -24,6 +25,8 @@ pub(crate) const PLUGINS: &[(&str, Reader<Object>)] = &[
     ("serialized", |p, s| shape_object(p, s, "serialized")),
     ("cylinder", |p, s| shape_object(p, s, "cylinder")),
     ("sdfgrid", |p, s| shape_object(p, s, "sdfgrid")),
+    ("linearcurve", |p, s| shape_object(p, s, "linearcurve")),
+    ("bsplinecurve", |p, s| shape_object(p, s, "bsplinecurve")),
     ("shapegroup", |p, _| Ok(Object::ShapeGroup(shapegroup(p)?))),
     ("instance", |p, s| {
         Ok(Object::Instances(instance(p, s.node)?))
@@ -196,6 +199,45 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                     ))
             })?;
             ShapeKind::SdfGrid { path, smooth }
+        }
+        "linearcurve" | "bsplinecurve" => {
+            // Mitsuba's curves read only filename and to_world (and the shape's children):
+            // flip_normals is an unreferenced property there.
+            if let Some(p) = props.find("flip_normals") {
+                return Err(
+                    Diagnostic::at(&p.span, format!("Mitsuba's {ty} has no flip_normals"))
+                        .with_hint("a curve is shaded from outside only (its backfaces are culled)"),
+                );
+            }
+            // Mitsuba 3.9.1 loads an emitter on a curve but fails when it renders
+            // (Shape::sample_position is not implemented for curves).
+            if let Some((_, p)) = props.single_object("emitter")? {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    format!("a {ty} cannot carry an area emitter (Mitsuba 3.9.1 cannot sample points on curves and fails when it renders one)"),
+                )
+                .with_hint("light the curves with another emitter"));
+            }
+            reads.push("filename");
+            let Some((name, p)) = props.string("filename")? else {
+                return Err(Diagnostic::at(&node.span, format!("shape \"{ty}\" needs a filename"))
+                    .with_hint("add <string name=\"filename\" value=\"curves.txt\"/> (one control point \"x y z radius\" per line)"));
+            };
+            let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
+                Diagnostic::at(&p.value_span, format!("curve file \"{name}\" not found"))
+                    .with_hint(format!(
+                        "looked in {}, the scene's folder and the <path> folders",
+                        display_dir(&p.base_dir)
+                    ))
+            })?;
+            // The shape's to_world moves the points only; no singular check (Mitsuba
+            // flattens the points and keeps the tubes round).
+            let points_to_world = std::mem::replace(&mut to_world, DMat4::IDENTITY);
+            ShapeKind::Curve {
+                path,
+                bspline: ty == "bsplinecurve",
+                points_to_world,
+            }
         }
         "cylinder" => {
             reads.extend(["p0", "p1", "radius"]);
@@ -386,6 +428,8 @@ impl Writer<'_> {
             ShapeKind::Serialized { .. } => "serialized",
             ShapeKind::Cylinder => "cylinder",
             ShapeKind::SdfGrid { .. } => "sdfgrid",
+            ShapeKind::Curve { bspline: false, .. } => "linearcurve",
+            ShapeKind::Curve { bspline: true, .. } => "bsplinecurve",
         };
         let mut head = format!("<shape type=\"{ty}\"");
         let mut dropped_id = None;
@@ -491,6 +535,36 @@ impl Writer<'_> {
                     );
                 }
             }
+            ShapeKind::Curve {
+                path,
+                points_to_world,
+                ..
+            } => {
+                let name = self.file_name(path, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&name)
+                ));
+                // An instance's placement can join the points' to_world only if it keeps
+                // lengths (Mitsuba's to_world leaves the radii alone; an instance scales them).
+                let m = s.to_world * *points_to_world;
+                if !is_similarity_with_scale(&s.to_world, 1.0) {
+                    return Err(Diagnostic::at(
+                        span,
+                        "a curve placed by an instance that scales it has no flat Mitsuba form (a curve's to_world moves its points, not its radii)",
+                    )
+                    .with_hint("scale the curve file's radii too, or keep the instance rigid"));
+                }
+                if m != DMat4::IDENTITY {
+                    self.matrix("to_world", &m, span, "the curve's to_world")?;
+                }
+                if let Some(b) = &s.bsdf {
+                    super::bsdf::write(self, b, span)?;
+                }
+                self.shape_media_refs(&s.media);
+                self.close("shape");
+                return Ok(());
+            }
             ShapeKind::Sphere if !is_similarity(&s.to_world) => {
                 self.note(
                     span,
@@ -579,6 +653,11 @@ impl Writer<'_> {
         let rel = self.opts.mesh_dir.join(name);
         Ok((rel, t.into_bytes(), !normals))
     }
+}
+
+/// Whether the linear part of `m` is a rotation (or mirror) times the scale `s`.
+fn is_similarity_with_scale(m: &DMat4, s: f64) -> bool {
+    is_similarity(m) && ((DMat3::from_mat4(*m).x_axis.length() - s) / s).abs() < 1e-6
 }
 
 /// Whether the linear part of `m` is a rotation times a uniform scale (up to rounding).

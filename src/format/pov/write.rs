@@ -286,6 +286,18 @@ impl W {
                 )
                 .with_hint("leave the sdfgrid out, or convert it to a mesh first"));
             }
+            ShapeKind::Curve { bspline, .. } => {
+                // POV-Ray's sphere_sweep (linear_spline, b_spline) is the counterpart, but
+                // spektral's POV reader does not read sphere sweeps back yet.
+                return Err(Diagnostic::at(
+                    span,
+                    format!(
+                        "a {} has no POV-Ray form in spektral's writer yet",
+                        if *bspline { "bsplinecurve" } else { "linearcurve" }
+                    ),
+                )
+                .with_hint("POV-Ray's sphere_sweep is its counterpart, which spektral does not read or write yet: leave the curves out, or convert to Mitsuba XML"));
+            }
             ShapeKind::Sphere => {
                 let _ = writeln!(body, "sphere {{ <0, 0, 0>, 1\n  matrix {}", matrix_sdl(m));
                 // Surface of an ellipsoid ≈ that of the sphere of mean radius.

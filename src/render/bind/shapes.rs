@@ -1,12 +1,14 @@
 //! Shapes: each `ir::Shape` becomes primitives of the one BVH (affine patches, triangles,
-//! SDF voxels), with its BSDF and, if it emits, its area emitter. Mesh and SDF files that
-//! several shapes (instances) use are read once. Also the checks every transform passes.
+//! SDF voxels, curve segments), with its BSDF and, if it emits, its area emitter. Mesh, SDF
+//! and curve files that several shapes (instances) use are read once. Also the checks every transform passes.
 
 use super::Cx;
 use super::bsdfs::bind_bsdf;
 use super::emitters::area_emitter;
 use crate::diag::{Diagnostic, Result, Span};
-use crate::geometry::{AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh, sdfgrid};
+use crate::geometry::{
+    AffinePatch, PatchKind, Primitive, TriMesh, Triangle, curve, mesh, sdfgrid,
+};
 use crate::ir;
 use crate::render::bsdf::Bsdf;
 use crate::render::emitter::Emitter;
@@ -74,6 +76,7 @@ pub(super) fn bind_shapes(
 struct SharedFiles {
     meshes: HashMap<MeshFileKey, (Arc<TriMesh>, bool, bool)>,
     sdf: HashMap<PathBuf, Arc<sdfgrid::SdfGrid>>,
+    curves: HashMap<(PathBuf, bool), Arc<curve::CurveFile>>,
 }
 
 /// A mesh file read one way: its loader with the settings that change what it loads, and
@@ -216,6 +219,11 @@ fn geometry(
         ir::ShapeKind::SdfGrid { path, smooth } => {
             sdf_voxels(shape, path, *smooth, id, recentre, files, prims)?
         }
+        ir::ShapeKind::Curve {
+            path,
+            bspline,
+            points_to_world,
+        } => curves(shape, path, *bspline, *points_to_world, id, recentre, files, prims)?,
         ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
             PatchKind::Cylinder,
             to_world,
@@ -311,6 +319,74 @@ fn sdf_voxels(
             corner,
         })
     }));
+    Ok(())
+}
+
+/// A curve shape's segments, each a primitive of the BVH (a B-spline segment in pieces).
+#[allow(clippy::too_many_arguments)]
+fn curves(
+    shape: &ir::Shape,
+    path: &Path,
+    bspline: bool,
+    points_to_world: DMat4,
+    id: u32,
+    recentre: DMat4,
+    files: &mut SharedFiles,
+    prims: &mut Vec<Primitive>,
+) -> Result<()> {
+    let basis = if bspline {
+        curve::Basis::BSpline
+    } else {
+        curve::Basis::Linear
+    };
+    let key = (path.to_path_buf(), bspline);
+    let file = match files.curves.get(&key) {
+        Some(f) => Arc::clone(f),
+        None => {
+            let bytes = crate::files::read_capped(path, mesh::MAX_MESH_FILE_BYTES, "curve file")
+                .map_err(|e| Diagnostic::at(&shape.span, e))?;
+            let f = curve::parse(&bytes, basis).map_err(|e| {
+                let at = Span::new(Arc::new(path.to_path_buf()), e.line, e.col);
+                Diagnostic::at(&at, format!("{} file: {}", basis.plugin(), e.message))
+                    .with_hint(e.hint)
+            })?;
+            let f = Arc::new(f);
+            files.curves.insert(key, f.clone());
+            f
+        }
+    };
+    // The tubes are round whatever the shape's to_world (it moves the points only); an
+    // instance's placement moves and scales them whole, which stays a tube only if it is a
+    // rotation and a uniform scale.
+    let place = recentre * shape.to_world;
+    let lin = glam::DMat3::from_mat4(place);
+    let scale = lin.x_axis.length();
+    let similar = [lin.x_axis, lin.y_axis, lin.z_axis]
+        .iter()
+        .all(|c| ((c.length() - scale) / scale).abs() < 1e-6)
+        && (lin.x_axis.dot(lin.y_axis).abs() + lin.x_axis.dot(lin.z_axis).abs() + lin.y_axis.dot(lin.z_axis).abs())
+            < 1e-6 * scale * scale;
+    if !similar {
+        return Err(Diagnostic::at(
+            &shape.span,
+            format!("a {} placed by an instance that scales it unevenly or shears it (its tubes would no longer be round)", basis.plugin()),
+        )
+        .with_hint("give the instance a uniform scale, or move the control points instead"));
+    }
+    if !points_to_world.is_finite() {
+        return Err(Diagnostic::at(
+            &shape.span,
+            "the curve's to_world has a NaN or infinite entry",
+        ));
+    }
+    let set = Arc::new(curve::CurveSet::new(
+        &file,
+        basis,
+        |p| place.transform_point3(points_to_world.transform_point3(p)),
+        scale,
+        id,
+    ));
+    prims.extend(set.primitives().into_iter().map(Primitive::Curve));
     Ok(())
 }
 
