@@ -176,7 +176,8 @@ fn normalised(scene: &Scene) -> String {
         if let ShapeKind::Obj { path, .. }
         | ShapeKind::Ply { path, .. }
         | ShapeKind::Serialized { path, .. }
-        | ShapeKind::SdfGrid { path, .. } = &mut sh.kind
+        | ShapeKind::SdfGrid { path, .. }
+        | ShapeKind::Curve { path, .. } = &mut sh.kind
         {
             *path = path
                 .canonicalize()
