@@ -417,6 +417,9 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
 
 impl Writer<'_> {
     pub(crate) fn shape(&mut self, s: &Shape) -> Result<()> {
+        if matches!(s.kind, ShapeKind::Curve { .. }) && !is_similarity_with_scale(&s.to_world, 1.0) {
+            return self.curve_instance(s);
+        }
         let span = &s.span;
         let ty = match &s.kind {
             ShapeKind::Sphere => "sphere",
@@ -545,16 +548,9 @@ impl Writer<'_> {
                     "<string name=\"filename\" value=\"{}\"/>",
                     esc(&name)
                 ));
-                // An instance's placement can join the points' to_world only if it keeps
-                // lengths (Mitsuba's to_world leaves the radii alone; an instance scales them).
+                // The shape's own to_world moves the points; an instance's placement (here
+                // only when it keeps lengths, see `curve_instance`) joins it.
                 let m = s.to_world * *points_to_world;
-                if !is_similarity_with_scale(&s.to_world, 1.0) {
-                    return Err(Diagnostic::at(
-                        span,
-                        "a curve placed by an instance that scales it has no flat Mitsuba form (a curve's to_world moves its points, not its radii)",
-                    )
-                    .with_hint("scale the curve file's radii too, or keep the instance rigid"));
-                }
                 if m != DMat4::IDENTITY {
                     self.matrix("to_world", &m, span, "the curve's to_world")?;
                 }
@@ -594,6 +590,32 @@ impl Writer<'_> {
             }
         }
         self.shape_media_refs(&s.media);
+        self.close("shape");
+        Ok(())
+    }
+
+    /// A curve that an instance scales: a shape's to_world cannot scale a curve's radii, an
+    /// instance's does, so it is written as a shapegroup of the curve and an instance
+    /// (which reads back as the same shape).
+    fn curve_instance(&mut self, s: &Shape) -> Result<()> {
+        let mut n = self.ids.len();
+        let id = loop {
+            let id = format!("curve_group_{n}");
+            if self.ids.insert(id.clone()) {
+                break id;
+            }
+            n += 1;
+        };
+        self.open(&format!("<shape type=\"shapegroup\" id=\"{id}\">"));
+        let inner = Shape {
+            to_world: DMat4::IDENTITY,
+            ..s.clone()
+        };
+        self.shape(&inner)?;
+        self.close("shape");
+        self.open("<shape type=\"instance\">");
+        self.line(&format!("<ref id=\"{id}\"/>"));
+        self.matrix("to_world", &s.to_world, &s.span, "the instance's to_world")?;
         self.close("shape");
         Ok(())
     }
