@@ -23,6 +23,7 @@ pub const TARGETS: &[(&str, fn(&[u8]))] = &[
     ("serialized", serialized),
     ("bfc", bfc),
     ("vol", vol),
+    ("curves", curves),
     ("text", text_file),
 ];
 
@@ -62,6 +63,39 @@ pub fn vol(data: &[u8]) {
                 let t = v.intersect(&ray);
                 if t.is_finite() {
                     let _ = v.surface_hit(&ray, t);
+                }
+            }
+        }
+    }
+}
+
+/// `geometry::curve::parse` as a linear and as a B-spline curve file; curves that parse (up
+/// to 64 control points) are placed as they are and traced by a fan of rays at every
+/// primitive, each hit resolved.
+pub fn curves(data: &[u8]) {
+    use spektral::geometry::Ray;
+    use spektral::geometry::curve::{Basis, CurveSet, parse};
+    use std::sync::Arc;
+    for basis in [Basis::Linear, Basis::BSpline] {
+        let Ok(file) = parse(data, basis) else {
+            continue;
+        };
+        if file.points.len() > 64 {
+            continue;
+        }
+        let set = Arc::new(CurveSet::new(&file, basis, |p| p, 1.0, 0));
+        for piece in set.primitives().iter().take(256) {
+            let (lo, hi) = piece.bounds();
+            let c = 0.5 * (lo + hi);
+            let size = (hi - lo).length().max(1e-3);
+            for k in 0..8 {
+                let a = k as f32 * 0.9;
+                let o = c + glam::Vec3::new(a.cos(), a.sin(), 0.3 * (a * 2.0).sin()) * size * 2.0;
+                let ray = Ray::new(o, (c - o).normalize(), f32::INFINITY);
+                let t = piece.intersect(&ray);
+                if t.is_finite() {
+                    let h = piece.surface_hit(&ray, t);
+                    assert!(h.ng.is_finite() && h.uv.is_finite(), "{h:?}");
                 }
             }
         }

@@ -101,6 +101,7 @@ target_tests!(
     serialized,
     bfc,
     vol,
+    curves,
     text
 );
 
@@ -110,7 +111,7 @@ target_tests!(
 fn folders_name_targets() {
     assert_eq!(
         entry::TARGETS.len(),
-        11,
+        12,
         "add the new target to target_tests! above"
     );
     for kind in ["corpus", "regressions"] {

@@ -638,7 +638,11 @@ fn curve_errors_are_located_and_to_world_keeps_radii() {
     use spektral::geometry::Ray;
     let dir = temp_dir("curves");
     std::fs::write(dir.join("two.txt"), "0 0 0 0.5\n2 0 0 0.5\n").unwrap();
-    std::fs::write(dir.join("four.txt"), "0 0 0 0.2\n1 0 0 0.2\n2 0 0 0.2\n3 0 0 0.2\n").unwrap();
+    std::fs::write(
+        dir.join("four.txt"),
+        "0 0 0 0.2\n1 0 0 0.2\n2 0 0 0.2\n3 0 0 0.2\n",
+    )
+    .unwrap();
     std::fs::write(dir.join("bad.txt"), "0 0 0 0.5\n1 oops 0 0.5\n").unwrap();
     std::fs::write(dir.join("nan.txt"), "0 0 0 0.5\n1 0 NaN 0.5\n").unwrap();
     std::fs::write(dir.join("one.txt"), "0 0 0 0.5\n\n1 0 0 1\n2 0 0 1\n").unwrap();
@@ -654,13 +658,37 @@ fn curve_errors_are_located_and_to_world_keeps_radii() {
         assert!(err.contains(what), "{err}");
         assert!(err.contains(at), "not located at {at}: {err}");
     };
-    fails(curve("linearcurve", "missing.txt", ""), "not found", "e.xml:");
-    fails(curve("linearcurve", "bad.txt", ""), "expected a number (y", "bad.txt:2:3");
-    fails(curve("bsplinecurve", "nan.txt", ""), "z of the control point is NaN", "nan.txt:2:5");
-    fails(curve("linearcurve", "one.txt", ""), "needs at least 2", "one.txt:1:1");
-    fails(curve("bsplinecurve", "two.txt", ""), "needs at least 4", "two.txt:1:1");
     fails(
-        curve("linearcurve", "two.txt", r#"<boolean name="flip_normals" value="true"/>"#),
+        curve("linearcurve", "missing.txt", ""),
+        "not found",
+        "e.xml:",
+    );
+    fails(
+        curve("linearcurve", "bad.txt", ""),
+        "expected a number (y",
+        "bad.txt:2:3",
+    );
+    fails(
+        curve("bsplinecurve", "nan.txt", ""),
+        "z of the control point is NaN",
+        "nan.txt:2:5",
+    );
+    fails(
+        curve("linearcurve", "one.txt", ""),
+        "needs at least 2",
+        "one.txt:1:1",
+    );
+    fails(
+        curve("bsplinecurve", "two.txt", ""),
+        "needs at least 4",
+        "two.txt:1:1",
+    );
+    fails(
+        curve(
+            "linearcurve",
+            "two.txt",
+            r#"<boolean name="flip_normals" value="true"/>"#,
+        ),
         "no flip_normals",
         "e.xml:",
     );
@@ -686,8 +714,15 @@ fn curve_errors_are_located_and_to_world_keeps_radii() {
         let path = write_scene(&dir, "ok.xml", &scene_with(shapes));
         let scene = load_file(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
         let world = spektral::render::bind(&scene).unwrap_or_else(|e| panic!("{e}"));
-        let ray = Ray::new(o - glam::Vec3::new(0.0, 0.0, 3.0), glam::Vec3::Y, f32::INFINITY);
-        (world.accel.intersect(&ray).map(|h| h.t), spektral::info::describe(&scene, &world))
+        let ray = Ray::new(
+            o - glam::Vec3::new(0.0, 0.0, 3.0),
+            glam::Vec3::Y,
+            f32::INFINITY,
+        );
+        (
+            world.accel.intersect(&ray).map(|h| h.t),
+            spektral::info::describe(&scene, &world),
+        )
     };
     let scaled = curve(
         "linearcurve",
@@ -695,7 +730,10 @@ fn curve_errors_are_located_and_to_world_keeps_radii() {
         r#"<transform name="to_world"><scale value="2"/></transform>"#,
     );
     let (t, info) = hit_t(&scaled, glam::Vec3::new(2.0, -5.0, 0.0));
-    assert!((t.unwrap() - 4.5).abs() < 1e-4, "{t:?}: the radius must stay 0.5");
+    assert!(
+        (t.unwrap() - 4.5).abs() < 1e-4,
+        "{t:?}: the radius must stay 0.5"
+    );
     assert!(info.contains("1 linearcurve"), "{info}");
     let instanced = format!(
         r#"<shape type="shapegroup" id="g">{}</shape>
@@ -703,8 +741,14 @@ fn curve_errors_are_located_and_to_world_keeps_radii() {
         curve("linearcurve", "two.txt", "")
     );
     let (t, _) = hit_t(&instanced, glam::Vec3::new(2.0, -5.0, 0.0));
-    assert!((t.unwrap() - 4.0).abs() < 1e-4, "{t:?}: the instance scales the radius to 1");
-    let (t, info) = hit_t(&curve("bsplinecurve", "four.txt", ""), glam::Vec3::new(1.5, -5.0, 0.0));
+    assert!(
+        (t.unwrap() - 4.0).abs() < 1e-4,
+        "{t:?}: the instance scales the radius to 1"
+    );
+    let (t, info) = hit_t(
+        &curve("bsplinecurve", "four.txt", ""),
+        glam::Vec3::new(1.5, -5.0, 0.0),
+    );
     assert!((t.unwrap() - 4.8).abs() < 1e-4, "{t:?}");
     assert!(info.contains("1 bsplinecurve"), "{info}");
 }

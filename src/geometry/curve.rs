@@ -119,7 +119,10 @@ pub fn parse(bytes: &[u8], basis: Basis) -> Result<CurveFile, CurveFileError> {
             return Err(err(
                 line_no,
                 1,
-                format!("line of {} bytes (Mitsuba reads lines of at most {MAX_LINE})", raw.len()),
+                format!(
+                    "line of {} bytes (Mitsuba reads lines of at most {MAX_LINE})",
+                    raw.len()
+                ),
                 "one control point per line: x y z radius",
             ));
         }
@@ -140,7 +143,11 @@ pub fn parse(bytes: &[u8], basis: Basis) -> Result<CurveFile, CurveFileError> {
             let (value, used) = strtof(&raw[at..]);
             if used == 0 {
                 let what = ["x", "y", "z", "radius"][k];
-                let col = at + raw[at..].iter().take_while(|b| b.is_ascii_whitespace()).count();
+                let col = at
+                    + raw[at..]
+                        .iter()
+                        .take_while(|b| b.is_ascii_whitespace())
+                        .count();
                 return Err(err(
                     line_no,
                     col + 1,
@@ -149,7 +156,11 @@ pub fn parse(bytes: &[u8], basis: Basis) -> Result<CurveFile, CurveFileError> {
                 ));
             }
             if !value.is_finite() {
-                let col = at + raw[at..].iter().take_while(|b| b.is_ascii_whitespace()).count();
+                let col = at
+                    + raw[at..]
+                        .iter()
+                        .take_while(|b| b.is_ascii_whitespace())
+                        .count();
                 return Err(err(
                     line_no,
                     col + 1,
@@ -413,13 +424,21 @@ impl CurvePiece {
             }
         };
         // u is the angle of p − c (not of the normal) in Mitsuba's frame around the tangent.
+        // Degenerate curves (coincident points) have no tangent: any frame will do.
+        let axis = if axis.is_finite() { axis } else { DVec3::Z };
         let (rot, radial) = local_frame(axis);
         let rad = (pd - c).normalize();
         let rad = if rad.is_finite() { rad } else { n };
         let u = turn(rot.dot(rad), radial.dot(rad));
+        let u = if u.is_finite() { u } else { 0.0 };
         let (dp_du, dp_dv) = match at {
             Some(e) => e.partials(u, count),
             None => (DVec3::ZERO, DVec3::ZERO),
+        };
+        let (dp_du, dp_dv) = if dp_du.is_finite() && dp_dv.is_finite() {
+            (dp_du, dp_dv)
+        } else {
+            (DVec3::ZERO, DVec3::ZERO)
         };
         let ng = n.as_vec3();
         let ng = if ng.is_finite() { ng } else { -ray.d };
@@ -480,6 +499,10 @@ fn hull_front_hit(
         }
     };
     for (c, r, v) in [(p0, r0, 0.0), (p1, r1, 1.0)] {
+        // A sphere of radius 0 has no area: a ray through its centre does not hit it.
+        if !(r > 0.0) {
+            continue;
+        }
         let l = o - c;
         let b = l.dot(d);
         let h = b * b - dd * (l.length_squared() - r * r);
@@ -491,14 +514,17 @@ fn hull_front_hit(
     let dp = p1 - p0;
     let dr = r1 - r0;
     let g = dp.length_squared() - dr * dr;
-    if g > 0.0 {
+    if g > 0.0 && (r0 > 0.0 || r1 > 0.0) {
         let o0 = o - p0;
         let odp = o0.dot(dp);
         let ddp = d.dot(dp);
         let yp = odp + r0 * dr;
         let a = g * dd - ddp * ddp;
         let b = 2.0 * (g * o0.dot(d) - ddp * yp);
-        let c = g * o0.length_squared() - odp * odp - r0 * r0 * dp.length_squared() - 2.0 * r0 * dr * odp;
+        let c = g * o0.length_squared()
+            - odp * odp
+            - r0 * r0 * dp.length_squared()
+            - 2.0 * r0 * dr * odp;
         let disc = b * b - 4.0 * a * c;
         if disc >= 0.0 && a.abs() > 1e-300 {
             let q = disc.sqrt();
@@ -606,7 +632,11 @@ impl BSpline {
     /// Newton's method on the swept circle: (q − c(v))·c′(v) = 0 (q in the plane normal to
     /// the curve at v) and |q − c(v)|² = r(v)², q = o + t·d. The hit must face the ray.
     fn newton(&self, o: DVec3, d: DVec3, mut t: f64, mut v: f64) -> Option<(f64, f64)> {
-        let scale = self.p.iter().fold(0.0f64, |a, p| a.max(p.abs().max_element())) + o.abs().max_element();
+        let scale = self
+            .p
+            .iter()
+            .fold(0.0f64, |a, p| a.max(p.abs().max_element()))
+            + o.abs().max_element();
         for _ in 0..24 {
             let e = self.eval(v);
             let q = o + d * t;
@@ -673,7 +703,8 @@ impl BSplineAt {
         let rad = radial * c + rot * s;
         let (cos_t, sin_t) = (frame_n.dot(rad), frame_b.dot(rad));
         let radu = -frame_n * sin_t + frame_b * cos_t;
-        let radv = (-t_axis * kappa + frame_b * tau) * (norm * cos_t) - frame_n * (norm * sin_t * tau);
+        let radv =
+            (-t_axis * kappa + frame_b * tau) * (norm * cos_t) - frame_n * (norm * sin_t * tau);
         let dp_du = radu * (self.r * 2.0 * PI);
         let dp_dv = (self.dc + rad * self.dr + radv * self.r) * count;
         (dp_du, dp_dv)
@@ -727,12 +758,48 @@ mod tests {
     fn linear_curve_matches_mitsuba() {
         let s = set("0 0 0 0.5\n2 0 0 0.25\n", Basis::Linear);
         let cases = [
-            ([1.0, -5.0, 0.0], [0.0, 1.0, 0.0], 4.622035, [0.125, -0.992157, 0.0], [0.5, 0.476191]),
-            ([-5.0, 0.0, 0.0], [1.0, 0.0, 0.0], 4.5, [-1.0, 0.0, 0.0], [0.0, 0.0]),
-            ([5.0, 0.0, 0.0], [-1.0, 0.0, 0.0], 2.75, [1.0, 0.0, 0.0], [0.0, 1.0]),
-            ([0.3, -5.0, 0.2], [0.0, 1.0, 0.0], 4.578928, [0.125, -0.8962, 0.425676], [0.429426, 0.120635]),
-            ([-0.3, -5.0, 0.1], [0.0, 1.0, 0.0], 4.612702, [-0.6, -0.774597, 0.2], [0.459785, 0.0]),
-            ([2.1, -5.0, 0.1], [0.0, 1.0, 0.0], 4.793845, [0.4, -0.824621, 0.4], [0.42812, 1.0]),
+            (
+                [1.0, -5.0, 0.0],
+                [0.0, 1.0, 0.0],
+                4.622035,
+                [0.125, -0.992157, 0.0],
+                [0.5, 0.476191],
+            ),
+            (
+                [-5.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                4.5,
+                [-1.0, 0.0, 0.0],
+                [0.0, 0.0],
+            ),
+            (
+                [5.0, 0.0, 0.0],
+                [-1.0, 0.0, 0.0],
+                2.75,
+                [1.0, 0.0, 0.0],
+                [0.0, 1.0],
+            ),
+            (
+                [0.3, -5.0, 0.2],
+                [0.0, 1.0, 0.0],
+                4.578928,
+                [0.125, -0.8962, 0.425676],
+                [0.429426, 0.120635],
+            ),
+            (
+                [-0.3, -5.0, 0.1],
+                [0.0, 1.0, 0.0],
+                4.612702,
+                [-0.6, -0.774597, 0.2],
+                [0.459785, 0.0],
+            ),
+            (
+                [2.1, -5.0, 0.1],
+                [0.0, 1.0, 0.0],
+                4.793845,
+                [0.4, -0.824621, 0.4],
+                [0.42812, 1.0],
+            ),
         ];
         for (o, d, t, n, uv) in cases {
             let h = first_hit(&s, Vec3::from(o), Vec3::from(d)).expect("a hit");
@@ -760,20 +827,80 @@ mod tests {
             Basis::BSpline,
         );
         #[allow(clippy::type_complexity)]
-        let cases: [([f32; 3], [f32; 3], f32, [f32; 3], [f32; 2], [f32; 3], [f32; 3]); 5] = [
-            ([0.5, -5.0, 0.0], [0.0, 1.0, 0.0], 4.624435, [-0.0208562, -0.999783, 0.0], [0.5, 0.229391], [0.0, 0.0, -2.47446], [2.38676, -0.0497897, 0.0]),
-            ([0.5, -5.0, 0.1], [0.0, 1.0, 0.0], 4.637238, [-0.0243325, -0.967476, 0.251791], [0.459158, 0.229959], [0.066084, -0.624834, -2.39446], [2.37519, -0.0399629, 0.0759806]),
-            ([1.2, -5.0, 0.3], [0.0, 1.0, 0.0], 4.863225, [0.299619, -0.710017, 0.637264], [0.389727, 0.51545], [0.883474, -1.66506, -2.27053], [2.88205, 0.491981, -0.806894]),
-            ([0.5, 0.0, -5.0], [0.0, 0.0, 1.0], 4.600916, [-0.138418, -0.0686989, -0.987988], [0.741763, 0.248731], [-0.307917, 2.48854, -0.129898], [2.02201, 0.234553, -0.299596]),
-            ([1.5, 0.5, 5.0], [0.0, 0.0, -1.0], 4.482050, [-0.0994586, -0.0745143, 0.992248], [0.250018, 0.773528], [1.8595, -2.4866, -0.000347072], [3.18319, -0.805331, 0.258592]),
+        let cases: [(
+            [f32; 3],
+            [f32; 3],
+            f32,
+            [f32; 3],
+            [f32; 2],
+            [f32; 3],
+            [f32; 3],
+        ); 5] = [
+            (
+                [0.5, -5.0, 0.0],
+                [0.0, 1.0, 0.0],
+                4.624435,
+                [-0.0208562, -0.999783, 0.0],
+                [0.5, 0.229391],
+                [0.0, 0.0, -2.47446],
+                [2.38676, -0.0497897, 0.0],
+            ),
+            (
+                [0.5, -5.0, 0.1],
+                [0.0, 1.0, 0.0],
+                4.637238,
+                [-0.0243325, -0.967476, 0.251791],
+                [0.459158, 0.229959],
+                [0.066084, -0.624834, -2.39446],
+                [2.37519, -0.0399629, 0.0759806],
+            ),
+            (
+                [1.2, -5.0, 0.3],
+                [0.0, 1.0, 0.0],
+                4.863225,
+                [0.299619, -0.710017, 0.637264],
+                [0.389727, 0.51545],
+                [0.883474, -1.66506, -2.27053],
+                [2.88205, 0.491981, -0.806894],
+            ),
+            (
+                [0.5, 0.0, -5.0],
+                [0.0, 0.0, 1.0],
+                4.600916,
+                [-0.138418, -0.0686989, -0.987988],
+                [0.741763, 0.248731],
+                [-0.307917, 2.48854, -0.129898],
+                [2.02201, 0.234553, -0.299596],
+            ),
+            (
+                [1.5, 0.5, 5.0],
+                [0.0, 0.0, -1.0],
+                4.482050,
+                [-0.0994586, -0.0745143, 0.992248],
+                [0.250018, 0.773528],
+                [1.8595, -2.4866, -0.000347072],
+                [3.18319, -0.805331, 0.258592],
+            ),
         ];
         for (o, d, t, n, uv, du, dv) in cases {
             let h = first_hit(&s, Vec3::from(o), Vec3::from(d)).expect("a hit");
             assert!((h.t - t).abs() < 1e-4, "{o:?}: t {} vs {t}", h.t);
             assert!(close(h.ng, n, 1e-4), "{o:?}: n {} vs {n:?}", h.ng);
-            assert!((h.uv - Vec2::from(uv)).length() < 1e-4, "{o:?}: uv {} vs {uv:?}", h.uv);
-            assert!(close(h.dp_du, du, 1e-3), "{o:?}: dp_du {} vs {du:?}", h.dp_du);
-            assert!(close(h.dp_dv, dv, 1e-3), "{o:?}: dp_dv {} vs {dv:?}", h.dp_dv);
+            assert!(
+                (h.uv - Vec2::from(uv)).length() < 1e-4,
+                "{o:?}: uv {} vs {uv:?}",
+                h.uv
+            );
+            assert!(
+                close(h.dp_du, du, 1e-3),
+                "{o:?}: dp_du {} vs {du:?}",
+                h.dp_du
+            );
+            assert!(
+                close(h.dp_dv, dv, 1e-3),
+                "{o:?}: dp_dv {} vs {dv:?}",
+                h.dp_dv
+            );
         }
         // Open ends (no caps), and culled from inside: Mitsuba reports no hit for either.
         assert!(first_hit(&s, Vec3::new(-5.0, 0.0, 0.0), Vec3::X).is_none());
@@ -784,7 +911,10 @@ mod tests {
     /// the side hits at the closed-form distance (no holes between pieces or segments).
     #[test]
     fn straight_bspline_is_a_cylinder() {
-        let s = set("0 0 0 0.2\n1 0 0 0.2\n2 0 0 0.2\n3 0 0 0.2\n4 0 0 0.2\n5 0 0 0.2\n", Basis::BSpline);
+        let s = set(
+            "0 0 0 0.2\n1 0 0 0.2\n2 0 0 0.2\n3 0 0 0.2\n4 0 0 0.2\n5 0 0 0.2\n",
+            Basis::BSpline,
+        );
         // The curve runs from x = 1 to x = 4 (the B-spline starts and ends inside its hull).
         for i in 0..200 {
             let x = 1.01 + 2.98 * i as f32 / 199.0;
@@ -802,11 +932,18 @@ mod tests {
     /// in the plane normal to it) and its normal faces the ray.
     #[test]
     fn bent_bspline_hits_lie_on_the_surface() {
-        let s = set("0 0 0 0.3\n1 2 0 0.3\n2 -1 0 0.2\n3 1 1 0.4\n4 0 0 0.3\n", Basis::BSpline);
+        let s = set(
+            "0 0 0 0.3\n1 2 0 0.3\n2 -1 0 0.2\n3 1 1 0.4\n4 0 0 0.3\n",
+            Basis::BSpline,
+        );
         let mut hits = 0;
         for i in 0..60 {
             for j in 0..60 {
-                let o = Vec3::new(0.5 + 3.0 * i as f32 / 59.0, -6.0, -1.0 + 2.5 * j as f32 / 59.0);
+                let o = Vec3::new(
+                    0.5 + 3.0 * i as f32 / 59.0,
+                    -6.0,
+                    -1.0 + 2.5 * j as f32 / 59.0,
+                );
                 let d = Vec3::new(0.05, 1.0, 0.02);
                 if let Some(h) = first_hit(&s, o, d) {
                     hits += 1;
@@ -822,7 +959,11 @@ mod tests {
     fn parse_follows_mitsuba() {
         // Blank lines (also of spaces, tabs, CR) split curves; text after the radius is
         // ignored; CRLF files read.
-        let f = parse(b"0 0 0 1\r\n1 0 0 1 extra\r\n \t\r\n2 0 0 1\n3 0 0 .5\n4 0 0 1", Basis::Linear).unwrap();
+        let f = parse(
+            b"0 0 0 1\r\n1 0 0 1 extra\r\n \t\r\n2 0 0 1\n3 0 0 .5\n4 0 0 1",
+            Basis::Linear,
+        )
+        .unwrap();
         assert_eq!(f.points.len(), 5);
         assert_eq!(f.segments, vec![0, 2, 3]);
         let e = parse(b"0 0 0 1\n", Basis::Linear).unwrap_err();
@@ -848,5 +989,74 @@ mod tests {
         assert_eq!(strtof(b".5"), (0.5, 2));
         assert_eq!(strtof(b"x").1, 0);
         assert_eq!(strtof(b"-.").1, 0);
+    }
+
+    /// Random bytes and random curves (coincident points and zero radii among them): parse
+    /// returns, and every hit is finite and faces its ray.
+    #[test]
+    fn random_files_and_curves_never_break() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let alphabet = b"0123456789.-+eE \t\r\nnaif#x";
+        for _ in 0..300 {
+            let len = (next() * 120.0) as usize;
+            let bytes: Vec<u8> = (0..len)
+                .map(|_| {
+                    alphabet[((next() * alphabet.len() as f64) as usize).min(alphabet.len() - 1)]
+                })
+                .collect();
+            for basis in [Basis::Linear, Basis::BSpline] {
+                let _ = parse(&bytes, basis);
+            }
+        }
+        for case in 0..60 {
+            let basis = if case % 2 == 0 {
+                Basis::Linear
+            } else {
+                Basis::BSpline
+            };
+            let n = 4 + (next() * 5.0) as usize;
+            let mut text = String::new();
+            let mut last = [0.0f64; 3];
+            for k in 0..n {
+                let p = if k > 0 && next() < 0.2 {
+                    last
+                } else {
+                    [next() * 2.0 - 1.0, next() * 2.0 - 1.0, next() * 2.0 - 1.0]
+                };
+                last = p;
+                let r = if next() < 0.15 { 0.0 } else { next() * 0.3 };
+                text += &format!("{} {} {} {r}\n", p[0], p[1], p[2]);
+            }
+            let s = set(&text, basis);
+            for _ in 0..40 {
+                let a = next() * 2.0 * PI;
+                let z = next() * 2.0 - 1.0;
+                let o = Vec3::new(
+                    (4.0 * (1.0 - z * z).sqrt() * a.cos()) as f32,
+                    (4.0 * (1.0 - z * z).sqrt() * a.sin()) as f32,
+                    (4.0 * z) as f32,
+                );
+                let target = Vec3::new(
+                    next() as f32 - 0.5,
+                    next() as f32 - 0.5,
+                    next() as f32 - 0.5,
+                );
+                let d = (target - o).normalize();
+                if let Some(h) = first_hit(&s, o, d) {
+                    assert!(h.t > 0.0 && h.p.is_finite() && h.ng.is_finite(), "{h:?}");
+                    assert!(
+                        h.uv.is_finite() && h.dp_du.is_finite() && h.dp_dv.is_finite(),
+                        "{h:?}"
+                    );
+                    assert!(h.ng.dot(d) <= 1e-4, "{text}: a backface {h:?}");
+                }
+            }
+        }
     }
 }

@@ -206,7 +206,9 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
             if let Some(p) = props.find("flip_normals") {
                 return Err(
                     Diagnostic::at(&p.span, format!("Mitsuba's {ty} has no flip_normals"))
-                        .with_hint("a curve is shaded from outside only (its backfaces are culled)"),
+                        .with_hint(
+                            "a curve is shaded from outside only (its backfaces are culled)",
+                        ),
                 );
             }
             // Mitsuba 3.9.1 loads an emitter on a curve but fails when it renders
@@ -224,11 +226,12 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                     .with_hint("add <string name=\"filename\" value=\"curves.txt\"/> (one control point \"x y z radius\" per line)"));
             };
             let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
-                Diagnostic::at(&p.value_span, format!("curve file \"{name}\" not found"))
-                    .with_hint(format!(
+                Diagnostic::at(&p.value_span, format!("curve file \"{name}\" not found")).with_hint(
+                    format!(
                         "looked in {}, the scene's folder and the <path> folders",
                         display_dir(&p.base_dir)
-                    ))
+                    ),
+                )
             })?;
             // The shape's to_world moves the points only; no singular check (Mitsuba
             // flattens the points and keeps the tubes round).
@@ -417,7 +420,8 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
 
 impl Writer<'_> {
     pub(crate) fn shape(&mut self, s: &Shape) -> Result<()> {
-        if matches!(s.kind, ShapeKind::Curve { .. }) && !is_similarity_with_scale(&s.to_world, 1.0) {
+        if matches!(s.kind, ShapeKind::Curve { .. }) && !is_similarity_with_scale(&s.to_world, 1.0)
+        {
             return self.curve_instance(s);
         }
         let span = &s.span;

@@ -6,9 +6,7 @@ use super::Cx;
 use super::bsdfs::bind_bsdf;
 use super::emitters::area_emitter;
 use crate::diag::{Diagnostic, Result, Span};
-use crate::geometry::{
-    AffinePatch, PatchKind, Primitive, TriMesh, Triangle, curve, mesh, sdfgrid,
-};
+use crate::geometry::{AffinePatch, PatchKind, Primitive, TriMesh, Triangle, curve, mesh, sdfgrid};
 use crate::ir;
 use crate::render::bsdf::Bsdf;
 use crate::render::emitter::Emitter;
@@ -223,7 +221,16 @@ fn geometry(
             path,
             bspline,
             points_to_world,
-        } => curves(shape, path, *bspline, *points_to_world, id, recentre, files, prims)?,
+        } => curves(
+            shape,
+            path,
+            *bspline,
+            *points_to_world,
+            id,
+            recentre,
+            files,
+            prims,
+        )?,
         ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
             PatchKind::Cylinder,
             to_world,
@@ -364,7 +371,9 @@ fn curves(
     let similar = [lin.x_axis, lin.y_axis, lin.z_axis]
         .iter()
         .all(|c| ((c.length() - scale) / scale).abs() < 1e-6)
-        && (lin.x_axis.dot(lin.y_axis).abs() + lin.x_axis.dot(lin.z_axis).abs() + lin.y_axis.dot(lin.z_axis).abs())
+        && (lin.x_axis.dot(lin.y_axis).abs()
+            + lin.x_axis.dot(lin.z_axis).abs()
+            + lin.y_axis.dot(lin.z_axis).abs())
             < 1e-6 * scale * scale;
     if !similar {
         return Err(Diagnostic::at(
