@@ -745,6 +745,16 @@ fn curve_errors_are_located_and_to_world_keeps_radii() {
         (t.unwrap() - 4.0).abs() < 1e-4,
         "{t:?}: the instance scales the radius to 1"
     );
+    // A point light nested in a curve lights the scene on its own (as in any shape).
+    let (_, info) = hit_t(
+        &curve(
+            "linearcurve",
+            "two.txt",
+            r#"<emitter type="point"><point name="position" value="0, 3, 0"/></emitter>"#,
+        ),
+        glam::Vec3::ZERO,
+    );
+    assert!(info.contains("1 point"), "{info}");
     let (t, info) = hit_t(
         &curve("bsplinecurve", "four.txt", ""),
         glam::Vec3::new(1.5, -5.0, 0.0),

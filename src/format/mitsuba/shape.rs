@@ -211,9 +211,12 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                         ),
                 );
             }
-            // Mitsuba 3.9.1 loads an emitter on a curve but fails when it renders
-            // (Shape::sample_position is not implemented for curves).
-            if let Some((_, p)) = props.single_object("emitter")? {
+            // Mitsuba 3.9.1 loads an area emitter on a curve but fails when it renders
+            // (Shape::sample_position is not implemented for curves); another emitter
+            // nested here lights the scene on its own, as for every shape.
+            if let Some((Object::Emitter(Emitter::Area { .. }), p)) =
+                props.single_object("emitter")?
+            {
                 return Err(Diagnostic::at(
                     &p.span,
                     format!("a {ty} cannot carry an area emitter (Mitsuba 3.9.1 cannot sample points on curves and fails when it renders one)"),
