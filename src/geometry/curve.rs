@@ -602,7 +602,7 @@ impl BSpline {
     }
 
     /// How many pieces the segment is cut into: enough that each piece bends away from its
-    /// chord by at most a tenth of its radius (a bend shrinks four times per halving), at
+    /// chord by at most half its radius (a bend shrinks four times per halving), at
     /// most 64.
     fn pieces(&self) -> u32 {
         let (b, br) = self.bezier((0.0, 1.0));
@@ -610,7 +610,7 @@ impl BSpline {
         let r = br.iter().fold(0.0f64, |a, &x| a.max(x)).max(1e-30);
         let mut n = 1u32;
         let mut e = bend;
-        while e > 0.1 * r && n < 64 {
+        while e > 0.5 * r && n < 64 {
             n *= 2;
             e /= 4.0;
         }
