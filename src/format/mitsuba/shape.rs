@@ -1,5 +1,6 @@
 //! Shape plugins: `sphere`, `rectangle`, `cube`, `disk`, the mesh files (`obj`, `ply`,
-//! `serialized`; paths only, read at bind time), `cylinder`, `sdfgrid`, and instancing
+//! `serialized`; paths only, read at bind time), `cylinder`, `sdfgrid`, the curves
+//! (`linearcurve`, `bsplinecurve`; their files read at bind time) and instancing
 //! (`shapegroup`, `instance`, flattened here).
 
 use super::props::{Object, Props};
@@ -24,6 +25,8 @@ pub(crate) const PLUGINS: &[(&str, Reader<Object>)] = &[
     ("serialized", |p, s| shape_object(p, s, "serialized")),
     ("cylinder", |p, s| shape_object(p, s, "cylinder")),
     ("sdfgrid", |p, s| shape_object(p, s, "sdfgrid")),
+    ("linearcurve", |p, s| shape_object(p, s, "linearcurve")),
+    ("bsplinecurve", |p, s| shape_object(p, s, "bsplinecurve")),
     ("shapegroup", |p, _| Ok(Object::ShapeGroup(shapegroup(p)?))),
     ("instance", |p, s| {
         Ok(Object::Instances(instance(p, s.node)?))
@@ -196,6 +199,51 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                     ))
             })?;
             ShapeKind::SdfGrid { path, smooth }
+        }
+        "linearcurve" | "bsplinecurve" => {
+            // Mitsuba's curves read only filename and to_world (and the shape's children):
+            // flip_normals is an unreferenced property there.
+            if let Some(p) = props.find("flip_normals") {
+                return Err(
+                    Diagnostic::at(&p.span, format!("Mitsuba's {ty} has no flip_normals"))
+                        .with_hint(
+                            "a curve is shaded from outside only (its backfaces are culled)",
+                        ),
+                );
+            }
+            // Mitsuba 3.9.1 loads an area emitter on a curve but fails when it renders
+            // (Shape::sample_position is not implemented for curves); another emitter
+            // nested here lights the scene on its own, as for every shape.
+            if let Some((Object::Emitter(Emitter::Area { .. }), p)) =
+                props.single_object("emitter")?
+            {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    format!("a {ty} cannot carry an area emitter (Mitsuba 3.9.1 cannot sample points on curves and fails when it renders one)"),
+                )
+                .with_hint("light the curves with another emitter"));
+            }
+            reads.push("filename");
+            let Some((name, p)) = props.string("filename")? else {
+                return Err(Diagnostic::at(&node.span, format!("shape \"{ty}\" needs a filename"))
+                    .with_hint("add <string name=\"filename\" value=\"curves.txt\"/> (one control point \"x y z radius\" per line)"));
+            };
+            let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
+                Diagnostic::at(&p.value_span, format!("curve file \"{name}\" not found")).with_hint(
+                    format!(
+                        "looked in {}, the scene's folder and the <path> folders",
+                        display_dir(&p.base_dir)
+                    ),
+                )
+            })?;
+            // The shape's to_world moves the points only; no singular check (Mitsuba
+            // flattens the points and keeps the tubes round).
+            let points_to_world = std::mem::replace(&mut to_world, DMat4::IDENTITY);
+            ShapeKind::Curve {
+                path,
+                bspline: ty == "bsplinecurve",
+                points_to_world,
+            }
         }
         "cylinder" => {
             reads.extend(["p0", "p1", "radius"]);
@@ -375,6 +423,10 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
 
 impl Writer<'_> {
     pub(crate) fn shape(&mut self, s: &Shape) -> Result<()> {
+        if matches!(s.kind, ShapeKind::Curve { .. }) && !is_similarity_with_scale(&s.to_world, 1.0)
+        {
+            return self.curve_instance(s);
+        }
         let span = &s.span;
         let ty = match &s.kind {
             ShapeKind::Sphere => "sphere",
@@ -386,6 +438,8 @@ impl Writer<'_> {
             ShapeKind::Serialized { .. } => "serialized",
             ShapeKind::Cylinder => "cylinder",
             ShapeKind::SdfGrid { .. } => "sdfgrid",
+            ShapeKind::Curve { bspline: false, .. } => "linearcurve",
+            ShapeKind::Curve { bspline: true, .. } => "bsplinecurve",
         };
         let mut head = format!("<shape type=\"{ty}\"");
         let mut dropped_id = None;
@@ -491,6 +545,29 @@ impl Writer<'_> {
                     );
                 }
             }
+            ShapeKind::Curve {
+                path,
+                points_to_world,
+                ..
+            } => {
+                let name = self.file_name(path, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&name)
+                ));
+                // The shape's own to_world moves the points; an instance's placement (here
+                // only when it keeps lengths, see `curve_instance`) joins it.
+                let m = s.to_world * *points_to_world;
+                if m != DMat4::IDENTITY {
+                    self.matrix("to_world", &m, span, "the curve's to_world")?;
+                }
+                if let Some(b) = &s.bsdf {
+                    super::bsdf::write(self, b, span)?;
+                }
+                self.shape_media_refs(&s.media);
+                self.close("shape");
+                return Ok(());
+            }
             ShapeKind::Sphere if !is_similarity(&s.to_world) => {
                 self.note(
                     span,
@@ -520,6 +597,32 @@ impl Writer<'_> {
             }
         }
         self.shape_media_refs(&s.media);
+        self.close("shape");
+        Ok(())
+    }
+
+    /// A curve that an instance scales: a shape's to_world cannot scale a curve's radii, an
+    /// instance's does, so it is written as a shapegroup of the curve and an instance
+    /// (which reads back as the same shape).
+    fn curve_instance(&mut self, s: &Shape) -> Result<()> {
+        let mut n = self.ids.len();
+        let id = loop {
+            let id = format!("curve_group_{n}");
+            if self.ids.insert(id.clone()) {
+                break id;
+            }
+            n += 1;
+        };
+        self.open(&format!("<shape type=\"shapegroup\" id=\"{id}\">"));
+        let inner = Shape {
+            to_world: DMat4::IDENTITY,
+            ..s.clone()
+        };
+        self.shape(&inner)?;
+        self.close("shape");
+        self.open("<shape type=\"instance\">");
+        self.line(&format!("<ref id=\"{id}\"/>"));
+        self.matrix("to_world", &s.to_world, &s.span, "the instance's to_world")?;
         self.close("shape");
         Ok(())
     }
@@ -579,6 +682,11 @@ impl Writer<'_> {
         let rel = self.opts.mesh_dir.join(name);
         Ok((rel, t.into_bytes(), !normals))
     }
+}
+
+/// Whether the linear part of `m` is a rotation (or mirror) times the scale `s`.
+fn is_similarity_with_scale(m: &DMat4, s: f64) -> bool {
+    is_similarity(m) && ((DMat3::from_mat4(*m).x_axis.length() - s) / s).abs() < 1e-6
 }
 
 /// Whether the linear part of `m` is a rotation times a uniform scale (up to rounding).
