@@ -214,6 +214,10 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         ir::ShapeKind::Serialized { .. } => "serialized",
         ir::ShapeKind::Cylinder => "cylinder",
         ir::ShapeKind::SdfGrid { .. } => "sdfgrid",
+        ir::ShapeKind::Implicit(ref i) => match i.surface {
+            ir::ImplicitSurface::Polynomial { .. } => "implicit polynomial",
+            ir::ImplicitSurface::Superellipsoid { .. } => "superellipsoid",
+        },
         ir::ShapeKind::Mesh(_) => "inline mesh",
     });
     let _ = writeln!(s, "shapes      {}", count(shape_kinds));

@@ -229,6 +229,7 @@ impl Accel {
                     },
                     Primitive::Patch(p) => p.intersect(&local),
                     Primitive::SdfVoxel(v) => v.intersect(&local),
+                    Primitive::Implicit(s) => s.intersect(&local),
                 };
                 if t < best_t {
                     best_t = t;
@@ -251,6 +252,7 @@ impl Accel {
             Primitive::Triangle(tri) => tri.surface_hit(&found, best_t, bary.0, bary.1),
             Primitive::Patch(p) => p.surface_hit(&found, best_t),
             Primitive::SdfVoxel(v) => v.surface_hit(&found, best_t),
+            Primitive::Implicit(s) => s.surface_hit(&found, best_t),
         })
     }
 
@@ -277,6 +279,7 @@ impl Accel {
                         }
                         Primitive::Patch(p) => p.intersect(ray),
                         Primitive::SdfVoxel(v) => v.intersect(ray),
+                        Primitive::Implicit(s) => s.intersect(ray),
                     };
                     if t * self.inv_scale < bvh_ray.tmax {
                         miss = false;

@@ -2,6 +2,7 @@
 //! or unit sphere under an affine map. Patches are intersected in their local space, so any
 //! affine `to_world` (including non-uniform scale) is exact.
 
+use super::implicit::ImplicitPrim;
 use super::sdfgrid::SdfVoxel;
 use super::{AreaSample, Frame, Ray, SurfaceHit};
 use crate::sample::{
@@ -18,6 +19,8 @@ pub enum Primitive {
     Patch(Box<AffinePatch>),
     /// One voxel of an `sdfgrid` that holds surface (src/geometry/sdfgrid.rs).
     SdfVoxel(SdfVoxel),
+    /// An implicit surface, whole (src/geometry/implicit.rs).
+    Implicit(Box<ImplicitPrim>),
 }
 
 #[derive(Clone, Debug)]
@@ -422,6 +425,7 @@ impl Primitive {
             Primitive::Triangle(t) => t.shape,
             Primitive::Patch(p) => p.shape,
             Primitive::SdfVoxel(v) => v.sdf.shape,
+            Primitive::Implicit(s) => s.shape,
         }
     }
 
@@ -430,6 +434,8 @@ impl Primitive {
             Primitive::Triangle(t) => t.area(),
             // Mitsuba's sdfgrid reports no area and cannot emit.
             Primitive::SdfVoxel(_) => 0.0,
+            // Implicit surfaces cannot emit either (bind refuses an emitter on them).
+            Primitive::Implicit(_) => 0.0,
             Primitive::Patch(p) => p.area,
         }
     }
@@ -438,6 +444,7 @@ impl Primitive {
         match self {
             Primitive::Triangle(t) => t.sample_area(u),
             Primitive::Patch(p) => p.sample_area(u),
+            Primitive::Implicit(s) => s.sample_area(u),
             // Never drawn (an sdfgrid cannot carry an emitter): a zero density says so.
             Primitive::SdfVoxel(v) => {
                 let (lo, _) = v.bounds();
@@ -459,6 +466,7 @@ impl Primitive {
             Primitive::Triangle(t) => bounds_of(t.p.iter().copied()),
             Primitive::Patch(p) => p.world_bounds(),
             Primitive::SdfVoxel(v) => v.bounds(),
+            Primitive::Implicit(s) => s.bounds(),
         }
     }
 }

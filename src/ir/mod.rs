@@ -6,11 +6,13 @@
 //! Every node that can be wrong at bind time carries the `Span` it came from.
 
 pub mod fov;
+pub mod implicit;
 pub mod medium;
 pub mod resolve;
 pub mod visit;
 
 pub use fov::{Fov, FovAxis};
+pub use implicit::{Clip, ClipKind, Implicit, ImplicitSurface};
 pub use medium::{GridVolume, GridWrap, Medium, MediumKind, Phase, ShapeMedia, Volume};
 
 use crate::diag::Span;
@@ -420,6 +422,9 @@ pub enum ShapeKind {
     /// A triangle mesh given inline (POV-Ray's triangle, mesh, mesh2; tessellated
     /// primitives), in local space. `normals` is empty or one per position.
     Mesh(InlineMesh),
+    /// An implicit surface in local space, clipped (POV-Ray's quadric, cubic, quartic, poly,
+    /// superellipsoid; `ir/implicit.rs`).
+    Implicit(Implicit),
 }
 
 #[derive(Clone, Debug, PartialEq)]

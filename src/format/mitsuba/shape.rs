@@ -376,6 +376,17 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
 impl Writer<'_> {
     pub(crate) fn shape(&mut self, s: &Shape) -> Result<()> {
         let span = &s.span;
+        if let ShapeKind::Implicit(i) = &s.kind {
+            let what = match i.surface {
+                crate::ir::ImplicitSurface::Polynomial { .. } => format!(
+                    "a polynomial surface of degree {} (POV-Ray's quadric/cubic/quartic/poly)",
+                    i.surface.degree()
+                ),
+                crate::ir::ImplicitSurface::Superellipsoid { .. } => "a superellipsoid".into(),
+            };
+            return Err(Diagnostic::at(span, format!("{what} has no Mitsuba form"))
+                .with_hint("Mitsuba has no implicit surfaces: model it as a mesh for Mitsuba, or render the POV scene with spektral"));
+        }
         let ty = match &s.kind {
             ShapeKind::Sphere => "sphere",
             ShapeKind::Rectangle => "rectangle",
@@ -386,6 +397,7 @@ impl Writer<'_> {
             ShapeKind::Serialized { .. } => "serialized",
             ShapeKind::Cylinder => "cylinder",
             ShapeKind::SdfGrid { .. } => "sdfgrid",
+            ShapeKind::Implicit(_) => unreachable!("refused above"),
         };
         let mut head = format!("<shape type=\"{ty}\"");
         let mut dropped_id = None;

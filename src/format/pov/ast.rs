@@ -91,6 +91,8 @@ pub enum PropValue {
     /// A POV construct spektral reads and leaves out with a note (bump mapping, radiosity
     /// settings, ...): `eval` says what is lost.
     Noted,
+    /// The objects of `clipped_by { }` / `bounded_by { }`.
+    Objects(Vec<Object>),
     Unsupported,
 }
 

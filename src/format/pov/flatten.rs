@@ -179,7 +179,15 @@ impl<'o> Lowerer<'o> {
             _ => obj.shape(rh, out.camera, out.target),
         };
         let to_world = rh * placement;
-        let (bsdf, emitter) = self.bsdf_of(tex, int, &obj.span);
+        let (bsdf, mut emitter) = self.bsdf_of(tex, int, &obj.span);
+        if emitter.is_some() && matches!(kind, ir::ShapeKind::Implicit(_)) {
+            // An implicit surface has no area to draw emission samples from.
+            self.warn(
+                &obj.span,
+                "the glow (emission or ambient) of an implicit surface is left out: spektral cannot sample light from it",
+            );
+            emitter = None;
+        }
         // One-sided surfaces (emitters, fluorescent finishes) on open shapes face the camera.
         let one_sided = emitter.is_some() || matches!(bsdf, ir::Bsdf::Fluorescent(_));
         let mut kind = kind;

@@ -104,6 +104,7 @@ pub mod eval;
 mod flatten;
 mod fluorescent;
 pub mod grammar;
+mod implicit;
 pub mod lex;
 mod light;
 mod material;

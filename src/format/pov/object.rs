@@ -54,6 +54,11 @@ pub(super) enum ObjKind {
         normals: Vec<DVec3>,
         indices: Vec<u32>,
     },
+    /// A polynomial or superellipsoid in POV's local space, with its clips there.
+    Implicit {
+        surface: ir::ImplicitSurface,
+        clips: Vec<ir::Clip>,
+    },
     Union(Vec<Obj>),
     Light(LightVal),
 }
@@ -190,6 +195,11 @@ impl Obj {
                     true,
                 )
             }
+            ObjKind::Implicit { surface, clips } => (
+                super::implicit::implicit_shape(surface, clips, rh, camera, target),
+                DMat4::IDENTITY,
+                true,
+            ),
             ObjKind::Union(_) | ObjKind::Light(_) => unreachable!("flattened by the caller"),
         }
     }
@@ -407,6 +417,10 @@ impl<'o> Lowerer<'o> {
             "disc" => (&[3, 4], "center, normal, radius [, hole radius]"),
             "triangle" => (&[3], "three corners"),
             "smooth_triangle" => (&[6], "corner1, normal1, corner2, normal2, corner3, normal3"),
+            "quadric" => (&[4], "<A,B,C>, <D,E,F>, <G,H,I>, J"),
+            "cubic" | "quartic" => (&[1], "one vector of the coefficients"),
+            "poly" => (&[2], "order, <coefficients>"),
+            "superellipsoid" => (&[1], "<e, n>"),
             _ => unreachable!("{name}"),
         };
         if !counts.contains(&args.len()) {
@@ -448,6 +462,12 @@ impl<'o> Lowerer<'o> {
                 ))
             }
         };
+        if matches!(
+            name,
+            "quadric" | "cubic" | "quartic" | "poly" | "superellipsoid"
+        ) {
+            return self.implicit_primitive(ctx, pos, name, args);
+        }
         Ok(match name {
             "sphere" => {
                 let c = self.vec3(ctx, &args[0])?;
@@ -701,6 +721,24 @@ impl<'o> Lowerer<'o> {
             match (p.name.as_str(), &p.value) {
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
                 (_, PropValue::Noted) => self.note(ctx, &p.name, p.pos),
+                ("clipped_by" | "bounded_by", v)
+                    if matches!(obj.kind, ObjKind::Implicit { .. }) =>
+                {
+                    let objects = match v {
+                        PropValue::Objects(o) => o.clone(),
+                        // `clipped_by { bounded_by }` and the reverse: the regions are
+                        // already the shape's clips.
+                        _ => Vec::new(),
+                    };
+                    self.clip_regions(ctx, obj, p, &objects)?;
+                }
+                ("bounded_by", _) => self.note(ctx, &p.name, p.pos),
+                ("clipped_by", _) => self.unsupported(
+                    ctx,
+                    "clipped_by",
+                    p.pos,
+                    "spektral cuts only implicit surfaces (quadric, cubic, quartic, poly, superellipsoid)",
+                )?,
                 (
                     "color" | "spotlight" | "parallel" | "shadowless" | "point_at" | "radius"
                     | "falloff" | "tightness" | "fade_distance" | "fade_power"

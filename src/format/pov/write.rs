@@ -279,6 +279,13 @@ impl W {
         let lin = DMat3::from_mat4(m);
         let mut centre = m.transform_point3(DVec3::ZERO);
         let (area, planar_normal): (f64, Option<DVec3>) = match &s.kind {
+            ShapeKind::Implicit(_) => {
+                return Err(Diagnostic::at(
+                    span,
+                    "an implicit surface read from POV-Ray is not written back to POV by spektral",
+                )
+                .with_hint("render the original POV scene, or convert it to Mitsuba XML first"));
+            }
             ShapeKind::SdfGrid { .. } => {
                 return Err(Diagnostic::at(
                     span,

@@ -6,7 +6,9 @@ use super::Cx;
 use super::bsdfs::bind_bsdf;
 use super::emitters::area_emitter;
 use crate::diag::{Diagnostic, Result, Span};
-use crate::geometry::{AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh, sdfgrid};
+use crate::geometry::{
+    AffinePatch, PatchKind, Primitive, TriMesh, Triangle, implicit, mesh, sdfgrid,
+};
 use crate::ir;
 use crate::render::bsdf::Bsdf;
 use crate::render::emitter::Emitter;
@@ -216,6 +218,12 @@ fn geometry(
         ir::ShapeKind::SdfGrid { path, smooth } => {
             sdf_voxels(shape, path, *smooth, id, recentre, files, prims)?
         }
+        ir::ShapeKind::Implicit(imp) => prims.push(implicit_prim(
+            shape,
+            imp,
+            id,
+            recentre,
+        )?),
         ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
             PatchKind::Cylinder,
             to_world,
@@ -267,6 +275,39 @@ fn mesh_file(
     };
     let triangles = push_mesh(prims, &m, to_world, id, shape.flip_normals, normals);
     Ok((triangles, (!m.attributes.is_empty()).then_some(m)))
+}
+
+/// An implicit surface as one primitive, solved in f64 in its local space.
+fn implicit_prim(
+    shape: &ir::Shape,
+    imp: &ir::Implicit,
+    id: u32,
+    recentre: DMat4,
+) -> Result<Primitive> {
+    let surface = match &imp.surface {
+        ir::ImplicitSurface::Polynomial { terms } => implicit::Surface::Polynomial {
+            terms: terms.clone(),
+        },
+        &ir::ImplicitSurface::Superellipsoid { e, n } => {
+            implicit::Surface::Superellipsoid { e, n }
+        }
+    };
+    let regions = imp
+        .clips
+        .iter()
+        .map(|c| implicit::Region {
+            shape: match c.kind {
+                ir::ClipKind::Cube => implicit::RegionShape::Cube,
+                ir::ClipKind::Sphere => implicit::RegionShape::Sphere,
+                ir::ClipKind::HalfSpace => implicit::RegionShape::HalfSpace,
+            },
+            to_region: glam::DAffine3::from_mat4(c.to_clip),
+        })
+        .collect();
+    let to_world = glam::DAffine3::from_mat4(recentre * shape.to_world);
+    let p = implicit::ImplicitPrim::new(surface, regions, to_world, id, shape.flip_normals)
+        .map_err(|e| Diagnostic::at(&shape.span, e))?;
+    Ok(Primitive::Implicit(Box::new(p)))
 }
 
 /// An SDF grid's occupied voxels, each a primitive of the BVH.

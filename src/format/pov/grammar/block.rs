@@ -28,6 +28,9 @@ pub(super) enum Arg {
     /// A pattern inside `texture { }`: its own argument, then the textures it picks
     /// between (`checker texture {..} texture {..}`), as a map.
     TexPattern,
+    /// `clipped_by { objects }` / `bounded_by { objects }`, or the other one's name
+    /// (`clipped_by { bounded_by }`).
+    Objects,
     Unsupported,
 }
 
@@ -304,6 +307,24 @@ impl Interp {
             Arg::Noted => {
                 self.skip_args()?;
                 PropValue::Noted
+            }
+            Arg::Objects => {
+                self.expect_sym('{', &format!("after `{w}`"))?;
+                let other = if w == "clipped_by" { "bounded_by" } else { "clipped_by" };
+                if self.peek_word()?.as_deref() == Some(other) {
+                    self.next()?;
+                    self.expect_sym('}', &format!("after `{other}`"))?;
+                    return Ok(PropValue::Ident(other.to_string()));
+                }
+                let mut objects = Vec::new();
+                while let Some(c) = self.peek_word()? {
+                    if !super::object::is_object_start(&c) {
+                        break;
+                    }
+                    objects.push(self.object()?);
+                }
+                self.expect_sym('}', &format!("or an object in `{w}`"))?;
+                PropValue::Objects(objects)
             }
             Arg::ColorMap => PropValue::Map(self.color_map(pos)?),
             Arg::TexPattern => {

@@ -76,6 +76,10 @@ impl Val {
     }
 }
 
+/// The most components of a vector where a long one is allowed (a `matrix`, or the 816
+/// coefficients of a `poly` of order 15).
+const MAX_LONG_VECTOR: usize = 816;
+
 const COLOR_KWS: &[&str] = &[
     "color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "srgb", "srgbf", "srgbt", "srgbft",
 ];
@@ -503,7 +507,7 @@ impl Interp {
                     self.expect_sym('>', "or `,` in a vector")?;
                     break;
                 }
-                if comps.len() > 5 && !(self.long_vector && comps.len() == 12) {
+                if comps.len() > 5 && !(self.long_vector && comps.len() <= MAX_LONG_VECTOR) {
                     return Err(self.err(
                         p,
                         format!(

@@ -15,6 +15,11 @@ const PRIMITIVES: &[&str] = &[
     "disc",
     "triangle",
     "smooth_triangle",
+    "quadric",
+    "cubic",
+    "quartic",
+    "poly",
+    "superellipsoid",
 ];
 
 /// Objects POV-Ray has and spektral reads over (and reports where they are used).
@@ -26,14 +31,9 @@ pub const UNSUPPORTED_OBJECTS: &[&str] = &[
     "prism",
     "height_field",
     "julia_fractal",
-    "superellipsoid",
     "sphere_sweep",
     "polygon",
     "bicubic_patch",
-    "quadric",
-    "cubic",
-    "quartic",
-    "poly",
     "polynomial",
     "parametric",
     "ovus",
@@ -98,7 +98,8 @@ pub(super) const MODIFIERS: &[(&str, Arg)] = &[
     ("no_reflection", Arg::Noted),
     ("no_radiosity", Arg::Noted),
     ("double_illuminate", Arg::Noted),
-    ("bounded_by", Arg::Noted),
+    ("bounded_by", Arg::Objects),
+    ("clipped_by", Arg::Objects),
     ("split_union", Arg::Noted),
     ("uv_mapping", Arg::Noted),
 ];
@@ -236,10 +237,17 @@ impl Interp {
         if let Some(name) = PRIMITIVES.iter().find(|p| **p == w) {
             self.expect_sym('{', &format!("after `{name}`"))?;
             let mut args = Vec::new();
-            while self.starts_expr()? {
-                args.push(self.expr_node("")?);
-                self.eat_sym(',')?;
-            }
+            // Polynomial shapes take one long vector of coefficients.
+            self.long_vector = matches!(*name, "cubic" | "quartic" | "poly");
+            let read = (|| -> Result<()> {
+                while self.starts_expr()? {
+                    args.push(self.expr_node("")?);
+                    self.eat_sym(',')?;
+                }
+                Ok(())
+            })();
+            self.long_vector = false;
+            read?;
             let mods = self.modifiers(name)?;
             self.expect_sym('}', &format!("or a modifier of `{name}`"))?;
             return Ok(Object {
