@@ -154,6 +154,7 @@ fn silhouettes_match_povray() {
         "pov-parallel",
         "pov-language",
         "pov-text",
+        "pov-prism",
     ] {
         let pov = PathBuf::from(format!("scenes/{name}.pov"));
         // Every pixel that differs from a neighbour is supersampled on a fixed 5×5 grid

@@ -120,11 +120,22 @@ pub enum ObjectKind {
     },
     /// `mesh { triangle {..} smooth_triangle {..} ... }`
     Mesh(Vec<Object>),
+    /// `prism { [sweep] [spline] height1, height2, n, points… }`; `open` leaves out the caps.
+    Prism {
+        conic: bool,
+        spline: &'static str,
+        args: Vec<Expr>,
+        open: bool,
+    },
     Mesh2 {
         vertices: Vec<Expr>,
         normals: Vec<Expr>,
         faces: Vec<Expr>,
         normal_indices: Vec<Expr>,
+        /// `texture_list`, and each face's indices into it (one, or one per corner),
+        /// empty when no face has any.
+        textures: Vec<Block>,
+        face_textures: Vec<Vec<Expr>>,
     },
     /// `text { ttf "font" "string" thickness, offset }` with the font file found.
     Text {

@@ -109,6 +109,7 @@ pub mod lex;
 mod light;
 mod material;
 mod object;
+mod prism;
 pub mod source;
 mod text;
 pub mod write;

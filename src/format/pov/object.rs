@@ -317,7 +317,25 @@ impl<'o> Lowerer<'o> {
                 normals,
                 faces,
                 normal_indices,
-            } => self.mesh2(ctx, o.pos, vertices, normals, faces, normal_indices, span)?,
+                textures,
+                face_textures,
+            } => {
+                let m = self.mesh2(ctx, o.pos, vertices, normals, faces, normal_indices, span)?;
+                if face_textures.is_empty() {
+                    m
+                } else {
+                    self.mesh2_by_texture(ctx, m, textures, face_textures)?
+                }
+            }
+            ObjectKind::Prism {
+                conic,
+                spline,
+                args,
+                open,
+            } => {
+                let kind = self.prism(ctx, o.pos, *conic, spline, args, *open)?;
+                self.bare(kind, span)
+            }
             ObjectKind::Text {
                 font,
                 text,
@@ -710,6 +728,92 @@ impl<'o> Lowerer<'o> {
         ))
     }
 
+    /// A mesh2 whose faces name textures of its `texture_list`: one mesh per texture (faces
+    /// without an index keep the object's texture). A face with three indices (POV-Ray
+    /// blends them across the face) takes its first corner's, with a warning.
+    fn mesh2_by_texture(
+        &mut self,
+        ctx: &Ctx,
+        mesh: Obj,
+        textures: &[Block],
+        face_textures: &[Vec<Expr>],
+    ) -> Result<Obj> {
+        let ObjKind::Mesh {
+            positions,
+            normals,
+            indices,
+        } = &mesh.kind
+        else {
+            unreachable!("mesh2 builds a mesh")
+        };
+        let mut tex = Vec::with_capacity(textures.len());
+        for b in textures {
+            tex.push(self.texture(ctx, b, None)?);
+        }
+        // Faces by texture (None: the object's own).
+        let mut groups: Vec<(Option<usize>, Vec<usize>)> = Vec::new();
+        let mut blended = false;
+        for (face, idx) in face_textures.iter().enumerate() {
+            if !matches!(idx.len(), 0 | 1 | 3) {
+                return Err(self.err(
+                    ctx,
+                    idx[0].pos,
+                    format!("a face takes one texture index or three (one per corner), found {}", idx.len()),
+                ));
+            }
+            let t = match idx.first() {
+                Some(e) => {
+                    let v = self.float(ctx, e)?;
+                    if v < 0.0 || v.fract() != 0.0 || v as usize >= tex.len() {
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!("texture index {v} is not one of the {} textures of texture_list", tex.len()),
+                        ));
+                    }
+                    blended |= idx.len() == 3;
+                    Some(v as usize)
+                }
+                None => None,
+            };
+            match groups.iter_mut().find(|(g, _)| *g == t) {
+                Some((_, faces)) => faces.push(face),
+                None => groups.push((t, vec![face])),
+            }
+        }
+        if blended {
+            self.warn(&mesh.span, "mesh2 faces with three texture indices (blended across the face) take their first corner's texture");
+        }
+        let mut parts = Vec::with_capacity(groups.len());
+        for (t, faces) in groups {
+            let mut remap = std::collections::HashMap::new();
+            let (mut p, mut n, mut ix) = (Vec::new(), Vec::new(), Vec::new());
+            for f in faces {
+                for &v in &indices[3 * f..3 * f + 3] {
+                    let k = *remap.entry(v).or_insert_with(|| {
+                        p.push(positions[v as usize]);
+                        if !normals.is_empty() {
+                            n.push(normals[v as usize]);
+                        }
+                        p.len() as u32 - 1
+                    });
+                    ix.push(k);
+                }
+            }
+            let mut part = self.bare(
+                ObjKind::Mesh {
+                    positions: p,
+                    normals: n,
+                    indices: ix,
+                },
+                mesh.span.clone(),
+            );
+            part.texture = t.map(|t| tex[t].clone());
+            parts.push(part);
+        }
+        Ok(self.bare(ObjKind::Union(parts), mesh.span))
+    }
+
     pub(super) fn modifiers(&mut self, ctx: &Ctx, obj: &mut Obj, mods: &[Prop]) -> Result<()> {
         for p in mods {
             if let Some(t) = self.transform_prop(ctx, p)? {
@@ -732,13 +836,24 @@ impl<'o> Lowerer<'o> {
                     };
                     self.clip_regions(ctx, obj, p, &objects)?;
                 }
+                ("inverse", _) => match &mut obj.kind {
+                    // −f: the same surface, inside and outside swapped (exact).
+                    ObjKind::Implicit {
+                        surface: ir::ImplicitSurface::Polynomial { terms },
+                        ..
+                    } => terms.iter_mut().for_each(|t| t.1 = -t.1),
+                    _ => self.warn(
+                        &span,
+                        "`inverse` is left out: it swaps the object's inside and outside, which spektral's surfaces do not keep (only CSG and interiors would see it)",
+                    ),
+                },
                 ("bounded_by", _) => self.note(ctx, &p.name, p.pos),
-                ("clipped_by", _) => self.unsupported(
-                    ctx,
-                    "clipped_by",
-                    p.pos,
-                    "spektral cuts only implicit surfaces (quadric, cubic, quartic, poly, superellipsoid)",
-                )?,
+                // Approximated as `difference` and `intersection` are: no ray–CSG cuts
+                // meshes and primitives yet.
+                ("clipped_by", _) => self.warn(
+                    &span,
+                    "`clipped_by` is approximated: the object is rendered uncut (spektral cuts only implicit surfaces: quadric, cubic, quartic, poly, superellipsoid)",
+                ),
                 (
                     "color" | "spotlight" | "parallel" | "shadowless" | "point_at" | "radius"
                     | "falloff" | "tightness" | "fade_distance" | "fade_power"
@@ -806,7 +921,8 @@ impl<'o> Lowerer<'o> {
                     }
                 }
                 ("inside_vector", PropValue::Expr(e)) => {
-                    if !matches!(obj.kind, ObjKind::Mesh { .. }) {
+                    // A mesh2 with a texture_list is a union of meshes.
+                    if !matches!(obj.kind, ObjKind::Mesh { .. } | ObjKind::Union(_)) {
                         return Err(self.err(
                             ctx,
                             p.pos,

@@ -71,12 +71,12 @@ impl ttf_parser::OutlineBuilder for Outline {
     }
 }
 
-fn signed_area(c: &[DVec2]) -> f64 {
+pub(super) fn signed_area(c: &[DVec2]) -> f64 {
     let n = c.len();
     (0..n).map(|i| c[i].perp_dot(c[(i + 1) % n])).sum::<f64>() / 2.0
 }
 
-fn inside(p: DVec2, c: &[DVec2]) -> bool {
+pub(super) fn inside(p: DVec2, c: &[DVec2]) -> bool {
     let mut odd = false;
     let n = c.len();
     for i in 0..n {
@@ -137,17 +137,19 @@ pub(super) fn text_mesh(
                     .collect()
             })
             .collect();
-        glyph(&contours, pen.z, thickness, &mut positions, &mut indices);
+        extrude(&contours, pen.z, thickness, false, &mut positions, &mut indices);
         pen.x += face.glyph_hor_advance(gid).unwrap_or(0) as f64 * scale;
     }
     Ok((positions, indices, missing))
 }
 
-/// Extrudes one glyph's contours from z0 to z0 + thickness.
-fn glyph(
+/// Extrudes contours (outlines and holes, told apart by their sense against the largest)
+/// from z0 to z0 + thickness, closed by caps unless `open` (also used by `prism`).
+pub(super) fn extrude(
     contours: &[Vec<DVec2>],
     z0: f64,
     thickness: f64,
+    open: bool,
     positions: &mut Vec<DVec3>,
     indices: &mut Vec<u32>,
 ) {
@@ -180,7 +182,7 @@ fn glyph(
     }
     let z1 = z0 + thickness;
     // Caps: the front faces −z (toward a POV camera in front), the back +z.
-    for (k, &o) in outers.iter().enumerate() {
+    for (k, &o) in outers.iter().enumerate().filter(|_| !open) {
         let mut flat: Vec<f64> = Vec::new();
         let mut ring: Vec<DVec2> = Vec::new();
         let mut starts = Vec::new();
@@ -261,7 +263,7 @@ mod tests {
             DVec2::new(0.75, 0.25),
         ];
         let (mut p, mut i) = (Vec::new(), Vec::new());
-        glyph(&[outer, hole], 0.0, 0.5, &mut p, &mut i);
+        extrude(&[outer, hole], 0.0, 0.5, false, &mut p, &mut i);
         // Each cap covers 1 − 0.25 of area.
         let cap_area: f64 = i
             .chunks_exact(3)

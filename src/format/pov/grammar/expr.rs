@@ -312,7 +312,7 @@ impl Interp {
             // `box { <a> <b> }`: after a vector, `<` starts the next one.
             let vector = matches!(a, Val::V(_));
             let op = match self.peek_cont()? {
-                Some(Tok::Sym('<')) if !vector => "<",
+                Some(Tok::Sym('<')) if !vector && !self.no_less => "<",
                 Some(Tok::Sym('>')) if !iv => ">",
                 Some(Tok::Sym('=')) => "=",
                 Some(Tok::Op(o)) => o,
@@ -320,13 +320,26 @@ impl Interp {
             };
             let p = self.next()?.unwrap().pos;
             let b = self.add(iv)?;
+            // POV-Ray compares strings too, by their characters.
+            if let (Val::S(x), Val::S(y)) = (&a, &b) {
+                let r = match op {
+                    "<" => x < y,
+                    ">" => x > y,
+                    "=" => x == y,
+                    "<=" => x <= y,
+                    ">=" => x >= y,
+                    _ => x != y,
+                };
+                a = Val::F(r as u8 as f64);
+                continue;
+            }
             let (Val::F(x), Val::F(y)) = (&a, &b) else {
                 // POV compares vectors by their first component only in some builds; here
                 // a comparison of vectors is an error rather than a guess.
                 return Err(self.err(
                     p,
                     format!(
-                        "`{op}` compares floats, found a {} and a {}",
+                        "`{op}` compares two floats or two strings, found a {} and a {}",
                         a.kind(),
                         b.kind()
                     ),
@@ -480,7 +493,11 @@ impl Interp {
             Tok::Num(v) => Ok(Val::F(v)),
             Tok::Str(s) => Ok(Val::S(s)),
             Tok::Sym('(') => {
-                let v = self.expr()?;
+                // Inside parentheses `<` compares again.
+                let no_less = std::mem::replace(&mut self.no_less, false);
+                let v = self.expr();
+                self.no_less = no_less;
+                let v = v?;
                 self.expect_sym(')', "to close `(`")?;
                 Ok(v)
             }

@@ -106,6 +106,9 @@ pub struct Interp {
     nesting: u32,
     /// Inside `matrix < ... >`: a vector may have 12 components.
     pub(crate) long_vector: bool,
+    /// In a list of numbers followed by vectors (`prism { 0, 1, 4 <0, 0> … }`): `<` after
+    /// a number starts the next vector, as in POV-Ray, instead of comparing.
+    pub(crate) no_less: bool,
     /// Where the main file is.
     scene_dir: PathBuf,
     /// Files a scene writes with `#fopen … write` (kept in memory: spektral writes no
@@ -135,6 +138,7 @@ impl Interp {
             version: 3.7,
             nesting: 0,
             long_vector: false,
+            no_less: false,
             scene_dir,
             written: HashMap::new(),
             open_files: HashMap::new(),

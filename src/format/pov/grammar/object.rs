@@ -28,7 +28,6 @@ pub const UNSUPPORTED_OBJECTS: &[&str] = &[
     "blob",
     "lathe",
     "sor",
-    "prism",
     "height_field",
     "julia_fractal",
     "sphere_sweep",
@@ -56,6 +55,7 @@ pub fn is_object_start(w: &str) -> bool {
                 | "mesh"
                 | "mesh2"
                 | "text"
+                | "prism"
                 | "light_source"
                 | "object"
         )
@@ -100,6 +100,7 @@ pub(super) const MODIFIERS: &[(&str, Arg)] = &[
     ("double_illuminate", Arg::Noted),
     ("bounded_by", Arg::Objects),
     ("clipped_by", Arg::Objects),
+    ("inverse", Arg::Flag),
     ("split_union", Arg::Noted),
     ("uv_mapping", Arg::Noted),
 ];
@@ -302,6 +303,48 @@ impl Interp {
                 })
             }
             "mesh2" => self.mesh2(pos),
+            "prism" => {
+                self.expect_sym('{', "after `prism`")?;
+                let (mut conic, mut spline) = (false, "linear_spline");
+                while let Some(w) = self.peek_word()? {
+                    match w.as_str() {
+                        "linear_sweep" => conic = false,
+                        "conic_sweep" => conic = true,
+                        "linear_spline" => spline = "linear_spline",
+                        "quadratic_spline" => spline = "quadratic_spline",
+                        "cubic_spline" => spline = "cubic_spline",
+                        "bezier_spline" => spline = "bezier_spline",
+                        _ => break,
+                    }
+                    self.next()?;
+                }
+                let mut args = Vec::new();
+                self.no_less = true;
+                let read = (|| -> Result<()> {
+                    while self.starts_expr()? {
+                        args.push(self.expr_node("in `prism`")?);
+                        self.eat_sym(',')?;
+                    }
+                    Ok(())
+                })();
+                self.no_less = false;
+                read?;
+                let mut mods = self.modifiers("prism")?;
+                self.expect_sym('}', "or a modifier of `prism`")?;
+                // `open` shapes the mesh (no caps): it is read here, not as a modifier.
+                let open = mods.iter().any(|m| m.name == "open");
+                mods.retain(|m| m.name != "open");
+                Ok(Object {
+                    kind: ObjectKind::Prism {
+                        conic,
+                        spline,
+                        args,
+                        open,
+                    },
+                    pos,
+                    mods,
+                })
+            }
             "text" => {
                 self.expect_sym('{', "after `text`")?;
                 let t = self.need("`ttf` after `text {`")?;
@@ -421,6 +464,7 @@ impl Interp {
     fn mesh2(&mut self, pos: Pos) -> Result<Object> {
         self.expect_sym('{', "after `mesh2`")?;
         let mut lists: [Option<Vec<Expr>>; 4] = [None, None, None, None];
+        let mut textures: Option<Vec<Block>> = None;
         const NAMES: [&str; 4] = [
             "vertex_vectors",
             "normal_vectors",
@@ -435,22 +479,19 @@ impl Interp {
                 }
                 self.next()?;
                 lists[k] = Some(self.list(&w)?);
-            } else if matches!(
-                w.as_str(),
-                "uv_vectors" | "uv_indices" | "texture_list" | "inside_vector"
-            ) {
+            } else if w == "texture_list" {
                 let at = self.here()?;
+                if textures.is_some() {
+                    return Err(self.err(at, "`texture_list` is given twice in this mesh2"));
+                }
+                self.next()?;
+                textures = Some(self.texture_list()?);
+            } else if matches!(w.as_str(), "uv_vectors" | "uv_indices" | "inside_vector") {
                 self.next()?;
                 if w == "inside_vector" {
                     self.value()?;
                 } else {
                     self.skip_braces()?;
-                }
-                if w == "texture_list" {
-                    return Err(self.err(
-                        at,
-                        format!("`{w}` is not in spektral's POV subset; see grammar/pov.ebnf"),
-                    ));
                 }
             } else {
                 break;
@@ -465,18 +506,71 @@ impl Interp {
             let p = self.here()?;
             return Err(self.err(p, "a mesh2 needs face_indices"));
         };
+        // Texture indices follow their face: split them off (a face keeps the count
+        // and its vector; its indices go beside it).
+        let mut faces = Vec::with_capacity(f.len());
+        let mut face_textures: Vec<Vec<Expr>> = Vec::new();
+        for (k, e) in f.into_iter().enumerate() {
+            if k > 0 && !matches!(e.kind, ExprKind::Vector(_)) {
+                let Some(last) = face_textures.last_mut() else {
+                    return Err(self.err(e.pos, "a texture index before the first face"));
+                };
+                last.push(e);
+                continue;
+            }
+            if k > 0 {
+                face_textures.push(Vec::new());
+            }
+            faces.push(e);
+        }
+        let with_indices = face_textures.iter().any(|t| !t.is_empty());
+        if with_indices && textures.is_none() {
+            let p = face_textures.iter().flatten().next().unwrap().pos;
+            return Err(self
+                .err(p, "texture indices in face_indices, but this mesh2 has no texture_list")
+                .with_hint("give the textures first: texture_list { 2, texture { ... } texture { ... } }"));
+        }
         let mods = self.modifiers("mesh2")?;
         self.expect_sym('}', "or a modifier in `mesh2`")?;
         Ok(Object {
             kind: ObjectKind::Mesh2 {
                 vertices: v,
                 normals: n.unwrap_or_default(),
-                faces: f,
+                faces,
                 normal_indices: ni.unwrap_or_default(),
+                textures: textures.unwrap_or_default(),
+                face_textures: if with_indices { face_textures } else { Vec::new() },
             },
             pos,
             mods,
         })
+    }
+
+    /// `texture_list { count, texture { … } … }` of mesh2.
+    fn texture_list(&mut self) -> Result<Vec<Block>> {
+        self.expect_sym('{', "after `texture_list`")?;
+        let cp = self.here()?;
+        let count = match self.value()? {
+            Val::F(f) => f,
+            o => {
+                return Err(self.err(cp, format!("texture_list starts with the number of textures, found a {}", o.kind())));
+            }
+        };
+        self.eat_sym(',')?;
+        let mut out = Vec::new();
+        while matches!(self.peek_word()?.as_deref(), Some("texture")) {
+            let tp = self.next()?.unwrap().pos;
+            out.push(texture(self, tp)?);
+            self.eat_sym(',')?;
+        }
+        self.expect_sym('}', "or a texture in `texture_list`")?;
+        if count != out.len() as f64 {
+            return Err(self.err(
+                cp,
+                format!("texture_list says {count} textures but lists {}", out.len()),
+            ));
+        }
+        Ok(out)
     }
 
     /// `{ count, e, e, ... }` of mesh2 (the first expression is the count). A face of
@@ -493,12 +587,8 @@ impl Interp {
                 continue;
             }
             if self.starts_expr()? && w == "face_indices" && items.len() > 1 {
-                // <a, b, c>, tex: texture_list indices after a face.
-                let p = self.here()?;
-                return Err(self.err(
-                    p,
-                    "texture indices in face_indices are not in spektral's POV subset",
-                ));
+                // <a, b, c> tex: texture_list indices after a face, commas optional.
+                continue;
             }
             self.expect_sym('}', &format!("or `,` in `{w}`"))?;
             return Ok(items);
