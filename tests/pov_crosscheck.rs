@@ -199,8 +199,8 @@ fn implicit_surfaces_match_povray() {
     let (w, h) = (128u32, 96u32);
     let dir = tmp_dir("implicit");
     let pov = PathBuf::from("scenes/pov-implicit.pov");
-    let png = povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"])
-        .unwrap_or_else(|e| panic!("{e}"));
+    let png =
+        povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"]).unwrap_or_else(|e| panic!("{e}"));
     let img = image::open(&png)
         .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
         .to_rgb32f();
@@ -211,7 +211,10 @@ fn implicit_surfaces_match_povray() {
         let max = lum.iter().cloned().fold(0.0, f64::max);
         lum.iter().map(|&v| v > 0.03 * max).collect()
     };
-    let (ma, mb) = (low_mask(&luminance(&pov_rgb)), low_mask(&luminance(&ours.mean)));
+    let (ma, mb) = (
+        low_mask(&luminance(&pov_rgb)),
+        low_mask(&luminance(&ours.mean)),
+    );
     let (v, inter, union) = iou(&ma, &mb);
     eprintln!("pov-implicit: IoU {v:.4} ({inter} / {union} lit pixels)");
     // Five shapes, each a good part of the frame: a shape left out or uncut would cost

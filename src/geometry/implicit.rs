@@ -623,7 +623,9 @@ mod agreement {
         let p = ImplicitPrim::new(surface, vec![region], DAffine3::IDENTITY, 0, false).unwrap();
         let mut rng = 12345u64;
         let mut next = || {
-            rng = rng.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            rng = rng
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (rng >> 11) as f64 / (1u64 << 53) as f64
         };
         let mut hits = 0;
@@ -652,7 +654,10 @@ mod agreement {
                         h.p
                     );
                 }
-                assert!((t - truth).abs() < 1e-3, "ray to {target:?}: {t} vs {truth}");
+                assert!(
+                    (t - truth).abs() < 1e-3,
+                    "ray to {target:?}: {t} vs {truth}"
+                );
             } else {
                 assert!(t.is_infinite(), "ray to {target:?}: {t}, none expected");
             }

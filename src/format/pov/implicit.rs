@@ -221,7 +221,9 @@ impl Lowerer<'_> {
                     .err(
                         ctx,
                         pos,
-                        format!("`{what}` by this object: spektral clips by spheres, boxes and planes"),
+                        format!(
+                            "`{what}` by this object: spektral clips by spheres, boxes and planes"
+                        ),
                     )
                     .with_hint("clip by a box or sphere around the part to keep"));
             }

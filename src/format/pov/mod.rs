@@ -16,7 +16,9 @@
 //! - `camera`: the camera block → the IR sensor;
 //! - `light`: `light_source` → point, spot and directional emitters;
 //! - `object`: primitives, meshes, unions and their modifiers → POV-space objects, and
-//!   their IR shapes (tessellated by `geometry::tessellate`);
+//!   their IR shapes (tessellated by `geometry::tessellate`); `implicit`: quadric, cubic,
+//!   quartic, poly, superellipsoid and their clips → `ir::Implicit`; `prism`: prisms as
+//!   meshes (swept by `text`'s extrusion);
 //! - `flatten`: transforms, and the object tree → the IR's shapes and emitters;
 //! - `convention`: the POV ↔ physical conventions below that reader and writer share.
 //!

@@ -758,7 +758,10 @@ impl<'o> Lowerer<'o> {
                 return Err(self.err(
                     ctx,
                     idx[0].pos,
-                    format!("a face takes one texture index or three (one per corner), found {}", idx.len()),
+                    format!(
+                        "a face takes one texture index or three (one per corner), found {}",
+                        idx.len()
+                    ),
                 ));
             }
             let t = match idx.first() {
@@ -768,7 +771,10 @@ impl<'o> Lowerer<'o> {
                         return Err(self.err(
                             ctx,
                             e.pos,
-                            format!("texture index {v} is not one of the {} textures of texture_list", tex.len()),
+                            format!(
+                                "texture index {v} is not one of the {} textures of texture_list",
+                                tex.len()
+                            ),
                         ));
                     }
                     blended |= idx.len() == 3;

@@ -54,7 +54,11 @@ impl Lowerer<'_> {
             ));
         }
         if h1 == h2 {
-            return Err(self.err(ctx, args[1].pos, "prism: the two heights are equal (a flat prism)"));
+            return Err(self.err(
+                ctx,
+                args[1].pos,
+                "prism: the two heights are equal (a flat prism)",
+            ));
         }
         let mut points = Vec::with_capacity(pts.len());
         for e in pts {
@@ -68,7 +72,10 @@ impl Lowerer<'_> {
                     return Err(self.err(
                         ctx,
                         args[2].pos,
-                        format!("a bezier_spline prism takes four points per segment, found {}", points.len()),
+                        format!(
+                            "a bezier_spline prism takes four points per segment, found {}",
+                            points.len()
+                        ),
                     ));
                 }
                 bezier_contours(&points)
@@ -128,7 +135,12 @@ impl Lowerer<'_> {
     }
 
     /// Sub-polygons of a linear_spline: each ends where a point repeats its first.
-    fn linear_contours(&mut self, ctx: &Ctx, pos: Pos, points: &[DVec2]) -> Result<Vec<Vec<DVec2>>> {
+    fn linear_contours(
+        &mut self,
+        ctx: &Ctx,
+        pos: Pos,
+        points: &[DVec2],
+    ) -> Result<Vec<Vec<DVec2>>> {
         let mut out = Vec::new();
         let mut cur: Vec<DVec2> = Vec::new();
         for &q in points {
@@ -161,7 +173,9 @@ fn bezier_contours(points: &[DVec2]) -> Vec<Vec<DVec2>> {
         for k in 0..BEZIER_STEPS {
             let t = k as f64 / BEZIER_STEPS as f64;
             let u = 1.0 - t;
-            cur.push(a * (u * u * u) + b * (3.0 * u * u * t) + c * (3.0 * u * t * t) + d * (t * t * t));
+            cur.push(
+                a * (u * u * u) + b * (3.0 * u * u * t) + c * (3.0 * u * t * t) + d * (t * t * t),
+            );
         }
         if d == first {
             out.push(std::mem::take(&mut cur));
@@ -184,10 +198,22 @@ mod tests {
         let k = 0.5523;
         let q = |x: f64, y: f64| DVec2::new(x, y);
         let pts = [
-            q(1.0, 0.0), q(1.0, k), q(k, 1.0), q(0.0, 1.0),
-            q(0.0, 1.0), q(-k, 1.0), q(-1.0, k), q(-1.0, 0.0),
-            q(-1.0, 0.0), q(-1.0, -k), q(-k, -1.0), q(0.0, -1.0),
-            q(0.0, -1.0), q(k, -1.0), q(1.0, -k), q(1.0, 0.0),
+            q(1.0, 0.0),
+            q(1.0, k),
+            q(k, 1.0),
+            q(0.0, 1.0),
+            q(0.0, 1.0),
+            q(-k, 1.0),
+            q(-1.0, k),
+            q(-1.0, 0.0),
+            q(-1.0, 0.0),
+            q(-1.0, -k),
+            q(-k, -1.0),
+            q(0.0, -1.0),
+            q(0.0, -1.0),
+            q(k, -1.0),
+            q(1.0, -k),
+            q(1.0, 0.0),
         ];
         let c = bezier_contours(&pts);
         assert_eq!(c.len(), 1);

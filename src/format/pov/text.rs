@@ -137,7 +137,14 @@ pub(super) fn text_mesh(
                     .collect()
             })
             .collect();
-        extrude(&contours, pen.z, thickness, false, &mut positions, &mut indices);
+        extrude(
+            &contours,
+            pen.z,
+            thickness,
+            false,
+            &mut positions,
+            &mut indices,
+        );
         pen.x += face.glyph_hor_advance(gid).unwrap_or(0) as f64 * scale;
     }
     Ok((positions, indices, missing))

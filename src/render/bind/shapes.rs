@@ -218,12 +218,7 @@ fn geometry(
         ir::ShapeKind::SdfGrid { path, smooth } => {
             sdf_voxels(shape, path, *smooth, id, recentre, files, prims)?
         }
-        ir::ShapeKind::Implicit(imp) => prims.push(implicit_prim(
-            shape,
-            imp,
-            id,
-            recentre,
-        )?),
+        ir::ShapeKind::Implicit(imp) => prims.push(implicit_prim(shape, imp, id, recentre)?),
         ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
             PatchKind::Cylinder,
             to_world,
@@ -288,9 +283,7 @@ fn implicit_prim(
         ir::ImplicitSurface::Polynomial { terms } => implicit::Surface::Polynomial {
             terms: terms.clone(),
         },
-        &ir::ImplicitSurface::Superellipsoid { e, n } => {
-            implicit::Surface::Superellipsoid { e, n }
-        }
+        &ir::ImplicitSurface::Superellipsoid { e, n } => implicit::Surface::Superellipsoid { e, n },
     };
     let regions = imp
         .clips

@@ -310,7 +310,11 @@ impl Interp {
             }
             Arg::Objects => {
                 self.expect_sym('{', &format!("after `{w}`"))?;
-                let other = if w == "clipped_by" { "bounded_by" } else { "clipped_by" };
+                let other = if w == "clipped_by" {
+                    "bounded_by"
+                } else {
+                    "clipped_by"
+                };
                 if self.peek_word()?.as_deref() == Some(other) {
                     self.next()?;
                     self.expect_sym('}', &format!("after `{other}`"))?;

@@ -527,8 +527,13 @@ impl Interp {
         if with_indices && textures.is_none() {
             let p = face_textures.iter().flatten().next().unwrap().pos;
             return Err(self
-                .err(p, "texture indices in face_indices, but this mesh2 has no texture_list")
-                .with_hint("give the textures first: texture_list { 2, texture { ... } texture { ... } }"));
+                .err(
+                    p,
+                    "texture indices in face_indices, but this mesh2 has no texture_list",
+                )
+                .with_hint(
+                    "give the textures first: texture_list { 2, texture { ... } texture { ... } }",
+                ));
         }
         let mods = self.modifiers("mesh2")?;
         self.expect_sym('}', "or a modifier in `mesh2`")?;
@@ -539,7 +544,11 @@ impl Interp {
                 faces,
                 normal_indices: ni.unwrap_or_default(),
                 textures: textures.unwrap_or_default(),
-                face_textures: if with_indices { face_textures } else { Vec::new() },
+                face_textures: if with_indices {
+                    face_textures
+                } else {
+                    Vec::new()
+                },
             },
             pos,
             mods,
@@ -553,7 +562,13 @@ impl Interp {
         let count = match self.value()? {
             Val::F(f) => f,
             o => {
-                return Err(self.err(cp, format!("texture_list starts with the number of textures, found a {}", o.kind())));
+                return Err(self.err(
+                    cp,
+                    format!(
+                        "texture_list starts with the number of textures, found a {}",
+                        o.kind()
+                    ),
+                ));
             }
         };
         self.eat_sym(',')?;
