@@ -216,6 +216,10 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         ir::ShapeKind::SdfGrid { .. } => "sdfgrid",
         ir::ShapeKind::Curve { bspline: false, .. } => "linearcurve",
         ir::ShapeKind::Curve { bspline: true, .. } => "bsplinecurve",
+        ir::ShapeKind::Implicit(ref i) => match i.surface {
+            ir::ImplicitSurface::Polynomial { .. } => "implicit polynomial",
+            ir::ImplicitSurface::Superellipsoid { .. } => "superellipsoid",
+        },
         ir::ShapeKind::Mesh(_) => "inline mesh",
     });
     let _ = writeln!(s, "shapes      {}", count(shape_kinds));

@@ -230,6 +230,7 @@ impl Accel {
                     Primitive::Patch(p) => p.intersect(&local),
                     Primitive::SdfVoxel(v) => v.intersect(&local),
                     Primitive::Curve(c) => c.intersect(&local),
+                    Primitive::Implicit(s) => s.intersect(&local),
                 };
                 if t < best_t {
                     best_t = t;
@@ -253,6 +254,7 @@ impl Accel {
             Primitive::Patch(p) => p.surface_hit(&found, best_t),
             Primitive::SdfVoxel(v) => v.surface_hit(&found, best_t),
             Primitive::Curve(c) => c.surface_hit(&found, best_t),
+            Primitive::Implicit(s) => s.surface_hit(&found, best_t),
         })
     }
 
@@ -280,6 +282,7 @@ impl Accel {
                         Primitive::Patch(p) => p.intersect(ray),
                         Primitive::SdfVoxel(v) => v.intersect(ray),
                         Primitive::Curve(c) => c.intersect(ray),
+                        Primitive::Implicit(s) => s.intersect(ray),
                     };
                     if t * self.inv_scale < bvh_ray.tmax {
                         miss = false;

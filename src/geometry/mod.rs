@@ -4,6 +4,7 @@
 
 mod bvh;
 pub mod curve;
+pub mod implicit;
 pub mod mesh;
 pub mod ply;
 mod primitive;

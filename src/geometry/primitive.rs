@@ -3,6 +3,7 @@
 //! affine `to_world` (including non-uniform scale) is exact.
 
 use super::curve::CurvePiece;
+use super::implicit::ImplicitPrim;
 use super::sdfgrid::SdfVoxel;
 use super::{AreaSample, Frame, Ray, SurfaceHit};
 use crate::sample::{
@@ -22,6 +23,8 @@ pub enum Primitive {
     /// A segment (or a piece of one) of a `linearcurve` or `bsplinecurve`
     /// (src/geometry/curve.rs).
     Curve(CurvePiece),
+    /// An implicit surface, whole (src/geometry/implicit.rs).
+    Implicit(Box<ImplicitPrim>),
 }
 
 #[derive(Clone, Debug)]
@@ -427,6 +430,7 @@ impl Primitive {
             Primitive::Patch(p) => p.shape,
             Primitive::SdfVoxel(v) => v.sdf.shape,
             Primitive::Curve(c) => c.shape(),
+            Primitive::Implicit(s) => s.shape,
         }
     }
 
@@ -435,6 +439,8 @@ impl Primitive {
             Primitive::Triangle(t) => t.area(),
             // Mitsuba's sdfgrid and curves report no area and cannot emit.
             Primitive::SdfVoxel(_) | Primitive::Curve(_) => 0.0,
+            // Implicit surfaces cannot emit either (bind refuses an emitter on them).
+            Primitive::Implicit(_) => 0.0,
             Primitive::Patch(p) => p.area,
         }
     }
@@ -443,6 +449,7 @@ impl Primitive {
         match self {
             Primitive::Triangle(t) => t.sample_area(u),
             Primitive::Patch(p) => p.sample_area(u),
+            Primitive::Implicit(s) => s.sample_area(u),
             // Never drawn (neither an sdfgrid nor a curve carries an emitter): a zero
             // density says so.
             Primitive::SdfVoxel(_) | Primitive::Curve(_) => {
@@ -466,6 +473,7 @@ impl Primitive {
             Primitive::Patch(p) => p.world_bounds(),
             Primitive::SdfVoxel(v) => v.bounds(),
             Primitive::Curve(c) => c.bounds(),
+            Primitive::Implicit(s) => s.bounds(),
         }
     }
 }
