@@ -215,6 +215,12 @@ GOLDEN = {
         k=32,
         deps=["scenes/golden/volumes/density.vol", "scenes/golden/volumes/albedo-rgb.vol"],
     ),
+    # Sensors: the meters record one pixel (many samples, cheap); batch lays out three cameras
+    "sensor-radiancemeter": dict(spp=8192, k=32),
+    "sensor-irradiancemeter": dict(spp=8192, k=32),
+    "sensor-distant": dict(spp=8192, k=32),
+    "sensor-distant-sphere": dict(spp=8192, k=32),
+    "sensor-batch": dict(spp=64, k=32),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),

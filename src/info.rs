@@ -121,6 +121,41 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         } => format!(
             "thinlens, fov_x {fov_x:.3}°, aperture_radius {aperture_radius}, focus_distance {focus_distance}"
         ),
+        ir::SensorKind::RadianceMeter => {
+            let o = scene.sensor.to_world.w_axis.truncate();
+            let d = scene.sensor.to_world.z_axis.truncate().normalize();
+            format!(
+                "radiancemeter at ({}, {}, {}) looking along ({:.4}, {:.4}, {:.4})",
+                o.x, o.y, o.z, d.x, d.y, d.z
+            )
+        }
+        ir::SensorKind::IrradianceMeter { ref shape } => format!(
+            "irradiancemeter on shape {} ({})",
+            shape.kind.plugin_name(),
+            shape.span
+        ),
+        ir::SensorKind::Distant { ref target } => {
+            let d = scene.sensor.to_world.z_axis.truncate().normalize();
+            let aim = match target {
+                ir::DistantTarget::BoundingSphere => {
+                    "the scene's bounding sphere".to_string()
+                }
+                ir::DistantTarget::Point(p) => format!("the point ({}, {}, {})", p.x, p.y, p.z),
+                ir::DistantTarget::Shape(s) => format!("shape {}", s.kind.plugin_name()),
+            };
+            format!(
+                "distant, rays along ({:.4}, {:.4}, {:.4}) aimed at {aim}",
+                d.x, d.y, d.z
+            )
+        }
+        ir::SensorKind::Batch { ref sensors } => {
+            let names: Vec<&str> = sensors.iter().map(|s| s.kind.plugin_name()).collect();
+            format!(
+                "batch of {} side by side: {}",
+                sensors.len(),
+                names.join(", ")
+            )
+        }
     };
     let _ = writeln!(s, "sensor      {sensor}");
     let _ = writeln!(

@@ -146,3 +146,52 @@ fn cornell_box_noise_is_within_one_and_a_half_of_mitsubas() {
         "spektral's relMSE is {mean_ratio:.3}× Mitsuba's"
     );
 }
+
+/// The measuring sensors record one value (one pixel, or the 2×2 quarters of an irradiance
+/// meter's shape): each is judged at 262144 spp in 32 independent batches against Mitsuba's
+/// 262144, the tolerance from their spread and the reference's variance (design.md §5), and
+/// the same value 3% brighter must fail, so the test can see an error of that size (its
+/// image mean's standard error is at most 0.3%).
+#[test]
+fn meters_match_mitsuba_and_a_three_percent_error_fails() {
+    const SPP: u32 = 262_144;
+    let m = manifest();
+    for name in [
+        "sensor-radiancemeter",
+        "sensor-irradiancemeter",
+        "sensor-distant",
+        "sensor-distant-sphere",
+    ] {
+        let s = scene(&m, name);
+        let v = judge_or_dump(&m, s, SPP);
+        assert!(v.passed(), "{name} does not match Mitsuba");
+        let biased = reference::judge(&m, s, SPP, 17, 1.03).unwrap();
+        eprintln!("×1.03 {}", biased.summary());
+        assert!(
+            biased.means.iter().all(|t| !t.passed),
+            "{name}: a 3% brighter value passed the image-mean test"
+        );
+    }
+}
+
+/// `batch` lays its sensors out side by side in file order: the image passes against
+/// Mitsuba's, and its three 32-pixel column blocks differ (each block is its own view).
+#[test]
+fn batch_lays_out_its_sensors_as_mitsuba() {
+    let m = manifest();
+    let v = judge_or_dump(&m, scene(&m, "sensor-batch"), 128);
+    assert!(v.passed());
+    let nc = v.channels.len();
+    let block_mean = |k: usize| {
+        let mut sum = 0.0;
+        for y in 0..v.height as usize {
+            for x in 32 * k..32 * (k + 1) {
+                sum += v.ours[(y * v.width as usize + x) * nc];
+            }
+        }
+        sum / (32.0 * v.height as f64)
+    };
+    let means = [block_mean(0), block_mean(1), block_mean(2)];
+    eprintln!("block means (R): {means:?}");
+    assert!((means[0] - means[1]).abs() > 0.01 && (means[1] - means[2]).abs() > 0.01);
+}

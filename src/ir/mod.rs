@@ -176,7 +176,7 @@ impl Integrator {
     }
 }
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Sensor {
     pub kind: SensorKind,
     /// Camera to world. Camera space: +z forward, +y up, +x to the image's left (Mitsuba).
@@ -217,6 +217,47 @@ pub enum SensorKind {
         aperture_radius: f64,
         focus_distance: f64,
     },
+    /// Mitsuba's `radiancemeter`: the radiance arriving at the camera-space origin along
+    /// +z (`to_world` places it; Mitsuba's `origin`/`direction` are read into it), on a 1×1 film.
+    RadianceMeter,
+    /// Mitsuba's `irradiancemeter`: the irradiance on `shape`'s surface, a point drawn
+    /// uniformly by area per sample (the film position picks it) and a cosine-weighted
+    /// direction about its normal; `shape` is the shape the meter is a child of (its
+    /// geometry only matters here; a scene-level one is also among the scene's shapes).
+    IrradianceMeter { shape: Box<Shape> },
+    /// Mitsuba's `distant`: the radiance leaving the scene along −z of `to_world` (the
+    /// sensor looks along +z), averaged over where its parallel rays aim; on a 1×1 film.
+    Distant { target: DistantTarget },
+    /// Mitsuba's `batch`: the film split into `sensors.len()` equal columns, the k-th
+    /// rendered by the k-th sensor as if its film were one column wide (its own film,
+    /// sampler and shutter are superseded by the batch's).
+    Batch { sensors: Vec<Sensor> },
+}
+
+impl SensorKind {
+    /// Mitsuba's plugin name.
+    pub fn plugin_name(&self) -> &'static str {
+        match self {
+            SensorKind::Perspective { .. } => "perspective",
+            SensorKind::Orthographic => "orthographic",
+            SensorKind::ThinLens { .. } => "thinlens",
+            SensorKind::RadianceMeter => "radiancemeter",
+            SensorKind::IrradianceMeter { .. } => "irradiancemeter",
+            SensorKind::Distant { .. } => "distant",
+            SensorKind::Batch { .. } => "batch",
+        }
+    }
+}
+
+/// Where a `distant` sensor's rays aim.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DistantTarget {
+    /// Uniformly over the cross-section of the scene's bounding sphere.
+    BoundingSphere,
+    /// Every ray through this point (world space).
+    Point(DVec3),
+    /// Points drawn uniformly by area on this shape (not part of the scene).
+    Shape(Box<Shape>),
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -365,7 +406,7 @@ impl SamplerKind {
     }
 }
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Shape {
     pub kind: ShapeKind,
     pub to_world: DMat4,
@@ -420,6 +461,23 @@ pub enum ShapeKind {
     /// A triangle mesh given inline (POV-Ray's triangle, mesh, mesh2; tessellated
     /// primitives), in local space. `normals` is empty or one per position.
     Mesh(InlineMesh),
+}
+
+impl ShapeKind {
+    /// Mitsuba's plugin name (an inline mesh is written as `obj`).
+    pub fn plugin_name(&self) -> &'static str {
+        match self {
+            ShapeKind::Sphere => "sphere",
+            ShapeKind::Rectangle => "rectangle",
+            ShapeKind::Cube => "cube",
+            ShapeKind::Disk => "disk",
+            ShapeKind::Obj { .. } | ShapeKind::Mesh(_) => "obj",
+            ShapeKind::Ply { .. } => "ply",
+            ShapeKind::Serialized { .. } => "serialized",
+            ShapeKind::Cylinder => "cylinder",
+            ShapeKind::SdfGrid { .. } => "sdfgrid",
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]

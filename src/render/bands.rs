@@ -4,13 +4,13 @@
 //! splatted through the film's filter like the image. Three bands share an image; the
 //! colour image is kept too, for the preview PNG.
 
-use super::{Channels, ExtraImage, RenderOptions, RenderResult, World, render_images};
+use super::{Channels, ExtraImage, RenderOptions, RenderResult, World, render_images_weighted};
 use crate::spectral::{N_WAVELENGTHS, cie};
 
 pub fn render(world: &World, opts: &RenderOptions, control: &super::Control) -> RenderResult {
     let bands = &world.bands;
     let groups = bands.len().div_ceil(3);
-    let (images, stats) = render_images(world, opts, control, 1 + groups, |ray, wl, rng, out| {
+    let (images, stats) = render_images_weighted(world, opts, control, 1 + groups, 1 + groups, |ray, wl, rng, out| {
         let (l, alpha) = world.radiance(&world.integrator, ray, wl, rng);
         out[0] = (cie::spectrum_to_xyz(l, wl), alpha);
         let w = wl.weights();

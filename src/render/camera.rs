@@ -1,9 +1,11 @@
 //! Cameras: perspective (pinhole), orthographic and thin lens, as Mitsuba's sensors of those
-//! names. Camera space follows Mitsuba: +z forward, +y up, +x toward the image's left; film
+//! names, the measuring sensors of [`super::meter`], and `batch` (several cameras side by
+//! side on one film). Camera space follows Mitsuba: +z forward, +y up, +x toward the image's left; film
 //! position (0,0) is the top-left corner of the rendered window, which `film_offset` (a
 //! crop window's corner, plus a perspective camera's principal point offset) places on the
 //! full film the field of view spans.
 
+use super::meter::{Distant, IrradianceMeter, RadianceMeter};
 use crate::geometry::Ray;
 use crate::sample::square_to_uniform_disk_concentric;
 use glam::{Affine3A, Vec2, Vec3, Vec3A};
@@ -14,13 +16,22 @@ pub enum Camera {
     Perspective(PerspectiveCamera),
     Orthographic(OrthographicCamera),
     ThinLens(ThinLensCamera),
+    RadianceMeter(RadianceMeter),
+    IrradianceMeter(IrradianceMeter),
+    Distant(Distant),
+    Batch(BatchCamera),
 }
 
 impl Camera {
-    /// Whether `generate_ray` reads its aperture sample (only the thin lens does; the
-    /// others draw no extra random numbers, so their sample streams stay as they were).
+    /// Whether `sample_ray` reads its aperture sample (the thin lens, the irradiance meter
+    /// and the distant sensor, as in Mitsuba; the others draw no extra random numbers, so
+    /// their sample streams stay as they were).
     pub fn needs_aperture_sample(&self) -> bool {
-        matches!(self, Camera::ThinLens(_))
+        match self {
+            Camera::ThinLens(_) | Camera::IrradianceMeter(_) | Camera::Distant(_) => true,
+            Camera::Batch(b) => b.cameras.iter().any(Camera::needs_aperture_sample),
+            _ => false,
+        }
     }
 
     /// The camera's up direction (+y of camera space) in world space, not normalised: the
@@ -30,17 +41,27 @@ impl Camera {
             Camera::Perspective(c) => &c.to_world,
             Camera::Orthographic(c) => &c.to_world,
             Camera::ThinLens(c) => &c.pinhole.to_world,
+            Camera::RadianceMeter(m) => return m.up(),
+            Camera::Distant(d) => return d.up(),
+            Camera::IrradianceMeter(_) => return Vec3::Y,
+            Camera::Batch(b) => return b.cameras[0].up(),
         };
         Vec3::from(to_world.transform_vector3a(Vec3A::Y))
     }
 
-    /// Moves the rendered window on the film: window position p is film position
-    /// p + `offset` (pixels of the full film).
+    /// Moves the rendered window on the film by `offset` (pixels of the full film): window
+    /// position p becomes film position p + `offset` (offsets add up: a crop window's corner
+    /// and a principal point offset). The meters and `batch` take film positions
+    /// relative to the window, as Mitsuba's do, and ignore it.
     pub fn with_film_offset(mut self, offset: Vec2) -> Self {
         match &mut self {
-            Camera::Perspective(c) => c.film_offset = offset,
-            Camera::Orthographic(c) => c.film_offset = offset,
-            Camera::ThinLens(c) => c.pinhole.film_offset = offset,
+            Camera::Perspective(c) => c.film_offset += offset,
+            Camera::Orthographic(c) => c.film_offset += offset,
+            Camera::ThinLens(c) => c.pinhole.film_offset += offset,
+            Camera::RadianceMeter(_)
+            | Camera::IrradianceMeter(_)
+            | Camera::Distant(_)
+            | Camera::Batch(_) => {}
         }
         self
     }
@@ -49,11 +70,56 @@ impl Camera {
     /// the point on a thin lens.
     #[inline]
     pub fn generate_ray(&self, film: Vec2, aperture: Vec2) -> Ray {
+        self.sample_ray(film, aperture).0
+    }
+
+    /// The ray for window position `film` (pixels) and `aperture` ∈ [0,1)², and the weight
+    /// its radiance is multiplied by on the film (π for the irradiance meter, else 1).
+    #[inline]
+    pub fn sample_ray(&self, film: Vec2, aperture: Vec2) -> (Ray, f32) {
         match self {
-            Camera::Perspective(c) => c.generate_ray(film),
-            Camera::Orthographic(c) => c.generate_ray(film),
-            Camera::ThinLens(c) => c.generate_ray(film, aperture),
+            Camera::Perspective(c) => (c.generate_ray(film), 1.0),
+            Camera::Orthographic(c) => (c.generate_ray(film), 1.0),
+            Camera::ThinLens(c) => (c.generate_ray(film, aperture), 1.0),
+            Camera::RadianceMeter(m) => m.sample_ray(),
+            Camera::IrradianceMeter(m) => m.sample_ray(film, aperture),
+            Camera::Distant(d) => d.sample_ray(aperture),
+            Camera::Batch(b) => b.sample_ray(film, aperture),
         }
+    }
+}
+
+/// Mitsuba's `batch`: the window split into equal columns, column k seen by camera k as if
+/// it were that camera's whole film (each camera is built for a film one column wide and
+/// the window's height).
+#[derive(Clone, Debug)]
+pub struct BatchCamera {
+    cameras: Vec<Camera>,
+    window: Vec2,
+    column: Vec2,
+}
+
+impl BatchCamera {
+    /// `cameras` (at least one), each made for a `column_width` × `height` film; the
+    /// rendered window is `window` pixels.
+    pub fn new(cameras: Vec<Camera>, column_width: u32, height: u32, window: (u32, u32)) -> Self {
+        assert!(!cameras.is_empty(), "a batch sensor holds a camera");
+        BatchCamera {
+            cameras,
+            window: Vec2::new(window.0 as f32, window.1 as f32),
+            column: Vec2::new(column_width as f32, height as f32),
+        }
+    }
+
+    fn sample_ray(&self, film: Vec2, aperture: Vec2) -> (Ray, f32) {
+        let n = self.cameras.len();
+        // As Mitsuba: the fraction across the window picks the camera, and what is left
+        // of it is the position across that camera's film.
+        let u = film / self.window;
+        let x = u.x * n as f32;
+        let k = (x.max(0.0) as usize).min(n - 1);
+        let sub = Vec2::new(x - k as f32, u.y) * self.column;
+        self.cameras[k].sample_ray(sub, aperture)
     }
 }
 

@@ -10,6 +10,7 @@ pub mod camera;
 pub mod direct;
 pub mod emitter;
 pub mod medium;
+pub mod meter;
 pub mod parts;
 pub mod path;
 pub mod polarization;
@@ -317,6 +318,20 @@ pub(crate) fn render_images(
     n: usize,
     sample: impl Fn(crate::geometry::Ray, &mut Wavelengths, &mut SampleStream, &mut [Splat]) + Sync,
 ) -> (Vec<FilmImage>, RenderStats) {
+    render_images_weighted(world, opts, control, n, 1, sample)
+}
+
+/// [`render_images`] where the first `film_images` images are the film's own channels,
+/// which the sensor's ray weight scales (Mitsuba scales what the integrator returns, not
+/// its extra outputs).
+pub(crate) fn render_images_weighted(
+    world: &World,
+    opts: &RenderOptions,
+    control: &Control,
+    n: usize,
+    film_images: usize,
+    sample: impl Fn(crate::geometry::Ray, &mut Wavelengths, &mut SampleStream, &mut [Splat]) + Sync,
+) -> (Vec<FilmImage>, RenderStats) {
     let start = Instant::now();
     let (w, h) = (world.film.width, world.film.height);
     let filter = world.film.reconstruction_filter();
@@ -401,8 +416,13 @@ pub(crate) fn render_images(
                         } else {
                             Vec2::ZERO
                         };
-                        let ray = world.camera.generate_ray(pos, aperture);
+                        let (ray, weight) = world.camera.sample_ray(pos, aperture);
                         sample(ray, &mut wl, &mut rng, &mut out);
+                        if weight != 1.0 {
+                            for (v, _) in &mut out[..film_images] {
+                                *v = v.map(|c| c * weight);
+                            }
+                        }
                         if out
                             .iter()
                             .all(|(v, a)| v.iter().all(|v| v.is_finite()) && a.is_finite())

@@ -58,6 +58,9 @@ pub(crate) enum Object {
     Bsdf(Bsdf),
     Emitter(Emitter),
     Shape(Box<Shape>),
+    /// A shape with a `<sensor>` child (an `irradiancemeter`, whose kind holds a copy of
+    /// the shape): the shape belongs to the scene, the sensor is one of the scene's sensors.
+    SensorShape(Box<Shape>, Box<Sensor>),
     /// A `shapegroup`: shapes that only appear through instances.
     ShapeGroup(Vec<Shape>),
     /// An `instance` of a shape group: the group's shapes, placed (flattened).
@@ -78,7 +81,7 @@ impl Object {
         match self {
             Object::Bsdf(_) => "bsdf",
             Object::Emitter(_) => "emitter",
-            Object::Shape(_) | Object::Instances(_) => "shape",
+            Object::Shape(_) | Object::SensorShape(..) | Object::Instances(_) => "shape",
             Object::ShapeGroup(_) => "shapegroup",
             Object::Film(_) => "film",
             Object::Sampler(_) => "sampler",

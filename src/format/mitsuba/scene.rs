@@ -190,6 +190,7 @@ impl<'d> Lowerer<'d> {
                         && !matches!(
                             o,
                             Object::Shape(_)
+                                | Object::SensorShape(..)
                                 | Object::Instances(_)
                                 | Object::Sensor(_)
                                 | Object::Integrator(_)
@@ -224,10 +225,21 @@ impl<'d> Lowerer<'d> {
                     integrator = Some((i, span));
                 }
                 Object::Sensor(s) => {
+                    sensor::check_placed(&s)?;
                     // Mitsuba renders the first sensor unless told otherwise.
                     if sensor.is_none() {
                         sensor = Some(*s);
                     }
+                }
+                Object::SensorShape(mut shape, s) => {
+                    // Sensors count in file order, a shape's among them.
+                    if sensor.is_none() {
+                        sensor = Some(*s);
+                    }
+                    if matches!(&shape.emitter, Some(e) if !matches!(e, Emitter::Area { .. })) {
+                        add_emitter(&mut emitters, shape.emitter.take().unwrap())?;
+                    }
+                    shapes.push(*shape)
                 }
                 Object::Shape(mut s) => {
                     // A non-area emitter inside a shape lights the scene on its own (Mitsuba).

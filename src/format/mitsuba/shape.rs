@@ -8,7 +8,7 @@ use super::transform::{coordinate_system_first, scale, translate};
 use super::write::{Writer, esc, path_text};
 use super::xml::{Node, resolve_file};
 use crate::diag::{Diagnostic, Result, Span};
-use crate::ir::{Bsdf, Emitter, Shape, ShapeKind, SpectrumDesc};
+use crate::ir::{Bsdf, Emitter, SensorKind, Shape, ShapeKind, SpectrumDesc};
 use glam::{DMat3, DMat4, DVec3, DVec4};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -32,12 +32,26 @@ pub(crate) const PLUGINS: &[(&str, Reader<Object>)] = &[
 ];
 
 fn shape_object(props: &Props, site: &Site, ty: &str) -> Result<Object> {
-    Ok(Object::Shape(Box::new(shape(
-        props,
-        site.node,
-        ty,
-        site.search_paths,
-    )?)))
+    // Mitsuba 3.9.1: a shape holds at most one sensor; an irradiance meter measures on it.
+    let sensor = match props.single_object("sensor")? {
+        Some((Object::Sensor(s), _)) => Some(s.clone()),
+        _ => None,
+    };
+    let shape = shape(props, site.node, ty, site.search_paths)?;
+    Ok(match sensor {
+        None => Object::Shape(Box::new(shape)),
+        Some(mut sensor) => {
+            if let SensorKind::IrradianceMeter { shape: on } = &mut sensor.kind {
+                **on = Shape {
+                    // The meter needs the surface only.
+                    bsdf: None,
+                    emitter: None,
+                    ..shape.clone()
+                };
+            }
+            Object::SensorShape(Box::new(shape), sensor)
+        }
+    })
 }
 
 fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Result<Shape> {
@@ -72,6 +86,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
         "flip_normals",
         "a bsdf",
         "an emitter",
+        "a sensor",
         "interior",
         "exterior",
     ];
@@ -273,6 +288,12 @@ fn shapegroup(props: &Props) -> Result<Vec<Shape>> {
                 }
                 out.push((**s).clone())
             }
+            Object::SensorShape(..) => {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    "a shapegroup cannot hold a shape with a sensor (Mitsuba does not instance sensors)",
+                ));
+            }
             _ => {
                 return Err(Diagnostic::at(
                     &p.span,
@@ -301,6 +322,13 @@ fn merge(props: &Props) -> Result<Vec<Shape>> {
         match o {
             Object::Shape(s) => out.push((**s).clone()),
             Object::Instances(v) => out.extend(v.iter().cloned()),
+            Object::SensorShape(_, sensor) => {
+                return Err(Diagnostic::at(
+                    &sensor.span,
+                    "a sensor inside a merged shape is not supported in spektral",
+                )
+                .with_hint("move the shape with the sensor out of the merge"));
+            }
             _ => {}
         }
     }
@@ -375,6 +403,17 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
 
 impl Writer<'_> {
     pub(crate) fn shape(&mut self, s: &Shape) -> Result<()> {
+        self.shape_named(s, None, None)
+    }
+
+    /// A shape element, with a `name` (a distant sensor's target) and the sensor it
+    /// carries (an irradiance meter), if any.
+    pub(crate) fn shape_named(
+        &mut self,
+        s: &Shape,
+        name: Option<&str>,
+        sensor: Option<&crate::ir::Sensor>,
+    ) -> Result<()> {
         let span = &s.span;
         let ty = match &s.kind {
             ShapeKind::Sphere => "sphere",
@@ -388,6 +427,9 @@ impl Writer<'_> {
             ShapeKind::SdfGrid { .. } => "sdfgrid",
         };
         let mut head = format!("<shape type=\"{ty}\"");
+        if let Some(name) = name {
+            let _ = write!(head, " name=\"{}\"", esc(name));
+        }
         let mut dropped_id = None;
         if let Some(id) = &s.id {
             if self.ids.insert(id.clone()) {
@@ -520,6 +562,9 @@ impl Writer<'_> {
             }
         }
         self.shape_media_refs(&s.media);
+        if let Some(sensor) = sensor {
+            self.sensor(sensor)?;
+        }
         self.close("shape");
         Ok(())
     }

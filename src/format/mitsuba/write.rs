@@ -271,7 +271,14 @@ impl Writer<'_> {
         self.open("<scene version=\"3.0.0\">");
         self.integrator(&scene.integrator)?;
         self.media(scene)?;
-        self.sensor(&scene.sensor)?;
+        // An irradiance meter is written inside the shape it measures on.
+        let mut meter = match &scene.sensor.kind {
+            crate::ir::SensorKind::IrradianceMeter { shape } => Some(shape.as_ref()),
+            _ => {
+                self.sensor(&scene.sensor)?;
+                None
+            }
+        };
         let mut constant: Option<&Span> = None;
         for e in &scene.emitters {
             match e {
@@ -300,7 +307,16 @@ impl Writer<'_> {
             self.emitter(e)?;
         }
         for s in &scene.shapes {
-            self.shape(s)?;
+            if meter.is_some_and(|m| m.span == s.span && m.kind == s.kind) {
+                meter = None;
+                self.shape_named(s, None, Some(&scene.sensor))?;
+            } else {
+                self.shape(s)?;
+            }
+        }
+        if let Some(m) = meter {
+            // A meter whose shape is not among the scene's (not from a Mitsuba file).
+            self.shape_named(m, None, Some(&scene.sensor))?;
         }
         self.close("scene");
         Ok(())

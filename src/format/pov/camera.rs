@@ -353,6 +353,22 @@ impl W {
                     "an orthographic sensor has no POV-Ray translation yet",
                 ));
             }
+            SensorKind::RadianceMeter
+            | SensorKind::IrradianceMeter { .. }
+            | SensorKind::Distant { .. }
+            | SensorKind::Batch { .. } => {
+                let name = match s.kind {
+                    SensorKind::RadianceMeter => "radiancemeter",
+                    SensorKind::IrradianceMeter { .. } => "irradiancemeter",
+                    SensorKind::Distant { .. } => "distant",
+                    _ => "batch",
+                };
+                return Err(Diagnostic::at(
+                    &s.span,
+                    format!("a {name} sensor has no POV-Ray form (POV-Ray's camera makes an image through a lens, it does not measure)"),
+                )
+                .with_hint("translate the scene with a perspective, orthographic or thinlens sensor"));
+            }
         };
         let m = s.to_world;
         finite(&s.span, "the camera transform", &m.to_cols_array())?;

@@ -1,52 +1,124 @@
-//! The sensor: the camera (placed by `recentre`, the camera moved to the origin), the
+//! The sensor: the camera (placed by `recentre`, the camera moved to the origin; a meter
+//! or distant sensor samples its shape's primitives, bound on their own), the
 //! film settings the tile loop and the writer read, and the sampler's pattern.
 
-use super::shapes::affine_of;
-use crate::diag::Result;
+use super::shapes::{affine_of, shape_primitives};
+use crate::diag::{Diagnostic, Result};
 use crate::film::FilmSettings;
+use crate::geometry::Accel;
 use crate::ir;
-use crate::render::camera::{Camera, OrthographicCamera, PerspectiveCamera, ThinLensCamera};
+use crate::render::camera::{
+    BatchCamera, Camera, OrthographicCamera, PerspectiveCamera, ThinLensCamera,
+};
+use crate::render::meter::{Distant, DistantAim, IrradianceMeter, RadianceMeter, Surface};
 use crate::sample::Pattern;
-use glam::{DMat4, Vec2};
+use glam::{DMat4, Vec2, Vec3};
 
-pub(super) fn bind_camera(sensor: &ir::Sensor, recentre: DMat4) -> Result<Camera> {
-    let cam_to_world = affine_of(&(recentre * sensor.to_world), &sensor.span)?;
-    let (w, h) = (sensor.film.width, sensor.film.height);
-    let (near, far) = (sensor.near_clip as f32, sensor.far_clip as f32);
+pub(super) fn bind_camera(sensor: &ir::Sensor, recentre: DMat4, accel: &Accel) -> Result<Camera> {
     let window = sensor.film.window();
-    // Mitsuba's principal point offset is a fraction of the full film.
-    let principal = match sensor.kind {
-        ir::SensorKind::Perspective {
+    let offset = Vec2::new(window.x as f32, window.y as f32);
+    let camera = bind_camera_for(
+        sensor,
+        recentre,
+        accel,
+        (sensor.film.width, sensor.film.height),
+        (window.width, window.height),
+    )?;
+    Ok(camera.with_film_offset(offset))
+}
+
+/// The camera of `sensor` for a `film` (w, h) of which `window` is rendered (a batch's
+/// sensors each get one column of the batch's film).
+fn bind_camera_for(
+    sensor: &ir::Sensor,
+    recentre: DMat4,
+    accel: &Accel,
+    (w, h): (u32, u32),
+    window: (u32, u32),
+) -> Result<Camera> {
+    let cam_to_world = affine_of(&(recentre * sensor.to_world), &sensor.span)?;
+    let (near, far) = (sensor.near_clip as f32, sensor.far_clip as f32);
+    let camera = match &sensor.kind {
+        &ir::SensorKind::Perspective {
+            fov_x,
             principal_point_offset: [x, y],
-            ..
-        } => Vec2::new(x as f32 * w as f32, y as f32 * h as f32),
-        _ => Vec2::ZERO,
-    };
-    let offset = Vec2::new(window.x as f32, window.y as f32) + principal;
-    let camera =
-        match sensor.kind {
-            ir::SensorKind::Perspective { fov_x, .. } => Camera::Perspective(
-                PerspectiveCamera::new(cam_to_world, fov_x as f32, w, h, near, far),
-            ),
-            ir::SensorKind::Orthographic => {
-                Camera::Orthographic(OrthographicCamera::new(cam_to_world, w, h, near, far))
-            }
-            ir::SensorKind::ThinLens {
-                fov_x,
-                aperture_radius,
-                focus_distance,
-            } => Camera::ThinLens(ThinLensCamera::new(
+        } => {
+            // Mitsuba's principal point offset is a fraction of the full film.
+            let principal = Vec2::new(x as f32 * w as f32, y as f32 * h as f32);
+            Camera::Perspective(PerspectiveCamera::new(
                 cam_to_world,
                 fov_x as f32,
                 w,
                 h,
                 near,
                 far,
-                aperture_radius as f32,
-                focus_distance as f32,
-            )),
-        };
-    Ok(camera.with_film_offset(offset))
+            ))
+            .with_film_offset(principal)
+        }
+        ir::SensorKind::Orthographic => {
+            Camera::Orthographic(OrthographicCamera::new(cam_to_world, w, h, near, far))
+        }
+        &ir::SensorKind::ThinLens {
+            fov_x,
+            aperture_radius,
+            focus_distance,
+        } => Camera::ThinLens(ThinLensCamera::new(
+            cam_to_world,
+            fov_x as f32,
+            w,
+            h,
+            near,
+            far,
+            aperture_radius as f32,
+            focus_distance as f32,
+        )),
+        ir::SensorKind::RadianceMeter => Camera::RadianceMeter(RadianceMeter::new(cam_to_world)),
+        ir::SensorKind::IrradianceMeter { shape } => Camera::IrradianceMeter(
+            IrradianceMeter::new(surface(shape, recentre, "irradiancemeter")?, window.0, window.1),
+        ),
+        ir::SensorKind::Distant { target } => {
+            let aim = match target {
+                ir::DistantTarget::BoundingSphere => DistantAim::BoundingSphere,
+                ir::DistantTarget::Point(p) => {
+                    DistantAim::Point(recentre.transform_point3(*p).as_vec3())
+                }
+                ir::DistantTarget::Shape(shape) => {
+                    DistantAim::Surface(surface(shape, recentre, "distant")?)
+                }
+            };
+            Camera::Distant(Distant::new(cam_to_world, scene_bounds(accel), aim))
+        }
+        ir::SensorKind::Batch { sensors } => {
+            let column = w / sensors.len() as u32;
+            let cameras = sensors
+                .iter()
+                .map(|s| bind_camera_for(s, recentre, accel, (column, h), (column, h)))
+                .collect::<Result<Vec<_>>>()?;
+            Camera::Batch(BatchCamera::new(cameras, column, h, window))
+        }
+    };
+    Ok(camera)
+}
+
+/// The surface a sensor samples points on: `shape`'s primitives.
+fn surface(shape: &ir::Shape, recentre: DMat4, sensor: &str) -> Result<Surface> {
+    Surface::new(shape_primitives(shape, recentre)?).ok_or_else(|| {
+        Diagnostic::at(
+            &shape.span,
+            format!("the shape of sensor \"{sensor}\" has no area to sample points on"),
+        )
+    })
+}
+
+/// The bounding box of everything the world holds (lo > hi when it is empty).
+fn scene_bounds(accel: &Accel) -> (Vec3, Vec3) {
+    accel.primitives().iter().fold(
+        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+        |(lo, hi), p| {
+            let (a, b) = p.bounds();
+            (lo.min(a), hi.max(b))
+        },
+    )
 }
 
 /// The film as the tile loop sees it: the crop window only.

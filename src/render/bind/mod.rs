@@ -102,7 +102,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     }
 
     let media = media::bind_media(scene, recentre, &mut cx)?;
-    let camera = camera::bind_camera(&scene.sensor, recentre)?;
+    let camera = camera::bind_camera(&scene.sensor, recentre, &accel)?;
     let stokes = scene.integrator.is_stokes();
     let polarized = stokes
         || scene

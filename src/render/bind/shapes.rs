@@ -133,6 +133,22 @@ impl MeshFileKey {
     }
 }
 
+/// The primitives of one shape on its own (a sensor's surface: an irradiance meter's
+/// shape, a distant sensor's target), placed by `recentre · to_world`.
+pub(super) fn shape_primitives(shape: &ir::Shape, recentre: DMat4) -> Result<Vec<Primitive>> {
+    let to_world = affine_of(&(recentre * shape.to_world), &shape.span)?;
+    let mut prims = Vec::new();
+    geometry(
+        shape,
+        0,
+        to_world,
+        recentre,
+        &mut SharedFiles::default(),
+        &mut prims,
+    )?;
+    Ok(prims)
+}
+
 /// A shape's primitives, pushed onto `prims`: the number of triangles, and the mesh when
 /// it carries attributes (for `mesh_attribute` textures).
 fn geometry(

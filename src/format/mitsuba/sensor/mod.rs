@@ -1,5 +1,7 @@
-//! Sensor plugins: `perspective`, `thinlens` and `orthographic`, with their film and sampler,
-//! and the sensor of a scene that has none (Mitsuba's defaults).
+//! Sensor plugins: `perspective`, `thinlens` and `orthographic` (here), the measuring
+//! sensors `radiancemeter`, `irradiancemeter` and `distant` and the `batch` of sensors (one
+//! file each), with their film and sampler, and the sensor of a scene that has none
+//! (Mitsuba's defaults).
 //!
 //! Every property Mitsuba 3.9.1 reads on these is read: its sensor base (`shutter_open`,
 //! `shutter_close`, `srf`), its projective-camera base (`near_clip`, `far_clip`, and
@@ -10,6 +12,11 @@
 //! Mitsuba's XML nor spektral has: they are checked (open ≤ close, as Mitsuba) and change
 //! nothing.
 
+mod batch;
+mod distant;
+mod irradiancemeter;
+mod radiancemeter;
+
 use super::defaults::{DEFAULT_FAR_CLIP, DEFAULT_FOCAL_LENGTH_MM, DEFAULT_NEAR_CLIP};
 use super::film::default_film;
 use super::props::{Object, Props, SpecUse};
@@ -18,7 +25,7 @@ use super::scene::Reader;
 use super::write::Writer;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::fov::{focal_length_to_diagonal_fov, fov_to_x};
-use crate::ir::{Film, Fov, FovAxis, Sensor, SensorKind, SpectrumDesc};
+use crate::ir::{DistantTarget, Film, Fov, FovAxis, Sensor, SensorKind, SpectrumDesc};
 use glam::{DMat3, DMat4};
 
 /// The sensor types spektral reads, by XML name.
@@ -26,7 +33,107 @@ pub(crate) const PLUGINS: &[(&str, Reader<Sensor>)] = &[
     ("perspective", |p, _| sensor(p, "perspective")),
     ("orthographic", |p, _| sensor(p, "orthographic")),
     ("thinlens", |p, _| sensor(p, "thinlens")),
+    ("radiancemeter", |p, _| radiancemeter::read(p)),
+    ("irradiancemeter", |p, _| irradiancemeter::read(p)),
+    ("distant", |p, _| distant::read(p)),
+    ("batch", |p, _| batch::read(p)),
 ];
+
+/// What every sensor reads (Mitsuba's sensor base): its film, sampler and medium, the
+/// shutter times and the response curve.
+struct Base {
+    film: Film,
+    sampler: crate::ir::Sampler,
+    medium: Option<Box<crate::ir::Medium>>,
+    srf: Option<(SpectrumDesc, Span)>,
+}
+
+/// The names [`base`] reads, for the list of what a sensor reads.
+const BASE_READS: &[&str] = &[
+    "shutter_open",
+    "shutter_close",
+    "srf",
+    "a film",
+    "a sampler",
+    "a medium",
+];
+
+fn base(props: &Props) -> Result<Base> {
+    let medium = super::medium::sensor_medium(props)?;
+    let film = match props.single_object("film")? {
+        Some((Object::Film(f), _)) => f.clone(),
+        _ => default_film(),
+    };
+    let sampler = match props.single_object("sampler")? {
+        Some((Object::Sampler(s), _)) => s.clone(),
+        _ => default_sampler(),
+    };
+    shutter(props)?;
+    let srf = srf(props)?;
+    if let (Some((_, span)), false) = (&srf, film.bands.is_empty()) {
+        return Err(Diagnostic::at(
+            span,
+            format!("{}: a sensor srf beside a specfilm's sensitivity curves", props.what),
+        )
+        .with_hint("Mitsuba 3.9.1 refuses it too (\"Spectral response function defined previously in sensor, but another was found in film\"); fold the srf into the bands"));
+    }
+    Ok(Base {
+        film,
+        sampler,
+        medium,
+        srf,
+    })
+}
+
+impl Base {
+    fn sensor(self, kind: SensorKind, to_world: DMat4, props: &Props) -> Sensor {
+        Sensor {
+            kind,
+            to_world,
+            // Only the projective cameras clip; the others never read these.
+            near_clip: DEFAULT_NEAR_CLIP,
+            far_clip: DEFAULT_FAR_CLIP,
+            film: self.film,
+            sampler: self.sampler,
+            medium: self.medium,
+            srf: self.srf,
+            span: props.span.clone(),
+        }
+    }
+}
+
+/// Mitsuba's check of the meters and the distant sensor: a film of one pixel.
+fn one_pixel_film(props: &Props, film: &Film) -> Result<()> {
+    if (film.width, film.height) == (1, 1) {
+        return Ok(());
+    }
+    let at = props
+        .objects("film")
+        .first()
+        .map_or(&props.span, |(_, p)| &p.span);
+    Err(Diagnostic::at(
+        at,
+        format!(
+            "{} records on a film of 1×1 pixels, found {}×{}",
+            props.what, film.width, film.height
+        ),
+    )
+    .with_hint("give it <film type=\"hdrfilm\"> with width and height 1 (Mitsuba 3.9.1 requires it too: \"This sensor only supports films of size 1x1 Pixels!\"; without a film it is 768×576)"))
+}
+
+/// An irradiance meter stands inside the shape it measures on: one anywhere else (at the
+/// top level, in a batch, by reference) is refused (Mitsuba 3.9.1 loads it and crashes
+/// when it renders).
+pub(crate) fn check_placed(s: &Sensor) -> Result<()> {
+    match &s.kind {
+        SensorKind::IrradianceMeter { shape } if shape.span == s.span => Err(Diagnostic::at(
+            &s.span,
+            "an irradiancemeter must be a child of the <shape> it measures on",
+        )
+        .with_hint("put <sensor type=\"irradiancemeter\"> inside a <shape>")),
+        _ => Ok(()),
+    }
+}
 
 /// The sensor of a scene that has none: Mitsuba's `perspective` defaults.
 pub(crate) fn default_sensor(span: Span) -> Sensor {
@@ -54,15 +161,12 @@ pub(crate) fn default_sensor(span: Span) -> Sensor {
 }
 
 fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
-    let medium = super::medium::sensor_medium(props)?;
-    let film = match props.single_object("film")? {
-        Some((Object::Film(f), _)) => f.clone(),
-        _ => default_film(),
-    };
-    let sampler = match props.single_object("sampler")? {
-        Some((Object::Sampler(s), _)) => s.clone(),
-        _ => default_sampler(),
-    };
+    let Base {
+        film,
+        sampler,
+        medium,
+        srf,
+    } = base(props)?;
     let (to_world, to_world_span) = props
         .transform("to_world")?
         .map_or((DMat4::IDENTITY, props.span.clone()), |(m, p)| {
@@ -78,15 +182,6 @@ fn sensor(props: &Props, ty: &str) -> Result<Sensor> {
                 props.what
             ),
         ));
-    }
-    shutter(props)?;
-    let srf = srf(props)?;
-    if let (Some((_, span)), false) = (&srf, film.bands.is_empty()) {
-        return Err(Diagnostic::at(
-            span,
-            format!("{}: a sensor srf beside a specfilm's sensitivity curves", props.what),
-        )
-        .with_hint("Mitsuba 3.9.1 refuses it too (\"Spectral response function defined previously in sensor, but another was found in film\"); fold the srf into the bands"));
     }
     // The projective base reads focus_distance on every camera; only the thin lens uses it.
     let focus_distance = props.positive_float("focus_distance", far_clip, false)?;
@@ -343,10 +438,44 @@ impl Writer<'_> {
                 self.float("aperture_radius", *aperture_radius, span, "aperture_radius")?;
                 self.float("focus_distance", *focus_distance, span, "focus_distance")?;
             }
+            SensorKind::RadianceMeter => self.open("<sensor type=\"radiancemeter\">"),
+            // Written inside its shape (`shape_with_sensor`), which places it.
+            SensorKind::IrradianceMeter { .. } => self.open("<sensor type=\"irradiancemeter\">"),
+            SensorKind::Distant { target } => {
+                self.open("<sensor type=\"distant\">");
+                match target {
+                    DistantTarget::BoundingSphere => {}
+                    DistantTarget::Point(p) => {
+                        let v = self.nums(&p.to_array(), ", ", span, "the distant target")?;
+                        self.line(&format!("<point name=\"target\" value=\"{v}\"/>"));
+                    }
+                    DistantTarget::Shape(shape) => self.shape_named(shape, Some("target"), None)?,
+                }
+            }
+            SensorKind::Batch { sensors } => {
+                self.open("<sensor type=\"batch\">");
+                for sub in sensors {
+                    if let SensorKind::IrradianceMeter { shape } = &sub.kind {
+                        self.shape_named(shape, None, Some(sub))?;
+                    } else {
+                        self.sensor(sub)?;
+                    }
+                }
+            }
         }
-        self.float("near_clip", s.near_clip, span, "near_clip")?;
-        self.float("far_clip", s.far_clip, span, "far_clip")?;
-        self.matrix("to_world", &s.to_world, span, "the camera's to_world")?;
+        if matches!(
+            s.kind,
+            SensorKind::Perspective { .. } | SensorKind::Orthographic | SensorKind::ThinLens { .. }
+        ) {
+            self.float("near_clip", s.near_clip, span, "near_clip")?;
+            self.float("far_clip", s.far_clip, span, "far_clip")?;
+        }
+        if !matches!(
+            s.kind,
+            SensorKind::IrradianceMeter { .. } | SensorKind::Batch { .. }
+        ) {
+            self.matrix("to_world", &s.to_world, span, "the camera's to_world")?;
+        }
 
         self.sampler(&s.sampler, span)?;
         if let Some((srf, srf_span)) = &s.srf {
