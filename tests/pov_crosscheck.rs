@@ -340,6 +340,20 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
         "a volume texture (a volume read at world positions; POV-Ray's density files are for media) has no POV-Ray form",
     ),
     (
+        "sensor-radiancemeter.xml",
+        "sensor \"radiancemeter\" has no POV-Ray form",
+    ),
+    (
+        "sensor-irradiancemeter.xml",
+        "sensor \"irradiancemeter\" has no POV-Ray form",
+    ),
+    ("sensor-distant.xml", "sensor \"distant\" has no POV-Ray form"),
+    (
+        "sensor-distant-sphere.xml",
+        "sensor \"distant\" has no POV-Ray form",
+    ),
+    ("sensor-batch.xml", "sensor \"batch\" has no POV-Ray form"),
+    (
         "camera-offset.xml",
         "a principal point offset (an off-centre image plane) has no POV-Ray translation yet",
     ),

@@ -365,7 +365,7 @@ impl W {
                 };
                 return Err(Diagnostic::at(
                     &s.span,
-                    format!("a {name} sensor has no POV-Ray form (POV-Ray's camera makes an image through a lens, it does not measure)"),
+                    format!("sensor \"{name}\" has no POV-Ray form (POV-Ray's camera makes an image through a lens; it does not measure or batch)"),
                 )
                 .with_hint("translate the scene with a perspective, orthographic or thinlens sensor"));
             }
