@@ -137,9 +137,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         ir::SensorKind::Distant { ref target } => {
             let d = scene.sensor.to_world.z_axis.truncate().normalize();
             let aim = match target {
-                ir::DistantTarget::BoundingSphere => {
-                    "the scene's bounding sphere".to_string()
-                }
+                ir::DistantTarget::BoundingSphere => "the scene's bounding sphere".to_string(),
                 ir::DistantTarget::Point(p) => format!("the point ({}, {}, {})", p.x, p.y, p.z),
                 ir::DistantTarget::Shape(s) => format!("shape {}", s.kind.plugin_name()),
             };
@@ -170,6 +168,10 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         max_depth.to_string()
     };
     let _ = match &scene.integrator {
+        ir::Integrator::Depth => writeln!(
+            s,
+            "integrator  depth: the distance along each camera ray to the first surface (0 on a miss) as a uniform spectrum on the film, alpha 1 on a hit"
+        ),
         ir::Integrator::Stokes { inner } => writeln!(
             s,
             "integrator  stokes around {}: the polarized mode, S0..S3 written after the film's channels; max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",

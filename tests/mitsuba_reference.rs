@@ -195,3 +195,15 @@ fn batch_lays_out_its_sensors_as_mitsuba() {
     eprintln!("block means (R): {means:?}");
     assert!((means[0] - means[1]).abs() > 0.01 && (means[1] - means[2]).abs() > 0.01);
 }
+
+/// Mitsuba's `depth` integrator: distances as a uniform spectrum, alpha 0 on a miss, pass
+/// against Mitsuba's image; 2% farther fails.
+#[test]
+fn depth_integrator_matches_mitsuba() {
+    let m = manifest();
+    let s = scene(&m, "integrator-depth");
+    assert!(judge_or_dump(&m, s, 128).passed());
+    let v = reference::judge(&m, s, 128, 17, 1.02).unwrap();
+    eprintln!("×1.02 {}", v.summary());
+    assert!(!v.passed(), "a 2% farther depth image passed");
+}

@@ -347,12 +347,19 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
         "sensor-irradiancemeter.xml",
         "sensor \"irradiancemeter\" has no POV-Ray form",
     ),
-    ("sensor-distant.xml", "sensor \"distant\" has no POV-Ray form"),
+    (
+        "sensor-distant.xml",
+        "sensor \"distant\" has no POV-Ray form",
+    ),
     (
         "sensor-distant-sphere.xml",
         "sensor \"distant\" has no POV-Ray form",
     ),
     ("sensor-batch.xml", "sensor \"batch\" has no POV-Ray form"),
+    (
+        "integrator-depth.xml",
+        "integrator \"depth\" (the distance to the first surface as the image) has no POV-Ray form",
+    ),
     (
         "camera-offset.xml",
         "a principal point offset (an off-centre image plane) has no POV-Ray translation yet",

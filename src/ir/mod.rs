@@ -80,6 +80,10 @@ pub enum Integrator {
         outputs: Vec<AovOutput>,
         integrators: Vec<(String, Integrator)>,
     },
+    /// Mitsuba's `depth`: the distance along the camera ray to the first surface, 0 where
+    /// it meets none, put on the film as a spectrum of that constant value (alpha 1 on a
+    /// hit, 0 on a miss), as Mitsuba does.
+    Depth,
 }
 
 /// One arbitrary output variable of the `aov` integrator: its channel prefix and what it
@@ -118,6 +122,8 @@ impl Integrator {
                 hide_emitters,
                 ..
             } => (*max_depth, *rr_depth, *hide_emitters),
+            // One segment: the camera ray (no light is gathered).
+            Integrator::Depth => (1, u32::MAX, false),
         }
     }
 
@@ -135,6 +141,7 @@ impl Integrator {
                 ..
             } => "volpath",
             Integrator::VolPath { .. } => "volpathmis",
+            Integrator::Depth => "depth",
         }
     }
 

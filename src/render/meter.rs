@@ -36,7 +36,10 @@ impl Surface {
     pub fn sample(&self, u: Vec2) -> AreaSample {
         let total = self.cdf[self.cdf.len() - 1];
         let x = u.x * total;
-        let i = self.cdf.partition_point(|&c| c <= x).min(self.cdf.len() - 1);
+        let i = self
+            .cdf
+            .partition_point(|&c| c <= x)
+            .min(self.cdf.len() - 1);
         let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
         let ux = ((x - lo) / (self.cdf[i] - lo)).clamp(0.0, 1.0 - f32::EPSILON / 2.0);
         self.prims[i].sample_area(Vec2::new(ux, u.y))
@@ -151,10 +154,7 @@ impl Distant {
             DistantAim::Surface(s) => s.sample(aperture).p - 2.0 * self.radius * self.axis,
             DistantAim::BoundingSphere => {
                 let d = square_to_uniform_disk_concentric(aperture);
-                let perp = Vec3::from(
-                    self.to_world
-                        .transform_vector3a(Vec3A::new(d.x, d.y, 0.0)),
-                );
+                let perp = Vec3::from(self.to_world.transform_vector3a(Vec3A::new(d.x, d.y, 0.0)));
                 self.centre + (perp - self.axis) * self.radius
             }
         };
@@ -212,7 +212,11 @@ mod tests {
         let r3 = 3f32.sqrt();
         let (r, w) = s.sample_ray(Vec2::splat(0.5));
         assert_eq!(w, 1.0);
-        assert!((r.o - Vec3::new(0.0, 0.0, -r3)).length() < 1e-4, "{:?}", r.o);
+        assert!(
+            (r.o - Vec3::new(0.0, 0.0, -r3)).length() < 1e-4,
+            "{:?}",
+            r.o
+        );
         let (r, _) = s.sample_ray(Vec2::new(1.0, 0.5));
         assert!((r.o - Vec3::new(r3, 0.0, -r3)).length() < 1e-4, "{:?}", r.o);
         let (r, _) = s.sample_ray(Vec2::new(0.3, 0.9));

@@ -7,6 +7,7 @@ pub mod bands;
 pub mod bind;
 pub mod bsdf;
 pub mod camera;
+pub mod depth;
 pub mod direct;
 pub mod emitter;
 pub mod medium;

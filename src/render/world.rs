@@ -91,6 +91,8 @@ pub enum Integrator {
     Direct(direct::DirectSettings),
     /// Path tracing through participating media (`volpath`, `volpathmis`).
     VolPath(volpath::VolPathSettings),
+    /// The distance to the first surface (`depth`).
+    Depth,
 }
 
 impl Integrator {
@@ -108,6 +110,12 @@ impl Integrator {
                 max_depth: v.max_depth,
                 rr_depth: v.rr_depth,
                 hide_emitters: v.hide_emitters,
+            },
+            // Never traced as a path ([`World::radiance`] answers it first).
+            Integrator::Depth => path::PathSettings {
+                max_depth: 1,
+                rr_depth: u32::MAX,
+                hide_emitters: false,
             },
         }
     }
@@ -169,6 +177,7 @@ impl World {
             Integrator::Direct(settings) => direct::li(self, settings, ray, wl, rng),
             Integrator::Path(settings) => path::li(self, settings, ray, wl, rng),
             Integrator::VolPath(settings) => volpath::li(self, settings, ray, wl, rng),
+            Integrator::Depth => super::depth::li(self, ray),
         }
     }
 
@@ -181,7 +190,7 @@ impl World {
         wl: &mut Wavelengths,
         rng: &mut SampleStream,
     ) -> (SampledSpectrum, f32) {
-        let (l, alpha) = if self.polarized {
+        let (l, alpha) = if self.polarized && !matches!(integrator, Integrator::Depth) {
             let (s, alpha) = path::li_generic::<super::polarization::MuellerSpectrum>(
                 self,
                 &integrator.path_settings(),

@@ -5,7 +5,8 @@
 //! their gradients differ, which spektral does not compute), and the wrappers `moment` (the nested integrator's image plus its first and second moments as
 //! extra channels, as Mitsuba writes them; Mitsuba's test suite uses it for variance images)
 //! and `stokes` (polarization), and `aov` (its nested integrators' images and the
-//! arbitrary output variables listed in `aovs` as extra channels, in Mitsuba's layout).
+//! arbitrary output variables listed in `aovs` as extra channels, in Mitsuba's layout), and
+//! `depth` (the distance to the first surface as the film's value; see `render::depth`).
 
 use super::props::{Object, Prop, Props};
 use super::scene::Reader;
@@ -40,7 +41,20 @@ pub(crate) const PLUGINS: &[(&str, Reader<Integrator>)] = &[
         })
     }),
     ("aov", |p, _| aov(p)),
+    ("depth", |p, _| {
+        // Mitsuba's depth reads what its sampling base reads and nothing more.
+        props_of_sampling_base(p, "depth")?;
+        Ok(Integrator::Depth)
+    }),
 ];
+
+/// The properties every sampling integrator of Mitsuba 3.9.1 reads (hide_emitters and the
+/// scheduling ones), for one that reads no others.
+fn props_of_sampling_base(props: &Props, ty: &str) -> Result<()> {
+    props.boolean("hide_emitters", false)?;
+    let scheduling = scheduling(props, ty)?;
+    props.finish(&[&["hide_emitters"][..], &scheduling].concat())
+}
 
 /// Mitsuba 3.9.1's `aov`: `aovs` (required) lists `name:type` pairs separated by commas or
 /// spaces; any number of nested integrators (sampling ones: not `ptracer`).
@@ -359,6 +373,7 @@ impl Writer<'_> {
                 ));
             }
             Integrator::Stokes { inner } => self.integrator(inner)?,
+            Integrator::Depth => {}
             Integrator::Aov {
                 outputs,
                 integrators,

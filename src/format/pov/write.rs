@@ -224,6 +224,15 @@ impl W {
             )
             .with_hint("POV-Ray's media/fog are not mapped yet: convert to Mitsuba XML to keep the medium, or remove it"));
         }
+        if matches!(
+            scene.integrator.traced(),
+            Some(crate::ir::Integrator::Depth)
+        ) {
+            return Err(Diagnostic::new(
+                "integrator \"depth\" (the distance to the first surface as the image) has no POV-Ray form",
+            )
+            .with_hint("POV-Ray renders light only; convert with a path integrator instead"));
+        }
         let film = &scene.sensor.film;
         let name = out_path
             .file_name()

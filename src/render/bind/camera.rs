@@ -73,9 +73,11 @@ fn bind_camera_for(
             focus_distance as f32,
         )),
         ir::SensorKind::RadianceMeter => Camera::RadianceMeter(RadianceMeter::new(cam_to_world)),
-        ir::SensorKind::IrradianceMeter { shape } => Camera::IrradianceMeter(
-            IrradianceMeter::new(surface(shape, recentre, "irradiancemeter")?, window.0, window.1),
-        ),
+        ir::SensorKind::IrradianceMeter { shape } => Camera::IrradianceMeter(IrradianceMeter::new(
+            surface(shape, recentre, "irradiancemeter")?,
+            window.0,
+            window.1,
+        )),
         ir::SensorKind::Distant { target } => {
             let aim = match target {
                 ir::DistantTarget::BoundingSphere => DistantAim::BoundingSphere,

@@ -47,6 +47,7 @@ pub(super) fn lower_integrator(i: &ir::Integrator) -> Integrator {
                 hide_emitters: false,
             }),
         },
+        ir::Integrator::Depth => Integrator::Depth,
         ir::Integrator::VolPath {
             max_depth,
             rr_depth,

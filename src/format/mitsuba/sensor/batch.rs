@@ -52,7 +52,9 @@ pub(super) fn read(props: &Props) -> Result<Sensor> {
             &props.span,
             "sensor \"batch\" needs at least one nested sensor",
         )
-        .with_hint("e.g. two <sensor type=\"perspective\"> inside it (Mitsuba 3.9.1 requires one too)"));
+        .with_hint(
+            "e.g. two <sensor type=\"perspective\"> inside it (Mitsuba 3.9.1 requires one too)",
+        ));
     }
     let n = sensors.len() as u32;
     if !base.film.width.is_multiple_of(n) {
