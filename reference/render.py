@@ -222,6 +222,7 @@ GOLDEN = {
     "sensor-distant-sphere": dict(spp=8192, k=32),
     "sensor-batch": dict(spp=64, k=32),
     "integrator-depth": dict(spp=64, k=32),
+    "emitter-directionalarea": dict(spp=64, k=32),
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),

@@ -159,6 +159,7 @@ pub fn apply(scene: &mut Scene, text: &str, path: &Path) -> Result<Vec<String>> 
                     "emission" => {
                         named_spectrum(name, &at)?;
                         shape.emitter = Some(Emitter::Area {
+                            directional: false,
                             radiance: SpectrumDesc::Named(name.to_string()),
                             span: at.clone(),
                         });

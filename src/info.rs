@@ -272,6 +272,26 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         Emitter::Envmap(_) => "envmap",
     });
     let _ = writeln!(s, "emitters    {}", count(emitter_kinds));
+    // Only scenes with one get this line (earlier reports stay byte for byte).
+    let directional_areas = scene
+        .shapes
+        .iter()
+        .filter(|sh| {
+            matches!(
+                sh.emitter,
+                Some(ir::Emitter::Area {
+                    directional: true,
+                    ..
+                })
+            )
+        })
+        .count();
+    if directional_areas > 0 {
+        let _ = writeln!(
+            s,
+            "            {directional_areas} directionalarea (light along the normal only: none reaches paths traced from the camera, as in Mitsuba)"
+        );
+    }
     let tex = textures(scene);
     let _ = writeln!(s, "textures    {}", count(tex.iter().map(String::as_str)));
     // Only scenes with media get these lines (earlier reports stay byte for byte).

@@ -207,3 +207,33 @@ fn depth_integrator_matches_mitsuba() {
     eprintln!("×1.02 {}", v.summary());
     assert!(!v.passed(), "a 2% farther depth image passed");
 }
+
+/// Mitsuba's `directionalarea` emits only along its normal, which no camera path meets:
+/// under `path` the image is Mitsuba's (that light absent). The same scene with an ordinary
+/// `area` emitter in its place comes out much brighter, so the judged scene would show the
+/// light if it leaked in.
+#[test]
+fn directional_area_lights_no_camera_path_as_in_mitsuba() {
+    let m = manifest();
+    let s = scene(&m, "emitter-directionalarea");
+    assert!(judge_or_dump(&m, s, 128).passed());
+    let path = m.root.join(&s.scene_file);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let lit = text.replace("type=\"directionalarea\"", "type=\"area\"");
+    let scene = spektral::format::mitsuba::load_str(&lit, &path, &[]).unwrap();
+    let world = spektral::render::bind(&scene).unwrap();
+    let r = spektral::render::render(
+        &world,
+        &spektral::render::RenderOptions {
+            spp: 64,
+            seed: 3,
+            batches: 1,
+            progress: false,
+        },
+    );
+    let (ours, _) = rgb_planes(&r.image);
+    let lit_mean = ours.iter().sum::<f64>() / ours.len() as f64;
+    let mitsuba_mean = s.image_mean.iter().sum::<f64>() / s.image_mean.len() as f64;
+    eprintln!("with an area emitter in its place: {lit_mean} vs Mitsuba's {mitsuba_mean}");
+    assert!(lit_mean > 1.2 * mitsuba_mean);
+}

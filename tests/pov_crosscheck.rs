@@ -357,6 +357,10 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ),
     ("sensor-batch.xml", "sensor \"batch\" has no POV-Ray form"),
     (
+        "emitter-directionalarea.xml",
+        "emitter \"directionalarea\" (light along the normal only) has no POV-Ray form",
+    ),
+    (
         "integrator-depth.xml",
         "integrator \"depth\" (the distance to the first surface as the image) has no POV-Ray form",
     ),

@@ -898,8 +898,14 @@ pub enum Ior {
 pub enum Emitter {
     /// Attached to a shape; emits on the side its normal faces. `radiance` may be a bitmap
     /// texture read at the surface's uv (its upsampled texels as they are, no D65, as
-    /// Mitsuba 3.9.1 does).
-    Area { radiance: SpectrumDesc, span: Span },
+    /// Mitsuba 3.9.1 does). `directional` is Mitsuba's `directionalarea`: it emits only
+    /// along the normal, which no path traced from the camera can meet (its `eval` and
+    /// direction sampling are zero in Mitsuba): only Mitsuba's particle tracer sees its light.
+    Area {
+        radiance: SpectrumDesc,
+        directional: bool,
+        span: Span,
+    },
     Point {
         position: DVec3,
         intensity: SpectrumDesc,

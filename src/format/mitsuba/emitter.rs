@@ -1,4 +1,5 @@
-//! Emitter plugins: `area` (inside a shape), `point`, `constant`, `spot`, `directional`,
+//! Emitter plugins: `area` and `directionalarea` (inside a shape; the latter emits only
+//! along the normal, so Mitsuba's path tracers never see its light: see `ir::Emitter`), `point`, `constant`, `spot`, `directional`,
 //! `envmap` (a file path), `projector` (its field of view as written: the image that sets
 //! its aspect is read at bind time).
 
@@ -15,6 +16,9 @@ use std::path::PathBuf;
 /// The emitter types spektral reads, by XML name.
 pub(crate) const PLUGINS: &[(&str, Reader<Emitter>)] = &[
     ("area", |p, s| emitter(p, "area", s.search_paths)),
+    ("directionalarea", |p, s| {
+        emitter(p, "directionalarea", s.search_paths)
+    }),
     ("point", |p, s| emitter(p, "point", s.search_paths)),
     ("constant", |p, s| emitter(p, "constant", s.search_paths)),
     ("spot", |p, s| emitter(p, "spot", s.search_paths)),
@@ -31,17 +35,29 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
     // noise, not the image, and spektral picks emitters uniformly.
     props.positive_float("sampling_weight", 1.0, true)?;
     let e = match ty {
-        "area" => {
+        // `directionalarea` reads what `area` reads; it emits only along the normal.
+        "area" | "directionalarea" => {
             let radiance = props.spectrum_or_texture("radiance", 1.0, SpecUse::Emission)?;
             if let Some(p) = props.find("to_world") {
+                let what = if ty == "area" {
+                    "an area emitter".to_string()
+                } else {
+                    format!("emitter \"{ty}\"")
+                };
                 return Err(Diagnostic::at(
                     &p.span,
-                    "an area emitter takes no to_world: it inherits its shape's (Mitsuba rejects it too)",
+                    format!(
+                        "{what} takes no to_world: it inherits its shape's (Mitsuba rejects it too)"
+                    ),
                 )
                 .with_hint("move the transform to the shape"));
             }
             props.finish(&["sampling_weight", "radiance"])?;
-            Emitter::Area { radiance, span }
+            Emitter::Area {
+                radiance,
+                directional: ty == "directionalarea",
+                span,
+            }
         }
         "point" => {
             let position = if props.has("position") {
@@ -261,8 +277,16 @@ fn check_invertible(to_world: &DMat4, ty: &str, span: &Span) -> Result<()> {
 impl Writer<'_> {
     pub(crate) fn emitter(&mut self, e: &Emitter) -> Result<()> {
         match e {
-            Emitter::Area { radiance, span } => {
-                self.open("<emitter type=\"area\">");
+            Emitter::Area {
+                radiance,
+                directional,
+                span,
+            } => {
+                self.open(if *directional {
+                    "<emitter type=\"directionalarea\">"
+                } else {
+                    "<emitter type=\"area\">"
+                });
                 self.spectrum("radiance", radiance, Use::Emission, span)?;
             }
             Emitter::Point {

@@ -275,6 +275,23 @@ impl<'d> Lowerer<'d> {
             Some(s) => s,
             None => sensor::default_sensor(root.span.clone()),
         };
+        if matches!(integrator.traced(), Some(Integrator::ParticleTracer { .. })) {
+            let directional = shapes.iter().find_map(|s| match &s.emitter {
+                Some(Emitter::Area {
+                    directional: true,
+                    span,
+                    ..
+                }) => Some(span),
+                _ => None,
+            });
+            if let Some(span) = directional {
+                return Err(Diagnostic::at(
+                    span,
+                    "emitter \"directionalarea\" with the ptracer integrator is not supported in spektral",
+                )
+                .with_hint("Mitsuba's particle tracer alone renders its light (along the normal), and spektral traces ptracer's image from the camera, which receives none of it; use path to get Mitsuba's path-traced image (without that light)"));
+            }
+        }
         Ok(Scene {
             integrator,
             sensor,

@@ -575,6 +575,7 @@ impl<'o> Lowerer<'o> {
                 .filter(|a| max3(*a) > 0.0)
         });
         let emitter = glow.map(|g| ir::Emitter::Area {
+            directional: false,
             radiance: S::Rgb([0, 1, 2].map(|j| (rgb[j] * g[j]).max(0.0))),
             span: span.clone(),
         });

@@ -377,7 +377,24 @@ impl W {
                 (a, None)
             }
         };
-        if let Some(Emitter::Area { radiance, span: es }) = &s.emitter {
+        if let Some(Emitter::Area {
+            directional: true,
+            span: es,
+            ..
+        }) = &s.emitter
+        {
+            return Err(Diagnostic::at(
+                es,
+                "emitter \"directionalarea\" (light along the normal only) has no POV-Ray form",
+            )
+            .with_hint(
+                "POV-Ray has no collimated area light; convert with an area or directional emitter",
+            ));
+        }
+        if let Some(Emitter::Area {
+            radiance, span: es, ..
+        }) = &s.emitter
+        {
             let l = self.rgb(radiance, es, false, "area emitter radiance")?;
             if let Some(b) = &s.bsdf
                 && !is_black(b)

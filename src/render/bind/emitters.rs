@@ -19,7 +19,11 @@ use glam::{DMat4, DVec3, Mat3, Vec3};
 /// in once the BVH holds the shape's primitives.
 pub(super) fn area_emitter(e: &ir::Emitter, cx: &mut Cx) -> Result<Emitter> {
     match e {
-        ir::Emitter::Area { radiance, span } => {
+        ir::Emitter::Area {
+            radiance,
+            span,
+            directional: false,
+        } => {
             let radiance = match radiance {
                 ir::SpectrumDesc::Texture(t) => emitter_tex(t, cx)?,
                 d => Tex::Uniform(bind_emission(d, span, cx)?),

@@ -56,6 +56,19 @@ pub(super) fn bind_shapes(
         };
         out.bsdfs.push(bsdf);
         match &shape.emitter {
+            // Mitsuba's directionalarea emits along the normal only: no camera path meets
+            // that direction (Mitsuba's `eval` and direction sampling give 0), so the
+            // integrators spektral runs receive nothing from it, as Mitsuba's do.
+            Some(ir::Emitter::Area {
+                directional: true,
+                span,
+                ..
+            }) => {
+                cx.note(format!(
+                    "{span}: emitter directionalarea emits only along its shape's normal: path tracing from the camera receives none of its light (as in Mitsuba, whose particle tracer alone renders it)"
+                ));
+                out.emitter.push(None);
+            }
             Some(e) => {
                 out.emitter.push(Some(out.emitters.len() as u32));
                 out.emitters.push((area_emitter(e, cx)?, id));
