@@ -160,16 +160,33 @@ fn normalise_volume(v: &mut spektral::ir::Volume) {
 
 /// The IR with spans cleared, mesh paths canonicalised, signed matrix zeros unsigned, and
 /// catalogue glasses replaced by the n(λ_d) the emitter writes (a documented approximation).
-fn normalised(scene: &Scene) -> String {
-    let mut s = scene.clone();
-    s.sensor.span = Span::synthetic("-");
-    s.sensor.to_world = unsigned_zeros(s.sensor.to_world);
-    if let Some((_, span)) = &mut s.sensor.srf {
+/// A sensor's spans (and those of the sensors and shapes it holds), and signed zeros.
+fn normalise_sensor(sensor: &mut spektral::ir::Sensor) {
+    use spektral::ir::{DistantTarget, SensorKind};
+    sensor.span = Span::synthetic("-");
+    sensor.to_world = unsigned_zeros(sensor.to_world);
+    if let Some((_, span)) = &mut sensor.srf {
         *span = Span::synthetic("-");
     }
-    for b in &mut s.sensor.film.bands {
+    for b in &mut sensor.film.bands {
         b.span = Span::synthetic("-");
     }
+    match &mut sensor.kind {
+        SensorKind::Batch { sensors } => sensors.iter_mut().for_each(normalise_sensor),
+        SensorKind::IrradianceMeter { shape }
+        | SensorKind::Distant {
+            target: DistantTarget::Shape(shape),
+        } => {
+            shape.span = Span::synthetic("-");
+            shape.to_world = unsigned_zeros(shape.to_world);
+        }
+        _ => {}
+    }
+}
+
+fn normalised(scene: &Scene) -> String {
+    let mut s = scene.clone();
+    normalise_sensor(&mut s.sensor);
     for sh in &mut s.shapes {
         sh.span = Span::synthetic("-");
         sh.to_world = unsigned_zeros(sh.to_world);
@@ -460,6 +477,7 @@ fn what_mitsuba_cannot_express_is_a_located_error() {
 
     let mut scene = base_scene();
     scene.emitters.push(Emitter::Area {
+        directional: false,
         radiance: SpectrumDesc::Uniform(1.0),
         span: at.clone(),
     });
@@ -614,6 +632,7 @@ fn extreme_numbers_and_approximations_round_trip() {
         }),
     });
     s.emitter = Some(Emitter::Area {
+        directional: false,
         radiance: SpectrumDesc::Pointwise {
             wavelengths: vec![360.0, 830.0],
             values: vec![2.5, 2.5],

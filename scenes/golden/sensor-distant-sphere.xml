@@ -49,7 +49,7 @@
         <bsdf type="diffuse"><rgb name="reflectance" value="0.3, 0.4, 0.8"/></bsdf>
     </shape>
     <emitter type="directional">
-        <vector name="direction" x="0.4" y="-1" z="-0.3"/>
+        <vector name="direction" x="0.5" y="-1" z="-0.5"/>
         <rgb name="irradiance" value="3, 3, 3"/>
     </emitter>
     <emitter type="constant">

@@ -173,12 +173,12 @@ mod tests {
     use crate::geometry::AffinePatch;
 
     fn unit_square() -> Surface {
-        let p = Primitive::Patch(AffinePatch::new(
+        let p = Primitive::Patch(Box::new(AffinePatch::new(
             crate::geometry::PatchKind::Rectangle,
             Affine3A::IDENTITY,
             0,
             false,
-        ));
+        )));
         Surface::new(vec![p]).expect("a square has area")
     }
 
@@ -188,11 +188,12 @@ mod tests {
     fn irradiance_meter_rays_are_cosine_weighted() {
         let m = IrradianceMeter::new(unit_square(), 1, 1);
         let mut mean_cos = 0.0;
-        let n = 64;
+        // Directions on a midpoint grid over the aperture square, the point fixed.
+        let n = 256;
         for i in 0..n {
             for j in 0..n {
                 let u = Vec2::new((i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32);
-                let (r, w) = m.sample_ray(u, Vec2::new(u.y, u.x));
+                let (r, w) = m.sample_ray(Vec2::new(0.3, 0.7), u);
                 assert_eq!(w, std::f32::consts::PI);
                 assert!(r.o.x.abs() <= 1.0 && r.o.y.abs() <= 1.0 && r.o.z >= 0.0);
                 assert!(r.d.z > 0.0);
@@ -200,7 +201,7 @@ mod tests {
             }
         }
         mean_cos /= (n * n) as f32;
-        assert!((mean_cos - 2.0 / 3.0).abs() < 1e-3, "{mean_cos}");
+        assert!((mean_cos - 2.0 / 3.0).abs() < 2e-4, "{mean_cos}");
     }
 
     /// Without a target, a distant sensor's origins cover the disk of the bounding
