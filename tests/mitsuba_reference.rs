@@ -54,6 +54,15 @@ fn every_golden_scene_matches_mitsuba() {
             eprintln!("{}: not compared with Mitsuba ({why})", s.name);
             continue;
         }
+        if METERS.contains(&s.name.as_str()) {
+            // 256 spp in 32 batches is 8 samples per value and batch: too few for the
+            // per-value test's normal tails on a meter's skewed samples.
+            eprintln!(
+                "{}: judged at 262144 spp by meters_match_mitsuba_and_a_three_percent_error_fails",
+                s.name
+            );
+            continue;
+        }
         if !judge_or_dump(&m, s, reference::default_spp(s)).passed() {
             failures.push(s.name.clone());
         }
@@ -147,6 +156,14 @@ fn cornell_box_noise_is_within_one_and_a_half_of_mitsubas() {
     );
 }
 
+/// The golden scenes of the measuring sensors (a value or four, not an image).
+const METERS: [&str; 4] = [
+    "sensor-radiancemeter",
+    "sensor-irradiancemeter",
+    "sensor-distant",
+    "sensor-distant-sphere",
+];
+
 /// The measuring sensors record one value (one pixel, or the 2×2 quarters of an irradiance
 /// meter's shape): each is judged at 262144 spp in 32 independent batches against Mitsuba's
 /// 262144, the tolerance from their spread and the reference's variance (design.md §5), and
@@ -156,12 +173,7 @@ fn cornell_box_noise_is_within_one_and_a_half_of_mitsubas() {
 fn meters_match_mitsuba_and_a_three_percent_error_fails() {
     const SPP: u32 = 262_144;
     let m = manifest();
-    for name in [
-        "sensor-radiancemeter",
-        "sensor-irradiancemeter",
-        "sensor-distant",
-        "sensor-distant-sphere",
-    ] {
+    for name in METERS {
         let s = scene(&m, name);
         let v = judge_or_dump(&m, s, SPP);
         assert!(v.passed(), "{name} does not match Mitsuba");

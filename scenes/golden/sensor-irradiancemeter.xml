@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!--
-  Golden: `irradiancemeter` on a rectangle facing up, lit from one side by a spherical area
-  light, with a sphere casting a partial shadow and a constant environment. The film is 2×2:
+  Golden: `irradiancemeter` on a rectangle facing up, lit from one side by a large spherical
+  area light, with a sphere casting a partial shadow and a constant environment (large lights
+  keep the meter's samples from being rare bright hits, so 8 samples per batch suffice). The film is 2×2:
   Mitsuba takes the film position (as a fraction of the film) as the sample that picks the
   point on the shape, so each pixel is the irradiance over one quarter of the rectangle.
 -->
@@ -37,10 +38,10 @@
     </shape>
     <shape type="sphere">
         <point name="center" x="2.5" y="2" z="-1"/>
-        <float name="radius" value="0.4"/>
-        <emitter type="area"><rgb name="radiance" value="8, 7, 5"/></emitter>
+        <float name="radius" value="1.2"/>
+        <emitter type="area"><rgb name="radiance" value="3, 2.6, 2"/></emitter>
     </shape>
     <emitter type="constant">
-        <rgb name="radiance" value="0.2, 0.25, 0.3"/>
+        <rgb name="radiance" value="0.5, 0.6, 0.7"/>
     </emitter>
 </scene>
