@@ -121,6 +121,39 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         } => format!(
             "thinlens, fov_x {fov_x:.3}°, aperture_radius {aperture_radius}, focus_distance {focus_distance}"
         ),
+        ir::SensorKind::RadianceMeter => {
+            let o = scene.sensor.to_world.w_axis.truncate();
+            let d = scene.sensor.to_world.z_axis.truncate().normalize();
+            format!(
+                "radiancemeter at ({}, {}, {}) looking along ({:.4}, {:.4}, {:.4})",
+                o.x, o.y, o.z, d.x, d.y, d.z
+            )
+        }
+        ir::SensorKind::IrradianceMeter { ref shape } => format!(
+            "irradiancemeter on shape {} ({})",
+            shape.kind.plugin_name(),
+            shape.span
+        ),
+        ir::SensorKind::Distant { ref target } => {
+            let d = scene.sensor.to_world.z_axis.truncate().normalize();
+            let aim = match target {
+                ir::DistantTarget::BoundingSphere => "the scene's bounding sphere".to_string(),
+                ir::DistantTarget::Point(p) => format!("the point ({}, {}, {})", p.x, p.y, p.z),
+                ir::DistantTarget::Shape(s) => format!("shape {}", s.kind.plugin_name()),
+            };
+            format!(
+                "distant, rays along ({:.4}, {:.4}, {:.4}) aimed at {aim}",
+                d.x, d.y, d.z
+            )
+        }
+        ir::SensorKind::Batch { ref sensors } => {
+            let names: Vec<&str> = sensors.iter().map(|s| s.kind.plugin_name()).collect();
+            format!(
+                "batch of {} side by side: {}",
+                sensors.len(),
+                names.join(", ")
+            )
+        }
     };
     let _ = writeln!(s, "sensor      {sensor}");
     let _ = writeln!(
@@ -135,6 +168,10 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         max_depth.to_string()
     };
     let _ = match &scene.integrator {
+        ir::Integrator::Depth => writeln!(
+            s,
+            "integrator  depth: the distance along each camera ray to the first surface (0 on a miss) as a uniform spectrum on the film, alpha 1 on a hit"
+        ),
         ir::Integrator::Stokes { inner } => writeln!(
             s,
             "integrator  stokes around {}: the polarized mode, S0..S3 written after the film's channels; max_depth {depth}, Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",
@@ -241,6 +278,26 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         Emitter::Envmap(_) => "envmap",
     });
     let _ = writeln!(s, "emitters    {}", count(emitter_kinds));
+    // Only scenes with one get this line (earlier reports stay byte for byte).
+    let directional_areas = scene
+        .shapes
+        .iter()
+        .filter(|sh| {
+            matches!(
+                sh.emitter,
+                Some(ir::Emitter::Area {
+                    directional: true,
+                    ..
+                })
+            )
+        })
+        .count();
+    if directional_areas > 0 {
+        let _ = writeln!(
+            s,
+            "            {directional_areas} directionalarea (light along the normal only: none reaches paths traced from the camera, as in Mitsuba)"
+        );
+    }
     let tex = textures(scene);
     let _ = writeln!(s, "textures    {}", count(tex.iter().map(String::as_str)));
     // Only scenes with media get these lines (earlier reports stay byte for byte).

@@ -54,6 +54,15 @@ fn every_golden_scene_matches_mitsuba() {
             eprintln!("{}: not compared with Mitsuba ({why})", s.name);
             continue;
         }
+        if METERS.contains(&s.name.as_str()) {
+            // 256 spp in 32 batches is 8 samples per value and batch: too few for the
+            // per-value test's normal tails on a meter's skewed samples.
+            eprintln!(
+                "{}: judged at 262144 spp by meters_match_mitsuba_and_a_three_percent_error_fails",
+                s.name
+            );
+            continue;
+        }
         if !judge_or_dump(&m, s, reference::default_spp(s)).passed() {
             failures.push(s.name.clone());
         }
@@ -145,4 +154,98 @@ fn cornell_box_noise_is_within_one_and_a_half_of_mitsubas() {
         mean_ratio < 1.5,
         "spektral's relMSE is {mean_ratio:.3}× Mitsuba's"
     );
+}
+
+/// The golden scenes of the measuring sensors (a value or four, not an image).
+const METERS: [&str; 4] = [
+    "sensor-radiancemeter",
+    "sensor-irradiancemeter",
+    "sensor-distant",
+    "sensor-distant-sphere",
+];
+
+/// The measuring sensors record one value (one pixel, or the 2×2 quarters of an irradiance
+/// meter's shape): each is judged at 262144 spp in 32 independent batches against Mitsuba's
+/// 262144, the tolerance from their spread and the reference's variance (design.md §5), and
+/// the same value 3% brighter must fail, so the test can see an error of that size (its
+/// image mean's standard error is at most 0.3%).
+#[test]
+fn meters_match_mitsuba_and_a_three_percent_error_fails() {
+    const SPP: u32 = 262_144;
+    let m = manifest();
+    for name in METERS {
+        let s = scene(&m, name);
+        let v = judge_or_dump(&m, s, SPP);
+        assert!(v.passed(), "{name} does not match Mitsuba");
+        let biased = reference::judge(&m, s, SPP, 17, 1.03).unwrap();
+        eprintln!("×1.03 {}", biased.summary());
+        assert!(
+            biased.means.iter().all(|t| !t.passed),
+            "{name}: a 3% brighter value passed the image-mean test"
+        );
+    }
+}
+
+/// `batch` lays its sensors out side by side in file order: the image passes against
+/// Mitsuba's, and its three 32-pixel column blocks differ (each block is its own view).
+#[test]
+fn batch_lays_out_its_sensors_as_mitsuba() {
+    let m = manifest();
+    let v = judge_or_dump(&m, scene(&m, "sensor-batch"), 128);
+    assert!(v.passed());
+    let nc = v.channels.len();
+    let block_mean = |k: usize| {
+        let mut sum = 0.0;
+        for y in 0..v.height as usize {
+            for x in 32 * k..32 * (k + 1) {
+                sum += v.ours[(y * v.width as usize + x) * nc];
+            }
+        }
+        sum / (32.0 * v.height as f64)
+    };
+    let means = [block_mean(0), block_mean(1), block_mean(2)];
+    eprintln!("block means (R): {means:?}");
+    assert!((means[0] - means[1]).abs() > 0.01 && (means[1] - means[2]).abs() > 0.01);
+}
+
+/// Mitsuba's `depth` integrator: distances as a uniform spectrum, alpha 0 on a miss, pass
+/// against Mitsuba's image; 2% farther fails.
+#[test]
+fn depth_integrator_matches_mitsuba() {
+    let m = manifest();
+    let s = scene(&m, "integrator-depth");
+    assert!(judge_or_dump(&m, s, 128).passed());
+    let v = reference::judge(&m, s, 128, 17, 1.02).unwrap();
+    eprintln!("×1.02 {}", v.summary());
+    assert!(!v.passed(), "a 2% farther depth image passed");
+}
+
+/// Mitsuba's `directionalarea` emits only along its normal, which no camera path meets:
+/// under `path` the image is Mitsuba's (that light absent). The same scene with an ordinary
+/// `area` emitter in its place comes out much brighter, so the judged scene would show the
+/// light if it leaked in.
+#[test]
+fn directional_area_lights_no_camera_path_as_in_mitsuba() {
+    let m = manifest();
+    let s = scene(&m, "emitter-directionalarea");
+    assert!(judge_or_dump(&m, s, 128).passed());
+    let path = m.root.join(&s.scene_file);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let lit = text.replace("type=\"directionalarea\"", "type=\"area\"");
+    let scene = spektral::format::mitsuba::load_str(&lit, &path, &[]).unwrap();
+    let world = spektral::render::bind(&scene).unwrap();
+    let r = spektral::render::render(
+        &world,
+        &spektral::render::RenderOptions {
+            spp: 64,
+            seed: 3,
+            batches: 1,
+            progress: false,
+        },
+    );
+    let (ours, _) = rgb_planes(&r.image);
+    let lit_mean = ours.iter().sum::<f64>() / ours.len() as f64;
+    let mitsuba_mean = s.image_mean.iter().sum::<f64>() / s.image_mean.len() as f64;
+    eprintln!("with an area emitter in its place: {lit_mean} vs Mitsuba's {mitsuba_mean}");
+    assert!(lit_mean > 1.2 * mitsuba_mean);
 }

@@ -82,6 +82,10 @@ pub enum Integrator {
         outputs: Vec<AovOutput>,
         integrators: Vec<(String, Integrator)>,
     },
+    /// Mitsuba's `depth`: the distance along the camera ray to the first surface, 0 where
+    /// it meets none, put on the film as a spectrum of that constant value (alpha 1 on a
+    /// hit, 0 on a miss), as Mitsuba does.
+    Depth,
 }
 
 /// One arbitrary output variable of the `aov` integrator: its channel prefix and what it
@@ -120,6 +124,8 @@ impl Integrator {
                 hide_emitters,
                 ..
             } => (*max_depth, *rr_depth, *hide_emitters),
+            // One segment: the camera ray (no light is gathered).
+            Integrator::Depth => (1, u32::MAX, false),
         }
     }
 
@@ -137,6 +143,7 @@ impl Integrator {
                 ..
             } => "volpath",
             Integrator::VolPath { .. } => "volpathmis",
+            Integrator::Depth => "depth",
         }
     }
 
@@ -178,7 +185,7 @@ impl Integrator {
     }
 }
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Sensor {
     pub kind: SensorKind,
     /// Camera to world. Camera space: +z forward, +y up, +x to the image's left (Mitsuba).
@@ -219,6 +226,47 @@ pub enum SensorKind {
         aperture_radius: f64,
         focus_distance: f64,
     },
+    /// Mitsuba's `radiancemeter`: the radiance arriving at the camera-space origin along
+    /// +z (`to_world` places it; Mitsuba's `origin`/`direction` are read into it), on a 1×1 film.
+    RadianceMeter,
+    /// Mitsuba's `irradiancemeter`: the irradiance on `shape`'s surface, a point drawn
+    /// uniformly by area per sample (the film position picks it) and a cosine-weighted
+    /// direction about its normal; `shape` is the shape the meter is a child of (its
+    /// geometry only matters here; a scene-level one is also among the scene's shapes).
+    IrradianceMeter { shape: Box<Shape> },
+    /// Mitsuba's `distant`: the radiance leaving the scene along −z of `to_world` (the
+    /// sensor looks along +z), averaged over where its parallel rays aim; on a 1×1 film.
+    Distant { target: DistantTarget },
+    /// Mitsuba's `batch`: the film split into `sensors.len()` equal columns, the k-th
+    /// rendered by the k-th sensor as if its film were one column wide (its own film,
+    /// sampler and shutter are superseded by the batch's).
+    Batch { sensors: Vec<Sensor> },
+}
+
+impl SensorKind {
+    /// Mitsuba's plugin name.
+    pub fn plugin_name(&self) -> &'static str {
+        match self {
+            SensorKind::Perspective { .. } => "perspective",
+            SensorKind::Orthographic => "orthographic",
+            SensorKind::ThinLens { .. } => "thinlens",
+            SensorKind::RadianceMeter => "radiancemeter",
+            SensorKind::IrradianceMeter { .. } => "irradiancemeter",
+            SensorKind::Distant { .. } => "distant",
+            SensorKind::Batch { .. } => "batch",
+        }
+    }
+}
+
+/// Where a `distant` sensor's rays aim.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DistantTarget {
+    /// Uniformly over the cross-section of the scene's bounding sphere.
+    BoundingSphere,
+    /// Every ray through this point (world space).
+    Point(DVec3),
+    /// Points drawn uniformly by area on this shape (not part of the scene).
+    Shape(Box<Shape>),
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -367,7 +415,7 @@ impl SamplerKind {
     }
 }
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Shape {
     pub kind: ShapeKind,
     pub to_world: DMat4,
@@ -435,6 +483,27 @@ pub enum ShapeKind {
     /// An implicit surface in local space, clipped (POV-Ray's quadric, cubic, quartic, poly,
     /// superellipsoid; `ir/implicit.rs`).
     Implicit(Implicit),
+}
+
+impl ShapeKind {
+    /// Mitsuba's plugin name (an inline mesh is written as `obj`).
+    pub fn plugin_name(&self) -> &'static str {
+        match self {
+            ShapeKind::Sphere => "sphere",
+            ShapeKind::Rectangle => "rectangle",
+            ShapeKind::Cube => "cube",
+            ShapeKind::Disk => "disk",
+            ShapeKind::Obj { .. } | ShapeKind::Mesh(_) => "obj",
+            ShapeKind::Ply { .. } => "ply",
+            ShapeKind::Serialized { .. } => "serialized",
+            ShapeKind::Cylinder => "cylinder",
+            ShapeKind::SdfGrid { .. } => "sdfgrid",
+            ShapeKind::Curve { bspline: false, .. } => "linearcurve",
+            ShapeKind::Curve { bspline: true, .. } => "bsplinecurve",
+            // POV-Ray's implicit surfaces have no Mitsuba plugin (the writer refuses them).
+            ShapeKind::Implicit(_) => "implicit surface",
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -848,8 +917,14 @@ pub enum Ior {
 pub enum Emitter {
     /// Attached to a shape; emits on the side its normal faces. `radiance` may be a bitmap
     /// texture read at the surface's uv (its upsampled texels as they are, no D65, as
-    /// Mitsuba 3.9.1 does).
-    Area { radiance: SpectrumDesc, span: Span },
+    /// Mitsuba 3.9.1 does). `directional` is Mitsuba's `directionalarea`: it emits only
+    /// along the normal, which no path traced from the camera can meet (its `eval` and
+    /// direction sampling are zero in Mitsuba): only Mitsuba's particle tracer sees its light.
+    Area {
+        radiance: SpectrumDesc,
+        directional: bool,
+        span: Span,
+    },
     Point {
         position: DVec3,
         intensity: SpectrumDesc,

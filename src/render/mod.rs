@@ -8,9 +8,11 @@ pub mod bands;
 pub mod bind;
 pub mod bsdf;
 pub mod camera;
+pub mod depth;
 pub mod direct;
 pub mod emitter;
 pub mod medium;
+pub mod meter;
 pub mod parts;
 pub mod path;
 pub mod polarization;
@@ -351,6 +353,26 @@ pub(crate) fn render_images(
         &mut SampledSpectrum,
     ) + Sync,
 ) -> (Vec<FilmImage>, RenderStats) {
+    render_images_weighted(world, opts, control, n, 1, sample)
+}
+
+/// [`render_images`] where the first `film_images` images are the film's own channels,
+/// which the sensor's ray weight scales (Mitsuba scales what the integrator returns, not
+/// its extra outputs).
+pub(crate) fn render_images_weighted(
+    world: &World,
+    opts: &RenderOptions,
+    control: &Control,
+    n: usize,
+    film_images: usize,
+    sample: impl Fn(
+        crate::geometry::Ray,
+        &mut Wavelengths,
+        &mut SampleStream,
+        &mut [Splat],
+        &mut SampledSpectrum,
+    ) + Sync,
+) -> (Vec<FilmImage>, RenderStats) {
     let start = Instant::now();
     let (w, h) = (world.film.width, world.film.height);
     let filter = world.film.reconstruction_filter();
@@ -442,7 +464,7 @@ pub(crate) fn render_images(
             &seg,
             &tiles,
             world,
-            n,
+            (n, film_images),
             &filter,
             (border, gw),
             needs_aperture,
@@ -519,7 +541,9 @@ fn run_segment(
     seg: &adaptive::Segment,
     tiles: &[(i32, i32, i32, i32)],
     world: &World,
-    n: usize,
+    // Images, and how many of them (the first) are the film's own, which the sensor's
+    // ray weight scales.
+    (n, film_images): (usize, usize),
     filter: &crate::film::ReconstructionFilter,
     (border, gw): (i32, i32),
     needs_aperture: bool,
@@ -578,9 +602,15 @@ fn run_segment(
                         } else {
                             Vec2::ZERO
                         };
-                        let ray = world.camera.generate_ray(pos, aperture);
+                        let (ray, weight) = world.camera.sample_ray(pos, aperture);
                         let mut tap = SampledSpectrum::ZERO;
                         sample(ray, &mut wl, &mut rng, &mut out, &mut tap);
+                        if weight != 1.0 {
+                            for (v, _) in &mut out[..film_images] {
+                                *v = v.map(|c| c * weight);
+                            }
+                            tap *= weight;
+                        }
                         if out
                             .iter()
                             .all(|(v, a)| v.iter().all(|v| v.is_finite()) && a.is_finite())

@@ -190,6 +190,7 @@ impl<'d> Lowerer<'d> {
                         && !matches!(
                             o,
                             Object::Shape(_)
+                                | Object::SensorShape(..)
                                 | Object::Instances(_)
                                 | Object::Sensor(_)
                                 | Object::Integrator(_)
@@ -224,10 +225,21 @@ impl<'d> Lowerer<'d> {
                     integrator = Some((i, span));
                 }
                 Object::Sensor(s) => {
+                    sensor::check_placed(&s)?;
                     // Mitsuba renders the first sensor unless told otherwise.
                     if sensor.is_none() {
                         sensor = Some(*s);
                     }
+                }
+                Object::SensorShape(mut shape, s) => {
+                    // Sensors count in file order, a shape's among them.
+                    if sensor.is_none() {
+                        sensor = Some(*s);
+                    }
+                    if matches!(&shape.emitter, Some(e) if !matches!(e, Emitter::Area { .. })) {
+                        add_emitter(&mut emitters, shape.emitter.take().unwrap())?;
+                    }
+                    shapes.push(*shape)
                 }
                 Object::Shape(mut s) => {
                     // A non-area emitter inside a shape lights the scene on its own (Mitsuba).
@@ -263,6 +275,23 @@ impl<'d> Lowerer<'d> {
             Some(s) => s,
             None => sensor::default_sensor(root.span.clone()),
         };
+        if matches!(integrator.traced(), Some(Integrator::ParticleTracer { .. })) {
+            let directional = shapes.iter().find_map(|s| match &s.emitter {
+                Some(Emitter::Area {
+                    directional: true,
+                    span,
+                    ..
+                }) => Some(span),
+                _ => None,
+            });
+            if let Some(span) = directional {
+                return Err(Diagnostic::at(
+                    span,
+                    "emitter \"directionalarea\" with the ptracer integrator is not supported in spektral",
+                )
+                .with_hint("Mitsuba's particle tracer alone renders its light (along the normal), and spektral traces ptracer's image from the camera, which receives none of it; use path to get Mitsuba's path-traced image (without that light)"));
+            }
+        }
         Ok(Scene {
             integrator,
             sensor,

@@ -224,6 +224,15 @@ impl W {
             )
             .with_hint("POV-Ray's media/fog are not mapped yet: convert to Mitsuba XML to keep the medium, or remove it"));
         }
+        if matches!(
+            scene.integrator.traced(),
+            Some(crate::ir::Integrator::Depth)
+        ) {
+            return Err(Diagnostic::new(
+                "integrator \"depth\" (the distance to the first surface as the image) has no POV-Ray form",
+            )
+            .with_hint("POV-Ray renders light only; convert with a path integrator instead"));
+        }
         let film = &scene.sensor.film;
         let name = out_path
             .file_name()
@@ -387,7 +396,24 @@ impl W {
                 (a, None)
             }
         };
-        if let Some(Emitter::Area { radiance, span: es }) = &s.emitter {
+        if let Some(Emitter::Area {
+            directional: true,
+            span: es,
+            ..
+        }) = &s.emitter
+        {
+            return Err(Diagnostic::at(
+                es,
+                "emitter \"directionalarea\" (light along the normal only) has no POV-Ray form",
+            )
+            .with_hint(
+                "POV-Ray has no collimated area light; convert with an area or directional emitter",
+            ));
+        }
+        if let Some(Emitter::Area {
+            radiance, span: es, ..
+        }) = &s.emitter
+        {
             let l = self.rgb(radiance, es, false, "area emitter radiance")?;
             if let Some(b) = &s.bsdf
                 && !is_black(b)

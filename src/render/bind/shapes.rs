@@ -58,6 +58,19 @@ pub(super) fn bind_shapes(
         };
         out.bsdfs.push(bsdf);
         match &shape.emitter {
+            // Mitsuba's directionalarea emits along the normal only: no camera path meets
+            // that direction (Mitsuba's `eval` and direction sampling give 0), so the
+            // integrators spektral runs receive nothing from it, as Mitsuba's do.
+            Some(ir::Emitter::Area {
+                directional: true,
+                span,
+                ..
+            }) => {
+                cx.note(format!(
+                    "{span}: emitter directionalarea emits only along its shape's normal: path tracing from the camera receives none of its light (as in Mitsuba, whose particle tracer alone renders it)"
+                ));
+                out.emitter.push(None);
+            }
             Some(e) => {
                 out.emitter.push(Some(out.emitters.len() as u32));
                 out.emitters.push((area_emitter(e, cx)?, id));
@@ -134,6 +147,22 @@ impl MeshFileKey {
             _ => return None,
         })
     }
+}
+
+/// The primitives of one shape on its own (a sensor's surface: an irradiance meter's
+/// shape, a distant sensor's target), placed by `recentre · to_world`.
+pub(super) fn shape_primitives(shape: &ir::Shape, recentre: DMat4) -> Result<Vec<Primitive>> {
+    let to_world = affine_of(&(recentre * shape.to_world), &shape.span)?;
+    let mut prims = Vec::new();
+    geometry(
+        shape,
+        0,
+        to_world,
+        recentre,
+        &mut SharedFiles::default(),
+        &mut prims,
+    )?;
+    Ok(prims)
 }
 
 /// A shape's primitives, pushed onto `prims`: the number of triangles, and the mesh when
