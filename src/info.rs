@@ -338,11 +338,10 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             "next-event estimation + BSDF sampling, power-heuristic MIS (emitters chosen uniformly)"
         }
     );
-    let prim_bytes = world.accel.primitives().len() as u64
-        * std::mem::size_of::<crate::geometry::Primitive>() as u64;
+    let prim_bytes = world.accel.geometry_bytes();
     let _ = writeln!(
         s,
-        "memory      film {} ({} spp in up to 16 batches; `--max-film-memory` bounds it) + geometry {} (primitives; the BVH adds about as much)",
+        "memory      film {} ({} spp in up to 16 batches; `--max-film-memory` bounds it) + geometry {} (primitives, meshes and BVH)",
         human_bytes(crate::film_memory(
             scene,
             scene.sensor.sampler.sample_count,

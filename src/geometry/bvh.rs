@@ -1,6 +1,7 @@
 //! The acceleration structure: obvhs' compressed wide BVH (CWBVH) over every primitive of
-//! the scene, with primitives reordered into the BVH's leaf order so traversal reads them
-//! sequentially.
+//! the scene, with primitives reordered in place into the BVH's leaf order so traversal
+//! reads them sequentially. Mesh triangles are references into the scene's [`Meshes`]
+//! (indexed vertices): the build sees one box per primitive and copies nothing else.
 //!
 //! obvhs' CWBVH node test clamps the ray's t to ≥ 1e-4, an absolute distance: a Cornell box
 //! scaled by 1e-5 rendered black. So the BVH lives in coordinates divided by `scale`, the
@@ -15,9 +16,10 @@
 //! in O(n log n) ([`has_long_tie_run`]); a scene that has one gets a BVH built top-down by
 //! median splits ([`median_split_bvh2`]) instead, which ties cannot slow down.
 
-use super::{Primitive, Ray, SurfaceHit};
+use super::{AreaSample, Meshes, Primitive, Ray, SurfaceHit};
 use glam::UVec2;
 use glam::Vec3A;
+use glam::{Vec2, Vec3};
 use obvhs::bvh2::{Bvh2, node::Bvh2Node};
 use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
 use obvhs::{BvhBuildParams, aabb::Aabb, cwbvh::CwBvh, cwbvh::builder::build_cwbvh};
@@ -27,6 +29,8 @@ pub struct Accel {
     bvh: Option<CwBvh>,
     /// Primitives in BVH order (`bvh.primitive_indices` already applied).
     prims: Vec<Primitive>,
+    /// The vertices and shading data the triangles of `prims` refer to.
+    meshes: Meshes,
     /// World units per BVH unit, and its inverse.
     scale: f32,
     inv_scale: f32,
@@ -70,43 +74,45 @@ impl Isa {
 }
 
 impl Accel {
-    pub fn build(prims: Vec<Primitive>) -> Self {
+    pub fn build(mut prims: Vec<Primitive>, meshes: Meshes) -> Self {
         if prims.is_empty() {
             return Accel {
                 bvh: None,
                 prims,
+                meshes,
                 scale: 1.0,
                 inv_scale: 1.0,
                 isa: Isa::detect(),
             };
         }
-        let bounds: Vec<_> = prims.iter().map(|p| p.bounds()).collect();
-        let extents: Vec<f32> = bounds
+        // World-space boxes first, scaled in place once the scale is known.
+        let mut aabbs: Vec<Aabb> = prims
             .iter()
-            .map(|(lo, hi)| (*hi - *lo).max_element())
+            .map(|p| {
+                let (lo, hi) = p.bounds(&meshes);
+                Aabb::new(Vec3A::from(lo), Vec3A::from(hi))
+            })
             .collect();
-        let largest = extents
+        let extent = |b: &Aabb| (Vec3::from(b.max) - Vec3::from(b.min)).max_element();
+        let largest = aabbs
             .iter()
-            .copied()
+            .map(extent)
             .fold(0.0f32, f32::max)
             .max(f32::MIN_POSITIVE);
-        let smallest = extents
+        let smallest = aabbs
             .iter()
-            .copied()
+            .map(extent)
             .filter(|&e| e > 0.0)
             .fold(largest, f32::min);
         // Keep BVH coordinates within ~1e12 of each other so nothing overflows.
         let scale = smallest.max(largest * 1e-12);
         let inv_scale = 1.0 / scale;
-        let aabbs: Vec<Aabb> = bounds
-            .iter()
-            .map(|&(lo, hi)| {
-                let (lo, hi) = (Vec3A::from(lo) * inv_scale, Vec3A::from(hi) * inv_scale);
-                // Pad flat boxes (axis-aligned rectangles) so the slab test sees a volume.
-                let pad = (hi - lo).max_element().max(1e-20) * 1e-6;
-                Aabb::new(lo - pad, hi + pad)
-            })
-            .collect();
+        for b in &mut aabbs {
+            let (lo, hi) = (b.min * inv_scale, b.max * inv_scale);
+            // Pad flat boxes (axis-aligned rectangles) so the slab test sees a volume.
+            let pad = (hi - lo).max_element().max(1e-20) * 1e-6;
+            *b = Aabb::new(lo - pad, hi + pad);
+        }
         let params = BvhBuildParams::medium_build();
         let mut bvh = if has_long_tie_run(&aabbs) {
             bvh2_to_cwbvh(
@@ -119,18 +125,13 @@ impl Accel {
             let mut build_time = Duration::ZERO;
             build_cwbvh(&aabbs, params, &mut build_time)
         };
-        let ordered: Vec<Primitive> = bvh
-            .primitive_indices
-            .iter()
-            .map(|&i| prims[i as usize].clone())
-            .collect();
+        drop(aabbs);
         // After reordering, leaf slot k holds primitive k.
-        for (k, idx) in bvh.primitive_indices.iter_mut().enumerate() {
-            *idx = k as u32;
-        }
+        permute_in_place(&mut prims, &mut bvh.primitive_indices);
         Accel {
             bvh: Some(bvh),
-            prims: ordered,
+            prims,
+            meshes,
             scale,
             inv_scale,
             isa: Isa::detect(),
@@ -144,6 +145,46 @@ impl Accel {
 
     pub fn primitives(&self) -> &[Primitive] {
         &self.prims
+    }
+
+    /// The meshes the triangle primitives refer to.
+    pub fn meshes(&self) -> &Meshes {
+        &self.meshes
+    }
+
+    /// The shape primitive `i` belongs to.
+    pub fn shape_of(&self, i: u32) -> u32 {
+        self.prims[i as usize].shape(&self.meshes)
+    }
+
+    /// Primitive `i`'s surface area.
+    pub fn area_of(&self, i: u32) -> f32 {
+        self.prims[i as usize].area(&self.meshes)
+    }
+
+    /// A point drawn uniformly by area on primitive `i`.
+    pub fn sample_area(&self, i: u32, u: Vec2) -> AreaSample {
+        self.prims[i as usize].sample_area(&self.meshes, u)
+    }
+
+    /// World-space bounds of every primitive (infinite-empty when there are none).
+    pub fn bounds(&self) -> (Vec3, Vec3) {
+        self.prims.iter().fold(
+            (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+            |(lo, hi), p| {
+                let (a, b) = p.bounds(&self.meshes);
+                (lo.min(a), hi.max(b))
+            },
+        )
+    }
+
+    /// Bytes the primitives, meshes and BVH hold, for `spektral info`.
+    pub fn geometry_bytes(&self) -> u64 {
+        let bvh = self.bvh.as_ref().map_or(0, |b| {
+            b.nodes.capacity() * size_of::<obvhs::cwbvh::node::CwBvhNode>()
+                + b.primitive_indices.capacity() * size_of::<u32>()
+        });
+        (self.prims.capacity() * size_of::<Primitive>() + bvh) as u64 + self.meshes.bytes()
     }
 
     /// The ray in BVH coordinates.
@@ -220,7 +261,7 @@ impl Accel {
                     tmax: best_t,
                 };
                 let t = match &self.prims[id] {
-                    Primitive::Triangle(tri) => match tri.intersect_bary(&local) {
+                    Primitive::Triangle(tri) => match self.meshes.intersect(tri, &local) {
                         Some((t, b1, b2)) => {
                             bary = (b1, b2);
                             t
@@ -248,7 +289,10 @@ impl Accel {
             ..*ray
         };
         Some(match &self.prims[best_prim as usize] {
-            Primitive::Triangle(tri) => tri.surface_hit(&found, best_t, bary.0, bary.1),
+            Primitive::Triangle(tri) => self
+                .meshes
+                .triangle(tri)
+                .surface_hit(&found, best_t, bary.0, bary.1),
             Primitive::Patch(p) => p.surface_hit(&found, best_t),
             Primitive::SdfVoxel(v) => v.surface_hit(&found, best_t),
         })
@@ -272,9 +316,10 @@ impl Accel {
                 node.intersect_ray(&bvh_ray, state.oct_inv4),
                 {
                     let t = match &self.prims[state.primitive_id as usize] {
-                        Primitive::Triangle(tri) => {
-                            tri.intersect_bary(ray).map_or(f32::INFINITY, |h| h.0)
-                        }
+                        Primitive::Triangle(tri) => self
+                            .meshes
+                            .intersect(tri, ray)
+                            .map_or(f32::INFINITY, |h| h.0),
                         Primitive::Patch(p) => p.intersect(ray),
                         Primitive::SdfVoxel(v) => v.intersect(ray),
                     };
@@ -317,10 +362,13 @@ mod tests {
                 false,
             )))
         };
-        let accel = Accel::build(vec![
-            sphere(Vec3::new(0.0, 0.0, 1.0)),
-            sphere(Vec3::new(3.0, 0.0, 0.0)),
-        ]);
+        let accel = Accel::build(
+            vec![
+                sphere(Vec3::new(0.0, 0.0, 1.0)),
+                sphere(Vec3::new(3.0, 0.0, 0.0)),
+            ],
+            Meshes::default(),
+        );
         for d in [
             Vec3::new(0.0, 0.0, 1.0),
             Vec3::new(-0.0, -0.0, 1.0),
@@ -338,9 +386,9 @@ mod tests {
 #[cfg(all(test, target_arch = "x86_64"))]
 mod isa_tests {
     use super::*;
-    use crate::geometry::primitive::Triangle;
+    use crate::geometry::meshes::triangle_soup;
     use crate::geometry::{AffinePatch, PatchKind};
-    use glam::{Affine3A, Quat, Vec2, Vec3};
+    use glam::{Affine3A, Quat, Vec3};
 
     /// The x86-64-v3 copy of the traversal finds the same hits, to the bit, as the baseline
     /// copy (on a CPU without it, there is nothing to compare: the test says so and checks
@@ -357,20 +405,13 @@ mod isa_tests {
             (x >> 40) as f32 / (1u64 << 24) as f32
         };
         let point = |s: f32| Vec3::new(next(), next(), next()) * s - Vec3::splat(s / 2.0);
-        let mut prims: Vec<Primitive> = (0..2000)
-            .map(|i| {
+        let tris: Vec<[Vec3; 3]> = (0..2000)
+            .map(|_| {
                 let c = point(10.0);
-                let p = [c + point(1.0), c + point(1.0), c + point(1.0)];
-                Primitive::Triangle(Triangle {
-                    p,
-                    n: None,
-                    uv: [Vec2::ZERO, Vec2::X, Vec2::Y],
-                    shape: 0,
-                    orientation: 1.0,
-                    face: i,
-                })
+                [c + point(1.0), c + point(1.0), c + point(1.0)]
             })
             .collect();
+        let (mut prims, meshes) = triangle_soup(&tris, 0);
         for k in 0..20 {
             prims.push(Primitive::Patch(Box::new(AffinePatch::new(
                 [PatchKind::Sphere, PatchKind::Rectangle][k % 2],
@@ -383,7 +424,7 @@ mod isa_tests {
                 false,
             ))));
         }
-        let mut accel = Accel::build(prims);
+        let mut accel = Accel::build(prims, meshes);
         if !std::arch::is_x86_feature_detected!("avx2")
             || !std::arch::is_x86_feature_detected!("bmi2")
         {
@@ -419,6 +460,39 @@ mod isa_tests {
             hits > 5000 && blocked > 5000,
             "{hits} hits, {blocked} blocked"
         );
+    }
+}
+
+/// Reorders `items` so that slot k holds what was at `order[k]`, following the
+/// permutation's cycles with swaps (no second copy of a million primitives); `order` ends
+/// as the identity. An `order` that is not a permutation of the slots (never, from obvhs'
+/// builders without spatial splits) falls back to a gathering copy.
+fn permute_in_place<T: Clone>(items: &mut Vec<T>, order: &mut [u32]) {
+    let n = items.len();
+    let is_permutation = order.len() == n && {
+        let mut seen = vec![false; n];
+        order
+            .iter()
+            .all(|&i| (i as usize) < n && !std::mem::replace(&mut seen[i as usize], true))
+    };
+    if !is_permutation {
+        *items = order.iter().map(|&i| items[i as usize].clone()).collect();
+    } else {
+        for start in 0..n {
+            let mut k = start;
+            loop {
+                let src = order[k] as usize;
+                order[k] = k as u32;
+                if src == start {
+                    break;
+                }
+                items.swap(k, src);
+                k = src;
+            }
+        }
+    }
+    for (k, idx) in order.iter_mut().enumerate() {
+        *idx = k as u32;
     }
 }
 
@@ -564,24 +638,37 @@ mod tie_tests {
     }
 
     #[test]
+    fn permuting_in_place_gathers_like_a_copy() {
+        // Cycles of several lengths, fixed points, and an order that is no permutation.
+        for order in [
+            vec![2u32, 0, 1, 3, 5, 4, 9, 6, 7, 8],
+            vec![0, 1, 2],
+            vec![1, 1, 0],
+        ] {
+            let items: Vec<u32> = (0..order.len() as u32).map(|i| 100 + i).collect();
+            let expect: Vec<u32> = order.iter().map(|&i| items[i as usize]).collect();
+            let (mut got, mut o) = (items.clone(), order.clone());
+            permute_in_place(&mut got, &mut o);
+            assert_eq!(got, expect, "{order:?}");
+            assert_eq!(o, (0..order.len() as u32).collect::<Vec<_>>());
+        }
+    }
+
+    #[test]
     fn the_median_split_bvh_finds_every_hit() {
         // Coincident triangles: every ray through them reports the nearest.
-        use crate::geometry::{Primitive, Ray};
-        let tri = |z: f32| crate::geometry::primitive::Triangle {
-            p: [
+        use crate::geometry::Ray;
+        let tri = |z: f32| {
+            [
                 glam::Vec3::new(-1.0, -1.0, z),
                 glam::Vec3::new(1.0, -1.0, z),
                 glam::Vec3::new(0.0, 1.0, z),
-            ],
-            n: None,
-            uv: [glam::Vec2::ZERO; 3],
-            shape: 0,
-            orientation: 1.0,
-            face: 0,
+            ]
         };
-        let mut prims: Vec<Primitive> = (0..3000).map(|_| Primitive::Triangle(tri(1.0))).collect();
-        prims.push(Primitive::Triangle(tri(0.5)));
-        let accel = Accel::build(prims);
+        let mut tris = vec![tri(1.0); 3000];
+        tris.push(tri(0.5));
+        let (prims, meshes) = crate::geometry::meshes::triangle_soup(&tris, 0);
+        let accel = Accel::build(prims, meshes);
         let hit = accel
             .intersect(&Ray {
                 o: glam::Vec3::new(0.0, 0.0, -1.0),

@@ -4,6 +4,7 @@
 
 mod bvh;
 pub mod mesh;
+mod meshes;
 pub mod ply;
 mod primitive;
 pub mod sdfgrid;
@@ -13,6 +14,7 @@ pub mod volgrid;
 
 pub use bvh::Accel;
 pub use mesh::TriMesh;
+pub use meshes::{Meshes, TriangleRef};
 pub use primitive::{AffinePatch, PatchKind, Primitive, Triangle};
 
 use glam::{Vec2, Vec3};

@@ -1,7 +1,9 @@
-//! The primitives shapes are made of: triangles, and "patches" — a unit square, unit disk
-//! or unit sphere under an affine map. Patches are intersected in their local space, so any
-//! affine `to_world` (including non-uniform scale) is exact.
+//! The primitives shapes are made of: mesh triangles (by reference into the scene's
+//! [`Meshes`]), and "patches" — a unit square, unit disk or unit sphere under an affine map.
+//! Patches are intersected in their local space, so any affine `to_world` (including
+//! non-uniform scale) is exact.
 
+use super::meshes::{Meshes, TriangleRef};
 use super::sdfgrid::SdfVoxel;
 use super::{AreaSample, Frame, Ray, SurfaceHit};
 use crate::sample::{
@@ -10,16 +12,21 @@ use crate::sample::{
 use glam::{Affine3A, Mat3, Vec2, Vec3, Vec3A};
 use std::f32::consts::PI;
 
+/// 24 bytes: a million-triangle mesh pays for its triangles' references only.
 #[derive(Clone, Debug)]
 pub enum Primitive {
-    Triangle(Triangle),
-    /// Boxed: a patch (two affine maps) is twice a triangle's size, and a million-triangle
-    /// mesh should not pay for the few patches a scene has.
+    /// A triangle of one of the scene's [`Meshes`].
+    Triangle(TriangleRef),
+    /// Boxed: a patch (two affine maps) is many triangle references' size, and a
+    /// million-triangle mesh should not pay for the few patches a scene has.
     Patch(Box<AffinePatch>),
-    /// One voxel of an `sdfgrid` that holds surface (src/geometry/sdfgrid.rs).
-    SdfVoxel(SdfVoxel),
+    /// One voxel of an `sdfgrid` that holds surface (src/geometry/sdfgrid.rs); boxed for
+    /// the same reason.
+    SdfVoxel(Box<SdfVoxel>),
 }
 
+/// A triangle with its own corners, normals and uvs: what a [`TriangleRef`] resolves to
+/// where a hit or an area sample needs all of it.
 #[derive(Clone, Debug)]
 pub struct Triangle {
     pub p: [Vec3; 3],
@@ -316,41 +323,50 @@ impl AffinePatch {
     }
 }
 
+/// A triangle's area from its corners.
+pub(crate) fn triangle_area(p: &[Vec3; 3]) -> f32 {
+    0.5 * (p[1] - p[0]).cross(p[2] - p[0]).length()
+}
+
+/// Möller–Trumbore; returns (t, b1, b2) for a hit in (0, tmax). Always inlined: the BVH's
+/// x86-64-v3 traversal then runs it with its instructions too.
+#[inline(always)]
+pub(crate) fn intersect_triangle(p: &[Vec3; 3], ray: &Ray) -> Option<(f32, f32, f32)> {
+    let e1 = p[1] - p[0];
+    let e2 = p[2] - p[0];
+    let pv = ray.d.cross(e2);
+    let det = e1.dot(pv);
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let tv = ray.o - p[0];
+    let b1 = tv.dot(pv) * inv;
+    if !(0.0..=1.0).contains(&b1) {
+        return None;
+    }
+    let qv = tv.cross(e1);
+    let b2 = ray.d.dot(qv) * inv;
+    if b2 < 0.0 || b1 + b2 > 1.0 {
+        return None;
+    }
+    let t = e2.dot(qv) * inv;
+    if t > 0.0 && t < ray.tmax {
+        Some((t, b1, b2))
+    } else {
+        None
+    }
+}
+
 impl Triangle {
     pub fn area(&self) -> f32 {
-        0.5 * (self.p[1] - self.p[0])
-            .cross(self.p[2] - self.p[0])
-            .length()
+        triangle_area(&self.p)
     }
 
-    /// Möller–Trumbore; returns (t, b1, b2) for a hit in (0, tmax). Always inlined: the
-    /// BVH's x86-64-v3 traversal then runs it with its instructions too.
+    /// Möller–Trumbore ([`intersect_triangle`]): (t, b1, b2) for a hit in (0, tmax).
     #[inline(always)]
     pub fn intersect_bary(&self, ray: &Ray) -> Option<(f32, f32, f32)> {
-        let e1 = self.p[1] - self.p[0];
-        let e2 = self.p[2] - self.p[0];
-        let pv = ray.d.cross(e2);
-        let det = e1.dot(pv);
-        if det == 0.0 || !det.is_finite() {
-            return None;
-        }
-        let inv = 1.0 / det;
-        let tv = ray.o - self.p[0];
-        let b1 = tv.dot(pv) * inv;
-        if !(0.0..=1.0).contains(&b1) {
-            return None;
-        }
-        let qv = tv.cross(e1);
-        let b2 = ray.d.dot(qv) * inv;
-        if b2 < 0.0 || b1 + b2 > 1.0 {
-            return None;
-        }
-        let t = e2.dot(qv) * inv;
-        if t > 0.0 && t < ray.tmax {
-            Some((t, b1, b2))
-        } else {
-            None
-        }
+        intersect_triangle(&self.p, ray)
     }
 
     pub fn surface_hit(&self, ray: &Ray, t: f32, b1: f32, b2: f32) -> SurfaceHit {
@@ -416,27 +432,28 @@ impl Triangle {
     }
 }
 
+/// What a primitive is and where: each needs the scene's meshes to resolve a triangle.
 impl Primitive {
-    pub fn shape(&self) -> u32 {
+    pub fn shape(&self, meshes: &Meshes) -> u32 {
         match self {
-            Primitive::Triangle(t) => t.shape,
+            Primitive::Triangle(t) => meshes.shape(t),
             Primitive::Patch(p) => p.shape,
             Primitive::SdfVoxel(v) => v.sdf.shape,
         }
     }
 
-    pub fn area(&self) -> f32 {
+    pub fn area(&self, meshes: &Meshes) -> f32 {
         match self {
-            Primitive::Triangle(t) => t.area(),
+            Primitive::Triangle(t) => meshes.area(t),
             // Mitsuba's sdfgrid reports no area and cannot emit.
             Primitive::SdfVoxel(_) => 0.0,
             Primitive::Patch(p) => p.area,
         }
     }
 
-    pub fn sample_area(&self, u: Vec2) -> AreaSample {
+    pub fn sample_area(&self, meshes: &Meshes, u: Vec2) -> AreaSample {
         match self {
-            Primitive::Triangle(t) => t.sample_area(u),
+            Primitive::Triangle(t) => meshes.sample_area(t, u),
             Primitive::Patch(p) => p.sample_area(u),
             // Never drawn (an sdfgrid cannot carry an emitter): a zero density says so.
             Primitive::SdfVoxel(v) => {
@@ -454,9 +471,9 @@ impl Primitive {
         }
     }
 
-    pub fn bounds(&self) -> (Vec3, Vec3) {
+    pub fn bounds(&self, meshes: &Meshes) -> (Vec3, Vec3) {
         match self {
-            Primitive::Triangle(t) => bounds_of(t.p.iter().copied()),
+            Primitive::Triangle(t) => bounds_of(meshes.corners(t).into_iter()),
             Primitive::Patch(p) => p.world_bounds(),
             Primitive::SdfVoxel(v) => v.bounds(),
         }
@@ -622,6 +639,13 @@ mod tests {
         assert!(
             close(h.dp_du, Vec3::new(1.25, 0.0, 0.0)) && close(h.dp_dv, Vec3::new(0.0, -2.0, 0.0))
         );
+    }
+
+    /// A mesh triangle costs 24 bytes in the BVH's primitive list (its corners, normals and
+    /// uvs live in the shared vertex arrays); it was 112 when each triangle held its own.
+    #[test]
+    fn a_primitive_is_24_bytes() {
+        assert_eq!(std::mem::size_of::<Primitive>(), 24);
     }
 
     #[test]

@@ -385,13 +385,7 @@ fn sample_emitter(
         return None;
     }
     let idx = ((u_sel * n as f32) as usize).min(n - 1);
-    world.emitters[idx].sample(
-        world.accel.primitives(),
-        p,
-        u_pos,
-        wl,
-        world.emitter_select_pdf(),
-    )
+    world.emitters[idx].sample(&world.accel, p, u_pos, wl, world.emitter_select_pdf())
 }
 
 /// Radiance and alpha along a camera ray.

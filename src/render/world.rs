@@ -138,13 +138,7 @@ impl World {
             return None;
         }
         let idx = ((u_sel * n as f32) as usize).min(n - 1);
-        self.emitters[idx].sample(
-            self.accel.primitives(),
-            hit.p,
-            u_pos,
-            wl,
-            self.emitter_select_pdf(),
-        )
+        self.emitters[idx].sample(&self.accel, hit.p, u_pos, wl, self.emitter_select_pdf())
     }
 
     /// True when nothing blocks the light of `es` on its way to `hit`.

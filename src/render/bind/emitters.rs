@@ -53,9 +53,9 @@ pub(super) fn sample_by_area(
         .iter()
         .map(|(_, s)| (*s, Vec::new()))
         .collect();
-    for (i, p) in accel.primitives().iter().enumerate() {
-        if let Some(v) = by_shape.get_mut(&p.shape()) {
-            v.push(i as u32);
+    for i in 0..accel.primitives().len() as u32 {
+        if let Some(v) = by_shape.get_mut(&accel.shape_of(i)) {
+            v.push(i);
         }
     }
     for (mut emitter, shape) in area_emitters {
@@ -63,9 +63,9 @@ pub(super) fn sample_by_area(
         let mut cdf = Vec::new();
         let mut total = 0.0;
         for &i in by_shape.get(&shape).map_or(&[][..], |v| v.as_slice()) {
-            let p = &accel.primitives()[i as usize];
-            if p.area() > 0.0 {
-                total += p.area();
+            let area = accel.area_of(i);
+            if area > 0.0 {
+                total += area;
                 ids.push(i);
                 cdf.push(total);
             }
@@ -104,13 +104,7 @@ pub(super) fn sample_by_area(
 /// The radius of a sphere around the camera that holds the scene: where infinite
 /// emitters aim their shadow rays from.
 pub(super) fn scene_radius(accel: &Accel) -> f32 {
-    let (lo, hi) = accel.primitives().iter().fold(
-        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
-        |(lo, hi), p| {
-            let (a, b) = p.bounds();
-            (lo.min(a), hi.max(b))
-        },
-    );
+    let (lo, hi) = accel.bounds();
     if lo.x.is_finite() {
         0.5 * (hi - lo).length() + (0.5 * (hi + lo)).length() + 1.0
     } else {

@@ -87,7 +87,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     };
 
     let shapes = shapes::bind_shapes(&scene.shapes, recentre, &mut cx)?;
-    let accel = Accel::build(shapes.prims);
+    let accel = Accel::build(shapes.prims, shapes.meshes);
     let scene_radius = emitters::scene_radius(&accel);
     let mut shape_emitter = shapes.emitter;
     let mut emitters = emitters::sample_by_area(&accel, shapes.emitters, &mut shape_emitter);

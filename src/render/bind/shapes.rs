@@ -6,12 +6,14 @@ use super::Cx;
 use super::bsdfs::bind_bsdf;
 use super::emitters::area_emitter;
 use crate::diag::{Diagnostic, Result, Span};
-use crate::geometry::{AffinePatch, PatchKind, Primitive, TriMesh, Triangle, mesh, sdfgrid};
+use crate::geometry::{
+    AffinePatch, Meshes, PatchKind, Primitive, TriMesh, TriangleRef, mesh, sdfgrid,
+};
 use crate::ir;
 use crate::render::bsdf::Bsdf;
 use crate::render::emitter::Emitter;
 use crate::render::texture::Tex;
-use glam::{Affine3A, DMat4, Mat3, Vec2, Vec3};
+use glam::{Affine3A, DMat4, Mat3, Vec3};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -20,6 +22,8 @@ use std::sync::Arc;
 #[derive(Default)]
 pub(super) struct BoundShapes {
     pub prims: Vec<Primitive>,
+    /// The vertices the triangles of `prims` refer to.
+    pub meshes: Meshes,
     /// Per shape: its BSDF, and the index of its emitter in `emitters`.
     pub bsdfs: Vec<Bsdf>,
     pub emitter: Vec<Option<u32>>,
@@ -40,8 +44,15 @@ pub(super) fn bind_shapes(
     for (index, shape) in shapes.iter().enumerate() {
         let id = index as u32;
         let to_world = affine_of(&(recentre * shape.to_world), &shape.span)?;
-        let (triangles, with_attributes) =
-            geometry(shape, id, to_world, recentre, &mut files, &mut out.prims)?;
+        let (triangles, with_attributes) = geometry(
+            shape,
+            id,
+            to_world,
+            recentre,
+            &mut files,
+            &mut out.prims,
+            &mut out.meshes,
+        )?;
         out.triangle_count += triangles;
         cx.shape_mesh = with_attributes;
         let bsdf = match (&shape.bsdf, &shape.emitter) {
@@ -142,8 +153,10 @@ fn geometry(
     recentre: DMat4,
     files: &mut SharedFiles,
     prims: &mut Vec<Primitive>,
+    meshes: &mut Meshes,
 ) -> Result<(usize, Option<Arc<TriMesh>>)> {
     let mut triangles = 0;
+    let located = |e: String| Diagnostic::at(&shape.span, e);
     match &shape.kind {
         // Mitsuba's sphere (src/shapes/sphere.cpp, `update`) turns its normals inward
         // when to_world mirrors it, as if flip_normals were toggled; its disk and
@@ -170,12 +183,14 @@ fn geometry(
         ir::ShapeKind::Cube => {
             triangles += push_mesh(
                 prims,
+                meshes,
                 &mesh::cube(),
                 to_world,
                 id,
                 shape.flip_normals,
                 MeshNormals::Given,
             )
+            .map_err(located)?
         }
         ir::ShapeKind::Mesh(m) => {
             if let Some(&bad) = m.indices.iter().find(|&&i| i as usize >= m.positions.len()) {
@@ -206,12 +221,14 @@ fn geometry(
             };
             triangles += push_mesh(
                 prims,
+                meshes,
                 &tri,
                 to_world,
                 id,
                 shape.flip_normals,
                 MeshNormals::Given,
-            );
+            )
+            .map_err(located)?;
         }
         ir::ShapeKind::SdfGrid { path, smooth } => {
             sdf_voxels(shape, path, *smooth, id, recentre, files, prims)?
@@ -225,7 +242,7 @@ fn geometry(
         ir::ShapeKind::Obj { face_normals, .. }
         | ir::ShapeKind::Ply { face_normals, .. }
         | ir::ShapeKind::Serialized { face_normals, .. } => {
-            return mesh_file(shape, *face_normals, id, to_world, files, prims);
+            return mesh_file(shape, *face_normals, id, to_world, files, prims, meshes);
         }
     }
     Ok((triangles, None))
@@ -240,6 +257,7 @@ fn mesh_file(
     to_world: Affine3A,
     files: &mut SharedFiles,
     prims: &mut Vec<Primitive>,
+    meshes: &mut Meshes,
 ) -> Result<(usize, Option<Arc<TriMesh>>)> {
     // Instances of one group share the file: read it once.
     let key = MeshFileKey::of(&shape.kind).expect("a mesh-file shape");
@@ -265,7 +283,8 @@ fn mesh_file(
     } else {
         MeshNormals::Given
     };
-    let triangles = push_mesh(prims, &m, to_world, id, shape.flip_normals, normals);
+    let triangles = push_mesh(prims, meshes, &m, to_world, id, shape.flip_normals, normals)
+        .map_err(|e| Diagnostic::at(&shape.span, e))?;
     Ok((triangles, (!m.attributes.is_empty()).then_some(m)))
 }
 
@@ -306,10 +325,10 @@ fn sdf_voxels(
         id,
     ));
     prims.extend(voxels.into_iter().map(|corner| {
-        Primitive::SdfVoxel(sdfgrid::SdfVoxel {
+        Primitive::SdfVoxel(Box::new(sdfgrid::SdfVoxel {
             sdf: sdf.clone(),
             corner,
-        })
+        }))
     }));
     Ok(())
 }
@@ -408,12 +427,13 @@ enum MeshNormals {
 /// Mitsuba (a mirrored mesh without normals is seen from its other side).
 fn push_mesh(
     prims: &mut Vec<Primitive>,
+    meshes: &mut Meshes,
     m: &TriMesh,
     to_world: Affine3A,
     shape: u32,
     flip: bool,
     normals: MeshNormals,
-) -> usize {
+) -> std::result::Result<usize, String> {
     let mirror = mirrors(&to_world);
     let normal_matrix = Mat3::from(to_world.matrix3).inverse().transpose();
     let pos: Vec<Vec3> = m
@@ -428,40 +448,34 @@ fn push_mesh(
         (true, MeshNormals::Computed) => (1.0, -1.0),
         _ => (1.0, 1.0),
     };
-    let nrm: Vec<Vec3> = m
-        .normals
-        .iter()
-        .map(|&n| (normal_matrix * n).normalize_or_zero() * n_sign)
-        .collect();
     let orientation = if flip { -ng_sign } else { ng_sign };
-    let use_normals = normals != MeshNormals::Face && nrm.len() == pos.len();
-    let has_uv = m.uvs.len() == pos.len();
-    let mut count = 0;
+    let use_normals = normals != MeshNormals::Face && m.normals.len() == pos.len();
+    let nrm: Vec<Vec3> = if use_normals {
+        m.normals
+            .iter()
+            .map(|&n| (normal_matrix * n).normalize_or_zero() * n_sign)
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let uvs = if m.uvs.len() == pos.len() {
+        m.uvs.clone()
+    } else {
+        Vec::new()
+    };
+    let (mesh, base) = meshes.add(pos, nrm, uvs, shape, orientation)?;
+    let before = prims.len();
     for (face, t) in m.indices.chunks_exact(3).enumerate() {
-        let [a, b, c] = [t[0] as usize, t[1] as usize, t[2] as usize];
-        let p = [pos[a], pos[b], pos[c]];
+        let v = [t[0], t[1], t[2]].map(|i| base + i);
+        let p = v.map(|i| meshes.position(i));
         if (p[1] - p[0]).cross(p[2] - p[0]).length_squared() == 0.0 {
             continue; // zero-area triangles can neither be hit nor sampled
         }
-        let n = if use_normals {
-            Some([nrm[a], nrm[b], nrm[c]])
-        } else {
-            None
-        };
-        let uv = if has_uv {
-            [m.uvs[a], m.uvs[b], m.uvs[c]]
-        } else {
-            [Vec2::ZERO, Vec2::X, Vec2::Y]
-        };
-        prims.push(Primitive::Triangle(Triangle {
-            p,
-            n,
-            uv,
-            shape,
-            orientation,
+        prims.push(Primitive::Triangle(TriangleRef {
+            v,
+            mesh,
             face: face as u32,
         }));
-        count += 1;
     }
-    count
+    Ok(prims.len() - before)
 }

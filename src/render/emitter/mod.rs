@@ -20,7 +20,7 @@ pub mod envmap;
 pub mod projector;
 pub mod spot;
 
-use crate::geometry::{Primitive, SurfaceHit};
+use crate::geometry::{Accel, SurfaceHit};
 use crate::render::texture::{Tex, TexCoord};
 use crate::sample::square_to_uniform_sphere;
 use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
@@ -88,7 +88,7 @@ impl Emitter {
     /// Samples a direction from `p`; `select_pdf` is the probability this emitter was chosen.
     pub fn sample(
         &self,
-        prims: &[Primitive],
+        accel: &Accel,
         p: Vec3,
         u: Vec2,
         wl: &Wavelengths,
@@ -103,7 +103,7 @@ impl Emitter {
             } => {
                 // Pick a primitive by area, reusing u.x.
                 let (i, ux) = pick(cdf, u.x * cdf[cdf.len() - 1]);
-                let s = prims[ids[i] as usize].sample_area(Vec2::new(ux, u.y));
+                let s = accel.sample_area(ids[i], Vec2::new(ux, u.y));
                 let to = s.p - p;
                 let dist2 = to.length_squared();
                 if dist2 == 0.0 {
