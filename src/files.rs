@@ -10,6 +10,8 @@
 //!   beside its target, and only when all are written are they renamed into place; if a
 //!   rename fails, the targets already replaced get their old contents back. An error
 //!   leaves every pre-existing output byte for byte and no temporary behind.
+//! - **Derived data is cached** under the user's cache directory ([`cache_path`],
+//!   [`write_cache`]): tables that cost seconds to compute and are the same in every run.
 
 use crate::diag::{Diagnostic, Span};
 use std::io::Read;
@@ -446,6 +448,47 @@ pub fn write_atomically(
     let k = out.plan(target, what, &[])?;
     out.write(k, write)?;
     out.commit()
+}
+
+/// Where the cache file `name` lives: `$SPEKTRAL_CACHE_DIR`, else `$XDG_CACHE_HOME/spektral`,
+/// else `~/.cache/spektral` (None when no directory is known). What is cached there is
+/// derived data a process can always recompute: a file that is missing, damaged or from
+/// another build is recomputed, never trusted.
+pub fn cache_path(name: &str) -> Option<PathBuf> {
+    let dir = if let Some(d) = std::env::var_os("SPEKTRAL_CACHE_DIR") {
+        PathBuf::from(d)
+    } else if let Some(d) = std::env::var_os("XDG_CACHE_HOME").filter(|d| !d.is_empty()) {
+        PathBuf::from(d).join("spektral")
+    } else {
+        PathBuf::from(std::env::var_os("HOME")?).join(".cache/spektral")
+    };
+    Some(dir.join(name))
+}
+
+/// The bytes of a small cache file (None when it is missing or longer than `cap`). Not an
+/// input of the run: [`inputs_read`] does not list it.
+pub fn read_cache(path: &Path, cap: u64) -> Option<Vec<u8>> {
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .ok()?
+        .take(cap + 1)
+        .read_to_end(&mut bytes)
+        .ok()?;
+    (bytes.len() as u64 <= cap).then_some(bytes)
+}
+
+/// Writes a cache file: to a temporary beside it, renamed into place, so a concurrent
+/// reader never sees half of it. A cache that cannot be written only costs recomputing.
+pub fn write_cache(path: &Path, bytes: &[u8]) {
+    let tmp = temp_path(path, "tmp");
+    let written = path
+        .parent()
+        .map_or(Ok(()), std::fs::create_dir_all)
+        .and_then(|_| std::fs::write(&tmp, bytes))
+        .and_then(|_| std::fs::rename(&tmp, path));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
 }
 
 /// A hidden sibling of `path` for this process: `.NAME.PID.KIND`.

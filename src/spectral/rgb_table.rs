@@ -21,7 +21,6 @@
 
 use super::jakob_hanika::{grey_coefficients, table_column, table_level};
 use rayon::prelude::*;
-use std::path::PathBuf;
 use std::sync::OnceLock;
 
 /// Levels per axis.
@@ -131,56 +130,60 @@ impl CoefficientTable {
         out
     }
 
-    fn from_bytes(bytes: &[u8]) -> Option<CoefficientTable> {
-        let body = bytes.strip_prefix(MAGIC.as_slice())?;
-        if body.len() != 4 * (RES + LEN) {
+    /// The table in `len` bytes of `source` (as `to_bytes` wrote it), or None for anything
+    /// else. The coefficients are read straight into the table's floats, not parsed one by
+    /// one: every scene with a colour reads 2.4 M of them (that parse cost ~57 M
+    /// instructions, 0.03 s of a 0.05 s `spektral info`).
+    fn read_from(mut source: impl std::io::Read, len: u64) -> Option<CoefficientTable> {
+        if len != (MAGIC.len() + 4 * (RES + LEN)) as u64 {
             return None;
         }
-        let mut floats = body
-            .chunks_exact(4)
-            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]));
-        let levels: [f32; RES] = std::array::from_fn(|_| floats.next().unwrap_or(f32::NAN));
-        let data: Vec<f32> = floats.collect();
+        let mut head = [0u8; MAGIC.len() + 4 * RES];
+        source.read_exact(&mut head).ok()?;
+        let (magic, levels) = head.split_at(MAGIC.len());
+        if magic != MAGIC {
+            return None;
+        }
+        let levels: [f32; RES] =
+            std::array::from_fn(|k| f32::from_le_bytes([0, 1, 2, 3].map(|b| levels[4 * k + b])));
         let expected: [f32; RES] = std::array::from_fn(|k| table_level(k, RES));
-        (levels == expected && data.iter().all(|v| v.is_finite()))
-            .then_some(CoefficientTable { levels, data })
+        if levels != expected {
+            return None;
+        }
+        let mut data = vec![0.0f32; LEN];
+        source
+            .read_exact(bytemuck::cast_slice_mut(data.as_mut_slice()))
+            .ok()?;
+        if cfg!(target_endian = "big") {
+            for v in &mut data {
+                *v = f32::from_bits(u32::from_le(v.to_bits()));
+            }
+        }
+        // Counting (not `all`) lets the check run vectorised over the whole table.
+        let non_finite = data.iter().filter(|v| !v.is_finite()).count();
+        (non_finite == 0).then_some(CoefficientTable { levels, data })
     }
-}
 
-/// Where the table is cached (None when no cache directory is known).
-fn cache_path() -> Option<PathBuf> {
-    let dir = if let Some(d) = std::env::var_os("SPEKTRAL_CACHE_DIR") {
-        PathBuf::from(d)
-    } else if let Some(d) = std::env::var_os("XDG_CACHE_HOME").filter(|d| !d.is_empty()) {
-        PathBuf::from(d).join("spektral")
-    } else {
-        PathBuf::from(std::env::var_os("HOME")?).join(".cache/spektral")
-    };
-    Some(dir.join("rgb-coefficients-64.bin"))
+    #[cfg(test)]
+    fn from_bytes(bytes: &[u8]) -> Option<CoefficientTable> {
+        Self::read_from(bytes, bytes.len() as u64)
+    }
 }
 
 /// Loads the cached table, or builds it and caches it (written to a temporary file and
 /// renamed, so a concurrent reader never sees half a table).
 fn load_or_build() -> CoefficientTable {
-    let path = cache_path();
-    if let Some(t) = path
-        .as_ref()
-        .and_then(|p| std::fs::read(p).ok())
-        .and_then(|b| CoefficientTable::from_bytes(&b))
-    {
+    let path = crate::files::cache_path("rgb-coefficients-64.bin");
+    if let Some(t) = path.as_ref().and_then(|p| {
+        let file = std::fs::File::open(p).ok()?;
+        let len = file.metadata().ok()?.len();
+        CoefficientTable::read_from(file, len)
+    }) {
         return t;
     }
     let table = CoefficientTable::build();
     if let Some(p) = path {
-        let tmp = p.with_extension(format!("tmp{}", std::process::id()));
-        let written = p
-            .parent()
-            .map_or(Ok(()), std::fs::create_dir_all)
-            .and_then(|_| std::fs::write(&tmp, table.to_bytes()))
-            .and_then(|_| std::fs::rename(&tmp, &p));
-        if written.is_err() {
-            let _ = std::fs::remove_file(&tmp);
-        }
+        crate::files::write_cache(&p, &table.to_bytes());
     }
     table
 }
@@ -314,5 +317,10 @@ mod tests {
         let mut other = bytes.clone();
         other[15] = b'0';
         assert!(CoefficientTable::from_bytes(&other).is_none());
+        // A damaged coefficient (a NaN where a float was) is refused too.
+        let mut damaged = bytes.clone();
+        let at = bytes.len() - 4 * 1000;
+        damaged[at..at + 4].copy_from_slice(&f32::NAN.to_le_bytes());
+        assert!(CoefficientTable::from_bytes(&damaged).is_none());
     }
 }
