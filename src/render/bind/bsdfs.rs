@@ -318,7 +318,7 @@ fn coating_tables(
     if let Some((_, t)) = cx.coatings.iter().find(|(k, _)| *k == key) {
         return t.clone();
     }
-    let t = std::sync::Arc::new(bsdf::plastic::CoatingTables::new(kind, alpha, eta));
+    let t = std::sync::Arc::new(bsdf::plastic::CoatingTables::cached(kind, alpha, eta));
     cx.coatings.push((key, t.clone()));
     t
 }

@@ -227,6 +227,86 @@ impl CoatingTables {
             internal_reflectance: (internal / TRANSMITTANCE_RES as f64 * 2.0) as f32,
         }
     }
+
+    /// The tables of [`CoatingTables::new`], read from the user's cache when an earlier
+    /// run computed them (each costs ~1 G instructions, more than loading the rest of most
+    /// scenes), else computed and cached. The cached values are the computed floats, bit
+    /// for bit; a cache from another build of this code is recomputed.
+    pub fn cached(kind: MicrofacetType, alpha: f32, eta: f32) -> Self {
+        let name = format!(
+            "coating-{kind:?}-{:08x}-{:08x}.bin",
+            alpha.to_bits(),
+            eta.to_bits()
+        )
+        .to_lowercase();
+        let path = crate::files::cache_path(&name);
+        if let Some(t) = path
+            .as_ref()
+            .and_then(|p| crate::files::read_cache(p, 4096))
+            .and_then(|b| CoatingTables::from_bytes(&b))
+        {
+            return t;
+        }
+        let t = CoatingTables::new(kind, alpha, eta);
+        if let Some(p) = path {
+            crate::files::write_cache(&p, &t.to_bytes());
+        }
+        t
+    }
+
+    fn to_bytes(&self) -> Vec<u8> {
+        let mut out = coating_cache_header().to_vec();
+        for v in self
+            .external_transmittance
+            .iter()
+            .chain([&self.internal_reflectance])
+        {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out
+    }
+
+    fn from_bytes(bytes: &[u8]) -> Option<CoatingTables> {
+        let body = bytes.strip_prefix(coating_cache_header().as_slice())?;
+        if body.len() != 4 * (TRANSMITTANCE_RES + 1) {
+            return None;
+        }
+        let mut v: Vec<f32> = body
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        let internal_reflectance = v.pop()?;
+        (v.iter().all(|x| x.is_finite()) && internal_reflectance.is_finite()).then_some(
+            CoatingTables {
+                external_transmittance: v,
+                internal_reflectance,
+            },
+        )
+    }
+}
+
+/// A cached coating's header: its format and a hash of the code that computes it (this
+/// file, the microfacet model, the Fresnel equations) and the crate's version, so that a
+/// build that computes other numbers never reads an older build's.
+fn coating_cache_header() -> [u8; 24] {
+    const fn fnv1a(mut h: u64, bytes: &[u8]) -> u64 {
+        let mut i = 0;
+        while i < bytes.len() {
+            h = (h ^ bytes[i] as u64).wrapping_mul(0x100_0000_01b3);
+            i += 1;
+        }
+        h
+    }
+    const HASH: u64 = {
+        let h = fnv1a(0xcbf2_9ce4_8422_2325, include_bytes!("plastic.rs"));
+        let h = fnv1a(h, include_bytes!("microfacet.rs"));
+        let h = fnv1a(h, include_bytes!("../../optics/fresnel.rs"));
+        fnv1a(h, env!("CARGO_PKG_VERSION").as_bytes())
+    };
+    let mut out = [0u8; 24];
+    out[..16].copy_from_slice(b"spektral-coat-v1");
+    out[16..].copy_from_slice(&HASH.to_le_bytes());
+    out
 }
 
 impl RoughPlastic {
@@ -386,5 +466,45 @@ impl BsdfModel for RoughPlasticAt<'_> {
         };
         let (value, pdf) = self.eval_pdf(sp, wi, wo, wl);
         BsdfSample::from_eval(wo, pdf, value, 1.0)
+    }
+}
+
+#[cfg(test)]
+mod cache_tests {
+    use super::*;
+
+    fn bits(t: &CoatingTables) -> Vec<u32> {
+        t.external_transmittance
+            .iter()
+            .chain([&t.internal_reflectance])
+            .map(|v| v.to_bits())
+            .collect()
+    }
+
+    /// What the cache gives back is what was computed, bit for bit (a first call may
+    /// compute it, a second reads it), and a damaged or foreign cache file is not read.
+    #[test]
+    fn cached_coating_tables_are_the_computed_ones() {
+        let (kind, alpha, eta) = (MicrofacetType::Ggx, 0.3125, 1.4375);
+        let computed = CoatingTables::new(kind, alpha, eta);
+        assert_eq!(
+            bits(&CoatingTables::cached(kind, alpha, eta)),
+            bits(&computed)
+        );
+        assert_eq!(
+            bits(&CoatingTables::cached(kind, alpha, eta)),
+            bits(&computed)
+        );
+        let bytes = computed.to_bytes();
+        let back = CoatingTables::from_bytes(&bytes).expect("round trip");
+        assert_eq!(bits(&back), bits(&computed));
+        assert!(CoatingTables::from_bytes(&bytes[..bytes.len() - 4]).is_none());
+        let mut other = bytes.clone();
+        other[20] ^= 1; // another build's hash
+        assert!(CoatingTables::from_bytes(&other).is_none());
+        let mut nan = bytes;
+        let at = nan.len() - 8;
+        nan[at..at + 4].copy_from_slice(&f32::NAN.to_le_bytes());
+        assert!(CoatingTables::from_bytes(&nan).is_none());
     }
 }
