@@ -20,10 +20,13 @@ use super::{AreaSample, Meshes, Primitive, Ray, SurfaceHit};
 use glam::UVec2;
 use glam::Vec3A;
 use glam::{Vec2, Vec3};
-use obvhs::bvh2::{Bvh2, node::Bvh2Node};
+use obvhs::bvh2::{Bvh2, node::Bvh2Node, reinsertion::ReinsertionOptimizer};
 use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
-use obvhs::{BvhBuildParams, aabb::Aabb, cwbvh::CwBvh, cwbvh::builder::build_cwbvh};
-use std::time::Duration;
+use obvhs::ploc::PlocBuilder;
+use obvhs::{BvhBuildParams, aabb::Aabb, cwbvh::CwBvh};
+
+/// Primitives per CWBVH leaf (obvhs' medium build asks for 8; its CWBVH holds 3 at most).
+const MAX_PRIMS_PER_LEAF: u32 = 3;
 
 pub struct Accel {
     bvh: Option<CwBvh>,
@@ -85,21 +88,18 @@ impl Accel {
                 isa: Isa::detect(),
             };
         }
-        // World-space boxes first, scaled in place once the scale is known.
-        let mut aabbs: Vec<Aabb> = prims
-            .iter()
-            .map(|p| {
-                let (lo, hi) = p.bounds(&meshes);
-                Aabb::new(Vec3A::from(lo), Vec3A::from(hi))
-            })
-            .collect();
-        let extent = |b: &Aabb| (Vec3::from(b.max) - Vec3::from(b.min)).max_element();
-        let largest = aabbs
+        // The scale from the primitives' world-space sizes, then each box straight into
+        // PLOC's leaf nodes: no list of boxes beside them (32 bytes a primitive).
+        let extent = |p: &Primitive| {
+            let (lo, hi) = p.bounds(&meshes);
+            (hi - lo).max_element()
+        };
+        let largest = prims
             .iter()
             .map(extent)
             .fold(0.0f32, f32::max)
             .max(f32::MIN_POSITIVE);
-        let smallest = aabbs
+        let smallest = prims
             .iter()
             .map(extent)
             .filter(|&e| e > 0.0)
@@ -107,25 +107,47 @@ impl Accel {
         // Keep BVH coordinates within ~1e12 of each other so nothing overflows.
         let scale = smallest.max(largest * 1e-12);
         let inv_scale = 1.0 / scale;
-        for b in &mut aabbs {
-            let (lo, hi) = (b.min * inv_scale, b.max * inv_scale);
-            // Pad flat boxes (axis-aligned rectangles) so the slab test sees a volume.
-            let pad = (hi - lo).max_element().max(1e-20) * 1e-6;
-            *b = Aabb::new(lo - pad, hi + pad);
-        }
-        let params = BvhBuildParams::medium_build();
-        let mut bvh = if has_long_tie_run(&aabbs) {
-            bvh2_to_cwbvh(
-                &median_split_bvh2(&aabbs),
-                params.max_prims_per_leaf.clamp(1, 3),
-                true,
-                false,
-            )
+        let mut total = Aabb::empty();
+        let leaves: Vec<Bvh2Node> = prims
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let (lo, hi) = p.bounds(&meshes);
+                let (lo, hi) = (Vec3A::from(lo) * inv_scale, Vec3A::from(hi) * inv_scale);
+                // Pad flat boxes (axis-aligned rectangles) so the slab test sees a volume.
+                let pad = (hi - lo).max_element().max(1e-20) * 1e-6;
+                let b = Aabb::new(lo - pad, hi + pad);
+                total.extend(b.min);
+                total.extend(b.max);
+                Bvh2Node::new(b, 1, i as u32)
+            })
+            .collect();
+        let mut bvh = if has_long_tie_run(&leaves) {
+            bvh2_to_cwbvh(&median_split_bvh2(&leaves), MAX_PRIMS_PER_LEAF, true, false)
         } else {
-            let mut build_time = Duration::ZERO;
-            build_cwbvh(&aabbs, params, &mut build_time)
+            // obvhs' `build_cwbvh` with `BvhBuildParams::medium_build()`, step by step so
+            // that the leaves are built here and every stage's memory is freed before the
+            // next: PLOC (search distance 14, 64-bit Morton codes, distance 1 for the first
+            // 3 passes), reinsertion of 5% of the nodes, collapse into the CWBVH.
+            let params = BvhBuildParams::medium_build();
+            debug_assert!(matches!(
+                params.ploc_search_distance,
+                obvhs::ploc::PlocSearchDistance::Medium
+            ));
+            let mut bvh2 = Bvh2::zeroed(prims.len());
+            bvh2.reset_for_reuse(prims.len(), Some((0..prims.len() as u32).collect()));
+            let mut ploc = PlocBuilder::new();
+            ploc.current_nodes = leaves;
+            ploc.build_ploc_from_leaves::<14, false>(
+                &mut bvh2,
+                total,
+                params.sort_precision,
+                params.search_depth_threshold,
+            );
+            drop(ploc);
+            ReinsertionOptimizer::default().run(&mut bvh2, params.reinsertion_batch_ratio, None);
+            bvh2_to_cwbvh(&bvh2, MAX_PRIMS_PER_LEAF, true, false)
         };
-        drop(aabbs);
         // After reordering, leaf slot k holds primitive k.
         permute_in_place(&mut prims, &mut bvh.primitive_indices);
         Accel {
@@ -496,6 +518,23 @@ fn permute_in_place<T: Clone>(items: &mut Vec<T>, order: &mut [u32]) {
     }
 }
 
+/// A box, or a BVH node's box.
+trait HasBox {
+    fn bbox(&self) -> &Aabb;
+}
+
+impl HasBox for Aabb {
+    fn bbox(&self) -> &Aabb {
+        self
+    }
+}
+
+impl HasBox for Bvh2Node {
+    fn bbox(&self) -> &Aabb {
+        self.aabb()
+    }
+}
+
 /// Longest run of equal neighbouring merge costs PLOC is left to handle (a run of k costs it
 /// about k² box unions; 1024² is a few milliseconds).
 const MAX_TIE_RUN: usize = 1024;
@@ -503,13 +542,13 @@ const MAX_TIE_RUN: usize = 1024;
 /// Whether, in Morton order of the box centres (as PLOC orders them), more than
 /// [`MAX_TIE_RUN`] neighbouring pairs in a row have the same merge cost (the surface area of
 /// their union).
-fn has_long_tie_run(aabbs: &[Aabb]) -> bool {
+fn has_long_tie_run(aabbs: &[impl HasBox]) -> bool {
     if aabbs.len() <= MAX_TIE_RUN {
         return false;
     }
     let mut bounds = Aabb::empty();
     for b in aabbs {
-        bounds.extend(b.center());
+        bounds.extend(b.bbox().center());
     }
     let extent = (bounds.max - bounds.min).max(Vec3A::splat(f32::MIN_POSITIVE));
     let code = |b: &Aabb| -> u64 {
@@ -527,12 +566,13 @@ fn has_long_tie_run(aabbs: &[Aabb]) -> bool {
     let mut order: Vec<(u64, u32)> = aabbs
         .iter()
         .enumerate()
-        .map(|(i, b)| (code(b), i as u32))
+        .map(|(i, b)| (code(b.bbox()), i as u32))
         .collect();
     order.sort_unstable();
     let cost = |k: usize| {
         aabbs[order[k].1 as usize]
-            .union(&aabbs[order[k + 1].1 as usize])
+            .bbox()
+            .union(aabbs[order[k + 1].1 as usize].bbox())
             .half_area()
     };
     let mut run = 0;
@@ -551,9 +591,9 @@ fn has_long_tie_run(aabbs: &[Aabb]) -> bool {
 /// A BVH2 built top-down: each node splits its boxes in two halves at the median of their
 /// centres along the widest axis. O(n log n) whatever the boxes, one primitive per leaf (the
 /// CWBVH conversion gathers leaves).
-fn median_split_bvh2(aabbs: &[Aabb]) -> Bvh2 {
+fn median_split_bvh2(aabbs: &[impl HasBox]) -> Bvh2 {
     let n = aabbs.len();
-    let centers: Vec<Vec3A> = aabbs.iter().map(Aabb::center).collect();
+    let centers: Vec<Vec3A> = aabbs.iter().map(|b| b.bbox().center()).collect();
     let mut order: Vec<u32> = (0..n as u32).collect();
     let mut nodes = vec![Bvh2Node::default(); 2 * n - 1];
     let mut next = 1;
@@ -566,7 +606,7 @@ fn median_split_bvh2(aabbs: &[Aabb]) -> Bvh2 {
         let mut bounds = Aabb::empty();
         let mut cbounds = Aabb::empty();
         for &i in slice.iter() {
-            bounds = bounds.union(&aabbs[i as usize]);
+            bounds = bounds.union(aabbs[i as usize].bbox());
             cbounds.extend(centers[i as usize]);
         }
         if slice.len() == 1 {
