@@ -12,9 +12,10 @@ generates its scenes procedurally in DIR (default target/bench-load; nothing com
   instances  27 instances of a shape group holding roughplastic spheres
 Timed: the whole `spektral info SCENE` process (parse, decode, upsample, BVH) against
 `mi.load_file(SCENE)` in scalar_spectral after `import mitsuba` (the import and variant
-choice are not timed), median of 3 runs each, in the same sitting. spektral's RGB
-coefficient table is warm (cached on disk) after its first run: the first run is printed
-apart.
+choice are not timed), median of 3 runs each, alternating, in the same sitting; spektral's
+peak RSS is printed beside (benches/mesh_1m/run.sh measures Mitsuba's in a process of its
+own). spektral's RGB coefficient table and roughplastic coating tables are warm (cached on
+disk) after its first run: the first run is printed apart.
 """
 
 import argparse
@@ -126,9 +127,18 @@ def make_scenes(out):
 
 
 def time_spektral(binary, path):
+    """Wall time of one `spektral info` process; its peak RSS (MB) in PEAK_MB."""
     t0 = time.perf_counter()
-    subprocess.run([binary, "info", str(path)], check=True, stdout=subprocess.DEVNULL)
-    return time.perf_counter() - t0
+    proc = subprocess.Popen([binary, "info", str(path)], stdout=subprocess.DEVNULL)
+    _, status, usage = os.wait4(proc.pid, 0)
+    elapsed = time.perf_counter() - t0
+    if status != 0:
+        raise SystemExit(f"spektral info {path} failed ({status})")
+    PEAK_MB.append(usage.ru_maxrss / 1024)
+    return elapsed
+
+
+PEAK_MB = []
 
 
 def time_mitsuba(mi, path):
@@ -153,18 +163,23 @@ def main():
     for name in ["jpeg", "envmap", "ply", "instances"]:
         path = out / f"{name}.xml"
         first = time_spektral(args.bin, path)
-        sp = [time_spektral(args.bin, path) for _ in range(args.runs)]
-        ms = [time_mitsuba(mi, path) for _ in range(args.runs)]
+        # Alternating, so a change in the machine's load hits both renderers alike.
+        sp, ms = [], []
+        PEAK_MB.clear()
+        for _ in range(args.runs):
+            sp.append(time_spektral(args.bin, path))
+            ms.append(time_mitsuba(mi, path))
         results[name] = dict(
             spektral_first=first,
             spektral_median=statistics.median(sp),
             mitsuba_median=statistics.median(ms),
             spektral=sp,
             mitsuba=ms,
+            spektral_peak_mb=max(PEAK_MB),
         )
         print(
             f"{name:10s} spektral info {statistics.median(sp):6.3f} s (first run {first:.3f} s)"
-            f"   mi.load_file {statistics.median(ms):6.3f} s",
+            f"   mi.load_file {statistics.median(ms):6.3f} s   spektral peak {max(PEAK_MB):.0f} MB",
             flush=True,
         )
     results["cpu_count"] = os.cpu_count()
