@@ -1,6 +1,6 @@
 //! The acceleration structure: obvhs' compressed wide BVH (CWBVH) over every primitive of
-//! the scene, with primitives reordered in place into the BVH's leaf order so traversal
-//! reads them sequentially. Mesh triangles are references into the scene's [`Meshes`]
+//! the scene, with primitives reordered into the BVH's leaf order so traversal reads them
+//! sequentially. Mesh triangles are references into the scene's [`Meshes`]
 //! (indexed vertices): the build sees one box per primitive and copies nothing else.
 //!
 //! obvhs' CWBVH node test clamps the ray's t to ≥ 1e-4, an absolute distance: a Cornell box
@@ -149,7 +149,9 @@ impl Accel {
             bvh2_to_cwbvh(&bvh2, MAX_PRIMS_PER_LEAF, true, false)
         };
         // After reordering, leaf slot k holds primitive k.
-        permute_in_place(&mut prims, &mut bvh.primitive_indices);
+        reorder(&mut prims, &mut bvh.primitive_indices);
+        // obvhs reserves a node per primitive; a CWBVH needs a fraction of that.
+        bvh.nodes.shrink_to_fit();
         Accel {
             bvh: Some(bvh),
             prims,
@@ -203,8 +205,8 @@ impl Accel {
     /// Bytes the primitives, meshes and BVH hold, for `spektral info`.
     pub fn geometry_bytes(&self) -> u64 {
         let bvh = self.bvh.as_ref().map_or(0, |b| {
-            b.nodes.capacity() * size_of::<obvhs::cwbvh::node::CwBvhNode>()
-                + b.primitive_indices.capacity() * size_of::<u32>()
+            b.nodes.len() * size_of::<obvhs::cwbvh::node::CwBvhNode>()
+                + b.primitive_indices.len() * size_of::<u32>()
         });
         (self.prims.capacity() * size_of::<Primitive>() + bvh) as u64 + self.meshes.bytes()
     }
@@ -485,34 +487,14 @@ mod isa_tests {
     }
 }
 
-/// Reorders `items` so that slot k holds what was at `order[k]`, following the
-/// permutation's cycles with swaps (no second copy of a million primitives); `order` ends
-/// as the identity. An `order` that is not a permutation of the slots (never, from obvhs'
-/// builders without spatial splits) falls back to a gathering copy.
-fn permute_in_place<T: Clone>(items: &mut Vec<T>, order: &mut [u32]) {
-    let n = items.len();
-    let is_permutation = order.len() == n && {
-        let mut seen = vec![false; n];
-        order
-            .iter()
-            .all(|&i| (i as usize) < n && !std::mem::replace(&mut seen[i as usize], true))
-    };
-    if !is_permutation {
-        *items = order.iter().map(|&i| items[i as usize].clone()).collect();
-    } else {
-        for start in 0..n {
-            let mut k = start;
-            loop {
-                let src = order[k] as usize;
-                order[k] = k as u32;
-                if src == start {
-                    break;
-                }
-                items.swap(k, src);
-                k = src;
-            }
-        }
-    }
+/// Reorders `items` so that slot k holds what was at `order[k]`; `order` ends as the
+/// identity. A gathering copy, made once the build has freed its nodes (far more than the
+/// copy holds), so it never raises the peak: following the permutation's cycles in place
+/// chains one cache miss after another and took 10% of loading a million triangles. An
+/// `order` that is not a permutation of the slots (never, from obvhs' builders without
+/// spatial splits) is gathered the same way.
+fn reorder<T: Clone>(items: &mut Vec<T>, order: &mut [u32]) {
+    *items = order.iter().map(|&i| items[i as usize].clone()).collect();
     for (k, idx) in order.iter_mut().enumerate() {
         *idx = k as u32;
     }
@@ -678,7 +660,7 @@ mod tie_tests {
     }
 
     #[test]
-    fn permuting_in_place_gathers_like_a_copy() {
+    fn reordering_gathers_by_the_order() {
         // Cycles of several lengths, fixed points, and an order that is no permutation.
         for order in [
             vec![2u32, 0, 1, 3, 5, 4, 9, 6, 7, 8],
@@ -688,7 +670,7 @@ mod tie_tests {
             let items: Vec<u32> = (0..order.len() as u32).map(|i| 100 + i).collect();
             let expect: Vec<u32> = order.iter().map(|&i| items[i as usize]).collect();
             let (mut got, mut o) = (items.clone(), order.clone());
-            permute_in_place(&mut got, &mut o);
+            reorder(&mut got, &mut o);
             assert_eq!(got, expect, "{order:?}");
             assert_eq!(o, (0..order.len() as u32).collect::<Vec<_>>());
         }
