@@ -127,18 +127,24 @@ def make_scenes(out):
 
 
 def time_spektral(binary, path):
-    """Wall time of one `spektral info` process; its peak RSS (MB) in PEAK_MB."""
     t0 = time.perf_counter()
-    proc = subprocess.Popen([binary, "info", str(path)], stdout=subprocess.DEVNULL)
-    _, status, usage = os.wait4(proc.pid, 0)
-    elapsed = time.perf_counter() - t0
-    if status != 0:
-        raise SystemExit(f"spektral info {path} failed ({status})")
-    PEAK_MB.append(usage.ru_maxrss / 1024)
-    return elapsed
+    subprocess.run([binary, "info", str(path)], check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - t0
 
 
-PEAK_MB = []
+def spektral_peak_mb(binary, path, out):
+    """Peak RSS of one `spektral info` process, through /usr/bin/time (a child forked from
+    this Python, which holds Mitsuba's scenes, would report this process's RSS as its own),
+    or None without /usr/bin/time."""
+    if not Path("/usr/bin/time").exists():
+        return None
+    report = out / "peak.txt"
+    subprocess.run(
+        ["/usr/bin/time", "-f", "%M", "-o", str(report), binary, "info", str(path)],
+        check=True,
+        stdout=subprocess.DEVNULL,
+    )
+    return int(report.read_text().split()[-1]) / 1024
 
 
 def time_mitsuba(mi, path):
@@ -165,7 +171,7 @@ def main():
         first = time_spektral(args.bin, path)
         # Alternating, so a change in the machine's load hits both renderers alike.
         sp, ms = [], []
-        PEAK_MB.clear()
+        peak = spektral_peak_mb(args.bin, path, out)
         for _ in range(args.runs):
             sp.append(time_spektral(args.bin, path))
             ms.append(time_mitsuba(mi, path))
@@ -175,11 +181,12 @@ def main():
             mitsuba_median=statistics.median(ms),
             spektral=sp,
             mitsuba=ms,
-            spektral_peak_mb=max(PEAK_MB),
+            spektral_peak_mb=peak,
         )
         print(
             f"{name:10s} spektral info {statistics.median(sp):6.3f} s (first run {first:.3f} s)"
-            f"   mi.load_file {statistics.median(ms):6.3f} s   spektral peak {max(PEAK_MB):.0f} MB",
+            f"   mi.load_file {statistics.median(ms):6.3f} s"
+            + (f"   spektral peak {peak:.0f} MB" if peak else ""),
             flush=True,
         )
     results["cpu_count"] = os.cpu_count()
