@@ -12,9 +12,10 @@ generates its scenes procedurally in DIR (default target/bench-load; nothing com
   instances  27 instances of a shape group holding roughplastic spheres
 Timed: the whole `spektral info SCENE` process (parse, decode, upsample, BVH) against
 `mi.load_file(SCENE)` in scalar_spectral after `import mitsuba` (the import and variant
-choice are not timed), median of 3 runs each, in the same sitting. spektral's RGB
-coefficient table is warm (cached on disk) after its first run: the first run is printed
-apart.
+choice are not timed), median of 3 runs each, alternating, in the same sitting; spektral's
+peak RSS is printed beside (benches/mesh_1m/run.sh measures Mitsuba's in a process of its
+own). spektral's RGB coefficient table and roughplastic coating tables are warm (cached on
+disk) after its first run: the first run is printed apart.
 """
 
 import argparse
@@ -131,6 +132,21 @@ def time_spektral(binary, path):
     return time.perf_counter() - t0
 
 
+def spektral_peak_mb(binary, path, out):
+    """Peak RSS of one `spektral info` process, through /usr/bin/time (a child forked from
+    this Python, which holds Mitsuba's scenes, would report this process's RSS as its own),
+    or None without /usr/bin/time."""
+    if not Path("/usr/bin/time").exists():
+        return None
+    report = out / "peak.txt"
+    subprocess.run(
+        ["/usr/bin/time", "-f", "%M", "-o", str(report), binary, "info", str(path)],
+        check=True,
+        stdout=subprocess.DEVNULL,
+    )
+    return int(report.read_text().split()[-1]) / 1024
+
+
 def time_mitsuba(mi, path):
     t0 = time.perf_counter()
     mi.load_file(str(path))
@@ -153,18 +169,24 @@ def main():
     for name in ["jpeg", "envmap", "ply", "instances"]:
         path = out / f"{name}.xml"
         first = time_spektral(args.bin, path)
-        sp = [time_spektral(args.bin, path) for _ in range(args.runs)]
-        ms = [time_mitsuba(mi, path) for _ in range(args.runs)]
+        # Alternating, so a change in the machine's load hits both renderers alike.
+        sp, ms = [], []
+        peak = spektral_peak_mb(args.bin, path, out)
+        for _ in range(args.runs):
+            sp.append(time_spektral(args.bin, path))
+            ms.append(time_mitsuba(mi, path))
         results[name] = dict(
             spektral_first=first,
             spektral_median=statistics.median(sp),
             mitsuba_median=statistics.median(ms),
             spektral=sp,
             mitsuba=ms,
+            spektral_peak_mb=peak,
         )
         print(
             f"{name:10s} spektral info {statistics.median(sp):6.3f} s (first run {first:.3f} s)"
-            f"   mi.load_file {statistics.median(ms):6.3f} s",
+            f"   mi.load_file {statistics.median(ms):6.3f} s"
+            + (f"   spektral peak {peak:.0f} MB" if peak else ""),
             flush=True,
         )
     results["cpu_count"] = os.cpu_count()

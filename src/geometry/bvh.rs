@@ -1,6 +1,7 @@
 //! The acceleration structure: obvhs' compressed wide BVH (CWBVH) over every primitive of
 //! the scene, with primitives reordered into the BVH's leaf order so traversal reads them
-//! sequentially.
+//! sequentially. Mesh triangles are references into the scene's [`Meshes`]
+//! (indexed vertices): the build sees one box per primitive and copies nothing else.
 //!
 //! obvhs' CWBVH node test clamps the ray's t to ≥ 1e-4, an absolute distance: a Cornell box
 //! scaled by 1e-5 rendered black. So the BVH lives in coordinates divided by `scale`, the
@@ -15,18 +16,24 @@
 //! in O(n log n) ([`has_long_tie_run`]); a scene that has one gets a BVH built top-down by
 //! median splits ([`median_split_bvh2`]) instead, which ties cannot slow down.
 
-use super::{Primitive, Ray, SurfaceHit};
+use super::{AreaSample, Meshes, Primitive, Ray, SurfaceHit};
 use glam::UVec2;
 use glam::Vec3A;
-use obvhs::bvh2::{Bvh2, node::Bvh2Node};
+use glam::{Vec2, Vec3};
+use obvhs::bvh2::{Bvh2, node::Bvh2Node, reinsertion::ReinsertionOptimizer};
 use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
-use obvhs::{BvhBuildParams, aabb::Aabb, cwbvh::CwBvh, cwbvh::builder::build_cwbvh};
-use std::time::Duration;
+use obvhs::ploc::PlocBuilder;
+use obvhs::{BvhBuildParams, aabb::Aabb, cwbvh::CwBvh};
+
+/// Primitives per CWBVH leaf (obvhs' medium build asks for 8; its CWBVH holds 3 at most).
+const MAX_PRIMS_PER_LEAF: u32 = 3;
 
 pub struct Accel {
     bvh: Option<CwBvh>,
     /// Primitives in BVH order (`bvh.primitive_indices` already applied).
     prims: Vec<Primitive>,
+    /// The vertices and shading data the triangles of `prims` refer to.
+    meshes: Meshes,
     /// World units per BVH unit, and its inverse.
     scale: f32,
     inv_scale: f32,
@@ -70,67 +77,85 @@ impl Isa {
 }
 
 impl Accel {
-    pub fn build(prims: Vec<Primitive>) -> Self {
+    pub fn build(mut prims: Vec<Primitive>, meshes: Meshes) -> Self {
         if prims.is_empty() {
             return Accel {
                 bvh: None,
                 prims,
+                meshes,
                 scale: 1.0,
                 inv_scale: 1.0,
                 isa: Isa::detect(),
             };
         }
-        let bounds: Vec<_> = prims.iter().map(|p| p.bounds()).collect();
-        let extents: Vec<f32> = bounds
+        // The scale from the primitives' world-space sizes, then each box straight into
+        // PLOC's leaf nodes: no list of boxes beside them (32 bytes a primitive).
+        let extent = |p: &Primitive| {
+            let (lo, hi) = p.bounds(&meshes);
+            (hi - lo).max_element()
+        };
+        let largest = prims
             .iter()
-            .map(|(lo, hi)| (*hi - *lo).max_element())
-            .collect();
-        let largest = extents
-            .iter()
-            .copied()
+            .map(extent)
             .fold(0.0f32, f32::max)
             .max(f32::MIN_POSITIVE);
-        let smallest = extents
+        let smallest = prims
             .iter()
-            .copied()
+            .map(extent)
             .filter(|&e| e > 0.0)
             .fold(largest, f32::min);
         // Keep BVH coordinates within ~1e12 of each other so nothing overflows.
         let scale = smallest.max(largest * 1e-12);
         let inv_scale = 1.0 / scale;
-        let aabbs: Vec<Aabb> = bounds
+        let mut total = Aabb::empty();
+        let leaves: Vec<Bvh2Node> = prims
             .iter()
-            .map(|&(lo, hi)| {
+            .enumerate()
+            .map(|(i, p)| {
+                let (lo, hi) = p.bounds(&meshes);
                 let (lo, hi) = (Vec3A::from(lo) * inv_scale, Vec3A::from(hi) * inv_scale);
                 // Pad flat boxes (axis-aligned rectangles) so the slab test sees a volume.
                 let pad = (hi - lo).max_element().max(1e-20) * 1e-6;
-                Aabb::new(lo - pad, hi + pad)
+                let b = Aabb::new(lo - pad, hi + pad);
+                total.extend(b.min);
+                total.extend(b.max);
+                Bvh2Node::new(b, 1, i as u32)
             })
             .collect();
-        let params = BvhBuildParams::medium_build();
-        let mut bvh = if has_long_tie_run(&aabbs) {
-            bvh2_to_cwbvh(
-                &median_split_bvh2(&aabbs),
-                params.max_prims_per_leaf.clamp(1, 3),
-                true,
-                false,
-            )
+        let mut bvh = if has_long_tie_run(&leaves) {
+            bvh2_to_cwbvh(&median_split_bvh2(&leaves), MAX_PRIMS_PER_LEAF, true, false)
         } else {
-            let mut build_time = Duration::ZERO;
-            build_cwbvh(&aabbs, params, &mut build_time)
+            // obvhs' `build_cwbvh` with `BvhBuildParams::medium_build()`, step by step so
+            // that the leaves are built here and every stage's memory is freed before the
+            // next: PLOC (search distance 14, 64-bit Morton codes, distance 1 for the first
+            // 3 passes), reinsertion of 5% of the nodes, collapse into the CWBVH.
+            let params = BvhBuildParams::medium_build();
+            debug_assert!(matches!(
+                params.ploc_search_distance,
+                obvhs::ploc::PlocSearchDistance::Medium
+            ));
+            let mut bvh2 = Bvh2::zeroed(prims.len());
+            bvh2.reset_for_reuse(prims.len(), Some((0..prims.len() as u32).collect()));
+            let mut ploc = PlocBuilder::new();
+            ploc.current_nodes = leaves;
+            ploc.build_ploc_from_leaves::<14, false>(
+                &mut bvh2,
+                total,
+                params.sort_precision,
+                params.search_depth_threshold,
+            );
+            drop(ploc);
+            ReinsertionOptimizer::default().run(&mut bvh2, params.reinsertion_batch_ratio, None);
+            bvh2_to_cwbvh(&bvh2, MAX_PRIMS_PER_LEAF, true, false)
         };
-        let ordered: Vec<Primitive> = bvh
-            .primitive_indices
-            .iter()
-            .map(|&i| prims[i as usize].clone())
-            .collect();
         // After reordering, leaf slot k holds primitive k.
-        for (k, idx) in bvh.primitive_indices.iter_mut().enumerate() {
-            *idx = k as u32;
-        }
+        reorder(&mut prims, &mut bvh.primitive_indices);
+        // obvhs reserves a node per primitive; a CWBVH needs a fraction of that.
+        bvh.nodes.shrink_to_fit();
         Accel {
             bvh: Some(bvh),
-            prims: ordered,
+            prims,
+            meshes,
             scale,
             inv_scale,
             isa: Isa::detect(),
@@ -144,6 +169,46 @@ impl Accel {
 
     pub fn primitives(&self) -> &[Primitive] {
         &self.prims
+    }
+
+    /// The meshes the triangle primitives refer to.
+    pub fn meshes(&self) -> &Meshes {
+        &self.meshes
+    }
+
+    /// The shape primitive `i` belongs to.
+    pub fn shape_of(&self, i: u32) -> u32 {
+        self.prims[i as usize].shape(&self.meshes)
+    }
+
+    /// Primitive `i`'s surface area.
+    pub fn area_of(&self, i: u32) -> f32 {
+        self.prims[i as usize].area(&self.meshes)
+    }
+
+    /// A point drawn uniformly by area on primitive `i`.
+    pub fn sample_area(&self, i: u32, u: Vec2) -> AreaSample {
+        self.prims[i as usize].sample_area(&self.meshes, u)
+    }
+
+    /// World-space bounds of every primitive (infinite-empty when there are none).
+    pub fn bounds(&self) -> (Vec3, Vec3) {
+        self.prims.iter().fold(
+            (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+            |(lo, hi), p| {
+                let (a, b) = p.bounds(&self.meshes);
+                (lo.min(a), hi.max(b))
+            },
+        )
+    }
+
+    /// Bytes the primitives, meshes and BVH hold, for `spektral info`.
+    pub fn geometry_bytes(&self) -> u64 {
+        let bvh = self.bvh.as_ref().map_or(0, |b| {
+            b.nodes.len() * size_of::<obvhs::cwbvh::node::CwBvhNode>()
+                + b.primitive_indices.len() * size_of::<u32>()
+        });
+        (self.prims.capacity() * size_of::<Primitive>() + bvh) as u64 + self.meshes.bytes()
     }
 
     /// The ray in BVH coordinates.
@@ -220,7 +285,7 @@ impl Accel {
                     tmax: best_t,
                 };
                 let t = match &self.prims[id] {
-                    Primitive::Triangle(tri) => match tri.intersect_bary(&local) {
+                    Primitive::Triangle(tri) => match self.meshes.intersect(tri, &local) {
                         Some((t, b1, b2)) => {
                             bary = (b1, b2);
                             t
@@ -250,7 +315,10 @@ impl Accel {
             ..*ray
         };
         Some(match &self.prims[best_prim as usize] {
-            Primitive::Triangle(tri) => tri.surface_hit(&found, best_t, bary.0, bary.1),
+            Primitive::Triangle(tri) => self
+                .meshes
+                .triangle(tri)
+                .surface_hit(&found, best_t, bary.0, bary.1),
             Primitive::Patch(p) => p.surface_hit(&found, best_t),
             Primitive::SdfVoxel(v) => v.surface_hit(&found, best_t),
             Primitive::Curve(c) => c.surface_hit(&found, best_t),
@@ -276,9 +344,10 @@ impl Accel {
                 node.intersect_ray(&bvh_ray, state.oct_inv4),
                 {
                     let t = match &self.prims[state.primitive_id as usize] {
-                        Primitive::Triangle(tri) => {
-                            tri.intersect_bary(ray).map_or(f32::INFINITY, |h| h.0)
-                        }
+                        Primitive::Triangle(tri) => self
+                            .meshes
+                            .intersect(tri, ray)
+                            .map_or(f32::INFINITY, |h| h.0),
                         Primitive::Patch(p) => p.intersect(ray),
                         Primitive::SdfVoxel(v) => v.intersect(ray),
                         Primitive::Curve(c) => c.intersect(ray),
@@ -323,10 +392,13 @@ mod tests {
                 false,
             )))
         };
-        let accel = Accel::build(vec![
-            sphere(Vec3::new(0.0, 0.0, 1.0)),
-            sphere(Vec3::new(3.0, 0.0, 0.0)),
-        ]);
+        let accel = Accel::build(
+            vec![
+                sphere(Vec3::new(0.0, 0.0, 1.0)),
+                sphere(Vec3::new(3.0, 0.0, 0.0)),
+            ],
+            Meshes::default(),
+        );
         for d in [
             Vec3::new(0.0, 0.0, 1.0),
             Vec3::new(-0.0, -0.0, 1.0),
@@ -344,9 +416,9 @@ mod tests {
 #[cfg(all(test, target_arch = "x86_64"))]
 mod isa_tests {
     use super::*;
-    use crate::geometry::primitive::Triangle;
+    use crate::geometry::meshes::triangle_soup;
     use crate::geometry::{AffinePatch, PatchKind};
-    use glam::{Affine3A, Quat, Vec2, Vec3};
+    use glam::{Affine3A, Quat, Vec3};
 
     /// The x86-64-v3 copy of the traversal finds the same hits, to the bit, as the baseline
     /// copy (on a CPU without it, there is nothing to compare: the test says so and checks
@@ -363,20 +435,13 @@ mod isa_tests {
             (x >> 40) as f32 / (1u64 << 24) as f32
         };
         let point = |s: f32| Vec3::new(next(), next(), next()) * s - Vec3::splat(s / 2.0);
-        let mut prims: Vec<Primitive> = (0..2000)
-            .map(|i| {
+        let tris: Vec<[Vec3; 3]> = (0..2000)
+            .map(|_| {
                 let c = point(10.0);
-                let p = [c + point(1.0), c + point(1.0), c + point(1.0)];
-                Primitive::Triangle(Triangle {
-                    p,
-                    n: None,
-                    uv: [Vec2::ZERO, Vec2::X, Vec2::Y],
-                    shape: 0,
-                    orientation: 1.0,
-                    face: i,
-                })
+                [c + point(1.0), c + point(1.0), c + point(1.0)]
             })
             .collect();
+        let (mut prims, meshes) = triangle_soup(&tris, 0);
         for k in 0..20 {
             prims.push(Primitive::Patch(Box::new(AffinePatch::new(
                 [PatchKind::Sphere, PatchKind::Rectangle][k % 2],
@@ -389,7 +454,7 @@ mod isa_tests {
                 false,
             ))));
         }
-        let mut accel = Accel::build(prims);
+        let mut accel = Accel::build(prims, meshes);
         if !std::arch::is_x86_feature_detected!("avx2")
             || !std::arch::is_x86_feature_detected!("bmi2")
         {
@@ -428,6 +493,36 @@ mod isa_tests {
     }
 }
 
+/// Reorders `items` so that slot k holds what was at `order[k]`; `order` ends as the
+/// identity. A gathering copy, made once the build has freed its nodes (far more than the
+/// copy holds), so it never raises the peak: following the permutation's cycles in place
+/// chains one cache miss after another and took 10% of loading a million triangles. An
+/// `order` that is not a permutation of the slots (never, from obvhs' builders without
+/// spatial splits) is gathered the same way.
+fn reorder<T: Clone>(items: &mut Vec<T>, order: &mut [u32]) {
+    *items = order.iter().map(|&i| items[i as usize].clone()).collect();
+    for (k, idx) in order.iter_mut().enumerate() {
+        *idx = k as u32;
+    }
+}
+
+/// A box, or a BVH node's box.
+trait HasBox {
+    fn bbox(&self) -> &Aabb;
+}
+
+impl HasBox for Aabb {
+    fn bbox(&self) -> &Aabb {
+        self
+    }
+}
+
+impl HasBox for Bvh2Node {
+    fn bbox(&self) -> &Aabb {
+        self.aabb()
+    }
+}
+
 /// Longest run of equal neighbouring merge costs PLOC is left to handle (a run of k costs it
 /// about k² box unions; 1024² is a few milliseconds).
 const MAX_TIE_RUN: usize = 1024;
@@ -435,13 +530,13 @@ const MAX_TIE_RUN: usize = 1024;
 /// Whether, in Morton order of the box centres (as PLOC orders them), more than
 /// [`MAX_TIE_RUN`] neighbouring pairs in a row have the same merge cost (the surface area of
 /// their union).
-fn has_long_tie_run(aabbs: &[Aabb]) -> bool {
+fn has_long_tie_run(aabbs: &[impl HasBox]) -> bool {
     if aabbs.len() <= MAX_TIE_RUN {
         return false;
     }
     let mut bounds = Aabb::empty();
     for b in aabbs {
-        bounds.extend(b.center());
+        bounds.extend(b.bbox().center());
     }
     let extent = (bounds.max - bounds.min).max(Vec3A::splat(f32::MIN_POSITIVE));
     let code = |b: &Aabb| -> u64 {
@@ -459,12 +554,13 @@ fn has_long_tie_run(aabbs: &[Aabb]) -> bool {
     let mut order: Vec<(u64, u32)> = aabbs
         .iter()
         .enumerate()
-        .map(|(i, b)| (code(b), i as u32))
+        .map(|(i, b)| (code(b.bbox()), i as u32))
         .collect();
     order.sort_unstable();
     let cost = |k: usize| {
         aabbs[order[k].1 as usize]
-            .union(&aabbs[order[k + 1].1 as usize])
+            .bbox()
+            .union(aabbs[order[k + 1].1 as usize].bbox())
             .half_area()
     };
     let mut run = 0;
@@ -483,9 +579,9 @@ fn has_long_tie_run(aabbs: &[Aabb]) -> bool {
 /// A BVH2 built top-down: each node splits its boxes in two halves at the median of their
 /// centres along the widest axis. O(n log n) whatever the boxes, one primitive per leaf (the
 /// CWBVH conversion gathers leaves).
-fn median_split_bvh2(aabbs: &[Aabb]) -> Bvh2 {
+fn median_split_bvh2(aabbs: &[impl HasBox]) -> Bvh2 {
     let n = aabbs.len();
-    let centers: Vec<Vec3A> = aabbs.iter().map(Aabb::center).collect();
+    let centers: Vec<Vec3A> = aabbs.iter().map(|b| b.bbox().center()).collect();
     let mut order: Vec<u32> = (0..n as u32).collect();
     let mut nodes = vec![Bvh2Node::default(); 2 * n - 1];
     let mut next = 1;
@@ -498,7 +594,7 @@ fn median_split_bvh2(aabbs: &[Aabb]) -> Bvh2 {
         let mut bounds = Aabb::empty();
         let mut cbounds = Aabb::empty();
         for &i in slice.iter() {
-            bounds = bounds.union(&aabbs[i as usize]);
+            bounds = bounds.union(aabbs[i as usize].bbox());
             cbounds.extend(centers[i as usize]);
         }
         if slice.len() == 1 {
@@ -570,24 +666,37 @@ mod tie_tests {
     }
 
     #[test]
+    fn reordering_gathers_by_the_order() {
+        // Cycles of several lengths, fixed points, and an order that is no permutation.
+        for order in [
+            vec![2u32, 0, 1, 3, 5, 4, 9, 6, 7, 8],
+            vec![0, 1, 2],
+            vec![1, 1, 0],
+        ] {
+            let items: Vec<u32> = (0..order.len() as u32).map(|i| 100 + i).collect();
+            let expect: Vec<u32> = order.iter().map(|&i| items[i as usize]).collect();
+            let (mut got, mut o) = (items.clone(), order.clone());
+            reorder(&mut got, &mut o);
+            assert_eq!(got, expect, "{order:?}");
+            assert_eq!(o, (0..order.len() as u32).collect::<Vec<_>>());
+        }
+    }
+
+    #[test]
     fn the_median_split_bvh_finds_every_hit() {
         // Coincident triangles: every ray through them reports the nearest.
-        use crate::geometry::{Primitive, Ray};
-        let tri = |z: f32| crate::geometry::primitive::Triangle {
-            p: [
+        use crate::geometry::Ray;
+        let tri = |z: f32| {
+            [
                 glam::Vec3::new(-1.0, -1.0, z),
                 glam::Vec3::new(1.0, -1.0, z),
                 glam::Vec3::new(0.0, 1.0, z),
-            ],
-            n: None,
-            uv: [glam::Vec2::ZERO; 3],
-            shape: 0,
-            orientation: 1.0,
-            face: 0,
+            ]
         };
-        let mut prims: Vec<Primitive> = (0..3000).map(|_| Primitive::Triangle(tri(1.0))).collect();
-        prims.push(Primitive::Triangle(tri(0.5)));
-        let accel = Accel::build(prims);
+        let mut tris = vec![tri(1.0); 3000];
+        tris.push(tri(0.5));
+        let (prims, meshes) = crate::geometry::meshes::triangle_soup(&tris, 0);
+        let accel = Accel::build(prims, meshes);
         let hit = accel
             .intersect(&Ray {
                 o: glam::Vec3::new(0.0, 0.0, -1.0),

@@ -3,32 +3,36 @@
 //! leaving the scene in one direction). Each turns its samples into a ray and a weight,
 //! as Mitsuba's `sample_ray` does; the film averages what the rays bring back.
 
-use crate::geometry::{AreaSample, Frame, Primitive, RAY_EPSILON, Ray};
+use crate::geometry::{AreaSample, Frame, Meshes, Primitive, RAY_EPSILON, Ray};
 use crate::sample::{square_to_cosine_hemisphere, square_to_uniform_disk_concentric};
 use glam::{Affine3A, Vec2, Vec3, Vec3A};
 
 /// A surface to draw points on uniformly by area: a shape's primitives with their
-/// cumulative areas.
+/// cumulative areas (and the meshes its triangles index).
 #[derive(Clone, Debug)]
 pub struct Surface {
     prims: Vec<Primitive>,
+    meshes: Meshes,
     cdf: Vec<f32>,
 }
 
 impl Surface {
     /// The surface made of `prims` (those with no area are left out); `None` if nothing is
     /// left to sample.
-    pub fn new(prims: Vec<Primitive>) -> Option<Self> {
-        let prims: Vec<Primitive> = prims.into_iter().filter(|p| p.area() > 0.0).collect();
+    pub fn new(prims: Vec<Primitive>, meshes: Meshes) -> Option<Self> {
+        let prims: Vec<Primitive> = prims
+            .into_iter()
+            .filter(|p| p.area(&meshes) > 0.0)
+            .collect();
         let mut total = 0.0;
         let cdf: Vec<f32> = prims
             .iter()
             .map(|p| {
-                total += p.area();
+                total += p.area(&meshes);
                 total
             })
             .collect();
-        (total > 0.0).then_some(Surface { prims, cdf })
+        (total > 0.0).then_some(Surface { prims, meshes, cdf })
     }
 
     /// A point drawn uniformly by area with `u` ∈ [0,1)² (u.x picks the primitive and is
@@ -42,7 +46,7 @@ impl Surface {
             .min(self.cdf.len() - 1);
         let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
         let ux = ((x - lo) / (self.cdf[i] - lo)).clamp(0.0, 1.0 - f32::EPSILON / 2.0);
-        self.prims[i].sample_area(Vec2::new(ux, u.y))
+        self.prims[i].sample_area(&self.meshes, Vec2::new(ux, u.y))
     }
 }
 

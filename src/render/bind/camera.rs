@@ -104,7 +104,8 @@ fn bind_camera_for(
 
 /// The surface a sensor samples points on: `shape`'s primitives.
 fn surface(shape: &ir::Shape, recentre: DMat4, sensor: &str) -> Result<Surface> {
-    Surface::new(shape_primitives(shape, recentre)?).ok_or_else(|| {
+    let (prims, meshes) = shape_primitives(shape, recentre)?;
+    Surface::new(prims, meshes).ok_or_else(|| {
         Diagnostic::at(
             &shape.span,
             format!("the shape of sensor \"{sensor}\" has no area to sample points on"),
@@ -117,7 +118,7 @@ fn scene_bounds(accel: &Accel) -> (Vec3, Vec3) {
     accel.primitives().iter().fold(
         (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
         |(lo, hi), p| {
-            let (a, b) = p.bounds();
+            let (a, b) = p.bounds(accel.meshes());
             (lo.min(a), hi.max(b))
         },
     )
