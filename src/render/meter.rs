@@ -183,7 +183,7 @@ mod tests {
             0,
             false,
         )));
-        Surface::new(vec![p]).expect("a square has area")
+        Surface::new(vec![p], Meshes::default()).expect("a square has area")
     }
 
     /// The irradiance meter's rays leave the surface into the hemisphere of its normal
