@@ -11,7 +11,7 @@ pub mod stats;
 pub use filter::ReconstructionFilter;
 
 use crate::raster::{ComponentFormat, Filter, PixelFormat};
-use crate::spectral::{ceil, color, floor};
+use crate::spectral::{ceil_i32, color, floor_i32};
 
 /// Channels accumulated per pixel: X, Y, Z, alpha, filter weight.
 const ACC: usize = 5;
@@ -49,21 +49,21 @@ impl Block {
         xyz: [f32; 3],
         alpha: f32,
     ) {
-        let r = filter.radius();
-        // Pixels whose centres (i + 0.5) lie within the radius of the sample.
-        let xa = (ceil(px - 0.5 - r) as i32).max(self.x0);
-        let xb = (floor(px - 0.5 + r) as i32).min(self.x0 + self.w - 1);
-        let ya = (ceil(py - 0.5 - r) as i32).max(self.y0);
-        let yb = (floor(py - 0.5 + r) as i32).min(self.y0 + self.h - 1);
         if filter.is_box() {
             // The box filter of radius ½ puts the whole sample in its pixel.
-            let (ix, iy) = (floor(px) as i32, floor(py) as i32);
+            let (ix, iy) = (floor_i32(px), floor_i32(py));
             if ix >= self.x0 && iy >= self.y0 && ix < self.x0 + self.w && iy < self.y0 + self.h {
                 let acc = &mut self.data[((iy - self.y0) * self.w + (ix - self.x0)) as usize];
                 add(acc, xyz, alpha, 1.0);
             }
             return;
         }
+        let r = filter.radius();
+        // Pixels whose centres (i + 0.5) lie within the radius of the sample.
+        let xa = ceil_i32(px - 0.5 - r).max(self.x0);
+        let xb = floor_i32(px - 0.5 + r).min(self.x0 + self.w - 1);
+        let ya = ceil_i32(py - 0.5 - r).max(self.y0);
+        let yb = floor_i32(py - 0.5 + r).min(self.y0 + self.h - 1);
         // A radius ≤ raster::MAX_FILTER_RADIUS covers at most 64 columns.
         let mut wx = [0.0f32; 64];
         for (k, x) in (xa..=xb).enumerate().take(64) {

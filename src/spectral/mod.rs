@@ -53,6 +53,22 @@ pub fn ceil(x: f32) -> f32 {
     -floor(-x)
 }
 
+/// `floor(x) as i32` for every x (saturating, NaN → 0) without going through a float
+/// floor: a pixel or table index needs the integer only, and this is half the work.
+#[inline(always)]
+pub fn floor_i32(x: f32) -> i32 {
+    let t = x as i32; // truncates toward zero, saturates, NaN → 0
+    // Below zero a non-integer truncated up: step down once (saturating at i32::MIN).
+    t.saturating_sub(((t as f32) > x) as i32)
+}
+
+/// `ceil(x) as i32` for every x (saturating, NaN → 0), see [`floor_i32`].
+#[inline(always)]
+pub fn ceil_i32(x: f32) -> i32 {
+    let t = x as i32;
+    t.saturating_add(((t as f32) < x) as i32)
+}
+
 /// a·b + c, fused when the target has FMA (then bit-identical to Mitsuba's table lookups);
 /// otherwise plain arithmetic, since a software fused multiply-add costs more than the
 /// lookup itself (the results differ by at most one ulp).
@@ -68,9 +84,12 @@ pub(crate) fn fmadd(a: f32, b: f32, c: f32) -> f32 {
 #[cfg(test)]
 mod rounding_tests {
     /// `floor` and `ceil` give `f32::floor`'s and `f32::ceil`'s bits on the edge cases and
-    /// on two million bit patterns spread over the whole f32 range.
+    /// on two million bit patterns spread over the whole f32 range; `floor_i32` and
+    /// `ceil_i32` give what `floor(x) as i32` and `ceil(x) as i32` give (saturation at ±2^31
+    /// and NaN included).
     #[test]
     fn floor_and_ceil_match_the_standard_library_bit_for_bit() {
+        // and floor_i32/ceil_i32 match `floor(x) as i32`/`ceil(x) as i32` {
         let mut values = vec![
             0.0f32,
             -0.0,
@@ -86,6 +105,11 @@ mod rounding_tests {
             -8_388_609.0,
             2.5e9,
             -2.5e9,
+            2_147_483_648.0,
+            -2_147_483_648.0,
+            2_147_483_520.0,
+            -2_147_483_520.0,
+            -2_147_483_904.0,
             f32::MIN_POSITIVE,
             -f32::MIN_POSITIVE,
             f32::MAX,
@@ -108,6 +132,8 @@ mod rounding_tests {
                 "floor({x:e})"
             );
             assert_eq!(super::ceil(x).to_bits(), x.ceil().to_bits(), "ceil({x:e})");
+            assert_eq!(super::floor_i32(x), x.floor() as i32, "floor_i32({x:e})");
+            assert_eq!(super::ceil_i32(x), x.ceil() as i32, "ceil_i32({x:e})");
         }
     }
 }
