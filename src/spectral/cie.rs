@@ -179,7 +179,8 @@ const D65_TABLE: [f32; N_D65] = [
 #[inline]
 fn lerp5(table: &[f32], lo: f32, lambda: f32) -> (usize, f32, f32) {
     let t = (lambda - lo) * 0.2;
-    let i = (super::floor(t).max(0.0) as usize).min(table.len() - 2);
+    // `t as usize` is ⌊t⌋ clamped at 0 (truncation toward zero, saturating, NaN → 0).
+    let i = (t as usize).min(table.len() - 2);
     let w1 = t - i as f32;
     (i, 1.0 - w1, w1)
 }

@@ -173,10 +173,28 @@ impl Spectrum {
     /// Values at the four wavelengths of `wl`.
     #[inline]
     pub fn eval(&self, wl: &Wavelengths) -> SampledSpectrum {
+        // One match per spectrum, then the same formula on every lane (no per-lane
+        // dispatch, and no `array::map`, which does not inline here): the common curves
+        // become straight-line code over the four wavelengths.
         match self {
             Spectrum::Constant(v) => SampledSpectrum::splat(*v),
-            // The lookup inlined into each lane: four calls cost as much as the lookups.
-            _ => SampledSpectrum(wl.lambda.map(|l| self.value_at(l))),
+            // A grey sigmoid (c0 = c1 = 0, what every grey RGB becomes) is sigmoid(c2) at
+            // every finite λ, bit for bit: 0·λ + 0 and 0·λ + c2 are exact.
+            Spectrum::Sigmoid { coeffs, scale } if is_grey(coeffs) => {
+                SampledSpectrum::splat(jakob_hanika::sigmoid(coeffs[2]) * scale)
+            }
+            Spectrum::Sigmoid { coeffs, scale } => {
+                lanes(wl, |l| jakob_hanika::sigmoid_eval(*coeffs, l) * scale)
+            }
+            Spectrum::D65Sigmoid { coeffs, scale } if is_grey(coeffs) => {
+                let k = jakob_hanika::sigmoid(coeffs[2]);
+                lanes(wl, |l| d65_normalised(l) * scale * k)
+            }
+            Spectrum::D65Sigmoid { coeffs, scale } => lanes(wl, |l| {
+                d65_normalised(l) * scale * jakob_hanika::sigmoid_eval(*coeffs, l)
+            }),
+            Spectrum::D65 { scale } => lanes(wl, |l| d65_normalised(l) * scale),
+            _ => lanes(wl, |l| self.value_at(l)),
         }
     }
 
@@ -215,7 +233,8 @@ impl Spectrum {
                     }
                 } else {
                     let t = (lambda - lambda_min) * inv_step;
-                    let i = (super::floor(t).max(0.0) as usize).min(n - 2);
+                    // t ≥ 0 here: truncation is the floor (and `as` saturates).
+                    let i = (t as usize).min(n - 2);
                     let w1 = t - i as f32;
                     super::fmadd(1.0 - w1, values[i], w1 * values[i + 1])
                 };
@@ -256,12 +275,24 @@ impl Spectrum {
     pub fn is_constant(&self) -> Option<f32> {
         match self {
             Spectrum::Constant(v) => Some(*v),
-            Spectrum::Sigmoid { coeffs, scale } if coeffs[0] == 0.0 && coeffs[1] == 0.0 => {
+            Spectrum::Sigmoid { coeffs, scale } if is_grey(coeffs) => {
                 Some(jakob_hanika::sigmoid(coeffs[2]) * scale)
             }
             _ => None,
         }
     }
+}
+
+/// Sigmoid coefficients of a spectrum flat in λ.
+#[inline(always)]
+fn is_grey(coeffs: &[f32; 3]) -> bool {
+    coeffs[0] == 0.0 && coeffs[1] == 0.0
+}
+
+/// `f` at each wavelength of `wl`, lane by lane.
+#[inline(always)]
+fn lanes(wl: &Wavelengths, f: impl Fn(f32) -> f32) -> SampledSpectrum {
+    SampledSpectrum::from_lanes(&wl.lambda, f)
 }
 
 /// D65(λ)/D65_NORMALIZATION, zero outside 360–830 nm, as Mitsuba's `d65` spectrum.
@@ -457,16 +488,32 @@ mod tests {
 
     #[test]
     fn eval_is_pointwise() {
-        let wl = Wavelengths::sample_visible(0.123);
+        // Greys take their own branch in `eval` (one value for all four lanes): it must
+        // give the per-wavelength formula's bits.
         for s in [
             Spectrum::srgb_reflectance([0.2, 0.7, 0.4]),
+            Spectrum::srgb_reflectance([0.5, 0.5, 0.5]),
+            Spectrum::srgb_reflectance([0.03, 0.03, 0.03]),
+            Spectrum::srgb_reflectance([1.0, 1.0, 1.0]),
+            Spectrum::srgb_unbounded([2.0, 2.0, 2.0]),
             Spectrum::srgb_emitter([0.2, 0.7, 0.4]),
+            Spectrum::srgb_emitter([0.1, 0.1, 0.1]),
+            Spectrum::srgb_emitter([5.0, 5.0, 5.0]),
+            Spectrum::d65(3.0),
             Spectrum::blackbody(5000.0),
             Spectrum::pointwise(vec![360.0, 600.0, 830.0], vec![1.0, 0.0, 2.0]).unwrap(),
         ] {
-            let v = s.eval(&wl);
-            for i in 0..4 {
-                assert_eq!(v[i], s.eval_at(wl.lambda[i]));
+            for k in 0..64 {
+                let wl = Wavelengths::sample_visible((k as f32 + 0.123) / 64.0);
+                let v = s.eval(&wl);
+                for i in 0..4 {
+                    assert_eq!(
+                        v[i].to_bits(),
+                        s.eval_at(wl.lambda[i]).to_bits(),
+                        "{s:?} at {} nm",
+                        wl.lambda[i]
+                    );
+                }
             }
         }
     }

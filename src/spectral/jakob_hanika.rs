@@ -39,11 +39,15 @@ pub fn sigmoid_eval(c: [f32; 3], lambda: f32) -> f32 {
 /// ½ + ½·x/√(1+x²), clamped to ≥ 0; ±∞ give 1 and 0.
 #[inline]
 pub fn sigmoid(x: f32) -> f32 {
-    if x.is_infinite() {
-        return if x > 0.0 { 1.0 } else { 0.0 };
-    }
+    // Computed for every x and the infinities selected after, so four lanes in a row
+    // need no branch.
     let y = 1.0 / super::fmadd(x, x, 1.0).sqrt();
-    super::fmadd(0.5 * x, y, 0.5).max(0.0)
+    let v = super::fmadd(0.5 * x, y, 0.5).max(0.0);
+    if x.is_infinite() {
+        (x > 0.0) as u8 as f32
+    } else {
+        v
+    }
 }
 
 #[inline]

@@ -20,7 +20,19 @@ impl SampledSpectrum {
 
     #[inline]
     pub fn map(self, f: impl Fn(f32) -> f32) -> Self {
-        SampledSpectrum(self.0.map(f))
+        // A plain loop: `array::map` is not inlined in the render loop (it showed as its
+        // own function in profiles).
+        Self::from_lanes(&self.0, f)
+    }
+
+    /// `f` at each of four values (wavelengths), lane by lane.
+    #[inline(always)]
+    pub fn from_lanes(lanes: &[f32; N_WAVELENGTHS], f: impl Fn(f32) -> f32) -> Self {
+        let mut out = *lanes;
+        for v in &mut out {
+            *v = f(*v);
+        }
+        SampledSpectrum(out)
     }
 
     #[inline]

@@ -10,6 +10,6 @@ use crate::spectral::{SampledSpectrum, Wavelengths};
 /// Lambertian surface whose albedo is the re-radiation matrix's diagonal.
 pub fn at(matrix: &Reradiation, wl: &Wavelengths) -> Diffuse {
     Diffuse {
-        reflectance: SampledSpectrum(wl.lambda.map(|l| matrix.reflectance(l))),
+        reflectance: SampledSpectrum::from_lanes(&wl.lambda, |l| matrix.reflectance(l)),
     }
 }

@@ -100,7 +100,7 @@ pub fn schlick(r0: f32, cos_i: f32, eta: f32) -> f32 {
 }
 
 pub fn schlick_spectrum(r0: SampledSpectrum, cos_i: f32, eta: f32) -> SampledSpectrum {
-    SampledSpectrum(r0.0.map(|r| schlick(r, cos_i, eta)))
+    r0.map(|r| schlick(r, cos_i, eta))
 }
 
 /// F0 of a dielectric of relative index `eta`.
@@ -185,7 +185,7 @@ pub fn sheen_color(
         None => SampledSpectrum::ONE,
         Some(t) => {
             let c = tint_color(base, luminance(base, wl));
-            SampledSpectrum(c.0.map(|v| 1.0 + t * (v - 1.0)))
+            c.map(|v| 1.0 + t * (v - 1.0))
         }
     }
 }
@@ -493,7 +493,7 @@ impl Guarded for PrincipledAt<'_> {
             let t = (scale * (1.0 - fr) * dv * g * eta_path * eta_path * dih * doh
                 / (ci * (dih + eta_path * doh).powi(2)))
             .abs();
-            value = value + SampledSpectrum(base.0.map(|b| b.sqrt())) * (bsdf * t);
+            value = value + base.map(|b| b.sqrt()) * (bsdf * t);
         }
 
         // Clearcoat.

@@ -192,12 +192,12 @@ impl EnvMap {
             return SampledSpectrum::ZERO;
         }
         let d65 = Spectrum::d65(factor * self.scale).eval(wl);
-        let sig = SampledSpectrum(wl.lambda.map(|l| {
+        let sig = SampledSpectrum::from_lanes(&wl.lambda, |l| {
             corners
                 .iter()
                 .map(|(t, k)| k * jakob_hanika::sigmoid_eval(t.coeffs, l))
                 .sum()
-        }));
+        });
         d65 * sig
     }
 
