@@ -87,7 +87,17 @@ pub fn li(
         }
         let next = hit.spawn_ray(wo_world);
         let scale = 1.0 / nb as f32;
-        match world.accel.intersect(&next) {
+        // With no emitting shape, a BSDF ray can only see the sky: whether it escapes is
+        // an any-hit question (and with no sky either, it sees nothing).
+        let seen = world.emitters_seen;
+        let found = if seen.on_surfaces {
+            world.accel.intersect(&next)
+        } else if seen.at_infinity && world.accel.unoccluded(&next) {
+            None
+        } else {
+            continue;
+        };
+        match found {
             Some(h2) => {
                 if let Some(e) = emitter_of(h2.shape as usize) {
                     let le = e.eval_hit(&h2, next.d, &*wl);

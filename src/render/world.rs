@@ -21,6 +21,10 @@ pub struct World {
     pub shape_bsdf: Vec<Bsdf>,
     pub shape_emitter: Vec<Option<u32>>,
     pub emitters: Vec<Emitter>,
+    /// What a ray can find of the emitters: some shape emits (a closest hit is needed to
+    /// see it), some emitter lies at infinity (an escaping ray sees it). Delta lights are
+    /// neither. Set with `emitters` (bind).
+    pub emitters_seen: EmittersSeen,
     /// The integrator that traces camera rays (`stokes` is the flag below, around it).
     pub integrator: Integrator,
     pub film: FilmSettings,
@@ -54,6 +58,22 @@ pub struct World {
     pub shape_media: Vec<ShapeMedia>,
     /// The medium the camera sits in.
     pub camera_medium: Option<u32>,
+}
+
+/// Which emitters a ray (not next-event estimation) can reach: see `World::emitters_seen`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct EmittersSeen {
+    pub on_surfaces: bool,
+    pub at_infinity: bool,
+}
+
+impl EmittersSeen {
+    pub fn of(shape_emitter: &[Option<u32>], emitters: &[Emitter]) -> EmittersSeen {
+        EmittersSeen {
+            on_surfaces: shape_emitter.iter().any(Option::is_some),
+            at_infinity: emitters.iter().any(Emitter::is_infinite),
+        }
+    }
 }
 
 /// The media on the two sides of a shape's surface, as indices into `World::media`.

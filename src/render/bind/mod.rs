@@ -14,7 +14,7 @@ mod textures;
 
 use super::bsdf::Bsdf;
 use super::texture::{self, Tex};
-use super::world::World;
+use super::world::{EmittersSeen, World};
 use crate::diag::Result;
 use crate::geometry::{Accel, TriMesh};
 use crate::ir;
@@ -156,6 +156,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         accel,
         camera,
         shape_bsdf: shapes.bsdfs,
+        emitters_seen: EmittersSeen::of(&shape_emitter, &emitters),
         shape_emitter,
         emitters,
         integrator: integrator::lower_integrator(&scene.integrator),
