@@ -179,8 +179,10 @@ const D65_TABLE: [f32; N_D65] = [
 #[inline]
 fn lerp5(table: &[f32], lo: f32, lambda: f32) -> (usize, f32, f32) {
     let t = (lambda - lo) * 0.2;
-    // `t as usize` is ⌊t⌋ clamped at 0 (truncation toward zero, saturating, NaN → 0).
-    let i = (t as usize).min(table.len() - 2);
+    // ⌊t⌋ clamped to [0, n−2]: truncation toward zero is the floor for t ≥ 0 and gives 0
+    // for t in (−1, 0), `as` saturates and turns NaN into 0 (an i32, not a usize: the
+    // float-to-u64 conversion costs four times the instructions on x86-64).
+    let i = (t as i32).clamp(0, table.len() as i32 - 2) as usize;
     let w1 = t - i as f32;
     (i, 1.0 - w1, w1)
 }

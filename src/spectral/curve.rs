@@ -233,8 +233,9 @@ impl Spectrum {
                     }
                 } else {
                     let t = (lambda - lambda_min) * inv_step;
-                    // t ≥ 0 here: truncation is the floor (and `as` saturates).
-                    let i = (t as usize).min(n - 2);
+                    // t ≥ 0 here: truncation is the floor (and `as` saturates; see
+                    // cie::lerp5 for the i32).
+                    let i = (t as i32).clamp(0, n as i32 - 2) as usize;
                     let w1 = t - i as f32;
                     super::fmadd(1.0 - w1, values[i], w1 * values[i + 1])
                 };
