@@ -190,9 +190,12 @@ impl Spectrum {
                 let k = jakob_hanika::sigmoid(coeffs[2]);
                 lanes(wl, |l| d65_normalised(l) * scale * k)
             }
-            Spectrum::D65Sigmoid { coeffs, scale } => lanes(wl, |l| {
-                d65_normalised(l) * scale * jakob_hanika::sigmoid_eval(*coeffs, l)
-            }),
+            Spectrum::D65Sigmoid { coeffs, scale } => {
+                // The table lookups lane by lane, the sigmoids as one vector (the same
+                // products in the same order: (D65·scale)·sigmoid).
+                let d65 = lanes(wl, |l| d65_normalised(l) * scale);
+                d65 * lanes(wl, |l| jakob_hanika::sigmoid_eval(*coeffs, l))
+            }
             Spectrum::D65 { scale } => lanes(wl, |l| d65_normalised(l) * scale),
             _ => lanes(wl, |l| self.value_at(l)),
         }
