@@ -300,8 +300,9 @@ impl CurveSet {
                 out.push(CurvePiece {
                     set: self.clone(),
                     segment: seg,
-                    piece: k,
-                    pieces,
+                    // At most 64 pieces (`pieces`): u16 keeps a primitive at 24 bytes.
+                    piece: k as u16,
+                    pieces: pieces as u16,
                 });
             }
         }
@@ -327,8 +328,8 @@ impl CurveSet {
 pub struct CurvePiece {
     pub set: Arc<CurveSet>,
     pub segment: u32,
-    pub piece: u32,
-    pub pieces: u32,
+    pub piece: u16,
+    pub pieces: u16,
 }
 
 impl CurvePiece {
