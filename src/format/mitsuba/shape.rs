@@ -478,20 +478,7 @@ impl Writer<'_> {
             return Err(Diagnostic::at(span, format!("{what} has no Mitsuba form"))
                 .with_hint("Mitsuba has no implicit surfaces: model it as a mesh for Mitsuba, or render the POV scene with spektral"));
         }
-        let ty = match &s.kind {
-            ShapeKind::Sphere => "sphere",
-            ShapeKind::Rectangle => "rectangle",
-            ShapeKind::Cube => "cube",
-            ShapeKind::Disk => "disk",
-            ShapeKind::Obj { .. } | ShapeKind::Mesh(_) => "obj",
-            ShapeKind::Ply { .. } => "ply",
-            ShapeKind::Serialized { .. } => "serialized",
-            ShapeKind::Cylinder => "cylinder",
-            ShapeKind::SdfGrid { .. } => "sdfgrid",
-            ShapeKind::Curve { bspline: false, .. } => "linearcurve",
-            ShapeKind::Curve { bspline: true, .. } => "bsplinecurve",
-            ShapeKind::Implicit(_) => unreachable!("refused above"),
-        };
+        let ty = s.kind.plugin_name();
         let mut head = format!("<shape type=\"{ty}\"");
         if let Some(name) = name {
             let _ = write!(head, " name=\"{}\"", esc(name));
