@@ -4,7 +4,7 @@
 #   sh benches/mesh_1m/run.sh            (from the repository root; release build)
 set -e
 OUT=${OUT:-target/bench-mesh-1m}
-PY=${PY:-/work/venv/bin/python}
+PY=${PY:-.venv/bin/python}  # the venv reference/render.py makes (mitsuba + numpy)
 python3 benches/mesh_1m/make_scene.py "$OUT"
 cargo build --release -q
 BIN=${CARGO_TARGET_DIR:-target}/release/spektral
