@@ -325,33 +325,26 @@ impl<'a> Controller<'a> {
         let b = self.budget;
         let pilot = b.min_batches.max(2);
         let (w, h) = (tracker.width, tracker.height);
+        // Every pixel the batch's samples, each tile's wavelengths from `densities`.
+        let uniform = |end: u32, densities| Segment {
+            first: done,
+            end,
+            sets: self.sets(done, end, &[b.batch_spp]),
+            levels: None,
+            densities,
+            grid_width: w + 2 * self.grid.border,
+            border: self.grid.border,
+        };
         let adapts = b.adaptive || b.adaptive_wavelengths;
         if !adapts || done < pilot {
-            let end = if adapts { pilot.min(max) } else { max };
-            return Some(Segment {
-                first: done,
-                end,
-                sets: self.sets(done, end, &[b.batch_spp]),
-                levels: None,
-                densities: None,
-                grid_width: w + 2 * self.grid.border,
-                border: self.grid.border,
-            });
+            return Some(uniform(if adapts { pilot.min(max) } else { max }, None));
         }
         // Adaptive: the segment grows with the render (a few barriers in all), its
         // allotment from every batch so far.
         let end = (done + (done / 2).max(4)).min(max);
         let densities = b.adaptive_wavelengths.then(|| tracker.densities());
         if !b.adaptive {
-            return Some(Segment {
-                first: done,
-                end,
-                sets: self.sets(done, end, &[b.batch_spp]),
-                levels: None,
-                densities,
-                grid_width: w + 2 * self.grid.border,
-                border: self.grid.border,
-            });
+            return Some(uniform(end, densities));
         }
         let c0 = (b.batch_spp / 4).max(1);
         let counts: Vec<u32> = (0..LEVELS).map(|l| c0 << l).collect();
