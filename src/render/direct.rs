@@ -4,6 +4,7 @@
 //! sampling fractions (Mitsuba's `direct`). No interreflection, no Russian roulette.
 
 use super::bsdf::{BsdfModel, ShadingPoint};
+use super::emitter::RadianceMemo;
 use super::path::power_heuristic;
 use super::world::World;
 use crate::geometry::Ray;
@@ -55,10 +56,11 @@ pub fn li(
     let (frac_emitter, frac_bsdf) = (ne as f32 / total, nb as f32 / total);
 
     if n_emitters > 0 && !bsdf.flags().is_delta() {
+        let mut radiance_memo = RadianceMemo::default();
         for _ in 0..ne {
             let u_sel = rng.next_1d();
             let u_pos = rng.next_2d();
-            let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &*wl) else {
+            let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &*wl, &mut radiance_memo) else {
                 continue;
             };
             let wo = hit.frame.to_local(es.dir);

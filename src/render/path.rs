@@ -7,6 +7,7 @@
 //! before the polarized mode existed.
 
 use super::bsdf::{BsdfModel, BsdfSample, ShadedBsdf, ShadingPoint};
+use super::emitter::RadianceMemo;
 use super::polarization::{self, MuellerSpectrum, StokesSpectrum};
 use super::world::World;
 use crate::geometry::{Frame, Ray};
@@ -217,6 +218,7 @@ pub fn li_generic<T: Carrier>(
     // the transport wavelength to the excitation one it samples, so emitters and BSDFs
     // beyond it are evaluated at `twl`. Without fluorescence the two stay equal.
     let mut twl = *wl;
+    let mut radiance_memo = RadianceMemo::default();
 
     loop {
         let hit = world.accel.intersect(&ray);
@@ -297,7 +299,7 @@ pub fn li_generic<T: Carrier>(
         if n_emitters > 0 && !bsdf.flags().is_delta() {
             let u_sel = rng.next_1d();
             let u_pos = rng.next_2d();
-            if let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &twl) {
+            if let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &twl, &mut radiance_memo) {
                 let wo = hit.frame.to_local(es.dir);
                 let (f, pdf) = T::bsdf_eval_pdf(&bsdf, &sp, &hit.frame, wi, wo, &twl);
                 if !f.is_black() && world.reaches(&hit, &es) {

@@ -153,20 +153,29 @@ impl World {
 
     /// Next-event estimation's emitter sample from `hit`: an emitter chosen uniformly with
     /// `u_sel`, a direction toward it with `u_pos` (visibility is [`World::reaches`], asked
-    /// only when the BSDF lets the light through).
+    /// only when the BSDF lets the light through). `memo` keeps the path's last light
+    /// radiance.
     pub(crate) fn sample_emitter(
         &self,
         hit: &SurfaceHit,
         u_sel: f32,
         u_pos: Vec2,
         wl: &Wavelengths,
+        memo: &mut emitter::RadianceMemo,
     ) -> Option<emitter::EmitterSample> {
         let n = self.emitters.len();
         if n == 0 {
             return None;
         }
         let idx = ((u_sel * n as f32) as usize).min(n - 1);
-        self.emitters[idx].sample(&self.accel, hit.p, u_pos, wl, self.emitter_select_pdf())
+        self.emitters[idx].sample_with(
+            &self.accel,
+            hit.p,
+            u_pos,
+            wl,
+            self.emitter_select_pdf(),
+            |radiance, tc| memo.eval(idx, radiance, tc, wl),
+        )
     }
 
     /// True when nothing blocks the light of `es` on its way to `hit`.

@@ -106,6 +106,11 @@ impl Bsdf {
     /// changes no image. Adapters nested more than two deep read the textures of what they
     /// nest per call.
     pub fn at<'a>(&'a self, sp: &ShadingPoint, wl: &Wavelengths) -> ShadedBsdf<'a> {
+        // Most BSDFs nest no other: shaded straight into the result, no `Option` of a
+        // leaf made and moved (the enum is ~400 bytes).
+        if !self.is_adapter() {
+            return ShadedBsdf::Leaf(self.leaf(sp, wl));
+        }
         let leaf = |b: &'a Bsdf| b.leaf_at(sp, wl);
         let shaded = match self.depth() {
             0 => leaf(self).map(ShadedBsdf::Leaf),
@@ -136,9 +141,28 @@ impl Bsdf {
         }
     }
 
+    /// Whether it nests other BSDFs.
+    #[inline]
+    fn is_adapter(&self) -> bool {
+        matches!(
+            self,
+            Bsdf::TwoSided { .. }
+                | Bsdf::Mask { .. }
+                | Bsdf::BumpMap { .. }
+                | Bsdf::NormalMap { .. }
+                | Bsdf::Blend(_)
+        )
+    }
+
     /// The shaded value of a BSDF that nests no other (None for the adapters).
     fn leaf_at<'a>(&'a self, sp: &ShadingPoint, wl: &Wavelengths) -> Option<Leaf<'a>> {
-        Some(match self {
+        (!self.is_adapter()).then(|| self.leaf(sp, wl))
+    }
+
+    /// The shaded value of a BSDF that nests no other (an adapter is a caller's error).
+    #[inline]
+    fn leaf<'a>(&'a self, sp: &ShadingPoint, wl: &Wavelengths) -> Leaf<'a> {
+        match self {
             Bsdf::Diffuse { reflectance } => {
                 Leaf::Diffuse(diffuse::Diffuse::at(reflectance, sp, wl))
             }
@@ -176,8 +200,8 @@ impl Bsdf {
             | Bsdf::Mask { .. }
             | Bsdf::BumpMap { .. }
             | Bsdf::NormalMap { .. }
-            | Bsdf::Blend(_) => return None,
-        })
+            | Bsdf::Blend(_) => unreachable!("an adapter is no leaf"),
+        }
     }
 }
 

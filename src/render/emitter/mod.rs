@@ -23,7 +23,7 @@ pub mod spot;
 use crate::geometry::{Accel, SurfaceHit};
 use crate::render::texture::{Tex, TexCoord};
 use crate::sample::square_to_uniform_sphere;
-use crate::spectral::{SampledSpectrum, Spectrum, Wavelengths};
+use crate::spectral::{N_WAVELENGTHS, SampledSpectrum, Spectrum, Wavelengths};
 use glam::{Vec2, Vec3};
 
 #[derive(Clone, Debug)]
@@ -94,6 +94,22 @@ impl Emitter {
         wl: &Wavelengths,
         select_pdf: f32,
     ) -> Option<EmitterSample> {
+        self.sample_with(accel, p, u, wl, select_pdf, |radiance, tc| {
+            radiance.eval(tc, wl)
+        })
+    }
+
+    /// [`Emitter::sample`], an area light's radiance read by `radiance_at` (which must
+    /// give what `Tex::eval` gives: see [`RadianceMemo`]).
+    pub fn sample_with(
+        &self,
+        accel: &Accel,
+        p: Vec3,
+        u: Vec2,
+        wl: &Wavelengths,
+        select_pdf: f32,
+        radiance_at: impl FnOnce(&Tex, TexCoord) -> SampledSpectrum,
+    ) -> Option<EmitterSample> {
         match self {
             Emitter::Area {
                 radiance,
@@ -123,14 +139,14 @@ impl Emitter {
                     dir,
                     pdf,
                     delta: false,
-                    weight: radiance.eval(
+                    weight: radiance_at(
+                        radiance,
                         TexCoord {
                             uv: s.uv,
                             face: s.face,
                             bary: s.bary,
                             p: s.p,
                         },
-                        wl,
                     ) / pdf,
                     infinite: false,
                 })
@@ -254,6 +270,39 @@ impl Emitter {
             }
             _ => (SampledSpectrum::ZERO, 0.0),
         }
+    }
+}
+
+/// The radiance of the area light a path sampled last, at the wavelengths it was read at:
+/// a light of one spectrum (no texture) is evaluated once per path instead of at every
+/// vertex (next-event estimation reads it ~3 times a path). The same numbers as
+/// `Tex::eval`, which for a uniform texture reads only the wavelengths.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RadianceMemo {
+    /// The emitter's index and the wavelengths of `value`.
+    key: Option<(usize, [f32; N_WAVELENGTHS])>,
+    value: SampledSpectrum,
+}
+
+impl RadianceMemo {
+    /// `radiance` (emitter `emitter`'s) at `tc` and `wl`.
+    #[inline]
+    pub fn eval(
+        &mut self,
+        emitter: usize,
+        radiance: &Tex,
+        tc: TexCoord,
+        wl: &Wavelengths,
+    ) -> SampledSpectrum {
+        let Tex::Uniform(spectrum) = radiance else {
+            return radiance.eval(tc, wl);
+        };
+        let key = Some((emitter, wl.lambda));
+        if self.key != key {
+            self.key = key;
+            self.value = spectrum.eval(wl);
+        }
+        self.value
     }
 }
 
