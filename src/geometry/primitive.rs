@@ -73,6 +73,18 @@ pub struct AffinePatch {
     pub orientation: f32,
     /// Surface area in world space.
     pub area: f32,
+    /// A rectangle's normal, ∂p/∂u, ∂p/∂v and frame: the same at every hit, so made once
+    /// (by the expressions a hit would use, so the same bits).
+    pub flat: Option<FlatFrame>,
+}
+
+/// What every hit of a rectangle shares.
+#[derive(Clone, Copy, Debug)]
+pub struct FlatFrame {
+    pub ng: Vec3,
+    pub dp_du: Vec3,
+    pub dp_dv: Vec3,
+    pub frame: Frame,
 }
 
 impl AffinePatch {
@@ -97,14 +109,26 @@ impl AffinePatch {
                 2.0 * PI * r * h
             }
         };
+        let orientation = if flip { -1.0 } else { 1.0 };
+        let flat = (kind == PatchKind::Rectangle).then(|| {
+            let ng = (normal_matrix * Vec3::Z).normalize() * orientation;
+            let dp_du = Vec3::from(to_world.transform_vector3a(Vec3A::new(2.0, 0.0, 0.0)));
+            FlatFrame {
+                ng,
+                dp_du,
+                dp_dv: Vec3::from(to_world.transform_vector3a(Vec3A::new(0.0, 2.0, 0.0))),
+                frame: Frame::from_normal_tangent(ng, dp_du),
+            }
+        });
         AffinePatch {
             kind,
             to_world,
             to_local,
             normal_matrix,
             shape,
-            orientation: if flip { -1.0 } else { 1.0 },
+            orientation,
             area,
+            flat,
         }
     }
 
@@ -180,6 +204,20 @@ impl AffinePatch {
     pub fn surface_hit(&self, ray: &Ray, t: f32) -> SurfaceHit {
         let (o, d) = self.local_ray(ray);
         let mut pl = o + t * d;
+        if let Some(f) = &self.flat {
+            return SurfaceHit {
+                t,
+                p: Vec3::from(self.to_world.transform_point3a(Vec3A::from(pl))),
+                ng: f.ng,
+                frame: f.frame,
+                uv: Vec2::new(0.5 * (pl.x + 1.0), 0.5 * (pl.y + 1.0)),
+                dp_du: f.dp_du,
+                dp_dv: f.dp_dv,
+                shape: self.shape,
+                face: 0,
+                bary: Vec2::ZERO,
+            };
+        }
         // Local ∂p/∂u, ∂p/∂v as Mitsuba's rectangle, disk and sphere define them.
         let (nl, uv, du, dv) = match self.kind {
             PatchKind::Rectangle => (
@@ -277,7 +315,10 @@ impl AffinePatch {
             }
         };
         let p = Vec3::from(self.to_world.transform_point3a(Vec3A::from(pl)));
-        let n = (self.normal_matrix * nl).normalize() * self.orientation;
+        let n = match &self.flat {
+            Some(f) => f.ng,
+            None => (self.normal_matrix * nl).normalize() * self.orientation,
+        };
         AreaSample {
             p,
             n,
