@@ -167,7 +167,9 @@ impl World {
         if n == 0 {
             return None;
         }
-        let idx = ((u_sel * n as f32) as usize).min(n - 1);
+        // Through i32 (one instruction; f32 → usize is ~20): the same index, since
+        // u_sel ≥ 0 and both casts saturate.
+        let idx = (((u_sel * n as f32) as i32).max(0) as usize).min(n - 1);
         self.emitters[idx].sample_with(
             &self.accel,
             hit.p,
