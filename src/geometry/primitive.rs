@@ -576,6 +576,42 @@ mod tests {
         Ray::new(o, d.normalize(), f32::INFINITY)
     }
 
+    /// A rectangle's precomputed frame gives the bits the per-hit formulas give.
+    #[test]
+    fn rectangle_flat_frame_is_the_per_hit_one() {
+        let maps = [
+            Affine3A::from_scale_rotation_translation(
+                Vec3::new(0.24, 0.19, 1.0),
+                Quat::from_rotation_x(1.3),
+                Vec3::new(0.1, 0.99, -0.2),
+            ),
+            Affine3A::from_scale_rotation_translation(
+                Vec3::new(3.0, 0.5, 2.0),
+                Quat::from_euler(glam::EulerRot::XYZ, 0.3, -1.1, 2.0),
+                Vec3::new(-4.0, 2.0, 7.0),
+            ),
+        ];
+        for (k, m) in maps.into_iter().enumerate() {
+            let flat = AffinePatch::new(PatchKind::Rectangle, m, 3, k == 1);
+            assert!(flat.flat.is_some());
+            let mut general = flat.clone();
+            general.flat = None;
+            let target = m.transform_point3(Vec3::new(0.3, -0.4, 0.0));
+            let r = ray(
+                Vec3::new(1.0, 2.0, 10.0),
+                target - Vec3::new(1.0, 2.0, 10.0),
+            );
+            let t = flat.intersect(&r);
+            assert!(t.is_finite());
+            let (a, b) = (flat.surface_hit(&r, t), general.surface_hit(&r, t));
+            assert_eq!(format!("{a:?}"), format!("{b:?}"));
+            let u = Vec2::new(0.7, 0.2);
+            let (a, b) = (flat.sample_area(u), general.sample_area(u));
+            assert_eq!(a.n.to_array(), b.n.to_array());
+            assert_eq!(a.p.to_array(), b.p.to_array());
+        }
+    }
+
     #[test]
     fn sphere_under_translate_and_scale() {
         let m = Affine3A::from_scale_rotation_translation(

@@ -60,7 +60,8 @@ pub fn li(
         for _ in 0..ne {
             let u_sel = rng.next_1d();
             let u_pos = rng.next_2d();
-            let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &*wl, &mut radiance_memo) else {
+            let Some(es) = world.sample_emitter(&hit, u_sel, u_pos, &*wl, &mut radiance_memo)
+            else {
                 continue;
             };
             let wo = hit.frame.to_local(es.dir);

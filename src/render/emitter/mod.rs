@@ -318,3 +318,25 @@ fn pick(cdf: &[f32], x: f32) -> (usize, f32) {
     };
     (i, t)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The memo gives what `Tex::eval` gives, and reads again when the wavelengths or the
+    /// emitter change.
+    #[test]
+    fn radiance_memo_is_tex_eval() {
+        let warm = Tex::Uniform(Spectrum::srgb_emitter([17.0, 12.0, 4.0]));
+        let cold = Tex::Uniform(Spectrum::blackbody(3000.0));
+        let tc = TexCoord::default();
+        let mut memo = RadianceMemo::default();
+        let bits = |s: SampledSpectrum| s.0.map(f32::to_bits);
+        for u in [0.1f32, 0.1, 0.6, 0.6, 0.35] {
+            let wl = Wavelengths::sample_visible(u);
+            for (i, tex) in [(0, &warm), (0, &warm), (1, &cold), (0, &warm)] {
+                assert_eq!(bits(memo.eval(i, tex, tc, &wl)), bits(tex.eval(tc, &wl)));
+            }
+        }
+    }
+}
