@@ -854,3 +854,111 @@ fn patterns_match_povray() {
         failures.join("\n")
     );
 }
+
+/// A plane facing the camera, lit from the upper left, with `normal` (or none).
+fn normal_scene(normal: &str) -> String {
+    format!(
+        "global_settings {{ assumed_gamma 1.0 }}\n\
+         camera {{ location <0, 0, -10> look_at <0, 0, 0> angle 50 }}\n\
+         light_source {{ <-6, 6, -10> color rgb 1 }}\n\
+         plane {{ z, 0 pigment {{ color rgb 0.8 }} finish {{ diffuse 0.8 ambient 0 }} {normal} }}\n"
+    )
+}
+
+/// How much a normal changes the shading, per pixel: the luminance with it over the
+/// luminance of the same smooth plane, POV-Ray's and spektral's (the ratio cancels the
+/// two renderers' different light falloff).
+fn normal_ratio_both(dir: &Path, name: &str, normal: &str) -> (Vec<f64>, Vec<f64>) {
+    let (w, h) = (96u32, 72u32);
+    let render_pair = |file: &str, text: String| {
+        let pov = dir.join(file);
+        std::fs::write(&pov, text).unwrap();
+        let png = povray(dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"])
+            .unwrap_or_else(|e| panic!("{e}"));
+        let img = image::open(&png)
+            .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
+            .to_rgb32f();
+        let pov_rgb: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+        let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
+        (
+            luminance(&pov_rgb),
+            luminance(&render_native(&scene, 16, 2, 3).mean),
+        )
+    };
+    let (pov_flat, ours_flat) = render_pair(&format!("{name}-flat.pov"), normal_scene(""));
+    let (pov_n, ours_n) = render_pair(&format!("{name}.pov"), normal_scene(normal));
+    let ratio = |a: &[f64], b: &[f64]| -> Vec<f64> {
+        a.iter().zip(b).map(|(x, y)| x / y.max(1e-6)).collect()
+    };
+    (ratio(&pov_n, &pov_flat), ratio(&ours_n, &ours_flat))
+}
+
+/// `normal { }` against POV-Ray on a lit plane: the geometric patterns' tilt decides the
+/// shading pixel by pixel (the ratio to the smooth plane within 0.05 of POV-Ray's); the
+/// noise normals (bumps, wrinkles, granite), whose noise is spektral's own, by the mean and
+/// spread of that ratio. `dents` is not held to it: its tilt is noise³ times vector noise,
+/// and spektral's noise³ spreads less than POV-Ray's there (measured on `dents 1.5 scale
+/// 0.5`: ratio spread 0.062 against 0.094, mean 0.995 against 0.961; README).
+#[test]
+#[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck -- --ignored"]
+fn normals_match_povray() {
+    require_povray();
+    let dir = tmp_dir("normals");
+    let mut failures = Vec::new();
+    for (name, normal) in [
+        ("onion", "normal { onion 2 scale 1.3 }"),
+        ("gradient", "normal { gradient <1, 1, 0>, 1.5 scale 2 }"),
+        ("radial", "normal { radial 3 frequency 12 rotate x*90 }"),
+        ("leopard", "normal { leopard 3 scale 0.4 }"),
+        (
+            "slope_map",
+            "normal { onion 1 slope_map { [0, <0, 1>] [0.5, <1, 0>] [1, <0, -1>] } scale 2 }",
+        ),
+        (
+            "normal_map",
+            "normal { gradient x normal_map { [0 gradient y 1 scale 0.5] [1 onion 2] } scale 3 }",
+        ),
+        (
+            "checker",
+            "normal { checker normal { gradient x 2 scale 0.7 }, normal { onion 1.5 } scale 2 }",
+        ),
+    ] {
+        let (a, b) = normal_ratio_both(&dir, name, normal);
+        let close = a
+            .iter()
+            .zip(&b)
+            .filter(|(x, y)| (*x - *y).abs() < 0.05)
+            .count() as f64
+            / a.len() as f64;
+        let moved = a.iter().filter(|x| (*x - 1.0).abs() > 0.05).count() as f64 / a.len() as f64;
+        eprintln!(
+            "{name}: {close:.4} of pixels within 0.05 of POV-Ray's shading ratio ({moved:.3} changed by the normal)"
+        );
+        if close < 0.9 || moved < 0.2 {
+            failures.push(format!(
+                "{name}: {close:.4} within 0.05 (< 0.9), {moved:.3} changed"
+            ));
+        }
+    }
+    for (name, normal) in [
+        ("bumps", "normal { bumps 0.6 scale 0.4 }"),
+        ("wrinkles", "normal { wrinkles 0.8 scale 0.6 }"),
+        ("granite", "normal { granite 0.4 scale 2 }"),
+    ] {
+        let (a, b) = normal_ratio_both(&dir, name, normal);
+        let ((ma, sa), (mb, sb)) = (mean_std(&a), mean_std(&b));
+        eprintln!(
+            "{name}: shading ratio mean {ma:.3} (POV-Ray) vs {mb:.3}, spread {sa:.3} vs {sb:.3}"
+        );
+        if (ma - mb).abs() > 0.05 || !(0.7..=1.4).contains(&(sb / sa.max(1e-9))) || sa < 0.02 {
+            failures.push(format!(
+                "{name}: mean {ma:.3} vs {mb:.3}, spread {sa:.3} vs {sb:.3}"
+            ));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "normals differ from POV-Ray's:\n{}",
+        failures.join("\n")
+    );
+}

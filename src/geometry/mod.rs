@@ -50,6 +50,17 @@ pub struct Frame {
     pub n: Vec3,
 }
 
+/// The axes themselves (s = x, t = y, n = z).
+impl Default for Frame {
+    fn default() -> Self {
+        Frame {
+            s: Vec3::X,
+            t: Vec3::Y,
+            n: Vec3::Z,
+        }
+    }
+}
+
 impl Frame {
     /// A frame around unit vector `n` (Duff et al. 2017, branchless and continuous).
     pub fn from_normal(n: Vec3) -> Self {

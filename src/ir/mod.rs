@@ -562,6 +562,15 @@ pub enum Bsdf {
         perturb: Perturb,
         nested: Box<Bsdf>,
     },
+    /// POV-Ray's `normal { }`: `nested` with its shading normal tilted by a 3-D pattern
+    /// (`pattern::normal`) read at the world point through `to_pattern` (right-handed world
+    /// → POV's pattern space, as a pattern texture's).
+    PatternNormal {
+        normal: Box<crate::pattern::normal::Normal>,
+        to_pattern: DMat4,
+        span: Span,
+        nested: Box<Bsdf>,
+    },
     RoughConductor {
         microfacet: MicrofacetDesc,
         ior: ConductorIor,
@@ -887,6 +896,7 @@ impl Bsdf {
             Bsdf::Mask { .. } => "mask",
             Bsdf::BumpMap { .. } => "bumpmap",
             Bsdf::NormalMap { .. } => "normalmap",
+            Bsdf::PatternNormal { .. } => "pattern_normal",
             Bsdf::RoughConductor { .. } => "roughconductor",
             Bsdf::RoughDielectric { .. } => "roughdielectric",
             Bsdf::ThinDielectric { .. } => "thindielectric",
@@ -912,7 +922,8 @@ impl Bsdf {
             Bsdf::Blend { first, second, .. } => first.is_polarizing() || second.is_polarizing(),
             Bsdf::Mask { nested, .. }
             | Bsdf::BumpMap { nested, .. }
-            | Bsdf::NormalMap { nested, .. } => nested.is_polarizing(),
+            | Bsdf::NormalMap { nested, .. }
+            | Bsdf::PatternNormal { nested, .. } => nested.is_polarizing(),
             _ => false,
         }
     }

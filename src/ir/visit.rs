@@ -138,6 +138,7 @@ macro_rules! walkers {
                     $texture(normalmap, Scalar, f);
                     $bsdf(nested, f);
                 }
+                Bsdf::PatternNormal { nested, .. } => $bsdf(nested, f),
                 Bsdf::RoughConductor {
                     microfacet,
                     ior: i,

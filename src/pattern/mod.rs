@@ -9,6 +9,7 @@
 //! patterns use spektral's own solid noise (`noise`) with POV's documented sums over it.
 
 pub mod noise;
+pub mod normal;
 
 use glam::DVec3;
 use noise::Fbm;
@@ -154,10 +155,20 @@ impl Pattern {
     /// The pattern's value at `p` in pattern space: in [0, 1] for continuous patterns, an
     /// index for discrete ones.
     pub fn value(&self, p: DVec3) -> f64 {
-        let p = match &self.turbulence {
+        self.value_displaced(self.displace(p))
+    }
+
+    /// The point moved by the turbulence (POV-Ray's warp of the point before the pattern
+    /// reads it); marble, wood and agate read their turbulence themselves and keep it.
+    pub fn displace(&self, p: DVec3) -> DVec3 {
+        match &self.turbulence {
             Some(t) if !self.own_turbulence() => p + t.amount * noise::dturbulence(p, &t.fbm),
             _ => p,
-        };
+        }
+    }
+
+    /// The value at a point already moved by [`Pattern::displace`].
+    pub fn value_displaced(&self, p: DVec3) -> f64 {
         let raw = self.raw(p);
         if self.is_discrete() {
             return raw;

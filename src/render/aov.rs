@@ -156,7 +156,8 @@ pub fn diffuse_reflectance(
         Bsdf::Fluorescent(m) => super::bsdf::fluorescent::at(m, wl).reflectance,
         Bsdf::Mask { nested, .. }
         | Bsdf::BumpMap { nested, .. }
-        | Bsdf::NormalMap { nested, .. } => diffuse_reflectance(nested, sp, wi, wl),
+        | Bsdf::NormalMap { nested, .. }
+        | Bsdf::PatternNormal { nested, .. } => diffuse_reflectance(nested, sp, wi, wl),
         Bsdf::Blend(b) => {
             let w = b.weight.eval_1(sp);
             let w = if w.is_nan() { 0.0 } else { w.clamp(0.0, 1.0) };

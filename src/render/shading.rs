@@ -18,6 +18,9 @@ pub struct ShadingPoint {
     pub bary: Vec2,
     /// The point in the (camera-centred) world, for `volume` textures.
     pub p: Vec3,
+    /// The shading frame in the world (for POV-Ray's normal patterns, which tilt the normal
+    /// in world space).
+    pub frame: crate::geometry::Frame,
 }
 
 impl ShadingPoint {
@@ -32,6 +35,11 @@ impl ShadingPoint {
         face: 0,
         bary: Vec2::ZERO,
         p: Vec3::ZERO,
+        frame: crate::geometry::Frame {
+            s: Vec3::X,
+            t: Vec3::Y,
+            n: Vec3::Z,
+        },
     };
 
     /// What a BSDF at `hit` may read, in the hit's shading frame.
@@ -44,6 +52,7 @@ impl ShadingPoint {
             face: hit.face,
             bary: hit.bary,
             p: hit.p,
+            frame: hit.frame,
         }
     }
 }

@@ -48,6 +48,7 @@ pub enum DeclValue {
     Object(Object),
     Texture(Block),
     Pigment(Block),
+    Normal(Block),
     Finish(Block),
     Interior(Block),
     Media(Block),
@@ -93,6 +94,13 @@ pub enum PropValue {
     Noted,
     /// The objects of `clipped_by { }` / `bounded_by { }`.
     Objects(Vec<Object>),
+    /// A pattern in `normal { }`: its own argument (gradient's vector), the normals listed
+    /// after checker, hexagon or brick, and the bump size written after it.
+    NormalPattern {
+        arg: Option<Expr>,
+        normals: Vec<Block>,
+        bump_size: Option<Expr>,
+    },
     Unsupported,
 }
 

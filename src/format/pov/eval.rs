@@ -38,6 +38,7 @@ pub(super) enum Value {
     Object(Box<Obj>),
     Texture(Tex),
     Pigment(Pig),
+    Normal(super::normal::Nor),
     Finish(Fin),
     Interior(Int),
     Material(Mat),
@@ -58,6 +59,7 @@ impl Value {
             Value::Object(_) => "object",
             Value::Texture(_) => "texture",
             Value::Pigment(_) => "pigment",
+            Value::Normal(_) => "normal",
             Value::Finish(_) => "finish",
             Value::Interior(_) => "interior",
             Value::Media(_) => "media",
@@ -273,6 +275,10 @@ impl<'o> Lowerer<'o> {
                             let old = std::mem::take(&mut t.finish);
                             t.finish = self.finish(ctx, fb, old)?;
                         }
+                        ("normal", PropValue::Block(nb)) => {
+                            let old = t.normal.take();
+                            t.normal = Some(self.normal(ctx, nb, old)?);
+                        }
                         _ => self.unsupported(ctx, &p.name, p.pos, "")?,
                     }
                 }
@@ -383,6 +389,7 @@ impl<'o> Lowerer<'o> {
             },
             DeclValue::Texture(b) => Value::Texture(self.texture(ctx, b, None)?),
             DeclValue::Pigment(b) => Value::Pigment(self.pigment(ctx, b, None)?),
+            DeclValue::Normal(b) => Value::Normal(self.normal(ctx, b, None)?),
             DeclValue::Finish(b) => Value::Finish(self.finish(ctx, b, Fin::default())?),
             DeclValue::Interior(b) => Value::Interior(self.interior(ctx, b, None)?),
             DeclValue::Media(b) => Value::Media(Box::new(self.media(ctx, b)?)),
@@ -762,7 +769,6 @@ impl<'o> Lowerer<'o> {
 /// What leaving out a noted construct costs (the README's POV table says the same).
 fn note_reason(name: &str) -> &'static str {
     match name {
-        "normal" => "spektral does not render bump mapping; the surface is smooth",
         "area_light" | "adaptive" | "jitter" | "circular" | "orient" | "area_illumination" => {
             "an area light is rendered as a point light at its centre (hard shadows)"
         }

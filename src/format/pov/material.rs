@@ -26,12 +26,18 @@ impl Tex {
         if let Some(p) = self.pigment.as_mut() {
             p.transform(m);
         }
+        if let Some(n) = self.normal.as_mut() {
+            n.transform(m);
+        }
     }
 
-    /// The texture seen from a frame placed by `m` (None when it has no pattern, which no
-    /// transform changes).
+    /// The texture seen from a frame placed by `m` (None when it has no pattern or normal,
+    /// which no transform changes).
     pub(super) fn placed(&self, m: DMat4) -> Option<Tex> {
-        self.pigment.as_ref()?.pattern.as_ref()?;
+        let patterned = self.pigment.as_ref().is_some_and(|p| p.pattern.is_some());
+        if !patterned && self.normal.is_none() {
+            return None;
+        }
         let mut t = self.clone();
         t.transform(m);
         Some(t)
@@ -54,10 +60,11 @@ pub(super) struct Fin {
     pub(super) fluorescent: Option<Box<ir::Fluorescence>>,
 }
 
-/// A texture: pigment and finish.
+/// A texture: pigment, normal and finish.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Tex {
     pub(super) pigment: Option<Pig>,
+    pub(super) normal: Option<super::normal::Nor>,
     pub(super) finish: Fin,
 }
 
@@ -201,6 +208,10 @@ impl<'o> Lowerer<'o> {
                     let old = std::mem::take(&mut t.finish);
                     t.finish = self.finish(ctx, fb, old)?;
                 }
+                ("normal", PropValue::Block(nb)) => {
+                    let old = t.normal.take();
+                    t.normal = Some(self.normal(ctx, nb, old)?);
+                }
                 (name, v)
                     if name == "texture_map"
                         || super::grammar::is_pattern(name)
@@ -244,6 +255,10 @@ impl<'o> Lowerer<'o> {
                 .iter()
                 .map(|(v, tx)| (*v, tx.pigment.clone().unwrap_or_default()))
                 .collect();
+            let normals: Vec<(f64, Option<super::normal::Nor>)> = entries
+                .iter()
+                .map(|(v, tx)| (*v, tx.normal.clone()))
+                .collect();
             let mut first = entries.into_iter().next().map(|e| e.1).unwrap_or_default();
             match kind {
                 Some(k) => {
@@ -254,6 +269,8 @@ impl<'o> Lowerer<'o> {
                         span: self.span(ctx, pos),
                     };
                     self.pattern_modifiers(ctx, &mut pp, &b.props)?;
+                    // The textures' normals follow the same pattern.
+                    first.normal = super::normal::texture_map_normal(&pp, &normals);
                     let colour = pattern_average(&pp);
                     first.pigment = Some(Pig {
                         colour,
@@ -525,6 +542,20 @@ impl<'o> Lowerer<'o> {
                 back: Box::new(bsdf),
             },
         };
+        // The normal tilts both sides: outside the two-sided wrapper, the back sees the
+        // tilted normal turned over (POV-Ray perturbs, then faces the normal to the ray).
+        // The flattening placed the normal in POV's world, as the pattern.
+        let bsdf = match tex.normal.as_ref().filter(|n| !n.is_flat()) {
+            Some(n) if matches!(bsdf, ir::Bsdf::Fluorescent(_)) => {
+                self.warn(
+                    &n.span,
+                    "the normal of a fluorescent finish is left out: the surface is smooth",
+                );
+                bsdf
+            }
+            Some(n) => n.wrap(bsdf, DMat4::IDENTITY),
+            None => bsdf,
+        };
         (bsdf, emitter)
     }
 }
@@ -562,6 +593,16 @@ impl W {
         let Some(mut b) = bsdf else {
             return Ok("  pigment { color rgb 0.5 }\n  finish { ambient 0 diffuse 1 }\n".into());
         };
+        if let Bsdf::PatternNormal {
+            normal,
+            to_pattern,
+            nested,
+            ..
+        } = b
+        {
+            let inner = self.material(Some(nested), span)?;
+            return Ok(inner + &self.normal_text(normal, to_pattern, span)?);
+        }
         while let Bsdf::TwoSided { front, back } = b {
             if front != back {
                 self.note(format!(
@@ -577,6 +618,7 @@ impl W {
             Bsdf::Mask { nested, .. }
             | Bsdf::BumpMap { nested, .. }
             | Bsdf::NormalMap { nested, .. } => self.nested_only(b, nested, span),
+            Bsdf::PatternNormal { .. } => unreachable!("written above"),
             Bsdf::Fluorescent(f) => self.fluorescent(f, span),
             Bsdf::Diffuse { reflectance } => self.diffuse(reflectance, span),
             Bsdf::Conductor {

@@ -128,6 +128,7 @@ mod lathe;
 pub mod lex;
 mod light;
 mod material;
+mod normal;
 mod object;
 mod pigment;
 mod prism;

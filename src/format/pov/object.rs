@@ -958,6 +958,12 @@ impl<'o> Lowerer<'o> {
                     t.finish = self.finish(ctx, b, old)?;
                     obj.texture = Some(t);
                 }
+                ("normal", PropValue::Block(b)) => {
+                    let mut t = obj.texture.take().unwrap_or_default();
+                    let old = t.normal.take();
+                    t.normal = Some(self.normal(ctx, b, old)?);
+                    obj.texture = Some(t);
+                }
                 ("interior", PropValue::Block(b)) => {
                     let old = obj.interior.take();
                     obj.interior = Some(self.interior(ctx, b, old)?);

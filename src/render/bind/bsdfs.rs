@@ -86,6 +86,20 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             normalmap: bind_rgb_tex(normalmap, cx)?,
             nested: Box::new(bind_bsdf(nested, span, cx)?),
         },
+        ir::Bsdf::PatternNormal {
+            normal,
+            to_pattern,
+            nested,
+            ..
+        } => {
+            // The normal's pattern space from the camera-centred world, in one map.
+            let mut n = (**normal).clone();
+            n.to_pattern = n.to_pattern * *to_pattern * cx.recentre.inverse();
+            Bsdf::PatternNormal {
+                normal: std::sync::Arc::new(n),
+                nested: Box::new(bind_bsdf(nested, span, cx)?),
+            }
+        }
         ir::Bsdf::Polarizer {
             theta,
             transmittance,
@@ -297,6 +311,7 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         | ir::Bsdf::Mask { .. }
         | ir::Bsdf::BumpMap { .. }
         | ir::Bsdf::NormalMap { .. }
+        | ir::Bsdf::PatternNormal { .. }
         | ir::Bsdf::Polarizer { .. }
         | ir::Bsdf::Retarder { .. }
         | ir::Bsdf::Fluorescent(_)

@@ -271,6 +271,12 @@ pub enum Bsdf {
         opts: perturb::Options,
         nested: Box<Bsdf>,
     },
+    /// `nested` in the frame whose normal a POV-Ray normal pattern tilts (its map from the
+    /// camera-centred world folded into the normal's `to_pattern`).
+    PatternNormal {
+        normal: std::sync::Arc<crate::pattern::normal::Normal>,
+        nested: Box<Bsdf>,
+    },
     RoughConductor(Box<roughconductor::RoughConductor>),
     RoughDielectric(Box<roughdielectric::RoughDielectric>),
     ThinDielectric(Box<thindielectric::ThinDielectric>),
@@ -382,6 +388,9 @@ impl Bsdf {
             Bsdf::Mask { nested, .. } => format!("mask {}", Bsdf::describe(nested)),
             Bsdf::BumpMap { nested, .. } => format!("bumpmap {}", Bsdf::describe(nested)),
             Bsdf::NormalMap { nested, .. } => format!("normalmap {}", Bsdf::describe(nested)),
+            Bsdf::PatternNormal { nested, .. } => {
+                format!("pattern_normal {}", Bsdf::describe(nested))
+            }
         }
     }
 
@@ -414,7 +423,9 @@ impl Bsdf {
             Bsdf::Null => null::FLAGS,
             Bsdf::TwoSided { front, back } => front.flags() | back.flags(),
             Bsdf::Mask { nested, .. } => mask::flags(nested.flags()),
-            Bsdf::BumpMap { nested, .. } | Bsdf::NormalMap { nested, .. } => nested.flags(),
+            Bsdf::BumpMap { nested, .. }
+            | Bsdf::NormalMap { nested, .. }
+            | Bsdf::PatternNormal { nested, .. } => nested.flags(),
             Bsdf::Blend(b) => blend::flags(b.first.flags(), b.second.flags()),
         }
     }

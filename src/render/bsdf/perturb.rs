@@ -92,6 +92,11 @@ pub fn nested_point(sp: &ShadingPoint, f: &Frame) -> ShadingPoint {
         face: sp.face,
         bary: sp.bary,
         p: sp.p,
+        frame: Frame {
+            s: sp.frame.to_world(f.s),
+            t: sp.frame.to_world(f.t),
+            n: sp.frame.to_world(f.n),
+        },
     }
 }
 
@@ -104,6 +109,10 @@ pub struct Perturbed<B> {
     /// incident side.
     pub normal: Vec3,
     pub opts: Options,
+    /// The normal tilted on the back side (local, pointing to −z), for incident directions
+    /// there: POV-Ray's normals tilt the normal turned towards the ray (Mitsuba's adapters
+    /// keep one normal: None).
+    pub back: Option<Vec3>,
     pub nested: B,
 }
 
@@ -113,6 +122,7 @@ impl<B> Perturbed<B> {
         Perturbed {
             normal: bump_normal(sp, height.eval_1_grad(sp) * scale),
             opts,
+            back: None,
             nested,
         }
     }
@@ -122,13 +132,37 @@ impl<B> Perturbed<B> {
         Perturbed {
             normal: map_normal(normalmap.eval_3(sp)),
             opts,
+            back: None,
+            nested,
+        }
+    }
+
+    /// POV-Ray's `normal { }`: the world normal tilted by the pattern at the world point,
+    /// in the shading frame. POV-Ray has no shadow-terminator term; a normal tilted away
+    /// from the incident side is kept on it, as for the other adapters.
+    pub fn pattern(normal: &crate::pattern::normal::Normal, sp: &ShadingPoint, nested: B) -> Self {
+        let n = sp.frame.n.as_dvec3();
+        let [front, back] = normal.perturb_both([n, -n], sp.p.as_dvec3());
+        Perturbed {
+            normal: sp.frame.to_local(front.as_vec3()),
+            opts: Options {
+                flip_invalid_normals: true,
+                use_shadowing_function: false,
+            },
+            back: Some(sp.frame.to_local(back.as_vec3())),
             nested,
         }
     }
 
     /// The perturbed frame for incident `wi` (local).
     fn frame(&self, wi: Vec3) -> Frame {
-        perturbed_frame(self.normal, wi, self.opts.flip_invalid_normals)
+        let n = self.normal;
+        // The back's tilted normal, turned over to the side the nested BSDF's frame has.
+        let n = match self.back {
+            Some(b) if wi.z < 0.0 => -b,
+            _ => n,
+        };
+        perturbed_frame(n, wi, self.opts.flip_invalid_normals)
     }
 
     /// The perturbed frame, the point and the directions as the nested BSDF sees them;

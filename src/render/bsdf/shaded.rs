@@ -93,6 +93,9 @@ impl<'a, B> Adapter<B> {
                 opts,
                 nested: n,
             } => Adapter::Perturbed(Perturbed::map(normalmap, *opts, sp, nested(n)?)),
+            Bsdf::PatternNormal { normal, nested: n } => {
+                Adapter::Perturbed(Perturbed::pattern(normal, sp, nested(n)?))
+            }
             Bsdf::Blend(b) => Adapter::Blend(b.at(sp, nested(&b.first)?, nested(&b.second)?)),
             _ => return None,
         })
@@ -123,7 +126,8 @@ impl Bsdf {
             Bsdf::Blend(b) => 1 + b.first.depth().max(b.second.depth()),
             Bsdf::Mask { nested, .. }
             | Bsdf::BumpMap { nested, .. }
-            | Bsdf::NormalMap { nested, .. } => 1 + nested.depth(),
+            | Bsdf::NormalMap { nested, .. }
+            | Bsdf::PatternNormal { nested, .. } => 1 + nested.depth(),
             _ => 0,
         }
     }
@@ -176,6 +180,7 @@ impl Bsdf {
             | Bsdf::Mask { .. }
             | Bsdf::BumpMap { .. }
             | Bsdf::NormalMap { .. }
+            | Bsdf::PatternNormal { .. }
             | Bsdf::Blend(_) => return None,
         })
     }

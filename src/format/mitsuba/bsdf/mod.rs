@@ -67,6 +67,22 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
         Bsdf::Mask { .. } => mask::write(w, b, span),
         Bsdf::BumpMap { .. } => bumpmap::write(w, b, span),
         Bsdf::NormalMap { .. } => normalmap::write(w, b, span),
+        Bsdf::PatternNormal {
+            normal,
+            span: at,
+            nested,
+            ..
+        } => {
+            // A baked bump map would need the object's uv, which POV shapes do not carry.
+            w.note(
+                at,
+                format!(
+                    "POV-Ray's `normal {{ {} }}` is left out: Mitsuba has no procedural 3-D bump map (its bumpmap reads a uv texture); the surface is smooth",
+                    normal.pattern.name()
+                ),
+            );
+            write(w, nested, span)
+        }
         Bsdf::RoughConductor { .. } => roughconductor::write(w, b, span),
         Bsdf::RoughDielectric { .. } => roughdielectric::write(w, b, span),
         Bsdf::ThinDielectric { .. } => thindielectric::write(w, b, span),

@@ -28,6 +28,9 @@ pub(super) enum Arg {
     /// A pattern inside `texture { }`: its own argument, then the textures it picks
     /// between (`checker texture {..} texture {..}`), as a map.
     TexPattern,
+    /// A pattern inside `normal { }`: its own argument, the normals listed after checker,
+    /// hexagon or brick, then the bump size.
+    NormalPattern,
     /// `clipped_by { objects }` / `bounded_by { objects }`, or the other one's name
     /// (`clipped_by { bounded_by }`).
     Objects,
@@ -363,6 +366,29 @@ impl Interp {
                 )
             }
             Arg::BodyMap(kind) => PropValue::Map(self.body_map(kind, pos)?),
+            Arg::NormalPattern => {
+                let mut arg = None;
+                if let Some((_, Arg::Expr)) = PATTERNS.iter().find(|(n, _)| *n == w) {
+                    arg = Some(self.expr_node(&format!("after `{w}`"))?);
+                    self.eat_sym(',')?;
+                }
+                let mut normals = Vec::new();
+                while matches!(self.peek_cont()?, Some(Tok::Word(t)) if t == "normal") {
+                    let np = self.next()?.unwrap().pos;
+                    normals.push(normal(self, np)?);
+                    self.eat_sym(',')?;
+                }
+                let bump_size = if self.starts_expr()? {
+                    Some(self.expr_node(&format!("after `{w}` (its bump size)"))?)
+                } else {
+                    None
+                };
+                PropValue::NormalPattern {
+                    arg,
+                    normals,
+                    bump_size,
+                }
+            }
         })
     }
 
@@ -417,7 +443,12 @@ impl Interp {
             let mut vals: Vec<(Val, Pos)> = Vec::new();
             while !self.peek_sym(']')? {
                 let vp = self.here()?;
-                vals.push((self.value()?, vp));
+                // `[0.5 <1, 0>]` (a slope map's entry) is a value and a vector, as in
+                // POV-Ray, where `<` compares only inside parentheses.
+                let no_less = std::mem::replace(&mut self.no_less, true);
+                let v = self.value();
+                self.no_less = no_less;
+                vals.push((v?, vp));
                 self.eat_sym(',')?;
                 if vals.len() > 4 {
                     break;
@@ -464,6 +495,7 @@ impl Interp {
             self.eat_sym(',')?;
             let b = match kind {
                 "pigment" => self.block_body("pigment", p, Base::Expr, &pigment_props(), true)?,
+                "normal" => self.block_body("normal", p, Base::Ident, &normal_props(), true)?,
                 _ => self.block_body("texture", p, Base::Ident, TEXTURE_PROPS, true)?,
             };
             self.expect_sym(']', "after the map entry")?;
@@ -519,6 +551,7 @@ impl Interp {
             match w.as_str() {
                 "texture" => Some(("texture", texture)),
                 "pigment" => Some(("pigment", pigment)),
+                "normal" => Some(("normal", normal)),
                 "finish" => Some(("finish", finish)),
                 "interior" => Some(("interior", interior)),
                 "media" => Some(("media", media)),
@@ -548,6 +581,7 @@ impl Interp {
             let value = match kind {
                 "texture" => DeclValue::Texture(b),
                 "pigment" => DeclValue::Pigment(b),
+                "normal" => DeclValue::Normal(b),
                 "finish" => DeclValue::Finish(b),
                 "interior" => DeclValue::Interior(b),
                 "media" => DeclValue::Media(b),
@@ -571,9 +605,9 @@ impl Interp {
                 let m = self.color_map(p)?;
                 return Ok(Val::Map(Rc::new(m)));
             }
-            "normal" | "pigment_map" | "normal_map" | "texture_map" | "slope_map"
-            | "density_map" | "density" | "fog" | "rainbow" | "sky_sphere" | "spline"
-            | "photons" | "light_group" | "material_map" | "interior_texture" => {
+            "pigment_map" | "normal_map" | "texture_map" | "slope_map" | "density_map"
+            | "density" | "fog" | "rainbow" | "sky_sphere" | "spline" | "photons"
+            | "light_group" | "material_map" | "interior_texture" => {
                 // Kinds that only unsupported constructs use: kept by name, an error where used.
                 self.next()?;
                 let kind: &'static str = KIND_NAMES
@@ -742,7 +776,7 @@ impl Interp {
                 ("texture", Arg::Sub(texture)),
                 ("pigment", Arg::Sub(pigment)),
                 ("finish", Arg::Sub(finish)),
-                ("normal", Arg::Unsupported),
+                ("normal", Arg::Sub(normal)),
             ],
             false,
         )?;
@@ -785,7 +819,7 @@ pub fn transform(s: &mut Interp, pos: Pos) -> Result<Block> {
 const TEXTURE_PROPS: &[(&str, Arg)] = &[
     ("pigment", Arg::Sub(pigment)),
     ("finish", Arg::Sub(finish)),
-    ("normal", Arg::Noted),
+    ("normal", Arg::Sub(normal)),
     ("texture_map", Arg::BodyMap("texture")),
     ("uv_mapping", Arg::Noted),
 ];
@@ -916,6 +950,31 @@ fn pigment_props() -> Vec<(&'static str, Arg)> {
 
 pub fn pigment(s: &mut Interp, pos: Pos) -> Result<Block> {
     s.block("pigment", pos, Base::Expr, &pigment_props(), true)
+}
+
+/// `normal { [Declared] pattern [bump_size] modifiers }` (`format::pov::normal` reads it).
+pub fn normal(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block("normal", pos, Base::Ident, &normal_props(), true)
+}
+
+fn normal_props() -> Vec<(&'static str, Arg)> {
+    let mut props: Vec<(&str, Arg)> = vec![
+        ("checker", Arg::NormalPattern),
+        ("bump_size", Arg::Expr),
+        ("accuracy", Arg::Expr),
+        ("no_bump_scale", Arg::Flag),
+        ("normal_map", Arg::BodyMap("normal")),
+        ("slope_map", Arg::ColorMap),
+        ("uv_mapping", Arg::Noted),
+    ];
+    for (n, _) in PATTERNS {
+        props.push((n, Arg::NormalPattern));
+    }
+    props.extend_from_slice(PATTERN_ARGS);
+    for n in PATTERN_MODIFIERS {
+        props.push((n, Arg::Noted));
+    }
+    props
 }
 
 pub fn finish(s: &mut Interp, pos: Pos) -> Result<Block> {

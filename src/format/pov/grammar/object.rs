@@ -83,8 +83,8 @@ pub(super) const MODIFIERS: &[(&str, Arg)] = &[
     ("media_interaction", Arg::OptExpr),
     ("media_attenuation", Arg::OptExpr),
     ("inside_vector", Arg::Expr),
+    ("normal", Arg::Sub(super::block::normal)),
     // Read and left out with a note (see eval::note).
-    ("normal", Arg::Noted),
     ("area_light", Arg::Noted),
     ("adaptive", Arg::Noted),
     ("jitter", Arg::Noted),
