@@ -301,6 +301,14 @@ pub fn describe(scene: &Scene, world: &World) -> String {
     });
     let _ = writeln!(s, "emitters    {}", count(emitter_kinds));
     // Only scenes with one get this line (earlier reports stay byte for byte).
+    if let Some(bg) = &world.background {
+        let what = if bg.textured { "a pattern" } else { "uniform" };
+        let _ = writeln!(
+            s,
+            "background  {what}, seen by camera rays and specular bounces only; it lights nothing (POV-Ray's sky_sphere)"
+        );
+    }
+    // Only scenes with one get this line (earlier reports stay byte for byte).
     let directional_areas = scene
         .shapes
         .iter()

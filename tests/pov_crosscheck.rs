@@ -962,3 +962,64 @@ fn normals_match_povray() {
         failures.join("\n")
     );
 }
+
+/// `sky_sphere` against POV-Ray: a gradient sky over a mirror sphere on a diffuse floor,
+/// with no light, so that what POV-Ray shows is the sky seen directly and in the mirror,
+/// and a black floor (the sky lights nothing without radiosity). Pixel by pixel; and the
+/// floor stays black in spektral too, also where the mirror would bounce the sky onto it.
+#[test]
+#[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck -- --ignored"]
+fn sky_sphere_matches_povray() {
+    require_povray();
+    let dir = tmp_dir("sky");
+    let (w, h) = (96u32, 72u32);
+    let pov = dir.join("sky.pov");
+    std::fs::write(
+        &pov,
+        "global_settings { assumed_gamma 1.0 }\n\
+         camera { location <0, 1.5, -6> look_at <0, 1, 0> angle 60 }\n\
+         sky_sphere { pigment { gradient y color_map { [0 color rgb <0.9, 0.6, 0.3>] [0.5 color rgb <0.2, 0.4, 0.9>] [1 color rgb <0.05, 0.1, 0.5>] } rotate z*10 } }\n\
+         sphere { <0, 1, 0>, 1 pigment { color rgb 0 } finish { reflection 1 ambient 0 diffuse 0 } }\n\
+         plane { y, 0 pigment { color rgb 0.7 } finish { diffuse 0.7 ambient 0 } }\n",
+    )
+    .unwrap();
+    let png =
+        povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"]).unwrap_or_else(|e| panic!("{e}"));
+    let img = image::open(&png).unwrap().to_rgb32f();
+    let a: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+    let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
+    // Enough samples that the spectral estimate of the saturated sky settles (16 spp leave
+    // a colour noise of about ±0.1 per pixel in blue).
+    let b = render_native(&scene, 512, 4, 3).mean;
+    let px = |v: &[f64], i: usize| [v[3 * i], v[3 * i + 1], v[3 * i + 2]];
+    let n = (w * h) as usize;
+    let close = (0..n)
+        .filter(|&i| {
+            let (p, q) = (px(&a, i), px(&b, i));
+            (0..3).all(|k| (p[k] - q[k]).abs() < 0.03)
+        })
+        .count() as f64
+        / n as f64;
+    // The floor: POV-Ray's black pixels in the lower third (the mirror's are coloured).
+    let floor: Vec<usize> = (2 * n / 3..n)
+        .filter(|&i| px(&a, i).iter().all(|v| *v < 0.01))
+        .collect();
+    let floor_max = floor
+        .iter()
+        .map(|&i| px(&b, i).iter().cloned().fold(0.0, f64::max))
+        .fold(0.0, f64::max);
+    let sky_lum = mean_std(&luminance(&a[..3 * w as usize * 10])).0;
+    eprintln!(
+        "sky_sphere: {close:.4} of pixels within 0.03 of POV-Ray's; {} floor pixels, brightest {floor_max:.4} in spektral; sky luminance {sky_lum:.3}",
+        floor.len()
+    );
+    assert!(
+        close > 0.95,
+        "only {close:.4} of pixels agree with POV-Ray's"
+    );
+    assert!(
+        floor.len() > n / 8 && floor_max < 0.01,
+        "the floor is lit: {floor_max}"
+    );
+    assert!(sky_lum > 0.1, "POV-Ray's sky is dark: {sky_lum}");
+}

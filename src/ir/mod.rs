@@ -1005,6 +1005,11 @@ pub enum Emitter {
         to_world: DMat4,
         span: Span,
     },
+    /// POV-Ray's `sky_sphere`: radiance from infinity that camera rays and specular
+    /// (delta) bounces see, lighting nothing (POV-Ray without radiosity). `radiance` is an
+    /// RGB emission, or a pattern texture read at the unit direction through its
+    /// `to_pattern` (its colours lit by D65).
+    Background { radiance: SpectrumDesc, span: Span },
 }
 
 impl Emitter {
@@ -1017,7 +1022,8 @@ impl Emitter {
             | Emitter::Spot { span, .. }
             | Emitter::Directional { span, .. }
             | Emitter::Projector { span, .. }
-            | Emitter::Envmap { span, .. } => span,
+            | Emitter::Envmap { span, .. }
+            | Emitter::Background { span, .. } => span,
         }
     }
 

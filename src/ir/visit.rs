@@ -232,9 +232,9 @@ macro_rules! walkers {
 
         fn $emitter(e: &$($m)? Emitter, f: &mut dyn FnMut($item<'_>)) {
             match e {
-                Emitter::Area { radiance, .. } | Emitter::Constant { radiance, .. } => {
-                    $spectrum(radiance, Role::Emission, f)
-                }
+                Emitter::Area { radiance, .. }
+                | Emitter::Constant { radiance, .. }
+                | Emitter::Background { radiance, .. } => $spectrum(radiance, Role::Emission, f),
                 Emitter::Point { intensity, .. } => $spectrum(intensity, Role::Emission, f),
                 Emitter::Spot {
                     intensity, texture, ..

@@ -34,6 +34,9 @@ pub fn li(
             for e in world.emitters.iter().filter(|e| e.is_infinite()) {
                 result += e.eval_infinite(ray.d, &*wl, select_pdf).0;
             }
+            if let Some(bg) = &world.background {
+                result += bg.eval(ray.d, &*wl);
+            }
         }
         // Mitsuba 3.9.1's direct integrator: alpha is 1 where the camera ray hits a
         // surface only (an environment seen directly leaves it 0, unlike `path`).
@@ -118,6 +121,9 @@ pub fn li(
                     let pdf_e = if bs.delta { 0.0 } else { pdf };
                     let w = power_heuristic(bs.pdf * frac_bsdf, pdf_e * frac_emitter);
                     result += bs.weight * le * (w * scale);
+                }
+                if let Some(bg) = world.background.as_ref().filter(|_| bs.delta) {
+                    result += bs.weight * bg.eval(next.d, &*wl) * scale;
                 }
             }
         }

@@ -211,6 +211,9 @@ pub fn li_generic<T: Carrier>(
     let mut prev_p = ray.o;
     let mut prev_pdf = 1.0f32;
     let mut prev_delta = true;
+    // Every bounce so far a delta one: a background is seen (POV-Ray's sky_sphere shows in
+    // mirrors and through glass, never by light that met a diffuse surface).
+    let mut specular_chain = true;
     let mut alpha = 0.0;
     // The wavelengths light travels at. The film keeps `wl` (the camera sample's
     // wavelengths: radiance is converted to XYZ with those); a fluorescent surface changes
@@ -233,10 +236,13 @@ pub fn li_generic<T: Carrier>(
                     };
                     result += throughput.add_unpolarized(le, w);
                 }
+                if let Some(bg) = world.background.as_ref().filter(|_| specular_chain) {
+                    result += throughput.add_unpolarized(bg.eval(ray.d, &twl), 1.0);
+                }
             }
             if depth == 0
                 && !settings.hide_emitters
-                && world.emitters.iter().any(|e| e.is_infinite())
+                && (world.emitters.iter().any(|e| e.is_infinite()) || world.background.is_some())
             {
                 alpha = 1.0;
             }
@@ -328,6 +334,7 @@ pub fn li_generic<T: Carrier>(
         prev_p = hit.p;
         prev_pdf = bs.pdf;
         prev_delta = bs.delta;
+        specular_chain &= bs.delta;
         ray = hit.spawn_ray(wo_world);
         depth += 1;
 

@@ -406,6 +406,8 @@ pub fn li(
     // Mitsuba's `specular_chain`: an emitter reached now counts in full (no NEE could
     // have found it).
     let mut specular_chain = !settings.hide_emitters;
+    // Every bounce so far a delta one (no medium scattering): a background is seen.
+    let mut all_delta = true;
     let mut prev_p = ray.o;
     let mut prev_pdf = 1.0f32;
     let mut valid = !settings.hide_emitters && has_env;
@@ -434,6 +436,7 @@ pub fn li(
                     break;
                 }
                 specular_chain = !m.sample_emitters;
+                all_delta = false;
                 if m.sample_emitters {
                     if let Some(es) = sample_emitter(world, p, wl, rng) {
                         let phase_pdf = m.phase.pdf(ray.d, es.dir);
@@ -477,6 +480,9 @@ pub fn li(
                         power_heuristic(prev_pdf, pdf)
                     };
                     result += thr.value(wl) * le * w;
+                }
+                if let Some(bg) = world.background.as_ref().filter(|_| all_delta) {
+                    result += thr.value(wl) * bg.eval(ray.d, wl);
                 }
             }
             break;
@@ -555,6 +561,7 @@ pub fn li(
         prev_p = h.p;
         prev_pdf = bs.pdf;
         specular_chain = bs.delta;
+        all_delta &= bs.delta;
         if !roulette(&mut thr, eta, depth, settings, wl, rng) {
             break;
         }

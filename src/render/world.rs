@@ -21,6 +21,8 @@ pub struct World {
     pub shape_bsdf: Vec<Bsdf>,
     pub shape_emitter: Vec<Option<u32>>,
     pub emitters: Vec<Emitter>,
+    /// Seen by camera rays and specular bounces only, lighting nothing (POV's sky_sphere).
+    pub background: Option<super::emitter::background::Background>,
     /// What a ray can find of the emitters: some shape emits (a closest hit is needed to
     /// see it), some emitter lies at infinity (an escaping ray sees it). Delta lights are
     /// neither. Set with `emitters` (bind).

@@ -308,6 +308,33 @@ impl Writer<'_> {
                 self.open("<emitter type=\"constant\">");
                 self.spectrum("radiance", radiance, Use::Emission, span)?;
             }
+            Emitter::Background { radiance, span } => {
+                // Mitsuba has no environment that only camera rays and mirrors see.
+                let (radiance, what) = match radiance {
+                    crate::ir::SpectrumDesc::Texture(t) => match &**t {
+                        crate::ir::Texture::Pattern { average, .. } => (
+                            crate::ir::SpectrumDesc::Rgb(*average),
+                            "its pattern's average colour, uniform",
+                        ),
+                        other => {
+                            return Err(Diagnostic::at(
+                                span,
+                                format!(
+                                    "a background of a {} texture has no Mitsuba form",
+                                    other.plugin()
+                                ),
+                            ));
+                        }
+                    },
+                    d => (d.clone(), "its colour"),
+                };
+                self.note(
+                    span,
+                    format!("POV-Ray's sky_sphere becomes a constant emitter of {what}: Mitsuba's also lights the scene (POV-Ray's sky_sphere lights nothing without radiosity)"),
+                );
+                self.open("<emitter type=\"constant\">");
+                self.spectrum("radiance", &radiance, Use::Emission, span)?;
+            }
             Emitter::Spot {
                 to_world,
                 intensity,

@@ -289,7 +289,9 @@ impl Writer<'_> {
                     )
                     .with_hint("attach it to the shape that emits"));
                 }
-                Emitter::Constant { span, .. } | Emitter::Envmap { span, .. } => {
+                Emitter::Constant { span, .. }
+                | Emitter::Envmap { span, .. }
+                | Emitter::Background { span, .. } => {
                     if let Some(first) = constant {
                         return Err(Diagnostic::at(
                             span,

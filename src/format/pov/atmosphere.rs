@@ -207,3 +207,55 @@ impl<'o> Lowerer<'o> {
         Ok(homogeneous(sigma_t, albedo, phase, span))
     }
 }
+
+impl<'o> Lowerer<'o> {
+    /// `sky_sphere { pigment { … } transforms }`: a background seen by camera rays and
+    /// mirrors only (POV-Ray lights nothing with it without radiosity), its pigment read at
+    /// the ray's direction through the sky's transforms.
+    pub(super) fn sky_sphere(&mut self, ctx: &Ctx, b: &Block) -> Result<ir::Emitter> {
+        let span = self.span(ctx, b.pos);
+        if let Some(e) = &b.base {
+            return Err(self
+                .err(ctx, e.pos, "a declared sky_sphere is not supported")
+                .with_hint("write the sky_sphere's pigment in place (or #declare the pigment)"));
+        }
+        let mut pig: Option<super::pigment::Pig> = None;
+        let mut tf = glam::DMat4::IDENTITY;
+        for p in &b.props {
+            match (p.name.as_str(), &p.value) {
+                ("pigment", PropValue::Block(pb)) => {
+                    if pig.is_some() {
+                        let s = self.span(ctx, p.pos);
+                        self.warn(&s, "a second pigment of sky_sphere: spektral keeps the last (POV-Ray layers them, the upper seen through the lower's transparency)");
+                    }
+                    pig = Some(self.pigment(ctx, pb, None)?);
+                }
+                ("emission", PropValue::Expr(e)) => {
+                    self.colour3(ctx, e)?;
+                    let s = self.span(ctx, p.pos);
+                    self.warn(
+                        &s,
+                        "sky_sphere emission (POV-Ray 3.8) has no effect: the sky is its pigment",
+                    );
+                }
+                (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
+                _ => {
+                    if let Some(t) = self.transform_prop(ctx, p)? {
+                        tf = t * tf;
+                    }
+                }
+            }
+        }
+        let radiance = match &pig {
+            Some(q) => match &q.pattern {
+                Some(pp) => self.pattern_desc(pp, 1.0, tf),
+                None => ir::SpectrumDesc::Rgb([0, 1, 2].map(|j| q.colour[j].max(0.0))),
+            },
+            None => {
+                self.warn(&span, "a sky_sphere without a pigment is black");
+                ir::SpectrumDesc::Rgb([0.0; 3])
+            }
+        };
+        Ok(ir::Emitter::Background { radiance, span })
+    }
+}

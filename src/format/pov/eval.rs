@@ -102,6 +102,8 @@ pub(super) struct Lowerer<'o> {
     pub(super) ambient_light: [f64; 3],
     /// The medium around the camera (`fog`, or `media` at the top level).
     pub(super) atmosphere: Option<crate::ir::Medium>,
+    /// `sky_sphere`: the last one written (as POV-Ray keeps it).
+    pub(super) sky: Option<crate::ir::Emitter>,
     pub(super) width: u32,
     pub(super) height: u32,
     pub(super) root: Span,
@@ -122,6 +124,7 @@ impl<'o> Lowerer<'o> {
             built: (0, 0),
             ambient_light: [1.0; 3],
             atmosphere: None,
+            sky: None,
             width: DEFAULT_FILM_SIZE.0,
             height: DEFAULT_FILM_SIZE.1,
             root,
@@ -312,20 +315,8 @@ impl<'o> Lowerer<'o> {
                 Ok(())
             }
             Item::SkySphere(b) => {
-                // Like background: seen by camera rays only in POV-Ray (it lights objects
-                // only under radiosity); the IR has no camera-only environment.
-                let span = self.span(ctx, b.pos);
-                let mut colour = [0.0; 3];
-                for p in &b.props {
-                    if let ("pigment", PropValue::Block(pb)) = (p.name.as_str(), &p.value) {
-                        let pig = self.pigment(ctx, pb, None)?;
-                        colour = [pig.colour[0], pig.colour[1], pig.colour[2]];
-                    }
-                }
-                self.warn(
-                    &span,
-                    format!("sky_sphere is left out (average colour {:.3} {:.3} {:.3}): in POV-Ray it is seen by camera rays and reflections only, which the IR cannot express without also lighting the scene", colour[0], colour[1], colour[2]),
-                );
+                let sky = self.sky_sphere(ctx, b)?;
+                self.sky = Some(sky);
                 Ok(())
             }
             Item::GlobalSettings(b) => {

@@ -132,11 +132,13 @@ impl<'o> Lowerer<'o> {
                 hide_emitters: false,
             }
         };
+        let mut emitters = out.emitters;
+        emitters.extend(self.sky.take());
         Ok(ir::Scene {
             integrator,
             sensor,
             shapes: out.shapes,
-            emitters: out.emitters,
+            emitters,
         })
     }
 

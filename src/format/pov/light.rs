@@ -248,6 +248,16 @@ impl W {
                     rgbs(c)
                 );
             }
+            Emitter::Background { radiance, span } => {
+                let pigment = match radiance {
+                    crate::ir::SpectrumDesc::Texture(t) => self.texture_pigment(t)?,
+                    d => format!(
+                        "color rgb {}",
+                        rgbs(self.rgb(d, span, false, "sky_sphere colour")?)
+                    ),
+                };
+                let _ = writeln!(self.out, "sky_sphere {{ pigment {{ {pigment} }} }}\n");
+            }
             Emitter::Constant { radiance, span } => {
                 let c = self.rgb(radiance, span, false, "constant emitter radiance")?;
                 self.note(format!(

@@ -116,6 +116,62 @@ pub(super) fn scene_radius(accel: &Accel) -> f32 {
     }
 }
 
+/// A background (POV's sky_sphere): a uniform radiance as an RGB emitter's, or a pattern
+/// whose colours are upsampled as reflectances and lit by D65 where it is read.
+pub(super) fn bind_background(
+    radiance: &ir::SpectrumDesc,
+    span: &crate::diag::Span,
+    camera_origin: DVec3,
+    cx: &mut Cx,
+) -> Result<crate::render::emitter::background::Background> {
+    use crate::render::emitter::background::Background;
+    let camera = camera_origin.as_vec3();
+    Ok(match radiance {
+        ir::SpectrumDesc::Texture(_) => Background {
+            radiance: background_tex(radiance, span, cx)?,
+            textured: true,
+            camera,
+        },
+        d => Background {
+            radiance: Tex::Uniform(bind_emission(d, span, cx)?),
+            textured: false,
+            camera,
+        },
+    })
+}
+
+/// A background's pattern, each colour an RGB emission (D65-relative, as a uniform one):
+/// unlike an emitter's bitmap, whose texels Mitsuba reads as reflectances.
+fn background_tex(d: &ir::SpectrumDesc, span: &crate::diag::Span, cx: &mut Cx) -> Result<Tex> {
+    let ir::SpectrumDesc::Texture(t) = d else {
+        return Ok(Tex::Uniform(bind_emission(d, span, cx)?));
+    };
+    match &**t {
+        ir::Texture::Pattern {
+            pattern,
+            to_pattern,
+            map,
+            span,
+            ..
+        } => {
+            let mut entries = Vec::with_capacity(map.len());
+            for (_, e) in map {
+                entries.push(background_tex(e, span, cx)?);
+            }
+            Ok(super::textures::bind_pattern(
+                pattern, to_pattern, map, entries, cx,
+            ))
+        }
+        other => Err(crate::diag::Diagnostic::at(
+            other.span(),
+            format!(
+                "a background of a {} texture is not supported",
+                other.plugin()
+            ),
+        )),
+    }
+}
+
 /// An emitter of the scene that is not attached to a shape, placed by `recentre` (the
 /// camera, at `camera_origin`, moved to the origin).
 pub(super) fn bind_emitter(
@@ -136,6 +192,12 @@ pub(super) fn bind_emitter(
                 position: (*position - camera_origin).as_vec3(),
                 intensity,
             }
+        }
+        ir::Emitter::Background { span, .. } => {
+            return Err(crate::diag::Diagnostic::at(
+                span,
+                "internal: a background is bound apart from the emitters",
+            ));
         }
         ir::Emitter::Constant { radiance, span } => {
             let radiance = bind_emission(radiance, span, cx)?;

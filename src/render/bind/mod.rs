@@ -92,7 +92,17 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
     let scene_radius = emitters::scene_radius(&accel);
     let mut shape_emitter = shapes.emitter;
     let mut emitters = emitters::sample_by_area(&accel, shapes.emitters, &mut shape_emitter);
+    let mut background = None;
     for e in &scene.emitters {
+        if let ir::Emitter::Background { radiance, span } = e {
+            background = Some(emitters::bind_background(
+                radiance,
+                span,
+                camera_origin,
+                &mut cx,
+            )?);
+            continue;
+        }
         emitters.push(emitters::bind_emitter(
             e,
             recentre,
@@ -156,6 +166,7 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
             .collect::<Result<_>>()?,
         accel,
         camera,
+        background,
         shape_bsdf: shapes.bsdfs,
         emitters_seen: EmittersSeen::of(&shape_emitter, &emitters),
         shape_emitter,

@@ -94,7 +94,7 @@ pub(super) fn bind_tex(d: &ir::SpectrumDesc, role: Role, span: &Span, cx: &mut C
 }
 
 /// A pattern with its entries bound: its map from the camera-centred world.
-fn bind_pattern(
+pub(super) fn bind_pattern(
     pattern: &crate::pattern::Pattern,
     to_pattern: &glam::DMat4,
     map: &[(f64, ir::SpectrumDesc)],
