@@ -265,7 +265,8 @@ mod tests {
         let o = slope(Kind::Onion);
         let p = DVec3::new(0.5, 0.0, 0.0);
         let n = o.perturb(DVec3::Z, p);
-        assert!(n.x < -0.05 && n.y.abs() < 1e-9, "{n}");
+        // Only the samples' curvature (second order in accuracy) leans it off the x axis.
+        assert!(n.x < -0.05 && n.y.abs() < 1e-3, "{n}");
         let mut coarse = slope(Kind::Onion);
         coarse.perturb = Perturb::Slope {
             accuracy: 0.005,

@@ -101,9 +101,14 @@
 //!   `ShapeKind::Csg` piece per member surface (`csg`, which states the rules: POV-Ray's
 //!   insides, its per-node filter, De Morgan for inverse, textures per member); a plane there
 //!   is a true half-space. A top-level union still dissolves into its members.
+//! - **normal** (`normal`: bumps, dents, wrinkles, ripples, waves with their own normal
+//!   functions, any evaluated pattern by its slope, `normal_map`, `slope_map`, declared
+//!   normals, texture maps' normals) wraps the BSDF in an `ir::Bsdf::PatternNormal`, whose
+//!   tilt `pattern::normal` computes per hit.
+//! - **sky_sphere** becomes an `ir::Emitter::Background`: seen by camera rays and specular
+//!   bounces only, lighting nothing, its pigment read at the direction (`atmosphere`).
 //! - Constructs read and left out with a note (`PropValue::Noted`, `eval::note_reason`):
-//!   `normal`, `area_light` (a point light), `looks_like`, `photons`, `radiosity`, ...;
-//!   `sky_sphere` is left out like `background`.
+//!   `area_light` (a point light), `looks_like`, `photons`, `radiosity`, ....
 //! - **background** is what camera rays see when they miss; the IR has no such thing (a
 //!   constant emitter would also light the scene, which POV's background doesn't), so it is
 //!   left out with a warning unless it is black.
