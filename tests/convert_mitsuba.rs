@@ -123,7 +123,8 @@ fn normalise_emitter(e: &mut Emitter) {
         | Emitter::Constant { span, .. }
         | Emitter::Spot { span, .. }
         | Emitter::Directional { span, .. }
-        | Emitter::Projector { span, .. } => *span = s,
+        | Emitter::Projector { span, .. }
+        | Emitter::Background { span, .. } => *span = s,
         Emitter::Envmap { span, filename, .. } => {
             *span = s;
             *filename = filename.canonicalize().unwrap_or(filename.clone());
