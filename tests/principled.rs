@@ -55,6 +55,11 @@ const SP: ShadingPoint = ShadingPoint {
     face: 0,
     bary: Vec2::ZERO,
     p: Vec3::ZERO,
+    frame: spektral::geometry::Frame {
+        s: Vec3::X,
+        t: Vec3::Y,
+        n: Vec3::Z,
+    },
 };
 
 #[test]

@@ -212,12 +212,13 @@ impl<'o> Lowerer<'o> {
     /// `sky_sphere { pigment { … } transforms }`: a background seen by camera rays and
     /// mirrors only (POV-Ray lights nothing with it without radiosity), its pigment read at
     /// the ray's direction through the sky's transforms.
-    pub(super) fn sky_sphere(&mut self, ctx: &Ctx, b: &Block) -> Result<ir::Emitter> {
+    /// None for a declared sky_sphere (`sky_sphere { S_Cloud1 }`), which is left out with
+    /// a warning.
+    pub(super) fn sky_sphere(&mut self, ctx: &Ctx, b: &Block) -> Result<Option<ir::Emitter>> {
         let span = self.span(ctx, b.pos);
-        if let Some(e) = &b.base {
-            return Err(self
-                .err(ctx, e.pos, "a declared sky_sphere is not supported")
-                .with_hint("write the sky_sphere's pigment in place (or #declare the pigment)"));
+        if b.base.is_some() {
+            self.warn(&span, "a declared sky_sphere is left out (spektral reads sky_sphere pigments written in place): the sky is black");
+            return Ok(None);
         }
         let mut pig: Option<super::pigment::Pig> = None;
         let mut tf = glam::DMat4::IDENTITY;
@@ -256,6 +257,6 @@ impl<'o> Lowerer<'o> {
                 ir::SpectrumDesc::Rgb([0.0; 3])
             }
         };
-        Ok(ir::Emitter::Background { radiance, span })
+        Ok(Some(ir::Emitter::Background { radiance, span }))
     }
 }

@@ -315,8 +315,9 @@ impl<'o> Lowerer<'o> {
                 Ok(())
             }
             Item::SkySphere(b) => {
-                let sky = self.sky_sphere(ctx, b)?;
-                self.sky = Some(sky);
+                if let Some(sky) = self.sky_sphere(ctx, b)? {
+                    self.sky = Some(sky);
+                }
                 Ok(())
             }
             Item::GlobalSettings(b) => {

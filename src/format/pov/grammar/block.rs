@@ -368,7 +368,14 @@ impl Interp {
             Arg::BodyMap(kind) => PropValue::Map(self.body_map(kind, pos)?),
             Arg::NormalPattern => {
                 let mut arg = None;
-                if let Some((_, Arg::Expr)) = PATTERNS.iter().find(|(n, _)| *n == w) {
+                if matches!(
+                    w,
+                    "function" | "pigment_pattern" | "image_pattern" | "bump_map"
+                ) {
+                    // Patterns with a block of their own (left out where they are lowered).
+                    self.skip_braces()?;
+                    self.eat_sym(',')?;
+                } else if let Some((_, Arg::Expr)) = PATTERNS.iter().find(|(n, _)| *n == w) {
                     arg = Some(self.expr_node(&format!("after `{w}`"))?);
                     self.eat_sym(',')?;
                 }
@@ -960,6 +967,10 @@ pub fn normal(s: &mut Interp, pos: Pos) -> Result<Block> {
 fn normal_props() -> Vec<(&'static str, Arg)> {
     let mut props: Vec<(&str, Arg)> = vec![
         ("checker", Arg::NormalPattern),
+        ("function", Arg::NormalPattern),
+        ("pigment_pattern", Arg::NormalPattern),
+        ("image_pattern", Arg::NormalPattern),
+        ("bump_map", Arg::NormalPattern),
         ("bump_size", Arg::Expr),
         ("accuracy", Arg::Expr),
         ("no_bump_scale", Arg::Flag),
