@@ -38,6 +38,7 @@ pub(super) enum Value {
     Object(Box<Obj>),
     Texture(Tex),
     Pigment(Pig),
+    Normal(super::normal::Nor),
     Finish(Fin),
     Interior(Int),
     Material(Mat),
@@ -58,6 +59,7 @@ impl Value {
             Value::Object(_) => "object",
             Value::Texture(_) => "texture",
             Value::Pigment(_) => "pigment",
+            Value::Normal(_) => "normal",
             Value::Finish(_) => "finish",
             Value::Interior(_) => "interior",
             Value::Media(_) => "media",
@@ -100,6 +102,8 @@ pub(super) struct Lowerer<'o> {
     pub(super) ambient_light: [f64; 3],
     /// The medium around the camera (`fog`, or `media` at the top level).
     pub(super) atmosphere: Option<crate::ir::Medium>,
+    /// `sky_sphere`: the last one written (as POV-Ray keeps it).
+    pub(super) sky: Option<crate::ir::Emitter>,
     pub(super) width: u32,
     pub(super) height: u32,
     pub(super) root: Span,
@@ -120,6 +124,7 @@ impl<'o> Lowerer<'o> {
             built: (0, 0),
             ambient_light: [1.0; 3],
             atmosphere: None,
+            sky: None,
             width: DEFAULT_FILM_SIZE.0,
             height: DEFAULT_FILM_SIZE.1,
             root,
@@ -273,6 +278,10 @@ impl<'o> Lowerer<'o> {
                             let old = std::mem::take(&mut t.finish);
                             t.finish = self.finish(ctx, fb, old)?;
                         }
+                        ("normal", PropValue::Block(nb)) => {
+                            let old = t.normal.take();
+                            t.normal = Some(self.normal(ctx, nb, old)?);
+                        }
                         _ => self.unsupported(ctx, &p.name, p.pos, "")?,
                     }
                 }
@@ -306,20 +315,9 @@ impl<'o> Lowerer<'o> {
                 Ok(())
             }
             Item::SkySphere(b) => {
-                // Like background: seen by camera rays only in POV-Ray (it lights objects
-                // only under radiosity); the IR has no camera-only environment.
-                let span = self.span(ctx, b.pos);
-                let mut colour = [0.0; 3];
-                for p in &b.props {
-                    if let ("pigment", PropValue::Block(pb)) = (p.name.as_str(), &p.value) {
-                        let pig = self.pigment(ctx, pb, None)?;
-                        colour = [pig.colour[0], pig.colour[1], pig.colour[2]];
-                    }
+                if let Some(sky) = self.sky_sphere(ctx, b)? {
+                    self.sky = Some(sky);
                 }
-                self.warn(
-                    &span,
-                    format!("sky_sphere is left out (average colour {:.3} {:.3} {:.3}): in POV-Ray it is seen by camera rays and reflections only, which the IR cannot express without also lighting the scene", colour[0], colour[1], colour[2]),
-                );
                 Ok(())
             }
             Item::GlobalSettings(b) => {
@@ -383,6 +381,7 @@ impl<'o> Lowerer<'o> {
             },
             DeclValue::Texture(b) => Value::Texture(self.texture(ctx, b, None)?),
             DeclValue::Pigment(b) => Value::Pigment(self.pigment(ctx, b, None)?),
+            DeclValue::Normal(b) => Value::Normal(self.normal(ctx, b, None)?),
             DeclValue::Finish(b) => Value::Finish(self.finish(ctx, b, Fin::default())?),
             DeclValue::Interior(b) => Value::Interior(self.interior(ctx, b, None)?),
             DeclValue::Media(b) => Value::Media(Box::new(self.media(ctx, b)?)),
@@ -762,7 +761,6 @@ impl<'o> Lowerer<'o> {
 /// What leaving out a noted construct costs (the README's POV table says the same).
 fn note_reason(name: &str) -> &'static str {
     match name {
-        "normal" => "spektral does not render bump mapping; the surface is smooth",
         "area_light" | "adaptive" | "jitter" | "circular" | "orient" | "area_illumination" => {
             "an area light is rendered as a point light at its centre (hard shadows)"
         }
