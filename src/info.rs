@@ -257,6 +257,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             ir::ImplicitSurface::Polynomial { .. } => "implicit polynomial",
             ir::ImplicitSurface::Superellipsoid { .. } => "superellipsoid",
             ir::ImplicitSurface::Blob { .. } => "blob",
+            ir::ImplicitSurface::Function { .. } => "isosurface",
         },
         ir::ShapeKind::Mesh(_) => "inline mesh",
         ir::ShapeKind::Csg(_) => "csg piece",

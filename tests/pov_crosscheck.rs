@@ -206,7 +206,11 @@ fn implicit_surfaces_match_povray() {
     let mut failures = Vec::new();
     // (scene, the fewest lit pixels: its shapes fill a good part of the frame, so a shape
     // left out or uncut would cost far more than the bound allows)
-    for (name, least) in [("pov-implicit", 1500), ("pov-blob", 1500)] {
+    for (name, least) in [
+        ("pov-implicit", 1500),
+        ("pov-blob", 1500),
+        ("pov-isosurface", 1500),
+    ] {
         let pov = PathBuf::from(format!("scenes/{name}.pov"));
         let png = povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"])
             .unwrap_or_else(|e| panic!("{e}"));

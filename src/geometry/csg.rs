@@ -87,6 +87,8 @@ impl Solid {
                     Surface::Superellipsoid { .. } => Some((DVec3::splat(-1.0), DVec3::ONE)),
                     Surface::Polynomial { .. } => None,
                     Surface::Blob(b) => b.local_bounds(),
+                    // An isosurface's container is one of its clips.
+                    Surface::Field(_) => None,
                 };
                 for c in clips {
                     if c.shape == super::implicit::RegionShape::HalfSpace {

@@ -23,6 +23,8 @@ pub enum Surface {
     Superellipsoid { e: f64, n: f64 },
     /// POV-Ray's blob (`blob.rs`), negative inside.
     Blob(super::blob::Blob),
+    /// POV-Ray's isosurface (`isosurface.rs`), negative inside.
+    Field(Box<super::isosurface::Isosurface>),
 }
 
 impl Surface {
@@ -33,7 +35,7 @@ impl Surface {
                 .map(|(p, _)| p.iter().map(|&e| e as usize).sum())
                 .max()
                 .unwrap_or(0),
-            Surface::Superellipsoid { .. } | Surface::Blob(_) => 0,
+            Surface::Superellipsoid { .. } | Surface::Blob(_) | Surface::Field(_) => 0,
         }
     }
 
@@ -50,6 +52,7 @@ impl Surface {
                 xy.powf(e / n) + p.z.abs().powf(2.0 / n) - 1.0
             }
             Surface::Blob(b) => b.value(p),
+            Surface::Field(f) => f.value(p),
         }
     }
 
@@ -74,6 +77,7 @@ impl Surface {
                 g
             }
             Surface::Blob(b) => b.gradient(p),
+            Surface::Field(f) => f.gradient(p),
             Surface::Superellipsoid { .. } => {
                 let h = 1e-6;
                 let d = |a: DVec3| (self.value(p + a * h) - self.value(p - a * h)) / (2.0 * h);
@@ -110,7 +114,7 @@ impl Region {
     }
 
     /// The parameter interval of the local ray o + t·d inside the region.
-    fn interval(&self, o: DVec3, d: DVec3) -> Option<(f64, f64)> {
+    pub(super) fn interval(&self, o: DVec3, d: DVec3) -> Option<(f64, f64)> {
         let o = self.to_region.transform_point3(o);
         let d = self.to_region.transform_vector3(d);
         match self.shape {
@@ -286,6 +290,7 @@ impl ImplicitPrim {
             Surface::Polynomial { terms } => first_polynomial_root(terms, o, d, lo, hi),
             Surface::Superellipsoid { .. } => self.first_sampled_root(o, d, lo, hi),
             Surface::Blob(b) => b.first_root(o, d, lo, hi),
+            Surface::Field(f) => f.first_root(o, d, tmin, lo, hi),
         };
         match t {
             Some(t) if t > tmin && t < ray.tmax as f64 => t as f32,
@@ -315,7 +320,10 @@ impl ImplicitPrim {
     pub fn surface_hit(&self, ray: &Ray, t: f32) -> SurfaceHit {
         let (o, d) = self.local_ray(ray);
         let pl = o + d * t as f64;
-        let g = self.surface.gradient(pl);
+        let g = match &self.surface {
+            Surface::Field(f) => f.normal(pl, o, d, t as f64),
+            s => s.gradient(pl),
+        };
         let nw = self.normal_matrix * g;
         let ng = if nw.length_squared() > 0.0 && nw.is_finite() {
             (nw.normalize() * self.orientation).as_vec3()

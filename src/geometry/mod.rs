@@ -7,6 +7,7 @@ mod bvh;
 pub mod csg;
 pub mod curve;
 pub mod implicit;
+pub mod isosurface;
 pub mod mesh;
 mod meshes;
 pub mod ply;

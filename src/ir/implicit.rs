@@ -1,4 +1,5 @@
-//! Implicit surfaces (POV-Ray's `quadric`, `cubic`, `quartic`, `poly` and `superellipsoid`):
+//! Implicit surfaces (POV-Ray's `quadric`, `cubic`, `quartic`, `poly`, `superellipsoid`, `blob`
+//! and `isosurface`):
 //! the zero set of a function of the shape's local point, inside where it is negative, seen
 //! only where every clip of the shape holds the point (POV's `clipped_by`, and `bounded_by`
 //! around a surface that would otherwise be infinite).
@@ -27,6 +28,18 @@ pub enum ImplicitSurface {
         threshold: f64,
         components: Vec<BlobComponent>,
     },
+    /// POV-Ray's isosurface: f(p) − threshold, inside where negative, within `container`
+    /// (also one of the shape's clips), which closes the surface where f < threshold on it
+    /// unless `open`. Roots are sought in steps no root can hide in while |∇f| ≤
+    /// `max_gradient`, then refined to `accuracy` (both in the shape's local units).
+    Function {
+        function: std::sync::Arc<crate::pattern::function::Function>,
+        threshold: f64,
+        max_gradient: f64,
+        accuracy: f64,
+        container: Clip,
+        open: bool,
+    },
 }
 
 /// A blob component in its unit space: radius 1 around the segment from the origin to
@@ -48,7 +61,9 @@ impl ImplicitSurface {
                 .map(|(p, _)| p.iter().map(|&e| e as u32).sum())
                 .max()
                 .unwrap_or(0),
-            ImplicitSurface::Superellipsoid { .. } | ImplicitSurface::Blob { .. } => 0,
+            ImplicitSurface::Superellipsoid { .. }
+            | ImplicitSurface::Blob { .. }
+            | ImplicitSurface::Function { .. } => 0,
         }
     }
 }

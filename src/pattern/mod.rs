@@ -8,6 +8,8 @@
 //! parity, gradient ramps, radial angle, onion shells, hexagon and brick tilings); the noise
 //! patterns use spektral's own solid noise (`noise`) with POV's documented sums over it.
 
+pub mod function;
+mod internal;
 pub mod noise;
 
 use glam::DVec3;

@@ -164,10 +164,27 @@ pub enum ObjectKind {
         thickness: Expr,
         offset: Expr,
     },
+    /// `isosurface { function { … } contained_by { … } threshold … }`.
+    Isosurface(Box<Isosurface>),
     /// `light_source { position, colour, modifiers }`; the colour is the first modifier.
     Light { position: Expr },
     /// A construct outside the subset (difference, isosurface, ...), skipped.
     Unsupported(String),
+}
+
+/// An isosurface as read: its function compiled (`grammar/function.rs`), its container
+/// (a box or sphere object, `None`: POV-Ray's box {-1, 1}) and its settings as written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Isosurface {
+    pub function: std::sync::Arc<crate::pattern::function::Function>,
+    pub function_pos: Pos,
+    pub container: Option<Object>,
+    pub threshold: Option<Expr>,
+    pub accuracy: Option<Expr>,
+    pub max_gradient: Option<Expr>,
+    /// `evaluate P0, P1, P2` (POV-Ray's adaptive max_gradient), where it was written.
+    pub evaluate: Option<Pos>,
+    pub open: bool,
 }
 
 /// One component of a blob: `sphere { centre, radius, [strength] s  modifiers }` (args

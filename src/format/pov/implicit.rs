@@ -179,7 +179,7 @@ impl Lowerer<'_> {
         Ok(())
     }
 
-    fn clip_of(
+    pub(super) fn clip_of(
         &mut self,
         ctx: &Ctx,
         c: &Obj,
@@ -279,6 +279,35 @@ pub(super) fn implicit_shape(
                 })
                 .collect(),
         },
+        ir::ImplicitSurface::Function {
+            function,
+            threshold,
+            max_gradient,
+            accuracy,
+            container,
+            open,
+        } => {
+            use crate::pattern::function::{Function, Node};
+            // f(F p): the function called with z negated.
+            let flipped = Function {
+                arity: 3,
+                body: Node::Call(
+                    function.clone(),
+                    vec![Node::Arg(0), Node::Arg(1), Node::Neg(Box::new(Node::Arg(2)))],
+                ),
+            };
+            ir::ImplicitSurface::Function {
+                function: std::sync::Arc::new(flipped),
+                threshold: *threshold,
+                max_gradient: *max_gradient,
+                accuracy: *accuracy,
+                container: ir::Clip {
+                    kind: container.kind,
+                    to_clip: container.to_clip * f,
+                },
+                open: *open,
+            }
+        }
         s => s.clone(),
     };
     let mut clips: Vec<ir::Clip> = clips

@@ -124,6 +124,7 @@ mod flatten;
 mod fluorescent;
 pub mod grammar;
 mod implicit;
+mod isosurface;
 mod lathe;
 pub mod lex;
 mod light;

@@ -382,6 +382,10 @@ impl<'o> Lowerer<'o> {
                     self.bicubic_patch(ctx, o.pos, points, u_steps.as_ref(), v_steps.as_ref())?;
                 self.bare(kind, span)
             }
+            ObjectKind::Isosurface(iso) => {
+                let kind = self.isosurface(ctx, o.pos, iso)?;
+                self.bare(kind, span)
+            }
             ObjectKind::Blob {
                 threshold,
                 components,

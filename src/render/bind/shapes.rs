@@ -412,21 +412,46 @@ pub(super) fn implicit_parts(imp: &ir::Implicit) -> (implicit::Surface, Vec<impl
                 .map(|c| (c.strength, c.length, glam::DAffine3::from_mat4(c.to_unit)))
                 .collect(),
         )),
+        ir::ImplicitSurface::Function {
+            function,
+            threshold,
+            max_gradient,
+            accuracy,
+            container,
+            open,
+        } => implicit::Surface::Field(Box::new(crate::geometry::isosurface::Isosurface {
+            field: Arc::new(FunctionField(function.clone())),
+            threshold: *threshold,
+            max_gradient: *max_gradient,
+            accuracy: *accuracy,
+            cap: (!open).then(|| region(container)),
+        })),
     };
-    let regions = imp
-        .clips
-        .iter()
-        .map(|c| implicit::Region {
-            shape: match c.kind {
-                ir::ClipKind::Cube => implicit::RegionShape::Cube,
-                ir::ClipKind::Sphere => implicit::RegionShape::Sphere,
-                ir::ClipKind::HalfSpace => implicit::RegionShape::HalfSpace,
-            },
-            to_region: glam::DAffine3::from_mat4(c.to_clip),
-        })
-        .collect();
+    let regions = imp.clips.iter().map(region).collect();
     (surface, regions)
 }
+
+/// An IR function tree as the isosurface's field.
+#[derive(Debug)]
+struct FunctionField(Arc<crate::pattern::function::Function>);
+
+impl crate::geometry::isosurface::ScalarField for FunctionField {
+    fn value(&self, p: glam::DVec3) -> f64 {
+        self.0.at(p)
+    }
+}
+
+fn region(c: &ir::Clip) -> implicit::Region {
+    implicit::Region {
+        shape: match c.kind {
+            ir::ClipKind::Cube => implicit::RegionShape::Cube,
+            ir::ClipKind::Sphere => implicit::RegionShape::Sphere,
+            ir::ClipKind::HalfSpace => implicit::RegionShape::HalfSpace,
+        },
+        to_region: glam::DAffine3::from_mat4(c.to_clip),
+    }
+}
+
 
 /// An implicit surface as one primitive, solved in f64 in its local space.
 fn implicit_prim(

@@ -724,11 +724,26 @@ impl Interp {
             }
             body.push(t);
         }
-        let is_float = !matches!(body.first(), Some(Token { tok: Tok::Word(w), .. }) if matches!(w.as_str(), "pigment" | "pattern" | "internal" | "spline" | "transform"));
+        let first = match body.first() {
+            Some(Token {
+                tok: Tok::Word(w), ..
+            }) => w.as_str(),
+            _ => "",
+        };
+        let is_float = !matches!(first, "pigment" | "pattern" | "internal" | "spline" | "transform");
+        let compiled = if is_float || first == "internal" {
+            self.compile_function(&params, &body, open).map(Arc::new)
+        } else {
+            Err(self.err(
+                p,
+                format!("a `function {{ {first} {{ … }} }}` is not in spektral's POV subset"),
+            ))
+        };
         Ok(Val::Func(Rc::new(super::expr::Function {
             params,
             body: is_float.then(|| Arc::new(body)),
             pos: p,
+            compiled,
         })))
     }
 

@@ -31,6 +31,8 @@ pub struct Function {
     pub params: Vec<String>,
     pub body: Option<Arc<Vec<Token>>>,
     pub pos: Pos,
+    /// The body compiled where it was declared (`function.rs`), or why it could not be.
+    pub compiled: std::result::Result<Arc<crate::pattern::function::Function>, Diagnostic>,
 }
 
 #[derive(Clone)]
@@ -547,6 +549,11 @@ impl Interp {
         }
     }
 
+    /// The value of a constant word (`clock`, `version`, ...): no tokens are read.
+    pub(super) fn constant_value(&mut self, w: &str, p: Pos) -> Result<Val> {
+        self.word_value(w, p)
+    }
+
     fn word_value(&mut self, w: &str, p: Pos) -> Result<Val> {
         if let Some(v) = self.lookup(w).cloned() {
             return match v {
@@ -723,7 +730,13 @@ impl Interp {
                 }
             }
         }
+        if let Ok(c) = &f.compiled {
+            return Ok(Val::F(c.call(&xs)));
+        }
         let Some(body) = &f.body else {
+            if let Err(e) = &f.compiled {
+                return Err(e.clone());
+            }
             return Err(self
                 .err(p, format!("function `{name}` is a pattern or built-in function, which spektral evaluates only inside isosurfaces and patterns"))
                 .with_hint("use a float expression here"));

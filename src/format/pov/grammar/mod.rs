@@ -23,6 +23,7 @@ use std::sync::Arc;
 
 mod block;
 mod expr;
+mod function;
 mod object;
 mod reserved;
 mod shapes;

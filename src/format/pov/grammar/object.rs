@@ -24,7 +24,6 @@ const PRIMITIVES: &[&str] = &[
 
 /// Objects POV-Ray has and spektral reads over (and reports where they are used).
 pub const UNSUPPORTED_OBJECTS: &[&str] = &[
-    "isosurface",
     "height_field",
     "julia_fractal",
     "sphere_sweep",
@@ -55,6 +54,7 @@ pub fn is_object_start(w: &str) -> bool {
                 | "lathe"
                 | "sor"
                 | "blob"
+                | "isosurface"
                 | "bicubic_patch"
                 | "light_source"
                 | "object"
@@ -305,6 +305,7 @@ impl Interp {
             "mesh2" => self.mesh2(pos),
             "lathe" | "sor" => self.lathe(w, pos),
             "blob" => self.blob(pos),
+            "isosurface" => self.isosurface(pos),
             "bicubic_patch" => self.bicubic_patch(pos),
             "prism" => {
                 self.expect_sym('{', "after `prism`")?;

@@ -184,3 +184,100 @@ impl Interp {
         })
     }
 }
+
+impl Interp {
+    /// `isosurface { function { … } | F  [contained_by { box {…} | sphere {…} }]
+    /// [threshold T] [accuracy A] [max_gradient G] [evaluate P0, P1, P2] [open]
+    /// [max_trace N | all_intersections] [polarity] modifiers }`, the settings in any order.
+    pub(super) fn isosurface(&mut self, pos: Pos) -> Result<Object> {
+        self.expect_sym('{', "after `isosurface`")?;
+        let mut function = None;
+        let mut container = None;
+        let (mut threshold, mut accuracy, mut max_gradient) = (None, None, None);
+        let mut evaluate = None;
+        let mut open = false;
+        let mut mods = Vec::new();
+        loop {
+            let at = self.here()?;
+            match self.peek_word()?.as_deref() {
+                Some("function") => {
+                    self.next()?;
+                    let Val::Func(f) = self.function_value(at)? else {
+                        unreachable!("function_value gives a function")
+                    };
+                    function = Some((f, at));
+                }
+                Some("contained_by") => {
+                    self.next()?;
+                    self.expect_sym('{', "after `contained_by`")?;
+                    container = Some(self.object()?);
+                    self.expect_sym('}', "after the container of `contained_by`")?;
+                }
+                Some(k @ ("threshold" | "accuracy" | "max_gradient" | "max_trace")) => {
+                    let k = k.to_string();
+                    self.next()?;
+                    let e = self.expr_node(&format!("after `{k}`"))?;
+                    match k.as_str() {
+                        "threshold" => threshold = Some(e),
+                        "accuracy" => accuracy = Some(e),
+                        "max_gradient" => max_gradient = Some(e),
+                        // Every crossing is found anyway (CSG walks them all).
+                        _ => {}
+                    }
+                }
+                Some("evaluate") => {
+                    self.next()?;
+                    for k in 0..3 {
+                        self.expr_node("in `evaluate P0, P1, P2`")?;
+                        if k < 2 {
+                            self.eat_sym(',')?;
+                        }
+                    }
+                    evaluate = Some(at);
+                }
+                Some("all_intersections" | "polarity") => {
+                    self.next()?;
+                }
+                Some("open") => {
+                    self.next()?;
+                    open = true;
+                }
+                _ => {
+                    let m = self.modifiers("isosurface")?;
+                    if m.is_empty() {
+                        break;
+                    }
+                    mods.extend(m);
+                }
+            }
+        }
+        self.expect_sym('}', "or a setting or modifier of `isosurface`")?;
+        if mods.iter().any(|m| m.name == "open") {
+            open = true;
+            mods.retain(|m| m.name != "open");
+        }
+        let Some((f, fpos)) = function else {
+            return Err(self
+                .err(pos, "an isosurface needs a `function { … }`")
+                .with_hint("isosurface { function { x*x + y*y + z*z - 1 } }"));
+        };
+        let function = match &f.compiled {
+            Ok(c) => c.clone(),
+            Err(e) => return Err(e.clone()),
+        };
+        Ok(Object {
+            kind: ObjectKind::Isosurface(Box::new(Isosurface {
+                function,
+                function_pos: fpos,
+                container,
+                threshold,
+                accuracy,
+                max_gradient,
+                evaluate,
+                open,
+            })),
+            pos,
+            mods,
+        })
+    }
+}
