@@ -128,7 +128,7 @@ fn extension(path: &Path) -> String {
         .unwrap_or_default()
 }
 
-/// Decodes an HDR, PNG, JPEG or BMP file (format from its content, else its name) after
+/// Decodes an HDR, PNG, JPEG, BMP, PNM or TGA file (format from its content, else its name) after
 /// checking its size in the header against [`MAX_PIXELS`].
 fn open_capped(path: &Path) -> Result<::image::DynamicImage, String> {
     let cannot = |e: &dyn std::fmt::Display| format!("cannot read image '{}': {e}", path.display());
@@ -223,6 +223,40 @@ pub fn decode(path: &Path) -> Result<DecodedImage, String> {
         data,
         srgb: !linear,
     })
+}
+
+/// The heights of a height-field image (PNG, JPEG, BMP, PGM/PPM, TGA): the first channel
+/// (grey, or red) of each pixel as a fraction of its integer range, value / 2^bits, so in
+/// [0, 1) as POV-Ray reads it; width, height and the heights, rows from the top.
+pub fn read_heights(path: &Path) -> Result<(usize, usize, Vec<f32>), String> {
+    let img = open_capped(path)?;
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    let wide = img.color().bytes_per_pixel() > img.color().channel_count();
+    let heights: Vec<f32> = match (wide, img.color().has_color()) {
+        (true, false) => img
+            .to_luma16()
+            .as_raw()
+            .iter()
+            .map(|&v| v as f32 / 65536.0)
+            .collect(),
+        (true, true) => img
+            .to_rgb16()
+            .pixels()
+            .map(|p| p.0[0] as f32 / 65536.0)
+            .collect(),
+        (false, true) => img
+            .to_rgb8()
+            .pixels()
+            .map(|p| p.0[0] as f32 / 256.0)
+            .collect(),
+        (false, false) => img
+            .to_luma8()
+            .as_raw()
+            .iter()
+            .map(|&v| v as f32 / 256.0)
+            .collect(),
+    };
+    Ok((w, h, heights))
 }
 
 /// Linear RGB of an image file, for an environment map: OpenEXR (R, G, B channels),

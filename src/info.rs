@@ -260,6 +260,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             ir::ImplicitSurface::Function { .. } => "isosurface",
         },
         ir::ShapeKind::Mesh(_) => "inline mesh",
+        ir::ShapeKind::HeightField(_) => "height field",
         ir::ShapeKind::Csg(_) => "csg piece",
     });
     let _ = writeln!(s, "shapes      {}", count(shape_kinds));

@@ -858,3 +858,76 @@ fn patterns_match_povray() {
         failures.join("\n")
     );
 }
+
+/// The heights the height-field test writes: a steep bump near one corner on a tilted ramp,
+/// so that a field mirrored in x or z, or read bottom row first, lands elsewhere.
+fn bump_heights(w: u32, h: u32) -> Vec<f64> {
+    let mut v = Vec::new();
+    for j in 0..h {
+        for i in 0..w {
+            let (x, z) = (i as f64 / (w - 1) as f64, j as f64 / (h - 1) as f64);
+            let bump = 0.7 * (-((x - 0.25).powi(2) + (z - 0.3).powi(2)) / 0.01).exp();
+            v.push((0.15 + bump + 0.3 * x * (1.0 - z)).clamp(0.0, 0.999));
+        }
+    }
+    v
+}
+
+/// POV-Ray's height_field against spektral's mesh of it, from images the test writes (an
+/// 8-bit grey PNG, smooth, with a water level; a 16-bit grey PNG, faceted, rotated and
+/// scaled), lit from the camera: the silhouettes match (IoU ≥ 0.98 of the low-threshold
+/// masks, as the other shapes; measured 0.99). Read with its rows in the other order the
+/// bump would sit at the far side and the IoU falls far below.
+#[test]
+#[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck -- --ignored"]
+fn height_field_matches_povray() {
+    require_povray();
+    let (w, h) = (128u32, 96u32);
+    let dir = tmp_dir("heightfield");
+    let (iw, ih) = (64u32, 48u32);
+    let heights = bump_heights(iw, ih);
+    let grey8 = image::GrayImage::from_fn(iw, ih, |i, j| {
+        image::Luma([(heights[(j * iw + i) as usize] * 256.0) as u8])
+    });
+    grey8.save(dir.join("bump8.png")).unwrap();
+    let grey16 = image::ImageBuffer::<image::Luma<u16>, Vec<u16>>::from_fn(iw, ih, |i, j| {
+        image::Luma([(heights[(j * iw + i) as usize] * 65536.0) as u16])
+    });
+    grey16.save(dir.join("bump16.png")).unwrap();
+    let pov = dir.join("heightfield.pov");
+    std::fs::write(
+        &pov,
+        "#version 3.7;\n\
+         global_settings { assumed_gamma 1.0 }\n\
+         background { color rgb 0 }\n\
+         camera { location <0, 2.6, -2.2> look_at <0, 0.2, 0.4> right x*image_width/image_height angle 60 }\n\
+         light_source { <0, 2.6, -2.2> color rgb 1 }\n\
+         #declare White = texture { pigment { color rgb 1 } finish { ambient 0 diffuse 1 } }\n\
+         height_field { png \"bump8.png\" smooth water_level 0.2 texture { White } translate <-1.1, 0, 0> }\n\
+         height_field { png \"bump16.png\" texture { White } scale <1, 0.6, 1.2> rotate <0, 30, 0> translate <0.3, 0, -0.2> }\n",
+    )
+    .unwrap();
+    let png =
+        povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"]).unwrap_or_else(|e| panic!("{e}"));
+    let img = image::open(&png)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
+        .to_rgb32f();
+    let pov_rgb: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+    let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
+    let ours = render_native(&scene, 16, 2, 7);
+    let low_mask = |lum: &[f64]| -> Vec<bool> {
+        let max = lum.iter().cloned().fold(0.0, f64::max);
+        lum.iter().map(|&v| v > 0.03 * max).collect()
+    };
+    let (ma, mb) = (
+        low_mask(&luminance(&pov_rgb)),
+        low_mask(&luminance(&ours.mean)),
+    );
+    let (v, inter, union) = iou(&ma, &mb);
+    eprintln!("height_field: IoU {v:.4} ({inter} / {union} lit pixels)");
+    assert!(union > 2000, "only {union} lit pixels");
+    if v < 0.98 {
+        write_mask_png(&dir.join("heightfield-masks.png"), w, h, &ma, &mb);
+    }
+    assert!(v >= 0.98, "height_field: IoU {v:.4} < 0.98");
+}

@@ -84,7 +84,9 @@ impl Isosurface {
         }
         // Leaving through the container's face from the inside.
         match cap {
-            Some((_, c1)) if f0 < 0.0 && (c1 - hi).abs() <= 1e-9 * (1.0 + hi.abs()) && hi > tmin => {
+            Some((_, c1))
+                if f0 < 0.0 && (c1 - hi).abs() <= 1e-9 * (1.0 + hi.abs()) && hi > tmin =>
+            {
                 Some(hi)
             }
             _ => None,
@@ -92,7 +94,14 @@ impl Isosurface {
     }
 
     /// Bisection of [a, b] (f(a) = fa, f(b) of the other sign) to width `tol`.
-    fn refine(&self, f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, tol: f64) -> f64 {
+    fn refine(
+        &self,
+        f: &impl Fn(f64) -> f64,
+        mut a: f64,
+        mut b: f64,
+        mut fa: f64,
+        tol: f64,
+    ) -> f64 {
         for _ in 0..60 {
             if b - a <= tol {
                 break;

@@ -488,6 +488,21 @@ pub enum ShapeKind {
     /// A surface kept where it bounds a CSG region (POV-Ray's difference, intersection,
     /// merge, inverse, clipped_by; `ir/csg.rs`).
     Csg(CsgPiece),
+    /// POV-Ray's height field: an image's heights as a triangle mesh, read at bind time.
+    HeightField(HeightField),
+}
+
+/// POV-Ray's `height_field` of an image file in local space: the image spans x ∈ [0, 1]
+/// (its columns, left to right) and POV-Ray's z ∈ [0, 1] (its rows, the bottom row at
+/// z = 0, the top at z = 1), which in the IR's right-handed space is z ∈ [−1, 0]; a pixel's
+/// first channel (grey, or red), as a fraction of its full scale, is the height y ∈ [0, 1).
+#[derive(Clone, Debug, PartialEq)]
+pub struct HeightField {
+    pub path: PathBuf,
+    /// Vertex normals from the heights' slopes (POV-Ray's `smooth`), else flat triangles.
+    pub smooth: bool,
+    /// Triangles all of whose corners lie below it are left out.
+    pub water_level: f64,
 }
 
 impl ShapeKind {
@@ -509,6 +524,8 @@ impl ShapeKind {
             ShapeKind::Implicit(_) => "implicit surface",
             // Mitsuba has no CSG: the writer keeps the triangles of the cut surface.
             ShapeKind::Csg(_) => "obj",
+            // POV-Ray's height field has no Mitsuba plugin (the writer refuses it).
+            ShapeKind::HeightField(_) => "height field",
         }
     }
 }

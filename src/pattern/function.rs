@@ -21,11 +21,13 @@ pub use internal::{internal_arity, internal_name};
 /// The most arguments a call passes (POV-Ray's own functions take at most a handful).
 pub const MAX_ARGS: usize = 16;
 
-/// A compiled function: how many arguments it takes and its body.
+/// A compiled function: how many arguments it takes, its body, and how deep evaluating it
+/// recurses (its tree's depth through the functions it calls), which readers bound.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Function {
     pub arity: usize,
     pub body: Node,
+    pub depth: u32,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -284,17 +286,6 @@ impl Node {
             }
         }
     }
-
-    /// Whether the node reads any argument (a constant can be folded where it is written).
-    pub fn is_const(&self) -> bool {
-        match self {
-            Node::Const(_) => true,
-            Node::Arg(_) | Node::Pattern(..) | Node::Internal(..) | Node::Call(..) => false,
-            Node::Neg(a) | Node::Not(a) | Node::Math1(_, a) => a.is_const(),
-            Node::Bin(_, a, b) | Node::Math2(_, a, b) => a.is_const() && b.is_const(),
-            Node::MinMax(_, xs) | Node::Select(xs) => xs.iter().all(Node::is_const),
-        }
-    }
 }
 
 #[cfg(test)]
@@ -321,21 +312,41 @@ mod tests {
             )),
             c(1.0),
         );
-        let f = Function { arity: 3, body: sum };
+        let f = Function {
+            arity: 3,
+            body: sum,
+            depth: 4,
+        };
         assert_eq!(f.at(DVec3::new(1.0, 2.0, 2.0)), 8.0);
         let sel = Node::Select(vec![Node::Arg(0), Node::Const(-1.0), Node::Const(5.0)]);
         assert_eq!(sel.eval(&[-0.5]), -1.0);
         assert_eq!(sel.eval(&[0.0]), 5.0);
-        let sel4 = Node::Select(vec![Node::Arg(0), Node::Const(1.0), Node::Const(2.0), Node::Const(3.0)]);
+        let sel4 = Node::Select(vec![
+            Node::Arg(0),
+            Node::Const(1.0),
+            Node::Const(2.0),
+            Node::Const(3.0),
+        ]);
         assert_eq!(sel4.eval(&[0.0]), 2.0);
         assert_eq!(sel4.eval(&[7.0]), 3.0);
-        let and = Node::Bin(BinOp::And, arg(0), Box::new(Node::Bin(BinOp::Gt, arg(1), c(2.0))));
+        let and = Node::Bin(
+            BinOp::And,
+            arg(0),
+            Box::new(Node::Bin(BinOp::Gt, arg(1), c(2.0))),
+        );
         assert_eq!(and.eval(&[1.0, 3.0]), 1.0);
         assert_eq!(and.eval(&[0.0, 3.0]), 0.0);
         assert_eq!(Node::Math2(Math2::Mod, c(-7.0), c(3.0)).eval(&[]), -1.0);
         assert_eq!(Node::Math1(Math1::Int, c(-2.7)).eval(&[]), -2.0);
         assert_eq!(Node::Math1(Math1::Log, c(1000.0)).eval(&[]), 3.0);
-        assert_eq!(Node::MinMax(true, vec![Node::Const(1.0), Node::Const(4.0), Node::Const(2.0)]).eval(&[]), 4.0);
+        assert_eq!(
+            Node::MinMax(
+                true,
+                vec![Node::Const(1.0), Node::Const(4.0), Node::Const(2.0)]
+            )
+            .eval(&[]),
+            4.0
+        );
     }
 
     #[test]
@@ -344,6 +355,7 @@ mod tests {
         let g = Arc::new(Function {
             arity: 2,
             body: Node::Bin(BinOp::Sub, arg(0), arg(1)),
+            depth: 2,
         });
         let f = Node::Call(g, vec![Node::Arg(1), Node::Arg(0)]);
         assert_eq!(f.eval(&[1.0, 5.0, 0.0]), 4.0);

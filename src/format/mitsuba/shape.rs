@@ -479,6 +479,10 @@ impl Writer<'_> {
             };
             return self.shape_named(&whole, name, sensor);
         }
+        if let ShapeKind::HeightField(_) = &s.kind {
+            return Err(Diagnostic::at(span, "a height field has no Mitsuba form")
+                .with_hint("Mitsuba has no height fields: model it as a mesh for Mitsuba, or render the POV scene with spektral"));
+        }
         if let ShapeKind::Implicit(i) = &s.kind {
             let what = match i.surface {
                 crate::ir::ImplicitSurface::Polynomial { .. } => format!(

@@ -166,6 +166,13 @@ pub enum ObjectKind {
     },
     /// `isosurface { function { … } contained_by { … } threshold … }`.
     Isosurface(Box<Isosurface>),
+    /// `height_field { [png | pgm | ppm | tga | jpeg | …] "file"  [smooth]  [water_level W] }`
+    /// with the image file found (beside the scene or on POV-Ray's library path).
+    HeightField {
+        file: std::path::PathBuf,
+        smooth: bool,
+        water_level: Option<Expr>,
+    },
     /// `light_source { position, colour, modifiers }`; the colour is the first modifier.
     Light { position: Expr },
     /// A construct outside the subset (difference, isosurface, ...), skipped.

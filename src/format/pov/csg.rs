@@ -290,7 +290,8 @@ impl Lowerer<'_> {
                 };
                 (ir::SolidKind::Implicit(imp.clone()), at, vec![(kind, at)])
             }
-            ObjKind::Mesh { .. } => {
+            // A height field is an open surface here (no inside below it).
+            ObjKind::Mesh { .. } | ObjKind::HeightField(_) => {
                 let (kind, at, _) = obj.shape(rh, out.camera, out.target);
                 let solid = match (&kind, obj.closed) {
                     (ir::ShapeKind::Mesh(m), true) => ir::SolidKind::Mesh(m.clone()),

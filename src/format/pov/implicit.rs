@@ -293,8 +293,13 @@ pub(super) fn implicit_shape(
                 arity: 3,
                 body: Node::Call(
                     function.clone(),
-                    vec![Node::Arg(0), Node::Arg(1), Node::Neg(Box::new(Node::Arg(2)))],
+                    vec![
+                        Node::Arg(0),
+                        Node::Arg(1),
+                        Node::Neg(Box::new(Node::Arg(2))),
+                    ],
                 ),
+                depth: function.depth + 2,
             };
             ir::ImplicitSurface::Function {
                 function: std::sync::Arc::new(flipped),

@@ -52,12 +52,25 @@ impl Lowerer<'_> {
             }),
             Some(o) => {
                 let c = self.object(ctx, o)?;
-                let Some(c) = c.filter(|c| matches!(c.kind, ObjKind::Box { .. } | ObjKind::Sphere { .. })) else {
+                let Some(c) =
+                    c.filter(|c| matches!(c.kind, ObjKind::Box { .. } | ObjKind::Sphere { .. }))
+                else {
                     return Err(self
-                        .err(ctx, o.pos, "an isosurface is contained by a box or a sphere")
+                        .err(
+                            ctx,
+                            o.pos,
+                            "an isosurface is contained by a box or a sphere",
+                        )
                         .with_hint("contained_by { box { <-1, -1, -1>, <1, 1, 1> } }"));
                 };
-                self.clip_of(ctx, &c, glam::DMat4::IDENTITY, o.pos, "contained_by", &mut clips)?;
+                self.clip_of(
+                    ctx,
+                    &c,
+                    glam::DMat4::IDENTITY,
+                    o.pos,
+                    "contained_by",
+                    &mut clips,
+                )?;
             }
         }
         let container = clips[0].clone();

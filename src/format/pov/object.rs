@@ -54,6 +54,8 @@ pub(super) enum ObjKind {
         normals: Vec<DVec3>,
         indices: Vec<u32>,
     },
+    /// POV-Ray's height field (the mesh is built where the image is read, at bind time).
+    HeightField(ir::HeightField),
     /// A polynomial or superellipsoid in POV's local space, with its clips there.
     Implicit {
         surface: ir::ImplicitSurface,
@@ -209,6 +211,11 @@ impl Obj {
                     true,
                 )
             }
+            ObjKind::HeightField(hf) => (
+                ir::ShapeKind::HeightField(hf.clone()),
+                DMat4::IDENTITY,
+                true,
+            ),
             ObjKind::Implicit { surface, clips } => (
                 super::implicit::implicit_shape(surface, clips, rh, camera, target),
                 DMat4::IDENTITY,
@@ -381,6 +388,22 @@ impl<'o> Lowerer<'o> {
                 let kind =
                     self.bicubic_patch(ctx, o.pos, points, u_steps.as_ref(), v_steps.as_ref())?;
                 self.bare(kind, span)
+            }
+            ObjectKind::HeightField {
+                file,
+                smooth,
+                water_level,
+            } => {
+                let water_level = match water_level {
+                    Some(e) => self.float(ctx, e)?,
+                    None => 0.0,
+                };
+                let hf = ir::HeightField {
+                    path: file.clone(),
+                    smooth: *smooth,
+                    water_level,
+                };
+                self.bare(ObjKind::HeightField(hf), span)
             }
             ObjectKind::Isosurface(iso) => {
                 let kind = self.isosurface(ctx, o.pos, iso)?;

@@ -292,6 +292,13 @@ impl W {
                 super::blob::write(&mut body, imp, m);
                 (0.0, None)
             }
+            ShapeKind::HeightField(_) => {
+                return Err(Diagnostic::at(
+                    span,
+                    "a height field read from POV-Ray is not written back to POV by spektral",
+                )
+                .with_hint("render the original POV scene"));
+            }
             ShapeKind::Implicit(_) => {
                 return Err(Diagnostic::at(
                     span,

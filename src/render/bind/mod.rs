@@ -7,6 +7,7 @@ mod bsdfs;
 mod camera;
 mod csg;
 mod emitters;
+mod heightfield;
 mod integrator;
 mod media;
 mod shapes;

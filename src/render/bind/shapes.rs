@@ -268,6 +268,19 @@ fn geometry(
             )
             .map_err(located)?;
         }
+        ir::ShapeKind::HeightField(hf) => {
+            let tri = super::heightfield::mesh(hf).map_err(located)?;
+            triangles += push_mesh(
+                prims,
+                meshes,
+                &tri,
+                to_world,
+                id,
+                shape.flip_normals,
+                MeshNormals::Given,
+            )
+            .map_err(located)?;
+        }
         ir::ShapeKind::SdfGrid { path, smooth } => {
             sdf_voxels(shape, path, *smooth, id, recentre, files, prims)?
         }
@@ -451,7 +464,6 @@ fn region(c: &ir::Clip) -> implicit::Region {
         to_region: glam::DAffine3::from_mat4(c.to_clip),
     }
 }
-
 
 /// An implicit surface as one primitive, solved in f64 in its local space.
 fn implicit_prim(

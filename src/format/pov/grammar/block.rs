@@ -730,7 +730,10 @@ impl Interp {
             }) => w.as_str(),
             _ => "",
         };
-        let is_float = !matches!(first, "pigment" | "pattern" | "internal" | "spline" | "transform");
+        let is_float = !matches!(
+            first,
+            "pigment" | "pattern" | "internal" | "spline" | "transform"
+        );
         let compiled = if is_float || first == "internal" {
             self.compile_function(&params, &body, open).map(Arc::new)
         } else {

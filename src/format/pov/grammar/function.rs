@@ -14,8 +14,14 @@ use crate::pattern::function::{
     BinOp, Function, MAX_ARGS, Math1, Math2, Node, internal_arity, internal_name,
 };
 
-/// How deep a function body's expressions may nest.
+/// How deep a function body's expressions may nest as written.
 const MAX_DEPTH: u32 = 96;
+/// How deep evaluating a function may recurse (its tree through the functions it calls):
+/// a bound on the renderer's stack.
+const MAX_EVAL_DEPTH: u32 = 1000;
+
+/// A node and the depth of its tree.
+type D = (Node, u32);
 
 struct Compiler<'a> {
     interp: &'a mut Interp,
@@ -44,7 +50,10 @@ impl Interp {
         if params.len() > MAX_ARGS {
             return Err(self.err(
                 open,
-                format!("a function takes at most {MAX_ARGS} parameters, this one {}", params.len()),
+                format!(
+                    "a function takes at most {MAX_ARGS} parameters, this one {}",
+                    params.len()
+                ),
             ));
         }
         let end = body.last().map_or(open, |t| t.pos);
@@ -86,37 +95,76 @@ impl Interp {
                 return Ok(Function {
                     arity,
                     body: Node::Internal(n, (0..arity).map(Node::Arg).collect()),
+                    depth: 2,
                 });
             }
         }
-        let body = c.ternary()?;
+        let (body, depth) = c.ternary()?;
         if let Some(t) = c.toks.get(c.at) {
             return Err(c.interp.err(
                 t.pos,
                 format!("unexpected {} in a function body", describe(&t.tok)),
             ));
         }
-        Ok(Function { arity, body })
+        Ok(Function { arity, body, depth })
     }
 }
 
-fn bin(op: BinOp, a: Node, b: Node) -> Node {
-    let n = Node::Bin(op, Box::new(a), Box::new(b));
-    fold(n)
+fn bin(op: BinOp, a: D, b: D) -> D {
+    fold(
+        Node::Bin(op, Box::new(a.0), Box::new(b.0)),
+        a.1.max(b.1) + 1,
+    )
 }
 
-/// A node that reads no argument becomes its value.
-fn fold(n: Node) -> Node {
-    if !matches!(n, Node::Const(_)) && n.is_const() {
-        Node::Const(n.eval(&[]))
+fn un(f: impl FnOnce(Box<Node>) -> Node, a: D) -> D {
+    fold(f(Box::new(a.0)), a.1 + 1)
+}
+
+/// The depth of a node over its children's.
+fn over(xs: &[D]) -> u32 {
+    xs.iter().map(|x| x.1).max().unwrap_or(0) + 1
+}
+
+fn nodes(xs: Vec<D>) -> Vec<Node> {
+    xs.into_iter().map(|x| x.0).collect()
+}
+
+/// A node whose children are constants becomes its value (children are folded first, so
+/// looking one level down is enough, and never recurses down a long chain).
+fn fold(n: Node, depth: u32) -> D {
+    let c = |x: &Node| matches!(x, Node::Const(_));
+    let folds = match &n {
+        Node::Neg(a) | Node::Not(a) | Node::Math1(_, a) => c(a),
+        Node::Bin(_, a, b) | Node::Math2(_, a, b) => c(a) && c(b),
+        Node::MinMax(_, xs) | Node::Select(xs) => xs.iter().all(c),
+        _ => false,
+    };
+    if folds {
+        (Node::Const(n.eval(&[])), 1)
     } else {
-        n
+        (n, depth)
     }
+}
+
+fn leaf(n: Node) -> D {
+    (n, 1)
 }
 
 impl Compiler<'_> {
     fn peek(&self) -> Option<&Tok> {
         self.toks.get(self.at).map(|t| &t.tok)
+    }
+
+    /// An error when a tree grows deeper than the renderer may recurse.
+    fn check(&self, d: &D) -> Result<()> {
+        if d.1 > MAX_EVAL_DEPTH {
+            return Err(self.interp.err(
+                self.pos(),
+                format!("this function nests more than {MAX_EVAL_DEPTH} operations deep (through the functions it calls)"),
+            ));
+        }
+        Ok(())
     }
 
     fn pos(&self) -> Pos {
@@ -145,7 +193,7 @@ impl Compiler<'_> {
             .err(self.pos(), format!("expected `{c}` {what}, found {found}")))
     }
 
-    fn ternary(&mut self) -> Result<Node> {
+    fn ternary(&mut self) -> Result<D> {
         self.depth += 1;
         if self.depth > MAX_DEPTH {
             return Err(self.interp.err(
@@ -158,13 +206,11 @@ impl Compiler<'_> {
             let a = self.ternary()?;
             self.expect(':', "in `cond ? a : b`")?;
             let b = self.ternary()?;
-            // cond ? a : b is select(cond ≠ 0 …): a when the condition is nonzero.
-            let cond = bin(BinOp::Ne, c, Node::Const(0.0));
-            Ok(fold(Node::Select(vec![
-                Node::Neg(Box::new(cond)),
-                a,
-                b,
-            ])))
+            // cond ? a : b is select(−(cond ≠ 0), a, b): a when the condition is nonzero.
+            let cond = un(Node::Neg, bin(BinOp::Ne, c, leaf(Node::Const(0.0))));
+            let xs = vec![cond, a, b];
+            let d = over(&xs);
+            Ok(fold(Node::Select(nodes(xs)), d))
         } else {
             Ok(c)
         };
@@ -172,25 +218,27 @@ impl Compiler<'_> {
         r
     }
 
-    fn or(&mut self) -> Result<Node> {
+    fn or(&mut self) -> Result<D> {
         let mut a = self.and()?;
         while self.eat('|') {
             let b = self.and()?;
             a = bin(BinOp::Or, a, b);
+            self.check(&a)?;
         }
         Ok(a)
     }
 
-    fn and(&mut self) -> Result<Node> {
+    fn and(&mut self) -> Result<D> {
         let mut a = self.compare()?;
         while self.eat('&') {
             let b = self.compare()?;
             a = bin(BinOp::And, a, b);
+            self.check(&a)?;
         }
         Ok(a)
     }
 
-    fn compare(&mut self) -> Result<Node> {
+    fn compare(&mut self) -> Result<D> {
         let mut a = self.add()?;
         loop {
             let op = match self.peek() {
@@ -205,10 +253,11 @@ impl Compiler<'_> {
             self.at += 1;
             let b = self.add()?;
             a = bin(op, a, b);
+            self.check(&a)?;
         }
     }
 
-    fn add(&mut self) -> Result<Node> {
+    fn add(&mut self) -> Result<D> {
         let mut a = self.mul()?;
         loop {
             let op = match self.peek() {
@@ -219,10 +268,11 @@ impl Compiler<'_> {
             self.at += 1;
             let b = self.mul()?;
             a = bin(op, a, b);
+            self.check(&a)?;
         }
     }
 
-    fn mul(&mut self) -> Result<Node> {
+    fn mul(&mut self) -> Result<D> {
         let mut a = self.unary()?;
         loop {
             let op = match self.peek() {
@@ -233,26 +283,35 @@ impl Compiler<'_> {
             self.at += 1;
             let b = self.unary()?;
             a = bin(op, a, b);
+            self.check(&a)?;
         }
     }
 
-    fn unary(&mut self) -> Result<Node> {
-        if self.eat('-') {
-            let a = self.unary()?;
-            return Ok(fold(Node::Neg(Box::new(a))));
+    fn unary(&mut self) -> Result<D> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return Err(self.interp.err(
+                self.pos(),
+                format!("a function body nests more than {MAX_DEPTH} deep"),
+            ));
         }
-        if self.eat('+') {
-            return self.unary();
-        }
-        if self.eat('!') {
-            let a = self.unary()?;
-            return Ok(fold(Node::Not(Box::new(a))));
-        }
-        self.primary()
+        let r = if self.eat('-') {
+            self.unary().map(|a| un(Node::Neg, a))
+        } else if self.eat('+') {
+            self.unary()
+        } else if self.eat('!') {
+            self.unary().map(|a| un(Node::Not, a))
+        } else {
+            self.primary()
+        };
+        self.depth -= 1;
+        let r = r?;
+        self.check(&r)?;
+        Ok(r)
     }
 
     /// `( a, b, … )` after a function's name.
-    fn args(&mut self, name: &str) -> Result<Vec<Node>> {
+    fn args(&mut self, name: &str) -> Result<Vec<D>> {
         self.expect('(', &format!("after `{name}`"))?;
         let mut out = Vec::new();
         if self.eat(')') {
@@ -268,16 +327,17 @@ impl Compiler<'_> {
         }
     }
 
-    fn primary(&mut self) -> Result<Node> {
+    fn primary(&mut self) -> Result<D> {
         let p = self.pos();
         let Some(t) = self.toks.get(self.at).cloned() else {
-            return Err(self
-                .interp
-                .err(self.end, "the function body ends where a value was expected"));
+            return Err(self.interp.err(
+                self.end,
+                "the function body ends where a value was expected",
+            ));
         };
         self.at += 1;
         match t.tok {
-            Tok::Num(v) => Ok(Node::Const(v)),
+            Tok::Num(v) => Ok(leaf(Node::Const(v))),
             Tok::Sym('(') => {
                 let n = self.ternary()?;
                 self.expect(')', "to close `(`")?;
@@ -286,20 +346,23 @@ impl Compiler<'_> {
             Tok::Word(w) => self.word(&w, p),
             other => Err(self.interp.err(
                 p,
-                format!("expected a value in the function body, found {}", describe(&other)),
+                format!(
+                    "expected a value in the function body, found {}",
+                    describe(&other)
+                ),
             )),
         }
     }
 
-    fn word(&mut self, w: &str, p: Pos) -> Result<Node> {
+    fn word(&mut self, w: &str, p: Pos) -> Result<D> {
         if let Some(k) = self.params.iter().position(|q| q == w) {
-            return Ok(Node::Arg(k));
+            return Ok(leaf(Node::Arg(k)));
         }
         // u and v are x and y of a function without parameters.
         let xyz = self.params.len() == 3 && self.params[0] == "x";
         match w {
-            "u" if xyz => return Ok(Node::Arg(0)),
-            "v" if xyz => return Ok(Node::Arg(1)),
+            "u" if xyz => return Ok(leaf(Node::Arg(0))),
+            "v" if xyz => return Ok(leaf(Node::Arg(1))),
             _ => {}
         }
         if let Some(v) = self.interp.lookup(w).cloned() {
@@ -307,15 +370,18 @@ impl Compiler<'_> {
         }
         if let Some(f) = Math1::by_name(w) {
             let a = self.args(w)?;
-            return match <[Node; 1]>::try_from(a) {
-                Ok([a]) => Ok(fold(Node::Math1(f, Box::new(a)))),
+            return match <[D; 1]>::try_from(a) {
+                Ok([a]) => Ok(un(|a| Node::Math1(f, a), a)),
                 Err(a) => Err(self.arg_count(w, "1", a.len(), p)),
             };
         }
         if let Some(f) = Math2::by_name(w) {
             let a = self.args(w)?;
-            return match <[Node; 2]>::try_from(a) {
-                Ok([a, b]) => Ok(fold(Node::Math2(f, Box::new(a), Box::new(b)))),
+            return match <[D; 2]>::try_from(a) {
+                Ok([a, b]) => {
+                    let d = a.1.max(b.1) + 1;
+                    Ok(fold(Node::Math2(f, Box::new(a.0), Box::new(b.0)), d))
+                }
                 Err(a) => Err(self.arg_count(w, "2", a.len(), p)),
             };
         }
@@ -325,24 +391,26 @@ impl Compiler<'_> {
                 if a.len() < 2 {
                     return Err(self.arg_count(w, "2 or more", a.len(), p));
                 }
-                return Ok(fold(Node::MinMax(w == "max", a)));
+                let d = over(&a);
+                return Ok(fold(Node::MinMax(w == "max", nodes(a)), d));
             }
             "select" => {
                 let a = self.args(w)?;
                 if !(3..=4).contains(&a.len()) {
                     return Err(self.arg_count(w, "3 or 4", a.len(), p));
                 }
-                return Ok(fold(Node::Select(a)));
+                let d = over(&a);
+                return Ok(fold(Node::Select(nodes(a)), d));
             }
-            "pi" => return Ok(Node::Const(std::f64::consts::PI)),
-            "tau" => return Ok(Node::Const(std::f64::consts::TAU)),
-            "true" | "yes" | "on" => return Ok(Node::Const(1.0)),
-            "false" | "no" | "off" => return Ok(Node::Const(0.0)),
+            "pi" => return Ok(leaf(Node::Const(std::f64::consts::PI))),
+            "tau" => return Ok(leaf(Node::Const(std::f64::consts::TAU))),
+            "true" | "yes" | "on" => return Ok(leaf(Node::Const(1.0))),
+            "false" | "no" | "off" => return Ok(leaf(Node::Const(0.0))),
             "clock" | "clock_delta" | "initial_clock" | "final_clock" | "frame_number"
             | "version" | "image_width" | "image_height" | "clock_on" => {
                 // The interpreter's value of the constant (no tokens read).
                 return match self.interp.constant_value(w, p)? {
-                    Val::F(v) => Ok(Node::Const(v)),
+                    Val::F(v) => Ok(leaf(Node::Const(v))),
                     o => Err(self.interp.err(
                         p,
                         format!("`{w}` is a {} here, a function needs a float", o.kind()),
@@ -365,16 +433,18 @@ impl Compiler<'_> {
     }
 
     /// A declared name in a function body.
-    fn declared(&mut self, w: &str, v: Val, p: Pos) -> Result<Node> {
+    fn declared(&mut self, w: &str, v: Val, p: Pos) -> Result<D> {
         match v {
-            Val::F(f) => Ok(Node::Const(f)),
+            Val::F(f) => Ok(leaf(Node::Const(f))),
             Val::V(comps) => {
                 // `V.x`: one component.
                 if self.eat('.') {
                     let cp = self.pos();
                     let name = match self.toks.get(self.at).map(|t| &t.tok) {
                         Some(Tok::Word(c)) => c.clone(),
-                        _ => return Err(self.interp.err(cp, "expected a component name after `.`")),
+                        _ => {
+                            return Err(self.interp.err(cp, "expected a component name after `.`"));
+                        }
                     };
                     self.at += 1;
                     let k = match name.as_str() {
@@ -390,7 +460,7 @@ impl Compiler<'_> {
                         }
                     };
                     return match comps.get(k) {
-                        Some(&c) => Ok(Node::Const(c)),
+                        Some(&c) => Ok(leaf(Node::Const(c))),
                         None => Err(self.interp.err(
                             cp,
                             format!("`{w}` has {} components, no `.{name}`", comps.len()),
@@ -399,32 +469,38 @@ impl Compiler<'_> {
                 }
                 Err(self
                     .interp
-                    .err(p, format!("`{w}` is a vector: a function body takes floats"))
+                    .err(
+                        p,
+                        format!("`{w}` is a vector: a function body takes floats"),
+                    )
                     .with_hint(format!("use one component, e.g. {w}.x")))
             }
             Val::Func(f) => {
                 let compiled = match &f.compiled {
                     Ok(c) => c.clone(),
-                    Err(e) => {
-                        return Err(self
-                            .interp
-                            .err(p, format!("`{w}` cannot be called here: {}", e.message)));
-                    }
+                    // Why the declaration could not be compiled, where it is.
+                    Err(e) => return Err(e.clone()),
                 };
                 let args = if matches!(self.peek(), Some(Tok::Sym('('))) {
                     self.args(w)?
                 } else {
                     // A function named without arguments reads the caller's x, y, z.
-                    (0..compiled.arity.min(3)).map(Node::Arg).collect()
+                    (0..compiled.arity.min(3))
+                        .map(|k| leaf(Node::Arg(k)))
+                        .collect()
                 };
                 if args.len() > MAX_ARGS {
                     return Err(self.arg_count(w, &format!("at most {MAX_ARGS}"), args.len(), p));
                 }
-                Ok(Node::Call(compiled, args))
+                let d = over(&args).max(compiled.depth + 1);
+                Ok((Node::Call(compiled, nodes(args)), d))
             }
             o => Err(self.interp.err(
                 p,
-                format!("`{w}` is a {}: a function body takes floats and functions", o.kind()),
+                format!(
+                    "`{w}` is a {}: a function body takes floats and functions",
+                    o.kind()
+                ),
             )),
         }
     }

@@ -24,7 +24,6 @@ const PRIMITIVES: &[&str] = &[
 
 /// Objects POV-Ray has and spektral reads over (and reports where they are used).
 pub const UNSUPPORTED_OBJECTS: &[&str] = &[
-    "height_field",
     "julia_fractal",
     "sphere_sweep",
     "polygon",
@@ -55,6 +54,7 @@ pub fn is_object_start(w: &str) -> bool {
                 | "sor"
                 | "blob"
                 | "isosurface"
+                | "height_field"
                 | "bicubic_patch"
                 | "light_source"
                 | "object"
@@ -306,6 +306,7 @@ impl Interp {
             "lathe" | "sor" => self.lathe(w, pos),
             "blob" => self.blob(pos),
             "isosurface" => self.isosurface(pos),
+            "height_field" => self.height_field(pos),
             "bicubic_patch" => self.bicubic_patch(pos),
             "prism" => {
                 self.expect_sym('{', "after `prism`")?;

@@ -281,3 +281,84 @@ impl Interp {
         })
     }
 }
+
+/// The image types POV-Ray's height_field names before the file (`sys`: the system's
+/// format, read here by the file's content).
+const HF_TYPES: &[&str] = &[
+    "png", "pgm", "ppm", "tga", "gif", "jpeg", "tiff", "sys", "exr", "hdr", "iff", "pot", "bmp",
+];
+
+impl Interp {
+    /// `height_field { [type] "file" | function W, H { … }  [smooth] [water_level W]
+    /// [hierarchy B] modifiers }`, the settings in any order.
+    pub(super) fn height_field(&mut self, pos: Pos) -> Result<Object> {
+        self.expect_sym('{', "after `height_field`")?;
+        let mut kind = None;
+        if let Some(w) = self.peek_word()? {
+            if w == "function" {
+                return Err(self
+                    .err(
+                        pos,
+                        "a `height_field { function W, H { … } }` is not in spektral's POV subset",
+                    )
+                    .with_hint(
+                        "give the heights as an image file: height_field { png \"heights.png\" }",
+                    ));
+            }
+            if HF_TYPES.contains(&w.as_str()) {
+                self.next()?;
+                kind = Some(w);
+            }
+        }
+        let fp = self.here()?;
+        let name = self.string_expr()?;
+        if matches!(kind.as_deref(), Some("gif" | "tiff" | "iff" | "pot")) {
+            return Err(self
+                .err(fp, format!("a {} height field is not in spektral's POV subset", kind.unwrap_or_default()))
+                .with_hint("convert the image to PNG (8 or 16 bit grey) and use height_field { png \"…\" }"));
+        }
+        let Some(file) = self.find_file(&name) else {
+            return Err(self
+                .err(fp, format!("height field image \"{name}\" not found in the scene's folder or POV-Ray's library path"))
+                .with_hint("check the file name, or give -L with the folder that holds it"));
+        };
+        let mut smooth = false;
+        let mut water_level = None;
+        let mut mods = Vec::new();
+        loop {
+            match self.peek_word()?.as_deref() {
+                Some("smooth") => {
+                    self.next()?;
+                    smooth = true;
+                }
+                Some("water_level") => {
+                    self.next()?;
+                    water_level = Some(self.expr_node("after `water_level`")?);
+                }
+                Some("hierarchy") => {
+                    self.next()?;
+                    if self.starts_expr()? {
+                        self.expr_node("after `hierarchy`")?;
+                    }
+                }
+                _ => {
+                    let m = self.modifiers("height_field")?;
+                    if m.is_empty() {
+                        break;
+                    }
+                    mods.extend(m);
+                }
+            }
+        }
+        self.expect_sym('}', "or a setting or modifier of `height_field`")?;
+        Ok(Object {
+            kind: ObjectKind::HeightField {
+                file,
+                smooth,
+                water_level,
+            },
+            pos,
+            mods,
+        })
+    }
+}
