@@ -16,9 +16,10 @@ pub trait ScalarField: Send + Sync + std::fmt::Debug {
     fn value(&self, p: DVec3) -> f64;
 }
 
-/// The most steps one ray takes through a container before giving up (a function far
-/// steeper than its `max_gradient` near a grazing ray): a bound on work per ray.
-const MAX_STEPS: usize = 100_000;
+/// The fewest steps a segment is cut into at most: the smallest step is the accuracy, or
+/// the segment over this many where a tiny accuracy would make that finer (a bound on the
+/// work per ray; the crossing is still refined to the accuracy).
+const MAX_STEPS: f64 = 4096.0;
 
 #[derive(Clone, Debug)]
 pub struct Isosurface {
@@ -61,24 +62,24 @@ impl Isosurface {
                 return Some(lo);
             }
         }
-        let min_step = self.accuracy / dl;
+        let min_step = (self.accuracy / dl).max((hi - lo) / MAX_STEPS);
+        let tol = self.accuracy / dl * 0.1;
         let grad = self.max_gradient * dl;
         let mut t = lo;
-        let mut steps = 0;
         while t < hi {
-            steps += 1;
-            if steps > MAX_STEPS {
-                return None;
-            }
             let step = if f0.is_finite() {
                 (f0.abs() / grad).max(min_step)
             } else {
                 min_step
             };
             let t1 = (t + step).min(hi);
+            if t1 <= t {
+                // Below the resolution of t: nothing more to step through.
+                break;
+            }
             let f1 = f(t1);
             if (f0 < 0.0) != (f1 < 0.0) {
-                return Some(self.refine(&f, t, t1, f0, min_step * 0.1));
+                return Some(self.refine(&f, t, t1, f0, tol));
             }
             (t, f0) = (t1, f1);
         }
