@@ -705,3 +705,71 @@ fn patterns_round_trip_through_the_pov_writer() {
         }
     }
 }
+
+// ---- user functions and isosurfaces ---------------------------------------------------
+
+/// A declared function called while the scene is read (`grammar/function.rs` compiles it
+/// where it is declared): parameters, a declared constant read then, select, min/max, a
+/// call of another function, `?:`, and a value out of the function's domain (an error).
+#[test]
+fn functions_compile_and_evaluate_where_called() {
+    let scene = load_str(
+        "#declare K = 2;\n\
+         #declare G = function(a, b) { select(a - 1, 10, 20) + max(a, b, 3) }\n\
+         #declare F = function(a, b) { a*b + K + G(a, b) + (a > b ? 100 : 0) }\n\
+         #declare K = 1000;\n\
+         #declare R = F(2, 3) / 100;\n\
+         camera { location -5*z look_at 0 } sphere { 0, R pigment { rgb 1 } }",
+        Path::new("function.pov"),
+        &[],
+    )
+    .unwrap();
+    // F(2, 3) = 6 + 2 + (20 + 3) + 0 = 31: K is the value when F was declared.
+    let r = scene.shapes[0]
+        .to_world
+        .transform_vector3(DVec3::X)
+        .length();
+    assert!((r - 0.31).abs() < 1e-12, "{r}");
+    let err = load_str(
+        "#declare F = function { ln(x) }\n#declare A = F(0, 0, 0);",
+        Path::new("domain.pov"),
+        &[],
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("domain.pov:"), "{err}");
+}
+
+/// An isosurface lowers to the IR's function surface with POV-Ray's defaults and its
+/// container as a clip; functions.inc's f_sphere reads its radius argument.
+#[test]
+fn isosurface_lowers_with_povray_defaults() {
+    let scene = load_str(
+        "#declare f_sphere = function { internal(61) }\n\
+         camera { location -5*z look_at 0 }\n\
+         isosurface { function { f_sphere(x, y, z, 0.8) } contained_by { sphere { 0, 1 } } pigment { rgb 1 } }",
+        Path::new("iso.pov"),
+        &[],
+    )
+    .unwrap();
+    let ir::ShapeKind::Implicit(imp) = &scene.shapes[0].kind else {
+        panic!("not implicit: {:?}", scene.shapes[0].kind)
+    };
+    let ir::ImplicitSurface::Function {
+        function,
+        threshold,
+        max_gradient,
+        accuracy,
+        container,
+        open,
+    } = &imp.surface
+    else {
+        panic!("not a function surface")
+    };
+    assert_eq!(
+        (*threshold, *max_gradient, *accuracy, *open),
+        (0.0, 1.1, 0.001, false)
+    );
+    assert_eq!(container.kind, ir::ClipKind::Sphere);
+    assert_eq!(imp.clips.len(), 1);
+    assert!((function.at(DVec3::new(0.0, 0.5, 0.0)) + 0.3).abs() < 1e-12);
+}

@@ -80,6 +80,8 @@ pub enum Math2 {
     Atan2,
     Pow,
     Mod,
+    /// The integer part of a / b.
+    Div,
 }
 
 impl Math1 {
@@ -149,6 +151,7 @@ impl Math2 {
             "atan2" => Math2::Atan2,
             "pow" => Math2::Pow,
             "mod" => Math2::Mod,
+            "div" => Math2::Div,
             _ => return None,
         })
     }
@@ -159,6 +162,7 @@ impl Math2 {
             Math2::Pow => a.powf(b),
             // POV-Ray's mod is C's fmod: the sign of the dividend.
             Math2::Mod => a % b,
+            Math2::Div => (a / b).trunc(),
         }
     }
 }

@@ -731,7 +731,18 @@ impl Interp {
             }
         }
         if let Ok(c) = &f.compiled {
-            return Ok(Val::F(c.call(&xs)));
+            let v = c.call(&xs);
+            if v.is_finite() {
+                return Ok(Val::F(v));
+            }
+            // Out of a function's domain (a log of 0, a mod by 0): the token evaluation
+            // below says where; a built-in has none.
+            if f.body.is_none() {
+                return Err(self.err(
+                    p,
+                    format!("`{name}` gives {v} at these arguments, not a finite number"),
+                ));
+            }
         }
         let Some(body) = &f.body else {
             if let Err(e) = &f.compiled {
