@@ -257,8 +257,10 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             ir::ImplicitSurface::Polynomial { .. } => "implicit polynomial",
             ir::ImplicitSurface::Superellipsoid { .. } => "superellipsoid",
             ir::ImplicitSurface::Blob { .. } => "blob",
+            ir::ImplicitSurface::Function { .. } => "isosurface",
         },
         ir::ShapeKind::Mesh(_) => "inline mesh",
+        ir::ShapeKind::HeightField(_) => "height field",
         ir::ShapeKind::Csg(_) => "csg piece",
     });
     let _ = writeln!(s, "shapes      {}", count(shape_kinds));

@@ -172,10 +172,34 @@ pub enum ObjectKind {
         thickness: Expr,
         offset: Expr,
     },
+    /// `isosurface { function { … } contained_by { … } threshold … }`.
+    Isosurface(Box<Isosurface>),
+    /// `height_field { [png | pgm | ppm | tga | jpeg | …] "file"  [smooth]  [water_level W] }`
+    /// with the image file found (beside the scene or on POV-Ray's library path).
+    HeightField {
+        file: std::path::PathBuf,
+        smooth: bool,
+        water_level: Option<Expr>,
+    },
     /// `light_source { position, colour, modifiers }`; the colour is the first modifier.
     Light { position: Expr },
     /// A construct outside the subset (difference, isosurface, ...), skipped.
     Unsupported(String),
+}
+
+/// An isosurface as read: its function compiled (`grammar/function.rs`), its container
+/// (a box or sphere object, `None`: POV-Ray's box {-1, 1}) and its settings as written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Isosurface {
+    pub function: std::sync::Arc<crate::pattern::function::Function>,
+    pub function_pos: Pos,
+    pub container: Option<Object>,
+    pub threshold: Option<Expr>,
+    pub accuracy: Option<Expr>,
+    pub max_gradient: Option<Expr>,
+    /// `evaluate P0, P1, P2` (POV-Ray's adaptive max_gradient), where it was written.
+    pub evaluate: Option<Pos>,
+    pub open: bool,
 }
 
 /// One component of a blob: `sphere { centre, radius, [strength] s  modifiers }` (args

@@ -184,3 +184,181 @@ impl Interp {
         })
     }
 }
+
+impl Interp {
+    /// `isosurface { function { … } | F  [contained_by { box {…} | sphere {…} }]
+    /// [threshold T] [accuracy A] [max_gradient G] [evaluate P0, P1, P2] [open]
+    /// [max_trace N | all_intersections] [polarity] modifiers }`, the settings in any order.
+    pub(super) fn isosurface(&mut self, pos: Pos) -> Result<Object> {
+        self.expect_sym('{', "after `isosurface`")?;
+        let mut function = None;
+        let mut container = None;
+        let (mut threshold, mut accuracy, mut max_gradient) = (None, None, None);
+        let mut evaluate = None;
+        let mut open = false;
+        let mut mods = Vec::new();
+        loop {
+            let at = self.here()?;
+            match self.peek_word()?.as_deref() {
+                Some("function") => {
+                    self.next()?;
+                    let Val::Func(f) = self.function_value(at)? else {
+                        unreachable!("function_value gives a function")
+                    };
+                    function = Some((f, at));
+                }
+                Some("contained_by") => {
+                    self.next()?;
+                    self.expect_sym('{', "after `contained_by`")?;
+                    container = Some(self.object()?);
+                    self.expect_sym('}', "after the container of `contained_by`")?;
+                }
+                Some(k @ ("threshold" | "accuracy" | "max_gradient" | "max_trace")) => {
+                    let k = k.to_string();
+                    self.next()?;
+                    let e = self.expr_node(&format!("after `{k}`"))?;
+                    match k.as_str() {
+                        "threshold" => threshold = Some(e),
+                        "accuracy" => accuracy = Some(e),
+                        "max_gradient" => max_gradient = Some(e),
+                        // Every crossing is found anyway (CSG walks them all).
+                        _ => {}
+                    }
+                }
+                Some("evaluate") => {
+                    self.next()?;
+                    for k in 0..3 {
+                        self.expr_node("in `evaluate P0, P1, P2`")?;
+                        if k < 2 {
+                            self.eat_sym(',')?;
+                        }
+                    }
+                    evaluate = Some(at);
+                }
+                Some("all_intersections" | "polarity") => {
+                    self.next()?;
+                }
+                Some("open") => {
+                    self.next()?;
+                    open = true;
+                }
+                _ => {
+                    let m = self.modifiers("isosurface")?;
+                    if m.is_empty() {
+                        break;
+                    }
+                    mods.extend(m);
+                }
+            }
+        }
+        self.expect_sym('}', "or a setting or modifier of `isosurface`")?;
+        if mods.iter().any(|m| m.name == "open") {
+            open = true;
+            mods.retain(|m| m.name != "open");
+        }
+        let Some((f, fpos)) = function else {
+            return Err(self
+                .err(pos, "an isosurface needs a `function { … }`")
+                .with_hint("isosurface { function { x*x + y*y + z*z - 1 } }"));
+        };
+        let function = match &f.compiled {
+            Ok(c) => c.clone(),
+            Err(e) => return Err(e.clone()),
+        };
+        Ok(Object {
+            kind: ObjectKind::Isosurface(Box::new(Isosurface {
+                function,
+                function_pos: fpos,
+                container,
+                threshold,
+                accuracy,
+                max_gradient,
+                evaluate,
+                open,
+            })),
+            pos,
+            mods,
+        })
+    }
+}
+
+/// The image types POV-Ray's height_field names before the file (`sys`: the system's
+/// format, read here by the file's content).
+const HF_TYPES: &[&str] = &[
+    "png", "pgm", "ppm", "tga", "gif", "jpeg", "tiff", "sys", "exr", "hdr", "iff", "pot", "bmp",
+];
+
+impl Interp {
+    /// `height_field { [type] "file" | function W, H { … }  [smooth] [water_level W]
+    /// [hierarchy B] modifiers }`, the settings in any order.
+    pub(super) fn height_field(&mut self, pos: Pos) -> Result<Object> {
+        self.expect_sym('{', "after `height_field`")?;
+        let mut kind = None;
+        if let Some(w) = self.peek_word()? {
+            if w == "function" {
+                return Err(self
+                    .err(
+                        pos,
+                        "a `height_field { function W, H { … } }` is not in spektral's POV subset",
+                    )
+                    .with_hint(
+                        "give the heights as an image file: height_field { png \"heights.png\" }",
+                    ));
+            }
+            if HF_TYPES.contains(&w.as_str()) {
+                self.next()?;
+                kind = Some(w);
+            }
+        }
+        let fp = self.here()?;
+        let name = self.string_expr()?;
+        if matches!(kind.as_deref(), Some("gif" | "tiff" | "iff" | "pot")) {
+            return Err(self
+                .err(fp, format!("a {} height field is not in spektral's POV subset", kind.unwrap_or_default()))
+                .with_hint("convert the image to PNG (8 or 16 bit grey) and use height_field { png \"…\" }"));
+        }
+        let Some(file) = self.find_file(&name) else {
+            return Err(self
+                .err(fp, format!("height field image \"{name}\" not found in the scene's folder or POV-Ray's library path"))
+                .with_hint("check the file name, or give -L with the folder that holds it"));
+        };
+        let mut smooth = false;
+        let mut water_level = None;
+        let mut mods = Vec::new();
+        loop {
+            match self.peek_word()?.as_deref() {
+                Some("smooth") => {
+                    self.next()?;
+                    smooth = true;
+                }
+                Some("water_level") => {
+                    self.next()?;
+                    water_level = Some(self.expr_node("after `water_level`")?);
+                }
+                Some("hierarchy") => {
+                    self.next()?;
+                    if self.starts_expr()? {
+                        self.expr_node("after `hierarchy`")?;
+                    }
+                }
+                _ => {
+                    let m = self.modifiers("height_field")?;
+                    if m.is_empty() {
+                        break;
+                    }
+                    mods.extend(m);
+                }
+            }
+        }
+        self.expect_sym('}', "or a setting or modifier of `height_field`")?;
+        Ok(Object {
+            kind: ObjectKind::HeightField {
+                file,
+                smooth,
+                water_level,
+            },
+            pos,
+            mods,
+        })
+    }
+}
