@@ -51,16 +51,84 @@ impl ExrImage {
 /// an unbounded allocation: the header's size is checked first, and a panic inside the
 /// decoder (found by fuzzing) is caught and reported.
 pub fn read_exr(path: &Path) -> std::result::Result<ExrImage, String> {
-    let bad = |e: String| format!("cannot read EXR '{}': {e}", path.display());
-    let path_owned = path.to_path_buf();
-    match std::panic::catch_unwind(move || read_exr_unguarded(&path_owned)) {
+    guarded(path, || {
+        check_exr_size(path)?;
+        // Most files take the parallel block reader; the rest, and every malformed file,
+        // the crate's general reader (which says what is wrong).
+        if let Some(image) = exr_blocks::read(path) {
+            return Ok(image);
+        }
+        read_exr_with_crate(path)
+    })
+}
+
+/// The channels `pick` chooses by name (a channel index per slot, None when the channels
+/// wanted are not there), interleaved per pixel, as `T`s (`f32`, or a pixel's `[f32; N]`
+/// when N slots are picked): width, height, slots per pixel, values. Files the block
+/// reader declines are read planar and interleaved after.
+fn read_exr_interleaved<T: bytemuck::Pod>(
+    path: &Path,
+    pick: impl Fn(&[String]) -> Option<Vec<usize>>,
+    missing: impl FnOnce(&ExrImage) -> String,
+) -> std::result::Result<(usize, usize, usize, Vec<T>), String> {
+    let per_t = std::mem::size_of::<T>() / 4;
+    let fits = move |stride: usize| per_t > 0 && stride % per_t == 0;
+    let picked = guarded(path, || {
+        check_exr_size(path)?;
+        let Some(file) = exr_blocks::BlockFile::open(path) else {
+            return Ok(None);
+        };
+        let Some(chosen) = pick(&file.names).filter(|c| fits(c.len())) else {
+            return Ok(None);
+        };
+        let (w, h, stride) = (file.width, file.height, chosen.len());
+        let mut out = vec![T::zeroed(); w * h * stride / per_t];
+        Ok(exr_blocks::read_interleaved(file, &chosen, bytemuck::cast_slice_mut(&mut out))
+            .map(|()| (w, h, stride, out)))
+    })?;
+    if let Some(image) = picked {
+        return Ok(image);
+    }
+    let img = read_exr(path)?;
+    let names: Vec<String> = img.channels.iter().map(|c| c.0.clone()).collect();
+    let Some(chosen) = pick(&names) else {
+        return Err(missing(&img));
+    };
+    if !fits(chosen.len()) {
+        return Err(format!(
+            "internal: {} channels of '{}' read as pixels of {per_t}",
+            chosen.len(),
+            path.display()
+        ));
+    }
+    let planes: Vec<&[f32]> = chosen.iter().map(|&c| img.channels[c].1.as_slice()).collect();
+    let pixels = img.width as usize * img.height as usize;
+    let mut data = Vec::with_capacity(pixels * planes.len());
+    for i in 0..pixels {
+        data.extend(planes.iter().map(|p| p[i]));
+    }
+    let out = bytemuck::cast_slice(&data).to_vec();
+    Ok((img.width as usize, img.height as usize, planes.len(), out))
+}
+
+/// Runs an EXR read, a panic inside the decoder reported as a malformed file (whatever
+/// the read had built is dropped, so no broken state outlives it).
+fn guarded<T>(
+    path: &Path,
+    read: impl FnOnce() -> std::result::Result<T, String>,
+) -> std::result::Result<T, String> {
+    crate::files::note_input(path);
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(read)) {
         Ok(result) => result,
-        Err(_) => Err(bad("the file is malformed (the decoder gave up)".into())),
+        Err(_) => Err(format!(
+            "cannot read EXR '{}': the file is malformed (the decoder gave up)",
+            path.display()
+        )),
     }
 }
 
-fn read_exr_unguarded(path: &Path) -> std::result::Result<ExrImage, String> {
-    crate::files::note_input(path);
+/// The header's size against [`MAX_EXR_VALUES`], before any pixel is read.
+fn check_exr_size(path: &Path) -> std::result::Result<(), String> {
     let meta = exr::meta::MetaData::read_from_file(path, false)
         .map_err(|e| format!("cannot read EXR '{}': {e}", path.display()))?;
     for h in meta.headers.iter() {
@@ -79,12 +147,7 @@ fn read_exr_unguarded(path: &Path) -> std::result::Result<ExrImage, String> {
             ));
         }
     }
-    // Most files take the parallel block reader; the rest, and every malformed file,
-    // the crate's general reader (which says what is wrong).
-    if let Some(image) = exr_blocks::read(path) {
-        return Ok(image);
-    }
-    read_exr_with_crate(path)
+    Ok(())
 }
 
 /// An EXR through the `exr` crate's general reader: any layout, any compression.
@@ -167,35 +230,27 @@ pub struct DecodedImage {
 /// Y or RGB).
 pub fn decode(path: &Path) -> Result<DecodedImage, String> {
     if is_exr(path) {
-        let img = read_exr(path)?;
-        let (w, h) = (img.width as usize, img.height as usize);
-        let get = |name: &str| {
-            img.channels
-                .iter()
-                .find(|(n, _)| n.eq_ignore_ascii_case(name))
-                .map(|(_, v)| v)
-        };
-        let data = match (get("R"), get("G"), get("B"), get("Y")) {
-            (Some(r), Some(g), Some(b), _) => {
-                let mut d = Vec::with_capacity(3 * w * h);
-                for i in 0..w * h {
-                    d.extend_from_slice(&[r[i], g[i], b[i]]);
-                }
-                (3, d)
-            }
-            (_, _, _, Some(y)) => (1, y.clone()),
-            _ => {
-                return Err(format!(
-                    "EXR '{}' has neither R, G, B nor Y channels",
-                    path.display()
-                ));
+        // R, G, B (any case), else Y.
+        let pick = |names: &[String]| {
+            let find = |want: &str| names.iter().position(|n| n.eq_ignore_ascii_case(want));
+            match (find("R"), find("G"), find("B"), find("Y")) {
+                (Some(r), Some(g), Some(b), _) => Some(vec![r, g, b]),
+                (_, _, _, Some(y)) => Some(vec![y]),
+                _ => None,
             }
         };
+        let missing = |_: &ExrImage| {
+            format!(
+                "EXR '{}' has neither R, G, B nor Y channels",
+                path.display()
+            )
+        };
+        let (width, height, channels, data) = read_exr_interleaved::<f32>(path, pick, missing)?;
         return Ok(DecodedImage {
-            width: w,
-            height: h,
-            channels: data.0,
-            data: data.1,
+            width,
+            height,
+            channels,
+            data,
             srgb: false,
         });
     }
@@ -230,12 +285,16 @@ pub fn decode(path: &Path) -> Result<DecodedImage, String> {
 /// Mitsuba does). Width, height and the pixels, rows from the top.
 pub fn read_linear_rgb(path: &Path) -> Result<(usize, usize, Vec<[f32; 3]>), String> {
     if is_exr(path) {
-        let img = read_exr(path)?;
-        let [r, g, b] = img
-            .rgb()
-            .map_err(|e| format!("'{}': {e}", path.display()))?;
-        let rgb = (0..r.len()).map(|i| [r[i], g[i], b[i]]).collect();
-        return Ok((img.width as usize, img.height as usize, rgb));
+        let pick = |names: &[String]| {
+            let find = |want: &str| names.iter().position(|n| n == want);
+            Some(vec![find("R")?, find("G")?, find("B")?])
+        };
+        let missing = |img: &ExrImage| match img.rgb() {
+            Err(e) => format!("'{}': {e}", path.display()),
+            Ok(_) => unreachable!("R, G and B were not found by name"),
+        };
+        let (w, h, _, rgb) = read_exr_interleaved::<[f32; 3]>(path, pick, missing)?;
+        return Ok((w, h, rgb));
     }
     let img = open_capped(path)?;
     let (w, h) = (img.width() as usize, img.height() as usize);

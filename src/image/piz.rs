@@ -15,13 +15,15 @@
 /// its high word): the layout PIZ transforms in, before OpenEXR interleaves the lines.
 ///
 /// `words_per_sample[c]` is 1 for a half channel and 2 for a float or uint one, in the
-/// header's channel order; every channel is sampled at every pixel.
+/// header's channel order; every channel is sampled at every pixel. The words go to
+/// `words` (empty on entry; a buffer reused from block to block).
 pub(super) fn decompress(
     input: &[u8],
     width: usize,
     lines: usize,
     words_per_sample: &[usize],
-) -> Result<Vec<u16>, &'static str> {
+    words: &mut Vec<u16>,
+) -> Result<(), &'static str> {
     let total: usize = words_per_sample.iter().map(|w| w * width * lines).sum();
     let mut at = Cursor { bytes: input };
     let min_nonzero = at.u16()? as usize;
@@ -44,7 +46,7 @@ pub(super) fn decompress(
     let max_index = (values.len() - 1) as u16;
     let length = at.u32()? as usize;
     let huffman = at.take(length)?;
-    let mut words = decode_huffman(huffman, total)?;
+    decode_huffman(huffman, total, words)?;
     let mut start = 0;
     for &w in words_per_sample {
         let n = w * width * lines;
@@ -54,11 +56,11 @@ pub(super) fn decompress(
         }
         start += n;
     }
-    for w in &mut words {
+    for w in words.iter_mut() {
         // An index past the set is malformed; OpenEXR maps it to 0.
         *w = values.get(*w as usize).copied().unwrap_or(0);
     }
-    Ok(words)
+    Ok(())
 }
 
 struct Cursor<'a> {
@@ -106,7 +108,11 @@ struct Code {
 
 /// The Huffman stream: a 20-byte header (smallest and largest symbol, table size, the
 /// stream's bit count), the packed code lengths, then the codes, most significant bit first.
-fn decode_huffman(input: &[u8], expected: usize) -> Result<Vec<u16>, &'static str> {
+fn decode_huffman(
+    input: &[u8],
+    expected: usize,
+    out: &mut Vec<u16>,
+) -> Result<(), &'static str> {
     let mut at = Cursor { bytes: input };
     let lowest = at.u32()? as usize;
     let highest = at.u32()? as usize;
@@ -122,7 +128,7 @@ fn decode_huffman(input: &[u8], expected: usize) -> Result<Vec<u16>, &'static st
         return Err("bit count");
     }
     let code = Code::new(&lengths, lowest)?;
-    decode_symbols(&code, rest, bit_count, highest as u32, expected)
+    decode_symbols(&code, rest, bit_count, highest as u32, expected, out)
 }
 
 /// Code lengths of symbols `lowest..=highest` (6 bits each; 59–62 are runs of 2–5 zeros,
@@ -297,8 +303,9 @@ fn decode_symbols(
     bit_count: usize,
     run_symbol: u32,
     expected: usize,
-) -> Result<Vec<u16>, &'static str> {
-    let mut out: Vec<u16> = Vec::with_capacity(expected);
+    out: &mut Vec<u16>,
+) -> Result<(), &'static str> {
+    out.reserve(expected);
     let mut bits = Bits {
         bytes: input,
         next: 0,
@@ -332,7 +339,7 @@ fn decode_symbols(
     if used != bit_count || out.len() != expected {
         return Err("data size");
     }
-    Ok(out)
+    Ok(())
 }
 
 /// Undoes PIZ's wavelet on the `nx`×`ny` words at `start + (y·oy + x·ox)`: levels from the
