@@ -191,6 +191,11 @@ GOLDEN = {
         k=32,
         deps=["scenes/golden/curves/hook.txt", "scenes/golden/curves/strands.txt"],
     ),
+    "ellipsoids": dict(
+        spp=64,
+        k=32,
+        deps=["scenes/golden/ellipsoids/blobs.ply", "scenes/golden/ellipsoids/ring.ply"],
+    ),
     "textured-plastic": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
     "textured-conductor": dict(
         spp=64,

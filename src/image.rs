@@ -83,8 +83,10 @@ fn read_exr_interleaved<T: bytemuck::Pod>(
         };
         let (w, h, stride) = (file.width, file.height, chosen.len());
         let mut out = vec![T::zeroed(); w * h * stride / per_t];
-        Ok(exr_blocks::read_interleaved(file, &chosen, bytemuck::cast_slice_mut(&mut out))
-            .map(|()| (w, h, stride, out)))
+        Ok(
+            exr_blocks::read_interleaved(file, &chosen, bytemuck::cast_slice_mut(&mut out))
+                .map(|()| (w, h, stride, out)),
+        )
     })?;
     if let Some(image) = picked {
         return Ok(image);
@@ -101,7 +103,10 @@ fn read_exr_interleaved<T: bytemuck::Pod>(
             path.display()
         ));
     }
-    let planes: Vec<&[f32]> = chosen.iter().map(|&c| img.channels[c].1.as_slice()).collect();
+    let planes: Vec<&[f32]> = chosen
+        .iter()
+        .map(|&c| img.channels[c].1.as_slice())
+        .collect();
     let pixels = img.width as usize * img.height as usize;
     let mut data = Vec::with_capacity(pixels * planes.len());
     for i in 0..pixels {

@@ -251,6 +251,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         ir::ShapeKind::Serialized { .. } => "serialized",
         ir::ShapeKind::Cylinder => "cylinder",
         ir::ShapeKind::SdfGrid { .. } => "sdfgrid",
+        ir::ShapeKind::Ellipsoids { .. } => "ellipsoids",
         ir::ShapeKind::Curve { bspline: false, .. } => "linearcurve",
         ir::ShapeKind::Curve { bspline: true, .. } => "bsplinecurve",
         ir::ShapeKind::Implicit(ref i) => match i.surface {

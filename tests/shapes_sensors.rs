@@ -762,3 +762,105 @@ fn curve_errors_are_located_and_to_world_keeps_radii() {
     assert!((t.unwrap() - 4.8).abs() < 1e-4, "{t:?}");
     assert!(info.contains("1 bsplinecurve"), "{info}");
 }
+
+/// Mitsuba's `ellipsoids`: a ray from outside meets the near side at the scaled and
+/// turned semi-axes, a ray from inside passes through (back faces culled); bad tables and
+/// properties are located errors (in the scene, or in the table's file).
+#[test]
+fn ellipsoids_are_met_from_outside_and_bad_tables_are_located() {
+    use spektral::geometry::Ray;
+    let dir = temp_dir("ellipsoids");
+    let names = "x y z nx ny nz scale_0 scale_1 scale_2 rot_0 rot_1 rot_2 rot_3";
+    let table = |rows: &str, names: &str| {
+        let mut h = "ply\nformat ascii 1.0\nelement vertex ".to_string();
+        h += &format!("{}\n", rows.lines().count());
+        for n in names.split(' ') {
+            h += &format!("property float {n}\n");
+        }
+        h + "end_header\n" + rows
+    };
+    // Semi-axes exp(ln 0.5) = 0.5 (x), 0.25 (y), 0.1 (z), drawn at extent 2, turned 90°
+    // about z (x onto y): a ray along −y from y = 5 meets it at y = 1.
+    let h = std::f32::consts::FRAC_1_SQRT_2;
+    let row = format!(
+        "0 0 0 0 0 0 {} {} {} {h} 0 0 {h}\n",
+        0.5f32.ln(),
+        0.25f32.ln(),
+        0.1f32.ln()
+    );
+    std::fs::write(dir.join("one.ply"), table(&row, names)).unwrap();
+    std::fs::write(
+        dir.join("nan.ply"),
+        table("0 0 nan 0 0 0 0 0 0 1 0 0 0\n", names),
+    )
+    .unwrap();
+    std::fs::write(dir.join("short.ply"), table("0 0 0\n", "x y z")).unwrap();
+    let shape = |file: &str, extra: &str| {
+        format!(
+            r#"<shape type="ellipsoids"><string name="filename" value="{file}"/><float name="extent" value="2"/>{extra}</shape>"#
+        )
+    };
+    let path = write_scene(&dir, "ok.xml", &scene_with(&shape("one.ply", "")));
+    let scene = load_file(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+    let world = spektral::render::bind(&scene).unwrap_or_else(|e| panic!("{e}"));
+    // bind recentres the world on the camera at (0, 0, 3).
+    let camera = glam::Vec3::new(0.0, 0.0, 3.0);
+    let t = |o: glam::Vec3, d: glam::Vec3| {
+        world
+            .accel
+            .intersect(&Ray::new(o - camera, d, f32::INFINITY))
+            .map(|h| h.t)
+    };
+    let down = t(glam::Vec3::new(0.0, 5.0, 0.0), -glam::Vec3::Y).expect("a hit from outside");
+    assert!((down - 4.0).abs() < 1e-4, "{down}");
+    let along_z = t(glam::Vec3::new(0.0, 0.0, 5.0), -glam::Vec3::Z).expect("a hit");
+    assert!((along_z - 4.8).abs() < 1e-4, "{along_z}");
+    assert_eq!(
+        t(glam::Vec3::ZERO, glam::Vec3::Y),
+        None,
+        "no hit from inside"
+    );
+    let info = spektral::info::describe(&scene, &world);
+    assert!(info.contains("1 ellipsoids"), "{info}");
+
+    let fails = |xml: String, what: &str, at: &str| {
+        let path = write_scene(&dir, "e.xml", &scene_with(&xml));
+        let err = load_file(&path, &[])
+            .and_then(|s| spektral::render::bind(&s).map(|_| ()))
+            .expect_err(what)
+            .to_string();
+        assert!(err.contains(what), "{err}");
+        assert!(err.contains(at), "not located at {at}: {err}");
+    };
+    fails(shape("missing.ply", ""), "not found", "e.xml:");
+    fails(shape("nan.ply", ""), "\"z\" is not finite", "nan.ply:");
+    fails(shape("short.ply", ""), "at least 13", "short.ply:");
+    fails(
+        shape("one.ply", r#"<boolean name="flip_normals" value="true"/>"#),
+        "no flip_normals",
+        "e.xml:",
+    );
+    fails(
+        shape("one.ply", r#"<emitter type="area"/>"#),
+        "cannot carry an area emitter",
+        "e.xml:",
+    );
+    fails(
+        shape("one.ply", r#"<float name="scale_factor" value="-1"/>"#),
+        "must be > 0",
+        "e.xml:",
+    );
+    fails(
+        shape(
+            "one.ply",
+            r#"<transform name="to_world"><scale x="-1"/></transform>"#,
+        ),
+        "handedness",
+        "one.ply:",
+    );
+    fails(
+        r#"<shape type="ellipsoids"/>"#.to_string(),
+        "needs a filename",
+        "e.xml:",
+    );
+}

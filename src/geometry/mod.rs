@@ -6,6 +6,7 @@ mod blob;
 mod bvh;
 pub mod csg;
 pub mod curve;
+pub mod ellipsoids;
 pub mod implicit;
 pub mod mesh;
 mod meshes;

@@ -511,6 +511,58 @@ pub fn parse_ply(bytes: &[u8]) -> Result<TriMesh, String> {
     Ok(mesh)
 }
 
+/// The first element of a PLY file as a table: its property names and, row after row,
+/// their values. Every property must be a 32-bit float scalar (what Mitsuba's ellipsoids
+/// read, raw, from each row); the other elements are skipped.
+pub fn float_table(bytes: &[u8]) -> Result<(String, Vec<String>, Vec<f32>), String> {
+    let (format, elements, start) = header(bytes)?;
+    let Some(el) = elements.first() else {
+        return Err("the file declares no element".into());
+    };
+    if let Some(p) = el
+        .props
+        .iter()
+        .find(|p| !matches!(p.kind, Kind::Scalar(Scalar::F32)))
+    {
+        return Err(format!(
+            "property \"{}\" of {} is not a float (Mitsuba reads every property of the table as a 32-bit float)",
+            p.name, el.name
+        ));
+    }
+    let remaining = (bytes.len() - start.min(bytes.len())) as u128;
+    let per: u128 = if format == Format::Ascii {
+        2
+    } else {
+        4 * el.props.len() as u128
+    };
+    if el.count as u128 * per > remaining + 1 {
+        return Err(format!(
+            "the header promises {} rows of {}, more than the file holds",
+            el.count, el.name
+        ));
+    }
+    let mut body = Body {
+        bytes,
+        pos: start,
+        format,
+        line: 1 + bytes[..start.min(bytes.len())]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count(),
+    };
+    let mut values = Vec::with_capacity(el.count as usize * el.props.len());
+    for row in 0..el.count {
+        for p in &el.props {
+            let v = body.value(Scalar::F32, || {
+                format!("property \"{}\" of {} {row}", p.name, el.name)
+            })?;
+            values.push(v as f32);
+        }
+    }
+    let names = el.props.iter().map(|p| p.name.clone()).collect();
+    Ok((el.name.clone(), names, values))
+}
+
 fn skip_property(body: &mut Body, p: &Property, el: &str) -> Result<(), String> {
     let what = || format!("property \"{}\" of {el}", p.name);
     match p.kind {

@@ -58,6 +58,9 @@ pub enum PatchKind {
     Disk,
     /// unit sphere
     Sphere,
+    /// unit sphere met from outside only (a ray starting inside passes through), as
+    /// Mitsuba's `ellipsoids` culls back faces; an ellipsoid by its affine map
+    Ellipsoid,
     /// Mitsuba's cylinder: the open tube x² + y² = 1, 0 ≤ z ≤ 1 (no caps)
     Cylinder,
 }
@@ -84,7 +87,9 @@ impl AffinePatch {
             PatchKind::Rectangle => 4.0 * lin.x_axis.cross(lin.y_axis).length(),
             PatchKind::Disk => PI * lin.x_axis.cross(lin.y_axis).length(),
             // Exact for uniform scale (the supported case); Mitsuba only warns otherwise.
-            PatchKind::Sphere => {
+            // (for an ellipsoid, that of the sphere of the same volume: an ellipsoid
+            // carries no emitter, so its area is never sampled)
+            PatchKind::Sphere | PatchKind::Ellipsoid => {
                 let r = (lin.determinant().abs()).cbrt();
                 4.0 * PI * r * r
             }
@@ -136,7 +141,7 @@ impl AffinePatch {
                 };
                 if inside { t } else { f32::INFINITY }
             }
-            PatchKind::Sphere => {
+            PatchKind::Sphere | PatchKind::Ellipsoid => {
                 // Solve in f64: the quadratic loses half its digits near grazing hits.
                 let (o, d) = (o.as_dvec3(), d.as_dvec3());
                 let Some((t0, t1)) =
@@ -147,6 +152,8 @@ impl AffinePatch {
                 let tmax = ray.tmax as f64;
                 let t = if t0 > 0.0 && t0 < tmax {
                     t0
+                } else if self.kind == PatchKind::Ellipsoid {
+                    return f32::INFINITY;
                 } else if t1 > 0.0 && t1 < tmax {
                     t1
                 } else {
@@ -206,7 +213,7 @@ impl AffinePatch {
                     Vec3::new(-pl.y, pl.x, 0.0) * (2.0 * PI),
                 )
             }
-            PatchKind::Sphere => {
+            PatchKind::Sphere | PatchKind::Ellipsoid => {
                 pl = pl.normalize(); // reproject onto the surface: removes the hit's error
                 let phi = pl.y.atan2(pl.x);
                 let uv = Vec2::new(
@@ -267,7 +274,7 @@ impl AffinePatch {
                 let d = square_to_uniform_disk_concentric(u);
                 (d.extend(0.0), Vec3::Z)
             }
-            PatchKind::Sphere => {
+            PatchKind::Sphere | PatchKind::Ellipsoid => {
                 let s = square_to_uniform_sphere(u);
                 (s, s)
             }
@@ -294,7 +301,7 @@ impl AffinePatch {
         match self.kind {
             PatchKind::Rectangle => Vec2::new(0.5 * (pl.x + 1.0), 0.5 * (pl.y + 1.0)),
             PatchKind::Disk => Vec2::new(pl.truncate().length(), turn(pl.y.atan2(pl.x))),
-            PatchKind::Sphere => {
+            PatchKind::Sphere | PatchKind::Ellipsoid => {
                 Vec2::new(turn(pl.y.atan2(pl.x)), pl.z.clamp(-1.0, 1.0).acos() / PI)
             }
             PatchKind::Cylinder => Vec2::new(turn(pl.y.atan2(pl.x)), pl.z),
@@ -311,7 +318,7 @@ impl AffinePatch {
                     Vec3::new(1.0, 1.0, 0.0),
                 ]
             }
-            PatchKind::Sphere | PatchKind::Cylinder => (0..8)
+            PatchKind::Sphere | PatchKind::Ellipsoid | PatchKind::Cylinder => (0..8)
                 .map(|i| {
                     let z_lo = if self.kind == PatchKind::Cylinder {
                         0.0

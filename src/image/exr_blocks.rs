@@ -22,7 +22,9 @@ pub(super) fn read(path: &std::path::Path) -> Option<ExrImage> {
     let pixels = file.width * file.height;
     let mut planes: Vec<Vec<f32>> = file.names.iter().map(|_| vec![0.0; pixels]).collect();
     let (width, height, names) = (file.width, file.height, file.names.clone());
-    file.decode(Dest::Planes(planes.iter_mut().map(|p| p.as_mut_slice()).collect()))?;
+    file.decode(Dest::Planes(
+        planes.iter_mut().map(|p| p.as_mut_slice()).collect(),
+    ))?;
     Some(ExrImage {
         width: width as u32,
         height: height as u32,
@@ -219,12 +221,7 @@ impl BlockFile {
                             } => {
                                 if let Some(slot) = slots[c] {
                                     let first = line * width * *stride + slot;
-                                    convert(
-                                        row,
-                                        channel.sample_type,
-                                        &mut data[first..],
-                                        *stride,
-                                    );
+                                    convert(row, channel.sample_type, &mut data[first..], *stride);
                                 }
                             }
                         }

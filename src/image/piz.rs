@@ -108,11 +108,7 @@ struct Code {
 
 /// The Huffman stream: a 20-byte header (smallest and largest symbol, table size, the
 /// stream's bit count), the packed code lengths, then the codes, most significant bit first.
-fn decode_huffman(
-    input: &[u8],
-    expected: usize,
-    out: &mut Vec<u16>,
-) -> Result<(), &'static str> {
+fn decode_huffman(input: &[u8], expected: usize, out: &mut Vec<u16>) -> Result<(), &'static str> {
     let mut at = Cursor { bytes: input };
     let lowest = at.u32()? as usize;
     let highest = at.u32()? as usize;

@@ -479,6 +479,16 @@ pub enum ShapeKind {
     /// Mitsuba's `cylinder`: the open tube x² + y² = 1, 0 ≤ z ≤ 1, no caps, normals
     /// outward (p0, p1 and radius are folded into `to_world`).
     Cylinder,
+    /// Mitsuba's `ellipsoids`: a PLY table of centres, log scales and quaternions, read
+    /// at bind time (src/geometry/ellipsoids.rs), each drawn at `extent` times its scales
+    /// (times `scale_factor`), met from outside only. `points_to_world` is the shape's own
+    /// to_world, which Mitsuba applies to the data (`Shape::to_world` as for curves).
+    Ellipsoids {
+        path: PathBuf,
+        scale_factor: f64,
+        extent: f64,
+        points_to_world: DMat4,
+    },
     /// A triangle mesh given inline (POV-Ray's triangle, mesh, mesh2; tessellated
     /// primitives), in local space. `normals` is empty or one per position.
     Mesh(InlineMesh),
@@ -502,6 +512,7 @@ impl ShapeKind {
             ShapeKind::Ply { .. } => "ply",
             ShapeKind::Serialized { .. } => "serialized",
             ShapeKind::Cylinder => "cylinder",
+            ShapeKind::Ellipsoids { .. } => "ellipsoids",
             ShapeKind::SdfGrid { .. } => "sdfgrid",
             ShapeKind::Curve { bspline: false, .. } => "linearcurve",
             ShapeKind::Curve { bspline: true, .. } => "bsplinecurve",

@@ -27,6 +27,7 @@ pub(crate) const PLUGINS: &[(&str, Reader<Object>)] = &[
     ("sdfgrid", |p, s| shape_object(p, s, "sdfgrid")),
     ("linearcurve", |p, s| shape_object(p, s, "linearcurve")),
     ("bsplinecurve", |p, s| shape_object(p, s, "bsplinecurve")),
+    ("ellipsoids", |p, s| shape_object(p, s, "ellipsoids")),
     ("shapegroup", |p, _| Ok(Object::ShapeGroup(shapegroup(p)?))),
     ("instance", |p, s| {
         Ok(Object::Instances(instance(p, s.node)?))
@@ -257,6 +258,71 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
             ShapeKind::Curve {
                 path,
                 bspline: ty == "bsplinecurve",
+                points_to_world,
+            }
+        }
+        "ellipsoids" => {
+            // Mitsuba 3.9.1's ellipsoids read filename (the tensors data, centers, scales
+            // and quaternions exist only in Python dictionaries), scale_factor, extent,
+            // extent_adaptive_clamping and to_world; flip_normals is not theirs.
+            if let Some(p) = props.find("flip_normals") {
+                return Err(
+                    Diagnostic::at(&p.span, "Mitsuba's ellipsoids have no flip_normals").with_hint(
+                        "an ellipsoid is met from outside only (its backfaces are culled)",
+                    ),
+                );
+            }
+            // Shape::sample_position is not implemented for ellipsoids in Mitsuba 3.9.1.
+            if let Some((Object::Emitter(Emitter::Area { .. }), p)) =
+                props.single_object("emitter")?
+            {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    "ellipsoids cannot carry an area emitter (Mitsuba 3.9.1 cannot sample points on them)",
+                )
+                .with_hint("light the ellipsoids with another emitter"));
+            }
+            reads.extend([
+                "filename",
+                "scale_factor",
+                "extent",
+                "extent_adaptive_clamping",
+            ]);
+            let positive = |name: &str, default: f64| -> Result<f64> {
+                match props.float(name)? {
+                    None => Ok(default),
+                    Some((v, _)) if v > 0.0 => Ok(v),
+                    Some((v, p)) => Err(Diagnostic::at(
+                        &p.value_span,
+                        format!("ellipsoids {name} {v} must be > 0"),
+                    )),
+                }
+            };
+            let scale_factor = positive("scale_factor", 1.0)?;
+            let extent = positive("extent", 3.0)?;
+            // Adaptive clamping changes only the per-ellipsoid "extent" attribute (for the
+            // volumetric-primitive integrators), never the surface the path tracer meets;
+            // without opacities Mitsuba switches it off with a warning.
+            props.boolean("extent_adaptive_clamping", false)?;
+            let Some((name, p)) = props.string("filename")? else {
+                return Err(Diagnostic::at(&node.span, "shape \"ellipsoids\" needs a filename")
+                    .with_hint("add <string name=\"filename\" value=\"ellipsoids.ply\"/> (a PLY table: x y z nx ny nz … scale_0 scale_1 scale_2 rot_0 rot_1 rot_2 rot_3)"));
+            };
+            let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
+                Diagnostic::at(
+                    &p.value_span,
+                    format!("ellipsoids file \"{name}\" not found"),
+                )
+                .with_hint(format!(
+                    "looked in {}, the scene's folder and the <path> folders",
+                    display_dir(&p.base_dir)
+                ))
+            })?;
+            let points_to_world = std::mem::replace(&mut to_world, DMat4::IDENTITY);
+            ShapeKind::Ellipsoids {
+                path,
+                scale_factor,
+                extent,
                 points_to_world,
             }
         }
@@ -598,6 +664,36 @@ impl Writer<'_> {
                         "sdfgrid with a rotating to_world (instances are written flattened): Mitsuba 3.9.1 warns that an sdfgrid's to_world should not rotate and asks for a shapegroup + instance instead".to_string(),
                     );
                 }
+            }
+            ShapeKind::Ellipsoids {
+                path,
+                scale_factor,
+                extent,
+                points_to_world,
+            } => {
+                let name = self.file_name(path, span)?;
+                self.line(&format!(
+                    "<string name=\"filename\" value=\"{}\"/>",
+                    esc(&name)
+                ));
+                if *scale_factor != 1.0 {
+                    self.line(&format!(
+                        "<float name=\"scale_factor\" value=\"{scale_factor}\"/>"
+                    ));
+                }
+                if *extent != 3.0 {
+                    self.line(&format!("<float name=\"extent\" value=\"{extent}\"/>"));
+                }
+                let m = s.to_world * *points_to_world;
+                if m != DMat4::IDENTITY {
+                    self.matrix("to_world", &m, span, "the ellipsoids' to_world")?;
+                }
+                if let Some(b) = &s.bsdf {
+                    super::bsdf::write(self, b, span)?;
+                }
+                self.shape_media_refs(&s.media);
+                self.close("shape");
+                return Ok(());
             }
             ShapeKind::Curve {
                 path,

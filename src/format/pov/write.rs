@@ -313,6 +313,13 @@ impl W {
                 )
                 .with_hint("leave the sdfgrid out, or convert it to a mesh first"));
             }
+            ShapeKind::Ellipsoids { .. } => {
+                return Err(Diagnostic::at(
+                    span,
+                    "Mitsuba's ellipsoids (a PLY table of ellipsoids) have no POV-Ray form in spektral's writer yet",
+                )
+                .with_hint("leave the ellipsoids out, or convert to Mitsuba XML"));
+            }
             ShapeKind::Curve { bspline, .. } => {
                 // POV-Ray's sphere_sweep (linear_spline, b_spline) is the counterpart, but
                 // spektral's POV reader does not read sphere sweeps back yet.

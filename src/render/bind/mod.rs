@@ -6,6 +6,7 @@
 mod bsdfs;
 mod camera;
 mod csg;
+mod ellipsoids;
 mod emitters;
 mod integrator;
 mod media;

@@ -285,6 +285,21 @@ fn geometry(
             files,
             prims,
         )?,
+        ir::ShapeKind::Ellipsoids {
+            path,
+            scale_factor,
+            extent,
+            points_to_world,
+        } => super::ellipsoids::push(
+            shape,
+            path,
+            *scale_factor,
+            *extent,
+            *points_to_world,
+            recentre * shape.to_world,
+            id,
+            prims,
+        )?,
         ir::ShapeKind::Implicit(imp) => prims.push(implicit_prim(shape, imp, id, recentre)?),
         ir::ShapeKind::Cylinder => prims.push(Primitive::Patch(Box::new(AffinePatch::new(
             PatchKind::Cylinder,
