@@ -169,6 +169,51 @@ fn add_emitter(emitters: &mut Vec<Emitter>, e: Emitter) -> Result<()> {
     Ok(())
 }
 
+/// Plugins of Mitsuba 3.9.1 that spektral does not read yet, by element and name, with
+/// what stands in the way (an unknown name that Mitsuba has gets this, not "unknown").
+const NOT_YET: &[(&str, &str, &str)] = &[
+    (
+        "bsdf",
+        "hair",
+        "its fibre scattering model (Chiang et al. 2016, with the curves' offset across the fibre) is not implemented",
+    ),
+    (
+        "bsdf",
+        "measured",
+        "RGL's tabulated .bsdf files (warped tensor data) are not read",
+    ),
+    (
+        "bsdf",
+        "measured_polarized",
+        "pBRDF tensor files are not read",
+    ),
+    (
+        "bsdf",
+        "circular",
+        "the circular polarizer is not implemented",
+    ),
+    (
+        "phase",
+        "sggx",
+        "SGGX microflake phase functions (and the six-channel volumes they read) are not implemented",
+    ),
+    (
+        "shape",
+        "ellipsoidsmesh",
+        "Mitsuba draws each ellipsoid as a tessellated shell, which spektral does not reproduce; `ellipsoids` reads the same table as exact ellipsoids",
+    ),
+    (
+        "emitter",
+        "sunsky",
+        "its sky radiance comes from Hosek and Wilkie's fitted coefficient datasets and Mitsuba's sun tables, which spektral does not ship",
+    ),
+    (
+        "emitter",
+        "timed_sunsky",
+        "its sky radiance comes from Hosek and Wilkie's fitted coefficient datasets and Mitsuba's sun tables, which spektral does not ship",
+    ),
+];
+
 impl<'d> Lowerer<'d> {
     fn scene(&mut self, root: &Node) -> Result<Scene> {
         check_attrs(root, &["version"])?;
@@ -404,10 +449,16 @@ impl<'d> Lowerer<'d> {
             } else {
                 format!("supported {tag} types: {}", supported.join(", "))
             };
-            return Err(
-                Diagnostic::at(&ty.span, format!("unknown {tag} type \"{}\"", ty.value))
-                    .with_hint(hint),
-            );
+            let message = match NOT_YET
+                .iter()
+                .find(|(t, name, _)| *t == tag && *name == ty.value)
+            {
+                Some((_, name, why)) => format!(
+                    "Mitsuba 3.9.1's {tag} \"{name}\" is not supported by spektral yet: {why}"
+                ),
+                None => format!("unknown {tag} type \"{}\"", ty.value),
+            };
+            return Err(Diagnostic::at(&ty.span, message).with_hint(hint));
         }
         let (props, weights) = self.props(node, format!("{tag} \"{}\"", ty.value))?;
         self.charge(1, &node.span)?;
