@@ -195,6 +195,7 @@ fn normalised(scene: &Scene) -> String {
         | ShapeKind::Ply { path, .. }
         | ShapeKind::Serialized { path, .. }
         | ShapeKind::SdfGrid { path, .. }
+        | ShapeKind::Ellipsoids { path, .. }
         | ShapeKind::Curve { path, .. } = &mut sh.kind
         {
             *path = path
