@@ -433,6 +433,10 @@ fn ir_sources() -> Vec<PathBuf> {
 /// Golden scenes that use what the POV writer refuses (an error naming it), and that error.
 const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ("media-camera.xml", "medium \"fog\" has no POV-Ray form"),
+    (
+        "ellipsoids.xml",
+        "ellipsoids (a PLY table of ellipsoids) have no POV-Ray form",
+    ),
     ("media-glass.xml", "medium \"ink\" has no POV-Ray form"),
     ("media-grid.xml", "medium \"smoke\" has no POV-Ray form"),
     ("media-phases.xml", "medium \"hg\" has no POV-Ray form"),
