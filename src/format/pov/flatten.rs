@@ -110,8 +110,10 @@ impl<'o> Lowerer<'o> {
             target,
         };
         let objects = std::mem::take(&mut self.objects);
+        // Objects without a texture of their own or from a union get the `#default` one.
+        let default = self.default.clone();
         for obj in &objects {
-            self.flatten(obj, DMat4::IDENTITY, None, None, &mut out)?;
+            self.flatten(obj, DMat4::IDENTITY, default.as_ref(), None, &mut out)?;
         }
         let mut sensor = sensor;
         sensor.medium = self.atmosphere.clone().map(Box::new);

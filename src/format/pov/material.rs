@@ -179,7 +179,8 @@ impl<'o> Lowerer<'o> {
     }
 
     pub(super) fn texture(&mut self, ctx: &Ctx, b: &Block, base: Option<Tex>) -> Result<Tex> {
-        let mut t = base.unwrap_or_default();
+        // A new texture starts as a copy of the `#default` one, as in POV-Ray.
+        let mut t = base.unwrap_or_else(|| self.default.clone().unwrap_or_default());
         if let Some(u) = self.block_base(ctx, b, "a texture", |v| match v {
             Value::Texture(u) => Some(u),
             _ => None,

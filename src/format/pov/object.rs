@@ -460,6 +460,12 @@ impl<'o> Lowerer<'o> {
         }))
     }
 
+    /// The texture a `pigment` or `finish` modifier starts from when the object has none:
+    /// the `#default` one so far, as in POV-Ray.
+    pub(super) fn default_texture(&self) -> Tex {
+        self.default.clone().unwrap_or_default()
+    }
+
     pub(super) fn bare(&self, kind: ObjKind, span: Span) -> Obj {
         Obj {
             kind,
@@ -947,13 +953,13 @@ impl<'o> Lowerer<'o> {
                 }
                 ("texture", PropValue::Block(b)) => obj.texture = Some(self.texture(ctx, b, None)?),
                 ("pigment", PropValue::Block(b)) => {
-                    let mut t = obj.texture.take().unwrap_or_default();
+                    let mut t = obj.texture.take().unwrap_or_else(|| self.default_texture());
                     let old = t.pigment.take();
                     t.pigment = Some(self.pigment(ctx, b, old)?);
                     obj.texture = Some(t);
                 }
                 ("finish", PropValue::Block(b)) => {
-                    let mut t = obj.texture.take().unwrap_or_default();
+                    let mut t = obj.texture.take().unwrap_or_else(|| self.default_texture());
                     let old = std::mem::take(&mut t.finish);
                     t.finish = self.finish(ctx, b, old)?;
                     obj.texture = Some(t);
