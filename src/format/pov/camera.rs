@@ -129,7 +129,7 @@ impl<'o> Lowerer<'o> {
     /// The camera in POV space after POV's fixed order (right, direction, angle, up, sky,
     /// location, look_at) and the camera's transforms: (location, direction, right, up,
     /// target for light intensities).
-    pub(super) fn camera_frame(&self, c: &CamVal) -> Result<(DVec3, DVec3, DVec3, DVec3, DVec3)> {
+    pub(super) fn camera_frame(&mut self, c: &CamVal) -> Result<(DVec3, DVec3, DVec3, DVec3, DVec3)> {
         let mut right = c.right;
         let mut up = c.up;
         let mut dir = c.direction;
@@ -152,13 +152,21 @@ impl<'o> Lowerer<'o> {
                 1.0
             };
             dir = d.normalize() * dir.length();
-            let r = c.sky.cross(dir);
+            let mut r = c.sky.cross(dir);
             if r.length() < 1e-12 * dir.length() * c.sky.length().max(1e-300) {
-                return Err(Diagnostic::at(
+                // POV-Ray keeps the right vector as given then (and says so).
+                self.warn(
                     &c.span,
-                    "the camera's sky is parallel to its view direction",
-                )
-                .with_hint("give a sky vector (e.g. sky z) that is not along location → look_at"));
+                    "the camera's sky is parallel to its view direction: the given right vector is kept, as POV-Ray does",
+                );
+                r = right * handed;
+                if r.cross(dir).length() < 1e-12 * r.length() * dir.length() {
+                    return Err(Diagnostic::at(
+                        &c.span,
+                        "the camera's sky and right are both parallel to its view direction",
+                    )
+                    .with_hint("give a sky vector (e.g. sky z) that is not along location → look_at"));
+                }
             }
             right = r.normalize() * right.length() * handed;
             up = dir.cross(right).normalize() * up.length() * handed;

@@ -107,7 +107,7 @@ pub(super) struct Lowerer<'o> {
 
 impl<'o> Lowerer<'o> {
     /// A lowerer with nothing declared or built yet.
-    fn new(opts: &'o PovOptions, colors_inc: bool, root: Span) -> Self {
+    pub(super) fn new(opts: &'o PovOptions, colors_inc: bool, root: Span) -> Self {
         Lowerer {
             opts,
             warnings: Vec::new(),

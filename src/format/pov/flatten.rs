@@ -219,6 +219,10 @@ impl<'o> Lowerer<'o> {
             let n = nm * DVec3::Z;
             let c = to_world.transform_point3(DVec3::ZERO);
             flip_normals = n.dot(out.camera - c) < 0.0;
+        } else if emitter.is_some() && camera_inside(&kind, &to_world, out.camera) {
+            // A glowing sphere or box around the camera (a sky made of an object): its
+            // light goes inward, where POV-Ray's two-sided glow is seen.
+            flip_normals = true;
         }
         out.shapes.push(ir::Shape {
             kind,
@@ -248,6 +252,16 @@ pub(super) struct Out {
     /// Camera location and look_at target, right-handed.
     pub(super) camera: DVec3,
     pub(super) target: DVec3,
+}
+
+/// Is `camera` inside a closed sphere or box (the IR's one-sided emitters face out)?
+fn camera_inside(kind: &ir::ShapeKind, to_world: &DMat4, camera: DVec3) -> bool {
+    let local = to_world.inverse().transform_point3(camera);
+    match kind {
+        ir::ShapeKind::Sphere => local.length() < 1.0,
+        ir::ShapeKind::Cube => local.abs().max_element() < 1.0,
+        _ => false,
+    }
 }
 
 /// Winds every triangle of an emitting open mesh to face the camera (area emitters are

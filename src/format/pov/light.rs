@@ -86,7 +86,28 @@ impl<'o> Lowerer<'o> {
             ("fade_power", PropValue::Expr(e)) => l.fade_power = Some(self.float(ctx, e)?),
             ("point_at", PropValue::Expr(e)) => l.point_at = self.vec3(ctx, e)?,
             ("radius" | "falloff" | "tightness", PropValue::Expr(e)) => {
-                let v = self.float(ctx, e)?;
+                let mut v = self.float(ctx, e)?;
+                if p.name != "tightness" && v.is_finite() && !(0.0..=90.0).contains(&v) {
+                    // POV-Ray uses these angles through their cosine: −90 is 90, and a cone
+                    // wider than a hemisphere is kept at the hemisphere (spektral's spot
+                    // cones end at 90°).
+                    let folded = v.to_radians().cos().clamp(-1.0, 1.0).acos().to_degrees();
+                    let at = self.span(ctx, e.pos);
+                    self.warn(
+                        &at,
+                        format!(
+                            "spotlight {} {v}° acts as {:.0}° in POV-Ray{}",
+                            p.name,
+                            folded,
+                            if folded > 90.0 {
+                                "; spektral's spot cone ends at 90°"
+                            } else {
+                                ""
+                            }
+                        ),
+                    );
+                    v = folded.min(90.0);
+                }
                 let ok = match p.name.as_str() {
                     "tightness" => v >= 0.0,
                     _ => (0.0..=90.0).contains(&v),

@@ -131,6 +131,7 @@ mod material;
 mod object;
 mod pigment;
 mod prism;
+mod probe;
 pub mod source;
 mod text;
 pub mod write;

@@ -13,6 +13,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// One loaded file.
+#[derive(Clone)]
 pub struct SrcFile {
     pub path: Arc<PathBuf>,
     pub text: Arc<str>,
@@ -22,7 +23,7 @@ pub struct SrcFile {
 }
 
 /// Every file read so far; positions are global offsets into their concatenation.
-#[derive(Default)]
+#[derive(Clone, Default)]
 pub struct Sources {
     pub files: Vec<SrcFile>,
     next_base: usize,

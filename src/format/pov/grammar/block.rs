@@ -206,6 +206,17 @@ impl Interp {
                 .chain(if transforms { TRANSFORM_PROPS } else { &[] })
                 .find(|(n, _)| *n == w)
                 .map(|(_, a)| *a);
+            // POV-Ray takes a fog's colour anywhere among its properties, with or
+            // without `color`: `fog { distance 200 Wheat*.5 }`.
+            if arg.is_none() && keyword == "fog" && self.starts_expr()? {
+                let value = PropValue::Expr(self.expr_node("in `fog`")?);
+                props.push(Prop {
+                    name: "color".into(),
+                    pos,
+                    value,
+                });
+                continue;
+            }
             let arg = match arg {
                 Some(a) => a,
                 None if is_reserved(&w) && !self.is_declared(&w) => Arg::Unsupported,

@@ -90,7 +90,13 @@ pub fn starts_expr_word(w: &str) -> bool {
         || FLOAT_CONSTANTS.contains(&w)
         || FUNCTIONS.contains(&w)
         || matches!(w, "x" | "y" | "z" | "t" | "u" | "v")
+        // A colour may start with its components: `pigment { red 1 green 0.5 }`.
+        || COLOUR_COMPONENTS.contains(&w)
 }
+
+/// The component keywords that begin a colour without `color` (not `filter`/`transmit`,
+/// which follow a value in `image_map` and elsewhere).
+const COLOUR_COMPONENTS: &[&str] = &["red", "green", "blue"];
 
 const FLOAT_CONSTANTS: &[&str] = &[
     "pi",
@@ -517,8 +523,15 @@ impl Interp {
                             ));
                         }
                     }
-                    // Commas between components are optional in POV-Ray: < -1 0 0 >.
-                    if self.eat_sym(',')? || (!self.peek_sym('>')? && self.starts_expr()?) {
+                    // Commas between components are optional in POV-Ray: < -1 0 0 >, and
+                    // one may end the list: <1, 0, 0,>.
+                    if self.eat_sym(',')? {
+                        if self.eat_sym('>')? {
+                            break;
+                        }
+                        continue;
+                    }
+                    if !self.peek_sym('>')? && self.starts_expr()? {
                         continue;
                     }
                     self.expect_sym('>', "or `,` in a vector")?;
@@ -572,6 +585,14 @@ impl Interp {
         }
         if COLOR_KWS.contains(&w) {
             return self.colour_rest(w, p);
+        }
+        if COLOUR_COMPONENTS.contains(&w) {
+            // `red 1 green 0.5` is `color red 1 green 0.5`.
+            self.unread(Token {
+                tok: Tok::Word(w.to_string()),
+                pos: p,
+            });
+            return self.colour_rest("color", p);
         }
         Ok(match w {
             "x" => Val::V(vec![1.0, 0.0, 0.0]),
@@ -753,7 +774,34 @@ impl Interp {
                 self.expect_sym(')', "to close defined()")?;
                 return Ok(Val::F(d as u8 as f64));
             }
-            "min_extent" | "max_extent" | "trace" | "inside" | "vturbulence" | "prod" | "sum" => {
+            "min_extent" | "max_extent" => {
+                self.expect_sym('(', &format!("after `{name}`"))?;
+                let ap = self.here()?;
+                let v = self.value()?;
+                self.expect_sym(')', &format!("to close {name}()"))?;
+                let Val::Decl {
+                    name: decl,
+                    kind: "object",
+                } = v
+                else {
+                    return Err(self.err(
+                        ap,
+                        format!("`{name}` takes a declared object, found a {}", v.kind()),
+                    ));
+                };
+                let main = self
+                    .src
+                    .files
+                    .first()
+                    .map_or_else(PathBuf::new, |f| f.path.to_path_buf());
+                let probe = self
+                    .probe
+                    .get_or_insert_with(|| Box::new(crate::format::pov::probe::Probe::new(main)));
+                let (lo, hi) = probe.bounding_box(&self.items, &self.src, &decl, ap)?;
+                let c = if name == "min_extent" { lo } else { hi };
+                return Ok(Val::V(vec![c.x, c.y, c.z]));
+            }
+            "trace" | "inside" | "vturbulence" | "prod" | "sum" => {
                 return Err(self
                     .err(
                         p,

@@ -120,6 +120,8 @@ pub struct Interp {
     memory_files: usize,
     /// `colors.inc` was included (used when it is not found on disk: built in).
     pub colors_inc: bool,
+    /// Lowers declared objects for `min_extent`/`max_extent` (made when first asked).
+    probe: Option<Box<super::probe::Probe>>,
 }
 
 impl Interp {
@@ -145,6 +147,7 @@ impl Interp {
             open_files: HashMap::new(),
             memory_files: 0,
             colors_inc: false,
+            probe: None,
         }
     }
 

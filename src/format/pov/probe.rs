@@ -1,0 +1,179 @@
+//! Parse-time questions about declared objects: `min_extent(O)` and `max_extent(O)`, the
+//! corners of an object's bounding box, which scenes use to place things (text centred
+//! on a block, a row of objects side by side) while the language still runs.
+//!
+//! The grammar evaluates as it reads, so the answer is needed before the scene is lowered.
+//! A probe keeps a second `Lowerer` beside the interpreter, fed the declarations emitted so
+//! far, and lowers the one object asked about exactly as the scene will be lowered (text
+//! laid out from its font, prisms swept, CSG regions built); the box is that of its IR
+//! shapes, mapped back into POV's left-handed space. Its warnings are dropped: the real
+//! lowering repeats them where the object is used.
+
+use super::PovOptions;
+use super::ast::{Item, Pos};
+use super::eval::{Ctx, Lowerer, Value};
+use super::flatten::Out;
+use super::source::Sources;
+use crate::diag::{Result, Span};
+use crate::ir;
+use glam::{DMat4, DVec3};
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// A probe's lowering stops at errors like the scene's (no construct is skipped).
+static PROBE_OPTIONS: PovOptions = PovOptions {
+    skip_unsupported: false,
+    library_paths: Vec::new(),
+};
+
+pub struct Probe {
+    lowerer: Lowerer<'static>,
+    /// How many of the interpreter's items the lowerer has seen.
+    fed: usize,
+    /// The sources as of the last question (rebuilt when a file was added since).
+    ctx: Option<(usize, Ctx)>,
+    /// Boxes asked for before, by declared name (a declaration never changes).
+    boxes: HashMap<String, (DVec3, DVec3)>,
+}
+
+impl Probe {
+    pub fn new(file: PathBuf) -> Probe {
+        let root = Span::new(Arc::new(file), 1, 1);
+        Probe {
+            lowerer: Lowerer::new(&PROBE_OPTIONS, false, root),
+            fed: 0,
+            ctx: None,
+            boxes: HashMap::new(),
+        }
+    }
+
+    /// The POV-space bounding box (min, max) of the object declared as `name`, lowered
+    /// from the declarations among `items`; `pos` locates errors.
+    pub fn bounding_box(
+        &mut self,
+        items: &[Item],
+        src: &Sources,
+        name: &str,
+        pos: Pos,
+    ) -> Result<(DVec3, DVec3)> {
+        if let Some(b) = self.boxes.get(name) {
+            return Ok(*b);
+        }
+        let ctx = match &self.ctx {
+            Some((n, c)) if *n == src.files.len() => c.clone(),
+            _ => {
+                let file = src
+                    .files
+                    .first()
+                    .map_or_else(|| Arc::new(PathBuf::new()), |f| f.path.clone());
+                let c = Ctx {
+                    file,
+                    src: Arc::new(src.clone()),
+                };
+                self.ctx = Some((src.files.len(), c.clone()));
+                c
+            }
+        };
+        for item in &items[self.fed.min(items.len())..] {
+            if let Item::Declare { .. } = item {
+                // A failed declaration is stored as failed and reported where it is used.
+                let _ = self.lowerer.item(&ctx, item);
+            }
+        }
+        self.fed = items.len();
+        self.lowerer.warnings.clear();
+        let obj = match self.lowerer.lookup(name) {
+            Some(Value::Object(o)) => o.clone(),
+            Some(Value::Failed(d)) => return Err((**d).clone()),
+            _ => {
+                return Err(ctx
+                    .src
+                    .err(pos, format!("`{name}` is not a declared object")));
+            }
+        };
+        let mut out = Out {
+            shapes: Vec::new(),
+            emitters: Vec::new(),
+            camera: DVec3::ZERO,
+            target: DVec3::Z,
+        };
+        self.lowerer
+            .flatten(&obj, DMat4::IDENTITY, None, None, &mut out)?;
+        self.lowerer.warnings.clear();
+        let mut lo = DVec3::splat(f64::INFINITY);
+        let mut hi = DVec3::splat(f64::NEG_INFINITY);
+        for s in &out.shapes {
+            let Some((a, b)) = shape_box(s) else {
+                return Err(ctx
+                    .src
+                    .err(pos, format!("the bounding box of `{name}` is not known to spektral"))
+                    .with_hint("min_extent and max_extent take objects made of spheres, boxes, cylinders, cones, tori, discs, meshes, text, prisms, lathes and their CSG"));
+            };
+            lo = lo.min(a);
+            hi = hi.max(b);
+        }
+        if out.shapes.is_empty() {
+            // POV-Ray's box of an object without geometry (a light) is empty at the origin.
+            lo = DVec3::ZERO;
+            hi = DVec3::ZERO;
+        }
+        // Back to POV's left-handed space: z negated.
+        let bx = (
+            DVec3::new(lo.x, lo.y, -hi.z),
+            DVec3::new(hi.x, hi.y, -lo.z),
+        );
+        self.boxes.insert(name.to_string(), bx);
+        Ok(bx)
+    }
+}
+
+/// A shape's world box (right-handed), from the corners of its local box or its vertices.
+fn shape_box(s: &ir::Shape) -> Option<(DVec3, DVec3)> {
+    kind_box(&s.kind, &s.to_world)
+}
+
+fn kind_box(kind: &ir::ShapeKind, m: &DMat4) -> Option<(DVec3, DVec3)> {
+    let corners = |lo: DVec3, hi: DVec3| {
+        let mut a = DVec3::splat(f64::INFINITY);
+        let mut b = DVec3::splat(f64::NEG_INFINITY);
+        for k in 0..8 {
+            let c = DVec3::new(
+                if k & 1 == 0 { lo.x } else { hi.x },
+                if k & 2 == 0 { lo.y } else { hi.y },
+                if k & 4 == 0 { lo.z } else { hi.z },
+            );
+            let w = m.transform_point3(c);
+            a = a.min(w);
+            b = b.max(w);
+        }
+        (a, b)
+    };
+    match kind {
+        ir::ShapeKind::Sphere | ir::ShapeKind::Cube => Some(corners(-DVec3::ONE, DVec3::ONE)),
+        ir::ShapeKind::Rectangle | ir::ShapeKind::Disk => Some(corners(
+            DVec3::new(-1.0, -1.0, 0.0),
+            DVec3::new(1.0, 1.0, 0.0),
+        )),
+        ir::ShapeKind::Cylinder => Some(corners(
+            DVec3::new(-1.0, -1.0, 0.0),
+            DVec3::new(1.0, 1.0, 1.0),
+        )),
+        ir::ShapeKind::Mesh(mesh) => {
+            if mesh.positions.is_empty() {
+                return None;
+            }
+            let mut a = DVec3::splat(f64::INFINITY);
+            let mut b = DVec3::splat(f64::NEG_INFINITY);
+            for &p in &mesh.positions {
+                let w = m.transform_point3(p);
+                a = a.min(w);
+                b = b.max(w);
+            }
+            Some((a, b))
+        }
+        // A piece of a CSG region lies on its member's surface: that surface's box holds it.
+        ir::ShapeKind::Csg(piece) => kind_box(&piece.surface, m),
+        _ => None,
+    }
+}
