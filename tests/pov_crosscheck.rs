@@ -854,3 +854,57 @@ fn patterns_match_povray() {
         failures.join("\n")
     );
 }
+
+/// `min_extent`/`max_extent` at parse time give POV-Ray's boxes: a scaled sphere, a
+/// rotated box, a union, text laid out from POV-Ray's own font, a blob and a clipped
+/// superellipsoid. POV-Ray prints its numbers with `#debug`; spektral must load a scene
+/// that checks its own against them.
+#[test]
+fn extents_match_povray() {
+    require_povray();
+    let dir = tmp_dir("extents");
+    let objects = r#"
+#declare O1 = sphere { <1, 2, 3>, 0.5 scale 2 }
+#declare O2 = box { <-1, -0.5, -0.25>, <1, 0.5, 0.25> rotate 30*y translate x }
+#declare O3 = union { object { O1 } object { O2 } translate -z }
+#declare O4 = text { ttf "timrom.ttf" "Hi!" 1, 0 rotate 30*y translate x }
+#declare O5 = blob { threshold 0.5 sphere { 0, 1, 1 } sphere { <1.5, 0, 0>, 0.75, 1 } scale 2 }
+#declare O6 = superellipsoid { <0.5, 0.5> clipped_by { box { -2, <2, 0.5, 2> } } }
+"#;
+    let mut pov = String::from(objects);
+    for k in 1..=6 {
+        pov += &format!(
+            "#debug concat(\"EXT{k} \", vstr(3, min_extent(O{k}), \" \", 0, 6), \" \", vstr(3, max_extent(O{k}), \" \", 0, 6), \"\\n\")\n"
+        );
+    }
+    pov += "camera { location -5*z look_at 0 }\n";
+    let file = dir.join("extents.pov");
+    std::fs::write(&file, &pov).unwrap();
+    let out = Command::new("povray")
+        .current_dir(&dir)
+        .args(["+Iextents.pov", "-Oextents.png", "+W8", "+H8", "-D", "-P"])
+        .output()
+        .expect(POVRAY_MISSING);
+    let text =
+        String::from_utf8_lossy(&out.stderr).into_owned() + &String::from_utf8_lossy(&out.stdout);
+    let mut check = String::from(objects);
+    for k in 1..=6 {
+        let line = text
+            .lines()
+            .find_map(|l| l.split(&format!("EXT{k} ")).nth(1))
+            .unwrap_or_else(|| panic!("POV-Ray printed no EXT{k}:\n{text}"));
+        let n: Vec<f64> = line
+            .split_whitespace()
+            .take(6)
+            .map(|s| s.parse().unwrap())
+            .collect();
+        assert_eq!(n.len(), 6, "{line}");
+        check += &format!(
+            "#if (vlength(min_extent(O{k}) - <{}, {}, {}>) > 1e-4 | vlength(max_extent(O{k}) - <{}, {}, {}>) > 1e-4)\n  #error concat(\"O{k}: \", vstr(3, min_extent(O{k}), \", \", 0, 6), \" \", vstr(3, max_extent(O{k}), \", \", 0, 6), \" (POV-Ray: {line})\")\n#end\n",
+            n[0], n[1], n[2], n[3], n[4], n[5]
+        );
+    }
+    check += "camera { location -5*z look_at 0 }\n";
+    spektral::format::pov::load_str(&check, &file, &[])
+        .unwrap_or_else(|d| panic!("spektral's extents differ from POV-Ray's: {d}"));
+}

@@ -705,3 +705,58 @@ fn patterns_round_trip_through_the_pov_writer() {
         }
     }
 }
+
+/// Forms POV-Ray accepts that spektral once refused, each checked by what it lowers to.
+#[test]
+fn language_forms_povray_accepts() {
+    let load = |text: &str| {
+        load_str(text, Path::new("forms.pov"), &[]).unwrap_or_else(|d| panic!("{text}: {d}"))
+    };
+    const CAM: &str = "camera { location -5*z look_at 0 }\n";
+    // A trailing comma in a vector; a colour given by its components without `color`.
+    assert_eq!(v("<0.2, 0.1, 0.5,>"), vec![0.2, 0.1, 0.5]);
+    assert_eq!(v("red 1 green 0.5"), vec![1.0, 0.5, 0.0, 0.0, 0.0]);
+    let s = load(&format!(
+        "{CAM}sphere {{ 0, 1 pigment {{ red 0.75 green 0.5 blue 0.25 }} finish {{ diffuse 1 }} }}"
+    ));
+    let ir::Bsdf::TwoSided { front, .. } = s.shapes[0].bsdf.as_ref().unwrap() else {
+        panic!("{:?}", s.shapes[0].bsdf)
+    };
+    assert!(
+        format!("{front:?}").contains("0.75, 0.5, 0.25"),
+        "{front:?}"
+    );
+    // A fog's colour among its properties, without `color`.
+    let s = load(&format!(
+        "{CAM}#declare Wheat = rgb <0.96, 0.87, 0.7>; fog {{ distance 200 Wheat*.5 }} sphere {{ 0, 1 pigment {{ rgb 1 }} }}"
+    ));
+    assert!(s.sensor.medium.is_some());
+    // `#default`'s finish reaches objects that only give a pigment (ambient 1: a glow).
+    let s = load(&format!(
+        "{CAM}#default {{ finish {{ ambient 1 diffuse 0 }} }} sphere {{ 0, 1 pigment {{ rgb 1 }} }}"
+    ));
+    assert!(s.shapes[0].emitter.is_some());
+    let s = load(&format!("{CAM}sphere {{ 0, 1 pigment {{ rgb 1 }} }}"));
+    assert!(s.shapes[0].emitter.is_none());
+    // A glowing sphere around the camera (a sky made of an object) glows inward.
+    let s = load(&format!(
+        "{CAM}sphere {{ 0, 100 pigment {{ rgb 1 }} finish {{ emission 1 }} }} sphere {{ 0, 1 pigment {{ rgb 1 }} finish {{ emission 1 }} }}"
+    ));
+    assert!(s.shapes[0].flip_normals && !s.shapes[1].flip_normals);
+    // A sky along the view keeps the given right vector, as POV-Ray does: looking down
+    // with the default right (x), the image's right is +x.
+    let s = load("camera { location 6*y look_at 0 } sphere { 0, 1 pigment { rgb 1 } }");
+    let left = s.sensor.to_world.col(0).truncate().normalize();
+    assert!(
+        (left - DVec3::new(-1.0, 0.0, 0.0)).length() < 1e-9,
+        "{left}"
+    );
+    // Spotlight angles act through their cosine: falloff −90 is 90.
+    let a = load(&format!(
+        "{CAM}light_source {{ 0, 1 spotlight point_at z radius 30 falloff -90 }} sphere {{ 0, 1 pigment {{ rgb 1 }} }}"
+    ));
+    let b = load(&format!(
+        "{CAM}light_source {{ 0, 1 spotlight point_at z radius 30 falloff 90 }} sphere {{ 0, 1 pigment {{ rgb 1 }} }}"
+    ));
+    assert_eq!(format!("{:?}", a.emitters), format!("{:?}", b.emitters));
+}

@@ -129,7 +129,10 @@ impl<'o> Lowerer<'o> {
     /// The camera in POV space after POV's fixed order (right, direction, angle, up, sky,
     /// location, look_at) and the camera's transforms: (location, direction, right, up,
     /// target for light intensities).
-    pub(super) fn camera_frame(&mut self, c: &CamVal) -> Result<(DVec3, DVec3, DVec3, DVec3, DVec3)> {
+    pub(super) fn camera_frame(
+        &mut self,
+        c: &CamVal,
+    ) -> Result<(DVec3, DVec3, DVec3, DVec3, DVec3)> {
         let mut right = c.right;
         let mut up = c.up;
         let mut dir = c.direction;
@@ -165,7 +168,9 @@ impl<'o> Lowerer<'o> {
                         &c.span,
                         "the camera's sky and right are both parallel to its view direction",
                     )
-                    .with_hint("give a sky vector (e.g. sky z) that is not along location → look_at"));
+                    .with_hint(
+                        "give a sky vector (e.g. sky z) that is not along location → look_at",
+                    ));
                 }
             }
             right = r.normalize() * right.length() * handed;

@@ -113,16 +113,13 @@ impl Probe {
             lo = lo.min(a);
             hi = hi.max(b);
         }
-        if out.shapes.is_empty() {
-            // POV-Ray's box of an object without geometry (a light) is empty at the origin.
+        if !(lo.is_finite() && hi.is_finite()) {
+            // An object without geometry (a light, the text " "): an empty box at the origin.
             lo = DVec3::ZERO;
             hi = DVec3::ZERO;
         }
         // Back to POV's left-handed space: z negated.
-        let bx = (
-            DVec3::new(lo.x, lo.y, -hi.z),
-            DVec3::new(hi.x, hi.y, -lo.z),
-        );
+        let bx = (DVec3::new(lo.x, lo.y, -hi.z), DVec3::new(hi.x, hi.y, -lo.z));
         self.boxes.insert(name.to_string(), bx);
         Ok(bx)
     }
@@ -133,36 +130,39 @@ fn shape_box(s: &ir::Shape) -> Option<(DVec3, DVec3)> {
     kind_box(&s.kind, &s.to_world)
 }
 
+/// The box of a local box's corners under `m`.
+fn corners(m: &DMat4, lo: DVec3, hi: DVec3) -> (DVec3, DVec3) {
+    let mut a = DVec3::splat(f64::INFINITY);
+    let mut b = DVec3::splat(f64::NEG_INFINITY);
+    for k in 0..8 {
+        let c = DVec3::new(
+            if k & 1 == 0 { lo.x } else { hi.x },
+            if k & 2 == 0 { lo.y } else { hi.y },
+            if k & 4 == 0 { lo.z } else { hi.z },
+        );
+        let w = m.transform_point3(c);
+        a = a.min(w);
+        b = b.max(w);
+    }
+    (a, b)
+}
+
+/// `None`: no finite box is known (an unclipped polynomial, a half-space).
 fn kind_box(kind: &ir::ShapeKind, m: &DMat4) -> Option<(DVec3, DVec3)> {
-    let corners = |lo: DVec3, hi: DVec3| {
-        let mut a = DVec3::splat(f64::INFINITY);
-        let mut b = DVec3::splat(f64::NEG_INFINITY);
-        for k in 0..8 {
-            let c = DVec3::new(
-                if k & 1 == 0 { lo.x } else { hi.x },
-                if k & 2 == 0 { lo.y } else { hi.y },
-                if k & 4 == 0 { lo.z } else { hi.z },
-            );
-            let w = m.transform_point3(c);
-            a = a.min(w);
-            b = b.max(w);
-        }
-        (a, b)
-    };
+    let unit = (-DVec3::ONE, DVec3::ONE);
     match kind {
-        ir::ShapeKind::Sphere | ir::ShapeKind::Cube => Some(corners(-DVec3::ONE, DVec3::ONE)),
+        ir::ShapeKind::Sphere | ir::ShapeKind::Cube => Some(corners(m, unit.0, unit.1)),
         ir::ShapeKind::Rectangle | ir::ShapeKind::Disk => Some(corners(
+            m,
             DVec3::new(-1.0, -1.0, 0.0),
             DVec3::new(1.0, 1.0, 0.0),
         )),
         ir::ShapeKind::Cylinder => Some(corners(
+            m,
             DVec3::new(-1.0, -1.0, 0.0),
             DVec3::new(1.0, 1.0, 1.0),
         )),
         ir::ShapeKind::Mesh(mesh) => {
-            if mesh.positions.is_empty() {
-                return None;
-            }
             let mut a = DVec3::splat(f64::INFINITY);
             let mut b = DVec3::splat(f64::NEG_INFINITY);
             for &p in &mesh.positions {
@@ -170,7 +170,49 @@ fn kind_box(kind: &ir::ShapeKind, m: &DMat4) -> Option<(DVec3, DVec3)> {
                 a = a.min(w);
                 b = b.max(w);
             }
+            // A mesh without triangles (the text " ") adds nothing.
             Some((a, b))
+        }
+        ir::ShapeKind::Implicit(imp) => {
+            // The surface's own bound, as POV-Ray's (which `clipped_by` does not shrink;
+            // its superellipsoid box is 1e-4 larger than the unit cube); an unbounded
+            // polynomial is bounded by its spheres and boxes.
+            let bx = match &imp.surface {
+                ir::ImplicitSurface::Superellipsoid { .. } => {
+                    let r = DVec3::splat(1.0 + 1e-4);
+                    Some(corners(m, -r, r))
+                }
+                ir::ImplicitSurface::Blob { components, .. } => {
+                    let mut a = DVec3::splat(f64::INFINITY);
+                    let mut b = DVec3::splat(f64::NEG_INFINITY);
+                    for c in components {
+                        let (lo, hi) = corners(
+                            &(*m * c.to_unit.inverse()),
+                            DVec3::new(-1.0, -1.0, -1.0),
+                            DVec3::new(1.0, 1.0, c.length + 1.0),
+                        );
+                        a = a.min(lo);
+                        b = b.max(hi);
+                    }
+                    Some((a, b))
+                }
+                ir::ImplicitSurface::Polynomial { .. } => None,
+            };
+            if bx.is_some() {
+                return bx;
+            }
+            let mut bx: Option<(DVec3, DVec3)> = None;
+            for c in &imp.clips {
+                if c.kind == ir::ClipKind::HalfSpace {
+                    continue;
+                }
+                let (lo, hi) = corners(&(*m * c.to_clip.inverse()), unit.0, unit.1);
+                bx = Some(match bx {
+                    Some((a, b)) => (a.max(lo), b.min(hi)),
+                    None => (lo, hi),
+                });
+            }
+            bx
         }
         // A piece of a CSG region lies on its member's surface: that surface's box holds it.
         ir::ShapeKind::Csg(piece) => kind_box(&piece.surface, m),
