@@ -196,7 +196,7 @@ fn subset(all: &[PathBuf]) -> Vec<PathBuf> {
 }
 
 /// How many of the subset rendered when this number was last raised; it may only go up.
-const RENDER_FLOOR: usize = 12;
+const RENDER_FLOOR: usize = 14;
 
 #[test]
 fn pov_examples_subset() {

@@ -23,7 +23,9 @@
 //!   lathe and sor as meshes of revolution; `bicubic`: bicubic_patch as a mesh;
 //! - `flatten`: transforms, and the object tree → the IR's shapes and emitters; `csg`:
 //!   difference, intersection, merge, inverse and clipped_by → CSG regions and their pieces;
-//! - `convention`: the POV ↔ physical conventions below that reader and writer share.
+//! - `convention`: the POV ↔ physical conventions below that reader and writer share;
+//! - `probe`: `min_extent`/`max_extent` while the language runs, from the declared object
+//!   lowered as the scene will be.
 //!
 //! Writing (`write`, entry point [`to_pov`]) inverts the reader: `write` holds the scene,
 //! shapes and meshes, and `camera`, `light`, `material` and `fluorescent` write their own
