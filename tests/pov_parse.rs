@@ -760,3 +760,16 @@ fn language_forms_povray_accepts() {
     ));
     assert_eq!(format!("{:?}", a.emitters), format!("{:?}", b.emitters));
 }
+
+/// Array initialisers take values without commas between them, as POV-Ray does.
+#[test]
+fn array_values_without_commas() {
+    let s = load_str(
+        "#declare A = array[4] { \"a\" \"bc\", \"d\" \"e\" }\n#declare B = array[3] { <1, 2> <3, 4>, <5, 6> }\n\
+         #if (strlen(A[1]) != 2 | B[1].x != 3 | B[2].y != 6) #error \"wrong values\" #end\n\
+         camera { location -5*z look_at 0 } sphere { 0, 1 pigment { rgb 1 } }",
+        Path::new("arrays.pov"),
+        &[],
+    );
+    assert!(s.is_ok(), "{}", s.unwrap_err());
+}

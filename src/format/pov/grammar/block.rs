@@ -688,7 +688,14 @@ impl Interp {
                     }
                 }
             }
-            if !self.eat_sym(',')? {
+            if self.eat_sym(',')? {
+                continue;
+            }
+            // POV-Ray takes values without commas between them too: { "a" "b" <1, 2> <3, 4> }.
+            let next_value = self.peek_sym('{')?
+                || self.starts_expr()?
+                || matches!(self.peek_word()?, Some(w) if matches!(self.lookup(&w), Some(Val::Decl { .. })));
+            if !next_value {
                 self.expect_sym('}', "or `,` in the array's values")?;
                 return Ok(());
             }
