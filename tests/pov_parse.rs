@@ -773,3 +773,17 @@ fn array_values_without_commas() {
     );
     assert!(s.is_ok(), "{}", s.unwrap_err());
 }
+
+/// A directive's condition inside a prism's list of points compares with `<`.
+#[test]
+fn directive_condition_inside_a_point_list() {
+    let s = load_str(
+        "camera { location -5*z look_at 0 }\n\
+         prism { linear_sweep linear_spline 0, 1, 4,\n\
+           #declare J = 0; #while (J<4) <cos(J*pi/2), sin(J*pi/2)> #declare J = J + 1; #end\n\
+           pigment { rgb 1 } }",
+        Path::new("prism-while.pov"),
+        &[],
+    );
+    assert!(s.is_ok(), "{}", s.unwrap_err());
+}

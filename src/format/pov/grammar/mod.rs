@@ -607,7 +607,11 @@ impl Interp {
             &format!("after {what} (the condition is written in parentheses)"),
         )?;
         let p = self.here()?;
-        let v = self.float_expr()?;
+        // A directive inside a list of points (`prism { … #while (J<24) … }`): `<` compares.
+        let no_less = std::mem::replace(&mut self.no_less, false);
+        let v = self.float_expr();
+        self.no_less = no_less;
+        let v = v?;
         self.expect_sym(')', &format!("to close the condition of {what}"))?;
         if !v.is_finite() {
             return Err(self.err(p, format!("the condition of {what} is not a finite number")));
