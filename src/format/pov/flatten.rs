@@ -110,8 +110,10 @@ impl<'o> Lowerer<'o> {
             target,
         };
         let objects = std::mem::take(&mut self.objects);
+        // Objects without a texture of their own or from a union get the `#default` one.
+        let default = self.default.clone();
         for obj in &objects {
-            self.flatten(obj, DMat4::IDENTITY, None, None, &mut out)?;
+            self.flatten(obj, DMat4::IDENTITY, default.as_ref(), None, &mut out)?;
         }
         let mut sensor = sensor;
         sensor.medium = self.atmosphere.clone().map(Box::new);
@@ -219,6 +221,10 @@ impl<'o> Lowerer<'o> {
             let n = nm * DVec3::Z;
             let c = to_world.transform_point3(DVec3::ZERO);
             flip_normals = n.dot(out.camera - c) < 0.0;
+        } else if emitter.is_some() && camera_inside(&kind, &to_world, out.camera) {
+            // A glowing sphere or box around the camera (a sky made of an object): its
+            // light goes inward, where POV-Ray's two-sided glow is seen.
+            flip_normals = true;
         }
         out.shapes.push(ir::Shape {
             kind,
@@ -248,6 +254,16 @@ pub(super) struct Out {
     /// Camera location and look_at target, right-handed.
     pub(super) camera: DVec3,
     pub(super) target: DVec3,
+}
+
+/// Is `camera` inside a closed sphere or box (the IR's one-sided emitters face out)?
+fn camera_inside(kind: &ir::ShapeKind, to_world: &DMat4, camera: DVec3) -> bool {
+    let local = to_world.inverse().transform_point3(camera);
+    match kind {
+        ir::ShapeKind::Sphere => local.length() < 1.0,
+        ir::ShapeKind::Cube => local.abs().max_element() < 1.0,
+        _ => false,
+    }
 }
 
 /// Winds every triangle of an emitting open mesh to face the camera (area emitters are

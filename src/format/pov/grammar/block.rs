@@ -209,6 +209,17 @@ impl Interp {
                 .chain(if transforms { TRANSFORM_PROPS } else { &[] })
                 .find(|(n, _)| *n == w)
                 .map(|(_, a)| *a);
+            // POV-Ray takes a fog's colour anywhere among its properties, with or
+            // without `color`: `fog { distance 200 Wheat*.5 }`.
+            if arg.is_none() && keyword == "fog" && self.starts_expr()? {
+                let value = PropValue::Expr(self.expr_node("in `fog`")?);
+                props.push(Prop {
+                    name: "color".into(),
+                    pos,
+                    value,
+                });
+                continue;
+            }
             let arg = match arg {
                 Some(a) => a,
                 None if is_reserved(&w) && !self.is_declared(&w) => Arg::Unsupported,
@@ -718,7 +729,14 @@ impl Interp {
                     }
                 }
             }
-            if !self.eat_sym(',')? {
+            if self.eat_sym(',')? {
+                continue;
+            }
+            // POV-Ray takes values without commas between them too: { "a" "b" <1, 2> <3, 4> }.
+            let next_value = self.peek_sym('{')?
+                || self.starts_expr()?
+                || matches!(self.peek_word()?, Some(w) if matches!(self.lookup(&w), Some(Val::Decl { .. })));
+            if !next_value {
                 self.expect_sym('}', "or `,` in the array's values")?;
                 return Ok(());
             }

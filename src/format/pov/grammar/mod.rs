@@ -121,6 +121,8 @@ pub struct Interp {
     memory_files: usize,
     /// `colors.inc` was included (used when it is not found on disk: built in).
     pub colors_inc: bool,
+    /// Lowers declared objects for `min_extent`/`max_extent` (made when first asked).
+    probe: Option<Box<super::probe::Probe>>,
 }
 
 impl Interp {
@@ -146,6 +148,7 @@ impl Interp {
             open_files: HashMap::new(),
             memory_files: 0,
             colors_inc: false,
+            probe: None,
         }
     }
 
@@ -605,7 +608,11 @@ impl Interp {
             &format!("after {what} (the condition is written in parentheses)"),
         )?;
         let p = self.here()?;
-        let v = self.float_expr()?;
+        // A directive inside a list of points (`prism { … #while (J<24) … }`): `<` compares.
+        let no_less = std::mem::replace(&mut self.no_less, false);
+        let v = self.float_expr();
+        self.no_less = no_less;
+        let v = v?;
         self.expect_sym(')', &format!("to close the condition of {what}"))?;
         if !v.is_finite() {
             return Err(self.err(p, format!("the condition of {what} is not a finite number")));
