@@ -196,7 +196,10 @@ fn kind_box(kind: &ir::ShapeKind, m: &DMat4) -> Option<(DVec3, DVec3)> {
                     }
                     Some((a, b))
                 }
-                ir::ImplicitSurface::Polynomial { .. } => None,
+                // An isosurface's container is among its clips: the box comes from them.
+                ir::ImplicitSurface::Polynomial { .. } | ir::ImplicitSurface::Function { .. } => {
+                    None
+                }
             };
             if bx.is_some() {
                 return bx;
