@@ -6,6 +6,7 @@
 //!     cargo bench --profile dev --bench target_error -- --quick      # 4 golden scenes
 //!     cargo bench --profile dev --bench target_error -- --suite DIR  # suite checkout
 //!     cargo bench --profile dev --bench target_error -- --scenes a,b # these golden scenes
+//!     ... -- --repeats 3    # each mode 3 times in turn, the median CPU time kept
 //!
 //! For every golden scene (scenes/golden, references in reference/: 32 Mitsuba renders of
 //! 64 spp, 2048 spp in all) and each target — relMSE 0.01 and 0.004 (design §5, on the
@@ -129,8 +130,22 @@ fn run(
     }
 }
 
-/// User + system CPU time of this process, all threads (Linux /proc, 10 ms ticks).
+/// CPU time of this process's threads (Linux: the nanosecond run times of
+/// /proc/self/task/*/schedstat; the render's worker pool outlives a render, so its threads
+/// are all counted), or user + system time in 10 ms ticks from /proc/self/stat.
 fn process_cpu_seconds() -> f64 {
+    if let Ok(tasks) = std::fs::read_dir("/proc/self/task") {
+        let ns: Option<u64> = tasks
+            .map(|t| {
+                let t = t.ok()?;
+                let stat = std::fs::read_to_string(t.path().join("schedstat")).ok()?;
+                stat.split_whitespace().next()?.parse::<u64>().ok()
+            })
+            .sum();
+        if let Some(ns) = ns {
+            return ns as f64 * 1e-9;
+        }
+    }
     let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else {
         return f64::NAN;
     };
@@ -241,6 +256,9 @@ fn main() {
         Some(h) => panic!("--halves {h}: pixels, wavelengths or both"),
     };
     let golden = !args.iter().any(|a| a == "--no-golden");
+    // `--repeats N`: each mode rendered N times, the run of median CPU time kept.
+    let repeats: usize =
+        value_of("--repeats").map_or(1, |v| v.parse().expect("--repeats: a count"));
     let suite_seconds: f64 = value_of("--suite-seconds").map_or(SUITE_SECONDS, |v| {
         v.parse().expect("--suite-seconds: a number")
     });
@@ -303,13 +321,9 @@ fn main() {
                 value: target,
             };
             // Alternately first, so a change in the machine's load falls on both.
-            let (u, a) = if first_uniform {
-                let u = run(&world, format, t, None, seed, None);
-                (u, run(&world, format, t, Some(halves), seed, None))
-            } else {
-                let a = run(&world, format, t, Some(halves), seed, None);
-                (run(&world, format, t, None, seed, None), a)
-            };
+            let (u, a) = paired(repeats, first_uniform, |adaptive| {
+                run(&world, format, t, adaptive.then_some(halves), seed, None)
+            });
             let (mu, ma) = (measure(&u), measure(&a));
             eprintln!(
                 "{:24} {} {target}: uniform {:.2} s ({:.2} CPU s) {:.0} spp work {:.3e} measured {mu:.3e}{}; adaptive {:.2} s ({:.2} CPU s) {:.0} spp work {:.3e} measured {ma:.3e}{}",
@@ -457,6 +471,7 @@ fn main() {
             halves,
             suite_seconds,
             &suite_only,
+            repeats,
         )
     };
     for &v in &suite_targets {
@@ -514,6 +529,24 @@ fn main() {
     println!("{md}");
 }
 
+/// `repeats` renders of each mode, uniform and adaptive taking turns (uniform first when
+/// `uniform_first`), each mode's run of median CPU time kept (a render to a target does
+/// the same samples every time: only its time varies).
+fn paired(repeats: usize, uniform_first: bool, go: impl Fn(bool) -> Run) -> (Run, Run) {
+    let (mut us, mut as_) = (Vec::new(), Vec::new());
+    for _ in 0..repeats.max(1) {
+        for adaptive in [!uniform_first, uniform_first] {
+            let r = go(adaptive);
+            if adaptive { as_.push(r) } else { us.push(r) }
+        }
+    }
+    let median = |mut v: Vec<Run>| {
+        v.sort_by(|a, b| a.cpu.total_cmp(&b.cpu));
+        v.swap_remove(v.len() / 2)
+    };
+    (median(us), median(as_))
+}
+
 /// A suite render's time limit: a run that meets it is marked "(deadline)".
 const SUITE_SECONDS: f64 = 6.0;
 
@@ -525,6 +558,7 @@ fn suite_runs(
     halves: Halves,
     seconds: f64,
     only: &[String],
+    repeats: usize,
 ) -> Vec<(String, f64, Run, Run)> {
     let Ok(scenes) = spektral::suite::discover(dir, &[]) else {
         eprintln!("no suite at {}: skipped", dir.display());
@@ -550,14 +584,16 @@ fn suite_runs(
                 metric: Metric::DeltaE2000,
                 value,
             };
-            let go = |adaptive| run(&world, format, target, adaptive, 9000, Some(seconds));
-            let (u, a) = if (k + t) % 2 == 0 {
-                let u = go(None);
-                (u, go(Some(halves)))
-            } else {
-                let a = go(Some(halves));
-                (go(None), a)
-            };
+            let (u, a) = paired(repeats, (k + t) % 2 == 0, |adaptive| {
+                run(
+                    &world,
+                    format,
+                    target,
+                    adaptive.then_some(halves),
+                    9000,
+                    Some(seconds),
+                )
+            });
             eprintln!(
                 "suite {:40} ΔE {value}: uniform {:.2} s ({:.2} CPU s) {:.0} spp work {:.3e}{}; adaptive {:.2} s ({:.2} CPU s) {:.0} spp work {:.3e}{}",
                 s.name,

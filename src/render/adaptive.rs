@@ -365,6 +365,9 @@ impl<'a> Controller<'a> {
         }
         let c0 = (b.batch_spp / 4).max(1);
         let counts: Vec<u32> = (0..LEVELS).map(|l| c0 << l).collect();
+        if !tracker.allotment_pays(b.batch_spp, &counts) {
+            return Some(uniform(end, densities));
+        }
         let film_levels = tracker.allot(b.batch_spp, &counts);
         let border = self.grid.border;
         let (gw, gh) = (w + 2 * border, h + 2 * border);
@@ -391,7 +394,9 @@ impl<'a> Controller<'a> {
 /// The memory a budget render's [`Tracker`] and allotment take per pixel (RGB mean and
 /// co-moments, Σ 1/m, the sample count, the cost sums, and the allotment's per-pixel
 /// errors and levels).
-pub const TRACKER_BYTES_PER_PIXEL: u64 = 3 * 8 + 6 * 8 + 8 + 4 + 2 * 8 + 3 * 8 + 2;
+pub const TRACKER_BYTES_PER_PIXEL: u64 = 3 * 8 + 6 * 8 + 8 + 4 + 2 * 8 + 3 * 8 + 2
+    // the even half's statistics, the odd half's derived from them, the cached ΔE².
+    + 2 * (3 * 8 + 6 * 8 + 8) + 8;
 
 /// The random dimensions each film pixel of a render tile drew in one batch, and its
 /// samples (border pixels outside the film are left out).
@@ -442,7 +447,6 @@ pub(super) struct Tracker {
     height: u32,
     format: PixelFormat,
     target: Option<Target>,
-    min_batches: u32,
     start: Instant,
     batches: u32,
     rgb_mean: Vec<[f64; 3]>,
@@ -451,8 +455,15 @@ pub(super) struct Tracker {
     /// Σ over batches of 1 / (the pixel's sample count): with the per-sample variance σ²,
     /// the variance of the mean of K batches is σ²·Σ(1/m)/K².
     inverse_counts: Vec<f64>,
+    /// The same statistics of the even-numbered batches alone (the odd ones' follow from
+    /// both): two independent halves, to test whether an allotment pays.
+    even: Moments,
+    /// Each pixel's expected squared ΔE2000 at a batch count (from the last check), so
+    /// the allotment after it does not compute it again.
+    delta_e2_at: Option<(u32, Vec<f64>)>,
     samples: Vec<u32>,
-    last_check: u32,
+    /// The batch count of the next error check.
+    next_check: u32,
     history: Vec<Checkpoint>,
     progress: Option<indicatif::ProgressBar>,
     /// Per render tile, its colour signal per wavelength bin over the batches so far
@@ -478,14 +489,15 @@ impl Tracker {
             height,
             format,
             target: budget.target,
-            min_batches: budget.min_batches.max(2),
             start: Instant::now(),
             batches: 0,
             rgb_mean: vec![[0.0; 3]; n],
             rgb_comoment: vec![[0.0; 6]; n],
             inverse_counts: vec![0.0; n],
+            even: Moments::new(n),
+            delta_e2_at: None,
             samples: vec![0; n],
-            last_check: 0,
+            next_check: budget.min_batches.max(2),
             history: Vec::new(),
             progress,
             energy: budget
@@ -551,43 +563,27 @@ impl Tracker {
         film: &FilmImage,
         segment: &Segment,
     ) -> bool {
-        self.batches += 1;
-        let k = self.batches as f64;
-        for y in 0..self.height {
-            for x in 0..self.width {
-                let i = (y * self.width + x) as usize;
-                let m = segment.count(b, x, y);
-                self.samples[i] = self.samples[i].saturating_add(m);
-                self.inverse_counts[i] += 1.0 / m as f64;
-                let v = batch.pixel(i);
-                let rgb = crate::spectral::color::xyz_to_linear_srgb([v[0], v[1], v[2]])
-                    .map(|c| c as f64);
-                let mean = &mut self.rgb_mean[i];
-                let d = [rgb[0] - mean[0], rgb[1] - mean[1], rgb[2] - mean[2]];
-                for c in 0..3 {
-                    mean[c] += d[c] / k;
-                }
-                let e = [rgb[0] - mean[0], rgb[1] - mean[1], rgb[2] - mean[2]];
-                let cm = &mut self.rgb_comoment[i];
-                cm[0] += d[0] * e[0];
-                cm[1] += d[1] * e[1];
-                cm[2] += d[2] * e[2];
-                cm[3] += d[0] * e[1];
-                cm[4] += d[0] * e[2];
-                cm[5] += d[1] * e[2];
-            }
-        }
+        let width = self.width;
+        self.add_values(|i| {
+            let (x, y) = (i as u32 % width, i as u32 / width);
+            let v = batch.pixel(i);
+            let rgb =
+                crate::spectral::color::xyz_to_linear_srgb([v[0], v[1], v[2]]).map(|c| c as f64);
+            (rgb, segment.count(b, x, y))
+        });
         let n = self.batches;
-        // Checks spaced by an eighth of the batches so far: a few dozen in all.
-        if n < self.min_batches || n - self.last_check < (n / 8).max(1) {
+        // Checks spaced by an eighth of the batches so far, fewer while far from the target.
+        if n < self.next_check {
             return false;
         }
-        self.last_check = n;
         let relmse = film.estimated_relmse(self.format);
         let delta_e = if self.target.is_some_and(|t| t.metric == Metric::DeltaE2000)
             || self.progress.is_some()
         {
-            self.estimated_delta_e()
+            let e2: Vec<f64> = (0..self.rgb_mean.len()).map(|i| self.delta_e2(i)).collect();
+            let rms = rms_of_squares(&e2);
+            self.delta_e2_at = Some((n, e2));
+            rms
         } else {
             f64::NAN
         };
@@ -604,13 +600,48 @@ impl Tracker {
                 "{n} batches, {spp:.0} spp, estimated relMSE {relmse:.2e}, RMS ΔE2000 {delta_e:.3}"
             ));
         }
-        self.target.is_some_and(|t| {
-            let e = match t.metric {
-                Metric::RelMse => relmse,
-                Metric::DeltaE2000 => delta_e,
-            };
-            e <= t.value
-        })
+        let Some(t) = self.target else {
+            self.next_check = n + (n / 8).max(1);
+            return false;
+        };
+        let (e, power) = match t.metric {
+            Metric::RelMse => (relmse, 1.0),
+            Metric::DeltaE2000 => (delta_e, 2.0),
+        };
+        self.next_check = next_check(n, e / t.value, power);
+        e <= t.value
+    }
+
+    /// A batch joins the statistics: `value(i)` is film pixel i's linear RGB in it and the
+    /// samples it took.
+    fn add_values(&mut self, value: impl Fn(usize) -> ([f64; 3], u32)) {
+        self.batches += 1;
+        let k = self.batches as f64;
+        let even = self.batches % 2 == 1;
+        for i in 0..self.rgb_mean.len() {
+            let (rgb, m) = value(i);
+            self.samples[i] = self.samples[i].saturating_add(m);
+            self.inverse_counts[i] += 1.0 / m as f64;
+            let mean = &mut self.rgb_mean[i];
+            let d = [rgb[0] - mean[0], rgb[1] - mean[1], rgb[2] - mean[2]];
+            for c in 0..3 {
+                mean[c] += d[c] / k;
+            }
+            let e = [rgb[0] - mean[0], rgb[1] - mean[1], rgb[2] - mean[2]];
+            let cm = &mut self.rgb_comoment[i];
+            cm[0] += d[0] * e[0];
+            cm[1] += d[1] * e[1];
+            cm[2] += d[2] * e[2];
+            cm[3] += d[0] * e[1];
+            cm[4] += d[0] * e[2];
+            cm[5] += d[1] * e[2];
+            if even {
+                self.even.add(i, rgb, m);
+            }
+        }
+        if even {
+            self.even.batches += 1;
+        }
     }
 
     /// The covariance of pixel i's mean linear RGB (batch co-moments / (K(K − 1))).
@@ -658,8 +689,15 @@ impl Tracker {
 
     /// RMS over pixels of the expected ΔE2000 of the display image.
     pub fn estimated_delta_e(&self) -> f64 {
-        let n = self.rgb_mean.len();
-        ((0..n).map(|i| self.delta_e2(i)).sum::<f64>() / n.max(1) as f64).sqrt()
+        rms_of_squares(&self.delta_e2_all())
+    }
+
+    /// [`Tracker::delta_e2`] of every pixel (from the last check when it was of this image).
+    fn delta_e2_all(&self) -> std::borrow::Cow<'_, [f64]> {
+        match &self.delta_e2_at {
+            Some((n, e2)) if *n == self.batches => std::borrow::Cow::Borrowed(e2),
+            _ => (0..self.rgb_mean.len()).map(|i| self.delta_e2(i)).collect(),
+        }
     }
 
     /// Each pixel's per-sample error: the squared error of its mean (ΔE², or its relMSE
@@ -667,23 +705,73 @@ impl Tracker {
     fn per_sample_error(&self) -> Vec<f64> {
         let k2 = (self.batches as f64).powi(2);
         let perceptual = self.target.is_none_or(|t| t.metric == Metric::DeltaE2000);
+        let delta_e2 = perceptual.then(|| self.delta_e2_all());
         (0..self.rgb_mean.len())
             .map(|i| {
-                let e2 = if perceptual {
-                    self.delta_e2(i)
-                } else {
-                    let c = self.covariance_of_mean(i);
-                    let m = self.rgb_mean[i];
-                    (0..3)
-                        .map(|j| c[j] / ((m[j] * m[j] - c[j]).max(0.0) + 0.01))
-                        .sum::<f64>()
-                        / 3.0
+                let e2 = match &delta_e2 {
+                    Some(e2) => e2[i],
+                    None => relative_error2(self.rgb_mean[i], self.covariance_of_mean(i)),
                 };
                 (e2 * k2 / self.inverse_counts[i].max(1e-12))
                     .max(0.0)
                     .sqrt()
             })
             .collect()
+    }
+
+    /// Whether an allotment by measured error beats uniform sampling by at least
+    /// [`MIN_GAIN`], judged across the two halves of the batches: the levels chosen from
+    /// one half's per-sample errors, their error × cost predicted with the other's, against
+    /// uniform's. Errors that are flat up to noise fail (an allotment would follow the
+    /// noise), so such a scene is sampled uniformly. The halves' errors are their relMSE
+    /// terms (cheap, and like ΔE relative to the pixel's brightness).
+    fn allotment_pays(&self, batch_spp: u32, counts: &[u32]) -> bool {
+        let odd = self.odd_half();
+        if self.even.batches < 2 || odd.batches < 2 {
+            return true;
+        }
+        let (a, b) = (self.even.per_sample_error(), odd.per_sample_error());
+        let cost: Vec<f64> = (0..a.len()).map(|i| self.cost_per_sample(i)).collect();
+        let predicted = |choose: &[f64], judge: &[f64]| {
+            let levels = self.levels(choose, &cost, batch_spp, counts);
+            let (mut error, mut spent, mut error_u, mut spent_u) = (0.0, 0.0, 0.0, 0.0);
+            for ((&l, &s), &c) in levels.iter().zip(judge).zip(&cost) {
+                let m = counts[l as usize] as f64;
+                error += s * s / m;
+                spent += c * m;
+                error_u += s * s / batch_spp as f64;
+                spent_u += c * batch_spp as f64;
+            }
+            let ratio = error * spent / (error_u * spent_u);
+            if ratio.is_finite() { ratio } else { 1.0 }
+        };
+        0.5 * (predicted(&a, &b) + predicted(&b, &a)) <= 1.0 - MIN_GAIN
+    }
+
+    /// The odd-numbered batches' statistics: all batches' less the even ones'.
+    fn odd_half(&self) -> Moments {
+        let (k, ke) = (self.batches as f64, self.even.batches as f64);
+        let ko = k - ke;
+        let mut odd = Moments::new(self.rgb_mean.len());
+        odd.batches = self.batches - self.even.batches;
+        if ko < 1.0 {
+            return odd;
+        }
+        for i in 0..self.rgb_mean.len() {
+            let (m, me) = (self.rgb_mean[i], self.even.mean[i]);
+            let mo: [f64; 3] = std::array::from_fn(|c| (k * m[c] - ke * me[c]) / ko);
+            let d: [f64; 3] = std::array::from_fn(|c| mo[c] - me[c]);
+            let w = ke * ko / k;
+            let pairs = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+            let (cm, cme) = (self.rgb_comoment[i], self.even.comoment[i]);
+            odd.mean[i] = mo;
+            odd.comoment[i] = std::array::from_fn(|j| {
+                let (x, y) = pairs[j];
+                cm[j] - cme[j] - d[x] * d[y] * w
+            });
+            odd.inverse_counts[i] = self.inverse_counts[i] - self.even.inverse_counts[i];
+        }
+        odd
     }
 
     /// The level of every film pixel for the next batches: m_p ∝ σ_p/√c_p, the per-sample
@@ -771,6 +859,90 @@ impl Tracker {
             relmse: film.estimated_relmse(self.format),
             delta_e: self.estimated_delta_e(),
         });
+    }
+}
+
+/// The batch count of the check after one at `n` batches whose estimate was `ratio` × the
+/// target: an eighth of the batches later, or, while the target is far, half-way to where
+/// the error falling as n^(−1/power) (relMSE ∝ 1/n, RMS ΔE ∝ 1/√n) would reach it (at most
+/// 4n): checks cost an error estimate each, and one far above the target cannot stop.
+fn next_check(n: u32, ratio: f64, power: f64) -> u32 {
+    let regular = n + (n / 8).max(1);
+    if !(ratio > 1.0 && ratio.is_finite()) {
+        return regular;
+    }
+    let halfway = 0.5 * n as f64 * ratio.powf(power);
+    regular.max(halfway.min(4.0 * n as f64) as u32)
+}
+
+/// An allotment is used only when it is predicted to cut error × cost by this much.
+const MIN_GAIN: f64 = 0.03;
+
+/// √(mean of per-pixel squared errors).
+fn rms_of_squares(e2: &[f64]) -> f64 {
+    (e2.iter().sum::<f64>() / e2.len().max(1) as f64).sqrt()
+}
+
+/// A pixel's relMSE term from its mean linear RGB and the covariance of that mean (design
+/// §5, mean² − var estimating the limit's square).
+fn relative_error2(m: [f64; 3], c: [f64; 6]) -> f64 {
+    (0..3)
+        .map(|j| c[j] / ((m[j] * m[j] - c[j]).max(0.0) + 0.01))
+        .sum::<f64>()
+        / 3.0
+}
+
+/// Per-pixel batch statistics of linear RGB over some of the batches.
+struct Moments {
+    batches: u32,
+    mean: Vec<[f64; 3]>,
+    /// RR, GG, BB, RG, RB, GB.
+    comoment: Vec<[f64; 6]>,
+    inverse_counts: Vec<f64>,
+}
+
+impl Moments {
+    fn new(n: usize) -> Self {
+        Moments {
+            batches: 0,
+            mean: vec![[0.0; 3]; n],
+            comoment: vec![[0.0; 6]; n],
+            inverse_counts: vec![0.0; n],
+        }
+    }
+
+    /// Pixel i's value `rgb` of a batch in which it took `m` samples (the batch count is
+    /// raised once per batch by the caller, after every pixel).
+    fn add(&mut self, i: usize, rgb: [f64; 3], m: u32) {
+        let k = (self.batches + 1) as f64;
+        let mean = &mut self.mean[i];
+        let d: [f64; 3] = std::array::from_fn(|c| rgb[c] - mean[c]);
+        for c in 0..3 {
+            mean[c] += d[c] / k;
+        }
+        let e: [f64; 3] = std::array::from_fn(|c| rgb[c] - mean[c]);
+        let cm = &mut self.comoment[i];
+        cm[0] += d[0] * e[0];
+        cm[1] += d[1] * e[1];
+        cm[2] += d[2] * e[2];
+        cm[3] += d[0] * e[1];
+        cm[4] += d[0] * e[2];
+        cm[5] += d[1] * e[2];
+        self.inverse_counts[i] += 1.0 / m as f64;
+    }
+
+    /// Each pixel's per-sample error from these batches: its relMSE term × K² / Σ(1/m).
+    fn per_sample_error(&self) -> Vec<f64> {
+        let k = self.batches as f64;
+        (0..self.mean.len())
+            .map(|i| {
+                let c = self.comoment[i].map(|v| v / (k * (k - 1.0)));
+                let e2 = relative_error2(self.mean[i], c);
+                (e2 * k * k / self.inverse_counts[i].max(1e-12))
+                    .max(0.0)
+                    .sqrt()
+            })
+            .collect()
     }
 }
 
@@ -918,6 +1090,90 @@ mod tests {
         assert_eq!(t.cost.iter().map(|c| c.1).sum::<u64>(), 3);
         assert_eq!(t.cost_per_sample(0), sample_cost(8.0));
         assert_eq!(t.cost_per_sample(2), 1.0);
+    }
+
+    /// A tiny deterministic noise source for the tests (splitmix64 to [−1, 1)).
+    fn noise(state: &mut u64) -> f64 {
+        *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = *state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    }
+
+    /// Batches of a grey image whose noise is `sigma(i)` per sample of pixel i.
+    fn feed(t: &mut Tracker, batches: u32, sigma: impl Fn(usize) -> f64) {
+        let mut state = 7;
+        for _ in 0..batches {
+            t.add_values(|i| {
+                let v = 0.5 + sigma(i) * 0.5 * noise(&mut state);
+                ([v; 3], 4)
+            });
+        }
+    }
+
+    /// Uniform noise (flat error): an allotment would only follow the noise, so it is not
+    /// used; the same image with a noisy half does use one. Both judged across halves.
+    #[test]
+    fn an_allotment_is_used_only_where_the_error_is_not_flat() {
+        let counts: Vec<u32> = (0..LEVELS).map(|l| 1 << l).collect();
+        let (w, h) = (32u32, 32u32);
+        for batches in [4, 8, 16] {
+            let mut flat = tracker(w, h);
+            feed(&mut flat, batches, |_| 0.2);
+            assert!(!flat.allotment_pays(4, &counts), "flat, {batches} batches");
+            let mut split = tracker(w, h);
+            feed(&mut split, batches, |i| {
+                if i % w as usize >= 16 { 0.4 } else { 0.02 }
+            });
+            assert!(split.allotment_pays(4, &counts), "split, {batches} batches");
+        }
+    }
+
+    /// The odd half's statistics derived from all and the even half are those of the odd
+    /// batches alone.
+    #[test]
+    fn the_odd_half_is_all_less_the_even_half() {
+        let mut t = tracker(3, 1);
+        feed(&mut t, 7, |i| 0.1 * (i + 1) as f64);
+        let odd = t.odd_half();
+        // Recompute the odd batches directly.
+        let mut state = 7;
+        let mut direct = Moments::new(3);
+        for b in 0..7 {
+            let vals: Vec<f64> = (0..3)
+                .map(|i| 0.5 + 0.1 * (i + 1) as f64 * 0.5 * noise(&mut state))
+                .collect();
+            if b % 2 == 1 {
+                for (i, &v) in vals.iter().enumerate() {
+                    direct.add(i, [v; 3], 4);
+                }
+                direct.batches += 1;
+            }
+        }
+        assert_eq!(odd.batches, 3);
+        for i in 0..3 {
+            for c in 0..3 {
+                assert!((odd.mean[i][c] - direct.mean[i][c]).abs() < 1e-12);
+            }
+            for j in 0..6 {
+                assert!((odd.comoment[i][j] - direct.comoment[i][j]).abs() < 1e-12);
+            }
+            assert!((odd.inverse_counts[i] - direct.inverse_counts[i]).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn checks_skip_ahead_only_while_the_target_is_far() {
+        assert_eq!(next_check(8, 1.05, 2.0), 9);
+        assert_eq!(next_check(64, 0.5, 2.0), 72);
+        // RMS ΔE 3× the target at 8 batches: it would take 72; check at 36.
+        assert_eq!(next_check(8, 3.0, 2.0), 36);
+        // relMSE 3× the target: it would take 24; check at 12.
+        assert_eq!(next_check(8, 3.0, 1.0), 12);
+        assert_eq!(next_check(8, 100.0, 2.0), 32);
+        assert_eq!(next_check(8, f64::INFINITY, 2.0), 9);
+        assert_eq!(next_check(8, f64::NAN, 2.0), 9);
     }
 
     #[test]

@@ -27,7 +27,7 @@ pub use world::World;
 use crate::film::{BatchImage, Block, FilmImage};
 use crate::raster::PixelFormat;
 use crate::sample::{Pattern, SampleStream};
-use crate::spectral::density::Energy;
+use crate::spectral::density::{Energy, visible_bins};
 use crate::spectral::{SampledSpectrum, Wavelengths, cie};
 use glam::Vec2;
 use std::collections::{BTreeMap, VecDeque};
@@ -596,9 +596,13 @@ fn run_segment(
                     for i in 0..set.count() {
                         let mut rng = set.stream(pixel_index, i);
                         let pos = Vec2::new(x as f32, y as f32) + rng.next_2d();
-                        let mut wl = match density {
-                            Some(d) => d.sample(rng.next_1d()),
-                            None => Wavelengths::sample_visible(rng.next_1d()),
+                        let u_wavelength = rng.next_1d();
+                        let (mut wl, bins) = match density {
+                            Some(d) => {
+                                let (wl, bins) = d.sample_binned(u_wavelength);
+                                (wl, Some(bins))
+                            }
+                            None => (Wavelengths::sample_visible(u_wavelength), None),
                         };
                         let aperture = if needs_aperture {
                             rng.next_2d()
@@ -622,7 +626,11 @@ fn run_segment(
                                 block.splat_scaled(filter, pos.x, pos.y, v, alpha, scale);
                             }
                             if let Some(e) = &mut energy {
-                                e.add(&tap, &wl);
+                                e.add(
+                                    &tap,
+                                    &wl,
+                                    bins.unwrap_or_else(|| visible_bins(u_wavelength)),
+                                );
                             }
                         } else {
                             bad += 1;

@@ -20,10 +20,20 @@ use super::{N_WAVELENGTHS, SampledSpectrum, Wavelengths, cie};
 /// 60 nm at the ends of the range).
 pub const BINS: usize = 32;
 
+/// Cells of the guide table that starts the bin search: every bin is at least
+/// (1 − mix)/BINS wide, so with mix ≤ ½ a cell holds at most two bin edges.
+const GUIDE: usize = 2 * BINS;
+
 /// A reweighted visible density: the CDF over the bins, cdf[0] = 0, cdf[BINS] = 1.
 #[derive(Clone, Debug, PartialEq)]
 pub struct WavelengthDensity {
     cdf: [f32; BINS + 1],
+    /// Per bin: 1/its probability, and BINS × its probability (the pdf's factor).
+    inverse_weight: [f32; BINS],
+    pdf_scale: [f32; BINS],
+    /// guide[i]: the bin holding i/GUIDE, where the search for u ∈ [i/GUIDE, (i+1)/GUIDE)
+    /// starts (a table walk instead of a binary search per wavelength).
+    guide: [u8; GUIDE],
 }
 
 impl WavelengthDensity {
@@ -42,7 +52,34 @@ impl WavelengthDensity {
             cdf[j + 1] = acc as f32;
         }
         cdf[BINS] = 1.0;
-        Some(WavelengthDensity { cdf })
+        let mut guide = [0u8; GUIDE];
+        for (i, g) in guide.iter_mut().enumerate() {
+            *g = Self::search(&cdf, i as f32 / GUIDE as f32) as u8;
+        }
+        let weight = |j: usize| cdf[j + 1] - cdf[j];
+        Some(WavelengthDensity {
+            cdf,
+            inverse_weight: std::array::from_fn(|j| 1.0 / weight(j)),
+            pdf_scale: std::array::from_fn(|j| BINS as f32 * weight(j)),
+            guide,
+        })
+    }
+
+    /// The bin whose CDF interval holds u (every bin has width > 0: the mixture).
+    fn search(cdf: &[f32; BINS + 1], u: f32) -> usize {
+        (cdf.partition_point(|&c| c <= u) - 1).min(BINS - 1)
+    }
+
+    /// [`WavelengthDensity::search`] from the guide table: the same bin.
+    #[inline]
+    pub fn bin(&self, u: f32) -> usize {
+        // Through i32: a float-to-usize conversion costs several times the instructions.
+        let cell = ((u * GUIDE as f32) as i32).clamp(0, GUIDE as i32 - 1) as usize;
+        let mut j = self.guide[cell] as usize;
+        while j < BINS - 1 && self.cdf[j + 1] <= u {
+            j += 1;
+        }
+        j
     }
 
     /// Bin j's probability.
@@ -52,20 +89,26 @@ impl WavelengthDensity {
 
     /// Four stratified wavelengths from one uniform number, with their densities.
     pub fn sample(&self, u: f32) -> Wavelengths {
+        self.sample_binned(u).0
+    }
+
+    /// [`WavelengthDensity::sample`] and the bin each wavelength was drawn in.
+    #[inline]
+    pub fn sample_binned(&self, u: f32) -> (Wavelengths, [u8; N_WAVELENGTHS]) {
         let mut lambda = [0.0; N_WAVELENGTHS];
         let mut pdf = [0.0; N_WAVELENGTHS];
+        let mut bins = [0u8; N_WAVELENGTHS];
         for k in 0..N_WAVELENGTHS {
             let uk = Wavelengths::stratum(u, k);
-            // The bin whose CDF interval holds uk (every bin has width > 0: the mixture).
-            let j = (self.cdf.partition_point(|&c| c <= uk) - 1).min(BINS - 1);
-            let w = self.weight(j);
-            let within = ((uk - self.cdf[j]) / w).clamp(0.0, 1.0);
-            let v = ((j as f32 + within) / BINS as f32).min(1.0);
+            let j = self.bin(uk);
+            let within = ((uk - self.cdf[j]) * self.inverse_weight[j]).clamp(0.0, 1.0);
+            let v = ((j as f32 + within) * (1.0 / BINS as f32)).min(1.0);
             let (l, p) = Wavelengths::warp_visible(v);
             lambda[k] = l;
-            pdf[k] = p * BINS as f32 * w;
+            pdf[k] = p * self.pdf_scale[j];
+            bins[k] = j as u8;
         }
-        Wavelengths { lambda, pdf }
+        (Wavelengths { lambda, pdf }, bins)
     }
 }
 
@@ -74,9 +117,21 @@ pub fn visible_bin(lambda: f32) -> usize {
     ((Wavelengths::visible_cdf(lambda) * BINS as f32) as usize).min(BINS - 1)
 }
 
+/// The bins of the four wavelengths [`Wavelengths::sample_visible`] draws from `u`: the
+/// bins are equal slices of u, so learning needs no inverse warp (a learned density's
+/// draw names its bins itself: [`WavelengthDensity::sample_binned`]).
+#[inline]
+pub fn visible_bins(u: f32) -> [u8; N_WAVELENGTHS] {
+    std::array::from_fn(|k| {
+        let uk = Wavelengths::stratum(u, k);
+        // Through i32: a float-to-usize conversion costs several times the instructions.
+        ((uk * BINS as f32) as i32).clamp(0, BINS as i32 - 1) as u8
+    })
+}
+
 /// The colour signal per bin, summed over samples: each wavelength of a sample adds
-/// |L(λ)|·‖cmf(λ)‖ / (4·pdf(λ)) to its bin, an unbiased estimate of the bin's integral per
-/// sample whatever density drew the wavelengths.
+/// |L(λ)|·‖cmf(λ)‖ / (4·pdf(λ)) to the bin it was drawn in, an unbiased estimate of the
+/// bin's integral per sample whatever density drew the wavelengths.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Energy(pub [f32; BINS]);
 
@@ -87,18 +142,38 @@ impl Default for Energy {
 }
 
 impl Energy {
-    pub fn add(&mut self, l: &SampledSpectrum, wl: &Wavelengths) {
+    /// A sample's radiance `l` at wavelengths `wl`, drawn in `bins`.
+    #[inline]
+    pub fn add(&mut self, l: &SampledSpectrum, wl: &Wavelengths, bins: [u8; N_WAVELENGTHS]) {
         for k in 0..N_WAVELENGTHS {
             if wl.pdf[k] > 0.0 && l.0[k] != 0.0 {
-                let [x, y, z] = cie::cmf(wl.lambda[k]);
-                let c = (x * x + y * y + z * z).sqrt();
-                let e = l.0[k].abs() * c / (N_WAVELENGTHS as f32 * wl.pdf[k]);
+                let e = l.0[k].abs() * cmf_norm(wl.lambda[k]) / (N_WAVELENGTHS as f32 * wl.pdf[k]);
                 if e.is_finite() {
-                    self.0[visible_bin(wl.lambda[k])] += e;
+                    self.0[bins[k] as usize % BINS] += e;
                 }
             }
         }
     }
+}
+
+/// ‖cmf(λ)‖ interpolated between the CIE nodes (5 nm) of the norm, zero outside the
+/// table: a third of the lookups and no root per wavelength.
+#[inline]
+fn cmf_norm(lambda: f32) -> f32 {
+    static NORM: std::sync::LazyLock<[f32; cie::N_CMF]> = std::sync::LazyLock::new(|| {
+        std::array::from_fn(|i| {
+            let [x, y, z] = cie::cmf_node(i);
+            (x * x + y * y + z * z).sqrt()
+        })
+    });
+    let t = (lambda - cie::CMF_MIN) * 0.2;
+    if !(t >= 0.0 && t <= (cie::N_CMF - 1) as f32) {
+        return 0.0;
+    }
+    let i = (t as i32).min(cie::N_CMF as i32 - 2) as usize;
+    let w = t - i as f32;
+    let norm = &*NORM;
+    norm[i] + w * (norm[i + 1] - norm[i])
 }
 
 #[cfg(test)]
@@ -151,6 +226,52 @@ mod tests {
                 assert!((a.pdf[k] / b.pdf[k] - 1.0).abs() < 1e-4);
             }
         }
+    }
+
+    /// The guide table finds the binary search's bin, and a draw's bins are the bins its
+    /// wavelengths fall in.
+    #[test]
+    fn drawn_bins_are_the_bins_of_the_wavelengths() {
+        let mut e = [0.0; BINS];
+        e[20] = 10.0;
+        e[5] = 1.0;
+        e[6] = 3.0;
+        for mix in [0.5, 0.9] {
+            let d = WavelengthDensity::from_energy(&e, mix).unwrap();
+            let mut off = 0;
+            for i in 0..20_000 {
+                let u = (i as f32 + 0.37) / 20_000.0;
+                assert_eq!(d.bin(u), WavelengthDensity::search(&d.cdf, u), "u = {u}");
+                for (wl, bins) in [
+                    d.sample_binned(u),
+                    (Wavelengths::sample_visible(u), visible_bins(u)),
+                ] {
+                    for k in 0..N_WAVELENGTHS {
+                        off += (bins[k] as usize != visible_bin(wl.lambda[k])) as usize;
+                    }
+                }
+            }
+            // Only a wavelength on a bin edge may round into its neighbour.
+            assert!(off <= 8, "{off} of 160000 wavelengths in another bin");
+        }
+    }
+
+    /// The interpolated norm is the norm of the interpolated CMFs to within 1% of the peak.
+    #[test]
+    fn cmf_norm_follows_the_cmfs() {
+        for i in 0..4700 {
+            let l = 360.0 + i as f32 * 0.1;
+            let [x, y, z] = cie::cmf(l);
+            let want = (x * x + y * y + z * z).sqrt();
+            assert!(
+                (cmf_norm(l) - want).abs() < 0.01 * 1.8,
+                "{l}: {} vs {want}",
+                cmf_norm(l)
+            );
+        }
+        assert_eq!(cmf_norm(300.0), 0.0);
+        assert_eq!(cmf_norm(900.0), 0.0);
+        assert_eq!(cmf_norm(f32::NAN), 0.0);
     }
 
     #[test]
