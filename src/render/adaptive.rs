@@ -614,7 +614,7 @@ impl Tracker {
 
     /// A batch joins the statistics: `value(i)` is film pixel i's linear RGB in it and the
     /// samples it took.
-    fn add_values(&mut self, value: impl Fn(usize) -> ([f64; 3], u32)) {
+    fn add_values(&mut self, mut value: impl FnMut(usize) -> ([f64; 3], u32)) {
         self.batches += 1;
         let k = self.batches as f64;
         let even = self.batches % 2 == 1;
