@@ -354,7 +354,7 @@ fn main() {
         md,
         "# Rendering to an error target (benches/target_error.rs)\n\n\
          Golden scenes against Mitsuba's references (2048 spp); batches of 4 spp, a check every \
-         eighth of the batches so far, at least 8 batches (32 spp); adaptive: a 4-batch pilot. \
+         eighth of the batches so far (further while the estimate is far above the target), at least 8 batches (32 spp); adaptive: a 4-batch pilot. \
          `measured/target`: the \
          error against the reference over the target (relMSE: the reference's variance taken out; ΔE: its noise left in); the render \
          stopped at the first estimate under the target. Times on a shared 2-core machine \
