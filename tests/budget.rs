@@ -271,9 +271,11 @@ fn adaptive_golden_scenes_match_mitsuba() {
 
 /// The allotment moves samples: after the pilot, pixels get from ¼ to 8× the batch's
 /// samples, every pixel keeps at least one per batch, and the mean stays near batch_spp.
+/// (On a scene of flat error, such as constant-env, the allotment does not pay and the
+/// batches stay uniform.)
 #[test]
 fn adaptive_batches_move_samples_and_starve_no_pixel() {
-    let w = world("constant-env", 32);
+    let w = world("envmap", 32);
     let r = render::render_to(&w, &options(5), Some(&budget(24, None, true)));
     let o = r.stats.budget.as_ref().unwrap();
     let (lo, hi) = (

@@ -1167,8 +1167,10 @@ mod tests {
     fn checks_skip_ahead_only_while_the_target_is_far() {
         assert_eq!(next_check(8, 1.05, 2.0), 9);
         assert_eq!(next_check(64, 0.5, 2.0), 72);
-        // RMS ΔE 3× the target at 8 batches: it would take 72; check at 36.
-        assert_eq!(next_check(8, 3.0, 2.0), 36);
+        // RMS ΔE 2× the target at 8 batches: it would take 32; check at 16. At 3× it
+        // would take 72: half-way is 36, capped at 4 × 8.
+        assert_eq!(next_check(8, 2.0, 2.0), 16);
+        assert_eq!(next_check(8, 3.0, 2.0), 32);
         // relMSE 3× the target: it would take 24; check at 12.
         assert_eq!(next_check(8, 3.0, 1.0), 12);
         assert_eq!(next_check(8, 100.0, 2.0), 32);
