@@ -275,7 +275,7 @@ fn adaptive_golden_scenes_match_mitsuba() {
 /// batches stay uniform.)
 #[test]
 fn adaptive_batches_move_samples_and_starve_no_pixel() {
-    let w = world("envmap", 32);
+    let w = world("dielectric-sphere", 32);
     let r = render::render_to(&w, &options(5), Some(&budget(24, None, true)));
     let o = r.stats.budget.as_ref().unwrap();
     let (lo, hi) = (
