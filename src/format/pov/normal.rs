@@ -257,7 +257,6 @@ impl W {
     /// modifiers, and its placement as a matrix (`place`: its pattern space → the enclosing
     /// space, POV coordinates).
     pub(super) fn normal_body(&mut self, n: &Normal, place: DMat4, span: &Span) -> Result<String> {
-        use crate::pattern::Wave;
         let p = &n.pattern;
         // `bumps` is bozo's noise with its own normal function; `bozo` as a normal is a slope.
         let name = match (&p.kind, &n.perturb) {
@@ -306,45 +305,8 @@ impl W {
         if !matches!(n.perturb, Perturb::Map(_)) {
             out.push_str(&format!(" bump_size {}", num(n.amount)));
         }
-        if let Kind::Brick { size, mortar } = &p.kind {
-            out.push_str(&format!(
-                " brick_size <{}, {}, {}> mortar {}",
-                num(size.x),
-                num(size.y),
-                num(size.z),
-                num(*mortar)
-            ));
-        }
-        if let Some(t) = &p.turbulence {
-            let a = t.amount;
-            out.push_str(&format!(
-                " turbulence <{}, {}, {}> octaves {} omega {} lambda {}",
-                num(a.x),
-                num(a.y),
-                num(a.z),
-                t.fbm.octaves,
-                num(t.fbm.omega),
-                num(t.fbm.lambda)
-            ));
-        }
-        if let Kind::Agate { turb } = p.kind {
-            out.push_str(&format!(" agate_turb {}", num(turb)));
-        }
-        if !p.is_discrete() {
-            let wave = match p.wave {
-                Wave::Ramp => "ramp_wave".to_string(),
-                Wave::Triangle => "triangle_wave".to_string(),
-                Wave::Sine => "sine_wave".to_string(),
-                Wave::Scallop => "scallop_wave".to_string(),
-                Wave::Cubic => "cubic_wave".to_string(),
-                Wave::Poly(e) => format!("poly_wave {}", num(e)),
-            };
-            out.push_str(&format!(
-                " {wave} frequency {} phase {}",
-                num(p.frequency),
-                num(p.phase)
-            ));
-        }
+        out.push_str(&super::pigment::brick_text(p));
+        out.push_str(&super::pigment::modifiers_text(p));
         out.push_str(&format!(" noise_generator {}", p.noise_generator));
         if !n.bump_scale {
             out.push_str(" no_bump_scale");

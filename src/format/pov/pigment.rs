@@ -536,7 +536,7 @@ impl W {
         outer: DMat4,
         span: &Span,
     ) -> Result<String> {
-        use crate::pattern::{Kind, Wave};
+        use crate::pattern::Kind;
         let flip = DMat4::from_scale(glam::DVec3::new(1.0, 1.0, -1.0));
         // Pattern space → POV world, and relative to the enclosing space.
         let abs = flip * to_pattern.inverse();
@@ -588,15 +588,7 @@ impl W {
             out.push(' ');
             out.push_str(&items.join(", "));
             // POV-Ray reads brick's colours right after the keyword, its sizes after them.
-            if let Kind::Brick { size, mortar } = &pattern.kind {
-                out.push_str(&format!(
-                    " brick_size <{}, {}, {}> mortar {}",
-                    num(size.x),
-                    num(size.y),
-                    num(size.z),
-                    num(*mortar)
-                ));
-            }
+            out.push_str(&brick_text(pattern));
         } else {
             let nested = map
                 .iter()
@@ -618,49 +610,8 @@ impl W {
                 out.push_str(&format!(" [{} {}]", num(*v), e));
             }
             out.push_str(" }");
-            if let Some(t) = &pattern.turbulence {
-                let a = t.amount;
-                out.push_str(&format!(
-                    " turbulence <{}, {}, {}> octaves {} omega {} lambda {}",
-                    num(a.x),
-                    num(a.y),
-                    num(a.z),
-                    t.fbm.octaves,
-                    num(t.fbm.omega),
-                    num(t.fbm.lambda)
-                ));
-            }
-            if let Kind::Agate { turb } = pattern.kind {
-                out.push_str(&format!(" agate_turb {}", num(turb)));
-            }
-            let wave = match pattern.wave {
-                Wave::Ramp => "ramp_wave".to_string(),
-                Wave::Triangle => "triangle_wave".to_string(),
-                Wave::Sine => "sine_wave".to_string(),
-                Wave::Scallop => "scallop_wave".to_string(),
-                Wave::Cubic => "cubic_wave".to_string(),
-                Wave::Poly(e) => format!("poly_wave {}", num(e)),
-            };
-            out.push_str(&format!(
-                " {wave} frequency {} phase {}",
-                num(pattern.frequency),
-                num(pattern.phase)
-            ));
         }
-        if pattern.is_discrete() {
-            if let Some(t) = &pattern.turbulence {
-                let a = t.amount;
-                out.push_str(&format!(
-                    " turbulence <{}, {}, {}> octaves {} omega {} lambda {}",
-                    num(a.x),
-                    num(a.y),
-                    num(a.z),
-                    t.fbm.octaves,
-                    num(t.fbm.omega),
-                    num(t.fbm.lambda)
-                ));
-            }
-        }
+        out.push_str(&modifiers_text(pattern));
         out.push_str(&format!(" noise_generator {}", pattern.noise_generator));
         finite(span, "the pattern's placement", &rel.to_cols_array())?;
         let c = [rel.x_axis, rel.y_axis, rel.z_axis, rel.w_axis];
@@ -760,4 +711,56 @@ impl W {
         ));
         Ok(out)
     }
+}
+
+/// A brick's sizes as POV-Ray writes them after its entries ("" for other patterns).
+pub(super) fn brick_text(pattern: &crate::pattern::Pattern) -> String {
+    match &pattern.kind {
+        Kind::Brick { size, mortar } => format!(
+            " brick_size <{}, {}, {}> mortar {}",
+            num(size.x),
+            num(size.y),
+            num(size.z),
+            num(*mortar)
+        ),
+        _ => String::new(),
+    }
+}
+
+/// What modifies a pattern's value, as POV-Ray writes it after the map: turbulence, agate's
+/// own turbulence, and (for the patterns with a continuous value) the wave, frequency and phase.
+pub(super) fn modifiers_text(pattern: &crate::pattern::Pattern) -> String {
+    use crate::pattern::Wave;
+    let mut out = String::new();
+    if let Some(t) = &pattern.turbulence {
+        let a = t.amount;
+        out.push_str(&format!(
+            " turbulence <{}, {}, {}> octaves {} omega {} lambda {}",
+            num(a.x),
+            num(a.y),
+            num(a.z),
+            t.fbm.octaves,
+            num(t.fbm.omega),
+            num(t.fbm.lambda)
+        ));
+    }
+    if let Kind::Agate { turb } = pattern.kind {
+        out.push_str(&format!(" agate_turb {}", num(turb)));
+    }
+    if !pattern.is_discrete() {
+        let wave = match pattern.wave {
+            Wave::Ramp => "ramp_wave".to_string(),
+            Wave::Triangle => "triangle_wave".to_string(),
+            Wave::Sine => "sine_wave".to_string(),
+            Wave::Scallop => "scallop_wave".to_string(),
+            Wave::Cubic => "cubic_wave".to_string(),
+            Wave::Poly(e) => format!("poly_wave {}", num(e)),
+        };
+        out.push_str(&format!(
+            " {wave} frequency {} phase {}",
+            num(pattern.frequency),
+            num(pattern.phase)
+        ));
+    }
+    out
 }
