@@ -203,11 +203,14 @@ fn report_budget(o: &adaptive::Outcome, b: &Budget) {
         Stop::Deadline => "the next batch would have passed the time limit".to_string(),
         Stop::MaxSamples => format!("--spp-max was reached ({} batches)", b.max_batches),
     };
+    // ΔE is estimated only at some checks (NaN otherwise): say it only when it was.
     let estimate = o.last().map_or(String::new(), |c| {
-        format!(
-            ": estimated relMSE {:.3e}, RMS ΔE2000 {:.3}",
-            c.relmse, c.delta_e
-        )
+        let delta_e = if c.delta_e.is_finite() {
+            format!(", RMS ΔE2000 {:.3}", c.delta_e)
+        } else {
+            String::new()
+        };
+        format!(": estimated relMSE {:.3e}{delta_e}", c.relmse)
     });
     eprintln!(
         "stopped after {} batches of {} spp{} ({:.1} spp per pixel on average) because {why}{estimate}",

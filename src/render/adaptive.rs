@@ -596,8 +596,13 @@ impl Tracker {
             delta_e,
         });
         if let Some(bar) = &self.progress {
+            let delta_e = if delta_e.is_finite() {
+                format!(", RMS ΔE2000 {delta_e:.3}")
+            } else {
+                String::new()
+            };
             bar.set_message(format!(
-                "{n} batches, {spp:.0} spp, estimated relMSE {relmse:.2e}, RMS ΔE2000 {delta_e:.3}"
+                "{n} batches, {spp:.0} spp, estimated relMSE {relmse:.2e}{delta_e}"
             ));
         }
         let Some(t) = self.target else {
