@@ -118,6 +118,22 @@ fn mask(lum: &[f64]) -> Vec<bool> {
     lum.iter().map(|&v| v > 0.5 * max).collect()
 }
 
+/// POV-Ray's render of `pov` at w×h as linear RGB, three numbers a pixel.
+fn povray_rgb(dir: &Path, pov: &Path, w: u32, h: u32, extra: &[&str]) -> Vec<f64> {
+    let png = povray(dir, pov, w, h, extra).unwrap_or_else(|e| panic!("{e}"));
+    let img = image::open(&png)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
+        .to_rgb32f();
+    assert_eq!((img.width(), img.height()), (w, h), "{}", png.display());
+    img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect()
+}
+
+/// The pixels lit above 3% of the brightest: a silhouette's mask.
+fn lit_mask(lum: &[f64]) -> Vec<bool> {
+    let max = lum.iter().cloned().fold(0.0, f64::max);
+    lum.iter().map(|&v| v > 0.03 * max).collect()
+}
+
 fn iou(a: &[bool], b: &[bool]) -> (f64, usize, usize) {
     let inter = a.iter().zip(b).filter(|(x, y)| **x && **y).count();
     let union = a.iter().zip(b).filter(|(x, y)| **x || **y).count();
@@ -163,13 +179,7 @@ fn silhouettes_match_povray() {
         // Every pixel that differs from a neighbour is supersampled on a fixed 5×5 grid
         // (threshold 0, no jitter): like spektral's box-filtered render, a pixel's value is
         // then its lit coverage, and both masks cut it at one half.
-        let png = povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"])
-            .unwrap_or_else(|e| panic!("{e}"));
-        let img = image::open(&png)
-            .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
-            .to_rgb32f();
-        assert_eq!((img.width(), img.height()), (w, h));
-        let pov_rgb: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+        let pov_rgb = povray_rgb(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"]);
         let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
         let ours = render_native(&scene, 64, 2, 7);
         let (ma, mb) = (mask(&luminance(&pov_rgb)), mask(&luminance(&ours.mean)));
@@ -212,21 +222,12 @@ fn implicit_surfaces_match_povray() {
         ("pov-isosurface", 1500),
     ] {
         let pov = PathBuf::from(format!("scenes/{name}.pov"));
-        let png = povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"])
-            .unwrap_or_else(|e| panic!("{e}"));
-        let img = image::open(&png)
-            .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
-            .to_rgb32f();
-        let pov_rgb: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+        let pov_rgb = povray_rgb(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"]);
         let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
         let ours = render_native(&scene, 32, 2, 7);
-        let low_mask = |lum: &[f64]| -> Vec<bool> {
-            let max = lum.iter().cloned().fold(0.0, f64::max);
-            lum.iter().map(|&v| v > 0.03 * max).collect()
-        };
         let (ma, mb) = (
-            low_mask(&luminance(&pov_rgb)),
-            low_mask(&luminance(&ours.mean)),
+            lit_mask(&luminance(&pov_rgb)),
+            lit_mask(&luminance(&ours.mean)),
         );
         let (v, inter, union) = iou(&ma, &mb);
         eprintln!("{name}: IoU {v:.4} ({inter} / {union} lit pixels)");
@@ -250,12 +251,7 @@ fn masks_iou(name: &str, cut: f64, spp: u32) -> (f64, usize) {
     let (w, h) = (128u32, 96u32);
     let dir = tmp_dir(name);
     let pov = PathBuf::from(format!("scenes/{name}.pov"));
-    let png =
-        povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"]).unwrap_or_else(|e| panic!("{e}"));
-    let img = image::open(&png)
-        .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
-        .to_rgb32f();
-    let pov_rgb: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+    let pov_rgb = povray_rgb(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"]);
     let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
     let ours = render_native(&scene, spp, 2, 7);
     let cut_mask = |lum: &[f64]| -> Vec<bool> {
@@ -678,16 +674,13 @@ fn fog_and_media_absorb_as_povray() {
     let mut failures = Vec::new();
     for name in ["pov-fog", "pov-media"] {
         let pov = PathBuf::from(format!("scenes/{name}.pov"));
-        let png = povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"])
-            .unwrap_or_else(|e| panic!("{e}"));
-        let img = image::open(&png)
-            .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
-            .to_rgb32f();
-        let pov_lum = luminance(
-            &img.pixels()
-                .flat_map(|p| p.0.map(|v| v as f64))
-                .collect::<Vec<_>>(),
-        );
+        let pov_lum = luminance(&povray_rgb(
+            &dir,
+            &pov,
+            w,
+            h,
+            &["+A0.0", "+AM1", "+R3", "-J"],
+        ));
         let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
         let ours = luminance(&render_native(&scene, 32, 2, 11).mean);
         let band = |l: &[f64], b: usize| -> f64 {
@@ -732,12 +725,7 @@ fn render_pattern_both(dir: &Path, name: &str, pigment: &str) -> (Vec<f64>, Vec<
     let (w, h) = (96u32, 72u32);
     let pov = dir.join(format!("{name}.pov"));
     std::fs::write(&pov, pattern_scene(pigment)).unwrap();
-    let png =
-        povray(dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"]).unwrap_or_else(|e| panic!("{e}"));
-    let img = image::open(&png)
-        .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
-        .to_rgb32f();
-    let pov_rgb: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+    let pov_rgb = povray_rgb(dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"]);
     let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
     let ours = render_native(&scene, 16, 2, 3);
     (pov_rgb, ours.mean)
@@ -881,12 +869,7 @@ fn normal_ratio_both(dir: &Path, name: &str, normal: &str) -> (Vec<f64>, Vec<f64
     let render_pair = |file: &str, text: String| {
         let pov = dir.join(file);
         std::fs::write(&pov, text).unwrap();
-        let png = povray(dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"])
-            .unwrap_or_else(|e| panic!("{e}"));
-        let img = image::open(&png)
-            .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
-            .to_rgb32f();
-        let pov_rgb: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+        let pov_rgb = povray_rgb(dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"]);
         let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
         (
             luminance(&pov_rgb),
@@ -991,10 +974,7 @@ fn sky_sphere_matches_povray() {
          plane { y, 0 pigment { color rgb 0.7 } finish { diffuse 0.7 ambient 0 } }\n",
     )
     .unwrap();
-    let png =
-        povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"]).unwrap_or_else(|e| panic!("{e}"));
-    let img = image::open(&png).unwrap().to_rgb32f();
-    let a: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+    let a = povray_rgb(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"]);
     let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
     // Enough samples that the spectral estimate of the saturated sky settles (16 spp leave
     // a colour noise of about ±0.1 per pixel in blue).
@@ -1080,21 +1060,12 @@ fn height_field_matches_povray() {
          height_field { png \"bump16.png\" texture { White } scale <1, 0.6, 1.2> rotate <0, 30, 0> translate <0.3, 0, -0.2> }\n",
     )
     .unwrap();
-    let png =
-        povray(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"]).unwrap_or_else(|e| panic!("{e}"));
-    let img = image::open(&png)
-        .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
-        .to_rgb32f();
-    let pov_rgb: Vec<f64> = img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect();
+    let pov_rgb = povray_rgb(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R5", "-J"]);
     let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
     let ours = render_native(&scene, 16, 2, 7);
-    let low_mask = |lum: &[f64]| -> Vec<bool> {
-        let max = lum.iter().cloned().fold(0.0, f64::max);
-        lum.iter().map(|&v| v > 0.03 * max).collect()
-    };
     let (ma, mb) = (
-        low_mask(&luminance(&pov_rgb)),
-        low_mask(&luminance(&ours.mean)),
+        lit_mask(&luminance(&pov_rgb)),
+        lit_mask(&luminance(&ours.mean)),
     );
     let (v, inter, union) = iou(&ma, &mb);
     eprintln!("height_field: IoU {v:.4} ({inter} / {union} lit pixels)");
