@@ -690,15 +690,7 @@ impl Writer<'_> {
                     self.line(&format!("<float name=\"extent\" value=\"{extent}\"/>"));
                 }
                 let m = s.to_world * *points_to_world;
-                if m != DMat4::IDENTITY {
-                    self.matrix("to_world", &m, span, "the ellipsoids' to_world")?;
-                }
-                if let Some(b) = &s.bsdf {
-                    super::bsdf::write(self, b, span)?;
-                }
-                self.shape_media_refs(&s.media);
-                self.close("shape");
-                return Ok(());
+                return self.close_point_shape(s, &m, span, "the ellipsoids' to_world");
             }
             ShapeKind::Curve {
                 path,
@@ -713,15 +705,7 @@ impl Writer<'_> {
                 // The shape's own to_world moves the points; an instance's placement (here
                 // only when it keeps lengths, see `curve_instance`) joins it.
                 let m = s.to_world * *points_to_world;
-                if m != DMat4::IDENTITY {
-                    self.matrix("to_world", &m, span, "the curve's to_world")?;
-                }
-                if let Some(b) = &s.bsdf {
-                    super::bsdf::write(self, b, span)?;
-                }
-                self.shape_media_refs(&s.media);
-                self.close("shape");
-                return Ok(());
+                return self.close_point_shape(s, &m, span, "the curve's to_world");
             }
             ShapeKind::Sphere if !is_similarity(&s.to_world) => {
                 self.note(
@@ -755,6 +739,20 @@ impl Writer<'_> {
         if let Some(sensor) = sensor {
             self.sensor(sensor)?;
         }
+        self.close("shape");
+        Ok(())
+    }
+
+    /// The end of a shape whose points a file holds (curves, ellipsoids): the to_world `m`
+    /// that moves them, the BSDF, the media.
+    fn close_point_shape(&mut self, s: &Shape, m: &DMat4, span: &Span, what: &str) -> Result<()> {
+        if *m != DMat4::IDENTITY {
+            self.matrix("to_world", m, span, what)?;
+        }
+        if let Some(b) = &s.bsdf {
+            super::bsdf::write(self, b, span)?;
+        }
+        self.shape_media_refs(&s.media);
         self.close("shape");
         Ok(())
     }
