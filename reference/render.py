@@ -196,6 +196,7 @@ GOLDEN = {
         k=32,
         deps=["scenes/golden/ellipsoids/blobs.ply", "scenes/golden/ellipsoids/ring.ply"],
     ),
+    "hair": dict(spp=64, k=32, deps=["scenes/golden/hair/fibres.txt"]),
     "textured-plastic": dict(spp=64, k=32, deps=["scenes/golden/textures/asym.png"]),
     "textured-conductor": dict(
         spp=64,

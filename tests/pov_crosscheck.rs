@@ -542,7 +542,25 @@ const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ("sdfgrid.xml", "an sdfgrid has no POV-Ray form"),
     ("curves-linear.xml", "a linearcurve has no POV-Ray form"),
     ("curves-bspline.xml", "a bsplinecurve has no POV-Ray form"),
+    ("hair.xml", "a bsplinecurve has no POV-Ray form"),
 ];
+
+/// The hair BSDF on a shape POV-Ray has: refused with a located error, not approximated.
+#[test]
+fn hair_bsdf_is_refused_in_pov() {
+    let xml = r#"<scene version="3.0.0"><shape type="sphere"><bsdf type="hair"/></shape></scene>"#;
+    let scene =
+        spektral::format::mitsuba::load_str(xml, Path::new("hair-sphere.xml"), &[]).unwrap();
+    let dir = tmp_dir("hair");
+    let err = spektral::format::pov::to_pov(&scene, &dir.join("hair.pov"))
+        .err()
+        .expect("hair has no POV-Ray form");
+    let text = err.to_string();
+    assert!(
+        text.contains("hair-sphere.xml:1:") && text.contains("no fibre scattering model"),
+        "{text}"
+    );
+}
 
 fn emit_all(dir: &Path) -> Vec<(PathBuf, spektral::ir::Scene, PathBuf)> {
     // The list must stay true: every entry names a scene that exists (and so is checked below).

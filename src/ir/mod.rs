@@ -7,6 +7,7 @@
 
 pub mod csg;
 pub mod fov;
+pub mod hair;
 pub mod implicit;
 pub mod medium;
 pub mod resolve;
@@ -14,6 +15,7 @@ pub mod visit;
 
 pub use csg::{CsgNode, CsgOp, CsgPiece, CsgRegion, Solid, SolidKind};
 pub use fov::{Fov, FovAxis};
+pub use hair::{Hair, HairAbsorption};
 pub use implicit::{BlobComponent, Clip, ClipKind, Implicit, ImplicitSurface};
 pub use medium::{GridVolume, GridWrap, Medium, MediumKind, Phase, ShapeMedia, Volume};
 
@@ -678,6 +680,8 @@ pub enum Bsdf {
     Principled(Box<Principled>),
     /// Mitsuba's `principledthin` (the Disney BSDF for thin sheets).
     PrincipledThin(Box<PrincipledThin>),
+    /// Mitsuba's `hair` (Chiang et al. 2016's fibre model).
+    Hair(Box<Hair>),
     /// Mitsuba's `null`: no surface at all, light passes straight through (an index-matched
     /// boundary of a medium).
     Null,
@@ -937,6 +941,7 @@ impl Bsdf {
             Bsdf::Fluorescent(_) => "fluorescent",
             Bsdf::Principled(_) => "principled",
             Bsdf::PrincipledThin(_) => "principledthin",
+            Bsdf::Hair(_) => "hair",
             Bsdf::Null => "null",
         }
     }

@@ -9,7 +9,8 @@
 //! visits both sides, so both stay the same.
 
 use super::{
-    Bsdf, ConductorIor, Emitter, Fluorescence, Roughness, Scene, SpectrumDesc, Texture, Volume,
+    Bsdf, ConductorIor, Emitter, Fluorescence, HairAbsorption, Roughness, Scene, SpectrumDesc,
+    Texture, Volume,
 };
 use crate::diag::Span;
 
@@ -211,6 +212,11 @@ macro_rules! walkers {
                     }
                 }
                 Bsdf::Null => {}
+                Bsdf::Hair(h) => {
+                    if let HairAbsorption::SigmaA { sigma_a, .. } = &$($m)? h.absorption {
+                        $spectrum(sigma_a, Reflectance, f);
+                    }
+                }
                 Bsdf::PrincipledThin(p) => {
                     $spectrum(&$($m)? p.base_color, Reflectance, f);
                     for d in [

@@ -174,11 +174,6 @@ fn add_emitter(emitters: &mut Vec<Emitter>, e: Emitter) -> Result<()> {
 const NOT_YET: &[(&str, &str, &str)] = &[
     (
         "bsdf",
-        "hair",
-        "its fibre scattering model (Chiang et al. 2016, with the curves' offset across the fibre) is not implemented",
-    ),
-    (
-        "bsdf",
         "measured",
         "RGL's tabulated .bsdf files (warped tensor data) are not read",
     ),

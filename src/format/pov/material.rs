@@ -690,6 +690,11 @@ impl W {
             }
             Bsdf::Principled(p) => self.principled(p, span),
             Bsdf::PrincipledThin(p) => self.principled_thin(p, span),
+            Bsdf::Hair(_) => Err(Diagnostic::at(
+                span,
+                "Mitsuba's hair BSDF has no POV-Ray counterpart (POV-Ray has no fibre scattering model)",
+            )
+            .with_hint("give the curves another material before converting to POV-Ray")),
             // No surface: a clear filter with no interior passes light straight on.
             Bsdf::Null => {
                 Ok("  pigment { color rgbf 1 }\n  finish { ambient 0 diffuse 0 }\n".into())

@@ -123,6 +123,7 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             Bsdf::PrincipledThin(Box::new(bind_principled_thin(p, span, cx)?))
         }
         ir::Bsdf::Null => Bsdf::Null,
+        ir::Bsdf::Hair(h) => Bsdf::Hair(Box::new(bind_hair(h, span, cx)?)),
         other => bind_rough_bsdf(other, span, cx)?,
     })
 }
@@ -317,6 +318,7 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         | ir::Bsdf::Fluorescent(_)
         | ir::Bsdf::Principled(_)
         | ir::Bsdf::PrincipledThin(_)
+        | ir::Bsdf::Hair(_)
         | ir::Bsdf::Null => unreachable!("bound by bind_bsdf"),
     })
 }
@@ -453,4 +455,37 @@ fn perturb_options(p: &ir::Perturb) -> bsdf::perturb::Options {
         flip_invalid_normals: p.flip_invalid_normals,
         use_shadowing_function: p.use_shadowing_function,
     }
+}
+
+/// Mitsuba's `hair`: the pigments' absorption spectra are their RGB coefficients upsampled
+/// as reflectances (so clamped to [0, 1], as Mitsuba's spectral variants upsample them).
+fn bind_hair(h: &ir::Hair, span: &Span, cx: &mut Cx) -> Result<bsdf::hair::Hair> {
+    use bsdf::hair::{Absorption, Hair};
+    let absorption = match &h.absorption {
+        ir::HairAbsorption::Pigments {
+            eumelanin,
+            pheomelanin,
+        } => {
+            let pigment = |rgb: [f64; 3], cx: &mut Cx| {
+                bind_spectrum(&ir::SpectrumDesc::Rgb(rgb), Role::Reflectance, span, cx)
+            };
+            Absorption::Pigments {
+                eumelanin: *eumelanin as f32,
+                pheomelanin: *pheomelanin as f32,
+                eumelanin_sigma_a: pigment([0.419, 0.697, 1.0], cx)?,
+                pheomelanin_sigma_a: pigment([0.187, 0.4, 1.0], cx)?,
+            }
+        }
+        ir::HairAbsorption::SigmaA { sigma_a, scale } => Absorption::SigmaA {
+            sigma_a: bind_tex(sigma_a, Role::Reflectance, span, cx)?,
+            scale: *scale as f32,
+        },
+    };
+    Ok(Hair::new(
+        absorption,
+        (h.int_ior / h.ext_ior) as f32,
+        h.longitudinal_roughness as f32,
+        h.azimuthal_roughness as f32,
+        h.scale_tilt as f32,
+    ))
 }

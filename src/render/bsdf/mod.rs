@@ -62,6 +62,7 @@ pub mod conductor;
 pub mod dielectric;
 pub mod diffuse;
 pub mod fluorescent;
+pub mod hair;
 pub mod mask;
 pub mod microfacet;
 pub mod null;
@@ -286,6 +287,8 @@ pub enum Bsdf {
     Blend(Box<blend::Blend>),
     Principled(Box<principled::Principled>),
     PrincipledThin(Box<principledthin::PrincipledThin>),
+    /// Chiang et al. 2016's fibre model (hair.rs).
+    Hair(Box<hair::Hair>),
     /// Ideal linear polarizer sheet (a null interaction; polarizer.rs).
     Polarizer(polarizer::Polarizer),
     /// Ideal linear retarder sheet (a null interaction; polarizer.rs).
@@ -375,6 +378,7 @@ impl Bsdf {
             Bsdf::Polarizer(_) => "polarizer".into(),
             Bsdf::Principled(_) => "principled".into(),
             Bsdf::PrincipledThin(_) => "principledthin".into(),
+            Bsdf::Hair(_) => "hair".into(),
             Bsdf::Retarder(_) => "retarder".into(),
             Bsdf::Null => "null".into(),
             Bsdf::TwoSided { front, back } => {
@@ -419,6 +423,7 @@ impl Bsdf {
             Bsdf::PolarizedPlastic(_) => pplastic::FLAGS,
             Bsdf::Principled(b) => b.flags(),
             Bsdf::PrincipledThin(b) => b.flags(),
+            Bsdf::Hair(b) => b.flags(),
             Bsdf::Polarizer(_) | Bsdf::Retarder(_) => polarizer::FLAGS,
             Bsdf::Null => null::FLAGS,
             Bsdf::TwoSided { front, back } => front.flags() | back.flags(),

@@ -11,8 +11,8 @@ use super::perturb::Perturbed;
 use super::twosided::TwoSided;
 use super::{
     Bsdf, BsdfFlags, BsdfModel, BsdfSample, ShadingPoint, conductor, dielectric, diffuse,
-    fluorescent, null, plastic, polarizer, pplastic, principled, principledthin, roughconductor,
-    roughdielectric, thindielectric,
+    fluorescent, hair, null, plastic, polarizer, pplastic, principled, principledthin,
+    roughconductor, roughdielectric, thindielectric,
 };
 use crate::geometry::Frame;
 use crate::render::polarization::bsdf::PolarizedModel;
@@ -46,6 +46,7 @@ pub enum Leaf<'a> {
     PolarizedPlastic(pplastic::PolarizedPlasticAt<'a>),
     Principled(principled::PrincipledAt<'a>),
     PrincipledThin(principledthin::PrincipledThinAt<'a>),
+    Hair(hair::HairAt<'a>),
     Polarizer(polarizer::SheetAt<'a, polarizer::Polarizer>),
     Retarder(polarizer::SheetAt<'a, polarizer::Retarder>),
     Null(null::Null),
@@ -198,6 +199,7 @@ impl Bsdf {
             Bsdf::PolarizedPlastic(b) => Leaf::PolarizedPlastic(b.at(sp, wl)),
             Bsdf::Principled(b) => Leaf::Principled(b.at(sp, wl)),
             Bsdf::PrincipledThin(b) => Leaf::PrincipledThin(b.at(sp, wl)),
+            Bsdf::Hair(b) => Leaf::Hair(b.at(sp, wl)),
             Bsdf::Polarizer(p) => Leaf::Polarizer(p.at(sp, wl)),
             Bsdf::Retarder(r) => Leaf::Retarder(r.at(sp, wl)),
             Bsdf::Null => Leaf::Null(null::Null),
@@ -286,7 +288,7 @@ impl BsdfModel for Leaf<'_> {
     forwarded_methods!(
         variants,
         [Leaf: Diffuse, Dielectric, Conductor, RoughConductor, RoughDielectric, ThinDielectric,
-            Plastic, RoughPlastic, PolarizedPlastic, Principled, PrincipledThin, Polarizer, Retarder, Null]
+            Plastic, RoughPlastic, PolarizedPlastic, Principled, PrincipledThin, Hair, Polarizer, Retarder, Null]
     );
 }
 

@@ -13,6 +13,7 @@ mod conductor;
 mod dielectric;
 mod diffuse;
 mod fluorescent;
+mod hair;
 mod mask;
 mod normalmap;
 mod null;
@@ -55,6 +56,7 @@ pub(crate) const PLUGINS: &[(&str, fn(&Props) -> Result<Bsdf>)] = &[
     ("principled", principled::read),
     ("principledthin", principledthin::read),
     ("null", null::read),
+    ("hair", hair::read),
 ];
 
 /// Writes a BSDF: each IR variant to the plugin that writes it.
@@ -62,6 +64,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
     match b {
         Bsdf::Diffuse { .. } => diffuse::write(w, b, span),
         Bsdf::Dielectric { .. } => dielectric::write(w, b, span),
+        Bsdf::Hair(_) => hair::write(w, b, span),
         Bsdf::Conductor { .. } => conductor::write(w, b, span),
         Bsdf::TwoSided { .. } => twosided::write(w, b, span),
         Bsdf::Mask { .. } => mask::write(w, b, span),

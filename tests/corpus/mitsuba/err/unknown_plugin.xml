@@ -1,5 +1,5 @@
 <scene version="3.0.0">
     <shape type="sphere">
-        <bsdf type="hair"/>
+        <bsdf type="measured_polarized"/>
     </shape>
 </scene>
