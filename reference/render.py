@@ -242,6 +242,7 @@ GOLDEN = {
     # Polarized: `stokes` integrator, R,G,B then S0.R .. S3.B (Mitsuba's AOV order)
     "polarized-brewster": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-crossed": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
+    "polarized-circular": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-metal": dict(spp=64, k=32, variant="scalar_spectral_polarized"),
     "polarized-shapes": dict(
         spp=64, k=32, variant="scalar_spectral_polarized", deps=["scenes/golden/meshes/icosahedron.obj"]

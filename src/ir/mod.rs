@@ -664,6 +664,11 @@ pub enum Bsdf {
         /// false: a neutral density filter passing half the light.
         polarizing: bool,
     },
+    /// Mitsuba's ideal circular polarizer (right-handed unless `left_handed`).
+    Circular {
+        transmittance: SpectrumDesc,
+        left_handed: bool,
+    },
     /// Mitsuba's ideal linear retarder (fast axis along U at θ = 0).
     Retarder {
         /// Degrees about the optical axis.
@@ -938,6 +943,7 @@ impl Bsdf {
             Bsdf::Blend { .. } => "blendbsdf",
             Bsdf::Polarizer { .. } => "polarizer",
             Bsdf::Retarder { .. } => "retarder",
+            Bsdf::Circular { .. } => "circular",
             Bsdf::Fluorescent(_) => "fluorescent",
             Bsdf::Principled(_) => "principled",
             Bsdf::PrincipledThin(_) => "principledthin",
@@ -950,7 +956,7 @@ impl Bsdf {
     pub fn is_polarizing(&self) -> bool {
         match self {
             Bsdf::Polarizer { polarizing, .. } => *polarizing,
-            Bsdf::Retarder { .. } => true,
+            Bsdf::Retarder { .. } | Bsdf::Circular { .. } => true,
             Bsdf::TwoSided { front, back } => front.is_polarizing() || back.is_polarizing(),
             Bsdf::Blend { first, second, .. } => first.is_polarizing() || second.is_polarizing(),
             Bsdf::Mask { nested, .. }

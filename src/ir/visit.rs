@@ -191,7 +191,9 @@ macro_rules! walkers {
                     $bsdf(first, f);
                     $bsdf(second, f);
                 }
-                Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
+                Bsdf::Polarizer { transmittance, .. }
+                | Bsdf::Retarder { transmittance, .. }
+                | Bsdf::Circular { transmittance, .. } => {
                     $spectrum(transmittance, Reflectance, f)
                 }
                 Bsdf::Principled(p) => {

@@ -183,11 +183,6 @@ const NOT_YET: &[(&str, &str, &str)] = &[
         "pBRDF tensor files are not read",
     ),
     (
-        "bsdf",
-        "circular",
-        "the circular polarizer is not implemented",
-    ),
-    (
         "phase",
         "sggx",
         "SGGX microflake phase functions (and the six-channel volumes they read) are not implemented",

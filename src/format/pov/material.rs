@@ -685,7 +685,9 @@ impl W {
                 first,
                 second,
             } => self.blend(weight, first, second, span),
-            Bsdf::Polarizer { transmittance, .. } | Bsdf::Retarder { transmittance, .. } => {
+            Bsdf::Polarizer { transmittance, .. }
+            | Bsdf::Retarder { transmittance, .. }
+            | Bsdf::Circular { transmittance, .. } => {
                 self.polarizing(b, transmittance, span)
             }
             Bsdf::Principled(p) => self.principled(p, span),
@@ -949,7 +951,7 @@ impl W {
         span: &Span,
     ) -> Result<String> {
         let kind = b.plugin_name();
-        let factor = if matches!(b, Bsdf::Polarizer { .. }) {
+        let factor = if matches!(b, Bsdf::Polarizer { .. } | Bsdf::Circular { .. }) {
             0.5
         } else {
             1.0

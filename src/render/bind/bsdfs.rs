@@ -118,6 +118,13 @@ pub(super) fn bind_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> 
             delta: delta.to_radians() as f32,
             transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
         }),
+        ir::Bsdf::Circular {
+            transmittance,
+            left_handed,
+        } => Bsdf::Circular(bsdf::polarizer::Circular {
+            transmittance: bind_tex(transmittance, Role::Reflectance, span, cx)?,
+            left_handed: *left_handed,
+        }),
         ir::Bsdf::Principled(p) => Bsdf::Principled(Box::new(bind_principled(p, span, cx)?)),
         ir::Bsdf::PrincipledThin(p) => {
             Bsdf::PrincipledThin(Box::new(bind_principled_thin(p, span, cx)?))
@@ -315,6 +322,7 @@ fn bind_rough_bsdf(b: &ir::Bsdf, span: &Span, cx: &mut Cx) -> Result<Bsdf> {
         | ir::Bsdf::PatternNormal { .. }
         | ir::Bsdf::Polarizer { .. }
         | ir::Bsdf::Retarder { .. }
+        | ir::Bsdf::Circular { .. }
         | ir::Bsdf::Fluorescent(_)
         | ir::Bsdf::Principled(_)
         | ir::Bsdf::PrincipledThin(_)

@@ -293,6 +293,8 @@ pub enum Bsdf {
     Polarizer(polarizer::Polarizer),
     /// Ideal linear retarder sheet (a null interaction; polarizer.rs).
     Retarder(polarizer::Retarder),
+    /// Ideal circular polarizer sheet (a null interaction; polarizer.rs).
+    Circular(polarizer::Circular),
     /// Lambertian re-radiating surface. Evaluated here (and by every integrator but
     /// `path`), it is a diffuse surface with the matrix's diagonal reflectance; the path
     /// integrator changes the wavelength at it instead (`fluorescence()`, render/path.rs).
@@ -380,6 +382,8 @@ impl Bsdf {
             Bsdf::PrincipledThin(_) => "principledthin".into(),
             Bsdf::Hair(_) => "hair".into(),
             Bsdf::Retarder(_) => "retarder".into(),
+            Bsdf::Circular(c) if c.left_handed => "circular (left-handed)".into(),
+            Bsdf::Circular(_) => "circular".into(),
             Bsdf::Null => "null".into(),
             Bsdf::TwoSided { front, back } => {
                 let (f, k) = (Bsdf::describe(front), Bsdf::describe(back));
@@ -424,7 +428,7 @@ impl Bsdf {
             Bsdf::Principled(b) => b.flags(),
             Bsdf::PrincipledThin(b) => b.flags(),
             Bsdf::Hair(b) => b.flags(),
-            Bsdf::Polarizer(_) | Bsdf::Retarder(_) => polarizer::FLAGS,
+            Bsdf::Polarizer(_) | Bsdf::Retarder(_) | Bsdf::Circular(_) => polarizer::FLAGS,
             Bsdf::Null => null::FLAGS,
             Bsdf::TwoSided { front, back } => front.flags() | back.flags(),
             Bsdf::Mask { nested, .. } => mask::flags(nested.flags()),
@@ -454,6 +458,7 @@ impl Bsdf {
             | Bsdf::Conductor { .. }
             | Bsdf::Polarizer(_)
             | Bsdf::Retarder(_)
+            | Bsdf::Circular(_)
             | Bsdf::Null => true,
             Bsdf::TwoSided { front, back } => {
                 front.has_polarized_model() && back.has_polarized_model()

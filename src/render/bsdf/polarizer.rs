@@ -1,10 +1,14 @@
-//! `polarizer` and `retarder` (Mitsuba 3's ideal linear polarizer and linear retarder):
-//! sheets that light passes straight through (a null interaction: a forward delta), which
+//! `polarizer`, `retarder` and `circular` (Mitsuba 3's ideal linear polarizer, linear
+//! retarder and circular polarizer): sheets that light passes straight through (a null interaction: a forward delta), which
 //! change only its polarization (their polarized models are Mitsuba's ideal elements, about
 //! the shading frame's first axis, which is the surface's ∂p/∂u made perpendicular to the
 //! shading normal, as Mitsuba's Gram–Schmidt frame is: on any shape); in the scalar mode (never used for a scene that has one,
 //! as these switch the polarized mode on) they behave as Mitsuba's unpolarized variants
-//! do: a polarizer passes half the light, a retarder all of it (times `transmittance`).
+//! do: a polarizer passes half the light, a retarder all of it (times `transmittance`), a
+//! circular polarizer half. A circular polarizer's matrix is the same in every basis
+//! perpendicular to the light (it is invariant to rotations about it), so it needs no axis:
+//! it passes right-handed light (S3 > 0 in Mitsuba's convention, light travelling along wi)
+//! or, `left_handed`, left-handed light.
 
 use super::{BsdfFlags, BsdfModel, BsdfSample, ShadingPoint};
 use crate::geometry::Frame;
@@ -32,6 +36,13 @@ pub struct Retarder {
     /// At θ = 0 the fast axis is the surface's U direction.
     pub delta: f32,
     pub transmittance: Tex,
+}
+
+#[derive(Clone, Debug)]
+pub struct Circular {
+    pub transmittance: Tex,
+    /// false: passes right-handed circular polarization (Mitsuba's default).
+    pub left_handed: bool,
 }
 
 /// A sheet is a null interaction: only sampled, straight through.
@@ -150,6 +161,21 @@ impl Retarder {
     }
 }
 
+impl Circular {
+    /// The polarized model for light travelling along `wi` (local); the surface's axes do
+    /// not enter (the element is rotation invariant).
+    fn model(&self, _u: Vec3, wi: Vec3) -> PolarizedModel {
+        let basis = stokes_basis(wi);
+        PolarizedModel::Normalised(LocalMueller {
+            m: MuellerSpectrum(
+                [Mueller::circular_polarizer(self.left_handed).scale(2.0); N_WAVELENGTHS],
+            ),
+            in_basis: basis,
+            out_basis: basis,
+        })
+    }
+}
+
 /// The fast-axis basis of a retarder as Mitsuba 3 takes it: the surface's U direction is
 /// used as a Stokes basis even when it is not perpendicular to the light (oblique
 /// incidence), its angle to the implicit basis being the 3D angle between the two. Kept so
@@ -172,6 +198,7 @@ fn tangent(u: Vec3, f: Vec3) -> Option<Vec3> {
 
 null_model!(Polarizer, 0.5);
 null_model!(Retarder, 1.0);
+null_model!(Circular, 0.5);
 
 /// Straight through, with the unpolarized weight.
 fn sample_null(wi: Vec3, t: SampledSpectrum, factor: f32) -> BsdfSample {
@@ -188,6 +215,43 @@ fn sample_null(wi: Vec3, t: SampledSpectrum, factor: f32) -> BsdfSample {
 mod tests {
     use super::*;
     use crate::render::polarization::rotate_stokes_basis;
+
+    /// A circular polarizer makes unpolarized light circular with half its intensity:
+    /// right-handed S3 = +S0 (Mitsuba's convention), left-handed S3 = −S0, whatever the
+    /// direction and the basis; light already of the other hand is blocked.
+    #[test]
+    fn circular_polarizer_passes_one_hand() {
+        for (left, sign) in [(false, 1.0f32), (true, -1.0)] {
+            let c = Circular {
+                transmittance: Tex::constant(1.0),
+                left_handed: left,
+            };
+            for wi in [Vec3::Z, Vec3::new(0.3, -0.4, 0.866).normalize(), -Vec3::Z] {
+                let PolarizedModel::Normalised(l) = c.model(Vec3::X, wi) else {
+                    panic!("a circular polarizer has a polarized model");
+                };
+                // The normalised matrix times the scalar weight ½.
+                let m = l.m.0[0].scale(0.5);
+                let out = m.apply([1.0, 0.0, 0.0, 0.0]);
+                assert!((out[0] - 0.5).abs() < 1e-6 && (out[3] - 0.5 * sign).abs() < 1e-6);
+                assert!(out[1].abs() < 1e-6 && out[2].abs() < 1e-6);
+                let blocked = m.apply([1.0, 0.0, 0.0, -sign]);
+                assert!(blocked.iter().all(|v| v.abs() < 1e-6), "{blocked:?}");
+                // A rotated basis changes nothing.
+                let rot = crate::render::polarization::rotate_stokes_basis(
+                    wi,
+                    l.in_basis,
+                    l.in_basis.cross(wi).normalize(),
+                );
+                let turned = rot.mul(&m).mul(&rot.transpose());
+                for i in 0..4 {
+                    for j in 0..4 {
+                        assert!((turned.0[i][j] - m.0[i][j]).abs() < 1e-5);
+                    }
+                }
+            }
+        }
+    }
 
     /// A retarder (θ = −25°, δ = 60°) met from the front and from the back at the same
     /// oblique angle: its Mueller matrix in the local implicit Stokes basis of the light's

@@ -49,6 +49,7 @@ pub enum Leaf<'a> {
     Hair(hair::HairAt<'a>),
     Polarizer(polarizer::SheetAt<'a, polarizer::Polarizer>),
     Retarder(polarizer::SheetAt<'a, polarizer::Retarder>),
+    Circular(polarizer::SheetAt<'a, polarizer::Circular>),
     Null(null::Null),
 }
 
@@ -202,6 +203,7 @@ impl Bsdf {
             Bsdf::Hair(b) => Leaf::Hair(b.at(sp, wl)),
             Bsdf::Polarizer(p) => Leaf::Polarizer(p.at(sp, wl)),
             Bsdf::Retarder(r) => Leaf::Retarder(r.at(sp, wl)),
+            Bsdf::Circular(c) => Leaf::Circular(c.at(sp, wl)),
             Bsdf::Null => Leaf::Null(null::Null),
             Bsdf::TwoSided { .. }
             | Bsdf::Mask { .. }
@@ -288,7 +290,7 @@ impl BsdfModel for Leaf<'_> {
     forwarded_methods!(
         variants,
         [Leaf: Diffuse, Dielectric, Conductor, RoughConductor, RoughDielectric, ThinDielectric,
-            Plastic, RoughPlastic, PolarizedPlastic, Principled, PrincipledThin, Hair, Polarizer, Retarder, Null]
+            Plastic, RoughPlastic, PolarizedPlastic, Principled, PrincipledThin, Hair, Polarizer, Retarder, Circular, Null]
     );
 }
 

@@ -41,6 +41,13 @@ impl Mueller {
         Mueller([[a, a, 0.0, 0.0], [a, a, 0.0, 0.0], [0.0; 4], [0.0; 4]])
     }
 
+    /// An ideal circular polarizer (Chipman et al., Table 6.2): passes right-handed light
+    /// (S3 = +S0), or left-handed (S3 = −S0) if `left_handed`.
+    pub fn circular_polarizer(left_handed: bool) -> Mueller {
+        let a = if left_handed { -0.5 } else { 0.5 };
+        Mueller([[0.5, 0.0, 0.0, a], [0.0; 4], [0.0; 4], [a, 0.0, 0.0, 0.5]])
+    }
+
     /// A linear retarder with its fast axis along x and phase difference `delta` (radians).
     pub fn linear_retarder(delta: f32) -> Mueller {
         let (s, c) = delta.sin_cos();

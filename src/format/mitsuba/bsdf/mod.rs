@@ -8,6 +8,7 @@
 
 mod blendbsdf;
 mod bumpmap;
+mod circular;
 mod common;
 mod conductor;
 mod dielectric;
@@ -57,6 +58,7 @@ pub(crate) const PLUGINS: &[(&str, fn(&Props) -> Result<Bsdf>)] = &[
     ("principledthin", principledthin::read),
     ("null", null::read),
     ("hair", hair::read),
+    ("circular", circular::read),
 ];
 
 /// Writes a BSDF: each IR variant to the plugin that writes it.
@@ -65,6 +67,7 @@ pub(crate) fn write(w: &mut Writer, b: &Bsdf, span: &Span) -> Result<()> {
         Bsdf::Diffuse { .. } => diffuse::write(w, b, span),
         Bsdf::Dielectric { .. } => dielectric::write(w, b, span),
         Bsdf::Hair(_) => hair::write(w, b, span),
+        Bsdf::Circular { .. } => circular::write(w, b, span),
         Bsdf::Conductor { .. } => conductor::write(w, b, span),
         Bsdf::TwoSided { .. } => twosided::write(w, b, span),
         Bsdf::Mask { .. } => mask::write(w, b, span),
