@@ -198,6 +198,11 @@ const NOT_YET: &[(&str, &str, &str)] = &[
         "its sky radiance comes from Hosek and Wilkie's fitted coefficient datasets and Mitsuba's sun tables, which spektral does not ship",
     ),
     (
+        "shape",
+        "blender",
+        "it reads its mesh from the memory of a running Blender (addresses the Blender add-on hands over), which a scene file cannot carry; export the mesh as PLY or OBJ",
+    ),
+    (
         "emitter",
         "timed_sunsky",
         "its sky radiance comes from Hosek and Wilkie's fitted coefficient datasets and Mitsuba's sun tables, which spektral does not ship",
