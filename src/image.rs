@@ -200,24 +200,70 @@ fn extension(path: &Path) -> String {
 /// checking its size in the header against [`MAX_PIXELS`].
 fn open_capped(path: &Path) -> Result<::image::DynamicImage, String> {
     let cannot = |e: &dyn std::fmt::Display| format!("cannot read image '{}': {e}", path.display());
+    if let Some(bytes) = radiance_with_other_signature(path)? {
+        let reader = || {
+            ::image::ImageReader::with_format(
+                std::io::Cursor::new(&bytes),
+                ::image::ImageFormat::Hdr,
+            )
+        };
+        let (w, h) = reader().into_dimensions().map_err(|e| cannot(&e))?;
+        check_pixels(path, w, h)?;
+        return reader().decode().map_err(|e| cannot(&e));
+    }
     crate::files::note_input(path);
     let reader = ::image::ImageReader::open(path)
         .map_err(|e| cannot(&e))?
         .with_guessed_format()
         .map_err(|e| cannot(&e))?;
     let (w, h) = reader.into_dimensions().map_err(|e| cannot(&e))?;
-    if (w as usize).saturating_mul(h as usize) > MAX_PIXELS {
-        return Err(format!(
-            "image '{}' is {w}×{h}, more than the {MAX_PIXELS} pixels spektral reads",
-            path.display()
-        ));
-    }
+    check_pixels(path, w, h)?;
     ::image::ImageReader::open(path)
         .and_then(|r| r.with_guessed_format())
         .map_err(|e| cannot(&e))?
         .decode()
         .map_err(|e| cannot(&e))
 }
+
+fn check_pixels(path: &Path, w: u32, h: u32) -> Result<(), String> {
+    if (w as usize).saturating_mul(h as usize) > MAX_PIXELS {
+        return Err(format!(
+            "image '{}' is {w}×{h}, more than the {MAX_PIXELS} pixels spektral reads",
+            path.display()
+        ));
+    }
+    Ok(())
+}
+
+/// A Radiance file whose first line names another program than `RADIANCE` (`#?RGBE`, which
+/// Mitsuba and Photoshop write): its bytes with that line replaced by `#?RADIANCE`, which is
+/// all the decoder accepts. Radiance itself and Mitsuba read any `#?` program name.
+/// `None` for every other file.
+fn radiance_with_other_signature(path: &Path) -> Result<Option<Vec<u8>>, String> {
+    const SIGNATURE: &[u8] = b"#?RADIANCE";
+    if !matches!(extension(path).as_str(), "hdr" | "pic" | "rgbe") {
+        return Ok(None);
+    }
+    let Ok(head) = crate::files::read_head(path, 64, "image") else {
+        return Ok(None); // the ordinary path reports the error
+    };
+    let line_end = head.iter().position(|&b| b == b'\n');
+    let other_program = head.starts_with(b"#?")
+        && !head.starts_with(SIGNATURE)
+        && line_end.is_some_and(|n| head[2..n].iter().all(|b| b.is_ascii_graphic()));
+    let Some(line_end) = line_end.filter(|_| other_program) else {
+        return Ok(None);
+    };
+    let bytes = crate::files::read_capped(path, MAX_HDR_BYTES, "image")?;
+    let mut patched = Vec::with_capacity(bytes.len() + SIGNATURE.len());
+    patched.extend_from_slice(SIGNATURE);
+    patched.extend_from_slice(&bytes[line_end..]);
+    Ok(Some(patched))
+}
+
+/// The most bytes of a Radiance file read into memory: 4 bytes a pixel (RGBE, uncompressed)
+/// for [`MAX_PIXELS`], plus its header.
+const MAX_HDR_BYTES: u64 = 4 * MAX_PIXELS as u64 + (1 << 16);
 
 /// Pixels of an image file as linear-or-encoded floats, before Mitsuba's conversions.
 pub struct DecodedImage {
@@ -376,6 +422,34 @@ mod tests {
                 &d.data[..3]
             );
         }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Mitsuba writes `.hdr` files with the signature `#?RGBE`; they read as the same pixels
+    /// as with `#?RADIANCE`, for textures and environment maps alike.
+    #[test]
+    fn radiance_files_with_rgbe_signature_read() {
+        let dir = std::env::temp_dir().join(format!("spektral-rgbe-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("mitsuba.hdr");
+        // Two flat RGBE pixels: (128, 64, 32) · 2^(129 − 136) and (255, 0, 128) · 2^(130 − 136).
+        let mut bytes = b"#?RGBE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 2\n".to_vec();
+        bytes.extend_from_slice(&[128, 64, 32, 129, 255, 0, 128, 130]);
+        std::fs::write(&path, &bytes).unwrap();
+        let want = [1.0f32, 0.5, 0.25, 255.0 / 64.0, 0.0, 2.0];
+        let d = decode(&path).unwrap();
+        assert_eq!((d.width, d.height, d.channels, d.srgb), (2, 1, 3, false));
+        let (w, h, rgb) = read_linear_rgb(&path).unwrap();
+        assert_eq!((w, h), (2, 1));
+        for (k, want) in want.iter().enumerate() {
+            // RGBE decoders differ by half a mantissa step (the +0.5 convention).
+            let tol = 0.5 / 64.0 * want.max(1.0);
+            assert!((d.data[k] - want).abs() <= tol, "texture {k}: {:?}", d.data);
+            assert!((rgb[k / 3][k % 3] - want).abs() <= tol, "envmap {k}: {rgb:?}");
+        }
+        // Another file type is not touched: a text file named .hdr stays an error.
+        std::fs::write(&path, b"#?not an image").unwrap();
+        assert!(decode(&path).is_err());
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
