@@ -445,7 +445,10 @@ mod tests {
             // RGBE decoders differ by half a mantissa step (the +0.5 convention).
             let tol = 0.5 / 64.0 * want.max(1.0);
             assert!((d.data[k] - want).abs() <= tol, "texture {k}: {:?}", d.data);
-            assert!((rgb[k / 3][k % 3] - want).abs() <= tol, "envmap {k}: {rgb:?}");
+            assert!(
+                (rgb[k / 3][k % 3] - want).abs() <= tol,
+                "envmap {k}: {rgb:?}"
+            );
         }
         // Another file type is not touched: a text file named .hdr stays an error.
         std::fs::write(&path, b"#?not an image").unwrap();

@@ -29,7 +29,14 @@
 //! - the low-discrepancy samplers `ldsampler`, `halton`, `hammersley`, `sobol` become
 //!   `independent` (the same expectation, a little more noise);
 //! - `<srgb value="r, g, b">` (0.6: a gamma-encoded sRGB colour) becomes the `<rgb>` of its
-//!   linear values.
+//!   linear values;
+//! - `<blackbody name="…" temperature="T" scale="s"/>` (0.5/0.6: Planck's law in the same
+//!   units as Mitsuba 3's, W·m⁻²·sr⁻¹·nm⁻¹, times `s`; `T` may end in `K`) becomes
+//!   `<spectrum type="blackbody">` when `s` is 1, else the scaled curve sampled every nm
+//!   over 360–830 nm (linear in between: within 0.05% of the curve from 1500 K up);
+//! - a conductor's `ext_eta` (0.6: the outside medium's index, the metal's η and k are
+//!   divided by it) is dropped when it is 1, and divided into `eta` and `k` given as
+//!   `<float>` or `<rgb>` otherwise.
 
 use super::xml::RawNode;
 use crate::diag::Span;
@@ -192,6 +199,17 @@ fn legacy(node: &mut RawNode, mapped: &mut BTreeSet<String>) {
             node.children
                 .retain(|c| !matches!(attr(c, "name"), Some("scramble" | "dimension")));
         }
+        ("blackbody", _) => {
+            if let Some(spectrum) = blackbody_element(node) {
+                *node = spectrum;
+                mapped.insert("<blackbody> → <spectrum type=\"blackbody\">".into());
+            }
+        }
+        ("bsdf", Some("conductor" | "roughconductor")) => {
+            if ext_eta(node) {
+                mapped.insert("a conductor's ext_eta divided into its eta and k".into());
+            }
+        }
         ("srgb", _) => {
             if let Some(rgb) = attr(node, "value").and_then(srgb_to_linear) {
                 node.tag = "rgb".into();
@@ -203,6 +221,117 @@ fn legacy(node: &mut RawNode, mapped: &mut BTreeSet<String>) {
     }
     for c in &mut node.children {
         legacy(c, mapped);
+    }
+}
+
+/// A 0.5/0.6 `<blackbody>` element as the Mitsuba 3 spectrum it means, or `None` when its
+/// attributes cannot be read (the element then stays, an error where it stands).
+fn blackbody_element(node: &RawNode) -> Option<RawNode> {
+    let known = |a: &str| matches!(a, "name" | "temperature" | "scale");
+    if !node.children.is_empty() || node.attrs.iter().any(|a| !known(&a.name)) {
+        return None;
+    }
+    let kelvin = attr(node, "temperature")?.trim();
+    let kelvin: f64 = kelvin
+        .strip_suffix(['K', 'k'])
+        .unwrap_or(kelvin)
+        .trim()
+        .parse()
+        .ok()?;
+    let scale: f64 = match attr(node, "scale") {
+        Some(s) => s.trim().parse().ok()?,
+        None => 1.0,
+    };
+    if !(kelvin.is_finite() && kelvin > 0.0 && scale.is_finite() && scale >= 0.0) {
+        return None;
+    }
+    let span = &node.span;
+    let name = RawNode::attr_at("name", attr(node, "name")?.to_string(), span);
+    if scale == 1.0 {
+        return Some(RawNode {
+            tag: "spectrum".into(),
+            attrs: vec![RawNode::attr_at("type", "blackbody".into(), span), name],
+            children: vec![RawNode {
+                tag: "float".into(),
+                attrs: vec![
+                    RawNode::attr_at("name", "temperature".into(), span),
+                    RawNode::attr_at("value", format!("{kelvin}"), span),
+                ],
+                children: Vec::new(),
+                span: span.clone(),
+            }],
+            span: span.clone(),
+        });
+    }
+    let points: Vec<String> = (360..=830)
+        .map(|nm| {
+            let nm = nm as f64;
+            format!("{nm}:{}", scale * planck_per_nm(nm, kelvin))
+        })
+        .collect();
+    Some(RawNode {
+        tag: "spectrum".into(),
+        attrs: vec![name, RawNode::attr_at("value", points.join(", "), span)],
+        children: Vec::new(),
+        span: span.clone(),
+    })
+}
+
+/// Planck's law in W·m⁻²·sr⁻¹·nm⁻¹ (the SI constants, as Mitsuba 3's blackbody uses them).
+fn planck_per_nm(nm: f64, kelvin: f64) -> f64 {
+    const C: f64 = 299_792_458.0;
+    const H: f64 = 6.626_070_15e-34;
+    const K: f64 = 1.380_649e-23;
+    let m = nm * 1e-9;
+    2.0 * H * C * C / (m.powi(5) * ((H * C / (K * m * kelvin)).exp_m1())) * 1e-9
+}
+
+/// A 0.6 conductor's `ext_eta` folded into its `eta` and `k`; true when it was. Left as
+/// it is (an unused property then) unless it is 1 or both indices are plain numbers.
+fn ext_eta(node: &mut RawNode) -> bool {
+    let is = |c: &RawNode, n: &str| c.tag == "float" && attr(c, "name") == Some(n);
+    let Some(k) = node.children.iter().position(|c| is(c, "ext_eta")) else {
+        return false;
+    };
+    let Some(outside) = attr(&node.children[k], "value").and_then(|v| v.trim().parse::<f64>().ok())
+    else {
+        return false;
+    };
+    if outside == 1.0 {
+        node.children.remove(k);
+        return true;
+    }
+    if !(outside.is_finite() && outside > 0.0) {
+        return false;
+    }
+    let index = |c: &RawNode| matches!(attr(c, "name"), Some("eta" | "k"));
+    let divided: Option<Vec<(usize, String)>> = node
+        .children
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| index(c))
+        .map(|(i, c)| {
+            if !matches!(c.tag.as_str(), "float" | "rgb") {
+                return None;
+            }
+            let numbers: Vec<f64> = attr(c, "value")?
+                .split(|ch: char| ch == ',' || ch.is_whitespace())
+                .filter(|s| !s.is_empty())
+                .map(|s| s.parse().ok())
+                .collect::<Option<_>>()?;
+            let text: Vec<String> = numbers.iter().map(|v| format!("{}", v / outside)).collect();
+            Some((i, text.join(", ")))
+        })
+        .collect();
+    match divided {
+        Some(values) if values.len() == 2 => {
+            for (i, v) in values {
+                set_attr(&mut node.children[i], "value", &v);
+            }
+            node.children.remove(k);
+            true
+        }
+        _ => false,
     }
 }
 
@@ -282,4 +411,81 @@ pub fn camel_to_snake(name: &str) -> String {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn blackbody(attrs: &[(&str, &str)]) -> RawNode {
+        let span = Span::new(std::sync::Arc::new("t.xml".into()), 1, 1);
+        RawNode {
+            tag: "blackbody".into(),
+            attrs: attrs
+                .iter()
+                .map(|(n, v)| RawNode::attr_at(n, v.to_string(), &span))
+                .collect(),
+            children: Vec::new(),
+            span,
+        }
+    }
+
+    /// Planck's law in Mitsuba 3's units: about 518 W·m⁻²·sr⁻¹·nm⁻¹ at 600 nm for 3000 K.
+    #[test]
+    fn planck_in_mitsubas_units() {
+        let v = planck_per_nm(600.0, 3000.0);
+        assert!((v - 518.0).abs() < 1.0, "{v}");
+    }
+
+    /// A scaled 0.6 blackbody becomes its curve times the scale, every nm over 360–830 nm.
+    #[test]
+    fn scaled_blackbody_is_sampled() {
+        let node = blackbody(&[
+            ("name", "radiance"),
+            ("temperature", "3000K"),
+            ("scale", "0.5"),
+        ]);
+        let s = blackbody_element(&node).expect("mapped");
+        assert_eq!(
+            (s.tag.as_str(), attr(&s, "name")),
+            ("spectrum", Some("radiance"))
+        );
+        assert_eq!(attr(&s, "type"), None);
+        let points: Vec<(f64, f64)> = attr(&s, "value")
+            .unwrap()
+            .split(", ")
+            .map(|p| {
+                let (l, v) = p.split_once(':').unwrap();
+                (l.parse().unwrap(), v.parse().unwrap())
+            })
+            .collect();
+        assert_eq!(points.len(), 471);
+        assert_eq!((points[0].0, points[470].0), (360.0, 830.0));
+        let at600 = points.iter().find(|p| p.0 == 600.0).unwrap().1;
+        assert!((at600 - 0.5 * planck_per_nm(600.0, 3000.0)).abs() < 1e-9 * at600);
+    }
+
+    /// Scale 1 keeps the blackbody plugin; what cannot be read stays for the reader to report.
+    #[test]
+    fn blackbody_forms() {
+        let s = blackbody_element(&blackbody(&[
+            ("name", "intensity"),
+            ("temperature", "5000"),
+        ]))
+        .expect("mapped");
+        assert_eq!(attr(&s, "type"), Some("blackbody"));
+        assert_eq!(attr(&s.children[0], "value"), Some("5000"));
+        for bad in [
+            &[("name", "radiance"), ("temperature", "hot")][..],
+            &[("name", "radiance"), ("temperature", "-3")][..],
+            &[("name", "radiance")][..],
+            &[
+                ("name", "radiance"),
+                ("temperature", "3000"),
+                ("colour", "red"),
+            ][..],
+        ] {
+            assert!(blackbody_element(&blackbody(bad)).is_none(), "{bad:?}");
+        }
+    }
 }
