@@ -19,6 +19,9 @@
 //! Beyond Mitsuba 3.9.1, which rejects them, such files may also use what Mitsuba 0.5/0.6
 //! defined, mapped to its Mitsuba 3 equivalent; each mapping is said once per file:
 //! - `<lookAt>` (0.4–0.6) becomes `<lookat>`;
+//! - `ldrfilm` (0.6: a tonemapped PNG/JPEG) becomes `hdrfilm` without its tonemapping
+//!   (`tonemap_method`, `gamma`, `exposure`, `key`, `burn`, `file_format`); a film's
+//!   `pixel_format` value `luminanceAlpha` becomes `luminance_alpha`;
 //! - the film's `high_quality_edges` (0.6: also sample just outside the film) becomes
 //!   `sample_border`; `attach_log` (a log in the EXR header) is dropped;
 //! - an integrator's `strict_normals` (0.6: reject paths where shading and geometric
@@ -145,7 +148,19 @@ fn legacy(node: &mut RawNode, mapped: &mut BTreeSet<String>) {
             mapped.insert("<lookAt> → <lookat>".into());
         }
         ("film", _) => {
+            if ty.as_deref() == Some("ldrfilm") {
+                ldrfilm(node);
+                mapped.insert("ldrfilm → hdrfilm (its tonemapping dropped: the PNG beside the EXR is the sRGB image at exposure 0)".into());
+            }
             for c in &mut node.children {
+                if attr(c, "name") == Some("pixel_format") {
+                    // 0.6's camelCase values (names are upgraded, values are not).
+                    let value =
+                        attr(c, "value").map(|v| v.replace("luminanceAlpha", "luminance_alpha"));
+                    if let Some(v) = value {
+                        set_attr(c, "value", &v);
+                    }
+                }
                 if attr(c, "name") == Some("high_quality_edges") {
                     set_attr(c, "name", "sample_border");
                     mapped.insert("high_quality_edges → sample_border".into());
@@ -333,6 +348,22 @@ fn ext_eta(node: &mut RawNode) -> bool {
         }
         _ => false,
     }
+}
+
+/// A 0.6 `ldrfilm` (a tonemapped 8-bit image) as the `hdrfilm` of the same pixels:
+/// its tonemapping settings and 8-bit file format go, size, crop, pixel format and filter stay.
+fn ldrfilm(node: &mut RawNode) {
+    set_attr(node, "type", "hdrfilm");
+    const TONEMAP: [&str; 6] = [
+        "tonemap_method",
+        "gamma",
+        "exposure",
+        "key",
+        "burn",
+        "file_format",
+    ];
+    node.children
+        .retain(|c| !attr(c, "name").is_some_and(|n| TONEMAP.contains(&n)));
 }
 
 /// "r, g, b" (or one number, or `#rrggbb`) in gamma-encoded sRGB → linear "r, g, b".
