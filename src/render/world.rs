@@ -171,7 +171,7 @@ impl World {
         }
         // Through i32 (one instruction; f32 → usize is ~20): the same index, since
         // u_sel ≥ 0 and both casts saturate.
-        let idx = (((u_sel * n as f32) as i32).max(0) as usize).min(n - 1);
+        let idx = ((crate::spectral::trunc_i32(u_sel * n as f32).max(0)) as usize).min(n - 1);
         self.emitters[idx].sample_with(
             &self.accel,
             hit.p,

@@ -183,7 +183,7 @@ fn lerp5(table: &[f32], lo: f32, lambda: f32) -> (usize, f32, f32) {
     // ⌊t⌋ clamped to [0, n−2]: truncation toward zero is the floor for t ≥ 0 and gives 0
     // for t in (−1, 0), `as` saturates and turns NaN into 0 (an i32, not a usize: the
     // float-to-u64 conversion costs four times the instructions on x86-64).
-    let i = (t as i32).clamp(0, table.len() as i32 - 2) as usize;
+    let i = super::trunc_i32(t).clamp(0, table.len() as i32 - 2) as usize;
     let w1 = t - i as f32;
     (i, 1.0 - w1, w1)
 }
@@ -251,21 +251,48 @@ pub fn d65_normalized(lambda: f32) -> f32 {
     )
 }
 
+/// [`d65_normalized`] at four wavelengths, their table positions found at once (the same
+/// bits lane by lane).
+#[inline(always)]
+pub fn d65_normalized_x4(lambda: &[f32; 4]) -> [f32; 4] {
+    let (index, w0, w1) = lerp5_x4(Vec4::from_array(*lambda));
+    let (w0, w1) = (w0.to_array(), w1.to_array());
+    let mut out = [0.0; 4];
+    for k in 0..4 {
+        if (CMF_MIN..=CMF_MAX).contains(&lambda[k]) {
+            let i = index[k];
+            out[k] = super::fmadd(
+                w0[k],
+                D65_NORMALIZED_TABLE[i],
+                w1[k] * D65_NORMALIZED_TABLE[i + 1],
+            );
+        }
+    }
+    out
+}
+
 /// The film's estimate of XYZ from one spectral sample: the mean over the four
 /// wavelengths of cmf(λ_i)·s_i/pdf_i, divided by [`CIE_Y_INTEGRAL`]. Terminated
 /// wavelengths (pdf 0) contribute nothing.
+#[inline(always)]
 pub fn spectrum_to_xyz(s: SampledSpectrum, wl: &Wavelengths) -> [f32; 3] {
     let w = wl.weights();
     // x̄, ȳ, z̄ as the lanes of one vector: each lane computes what `cmf` and the sum over
-    // wavelengths compute for its component, in the same order (the same bits).
+    // wavelengths compute for its component, in the same order (the same bits); the four
+    // wavelengths' table positions are found at once.
+    let (index, w0, w1) = lerp5_x4(Vec4::from_array(wl.lambda));
+    let (w0, w1) = (w0.to_array(), w1.to_array());
     let mut xyz = Vec4::ZERO;
     for i in 0..super::N_WAVELENGTHS {
-        if w[i] == 0.0 {
-            continue;
+        if w[i] != 0.0 {
+            let c = if (CMF_MIN..=CMF_MAX).contains(&wl.lambda[i]) {
+                cmf_lerp(index[i], w0[i], w1[i])
+            } else {
+                Vec4::ZERO
+            };
+            let v = s[i] * w[i];
+            xyz += c * Vec4::splat(v);
         }
-        let c = cmf_xyz0(wl.lambda[i]);
-        let v = s[i] * w[i];
-        xyz += c * Vec4::splat(v);
     }
     let norm = 1.0 / (super::N_WAVELENGTHS as f32 * CIE_Y_INTEGRAL);
     let xyz = xyz * Vec4::splat(norm);
@@ -283,19 +310,61 @@ static CMF_XYZ0: [Vec4; N_CMF] = {
     t
 };
 
-/// [`cmf`] as a vector (x̄, ȳ, z̄, 0), lane for lane the same bits.
-#[inline(always)]
+/// [`cmf`] as a vector (x̄, ȳ, z̄, 0), lane for lane the same bits (what
+/// `spectrum_to_xyz` computes per wavelength, kept for the tests).
+#[cfg(test)]
 fn cmf_xyz0(lambda: f32) -> Vec4 {
     if !(CMF_MIN..=CMF_MAX).contains(&lambda) {
         return Vec4::ZERO;
     }
     let (i, w0, w1) = lerp5(&CMF_Y, CMF_MIN, lambda);
+    cmf_lerp(i, w0, w1)
+}
+
+/// The CMF vector between nodes `i` and `i + 1` with weights `w0`, `w1`.
+#[inline(always)]
+fn cmf_lerp(i: usize, w0: f32, w1: f32) -> Vec4 {
     let (a, b) = (CMF_XYZ0[i], CMF_XYZ0[i + 1]);
     if cfg!(target_feature = "fma") {
         Vec4::splat(w0).mul_add(a, Vec4::splat(w1) * b)
     } else {
         Vec4::splat(w0) * a + Vec4::splat(w1) * b
     }
+}
+
+/// [`lerp5`] on the CMF grid for four wavelengths at once: lane k is what `lerp5` gives for
+/// `lambda[k]` whenever that lies in 360–830 nm (other lanes are left for the caller to
+/// skip; their index is still in the table). In range t = (λ − 360)·0.2 lies in [0, 94],
+/// where truncation is the floor and needs no saturation.
+#[inline(always)]
+fn lerp5_x4(lambda: Vec4) -> ([usize; 4], Vec4, Vec4) {
+    let t = (lambda - Vec4::splat(CMF_MIN)) * Vec4::splat(0.2);
+    let last = N_CMF as i32 - 2;
+    #[cfg(target_arch = "x86_64")]
+    let found = {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of baseline x86-64.
+        // (Out-of-range lanes, NaN or far outside the table, convert to i32::MIN: the
+        // clamp keeps their index inside the table too.)
+        unsafe {
+            let i = _mm_cvttps_epi32(t.into());
+            let i = _mm_andnot_si128(_mm_cmpgt_epi32(_mm_setzero_si128(), i), i);
+            let hi = _mm_set1_epi32(last);
+            let over = _mm_cmpgt_epi32(i, hi);
+            let i = _mm_or_si128(_mm_andnot_si128(over, i), _mm_and_si128(over, hi));
+            let w1 = t - Vec4::from(_mm_cvtepi32_ps(i));
+            let i = std::mem::transmute::<__m128i, [i32; 4]>(i);
+            let index = [i[0] as usize, i[1] as usize, i[2] as usize, i[3] as usize];
+            (index, Vec4::ONE - w1, w1)
+        }
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let found = {
+        let i = t.to_array().map(|t| (t as i32).clamp(0, last));
+        let w1 = t - Vec4::from_array(i.map(|i| i as f32));
+        (i.map(|i| i as usize), Vec4::ONE - w1, w1)
+    };
+    found
 }
 
 /// The film's estimate of Y for the spectrum 1 everywhere, over a stratified grid of `n`
@@ -330,6 +399,53 @@ mod tests {
             l += 0.37;
         }
         assert_eq!(cmf_xyz0(f32::NAN), Vec4::ZERO);
+    }
+
+    /// Four wavelengths' positions at once are each one's `lerp5`, bit for bit, at the
+    /// nodes, the ends and between; lanes out of range keep an index inside the table.
+    #[test]
+    fn four_lerps_are_four_scalar_lerps() {
+        let mut l = 360.0f32;
+        while l <= 830.0 {
+            let lanes = [
+                l,
+                830.0,
+                360.0 + 5.0 * ((l as i32) % 94) as f32,
+                (l + 237.3).min(830.0),
+            ];
+            let (i, w0, w1) = lerp5_x4(Vec4::from_array(lanes));
+            for k in 0..4 {
+                let (si, sw0, sw1) = lerp5(&CMF_Y, CMF_MIN, lanes[k]);
+                assert_eq!(
+                    (i[k], w0[k].to_bits(), w1[k].to_bits()),
+                    (si, sw0.to_bits(), sw1.to_bits()),
+                    "{}",
+                    lanes[k]
+                );
+            }
+            l += 0.173;
+        }
+        let (i, _, _) = lerp5_x4(Vec4::new(f32::NAN, -1e30, 1e30, 100.0));
+        assert!(i.iter().all(|&i| i <= N_CMF - 2), "{i:?}");
+    }
+
+    /// D65 at four wavelengths is D65 at each, bit for bit, in range and out of it.
+    #[test]
+    fn four_d65_lookups_are_four_scalar_lookups() {
+        let mut l = 350.0f32;
+        while l <= 840.0 {
+            let lanes = [l, 360.0, 830.0, f32::NAN];
+            let v = d65_normalized_x4(&lanes);
+            for k in 0..4 {
+                assert_eq!(
+                    v[k].to_bits(),
+                    d65_normalized(lanes[k]).to_bits(),
+                    "{}",
+                    lanes[k]
+                );
+            }
+            l += 0.29;
+        }
     }
 
     #[test]

@@ -186,17 +186,23 @@ impl Spectrum {
             Spectrum::Sigmoid { coeffs, scale } => {
                 lanes(wl, |l| jakob_hanika::sigmoid_eval(*coeffs, l) * scale)
             }
+            // D65's table positions for the four wavelengths are found at once.
             Spectrum::D65Sigmoid { coeffs, scale } if is_grey(coeffs) => {
                 let k = jakob_hanika::sigmoid(coeffs[2]);
-                lanes(wl, |l| d65_normalised(l) * scale * k)
+                let d65 = cie::d65_normalized_x4(&wl.lambda);
+                SampledSpectrum::from_lanes(&d65, |d| d * scale * k)
             }
             Spectrum::D65Sigmoid { coeffs, scale } => {
-                // The table lookups lane by lane, the sigmoids as one vector (the same
-                // products in the same order: (D65·scale)·sigmoid).
-                let d65 = lanes(wl, |l| d65_normalised(l) * scale);
+                // The sigmoids as one vector (the same products in the same order:
+                // (D65·scale)·sigmoid).
+                let d65 = cie::d65_normalized_x4(&wl.lambda);
+                let d65 = SampledSpectrum::from_lanes(&d65, |d| d * scale);
                 d65 * lanes(wl, |l| jakob_hanika::sigmoid_eval(*coeffs, l))
             }
-            Spectrum::D65 { scale } => lanes(wl, |l| d65_normalised(l) * scale),
+            Spectrum::D65 { scale } => {
+                let d65 = cie::d65_normalized_x4(&wl.lambda);
+                SampledSpectrum::from_lanes(&d65, |d| d * scale)
+            }
             _ => lanes(wl, |l| self.value_at(l)),
         }
     }
@@ -238,7 +244,7 @@ impl Spectrum {
                     let t = (lambda - lambda_min) * inv_step;
                     // t ≥ 0 here: truncation is the floor (and `as` saturates; see
                     // cie::lerp5 for the i32).
-                    let i = (t as i32).clamp(0, n as i32 - 2) as usize;
+                    let i = super::trunc_i32(t).clamp(0, n as i32 - 2) as usize;
                     let w1 = t - i as f32;
                     super::fmadd(1.0 - w1, values[i], w1 * values[i + 1])
                 };

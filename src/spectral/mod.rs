@@ -58,14 +58,52 @@ pub fn ceil(x: f32) -> f32 {
 /// floor: a pixel or table index needs the integer only, and this is half the work.
 #[inline(always)]
 pub fn floor_i32(x: f32) -> i32 {
+    // The hardware truncation gives i32::MIN for NaN and out of range: any other result is
+    // `x as i32` and the step below cannot overflow; only i32::MIN needs Rust's saturating
+    // conversion (a third of the instructions for every pixel and table index).
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE is part of baseline x86-64.
+        let t = unsafe { _mm_cvttss_si32(_mm_set_ss(x)) };
+        if t != i32::MIN {
+            return t - ((t as f32) > x) as i32;
+        }
+    }
     let t = x as i32; // truncates toward zero, saturates, NaN → 0
     // Below zero a non-integer truncated up: step down once (saturating at i32::MIN).
     t.saturating_sub(((t as f32) > x) as i32)
 }
 
+/// `x as i32` (truncation toward zero, saturating, NaN → 0) with the saturation's fix-ups
+/// only where the hardware truncation reports a NaN or an overflow (see [`floor_i32`]).
+#[inline(always)]
+pub fn trunc_i32(x: f32) -> i32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE is part of baseline x86-64.
+        let t = unsafe { _mm_cvttss_si32(_mm_set_ss(x)) };
+        if t != i32::MIN {
+            return t;
+        }
+    }
+    x as i32
+}
+
 /// `ceil(x) as i32` for every x (saturating, NaN → 0), see [`floor_i32`].
 #[inline(always)]
 pub fn ceil_i32(x: f32) -> i32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: as in `floor_i32`. Here t < 2^31 − 1 (floats below 2^31 stop at
+        // 2^31 − 128), so the step up cannot overflow either.
+        let t = unsafe { _mm_cvttss_si32(_mm_set_ss(x)) };
+        if t != i32::MIN {
+            return t + ((t as f32) < x) as i32;
+        }
+    }
     let t = x as i32;
     t.saturating_add(((t as f32) < x) as i32)
 }
@@ -135,6 +173,7 @@ mod rounding_tests {
             assert_eq!(super::ceil(x).to_bits(), x.ceil().to_bits(), "ceil({x:e})");
             assert_eq!(super::floor_i32(x), x.floor() as i32, "floor_i32({x:e})");
             assert_eq!(super::ceil_i32(x), x.ceil() as i32, "ceil_i32({x:e})");
+            assert_eq!(super::trunc_i32(x), x as i32, "trunc_i32({x:e})");
         }
     }
 }

@@ -161,12 +161,24 @@ impl Wavelengths {
     /// λ = 538 − 138.888889·atanh(0.8569106254698279 − 1.8275019724092267·u_k),
     /// which covers exactly 360–830 nm with pdf 1 / (253.82·cosh²(0.0072·(λ − 538))).
     pub fn sample_visible(u: f32) -> Self {
-        let mut lambda = [0.0; N_WAVELENGTHS];
-        let mut pdf = [0.0; N_WAVELENGTHS];
-        for k in 0..N_WAVELENGTHS {
-            (lambda[k], pdf[k]) = Self::warp_visible(Self::stratum(u, k));
+        // `warp_visible` of the four strata as vectors (the same operations lane by lane,
+        // so the same bits; only the logarithm stays one call a lane).
+        use glam::Vec4;
+        let uk = Vec4::new(
+            Self::stratum(u, 0),
+            Self::stratum(u, 1),
+            Self::stratum(u, 2),
+            Self::stratum(u, 3),
+        );
+        let x = Vec4::splat(0.856_910_6) - Vec4::splat(1.827_502) * uk;
+        let ratio = (Vec4::ONE + x) / (Vec4::ONE - x);
+        let ln = Vec4::new(ratio.x.ln(), ratio.y.ln(), ratio.z.ln(), ratio.w.ln());
+        let lambda = Vec4::splat(538.0) - Vec4::splat(69.444_445) * ln;
+        let pdf = (Vec4::ONE - x * x) / Vec4::splat(253.82);
+        Wavelengths {
+            lambda: lambda.to_array(),
+            pdf: pdf.to_array(),
         }
-        Wavelengths { lambda, pdf }
     }
 
     /// The k-th of the four stratified numbers of `u`: u + k/4, wrapped into [0, 1).
@@ -241,6 +253,24 @@ pub fn visible_pdf(lambda: f32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The vector form of the four warps is `warp_visible` of each stratum, bit for bit.
+    #[test]
+    fn four_visible_warps_are_four_scalar_warps() {
+        let mut u = 0.0f32;
+        while u < 1.0 {
+            let wl = Wavelengths::sample_visible(u);
+            for k in 0..N_WAVELENGTHS {
+                let (l, p) = Wavelengths::warp_visible(Wavelengths::stratum(u, k));
+                assert_eq!(
+                    (wl.lambda[k].to_bits(), wl.pdf[k].to_bits()),
+                    (l.to_bits(), p.to_bits()),
+                    "u {u}, lane {k}"
+                );
+            }
+            u += 0.000_731;
+        }
+    }
 
     #[test]
     fn visible_sampling_covers_360_to_830() {
