@@ -54,7 +54,9 @@ impl Block {
 
     /// [`Block::splat`] with the filter weight times `scale` (adaptive sampling divides it
     /// by the sample's pixel count, so neighbours with more samples do not weigh more).
-    #[inline]
+    /// The box filter's case inline (the render loop's splats of one sample then share
+    /// their pixel's index), every other filter out of line.
+    #[inline(always)]
     pub fn splat_scaled(
         &mut self,
         filter: &ReconstructionFilter,
@@ -73,6 +75,19 @@ impl Block {
             }
             return;
         }
+        self.splat_filtered(filter, px, py, xyz, alpha, scale);
+    }
+
+    #[inline(never)]
+    fn splat_filtered(
+        &mut self,
+        filter: &ReconstructionFilter,
+        px: f32,
+        py: f32,
+        xyz: [f32; 3],
+        alpha: f32,
+        scale: f32,
+    ) {
         let r = filter.radius();
         // Pixels whose centres (i + 0.5) lie within the radius of the sample.
         let xa = ceil_i32(px - 0.5 - r).max(self.x0);
