@@ -16,7 +16,6 @@
 //! in O(n log n) ([`has_long_tie_run`]); a scene that has one gets a BVH built top-down by
 //! median splits ([`median_split_bvh2`]) instead, which ties cannot slow down.
 
-use super::leaf_triangles::LeafTriangles;
 use super::traverse::{NodeRay, node_hits, traverse_cwbvh};
 use super::{AreaSample, Meshes, Primitive, Ray, SurfaceHit};
 use glam::Vec3A;
@@ -35,8 +34,6 @@ pub struct Accel {
     prims: Vec<Primitive>,
     /// The vertices and shading data the triangles of `prims` refer to.
     meshes: Meshes,
-    /// The triangles of `prims` as the hit test reads them (same order).
-    triangles: LeafTriangles,
     /// World units per BVH unit, and its inverse.
     scale: f32,
     inv_scale: f32,
@@ -86,7 +83,6 @@ impl Accel {
                 bvh: None,
                 prims,
                 meshes,
-                triangles: LeafTriangles::default(),
                 scale: 1.0,
                 inv_scale: 1.0,
                 isa: Isa::detect(),
@@ -158,7 +154,6 @@ impl Accel {
         bvh.nodes.shrink_to_fit();
         Accel {
             bvh: Some(bvh),
-            triangles: LeafTriangles::new(&prims, &meshes),
             prims,
             meshes,
             scale,
@@ -213,9 +208,7 @@ impl Accel {
             b.nodes.len() * size_of::<obvhs::cwbvh::node::CwBvhNode>()
                 + b.primitive_indices.len() * size_of::<u32>()
         });
-        (self.prims.capacity() * size_of::<Primitive>() + bvh) as u64
-            + self.meshes.bytes()
-            + self.triangles.bytes()
+        (self.prims.capacity() * size_of::<Primitive>() + bvh) as u64 + self.meshes.bytes()
     }
 
     /// The ray in BVH coordinates.
@@ -292,7 +285,7 @@ impl Accel {
                     tmax: best_t,
                 };
                 let t = match &self.prims[id] {
-                    Primitive::Triangle(_) => match self.triangles.intersect(id, &local) {
+                    Primitive::Triangle(tri) => match self.meshes.intersect(tri, &local) {
                         Some((t, b1, b2)) => {
                             bary = (b1, b2);
                             t
@@ -354,9 +347,9 @@ impl Accel {
                 prim,
                 {
                     let t = match &self.prims[prim as usize] {
-                        Primitive::Triangle(_) => self
-                            .triangles
-                            .intersect(prim as usize, ray)
+                        Primitive::Triangle(tri) => self
+                            .meshes
+                            .intersect(tri, ray)
                             .map_or(f32::INFINITY, |h| h.0),
                         Primitive::Patch(p) => p.intersect(ray),
                         Primitive::SdfVoxel(v) => v.intersect(ray),

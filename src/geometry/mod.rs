@@ -9,7 +9,6 @@ pub mod curve;
 pub mod ellipsoids;
 pub mod implicit;
 pub mod isosurface;
-mod leaf_triangles;
 pub mod mesh;
 mod meshes;
 pub mod ply;

@@ -391,25 +391,15 @@ pub(crate) fn triangle_area(p: &[Vec3; 3]) -> f32 {
 /// x86-64-v3 traversal then runs it with its instructions too.
 #[inline(always)]
 pub(crate) fn intersect_triangle(p: &[Vec3; 3], ray: &Ray) -> Option<(f32, f32, f32)> {
-    intersect_triangle_edges(p[0], p[1] - p[0], p[2] - p[0], ray)
-}
-
-/// [`intersect_triangle`] from the first corner and the edges to the other two (made once
-/// per triangle by the BVH: `e1 = p1 − p0`, `e2 = p2 − p0`, the same floats).
-#[inline(always)]
-pub(crate) fn intersect_triangle_edges(
-    p0: Vec3,
-    e1: Vec3,
-    e2: Vec3,
-    ray: &Ray,
-) -> Option<(f32, f32, f32)> {
+    let e1 = p[1] - p[0];
+    let e2 = p[2] - p[0];
     let pv = ray.d.cross(e2);
     let det = e1.dot(pv);
     if det == 0.0 || !det.is_finite() {
         return None;
     }
     let inv = 1.0 / det;
-    let tv = ray.o - p0;
+    let tv = ray.o - p[0];
     let b1 = tv.dot(pv) * inv;
     if !(0.0..=1.0).contains(&b1) {
         return None;
