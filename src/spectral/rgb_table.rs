@@ -105,9 +105,9 @@ impl CoefficientTable {
         let (x0, y0, z0) = (1.0 - x1, 1.0 - y1, 1.0 - z1);
         let base = 3 * (((l * RES + zi) * RES + yi) * RES + xi);
         let (dx, dy, dz) = (3, 3 * RES, 3 * RES * RES);
-        let d = &self.data;
-        std::array::from_fn(|k| {
-            let o = base + k;
+        // One bounds check for the 8 nodes (the slice's length is a constant).
+        let d = &self.data[base..base + dz + dy + dx + 3];
+        std::array::from_fn(|o| {
             let lerp_x = |o: usize| d[o] * x0 + d[o + dx] * x1;
             let near = lerp_x(o) * y0 + lerp_x(o + dy) * y1;
             let far = lerp_x(o + dz) * y0 + lerp_x(o + dz + dy) * y1;
@@ -117,10 +117,17 @@ impl CoefficientTable {
 
     /// The level interval [k, k+1] holding `z` (k ≤ RES − 2).
     fn interval(&self, z: f32) -> usize {
-        // The levels are sorted, so the count of those ≤ z is where z goes; counted
-        // without branches (a binary search mispredicts on every texel of a photo).
-        let above: usize = self.levels.iter().map(|&v| (v <= z) as usize).sum();
-        above.saturating_sub(1).min(RES - 2)
+        // The last level ≤ z (the levels are sorted and start at 0), by a binary search
+        // whose steps compile to conditional moves: a branching search mispredicts on every
+        // texel of a photo, and counting all 64 levels cost ~100 instructions a texel.
+        const _: () = assert!(RES.is_power_of_two());
+        let mut k = 0;
+        let mut step = RES / 2;
+        while step > 0 {
+            k += if self.levels[k + step] <= z { step } else { 0 };
+            step /= 2;
+        }
+        k.min(RES - 2)
     }
 
     fn to_bytes(&self) -> Vec<u8> {
@@ -206,6 +213,27 @@ pub fn fetch(rgb: [f32; 3]) -> [f32; 3] {
 mod tests {
     use super::*;
     use crate::spectral::jakob_hanika::{coefficients_to_rgb, fit, sigmoid_eval};
+
+    /// The binary search finds the interval counting the levels ≤ z finds.
+    #[test]
+    fn interval_is_the_count_of_levels_below() {
+        let t = table();
+        let count = |z: f32| {
+            let above: usize = t.levels.iter().map(|&v| (v <= z) as usize).sum();
+            above.saturating_sub(1).min(RES - 2)
+        };
+        let mut zs: Vec<f32> = (0..=100_000).map(|i| i as f32 / 100_000.0).collect();
+        for &v in &t.levels {
+            zs.extend([
+                v,
+                f32::from_bits(v.to_bits().saturating_sub(1)),
+                f32::from_bits(v.to_bits() + 1),
+            ]);
+        }
+        for z in zs {
+            assert_eq!(t.interval(z), count(z), "z = {z}");
+        }
+    }
 
     fn max_diff(a: [f32; 3], b: [f32; 3]) -> f32 {
         (360..=830)
