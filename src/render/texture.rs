@@ -526,10 +526,12 @@ pub fn make_bitmap(
         // 8-bit values (k/255 exactly) from a table of their 256 decodings, others computed.
         let lut: [f32; 256] =
             std::array::from_fn(|k| crate::spectral::color::srgb_decode(k as f32 / 255.0));
+        // The nearest k by a cast (`round` is a libm call on baseline x86-64: 24
+        // instructions a channel); a wrong k only misses the table, never changes a value.
         data.par_iter_mut().for_each(|v| {
-            let k = (*v * 255.0).round();
-            *v = if (0.0..=255.0).contains(&k) && k / 255.0 == *v {
-                lut[k as usize]
+            let k = (*v * 255.0 + 0.5) as usize;
+            *v = if k <= 255 && k as f32 / 255.0 == *v {
+                lut[k]
             } else {
                 crate::spectral::color::srgb_decode(*v)
             };
