@@ -88,40 +88,37 @@ impl Accel {
                 isa: Isa::detect(),
             };
         }
-        // The scale from the primitives' world-space sizes, then each box straight into
-        // PLOC's leaf nodes: no list of boxes beside them (32 bytes a primitive).
-        let extent = |p: &Primitive| {
-            let (lo, hi) = p.bounds(&meshes);
-            (hi - lo).max_element()
-        };
-        let largest = prims
+        // Each world-space box straight into PLOC's leaf nodes (no list of boxes beside
+        // them: 32 bytes a primitive), the scale from their sizes, then the boxes scaled in
+        // place: one `bounds` per primitive.
+        let mut largest = 0.0f32;
+        let mut leaves: Vec<Bvh2Node> = prims
             .iter()
-            .map(extent)
-            .fold(0.0f32, f32::max)
-            .max(f32::MIN_POSITIVE);
-        let smallest = prims
+            .enumerate()
+            .map(|(i, p)| {
+                let (lo, hi) = p.bounds(&meshes);
+                largest = largest.max((hi - lo).max_element());
+                Bvh2Node::new(Aabb::new(lo.into(), hi.into()), 1, i as u32)
+            })
+            .collect();
+        let largest = largest.max(f32::MIN_POSITIVE);
+        let smallest = leaves
             .iter()
-            .map(extent)
+            .map(|n| (n.aabb.max - n.aabb.min).max_element())
             .filter(|&e| e > 0.0)
             .fold(largest, f32::min);
         // Keep BVH coordinates within ~1e12 of each other so nothing overflows.
         let scale = smallest.max(largest * 1e-12);
         let inv_scale = 1.0 / scale;
         let mut total = Aabb::empty();
-        let leaves: Vec<Bvh2Node> = prims
-            .iter()
-            .enumerate()
-            .map(|(i, p)| {
-                let (lo, hi) = p.bounds(&meshes);
-                let (lo, hi) = (Vec3A::from(lo) * inv_scale, Vec3A::from(hi) * inv_scale);
-                // Pad flat boxes (axis-aligned rectangles) so the slab test sees a volume.
-                let pad = (hi - lo).max_element().max(1e-20) * 1e-6;
-                let b = Aabb::new(lo - pad, hi + pad);
-                total.extend(b.min);
-                total.extend(b.max);
-                Bvh2Node::new(b, 1, i as u32)
-            })
-            .collect();
+        for n in &mut leaves {
+            let (lo, hi) = (n.aabb.min * inv_scale, n.aabb.max * inv_scale);
+            // Pad flat boxes (axis-aligned rectangles) so the slab test sees a volume.
+            let pad = (hi - lo).max_element().max(1e-20) * 1e-6;
+            n.aabb = Aabb::new(lo - pad, hi + pad);
+            total.extend(n.aabb.min);
+            total.extend(n.aabb.max);
+        }
         let mut bvh = if has_long_tie_run(&leaves) {
             bvh2_to_cwbvh(&median_split_bvh2(&leaves), MAX_PRIMS_PER_LEAF, true, false)
         } else {
