@@ -1,4 +1,4 @@
-//! Triangle meshes: Wavefront OBJ files (through tobj) and the built-in cube.
+//! Triangle meshes, the mesh-file reads (OBJ through `geometry::obj`) and the built-in cube.
 
 use glam::{Vec2, Vec3};
 use std::path::Path;
@@ -111,127 +111,22 @@ fn check_mesh_file(path: &Path, what: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// Reads an OBJ file; polygons are triangulated, all groups become one mesh.
+/// Reads an OBJ file (`geometry::obj`): polygons are triangulated, all groups become one
+/// mesh. Errors name the file, line and column.
 pub fn load_obj(path: &Path) -> Result<TriMesh, String> {
-    let opts = tobj::LoadOptions {
-        triangulate: true,
-        single_index: true,
-        ignore_points: true,
-        ignore_lines: true,
-    };
     // Only regular files of a sane size: `filename="/dev/zero"` must not read forever.
-    check_mesh_file(path, "OBJ")?;
-    // Materials (mtllib) are not used; not reading them also keeps `mtllib /dev/zero` out
-    // (found by fuzzing).
-    let bytes = crate::files::read_capped(path, MAX_MESH_FILE_BYTES, "OBJ file")?;
-    let text = String::from_utf8(bytes).map_err(|e| {
+    // Materials (mtllib) are not read: `mtllib /dev/zero` stays out (found by fuzzing).
+    let bytes = read_mesh_file(path, "OBJ")?;
+    super::obj::parse(&bytes).map_err(|e| {
         format!(
-            "OBJ file '{}' is not UTF-8 text (byte offset {})",
+            "{}:{}:{}: {} (hint: {})",
             path.display(),
-            e.utf8_error().valid_up_to()
+            e.line,
+            e.col,
+            e.message,
+            e.hint
         )
-    })?;
-    check_face_indices(&text).map_err(|(line, e)| format!("{}:{line}: {e}", path.display()))?;
-    let (models, _materials) =
-        tobj::load_obj_buf(&mut std::io::Cursor::new(text.as_bytes()), &opts, |_| {
-            Err(tobj::LoadError::OpenFileFailed)
-        })
-        .map_err(|e| format!("cannot read OBJ file '{}': {e}", path.display()))?;
-    let mut mesh = TriMesh::default();
-    for model in models {
-        let m = model.mesh;
-        let base = mesh.positions.len() as u32;
-        let nverts = m.positions.len() / 3;
-        let has_normals = m.normals.len() == m.positions.len();
-        let has_uvs = m.texcoords.len() / 2 == nverts;
-        for v in 0..nverts {
-            let p = Vec3::new(
-                m.positions[3 * v],
-                m.positions[3 * v + 1],
-                m.positions[3 * v + 2],
-            );
-            mesh.positions.push(p);
-            if has_normals {
-                mesh.normals.push(Vec3::new(
-                    m.normals[3 * v],
-                    m.normals[3 * v + 1],
-                    m.normals[3 * v + 2],
-                ));
-            }
-            if has_uvs {
-                mesh.uvs
-                    .push(Vec2::new(m.texcoords[2 * v], m.texcoords[2 * v + 1]));
-            }
-        }
-        for &i in &m.indices {
-            if i as usize >= nverts {
-                return Err(format!(
-                    "OBJ file '{}' has a face index {} past its {} vertices",
-                    path.display(),
-                    i + 1,
-                    nverts
-                ));
-            }
-            mesh.indices.push(base + i);
-        }
-        // A model without normals/uvs mixed with others that have them: drop them all.
-        if !has_normals {
-            mesh.normals.clear();
-        }
-        if !has_uvs {
-            mesh.uvs.clear();
-        }
-    }
-    if mesh.positions.iter().any(|p| !p.is_finite()) {
-        return Err(format!(
-            "OBJ file '{}' has a vertex that is NaN or infinite",
-            path.display()
-        ));
-    }
-    Ok(mesh)
-}
-
-/// Every index of every face (`v`, `v/vt`, `v//vn`, `v/vt/vn`, 1-based or negative
-/// relative) must name an element defined before it. tobj panics on some that don't (found
-/// by fuzzing: `f 1//-9` with one normal), so they are checked first.
-fn check_face_indices(text: &str) -> Result<(), (usize, String)> {
-    let (mut nv, mut nt, mut nn) = (0i64, 0i64, 0i64);
-    for (line_no, line) in text.lines().enumerate() {
-        let mut words = line.split_whitespace();
-        match words.next() {
-            Some("v") => nv += 1,
-            Some("vt") => nt += 1,
-            Some("vn") => nn += 1,
-            Some("f") | Some("l") | Some("p") => {
-                for corner in words {
-                    for (k, part) in corner.split('/').enumerate() {
-                        if part.is_empty() {
-                            continue;
-                        }
-                        let (what, count) = match k {
-                            0 => ("vertex", nv),
-                            1 => ("texture coordinate", nt),
-                            _ => ("normal", nn),
-                        };
-                        let i: i64 = part.parse().map_err(|_| {
-                            (line_no + 1, format!("face index `{part}` is not a number"))
-                        })?;
-                        let resolved = if i < 0 { count + i + 1 } else { i };
-                        if resolved < 1 || resolved > count {
-                            return Err((
-                                line_no + 1,
-                                format!(
-                                    "face refers to {what} {i}, but {count} are defined before it"
-                                ),
-                            ));
-                        }
-                    }
-                }
-            }
-            _ => {}
-        }
-    }
-    Ok(())
+    })
 }
 
 /// The uv Mitsuba's `cube` gives point `p` of the face with normal `n` (checked against

@@ -11,6 +11,7 @@ pub mod implicit;
 pub mod isosurface;
 pub mod mesh;
 mod meshes;
+pub mod obj;
 pub mod ply;
 mod primitive;
 pub mod sdfgrid;
