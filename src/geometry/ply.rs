@@ -671,7 +671,32 @@ fn read_faces(
     let mut attrs = empty_attributes(&groups, n, true);
     let mut row = vec![0f64; el.props.len()];
     let mut poly: Vec<u32> = Vec::new();
+    // Little-endian faces that are only a list of 8-bit count and 32-bit indices (what
+    // most exporters write) read their triangles straight from the bytes; any other face,
+    // and any face the checks refuse, goes the general way (which words the error).
+    let int_item = match el.props[list].kind {
+        Kind::List {
+            count: Scalar::U8 | Scalar::I8,
+            item: item @ (Scalar::I32 | Scalar::U32),
+        } if body.format == Format::Little && el.props.len() == 1 && groups.is_empty() => {
+            Some(item == Scalar::I32)
+        }
+        _ => None,
+    };
     for f in 0..n {
+        if let Some(signed) = int_item
+            && let Some(t) = body.bytes.get(body.pos..body.pos + 13)
+            && t[0] == 3
+        {
+            let v = [1, 5, 9].map(|o| u32::from_le_bytes([t[o], t[o + 1], t[o + 2], t[o + 3]]));
+            let valid = |i: u32| (!signed || (i as i32) >= 0) && (i as f64) < nv;
+            if v.iter().all(|&i| valid(i)) {
+                body.pos += 13;
+                mesh.indices.extend_from_slice(&v);
+                counts.push(1);
+                continue;
+            }
+        }
         let mut tris = 0;
         for (k, p) in el.props.iter().enumerate() {
             match p.kind {
@@ -818,6 +843,55 @@ mod tests {
             let m = parse_ply(&b).unwrap();
             assert_eq!(m.positions[1], Vec3::new(1.0, 0.0, 0.5));
             assert_eq!(m.indices, vec![0, 1, 2, 0, 2, 3]);
+        }
+    }
+
+    /// Little-endian triangles read straight from the bytes; a quad, a bad index, a
+    /// negative one and a cut-off face between them go the general way.
+    #[test]
+    fn binary_triangles_read_directly_agree_with_the_general_way() {
+        for item in ["int", "uint"] {
+            let file = |faces: &[&[i64]], cut: usize| {
+                let mut b = format!(
+                    "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n\
+                     element face {}\nproperty list uchar {item} vertex_indices\nend_header\n",
+                    faces.len()
+                )
+                .into_bytes();
+                for p in [
+                    [0.0f32, 0.0, 0.0],
+                    [1.0, 0.0, 0.0],
+                    [1.0, 1.0, 0.0],
+                    [0.0, 1.0, 0.0],
+                ] {
+                    p.iter().for_each(|v| b.extend(v.to_le_bytes()));
+                }
+                for f in faces {
+                    b.push(f.len() as u8);
+                    f.iter().for_each(|&i| b.extend((i as i32).to_le_bytes()));
+                }
+                b.truncate(b.len() - cut);
+                parse_ply(&b)
+            };
+            let m = file(&[&[0, 1, 2], &[0, 1, 2, 3], &[3, 2, 1]], 0).unwrap();
+            assert_eq!(m.indices, [0, 1, 2, 0, 1, 2, 0, 2, 3, 3, 2, 1]);
+            let e = file(&[&[0, 1, 2], &[0, 4, 2]], 0).unwrap_err();
+            assert!(
+                e.contains("face 1 refers to vertex 4, but there are 4 vertices"),
+                "{e}"
+            );
+            let e = file(&[&[0, -1, 2]], 0).unwrap_err();
+            let want = if item == "int" {
+                "vertex -1"
+            } else {
+                "vertex 4294967295"
+            };
+            assert!(e.contains(want), "{e}");
+            let e = file(&[&[0, 1, 2], &[0, 1, 2]], 2).unwrap_err();
+            assert!(
+                e.contains("the file ends where corner 2 of face 1 was expected"),
+                "{e}"
+            );
         }
     }
 
