@@ -531,6 +531,31 @@ const MAX_TIE_RUN: usize = 1024;
 /// Whether, in Morton order of the box centres (as PLOC orders them), more than
 /// [`MAX_TIE_RUN`] neighbouring pairs in a row have the same merge cost (the surface area of
 /// their union).
+/// Sorts words holding a 30-bit code above 32 bits of index, given in increasing index:
+/// as `sort_unstable` would, but by a stable radix sort on the code alone, 10 bits a pass
+/// (a comparison sort of a 1M-triangle mesh's codes took 340 M instructions).
+fn sort_by_code(keys: &mut Vec<u64>) {
+    const BITS: u32 = 10;
+    let mut other = vec![0u64; keys.len()];
+    for pass in 0..3 {
+        let digit = |k: u64| ((k >> (32 + BITS * pass)) & ((1 << BITS) - 1)) as usize;
+        let mut start = [0usize; 1 << BITS];
+        for &k in keys.iter() {
+            start[digit(k)] += 1;
+        }
+        let mut sum = 0;
+        for s in start.iter_mut() {
+            (*s, sum) = (sum, sum + *s);
+        }
+        for &k in keys.iter() {
+            let d = digit(k);
+            other[start[d]] = k;
+            start[d] += 1;
+        }
+        std::mem::swap(keys, &mut other);
+    }
+}
+
 fn has_long_tie_run(aabbs: &[impl HasBox]) -> bool {
     if aabbs.len() <= MAX_TIE_RUN {
         return false;
@@ -552,18 +577,15 @@ fn has_long_tie_run(aabbs: &[impl HasBox]) -> bool {
         };
         spread(q.x) | (spread(q.y) << 1) | (spread(q.z) << 2)
     };
-    let mut order: Vec<(u64, u32)> = aabbs
+    // (code, index) packed in one word, sorted by code and then index.
+    let mut order: Vec<u64> = aabbs
         .iter()
         .enumerate()
-        .map(|(i, b)| (code(b.bbox()), i as u32))
+        .map(|(i, b)| code(b.bbox()) << 32 | i as u64)
         .collect();
-    order.sort_unstable();
-    let cost = |k: usize| {
-        aabbs[order[k].1 as usize]
-            .bbox()
-            .union(aabbs[order[k + 1].1 as usize].bbox())
-            .half_area()
-    };
+    sort_by_code(&mut order);
+    let at = |k: usize| aabbs[(order[k] & 0xffff_ffff) as usize].bbox();
+    let cost = |k: usize| at(k).union(at(k + 1)).half_area();
     let mut run = 0;
     let mut last = f32::NAN;
     for k in 0..order.len() - 1 {
@@ -664,6 +686,26 @@ mod tie_tests {
             })
             .collect();
         assert!(!has_long_tie_run(&random));
+    }
+
+    #[test]
+    fn codes_sort_as_a_comparison_sort_sorts_them() {
+        let mut s = 7u64;
+        let keys: Vec<u64> = (0..50_000u64)
+            .map(|i| {
+                s ^= s << 13;
+                s ^= s >> 7;
+                s ^= s << 17;
+                // Few distinct codes in the low half, so equal codes are common.
+                let code = if i % 2 == 0 { s % 64 } else { s % (1 << 30) };
+                code << 32 | i
+            })
+            .collect();
+        let mut want = keys.clone();
+        want.sort_unstable();
+        let mut got = keys;
+        sort_by_code(&mut got);
+        assert_eq!(got, want);
     }
 
     #[test]
