@@ -181,13 +181,16 @@ impl<'a> Reader<'a> {
     fn token(&mut self, continued: bool) -> Option<(usize, usize)> {
         let b = self.b;
         loop {
-            while self.pos < b.len() && matches!(b[self.pos], b' ' | b'\t' | b'\r' | 0x0b | 0x0c) {
+            while self.pos < b.len() && CLASS[b[self.pos] as usize] == SPACE {
                 self.pos += 1;
             }
-            if self.pos >= b.len() || b[self.pos] == b'\n' || b[self.pos] == b'#' {
+            let Some(&c) = b.get(self.pos) else {
+                return None;
+            };
+            if c == b'\n' || c == b'#' {
                 return None;
             }
-            if continued && b[self.pos] == b'\\' {
+            if continued && c == b'\\' {
                 let mut k = self.pos + 1;
                 while k < b.len() && matches!(b[k], b' ' | b'\t' | b'\r') {
                     k += 1;
@@ -204,9 +207,7 @@ impl<'a> Reader<'a> {
                 }
             }
             let s = self.pos;
-            while self.pos < b.len()
-                && !matches!(b[self.pos], b' ' | b'\t' | b'\r' | b'\n' | 0x0b | 0x0c)
-            {
+            while self.pos < b.len() && CLASS[b[self.pos] as usize] == WORD {
                 self.pos += 1;
             }
             return Some((s, self.pos));
@@ -358,25 +359,32 @@ impl<'a> Reader<'a> {
     }
 
     /// The 0-based (v, vt, vn) of the corner `s..e`, NONE for an absent vt or vn.
+    #[inline]
     fn corner(&self, s: usize, e: usize) -> Result<[u32; 3], ObjError> {
         const HINT: &str = "a face corner is v, v/vt, v//vn or v/vt/vn, each index 1-based from the first element or negative from the last one defined above the face";
         let word = &self.b[s..e];
-        if word.iter().filter(|&&c| c == b'/').count() > 2 {
-            return Err(self.error(
-                s,
-                format!("face corner `{}` has more than 3 indices", show(word)),
-                HINT,
-            ));
-        }
-        let mut out = [NONE; 3];
+        // The parts between slashes (start, end), read in one pass.
+        let mut parts = [(0usize, 0usize); 3];
         let mut k = 0;
-        let mut i = 0;
-        loop {
-            let part_start = i;
-            while i < word.len() && word[i] != b'/' {
-                i += 1;
+        let mut from = 0;
+        for (i, &c) in word.iter().enumerate() {
+            if c == b'/' {
+                if k == 2 {
+                    return Err(self.error(
+                        s,
+                        format!("face corner `{}` has more than 3 indices", show(word)),
+                        HINT,
+                    ));
+                }
+                parts[k] = (from, i);
+                k += 1;
+                from = i + 1;
             }
-            let part = &word[part_start..i];
+        }
+        parts[k] = (from, word.len());
+        let mut out = [NONE; 3];
+        for (k, &(a, z)) in parts[..=k].iter().enumerate() {
+            let part = &word[a..z];
             if part.is_empty() {
                 if k == 0 {
                     return Err(self.error(
@@ -385,39 +393,32 @@ impl<'a> Reader<'a> {
                         HINT,
                     ));
                 }
-            } else {
-                let (what, count) = match k {
-                    0 => ("vertex", self.positions.len()),
-                    1 => ("texture coordinate", self.texcoords.len()),
-                    _ => ("normal", self.normals.len()),
-                };
-                let Some(index) = parse_index(part) else {
-                    return Err(self.error(
-                        s + part_start,
-                        format!("face index `{}` is not a whole number", show(part)),
-                        HINT,
-                    ));
-                };
-                let resolved = if index < 0 {
-                    count as i64 + index
-                } else {
-                    index - 1
-                };
-                if resolved < 0 || resolved >= count as i64 {
-                    return Err(self.error(
-                        s + part_start,
-                        format!("face refers to {what} {index}, past the {count} defined above it"),
-                        HINT,
-                    ));
-                }
-                out[k] = resolved as u32;
+                continue;
             }
-            if i == word.len() {
-                return Ok(out);
+            let count = match k {
+                0 => self.positions.len(),
+                1 => self.texcoords.len(),
+                _ => self.normals.len(),
+            };
+            let index = parse_index(part);
+            let resolved = match index {
+                Some(i) if i < 0 => count as i64 + i,
+                Some(i) => i - 1,
+                None => -1,
+            };
+            if resolved < 0 || resolved >= count as i64 {
+                let what = ["vertex", "texture coordinate", "normal"][k];
+                let message = match index {
+                    None => format!("face index `{}` is not a whole number", show(part)),
+                    Some(i) => {
+                        format!("face refers to {what} {i}, past the {count} defined above it")
+                    }
+                };
+                return Err(self.error(s + a, message, HINT));
             }
-            i += 1; // the '/'
-            k += 1;
+            out[k] = resolved as u32;
         }
+        Ok(out)
     }
 
     /// The output vertex of (v, vt, vn) in this group, made on first use.
@@ -474,6 +475,22 @@ impl<'a> Reader<'a> {
         ];
     }
 }
+
+const WORD: u8 = 0;
+const SPACE: u8 = 1;
+const END: u8 = 2;
+/// Each byte's class: blanks between words, newlines (which end words and statements),
+/// and the rest (a word's bytes; a `#` or `\\` counts only where a word starts).
+static CLASS: [u8; 256] = {
+    let mut c = [WORD; 256];
+    c[b' ' as usize] = SPACE;
+    c[b'\t' as usize] = SPACE;
+    c[b'\r' as usize] = SPACE;
+    c[0x0b] = SPACE;
+    c[0x0c] = SPACE;
+    c[b'\n' as usize] = END;
+    c
+};
 
 /// The column (1-based, in characters) after `before`, the line's bytes before it.
 fn col_of(before: &[u8]) -> u32 {
