@@ -88,40 +88,37 @@ impl Accel {
                 isa: Isa::detect(),
             };
         }
-        // The scale from the primitives' world-space sizes, then each box straight into
-        // PLOC's leaf nodes: no list of boxes beside them (32 bytes a primitive).
-        let extent = |p: &Primitive| {
-            let (lo, hi) = p.bounds(&meshes);
-            (hi - lo).max_element()
-        };
-        let largest = prims
+        // Each world-space box straight into PLOC's leaf nodes (no list of boxes beside
+        // them: 32 bytes a primitive), the scale from their sizes, then the boxes scaled in
+        // place: one `bounds` per primitive.
+        let mut largest = 0.0f32;
+        let mut leaves: Vec<Bvh2Node> = prims
             .iter()
-            .map(extent)
-            .fold(0.0f32, f32::max)
-            .max(f32::MIN_POSITIVE);
-        let smallest = prims
+            .enumerate()
+            .map(|(i, p)| {
+                let (lo, hi) = p.bounds(&meshes);
+                largest = largest.max((hi - lo).max_element());
+                Bvh2Node::new(Aabb::new(lo.into(), hi.into()), 1, i as u32)
+            })
+            .collect();
+        let largest = largest.max(f32::MIN_POSITIVE);
+        let smallest = leaves
             .iter()
-            .map(extent)
+            .map(|n| (n.aabb.max - n.aabb.min).max_element())
             .filter(|&e| e > 0.0)
             .fold(largest, f32::min);
         // Keep BVH coordinates within ~1e12 of each other so nothing overflows.
         let scale = smallest.max(largest * 1e-12);
         let inv_scale = 1.0 / scale;
         let mut total = Aabb::empty();
-        let leaves: Vec<Bvh2Node> = prims
-            .iter()
-            .enumerate()
-            .map(|(i, p)| {
-                let (lo, hi) = p.bounds(&meshes);
-                let (lo, hi) = (Vec3A::from(lo) * inv_scale, Vec3A::from(hi) * inv_scale);
-                // Pad flat boxes (axis-aligned rectangles) so the slab test sees a volume.
-                let pad = (hi - lo).max_element().max(1e-20) * 1e-6;
-                let b = Aabb::new(lo - pad, hi + pad);
-                total.extend(b.min);
-                total.extend(b.max);
-                Bvh2Node::new(b, 1, i as u32)
-            })
-            .collect();
+        for n in &mut leaves {
+            let (lo, hi) = (n.aabb.min * inv_scale, n.aabb.max * inv_scale);
+            // Pad flat boxes (axis-aligned rectangles) so the slab test sees a volume.
+            let pad = (hi - lo).max_element().max(1e-20) * 1e-6;
+            n.aabb = Aabb::new(lo - pad, hi + pad);
+            total.extend(n.aabb.min);
+            total.extend(n.aabb.max);
+        }
         let mut bvh = if has_long_tie_run(&leaves) {
             bvh2_to_cwbvh(&median_split_bvh2(&leaves), MAX_PRIMS_PER_LEAF, true, false)
         } else {
@@ -534,6 +531,31 @@ const MAX_TIE_RUN: usize = 1024;
 /// Whether, in Morton order of the box centres (as PLOC orders them), more than
 /// [`MAX_TIE_RUN`] neighbouring pairs in a row have the same merge cost (the surface area of
 /// their union).
+/// Sorts words holding a 30-bit code above 32 bits of index, given in increasing index:
+/// as `sort_unstable` would, but by a stable radix sort on the code alone, 10 bits a pass
+/// (a comparison sort of a 1M-triangle mesh's codes took 340 M instructions).
+fn sort_by_code(keys: &mut Vec<u64>) {
+    const BITS: u32 = 10;
+    let mut other = vec![0u64; keys.len()];
+    for pass in 0..3 {
+        let digit = |k: u64| ((k >> (32 + BITS * pass)) & ((1 << BITS) - 1)) as usize;
+        let mut start = [0usize; 1 << BITS];
+        for &k in keys.iter() {
+            start[digit(k)] += 1;
+        }
+        let mut sum = 0;
+        for s in start.iter_mut() {
+            (*s, sum) = (sum, sum + *s);
+        }
+        for &k in keys.iter() {
+            let d = digit(k);
+            other[start[d]] = k;
+            start[d] += 1;
+        }
+        std::mem::swap(keys, &mut other);
+    }
+}
+
 fn has_long_tie_run(aabbs: &[impl HasBox]) -> bool {
     if aabbs.len() <= MAX_TIE_RUN {
         return false;
@@ -555,18 +577,15 @@ fn has_long_tie_run(aabbs: &[impl HasBox]) -> bool {
         };
         spread(q.x) | (spread(q.y) << 1) | (spread(q.z) << 2)
     };
-    let mut order: Vec<(u64, u32)> = aabbs
+    // (code, index) packed in one word, sorted by code and then index.
+    let mut order: Vec<u64> = aabbs
         .iter()
         .enumerate()
-        .map(|(i, b)| (code(b.bbox()), i as u32))
+        .map(|(i, b)| code(b.bbox()) << 32 | i as u64)
         .collect();
-    order.sort_unstable();
-    let cost = |k: usize| {
-        aabbs[order[k].1 as usize]
-            .bbox()
-            .union(aabbs[order[k + 1].1 as usize].bbox())
-            .half_area()
-    };
+    sort_by_code(&mut order);
+    let at = |k: usize| aabbs[(order[k] & 0xffff_ffff) as usize].bbox();
+    let cost = |k: usize| at(k).union(at(k + 1)).half_area();
     let mut run = 0;
     let mut last = f32::NAN;
     for k in 0..order.len() - 1 {
@@ -667,6 +686,26 @@ mod tie_tests {
             })
             .collect();
         assert!(!has_long_tie_run(&random));
+    }
+
+    #[test]
+    fn codes_sort_as_a_comparison_sort_sorts_them() {
+        let mut s = 7u64;
+        let keys: Vec<u64> = (0..50_000u64)
+            .map(|i| {
+                s ^= s << 13;
+                s ^= s >> 7;
+                s ^= s << 17;
+                // Few distinct codes in the low half, so equal codes are common.
+                let code = if i % 2 == 0 { s % 64 } else { s % (1 << 30) };
+                code << 32 | i
+            })
+            .collect();
+        let mut want = keys.clone();
+        want.sort_unstable();
+        let mut got = keys;
+        sort_by_code(&mut got);
+        assert_eq!(got, want);
     }
 
     #[test]
