@@ -887,9 +887,8 @@ fn normal_ratio_both(dir: &Path, name: &str, normal: &str) -> (Vec<f64>, Vec<f64
 /// `normal { }` against POV-Ray on a lit plane: the geometric patterns' tilt decides the
 /// shading pixel by pixel (the ratio to the smooth plane within 0.05 of POV-Ray's); the
 /// noise normals (bumps, wrinkles, granite), whose noise is spektral's own, by the mean and
-/// spread of that ratio. `dents` is not held to it: its tilt is noise³ times vector noise,
-/// and spektral's noise³ spreads less than POV-Ray's there (measured on `dents 1.5 scale
-/// 0.5`: ratio spread 0.062 against 0.094, mean 0.995 against 0.961; README).
+/// spread of that ratio (`dents` too: its tilt is noise³ times a vector noise whose x
+/// component is that same noise, as in POV-Ray).
 #[test]
 #[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck -- --ignored"]
 fn normals_match_povray() {
@@ -935,6 +934,7 @@ fn normals_match_povray() {
         ("bumps", "normal { bumps 0.6 scale 0.4 }"),
         ("wrinkles", "normal { wrinkles 0.8 scale 0.6 }"),
         ("granite", "normal { granite 0.4 scale 2 }"),
+        ("dents", "normal { dents 1.5 scale 0.5 }"),
     ] {
         let (a, b) = normal_ratio_both(&dir, name, normal);
         let ((ma, sa), (mb, sb)) = (mean_std(&a), mean_std(&b));
@@ -961,17 +961,39 @@ fn normals_match_povray() {
 #[test]
 #[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck -- --ignored"]
 fn sky_sphere_matches_povray() {
+    sky_matches_povray(
+        "sky",
+        "sky_sphere { pigment { gradient y color_map { [0 color rgb <0.9, 0.6, 0.3>] [0.5 color rgb <0.2, 0.4, 0.9>] [1 color rgb <0.05, 0.1, 0.5>] } rotate z*10 } }",
+    );
+}
+
+/// A declared sky_sphere used with more transforms (`sky_sphere { Name rotate … }`, as
+/// skies.inc's are): the declaration's properties, then the ones added where it is used.
+#[test]
+#[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck -- --ignored"]
+fn declared_sky_sphere_matches_povray() {
+    sky_matches_povray(
+        "declared_sky",
+        "#declare S_Dusk = sky_sphere { pigment { gradient y color_map { [0 color rgb <0.9, 0.5, 0.2>] [0.4 color rgb <0.3, 0.3, 0.8>] [1 color rgb <0.05, 0.05, 0.4>] } } rotate z*-15 }\n\
+         sky_sphere { S_Dusk rotate x*10 scale <1, 1.5, 1> }",
+    );
+}
+
+/// The sky `sky` over a mirror sphere on a diffuse floor with no light, against POV-Ray.
+fn sky_matches_povray(name: &str, sky: &str) {
     require_povray();
-    let dir = tmp_dir("sky");
+    let dir = tmp_dir(name);
     let (w, h) = (96u32, 72u32);
-    let pov = dir.join("sky.pov");
+    let pov = dir.join(format!("{name}.pov"));
     std::fs::write(
         &pov,
-        "global_settings { assumed_gamma 1.0 }\n\
-         camera { location <0, 1.5, -6> look_at <0, 1, 0> angle 60 }\n\
-         sky_sphere { pigment { gradient y color_map { [0 color rgb <0.9, 0.6, 0.3>] [0.5 color rgb <0.2, 0.4, 0.9>] [1 color rgb <0.05, 0.1, 0.5>] } rotate z*10 } }\n\
-         sphere { <0, 1, 0>, 1 pigment { color rgb 0 } finish { reflection 1 ambient 0 diffuse 0 } }\n\
-         plane { y, 0 pigment { color rgb 0.7 } finish { diffuse 0.7 ambient 0 } }\n",
+        format!(
+            "global_settings {{ assumed_gamma 1.0 }}\n\
+             camera {{ location <0, 1.5, -6> look_at <0, 1, 0> angle 60 }}\n\
+             {sky}\n\
+             sphere {{ <0, 1, 0>, 1 pigment {{ color rgb 0 }} finish {{ reflection 1 ambient 0 diffuse 0 }} }}\n\
+             plane {{ y, 0 pigment {{ color rgb 0.7 }} finish {{ diffuse 0.7 ambient 0 }} }}\n"
+        ),
     )
     .unwrap();
     let a = povray_rgb(&dir, &pov, w, h, &["+A0.0", "+AM1", "+R3", "-J"]);
@@ -998,12 +1020,12 @@ fn sky_sphere_matches_povray() {
         .fold(0.0, f64::max);
     let sky_lum = mean_std(&luminance(&a[..3 * w as usize * 10])).0;
     eprintln!(
-        "sky_sphere: {close:.4} of pixels within 0.03 of POV-Ray's; {} floor pixels, brightest {floor_max:.4} in spektral; sky luminance {sky_lum:.3}",
+        "{name}: {close:.4} of pixels within 0.03 of POV-Ray's; {} floor pixels, brightest {floor_max:.4} in spektral; sky luminance {sky_lum:.3}",
         floor.len()
     );
     assert!(
         close > 0.95,
-        "only {close:.4} of pixels agree with POV-Ray's"
+        "{name}: only {close:.4} of pixels agree with POV-Ray's"
     );
     assert!(
         floor.len() > n / 8 && floor_max < 0.01,

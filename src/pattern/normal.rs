@@ -160,7 +160,17 @@ impl Normal {
         let dn = |p: DVec3| DNOISE_SPREAD * noise::dnoise(p);
         match self.pattern.kind {
             Kind::Bozo => a * dn(c),
-            Kind::Dents => a * noise::noise(c).powi(3) * dn(c),
+            Kind::Dents => {
+                // POV-Ray's vector noise is built on the scalar noise's lattice: its x
+                // component is the scalar noise itself before the shift into [0, 1]. So
+                // where `dents` weighs the tilt by noise³, the x tilt grows with the same
+                // noise, not independently of it (without that the tilt spreads 2/3 as
+                // much as POV-Ray's and its mean shading is off by 0.03).
+                let g = noise::gradient_noise(c);
+                let mut d = dn(c);
+                d.x = DNOISE_SPREAD * g;
+                a * noise::noise(c).powi(3) * d
+            }
             Kind::Wrinkles => {
                 let mut sum = DVec3::ZERO;
                 let mut scale = 1.0;

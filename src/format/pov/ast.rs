@@ -55,8 +55,14 @@ pub enum DeclValue {
     Material(Block),
     Transform(Block),
     Camera(Block),
+    /// `sky_sphere { ... }`, lowered where it is used (a later `sky_sphere { Name ... }`
+    /// adds to it).
+    SkySphere(Block),
     Expr(Expr),
-    Unsupported { what: String, pos: Pos },
+    Unsupported {
+        what: String,
+        pos: Pos,
+    },
 }
 
 /// A keyword block such as `finish { ambient 1 diffuse 0 }`: an optional leading value

@@ -10,7 +10,9 @@
 //!   σs = the scattering colour, σt = σa + extinction·σs, albedo σs/σt. Scattering type 1 is
 //!   isotropic, 4 Rayleigh, 5 Henyey–Greenstein with the eccentricity; the Mie types 2 and 3
 //!   are approximated by Henyey–Greenstein (g 0.2 and 0.6, with a warning). A `density`
-//!   pattern is taken as 1 everywhere and `emission` is left out, each with a warning;
+//!   pattern is taken as 1 everywhere with a warning; `emission` is an error where it
+//!   outweighs the medium's extinction (the medium would be left out in all but name), and
+//!   left out with a warning where it is fainter;
 //!   sampling settings (`method`, `intervals`, `samples`, ...) mean nothing to a path tracer.
 
 use super::ast::*;
@@ -109,6 +111,7 @@ impl<'o> Lowerer<'o> {
             };
             let m = match self.lookup(n) {
                 Some(Value::Media(m)) => (**m).clone(),
+                Some(Value::Failed(d)) => return Err((**d).clone()),
                 Some(v) => {
                     let k = v.kind();
                     return Err(self.err(ctx, e.pos, format!("`{n}` is a {k}, not a media")));
@@ -130,6 +133,7 @@ impl<'o> Lowerer<'o> {
         let mut scattering = [0.0; 3];
         let mut extinction = 1.0;
         let mut phase = ir::Phase::Isotropic;
+        let mut emission = None;
         for p in &b.props {
             let pspan = self.span(ctx, p.pos);
             match (p.name.as_str(), &p.value) {
@@ -137,7 +141,7 @@ impl<'o> Lowerer<'o> {
                 ("emission", PropValue::Expr(e)) => {
                     let c = self.colour3(ctx, e)?;
                     if c.iter().any(|&v| v != 0.0) {
-                        self.warn(&pspan, "media emission is left out (the IR's media do not emit)");
+                        emission = Some((c, p.pos));
                     }
                 }
                 ("scattering", PropValue::Block(s)) => {
@@ -197,6 +201,22 @@ impl<'o> Lowerer<'o> {
             return Err(self.err(ctx, b.pos, "media coefficients must be non-negative"));
         }
         let sigma_t = [0, 1, 2].map(|k| absorption[k] + extinction * scattering[k]);
+        if let Some((c, pos)) = emission {
+            // A medium that mostly glows would be left out in all but name: an error. A
+            // faint glow in an absorbing or scattering medium is left out with a warning.
+            let max3 = |v: [f64; 3]| v[0].max(v[1]).max(v[2]);
+            if max3(c) >= max3(sigma_t) {
+                return Err(self
+                    .err(ctx, pos, "`emission` in media is not supported (spektral's media absorb and scatter, they do not glow), and this medium's emission outweighs its absorption and scattering")
+                    .with_hint("give the glow to a surface (finish { emission … }), or leave the media out"));
+            }
+            let pspan = self.span(ctx, pos);
+            self.warn(
+                &pspan,
+                "media emission is left out (the IR's media do not emit)",
+            );
+            self.light_left_out(&pspan, "`emission` in media");
+        }
         let albedo = [0, 1, 2].map(|k| {
             if sigma_t[k] > 0.0 {
                 (scattering[k] / sigma_t[k]).min(1.0)
@@ -212,13 +232,27 @@ impl<'o> Lowerer<'o> {
     /// `sky_sphere { pigment { … } transforms }`: a background seen by camera rays and
     /// mirrors only (POV-Ray lights nothing with it without radiosity), its pigment read at
     /// the ray's direction through the sky's transforms.
-    /// None for a declared sky_sphere (`sky_sphere { S_Cloud1 }`), which is left out with
-    /// a warning.
+    /// A declared sky_sphere (`sky_sphere { S_Cloud1 rotate y*30 }`) is its declaration's
+    /// properties followed by the ones written here, as POV-Ray reads it.
     pub(super) fn sky_sphere(&mut self, ctx: &Ctx, b: &Block) -> Result<Option<ir::Emitter>> {
         let span = self.span(ctx, b.pos);
-        if b.base.is_some() {
-            self.warn(&span, "a declared sky_sphere is left out (spektral reads sky_sphere pigments written in place): the sky is black");
-            return Ok(None);
+        if let Some(e) = &b.base {
+            let ExprKind::Ident(n) = &e.kind else {
+                return Err(self.err(ctx, e.pos, "expected a declared sky_sphere"));
+            };
+            let declared = match self.lookup(n) {
+                Some(Value::SkySphere(d)) => (**d).clone(),
+                Some(Value::Failed(d)) => return Err((**d).clone()),
+                Some(v) => {
+                    let k = v.kind();
+                    return Err(self.err(ctx, e.pos, format!("`{n}` is a {k}, not a sky_sphere")));
+                }
+                None => return Err(self.err(ctx, e.pos, format!("undefined identifier `{n}`"))),
+            };
+            let mut merged = declared;
+            merged.pos = b.pos;
+            merged.props.extend(b.props.iter().cloned());
+            return self.sky_sphere(ctx, &merged);
         }
         let mut pig: Option<super::pigment::Pig> = None;
         let mut tf = glam::DMat4::IDENTITY;

@@ -186,6 +186,7 @@ impl Lowerer<'_> {
                     &obj.span,
                     "the glow (emission or ambient) of a CSG member is left out: spektral cannot sample light from a cut surface",
                 );
+                self.light_left_out(&obj.span, "the glow (emission or ambient) of a CSG member");
             }
             let media = match int.and_then(|i| i.media.clone()) {
                 Some(m) => ir::ShapeMedia {

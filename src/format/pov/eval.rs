@@ -45,6 +45,8 @@ pub(super) enum Value {
     Transform(DMat4),
     Camera(Box<CamVal>),
     Media(Box<crate::ir::Medium>),
+    /// A declared sky_sphere, as written: lowered where it is used.
+    SkySphere(Box<Block>),
     /// A declared normal, color_map, media, ...: kinds only unsupported constructs use.
     Other,
     /// A declaration whose lowering failed: the error is reported where it is used.
@@ -63,6 +65,7 @@ impl Value {
             Value::Finish(_) => "finish",
             Value::Interior(_) => "interior",
             Value::Media(_) => "media",
+            Value::SkySphere(_) => "sky_sphere",
             Value::Material(_) => "material",
             Value::Transform(_) => "transform",
             Value::Camera(_) => "camera",
@@ -104,6 +107,10 @@ pub(super) struct Lowerer<'o> {
     pub(super) atmosphere: Option<crate::ir::Medium>,
     /// `sky_sphere`: the last one written (as POV-Ray keeps it).
     pub(super) sky: Option<crate::ir::Emitter>,
+    /// `background { colour }`: the last one, used when there is no sky_sphere.
+    pub(super) background: Option<crate::ir::Emitter>,
+    /// The first construct whose light was left out (`dark.rs`).
+    pub(super) light_left_out: Option<(Span, String)>,
     pub(super) width: u32,
     pub(super) height: u32,
     pub(super) root: Span,
@@ -125,6 +132,8 @@ impl<'o> Lowerer<'o> {
             ambient_light: [1.0; 3],
             atmosphere: None,
             sky: None,
+            background: None,
+            light_left_out: None,
             width: DEFAULT_FILM_SIZE.0,
             height: DEFAULT_FILM_SIZE.1,
             root,
@@ -306,12 +315,12 @@ impl<'o> Lowerer<'o> {
                     Some(e) => self.colour(ctx, e)?,
                     None => return Err(self.err(ctx, b.pos, "background needs a colour")),
                 };
-                if c[..3].iter().any(|&v| v != 0.0) {
-                    self.warn(
-                        &span,
-                        "background is left out: the IR has no colour seen only by camera rays (a constant emitter would also light the scene)",
-                    );
-                }
+                // Seen by camera rays and mirrors only, like a sky_sphere (which wins).
+                self.background = c[..3].iter().any(|&v| v != 0.0).then(|| {
+                    let radiance =
+                        crate::ir::SpectrumDesc::Rgb([c[0], c[1], c[2]].map(|v| v.max(0.0)));
+                    crate::ir::Emitter::Background { radiance, span }
+                });
                 Ok(())
             }
             Item::SkySphere(b) => {
@@ -388,6 +397,7 @@ impl<'o> Lowerer<'o> {
             DeclValue::Material(b) => Value::Material(self.material(ctx, b)?),
             DeclValue::Transform(b) => Value::Transform(self.transform_block(ctx, b)?),
             DeclValue::Camera(b) => Value::Camera(Box::new(self.camera_block(ctx, b)?)),
+            DeclValue::SkySphere(b) => Value::SkySphere(Box::new(b.clone())),
             DeclValue::Expr(e) => {
                 if let ExprKind::Ident(n) = &e.kind {
                     if let Some(v) = self.lookup(n) {

@@ -135,13 +135,15 @@ impl<'o> Lowerer<'o> {
             }
         };
         let mut emitters = out.emitters;
-        emitters.extend(self.sky.take());
-        Ok(ir::Scene {
+        emitters.extend(self.sky.take().or(self.background.take()));
+        let scene = ir::Scene {
             integrator,
             sensor,
             shapes: out.shapes,
             emitters,
-        })
+        };
+        self.check_lit(&scene)?;
+        Ok(scene)
     }
 
     /// Places `obj` under the POV-space transform `parent`, with the texture and interior
@@ -197,6 +199,10 @@ impl<'o> Lowerer<'o> {
             self.warn(
                 &obj.span,
                 "the glow (emission or ambient) of an implicit surface is left out: spektral cannot sample light from it",
+            );
+            self.light_left_out(
+                &obj.span,
+                "the glow (emission or ambient) of an implicit surface",
             );
             emitter = None;
         }

@@ -108,12 +108,15 @@
 //!   normals, texture maps' normals) wraps the BSDF in an `ir::Bsdf::PatternNormal`, whose
 //!   tilt `pattern::normal` computes per hit.
 //! - **sky_sphere** becomes an `ir::Emitter::Background`: seen by camera rays and specular
-//!   bounces only, lighting nothing, its pigment read at the direction (`atmosphere`).
+//!   bounces only, lighting nothing, its pigment read at the direction (`atmosphere`); a
+//!   declared one (`sky_sphere { S_Cloud1 rotate … }`) is its declaration then the additions.
 //! - Constructs read and left out with a note (`PropValue::Noted`, `eval::note_reason`):
 //!   `area_light` (a point light), `looks_like`, `photons`, `radiosity`, ....
-//! - **background** is what camera rays see when they miss; the IR has no such thing (a
-//!   constant emitter would also light the scene, which POV's background doesn't), so it is
-//!   left out with a warning unless it is black.
+//! - **background** is what camera rays see when they miss: a constant
+//!   `ir::Emitter::Background` (seen as a sky_sphere is, lighting nothing), unless the scene
+//!   has a sky_sphere, which POV-Ray shows instead.
+//! - A scene whose only light was left out (media emission, the glow of CSG members or
+//!   implicit surfaces) is an error rather than a black image (`dark`).
 //! - `global_settings`: assumed_gamma, ambient_light (see Emission), max_trace_level: parsed;
 //!   the path tracer is unbounded (max_depth −1) and includes indirect diffuse light, which
 //!   POV-Ray without radiosity doesn't.
@@ -126,6 +129,7 @@ mod camera;
 pub mod colors;
 pub mod convention;
 mod csg;
+mod dark;
 pub mod eval;
 mod flatten;
 mod fluorescent;

@@ -992,7 +992,8 @@ impl<'o> Lowerer<'o> {
                     obj.texture = Some(t);
                 }
                 ("normal", PropValue::Block(b)) => {
-                    let mut t = obj.texture.take().unwrap_or_default();
+                    // As for pigment and finish: the rest of the texture is `#default`'s.
+                    let mut t = obj.texture.take().unwrap_or_else(|| self.default_texture());
                     let old = t.normal.take();
                     t.normal = Some(self.normal(ctx, b, old)?);
                     obj.texture = Some(t);

@@ -576,6 +576,7 @@ impl Interp {
                 "material" => Some(("material", material)),
                 "transform" => Some(("transform", transform)),
                 "camera" => Some(("camera", super::object::camera)),
+                "sky_sphere" => Some(("sky_sphere", sky_sphere)),
                 _ => None,
             };
         if let Some((kind, f)) = block_fn {
@@ -605,6 +606,7 @@ impl Interp {
                 "media" => DeclValue::Media(b),
                 "material" => DeclValue::Material(b),
                 "transform" => DeclValue::Transform(b),
+                "sky_sphere" => DeclValue::SkySphere(b),
                 _ => DeclValue::Camera(b),
             };
             return Ok(emit(self, kind, value));
@@ -624,8 +626,8 @@ impl Interp {
                 return Ok(Val::Map(Rc::new(m)));
             }
             "pigment_map" | "normal_map" | "texture_map" | "slope_map" | "density_map"
-            | "density" | "fog" | "rainbow" | "sky_sphere" | "spline" | "photons"
-            | "light_group" | "material_map" | "interior_texture" => {
+            | "density" | "fog" | "rainbow" | "spline" | "photons" | "light_group"
+            | "material_map" | "interior_texture" => {
                 // Kinds that only unsupported constructs use: kept by name, an error where used.
                 self.next()?;
                 let kind: &'static str = KIND_NAMES
@@ -1126,6 +1128,17 @@ pub fn interior(s: &mut Interp, pos: Pos) -> Result<Block> {
             ("media", Arg::Sub(media)),
         ],
         false,
+    )
+}
+
+/// `sky_sphere { [declared sky] pigment { ... } emission c transforms }`.
+pub fn sky_sphere(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block(
+        "sky_sphere",
+        pos,
+        Base::Ident,
+        &[("pigment", Arg::Sub(pigment)), ("emission", Arg::Expr)],
+        true,
     )
 }
 

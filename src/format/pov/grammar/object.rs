@@ -174,16 +174,7 @@ impl Interp {
             )?),
             "fog" => Item::Fog(super::block::fog(self, pos)?),
             "media" => Item::Media(super::block::media(self, pos)?),
-            "sky_sphere" => {
-                let b = self.block(
-                    "sky_sphere",
-                    pos,
-                    Base::Ident,
-                    &[("pigment", Arg::Sub(pigment)), ("emission", Arg::Expr)],
-                    true,
-                )?;
-                Item::SkySphere(b)
-            }
+            "sky_sphere" => Item::SkySphere(super::block::sky_sphere(self, pos)?),
             w if UNSUPPORTED_ITEMS.contains(&w) => {
                 let what = w.to_string();
                 self.skip_args()?;
