@@ -974,7 +974,7 @@ fn sky_sphere_matches_povray() {
 fn declared_sky_sphere_matches_povray() {
     sky_matches_povray(
         "declared_sky",
-        "#declare S_Dusk = sky_sphere { pigment { gradient y color_map { [0 color rgb <0.9, 0.5, 0.2>] [0.4 color rgb <0.3, 0.3, 0.8>] [1 color rgb <0.05, 0.05, 0.4>] } } rotate z*-15 }\n\
+        "#declare S_Dusk = sky_sphere { pigment { gradient y color_map { [0 color rgb <0.9, 0.6, 0.35>] [0.4 color rgb <0.3, 0.35, 0.8>] [1 color rgb <0.05, 0.05, 0.4>] } } rotate z*-15 }\n\
          sky_sphere { S_Dusk rotate x*10 scale <1, 1.5, 1> }",
     );
 }

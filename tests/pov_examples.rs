@@ -5,6 +5,9 @@
 //! - `pov_examples_subset` (CI): every 16th example; the number that render may only
 //!   go up (`RENDER_FLOOR`). Without POV-Ray's examples installed it says so and passes
 //!   (CI installs them: `apt-get install povray povray-examples`).
+//! - A scene that renders black is checked against POV-Ray's own render where POV-Ray is
+//!   installed: black there too (`strings.pov` draws nothing, `baking_repair_seams.pov`
+//!   needs an image of another scene) counts as "black in POV-Ray too", not as a failure.
 //! - `pov_examples_corpus` (benchmark, ignored): every example, with a table of the first
 //!   error by cause. Run it with
 //!   `cargo test --release --test pov_examples -- --ignored --nocapture`.
@@ -54,6 +57,8 @@ fn all_scenes(dir: &Path) -> Vec<PathBuf> {
 enum Outcome {
     Rendered,
     Black,
+    /// Black, and so is POV-Ray's render of it.
+    BlackInPovray,
     Failed(String),
     TimedOut,
     Crashed(String),
@@ -124,6 +129,40 @@ fn render(scene: &Path, out: &Path, limit: Duration) -> Outcome {
     }
 }
 
+/// Whether POV-Ray renders `scene` black too at the corpus's size (None: POV-Ray is not
+/// installed, failed on it, or took longer than `limit`).
+fn black_in_povray(scene: &Path, out: &Path, limit: Duration) -> Option<bool> {
+    let png = out.with_extension("pov.png");
+    let mut child = Command::new("povray")
+        .current_dir(scene.parent()?)
+        .arg(format!("+I{}", scene.file_name()?.to_string_lossy()))
+        .arg(format!("+O{}", png.display()))
+        .args(["+W32", "+H24", "-D", "+FN", "-P", "-GA", "+A0.0"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .ok()?;
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().ok()? {
+            break s;
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            return None;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let px = status
+        .success()
+        .then(|| spektral::image::read_linear_rgb(&png).ok())
+        .flatten();
+    let _ = std::fs::remove_file(&png);
+    // Black as an 8-bit file stores it: below half a step everywhere.
+    Some(px?.2.iter().all(|p| p.iter().all(|&v| v < 0.5 / 255.0)))
+}
+
 /// The cause of an error message, without its location: what the tally groups by.
 fn cause(line: &str) -> String {
     // "file:line:col: error: message" → message
@@ -159,7 +198,10 @@ fn run(scenes: &[PathBuf], limit: Duration, verbose: bool) -> Tally {
     };
     for (k, s) in scenes.iter().enumerate() {
         let out = tmp.join(format!("{k}.exr"));
-        let o = render(s, &out, limit);
+        let mut o = render(s, &out, limit);
+        if matches!(o, Outcome::Black) && black_in_povray(s, &out, limit) == Some(true) {
+            o = Outcome::BlackInPovray;
+        }
         let _ = std::fs::remove_file(&out);
         let _ = std::fs::remove_file(out.with_extension("png"));
         if verbose {
@@ -170,6 +212,11 @@ fn run(scenes: &[PathBuf], limit: Duration, verbose: bool) -> Tally {
             Outcome::Black => t
                 .causes
                 .entry("renders black".into())
+                .or_default()
+                .push(s.clone()),
+            Outcome::BlackInPovray => t
+                .causes
+                .entry("black in POV-Ray too".into())
                 .or_default()
                 .push(s.clone()),
             Outcome::TimedOut => t
