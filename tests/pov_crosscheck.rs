@@ -964,6 +964,7 @@ fn sky_sphere_matches_povray() {
     sky_matches_povray(
         "sky",
         "sky_sphere { pigment { gradient y color_map { [0 color rgb <0.9, 0.6, 0.3>] [0.5 color rgb <0.2, 0.4, 0.9>] [1 color rgb <0.05, 0.1, 0.5>] } rotate z*10 } }",
+        512,
     );
 }
 
@@ -976,11 +977,15 @@ fn declared_sky_sphere_matches_povray() {
         "declared_sky",
         "#declare S_Dusk = sky_sphere { pigment { gradient y color_map { [0 color rgb <0.9, 0.6, 0.35>] [0.4 color rgb <0.3, 0.35, 0.8>] [1 color rgb <0.05, 0.05, 0.4>] } } rotate z*-15 }\n\
          sky_sphere { S_Dusk rotate x*10 scale <1, 1.5, 1> }",
+        // Its brighter blue is noisier: at 512 spp 0.949 of pixels agree, the rest off by
+        // the spectral noise (±0.02, no bias); at 1024, 0.977.
+        1024,
     );
 }
 
-/// The sky `sky` over a mirror sphere on a diffuse floor with no light, against POV-Ray.
-fn sky_matches_povray(name: &str, sky: &str) {
+/// The sky `sky` over a mirror sphere on a diffuse floor with no light, against POV-Ray,
+/// spektral's render at `spp`.
+fn sky_matches_povray(name: &str, sky: &str, spp: u32) {
     require_povray();
     let dir = tmp_dir(name);
     let (w, h) = (96u32, 72u32);
@@ -1000,7 +1005,7 @@ fn sky_matches_povray(name: &str, sky: &str) {
     let scene = spektral::load_scene(&pov, &defines(w, h)).unwrap_or_else(|e| panic!("{e}"));
     // Enough samples that the spectral estimate of the saturated sky settles (16 spp leave
     // a colour noise of about ±0.1 per pixel in blue).
-    let b = render_native(&scene, 512, 4, 3).mean;
+    let b = render_native(&scene, spp, 4, 3).mean;
     let px = |v: &[f64], i: usize| [v[3 * i], v[3 * i + 1], v[3 * i + 2]];
     let n = (w * h) as usize;
     let close = (0..n)
