@@ -600,12 +600,13 @@ fn ir_to_pov_round_trips() {
             })
             .count();
         let areas = scene.shapes.iter().filter(|s| s.emitter.is_some()).count();
-        assert_eq!(
-            back.emitters.len(),
-            points + areas,
-            "{}: light count",
-            src.display()
-        );
+        // A constant environment is written as `background`, read back as one: no light.
+        let lights = back
+            .emitters
+            .iter()
+            .filter(|e| !matches!(e, spektral::ir::Emitter::Background { .. }))
+            .count();
+        assert_eq!(lights, points + areas, "{}: light count", src.display());
         assert_eq!(
             back.shapes.iter().filter(|s| s.emitter.is_some()).count(),
             areas,
