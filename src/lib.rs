@@ -60,11 +60,51 @@ pub fn load_scene_with(
             let loaded = format::pov::load_file_with(path, defines, &format::pov::PovOptions {
                 skip_unsupported: opts.skip_unsupported,
                 library_paths: opts.pov_library_paths.clone(),
+                tracer: Some(std::sync::Arc::new(RenderTracer)),
             })?;
             Ok((loaded.scene, loaded.warnings))
         }
         _ => Err(Diagnostic::new(format!("cannot tell the format of '{}'", path.display()))
             .with_hint("spektral reads Mitsuba 3 scenes (.xml) and its POV-Ray subset (.pov, see grammar/pov.ebnf)")),
+    }
+}
+
+/// POV's `trace()` answered by the renderer's own geometry: the shapes bound as a scene
+/// with a camera at the origin (so the world is not recentred) and intersected by its BVH.
+#[derive(Debug)]
+struct RenderTracer;
+
+/// A camera at the origin, the one thing a scene of traced shapes needs besides them.
+const TRACE_SCENE_XML: &str = r#"<scene version="3.0.0"><sensor type="perspective"><film type="hdrfilm"><integer name="width" value="1"/><integer name="height" value="1"/></film></sensor></scene>"#;
+
+impl format::pov::trace::ShapeTracer for RenderTracer {
+    fn prepare(&self, shapes: &[ir::Shape]) -> Result<Box<dyn format::pov::trace::TracedShapes>> {
+        let mut scene =
+            format::mitsuba::load_str(TRACE_SCENE_XML, Path::new("trace (built in)"), &[])?;
+        scene.shapes = shapes.to_vec();
+        Ok(Box::new(render::bind(&scene)?))
+    }
+}
+
+impl format::pov::trace::TracedShapes for render::World {
+    fn first_hit(
+        &self,
+        origin: glam::DVec3,
+        dir: glam::DVec3,
+    ) -> Option<(glam::DVec3, glam::DVec3)> {
+        let d = dir.normalize();
+        let ray = geometry::Ray::new(origin.as_vec3(), d.as_vec3(), f32::INFINITY);
+        let hit = self.accel.intersect(&ray)?;
+        // The point along the ray in f64 from the hit distance (the hit's own point is f32);
+        // the shading normal, which on a tessellated surface (a torus, a lathe) is the
+        // smooth surface's rather than the facet's, on the side of the geometric one.
+        let n = hit.frame.n.as_dvec3().normalize();
+        let n = if n.dot(hit.ng.as_dvec3()) < 0.0 {
+            -n
+        } else {
+            n
+        };
+        Some((origin + d * hit.t as f64, n))
     }
 }
 

@@ -163,6 +163,7 @@ pub fn lower(
     }
     let scene_dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let mut interp = Interp::new(library_paths(&opts.library_paths), scene_dir);
+    interp.tracer = opts.tracer.clone();
     // POV-Ray's built-in identifiers that depend on the run.
     let globals = &mut interp.scopes[0];
     globals.insert("image_width".into(), Val::F(width as f64));

@@ -143,6 +143,7 @@ mod prism;
 mod probe;
 pub mod source;
 mod text;
+pub mod trace;
 pub mod write;
 
 pub use write::{EmittedPov, to_pov};
@@ -160,6 +161,8 @@ pub struct PovOptions {
     /// Folders searched for `#include` files, images and fonts after the scene's own
     /// folder (`-L` / POV-Ray's `+L`); POV-Ray's configured `Library_Path`s follow.
     pub library_paths: Vec<std::path::PathBuf>,
+    /// The renderer's geometry for `trace()` (see `trace.rs`); `None`: `trace` is an error.
+    pub tracer: Option<std::sync::Arc<dyn trace::ShapeTracer>>,
 }
 
 /// A loaded scene and what was approximated or left out on the way.

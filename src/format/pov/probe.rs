@@ -1,5 +1,5 @@
 //! Parse-time questions about declared objects: `min_extent(O)` and `max_extent(O)`, the
-//! corners of an object's bounding box, which scenes use to place things (text centred
+//! corners of an object's bounding box, and `trace(O, …)` (`trace.rs`), which scenes use to place things (text centred
 //! on a block, a row of objects side by side) while the language still runs.
 //!
 //! The grammar evaluates as it reads, so the answer is needed before the scene is lowered.
@@ -14,6 +14,7 @@ use super::ast::{Item, Pos};
 use super::eval::{Ctx, Lowerer, Value};
 use super::flatten::Out;
 use super::source::Sources;
+use super::trace::{ShapeTracer, TracedShapes, flip_z};
 use crate::diag::{Result, Span};
 use crate::ir;
 use glam::{DMat4, DVec3};
@@ -25,6 +26,7 @@ use std::sync::Arc;
 static PROBE_OPTIONS: PovOptions = PovOptions {
     skip_unsupported: false,
     library_paths: Vec::new(),
+    tracer: None,
 };
 
 pub struct Probe {
@@ -35,6 +37,8 @@ pub struct Probe {
     ctx: Option<(usize, Ctx)>,
     /// Boxes asked for before, by declared name (a declaration never changes).
     boxes: HashMap<String, (DVec3, DVec3)>,
+    /// Objects prepared for `trace`, by declared name.
+    traced: HashMap<String, Box<dyn TracedShapes>>,
 }
 
 impl Probe {
@@ -45,21 +49,19 @@ impl Probe {
             fed: 0,
             ctx: None,
             boxes: HashMap::new(),
+            traced: HashMap::new(),
         }
     }
 
-    /// The POV-space bounding box (min, max) of the object declared as `name`, lowered
-    /// from the declarations among `items`; `pos` locates errors.
-    pub fn bounding_box(
+    /// The IR shapes of the object declared as `name`, lowered from the declarations
+    /// among `items` as the scene will lower them; `pos` locates errors.
+    fn shapes_of(
         &mut self,
         items: &[Item],
         src: &Sources,
         name: &str,
         pos: Pos,
-    ) -> Result<(DVec3, DVec3)> {
-        if let Some(b) = self.boxes.get(name) {
-            return Ok(*b);
-        }
+    ) -> Result<(Ctx, Vec<ir::Shape>)> {
         let ctx = match &self.ctx {
             Some((n, c)) if *n == src.files.len() => c.clone(),
             _ => {
@@ -101,9 +103,52 @@ impl Probe {
         self.lowerer
             .flatten(&obj, DMat4::IDENTITY, None, None, &mut out)?;
         self.lowerer.warnings.clear();
+        Ok((ctx, out.shapes))
+    }
+
+    /// `trace(name, start, dir)` in POV space: the first hit's point and normal, or `None`.
+    /// The object's geometry is built once per name (a declaration never changes).
+    #[allow(clippy::too_many_arguments)]
+    pub fn trace(
+        &mut self,
+        items: &[Item],
+        src: &Sources,
+        name: &str,
+        pos: Pos,
+        tracer: &dyn ShapeTracer,
+        start: DVec3,
+        dir: DVec3,
+    ) -> Result<Option<(DVec3, DVec3)>> {
+        if !self.traced.contains_key(name) {
+            let (ctx, shapes) = self.shapes_of(items, src, name, pos)?;
+            let traced = tracer.prepare(&shapes).map_err(|e| {
+                ctx.src
+                    .err(pos, format!("cannot trace `{name}`: {}", e.message))
+            })?;
+            self.traced.insert(name.to_string(), traced);
+        }
+        let traced = &self.traced[name];
+        Ok(traced
+            .first_hit(flip_z(start), flip_z(dir))
+            .map(|(p, n)| (flip_z(p), flip_z(n))))
+    }
+
+    /// The POV-space bounding box (min, max) of the object declared as `name`, lowered
+    /// from the declarations among `items`; `pos` locates errors.
+    pub fn bounding_box(
+        &mut self,
+        items: &[Item],
+        src: &Sources,
+        name: &str,
+        pos: Pos,
+    ) -> Result<(DVec3, DVec3)> {
+        if let Some(b) = self.boxes.get(name) {
+            return Ok(*b);
+        }
+        let (ctx, shapes) = self.shapes_of(items, src, name, pos)?;
         let mut lo = DVec3::splat(f64::INFINITY);
         let mut hi = DVec3::splat(f64::NEG_INFINITY);
-        for s in &out.shapes {
+        for s in &shapes {
             let Some((a, b)) = shape_box(s) else {
                 return Err(ctx
                     .src

@@ -825,7 +825,8 @@ impl Interp {
                 let c = if name == "min_extent" { lo } else { hi };
                 return Ok(Val::V(vec![c.x, c.y, c.z]));
             }
-            "trace" | "inside" | "vturbulence" | "prod" | "sum" => {
+            "trace" => return self.trace_call(),
+            "inside" | "vturbulence" | "prod" | "sum" => {
                 return Err(self
                     .err(
                         p,

@@ -27,6 +27,7 @@ mod function;
 mod object;
 mod reserved;
 mod shapes;
+mod trace;
 
 pub use expr::Val;
 
@@ -123,6 +124,8 @@ pub struct Interp {
     pub colors_inc: bool,
     /// Lowers declared objects for `min_extent`/`max_extent` (made when first asked).
     probe: Option<Box<super::probe::Probe>>,
+    /// The renderer's geometry for `trace()` (`trace.rs`), when the loader was given it.
+    pub(crate) tracer: Option<Arc<dyn super::trace::ShapeTracer>>,
 }
 
 impl Interp {
@@ -149,6 +152,7 @@ impl Interp {
             memory_files: 0,
             colors_inc: false,
             probe: None,
+            tracer: None,
         }
     }
 
