@@ -146,6 +146,17 @@ pub fn describe(scene: &Scene, world: &World) -> String {
                 d.x, d.y, d.z
             )
         }
+        ir::SensorKind::PovProjection {
+            projection,
+            angle: [h, v],
+            ..
+        } => match projection {
+            ir::PovProjection::Spherical => format!("POV-Ray spherical camera, angles {h}° × {v}°"),
+            ir::PovProjection::Omnimax | ir::PovProjection::Panoramic => {
+                format!("POV-Ray {} camera", projection.keyword())
+            }
+            _ => format!("POV-Ray {} camera, angle {h}°", projection.keyword()),
+        },
         ir::SensorKind::Batch { ref sensors } => {
             let names: Vec<&str> = sensors.iter().map(|s| s.kind.plugin_name()).collect();
             format!(

@@ -243,6 +243,43 @@ pub enum SensorKind {
     /// rendered by the k-th sensor as if its film were one column wide (its own film,
     /// sampler and shutter are superseded by the batch's).
     Batch { sensors: Vec<Sensor> },
+    /// POV-Ray's projections beyond the pinhole, which Mitsuba has no sensor for:
+    /// `to_world` is the orthonormal camera frame (+z POV's direction, +y up, +x the
+    /// image's left), `angle` the horizontal and vertical angles in degrees (the vertical
+    /// one only for `spherical`), `lengths` POV's |right|, |up|, |direction|, which some
+    /// projections scale by (`render::pov_camera` has the mappings).
+    PovProjection {
+        projection: PovProjection,
+        angle: [f64; 2],
+        lengths: [f64; 3],
+    },
+}
+
+/// Which of POV-Ray's non-perspective cameras.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PovProjection {
+    Fisheye,
+    UltraWideAngle,
+    Omnimax,
+    Panoramic,
+    /// `cylinder 1` to `4`: the axis along up (1, 3) or right (2, 4); 3 and 4 are
+    /// orthographic along the axis.
+    Cylinder(u8),
+    Spherical,
+}
+
+impl PovProjection {
+    /// POV-Ray's keyword (with its number for a cylinder).
+    pub fn keyword(&self) -> String {
+        match self {
+            PovProjection::Fisheye => "fisheye".into(),
+            PovProjection::UltraWideAngle => "ultra_wide_angle".into(),
+            PovProjection::Omnimax => "omnimax".into(),
+            PovProjection::Panoramic => "panoramic".into(),
+            PovProjection::Cylinder(k) => format!("cylinder {k}"),
+            PovProjection::Spherical => "spherical".into(),
+        }
+    }
 }
 
 impl SensorKind {
@@ -256,6 +293,7 @@ impl SensorKind {
             SensorKind::IrradianceMeter { .. } => "irradiancemeter",
             SensorKind::Distant { .. } => "distant",
             SensorKind::Batch { .. } => "batch",
+            SensorKind::PovProjection { .. } => "pov_projection",
         }
     }
 }

@@ -6,6 +6,7 @@
 //! full film the field of view spans.
 
 use super::meter::{Distant, IrradianceMeter, RadianceMeter};
+use super::pov_camera::PovCamera;
 use crate::geometry::Ray;
 use crate::sample::square_to_uniform_disk_concentric;
 use glam::{Affine3A, Vec2, Vec3, Vec3A};
@@ -20,6 +21,8 @@ pub enum Camera {
     IrradianceMeter(IrradianceMeter),
     Distant(Distant),
     Batch(BatchCamera),
+    /// POV-Ray's fisheye, panoramic, cylindrical, ... cameras (`pov_camera.rs`).
+    Pov(PovCamera),
 }
 
 impl Camera {
@@ -45,6 +48,7 @@ impl Camera {
             Camera::Distant(d) => return d.up(),
             Camera::IrradianceMeter(_) => return Vec3::Y,
             Camera::Batch(b) => return b.cameras[0].up(),
+            Camera::Pov(c) => c.to_world(),
         };
         Vec3::from(to_world.transform_vector3a(Vec3A::Y))
     }
@@ -58,6 +62,7 @@ impl Camera {
             Camera::Perspective(c) => c.film_offset += offset,
             Camera::Orthographic(c) => c.film_offset += offset,
             Camera::ThinLens(c) => c.pinhole.film_offset += offset,
+            Camera::Pov(c) => c.film_offset += offset,
             Camera::RadianceMeter(_)
             | Camera::IrradianceMeter(_)
             | Camera::Distant(_)
@@ -85,6 +90,7 @@ impl Camera {
             Camera::IrradianceMeter(m) => m.sample_ray(film, aperture),
             Camera::Distant(d) => d.sample_ray(aperture),
             Camera::Batch(b) => b.sample_ray(film, aperture),
+            Camera::Pov(c) => c.sample_ray(film),
         }
     }
 }

@@ -16,6 +16,7 @@ pub mod meter;
 pub mod parts;
 pub mod path;
 pub mod polarization;
+pub mod pov_camera;
 pub mod shading;
 pub mod texture;
 pub mod volpath;

@@ -28,6 +28,10 @@ pub(super) struct CamVal {
     pub(super) look_at: Option<DVec3>,
     pub(super) transform: DMat4,
     pub(super) orthographic: bool,
+    /// `fisheye`, `panoramic`, `cylinder N`, ... (None: perspective or orthographic).
+    pub(super) projection: Option<ir::PovProjection>,
+    /// `spherical`'s vertical angle (`angle H, V`).
+    pub(super) v_angle: Option<f64>,
     /// `aperture` and `focal_point` (POV space): a thin lens.
     pub(super) aperture: Option<f64>,
     pub(super) focal_point: Option<DVec3>,
@@ -47,6 +51,8 @@ impl CamVal {
             look_at: None,
             transform: DMat4::IDENTITY,
             orthographic: false,
+            projection: None,
+            v_angle: None,
             aperture: None,
             focal_point: None,
             span,
@@ -68,8 +74,35 @@ impl<'o> Lowerer<'o> {
         }
         for p in &b.props {
             match p.name.as_str() {
-                "perspective" => c.orthographic = false,
-                "orthographic" => c.orthographic = true,
+                "perspective" => {
+                    c.orthographic = false;
+                    c.projection = None;
+                }
+                "orthographic" => {
+                    c.orthographic = true;
+                    c.projection = None;
+                }
+                "fisheye" | "ultra_wide_angle" | "omnimax" | "panoramic" | "spherical" => {
+                    c.orthographic = false;
+                    c.projection = Some(match p.name.as_str() {
+                        "fisheye" => ir::PovProjection::Fisheye,
+                        "ultra_wide_angle" => ir::PovProjection::UltraWideAngle,
+                        "omnimax" => ir::PovProjection::Omnimax,
+                        "panoramic" => ir::PovProjection::Panoramic,
+                        _ => ir::PovProjection::Spherical,
+                    });
+                }
+                "cylinder" => {
+                    let e = self.prop_expr(ctx, p)?;
+                    let k = self.float(ctx, e)?;
+                    if ![1.0, 2.0, 3.0, 4.0].contains(&k) {
+                        return Err(self
+                            .err(ctx, e.pos, format!("a cylinder camera's type is 1, 2, 3 or 4, found {k}"))
+                            .with_hint("1 and 3: the axis along up; 2 and 4: along right; 3 and 4 are orthographic along it"));
+                    }
+                    c.orthographic = false;
+                    c.projection = Some(ir::PovProjection::Cylinder(k as u8));
+                }
                 "aperture" => {
                     let e = self.prop_expr(ctx, p)?;
                     let a = self.float(ctx, e)?;
@@ -91,16 +124,34 @@ impl<'o> Lowerer<'o> {
                 "direction" => c.direction = self.vec3(ctx, self.prop_expr(ctx, p)?)?,
                 "sky" => c.sky = self.vec3(ctx, self.prop_expr(ctx, p)?)?,
                 "angle" => {
-                    let e = self.prop_expr(ctx, p)?;
-                    let a = self.float(ctx, e)?;
-                    if !(a > 0.0 && a < 180.0) {
-                        return Err(self.err(
-                            ctx,
-                            e.pos,
-                            format!("camera angle must lie in (0, 180) degrees, found {a}"),
-                        ));
+                    // `angle H` or (spherical) `angle H, V`; the range is checked by the
+                    // projection in `sensor`.
+                    let list = match &p.value {
+                        PropValue::List(l) if !l.is_empty() && l.len() <= 2 => l,
+                        _ => {
+                            return Err(self.err(
+                                ctx,
+                                p.pos,
+                                "`angle` takes one value (or two for a spherical camera: horizontal, vertical)",
+                            ));
+                        }
+                    };
+                    for (k, e) in list.iter().enumerate() {
+                        let a = self.float(ctx, e)?;
+                        if !(a > 0.0 && a <= 360.0) {
+                            return Err(self.err(
+                                ctx,
+                                e.pos,
+                                format!("camera angle must lie in (0, 360] degrees, found {a}"),
+                            ));
+                        }
+                        if k == 0 {
+                            c.angle = Some(a);
+                            c.v_angle = None;
+                        } else {
+                            c.v_angle = Some(a);
+                        }
                     }
-                    c.angle = Some(a);
                 }
                 _ if matches!(p.value, PropValue::Unsupported) => self.unsupported(
                     ctx,
@@ -113,6 +164,15 @@ impl<'o> Lowerer<'o> {
                         c.transform = t * c.transform;
                     }
                 }
+            }
+        }
+        if let (Some(a), None, false) = (c.angle, c.projection, c.orthographic) {
+            if a >= 180.0 {
+                return Err(Diagnostic::at(
+                    &c.span,
+                    format!("a perspective camera's angle must lie in (0, 180) degrees, found {a}"),
+                )
+                .with_hint("wider views need another projection: fisheye, ultra_wide_angle, panoramic, cylinder or spherical"));
             }
         }
         for (v, what) in [(c.right, "right"), (c.up, "up"), (c.direction, "direction")] {
@@ -136,7 +196,9 @@ impl<'o> Lowerer<'o> {
         let mut right = c.right;
         let mut up = c.up;
         let mut dir = c.direction;
-        if let Some(a) = c.angle {
+        // Only the perspective camera's angle sets the direction's length (POV-Ray's other
+        // projections read the angle as it is).
+        if let (Some(a), None) = (c.angle, c.projection) {
             dir = dir.normalize() * (0.5 * right.length() / (a.to_radians() * 0.5).tan());
         }
         let mut target = c.location;
@@ -223,6 +285,28 @@ impl<'o> Lowerer<'o> {
             self.warn(&cam.span, "the camera's up or right is not perpendicular to its direction: spektral uses a perpendicular frame");
         }
         let aspect = u.length() / r.length();
+        if let Some(projection) = cam.projection {
+            // POV-Ray's defaults: 90° (spherical: 360° by half of the horizontal).
+            let h = cam
+                .angle
+                .unwrap_or(if projection == ir::PovProjection::Spherical {
+                    360.0
+                } else {
+                    90.0
+                });
+            let kind = ir::SensorKind::PovProjection {
+                projection,
+                angle: [h, cam.v_angle.unwrap_or(0.5 * h)],
+                lengths: [r.length(), u.length(), d.length()],
+            };
+            let to_world = DMat4::from_cols(
+                left.extend(0.0),
+                up_n.extend(0.0),
+                dir_n.extend(0.0),
+                o.extend(1.0),
+            );
+            return Ok((self.sensor_of(kind, to_world, &cam), o, flip_z(target)));
+        }
         let film_aspect = self.height as f64 / self.width as f64;
         if (aspect / film_aspect - 1.0).abs() > 0.01 {
             self.warn(
@@ -266,14 +350,20 @@ impl<'o> Lowerer<'o> {
                 principal_point_offset: [0.0; 2],
             }
         };
-        let sensor = ir::Sensor {
+        let to_world = DMat4::from_cols(
+            (left * half_width).extend(0.0),
+            (up_n * half_width).extend(0.0),
+            dir_n.extend(0.0),
+            o.extend(1.0),
+        );
+        Ok((self.sensor_of(kind, to_world, &cam), o, flip_z(target)))
+    }
+
+    /// The IR sensor of `kind` placed by `to_world`, with the film and sampler POV scenes get.
+    fn sensor_of(&self, kind: SensorKind, to_world: DMat4, cam: &CamVal) -> ir::Sensor {
+        ir::Sensor {
             kind,
-            to_world: DMat4::from_cols(
-                (left * half_width).extend(0.0),
-                (up_n * half_width).extend(0.0),
-                dir_n.extend(0.0),
-                o.extend(1.0),
-            ),
+            to_world,
             near_clip: NEAR_CLIP,
             far_clip: FAR_CLIP,
             film: ir::Film {
@@ -294,8 +384,7 @@ impl<'o> Lowerer<'o> {
             medium: None,
             srf: None,
             span: cam.span.clone(),
-        };
-        Ok((sensor, o, flip_z(target)))
+        }
     }
 }
 
@@ -342,7 +431,22 @@ impl W {
                 "remove crop_offset_x/y and crop_width/height to translate the whole film",
             ));
         }
+        // POV-Ray's own projections: (keyword, angle, |right|, |up|, |direction|).
+        let mut projection: Option<(String, String, [f64; 3])> = None;
         let fov_x = match s.kind {
+            SensorKind::PovProjection {
+                projection: p,
+                angle,
+                lengths,
+            } => {
+                let a = if p == ir::PovProjection::Spherical {
+                    format!("{}, {}", num(angle[0]), num(angle[1]))
+                } else {
+                    num(angle[0])
+                };
+                projection = Some((p.keyword(), a, lengths));
+                angle[0]
+            }
             SensorKind::Perspective {
                 principal_point_offset: [x, y],
                 ..
@@ -424,6 +528,19 @@ impl W {
         };
         let target = o + dir * t;
         self.target = flip_z(target);
+        if let Some((keyword, angle, [r, u, d])) = projection {
+            let _ = writeln!(
+                self.out,
+                "camera {{\n  {keyword}\n  location {}\n  right {}\n  up {}\n  direction {}\n  sky {}\n  angle {angle}\n  look_at {}\n}}\n",
+                vec3s(flip_z(o)),
+                vec3s(flip_z(-left * r)),
+                vec3s(flip_z(up * u)),
+                vec3s(flip_z(dir * d)),
+                vec3s(flip_z(up)),
+                vec3s(self.target),
+            );
+            return Ok(());
+        }
         let _ = writeln!(
             self.out,
             "camera {{\n  perspective\n  location {}\n  right {}*image_width/image_height\n  up {}\n  direction {}\n  sky {}\n  angle {}\n  look_at {}\n}}\n",

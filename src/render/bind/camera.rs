@@ -11,6 +11,7 @@ use crate::render::camera::{
     BatchCamera, Camera, OrthographicCamera, PerspectiveCamera, ThinLensCamera,
 };
 use crate::render::meter::{Distant, DistantAim, IrradianceMeter, RadianceMeter, Surface};
+use crate::render::pov_camera::{PovCamera, Projection};
 use crate::sample::Pattern;
 use glam::{DMat4, Vec2, Vec3};
 
@@ -90,6 +91,25 @@ fn bind_camera_for(
             };
             Camera::Distant(Distant::new(cam_to_world, scene_bounds(accel), aim))
         }
+        &ir::SensorKind::PovProjection {
+            projection,
+            angle,
+            lengths,
+        } => Camera::Pov(PovCamera::new(
+            cam_to_world,
+            match projection {
+                ir::PovProjection::Fisheye => Projection::Fisheye,
+                ir::PovProjection::UltraWideAngle => Projection::UltraWideAngle,
+                ir::PovProjection::Omnimax => Projection::Omnimax,
+                ir::PovProjection::Panoramic => Projection::Panoramic,
+                ir::PovProjection::Cylinder(k) => Projection::Cylinder(k),
+                ir::PovProjection::Spherical => Projection::Spherical,
+            },
+            angle.map(|a| a as f32),
+            lengths.map(|l| l as f32),
+            (w, h),
+            far,
+        )),
         ir::SensorKind::Batch { sensors } => {
             let column = w / sensors.len() as u32;
             let cameras = sensors

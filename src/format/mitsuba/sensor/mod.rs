@@ -452,6 +452,16 @@ impl Writer<'_> {
                     DistantTarget::Shape(shape) => self.shape_named(shape, Some("target"), None)?,
                 }
             }
+            SensorKind::PovProjection { projection, .. } => {
+                return Err(Diagnostic::at(
+                    span,
+                    format!(
+                        "POV-Ray's `{}` camera has no Mitsuba sensor (Mitsuba has perspective, thinlens and orthographic projections)",
+                        projection.keyword()
+                    ),
+                )
+                .with_hint("give the POV scene a perspective or orthographic camera to translate it"));
+            }
             SensorKind::Batch { sensors } => {
                 self.open("<sensor type=\"batch\">");
                 for sub in sensors {
