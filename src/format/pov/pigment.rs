@@ -91,6 +91,25 @@ pub(super) fn map_average(entries: &[(f64, Pig)]) -> [f64; 5] {
     avg
 }
 
+/// The mean of a map's colours weighed by their values (`average`), weights of 0 or less
+/// counting as none; all-zero weights give black, as a sum over nothing.
+pub(super) fn weighted_mean(entries: &[(f64, Pig)]) -> [f64; 5] {
+    let mut sum = [0.0; 5];
+    let mut total = 0.0;
+    for (w, q) in entries {
+        let w = w.max(0.0);
+        for k in 0..5 {
+            sum[k] += w * q.colour[k];
+        }
+        total += w;
+    }
+    if total > 0.0 {
+        sum.map(|c| c / total)
+    } else {
+        sum
+    }
+}
+
 /// A pattern's average colour: a discrete pattern's colours weighed equally, a continuous
 /// one's map averaged over 0 to 1.
 pub(super) fn pattern_average(pp: &PovPattern) -> [f64; 5] {
@@ -271,6 +290,20 @@ impl<'o> Lowerer<'o> {
                         tf = t * tf;
                     }
                 }
+            }
+        }
+        if let (Some((name, pos)), Some(m)) = (&unsupported, &map) {
+            if name == "average" {
+                // POV-Ray's `average`: the entries' colours weighed by their values. Exact
+                // for plain colours; a patterned entry counts by its average colour.
+                let patterned = m.iter().any(|(_, q)| q.pattern.is_some());
+                p.colour = weighted_mean(m);
+                p.pattern = None;
+                if patterned {
+                    let span = self.span(ctx, *pos);
+                    self.warn(&span, "an `average` of patterned pigments is rendered as the weighted mean of their average colours (spektral does not blend patterns)");
+                }
+                return Ok(p);
             }
         }
         if let Some((name, pos)) = unsupported {

@@ -251,7 +251,13 @@ impl Interp {
                 }
             };
             self.next()?;
-            let value = self.prop_value(pos, &w, arg)?;
+            let value = match arg {
+                // `average`'s map entries may leave out their weight (1).
+                Arg::BodyMap(kind) if props.iter().any(|p| p.name == "average") => {
+                    PropValue::Map(self.body_map(kind, pos, true)?)
+                }
+                _ => self.prop_value(pos, &w, arg)?,
+            };
             props.push(Prop {
                 name: w,
                 pos,
@@ -261,6 +267,12 @@ impl Interp {
     }
 
     pub(super) fn prop_value(&mut self, pos: Pos, w: &str, arg: Arg) -> Result<PropValue> {
+        if w == "slope" && self.peek_sym('{')? {
+            // POV-Ray 3.7's `slope { <v> [, lo, hi] [altitude <v> [, lo, hi]] }`: read and
+            // checked; the pattern is lowered by name, as `slope <v>` is.
+            self.slope_block()?;
+            return Ok(PropValue::Flag);
+        }
         Ok(match arg {
             Arg::Flag => PropValue::Flag,
             Arg::Expr if w == "matrix" => {
@@ -376,7 +388,7 @@ impl Interp {
                         .collect(),
                 )
             }
-            Arg::BodyMap(kind) => PropValue::Map(self.body_map(kind, pos)?),
+            Arg::BodyMap(kind) => PropValue::Map(self.body_map(kind, pos, false)?),
             Arg::NormalPattern => {
                 let mut arg = None;
                 if matches!(
@@ -504,12 +516,20 @@ impl Interp {
     }
 
     /// `pigment_map { [v pigment_body] ... }`, `texture_map { [v texture_body] ... }`.
-    fn body_map(&mut self, kind: &'static str, pos: Pos) -> Result<Vec<(f64, Block)>> {
+    /// `{ [v body] ... }` of a pigment, normal or texture map; with `weights_optional`
+    /// (an `average` map) an entry without its value weighs 1.
+    fn body_map(
+        &mut self,
+        kind: &'static str,
+        pos: Pos,
+        weights_optional: bool,
+    ) -> Result<Vec<(f64, Block)>> {
         self.expect_sym('{', &format!("after `{kind}_map`"))?;
         let mut out = Vec::new();
         while self.eat_sym('[')? {
             let p = self.here()?;
-            let v = self.float_expr()?;
+            let weighted = !weights_optional || self.entry_has_weight()?;
+            let v = if weighted { self.float_expr()? } else { 1.0 };
             self.eat_sym(',')?;
             let b = match kind {
                 "pigment" => self.block_body("pigment", p, Base::Expr, &pigment_props(), true)?,
@@ -524,6 +544,31 @@ impl Interp {
             return Err(self.err(pos, format!("a {kind}_map needs entries `[value ...]`")));
         }
         Ok(out)
+    }
+
+    /// Does an `average` map's entry begin with its weight? As in POV-Ray, whatever can
+    /// begin an expression is read as the weight; a pattern or a declared pigment cannot.
+    fn entry_has_weight(&mut self) -> Result<bool> {
+        self.starts_expr()
+    }
+
+    /// The inside of `slope { … }`: the slope direction with its optional range, then
+    /// optionally `altitude` with its direction and range.
+    fn slope_block(&mut self) -> Result<()> {
+        self.expect_sym('{', "after `slope`")?;
+        self.expr_node("in `slope { }` (the slope direction)")?;
+        let mut altitude = false;
+        loop {
+            self.eat_sym(',')?;
+            if self.eat_sym('}')? {
+                return Ok(());
+            }
+            if !altitude && self.peek_word()?.as_deref() == Some("altitude") {
+                self.next()?;
+                altitude = true;
+            }
+            self.expr_node("in `slope { }` (a range value, or `altitude <direction>`)")?;
+        }
     }
 
     fn reflectance(&mut self) -> Result<PropValue> {

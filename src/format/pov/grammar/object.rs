@@ -114,7 +114,13 @@ pub fn camera(s: &mut Interp, pos: Pos) -> Result<Block> {
             ("perspective", Arg::Flag),
             ("location", Arg::Expr),
             ("look_at", Arg::Expr),
-            ("angle", Arg::Expr),
+            ("angle", Arg::List),
+            ("fisheye", Arg::Flag),
+            ("ultra_wide_angle", Arg::Flag),
+            ("omnimax", Arg::Flag),
+            ("panoramic", Arg::Flag),
+            ("spherical", Arg::Flag),
+            ("cylinder", Arg::Expr),
             ("right", Arg::Expr),
             ("up", Arg::Expr),
             ("direction", Arg::Expr),
@@ -240,6 +246,9 @@ impl Interp {
             let mut args = Vec::new();
             // Polynomial shapes take one long vector of coefficients.
             self.long_vector = matches!(*name, "cubic" | "quartic" | "poly");
+            // `poly { 4 <…> }`: `<` after an argument opens the next vector (POV-Ray
+            // compares with `<` only inside parentheses).
+            let no_less = std::mem::replace(&mut self.no_less, true);
             let read = (|| -> Result<()> {
                 while self.starts_expr()? {
                     args.push(self.expr_node("")?);
@@ -248,6 +257,7 @@ impl Interp {
                 Ok(())
             })();
             self.long_vector = false;
+            self.no_less = no_less;
             read?;
             let mods = self.modifiers(name)?;
             self.expect_sym('}', &format!("or a modifier of `{name}`"))?;
@@ -602,12 +612,19 @@ impl Interp {
             if self.eat_sym('}')? {
                 return Ok(items);
             }
-            items.push(self.expr_node(&format!("in `{w}`"))?);
+            // `14 <-1, -1, -1>`: after the count, `<` opens the first vector (POV-Ray
+            // compares with `<` only inside parentheses).
+            let no_less = std::mem::replace(&mut self.no_less, true);
+            let item = self.expr_node(&format!("in `{w}`"));
+            self.no_less = no_less;
+            items.push(item?);
             if self.eat_sym(',')? {
                 continue;
             }
-            if self.starts_expr()? && w == "face_indices" && items.len() > 1 {
-                // <a, b, c> tex: texture_list indices after a face, commas optional.
+            if self.starts_expr()? && (items.len() == 1 || (w == "face_indices" && items.len() > 1))
+            {
+                // The count needs no comma after it; nor do texture_list indices after a
+                // face (`<a, b, c> tex`).
                 continue;
             }
             self.expect_sym('}', &format!("or `,` in `{w}`"))?;
