@@ -1,0 +1,419 @@
+//! More cross-checks of the POV-Ray side against POV-Ray 3.7 (each needs `povray` and is
+//! ignored by default; it fails, never skips, when POV-Ray is missing):
+//!
+//! - `trace_matches_povray`: `trace()` at parse time, points and normals against POV-Ray's;
+//! - `cameras_match_povray`: the fisheye, ultra-wide, omnimax, panoramic, cylindrical and
+//!   spherical cameras, by silhouette against POV-Ray's renders of the same scene;
+//! - `average_maps_match_povray`: `average` pigment maps, weighted and unweighted.
+//!
+//!   cargo test --test pov_crosscheck_more -- --ignored
+
+use spektral::ir::PixelFormat;
+use spektral::render::{self, RenderOptions};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const POVRAY_MISSING: &str = "POV-Ray is not on PATH: install it with `apt-get install -y povray` (this test needs it; it is never skipped)";
+
+fn tmp_dir(what: &str) -> PathBuf {
+    // Debian's povray.conf lets POV-Ray read and write under /tmp and the working directory.
+    let d = PathBuf::from("/tmp").join(format!(
+        "spektral-pov-xcheck-more-{}-{what}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// POV-Ray's text output (its messages go to stderr) for `pov` in `dir`, rendered tiny.
+fn povray_messages(dir: &Path, name: &str) -> String {
+    let out = Command::new("povray")
+        .current_dir(dir)
+        .arg(format!("+I{name}"))
+        .args(["-Oout.png", "+W8", "+H8", "-D", "-P"])
+        .output()
+        .expect(POVRAY_MISSING);
+    String::from_utf8_lossy(&out.stderr).into_owned() + &String::from_utf8_lossy(&out.stdout)
+}
+
+/// POV-Ray's render of `pov` at w×h as linear RGB, three numbers a pixel.
+fn povray_rgb(dir: &Path, pov: &Path, w: u32, h: u32) -> Vec<f64> {
+    let name = pov.file_name().unwrap().to_string_lossy().into_owned();
+    let png = pov.with_extension("png");
+    let out = Command::new("povray")
+        .current_dir(dir)
+        .arg(format!("+I{name}"))
+        .arg(format!("+O{}", png.file_name().unwrap().to_string_lossy()))
+        .arg(format!("+W{w}"))
+        .arg(format!("+H{h}"))
+        // Linear values; every pixel that differs from a neighbour supersampled on a fixed
+        // 5×5 grid, so that a pixel is its coverage, as in spektral's box-filtered render.
+        .args(["-D", "+FN", "-P", "-GA", "File_Gamma=1.0"])
+        .args(["+A0.0", "+AM1", "+R5", "-J"])
+        .output()
+        .expect(POVRAY_MISSING);
+    assert!(
+        out.status.success(),
+        "povray failed on {name}:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let img = image::open(&png)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", png.display()))
+        .to_rgb32f();
+    assert_eq!((img.width(), img.height()), (w, h));
+    img.pixels().flat_map(|p| p.0.map(|v| v as f64)).collect()
+}
+
+/// spektral's render of the scene file: linear RGB, three numbers a pixel.
+fn spektral_rgb(pov: &Path, w: u32, h: u32, spp: u32) -> Vec<f64> {
+    let defines = [
+        ("width".to_string(), w.to_string()),
+        ("height".to_string(), h.to_string()),
+    ];
+    let scene = spektral::load_scene(pov, &defines).unwrap_or_else(|e| panic!("{e}"));
+    let world = render::bind(&scene).unwrap_or_else(|e| panic!("{e}"));
+    let r = render::render(
+        &world,
+        &RenderOptions {
+            spp,
+            seed: 7,
+            batches: 2,
+            progress: false,
+        },
+    );
+    let (_, mean) = r.image.develop(PixelFormat::Rgb);
+    mean.iter().flatten().map(|&v| v as f64).collect()
+}
+
+fn luminance(rgb: &[f64]) -> Vec<f64> {
+    rgb.chunks_exact(3)
+        .map(|c| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2])
+        .collect()
+}
+
+/// The pixels brighter than `cut` of the 99th percentile (a few noisy pixels of the path
+/// tracer do not set the level).
+fn mask(lum: &[f64], cut: f64) -> Vec<bool> {
+    let mut sorted = lum.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let bright = sorted[sorted.len() * 99 / 100];
+    lum.iter().map(|&v| v > cut * bright).collect()
+}
+
+fn iou(a: &[bool], b: &[bool]) -> (f64, usize) {
+    let inter = a.iter().zip(b).filter(|(x, y)| **x && **y).count();
+    let union = a.iter().zip(b).filter(|(x, y)| **x || **y).count();
+    (inter as f64 / union.max(1) as f64, union)
+}
+
+fn write_mask_png(path: &Path, w: u32, h: u32, a: &[bool], b: &[bool]) {
+    // Red: POV-Ray only, green: spektral only, white: both.
+    let mut img = image::RgbImage::new(w, h);
+    for (i, p) in img.pixels_mut().enumerate() {
+        *p = match (a[i], b[i]) {
+            (true, true) => image::Rgb([255, 255, 255]),
+            (true, false) => image::Rgb([255, 0, 0]),
+            (false, true) => image::Rgb([0, 255, 0]),
+            _ => image::Rgb([0, 0, 0]),
+        };
+    }
+    let _ = img.save(path);
+}
+
+/// Objects the traces hit: a sphere, a turned box, CSG with a subtracted cylinder, an
+/// isosurface and a torus.
+const TRACE_OBJECTS: &str = r#"
+#declare Ball = sphere { <0, 1, 0>, 1 }
+#declare Turned = box { <-1, -1, -1>, <1, 1, 1> rotate <0, 30, 0> translate <3, 0, 2> }
+#declare Ground = difference {
+  union {
+    box { <-1.5, -0.6, -0.001>, <1.5, 0, 0.1> }
+    cylinder { <-1, 0, -0.003>, <-1, 0, 0.11>, 0.5 }
+  }
+  cylinder { <0, 0, -0.003>, <0, 0, 0.11>, 0.5 }
+}
+#declare Hills = isosurface {
+  function { y - 0.3 * sin(2 * x) }
+  threshold 0
+  max_gradient 1.7
+  contained_by { box { <-3, -1, -3>, <3, 1, 3> } }
+}
+#declare Ring = torus { 1, 0.3 rotate x * 90 translate <0, 0, 4> }
+"#;
+
+/// (object, start, direction): from outside and inside, onto cut faces, unnormalised
+/// directions, and misses (a ray past the CSG, a ray through the torus's hole).
+const TRACES: &[(&str, &str, &str)] = &[
+    ("Ball", "<0, 5, 0>", "-y"),
+    ("Ball", "<0.5, 5, 0.3>", "<0, -2, 0>"),
+    ("Ball", "<0, 1, 0>", "<1, 0.5, -0.2>"),
+    ("Turned", "<3.2, 0.1, -5>", "z"),
+    ("Turned", "<-2, 0.5, 2.3>", "x"),
+    ("Ground", "<-1.3, 2, 0>", "-y"),
+    ("Ground", "<-0.7, 2, 0>", "-y"),
+    ("Ground", "<0.2, 2, 0>", "-y"),
+    ("Ground", "<2.5, 2, 0>", "-y"),
+    ("Hills", "<0.4, 3, 0.5>", "-y"),
+    ("Hills", "<-1.1, 3, -0.7>", "<0.2, -1, 0.1>"),
+    ("Ring", "<1, 0, -3>", "<0, 0, 5>"),
+    ("Ring", "<0, 0, -3>", "z"),
+];
+
+/// `trace()` at parse time lands where POV-Ray's does, with POV-Ray's normal (the outward
+/// one, also from inside; a subtracted face's turned toward the hollow; <0, 0, 0> for
+/// both on a miss). Within 2e-3 in position (POV-Ray finds the isosurface to its default
+/// accuracy 1e-3; spektral's hits are f32, about 1e-6 here) and 1e-2 in the normal
+/// (measured: at most 4e-4 and 2e-3, both on the isosurface).
+#[test]
+#[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck_more -- --ignored"]
+fn trace_matches_povray() {
+    let dir = tmp_dir("trace");
+    let mut pov = String::from(TRACE_OBJECTS);
+    for (k, (obj, start, d)) in TRACES.iter().enumerate() {
+        pov += &format!(
+            "#declare N = <9, 9, 9>;\n#declare P = trace({obj}, {start}, {d}, N);\n#debug concat(\"TRACE{k} \", vstr(3, P, \" \", 0, 6), \" \", vstr(3, N, \" \", 0, 6), \"\\n\")\n"
+        );
+    }
+    pov += "camera { location -5*z look_at 0 }\n";
+    std::fs::write(dir.join("trace.pov"), &pov).unwrap();
+    let text = povray_messages(&dir, "trace.pov");
+    let mut check = String::from(TRACE_OBJECTS);
+    for (k, (obj, start, d)) in TRACES.iter().enumerate() {
+        let line = text
+            .lines()
+            .find_map(|l| l.split(&format!("TRACE{k} ")).nth(1))
+            .unwrap_or_else(|| panic!("POV-Ray printed no TRACE{k}:\n{text}"));
+        let n: Vec<f64> = line
+            .split_whitespace()
+            .take(6)
+            .map(|s| s.parse().unwrap())
+            .collect();
+        assert_eq!(n.len(), 6, "{line}");
+        check += &format!(
+            "#declare N = <9, 9, 9>;\n#declare P = trace({obj}, {start}, {d}, N);\n\
+             #if (vlength(P - <{}, {}, {}>) > 2e-3 | vlength(N - <{}, {}, {}>) > 1e-2)\n  \
+             #error concat(\"trace {k} ({obj} from {start} along {d}): \", vstr(3, P, \", \", 0, 6), \" normal \", vstr(3, N, \", \", 0, 6), \" (POV-Ray: {line})\")\n#end\n",
+            n[0], n[1], n[2], n[3], n[4], n[5]
+        );
+    }
+    check += "camera { location -5*z look_at 0 }\n";
+    let file = dir.join("trace-check.pov");
+    std::fs::write(&file, &check).unwrap();
+    spektral::load_scene(&file, &[])
+        .unwrap_or_else(|d| panic!("spektral's trace() differs from POV-Ray's: {d}"));
+}
+
+/// `trace` needs the renderer's geometry: without it (the POV reader used on its own) it is
+/// a located error, not a silent <0, 0, 0>.
+#[test]
+fn trace_without_the_renderer_is_a_located_error() {
+    let src = "#declare B = sphere { 0, 1 }\n#declare P = trace(B, <0, 5, 0>, -y);\n";
+    let e = spektral::format::pov::load_str(src, Path::new("t.pov"), &[]).unwrap_err();
+    let msg = e.to_string();
+    assert!(msg.contains("t.pov:2:20"), "{msg}");
+    assert!(msg.contains("renderer's geometry"), "{msg}");
+}
+
+/// Bad `trace` calls are located errors.
+#[test]
+fn bad_trace_calls_are_located_errors() {
+    let dir = tmp_dir("bad-trace");
+    for (src, want) in [
+        ("#declare P = trace(1, <0, 5, 0>, -y);\n", "declared object"),
+        (
+            "#declare B = sphere { 0, 1 }\n#declare P = trace(B, <0, 5, 0>, 0);\n",
+            "non-zero direction",
+        ),
+        (
+            "#declare B = sphere { 0, 1 }\n#declare P = trace(B, <0, 5, 0>, -y, 3);\n",
+            "variable for the normal",
+        ),
+    ] {
+        let file = dir.join("bad.pov");
+        std::fs::write(&file, src).unwrap();
+        let e = spektral::load_scene(&file, &[]).unwrap_err().to_string();
+        assert!(e.contains("bad.pov:"), "{e}");
+        assert!(e.contains(want), "{src}: {e}");
+    }
+}
+
+/// Glowing spheres all around the camera and a box, on black: every camera type sees some
+/// of them, a wide one most; a pixel's value is its coverage.
+const CAMERA_SCENE: &str = r#"
+global_settings { assumed_gamma 1.0 }
+#declare Mat = texture { pigment { rgb 1 } finish { emission 1 diffuse 0 ambient 0 } }
+#declare K = 0;
+#while (K < 12)
+  sphere { <0, 0, 5>, 0.9 + 0.1 * mod(K, 3) translate y * (mod(K, 4) - 1.5) * 0.8 rotate y * K * 30 texture { Mat } }
+  #declare K = K + 1;
+#end
+sphere { <0, 4, 0>, 1 texture { Mat } }
+sphere { <0, -4, 0.5>, 1.2 texture { Mat } }
+box { <-1, -0.5, -0.5>, <1, 0.5, 0.5> rotate <20, 30, 0> translate <1.5, 1, 2.5> texture { Mat } }
+"#;
+
+/// POV-Ray's projections against POV-Ray's renders of the same scene: masks of the glowing
+/// objects cut at half coverage, IoU ≥ 0.97. Only the edge pixels differ (POV-Ray's
+/// adaptive 5×5 grid against spektral's 64 random samples a pixel): measured 0.980
+/// (spherical) to 0.996 (cylinder 2) at 96×72, 850 to 2400 lit pixels each.
+#[test]
+#[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck_more -- --ignored"]
+fn cameras_match_povray() {
+    let (w, h) = (96u32, 72u32);
+    let dir = tmp_dir("cameras");
+    let mut failures = Vec::new();
+    for (name, camera) in [
+        ("fisheye", "fisheye angle 200"),
+        ("fisheye_default", "fisheye right x*4/3"),
+        ("ultra_wide_angle", "ultra_wide_angle angle 150"),
+        ("omnimax", "omnimax"),
+        ("panoramic", "panoramic"),
+        ("cylinder1", "cylinder 1 angle 200"),
+        ("cylinder2", "cylinder 2 angle 120"),
+        ("cylinder3", "cylinder 3 angle 250 up y*4"),
+        ("cylinder4", "cylinder 4 angle 150 right x*5"),
+        ("spherical", "spherical angle 360, 150"),
+    ] {
+        let pov = dir.join(format!("{name}.pov"));
+        std::fs::write(
+            &pov,
+            format!(
+                "{CAMERA_SCENE}camera {{ {camera} location <0, 0.5, 0> look_at <0.3, 0.2, 5> }}\n"
+            ),
+        )
+        .unwrap();
+        let a = povray_rgb(&dir, &pov, w, h);
+        let b = spektral_rgb(&pov, w, h, 64);
+        let (ma, mb) = (mask(&luminance(&a), 0.5), mask(&luminance(&b), 0.5));
+        let (v, union) = iou(&ma, &mb);
+        eprintln!("{name}: IoU {v:.4} ({union} lit pixels)");
+        assert!(union > 300, "{name}: only {union} lit pixels");
+        if v < 0.97 {
+            let p = dir.join(format!("{name}-masks.png"));
+            write_mask_png(&p, w, h, &ma, &mb);
+            failures.push(format!(
+                "{name}: IoU {v:.4} < 0.97 (masks in {})",
+                p.display()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// A POV-Ray camera that Mitsuba has no sensor for is a located error when converted.
+#[test]
+fn pov_projections_are_refused_by_the_mitsuba_writer() {
+    let src = "camera { fisheye angle 180 location <0, 1, -3> look_at 0 }\nsphere { 0, 1 pigment { rgb 1 } }\nlight_source { <0, 5, -5> color rgb 1 }\n";
+    let scene = spektral::format::pov::load_str(src, Path::new("cam.pov"), &[])
+        .unwrap_or_else(|e| panic!("{e}"));
+    let out = tmp_dir("cam-xml").join("cam.xml");
+    let e = match spektral::format::mitsuba::to_mitsuba_xml(&scene, &out) {
+        Ok(_) => panic!("a fisheye camera was written to Mitsuba XML"),
+        Err(e) => e.to_string(),
+    };
+    assert!(e.contains("cam.pov:1:1"), "{e}");
+    assert!(e.contains("fisheye"), "{e}");
+}
+
+/// A glowing plane facing the camera with `pigment`: its colour is the image's.
+fn glow_scene(pigment: &str) -> String {
+    format!(
+        "global_settings {{ assumed_gamma 1.0 }}\n\
+         camera {{ location <0, 0, -5> look_at 0 }}\n\
+         plane {{ z, 0 pigment {{ {pigment} }} finish {{ emission 1 diffuse 0 ambient 0 }} }}\n"
+    )
+}
+
+/// `average` maps: the entries' colours weighed by their values, an entry without a value
+/// (a pattern first) weighing 1, as POV-Ray renders them ([1 red] [3 blue] is
+/// <0.25, 0, 0.75> there). Each is compared with spektral's render of POV-Ray's colour as
+/// a plain pigment, which takes the spectral upsampling out of the comparison (it moves
+/// saturated blue by 0.03); the image means agree within 0.01 (POV-Ray's 8-bit PNG steps
+/// are 0.004; measured within 0.003).
+#[test]
+#[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck_more -- --ignored"]
+fn average_maps_match_povray() {
+    let (w, h) = (16u32, 12u32);
+    let dir = tmp_dir("average");
+    let mut failures = Vec::new();
+    for (name, pigment) in [
+        (
+            "weighted",
+            "average pigment_map { [1 color rgb <1, 0, 0>] [3 color rgb <0, 0, 1>] }",
+        ),
+        (
+            "unweighted",
+            "average pigment_map { [gradient x color_map { [0 rgb <0, 0, 1>] [1 rgb <0, 0, 1>] }] [bozo color_map { [0 rgb <0, 1, 0>] [1 rgb <0, 1, 0>] }] }",
+        ),
+        (
+            "mixed",
+            "average pigment_map { [1 rgb <1, 0, 0>] [1 rgb <0, 1, 0>] [2 gradient x color_map { [0 rgb <0, 0, 1>] [1 rgb <0, 0, 1>] }] }",
+        ),
+    ] {
+        let pov = dir.join(format!("{name}.pov"));
+        std::fs::write(&pov, glow_scene(pigment)).unwrap();
+        let mean = |v: &[f64], c: usize| v.iter().skip(c).step_by(3).sum::<f64>() / (w * h) as f64;
+        let a = povray_rgb(&dir, &pov, w, h);
+        let pov_colour = [0, 1, 2].map(|c| mean(&a, c));
+        let plain = dir.join(format!("{name}-plain.pov"));
+        std::fs::write(
+            &plain,
+            glow_scene(&format!(
+                "color rgb <{}, {}, {}>",
+                pov_colour[0], pov_colour[1], pov_colour[2]
+            )),
+        )
+        .unwrap();
+        let want = spektral_rgb(&plain, w, h, 4);
+        let got = spektral_rgb(&pov, w, h, 4);
+        for c in 0..3 {
+            let (p, o) = (mean(&want, c), mean(&got, c));
+            eprintln!(
+                "{name} channel {c}: POV-Ray {:.4} (rendered by spektral {p:.4}), spektral {o:.4}",
+                pov_colour[c]
+            );
+            if (p - o).abs() > 0.01 {
+                failures.push(format!(
+                    "{name} channel {c}: POV-Ray's colour renders {p:.4}, the average {o:.4}"
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Lists POV-Ray reads with `<` right after a number: `poly { 4 <…> }` and a mesh2's
+/// count before its first vector; and POV-Ray 3.7's `slope { … altitude … }` block.
+#[test]
+fn numbers_before_vectors_and_slope_blocks_read() {
+    let poly = "poly { 4\n <1, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,\n 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0>\n sturm pigment { rgb 1 } }\n";
+    let scene = spektral::format::pov::load_str(poly, Path::new("poly.pov"), &[])
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scene.shapes.len(), 1);
+    let mesh2 = "mesh2 { vertex_vectors { 4\n <0, 0, 0>, <1, 0, 0>, <0, 1, 0>, <1, 1, 0> }\n face_indices { 2\n <0, 1, 2>, <1, 3, 2> } pigment { rgb 1 } }\n";
+    let scene = spektral::format::pov::load_str(mesh2, Path::new("mesh2.pov"), &[])
+        .unwrap_or_else(|e| panic!("{e}"));
+    match &scene.shapes[0].kind {
+        spektral::ir::ShapeKind::Mesh(m) => assert_eq!(m.positions.len(), 4),
+        k => panic!("mesh2 became {k:?}"),
+    }
+    let slope = "box { 0, 1 texture { slope { -y*3, 0, 0.5 altitude y, 0.005, 0.4 } texture_map { [0 pigment { rgb 1 }] [1 pigment { rgb 0 }] } } }\n";
+    let loaded = spektral::format::pov::load_str_with(
+        slope,
+        Path::new("slope.pov"),
+        &[],
+        &spektral::format::pov::PovOptions::default(),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(loaded.scene.shapes.len(), 1);
+    assert!(
+        loaded.warnings.iter().any(|w| w.message.contains("slope")),
+        "the slope pattern is approximated with a warning: {:?}",
+        loaded.warnings
+    );
+    // A slope block missing its direction is a located error.
+    let bad = "box { 0, 1 texture { slope { } } }\n";
+    let e = spektral::format::pov::load_str(bad, Path::new("bad.pov"), &[]).unwrap_err();
+    assert!(e.to_string().contains("bad.pov:1:30"), "{e}");
+}
