@@ -417,3 +417,16 @@ fn numbers_before_vectors_and_slope_blocks_read() {
     let e = spektral::format::pov::load_str(bad, Path::new("bad.pov"), &[]).unwrap_err();
     assert!(e.to_string().contains("bad.pov:1:30"), "{e}");
 }
+
+/// `#local X = M()` where the macro's value comes before its own `#else … #end`: X belongs
+/// to the caller's scope, not to the macro's (tracevines.pov's `Q;`).
+#[test]
+fn local_set_from_a_macro_value_stays_in_the_callers_scope() {
+    let src = "#macro Pick(A)\n  #if (A > 0)\n    A * 2;\n  #else\n    0;\n  #end\n#end\n\
+               #macro Use()\n  #local V = Pick(3)\n  #if (V != 6) #error \"V\" #end\n  V\n#end\n\
+               #declare W = Use();\n#if (W != 6) #error \"W\" #end\n\
+               sphere { 0, W pigment { rgb 1 } }\n";
+    let scene = spektral::format::pov::load_str(src, Path::new("macro.pov"), &[])
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scene.shapes.len(), 1);
+}

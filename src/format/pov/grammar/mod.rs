@@ -1374,6 +1374,9 @@ impl Interp {
             None
         };
         self.expect_sym('=', &format!("after #declare {name}"))?;
+        // The scope the name belongs to: a macro called for the value may still be running
+        // when the value is complete (`Q;` before its `#else … #end`).
+        let depth = self.scopes.len();
         let v = self.decl_value(&name)?;
         if self.cont_is(';')? {
             self.next()?;
@@ -1391,7 +1394,12 @@ impl Interp {
                         return Ok(());
                     }
                 }
-                self.set(&name, v, local);
+                if local {
+                    let d = depth.min(self.scopes.len()).max(1);
+                    self.scopes[d - 1].insert(name, v);
+                } else {
+                    self.set(&name, v, false);
+                }
                 Ok(())
             }
             Some(idx) => {
