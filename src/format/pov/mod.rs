@@ -24,8 +24,9 @@
 //! - `flatten`: transforms, and the object tree → the IR's shapes and emitters; `csg`:
 //!   difference, intersection, merge, inverse and clipped_by → CSG regions and their pieces;
 //! - `convention`: the POV ↔ physical conventions below that reader and writer share;
-//! - `probe`: `min_extent`/`max_extent` while the language runs, from the declared object
-//!   lowered as the scene will be.
+//! - `probe`: `min_extent`/`max_extent` and `trace` while the language runs, from the
+//!   declared object lowered as the scene will be (`trace`: the renderer's geometry, handed
+//!   in as a `trace::ShapeTracer`).
 //!
 //! Writing (`write`, entry point [`to_pov`]) inverts the reader: `write` holds the scene,
 //! shapes and meshes, and `camera`, `light`, `material` and `fluorescent` write their own
