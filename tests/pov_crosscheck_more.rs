@@ -164,7 +164,8 @@ const TRACES: &[(&str, &str, &str)] = &[
 /// one, also from inside; a subtracted face's turned toward the hollow; <0, 0, 0> for
 /// both on a miss). Within 2e-3 in position (POV-Ray finds the isosurface to its default
 /// accuracy 1e-3; spektral's hits are f32, about 1e-6 here) and 1e-2 in the normal
-/// (measured: at most 4e-4 and 2e-3, both on the isosurface).
+/// (measured: at most 3.5e-4 and 4.3e-4, both on the isosurface; the
+/// torus, a mesh in spektral, gives its smooth normal, not the facet's).
 #[test]
 #[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck_more -- --ignored"]
 fn trace_matches_povray() {
@@ -412,6 +413,24 @@ fn numbers_before_vectors_and_slope_blocks_read() {
         "the slope pattern is approximated with a warning: {:?}",
         loaded.warnings
     );
+    // POV-Ray 3.5's `hf_gray_16` in global_settings (an output format) is noted.
+    let gs =
+        "global_settings { assumed_gamma 2.2 hf_gray_16 }\nsphere { 0, 1 pigment { rgb 1 } }\n";
+    let loaded = spektral::format::pov::load_str_with(
+        gs,
+        Path::new("gs.pov"),
+        &[],
+        &spektral::format::pov::PovOptions::default(),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        loaded
+            .warnings
+            .iter()
+            .any(|w| w.message.contains("hf_gray_16")),
+        "{:?}",
+        loaded.warnings
+    );
     // A slope block missing its direction is a located error.
     let bad = "box { 0, 1 texture { slope { } } }\n";
     let e = spektral::format::pov::load_str(bad, Path::new("bad.pov"), &[]).unwrap_err();
@@ -429,4 +448,55 @@ fn local_set_from_a_macro_value_stays_in_the_callers_scope() {
     let scene = spektral::format::pov::load_str(src, Path::new("macro.pov"), &[])
         .unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(scene.shapes.len(), 1);
+}
+
+/// The POV writer writes POV-Ray's projections back: read again, the same camera.
+#[test]
+fn pov_projections_round_trip_through_the_pov_writer() {
+    for camera in [
+        "fisheye angle 200",
+        "cylinder 3 angle 250 up y*4",
+        "spherical angle 300, 120",
+        "panoramic right x*2",
+    ] {
+        let src = format!(
+            "camera {{ {camera} location <0, 1, -3> look_at <0.5, 0, 0> }}\nsphere {{ 0, 1 pigment {{ rgb 1 }} }}\n"
+        );
+        let first = spektral::format::pov::load_str(&src, Path::new("cam.pov"), &[])
+            .unwrap_or_else(|e| panic!("{e}"));
+        let out = tmp_dir("cam-pov").join("cam.pov");
+        let emitted = spektral::format::pov::to_pov(&first, &out).unwrap_or_else(|e| panic!("{e}"));
+        let again = spektral::format::pov::load_str(&emitted.sdl, &out, &[])
+            .unwrap_or_else(|e| panic!("{camera}: {e}\n{}", emitted.sdl));
+        let kinds = [&first.sensor.kind, &again.sensor.kind].map(|k| match k {
+            spektral::ir::SensorKind::PovProjection {
+                projection,
+                angle,
+                lengths,
+            } => (*projection, *angle, *lengths),
+            k => panic!("{camera}: read as {k:?}"),
+        });
+        assert_eq!(kinds[0].0, kinds[1].0, "{camera}");
+        for k in 0..2 {
+            assert!(
+                (kinds[0].1[k] - kinds[1].1[k]).abs() < 1e-9,
+                "{camera}: {kinds:?}"
+            );
+        }
+        for k in 0..3 {
+            assert!(
+                (kinds[0].2[k] - kinds[1].2[k]).abs() < 1e-6,
+                "{camera}: {kinds:?}"
+            );
+        }
+        assert!(
+            first
+                .sensor
+                .to_world
+                .abs_diff_eq(again.sensor.to_world, 1e-6),
+            "{camera}: {:?} vs {:?}",
+            first.sensor.to_world,
+            again.sensor.to_world
+        );
+    }
 }

@@ -166,11 +166,16 @@ impl<'o> Lowerer<'o> {
                 }
             }
         }
-        if let (Some(a), None, false) = (c.angle, c.projection, c.orthographic) {
+        if let (Some(a), None) = (c.angle, c.projection) {
             if a >= 180.0 {
+                let kind = if c.orthographic {
+                    "an orthographic"
+                } else {
+                    "a perspective"
+                };
                 return Err(Diagnostic::at(
                     &c.span,
-                    format!("a perspective camera's angle must lie in (0, 180) degrees, found {a}"),
+                    format!("{kind} camera's angle must lie in (0, 180) degrees, found {a}"),
                 )
                 .with_hint("wider views need another projection: fisheye, ultra_wide_angle, panoramic, cylinder or spherical"));
             }

@@ -782,6 +782,7 @@ fn note_reason(name: &str) -> &'static str {
         "charset" | "max_intersections" | "noise_generator" | "irid_wavelength" => {
             "it has no effect in spektral"
         }
+        "hf_gray_16" => "it sets POV-Ray's output image format; spektral writes its own",
         _ => {
             "a pattern is rendered as its average colour, so what changes its layout does not matter"
         }

@@ -175,6 +175,7 @@ impl Interp {
                     ("max_intersections", Arg::Noted),
                     ("noise_generator", Arg::Noted),
                     ("irid_wavelength", Arg::Noted),
+                    ("hf_gray_16", Arg::Noted),
                 ],
                 false,
             )?),
