@@ -172,6 +172,7 @@ pub fn lower(
     }
     let scene_dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let mut interp = Interp::new(library_paths(&opts.library_paths), scene_dir);
+    interp.tracer = opts.tracer.clone();
     // POV-Ray's built-in identifiers that depend on the run.
     let globals = &mut interp.scopes[0];
     globals.insert("image_width".into(), Val::F(width as f64));
@@ -791,6 +792,7 @@ fn note_reason(name: &str) -> &'static str {
         "charset" | "max_intersections" | "noise_generator" | "irid_wavelength" => {
             "it has no effect in spektral"
         }
+        "hf_gray_16" => "it sets POV-Ray's output image format; spektral writes its own",
         _ => {
             "a pattern is rendered as its average colour, so what changes its layout does not matter"
         }

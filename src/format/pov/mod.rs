@@ -24,8 +24,9 @@
 //! - `flatten`: transforms, and the object tree → the IR's shapes and emitters; `csg`:
 //!   difference, intersection, merge, inverse and clipped_by → CSG regions and their pieces;
 //! - `convention`: the POV ↔ physical conventions below that reader and writer share;
-//! - `probe`: `min_extent`/`max_extent` while the language runs, from the declared object
-//!   lowered as the scene will be.
+//! - `probe`: `min_extent`/`max_extent` and `trace` while the language runs, from the
+//!   declared object lowered as the scene will be (`trace`: the renderer's geometry, handed
+//!   in as a `trace::ShapeTracer`).
 //!
 //! Writing (`write`, entry point [`to_pov`]) inverts the reader: `write` holds the scene,
 //! shapes and meshes, and `camera`, `light`, `material` and `fluorescent` write their own
@@ -147,6 +148,7 @@ mod prism;
 mod probe;
 pub mod source;
 mod text;
+pub mod trace;
 pub mod write;
 
 pub use write::{EmittedPov, to_pov};
@@ -164,6 +166,8 @@ pub struct PovOptions {
     /// Folders searched for `#include` files, images and fonts after the scene's own
     /// folder (`-L` / POV-Ray's `+L`); POV-Ray's configured `Library_Path`s follow.
     pub library_paths: Vec<std::path::PathBuf>,
+    /// The renderer's geometry for `trace()` (see `trace.rs`); `None`: `trace` is an error.
+    pub tracer: Option<std::sync::Arc<dyn trace::ShapeTracer>>,
 }
 
 /// A loaded scene and what was approximated or left out on the way.

@@ -27,6 +27,7 @@ mod function;
 mod object;
 mod reserved;
 mod shapes;
+mod trace;
 
 pub use expr::Val;
 
@@ -123,6 +124,8 @@ pub struct Interp {
     pub colors_inc: bool,
     /// Lowers declared objects for `min_extent`/`max_extent` (made when first asked).
     probe: Option<Box<super::probe::Probe>>,
+    /// The renderer's geometry for `trace()` (`trace.rs`), when the loader was given it.
+    pub(crate) tracer: Option<Arc<dyn super::trace::ShapeTracer>>,
 }
 
 impl Interp {
@@ -149,6 +152,7 @@ impl Interp {
             memory_files: 0,
             colors_inc: false,
             probe: None,
+            tracer: None,
         }
     }
 
@@ -1370,6 +1374,9 @@ impl Interp {
             None
         };
         self.expect_sym('=', &format!("after #declare {name}"))?;
+        // The scope the name belongs to: a macro called for the value may still be running
+        // when the value is complete (`Q;` before its `#else … #end`).
+        let depth = self.scopes.len();
         let v = self.decl_value(&name)?;
         if self.cont_is(';')? {
             self.next()?;
@@ -1387,7 +1394,12 @@ impl Interp {
                         return Ok(());
                     }
                 }
-                self.set(&name, v, local);
+                if local {
+                    let d = depth.min(self.scopes.len()).max(1);
+                    self.scopes[d - 1].insert(name, v);
+                } else {
+                    self.set(&name, v, false);
+                }
                 Ok(())
             }
             Some(idx) => {
