@@ -19,6 +19,10 @@ use spektral::render::{self, RenderOptions};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+#[path = "common/masks.rs"]
+mod masks;
+use masks::{iou, luminance, write_mask_png};
+
 const POVRAY_MISSING: &str = "POV-Ray is not on PATH: install it with `apt-get install -y povray` (this test needs it; it is never skipped)";
 
 fn tmp_dir(what: &str) -> PathBuf {
@@ -107,12 +111,6 @@ fn render_native(scene: &spektral::ir::Scene, spp: u32, batches: u32, seed: u64)
     }
 }
 
-fn luminance(rgb: &[f64]) -> Vec<f64> {
-    rgb.chunks_exact(3)
-        .map(|c| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2])
-        .collect()
-}
-
 fn mask(lum: &[f64]) -> Vec<bool> {
     let max = lum.iter().cloned().fold(0.0, f64::max);
     lum.iter().map(|&v| v > 0.5 * max).collect()
@@ -132,26 +130,6 @@ fn povray_rgb(dir: &Path, pov: &Path, w: u32, h: u32, extra: &[&str]) -> Vec<f64
 fn lit_mask(lum: &[f64]) -> Vec<bool> {
     let max = lum.iter().cloned().fold(0.0, f64::max);
     lum.iter().map(|&v| v > 0.03 * max).collect()
-}
-
-fn iou(a: &[bool], b: &[bool]) -> (f64, usize, usize) {
-    let inter = a.iter().zip(b).filter(|(x, y)| **x && **y).count();
-    let union = a.iter().zip(b).filter(|(x, y)| **x || **y).count();
-    (inter as f64 / union.max(1) as f64, inter, union)
-}
-
-fn write_mask_png(path: &Path, w: u32, h: u32, a: &[bool], b: &[bool]) {
-    // Red: POV-Ray only, green: spektral only, white: both.
-    let mut img = image::RgbImage::new(w, h);
-    for (i, p) in img.pixels_mut().enumerate() {
-        *p = match (a[i], b[i]) {
-            (true, true) => image::Rgb([255, 255, 255]),
-            (true, false) => image::Rgb([255, 0, 0]),
-            (false, true) => image::Rgb([0, 255, 0]),
-            _ => image::Rgb([0, 0, 0]),
-        };
-    }
-    let _ = img.save(path);
 }
 
 /// Flat-lit scenes on black: POV-Ray's and spektral's lit-pixel masks overlap with IoU ≥ 0.98.

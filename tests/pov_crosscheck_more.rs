@@ -13,6 +13,10 @@ use spektral::render::{self, RenderOptions};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+#[path = "common/masks.rs"]
+mod masks;
+use masks::{iou, luminance, write_mask_png};
+
 const POVRAY_MISSING: &str = "POV-Ray is not on PATH: install it with `apt-get install -y povray` (this test needs it; it is never skipped)";
 
 fn tmp_dir(what: &str) -> PathBuf {
@@ -86,12 +90,6 @@ fn spektral_rgb(pov: &Path, w: u32, h: u32, spp: u32) -> Vec<f64> {
     mean.iter().flatten().map(|&v| v as f64).collect()
 }
 
-fn luminance(rgb: &[f64]) -> Vec<f64> {
-    rgb.chunks_exact(3)
-        .map(|c| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2])
-        .collect()
-}
-
 /// The pixels brighter than `cut` of the 99th percentile (a few noisy pixels of the path
 /// tracer do not set the level).
 fn mask(lum: &[f64], cut: f64) -> Vec<bool> {
@@ -99,26 +97,6 @@ fn mask(lum: &[f64], cut: f64) -> Vec<bool> {
     sorted.sort_by(f64::total_cmp);
     let bright = sorted[sorted.len() * 99 / 100];
     lum.iter().map(|&v| v > cut * bright).collect()
-}
-
-fn iou(a: &[bool], b: &[bool]) -> (f64, usize) {
-    let inter = a.iter().zip(b).filter(|(x, y)| **x && **y).count();
-    let union = a.iter().zip(b).filter(|(x, y)| **x || **y).count();
-    (inter as f64 / union.max(1) as f64, union)
-}
-
-fn write_mask_png(path: &Path, w: u32, h: u32, a: &[bool], b: &[bool]) {
-    // Red: POV-Ray only, green: spektral only, white: both.
-    let mut img = image::RgbImage::new(w, h);
-    for (i, p) in img.pixels_mut().enumerate() {
-        *p = match (a[i], b[i]) {
-            (true, true) => image::Rgb([255, 255, 255]),
-            (true, false) => image::Rgb([255, 0, 0]),
-            (false, true) => image::Rgb([0, 255, 0]),
-            _ => image::Rgb([0, 0, 0]),
-        };
-    }
-    let _ = img.save(path);
 }
 
 /// Objects the traces hit: a sphere, a turned box, CSG with a subtracted cylinder, an
@@ -287,7 +265,7 @@ fn cameras_match_povray() {
         let a = povray_rgb(&dir, &pov, w, h);
         let b = spektral_rgb(&pov, w, h, 64);
         let (ma, mb) = (mask(&luminance(&a), 0.5), mask(&luminance(&b), 0.5));
-        let (v, union) = iou(&ma, &mb);
+        let (v, _, union) = iou(&ma, &mb);
         eprintln!("{name}: IoU {v:.4} ({union} lit pixels)");
         assert!(union > 300, "{name}: only {union} lit pixels");
         if v < 0.97 {
