@@ -19,9 +19,9 @@ use spektral::render::{self, RenderOptions};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-#[path = "common/masks.rs"]
-mod masks;
-use masks::{iou, luminance, write_mask_png};
+#[path = "common/pov_check.rs"]
+mod pov_check;
+use pov_check::{iou, luminance, printed_six, write_mask_png};
 
 const POVRAY_MISSING: &str = "POV-Ray is not on PATH: install it with `apt-get install -y povray` (this test needs it; it is never skipped)";
 
@@ -1134,16 +1134,7 @@ fn extents_match_povray() {
         String::from_utf8_lossy(&out.stderr).into_owned() + &String::from_utf8_lossy(&out.stdout);
     let mut check = String::from(objects);
     for k in 1..=6 {
-        let line = text
-            .lines()
-            .find_map(|l| l.split(&format!("EXT{k} ")).nth(1))
-            .unwrap_or_else(|| panic!("POV-Ray printed no EXT{k}:\n{text}"));
-        let n: Vec<f64> = line
-            .split_whitespace()
-            .take(6)
-            .map(|s| s.parse().unwrap())
-            .collect();
-        assert_eq!(n.len(), 6, "{line}");
+        let (line, n) = printed_six(&text, &format!("EXT{k} "));
         check += &format!(
             "#if (vlength(min_extent(O{k}) - <{}, {}, {}>) > 1e-4 | vlength(max_extent(O{k}) - <{}, {}, {}>) > 1e-4)\n  #error concat(\"O{k}: \", vstr(3, min_extent(O{k}), \", \", 0, 6), \" \", vstr(3, max_extent(O{k}), \", \", 0, 6), \" (POV-Ray: {line})\")\n#end\n",
             n[0], n[1], n[2], n[3], n[4], n[5]

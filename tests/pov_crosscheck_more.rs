@@ -13,9 +13,9 @@ use spektral::render::{self, RenderOptions};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-#[path = "common/masks.rs"]
-mod masks;
-use masks::{iou, luminance, write_mask_png};
+#[path = "common/pov_check.rs"]
+mod pov_check;
+use pov_check::{iou, luminance, printed_six, write_mask_png};
 
 const POVRAY_MISSING: &str = "POV-Ray is not on PATH: install it with `apt-get install -y povray` (this test needs it; it is never skipped)";
 
@@ -159,16 +159,7 @@ fn trace_matches_povray() {
     let text = povray_messages(&dir, "trace.pov");
     let mut check = String::from(TRACE_OBJECTS);
     for (k, (obj, start, d)) in TRACES.iter().enumerate() {
-        let line = text
-            .lines()
-            .find_map(|l| l.split(&format!("TRACE{k} ")).nth(1))
-            .unwrap_or_else(|| panic!("POV-Ray printed no TRACE{k}:\n{text}"));
-        let n: Vec<f64> = line
-            .split_whitespace()
-            .take(6)
-            .map(|s| s.parse().unwrap())
-            .collect();
-        assert_eq!(n.len(), 6, "{line}");
+        let (line, n) = printed_six(&text, &format!("TRACE{k} "));
         check += &format!(
             "#declare N = <9, 9, 9>;\n#declare P = trace({obj}, {start}, {d}, N);\n\
              #if (vlength(P - <{}, {}, {}>) > 2e-3 | vlength(N - <{}, {}, {}>) > 1e-2)\n  \

@@ -233,7 +233,21 @@ struct Body<'a> {
     line: usize,
 }
 
-impl Body<'_> {
+impl<'a> Body<'a> {
+    /// The body from byte `start`, its line counted for ASCII diagnostics.
+    fn from(bytes: &'a [u8], start: usize, format: Format) -> Body<'a> {
+        let line = 1 + bytes[..start.min(bytes.len())]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        Body {
+            bytes,
+            pos: start,
+            format,
+            line,
+        }
+    }
+
     fn at(&self, msg: impl std::fmt::Display) -> String {
         match self.format {
             Format::Ascii => format!("line {}: {msg}", self.line),
@@ -462,15 +476,7 @@ pub fn parse_ply(bytes: &[u8]) -> Result<TriMesh, String> {
             "the header promises at least {need} bytes of data, but only {remaining} follow it"
         ));
     }
-    let mut body = Body {
-        bytes,
-        pos: start,
-        format,
-        line: 1 + bytes[..start.min(bytes.len())]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count(),
-    };
+    let mut body = Body::from(bytes, start, format);
     let mut mesh = TriMesh::default();
     let mut seen_vertex = false;
     let mut face_counts: Vec<u32> = Vec::new();
@@ -541,15 +547,7 @@ pub fn float_table(bytes: &[u8]) -> Result<(String, Vec<String>, Vec<f32>), Stri
             el.count, el.name
         ));
     }
-    let mut body = Body {
-        bytes,
-        pos: start,
-        format,
-        line: 1 + bytes[..start.min(bytes.len())]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count(),
-    };
+    let mut body = Body::from(bytes, start, format);
     let mut values = Vec::with_capacity(el.count as usize * el.props.len());
     for row in 0..el.count {
         for p in &el.props {

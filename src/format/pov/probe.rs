@@ -42,6 +42,17 @@ pub struct Probe {
 }
 
 impl Probe {
+    /// The probe in `slot`, made for the scene's main file when first asked.
+    pub fn of<'a>(slot: &'a mut Option<Box<Probe>>, src: &Sources) -> &'a mut Probe {
+        slot.get_or_insert_with(|| {
+            let main = src
+                .files
+                .first()
+                .map_or_else(std::path::PathBuf::new, |f| f.path.to_path_buf());
+            Box::new(Probe::new(main))
+        })
+    }
+
     pub fn new(file: PathBuf) -> Probe {
         let root = Span::new(Arc::new(file), 1, 1);
         Probe {

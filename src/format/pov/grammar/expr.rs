@@ -813,14 +813,7 @@ impl Interp {
                         format!("`{name}` takes a declared object, found a {}", v.kind()),
                     ));
                 };
-                let main = self
-                    .src
-                    .files
-                    .first()
-                    .map_or_else(PathBuf::new, |f| f.path.to_path_buf());
-                let probe = self
-                    .probe
-                    .get_or_insert_with(|| Box::new(crate::format::pov::probe::Probe::new(main)));
+                let probe = crate::format::pov::probe::Probe::of(&mut self.probe, &self.src);
                 let (lo, hi) = probe.bounding_box(&self.items, &self.src, &decl, ap)?;
                 let c = if name == "min_extent" { lo } else { hi };
                 return Ok(Val::V(vec![c.x, c.y, c.z]));

@@ -76,14 +76,7 @@ impl Interp {
                 .err(op, "`trace` needs the renderer's geometry, which this reader was not given")
                 .with_hint("load the scene through spektral (`spektral render`, `spektral convert`, spektral::load_scene)"));
         };
-        let main = self
-            .src
-            .files
-            .first()
-            .map_or_else(PathBuf::new, |f| f.path.to_path_buf());
-        let probe = self
-            .probe
-            .get_or_insert_with(|| Box::new(crate::format::pov::probe::Probe::new(main)));
+        let probe = crate::format::pov::probe::Probe::of(&mut self.probe, &self.src);
         let hit = probe.trace(
             &self.items,
             &self.src,

@@ -1,5 +1,5 @@
-//! Silhouette helpers shared by the POV-Ray cross-checks: luminance, mask overlap and a
-//! picture of where two masks differ.
+//! Helpers shared by the POV-Ray cross-checks: luminance, mask overlap, a picture of where
+//! two masks differ, and numbers POV-Ray printed with `#debug`.
 
 use std::path::Path;
 
@@ -29,4 +29,20 @@ pub fn write_mask_png(path: &Path, w: u32, h: u32, a: &[bool], b: &[bool]) {
         };
     }
     let _ = img.save(path);
+}
+
+/// The six numbers POV-Ray printed after `tag` (a `#debug` line of the check scene), with
+/// the rest of that line for messages.
+pub fn printed_six(text: &str, tag: &str) -> (String, Vec<f64>) {
+    let line = text
+        .lines()
+        .find_map(|l| l.split(tag).nth(1))
+        .unwrap_or_else(|| panic!("POV-Ray printed no {tag}:\n{text}"));
+    let n: Vec<f64> = line
+        .split_whitespace()
+        .take(6)
+        .map(|s| s.parse().unwrap())
+        .collect();
+    assert_eq!(n.len(), 6, "{line}");
+    (line.to_string(), n)
 }
