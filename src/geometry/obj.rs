@@ -11,8 +11,10 @@
 //!   (0, 1, 2), (0, 2, 3), … as Mitsuba and tobj triangulate it; faces of one or two corners
 //!   are ignored, as are `l` and `p` (polylines and points, which Mitsuba ignores too).
 //! - Vertices are the distinct (v, vt, vn) triples in order of first use, per group (`o` or
-//!   `g` after faces starts one); a group some of whose corners lack normals (texture
-//!   coordinates) drops the normals (texture coordinates) read so far, as tobj did.
+//!   `g` after faces starts one); a group some of whose corners lack normals drops the
+//!   normals read so far, as tobj did. Corners without a texture coordinate in a file where
+//!   other corners have one get uv (0, 0): Mitsuba 3.9.1 leaves their uv unwritten (zeros
+//!   or garbage, measured), and spektral no longer drops the uvs the other corners give.
 //! - `#` starts a comment anywhere. A `\` ending a line of a `v`, `vt`, `vn`, `f`, `l` or `p`
 //!   statement continues it on the next line (the OBJ specification's rule; tobj refused
 //!   such lines, Mitsuba misread them). Everything else (`mtllib`, `usemtl`, `s`, …) is
@@ -159,6 +161,11 @@ impl<'a> Reader<'a> {
             self.next_line();
         }
         self.end_group();
+        // Corners without a texture coordinate, in a file where others have one, get
+        // (0, 0) (see `bind`).
+        if !self.out.uvs.is_empty() {
+            self.out.uvs.resize(self.out.positions.len(), Vec2::ZERO);
+        }
         Ok(())
     }
 
@@ -447,6 +454,12 @@ impl<'a> Reader<'a> {
         self.head[vi] = self.bindings.len() as u32 - 1;
         self.out.positions.push(self.positions[vi]);
         if vt != NONE {
+            // Mitsuba 3.9.1 gives every vertex a uv slot once the file has any `vt`, and
+            // leaves the slots of corners without one unwritten (fresh memory: zeros, or
+            // garbage); spektral keeps the uvs given and writes (0, 0) in those slots.
+            if self.out.uvs.len() < out as usize {
+                self.out.uvs.resize(out as usize, Vec2::ZERO);
+            }
             self.out.uvs.push(self.texcoords[vt as usize]);
         }
         if vn != NONE {
@@ -455,15 +468,13 @@ impl<'a> Reader<'a> {
         out
     }
 
-    /// Ends a group: normals (uvs) go if some of its vertices lack them.
+    /// Ends a group: normals go if some of its vertices lack them (Mitsuba leaves those
+    /// vertices' normals unwritten: garbage; spektral computes them all instead).
     fn end_group(&mut self) {
-        let [v0, n0, t0] = self.group_start;
+        let [v0, n0, _] = self.group_start;
         let verts = self.out.positions.len() - v0;
         if self.out.normals.len() - n0 != verts {
             self.out.normals.clear();
-        }
-        if self.out.uvs.len() - t0 != verts {
-            self.out.uvs.clear();
         }
         self.group += 1;
         self.group_has_faces = false;
@@ -746,6 +757,31 @@ mod tests {
         // `o` before any face starts no group.
         let m = mesh("o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\no b\nf 1 2 3\nf 3 2 1\n");
         assert_eq!(m.positions.len(), 3);
+    }
+
+    #[test]
+    fn corners_without_uvs_get_zero_and_the_others_keep_theirs() {
+        // A textured quad, then an untextured one in the same group and a later group.
+        let text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n\
+                    vt 0.25 0.5\nvt 0.75 0.5\nvt 0.75 1\nvt 0.25 1\n\
+                    f 1 2 3\nf 1/1 2/2 3/3 4/4\nf 2 5 6 3\no b\nf 5 6 4\nf 4/1 5/2 6/3\n";
+        let m = mesh(text);
+        assert_eq!(m.uvs.len(), m.positions.len());
+        // f 1 2 3 makes vertices 0..3 without uv; the textured quad 3..7.
+        assert_eq!(m.uvs[0], Vec2::ZERO);
+        assert_eq!(m.uvs[3], Vec2::new(0.25, 0.5));
+        assert_eq!(m.uvs[6], Vec2::new(0.25, 1.0));
+        assert_eq!(m.uvs[7], Vec2::ZERO, "vertex 5 of the untextured quad");
+        let last = m.uvs.len() - 1;
+        assert_eq!(m.uvs[last], Vec2::new(0.75, 1.0));
+        assert_eq!(
+            m.uvs[last - 3],
+            Vec2::ZERO,
+            "the second group's untextured face"
+        );
+        // No corner with a uv: no uvs at all (the mesh's own default mapping applies).
+        let m = mesh("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5 0.5\nf 1 2 3\n");
+        assert!(m.uvs.is_empty());
     }
 
     #[test]
