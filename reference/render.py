@@ -248,6 +248,26 @@ GOLDEN = {
     "polarized-shapes": dict(
         spp=64, k=32, variant="scalar_spectral_polarized", deps=["scenes/golden/meshes/icosahedron.obj"]
     ),
+    "instance-mirrored": dict(
+        spp=64,
+        k=32,
+        deps=[
+            "scenes/golden/meshes/icosahedron.obj",
+            "scenes/golden/meshes/icosphere.obj",
+            "scenes/golden/meshes/icosphere.ply",
+        ],
+    ),
+    "spectrum-refs": dict(spp=64, k=32),
+    "obj-partial-uv": dict(spp=64, k=32, deps=["scenes/golden/meshes/partly-textured.obj"]),
+    "instance-mirrored-primitives": dict(
+        spp=64,
+        k=32,
+        deps=[
+            "scenes/golden/volumes/sdf-shapes.vol",
+            "scenes/golden/ellipsoids/ring.ply",
+            "scenes/golden/curves/hook.txt",
+        ],
+    ),
 }
 for _n, _c in GOLDEN.items():
     _c.setdefault("file", f"{GOLDEN_DIR}/{_n}.xml")

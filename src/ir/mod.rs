@@ -493,6 +493,10 @@ pub enum ShapeKind {
         path: PathBuf,
         face_normals: bool,
         flip_tex_coords: bool,
+        /// Placed by a mirroring `instance` (its to_world is in `Shape::to_world`): Mitsuba
+        /// builds the mesh in the group, so normals from the winding (computed on load, face
+        /// normals) keep the side they had there; the mirror turns them here (bind).
+        mirrored_by_instance: bool,
     },
     /// A Stanford PLY mesh, read at bind time (texture coordinates as stored unless
     /// `flip_tex_coords`, which Mitsuba's `ply` defaults to false; extra vertex/face
@@ -501,12 +505,16 @@ pub enum ShapeKind {
         path: PathBuf,
         face_normals: bool,
         flip_tex_coords: bool,
+        /// As for `Obj`.
+        mirrored_by_instance: bool,
     },
     /// Mesh number `shape_index` of a Mitsuba `.serialized` file, read at bind time.
     Serialized {
         path: PathBuf,
         shape_index: u32,
         face_normals: bool,
+        /// As for `Obj`.
+        mirrored_by_instance: bool,
     },
     /// Mitsuba's `sdfgrid`: the zero level set of a signed distance grid over [0, 1]³,
     /// read from a `.vol` file at bind time (src/geometry/sdfgrid.rs); `smooth` selects
@@ -576,6 +584,23 @@ pub enum HeightSource {
 }
 
 impl ShapeKind {
+    /// Whether this is a mesh file placed by a mirroring instance (see `Obj`).
+    pub fn mirrored_by_instance(&self) -> bool {
+        matches!(
+            self,
+            ShapeKind::Obj {
+                mirrored_by_instance: true,
+                ..
+            } | ShapeKind::Ply {
+                mirrored_by_instance: true,
+                ..
+            } | ShapeKind::Serialized {
+                mirrored_by_instance: true,
+                ..
+            }
+        )
+    }
+
     /// Mitsuba's plugin name (an inline mesh is written as `obj`).
     pub fn plugin_name(&self) -> &'static str {
         match self {

@@ -65,6 +65,9 @@ pub(crate) enum Object {
     ShapeGroup(Vec<Shape>),
     /// An `instance` of a shape group: the group's shapes, placed (flattened).
     Instances(Vec<Shape>),
+    /// A `merge`: its shapes, and whether one came from an instance (a shapegroup may hold
+    /// a merge, as in Mitsuba 3.9.1, but not one holding an instance).
+    Merged(Vec<Shape>, bool),
     Film(Film),
     Sampler(Sampler),
     Filter(Filter),
@@ -81,7 +84,10 @@ impl Object {
         match self {
             Object::Bsdf(_) => "bsdf",
             Object::Emitter(_) => "emitter",
-            Object::Shape(_) | Object::SensorShape(..) | Object::Instances(_) => "shape",
+            Object::Shape(_)
+            | Object::SensorShape(..)
+            | Object::Instances(_)
+            | Object::Merged(..) => "shape",
             Object::ShapeGroup(_) => "shapegroup",
             Object::Film(_) => "film",
             Object::Sampler(_) => "sampler",

@@ -145,7 +145,7 @@ fn collect_defs<'d>(
     for child in &node.children {
         if child.tag == "alias" {
             alias::record(child, defs, aliases)?;
-        } else if CATEGORIES.contains(&child.tag.as_str()) {
+        } else if CATEGORIES.contains(&child.tag.as_str()) || is_spectrum_plugin(child) {
             if let Some(id) = child.attr("id") {
                 if aliases.contains_key(&id.value) {
                     return Err(
@@ -165,6 +165,12 @@ fn collect_defs<'d>(
         collect_defs(child, defs, aliases)?;
     }
     Ok(())
+}
+
+/// A `<spectrum type="...">` plugin element: Mitsuba 3.9.1 lets it carry an `id` and be
+/// named by a `<ref>` (a `<spectrum value=...>`, `<rgb>` or `<float>` takes no id there).
+fn is_spectrum_plugin(node: &Node) -> bool {
+    node.tag == "spectrum" && node.attr("type").is_some()
 }
 
 /// Adds a scene-level emitter; a scene takes one environment emitter.
@@ -236,6 +242,9 @@ impl<'d> Lowerer<'d> {
             let (obj, span) = match child.tag.as_str() {
                 "ref" => {
                     check_attrs(child, &["id"])?;
+                    if self.spectrum_ref(child)?.is_some() {
+                        continue; // a spectrum is no part of the scene by itself
+                    }
                     let (o, _) = self.lookup_ref(child, MAX_OBJECT_WEIGHT)?;
                     (o, child.span.clone())
                 }
@@ -248,6 +257,7 @@ impl<'d> Lowerer<'d> {
                             Object::Shape(_)
                                 | Object::SensorShape(..)
                                 | Object::Instances(_)
+                                | Object::Merged(..)
                                 | Object::Sensor(_)
                                 | Object::Integrator(_)
                         )
@@ -313,7 +323,7 @@ impl<'d> Lowerer<'d> {
                     }
                     shapes.push(*s)
                 }
-                Object::Instances(v) => shapes.extend(v),
+                Object::Instances(v) | Object::Merged(v, _) => shapes.extend(v),
                 Object::Emitter(e) => {
                     if let Emitter::Area { span, .. } = &e {
                         return Err(Diagnostic::at(
@@ -537,13 +547,19 @@ impl<'d> Lowerer<'d> {
             }
             let (name, anonymous, value, value_span) = if tag == "ref" {
                 check_attrs(child, &["id", "name"])?;
-                let (o, w) = self.lookup_ref(child, room(&weights))?;
-                weights.push(w);
                 let name = child.attr_value("name").map(str::to_string);
+                let value = match self.spectrum_ref(child)? {
+                    Some(v) => v,
+                    None => {
+                        let (o, w) = self.lookup_ref(child, room(&weights))?;
+                        weights.push(w);
+                        Value::Object(o)
+                    }
+                };
                 (
                     name.clone().unwrap_or_default(),
                     name.is_none(),
-                    Value::Object(o),
+                    value,
                     child.span.clone(),
                 )
             } else if CATEGORIES.contains(&tag) {
@@ -608,8 +624,34 @@ impl<'d> Lowerer<'d> {
 
     /// `<spectrum type="..." name="...">` with nested properties (see `spectrum::plugin`).
     fn spectrum_plugin(&mut self, node: &Node) -> Result<Value> {
-        check_attrs(node, &["type", "name"])?;
+        check_attrs(node, &["type", "name", "id"])?;
         self.spectrum_object(node)
+    }
+
+    /// The value of a `<ref>` naming a spectrum plugin (`<spectrum type=... id=...>`,
+    /// anywhere in the scene), or `None` when it names something else.
+    fn spectrum_ref(&mut self, node: &Node) -> Result<Option<Value>> {
+        let id = required(node, "id")?;
+        let key = self.aliases.get(&id.value).unwrap_or(&id.value).clone();
+        let Some(def) = self
+            .defs
+            .get(key.as_str())
+            .copied()
+            .filter(|d| is_spectrum_plugin(d))
+        else {
+            return Ok(None);
+        };
+        if self.resolving.contains(&key) {
+            return Err(Diagnostic::at(
+                &id.span,
+                format!("circular reference: spectrum \"{key}\" refers to itself"),
+            ));
+        }
+        self.charge(1, &id.span)?;
+        self.resolving.push(key);
+        let v = self.spectrum_object(def);
+        self.resolving.pop();
+        v.map(Some)
     }
 
     /// A `<spectrum type="...">` element's value (its attributes checked by the caller).

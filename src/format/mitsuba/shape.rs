@@ -32,7 +32,7 @@ pub(crate) const PLUGINS: &[(&str, Reader<Object>)] = &[
     ("instance", |p, s| {
         Ok(Object::Instances(instance(p, s.node)?))
     }),
-    ("merge", |p, _| Ok(Object::Instances(merge(p)?))),
+    ("merge", |p, _| merge(p)),
 ];
 
 fn shape_object(props: &Props, site: &Site, ty: &str) -> Result<Object> {
@@ -66,6 +66,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
         to_world_span = p.span.clone();
     }
     let flip_normals = props.boolean("flip_normals", false)?;
+    silhouette_sampling_weight(props)?;
     let bsdf = match props.single_object("bsdf")? {
         Some((Object::Bsdf(b), _)) => Some(b.clone()),
         _ => None,
@@ -88,6 +89,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
     let mut reads = vec![
         "to_world",
         "flip_normals",
+        "silhouette_sampling_weight",
         "a bsdf",
         "an emitter",
         "a sensor",
@@ -156,6 +158,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                         path,
                         face_normals,
                         flip_tex_coords,
+                        mirrored_by_instance: false,
                     }
                 }
                 "ply" => {
@@ -164,6 +167,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                         path,
                         face_normals,
                         flip_tex_coords: props.boolean("flip_tex_coords", false)?,
+                        mirrored_by_instance: false,
                     }
                 }
                 _ => {
@@ -173,6 +177,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                         path,
                         shape_index,
                         face_normals,
+                        mirrored_by_instance: false,
                     }
                 }
             }
@@ -387,21 +392,23 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
     })
 }
 
+/// Mitsuba 3.9.1's shape base reads `silhouette_sampling_weight` on every shape (merge
+/// aside): how often its silhouette is sampled for projective derivatives, which an image
+/// does not depend on. Read and checked, no effect.
+fn silhouette_sampling_weight(props: &Props) -> Result<()> {
+    props.float("silhouette_sampling_weight")?;
+    Ok(())
+}
+
 /// `shapegroup`: its nested shapes, which only appear through instances. Mitsuba forbids
 /// nesting groups and instances, and emitters inside a group.
 fn shapegroup(props: &Props) -> Result<Vec<Shape>> {
     let mut out = Vec::new();
     for (o, p) in props.objects("shape") {
-        match o {
-            Object::Shape(s) => {
-                if s.emitter.is_some() {
-                    return Err(Diagnostic::at(
-                        &p.span,
-                        "a shapegroup cannot hold an emitting shape (Mitsuba does not instance emitters)",
-                    ));
-                }
-                out.push((**s).clone())
-            }
+        let shapes = match o {
+            Object::Shape(s) => std::slice::from_ref(&**s),
+            // A merge is one shape to Mitsuba's group (its meshes merged).
+            Object::Merged(v, false) => v.as_slice(),
             Object::SensorShape(..) => {
                 return Err(Diagnostic::at(
                     &p.span,
@@ -414,6 +421,15 @@ fn shapegroup(props: &Props) -> Result<Vec<Shape>> {
                     "a shapegroup cannot hold instances or other shapegroups (Mitsuba forbids nested instancing)",
                 ));
             }
+        };
+        for s in shapes {
+            if s.emitter.is_some() {
+                return Err(Diagnostic::at(
+                    &p.span,
+                    "a shapegroup cannot hold an emitting shape (Mitsuba does not instance emitters)",
+                ));
+            }
+            out.push(s.clone());
         }
     }
     if let Some((_, p)) = props.objects("shapegroup").first() {
@@ -422,7 +438,8 @@ fn shapegroup(props: &Props) -> Result<Vec<Shape>> {
             "a shapegroup cannot hold other shapegroups (Mitsuba forbids nested instancing)",
         ));
     }
-    props.finish(&["shapes"])?;
+    silhouette_sampling_weight(props)?;
+    props.finish(&["shapes", "silhouette_sampling_weight"])?;
     Ok(out)
 }
 
@@ -430,12 +447,20 @@ fn shapegroup(props: &Props) -> Result<Vec<Shape>> {
 /// per BSDF to save memory; each keeps its own BSDF and emitter, so the image is that of the
 /// shapes side by side, which is how spektral reads it. Nested instances and merges are
 /// flattened too; a shapegroup defined inside is not drawn (as anywhere else).
-fn merge(props: &Props) -> Result<Vec<Shape>> {
+fn merge(props: &Props) -> Result<Object> {
     let mut out = Vec::new();
+    let mut holds_instance = false;
     for (o, _) in props.objects("shape") {
         match o {
             Object::Shape(s) => out.push((**s).clone()),
-            Object::Instances(v) => out.extend(v.iter().cloned()),
+            Object::Instances(v) => {
+                holds_instance = true;
+                out.extend(v.iter().cloned())
+            }
+            Object::Merged(v, h) => {
+                holds_instance |= h;
+                out.extend(v.iter().cloned())
+            }
             Object::SensorShape(_, sensor) => {
                 return Err(Diagnostic::at(
                     &sensor.span,
@@ -448,7 +473,7 @@ fn merge(props: &Props) -> Result<Vec<Shape>> {
     }
     props.objects("shapegroup");
     props.finish(&["shapes"])?;
-    Ok(out)
+    Ok(Object::Merged(out, holds_instance))
 }
 
 /// `instance`: a `<ref>` to a shapegroup and a `to_world`. Flattened here: each shape of
@@ -468,7 +493,8 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
             "an instance takes a shapegroup (by <ref>), not a shape",
         ));
     }
-    props.finish(&["to_world", "one shapegroup"])?;
+    silhouette_sampling_weight(props)?;
+    props.finish(&["to_world", "one shapegroup", "silhouette_sampling_weight"])?;
     let group = match groups.as_slice() {
         [(Object::ShapeGroup(g), _)] => g,
         [] => {
@@ -490,16 +516,6 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
             "the to_world of the instance is singular",
         ));
     }
-    if det < 0.0 {
-        // Mitsuba carries an instance's hits through its to_world (normals by the inverse
-        // transpose), which differs from a mirrored to_world on the shape itself (spheres
-        // stay outward, face-normal meshes turn): flattening cannot tell the two apart yet.
-        return Err(Diagnostic::at(
-            &tw_span,
-            "a mirroring instance to_world (negative determinant) is not supported yet",
-        )
-        .with_hint("mirror the shapes' own to_world inside the shapegroup instead"));
-    }
     // Errors about a shape (e.g. its mesh file) keep pointing at the shape in the group.
     Ok(group
         .iter()
@@ -507,9 +523,39 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
             let mut s = s.clone();
             s.to_world = to_world * s.to_world;
             s.id = None;
+            if det < 0.0 {
+                mirrored_by_instance(&mut s);
+            }
             s
         })
         .collect())
+}
+
+/// A shape of a group placed by a mirroring instance, flattened. Mitsuba 3.9.1 carries the
+/// instance's hits through its to_world, normals by the inverse transpose, which is what
+/// flattening gives for normals that are carried that way (rectangle, disk, cylinder, a
+/// mesh's file normals, sdfgrid, curves, ellipsoids). Normals a shape derives from a
+/// mirror in its own to_world are decided in the group, before the instance: its sphere
+/// turns inward only under its own mirror (spektral's sphere turns under the whole
+/// to_world, so the flag is toggled back), and a mesh's winding normals (computed on load,
+/// face normals) are those of the group's vertices (bind reads the mesh's flag).
+fn mirrored_by_instance(s: &mut Shape) {
+    match &mut s.kind {
+        ShapeKind::Sphere => s.flip_normals = !s.flip_normals,
+        ShapeKind::Obj {
+            mirrored_by_instance,
+            ..
+        }
+        | ShapeKind::Ply {
+            mirrored_by_instance,
+            ..
+        }
+        | ShapeKind::Serialized {
+            mirrored_by_instance,
+            ..
+        } => *mirrored_by_instance = !*mirrored_by_instance,
+        _ => {}
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -517,9 +563,43 @@ fn instance(props: &Props, node: &Node) -> Result<Vec<Shape>> {
 
 impl Writer<'_> {
     pub(crate) fn shape(&mut self, s: &Shape) -> Result<()> {
-        if matches!(s.kind, ShapeKind::Curve { .. }) && !is_similarity_with_scale(&s.to_world, 1.0)
+        // A curve or ellipsoids an instance placed is written as one: their own to_world
+        // moves the points only, and the IR reads back the same.
+        if matches!(
+            s.kind,
+            ShapeKind::Curve { .. } | ShapeKind::Ellipsoids { .. }
+        ) && s.to_world != DMat4::IDENTITY
         {
-            return self.curve_instance(s);
+            let inner = Shape {
+                to_world: DMat4::IDENTITY,
+                ..s.clone()
+            };
+            return self.instance_of(&inner, &s.to_world, s);
+        }
+        if matches!(s.kind, ShapeKind::SdfGrid { .. })
+            && DMat3::from_mat4(s.to_world).determinant() < 0.0
+        {
+            // Mitsuba 3.9.1 draws nothing for an sdfgrid whose own to_world mirrors (measured),
+            // but draws one a mirroring instance places, as spektral draws it.
+            let inner = Shape {
+                to_world: DMat4::IDENTITY,
+                ..s.clone()
+            };
+            return self.instance_of(&inner, &s.to_world, s);
+        }
+        if s.kind.mirrored_by_instance() {
+            // Written back as a mirroring instance of a group holding the mesh, its own
+            // to_world mirroring only where the whole one does not.
+            let mut inner = s.clone();
+            mirrored_by_instance(&mut inner);
+            let mirror = DMat4::from_scale(DVec3::new(1.0, 1.0, -1.0));
+            let own = if DMat3::from_mat4(s.to_world).determinant() < 0.0 {
+                DMat4::IDENTITY
+            } else {
+                mirror
+            };
+            inner.to_world = own;
+            return self.instance_of(&inner, &(s.to_world * own), s);
         }
         self.shape_named(s, None, None)
     }
@@ -702,8 +782,8 @@ impl Writer<'_> {
                     "<string name=\"filename\" value=\"{}\"/>",
                     esc(&name)
                 ));
-                // The shape's own to_world moves the points; an instance's placement (here
-                // only when it keeps lengths, see `curve_instance`) joins it.
+                // The shape's own to_world moves the points (an instance's placement is
+                // written as an instance, see `shape`).
                 let m = s.to_world * *points_to_world;
                 return self.close_point_shape(s, &m, span, "the curve's to_world");
             }
@@ -760,7 +840,8 @@ impl Writer<'_> {
     /// A curve that an instance scales: a shape's to_world cannot scale a curve's radii, an
     /// instance's does, so it is written as a shapegroup of the curve and an instance
     /// (which reads back as the same shape).
-    fn curve_instance(&mut self, s: &Shape) -> Result<()> {
+    /// `inner` in a shapegroup of its own, placed by an instance with `to_world`.
+    fn instance_of(&mut self, inner: &Shape, to_world: &DMat4, s: &Shape) -> Result<()> {
         let mut n = self.ids.len();
         let id = loop {
             let id = format!("curve_group_{n}");
@@ -770,15 +851,11 @@ impl Writer<'_> {
             n += 1;
         };
         self.open(&format!("<shape type=\"shapegroup\" id=\"{id}\">"));
-        let inner = Shape {
-            to_world: DMat4::IDENTITY,
-            ..s.clone()
-        };
-        self.shape(&inner)?;
+        self.shape(inner)?;
         self.close("shape");
         self.open("<shape type=\"instance\">");
         self.line(&format!("<ref id=\"{id}\"/>"));
-        self.matrix("to_world", &s.to_world, &s.span, "the instance's to_world")?;
+        self.matrix("to_world", to_world, &s.span, "the instance's to_world")?;
         self.close("shape");
         Ok(())
     }
@@ -838,11 +915,6 @@ impl Writer<'_> {
         let rel = self.opts.mesh_dir.join(name);
         Ok((rel, t.into_bytes(), !normals))
     }
-}
-
-/// Whether the linear part of `m` is a rotation (or mirror) times the scale `s`.
-fn is_similarity_with_scale(m: &DMat4, s: f64) -> bool {
-    is_similarity(m) && ((DMat3::from_mat4(*m).x_axis.length() - s) / s).abs() < 1e-6
 }
 
 /// Whether the linear part of `m` is a rotation times a uniform scale (up to rounding).

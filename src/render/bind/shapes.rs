@@ -133,6 +133,7 @@ impl MeshFileKey {
                 path,
                 face_normals,
                 flip_tex_coords,
+                ..
             } => MeshFileKey::Obj {
                 path: path.clone(),
                 flip_tex_coords: *flip_tex_coords,
@@ -142,6 +143,7 @@ impl MeshFileKey {
                 path,
                 face_normals,
                 flip_tex_coords,
+                ..
             } => MeshFileKey::Ply {
                 path: path.clone(),
                 face_normals: *face_normals,
@@ -151,6 +153,7 @@ impl MeshFileKey {
                 path,
                 shape_index,
                 face_normals,
+                ..
             } => MeshFileKey::Serialized {
                 path: path.clone(),
                 shape_index: *shape_index,
@@ -367,8 +370,19 @@ fn mesh_file(
     } else {
         MeshNormals::Given
     };
-    let triangles = push_mesh(prims, meshes, &m, to_world, id, shape.flip_normals, normals)
-        .map_err(|e| Diagnostic::at(&shape.span, e))?;
+    // Winding normals of a mesh a mirroring instance placed keep the group's side
+    // (format/mitsuba/shape.rs, `mirrored_by_instance`): turned back here.
+    let turned = normals != MeshNormals::Given && shape.kind.mirrored_by_instance();
+    let triangles = push_mesh(
+        prims,
+        meshes,
+        &m,
+        to_world,
+        id,
+        shape.flip_normals ^ turned,
+        normals,
+    )
+    .map_err(|e| Diagnostic::at(&shape.span, e))?;
     Ok((triangles, (!m.attributes.is_empty()).then_some(m)))
 }
 

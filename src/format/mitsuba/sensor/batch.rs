@@ -28,7 +28,7 @@ pub(super) fn read(props: &Props) -> Result<Sensor> {
                 s
             }
             Value::Object(Object::SensorShape(_, s)) => s,
-            Value::Object(Object::Shape(_) | Object::Instances(_)) => {
+            Value::Object(Object::Shape(_) | Object::Instances(_) | Object::Merged(..)) => {
                 return Err(Diagnostic::at(
                     &p.span,
                     "a shape inside sensor \"batch\" must carry a sensor",
