@@ -365,6 +365,14 @@ fn ir_sources() -> Vec<PathBuf> {
 const POV_INEXPRESSIBLE: &[(&str, &str)] = &[
     ("media-camera.xml", "medium \"fog\" has no POV-Ray form"),
     (
+        "instance-mirrored-primitives.xml",
+        "an sdfgrid has no POV-Ray form",
+    ),
+    (
+        "obj-partial-uv.xml",
+        "a checkerboard texture with a to_uv transform has no POV-Ray form",
+    ),
+    (
         "ellipsoids.xml",
         "ellipsoids (a PLY table of ellipsoids) have no POV-Ray form",
     ),
