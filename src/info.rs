@@ -276,6 +276,14 @@ pub fn describe(scene: &Scene, world: &World) -> String {
         ir::ShapeKind::Csg(_) => "csg piece",
     });
     let _ = writeln!(s, "shapes      {}", count(shape_kinds));
+    // Only scenes with POV's no_shadow get this line (earlier reports stay byte for byte).
+    let no_shadow = scene.shapes.iter().filter(|sh| sh.no_shadow).count();
+    if no_shadow > 0 {
+        let _ = writeln!(
+            s,
+            "no_shadow   {no_shadow} shape(s): shadow rays toward point, spot and directional lights pass through them; camera, reflected, refracted and indirect rays see them"
+        );
+    }
     // CSG regions (shared by their pieces) and their solids.
     let mut regions: Vec<&ir::CsgRegion> = Vec::new();
     for sh in &scene.shapes {

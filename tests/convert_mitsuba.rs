@@ -326,6 +326,7 @@ fn shape(kind: ShapeKind) -> Shape {
         bsdf: None,
         emitter: None,
         media: Default::default(),
+        no_shadow: false,
         id: None,
         span: Span::synthetic("test"),
     }

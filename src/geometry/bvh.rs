@@ -241,7 +241,19 @@ impl Accel {
             // SAFETY: as in `intersect`.
             return unsafe { self.unoccluded_v3(ray) };
         }
-        self.unoccluded_in::<false>(ray)
+        self.unoccluded_in::<false>(ray, &[])
+    }
+
+    /// True when nothing but shapes `s` with `passed[s]` blocks the ray before its tmax
+    /// (POV-Ray's `no_shadow`: a separate entry, so `unoccluded` pays nothing for it).
+    #[inline]
+    pub fn unoccluded_except(&self, ray: &Ray, passed: &[bool]) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if self.isa == Isa::V3 {
+            // SAFETY: as in `intersect`.
+            return unsafe { self.unoccluded_except_v3(ray, passed) };
+        }
+        self.unoccluded_in::<false>(ray, passed)
     }
 
     /// The traversal compiled for x86-64-v3: popcnt, lzcnt and VEX-encoded node tests.
@@ -254,7 +266,13 @@ impl Accel {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma,bmi1,bmi2,lzcnt,popcnt")]
     fn unoccluded_v3(&self, ray: &Ray) -> bool {
-        self.unoccluded_in::<true>(ray)
+        self.unoccluded_in::<true>(ray, &[])
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,bmi1,bmi2,lzcnt,popcnt")]
+    fn unoccluded_except_v3(&self, ray: &Ray, passed: &[bool]) -> bool {
+        self.unoccluded_in::<true>(ray, passed)
     }
 
     /// The closest-hit traversal, inlined into each compiled copy (the traversal kernel
@@ -326,9 +344,11 @@ impl Accel {
         })
     }
 
-    /// The any-hit traversal of shadow rays, inlined into each compiled copy.
+    /// The any-hit traversal of shadow rays, inlined into each compiled copy; hits on the
+    /// shapes `passed` marks do not count (an empty `passed`, a constant in `unoccluded`,
+    /// folds the test away).
     #[inline(always)]
-    fn unoccluded_in<const AVX2: bool>(&self, ray: &Ray) -> bool {
+    fn unoccluded_in<const AVX2: bool>(&self, ray: &Ray, passed: &[bool]) -> bool {
         let Some(bvh) = self.bvh.as_ref() else {
             return true;
         };
@@ -353,7 +373,10 @@ impl Accel {
                         Primitive::Implicit(s) => s.intersect(ray),
                         Primitive::Csg(c) => c.intersect(&self.meshes, ray).0,
                     };
-                    if t * self.inv_scale < bvh_ray.tmax {
+                    if t * self.inv_scale < bvh_ray.tmax
+                        && (passed.is_empty()
+                            || passed.get(self.shape_of(prim) as usize) != Some(&true))
+                    {
                         miss = false;
                         break 'outer;
                     }

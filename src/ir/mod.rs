@@ -473,6 +473,11 @@ pub struct Shape {
     pub emitter: Option<Emitter>,
     /// The media inside and outside its surface (Mitsuba's `interior`/`exterior`).
     pub media: ShapeMedia,
+    /// POV-Ray's `no_shadow`: shadow rays toward point, spot and directional lights pass
+    /// through it; every other ray sees it (camera, reflection, refraction, and the rays
+    /// that find glowing surfaces and the sky, as POV-Ray's radiosity rays see it).
+    /// Mitsuba has no counterpart: always false from Mitsuba's XML.
+    pub no_shadow: bool,
     pub id: Option<String>,
     pub span: Span,
 }

@@ -346,11 +346,13 @@ fn shadow(
             return tr;
         };
         let shape = h.shape as usize;
-        let sp = ShadingPoint::at(&h);
-        let wi = h.frame.to_local(-d);
-        tr = tr * null_transmission(&world.shape_bsdf[shape], &sp, wi, wl);
-        if tr.is_black() {
-            return tr;
+        if !world.passes_shadow(es, shape) {
+            let sp = ShadingPoint::at(&h);
+            let wi = h.frame.to_local(-d);
+            tr = tr * null_transmission(&world.shape_bsdf[shape], &sp, wi, wl);
+            if tr.is_black() {
+                return tr;
+            }
         }
         let sm = shape_media(world, shape);
         if sm.is_transition() {

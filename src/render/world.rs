@@ -20,6 +20,9 @@ pub struct World {
     /// Per shape: its BSDF and the index of its emitter, if any.
     pub shape_bsdf: Vec<Bsdf>,
     pub shape_emitter: Vec<Option<u32>>,
+    /// Per shape, POV-Ray's `no_shadow`: shadow rays toward delta lights pass through it.
+    /// Empty when no shape has it (then shadow rays test nothing more).
+    pub shape_no_shadow: Vec<bool>,
     pub emitters: Vec<Emitter>,
     /// Seen by camera rays and specular bounces only, lighting nothing (POV's sky_sphere).
     pub background: Option<super::emitter::background::Background>,
@@ -191,7 +194,18 @@ impl World {
         } else {
             hit.spawn_ray_to(es.target)
         };
-        self.accel.unoccluded(&shadow)
+        if es.delta && !self.shape_no_shadow.is_empty() {
+            self.accel.unoccluded_except(&shadow, &self.shape_no_shadow)
+        } else {
+            self.accel.unoccluded(&shadow)
+        }
+    }
+
+    /// Whether a shadow ray of `es` passes through shape `shape` (POV-Ray's `no_shadow`,
+    /// which only POV's light sources, the delta lights, honour).
+    #[inline]
+    pub(crate) fn passes_shadow(&self, es: &emitter::EmitterSample, shape: usize) -> bool {
+        es.delta && self.shape_no_shadow.get(shape) == Some(&true)
     }
 
     /// Radiance and alpha along a camera ray by `integrator` (scalar mode).

@@ -382,6 +382,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
         bsdf,
         emitter,
         media,
+        no_shadow: false,
         id: node.attr_value("id").map(str::to_string),
         span: node.span.clone(),
     })
@@ -533,6 +534,12 @@ impl Writer<'_> {
         sensor: Option<&crate::ir::Sensor>,
     ) -> Result<()> {
         let span = &s.span;
+        if s.no_shadow {
+            self.note(
+                span,
+                "Mitsuba has no no_shadow: this shape casts shadows in the Mitsuba scene".into(),
+            );
+        }
         if let ShapeKind::Csg(piece) = &s.kind {
             // Mitsuba has no CSG: the solid's whole surface is written.
             self.note(

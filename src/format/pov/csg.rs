@@ -41,6 +41,8 @@ struct Piece {
     solid: u32,
     bsdf: ir::Bsdf,
     media: ir::ShapeMedia,
+    /// The member or an object around it has `no_shadow`.
+    no_shadow: bool,
     span: crate::diag::Span,
 }
 
@@ -85,6 +87,7 @@ impl Lowerer<'_> {
                 bsdf: Some(p.bsdf),
                 emitter: None,
                 media: p.media,
+                no_shadow: p.no_shadow,
                 id: None,
                 span: p.span,
             });
@@ -116,9 +119,12 @@ impl Lowerer<'_> {
             ));
         }
         let inverted = inverted ^ obj.inverse;
+        let first_piece = b.pieces.len();
         let core = match &obj.kind {
             ObjKind::Light(l) => {
                 self.light(l, tf, obj.span.clone(), out)?;
+                // Its looks_like shape stands beside the region, as a shape of its own.
+                self.looks_like(obj, parent, tex, int, out)?;
                 return Ok(None);
             }
             ObjKind::Union(children) | ObjKind::Csg { children, .. } => {
@@ -143,6 +149,12 @@ impl Lowerer<'_> {
             }
             _ => self.csg_leaf(obj, tf, tex, int, inverted, surfaces, b, out),
         };
+        // `no_shadow` on a CSG holds for all its members' surfaces, as in POV-Ray.
+        if obj.no_shadow {
+            for p in &mut b.pieces[first_piece..] {
+                p.no_shadow = true;
+            }
+        }
         if obj.clips.is_empty() {
             return Ok(Some(core));
         }
@@ -211,6 +223,7 @@ impl Lowerer<'_> {
                     solid: index,
                     bsdf: bsdf.clone(),
                     media: media.clone(),
+                    no_shadow: false,
                     span: obj.span.clone(),
                 });
             }

@@ -780,7 +780,6 @@ fn note_reason(name: &str) -> &'static str {
         "area_light" | "adaptive" | "jitter" | "circular" | "orient" | "area_illumination" => {
             "an area light is rendered as a point light at its centre (hard shadows)"
         }
-        "looks_like" => "the light's visible shape is not rendered",
         "radiosity" => "spektral's path tracer computes indirect light itself",
         "photons" => "spektral's path tracer renders caustics without a photon map",
         "no_image" | "no_reflection" | "no_radiosity" | "double_illuminate" => {

@@ -159,7 +159,10 @@ impl<'o> Lowerer<'o> {
         out: &mut Out,
     ) -> Result<()> {
         if Self::is_region(obj) {
-            return self.csg_region(obj, parent, tex, int, out);
+            let first = out.shapes.len();
+            self.csg_region(obj, parent, tex, int, out)?;
+            mark_no_shadow(obj, &mut out.shapes[first..]);
+            return Ok(());
         }
         let tf = parent * obj.transform;
         let tex = obj.texture.as_ref().or(tex);
@@ -172,23 +175,22 @@ impl<'o> Lowerer<'o> {
             ));
         }
         let rh = to_right_handed(tf);
-        if obj.no_shadow {
-            self.warn(
-                &obj.span,
-                "no_shadow has no counterpart in the IR: the object casts shadows",
-            );
-        }
         let (kind, placement, open) = match &obj.kind {
             ObjKind::Union(children) => {
                 // The children see the texture from their parent frame, `tf`.
                 let inner = tex.and_then(|t| t.placed(obj.transform.inverse()));
                 let tex = inner.as_ref().or(tex);
+                let first = out.shapes.len();
                 for c in children {
                     self.flatten(c, tf, tex, int, out)?;
                 }
+                mark_no_shadow(obj, &mut out.shapes[first..]);
                 return Ok(());
             }
-            ObjKind::Light(l) => return self.light(l, tf, obj.span.clone(), out),
+            ObjKind::Light(l) => {
+                self.light(l, tf, obj.span.clone(), out)?;
+                return self.looks_like(obj, parent, tex, int, out);
+            }
             _ => obj.shape(rh, out.camera, out.target),
         };
         let to_world = rh * placement;
@@ -247,9 +249,36 @@ impl<'o> Lowerer<'o> {
                 },
                 None => ir::ShapeMedia::default(),
             },
+            no_shadow: obj.no_shadow,
             id: None,
             span: obj.span.clone(),
         });
+        Ok(())
+    }
+
+    /// A light's `looks_like` shape (if `obj` is a light that has one), at the light's
+    /// location and with an implied `no_shadow`, as POV-Ray places it.
+    pub(super) fn looks_like(
+        &mut self,
+        obj: &Obj,
+        parent: DMat4,
+        tex: Option<&Tex>,
+        int: Option<&Int>,
+        out: &mut Out,
+    ) -> Result<()> {
+        let ObjKind::Light(l) = &obj.kind else {
+            return Ok(());
+        };
+        let Some(shape) = &l.looks_like else {
+            return Ok(());
+        };
+        let centre = obj.transform.transform_point3(l.position);
+        let placed = parent * DMat4::from_translation(centre) * obj.transform;
+        let first = out.shapes.len();
+        self.flatten(shape, placed, tex, int, out)?;
+        for s in &mut out.shapes[first..] {
+            s.no_shadow = true;
+        }
         Ok(())
     }
 }
@@ -261,6 +290,16 @@ pub(super) struct Out {
     /// Camera location and look_at target, right-handed.
     pub(super) camera: DVec3,
     pub(super) target: DVec3,
+}
+
+/// `no_shadow` on a union or CSG holds for every shape made of its members (POV-Ray sets
+/// it on the children).
+fn mark_no_shadow(obj: &Obj, shapes: &mut [ir::Shape]) {
+    if obj.no_shadow {
+        for s in shapes {
+            s.no_shadow = true;
+        }
+    }
 }
 
 /// Is `camera` inside a closed sphere or box (the IR's one-sided emitters face out)?

@@ -37,6 +37,9 @@ pub(super) struct LightVal {
     pub(super) radius: Option<f64>,
     pub(super) falloff: Option<f64>,
     pub(super) tightness: Option<f64>,
+    /// `looks_like { OBJECT }`: the light's visible shape (`no_shadow`, as POV-Ray implies),
+    /// its transform after the light's transforms written before it are undone.
+    pub(super) looks_like: Option<Box<super::object::Obj>>,
 }
 
 impl LightVal {
@@ -53,6 +56,7 @@ impl LightVal {
             radius: None,
             falloff: None,
             tightness: None,
+            looks_like: None,
         }
     }
 }

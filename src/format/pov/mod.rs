@@ -111,8 +111,12 @@
 //! - **sky_sphere** becomes an `ir::Emitter::Background`: seen by camera rays and specular
 //!   bounces only, lighting nothing, its pigment read at the direction (`atmosphere`); a
 //!   declared one (`sky_sphere { S_Cloud1 rotate … }`) is its declaration then the additions.
+//! - **no_shadow** becomes `ir::Shape::no_shadow` (on every member of a union or CSG that
+//!   has it): shadow rays toward the lights pass through the shape, as POV-Ray's shadow
+//!   test rays do; its radiosity rays see it, and so do spektral's indirect rays. A light's
+//!   `looks_like` shape is placed at the light with an implied no_shadow (`flatten`).
 //! - Constructs read and left out with a note (`PropValue::Noted`, `eval::note_reason`):
-//!   `area_light` (a point light), `looks_like`, `photons`, `radiosity`, ....
+//!   `area_light` (a point light), `photons`, `radiosity`, ....
 //! - **background** is what camera rays see when they miss: a constant
 //!   `ir::Emitter::Background` (seen as a sky_sphere is, lighting nothing), unless the scene
 //!   has a sky_sphere, which POV-Ray shows instead.

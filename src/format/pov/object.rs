@@ -937,6 +937,25 @@ impl<'o> Lowerer<'o> {
                     self.clip_regions(ctx, obj, p, &objects)?;
                 }
                 ("inverse", _) => obj.inverse = !obj.inverse,
+                ("looks_like", PropValue::Objects(objects)) if is_light => {
+                    // POV-Ray moves the shape to the light's final location and turns it
+                    // with the light's transforms written after `looks_like` only.
+                    let back = obj.transform.inverse();
+                    let mut shape = None;
+                    for o in objects {
+                        if let Some(mut c) = self.object(ctx, o)? {
+                            if shape.is_some() {
+                                let s = self.span(ctx, o.pos);
+                                self.warn(&s, "a second object in looks_like: POV-Ray keeps one; spektral keeps the last");
+                            }
+                            c.transform = back * c.transform;
+                            shape = Some(Box::new(c));
+                        }
+                    }
+                    if let ObjKind::Light(l) = &mut obj.kind {
+                        l.looks_like = shape;
+                    }
+                }
                 ("bounded_by", _) => self.note(ctx, &p.name, p.pos),
                 ("clipped_by", PropValue::Objects(objects)) => {
                     // Transforms after `clipped_by` move the clip too, those before don't.

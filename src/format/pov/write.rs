@@ -475,7 +475,8 @@ impl W {
             );
         } else {
             let mat = self.material(s.bsdf.as_ref(), span)?;
-            let _ = writeln!(self.out, "{body}{mat}}}\n");
+            let flag = if s.no_shadow { "  no_shadow\n" } else { "" };
+            let _ = writeln!(self.out, "{body}{mat}{flag}}}\n");
         }
         Ok(())
     }

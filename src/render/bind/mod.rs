@@ -178,6 +178,11 @@ pub fn bind_with(scene: &ir::Scene, opts: &BindOptions) -> Result<World> {
         shape_bsdf: shapes.bsdfs,
         emitters_seen: EmittersSeen::of(&shape_emitter, &emitters),
         shape_emitter,
+        shape_no_shadow: if scene.shapes.iter().any(|s| s.no_shadow) {
+            scene.shapes.iter().map(|s| s.no_shadow).collect()
+        } else {
+            Vec::new()
+        },
         emitters,
         integrator: integrator::lower_integrator(&scene.integrator),
         film: camera::film_settings(&scene.sensor.film),

@@ -410,6 +410,7 @@ fn csg_piece(
         bsdf: None,
         emitter: None,
         media: ir::ShapeMedia::default(),
+        no_shadow: false,
         id: None,
         span: shape.span.clone(),
     };

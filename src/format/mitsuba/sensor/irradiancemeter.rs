@@ -36,6 +36,7 @@ pub(super) fn read(props: &Props) -> Result<Sensor> {
         bsdf: None,
         emitter: None,
         media: ShapeMedia::default(),
+        no_shadow: false,
         id: None,
         span: props.span.clone(),
     };

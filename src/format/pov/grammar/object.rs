@@ -91,7 +91,7 @@ pub(super) const MODIFIERS: &[(&str, Arg)] = &[
     ("circular", Arg::Noted),
     ("orient", Arg::Noted),
     ("area_illumination", Arg::Noted),
-    ("looks_like", Arg::Noted),
+    ("looks_like", Arg::Objects),
     ("photons", Arg::Noted),
     ("radiosity", Arg::Noted),
     ("no_image", Arg::Noted),
