@@ -5,7 +5,9 @@
 //!   parallel light, with a mirror behind it. POV-Ray and spektral both show the sphere and
 //!   its reflection (silhouette IoU), and the floor where its shadow would fall is as bright
 //!   as the open floor; the same scene without `no_shadow` (the control) has the shadow in
-//!   both, so the test can fail.
+//!   both, so the test can fail. POV-Ray renders with radiosity, so that both renderers
+//!   light the sphere's underside and the floor by the light between them (its radiosity
+//!   rays see no_shadow objects, as spektral's indirect rays do).
 //!
 //!   cargo test --release --test pov_crosscheck_shadow -- --ignored
 
@@ -18,10 +20,11 @@ const H: u32 = 120;
 
 /// The scene, with or without `no_shadow` on the sphere. The light comes from above, so
 /// the sphere's top (seen directly and in the mirror) is lit; every finish has ambient 0
-/// and the background is black, so a shadow is black in POV-Ray.
+/// and the background is black.
 fn scene(no_shadow: bool) -> String {
     format!(
-        "global_settings {{ assumed_gamma 1.0 }}\n\
+        "global_settings {{ assumed_gamma 1.0\n\
+           radiosity {{ count 400 error_bound 0.3 recursion_limit 3 nearest_count 10 }} }}\n\
          camera {{ location <0, 2.5, -7> look_at <0, 1.2, 0> angle 60 }}\n\
          light_source {{ <-3, 10, -1> color rgb 1 parallel point_at <0, 0, 0> }}\n\
          plane {{ y, 0 pigment {{ rgb 0.7 }} finish {{ diffuse 1 ambient 0 }} }}\n\
@@ -32,13 +35,15 @@ fn scene(no_shadow: bool) -> String {
     )
 }
 
-/// Red pixels: the sphere, seen directly (left of `split`) or in the mirror (right of it).
+/// Red pixels between columns `from_x` and `to_x`: the sphere, seen directly (left of
+/// the mirror) or in the mirror; the floor, grey with at most a reddish tint from the
+/// sphere's bounce, is not.
 fn red(rgb: &[f64], from_x: u32, to_x: u32) -> Vec<bool> {
     rgb.chunks_exact(3)
         .enumerate()
         .map(|(i, c)| {
             let x = i as u32 % W;
-            (from_x..to_x).contains(&x) && c[0] > 0.04 && c[0] > 3.0 * c[1]
+            (from_x..to_x).contains(&x) && c[0] > 0.03 && c[0] > 2.0 * c[1]
         })
         .collect()
 }
@@ -90,20 +95,21 @@ fn no_shadow_matches_povray() {
         }
     }
 
-    // Where POV-Ray's control has the shadow on the floor: dark floor pixels below the
-    // horizon and outside the mirror (the shadow seen directly).
+    // Where POV-Ray's control has the shadow on the floor: floor pixels below the sphere's
+    // part of the image, darker than half the open floor, not the sphere.
     let lum_ctl = luminance(pov_ctl);
+    let sphere = red(pov_ns, 0, W);
     let open_floor: Vec<bool> = (0..(W * H) as usize)
         .map(|i| {
             let (x, y) = (i as u32 % W, i as u32 / W);
-            y > 100 && x < split && lum_ctl[i] > 0.3
+            y > 100 && x < split && !sphere[i]
         })
         .collect();
     let lit = mean_over(&lum_ctl, &open_floor);
     let shadow: Vec<bool> = (0..(W * H) as usize)
         .map(|i| {
             let (x, y) = (i as u32 % W, i as u32 / W);
-            y > 60 && x < split && lum_ctl[i] < 0.1 * lit && !red(pov_ctl, 0, W)[i]
+            y > 40 && x < split && lum_ctl[i] < 0.5 * lit && !sphere[i]
         })
         .collect();
     let shadow_pixels = shadow.iter().filter(|&&s| s).count();
@@ -111,24 +117,29 @@ fn no_shadow_matches_povray() {
         shadow_pixels >= 100 && lit > 0.3,
         "the control's shadow is {shadow_pixels} pixels, the open floor {lit:.3}: the scene does not test a shadow"
     );
-    // The floor's brightness where the shadow would fall, relative to the open floor, in
-    // each render. With no_shadow POV-Ray has exactly 1 there (a uniform floor under a
-    // parallel light); spektral adds the light the sphere bounces onto the floor (POV-Ray
-    // without radiosity has none): 0.15 allows it. The control has it below 0.15 in both.
-    for (name, rgb, lo, hi) in [
-        ("POV-Ray, no_shadow", pov_ns, 0.9, 1.1),
-        ("spektral, no_shadow", spk_ns, 0.9, 1.15),
-        ("POV-Ray, control", pov_ctl, 0.0, 0.15),
-        ("spektral, control", spk_ctl, 0.0, 0.15),
-    ] {
+    // The floor's brightness where the shadow would fall, relative to the open floor. With
+    // no_shadow both are near 1 (a uniform floor under a parallel light, plus the sphere's
+    // red bounce) and agree within 0.1 (POV-Ray's radiosity interpolates its irradiance
+    // cache: its bounce differs from the path-traced one by a few hundredths); the control
+    // has the shadow, lit only by the bounce, in both.
+    let ratio = |rgb: &[f64]| {
         let lum = luminance(rgb);
-        let ratio = mean_over(&lum, &shadow) / mean_over(&lum, &open_floor);
-        eprintln!("{name}: shadow area at {ratio:.3} of the open floor");
-        if !(lo..=hi).contains(&ratio) {
-            failures.push(format!(
-                "{name}: the floor where the shadow falls is at {ratio:.3} of the open floor (want {lo}–{hi})"
-            ));
-        }
+        mean_over(&lum, &shadow) / mean_over(&lum, &open_floor)
+    };
+    let (pov, spk) = (ratio(pov_ns), ratio(spk_ns));
+    let (pov_c, spk_c) = (ratio(pov_ctl), ratio(spk_ctl));
+    eprintln!(
+        "shadow area / open floor: no_shadow POV-Ray {pov:.3}, spektral {spk:.3}; control POV-Ray {pov_c:.3}, spektral {spk_c:.3}"
+    );
+    if !(pov > 0.85 && spk > 0.85 && (pov - spk).abs() < 0.1) {
+        failures.push(format!(
+            "with no_shadow the floor where the shadow falls is at {pov:.3} (POV-Ray) and {spk:.3} (spektral) of the open floor (want both > 0.85, within 0.1)"
+        ));
+    }
+    if !(pov_c < 0.5 && spk_c < 0.5 && (pov_c - spk_c).abs() < 0.1) {
+        failures.push(format!(
+            "the control's shadow is at {pov_c:.3} (POV-Ray) and {spk_c:.3} (spektral) of the open floor (want both < 0.5, within 0.1)"
+        ));
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
