@@ -77,7 +77,18 @@ impl Isa {
 }
 
 impl Accel {
-    pub fn build(mut prims: Vec<Primitive>, meshes: Meshes) -> Self {
+    pub fn build(prims: Vec<Primitive>, meshes: Meshes) -> Self {
+        // The build's parallel steps (obvhs' sort and reinsertion passes, the collapse) from
+        // inside one job of the worker pool: called from outside it, each of them is a round
+        // trip to a worker thread (~35 for any scene, even of two primitives), and on a busy
+        // machine every round trip waits for a worker to be scheduled.
+        if rayon::current_thread_index().is_none() && !prims.is_empty() {
+            return rayon::join(|| Self::build_here(prims, meshes), || ()).0;
+        }
+        Self::build_here(prims, meshes)
+    }
+
+    fn build_here(mut prims: Vec<Primitive>, meshes: Meshes) -> Self {
         if prims.is_empty() {
             return Accel {
                 bvh: None,
