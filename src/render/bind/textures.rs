@@ -191,13 +191,18 @@ fn bind_mesh_attribute(
         .with_hint("use a one-component attribute (e.g. face_weight)"));
     }
     let data = if attr.dim == 3 && name.contains("color") {
-        // Mitsuba's PLY loader stores colour attributes as upsampling coefficients.
+        // Mitsuba's PLY loader stores colour attributes as upsampling coefficients. A
+        // lookup is ~20 ns: only a mesh of many colours is worth the worker threads (for a
+        // few thousand, starting them and their contention on the table's first reads
+        // cost more than the lookups).
         use rayon::prelude::*;
         let table = crate::spectral::rgb_table::table();
-        attr.data
-            .par_chunks_exact(3)
-            .flat_map_iter(|c| table.fetch([c[0], c[1], c[2]]))
-            .collect()
+        let fetch = |c: &[f32]| table.fetch([c[0], c[1], c[2]]);
+        if attr.data.len() < 3 * 100_000 {
+            attr.data.chunks_exact(3).flat_map(fetch).collect()
+        } else {
+            attr.data.par_chunks_exact(3).flat_map_iter(fetch).collect()
+        }
     } else {
         attr.data.clone()
     };
