@@ -22,10 +22,14 @@
 //! The cached table is read a slab at a time (one largest channel at one level: 48 KB of
 //! the 9.4 MB), when a lookup first needs it: a scene with a few colours reads a few slabs,
 //! where reading and checking the whole file was most of a small scene's `spektral info`
-//! (~9 M instructions and 2,300 page faults of its ~10 M and 2,500). A slab that does not
-//! read back whole and finite (a cache damaged after its header was checked) makes the
-//! process solve the table as if the cache were missing, and rewrite it: the values are
-//! the same either way, so every lookup of the run agrees with every other.
+//! (~9 M instructions and 2,300 page faults of its ~10 M and 2,500). The file is mapped
+//! into memory (read-only, for the rest of the process), so a slab is the file's own
+//! pages, brought in by the kernel when the slab is first checked: nothing allocated,
+//! zeroed or copied (a mesh with per-face colours reads ~115 slabs). A slab that is not
+//! whole and finite (a cache damaged after its header was checked) makes the process
+//! solve the table as if the cache were missing, and rewrite it: the values are the same
+//! either way, so every lookup of the run agrees with every other. (The cache is replaced
+//! by renaming a new file over it, which leaves a mapped file's pages as they were.)
 
 use super::jakob_hanika::{grey_coefficients, table_column, table_level};
 use rayon::prelude::*;
@@ -46,17 +50,40 @@ const MAGIC: &[u8; 16] = b"spektral-jh64-v1";
 /// Bytes before the first coefficient: the magic and the levels.
 const HEAD: usize = MAGIC.len() + 4 * RES;
 
-/// Where slabs not yet read come from.
+/// Where slabs not yet read come from, when the cache file is not mapped.
 trait SlabSource: Read + Seek + Send {}
 impl<T: Read + Seek + Send> SlabSource for T {}
+
+/// Where the slabs of a cached table come from.
+enum Source {
+    /// The cache file's bytes, mapped for the life of the process.
+    Mapped(&'static [u8]),
+    Reader(Mutex<Box<dyn SlabSource>>),
+}
+
+/// A slab read: its own floats, or the mapped file's.
+enum Slab {
+    Owned(Box<[f32; SLAB]>),
+    Mapped(&'static [f32; SLAB]),
+}
+
+impl Slab {
+    #[inline]
+    fn floats(&self) -> &[f32; SLAB] {
+        match self {
+            Slab::Owned(b) => b,
+            Slab::Mapped(m) => m,
+        }
+    }
+}
 
 pub struct CoefficientTable {
     /// The brightness of each level (of the largest channel).
     levels: [f32; RES],
     /// Slab `l·RES + z` holds node (l, z, y, x)'s 3 nm-domain coefficients at `3·(y·RES + x)`.
-    slabs: Box<[OnceLock<Box<[f32; SLAB]>>]>,
+    slabs: Box<[OnceLock<Slab>]>,
     /// The cache file the slabs are read from (None once every slab is known).
-    source: Option<Mutex<Box<dyn SlabSource>>>,
+    source: Option<Source>,
     /// The whole table solved in this process, when a slab of the source could not be read.
     solved: OnceLock<Vec<f32>>,
     /// How the table is solved (the solver; a cheap stand-in in tests).
@@ -123,13 +150,56 @@ fn read_slab(source: &mut dyn SlabSource, slab: usize) -> Option<Box<[f32; SLAB]
             *v = f32::from_bits(u32::from_le(v.to_bits()));
         }
     }
+    all_finite(&data[..]).then_some(data)
+}
+
+/// Slab `slab` of a mapped cache file's bytes, or None if it is not whole and finite.
+fn mapped_slab(bytes: &'static [u8], slab: usize) -> Option<&'static [f32; SLAB]> {
+    if cfg!(target_endian = "big") {
+        return None;
+    }
+    let at = HEAD + 4 * SLAB * slab;
+    let floats: &[f32] = bytemuck::try_cast_slice(bytes.get(at..at + 4 * SLAB)?).ok()?;
+    let floats: &[f32; SLAB] = floats.try_into().ok()?;
+    all_finite(floats).then_some(floats)
+}
+
+fn all_finite(data: &[f32]) -> bool {
     // On the bits (all exponent bits set: ±∞ or NaN), OR-ed without an early exit, so the
     // check runs vectorised (~1 instruction a float; `filter(!is_finite).count()` took 2.4).
     const EXPONENT: u32 = 0x7f80_0000;
-    let non_finite = data
+    !data
         .iter()
-        .fold(false, |bad, v| bad | (v.to_bits() & EXPONENT == EXPONENT));
-    (!non_finite).then_some(data)
+        .fold(false, |bad, v| bad | (v.to_bits() & EXPONENT == EXPONENT))
+}
+
+/// The bytes of `file` (`len` of them) mapped read-only, never unmapped: the table that
+/// reads them lives as long as the process.
+#[cfg(all(unix, target_endian = "little"))]
+fn map(file: &std::fs::File, len: usize) -> Option<&'static [u8]> {
+    use std::os::fd::AsRawFd;
+    // SAFETY: a private read-only mapping of an open file's first `len` bytes (its length,
+    // checked by the caller); it is never unmapped, so the slice is valid for 'static.
+    // The cache is replaced by renaming a new file over it, never rewritten in place.
+    unsafe {
+        let p = libc::mmap(
+            std::ptr::null_mut(),
+            len,
+            libc::PROT_READ,
+            libc::MAP_PRIVATE,
+            file.as_raw_fd(),
+            0,
+        );
+        if p == libc::MAP_FAILED {
+            return None;
+        }
+        Some(std::slice::from_raw_parts(p as *const u8, len))
+    }
+}
+
+#[cfg(not(all(unix, target_endian = "little")))]
+fn map(_file: &std::fs::File, _len: usize) -> Option<&'static [u8]> {
+    None
 }
 
 impl CoefficientTable {
@@ -141,7 +211,7 @@ impl CoefficientTable {
     fn from_solved(data: Vec<f32>) -> CoefficientTable {
         let slabs = data
             .chunks_exact(SLAB)
-            .map(|s| OnceLock::from(Box::new(<[f32; SLAB]>::try_from(s).unwrap())))
+            .map(|s| OnceLock::from(Slab::Owned(Box::new(<[f32; SLAB]>::try_from(s).unwrap()))))
             .collect();
         CoefficientTable {
             levels: levels(),
@@ -198,7 +268,7 @@ impl CoefficientTable {
     #[inline]
     fn slab(&self, s: usize) -> &[f32; SLAB] {
         match self.slabs[s].get() {
-            Some(slab) => slab,
+            Some(slab) => slab.floats(),
             None => self.first_read(s),
         }
     }
@@ -206,9 +276,12 @@ impl CoefficientTable {
     #[cold]
     fn first_read(&self, s: usize) -> &[f32; SLAB] {
         self.slabs[s].get_or_init(|| {
-            let read = self.source.as_ref().and_then(|source| {
-                let mut source = source.lock().unwrap_or_else(|e| e.into_inner());
-                read_slab(&mut **source, s)
+            let read = self.source.as_ref().and_then(|source| match source {
+                Source::Mapped(bytes) => mapped_slab(bytes, s).map(Slab::Mapped),
+                Source::Reader(source) => {
+                    let mut source = source.lock().unwrap_or_else(|e| e.into_inner());
+                    read_slab(&mut **source, s).map(Slab::Owned)
+                }
             });
             read.unwrap_or_else(|| {
                 let solved = self.solved.get_or_init(|| {
@@ -218,9 +291,12 @@ impl CoefficientTable {
                     }
                     data
                 });
-                Box::new(solved[s * SLAB..(s + 1) * SLAB].try_into().unwrap())
+                Slab::Owned(Box::new(
+                    solved[s * SLAB..(s + 1) * SLAB].try_into().unwrap(),
+                ))
             })
         })
+        .floats()
     }
 
     /// The level interval [k, k+1] holding `z` (k ≤ RES − 2).
@@ -252,6 +328,20 @@ impl CoefficientTable {
         }
         let mut head = [0u8; HEAD];
         source.read_exact(&mut head).ok()?;
+        Self::with_header(&head, Source::Reader(Mutex::new(source)))
+    }
+
+    /// The table of a mapped cache file's bytes, or None as for `read_from`.
+    fn mapped(bytes: &'static [u8]) -> Option<CoefficientTable> {
+        if bytes.len() != HEAD + 4 * LEN {
+            return None;
+        }
+        Self::with_header(&bytes[..HEAD], Source::Mapped(bytes))
+    }
+
+    /// The table whose header is `head` (None if it is not this build's), its slabs from
+    /// `source`.
+    fn with_header(head: &[u8], source: Source) -> Option<CoefficientTable> {
         let (magic, stored) = head.split_at(MAGIC.len());
         if magic != MAGIC {
             return None;
@@ -264,7 +354,7 @@ impl CoefficientTable {
         Some(CoefficientTable {
             levels: stored,
             slabs: (0..SLABS).map(|_| OnceLock::new()).collect(),
-            source: Some(Mutex::new(source)),
+            source: Some(source),
             solved: OnceLock::new(),
             solve: || solve(false),
             cache: None,
@@ -290,7 +380,13 @@ fn load_or_build() -> CoefficientTable {
     if let Some(mut t) = path.as_ref().and_then(|p| {
         let file = std::fs::File::open(p).ok()?;
         let len = file.metadata().ok()?.len();
-        CoefficientTable::read_from(Box::new(file), len)
+        if len != (HEAD + 4 * LEN) as u64 {
+            return None;
+        }
+        match map(&file, len as usize) {
+            Some(bytes) => CoefficientTable::mapped(bytes),
+            None => CoefficientTable::read_from(Box::new(file), len),
+        }
     }) {
         t.cache = path;
         return t;
@@ -499,5 +595,40 @@ mod tests {
         assert_eq!(back.fetch(rgb), t.fetch(rgb));
         assert_eq!(back.data(), t.data());
         assert_eq!(SOLVES.load(std::sync::atomic::Ordering::SeqCst), 1);
+    }
+
+    /// A cache file mapped into memory reads as the table, a slab at a time; a damaged
+    /// slab of the mapping is not used, as in the file read.
+    #[cfg(all(unix, target_endian = "little"))]
+    #[test]
+    fn a_mapped_cache_reads_as_the_table_and_its_damaged_slab_is_refused() {
+        let t = table();
+        let mut bytes = to_bytes(&t.levels, &t.data());
+        let s = 5;
+        let at = HEAD + 4 * (SLAB * s + 7);
+        bytes[at..at + 4].copy_from_slice(&f32::INFINITY.to_le_bytes());
+        let path = std::env::temp_dir().join(format!(
+            "spektral-rgb-table-test-{}.bin",
+            std::process::id()
+        ));
+        std::fs::write(&path, &bytes).unwrap();
+        let file = std::fs::File::open(&path).unwrap();
+        let mapped = map(&file, bytes.len()).expect("the file maps");
+        drop(file);
+        std::fs::remove_file(&path).unwrap();
+        assert!(mapped_slab(mapped, s).is_none(), "the damaged slab");
+        assert_eq!(
+            mapped_slab(mapped, s + 1).map(|m| m.to_vec()),
+            Some(t.slab(s + 1).to_vec())
+        );
+        let back = CoefficientTable::mapped(mapped).expect("a table");
+        assert!(back.slabs.iter().all(|s| s.get().is_none()), "read lazily");
+        let rgb = [0.7, 0.2, 0.1];
+        assert_eq!(back.fetch(rgb), t.fetch(rgb));
+        assert!(matches!(
+            back.slabs.iter().find_map(|s| s.get()),
+            Some(Slab::Mapped(_))
+        ));
+        assert!(CoefficientTable::mapped(&mapped[..mapped.len() - 4]).is_none());
     }
 }
