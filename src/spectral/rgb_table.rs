@@ -275,28 +275,29 @@ impl CoefficientTable {
 
     #[cold]
     fn first_read(&self, s: usize) -> &[f32; SLAB] {
-        self.slabs[s].get_or_init(|| {
-            let read = self.source.as_ref().and_then(|source| match source {
-                Source::Mapped(bytes) => mapped_slab(bytes, s).map(Slab::Mapped),
-                Source::Reader(source) => {
-                    let mut source = source.lock().unwrap_or_else(|e| e.into_inner());
-                    read_slab(&mut **source, s).map(Slab::Owned)
-                }
-            });
-            read.unwrap_or_else(|| {
-                let solved = self.solved.get_or_init(|| {
-                    let data = (self.solve)();
-                    if let Some(p) = &self.cache {
-                        crate::files::write_cache(p, &to_bytes(&self.levels, &data));
+        self.slabs[s]
+            .get_or_init(|| {
+                let read = self.source.as_ref().and_then(|source| match source {
+                    Source::Mapped(bytes) => mapped_slab(bytes, s).map(Slab::Mapped),
+                    Source::Reader(source) => {
+                        let mut source = source.lock().unwrap_or_else(|e| e.into_inner());
+                        read_slab(&mut **source, s).map(Slab::Owned)
                     }
-                    data
                 });
-                Slab::Owned(Box::new(
-                    solved[s * SLAB..(s + 1) * SLAB].try_into().unwrap(),
-                ))
+                read.unwrap_or_else(|| {
+                    let solved = self.solved.get_or_init(|| {
+                        let data = (self.solve)();
+                        if let Some(p) = &self.cache {
+                            crate::files::write_cache(p, &to_bytes(&self.levels, &data));
+                        }
+                        data
+                    });
+                    Slab::Owned(Box::new(
+                        solved[s * SLAB..(s + 1) * SLAB].try_into().unwrap(),
+                    ))
+                })
             })
-        })
-        .floats()
+            .floats()
     }
 
     /// The level interval [k, k+1] holding `z` (k ≤ RES − 2).
