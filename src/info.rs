@@ -270,6 +270,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             ir::ImplicitSurface::Superellipsoid { .. } => "superellipsoid",
             ir::ImplicitSurface::Blob { .. } => "blob",
             ir::ImplicitSurface::Function { .. } => "isosurface",
+            ir::ImplicitSurface::Julia(_) => "julia fractal",
         },
         ir::ShapeKind::Mesh(_) => "inline mesh",
         ir::ShapeKind::HeightField(_) => "height field",

@@ -89,6 +89,7 @@ impl Solid {
                     Surface::Blob(b) => b.local_bounds(),
                     // An isosurface's container is one of its clips.
                     Surface::Field(_) => None,
+                    Surface::Julia(j) => Some(j.local_bounds()),
                 };
                 for c in clips {
                     if c.shape == super::implicit::RegionShape::HalfSpace {

@@ -25,6 +25,8 @@ pub enum Surface {
     Blob(super::blob::Blob),
     /// POV-Ray's isosurface (`isosurface.rs`), negative inside.
     Field(Box<super::isosurface::Isosurface>),
+    /// POV-Ray's julia_fractal (`julia.rs`), −1 inside and 1 outside.
+    Julia(Box<super::julia::Julia>),
 }
 
 impl Surface {
@@ -35,7 +37,10 @@ impl Surface {
                 .map(|(p, _)| p.iter().map(|&e| e as usize).sum())
                 .max()
                 .unwrap_or(0),
-            Surface::Superellipsoid { .. } | Surface::Blob(_) | Surface::Field(_) => 0,
+            Surface::Superellipsoid { .. }
+            | Surface::Blob(_)
+            | Surface::Field(_)
+            | Surface::Julia(_) => 0,
         }
     }
 
@@ -53,6 +58,7 @@ impl Surface {
             }
             Surface::Blob(b) => b.value(p),
             Surface::Field(f) => f.value(p),
+            Surface::Julia(j) => j.value(p),
         }
     }
 
@@ -78,6 +84,7 @@ impl Surface {
             }
             Surface::Blob(b) => b.gradient(p),
             Surface::Field(f) => f.gradient(p),
+            Surface::Julia(j) => j.normal(p),
             Surface::Superellipsoid { .. } => {
                 let h = 1e-6;
                 let d = |a: DVec3| (self.value(p + a * h) - self.value(p - a * h)) / (2.0 * h);
@@ -210,6 +217,13 @@ impl ImplicitPrim {
                 to_region: DAffine3::IDENTITY,
             });
         }
+        if let Surface::Julia(j) = &surface {
+            let (r, to_fractal) = j.bounding_sphere();
+            regions.push(Region {
+                shape: RegionShape::Sphere,
+                to_region: DAffine3::from_scale(DVec3::splat(1.0 / r)) * to_fractal,
+            });
+        }
         if let Surface::Blob(b) = &surface {
             // The box of the components that add to the field.
             let Some((lo, hi)) = b.local_bounds() else {
@@ -291,6 +305,7 @@ impl ImplicitPrim {
             Surface::Superellipsoid { .. } => self.first_sampled_root(o, d, lo, hi),
             Surface::Blob(b) => b.first_root(o, d, lo, hi),
             Surface::Field(f) => f.first_root(o, d, tmin, lo, hi),
+            Surface::Julia(j) => j.first_root(o, d, lo, hi),
         };
         match t {
             Some(t) if t > tmin && t < ray.tmax as f64 => t as f32,
@@ -322,6 +337,7 @@ impl ImplicitPrim {
         let pl = o + d * t as f64;
         let g = match &self.surface {
             Surface::Field(f) => f.normal(pl, o, d, t as f64),
+            Surface::Julia(j) => j.hit_normal(o, d, t as f64),
             s => s.gradient(pl),
         };
         let nw = self.normal_matrix * g;

@@ -10,6 +10,7 @@ pub mod curve;
 pub mod ellipsoids;
 pub mod implicit;
 pub mod isosurface;
+pub mod julia;
 pub mod mesh;
 mod meshes;
 pub mod obj;

@@ -1,5 +1,5 @@
 //! Implicit surfaces (POV-Ray's `quadric`, `cubic`, `quartic`, `poly`, `superellipsoid`, `blob`
-//! and `isosurface`):
+//! `isosurface` and `julia_fractal`):
 //! the zero set of a function of the shape's local point, inside where it is negative, seen
 //! only where every clip of the shape holds the point (POV's `clipped_by`, and `bounded_by`
 //! around a surface that would otherwise be infinite).
@@ -40,6 +40,24 @@ pub enum ImplicitSurface {
         container: Clip,
         open: bool,
     },
+    /// POV-Ray's julia_fractal (`geometry/julia.rs`): inside where the orbit stays bounded.
+    Julia(JuliaFractal),
+}
+
+/// POV-Ray's `julia_fractal` as written: the Julia parameter, the algebra and function,
+/// `max_iteration`, `precision`, the `slice` hyperplane, and the map from the shape's
+/// local point into the fractal's space.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JuliaFractal {
+    pub c: [f64; 4],
+    pub hypercomplex: bool,
+    /// `cube` (z³ + c) instead of `sqr` (z² + c).
+    pub cube: bool,
+    pub max_iteration: u32,
+    pub precision: f64,
+    pub slice: [f64; 4],
+    pub slice_distance: f64,
+    pub to_fractal: DMat4,
 }
 
 /// A blob component in its unit space: radius 1 around the segment from the origin to
@@ -63,7 +81,8 @@ impl ImplicitSurface {
                 .unwrap_or(0),
             ImplicitSurface::Superellipsoid { .. }
             | ImplicitSurface::Blob { .. }
-            | ImplicitSurface::Function { .. } => 0,
+            | ImplicitSurface::Function { .. }
+            | ImplicitSurface::Julia(_) => 0,
         }
     }
 }

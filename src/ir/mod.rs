@@ -18,7 +18,7 @@ pub use csg::{CsgNode, CsgOp, CsgPiece, CsgRegion, Solid, SolidKind};
 pub use fog::{Fog, FogKind, FogTurbulence};
 pub use fov::{Fov, FovAxis};
 pub use hair::{Hair, HairAbsorption};
-pub use implicit::{BlobComponent, Clip, ClipKind, Implicit, ImplicitSurface};
+pub use implicit::{BlobComponent, Clip, ClipKind, Implicit, ImplicitSurface, JuliaFractal};
 pub use medium::{GridVolume, GridWrap, Medium, MediumKind, Phase, ShapeMedia, Volume};
 
 use crate::diag::Span;

@@ -558,6 +558,7 @@ impl Writer<'_> {
                 crate::ir::ImplicitSurface::Superellipsoid { .. } => "a superellipsoid".into(),
                 crate::ir::ImplicitSurface::Blob { .. } => "a blob".into(),
                 crate::ir::ImplicitSurface::Function { .. } => "an isosurface".into(),
+                crate::ir::ImplicitSurface::Julia(_) => "a julia_fractal".into(),
             };
             return Err(Diagnostic::at(span, format!("{what} has no Mitsuba form"))
                 .with_hint("Mitsuba has no implicit surfaces: model it as a mesh for Mitsuba, or render the POV scene with spektral"));

@@ -191,6 +191,16 @@ pub enum ObjectKind {
         smooth: bool,
         water_level: Option<Expr>,
     },
+    /// `julia_fractal { <c> [algebra] [function] [max_iteration N] [precision P]
+    /// [slice <n>, d] }`: the algebra and function as named (with the function's place).
+    Julia {
+        c: Expr,
+        algebra: &'static str,
+        function: (&'static str, Pos),
+        max_iteration: Option<Expr>,
+        precision: Option<Expr>,
+        slice: Option<(Expr, Expr)>,
+    },
     /// `light_source { position, colour, modifiers }`; the colour is the first modifier.
     Light { position: Expr },
     /// A construct outside the subset (difference, isosurface, ...), skipped.

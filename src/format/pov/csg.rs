@@ -181,6 +181,12 @@ impl Lowerer<'_> {
         });
         if surfaces && !parts.is_empty() {
             let (bsdf, emitter) = self.bsdf_of(tex, int, &obj.span);
+            let bsdf = match &obj.interior_texture {
+                Some(inner) => {
+                    self.with_interior_texture(bsdf, inner, DMat4::IDENTITY, int, &obj.span)
+                }
+                None => bsdf,
+            };
             if emitter.is_some() {
                 self.warn(
                     &obj.span,

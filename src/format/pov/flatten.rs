@@ -195,6 +195,10 @@ impl<'o> Lowerer<'o> {
         // A pattern is placed in POV's world: the texture is in the parent frame.
         let placed = tex.and_then(|t| t.placed(parent));
         let (bsdf, mut emitter) = self.bsdf_of(placed.as_ref().or(tex), int, &obj.span);
+        let bsdf = match &obj.interior_texture {
+            Some(inner) => self.with_interior_texture(bsdf, inner, parent, int, &obj.span),
+            None => bsdf,
+        };
         if emitter.is_some() && matches!(kind, ir::ShapeKind::Implicit(_)) {
             // An implicit surface has no area to draw emission samples from.
             self.warn(

@@ -313,6 +313,11 @@ pub(super) fn implicit_shape(
                 open: *open,
             }
         }
+        // The fractal is evaluated at F p.
+        ir::ImplicitSurface::Julia(j) => ir::ImplicitSurface::Julia(ir::JuliaFractal {
+            to_fractal: j.to_fractal * f,
+            ..j.clone()
+        }),
         s => s.clone(),
     };
     let mut clips: Vec<ir::Clip> = clips

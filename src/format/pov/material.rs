@@ -238,6 +238,10 @@ impl<'o> Lowerer<'o> {
                         }
                     }
                 }
+                ("tiles", PropValue::Block(tb)) => {
+                    picker = Some(("checker", &p.value, p.pos));
+                    textures = Some((self.tiles(ctx, tb)?, p.pos));
+                }
                 (_, PropValue::Noted) => self.note(ctx, &p.name, p.pos),
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &p.name, p.pos, "")?,
                 _ => {
@@ -302,6 +306,45 @@ impl<'o> Lowerer<'o> {
             t = self.layer(t, top, &span);
         }
         Ok(t)
+    }
+
+    /// The two textures of `tiles { texture { … } tile2 texture { … } }` at the checker's
+    /// values 1 and 0 (several textures on one side are layered, as POV-Ray layers them).
+    fn tiles(&mut self, ctx: &Ctx, b: &Block) -> Result<Vec<(f64, Tex)>> {
+        let mut sides: [Option<Tex>; 2] = [None, None];
+        let mut side = 0;
+        let mut tile2_pos = None;
+        for p in &b.props {
+            match (p.name.as_str(), &p.value) {
+                ("tile2", _) if tile2_pos.is_none() => {
+                    side = 1;
+                    tile2_pos = Some(p.pos);
+                }
+                ("tile2", _) => {
+                    return Err(self.err(ctx, p.pos, "`tile2` is given twice in `tiles`"));
+                }
+                ("texture", PropValue::Block(tb)) => {
+                    let tx = self.texture(ctx, tb, None)?;
+                    let span = self.span(ctx, p.pos);
+                    sides[side] = Some(match sides[side].take() {
+                        Some(under) => self.layer(under, tx, &span),
+                        None => tx,
+                    });
+                }
+                _ => {}
+            }
+        }
+        let [Some(first), Some(second)] = sides else {
+            return Err(self
+                .err(
+                    ctx,
+                    b.pos,
+                    "`tiles` needs a texture on each side of `tile2`",
+                )
+                .with_hint("tiles { texture { T1 } tile2 texture { T2 } }"));
+        };
+        // POV-Ray shows tile2's texture where `checker T1 T2` shows T1 (measured).
+        Ok(vec![(0.0, second), (1.0, first)])
     }
 
     pub(super) fn interior(&mut self, ctx: &Ctx, b: &Block, base: Option<Int>) -> Result<Int> {

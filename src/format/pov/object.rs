@@ -103,6 +103,8 @@ pub(super) struct Obj {
     /// POV-space transform, applied after the shape's own placement.
     pub(super) transform: DMat4,
     pub(super) texture: Option<Tex>,
+    /// `interior_texture`: the texture of the surface's back (inner) side.
+    pub(super) interior_texture: Option<Tex>,
     pub(super) interior: Option<Int>,
     pub(super) no_shadow: bool,
     pub(super) open: bool,
@@ -456,6 +458,25 @@ impl<'o> Lowerer<'o> {
                     text
                 }
             }
+            ObjectKind::Julia {
+                c,
+                algebra,
+                function,
+                max_iteration,
+                precision,
+                slice,
+            } => {
+                let kind = self.julia_fractal(
+                    ctx,
+                    c,
+                    algebra,
+                    *function,
+                    max_iteration.as_ref(),
+                    precision.as_ref(),
+                    slice.as_ref(),
+                )?;
+                self.bare(kind, span)
+            }
             ObjectKind::Light { position } => {
                 let position = self.vec3(ctx, position)?;
                 self.bare(ObjKind::Light(LightVal::at(position)), span)
@@ -498,6 +519,7 @@ impl<'o> Lowerer<'o> {
             kind,
             transform: DMat4::IDENTITY,
             texture: None,
+            interior_texture: None,
             interior: None,
             no_shadow: false,
             open: false,
@@ -515,6 +537,9 @@ impl<'o> Lowerer<'o> {
         name: &str,
         args: &[Expr],
     ) -> Result<ObjKind> {
+        if name == "polygon" {
+            return self.polygon(ctx, pos, args);
+        }
         let (counts, names): (&[usize], &str) = match name {
             "sphere" => (&[2], "center, radius"),
             "box" => (&[2], "corner1, corner2"),
@@ -918,6 +943,9 @@ impl<'o> Lowerer<'o> {
                 if let Some(tx) = obj.texture.as_mut() {
                     tx.transform(t);
                 }
+                if let Some(tx) = obj.interior_texture.as_mut() {
+                    tx.transform(t);
+                }
                 continue;
             }
             let is_light = matches!(obj.kind, ObjKind::Light(_));
@@ -1004,6 +1032,9 @@ impl<'o> Lowerer<'o> {
                     let old = t.normal.take();
                     t.normal = Some(self.normal(ctx, b, old)?);
                     obj.texture = Some(t);
+                }
+                ("interior_texture", PropValue::Block(b)) => {
+                    obj.interior_texture = Some(self.texture(ctx, b, None)?);
                 }
                 ("interior", PropValue::Block(b)) => {
                     let old = obj.interior.take();

@@ -272,6 +272,12 @@ fn kind_box(kind: &ir::ShapeKind, m: &DMat4) -> Option<(DVec3, DVec3)> {
                     }
                     Some((a, b))
                 }
+                // The bounding sphere's box (POV-Ray's box for the fractal).
+                ir::ImplicitSurface::Julia(j) => {
+                    let r = crate::geometry::julia::bounding_radius(j.hypercomplex, j.c);
+                    let r = DVec3::splat(r);
+                    Some(corners(&(*m * j.to_fractal.inverse()), -r, r))
+                }
                 // An isosurface's container is among its clips: the box comes from them.
                 ir::ImplicitSurface::Polynomial { .. } | ir::ImplicitSurface::Function { .. } => {
                     None

@@ -454,9 +454,30 @@ pub(super) fn implicit_parts(imp: &ir::Implicit) -> (implicit::Surface, Vec<impl
             accuracy: *accuracy,
             cap: (!open).then(|| region(container)),
         })),
+        ir::ImplicitSurface::Julia(j) => julia(j),
     };
     let regions = imp.clips.iter().map(region).collect();
     (surface, regions)
+}
+
+/// The runtime julia fractal of its IR description.
+fn julia(j: &ir::JuliaFractal) -> implicit::Surface {
+    use crate::geometry::julia::{Algebra, Julia, Power};
+    let fractal = Julia::new(
+        j.c,
+        if j.hypercomplex {
+            Algebra::Hypercomplex
+        } else {
+            Algebra::Quaternion
+        },
+        if j.cube { Power::Cube } else { Power::Sqr },
+        j.max_iteration,
+        j.precision,
+        j.slice,
+        j.slice_distance,
+        glam::DAffine3::from_mat4(j.to_fractal),
+    );
+    implicit::Surface::Julia(Box::new(fractal))
 }
 
 /// An IR function tree as the isosurface's field.

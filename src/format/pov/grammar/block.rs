@@ -939,8 +939,21 @@ const TEXTURE_PROPS: &[(&str, Arg)] = &[
     ("finish", Arg::Sub(finish)),
     ("normal", Arg::Sub(normal)),
     ("texture_map", Arg::BodyMap("texture")),
+    ("tiles", Arg::Sub(tiles)),
     ("uv_mapping", Arg::Noted),
 ];
+
+/// `tiles { texture { … } tile2 texture { … } }`: POV-Ray's older checker of two
+/// textures (`format::pov::material` reads it as one).
+fn tiles(s: &mut Interp, pos: Pos) -> Result<Block> {
+    s.block(
+        "tiles",
+        pos,
+        Base::None,
+        &[("texture", Arg::Sub(texture)), ("tile2", Arg::Flag)],
+        false,
+    )
+}
 
 pub fn texture(s: &mut Interp, pos: Pos) -> Result<Block> {
     let mut props: Vec<(&str, Arg)> = TEXTURE_PROPS.to_vec();

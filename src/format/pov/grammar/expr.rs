@@ -1110,6 +1110,15 @@ impl Interp {
                 let mut s = String::new();
                 for k in 0..n {
                     s += &st(k, self)?;
+                    if s.len() > super::budget::MAX_STRING {
+                        return Err(self.err(
+                            p,
+                            format!(
+                                "concat: the string grows past {} bytes (a runaway loop?)",
+                                super::budget::MAX_STRING
+                            ),
+                        ));
+                    }
                 }
                 Val::S(s)
             }

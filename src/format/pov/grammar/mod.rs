@@ -22,12 +22,14 @@ use std::rc::Rc;
 use std::sync::Arc;
 
 mod block;
+mod budget;
 mod colour_fn;
 mod expr;
 mod function;
 mod image_map;
 mod object;
 mod reserved;
+mod scope;
 mod shapes;
 mod trace;
 
@@ -42,9 +44,6 @@ pub fn is_pattern(name: &str) -> bool {
 pub const MAX_CALL_DEPTH: usize = 200;
 /// How deep expressions and blocks may nest before the parser's stack would be at risk.
 pub const MAX_NESTING: u32 = 128;
-/// Tokens a scene may consume in all (loops included): a bound on work, so that an endless
-/// `#while` is an error instead of a hang.
-pub const MAX_STEPS: u64 = 20_000_000;
 
 pub const GRAMMAR_HINT: &str = "see grammar/pov.ebnf for the POV-Ray language spektral reads";
 
@@ -100,13 +99,15 @@ pub struct Interp {
     /// Tokens read ahead (already expanded), last first.
     back: Vec<Token>,
     /// `scopes[0]` is global; each include file and macro call adds one.
-    pub(crate) scopes: Vec<HashMap<String, Val>>,
+    pub(crate) scopes: Vec<scope::Scope<Val>>,
     pub items: Vec<Item>,
     decl_names: HashMap<String, usize>,
     pub(crate) rng: Vec<u32>,
     lib: Vec<PathBuf>,
     pub warnings: Vec<Diagnostic>,
     steps: u64,
+    /// What the parse may still spend (`budget.rs`).
+    budget: budget::Budget,
     pub(crate) version: f64,
     nesting: u32,
     /// Inside `matrix < ... >`: a vector may have 12 components.
@@ -137,13 +138,14 @@ impl Interp {
             files: HashMap::new(),
             frames: Vec::new(),
             back: Vec::new(),
-            scopes: vec![HashMap::new()],
+            scopes: vec![scope::Scope::default()],
             items: Vec::new(),
             decl_names: HashMap::new(),
             rng: Vec::new(),
             lib,
             warnings: Vec::new(),
             steps: 0,
+            budget: budget::Budget::default(),
             version: 3.7,
             nesting: 0,
             long_vector: false,
@@ -313,7 +315,7 @@ impl Interp {
                 conds: Vec::new(),
                 dir: self.scene_dir.clone(),
             });
-            self.scopes.push(HashMap::new());
+            self.scopes.push(scope::Scope::default());
             return Ok(());
         }
         let Some(path) = self.find_include(&name) else {
@@ -380,7 +382,7 @@ impl Interp {
             conds: Vec::new(),
             dir: path.parent().unwrap_or(Path::new("")).to_path_buf(),
         });
-        self.scopes.push(HashMap::new());
+        self.scopes.push(scope::Scope::default());
         Ok(())
     }
 
@@ -415,8 +417,10 @@ impl Interp {
                 let t = f.toks[f.at].clone();
                 f.at += 1;
                 self.steps += 1;
-                if self.steps > MAX_STEPS {
-                    return Err(self.err(t.pos, format!("the scene runs for more than {MAX_STEPS} tokens (an endless #while loop?)")));
+                if self.steps % budget::CHECK_EVERY == 0 {
+                    if let Some(why) = self.budget.exceeded(self.steps, self.items.len()) {
+                        return Err(self.err(t.pos, why));
+                    }
                 }
                 return Ok(Some(t));
             }
@@ -922,8 +926,10 @@ impl Interp {
     fn next_branch(&mut self, pos: Pos, unclosed: &str) -> Result<Option<String>> {
         let mut depth = 0usize;
         loop {
-            if self.steps > MAX_STEPS {
-                return Err(self.err(pos, "the scene runs too long"));
+            if self.steps % budget::CHECK_EVERY == 0 {
+                if let Some(why) = self.budget.exceeded(self.steps, self.items.len()) {
+                    return Err(self.err(pos, why));
+                }
             }
             let Some(t) = self.raw_in_frame() else {
                 return Err(self.err(pos, unclosed.to_string()));
@@ -1058,7 +1064,7 @@ impl Interp {
                 .with_hint("a recursive macro needs a condition that ends the recursion"));
         }
         self.expect_sym('(', &format!("after the macro name `{}`", m.name))?;
-        let mut scope = HashMap::new();
+        let mut scope = scope::Scope::default();
         let mut k = 0;
         loop {
             if self.eat_sym(')')? {

@@ -20,13 +20,12 @@ const PRIMITIVES: &[&str] = &[
     "quartic",
     "poly",
     "superellipsoid",
+    "polygon",
 ];
 
 /// Objects POV-Ray has and spektral reads over (and reports where they are used).
 pub const UNSUPPORTED_OBJECTS: &[&str] = &[
-    "julia_fractal",
     "sphere_sweep",
-    "polygon",
     "polynomial",
     "parametric",
     "ovus",
@@ -56,6 +55,7 @@ pub fn is_object_start(w: &str) -> bool {
                 | "isosurface"
                 | "height_field"
                 | "bicubic_patch"
+                | "julia_fractal"
                 | "light_source"
                 | "object"
         )
@@ -63,6 +63,7 @@ pub fn is_object_start(w: &str) -> bool {
 
 pub(super) const MODIFIERS: &[(&str, Arg)] = &[
     ("texture", Arg::Sub(texture)),
+    ("interior_texture", Arg::Sub(texture)),
     ("pigment", Arg::Sub(pigment)),
     ("finish", Arg::Sub(finish)),
     ("interior", Arg::Sub(interior)),
@@ -310,6 +311,7 @@ impl Interp {
             "isosurface" => self.isosurface(pos),
             "height_field" => self.height_field(pos),
             "bicubic_patch" => self.bicubic_patch(pos),
+            "julia_fractal" => self.julia_fractal(pos),
             "prism" => {
                 self.expect_sym('{', "after `prism`")?;
                 let (mut conic, mut spline) = (false, "linear_spline");

@@ -3,6 +3,28 @@
 
 use super::*;
 
+/// The functions POV-Ray's julia_fractal names (quaternions take only sqr and cube).
+const JULIA_FUNCTIONS: &[&str] = &[
+    "sqr",
+    "cube",
+    "reciprocal",
+    "exp",
+    "ln",
+    "sin",
+    "asin",
+    "cos",
+    "acos",
+    "tan",
+    "atan",
+    "sinh",
+    "asinh",
+    "cosh",
+    "acosh",
+    "tanh",
+    "atanh",
+    "pwr",
+];
+
 impl Interp {
     /// `lathe { [linear_spline | quadratic_spline | cubic_spline | bezier_spline] n, <p>… }`
     /// and `sor { n, <p>… }`, then `sturm`, `open` and the object's modifiers.
@@ -121,6 +143,72 @@ impl Interp {
             kind: ObjectKind::Blob {
                 threshold,
                 components,
+            },
+            pos,
+            mods,
+        })
+    }
+
+    /// `julia_fractal { <c>  quaternion | hypercomplex  sqr | cube | exp | … | pwr(x, y)
+    /// max_iteration N  precision P  slice <n>, d  modifiers }`
+    pub(super) fn julia_fractal(&mut self, pos: Pos) -> Result<Object> {
+        self.expect_sym('{', "after `julia_fractal`")?;
+        let c = self.expr_node("(the 4-D Julia parameter)")?;
+        let mut algebra = "quaternion";
+        let mut function = ("sqr", pos);
+        let (mut max_iteration, mut precision, mut slice) = (None, None, None);
+        while let Some(k) = self.peek_word()? {
+            let at = self.here()?;
+            let name = JULIA_FUNCTIONS.iter().find(|f| **f == k);
+            match k.as_str() {
+                "quaternion" | "hypercomplex" => {
+                    algebra = if k == "quaternion" {
+                        "quaternion"
+                    } else {
+                        "hypercomplex"
+                    };
+                    self.next()?;
+                }
+                "max_iteration" => {
+                    self.next()?;
+                    max_iteration = Some(self.expr_node("after `max_iteration`")?);
+                }
+                "precision" => {
+                    self.next()?;
+                    precision = Some(self.expr_node("after `precision`")?);
+                }
+                "slice" => {
+                    self.next()?;
+                    let n = self.expr_node("after `slice` (a 4-D normal)")?;
+                    self.eat_sym(',')?;
+                    let d = self.expr_node("after the slice's normal (its distance)")?;
+                    slice = Some((n, d));
+                }
+                _ if name.is_some() => {
+                    self.next()?;
+                    function = (name.unwrap(), at);
+                    if k == "pwr" {
+                        // pwr(re, im): the exponent; the function is refused where lowered.
+                        self.expect_sym('(', "after `pwr`")?;
+                        self.expr_node("in `pwr(`")?;
+                        self.eat_sym(',')?;
+                        self.expr_node("in `pwr(`")?;
+                        self.expect_sym(')', "after `pwr`'s exponent")?;
+                    }
+                }
+                _ => break,
+            }
+        }
+        let mods = self.modifiers("julia_fractal")?;
+        self.expect_sym('}', "or a modifier of `julia_fractal`")?;
+        Ok(Object {
+            kind: ObjectKind::Julia {
+                c,
+                algebra,
+                function,
+                max_iteration,
+                precision,
+                slice,
             },
             pos,
             mods,
