@@ -21,6 +21,8 @@
 //!   quartic, poly, superellipsoid and their clips → `ir::Implicit`; `blob`: blobs →
 //!   `ir::Implicit`; `prism`: prisms as meshes (swept by `text`'s extrusion); `lathe`:
 //!   lathe and sor as meshes of revolution; `bicubic`: bicubic_patch as a mesh;
+//!   `polygon`: polygons as flat meshes (even–odd, exact); `julia`: julia_fractal →
+//!   `ir::Implicit`; `interior_texture`: the back side's texture;
 //! - `flatten`: transforms, and the object tree → the IR's shapes and emitters; `csg`:
 //!   difference, intersection, merge, inverse and clipped_by → CSG regions and their pieces;
 //! - `convention`: the POV ↔ physical conventions below that reader and writer share;

@@ -1144,7 +1144,7 @@ impl Interp {
                 format!("function calls nest more than {MAX_CALL_DEPTH} deep"),
             ));
         }
-        let mut scope = HashMap::new();
+        let mut scope = scope::Scope::default();
         for (k, p) in params.iter().enumerate() {
             scope.insert(p.clone(), Val::F(args.get(k).copied().unwrap_or(0.0)));
         }
