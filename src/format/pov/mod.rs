@@ -21,6 +21,8 @@
 //!   quartic, poly, superellipsoid and their clips → `ir::Implicit`; `blob`: blobs →
 //!   `ir::Implicit`; `prism`: prisms as meshes (swept by `text`'s extrusion); `lathe`:
 //!   lathe and sor as meshes of revolution; `bicubic`: bicubic_patch as a mesh;
+//!   `polygon`: polygons as flat meshes (even–odd, exact); `julia`: julia_fractal →
+//!   `ir::Implicit`; `interior_texture`: the back side's texture;
 //! - `flatten`: transforms, and the object tree → the IR's shapes and emitters; `csg`:
 //!   difference, intersection, merge, inverse and clipped_by → CSG regions and their pieces;
 //! - `convention`: the POV ↔ physical conventions below that reader and writer share;
@@ -141,7 +143,9 @@ mod fluorescent;
 mod fog;
 pub mod grammar;
 mod implicit;
+mod interior_texture;
 mod isosurface;
+mod julia;
 mod lathe;
 mod layers;
 pub mod lex;
@@ -151,6 +155,7 @@ mod normal;
 mod object;
 mod pigment;
 mod pigment_fn;
+mod polygon;
 mod prism;
 mod probe;
 pub mod source;
