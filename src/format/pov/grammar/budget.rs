@@ -2,20 +2,22 @@
 //! located error instead of a hang or exhausted memory, while long legitimate scenes
 //! (POV-Ray's `tracevines.pov` runs 22 M tokens, which POV-Ray parses in 7.4 s) are read:
 //!
-//! - time: the parse stops after `PARSE_SECONDS` of wall-clock time (looked at every
-//!   `CHECK_EVERY` tokens);
+//! - work: the parse stops after `MAX_TOKENS` tokens, deterministically, so a scene reads
+//!   or fails the same way on every machine and at any load;
+//! - time: a backstop for tokens that each cost much (`PARSE_SECONDS` of wall-clock time,
+//!   looked at every `CHECK_EVERY` tokens), far above what `MAX_TOKENS` takes;
 //! - memory: the parse stops when the scene has emitted more than `MAX_ITEMS` items
-//!   (objects, declarations), a string would grow past `MAX_STRING` bytes, or the tokens
-//!   pass `MAX_TOKENS` (a deterministic backstop far above any scene's).
+//!   (objects, declarations) or a string would grow past `MAX_STRING` bytes.
 
 use std::time::{Duration, Instant};
 
-/// Wall-clock seconds a parse may take (below the corpus's minute per scene).
-pub const PARSE_SECONDS: u64 = 45;
+/// Wall-clock seconds a parse may take, whatever its tokens.
+pub const PARSE_SECONDS: u64 = 60;
 /// Tokens between looks at the clock.
 pub const CHECK_EVERY: u64 = 1 << 16;
-/// Tokens in all, whatever the clock says.
-pub const MAX_TOKENS: u64 = 2_000_000_000;
+/// Tokens in all (every POV-Ray example but two reads within it; tracevines.pov needs more
+/// than 30 M here and stops).
+pub const MAX_TOKENS: u64 = 20_000_000;
 /// Items (objects, declarations, settings) the scene may emit.
 pub const MAX_ITEMS: usize = 4_000_000;
 /// The longest string a scene may build (`concat`).
