@@ -84,6 +84,17 @@ pub fn li(
         }
     }
 
+    // A BSDF ray that can see no emitter adds nothing: with no emitting shape and no sky
+    // (delta lights only), its numbers are passed over unread, unless a dispersive sample
+    // would still terminate secondary wavelengths.
+    let seen = world.emitters_seen;
+    if !seen.on_surfaces && !seen.at_infinity && !bsdf.flags().is_dispersive() {
+        for _ in 0..nb {
+            rng.skip_1d();
+            rng.skip_2d();
+        }
+        return (result, 1.0);
+    }
     for _ in 0..nb {
         let u1 = rng.next_1d();
         let u2 = rng.next_2d();
@@ -98,7 +109,6 @@ pub fn li(
         let scale = 1.0 / nb as f32;
         // With no emitting shape, a BSDF ray can only see the sky: whether it escapes is
         // an any-hit question (and with no sky either, it sees nothing).
-        let seen = world.emitters_seen;
         let found = if seen.on_surfaces {
             world.accel.intersect(&next)
         } else if seen.at_infinity && world.accel.unoccluded(&next) {

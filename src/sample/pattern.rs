@@ -224,6 +224,27 @@ impl SampleStream {
         }
     }
 
+    /// Passes over the dimension `next_1d` would read, leaving the stream where it would be
+    /// (an independent stream only moves its counter: no hash is made).
+    #[inline(always)]
+    pub fn skip_1d(&mut self) {
+        if self.set.pattern == Pattern::Independent {
+            self.dimension += 1;
+        } else {
+            self.next_1d_patterned();
+        }
+    }
+
+    /// Passes over the pair `next_2d` would read, as [`Self::skip_1d`].
+    #[inline(always)]
+    pub fn skip_2d(&mut self) {
+        if self.set.pattern == Pattern::Independent {
+            self.dimension += 2;
+        } else {
+            self.next_2d_patterned();
+        }
+    }
+
     #[inline(never)]
     fn next_1d_patterned(&mut self) -> f32 {
         let d = self.dimension;
