@@ -148,6 +148,16 @@ impl Accel {
         };
         // After reordering, leaf slot k holds primitive k.
         reorder(&mut prims, &mut bvh.primitive_indices);
+        // What lets the traversal read nodes, primitives and corners unchecked (a failure
+        // here is a bug in the build, not in the scene).
+        assert!(
+            super::traverse::indices_in_range(&bvh.nodes, prims.len())
+                && prims.iter().all(|p| match p {
+                    Primitive::Triangle(t) => meshes.holds(t),
+                    _ => true,
+                }),
+            "BVH or mesh index out of range"
+        );
         Accel {
             bvh: Some(bvh),
             prims,
@@ -280,14 +290,19 @@ impl Accel {
                     d: ray.d,
                     tmax: best_t,
                 };
-                let t = match &self.prims[id] {
-                    Primitive::Triangle(tri) => match self.meshes.intersect(tri, &local) {
-                        Some((t, b1, b2)) => {
-                            bary = (b1, b2);
-                            t
+                // SAFETY: the build checked the tree's slots against `prims` and every
+                // triangle's corners against the pool (`indices_in_range`, `Meshes::holds`).
+                let t = match unsafe { self.prims.get_unchecked(id) } {
+                    Primitive::Triangle(tri) => {
+                        match unsafe { self.meshes.intersect_unchecked(tri, ray.o, ray.d, best_t) }
+                        {
+                            Some((t, b1, b2)) => {
+                                bary = (b1, b2);
+                                t
+                            }
+                            None => f32::INFINITY,
                         }
-                        None => f32::INFINITY,
-                    },
+                    }
                     Primitive::Patch(p) => p.intersect(&local),
                     Primitive::SdfVoxel(v) => v.intersect(&local),
                     Primitive::Curve(c) => c.intersect(&local),
@@ -342,11 +357,12 @@ impl Accel {
                 node_hits::<AVX2>(node, &bvh_ray),
                 prim,
                 {
-                    let t = match &self.prims[prim as usize] {
-                        Primitive::Triangle(tri) => self
-                            .meshes
-                            .intersect(tri, ray)
-                            .map_or(f32::INFINITY, |h| h.0),
+                    // SAFETY: as in `intersect_in`.
+                    let t = match unsafe { self.prims.get_unchecked(prim as usize) } {
+                        Primitive::Triangle(tri) => {
+                            unsafe { self.meshes.intersect_unchecked(tri, ray.o, ray.d, ray.tmax) }
+                                .map_or(f32::INFINITY, |h| h.0)
+                        }
                         Primitive::Patch(p) => p.intersect(ray),
                         Primitive::SdfVoxel(v) => v.intersect(ray),
                         Primitive::Curve(c) => c.intersect(ray),

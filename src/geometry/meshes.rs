@@ -5,7 +5,7 @@
 //! when an emitter samples it. A million-triangle mesh so costs a few bytes per vertex and
 //! 24 per triangle instead of 112 per triangle.
 
-use super::primitive::{Triangle, intersect_triangle};
+use super::primitive::{Triangle, intersect_triangle, intersect_triangle_within};
 use super::{AreaSample, Ray};
 use glam::{Vec2, Vec3};
 
@@ -93,6 +93,30 @@ impl Meshes {
     #[inline(always)]
     pub fn intersect(&self, t: &TriangleRef, ray: &Ray) -> Option<(f32, f32, f32)> {
         intersect_triangle(&self.corners(t), ray)
+    }
+
+    /// True when the triangle's corners are in the pool.
+    pub fn holds(&self, t: &TriangleRef) -> bool {
+        t.v.iter().all(|&v| (v as usize) < self.positions.len())
+    }
+
+    /// [`Self::intersect`] for the ray (o, d) up to `tmax`, the corners read unchecked (the
+    /// traversal's primitive test, where the ray is not copied per triangle).
+    ///
+    /// # Safety
+    /// `self.holds(t)`.
+    #[inline(always)]
+    pub unsafe fn intersect_unchecked(
+        &self,
+        t: &TriangleRef,
+        o: Vec3,
+        d: Vec3,
+        tmax: f32,
+    ) -> Option<(f32, f32, f32)> {
+        // SAFETY: the caller's contract: every corner index is below the pool's length.
+        let p =
+            t.v.map(|v| unsafe { *self.positions.get_unchecked(v as usize) });
+        intersect_triangle_within(&p, o, d, tmax)
     }
 
     /// The triangle with its corners, normals and uvs copied out.

@@ -391,6 +391,18 @@ pub(crate) fn triangle_area(p: &[Vec3; 3]) -> f32 {
 /// x86-64-v3 traversal then runs it with its instructions too.
 #[inline(always)]
 pub(crate) fn intersect_triangle(p: &[Vec3; 3], ray: &Ray) -> Option<(f32, f32, f32)> {
+    intersect_triangle_within(p, ray.o, ray.d, ray.tmax)
+}
+
+/// [`intersect_triangle`] for the ray from `o` along `d` up to `tmax`.
+#[inline(always)]
+pub(crate) fn intersect_triangle_within(
+    p: &[Vec3; 3],
+    o: Vec3,
+    d: Vec3,
+    tmax: f32,
+) -> Option<(f32, f32, f32)> {
+    let ray = Ray { o, d, tmax };
     let e1 = p[1] - p[0];
     let e2 = p[2] - p[0];
     let pv = ray.d.cross(e2);

@@ -289,9 +289,36 @@ impl Stack {
     }
 }
 
+/// True when every index the traversal kernel can form from `nodes` stays in range: each
+/// node's internal children lie below `nodes.len()`, and each leaf's primitive slots below
+/// `prims` within the 24 bits the hit mask gives them (so none spills into the byte of
+/// internal children). [`traverse_cwbvh!`] reads nodes unchecked, and its callers their
+/// primitives, only on trees this accepts.
+pub(crate) fn indices_in_range(nodes: &[CwBvhNode], prims: usize) -> bool {
+    !nodes.is_empty()
+        && nodes.iter().all(|node| {
+            let internal = node.imask.count_ones() as usize;
+            let children_fit =
+                internal == 0 || node.child_base_idx as usize + internal <= nodes.len();
+            children_fit
+                && (0..8).filter(|&i| node.imask & (1 << i) == 0).all(|i| {
+                    let meta = node.child_meta[i] as u32;
+                    let count_bits = meta >> 5;
+                    if count_bits == 0 {
+                        return true;
+                    }
+                    // The highest slot the hit mask sets for this leaf.
+                    let top = (meta & 31) + (31 - count_bits.leading_zeros());
+                    top < 24 && (node.primitive_base_idx as usize + top as usize) < prims
+                })
+        })
+}
+
 /// Visits a CWBVH's nodes in obvhs' order (its `traverse!`): `$node_test` (an expression of
 /// `$node`) gives a node's hit mask, `$body` runs for each primitive slot `$prim` (a `u32`)
-/// of the leaves hit and may `break` out of a labelled block around the macro.
+/// of the leaves hit and may `break` out of a labelled block around the macro. `$nodes`
+/// must be a tree [`indices_in_range`] accepts: its nodes are read without bounds checks,
+/// and each `$prim` is then below the primitive count it was checked with.
 macro_rules! traverse_cwbvh {
     ($nodes:expr, $oct_inv4:expr, $node:ident, $node_test:expr, $prim:ident, $body:block) => {{
         let nodes: &[obvhs::cwbvh::node::CwBvhNode] = $nodes;
@@ -315,7 +342,10 @@ macro_rules! traverse_cwbvh {
                 }
                 let slot = (offset - 24) ^ (oct_inv4 & 0xff);
                 let relative = (hits_imask & !(0xffff_ffffu32 << slot)).count_ones();
-                let $node = &nodes[(group_base + relative) as usize];
+                // SAFETY: `relative` counts the internal children below this one, so it is
+                // below the node's internal count, and `indices_in_range` (the macro's
+                // contract) put child_base_idx + that count within `nodes`.
+                let $node = unsafe { nodes.get_unchecked((group_base + relative) as usize) };
                 let mask: u32 = $node_test;
                 group_base = $node.child_base_idx;
                 prim_base = $node.primitive_base_idx;
@@ -338,6 +368,48 @@ pub(crate) use traverse_cwbvh;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The index check accepts obvhs' trees and refuses one whose children or leaf slots
+    /// point past the node or primitive arrays.
+    #[test]
+    fn index_check_refuses_out_of_range_trees() {
+        use obvhs::{BvhBuildParams, aabb::Aabb, cwbvh::builder::build_cwbvh};
+        let boxes: Vec<Aabb> = (0..500)
+            .map(|i| {
+                let c = Vec3A::new((i % 10) as f32, (i / 10 % 10) as f32, (i / 100) as f32);
+                Aabb::new(c, c + Vec3A::splat(0.5))
+            })
+            .collect();
+        let bvh = build_cwbvh(
+            &boxes,
+            BvhBuildParams::medium_build(),
+            &mut std::time::Duration::default(),
+        );
+        assert!(indices_in_range(&bvh.nodes, boxes.len()));
+        assert!(!indices_in_range(&bvh.nodes, boxes.len() - 1));
+        assert!(!indices_in_range(&[], 0));
+        let mut bad = bvh.nodes.clone();
+        let inner = bad
+            .iter()
+            .position(|n| n.imask != 0)
+            .expect("an inner node");
+        bad[inner].child_base_idx = bad.len() as u32;
+        assert!(!indices_in_range(&bad, boxes.len()));
+        let mut spill = bvh.nodes.clone();
+        let (node, slot) = spill
+            .iter()
+            .enumerate()
+            .find_map(|(k, n)| {
+                (0..8)
+                    .find(|&i| n.imask & (1 << i) == 0 && n.child_meta[i] != 0)
+                    .map(|i| (k, i))
+            })
+            .expect("a leaf");
+        // A leaf whose slots would run into the hit mask's byte of internal children.
+        spill[node].child_meta[slot] = 0b1110_0000 | 22;
+        spill[node].primitive_base_idx = 0;
+        assert!(!indices_in_range(&spill, usize::MAX));
+    }
 
     #[test]
     fn inner_bits_permute_slots_by_the_octant() {
@@ -384,6 +456,7 @@ mod same_as_obvhs {
             BvhBuildParams::medium_build(),
             &mut std::time::Duration::default(),
         );
+        assert!(indices_in_range(&bvh.nodes, boxes.len()));
         let avx2 = std::arch::is_x86_feature_detected!("avx2")
             && std::arch::is_x86_feature_detected!("fma")
             && std::arch::is_x86_feature_detected!("bmi1")

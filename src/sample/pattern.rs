@@ -438,6 +438,30 @@ mod tests {
         Pattern::Sobol,
     ];
 
+    /// Skipping a 1D or 2D draw leaves every pattern's stream where drawing it would: the
+    /// numbers after it, and the dimension count, are the same.
+    #[test]
+    fn skipped_draws_leave_the_stream_where_draws_would() {
+        for pattern in ALL {
+            let set = pattern.set(3, 1, 0, 16);
+            for i in 0..16 {
+                let mut drawn = set.stream(77, i);
+                let mut skipped = set.stream(77, i);
+                let _ = drawn.next_2d();
+                skipped.skip_2d();
+                let _ = drawn.next_1d();
+                skipped.skip_1d();
+                let _ = drawn.next_2d();
+                skipped.skip_2d();
+                assert_eq!(drawn.dimensions(), skipped.dimensions(), "{pattern:?}");
+                let after: Vec<f32> = (0..5).map(|_| drawn.next_1d()).collect();
+                let after_skip: Vec<f32> = (0..5).map(|_| skipped.next_1d()).collect();
+                assert_eq!(after, after_skip, "{pattern:?} sample {i}");
+                assert_eq!(drawn.next_2d(), skipped.next_2d(), "{pattern:?} sample {i}");
+            }
+        }
+    }
+
     #[test]
     fn independent_stream_is_deterministic_and_uniform() {
         let mut a = SampleStream::new(7, 123, 5);
