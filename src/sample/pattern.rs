@@ -224,6 +224,27 @@ impl SampleStream {
         }
     }
 
+    /// Passes over the dimension `next_1d` would read, leaving the stream where it would be
+    /// (an independent stream only moves its counter: no hash is made).
+    #[inline(always)]
+    pub fn skip_1d(&mut self) {
+        if self.set.pattern == Pattern::Independent {
+            self.dimension += 1;
+        } else {
+            self.next_1d_patterned();
+        }
+    }
+
+    /// Passes over the pair `next_2d` would read, as [`Self::skip_1d`].
+    #[inline(always)]
+    pub fn skip_2d(&mut self) {
+        if self.set.pattern == Pattern::Independent {
+            self.dimension += 2;
+        } else {
+            self.next_2d_patterned();
+        }
+    }
+
     #[inline(never)]
     fn next_1d_patterned(&mut self) -> f32 {
         let d = self.dimension;
@@ -416,6 +437,30 @@ mod tests {
         Pattern::LowDiscrepancy,
         Pattern::Sobol,
     ];
+
+    /// Skipping a 1D or 2D draw leaves every pattern's stream where drawing it would: the
+    /// numbers after it, and the dimension count, are the same.
+    #[test]
+    fn skipped_draws_leave_the_stream_where_draws_would() {
+        for pattern in ALL {
+            let set = pattern.set(3, 1, 0, 16);
+            for i in 0..16 {
+                let mut drawn = set.stream(77, i);
+                let mut skipped = set.stream(77, i);
+                let _ = drawn.next_2d();
+                skipped.skip_2d();
+                let _ = drawn.next_1d();
+                skipped.skip_1d();
+                let _ = drawn.next_2d();
+                skipped.skip_2d();
+                assert_eq!(drawn.dimensions(), skipped.dimensions(), "{pattern:?}");
+                let after: Vec<f32> = (0..5).map(|_| drawn.next_1d()).collect();
+                let after_skip: Vec<f32> = (0..5).map(|_| skipped.next_1d()).collect();
+                assert_eq!(after, after_skip, "{pattern:?} sample {i}");
+                assert_eq!(drawn.next_2d(), skipped.next_2d(), "{pattern:?} sample {i}");
+            }
+        }
+    }
 
     #[test]
     fn independent_stream_is_deterministic_and_uniform() {
