@@ -287,6 +287,37 @@ pub fn canonical_target(path: &Path) -> Result<PathBuf, String> {
     Ok(dir.join(name))
 }
 
+/// An output of a run that cannot be planned, written or committed ([`Outputs`]), as a
+/// diagnostic with what to do about it. Nothing was replaced: the old files are all kept.
+pub fn output_failed(message: String) -> Diagnostic {
+    let hint = if message.contains("would replace an input") {
+        "write to another name: a run never overwrites its inputs (the scene, its includes, images and meshes)"
+    } else if message.contains("same file as output") {
+        "give each output of the run its own file"
+    } else {
+        "check that the output's folder exists and can be written; nothing was replaced"
+    };
+    Diagnostic::new(message).with_hint(hint)
+}
+
+/// Whether two existing paths are one file under two names (a hard link), which their
+/// canonical paths do not show.
+fn same_file(a: &Path, b: &Path) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        match (std::fs::metadata(a), std::fs::metadata(b)) {
+            (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+            _ => false,
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = (a, b);
+        false
+    }
+}
+
 /// One output of a run: where it goes and its temporary beside it.
 struct Staged {
     target: PathBuf,
@@ -319,7 +350,7 @@ impl Outputs {
                 target.display()
             ));
         }
-        if inputs.contains(&canon) {
+        if inputs.contains(&canon) || inputs.iter().any(|i| same_file(i, &canon)) {
             return Err(format!(
                 "the {what} '{}' would replace an input of this run",
                 target.display()
@@ -560,6 +591,11 @@ mod tests {
         let e = out
             .plan(&d.join("./scene.xml"), "variance", &inputs)
             .unwrap_err();
+        assert!(e.contains("would replace an input"), "{e}");
+        // A hard link is the input under another name.
+        let link = d.join("link.xml");
+        std::fs::hard_link(&scene, &link).unwrap();
+        let e = out.plan(&link, "converted file", &inputs).unwrap_err();
         assert!(e.contains("would replace an input"), "{e}");
         out.plan(&d.join("x.exr"), "image", &inputs).unwrap();
         let e = out.plan(&d.join("sub/../x.exr"), "variance", &inputs);

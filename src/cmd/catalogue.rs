@@ -23,10 +23,12 @@ pub fn cmd_glass(name: Option<&str>, plot: Option<&Path>, list: bool) -> Result<
         // A transaction of one file: its temporary never outlives a failed write or rename.
         let inputs = spektral::files::inputs_read();
         let mut out = spektral::files::Outputs::new();
-        let k = out.plan(path, "plot", &inputs).map_err(Diagnostic::new)?;
+        let k = out
+            .plan(path, "plot", &inputs)
+            .map_err(spektral::files::output_failed)?;
         out.write_bytes(k, svg.as_bytes())
-            .map_err(Diagnostic::new)?;
-        out.commit().map_err(Diagnostic::new)?;
+            .map_err(spektral::files::output_failed)?;
+        out.commit().map_err(spektral::files::output_failed)?;
         outln!("plot → {}", path.display());
     }
     Ok(())

@@ -23,7 +23,7 @@ pub fn cmd_compare(
         Some(m) => Some(
             outputs
                 .plan(m, "error map", &inputs)
-                .map_err(Diagnostic::new)?,
+                .map_err(spektral::files::output_failed)?,
         ),
         None => None,
     };
@@ -35,8 +35,8 @@ pub fn cmd_compare(
             spektral::film::compare::error_map_pixels(a, b).map_err(Diagnostic::new)?;
         outputs
             .write(k, |tmp| spektral::film::io::png_to(tmp, w, h, &px))
-            .map_err(Diagnostic::new)?;
-        outputs.commit().map_err(Diagnostic::new)?;
+            .map_err(spektral::files::output_failed)?;
+        outputs.commit().map_err(spektral::files::output_failed)?;
         outln!("error map → {}", map.display());
     }
     Ok(())

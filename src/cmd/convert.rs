@@ -58,7 +58,7 @@ pub fn cmd_convert(
         }
         emitted
             .write_checked(output, &inputs)
-            .map_err(Diagnostic::new)?;
+            .map_err(spektral::files::output_failed)?;
         eprintln!("wrote {}", output.display());
         return Ok(());
     }
@@ -69,7 +69,7 @@ pub fn cmd_convert(
     }
     emitted
         .write_checked(output, &inputs)
-        .map_err(Diagnostic::new)?;
+        .map_err(spektral::files::output_failed)?;
     eprintln!(
         "wrote {} ({} mesh file(s) beside it)",
         output.display(),

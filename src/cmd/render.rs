@@ -141,7 +141,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
         Some(_) => Some(
             outputs
                 .plan(&spp_png, "samples-per-pixel map", &files::inputs_read())
-                .map_err(Diagnostic::new)?,
+                .map_err(files::output_failed)?,
         ),
         None => None,
     };
@@ -172,7 +172,7 @@ pub fn cmd_render(args: RenderArgs) -> Result<(), Diagnostic> {
     if let (Some(k), Some(map)) = (heat_out, spp_map) {
         outputs
             .write(k, |tmp| io::png_to(tmp, w, h, &adaptive::heat_map(map)))
-            .map_err(Diagnostic::new)?;
+            .map_err(files::output_failed)?;
     }
     let mut written = write_images(outputs, &planned, &result, film.pixel_format, half, spp_map)?;
     if spp_map.is_some() {
@@ -317,7 +317,7 @@ pub(super) fn plan_images(
         Some((
             outputs
                 .plan(output, "image", &inputs)
-                .map_err(Diagnostic::new)?,
+                .map_err(files::output_failed)?,
             output.to_path_buf(),
             format,
         ))
@@ -325,14 +325,14 @@ pub(super) fn plan_images(
     let png = (
         outputs
             .plan(&png_path, "PNG image", &inputs)
-            .map_err(Diagnostic::new)?,
+            .map_err(files::output_failed)?,
         png_path,
     );
     let variance = match variance {
         Some(v) => Some(
             outputs
                 .plan(v, "variance", &inputs)
-                .map_err(Diagnostic::new)?,
+                .map_err(files::output_failed)?,
         ),
         None => None,
     };
@@ -358,7 +358,7 @@ pub(super) fn write_images(
             let (_, rows) = result.develop(PixelFormat::Rgb);
             outputs
                 .write(*k, |tmp| io::rgbe_to(tmp, w, h, &rows))
-                .map_err(Diagnostic::new)?;
+                .map_err(files::output_failed)?;
         }
         Some((k, _, FileFormat::Pfm)) => {
             let (pf, channels) = match format {
@@ -368,7 +368,7 @@ pub(super) fn write_images(
             let (_, rows) = result.develop(pf);
             outputs
                 .write(*k, |tmp| io::pfm_to(tmp, w, h, &rows, channels))
-                .map_err(Diagnostic::new)?;
+                .map_err(files::output_failed)?;
         }
         _ => {}
     }
@@ -384,21 +384,21 @@ pub(super) fn write_images(
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
         outputs
             .write(*k, |tmp| io::exr_to(tmp, w, h, &names, &rows, half))
-            .map_err(Diagnostic::new)?;
+            .map_err(files::output_failed)?;
     }
     outputs
         .write(planned.png.0, |tmp| {
             io::png_to(tmp, w, h, &film::to_linear_srgb(&result.image))
         })
-        .map_err(Diagnostic::new)?;
+        .map_err(files::output_failed)?;
     if let Some(k) = planned.variance {
         let (names, rows) = result.develop_variance(format);
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
         outputs
             .write(k, |tmp| io::exr_to(tmp, w, h, &names, &rows, false))
-            .map_err(Diagnostic::new)?;
+            .map_err(files::output_failed)?;
     }
-    outputs.commit().map_err(Diagnostic::new)?;
+    outputs.commit().map_err(files::output_failed)?;
     let mut written = vec![];
     if let Some((_, p, _)) = &planned.exr {
         written.push(p.display().to_string());
@@ -485,7 +485,7 @@ fn render_part(
     let mut outputs = Outputs::new();
     let out = outputs
         .plan(&output, "part file", &files::inputs_read())
-        .map_err(Diagnostic::new)?;
+        .map_err(files::output_failed)?;
     let result = render::render_with(
         &world,
         &RenderOptions {
@@ -514,8 +514,8 @@ fn render_part(
     );
     outputs
         .write(out, |tmp| parts::write_part(tmp, &header, &result))
-        .map_err(Diagnostic::new)?;
-    outputs.commit().map_err(Diagnostic::new)?;
+        .map_err(files::output_failed)?;
+    outputs.commit().map_err(files::output_failed)?;
     eprintln!(
         "rendered part {}/{} (batches {}..{} of {batches}, {} of {spp} spp) of {w}×{h} in {:.2} s → {}",
         part.index,

@@ -67,7 +67,11 @@ pub fn spectrum(
             wavelengths.iter().map(|&x| x as f32).collect(),
             values.iter().map(|&x| x as f32).collect(),
         )
-        .map_err(|e| Diagnostic::at(span, e))?,
+        .map_err(|e| {
+            Diagnostic::at(span, e).with_hint(
+                "wavelength:value pairs in ascending wavelength, each value at most 1e30 (spektral computes in 32-bit floats)",
+            )
+        })?,
         S::Blackbody { temperature } => Spectrum::blackbody(*temperature as f32),
         S::Texture(t) => {
             return Err(Diagnostic::at(

@@ -9,6 +9,7 @@
 //! patterns use spektral's own solid noise (`noise`) with POV's documented sums over it.
 
 pub mod colour;
+mod cost;
 pub mod function;
 mod internal;
 pub mod noise;

@@ -220,7 +220,8 @@ impl Props {
                             "property \"{name}\" of {} must lie in [{min}, {max}], found {v}",
                             self.what
                         ),
-                    ))
+                    )
+                    .with_hint(format!("give \"{name}\" a value from {min} to {max}")))
                 } else {
                     Ok(v)
                 }

@@ -102,6 +102,8 @@ pub(super) struct Lowerer<'o> {
     pub(super) objects: Vec<Obj>,
     /// (objects, triangles) built so far, declarations and their copies included.
     pub(super) built: (usize, usize),
+    /// Pattern nodes of the pigments, textures and normals lowered so far (`budget.rs`).
+    pub(super) pattern_nodes: usize,
     pub(super) ambient_light: [f64; 3],
     /// The medium around the camera (`media` at the top level).
     pub(super) atmosphere: Option<crate::ir::Medium>,
@@ -131,6 +133,7 @@ impl<'o> Lowerer<'o> {
             camera: None,
             objects: Vec::new(),
             built: (0, 0),
+            pattern_nodes: 0,
             ambient_light: [1.0; 3],
             atmosphere: None,
             fogs: Vec::new(),

@@ -95,7 +95,11 @@ impl<'o> Lowerer<'o> {
             }
             let n = up.length();
             if !(n > 0.0 && n.is_finite()) {
-                return Err(self.err(ctx, b.pos, "the fog's `up` vector must not be zero"));
+                return Err(self
+                    .err(ctx, b.pos, "the fog's `up` vector must not be zero")
+                    .with_hint(
+                        "`up` is the direction ground fog's height is measured along, e.g. up y",
+                    ));
             }
             ir::FogKind::Ground {
                 offset,

@@ -301,6 +301,15 @@ impl<'o> Lowerer<'o> {
             let span = self.span(ctx, pos);
             t = self.layer(t, top, &span);
         }
+        let size = t
+            .pigment
+            .as_ref()
+            .map(super::budget::pigment)
+            .unwrap_or_default();
+        self.count_patterns(ctx, b.pos, size)?;
+        if let Some(n) = &t.normal {
+            self.count_patterns(ctx, b.pos, super::budget::normal(n))?;
+        }
         Ok(t)
     }
 

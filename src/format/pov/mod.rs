@@ -126,6 +126,7 @@ pub mod ast;
 mod atmosphere;
 mod bicubic;
 mod blob;
+mod budget;
 mod camera;
 pub mod colors;
 pub mod convention;

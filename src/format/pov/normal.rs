@@ -242,6 +242,7 @@ impl<'o> Lowerer<'o> {
             return Err(Diagnostic::at(&nor.span, "the bump size is not finite"));
         }
         nor.transform = tf * nor.transform;
+        self.count_patterns(ctx, b.pos, super::budget::normal(&nor))?;
         Ok(nor)
     }
 }

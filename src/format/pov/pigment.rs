@@ -395,6 +395,7 @@ impl<'o> Lowerer<'o> {
             pp.transform = tf * pp.transform;
             p.colour = pattern_average(pp);
         }
+        self.count_patterns(ctx, b.pos, super::budget::pigment(&p))?;
         Ok(p)
     }
 

@@ -294,7 +294,11 @@ pub(super) fn bind_emitter(
             let (w, h, rgb) = image.map_err(|e| Diagnostic::at(span, e))?;
             let m = Mat3::from(affine_of(to_world, span)?.matrix3);
             let mut map = envmap::EnvMap::new(w, h, &rgb, checked_scale(*scale, span)?, m)
-                .map_err(|e| Diagnostic::at(span, format!("{}: {e}", filename.display())))?;
+                .map_err(|e| {
+                    Diagnostic::at(span, format!("{}: {e}", filename.display())).with_hint(
+                        "an environment map needs at least 2×3 finite pixels, each at most 1e30 times its scale",
+                    )
+                })?;
             map.radius = scene_radius;
             Emitter::Envmap(Box::new(map))
         }

@@ -13,9 +13,9 @@ pub(super) fn mesh(hf: &ir::HeightField) -> Result<TriMesh, String> {
     let (w, h, heights) = match &hf.source {
         ir::HeightSource::Image(path) => {
             let (w, h, heights) = crate::image::read_heights(path)?;
-            if w < 2 || h < 2 {
+            if w < 2 || h < 2 || w.saturating_mul(h) > MAX_SAMPLES {
                 return Err(format!(
-                    "height field image '{}' is {w}×{h}: it needs at least 2×2 pixels",
+                    "height field image '{}' is {w}×{h}: it needs at least 2×2 and at most {MAX_SAMPLES} pixels",
                     path.display()
                 ));
             }
@@ -77,8 +77,9 @@ pub(super) fn mesh(hf: &ir::HeightField) -> Result<TriMesh, String> {
     })
 }
 
-/// The most points a function height field samples (POV-Ray's own images stop at 65535 a
-/// side; this bounds memory at about 600 MB of mesh).
+/// The most points a height field has, sampled from a function or read from an image
+/// (POV-Ray's own images stop at 65535 a side; this bounds memory at about 600 MB of mesh,
+/// 3 GB with the BVH).
 const MAX_SAMPLES: usize = 16_000_000;
 
 /// A function's heights in image order: row j (from the top, POV's z = 1 − j/(H−1)) holds

@@ -4,6 +4,7 @@
 //! is decided in the module named after it.
 
 mod bsdfs;
+mod budget;
 mod camera;
 mod csg;
 mod ellipsoids;

@@ -4,6 +4,7 @@
 
 use super::Cx;
 use super::bsdfs::bind_bsdf;
+use super::budget::room;
 use super::emitters::area_emitter;
 use crate::diag::{Diagnostic, Result, Span};
 use crate::geometry::{
@@ -55,6 +56,7 @@ pub(super) fn bind_shapes(
             &mut out.meshes,
         )?;
         out.triangle_count += triangles;
+        room(&out.prims, 0, shape)?;
         cx.shape_mesh = with_attributes;
         let bsdf = match (&shape.bsdf, &shape.emitter) {
             (Some(b), _) => bind_bsdf(b, &shape.span, cx)?,
@@ -246,6 +248,7 @@ fn geometry(
                     "mesh has a NaN or infinite vertex",
                 ));
             }
+            room(prims, m.indices.len() / 3, shape)?;
             let tri = TriMesh {
                 positions: m.positions.iter().map(|p| p.as_vec3()).collect(),
                 normals: if m.normals.len() == m.positions.len() {
@@ -269,7 +272,12 @@ fn geometry(
             .map_err(located)?;
         }
         ir::ShapeKind::HeightField(hf) => {
-            let tri = super::heightfield::mesh(hf).map_err(located)?;
+            let tri = super::heightfield::mesh(hf).map_err(|e| {
+                located(e).with_hint(
+                    "a height field is an image (or function grid) of 2×2 to 16 M points",
+                )
+            })?;
+            room(prims, tri.indices.len() / 3, shape)?;
             triangles += push_mesh(
                 prims,
                 meshes,
@@ -367,6 +375,7 @@ fn mesh_file(
     } else {
         MeshNormals::Given
     };
+    room(prims, m.indices.len() / 3, shape)?;
     let triangles = push_mesh(prims, meshes, &m, to_world, id, shape.flip_normals, normals)
         .map_err(|e| Diagnostic::at(&shape.span, e))?;
     Ok((triangles, (!m.attributes.is_empty()).then_some(m)))
@@ -646,10 +655,11 @@ pub fn load_shape_mesh(
 pub(super) fn affine_of(m: &DMat4, span: &Span) -> Result<Affine3A> {
     let f = m.as_mat4();
     if !f.is_finite() {
-        return Err(Diagnostic::at(
-            span,
-            "transform has a NaN or infinite entry",
-        ));
+        return Err(
+            Diagnostic::at(span, "transform has a NaN or infinite entry").with_hint(
+                "spektral computes in 32-bit floats: keep positions, scales and rotations below 3.4e38 and free of 0/0",
+            ),
+        );
     }
     let row3 = f.row(3);
     if (row3 - glam::Vec4::new(0.0, 0.0, 0.0, 1.0))

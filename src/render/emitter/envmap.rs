@@ -76,6 +76,21 @@ impl EnvMap {
                 i / width
             ));
         }
+        // Finite but too large for the f32 renderer once weighted (3e38): every sample
+        // that meets it would be dropped as infinite.
+        let max = crate::spectral::MAX_VALUE;
+        let too_large = |v: f32| (v.abs() as f64) * (scale.abs() as f64) > max;
+        if let Some(i) = rgb
+            .par_iter()
+            .position_first(|c| c.iter().any(|&v| too_large(v)))
+        {
+            let v = rgb[i].iter().fold(0.0f32, |a, v| a.max(v.abs()));
+            return Err(format!(
+                "pixel ({}, {}) of the environment map is {v:e} (times scale {scale}): the largest value spektral renders is {max:e}",
+                i % width,
+                i / width
+            ));
+        }
         let det = to_world.determinant();
         if !(det.abs() > 1e-12) || !det.is_finite() {
             return Err("the envmap's to_world is singular".into());

@@ -733,9 +733,8 @@ impl Interp {
         if total > 10_000_000 {
             return Err(self.err(p, "this array has more than 10⁷ elements"));
         }
-        let mut data = vec![None; total];
+        let mut flat = Vec::new();
         if self.cont_is('{')? {
-            let mut flat = Vec::new();
             self.array_init(&mut flat)?;
             if flat.len() > total {
                 return Err(self.err(
@@ -746,11 +745,15 @@ impl Interp {
                     ),
                 ));
             }
-            for (k, v) in flat.into_iter().enumerate() {
-                data[k] = Some(v);
-            }
         }
-        Ok(Val::Arr(Box::new(super::expr::Array { dims, data })))
+        let held =
+            super::array::slots_bytes(total) + flat.iter().map(super::array::weight).sum::<usize>();
+        if let Err(e) = super::array::fits(held, total) {
+            return Err(self.err(p, e).with_hint(
+                "an array made in a loop grows without end: check the loop, or reuse one array",
+            ));
+        }
+        Ok(Val::Arr(Rc::new(super::expr::Array::new(dims, flat))))
     }
 
     /// `{ v, v, ... }` and nested `{ {..}, {..} }`, flattened in order.

@@ -15,6 +15,8 @@ use glam::DMat4;
 const MAX_HF_SIDE: usize = 65_535;
 /// The most points a function height field samples (its mesh's size).
 const MAX_HF_POINTS: usize = 16_000_000;
+/// The most operations sampling a function height field may take (seconds of work).
+const MAX_HF_WORK: u128 = 20_000_000_000;
 
 impl Interp {
     /// After `function [(params)] {` when the body starts with `pigment` or `pattern`
@@ -53,15 +55,25 @@ impl Interp {
             let c = Arc::new(c);
             (Node::Colour(c.clone(), Channel::Gray, xyz()), Some(c))
         };
+        // Evaluation recurses into the pigment's patterns, maps and the functions they
+        // hold: the function is as deep as they are.
+        let inner = match (&colour, &body) {
+            (Some(c), _) => c.depth(),
+            (None, Node::Pattern(pf, _)) => pf.pattern.depth(),
+            _ => 0,
+        };
+        let f = Function {
+            arity: 3,
+            body,
+            depth: inner.saturating_add(2),
+        };
+        self.affordable(&f, p)?;
+        let f = Arc::new(f);
         Ok(Val::Func(Rc::new(super::expr::Function {
             params,
             body: None,
             pos: p,
-            compiled: Ok(Arc::new(Function {
-                arity: 3,
-                body,
-                depth: 2,
-            })),
+            compiled: Ok(f),
             colour,
             deferred,
         })))
@@ -100,6 +112,13 @@ impl Interp {
         };
         self.keep_warnings(f.deferred.clone());
         let function = f.compiled.clone()?;
+        // Sampled at every point of the grid when the scene is bound.
+        let work = (function.cost() as u128) * (size[0] * size[1]) as u128;
+        if work > MAX_HF_WORK {
+            return Err(self
+                .err(fp, format!("sampling this function at {}×{} points takes {work} operations, more than the {MAX_HF_WORK} spektral runs", size[0], size[1]))
+                .with_hint("sample a simpler function, or at fewer points"));
+        }
         Ok(crate::ir::HeightSource::Function {
             function,
             width: size[0],

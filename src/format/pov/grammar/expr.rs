@@ -13,7 +13,8 @@ pub enum Val {
     F(f64),
     V(Vec<f64>),
     S(String),
-    Arr(Box<Array>),
+    /// Shared until written (`array.rs`).
+    Arr(Rc<Array>),
     /// A declared object, texture, pigment, ...: the name it is emitted under and its kind.
     Decl {
         name: String,
@@ -41,33 +42,7 @@ pub struct Function {
     pub deferred: Vec<Diagnostic>,
 }
 
-#[derive(Clone)]
-pub struct Array {
-    pub dims: Vec<usize>,
-    pub data: Vec<Option<Val>>,
-}
-
-impl Array {
-    fn offset(&self, idx: &[usize]) -> Option<usize> {
-        if idx.len() != self.dims.len() {
-            return None;
-        }
-        let mut o = 0;
-        for (i, d) in idx.iter().zip(&self.dims) {
-            if i >= d {
-                return None;
-            }
-            o = o * d + i;
-        }
-        Some(o)
-    }
-    pub fn get(&self, idx: &[usize]) -> Option<&Option<Val>> {
-        self.offset(idx).map(|o| &self.data[o])
-    }
-    pub fn slot(&mut self, idx: &[usize]) -> Option<&mut Option<Val>> {
-        self.offset(idx).map(|o| &mut self.data[o])
-    }
-}
+pub use super::array::Array;
 
 impl Val {
     pub fn kind(&self) -> &'static str {
@@ -427,7 +402,10 @@ impl Interp {
                         .collect(),
                 )
             }
-            (Val::S(s), Val::S(t)) if op == '+' => Val::S(s + &t),
+            (Val::S(s), Val::S(t)) if op == '+' => {
+                self.string_fits(p, s.len() + t.len())?;
+                Val::S(s + &t)
+            }
             (a, b) => {
                 return Err(self.err(
                     p,
@@ -1109,7 +1087,9 @@ impl Interp {
             "concat" => {
                 let mut s = String::new();
                 for k in 0..n {
-                    s += &st(k, self)?;
+                    let part = st(k, self)?;
+                    self.string_fits(p, s.len() + part.len())?;
+                    s += &part;
                 }
                 Val::S(s)
             }
@@ -1120,6 +1100,7 @@ impl Interp {
             "str" => {
                 want(3, 3, self)?;
                 let (v, w, d) = (fl(0, self)?, fl(1, self)?, fl(2, self)?);
+                self.str_format_fits(p, w, d)?;
                 Val::S(pov_str(v, w, d))
             }
             "vstr" => {
@@ -1130,6 +1111,8 @@ impl Interp {
                 let k = (fl(0, self)? as usize).clamp(2, 5);
                 let sep = st(2, self)?;
                 let (w, d) = (fl(3, self)?, fl(4, self)?);
+                self.str_format_fits(p, w, d)?;
+                self.string_fits(p, sep.len().saturating_mul(k))?;
                 let parts: Vec<String> = (0..k)
                     .map(|i| pov_str(*v.get(i).unwrap_or(&0.0), w, d))
                     .collect();
@@ -1144,17 +1127,49 @@ impl Interp {
                 }
                 Val::S(s[(a - 1) as usize..(a - 1 + l) as usize].iter().collect())
             }
-            "strupr" => {
+            "strupr" | "strlwr" => {
                 want(1, 1, self)?;
-                Val::S(st(0, self)?.to_uppercase())
-            }
-            "strlwr" => {
-                want(1, 1, self)?;
-                Val::S(st(0, self)?.to_lowercase())
+                let s = st(0, self)?;
+                // A character's other case may take more bytes (ß → SS, ı → I).
+                self.string_fits(p, s.len().saturating_mul(3))?;
+                Val::S(if name == "strupr" {
+                    s.to_uppercase()
+                } else {
+                    s.to_lowercase()
+                })
             }
             "datetime" => Val::S(String::new()),
             _ => unreachable!("{name}"),
         })
+    }
+}
+
+/// The longest string the language makes (`concat`, `+`, `str`): beyond it a doubling loop
+/// would run out of memory before the step budget ends it.
+pub const MAX_STRING_BYTES: usize = 1 << 20;
+
+/// The widest `str`/`vstr` field and the most decimals they print.
+const MAX_STR_DIGITS: f64 = 1024.0;
+
+impl Interp {
+    /// Refuses a string of `len` bytes longer than [`MAX_STRING_BYTES`], at `p`.
+    fn string_fits(&self, p: Pos, len: usize) -> Result<()> {
+        if len <= MAX_STRING_BYTES {
+            return Ok(());
+        }
+        Err(self
+            .err(p, format!("this string would be {len} bytes long, more than the {MAX_STRING_BYTES} spektral makes"))
+            .with_hint("a string that doubles in a loop grows without end: check the loop's condition"))
+    }
+
+    /// Refuses a `str`/`vstr` width or decimal count outside ±[`MAX_STR_DIGITS`].
+    fn str_format_fits(&self, p: Pos, width: f64, decimals: f64) -> Result<()> {
+        if width.abs() <= MAX_STR_DIGITS && decimals <= MAX_STR_DIGITS {
+            return Ok(());
+        }
+        Err(self
+            .err(p, format!("a string's width {width} and decimals {decimals}: each must lie within ±{MAX_STR_DIGITS}"))
+            .with_hint("str(value, width, decimals): width 0 takes as many characters as needed, decimals -1 up to 6"))
     }
 }
 

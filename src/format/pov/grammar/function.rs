@@ -18,7 +18,11 @@ use crate::pattern::function::{
 const MAX_DEPTH: u32 = 96;
 /// How deep evaluating a function may recurse (its tree through the functions it calls):
 /// a bound on the renderer's stack.
-const MAX_EVAL_DEPTH: u32 = 1000;
+pub(super) const MAX_EVAL_DEPTH: u32 = 1000;
+/// The most operations one evaluation may take, through the functions, patterns and
+/// pigments it calls (`pattern::cost`): a function calling another twice, declared forty
+/// times over, would otherwise take 2⁴⁰ operations at every point.
+pub(super) const MAX_EVAL_COST: u64 = 100_000;
 
 /// A node and the depth of its tree.
 type D = (Node, u32);
@@ -106,7 +110,28 @@ impl Interp {
                 format!("unexpected {} in a function body", describe(&t.tok)),
             ));
         }
-        Ok(Function { arity, body, depth })
+        let f = Function { arity, body, depth };
+        c.interp.affordable(&f, open)?;
+        Ok(f)
+    }
+
+    /// Refuses a function (declared at `pos`) whose evaluation takes more than
+    /// [`MAX_EVAL_COST`] operations or recurses deeper than [`MAX_EVAL_DEPTH`].
+    pub(super) fn affordable(&self, f: &Function, pos: Pos) -> Result<()> {
+        if f.depth > MAX_EVAL_DEPTH {
+            return Err(self.err(
+                pos,
+                format!("this function nests more than {MAX_EVAL_DEPTH} operations deep (through the functions and pigments it calls)"),
+            ).with_hint("a chain of functions each made of the one before grows deeper with every declaration: shorten the chain"));
+        }
+        let cost = f.cost();
+        if cost > MAX_EVAL_COST {
+            return Err(self.err(
+                pos,
+                format!("evaluating this function takes {} operations at every point, more than the {MAX_EVAL_COST} spektral runs", if cost == u64::MAX { "more than 10¹⁹".to_string() } else { cost.to_string() }),
+            ).with_hint("a function that calls another several times, declared over and over, doubles its work at every step: call each function once and reuse its value"));
+        }
+        Ok(())
     }
 }
 
@@ -462,7 +487,8 @@ impl Compiler<'_> {
                 .with_hint(hint()));
         };
         self.at += 1;
-        let d = over(&args) + 1;
+        // Reading the colour recurses into the pigment's patterns and functions.
+        let d = over(&args).max(colour.depth().saturating_add(1)) + 1;
         let mut xyz = nodes(args).into_iter();
         let mut arg = || xyz.next().unwrap_or(Node::Const(0.0));
         let xyz = Box::new([arg(), arg(), arg()]);

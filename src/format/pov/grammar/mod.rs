@@ -21,6 +21,7 @@ use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use std::sync::Arc;
 
+mod array;
 mod block;
 mod colour_fn;
 mod expr;
@@ -132,6 +133,7 @@ pub struct Interp {
 
 impl Interp {
     pub fn new(lib: Vec<PathBuf>, scene_dir: PathBuf) -> Interp {
+        array::start_run();
         Interp {
             src: Sources::default(),
             files: HashMap::new(),
@@ -1410,15 +1412,15 @@ impl Interp {
                 match found {
                     Some(Val::Arr(a)) => {
                         let n = a.dims.clone();
-                        match a.slot(&idx) {
-                            Some(s) => {
-                                *s = Some(v);
-                                Ok(())
-                            }
-                            None => Err(self.err(
+                        match array::set(a, &idx, v) {
+                            Ok(true) => Ok(()),
+                            Ok(false) => Err(self.err(
                                 npos,
                                 format!("index {idx:?} is outside `{name}` (dimensions {n:?})"),
                             )),
+                            Err(e) => Err(self
+                                .err(npos, e)
+                                .with_hint("an array made or copied in a loop grows without end: check the loop, or reuse one array")),
                         }
                     }
                     Some(_) => Err(self.err(npos, format!("`{name}` is not an array"))),
