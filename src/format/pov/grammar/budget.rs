@@ -20,8 +20,9 @@ pub const CHECK_EVERY: u64 = 1 << 16;
 pub const MAX_TOKENS: u64 = 20_000_000;
 /// Items (objects, declarations, settings) the scene may emit.
 pub const MAX_ITEMS: usize = 4_000_000;
-/// The longest string a scene may build (`concat`).
-pub const MAX_STRING: usize = 16 << 20;
+/// The longest string the language makes (`concat`, `+`, `str`): beyond it a doubling loop
+/// would run out of memory before the token bound ends it.
+pub const MAX_STRING: usize = 1 << 20;
 
 /// The clock of one parse.
 pub struct Budget {
