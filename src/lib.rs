@@ -4,6 +4,7 @@
 //! `render::bind` (descriptions become spectra, BSDFs, a BVH) → `render` (the spectral path
 //! tracer) → `film` (XYZ per pixel, variance) → EXR / PNG.
 
+pub mod bake;
 pub mod bindings;
 pub mod diag;
 pub mod files;

@@ -38,6 +38,14 @@ enum Command {
     /// Translate a scene into another format: Mitsuba 3 XML (.xml), so Mitsuba renders the
     /// very same scene (meshes given inline are written as OBJ files beside it), or POV-Ray
     /// 3.7 SDL (.pov) for what POV can express (approximations are listed as notes).
+    ///
+    /// To Mitsuba, procedural pigments and image_maps (which Mitsuba has no form for) are
+    /// baked into bitmaps beside the XML (OUT_bakeK.png, or .exr past [0, 1]): spheres,
+    /// rectangles, disks and cylinders over Mitsuba's own uv, other shapes as OBJ meshes
+    /// (OUT_bakeK.obj) with a uv atlas of one chart per triangle; about two texels per film
+    /// pixel where the surface is nearest the camera, 16 to 4096 texels a side, 16 Mi texels
+    /// in all. Each bitmap's note gives its texels per scene unit, the smallest feature it
+    /// holds and its memory.
     Convert {
         /// The scene to read (.xml, or .pov where POV support is built in).
         input: PathBuf,
@@ -53,6 +61,10 @@ enum Command {
         /// and report each colour's round-trip error.
         #[arg(long, value_enum)]
         upsample: Option<Upsample>,
+        /// To Mitsuba: write procedural pigments as their average colour instead of baking
+        /// them into bitmaps.
+        #[arg(long)]
+        no_bake: bool,
     },
     /// Run Mitsuba 3's own render test suite (the `tests/scenes` folder of mitsuba-data,
     /// with its spectral references) and judge every scene the way Mitsuba does (per-value
@@ -415,7 +427,15 @@ fn run() -> ExitCode {
             define,
             skip_unsupported,
             upsample,
-        }) => cmd::cmd_convert(&input, &output, &define, skip_unsupported, upsample),
+            no_bake,
+        }) => cmd::cmd_convert(
+            &input,
+            &output,
+            &define,
+            skip_unsupported,
+            upsample,
+            !no_bake,
+        ),
         Some(Command::Compare {
             references: Some(dir),
             report,

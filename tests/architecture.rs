@@ -28,7 +28,7 @@ enum Layer {
     Render,
     Bind,
     /// The library root and the application around it: lib.rs, main.rs and cmd/ (the CLI), info, suite,
-    /// reference, bindings. May import anything.
+    /// reference, bindings, bake. May import anything.
     App,
 }
 
@@ -84,7 +84,7 @@ fn layer_of(module: &[String]) -> Option<Layer> {
         Some("format") => Format,
         Some("render") if seg(1) == Some("bind") => Bind,
         Some("render") => Render,
-        Some("main" | "cmd" | "info" | "suite" | "reference" | "bindings") => App,
+        Some("main" | "cmd" | "info" | "suite" | "reference" | "bindings" | "bake") => App,
         Some(_) => return None,
     })
 }

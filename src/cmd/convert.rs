@@ -12,6 +12,7 @@ pub fn cmd_convert(
     defines: &[(String, String)],
     skip_unsupported: bool,
     upsample: Option<Upsample>,
+    bake: bool,
 ) -> Result<(), Diagnostic> {
     let ext = output
         .extension()
@@ -63,15 +64,31 @@ pub fn cmd_convert(
         return Ok(());
     }
     spektral::resolve_projector_fovs(&mut scene)?;
-    let emitted = spektral::format::mitsuba::to_mitsuba_xml(&scene, output)?;
-    for note in &emitted.notes {
+    let baked = if bake {
+        let t0 = std::time::Instant::now();
+        let b = spektral::bake::bake(&mut scene, output, &Default::default())?;
+        if !b.bitmaps.is_empty() {
+            let texels: u64 = b.bitmaps.iter().map(|m| m.width as u64 * m.height as u64).sum();
+            eprintln!(
+                "baked {} texture(s) into bitmaps ({texels} texels) in {:.2}s",
+                b.bitmaps.len(),
+                t0.elapsed().as_secs_f64()
+            );
+        }
+        b
+    } else {
+        Default::default()
+    };
+    let mut emitted = spektral::format::mitsuba::to_mitsuba_xml(&scene, output)?;
+    for note in baked.notes.iter().chain(&emitted.notes) {
         eprintln!("note: {note}");
     }
+    emitted.files.extend(baked.files);
     emitted
         .write_checked(output, &inputs)
         .map_err(Diagnostic::new)?;
     eprintln!(
-        "wrote {} ({} mesh file(s) beside it)",
+        "wrote {} ({} mesh or baked file(s) beside it)",
         output.display(),
         emitted.files.len()
     );
