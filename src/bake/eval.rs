@@ -141,7 +141,14 @@ fn desc_rgb(d: &SpectrumDesc, p: DVec3, images: &Images) -> [f64; 3] {
 
 /// Mitsuba's bitmap lookup: uv (0, 0) at the top-left corner, bilinear between the texel
 /// centres around uv·size − ½, wrapped per axis.
-fn lookup(img: &Image, filter: TexFilter, wrap: TexWrap, to_uv: &DMat3, u: f64, v: f64) -> [f64; 3] {
+fn lookup(
+    img: &Image,
+    filter: TexFilter,
+    wrap: TexWrap,
+    to_uv: &DMat3,
+    u: f64,
+    v: f64,
+) -> [f64; 3] {
     let q = *to_uv * DVec3::new(u, v, 1.0);
     let (w, h) = (img.width, img.height);
     let texel = |i: i64, j: i64| {
@@ -159,7 +166,12 @@ fn lookup(img: &Image, filter: TexFilter, wrap: TexWrap, to_uv: &DMat3, u: f64, 
             let (x0, y0) = (x.floor(), y.floor());
             let (fx, fy) = (x - x0, y - y0);
             let (i, j) = (x0 as i64, y0 as i64);
-            let (a, b, c, d) = (texel(i, j), texel(i + 1, j), texel(i, j + 1), texel(i + 1, j + 1));
+            let (a, b, c, d) = (
+                texel(i, j),
+                texel(i + 1, j),
+                texel(i, j + 1),
+                texel(i + 1, j + 1),
+            );
             [0, 1, 2].map(|k| {
                 (a[k] * (1.0 - fx) + b[k] * fx) * (1.0 - fy) + (c[k] * (1.0 - fx) + d[k] * fx) * fy
             })

@@ -194,7 +194,13 @@ fn nested_in(t: &Texture, outer: &Texture) -> bool {
 }
 
 /// Plans a shape's layout at `scale` times the film's density.
-fn plan(surface: &Surface, to_world: &DMat4, view: &View, opts: &BakeOptions, scale: f64) -> Option<Layout> {
+fn plan(
+    surface: &Surface,
+    to_world: &DMat4,
+    view: &View,
+    opts: &BakeOptions,
+    scale: f64,
+) -> Option<Layout> {
     let density = |d: f64| opts.oversample * scale * view.pixels_per_unit(d);
     match surface {
         Surface::Analytic(param) => {
@@ -205,7 +211,8 @@ fn plan(surface: &Surface, to_world: &DMat4, view: &View, opts: &BakeOptions, sc
             let d = (view.distance(centre) - radius).max(1e-3 * radius);
             let k = density(d);
             let side = |l: f64| {
-                ((l * k).ceil().min(opts.max_side as f64) as u32).clamp(opts.min_side, opts.max_side)
+                ((l * k).ceil().min(opts.max_side as f64) as u32)
+                    .clamp(opts.min_side, opts.max_side)
             };
             let (width, height) = (side(lu), side(lv));
             let tpu = (width as f64 / lu).min(height as f64 / lv);
@@ -310,9 +317,18 @@ fn refine(
         let m = [mid(c[0], c[1]), mid(c[1], c[2]), mid(c[2], c[0])];
         let nm = n.map(|n| [mid(n[0], n[1]), mid(n[1], n[2]), mid(n[2], n[0])]);
         let parts = [
-            ([c[0], m[0], m[2]], n.zip(nm).map(|(n, k)| [n[0], k[0], k[2]])),
-            ([m[0], c[1], m[1]], n.zip(nm).map(|(n, k)| [k[0], n[1], k[1]])),
-            ([m[2], m[1], c[2]], n.zip(nm).map(|(n, k)| [k[2], k[1], n[2]])),
+            (
+                [c[0], m[0], m[2]],
+                n.zip(nm).map(|(n, k)| [n[0], k[0], k[2]]),
+            ),
+            (
+                [m[0], c[1], m[1]],
+                n.zip(nm).map(|(n, k)| [k[0], n[1], k[1]]),
+            ),
+            (
+                [m[2], m[1], c[2]],
+                n.zip(nm).map(|(n, k)| [k[2], k[1], n[2]]),
+            ),
             ([m[0], m[1], m[2]], nm),
         ];
         for (pc, pn) in parts {
@@ -321,7 +337,15 @@ fn refine(
         return;
     }
     let visible = s > 0.0;
-    let s = if s.is_finite() { s.clamp(2.0, 1024.0) } else { 2.0 };
+    // A visible triangle gets at least 4 texels a side: sharp pattern edges stay within a
+    // texel of where they lie.
+    let s = if !visible {
+        2.0
+    } else if s.is_finite() {
+        s.clamp(4.0, 1024.0)
+    } else {
+        4.0
+    };
     if long > 0.0 && visible {
         out.tpu.0 = out.tpu.0.min(s / long);
         out.tpu.1 = out.tpu.1.max(s / long);
@@ -486,7 +510,9 @@ pub fn bake(scene: &mut Scene, out_path: &Path, opts: &BakeOptions) -> Result<Ba
     let wanted = total(&layouts);
     let mut scale = 1.0;
     while total(&layouts) > opts.budget && scale > 1e-3 {
-        scale *= (opts.budget as f64 / total(&layouts) as f64).sqrt().min(0.95);
+        scale *= (opts.budget as f64 / total(&layouts) as f64)
+            .sqrt()
+            .min(0.95);
         layouts = plan_all(scale);
     }
     if scale < 1.0 {
@@ -512,7 +538,9 @@ pub fn bake(scene: &mut Scene, out_path: &Path, opts: &BakeOptions) -> Result<Ba
             } else {
                 (encode::exr(width, height, &texels), "exr")
             };
-            let bytes = bytes.map_err(|e| Diagnostic::at(t.span(), format!("cannot encode a baked bitmap: {e}")))?;
+            let bytes = bytes.map_err(|e| {
+                Diagnostic::at(t.span(), format!("cannot encode a baked bitmap: {e}"))
+            })?;
             let name = if n == 0 {
                 format!("{stem}_bake{k}.{ext}")
             } else {
@@ -571,7 +599,9 @@ pub fn bake(scene: &mut Scene, out_path: &Path, opts: &BakeOptions) -> Result<Ba
         let mesh = match &layout {
             Layout::Atlas(a) => {
                 let name = format!("{stem}_bake{k}.obj");
-                baked.files.push((PathBuf::from(&name), atlas_obj(a, &shape.span)));
+                baked
+                    .files
+                    .push((PathBuf::from(&name), atlas_obj(a, &shape.span)));
                 Some(ShapeKind::Obj {
                     path: dir.join(name),
                     face_normals: a.normals.is_none(),

@@ -34,10 +34,18 @@ impl View {
         let fov = |deg: f64| w / (2.0 * (deg.to_radians() * 0.5).tan().max(1e-6));
         let frustum = match &s.kind {
             SensorKind::Perspective { fov_x, .. } | SensorKind::ThinLens { fov_x, .. } => {
+                // Camera space with unit axes (a POV camera's frame may carry lengths).
+                let m = s.to_world;
+                let frame = DMat4::from_cols(
+                    m.x_axis.normalize(),
+                    m.y_axis.normalize(),
+                    m.z_axis.normalize(),
+                    m.w_axis,
+                );
                 let tx = (fov_x.to_radians() * 0.5).tan();
                 let ty = tx * s.film.height.max(1) as f64 / w;
-                // 10% wider than the film, for the pixel filter and rounding.
-                Some((s.to_world.inverse(), 1.1 * tx, 1.1 * ty))
+                // 25% wider than the film, for the pixel filter and rounding.
+                Some((frame.inverse(), 1.25 * tx, 1.25 * ty))
             }
             _ => None,
         };
@@ -75,7 +83,10 @@ impl View {
         let Some((to_camera, tx, ty)) = &self.frustum else {
             return false;
         };
-        let c: Vec<DVec3> = points.iter().map(|p| to_camera.transform_point3(*p)).collect();
+        let c: Vec<DVec3> = points
+            .iter()
+            .map(|p| to_camera.transform_point3(*p))
+            .collect();
         let all = |f: &dyn Fn(&DVec3) -> bool| c.iter().all(f);
         all(&|p| p.z <= 0.0)
             || all(&|p| p.x > tx * p.z)
@@ -187,7 +198,12 @@ impl Chart {
 
     /// The atlas uv (top-left origin, as bitmaps read it) of the triangle's corners.
     pub fn corner_uvs(&self, width: u32, height: u32) -> [[f64; 2]; 3] {
-        let (x, y, s, g) = (self.x as f64, self.y as f64, self.size as f64, GUTTER as f64);
+        let (x, y, s, g) = (
+            self.x as f64,
+            self.y as f64,
+            self.size as f64,
+            GUTTER as f64,
+        );
         let (w, h) = (width as f64, height as f64);
         [
             [(x + g) / w, (y + g) / h],
@@ -237,11 +253,23 @@ mod tests {
     fn uv_inverts_point_and_matches_mitsuba() {
         // (kind, local point, Mitsuba 3.9.1's si.uv there)
         let cases = [
-            (Param::Sphere, DVec3::new(0.9327, 0.3, 0.2), [0.0495, 0.4359]),
-            (Param::Sphere, DVec3::new(0.2, -0.6, -0.7746), [0.8012, 0.782]),
+            (
+                Param::Sphere,
+                DVec3::new(0.9327, 0.3, 0.2),
+                [0.0495, 0.4359],
+            ),
+            (
+                Param::Sphere,
+                DVec3::new(0.2, -0.6, -0.7746),
+                [0.8012, 0.782],
+            ),
             (Param::Rectangle, DVec3::new(0.2, -0.6, 0.0), [0.6, 0.2]),
             (Param::Disk, DVec3::new(0.2, -0.6, 0.0), [0.6325, 0.8012]),
-            (Param::Cylinder, DVec3::new(-0.4, 0.9165, 0.5), [0.3155, 0.5]),
+            (
+                Param::Cylinder,
+                DVec3::new(-0.4, 0.9165, 0.5),
+                [0.3155, 0.5],
+            ),
         ];
         for (k, p, want) in cases {
             let uv = k.uv(p);
@@ -250,7 +278,12 @@ mod tests {
                 "{k:?} {p}: {uv:?} vs Mitsuba's {want:?}"
             );
             let back = k.point(uv[0], uv[1]);
-            let p = if k == Param::Sphere { p.normalize() } else { p };
+            // On the surface: the unit sphere, or the unit circle of the tube.
+            let p = match k {
+                Param::Sphere => p.normalize(),
+                Param::Cylinder => p.truncate().normalize().extend(p.z),
+                _ => p,
+            };
             assert!((back - p).length() < 1e-9, "{k:?}: {back} vs {p}");
         }
     }

@@ -68,7 +68,11 @@ pub fn cmd_convert(
         let t0 = std::time::Instant::now();
         let b = spektral::bake::bake(&mut scene, output, &Default::default())?;
         if !b.bitmaps.is_empty() {
-            let texels: u64 = b.bitmaps.iter().map(|m| m.width as u64 * m.height as u64).sum();
+            let texels: u64 = b
+                .bitmaps
+                .iter()
+                .map(|m| m.width as u64 * m.height as u64)
+                .sum();
             eprintln!(
                 "baked {} texture(s) into bitmaps ({texels} texels) in {:.2}s",
                 b.bitmaps.len(),
