@@ -456,7 +456,7 @@ fn pov_scenes_render_convert_and_skip_unsupported() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(spektral::load_scene(&dir.join("s.xml"), &[]).is_ok());
     let csg = dir.join("csg.pov");
-    std::fs::write(&csg, "camera { location <0,1,-3> look_at <0,0,0> }\nlight_source { <2,4,-3> color rgb 1 }\njulia_fractal { <-0.083, 0.0, -0.83, -0.025> quaternion sqr max_iteration 8 precision 15 }\nsphere { <1,0,0>, 0.5 pigment { color rgb <1,0,0> } }\n").unwrap();
+    std::fs::write(&csg, "camera { location <0,1,-3> look_at <0,0,0> }\nlight_source { <2,4,-3> color rgb 1 }\nparametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> contained_by { box { -1, 1 } } }\nsphere { <1,0,0>, 0.5 pigment { color rgb <1,0,0> } }\n").unwrap();
     let o = spektral()
         .arg("render")
         .arg(&csg)
@@ -467,7 +467,7 @@ fn pov_scenes_render_convert_and_skip_unsupported() {
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{stderr}");
     assert!(
-        stderr.contains("csg.pov:3:1") && stderr.contains("julia_fractal"),
+        stderr.contains("csg.pov:3:1") && stderr.contains("parametric"),
         "{stderr}"
     );
     let o = spektral()
@@ -480,7 +480,7 @@ fn pov_scenes_render_convert_and_skip_unsupported() {
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{stderr}");
     assert!(
-        stderr.contains("warning:") && stderr.contains("julia_fractal"),
+        stderr.contains("warning:") && stderr.contains("parametric"),
         "{stderr}"
     );
 }

@@ -606,6 +606,7 @@ pub fn bake(scene: &mut Scene, out_path: &Path, opts: &BakeOptions) -> Result<Ba
                     path: dir.join(name),
                     face_normals: a.normals.is_none(),
                     flip_tex_coords: true,
+                    mirrored_by_instance: false,
                 })
             }
             Layout::Analytic { .. } => None,

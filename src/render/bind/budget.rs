@@ -43,6 +43,7 @@ mod tests {
             emitter: None,
             media: ir::ShapeMedia::default(),
             id: None,
+            no_shadow: false,
             span: crate::diag::Span::new(std::sync::Arc::new("t.xml".into()), 3, 7),
         };
         assert!(room(&[], MAX_PRIMITIVES, &shape).is_ok());
