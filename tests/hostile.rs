@@ -5,8 +5,12 @@
 //! Every case here once panicked, hung, ran out of memory or dropped every sample.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
 use std::time::Duration;
+
+#[path = "common/measured_run.rs"]
+mod measured_run;
+use measured_run::Run;
 
 fn scratch(name: &str) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
@@ -17,45 +21,11 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-struct Run {
-    code: Option<i32>,
-    stderr: String,
-    cpu: Duration,
-}
-
 /// Runs spektral in `dir` to its end and reaps it with `wait4` for its CPU time.
 fn run_in(dir: &Path, args: &[&str]) -> Run {
-    use std::io::Read;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_spektral"))
-        .current_dir(dir)
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut pipe = child.stderr.take().unwrap();
-    let reader = std::thread::spawn(move || {
-        let mut text = Vec::new();
-        pipe.read_to_end(&mut text).unwrap();
-        text
-    });
-    let mut status = 0;
-    // SAFETY: an all-zero rusage is a valid value, and wait4 writes only these two.
-    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
-    let pid = child.id() as libc::pid_t;
-    // SAFETY: `pid` is this process's own unreaped child; `std` never waits on it after
-    // this (a `Child` dropped does not wait).
-    let reaped = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
-    assert_eq!(reaped, pid, "wait4: {}", std::io::Error::last_os_error());
-    let time = |t: libc::timeval| {
-        Duration::from_secs(t.tv_sec as u64) + Duration::from_micros(t.tv_usec as u64)
-    };
-    Run {
-        code: libc::WIFEXITED(status).then(|| libc::WEXITSTATUS(status)),
-        stderr: String::from_utf8_lossy(&reader.join().unwrap()).into_owned(),
-        cpu: time(usage.ru_utime) + time(usage.ru_stime),
-    }
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_spektral"));
+    cmd.current_dir(dir).args(args);
+    measured_run::run(cmd)
 }
 
 /// Every file under `dir` with its bytes.

@@ -7,8 +7,12 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
 use std::time::Duration;
+
+#[path = "common/measured_run.rs"]
+mod measured_run;
+use measured_run::{Run, run};
 
 fn spektral() -> Command {
     Command::new(env!("CARGO_BIN_EXE_spektral"))
@@ -85,53 +89,10 @@ fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Option<Vec<u8>>> {
     out
 }
 
-struct Run {
-    code: Option<i32>,
-    stderr: String,
-    /// The child's CPU time (user + system). The guards against runaway work bound this,
-    /// not the wall clock: other processes on the machine stretch the wall clock of an
-    /// honest run, but not the work it does.
-    cpu: Duration,
-}
-
 fn run_in(dir: &Path, args: &[&str]) -> Run {
     let mut cmd = spektral();
     cmd.current_dir(dir).args(args);
     run(cmd)
-}
-
-/// Runs `cmd` to its end, its stderr read while it runs, and reaps it with `wait4` to
-/// read its resource usage.
-fn run(mut cmd: Command) -> Run {
-    use std::io::Read;
-    let mut child = cmd
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut pipe = child.stderr.take().unwrap();
-    let reader = std::thread::spawn(move || {
-        let mut text = Vec::new();
-        pipe.read_to_end(&mut text).unwrap();
-        text
-    });
-    let mut status = 0;
-    // SAFETY: an all-zero rusage is a valid value, and wait4 writes only these two.
-    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
-    let pid = child.id() as libc::pid_t;
-    // SAFETY: `pid` is this process's own unreaped child; `std` never waits on it after
-    // this (a `Child` dropped does not wait).
-    let reaped = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
-    assert_eq!(reaped, pid, "wait4: {}", std::io::Error::last_os_error());
-    let time = |t: libc::timeval| {
-        Duration::from_secs(t.tv_sec as u64) + Duration::from_micros(t.tv_usec as u64)
-    };
-    Run {
-        code: libc::WIFEXITED(status).then(|| libc::WEXITSTATUS(status)),
-        stderr: String::from_utf8_lossy(&reader.join().unwrap()).into_owned(),
-        cpu: time(usage.ru_utime) + time(usage.ru_stime),
-    }
 }
 
 /// Asserts a failed run: exit 2, exactly one diagnostic (one `error:`), containing
