@@ -22,8 +22,8 @@ use std::process::Command;
 #[path = "common/pov_check.rs"]
 mod pov_check;
 use pov_check::{
-    POVRAY_MISSING, iou, luminance, povray_png, povray_rgb_with, printed_six, tmp_dir,
-    write_mask_png,
+    POVRAY_MISSING, iou, luminance, mitsuba_python, povray_png, povray_rgb_with, printed_six,
+    tmp_dir, write_mask_png,
 };
 
 fn require_povray() {
@@ -229,20 +229,6 @@ fn csg_glass_matches_povray() {
     let (v, union) = masks_iou("pov-csg-glass", 0.5, 32);
     assert!(union > 3000, "only {union} lit pixels");
     assert!(v >= 0.95, "pov-csg-glass: IoU {v:.4} < 0.95");
-}
-
-fn mitsuba_python() -> PathBuf {
-    if let Some(p) = std::env::var_os("SPEKTRAL_MITSUBA_PYTHON") {
-        return PathBuf::from(p);
-    }
-    for p in [".venv/bin/python", "/work/venv/bin/python"] {
-        if Path::new(p).exists() {
-            return PathBuf::from(p);
-        }
-    }
-    panic!(
-        "no Python with Mitsuba 3: set SPEKTRAL_MITSUBA_PYTHON, or make .venv with `python3 reference/render.py --manifest-only` (it pip-installs mitsuba==3.9.1 and numpy); this test is never skipped"
-    );
 }
 
 /// `convert` (POV → Mitsuba XML) keeps the picture: Mitsuba's render of the translation

@@ -22,6 +22,10 @@ use spektral::render::{self, RenderOptions};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+#[path = "common/pov_check.rs"]
+mod pov_check;
+use pov_check::mitsuba_python;
+
 const SCENE: &str = "scenes/pov-baked.pov";
 const BLOCK: usize = 4;
 
@@ -352,20 +356,6 @@ fn spektral_renders_the_baked_xml_as_the_pov() {
             lines.join("\n")
         );
     }
-}
-
-fn mitsuba_python() -> PathBuf {
-    if let Some(p) = std::env::var_os("SPEKTRAL_MITSUBA_PYTHON") {
-        return PathBuf::from(p);
-    }
-    for p in [".venv/bin/python", "/work/venv/bin/python"] {
-        if Path::new(p).exists() {
-            return PathBuf::from(p);
-        }
-    }
-    panic!(
-        "no Python with Mitsuba 3: set SPEKTRAL_MITSUBA_PYTHON, or make .venv with `python3 reference/render.py --manifest-only`; this test is never skipped"
-    );
 }
 
 #[test]

@@ -146,3 +146,19 @@ pub fn printed_six(text: &str, tag: &str) -> (String, Vec<f64>) {
     assert_eq!(n.len(), 6, "{line}");
     (line.to_string(), n)
 }
+
+/// The Python with Mitsuba 3 for the translation checks: `SPEKTRAL_MITSUBA_PYTHON`, else
+/// `.venv` or `/work/venv`; never a silent skip.
+pub fn mitsuba_python() -> PathBuf {
+    if let Some(p) = std::env::var_os("SPEKTRAL_MITSUBA_PYTHON") {
+        return PathBuf::from(p);
+    }
+    for p in [".venv/bin/python", "/work/venv/bin/python"] {
+        if Path::new(p).exists() {
+            return PathBuf::from(p);
+        }
+    }
+    panic!(
+        "no Python with Mitsuba 3: set SPEKTRAL_MITSUBA_PYTHON, or make .venv with `python3 reference/render.py --manifest-only` (it pip-installs mitsuba==3.9.1 and numpy); this test is never skipped"
+    );
+}

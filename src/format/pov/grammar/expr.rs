@@ -1144,21 +1144,26 @@ impl Interp {
     }
 }
 
-/// The longest string the language makes (`concat`, `+`, `str`): `budget.rs`.
-use super::budget::MAX_STRING as MAX_STRING_BYTES;
-
 /// The widest `str`/`vstr` field and the most decimals they print.
 const MAX_STR_DIGITS: f64 = 1024.0;
 
 impl Interp {
-    /// Refuses a string of `len` bytes longer than [`MAX_STRING_BYTES`], at `p`.
+    /// Refuses a string of `len` bytes longer than [`super::budget::MAX_STRING`], at `p`.
     fn string_fits(&self, p: Pos, len: usize) -> Result<()> {
-        if len <= MAX_STRING_BYTES {
+        if len <= super::budget::MAX_STRING {
             return Ok(());
         }
         Err(self
-            .err(p, format!("this string would be {len} bytes long, more than the {MAX_STRING_BYTES} spektral makes"))
-            .with_hint("a string that doubles in a loop grows without end: check the loop's condition"))
+            .err(
+                p,
+                format!(
+                    "this string would be {len} bytes long, more than the {} spektral makes",
+                    super::budget::MAX_STRING
+                ),
+            )
+            .with_hint(
+                "a string that doubles in a loop grows without end: check the loop's condition",
+            ))
     }
 
     /// Refuses a `str`/`vstr` width or decimal count outside ±[`MAX_STR_DIGITS`].
