@@ -8,12 +8,15 @@
 //! parity, gradient ramps, radial angle, onion shells, hexagon and brick tilings); the noise
 //! patterns use spektral's own solid noise (`noise`) with POV's documented sums over it.
 
+pub mod cells;
 pub mod colour;
 mod cost;
+pub mod fractal;
 pub mod function;
 mod internal;
 pub mod noise;
 pub mod normal;
+mod spiral;
 
 use glam::DVec3;
 use noise::Fbm;
@@ -68,6 +71,18 @@ pub enum Kind {
     Function(std::sync::Arc<function::Function>),
     /// POV-Ray's `pigment_pattern { … }`: the grey of a pigment's colour at the point.
     Pigment(std::sync::Arc<colour::ColourFn>),
+    /// POV-Ray's `crackle`: distances to the nearest cell nuclei (`cells.rs`).
+    Crackle(cells::Crackle),
+    /// POV-Ray's `cells`: one number per unit cube (`cells.rs`).
+    Cells,
+    /// `spiral1 arms` (`spiral.rs`; a triangle wave by default).
+    Spiral1(f64),
+    /// `spiral2 arms` (`spiral.rs`; a triangle wave by default).
+    Spiral2(f64),
+    /// `quilted` with its control0 and control1 (`spiral.rs`).
+    Quilted { control0: f64, control1: f64 },
+    /// `mandel` and `julia` (`fractal.rs`).
+    Fractal(fractal::Fractal),
 }
 
 /// How a pattern's value is reshaped after `frequency` and `phase`.
@@ -104,7 +119,7 @@ impl Pattern {
     /// A pattern with POV-Ray's defaults for its kind (marble and wood have a triangle wave).
     pub fn new(kind: Kind) -> Pattern {
         let wave = match kind {
-            Kind::Marble | Kind::Wood => Wave::Triangle,
+            Kind::Marble | Kind::Wood | Kind::Spiral1(_) | Kind::Spiral2(_) => Wave::Triangle,
             _ => Wave::Ramp,
         };
         Pattern {
@@ -156,12 +171,27 @@ impl Pattern {
             Kind::Waves => "waves",
             Kind::Function(_) => "function",
             Kind::Pigment(_) => "pigment_pattern",
+            Kind::Crackle(_) => "crackle",
+            Kind::Cells => "cells",
+            Kind::Spiral1(_) => "spiral1",
+            Kind::Spiral2(_) => "spiral2",
+            Kind::Quilted { .. } => "quilted",
+            Kind::Fractal(f) => {
+                if f.julia.is_some() {
+                    "julia"
+                } else {
+                    "mandel"
+                }
+            }
         }
     }
 
     /// Patterns that read the turbulence themselves instead of displacing the point by it.
     fn own_turbulence(&self) -> bool {
-        matches!(self.kind, Kind::Marble | Kind::Wood | Kind::Agate { .. })
+        matches!(
+            self.kind,
+            Kind::Marble | Kind::Wood | Kind::Agate { .. } | Kind::Spiral1(_) | Kind::Spiral2(_)
+        )
     }
 
     /// The pattern's value at `p` in pattern space: in [0, 1] for continuous patterns, an
@@ -237,6 +267,21 @@ impl Pattern {
                 s * s
             }
             Kind::Bozo => noise::noise(p),
+            Kind::Crackle(c) => c.value(p, noise::noise),
+            Kind::Cells => cells::cells(p, EPSILON),
+            Kind::Spiral1(arms) | Kind::Spiral2(arms) => {
+                let t = match &self.turbulence {
+                    Some(t) => t.amount.x * noise::turbulence(p, &t.fbm, g),
+                    None => 0.0,
+                };
+                if matches!(self.kind, Kind::Spiral1(_)) {
+                    spiral::spiral1(p, *arms, t)
+                } else {
+                    spiral::spiral2(p, *arms, t)
+                }
+            }
+            Kind::Quilted { control0, control1 } => spiral::quilted(p, *control0, *control1),
+            Kind::Fractal(f) => f.value(p.x, p.y),
             Kind::Pigment(c) => colour::Channel::Gray.of(c.at(p)),
             Kind::Function(f) => {
                 let v = f.at(p);

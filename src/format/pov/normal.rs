@@ -122,7 +122,10 @@ impl<'o> Lowerer<'o> {
                         Some(Kind::Checker)
                     } else {
                         let v = arg.clone().map_or(PropValue::Flag, PropValue::Expr);
+                        // POV-Ray's quilted normal is a function of its own, not the
+                        // pattern's slope (not evaluated yet).
                         self.pattern_kind(ctx, name, &v)?
+                            .filter(|k| !matches!(k, Kind::Quilted { .. }))
                     };
                     let Some(kind) = kind else {
                         let s = self.span(ctx, prop.pos);

@@ -76,6 +76,15 @@ pub(super) fn is_pattern_modifier(name: &str) -> bool {
             | "agate_turb"
             | "brick_size"
             | "mortar"
+            | "form"
+            | "metric"
+            | "offset"
+            | "solid"
+            | "exponent"
+            | "control0"
+            | "control1"
+            | "interior"
+            | "exterior"
     )
 }
 
@@ -140,8 +149,8 @@ pub(super) fn pattern_average(pp: &PovPattern) -> [f64; 5] {
 }
 
 /// POV-Ray 3.7's default colours of a pattern given none: checker blue and green, hexagon
-/// blue, green and red, brick grey mortar and red brick, agate, bozo, marble, radial and
-/// wood their own maps, every other pattern black to white.
+/// blue, green and red, brick grey mortar and red brick, agate, bozo, marble, radial,
+/// wood and mandel their own maps, every other pattern black to white.
 pub(super) fn default_map(p: &crate::pattern::Pattern) -> Vec<(f64, Pig)> {
     let pig = |c: [f64; 3]| Pig {
         colour: [c[0], c[1], c[2], 0.0, 0.0],
@@ -183,6 +192,14 @@ pub(super) fn default_map(p: &crate::pattern::Pattern) -> Vec<(f64, Pig)> {
             (1.0, [0.0, 1.0, 1.0]),
         ],
         Kind::Wood => &[(0.6, [0.666, 0.312, 0.2]), (0.6, [0.4, 0.1333, 0.066])],
+        // mandel of exponent 2 only (julia and the other powers are black to white).
+        Kind::Fractal(f) if f.julia.is_none() && f.exponent == 2 => &[
+            (0.001, [0.0, 0.0, 0.0]),
+            (0.001, [0.0, 1.0, 1.0]),
+            (0.012, [1.0, 1.0, 0.0]),
+            (0.015, [1.0, 0.0, 1.0]),
+            (0.1, [0.0, 1.0, 1.0]),
+        ],
         _ => &[(0.0, [0.0, 0.0, 0.0]), (1.0, [1.0, 1.0, 1.0])],
     };
     m.iter().map(|(v, c)| (*v, pig(*c))).collect()
@@ -273,9 +290,12 @@ impl<'o> Lowerer<'o> {
                 (name, v) if super::grammar::is_pattern(name) => {
                     match self.pattern_kind(ctx, name, v)? {
                         Some(k) => {
+                            // Only the discrete patterns list colours (julia lists its own
+                            // arguments).
+                            let discrete = crate::pattern::Pattern::new(k.clone()).is_discrete();
                             kind = Some((k, prop.pos));
                             list = match v {
-                                PropValue::List(l) => self.pattern_list(ctx, l)?,
+                                PropValue::List(l) if discrete => self.pattern_list(ctx, l)?,
                                 _ => None,
                             };
                             unsupported = None;
@@ -348,7 +368,7 @@ impl<'o> Lowerer<'o> {
             let c = p.colour;
             self.warn(
                 &span,
-                format!("pigment pattern `{name}` is rendered as its average colour <{:.3}, {:.3}, {:.3}> (spektral evaluates checker, hexagon, brick, gradient, radial, onion, leopard, bozo, spotted, bumps, dents, granite, wrinkles, marble, wood, agate, ripples and waves)", c[0], c[1], c[2]),
+                format!("pigment pattern `{name}` is rendered as its average colour <{:.3}, {:.3}, {:.3}> (spektral evaluates checker, hexagon, brick, gradient, radial, onion, leopard, bozo, spotted, bumps, dents, granite, wrinkles, marble, wood, agate, ripples, waves, crackle, cells, spiral1, spiral2, quilted, mandel and julia)", c[0], c[1], c[2]),
             );
             return Ok(p);
         }
@@ -517,6 +537,53 @@ impl<'o> Lowerer<'o> {
             "ripples" => Kind::Ripples,
             "waves" => Kind::Waves,
             "hexagon" => Kind::Hexagon,
+            "crackle" => Kind::Crackle(crate::pattern::cells::Crackle::default()),
+            "cells" => Kind::Cells,
+            "spiral1" | "spiral2" => {
+                let PropValue::Expr(e) = v else {
+                    return Ok(None);
+                };
+                // POV-Ray reads the arms as a short integer.
+                let arms = self.float(ctx, e)?;
+                if !arms.is_finite() || arms.abs() > 32767.0 {
+                    return Err(self.err(
+                        ctx,
+                        e.pos,
+                        format!("{name}: {arms} arms is not a number of arms"),
+                    ));
+                }
+                if name == "spiral1" {
+                    Kind::Spiral1(arms.trunc())
+                } else {
+                    Kind::Spiral2(arms.trunc())
+                }
+            }
+            "quilted" => Kind::Quilted {
+                control0: 0.0,
+                control1: 1.0,
+            },
+            "mandel" | "julia" => {
+                use crate::pattern::fractal::Fractal;
+                let (julia, it) = match (name, v) {
+                    ("mandel", PropValue::Expr(e)) => (None, e),
+                    ("julia", PropValue::List(l)) if l.len() == 2 => {
+                        let c = self.vec3(ctx, &l[0])?;
+                        (Some([c.x, c.y]), &l[1])
+                    }
+                    _ => return Ok(None),
+                };
+                let n = self.float(ctx, it)?;
+                if !(1.0..=1e6).contains(&n) {
+                    return Err(self
+                        .err(
+                            ctx,
+                            it.pos,
+                            format!("{name}: {n} iterations is not between 1 and 1000000"),
+                        )
+                        .with_hint("e.g. mandel 50"));
+                }
+                Kind::Fractal(Fractal::new(julia, n as u32))
+            }
             "brick" => Kind::Brick {
                 size: glam::DVec3::new(8.0, 3.0, 4.5),
                 mortar: 0.5,
@@ -564,6 +631,46 @@ impl<'o> Lowerer<'o> {
                     "scallop_wave" => pat.wave = Wave::Scallop,
                     "cubic_wave" => pat.wave = Wave::Cubic,
                     "poly_wave" => pat.wave = Wave::Poly(1.0),
+                    "solid" => {
+                        if let Kind::Crackle(c) = &mut pat.kind {
+                            c.solid = true;
+                        }
+                    }
+                    "interior" | "exterior" => {
+                        if let PropValue::List(l) = &prop.value {
+                            let max = if prop.name == "interior" { 6.0 } else { 8.0 };
+                            let (kind, factor) = match l.as_slice() {
+                                [k, f] => (self.float(ctx, k)?, self.float(ctx, f)?),
+                                _ => {
+                                    return Err(self
+                                        .err(
+                                            ctx,
+                                            prop.pos,
+                                            format!("`{}` takes a type and a factor", prop.name),
+                                        )
+                                        .with_hint(format!("e.g. {} 1, 0.5", prop.name)));
+                                }
+                            };
+                            if !(0.0..=max).contains(&kind) || !factor.is_finite() {
+                                return Err(self.err(
+                                    ctx,
+                                    prop.pos,
+                                    format!(
+                                        "`{}` type {kind} is not 0 to {max} with a finite factor",
+                                        prop.name
+                                    ),
+                                ));
+                            }
+                            if let Kind::Fractal(f) = &mut pat.kind {
+                                let v = (kind as u8, factor);
+                                if prop.name == "interior" {
+                                    f.interior = v;
+                                } else {
+                                    f.exterior = v;
+                                }
+                            }
+                        }
+                    }
                     "warp" => {
                         let span = self.span(ctx, prop.pos);
                         self.warn(&span, "`warp { }` is left out: the pattern is evaluated unwarped (spektral reads turbulence given directly in the pattern)");
@@ -613,6 +720,71 @@ impl<'o> Lowerer<'o> {
                     let v = self.float(ctx, e)?;
                     if let Kind::Brick { mortar, .. } = &mut pat.kind {
                         *mortar = v;
+                    }
+                }
+                "exponent" => {
+                    let v = self.float(ctx, e)?;
+                    if !(2.0..=33.0).contains(&v) {
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!("a fractal's exponent is 2 to 33, found {v}"),
+                        ));
+                    }
+                    if let Kind::Fractal(f) = &mut pat.kind {
+                        f.exponent = v as u32;
+                    }
+                }
+                "control0" | "control1" => {
+                    let v = self.float(ctx, e)?;
+                    if !v.is_finite() {
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!("quilted's {} must be finite", prop.name),
+                        ));
+                    }
+                    if let Kind::Quilted { control0, control1 } = &mut pat.kind {
+                        if prop.name == "control0" {
+                            *control0 = v;
+                        } else {
+                            *control1 = v;
+                        }
+                    }
+                }
+                "form" | "metric" | "offset" => {
+                    let name = prop.name.as_str();
+                    let form = if name == "form" {
+                        self.vec3(ctx, e)?
+                    } else {
+                        glam::DVec3::ZERO
+                    };
+                    let v = if name == "form" {
+                        0.0
+                    } else {
+                        self.float(ctx, e)?
+                    };
+                    if !(form.is_finite() && v.is_finite()) {
+                        return Err(self.err(
+                            ctx,
+                            e.pos,
+                            format!("crackle's {name} must be finite"),
+                        ));
+                    }
+                    if name == "metric" && !(v > 0.0) {
+                        return Err(self
+                            .err(ctx, e.pos, format!("crackle's metric must be positive, found {v}"))
+                            .with_hint("metric 2 (Euclidean, the default), 1 (Manhattan) or another exponent"));
+                    }
+                    if let Kind::Crackle(c) = &mut pat.kind {
+                        match name {
+                            "form" => c.form = form,
+                            "metric" => c.metric = v,
+                            _ => c.offset = v,
+                        }
+                    } else {
+                        let span = self.span(ctx, prop.pos);
+                        self.warn(&span, format!("`{name}` is left out: it shapes only crackle among the patterns spektral evaluates"));
                     }
                 }
                 _ => {}
@@ -715,6 +887,13 @@ impl W {
             Kind::Gradient(g) => {
                 out.push_str(&format!(" <{}, {}, {}>", num(g.x), num(g.y), num(g.z)))
             }
+            Kind::Spiral1(arms) | Kind::Spiral2(arms) => out.push_str(&format!(" {}", num(*arms))),
+            Kind::Fractal(f) => match f.julia {
+                Some([r, i]) => {
+                    out.push_str(&format!(" <{}, {}>, {}", num(r), num(i), f.iterations))
+                }
+                None => out.push_str(&format!(" {}", f.iterations)),
+            },
             Kind::Function(_) | Kind::Pigment(_) => {
                 return Err(Diagnostic::at(
                     span,
@@ -927,6 +1106,33 @@ pub(super) fn modifiers_text(pattern: &crate::pattern::Pattern) -> String {
     }
     if let Kind::Agate { turb } = pattern.kind {
         out.push_str(&format!(" agate_turb {}", num(turb)));
+    }
+    match &pattern.kind {
+        Kind::Quilted { control0, control1 } => out.push_str(&format!(
+            " control0 {} control1 {}",
+            num(*control0),
+            num(*control1)
+        )),
+        Kind::Fractal(f) => out.push_str(&format!(
+            " exponent {} interior {}, {} exterior {}, {}",
+            f.exponent,
+            f.interior.0,
+            num(f.interior.1),
+            f.exterior.0,
+            num(f.exterior.1)
+        )),
+        _ => {}
+    }
+    if let Kind::Crackle(c) = &pattern.kind {
+        out.push_str(&format!(
+            " form <{}, {}, {}> metric {} offset {}{}",
+            num(c.form.x),
+            num(c.form.y),
+            num(c.form.z),
+            num(c.metric),
+            num(c.offset),
+            if c.solid { " solid" } else { "" }
+        ));
     }
     if !pattern.is_discrete() {
         let wave = match pattern.wave {

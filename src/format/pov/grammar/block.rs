@@ -989,15 +989,19 @@ const PATTERN_ARGS: &[(&str, Arg)] = &[
     ("agate_turb", Arg::Expr),
     ("brick_size", Arg::Expr),
     ("mortar", Arg::Expr),
+    ("form", Arg::Expr),
+    ("metric", Arg::Expr),
+    ("offset", Arg::Expr),
+    ("solid", Arg::Flag),
+    ("exponent", Arg::Expr),
+    ("control0", Arg::Expr),
+    ("control1", Arg::Expr),
 ];
 
 /// Pattern modifiers of patterns spektral does not evaluate (read and unused: such a
 /// pattern is rendered as its average colour).
 const PATTERN_MODIFIERS: &[&str] = &[
     "warp",
-    "metric",
-    "offset",
-    "solid",
     "repeat",
     "orientation",
     "accuracy",
@@ -1007,11 +1011,7 @@ const PATTERN_MODIFIERS: &[&str] = &[
     "use_index",
     "use_color",
     "use_colour",
-    "form",
     "coords",
-    "exponent",
-    "control0",
-    "control1",
     "flip",
     "tolerance",
 ];
@@ -1071,6 +1071,9 @@ const PIGMENT_PROPS: &[(&str, Arg)] = &[
     ("function", Arg::Function),
     ("pigment_pattern", Arg::Sub(pigment)),
     ("image_map", Arg::Sub(super::image_map::image_map)),
+    // mandel's and julia's `interior TYPE, FACTOR` and `exterior TYPE, FACTOR`.
+    ("interior", Arg::List),
+    ("exterior", Arg::List),
 ];
 
 fn pigment_props() -> Vec<(&'static str, Arg)> {
