@@ -170,3 +170,35 @@ fn spiral_quilted_and_fractal_patterns_match_povray() {
         0.6,
     );
 }
+
+/// What a pattern's arguments may be: a fractal's iterations capped, crackle's metric
+/// positive, each refused with a located error; julia's list is its arguments, not colours.
+#[test]
+fn pattern_arguments_are_checked() {
+    let dir = tmp_dir("patterns", "arguments");
+    let load = |name: &str, pigment: &str| {
+        let pov = dir.join(format!("{name}.pov"));
+        std::fs::write(&pov, pattern_scene(pigment)).unwrap();
+        spektral::load_scene(&pov, &[])
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    };
+    let e = load("mandel0", "mandel 0").unwrap_err();
+    assert!(
+        e.contains("mandel0.pov:4:") && e.contains("iterations"),
+        "{e}"
+    );
+    let e = load("mandel_huge", "mandel 1e7").unwrap_err();
+    assert!(e.contains("100000"), "{e}");
+    let e = load("metric", "crackle metric -1").unwrap_err();
+    assert!(e.contains("metric.pov:4:") && e.contains("positive"), "{e}");
+    let e = load("interior", "mandel 20 interior 9, 1").unwrap_err();
+    assert!(e.contains("interior"), "{e}");
+    load(
+        "julia",
+        "julia <0.3, 0.5>, 20 interior 1, 1 exterior 2, 0.5",
+    )
+    .unwrap();
+    load("spiral", "spiral2 4 turbulence 0.3 frequency 2").unwrap();
+    load("crackle", "crackle form <0.5, 0.5, 0> solid offset 0.2").unwrap();
+}

@@ -125,6 +125,9 @@ fn pattern(p: &Pattern, memo: &mut Memo) -> u64 {
     let kind = match &p.kind {
         Kind::Function(f) => function(f, memo),
         Kind::Pigment(c) => shared_colour(c, memo),
+        // crackle measures 81 nuclei; a fractal runs up to its iterations.
+        Kind::Crackle(_) => 81 * 16,
+        Kind::Fractal(f) => 8 * f.iterations as u64,
         _ => BUILT_IN,
     };
     kind.saturating_add(turbulence)

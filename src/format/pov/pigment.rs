@@ -573,12 +573,12 @@ impl<'o> Lowerer<'o> {
                     _ => return Ok(None),
                 };
                 let n = self.float(ctx, it)?;
-                if !(1.0..=1e6).contains(&n) {
+                if !(1.0..=1e5).contains(&n) {
                     return Err(self
                         .err(
                             ctx,
                             it.pos,
-                            format!("{name}: {n} iterations is not between 1 and 1000000"),
+                            format!("{name}: {n} iterations is not between 1 and 100000 (spektral caps it: every hit runs up to this many steps)"),
                         )
                         .with_hint("e.g. mandel 50"));
                 }
