@@ -603,7 +603,7 @@ fn texture_maps_blend_pigments_and_unknown_patterns_average() {
     let l = load_str_with(
         "camera { location <0,0,-9> look_at 0 }
          plane { y, -1 texture { gradient x texture_map { [0 pigment { rgb <1,0,0> } finish { diffuse 1 }] [1 pigment { rgb <0,1,0> }] } } }
-         sphere { 0, 1 pigment { crackle color_map { [0 rgb 0] [1 rgb 1] } } }",
+         sphere { 0, 1 pigment { pavement color_map { [0 rgb 0] [1 rgb 1] } } }",
         Path::new("t.pov"),
         &[],
         &PovOptions::default(),
@@ -630,7 +630,7 @@ fn texture_maps_blend_pigments_and_unknown_patterns_average() {
     let w: Vec<String> = l.warnings.iter().map(|w| w.to_string()).collect();
     assert!(
         w.iter()
-            .any(|w| w.contains("`crackle` is rendered as its average colour")),
+            .any(|w| w.contains("`pavement` is rendered as its average colour")),
         "{w:?}"
     );
     assert!(
