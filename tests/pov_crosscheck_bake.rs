@@ -3,10 +3,14 @@
 //!
 //! - `baked_texels_are_the_pattern_at_their_points` (fast): each baked texel of
 //!   scenes/pov-baked.pov (spheres over Mitsuba's uv, a box, a floor plane and a lathe
-//!   through uv atlases) is the pigment at the surface point its uv maps to;
-//! - `spektral_renders_the_baked_xml_as_the_pov` (ignored while it fails on one block): spektral's render of the written
+//!   through uv atlases) is the pigment over the surface its footprint maps to (its colour,
+//!   or across a pattern edge its mean);
+//! - `spektral_renders_the_baked_xml_as_the_pov`: spektral's render of the written
 //!   XML with its bitmaps and atlases matches its render of the .pov block by block, and
-//!   the average-colour translation (`--no-bake`) fails the same test;
+//!   the average-colour translation (`--no-bake`) fails the same test (a floor block
+//!   under the vase, where a checker edge meets the block's edge, failed while texels were
+//!   point samples: bilinear lookups put the edge midway between texel centres, and the
+//!   gutter blended the pigment beyond a chart's edge into it; `src/bake/footprint.rs`);
 //! - `mitsuba_renders_the_baked_xml_as_the_pov` (ignored: needs Mitsuba): Mitsuba's render
 //!   of the written XML against spektral's render of the .pov, block by block.
 //!
@@ -130,7 +134,7 @@ fn baked_texels_are_the_pattern_at_their_points() {
             .unwrap_or_else(|| panic!("{} not among the baked files", p.display()))
             .1
     };
-    let (mut checked, mut worst) = (0usize, 0.0f64);
+    let (mut checked, mut across, mut worst) = (0usize, 0usize, 0.0f64);
     for (before, after) in original.shapes.iter().zip(&scene.shapes) {
         let Some(pattern) = first_texture(before) else {
             continue;
@@ -145,23 +149,88 @@ fn baked_texels_are_the_pattern_at_their_points() {
                 .0
                 .map(|v| v as f64 / 255.0)
         };
-        let mut check = |i: usize, j: usize, p: glam::DVec3| {
-            let want = bake::eval::rgb_at(&pattern, p, &images).map(encode);
+        // A texel holds the pigment's mean over its footprint: where the pigment is one
+        // colour over the texel, that colour; across an edge of the pattern, the mean (here
+        // over a 16×16 grid: within an eighth of the colours' spread of the bake's own
+        // 32-point mean, and never outside them).
+        let mut check = |i: usize, j: usize, at: &dyn Fn(f64, f64) -> glam::DVec3| {
+            let n = 16;
+            let samples: Vec<[f64; 3]> = (0..n * n)
+                .map(|k| {
+                    let (sx, sy) = ((k % n) as f64 + 0.5, (k / n) as f64 + 0.5);
+                    let p = at(i as f64 + sx / n as f64, j as f64 + sy / n as f64);
+                    bake::eval::rgb_at(&pattern, p, &images)
+                })
+                .collect();
             let got = texel(i, j);
-            for k in 0..3 {
-                let d = (got[k] - want[k]).abs();
-                worst = worst.max(d);
-                assert!(
-                    d <= 0.6 / 255.0,
-                    "{}: texel ({i}, {j}) is {got:?}, the pattern at {p} is {want:?} (sRGB)",
-                    before.span
-                );
+            let centre = at(i as f64 + 0.5, j as f64 + 0.5);
+            if samples.iter().all(|s| s == &samples[0]) {
+                let want = samples[0].map(encode);
+                for k in 0..3 {
+                    let d = (got[k] - want[k]).abs();
+                    worst = worst.max(d);
+                    assert!(
+                        d <= 0.6 / 255.0,
+                        "{}: texel ({i}, {j}) is {got:?}, the pattern over it is {want:?} (sRGB) at {centre}",
+                        before.span
+                    );
+                }
+                checked += 1;
+            } else {
+                let got = got.map(|c| spektral::spectral::color::srgb_decode(c as f32) as f64);
+                let size = (at(i as f64 + 1.0, j as f64) - at(i as f64, j as f64))
+                    .length()
+                    .max((at(i as f64, j as f64 + 1.0) - at(i as f64, j as f64)).length());
+                let coarse = size > 0.1;
+                let mut spread = 0.0f64;
+                for k in 0..3 {
+                    let (lo, hi) = samples
+                        .iter()
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
+                            (a.min(s[k]), b.max(s[k]))
+                        });
+                    spread = spread.max(hi - lo);
+                    let mean = samples.iter().map(|s| s[k]).sum::<f64>() / samples.len() as f64;
+                    // The PNG's 8 bits, and a step too small for the bake to average
+                    // (its centre value then stands).
+                    let slack = 0.006;
+                    let tol = if coarse {
+                        // Far charts of a few texels over many units (what the camera
+                        // cannot see, the floor's horizon): their centres may all miss an
+                        // edge between them; only the colours' bounds hold.
+                        hi - lo
+                    } else if hi - lo <= 2.0 * bake::footprint::EDGE {
+                        hi - lo
+                    } else {
+                        (hi - lo) / 8.0
+                    };
+                    assert!(
+                        (got[k] - mean).abs() <= tol + slack
+                            && got[k] >= lo - slack
+                            && got[k] <= hi + slack,
+                        "{}: texel ({i}, {j}) is {got:?} (linear), the pattern's mean over it {mean} (from {lo} to {hi}) in channel {k}, at {centre}",
+                        before.span
+                    );
+                }
+                if spread > 0.2 && !coarse {
+                    across += 1;
+                }
             }
-            checked += 1;
         };
         match &after.kind {
             ir::ShapeKind::Sphere => {
-                // Texels spread over the image, each at its centre's uv on Mitsuba's sphere.
+                // Texels spread over the image, each over its footprint in Mitsuba's
+                // sphere uv.
+                let at = |x: f64, y: f64| {
+                    let (u, v) = (x / bw as f64, y / bh as f64);
+                    let (phi, theta) = (std::f64::consts::TAU * u, std::f64::consts::PI * v);
+                    let local = glam::DVec3::new(
+                        theta.sin() * phi.cos(),
+                        theta.sin() * phi.sin(),
+                        theta.cos(),
+                    );
+                    after.to_world.transform_point3(local)
+                };
                 for (i, j) in [
                     (0, 0),
                     (bw / 3, bh / 2),
@@ -169,14 +238,7 @@ fn baked_texels_are_the_pattern_at_their_points() {
                     (bw / 2, bh - 1),
                     (7, 9),
                 ] {
-                    let (u, v) = ((i as f64 + 0.5) / bw as f64, (j as f64 + 0.5) / bh as f64);
-                    let (phi, theta) = (std::f64::consts::TAU * u, std::f64::consts::PI * v);
-                    let local = glam::DVec3::new(
-                        theta.sin() * phi.cos(),
-                        theta.sin() * phi.sin(),
-                        theta.cos(),
-                    );
-                    check(i, j, after.to_world.transform_point3(local));
+                    check(i, j, &at);
                 }
             }
             ir::ShapeKind::Obj { path, .. } => {
@@ -184,32 +246,60 @@ fn baked_texels_are_the_pattern_at_their_points() {
                 let (v, vt) = obj_corners(&text);
                 assert_eq!(v.len(), vt.len());
                 let n = v.len() / 3;
-                for t in [0, n / 3, n / 2, n - 1] {
+                for t in (0..16).map(|k| k * (n - 1) / 15) {
                     let (p, uv) = (&v[3 * t..3 * t + 3], &vt[3 * t..3 * t + 3]);
-                    // The texel holding the triangle's centroid, and the point of its centre.
-                    let c = [0, 1].map(|k| (uv[0][k] + uv[1][k] + uv[2][k]) / 3.0);
-                    let (i, j) = ((c[0] * bw as f64) as usize, (c[1] * bh as f64) as usize);
-                    let q = [(i as f64 + 0.5) / bw as f64, (j as f64 + 0.5) / bh as f64];
+                    // The point at atlas texel coordinates (x, y), by the triangle's plane.
                     let (e1, e2) = (
                         [uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]],
                         [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]],
                     );
-                    let r = [q[0] - uv[0][0], q[1] - uv[0][1]];
                     let det = e1[0] * e2[1] - e1[1] * e2[0];
-                    let b1 = (r[0] * e2[1] - r[1] * e2[0]) / det;
-                    let b2 = (e1[0] * r[1] - e1[1] * r[0]) / det;
-                    let local = p[0] + (p[1] - p[0]) * b1 + (p[2] - p[0]) * b2;
-                    check(i, j, after.to_world.transform_point3(local));
+                    let bary = |x: f64, y: f64| {
+                        let r = [x / bw as f64 - uv[0][0], y / bh as f64 - uv[0][1]];
+                        (
+                            (r[0] * e2[1] - r[1] * e2[0]) / det,
+                            (e1[0] * r[1] - e1[1] * r[0]) / det,
+                        )
+                    };
+                    let at = |x: f64, y: f64| {
+                        let (b1, b2) = bary(x, y);
+                        after
+                            .to_world
+                            .transform_point3(p[0] + (p[1] - p[0]) * b1 + (p[2] - p[0]) * b2)
+                    };
+                    // The row of texels through the triangle's centroid, those wholly inside
+                    // the triangle.
+                    let c = [0, 1].map(|k| (uv[0][k] + uv[1][k] + uv[2][k]) / 3.0);
+                    let (ci, j) = ((c[0] * bw as f64) as usize, (c[1] * bh as f64) as usize);
+                    let inside = |x: f64, y: f64| {
+                        let (b1, b2) = bary(x, y);
+                        b1 >= -1e-9 && b2 >= -1e-9 && b1 + b2 <= 1.0 + 1e-9
+                    };
+                    let row = (0..bw).filter(|&i| {
+                        [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)]
+                            .iter()
+                            .all(|(dx, dy)| inside(i as f64 + dx, j as f64 + dy))
+                    });
+                    let row: Vec<usize> = row.collect();
+                    assert!(
+                        row.contains(&ci),
+                        "triangle {t}'s centroid texel is not inside it"
+                    );
+                    for i in row {
+                        check(i, j, &at);
+                    }
                 }
             }
             k => panic!("unexpected baked shape {k:?}"),
         }
     }
     eprintln!(
-        "{checked} texels checked, worst difference {:.2}/255 (sRGB)",
+        "{checked} texels of one colour checked, worst difference {:.2}/255 (sRGB); {across} texels across a pattern edge",
         worst * 255.0
     );
     assert!(checked >= 20, "only {checked} texels checked");
+    // The floor's checker and the vase's stripes have edges: some rows cross them.
+    assert!(across >= 4, "only {across} texels across an edge checked");
 }
 
 /// Per-pixel means and variances of the mean (linear RGB) from `batches` batches.
@@ -326,7 +416,6 @@ fn convert(pov_scene: &ir::Scene, dir: &Path, no_bake: bool) -> PathBuf {
 }
 
 #[test]
-#[ignore = "fails today: 2 of 576 block values rejected (allowed 1), one floor block at the bottom edge 10% off in R and G, in spektral and Mitsuba alike (cause not found yet); run with cargo test --test pov_crosscheck_bake -- --ignored"]
 fn spektral_renders_the_baked_xml_as_the_pov() {
     let (w, h) = (64usize, 48usize);
     let pov = spektral::load_scene(Path::new(SCENE), &defines(w as u32, h as u32)).unwrap();
@@ -359,7 +448,7 @@ fn spektral_renders_the_baked_xml_as_the_pov() {
 }
 
 #[test]
-#[ignore = "needs Mitsuba in .venv or /work/venv (or SPEKTRAL_MITSUBA_PYTHON), and fails today as spektral_renders_the_baked_xml_as_the_pov does (the same floor block); run with cargo test --test pov_crosscheck_bake -- --include-ignored"]
+#[ignore = "needs Mitsuba in .venv or /work/venv (or SPEKTRAL_MITSUBA_PYTHON; .ci/run runs it); run with cargo test --test pov_crosscheck_bake -- --include-ignored"]
 fn mitsuba_renders_the_baked_xml_as_the_pov() {
     let python = mitsuba_python();
     let (w, h) = (64usize, 48usize);

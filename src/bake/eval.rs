@@ -93,8 +93,17 @@ pub fn rgb_at(t: &Texture, p: DVec3, images: &Images) -> [f64; 3] {
             ..
         } => {
             let v = pattern.value(to_pattern.transform_point3(p));
-            let values: Vec<f64> = map.iter().map(|(v, _)| *v).collect();
-            let (i, j, w) = crate::pattern::search(&values, v);
+            // The map's values without an allocation per texel sample (maps are short).
+            let mut buf = [0.0; 32];
+            let (i, j, w) = if map.len() <= buf.len() {
+                for (b, (value, _)) in buf.iter_mut().zip(map) {
+                    *b = *value;
+                }
+                crate::pattern::search(&buf[..map.len()], v)
+            } else {
+                let values: Vec<f64> = map.iter().map(|(v, _)| *v).collect();
+                crate::pattern::search(&values, v)
+            };
             let a = desc_rgb(&map[i].1, p, images);
             if i == j || w == 0.0 {
                 return a;

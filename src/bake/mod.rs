@@ -1,9 +1,10 @@
 //! Baking procedural textures into bitmaps for `convert` to Mitsuba: Mitsuba has no 3-D
 //! procedural textures, so a POV-Ray pigment (a pattern with its colour map, nested
 //! patterns, layered textures, an `image_map` with its projection) on a shape becomes a
-//! bitmap over the uv Mitsuba gives that shape, each texel the pigment's colour at the
-//! surface point it maps to (`eval`: the renderer's pattern functions, in the pigment's own
-//! space). Spheres, rectangles, disks and cylinders keep their Mitsuba uv; meshes (and
+//! bitmap over the uv Mitsuba gives that shape, each texel the pigment's colour over the
+//! surface it maps to (`eval`: the renderer's pattern functions, in the pigment's own
+//! space; `footprint`: a texel across a sharp edge of the pattern holds its mean over the
+//! texel, so Mitsuba's bilinear lookup keeps the edge where the pattern has it). Spheres, rectangles, disks and cylinders keep their Mitsuba uv; meshes (and
 //! boxes, whose Mitsuba cube maps every face onto one square) are written as OBJ files
 //! with a uv atlas of one chart per triangle (`surface`).
 //!
@@ -20,6 +21,7 @@
 
 pub mod encode;
 pub mod eval;
+pub mod footprint;
 pub mod surface;
 
 use crate::diag::{Diagnostic, Span};
@@ -355,9 +357,10 @@ fn refine(
     out.sizes.push(s as u32);
 }
 
-/// The texels of `t` over `layout`, rows from the top.
+/// The texels of `t` over `layout`, rows from the top, each the pigment's mean over its
+/// footprint (`footprint`).
 fn bake_texels(t: &Texture, layout: &Layout, images: &eval::Images) -> Vec<[f32; 3]> {
-    let rgb = |p: DVec3| eval::rgb_at(t, p, images).map(|c| c as f32);
+    let rgb = |p: DVec3| eval::rgb_at(t, p, images);
     match layout {
         Layout::Analytic {
             param,
@@ -367,14 +370,9 @@ fn bake_texels(t: &Texture, layout: &Layout, images: &eval::Images) -> Vec<[f32;
             ..
         } => {
             let (w, h) = (*width as usize, *height as usize);
-            (0..w * h)
-                .into_par_iter()
-                .map(|i| {
-                    let (x, y) = (i % w, i / w);
-                    let (u, v) = ((x as f64 + 0.5) / w as f64, (y as f64 + 0.5) / h as f64);
-                    rgb(to_world.transform_point3(param.point(u, v)))
-                })
-                .collect()
+            let at =
+                |x: f64, y: f64| to_world.transform_point3(param.point(x / w as f64, y / h as f64));
+            footprint::texels(w, h, &at, &rgb)
         }
         Layout::Atlas(a) => {
             let cells: Vec<Vec<[f32; 3]>> = a
@@ -383,15 +381,12 @@ fn bake_texels(t: &Texture, layout: &Layout, images: &eval::Images) -> Vec<[f32;
                 .zip(&a.corners)
                 .map(|(chart, c)| {
                     let w = c.map(|p| a.to_world.transform_point3(p));
-                    let n = chart.cell();
-                    let mut out = Vec::with_capacity((n * n) as usize);
-                    for y in 0..n {
-                        for x in 0..n {
-                            let (b1, b2) = chart.bary(x as f64 + 0.5, y as f64 + 0.5);
-                            out.push(rgb(w[0] + (w[1] - w[0]) * b1 + (w[2] - w[0]) * b2));
-                        }
-                    }
-                    out
+                    let n = chart.cell() as usize;
+                    let at = |x: f64, y: f64| {
+                        let (b1, b2) = chart.bary_inside(x, y);
+                        w[0] + (w[1] - w[0]) * b1 + (w[2] - w[0]) * b2
+                    };
+                    footprint::texels(n, n, &at, &rgb)
                 })
                 .collect();
             let (aw, ah) = (a.width as usize, a.height as usize);

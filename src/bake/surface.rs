@@ -8,9 +8,11 @@
 //! its top-left corner, so texel (i, j) covers [i/W, (i+1)/W] × [j/H, (j+1)/H].
 //!
 //! An atlas chart is a square cell of (s + 2) texels holding one triangle as the right
-//! triangle A = (1, 1), B = (1 + s, 1), C = (1, 1 + s) in texel units: every texel of the
-//! cell is that triangle's plane evaluated (barycentrics extrapolated past the edges), so
-//! bilinear filtering never reads another triangle's texels.
+//! triangle A = (1, 1), B = (1 + s, 1), C = (1, 1 + s) in texel units; a texel of the
+//! cell past the triangle's edges holds the triangle's own pigment mirrored across the edge
+//! (`Chart::bary_inside`), so bilinear filtering never reads another triangle's texels nor
+//! the pigment beyond the edge: a pattern edge along a mesh edge (a checker's along a
+//! plane's or box's) stays sharp instead of bleeding into the chart on either side.
 
 use crate::ir::{Sensor, SensorKind};
 use glam::{DMat3, DMat4, DVec3};
@@ -196,6 +198,24 @@ impl Chart {
         ((cx - GUTTER as f64) / s, (cy - GUTTER as f64) / s)
     }
 
+    /// [`Chart::bary`] mirrored into the triangle across each edge the point lies beyond
+    /// (in texel space, where the triangle is right-angled and isosceles: a true mirror).
+    pub fn bary_inside(&self, cx: f64, cy: f64) -> (f64, f64) {
+        let (mut b1, mut b2) = self.bary(cx, cy);
+        // A gutter point lies at most one texel out, less than a side (at least 4 texels):
+        // a few folds bring it in.
+        for _ in 0..4 {
+            b1 = b1.abs();
+            b2 = b2.abs();
+            if b1 + b2 > 1.0 {
+                (b1, b2) = (1.0 - b2, 1.0 - b1);
+            } else {
+                break;
+            }
+        }
+        (b1.clamp(0.0, 1.0), b2.clamp(0.0, 1.0))
+    }
+
     /// The atlas uv (top-left origin, as bitmaps read it) of the triangle's corners.
     pub fn corner_uvs(&self, width: u32, height: u32) -> [[f64; 2]; 3] {
         let (x, y, s, g) = (
@@ -285,6 +305,31 @@ mod tests {
                 _ => p,
             };
             assert!((back - p).length() < 1e-9, "{k:?}: {back} vs {p}");
+        }
+    }
+
+    #[test]
+    fn gutter_points_mirror_into_their_triangle() {
+        let c = Chart {
+            x: 3,
+            y: 5,
+            size: 8,
+        };
+        // Inside: unchanged.
+        assert_eq!(c.bary_inside(3.0, 2.0), c.bary(3.0, 2.0));
+        // Past the legs (b1 < 0, b2 < 0) and the hypotenuse, and in a corner.
+        let near =
+            |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12;
+        assert!(near(c.bary_inside(0.5, 3.0), c.bary(1.5, 3.0)));
+        assert!(near(c.bary_inside(3.0, 0.5), c.bary(3.0, 1.5)));
+        assert!(near(c.bary_inside(6.0, 5.0), c.bary(5.0, 4.0)));
+        assert!(near(c.bary_inside(0.5, 0.5), c.bary(1.5, 1.5)));
+        for (x, y) in [(0.0, 10.0), (10.0, 0.0), (9.5, 9.5), (0.2, 9.9)] {
+            let (b1, b2) = c.bary_inside(x, y);
+            assert!(
+                b1 >= 0.0 && b2 >= 0.0 && b1 + b2 <= 1.0 + 1e-12,
+                "{x} {y}: {b1} {b2}"
+            );
         }
     }
 
