@@ -111,6 +111,7 @@ pub fn apply(scene: &mut Scene, text: &str, path: &Path) -> Result<Vec<String>> 
                         sample_emitters: true,
                         spectral_extinction: true,
                         phase: crate::ir::Phase::Isotropic,
+                        emission: None,
                         id: Some(format!("{id}-absorption")),
                         span: at.clone(),
                     }));

@@ -18,6 +18,7 @@
 //! files, which the caller writes with the XML as one transaction; spektral reads the
 //! written XML, bitmaps and atlases back like Mitsuba.
 
+pub mod density;
 pub mod encode;
 pub mod eval;
 pub mod surface;

@@ -64,6 +64,8 @@ pub fn cmd_convert(
         return Ok(());
     }
     spektral::resolve_projector_fovs(&mut scene)?;
+    // Media densities have no Mitsuba plugin: always baked into grid volumes.
+    let media = spektral::bake::density::bake_media(&mut scene, output)?;
     let baked = if bake {
         let t0 = std::time::Instant::now();
         let b = spektral::bake::bake(&mut scene, output, &Default::default())?;
@@ -87,7 +89,11 @@ pub fn cmd_convert(
     for note in baked.notes.iter().chain(&emitted.notes) {
         eprintln!("note: {note}");
     }
+    for note in &media.notes {
+        eprintln!("note: {note}");
+    }
     emitted.files.extend(baked.files);
+    emitted.files.extend(media.files);
     emitted
         .write_checked(output, &inputs)
         .map_err(spektral::files::output_failed)?;

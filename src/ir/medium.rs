@@ -24,6 +24,10 @@ pub struct Medium {
     /// the same at every wavelength (the hero's), which Mitsuba's integrators exploit.
     pub spectral_extinction: bool,
     pub phase: Phase,
+    /// Light the medium adds per unit length (POV-Ray's media `emission`; Mitsuba 3.9.1
+    /// has no emitting media), RGB relative to D65 as an emitter's: a constant, or a
+    /// `Density` volume.
+    pub emission: Option<Volume>,
     /// The `id` it was defined with, for writers and `info`.
     pub id: Option<String>,
     pub span: Span,
@@ -62,6 +66,9 @@ pub enum Volume {
     },
     /// Mitsuba's `gridvolume`.
     Grid(Box<GridVolume>),
+    /// POV-Ray's `density` blocks: a value times densities evaluated at the point, filling
+    /// all space (the shape that holds the medium bounds it).
+    Density(Box<super::density::DensityVolume>),
 }
 
 impl Volume {
@@ -69,7 +76,7 @@ impl Volume {
     pub fn plugin_name(&self) -> &'static str {
         match self {
             Volume::Value(_) | Volume::Const { .. } => "constvolume",
-            Volume::Grid(_) => "gridvolume",
+            Volume::Grid(_) | Volume::Density(_) => "gridvolume",
         }
     }
 }

@@ -6,6 +6,7 @@
 //! Every node that can be wrong at bind time carries the `Span` it came from.
 
 pub mod csg;
+pub mod density;
 pub mod fog;
 pub mod fov;
 pub mod hair;
@@ -19,6 +20,7 @@ pub use fog::{Fog, FogKind, FogTurbulence};
 pub use fov::{Fov, FovAxis};
 pub use hair::{Hair, HairAbsorption};
 pub use implicit::{BlobComponent, Clip, ClipKind, Implicit, ImplicitSurface, JuliaFractal};
+pub use density::DensityVolume;
 pub use medium::{GridVolume, GridWrap, Medium, MediumKind, Phase, ShapeMedia, Volume};
 
 use crate::diag::Span;

@@ -64,7 +64,7 @@ macro_rules! walkers {
                     Volume::Value(value) | Volume::Const { value, .. } => {
                         $spectrum(value, role, f)
                     }
-                    Volume::Grid(_) => {}
+                    Volume::Grid(_) | Volume::Density(_) => {}
                 },
                 Texture::Pattern { map, .. } => {
                     for (_, entry) in map {

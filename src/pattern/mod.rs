@@ -14,6 +14,7 @@ pub mod function;
 mod internal;
 pub mod noise;
 pub mod normal;
+pub mod shapes;
 
 use glam::DVec3;
 use noise::Fbm;
@@ -62,6 +63,14 @@ pub enum Kind {
     Ripples,
     /// As ripples, each centre with its own frequency and weight.
     Waves,
+    /// 1 − |p|, 0 beyond 1 (`shapes.rs`, as the next three).
+    Spherical,
+    /// 1 − max(|x|, |y|, |z|), 0 beyond 1.
+    Boxed,
+    /// 1 − the distance from the y axis, 0 beyond 1.
+    Cylindrical,
+    /// 1 − |y|, 0 beyond 1.
+    Planar,
     /// POV-Ray's `function { … }` pattern: a user function's value at the point (wrapped
     /// into [0, 1) as other continuous patterns are: POV-Ray's function { x } repeats its
     /// colour map once per unit).
@@ -154,6 +163,10 @@ impl Pattern {
             Kind::Agate { .. } => "agate",
             Kind::Ripples => "ripples",
             Kind::Waves => "waves",
+            Kind::Spherical => "spherical",
+            Kind::Boxed => "boxed",
+            Kind::Cylindrical => "cylindrical",
+            Kind::Planar => "planar",
             Kind::Function(_) => "function",
             Kind::Pigment(_) => "pigment_pattern",
         }
@@ -237,6 +250,10 @@ impl Pattern {
                 s * s
             }
             Kind::Bozo => noise::noise(p),
+            Kind::Spherical => shapes::spherical(p),
+            Kind::Boxed => shapes::boxed(p),
+            Kind::Cylindrical => shapes::cylindrical(p),
+            Kind::Planar => shapes::planar(p),
             Kind::Pigment(c) => colour::Channel::Gray.of(c.at(p)),
             Kind::Function(f) => {
                 let v = f.at(p);

@@ -30,6 +30,7 @@
 use super::bsdf::null::{is_pass_through, null_transmission};
 use super::bsdf::{BsdfModel, ShadingPoint};
 use super::emitter::EmitterSample;
+use super::medium::emission::emitted;
 use super::medium::{Coefficients, Medium};
 use super::path::power_heuristic;
 use super::world::{ShapeMedia, World};
@@ -418,6 +419,15 @@ pub fn li(
     while depth < settings.max_depth {
         // POV-Ray's fog is applied after the media, in front of them (as POV-Ray does).
         let fog_from = (all_delta && !world.fogs.is_empty()).then(|| (ray, thr.value(wl)));
+        // An emitting medium's light along the segment (its own estimate: the scattering
+        // sampled below estimates the rest of the segment's integral).
+        if let Some(m) = medium
+            .map(|mi| &world.media[mi as usize])
+            .filter(|m| m.emission.is_some() && !(depth == 0 && settings.hide_emitters))
+        {
+            let t_end = world.accel.intersect(&ray).map_or(ray.tmax, |h| h.t);
+            result += thr.value(wl) * emitted(m, ray.o, ray.d, t_end, wl, rng);
+        }
         // ---------------- The medium the ray travels in, and the surface it reaches.
         let (hit, scatter) = match medium.map(|mi| &world.media[mi as usize]) {
             None => (world.accel.intersect(&ray), None),
@@ -638,6 +648,7 @@ mod tests {
             spectral: true,
             sample_emitters: true,
             phase: PhaseFunction::Isotropic,
+            emission: None,
             description: String::new(),
         }
     }
@@ -715,6 +726,7 @@ mod tests {
             spectral: true,
             sample_emitters: true,
             phase: PhaseFunction::Isotropic,
+            emission: None,
             description: String::new(),
         };
         let wl = Wavelengths::sample_visible(0.77);

@@ -72,6 +72,7 @@ fn read(props: &Props, site: &Site, kind: MediumKind) -> Result<Medium> {
         sample_emitters,
         spectral_extinction,
         phase,
+        emission: None,
         id: site.node.attr_value("id").map(str::to_string),
         span: site.node.span.clone(),
     })
@@ -181,6 +182,11 @@ impl Writer<'_> {
             m.kind.plugin_name(),
             super::write::esc(id)
         ));
+        if m.emission.is_some() {
+            self.notes.push(format!(
+                "{span}: Mitsuba 3.9.1 has no emitting media: the emission of medium `{id}` is dropped"
+            ));
+        }
         self.volume("sigma_t", &m.sigma_t, span)?;
         self.volume("albedo", &m.albedo, span)?;
         self.float("scale", m.scale, span, "the medium's scale")?;

@@ -152,6 +152,14 @@ impl Writer<'_> {
                 }
                 self.close("volume");
             }
+            Volume::Density(d) => {
+                // `convert` bakes these into grids first (bake/density.rs).
+                return Err(crate::diag::Diagnostic::at(
+                    &d.span,
+                    "a POV-Ray media density has no Mitsuba plugin unless baked into a gridvolume",
+                )
+                .with_hint("spektral convert bakes it; to_mitsuba_xml alone does not"));
+            }
         }
         Ok(())
     }

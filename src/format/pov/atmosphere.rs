@@ -1,12 +1,12 @@
-//! `media` → homogeneous IR media, and `sky_sphere` (`fog` is `fog.rs`).
+//! `media` → IR media, and `sky_sphere` (`fog` is `fog.rs`).
 //!
 //! - **media** (in an `interior`, or at the top level for the atmosphere): σa = absorption,
 //!   σs = the scattering colour, σt = σa + extinction·σs, albedo σs/σt. Scattering type 1 is
 //!   isotropic, 4 Rayleigh, 5 Henyey–Greenstein with the eccentricity; the Mie types 2 and 3
-//!   are approximated by Henyey–Greenstein (g 0.2 and 0.6, with a warning). A `density`
-//!   pattern is refused (a located error: the medium would be drawn uniform); `emission` is an error where it
-//!   outweighs the medium's extinction (the medium would be left out in all but name), and
-//!   left out with a warning where it is fainter;
+//!   are approximated by Henyey–Greenstein (g 0.2 and 0.6, with a warning). `emission` is
+//!   light added per unit length (attenuated by the medium in front of it, as POV-Ray
+//!   integrates it). `density` blocks (`media_density.rs`) make the medium heterogeneous:
+//!   their product scales σt and the emission at each point (the albedo stays);
 //!   sampling settings (`method`, `intervals`, `samples`, ...) mean nothing to a path tracer.
 
 use super::ast::*;
@@ -27,6 +27,7 @@ fn homogeneous(sigma_t: [f64; 3], albedo: [f64; 3], phase: ir::Phase, span: Span
         sample_emitters: true,
         spectral_extinction: true,
         phase,
+        emission: None,
         id: None,
         span,
     }
@@ -39,7 +40,7 @@ impl<'o> Lowerer<'o> {
             let ExprKind::Ident(n) = &e.kind else {
                 return Err(self.err(ctx, e.pos, "expected a declared media"));
             };
-            let m = match self.lookup(n) {
+            let mut m = match self.lookup(n) {
                 Some(Value::Media(m)) => (**m).clone(),
                 Some(Value::Failed(d)) => return Err((**d).clone()),
                 Some(v) => {
@@ -57,6 +58,13 @@ impl<'o> Lowerer<'o> {
                     format!("the changes to the declared media `{n}` are left out"),
                 );
             }
+            for p in &b.props {
+                if TRANSFORM_NAMES.contains(&p.name.as_str()) {
+                    if let Some(t) = self.transform_prop(ctx, p)? {
+                        super::media_density::move_medium(&mut m, t);
+                    }
+                }
+            }
             return Ok(m);
         }
         let mut absorption = [0.0; 3];
@@ -64,12 +72,17 @@ impl<'o> Lowerer<'o> {
         let mut extinction = 1.0;
         let mut phase = ir::Phase::Isotropic;
         let mut emission = None;
+        let mut densities = Vec::new();
+        let mut tf = glam::DMat4::IDENTITY;
         for p in &b.props {
             let pspan = self.span(ctx, p.pos);
             match (p.name.as_str(), &p.value) {
                 ("absorption", PropValue::Expr(e)) => absorption = self.colour3(ctx, e)?,
                 ("emission", PropValue::Expr(e)) => {
                     let c = self.colour3(ctx, e)?;
+                    if c.iter().any(|v| *v < 0.0 || !v.is_finite()) {
+                        return Err(self.err(ctx, e.pos, "media emission must be non-negative"));
+                    }
                     if c.iter().any(|&v| v != 0.0) {
                         emission = Some((c, p.pos));
                     }
@@ -112,12 +125,12 @@ impl<'o> Lowerer<'o> {
                         }
                     };
                 }
-                ("density", PropValue::Noted) => self.unsupported(
-                    ctx,
-                    "density",
-                    p.pos,
-                    "a media's density pattern: spektral's POV media are homogeneous; remove the density block for a uniform medium",
-                )?,
+                ("density", PropValue::Block(db)) => densities.push(self.density(ctx, db)?),
+                (name, PropValue::Expr(_)) if TRANSFORM_NAMES.contains(&name) => {
+                    if let Some(t) = self.transform_prop(ctx, p)? {
+                        tf = t * tf;
+                    }
+                }
                 (_, PropValue::Expr(e)) => {
                     self.eval(ctx, e)?;
                 }
@@ -133,22 +146,6 @@ impl<'o> Lowerer<'o> {
             return Err(self.err(ctx, b.pos, "media coefficients must be non-negative"));
         }
         let sigma_t = [0, 1, 2].map(|k| absorption[k] + extinction * scattering[k]);
-        if let Some((c, pos)) = emission {
-            // A medium that mostly glows would be left out in all but name: an error. A
-            // faint glow in an absorbing or scattering medium is left out with a warning.
-            let max3 = |v: [f64; 3]| v[0].max(v[1]).max(v[2]);
-            if max3(c) >= max3(sigma_t) {
-                return Err(self
-                    .err(ctx, pos, "`emission` in media is not supported (spektral's media absorb and scatter, they do not glow), and this medium's emission outweighs its absorption and scattering")
-                    .with_hint("give the glow to a surface (finish { emission … }), or leave the media out"));
-            }
-            let pspan = self.span(ctx, pos);
-            self.warn(
-                &pspan,
-                "media emission is left out (the IR's media do not emit)",
-            );
-            self.light_left_out(&pspan, "`emission` in media");
-        }
         let albedo = [0, 1, 2].map(|k| {
             if sigma_t[k] > 0.0 {
                 (scattering[k] / sigma_t[k]).min(1.0)
@@ -156,7 +153,31 @@ impl<'o> Lowerer<'o> {
                 0.0
             }
         });
-        Ok(homogeneous(sigma_t, albedo, phase, span))
+        let emission = emission.map(|(c, _)| c);
+        // σt as an RGB in [0, 1] (upsampled as a reflectance is) times `scale`.
+        let big = sigma_t[0].max(sigma_t[1]).max(sigma_t[2]);
+        let scale = if big > 1.0 { big } else { 1.0 };
+        if densities.is_empty() {
+            let mut m = homogeneous(sigma_t.map(|v| v / scale), albedo, phase, span);
+            m.scale = scale;
+            m.emission = emission.map(|c| ir::Volume::Value(ir::SpectrumDesc::Rgb(c)));
+            return Ok(m);
+        }
+        let densities: Vec<ir::SpectrumDesc> =
+            densities.iter().map(|d| self.density_desc(d, tf)).collect();
+        let density = |value: [f64; 3]| {
+            ir::Volume::Density(Box::new(ir::DensityVolume {
+                value: ir::SpectrumDesc::Rgb(value),
+                densities: densities.clone(),
+                span: span.clone(),
+            }))
+        };
+        let mut m = homogeneous(sigma_t, albedo, phase, span.clone());
+        m.kind = ir::MediumKind::Heterogeneous;
+        m.sigma_t = density(sigma_t.map(|v| v / scale));
+        m.scale = scale;
+        m.emission = emission.map(density);
+        Ok(m)
     }
 }
 

@@ -111,7 +111,9 @@ impl Lowerer<'_> {
     ) -> Result<Option<ir::CsgNode>> {
         let tf = parent * obj.transform;
         let tex = obj.texture.as_ref().or(tex);
-        let int = obj.interior.as_ref().or(int);
+        // Media densities placed in POV's world (an inherited interior already is).
+        let own_int = obj.interior.as_ref().map(|i| i.placed(parent));
+        let int = own_int.as_ref().or(int);
         if DMat3::from_mat4(tf).determinant().abs() < 1e-300 {
             return Err(Diagnostic::at(
                 &obj.span,

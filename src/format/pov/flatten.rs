@@ -166,7 +166,9 @@ impl<'o> Lowerer<'o> {
         }
         let tf = parent * obj.transform;
         let tex = obj.texture.as_ref().or(tex);
-        let int = obj.interior.as_ref().or(int);
+        // Media densities placed in POV's world (an inherited interior already is).
+        let own_int = obj.interior.as_ref().map(|i| i.placed(parent));
+        let int = own_int.as_ref().or(int);
         let det = DMat3::from_mat4(tf).determinant();
         if det.abs() < 1e-300 {
             return Err(Diagnostic::at(

@@ -130,6 +130,7 @@
 
 pub mod ast;
 mod atmosphere;
+mod media_density;
 mod bicubic;
 mod blob;
 mod budget;

@@ -946,6 +946,9 @@ impl<'o> Lowerer<'o> {
                 if let Some(tx) = obj.interior_texture.as_mut() {
                     tx.transform(t);
                 }
+                if let Some(it) = obj.interior.as_mut() {
+                    it.transform(t);
+                }
                 continue;
             }
             let is_light = matches!(obj.kind, ObjKind::Light(_));

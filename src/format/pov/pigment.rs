@@ -251,7 +251,7 @@ impl<'o> Lowerer<'o> {
                 }
                 (_, PropValue::Unsupported) => self.unsupported(ctx, &prop.name, prop.pos, "")?,
                 (_, PropValue::Noted) => {}
-                ("color_map" | "colour_map" | "pigment_map", PropValue::Map(m)) => {
+                ("color_map" | "colour_map" | "pigment_map" | "density_map", PropValue::Map(m)) => {
                     let mut entries = Vec::with_capacity(m.len());
                     for (v, eb) in m {
                         let pig = if eb.keyword == "color" {
@@ -348,7 +348,7 @@ impl<'o> Lowerer<'o> {
             let c = p.colour;
             self.warn(
                 &span,
-                format!("pigment pattern `{name}` is rendered as its average colour <{:.3}, {:.3}, {:.3}> (spektral evaluates checker, hexagon, brick, gradient, radial, onion, leopard, bozo, spotted, bumps, dents, granite, wrinkles, marble, wood, agate, ripples and waves)", c[0], c[1], c[2]),
+                format!("pigment pattern `{name}` is rendered as its average colour <{:.3}, {:.3}, {:.3}> (spektral evaluates checker, hexagon, brick, gradient, radial, onion, leopard, bozo, spotted, bumps, dents, granite, wrinkles, marble, wood, agate, ripples, waves, spherical, boxed, cylindrical and planar)", c[0], c[1], c[2]),
             );
             return Ok(p);
         }
@@ -517,6 +517,10 @@ impl<'o> Lowerer<'o> {
             "ripples" => Kind::Ripples,
             "waves" => Kind::Waves,
             "hexagon" => Kind::Hexagon,
+            "spherical" => Kind::Spherical,
+            "boxed" => Kind::Boxed,
+            "cylindrical" => Kind::Cylindrical,
+            "planar" => Kind::Planar,
             "brick" => Kind::Brick {
                 size: glam::DVec3::new(8.0, 3.0, 4.5),
                 mortar: 0.5,

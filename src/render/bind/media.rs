@@ -14,7 +14,9 @@ use crate::ir;
 use crate::ir::resolve::Role;
 use crate::render::medium::grid::{Grid, GridData, Wrap};
 use crate::render::medium::phase::{PhaseFunction, Tabulated};
+use crate::render::medium::density::DensityField;
 use crate::render::medium::{Field, Medium};
+use crate::render::texture::Tex;
 use crate::render::world::ShapeMedia;
 use crate::spectral::{Spectrum, rgb_table};
 use glam::{DMat4, DVec3, Vec3};
@@ -98,13 +100,20 @@ fn bind_medium(m: &ir::Medium, recentre: DMat4, cx: &mut Cx) -> Result<Medium> {
             ", no emitter sampling"
         }
     );
+    // POV-Ray's densities fill all space: the shape holding the medium bounds it.
+    let unbounded = homogeneous || matches!(m.sigma_t, ir::Volume::Density(_));
+    let emission = match &m.emission {
+        Some(v) => Some(bind_emission(v, &m.span, cx)?),
+        None => None,
+    };
     Ok(Medium {
         homogeneous,
         sigma_t,
         albedo,
         scale,
         majorant: if homogeneous { 0.0 } else { scale * sigma_max },
-        bounds: if homogeneous { None } else { Some(bounds) },
+        bounds: if unbounded { None } else { Some(bounds) },
+        emission,
         spectral: m.spectral_extinction,
         sample_emitters: m.sample_emitters,
         phase,
@@ -176,6 +185,75 @@ fn bind_volume(
             let (grid, to_world) = bind_grid(g, recentre)?;
             let max = grid.max;
             (Field::Grid(Arc::new(grid)), max, unit_cube_bounds(to_world))
+        }
+        ir::Volume::Density(d) => {
+            let f = bind_density(d, Role::Reflectance, cx)?;
+            let max = f.max();
+            (Field::Density(Arc::new(f)), max, unit_cube_bounds(recentre))
+        }
+    })
+}
+
+/// POV-Ray's densities: the value as `role` says, each density as a texture whose
+/// entries are unbounded RGB (a density may exceed 1).
+fn bind_density(d: &ir::DensityVolume, role: Role, cx: &mut Cx) -> Result<DensityField> {
+    let value = bind_spectrum(&d.value, role, &d.span, cx)?;
+    let mut densities = Vec::with_capacity(d.densities.len());
+    for desc in &d.densities {
+        densities.push(density_tex(desc, &d.span, cx)?);
+    }
+    Ok(DensityField { value, densities })
+}
+
+fn density_tex(desc: &ir::SpectrumDesc, span: &Span, cx: &mut Cx) -> Result<Tex> {
+    Ok(match desc {
+        ir::SpectrumDesc::Texture(t) => match &**t {
+            ir::Texture::Pattern {
+                pattern,
+                to_pattern,
+                map,
+                span,
+                ..
+            } => {
+                let mut entries = Vec::with_capacity(map.len());
+                for (_, e) in map {
+                    entries.push(density_tex(e, span, cx)?);
+                }
+                super::textures::bind_pattern(pattern, to_pattern, map, entries, cx)
+            }
+            other => {
+                return Err(Diagnostic::at(
+                    other.span(),
+                    "a media density is a colour or a pattern of colours",
+                ));
+            }
+        },
+        ir::SpectrumDesc::Rgb(c) => Tex::Uniform(unbounded_rgb(*c, span, cx)?),
+        other => Tex::Uniform(bind_spectrum(other, Role::Reflectance, span, cx)?),
+    })
+}
+
+/// An RGB that may exceed 1: s = max(rgb), the reflectance of rgb/s, times s (grey stays
+/// flat; an RGB within [0, 1] is the reflectance itself).
+fn unbounded_rgb(c: [f64; 3], span: &Span, cx: &mut Cx) -> Result<Spectrum> {
+    let c = c.map(|v| v.max(0.0));
+    let s = c[0].max(c[1]).max(c[2]);
+    if s <= 1.0 {
+        return bind_spectrum(&ir::SpectrumDesc::Rgb(c), Role::Reflectance, span, cx);
+    }
+    let unit = ir::SpectrumDesc::Rgb(c.map(|v| v / s));
+    Ok(bind_spectrum(&unit, Role::Reflectance, span, cx)?.scaled(s as f32))
+}
+
+/// A medium's emission: RGB relative to D65 (as an emitter's), constant or by densities.
+fn bind_emission(v: &ir::Volume, span: &Span, cx: &mut Cx) -> Result<Field> {
+    Ok(match v {
+        ir::Volume::Density(d) => Field::Density(Arc::new(bind_density(d, Role::Emission, cx)?)),
+        ir::Volume::Value(d) | ir::Volume::Const { value: d, .. } => {
+            Field::Constant(bind_spectrum(d, Role::Emission, span, cx)?)
+        }
+        ir::Volume::Grid(g) => {
+            return Err(Diagnostic::at(&g.span, "an emission grid is not supported"));
         }
     })
 }

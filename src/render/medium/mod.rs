@@ -4,6 +4,8 @@
 //! (`render/volpath.rs`) samples and weights the events; this module answers what the
 //! medium is where.
 
+pub mod density;
+pub mod emission;
 pub mod grid;
 pub mod phase;
 
@@ -19,6 +21,8 @@ pub enum Field {
     /// The same spectrum everywhere.
     Constant(Spectrum),
     Grid(Arc<Grid>),
+    /// POV-Ray's media densities: a value times density patterns at the point.
+    Density(Arc<density::DensityField>),
 }
 
 impl Field {
@@ -27,6 +31,7 @@ impl Field {
         match self {
             Field::Constant(s) => s.eval(wl),
             Field::Grid(g) => g.eval(p, wl),
+            Field::Density(d) => d.eval(p, wl),
         }
     }
 
@@ -36,6 +41,13 @@ impl Field {
         match self {
             Field::Constant(s) => s.is_constant().unwrap_or_else(|| s.eval_at(550.0)),
             Field::Grid(g) => g.eval_1(p),
+            Field::Density(d) => {
+                let wl = Wavelengths {
+                    lambda: [550.0; crate::spectral::N_WAVELENGTHS],
+                    pdf: [1.0; crate::spectral::N_WAVELENGTHS],
+                };
+                d.eval(p, &wl).0[0]
+            }
         }
     }
 }
@@ -59,6 +71,8 @@ pub struct Medium {
     pub spectral: bool,
     pub sample_emitters: bool,
     pub phase: PhaseFunction,
+    /// Radiance emitted per unit length (POV-Ray's media emission), if any.
+    pub emission: Option<Field>,
     /// For `info` and notes: the plugin and what its volumes are.
     pub description: String,
 }
@@ -133,6 +147,7 @@ mod tests {
             spectral: true,
             sample_emitters: true,
             phase: PhaseFunction::Isotropic,
+            emission: None,
             description: String::new(),
         }
     }

@@ -630,6 +630,7 @@ impl Interp {
                 "finish" => Some(("finish", finish)),
                 "interior" => Some(("interior", interior)),
                 "media" => Some(("media", media)),
+                "density" => Some(("density", density)),
                 "material" => Some(("material", material)),
                 "transform" => Some(("transform", transform)),
                 "camera" => Some(("camera", super::object::camera)),
@@ -661,6 +662,8 @@ impl Interp {
                 "finish" => DeclValue::Finish(b),
                 "interior" => DeclValue::Interior(b),
                 "media" => DeclValue::Media(b),
+                // A density is read as a pigment is (a pattern and its colours).
+                "density" => DeclValue::Pigment(b),
                 "material" => DeclValue::Material(b),
                 "transform" => DeclValue::Transform(b),
                 "sky_sphere" => DeclValue::SkySphere(b),
@@ -683,7 +686,7 @@ impl Interp {
                 return Ok(Val::Map(Rc::new(m)));
             }
             "pigment_map" | "normal_map" | "texture_map" | "slope_map" | "density_map"
-            | "density" | "fog" | "rainbow" | "spline" | "photons" | "light_group"
+            | "fog" | "rainbow" | "spline" | "photons" | "light_group"
             | "material_map" | "interior_texture" => {
                 // Kinds that only unsupported constructs use: kept by name, an error where used.
                 self.next()?;
@@ -1089,6 +1092,16 @@ pub fn pigment(s: &mut Interp, pos: Pos) -> Result<Block> {
     s.block("pigment", pos, Base::Expr, &pigment_props(), true)
 }
 
+/// `density { [Declared] pattern [color_map | density_map] modifiers }` in `media`: a
+/// pigment's body (`format::pov::media_density` reads it), its `density_map` entries
+/// density bodies as a pigment_map's are pigment bodies.
+pub fn density(s: &mut Interp, pos: Pos) -> Result<Block> {
+    let mut props = pigment_props();
+    props.push(("density_map", Arg::BodyMap("pigment")));
+    props.push(("density_file", Arg::Unsupported));
+    s.block("density", pos, Base::Expr, &props, true)
+}
+
 /// `normal { [Declared] pattern [bump_size] modifiers }` (`format::pov::normal` reads it).
 pub fn normal(s: &mut Interp, pos: Pos) -> Result<Block> {
     s.block("normal", pos, Base::Ident, &normal_props(), true)
@@ -1269,7 +1282,7 @@ pub fn media(s: &mut Interp, pos: Pos) -> Result<Block> {
             ("absorption", Arg::Expr),
             ("emission", Arg::Expr),
             ("scattering", Arg::Sub(scattering)),
-            ("density", Arg::Noted),
+            ("density", Arg::Sub(density)),
             ("method", Arg::Expr),
             ("intervals", Arg::Expr),
             ("samples", Arg::List),
