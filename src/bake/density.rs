@@ -82,7 +82,12 @@ fn bake_one(
     let value = match &d.value {
         SpectrumDesc::Rgb(c) => *c,
         SpectrumDesc::Uniform(v) => [*v; 3],
-        _ => return Err(Diagnostic::at(&d.span, "a media density's σt must be RGB to bake")),
+        _ => {
+            return Err(Diagnostic::at(
+                &d.span,
+                "a media density's σt must be RGB to bake",
+            ));
+        }
     };
     if d.density_rgb(lo).is_none() {
         return Err(Diagnostic::at(
@@ -141,9 +146,13 @@ fn bake_one(
         max_value: None,
         span: d.span.clone(),
     }));
-    let mb = bytes.len() as f64 / (1 << 20) as f64;
+    let size = if bytes.len() < 1 << 20 {
+        format!("{:.1} KB", bytes.len() as f64 / 1024.0)
+    } else {
+        format!("{:.1} MB", bytes.len() as f64 / (1 << 20) as f64)
+    };
     let note = format!(
-        "the media density is baked into a {}×{}×{} gridvolume ({} channel{}, voxel {:.3} × {:.3} × {:.3} units, smallest feature {:.3}; {mb:.1} MB)",
+        "the media density is baked into a {}×{}×{} gridvolume ({} channel{}, voxel {:.3} × {:.3} × {:.3} units, smallest feature {:.3}; {size} in Mitsuba)",
         dims[0],
         dims[1],
         dims[2],
@@ -191,12 +200,14 @@ fn feature_size(desc: &SpectrumDesc) -> f64 {
     };
     use crate::pattern::Kind;
     let own = match pattern.kind {
-        Kind::Spherical | Kind::Boxed | Kind::Cylindrical | Kind::Planar | Kind::Gradient(_) => {
-            1.0
-        }
+        Kind::Spherical | Kind::Boxed | Kind::Cylindrical | Kind::Planar | Kind::Gradient(_) => 1.0,
         _ => 0.25,
     } / pattern.frequency.abs().max(1.0)
-        / if pattern.turbulence.is_some() { 2.0 } else { 1.0 };
+        / if pattern.turbulence.is_some() {
+            2.0
+        } else {
+            1.0
+        };
     // World → pattern space stretches by at most its largest column norm (over √3).
     let lin = DMat3::from_mat4(*to_pattern);
     let stretch = [lin.x_axis, lin.y_axis, lin.z_axis]
@@ -204,7 +215,11 @@ fn feature_size(desc: &SpectrumDesc) -> f64 {
         .map(|c| c.length())
         .fold(0.0, f64::max)
         * 3f64.sqrt();
-    let mine = if stretch > 0.0 { own / stretch } else { f64::INFINITY };
+    let mine = if stretch > 0.0 {
+        own / stretch
+    } else {
+        f64::INFINITY
+    };
     map.iter()
         .map(|(_, e)| feature_size(e))
         .fold(mine, f64::min)

@@ -16,11 +16,11 @@ pub mod resolve;
 pub mod visit;
 
 pub use csg::{CsgNode, CsgOp, CsgPiece, CsgRegion, Solid, SolidKind};
+pub use density::DensityVolume;
 pub use fog::{Fog, FogKind, FogTurbulence};
 pub use fov::{Fov, FovAxis};
 pub use hair::{Hair, HairAbsorption};
 pub use implicit::{BlobComponent, Clip, ClipKind, Implicit, ImplicitSurface, JuliaFractal};
-pub use density::DensityVolume;
 pub use medium::{GridVolume, GridWrap, Medium, MediumKind, Phase, ShapeMedia, Volume};
 
 use crate::diag::Span;

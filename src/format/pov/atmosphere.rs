@@ -114,7 +114,11 @@ impl<'o> Lowerer<'o> {
                         4 => ir::Phase::Rayleigh,
                         5 => {
                             if !(g > -1.0 && g < 1.0) {
-                                return Err(self.err(ctx, s.pos, format!("eccentricity must lie between -1 and 1, found {g}")));
+                                return Err(self.err(
+                                    ctx,
+                                    s.pos,
+                                    format!("eccentricity must lie between -1 and 1, found {g}"),
+                                ));
                             }
                             ir::Phase::HenyeyGreenstein { g }
                         }

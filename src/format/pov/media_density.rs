@@ -33,10 +33,7 @@ impl<'o> Lowerer<'o> {
     /// media's own, applied after the block's).
     pub(super) fn density(&mut self, ctx: &Ctx, b: &Block) -> Result<Pig> {
         let mut pig = self.pigment(ctx, b, None)?;
-        let own_pattern = b
-            .props
-            .iter()
-            .any(|p| super::grammar::is_pattern(&p.name));
+        let own_pattern = b.props.iter().any(|p| super::grammar::is_pattern(&p.name));
         if let Some(pp) = pig.pattern.as_mut() {
             if own_pattern && !has_map(b) && !pp.pattern.is_discrete() {
                 let grey = |v: f64| Pig {

@@ -130,7 +130,6 @@
 
 pub mod ast;
 mod atmosphere;
-mod media_density;
 mod bicubic;
 mod blob;
 mod budget;
@@ -153,6 +152,7 @@ mod layers;
 pub mod lex;
 mod light;
 mod material;
+mod media_density;
 mod normal;
 mod object;
 mod pigment;

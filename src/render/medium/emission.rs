@@ -95,7 +95,11 @@ fn closed_form(eps: SampledSpectrum, sigma: SampledSpectrum, len: f32) -> Sample
         out.0[k] = if x.is_nan() || e == 0.0 {
             0.0
         } else if x < 1e-4 {
-            if len.is_finite() { e * len * (1.0 - 0.5 * x) } else { 0.0 }
+            if len.is_finite() {
+                e * len * (1.0 - 0.5 * x)
+            } else {
+                0.0
+            }
         } else {
             e * (-(-x).exp_m1()) / s
         };
@@ -118,6 +122,9 @@ mod tests {
         assert!((b.0[1] - 0.5).abs() < 1e-6);
         let c = closed_form(e, SampledSpectrum::splat(0.5), 2.0);
         assert!((c.0[2] - 2.0 * (1.0 - (-1.0f32).exp()) / 0.5).abs() < 1e-5);
-        assert_eq!(closed_form(e, SampledSpectrum::ZERO, f32::INFINITY).0[0], 0.0);
+        assert_eq!(
+            closed_form(e, SampledSpectrum::ZERO, f32::INFINITY).0[0],
+            0.0
+        );
     }
 }

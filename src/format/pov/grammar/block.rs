@@ -685,9 +685,9 @@ impl Interp {
                 let m = self.color_map(p)?;
                 return Ok(Val::Map(Rc::new(m)));
             }
-            "pigment_map" | "normal_map" | "texture_map" | "slope_map" | "density_map"
-            | "fog" | "rainbow" | "spline" | "photons" | "light_group"
-            | "material_map" | "interior_texture" => {
+            "pigment_map" | "normal_map" | "texture_map" | "slope_map" | "density_map" | "fog"
+            | "rainbow" | "spline" | "photons" | "light_group" | "material_map"
+            | "interior_texture" => {
                 // Kinds that only unsupported constructs use: kept by name, an error where used.
                 self.next()?;
                 let kind: &'static str = KIND_NAMES
