@@ -162,6 +162,8 @@ fn normalise_volume(v: &mut spektral::ir::Volume) {
                 .canonicalize()
                 .unwrap_or_else(|e| panic!("{}: {e}", g.path.display()));
         }
+        // POV-Ray's densities: never in a Mitsuba scene.
+        Volume::Density(d) => d.span = Span::synthetic("-"),
     }
 }
 

@@ -2,7 +2,8 @@
 //! comparisons with POV-Ray's renders are `sky_sphere_matches_povray`,
 //! `declared_sky_sphere_matches_povray` and `normals_match_povray` in tests/pov_crosscheck.rs):
 //! a declared sky_sphere, `background`, an object's `normal` over `#default`'s texture, and
-//! the located errors for media emission and for a scene whose only light was left out.
+//! media emission kept on its medium, and the located error for a scene whose only light was
+//! left out.
 
 use spektral::ir::{Bsdf, Emitter, Scene, SpectrumDesc};
 use std::path::PathBuf;
@@ -119,40 +120,53 @@ fn an_objects_normal_keeps_the_default_pigment() {
     assert_ne!(from_default, black);
 }
 
+/// The emission of an interior's medium (written there or declared).
+fn medium_emission(s: &Scene) -> Option<spektral::ir::Volume> {
+    s.shapes[0]
+        .media
+        .interior
+        .as_ref()
+        .and_then(|m| m.emission.clone())
+}
+
 #[test]
-fn media_emission_that_is_the_medium_is_a_located_error() {
-    let scene = format!(
-        "{CAMERA}light_source {{ <2, 3, -4> color rgb 1 }}\n\
-         box {{ -1, 1 pigment {{ rgbt 1 }} hollow\n  interior {{ media {{ emission 0.5 absorption 0.1 }} }} }}\n"
+fn media_emission_is_kept_on_the_medium() {
+    // A medium that mostly glows (once a located error) carries its emission, and lights
+    // a scene that has no light source.
+    let s = load(
+        &format!(
+            "{CAMERA}box {{ -1, 1 pigment {{ rgbt 1 }} hollow\n  interior {{ media {{ emission 0.5 absorption 0.1 }} }} }}\n"
+        ),
+        "emitting_media.pov",
     );
-    let e = error(&scene, "emitting_media.pov");
-    assert!(
-        e.contains("emitting_media.pov:4:") && e.contains("`emission` in media"),
-        "{e}"
+    assert_eq!(
+        medium_emission(&s),
+        Some(spektral::ir::Volume::Value(SpectrumDesc::Rgb([0.5; 3])))
     );
-    // Declared, the error is reported where the declaration stands.
-    let e = error(
+    // Declared, and faint beside its absorption: kept too.
+    let s = load(
         &format!(
             "{CAMERA}light_source {{ <2, 3, -4> color rgb 1 }}\n\
-             #declare M_Glow = media {{ emission 1 }}\n\
+             #declare M_Glow = media {{ emission 0.05 absorption 0.5 }}\n\
              box {{ -1, 1 pigment {{ rgbt 1 }} hollow interior {{ media {{ M_Glow }} }} }}\n"
         ),
         "declared_emitting_media.pov",
     );
+    assert_eq!(
+        medium_emission(&s),
+        Some(spektral::ir::Volume::Value(SpectrumDesc::Rgb([0.05; 3])))
+    );
+    // A negative emission is a located error.
+    let e = error(
+        &format!(
+            "{CAMERA}box {{ -1, 1 pigment {{ rgbt 1 }} hollow interior {{ media {{ emission -1 }} }} }}\n"
+        ),
+        "negative_emission.pov",
+    );
     assert!(
-        e.contains(":3:") && e.contains("`emission` in media"),
+        e.contains("negative_emission.pov:2:") && e.contains("non-negative"),
         "{e}"
     );
-    // A faint glow in a medium that mostly absorbs is left out with a warning, and the
-    // scene loads (it has a light).
-    let s = load(
-        &format!(
-            "{CAMERA}light_source {{ <2, 3, -4> color rgb 1 }}\n\
-             box {{ -1, 1 pigment {{ rgbt 1 }} hollow interior {{ media {{ emission 0.05 absorption 0.5 }} }} }}\n"
-        ),
-        "faint_media.pov",
-    );
-    assert_eq!(s.shapes.len(), 1);
 }
 
 #[test]

@@ -72,11 +72,13 @@ pub enum Volume {
 }
 
 impl Volume {
-    /// Mitsuba's plugin name for the volume (a bare value is a `constvolume`).
+    /// Mitsuba's plugin name for the volume (a bare value is a `constvolume`), for `info`.
     pub fn plugin_name(&self) -> &'static str {
         match self {
             Volume::Value(_) | Volume::Const { .. } => "constvolume",
-            Volume::Grid(_) | Volume::Density(_) => "gridvolume",
+            Volume::Grid(_) => "gridvolume",
+            // No Mitsuba plugin: `convert` bakes it into a gridvolume.
+            Volume::Density(_) => "POV-Ray density",
         }
     }
 }

@@ -99,7 +99,11 @@ fn bind_medium(m: &ir::Medium, recentre: DMat4, cx: &mut Cx) -> Result<Medium> {
         } else {
             ", no emitter sampling"
         }
-    );
+    ) + if m.emission.is_some() {
+        ", emitting (POV-Ray's media emission)"
+    } else {
+        ""
+    };
     // POV-Ray's densities fill all space: the shape holding the medium bounds it.
     let unbounded = homogeneous || matches!(m.sigma_t, ir::Volume::Density(_));
     let emission = match &m.emission {
