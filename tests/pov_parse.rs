@@ -502,11 +502,13 @@ fn fog_is_povray_fog_and_media_homogeneous_media() {
         .interior
         .as_ref()
         .expect("interior media");
-    // σt = absorption + scattering, albedo = scattering / σt.
+    // σt = absorption + scattering = <2, 0.5, 0.5>, as an RGB within [0, 1] (which bind
+    // upsamples) times scale; albedo = scattering / σt.
     assert_eq!(
         inside.sigma_t,
-        ir::Volume::Value(ir::SpectrumDesc::Rgb([2.0, 0.5, 0.5]))
+        ir::Volume::Value(ir::SpectrumDesc::Rgb([1.0, 0.25, 0.25]))
     );
+    assert_eq!(inside.scale, 2.0);
     assert_eq!(
         inside.albedo,
         ir::Volume::Value(ir::SpectrumDesc::Rgb([0.75, 0.0, 0.0]))
