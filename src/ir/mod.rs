@@ -6,6 +6,7 @@
 //! Every node that can be wrong at bind time carries the `Span` it came from.
 
 pub mod csg;
+pub mod density;
 pub mod fog;
 pub mod fov;
 pub mod hair;
@@ -15,6 +16,7 @@ pub mod resolve;
 pub mod visit;
 
 pub use csg::{CsgNode, CsgOp, CsgPiece, CsgRegion, Solid, SolidKind};
+pub use density::DensityVolume;
 pub use fog::{Fog, FogKind, FogTurbulence};
 pub use fov::{Fov, FovAxis};
 pub use hair::{Hair, HairAbsorption};

@@ -152,6 +152,7 @@ mod layers;
 pub mod lex;
 mod light;
 mod material;
+mod media_density;
 mod normal;
 mod object;
 mod pigment;
