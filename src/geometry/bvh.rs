@@ -17,6 +17,7 @@
 //! median splits ([`median_split_bvh2`]) instead, which ties cannot slow down.
 
 use super::collapse::bvh2_to_cwbvh;
+use super::sah_build::{SMALL_SCENE, sah_bvh2};
 use super::traverse::{NodeRay, node_hits, traverse_cwbvh};
 use super::{AreaSample, Meshes, Primitive, Ray, SurfaceHit};
 use glam::Vec3A;
@@ -81,8 +82,9 @@ impl Accel {
         // The build's parallel steps (obvhs' sort and reinsertion passes, the collapse) from
         // inside one job of the worker pool: called from outside it, each of them is a round
         // trip to a worker thread (~35 for any scene, even of two primitives), and on a busy
-        // machine every round trip waits for a worker to be scheduled.
-        if rayon::current_thread_index().is_none() && !prims.is_empty() {
+        // machine every round trip waits for a worker to be scheduled. A small scene's tree
+        // is built on this thread and needs no pool at all (`sah_build.rs`).
+        if rayon::current_thread_index().is_none() && prims.len() >= SMALL_SCENE {
             return rayon::join(|| Self::build_here(prims, meshes), || ()).0;
         }
         Self::build_here(prims, meshes)
@@ -130,7 +132,11 @@ impl Accel {
             total.extend(n.aabb().min);
             total.extend(n.aabb().max);
         }
-        let mut bvh = if has_long_tie_run(&leaves) {
+        let mut bvh = if leaves.len() < SMALL_SCENE {
+            // Built here, no worker pool started (`sah_build.rs`).
+            let boxes: Vec<Aabb> = leaves.iter().map(|n| *n.aabb()).collect();
+            bvh2_to_cwbvh(&sah_bvh2(&boxes), MAX_PRIMS_PER_LEAF)
+        } else if has_long_tie_run(&leaves) {
             bvh2_to_cwbvh(&median_split_bvh2(&leaves), MAX_PRIMS_PER_LEAF)
         } else {
             // obvhs' `build_cwbvh` with `BvhBuildParams::medium_build()`, step by step so

@@ -16,6 +16,7 @@ mod meshes;
 pub mod obj;
 pub mod ply;
 mod primitive;
+mod sah_build;
 pub mod sdfgrid;
 pub mod serialized;
 pub mod tessellate;
