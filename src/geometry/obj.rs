@@ -10,9 +10,12 @@
 //!   must name an element defined above the face. A polygon is a fan around its first corner,
 //!   (0, 1, 2), (0, 2, 3), … as Mitsuba and tobj triangulate it; faces of one or two corners
 //!   are ignored, as are `l` and `p` (polylines and points, which Mitsuba ignores too).
-//! - Vertices are the distinct (v, vt, vn) triples in order of first use, per group (`o` or
-//!   `g` after faces starts one); a group some of whose corners lack normals drops the
-//!   normals read so far, as tobj did. Corners without a texture coordinate in a file where
+//! - Vertices are the distinct (v, vt, vn) triples of the whole file in order of first use:
+//!   faces of different `o` or `g` groups that name the same triple share its vertex, as in
+//!   Mitsuba 3.9.1 (one mesh per file, so normals computed on load are smooth across the
+//!   groups' seams; tobj, which spektral read through before, made vertices per group). A
+//!   file some of whose corners lack normals drops all of them (normals are then computed
+//!   on load; Mitsuba leaves such vertices' normals unwritten). Corners without a texture coordinate in a file where
 //!   other corners have one get uv (0, 0): Mitsuba 3.9.1 leaves their uv unwritten (zeros
 //!   or garbage, measured), and spektral no longer drops the uvs the other corners give.
 //! - `#` starts a comment anywhere. A `\` ending a line of a `v`, `vt`, `vn`, `f`, `l` or `p`
@@ -73,16 +76,9 @@ struct Reader<'a> {
     positions: Vec<Vec3>,
     texcoords: Vec<Vec2>,
     normals: Vec<Vec3>,
-    /// Per position: the first of its (vt, vn) bindings in the group `head_group` names.
+    /// Per position: the first of its (vt, vn) bindings.
     head: Vec<u32>,
-    head_group: Vec<u32>,
     bindings: Vec<Binding>,
-    group: u32,
-    /// Whether the group holds a face statement (`f` or `l`, of any size: tobj started a
-    /// new group only after one).
-    group_has_faces: bool,
-    /// Output vertices, normals and uvs where the group started.
-    group_start: [usize; 3],
     /// The (v, vt, vn) of the face being read.
     corners: Vec<[u32; 3]>,
     out: TriMesh,
@@ -100,11 +96,7 @@ impl<'a> Reader<'a> {
             texcoords: Vec::new(),
             normals: Vec::new(),
             head: Vec::with_capacity(guess),
-            head_group: Vec::with_capacity(guess),
             bindings: Vec::with_capacity(guess),
-            group: 1,
-            group_has_faces: false,
-            group_start: [0; 3],
             corners: Vec::new(),
             out: TriMesh::default(),
         }
@@ -145,22 +137,16 @@ impl<'a> Reader<'a> {
                     b"vt" => self.texcoord()?,
                     b"vn" => self.normal()?,
                     b"f" => self.face()?,
-                    b"l" => {
-                        self.group_has_faces = true;
-                        while self.token(true).is_some() {}
-                    }
-                    b"p" => while self.token(true).is_some() {},
-                    b"o" | b"g" => {
-                        if self.group_has_faces {
-                            self.end_group();
-                        }
-                    }
+                    b"l" | b"p" => while self.token(true).is_some() {},
+                    // `o` and `g` (and everything else) do not split the mesh.
                     _ => {}
                 },
             }
             self.next_line();
         }
-        self.end_group();
+        if self.out.normals.len() != self.out.positions.len() {
+            self.out.normals.clear();
+        }
         // Corners without a texture coordinate, in a file where others have one, get
         // (0, 0) (see `bind`).
         if !self.out.uvs.is_empty() {
@@ -307,7 +293,6 @@ impl<'a> Reader<'a> {
         }
         self.positions.push(p);
         self.head.push(NONE);
-        self.head_group.push(0);
         Ok(())
     }
 
@@ -343,7 +328,6 @@ impl<'a> Reader<'a> {
     }
 
     fn face(&mut self) -> Result<(), ObjError> {
-        self.group_has_faces = true;
         let mut corners = std::mem::take(&mut self.corners);
         corners.clear();
         while let Some((s, e)) = self.token(true) {
@@ -428,14 +412,10 @@ impl<'a> Reader<'a> {
         Ok(out)
     }
 
-    /// The output vertex of (v, vt, vn) in this group, made on first use.
+    /// The output vertex of (v, vt, vn), made on first use.
     #[inline]
     fn bind(&mut self, v: u32, vt: u32, vn: u32) -> u32 {
         let vi = v as usize;
-        if self.head_group[vi] != self.group {
-            self.head_group[vi] = self.group;
-            self.head[vi] = NONE;
-        }
         let mut at = self.head[vi];
         while at != NONE {
             let b = self.bindings[at as usize];
@@ -466,24 +446,6 @@ impl<'a> Reader<'a> {
             self.out.normals.push(self.normals[vn as usize]);
         }
         out
-    }
-
-    /// Ends a group: normals go if some of its vertices lack them (Mitsuba leaves those
-    /// vertices' normals unwritten: garbage; spektral computes them all instead).
-    fn end_group(&mut self) {
-        let [v0, n0, _] = self.group_start;
-        let verts = self.out.positions.len() - v0;
-        if self.out.normals.len() - n0 != verts {
-            self.out.normals.clear();
-        }
-        self.group += 1;
-        self.group_has_faces = false;
-        self.bindings.clear();
-        self.group_start = [
-            self.out.positions.len(),
-            self.out.normals.len(),
-            self.out.uvs.len(),
-        ];
     }
 }
 
@@ -743,18 +705,24 @@ mod tests {
     }
 
     #[test]
-    fn groups_keep_their_own_vertices_and_drop_partial_normals() {
+    fn groups_share_vertices_and_partial_normals_are_dropped() {
+        // Mitsuba 3.9.1 loads this file as one mesh of 5 vertices, faces 0 1 2, 1 3 2, 4 3 2:
+        // the (v, vt) pairs are shared across `o` and `g`.
+        let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\n\
+                    o first\ng g1\nf 1/1 2/2 3/3\no second\ng g2\nf 2/2 4/4 3/3\ng g3\nf 2/1 4/4 3/3\n";
+        let m = mesh(text);
+        assert_eq!(m.positions.len(), 5);
+        assert_eq!(m.indices, [0, 1, 2, 1, 3, 2, 4, 3, 2]);
+        assert_eq!(m.uvs[4], Vec2::new(0.0, 0.0));
+        assert_eq!(m.positions[4], Vec3::X);
+        // A corner without a normal is another vertex, and the file's normals go.
         let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\no a\nf 1//1 2//1 3//1\ng b\nf 1 2 3\n";
         let m = mesh(text);
-        assert_eq!(m.positions.len(), 6, "each group binds its own vertices");
-        assert!(m.normals.is_empty(), "the second group has no normals");
-        let m = mesh("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 2 3\n");
         assert_eq!(m.positions.len(), 6);
-        assert!(
-            m.normals.is_empty(),
-            "some corners of the group lack normals"
-        );
-        // `o` before any face starts no group.
+        assert!(m.normals.is_empty(), "the second group has no normals");
+        let m = mesh("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1 2 3\nf 1//1 2//1 3//1\n");
+        assert_eq!(m.positions.len(), 6);
+        assert!(m.normals.is_empty(), "some corners lack normals");
         let m = mesh("o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\no b\nf 1 2 3\nf 3 2 1\n");
         assert_eq!(m.positions.len(), 3);
     }
