@@ -132,7 +132,7 @@ fn merge_refuses_parts_of_another_render_duplicates_and_gaps() {
         ok(&args, &dir);
     };
     other("seed.spkpart", &["--seed", "7"]);
-    other("scene.spkpart", &["-D", "unused=1"]);
+    other("scene.spkpart", &["-D", "spp=8"]);
     other("spp.spkpart", &["--batches", "4"]);
     let s = scene();
     let mut args = vec![

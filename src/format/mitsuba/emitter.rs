@@ -5,7 +5,7 @@
 //! changes nothing in the image (see `emitter`).
 
 use super::props::{Object, Props, SpecUse, Value};
-use super::scene::{Reader, display_dir};
+use super::scene::Reader;
 use super::sensor::read_fov;
 use super::write::{Use, Writer, esc};
 use super::xml::resolve_file;
@@ -220,10 +220,7 @@ fn emitter(props: &Props, ty: &str, search_paths: &[PathBuf]) -> Result<Emitter>
                     &p.value_span,
                     format!("environment map \"{name}\" not found"),
                 )
-                .with_hint(format!(
-                    "looked in {}, the scene's folder and the <path> folders",
-                    display_dir(&p.base_dir)
-                ))
+                .with_hint(super::xml::looked_in(name, &p.base_dir, search_paths))
             })?;
             let scale = match props.float("scale")? {
                 None => 1.0,

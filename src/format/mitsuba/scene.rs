@@ -739,19 +739,10 @@ fn too_heavy(span: &Span) -> Diagnostic {
     .with_hint("objects that each use the one before several times grow exponentially; use each object fewer times")
 }
 
-pub(crate) fn display_dir(d: &std::path::Path) -> String {
-    if d.as_os_str().is_empty() {
-        "the current folder".into()
-    } else {
-        d.display().to_string()
-    }
-}
-
-pub(crate) fn missing_file(f: &Attr, what: &str, node: &Node) -> Diagnostic {
-    Diagnostic::at(&f.span, format!("{what} \"{}\" not found", f.value)).with_hint(format!(
-        "looked in {}, the scene's folder and the <path> folders",
-        display_dir(&node.base_dir)
-    ))
+pub(crate) fn missing_file(f: &Attr, what: &str) -> Diagnostic {
+    Diagnostic::at(&f.span, format!("{what} \"{}\" not found", f.value)).with_hint(
+        "looked in the scene's <path> folders, the scene's folder and the current folder",
+    )
 }
 
 fn unknown_tag(node: &Node, tag: &str, top_level: bool) -> Diagnostic {

@@ -4,7 +4,7 @@
 //! (`shapegroup`, `instance`, flattened here).
 
 use super::props::{Object, Props};
-use super::scene::{Reader, Site, display_dir};
+use super::scene::{Reader, Site};
 use super::transform::{coordinate_system_first, scale, translate};
 use super::write::{Writer, esc, path_text};
 use super::xml::{Node, resolve_file};
@@ -143,12 +143,8 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                 );
             };
             let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
-                Diagnostic::at(&p.value_span, format!("mesh file \"{name}\" not found")).with_hint(
-                    format!(
-                        "looked in {}, the scene's folder and the <path> folders",
-                        display_dir(&p.base_dir)
-                    ),
-                )
+                Diagnostic::at(&p.value_span, format!("mesh file \"{name}\" not found"))
+                    .with_hint(super::xml::looked_in(name, &p.base_dir, search_paths))
             })?;
             match ty {
                 "obj" => {
@@ -214,10 +210,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
             };
             let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
                 Diagnostic::at(&p.value_span, format!("SDF grid file \"{name}\" not found"))
-                    .with_hint(format!(
-                        "looked in {}, the scene's folder and the <path> folders",
-                        display_dir(&p.base_dir)
-                    ))
+                    .with_hint(super::xml::looked_in(name, &p.base_dir, search_paths))
             })?;
             ShapeKind::SdfGrid { path, smooth }
         }
@@ -250,12 +243,8 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                     .with_hint("add <string name=\"filename\" value=\"curves.txt\"/> (one control point \"x y z radius\" per line)"));
             };
             let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
-                Diagnostic::at(&p.value_span, format!("curve file \"{name}\" not found")).with_hint(
-                    format!(
-                        "looked in {}, the scene's folder and the <path> folders",
-                        display_dir(&p.base_dir)
-                    ),
-                )
+                Diagnostic::at(&p.value_span, format!("curve file \"{name}\" not found"))
+                    .with_hint(super::xml::looked_in(name, &p.base_dir, search_paths))
             })?;
             // The shape's to_world moves the points only; no singular check (Mitsuba
             // flattens the points and keeps the tubes round).
@@ -318,10 +307,7 @@ fn shape(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Resu
                     &p.value_span,
                     format!("ellipsoids file \"{name}\" not found"),
                 )
-                .with_hint(format!(
-                    "looked in {}, the scene's folder and the <path> folders",
-                    display_dir(&p.base_dir)
-                ))
+                .with_hint(super::xml::looked_in(name, &p.base_dir, search_paths))
             })?;
             let points_to_world = std::mem::replace(&mut to_world, DMat4::IDENTITY);
             ShapeKind::Ellipsoids {

@@ -140,7 +140,7 @@ pub(crate) fn spectrum_value(node: &Node, search_paths: &[PathBuf]) -> Result<(V
         }
         (None, Some(f)) => {
             let path = resolve_file(&f.value, &node.base_dir, search_paths)
-                .ok_or_else(|| missing_file(f, "spectrum file", node))?;
+                .ok_or_else(|| missing_file(f, "spectrum file"))?;
             (Value::Spectrum(read_spd(&path, f)?), vspan(f))
         }
         (Some(_), Some(f)) => {

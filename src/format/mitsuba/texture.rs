@@ -3,7 +3,7 @@
 //! `constvolume` or `gridvolume` read at the surface point's world position).
 
 use super::props::{Object, Props, SpecUse, Value};
-use super::scene::{Reader, display_dir};
+use super::scene::Reader;
 use super::write::{Use, Writer, esc};
 use super::xml::{Node, resolve_file};
 use crate::diag::{Diagnostic, Result};
@@ -41,12 +41,8 @@ fn texture(props: &Props, node: &Node, ty: &str, search_paths: &[PathBuf]) -> Re
                 );
             };
             let path = resolve_file(name, &p.base_dir, search_paths).ok_or_else(|| {
-                Diagnostic::at(&p.value_span, format!("image file \"{name}\" not found")).with_hint(
-                    format!(
-                        "looked in {}, the scene's folder and the <path> folders",
-                        display_dir(&p.base_dir)
-                    ),
-                )
+                Diagnostic::at(&p.value_span, format!("image file \"{name}\" not found"))
+                    .with_hint(super::xml::looked_in(name, &p.base_dir, search_paths))
             })?;
             let filter = match props.string("filter_type")? {
                 None | Some(("bilinear", _)) => TexFilter::Bilinear,

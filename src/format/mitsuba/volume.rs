@@ -9,7 +9,7 @@
 
 use super::medium::check_non_negative;
 use super::props::{Props, SpecUse};
-use super::scene::{Reader, Site, display_dir};
+use super::scene::{Reader, Site};
 use super::write::{Use, Writer};
 use crate::diag::{Diagnostic, Result, Span};
 use crate::ir::{GridVolume, GridWrap, Volume};
@@ -50,10 +50,7 @@ fn gridvolume(props: &Props, site: &Site) -> Result<Volume> {
             &p.value_span,
             format!("grid volume file \"{name}\" not found"),
         )
-        .with_hint(format!(
-            "looked in {}, the scene's folder and the <path> folders",
-            display_dir(&p.base_dir)
-        ))
+        .with_hint(super::xml::looked_in(name, &p.base_dir, site.search_paths))
     })?;
     let trilinear = match props.string("filter_type")? {
         None | Some(("trilinear", _)) => true,

@@ -49,8 +49,10 @@ impl Node {
 }
 
 /// A whole scene after includes and substitution: the `<scene>` element and the folders
-/// searched for files after the referring file's own folder: the main scene's folder, then
-/// the `<path>` folders, latest first.
+/// searched for the files plugins read, in order, as Mitsuba's file resolver holds them when
+/// its plugins are made: the main scene's `<path>` folders (latest first), the main scene's
+/// folder, the current folder. A file named in an included file is looked for there too,
+/// not beside the included file (as in Mitsuba 3.9.1).
 #[derive(Clone, Debug)]
 pub struct Document {
     pub root: Node,
@@ -76,12 +78,13 @@ pub fn parse_str(text: &str, path: &Path, defines: &[(String, String)]) -> Resul
             format!("the root element must be <scene>, found <{}>", raw.tag),
         ));
     }
-    // The main scene's folder is searched for every file, also from included files.
+    // The main scene's folder, then the current folder (an empty path).
     let root_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     let mut ctx = Ctx {
         params: Vec::new(),
         defined: HashMap::new(),
-        search_paths: vec![root_dir],
+        used: Vec::new(),
+        search_paths: vec![root_dir, PathBuf::new()],
         includes: 0,
         included_bytes: 0,
         notes: Vec::new(),
@@ -89,11 +92,13 @@ pub fn parse_str(text: &str, path: &Path, defines: &[(String, String)]) -> Resul
     for (name, value) in defines {
         ctx.set_param(name, value);
     }
+    let from_command_line = ctx.params.len();
     let mut stack = vec![canonical(path)];
     let mut raw = raw;
     let mut notes = Vec::new();
     upgrade_raw(&mut raw, &mut notes);
     let root = ctx.process(raw, &mut stack)?;
+    ctx.check_all_used(from_command_line, &root.span)?;
     let version_attr = root.attr("version").ok_or_else(|| {
         Diagnostic::at(&root.span, "<scene> needs a version attribute")
             .with_hint("write <scene version=\"3.0.0\">")
@@ -381,6 +386,12 @@ struct Ctx {
     /// Parameters in definition order (command line first).
     params: Vec<(String, String)>,
     defined: HashMap<String, usize>,
+    /// Whether each of `params` has been substituted somewhere.
+    used: Vec<bool>,
+    /// Mitsuba's file resolver while a file is read: the folders an `<include>` or `<path>`
+    /// not found beside its own file is looked for in, in order. An included file's folder
+    /// and the `<path>` folders named in it are put in front while it is read and dropped
+    /// after it; what the main scene leaves here is what plugins search.
     search_paths: Vec<PathBuf>,
     /// `<include>`s expanded so far and the bytes they read (see [`MAX_INCLUDES`]).
     includes: usize,
@@ -396,13 +407,41 @@ impl Ctx {
             None => {
                 self.defined.insert(name.to_string(), self.params.len());
                 self.params.push((name.to_string(), value.to_string()));
+                self.used.push(false);
             }
         }
     }
 
+    /// Mitsuba 3.9.1 refuses a `-D` parameter the scene never substitutes ("Found unused
+    /// parameters"; a `<default>` of the same name is no use of it): the first
+    /// `from_command_line` parameters are the command line's.
+    fn check_all_used(&self, from_command_line: usize, scene: &Span) -> Result<()> {
+        let unused: Vec<String> = (0..from_command_line)
+            .filter(|&i| !self.used[i])
+            .map(|i| format!("-D {}={}", self.params[i].0, self.params[i].1))
+            .collect();
+        if unused.is_empty() {
+            return Ok(());
+        }
+        let names: Vec<String> = (0..from_command_line)
+            .filter(|&i| !self.used[i])
+            .map(|i| format!("${}", self.params[i].0))
+            .collect();
+        Err(Diagnostic::at(
+            scene,
+            format!(
+                "unused parameter{} {}: the scene never writes {}",
+                if unused.len() > 1 { "s" } else { "" },
+                unused.join(", "),
+                names.join(", ")
+            ),
+        )
+        .with_hint("Mitsuba 3.9.1 refuses parameters a scene does not use: drop them, or write $name where the value belongs"))
+    }
+
     /// Replaces every `$name` in an attribute value. A name is the longest run of
     /// letters, digits and `_` after `$`; an undefined one is an error at the attribute.
-    fn substitute(&self, attr: &mut Attr) -> Result<()> {
+    fn substitute(&mut self, attr: &mut Attr) -> Result<()> {
         const MAX_SUBSTITUTED_LEN: usize = 1 << 20;
         if !attr.value.contains('$') {
             return Ok(());
@@ -428,6 +467,7 @@ impl Ctx {
             }
             match self.defined.get(name) {
                 Some(&i) => {
+                    self.used[i] = true;
                     out.push_str(&self.params[i].1);
                     // Defaults that expand each other can grow exponentially (found by
                     // fuzzing): refuse before the memory is gone.
@@ -491,31 +531,32 @@ impl Ctx {
                     let p = self.process(child, stack)?;
                     check_attrs(&p, &["value"])?;
                     let value = require_attr(&p, "value")?;
-                    let mut dir = PathBuf::from(&value.value);
-                    if dir.is_relative() {
-                        dir = p.base_dir.join(dir);
-                    }
-                    if !dir.is_dir() {
-                        return Err(Diagnostic::at(
-                            &value.span,
-                            format!("<path>: folder \"{}\" does not exist", value.value),
-                        ));
-                    }
-                    // Searched after the main scene's folder, latest first.
-                    self.search_paths.insert(1, dir);
+                    let dir = find(&value.value, &p.base_dir, &self.search_paths, Path::is_dir)
+                        .ok_or_else(|| {
+                            Diagnostic::at(
+                                &value.span,
+                                format!("<path>: folder \"{}\" does not exist", value.value),
+                            )
+                            .with_hint(format!(
+                                "looked in {}, the folders searched for includes and the current folder",
+                                display_dir(&p.base_dir)
+                            ))
+                        })?;
+                    // Searched first from here on (in an included file, until its end).
+                    self.search_paths.insert(0, dir);
                 }
                 "include" => {
                     let inc = self.process(child, stack)?;
                     check_attrs(&inc, &["filename"])?;
                     let fname = require_attr(&inc, "filename")?;
-                    let path = resolve_file(&fname.value, &inc.base_dir, &self.search_paths)
+                    let path = find(&fname.value, &inc.base_dir, &self.search_paths, Path::is_file)
                         .ok_or_else(|| {
                             Diagnostic::at(
                                 &fname.span,
                                 format!("<include>: file \"{}\" not found", fname.value),
                             )
                             .with_hint(format!(
-                                "looked in {}, the scene's folder and the <path> folders",
+                                "looked in {}, the including files' folders, the <path> folders, the scene's folder and the current folder",
                                 display_dir(&inc.base_dir)
                             ))
                         })?;
@@ -586,7 +627,13 @@ impl Ctx {
                     stack.push(canon);
                     let mut raw_inc = raw_inc;
                     upgrade_raw(&mut raw_inc, &mut self.notes);
+                    // Mitsuba reads an included file with its folder in front of the file
+                    // resolver and restores the resolver after it.
+                    let outer = self.search_paths.clone();
+                    let inc_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+                    self.search_paths.insert(0, inc_dir);
                     let inc_root = self.process(raw_inc, stack)?;
+                    self.search_paths = outer;
                     stack.pop();
                     check_attrs(&inc_root, &["version"])?;
                     node.children.extend(inc_root.children);
@@ -609,18 +656,59 @@ fn display_dir(d: &Path) -> String {
     }
 }
 
-/// Finds `name` relative to `base_dir` (the referring file's folder), then in `search_paths`
-/// in order.
+/// Finds what an `<include>` or `<path>` names: an absolute name as it is, a relative one
+/// beside the file it is written in (`base_dir`), then in `search_paths` in order.
+fn find(
+    name: &str,
+    base_dir: &Path,
+    search_paths: &[PathBuf],
+    exists: fn(&Path) -> bool,
+) -> Option<PathBuf> {
+    let p = Path::new(name);
+    if p.is_absolute() {
+        return exists(p).then(|| p.to_path_buf());
+    }
+    std::iter::once(base_dir)
+        .chain(search_paths.iter().map(PathBuf::as_path))
+        .map(|d| d.join(p))
+        .find(|c| exists(c))
+}
+
+/// Finds a file a plugin reads as Mitsuba 3.9.1's file resolver does: an absolute name as
+/// it is, a relative one in `search_paths` in order ([`Document::search_paths`]). The file's
+/// own folder (`base_dir`) is searched only when `search_paths` is empty.
 pub fn resolve_file(name: &str, base_dir: &Path, search_paths: &[PathBuf]) -> Option<PathBuf> {
     let p = Path::new(name);
     if p.is_absolute() {
         return p.is_file().then(|| p.to_path_buf());
     }
-    let first = base_dir.join(p);
-    if first.is_file() {
-        return Some(first);
+    if search_paths.is_empty() {
+        let c = base_dir.join(p);
+        return c.is_file().then_some(c);
     }
     search_paths.iter().map(|d| d.join(p)).find(|c| c.is_file())
+}
+
+/// The hint of a plugin's file not found: where it was looked for, and a file of that name
+/// beside the included file that names it, which Mitsuba does not look at.
+pub fn looked_in(name: &str, base_dir: &Path, search_paths: &[PathBuf]) -> String {
+    let mut hint = String::from(
+        "looked in the scene's <path> folders, the scene's folder and the current folder",
+    );
+    let beside = base_dir.join(name);
+    if !Path::new(name).is_absolute() && beside.is_file() {
+        let scene_dir = search_paths
+            .iter()
+            .rev()
+            .nth(1)
+            .map_or(Path::new(""), PathBuf::as_path);
+        hint.push_str(&format!(
+            "; {} exists, but Mitsuba looks for a file named in an included file from the scene's folder ({}), not the included file's: name it relative to the scene's folder",
+            beside.display(),
+            display_dir(scene_dir)
+        ));
+    }
+    hint
 }
 
 /// Errors on any attribute of `node` not in `allowed`.
