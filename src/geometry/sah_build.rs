@@ -1,28 +1,28 @@
-//! A BVH2 for scenes of few primitives, built top-down by binned SAH on the calling thread.
+//! A BVH2 for scenes of few primitives, built top-down by a full SAH sweep on the calling
+//! thread.
 //!
 //! obvhs' PLOC build asks rayon for its thread count and runs its reinsertion pass as a
 //! parallel iterator, so even a scene of two spheres started the worker pool: two threads
 //! created, each with its stack and malloc arena, spinning while the main thread built a
-//! tree of two leaves (~0.5 ms of CPU of a small scene's ~2 ms `spektral info`). Below
-//! [`SMALL_SCENE`] primitives PLOC's searches run sequentially anyway, and a binned SAH tree
-//! is at least as good as PLOC's there, so the tree is built here and no thread is started.
-//! The CWBVH collapse that follows is sequential below 100k nodes.
+//! tree of two leaves (~0.7 ms of CPU of a small scene's ~2.9 ms `spektral info`; a render
+//! starts the pool anyway, `info` and library loads need none). Below [`SMALL_SCENE`]
+//! primitives the tree is built here instead: every split the surface area heuristic can
+//! choose is tried (O(n log² n), a few µs at this size), which gives trees at least as
+//! good as PLOC's. The CWBVH collapse that follows is sequential below 100k nodes.
 
 use obvhs::aabb::Aabb;
 use obvhs::bvh2::{Bvh2, node::Bvh2Node};
 
-/// Primitive count below which [`sah_bvh2`] builds the tree (obvhs' PLOC searches for pairs
-/// sequentially below 4,000 nodes).
-pub(super) const SMALL_SCENE: usize = 4096;
-
-/// Centroid bins per axis of a split search.
-const BINS: usize = 16;
+/// Primitive count below which [`sah_bvh2`] builds the tree. Small enough that the sweep
+/// costs less than the worker pool it saves, and that every scene of meshes (where PLOC's
+/// tree is the measured one) keeps it.
+pub(super) const SMALL_SCENE: usize = 64;
 
 /// A BVH2 with one primitive per leaf (the CWBVH collapse gathers leaves), children of a
 /// node side by side at `first_index`, every child after its parent. Each node splits its
-/// boxes where the surface area heuristic is lowest among `BINS` centroid bins on the three
-/// axes; a node whose centroids coincide splits at its median (ties are broken by index, so
-/// the tree depends on the boxes alone).
+/// boxes, sorted by centroid on one axis, where the surface area heuristic is lowest over
+/// all three axes and every position (ties broken by index, so the tree depends on the
+/// boxes alone).
 pub(super) fn sah_bvh2(aabbs: &[Aabb]) -> Bvh2 {
     let n = aabbs.len();
     assert!(n > 0, "no boxes to build a BVH over");
@@ -31,47 +31,40 @@ pub(super) fn sah_bvh2(aabbs: &[Aabb]) -> Bvh2 {
     let mut nodes = vec![Bvh2Node::default(); 2 * n - 1];
     let mut next = 1;
     let mut depth = 0;
+    let mut right_area = vec![0.0f32; n];
     // (node, first, end, depth) of the boxes order[first..end]
     let mut stack = vec![(0usize, 0usize, n, 1usize)];
     while let Some((node, first, end, d)) = stack.pop() {
         depth = depth.max(d);
         let slice = &mut order[first..end];
-        let mut bounds = Aabb::empty();
-        let mut cbounds = Aabb::empty();
-        for &i in slice.iter() {
-            bounds = bounds.union(&aabbs[i as usize]);
-            cbounds.extend(centers[i as usize]);
-        }
+        let bounds = slice
+            .iter()
+            .fold(Aabb::empty(), |b, &i| b.union(&aabbs[i as usize]));
         if slice.len() == 1 {
             nodes[node] = Bvh2Node::new(bounds, 1, first as u32);
             continue;
         }
-        let mid = match best_split(slice, aabbs, &centers, &cbounds) {
-            Some((axis, plane)) => {
-                partition(slice, |i| bin_of(centers[i][axis], axis, &cbounds) < plane)
+        // (cost, axis, boxes on the left)
+        let mut best = (f32::INFINITY, 0usize, slice.len() / 2);
+        for axis in 0..3 {
+            sort_on(slice, &centers, axis);
+            let m = slice.len();
+            let mut acc = Aabb::empty();
+            for k in (1..m).rev() {
+                acc = acc.union(&aabbs[slice[k] as usize]);
+                right_area[k] = acc.half_area();
             }
-            None => 0,
-        };
-        let mid = if mid == 0 || mid == slice.len() {
-            // Coincident centroids (or no cheaper split): halve in index order.
-            let mid = slice.len() / 2;
-            let e = cbounds.max - cbounds.min;
-            let axis = if e.x >= e.y && e.x >= e.z {
-                0
-            } else if e.y >= e.z {
-                1
-            } else {
-                2
-            };
-            slice.select_nth_unstable_by(mid, |&a, &b| {
-                centers[a as usize][axis]
-                    .total_cmp(&centers[b as usize][axis])
-                    .then(a.cmp(&b))
-            });
-            mid
-        } else {
-            mid
-        };
+            let mut acc = Aabb::empty();
+            for k in 1..m {
+                acc = acc.union(&aabbs[slice[k - 1] as usize]);
+                let cost = acc.half_area() * k as f32 + right_area[k] * (m - k) as f32;
+                if cost < best.0 {
+                    best = (cost, axis, k);
+                }
+            }
+        }
+        let (_, axis, mid) = best;
+        sort_on(slice, &centers, axis);
         nodes[node] = Bvh2Node::new(bounds, 0, next as u32);
         stack.push((next, first, first + mid, d + 1));
         stack.push((next + 1, first + mid, end, d + 1));
@@ -86,70 +79,13 @@ pub(super) fn sah_bvh2(aabbs: &[Aabb]) -> Bvh2 {
     }
 }
 
-/// The centroid bin of coordinate `c` on `axis` within the centroid bounds.
-fn bin_of(c: f32, axis: usize, cbounds: &Aabb) -> usize {
-    let lo = cbounds.min[axis];
-    let extent = cbounds.max[axis] - lo;
-    if extent <= 0.0 {
-        return 0;
-    }
-    (((c - lo) / extent * BINS as f32) as usize).min(BINS - 1)
-}
-
-/// The (axis, first bin of the right side) of the cheapest binned SAH split, or None when
-/// every centroid falls in one bin on every axis.
-fn best_split(
-    slice: &[u32],
-    aabbs: &[Aabb],
-    centers: &[glam::Vec3A],
-    cbounds: &Aabb,
-) -> Option<(usize, usize)> {
-    let mut best: Option<(f32, usize, usize)> = None;
-    for axis in 0..3 {
-        if cbounds.max[axis] - cbounds.min[axis] <= 0.0 {
-            continue;
-        }
-        let mut count = [0u32; BINS];
-        let mut boxes = [Aabb::empty(); BINS];
-        for &i in slice {
-            let b = bin_of(centers[i as usize][axis], axis, cbounds);
-            count[b] += 1;
-            boxes[b] = boxes[b].union(&aabbs[i as usize]);
-        }
-        // Areas and counts of bins [plane, BINS), swept from the right.
-        let mut right_area = [0.0f32; BINS];
-        let mut right_count = [0u32; BINS];
-        let (mut acc, mut c) = (Aabb::empty(), 0u32);
-        for b in (1..BINS).rev() {
-            acc = acc.union(&boxes[b]);
-            c += count[b];
-            right_area[b] = if c > 0 { acc.half_area() } else { 0.0 };
-            right_count[b] = c;
-        }
-        let (mut acc, mut c) = (Aabb::empty(), 0u32);
-        for plane in 1..BINS {
-            acc = acc.union(&boxes[plane - 1]);
-            c += count[plane - 1];
-            if c == 0 || right_count[plane] == 0 {
-                continue;
-            }
-            let cost = acc.half_area() * c as f32 + right_area[plane] * right_count[plane] as f32;
-            if best.is_none_or(|(b, _, _)| cost < b) {
-                best = Some((cost, axis, plane));
-            }
-        }
-    }
-    best.map(|(_, axis, plane)| (axis, plane))
-}
-
-/// Moves the entries for which `left` holds to the front, keeping each side's order; returns
-/// how many there are.
-fn partition(slice: &mut [u32], left: impl Fn(usize) -> bool) -> usize {
-    let (l, r): (Vec<u32>, Vec<u32>) = slice.iter().partition(|&&i| left(i as usize));
-    let mid = l.len();
-    slice[..mid].copy_from_slice(&l);
-    slice[mid..].copy_from_slice(&r);
-    mid
+/// Sorts box indices by centroid along `axis`, ties by index.
+fn sort_on(slice: &mut [u32], centers: &[glam::Vec3A], axis: usize) {
+    slice.sort_unstable_by(|&a, &b| {
+        centers[a as usize][axis]
+            .total_cmp(&centers[b as usize][axis])
+            .then(a.cmp(&b))
+    });
 }
 
 #[cfg(test)]
@@ -182,14 +118,14 @@ mod tests {
 
     #[test]
     fn every_box_lands_in_one_leaf_whatever_their_layout() {
-        let spread: Vec<Aabb> = (0..500)
+        let spread: Vec<Aabb> = (0..SMALL_SCENE - 1)
             .map(|i| {
                 let f = (i as f32 * 0.618_034).fract();
                 let o = Vec3A::new(f * 100.0, (f * 7.3).fract() * 50.0, i as f32 * 0.01);
                 Aabb::new(o, o + Vec3A::splat(0.5 + f))
             })
             .collect();
-        let coincident = vec![Aabb::new(Vec3A::ZERO, Vec3A::ONE); 300];
+        let coincident = vec![Aabb::new(Vec3A::ZERO, Vec3A::ONE); 40];
         let one = vec![Aabb::new(Vec3A::ZERO, Vec3A::ONE)];
         for boxes in [spread, coincident, one] {
             check_tree(&sah_bvh2(&boxes), boxes.len());
