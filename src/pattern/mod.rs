@@ -16,8 +16,8 @@ pub mod function;
 mod internal;
 pub mod noise;
 pub mod normal;
-mod spiral;
 pub mod shapes;
+mod spiral;
 
 use glam::DVec3;
 use noise::Fbm;
