@@ -234,7 +234,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             "integrator  {}: path tracing through media, {}; max_depth {depth} (null interfaces not counted), Russian roulette from depth {rr_depth}, hide_emitters {hide_emitters}",
             scene.integrator.plugin_name(),
             if *spectral_mis {
-                "distances sampled at the hero wavelength, all four weighted by the spectral MIS (balance heuristic) of their path densities"
+                "distances sampled at the hero wavelength, all wavelengths weighted by the spectral MIS (balance heuristic) of their path densities"
             } else {
                 "distances sampled at the hero wavelength and weighted by its density alone (Mitsuba's volpath estimator)"
             }
@@ -436,7 +436,7 @@ pub fn describe(scene: &Scene, world: &World) -> String {
             homogeneous,
             heterogeneous,
             if v.spectral_mis {
-                "the four wavelengths weighted by spectral MIS (balance heuristic over their path densities)"
+                "the wavelengths weighted by spectral MIS (balance heuristic over their path densities)"
             } else {
                 "each event weighted by the hero's density alone (Mitsuba's volpath)"
             }

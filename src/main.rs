@@ -11,7 +11,7 @@ use std::process::ExitCode;
     version,
     about = "A spectral path tracer for Mitsuba 3 scenes",
     long_about = "spektral renders Mitsuba 3 XML scenes with a spectral path tracer \
-(four hero wavelengths per camera ray, 360–830 nm, exactly like Mitsuba's spectral variants) and writes linear EXR for data and sRGB PNG for eyes."
+(eight hero wavelengths per camera ray over 360–830 nm, drawn by the density of Mitsuba's spectral variants) and writes linear EXR for data and sRGB PNG for eyes."
 )]
 struct Cli {
     #[command(subcommand)]

@@ -105,7 +105,7 @@ fn refraction_angle_per_band_follows_sellmeier() {
     }
 }
 
-/// Scenes without dispersive materials keep all four wavelengths; with one they do not
+/// Scenes without dispersive materials keep all their wavelengths; with one they do not
 /// (visible as the noise cost at equal spp).
 #[test]
 fn dispersion_terminates_secondary_wavelengths_only_when_needed() {

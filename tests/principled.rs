@@ -6,7 +6,7 @@ mod common;
 
 use glam::{Vec2, Vec3};
 use spektral::render::bsdf::{Bsdf, ShadingPoint};
-use spektral::spectral::Wavelengths;
+use spektral::spectral::{N_WAVELENGTHS, Wavelengths};
 use std::path::Path;
 
 fn points() -> serde_json::Value {
@@ -47,6 +47,14 @@ fn v3(v: &serde_json::Value) -> Vec3 {
     Vec3::new(a[0], a[1], a[2])
 }
 
+/// Four fixed wavelengths (Mitsuba's test points hold four), repeated over a path's lanes.
+fn repeated(four: [f32; 4]) -> Wavelengths {
+    Wavelengths {
+        lambda: std::array::from_fn(|k| four[k % 4]),
+        pdf: [1.0; N_WAVELENGTHS],
+    }
+}
+
 const SP: ShadingPoint = ShadingPoint {
     uv: Vec2::new(0.3, 0.6),
     dp_du: Vec3::X,
@@ -79,10 +87,7 @@ fn eval_and_pdf_match_mitsuba() {
         .iter()
         .map(|x| x.as_f64().unwrap() as f32)
         .collect();
-    let wl = Wavelengths {
-        lambda: [lambda[0], lambda[1], lambda[2], lambda[3]],
-        pdf: [1.0; 4],
-    };
+    let wl = repeated([lambda[0], lambda[1], lambda[2], lambda[3]]);
     let (mut n, mut worst) = (0, 0.0f64);
     for case in data["cases"].as_array().unwrap() {
         let plugin = case["plugin"].as_str().unwrap();
@@ -124,10 +129,7 @@ fn eval_and_pdf_match_mitsuba() {
 /// ∫ eval dω over the sphere for incident `wi` (stratified uniform directions), in white
 /// light, as (estimate, standard error), at four fixed wavelengths.
 fn albedo(b: &Bsdf, wi: Vec3, n: u32) -> (f64, f64) {
-    let wl = Wavelengths {
-        lambda: [450.0, 520.0, 580.0, 640.0],
-        pdf: [1.0; 4],
-    };
+    let wl = repeated([450.0, 520.0, 580.0, 640.0]);
     let m = (n as f64).sqrt() as u32;
     let (mut s, mut s2) = (0.0f64, 0.0f64);
     let mut rng = 0x9e3779b97f4a7c15u64;
@@ -148,7 +150,7 @@ fn albedo(b: &Bsdf, wi: Vec3, n: u32) -> (f64, f64) {
             let phi = 2.0 * std::f32::consts::PI * u.y;
             let wo = Vec3::new(r * phi.cos(), r * phi.sin(), z);
             let f = b.eval(&SP, wi, wo, &wl);
-            let v = (f.0.iter().sum::<f32>() / 4.0) as f64 * 4.0 * std::f64::consts::PI;
+            let v = f.average() as f64 * 4.0 * std::f64::consts::PI;
             s += v;
             s2 += v * v;
         }
@@ -298,10 +300,7 @@ fn sampling_agrees_with_eval_and_pdf() {
             vec![("spec_trans", 0.9), ("roughness", 0.3), ("eta", 1.33)],
         ),
     ];
-    let wl0 = Wavelengths {
-        lambda: [450.0, 520.0, 580.0, 640.0],
-        pdf: [1.0; 4],
-    };
+    let wl0 = repeated([450.0, 520.0, 580.0, 640.0]);
     let mut rng = 0x2545f4914f6cdd1du64;
     let mut next = move || {
         rng ^= rng << 13;
@@ -328,7 +327,7 @@ fn sampling_agrees_with_eval_and_pdf() {
                     smp.pdf
                 );
                 let f = b.eval(&SP, wi, smp.wo, &wl);
-                for k in 0..4 {
+                for k in 0..N_WAVELENGTHS {
                     let w = f.0[k] / pdf;
                     assert!((w - smp.weight.0[k]).abs() <= 1e-4 * w.max(1.0));
                 }

@@ -1,5 +1,5 @@
 //! Mitsuba's `specfilm`: each channel is a band, ∫ L(λ)·S(λ) dλ for its sensitivity S,
-//! estimated from a sample's four wavelengths as Σ S(λᵢ)·L(λᵢ)/pdf(λᵢ) / 4 (Mitsuba draws
+//! estimated from a sample's N wavelengths as Σ S(λᵢ)·L(λᵢ)/pdf(λᵢ) / N (Mitsuba draws
 //! the wavelengths from the bands' summed sensitivity instead: the same expectation) and
 //! splatted through the film's filter like the image. Three bands share an image; the
 //! colour image is kept too, for the preview PNG.

@@ -172,7 +172,7 @@ pub(crate) fn power_heuristic(a: f32, b: f32) -> f32 {
     a2 / (a2 + b2)
 }
 
-/// Radiance arriving along `ray` at the four wavelengths, and alpha (did the camera ray
+/// Radiance arriving along `ray` at the path's wavelengths, and alpha (did the camera ray
 /// hit anything).
 ///
 /// A dispersive interface may terminate the secondary wavelengths of `wl`; the caller must
@@ -301,7 +301,7 @@ pub fn li_generic<T: Carrier>(
             if let Some(m) = bsdf.fluorescence() {
                 // Re-radiation: light leaving at the emission wavelength λ_o came in at an
                 // excitation λ_i drawn from the row M(λ_o, ·) (the diagonal keeps λ_o).
-                // One bundle cannot follow four excitations: keep the hero only.
+                // One bundle cannot follow eight excitations: keep the hero only.
                 twl.terminate_secondary();
                 let u = rng.next_2d();
                 let Some(s) = m.sample_excitation(twl.lambda[0], [u.x, u.y]) else {

@@ -440,7 +440,7 @@ impl Tex {
     }
 
     /// The spectrum at a surface point (uv, or the triangle for mesh attributes), at the
-    /// four wavelengths.
+    /// path's wavelengths.
     #[inline]
     pub fn eval(&self, at: impl Into<TexCoord>, wl: &Wavelengths) -> SampledSpectrum {
         let tc = at.into();
@@ -522,8 +522,8 @@ impl Tex {
         (0..n)
             .map(|i| {
                 let wl = crate::spectral::Wavelengths {
-                    lambda: [360.0 + i as f32; 4],
-                    pdf: [1.0; 4],
+                    lambda: [360.0 + i as f32; crate::spectral::N_WAVELENGTHS],
+                    pdf: [1.0; crate::spectral::N_WAVELENGTHS],
                 };
                 self.eval(glam::Vec2::ZERO, &wl).0[0]
             })
@@ -748,7 +748,7 @@ mod tests {
         };
         let tc1 = TexCoord { face: 1, ..tc };
         assert_eq!(face.eval_1(&tc1), 1.5);
-        assert_eq!(face.eval(&tc1, &wl).0, [1.5; 4]);
+        assert_eq!(face.eval(&tc1, &wl), SampledSpectrum::splat(1.5));
     }
 
     #[test]

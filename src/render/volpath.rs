@@ -13,15 +13,15 @@
 //!   directional densities; an emitter reached after a chain of delta events (or a medium
 //!   without emitter sampling) counts in full.
 //!
-//! Distances are sampled at the hero wavelength (index 0 of the four). Heterogeneous
+//! Distances are sampled at the hero wavelength (index 0 of the eight). Heterogeneous
 //! media are tracked against a constant majorant μ (null collisions), homogeneous ones in
 //! closed form. With `volpath` each event is weighted by its value over the hero's density
 //! alone, exactly as Mitsuba's volpath does (the same events, the same weights: where
 //! Mitsuba's majorant falls below σt, e.g. an RGB `constvolume`, whose `max()` is the mean
-//! of its spectrum, its result is what spektral reproduces). With `volpathmis` the four
+//! of its spectrum, its result is what spektral reproduces). With `volpathmis` the
 //! wavelengths' path densities are combined by the balance heuristic (spectral MIS, as
-//! Mitsuba's volpathmis and pbrt-v4 do): wavelength k's value over the mean of the four
-//! path densities, with densities clamped to valid probabilities; chromatic media then do
+//! Mitsuba's volpathmis and pbrt-v4 do): wavelength k's value over the mean of all
+//! its wavelengths' path densities, with densities clamped to valid probabilities; chromatic media then do
 //! not drive the hero's colour noise up, and a wavelength the hero cannot scatter at is
 //! still estimated. Shadow rays use the closed-form transmittance in homogeneous media
 //! and ratio tracking against the majorant in heterogeneous ones (Mitsuba's expectation,
@@ -45,7 +45,7 @@ pub struct VolPathSettings {
     pub max_depth: u32,
     pub rr_depth: u32,
     pub hide_emitters: bool,
-    /// `volpathmis`: weight the four wavelengths by the spectral MIS of their densities.
+    /// `volpathmis`: weight the wavelengths by the spectral MIS of their densities.
     pub spectral_mis: bool,
 }
 
@@ -59,7 +59,7 @@ const MAX_NULL_COLLISIONS: u32 = 4_000_000;
 /// What a path has gathered: `beta` = f/p of the events so far with p the density they
 /// were sampled with (the hero's), and, with spectral MIS, `ratio` = p_k/p_hero, the other
 /// wavelengths' path densities relative to it. Wavelength k's estimate is beta_k over the
-/// mean of the ratios (the balance heuristic over the four hero choices).
+/// mean of the ratios (the balance heuristic over the hero choices).
 #[derive(Clone, Copy, Debug)]
 struct Throughput {
     beta: SampledSpectrum,
@@ -76,7 +76,7 @@ impl Throughput {
         }
     }
 
-    /// The path's weight at the four wavelengths (`wl` tells whether the secondary ones
+    /// The path's weight at its wavelengths (`wl` tells whether the secondary ones
     /// were terminated: then only the hero's own density counts).
     #[inline]
     fn value(&self, wl: &Wavelengths) -> SampledSpectrum {
@@ -742,16 +742,14 @@ mod tests {
     #[test]
     fn throughput_weights() {
         let mut t = Throughput::new(true);
-        let p = SampledSpectrum([2.0, 1.0, 4.0, 1.0]);
+        // Four densities repeated over the lanes (the means below are those of the four).
+        let lanes = |four: [f32; 4]| SampledSpectrum(std::array::from_fn(|k| four[k % 4]));
+        let p = lanes([2.0, 1.0, 4.0, 1.0]);
         t.event(SampledSpectrum::splat(3.0), 2.0, p);
         // beta = 3/2; ratios p/p₀ = (1, ½, 2, ½), mean 1: value 1.5.
         let mut wl = Wavelengths::sample_visible(0.2);
         assert!((t.value(&wl).0[1] - 1.5).abs() < 1e-6);
-        t.event(
-            SampledSpectrum::ONE,
-            1.0,
-            SampledSpectrum([1.0, 4.0, 1.0, 2.0]),
-        );
+        t.event(SampledSpectrum::ONE, 1.0, lanes([1.0, 4.0, 1.0, 2.0]));
         // ratios (1, 2, 2, 1): mean 1.5.
         assert!((t.value(&wl).0[0] - 1.0).abs() < 1e-6);
         wl.terminate_secondary();

@@ -6,7 +6,7 @@
 //! `mitsuba.cie1931_xyz` (3.9.1): bit-identical at the nodes and (with the fused
 //! multiply-add below) at 20 000 random wavelengths.
 
-use super::{SampledSpectrum, Wavelengths};
+use super::{N_WAVELENGTHS, SampledSpectrum, Wavelengths};
 use glam::Vec4;
 
 /// Number of 5 nm nodes over 360..=830 nm.
@@ -251,47 +251,54 @@ pub fn d65_normalized(lambda: f32) -> f32 {
     )
 }
 
-/// [`d65_normalized`] at four wavelengths, their table positions found at once (the same
-/// bits lane by lane).
+/// [`d65_normalized`] at a path's wavelengths, their table positions found four at once
+/// (the same bits lane by lane).
 #[inline(always)]
-pub fn d65_normalized_x4(lambda: &[f32; 4]) -> [f32; 4] {
-    let (index, w0, w1) = lerp5_x4(Vec4::from_array(*lambda));
-    let (w0, w1) = (w0.to_array(), w1.to_array());
-    let mut out = [0.0; 4];
-    for k in 0..4 {
-        if (CMF_MIN..=CMF_MAX).contains(&lambda[k]) {
-            let i = index[k];
-            out[k] = super::fmadd(
-                w0[k],
-                D65_NORMALIZED_TABLE[i],
-                w1[k] * D65_NORMALIZED_TABLE[i + 1],
-            );
+pub fn d65_normalized_lanes(lambda: &[f32; N_WAVELENGTHS]) -> [f32; N_WAVELENGTHS] {
+    let mut out = [0.0; N_WAVELENGTHS];
+    for c in 0..N_WAVELENGTHS / 4 {
+        let quad: [f32; 4] = std::array::from_fn(|j| lambda[4 * c + j]);
+        let (index, w0, w1) = lerp5_x4(Vec4::from_array(quad));
+        let (w0, w1) = (w0.to_array(), w1.to_array());
+        for k in 0..4 {
+            if (CMF_MIN..=CMF_MAX).contains(&quad[k]) {
+                let i = index[k];
+                out[4 * c + k] = super::fmadd(
+                    w0[k],
+                    D65_NORMALIZED_TABLE[i],
+                    w1[k] * D65_NORMALIZED_TABLE[i + 1],
+                );
+            }
         }
     }
     out
 }
 
-/// The film's estimate of XYZ from one spectral sample: the mean over the four
+/// The film's estimate of XYZ from one spectral sample: the mean over the
 /// wavelengths of cmf(λ_i)·s_i/pdf_i, divided by [`CIE_Y_INTEGRAL`]. Terminated
 /// wavelengths (pdf 0) contribute nothing.
 #[inline(always)]
 pub fn spectrum_to_xyz(s: SampledSpectrum, wl: &Wavelengths) -> [f32; 3] {
     let w = wl.weights();
     // x̄, ȳ, z̄ as the lanes of one vector: each lane computes what `cmf` and the sum over
-    // wavelengths compute for its component, in the same order (the same bits); the four
-    // wavelengths' table positions are found at once.
-    let (index, w0, w1) = lerp5_x4(Vec4::from_array(wl.lambda));
-    let (w0, w1) = (w0.to_array(), w1.to_array());
+    // wavelengths compute for its component, in the same order (the same bits); the
+    // wavelengths' table positions are found four at once.
     let mut xyz = Vec4::ZERO;
-    for i in 0..super::N_WAVELENGTHS {
-        if w[i] != 0.0 {
-            let c = if (CMF_MIN..=CMF_MAX).contains(&wl.lambda[i]) {
-                cmf_lerp(index[i], w0[i], w1[i])
-            } else {
-                Vec4::ZERO
-            };
-            let v = s[i] * w[i];
-            xyz += c * Vec4::splat(v);
+    for c in 0..N_WAVELENGTHS / 4 {
+        let quad: [f32; 4] = std::array::from_fn(|j| wl.lambda[4 * c + j]);
+        let (index, w0, w1) = lerp5_x4(Vec4::from_array(quad));
+        let (w0, w1) = (w0.to_array(), w1.to_array());
+        for k in 0..4 {
+            let i = 4 * c + k;
+            if w[i] != 0.0 {
+                let c = if (CMF_MIN..=CMF_MAX).contains(&quad[k]) {
+                    cmf_lerp(index[k], w0[k], w1[k])
+                } else {
+                    Vec4::ZERO
+                };
+                let v = s[i] * w[i];
+                xyz += c * Vec4::splat(v);
+            }
         }
     }
     let norm = 1.0 / (super::N_WAVELENGTHS as f32 * CIE_Y_INTEGRAL);
@@ -429,14 +436,15 @@ mod tests {
         assert!(i.iter().all(|&i| i <= N_CMF - 2), "{i:?}");
     }
 
-    /// D65 at four wavelengths is D65 at each, bit for bit, in range and out of it.
+    /// D65 at a path's wavelengths is D65 at each, bit for bit, in range and out of it.
     #[test]
-    fn four_d65_lookups_are_four_scalar_lookups() {
+    fn lane_d65_lookups_are_scalar_lookups() {
         let mut l = 350.0f32;
         while l <= 840.0 {
-            let lanes = [l, 360.0, 830.0, f32::NAN];
-            let v = d65_normalized_x4(&lanes);
-            for k in 0..4 {
+            let edge = [l, 360.0, 830.0, f32::NAN, 829.9, l + 1.0, 359.0, 1e30];
+            let lanes: [f32; N_WAVELENGTHS] = std::array::from_fn(|k| edge[k % edge.len()]);
+            let v = d65_normalized_lanes(&lanes);
+            for k in 0..N_WAVELENGTHS {
                 assert_eq!(
                     v[k].to_bits(),
                     d65_normalized(lanes[k]).to_bits(),
@@ -535,13 +543,14 @@ mod tests {
     #[test]
     fn terminated_wavelengths_contribute_nothing() {
         let mut wl = Wavelengths::sample_visible(0.3);
-        let s = SampledSpectrum([1.0, 7.0, 7.0, 7.0]);
+        let mut s = SampledSpectrum::splat(7.0);
+        s.0[0] = 1.0;
         wl.terminate_secondary();
         let xyz = spectrum_to_xyz(s, &wl);
         let c = cmf(wl.lambda[0]);
         let w = 1.0 / wl.pdf[0];
         for k in 0..3 {
-            let expect = c[k] * w / (4.0 * CIE_Y_INTEGRAL);
+            let expect = c[k] * w / (N_WAVELENGTHS as f32 * CIE_Y_INTEGRAL);
             assert!(
                 (xyz[k] - expect).abs() <= 1e-6 * expect.abs().max(1e-6),
                 "{k}"

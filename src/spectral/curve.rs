@@ -1,5 +1,5 @@
 //! `Spectrum`: the runtime description of a spectral quantity (reflectance, radiance, IOR…)
-//! that a scene gives, evaluated at the four wavelengths of a ray.
+//! that a scene gives, evaluated at the wavelengths of a ray.
 //!
 //! Semantics follow Mitsuba 3's spectrum plugins: `srgb` (Jakob–Hanika sigmoid, bounded or
 //! unbounded), `d65` (RGB or scalar emitters), `regular`/`irregular` pointwise spectra (zero
@@ -170,12 +170,12 @@ impl Spectrum {
         }
     }
 
-    /// Values at the four wavelengths of `wl`.
+    /// Values at the wavelengths of `wl`.
     #[inline]
     pub fn eval(&self, wl: &Wavelengths) -> SampledSpectrum {
         // One match per spectrum, then the same formula on every lane (no per-lane
         // dispatch, and no `array::map`, which does not inline here): the common curves
-        // become straight-line code over the four wavelengths.
+        // become straight-line code over the wavelengths.
         match self {
             Spectrum::Constant(v) => SampledSpectrum::splat(*v),
             // A grey sigmoid (c0 = c1 = 0, what every grey RGB becomes) is sigmoid(c2) at
@@ -186,21 +186,21 @@ impl Spectrum {
             Spectrum::Sigmoid { coeffs, scale } => {
                 lanes(wl, |l| jakob_hanika::sigmoid_eval(*coeffs, l) * scale)
             }
-            // D65's table positions for the four wavelengths are found at once.
+            // D65's table positions are found four wavelengths at once.
             Spectrum::D65Sigmoid { coeffs, scale } if is_grey(coeffs) => {
                 let k = jakob_hanika::sigmoid(coeffs[2]);
-                let d65 = cie::d65_normalized_x4(&wl.lambda);
+                let d65 = cie::d65_normalized_lanes(&wl.lambda);
                 SampledSpectrum::from_lanes(&d65, |d| d * scale * k)
             }
             Spectrum::D65Sigmoid { coeffs, scale } => {
                 // The sigmoids as one vector (the same products in the same order:
                 // (D65·scale)·sigmoid).
-                let d65 = cie::d65_normalized_x4(&wl.lambda);
+                let d65 = cie::d65_normalized_lanes(&wl.lambda);
                 let d65 = SampledSpectrum::from_lanes(&d65, |d| d * scale);
                 d65 * lanes(wl, |l| jakob_hanika::sigmoid_eval(*coeffs, l))
             }
             Spectrum::D65 { scale } => {
-                let d65 = cie::d65_normalized_x4(&wl.lambda);
+                let d65 = cie::d65_normalized_lanes(&wl.lambda);
                 SampledSpectrum::from_lanes(&d65, |d| d * scale)
             }
             _ => lanes(wl, |l| self.value_at(l)),
@@ -498,7 +498,7 @@ mod tests {
 
     #[test]
     fn eval_is_pointwise() {
-        // Greys take their own branch in `eval` (one value for all four lanes): it must
+        // Greys take their own branch in `eval` (one value for all lanes): it must
         // give the per-wavelength formula's bits.
         for s in [
             Spectrum::srgb_reflectance([0.2, 0.7, 0.4]),

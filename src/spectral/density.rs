@@ -4,8 +4,8 @@
 //! Mitsuba's visible-range density p(λ) ([`Wavelengths::warp_visible`]) is reweighted by a
 //! factor that is constant on each of [`BINS`] bins of equal probability under p: bin j
 //! gets probability W_j instead of 1/BINS, so the density is p(λ)·BINS·W_j. Sampling stays
-//! one uniform number per camera sample: its four stratified numbers u_k are mapped
-//! through the piecewise-linear CDF of the W_j, then warped as before, so the four
+//! one uniform number per camera sample: its N stratified numbers u_k are mapped
+//! through the piecewise-linear CDF of the W_j, then warped as before, so the N
 //! wavelengths stay stratified under the new density.
 //!
 //! W_j mixes the uniform 1/BINS with the share of the bin in the measured colour signal
@@ -87,7 +87,7 @@ impl WavelengthDensity {
         self.cdf[j + 1] - self.cdf[j]
     }
 
-    /// Four stratified wavelengths from one uniform number, with their densities.
+    /// A path's stratified wavelengths from one uniform number, with their densities.
     pub fn sample(&self, u: f32) -> Wavelengths {
         self.sample_binned(u).0
     }
@@ -117,7 +117,7 @@ pub fn visible_bin(lambda: f32) -> usize {
     ((Wavelengths::visible_cdf(lambda) * BINS as f32) as usize).min(BINS - 1)
 }
 
-/// The bins of the four wavelengths [`Wavelengths::sample_visible`] draws from `u`: the
+/// The bins of the wavelengths [`Wavelengths::sample_visible`] draws from `u`: the
 /// bins are equal slices of u, so learning needs no inverse warp (a learned density's
 /// draw names its bins itself: [`WavelengthDensity::sample_binned`]).
 #[inline]

@@ -1,4 +1,5 @@
-//! The natural logarithm of the wavelength warp, four lanes at once.
+//! The natural logarithm of the wavelength warp, four lanes at once (a path's eight
+//! wavelengths take two passes).
 //!
 //! The visible-range warp takes one logarithm per wavelength; libm's `logf` was a call per
 //! lane (~34 instructions each, 136 a camera sample). This one is four lanes in ~30 SSE2

@@ -1,7 +1,7 @@
 //! Spectral core: the value types every ray carries (`Wavelengths`, `SampledSpectrum`),
 //! colour-matching functions and colour spaces, and the spectra a scene can describe.
 //!
-//! The integrators only ever see `SampledSpectrum`s at the four wavelengths of their
+//! The integrators only ever see `SampledSpectrum`s at the wavelengths of their
 //! camera ray; the film turns those into XYZ (it owns colour).
 
 mod ln;

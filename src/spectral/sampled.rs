@@ -1,11 +1,17 @@
-//! `Wavelengths` and `SampledSpectrum`: four wavelengths per camera ray, as in Mitsuba 3,
-//! and spectral values at those wavelengths.
+//! `Wavelengths` and `SampledSpectrum`: eight wavelengths per camera ray (Mitsuba 3 carries
+//! four; eight cost ~10% more per sample and lower the colour noise enough to pay for it,
+//! measured in the suite scenes: 1.3× the efficiency), and spectral values at those
+//! wavelengths. The warp and the film work on them in groups of four SSE lanes.
 
 use std::ops::{Add, AddAssign, Div, Index, IndexMut, Mul, MulAssign, Sub};
 
-pub const N_WAVELENGTHS: usize = 4;
+pub const N_WAVELENGTHS: usize = 8;
+const _: () = assert!(
+    N_WAVELENGTHS % 4 == 0,
+    "the warp and the film work in groups of four"
+);
 
-/// A spectral quantity at the four wavelengths of a `Wavelengths`.
+/// A spectral quantity at the wavelengths of a `Wavelengths`.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct SampledSpectrum(pub [f32; N_WAVELENGTHS]);
 
@@ -25,7 +31,7 @@ impl SampledSpectrum {
         Self::from_lanes(&self.0, f)
     }
 
-    /// `f` at each of four values (wavelengths), lane by lane.
+    /// `f` at each value (wavelength), lane by lane.
     #[inline(always)]
     pub fn from_lanes(lanes: &[f32; N_WAVELENGTHS], f: impl Fn(f32) -> f32) -> Self {
         let mut out = *lanes;
@@ -147,7 +153,7 @@ impl MulAssign<f32> for SampledSpectrum {
     }
 }
 
-/// The four wavelengths (nm) a camera ray carries and their sampling densities (1/nm).
+/// The wavelengths (nm) a camera ray carries and their sampling densities (1/nm).
 /// A terminated secondary wavelength has pdf 0 and contributes nothing.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Wavelengths {
@@ -156,32 +162,32 @@ pub struct Wavelengths {
 }
 
 impl Wavelengths {
-    /// Mitsuba 3's visible-range importance sampling: one number `u` gives four stratified
-    /// wavelengths u_k = u + k/4 (wrapped), each warped by
+    /// Mitsuba 3's visible-range importance sampling: one number `u` gives N stratified
+    /// wavelengths u_k = u + k/N (wrapped, N = `N_WAVELENGTHS`), each warped by
     /// λ = 538 − 138.888889·atanh(0.8569106254698279 − 1.8275019724092267·u_k),
     /// which covers exactly 360–830 nm with pdf 1 / (253.82·cosh²(0.0072·(λ − 538))).
     pub fn sample_visible(u: f32) -> Self {
-        // `warp_visible` of the four strata as vectors (the same operations lane by lane,
-        // so the same bits, the logarithm included: `ln4` is `ln` of each lane).
+        // `warp_visible` of the strata as vectors of four (the same operations lane by
+        // lane, so the same bits, the logarithm included: `ln4` is `ln` of each lane).
         use glam::Vec4;
-        let uk = Vec4::new(
-            Self::stratum(u, 0),
-            Self::stratum(u, 1),
-            Self::stratum(u, 2),
-            Self::stratum(u, 3),
-        );
-        let x = Vec4::splat(0.856_910_6) - Vec4::splat(1.827_502) * uk;
-        let ratio = (Vec4::ONE + x) / (Vec4::ONE - x);
-        let ln = Vec4::from_array(super::ln::ln4(ratio.to_array()));
-        let lambda = Vec4::splat(538.0) - Vec4::splat(69.444_445) * ln;
-        let pdf = (Vec4::ONE - x * x) / Vec4::splat(253.82);
-        Wavelengths {
-            lambda: lambda.to_array(),
-            pdf: pdf.to_array(),
+        let mut wl = Wavelengths {
+            lambda: [0.0; N_WAVELENGTHS],
+            pdf: [0.0; N_WAVELENGTHS],
+        };
+        for c in 0..N_WAVELENGTHS / 4 {
+            let uk = Vec4::from_array(std::array::from_fn(|j| Self::stratum(u, 4 * c + j)));
+            let x = Vec4::splat(0.856_910_6) - Vec4::splat(1.827_502) * uk;
+            let ratio = (Vec4::ONE + x) / (Vec4::ONE - x);
+            let ln = Vec4::from_array(super::ln::ln4(ratio.to_array()));
+            let lambda = Vec4::splat(538.0) - Vec4::splat(69.444_445) * ln;
+            let pdf = (Vec4::ONE - x * x) / Vec4::splat(253.82);
+            wl.lambda[4 * c..4 * c + 4].copy_from_slice(&lambda.to_array());
+            wl.pdf[4 * c..4 * c + 4].copy_from_slice(&pdf.to_array());
         }
+        wl
     }
 
-    /// The k-th of the four stratified numbers of `u`: u + k/4, wrapped into [0, 1).
+    /// The k-th of the N stratified numbers of `u`: u + k/N, wrapped into [0, 1).
     #[inline]
     pub fn stratum(u: f32, k: usize) -> f32 {
         let uk = u + k as f32 / N_WAVELENGTHS as f32;
@@ -224,7 +230,7 @@ impl Wavelengths {
     }
 
     /// Keep only the hero wavelength (index 0), for interactions whose outcome depends on
-    /// λ (dispersion). The hero's pdf is divided by 4 so the estimate stays unbiased.
+    /// λ (dispersion). The hero's pdf is divided by N so the estimate stays unbiased.
     pub fn terminate_secondary(&mut self) {
         if self.secondary_terminated() {
             return;
@@ -256,9 +262,9 @@ pub fn visible_pdf(lambda: f32) -> f32 {
 mod tests {
     use super::*;
 
-    /// The vector form of the four warps is `warp_visible` of each stratum, bit for bit.
+    /// The vector form of the warps is `warp_visible` of each stratum, bit for bit.
     #[test]
-    fn four_visible_warps_are_four_scalar_warps() {
+    fn vector_visible_warps_are_scalar_warps() {
         let mut u = 0.0f32;
         while u < 1.0 {
             let wl = Wavelengths::sample_visible(u);
@@ -323,11 +329,13 @@ mod tests {
     #[test]
     fn termination_keeps_total_weight() {
         let mut wl = Wavelengths::sample_visible(0.3);
-        let before: f32 = wl.pdf.iter().map(|p| 1.0 / p).sum::<f32>() / 4.0;
+        let n = N_WAVELENGTHS as f32;
+        let before: f32 = wl.pdf.iter().map(|p| 1.0 / p).sum::<f32>() / n;
         let hero = 1.0 / wl.pdf[0];
         wl.terminate_secondary();
         assert_eq!(wl.weights().0[1], 0.0);
-        assert!((wl.weights().0[0] / 4.0 - hero).abs() < 1e-3 * hero);
+        assert!((wl.weights().0[0] / n - hero).abs() < 1e-3 * hero);
+        assert!(wl.weights().0[1..].iter().all(|&w| w == 0.0));
         assert!(before > 0.0);
     }
 }

@@ -528,7 +528,7 @@ mod tests {
         let s = b.sample(&SP, wi, 0.999, Vec2::ZERO, &mut w).unwrap();
         assert!(
             !w.secondary_terminated(),
-            "a constant IOR keeps all four wavelengths"
+            "a constant IOR keeps all its wavelengths"
         );
         assert!(s.wo.z < 0.0);
         let sin_i = 0.6f32;

@@ -30,7 +30,7 @@
 //! papers (e.g. the clearcoat has no 1/(4 cos θi cos θo)), since its images are the
 //! reference. Not energy conserving by construction, but it gains no energy in a furnace
 //! (tests/principled.rs). Luminance for the tints is Mitsuba's: the mean of ȳ(λ)·c(λ)
-//! over the four sampled wavelengths. Radiance is scaled by (ηi/ηt)² on transmission.
+//! over the sampled wavelengths. Radiance is scaled by (ηi/ηt)² on transmission.
 //!
 //! The model's building blocks that `principledthin` shares live here too.
 

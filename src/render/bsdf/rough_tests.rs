@@ -214,7 +214,7 @@ fn thin_dielectric_conserves_energy_per_wavelength_and_keeps_all_four() {
             .unwrap();
         assert!(
             !w.secondary_terminated(),
-            "thindielectric must keep all four wavelengths"
+            "thindielectric must keep all its wavelengths"
         );
         assert!(s.delta);
         assert!(s.wo == Vec3::new(-0.6, 0.0, 0.8) || s.wo == -wi);
@@ -252,7 +252,7 @@ fn dispersive_rough_dielectric_terminates_the_secondaries() {
         .unwrap();
     assert!(w.secondary_terminated());
     assert!(s.delta && s.wo.z < 0.0);
-    // Non-dispersive: all four stay.
+    // Non-dispersive: all stay.
     let b = rough_dielectric(MicrofacetType::Ggx, 0.2, true, None);
     let mut w = wl();
     b.sample(

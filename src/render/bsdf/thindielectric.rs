@@ -3,7 +3,7 @@
 //! the reflectance sums the slab's internal bounces: R' = R + T²R/(1 − R²) = 2R/(1 + R),
 //! T' = 1 − R'. Both lobes are delta.
 //!
-//! With a catalogue glass R depends on λ but the directions do not: all four wavelengths
+//! With a catalogue glass R depends on λ but the directions do not: all the wavelengths
 //! continue, the lobe is chosen by the hero's R' and the others weighted by their own
 //! R'/R'_hero or T'/T'_hero.
 
@@ -23,7 +23,7 @@ pub struct ThinDielectric {
 pub use crate::optics::thin_reflectance;
 
 impl ThinDielectric {
-    /// R' at each of the four wavelengths.
+    /// R' at each wavelength.
     pub fn reflectance_per_lambda(&self, cos_theta: f32, wl: &Wavelengths) -> SampledSpectrum {
         let mut r = SampledSpectrum::ZERO;
         for i in 0..N_WAVELENGTHS {

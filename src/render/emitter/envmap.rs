@@ -222,7 +222,7 @@ impl EnvMap {
             return SampledSpectrum::ZERO;
         }
         // `Spectrum::d65(factor · scale).eval(wl)`, inline.
-        let d65 = SampledSpectrum::from_lanes(&cie::d65_normalized_x4(&wl.lambda), |d| {
+        let d65 = SampledSpectrum::from_lanes(&cie::d65_normalized_lanes(&wl.lambda), |d| {
             d * (factor * self.scale)
         });
         let sig = SampledSpectrum::from_lanes(&wl.lambda, |l| {

@@ -94,7 +94,7 @@ impl Grid {
         (idx, wt, 8)
     }
 
-    /// The grid's value at `p` (world) at the four wavelengths.
+    /// The grid's value at `p` (world) at the path's wavelengths.
     pub fn eval(&self, p: Vec3, wl: &Wavelengths) -> SampledSpectrum {
         let (idx, wt, n) = self.stencil(p);
         match &self.data {

@@ -190,7 +190,7 @@ impl MuellerSpectrum {
     }
 }
 
-/// A Stokes vector per wavelength: `0[k]` is S_k at the four wavelengths.
+/// A Stokes vector per wavelength: `0[k]` is S_k at the path's wavelengths.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct StokesSpectrum(pub [SampledSpectrum; 4]);
 
