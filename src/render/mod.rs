@@ -279,6 +279,28 @@ pub fn render_to(
     )
 }
 
+/// The second moment of a sample's XYZ as Mitsuba's `moment` reports it: that of a sample
+/// of four wavelengths, whose colour noise is larger than that of spektral's eight. The
+/// eight are two interleaved stratified sets of four (offsets u and u + 1/8, each uniform),
+/// each distributed as Mitsuba's sample: the mean of their squares estimates its moment.
+/// After dispersion only the hero is left, and the plain square is the moment.
+fn four_wavelength_second_moment(l: SampledSpectrum, wl: &Wavelengths, xyz: [f32; 3]) -> [f32; 3] {
+    if wl.secondary_terminated() {
+        return xyz.map(|v| v * v);
+    }
+    let half = |parity: usize| {
+        let mut s = l;
+        for (i, v) in s.0.iter_mut().enumerate() {
+            if i % 2 != parity {
+                *v = 0.0;
+            }
+        }
+        cie::spectrum_to_xyz(s, wl).map(|v| 2.0 * v)
+    };
+    let (a, b) = (half(0), half(1));
+    std::array::from_fn(|c| 0.5 * (a[c] * a[c] + b[c] * b[c]))
+}
+
 /// [`render`] steered by `control`: some of the batches, kept, cancellable.
 pub fn render_with(world: &World, opts: &RenderOptions, control: &Control) -> RenderResult {
     let settings = world.integrator.path_settings();
@@ -296,7 +318,7 @@ pub fn render_with(world: &World, opts: &RenderOptions, control: &Control) -> Re
             *tap = l;
             let xyz = cie::spectrum_to_xyz(l, wl);
             out[0] = (xyz, alpha);
-            out[1] = (xyz.map(|v| v * v), alpha);
+            out[1] = (four_wavelength_second_moment(l, wl, xyz), alpha);
         });
         let [image, m2]: [FilmImage; 2] = images.try_into().expect("two images");
         return RenderResult {
