@@ -331,7 +331,7 @@ fn sampling_agrees_with_eval_and_pdf() {
                     let w = f.0[k] / pdf;
                     assert!((w - smp.weight.0[k]).abs() <= 1e-4 * w.max(1.0));
                 }
-                let v = (smp.weight.0.iter().sum::<f32>() / 4.0) as f64;
+                let v = smp.weight.average() as f64;
                 s += v;
                 s2 += v * v;
             }
