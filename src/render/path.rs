@@ -349,11 +349,15 @@ pub fn li_generic<T: Carrier>(
         }
         throughput = throughput.then(&weight);
         eta *= bs.eta;
-        prev_p = hit.p;
         prev_pdf = bs.pdf;
         prev_delta = bs.delta;
         specular_chain &= bs.delta;
         ray = hit.spawn_ray(wo_world);
+        // MIS at the next hit measures the emitter's density from where this ray starts
+        // (the offset origin), as `bs.pdf` is the density of its direction: measured from
+        // the unoffset point, the direction to the hit tilts off `wo` by the offset, and in
+        // a closed emitting sphere the BSDF weight fell 0.07% short of 1 − the NEE weight.
+        prev_p = ray.o;
         depth += 1;
 
         // Russian roulette (Mitsuba: on the throughput times η², capped at 0.95).

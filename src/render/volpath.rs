@@ -572,7 +572,8 @@ pub fn li(
         crossings = 0;
         depth += 1;
         valid = true;
-        prev_p = h.p;
+        // From the ray's offset origin, as in `path` (`bs.pdf` is its direction's density).
+        prev_p = ray.o;
         prev_pdf = bs.pdf;
         specular_chain = bs.delta;
         all_delta &= bs.delta;
