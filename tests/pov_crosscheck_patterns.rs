@@ -137,7 +137,11 @@ fn cell_patterns_match_povray() {
 /// Measured: spiral1 0.955, spiral2 0.901 (its two triangle waves fold more edges),
 /// quilted 0.942, mandel 0.944, julia 0.931 (the fractals' disagreement is on the set's
 /// boundary, where an iteration count jumps between neighbouring samples). Floors 0.02 under;
-/// moved by <0.6, 0.8, 0> they agree on 0.07–0.56 (the fractals' flat outside agrees anyway).
+/// moved by <0.6, 0.8, 0> the spirals and quilted agree on 0.07–0.23 (ceiling 0.6). The
+/// fractals' flat outside (about 60% of the frame) agrees under any shift, so their moved
+/// control agrees on 0.64–0.72 at eight wavelengths a path (0.56 at four, whose noise pushed
+/// more flat pixels past 0.05) against 0.96–0.97 in place: their ceiling is 0.8, still 0.16
+/// under the floors.
 #[test]
 #[ignore = "needs POV-Ray: apt-get install -y povray; run with cargo test --test pov_crosscheck_patterns -- --ignored"]
 fn spiral_quilted_and_fractal_patterns_match_povray() {
@@ -155,6 +159,12 @@ fn spiral_quilted_and_fractal_patterns_match_povray() {
                 "quilted control0 0.2 control1 0.9 scale 0.9",
                 0.92,
             ),
+        ],
+        "<0.6, 0.8, 0>",
+        0.6,
+    );
+    check(
+        &[
             (
                 "mandel",
                 "mandel 25 frequency 4 scale 1.6 translate <0.8, 0.1, 0>",
@@ -167,7 +177,7 @@ fn spiral_quilted_and_fractal_patterns_match_povray() {
             ),
         ],
         "<0.6, 0.8, 0>",
-        0.6,
+        0.8,
     );
 }
 
