@@ -12,29 +12,7 @@ use std::path::Path;
 
 #[path = "common/pov_check.rs"]
 mod pov_check;
-use pov_check::{povray_rgb, spektral_rgb, tmp_dir};
-
-/// The mean RGB of each block of a `grid`×`grid` split of the image, row by row.
-fn block_means(rgb: &[f64], w: u32, h: u32, grid: u32) -> Vec<[f64; 3]> {
-    let mut out = Vec::new();
-    for by in 0..grid {
-        for bx in 0..grid {
-            let (y0, y1) = (by * h / grid, (by + 1) * h / grid);
-            let (x0, x1) = (bx * w / grid, (bx + 1) * w / grid);
-            let mut sum = [0.0; 3];
-            for y in y0..y1 {
-                for x in x0..x1 {
-                    let i = 3 * (y * w + x) as usize;
-                    for c in 0..3 {
-                        sum[c] += rgb[i + c];
-                    }
-                }
-            }
-            out.push(sum.map(|s| s / ((y1 - y0) * (x1 - x0)) as f64));
-        }
-    }
-    out
-}
+use pov_check::{block_means, povray_rgb, spektral_rgb, tmp_dir};
 
 /// Renders `scene` with both and compares the means of a 6×6 grid of blocks within `tol`
 /// per channel; returns the failures.

@@ -162,3 +162,25 @@ pub fn mitsuba_python() -> PathBuf {
         "no Python with Mitsuba 3: set SPEKTRAL_MITSUBA_PYTHON, or make .venv with `python3 reference/render.py --manifest-only` (it pip-installs mitsuba==3.9.1 and numpy); this test is never skipped"
     );
 }
+
+/// The mean RGB of each block of a `grid`×`grid` split of the image, row by row.
+pub fn block_means(rgb: &[f64], w: u32, h: u32, grid: u32) -> Vec<[f64; 3]> {
+    let mut out = Vec::new();
+    for by in 0..grid {
+        for bx in 0..grid {
+            let (y0, y1) = (by * h / grid, (by + 1) * h / grid);
+            let (x0, x1) = (bx * w / grid, (bx + 1) * w / grid);
+            let mut sum = [0.0; 3];
+            for y in y0..y1 {
+                for x in x0..x1 {
+                    let i = 3 * (y * w + x) as usize;
+                    for c in 0..3 {
+                        sum[c] += rgb[i + c];
+                    }
+                }
+            }
+            out.push(sum.map(|s| s / ((y1 - y0) * (x1 - x0)) as f64));
+        }
+    }
+    out
+}
